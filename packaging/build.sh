@@ -15,7 +15,7 @@ mode=${1:-}
 
 packages=(build-essential cmake ninja-build ccache pkg-config
           qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools
-          qt6-l10n-tools libgl-dev libeigen3-dev libgeographiclib-dev)
+          qt6-l10n-tools libqt6opengl6-dev libgl-dev libeigen3-dev libgeographiclib-dev)
 test_packages=(socat poppler-utils clang libclang-rt-14-dev)
 font_packages=(fonts-wqy-microhei)
 
