@@ -16,6 +16,7 @@ enum class ErrorCode {
     NoData,          ///< the file decoded, but holds no usable epoch
     InvalidArgument, ///< a caller passed a value outside its domain
     NotEvaluable,    ///< the run lacks what a clause needs (pedal event, stop, ...)
+    Cancelled,       ///< the caller's progress callback asked to stop
 };
 
 /// A fatal error with its location in the input: 1-based line for text formats, byte offset for

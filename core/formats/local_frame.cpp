@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/local_frame.h"
 
+#include "core/parallel.h"
+
 #include <cmath>
 
 namespace brakelab::core::formats {
@@ -53,8 +55,11 @@ bool applyLocalFrame(RecordedRun &run, const std::optional<GeodeticOrigin> &user
     }
     run.origin = frame.origin();
     run.originSource = frame.source();
-    for (GnssEpoch &e : run.epochs)
-        frame.toEnu(e);
+    // LocalCartesian::Forward is const: a one-hour log converts on all cores.
+    parallelRanges(run.epochs.size(), 50'000, [&](std::size_t b, std::size_t e) {
+        for (std::size_t i = b; i < e; ++i)
+            frame.toEnu(run.epochs[i]);
+    });
     return true;
 }
 

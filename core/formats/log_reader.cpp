@@ -110,8 +110,25 @@ Result<RecordedRun> readLogData(QByteArrayView data, const QString &sourcePath,
     std::unique_ptr<Decoder> decoder = makeDecoder(format, dopts);
     if (!decoder)
         return Error{ErrorCode::InvalidArgument, -1, -1, QStringLiteral("no decoder for this format")};
-    decoder->feed(data);
-    Result<RecordedRun> run = decoder->finish();
+    Result<RecordedRun> run = Error{};
+    if (dynamic_cast<StreamDecoder *>(decoder.get())) {
+        // Framed protocols: on all cores when the log is large (StreamDecoder::decodeBuffer).
+        run = StreamDecoder::decodeBuffer(
+            [&] {
+                return std::unique_ptr<StreamDecoder>(
+                    static_cast<StreamDecoder *>(makeDecoder(format, dopts).release()));
+            },
+            data, options.progress);
+    } else {
+        // Chunks are any-boundary safe (the decoder contract), so progress costs only the calls.
+        for (qint64 at = 0; at < data.size(); at += kProgressChunkBytes) {
+            const qint64 n = std::min<qint64>(kProgressChunkBytes, data.size() - at);
+            decoder->feed(data.sliced(at, n));
+            if (options.progress && !options.progress(at + n, data.size()))
+                return Error{ErrorCode::Cancelled, -1, -1, QStringLiteral("cancelled")};
+        }
+        run = decoder->finish();
+    }
     if (run)
         run->sourcePath = sourcePath;
     return run;

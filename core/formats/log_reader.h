@@ -9,6 +9,7 @@
 #include <QString>
 #include <QStringView>
 
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -41,7 +42,14 @@ struct ReadOptions {
     LogFormat format = LogFormat::Auto;
     std::optional<GeodeticOrigin> base; ///< CLI --base: user ENU origin
     bool acceptNmeaWithoutChecksum = false;
+    /// Called while a stream format decodes, with the bytes decoded so far and the total
+    /// (about every kProgressChunkBytes); returning false cancels: readLogData then returns
+    /// ErrorCode::Cancelled. Called on the reading thread.
+    std::function<bool(qint64 done, qint64 total)> progress;
 };
+
+/// Granularity of ReadOptions::progress.
+inline constexpr qint64 kProgressChunkBytes = qint64(4) << 20;
 
 /// Read and decode a whole log file. Io error if unreadable; Format/NoData error if nothing
 /// decodable; otherwise the run with warnings and rejectedMessages. run.sourcePath = path.

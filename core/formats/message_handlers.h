@@ -66,6 +66,20 @@ enum class TimeMode : quint8 {
     SecondsOfDay, ///< GPS ns of day: no date anywhere in the stream (NMEA GGA-only, ...)
 };
 
+/// Warnings a stream gives once. A parallel decode (stream_decoder.h) keeps the first of each tag
+/// over all pieces, so the merged run lists what one sequential pass would.
+enum class OnceTag : quint8 {
+    None = 0,
+    NmeaNoSeparation,
+    NmeaNoChecksum,
+    NmeaDateJump,
+    NovatelUnknownTime,
+    StationMoved,
+    Unsupported, ///< + FrameKind: one per protocol kind
+    Count = Unsupported + kFrameKindCount,
+};
+static_assert(int(OnceTag::Count) <= 64);
+
 /// Shared state of one decoded stream, passed to every handler.
 struct DecodeContext {
     explicit DecodeContext(DecoderOptions opts = {}) : options(std::move(opts)) {}
@@ -79,10 +93,14 @@ struct DecodeContext {
     qint64 lastAbsoluteGpsNs = -1;
     /// Base-station position from the stream (RTCM 1005/1006 ARP, ...).
     std::optional<GeodeticOrigin> stationOrigin;
-    bool stationMoveWarned = false;
 
     std::vector<Warning> warnings;
+    std::vector<OnceTag> warningTags; ///< parallel to warnings: the OnceTag of each, or None
     qint64 suppressedWarnings = 0;
+    /// Set by a handler when the meaning of a frame depends on earlier frames in a way a stream
+    /// cut into pieces cannot reproduce (UBX/binary protocol state, MARKxPOS pairing, ...): a
+    /// parallel decode is then redone in one pass (StreamDecoder::decodeParallel).
+    bool cutSensitive = false;
     qint64 rejected = 0;          ///< checksum/framing rejects + undecodable messages
     qint64 unsupportedFrames = 0; ///< valid frames of a protocol/message without a decoder
     qint64 ignoredMessages = 0;   ///< valid, known, deliberately unused messages
@@ -96,7 +114,21 @@ struct DecodeContext {
     std::vector<std::function<void(DecodeContext &)>> finishHooks;
 
     /// Store a warning (capped at options.maxWarnings).
-    void warn(qint64 line, qint64 offset, const QString &detail);
+    void warn(qint64 line, qint64 offset, const QString &detail, OnceTag tag = OnceTag::None);
+    /// True the first time `tag` is asked for in this stream.
+    bool firstTime(OnceTag tag)
+    {
+        const quint64 bit = quint64(1) << int(tag);
+        const bool first = !(m_once & bit);
+        m_once |= bit;
+        return first;
+    }
+    /// warn() the first time `tag` occurs in this stream.
+    void warnOnce(OnceTag tag, qint64 line, qint64 offset, const QString &detail)
+    {
+        if (firstTime(tag))
+            warn(line, offset, detail, tag);
+    }
     /// Count a reject and warn: "<KIND> at offset N: detail".
     void reject(const Frame &frame, const QString &detail);
     /// Count a recognised frame without a decoder (one warning per protocol kind).
@@ -107,7 +139,7 @@ struct DecodeContext {
     void noteAbsoluteGpsTime(qint64 gpsNs);
 
 private:
-    std::array<bool, kFrameKindCount> m_unsupportedWarned{};
+    quint64 m_once = 0; ///< bit per OnceTag
 };
 
 /// NMEA 0183 sentence (nmea_decoder.cpp).

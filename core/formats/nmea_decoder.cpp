@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/nmea_decoder.h"
 
+#include "core/formats/checksums.h"
 #include "core/formats/gnss_time.h"
 
+#include <algorithm>
 #include <charconv>
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -348,9 +350,6 @@ struct NmeaState {
     std::vector<EpochPart> held;
     int heldEpochs = 0;
     qint64 lastHeldKey = -1;
-    bool warnedNoSeparation = false;
-    bool warnedNoChecksum = false;
-    bool warnedDateJump = false;
     qint64 cachedDayIdx = std::numeric_limits<qint64>::min(); ///< toGps() cache
     int cachedLeap = 0;
     qint64 cachedDayStartGpsNs = 0;
@@ -432,14 +431,14 @@ void anchorDate(NmeaState &st, DecodeContext &ctx, const CalendarDate &date, qin
         return;
     const qint64 day = daysFromCivil(date.year, date.month, date.day) - floorDivDay(key);
     if (st.anchored) {
-        if (day != st.baseDay && !st.warnedDateJump) {
-            st.warnedDateJump = true;
+        if (day != st.baseDay && ctx.firstTime(OnceTag::NmeaDateJump)) {
             ctx.warn(frame.line, frame.offset,
                      QStringLiteral("NMEA date %1-%2-%3 disagrees with the date of the earlier "
                                     "sentences; kept the first date")
                          .arg(date.year)
                          .arg(date.month, 2, 10, QLatin1Char('0'))
-                         .arg(date.day, 2, 10, QLatin1Char('0')));
+                         .arg(date.day, 2, 10, QLatin1Char('0')),
+                     OnceTag::NmeaDateJump);
         }
         return;
     }
@@ -523,18 +522,17 @@ EpochPart newPart(const Frame &frame, qint64 key)
     return p;
 }
 
-void ellipsoidalHeight(NmeaState &st, DecodeContext &ctx, const Frame &frame, EpochPart &p,
+void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p,
                        const Field &alt, const Field &sep)
 {
     const double a = num(alt);
     const double s = num(sep);
     if (std::isfinite(a) && std::isfinite(s)) {
         p.heightM = a + s;
-    } else if (std::isfinite(a) && !st.warnedNoSeparation) {
-        st.warnedNoSeparation = true;
-        ctx.warn(frame.line, frame.offset,
-                 QStringLiteral("NMEA altitude without geoid separation: ellipsoidal height "
-                                "unknown, up left empty"));
+    } else if (std::isfinite(a)) {
+        ctx.warnOnce(OnceTag::NmeaNoSeparation, frame.line, frame.offset,
+                     QStringLiteral("NMEA altitude without geoid separation: ellipsoidal height "
+                                    "unknown, up left empty"));
     }
 }
 
@@ -565,10 +563,9 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
     NmeaState &st = state(ctx);
     const char *b = frame.bytes.data() + 1;
     const char *e = frame.bytes.data() + frame.bytes.size() - (frame.checksumPresent ? 3 : 0);
-    if (!frame.checksumPresent && !st.warnedNoChecksum) {
-        st.warnedNoChecksum = true;
-        ctx.warn(frame.line, frame.offset, QStringLiteral("NMEA sentences without checksum accepted"));
-    }
+    if (!frame.checksumPresent)
+        ctx.warnOnce(OnceTag::NmeaNoChecksum, frame.line, frame.offset,
+                     QStringLiteral("NMEA sentences without checksum accepted"));
     if (e <= b)
         return;
     Fields f;
@@ -630,7 +627,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
                 p.latDeg = lat;
                 p.lonDeg = lon;
                 p.positionRank = dec;
-                ellipsoidalHeight(st, ctx, frame, p, f[9], f[11]);
+                ellipsoidalHeight(ctx, frame, p, f[9], f[11]);
             }
             p.satellites = integer(f[7], -1);
             const double age = num(f[13]);
@@ -771,7 +768,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
                 p.latDeg = lat;
                 p.lonDeg = lon;
                 p.positionRank = dec;
-                ellipsoidalHeight(st, ctx, frame, p, f[9], f[10]);
+                ellipsoidalHeight(ctx, frame, p, f[9], f[10]);
             }
             p.satellites = integer(f[7], -1);
             const double age = num(f[11]);
@@ -783,6 +780,72 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
     } else {
         ++ctx.ignoredMessages;
     }
+}
+
+namespace {
+
+/// [b, e) is "$...*hh" with a matching checksum and only printable bytes: a sentence the framer
+/// delivers whole.
+bool completeSentence(const char *b, const char *e)
+{
+    if (e - b < 5 || e[-3] != '*')
+        return false;
+    const int hi = bytes::hexValue(e[-2]), lo = bytes::hexValue(e[-1]);
+    if (hi < 0 || lo < 0)
+        return false;
+    quint8 x = 0;
+    for (const char *p = b + 1; p < e - 3; ++p) {
+        const quint8 c = quint8(*p);
+        if (c < 0x20 || c >= 0x7F || c == '$' || c == '!')
+            return false;
+        x ^= c;
+    }
+    return x == (hi << 4 | lo);
+}
+
+} // namespace
+
+qint64 findNmeaEpochStart(QByteArrayView data, qint64 from, qint64 limit)
+{
+    limit = std::min<qint64>(limit, data.size());
+    const char *base = data.data();
+    QByteArrayView lastTime;
+    bool haveLast = false;
+    for (qint64 p = std::max<qint64>(from, 1); p < limit;) {
+        const void *lf = std::memchr(base + p - 1, '\n', size_t(limit - p + 1));
+        if (!lf)
+            return -1;
+        const qint64 s = static_cast<const char *>(lf) - base + 1; // line start
+        p = s + 1;
+        if (s + 8 > limit || base[s] != '$' || base[s + 6] != ',')
+            continue;
+        const char *type = base + s + 3;
+        const bool timed = std::memcmp(type, "GGA", 3) == 0 || std::memcmp(type, "RMC", 3) == 0
+            || std::memcmp(type, "GNS", 3) == 0 || std::memcmp(type, "GST", 3) == 0
+            || std::memcmp(type, "ZDA", 3) == 0;
+        if (!timed)
+            continue;
+        // Only sentences the decoder takes count: whole line, checksum right, time readable
+        // (a rejected one would leave the VTG/HDT after it to the epoch before).
+        const void *eol = std::memchr(base + s, '\n', size_t(limit - s));
+        if (!eol)
+            return -1;
+        const char *e = static_cast<const char *>(eol);
+        if (e[-1] == '\r')
+            --e;
+        if (!completeSentence(base + s, e))
+            continue;
+        const char *t = base + s + 7;
+        const char *q = static_cast<const char *>(std::memchr(t, ',', size_t(e - t)));
+        if (!q || parseHhmmssNs(t, q) < 0)
+            continue;
+        const QByteArrayView time(t, q - t);
+        if (haveLast && time != lastTime)
+            return s;
+        lastTime = time;
+        haveLast = true;
+    }
+    return -1;
 }
 
 } // namespace brakelab::core::formats

@@ -41,6 +41,12 @@ double parseDecimal(const char *begin, const char *end);
 const char *digits(const char *p, const char *e, quint64 &m);
 } // namespace nmea_detail
 
+/// Where an NMEA stream may be cut for a parallel decode (StreamDecoder::decodeBuffer): the `$`
+/// of the first GGA/RMC/GNS/GST/ZDA sentence in [from, limit) that starts a line and whose UTC
+/// time differs from the timed sentence before it, so every sentence of one epoch, the untimed
+/// VTG/HDT/THS after it included, stays on one side. -1 when there is none.
+qint64 findNmeaEpochStart(QByteArrayView data, qint64 from, qint64 limit);
+
 /// NMEA-only decoder: other protocols in the stream are counted and ignored.
 class NmeaDecoder : public StreamDecoder
 {

@@ -34,7 +34,6 @@ struct MarkInput {
 /// Protocol state kept between frames (DecodeContext::novatelState).
 struct NovatelState {
     std::array<MarkInput, kMarkInputs + 1> marks; ///< index = input 1..4
-    bool unknownTimeWarned = false;
 };
 
 NovatelState &stateOf(DecodeContext &ctx)
@@ -260,6 +259,7 @@ void handleMarkPos(const Log &log, DecodeContext &ctx, NovatelState &st, qint64 
         = log.binary ? parseNovatelBestPosBinary(log.body) : parseNovatelBestPosAscii(log.body);
     if (!m)
         return rejectBody(log, ctx, "MARKxPOS");
+    ctx.cutSensitive = true; // MARKxPOS pairs with a MARKxTIME that may be in another piece
     const int ch = novatelMarkChannel(log.header.messageId);
     MarkInput &in = st.marks[ch];
     in.lastPosNs = timeNs;
@@ -313,12 +313,11 @@ void handleLog(const Log &log, DecodeContext &ctx)
     }
     if (!h.timeUsable()) {
         ++ctx.ignoredMessages;
-        if (!st.unknownTimeWarned) {
-            st.unknownTimeWarned = true;
+        if (ctx.firstTime(OnceTag::NovatelUnknownTime))
             ctx.warn(log.frame.line, log.frame.offset,
                 QStringLiteral("%1 logs with time status UNKNOWN skipped")
-                    .arg(QLatin1StringView(kindText(log.frame))));
-        }
+                    .arg(QLatin1StringView(kindText(log.frame))),
+                OnceTag::NovatelUnknownTime);
         return;
     }
     const qint64 timeNs = headerGpsNs(h);
@@ -361,6 +360,7 @@ void handleNovatelAsciiFrame(const Frame &frame, DecodeContext &ctx)
 
 void handleNovatelBinaryFrame(const Frame &frame, DecodeContext &ctx)
 {
+    ctx.cutSensitive = true;
     const auto header = parseNovatelBinaryHeader(frame.bytes);
     if (!header) {
         ctx.reject(frame, QStringLiteral("malformed or truncated log header"));

@@ -57,15 +57,13 @@ void handleRtcm3Frame(const Frame &frame, DecodeContext &ctx)
 {
     if (auto arp = rtcm3StationArp(frame.bytes)) {
         // A base that moves during the log makes the ENU origin ambiguous: say so once.
-        if (ctx.stationOrigin && !ctx.stationMoveWarned
+        if (ctx.stationOrigin
             && (std::abs(arp->latDeg - ctx.stationOrigin->latDeg) > 1e-5
                 || std::abs(arp->lonDeg - ctx.stationOrigin->lonDeg) > 1e-5
-                || std::abs(arp->heightM - ctx.stationOrigin->heightM) > 1.0)) {
-            ctx.stationMoveWarned = true;
-            ctx.warn(frame.line, frame.offset,
-                     QStringLiteral("RTCM3 %1: base station position changed; the first one is "
-                                    "the ENU origin").arg(rtcm3MessageNumber(frame.bytes)));
-        }
+                || std::abs(arp->heightM - ctx.stationOrigin->heightM) > 1.0))
+            ctx.warnOnce(OnceTag::StationMoved, frame.line, frame.offset,
+                         QStringLiteral("RTCM3 %1: base station position changed; the first one "
+                                        "is the ENU origin").arg(rtcm3MessageNumber(frame.bytes)));
         if (!ctx.stationOrigin)
             ctx.stationOrigin = arp;
         ctx.used(frame);

@@ -1,20 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/stream_decoder.h"
 
+#include "core/formats/nmea_decoder.h"
+#include "core/parallel.h"
+
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <cmath>
 
 namespace brakelab::core::formats {
 
 // ---- DecodeContext -----------------------------------------------------------------------------
 
-void DecodeContext::warn(qint64 line, qint64 offset, const QString &detail)
+void DecodeContext::warn(qint64 line, qint64 offset, const QString &detail, OnceTag tag)
 {
     if (int(warnings.size()) >= options.maxWarnings) {
         ++suppressedWarnings;
         return;
     }
     warnings.push_back(Warning{line, offset, detail});
+    warningTags.push_back(tag);
 }
 
 void DecodeContext::reject(const Frame &frame, const QString &detail)
@@ -27,13 +33,12 @@ void DecodeContext::reject(const Frame &frame, const QString &detail)
 void DecodeContext::unsupported(const Frame &frame)
 {
     ++unsupportedFrames;
-    bool &warned = m_unsupportedWarned[int(frame.kind)];
-    if (!warned) {
-        warned = true;
+    const auto tag = OnceTag(int(OnceTag::Unsupported) + int(frame.kind));
+    if (firstTime(tag))
         warn(frame.line, frame.offset,
              QStringLiteral("%1 messages are not decoded by this build; they are skipped")
-                 .arg(QLatin1String(frameKindName(frame.kind))));
-    }
+                 .arg(QLatin1String(frameKindName(frame.kind))),
+             tag);
 }
 
 void DecodeContext::noteAbsoluteGpsTime(qint64 gpsNs)
@@ -175,16 +180,18 @@ std::vector<EventMark> StreamDecoder::takeEvents()
 QString StreamDecoder::summary() const
 {
     QStringList parts;
+    qint64 total = 0;
     for (int k = 0; k < kFrameKindCount; ++k) {
-        const qint64 n = m_framer.frames(FrameKind(k));
+        const qint64 n = m_framer.frames(FrameKind(k)) + m_absorbedFrames[k];
+        total += n;
         if (n > 0)
             parts << QStringLiteral("%1 %2").arg(n).arg(QLatin1String(frameKindName(FrameKind(k))));
     }
-    QString s = QStringLiteral("%1 bytes: ").arg(m_framer.bytesFed());
+    QString s = QStringLiteral("%1 bytes: ").arg(m_bytesTotal >= 0 ? m_bytesTotal : m_framer.bytesFed());
     s += parts.isEmpty() ? QStringLiteral("no receiver messages") : parts.join(QStringLiteral(", "));
     s += QStringLiteral("; %1 rejected, %2 bytes unrecognised")
              .arg(m_ctx.rejected)
-             .arg(m_framer.skippedBytes());
+             .arg(m_framer.skippedBytes() + m_absorbedSkipped);
     if (m_ctx.unsupportedFrames > 0)
         s += QStringLiteral(", %1 frames of an undecoded protocol").arg(m_ctx.unsupportedFrames);
     qint64 disabled = 0;
@@ -201,13 +208,25 @@ Result<RecordedRun> StreamDecoder::finish()
 {
     if (m_finished)
         return Error{ErrorCode::InvalidArgument, -1, -1, QStringLiteral("decoder already finished")};
+    finishPiece(true);
+    return buildRun();
+}
+
+bool StreamDecoder::finishPiece(bool last)
+{
     m_finished = true;
+    if (!last && m_framer.pendingBytes() > 0)
+        return false;
     m_framer.finish();
     for (auto &hook : m_ctx.finishHooks)
         hook(m_ctx);
     m_ctx.assembler.flush();
     collectReady();
+    return true;
+}
 
+Result<RecordedRun> StreamDecoder::buildRun()
+{
     for (int k = 0; k < kFrameKindCount; ++k) {
         if (m_disabledFrames[k] > 0)
             m_ctx.warn(-1, -1,
@@ -231,7 +250,10 @@ Result<RecordedRun> StreamDecoder::finish()
         return std::isfinite(e.latDeg) || std::isfinite(e.speedMps);
     });
     if (run.epochs.empty() || !usable) {
-        if (m_framer.totalFrames() == 0)
+        qint64 frames = m_framer.totalFrames();
+        for (qint64 n : m_absorbedFrames)
+            frames += n;
+        if (frames == 0)
             return Error{ErrorCode::Format, -1, -1,
                          QStringLiteral("not a receiver log BrakeLab understands (%1)").arg(summary())};
         return Error{ErrorCode::NoData, -1, -1,
@@ -246,6 +268,160 @@ Result<RecordedRun> StreamDecoder::finish()
                                        QStringLiteral("%1 further warnings not listed")
                                            .arg(m_ctx.suppressedWarnings)});
     return run;
+}
+
+// ---- Parallel decode of a whole buffer ------------------------------------------------------
+
+namespace {
+
+/// Bytes fed per call, so progress and cancellation are seen.
+constexpr qint64 kFeedSliceBytes = qint64(4) << 20;
+
+void shiftLine(qint64 &line, qint64 base)
+{
+    if (line >= 0)
+        line += base;
+}
+
+} // namespace
+
+bool StreamDecoder::absorb(StreamDecoder &next, qint64 lineBase)
+{
+    DecodeContext &a = m_ctx;
+    DecodeContext &b = next.m_ctx;
+    if (a.cutSensitive || b.cutSensitive || a.timeMode != b.timeMode || a.leapSeconds != b.leapSeconds)
+        return false;
+    if (a.stationOrigin && b.stationOrigin
+        && (a.stationOrigin->latDeg != b.stationOrigin->latDeg
+            || a.stationOrigin->lonDeg != b.stationOrigin->lonDeg
+            || a.stationOrigin->heightM != b.stationOrigin->heightM))
+        return false; // one pass would warn about a moving base: let it
+    // The assembler joins the parts of an epoch: a piece must begin after the last epoch before
+    // it (an epoch split by the cut would show up here as an equal or earlier time), and close
+    // enough that no date was guessed differently.
+    if (m_all.empty() || next.m_all.empty())
+        return false;
+    auto byTime = [](const GnssEpoch &x, const GnssEpoch &y) { return x.timeS < y.timeS; };
+    const double lastBefore = std::max_element(m_all.begin(), m_all.end(), byTime)->timeS;
+    const double firstAfter = std::min_element(next.m_all.begin(), next.m_all.end(), byTime)->timeS;
+    const double gap = firstAfter - lastBefore;
+    if (!(gap > 0.0 && gap < 3600.0))
+        return false;
+
+    for (GnssEpoch &e : next.m_all)
+        shiftLine(e.sourceLine, lineBase);
+    m_all.insert(m_all.end(), std::make_move_iterator(next.m_all.begin()),
+                 std::make_move_iterator(next.m_all.end()));
+    for (EventMark &m : next.m_allEvents) {
+        shiftLine(m.sourceLine, lineBase);
+        m_allEvents.push_back(m);
+    }
+    for (std::size_t i = 0; i < b.warnings.size(); ++i) {
+        Warning w = b.warnings[i];
+        const OnceTag tag = i < b.warningTags.size() ? b.warningTags[i] : OnceTag::None;
+        if (tag != OnceTag::None && !a.firstTime(tag))
+            continue;
+        shiftLine(w.line, lineBase);
+        a.warn(w.line, w.offset, w.detail, tag);
+    }
+    a.suppressedWarnings += b.suppressedWarnings;
+    a.rejected += b.rejected;
+    a.unsupportedFrames += b.unsupportedFrames;
+    a.ignoredMessages += b.ignoredMessages;
+    for (int k = 0; k < kFrameKindCount; ++k) {
+        a.usedFrames[k] += b.usedFrames[k];
+        m_disabledFrames[k] += next.m_disabledFrames[k];
+        m_absorbedFrames[k] += next.m_framer.frames(FrameKind(k)) + next.m_absorbedFrames[k];
+    }
+    for (const QString &c : b.comments)
+        if (a.comments.size() < 1000)
+            a.comments.append(c);
+    if (!a.stationOrigin)
+        a.stationOrigin = b.stationOrigin;
+    m_skippedRuns += next.m_skippedRuns;
+    m_absorbedSkipped += next.m_framer.skippedBytes() + next.m_absorbedSkipped;
+    return true;
+}
+
+Result<RecordedRun> StreamDecoder::decodeBuffer(const Factory &make, QByteArrayView data,
+                                                const Progress &progress,
+                                                const BufferDecodeOptions &options,
+                                                BufferDecodeStats *stats)
+{
+    BufferDecodeStats localStats;
+    BufferDecodeStats &st = stats ? *stats : localStats;
+    st = BufferDecodeStats{};
+    const qint64 size = data.size();
+    std::atomic<qint64> done{0};
+    std::atomic<bool> cancel{false};
+    // Feeds [b, e) in slices; the calling thread (piece 0) reports progress for all.
+    auto run = [&](StreamDecoder &d, qint64 b, qint64 e, bool reporter) {
+        d.m_ctx.assembler.reserve(std::size_t((e - b) / 48));
+        for (qint64 at = b; at < e && !cancel.load(std::memory_order_relaxed); at += kFeedSliceBytes) {
+            const qint64 n = std::min(kFeedSliceBytes, e - at);
+            d.feed(data.sliced(at, n));
+            const qint64 sum = done.fetch_add(n, std::memory_order_relaxed) + n;
+            if (reporter && progress && !progress(sum, size))
+                cancel.store(true);
+        }
+    };
+    auto onePass = [&]() -> Result<RecordedRun> {
+        done.store(0);
+        std::unique_ptr<StreamDecoder> d = make();
+        run(*d, 0, size, true);
+        if (cancel.load())
+            return Error{ErrorCode::Cancelled, -1, -1, QStringLiteral("cancelled")};
+        return d->finish();
+    };
+
+    // Cuts at NMEA epoch starts near even splits.
+    const int threads = options.threads > 0 ? options.threads : workerThreads();
+    const int want = int(std::min<qint64>(threads, size / std::max<qint64>(options.minPieceBytes, 1)));
+    std::vector<qint64> cuts{0};
+    for (int k = 1; k < want; ++k) {
+        const qint64 target = size * k / want;
+        const qint64 c = findNmeaEpochStart(data, target, target + options.cutSearchBytes);
+        if (c > cuts.back())
+            cuts.push_back(c);
+    }
+    cuts.push_back(size);
+    const std::size_t pieces = cuts.size() - 1;
+    if (pieces < 2)
+        return onePass();
+    st.pieces = int(pieces);
+
+    std::vector<std::unique_ptr<StreamDecoder>> dec(pieces);
+    for (auto &d : dec)
+        d = make();
+    std::vector<char> clean(pieces, 1);
+    {
+        std::vector<std::thread> workers;
+        for (std::size_t k = 1; k < pieces; ++k)
+            workers.emplace_back([&, k] {
+                StreamDecoder &d = *dec[k];
+                d.m_framer.setStart(cuts[k], 1);
+                run(d, cuts[k], cuts[k + 1], false);
+                clean[k] = d.finishPiece(k + 1 == pieces);
+            });
+        run(*dec[0], 0, cuts[1], true);
+        clean[0] = dec[0]->finishPiece(false);
+        for (std::thread &t : workers)
+            t.join();
+    }
+    if (cancel.load())
+        return Error{ErrorCode::Cancelled, -1, -1, QStringLiteral("cancelled")};
+
+    bool joined = std::all_of(clean.begin(), clean.end(), [](char c) { return c != 0; });
+    qint64 lineBase = 0;
+    for (std::size_t k = 1; joined && k < pieces; ++k) {
+        lineBase += dec[k - 1]->m_framer.line() - 1;
+        joined = dec[0]->absorb(*dec[k], lineBase);
+    }
+    if (!joined)
+        return onePass();
+    st.joined = true;
+    dec[0]->m_bytesTotal = size;
+    return dec[0]->buildRun();
 }
 
 } // namespace brakelab::core::formats

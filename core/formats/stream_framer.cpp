@@ -188,10 +188,28 @@ void StreamFramer::feed(QByteArrayView bytes)
             m_buf.append(bytes.data() + used, bytes.size() - used);
         return;
     }
-    m_buf.append(bytes.data(), bytes.size());
+    // Complete the kept partial frame with the first bytes of the new chunk, then frame the
+    // rest in place: a frame kept back is shorter than kJoinBytes, so once the joined window is
+    // framed past the old tail, the rest of the chunk need not be copied.
+    constexpr qint64 kJoinBytes = 64 * 1024;
+    static_assert(kJoinBytes > 2 * (kMaxNovatelBody + 64) && kJoinBytes > 2 * (kMaxUbxPayload + 8));
+    const qint64 old = m_buf.size();
+    const qint64 take = std::min<qint64>(bytes.size(), kJoinBytes);
+    m_buf.append(bytes.data(), take);
     const qint64 used = process(m_buf.constData(), m_buf.size(), false);
     m_streamOffset += used;
-    m_buf.remove(0, used);
+    if (take == bytes.size() || used < old) {
+        m_buf.remove(0, used);
+        if (take < bytes.size()) // cannot happen with the limits above; kept for safety
+            feed(bytes.sliced(take));
+        return;
+    }
+    m_buf.clear();
+    const QByteArrayView rest = bytes.sliced(used - old);
+    const qint64 used2 = process(rest.data(), rest.size(), false);
+    m_streamOffset += used2;
+    if (used2 < rest.size())
+        m_buf.append(rest.data() + used2, rest.size() - used2);
 }
 
 void StreamFramer::finish()

@@ -112,6 +112,18 @@ public:
     /// End of stream: a kept partial frame is rejected as Truncated, trailing garbage reported.
     void finish();
 
+    /// Start framing at stream `offset` on 1-based `line` (a piece of a larger stream, cut at a
+    /// line start; see StreamDecoder's parallel decode). Call before the first feed().
+    void setStart(qint64 offset, qint64 line)
+    {
+        m_streamOffset = offset;
+        m_line = line;
+    }
+    /// Bytes of an incomplete frame kept back for the next feed() (0: every byte fed so far is
+    /// framed, skipped or rejected).
+    qint64 pendingBytes() const { return m_buf.size(); }
+    qint64 line() const { return m_line; }
+
     qint64 bytesFed() const { return m_streamOffset + m_buf.size(); }
     qint64 frames(FrameKind kind) const { return m_frames[int(kind)]; }
     qint64 totalFrames() const;

@@ -444,6 +444,7 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
 
 void handleUbxFrame(const Frame &frame, DecodeContext &ctx)
 {
+    ctx.cutSensitive = true; // held parts, TIM-TM2 edge counts, iTOW dating
     UbxState &st = stateOf(ctx);
     if ((!st.heldParts.empty() || !st.heldEvents.empty()) && ctx.timeMode != TimeMode::Unknown)
         releaseHeld(ctx, st); // another protocol of a mixed stream gave the time

@@ -6,12 +6,15 @@
 //   build/bench/bench_decode [FILE]      (FILE is made if missing; default /tmp/brakelab-1h.nmea)
 #include "core/analysis/brake_analysis.h"
 #include "core/formats/log_reader.h"
+#include "core/formats/stream_decoder.h"
+#include "core/parallel.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 #include <QProcess>
 #include <QStandardPaths>
 
@@ -63,49 +66,94 @@ int main(int argc, char *argv[])
         if (!f.open(QIODevice::WriteOnly) || f.write(sim::writeNmea(s.run)) < 0)
             return 1;
     }
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly))
-        return 1;
     const long rssBefore = rssKb("VmRSS:");
-    QElapsedTimer total;
-    total.start();
-    const QByteArray bytes = f.readAll();
-    const double mb = double(bytes.size()) / 1e6;
-    QElapsedTimer t;
-    t.start();
-    const double cpu0 = cpuS();
-    const Result<RecordedRun> run = formats::readLogData(bytes, path);
-    const double decodeS = double(t.nsecsElapsed()) * 1e-9;
-    const double decodeCpuS = cpuS() - cpu0;
-    if (!run) {
-        std::printf("decode failed: %s\n", qPrintable(run.error().toString()));
-        return 1;
-    }
-    if (decodeOnly) {
-        std::printf("decode %.3f s (CPU %.3f s)\n", decodeS, decodeCpuS);
-        return 0;
-    }
-    t.restart();
-    const double cpu1 = cpuS();
     TestConditions cond;
     cond.preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
     cond.vehicleLengthM = 4.6;
     cond.vehicleWidthM = 1.8;
+    using formats::StreamDecoder;
+    const StreamDecoder::Factory mixed = [] { return std::make_unique<formats::MixedStreamDecoder>(); };
+
+    if (decodeOnly) { // one pass on one thread, for callgrind
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly))
+            return 1;
+        const QByteArray bytes = f.readAll();
+        const double cpu0 = cpuS();
+        formats::BufferDecodeOptions one;
+        one.threads = 1;
+        const Result<RecordedRun> run = StreamDecoder::decodeBuffer(mixed, bytes, {}, one);
+        std::printf("decode CPU %.3f s, %zu epochs\n", cpuS() - cpu0, run ? run->epochs.size() : 0);
+        return run ? 0 : 1;
+    }
+
+    // 1. End to end as the application and the CLI do it: the file mapped, decoded on all
+    //    cores, every run segmented and evaluated.
+    QElapsedTimer total;
+    total.start();
+    const Result<RecordedRun> run = formats::readLogFile(path);
+    const double readDecodeS = double(total.nsecsElapsed()) * 1e-9;
+    if (!run) {
+        std::printf("decode failed: %s\n", qPrintable(run.error().toString()));
+        return 1;
+    }
+    QElapsedTimer t;
+    t.start();
     const Result<LogAnalysis> a = analyzeLog(*run, cond);
     const double analyseS = double(t.nsecsElapsed()) * 1e-9;
-    const double analyseCpuS = cpuS() - cpu1;
     const double totalS = double(total.nsecsElapsed()) * 1e-9;
     const long peak = rssKb("VmHWM:");
+    if (!a) {
+        std::printf("analysis failed: %s\n", qPrintable(a.error().toString()));
+        return 1;
+    }
+    const double mb = double(QFileInfo(path).size()) / 1e6;
     int valid = 0;
     for (const BrakeRunResult &r : a->runs)
         valid += r.valid ? 1 : 0;
-    std::printf("file %.1f MB, %zu epochs, %zu pedal events, %zu runs (%d valid)\n", mb,
-                run->epochs.size(), run->pedalEvents.size(), a->runs.size(), valid);
-    std::printf("decode %.3f s = %.0f MB/s (CPU %.3f s = %.0f MB/s); segment+analyse %.3f s "
-                "(CPU %.3f s); read+decode+analyse %.3f s\n",
-                decodeS, mb / decodeS, decodeCpuS, mb / decodeCpuS, analyseS, analyseCpuS, totalS);
+    std::printf("file %.1f MB, %zu epochs, %zu pedal events, %zu runs (%d valid); %d threads\n", mb,
+                run->epochs.size(), run->pedalEvents.size(), a->runs.size(), valid, workerThreads());
+    std::printf("end to end: read+decode %.3f s, segment+analyse %.3f s, total %.3f s\n",
+                readDecodeS, analyseS, totalS);
     std::printf("peak RSS %.0f MB (%.2f x file; %.0f MB before reading)\n", double(peak) / 1024,
                 double(peak) / 1024 / mb, double(rssBefore) / 1024);
+
+    // 2. Decode alone from memory, one thread against all, best of three each.
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly))
+        return 1;
+    const QByteArray bytes = f.readAll();
+    double oneS = 0;
+    for (const int threads : {1, workerThreads()}) {
+        double best = 1e9, bestCpu = 0;
+        formats::BufferDecodeStats stats;
+        for (int rep = 0; rep < 3; ++rep) {
+            formats::BufferDecodeOptions o;
+            o.threads = threads;
+            t.restart();
+            const double cpu0 = cpuS();
+            const Result<RecordedRun> r = StreamDecoder::decodeBuffer(mixed, bytes, {}, o, &stats);
+            const double s = double(t.nsecsElapsed()) * 1e-9;
+            if (!r || r->epochs.size() != run->epochs.size()) {
+                std::printf("decode with %d threads differs\n", threads);
+                return 1;
+            }
+            if (s < best) {
+                best = s;
+                bestCpu = cpuS() - cpu0;
+            }
+        }
+        if (threads == 1)
+            oneS = best;
+        std::printf("decode, %d thread%s: %.3f s = %.0f MB/s (calling thread CPU %.3f s; %d "
+                    "piece%s%s)%s\n",
+                    threads, threads == 1 ? "" : "s", best, mb / best, bestCpu, stats.pieces,
+                    stats.pieces == 1 ? "" : "s", stats.pieces > 1 ? (stats.joined ? ", joined" : ", redone in one pass") : "",
+                    threads == 1 ? "" : qPrintable(QStringLiteral("; %1x one thread").arg(oneS / best, 0, 'f', 2)));
+        if (threads == workerThreads())
+            break;
+    }
+    const double decodeS = oneS;
     const QString gpsdecode = QStandardPaths::findExecutable(QStringLiteral("gpsdecode"));
     if (!gpsdecode.isEmpty()) {
         QProcess p;
@@ -115,8 +163,8 @@ int main(int argc, char *argv[])
         p.start(gpsdecode, {});
         p.waitForFinished(-1);
         const double gS = double(t.nsecsElapsed()) * 1e-9;
-        std::printf("peer: gpsdecode %.2f s = %.1f MB/s; BrakeLab decode is %.0fx faster\n", gS,
-                    mb / gS, gS / decodeS);
+        std::printf("peer: gpsdecode %.2f s = %.1f MB/s; BrakeLab decode on one thread is %.0fx "
+                    "faster\n", gS, mb / gS, gS / decodeS);
     } else {
         std::printf("peer: gpsdecode not installed (Debian package gpsd-clients)\n");
     }
