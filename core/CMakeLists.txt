@@ -18,7 +18,9 @@ qt_add_resources(brakelab_core "core_data"
     FILES "${PROJECT_SOURCE_DIR}/resources/gb7258_limits.json")
 target_include_directories(brakelab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
                                                 ${GeographicLib_INCLUDE_DIRS})
-target_link_libraries(brakelab_core PUBLIC Qt6::Core Eigen3::Eigen ${GeographicLib_LIBRARIES})
+find_package(Threads REQUIRED) # core/parallel.h
+target_link_libraries(brakelab_core PUBLIC Qt6::Core Eigen3::Eigen ${GeographicLib_LIBRARIES}
+                                           Threads::Threads)
 target_compile_definitions(brakelab_core PUBLIC BRAKELAB_VERSION="${PROJECT_VERSION}")
 
 # Layering guard: core must never see QtGui/QtWidgets.
