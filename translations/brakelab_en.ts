@@ -338,6 +338,118 @@
         <source>75 % of the measured MFDD</source>
         <translation>75 % of the measured MFDD</translation>
     </message>
+    <message>
+        <source>Loading was cancelled.</source>
+        <translation>Loading was cancelled.</translation>
+    </message>
+    <message>
+        <source>%1 s of the GPS day</source>
+        <translation>%1 s of the GPS day</translation>
+    </message>
+    <message>
+        <source>%1 UTC (GPS week %2, %3 s)</source>
+        <translation>%1 UTC (GPS week %2, %3 s)</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 lies after the last epoch (%2).</source>
+        <translation>Pedal event at %1 lies after the last epoch (%2).</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 lies before the first usable epoch (%2).</source>
+        <translation>Pedal event at %1 lies before the first usable epoch (%2).</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 falls into a gap in the epochs.</source>
+        <translation>Pedal event at %1 falls into a gap in the epochs.</translation>
+    </message>
+    <message>
+        <source>The vehicle did not stop: the speed never fell below %1 after the pedal event (7.2.2).</source>
+        <translation>The vehicle did not stop: the speed never fell below %1 after the pedal event (7.2.2).</translation>
+    </message>
+    <message>
+        <source>Mean fully developed deceleration not evaluable: the speed never fell below 0.1 v_a0 (7.3).</source>
+        <translation>Mean fully developed deceleration not evaluable: the speed never fell below 0.1 v_a0 (7.3).</translation>
+    </message>
+    <message>
+        <source>The deceleration never reached 75 % of the prescribed MFDD (%1); the brake coordination time refers to the measured MFDD (7.4).</source>
+        <translation>The deceleration never reached 75 % of the prescribed MFDD (%1); the brake coordination time refers to the measured MFDD (7.4).</translation>
+    </message>
+    <message>
+        <source>Brake coordination time t_r not evaluable (7.4).</source>
+        <translation>Brake coordination time t_r not evaluable (7.4).</translation>
+    </message>
+    <message>
+        <source>No nominal braking speed given: corrected braking distance not evaluable (7.5).</source>
+        <translation>No nominal braking speed given: corrected braking distance not evaluable (7.5).</translation>
+    </message>
+    <message>
+        <source>Heading from course over ground: the heading at the stop is taken at the last epoch above %1; the yaw angle is approximate (7.6).</source>
+        <translation>Heading from course over ground: the heading at the stop is taken at the last epoch above %1; the yaw angle is approximate (7.6).</translation>
+    </message>
+    <message>
+        <source>No heading at the pedal or at the stop: yaw angle not evaluable (7.6).</source>
+        <translation>No heading at the pedal or at the stop: yaw angle not evaluable (7.6).</translation>
+    </message>
+    <message>
+        <source>Fewer than two epochs before the pedal: no braking baseline (7.7.1).</source>
+        <translation>Fewer than two epochs before the pedal: no braking baseline (7.7.1).</translation>
+    </message>
+    <message>
+        <source>Lane width, vehicle length or vehicle width not given: lane departure not evaluable (7.7.2).</source>
+        <translation>Lane width, vehicle length or vehicle width not given: lane departure not evaluable (7.7.2).</translation>
+    </message>
+    <message>
+        <source>Data update rate %1 is below %2.</source>
+        <translation>Data update rate %1 is below %2.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 epochs of the run are not RTK fixed.</source>
+        <translation>%1 of %2 epochs of the run are not RTK fixed.</translation>
+    </message>
+    <message>
+        <source>The recording has a gap of %1.</source>
+        <translation>The recording has a gap of %1.</translation>
+    </message>
+    <message>
+        <source>Only %1 recorded before the pedal event, %2 required.</source>
+        <translation>Only %1 recorded before the pedal event, %2 required.</translation>
+    </message>
+    <message>
+        <source>Mean longitudinal acceleration before the pedal exceeds %1.</source>
+        <translation>Mean longitudinal acceleration before the pedal exceeds %1.</translation>
+    </message>
+    <message>
+        <source>Mean yaw rate before the pedal exceeds %1.</source>
+        <translation>Mean yaw rate before the pedal exceeds %1.</translation>
+    </message>
+    <message>
+        <source>No heading before the pedal.</source>
+        <translation>No heading before the pedal.</translation>
+    </message>
+    <message>
+        <source>Speed before the pedal varies by more than ±%1.</source>
+        <translation>Speed before the pedal varies by more than ±%1.</translation>
+    </message>
+    <message>
+        <source>No data before the pedal.</source>
+        <translation>No data before the pedal.</translation>
+    </message>
+    <message>
+        <source>The vehicle did not come to a stop.</source>
+        <translation>The vehicle did not come to a stop.</translation>
+    </message>
+    <message>
+        <source>Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).</source>
+        <translation>Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).</translation>
+    </message>
+    <message>
+        <source>Line %1: %2</source>
+        <translation>Line %1: %2</translation>
+    </message>
+    <message>
+        <source>Byte offset %1: %2</source>
+        <translation>Byte offset %1: %2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1140,6 +1252,10 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Notes from the evaluation</source>
         <translation>Notes from the evaluation</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

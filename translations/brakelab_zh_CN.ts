@@ -338,6 +338,118 @@
         <source>75 % of the measured MFDD</source>
         <translation>本次测量 MFDD 的 75%</translation>
     </message>
+    <message>
+        <source>Loading was cancelled.</source>
+        <translation>已取消载入。</translation>
+    </message>
+    <message>
+        <source>%1 s of the GPS day</source>
+        <translation>GPS 日内第 %1 s</translation>
+    </message>
+    <message>
+        <source>%1 UTC (GPS week %2, %3 s)</source>
+        <translation>%1 UTC（GPS 周 %2，周内秒 %3 s）</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 lies after the last epoch (%2).</source>
+        <translation>制动踏板促动信号（%1）晚于最后一个测量点（%2）。</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 lies before the first usable epoch (%2).</source>
+        <translation>制动踏板促动信号（%1）早于第一个可用测量点（%2）。</translation>
+    </message>
+    <message>
+        <source>Pedal event at %1 falls into a gap in the epochs.</source>
+        <translation>制动踏板促动信号（%1）位于测量数据的中断处。</translation>
+    </message>
+    <message>
+        <source>The vehicle did not stop: the speed never fell below %1 after the pedal event (7.2.2).</source>
+        <translation>车辆未完全停止：制动踏板促动后车速始终未低于 %1（7.2.2）。</translation>
+    </message>
+    <message>
+        <source>Mean fully developed deceleration not evaluable: the speed never fell below 0.1 v_a0 (7.3).</source>
+        <translation>充分发出的平均减速度无法评价：车速始终未低于 0.1 v_a0（7.3）。</translation>
+    </message>
+    <message>
+        <source>The deceleration never reached 75 % of the prescribed MFDD (%1); the brake coordination time refers to the measured MFDD (7.4).</source>
+        <translation>减速度始终未达到规定的充分发出的平均减速度（%1）的 75%；制动协调时间以本次测得的 MFDD 为基准（7.4）。</translation>
+    </message>
+    <message>
+        <source>Brake coordination time t_r not evaluable (7.4).</source>
+        <translation>制动协调时间 t_r 无法评价（7.4）。</translation>
+    </message>
+    <message>
+        <source>No nominal braking speed given: corrected braking distance not evaluable (7.5).</source>
+        <translation>未给定名义制动初速度：修正制动距离无法评价（7.5）。</translation>
+    </message>
+    <message>
+        <source>Heading from course over ground: the heading at the stop is taken at the last epoch above %1; the yaw angle is approximate (7.6).</source>
+        <translation>航向取自对地航向：停止时的航向取车速高于 %1 的最后一个测量点；横摆角为近似值（7.6）。</translation>
+    </message>
+    <message>
+        <source>No heading at the pedal or at the stop: yaw angle not evaluable (7.6).</source>
+        <translation>制动踏板促动时或停止时无航向数据：横摆角无法评价（7.6）。</translation>
+    </message>
+    <message>
+        <source>Fewer than two epochs before the pedal: no braking baseline (7.7.1).</source>
+        <translation>制动踏板促动前的测量点少于两个：无法确定制动行驶基线（7.7.1）。</translation>
+    </message>
+    <message>
+        <source>Lane width, vehicle length or vehicle width not given: lane departure not evaluable (7.7.2).</source>
+        <translation>未给定车道规定宽度、车辆长度或车辆宽度：车身出线量无法评价（7.7.2）。</translation>
+    </message>
+    <message>
+        <source>Data update rate %1 is below %2.</source>
+        <translation>数据更新速率 %1 低于 %2。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 epochs of the run are not RTK fixed.</source>
+        <translation>本次制动的 %2 个测量点中有 %1 个不是 RTK 固定解。</translation>
+    </message>
+    <message>
+        <source>The recording has a gap of %1.</source>
+        <translation>记录中断 %1。</translation>
+    </message>
+    <message>
+        <source>Only %1 recorded before the pedal event, %2 required.</source>
+        <translation>制动踏板促动前仅记录了 %1，要求至少 %2。</translation>
+    </message>
+    <message>
+        <source>Mean longitudinal acceleration before the pedal exceeds %1.</source>
+        <translation>制动踏板促动前的平均纵向加速度超过 %1。</translation>
+    </message>
+    <message>
+        <source>Mean yaw rate before the pedal exceeds %1.</source>
+        <translation>制动踏板促动前的平均横摆角速度超过 %1。</translation>
+    </message>
+    <message>
+        <source>No heading before the pedal.</source>
+        <translation>制动踏板促动前无航向数据。</translation>
+    </message>
+    <message>
+        <source>Speed before the pedal varies by more than ±%1.</source>
+        <translation>制动踏板促动前车速波动超过 ±%1。</translation>
+    </message>
+    <message>
+        <source>No data before the pedal.</source>
+        <translation>制动踏板促动前无数据。</translation>
+    </message>
+    <message>
+        <source>The vehicle did not come to a stop.</source>
+        <translation>车辆未完全停止。</translation>
+    </message>
+    <message>
+        <source>Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).</source>
+        <translation>制动距离与充分发出的平均减速度满足其一即可（GB 7258—2017 7.10.2）。</translation>
+    </message>
+    <message>
+        <source>Line %1: %2</source>
+        <translation>第 %1 行：%2</translation>
+    </message>
+    <message>
+        <source>Byte offset %1: %2</source>
+        <translation>字节偏移 %1：%2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1138,6 +1250,10 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Notes from the evaluation</source>
         <translation>计算说明</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,10 @@
 
 #include "ui/language.h"
 
+#include "core/formats/gnss_time.h"
+
+#include <cmath>
+
 namespace brakelab::ui {
 
 QString Labels::checkName(const QString &id)
@@ -88,10 +92,21 @@ QString Labels::errorText(core::ErrorCode code)
         return tr("The file holds no usable GNSS epoch.");
     case core::ErrorCode::InvalidArgument:
         return tr("The file could not be read with these settings.");
+    case core::ErrorCode::Cancelled:
+        return tr("Loading was cancelled.");
     case core::ErrorCode::NotEvaluable:
         break;
     }
     return tr("No braking run could be evaluated in this file.");
+}
+
+QString Labels::errorDetail(const core::Error &e)
+{
+    if (e.line >= 0)
+        return tr("Line %1: %2").arg(e.line).arg(e.detail);
+    if (e.offset >= 0)
+        return tr("Byte offset %1: %2").arg(e.offset).arg(e.detail);
+    return e.detail;
 }
 
 QString Labels::transmission(const QString &key)
@@ -167,6 +182,112 @@ QString Labels::coordinationReference(core::CoordinationReference r)
         break;
     }
     return tr("None");
+}
+
+QString Labels::gpsTime(double timeS, bool absoluteTime)
+{
+    if (!std::isfinite(timeS))
+        return Units::missing();
+    if (!absoluteTime)
+        return tr("%1 s of the GPS day").arg(timeS, 0, 'f', 3);
+    namespace f = core::formats;
+    const qint64 ns = qint64(std::llround(timeS * 1e9));
+    f::CalendarDate date;
+    qint64 utcNs = 0;
+    f::utcFromGpsNs(ns, date, utcNs);
+    const double utcS = double(utcNs) * 1e-9;
+    const int h = int(utcS / 3600), m = int(utcS / 60) % 60;
+    const double sec = utcS - 3600.0 * h - 60.0 * m;
+    const qint64 week = ns / f::kNsPerWeek;
+    const QString utc = QStringLiteral("%1-%2-%3 %4:%5:%6")
+                            .arg(date.year)
+                            .arg(date.month, 2, 10, QLatin1Char('0'))
+                            .arg(date.day, 2, 10, QLatin1Char('0'))
+                            .arg(h, 2, 10, QLatin1Char('0'))
+                            .arg(m, 2, 10, QLatin1Char('0'))
+                            .arg(sec, 6, 'f', 3, QLatin1Char('0'));
+    return tr("%1 UTC (GPS week %2, %3 s)")
+        .arg(utc)
+        .arg(week)
+        .arg(double(ns - week * f::kNsPerWeek) * 1e-9, 0, 'f', 3);
+}
+
+QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
+{
+    using core::NoteCode;
+    const double a = n.values[0], b = n.values[1];
+    switch (n.code) {
+    case NoteCode::None:
+        break;
+    case NoteCode::PedalAfterLastEpoch:
+        return tr("Pedal event at %1 lies after the last epoch (%2).")
+            .arg(gpsTime(a, absoluteTime), gpsTime(b, absoluteTime));
+    case NoteCode::PedalBeforeFirstEpoch:
+        return tr("Pedal event at %1 lies before the first usable epoch (%2).")
+            .arg(gpsTime(a, absoluteTime), gpsTime(b, absoluteTime));
+    case NoteCode::PedalInGap:
+        return tr("Pedal event at %1 falls into a gap in the epochs.")
+            .arg(gpsTime(a, absoluteTime));
+    case NoteCode::NoStop:
+        return tr("The vehicle did not stop: the speed never fell below %1 after the pedal event "
+                  "(7.2.2).")
+            .arg(u.formatSpeed(a));
+    case NoteCode::MfddNotEvaluable:
+        return tr("Mean fully developed deceleration not evaluable: the speed never fell below "
+                  "0.1 v_a0 (7.3).");
+    case NoteCode::PrescribedMfddNotReached:
+        return tr("The deceleration never reached 75 % of the prescribed MFDD (%1); the brake "
+                  "coordination time refers to the measured MFDD (7.4).")
+            .arg(u.formatDecel(a));
+    case NoteCode::CoordinationTimeNotEvaluable:
+        return tr("Brake coordination time t_r not evaluable (7.4).");
+    case NoteCode::NoNominalSpeed:
+        return tr("No nominal braking speed given: corrected braking distance not evaluable "
+                  "(7.5).");
+    case NoteCode::HeadingFromCourseOverGround:
+        return tr("Heading from course over ground: the heading at the stop is taken at the last "
+                  "epoch above %1; the yaw angle is approximate (7.6).")
+            .arg(u.formatSpeed(a));
+    case NoteCode::NoHeading:
+        return tr("No heading at the pedal or at the stop: yaw angle not evaluable (7.6).");
+    case NoteCode::NoBaseline:
+        return tr("Fewer than two epochs before the pedal: no braking baseline (7.7.1).");
+    case NoteCode::LaneInputsMissing:
+        return tr("Lane width, vehicle length or vehicle width not given: lane departure not "
+                  "evaluable (7.7.2).");
+    case NoteCode::DataRateBelowMinimum:
+        return tr("Data update rate %1 is below %2.")
+            .arg(u.formatWithUnit(a, QStringLiteral("Hz")),
+                 u.formatNumber(b, 0) + QStringLiteral(" Hz"));
+    case NoteCode::NotRtkFixed:
+        return tr("%1 of %2 epochs of the run are not RTK fixed.")
+            .arg(QString::number(std::llround(a)), QString::number(std::llround(b)));
+    case NoteCode::RecordingGap:
+        return tr("The recording has a gap of %1.").arg(u.formatTime(a));
+    case NoteCode::PrePedalTooShort:
+        return tr("Only %1 recorded before the pedal event, %2 required.")
+            .arg(u.formatTime(a, 2), u.formatTime(b, 1));
+    case NoteCode::AccelerationBeforePedal:
+        return tr("Mean longitudinal acceleration before the pedal exceeds %1.")
+            .arg(u.formatNumber(a, 1) + QStringLiteral(" ") + u.unitSymbol(QStringLiteral("m/s^2")));
+    case NoteCode::YawRateBeforePedal:
+        return tr("Mean yaw rate before the pedal exceeds %1.")
+            .arg(u.formatNumber(a, 1) + QStringLiteral(" °/s"));
+    case NoteCode::NoHeadingBeforePedal:
+        return tr("No heading before the pedal.");
+    case NoteCode::SpeedNotSteady:
+        return tr("Speed before the pedal varies by more than ±%1.")
+            .arg(u.formatNumber(a * 100.0, 0) + QStringLiteral(" %"));
+    case NoteCode::NoDataBeforePedal:
+        return tr("No data before the pedal.");
+    case NoteCode::NotStopped:
+        return tr("The vehicle did not come to a stop.");
+    case NoteCode::ValueNotGiven:
+        return tr("Not given");
+    case NoteCode::DistanceOrMfddSuffices:
+        return tr("Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).");
+    }
+    return QString();
 }
 
 } // namespace brakelab::ui

@@ -6,7 +6,9 @@
 
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
+#include "core/analysis/note.h"
 #include "core/result.h"
+#include "ui/units.h"
 
 #include <QCoreApplication>
 #include <QString>
@@ -24,6 +26,9 @@ public:
     /// Pass / Fail / Invalid / Not judged for a whole run.
     static QString runStatus(const core::BrakeRunResult &r);
     static QString errorText(core::ErrorCode code);
+    /// The core's detail of an error with its place in the file in words ("Line 12: …",
+    /// "Byte offset 4096: …"); the detail itself is the decoder's English diagnostic.
+    static QString errorDetail(const core::Error &e);
     static QString transmission(const QString &key); ///< "manual", "automatic", "other"
     static QString brakeSystem(const QString &key);  ///< "hydraulic", "air", "articulated"
     static QString load(const QString &key);         ///< "unladen", "laden", "any"
@@ -32,6 +37,13 @@ public:
     static QString filterMode(core::FilterMode m);
     static QString headingSource(core::HeadingSource s);
     static QString coordinationReference(core::CoordinationReference r);
+    /// A note of the evaluation or the reason of a check (core::noteText is its English for the
+    /// JSON and text report), physical values in the display units of `units`; GPS times as
+    /// gpsTime(). Empty for NoteCode::None.
+    static QString note(const core::Note &n, const Units &units, bool absoluteTime);
+    /// A GPS time: UTC date and time with GPS week and time of week when the log carries an
+    /// absolute time, otherwise seconds of the GPS day.
+    static QString gpsTime(double timeS, bool absoluteTime);
 };
 
 } // namespace brakelab::ui

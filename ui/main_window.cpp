@@ -465,7 +465,7 @@ bool MainWindow::openSession(const QString &path)
     if (!content) {
         reportError(tr("Cannot open the session"),
                     tr("%1 is not a valid BrakeLab session.\n\n%2")
-                        .arg(path, content.error().toString()));
+                        .arg(path, Labels::errorDetail(content.error())));
         if (!isLoading())
             emit loadingFinished();
         return false;
@@ -636,7 +636,7 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
             if (!marked)
                 m_batchErrors << tr("%1: the journal could not be marked recovered: %2")
                                      .arg(QDir::toNativeSeparators(done.recoverJournalDir),
-                                          marked.error().toString());
+                                          Labels::errorDetail(marked.error()));
             else
                 statusBar()->showMessage(
                     tr("Recording recovered: %n run(s) loaded", nullptr,
@@ -662,7 +662,7 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
     case LoadOutcome::Status::Failed: {
         QString text = tr("%1: %2").arg(name, Labels::errorText(outcome->error.code));
         if (!outcome->error.detail.isEmpty())
-            text += u'\n' + outcome->error.toString();
+            text += u'\n' + Labels::errorDetail(outcome->error);
         m_batchErrors << text;
         if (done.fromSession)
             m_reopenFindings << text;

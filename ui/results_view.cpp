@@ -3,14 +3,13 @@
 
 #include "ui/labels.h"
 
-#include "core/report/text_report.h"
-
 #include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace brakelab::ui {
@@ -266,7 +265,7 @@ void ResultsView::rebuild()
             limit = QStringLiteral("≤ ") + u.formatWithUnit(v.limit, v.unit);
         }
         row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id), value, limit,
-            v.status, gb);
+            v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
     }
     row(ver, QStringLiteral("overall"), tr("Overall"), Labels::runStatus(r), {},
         r.valid ? std::optional<core::CheckStatus>(r.overall)
@@ -287,10 +286,10 @@ void ResultsView::rebuild()
         }
         // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
         QString value = c.id == QLatin1String("pedal_event") && std::isfinite(c.measured)
-            ? core::formatGpsTime(c.measured, m_absoluteTime)
+            ? Labels::gpsTime(c.measured, m_absoluteTime)
             : u.formatWithUnit(c.measured, c.unit);
         row(chk, QStringLiteral("check:") + c.id, Labels::checkName(c.id), value, limit, c.status,
-            c.clause, c.detail);
+            c.clause, Labels::note(c.reason, u, m_absoluteTime));
     }
 
     // ---- Processing --------------------------------------------------------------------------
@@ -329,10 +328,27 @@ void ResultsView::rebuild()
         QStringLiteral("%1 / %2 / %3 / %4").arg(r.epochA).arg(r.epochB).arg(r.epochE).arg(r.epochE0));
 
     // ---- Notes -------------------------------------------------------------------------------
-    if (!r.notes.isEmpty()) {
+    // Why each check did not pass (also the check's tooltip), then the core's notes; a reason
+    // that is also a note (the pedal event outside the data) is listed once.
+    QStringList lines;
+    for (const core::CheckResult &c : r.checks) {
+        if (c.status == core::CheckStatus::Pass || c.reason.isEmpty())
+            continue;
+        const bool alsoNote = std::any_of(r.noteCodes.begin(), r.noteCodes.end(),
+                                          [&](const core::Note &n) {
+                                              return n.code == c.reason.code;
+                                          });
+        if (!alsoNote)
+            lines << tr("%1: %2").arg(Labels::checkName(c.id),
+                                      Labels::note(c.reason, u, m_absoluteTime));
+    }
+    for (const core::Note &n : r.noteCodes)
+        lines << Labels::note(n, u, m_absoluteTime);
+    if (!lines.isEmpty()) {
         QTreeWidgetItem *notes = section(tr("Notes from the evaluation"));
-        for (const QString &n : r.notes) {
-            auto *it = new QTreeWidgetItem(notes, {n});
+        for (int i = 0; i < lines.size(); ++i) {
+            auto *it = new QTreeWidgetItem(notes, {lines.at(i)});
+            it->setData(ColItem, KeyRole, QStringLiteral("note:%1").arg(i));
             it->setFirstColumnSpanned(true);
         }
     }
@@ -369,6 +385,20 @@ QString ResultsView::verdictText(const QString &key) const
 {
     const QTreeWidgetItem *it = find(key);
     return it ? it->text(ColVerdict) : QString();
+}
+
+QString ResultsView::detailText(const QString &key) const
+{
+    const QTreeWidgetItem *it = find(key);
+    return it ? it->toolTip(ColItem) : QString();
+}
+
+QStringList ResultsView::noteTexts() const
+{
+    QStringList out;
+    for (int i = 0; const QTreeWidgetItem *it = find(QStringLiteral("note:%1").arg(i)); ++i)
+        out << it->text(ColItem);
+    return out;
 }
 
 QString ResultsView::bannerText() const

@@ -15,7 +15,7 @@ namespace brakelab::ui {
 
 /// The results of one run, as the core computed them: every clause 7 figure with its unit, the
 /// GB 7258 limit and verdict of the chosen preset, every validity check with its value and
-/// limit, the processing used, and the core's notes. A banner at the top says at once whether
+/// limit, the processing used, and the core's notes (translated from their codes). A banner at the top says at once whether
 /// the run is valid and passes, and why not.
 class ResultsView : public QWidget
 {
@@ -36,6 +36,11 @@ public:
     QString valueText(const QString &key) const;
     QString limitText(const QString &key) const;
     QString verdictText(const QString &key) const;
+    /// The explanation of a row (its tooltip): why a check did not pass, in the current language.
+    QString detailText(const QString &key) const;
+    /// The lines of "Notes from the evaluation": the reasons of the checks that did not pass,
+    /// then the core's notes, translated.
+    QStringList noteTexts() const;
     QString bannerText() const;
     QTreeWidget *tree() const { return m_tree; }
 

@@ -253,18 +253,32 @@ double dist3(const Channels &c, std::size_t i, std::size_t j)
     return std::sqrt(de * de + dn * dn + du * du);
 }
 
-CheckResult check(QString id, QString clause, bool pass, double measured, double limit,
-                  QString unit, QString detail = {})
+Note note(NoteCode code, double a = kNaN, double b = kNaN)
 {
-    return {std::move(id), std::move(clause), pass ? CheckStatus::Pass : CheckStatus::Fail,
-            measured, limit, std::move(unit), pass ? QString() : std::move(detail)};
+    return {code, {a, b}};
 }
 
-CheckResult notEvaluable(QString id, QString clause, QString unit, QString detail,
+void addNote(BrakeRunResult &r, Note n)
+{
+    r.notes << noteText(n);
+    r.noteCodes.push_back(n);
+}
+
+/// A check; the reason is kept only when it fails.
+CheckResult check(QString id, QString clause, bool pass, double measured, double limit,
+                  QString unit, Note reason = {})
+{
+    if (pass)
+        reason = {};
+    return {std::move(id), std::move(clause), pass ? CheckStatus::Pass : CheckStatus::Fail,
+            measured, limit, std::move(unit), noteText(reason), reason};
+}
+
+CheckResult notEvaluable(QString id, QString clause, QString unit, Note reason,
                          double limit = kNaN)
 {
     return {std::move(id), std::move(clause), CheckStatus::NotEvaluable, kNaN, limit,
-            std::move(unit), std::move(detail)};
+            std::move(unit), noteText(reason), reason};
 }
 
 /// Evaluates the run of one pedal event. Channels [start, end) are the run's at most: from the
@@ -288,22 +302,12 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
     r.firstEpoch = c.epoch[start];
     r.lastEpoch = c.epoch[n - 1];
     if (!pedalInside) {
-        QString why;
-        if (a >= n)
-            why = QStringLiteral("pedal event at %1 s lies after the last epoch (%2 s)")
-                      .arg(tA0, 0, 'f', 3)
-                      .arg(c.t[n - 1], 0, 'f', 3);
-        else if (a <= start)
-            why = QStringLiteral("pedal event at %1 s lies before the first usable epoch (%2 s)")
-                      .arg(tA0, 0, 'f', 3)
-                      .arg(c.t[start], 0, 'f', 3);
-        else
-            why = QStringLiteral("pedal event at %1 s falls into a gap in the epochs")
-                      .arg(tA0, 0, 'f', 3);
-        r.checks.push_back(
-            {QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"), CheckStatus::Fail,
-             tA0, kNaN, QStringLiteral("s"), why});
-        r.notes << why;
+        const Note why = a >= n ? note(NoteCode::PedalAfterLastEpoch, tA0, c.t[n - 1])
+            : a <= start        ? note(NoteCode::PedalBeforeFirstEpoch, tA0, c.t[start])
+                                : note(NoteCode::PedalInGap, tA0);
+        r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"),
+                                 false, tA0, kNaN, QStringLiteral("s"), why));
+        addNote(r, why);
         return r;
     }
     r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"), true,
@@ -359,8 +363,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         r.stopEastM = c.e[e0];
         r.stopNorthM = c.n[e0];
     } else {
-        r.notes << QStringLiteral("the vehicle did not stop: the speed never fell below 0.5 km/h "
-                                  "after the pedal event (7.2.2)");
+        addNote(r, note(NoteCode::NoStop, kStopSpeedMps));
     }
 
     // MFDD (7.3, formula 6): b and e are the last epochs before the speed first falls below
@@ -382,8 +385,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         r.sEM = pathTo(std::size_t(e));
         r.mfddMps2 = mfddFormula(r.vBMps, r.vEMps, r.sBM, r.sEM);
     } else {
-        r.notes << QStringLiteral("MFDD not evaluable: the speed never fell below 0.1 v_a0 "
-                                  "(7.3)");
+        addNote(r, note(NoteCode::MfddNotEvaluable));
     }
 
     // t_r (7.4): from t_a0 until the filtered deceleration first reaches 75 % of the prescribed
@@ -412,9 +414,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
             r.coordinationThresholdMps2 = 0.75 * prescribed;
             r.coordinationReference = CoordinationReference::Prescribed;
         } else {
-            r.notes << QStringLiteral("the deceleration never reached 75 % of the prescribed "
-                                      "MFDD (%1 m/s^2); t_r refers to the measured MFDD (7.4)")
-                           .arg(prescribed, 0, 'f', 2);
+            addNote(r, note(NoteCode::PrescribedMfddNotReached, prescribed));
         }
     }
     if (!std::isfinite(r.coordinationTimeS) && std::isfinite(r.mfddMps2)) {
@@ -426,15 +426,14 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         }
     }
     if (!std::isfinite(r.coordinationTimeS))
-        r.notes << QStringLiteral("t_r not evaluable (7.4)");
+        addNote(r, note(NoteCode::CoordinationTimeNotEvaluable));
 
     // S_norm (7.5, formulas 7 and 8) at the nominal speed.
     r.nominalSpeedMps = std::isfinite(cond.nominalSpeedMps)
         ? cond.nominalSpeedMps
         : (cond.preset ? cond.preset->initialSpeedMps : kNaN);
     if (!std::isfinite(r.nominalSpeedMps))
-        r.notes << QStringLiteral("no nominal braking speed given: corrected distance not "
-                                  "evaluable (7.5)");
+        addNote(r, note(NoteCode::NoNominalSpeed));
     r.correctedDistanceM = r.brakingDistanceM
         + distanceCorrection(r.coordinationTimeS, r.nominalSpeedMps, r.vA0Mps, r.mfddMps2);
 
@@ -475,15 +474,12 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
                     break;
                 }
             }
-            r.notes << QStringLiteral("heading from course over ground: the heading at the stop "
-                                      "is taken at the last epoch above 5 km/h; the yaw angle is "
-                                      "approximate");
+            addNote(r, note(NoteCode::HeadingFromCourseOverGround, kCogMinSpeedMps));
         }
     }
     r.yawDeg = yawFormula(r.headingA0Deg, r.headingStopDeg);
     if (!std::isfinite(r.yawDeg))
-        r.notes << QStringLiteral("no heading at the pedal or at the stop: yaw angle not "
-                                  "evaluable (7.6)");
+        addNote(r, note(NoteCode::NoHeading));
 
     // Baseline (7.7.1): total least squares line through the horizontal positions of the 1.5 s
     // before t_a0 (docs R5), oriented in the direction of travel.
@@ -519,7 +515,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
             r.lateralDeviationM = dev;
         }
     } else {
-        r.notes << QStringLiteral("fewer than two epochs before the pedal: no baseline (7.7.1)");
+        addNote(r, note(NoteCode::NoBaseline));
     }
 
     // Lane departure (7.7.2, formula 10).
@@ -530,8 +526,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
     r.vehicleWidthM = cond.vehicleWidthM;
     if (!std::isfinite(r.laneWidthM) || !std::isfinite(r.vehicleLengthM)
         || !std::isfinite(r.vehicleWidthM))
-        r.notes << QStringLiteral("lane width, vehicle length or vehicle width not given: lane "
-                                  "departure not evaluable (7.7.2)");
+        addNote(r, note(NoteCode::LaneInputsMissing));
     r.laneDepartureM = laneDepartureFormula(r.stopOffsetM, r.yawDeg, r.vehicleWidthM,
                                             r.vehicleLengthM, r.laneWidthM);
 
@@ -546,8 +541,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         r.checks.push_back(check(QStringLiteral("data_rate"), gbt + QStringLiteral("5.4.1.3"),
                                  rate >= kMinRateHz * kRateTolerance, rate, kMinRateHz,
                                  QStringLiteral("Hz"),
-                                 QStringLiteral("data update rate %1 Hz is below 20 Hz")
-                                     .arg(rate, 0, 'f', 1)));
+                                 note(NoteCode::DataRateBelowMinimum, rate, kMinRateHz)));
     }
     {
         std::size_t fixed = 0, total = 0;
@@ -556,9 +550,8 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         const double share = total ? double(fixed) / double(total) : 0.0;
         r.checks.push_back(check(QStringLiteral("rtk_fixed"), gbt + QStringLiteral("6.2.6"),
                                  fixed == total, share, 1.0, QStringLiteral("ratio"),
-                                 QStringLiteral("%1 of %2 epochs of the run are not RTK fixed")
-                                     .arg(total - fixed)
-                                     .arg(total)));
+                                 note(NoteCode::NotRtkFixed, double(total - fixed),
+                                      double(total))));
     }
     {
         double maxGap = 0;
@@ -571,14 +564,12 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         const bool ok = !pathGap && !gapBefore && maxGap <= kGapFactor * nominalDt;
         r.checks.push_back(check(QStringLiteral("no_gap"), gbt + QStringLiteral("6.3.5"), ok,
                                  maxGap, kGapFactor * nominalDt, QStringLiteral("s"),
-                                 QStringLiteral("the recording has a gap of %1 s")
-                                     .arg(maxGap, 0, 'f', 3)));
+                                 note(NoteCode::RecordingGap, maxGap)));
     }
     const bool windowComplete = coveredS >= kPrePedalWindowS - kTimeSlackS;
     r.checks.push_back(check(QStringLiteral("pre_pedal_duration"), gbt + QStringLiteral("6.3.4"),
                              windowComplete, coveredS, kPrePedalWindowS, QStringLiteral("s"),
-                             QStringLiteral("only %1 s recorded before the pedal event")
-                                 .arg(coveredS, 0, 'f', 2)));
+                             note(NoteCode::PrePedalTooShort, coveredS, kPrePedalWindowS)));
     if (wCount >= 2) {
         // Steadiness over the pre-pedal window by its mean rates (docs R7).
         std::vector<double> tt(c.t.begin() + std::ptrdiff_t(w0), c.t.begin() + std::ptrdiff_t(a));
@@ -588,8 +579,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
                                  gbt + QStringLiteral("6.3.2"),
                                  std::abs(accel) <= kMaxLongAccelMps2, std::abs(accel),
                                  kMaxLongAccelMps2, QStringLiteral("m/s^2"),
-                                 QStringLiteral("mean longitudinal acceleration before the pedal "
-                                                "exceeds 0.3 m/s^2")));
+                                 note(NoteCode::AccelerationBeforePedal, kMaxLongAccelMps2)));
         std::vector<double> pp(c.psi.begin() + std::ptrdiff_t(w0),
                                c.psi.begin() + std::ptrdiff_t(a));
         const bool headingOk = std::all_of(pp.begin(), pp.end(), [](double x) { return std::isfinite(x); });
@@ -598,12 +588,11 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
             r.checks.push_back(check(QStringLiteral("yaw_rate"), gbt + QStringLiteral("6.3.2"),
                                      std::abs(yawRate) <= kMaxYawRateDegS, std::abs(yawRate),
                                      kMaxYawRateDegS, QStringLiteral("deg/s"),
-                                     QStringLiteral("mean yaw rate before the pedal exceeds "
-                                                    "0.5 deg/s")));
+                                     note(NoteCode::YawRateBeforePedal, kMaxYawRateDegS)));
         } else {
             r.checks.push_back(notEvaluable(QStringLiteral("yaw_rate"),
                                             gbt + QStringLiteral("6.3.2"), QStringLiteral("deg/s"),
-                                            QStringLiteral("no heading before the pedal"),
+                                            note(NoteCode::NoHeadingBeforePedal),
                                             kMaxYawRateDegS));
         }
         const double meanV = std::accumulate(vv.begin(), vv.end(), 0.0) / double(wCount);
@@ -614,12 +603,11 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         r.checks.push_back(check(QStringLiteral("speed_steadiness"),
                                  QStringLiteral("ISO 15037-2 6.2.2"), rel <= kSpeedSteadiness, rel,
                                  kSpeedSteadiness, QStringLiteral("ratio"),
-                                 QStringLiteral("speed before the pedal varies by more than "
-                                                "+-3 %")));
+                                 note(NoteCode::SpeedNotSteady, kSpeedSteadiness)));
     } else {
         for (const char *id : {"longitudinal_accel", "yaw_rate", "speed_steadiness"})
             r.checks.push_back(notEvaluable(QString::fromLatin1(id), gbt + QStringLiteral("6.3.2"),
-                                            QString(), QStringLiteral("no data before the pedal")));
+                                            QString(), note(NoteCode::NoDataBeforePedal)));
     }
     {
         double minV = r.vA0Mps;
@@ -627,7 +615,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
             minV = std::min(minV, c.v[k]);
         r.checks.push_back(check(QStringLiteral("stopped"), gbt + QStringLiteral("7.2.2"), stopped,
                                  minV, kStopSpeedMps, QStringLiteral("m/s"),
-                                 QStringLiteral("the vehicle did not come to a stop")));
+                                 note(NoteCode::NotStopped)));
     }
     r.valid = std::all_of(r.checks.begin(), r.checks.end(),
                           [](const CheckResult &x) { return x.status == CheckStatus::Pass; });
@@ -638,7 +626,7 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
         const QString gb = QStringLiteral("GB 7258-2017 7.10.2");
         auto verdict = [&](QString id, double measured, double limit, bool pass, QString unit) {
             VerdictResult v{std::move(id), CheckStatus::NotEvaluable, measured, limit,
-                            std::move(unit), gb};
+                            std::move(unit), gb, Note{}};
             if (std::isfinite(measured) && std::isfinite(limit))
                 v.status = pass ? CheckStatus::Pass : CheckStatus::Fail;
             return v;
@@ -651,8 +639,9 @@ BrakeRunResult evaluateRun(const Channels &c, std::size_t start, std::size_t end
                                            sJudged <= p.maxDistanceM, QStringLiteral("m"));
         const VerdictResult mfdd = verdict(QStringLiteral("mfdd"), r.mfddMps2, p.minMfddMps2,
                                            r.mfddMps2 >= p.minMfddMps2, QStringLiteral("m/s^2"));
+        const Note either = note(NoteCode::DistanceOrMfddSuffices);
         VerdictResult braking{QStringLiteral("braking"), CheckStatus::NotEvaluable, kNaN, kNaN,
-                              QString(), gb + QStringLiteral(": distance or MFDD suffices")};
+                              QString(), gb + QStringLiteral(": ") + noteText(either), either};
         if (dist.status == CheckStatus::Pass || mfdd.status == CheckStatus::Pass)
             braking.status = CheckStatus::Pass;
         else if (dist.status == CheckStatus::Fail || mfdd.status == CheckStatus::Fail)

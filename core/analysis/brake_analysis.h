@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/analysis/limits.h"
+#include "core/analysis/note.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
 
@@ -40,7 +41,8 @@ struct CheckResult {
     double measured = kNaN;
     double limit = kNaN;
     QString unit;     ///< unit of measured/limit as stored (SI): "Hz", "m/s^2", "deg/s", ...
-    QString detail;   ///< English explanation when failed or not evaluable
+    QString detail;   ///< English explanation when failed or not evaluable: noteText(reason)
+    Note reason;      ///< the same explanation as a code, for translation
 };
 
 /// One GB 7258 verdict.
@@ -50,7 +52,8 @@ struct VerdictResult {
     double measured = kNaN;
     double limit = kNaN;
     QString unit;
-    QString detail;
+    QString detail; ///< the clause, and noteText(reason) where there is one
+    Note reason;
 };
 
 /// Where the t_r threshold (75 % of an MFDD) came from (7.4).
@@ -67,7 +70,7 @@ struct RunSeries {
 };
 
 /// Everything GB/T 44415 clause 7 asks of one braking run, SI. A figure that cannot be computed is
-/// NaN and its reason is in `notes`; checks and verdicts say the rest.
+/// NaN and its reason is in `notes` (`noteCodes`); checks and verdicts say the rest.
 struct BrakeRunResult {
     int index = 0;               ///< 0-based run number in the log
     double pedalTimeS = kNaN;    ///< t_a0
@@ -103,7 +106,9 @@ struct BrakeRunResult {
 
     std::vector<CheckResult> checks;
     std::vector<VerdictResult> verdicts;
-    QStringList notes;             ///< why figures are missing, which fallbacks were taken
+    QStringList notes;             ///< why figures are missing, which fallbacks were taken (English)
+    std::vector<Note> noteCodes;   ///< the same notes as codes, in the same order: notes[i] is
+                                   ///< noteText(noteCodes[i])
     bool valid = false;            ///< all checks pass
     CheckStatus overall = CheckStatus::NotEvaluable; ///< valid and every verdict passes
     RunSeries series;

@@ -72,7 +72,8 @@ std::vector<CheckResult> environmentChecks(const InspectionForm &form)
         c.unit = std::move(unit);
         if (!std::isfinite(measured)) {
             c.status = CheckStatus::NotEvaluable;
-            c.detail = QStringLiteral("not given");
+            c.reason = {NoteCode::ValueNotGiven, {kNaN, kNaN}};
+            c.detail = noteText(c.reason);
         } else {
             c.status = pass ? CheckStatus::Pass : CheckStatus::Fail;
         }

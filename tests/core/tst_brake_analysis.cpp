@@ -258,6 +258,32 @@ private slots:
         QVERIFY(std::isnan(run.mfddMps2));
         QVERIFY(!run.valid);
         QVERIFY(run.notes.join(u' ').contains(QLatin1String("did not stop")));
+        // Each note also comes as a code with its numbers, the English being its rendering; the
+        // failed check says why in both forms.
+        QCOMPARE(run.notes.size(), qsizetype(run.noteCodes.size()));
+        for (std::size_t i = 0; i < run.noteCodes.size(); ++i)
+            QCOMPARE(run.notes.at(qsizetype(i)), noteText(run.noteCodes[i]));
+        QCOMPARE(run.noteCodes.front().code, NoteCode::NoStop);
+        QCOMPARE(run.notes.front(), QStringLiteral("the vehicle did not stop: the speed never fell "
+                                                   "below 0.5 km/h after the pedal event (7.2.2)"));
+        const CheckResult *stopped = findCheck(run, "stopped");
+        QCOMPARE(stopped->reason.code, NoteCode::NotStopped);
+        QCOMPARE(stopped->detail, noteText(stopped->reason));
+        QCOMPARE(findCheck(run, "rtk_fixed")->reason.code, NoteCode::None);
+        QVERIFY(findCheck(run, "rtk_fixed")->detail.isEmpty());
+    }
+
+    void everyNoteCodeHasEnglish()
+    {
+        for (int i = 1; i < kNoteCodeCount; ++i)
+            QVERIFY2(!noteText(Note{NoteCode(i), {1.0, 2.0}}).isEmpty(), qPrintable(QString::number(i)));
+        QVERIFY(noteText(Note{}).isEmpty());
+        QCOMPARE(noteText(Note{NoteCode::NotRtkFixed, {3, 120}}),
+                 QStringLiteral("3 of 120 epochs of the run are not RTK fixed"));
+        QCOMPARE(noteText(Note{NoteCode::DataRateBelowMinimum, {10.04, 20}}),
+                 QStringLiteral("data update rate 10.0 Hz is below 20 Hz"));
+        QCOMPARE(noteText(Note{NoteCode::SpeedNotSteady, {0.03, kNaN}}),
+                 QStringLiteral("speed before the pedal varies by more than +-3 %"));
     }
 
     void oneEpochIsAnError()

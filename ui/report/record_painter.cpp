@@ -506,8 +506,9 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         c.cell(cx[3], y, cw[3], rowH, shown(ch.limit), bf);
         c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
-        if (ch.status != core::CheckStatus::Pass && !ch.detail.isEmpty())
-            details << Labels::checkName(ch.id) + QStringLiteral(": ") + ch.detail;
+        if (ch.status != core::CheckStatus::Pass && !ch.reason.isEmpty())
+            details << Labels::checkName(ch.id) + tx(": ", "：")
+                    + Labels::note(ch.reason, units, run.absoluteTime);
         y += rowH;
     }
     y += 3;
@@ -543,7 +544,10 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         c.text(0, y, c.w, h, line, pf, Qt::AlignLeft | Qt::AlignTop);
         y += h + 0.8;
     }
-    QStringList notes = details + r.notes;
+    // In the record's language (paint() installs it): the core's notes from their codes.
+    QStringList notes = details;
+    for (const core::Note &n : r.noteCodes)
+        notes << Labels::note(n, units, run.absoluteTime);
     if (!notes.isEmpty()) {
         y += 1;
         const QFont nf = c.font(7.5);

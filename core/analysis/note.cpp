@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/analysis/note.h"
+
+#include <cmath>
+
+namespace brakelab::core {
+
+namespace {
+
+QString fixed(double v, int decimals)
+{
+    return QString::number(v, 'f', decimals);
+}
+
+/// A limit or threshold as the standard prints it: "0.5", "20", "3" (no trailing zeros).
+QString plain(double v)
+{
+    return QString::number(v, 'g', 6);
+}
+
+QString count(double v)
+{
+    return QString::number(std::llround(v));
+}
+
+} // namespace
+
+QString noteText(const Note &note)
+{
+    const double a = note.values[0], b = note.values[1];
+    switch (note.code) {
+    case NoteCode::None:
+        break;
+    case NoteCode::PedalAfterLastEpoch:
+        return QStringLiteral("pedal event at %1 s lies after the last epoch (%2 s)")
+            .arg(fixed(a, 3), fixed(b, 3));
+    case NoteCode::PedalBeforeFirstEpoch:
+        return QStringLiteral("pedal event at %1 s lies before the first usable epoch (%2 s)")
+            .arg(fixed(a, 3), fixed(b, 3));
+    case NoteCode::PedalInGap:
+        return QStringLiteral("pedal event at %1 s falls into a gap in the epochs").arg(fixed(a, 3));
+    case NoteCode::NoStop:
+        return QStringLiteral("the vehicle did not stop: the speed never fell below %1 km/h after "
+                              "the pedal event (7.2.2)")
+            .arg(plain(a * 3.6));
+    case NoteCode::MfddNotEvaluable:
+        return QStringLiteral("MFDD not evaluable: the speed never fell below 0.1 v_a0 (7.3)");
+    case NoteCode::PrescribedMfddNotReached:
+        return QStringLiteral("the deceleration never reached 75 % of the prescribed MFDD "
+                              "(%1 m/s^2); t_r refers to the measured MFDD (7.4)")
+            .arg(fixed(a, 2));
+    case NoteCode::CoordinationTimeNotEvaluable:
+        return QStringLiteral("t_r not evaluable (7.4)");
+    case NoteCode::NoNominalSpeed:
+        return QStringLiteral("no nominal braking speed given: corrected distance not evaluable "
+                              "(7.5)");
+    case NoteCode::HeadingFromCourseOverGround:
+        return QStringLiteral("heading from course over ground: the heading at the stop is taken "
+                              "at the last epoch above %1 km/h; the yaw angle is approximate")
+            .arg(plain(a * 3.6));
+    case NoteCode::NoHeading:
+        return QStringLiteral("no heading at the pedal or at the stop: yaw angle not evaluable "
+                              "(7.6)");
+    case NoteCode::NoBaseline:
+        return QStringLiteral("fewer than two epochs before the pedal: no baseline (7.7.1)");
+    case NoteCode::LaneInputsMissing:
+        return QStringLiteral("lane width, vehicle length or vehicle width not given: lane "
+                              "departure not evaluable (7.7.2)");
+    case NoteCode::DataRateBelowMinimum:
+        return QStringLiteral("data update rate %1 Hz is below %2 Hz").arg(fixed(a, 1), plain(b));
+    case NoteCode::NotRtkFixed:
+        return QStringLiteral("%1 of %2 epochs of the run are not RTK fixed").arg(count(a), count(b));
+    case NoteCode::RecordingGap:
+        return QStringLiteral("the recording has a gap of %1 s").arg(fixed(a, 3));
+    case NoteCode::PrePedalTooShort:
+        return QStringLiteral("only %1 s recorded before the pedal event").arg(fixed(a, 2));
+    case NoteCode::AccelerationBeforePedal:
+        return QStringLiteral("mean longitudinal acceleration before the pedal exceeds %1 m/s^2")
+            .arg(plain(a));
+    case NoteCode::YawRateBeforePedal:
+        return QStringLiteral("mean yaw rate before the pedal exceeds %1 deg/s").arg(plain(a));
+    case NoteCode::NoHeadingBeforePedal:
+        return QStringLiteral("no heading before the pedal");
+    case NoteCode::SpeedNotSteady:
+        return QStringLiteral("speed before the pedal varies by more than +-%1 %").arg(plain(a * 100));
+    case NoteCode::NoDataBeforePedal:
+        return QStringLiteral("no data before the pedal");
+    case NoteCode::NotStopped:
+        return QStringLiteral("the vehicle did not come to a stop");
+    case NoteCode::ValueNotGiven:
+        return QStringLiteral("not given");
+    case NoteCode::DistanceOrMfddSuffices:
+        return QStringLiteral("distance or MFDD suffices");
+    }
+    return QString();
+}
+
+} // namespace brakelab::core

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// What the evaluation says about a run in words (a note, or why a check failed or was not
+// evaluable), as a stable code with its numbers. The core renders the English text (JSON, text
+// report, CSV); the ui translates the code and formats the numbers in the display units
+// (STYLE 4: core returns codes, the ui maps them to tr() text).
+
+#include "core/model/gnss_epoch.h"
+
+#include <QString>
+
+#include <array>
+
+namespace brakelab::core {
+
+/// The kinds of note and check explanation. Values are SI (s, m/s, m/s^2, Hz, deg/s, ratio) and
+/// listed per code; unused values are NaN. The numbering is not stored anywhere (JSON and
+/// session files carry the English text); append new codes and update kNoteCodeCount.
+enum class NoteCode {
+    None,
+    // The pedal event cannot start a run (check "pedal_event", and a note).
+    PedalAfterLastEpoch,   ///< [0] t_a0 GPS s, [1] time of the last epoch GPS s
+    PedalBeforeFirstEpoch, ///< [0] t_a0 GPS s, [1] time of the first usable epoch GPS s
+    PedalInGap,            ///< [0] t_a0 GPS s
+    // Notes: why a figure is missing, which fallback was taken.
+    NoStop,                       ///< [0] stop speed threshold m/s (7.2.2)
+    MfddNotEvaluable,             ///< speed never below 0.1 v_a0 (7.3)
+    PrescribedMfddNotReached,     ///< [0] prescribed MFDD m/s^2 (7.4)
+    CoordinationTimeNotEvaluable, ///< (7.4)
+    NoNominalSpeed,               ///< corrected distance not evaluable (7.5)
+    HeadingFromCourseOverGround,  ///< [0] lowest speed m/s at which COG is taken (7.6)
+    NoHeading,                    ///< yaw angle not evaluable (7.6)
+    NoBaseline,                   ///< fewer than two epochs before the pedal (7.7.1)
+    LaneInputsMissing,            ///< W_x, L or W not given (7.7.2)
+    // Why a validity check failed or could not be evaluated.
+    DataRateBelowMinimum,   ///< [0] rate Hz, [1] minimum Hz (5.4.1.3)
+    NotRtkFixed,            ///< [0] epochs not RTK fixed, [1] epochs of the run (6.2.6)
+    RecordingGap,           ///< [0] largest interval s (6.3.5)
+    PrePedalTooShort,       ///< [0] s recorded before the pedal, [1] s required (6.3.4)
+    AccelerationBeforePedal, ///< [0] limit m/s^2 (6.3.2)
+    YawRateBeforePedal,     ///< [0] limit deg/s (6.3.2)
+    NoHeadingBeforePedal,   ///< yaw rate not evaluable (6.3.2)
+    SpeedNotSteady,         ///< [0] limit ratio (ISO 15037-2 6.2.2)
+    NoDataBeforePedal,      ///< the steadiness checks are not evaluable (6.3.2)
+    NotStopped,             ///< check "stopped" (7.2.2)
+    ValueNotGiven,          ///< an environment value of the form is empty (5.1)
+    DistanceOrMfddSuffices, ///< verdict "braking": GB 7258 7.10.2 asks one of the two
+};
+
+/// Number of NoteCode values (None included), for code that walks all of them.
+inline constexpr int kNoteCodeCount = int(NoteCode::DistanceOrMfddSuffices) + 1;
+
+/// One note or check explanation: code and values (see NoteCode for their meaning).
+struct Note {
+    NoteCode code = NoteCode::None;
+    std::array<double, 2> values{kNaN, kNaN};
+
+    bool isEmpty() const { return code == NoteCode::None; }
+};
+
+/// The English text of a note, as the JSON "notes"/"detail" and the text report print it; empty
+/// for NoteCode::None.
+QString noteText(const Note &note);
+
+} // namespace brakelab::core
