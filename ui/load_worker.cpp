@@ -68,38 +68,18 @@ void LoadWorker::load(const LoadRequest &req)
         return;
     }
 
-    // ---- Decoding (30-90 %) -------------------------------------------------------------
-    using formats::LogFormat;
-    LogFormat format = req.options.format;
-    if (format == LogFormat::Auto)
-        format = formats::detectLogFormat(bytes);
-    Result<RecordedRun> run = Error{};
-    if (format == LogFormat::Csv) {
-        emit progress(req.ticket, 35, 1);
-        run = formats::readLogData(bytes, req.path, req.options);
-    } else {
-        // The stream branch of formats::readLogData, fed in chunks (the decoder contract allows
-        // any chunk boundary) so that a one-hour log reports progress and can be cancelled.
-        formats::DecoderOptions dopts;
-        dopts.base = req.options.base;
-        dopts.acceptNmeaWithoutChecksum = req.options.acceptNmeaWithoutChecksum;
-        std::unique_ptr<formats::Decoder> decoder = formats::makeDecoder(format, dopts);
-        if (!decoder)
-            return fail({ErrorCode::InvalidArgument, -1, -1,
-                         QStringLiteral("no decoder for this format")});
-        for (qsizetype at = 0; at < bytes.size(); at += kChunkBytes) {
-            if (m_cancel.load())
-                return cancelled();
-            decoder->feed(QByteArrayView(bytes).sliced(at, std::min<qsizetype>(kChunkBytes,
-                                                                              bytes.size() - at)));
-            emit progress(req.ticket, 30 + int(55 * (at + kChunkBytes) / std::max<qsizetype>(
-                                                                   bytes.size(), 1)),
-                          1);
-        }
-        run = decoder->finish();
-        if (run)
-            run->sourcePath = req.path;
-    }
+    // ---- Decoding (30-85 %) -------------------------------------------------------------
+    // The core decodes (formats::readLogData, on all cores for a large stream log) and calls
+    // back per slice on this thread: progress, and the chance to cancel inside a large file.
+    emit progress(req.ticket, 30, 1);
+    formats::ReadOptions options = req.options;
+    options.progress = [&](qint64 done, qint64 total) {
+        emit progress(req.ticket, 30 + int(55 * done / std::max<qint64>(total, 1)), 1);
+        return !m_cancel.load();
+    };
+    Result<RecordedRun> run = formats::readLogData(bytes, req.path, options);
+    if (!run && run.error().code == ErrorCode::Cancelled)
+        return cancelled();
     if (!run)
         return fail(run.error());
     if (m_cancel.load())

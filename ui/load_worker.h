@@ -38,10 +38,10 @@ struct LoadOutcome {
 };
 
 /// Reads and evaluates logs off the GUI thread (STYLE 6): a QObject moved to a QThread; load()
-/// runs there and reports progress per chunk of bytes read and decoded. cancel() may be called
-/// from any thread. The bytes are decoded by the core (formats::makeDecoder, fed in chunks so
-/// progress and cancel work inside a large file; CSV through formats::readLogData) and analysed
-/// by core::analyzeLog. Nothing here interprets a byte.
+/// runs there and reports progress per chunk of bytes read (hashed as they are read) and decoded.
+/// cancel() may be called from any thread. The bytes are decoded by the core
+/// (formats::readLogData, whose ReadOptions::progress gives progress and cancel inside a large
+/// file) and analysed by core::analyzeLog. Nothing here interprets a byte.
 class LoadWorker : public QObject
 {
     Q_OBJECT
@@ -52,7 +52,8 @@ public:
     /// Thread-safe: the running load stops at its next chunk and reports Cancelled.
     void cancel() { m_cancel.store(true); }
 
-    /// Chunk size for reading and decoding (progress granularity).
+    /// Chunk size for reading (progress granularity; decoding reports every
+    /// formats::kProgressChunkBytes).
     static constexpr qint64 kChunkBytes = 1 << 20;
 
 public slots:
@@ -60,7 +61,8 @@ public slots:
     void load(const brakelab::ui::LoadRequest &request);
 
 signals:
-    /// percent 0..100 of the current file; stage: 0 reading, 1 decoding, 2 evaluating.
+    /// percent 0..100 of the current file; stage: 0 reading (0-30), 1 decoding (30-85),
+    /// 2 evaluating (90-100).
     void progress(int ticket, int percent, int stage);
     void finished(std::shared_ptr<brakelab::ui::LoadOutcome> outcome);
 

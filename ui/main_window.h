@@ -98,6 +98,7 @@ public:
     RunListModel *runModel() const { return m_runModel; }
     QTableView *runView() const { return m_runView; }
     QProgressBar *progressBar() const { return m_progress; }
+    LoadWorker *loadWorker() const { return m_worker; }
     LivePanel *livePanel() const { return m_live; }
     QDockWidget *liveDock() const { return m_liveDock; }
 

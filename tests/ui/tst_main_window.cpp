@@ -25,6 +25,7 @@
 #include <QDoubleSpinBox>
 #include <QComboBox>
 #include <QImage>
+#include <QJsonDocument>
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QTreeWidget>
@@ -511,6 +512,50 @@ private slots:
         worker.load(req);
         QVERIFY(outcome);
         QCOMPARE(outcome->status, ui::LoadOutcome::Status::Cancelled);
+    }
+
+    // ---- Cancel in the middle of decoding a large log: the session is as it was --------------
+    void cancelMidDecodeKeepsSession()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv}));
+        w.selectRun(1);
+        const QByteArray before = QJsonDocument(w.session().toJson(m_dir.path(), 0)).toJson();
+        const core::RunRef shown = w.currentRun();
+        const QString banner = w.resultsView()->bannerText();
+
+        // About 20 MB of 100 Hz NMEA: several progress reports while it decodes.
+        sim::SimConfig cfg = simConfig(40);
+        cfg.rateHz = 100;
+        cfg.coastS = 20;
+        const QString big = writeFile(m_dir, QStringLiteral("big.nmea"),
+                                      sim::writeNmea(sim::simulate(cfg).run));
+        QVERIFY(QFileInfo(big).size() > 3 * formats::kProgressChunkBytes);
+        // The operator's Cancel, seen by the worker at its next report inside the decoder (the
+        // worker's progress signal, delivered in its own thread).
+        QList<int> decoding;
+        connect(w.loadWorker(), &ui::LoadWorker::progress, w.loadWorker(),
+                [&](int, int percent, int stage) {
+                    if (stage != 1)
+                        return;
+                    decoding << percent;
+                    if (percent > 30)
+                        w.loadWorker()->cancel();
+                },
+                Qt::DirectConnection);
+        QVERIFY(openAndWait(w, {big}));
+        QVERIFY2(decoding.size() >= 2 && decoding.last() < 85,
+                 qPrintable(QStringLiteral("%1 reports, last %2 %")
+                                .arg(decoding.size())
+                                .arg(decoding.isEmpty() ? -1 : decoding.last())));
+        QVERIFY(!w.isLoading());
+        QVERIFY(!w.progressBar()->isVisible());
+        QCOMPARE(w.session().sources().size(), std::size_t(1));
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        QCOMPARE(w.currentRun(), shown);
+        QCOMPARE(w.resultsView()->bannerText(), banner);
+        QCOMPARE(QJsonDocument(w.session().toJson(m_dir.path(), 0)).toJson(), before);
     }
 
     void progressBarWhileLoading()
