@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/memory_advice.h"
 #include "core/model/gnss_epoch.h"
 
 #include <limits>
@@ -74,10 +75,26 @@ public:
     /// Release all pending epochs.
     void flush();
     /// Capacity hint for the output (a whole file fed at once): avoids reallocation copies.
-    void reserve(std::size_t epochs) { m_ready.reserve(m_ready.size() + epochs); }
+    void reserve(std::size_t epochs)
+    {
+        m_ready.reserve(m_ready.size() + epochs);
+        adviseHugePages(m_ready.data(), m_ready.capacity() * sizeof(GnssEpoch));
+    }
 
     /// Finished epochs since the last call (lat/lon/height filled, ENU not yet).
     std::vector<GnssEpoch> takeEpochs();
+    /// Append the finished epochs to `out` from now on, in place of an empty own list: the
+    /// next takeEpochs() returns `out` with them (the stream decoder's whole-run list, so a
+    /// large file's epochs are written once, not collected and copied per chunk).
+    void appendTo(std::vector<GnssEpoch> &&out)
+    {
+        if (out.empty())
+            return; // keep a reserve()d list
+        if (m_ready.empty())
+            m_ready = std::move(out);
+        else
+            m_ready.insert(m_ready.begin(), out.begin(), out.end());
+    }
     std::vector<EventMark> takeEvents();
     /// Finished epochs not yet taken (read-only).
     const std::vector<GnssEpoch> &readyEpochs() const { return m_ready; }

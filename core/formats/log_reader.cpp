@@ -8,6 +8,7 @@
 #include "core/formats/stream_decoder.h"
 #include "core/formats/ubx_decoder.h"
 #include "core/formats/vbo_decoder.h"
+#include "core/memory_advice.h"
 
 #include <QFile>
 
@@ -140,11 +141,12 @@ Result<RecordedRun> readLogFile(const QString &path, const ReadOptions &options)
     if (!file.open(QIODevice::ReadOnly))
         return Error{ErrorCode::Io, -1, -1,
                      QStringLiteral("cannot open %1: %2").arg(path, file.errorString())};
-    // Map the file when possible (no copy); fall back to readAll.
     const qint64 size = file.size();
     if (size == 0)
         return Error{ErrorCode::NoData, -1, -1, QStringLiteral("%1 is empty").arg(path)};
+    // Map the file (no copy), all pages at once; fall back to reading it.
     if (uchar *mapped = file.map(0, size)) {
+        advisePopulateRead(mapped, std::size_t(size));
         Result<RecordedRun> run = readLogData(
             QByteArrayView(reinterpret_cast<const char *>(mapped), size), path, options);
         file.unmap(mapped);

@@ -40,6 +40,7 @@ constexpr Field kEmptyField{nullptr, nullptr};
 struct Fields {
     Field f[kMaxFields + 16]; // slack: split() stores a whole 16-byte block before clamping
     int n = 0;
+    const char *readLimit = nullptr; ///< end of the bytes a number parser may load words from
     const Field &operator[](int i) const { return i < n ? f[i] : kEmptyField; }
 };
 
@@ -142,12 +143,58 @@ const char *digits(const char *p, const char *e, quint64 &m) { return digitsInli
 
 namespace {
 
-[[gnu::always_inline]] inline double parseDecimalInline(const char *b, const char *e)
+/// [+|-]digits with at most one '.' in 1..8 bytes at p, read as one word (bytes up to p + 8 must
+/// be readable): true and the digits' value, their count after the point, when it is one.
+[[gnu::always_inline]] inline bool shortDecimal(const char *p, const char *e, quint64 &m, int &decimals)
+{
+    constexpr quint64 k01 = 0x0101010101010101ull, k80 = 0x8080808080808080ull;
+    const int len = int(e - p);
+    quint64 v;
+    std::memcpy(&v, p, 8);
+    const quint64 keep = len == 8 ? ~0ull : (quint64(1) << (8 * len)) - 1;
+    const quint64 x = v ^ (0x2E * k01); // '.' -> 0
+    const quint64 dots = (x - k01) & ~x & k80 & keep; // lowest set bit exact (haszero)
+    int nd = len;
+    decimals = 0;
+    if (dots) {
+        const int dot = __builtin_ctzll(dots) / 8;
+        const quint64 low = dot == 0 ? 0 : (quint64(1) << (8 * dot)) - 1;
+        v = (v & low) | ((v >> 8) & ~low); // digits after the point move down over it
+        nd = len - 1;
+        decimals = nd - dot;
+    }
+    if (nd == 0)
+        return false;
+    // Right-align the nd digits in front of '0' padding, then check all eight are digits (a
+    // second point or any other byte fails here).
+    if (nd < 8)
+        v = v << (8 * (8 - nd)) | 0x3030303030303030ull >> (8 * nd);
+    if (((v & 0xF0F0F0F0F0F0F0F0ull) | (((v + 0x0606060606060606ull) & 0xF0F0F0F0F0F0F0F0ull) >> 4))
+        != 0x3333333333333333ull)
+        return false;
+    m = eightDigitsValue(v);
+    return true;
+}
+
+[[gnu::always_inline]] inline double parseDecimalInline(const char *b, const char *e,
+                                                        const char *readLimit)
 {
     if (b != e && *b == '+')
         ++b;
     if (b == e)
         return kNaN;
+    static constexpr double kPow10s[] = {1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8};
+    {
+        // The common NMEA number ("16.0145", "-10.0000") in one word.
+        const char *p = b + (*b == '-' ? 1 : 0);
+        quint64 m = 0;
+        int decimals = 0;
+        if (e - p >= 1 && e - p <= 8 && readLimit && readLimit - p >= 8
+            && shortDecimal(p, e, m, decimals)) {
+            const double v = double(m) / kPow10s[decimals];
+            return *b == '-' ? -v : v;
+        }
+    }
     // Fast path for plain decimals ([-]digits[.digits], <= 15 significant digits): mantissa and
     // power of ten are exact doubles, so one IEEE division is correctly rounded, i.e. the same
     // value std::from_chars returns. Anything else (exponents, long digit strings) falls back.
@@ -183,13 +230,20 @@ namespace {
 
 } // namespace
 
-double parseDecimal(const char *b, const char *e) { return parseDecimalInline(b, e); }
+double parseDecimal(const char *b, const char *e, const char *readLimit)
+{
+    return parseDecimalInline(b, e, readLimit);
+}
 
 } // namespace nmea_detail
 
 namespace {
 
-inline double num(const Field &f) { return nmea_detail::parseDecimalInline(f.b, f.e); }
+inline double num(const Fields &f, int i)
+{
+    const Field &x = f[i];
+    return nmea_detail::parseDecimalInline(x.b, x.e, f.readLimit);
+}
 
 int integer(const Field &f, int fallback = -1)
 {
@@ -522,11 +576,11 @@ EpochPart newPart(const Frame &frame, qint64 key)
     return p;
 }
 
-void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p,
-                       const Field &alt, const Field &sep)
+void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p, const Fields &f,
+                       int alt, int sep)
 {
-    const double a = num(alt);
-    const double s = num(sep);
+    const double a = num(f, alt);
+    const double s = num(f, sep);
     if (std::isfinite(a) && std::isfinite(s)) {
         p.heightM = a + s;
     } else if (std::isfinite(a)) {
@@ -570,18 +624,20 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         return;
     Fields f;
     split(b, e, f);
+    // Past the text come "*hh" (checked by the framer) or, without a checksum, nothing.
+    f.readLimit = frame.bytes.data() + frame.bytes.size();
     const Field &tag = f[0];
     qint64 key = 0;
 
     if (tag.c0() == 'P') {
         if (tag.is("PSAT") && f[1].is("HPR")) {
             // $PSAT,HPR,time,heading,pitch,roll,type (Hemisphere)
-            heading(st, ctx, frame, f[2], num(f[3]), true);
+            heading(st, ctx, frame, f[2], num(f, 3), true);
         } else if (tag.is("PTNL") && f[1].is("AVR")) {
             // $PTNL,AVR,time,yaw,Yaw,tilt,Tilt,,,range,quality(0 none,1 auto,2 float,3 fix,4 DGPS)
             const int q = integer(f[10], -1);
             if (q > 0)
-                heading(st, ctx, frame, f[2], num(f[3]), true);
+                heading(st, ctx, frame, f[2], num(f, 3), true);
             else
                 ++ctx.ignoredMessages;
         } else if (tag.is("PSSN") && f[1].is("HRP")) {
@@ -589,14 +645,14 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
             qint64 k = 0;
             if (!f[4].empty() && timeKey(st, f[2], k)) {
                 anchorDate(st, ctx, ddmmyy(f[3]), k, frame);
-                heading(st, ctx, frame, f[2], num(f[4]), true);
+                heading(st, ctx, frame, f[2], num(f, 4), true);
             } else {
                 ++ctx.ignoredMessages;
             }
         } else if (tag.is("PASHR")) {
             // $PASHR,time,heading,T,roll,pitch,... (true heading of an INS/attitude sensor)
             if (f[3].c0() == 'T' || f[3].empty())
-                heading(st, ctx, frame, f[1], num(f[2]), true);
+                heading(st, ctx, frame, f[1], num(f, 2), true);
         } else {
             ++ctx.ignoredMessages;
         }
@@ -627,10 +683,10 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
                 p.latDeg = lat;
                 p.lonDeg = lon;
                 p.positionRank = dec;
-                ellipsoidalHeight(ctx, frame, p, f[9], f[11]);
+                ellipsoidalHeight(ctx, frame, p, f, 9, 11);
             }
             p.satellites = integer(f[7], -1);
-            const double age = num(f[13]);
+            const double age = num(f, 13);
             if (std::isfinite(age))
                 p.correctionAgeS = float(age);
         }
@@ -651,12 +707,12 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
                 p.lonDeg = lon;
                 p.positionRank = dec;
             }
-            const double sog = num(f[7]);
+            const double sog = num(f, 7);
             if (std::isfinite(sog)) {
                 p.speedMps = sog * kKnotToMps;
                 p.speedRank = rank::kSpeedNmea;
             }
-            p.courseDeg = normDeg(num(f[8]));
+            p.courseDeg = normDeg(num(f, 8));
         }
         const int q = modeToQuality(f[12].c0());
         if (q >= 0) {
@@ -675,14 +731,14 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         double sogKn = kNaN, sogKmh = kNaN;
         char mode = '\0';
         if (f[2].c0() == 'T' || f[4].c0() == 'M' || f[6].c0() == 'N') {
-            p.courseDeg = normDeg(num(f[1]));
-            sogKn = num(f[5]);
-            sogKmh = num(f[7]);
+            p.courseDeg = normDeg(num(f, 1));
+            sogKn = num(f, 5);
+            sogKmh = num(f, 7);
             mode = f[9].c0();
         } else {
-            p.courseDeg = normDeg(num(f[1]));
-            sogKn = num(f[3]);
-            sogKmh = num(f[4]);
+            p.courseDeg = normDeg(num(f, 1));
+            sogKn = num(f, 3);
+            sogKmh = num(f, 4);
         }
         if (mode == 'N')
             return;
@@ -700,20 +756,20 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         submit(st, ctx, p);
         ctx.used(frame);
     } else if (isType("HDT")) {
-        heading(st, ctx, frame, kEmptyField, num(f[1]), false);
+        heading(st, ctx, frame, kEmptyField, num(f, 1), false);
     } else if (isType("THS")) {
         // THS: heading, mode (A autonomous, E estimated, M manual, S simulator, V invalid)
         if (f[2].c0() != 'V')
-            heading(st, ctx, frame, kEmptyField, num(f[1]), false);
+            heading(st, ctx, frame, kEmptyField, num(f, 1), false);
     } else if (isType("HPR")) {
         // ComNav/Unicore GNHPR: time, heading, pitch, roll, QF, #SV, age, station
         if (integer(f[5], -1) != 0)
-            heading(st, ctx, frame, f[1], num(f[2]), true);
+            heading(st, ctx, frame, f[1], num(f, 2), true);
     } else if (isType("GST")) {
         // GST: time, RMS, sigma major, sigma minor, orientation, sigma lat, sigma lon, sigma alt
         if (!timeKey(st, f[1], key))
             return;
-        const double sLat = num(f[6]), sLon = num(f[7]), sAlt = num(f[8]);
+        const double sLat = num(f, 6), sLon = num(f, 7), sAlt = num(f, 8);
         EpochPart p = newPart(frame, key);
         if (std::isfinite(sLat) && std::isfinite(sLon))
             p.hAccM = float(std::sqrt(sLat * sLat + sLon * sLon));
@@ -768,10 +824,10 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
                 p.latDeg = lat;
                 p.lonDeg = lon;
                 p.positionRank = dec;
-                ellipsoidalHeight(ctx, frame, p, f[9], f[10]);
+                ellipsoidalHeight(ctx, frame, p, f, 9, 10);
             }
             p.satellites = integer(f[7], -1);
-            const double age = num(f[11]);
+            const double age = num(f, 11);
             if (std::isfinite(age))
                 p.correctionAgeS = float(age);
         }

@@ -35,7 +35,9 @@ namespace nmea_detail {
 /// Up to 15 significant digits it is parsed by hand (integer mantissa / exact power of ten, one
 /// correctly rounded division); anything else goes to std::from_chars. Either way the result is
 /// the correctly rounded double, the one std::from_chars gives.
-double parseDecimal(const char *begin, const char *end);
+/// `readLimit`: where the bytes readable from `begin` end (nullptr: at `end`); with 8 bytes
+/// readable, a number of up to 8 bytes is read as one word.
+double parseDecimal(const char *begin, const char *end, const char *readLimit = nullptr);
 /// Appends the leading decimal digits of [p, e) to m (m = m * 10 + digit, eight at a time);
 /// returns the first non-digit.
 const char *digits(const char *p, const char *e, quint64 &m);

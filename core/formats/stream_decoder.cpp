@@ -84,7 +84,9 @@ void StreamDecoder::feed(QByteArrayView bytes)
         return;
     // A whole file at once: reserve generously (untouched capacity costs address space only).
     // The densest stream (a bare 60-byte GGA per epoch) has fewer than size/48 epochs.
-    if (bytes.size() > (1 << 20) && m_all.empty())
+    const bool first = m_all.empty();
+    m_ctx.assembler.appendTo(std::move(m_all));
+    if (bytes.size() > (1 << 20) && first)
         m_ctx.assembler.reserve(std::size_t(bytes.size() / 48));
     m_framer.feed(bytes);
     collectReady();
@@ -143,8 +145,8 @@ void StreamDecoder::onComment(QByteArrayView text, qint64 offset, qint64 line)
 
 void StreamDecoder::collectReady()
 {
-    if (m_all.empty() && m_ctx.assembler.readyEpochs().size() > 0) {
-        m_all = m_ctx.assembler.takeEpochs();
+    if (m_all.empty()) {
+        m_all = m_ctx.assembler.takeEpochs(); // holds m_all's earlier epochs too (appendTo)
     } else {
         const std::vector<GnssEpoch> ready = m_ctx.assembler.takeEpochs();
         m_all.insert(m_all.end(), ready.begin(), ready.end());

@@ -74,14 +74,14 @@ int main(int argc, char *argv[])
     using formats::StreamDecoder;
     const StreamDecoder::Factory mixed = [] { return std::make_unique<formats::MixedStreamDecoder>(); };
 
-    if (decodeOnly) { // one pass on one thread, for callgrind
+    if (decodeOnly) { // for callgrind: one thread unless BRAKELAB_THREADS says otherwise
         QFile f(path);
         if (!f.open(QIODevice::ReadOnly))
             return 1;
         const QByteArray bytes = f.readAll();
         const double cpu0 = cpuS();
         formats::BufferDecodeOptions one;
-        one.threads = 1;
+        one.threads = qEnvironmentVariableIsSet("BRAKELAB_THREADS") ? workerThreads() : 1;
         const Result<RecordedRun> run = StreamDecoder::decodeBuffer(mixed, bytes, {}, one);
         std::printf("decode CPU %.3f s, %zu epochs\n", cpuS() - cpu0, run ? run->epochs.size() : 0);
         return run ? 0 : 1;
@@ -103,6 +103,7 @@ int main(int argc, char *argv[])
     const double analyseS = double(t.nsecsElapsed()) * 1e-9;
     const double totalS = double(total.nsecsElapsed()) * 1e-9;
     const long peak = rssKb("VmHWM:");
+
     if (!a) {
         std::printf("analysis failed: %s\n", qPrintable(a.error().toString()));
         return 1;

@@ -489,6 +489,25 @@ void TstNmeaDecoder::numberParserMatchesFromChars()
         buf[k] = '\0';
         if (!sameDouble(nmea_detail::parseDecimal(buf, buf + k), referenceNum(buf, buf + k)))
             QFAIL(buf);
+        // The same with readable bytes after the field (the one-word path for up to 8 bytes):
+        // junk digits, points and commas behind it must not leak in.
+        char padded[40];
+        std::memcpy(padded, buf, size_t(k));
+        for (int j = k; j < k + 8; ++j)
+            padded[j] = "0123456789.,*-"[rng() % 14];
+        if (!sameDouble(nmea_detail::parseDecimal(padded, padded + k, padded + k + 8),
+                        referenceNum(buf, buf + k)))
+            QFAIL(buf);
+    }
+    // Malformed short fields in the one-word path: NaN exactly where from_chars rejects.
+    for (const char *bad : {".", "-", "+", "1.2.3", "--1", "1-2", "1e5", "12a", "..5", "-.", " 12"}) {
+        char padded[24] = {};
+        const int k = int(std::strlen(bad));
+        std::memcpy(padded, bad, size_t(k));
+        std::memcpy(padded + k, "12345678", 8);
+        QVERIFY2(sameDouble(nmea_detail::parseDecimal(padded, padded + k, padded + k + 8),
+                            referenceNum(bad, bad + k)),
+                 bad);
     }
 }
 
