@@ -4,6 +4,7 @@
 #include "core/analysis/brake_analysis.h"
 
 #include "core/analysis/zero_phase_filter.h"
+#include "core/memory_advice.h"
 
 #include <Eigen/Dense>
 
@@ -104,6 +105,10 @@ struct Channels {
     void allocate(std::size_t count)
     {
         Channel *all[] = {&t, &e, &n, &u, &v, &psi, &rawE, &rawN, &rawU, &rawV, &rawPsi, &fv, &decel};
+        // One block for all channels, on huge pages where offered: a one-hour log's 40 MB of
+        // channels would otherwise cost some 10 000 page faults (core/memory_advice.h).
+        storage.reserve(count * std::size(all));
+        adviseHugePages(storage.data(), storage.capacity() * sizeof(double));
         storage.assign(count * std::size(all), kNaN);
         for (std::size_t k = 0; k < std::size(all); ++k)
             *all[k] = Channel(storage.data() + k * count, count);
