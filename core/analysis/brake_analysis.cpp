@@ -5,6 +5,7 @@
 
 #include "core/analysis/zero_phase_filter.h"
 #include "core/memory_advice.h"
+#include "core/parallel.h"
 
 #include <Eigen/Dense>
 
@@ -221,14 +222,23 @@ Channels buildChannels(const RecordedRun &log, FilterMode mode, double nominalDt
             ++b1;
         unwrapInPlace(c.psi, b0, b1);
         unwrapInPlace(c.rawPsi, b0, b1);
-        filter.apply(std::span<double>(fv.data() + b0, b1 - b0));
-        if (mode == FilterMode::Iso15037) {
+        // The channels are independent: a long block (a one-hour log) filters them on all cores.
+        const std::size_t channels = mode == FilterMode::Iso15037 ? 5 : 1;
+        auto filterChannel = [&](std::size_t k) {
+            const auto block = [&](std::span<double> x) { return x.subspan(b0, b1 - b0); };
+            switch (k) {
+            case 0: filter.apply(block(fv)); break;
             // ISO 15037-2 4.3.5: the evaluation channels pass the zero-phase filter.
-            filter.apply(std::span<double>(c.e.data() + b0, b1 - b0));
-            filter.apply(std::span<double>(c.n.data() + b0, b1 - b0));
-            verticalFilter.apply(std::span<double>(c.u.data() + b0, b1 - b0));
-            filterStretches(filter, c.psi, b0, b1);
-        }
+            case 1: filter.apply(block(c.e)); break;
+            case 2: filter.apply(block(c.n)); break;
+            case 3: verticalFilter.apply(block(c.u)); break;
+            case 4: filterStretches(filter, c.psi, b0, b1); break;
+            }
+        };
+        parallelRanges(channels, b1 - b0 > 100'000 ? 1 : channels, [&](std::size_t from, std::size_t to) {
+            for (std::size_t k = from; k < to; ++k)
+                filterChannel(k);
+        });
         b0 = b1;
     }
     if (mode == FilterMode::Iso15037)
