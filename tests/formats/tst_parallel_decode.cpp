@@ -2,6 +2,8 @@
 // StreamDecoder::decodeBuffer, the parallel decode of a whole log, against the one-pass decoder:
 // the runs must be identical (every epoch field, event, warning with its line and offset, count),
 // and the join must be taken where it is safe and refused where a cut changes the meaning.
+#include "core/analysis/brake_analysis.h"
+#include "core/formats/log_reader.h"
 #include "core/formats/nmea_decoder.h"
 #include "core/formats/stream_decoder.h"
 #include "core/sim/braking_simulator.h"
@@ -131,6 +133,7 @@ private slots:
     void dateJumpIsRedone();
     void cancel();
     void everySharedCapture();
+    void longLogSameOnAllCores();
 };
 
 void TstParallelDecode::cutsFallBetweenEpochs()
@@ -333,6 +336,43 @@ void TstParallelDecode::everySharedCapture()
     qInfo("%lld captures, %d cut into pieces, %d of them joined", qlonglong(paths.size()), cut, joined);
     QVERIFY(cut > 10);
     QVERIFY(joined > 5);
+}
+
+void TstParallelDecode::longLogSameOnAllCores()
+{
+    // A log long enough (> 8 MB, > 100 000 epochs) for readLogData's pieces, the parallel ENU
+    // conversion and the analysis' parallel channel filtering; one thread is the reference.
+    const QByteArray nmea = simulatedNmea(130);
+    QVERIFY(nmea.size() > 16 * 1024 * 1024);
+    TestConditions cond;
+    cond.preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+    auto evaluate = [&](const char *threads, Result<RecordedRun> &run) {
+        qputenv("BRAKELAB_THREADS", threads);
+        run = readLogData(nmea, QStringLiteral("long.nmea"));
+        Result<LogAnalysis> a = run ? analyzeLog(*run, cond) : Result<LogAnalysis>(run.error());
+        qunsetenv("BRAKELAB_THREADS");
+        return a;
+    };
+    Result<RecordedRun> one = Error{}, all = Error{};
+    const Result<LogAnalysis> a1 = evaluate("1", one);
+    const Result<LogAnalysis> a4 = evaluate("4", all);
+    QVERIFY(one && all);
+    QVERIFY(one->epochs.size() > 100'000);
+    const QString d = difference(one, all);
+    QVERIFY2(d.isEmpty(), qPrintable(d));
+    QVERIFY(a1 && a4);
+    QCOMPARE(a1->runs.size(), std::size_t(130));
+    QCOMPARE(a4->runs.size(), a1->runs.size());
+    for (std::size_t i = 0; i < a1->runs.size(); ++i) {
+        const BrakeRunResult &x = a1->runs[i], &y = a4->runs[i];
+        QVERIFY(x.valid);
+        QCOMPARE(y.valid, x.valid);
+        QVERIFY(same(x.vA0Mps, y.vA0Mps) && same(x.brakingDistanceM, y.brakingDistanceM)
+                && same(x.mfddMps2, y.mfddMps2) && same(x.coordinationTimeS, y.coordinationTimeS)
+                && same(x.correctedDistanceM, y.correctedDistanceM) && same(x.yawDeg, y.yawDeg)
+                && same(x.stopOffsetM, y.stopOffsetM) && same(x.laneDepartureM, y.laneDepartureM)
+                && x.epochE0 == y.epochE0);
+    }
 }
 
 QTEST_GUILESS_MAIN(TstParallelDecode)
