@@ -118,6 +118,19 @@ QByteArray simulatedNmea(int runs, double rateHz = 100)
     return sim::writeNmea(sim::simulate(cfg).run);
 }
 
+/// Decodes `data` in `threads` pieces (16 KB at least) and compares with one pass: empty when
+/// the pieces were made, joined as `expectJoined` says, and the runs are identical.
+QString checkPieces(const QByteArray &data, int threads, bool expectJoined)
+{
+    BufferDecodeStats stats;
+    const Result<RecordedRun> par = inPieces(data, threads, 16 * 1024, 8 * 1024, &stats);
+    if (stats.pieces != threads)
+        return QStringLiteral("%1 pieces, not %2").arg(stats.pieces).arg(threads);
+    if (stats.joined != expectJoined)
+        return expectJoined ? QStringLiteral("join refused") : QStringLiteral("joined");
+    return difference(onePass(data), par);
+}
+
 } // namespace
 
 class TstParallelDecode : public QObject
@@ -161,11 +174,7 @@ void TstParallelDecode::cleanLogIsJoined()
     QVERIFY(ref);
     QCOMPARE(ref->pedalEvents.size(), std::size_t(3));
     for (const int threads : {2, 3, 7}) {
-        BufferDecodeStats stats;
-        const Result<RecordedRun> par = inPieces(nmea, threads, 16 * 1024, 8 * 1024, &stats);
-        QCOMPARE(stats.pieces, threads);
-        QVERIFY(stats.joined);
-        const QString d = difference(ref, par);
+        const QString d = checkPieces(nmea, threads, true);
         QVERIFY2(d.isEmpty(), qPrintable(d));
     }
 }
@@ -190,11 +199,7 @@ void TstParallelDecode::damageNearTheCuts()
     QVERIFY(ref);
     QVERIFY(ref->rejectedMessages >= 6);
     for (const int threads : {2, 4, 5}) {
-        BufferDecodeStats stats;
-        const Result<RecordedRun> par = inPieces(nmea, threads, 16 * 1024, 8 * 1024, &stats);
-        QCOMPARE(stats.pieces, threads);
-        QVERIFY(stats.joined);
-        const QString d = difference(ref, par);
+        const QString d = checkPieces(nmea, threads, true);
         QVERIFY2(d.isEmpty(), qPrintable(d));
     }
 }
@@ -251,11 +256,7 @@ void TstParallelDecode::undatedSecondHalfIsRedone()
             cut += lines[i] + (i + 1 < lines.size() ? "\n" : "");
     const Result<RecordedRun> ref = onePass(cut);
     QVERIFY(ref && ref->absoluteTime);
-    BufferDecodeStats stats;
-    const Result<RecordedRun> par = inPieces(cut, 2, 16 * 1024, 8 * 1024, &stats);
-    QCOMPARE(stats.pieces, 2);
-    QVERIFY(!stats.joined);
-    const QString d = difference(ref, par);
+    const QString d = checkPieces(cut, 2, false);
     QVERIFY2(d.isEmpty(), qPrintable(d));
 }
 
@@ -279,11 +280,7 @@ void TstParallelDecode::dateJumpIsRedone()
     QVERIFY(ref);
     QVERIFY(std::any_of(ref->warnings.begin(), ref->warnings.end(),
                         [](const Warning &w) { return w.detail.contains(QStringLiteral("disagrees")); }));
-    BufferDecodeStats stats;
-    const Result<RecordedRun> par = inPieces(out, 2, 16 * 1024, 8 * 1024, &stats);
-    QCOMPARE(stats.pieces, 2);
-    QVERIFY(!stats.joined);
-    const QString d = difference(ref, par);
+    const QString d = checkPieces(out, 2, false);
     QVERIFY2(d.isEmpty(), qPrintable(d));
 }
 
