@@ -590,6 +590,26 @@ void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p, con
     }
 }
 
+/// GGA and GNS share fields 2-9 (lat, N/S, lon, E/W, quality/mode, #SV, HDOP, altitude); the
+/// geoid separation and the correction age follow at `sep` and `age`.
+void fixedPosition(DecodeContext &ctx, const Frame &frame, EpochPart &p, const Fields &f, int sep,
+                   int age)
+{
+    int dec = 0;
+    const double lat = latLon(f[2], f[3], false, dec);
+    const double lon = latLon(f[4], f[5], true, dec);
+    if (std::isfinite(lat) && std::isfinite(lon)) {
+        p.latDeg = lat;
+        p.lonDeg = lon;
+        p.positionRank = dec;
+        ellipsoidalHeight(ctx, frame, p, f, 9, sep);
+    }
+    p.satellites = integer(f[7], -1);
+    const double ageS = num(f, age);
+    if (std::isfinite(ageS))
+        p.correctionAgeS = float(ageS);
+}
+
 void heading(NmeaState &st, DecodeContext &ctx, const Frame &frame, const Field &timeField,
              double headingDeg, bool timed)
 {
@@ -675,21 +695,8 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
             p.fixQuality = q;
             p.fixRank = rank::kFixFromQuality;
         }
-        if (q > 0) {
-            int dec = 0;
-            const double lat = latLon(f[2], f[3], false, dec);
-            const double lon = latLon(f[4], f[5], true, dec);
-            if (std::isfinite(lat) && std::isfinite(lon)) {
-                p.latDeg = lat;
-                p.lonDeg = lon;
-                p.positionRank = dec;
-                ellipsoidalHeight(ctx, frame, p, f, 9, 11);
-            }
-            p.satellites = integer(f[7], -1);
-            const double age = num(f, 13);
-            if (std::isfinite(age))
-                p.correctionAgeS = float(age);
-        }
+        if (q > 0)
+            fixedPosition(ctx, frame, p, f, 11, 13);
         submit(st, ctx, p);
         ctx.used(frame);
     } else if (isType("RMC")) {
@@ -816,21 +823,8 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
             p.fixQuality = q;
             p.fixRank = rank::kFixFromModeChar;
         }
-        if (q != fix::kNone) {
-            int dec = 0;
-            const double lat = latLon(f[2], f[3], false, dec);
-            const double lon = latLon(f[4], f[5], true, dec);
-            if (std::isfinite(lat) && std::isfinite(lon)) {
-                p.latDeg = lat;
-                p.lonDeg = lon;
-                p.positionRank = dec;
-                ellipsoidalHeight(ctx, frame, p, f, 9, 10);
-            }
-            p.satellites = integer(f[7], -1);
-            const double age = num(f, 11);
-            if (std::isfinite(age))
-                p.correctionAgeS = float(age);
-        }
+        if (q != fix::kNone)
+            fixedPosition(ctx, frame, p, f, 10, 11);
         submit(st, ctx, p);
         ctx.used(frame);
     } else {
