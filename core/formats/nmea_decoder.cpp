@@ -407,6 +407,12 @@ struct NmeaState {
     qint64 cachedDayIdx = std::numeric_limits<qint64>::min(); ///< toGps() cache
     int cachedLeap = 0;
     qint64 cachedDayStartGpsNs = 0;
+    /// The sentences of one epoch repeat its time and date fields: the last ones read, parsed.
+    char lastTimeText[16] = {};
+    int lastTimeLen = -1;
+    qint64 lastTod = -1;
+    char lastDateText[6] = {};
+    qint64 lastDateDayIdx = std::numeric_limits<qint64>::min();
 };
 
 qint64 floorDivDay(qint64 ns)
@@ -506,6 +512,22 @@ void anchorDate(NmeaState &st, DecodeContext &ctx, const CalendarDate &date, qin
     releaseHeld(st, ctx);
 }
 
+/// RMC's ddmmyy: anchorDate() unless it repeats the date and day of the last one after the
+/// stream was dated (then anchorDate() would change nothing).
+void anchorDateOf(NmeaState &st, DecodeContext &ctx, const Field &date, qint64 key,
+                  const Frame &frame)
+{
+    const qint64 dayIdx = floorDivDay(key);
+    if (st.anchored && date.size() == 6 && dayIdx == st.lastDateDayIdx
+        && std::memcmp(date.b, st.lastDateText, 6) == 0)
+        return;
+    anchorDate(st, ctx, ddmmyy(date), key, frame);
+    if (st.anchored && date.size() == 6) {
+        std::memcpy(st.lastDateText, date.b, 6);
+        st.lastDateDayIdx = dayIdx;
+    }
+}
+
 void submit(NmeaState &st, DecodeContext &ctx, EpochPart &part)
 {
     if (st.anchored || st.todMode) {
@@ -558,7 +580,18 @@ NmeaState &state(DecodeContext &ctx)
 /// Time field -> stream key; false when empty or malformed.
 bool timeKey(NmeaState &st, const Field &f, qint64 &key)
 {
-    const qint64 tod = parseHhmmssNs(f.b, f.e);
+    const int len = int(f.size());
+    qint64 tod = -1;
+    if (len == st.lastTimeLen && std::memcmp(f.b, st.lastTimeText, size_t(len)) == 0) {
+        tod = st.lastTod;
+    } else {
+        tod = parseHhmmssNs(f.b, f.e);
+        if (len <= int(sizeof st.lastTimeText)) {
+            std::memcpy(st.lastTimeText, f.b, size_t(len));
+            st.lastTimeLen = len;
+            st.lastTod = tod;
+        }
+    }
     if (tod < 0)
         return false;
     key = st.wrap.unwrap(tod);
@@ -727,7 +760,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
             p.fixRank = rank::kFixFromModeChar;
         }
         if (valid)
-            anchorDate(st, ctx, ddmmyy(f[9]), key, frame);
+            anchorDateOf(st, ctx, f[9], key, frame);
         submit(st, ctx, p);
         ctx.used(frame);
     } else if (isType("VTG")) {
@@ -735,24 +768,20 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         if (!st.haveKey)
             return;
         EpochPart p = newPart(frame, st.lastKeyNs);
-        double sogKn = kNaN, sogKmh = kNaN;
-        char mode = '\0';
-        if (f[2].c0() == 'T' || f[4].c0() == 'M' || f[6].c0() == 'N') {
-            p.courseDeg = normDeg(num(f, 1));
-            sogKn = num(f, 5);
-            sogKmh = num(f, 7);
-            mode = f[9].c0();
-        } else {
-            p.courseDeg = normDeg(num(f, 1));
-            sogKn = num(f, 3);
-            sogKmh = num(f, 4);
-        }
+        const bool v2 = f[2].c0() == 'T' || f[4].c0() == 'M' || f[6].c0() == 'N';
+        const char mode = v2 ? f[9].c0() : '\0';
         if (mode == 'N')
             return;
-        if (std::isfinite(sogKn))
+        p.courseDeg = normDeg(num(f, 1));
+        // Knots first; km/h only when the knots field is empty.
+        const double sogKn = num(f, v2 ? 5 : 3);
+        if (std::isfinite(sogKn)) {
             p.speedMps = sogKn * kKnotToMps;
-        else if (std::isfinite(sogKmh))
-            p.speedMps = sogKmh * kKmhToMps;
+        } else {
+            const double sogKmh = num(f, v2 ? 7 : 4);
+            if (std::isfinite(sogKmh))
+                p.speedMps = sogKmh * kKmhToMps;
+        }
         if (std::isfinite(p.speedMps))
             p.speedRank = rank::kSpeedNmea;
         const int q = modeToQuality(mode);
