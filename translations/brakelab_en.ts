@@ -983,6 +983,13 @@ Recover it now and load its runs into the session?</translation>
         <source>, started %1</source>
         <translation>, started %1</translation>
     </message>
+    <message numerus="yes">
+        <source>Re-evaluating %n run(s)…</source>
+        <translation>
+            <numerusform>Re-evaluating %n run…</numerusform>
+            <numerusform>Re-evaluating %n runs…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

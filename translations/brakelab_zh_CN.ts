@@ -981,6 +981,12 @@ Recover it now and load its runs into the session?</source>
         <source>, started %1</source>
         <translation>，开始于 %1</translation>
     </message>
+    <message numerus="yes">
+        <source>Re-evaluating %n run(s)…</source>
+        <translation>
+            <numerusform>正在重新计算 %n 次制动…</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

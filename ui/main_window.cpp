@@ -86,6 +86,16 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_thread.setObjectName(QStringLiteral("brakelab-load"));
     m_thread.start();
 
+    m_evaluator = new EvaluationWorker;
+    m_evaluator->moveToThread(&m_evalThread);
+    connect(&m_evalThread, &QThread::finished, m_evaluator, &QObject::deleteLater);
+    connect(this, &MainWindow::evaluationRequested, m_evaluator, &EvaluationWorker::evaluate,
+            Qt::QueuedConnection);
+    connect(m_evaluator, &EvaluationWorker::finished, this, &MainWindow::onEvaluationFinished,
+            Qt::QueuedConnection);
+    m_evalThread.setObjectName(QStringLiteral("brakelab-evaluate"));
+    m_evalThread.start();
+
     createLayout();
     createActions();
     retranslateUi();
@@ -108,6 +118,8 @@ MainWindow::~MainWindow()
         m_worker->cancel();
     m_thread.quit();
     m_thread.wait();
+    m_evalThread.quit(); // a running evaluation ends first (at most one, ~0.2 s for an hour)
+    m_evalThread.wait();
     // The views own the charts' QChart objects; the chart wrappers are children of this window
     // and must go before the views delete their scenes' charts.
     delete m_speedView;
@@ -200,7 +212,10 @@ void MainWindow::createLayout()
     m_cancel = new QToolButton(this);
     m_cancel->hide();
     connect(m_cancel, &QToolButton::clicked, this, &MainWindow::cancelLoading);
+    m_evalLabel = new QLabel(this);
+    m_evalLabel->hide();
     statusBar()->addWidget(m_status, 1);
+    statusBar()->addPermanentWidget(m_evalLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 
@@ -252,7 +267,8 @@ void MainWindow::createActions()
     connect(m_removeAct, &QAction::triggered, this, [this] {
         if (m_current.source < 0)
             return;
-        m_session.removeSource(m_current.source);
+        const int index = m_current.source;
+        changeSources([&] { m_session.removeSource(index); });
         m_current = {};
         setModified(true);
         refreshViews();
@@ -296,6 +312,7 @@ void MainWindow::createActions()
     // The inspection record (docs/report.md): print, preview, PDF, results CSV/JSON.
     m_report = new ReportActions(this, this);
     m_report->setSession(&m_session);
+    m_report->setBeforeRecord([this] { settleEvaluation(); });
     connect(m_report, &ReportActions::failed, this, &MainWindow::reportError);
     connect(m_report, &ReportActions::exported, this, [this](const QString &path) {
         statusBar()->showMessage(QDir::toNativeSeparators(path), 5000);
@@ -407,13 +424,14 @@ void MainWindow::setLanguage(const QString &code)
 void MainWindow::newSession()
 {
     cancelLoading();
-    m_session.clear();
+    changeSources([this] { m_session.clear(); });
     core::InspectionForm f;
     f.presetId = m_settings.defaultPreset;
     m_session.form = f;
     m_session.settings.filter = m_settings.filter;
     m_session.settings.base = m_settings.base;
-    m_session.evaluate();
+    m_session.evaluate(); // no logs yet: the preset only
+    m_evalDirty = false;
     m_form->setForm(m_session.form);
     m_sessionPath.clear();
     m_current = {};
@@ -471,10 +489,11 @@ bool MainWindow::openSession(const QString &path)
         return false;
     }
     cancelLoading();
-    m_session.clear();
+    changeSources([this] { m_session.clear(); });
     m_session.form = content->form;
     m_session.settings = content->settings;
-    m_session.evaluate();
+    m_session.evaluate(); // no logs yet: the preset only
+    m_evalDirty = false;
     m_form->setForm(m_session.form);
     m_sessionPath = QFileInfo(path).absoluteFilePath();
     m_current = {};
@@ -503,6 +522,7 @@ bool MainWindow::openSession(const QString &path)
 
 bool MainWindow::saveSession(const QString &path)
 {
+    settleEvaluation(); // the file carries the results of its form
     const QString dir = QFileInfo(path).absolutePath();
     const QJsonObject json
         = m_session.toJson(dir, qint64(m_settings.embedLimitMb) * 1024 * 1024);
@@ -603,10 +623,10 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
     case LoadOutcome::Status::Ok: {
         const bool first = m_session.sources().empty();
         const bool stale = m_runningGeneration != m_conditionsGeneration;
-        m_session.addSource(std::move(outcome->source));
+        changeSources([&] { m_session.addSource(std::move(outcome->source)); });
         const int index = int(m_session.sources().size()) - 1;
         if (stale)
-            m_session.evaluateSource(index);
+            reevaluate(); // the form changed while it loaded
         if (done.fromSession && !done.savedResults.isEmpty()
             && !core::sameResults(done.savedResults, m_session.sources().back().analysis))
             m_reopenFindings << tr("%1: the results differ from the ones saved in the session "
@@ -703,9 +723,9 @@ void MainWindow::addLiveRun(const live::LiveRun &run)
         src.path = tr("Live run %1").arg(run.index + 1);
         src.log = run.run;
     }
-    m_session.addSource(std::move(src));
+    changeSources([&] { m_session.addSource(std::move(src)); });
     const int index = int(m_session.sources().size()) - 1;
-    m_session.evaluateSource(index);
+    m_session.evaluateSource(index); // seconds of data: at once
     setModified(true);
     refreshViews();
     if (!m_session.sources().back().analysis.runs.empty())
@@ -749,6 +769,7 @@ void MainWindow::onConditionsChanged()
 {
     ++m_conditionsGeneration;
     m_session.form = m_form->form();
+    m_session.updatePreset(); // loads and live runs started from now on use the new form
     reevaluate();
 }
 
@@ -758,10 +779,74 @@ void MainWindow::onFormChanged()
     setModified(true);
 }
 
+// ---- Form edits: evaluation off the GUI thread ---------------------------------------------------
+// A one-hour 100 Hz log takes about 0.2 s to evaluate (docs/benchmarks.md), too long for the GUI
+// thread. One job at a time runs in the evaluation thread; edits meanwhile only mark the session
+// dirty, and when the job ends its results are taken if nothing changed since its request,
+// otherwise dropped, and the latest inputs are evaluated next.
+
 void MainWindow::reevaluate()
 {
+    ++m_evalSerial;
+    m_evalDirty = true;
+    if (!m_evalInFlight)
+        startEvaluation();
+}
+
+void MainWindow::startEvaluation()
+{
+    EvaluationJob job;
+    job.serial = m_evalSerial;
+    job.logsGeneration = m_evaluator->logsGeneration();
+    job.conditions = m_session.conditions();
+    if (m_session.preset())
+        job.preset = *m_session.preset();
+    for (const core::SessionSource &src : m_session.sources())
+        job.logs.push_back(&src.log);
+    m_evalInFlight = true;
+    m_evalLabel->setText(tr("Re-evaluating %n run(s)…", nullptr, int(m_session.runs().size())));
+    m_evalLabel->show();
+    emit evaluationRequested(job);
+}
+
+void MainWindow::onEvaluationFinished(std::shared_ptr<EvaluationOutcome> outcome)
+{
+    m_evalInFlight = false;
+    if (m_evalDirty && !outcome->skipped && outcome->serial == m_evalSerial
+        && outcome->analyses.size() == m_session.sources().size()) {
+        for (std::size_t i = 0; i < outcome->analyses.size(); ++i)
+            m_session.setAnalysis(int(i), std::move(outcome->analyses[i]));
+        m_evalDirty = false;
+        refreshViews();
+    }
+    if (m_evalDirty) {
+        startEvaluation(); // the inputs changed meanwhile: evaluate the latest
+        return;
+    }
+    m_evalLabel->hide();
+    emit evaluationFinished();
+}
+
+void MainWindow::settleEvaluation()
+{
+    if (!m_evalDirty)
+        return;
+    // The running job only reads the logs; its result will not match the serial any more.
+    ++m_evalSerial;
     m_session.evaluate();
+    m_evalDirty = false;
     refreshViews();
+    if (!m_evalInFlight) {
+        m_evalLabel->hide();
+        emit evaluationFinished();
+    }
+}
+
+void MainWindow::changeSources(const std::function<void()> &change)
+{
+    const EvaluationWorker::SourcesChange guard(*m_evaluator);
+    ++m_evalSerial; // a running job's results belong to the old list
+    change();
 }
 
 void MainWindow::refreshViews()

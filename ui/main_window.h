@@ -4,6 +4,7 @@
 #include "core/live/live_types.h"
 #include "core/report/session.h"
 #include "ui/app_settings.h"
+#include "ui/evaluation_worker.h"
 #include "ui/load_worker.h"
 #include "ui/units.h"
 
@@ -36,7 +37,8 @@ class TrajectoryChart;
 
 /// The operator's screen: run list with badges, speed/deceleration and trajectory charts,
 /// results, and the inspection form of the session. Logs load off the GUI thread (LoadWorker)
-/// with progress and cancel in the status bar. Errors go through an injectable reporter
+/// with progress and cancel in the status bar; a form edit re-evaluates the session off the GUI
+/// thread too (EvaluationWorker: the latest edit wins, results of older ones are dropped). Errors go through an injectable reporter
 /// (default: a window-modal QMessageBox opened without a nested event loop).
 class MainWindow : public QMainWindow
 {
@@ -63,6 +65,12 @@ public:
     void newSession();
 
     bool isLoading() const;
+    /// A form edit (or a changed filter setting) is being evaluated: the views still show the
+    /// results of the previous conditions. evaluationFinished() follows.
+    bool isReevaluating() const { return m_evalDirty; }
+    /// Brings the results up to date with the form now, on this thread, if they are not (before
+    /// saving or printing).
+    void settleEvaluation();
     /// Cancels the running load and drops the queued ones.
     void cancelLoading();
 
@@ -107,6 +115,10 @@ signals:
     void loadingFinished();
     /// The request to the worker thread (queued connection).
     void loadRequested(const brakelab::ui::LoadRequest &request);
+    /// The results of the current form are in the views (after isReevaluating()).
+    void evaluationFinished();
+    /// The request to the evaluation thread (queued connection).
+    void evaluationRequested(const brakelab::ui::EvaluationJob &job);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -137,7 +149,12 @@ private:
 
     void onConditionsChanged();
     void onFormChanged();
+    /// The evaluation inputs changed: evaluate off the GUI thread (latest request wins).
     void reevaluate();
+    void startEvaluation();
+    void onEvaluationFinished(std::shared_ptr<EvaluationOutcome> outcome);
+    /// Every change of the session's list of logs goes through here (EvaluationWorker).
+    void changeSources(const std::function<void()> &change);
     void refreshViews();
     void showRun(core::RunRef ref);
     void onRunRowChanged();
@@ -171,6 +188,13 @@ private:
     quint64 m_runningGeneration = 0;
     QStringList m_batchErrors;
 
+    // Re-evaluation (docs/gui.md, "Form edits")
+    QThread m_evalThread;
+    EvaluationWorker *m_evaluator = nullptr;
+    quint64 m_evalSerial = 0;   ///< bumped by every change of the evaluation inputs
+    bool m_evalDirty = false;   ///< the session's analyses are not those of the current inputs
+    bool m_evalInFlight = false;
+
     ErrorReporter m_reporter;
     QuestionAsker m_asker;
 
@@ -188,6 +212,7 @@ private:
     QProgressBar *m_progress = nullptr;
     QToolButton *m_cancel = nullptr;
     QLabel *m_status = nullptr;
+    QLabel *m_evalLabel = nullptr;
     LivePanel *m_live = nullptr;
     ReportActions *m_report = nullptr;
     QDockWidget *m_liveDock = nullptr;

@@ -177,8 +177,14 @@ void Session::evaluateSource(int index)
         return;
     if (!m_preset && !form.presetId.isEmpty())
         updatePreset();
+    setAnalysis(index, analyzeLog(m_sources[std::size_t(index)].log, conditions()));
+}
+
+void Session::setAnalysis(int index, Result<LogAnalysis> r)
+{
+    if (index < 0 || index >= int(m_sources.size()))
+        return;
     SessionSource &s = m_sources[std::size_t(index)];
-    Result<LogAnalysis> r = analyzeLog(s.log, conditions());
     if (r) {
         s.analysis = std::move(r).value();
         s.analysisError.clear();

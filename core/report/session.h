@@ -99,10 +99,17 @@ public:
     TestConditions conditions() const;
     formats::ReadOptions readOptions(formats::LogFormat format) const;
 
-    /// Re-analyses every source with conditions(). Cheap against decoding: no bytes are read.
+    /// Re-analyses every source with conditions(). Cheap against decoding: no bytes are read,
+    /// but a one-hour 100 Hz log takes about 0.2 s (docs/benchmarks.md).
     void evaluate();
     /// Re-analyses one source only.
     void evaluateSource(int index);
+    /// Takes the preset from the form again (evaluate() does it too): after a form edit whose
+    /// analysis is made elsewhere, preset() and conditions() follow the form at once.
+    void updatePreset();
+    /// Stores the analysis of source `index` made elsewhere with conditions() (the desktop
+    /// application evaluates on a worker thread), exactly as evaluateSource() stores its own.
+    void setAnalysis(int index, Result<LogAnalysis> analysis);
 
     /// Every run of every source, in order.
     std::vector<RunRef> runs() const;
@@ -115,8 +122,6 @@ public:
     QJsonObject toJson(const QString &sessionDir, qint64 embedLimitBytes) const;
 
 private:
-    void updatePreset();
-
     std::vector<SessionSource> m_sources;
     std::optional<LimitPreset> m_preset;
 };

@@ -258,7 +258,7 @@ private slots:
                  u.formatNumber(r.brakingDistanceM, 2));
     }
 
-    // ---- A form edit re-evaluates at once and changes the verdict --------------------------
+    // ---- A form edit re-evaluates (off the GUI thread) and changes the verdict ----------------
     void formEditChangesVerdict()
     {
         MainWindow w;
@@ -271,16 +271,19 @@ private slots:
         };
         // Without L and W the lane verdict is not evaluable: not judged.
         QCOMPARE(status(), QStringLiteral("not_judged"));
+        QVERIFY(!w.isReevaluating());
         f->vehicleLengthEdit()->setValue(4600);
         f->vehicleWidthEdit()->setValue(1800);
         QCOMPARE(w.session().form.vehicleWidthM, 1.8);
-        QCOMPARE(status(), QStringLiteral("pass"));
+        QVERIFY(w.isReevaluating());
+        QTRY_COMPARE(status(), QStringLiteral("pass"));
+        QTRY_VERIFY(!w.isReevaluating());
         QCOMPARE(w.resultsView()->verdictText(QStringLiteral("verdict:lane")), QStringLiteral("Pass"));
         QCOMPARE(w.trajectoryChart()->geometry().vehicle.size(), 4);
         QVERIFY(w.trajectoryChart()->geometry().outsideLane.empty());
         // A lane as narrow as the car: it leaves the lane, the run fails, red edges appear.
         f->laneWidthEdit()->setValue(1.80);
-        QCOMPARE(status(), QStringLiteral("fail"));
+        QTRY_COMPARE(status(), QStringLiteral("fail"));
         QCOMPARE(w.resultsView()->verdictText(QStringLiteral("verdict:lane")), QStringLiteral("Fail"));
         QVERIFY(w.resultsView()->bannerText().contains(QStringLiteral("FAIL")));
         QVERIFY(!w.trajectoryChart()->geometry().outsideLane.empty());
@@ -289,12 +292,49 @@ private slots:
         // The brake system sets the t_r limit: air brakes allow 0.60 s.
         f->laneWidthEdit()->setValue(f->laneWidthEdit()->minimum()); // back to the preset
         f->brakeSystemEdit()->setCurrentIndex(f->brakeSystemEdit()->findData(QStringLiteral("air")));
-        QCOMPARE(w.resultsView()->limitText(QStringLiteral("coordination_time")),
-                 QStringLiteral("≤ 0.600 s"));
+        QTRY_COMPARE(w.resultsView()->limitText(QStringLiteral("coordination_time")),
+                     QStringLiteral("≤ 0.600 s"));
         // No preset: no verdict.
         f->presetEdit()->setCurrentIndex(0);
-        QCOMPARE(status(), QStringLiteral("not_judged"));
+        QTRY_COMPARE(status(), QStringLiteral("not_judged"));
         QVERIFY(w.session().run({0, 0})->verdicts.empty());
+        QTRY_VERIFY(!w.isReevaluating());
+    }
+
+    // ---- Edits in quick succession: the latest wins, older results never show -----------------
+    void latestFormEditWins()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv}));
+        w.selectRun(0);
+        ui::InspectionFormWidget *f = w.formWidget();
+        QSignalSpy finished(&w, &MainWindow::evaluationFinished);
+        f->vehicleLengthEdit()->setValue(4600);
+        f->vehicleWidthEdit()->setValue(1800);
+        f->laneWidthEdit()->setValue(1.80); // fails
+        f->laneWidthEdit()->setValue(3.00); // passes: the last edit
+        QVERIFY(w.isReevaluating());
+        QVERIFY(finished.wait(10000));
+        QCOMPARE(finished.count(), 1); // one notice for the whole burst
+        QVERIFY(!w.isReevaluating());
+        QCOMPARE(w.session().run({0, 0})->laneWidthM, 3.0);
+        QCOMPARE(w.runModel()->index(0, 0).data(ui::RunListModel::StatusKeyRole).toString(),
+                 QStringLiteral("pass"));
+        // The same figures as the core with the final form.
+        const LogAnalysis a = coreAnalysis(m_csv, w.session());
+        QVERIFY(sameResults(analysisToJson(a), w.session().sources().front().analysis));
+        // Saving in the middle of an evaluation writes the results of the form being saved.
+        f->laneWidthEdit()->setValue(1.80);
+        QVERIFY(w.isReevaluating());
+        const QString path = m_dir.filePath(QStringLiteral("mid_evaluation.brakelab"));
+        QVERIFY(w.saveSession(path));
+        QVERIFY(!w.isReevaluating());
+        QCOMPARE(w.session().run({0, 0})->laneWidthM, 1.8);
+        QCOMPARE(w.runModel()->index(0, 0).data(ui::RunListModel::StatusKeyRole).toString(),
+                 QStringLiteral("fail"));
+        QTRY_COMPARE(finished.count(), 2);
+        QCOMPARE(w.session().run({0, 0})->laneWidthM, 1.8); // the dropped job changed nothing
     }
 
     void environmentFlags()
@@ -346,6 +386,7 @@ private slots:
             f->vehicleWidthEdit()->setValue(1850);
             f->temperatureEdit()->setValue(21.5);
             f->nominalSpeedEdit()->setValue(50);
+            QTRY_VERIFY(!w.isReevaluating());
             form = w.session().form;
             QCOMPARE(form.plate, QStringLiteral("粤A12345"));
             for (int row = 0; row < 3; ++row) {

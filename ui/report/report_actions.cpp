@@ -98,6 +98,8 @@ void ReportActions::retranslate()
 core::InspectionRecord ReportActions::record() const
 {
     static const core::Session empty;
+    if (m_beforeRecord)
+        m_beforeRecord();
     const QString lang = Language::current().isEmpty() ? QStringLiteral("en") : Language::current();
     return core::buildInspectionRecord(
         m_session ? *m_session : empty, m_meta, lang, QDateTime::currentDateTimeUtc());

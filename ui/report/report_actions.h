@@ -65,6 +65,9 @@ public:
     using FileNameProvider
         = std::function<QString(const QString &, const QString &, const QString &)>;
     void setFileNameProvider(FileNameProvider provider) { m_fileName = std::move(provider); }
+    /// Called before every record is built from the session (the main window finishes a
+    /// pending re-evaluation there, so the record carries the results of its form).
+    void setBeforeRecord(std::function<void()> hook) { m_beforeRecord = std::move(hook); }
 
     void updateEnabled();
     void retranslate();
@@ -86,6 +89,7 @@ private:
     const core::Session *m_session = nullptr;
     core::RecordMetadata m_meta;
     FileNameProvider m_fileName;
+    std::function<void()> m_beforeRecord;
     QAction *m_print = nullptr, *m_preview = nullptr, *m_exportPdf = nullptr,
             *m_exportCsv = nullptr, *m_exportJson = nullptr, *m_station = nullptr,
             *m_separator = nullptr;
