@@ -8,6 +8,7 @@
 #include "core/analysis/limits.h"
 #include "core/report/inspection_record.h"
 #include "core/report/session.h"
+#include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/report/record_painter.h"
 
@@ -16,7 +17,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QFont>
 #include <QJsonDocument>
 #include <QProcess>
 #include <QRegularExpression>
@@ -123,15 +123,7 @@ int runWithGuiApplication(int argc, char *argv[])
     QApplication::setApplicationName(QStringLiteral("brakelab-cli"));
     QApplication::setApplicationVersion(QStringLiteral(BRAKELAB_VERSION));
     // The charts take the application font: give it the record's CJK families.
-    const QStringList cjk = ui::RecordPainter::cjkFamilies();
-    if (!cjk.isEmpty()) {
-        QFont f = QApplication::font();
-        f.setFamilies(QStringList { f.family() } + cjk);
-        QApplication::setFont(f);
-        for (const QString &family : { QApplication::font().family(), QStringLiteral("Sans Serif"),
-                 QStringLiteral("DejaVu Sans") })
-            QFont::insertSubstitutions(family, cjk);
-    }
+    ui::Fonts::install();
     QStringList args = QApplication::arguments();
     args.removeFirst();
     return runCli(args);

@@ -4,13 +4,13 @@
 // With --screenshot the files are opened, the main window is rendered with the first run
 // selected, written to PNG, and the program exits (documentation and tests).
 #include "ui/app_settings.h"
+#include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
 #include "ui/run_list_model.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QFontDatabase>
 #include <QPainter>
 #include <QPainterPath>
 #include <QPixmap>
@@ -42,26 +42,6 @@ QIcon appIcon()
     return QIcon(pm);
 }
 
-/// CJK glyphs also under QT_QPA_PLATFORM=offscreen: name a CJK family as fallback.
-void setFonts(QApplication &app)
-{
-    const QStringList families = QFontDatabase::families();
-    QStringList chain{app.font().family()};
-    for (const char *cjk : {"WenQuanYi Micro Hei", "Noto Sans CJK SC", "Source Han Sans SC"})
-        if (families.contains(QString::fromLatin1(cjk)))
-            chain << QString::fromLatin1(cjk);
-    QFont f = app.font();
-    f.setFamilies(chain);
-    app.setFont(f);
-    // Fontconfig picks the fallback for Han script by the UI language; an English UI showing a
-    // Chinese plate number needs the substitution spelled out.
-    const QStringList cjkOnly = chain.mid(1);
-    if (!cjkOnly.isEmpty())
-        for (const QString &family : {app.font().family(), QStringLiteral("Sans Serif"),
-                                      QStringLiteral("DejaVu Sans")})
-            QFont::insertSubstitutions(family, cjkOnly);
-}
-
 } // namespace
 
 int main(int argc, char *argv[])
@@ -71,7 +51,7 @@ int main(int argc, char *argv[])
     QApplication::setApplicationName(QStringLiteral("BrakeLab"));
     QApplication::setApplicationVersion(QStringLiteral(BRAKELAB_VERSION));
     QApplication::setWindowIcon(appIcon());
-    setFonts(app);
+    brakelab::ui::Fonts::install(); // CJK fallback for every widget and chart (ui/fonts.h)
 
     QCommandLineParser parser;
     parser.setApplicationDescription(

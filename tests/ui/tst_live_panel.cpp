@@ -14,6 +14,7 @@
 #include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
+#include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_panel.h"
@@ -142,6 +143,7 @@ private slots:
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
+        ui::Fonts::install(); // as the application does at start
         QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
         QCoreApplication::setApplicationName(QStringLiteral("tst_live_panel"));
         QSettings().clear();

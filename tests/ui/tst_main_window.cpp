@@ -10,6 +10,7 @@
 #include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
+#include "ui/fonts.h"
 #include "ui/inspection_form.h"
 #include "ui/language.h"
 #include "ui/load_worker.h"
@@ -109,6 +110,7 @@ private slots:
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
+        ui::Fonts::install(); // as the application does at start
         QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
         QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
         QSettings().clear();

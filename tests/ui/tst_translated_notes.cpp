@@ -6,6 +6,7 @@
 #include "core/analysis/brake_analysis.h"
 #include "core/formats/csv_run.h"
 #include "core/sim/braking_simulator.h"
+#include "ui/fonts.h"
 #include "ui/labels.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
@@ -82,6 +83,7 @@ private slots:
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
+        ui::Fonts::install(); // as the application does at start
         QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
         QCoreApplication::setApplicationName(QStringLiteral("tst_translated_notes"));
         QSettings().clear();

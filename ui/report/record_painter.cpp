@@ -2,6 +2,7 @@
 #include "ui/report/record_painter.h"
 
 #include "core/report/text_report.h"
+#include "ui/fonts.h"
 #include "ui/labels.h"
 #include "ui/language.h"
 #include "ui/plots/speed_chart.h"
@@ -136,19 +137,7 @@ QString RecordPainter::title() const
 
 QStringList RecordPainter::cjkFamilies()
 {
-    const QStringList installed = QFontDatabase::families();
-    QStringList out;
-    for (const char *name : { "WenQuanYi Micro Hei", "Noto Sans CJK SC", "Source Han Sans SC",
-             "Noto Sans SC", "Droid Sans Fallback" })
-        if (installed.contains(QString::fromLatin1(name)))
-            out << QString::fromLatin1(name);
-    if (out.isEmpty()) {
-        // Other systems: whatever family the font database says covers Simplified Chinese.
-        const QStringList zh = QFontDatabase::families(QFontDatabase::SimplifiedChinese);
-        if (!zh.isEmpty())
-            out << zh.first();
-    }
-    return out;
+    return Fonts::cjkFamilies();
 }
 
 void RecordPainter::setupPage(QPagedPaintDevice &device)
