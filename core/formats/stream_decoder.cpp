@@ -182,10 +182,8 @@ std::vector<EventMark> StreamDecoder::takeEvents()
 QString StreamDecoder::summary() const
 {
     QStringList parts;
-    qint64 total = 0;
     for (int k = 0; k < kFrameKindCount; ++k) {
         const qint64 n = m_framer.frames(FrameKind(k)) + m_absorbedFrames[k];
-        total += n;
         if (n > 0)
             parts << QStringLiteral("%1 %2").arg(n).arg(QLatin1String(frameKindName(FrameKind(k))));
     }
@@ -312,8 +310,8 @@ bool StreamDecoder::absorb(StreamDecoder &next, qint64 lineBase)
 
     for (GnssEpoch &e : next.m_all)
         shiftLine(e.sourceLine, lineBase);
-    m_all.insert(m_all.end(), std::make_move_iterator(next.m_all.begin()),
-                 std::make_move_iterator(next.m_all.end()));
+    m_all.insert(m_all.end(), next.m_all.begin(), next.m_all.end());
+    std::vector<GnssEpoch>().swap(next.m_all); // its pages back before the run is built
     for (EventMark &m : next.m_allEvents) {
         shiftLine(m.sourceLine, lineBase);
         m_allEvents.push_back(m);
