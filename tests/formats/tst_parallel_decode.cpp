@@ -355,7 +355,10 @@ void TstParallelDecode::longLogSameOnAllCores()
     const Result<LogAnalysis> a4 = evaluate("4", all);
     QVERIFY(one && all);
     QVERIFY(one->epochs.size() > 100'000);
-    const QString d = difference(one, all);
+    QString d = difference(one, all);
+    QVERIFY2(d.isEmpty(), qPrintable(d));
+    // readLogData feeds 4 MB slices; one feed of the whole buffer must give the same.
+    d = difference(onePass(nmea), one);
     QVERIFY2(d.isEmpty(), qPrintable(d));
     QVERIFY(a1 && a4);
     QCOMPARE(a1->runs.size(), std::size_t(130));
