@@ -3,7 +3,7 @@
 
 #include "ui/language.h"
 
-#include "core/formats/gnss_time.h"
+#include "core/report/text_report.h"
 
 #include <cmath>
 
@@ -190,26 +190,8 @@ QString Labels::gpsTime(double timeS, bool absoluteTime)
         return Units::missing();
     if (!absoluteTime)
         return tr("%1 s of the GPS day").arg(timeS, 0, 'f', 3);
-    namespace f = core::formats;
-    const qint64 ns = qint64(std::llround(timeS * 1e9));
-    f::CalendarDate date;
-    qint64 utcNs = 0;
-    f::utcFromGpsNs(ns, date, utcNs);
-    const double utcS = double(utcNs) * 1e-9;
-    const int h = int(utcS / 3600), m = int(utcS / 60) % 60;
-    const double sec = utcS - 3600.0 * h - 60.0 * m;
-    const qint64 week = ns / f::kNsPerWeek;
-    const QString utc = QStringLiteral("%1-%2-%3 %4:%5:%6")
-                            .arg(date.year)
-                            .arg(date.month, 2, 10, QLatin1Char('0'))
-                            .arg(date.day, 2, 10, QLatin1Char('0'))
-                            .arg(h, 2, 10, QLatin1Char('0'))
-                            .arg(m, 2, 10, QLatin1Char('0'))
-                            .arg(sec, 6, 'f', 3, QLatin1Char('0'));
-    return tr("%1 UTC (GPS week %2, %3 s)")
-        .arg(utc)
-        .arg(week)
-        .arg(double(ns - week * f::kNsPerWeek) * 1e-9, 0, 'f', 3);
+    const core::GpsTimeParts t = core::gpsTimeParts(timeS);
+    return tr("%1 UTC (GPS week %2, %3 s)").arg(t.utc).arg(t.week).arg(t.towS, 0, 'f', 3);
 }
 
 QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)

@@ -50,12 +50,8 @@ QString checkValue(const CheckResult &c, double v)
 
 } // namespace
 
-QString formatGpsTime(double timeS, bool absolute)
+GpsTimeParts gpsTimeParts(double timeS)
 {
-    if (!std::isfinite(timeS))
-        return QStringLiteral("—");
-    if (!absolute)
-        return QStringLiteral("%1 s of the GPS day").arg(timeS, 0, 'f', 3);
     const qint64 ns = qint64(std::llround(timeS * 1e9));
     formats::CalendarDate date;
     qint64 utcNs = 0;
@@ -63,16 +59,27 @@ QString formatGpsTime(double timeS, bool absolute)
     const double utcS = double(utcNs) * 1e-9;
     const int h = int(utcS / 3600), m = int(utcS / 60) % 60;
     const double sec = utcS - 3600.0 * h - 60.0 * m;
-    const qint64 week = ns / formats::kNsPerWeek;
-    return QStringLiteral("%1-%2-%3 %4:%5:%6 UTC (GPS week %7, %8 s)")
-        .arg(date.year)
-        .arg(date.month, 2, 10, QLatin1Char('0'))
-        .arg(date.day, 2, 10, QLatin1Char('0'))
-        .arg(h, 2, 10, QLatin1Char('0'))
-        .arg(m, 2, 10, QLatin1Char('0'))
-        .arg(sec, 6, 'f', 3, QLatin1Char('0'))
-        .arg(week)
-        .arg(double(ns - week * formats::kNsPerWeek) * 1e-9, 0, 'f', 3);
+    GpsTimeParts out;
+    out.week = ns / formats::kNsPerWeek;
+    out.towS = double(ns - out.week * formats::kNsPerWeek) * 1e-9;
+    out.utc = QStringLiteral("%1-%2-%3 %4:%5:%6")
+                  .arg(date.year)
+                  .arg(date.month, 2, 10, QLatin1Char('0'))
+                  .arg(date.day, 2, 10, QLatin1Char('0'))
+                  .arg(h, 2, 10, QLatin1Char('0'))
+                  .arg(m, 2, 10, QLatin1Char('0'))
+                  .arg(sec, 6, 'f', 3, QLatin1Char('0'));
+    return out;
+}
+
+QString formatGpsTime(double timeS, bool absolute)
+{
+    if (!std::isfinite(timeS))
+        return QStringLiteral("—");
+    if (!absolute)
+        return QStringLiteral("%1 s of the GPS day").arg(timeS, 0, 'f', 3);
+    const GpsTimeParts t = gpsTimeParts(timeS);
+    return QStringLiteral("%1 UTC (GPS week %2, %3 s)").arg(t.utc).arg(t.week).arg(t.towS, 0, 'f', 3);
 }
 
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,

@@ -12,6 +12,15 @@ namespace brakelab::core {
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        const TestConditions &conditions);
 
+/// An absolute GPS time (s since the GPS epoch) as printed: UTC "2026-01-06 07:33:05.016", GPS
+/// week and seconds of the week.
+struct GpsTimeParts {
+    QString utc;
+    qint64 week = 0;
+    double towS = 0;
+};
+GpsTimeParts gpsTimeParts(double timeS);
+
 /// "2026-01-06 07:33:05.016 UTC (GPS week 2400, 200003.016 s)" for an absolute GPS time, or
 /// "… s of the GPS day" when the log carried no date.
 QString formatGpsTime(double timeS, bool absolute);

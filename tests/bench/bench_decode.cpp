@@ -9,6 +9,7 @@
 #include "core/formats/stream_decoder.h"
 #include "core/parallel.h"
 #include "core/sim/braking_simulator.h"
+#include "tests/bench/one_hour_log.h"
 #include "core/sim/sim_writers.h"
 
 #include <QCoreApplication>
@@ -55,12 +56,7 @@ int main(int argc, char *argv[])
     const QString path = !args.isEmpty() ? args.first() : QStringLiteral("/tmp/brakelab-1h.nmea");
     if (!QFile::exists(path)) {
         std::printf("making %s ...\n", qPrintable(path));
-        sim::SimConfig cfg;
-        cfg.rateHz = 100;
-        cfg.runs = 500;
-        cfg.nominalSpeedKmh = 30;
-        cfg.coastS = 2.0;
-        cfg.standstillS = 1.2;
+        const sim::SimConfig cfg = brakelab::bench::oneHourLog();
         const sim::SimulatedSession s = sim::simulate(cfg);
         QFile f(path);
         if (!f.open(QIODevice::WriteOnly) || f.write(sim::writeNmea(s.run)) < 0)

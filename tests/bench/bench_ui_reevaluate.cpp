@@ -7,6 +7,7 @@
 #include "core/formats/csv_run.h"
 #include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
+#include "tests/bench/one_hour_log.h"
 #include "ui/inspection_form.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
@@ -41,12 +42,7 @@ private slots:
         QCoreApplication::setApplicationName(QStringLiteral("bench_ui_reevaluate"));
         QSettings().clear();
         ui::Language::set(QStringLiteral("en"));
-        sim::SimConfig cfg;
-        cfg.rateHz = 100;
-        cfg.runs = 500;
-        cfg.nominalSpeedKmh = 30;
-        cfg.coastS = 2.0;
-        cfg.standstillS = 1.2;
+        const sim::SimConfig cfg = brakelab::bench::oneHourLog();
         m_log = sim::simulate(cfg).run;
         m_csv = m_dir.filePath(QStringLiteral("one_hour.csv"));
         QFile f(m_csv);
