@@ -46,6 +46,8 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace brakelab::ui {
 
 namespace {
@@ -910,7 +912,10 @@ void MainWindow::showRun(core::RunRef ref)
     else
         m_speedChart->setRun(src.log, *r);
     m_trajectoryChart->setRun(src.log, *r);
-    m_results->setRun(src.log, *r, m_session.preset(), presetName());
+    // The banner numbers the run as the run list does (live runs are one log each).
+    const std::vector<core::RunRef> all = m_session.runs();
+    const int number = int(std::find(all.begin(), all.end(), ref) - all.begin()) + 1;
+    m_results->setRun(src.log, *r, m_session.preset(), presetName(), number);
 }
 
 void MainWindow::applySettings()

@@ -79,9 +79,10 @@ void ResultsView::clear()
 }
 
 void ResultsView::setRun(const core::RecordedRun &log, const core::BrakeRunResult &run,
-                         const core::LimitPreset *preset, const QString &presetName)
+                         const core::LimitPreset *preset, const QString &presetName, int number)
 {
     m_run = run;
+    m_number = number > 0 ? number : run.index + 1;
     m_run.series = core::RunSeries(); // the view needs no samples
     m_format = log.format;
     m_originSource = log.originSource;
@@ -124,10 +125,10 @@ void ResultsView::rebuild()
     QString text;
     QColor back;
     if (!r.valid) {
-        text = tr("Run %1: INVALID — %2").arg(r.index + 1).arg(why.join(QStringLiteral(", ")));
+        text = tr("Run %1: INVALID — %2").arg(m_number).arg(why.join(QStringLiteral(", ")));
         back = QColor(0xff, 0xe0, 0xa0);
     } else if (r.overall == core::CheckStatus::Pass) {
-        text = tr("Run %1: PASS — valid run, every GB 7258 limit met").arg(r.index + 1);
+        text = tr("Run %1: PASS — valid run, every GB 7258 limit met").arg(m_number);
         back = QColor(0xc8, 0xee, 0xcf);
     } else if (r.overall == core::CheckStatus::Fail) {
         QStringList failed;
@@ -135,7 +136,7 @@ void ResultsView::rebuild()
             if (v.status == core::CheckStatus::Fail && v.id != QLatin1String("distance")
                 && v.id != QLatin1String("mfdd"))
                 failed << Labels::verdictName(v.id);
-        text = tr("Run %1: FAIL — %2").arg(r.index + 1).arg(failed.join(QStringLiteral(", ")));
+        text = tr("Run %1: FAIL — %2").arg(m_number).arg(failed.join(QStringLiteral(", ")));
         back = QColor(0xff, 0xc9, 0xc9);
     } else {
         QStringList missing;
@@ -145,10 +146,10 @@ void ResultsView::rebuild()
                 missing << Labels::verdictName(v.id);
         text = m_preset ? tr("Run %1: valid, not judged — not evaluable: %2 (check the "
                              "inspection data, e.g. vehicle length and width)")
-                              .arg(r.index + 1)
+                              .arg(m_number)
                               .arg(missing.join(QStringLiteral(", ")))
                         : tr("Run %1: valid, not judged — choose a GB 7258 preset")
-                              .arg(r.index + 1);
+                              .arg(m_number);
         back = QColor(0xe4, 0xe4, 0xe4);
     }
     m_banner->setText(text);

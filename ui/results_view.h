@@ -24,9 +24,11 @@ class ResultsView : public QWidget
 public:
     explicit ResultsView(QWidget *parent = nullptr);
 
-    /// Shows a run (copied into the view; the arguments need not outlive the call).
+    /// Shows a run (copied into the view; the arguments need not outlive the call). `number`:
+    /// the run's 1-based number in the session's run list (the banner's "Run N"); 0 = its
+    /// number within its log.
     void setRun(const core::RecordedRun &log, const core::BrakeRunResult &run,
-                const core::LimitPreset *preset, const QString &presetName);
+                const core::LimitPreset *preset, const QString &presetName, int number = 0);
     void clear();
     void setUnits(const Units &units);
 
@@ -56,6 +58,7 @@ private:
     Units m_units;
     bool m_hasRun = false;
     core::BrakeRunResult m_run;
+    int m_number = 0; ///< banner number, 1-based
     QString m_format;
     core::OriginSource m_originSource = core::OriginSource::Unknown;
     qint64 m_rejected = 0;

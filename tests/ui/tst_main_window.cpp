@@ -476,6 +476,25 @@ private slots:
     }
 
     // ---- A corrupt file shows an error dialog and keeps the session ------------------------
+    void bannerNumbersRunsAsTheList()
+    {
+        // Two logs of two runs each: the third row is run 1 of the second log, and the banner
+        // calls it what the list calls it.
+        const QString copy = m_dir.filePath(QStringLiteral("second.csv"));
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(m_csv, copy));
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv, copy}));
+        QCOMPARE(w.runModel()->rowCount(), 4);
+        w.selectRun(2);
+        QCOMPARE(w.runModel()->data(w.runModel()->index(2, 0), Qt::DisplayRole).toInt(), 3);
+        QVERIFY2(w.resultsView()->bannerText().startsWith(QStringLiteral("Run 3:")),
+                 qPrintable(w.resultsView()->bannerText()));
+        w.selectRun(1);
+        QVERIFY(w.resultsView()->bannerText().startsWith(QStringLiteral("Run 2:")));
+    }
+
     void corruptFileShowsErrorAndKeepsSession()
     {
         MainWindow w;
