@@ -623,20 +623,28 @@ void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p, con
     }
 }
 
+/// lat, N/S, lon, E/W at fields first..first+3 into `p` (rank = decimals of the minutes); false,
+/// and `p` untouched, when either is empty or malformed.
+bool position(EpochPart &p, const Fields &f, int first)
+{
+    int dec = 0;
+    const double lat = latLon(f[first], f[first + 1], false, dec);
+    const double lon = latLon(f[first + 2], f[first + 3], true, dec);
+    if (!std::isfinite(lat) || !std::isfinite(lon))
+        return false;
+    p.latDeg = lat;
+    p.lonDeg = lon;
+    p.positionRank = dec;
+    return true;
+}
+
 /// GGA and GNS share fields 2-9 (lat, N/S, lon, E/W, quality/mode, #SV, HDOP, altitude); the
 /// geoid separation and the correction age follow at `sep` and `age`.
 void fixedPosition(DecodeContext &ctx, const Frame &frame, EpochPart &p, const Fields &f, int sep,
                    int age)
 {
-    int dec = 0;
-    const double lat = latLon(f[2], f[3], false, dec);
-    const double lon = latLon(f[4], f[5], true, dec);
-    if (std::isfinite(lat) && std::isfinite(lon)) {
-        p.latDeg = lat;
-        p.lonDeg = lon;
-        p.positionRank = dec;
+    if (position(p, f, 2))
         ellipsoidalHeight(ctx, frame, p, f, 9, sep);
-    }
     p.satellites = integer(f[7], -1);
     const double ageS = num(f, age);
     if (std::isfinite(ageS))
@@ -739,14 +747,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         EpochPart p = newPart(frame, key);
         const bool valid = f[2].c0() == 'A';
         if (valid) {
-            int dec = 0;
-            const double lat = latLon(f[3], f[4], false, dec);
-            const double lon = latLon(f[5], f[6], true, dec);
-            if (std::isfinite(lat) && std::isfinite(lon)) {
-                p.latDeg = lat;
-                p.lonDeg = lon;
-                p.positionRank = dec;
-            }
+            position(p, f, 3);
             const double sog = num(f, 7);
             if (std::isfinite(sog)) {
                 p.speedMps = sog * kKnotToMps;
@@ -827,14 +828,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
         if (f[6].c0() != 'A' || f[7].c0() == 'N')
             return;
         EpochPart p = newPart(frame, key);
-        int dec = 0;
-        const double lat = latLon(f[1], f[2], false, dec);
-        const double lon = latLon(f[3], f[4], true, dec);
-        if (std::isfinite(lat) && std::isfinite(lon)) {
-            p.latDeg = lat;
-            p.lonDeg = lon;
-            p.positionRank = dec;
-        }
+        position(p, f, 1);
         const int q = modeToQuality(f[7].c0());
         if (q >= 0) {
             p.fixQuality = q;
