@@ -581,6 +581,8 @@ NmeaState &state(DecodeContext &ctx)
 bool timeKey(NmeaState &st, const Field &f, qint64 &key)
 {
     const int len = int(f.size());
+    if (len == 0)
+        return false; // an empty field views no bytes (nullptr): nothing to compare or copy
     qint64 tod = -1;
     if (len == st.lastTimeLen && std::memcmp(f.b, st.lastTimeText, size_t(len)) == 0) {
         tod = st.lastTod;

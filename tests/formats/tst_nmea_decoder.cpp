@@ -81,6 +81,7 @@ private slots:
     void byteByByteEqualsWhole();
     void modeCharFix();
     void rmcInvalid();
+    void emptyTimeField();
     void proprietaryHeadings();
     void nothingDecodable();
     void throughput();
@@ -283,6 +284,26 @@ void TstNmeaDecoder::rmcInvalid()
     const Result<RecordedRun> r = d.finish();
     QVERIFY(!r);
     QCOMPARE(r.error().code, ErrorCode::NoData);
+}
+
+void TstNmeaDecoder::emptyTimeField()
+{
+    // Sentences with an empty time field (a receiver before its first fix; found by fuzz_nmea)
+    // contribute nothing and leave the epochs around them alone.
+    const QByteArray base = drive(3);
+    QByteArray withEmpty = base;
+    const qsizetype second = withEmpty.indexOf("$GNGGA", 1);
+    withEmpty.insert(second, nmea("GNGGA,,3106.0,N,12118.0,E,1,08,1.0,10.0,M,8.5,M,,")
+                                 + nmea("GNRMC,,A,3106.0,N,12118.0,E,1.0,90.0,140526,,,A")
+                                 + nmea("GNZDA,,14,05,2026,,") + nmea("GNGST,,0.5,,,,,,")
+                                 // no fields at all: the time field does not even exist
+                                 + nmea("GNGGA") + nmea("GNRMC") + nmea("GNZDA"));
+    const RecordedRun a = decode(base), b = decode(withEmpty);
+    QCOMPARE(b.epochs.size(), a.epochs.size());
+    for (std::size_t i = 0; i < a.epochs.size(); ++i) {
+        QCOMPARE(b.epochs[i].timeS, a.epochs[i].timeS);
+        QCOMPARE(b.epochs[i].latDeg, a.epochs[i].latDeg);
+    }
 }
 
 void TstNmeaDecoder::proprietaryHeadings()
