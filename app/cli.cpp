@@ -143,11 +143,38 @@ int simulateCommand(const QStringList &args)
                  QStringLiteral("M"), QStringLiteral("1.8")});
     p.addOption({QStringLiteral("lane-width"), QStringLiteral("For the truth's lane departure."),
                  QStringLiteral("M"), QStringLiteral("2.5")});
+    p.addOption({QStringLiteral("grade"),
+                 QStringLiteral("Longitudinal road grade, % (default 0.5; negative downhill)."),
+                 QStringLiteral("PERCENT")});
+    p.addOption({QStringLiteral("antenna-position"),
+                 QStringLiteral("Main antenna from the vehicle centre, m: X forward, Y left "
+                                "(default 0,0; the truth is the centre's)."),
+                 QStringLiteral("X,Y")});
     addSerialStreamOptions(p);
     int code = kExitOk;
     if (!parseOrFail(p, args, code))
         return code;
     sim::SimConfig cfg;
+    if (p.isSet(QStringLiteral("grade"))) {
+        bool ok = false;
+        cfg.gradePercent = p.value(QStringLiteral("grade")).toDouble(&ok);
+        if (!ok || !std::isfinite(cfg.gradePercent) || std::abs(cfg.gradePercent) > 20.0) {
+            err(QStringLiteral("brakelab-cli simulate: --grade must be a percentage within +-20"));
+            return kExitUsage;
+        }
+    }
+    if (p.isSet(QStringLiteral("antenna-position"))) {
+        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
+        bool okX = false, okY = false;
+        if (xy.size() == 2) {
+            cfg.antennaForwardM = xy[0].trimmed().toDouble(&okX);
+            cfg.antennaLeftM = xy[1].trimmed().toDouble(&okY);
+        }
+        if (!okX || !okY) {
+            err(QStringLiteral("brakelab-cli simulate: --antenna-position must be X,Y in metres"));
+            return kExitUsage;
+        }
+    }
     double runs = 1, seed = 1, mfddSpec = kNaN, len = 4.6, wid = 1.8, lane = 2.5;
     if (!numberOption(p, QStringLiteral("rate"), cfg.rateHz)
         || !numberOption(p, QStringLiteral("runs"), runs)

@@ -64,6 +64,10 @@ void addConditionOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("preset"),
                  QStringLiteral("GB 7258-2017 limit preset (see 'brakelab-cli presets')."),
                  QStringLiteral("ID")});
+    p.addOption({QStringLiteral("antenna-position"),
+                 QStringLiteral("Main antenna position from the vehicle centre, m: X forward, Y left "
+                                "(GB/T 44415-2024 6.2.3 puts it at the centre; default 0,0)."),
+                 QStringLiteral("X,Y")});
     p.addOption({QStringLiteral("filter"),
                  QStringLiteral("iso15037 (zero-phase low-pass, default) or none (recorded values "
                                 "as printed)."),
@@ -80,6 +84,22 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
         || !numberOption(p, QStringLiteral("mfdd-spec"), cond.mfddSpecMps2))
         return false;
     cond.nominalSpeedMps = nominalKmh / 3.6;
+    if (p.isSet(QStringLiteral("antenna-position"))) {
+        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
+        bool okX = false, okY = false;
+        const double x = xy.size() == 2 ? xy[0].trimmed().toDouble(&okX) : 0.0;
+        const double y = xy.size() == 2 ? xy[1].trimmed().toDouble(&okY) : 0.0;
+        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > 50.0
+            || std::abs(y) > 10.0) {
+            err(QStringLiteral("brakelab-cli: --antenna-position must be X,Y in metres from the "
+                               "vehicle centre (X forward within 50 m, Y left within 10 m), not "
+                               "'%1'")
+                    .arg(p.value(QStringLiteral("antenna-position"))));
+            return false;
+        }
+        cond.antennaForwardM = x;
+        cond.antennaLeftM = y;
+    }
     const QString filter = p.value(QStringLiteral("filter"));
     if (filter == QLatin1String("iso15037")) {
         cond.filter = core::FilterMode::Iso15037;

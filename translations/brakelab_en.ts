@@ -2,6 +2,53 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>brakelab::ui::HeavyVehicleForm</name>
+    <message>
+        <source>Heavy-vehicle data (ISO 15037-2 Annex A and B, optional)</source>
+        <translation>Heavy-vehicle data (ISO 15037-2 Annex A and B, optional)</translation>
+    </message>
+    <message>
+        <source>Printed as extra pages of the record when filled in</source>
+        <translation>Printed as extra pages of the record when filled in</translation>
+    </message>
+    <message>
+        <source>Axles</source>
+        <translation>Axles</translation>
+    </message>
+    <message>
+        <source>Shown</source>
+        <translation>Shown</translation>
+    </message>
+    <message>
+        <source> (Annex B)</source>
+        <translation> (Annex B)</translation>
+    </message>
+    <message>
+        <source> (Annex A)</source>
+        <translation> (Annex A)</translation>
+    </message>
+    <message>
+        <source>axle %1</source>
+        <translation>axle %1</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>Yes</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>No</translation>
+    </message>
+    <message>
+        <source>Axle %1</source>
+        <translation>Axle %1</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::InspectionFormWidget</name>
     <message>
         <source>Vehicle</source>
@@ -150,6 +197,30 @@
     <message>
         <source>%1 outside GB/T 44415-2024 %2 (%3)</source>
         <translation>%1 outside GB/T 44415-2024 %2 (%3)</translation>
+    </message>
+    <message>
+        <source>Main antenna ahead of the centre</source>
+        <translation>Main antenna ahead of the centre</translation>
+    </message>
+    <message>
+        <source>Main antenna left of the centre</source>
+        <translation>Main antenna left of the centre</translation>
+    </message>
+    <message>
+        <source>Transverse slope of the road</source>
+        <translation>Transverse slope of the road</translation>
+    </message>
+    <message>
+        <source>From the site survey: one antenna cannot measure it (GB/T 44415-2024 5.2.2: at most 2.0 %)</source>
+        <translation>From the site survey: one antenna cannot measure it (GB/T 44415-2024 5.2.2: at most 2.0 %)</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 6.2.3 puts the main antenna at the vehicle centre; on a truck or bus it often sits on the cab. Give its position and the positions are converted to the centre.</source>
+        <translation>GB/T 44415-2024 6.2.3 puts the main antenna at the vehicle centre; on a truck or bus it often sits on the cab. Give its position and the positions are converted to the centre.</translation>
+    </message>
+    <message>
+        <source>at most 2.0 %</source>
+        <translation>at most 2.0 %</translation>
     </message>
 </context>
 <context>
@@ -449,6 +520,98 @@
     <message>
         <source>Byte offset %1: %2</source>
         <translation>Byte offset %1: %2</translation>
+    </message>
+    <message>
+        <source>Transverse slope of the test road</source>
+        <translation>Transverse slope of the test road</translation>
+    </message>
+    <message>
+        <source>Longitudinal grade over any 50 m</source>
+        <translation>Longitudinal grade over any 50 m</translation>
+    </message>
+    <message>
+        <source>Yaw rate steadiness before the pedal</source>
+        <translation>Yaw rate steadiness before the pedal</translation>
+    </message>
+    <message>
+        <source>Mean speed of the two halves before the pedal</source>
+        <translation>Mean speed of the two halves before the pedal</translation>
+    </message>
+    <message>
+        <source>The longitudinal grade of the %1 recorded exceeds %2 (5.2.2).</source>
+        <translation>The longitudinal grade of the %1 recorded exceeds %2 (5.2.2).</translation>
+    </message>
+    <message>
+        <source>The longitudinal grade over 50 m exceeds %1 (5.2.2).</source>
+        <translation>The longitudinal grade over 50 m exceeds %1 (5.2.2).</translation>
+    </message>
+    <message>
+        <source>Only %1 of track recorded: the grade is judged over that length instead of %2.</source>
+        <translation>Only %1 of track recorded: the grade is judged over that length instead of %2.</translation>
+    </message>
+    <message>
+        <source>The vehicle hardly moved: there is no track to judge the grade on.</source>
+        <translation>The vehicle hardly moved: there is no track to judge the grade on.</translation>
+    </message>
+    <message>
+        <source>The yaw rate before the pedal fluctuates: its standard deviation exceeds %1 (ISO 15037-2 6.2.2).</source>
+        <translation>The yaw rate before the pedal fluctuates: its standard deviation exceeds %1 (ISO 15037-2 6.2.2).</translation>
+    </message>
+    <message>
+        <source>The mean speeds of the first and second half of the steady driving differ by more than %1 (ISO 15037-2 6.2.2).</source>
+        <translation>The mean speeds of the first and second half of the steady driving differ by more than %1 (ISO 15037-2 6.2.2).</translation>
+    </message>
+    <message>
+        <source>Evaluated without the zero-phase filter of ISO 15037-2 4.3.5 (values as recorded).</source>
+        <translation>Evaluated without the zero-phase filter of ISO 15037-2 4.3.5 (values as recorded).</translation>
+    </message>
+    <message>
+        <source>Heading from course over ground instead of a dual antenna: the yaw angle is approximate.</source>
+        <translation>Heading from course over ground instead of a dual antenna: the yaw angle is approximate.</translation>
+    </message>
+    <message>
+        <source>Main antenna %1 ahead of and %2 left of the vehicle centre, not at the centre (GB/T 44415-2024 6.2.3); the positions were converted to the centre.</source>
+        <translation>Main antenna %1 ahead of and %2 left of the vehicle centre, not at the centre (GB/T 44415-2024 6.2.3); the positions were converted to the centre.</translation>
+    </message>
+    <message>
+        <source>Where no heading was recorded the antenna position could not be converted to the vehicle centre.</source>
+        <translation>Where no heading was recorded the antenna position could not be converted to the vehicle centre.</translation>
+    </message>
+    <message>
+        <source>The GB 7258-2017 limit row used is not confirmed against a primary copy of the standard.</source>
+        <translation>The GB 7258-2017 limit row used is not confirmed against a primary copy of the standard.</translation>
+    </message>
+    <message>
+        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</source>
+        <translation>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</translation>
+    </message>
+    <message>
+        <source>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</source>
+        <translation>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>failed</translation>
+    </message>
+    <message>
+        <source>%1: not met</source>
+        <translation>%1: not met</translation>
+    </message>
+    <message>
+        <source>%1 not met: %2</source>
+        <translation>%1 not met: %2</translation>
+    </message>
+    <message>
+        <source>%1 not evaluable: %2</source>
+        <translation>%1 not evaluable: %2</translation>
+    </message>
+    <message>
+        <source>%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).</source>
+        <translation>%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).</translation>
+    </message>
+    <message>
+        <source>%1 not met: %2, limit %3</source>
+        <translation>%1 not met: %2, limit %3</translation>
     </message>
 </context>
 <context>
@@ -1263,6 +1426,42 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>Distance correction ΔS = S_norm − S</source>
+        <translation>Distance correction ΔS = S_norm − S</translation>
+    </message>
+    <message>
+        <source>from v_a0 = %1 to v&apos;0 = %2</source>
+        <translation>from v_a0 = %1 to v&apos;0 = %2</translation>
+    </message>
+    <message>
+        <source>Main antenna from the vehicle centre</source>
+        <translation>Main antenna from the vehicle centre</translation>
+    </message>
+    <message>
+        <source>%1 ahead, %2 left</source>
+        <translation>%1 ahead, %2 left</translation>
+    </message>
+    <message>
+        <source> uphill</source>
+        <translation> uphill</translation>
+    </message>
+    <message>
+        <source> downhill</source>
+        <translation> downhill</translation>
+    </message>
+    <message>
+        <source>Steepest longitudinal grade (50 m)</source>
+        <translation>Steepest longitudinal grade (50 m)</translation>
+    </message>
+    <message>
+        <source>over %1 of track</source>
+        <translation>over %1 of track</translation>
+    </message>
+    <message>
+        <source>Deviations from the standard (ISO 15037-2 5.1): %1</source>
+        <translation>Deviations from the standard (ISO 15037-2 5.1): %1</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,53 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>brakelab::ui::HeavyVehicleForm</name>
+    <message>
+        <source>Heavy-vehicle data (ISO 15037-2 Annex A and B, optional)</source>
+        <translation>重型汽车数据（ISO 15037-2 附录 A 和 B，选填）</translation>
+    </message>
+    <message>
+        <source>Printed as extra pages of the record when filled in</source>
+        <translation>填写后作为检验记录的附加页打印</translation>
+    </message>
+    <message>
+        <source>Axles</source>
+        <translation>轴数</translation>
+    </message>
+    <message>
+        <source>Shown</source>
+        <translation>显示</translation>
+    </message>
+    <message>
+        <source> (Annex B)</source>
+        <translation>（附录 B）</translation>
+    </message>
+    <message>
+        <source> (Annex A)</source>
+        <translation>（附录 A）</translation>
+    </message>
+    <message>
+        <source>axle %1</source>
+        <translation>轴 %1</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>未填写</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Axle %1</source>
+        <translation>轴 %1</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::InspectionFormWidget</name>
     <message>
         <source>Vehicle</source>
@@ -150,6 +197,30 @@
     <message>
         <source>%1 outside GB/T 44415-2024 %2 (%3)</source>
         <translation>%1 不符合 GB/T 44415—2024 %2（%3）</translation>
+    </message>
+    <message>
+        <source>Main antenna ahead of the centre</source>
+        <translation>主天线位于车辆中心前方</translation>
+    </message>
+    <message>
+        <source>Main antenna left of the centre</source>
+        <translation>主天线位于车辆中心左侧</translation>
+    </message>
+    <message>
+        <source>Transverse slope of the road</source>
+        <translation>试验道路横向坡度</translation>
+    </message>
+    <message>
+        <source>From the site survey: one antenna cannot measure it (GB/T 44415-2024 5.2.2: at most 2.0 %)</source>
+        <translation>取自场地测量：单个天线无法测得（GB/T 44415—2024 5.2.2：不大于 2.0%）</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 6.2.3 puts the main antenna at the vehicle centre; on a truck or bus it often sits on the cab. Give its position and the positions are converted to the centre.</source>
+        <translation>GB/T 44415—2024 6.2.3 要求主天线放置在车辆中央；货车或客车上主天线常装在驾驶室顶部。填写其位置后，位置数据将换算到车辆中心。</translation>
+    </message>
+    <message>
+        <source>at most 2.0 %</source>
+        <translation>不大于 2.0%</translation>
     </message>
 </context>
 <context>
@@ -449,6 +520,98 @@
     <message>
         <source>Byte offset %1: %2</source>
         <translation>字节偏移 %1：%2</translation>
+    </message>
+    <message>
+        <source>Transverse slope of the test road</source>
+        <translation>试验道路横向坡度</translation>
+    </message>
+    <message>
+        <source>Longitudinal grade over any 50 m</source>
+        <translation>任意 50 m 纵向坡度</translation>
+    </message>
+    <message>
+        <source>Yaw rate steadiness before the pedal</source>
+        <translation>踏板促动前横摆角速度稳定性</translation>
+    </message>
+    <message>
+        <source>Mean speed of the two halves before the pedal</source>
+        <translation>踏板促动前前后两段平均车速</translation>
+    </message>
+    <message>
+        <source>The longitudinal grade of the %1 recorded exceeds %2 (5.2.2).</source>
+        <translation>已记录的 %1 轨迹纵向坡度超过 %2（5.2.2）。</translation>
+    </message>
+    <message>
+        <source>The longitudinal grade over 50 m exceeds %1 (5.2.2).</source>
+        <translation>50 m 范围内纵向坡度超过 %1（5.2.2）。</translation>
+    </message>
+    <message>
+        <source>Only %1 of track recorded: the grade is judged over that length instead of %2.</source>
+        <translation>仅记录了 %1 轨迹：坡度按该长度评定，而非 %2。</translation>
+    </message>
+    <message>
+        <source>The vehicle hardly moved: there is no track to judge the grade on.</source>
+        <translation>车辆几乎未移动：没有可评定坡度的轨迹。</translation>
+    </message>
+    <message>
+        <source>The yaw rate before the pedal fluctuates: its standard deviation exceeds %1 (ISO 15037-2 6.2.2).</source>
+        <translation>踏板促动前横摆角速度波动：其标准差超过 %1（ISO 15037-2 6.2.2）。</translation>
+    </message>
+    <message>
+        <source>The mean speeds of the first and second half of the steady driving differ by more than %1 (ISO 15037-2 6.2.2).</source>
+        <translation>稳定行驶前半段与后半段的平均车速相差超过 %1（ISO 15037-2 6.2.2）。</translation>
+    </message>
+    <message>
+        <source>Evaluated without the zero-phase filter of ISO 15037-2 4.3.5 (values as recorded).</source>
+        <translation>未采用 ISO 15037-2 4.3.5 的零相位滤波（按记录值计算）。</translation>
+    </message>
+    <message>
+        <source>Heading from course over ground instead of a dual antenna: the yaw angle is approximate.</source>
+        <translation>方位角取自对地航向而非双天线定向：横摆角为近似值。</translation>
+    </message>
+    <message>
+        <source>Main antenna %1 ahead of and %2 left of the vehicle centre, not at the centre (GB/T 44415-2024 6.2.3); the positions were converted to the centre.</source>
+        <translation>主天线位于车辆中心前方 %1、左侧 %2，未放置在车辆中央（GB/T 44415—2024 6.2.3）；位置数据已换算到车辆中心。</translation>
+    </message>
+    <message>
+        <source>Where no heading was recorded the antenna position could not be converted to the vehicle centre.</source>
+        <translation>无方位角记录的数据段，天线位置无法换算到车辆中心。</translation>
+    </message>
+    <message>
+        <source>The GB 7258-2017 limit row used is not confirmed against a primary copy of the standard.</source>
+        <translation>所用 GB 7258—2017 限值行尚未与标准原文核实。</translation>
+    </message>
+    <message>
+        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</source>
+        <translation>制动初速度 %1 与名义制动初速度 %2 相差超过 5%：修正制动距离为公式 (8) 的外推（6.3.4、7.5）。</translation>
+    </message>
+    <message>
+        <source>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</source>
+        <translation>未记录环境数据：环境温度、风速、相对湿度和横向坡度（5.1、5.2.2）。</translation>
+    </message>
+    <message>
+        <source>failed</source>
+        <translation>不符合</translation>
+    </message>
+    <message>
+        <source>%1: not met</source>
+        <translation>%1：不符合</translation>
+    </message>
+    <message>
+        <source>%1 not met: %2</source>
+        <translation>%1 不符合：%2</translation>
+    </message>
+    <message>
+        <source>%1 not evaluable: %2</source>
+        <translation>%1 无法评价：%2</translation>
+    </message>
+    <message>
+        <source>%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).</source>
+        <translation>%1未记录（GB/T 44415—2024 5.1、5.2.2）。</translation>
+    </message>
+    <message>
+        <source>%1 not met: %2, limit %3</source>
+        <translation>%1 不符合：%2，限值 %3</translation>
     </message>
 </context>
 <context>
@@ -1260,6 +1423,42 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>Distance correction ΔS = S_norm − S</source>
+        <translation>制动距离修正量 ΔS = S_norm − S</translation>
+    </message>
+    <message>
+        <source>from v_a0 = %1 to v&apos;0 = %2</source>
+        <translation>由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
+    </message>
+    <message>
+        <source>Main antenna from the vehicle centre</source>
+        <translation>主天线相对车辆中心位置</translation>
+    </message>
+    <message>
+        <source>%1 ahead, %2 left</source>
+        <translation>前方 %1，左侧 %2</translation>
+    </message>
+    <message>
+        <source> uphill</source>
+        <translation>（上坡）</translation>
+    </message>
+    <message>
+        <source> downhill</source>
+        <translation>（下坡）</translation>
+    </message>
+    <message>
+        <source>Steepest longitudinal grade (50 m)</source>
+        <translation>最大纵向坡度（50 m）</translation>
+    </message>
+    <message>
+        <source>over %1 of track</source>
+        <translation>评定轨迹长度 %1</translation>
+    </message>
+    <message>
+        <source>Deviations from the standard (ISO 15037-2 5.1): %1</source>
+        <translation>与标准的偏离（ISO 15037-2 5.1）：%1 项</translation>
     </message>
 </context>
 <context>

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/inspection_form.h"
 
+#include "ui/heavy_vehicle_form.h"
 #include "ui/labels.h"
 #include "ui/units.h"
 
@@ -77,9 +78,16 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
         m_transmission->addItem(QString(), QString::fromLatin1(k));
     m_length = spin(this, 0, 30000, 0, 10);
     m_width = spin(this, 0, 5000, 0, 10);
+    // The antenna position is a plain number (0 = at the centre, as 6.2.3 asks), no "not given".
+    m_antennaForward = spin(this, -50, 50, 2, 0.1);
+    m_antennaForward->setValue(0.0);
+    m_antennaLeft = spin(this, -10, 10, 2, 0.1);
+    m_antennaLeft->setValue(0.0);
     for (QWidget *w : {static_cast<QWidget *>(m_plate), static_cast<QWidget *>(m_vin),
                        static_cast<QWidget *>(m_makeModel), static_cast<QWidget *>(m_transmission),
-                       static_cast<QWidget *>(m_length), static_cast<QWidget *>(m_width)})
+                       static_cast<QWidget *>(m_length), static_cast<QWidget *>(m_width),
+                       static_cast<QWidget *>(m_antennaForward),
+                       static_cast<QWidget *>(m_antennaLeft)})
         m_vehicleForm->addRow(new QLabel(this), w);
 
     m_site = new QLineEdit(this);
@@ -93,9 +101,11 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     m_humidity = spin(this, -1, 100, 0, 5);
     m_nominalSpeed = spin(this, 0, 200, 1, 5);
     m_laneWidth = spin(this, 0, 10, 2, 0.1);
+    m_transverse = spin(this, -10.01, 10, 2, 0.1);
     for (QWidget *w : {static_cast<QWidget *>(m_site), static_cast<QWidget *>(m_time),
                        static_cast<QWidget *>(m_temperature), static_cast<QWidget *>(m_wind),
-                       static_cast<QWidget *>(m_humidity), static_cast<QWidget *>(m_nominalSpeed),
+                       static_cast<QWidget *>(m_humidity), static_cast<QWidget *>(m_transverse),
+                       static_cast<QWidget *>(m_nominalSpeed),
                        static_cast<QWidget *>(m_laneWidth)})
         m_conditionsForm->addRow(new QLabel(this), w);
 
@@ -118,16 +128,18 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     m_flags->setStyleSheet(QStringLiteral("color: #b00020;"));
     m_flags->hide();
     layout->addWidget(m_flags);
+    m_heavy = new HeavyVehicleForm(this);
+    layout->addWidget(m_heavy);
     layout->addStretch(1);
+    connect(m_heavy, &HeavyVehicleForm::changed, this, &InspectionFormWidget::onOtherEdited);
 
-    for (QDoubleSpinBox *s : {m_length, m_width, m_nominalSpeed, m_laneWidth})
+    for (QDoubleSpinBox *s : {m_length, m_width, m_nominalSpeed, m_laneWidth, m_antennaForward,
+                              m_antennaLeft, m_temperature, m_wind, m_humidity, m_transverse})
         connect(s, &QDoubleSpinBox::valueChanged, this, &InspectionFormWidget::onConditionEdited);
     connect(m_preset, &QComboBox::currentIndexChanged, this,
             &InspectionFormWidget::onConditionEdited);
     connect(m_brakeSystem, &QComboBox::currentIndexChanged, this,
             &InspectionFormWidget::onConditionEdited);
-    for (QDoubleSpinBox *s : {m_temperature, m_wind, m_humidity})
-        connect(s, &QDoubleSpinBox::valueChanged, this, &InspectionFormWidget::onOtherEdited);
     for (QLineEdit *e : {m_plate, m_vin, m_makeModel, m_site, m_operator})
         connect(e, &QLineEdit::textEdited, this, &InspectionFormWidget::onOtherEdited);
     connect(m_transmission, &QComboBox::currentIndexChanged, this,
@@ -160,13 +172,16 @@ void InspectionFormWidget::retranslateUi()
     label(m_vehicleForm, 3, tr("Transmission"));
     label(m_vehicleForm, 4, tr("Vehicle length"));
     label(m_vehicleForm, 5, tr("Vehicle width"));
+    label(m_vehicleForm, 6, tr("Main antenna ahead of the centre"));
+    label(m_vehicleForm, 7, tr("Main antenna left of the centre"));
     label(m_conditionsForm, 0, tr("Test site"));
     label(m_conditionsForm, 1, tr("Date and time"));
     label(m_conditionsForm, 2, tr("Ambient temperature"));
     label(m_conditionsForm, 3, tr("Wind speed"));
     label(m_conditionsForm, 4, tr("Relative humidity"));
-    label(m_conditionsForm, 5, tr("Nominal braking speed"));
-    label(m_conditionsForm, 6, tr("Lane width"));
+    label(m_conditionsForm, 5, tr("Transverse slope of the road"));
+    label(m_conditionsForm, 6, tr("Nominal braking speed"));
+    label(m_conditionsForm, 7, tr("Lane width"));
     label(m_limitsForm, 0, tr("GB 7258 preset"));
     label(m_limitsForm, 1, tr("Brake system"));
     label(m_limitsForm, 2, tr("Operator"));
@@ -195,6 +210,17 @@ void InspectionFormWidget::retranslateUi()
     m_wind->setSuffix(tr(" m/s"));
     m_humidity->setSpecialValueText(notGiven);
     m_humidity->setSuffix(tr(" %"));
+    m_transverse->setSpecialValueText(notGiven);
+    m_transverse->setSuffix(tr(" %"));
+    m_transverse->setToolTip(tr("From the site survey: one antenna cannot measure it "
+                                "(GB/T 44415-2024 5.2.2: at most 2.0 %)"));
+    m_antennaForward->setSuffix(tr(" m"));
+    m_antennaLeft->setSuffix(tr(" m"));
+    const QString antennaTip = tr("GB/T 44415-2024 6.2.3 puts the main antenna at the vehicle "
+                                  "centre; on a truck or bus it often sits on the cab. Give its "
+                                  "position and the positions are converted to the centre.");
+    m_antennaForward->setToolTip(antennaTip);
+    m_antennaLeft->setToolTip(antennaTip);
     m_nominalSpeed->setSpecialValueText(tr("as the preset"));
     m_nominalSpeed->setSuffix(tr(" km/h"));
     m_laneWidth->setSpecialValueText(tr("as the preset"));
@@ -225,6 +251,10 @@ core::InspectionForm InspectionFormWidget::form() const
     f.presetId = m_preset->currentData().toString();
     f.brakeSystem = m_brakeSystem->currentData().toString();
     f.operatorName = m_operator->text().trimmed();
+    f.transverseSlope = valueOf(m_transverse, 100.0);
+    f.antennaForwardM = m_antennaForward->value();
+    f.antennaLeftM = m_antennaLeft->value();
+    f.heavyVehicle = m_heavy->data();
     return f;
 }
 
@@ -247,12 +277,17 @@ void InspectionFormWidget::setForm(const core::InspectionForm &f)
     m_preset->setCurrentIndex(std::max(0, m_preset->findData(f.presetId)));
     m_brakeSystem->setCurrentIndex(std::max(0, m_brakeSystem->findData(f.brakeSystem)));
     m_operator->setText(f.operatorName);
+    setValueOf(m_transverse, f.transverseSlope, 100.0);
+    m_antennaForward->setValue(f.antennaForwardM);
+    m_antennaLeft->setValue(f.antennaLeftM);
+    m_heavy->setData(f.heavyVehicle);
     m_loading = false;
     updateFlags();
 }
 
 void InspectionFormWidget::onConditionEdited()
 {
+    updateFlags();
     if (m_loading)
         return;
     emit formChanged();
@@ -285,6 +320,8 @@ void InspectionFormWidget::updateFlags()
             return m_temperature;
         if (id == QLatin1String("wind_speed"))
             return m_wind;
+        if (id == QLatin1String("transverse_slope"))
+            return m_transverse;
         return m_humidity;
     };
     for (const core::CheckResult &c : checks) {
@@ -297,6 +334,8 @@ void InspectionFormWidget::updateFlags()
             limit = tr("0 to 40 °C");
         else if (c.id == QLatin1String("wind_speed"))
             limit = tr("at most 3 m/s");
+        else if (c.id == QLatin1String("transverse_slope"))
+            limit = tr("at most 2.0 %");
         else
             limit = tr("at most 95 %");
         const QString tip = tr("GB/T 44415-2024 %1: %2").arg(c.clause.section(u' ', -1), limit);

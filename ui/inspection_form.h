@@ -15,6 +15,8 @@ class QLineEdit;
 
 namespace brakelab::ui {
 
+class HeavyVehicleForm;
+
 /// The inspection data of GB/T 44415-2024 Table A.1 (vehicle, test conditions) with the
 /// relative humidity of 5.1.3, the GB 7258 preset (category, load, brake system for the t_r
 /// limit) and the operator. Values that enter the evaluation emit conditionsChanged() at once;
@@ -44,12 +46,17 @@ public:
     QComboBox *presetEdit() const { return m_preset; }
     QComboBox *brakeSystemEdit() const { return m_brakeSystem; }
     QLineEdit *plateEdit() const { return m_plate; }
+    QDoubleSpinBox *transverseSlopeEdit() const { return m_transverse; }
+    QDoubleSpinBox *antennaForwardEdit() const { return m_antennaForward; }
+    QDoubleSpinBox *antennaLeftEdit() const { return m_antennaLeft; }
+    HeavyVehicleForm *heavyVehicleForm() const { return m_heavy; }
 
 signals:
     /// Any value changed (the session is modified).
     void formChanged();
-    /// A value that enters the evaluation changed (vehicle size, nominal speed, lane width,
-    /// preset, brake system): re-evaluate.
+    /// A value that enters the evaluation changed (vehicle size, antenna position, nominal speed,
+    /// lane width, preset, brake system, and the environment values the deviations list):
+    /// re-evaluate.
     void conditionsChanged();
 
 protected:
@@ -66,7 +73,8 @@ private:
     QLineEdit *m_plate, *m_vin, *m_makeModel, *m_site, *m_operator;
     QComboBox *m_transmission, *m_preset, *m_brakeSystem;
     QDoubleSpinBox *m_length, *m_width, *m_temperature, *m_wind, *m_humidity, *m_nominalSpeed,
-        *m_laneWidth;
+        *m_laneWidth, *m_transverse, *m_antennaForward, *m_antennaLeft;
+    HeavyVehicleForm *m_heavy;
     QDateTimeEdit *m_time;
     QLabel *m_flags;
     bool m_loading = false;

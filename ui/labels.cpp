@@ -35,6 +35,14 @@ QString Labels::checkName(const QString &id)
         return tr("Wind speed");
     if (id == QLatin1String("humidity"))
         return tr("Relative humidity");
+    if (id == QLatin1String("transverse_slope"))
+        return tr("Transverse slope of the test road");
+    if (id == QLatin1String("road_slope"))
+        return tr("Longitudinal grade over any 50 m");
+    if (id == QLatin1String("yaw_rate_stddev"))
+        return tr("Yaw rate steadiness before the pedal");
+    if (id == QLatin1String("speed_halves"))
+        return tr("Mean speed of the two halves before the pedal");
     return id;
 }
 
@@ -268,8 +276,76 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
         return tr("Not given");
     case NoteCode::DistanceOrMfddSuffices:
         return tr("Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).");
+    case NoteCode::RoadSlopeTooSteep:
+        if (std::isfinite(b))
+            return tr("The longitudinal grade of the %1 recorded exceeds %2 (5.2.2).")
+                .arg(u.formatDistance(b, 1), u.formatNumber(a * 100.0, 1) + QStringLiteral(" %"));
+        return tr("The longitudinal grade over 50 m exceeds %1 (5.2.2).")
+            .arg(u.formatNumber(a * 100.0, 1) + QStringLiteral(" %"));
+    case NoteCode::RoadSlopeShortTrack:
+        return tr("Only %1 of track recorded: the grade is judged over that length instead of "
+                  "%2.")
+            .arg(u.formatDistance(a, 1), u.formatDistance(b, 0));
+    case NoteCode::RoadSlopeNotEvaluable:
+        return tr("The vehicle hardly moved: there is no track to judge the grade on.");
+    case NoteCode::YawRateNotSteady:
+        return tr("The yaw rate before the pedal fluctuates: its standard deviation exceeds %1 "
+                  "(ISO 15037-2 6.2.2).")
+            .arg(u.formatNumber(a, 1) + QStringLiteral(" °/s"));
+    case NoteCode::SpeedHalvesDiffer:
+        return tr("The mean speeds of the first and second half of the steady driving differ by "
+                  "more than %1 (ISO 15037-2 6.2.2).")
+            .arg(u.formatNumber(a * 100.0, 0) + QStringLiteral(" %"));
+    case NoteCode::DeviationFilterNone:
+        return tr("Evaluated without the zero-phase filter of ISO 15037-2 4.3.5 (values as "
+                  "recorded).");
+    case NoteCode::DeviationHeadingCog:
+        return tr("Heading from course over ground instead of a dual antenna: the yaw angle is "
+                  "approximate.");
+    case NoteCode::DeviationAntennaOffCentre:
+        return tr("Main antenna %1 ahead of and %2 left of the vehicle centre, not at the centre "
+                  "(GB/T 44415-2024 6.2.3); the positions were converted to the centre.")
+            .arg(u.formatDistance(a, 2), u.formatDistance(b, 2));
+    case NoteCode::DeviationLeverArmNoHeading:
+        return tr("Where no heading was recorded the antenna position could not be converted to "
+                  "the vehicle centre.");
+    case NoteCode::DeviationLimitUncertain:
+        return tr("The GB 7258-2017 limit row used is not confirmed against a primary copy of the "
+                  "standard.");
+    case NoteCode::DeviationNominalSpeedFar:
+        return tr("The initial braking speed %1 differs from the nominal %2 by more than 5 %: the "
+                  "corrected distance extrapolates formula (8) (6.3.4, 7.5).")
+            .arg(u.formatSpeed(a), u.formatSpeed(b));
+    case NoteCode::DeviationEnvironmentNotRecorded:
+        return tr("No environment data recorded: temperature, wind, humidity and transverse slope "
+                  "(5.1, 5.2.2).");
+    case NoteCode::CheckFailed:
+        return tr("failed");
     }
     return QString();
+}
+
+QString Labels::deviation(const core::Deviation &d, const Units &u, bool absoluteTime)
+{
+    const QString why = note(d.note, u, absoluteTime);
+    if (d.code == QLatin1String("check_failed")) {
+        if (d.note.code != core::NoteCode::CheckFailed)
+            return tr("%1 not met: %2").arg(checkName(d.checkId), why);
+        if (!std::isfinite(d.note.values[0]))
+            return tr("%1: not met").arg(checkName(d.checkId));
+        // The form's own values (wind in m/s as Table A.1 prints it).
+        auto value = [&](double v) {
+            return d.unit == QLatin1String("m/s") ? u.formatNumber(v, 1) + QStringLiteral(" m/s")
+                                                  : u.formatWithUnit(v, d.unit);
+        };
+        return tr("%1 not met: %2, limit %3")
+            .arg(checkName(d.checkId), value(d.note.values[0]), value(d.note.values[1]));
+    }
+    if (d.code == QLatin1String("check_not_evaluable"))
+        return tr("%1 not evaluable: %2").arg(checkName(d.checkId), why);
+    if (d.code == QLatin1String("environment_missing"))
+        return tr("%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).").arg(checkName(d.checkId));
+    return why;
 }
 
 } // namespace brakelab::ui

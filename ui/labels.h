@@ -41,6 +41,8 @@ public:
     /// JSON and text report), physical values in the display units of `units`; GPS times as
     /// gpsTime(). Empty for NoteCode::None.
     static QString note(const core::Note &n, const Units &units, bool absoluteTime);
+    /// A deviation from the standard (ISO 15037-2 5.1), in words.
+    static QString deviation(const core::Deviation &d, const Units &units, bool absoluteTime);
     /// A GPS time: UTC date and time with GPS week and time of week when the log carries an
     /// absolute time, otherwise seconds of the GPS day.
     static QString gpsTime(double timeS, bool absoluteTime);

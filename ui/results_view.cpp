@@ -225,6 +225,11 @@ void ResultsView::rebuild()
         u.formatDistance(r.correctedDistanceM),
         limitOf(QStringLiteral("distance"), QStringLiteral("≤"), dist),
         statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5"));
+    row(fig, QStringLiteral("distance_correction"), tr("Distance correction ΔS = S_norm − S"),
+        u.formatDistance(r.distanceCorrectionM), {}, std::nullopt,
+        gbt + QStringLiteral("7.5 (8)"),
+        tr("from v_a0 = %1 to v'0 = %2").arg(u.formatSpeed(r.vA0Mps),
+                                              u.formatSpeed(r.nominalSpeedMps)));
     row(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"), u.formatAngle(r.yawDeg), {}, std::nullopt,
         gbt + QStringLiteral("7.6"),
         tr("ψ_a0 = %1, ψ_d = %2").arg(u.formatAngle(r.headingA0Deg),
@@ -275,9 +280,16 @@ void ResultsView::rebuild()
     // ---- Validity checks ---------------------------------------------------------------------
     QTreeWidgetItem *chk = section(r.valid ? tr("Validity checks: all passed")
                                            : tr("Validity checks: %1 not passed").arg(why.size()));
+    auto slopeText = [&](double ratio) {
+        return std::isfinite(ratio) ? u.formatNumber(ratio * 100.0, 2) + QStringLiteral(" %")
+                                    : Units::missing();
+    };
     for (const core::CheckResult &c : r.checks) {
+        const bool slope = c.id == QLatin1String("road_slope");
         QString limit;
-        if (std::isfinite(c.limit)) {
+        if (slope) {
+            limit = QStringLiteral("≤ ") + slopeText(c.limit);
+        } else if (std::isfinite(c.limit)) {
             const bool atLeast = c.id == QLatin1String("data_rate")
                 || c.id == QLatin1String("pre_pedal_duration") || c.id == QLatin1String("rtk_fixed");
             const bool below = c.id == QLatin1String("stopped");
@@ -288,7 +300,8 @@ void ResultsView::rebuild()
         // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
         QString value = c.id == QLatin1String("pedal_event") && std::isfinite(c.measured)
             ? Labels::gpsTime(c.measured, m_absoluteTime)
-            : u.formatWithUnit(c.measured, c.unit);
+            : slope ? slopeText(c.measured)
+                    : u.formatWithUnit(c.measured, c.unit);
         row(chk, QStringLiteral("check:") + c.id, Labels::checkName(c.id), value, limit, c.status,
             c.clause, Labels::note(c.reason, u, m_absoluteTime));
     }
@@ -299,6 +312,18 @@ void ResultsView::rebuild()
         std::nullopt, QStringLiteral("ISO 15037-2 4.3.5"));
     row(proc, QStringLiteral("heading_source"), tr("Heading source"),
         Labels::headingSource(r.headingSource));
+    row(proc, QStringLiteral("antenna"), tr("Main antenna from the vehicle centre"),
+        tr("%1 ahead, %2 left").arg(u.formatDistance(r.antennaForwardM),
+                                    u.formatDistance(r.antennaLeftM)),
+        {}, std::nullopt, gbt + QStringLiteral("6.2.3"));
+    {
+        QString grade = slopeText(r.roadSlopeSigned);
+        if (std::isfinite(r.roadSlopeSigned) && r.roadSlopeSigned != 0.0)
+            grade += r.roadSlopeSigned > 0 ? tr(" uphill") : tr(" downhill");
+        row(proc, QStringLiteral("road_slope"), tr("Steepest longitudinal grade (50 m)"), grade,
+            QStringLiteral("≤ 1.00 %"), std::nullopt, gbt + QStringLiteral("5.2.2"),
+            tr("over %1 of track").arg(u.formatDistance(r.roadSlopeTrackM, 1)));
+    }
     row(proc, QStringLiteral("tr_reference"), tr("t_r threshold"),
         Labels::coordinationReference(r.coordinationReference) + QStringLiteral(": ")
             + u.formatDecel(r.coordinationThresholdMps2),
@@ -353,6 +378,17 @@ void ResultsView::rebuild()
             it->setFirstColumnSpanned(true);
         }
     }
+    // ---- Deviations from the standard (ISO 15037-2 5.1) -------------------------------------
+    if (!r.deviations.empty()) {
+        QTreeWidgetItem *dev = section(tr("Deviations from the standard (ISO 15037-2 5.1): %1")
+                                           .arg(r.deviations.size()));
+        for (std::size_t i = 0; i < r.deviations.size(); ++i) {
+            auto *it = new QTreeWidgetItem(
+                dev, {Labels::deviation(r.deviations[i], u, m_absoluteTime)});
+            it->setData(ColItem, KeyRole, QStringLiteral("deviation:%1").arg(i));
+            it->setFirstColumnSpanned(true);
+        }
+    }
     m_tree->header()->setSectionResizeMode(ColItem, QHeaderView::ResizeToContents);
     m_tree->header()->setSectionResizeMode(ColValue, QHeaderView::ResizeToContents);
     m_tree->header()->setSectionResizeMode(ColLimit, QHeaderView::ResizeToContents);
@@ -398,6 +434,14 @@ QStringList ResultsView::noteTexts() const
 {
     QStringList out;
     for (int i = 0; const QTreeWidgetItem *it = find(QStringLiteral("note:%1").arg(i)); ++i)
+        out << it->text(ColItem);
+    return out;
+}
+
+QStringList ResultsView::deviationTexts() const
+{
+    QStringList out;
+    for (int i = 0; const QTreeWidgetItem *it = find(QStringLiteral("deviation:%1").arg(i)); ++i)
         out << it->text(ColItem);
     return out;
 }

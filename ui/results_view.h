@@ -43,6 +43,8 @@ public:
     /// The lines of "Notes from the evaluation": the reasons of the checks that did not pass,
     /// then the core's notes, translated.
     QStringList noteTexts() const;
+    /// The deviations section's lines (ISO 15037-2 5.1).
+    QStringList deviationTexts() const;
     QString bannerText() const;
     QTreeWidget *tree() const { return m_tree; }
 

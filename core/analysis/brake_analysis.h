@@ -8,6 +8,7 @@
 
 #include <QString>
 
+#include <optional>
 #include <vector>
 
 namespace brakelab::core {
@@ -16,19 +17,6 @@ namespace brakelab::core {
 enum class FilterMode {
     Iso15037, ///< zero-phase low-pass of ISO 15037-2 4.3.5 on position, speed and heading
     None,     ///< the recorded values exactly as the receiver printed them
-};
-
-/// Test conditions of GB/T 44415 Table A.1 that enter the evaluation, SI. NaN means "not given":
-/// the preset's value is used where one applies, otherwise the dependent figure is reported as not
-/// evaluable.
-struct TestConditions {
-    double nominalSpeedMps = kNaN; ///< v'_0 of formula (8) (3.5); default: preset initial speed
-    double laneWidthM = kNaN;      ///< W_x of formula (10); default: preset lane width
-    double vehicleLengthM = kNaN;  ///< L of formula (10)
-    double vehicleWidthM = kNaN;   ///< W of formula (10)
-    double mfddSpecMps2 = kNaN;    ///< prescribed MFDD for t_r (7.4); default: preset MFDD limit
-    FilterMode filter = FilterMode::Iso15037;
-    const LimitPreset *preset = nullptr; ///< GB 7258 limits to judge against, or none
 };
 
 enum class CheckStatus { Pass, Fail, NotEvaluable };
@@ -45,6 +33,27 @@ struct CheckResult {
     Note reason;      ///< the same explanation as a code, for translation
 };
 
+/// Test conditions of GB/T 44415 Table A.1 that enter the evaluation, SI. NaN means "not given":
+/// the preset's value is used where one applies, otherwise the dependent figure is reported as not
+/// evaluable.
+struct TestConditions {
+    double nominalSpeedMps = kNaN; ///< v'_0 of formula (8) (3.5); default: preset initial speed
+    double laneWidthM = kNaN;      ///< W_x of formula (10); default: preset lane width
+    double vehicleLengthM = kNaN;  ///< L of formula (10)
+    double vehicleWidthM = kNaN;   ///< W of formula (10)
+    double mfddSpecMps2 = kNaN;    ///< prescribed MFDD for t_r (7.4); default: preset MFDD limit
+    FilterMode filter = FilterMode::Iso15037;
+    const LimitPreset *preset = nullptr; ///< GB 7258 limits to judge against, or none
+    /// Main antenna position from the vehicle centre (GB/T 44415 6.2.3 puts it at the centre),
+    /// m: forward and to the left. Non-zero: the positions of the evaluation are the centre's.
+    double antennaForwardM = 0.0;
+    double antennaLeftM = 0.0;
+    /// The environment and site checks of the inspection form (GB/T 44415 5.1, 5.2.2 transverse
+    /// slope; Session::conditions() fills them from the form). Absent: the evaluation has no
+    /// environment data and lists that as a deviation (ISO 15037-2 5.1).
+    std::optional<std::vector<CheckResult>> environment;
+};
+
 /// One GB 7258 verdict.
 struct VerdictResult {
     QString id; ///< "braking" (distance or MFDD), "distance", "mfdd", "lane", "coordination_time"
@@ -58,6 +67,17 @@ struct VerdictResult {
 
 /// Where the t_r threshold (75 % of an MFDD) came from (7.4).
 enum class CoordinationReference { Prescribed, Measured, None };
+
+/// A deviation from the standard (ISO 15037-2 5.1: "any deviation from this standard shall be
+/// listed in the test report"): a stable code, the explanation as a note for translation, and its
+/// English text.
+struct Deviation {
+    QString code;    ///< "check_failed", "check_not_evaluable", "filter_none", ... (docs/cli.md)
+    QString checkId; ///< the check concerned, for the check and environment codes
+    Note note;       ///< the explanation, for translation (CheckFailed: [0] measured, [1] limit)
+    QString unit;    ///< unit of the CheckFailed values, as CheckResult::unit
+    QString detail;  ///< English: noteText(note), prefixed by the check id where there is one
+};
 
 /// The evaluation channels of one run, for plots and reports: the epochs from 1.5 s (or more)
 /// before the pedal to a little after the stop, as the formulas saw them.
@@ -103,12 +123,18 @@ struct BrakeRunResult {
     double lateralDeviationM = kNaN; ///< Table A.1: largest |distance| of the path from the baseline
     double laneWidthM = kNaN, vehicleLengthM = kNaN, vehicleWidthM = kNaN; ///< as used
     double laneDepartureM = kNaN;    ///< delta d, formula (10); > 0 leaves the virtual lane
+    double distanceCorrectionM = kNaN; ///< delta S of formula (8): S_norm - S
+    double roadSlope = kNaN;         ///< steepest |grade| over 50 m of the track (5.2.2), ratio
+    double roadSlopeSigned = kNaN;   ///< that window's grade, + uphill along the travel
+    double roadSlopeTrackM = kNaN;   ///< horizontal length of the track judged
+    double antennaForwardM = 0.0, antennaLeftM = 0.0; ///< lever arm used (6.2.3)
 
     std::vector<CheckResult> checks;
     std::vector<VerdictResult> verdicts;
     QStringList notes;             ///< why figures are missing, which fallbacks were taken (English)
     std::vector<Note> noteCodes;   ///< the same notes as codes, in the same order: notes[i] is
                                    ///< noteText(noteCodes[i])
+    std::vector<Deviation> deviations; ///< deviations from the standard (ISO 15037-2 5.1)
     bool valid = false;            ///< all checks pass
     CheckStatus overall = CheckStatus::NotEvaluable; ///< valid and every verdict passes
     RunSeries series;

@@ -91,6 +91,52 @@ QString noteText(const Note &note)
         return QStringLiteral("not given");
     case NoteCode::DistanceOrMfddSuffices:
         return QStringLiteral("distance or MFDD suffices");
+    case NoteCode::RoadSlopeTooSteep:
+        if (std::isfinite(b))
+            return QStringLiteral("the longitudinal grade of the %1 m recorded exceeds %2 %")
+                .arg(fixed(b, 1), plain(a * 100));
+        return QStringLiteral("the longitudinal grade over 50 m exceeds %1 %").arg(plain(a * 100));
+    case NoteCode::RoadSlopeShortTrack:
+        return QStringLiteral("only %1 m of track recorded: the grade is judged over that length, "
+                              "not over %2 m")
+            .arg(fixed(a, 1), plain(b));
+    case NoteCode::RoadSlopeNotEvaluable:
+        return QStringLiteral("the vehicle hardly moved: no track to judge the grade on");
+    case NoteCode::YawRateNotSteady:
+        return QStringLiteral("the standard deviation of the yaw rate before the pedal exceeds "
+                              "%1 deg/s")
+            .arg(plain(a));
+    case NoteCode::SpeedHalvesDiffer:
+        return QStringLiteral("the mean speeds of the two halves of the steady window differ by "
+                              "more than %1 %")
+            .arg(plain(a * 100));
+    case NoteCode::DeviationFilterNone:
+        return QStringLiteral("evaluated without the ISO 15037-2 4.3.5 zero-phase filter "
+                              "(--filter none)");
+    case NoteCode::DeviationHeadingCog:
+        return QStringLiteral("heading from course over ground, not from a dual antenna: the yaw "
+                              "angle is approximate");
+    case NoteCode::DeviationAntennaOffCentre:
+        return QStringLiteral("main antenna %1 m forward and %2 m left of the vehicle centre, not "
+                              "at the centre (GB/T 44415-2024 6.2.3); positions converted to the "
+                              "centre")
+            .arg(fixed(a, 2), fixed(b, 2));
+    case NoteCode::DeviationLeverArmNoHeading:
+        return QStringLiteral("the antenna lever arm could not be applied where no heading was "
+                              "recorded: those positions are the antenna's");
+    case NoteCode::DeviationLimitUncertain:
+        return QStringLiteral("the GB 7258-2017 limit row is not confirmed against a primary copy "
+                              "of the standard");
+    case NoteCode::DeviationNominalSpeedFar:
+        return QStringLiteral("initial braking speed %1 km/h differs from the nominal %2 km/h by "
+                              "more than 5 %: the corrected distance extrapolates formula (8) "
+                              "(6.3.4, 7.5)")
+            .arg(fixed(a * 3.6, 1), fixed(b * 3.6, 1));
+    case NoteCode::DeviationEnvironmentNotRecorded:
+        return QStringLiteral("no environment data recorded (temperature, wind, humidity, "
+                              "transverse slope; 5.1, 5.2.2)");
+    case NoteCode::CheckFailed:
+        return QStringLiteral("failed");
     }
     return QString();
 }

@@ -46,10 +46,25 @@ enum class NoteCode {
     NotStopped,             ///< check "stopped" (7.2.2)
     ValueNotGiven,          ///< an environment value of the form is empty (5.1)
     DistanceOrMfddSuffices, ///< verdict "braking": GB 7258 7.10.2 asks one of the two
+    // Test conditions of GB/T 44415 5.2.2 and ISO 15037-2 6.2.2.
+    RoadSlopeTooSteep,      ///< [0] limit ratio, [1] track length m when shorter than 50 m
+    RoadSlopeShortTrack,    ///< [0] track length m judged, [1] window length m (50)
+    RoadSlopeNotEvaluable,  ///< the vehicle hardly moved: no track to judge
+    YawRateNotSteady,       ///< [0] limit deg/s (standard deviation, ISO 15037-2 6.2.2)
+    SpeedHalvesDiffer,      ///< [0] limit ratio (ISO 15037-2 6.2.2)
+    // Deviations from the standard (ISO 15037-2 5.1), beside failed checks.
+    DeviationFilterNone,        ///< evaluated without the ISO 15037-2 filter
+    DeviationHeadingCog,        ///< heading from course over ground, not a dual antenna
+    DeviationAntennaOffCentre,  ///< [0] forward m, [1] left m of the vehicle centre (6.2.3)
+    DeviationLeverArmNoHeading, ///< lever arm given, but a stretch had no heading
+    DeviationLimitUncertain,    ///< the GB 7258 row is not confirmed
+    DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (7.5)
+    DeviationEnvironmentNotRecorded, ///< no environment data at all (5.1, 5.2.2)
+    CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::DistanceOrMfddSuffices) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::CheckFailed) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

@@ -56,6 +56,7 @@ QJsonObject runToJson(const BrakeRunResult &r)
     o[QLatin1String("mfdd_ms2")] = num(r.mfddMps2);
     o[QLatin1String("coordination_time_s")] = num(r.coordinationTimeS);
     o[QLatin1String("corrected_distance_m")] = num(r.correctedDistanceM);
+    o[QLatin1String("distance_correction_m")] = num(r.distanceCorrectionM);
     o[QLatin1String("yaw_deg")] = num(r.yawDeg);
     o[QLatin1String("stop_offset_m")] = num(r.stopOffsetM);
     o[QLatin1String("lateral_deviation_m")] = num(r.lateralDeviationM);
@@ -84,6 +85,11 @@ QJsonObject runToJson(const BrakeRunResult &r)
     detail[QLatin1String("lane_width_m")] = num(r.laneWidthM);
     detail[QLatin1String("vehicle_length_m")] = num(r.vehicleLengthM);
     detail[QLatin1String("vehicle_width_m")] = num(r.vehicleWidthM);
+    detail[QLatin1String("road_slope")] = num(r.roadSlope);
+    detail[QLatin1String("road_slope_signed")] = num(r.roadSlopeSigned);
+    detail[QLatin1String("road_slope_track_m")] = num(r.roadSlopeTrackM);
+    detail[QLatin1String("antenna_forward_m")] = r.antennaForwardM;
+    detail[QLatin1String("antenna_left_m")] = r.antennaLeftM;
     QJsonObject epochs;
     epochs[QLatin1String("a")] = r.epochA;
     epochs[QLatin1String("b")] = r.epochB;
@@ -121,6 +127,16 @@ QJsonObject runToJson(const BrakeRunResult &r)
     o[QLatin1String("valid")] = r.valid;
     o[QLatin1String("overall")] = checkStatusKey(r.overall);
     o[QLatin1String("notes")] = QJsonArray::fromStringList(r.notes);
+    QJsonArray deviations;
+    for (const Deviation &d : r.deviations) {
+        QJsonObject j;
+        j[QLatin1String("code")] = d.code;
+        if (!d.checkId.isEmpty())
+            j[QLatin1String("check")] = d.checkId;
+        j[QLatin1String("detail")] = d.detail;
+        deviations.append(j);
+    }
+    o[QLatin1String("deviations")] = deviations;
     return o;
 }
 

@@ -393,7 +393,9 @@ Result<std::pair<InspectionForm, RecordMetadata>> parseRecordMeta(const QByteArr
         QStringLiteral("humidity_percent"), QStringLiteral("nominal_speed_kmh"),
         QStringLiteral("nominal_speed_ms"), QStringLiteral("lane_width_m"),
         QStringLiteral("preset"), QStringLiteral("brake_system"), QStringLiteral("operator"),
-        QStringLiteral("station"), QStringLiteral("reviewer") };
+        QStringLiteral("station"), QStringLiteral("reviewer"),
+        QStringLiteral("transverse_slope_percent"), QStringLiteral("antenna_forward_m"),
+        QStringLiteral("antenna_left_m"), QStringLiteral("heavy_vehicle") };
     for (const QString &k : o.keys())
         if (!known.contains(k))
             return formatError(QStringLiteral("unknown key '%1'").arg(k));

@@ -55,6 +55,7 @@ constexpr double kMinTempC = 0.0;
 constexpr double kMaxTempC = 40.0;
 constexpr double kMaxWindMps = 3.0;
 constexpr double kMaxHumidityPct = 95.0;
+constexpr double kMaxTransverseSlope = 0.020; // 5.2.2
 
 } // namespace
 
@@ -87,6 +88,9 @@ std::vector<CheckResult> environmentChecks(const InspectionForm &form)
         form.windSpeedMps <= kMaxWindMps, QStringLiteral("m/s"));
     add(QStringLiteral("humidity"), QStringLiteral("5.1.3"), form.humidityPct, kMaxHumidityPct,
         form.humidityPct <= kMaxHumidityPct, QStringLiteral("%"));
+    add(QStringLiteral("transverse_slope"), QStringLiteral("5.2.2"), form.transverseSlope,
+        kMaxTransverseSlope, std::abs(form.transverseSlope) <= kMaxTransverseSlope,
+        QStringLiteral("ratio"));
     return out;
 }
 
@@ -100,7 +104,9 @@ bool InspectionForm::operator==(const InspectionForm &o) const
         && same(windSpeedMps, o.windSpeedMps) && same(humidityPct, o.humidityPct)
         && same(nominalSpeedMps, o.nominalSpeedMps) && same(laneWidthM, o.laneWidthM)
         && presetId == o.presetId && brakeSystem == o.brakeSystem
-        && operatorName == o.operatorName;
+        && operatorName == o.operatorName && same(transverseSlope, o.transverseSlope)
+        && antennaForwardM == o.antennaForwardM && antennaLeftM == o.antennaLeftM
+        && heavyVehicle == o.heavyVehicle;
 }
 
 // ---- Session ---------------------------------------------------------------------------------
@@ -153,6 +159,9 @@ TestConditions Session::conditions() const
     c.mfddSpecMps2 = settings.mfddSpecMps2;
     c.filter = settings.filter;
     c.preset = preset();
+    c.antennaForwardM = form.antennaForwardM;
+    c.antennaLeftM = form.antennaLeftM;
+    c.environment = environmentChecks(form);
     return c;
 }
 
@@ -238,6 +247,12 @@ QJsonObject formToJson(const InspectionForm &f)
     o[QLatin1String("preset")] = f.presetId;
     o[QLatin1String("brake_system")] = f.brakeSystem;
     o[QLatin1String("operator")] = f.operatorName;
+    o[QLatin1String("transverse_slope_percent")] = num(f.transverseSlope, 100.0);
+    o[QLatin1String("antenna_forward_m")] = f.antennaForwardM;
+    o[QLatin1String("antenna_left_m")] = f.antennaLeftM;
+    const QJsonObject heavy = f.heavyVehicle.toJson();
+    if (!heavy.isEmpty())
+        o[QLatin1String("heavy_vehicle")] = heavy;
     return o;
 }
 
@@ -268,8 +283,21 @@ Result<InspectionForm> formFromJson(const QJsonObject &o)
                                                                      : "nominal_speed_kmh",
                     f.nominalSpeedMps, bad,
                     o.contains(QLatin1String("nominal_speed_ms")) ? 1.0 : kKmhPerMps)
-        || !readNum(o, "lane_width_m", f.laneWidthM, bad))
+        || !readNum(o, "lane_width_m", f.laneWidthM, bad)
+        || !readNum(o, "transverse_slope_percent", f.transverseSlope, bad, 100.0))
         return formatError(QStringLiteral("form.%1 must be a number or null").arg(bad));
+    for (const char *key : {"antenna_forward_m", "antenna_left_m"}) {
+        double v = kNaN;
+        if (!readNum(o, key, v, bad))
+            return formatError(QStringLiteral("form.%1 must be a number or null").arg(bad));
+        (QLatin1String(key) == QLatin1String("antenna_forward_m") ? f.antennaForwardM
+                                                                  : f.antennaLeftM)
+            = std::isfinite(v) ? v : 0.0;
+    }
+    Result<AnnexData> heavy = parseAnnexData(o.value(QLatin1String("heavy_vehicle")));
+    if (!heavy)
+        return formatError(QStringLiteral("form.%1").arg(heavy.error().detail));
+    f.heavyVehicle = *heavy;
     return f;
 }
 
@@ -428,14 +456,62 @@ QString resolveSourcePath(const SessionSourceRef &ref, const QString &sessionDir
     return ref.path;
 }
 
+namespace {
+/// Every key the saved object holds has the same value in the recomputed one (compared through
+/// the serialised text); keys a newer version adds are not a difference.
+bool savedSubset(const QJsonValue &saved, const QJsonValue &now)
+{
+    if (saved.isObject()) {
+        if (!now.isObject())
+            return false;
+        const QJsonObject a = saved.toObject(), b = now.toObject();
+        for (auto it = a.begin(); it != a.end(); ++it)
+            if (!b.contains(it.key()) || !savedSubset(it.value(), b.value(it.key())))
+                return false;
+        return true;
+    }
+    if (saved.isArray()) {
+        if (!now.isArray())
+            return false;
+        const QJsonArray a = saved.toArray(), b = now.toArray();
+        // Checks are matched by id: a newer version may add some.
+        const bool byId = !a.isEmpty() && a.first().isObject()
+            && a.first().toObject().contains(QLatin1String("id"));
+        if (byId) {
+            for (const QJsonValue &x : a) {
+                const QString id = x.toObject().value(QLatin1String("id")).toString();
+                bool found = false;
+                for (const QJsonValue &y : b)
+                    if (y.toObject().value(QLatin1String("id")).toString() == id) {
+                        if (!savedSubset(x, y))
+                            return false;
+                        found = true;
+                        break;
+                    }
+                if (!found)
+                    return false;
+            }
+            return true;
+        }
+        if (a.size() != b.size())
+            return false;
+        for (qsizetype i = 0; i < a.size(); ++i)
+            if (!savedSubset(a.at(i), b.at(i)))
+                return false;
+        return true;
+    }
+    return saved == now;
+}
+} // namespace
+
 bool sameResults(const QJsonObject &saved, const LogAnalysis &recomputed)
 {
     QJsonObject s = saved;
     s.remove(QLatin1String("error"));
-    // Compare through the serialised text: the saved numbers went through it once already.
-    const QByteArray a = QJsonDocument(s).toJson(QJsonDocument::Compact);
-    const QByteArray b = QJsonDocument(analysisToJson(recomputed)).toJson(QJsonDocument::Compact);
-    return a == b;
+    // Through the serialised text: the saved numbers went through it once already.
+    const QJsonObject now = QJsonDocument::fromJson(
+        QJsonDocument(analysisToJson(recomputed)).toJson(QJsonDocument::Compact)).object();
+    return savedSubset(s, now);
 }
 
 QDateTime firstEpochUtc(const RecordedRun &log)

@@ -8,6 +8,7 @@
 
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
+#include "core/report/annex_data.h"
 #include "core/formats/log_reader.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
@@ -41,6 +42,14 @@ struct InspectionForm {
     QString presetId;              ///< GB 7258 row (LimitTable id); empty = no verdicts
     QString brakeSystem;           ///< "hydraulic", "air", "articulated"; empty = the preset's
     QString operatorName;          ///< 检验员
+    /// Transverse slope of the test road from the site survey, ratio (5.2.2: <= 2.0 %); one
+    /// antenna measures only the longitudinal grade.
+    double transverseSlope = kNaN;
+    /// Main antenna position from the vehicle centre, m (6.2.3 puts it at the centre).
+    double antennaForwardM = 0.0;
+    double antennaLeftM = 0.0;
+    /// ISO 15037-2 Annex A/B heavy-vehicle report data (optional).
+    AnnexData heavyVehicle;
 
     /// Field by field; two NaN ("not given") values compare equal.
     bool operator==(const InspectionForm &other) const;
@@ -54,9 +63,9 @@ struct EvaluationSettings {
     double mfddSpecMps2 = kNaN;         ///< prescribed MFDD for t_r (7.4); NaN = the preset's
 };
 
-/// The environmental conditions of GB/T 44415-2024 5.1 as checks of the form values: ids
-/// "ambient_temperature" (0-40 °C, 5.1.1), "wind_speed" (<= 3 m/s, 5.1.2) and "humidity"
-/// (<= 95 %, 5.1.3). A value not given is NotEvaluable. For ambient_temperature, `limit` is the
+/// The environmental conditions of GB/T 44415-2024 5.1 and the site's transverse slope (5.2.2) as
+/// checks of the form values: ids "ambient_temperature" (0-40 °C, 5.1.1), "wind_speed"
+/// (<= 3 m/s, 5.1.2), "humidity" (<= 95 %, 5.1.3) and "transverse_slope" (<= 2.0 %, ratio). A value not given is NotEvaluable. For ambient_temperature, `limit` is the
 /// violated bound (0 or 40), or 40 when it passes.
 std::vector<CheckResult> environmentChecks(const InspectionForm &form);
 

@@ -137,6 +137,8 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         t += line(QStringLiteral("Corrected braking distance S_norm"),
                   fmt(r.correctedDistanceM, 3), QStringLiteral("m"),
                   QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6)));
+        t += line(QStringLiteral("Distance correction ΔS"), fmt(r.distanceCorrectionM, 3),
+                  QStringLiteral("m"), QStringLiteral("7.5 (8): S_norm - S"));
         t += line(QStringLiteral("Yaw angle Δψ"), fmt(r.yawDeg, 2), QStringLiteral("°"),
                   QStringLiteral("7.6 (9), heading: %1").arg(headingSourceKey(r.headingSource)));
         t += line(QStringLiteral("Stop offset d"), fmt(r.stopOffsetM, 3), QStringLiteral("m"),
@@ -150,6 +152,13 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        .arg(fmt(r.laneWidthM, 2));
         t += line(QStringLiteral("Lane departure Δd"), fmt(r.laneDepartureM, 3),
                   QStringLiteral("m"), QStringLiteral("7.7.2 (10), ") + lane);
+        t += line(QStringLiteral("Steepest grade over 50 m"), fmt(r.roadSlope, 2, 100.0),
+                  QStringLiteral("%"),
+                  QStringLiteral("5.2.2, over %1 m of track").arg(fmt(r.roadSlopeTrackM, 1)));
+        if (r.antennaForwardM != 0.0 || r.antennaLeftM != 0.0)
+            t += QStringLiteral("  Main antenna %1 m ahead, %2 m left of the vehicle centre "
+                                "(6.2.3): positions are the centre's\n")
+                     .arg(fmt(r.antennaForwardM, 2), fmt(r.antennaLeftM, 2));
         t += QStringLiteral("  Checks:\n");
         for (const CheckResult &c : r.checks) {
             t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
@@ -173,6 +182,8 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         }
         for (const QString &note : r.notes)
             t += QStringLiteral("  note: %1\n").arg(note);
+        for (const Deviation &d : r.deviations)
+            t += QStringLiteral("  deviation (ISO 15037-2 5.1): %1\n").arg(d.detail);
     }
     return t;
 }

@@ -534,10 +534,25 @@ SimulatedSession simulate(const SimConfig &config)
         const TruthState st = traj->stateAtRelative(tRel);
         GnssEpoch ep;
         ep.timeS = c.startGpsTimeS + tRel;
-        ep.eastM = st.eastM + scale * c.sigmaHorizM * z[0];
-        ep.northM = st.northM + scale * c.sigmaHorizM * z[1];
+        double antE = st.eastM, antN = st.northM, antSpeed = st.speedMps, antCourse = st.courseDeg;
+        if (c.antennaForwardM != 0.0 || c.antennaLeftM != 0.0) {
+            // r = X f + Y l with f = (sin psi, cos psi), l = (-cos psi, sin psi) (east, north);
+            // dr/dt = psi' (-X l + Y f).
+            const double psi = st.headingDeg * kDegToRad, w = st.yawRateDegS * kDegToRad;
+            const double fe = std::sin(psi), fn = std::cos(psi), le = -std::cos(psi), ln = std::sin(psi);
+            antE += c.antennaForwardM * fe + c.antennaLeftM * le;
+            antN += c.antennaForwardM * fn + c.antennaLeftM * ln;
+            const double course = st.courseDeg * kDegToRad;
+            const double ve = st.speedMps * std::sin(course) + w * (-c.antennaForwardM * le + c.antennaLeftM * fe);
+            const double vn = st.speedMps * std::cos(course) + w * (-c.antennaForwardM * ln + c.antennaLeftM * fn);
+            antSpeed = std::hypot(ve, vn);
+            if (antSpeed > 0.0)
+                antCourse = std::atan2(ve, vn) * kRadToDeg;
+        }
+        ep.eastM = antE + scale * c.sigmaHorizM * z[0];
+        ep.northM = antN + scale * c.sigmaHorizM * z[1];
         ep.upM = st.upM + scale * c.sigmaVertM * z[2];
-        const double along = st.speedMps + c.sigmaSpeedMps * z[3];
+        const double along = antSpeed + c.sigmaSpeedMps * z[3];
         const double cross = c.sigmaSpeedMps * z[4];
         ep.speedMps = std::max(0.0, along);
         if (c.dualAntennaHeading) {
@@ -546,7 +561,7 @@ SimulatedSession simulate(const SimConfig &config)
         } else {
             ep.headingSource = HeadingSource::CourseOverGround;
             if (std::hypot(along, cross) >= c.cogMinSpeedMps)
-                ep.headingDeg = wrapDeg360(st.courseDeg + std::atan2(cross, along) * kRadToDeg);
+                ep.headingDeg = wrapDeg360(antCourse + std::atan2(cross, along) * kRadToDeg);
         }
         ep.fixQuality = qint8(isFloat ? fix::kRtkFloat : fix::kRtkFixed);
         ep.satellites = qint16(c.satellites);

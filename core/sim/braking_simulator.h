@@ -64,6 +64,10 @@ struct SimConfig {
     double reaccelMps2 = 2.5; ///< acceleration between runs
     double initialHeadingDeg = 37.0;
     double startEastM = -120.0, startNorthM = 80.0, startUpM = -1.2; ///< ENU at the first epoch
+    /// Main antenna position from the vehicle centre (GB/T 44415 6.2.3), m, forward and left.
+    /// The truth is the vehicle centre's; the epochs are the antenna's: its position turned with
+    /// the body yaw, its velocity with the yaw rate (v + omega x r).
+    double antennaForwardM = 0.0, antennaLeftM = 0.0;
     double sigmaHorizM = 0.008; ///< per ENU axis
     double sigmaVertM = 0.015;
     double sigmaSpeedMps = 0.02; ///< along-track and cross-track velocity noise

@@ -151,6 +151,8 @@ private slots:
     void tableA1Text();
     void fontsEmbedded();
     void pageCounts();
+    void annexPagesAndDeviations_data();
+    void annexPagesAndDeviations();
     void laneDepartureBox();
     void summaryStatistics();
     void exportsWithoutDialogs();
@@ -188,7 +190,7 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("横摆角"), QStringLiteral("侧向路径偏离"),
                QStringLiteral("车身出线量"), QStringLiteral("出线"), QStringLiteral("名义制动距离"),
                QStringLiteral("检验员"), QStringLiteral("审核员"),
-               QStringLiteral("第 1 页 共 3 页") };
+               QStringLiteral("第 1 页 共 4 页") };
     QTest::newRow("en")
         << QStringLiteral("en")
         << QStringList { QStringLiteral("Table A.1 Inspection record"),
@@ -207,7 +209,7 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("Lateral path deviation"), QStringLiteral("Body lane departure"),
                QStringLiteral("Out of lane"), QStringLiteral("Nominal braking distance"),
                QStringLiteral("Operator:"), QStringLiteral("Reviewer:"),
-               QStringLiteral("Page 1 of 3") };
+               QStringLiteral("Page 1 of 4") };
 }
 
 void TestRecordPdf::tableA1Text()
@@ -302,7 +304,7 @@ void TestRecordPdf::pageCounts()
         QList<int> runsPerFile;
         int pages;
     };
-    const QList<Case> cases { { { 1 }, 3 }, { { 3 }, 7 }, { { 1, 2 }, 7 } };
+    const QList<Case> cases { { { 1 }, 4 }, { { 3 }, 10 }, { { 1, 2 }, 10 } };
     int k = 0;
     for (const Case &c : cases) {
         Session s;
@@ -430,7 +432,7 @@ void TestRecordPdf::exportsWithoutDialogs()
     actions.printTo(printer);
     QVERIFY(QFileInfo(printer.outputFileName()).size() > 1000);
     if (!tool("pdfinfo").isEmpty())
-        QCOMPARE(pdfPages(printer.outputFileName()), 5);
+        QCOMPARE(pdfPages(printer.outputFileName()), 7);
 }
 
 void TestRecordPdf::cliReportAndVerify()
@@ -456,7 +458,7 @@ void TestRecordPdf::cliReportAndVerify()
                 meta, QStringLiteral("--lang"), QStringLiteral("en") },
             &out),
         0);
-    QCOMPARE(pdfPages(pdf), 7);
+    QCOMPARE(pdfPages(pdf), 10);
     const QString text = squeezed(pdfText(pdf));
     QVERIFY(text.contains(QStringLiteral("Station7")));
     QVERIFY(text.contains(QStringLiteral("Summaryoftheruns(3)")));
@@ -597,6 +599,88 @@ void TestRecordPdf::verifyAcceptsGuiLoadedNmea()
     QVERIFY2(actions.exportPdf(pdf, &error), qPrintable(error));
     QString out;
     QVERIFY2(cli({ QStringLiteral("verify"), pdf, raw }, &out) == 0, qPrintable(out));
+}
+
+void TestRecordPdf::annexPagesAndDeviations_data()
+{
+    QTest::addColumn<QString>("language");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    QTest::newRow("en") << QStringLiteral("en");
+}
+
+void TestRecordPdf::annexPagesAndDeviations()
+{
+    // ISO 15037-2 Annex A/B data through META.json and `report`: the pages are printed only when
+    // filled, with the draft's labels; the deviations list (5.1), the steepest grade and the
+    // distance correction are on each run's page.
+    REQUIRE_POPPLER();
+    QFETCH(QString, language);
+    const bool zh = language == QLatin1String("zh_CN");
+    const QString raw = writeRuns(m_dir, QStringLiteral("annex_%1.csv").arg(language), 1, 61);
+    const QString meta = m_dir.filePath(QStringLiteral("annex_meta_%1.json").arg(language));
+    {
+        QFile f(meta);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"plate": "粤B12345", "preset": "passenger-unladen", "wind_speed_ms": 1.5,
+                    "ambient_temperature_c": 20, "transverse_slope_percent": 2.5,
+                    "antenna_forward_m": 1.5,
+                    "heavy_vehicle": {"manufacturer": "东风商用车", "cog_height_m": 1.35,
+                      "abs": true, "road_material": "沥青混凝土",
+                      "axles": [{"track_m": 2.04, "pressure_cold_kpa": 830},
+                                {"track_m": 1.86, "pressure_cold_kpa": 840}]}})");
+    }
+    const QString pdf = m_dir.filePath(QStringLiteral("annex_%1.pdf").arg(language));
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), pdf, QStringLiteral("--meta"),
+                 meta, QStringLiteral("--lang"), language, QStringLiteral("--vehicle-length"),
+                 QStringLiteral("4.6"), QStringLiteral("--vehicle-width"), QStringLiteral("1.8") },
+                 &out),
+        0);
+    // 3 run pages + Annex A + Annex B + summary.
+    QCOMPARE(pdfPages(pdf), 6);
+    const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    QCOMPARE(pages.size(), 6);
+    const QString a = squeezed(pages.at(3)), b = squeezed(pages.at(4)), details = squeezed(pages.at(1));
+    const QStringList annexA = zh
+        ? QStringList { QStringLiteral("附录A"), QStringLiteral("生产商"), QStringLiteral("东风商用车"),
+              QStringLiteral("重心相对于地面的高度(m)"), QStringLiteral("1.35"), QStringLiteral("ABS"),
+              QStringLiteral("是"), QStringLiteral("轮距(m)"), QStringLiteral("轴1"),
+              QStringLiteral("2.04"), QStringLiteral("1.86") }
+        : QStringList { QStringLiteral("AnnexA"), QStringLiteral("Manufacturer"),
+              QStringLiteral("东风商用车"), QStringLiteral("Heightofthecentreofgravityaboveground(m)"),
+              QStringLiteral("yes"), QStringLiteral("Track(m)"), QStringLiteral("Axle1"),
+              QStringLiteral("2.04"), QStringLiteral("1.86") };
+    for (const QString &l : annexA)
+        QVERIFY2(a.contains(squeezed(l)), qPrintable(QStringLiteral("Annex A: %1 missing").arg(l)));
+    const QStringList annexB = zh
+        ? QStringList { QStringLiteral("附录B"), QStringLiteral("道路材料"), QStringLiteral("沥青混凝土"),
+              QStringLiteral("轮胎充气压力冷态(kPa)"), QStringLiteral("830"), QStringLiteral("840") }
+        : QStringList { QStringLiteral("AnnexB"), QStringLiteral("Roadsurfacematerial"),
+              QStringLiteral("沥青混凝土"), QStringLiteral("Tyrepressure,cold(kPa)"),
+              QStringLiteral("830"), QStringLiteral("840") };
+    for (const QString &l : annexB)
+        QVERIFY2(b.contains(squeezed(l)), qPrintable(QStringLiteral("Annex B: %1 missing").arg(l)));
+    // Deviations: transverse slope 2.5 % > 2.0 %, humidity not recorded, antenna off the centre.
+    const QStringList dev = zh
+        ? QStringList { QStringLiteral("与标准的偏离"), QStringLiteral("试验道路横向坡度不符合：2.5%，限值2.0%"),
+              QStringLiteral("相对湿度未记录"), QStringLiteral("未放置在车辆中央"),
+              QStringLiteral("任意50m最大纵向坡度"), QStringLiteral("制动距离修正量ΔS") }
+        : QStringList { QStringLiteral("Deviationsfromthestandard"),
+              QStringLiteral("Transverseslopeofthetestroadnotmet:2.5%,limit2.0%"),
+              QStringLiteral("Relativehumiditynotrecorded"), QStringLiteral("notatthecentre"),
+              QStringLiteral("steepestlongitudinalgradeover50m"),
+              QStringLiteral("distancecorrectionΔS") };
+    for (const QString &l : dev)
+        QVERIFY2(details.contains(squeezed(l)), qPrintable(QStringLiteral("details: %1 missing").arg(l)));
+    // The record verifies (the annex data are part of the embedded form).
+    QCOMPARE(cli({ QStringLiteral("verify"), pdf, raw }, &out), 0);
+
+    // Without heavy-vehicle data no annex page is printed.
+    const QString plain = m_dir.filePath(QStringLiteral("plain_%1.pdf").arg(language));
+    QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), plain, QStringLiteral("--lang"),
+                 language }, &out), 0);
+    QCOMPARE(pdfPages(plain), 4);
+    QVERIFY(!pdfText(plain).contains(zh ? QStringLiteral("附录 A") : QStringLiteral("Annex A")));
 }
 
 QTEST_MAIN(TestRecordPdf)

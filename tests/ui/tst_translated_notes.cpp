@@ -180,6 +180,23 @@ private slots:
             for (const QString &line : notes)
                 QVERIFY2(hasHan(line) && !r->notes.contains(line), qPrintable(line));
 
+        // Deviations from the standard (ISO 15037-2 5.1): RTK float, course over ground, and the
+        // environment values the empty form does not give, each in the screen's language.
+        const QStringList dev = view->deviationTexts();
+        QCOMPARE(dev.size(), int(r->deviations.size()));
+        QVERIFY2(dev.contains(fixText), qPrintable(dev.join(u'\n')));
+        QVERIFY2(dev.contains(zh ? QStringLiteral("方位角取自对地航向而非双天线定向：横摆角为近似值。")
+                                 : QStringLiteral("Heading from course over ground instead of a dual "
+                                                  "antenna: the yaw angle is approximate.")),
+                 qPrintable(dev.join(u'\n')));
+        QVERIFY2(dev.contains(zh ? QStringLiteral("风速未记录（GB/T 44415—2024 5.1、5.2.2）。")
+                                 : QStringLiteral("Wind speed not recorded (GB/T 44415-2024 5.1, "
+                                                  "5.2.2).")),
+                 qPrintable(dev.join(u'\n')));
+        if (zh)
+            for (const QString &line : dev)
+                QVERIFY2(hasHan(line), qPrintable(line));
+
         // Run 2: a gap while braking.
         w.selectRun(1);
         r = w.session().run({0, 1});

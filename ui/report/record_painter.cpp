@@ -121,9 +121,84 @@ QString RecordPainter::tx(const char *en, const char *zh) const
     return m_zh ? QString::fromUtf8(zh) : QString::fromUtf8(en);
 }
 
+namespace {
+    /// One printed line of the ISO 15037-2 Annex A/B pages.
+    struct AnnexRow {
+        enum Kind { Section, Value, AxleHeader, AxleValue } kind;
+        const core::AnnexSection *section = nullptr;
+        const core::AnnexField *field = nullptr;
+    };
+    constexpr double kAnnexRowMm = 5.4;
+    constexpr int kAnnexRowsPerPage = 44;
+    constexpr int kAnnexAxlesPerTable = 6;
+
+    /// The filled rows of one annex (A: general data, B: test conditions); empty when nothing
+    /// of it is filled in (then no page is printed).
+    std::vector<AnnexRow> annexRows(const core::AnnexData &d, bool testConditions)
+    {
+        std::vector<AnnexRow> rows;
+        for (const core::AnnexSection &s : core::annexSections()) {
+            if (s.testConditions != testConditions)
+                continue;
+            std::vector<AnnexRow> part;
+            for (const core::AnnexField &f : s.fields) {
+                const QLatin1String key(f.key);
+                bool filled = false;
+                if (s.perAxle) {
+                    for (const QJsonValue &axle : d.axles)
+                        filled = filled || !core::annexValueText(axle.toObject().value(key), f, false).isEmpty();
+                } else {
+                    filled = !core::annexValueText(d.values.value(key), f, false).isEmpty();
+                }
+                if (filled)
+                    part.push_back({s.perAxle ? AnnexRow::AxleValue : AnnexRow::Value, &s, &f});
+            }
+            if (part.empty())
+                continue;
+            rows.push_back({AnnexRow::Section, &s, nullptr});
+            if (s.perAxle)
+                rows.push_back({AnnexRow::AxleHeader, &s, nullptr});
+            rows.insert(rows.end(), part.begin(), part.end());
+        }
+        return rows;
+    }
+
+    int pagesFor(std::size_t rows)
+    {
+        return rows == 0 ? 0 : int((rows + kAnnexRowsPerPage - 1) / kAnnexRowsPerPage);
+    }
+} // namespace
+
+int RecordPainter::annexPages(bool testConditions) const
+{
+    // Per-axle tables of more than kAnnexAxlesPerTable axles print in several column blocks.
+    const std::vector<AnnexRow> rows = annexRows(m_record.form.heavyVehicle, testConditions);
+    const int blocks = std::max<int>(1, int((m_record.form.heavyVehicle.axles.size()
+                                                 + kAnnexAxlesPerTable - 1)
+                                             / kAnnexAxlesPerTable));
+    std::size_t count = 0;
+    for (const AnnexRow &r : rows)
+        count += (r.kind == AnnexRow::AxleHeader || r.kind == AnnexRow::AxleValue) ? blocks : 1;
+    return pagesFor(count);
+}
+
+std::vector<RecordPainter::PageSpec> RecordPainter::pages() const
+{
+    std::vector<PageSpec> out;
+    for (int i = 0; i < int(m_record.runs.size()); ++i)
+        for (PageKind k : {PageKind::RunTable, PageKind::RunDetails, PageKind::RunCharts})
+            out.push_back({k, i});
+    for (int i = 0; i < annexPages(false); ++i)
+        out.push_back({PageKind::AnnexA, i});
+    for (int i = 0; i < annexPages(true); ++i)
+        out.push_back({PageKind::AnnexB, i});
+    out.push_back({PageKind::Summary, 0});
+    return out;
+}
+
 int RecordPainter::pageCount() const
 {
-    return 2 * int(m_record.runs.size()) + 1;
+    return int(pages().size());
 }
 
 QString RecordPainter::title() const
@@ -453,14 +528,14 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
 {
     const core::BrakeRunResult &r = *run.result;
     paintFrame(c, c.page,
-        m_zh ? QStringLiteral("第 %1 次试验：有效性检查、数据处理与曲线").arg(run.number)
-             : QStringLiteral("Run %1: validity checks, processing and charts").arg(run.number));
+        m_zh ? QStringLiteral("第 %1 次试验：有效性检查、数据处理与偏离").arg(run.number)
+             : QStringLiteral("Run %1: validity checks, processing and deviations").arg(run.number));
     double y = 17.0;
     y = c.section(y,
         tx("Validity checks (GB/T 44415-2024 clauses 5 and 6)",
             "有效性检查 (GB/T 44415-2024 第 5 章、第 6 章)"));
     const double u = c.w / 180.0;
-    const double cw[5] = { 62.0 * u, 42.0 * u, 28.0 * u, 28.0 * u, 20.0 * u };
+    const double cw[5] = { 62.0 * u, 36.0 * u, 28.0 * u, 28.0 * u, 26.0 * u };
     double cx[5];
     cx[0] = 0;
     for (int i = 1; i < 5; ++i)
@@ -474,7 +549,6 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
     y += rowH;
     std::vector<core::CheckResult> checks = r.checks;
     checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
-    QStringList details;
     const Units units;
     for (const core::CheckResult &ch : checks) {
         QString clause = ch.clause;
@@ -495,9 +569,6 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         c.cell(cx[3], y, cw[3], rowH, shown(ch.limit), bf);
         c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
-        if (ch.status != core::CheckStatus::Pass && !ch.reason.isEmpty())
-            details << Labels::checkName(ch.id) + tx(": ", "：")
-                    + Labels::note(ch.reason, units, run.absoluteTime);
         y += rowH;
     }
     y += 3;
@@ -512,7 +583,22 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         : tx("None: formulas (1) to (10) applied to the values as recorded (the deceleration for "
              "t_r is filtered)",
             "无滤波：公式 (1)～(10) 直接采用接收机记录值 (t_r 所用减速度经滤波)");
+    auto grade = [&](double ratio) {
+        return std::isfinite(ratio) ? core::canonicalNumber(ratio * 100.0, 2) + QStringLiteral(" %")
+                                    : dash();
+    };
     const QStringList proc { tx("Filter: ", "滤波：") + filterText,
+        tx("Main antenna from the vehicle centre (6.2.3): ", "主天线相对车辆中心位置 (6.2.3)：")
+            + (m_zh ? QStringLiteral("前 %1 m，左 %2 m") : QStringLiteral("%1 m ahead, %2 m left"))
+                  .arg(core::canonicalNumber(r.antennaForwardM, 2),
+                      core::canonicalNumber(r.antennaLeftM, 2))
+            + tx(" · steepest longitudinal grade over 50 m (5.2.2): ",
+                " · 任意 50 m 最大纵向坡度 (5.2.2)：")
+            + grade(r.roadSlope)
+            + (m_zh ? QStringLiteral("（评定轨迹 %1 m）") : QStringLiteral(" (over %1 m of track)"))
+                  .arg(core::canonicalNumber(r.roadSlopeTrackM, 1))
+            + tx(" · distance correction ΔS (7.5): ", " · 制动距离修正量 ΔS (7.5)：")
+            + verdictValue(r.distanceCorrectionM, QStringLiteral("m")),
         tx("Heading: ", "方位角来源：") + Labels::headingSource(r.headingSource)
             + tx(" · t_r threshold: ", " · t_r 阈值：")
             + Labels::coordinationReference(r.coordinationReference) + QStringLiteral(" = ")
@@ -533,8 +619,9 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         c.text(0, y, c.w, h, line, pf, Qt::AlignLeft | Qt::AlignTop);
         y += h + 0.8;
     }
-    // In the record's language (paint() installs it): the core's notes from their codes.
-    QStringList notes = details;
+    // In the record's language (paint() installs it): the core's notes from their codes (why a
+    // check failed is in the deviations below).
+    QStringList notes;
     for (const core::Note &n : r.noteCodes)
         notes << Labels::note(n, units, run.absoluteTime);
     if (!notes.isEmpty()) {
@@ -550,8 +637,41 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             y += h + 0.5;
         }
     }
-    y += 3;
+    // ISO 15037-2 5.1: "any deviation from this standard shall be listed in the test report".
+    y += 2;
+    y = c.section(y,
+        m_zh ? QStringLiteral("与标准的偏离 (ISO 15037-2 5.1)：%1 项").arg(r.deviations.size())
+             : QStringLiteral("Deviations from the standard (ISO 15037-2 5.1): %1")
+                   .arg(r.deviations.size()));
+    {
+        const QFont df = c.font(7.5);
+        if (r.deviations.empty()) {
+            c.text(0, y, c.w, 4.5, tx("None.", "无。"), df);
+            y += 5.0;
+        }
+        const int shown = std::min<int>(int(r.deviations.size()), 8);
+        for (int i = 0; i < shown; ++i) {
+            QString line = QStringLiteral("%1. ").arg(i + 1)
+                + Labels::deviation(r.deviations[std::size_t(i)], units, run.absoluteTime);
+            if (i == shown - 1 && int(r.deviations.size()) > shown)
+                line += tx(" (and %1 more)", " (另有 %1 项)").arg(int(r.deviations.size()) - shown);
+            const double h = c.textHeight(c.w, line, df);
+            c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
+            y += h + 0.5;
+        }
+    }
+}
 
+// ---- Page 3 of a run: the charts
+// -------------------------------------------------------------------------------
+
+void RecordPainter::paintRunCharts(Ctx &c, const core::RecordRun &run) const
+{
+    const core::BrakeRunResult &r = *run.result;
+    paintFrame(c, c.page,
+        m_zh ? QStringLiteral("第 %1 次试验：速度、减速度与行驶轨迹").arg(run.number)
+             : QStringLiteral("Run %1: speed, deceleration and trajectory").arg(run.number));
+    double y = 17.0;
     // The charts: the screen's own renderers, laid out at 96 dpi and scaled to the page.
     const double bottom = c.h - 8.0;
     // The trajectory has equal axis scales: it gets the larger share to show the lane.
@@ -596,6 +716,96 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         trajectory.setRun(*run.log, r);
         drawChart(tx("Trajectory and virtual lane (7.7)", "行驶轨迹与虚拟车道 (7.7)"), trajectory,
             trajectoryH);
+    }
+}
+
+// ---- Optional pages: ISO 15037-2 Annex A (general data) and Annex B (test conditions)
+// ---------------------------------------------------------------------------------------
+
+void RecordPainter::paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) const
+{
+    const core::AnnexData &d = m_record.form.heavyVehicle;
+    paintFrame(c, c.page,
+        testConditions ? tx("ISO 15037-2 Annex B: test conditions", "ISO 15037-2 附录 B：试验条件")
+                       : tx("ISO 15037-2 Annex A: general data of the vehicle",
+                           "ISO 15037-2 附录 A：试验报告——一般数据"));
+    // Expand the rows: per-axle rows once per block of axles.
+    const std::vector<AnnexRow> rows = annexRows(d, testConditions);
+    const int axles = int(d.axles.size());
+    const int blocks = std::max(1, (axles + kAnnexAxlesPerTable - 1) / kAnnexAxlesPerTable);
+    struct Line {
+        AnnexRow row;
+        int block;
+    };
+    std::vector<Line> lines;
+    for (int b = 0, i = 0; i < int(rows.size()); ++i) {
+        const AnnexRow &r = rows[std::size_t(i)];
+        if (r.kind == AnnexRow::AxleHeader) {
+            // The header and the values of the section, block by block.
+            int j = i + 1;
+            while (j < int(rows.size()) && rows[std::size_t(j)].kind == AnnexRow::AxleValue)
+                ++j;
+            for (b = 0; b < blocks; ++b)
+                for (int k = i; k < j; ++k)
+                    lines.push_back({rows[std::size_t(k)], b});
+            i = j - 1;
+        } else {
+            lines.push_back({r, 0});
+        }
+    }
+    const std::size_t first = std::size_t(pageOfAnnex) * kAnnexRowsPerPage;
+    const std::size_t last = std::min(lines.size(), first + kAnnexRowsPerPage);
+    double y = 17.0;
+    const QFont hf = c.font(8, true), bf = c.font(8);
+    const double labelW = 70.0;
+    for (std::size_t i = first; i < last; ++i) {
+        const Line &l = lines[i];
+        const core::AnnexSection &s = *l.row.section;
+        const QString title = QString::fromUtf8(m_zh ? s.titleZh : s.titleEn);
+        switch (l.row.kind) {
+        case AnnexRow::Section:
+            c.text(0, y, c.w, kAnnexRowMm, title, c.font(9.5, true));
+            c.line(0, y + kAnnexRowMm, c.w, y + kAnnexRowMm, 0.3);
+            break;
+        case AnnexRow::Value: {
+            const core::AnnexField &f = *l.row.field;
+            QString label = QString::fromUtf8(m_zh ? f.labelZh : f.labelEn);
+            if (*f.unit)
+                label += QStringLiteral(" (%1)").arg(QString::fromUtf8(f.unit));
+            c.cell(0, y, labelW, kAnnexRowMm, label, bf);
+            c.cell(labelW, y, c.w - labelW, kAnnexRowMm,
+                core::annexValueText(d.values.value(QLatin1String(f.key)), f, m_zh), bf);
+            break;
+        }
+        case AnnexRow::AxleHeader:
+        case AnnexRow::AxleValue: {
+            const int from = l.block * kAnnexAxlesPerTable;
+            const int count = std::min(kAnnexAxlesPerTable, axles - from);
+            const double colW = (c.w - labelW) / kAnnexAxlesPerTable;
+            if (l.row.kind == AnnexRow::AxleHeader) {
+                c.cell(0, y, labelW, kAnnexRowMm, title, hf, Qt::AlignLeft | Qt::AlignVCenter,
+                    kShade);
+                for (int k = 0; k < count; ++k)
+                    c.cell(labelW + k * colW, y, colW, kAnnexRowMm,
+                        m_zh ? QStringLiteral("轴 %1").arg(from + k + 1)
+                             : QStringLiteral("Axle %1").arg(from + k + 1),
+                        hf, Qt::AlignCenter, kShade);
+            } else {
+                const core::AnnexField &f = *l.row.field;
+                QString label = QString::fromUtf8(m_zh ? f.labelZh : f.labelEn);
+                if (*f.unit)
+                    label += QStringLiteral(" (%1)").arg(QString::fromUtf8(f.unit));
+                c.cell(0, y, labelW, kAnnexRowMm, label, bf);
+                for (int k = 0; k < count; ++k)
+                    c.cell(labelW + k * colW, y, colW, kAnnexRowMm,
+                        core::annexValueText(
+                            d.axles.at(from + k).toObject().value(QLatin1String(f.key)), f, m_zh),
+                        bf, Qt::AlignCenter);
+            }
+            break;
+        }
+        }
+        y += kAnnexRowMm;
     }
 }
 
@@ -751,7 +961,8 @@ void RecordPainter::paint(
     c.w = device.width() / c.k;
     c.h = device.height() * (device.logicalDpiX() / double(device.logicalDpiY())) / c.k;
     c.families = cjkFamilies();
-    c.pages = pageCount();
+    const std::vector<PageSpec> layout = pages();
+    c.pages = int(layout.size());
     painter.setRenderHint(QPainter::Antialiasing);
     painter.setRenderHint(QPainter::TextAntialiasing);
     const int from = fromPage > 0 ? fromPage : 1;
@@ -763,15 +974,26 @@ void RecordPainter::paint(
         firstPainted = false;
         c.page = page;
         painter.save();
-        const int runIndex = (page - 1) / 2;
-        if (runIndex < int(m_record.runs.size())) {
-            const core::RecordRun &run = m_record.runs[std::size_t(runIndex)];
-            if ((page - 1) % 2 == 0)
-                paintRunTable(c, run);
-            else
-                paintRunDetails(c, run);
-        } else {
+        const PageSpec spec = layout[std::size_t(page - 1)];
+        switch (spec.kind) {
+        case PageKind::RunTable:
+            paintRunTable(c, m_record.runs[std::size_t(spec.index)]);
+            break;
+        case PageKind::RunDetails:
+            paintRunDetails(c, m_record.runs[std::size_t(spec.index)]);
+            break;
+        case PageKind::RunCharts:
+            paintRunCharts(c, m_record.runs[std::size_t(spec.index)]);
+            break;
+        case PageKind::AnnexA:
+            paintAnnex(c, false, spec.index);
+            break;
+        case PageKind::AnnexB:
+            paintAnnex(c, true, spec.index);
+            break;
+        case PageKind::Summary:
             paintSummary(c);
+            break;
         }
         painter.restore();
     }

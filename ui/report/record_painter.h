@@ -12,6 +12,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <vector>
+
 class QFont;
 class QPagedPaintDevice;
 class QPainter;
@@ -24,8 +26,9 @@ public:
     /// The record must outlive the painter (it points into its session for the charts).
     explicit RecordPainter(const core::InspectionRecord &record);
 
-    /// Pages: two per run (Table A.1 with verdicts and signatures; checks, processing and
-    /// charts) and a last one (summary of the runs, traceability).
+    /// Pages: three per run (Table A.1 with verdicts and signatures; checks, processing and
+    /// deviations; the charts), the ISO 15037-2 Annex A and B pages when their data are filled
+    /// in, and a last one (summary of the runs, traceability).
     int pageCount() const;
 
     /// A4 portrait with 15 mm margins on a QPdfWriter or QPrinter.
@@ -56,9 +59,19 @@ public:
 
 private:
     struct Ctx;
+    enum class PageKind { RunTable, RunDetails, RunCharts, AnnexA, AnnexB, Summary };
+    struct PageSpec {
+        PageKind kind;
+        int index; ///< run index, or page of the annex
+    };
+    std::vector<PageSpec> pages() const;
+    void paintRunCharts(Ctx &c, const core::RecordRun &run) const;
     void paintRunTable(Ctx &c, const core::RecordRun &run) const;
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
     void paintSummary(Ctx &c) const;
+    void paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) const;
+    /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.
+    int annexPages(bool testConditions) const;
     void paintFrame(Ctx &c, int page, const QString &subtitle) const;
     QString tx(const char *en, const char *zh) const;
 
