@@ -50,6 +50,9 @@ if(BRAKELAB_SANITIZE)
 endif()
 
 include(GNUInstallDirs)
+# Installing (and cpack) takes what is built and does not build the test suites first:
+# `packaging/build.sh package` builds the programs and the package's files only.
+set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 if(BRAKELAB_BUILD_TESTS)
     enable_testing()
 endif()

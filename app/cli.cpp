@@ -47,7 +47,9 @@ const char *kUsage =
     "  report FILE...  write the inspection record (GB/T 44415 Table A.1) as PDF\n"
     "  verify PDF RAW... confirm that a record PDF matches its raw logs\n"
     "\n"
-    "Run 'brakelab-cli <command> --help' for the options of a command.\n";
+    "Run 'brakelab-cli <command> --help' for the options of a command.\n"
+    "Exit status: 0 success, 2 bad arguments, 3 unreadable or invalid input (verify: 1 when\n"
+    "the record does not match its raw logs).\n";
 
 /// Reads the input log per --format/--base. Returns false (with the exit code set) on failure.
 bool readInput(const QCommandLineParser &p, const QString &path, RecordedRun &run, int &exitCode)

@@ -3,6 +3,7 @@
 //   brakelab [FILE…] [--lang zh_CN|en] [--screenshot PNG] [--size WxH]
 // With --screenshot the files are opened, the main window is rendered with the first run
 // selected, written to PNG, and the program exits (documentation and tests).
+#include "ui/app_icon.h"
 #include "ui/app_settings.h"
 #include "ui/fonts.h"
 #include "ui/language.h"
@@ -11,38 +12,10 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QPainter>
-#include <QPainterPath>
 #include <QPixmap>
 #include <QTimer>
 
 #include <cstdio>
-
-namespace {
-
-/// The window icon, drawn (no image plugin needed): a speed trace falling to a stop.
-QIcon appIcon()
-{
-    QPixmap pm(64, 64);
-    pm.fill(Qt::transparent);
-    QPainter p(&pm);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setBrush(QColor(0x1f, 0x77, 0xb4));
-    p.setPen(Qt::NoPen);
-    p.drawRoundedRect(QRectF(2, 2, 60, 60), 12, 12);
-    QPen pen(Qt::white, 5, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin);
-    p.setPen(pen);
-    QPainterPath path(QPointF(10, 18));
-    path.lineTo(26, 18);
-    path.cubicTo(38, 20, 46, 40, 54, 48);
-    p.setBrush(Qt::NoBrush);
-    p.drawPath(path);
-    p.setPen(QPen(QColor(0xff, 0xc9, 0x4d), 4, Qt::SolidLine, Qt::RoundCap));
-    p.drawLine(QPointF(26, 12), QPointF(26, 54));
-    return QIcon(pm);
-}
-
-} // namespace
 
 int main(int argc, char *argv[])
 {
@@ -50,7 +23,9 @@ int main(int argc, char *argv[])
     QApplication::setOrganizationName(QStringLiteral("BrakeLab"));
     QApplication::setApplicationName(QStringLiteral("BrakeLab"));
     QApplication::setApplicationVersion(QStringLiteral(BRAKELAB_VERSION));
-    QApplication::setWindowIcon(appIcon());
+    QApplication::setWindowIcon(brakelab::ui::AppIcon::icon());
+    // The desktop entry (packaging/linux): the window belongs to it (Wayland app id, task bar).
+    QGuiApplication::setDesktopFileName(QStringLiteral("org.brakelab.BrakeLab"));
     brakelab::ui::Fonts::install(); // CJK fallback for every widget and chart (ui/fonts.h)
 
     QCommandLineParser parser;

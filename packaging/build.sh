@@ -3,6 +3,7 @@
 # One entry point for a fresh Debian 12 machine:
 #   packaging/build.sh demo   install what is missing, build, evaluate the bundled sample run
 #   packaging/build.sh test   install what is missing, build, run the whole test suite
+#   packaging/build.sh package    build the Debian package build/brakelab_<version>_<arch>.deb
 # Build tree: ./build (override with BUILD_DIR). Compiles through ccache when present.
 set -euo pipefail
 
@@ -17,7 +18,13 @@ packages=(build-essential cmake ninja-build ccache pkg-config
           qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools
           qt6-l10n-tools libqt6opengl6-dev libgl-dev libeigen3-dev libgeographiclib-dev)
 test_packages=(socat poppler-utils clang libclang-rt-14-dev)
-font_packages=(fonts-wqy-microhei)
+# What the programs load at run time (the package depends on them too): a CJK font, Qt's own
+# translations (OK/Cancel and file dialogs in Chinese), the archive's SQL drivers.
+font_packages=(fonts-wqy-microhei qt6-translations-l10n libqt6sql6-sqlite libqt6sql6-psql)
+# Packaging and its test (packaging/test_package.sh): CPack's DEB generator runs dpkg-shlibdeps
+# and file; the package is checked with lintian, desktop-file-validate, appstreamcli and
+# update-mime-database.
+package_packages=(dpkg-dev file lintian desktop-file-utils appstream shared-mime-info man-db)
 
 install_missing() {
     local missing=()
@@ -59,8 +66,11 @@ demo)
     fi
     ;;
 test)
-    install_missing "${packages[@]}" "${test_packages[@]}" "${font_packages[@]}"
+    install_missing "${packages[@]}" "${test_packages[@]}" "${font_packages[@]}" \
+        "${package_packages[@]}"
     configure
+    # One build tree for everything: the ctest run includes packaging_deb, which packages this
+    # tree (no second build) and runs the installed programs.
     cmake --build "$build" --parallel "$jobs"
     (cd "$build" && QT_QPA_PLATFORM=offscreen ctest --output-on-failure --parallel "$jobs")
     # The same suite once more under AddressSanitizer + UndefinedBehaviorSanitizer (clang, a
@@ -79,8 +89,19 @@ test)
             ctest --output-on-failure --parallel "$jobs" --label-exclude nosanitize)
     fi
     ;;
+package)
+    install_missing "${packages[@]}" "${font_packages[@]}" "${package_packages[@]}"
+    configure
+    # The programs and the generated files (icons, man pages): what the package holds.
+    cmake --build "$build" --parallel "$jobs" --target brakelab brakelab-cli package_files
+    (cd "$build" && cpack -G DEB)
+    version=$(sed -n 's/^set(CPACK_PACKAGE_VERSION "\(.*\)")$/\1/p' "$build/CPackConfig.cmake")
+    deb="$build/brakelab_${version}_$(dpkg --print-architecture).deb"
+    echo "== $deb"
+    echo "   install: sudo apt install $deb    (lintian: lintian $deb)"
+    ;;
 *)
-    echo "usage: $0 demo|test" >&2
+    echo "usage: $0 demo|test|package" >&2
     exit 2
     ;;
 esac

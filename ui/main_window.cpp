@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/main_window.h"
 
+#include "ui/app_icon.h"
 #include "ui/inspection_form.h"
 #include "ui/labels.h"
 #include "ui/language.h"
@@ -76,7 +77,7 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_settings = AppSettings::load();
     m_units.speedUnit = m_settings.speedUnit;
     setAcceptDrops(true);
-    setWindowIcon(QIcon(QStringLiteral(":/brakelab/icons/brakelab.svg")));
+    setWindowIcon(AppIcon::icon());
 
     m_worker = new LoadWorker;
     m_worker->moveToThread(&m_thread);
