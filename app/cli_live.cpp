@@ -207,6 +207,17 @@ int recordCommand(const QStringList &args)
         QStringLiteral("DEV") });
     p.addOption({ QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."),
         QStringLiteral("N"), QStringLiteral("115200") });
+    p.addOption({ QStringLiteral("serial-number"),
+        QStringLiteral("The receiver's USB serial number (see --list-ports): the port that has it "
+                       "is recorded, whatever its name after a re-plug."),
+        QStringLiteral("SN") });
+    p.addOption({ QStringLiteral("wait"),
+        QStringLiteral("Wait up to S seconds for a port that does not exist yet (default 10)."),
+        QStringLiteral("S"), QStringLiteral("10") });
+    p.addOption({ QStringLiteral("no-data"),
+        QStringLiteral("Say so when the port is open but nothing arrives for S seconds (default "
+                       "5)."),
+        QStringLiteral("S"), QStringLiteral("5") });
     p.addOption({ QStringLiteral("out"), QStringLiteral("Recording folder (must not hold one)."),
         QStringLiteral("DIR") });
     p.addOption({ QStringLiteral("runs"), QStringLiteral("Stop after N completed runs."),
@@ -244,12 +255,17 @@ int recordCommand(const QStringList &args)
         return recoverJournal(
             p, p.value(QStringLiteral("recover")), live.conditions, live.format, base);
 
-    if (!p.isSet(QStringLiteral("port")) || !p.isSet(QStringLiteral("out"))) {
-        err(QStringLiteral("brakelab-cli record: --port DEV and --out DIR expected"));
+    if ((!p.isSet(QStringLiteral("port")) && !p.isSet(QStringLiteral("serial-number")))
+        || !p.isSet(QStringLiteral("out"))) {
+        err(QStringLiteral("brakelab-cli record: --port DEV (or --serial-number SN) and --out DIR "
+                           "expected"));
         return kExitUsage;
     }
-    double baud = 115200, runs = 0, seconds = 0, hold = live.standstillHoldS;
-    if (!numberOption(p, QStringLiteral("baud"), baud)
+    double baud = 115200, runs = 0, seconds = 0, hold = live.standstillHoldS, wait = 10,
+           noData = 5;
+    if (!numberOption(p, QStringLiteral("wait"), wait, true)
+        || !numberOption(p, QStringLiteral("no-data"), noData)
+        || !numberOption(p, QStringLiteral("baud"), baud)
         || !numberOption(p, QStringLiteral("runs"), runs)
         || !numberOption(p, QStringLiteral("seconds"), seconds)
         || !numberOption(p, QStringLiteral("hold"), hold))
@@ -279,7 +295,12 @@ int recordCommand(const QStringList &args)
 
     RecorderSettings settings;
     settings.serial.portName = p.value(QStringLiteral("port"));
+    settings.serial.serialNumber = p.value(QStringLiteral("serial-number"));
     settings.serial.baudRate = qint32(baud);
+    // A missing device is waited for --wait seconds (then the reason is printed and the exit
+    // code is 3); permission and busy end at once (docs/live-recording.md).
+    settings.firstOpenTimeoutMs = int(std::max(1.0, std::min(wait * 1000.0, 2.0e9)));
+    settings.noDataMs = int(std::min(noData * 1000.0, 2.0e9));
     settings.outDir = dir;
     settings.live = live;
 
@@ -306,8 +327,18 @@ int recordCommand(const QStringList &args)
         [&](const LiveNotice &n) { err(QStringLiteral("notice: ") + n.detail); });
     ConnectionState lastState = ConnectionState::Closed;
     QString lastWarnings, lastDetail;
+    PortProblem lastProblem = PortProblem::None;
+    QString lastProblemText;
     QObject::connect(&session, &LiveSession::statusChanged, [&](const LiveStatus &s) {
         everConnected = everConnected || s.connection == ConnectionState::Connected;
+        // The port's problem, once each time it changes, even with --quiet: it is why nothing is
+        // recorded (permission, busy, unplugged, no receiver, ...).
+        if (s.port.problem != lastProblem) {
+            lastProblem = s.port.problem;
+            lastProblemText = describePortProblem(s.port);
+            if (!lastProblemText.isEmpty() && s.connection != ConnectionState::Failed)
+                err(QStringLiteral("brakelab-cli record: ") + lastProblemText);
+        }
         if (quiet)
             return;
         const QString w = warningText(s.warnings);
@@ -332,6 +363,15 @@ int recordCommand(const QStringList &args)
             exitCode = kExitInput;
         }
         const LiveStatus &s = session.status();
+        if (error.isEmpty() && everConnected && s.bytesReceived == 0) {
+            // The port opened, but no receiver ever sent anything: nothing was recorded.
+            PortDiagnosis d;
+            d.problem = PortProblem::NoData;
+            d.device = s.portName;
+            err(QStringLiteral("brakelab-cli record: nothing was received: ")
+                + describePortProblem(d));
+            exitCode = kExitInput;
+        }
         if (!quiet)
             err(QStringLiteral("recorded %1 bytes into %2, %3 epochs, %4 runs")
                     .arg(s.bytesReceived)
@@ -355,8 +395,10 @@ int recordCommand(const QStringList &args)
     if (seconds > 0) {
         QObject::connect(&limit, &QTimer::timeout, [&] {
             if (!everConnected) {
-                err(QStringLiteral("brakelab-cli record: %1 could not be opened")
-                        .arg(settings.serial.portName));
+                err(QStringLiteral("brakelab-cli record: %1 could not be opened%2")
+                        .arg(settings.serial.portName,
+                            lastProblemText.isEmpty() ? QString()
+                                                      : QStringLiteral(": ") + lastProblemText));
                 exitCode = kExitInput;
             }
             session.stop();

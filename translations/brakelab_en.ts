@@ -705,6 +705,74 @@
         <source>Notices</source>
         <translation>Notices</translation>
     </message>
+    <message>
+        <source>No USB details (a built-in serial port or a virtual one)</source>
+        <translation>No USB details (a built-in serial port or a virtual one)</translation>
+    </message>
+    <message>
+        <source>No serial port found: plug the receiver in, then refresh the list.</source>
+        <translation>No serial port found: plug the receiver in, then refresh the list.</translation>
+    </message>
+    <message>
+        <source>Not in the list of ports: the name is used as typed.</source>
+        <translation>Not in the list of ports: the name is used as typed.</translation>
+    </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>serial number %1</translation>
+    </message>
+    <message>
+        <source>USB %1:%2</source>
+        <translation>USB %1:%2</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: this user may not open it (%2).</source>
+        <translation>Permission denied on %1: this user may not open it (%2).</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: this user was added to the group “%2”, but this login started before that. Log out and log in again (or restart the computer), then start the recording again.</source>
+        <translation>Permission denied on %1: this user was added to the group “%2”, but this login started before that. Log out and log in again (or restart the computer), then start the recording again.</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: the port belongs to the group “%2” and this user is not in it. In a terminal run
+    sudo usermod -aG %2 $USER
+then log out and log in again (or restart the computer), then start the recording again.</source>
+        <translation>Permission denied on %1: the port belongs to the group “%2” and this user is not in it. In a terminal run
+    sudo usermod -aG %2 $USER
+then log out and log in again (or restart the computer), then start the recording again.</translation>
+    </message>
+    <message>
+        <source>%1 is in use by another program (%2, process %3). Close that program, then start the recording again.</source>
+        <translation>%1 is in use by another program (%2, process %3). Close that program, then start the recording again.</translation>
+    </message>
+    <message>
+        <source>%1 is in use by another program (a terminal program, another recorder, gpsd or ModemManager). Close it, then start the recording again.</source>
+        <translation>%1 is in use by another program (a terminal program, another recorder, gpsd or ModemManager). Close it, then start the recording again.</translation>
+    </message>
+    <message>
+        <source>The receiver with serial number %1 is not connected. Plug it in: it is found under whatever name it gets.</source>
+        <translation>The receiver with serial number %1 is not connected. Plug it in: it is found under whatever name it gets.</translation>
+    </message>
+    <message>
+        <source>%1 does not exist: the receiver is not plugged in, or it has another name now. Plug it in and refresh the list of ports.</source>
+        <translation>%1 does not exist: the receiver is not plugged in, or it has another name now. Plug it in and refresh the list of ports.</translation>
+    </message>
+    <message>
+        <source>The receiver on %1 was unplugged, or its cable lost contact, at %2. Plug it in again: the recording continues, nothing received so far is lost.</source>
+        <translation>The receiver on %1 was unplugged, or its cable lost contact, at %2. Plug it in again: the recording continues, nothing received so far is lost.</translation>
+    </message>
+    <message>
+        <source>%1 is open, but nothing arrives: no receiver on this port? Check that the receiver is switched on, connected to this port and sends its output on it.</source>
+        <translation>%1 is open, but nothing arrives: no receiver on this port? Check that the receiver is switched on, connected to this port and sends its output on it.</translation>
+    </message>
+    <message>
+        <source>Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver&apos;s output messages.</source>
+        <translation>Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver&apos;s output messages.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>%1 cannot be opened: %2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>

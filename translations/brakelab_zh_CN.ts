@@ -705,6 +705,74 @@
         <source>Notices</source>
         <translation>提示</translation>
     </message>
+    <message>
+        <source>No USB details (a built-in serial port or a virtual one)</source>
+        <translation>无 USB 信息（内置串口或虚拟串口）</translation>
+    </message>
+    <message>
+        <source>No serial port found: plug the receiver in, then refresh the list.</source>
+        <translation>未找到串口：请连接接收机，然后刷新列表。</translation>
+    </message>
+    <message>
+        <source>Not in the list of ports: the name is used as typed.</source>
+        <translation>不在串口列表中：按输入的名称打开。</translation>
+    </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>序列号 %1</translation>
+    </message>
+    <message>
+        <source>USB %1:%2</source>
+        <translation>USB %1:%2</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: this user may not open it (%2).</source>
+        <translation>无权限打开 %1：当前用户不能打开该设备（%2）。</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: this user was added to the group “%2”, but this login started before that. Log out and log in again (or restart the computer), then start the recording again.</source>
+        <translation>无权限打开 %1：当前用户已加入用户组“%2”，但本次登录早于加入。请注销并重新登录（或重启计算机），然后重新开始记录。</translation>
+    </message>
+    <message>
+        <source>Permission denied on %1: the port belongs to the group “%2” and this user is not in it. In a terminal run
+    sudo usermod -aG %2 $USER
+then log out and log in again (or restart the computer), then start the recording again.</source>
+        <translation>无权限打开 %1：该串口属于用户组“%2”，当前用户不在该组中。请在终端中运行
+    sudo usermod -aG %2 $USER
+然后注销并重新登录（或重启计算机），再重新开始记录。</translation>
+    </message>
+    <message>
+        <source>%1 is in use by another program (%2, process %3). Close that program, then start the recording again.</source>
+        <translation>%1 正被另一个程序占用（%2，进程 %3）。请关闭该程序，然后重新开始记录。</translation>
+    </message>
+    <message>
+        <source>%1 is in use by another program (a terminal program, another recorder, gpsd or ModemManager). Close it, then start the recording again.</source>
+        <translation>%1 正被另一个程序占用（串口终端、另一个记录程序、gpsd 或 ModemManager）。请关闭该程序，然后重新开始记录。</translation>
+    </message>
+    <message>
+        <source>The receiver with serial number %1 is not connected. Plug it in: it is found under whatever name it gets.</source>
+        <translation>序列号为 %1 的接收机未连接。请插入接收机：无论其设备名称如何都会被找到。</translation>
+    </message>
+    <message>
+        <source>%1 does not exist: the receiver is not plugged in, or it has another name now. Plug it in and refresh the list of ports.</source>
+        <translation>%1 不存在：接收机未插入，或其设备名称已改变。请插入接收机并刷新串口列表。</translation>
+    </message>
+    <message>
+        <source>The receiver on %1 was unplugged, or its cable lost contact, at %2. Plug it in again: the recording continues, nothing received so far is lost.</source>
+        <translation>%1 上的接收机于 %2 被拔出，或线缆接触不良。请重新插入：记录继续进行，已接收的数据不会丢失。</translation>
+    </message>
+    <message>
+        <source>%1 is open, but nothing arrives: no receiver on this port? Check that the receiver is switched on, connected to this port and sends its output on it.</source>
+        <translation>%1 已打开，但没有收到任何数据：该串口上没有接收机？请检查接收机是否已开机、是否连接在该串口上并在该串口输出数据。</translation>
+    </message>
+    <message>
+        <source>Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver&apos;s output messages.</source>
+        <translation>%1 上有数据到达，但无法解码：请检查波特率和接收机的输出语句。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be opened: %2</source>
+        <translation>无法打开 %1：%2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>

@@ -51,7 +51,34 @@ namespace warning {
     inline constexpr quint32 kNoEpochs = 1u << 3; ///< bytes arrive but nothing decodes
     inline constexpr quint32 kStale = 1u << 4; ///< no epoch for more than 1 s
     inline constexpr quint32 kDisconnected = 1u << 5; ///< port closed / reconnecting
+    inline constexpr quint32 kNoData = 1u << 6; ///< port open, but no byte for noDataMs
 } // namespace warning
+
+/// Why the receiver's port cannot be used (docs/live-recording.md, "Ports and their problems").
+/// Each has its own message in the GUI (translated) and the CLI.
+enum class PortProblem : quint8 {
+    None,
+    PermissionDenied, ///< this user may not open the device: join its group (dialout)
+    Busy, ///< another program holds the port
+    NotFound, ///< no such device (not plugged in, another name, wrong serial number)
+    Unplugged, ///< it went away while recording; the recorder waits for it to come back
+    NoData, ///< the port is open but nothing arrives: no receiver on it, or it sends nothing
+    Undecodable, ///< bytes arrive but nothing decodes (baud rate, output messages)
+    Other, ///< anything else the system said (systemText)
+};
+
+/// A port problem with what its message names.
+struct PortDiagnosis {
+    PortProblem problem = PortProblem::None;
+    QString device; ///< "/dev/ttyUSB0"
+    QString serialNumber; ///< the wanted receiver's USB serial number, if the port is chosen by it
+    QString group; ///< PermissionDenied: the device's group ("dialout")
+    bool groupPendingLogin = false; ///< the user is in that group, but not yet in this login
+    qint64 holderPid = -1; ///< Busy: the program holding the port, when it can be seen
+    QString holderName; ///< its name ("gpsd")
+    qint64 sinceMs = -1; ///< Unplugged/NoData: host ms (QDateTime::currentMSecsSinceEpoch) since
+    QString systemText; ///< the system's own words (QSerialPort::errorString)
+};
 
 /// What the live panel shows. Snapshot emitted a few times a second and on every change of
 /// connection state.
@@ -82,6 +109,7 @@ struct LiveStatus {
     double standstillSinceS = core::kNaN;
 
     quint32 warnings = 0; ///< warning::k* bits
+    PortDiagnosis port; ///< the problem of the port now (None while all is well)
 
     /// Host seconds since the last epoch was decoded, NaN if none yet.
     double secondsSinceLastEpoch() const;

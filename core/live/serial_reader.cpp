@@ -8,7 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
-#include <QSerialPortInfo>
+#include <QDateTime>
 #include <QTimer>
 
 #include <cmath>
@@ -23,61 +23,7 @@ namespace {
     constexpr qint64 kUndecodableMs = 2000; // bytes but no epoch this long: wrong baud rate/format
     constexpr double kIdleFlushMs = 500; // silence after which held-back epochs are delivered
 
-    QString portErrorText(QSerialPort::SerialPortError e, const QString &text)
-    {
-        switch (e) {
-        case QSerialPort::DeviceNotFoundError:
-            return QStringLiteral("device not found");
-        case QSerialPort::PermissionError:
-            return QStringLiteral("permission denied or port in use (%1)").arg(text);
-        case QSerialPort::ResourceError:
-            return QStringLiteral("device went away (%1)").arg(text);
-        default:
-            return text;
-        }
-    }
-
 } // namespace
-
-QString PortDescription::displayText() const
-{
-    QString s = systemLocation.isEmpty() ? name : systemLocation;
-    QStringList extra;
-    if (!manufacturer.isEmpty())
-        extra << manufacturer;
-    if (hasIds)
-        extra << QStringLiteral("%1:%2")
-                     .arg(vendorId, 4, 16, QLatin1Char('0'))
-                     .arg(productId, 4, 16, QLatin1Char('0'));
-    if (!description.isEmpty())
-        s += QStringLiteral(" \u2014 ") + description;
-    if (!extra.isEmpty())
-        s += QStringLiteral(" (") + extra.join(QStringLiteral(", ")) + u')';
-    return s;
-}
-
-QList<PortDescription> availableSerialPorts()
-{
-    QList<PortDescription> out;
-    for (const QSerialPortInfo &i : QSerialPortInfo::availablePorts()) {
-        PortDescription d;
-        d.name = i.portName();
-        d.systemLocation = i.systemLocation();
-        d.description = i.description();
-        d.manufacturer = i.manufacturer();
-        d.serialNumber = i.serialNumber();
-        d.hasIds = i.hasVendorIdentifier() && i.hasProductIdentifier();
-        d.vendorId = i.vendorIdentifier();
-        d.productId = i.productIdentifier();
-        out.append(d);
-    }
-    return out;
-}
-
-QList<qint32> standardBaudRates()
-{
-    return QSerialPortInfo::standardBaudRates();
-}
 
 SerialReader::SerialReader(RecorderSettings settings, QObject *parent)
     : QObject(parent)
@@ -115,6 +61,7 @@ void SerialReader::start()
         m_pipeline->setSourcePath(m_journal.rawPath());
     }
     m_sinceSync.start();
+    m_sinceStart.start();
     m_reconnectTimer = new QTimer(this);
     m_reconnectTimer->setSingleShot(true);
     connect(m_reconnectTimer, &QTimer::timeout, this, &SerialReader::tryOpen);
@@ -143,6 +90,7 @@ void SerialReader::tryOpen()
     if (!m_running)
         return;
     QString why;
+    PortDiagnosis diagnosis;
     if (m_factory) {
         m_device = m_factory();
         if (!m_device || !m_device->isOpen()) {
@@ -151,32 +99,55 @@ void SerialReader::tryOpen()
         }
     } else {
         auto port = std::make_unique<QSerialPort>();
-        QString name = m_settings.serial.portName;
-        // After a replug the device may come back under another name: find it by serial number.
-        if (!m_serialNumber.isEmpty() && !QFileInfo::exists(name)) {
-            for (const QSerialPortInfo &i : QSerialPortInfo::availablePorts())
-                if (i.serialNumber() == m_serialNumber) {
-                    name = i.systemLocation();
-                    break;
-                }
-        }
-        port->setPortName(name);
-        port->setBaudRate(m_settings.serial.baudRate);
-        port->setDataBits(m_settings.serial.dataBits);
-        port->setParity(m_settings.serial.parity);
-        port->setStopBits(m_settings.serial.stopBits);
-        port->setFlowControl(m_settings.serial.flowControl);
-        if (port->open(QIODevice::ReadOnly)) {
-            if (m_serialNumber.isEmpty())
-                m_serialNumber = QSerialPortInfo(*port).serialNumber();
-            m_port = port.get();
-            m_device = std::move(port);
+        const QList<PortDescription> list = ports();
+        // The receiver by its USB serial number (given, or learned at the first open): after a
+        // re-plug it may have another name, and another device may have its old one.
+        const QString wanted = m_settings.serial.serialNumber.isEmpty()
+            ? m_serialNumber : m_settings.serial.serialNumber;
+        const QString name = resolvePort(list, m_settings.serial.portName, wanted);
+        if (name.isEmpty()) {
+            PortDiagnosis d;
+            d.problem = PortProblem::NotFound;
+            d.device = m_settings.serial.portName;
+            d.serialNumber = wanted;
+            diagnosis = d;
+            why = describePortProblem(d);
         } else {
-            why = QStringLiteral("cannot open %1: %2")
-                      .arg(name, portErrorText(port->error(), port->errorString()));
+            port->setPortName(name);
+            port->setBaudRate(m_settings.serial.baudRate);
+            port->setDataBits(m_settings.serial.dataBits);
+            port->setParity(m_settings.serial.parity);
+            port->setStopBits(m_settings.serial.stopBits);
+            port->setFlowControl(m_settings.serial.flowControl);
+            if (port->open(QIODevice::ReadOnly)) {
+                if (m_serialNumber.isEmpty())
+                    if (const auto p = findPort(list, name))
+                        m_serialNumber = p->serialNumber;
+                m_openedDevice = name;
+                m_port = port.get();
+                m_device = std::move(port);
+            } else {
+                diagnosis = diagnoseOpenFailure(name, port->error(), port->errorString());
+                diagnosis.serialNumber = wanted;
+                why = describePortProblem(diagnosis);
+            }
         }
     }
     if (!m_device) {
+        if (!m_everConnected) {
+            // A first open that cannot succeed by waiting stops the recording with its reason
+            // (never an endless "waiting"); a missing device is waited for, if so configured.
+            if (diagnosis.problem == PortProblem::PermissionDenied
+                || diagnosis.problem == PortProblem::Busy
+                || (diagnosis.problem == PortProblem::NotFound && m_settings.firstOpenTimeoutMs > 0
+                    && m_sinceStart.elapsed() >= m_settings.firstOpenTimeoutMs)) {
+                failFirstOpen(diagnosis);
+                return;
+            }
+            m_problem = diagnosis;
+        }
+        // While recording, the problem stays "unplugged" (set by linkLost); the detail says
+        // what the last attempt found.
         m_detail = m_everConnected ? QStringLiteral("reconnecting: ") + why
                                    : QStringLiteral("waiting for the device: ") + why;
         if (m_state != ConnectionState::Reconnecting)
@@ -185,6 +156,9 @@ void SerialReader::tryOpen()
         m_reconnectTimer->start(m_settings.reconnectIntervalMs);
         return;
     }
+    m_problem = PortDiagnosis {};
+    m_connectedAtMs = monotonicMs();
+    m_bytesSinceConnect = 0;
     QJsonObject f;
     f[QLatin1String("port")] = m_port ? m_port->portName() : QStringLiteral("replay");
     f[QLatin1String("baud")] = m_settings.serial.baudRate;
@@ -205,7 +179,8 @@ void SerialReader::tryOpen()
         connect(m_port, &QSerialPort::readyRead, this, &SerialReader::onReadyRead);
         connect(m_port, &QSerialPort::errorOccurred, this, [this](QSerialPort::SerialPortError e) {
             if (e == QSerialPort::ResourceError || e == QSerialPort::ReadError)
-                linkLost(portErrorText(e, m_port ? m_port->errorString() : QString()));
+                linkLost(QStringLiteral("device went away (%1)")
+                             .arg(m_port ? m_port->errorString() : QString()));
         });
     } else if (dev->isSequential()) {
         connect(dev, &QIODevice::readyRead, this, &SerialReader::onReadyRead);
@@ -246,6 +221,7 @@ void SerialReader::onData(const QByteArray &bytes)
 {
     if (m_firstByteMs < 0)
         m_firstByteMs = monotonicMs();
+    m_bytesSinceConnect += bytes.size();
     // Journal first: the bytes are safe before anything can go wrong in decoding.
     if (m_journal.isOpen() && !m_journal.append(bytes)) {
         m_fatal = QStringLiteral("journal write failed: %1").arg(m_journal.lastError());
@@ -278,6 +254,12 @@ void SerialReader::linkLost(const QString &why)
     m_lostSinceConnect = true;
     m_state = ConnectionState::Reconnecting;
     m_detail = QStringLiteral("connection lost: ") + why;
+    m_problem = PortDiagnosis {};
+    m_problem.problem = PortProblem::Unplugged;
+    m_problem.device = m_openedDevice.isEmpty() ? m_settings.serial.portName : m_openedDevice;
+    m_problem.serialNumber = m_serialNumber;
+    m_problem.sinceMs = QDateTime::currentMSecsSinceEpoch();
+    m_problem.systemText = why;
     emitStatus();
     if (m_running)
         m_reconnectTimer->start(m_settings.reconnectIntervalMs);
@@ -354,10 +336,24 @@ LiveStatus SerialReader::currentStatus() const
         s.warnings |= warning::kDisconnected;
     if (s.lastEpochMonotonicMs >= 0 && now - s.lastEpochMonotonicMs > kStaleMs)
         s.warnings |= warning::kStale;
-    if (m_pipeline && m_pipeline->bytesSinceLastEpoch() > 0) {
+    s.port = m_problem;
+    if (m_state == ConnectionState::Connected && m_bytesSinceConnect == 0 && m_connectedAtMs >= 0
+        && now - m_connectedAtMs >= m_settings.noDataMs) {
+        // Open, and not one byte: no receiver on this port, or it sends nothing.
+        s.warnings |= warning::kNoData;
+        s.port.problem = PortProblem::NoData;
+        s.port.device = m_openedDevice.isEmpty() ? s.portName : m_openedDevice;
+        s.port.sinceMs = QDateTime::currentMSecsSinceEpoch() - (now - m_connectedAtMs);
+    }
+    if (m_state == ConnectionState::Connected && m_pipeline
+        && m_pipeline->bytesSinceLastEpoch() > 0) {
         const qint64 since = std::max(s.lastEpochMonotonicMs, m_firstByteMs);
         if (since >= 0 && now - since > kUndecodableMs) {
             s.warnings |= warning::kNoEpochs;
+            if (s.port.problem == PortProblem::None) {
+                s.port.problem = PortProblem::Undecodable;
+                s.port.device = m_openedDevice.isEmpty() ? s.portName : m_openedDevice;
+            }
             if (s.detail.isEmpty())
                 s.detail = QStringLiteral("%1 bytes received without a decodable epoch (%2 "
                                           "unrecognised, %3 rejected): check the baud rate and "
@@ -399,8 +395,46 @@ void SerialReader::stop()
     m_journal.close();
     m_state = ConnectionState::Closed;
     m_detail = QStringLiteral("stopped");
+    if (m_problem.problem == PortProblem::Unplugged || m_problem.problem == PortProblem::NotFound)
+        m_problem = PortDiagnosis {}; // stopped by the operator: nothing is wrong any more
     emitStatus();
     emit stopped(m_fatal);
+}
+
+void SerialReader::failFirstOpen(const PortDiagnosis &d)
+{
+    m_problem = d;
+    m_fatal = describePortProblem(d);
+    m_running = false;
+    if (m_reconnectTimer)
+        m_reconnectTimer->stop();
+    if (m_statusTimer)
+        m_statusTimer->stop();
+    m_pipeline->finish();
+    deliver();
+    if (m_journal.isOpen()) {
+        const QString dir = m_journal.dir();
+        const bool empty = m_journal.size() == 0;
+        m_journal.close();
+        // Nothing was ever received: leave no recording behind, so that the same folder can be
+        // used once the problem is solved.
+        if (empty) {
+            QDir folder(dir);
+            for (const QString &f : {Journal::rawName(), Journal::indexName(),
+                                     Journal::openMarkerName()})
+                folder.remove(f);
+            QDir().rmdir(dir);
+        }
+    }
+    m_state = ConnectionState::Failed;
+    m_detail = m_fatal;
+    emitStatus();
+    emit stopped(m_fatal);
+}
+
+QList<PortDescription> SerialReader::ports() const
+{
+    return availableSerialPorts(m_settings.ports.get());
 }
 
 } // namespace brakelab::live

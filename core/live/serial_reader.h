@@ -4,6 +4,7 @@
 #include "core/live/journal.h"
 #include "core/live/live_pipeline.h"
 #include "core/live/live_types.h"
+#include "core/live/serial_ports.h"
 
 #include <QElapsedTimer>
 #include <QIODevice>
@@ -19,26 +20,12 @@ class QTimer;
 
 namespace brakelab::live {
 
-/// One serial port as the port list shows it.
-struct PortDescription {
-    QString name; ///< "ttyUSB0"
-    QString systemLocation; ///< "/dev/ttyUSB0": what SerialSettings::portName takes
-    QString description; ///< "u-blox GNSS receiver"
-    QString manufacturer;
-    QString serialNumber;
-    quint16 vendorId = 0, productId = 0;
-    bool hasIds = false;
-    /// "/dev/ttyUSB0 — u-blox GNSS receiver (u-blox AG, 1546:01a9)"
-    QString displayText() const;
-};
-
-/// The serial ports of this machine (QSerialPortInfo::availablePorts()).
-QList<PortDescription> availableSerialPorts();
-/// Baud rates the port dialog offers (QSerialPortInfo::standardBaudRates()).
-QList<qint32> standardBaudRates();
-
 struct SerialSettings {
     QString portName; ///< system location or name ("/dev/ttyUSB0", "ttyUSB0", a pty link)
+    /// The receiver's USB serial number, if known: the port with that serial number is opened,
+    /// whatever its name (after a re-plug it may be ttyUSB1), and a port of that name holding
+    /// another device is not (docs/live-recording.md, "The same receiver after a re-plug").
+    QString serialNumber;
     qint32 baudRate = 115200;
     QSerialPort::DataBits dataBits = QSerialPort::Data8;
     QSerialPort::Parity parity = QSerialPort::NoParity;
@@ -52,6 +39,14 @@ struct RecorderSettings {
     QString outDir;
     LiveConfig live;
     int reconnectIntervalMs = 500; ///< retry period while the port is gone
+    /// A first open that fails because the device does not exist is retried this long, then
+    /// the recording stops with PortProblem::NotFound; 0 = wait until stop() (the GUI waits,
+    /// showing why). Permission and busy stop a first open at once: waiting would not help.
+    int firstOpenTimeoutMs = 0;
+    /// The port is open but no byte arrived for this long: PortProblem::NoData, kNoData.
+    int noDataMs = 5000;
+    /// The port list (nullptr: the machine's, systemPortEnumerator()); tests fake it.
+    std::shared_ptr<const PortEnumerator> ports;
     int statusIntervalMs = 250; ///< statusChanged period
     int epochBatchMs = 40; ///< epochsReceived batching (STYLE 6)
     int syncIntervalMs = 2000; ///< periodic fsync of the journal (also on every run end)
@@ -103,6 +98,10 @@ private:
     void emitEpochBatch();
     void writeRunFiles(LiveRun &run);
     LiveStatus currentStatus() const;
+    /// The recording cannot start: the problem is kept for the status, the journal closed
+    /// (removed when it received nothing), stopped(describePortProblem) emitted.
+    void failFirstOpen(const PortDiagnosis &d);
+    QList<PortDescription> ports() const;
 
     RecorderSettings m_settings;
     DeviceFactory m_factory;
@@ -117,6 +116,11 @@ private:
     ConnectionState m_state = ConnectionState::Closed;
     QString m_detail;
     QString m_serialNumber; ///< of the port first opened: found again under another name
+    PortDiagnosis m_problem; ///< the port's problem now (None while all is well)
+    QString m_openedDevice; ///< the device path last opened
+    QElapsedTimer m_sinceStart;
+    qint64 m_connectedAtMs = -1; ///< monotonicMs() of the last connect
+    qint64 m_bytesSinceConnect = 0;
     bool m_everConnected = false;
     bool m_lostSinceConnect = false;
     bool m_running = false;

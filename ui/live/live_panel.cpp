@@ -20,6 +20,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -30,7 +31,26 @@ namespace brakelab::ui {
 namespace {
 
 const QString kPortKey = QStringLiteral("live/port");
+const QString kPortSerialKey = QStringLiteral("live/portSerialNumber");
 const QString kBaudKey = QStringLiteral("live/baud");
+constexpr int kDetailRole = Qt::UserRole + 1; ///< port list: device with its USB details
+
+/// The port list shows each port with its USB vendor, product and serial number; the closed box
+/// shows the device only (its details are in the label under it), so it is never cut off.
+class PortItemDelegate : public QStyledItemDelegate
+{
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+protected:
+    void initStyleOption(QStyleOptionViewItem *option, const QModelIndex &index) const override
+    {
+        QStyledItemDelegate::initStyleOption(option, index);
+        const QString detail = index.data(kDetailRole).toString();
+        if (!detail.isEmpty())
+            option->text = detail;
+    }
+};
 
 // Colours of the status: the same green/amber/red as the run list badges.
 const QString kOk = QStringLiteral("color: #1b7f3b; font-weight: bold;");
@@ -64,6 +84,13 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     m_portBox->setInsertPolicy(QComboBox::NoInsert);
     m_portBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_portBox->setMinimumContentsLength(16);
+    m_portBox->setItemDelegate(new PortItemDelegate(m_portBox));
+    m_portInfo = new QLabel(m_receiverBox);
+    m_portInfo->setObjectName(QStringLiteral("livePortInfo"));
+    m_portInfo->setWordWrap(true);
+    m_portInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    connect(m_portBox, &QComboBox::currentIndexChanged, this, &LivePanel::updatePortInfo);
+    connect(m_portBox, &QComboBox::editTextChanged, this, &LivePanel::updatePortInfo);
     m_refresh = new QToolButton(m_receiverBox);
     m_refresh->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
     connect(m_refresh, &QToolButton::clicked, this, &LivePanel::refreshPorts);
@@ -87,15 +114,16 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     form->addWidget(m_portLabel, 0, 0);
     form->addWidget(m_portBox, 0, 1);
     form->addWidget(m_refresh, 0, 2);
-    form->addWidget(m_baudLabel, 1, 0);
-    form->addWidget(m_baudBox, 1, 1, 1, 2);
-    form->addWidget(m_folderLabel, 2, 0);
-    form->addWidget(m_folder, 2, 1);
-    form->addWidget(m_browse, 2, 2);
+    form->addWidget(m_portInfo, 1, 1, 1, 2);
+    form->addWidget(m_baudLabel, 2, 0);
+    form->addWidget(m_baudBox, 2, 1, 1, 2);
+    form->addWidget(m_folderLabel, 3, 0);
+    form->addWidget(m_folder, 3, 1);
+    form->addWidget(m_browse, 3, 2);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_start);
     buttons->addWidget(m_stop);
-    form->addLayout(buttons, 3, 0, 1, 3);
+    form->addLayout(buttons, 4, 0, 1, 3);
     form->setColumnStretch(1, 1);
     layout->addWidget(m_receiverBox);
 
@@ -139,11 +167,10 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     m_notices->setMaximumHeight(120);
     layout->addWidget(m_notices);
 
-    const QSettings settings;
+    // The port list is read by refreshPorts() (which selects the remembered receiver), and
+    // again whenever a test installs its own list (setPortEnumerator).
     refreshPorts();
-    const QString savedPort = settings.value(kPortKey).toString();
-    if (!savedPort.isEmpty())
-        setPort(savedPort);
+    const QSettings settings;
     setBaudRate(settings.value(kBaudKey, 115200).toInt());
     m_folder->setText(ui::recordingFolder());
     retranslateUi();
@@ -170,14 +197,43 @@ void LivePanel::setUnits(const Units &units)
 
 void LivePanel::refreshPorts()
 {
-    const QString keep = port();
-    m_portBox->clear();
-    for (const live::PortDescription &p : live::availableSerialPorts()) {
-        m_portBox->addItem(p.displayText(), p.systemLocation);
-        m_portBox->setItemData(m_portBox->count() - 1, p.displayText(), Qt::ToolTipRole);
+    // Keep the chosen receiver: by its USB serial number (it may have another name after a
+    // re-plug), else by name; at start-up the one remembered from the last recording.
+    QString keepSerial = portSerialNumber();
+    QString keep = port();
+    const QSettings settings;
+    if (keepSerial.isEmpty()
+        && (keep.isEmpty() || keep == settings.value(kPortKey).toString())) {
+        keep = settings.value(kPortKey).toString();
+        keepSerial = settings.value(kPortSerialKey).toString();
     }
-    if (!keep.isEmpty())
+    const QSignalBlocker block(m_portBox);
+    m_portBox->clear();
+    m_listed = live::availableSerialPorts(m_ports.get());
+    int widest = 0;
+    for (const live::PortDescription &p : m_listed) {
+        const QString usb = usbDetails(p);
+        const QString full = usb.isEmpty() ? p.systemLocation
+                                           : QStringLiteral("%1 \u2014 %2").arg(p.systemLocation, usb);
+        m_portBox->addItem(p.systemLocation, p.systemLocation);
+        m_portBox->setItemData(m_portBox->count() - 1, full, kDetailRole);
+        m_portBox->setItemData(m_portBox->count() - 1, full, Qt::ToolTipRole);
+        widest = std::max(widest, m_portBox->fontMetrics().horizontalAdvance(full));
+    }
+    // The open list is as wide as its widest entry (the closed box stays narrow).
+    m_portBox->view()->setMinimumWidth(widest + 4 * style()->pixelMetric(QStyle::PM_ScrollBarExtent));
+    int found = -1;
+    if (!keepSerial.isEmpty())
+        for (int i = 0; i < m_listed.size() && found < 0; ++i)
+            if (m_listed[i].serialNumber == keepSerial)
+                found = i;
+    if (found >= 0)
+        m_portBox->setCurrentIndex(found);
+    else if (!keep.isEmpty())
         setPort(keep);
+    else if (m_portBox->count() > 0)
+        m_portBox->setCurrentIndex(0);
+    updatePortInfo();
 }
 
 void LivePanel::setPort(const QString &name)
@@ -187,15 +243,67 @@ void LivePanel::setPort(const QString &name)
         m_portBox->setCurrentIndex(i);
     else
         m_portBox->setEditText(name);
+    updatePortInfo();
 }
 
 QString LivePanel::port() const
 {
     const int i = m_portBox->currentIndex();
-    // A listed port shows "/dev/ttyUSB0 — description": take its system location.
+    // A listed port shows its system location; a typed one is taken as typed.
     if (i >= 0 && m_portBox->currentText() == m_portBox->itemText(i))
         return m_portBox->itemData(i).toString();
     return m_portBox->currentText().trimmed();
+}
+
+std::optional<live::PortDescription> LivePanel::currentListedPort() const
+{
+    const int i = m_portBox->currentIndex();
+    if (i < 0 || i >= m_listed.size() || m_portBox->currentText() != m_portBox->itemText(i))
+        return std::nullopt;
+    return m_listed[i];
+}
+
+QString LivePanel::portSerialNumber() const
+{
+    const auto p = currentListedPort();
+    return p ? p->serialNumber : QString();
+}
+
+QString LivePanel::portDetailsText() const
+{
+    return m_portInfo->text();
+}
+
+void LivePanel::updatePortInfo()
+{
+    if (!m_portInfo)
+        return;
+    const auto p = currentListedPort();
+    QString text;
+    if (p)
+        text = usbDetails(*p);
+    if (text.isEmpty())
+        text = p ? tr("No USB details (a built-in serial port or a virtual one)")
+                 : m_portBox->currentText().trimmed().isEmpty()
+                       ? tr("No serial port found: plug the receiver in, then refresh the list.")
+                       : tr("Not in the list of ports: the name is used as typed.");
+    m_portInfo->setText(text);
+}
+
+QString LivePanel::usbDetails(const live::PortDescription &p)
+{
+    QStringList parts;
+    if (!p.manufacturer.isEmpty())
+        parts << p.manufacturer;
+    if (!p.description.isEmpty())
+        parts << p.description;
+    if (!p.serialNumber.isEmpty())
+        parts << tr("serial number %1").arg(p.serialNumber);
+    if (p.hasIds)
+        parts << tr("USB %1:%2")
+                     .arg(p.vendorId, 4, 16, QLatin1Char('0'))
+                     .arg(p.productId, 4, 16, QLatin1Char('0'));
+    return parts.join(QStringLiteral(" · "));
 }
 
 void LivePanel::setBaudRate(qint32 baud)
@@ -260,12 +368,18 @@ bool LivePanel::start()
         return false;
     }
     ui::setRecordingFolder(root);
+    // Remembered by name and by USB serial number: next time (or after a re-plug as another
+    // ttyUSB) the same receiver is chosen again.
+    const QString serialNumber = portSerialNumber();
     QSettings().setValue(kPortKey, portName);
+    QSettings().setValue(kPortSerialKey, serialNumber);
     QSettings().setValue(kBaudKey, baudRate());
 
     live::RecorderSettings s;
     s.serial.portName = portName.isEmpty() ? QStringLiteral("replay") : portName;
     s.serial.baudRate = baudRate();
+    s.serial.serialNumber = serialNumber;
+    s.ports = m_ports;
     s.outDir = dir;
     if (m_evaluation) {
         const LiveEvaluation e = m_evaluation();
@@ -393,9 +507,13 @@ void LivePanel::showStatus(const live::LiveStatus &st)
         connStyle = kBad;
         break;
     }
-    if (!st.detail.isEmpty() && st.connection != live::ConnectionState::Connected
+    // The core's English detail (device error) only where no translated explanation of the
+    // port's problem is shown in the warning block.
+    const bool explained = st.port.problem != live::PortProblem::None
+        && st.port.problem != live::PortProblem::Other;
+    if (!st.detail.isEmpty() && !explained && st.connection != live::ConnectionState::Connected
         && st.connection != live::ConnectionState::Closed)
-        conn += QStringLiteral("\n") + st.detail; // the core's English detail (device error)
+        conn += QStringLiteral("\n") + st.detail;
     set(Item::Connection, conn, connStyle);
 
     if (st.hasEpoch) {
@@ -448,10 +566,16 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     set(Item::Folder, m_currentDir.isEmpty() ? dash : QFileInfo(m_currentDir).fileName());
     m_rows[int(Item::Folder)].value->setToolTip(QDir::toNativeSeparators(m_currentDir));
 
-    // Warnings: only while recording (a stopped recorder is "stale" and "disconnected" anyway).
+    // Warnings: only while recording (a stopped recorder is "stale" and "disconnected" anyway);
+    // the port's problem also after a start it ended (permission, busy, missing device).
     const quint32 w = rec ? st.warnings : 0;
     QStringList lines;
-    if (w & live::warning::kDisconnected)
+    const bool showProblem = st.port.problem != live::PortProblem::None
+        && st.port.problem != live::PortProblem::Undecodable // the kNoEpochs line says it
+        && (rec || st.connection == live::ConnectionState::Failed);
+    if (showProblem)
+        lines << problemText(st.port);
+    if ((w & live::warning::kDisconnected) && !showProblem)
         lines << tr("Receiver disconnected: reconnecting, the journal continues.");
     if (w & live::warning::kNoEpochs)
         lines << tr("Bytes arrive but nothing decodes: check the baud rate and the receiver's "
@@ -470,6 +594,62 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     m_shownWarnings = w;
     m_warning->setText(QStringLiteral("⚠ ") + lines.join(QStringLiteral("\n⚠ ")));
     m_warning->setVisible(!lines.isEmpty());
+}
+
+QString LivePanel::problemText(const live::PortDiagnosis &d)
+{
+    const QString dev = d.device;
+    switch (d.problem) {
+    case live::PortProblem::None:
+        return QString();
+    case live::PortProblem::PermissionDenied:
+        if (d.group.isEmpty())
+            return tr("Permission denied on %1: this user may not open it (%2).")
+                .arg(dev, d.systemText);
+        if (d.groupPendingLogin)
+            return tr("Permission denied on %1: this user was added to the group “%2”, but this "
+                      "login started before that. Log out and log in again (or restart the "
+                      "computer), then start the recording again.")
+                .arg(dev, d.group);
+        return tr("Permission denied on %1: the port belongs to the group “%2” and this user is "
+                  "not in it. In a terminal run\n    sudo usermod -aG %2 $USER\nthen log out "
+                  "and log in again (or restart the computer), then start the recording again.")
+            .arg(dev, d.group);
+    case live::PortProblem::Busy:
+        if (d.holderPid > 0)
+            return tr("%1 is in use by another program (%2, process %3). Close that program, then "
+                      "start the recording again.")
+                .arg(dev, d.holderName.isEmpty() ? QStringLiteral("?") : d.holderName)
+                .arg(d.holderPid);
+        return tr("%1 is in use by another program (a terminal program, another recorder, gpsd "
+                  "or ModemManager). Close it, then start the recording again.")
+            .arg(dev);
+    case live::PortProblem::NotFound:
+        if (!d.serialNumber.isEmpty())
+            return tr("The receiver with serial number %1 is not connected. Plug it in: it is "
+                      "found under whatever name it gets.")
+                .arg(d.serialNumber);
+        return tr("%1 does not exist: the receiver is not plugged in, or it has another name now. "
+                  "Plug it in and refresh the list of ports.")
+            .arg(dev);
+    case live::PortProblem::Unplugged:
+        return tr("The receiver on %1 was unplugged, or its cable lost contact, at %2. Plug it in "
+                  "again: the recording continues, nothing received so far is lost.")
+            .arg(dev, d.sinceMs > 0 ? QDateTime::fromMSecsSinceEpoch(d.sinceMs)
+                                          .toString(QStringLiteral("HH:mm:ss"))
+                                    : Units::missing());
+    case live::PortProblem::NoData:
+        return tr("%1 is open, but nothing arrives: no receiver on this port? Check that the "
+                  "receiver is switched on, connected to this port and sends its output on it.")
+            .arg(dev);
+    case live::PortProblem::Undecodable:
+        return tr("Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver's "
+                  "output messages.")
+            .arg(dev);
+    case live::PortProblem::Other:
+        return tr("%1 cannot be opened: %2").arg(dev, d.systemText);
+    }
+    return QString();
 }
 
 QString LivePanel::itemText(Item item) const

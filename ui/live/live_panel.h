@@ -73,8 +73,18 @@ public:
         m_factory = std::move(factory);
     }
 
-    /// Re-reads the serial ports (names with descriptions).
+    /// Test hook: the port list (nullptr: the machine's ports). Call refreshPorts() after.
+    void setPortEnumerator(std::shared_ptr<const live::PortEnumerator> ports)
+    {
+        m_ports = std::move(ports);
+    }
+    /// Re-reads the serial ports (device, USB vendor, product and serial number). The receiver
+    /// chosen last is selected again by its USB serial number, whatever its device name now.
     void refreshPorts();
+    /// USB serial number of the chosen port ("" when it has none or is typed).
+    QString portSerialNumber() const;
+    /// The USB details of the chosen port as shown under the port box.
+    QString portDetailsText() const;
     /// Port name or system location as typed in the port box (pty links work too).
     void setPort(const QString &port);
     QString port() const;
@@ -108,6 +118,11 @@ public:
     static QString fixName(int fixQuality);
     /// Translated text of a notice (never the core's English detail alone).
     static QString noticeText(const live::LiveNotice &notice, const Units &units);
+    /// Translated explanation of a port problem: what happened and what to do (permission:
+    /// the group and the command; busy: the program holding it; unplugged; no receiver; ...).
+    static QString problemText(const live::PortDiagnosis &problem);
+    /// Translated USB details of a port: vendor, product, serial number, ids ("" if none).
+    static QString usbDetails(const live::PortDescription &port);
 
 signals:
     void runCompleted(const brakelab::live::LiveRun &run);
@@ -128,10 +143,15 @@ private:
     void updateButtons();
     void browseFolder();
     void addNoticeLine(const QString &text);
+    void updatePortInfo();
+    /// The listed port the port box shows, if it is one.
+    std::optional<live::PortDescription> currentListedPort() const;
 
     Units m_units;
     std::function<LiveEvaluation()> m_evaluation;
     live::SerialReader::DeviceFactory m_factory;
+    std::shared_ptr<const live::PortEnumerator> m_ports;
+    QList<live::PortDescription> m_listed; ///< the ports in the port box, in its order
     live::LiveSession *m_live = nullptr;
     std::optional<core::LimitPreset> m_preset; ///< pointed to by the running recorder's settings
     live::LiveStatus m_last;
@@ -143,6 +163,7 @@ private:
     QGroupBox *m_receiverBox = nullptr, *m_statusBox = nullptr;
     QLabel *m_portLabel = nullptr, *m_baudLabel = nullptr, *m_folderLabel = nullptr;
     QComboBox *m_portBox = nullptr, *m_baudBox = nullptr;
+    QLabel *m_portInfo = nullptr; ///< USB vendor, product, serial number of the chosen port
     QToolButton *m_refresh = nullptr, *m_browse = nullptr;
     QLineEdit *m_folder = nullptr;
     QPushButton *m_start = nullptr, *m_stop = nullptr;
