@@ -66,7 +66,7 @@ int main(int argc, char *argv[])
     MainWindow window;
     const QStringList files = parser.positionalArguments();
     if (!parser.isSet(shotOpt)) {
-        window.show();
+        window.showOnScreen(); // within the screen (a saved geometry only where it fits)
         if (!files.isEmpty())
             window.openFiles(files);
         // An unclosed journal in the recording folder (crash, power loss): offer to recover it.

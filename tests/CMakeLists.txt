@@ -56,6 +56,12 @@ if(BRAKELAB_BUILD_GUI)
     foreach(_t IN LISTS _ui_tests)
         brakelab_add_test(${_t} brakelab_ui)
     endforeach()
+    # The laptop screen test again at 1920 × 1080 with 125 % scaling (docs/gui.md, "Small screens").
+    if(TARGET ui_tst_layout)
+        add_test(NAME ui_tst_layout_scaled COMMAND ui_tst_layout)
+        set_tests_properties(ui_tst_layout_scaled PROPERTIES TIMEOUT 600 ENVIRONMENT
+            "QT_QPA_PLATFORM=offscreen;QT_SCALE_FACTOR=1.25;BRAKELAB_LAYOUT_SCREEN=1920x1080")
+    endif()
     file(GLOB _ui_benches CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_ui_*.cpp)
     foreach(_b IN LISTS _ui_benches)
         get_filename_component(_name "${_b}" NAME_WE)

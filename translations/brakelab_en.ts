@@ -773,6 +773,54 @@ then log out and log in again (or restart the computer), then start the recordin
         <source>%1 cannot be opened: %2</source>
         <translation>%1 cannot be opened: %2</translation>
     </message>
+    <message>
+        <source>Not recording: see below</source>
+        <translation>Not recording: see below</translation>
+    </message>
+    <message>
+        <source>Receiver lost: reconnecting</source>
+        <translation>Receiver lost: reconnecting</translation>
+    </message>
+    <message>
+        <source>Waiting for the receiver</source>
+        <translation>Waiting for the receiver</translation>
+    </message>
+    <message>
+        <source>Connected, no position yet</source>
+        <translation>Connected, no position yet</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>Initial speed v_a0</source>
+        <translation>Initial speed v_a0</translation>
+    </message>
+    <message>
+        <source>Braking distance S</source>
+        <translation>Braking distance S</translation>
+    </message>
+    <message>
+        <source>MFDD</source>
+        <translation>MFDD</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>Last run: none yet in this recording</source>
+        <translation>Last run: none yet in this recording</translation>
+    </message>
+    <message>
+        <source>Last run: none</source>
+        <translation>Last run: none</translation>
+    </message>
+    <message>
+        <source>Last run: run %1 of this recording</source>
+        <translation>Last run: run %1 of this recording</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>

@@ -773,6 +773,54 @@ then log out and log in again (or restart the computer), then start the recordin
         <source>%1 cannot be opened: %2</source>
         <translation>无法打开 %1：%2</translation>
     </message>
+    <message>
+        <source>Not recording: see below</source>
+        <translation>未在记录：见下方说明</translation>
+    </message>
+    <message>
+        <source>Receiver lost: reconnecting</source>
+        <translation>接收机连接中断：正在重新连接</translation>
+    </message>
+    <message>
+        <source>Waiting for the receiver</source>
+        <translation>等待接收机</translation>
+    </message>
+    <message>
+        <source>Connected, no position yet</source>
+        <translation>已连接，尚无定位</translation>
+    </message>
+    <message>
+        <source>%1 · %2</source>
+        <translation>%1 · %2</translation>
+    </message>
+    <message>
+        <source>Initial speed v_a0</source>
+        <translation>制动初速度 v_a0</translation>
+    </message>
+    <message>
+        <source>Braking distance S</source>
+        <translation>制动距离 S</translation>
+    </message>
+    <message>
+        <source>MFDD</source>
+        <translation>MFDD</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <source>Last run: none yet in this recording</source>
+        <translation>上一次制动：本次记录中尚无</translation>
+    </message>
+    <message>
+        <source>Last run: none</source>
+        <translation>上一次制动：无</translation>
+    </message>
+    <message>
+        <source>Last run: run %1 of this recording</source>
+        <translation>上一次制动：本次记录第 %1 次</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>

@@ -38,6 +38,7 @@
 #include <QProgressBar>
 #include <QSaveFile>
 #include <QSettings>
+#include <QScreen>
 #include <QScrollArea>
 #include <QSplitter>
 #include <QStatusBar>
@@ -165,6 +166,7 @@ void MainWindow::createLayout()
     formScroll->setFrameShape(QFrame::NoFrame);
 
     auto *left = new QWidget(this);
+    m_left = left;
     auto *leftLayout = new QVBoxLayout(left);
     leftLayout->setContentsMargins(0, 0, 0, 0);
     leftLayout->setSpacing(2);
@@ -248,7 +250,9 @@ void MainWindow::createLayout()
     connect(m_liveDock, &QDockWidget::visibilityChanged, this, [this](bool) {
         if (!isHidden())
             QSettings().setValue(QStringLiteral("live/panelVisible"), !m_liveDock->isHidden());
+        updateLiveLayout();
     });
+    connect(m_liveDock, &QDockWidget::topLevelChanged, this, [this] { updateLiveLayout(); });
 }
 
 void MainWindow::createActions()
@@ -1024,6 +1028,64 @@ void MainWindow::actionAbout()
                            .arg(QStringLiteral(BRAKELAB_VERSION)));
 }
 
+// ---- Screen -------------------------------------------------------------------------------------
+
+QRect MainWindow::initialGeometry(const QRect &available, const QRect &saved)
+{
+    // Room for a window manager's frame and title bar, which are not part of the geometry.
+    const QRect room = available.adjusted(0, 0, -8, -40);
+    if (saved.isValid() && room.contains(saved))
+        return saved;
+    const QSize preferred(1500, 950);
+    if (room.width() < preferred.width() || room.height() < preferred.height())
+        return QRect(); // a laptop screen: all of it
+    QRect r(QPoint(0, 0), preferred);
+    r.moveCenter(room.center());
+    return r;
+}
+
+void MainWindow::showOnScreen()
+{
+    const QScreen *screen = this->screen() ? this->screen() : QGuiApplication::primaryScreen();
+    const QRect available = screen->availableGeometry();
+    QSettings settings;
+    const QByteArray saved = settings.value(QStringLiteral("window/geometry")).toByteArray();
+    const bool wasMaximized = settings.value(QStringLiteral("window/maximized")).toBool();
+    QRect savedRect;
+    if (!saved.isEmpty() && restoreGeometry(saved))
+        savedRect = wasMaximized ? QRect() : geometry();
+    const QRect r = initialGeometry(available, savedRect);
+    if (wasMaximized || r.isNull()) {
+        setGeometry(available); // the normal geometry behind the maximised window fits too
+        showMaximized();
+    } else {
+        setGeometry(r);
+        show();
+    }
+    updateLiveLayout();
+}
+
+void MainWindow::resizeEvent(QResizeEvent *event)
+{
+    QMainWindow::resizeEvent(event);
+    updateLiveLayout();
+}
+
+void MainWindow::updateLiveLayout()
+{
+    // On a narrow window the live panel takes the place of the run list and the form: what
+    // matters while recording is the receiver, the last run's figures (the panel) and its charts
+    // and results (docs/gui.md, "Small screens").
+    if (!m_left || !m_liveDock)
+        return;
+    const bool compact = !m_liveDock->isHidden() && !m_liveDock->isFloating()
+        && width() < kRoomyWidth;
+    if (compact == m_compactLive)
+        return;
+    m_compactLive = compact;
+    m_left->setVisible(!compact);
+}
+
 void MainWindow::closeEvent(QCloseEvent *event)
 {
     // A recording ends cleanly (journal closed, a run in progress evaluated and added) before
@@ -1046,6 +1108,9 @@ void MainWindow::closeEvent(QCloseEvent *event)
             }
         }
     }
+    QSettings settings;
+    settings.setValue(QStringLiteral("window/maximized"), isMaximized());
+    settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     event->accept();
 }
 

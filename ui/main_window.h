@@ -64,6 +64,18 @@ public:
     /// Starts an empty session with the default form.
     void newSession();
 
+    /// Shows the window on its screen (docs/gui.md, "Small screens"): the geometry saved at the
+    /// last close where it fits the screen's available area, else 1500 × 950 centred in it, or
+    /// maximised on a screen smaller than that.
+    void showOnScreen();
+    /// What showOnScreen() does on a screen whose available area is `available`, with the saved
+    /// normal geometry `saved` (null: none): the geometry to use, or a null rect for maximised.
+    static QRect initialGeometry(const QRect &available, const QRect &saved);
+    /// The run list and the form step aside while the live panel is open on a window narrower
+    /// than kRoomyWidth (docs/gui.md, "Small screens"); true while they do.
+    bool isCompactLive() const { return m_compactLive; }
+    static constexpr int kRoomyWidth = 1600;
+
     bool isLoading() const;
     /// A form edit (or a changed filter setting) is being evaluated: the views still show the
     /// results of the previous conditions. evaluationFinished() follows.
@@ -123,6 +135,7 @@ signals:
 protected:
     void changeEvent(QEvent *event) override;
     void closeEvent(QCloseEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
     void dragEnterEvent(QDragEnterEvent *event) override;
     void dropEvent(QDropEvent *event) override;
 
@@ -160,6 +173,7 @@ private:
     void onRunRowChanged();
     void setModified(bool modified);
     void updateTitle();
+    void updateLiveLayout();
     void reportError(const QString &title, const QString &text);
     QString presetName() const;
 
@@ -207,6 +221,8 @@ private:
     ChartView *m_speedView = nullptr;
     ChartView *m_trajectoryView = nullptr;
     ResultsView *m_results = nullptr;
+    QWidget *m_left = nullptr; ///< run list and form
+    bool m_compactLive = false;
     QLabel *m_runsTitle = nullptr;
     QLabel *m_formTitle = nullptr;
     QProgressBar *m_progress = nullptr;

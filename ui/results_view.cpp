@@ -6,6 +6,7 @@
 #include <QEvent>
 #include <QHeaderView>
 #include <QLabel>
+#include <QStyledItemDelegate>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -40,6 +41,34 @@ const core::VerdictResult *verdict(const core::BrakeRunResult &r, const QString 
     return nullptr;
 }
 
+/// Row heights for wrapped text: QTreeView asks its delegate for a size without a width, so a
+/// long item name would get one line's height and be cut. This gives the delegate the width the
+/// cell has (its column, less the tree's indentation in the first; spanned rows the whole view).
+class WrappingDelegate : public QStyledItemDelegate
+{
+public:
+    explicit WrappingDelegate(QTreeView *tree) : QStyledItemDelegate(tree), m_tree(tree) {}
+
+    QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
+    {
+        QStyleOptionViewItem opt = option;
+        int depth = 0;
+        for (QModelIndex p = index.parent(); p.isValid(); p = p.parent())
+            ++depth;
+        const int indent = m_tree->indentation() * (depth + (m_tree->rootIsDecorated() ? 1 : 0));
+        const bool spanned = m_tree->isFirstColumnSpanned(index.row(), index.parent());
+        int width = spanned ? m_tree->viewport()->width()
+                            : m_tree->header()->sectionSize(index.column());
+        if (index.column() == 0 || spanned)
+            width -= indent;
+        opt.rect = QRect(0, 0, std::max(width, 1), 1);
+        return QStyledItemDelegate::sizeHint(opt, index);
+    }
+
+private:
+    QTreeView *m_tree;
+};
+
 } // namespace
 
 ResultsView::ResultsView(QWidget *parent) : QWidget(parent)
@@ -60,8 +89,18 @@ ResultsView::ResultsView(QWidget *parent) : QWidget(parent)
     m_tree->setColumnCount(ColCount);
     m_tree->setRootIsDecorated(true);
     m_tree->setAlternatingRowColors(true);
-    m_tree->setUniformRowHeights(true);
-    m_tree->header()->setStretchLastSection(true);
+    // Limits, verdicts and clauses as wide as their texts, items and values share the rest and wrap: nothing is cut
+    // or needs a horizontal scroll on a laptop screen (docs/gui.md, "Small screens").
+    m_tree->setWordWrap(true);
+    m_tree->setTextElideMode(Qt::ElideNone);
+    m_tree->header()->setStretchLastSection(false);
+    m_tree->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_tree->header()->setSectionResizeMode(ColItem, QHeaderView::Stretch);
+    m_tree->header()->setSectionResizeMode(ColValue, QHeaderView::Stretch);
+    m_tree->setUniformRowHeights(false); // wrapped rows are taller
+    m_tree->setItemDelegate(new WrappingDelegate(m_tree));
+    connect(m_tree->header(), &QHeaderView::sectionResized, m_tree,
+            [this] { m_tree->doItemsLayout(); });
     layout->addWidget(m_tree);
     rebuild();
 }
@@ -353,10 +392,6 @@ void ResultsView::rebuild()
             it->setFirstColumnSpanned(true);
         }
     }
-    m_tree->header()->setSectionResizeMode(ColItem, QHeaderView::ResizeToContents);
-    m_tree->header()->setSectionResizeMode(ColValue, QHeaderView::ResizeToContents);
-    m_tree->header()->setSectionResizeMode(ColLimit, QHeaderView::ResizeToContents);
-    m_tree->header()->setSectionResizeMode(ColVerdict, QHeaderView::ResizeToContents);
 }
 
 QTreeWidgetItem *ResultsView::find(const QString &key) const

@@ -2,6 +2,7 @@
 #include "ui/live/live_panel.h"
 
 #include "ui/labels.h"
+#include "ui/run_list_model.h"
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_speed_chart.h"
 
@@ -11,6 +12,7 @@
 #include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QFrame>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -18,6 +20,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStyle>
 #include <QStyledItemDelegate>
@@ -125,10 +128,56 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     buttons->addWidget(m_stop);
     form->addLayout(buttons, 4, 0, 1, 3);
     form->setColumnStretch(1, 1);
+    m_settingsRows = {m_portLabel, m_portBox, m_refresh, m_portInfo, m_baudLabel, m_baudBox,
+                      m_folderLabel, m_folder, m_browse};
     layout->addWidget(m_receiverBox);
 
+    // ---- At a glance: what the operator reads from the driver's seat, at arm's length
+    // (docs/gui.md, "Small screens"): the receiver's state and the last run in large type.
+    auto *glance = new QFrame(this);
+    glance->setObjectName(QStringLiteral("liveGlance"));
+    glance->setFrameShape(QFrame::StyledPanel);
+    m_glance = glance;
+    auto *glanceLayout = new QGridLayout(glance);
+    glanceLayout->setContentsMargins(6, 4, 6, 6);
+    glanceLayout->setVerticalSpacing(0);
+    QFont stateFont = font();
+    stateFont.setPointSizeF(stateFont.pointSizeF() * 1.4);
+    stateFont.setBold(true);
+    QFont bigFont = font();
+    bigFont.setPointSizeF(bigFont.pointSizeF() * 2.0);
+    bigFont.setBold(true);
+    m_glanceState = new QLabel(glance);
+    m_glanceState->setFont(stateFont);
+    m_glanceState->setWordWrap(true);
+    m_lastRunTitle = new QLabel(glance);
+    m_lastRunTitle->setWordWrap(true);
+    glanceLayout->addWidget(m_glanceState, 0, 0, 1, 2);
+    glanceLayout->addWidget(m_lastRunTitle, 1, 0, 1, 2);
+    for (int i = 0; i < 4; ++i) {
+        m_glanceName[i] = new QLabel(glance);
+        m_glanceValue[i] = new QLabel(glance);
+        m_glanceValue[i]->setFont(bigFont);
+        m_glanceValue[i]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        glanceLayout->addWidget(m_glanceName[i], 2 + 2 * (i / 2), i % 2);
+        glanceLayout->addWidget(m_glanceValue[i], 3 + 2 * (i / 2), i % 2);
+    }
+    glanceLayout->setColumnStretch(0, 1);
+    glanceLayout->setColumnStretch(1, 1);
+    layout->addWidget(glance);
+
+    // ---- Details below, in a scroll area: the panel fits a laptop screen's height.
+    auto *details = new QWidget;
+    auto *detailsLayout = new QVBoxLayout(details);
+    detailsLayout->setContentsMargins(0, 0, 0, 0);
+    auto *scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("liveDetails"));
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
     // ---- Status
-    m_statusBox = new QGroupBox(this);
+    m_statusBox = new QGroupBox(details);
     auto *grid = new QFormLayout(m_statusBox);
     grid->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     grid->setRowWrapPolicy(QFormLayout::DontWrapRows);
@@ -143,7 +192,6 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     big.setPointSizeF(big.pointSizeF() * 1.25);
     for (Item i : {Item::Fix, Item::Rate, Item::Speed})
         m_rows[int(i)].value->setFont(big);
-    layout->addWidget(m_statusBox);
 
     // ---- Warnings: one red block, hidden while all is well.
     m_warning = new QLabel(this);
@@ -155,17 +203,21 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     m_warning->hide();
     layout->addWidget(m_warning);
 
-    // ---- Live chart and notices
-    m_chartTitle = boldTitle(this);
-    layout->addWidget(m_chartTitle);
-    m_chart = new LiveSpeedChart(this);
-    layout->addWidget(m_chart, 1);
-    m_noticeTitle = boldTitle(this);
-    layout->addWidget(m_noticeTitle);
-    m_notices = new QListWidget(this);
+    // ---- Status, live chart and notices
+    detailsLayout->addWidget(m_statusBox);
+    m_chartTitle = boldTitle(details);
+    detailsLayout->addWidget(m_chartTitle);
+    m_chart = new LiveSpeedChart(details);
+    detailsLayout->addWidget(m_chart, 1);
+    m_noticeTitle = boldTitle(details);
+    detailsLayout->addWidget(m_noticeTitle);
+    m_notices = new QListWidget(details);
     m_notices->setWordWrap(true);
+    m_notices->setMinimumHeight(90);
     m_notices->setMaximumHeight(120);
-    layout->addWidget(m_notices);
+    detailsLayout->addWidget(m_notices);
+    scroll->setWidget(details);
+    layout->addWidget(scroll, 1);
 
     // The port list is read by refreshPorts() (which selects the remembered receiver), and
     // again whenever a test installs its own list (setPortEnumerator).
@@ -395,12 +447,14 @@ bool LivePanel::start()
     connect(m_live, &live::LiveSession::statusChanged, this, &LivePanel::showStatus);
     connect(m_live, &live::LiveSession::epochsReceived, m_chart,
             &LiveSpeedChart::scheduleRedraw);
+    connect(m_live, &live::LiveSession::runCompleted, this, &LivePanel::showLastRun);
     connect(m_live, &live::LiveSession::runCompleted, this, &LivePanel::runCompleted);
     connect(m_live, &live::LiveSession::noticeRaised, this, &LivePanel::showNotice);
     connect(m_live, &live::LiveSession::stopped, this, &LivePanel::recordingStopped);
     m_chart->clear();
     m_chart->setSource(&m_live->speedSeries());
     m_hasStatus = false;
+    m_lastRun.reset();
     m_lastError.clear();
     m_currentDir = dir;
     if (!m_live->start(s, m_factory)) {
@@ -442,6 +496,10 @@ void LivePanel::updateButtons()
     for (QWidget *w : std::initializer_list<QWidget *>{m_portBox, m_baudBox, m_folder, m_browse,
                                                        m_refresh})
         w->setEnabled(!rec);
+    // While recording the settings cannot change: their rows make room for the glance block
+    // (the connection row says port and baud rate).
+    for (QWidget *w : std::as_const(m_settingsRows))
+        w->setVisible(!rec);
 }
 
 // ---- Status -------------------------------------------------------------------------------------
@@ -594,6 +652,82 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     m_shownWarnings = w;
     m_warning->setText(QStringLiteral("⚠ ") + lines.join(QStringLiteral("\n⚠ ")));
     m_warning->setVisible(!lines.isEmpty());
+    updateGlance();
+}
+
+void LivePanel::showLastRun(const live::LiveRun &run)
+{
+    m_lastRun = run;
+    m_lastRun->run = core::RecordedRun(); // the figures are enough here
+    updateGlance();
+}
+
+void LivePanel::updateGlance()
+{
+    const live::LiveStatus &st = m_last;
+    const bool rec = isRecording();
+    // State: recording or not, fix and rate, in the colour of the fix.
+    QString state;
+    QString colour = QStringLiteral("#555555");
+    if (!rec) {
+        state = st.connection == live::ConnectionState::Failed ? tr("Not recording: see below")
+                                                              : tr("Not recording");
+        if (st.connection == live::ConnectionState::Failed)
+            colour = QStringLiteral("#c62828");
+    } else if (st.connection != live::ConnectionState::Connected) {
+        state = st.connection == live::ConnectionState::Reconnecting
+            ? tr("Receiver lost: reconnecting") : tr("Waiting for the receiver");
+        colour = QStringLiteral("#c62828");
+    } else if (!st.hasEpoch) {
+        state = tr("Connected, no position yet");
+        colour = QStringLiteral("#b36b00");
+    } else {
+        const int q = st.last.fixQuality;
+        state = tr("%1 · %2").arg(fixName(q),
+                                  std::isfinite(st.updateRateHz)
+                                      ? tr("%1 Hz").arg(m_units.formatNumber(st.updateRateHz, 1))
+                                      : Units::missing());
+        colour = q == core::fix::kRtkFixed ? QStringLiteral("#1b7f3b")
+            : q == core::fix::kRtkFloat    ? QStringLiteral("#b36b00")
+                                           : QStringLiteral("#c62828");
+        if (st.warnings & live::warning::kLowRate)
+            colour = QStringLiteral("#c62828");
+    }
+    m_glanceState->setText(QStringLiteral("● ") + state);
+    m_glanceState->setStyleSheet(QStringLiteral("color: %1;").arg(colour));
+
+    const QString names[4] = {tr("Initial speed v_a0"), tr("Braking distance S"), tr("MFDD"),
+                              tr("Verdict")};
+    for (int i = 0; i < 4; ++i)
+        m_glanceName[i]->setText(names[i]);
+    if (!m_lastRun) {
+        m_lastRunTitle->setText(rec ? tr("Last run: none yet in this recording")
+                                    : tr("Last run: none"));
+        for (QLabel *v : m_glanceValue) {
+            v->setText(Units::missing());
+            v->setStyleSheet(QString());
+        }
+        return;
+    }
+    const core::BrakeRunResult &r = m_lastRun->result;
+    m_lastRunTitle->setText(tr("Last run: run %1 of this recording").arg(m_lastRun->index + 1));
+    m_glanceValue[0]->setText(m_units.formatSpeed(r.vA0Mps));
+    m_glanceValue[1]->setText(m_units.formatDistance(r.brakingDistanceM));
+    m_glanceValue[2]->setText(m_units.formatDecel(r.mfddMps2));
+    m_glanceValue[3]->setText(Labels::runStatus(r));
+    const QString key = RunListModel::statusKey(r);
+    m_glanceValue[3]->setStyleSheet(key == QLatin1String("pass") ? kOk
+                                    : key == QLatin1String("fail") ? kBad
+                                    : key == QLatin1String("invalid") ? kWarn
+                                                                      : QString());
+}
+
+QStringList LivePanel::glanceTexts() const
+{
+    QStringList out{m_glanceState->text(), m_lastRunTitle->text()};
+    for (const QLabel *v : m_glanceValue)
+        out << v->text();
+    return out;
 }
 
 QString LivePanel::problemText(const live::PortDiagnosis &d)

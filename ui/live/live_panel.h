@@ -113,6 +113,11 @@ public:
     LiveSpeedChart *speedChart() const { return m_chart; }
     QPushButton *startButton() const { return m_start; }
     QPushButton *stopButton() const { return m_stop; }
+    /// The at-a-glance block (docs/gui.md, "Small screens"): receiver state and the last run's
+    /// v_a0, S, MFDD and verdict in large type, always at the top of the panel.
+    QWidget *glanceBlock() const { return m_glance; }
+    /// Texts of the at-a-glance block: state, last run title, v_a0, S, MFDD, verdict.
+    QStringList glanceTexts() const;
 
     /// Translated name of a GGA fix quality ("RTK fixed", "RTK float", ...).
     static QString fixName(int fixQuality);
@@ -144,6 +149,8 @@ private:
     void browseFolder();
     void addNoticeLine(const QString &text);
     void updatePortInfo();
+    void showLastRun(const live::LiveRun &run);
+    void updateGlance();
     /// The listed port the port box shows, if it is one.
     std::optional<live::PortDescription> currentListedPort() const;
 
@@ -173,6 +180,11 @@ private:
     };
     Row m_rows[int(Item::Folder) + 1];
     QLabel *m_warning = nullptr;
+    QWidget *m_glance = nullptr;
+    QLabel *m_glanceState = nullptr, *m_lastRunTitle = nullptr;
+    QLabel *m_glanceName[4] = {}, *m_glanceValue[4] = {}; ///< v_a0, S, MFDD, verdict
+    std::optional<live::LiveRun> m_lastRun;
+    QList<QWidget *> m_settingsRows; ///< port, baud rate, folder: hidden while recording
     QLabel *m_chartTitle = nullptr, *m_noticeTitle = nullptr;
     LiveSpeedChart *m_chart = nullptr;
     QListWidget *m_notices = nullptr;

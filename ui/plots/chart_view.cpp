@@ -5,6 +5,8 @@
 
 #include <QGraphicsRectItem>
 #include <QGraphicsSimpleTextItem>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QMouseEvent>
 #include <QWheelEvent>
 
@@ -27,6 +29,36 @@ ChartView::ChartView(QChart *chart, ChartController *controller, QWidget *parent
     m_readout->setZValue(21);
     m_readoutBack->hide();
     m_readout->hide();
+    // Entries come and go with the run shown (and the language): fit again after each layout.
+    connect(chart, &QChart::plotAreaChanged, this, [this] { fitLegend(); }, Qt::QueuedConnection);
+}
+
+void ChartView::resizeEvent(QResizeEvent *event)
+{
+    QChartView::resizeEvent(event);
+    fitLegend();
+}
+
+void ChartView::fitLegend()
+{
+    QLegend *legend = chart()->legend();
+    if (!legend->isVisible())
+        return;
+    const QFontMetrics fm(legend->font());
+    // A legend entry: the marker (about one line high), a gap, the label; entries are spaced.
+    int row = 2 * 8;
+    int entries = 0;
+    for (QLegendMarker *m : legend->markers()) {
+        if (!m->isVisible() || m->label().isEmpty())
+            continue;
+        row += fm.height() + 6 + fm.horizontalAdvance(m->label()) + 14;
+        ++entries;
+    }
+    const QMargins margins = chart()->margins();
+    const int room = width() - margins.left() - margins.right();
+    const Qt::Alignment want = entries > 0 && row > room ? Qt::AlignRight : Qt::AlignTop;
+    if (legend->alignment() != want)
+        legend->setAlignment(want);
 }
 
 QString ChartView::readoutText() const

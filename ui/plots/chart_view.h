@@ -33,8 +33,14 @@ protected:
     void mouseDoubleClickEvent(QMouseEvent *event) override;
     void keyPressEvent(QKeyEvent *event) override;
     void leaveEvent(QEvent *event) override;
+    void resizeEvent(QResizeEvent *event) override;
 
 private:
+    /// The legend goes above the plot where its entries fit in one row, else beside it, one
+    /// entry a line: Qt Charts would cut the entries ("Virtual l...") on a narrow chart
+    /// (docs/gui.md, "Small screens"). Screen only; the printed record lays out its own chart.
+    void fitLegend();
+
     ChartController *m_controller;
     QGraphicsSimpleTextItem *m_readout = nullptr;
     QGraphicsRectItem *m_readoutBack = nullptr;
