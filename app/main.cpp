@@ -44,8 +44,8 @@ int main(int argc, char *argv[])
                                      QStringLiteral("PNG"));
     const QCommandLineOption sizeOpt(QStringLiteral("size"),
                                      QStringLiteral("Window size for --screenshot (default "
-                                                    "1600x1000)."),
-                                     QStringLiteral("WxH"), QStringLiteral("1600x1000"));
+                                                    "1366x768, a laptop screen)."),
+                                     QStringLiteral("WxH"), QStringLiteral("1366x768"));
     parser.addOption(langOpt);
     parser.addOption(shotOpt);
     parser.addOption(sizeOpt);
@@ -78,7 +78,7 @@ int main(int argc, char *argv[])
     const QString png = parser.value(shotOpt);
     const QStringList wh = parser.value(sizeOpt).split(QLatin1Char('x'));
     const QSize size = wh.size() == 2 ? QSize(wh[0].toInt(), wh[1].toInt()) : QSize();
-    window.resize(size.isValid() && !size.isEmpty() ? size : QSize(1600, 1000));
+    window.resize(size.isValid() && !size.isEmpty() ? size : QSize(1366, 768));
     int exitCode = 0;
     window.setErrorReporter([&exitCode](const QString &title, const QString &text) {
         std::fprintf(stderr, "brakelab: %s: %s\n", qPrintable(title), qPrintable(text));

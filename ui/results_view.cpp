@@ -51,12 +51,16 @@ public:
 
     QSize sizeHint(const QStyleOptionViewItem &option, const QModelIndex &index) const override
     {
+        // Columns sized to their contents are measured unwrapped (else they would never grow).
+        const bool spanned = m_tree->isFirstColumnSpanned(index.row(), index.parent());
+        if (!spanned
+            && m_tree->header()->sectionResizeMode(index.column()) != QHeaderView::Stretch)
+            return QStyledItemDelegate::sizeHint(option, index);
         QStyleOptionViewItem opt = option;
         int depth = 0;
         for (QModelIndex p = index.parent(); p.isValid(); p = p.parent())
             ++depth;
         const int indent = m_tree->indentation() * (depth + (m_tree->rootIsDecorated() ? 1 : 0));
-        const bool spanned = m_tree->isFirstColumnSpanned(index.row(), index.parent());
         int width = spanned ? m_tree->viewport()->width()
                             : m_tree->header()->sectionSize(index.column());
         if (index.column() == 0 || spanned)

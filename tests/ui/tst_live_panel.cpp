@@ -339,13 +339,13 @@ private slots:
         const QString png = qEnvironmentVariable("BRAKELAB_LIVE_SCREENSHOT");
         if (png.isEmpty())
             QSKIP("BRAKELAB_LIVE_SCREENSHOT not set");
+        ui::Language::set(qEnvironmentVariable("BRAKELAB_LIVE_SCREENSHOT_LANG", QStringLiteral("en")));
         sim::SimConfig cfg = simConfig(50, 3);
         const sim::SimulatedSession s = sim::simulate(cfg);
         MainWindow w;
-        w.resize(1800, 1000);
+        w.resize(1366, 768); // a laptop screen (docs/gui.md, "Small screens")
         w.liveDock()->show();
         w.show();
-        w.resizeDocks({w.liveDock()}, {400}, Qt::Horizontal);
         LivePanel *panel = w.livePanel();
         panel->setRecordingFolder(m_dir.filePath(QStringLiteral("shot")));
         panel->setPort(QStringLiteral("/dev/ttyUSB0"));
@@ -358,6 +358,7 @@ private slots:
         QVERIFY(w.grab().save(png, "PNG"));
         panel->stop();
         QVERIFY(test::waitFor([&] { return !panel->isRecording(); }, 10000));
+        ui::Language::set(QStringLiteral("en"));
     }
 };
 
