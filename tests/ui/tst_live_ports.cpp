@@ -260,6 +260,9 @@ private slots:
         QVERIFY2(shown.contains(path), qPrintable(shown));
         QVERIFY2(shown.contains(QStringLiteral("占用")), qPrintable(shown));
         QVERIFY(panel.itemText(ui::LivePanel::Item::Connection).contains(path));
+        // The notice says it in Chinese too, not in the core's English.
+        QVERIFY2(panel.noticeTexts().last().contains(QStringLiteral("占用")),
+                 qPrintable(panel.noticeTexts().last()));
         holder.close();
         ::close(master);
     }

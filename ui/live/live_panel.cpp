@@ -478,8 +478,12 @@ void LivePanel::stop()
 void LivePanel::recordingStopped(const QString &error)
 {
     m_lastError = error;
+    // A port problem has its translated explanation; other errors (journal) the core's words.
+    const bool explained = m_hasStatus && m_last.port.problem != live::PortProblem::None
+        && m_last.port.problem != live::PortProblem::Other;
     if (!error.isEmpty())
-        addNoticeLine(tr("Recording stopped with an error: %1").arg(error));
+        addNoticeLine(tr("Recording stopped with an error: %1")
+                          .arg(explained ? problemText(m_last.port) : error));
     else
         addNoticeLine(tr("Recording stopped; the journal is closed."));
     updateButtons();
