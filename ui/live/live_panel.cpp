@@ -2,6 +2,7 @@
 #include "ui/live/live_panel.h"
 
 #include "ui/labels.h"
+#include "ui/run_list_model.h"
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_speed_chart.h"
 
@@ -11,6 +12,7 @@
 #include <QEvent>
 #include <QFileDialog>
 #include <QFormLayout>
+#include <QFrame>
 #include <QGridLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -18,8 +20,10 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSettings>
 #include <QStyle>
+#include <QStyledItemDelegate>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -30,7 +34,26 @@ namespace brakelab::ui {
 namespace {
 
 const QString kPortKey = QStringLiteral("live/port");
+const QString kPortSerialKey = QStringLiteral("live/portSerialNumber");
 const QString kBaudKey = QStringLiteral("live/baud");
+constexpr int kDetailRole = Qt::UserRole + 1; ///< port list: device with its USB details
+
+/// The port list shows each port with its USB vendor, product and serial number; the closed box
+/// shows the device only (its details are in the label under it), so it is never cut off.
+class PortItemDelegate : public QStyledItemDelegate
+{
+public:
+    using QStyledItemDelegate::QStyledItemDelegate;
+
+protected:
+    void initStyleOption(QStyleOptionViewItem *option, const QModelIndex &index) const override
+    {
+        QStyledItemDelegate::initStyleOption(option, index);
+        const QString detail = index.data(kDetailRole).toString();
+        if (!detail.isEmpty())
+            option->text = detail;
+    }
+};
 
 // Colours of the status: the same green/amber/red as the run list badges.
 const QString kOk = QStringLiteral("color: #1b7f3b; font-weight: bold;");
@@ -64,6 +87,13 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     m_portBox->setInsertPolicy(QComboBox::NoInsert);
     m_portBox->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     m_portBox->setMinimumContentsLength(16);
+    m_portBox->setItemDelegate(new PortItemDelegate(m_portBox));
+    m_portInfo = new QLabel(m_receiverBox);
+    m_portInfo->setObjectName(QStringLiteral("livePortInfo"));
+    m_portInfo->setWordWrap(true);
+    m_portInfo->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    connect(m_portBox, &QComboBox::currentIndexChanged, this, &LivePanel::updatePortInfo);
+    connect(m_portBox, &QComboBox::editTextChanged, this, &LivePanel::updatePortInfo);
     m_refresh = new QToolButton(m_receiverBox);
     m_refresh->setIcon(style()->standardIcon(QStyle::SP_BrowserReload));
     connect(m_refresh, &QToolButton::clicked, this, &LivePanel::refreshPorts);
@@ -87,20 +117,67 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     form->addWidget(m_portLabel, 0, 0);
     form->addWidget(m_portBox, 0, 1);
     form->addWidget(m_refresh, 0, 2);
-    form->addWidget(m_baudLabel, 1, 0);
-    form->addWidget(m_baudBox, 1, 1, 1, 2);
-    form->addWidget(m_folderLabel, 2, 0);
-    form->addWidget(m_folder, 2, 1);
-    form->addWidget(m_browse, 2, 2);
+    form->addWidget(m_portInfo, 1, 1, 1, 2);
+    form->addWidget(m_baudLabel, 2, 0);
+    form->addWidget(m_baudBox, 2, 1, 1, 2);
+    form->addWidget(m_folderLabel, 3, 0);
+    form->addWidget(m_folder, 3, 1);
+    form->addWidget(m_browse, 3, 2);
     auto *buttons = new QHBoxLayout;
     buttons->addWidget(m_start);
     buttons->addWidget(m_stop);
-    form->addLayout(buttons, 3, 0, 1, 3);
+    form->addLayout(buttons, 4, 0, 1, 3);
     form->setColumnStretch(1, 1);
+    m_settingsRows = {m_portLabel, m_portBox, m_refresh, m_portInfo, m_baudLabel, m_baudBox,
+                      m_folderLabel, m_folder, m_browse};
     layout->addWidget(m_receiverBox);
 
+    // ---- At a glance: what the operator reads from the driver's seat, at arm's length
+    // (docs/gui.md, "Small screens"): the receiver's state and the last run in large type.
+    auto *glance = new QFrame(this);
+    glance->setObjectName(QStringLiteral("liveGlance"));
+    glance->setFrameShape(QFrame::StyledPanel);
+    m_glance = glance;
+    auto *glanceLayout = new QGridLayout(glance);
+    glanceLayout->setContentsMargins(6, 4, 6, 6);
+    glanceLayout->setVerticalSpacing(0);
+    QFont stateFont = font();
+    stateFont.setPointSizeF(stateFont.pointSizeF() * 1.4);
+    stateFont.setBold(true);
+    QFont bigFont = font();
+    bigFont.setPointSizeF(bigFont.pointSizeF() * 2.0);
+    bigFont.setBold(true);
+    m_glanceState = new QLabel(glance);
+    m_glanceState->setFont(stateFont);
+    m_glanceState->setWordWrap(true);
+    m_lastRunTitle = new QLabel(glance);
+    m_lastRunTitle->setWordWrap(true);
+    glanceLayout->addWidget(m_glanceState, 0, 0, 1, 2);
+    glanceLayout->addWidget(m_lastRunTitle, 1, 0, 1, 2);
+    for (int i = 0; i < 4; ++i) {
+        m_glanceName[i] = new QLabel(glance);
+        m_glanceValue[i] = new QLabel(glance);
+        m_glanceValue[i]->setFont(bigFont);
+        m_glanceValue[i]->setTextInteractionFlags(Qt::TextSelectableByMouse);
+        glanceLayout->addWidget(m_glanceName[i], 2 + 2 * (i / 2), i % 2);
+        glanceLayout->addWidget(m_glanceValue[i], 3 + 2 * (i / 2), i % 2);
+    }
+    glanceLayout->setColumnStretch(0, 1);
+    glanceLayout->setColumnStretch(1, 1);
+    layout->addWidget(glance);
+
+    // ---- Details below, in a scroll area: the panel fits a laptop screen's height.
+    auto *details = new QWidget;
+    auto *detailsLayout = new QVBoxLayout(details);
+    detailsLayout->setContentsMargins(0, 0, 0, 0);
+    auto *scroll = new QScrollArea(this);
+    scroll->setObjectName(QStringLiteral("liveDetails"));
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+
     // ---- Status
-    m_statusBox = new QGroupBox(this);
+    m_statusBox = new QGroupBox(details);
     auto *grid = new QFormLayout(m_statusBox);
     grid->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
     grid->setRowWrapPolicy(QFormLayout::DontWrapRows);
@@ -115,7 +192,6 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     big.setPointSizeF(big.pointSizeF() * 1.25);
     for (Item i : {Item::Fix, Item::Rate, Item::Speed})
         m_rows[int(i)].value->setFont(big);
-    layout->addWidget(m_statusBox);
 
     // ---- Warnings: one red block, hidden while all is well.
     m_warning = new QLabel(this);
@@ -127,23 +203,26 @@ LivePanel::LivePanel(QWidget *parent) : QWidget(parent)
     m_warning->hide();
     layout->addWidget(m_warning);
 
-    // ---- Live chart and notices
-    m_chartTitle = boldTitle(this);
-    layout->addWidget(m_chartTitle);
-    m_chart = new LiveSpeedChart(this);
-    layout->addWidget(m_chart, 1);
-    m_noticeTitle = boldTitle(this);
-    layout->addWidget(m_noticeTitle);
-    m_notices = new QListWidget(this);
+    // ---- Status, live chart and notices
+    detailsLayout->addWidget(m_statusBox);
+    m_chartTitle = boldTitle(details);
+    detailsLayout->addWidget(m_chartTitle);
+    m_chart = new LiveSpeedChart(details);
+    detailsLayout->addWidget(m_chart, 1);
+    m_noticeTitle = boldTitle(details);
+    detailsLayout->addWidget(m_noticeTitle);
+    m_notices = new QListWidget(details);
     m_notices->setWordWrap(true);
+    m_notices->setMinimumHeight(90);
     m_notices->setMaximumHeight(120);
-    layout->addWidget(m_notices);
+    detailsLayout->addWidget(m_notices);
+    scroll->setWidget(details);
+    layout->addWidget(scroll, 1);
 
-    const QSettings settings;
+    // The port list is read by refreshPorts() (which selects the remembered receiver), and
+    // again whenever a test installs its own list (setPortEnumerator).
     refreshPorts();
-    const QString savedPort = settings.value(kPortKey).toString();
-    if (!savedPort.isEmpty())
-        setPort(savedPort);
+    const QSettings settings;
     setBaudRate(settings.value(kBaudKey, 115200).toInt());
     m_folder->setText(ui::recordingFolder());
     retranslateUi();
@@ -170,14 +249,43 @@ void LivePanel::setUnits(const Units &units)
 
 void LivePanel::refreshPorts()
 {
-    const QString keep = port();
-    m_portBox->clear();
-    for (const live::PortDescription &p : live::availableSerialPorts()) {
-        m_portBox->addItem(p.displayText(), p.systemLocation);
-        m_portBox->setItemData(m_portBox->count() - 1, p.displayText(), Qt::ToolTipRole);
+    // Keep the chosen receiver: by its USB serial number (it may have another name after a
+    // re-plug), else by name; at start-up the one remembered from the last recording.
+    QString keepSerial = portSerialNumber();
+    QString keep = port();
+    const QSettings settings;
+    if (keepSerial.isEmpty()
+        && (keep.isEmpty() || keep == settings.value(kPortKey).toString())) {
+        keep = settings.value(kPortKey).toString();
+        keepSerial = settings.value(kPortSerialKey).toString();
     }
-    if (!keep.isEmpty())
+    const QSignalBlocker block(m_portBox);
+    m_portBox->clear();
+    m_listed = live::availableSerialPorts(m_ports.get());
+    int widest = 0;
+    for (const live::PortDescription &p : m_listed) {
+        const QString usb = usbDetails(p);
+        const QString full = usb.isEmpty() ? p.systemLocation
+                                           : QStringLiteral("%1 \u2014 %2").arg(p.systemLocation, usb);
+        m_portBox->addItem(p.systemLocation, p.systemLocation);
+        m_portBox->setItemData(m_portBox->count() - 1, full, kDetailRole);
+        m_portBox->setItemData(m_portBox->count() - 1, full, Qt::ToolTipRole);
+        widest = std::max(widest, m_portBox->fontMetrics().horizontalAdvance(full));
+    }
+    // The open list is as wide as its widest entry (the closed box stays narrow).
+    m_portBox->view()->setMinimumWidth(widest + 4 * style()->pixelMetric(QStyle::PM_ScrollBarExtent));
+    int found = -1;
+    if (!keepSerial.isEmpty())
+        for (int i = 0; i < m_listed.size() && found < 0; ++i)
+            if (m_listed[i].serialNumber == keepSerial)
+                found = i;
+    if (found >= 0)
+        m_portBox->setCurrentIndex(found);
+    else if (!keep.isEmpty())
         setPort(keep);
+    else if (m_portBox->count() > 0)
+        m_portBox->setCurrentIndex(0);
+    updatePortInfo();
 }
 
 void LivePanel::setPort(const QString &name)
@@ -187,15 +295,67 @@ void LivePanel::setPort(const QString &name)
         m_portBox->setCurrentIndex(i);
     else
         m_portBox->setEditText(name);
+    updatePortInfo();
 }
 
 QString LivePanel::port() const
 {
     const int i = m_portBox->currentIndex();
-    // A listed port shows "/dev/ttyUSB0 — description": take its system location.
+    // A listed port shows its system location; a typed one is taken as typed.
     if (i >= 0 && m_portBox->currentText() == m_portBox->itemText(i))
         return m_portBox->itemData(i).toString();
     return m_portBox->currentText().trimmed();
+}
+
+std::optional<live::PortDescription> LivePanel::currentListedPort() const
+{
+    const int i = m_portBox->currentIndex();
+    if (i < 0 || i >= m_listed.size() || m_portBox->currentText() != m_portBox->itemText(i))
+        return std::nullopt;
+    return m_listed[i];
+}
+
+QString LivePanel::portSerialNumber() const
+{
+    const auto p = currentListedPort();
+    return p ? p->serialNumber : QString();
+}
+
+QString LivePanel::portDetailsText() const
+{
+    return m_portInfo->text();
+}
+
+void LivePanel::updatePortInfo()
+{
+    if (!m_portInfo)
+        return;
+    const auto p = currentListedPort();
+    QString text;
+    if (p)
+        text = usbDetails(*p);
+    if (text.isEmpty())
+        text = p ? tr("No USB details (a built-in serial port or a virtual one)")
+                 : m_portBox->currentText().trimmed().isEmpty()
+                       ? tr("No serial port found: plug the receiver in, then refresh the list.")
+                       : tr("Not in the list of ports: the name is used as typed.");
+    m_portInfo->setText(text);
+}
+
+QString LivePanel::usbDetails(const live::PortDescription &p)
+{
+    QStringList parts;
+    if (!p.manufacturer.isEmpty())
+        parts << p.manufacturer;
+    if (!p.description.isEmpty())
+        parts << p.description;
+    if (!p.serialNumber.isEmpty())
+        parts << tr("serial number %1").arg(p.serialNumber);
+    if (p.hasIds)
+        parts << tr("USB %1:%2")
+                     .arg(p.vendorId, 4, 16, QLatin1Char('0'))
+                     .arg(p.productId, 4, 16, QLatin1Char('0'));
+    return parts.join(QStringLiteral(" · "));
 }
 
 void LivePanel::setBaudRate(qint32 baud)
@@ -260,12 +420,18 @@ bool LivePanel::start()
         return false;
     }
     ui::setRecordingFolder(root);
+    // Remembered by name and by USB serial number: next time (or after a re-plug as another
+    // ttyUSB) the same receiver is chosen again.
+    const QString serialNumber = portSerialNumber();
     QSettings().setValue(kPortKey, portName);
+    QSettings().setValue(kPortSerialKey, serialNumber);
     QSettings().setValue(kBaudKey, baudRate());
 
     live::RecorderSettings s;
     s.serial.portName = portName.isEmpty() ? QStringLiteral("replay") : portName;
     s.serial.baudRate = baudRate();
+    s.serial.serialNumber = serialNumber;
+    s.ports = m_ports;
     s.outDir = dir;
     if (m_evaluation) {
         const LiveEvaluation e = m_evaluation();
@@ -281,12 +447,14 @@ bool LivePanel::start()
     connect(m_live, &live::LiveSession::statusChanged, this, &LivePanel::showStatus);
     connect(m_live, &live::LiveSession::epochsReceived, m_chart,
             &LiveSpeedChart::scheduleRedraw);
+    connect(m_live, &live::LiveSession::runCompleted, this, &LivePanel::showLastRun);
     connect(m_live, &live::LiveSession::runCompleted, this, &LivePanel::runCompleted);
     connect(m_live, &live::LiveSession::noticeRaised, this, &LivePanel::showNotice);
     connect(m_live, &live::LiveSession::stopped, this, &LivePanel::recordingStopped);
     m_chart->clear();
     m_chart->setSource(&m_live->speedSeries());
     m_hasStatus = false;
+    m_lastRun.reset();
     m_lastError.clear();
     m_currentDir = dir;
     if (!m_live->start(s, m_factory)) {
@@ -310,8 +478,12 @@ void LivePanel::stop()
 void LivePanel::recordingStopped(const QString &error)
 {
     m_lastError = error;
+    // A port problem has its translated explanation; other errors (journal) the core's words.
+    const bool explained = m_hasStatus && m_last.port.problem != live::PortProblem::None
+        && m_last.port.problem != live::PortProblem::Other;
     if (!error.isEmpty())
-        addNoticeLine(tr("Recording stopped with an error: %1").arg(error));
+        addNoticeLine(tr("Recording stopped with an error: %1")
+                          .arg(explained ? problemText(m_last.port) : error));
     else
         addNoticeLine(tr("Recording stopped; the journal is closed."));
     updateButtons();
@@ -328,6 +500,10 @@ void LivePanel::updateButtons()
     for (QWidget *w : std::initializer_list<QWidget *>{m_portBox, m_baudBox, m_folder, m_browse,
                                                        m_refresh})
         w->setEnabled(!rec);
+    // While recording the settings cannot change: their rows make room for the glance block
+    // (the connection row says port and baud rate).
+    for (QWidget *w : std::as_const(m_settingsRows))
+        w->setVisible(!rec);
 }
 
 // ---- Status -------------------------------------------------------------------------------------
@@ -393,9 +569,13 @@ void LivePanel::showStatus(const live::LiveStatus &st)
         connStyle = kBad;
         break;
     }
-    if (!st.detail.isEmpty() && st.connection != live::ConnectionState::Connected
+    // The core's English detail (device error) only where no translated explanation of the
+    // port's problem is shown in the warning block.
+    const bool explained = st.port.problem != live::PortProblem::None
+        && st.port.problem != live::PortProblem::Other;
+    if (!st.detail.isEmpty() && !explained && st.connection != live::ConnectionState::Connected
         && st.connection != live::ConnectionState::Closed)
-        conn += QStringLiteral("\n") + st.detail; // the core's English detail (device error)
+        conn += QStringLiteral("\n") + st.detail;
     set(Item::Connection, conn, connStyle);
 
     if (st.hasEpoch) {
@@ -448,10 +628,16 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     set(Item::Folder, m_currentDir.isEmpty() ? dash : QFileInfo(m_currentDir).fileName());
     m_rows[int(Item::Folder)].value->setToolTip(QDir::toNativeSeparators(m_currentDir));
 
-    // Warnings: only while recording (a stopped recorder is "stale" and "disconnected" anyway).
+    // Warnings: only while recording (a stopped recorder is "stale" and "disconnected" anyway);
+    // the port's problem also after a start it ended (permission, busy, missing device).
     const quint32 w = rec ? st.warnings : 0;
     QStringList lines;
-    if (w & live::warning::kDisconnected)
+    const bool showProblem = st.port.problem != live::PortProblem::None
+        && st.port.problem != live::PortProblem::Undecodable // the kNoEpochs line says it
+        && (rec || st.connection == live::ConnectionState::Failed);
+    if (showProblem)
+        lines << problemText(st.port);
+    if ((w & live::warning::kDisconnected) && !showProblem)
         lines << tr("Receiver disconnected: reconnecting, the journal continues.");
     if (w & live::warning::kNoEpochs)
         lines << tr("Bytes arrive but nothing decodes: check the baud rate and the receiver's "
@@ -470,6 +656,138 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     m_shownWarnings = w;
     m_warning->setText(QStringLiteral("⚠ ") + lines.join(QStringLiteral("\n⚠ ")));
     m_warning->setVisible(!lines.isEmpty());
+    updateGlance();
+}
+
+void LivePanel::showLastRun(const live::LiveRun &run)
+{
+    m_lastRun = run;
+    m_lastRun->run = core::RecordedRun(); // the figures are enough here
+    updateGlance();
+}
+
+void LivePanel::updateGlance()
+{
+    const live::LiveStatus &st = m_last;
+    const bool rec = isRecording();
+    // State: recording or not, fix and rate, in the colour of the fix.
+    QString state;
+    QString colour = QStringLiteral("#555555");
+    if (!rec) {
+        state = st.connection == live::ConnectionState::Failed ? tr("Not recording: see below")
+                                                              : tr("Not recording");
+        if (st.connection == live::ConnectionState::Failed)
+            colour = QStringLiteral("#c62828");
+    } else if (st.connection != live::ConnectionState::Connected) {
+        state = st.connection == live::ConnectionState::Reconnecting
+            ? tr("Receiver lost: reconnecting") : tr("Waiting for the receiver");
+        colour = QStringLiteral("#c62828");
+    } else if (!st.hasEpoch) {
+        state = tr("Connected, no position yet");
+        colour = QStringLiteral("#b36b00");
+    } else {
+        const int q = st.last.fixQuality;
+        state = tr("%1 · %2").arg(fixName(q),
+                                  std::isfinite(st.updateRateHz)
+                                      ? tr("%1 Hz").arg(m_units.formatNumber(st.updateRateHz, 1))
+                                      : Units::missing());
+        colour = q == core::fix::kRtkFixed ? QStringLiteral("#1b7f3b")
+            : q == core::fix::kRtkFloat    ? QStringLiteral("#b36b00")
+                                           : QStringLiteral("#c62828");
+        if (st.warnings & live::warning::kLowRate)
+            colour = QStringLiteral("#c62828");
+    }
+    m_glanceState->setText(QStringLiteral("● ") + state);
+    m_glanceState->setStyleSheet(QStringLiteral("color: %1;").arg(colour));
+
+    const QString names[4] = {tr("Initial speed v_a0"), tr("Braking distance S"), tr("MFDD"),
+                              tr("Verdict")};
+    for (int i = 0; i < 4; ++i)
+        m_glanceName[i]->setText(names[i]);
+    if (!m_lastRun) {
+        m_lastRunTitle->setText(rec ? tr("Last run: none yet in this recording")
+                                    : tr("Last run: none"));
+        for (QLabel *v : m_glanceValue) {
+            v->setText(Units::missing());
+            v->setStyleSheet(QString());
+        }
+        return;
+    }
+    const core::BrakeRunResult &r = m_lastRun->result;
+    m_lastRunTitle->setText(tr("Last run: run %1 of this recording").arg(m_lastRun->index + 1));
+    m_glanceValue[0]->setText(m_units.formatSpeed(r.vA0Mps));
+    m_glanceValue[1]->setText(m_units.formatDistance(r.brakingDistanceM));
+    m_glanceValue[2]->setText(m_units.formatDecel(r.mfddMps2));
+    m_glanceValue[3]->setText(Labels::runStatus(r));
+    const QString key = RunListModel::statusKey(r);
+    m_glanceValue[3]->setStyleSheet(key == QLatin1String("pass") ? kOk
+                                    : key == QLatin1String("fail") ? kBad
+                                    : key == QLatin1String("invalid") ? kWarn
+                                                                      : QString());
+}
+
+QStringList LivePanel::glanceTexts() const
+{
+    QStringList out{m_glanceState->text(), m_lastRunTitle->text()};
+    for (const QLabel *v : m_glanceValue)
+        out << v->text();
+    return out;
+}
+
+QString LivePanel::problemText(const live::PortDiagnosis &d)
+{
+    const QString dev = d.device;
+    switch (d.problem) {
+    case live::PortProblem::None:
+        return QString();
+    case live::PortProblem::PermissionDenied:
+        if (d.group.isEmpty())
+            return tr("Permission denied on %1: this user may not open it (%2).")
+                .arg(dev, d.systemText);
+        if (d.groupPendingLogin)
+            return tr("Permission denied on %1: this user was added to the group “%2”, but this "
+                      "login started before that. Log out and log in again (or restart the "
+                      "computer), then start the recording again.")
+                .arg(dev, d.group);
+        return tr("Permission denied on %1: the port belongs to the group “%2” and this user is "
+                  "not in it. In a terminal run\n    sudo usermod -aG %2 $USER\nthen log out "
+                  "and log in again (or restart the computer), then start the recording again.")
+            .arg(dev, d.group);
+    case live::PortProblem::Busy:
+        if (d.holderPid > 0)
+            return tr("%1 is in use by another program (%2, process %3). Close that program, then "
+                      "start the recording again.")
+                .arg(dev, d.holderName.isEmpty() ? QStringLiteral("?") : d.holderName)
+                .arg(d.holderPid);
+        return tr("%1 is in use by another program (a terminal program, another recorder, gpsd "
+                  "or ModemManager). Close it, then start the recording again.")
+            .arg(dev);
+    case live::PortProblem::NotFound:
+        if (!d.serialNumber.isEmpty())
+            return tr("The receiver with serial number %1 is not connected. Plug it in: it is "
+                      "found under whatever name it gets.")
+                .arg(d.serialNumber);
+        return tr("%1 does not exist: the receiver is not plugged in, or it has another name now. "
+                  "Plug it in and refresh the list of ports.")
+            .arg(dev);
+    case live::PortProblem::Unplugged:
+        return tr("The receiver on %1 was unplugged, or its cable lost contact, at %2. Plug it in "
+                  "again: the recording continues, nothing received so far is lost.")
+            .arg(dev, d.sinceMs > 0 ? QDateTime::fromMSecsSinceEpoch(d.sinceMs)
+                                          .toString(QStringLiteral("HH:mm:ss"))
+                                    : Units::missing());
+    case live::PortProblem::NoData:
+        return tr("%1 is open, but nothing arrives: no receiver on this port? Check that the "
+                  "receiver is switched on, connected to this port and sends its output on it.")
+            .arg(dev);
+    case live::PortProblem::Undecodable:
+        return tr("Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver's "
+                  "output messages.")
+            .arg(dev);
+    case live::PortProblem::Other:
+        return tr("%1 cannot be opened: %2").arg(dev, d.systemText);
+    }
+    return QString();
 }
 
 QString LivePanel::itemText(Item item) const

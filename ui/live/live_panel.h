@@ -73,8 +73,18 @@ public:
         m_factory = std::move(factory);
     }
 
-    /// Re-reads the serial ports (names with descriptions).
+    /// Test hook: the port list (nullptr: the machine's ports). Call refreshPorts() after.
+    void setPortEnumerator(std::shared_ptr<const live::PortEnumerator> ports)
+    {
+        m_ports = std::move(ports);
+    }
+    /// Re-reads the serial ports (device, USB vendor, product and serial number). The receiver
+    /// chosen last is selected again by its USB serial number, whatever its device name now.
     void refreshPorts();
+    /// USB serial number of the chosen port ("" when it has none or is typed).
+    QString portSerialNumber() const;
+    /// The USB details of the chosen port as shown under the port box.
+    QString portDetailsText() const;
     /// Port name or system location as typed in the port box (pty links work too).
     void setPort(const QString &port);
     QString port() const;
@@ -103,11 +113,21 @@ public:
     LiveSpeedChart *speedChart() const { return m_chart; }
     QPushButton *startButton() const { return m_start; }
     QPushButton *stopButton() const { return m_stop; }
+    /// The at-a-glance block (docs/gui.md, "Small screens"): receiver state and the last run's
+    /// v_a0, S, MFDD and verdict in large type, always at the top of the panel.
+    QWidget *glanceBlock() const { return m_glance; }
+    /// Texts of the at-a-glance block: state, last run title, v_a0, S, MFDD, verdict.
+    QStringList glanceTexts() const;
 
     /// Translated name of a GGA fix quality ("RTK fixed", "RTK float", ...).
     static QString fixName(int fixQuality);
     /// Translated text of a notice (never the core's English detail alone).
     static QString noticeText(const live::LiveNotice &notice, const Units &units);
+    /// Translated explanation of a port problem: what happened and what to do (permission:
+    /// the group and the command; busy: the program holding it; unplugged; no receiver; ...).
+    static QString problemText(const live::PortDiagnosis &problem);
+    /// Translated USB details of a port: vendor, product, serial number, ids ("" if none).
+    static QString usbDetails(const live::PortDescription &port);
 
 signals:
     void runCompleted(const brakelab::live::LiveRun &run);
@@ -128,10 +148,17 @@ private:
     void updateButtons();
     void browseFolder();
     void addNoticeLine(const QString &text);
+    void updatePortInfo();
+    void showLastRun(const live::LiveRun &run);
+    void updateGlance();
+    /// The listed port the port box shows, if it is one.
+    std::optional<live::PortDescription> currentListedPort() const;
 
     Units m_units;
     std::function<LiveEvaluation()> m_evaluation;
     live::SerialReader::DeviceFactory m_factory;
+    std::shared_ptr<const live::PortEnumerator> m_ports;
+    QList<live::PortDescription> m_listed; ///< the ports in the port box, in its order
     live::LiveSession *m_live = nullptr;
     std::optional<core::LimitPreset> m_preset; ///< pointed to by the running recorder's settings
     live::LiveStatus m_last;
@@ -143,6 +170,7 @@ private:
     QGroupBox *m_receiverBox = nullptr, *m_statusBox = nullptr;
     QLabel *m_portLabel = nullptr, *m_baudLabel = nullptr, *m_folderLabel = nullptr;
     QComboBox *m_portBox = nullptr, *m_baudBox = nullptr;
+    QLabel *m_portInfo = nullptr; ///< USB vendor, product, serial number of the chosen port
     QToolButton *m_refresh = nullptr, *m_browse = nullptr;
     QLineEdit *m_folder = nullptr;
     QPushButton *m_start = nullptr, *m_stop = nullptr;
@@ -152,6 +180,11 @@ private:
     };
     Row m_rows[int(Item::Folder) + 1];
     QLabel *m_warning = nullptr;
+    QWidget *m_glance = nullptr;
+    QLabel *m_glanceState = nullptr, *m_lastRunTitle = nullptr;
+    QLabel *m_glanceName[4] = {}, *m_glanceValue[4] = {}; ///< v_a0, S, MFDD, verdict
+    std::optional<live::LiveRun> m_lastRun;
+    QList<QWidget *> m_settingsRows; ///< port, baud rate, folder: hidden while recording
     QLabel *m_chartTitle = nullptr, *m_noticeTitle = nullptr;
     LiveSpeedChart *m_chart = nullptr;
     QListWidget *m_notices = nullptr;
