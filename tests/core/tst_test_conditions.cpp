@@ -185,7 +185,8 @@ void TestTestConditions::yawRateStdDev()
     }
     // Without the oscillation the noise-free run has no yaw-rate fluctuation of its own: what is
     // left is the braking's yaw (0.8 deg/s) leaking in through the 2 Hz filter's run-out.
-    const CheckResult *flat = findCheck(analyze(s.run).runs.front(), QStringLiteral("yaw_rate_stddev"));
+    const LogAnalysis flatRun = analyze(s.run);
+    const CheckResult *flat = findCheck(flatRun.runs.front(), QStringLiteral("yaw_rate_stddev"));
     QVERIFY2(flat->measured < 0.025, qPrintable(QString::number(flat->measured)));
 }
 
@@ -213,7 +214,8 @@ void TestTestConditions::speedHalves()
     QCOMPARE(halves->reason.code, NoteCode::SpeedHalvesDiffer);
     QCOMPARE(findCheck(r, QStringLiteral("speed_steadiness"))->status, CheckStatus::Pass);
     // With the ISO filter the step is smoothed over ~0.1 s: still about 3.9 %.
-    const CheckResult *iso = findCheck(analyze(log).runs.front(), QStringLiteral("speed_halves"));
+    const LogAnalysis isoRun = analyze(log);
+    const CheckResult *iso = findCheck(isoRun.runs.front(), QStringLiteral("speed_halves"));
     QVERIFY(std::abs(iso->measured - 0.04 / 1.02) < 0.003);
     // Unmodified: both halves equal.
     QVERIFY(findCheck(analyze(s.run, literal).runs.front(), QStringLiteral("speed_halves"))->measured < 1e-12);
