@@ -25,7 +25,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake" "/usr/share/cmake/geographiclib")
 
-set(_qt_components Core SerialPort)
+set(_qt_components Core SerialPort Sql)
 if(BRAKELAB_BUILD_GUI)
     list(APPEND _qt_components Gui Widgets Charts PrintSupport LinguistTools)
 endif()
@@ -59,6 +59,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(core/live)
+add_subdirectory(core/archive)
 if(BRAKELAB_BUILD_GUI)
     add_subdirectory(ui)
 endif()

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 qt_add_executable(brakelab-cli cli_main.cpp cli.cpp cli.h cli_common.cpp cli_common.h cli_live.cpp
-                  cli_live.h)
-target_link_libraries(brakelab-cli PRIVATE brakelab_core brakelab_live)
+                  cli_live.h cli_archive.cpp cli_archive.h)
+target_link_libraries(brakelab-cli PRIVATE brakelab_core brakelab_live brakelab_archive)
 install(TARGETS brakelab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The desktop application (docs/gui.md).

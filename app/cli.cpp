@@ -2,6 +2,7 @@
 // brakelab-cli: the command-line face of the core (docs/cli.md). It only wires the core together:
 // parsing, physics and formatting of results all live in core/.
 #include "cli.h"
+#include "cli_archive.h"
 #include "cli_common.h"
 #include "cli_live.h"
 #ifdef BRAKELAB_CLI_REPORT
@@ -46,6 +47,7 @@ const char *kUsage =
     "  record          record a receiver on a serial port, evaluating runs as they end\n"
     "  report FILE...  write the inspection record (GB/T 44415 Table A.1) as PDF\n"
     "  verify PDF RAW... confirm that a record PDF matches its raw logs\n"
+    "  archive ...     the station archive: add, list, show, export, amend, void, verify\n"
     "\n"
     "Run 'brakelab-cli <command> --help' for the options of a command.\n"
     "Exit status: 0 success, 2 bad arguments, 3 unreadable or invalid input (verify: 1 when\n"
@@ -331,6 +333,8 @@ int runCli(const QStringList &args)
         return presets();
     if (command == QLatin1String("record"))
         return recordCommand(rest);
+    if (command == QLatin1String("archive"))
+        return archiveCommand(rest);
 #ifdef BRAKELAB_CLI_REPORT
     if (command == QLatin1String("report"))
         return reportCommand(rest);

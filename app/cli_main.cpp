@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli.h"
+#include "cli_archive.h"
 #ifdef BRAKELAB_CLI_REPORT
 #include "cli_report.h"
 #endif
@@ -9,8 +10,10 @@
 int main(int argc, char *argv[])
 {
 #ifdef BRAKELAB_CLI_REPORT
-    // report/verify paint with the GUI library and need a QApplication (docs/report.md).
-    if (brakelab::app::reportCommandRequested(argc, argv))
+    // report/verify and archive add/amend paint with the GUI library and need a QApplication
+    // (docs/report.md).
+    if (brakelab::app::reportCommandRequested(argc, argv)
+        || brakelab::app::archiveNeedsGui(argc, argv))
         return brakelab::app::runWithGuiApplication(argc, argv);
 #endif
     QCoreApplication app(argc, argv);

@@ -46,13 +46,14 @@ struct Warning {
     QString detail;
 };
 
-/// A value or an Error. Replace with std::expected when the project moves to C++23.
-template<typename T>
+/// A value or an Error (another error type where a module has its own, e.g. the archive's).
+/// Replace with std::expected when the project moves to C++23.
+template<typename T, typename E = Error>
 class Result
 {
 public:
     Result(T value) : m_v(std::move(value)) {}
-    Result(Error error) : m_v(std::move(error)) {}
+    Result(E error) : m_v(std::move(error)) {}
 
     bool ok() const { return std::holds_alternative<T>(m_v); }
     explicit operator bool() const { return ok(); }
@@ -65,10 +66,10 @@ public:
     const T *operator->() const { return &value(); }
     T *operator->() { return &value(); }
 
-    const Error &error() const { return std::get<Error>(m_v); }
+    const E &error() const { return std::get<E>(m_v); }
 
 private:
-    std::variant<T, Error> m_v;
+    std::variant<T, E> m_v;
 };
 
 } // namespace brakelab::core

@@ -1,0 +1,922 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// brakelab-cli archive (docs/archive.md): wiring only. The archive is core/archive; the record is
+// built by core/report and painted by ui/report/RecordPainter, as `report` does.
+#include "cli_archive.h"
+#include "cli_common.h"
+
+#include "core/analysis/limits.h"
+#include "core/archive/archive.h"
+#include "core/archive/archive_location.h"
+#include "core/report/inspection_record.h"
+#include "core/report/session.h"
+
+#ifdef BRAKELAB_CLI_REPORT
+#include "ui/language.h"
+#include "ui/report/record_painter.h"
+#endif
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <QSet>
+#include <QTemporaryDir>
+
+#include <cmath>
+
+#ifdef Q_OS_UNIX
+#include <pwd.h>
+#include <unistd.h>
+#endif
+
+namespace brakelab::app {
+
+namespace {
+
+    using namespace brakelab::core;
+    using namespace brakelab::app::cli;
+    using archive::Archive;
+    using archive::ArchiveError;
+    using archive::ArchiveErrorCode;
+
+    constexpr int kExitProblems = 1; ///< verify: the archive is not intact
+
+    const char *kArchiveUsage
+        = "usage: brakelab-cli archive <command> [options]\n"
+          "\n"
+          "commands:\n"
+          "  add FILE...       evaluate the logs, print the record and keep the test\n"
+          "  list              the tests, newest first (--plate, --vin, --text, --from, --to,\n"
+          "                    --verdict, --limit)\n"
+          "  show ID           one test: meta, files, runs\n"
+          "  export ID -o DIR  the raw logs, record.pdf and results.json of a test\n"
+          "  amend ID --meta META.json   a corrected version of a test\n"
+          "  void ID --reason TEXT       mark a test void\n"
+          "  verify            check the archive against its hash chain and its store\n"
+          "\n"
+          "Every command takes --db PATH (default: $BRAKELAB_ARCHIVE, the desktop application's\n"
+          "Preferences, or its data folder). Run 'brakelab-cli archive <command> --help'.\n";
+
+    void outLine(const QString &text)
+    {
+        cli::out((text + u'\n').toUtf8());
+    }
+
+    void addDbOption(QCommandLineParser &p)
+    {
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive folder (default: $BRAKELAB_ARCHIVE, Preferences, or the "
+                           "desktop application's data folder)."),
+            QStringLiteral("PATH") });
+    }
+
+    QString archiveFolder(const QCommandLineParser &p)
+    {
+        return archive::ArchiveLocation::resolve(p.value(QStringLiteral("db")),
+                                                 archive::ArchiveLocation::desktopSetting());
+    }
+
+    int archiveFailure(const ArchiveError &e)
+    {
+        err(QStringLiteral("brakelab-cli: archive: ") + e.detail);
+        return kExitInput;
+    }
+
+    /// Opens for writing (created when missing).
+    std::unique_ptr<Archive> openForWriting(const QCommandLineParser &p, int &code)
+    {
+        auto a = Archive::open(archiveFolder(p), Archive::Access::ReadWrite);
+        if (!a) {
+            code = archiveFailure(a.error());
+            return nullptr;
+        }
+        return std::move(*a);
+    }
+
+    /// Opens an existing archive, read-only when it cannot be written.
+    std::unique_ptr<Archive> openForReading(const QCommandLineParser &p, int &code)
+    {
+        auto a = Archive::openExisting(archiveFolder(p));
+        if (!a) {
+            code = archiveFailure(a.error());
+            return nullptr;
+        }
+        return std::move(*a);
+    }
+
+    bool readId(const QCommandLineParser &p, qint64 &id, const char *command)
+    {
+        const QStringList pos = p.positionalArguments();
+        bool ok = false;
+        id = pos.size() == 1 ? pos.first().toLongLong(&ok) : 0;
+        if (!ok || id <= 0) {
+            err(QStringLiteral("brakelab-cli archive %1: exactly one test ID (a positive number) "
+                               "expected")
+                    .arg(QLatin1String(command)));
+            return false;
+        }
+        return true;
+    }
+
+    /// Who amends or voids from the command line: the login name.
+    QString userName()
+    {
+        for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
+            const QString u = qEnvironmentVariable(var);
+            if (!u.isEmpty())
+                return u;
+        }
+#ifdef Q_OS_UNIX
+        if (const passwd *pw = ::getpwuid(::getuid()))
+            return QString::fromLocal8Bit(pw->pw_name);
+#endif
+        return QStringLiteral("unknown");
+    }
+
+    bool writeFile(const QString &path, const QByteArray &bytes)
+    {
+        QSaveFile f(path);
+        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+            err(QStringLiteral("brakelab-cli: cannot write %1: %2").arg(path, f.errorString()));
+            return false;
+        }
+        return true;
+    }
+
+    /// The options of `analyze` that set the evaluation, as `report` has them.
+    void addEvaluationOptions(QCommandLineParser &p)
+    {
+        addConditionOptions(p);
+        addReadOptions(p);
+    }
+
+    /// Applies META.json and the options of `analyze` (which take precedence) to the session.
+    bool applyEvaluationOptions(const QCommandLineParser &p, Session &session, RecordMetadata &meta,
+                                formats::LogFormat &format, int &code)
+    {
+        if (p.isSet(QStringLiteral("meta"))) {
+            QFile f(p.value(QStringLiteral("meta")));
+            if (!f.open(QIODevice::ReadOnly)) {
+                err(QStringLiteral("brakelab-cli: cannot read %1: %2")
+                        .arg(p.value(QStringLiteral("meta")), f.errorString()));
+                code = kExitInput;
+                return false;
+            }
+            auto m = parseRecordMeta(f.readAll());
+            if (!m) {
+                err(QStringLiteral("brakelab-cli: %1: %2")
+                        .arg(p.value(QStringLiteral("meta")), m.error().toString()));
+                code = kExitInput;
+                return false;
+            }
+            session.form = m->first;
+            meta = m->second;
+        }
+        code = kExitUsage;
+        double nominalKmh = kNaN;
+        if (!numberOption(p, QStringLiteral("nominal-speed"), nominalKmh)
+            || !numberOption(p, QStringLiteral("lane-width"), session.form.laneWidthM)
+            || !numberOption(p, QStringLiteral("vehicle-length"), session.form.vehicleLengthM)
+            || !numberOption(p, QStringLiteral("vehicle-width"), session.form.vehicleWidthM)
+            || !numberOption(p, QStringLiteral("mfdd-spec"), session.settings.mfddSpecMps2))
+            return false;
+        if (std::isfinite(nominalKmh))
+            session.form.nominalSpeedMps = nominalKmh / 3.6;
+        if (p.isSet(QStringLiteral("preset"))) {
+            const QString id = p.value(QStringLiteral("preset"));
+            if (!LimitTable::builtin().find(id)) {
+                err(QStringLiteral("brakelab-cli: unknown --preset '%1' (see 'brakelab-cli "
+                                   "presets')")
+                        .arg(id));
+                return false;
+            }
+            session.form.presetId = id;
+        }
+        const QString filter = p.value(QStringLiteral("filter"));
+        if (filter == QLatin1String("none"))
+            session.settings.filter = FilterMode::None;
+        else if (filter != QLatin1String("iso15037")) {
+            err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
+                    .arg(filter));
+            return false;
+        }
+        formats::ReadOptions ro;
+        if (!readReadOptions(p, ro))
+            return false;
+        format = ro.format;
+        if (ro.base)
+            session.settings.base = ro.base;
+        code = kExitOk;
+        return true;
+    }
+
+    /// Decodes raw bytes into a session source that keeps them (the archive stores them).
+    bool addSource(Session &session, const QString &path, const QByteArray &bytes,
+                   formats::LogFormat format)
+    {
+        Result<RecordedRun> r = formats::readLogData(bytes, path, session.readOptions(format));
+        if (!r) {
+            err(QStringLiteral("brakelab-cli: %1: %2").arg(path, r.error().toString()));
+            return false;
+        }
+        SessionSource s;
+        s.path = path;
+        s.sha256Hex = sha256Hex(bytes);
+        s.sizeBytes = bytes.size();
+        s.rawData = bytes;
+        s.format = format;
+        s.log = std::move(r).value();
+        session.addSource(std::move(s));
+        return true;
+    }
+
+    /// Evaluates the session; false (exit 3) when a log gives no result.
+    bool evaluate(Session &session)
+    {
+        if (!session.form.testTime.isValid() && !session.sources().empty()) {
+            const QDateTime t = firstEpochUtc(session.sources().front().log);
+            if (t.isValid())
+                session.form.testTime = t.toLocalTime();
+        }
+        session.evaluate();
+        for (const SessionSource &s : session.sources())
+            if (!s.analysisError.isEmpty()) {
+                err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
+                return false;
+            }
+        if (session.runs().empty()) {
+            err(QStringLiteral("brakelab-cli archive: no braking run in the logs"));
+            return false;
+        }
+        return true;
+    }
+
+    /// The record PDF of the session, as `report` prints it; empty (with a warning) when this
+    /// brakelab-cli was built without the desktop application's painter.
+    bool recordPdf(const Session &session, const RecordMetadata &meta, const QString &lang,
+                   QByteArray &pdf)
+    {
+#ifdef BRAKELAB_CLI_REPORT
+        ui::Language::set(lang);
+        const InspectionRecord record
+            = buildInspectionRecord(session, meta, lang, QDateTime::currentDateTimeUtc());
+        if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
+            err(QStringLiteral("brakelab-cli: warning: no CJK font installed (install "
+                               "fonts-wqy-microhei or fonts-noto-cjk); Chinese text will not "
+                               "render"));
+        QTemporaryDir tmp;
+        const QString path = tmp.filePath(QStringLiteral("record.pdf"));
+        QString why;
+        if (!tmp.isValid() || !ui::RecordPainter(record).writePdf(path, &why)) {
+            err(QStringLiteral("brakelab-cli: cannot print the record: ") + why);
+            return false;
+        }
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly)) {
+            err(QStringLiteral("brakelab-cli: cannot read the record: ") + f.errorString());
+            return false;
+        }
+        pdf = f.readAll();
+#else
+        Q_UNUSED(session)
+        Q_UNUSED(meta)
+        Q_UNUSED(lang)
+        pdf.clear();
+        err(QStringLiteral("brakelab-cli: warning: built without the desktop application: the "
+                           "test is archived without its printed record"));
+#endif
+        return true;
+    }
+
+    bool langOption(const QCommandLineParser &p, QString &lang)
+    {
+        if (p.isSet(QStringLiteral("lang")))
+            lang = p.value(QStringLiteral("lang"));
+        if (lang != QLatin1String("zh_CN") && lang != QLatin1String("en")) {
+            err(QStringLiteral("brakelab-cli archive: --lang must be zh_CN or en, not '%1'").arg(lang));
+            return false;
+        }
+        return true;
+    }
+
+    QJsonObject savedJson(const archive::SavedVersion &s)
+    {
+        QJsonObject o;
+        o[QLatin1String("id")] = s.id;
+        o[QLatin1String("version")] = s.version;
+        o[QLatin1String("sha256")] = QString::fromLatin1(s.sha256Hex);
+        return o;
+    }
+
+    // ---- add -------------------------------------------------------------------------------
+
+    int addCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Evaluate the raw logs of one vehicle test as 'report' does, print its record and "
+            "keep the test in the archive: the logs and the record under their SHA-256, the "
+            "form, the settings and every run's results. Prints the new test's ID."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Raw logs (one vehicle)."),
+                                QStringLiteral("FILE…"));
+        p.addOption({ QStringLiteral("meta"),
+            QStringLiteral("Form fields and station data as JSON (docs/report.md)."),
+            QStringLiteral("META.json") });
+        p.addOption({ QStringLiteral("lang"),
+            QStringLiteral("Language of the printed record: zh_CN or en (default zh_CN)."),
+            QStringLiteral("CODE"), QStringLiteral("zh_CN") });
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
+        addEvaluationOptions(p);
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const QStringList files = p.positionalArguments();
+        if (files.isEmpty()) {
+            err(QStringLiteral("brakelab-cli archive add: FILE… expected"));
+            return kExitUsage;
+        }
+        QString lang = QStringLiteral("zh_CN");
+        if (!langOption(p, lang))
+            return kExitUsage;
+        Session session;
+        RecordMetadata meta;
+        formats::LogFormat format = formats::LogFormat::Auto;
+        if (!applyEvaluationOptions(p, session, meta, format, code))
+            return code;
+        // The archive is opened first: a read-only or full archive is reported before the work.
+        std::unique_ptr<Archive> a = openForWriting(p, code);
+        if (!a)
+            return code;
+        for (const QString &file : files) {
+            QFile f(file);
+            if (!f.open(QIODevice::ReadOnly)) {
+                err(QStringLiteral("brakelab-cli: cannot read %1: %2").arg(file, f.errorString()));
+                return kExitInput;
+            }
+            if (!addSource(session, QFileInfo(file).absoluteFilePath(), f.readAll(), format))
+                return kExitInput;
+        }
+        if (!evaluate(session))
+            return kExitInput;
+        QByteArray pdf;
+        if (!recordPdf(session, meta, lang, pdf))
+            return kExitInput;
+        const archive::NewTest test = archive::newTestFromSession(session, meta, pdf, lang);
+        auto saved = a->add(test);
+        if (!saved)
+            return archiveFailure(saved.error());
+        if (p.isSet(QStringLiteral("json")))
+            cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
+        else
+            outLine(QString::number(saved->id));
+        return kExitOk;
+    }
+
+    // ---- list ------------------------------------------------------------------------------
+
+    int listCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "List the archived tests (their current versions), newest test date first."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("plate"), QStringLiteral("Plate begins with P."),
+            QStringLiteral("P") });
+        p.addOption({ QStringLiteral("vin"), QStringLiteral("VIN contains V."), QStringLiteral("V") });
+        p.addOption({ QStringLiteral("text"),
+            QStringLiteral("Plate, VIN, make and model, operator or site contains T."),
+            QStringLiteral("T") });
+        p.addOption({ QStringLiteral("from"), QStringLiteral("Test date on or after."),
+            QStringLiteral("YYYY-MM-DD") });
+        p.addOption({ QStringLiteral("to"), QStringLiteral("Test date on or before."),
+            QStringLiteral("YYYY-MM-DD") });
+        p.addOption({ QStringLiteral("verdict"),
+            QStringLiteral("pass, fail, invalid or not_judged."), QStringLiteral("V") });
+        p.addOption({ QStringLiteral("limit"), QStringLiteral("At most N tests (default 100)."),
+            QStringLiteral("N"), QStringLiteral("100") });
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("Print {\"tests\": [{\"id\", \"version\", \"plate\", \"vin\", "
+                           "\"date\", \"verdict\", \"runs\", \"voided\"}]}.") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        if (!p.positionalArguments().isEmpty()) {
+            err(QStringLiteral("brakelab-cli archive list: no positional argument expected"));
+            return kExitUsage;
+        }
+        archive::ListQuery q;
+        q.plate = p.value(QStringLiteral("plate"));
+        q.vin = p.value(QStringLiteral("vin"));
+        q.text = p.value(QStringLiteral("text"));
+        for (const char *key : { "from", "to" }) {
+            const QString name = QLatin1String(key);
+            if (!p.isSet(name))
+                continue;
+            const QDate d = QDate::fromString(p.value(name), Qt::ISODate);
+            if (!d.isValid() || p.value(name).size() != 10) {
+                err(QStringLiteral("brakelab-cli archive list: --%1 needs a date YYYY-MM-DD, not "
+                                   "'%2'")
+                        .arg(name, p.value(name)));
+                return kExitUsage;
+            }
+            (name == QLatin1String("from") ? q.from : q.to) = d;
+        }
+        if (p.isSet(QStringLiteral("verdict"))) {
+            q.verdict = p.value(QStringLiteral("verdict"));
+            static const QStringList verdicts { QStringLiteral("pass"), QStringLiteral("fail"),
+                QStringLiteral("invalid"), QStringLiteral("not_judged") };
+            if (!verdicts.contains(q.verdict)) {
+                err(QStringLiteral("brakelab-cli archive list: --verdict must be pass, fail, "
+                                   "invalid or not_judged, not '%1'")
+                        .arg(q.verdict));
+                return kExitUsage;
+            }
+        }
+        bool ok = false;
+        q.limit = p.value(QStringLiteral("limit")).toInt(&ok);
+        if (!ok || q.limit < 1) {
+            err(QStringLiteral("brakelab-cli archive list: --limit needs a positive whole number"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        auto tests = a->list(q);
+        if (!tests)
+            return archiveFailure(tests.error());
+        if (p.isSet(QStringLiteral("json"))) {
+            QJsonArray list;
+            for (const archive::TestSummary &t : *tests) {
+                QJsonObject o;
+                o[QLatin1String("id")] = t.id;
+                o[QLatin1String("version")] = t.version;
+                o[QLatin1String("test")] = t.testId;
+                o[QLatin1String("plate")] = t.plate;
+                o[QLatin1String("vin")] = t.vin;
+                o[QLatin1String("make_model")] = t.makeModel;
+                o[QLatin1String("operator")] = t.operatorName;
+                o[QLatin1String("site")] = t.site;
+                o[QLatin1String("date")] = t.date;
+                o[QLatin1String("verdict")] = t.verdict;
+                o[QLatin1String("runs")] = t.runs;
+                o[QLatin1String("voided")] = t.voided;
+                list.append(o);
+            }
+            QJsonObject root;
+            root[QLatin1String("tests")] = list;
+            cli::out(QJsonDocument(root).toJson(QJsonDocument::Indented));
+            return kExitOk;
+        }
+        QString text = QStringLiteral("%1 %2 %3 %4 %5 %6 %7\n")
+                           .arg(QStringLiteral("ID"), 7)
+                           .arg(QStringLiteral("VER"), 3)
+                           .arg(QStringLiteral("DATE"), -16)
+                           .arg(QStringLiteral("PLATE"), -12)
+                           .arg(QStringLiteral("VIN"), -17)
+                           .arg(QStringLiteral("VERDICT"), -10)
+                           .arg(QStringLiteral("RUNS"));
+        for (const archive::TestSummary &t : *tests)
+            text += QStringLiteral("%1 %2 %3 %4 %5 %6 %7%8\n")
+                        .arg(t.id, 7)
+                        .arg(t.version, 3)
+                        .arg(t.date.left(16).replace(u'T', u' '), -16)
+                        .arg(t.plate, -12)
+                        .arg(t.vin, -17)
+                        .arg(t.verdict, -10)
+                        .arg(t.runs, 4)
+                        .arg(t.voided ? QStringLiteral("  VOID") : QString());
+        cli::out(text.toUtf8());
+        return kExitOk;
+    }
+
+    // ---- show ------------------------------------------------------------------------------
+
+    QJsonObject showJson(const archive::ArchivedVersion &v)
+    {
+        QJsonObject o;
+        o[QLatin1String("id")] = v.id;
+        o[QLatin1String("version")] = v.version;
+        o[QLatin1String("test")] = v.testId;
+        o[QLatin1String("previous")] = v.previousId ? QJsonValue(*v.previousId) : QJsonValue();
+        o[QLatin1String("replaced_by")] = v.replacedBy ? QJsonValue(*v.replacedBy) : QJsonValue();
+        o[QLatin1String("created")] = v.created.toString(Qt::ISODateWithMs);
+        o[QLatin1String("sha256")] = QString::fromLatin1(v.sha256Hex);
+        o[QLatin1String("software")] = v.json.value(QLatin1String("software"));
+        o[QLatin1String("meta")] = v.meta();
+        o[QLatin1String("settings")] = v.settings();
+        o[QLatin1String("verdict")] = v.verdict();
+        o[QLatin1String("amendment")] = v.json.value(QLatin1String("amendment"));
+        QJsonArray files;
+        for (const archive::StoredFile &f : v.files) {
+            QJsonObject j;
+            j[QLatin1String("name")] = f.name;
+            j[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
+            j[QLatin1String("role")] = f.role;
+            j[QLatin1String("size_bytes")] = double(f.sizeBytes);
+            files.append(j);
+        }
+        o[QLatin1String("files")] = files;
+        // Exactly as analyze --json printed them when the test was saved.
+        o[QLatin1String("runs")] = v.runs();
+        o[QLatin1String("analysis")] = v.analysis();
+        if (v.voided) {
+            QJsonObject j;
+            j[QLatin1String("reason")] = v.voided->reason;
+            j[QLatin1String("operator")] = v.voided->operatorName;
+            j[QLatin1String("time")] = v.voided->created.toString(Qt::ISODateWithMs);
+            o[QLatin1String("voided")] = j;
+        } else {
+            o[QLatin1String("voided")] = QJsonValue(QJsonValue::Null);
+        }
+        return o;
+    }
+
+    QString figure(const QJsonObject &run, const char *key, int decimals)
+    {
+        const QJsonValue v = run.value(QLatin1String(key));
+        return v.isDouble() ? canonicalNumber(v.toDouble(), decimals) : QStringLiteral("—");
+    }
+
+    int showCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral("Show one archived test (a version)."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("Test (version) ID."));
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("Print {\"id\", \"version\", \"previous\", \"created\", \"meta\", "
+                           "\"files\", \"runs\"}; the runs exactly as analyze --json printed "
+                           "them.") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        qint64 id = 0;
+        if (!readId(p, id, "show"))
+            return kExitUsage;
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        auto v = a->version(id);
+        if (!v)
+            return archiveFailure(v.error());
+        if (p.isSet(QStringLiteral("json"))) {
+            cli::out(QJsonDocument(showJson(*v)).toJson(QJsonDocument::Indented));
+            return kExitOk;
+        }
+        const QJsonObject m = v->meta();
+        auto s = [&m](const char *k) { return m.value(QLatin1String(k)).toString(); };
+        QStringList lines;
+        lines << QStringLiteral("Test %1, version %2%3, saved %4 by %5")
+                     .arg(v->id)
+                     .arg(v->version)
+                     .arg(v->previousId ? QStringLiteral(" (replaces %1)").arg(*v->previousId)
+                                        : QString())
+                     .arg(v->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
+                          v->json.value(QLatin1String("software")).toString());
+        if (v->replacedBy)
+            lines << QStringLiteral("Replaced by test %1").arg(*v->replacedBy);
+        if (v->voided)
+            lines << QStringLiteral("VOID since %1, by %2: %3")
+                         .arg(v->voided->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
+                              v->voided->operatorName, v->voided->reason);
+        lines << QStringLiteral("Plate %1, VIN %2, %3").arg(s("plate"), s("vin"), s("make_model"));
+        lines << QStringLiteral("Date %1, site %2, operator %3, station %4")
+                     .arg(v->json.value(QLatin1String("summary")).toObject().value(QLatin1String("test_date")).toString(),
+                          s("test_site"), s("operator"), s("station"));
+        lines << QStringLiteral("Preset %1, verdict %2").arg(s("preset"), v->verdict());
+        int n = 0;
+        for (const QJsonValue &rv : v->runs()) {
+            const QJsonObject r = rv.toObject();
+            lines << QStringLiteral("Run %1: v_a0 %2 km/h, S %3 m, MFDD %4 m/s^2, t_r %5 s, "
+                                    "S_norm %6 m, %7")
+                         .arg(++n)
+                         .arg(figure(r, "v_a0_kmh", 1), figure(r, "braking_distance_m", 2),
+                              figure(r, "mfdd_ms2", 2), figure(r, "coordination_time_s", 2),
+                              figure(r, "corrected_distance_m", 2), archive::runStatusKey(r));
+        }
+        for (const archive::StoredFile &f : v->files)
+            lines << QStringLiteral("File %1 (%2, %3 bytes) SHA-256 %4")
+                         .arg(f.name, f.role)
+                         .arg(f.sizeBytes)
+                         .arg(QString::fromLatin1(f.sha256Hex));
+        lines << QStringLiteral("Content SHA-256 %1").arg(QString::fromLatin1(v->sha256Hex));
+        outLine(lines.join(u'\n'));
+        return kExitOk;
+    }
+
+    // ---- export ----------------------------------------------------------------------------
+
+    int exportCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Write a test's raw logs under their names (byte-identical), its record.pdf and "
+            "results.json (as show --json) into DIR."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("Test (version) ID."));
+        p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
+            QStringLiteral("Folder to write into (created)."), QStringLiteral("DIR") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        qint64 id = 0;
+        if (!readId(p, id, "export"))
+            return kExitUsage;
+        if (!p.isSet(QStringLiteral("output"))) {
+            err(QStringLiteral("brakelab-cli archive export: -o DIR expected"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        auto v = a->version(id);
+        if (!v)
+            return archiveFailure(v.error());
+        const QString dir = p.value(QStringLiteral("output"));
+        if (!QDir().mkpath(dir)) {
+            err(QStringLiteral("brakelab-cli: cannot create %1").arg(dir));
+            return kExitInput;
+        }
+        QSet<QString> used { QStringLiteral("results.json") };
+        for (const archive::StoredFile &f : v->files) {
+            auto bytes = a->fileBytes(f);
+            if (!bytes)
+                return archiveFailure(bytes.error());
+            QString name = f.role == QLatin1String("record") ? QStringLiteral("record.pdf")
+                                                             : QFileInfo(f.name).fileName();
+            if (name.isEmpty() || name == QLatin1String(".") || name == QLatin1String(".."))
+                name = QStringLiteral("log");
+            // Two logs of one name (from two folders): the second gets a number.
+            const QString base = QFileInfo(name).completeBaseName();
+            const QString suffix = QFileInfo(name).suffix();
+            for (int n = 2; used.contains(name); ++n)
+                name = QStringLiteral("%1-%2%3").arg(base).arg(n).arg(
+                    suffix.isEmpty() ? QString() : u'.' + suffix);
+            used.insert(name);
+            if (!writeFile(QDir(dir).filePath(name), *bytes))
+                return kExitInput;
+        }
+        if (!writeFile(QDir(dir).filePath(QStringLiteral("results.json")),
+                       QJsonDocument(showJson(*v)).toJson(QJsonDocument::Indented)))
+            return kExitInput;
+        outLine(QStringLiteral("%1: %2 files and results.json").arg(dir).arg(v->files.size()));
+        return kExitOk;
+    }
+
+    // ---- amend -----------------------------------------------------------------------------
+
+    int amendCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Save a corrected version of a test: the keys of META.json replace the archived ones "
+            "(the others are kept), the archived logs are evaluated again with the corrected "
+            "form and a new record is printed. The test keeps its earlier version. Prints the "
+            "new version's ID."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("Test (version) ID."));
+        p.addOption({ QStringLiteral("meta"), QStringLiteral("The corrected fields (docs/report.md)."),
+            QStringLiteral("META.json") });
+        p.addOption({ QStringLiteral("reason"), QStringLiteral("Why the test is amended."),
+            QStringLiteral("TEXT") });
+        p.addOption({ QStringLiteral("operator"),
+            QStringLiteral("Who amends it (default: the login name)."), QStringLiteral("NAME") });
+        p.addOption({ QStringLiteral("lang"),
+            QStringLiteral("Language of the new record (default: that of the archived one)."),
+            QStringLiteral("CODE") });
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        qint64 id = 0;
+        if (!readId(p, id, "amend"))
+            return kExitUsage;
+        if (!p.isSet(QStringLiteral("meta"))) {
+            err(QStringLiteral("brakelab-cli archive amend: --meta META.json expected"));
+            return kExitUsage;
+        }
+        QFile mf(p.value(QStringLiteral("meta")));
+        if (!mf.open(QIODevice::ReadOnly)) {
+            err(QStringLiteral("brakelab-cli: cannot read %1: %2")
+                    .arg(p.value(QStringLiteral("meta")), mf.errorString()));
+            return kExitInput;
+        }
+        const QByteArray metaBytes = mf.readAll();
+        if (auto check = parseRecordMeta(metaBytes); !check) {
+            err(QStringLiteral("brakelab-cli: %1: %2")
+                    .arg(p.value(QStringLiteral("meta")), check.error().toString()));
+            return kExitInput;
+        }
+        std::unique_ptr<Archive> a = openForWriting(p, code);
+        if (!a)
+            return code;
+        auto v = a->version(id);
+        if (!v)
+            return archiveFailure(v.error());
+        QJsonObject merged = v->meta();
+        const QJsonObject changes = QJsonDocument::fromJson(metaBytes).object();
+        for (auto it = changes.begin(); it != changes.end(); ++it) {
+            // Either speed key replaces the archived one.
+            if (it.key().startsWith(QLatin1String("nominal_speed_"))) {
+                merged.remove(QStringLiteral("nominal_speed_ms"));
+                merged.remove(QStringLiteral("nominal_speed_kmh"));
+            }
+            merged[it.key()] = it.value();
+        }
+        auto form = archive::metaToForm(merged);
+        auto settings = archive::settingsFromJson(v->settings());
+        if (!form || !settings) {
+            err(QStringLiteral("brakelab-cli: archive: test %1: %2")
+                    .arg(id)
+                    .arg(!form ? form.error().toString() : settings.error().toString()));
+            return kExitInput;
+        }
+        QString lang = v->json.value(QLatin1String("record_language")).toString();
+        if (lang.isEmpty())
+            lang = QStringLiteral("zh_CN");
+        if (!langOption(p, lang))
+            return kExitUsage;
+        Session session;
+        session.form = form->first;
+        session.settings = *settings;
+        for (const archive::StoredFile &f : v->files) {
+            if (f.role != QLatin1String("log"))
+                continue;
+            auto bytes = a->fileBytes(f);
+            if (!bytes)
+                return archiveFailure(bytes.error());
+            const auto fmt = formats::parseLogFormat(f.format);
+            if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
+                return kExitInput;
+        }
+        if (!evaluate(session))
+            return kExitInput;
+        QByteArray pdf;
+        if (!recordPdf(session, form->second, lang, pdf))
+            return kExitInput;
+        const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
+        const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
+                                                                : userName();
+        auto saved = a->amend(id, test, p.value(QStringLiteral("reason")), who);
+        if (!saved)
+            return archiveFailure(saved.error());
+        if (p.isSet(QStringLiteral("json")))
+            cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
+        else
+            outLine(QString::number(saved->id));
+        return kExitOk;
+    }
+
+    // ---- void ------------------------------------------------------------------------------
+
+    int voidCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Mark a test void, with the reason, who and when. The test stays in the archive."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("Test (current version) ID."));
+        p.addOption({ QStringLiteral("reason"), QStringLiteral("Why the test is void."),
+            QStringLiteral("TEXT") });
+        p.addOption({ QStringLiteral("operator"),
+            QStringLiteral("Who voids it (default: the login name)."), QStringLiteral("NAME") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        qint64 id = 0;
+        if (!readId(p, id, "void"))
+            return kExitUsage;
+        if (p.value(QStringLiteral("reason")).trimmed().isEmpty()) {
+            err(QStringLiteral("brakelab-cli archive void: --reason TEXT expected"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForWriting(p, code);
+        if (!a)
+            return code;
+        const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
+                                                                : userName();
+        auto mark = a->voidTest(id, p.value(QStringLiteral("reason")), who);
+        if (!mark)
+            return archiveFailure(mark.error());
+        outLine(QStringLiteral("test %1 void since %2").arg(id).arg(mark->created.toString(Qt::ISODate)));
+        return kExitOk;
+    }
+
+    // ---- verify ----------------------------------------------------------------------------
+
+    int verifyArchiveCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Check the archive: SQLite's integrity check, the hash chain entry by entry, every "
+            "test's content against its SHA-256 and its table rows, and every stored file "
+            "against its SHA-256. Exit 0 intact; 1 and one line per problem."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("Print {\"intact\", \"entries\", \"tests\", \"voids\", \"files\", "
+                           "\"head\", \"problems\": [{\"kind\", \"detail\"}]}.") });
+        addDbOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const bool json = p.isSet(QStringLiteral("json"));
+        archive::VerifyReport report;
+        auto a = Archive::openExisting(archiveFolder(p));
+        if (!a) {
+            // A database that cannot even be opened is a finding, not a usage error.
+            if (a.error().code != ArchiveErrorCode::Corrupt
+                && a.error().code != ArchiveErrorCode::NotAnArchive)
+                return archiveFailure(a.error());
+            report.problems.push_back({ QStringLiteral("integrity"),
+                QStringLiteral("database corruption: ") + a.error().detail });
+        } else {
+            report = (*a)->verify();
+        }
+        if (json) {
+            QJsonObject o;
+            o[QLatin1String("intact")] = report.intact();
+            o[QLatin1String("entries")] = report.entries;
+            o[QLatin1String("tests")] = report.versions;
+            o[QLatin1String("voids")] = report.voids;
+            o[QLatin1String("files")] = report.files;
+            o[QLatin1String("head")] = QString::fromLatin1(report.headHash);
+            QJsonArray problems;
+            for (const archive::VerifyProblem &pr : report.problems) {
+                QJsonObject j;
+                j[QLatin1String("kind")] = pr.kind;
+                j[QLatin1String("detail")] = pr.detail;
+                problems.append(j);
+            }
+            o[QLatin1String("problems")] = problems;
+            cli::out(QJsonDocument(o).toJson(QJsonDocument::Indented));
+        } else if (report.intact()) {
+            outLine(QStringLiteral("intact: %1 chain entries (%2 test versions, %3 void marks), "
+                                   "%4 stored files; head %5")
+                        .arg(report.entries)
+                        .arg(report.versions)
+                        .arg(report.voids)
+                        .arg(report.files)
+                        .arg(QString::fromLatin1(report.headHash)));
+        } else {
+            for (const archive::VerifyProblem &pr : report.problems)
+                outLine(pr.kind + QStringLiteral(": ") + pr.detail);
+        }
+        return report.intact() ? kExitOk : kExitProblems;
+    }
+
+} // namespace
+
+bool archiveNeedsGui(int argc, char *argv[])
+{
+    return argc > 2 && qstrcmp(argv[1], "archive") == 0
+        && (qstrcmp(argv[2], "add") == 0 || qstrcmp(argv[2], "amend") == 0);
+}
+
+int archiveCommand(const QStringList &args)
+{
+    // args: "brakelab-cli archive", subcommand, options…
+    if (args.size() < 2 || args.at(1) == QLatin1String("--help")
+        || args.at(1) == QLatin1String("-h")) {
+        if (args.size() < 2) {
+            err(QString::fromLatin1(kArchiveUsage));
+            return kExitUsage;
+        }
+        cli::out(kArchiveUsage);
+        return kExitOk;
+    }
+    const QString command = args.at(1);
+    QStringList rest = args.mid(1);
+    rest.first() = QStringLiteral("brakelab-cli archive ") + command;
+    if (command == QLatin1String("add"))
+        return addCommand(rest);
+    if (command == QLatin1String("list"))
+        return listCommand(rest);
+    if (command == QLatin1String("show"))
+        return showCommand(rest);
+    if (command == QLatin1String("export"))
+        return exportCommand(rest);
+    if (command == QLatin1String("amend"))
+        return amendCommand(rest);
+    if (command == QLatin1String("void"))
+        return voidCommand(rest);
+    if (command == QLatin1String("verify"))
+        return verifyArchiveCommand(rest);
+    err(QStringLiteral("brakelab-cli archive: unknown command '%1'\n").arg(command)
+        + QString::fromLatin1(kArchiveUsage));
+    return kExitUsage;
+}
+
+} // namespace brakelab::app

@@ -1,0 +1,718 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/archive/archive.h"
+
+#include "core/archive/db.h"
+#include "core/archive/sql_dialect.h"
+
+#include <QCryptographicHash>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QSet>
+#include <QUuid>
+
+namespace brakelab::archive {
+
+namespace {
+
+    const QString kVersionFormat = QStringLiteral("brakelab-archive-version");
+    const QString kVoidFormat = QStringLiteral("brakelab-archive-void");
+    constexpr int kContentFormatVersion = 1;
+    const QString kKindVersion = QStringLiteral("version");
+    const QString kKindVoid = QStringLiteral("void");
+    constexpr int kChainPage = 500;
+
+    ArchiveError err(ArchiveErrorCode code, const QString &detail)
+    {
+        return ArchiveError { code, detail };
+    }
+
+    QByteArray sha256Hex(QByteArrayView bytes)
+    {
+        return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
+    }
+
+    QString nowUtc()
+    {
+        return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+    }
+
+    QDateTime parseUtc(const QString &s)
+    {
+        QDateTime t = QDateTime::fromString(s, Qt::ISODateWithMs);
+        if (!t.isValid())
+            t = QDateTime::fromString(s, Qt::ISODate);
+        return t.toUTC();
+    }
+
+    QString str(const QJsonObject &o, const char *key)
+    {
+        return o.value(QLatin1String(key)).toString();
+    }
+
+    /// The test date the archive sorts and filters by: the form's date, else the save time, as
+    /// local date-time without offset ("2026-01-06T15:33:00").
+    QString testDate(const QJsonObject &meta, const QString &createdUtc)
+    {
+        const QDateTime t = QDateTime::fromString(str(meta, "test_time"), Qt::ISODate);
+        if (t.isValid())
+            return t.toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
+        return parseUtc(createdUtc).toLocalTime().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
+    }
+
+    bool isHex64(const QByteArray &s)
+    {
+        if (s.size() != 64)
+            return false;
+        for (char c : s)
+            if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
+                return false;
+        return true;
+    }
+
+    QString likePattern(const QString &text)
+    {
+        QString t = text;
+        t.replace(u'\\', QStringLiteral("\\\\"));
+        t.replace(u'%', QStringLiteral("\\%"));
+        t.replace(u'_', QStringLiteral("\\_"));
+        return u'%' + t + u'%';
+    }
+
+    /// Binds `values` to a fragment: one value to every placeholder, or one per placeholder.
+    void bindFragment(const QString &fragment, const QVariantList &values, QVariantList &out)
+    {
+        const qsizetype n = fragment.count(u'?');
+        if (values.size() == n) {
+            out += values;
+        } else {
+            for (qsizetype i = 0; i < n; ++i)
+                out.append(values.value(0));
+        }
+    }
+
+    QJsonValue nullable(const QString &s)
+    {
+        return s.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(s);
+    }
+
+} // namespace
+
+// ---- Opening ---------------------------------------------------------------------------------
+
+Archive::Archive(QString folder, Access access, std::unique_ptr<Db> db)
+    : m_folder(std::move(folder))
+    , m_access(access)
+    , m_db(std::move(db))
+    , m_store(m_folder + QStringLiteral("/store"))
+{
+}
+
+Archive::~Archive() = default;
+
+QString Archive::databasePath() const
+{
+    return m_folder + u'/' + databaseFileName();
+}
+
+ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Access access)
+{
+    QString folder = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
+    if (QFileInfo(folder).isFile()) {
+        if (QFileInfo(folder).fileName() != databaseFileName())
+            return err(ArchiveErrorCode::NotAnArchive,
+                       QStringLiteral("%1 is a file; an archive is a folder holding %2")
+                           .arg(QDir::toNativeSeparators(folder), databaseFileName()));
+        folder = QFileInfo(folder).absolutePath();
+    }
+    const QString dbFile = folder + u'/' + databaseFileName();
+    const QString shown = QDir::toNativeSeparators(folder);
+    if (access == Access::ReadWrite) {
+        if (!QDir().mkpath(folder))
+            return err(QFileInfo(QFileInfo(folder).absolutePath()).isWritable()
+                           ? ArchiveErrorCode::Io
+                           : ArchiveErrorCode::ReadOnly,
+                       QStringLiteral("cannot create the archive folder %1").arg(shown));
+        // The database's journal files are created beside it, and the store too.
+        if (!QFileInfo(folder).isWritable()
+            || (QFileInfo::exists(dbFile) && !QFileInfo(dbFile).isWritable()))
+            return err(ArchiveErrorCode::ReadOnly,
+                       QStringLiteral("the archive folder %1 is read-only").arg(shown));
+    } else if (!QFileInfo::exists(dbFile)) {
+        return err(ArchiveErrorCode::NotFound, QStringLiteral("no archive in %1").arg(shown));
+    }
+    ArchiveResult<std::unique_ptr<Db>> db = Db::open(
+        dbFile, access == Access::ReadWrite ? Db::Access::ReadWrite : Db::Access::ReadOnly,
+        sqliteDialect());
+    if (!db)
+        return db.error();
+    std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db)));
+    if (auto e = a->prepareSchema())
+        return *e;
+    return a;
+}
+
+ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &path)
+{
+    QString folder = QFileInfo(path).absoluteFilePath();
+    if (QFileInfo(folder).isFile())
+        folder = QFileInfo(folder).absolutePath();
+    if (!QFileInfo::exists(folder + u'/' + databaseFileName()))
+        return err(ArchiveErrorCode::NotFound,
+                   QStringLiteral("no archive in %1").arg(QDir::toNativeSeparators(folder)));
+    ArchiveResult<std::unique_ptr<Archive>> a = open(folder, Access::ReadWrite);
+    if (!a && a.error().code == ArchiveErrorCode::ReadOnly)
+        return open(folder, Access::ReadOnly);
+    return a;
+}
+
+std::optional<ArchiveError> Archive::prepareSchema()
+{
+    const Dialect &d = m_db->dialect();
+    const int current = d.schemaVersion();
+    auto readVersion = [this]() -> ArchiveResult<int> {
+        ArchiveResult<QVariant> has = m_db->value(Stmt::HasMetaTable);
+        if (!has)
+            return has.error();
+        if (has->toInt() == 0)
+            return 0;
+        ArchiveResult<QVariant> v
+            = m_db->value(Stmt::MetaGet, { QStringLiteral("schema_version") });
+        if (!v)
+            return v.error();
+        bool ok = false;
+        const int n = v->toString().toInt(&ok);
+        if (!ok || n < 1)
+            return err(ArchiveErrorCode::NotAnArchive,
+                       QStringLiteral("%1 has no valid schema version")
+                           .arg(QDir::toNativeSeparators(databasePath())));
+        return n;
+    };
+    // Before any other query: the version this database was written with.
+    ArchiveResult<int> found = readVersion();
+    if (!found) {
+        ArchiveError e = found.error();
+        if (e.code == ArchiveErrorCode::NotAnArchive || e.code == ArchiveErrorCode::Corrupt)
+            e.detail = QStringLiteral("%1 is not a BrakeLab archive or is damaged (%2)")
+                           .arg(QDir::toNativeSeparators(databasePath()), e.detail);
+        return e;
+    }
+    m_openedSchemaVersion = *found;
+    if (*found > current)
+        return err(ArchiveErrorCode::NewerSchema,
+                   QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version "
+                                  "%2; this BrakeLab " BRAKELAB_VERSION " knows up to %3)")
+                       .arg(QDir::toNativeSeparators(m_folder))
+                       .arg(*found)
+                       .arg(current));
+    if (m_access == Access::ReadWrite && *found > 0)
+        for (const QString &sql : d.onOpenWrite)
+            if (auto e = m_db->execText(sql); e && e->code != ArchiveErrorCode::Busy)
+                return e;
+    if (*found == current) {
+        m_schemaVersion = current;
+        return std::nullopt;
+    }
+    if (m_access == Access::ReadOnly)
+        return err(ArchiveErrorCode::ReadOnly,
+                   *found == 0
+                       ? QStringLiteral("%1 holds no archive").arg(QDir::toNativeSeparators(m_folder))
+                       : QStringLiteral("the archive %1 has schema version %2 and must be "
+                                        "upgraded to %3, which needs write access")
+                             .arg(QDir::toNativeSeparators(m_folder))
+                             .arg(*found)
+                             .arg(current));
+    if (*found == 0) {
+        // A new, empty database; one that holds other tables is not ours.
+        ArchiveResult<QVariant> objects = m_db->value(Stmt::CountObjects, {}, 0);
+        if (!objects)
+            return objects.error();
+        if (objects->toInt() > 0)
+            return err(ArchiveErrorCode::NotAnArchive,
+                       QStringLiteral("%1 is a database but not a BrakeLab archive")
+                           .arg(QDir::toNativeSeparators(databasePath())));
+        for (const QString &sql : d.onCreate)
+            if (auto e = m_db->execText(sql))
+                return e;
+    }
+    // Create or upgrade in one transaction; another process may be doing the same: the version
+    // is read again under the write lock.
+    auto e = m_db->write([&]() -> std::optional<ArchiveError> {
+        ArchiveResult<int> v = readVersion();
+        if (!v)
+            return v.error();
+        for (int i = *v; i < current; ++i)
+            for (const QString &sql : d.migrations[std::size_t(i)])
+                if (auto e2 = m_db->execText(sql))
+                    return e2;
+        if (*v == 0) {
+            if (auto e2 = m_db->exec(Stmt::MetaPut, { QStringLiteral("schema_version"),
+                                                      QString::number(current) }))
+                return e2;
+            if (auto e2 = m_db->exec(Stmt::MetaPut,
+                                     { QStringLiteral("archive_uuid"),
+                                       QUuid::createUuid().toString(QUuid::WithoutBraces) }))
+                return e2;
+            if (auto e2 = m_db->exec(Stmt::MetaPut, { QStringLiteral("created_utc"), nowUtc() }))
+                return e2;
+            return m_db->exec(Stmt::MetaPut, { QStringLiteral("created_by"),
+                                               QStringLiteral("BrakeLab " BRAKELAB_VERSION) });
+        }
+        if (*v < current)
+            return m_db->exec(Stmt::MetaSetVersion, { QString::number(current) });
+        return std::nullopt;
+    });
+    if (e)
+        return e;
+    m_schemaVersion = current;
+    return std::nullopt;
+}
+
+// ---- Saving ----------------------------------------------------------------------------------
+
+std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
+{
+    int logs = 0;
+    QSet<QString> roles;
+    for (const NewFile &f : test.files) {
+        if (f.role == QLatin1String("log"))
+            ++logs;
+        else if (f.role != QLatin1String("record"))
+            return err(ArchiveErrorCode::InvalidInput,
+                       QStringLiteral("file %1 has an unknown role '%2'").arg(f.name, f.role));
+        if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\'))
+            return err(ArchiveErrorCode::InvalidInput,
+                       QStringLiteral("'%1' is not a file name").arg(f.name));
+        if (!isHex64(f.sha256Hex))
+            return err(ArchiveErrorCode::InvalidInput,
+                       QStringLiteral("file %1 has no SHA-256").arg(f.name));
+    }
+    if (logs == 0)
+        return err(ArchiveErrorCode::InvalidInput, QStringLiteral("a test needs at least one log"));
+    if (test.analysis.size() != logs)
+        return err(ArchiveErrorCode::InvalidInput,
+                   QStringLiteral("%1 logs but %2 results").arg(logs).arg(test.analysis.size()));
+    for (const NewFile &f : test.files) {
+        if (!f.bytes.isEmpty() || f.path.isEmpty()) {
+            if (f.bytes.size() != f.sizeBytes)
+                return err(ArchiveErrorCode::InvalidInput,
+                           QStringLiteral("file %1: %2 bytes given, %3 declared")
+                               .arg(f.name)
+                               .arg(f.bytes.size())
+                               .arg(f.sizeBytes));
+            if (auto e = m_store.put(f.bytes, f.sha256Hex))
+                return e;
+        } else if (auto e = m_store.putFile(f.path, f.sha256Hex)) {
+            return e;
+        }
+    }
+    return std::nullopt;
+}
+
+std::optional<ArchiveError> Archive::appendChain(const QString &kind, qint64 refId,
+                                                 const QByteArray &entrySha256)
+{
+    ArchiveResult<std::vector<Row>> last = m_db->rows(Stmt::LastChainEntry);
+    if (!last)
+        return last.error();
+    ArchiveResult<QVariant> highWater = m_db->value(Stmt::ChainHighWater, {}, 0);
+    if (!highWater)
+        return highWater.error();
+    qint64 seq = 1;
+    QByteArray prev = genesisHash();
+    if (!last->empty()) {
+        seq = last->front().at(0).toLongLong() + 1;
+        prev = last->front().at(1).toString().toLatin1();
+    }
+    // Never reuse a number: after a deleted newest entry, the gap stays visible to verify.
+    seq = std::max(seq, highWater->toLongLong() + 1);
+    return m_db->exec(Stmt::InsertChain,
+                      { seq, kind, refId, QString::fromLatin1(entrySha256), QString::fromLatin1(prev),
+                        QString::fromLatin1(chainHash(prev, seq, kind, entrySha256)) });
+}
+
+QByteArray Archive::chainHash(const QByteArray &previousHash, qint64 seq, const QString &kind,
+                              const QByteArray &entrySha256)
+{
+    const QByteArray text = "brakelab-archive-chain\n" + previousHash + '\n'
+        + QByteArray::number(seq) + '\n' + kind.toLatin1() + '\n' + entrySha256;
+    return sha256Hex(text);
+}
+
+ArchiveResult<SavedVersion> Archive::add(const NewTest &test)
+{
+    return save(test, std::nullopt, QString(), QString());
+}
+
+ArchiveResult<SavedVersion> Archive::amend(qint64 id, const NewTest &test, const QString &reason,
+                                           const QString &operatorName)
+{
+    return save(test, id, reason, operatorName);
+}
+
+ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qint64> replaces,
+                                          const QString &reason, const QString &operatorName)
+{
+    if (m_access == Access::ReadOnly)
+        return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
+                                                   .arg(QDir::toNativeSeparators(m_folder)));
+    // The files first: a process killed after this and before the commit leaves files that no
+    // test references (harmless; the next save of the same bytes finds them there).
+    if (auto e = storeFiles(test))
+        return *e;
+
+    const QString created = nowUtc();
+    const QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
+    QJsonArray files;
+    for (const NewFile &f : test.files) {
+        QJsonObject o;
+        o[QLatin1String("name")] = f.name;
+        o[QLatin1String("role")] = f.role;
+        o[QLatin1String("format")] = f.format;
+        o[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
+        o[QLatin1String("size_bytes")] = double(f.sizeBytes);
+        files.append(o);
+    }
+    const QString verdict = testVerdict(test.analysis);
+    const int runs = int(flattenRuns(test.analysis).size());
+    const QString date = testDate(test.meta, created);
+
+    SavedVersion saved;
+    auto e = m_db->write([&]() -> std::optional<ArchiveError> {
+        ArchiveResult<QVariant> next = m_db->value(Stmt::NextVersionId, {}, 1);
+        if (!next)
+            return next.error();
+        const qint64 id = next->toLongLong();
+        qint64 testId = id;
+        int version = 1;
+        QString testUuid = uuid;
+        QJsonValue previous(QJsonValue::Null);
+        QVariant previousId(QMetaType::fromType<qint64>());
+        if (replaces) {
+            ArchiveResult<std::vector<Row>> prev = m_db->rows(Stmt::VersionById, { *replaces });
+            if (!prev)
+                return prev.error();
+            if (prev->empty())
+                return err(ArchiveErrorCode::NotFound,
+                           QStringLiteral("the archive has no test %1").arg(*replaces));
+            const Row &p = prev->front();
+            ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { *replaces });
+            if (!successor)
+                return successor.error();
+            if (successor->isValid() && !successor->isNull())
+                return err(ArchiveErrorCode::Conflict,
+                           QStringLiteral("test %1 was replaced by %2: amend %2")
+                               .arg(*replaces)
+                               .arg(successor->toLongLong()));
+            ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { *replaces });
+            if (!voided)
+                return voided.error();
+            if (!voided->empty())
+                return err(ArchiveErrorCode::Conflict,
+                           QStringLiteral("test %1 is void and cannot be amended").arg(*replaces));
+            testId = p.at(2).toLongLong();
+            testUuid = p.at(3).toString();
+            version = p.at(4).toInt() + 1;
+            previousId = *replaces;
+            QJsonObject prevRef;
+            prevRef[QLatin1String("uuid")] = p.at(1).toString();
+            prevRef[QLatin1String("sha256")] = p.at(8).toString();
+            previous = prevRef;
+        }
+        QJsonObject summary;
+        summary[QLatin1String("verdict")] = verdict;
+        summary[QLatin1String("runs")] = runs;
+        summary[QLatin1String("test_date")] = date;
+        QJsonObject c;
+        c[QLatin1String("format")] = kVersionFormat;
+        c[QLatin1String("format_version")] = kContentFormatVersion;
+        c[QLatin1String("uuid")] = uuid;
+        c[QLatin1String("test_uuid")] = testUuid;
+        c[QLatin1String("version")] = version;
+        c[QLatin1String("previous")] = previous;
+        c[QLatin1String("created_utc")] = created;
+        c[QLatin1String("software")] = test.software;
+        c[QLatin1String("record_language")] = nullable(test.recordLanguage);
+        c[QLatin1String("meta")] = test.meta;
+        c[QLatin1String("settings")] = test.settings;
+        c[QLatin1String("files")] = files;
+        c[QLatin1String("analysis")] = test.analysis;
+        c[QLatin1String("summary")] = summary;
+        if (replaces) {
+            QJsonObject amendment;
+            amendment[QLatin1String("reason")] = reason;
+            amendment[QLatin1String("operator")] = operatorName;
+            c[QLatin1String("amendment")] = amendment;
+        } else {
+            c[QLatin1String("amendment")] = QJsonValue(QJsonValue::Null);
+        }
+        // Canonical: compact, keys sorted (QJsonObject keeps them sorted); these bytes are kept
+        // as they are and hashed as they are.
+        const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
+        const QByteArray sha = sha256Hex(content);
+        const QJsonObject &m = test.meta;
+        if (auto e2 = m_db->exec(Stmt::InsertVersion,
+                                 { id, uuid, testId, testUuid, version, previousId, created, date,
+                                   str(m, "plate"), str(m, "vin"), str(m, "make_model"),
+                                   str(m, "operator"), str(m, "test_site"), str(m, "station"),
+                                   verdict, runs, QString::fromUtf8(content),
+                                   QString::fromLatin1(sha) }))
+            return e2;
+        for (int i = 0; i < int(test.files.size()); ++i) {
+            const NewFile &f = test.files[std::size_t(i)];
+            if (auto e2 = m_db->exec(Stmt::InsertVersionFile,
+                                     { id, i, f.role, f.name, QString::fromLatin1(f.sha256Hex),
+                                       f.sizeBytes }))
+                return e2;
+        }
+        if (auto e2 = appendChain(kKindVersion, id, sha))
+            return e2;
+        saved.id = id;
+        saved.testId = testId;
+        saved.version = version;
+        saved.sha256Hex = sha;
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return saved;
+}
+
+ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
+                                          const QString &operatorName)
+{
+    if (reason.trimmed().isEmpty())
+        return err(ArchiveErrorCode::InvalidInput, QStringLiteral("a test is voided with a reason"));
+    if (m_access == Access::ReadOnly)
+        return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
+                                                   .arg(QDir::toNativeSeparators(m_folder)));
+    VoidMark mark;
+    auto e = m_db->write([&]() -> std::optional<ArchiveError> {
+        ArchiveResult<std::vector<Row>> row = m_db->rows(Stmt::VersionById, { id });
+        if (!row)
+            return row.error();
+        if (row->empty())
+            return err(ArchiveErrorCode::NotFound, QStringLiteral("the archive has no test %1").arg(id));
+        ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { id });
+        if (!successor)
+            return successor.error();
+        if (successor->isValid() && !successor->isNull())
+            return err(ArchiveErrorCode::Conflict,
+                       QStringLiteral("test %1 was replaced by %2: void %2")
+                           .arg(id)
+                           .arg(successor->toLongLong()));
+        ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
+        if (!voided)
+            return voided.error();
+        if (!voided->empty())
+            return err(ArchiveErrorCode::Conflict,
+                       QStringLiteral("test %1 was voided on %2 by %3")
+                           .arg(id)
+                           .arg(voided->front().at(1).toString(), voided->front().at(2).toString()));
+        ArchiveResult<QVariant> next = m_db->value(Stmt::NextVoidId, {}, 1);
+        if (!next)
+            return next.error();
+        const QString created = nowUtc();
+        QJsonObject c;
+        c[QLatin1String("format")] = kVoidFormat;
+        c[QLatin1String("format_version")] = kContentFormatVersion;
+        c[QLatin1String("uuid")] = QUuid::createUuid().toString(QUuid::WithoutBraces);
+        c[QLatin1String("version_uuid")] = row->front().at(1).toString();
+        c[QLatin1String("version_sha256")] = row->front().at(8).toString();
+        c[QLatin1String("created_utc")] = created;
+        c[QLatin1String("operator")] = operatorName;
+        c[QLatin1String("reason")] = reason.trimmed();
+        c[QLatin1String("software")] = QStringLiteral("BrakeLab " BRAKELAB_VERSION);
+        const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
+        const QByteArray sha = sha256Hex(content);
+        const qint64 voidId = next->toLongLong();
+        if (auto e2 = m_db->exec(Stmt::InsertVoid,
+                                 { voidId, c.value(QLatin1String("uuid")).toString(), id, created,
+                                   operatorName, reason.trimmed(), QString::fromUtf8(content),
+                                   QString::fromLatin1(sha) }))
+            return e2;
+        if (auto e2 = appendChain(kKindVoid, voidId, sha))
+            return e2;
+        mark.id = voidId;
+        mark.created = parseUtc(created);
+        mark.operatorName = operatorName;
+        mark.reason = reason.trimmed();
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return mark;
+}
+
+// ---- Reading ---------------------------------------------------------------------------------
+
+ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
+{
+    const ListSql &l = m_db->dialect().list;
+    QStringList where { l.current };
+    QVariantList values;
+    bindFragment(l.current, {}, values);
+    auto add = [&](const QString &fragment, const QVariantList &v) {
+        where << fragment;
+        bindFragment(fragment, v, values);
+    };
+    if (!q.plate.trimmed().isEmpty()) {
+        const QString low = m_schemaVersion >= 2 ? plateKey(q.plate) : q.plate.trimmed().toUpper();
+        add(l.platePrefix, { low, low + QString::fromUcs4(U"\U0010FFFF") });
+    }
+    if (!q.vin.trimmed().isEmpty())
+        add(l.vinSubstring, { likePattern(vinKey(q.vin)) });
+    const QString text = q.text.trimmed();
+    if (!text.isEmpty()) {
+        if (text.size() >= 3 && l.textSearch != l.textLike) {
+            QString phrase = text;
+            phrase.replace(u'"', QStringLiteral("\"\""));
+            add(l.textSearch, { u'"' + phrase + u'"' });
+        } else {
+            add(l.textLike, { likePattern(text) });
+        }
+    }
+    if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {
+        const QString p = m_schemaVersion >= 2 ? plateKey(q.samePlate) : q.samePlate.toUpper();
+        const QString v = vinKey(q.sameVin);
+        add(l.sameVehicle, { p, p, v, v, q.excludeTestId });
+    }
+    if (q.from.isValid())
+        add(l.dateFrom, { q.from.toString(Qt::ISODate) });
+    if (q.to.isValid())
+        add(l.dateTo, { q.to.addDays(1).toString(Qt::ISODate) });
+    if (!q.verdict.isEmpty())
+        add(l.verdict, { q.verdict });
+    const QString sql = l.select + QStringLiteral(" WHERE ") + where.join(QStringLiteral(" AND "))
+        + u' ' + l.order;
+    values.append(std::max(1, q.limit));
+    std::vector<TestSummary> out;
+    auto e = m_db->read([&]() -> std::optional<ArchiveError> {
+        out.clear();
+        ArchiveResult<std::vector<Row>> rows = m_db->rows(sql, values);
+        if (!rows)
+            return rows.error();
+        out.reserve(rows->size());
+        for (const Row &r : *rows) {
+            TestSummary s;
+            s.id = r.at(0).toLongLong();
+            s.testId = r.at(1).toLongLong();
+            s.version = r.at(2).toInt();
+            s.plate = r.at(3).toString();
+            s.vin = r.at(4).toString();
+            s.makeModel = r.at(5).toString();
+            s.operatorName = r.at(6).toString();
+            s.site = r.at(7).toString();
+            s.date = r.at(8).toString();
+            s.verdict = r.at(9).toString();
+            s.runs = r.at(10).toInt();
+            s.created = parseUtc(r.at(11).toString());
+            s.voided = r.at(12).toBool();
+            out.push_back(std::move(s));
+        }
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return out;
+}
+
+ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
+{
+    ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::VersionById, { id });
+    if (!rows)
+        return rows.error();
+    if (rows->empty())
+        return err(ArchiveErrorCode::NotFound, QStringLiteral("the archive has no test %1").arg(id));
+    const Row &r = rows->front();
+    ArchivedVersion v;
+    v.id = r.at(0).toLongLong();
+    v.uuid = r.at(1).toString();
+    v.testId = r.at(2).toLongLong();
+    v.testUuid = r.at(3).toString();
+    v.version = r.at(4).toInt();
+    if (!r.at(5).isNull())
+        v.previousId = r.at(5).toLongLong();
+    v.created = parseUtc(r.at(6).toString());
+    v.content = r.at(7).toString().toUtf8();
+    v.sha256Hex = r.at(8).toString().toLatin1();
+    QJsonParseError pe;
+    v.json = QJsonDocument::fromJson(v.content, &pe).object();
+    if (pe.error != QJsonParseError::NoError)
+        return err(ArchiveErrorCode::Corrupt,
+                   QStringLiteral("test %1: its content is not JSON (%2)").arg(id).arg(pe.errorString()));
+    ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { id });
+    if (!files)
+        return files.error();
+    const QJsonArray contentFiles = v.json.value(QLatin1String("files")).toArray();
+    for (const Row &f : *files) {
+        StoredFile s;
+        s.position = f.at(0).toInt();
+        s.role = f.at(1).toString();
+        s.name = f.at(2).toString();
+        s.sha256Hex = f.at(3).toString().toLatin1();
+        s.sizeBytes = f.at(4).toLongLong();
+        s.format = contentFiles.at(s.position).toObject().value(QLatin1String("format")).toString();
+        v.files.push_back(std::move(s));
+    }
+    ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { id });
+    if (!successor)
+        return successor.error();
+    if (successor->isValid() && !successor->isNull())
+        v.replacedBy = successor->toLongLong();
+    ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
+    if (!voided)
+        return voided.error();
+    if (!voided->empty()) {
+        VoidMark m;
+        m.id = voided->front().at(0).toLongLong();
+        m.created = parseUtc(voided->front().at(1).toString());
+        m.operatorName = voided->front().at(2).toString();
+        m.reason = voided->front().at(3).toString();
+        v.voided = m;
+    }
+    return v;
+}
+
+ArchiveResult<ArchivedVersion> Archive::version(qint64 id)
+{
+    std::optional<ArchivedVersion> out;
+    auto e = m_db->read([&]() -> std::optional<ArchiveError> {
+        ArchiveResult<ArchivedVersion> v = readVersion(id);
+        if (!v)
+            return v.error();
+        out = std::move(*v);
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return std::move(*out);
+}
+
+ArchiveResult<std::vector<ArchivedVersion>> Archive::history(qint64 testId)
+{
+    std::vector<ArchivedVersion> out;
+    auto e = m_db->read([&]() -> std::optional<ArchiveError> {
+        out.clear();
+        ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::TestHistory, { testId });
+        if (!rows)
+            return rows.error();
+        for (const Row &r : *rows) {
+            ArchiveResult<ArchivedVersion> v = readVersion(r.at(0).toLongLong());
+            if (!v)
+                return v.error();
+            out.push_back(std::move(*v));
+        }
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return out;
+}
+
+ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
+{
+    return m_store.get(file.sha256Hex);
+}
+
+} // namespace brakelab::archive

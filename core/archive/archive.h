@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The station archive (docs/archive.md): every vehicle test kept with its raw logs, its printed
+// record and its results, found again, and proven unchanged.
+//
+// One archive is a folder: the database `archive.sqlite` (SQLite through Qt Sql, WAL journal)
+// and the content-addressed store `store/` beside it. A saved version is immutable: an amendment
+// is a new version linked to the one it replaces, a void is a mark with reason, operator and
+// time; nothing is deleted. Every version and every void is an entry of an append-only hash
+// chain, which verify() walks.
+//
+// An Archive object and its database connection belong to the thread that opened it; another
+// thread opens its own (the desktop application's workers do).
+
+#include "core/archive/archive_error.h"
+#include "core/archive/archive_types.h"
+#include "core/archive/content_store.h"
+
+#include <QString>
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace brakelab::archive {
+
+class Db;
+struct Dialect;
+
+class Archive
+{
+public:
+    enum class Access { ReadWrite, ReadOnly };
+
+    /// Opens the archive in `folder`; read-write creates the folder and an empty archive when
+    /// missing. The schema version is checked before any other query: an older schema is
+    /// upgraded (one transaction), a newer one refused (NewerSchema). A path to the database
+    /// file itself is taken as its folder.
+    static ArchiveResult<std::unique_ptr<Archive>> open(const QString &folder,
+                                                        Access access = Access::ReadWrite);
+    /// Read-write when the archive can be written, else read-only (list, show, export and
+    /// verify on a read-only medium). The archive must exist.
+    static ArchiveResult<std::unique_ptr<Archive>> openExisting(const QString &folder);
+    ~Archive();
+
+    static QString databaseFileName() { return QStringLiteral("archive.sqlite"); }
+    QString folder() const { return m_folder; }
+    QString databasePath() const;
+    Access access() const { return m_access; }
+    int schemaVersion() const { return m_schemaVersion; }
+    /// What the database held when opened (an upgrade from an older BrakeLab shows here).
+    int openedSchemaVersion() const { return m_openedSchemaVersion; }
+    const ContentStore &store() const { return m_store; }
+
+    /// Saves a new test: its files into the store, then one transaction with the version, its
+    /// file list and its chain entry.
+    ArchiveResult<SavedVersion> add(const NewTest &test);
+    /// Saves `test` as the next version of the one with `id`, which it replaces (Conflict when
+    /// that one was replaced already or voided).
+    ArchiveResult<SavedVersion> amend(qint64 id, const NewTest &test, const QString &reason,
+                                      const QString &operatorName);
+    /// Marks the test (its current version `id`) void.
+    ArchiveResult<VoidMark> voidTest(qint64 id, const QString &reason,
+                                     const QString &operatorName);
+
+    /// The current version of every test that matches, newest test date first.
+    ArchiveResult<std::vector<TestSummary>> list(const ListQuery &query);
+    /// One version with its files, its successor and its void mark.
+    ArchiveResult<ArchivedVersion> version(qint64 id);
+    /// Every version of a test, oldest first.
+    ArchiveResult<std::vector<ArchivedVersion>> history(qint64 testId);
+    /// A stored file's bytes, checked against their SHA-256.
+    ArchiveResult<QByteArray> fileBytes(const StoredFile &file) const;
+
+    /// Checks everything (docs/archive.md, "verify"): SQLite integrity, the tables' guards, the
+    /// chain entry by entry, every version's and void's content against its hash and its
+    /// columns, the links between versions, and every stored file against its SHA-256.
+    /// `progress(done, total)` may return false to stop.
+    VerifyReport verify(const std::function<bool(qint64, qint64)> &progress = {});
+
+    /// SHA-256 of an entry's place in the chain (docs/archive.md).
+    static QByteArray chainHash(const QByteArray &previousHash, qint64 seq, const QString &kind,
+                                const QByteArray &entrySha256);
+    static QByteArray genesisHash() { return QByteArray(64, '0'); }
+
+private:
+    Archive(QString folder, Access access, std::unique_ptr<Db> db);
+    std::optional<ArchiveError> prepareSchema();
+    std::optional<ArchiveError> storeFiles(const NewTest &test);
+    ArchiveResult<SavedVersion> save(const NewTest &test, std::optional<qint64> replaces,
+                                     const QString &reason, const QString &operatorName);
+    std::optional<ArchiveError> appendChain(const QString &kind, qint64 refId,
+                                            const QByteArray &entrySha256);
+    ArchiveResult<ArchivedVersion> readVersion(qint64 id);
+    void verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress);
+    void verifyVersion(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha);
+    void verifyVoid(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha);
+
+    QString m_folder;
+    Access m_access;
+    std::unique_ptr<Db> m_db;
+    ContentStore m_store;
+    int m_schemaVersion = 0;
+    int m_openedSchemaVersion = 0;
+};
+
+} // namespace brakelab::archive

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/archive/archive_location.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QSettings>
+#include <QStandardPaths>
+
+namespace brakelab::archive {
+
+namespace {
+    // main() of the desktop application sets these (app/main.cpp).
+    const QString kOrganisation = QStringLiteral("BrakeLab");
+    const QString kApplication = QStringLiteral("BrakeLab");
+} // namespace
+
+QString ArchiveLocation::defaultFolder()
+{
+    if (!QCoreApplication::organizationName().isEmpty())
+        return QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
+            + QStringLiteral("/archive");
+    // brakelab-cli has no organisation: ask for the desktop application's folder, so that both
+    // programs save into one archive.
+    const QString org = QCoreApplication::organizationName();
+    const QString app = QCoreApplication::applicationName();
+    QCoreApplication::setOrganizationName(kOrganisation);
+    QCoreApplication::setApplicationName(kApplication);
+    const QString folder = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation)
+        + QStringLiteral("/archive");
+    QCoreApplication::setOrganizationName(org);
+    QCoreApplication::setApplicationName(app);
+    return folder;
+}
+
+QString ArchiveLocation::resolve(const QString &explicitPath, const QString &settingsValue)
+{
+    if (!explicitPath.trimmed().isEmpty())
+        return QDir::cleanPath(explicitPath.trimmed());
+    const QString env = qEnvironmentVariable(kEnvironment).trimmed();
+    if (!env.isEmpty())
+        return QDir::cleanPath(env);
+    if (!settingsValue.trimmed().isEmpty())
+        return QDir::cleanPath(settingsValue.trimmed());
+    return defaultFolder();
+}
+
+QString ArchiveLocation::desktopSetting()
+{
+    if (QCoreApplication::organizationName() == kOrganisation)
+        return QSettings().value(settingsKey()).toString();
+    return QSettings(kOrganisation, kApplication).value(settingsKey()).toString();
+}
+
+} // namespace brakelab::archive

@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include <QString>
+
+namespace brakelab::archive {
+
+/// Where the archive is (docs/archive.md): `--db PATH` first, then the BRAKELAB_ARCHIVE
+/// environment variable, then the folder set in the desktop application's Preferences, then the
+/// default, the desktop application's QStandardPaths::AppDataLocation + "/archive" (the same folder
+/// for the desktop application and brakelab-cli).
+struct ArchiveLocation {
+    static constexpr const char *kEnvironment = "BRAKELAB_ARCHIVE";
+    /// The Preferences key (QSettings of the desktop application).
+    static QString settingsKey() { return QStringLiteral("archive/location"); }
+    /// The default folder. In the desktop application, its own AppDataLocation; in a program
+    /// without organisation name (brakelab-cli), the desktop application's.
+    static QString defaultFolder();
+    /// The first non-empty of explicitPath, $BRAKELAB_ARCHIVE, settingsValue, defaultFolder().
+    static QString resolve(const QString &explicitPath, const QString &settingsValue);
+    /// The desktop application's Preferences value, read from its settings (for brakelab-cli).
+    static QString desktopSetting();
+};
+
+} // namespace brakelab::archive

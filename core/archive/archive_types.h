@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// What goes into the archive and what comes out of it (docs/archive.md). A saved version is its
+// canonical JSON (`content`), hashed; everything else is an index of it.
+
+#include "core/analysis/limits.h"
+#include "core/report/inspection_record.h"
+#include "core/report/session.h"
+
+#include <QByteArray>
+#include <QDate>
+#include <QDateTime>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace brakelab::archive {
+
+/// A file to keep with a test: a raw log or the printed record. Either `bytes` or `path` (read
+/// and hashed while it is copied into the store; it must still match `sha256Hex`).
+struct NewFile {
+    QString name;        ///< file name shown and exported (no folder)
+    QString role;        ///< "log" or "record"
+    QString format;      ///< logs: the decoder requested ("auto", "csv", …); record: "pdf"
+    QByteArray sha256Hex;
+    qint64 sizeBytes = 0;
+    QByteArray bytes;
+    QString path;
+};
+
+/// A test to save: the inputs and the results exactly as the evaluation produced them.
+struct NewTest {
+    QJsonObject meta;      ///< META.json keys: the Table A.1 form, operator, station, reviewer
+    QJsonObject settings;  ///< filter, base, mfdd_spec_ms2, limits (the GB 7258 row), budget
+    QJsonArray analysis;   ///< per log, in file order: the object `analyze --json` prints
+    std::vector<NewFile> files; ///< the logs (in the order of `analysis`), then the record
+    QString software;      ///< "BrakeLab 0.1.0"
+    QString recordLanguage; ///< language the record was printed in ("zh_CN", "en"), or empty
+};
+
+/// The test of a session as it is now: form, settings and every log's results (each log's bytes
+/// from SessionSource::rawData, or else its path), with the record PDF printed from it (may be
+/// empty: no record).
+NewTest newTestFromSession(const core::Session &session, const core::RecordMetadata &meta,
+                           const QByteArray &recordPdf, const QString &recordLanguage);
+
+/// The GB 7258 row as the evaluation used it (brake-system override applied), or null.
+QJsonValue limitsJson(const core::LimitPreset *preset);
+
+/// A run's badge key from its `analyze --json` object: "invalid" (a check failed), "pass",
+/// "fail", "not_judged" (no preset, or a figure the verdict needs is missing).
+QString runStatusKey(const QJsonObject &run);
+/// The test's verdict over its runs: "invalid" without a valid run; else "fail" when a valid run
+/// fails; else "pass" when every valid run passes; else "not_judged". (docs/archive.md)
+QString testVerdict(const QJsonArray &analysis);
+/// Every run of every log, in order: the run objects exactly as `analyze --json` prints them.
+QJsonArray flattenRuns(const QJsonArray &analysis);
+
+/// The form and the station data of a META object (unknown keys are ignored, so that a newer
+/// BrakeLab's meta still opens).
+core::Result<std::pair<core::InspectionForm, core::RecordMetadata>>
+metaToForm(const QJsonObject &meta);
+/// The evaluation settings of a settings object.
+core::Result<core::EvaluationSettings> settingsFromJson(const QJsonObject &settings);
+
+/// Normalised plate for search: ASCII upper case, without spaces, '·', '-', '.'.
+QString plateKey(const QString &plate);
+/// Normalised VIN: ASCII upper case without spaces.
+QString vinKey(const QString &vin);
+
+struct StoredFile {
+    int position = 0;
+    QString role, name, format;
+    QByteArray sha256Hex;
+    qint64 sizeBytes = 0;
+};
+
+struct VoidMark {
+    qint64 id = 0;
+    QDateTime created;   ///< UTC
+    QString operatorName;
+    QString reason;
+};
+
+/// One saved version, as read back.
+struct ArchivedVersion {
+    qint64 id = 0;        ///< the version's id (what the CLI prints)
+    qint64 testId = 0;    ///< the id of the test's first version
+    int version = 1;
+    std::optional<qint64> previousId; ///< the version it replaces
+    std::optional<qint64> replacedBy; ///< the version that replaced it
+    QString uuid, testUuid;
+    QDateTime created;    ///< UTC
+    QByteArray sha256Hex; ///< of `content`
+    QByteArray content;   ///< the canonical JSON, exactly as hashed
+    QJsonObject json;     ///< `content` parsed
+    std::vector<StoredFile> files;
+    std::optional<VoidMark> voided;
+
+    QJsonObject meta() const { return json.value(QLatin1String("meta")).toObject(); }
+    QJsonObject settings() const { return json.value(QLatin1String("settings")).toObject(); }
+    QJsonArray analysis() const { return json.value(QLatin1String("analysis")).toArray(); }
+    QJsonArray runs() const { return flattenRuns(analysis()); }
+    QString verdict() const;
+    const StoredFile *record() const;
+};
+
+/// One line of a list: the current version of a test.
+struct TestSummary {
+    qint64 id = 0;      ///< current version's id
+    qint64 testId = 0;
+    int version = 1;
+    QString plate, vin, makeModel, operatorName, site;
+    QString date;       ///< test date, ISO 8601 local ("2026-01-06T15:33:00")
+    QString verdict;    ///< pass, fail, invalid, not_judged
+    int runs = 0;
+    QDateTime created;  ///< UTC, of the current version
+    bool voided = false;
+};
+
+/// A search. Empty fields do not filter.
+struct ListQuery {
+    QString plate;      ///< prefix of the normalised plate
+    QString vin;        ///< substring of the VIN
+    QString text;       ///< substring of plate, VIN, make and model, operator or site
+    QDate from, to;     ///< test date, inclusive
+    QString verdict;    ///< pass, fail, invalid, not_judged
+    int limit = 100;
+    /// Earlier tests of the same vehicle: same normalised plate or VIN, other than this test.
+    QString samePlate, sameVin;
+    qint64 excludeTestId = 0;
+};
+
+/// What a save returns.
+struct SavedVersion {
+    qint64 id = 0;
+    qint64 testId = 0;
+    int version = 1;
+    QByteArray sha256Hex;
+};
+
+/// One finding of verify.
+struct VerifyProblem {
+    QString kind;   ///< "integrity", "chain", "content", "row", "missing_row", "store_missing",
+                    ///< "store_changed", "guard", "schema"
+    QString detail; ///< one English line naming the test, the entry or the file
+};
+
+struct VerifyReport {
+    bool intact() const { return problems.empty(); }
+    std::vector<VerifyProblem> problems;
+    qint64 entries = 0;  ///< chain entries checked
+    qint64 versions = 0;
+    qint64 voids = 0;
+    qint64 files = 0;    ///< distinct store files checked
+    QByteArray headHash; ///< hash of the newest chain entry (write it down: a later verify that
+                         ///< finds another head at that entry shows a rewritten chain)
+};
+
+} // namespace brakelab::archive

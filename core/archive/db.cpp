@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/archive/db.h"
+
+#include <QAtomicInteger>
+#include <QDir>
+#include <QFileInfo>
+#include <QRandomGenerator>
+#include <QSqlError>
+#include <QSqlRecord>
+#include <QStorageInfo>
+#include <QThread>
+
+namespace brakelab::archive {
+
+namespace {
+
+    QAtomicInteger<quint64> g_connectionSerial { 0 };
+
+    /// Less than this free on the archive's file system makes an I/O error a full disk.
+    constexpr qint64 kFullDiskBytes = 4 * 1024 * 1024;
+
+    ArchiveError error(ArchiveErrorCode code, const QString &detail)
+    {
+        return ArchiveError { code, detail };
+    }
+
+} // namespace
+
+Db::Db(const Dialect &dialect, QString file, Access access)
+    : m_dialect(dialect)
+    , m_file(std::move(file))
+    , m_access(access)
+    , m_thread(QThread::currentThread())
+{
+    // Named per object and thread: two archives (or two threads) never share a connection.
+    m_connection = QStringLiteral("brakelab-archive-%1-%2")
+                       .arg(++g_connectionSerial)
+                       .arg(quintptr(m_thread), 0, 16);
+}
+
+Db::~Db()
+{
+    Q_ASSERT(QThread::currentThread() == m_thread);
+    m_cache.clear(); // every query before the connection goes
+    {
+        QSqlDatabase db = QSqlDatabase::database(m_connection, false);
+        if (db.isOpen())
+            db.close();
+    }
+    QSqlDatabase::removeDatabase(m_connection);
+}
+
+ArchiveResult<std::unique_ptr<Db>> Db::open(const QString &file, Access access,
+                                            const Dialect &dialect)
+{
+    if (!QSqlDatabase::isDriverAvailable(dialect.driver))
+        return error(ArchiveErrorCode::Io,
+                     QStringLiteral("the Qt database driver %1 is not installed (Debian: "
+                                    "libqt6sql6-sqlite)")
+                         .arg(dialect.driver));
+    std::unique_ptr<Db> d(new Db(dialect, file, access));
+    QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
+    db.setDatabaseName(file);
+    db.setConnectOptions(dialect.connectOptions
+                         + (access == Access::ReadOnly ? dialect.readOnlyOption : QString()));
+    if (!db.open()) {
+        const QSqlError e = db.lastError();
+        return d->classify(e.nativeErrorCode(), e.databaseText().isEmpty() ? e.text()
+                                                                            : e.databaseText(),
+                           QStringLiteral("cannot open %1").arg(QDir::toNativeSeparators(file)));
+    }
+    for (const QString &sql : dialect.onOpen)
+        if (auto e = d->execText(sql))
+            return *e;
+    return d;
+}
+
+ArchiveError Db::classify(const QString &code, const QString &driverText,
+                          const QString &what) const
+{
+    const QString text = what + QStringLiteral(": ") + driverText;
+    const QString folder = QFileInfo(m_file).absolutePath();
+    if (m_dialect.busyCodes.contains(code))
+        return error(ArchiveErrorCode::Busy, text);
+    if (m_dialect.fullCodes.contains(code))
+        return error(ArchiveErrorCode::DiskFull, text);
+    if (m_dialect.readOnlyCodes.contains(code))
+        return error(ArchiveErrorCode::ReadOnly, text);
+    if (m_dialect.corruptCodes.contains(code))
+        return error(ArchiveErrorCode::Corrupt, text);
+    if (m_dialect.notADatabaseCodes.contains(code))
+        return error(ArchiveErrorCode::NotAnArchive, text);
+    if (m_dialect.ioCodes.contains(code) || m_dialect.cantOpenCodes.contains(code)) {
+        // SQLite reports a full disk as FULL only for some writes; a failed write of the WAL
+        // or of the -shm file comes as an I/O error. Ask the file system.
+        const QStorageInfo fs(folder);
+        if (fs.isValid() && fs.bytesAvailable() >= 0 && fs.bytesAvailable() < kFullDiskBytes)
+            return error(ArchiveErrorCode::DiskFull, text);
+        if (fs.isValid() && fs.isReadOnly())
+            return error(ArchiveErrorCode::ReadOnly, text);
+        if (m_access == Access::ReadWrite && !QFileInfo(folder).isWritable())
+            return error(ArchiveErrorCode::ReadOnly, text);
+    }
+    return error(ArchiveErrorCode::Io, text);
+}
+
+ArchiveResult<QSqlQuery *> Db::prepared(const QString &sql)
+{
+    Q_ASSERT(QThread::currentThread() == m_thread);
+    if (sql.isEmpty())
+        return error(ArchiveErrorCode::Io, QStringLiteral("statement not defined for %1")
+                                               .arg(m_dialect.driver));
+    auto it = m_cache.find(sql);
+    if (it != m_cache.end())
+        return it.value().get();
+    auto q = std::make_shared<QSqlQuery>(QSqlDatabase::database(m_connection, false));
+    q->setForwardOnly(true);
+    if (!q->prepare(sql)) {
+        const QSqlError e = q->lastError();
+        return classify(e.nativeErrorCode(), e.databaseText(),
+                        QStringLiteral("cannot prepare '%1'").arg(sql.left(60)));
+    }
+    m_cache.insert(sql, q);
+    return q.get();
+}
+
+std::optional<ArchiveError> Db::run(QSqlQuery &q, const QVariantList &values, const QString &what)
+{
+    for (int i = 0; i < values.size(); ++i) {
+        const QVariant &v = values.at(i);
+        // A null QString would bind as SQL NULL: text columns are NOT NULL, "" is meant.
+        if (v.typeId() == QMetaType::QString && v.toString().isNull())
+            q.bindValue(i, QStringLiteral(""));
+        else
+            q.bindValue(i, v);
+    }
+    if (!q.exec()) {
+        const QSqlError e = q.lastError();
+        q.finish();
+        return classify(e.nativeErrorCode(), e.databaseText().isEmpty() ? e.text()
+                                                                        : e.databaseText(),
+                        what);
+    }
+    return std::nullopt;
+}
+
+ArchiveResult<std::vector<Row>> Db::rows(const QString &sql, const QVariantList &values)
+{
+    ArchiveResult<QSqlQuery *> q = prepared(sql);
+    if (!q)
+        return q.error();
+    QSqlQuery &query = **q;
+    if (auto e = run(query, values, QStringLiteral("query failed")))
+        return *e;
+    std::vector<Row> out;
+    const int columns = query.record().count();
+    while (query.next()) {
+        Row r;
+        r.reserve(columns);
+        for (int c = 0; c < columns; ++c)
+            r.append(query.value(c));
+        out.push_back(std::move(r));
+    }
+    const QSqlError e = query.lastError();
+    query.finish(); // a statement left open keeps its snapshot (and blocks checkpoints)
+    if (e.isValid())
+        return classify(e.nativeErrorCode(), e.databaseText(), QStringLiteral("query failed"));
+    return out;
+}
+
+ArchiveResult<std::vector<Row>> Db::rows(Stmt stmt, const QVariantList &values)
+{
+    return rows(m_dialect.text(stmt), values);
+}
+
+std::optional<ArchiveError> Db::exec(Stmt stmt, const QVariantList &values)
+{
+    ArchiveResult<QSqlQuery *> q = prepared(m_dialect.text(stmt));
+    if (!q)
+        return q.error();
+    auto e = run(**q, values, QStringLiteral("statement failed"));
+    (*q)->finish();
+    return e;
+}
+
+std::optional<ArchiveError> Db::execText(const QString &sql)
+{
+    Q_ASSERT(QThread::currentThread() == m_thread);
+    QSqlQuery q(QSqlDatabase::database(m_connection, false));
+    if (!q.exec(sql)) {
+        const QSqlError e = q.lastError();
+        return classify(e.nativeErrorCode(), e.databaseText().isEmpty() ? e.text()
+                                                                        : e.databaseText(),
+                        QStringLiteral("'%1' failed").arg(sql.left(60)));
+    }
+    q.finish();
+    return std::nullopt;
+}
+
+ArchiveResult<QVariant> Db::value(Stmt stmt, const QVariantList &values, const QVariant &fallback)
+{
+    ArchiveResult<std::vector<Row>> r = rows(stmt, values);
+    if (!r)
+        return r.error();
+    if (r->empty() || r->front().isEmpty())
+        return fallback;
+    return r->front().front();
+}
+
+std::optional<ArchiveError>
+Db::transaction(const QString &begin, const std::function<std::optional<ArchiveError>()> &body)
+{
+    for (int attempt = 1;; ++attempt) {
+        std::optional<ArchiveError> e = execText(begin);
+        if (!e) {
+            e = body();
+            if (!e)
+                e = execText(m_dialect.commit);
+            if (!e)
+                return std::nullopt;
+            execText(m_dialect.rollback); // may fail when the error ended the transaction
+        }
+        if (!isBusy(*e) || attempt >= kMaxAttempts)
+            return e;
+        // SQLite has already waited its busy timeout; back off a little more, with jitter so
+        // that two writers do not retry in step.
+        const int waitMs = std::min(1000, 25 << attempt)
+            + int(QRandomGenerator::global()->bounded(25));
+        QThread::msleep(ulong(waitMs));
+    }
+}
+
+std::optional<ArchiveError> Db::write(const std::function<std::optional<ArchiveError>()> &body)
+{
+    if (m_access == Access::ReadOnly)
+        return error(ArchiveErrorCode::ReadOnly,
+                     QStringLiteral("%1 is open read-only").arg(QDir::toNativeSeparators(m_file)));
+    return transaction(m_dialect.beginWrite, body);
+}
+
+std::optional<ArchiveError> Db::read(const std::function<std::optional<ArchiveError>()> &body)
+{
+    return transaction(m_dialect.beginRead, body);
+}
+
+} // namespace brakelab::archive

@@ -1,0 +1,216 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "core/archive/sql_dialect.h"
+
+namespace brakelab::archive {
+
+namespace {
+
+    // Schema version 1. Tables are append-only: the triggers refuse UPDATE and DELETE, so that
+    // not even a slip in the application (or a hand-typed statement in a database tool that
+    // forgets them) changes a saved test. `content` is the canonical JSON that `sha256` hashes;
+    // every other column of `versions` is an index copied out of it (verify compares them).
+    const QStringList kSchemaV1 {
+        QStringLiteral("CREATE TABLE archive_meta (key TEXT PRIMARY KEY NOT NULL, "
+                       "value TEXT NOT NULL)"),
+        QStringLiteral(
+            "CREATE TABLE versions ("
+            " id INTEGER PRIMARY KEY,"
+            " uuid TEXT NOT NULL UNIQUE,"
+            " test_id INTEGER NOT NULL,"
+            " test_uuid TEXT NOT NULL,"
+            " version INTEGER NOT NULL CHECK (version >= 1),"
+            " previous_id INTEGER UNIQUE REFERENCES versions (id),"
+            " created_utc TEXT NOT NULL,"
+            " test_date TEXT NOT NULL,"
+            " plate TEXT NOT NULL,"
+            " vin TEXT NOT NULL,"
+            " make_model TEXT NOT NULL,"
+            " operator TEXT NOT NULL,"
+            " site TEXT NOT NULL,"
+            " station TEXT NOT NULL,"
+            " verdict TEXT NOT NULL CHECK (verdict IN ('pass', 'fail', 'invalid', 'not_judged')),"
+            " runs INTEGER NOT NULL,"
+            " content TEXT NOT NULL,"
+            " sha256 TEXT NOT NULL,"
+            " UNIQUE (test_id, version))"),
+        QStringLiteral("CREATE INDEX versions_date ON versions (test_date, id)"),
+        QStringLiteral("CREATE INDEX versions_test ON versions (test_id, version)"),
+        QStringLiteral("CREATE INDEX versions_plate ON versions (plate)"),
+        QStringLiteral("CREATE INDEX versions_vin ON versions (vin)"),
+        QStringLiteral(
+            "CREATE TABLE version_files ("
+            " version_id INTEGER NOT NULL REFERENCES versions (id),"
+            " position INTEGER NOT NULL,"
+            " role TEXT NOT NULL CHECK (role IN ('log', 'record')),"
+            " name TEXT NOT NULL,"
+            " sha256 TEXT NOT NULL,"
+            " size_bytes INTEGER NOT NULL,"
+            " PRIMARY KEY (version_id, position))"),
+        QStringLiteral("CREATE INDEX version_files_sha256 ON version_files (sha256)"),
+        QStringLiteral(
+            "CREATE TABLE voids ("
+            " id INTEGER PRIMARY KEY,"
+            " uuid TEXT NOT NULL UNIQUE,"
+            " version_id INTEGER NOT NULL UNIQUE REFERENCES versions (id),"
+            " created_utc TEXT NOT NULL,"
+            " operator TEXT NOT NULL,"
+            " reason TEXT NOT NULL,"
+            " content TEXT NOT NULL,"
+            " sha256 TEXT NOT NULL)"),
+        // AUTOINCREMENT: sqlite_sequence keeps the largest seq ever issued, so that the deletion
+        // of the newest entries (which leaves a consistent, shorter chain) is still seen.
+        QStringLiteral(
+            "CREATE TABLE chain ("
+            " seq INTEGER PRIMARY KEY AUTOINCREMENT,"
+            " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+            " ref_id INTEGER NOT NULL,"
+            " entry_sha256 TEXT NOT NULL,"
+            " prev_hash TEXT NOT NULL,"
+            " hash TEXT NOT NULL UNIQUE,"
+            " UNIQUE (kind, ref_id))"),
+        QStringLiteral("CREATE TRIGGER versions_no_update BEFORE UPDATE ON versions BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER versions_no_delete BEFORE DELETE ON versions BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+        QStringLiteral("CREATE TRIGGER version_files_no_update BEFORE UPDATE ON version_files "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER version_files_no_delete BEFORE DELETE ON version_files "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+        QStringLiteral("CREATE TRIGGER voids_no_update BEFORE UPDATE ON voids BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER voids_no_delete BEFORE DELETE ON voids BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+        QStringLiteral("CREATE TRIGGER chain_no_update BEFORE UPDATE ON chain BEGIN "
+                       "SELECT RAISE(ABORT, 'the archive chain is append-only'); END"),
+        QStringLiteral("CREATE TRIGGER chain_no_delete BEFORE DELETE ON chain BEGIN "
+                       "SELECT RAISE(ABORT, 'the archive chain is append-only'); END"),
+    };
+
+    Dialect makeSqlite()
+    {
+        Dialect d;
+        d.driver = QStringLiteral("QSQLITE");
+        // SQLite waits up to 5 s for another writer itself; Db retries a few times on top.
+        d.connectOptions = QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000");
+        d.readOnlyOption = QStringLiteral(";QSQLITE_OPEN_READONLY");
+        // FULL: a commit is on the disk when COMMIT returns (WAL with NORMAL could lose the last
+        // saves on a power cut, though never half of one).
+        d.onOpen = { QStringLiteral("PRAGMA foreign_keys = ON"),
+            QStringLiteral("PRAGMA synchronous = FULL") };
+        // WAL: readers never wait for a writer, a commit is one append. Set again on every
+        // read-write open (a database restored from a dump comes back in rollback mode).
+        d.onCreate = { QStringLiteral("PRAGMA journal_mode = WAL") };
+        d.onOpenWrite = d.onCreate;
+        d.beginWrite = QStringLiteral("BEGIN IMMEDIATE");
+        d.beginRead = QStringLiteral("BEGIN");
+        d.commit = QStringLiteral("COMMIT");
+        d.rollback = QStringLiteral("ROLLBACK");
+        d.migrations = { kSchemaV1 };
+        d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
+            QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
+            QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
+            QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update") };
+        // sqlite3.h primary result codes (Qt's driver reports those).
+        d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
+        d.fullCodes = { QStringLiteral("13") }; // FULL
+        d.readOnlyCodes = { QStringLiteral("8") }; // READONLY
+        d.corruptCodes = { QStringLiteral("11") }; // CORRUPT
+        d.notADatabaseCodes = { QStringLiteral("26") }; // NOTADB
+        d.cantOpenCodes = { QStringLiteral("14") }; // CANTOPEN
+        d.ioCodes = { QStringLiteral("10") }; // IOERR
+
+        auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
+        set(Stmt::HasMetaTable,
+            "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'archive_meta'");
+        set(Stmt::CountObjects, "SELECT count(*) FROM sqlite_master");
+        set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
+        set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");
+        set(Stmt::MetaSetVersion,
+            "UPDATE archive_meta SET value = ? WHERE key = 'schema_version'");
+        set(Stmt::NextVersionId, "SELECT coalesce(max(id), 0) + 1 FROM versions");
+        set(Stmt::NextVoidId, "SELECT coalesce(max(id), 0) + 1 FROM voids");
+        set(Stmt::LastChainEntry, "SELECT seq, hash FROM chain ORDER BY seq DESC LIMIT 1");
+        set(Stmt::InsertVersion,
+            "INSERT INTO versions (id, uuid, test_id, test_uuid, version, previous_id, "
+            "created_utc, test_date, plate, vin, make_model, operator, site, station, verdict, "
+            "runs, content, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        set(Stmt::InsertVersionFile,
+            "INSERT INTO version_files (version_id, position, role, name, sha256, size_bytes) "
+            "VALUES (?, ?, ?, ?, ?, ?)");
+        set(Stmt::InsertVoid,
+            "INSERT INTO voids (id, uuid, version_id, created_utc, operator, reason, content, "
+            "sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+        set(Stmt::InsertChain,
+            "INSERT INTO chain (seq, kind, ref_id, entry_sha256, prev_hash, hash) "
+            "VALUES (?, ?, ?, ?, ?, ?)");
+        set(Stmt::VersionById,
+            "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
+            "sha256 FROM versions WHERE id = ?");
+        set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
+        set(Stmt::VoidOfVersion,
+            "SELECT id, created_utc, operator, reason FROM voids WHERE version_id = ?");
+        set(Stmt::VersionFiles,
+            "SELECT position, role, name, sha256, size_bytes FROM version_files "
+            "WHERE version_id = ? ORDER BY position");
+        set(Stmt::TestHistory,
+            "SELECT id, version, created_utc, sha256 FROM versions WHERE test_id = ? "
+            "ORDER BY version");
+        set(Stmt::StoreFileKnown, "SELECT count(*) FROM version_files WHERE sha256 = ?");
+        set(Stmt::IntegrityCheck, "PRAGMA integrity_check");
+        set(Stmt::ChainPage,
+            "SELECT seq, kind, ref_id, entry_sha256, prev_hash, hash FROM chain WHERE seq > ? "
+            "ORDER BY seq LIMIT ?");
+        set(Stmt::ChainHighWater, "SELECT coalesce(max(seq), 0) FROM sqlite_sequence "
+                                  "WHERE name = 'chain'");
+        set(Stmt::VersionRowForVerify,
+            "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, test_date, "
+            "plate, vin, make_model, operator, site, station, verdict, runs, content, sha256 "
+            "FROM versions WHERE id = ?");
+        set(Stmt::VoidRowForVerify,
+            "SELECT id, uuid, version_id, created_utc, operator, reason, content, sha256 "
+            "FROM voids WHERE id = ?");
+        set(Stmt::UnchainedVersions,
+            "SELECT id FROM versions WHERE id NOT IN "
+            "(SELECT ref_id FROM chain WHERE kind = 'version') ORDER BY id");
+        set(Stmt::UnchainedVoids,
+            "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
+            "ORDER BY id");
+        set(Stmt::DistinctStoreFiles,
+            "SELECT sha256, max(size_bytes), min(size_bytes), min(version_id), min(name) "
+            "FROM version_files GROUP BY sha256 ORDER BY sha256");
+        set(Stmt::GuardTriggers,
+            "SELECT name FROM sqlite_master WHERE type = 'trigger' ORDER BY name");
+        set(Stmt::CountVersions, "SELECT count(*) FROM versions");
+
+        ListSql &l = d.list;
+        l.select = QStringLiteral(
+            "SELECT v.id, v.test_id, v.version, v.plate, v.vin, v.make_model, v.operator, "
+            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided "
+            "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
+        l.current = QStringLiteral(
+            "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");
+        l.platePrefix = QStringLiteral("upper(v.plate) >= ? AND upper(v.plate) < ?");
+        l.vinSubstring = QStringLiteral("upper(v.vin) LIKE ? ESCAPE '\\'");
+        l.textSearch = QStringLiteral(
+            "(v.plate LIKE ? ESCAPE '\\' OR v.vin LIKE ? ESCAPE '\\' OR v.make_model LIKE ? "
+            "ESCAPE '\\' OR v.operator LIKE ? ESCAPE '\\' OR v.site LIKE ? ESCAPE '\\')");
+        l.textLike = l.textSearch;
+        l.sameVehicle = QStringLiteral(
+            "((? <> '' AND upper(v.plate) = ?) OR (? <> '' AND upper(v.vin) = ?)) "
+            "AND v.test_id <> ?");
+        l.dateFrom = QStringLiteral("v.test_date >= ?");
+        l.dateTo = QStringLiteral("v.test_date < ?");
+        l.verdict = QStringLiteral("v.verdict = ?");
+        l.order = QStringLiteral("ORDER BY v.test_date DESC, v.id DESC LIMIT ?");
+        return d;
+    }
+
+} // namespace
+
+const Dialect &sqliteDialect()
+{
+    static const Dialect d = makeSqlite();
+    return d;
+}
+
+} // namespace brakelab::archive

@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The SQL of the archive, kept as data (STYLE 11): the schema as a list of migrations and every
+// statement the archive runs, by id, for one database backend. The archive code never writes SQL
+// text of its own; a second backend (a server database) is a second Dialect with the same ids.
+// docs/archive.md describes the schema.
+
+#include <QString>
+#include <QStringList>
+
+#include <array>
+#include <vector>
+
+namespace brakelab::archive {
+
+/// Every statement the archive runs. Placeholders are positional (`?`), values are always bound.
+enum class Stmt {
+    // Opening
+    HasMetaTable,      ///< one row, one column: > 0 when archive_meta exists
+    CountObjects,      ///< tables, indexes, … of any kind in the database
+    MetaGet,           ///< key -> value
+    MetaPut,           ///< key, value (insert; the keys are written once, except the version)
+    MetaSetVersion,    ///< value
+    // Saving
+    NextVersionId,     ///< the id the next version gets
+    NextVoidId,
+    LastChainEntry,    ///< seq, hash of the newest chain entry (no row: empty chain)
+    InsertVersion,     ///< id, uuid, test_id, test_uuid, version, previous_id, created_utc,
+                       ///< test_date, plate, vin, make_model, operator, site, station, verdict,
+                       ///< runs, content, sha256
+    InsertVersionFile, ///< version_id, position, role, name, sha256, size_bytes
+    InsertVoid,        ///< id, uuid, version_id, created_utc, operator, reason, content, sha256
+    InsertChain,       ///< seq, kind, ref_id, entry_sha256, prev_hash, hash
+    // Reading
+    VersionById,       ///< id -> id, uuid, test_id, test_uuid, version, previous_id, created_utc,
+                       ///< content, sha256
+    VersionSuccessor,  ///< id -> id of the version that replaced it
+    VoidOfVersion,     ///< version id -> id, created_utc, operator, reason
+    VersionFiles,      ///< version id -> position, role, name, sha256, size_bytes
+    TestHistory,       ///< test id -> id, version, created_utc, sha256 (oldest first)
+    StoreFileKnown,    ///< sha256 -> count of references
+    // Verifying
+    IntegrityCheck,    ///< rows of text: "ok" or the problems
+    ChainPage,         ///< after seq, limit -> seq, kind, ref_id, entry_sha256, prev_hash, hash
+    ChainHighWater,    ///< the largest chain seq ever issued (deleted newest rows show here)
+    VersionRowForVerify, ///< id -> the columns of InsertVersion (for the comparison with content)
+    VoidRowForVerify,  ///< id -> id, uuid, version_id, created_utc, operator, reason, content, sha256
+    UnchainedVersions, ///< ids of versions no chain entry names
+    UnchainedVoids,
+    DistinctStoreFiles, ///< sha256, size_bytes, one referencing version id, name
+    GuardTriggers,     ///< names of the triggers that keep the tables append-only
+    CountVersions,
+    Count_
+};
+
+/// The list query, put together from fixed fragments (no user text ever enters the SQL): `select`
+/// + " WHERE " + the fragments of the filters given, joined with " AND ", + `order`. Each
+/// fragment binds the values its comment names.
+struct ListSql {
+    QString select;       ///< the current version of every test, with its void mark
+    QString current;      ///< always: the version was not replaced
+    QString platePrefix;  ///< normalised plate prefix: low, high (a range on an index)
+    QString vinSubstring; ///< LIKE pattern
+    QString textSearch;   ///< search-index phrase (3 characters or more)
+    QString textLike;     ///< LIKE pattern over plate, VIN, make, operator, site (shorter text)
+    QString sameVehicle;  ///< normalised plate, normalised VIN, excluded test id
+    QString dateFrom;     ///< YYYY-MM-DD
+    QString dateTo;       ///< YYYY-MM-DD of the day after
+    QString verdict;      ///< pass, fail, invalid, not_judged
+    QString order;        ///< newest first, then LIMIT ?
+};
+
+/// One backend's SQL.
+struct Dialect {
+    QString driver;            ///< Qt Sql driver name ("QSQLITE")
+    QString connectOptions;    ///< QSqlDatabase::setConnectOptions for read-write use
+    QString readOnlyOption;    ///< appended for read-only use
+    QStringList onOpen;        ///< run on every connection before any query
+    QStringList onCreate;      ///< run once on a new, empty database, before the schema
+    /// Run when opened for writing (a busy database skips it: another program has it open).
+    QStringList onOpenWrite;
+    QString beginWrite;        ///< starts a write transaction that takes the write lock at once
+    QString beginRead;
+    QString commit;
+    QString rollback;
+    /// migrations[i] takes the schema from version i to i + 1 (migrations[0] creates it).
+    std::vector<QStringList> migrations;
+    std::array<QString, std::size_t(Stmt::Count_)> sql;
+    ListSql list;
+    /// The triggers migrations create to refuse UPDATE and DELETE; verify reports a missing one.
+    QStringList guardTriggers;
+    /// Native error codes (QSqlError::nativeErrorCode) by meaning.
+    QStringList busyCodes, fullCodes, readOnlyCodes, corruptCodes, notADatabaseCodes,
+        cantOpenCodes, ioCodes;
+
+    int schemaVersion() const { return int(migrations.size()); }
+    const QString &text(Stmt s) const { return sql[std::size_t(s)]; }
+};
+
+/// SQLite 3 (Qt's QSQLITE driver, Debian libqt6sql6-sqlite): WAL journal, FULL synchronous.
+const Dialect &sqliteDialect();
+
+/// The schema version this BrakeLab writes.
+inline int currentSchemaVersion()
+{
+    return sqliteDialect().schemaVersion();
+}
+
+} // namespace brakelab::archive
