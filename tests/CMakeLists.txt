@@ -84,6 +84,24 @@ foreach(_b IN LISTS _live_benches)
     target_link_libraries(${_name} PRIVATE brakelab_live)
 endforeach()
 
+# The station archive (core/archive, docs/archive.md): the library, the process tests (SIGKILL in
+# the middle of saves, two writers at once, a full and a read-only file system) with their helper
+# program archive_writer, and the contract of brakelab-cli archive. brakelab-cli prints the record
+# only when built with the desktop application (BRAKELAB_CLI_PRINTS_RECORD).
+qt_add_executable(archive_writer ${CMAKE_CURRENT_SOURCE_DIR}/archive/archive_writer.cpp)
+target_link_libraries(archive_writer PRIVATE brakelab_archive)
+set_target_properties(archive_writer PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+file(GLOB _archive_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/archive/tst_*.cpp)
+foreach(_t IN LISTS _archive_tests)
+    brakelab_add_test(${_t} brakelab_archive)
+    get_filename_component(_name "${_t}" NAME_WE)
+    add_dependencies(archive_${_name} brakelab-cli archive_writer)
+    target_compile_definitions(archive_${_name} PRIVATE
+        BRAKELAB_CLI="$<TARGET_FILE:brakelab-cli>"
+        BRAKELAB_ARCHIVE_WRITER="$<TARGET_FILE:archive_writer>"
+        $<$<BOOL:${BRAKELAB_BUILD_GUI}>:BRAKELAB_CLI_PRINTS_RECORD>)
+endforeach()
+
 # Long real-time tests (pseudo-terminals, the one-hour endurance run) are not repeated in the
 # sanitizer build; their logic runs there through the replay tests.
 foreach(_t live_tst_live_endurance live_tst_live_pty)

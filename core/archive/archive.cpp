@@ -137,7 +137,8 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
         if (!QFileInfo(folder).isWritable()
             || (QFileInfo::exists(dbFile) && !QFileInfo(dbFile).isWritable()))
             return err(ArchiveErrorCode::ReadOnly,
-                       QStringLiteral("the archive folder %1 is read-only").arg(shown));
+                       QStringLiteral("the archive folder %1 is read-only: tests cannot be saved "
+                                      "there").arg(shown));
     } else if (!QFileInfo::exists(dbFile)) {
         return err(ArchiveErrorCode::NotFound, QStringLiteral("no archive in %1").arg(shown));
     }
@@ -556,24 +557,24 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
         where << fragment;
         bindFragment(fragment, v, values);
     };
+    // The search index needs three characters (trigrams); shorter text is matched by LIKE.
+    auto phrase = [](QString t) { return u'"' + t.replace(u'"', QStringLiteral("\"\"")) + u'"'; };
     if (!q.plate.trimmed().isEmpty()) {
-        const QString low = m_schemaVersion >= 2 ? plateKey(q.plate) : q.plate.trimmed().toUpper();
+        const QString low = plateKey(q.plate);
         add(l.platePrefix, { low, low + QString::fromUcs4(U"\U0010FFFF") });
     }
-    if (!q.vin.trimmed().isEmpty())
-        add(l.vinSubstring, { likePattern(vinKey(q.vin)) });
+    const QString vin = vinKey(q.vin);
+    if (vin.size() >= 3)
+        add(l.vinSearch, { QStringLiteral("vin : ") + phrase(vin) });
+    else if (!vin.isEmpty())
+        add(l.vinSubstring, { likePattern(vin) });
     const QString text = q.text.trimmed();
-    if (!text.isEmpty()) {
-        if (text.size() >= 3 && l.textSearch != l.textLike) {
-            QString phrase = text;
-            phrase.replace(u'"', QStringLiteral("\"\""));
-            add(l.textSearch, { u'"' + phrase + u'"' });
-        } else {
-            add(l.textLike, { likePattern(text) });
-        }
-    }
+    if (text.size() >= 3)
+        add(l.textSearch, { phrase(text) });
+    else if (!text.isEmpty())
+        add(l.textLike, { likePattern(text) });
     if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {
-        const QString p = m_schemaVersion >= 2 ? plateKey(q.samePlate) : q.samePlate.toUpper();
+        const QString p = plateKey(q.samePlate);
         const QString v = vinKey(q.sameVin);
         add(l.sameVehicle, { p, p, v, v, q.excludeTestId });
     }

@@ -46,11 +46,17 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
                 QStringLiteral("database corruption: %1").arg(integrity.error().detail));
         return report; // nothing below can be trusted
     }
+    QStringList findings;
     for (const Row &r : *integrity) {
         const QString t = r.value(0).toString();
-        if (t != QLatin1String("ok"))
-            problem(report, "integrity", QStringLiteral("database corruption: %1").arg(t));
+        if (t != QLatin1String("ok") && !t.startsWith(QLatin1String("***")))
+            findings << t;
     }
+    if (!findings.isEmpty() || (integrity->size() == 1 && integrity->front().value(0).toString() != QLatin1String("ok")))
+        problem(report, "integrity",
+                QStringLiteral("database corruption (SQLite integrity check): %1")
+                    .arg(findings.mid(0, 5).join(QStringLiteral("; "))
+                         + (findings.size() > 5 ? QStringLiteral("; …") : QString())));
     if (!report.problems.empty())
         return report;
 

@@ -37,9 +37,13 @@ namespace {
     {
         const QString text = what + QStringLiteral(": ") + QString::fromLocal8Bit(std::strerror(err));
         if (err == ENOSPC || err == EDQUOT || err == EFBIG)
-            return { ArchiveErrorCode::DiskFull, text };
+            return { ArchiveErrorCode::DiskFull,
+                QStringLiteral("the disk of the archive is full; nothing was saved (%1)").arg(text) };
         if (err == EROFS || err == EACCES || err == EPERM)
-            return { ArchiveErrorCode::ReadOnly, text };
+            return { ArchiveErrorCode::ReadOnly,
+                QStringLiteral("the archive's store cannot be written (read-only); nothing was "
+                               "saved (%1)")
+                    .arg(text) };
         return { ArchiveErrorCode::Io, text };
     }
 

@@ -9,6 +9,7 @@
 #include <QSqlRecord>
 #include <QStorageInfo>
 #include <QThread>
+#include <QUrl>
 
 namespace brakelab::archive {
 
@@ -58,50 +59,88 @@ ArchiveResult<std::unique_ptr<Db>> Db::open(const QString &file, Access access,
                      QStringLiteral("the Qt database driver %1 is not installed (Debian: "
                                     "libqt6sql6-sqlite)")
                          .arg(dialect.driver));
-    std::unique_ptr<Db> d(new Db(dialect, file, access));
-    QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
-    db.setDatabaseName(file);
-    db.setConnectOptions(dialect.connectOptions
-                         + (access == Access::ReadOnly ? dialect.readOnlyOption : QString()));
-    if (!db.open()) {
-        const QSqlError e = db.lastError();
-        return d->classify(e.nativeErrorCode(), e.databaseText().isEmpty() ? e.text()
-                                                                            : e.databaseText(),
-                           QStringLiteral("cannot open %1").arg(QDir::toNativeSeparators(file)));
-    }
-    for (const QString &sql : dialect.onOpen)
-        if (auto e = d->execText(sql))
-            return *e;
+    auto attempt = [&](bool fallback) -> ArchiveResult<std::unique_ptr<Db>> {
+        std::unique_ptr<Db> d(new Db(dialect, file, access));
+        QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
+        QString options = dialect.connectOptions;
+        if (access == Access::ReadOnly)
+            options += dialect.readOnlyOption;
+        if (fallback) {
+            db.setDatabaseName(dialect.readOnlyFallbackName.arg(
+                QString::fromLatin1(QUrl::toPercentEncoding(QFileInfo(file).absoluteFilePath(), "/"))));
+            options += dialect.readOnlyFallbackOption;
+        } else {
+            db.setDatabaseName(file);
+        }
+        db.setConnectOptions(options);
+        if (!db.open()) {
+            const QSqlError e = db.lastError();
+            return d->classify(e.nativeErrorCode(),
+                               e.databaseText().isEmpty() ? e.text() : e.databaseText(),
+                               QStringLiteral("cannot open %1").arg(QDir::toNativeSeparators(file)));
+        }
+        for (const QString &sql : dialect.onOpen)
+            if (auto e = d->execText(sql))
+                return *e;
+        return d;
+    };
+    ArchiveResult<std::unique_ptr<Db>> d = attempt(false);
+    if (!d && access == Access::ReadOnly && !dialect.readOnlyFallbackName.isEmpty()
+        && (d.error().code == ArchiveErrorCode::ReadOnly || d.error().code == ArchiveErrorCode::Io))
+        return attempt(true);
     return d;
 }
 
 ArchiveError Db::classify(const QString &code, const QString &driverText,
                           const QString &what) const
 {
-    const QString text = what + QStringLiteral(": ") + driverText;
     const QString folder = QFileInfo(m_file).absolutePath();
-    if (m_dialect.busyCodes.contains(code))
-        return error(ArchiveErrorCode::Busy, text);
-    if (m_dialect.fullCodes.contains(code))
-        return error(ArchiveErrorCode::DiskFull, text);
-    if (m_dialect.readOnlyCodes.contains(code))
-        return error(ArchiveErrorCode::ReadOnly, text);
-    if (m_dialect.corruptCodes.contains(code))
-        return error(ArchiveErrorCode::Corrupt, text);
-    if (m_dialect.notADatabaseCodes.contains(code))
-        return error(ArchiveErrorCode::NotAnArchive, text);
-    if (m_dialect.ioCodes.contains(code) || m_dialect.cantOpenCodes.contains(code)) {
+    const QString shownFolder = QDir::toNativeSeparators(folder);
+    const QString technical = QStringLiteral(" (%1: %2)").arg(what, driverText);
+    ArchiveErrorCode c = ArchiveErrorCode::Io;
+    if (m_dialect.busyCodes.contains(code)) {
+        c = ArchiveErrorCode::Busy;
+    } else if (m_dialect.fullCodes.contains(code)) {
+        c = ArchiveErrorCode::DiskFull;
+    } else if (m_dialect.readOnlyCodes.contains(code)) {
+        c = ArchiveErrorCode::ReadOnly;
+    } else if (m_dialect.corruptCodes.contains(code)) {
+        c = ArchiveErrorCode::Corrupt;
+    } else if (m_dialect.notADatabaseCodes.contains(code)) {
+        c = ArchiveErrorCode::NotAnArchive;
+    } else if (m_dialect.ioCodes.contains(code) || m_dialect.cantOpenCodes.contains(code)) {
         // SQLite reports a full disk as FULL only for some writes; a failed write of the WAL
         // or of the -shm file comes as an I/O error. Ask the file system.
         const QStorageInfo fs(folder);
         if (fs.isValid() && fs.bytesAvailable() >= 0 && fs.bytesAvailable() < kFullDiskBytes)
-            return error(ArchiveErrorCode::DiskFull, text);
-        if (fs.isValid() && fs.isReadOnly())
-            return error(ArchiveErrorCode::ReadOnly, text);
-        if (m_access == Access::ReadWrite && !QFileInfo(folder).isWritable())
-            return error(ArchiveErrorCode::ReadOnly, text);
+            c = ArchiveErrorCode::DiskFull;
+        else if (fs.isValid() && fs.isReadOnly())
+            c = ArchiveErrorCode::ReadOnly;
+        else if (m_access == Access::ReadWrite && !QFileInfo(folder).isWritable())
+            c = ArchiveErrorCode::ReadOnly;
     }
-    return error(ArchiveErrorCode::Io, text);
+    switch (c) {
+    case ArchiveErrorCode::DiskFull:
+        return error(c, QStringLiteral("the disk of the archive %1 is full; nothing was saved%2")
+                            .arg(shownFolder, technical));
+    case ArchiveErrorCode::ReadOnly:
+        return error(c, QStringLiteral("the archive %1 cannot be written (read-only); nothing "
+                                       "was saved%2")
+                            .arg(shownFolder, technical));
+    case ArchiveErrorCode::Busy:
+        return error(c, QStringLiteral("the archive %1 stayed locked by another program; nothing "
+                                       "was saved%2")
+                            .arg(shownFolder, technical));
+    case ArchiveErrorCode::Corrupt:
+        return error(c, QStringLiteral("the archive database %1 is damaged%2")
+                            .arg(QDir::toNativeSeparators(m_file), technical));
+    case ArchiveErrorCode::NotAnArchive:
+        return error(c, QStringLiteral("%1 is not a BrakeLab archive%2")
+                            .arg(QDir::toNativeSeparators(m_file), technical));
+    default:
+        break;
+    }
+    return error(c, what + QStringLiteral(": ") + driverText);
 }
 
 ArchiveResult<QSqlQuery *> Db::prepared(const QString &sql)

@@ -86,6 +86,32 @@ namespace {
                        "SELECT RAISE(ABORT, 'the archive chain is append-only'); END"),
     };
 
+    // Schema version 2: search. Plate and VIN normalised for comparison (粤B·12345 = 粤B12345 =
+    // 粤b 12345) as generated columns with their own indexes, and a trigram full-text index
+    // (SQLite FTS5) of plate, VIN, make and model, operator and site for substring search, kept
+    // by a trigger. No saved row is touched: the generated columns are computed, the index is an
+    // index. (core/archive/archive_types.cpp plateKey() and vinKey() are the same rules.)
+    const QStringList kSchemaV1toV2 {
+        QStringLiteral(
+            "ALTER TABLE versions ADD COLUMN plate_key TEXT GENERATED ALWAYS AS (upper(replace("
+            "replace(replace(replace(replace(plate, ' ', ''), char(9), ''), char(183), ''), '-', "
+            "''), '.', ''))) VIRTUAL"),
+        QStringLiteral("ALTER TABLE versions ADD COLUMN vin_key TEXT GENERATED ALWAYS AS (upper("
+                       "replace(replace(vin, ' ', ''), char(9), ''))) VIRTUAL"),
+        QStringLiteral("CREATE INDEX versions_plate_key ON versions (plate_key)"),
+        QStringLiteral("CREATE INDEX versions_vin_key ON versions (vin_key)"),
+        QStringLiteral("DROP INDEX versions_plate"),
+        QStringLiteral("DROP INDEX versions_vin"),
+        QStringLiteral("CREATE VIRTUAL TABLE version_search USING fts5 (plate, vin, make_model, "
+                       "operator, site, tokenize = 'trigram')"),
+        QStringLiteral("INSERT INTO version_search (rowid, plate, vin, make_model, operator, site) "
+                       "SELECT id, plate, vin, make_model, operator, site FROM versions"),
+        QStringLiteral("CREATE TRIGGER versions_search AFTER INSERT ON versions BEGIN "
+                       "INSERT INTO version_search (rowid, plate, vin, make_model, operator, site) "
+                       "VALUES (new.id, new.plate, new.vin, new.make_model, new.operator, "
+                       "new.site); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -93,6 +119,11 @@ namespace {
         // SQLite waits up to 5 s for another writer itself; Db retries a few times on top.
         d.connectOptions = QStringLiteral("QSQLITE_BUSY_TIMEOUT=5000");
         d.readOnlyOption = QStringLiteral(";QSQLITE_OPEN_READONLY");
+        // immutable: SQLite reads the file as it is, without the WAL's shared memory (which it
+        // cannot create on a read-only medium). Saves not yet checkpointed into the file are not
+        // seen; an archive closed by BrakeLab has none.
+        d.readOnlyFallbackName = QStringLiteral("file:%1?immutable=1");
+        d.readOnlyFallbackOption = QStringLiteral(";QSQLITE_OPEN_URI");
         // FULL: a commit is on the disk when COMMIT returns (WAL with NORMAL could lose the last
         // saves on a power cut, though never half of one).
         d.onOpen = { QStringLiteral("PRAGMA foreign_keys = ON"),
@@ -105,7 +136,7 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2 };
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
@@ -189,15 +220,16 @@ namespace {
             "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");
-        l.platePrefix = QStringLiteral("upper(v.plate) >= ? AND upper(v.plate) < ?");
-        l.vinSubstring = QStringLiteral("upper(v.vin) LIKE ? ESCAPE '\\'");
-        l.textSearch = QStringLiteral(
+        l.platePrefix = QStringLiteral("v.plate_key >= ? AND v.plate_key < ?");
+        l.vinSubstring = QStringLiteral("v.vin_key LIKE ? ESCAPE '\\'");
+        l.vinSearch = QStringLiteral(
+            "v.id IN (SELECT rowid FROM version_search WHERE version_search MATCH ?)");
+        l.textSearch = l.vinSearch;
+        l.textLike = QStringLiteral(
             "(v.plate LIKE ? ESCAPE '\\' OR v.vin LIKE ? ESCAPE '\\' OR v.make_model LIKE ? "
             "ESCAPE '\\' OR v.operator LIKE ? ESCAPE '\\' OR v.site LIKE ? ESCAPE '\\')");
-        l.textLike = l.textSearch;
         l.sameVehicle = QStringLiteral(
-            "((? <> '' AND upper(v.plate) = ?) OR (? <> '' AND upper(v.vin) = ?)) "
-            "AND v.test_id <> ?");
+            "((? <> '' AND v.plate_key = ?) OR (? <> '' AND v.vin_key = ?)) AND v.test_id <> ?");
         l.dateFrom = QStringLiteral("v.test_date >= ?");
         l.dateTo = QStringLiteral("v.test_date < ?");
         l.verdict = QStringLiteral("v.verdict = ?");

@@ -61,8 +61,9 @@ struct ListSql {
     QString select;       ///< the current version of every test, with its void mark
     QString current;      ///< always: the version was not replaced
     QString platePrefix;  ///< normalised plate prefix: low, high (a range on an index)
-    QString vinSubstring; ///< LIKE pattern
-    QString textSearch;   ///< search-index phrase (3 characters or more)
+    QString vinSubstring; ///< LIKE pattern over the normalised VIN
+    QString vinSearch;    ///< search-index query on the VIN column (3 characters or more)
+    QString textSearch;   ///< search-index phrase over every column (3 characters or more)
     QString textLike;     ///< LIKE pattern over plate, VIN, make, operator, site (shorter text)
     QString sameVehicle;  ///< normalised plate, normalised VIN, excluded test id
     QString dateFrom;     ///< YYYY-MM-DD
@@ -76,6 +77,11 @@ struct Dialect {
     QString driver;            ///< Qt Sql driver name ("QSQLITE")
     QString connectOptions;    ///< QSqlDatabase::setConnectOptions for read-write use
     QString readOnlyOption;    ///< appended for read-only use
+    /// Read-only, when the database cannot be opened in place (a WAL database on a read-only
+    /// file system has no -shm file): the name (%1: percent-encoded path) and option that open
+    /// it as an unchanging file. Empty: no such fallback.
+    QString readOnlyFallbackName;
+    QString readOnlyFallbackOption;
     QStringList onOpen;        ///< run on every connection before any query
     QStringList onCreate;      ///< run once on a new, empty database, before the schema
     /// Run when opened for writing (a busy database skips it: another program has it open).

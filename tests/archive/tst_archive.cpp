@@ -1,0 +1,652 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The station archive (core/archive, docs/archive.md): saving keeps the results exactly; search,
+// filters and order; amendments and voids never change or delete what was saved; verify names
+// every kind of tampering; an archive of the previous schema version opens and is upgraded.
+// Every archive lives in a temporary folder.
+#include "archive_test_support.h"
+
+#include "core/analysis/result_json.h"
+#include "core/archive/archive.h"
+#include "core/archive/archive_location.h"
+#include "core/archive/sql_dialect.h"
+
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QRegularExpression>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <sys/stat.h>
+
+using namespace brakelab;
+using namespace brakelab::archive;
+using brakelab::test::formFor;
+using brakelab::test::sessionOf;
+using brakelab::test::simulatedCsv;
+
+namespace {
+
+QByteArray compact(const QJsonArray &a)
+{
+    return QJsonDocument(a).toJson(QJsonDocument::Compact);
+}
+
+QDateTime local(int day, int hour, int minute = 0)
+{
+    return QDateTime(QDate(2025, 3, day), QTime(hour, minute));
+}
+
+std::unique_ptr<Archive> openOrFail(const QString &folder)
+{
+    auto a = Archive::open(folder);
+    if (!a)
+        qWarning("open failed: %s", qPrintable(a.error().detail));
+    return a ? std::move(*a) : nullptr;
+}
+
+/// The problems of a report as "kind: detail" lines.
+QStringList lines(const VerifyReport &r)
+{
+    QStringList out;
+    for (const VerifyProblem &p : r.problems)
+        out << p.kind + QStringLiteral(": ") + p.detail;
+    return out;
+}
+
+} // namespace
+
+class TstArchive : public QObject
+{
+    Q_OBJECT
+
+    QTemporaryDir m_tmp;
+    QByteArray m_logA, m_logB, m_logFail;
+    NewTest m_testA, m_testB, m_testFail;
+    core::Session m_sessionA;
+    int m_serial = 0;
+
+    QString freshFolder() { return m_tmp.filePath(QStringLiteral("a%1").arg(++m_serial)); }
+
+    NewTest testOf(const core::InspectionForm &form, const QByteArray &log, const QString &name)
+    {
+        const core::Session s = sessionOf({ { name, log } }, form);
+        core::RecordMetadata meta;
+        meta.stationName = QStringLiteral("测试检验站");
+        meta.reviewer = QStringLiteral("李娜");
+        // A stand-in for the printed record: the archive keeps any bytes under their hash.
+        return newTestFromSession(s, meta, QByteArray("%PDF-1.4 record of ") + name.toUtf8(),
+                                  QStringLiteral("zh_CN"));
+    }
+
+    /// Three tests, the first amended, the second voided: five chain entries.
+    std::unique_ptr<Archive> populated(const QString &folder)
+    {
+        auto a = openOrFail(folder);
+        if (!a)
+            return nullptr;
+        auto s1 = a->add(m_testA);
+        auto s2 = a->add(m_testB);
+        auto s3 = a->add(m_testFail);
+        NewTest fixed = m_testA;
+        fixed.meta[QLatin1String("plate")] = QStringLiteral("粤B·12354");
+        auto s4 = a->amend(s1 ? s1->id : 0, fixed, QStringLiteral("plate misread"),
+                           QStringLiteral("李娜"));
+        auto v = a->voidTest(s2 ? s2->id : 0, QStringLiteral("pedal switch loose"),
+                             QStringLiteral("李娜"));
+        if (!s1 || !s2 || !s3 || !s4 || !v)
+            return nullptr;
+        return a;
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QVERIFY(m_tmp.isValid());
+        m_logA = simulatedCsv(2, 11);
+        m_logB = simulatedCsv(1, 12);
+        m_logFail = simulatedCsv(1, 13, 20, 5.0); // MFDD about 5 m/s^2: below the 6.2 limit
+        m_sessionA = sessionOf({ { QStringLiteral("lane2-0915.csv"), m_logA } },
+                               formFor(QStringLiteral("粤B·12345"), QStringLiteral("LSVAB4187E2012345"),
+                                       QStringLiteral("张伟"), local(14, 9, 15)));
+        m_testA = testOf(m_sessionA.form, m_logA, QStringLiteral("lane2-0915.csv"));
+        m_testB = testOf(formFor(QStringLiteral("鄂A·D6789"), QStringLiteral("LFV2A21K6A3000001"),
+                                 QStringLiteral("王芳"), local(14, 10, 2), QStringLiteral("Demo van"),
+                                 QStringLiteral("Lane 1")),
+                         m_logB, QStringLiteral("lane1-1002.csv"));
+        m_testFail = testOf(formFor(QStringLiteral("川C 00077"), QStringLiteral("LGBH52E05KY000777"),
+                                    QStringLiteral("张伟"), local(20, 16, 40)),
+                            m_logFail, QStringLiteral("lane2-1640.csv"));
+        QCOMPARE(testVerdict(m_testA.analysis), QStringLiteral("pass"));
+        QCOMPARE(testVerdict(m_testFail.analysis), QStringLiteral("fail"));
+    }
+
+    // ---- Saving keeps the results exactly -------------------------------------------------
+    void savedTestReadsBackIdentically()
+    {
+        const QString folder = freshFolder();
+        auto a = openOrFail(folder);
+        QVERIFY(a);
+        QCOMPARE(a->schemaVersion(), currentSchemaVersion());
+        auto saved = a->add(m_testA);
+        QVERIFY2(saved, qPrintable(saved ? QString() : saved.error().detail));
+        QCOMPARE(saved->id, qint64(1));
+        QCOMPARE(saved->version, 1);
+
+        auto v = a->version(saved->id);
+        QVERIFY(v);
+        // The runs exactly as analyze --json gives them for this log and form.
+        QJsonArray expected;
+        for (const core::SessionSource &s : m_sessionA.sources())
+            for (const QJsonValue &r : core::analysisToJson(s.analysis).value(QLatin1String("runs")).toArray())
+                expected.append(r);
+        QCOMPARE(expected.size(), 2);
+        QCOMPARE(compact(v->runs()), compact(expected));
+        QCOMPARE(v->meta().value(QLatin1String("plate")).toString(), QStringLiteral("粤B·12345"));
+        QCOMPARE(v->meta().value(QLatin1String("station")).toString(), QStringLiteral("测试检验站"));
+        QCOMPARE(v->meta().value(QLatin1String("operator")).toString(), QStringLiteral("张伟"));
+        QCOMPARE(v->settings().value(QLatin1String("filter")).toString(), QStringLiteral("iso15037"));
+        QCOMPARE(v->settings().value(QLatin1String("limits")).toObject().value(QLatin1String("id")).toString(),
+                 QStringLiteral("passenger-unladen"));
+        QVERIFY(v->settings().contains(QLatin1String("budget")));
+        QCOMPARE(v->verdict(), QStringLiteral("pass"));
+        // The content is kept as hashed.
+        QCOMPARE(core::sha256Hex(v->content), v->sha256Hex);
+        QCOMPARE(v->sha256Hex, saved->sha256Hex);
+
+        // The log and the record in the store, byte for byte, read-only.
+        QCOMPARE(int(v->files.size()), 2);
+        QCOMPARE(v->files[0].role, QStringLiteral("log"));
+        QCOMPARE(v->files[0].name, QStringLiteral("lane2-0915.csv"));
+        auto bytes = a->fileBytes(v->files[0]);
+        QVERIFY(bytes);
+        QCOMPARE(*bytes, m_logA);
+        QCOMPARE(v->files[1].role, QStringLiteral("record"));
+        QVERIFY(a->fileBytes(v->files[1])->startsWith("%PDF"));
+        const QString stored = a->store().pathOf(v->files[0].sha256Hex);
+        struct stat st {};
+        QCOMPARE(::stat(QFile::encodeName(stored).constData(), &st), 0);
+        QCOMPARE(int(st.st_mode & 0777), 0444);
+
+        // The same log in a second test is stored once.
+        NewTest again = m_testA;
+        again.meta[QLatin1String("plate")] = QStringLiteral("粤B·99999");
+        again.files.pop_back(); // no record
+        QVERIFY(a->add(again));
+        QDir store(folder + QStringLiteral("/store"));
+        int storedFiles = 0;
+        for (const QString &d1 : store.entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+            if (d1 != QLatin1String("tmp"))
+                for (const QString &d2 : QDir(store.filePath(d1)).entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+                    storedFiles += int(QDir(store.filePath(d1 + u'/' + d2)).entryList(QDir::Files).size());
+        QCOMPARE(storedFiles, 2);
+        QVERIFY(a->verify().intact());
+    }
+
+    void logReadFromItsPathMustStillMatchItsHash()
+    {
+        auto a = openOrFail(freshFolder());
+        QVERIFY(a);
+        const QString path = m_tmp.filePath(QStringLiteral("big.csv"));
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(m_logB);
+        f.close();
+        NewTest t = m_testB;
+        t.files[0].bytes.clear();
+        t.files[0].path = path;
+        QVERIFY(a->add(t));
+        // The file changed on disk after it was evaluated: refused, nothing saved.
+        QVERIFY(f.open(QIODevice::Append));
+        f.write("# appended\n");
+        f.close();
+        NewTest changed = t;
+        changed.files[0].sha256Hex = core::sha256Hex(m_logA); // a hash of other bytes
+        auto r = a->add(changed);
+        QVERIFY(!r);
+        QCOMPARE(r.error().code, ArchiveErrorCode::StoreMismatch);
+        QVERIFY(r.error().detail.contains(QStringLiteral("changed since it was read")));
+        QCOMPARE(a->list({})->size(), std::size_t(1));
+    }
+
+    void refusesATestWithoutLogs()
+    {
+        auto a = openOrFail(freshFolder());
+        QVERIFY(a);
+        NewTest t = m_testA;
+        t.files.erase(t.files.begin());
+        auto r = a->add(t);
+        QVERIFY(!r);
+        QCOMPARE(r.error().code, ArchiveErrorCode::InvalidInput);
+    }
+
+    // ---- Finding tests ---------------------------------------------------------------------
+    void listIsNewestFirstWithSearchAndFilters()
+    {
+        auto a = populated(freshFolder());
+        QVERIFY(a);
+        // Ids: 1 A (replaced by 4), 2 B (void), 3 fail, 4 A amended.
+        auto all = a->list({});
+        QVERIFY(all);
+        QCOMPARE(int(all->size()), 3);
+        QCOMPARE(all->at(0).id, qint64(3)); // 20 March
+        QCOMPARE(all->at(1).id, qint64(2)); // 14 March 10:02
+        QCOMPARE(all->at(2).id, qint64(4)); // 14 March 09:15, version 2 of test 1
+        QCOMPARE(all->at(2).version, 2);
+        QCOMPARE(all->at(2).testId, qint64(1));
+        QCOMPARE(all->at(2).plate, QStringLiteral("粤B·12354"));
+        QVERIFY(all->at(1).voided);
+        QVERIFY(!all->at(0).voided);
+        QCOMPARE(all->at(0).verdict, QStringLiteral("fail"));
+        QCOMPARE(all->at(0).runs, 1);
+        QCOMPARE(all->at(2).runs, 2);
+
+        auto ids = [&a](ListQuery q) {
+            QList<qint64> out;
+            auto r = a->list(q);
+            if (r)
+                for (const TestSummary &t : *r)
+                    out << t.id;
+            return out;
+        };
+        ListQuery q;
+        // Plate prefix, without the dot and in any case: the current plate only.
+        q.plate = QStringLiteral("粤b1235");
+        QCOMPARE(ids(q), QList<qint64>({ 4 }));
+        q.plate = QStringLiteral("粤B·12345"); // the corrected plate replaced it
+        QCOMPARE(ids(q), QList<qint64>());
+        q.plate = QStringLiteral("川C0");
+        QCOMPARE(ids(q), QList<qint64>({ 3 }));
+        // VIN substring (index and short form).
+        q = {};
+        q.vin = QStringLiteral("a3000");
+        QCOMPARE(ids(q), QList<qint64>({ 2 }));
+        q.vin = QStringLiteral("77");
+        QCOMPARE(ids(q), QList<qint64>({ 3 }));
+        // Text over plate, VIN, make, operator and site.
+        q = {};
+        q.text = QStringLiteral("张伟"); // two characters: below the trigram index
+        QCOMPARE(ids(q), QList<qint64>({ 3, 4 }));
+        q.text = QStringLiteral("demo van");
+        QCOMPARE(ids(q), QList<qint64>({ 2 }));
+        q.text = QStringLiteral("lane 1");
+        QCOMPARE(ids(q), QList<qint64>({ 2 }));
+        q.text = QStringLiteral("B·123");
+        QCOMPARE(ids(q), QList<qint64>({ 4 }));
+        q.text = QStringLiteral("100%"); // LIKE wildcards are text
+        QCOMPARE(ids(q), QList<qint64>());
+        // Dates (inclusive) and verdicts.
+        q = {};
+        q.from = QDate(2025, 3, 14);
+        q.to = QDate(2025, 3, 14);
+        QCOMPARE(ids(q), QList<qint64>({ 2, 4 }));
+        q.to = QDate(2025, 3, 13);
+        QCOMPARE(ids(q), QList<qint64>());
+        q = {};
+        q.from = QDate(2025, 3, 15);
+        QCOMPARE(ids(q), QList<qint64>({ 3 }));
+        q = {};
+        q.verdict = QStringLiteral("fail");
+        QCOMPARE(ids(q), QList<qint64>({ 3 }));
+        q.verdict = QStringLiteral("pass");
+        QCOMPARE(ids(q), QList<qint64>({ 2, 4 }));
+        q = {};
+        q.limit = 2;
+        QCOMPARE(ids(q), QList<qint64>({ 3, 2 }));
+        // Earlier tests of the same vehicle (same plate or VIN), other than test 3's own.
+        q = {};
+        q.samePlate = QStringLiteral("粤B12354");
+        QCOMPARE(ids(q), QList<qint64>({ 4 }));
+        q.excludeTestId = 1;
+        QCOMPARE(ids(q), QList<qint64>());
+        q = {};
+        q.sameVin = QStringLiteral("lgbh52e05ky000777");
+        QCOMPARE(ids(q), QList<qint64>({ 3 }));
+        q.samePlate = QString(); // an empty plate matches no test without plate
+        q.sameVin = QStringLiteral("X");
+        QCOMPARE(ids(q), QList<qint64>());
+    }
+
+    // ---- Nothing changed, nothing lost ----------------------------------------------------
+    void amendmentsAndVoidsKeepEverything()
+    {
+        const QString folder = freshFolder();
+        auto a = populated(folder);
+        QVERIFY(a);
+        auto v1 = a->version(1);
+        auto v4 = a->version(4);
+        QVERIFY(v1 && v4);
+        QCOMPARE(v1->replacedBy, std::optional<qint64>(4));
+        QCOMPARE(v4->previousId, std::optional<qint64>(1));
+        QCOMPARE(v4->version, 2);
+        QCOMPARE(v4->testId, qint64(1));
+        QCOMPARE(v4->testUuid, v1->uuid);
+        const QJsonObject prev = v4->json.value(QLatin1String("previous")).toObject();
+        QCOMPARE(prev.value(QLatin1String("sha256")).toString().toLatin1(), v1->sha256Hex);
+        QCOMPARE(v4->json.value(QLatin1String("amendment")).toObject().value(QLatin1String("reason")).toString(),
+                 QStringLiteral("plate misread"));
+        // The original is unchanged.
+        QCOMPARE(v1->meta().value(QLatin1String("plate")).toString(), QStringLiteral("粤B·12345"));
+        auto history = a->history(1);
+        QVERIFY(history);
+        QCOMPARE(int(history->size()), 2);
+        auto v2 = a->version(2);
+        QVERIFY(v2 && v2->voided);
+        QCOMPARE(v2->voided->reason, QStringLiteral("pedal switch loose"));
+        QCOMPARE(v2->voided->operatorName, QStringLiteral("李娜"));
+        QVERIFY(v2->voided->created.isValid());
+
+        // Refused: amending or voiding a replaced version, amending a void test, voiding twice,
+        // voiding without reason, unknown ids.
+        auto r1 = a->amend(1, m_testA, QString(), QString());
+        QVERIFY(!r1);
+        QCOMPARE(r1.error().code, ArchiveErrorCode::Conflict);
+        QVERIFY(r1.error().detail.contains(QStringLiteral("replaced by 4")));
+        auto r2 = a->voidTest(1, QStringLiteral("x"), QString());
+        QVERIFY(!r2);
+        QCOMPARE(r2.error().code, ArchiveErrorCode::Conflict);
+        auto r3 = a->amend(2, m_testB, QString(), QString());
+        QVERIFY(!r3);
+        QCOMPARE(r3.error().code, ArchiveErrorCode::Conflict);
+        auto r4 = a->voidTest(2, QStringLiteral("again"), QString());
+        QVERIFY(!r4);
+        QCOMPARE(r4.error().code, ArchiveErrorCode::Conflict);
+        auto r5 = a->voidTest(3, QStringLiteral("  "), QString());
+        QVERIFY(!r5);
+        QCOMPARE(r5.error().code, ArchiveErrorCode::InvalidInput);
+        QCOMPARE(a->version(99).error().code, ArchiveErrorCode::NotFound);
+        QCOMPARE(a->voidTest(99, QStringLiteral("x"), QString()).error().code,
+                 ArchiveErrorCode::NotFound);
+
+        // The database itself refuses changes and deletions of saved rows.
+        for (const QString &sql : { QStringLiteral("DELETE FROM versions WHERE id = 3"),
+                                    QStringLiteral("UPDATE versions SET plate = 'X' WHERE id = 3"),
+                                    QStringLiteral("DELETE FROM chain"),
+                                    QStringLiteral("UPDATE voids SET reason = 'none'"),
+                                    QStringLiteral("DELETE FROM version_files") }) {
+            const QString e = test::tamper(folder, { sql });
+            QVERIFY2(e.contains(QStringLiteral("never")) || e.contains(QStringLiteral("append-only")),
+                     qPrintable(sql + QStringLiteral(" -> ") + e));
+        }
+        const VerifyReport report = a->verify();
+        QVERIFY2(report.intact(), qPrintable(lines(report).join(u'\n')));
+        QCOMPARE(report.entries, qint64(5));
+        QCOMPARE(report.versions, qint64(4));
+        QCOMPARE(report.voids, qint64(1));
+        QCOMPARE(report.headHash.size(), 64);
+    }
+
+    // ---- verify names every kind of damage ------------------------------------------------
+    void verifyFindsEachKindOfTampering_data()
+    {
+        QTest::addColumn<QStringList>("sql");
+        QTest::addColumn<QString>("file");   // store file to damage: "change" / "remove" (of test 3's log)
+        QTest::addColumn<QString>("kind");
+        QTest::addColumn<QString>("detail"); // regular expression
+        const QString off = QStringLiteral("DROP TRIGGER IF EXISTS %1");
+        auto drops = [&](std::initializer_list<const char *> t) {
+            QStringList s { QStringLiteral("PRAGMA foreign_keys = OFF") };
+            for (const char *n : t)
+                s << off.arg(QLatin1String(n));
+            return s;
+        };
+        QTest::newRow("edited figure")
+            << (drops({ "versions_no_update" })
+                << QStringLiteral("UPDATE versions SET content = replace(content, "
+                                  "'\"braking_distance_m\":', '\"braking_distance_m\":1') WHERE id = 3"))
+            << QString() << "content" << "test 3: its content does not match its SHA-256 \\(edited\\)";
+        QTest::newRow("edited figure with its hash")
+            << (drops({ "versions_no_update" })
+                << QStringLiteral("UPDATE versions SET content = replace(content, "
+                                  "'\"braking_distance_m\":', '\"braking_distance_m\":1') WHERE id = 3")
+                << QStringLiteral("UPDATE versions SET sha256 = 'x' WHERE id = 3"))
+            << QString() << "content" << "test 3: its content does not match its SHA-256";
+        QTest::newRow("edited column")
+            << (drops({ "versions_no_update" })
+                << QStringLiteral("UPDATE versions SET plate = '川C 00078' WHERE id = 3"))
+            << QString() << "row" << "test 3: plate '川C 00078' in the table differs from '川C 00077'";
+        QTest::newRow("deleted row in the middle")
+            << (drops({ "versions_no_delete", "version_files_no_delete", "chain_no_delete" })
+                << QStringLiteral("DELETE FROM version_files WHERE version_id = 3")
+                << QStringLiteral("DELETE FROM versions WHERE id = 3")
+                << QStringLiteral("DELETE FROM chain WHERE seq = 3"))
+            << QString() << "chain" << "chain entry 3 is missing \\(deleted\\)";
+        QTest::newRow("deleted version, chain entry kept")
+            << (drops({ "versions_no_delete", "version_files_no_delete" })
+                << QStringLiteral("DELETE FROM version_files WHERE version_id = 3")
+                << QStringLiteral("DELETE FROM versions WHERE id = 3"))
+            << QString() << "missing_row" << "test 3 \\(chain entry 3\\) is missing \\(deleted\\)";
+        QTest::newRow("deleted newest entries")
+            << (drops({ "voids_no_delete", "chain_no_delete" })
+                << QStringLiteral("DELETE FROM voids")
+                << QStringLiteral("DELETE FROM chain WHERE seq = 5"))
+            << QString() << "chain" << "chain entry 5, the newest, is missing \\(deleted\\)";
+        QTest::newRow("reordered chain")
+            << (drops({ "chain_no_update" })
+                << QStringLiteral("UPDATE chain SET seq = -1 WHERE seq = 2")
+                << QStringLiteral("UPDATE chain SET seq = 2 WHERE seq = 3")
+                << QStringLiteral("UPDATE chain SET seq = 3 WHERE seq = -1"))
+            << QString() << "chain"
+            << "chain entry 2 does not follow the entry before it: entries were deleted, inserted or reordered";
+        QTest::newRow("swapped versions")
+            << (drops({ "versions_no_update" })
+                << QStringLiteral("UPDATE versions SET id = -3, test_id = -3 WHERE id = 3")
+                << QStringLiteral("UPDATE versions SET id = 3, test_id = 3 WHERE id = 2")
+                << QStringLiteral("UPDATE versions SET id = 2, test_id = 2 WHERE id = -3"))
+            << QString() << "content" << "test 2 is not the version chain entry 2 holds";
+        QTest::newRow("row added by hand")
+            << (drops({})
+                << QStringLiteral("INSERT INTO versions SELECT 9, 'u9', 9, 'u9', 1, NULL, created_utc, "
+                                  "test_date, plate, vin, make_model, operator, site, station, "
+                                  "verdict, runs, content, sha256 FROM versions WHERE id = 3"))
+            << QString() << "unchained" << "test 9 is in no chain entry \\(added by hand\\)";
+        QTest::newRow("guard removed") << drops({ "chain_no_delete" }) << QString() << "guard"
+                                       << "the protection chain_no_delete was removed";
+        QTest::newRow("changed store file") << QStringList() << QStringLiteral("change")
+                                            << "store_changed"
+                                            << "\\(lane2-1640.csv of test 3\\) was changed: it does not match its SHA-256";
+        QTest::newRow("missing store file") << QStringList() << QStringLiteral("remove")
+                                            << "store_missing" << "\\(lane2-1640.csv of test 3\\) is missing";
+        QTest::newRow("database corruption") << QStringList() << QStringLiteral("corrupt")
+                                             << "integrity" << "^database corruption \\(SQLite integrity check\\): .*(page|Page|tree|Tree)";
+    }
+    void verifyFindsEachKindOfTampering()
+    {
+        QFETCH(QStringList, sql);
+        QFETCH(QString, file);
+        QFETCH(QString, kind);
+        QFETCH(QString, detail);
+        const QString folder = freshFolder();
+        QByteArray logSha;
+        {
+            auto a = populated(folder);
+            QVERIFY(a);
+            QVERIFY(a->verify().intact());
+            logSha = a->version(3)->files[0].sha256Hex;
+        }
+        if (!sql.isEmpty())
+            QCOMPARE(test::tamper(folder, sql), QString());
+        const QString stored = ContentStore(folder + QStringLiteral("/store")).pathOf(logSha);
+        if (file == QLatin1String("change")) {
+            QVERIFY(QFile::setPermissions(stored, QFileDevice::ReadOwner | QFileDevice::WriteOwner));
+            QFile f(stored);
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            f.seek(200);
+            f.write("9"); // one digit of one epoch
+            f.close();
+        } else if (file == QLatin1String("remove")) {
+            QVERIFY(QFile::remove(stored));
+        } else if (file == QLatin1String("corrupt")) {
+            // Scramble the b-tree page of an index: the file still opens, the index no longer
+            // agrees with its table.
+            const QString name = QStringLiteral("pages");
+            int page = 0;
+            {
+                QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+                db.setDatabaseName(folder + QStringLiteral("/archive.sqlite"));
+                QVERIFY(db.open());
+                QSqlQuery q(db);
+                QVERIFY(q.exec(QStringLiteral("SELECT rootpage FROM sqlite_master WHERE name = "
+                                              "'versions_date'")));
+                QVERIFY(q.next());
+                page = q.value(0).toInt();
+                q.finish();
+                QVERIFY(q.exec(QStringLiteral("PRAGMA wal_checkpoint(TRUNCATE)")));
+                q.finish();
+                db.close();
+            }
+            QSqlDatabase::removeDatabase(name);
+            QVERIFY(page > 1);
+            QFile f(folder + QStringLiteral("/archive.sqlite"));
+            QVERIFY(f.open(QIODevice::ReadWrite));
+            QVERIFY(f.seek(qint64(page - 1) * 4096 + 8));
+            f.write(QByteArray(4000, '\x5a'));
+            f.close();
+        }
+        auto a = Archive::open(folder);
+        QStringList found;
+        if (!a) {
+            // Damage that keeps the database from opening is itself reported as corruption.
+            QCOMPARE(kind, QStringLiteral("integrity"));
+            QCOMPARE(a.error().code, ArchiveErrorCode::Corrupt);
+            return;
+        }
+        const VerifyReport r = (*a)->verify();
+        QVERIFY2(!r.intact(), "the damage went unnoticed");
+        found = lines(r);
+        bool hit = false;
+        for (const VerifyProblem &p : r.problems)
+            hit = hit || (p.kind == kind && QRegularExpression(detail).match(p.detail).hasMatch());
+        QVERIFY2(hit, qPrintable(found.join(u'\n')));
+    }
+
+    // ---- Schema versions -------------------------------------------------------------------
+    void opensAndUpgradesAnArchiveOfSchemaVersion1()
+    {
+        const QString folder = freshFolder();
+        const QString fixture = QStringLiteral(BRAKELAB_TEST_DATA_DIR "/archive-v1");
+        QVERIFY(QDir().mkpath(folder));
+        QCOMPARE(test::loadDump(fixture + QStringLiteral("/archive.sql"),
+                                folder + QStringLiteral("/archive.sqlite")),
+                 QString());
+        QVERIFY(test::copyTree(fixture + QStringLiteral("/store"), folder + QStringLiteral("/store")));
+        // The figures of test 3 as version 1 wrote them, straight from the dump's text.
+        QFile dump(fixture + QStringLiteral("/archive.sql"));
+        QVERIFY(dump.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(dump.readAll());
+        const QRegularExpression row(QStringLiteral("INSERT INTO versions VALUES\\(3,[^\n]*'(\\{[^\n]*\\})','([0-9a-f]{64})'\\);"));
+        const QRegularExpressionMatch m = row.match(text);
+        QVERIFY(m.hasMatch());
+        const QByteArray v1Content = m.captured(1).replace(QStringLiteral("''"), QStringLiteral("'")).toUtf8();
+        const QJsonArray v1Runs = flattenRuns(QJsonDocument::fromJson(v1Content).object().value(QLatin1String("analysis")).toArray());
+        QCOMPARE(v1Runs.size(), 2);
+        QCOMPARE(core::sha256Hex(v1Content), m.captured(2).toLatin1());
+
+        auto a = Archive::open(folder);
+        QVERIFY2(a, qPrintable(a ? QString() : a.error().detail));
+        QCOMPARE((*a)->openedSchemaVersion(), 1);
+        QCOMPARE((*a)->schemaVersion(), 2);
+        const VerifyReport r = (*a)->verify();
+        QVERIFY2(r.intact(), qPrintable(lines(r).join(u'\n')));
+        QCOMPARE(r.entries, qint64(4));
+        QCOMPARE(r.headHash, QByteArray("2479537a9e80817b7e97e0b0451370d5e9d830fe7ae8a0357594c63b2c900188"));
+        // Read back exactly as version 1 saved it.
+        auto v3 = (*a)->version(3);
+        QVERIFY(v3);
+        QCOMPARE(v3->content, v1Content);
+        QCOMPARE(compact(v3->runs()), compact(v1Runs));
+        QCOMPARE(v3->previousId, std::optional<qint64>(1));
+        QVERIFY((*a)->version(2)->voided);
+        // The search of version 2 works on the old rows.
+        ListQuery q;
+        q.plate = QStringLiteral("粤b 12354");
+        auto found = (*a)->list(q);
+        QVERIFY(found);
+        QCOMPARE(int(found->size()), 1);
+        QCOMPARE(found->front().id, qint64(3));
+        q = {};
+        q.text = QStringLiteral("demo van");
+        QCOMPARE((*a)->list(q)->front().id, qint64(2));
+        // A new save continues the old chain.
+        auto s = (*a)->add(m_testB);
+        QVERIFY(s);
+        QCOMPARE(s->id, qint64(4));
+        const VerifyReport after = (*a)->verify();
+        QVERIFY2(after.intact(), qPrintable(lines(after).join(u'\n')));
+        QCOMPARE(after.entries, qint64(5));
+        (*a).reset();
+        // Opened again: already at version 2, nothing to upgrade.
+        auto again = Archive::open(folder);
+        QVERIFY(again);
+        QCOMPARE((*again)->openedSchemaVersion(), 2);
+    }
+
+    void refusesANewerSchema()
+    {
+        const QString folder = freshFolder();
+        QVERIFY(openOrFail(folder));
+        QCOMPARE(test::tamper(folder, { QStringLiteral("UPDATE archive_meta SET value = '99' WHERE "
+                                                       "key = 'schema_version'") }),
+                 QString());
+        auto a = Archive::open(folder);
+        QVERIFY(!a);
+        QCOMPARE(a.error().code, ArchiveErrorCode::NewerSchema);
+        QVERIFY(a.error().detail.contains(QStringLiteral("newer BrakeLab (schema version 99")));
+    }
+
+    void refusesWhatIsNoArchive()
+    {
+        const QString folder = freshFolder();
+        QVERIFY(QDir().mkpath(folder));
+        QFile f(folder + QStringLiteral("/archive.sqlite"));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QByteArray(8192, 'x'));
+        f.close();
+        auto a = Archive::open(folder);
+        QVERIFY(!a);
+        QCOMPARE(a.error().code, ArchiveErrorCode::NotAnArchive);
+        // Another program's SQLite database.
+        const QString other = freshFolder();
+        QVERIFY(QDir().mkpath(other));
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("other"));
+            db.setDatabaseName(other + QStringLiteral("/archive.sqlite"));
+            QVERIFY(db.open());
+            QSqlQuery q(db);
+            QVERIFY(q.exec(QStringLiteral("CREATE TABLE photos (id INTEGER)")));
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("other"));
+        auto b = Archive::open(other);
+        QVERIFY(!b);
+        QCOMPARE(b.error().code, ArchiveErrorCode::NotAnArchive);
+        // A file given as the archive.
+        auto c = Archive::open(m_tmp.filePath(QStringLiteral("big.csv")));
+        QVERIFY(!c);
+        QCOMPARE(c.error().code, ArchiveErrorCode::NotAnArchive);
+    }
+
+    // ---- Where the archive is ------------------------------------------------------------
+    void locationPrecedence()
+    {
+        qunsetenv(ArchiveLocation::kEnvironment);
+        const QString def = ArchiveLocation::defaultFolder();
+        QVERIFY(def.endsWith(QStringLiteral("/archive")));
+        QCOMPARE(ArchiveLocation::resolve(QString(), QString()), def);
+        QCOMPARE(ArchiveLocation::resolve(QString(), QStringLiteral("/srv/a")), QStringLiteral("/srv/a"));
+        qputenv(ArchiveLocation::kEnvironment, "/env/archive");
+        QCOMPARE(ArchiveLocation::resolve(QString(), QStringLiteral("/srv/a")), QStringLiteral("/env/archive"));
+        QCOMPARE(ArchiveLocation::resolve(QStringLiteral("/cli/db"), QStringLiteral("/srv/a")),
+                 QStringLiteral("/cli/db"));
+        qunsetenv(ArchiveLocation::kEnvironment);
+        // A program without organisation name finds the desktop application's folder.
+        QCoreApplication::setOrganizationName(QString());
+        const QString cli = ArchiveLocation::defaultFolder();
+        QVERIFY2(cli.endsWith(QStringLiteral("/BrakeLab/BrakeLab/archive")), qPrintable(cli));
+        QCOMPARE(QCoreApplication::organizationName(), QString());
+    }
+};
+
+QTEST_GUILESS_MAIN(TstArchive)
+#include "tst_archive.moc"
