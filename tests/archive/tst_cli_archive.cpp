@@ -1,0 +1,356 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The contract of `brakelab-cli archive` (docs/cli.md, docs/archive.md): the commands, their JSON
+// keys and exit codes, the runs exactly as `analyze --json` prints them, byte-identical exports,
+// where the archive is. Runs the real executable on archives in a temporary folder.
+#include <QCryptographicHash>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlQuery>
+#include <QTemporaryDir>
+#include <QtTest>
+
+namespace {
+
+struct Run {
+    int code = -1;
+    QByteArray out, err;
+};
+
+QByteArray sha256(const QByteArray &b)
+{
+    return QCryptographicHash::hash(b, QCryptographicHash::Sha256).toHex();
+}
+
+QByteArray readAll(const QString &path)
+{
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+QSet<QString> keys(const QJsonObject &o)
+{
+    const QStringList k = o.keys();
+    return QSet<QString>(k.begin(), k.end());
+}
+
+} // namespace
+
+class TstCliArchive : public QObject
+{
+    Q_OBJECT
+    QTemporaryDir m_dir;
+    QProcessEnvironment m_env;
+
+    QString path(const QString &name) const { return m_dir.filePath(name); }
+
+    Run cli(const QStringList &args, const QProcessEnvironment *env = nullptr) const
+    {
+        QProcess p;
+        p.setProcessEnvironment(env ? *env : m_env);
+        p.start(QStringLiteral(BRAKELAB_CLI), args);
+        p.waitForFinished(120000);
+        return { p.exitCode(), p.readAllStandardOutput(), p.readAllStandardError() };
+    }
+
+    void writeJson(const QString &name, const QByteArray &json)
+    {
+        QFile f(path(name));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(json);
+    }
+
+    QString db() const { return path(QStringLiteral("archive")); }
+
+    QStringList evaluation() const
+    {
+        return { QStringLiteral("--preset"), QStringLiteral("passenger-unladen"),
+                 QStringLiteral("--vehicle-length"), QStringLiteral("4.6"),
+                 QStringLiteral("--vehicle-width"), QStringLiteral("1.8") };
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QVERIFY(m_dir.isValid());
+        m_env = QProcessEnvironment::systemEnvironment();
+        m_env.remove(QStringLiteral("BRAKELAB_ARCHIVE"));
+        // Never the user's folders: a home of the test's own.
+        m_env.insert(QStringLiteral("HOME"), path(QStringLiteral("home")));
+        m_env.insert(QStringLiteral("XDG_DATA_HOME"), path(QStringLiteral("home/.local/share")));
+        m_env.insert(QStringLiteral("XDG_CONFIG_HOME"), path(QStringLiteral("home/.config")));
+        QDir().mkpath(path(QStringLiteral("runtime")));
+        QFile::setPermissions(path(QStringLiteral("runtime")),
+                              QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner);
+        m_env.insert(QStringLiteral("XDG_RUNTIME_DIR"), path(QStringLiteral("runtime")));
+        m_env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        for (const auto &[name, seed] : { std::pair { "two.csv", "5" }, std::pair { "one.csv", "6" } })
+            QCOMPARE(cli({ QStringLiteral("simulate"), QStringLiteral("--runs"),
+                           QLatin1String(name) == QLatin1String("two.csv") ? QStringLiteral("2") : QStringLiteral("1"),
+                           QStringLiteral("--rate"), QStringLiteral("20"), QStringLiteral("--seed"),
+                           QLatin1String(seed), QStringLiteral("-o"), path(QLatin1String(name)) })
+                         .code,
+                     0);
+        writeJson(QStringLiteral("meta.json"),
+                  R"({"plate": "粤B·12345", "vin": "LSVAB4187E2012345", "make_model": "Demo sedan",
+                      "test_site": "Lane 2", "test_time": "2025-03-14T09:15:00",
+                      "operator": "张伟", "station": "Demo station", "reviewer": "李娜"})");
+        writeJson(QStringLiteral("meta2.json"),
+                  R"({"plate": "鄂A·D6789", "vin": "LFV2A21K6A3000001", "test_time": "2025-04-02T10:00:00",
+                      "operator": "王芳"})");
+        writeJson(QStringLiteral("fix.json"), R"({"plate": "粤B·12354"})");
+    }
+
+    void addPrintsTheNewId()
+    {
+        Run r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("two.csv")),
+                                  QStringLiteral("--meta"), path(QStringLiteral("meta.json")),
+                                  QStringLiteral("--lang"), QStringLiteral("en"), QStringLiteral("--db"), db(),
+                                  QStringLiteral("--json") }
+                    + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(keys(o), QSet<QString>({ QStringLiteral("id"), QStringLiteral("version"), QStringLiteral("sha256") }));
+        QCOMPARE(o.value(QLatin1String("id")).toInt(), 1);
+        QCOMPARE(o.value(QLatin1String("version")).toInt(), 1);
+        QCOMPARE(o.value(QLatin1String("sha256")).toString().size(), 64);
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                              QStringLiteral("--meta"), path(QStringLiteral("meta2.json")), QStringLiteral("--db"), db() }
+                + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("2\n"));
+    }
+
+    void showGivesTheRunsExactlyAsAnalyze()
+    {
+        const Run analyze = cli(QStringList { QStringLiteral("analyze"), path(QStringLiteral("two.csv")),
+                                              QStringLiteral("--json") }
+                                + evaluation());
+        QCOMPARE(analyze.code, 0);
+        const QJsonArray expected = QJsonDocument::fromJson(analyze.out).object().value(QLatin1String("runs")).toArray();
+        QCOMPARE(expected.size(), 2);
+        const Run r = cli({ QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("1"),
+                            QStringLiteral("--db"), db(), QStringLiteral("--json") });
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QJsonObject o = QJsonDocument::fromJson(r.out).object();
+        for (const char *k : { "id", "version", "previous", "created", "meta", "files", "runs" })
+            QVERIFY2(o.contains(QLatin1String(k)), k);
+        QCOMPARE(o.value(QLatin1String("id")).toInt(), 1);
+        QVERIFY(o.value(QLatin1String("previous")).isNull());
+        QVERIFY(QDateTime::fromString(o.value(QLatin1String("created")).toString(), Qt::ISODateWithMs).isValid());
+        QCOMPARE(QJsonDocument(o.value(QLatin1String("runs")).toArray()).toJson(QJsonDocument::Compact),
+                 QJsonDocument(expected).toJson(QJsonDocument::Compact));
+        const QJsonObject meta = o.value(QLatin1String("meta")).toObject();
+        QCOMPARE(meta.value(QLatin1String("plate")).toString(), QStringLiteral("粤B·12345"));
+        QCOMPARE(meta.value(QLatin1String("operator")).toString(), QStringLiteral("张伟"));
+        QCOMPARE(meta.value(QLatin1String("station")).toString(), QStringLiteral("Demo station"));
+        QCOMPARE(meta.value(QLatin1String("preset")).toString(), QStringLiteral("passenger-unladen"));
+        const QJsonArray files = o.value(QLatin1String("files")).toArray();
+        QCOMPARE(files.at(0).toObject().value(QLatin1String("name")).toString(), QStringLiteral("two.csv"));
+        QCOMPARE(files.at(0).toObject().value(QLatin1String("sha256")).toString().toLatin1(),
+                 sha256(readAll(path(QStringLiteral("two.csv")))));
+#ifdef BRAKELAB_CLI_PRINTS_RECORD
+        QCOMPARE(files.size(), 2);
+        QCOMPARE(files.at(1).toObject().value(QLatin1String("name")).toString(), QStringLiteral("record.pdf"));
+#else
+        QCOMPARE(files.size(), 1);
+#endif
+        const Run text = cli({ QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("1"),
+                               QStringLiteral("--db"), db() });
+        QCOMPARE(text.code, 0);
+        QVERIFY(text.out.contains("Plate 粤B·12345"));
+        QVERIFY(text.out.contains("Run 2: v_a0"));
+    }
+
+    void exportIsByteIdentical()
+    {
+        const QString out = path(QStringLiteral("export"));
+        const Run r = cli({ QStringLiteral("archive"), QStringLiteral("export"), QStringLiteral("1"),
+                            QStringLiteral("-o"), out, QStringLiteral("--db"), db() });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(readAll(out + QStringLiteral("/two.csv")), readAll(path(QStringLiteral("two.csv"))));
+        const QJsonObject results = QJsonDocument::fromJson(readAll(out + QStringLiteral("/results.json"))).object();
+        QCOMPARE(results.value(QLatin1String("runs")).toArray().size(), 2);
+#ifdef BRAKELAB_CLI_PRINTS_RECORD
+        const QByteArray pdf = readAll(out + QStringLiteral("/record.pdf"));
+        QVERIFY(pdf.startsWith("%PDF"));
+        QCOMPARE(sha256(pdf), results.value(QLatin1String("files")).toArray().at(1).toObject()
+                                  .value(QLatin1String("sha256")).toString().toLatin1());
+        // The archived record is the one `report` prints: its embedded record names the log.
+        QVERIFY(pdf.contains("<brakelab:record>"));
+#endif
+    }
+
+    void listIsNewestFirstWithFilters()
+    {
+        auto list = [this](const QStringList &extra) {
+            const Run r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("list"),
+                                            QStringLiteral("--db"), db(), QStringLiteral("--json") }
+                              + extra);
+            QList<int> ids;
+            for (const QJsonValue &v : QJsonDocument::fromJson(r.out).object().value(QLatin1String("tests")).toArray())
+                ids << v.toObject().value(QLatin1String("id")).toInt();
+            return std::make_pair(r, ids);
+        };
+        auto [r, ids] = list({});
+        QCOMPARE(r.code, 0);
+        QCOMPARE(ids, QList<int>({ 2, 1 })); // 2 April, then 14 March
+        const QJsonObject first = QJsonDocument::fromJson(r.out).object().value(QLatin1String("tests")).toArray().at(1).toObject();
+        for (const char *k : { "id", "version", "plate", "vin", "date", "verdict", "runs", "voided" })
+            QVERIFY2(first.contains(QLatin1String(k)), k);
+        QCOMPARE(first.value(QLatin1String("plate")).toString(), QStringLiteral("粤B·12345"));
+        QCOMPARE(first.value(QLatin1String("date")).toString(), QStringLiteral("2025-03-14T09:15:00"));
+        QCOMPARE(first.value(QLatin1String("runs")).toInt(), 2);
+        QCOMPARE(first.value(QLatin1String("voided")).toBool(), false);
+        QCOMPARE(list({ QStringLiteral("--plate"), QStringLiteral("粤B12") }).second, QList<int>({ 1 }));
+        QCOMPARE(list({ QStringLiteral("--vin"), QStringLiteral("3000001") }).second, QList<int>({ 2 }));
+        QCOMPARE(list({ QStringLiteral("--text"), QStringLiteral("王芳") }).second, QList<int>({ 2 }));
+        QCOMPARE(list({ QStringLiteral("--text"), QStringLiteral("lane 2") }).second, QList<int>({ 1 }));
+        QCOMPARE(list({ QStringLiteral("--from"), QStringLiteral("2025-03-14"), QStringLiteral("--to"),
+                        QStringLiteral("2025-03-14") }).second,
+                 QList<int>({ 1 }));
+        QCOMPARE(list({ QStringLiteral("--limit"), QStringLiteral("1") }).second, QList<int>({ 2 }));
+        const QString verdict = first.value(QLatin1String("verdict")).toString();
+        QVERIFY(QStringList({ QStringLiteral("pass"), QStringLiteral("fail"), QStringLiteral("invalid"),
+                              QStringLiteral("not_judged") }).contains(verdict));
+        QVERIFY(list({ QStringLiteral("--verdict"), verdict }).second.contains(1));
+        // The readable table.
+        const Run text = cli({ QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--db"), db() });
+        QCOMPARE(text.code, 0);
+        QVERIFY(text.out.contains("粤B·12345"));
+        QCOMPARE(text.out.count('\n'), 3);
+    }
+
+    void amendAndVoid()
+    {
+        Run r = cli({ QStringLiteral("archive"), QStringLiteral("amend"), QStringLiteral("1"),
+                      QStringLiteral("--meta"), path(QStringLiteral("fix.json")), QStringLiteral("--reason"),
+                      QStringLiteral("plate misread"), QStringLiteral("--db"), db() });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("3\n"));
+        r = cli({ QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("3"), QStringLiteral("--db"),
+                  db(), QStringLiteral("--json") });
+        const QJsonObject v = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(v.value(QLatin1String("previous")).toInt(), 1);
+        QCOMPARE(v.value(QLatin1String("version")).toInt(), 2);
+        QCOMPARE(v.value(QLatin1String("meta")).toObject().value(QLatin1String("plate")).toString(), QStringLiteral("粤B·12354"));
+        // The other fields are kept; the figures are those of the same logs and form.
+        QCOMPARE(v.value(QLatin1String("meta")).toObject().value(QLatin1String("operator")).toString(), QStringLiteral("张伟"));
+        const Run original = cli({ QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("1"),
+                                   QStringLiteral("--db"), db(), QStringLiteral("--json") });
+        QCOMPARE(QJsonDocument(v.value(QLatin1String("runs")).toArray()).toJson(),
+                 QJsonDocument(QJsonDocument::fromJson(original.out).object().value(QLatin1String("runs")).toArray()).toJson());
+        QCOMPARE(QJsonDocument::fromJson(original.out).object().value(QLatin1String("replaced_by")).toInt(), 3);
+        // The replaced version cannot be amended again: one line, exit 3.
+        r = cli({ QStringLiteral("archive"), QStringLiteral("amend"), QStringLiteral("1"), QStringLiteral("--meta"),
+                  path(QStringLiteral("fix.json")), QStringLiteral("--db"), db() });
+        QCOMPARE(r.code, 3);
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY(r.err.contains("replaced by 3"));
+        // Void.
+        r = cli({ QStringLiteral("archive"), QStringLiteral("void"), QStringLiteral("2"), QStringLiteral("--db"), db() });
+        QCOMPARE(r.code, 2);
+        r = cli({ QStringLiteral("archive"), QStringLiteral("void"), QStringLiteral("2"), QStringLiteral("--reason"),
+                  QStringLiteral("pedal switch loose"), QStringLiteral("--operator"), QStringLiteral("李娜"),
+                  QStringLiteral("--db"), db() });
+        QVERIFY2(r.code == 0, r.err.constData());
+        r = cli({ QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--db"), db(), QStringLiteral("--json") });
+        const QJsonArray tests = QJsonDocument::fromJson(r.out).object().value(QLatin1String("tests")).toArray();
+        QCOMPARE(tests.size(), 2);
+        QCOMPARE(tests.at(0).toObject().value(QLatin1String("id")).toInt(), 2);
+        QCOMPARE(tests.at(0).toObject().value(QLatin1String("voided")).toBool(), true);
+        QCOMPARE(tests.at(1).toObject().value(QLatin1String("id")).toInt(), 3);
+        QCOMPARE(tests.at(1).toObject().value(QLatin1String("version")).toInt(), 2);
+        r = cli({ QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("2"), QStringLiteral("--db"), db(),
+                  QStringLiteral("--json") });
+        const QJsonObject voided = QJsonDocument::fromJson(r.out).object().value(QLatin1String("voided")).toObject();
+        QCOMPARE(voided.value(QLatin1String("reason")).toString(), QStringLiteral("pedal switch loose"));
+        QCOMPARE(voided.value(QLatin1String("operator")).toString(), QStringLiteral("李娜"));
+    }
+
+    void verifyExitCodes()
+    {
+        Run r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"), db() });
+        QVERIFY2(r.code == 0, r.out.constData());
+        QVERIFY(r.out.startsWith("intact: 4 chain entries"));
+        r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"), db(), QStringLiteral("--json") });
+        QCOMPARE(r.code, 0);
+        QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QLatin1String("intact")).toBool(), true);
+        // A copy, edited: exit 1, one line per problem.
+        const QString copy = path(QStringLiteral("edited"));
+        QVERIFY(QDir().mkpath(copy));
+        QVERIFY(QFile::copy(db() + QStringLiteral("/archive.sqlite"), copy + QStringLiteral("/archive.sqlite")));
+        {
+            QSqlDatabase d = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), QStringLiteral("edit"));
+            d.setDatabaseName(copy + QStringLiteral("/archive.sqlite"));
+            QVERIFY(d.open());
+            QSqlQuery q(d);
+            QVERIFY(q.exec(QStringLiteral("DROP TRIGGER versions_no_update")));
+            QVERIFY(q.exec(QStringLiteral("UPDATE versions SET content = replace(content, '\"v_a0_kmh\":', "
+                                          "'\"v_a0_kmh\":1') WHERE id = 2")));
+            d.close();
+        }
+        QSqlDatabase::removeDatabase(QStringLiteral("edit"));
+        r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"), copy });
+        QCOMPARE(r.code, 1);
+        const QList<QByteArray> lines = r.out.trimmed().split('\n');
+        QVERIFY(lines.contains("guard: the protection versions_no_update was removed from the database (the tables were opened for changes by hand)"));
+        QVERIFY(lines.contains("content: test 2: its content does not match its SHA-256 (edited)"));
+        // (the store of the copy is missing altogether: every file is reported)
+        QVERIFY(r.out.contains("store_missing: "));
+    }
+
+    void whereTheArchiveIs()
+    {
+        // BRAKELAB_ARCHIVE, when --db is not given.
+        QProcessEnvironment env = m_env;
+        env.insert(QStringLiteral("BRAKELAB_ARCHIVE"), db());
+        Run r = cli({ QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--json") }, &env);
+        QCOMPARE(r.code, 0);
+        QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QLatin1String("tests")).toArray().size(), 2);
+        // Neither: the desktop application's data folder.
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")) }
+                + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo::exists(path(QStringLiteral("home/.local/share/BrakeLab/BrakeLab/archive/archive.sqlite"))));
+        // An archive that does not exist is not created by reading commands.
+        r = cli({ QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--db"), path(QStringLiteral("none")) });
+        QCOMPARE(r.code, 3);
+        QVERIFY(r.err.startsWith("brakelab-cli: archive: no archive in"));
+        QVERIFY(!QFileInfo::exists(path(QStringLiteral("none"))));
+    }
+
+    void badArgumentsAndUnknownTests_data()
+    {
+        QTest::addColumn<QStringList>("args");
+        QTest::addColumn<int>("code");
+        const QString d = db();
+        QTest::newRow("no command") << QStringList { QStringLiteral("archive") } << 2;
+        QTest::newRow("unknown command") << QStringList { QStringLiteral("archive"), QStringLiteral("burn") } << 2;
+        QTest::newRow("show without id") << QStringList { QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("show bad id") << QStringList { QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("x1"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("bad verdict") << QStringList { QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--verdict"), QStringLiteral("ok"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("bad date") << QStringList { QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--from"), QStringLiteral("14.3.2025"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("export without -o") << QStringList { QStringLiteral("archive"), QStringLiteral("export"), QStringLiteral("1"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("add without file") << QStringList { QStringLiteral("archive"), QStringLiteral("add"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("add bad preset") << QStringList { QStringLiteral("archive"), QStringLiteral("add"), QStringLiteral("x.csv"), QStringLiteral("--preset"), QStringLiteral("tank"), QStringLiteral("--db"), d } << 2;
+        QTest::newRow("unknown test") << QStringList { QStringLiteral("archive"), QStringLiteral("show"), QStringLiteral("99"), QStringLiteral("--db"), d } << 3;
+        QTest::newRow("unreadable log") << QStringList { QStringLiteral("archive"), QStringLiteral("add"), QStringLiteral("/nonexistent.csv"), QStringLiteral("--db"), d } << 3;
+        QTest::newRow("meta not JSON") << QStringList { QStringLiteral("archive"), QStringLiteral("amend"), QStringLiteral("3"), QStringLiteral("--meta"), path(QStringLiteral("two.csv")), QStringLiteral("--db"), d } << 3;
+    }
+    void badArgumentsAndUnknownTests()
+    {
+        QFETCH(QStringList, args);
+        QFETCH(int, code);
+        const Run r = cli(args);
+        QCOMPARE(r.code, code);
+        QVERIFY(!r.err.isEmpty());
+        if (code == 3)
+            QCOMPARE(r.err.count('\n'), 1);
+    }
+};
+
+QTEST_GUILESS_MAIN(TstCliArchive)
+#include "tst_cli_archive.moc"
