@@ -22,8 +22,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QSaveFile>
-#include <QSet>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -135,16 +133,6 @@ namespace {
             return QString::fromLocal8Bit(pw->pw_name);
 #endif
         return QStringLiteral("unknown");
-    }
-
-    bool writeFile(const QString &path, const QByteArray &bytes)
-    {
-        QSaveFile f(path);
-        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-            err(QStringLiteral("brakelab-cli: cannot write %1: %2").arg(path, f.errorString()));
-            return false;
-        }
-        return true;
     }
 
     /// The options of `analyze` that set the evaluation, as `report` has them.
@@ -499,46 +487,6 @@ namespace {
 
     // ---- show ------------------------------------------------------------------------------
 
-    QJsonObject showJson(const archive::ArchivedVersion &v)
-    {
-        QJsonObject o;
-        o[QLatin1String("id")] = v.id;
-        o[QLatin1String("version")] = v.version;
-        o[QLatin1String("test")] = v.testId;
-        o[QLatin1String("previous")] = v.previousId ? QJsonValue(*v.previousId) : QJsonValue();
-        o[QLatin1String("replaced_by")] = v.replacedBy ? QJsonValue(*v.replacedBy) : QJsonValue();
-        o[QLatin1String("created")] = v.created.toString(Qt::ISODateWithMs);
-        o[QLatin1String("sha256")] = QString::fromLatin1(v.sha256Hex);
-        o[QLatin1String("software")] = v.json.value(QLatin1String("software"));
-        o[QLatin1String("meta")] = v.meta();
-        o[QLatin1String("settings")] = v.settings();
-        o[QLatin1String("verdict")] = v.verdict();
-        o[QLatin1String("amendment")] = v.json.value(QLatin1String("amendment"));
-        QJsonArray files;
-        for (const archive::StoredFile &f : v.files) {
-            QJsonObject j;
-            j[QLatin1String("name")] = f.name;
-            j[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
-            j[QLatin1String("role")] = f.role;
-            j[QLatin1String("size_bytes")] = double(f.sizeBytes);
-            files.append(j);
-        }
-        o[QLatin1String("files")] = files;
-        // Exactly as analyze --json printed them when the test was saved.
-        o[QLatin1String("runs")] = v.runs();
-        o[QLatin1String("analysis")] = v.analysis();
-        if (v.voided) {
-            QJsonObject j;
-            j[QLatin1String("reason")] = v.voided->reason;
-            j[QLatin1String("operator")] = v.voided->operatorName;
-            j[QLatin1String("time")] = v.voided->created.toString(Qt::ISODateWithMs);
-            o[QLatin1String("voided")] = j;
-        } else {
-            o[QLatin1String("voided")] = QJsonValue(QJsonValue::Null);
-        }
-        return o;
-    }
-
     QString figure(const QJsonObject &run, const char *key, int decimals)
     {
         const QJsonValue v = run.value(QLatin1String(key));
@@ -569,7 +517,7 @@ namespace {
         if (!v)
             return archiveFailure(v.error());
         if (p.isSet(QStringLiteral("json"))) {
-            cli::out(QJsonDocument(showJson(*v)).toJson(QJsonDocument::Indented));
+            cli::out(QJsonDocument(archive::versionToJson(*v)).toJson(QJsonDocument::Indented));
             return kExitOk;
         }
         const QJsonObject m = v->meta();
@@ -643,33 +591,10 @@ namespace {
         if (!v)
             return archiveFailure(v.error());
         const QString dir = p.value(QStringLiteral("output"));
-        if (!QDir().mkpath(dir)) {
-            err(QStringLiteral("brakelab-cli: cannot create %1").arg(dir));
-            return kExitInput;
-        }
-        QSet<QString> used { QStringLiteral("results.json") };
-        for (const archive::StoredFile &f : v->files) {
-            auto bytes = a->fileBytes(f);
-            if (!bytes)
-                return archiveFailure(bytes.error());
-            QString name = f.role == QLatin1String("record") ? QStringLiteral("record.pdf")
-                                                             : QFileInfo(f.name).fileName();
-            if (name.isEmpty() || name == QLatin1String(".") || name == QLatin1String(".."))
-                name = QStringLiteral("log");
-            // Two logs of one name (from two folders): the second gets a number.
-            const QString base = QFileInfo(name).completeBaseName();
-            const QString suffix = QFileInfo(name).suffix();
-            for (int n = 2; used.contains(name); ++n)
-                name = QStringLiteral("%1-%2%3").arg(base).arg(n).arg(
-                    suffix.isEmpty() ? QString() : u'.' + suffix);
-            used.insert(name);
-            if (!writeFile(QDir(dir).filePath(name), *bytes))
-                return kExitInput;
-        }
-        if (!writeFile(QDir(dir).filePath(QStringLiteral("results.json")),
-                       QJsonDocument(showJson(*v)).toJson(QJsonDocument::Indented)))
-            return kExitInput;
-        outLine(QStringLiteral("%1: %2 files and results.json").arg(dir).arg(v->files.size()));
+        auto written = a->exportVersion(*v, dir);
+        if (!written)
+            return archiveFailure(written.error());
+        outLine(QStringLiteral("%1: %2").arg(dir, written->join(QStringLiteral(", "))));
         return kExitOk;
     }
 

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonDocument>
+#include <QSaveFile>
 #include <QSet>
 #include <QUuid>
 
@@ -714,6 +715,47 @@ ArchiveResult<std::vector<ArchivedVersion>> Archive::history(qint64 testId)
 ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
 {
     return m_store.get(file.sha256Hex);
+}
+
+ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, const QString &folder) const
+{
+    if (!QDir().mkpath(folder))
+        return err(ArchiveErrorCode::Io,
+                   QStringLiteral("cannot create %1").arg(QDir::toNativeSeparators(folder)));
+    auto write = [&](const QString &name, const QByteArray &bytes) -> std::optional<ArchiveError> {
+        QSaveFile f(QDir(folder).filePath(name));
+        if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
+            return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1: %2")
+                                                 .arg(QDir::toNativeSeparators(f.fileName()),
+                                                      f.errorString()));
+        return std::nullopt;
+    };
+    QStringList written;
+    QSet<QString> used { QStringLiteral("results.json") };
+    for (const StoredFile &f : v.files) {
+        ArchiveResult<QByteArray> bytes = fileBytes(f);
+        if (!bytes)
+            return bytes.error();
+        QString name = f.role == QLatin1String("record") ? QStringLiteral("record.pdf")
+                                                         : QFileInfo(f.name).fileName();
+        if (name.isEmpty() || name == QLatin1String(".") || name == QLatin1String(".."))
+            name = QStringLiteral("log");
+        // Two logs of one name (from two folders): the second gets a number.
+        const QString base = QFileInfo(name).completeBaseName();
+        const QString suffix = QFileInfo(name).suffix();
+        for (int n = 2; used.contains(name); ++n)
+            name = QStringLiteral("%1-%2%3").arg(base).arg(n).arg(suffix.isEmpty() ? QString()
+                                                                                    : u'.' + suffix);
+        used.insert(name);
+        if (auto e = write(name, *bytes))
+            return *e;
+        written << name;
+    }
+    if (auto e = write(QStringLiteral("results.json"),
+                       QJsonDocument(versionToJson(v)).toJson(QJsonDocument::Indented)))
+        return *e;
+    written << QStringLiteral("results.json");
+    return written;
 }
 
 } // namespace brakelab::archive

@@ -72,6 +72,11 @@ public:
     ArchiveResult<std::vector<ArchivedVersion>> history(qint64 testId);
     /// A stored file's bytes, checked against their SHA-256.
     ArchiveResult<QByteArray> fileBytes(const StoredFile &file) const;
+    /// Writes a version's raw logs under their names (byte-identical; a second log of the same
+    /// name gets "-2"), its record as record.pdf and results.json (versionToJson) into `folder`
+    /// (created). Returns the names written.
+    ArchiveResult<QStringList> exportVersion(const ArchivedVersion &version,
+                                             const QString &folder) const;
 
     /// Checks everything (docs/archive.md, "verify"): SQLite integrity, the tables' guards, the
     /// chain entry by entry, every version's and void's content against its hash and its

@@ -189,6 +189,46 @@ QString vinKey(const QString &vin)
     return k;
 }
 
+QJsonObject versionToJson(const ArchivedVersion &v)
+{
+    QJsonObject o;
+    o[QLatin1String("id")] = v.id;
+    o[QLatin1String("version")] = v.version;
+    o[QLatin1String("test")] = v.testId;
+    o[QLatin1String("previous")] = v.previousId ? QJsonValue(*v.previousId) : QJsonValue();
+    o[QLatin1String("replaced_by")] = v.replacedBy ? QJsonValue(*v.replacedBy) : QJsonValue();
+    o[QLatin1String("created")] = v.created.toString(Qt::ISODateWithMs);
+    o[QLatin1String("sha256")] = QString::fromLatin1(v.sha256Hex);
+    o[QLatin1String("software")] = v.json.value(QLatin1String("software"));
+    o[QLatin1String("meta")] = v.meta();
+    o[QLatin1String("settings")] = v.settings();
+    o[QLatin1String("verdict")] = v.verdict();
+    o[QLatin1String("amendment")] = v.json.value(QLatin1String("amendment"));
+    QJsonArray files;
+    for (const StoredFile &f : v.files) {
+        QJsonObject j;
+        j[QLatin1String("name")] = f.name;
+        j[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
+        j[QLatin1String("role")] = f.role;
+        j[QLatin1String("size_bytes")] = double(f.sizeBytes);
+        files.append(j);
+    }
+    o[QLatin1String("files")] = files;
+    // Exactly as analyze --json printed them when the test was saved.
+    o[QLatin1String("runs")] = v.runs();
+    o[QLatin1String("analysis")] = v.analysis();
+    if (v.voided) {
+        QJsonObject j;
+        j[QLatin1String("reason")] = v.voided->reason;
+        j[QLatin1String("operator")] = v.voided->operatorName;
+        j[QLatin1String("time")] = v.voided->created.toString(Qt::ISODateWithMs);
+        o[QLatin1String("voided")] = j;
+    } else {
+        o[QLatin1String("voided")] = QJsonValue(QJsonValue::Null);
+    }
+    return o;
+}
+
 QString ArchivedVersion::verdict() const
 {
     return json.value(QLatin1String("summary")).toObject().value(QLatin1String("verdict")).toString();

@@ -109,6 +109,12 @@ struct ArchivedVersion {
     const StoredFile *record() const;
 };
 
+/// A version as `brakelab-cli archive show --json` prints it (and export writes as results.json):
+/// {"id", "version", "test", "previous", "replaced_by", "created", "sha256", "software", "meta",
+/// "settings", "verdict", "amendment", "files": [{"name", "sha256", "role", "size_bytes"}],
+/// "runs": [exactly as analyze --json], "analysis": [per log], "voided"}.
+QJsonObject versionToJson(const ArchivedVersion &version);
+
 /// One line of a list: the current version of a test.
 struct TestSummary {
     qint64 id = 0;      ///< current version's id
