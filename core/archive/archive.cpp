@@ -570,8 +570,13 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
     else if (!vin.isEmpty())
         add(l.vinSubstring, { likePattern(vin) });
     const QString text = q.text.trimmed();
-    if (text.size() >= 3)
-        add(l.textSearch, { phrase(text) });
+    if (text.size() >= 3) {
+        // As written, or as a plate without dots and spaces ("粤B 12345" finds 粤B·12345).
+        const QString key = plateKey(text);
+        add(l.textSearch, { key.size() >= 3 && key != text
+                                ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
+                                : phrase(text) });
+    }
     else if (!text.isEmpty())
         add(l.textLike, { likePattern(text) });
     if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {

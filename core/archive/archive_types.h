@@ -13,6 +13,7 @@
 #include <QDateTime>
 #include <QJsonArray>
 #include <QJsonObject>
+#include <QMetaType>
 #include <QString>
 
 #include <optional>
@@ -168,3 +169,7 @@ struct VerifyReport {
 };
 
 } // namespace brakelab::archive
+
+// A test read back from the archive travels to the desktop application's main window as the
+// content of a session (signals of ui/archive).
+Q_DECLARE_METATYPE(brakelab::core::SessionFileContent)

@@ -88,7 +88,8 @@ namespace {
 
     // Schema version 2: search. Plate and VIN normalised for comparison (粤B·12345 = 粤B12345 =
     // 粤b 12345) as generated columns with their own indexes, and a trigram full-text index
-    // (SQLite FTS5) of plate, VIN, make and model, operator and site for substring search, kept
+    // (SQLite FTS5) of plate (as written and normalised), VIN, make and model, operator and site
+    // for substring search, kept
     // by a trigger. No saved row is touched: the generated columns are computed, the index is an
     // index. (core/archive/archive_types.cpp plateKey() and vinKey() are the same rules.)
     const QStringList kSchemaV1toV2 {
@@ -102,14 +103,15 @@ namespace {
         QStringLiteral("CREATE INDEX versions_vin_key ON versions (vin_key)"),
         QStringLiteral("DROP INDEX versions_plate"),
         QStringLiteral("DROP INDEX versions_vin"),
-        QStringLiteral("CREATE VIRTUAL TABLE version_search USING fts5 (plate, vin, make_model, "
-                       "operator, site, tokenize = 'trigram')"),
-        QStringLiteral("INSERT INTO version_search (rowid, plate, vin, make_model, operator, site) "
-                       "SELECT id, plate, vin, make_model, operator, site FROM versions"),
+        QStringLiteral("CREATE VIRTUAL TABLE version_search USING fts5 (plate, plate_key, vin, "
+                       "make_model, operator, site, tokenize = 'trigram')"),
+        QStringLiteral("INSERT INTO version_search (rowid, plate, plate_key, vin, make_model, "
+                       "operator, site) SELECT id, plate, plate_key, vin, make_model, operator, "
+                       "site FROM versions"),
         QStringLiteral("CREATE TRIGGER versions_search AFTER INSERT ON versions BEGIN "
-                       "INSERT INTO version_search (rowid, plate, vin, make_model, operator, site) "
-                       "VALUES (new.id, new.plate, new.vin, new.make_model, new.operator, "
-                       "new.site); END"),
+                       "INSERT INTO version_search (rowid, plate, plate_key, vin, make_model, "
+                       "operator, site) VALUES (new.id, new.plate, new.plate_key, new.vin, "
+                       "new.make_model, new.operator, new.site); END"),
     };
 
     Dialect makeSqlite()
