@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // brakelab: the desktop application (docs/gui.md). Wiring only (STYLE 2.4):
-//   brakelab [FILE…] [--lang zh_CN|en] [--screenshot PNG] [--size WxH]
+//   brakelab [FILE…] [--lang zh_CN|en] [--archive] [--screenshot PNG] [--size WxH]
 // With --screenshot the files are opened, the main window is rendered with the first run
-// selected, written to PNG, and the program exits (documentation and tests).
+// selected, written to PNG, and the program exits (documentation and tests). --archive opens the
+// Archive window (with --screenshot: renders it, its newest test selected, instead).
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
+#include "ui/archive/archive_actions.h"
+#include "ui/archive/archive_window.h"
 #include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
+#include "ui/archive/archive_list_model.h"
 #include "ui/run_list_model.h"
 
 #include <QApplication>
@@ -46,7 +50,10 @@ int main(int argc, char *argv[])
                                      QStringLiteral("Window size for --screenshot (default "
                                                     "1366x768, a laptop screen)."),
                                      QStringLiteral("WxH"), QStringLiteral("1366x768"));
+    const QCommandLineOption archiveOpt(QStringLiteral("archive"),
+                                        QStringLiteral("Open the Archive window."));
     parser.addOption(langOpt);
+    parser.addOption(archiveOpt);
     parser.addOption(shotOpt);
     parser.addOption(sizeOpt);
     parser.process(app);
@@ -69,6 +76,8 @@ int main(int argc, char *argv[])
         window.showOnScreen(); // within the screen (a saved geometry only where it fits)
         if (!files.isEmpty())
             window.openFiles(files);
+        if (parser.isSet(archiveOpt))
+            window.archiveActions()->showArchive();
         // An unclosed journal in the recording folder (crash, power loss): offer to recover it.
         QTimer::singleShot(0, &window, [&window] { window.offerJournalRecovery(); });
         return app.exec();
@@ -85,6 +94,26 @@ int main(int argc, char *argv[])
         exitCode = 3;
     });
     window.show();
+    if (parser.isSet(archiveOpt)) {
+        // The Archive window, once its list and the newest test's details are in.
+        ArchiveWindow *aw = window.archiveActions()->showArchive();
+        aw->resize(size.isValid() && !size.isEmpty() ? size : QSize(1180, 760));
+        auto grabArchive = [&, aw] {
+            QTimer::singleShot(300, aw, [&, aw] {
+                if (!aw->grab().save(png, "PNG")) {
+                    std::fprintf(stderr, "brakelab: cannot write %s\n", qPrintable(png));
+                    exitCode = 3;
+                }
+                app.exit(exitCode);
+            });
+        };
+        QObject::connect(aw, &ArchiveWindow::detailsShown, aw, grabArchive, Qt::SingleShotConnection);
+        QObject::connect(aw, &ArchiveWindow::listed, aw, [aw, grabArchive] {
+            if (aw->model()->rowCount() == 0)
+                grabArchive();
+        }, Qt::SingleShotConnection);
+        return app.exec();
+    }
     auto shoot = [&] {
         if (window.runModel()->rowCount() > 0)
             window.selectRun(0);

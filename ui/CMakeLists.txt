@@ -8,8 +8,8 @@ file(GLOB_RECURSE BRAKELAB_UI_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 
 qt_add_library(brakelab_ui STATIC ${BRAKELAB_UI_SOURCES})
-target_link_libraries(brakelab_ui PUBLIC brakelab_core brakelab_live Qt6::Widgets Qt6::Charts
-                                  PRIVATE Qt6::PrintSupport)
+target_link_libraries(brakelab_ui PUBLIC brakelab_core brakelab_live brakelab_archive Qt6::Widgets
+                                  Qt6::Charts PRIVATE Qt6::PrintSupport)
 
 # Qt 6.4 form (STYLE 8): lupdate scans the ui sources given here; the .qm files land in the
 # library's resources under :/i18n.

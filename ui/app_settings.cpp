@@ -15,6 +15,7 @@ const QString kSpeedUnit = QStringLiteral("display/speed_unit");
 const QString kBase = QStringLiteral("evaluation/base_station");
 const QString kEmbed = QStringLiteral("session/embed_limit_mb");
 const QString kRecent = QStringLiteral("files/recent");
+const QString kArchive = QStringLiteral("archive/location"); // archive::ArchiveLocation::settingsKey()
 } // namespace
 
 AppSettings AppSettings::load()
@@ -30,6 +31,7 @@ AppSettings AppSettings::load()
     a.base = core::formats::parseGeodeticOrigin(s.value(kBase).toString());
     a.embedLimitMb = std::clamp(s.value(kEmbed, a.embedLimitMb).toInt(), 0, 4096);
     a.recentFiles = s.value(kRecent).toStringList();
+    a.archiveLocation = s.value(kArchive).toString();
     return a;
 }
 
@@ -49,6 +51,7 @@ void AppSettings::save() const
                            : QString());
     s.setValue(kEmbed, embedLimitMb);
     s.setValue(kRecent, recentFiles);
+    s.setValue(kArchive, archiveLocation);
 }
 
 QStringList AppSettings::addRecent(const QString &path)

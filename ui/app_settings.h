@@ -21,6 +21,8 @@ struct AppSettings {
     SpeedUnit speedUnit = SpeedUnit::Kmh;
     std::optional<core::GeodeticOrigin> base; ///< user ENU origin for new sessions
     int embedLimitMb = 16;              ///< logs up to this size are embedded in session files
+    QString archiveLocation;            ///< the station archive's folder; empty = the default
+                                        ///< (core/archive/archive_location.h)
     QStringList recentFiles;
 
     static AppSettings load();

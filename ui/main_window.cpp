@@ -2,6 +2,7 @@
 #include "ui/main_window.h"
 
 #include "ui/app_icon.h"
+#include "ui/archive/archive_actions.h"
 #include "ui/inspection_form.h"
 #include "ui/labels.h"
 #include "ui/language.h"
@@ -326,6 +327,19 @@ void MainWindow::createActions()
     });
     m_fileMenu->addActions(m_report->actions());
     m_fileMenu->addSeparator();
+    // The station archive (docs/archive.md): save, find, reopen, reprint, amend, void.
+    m_archive = new ArchiveActions(this, this);
+    m_archive->setSession(&m_session);
+    m_archive->setReportActions(m_report);
+    m_archive->setBeforeSave([this] { settleEvaluation(); });
+    connect(m_archive, &ArchiveActions::failed, this, &MainWindow::reportError);
+    connect(m_archive, &ArchiveActions::message, this,
+            [this](const QString &text) { statusBar()->showMessage(text, 10000); });
+    connect(m_archive, &ArchiveActions::openInSession, this, &MainWindow::openArchivedTest);
+    connect(m_form, &InspectionFormWidget::formChanged, m_archive, &ArchiveActions::formEdited);
+    statusBar()->insertPermanentWidget(1, m_archive->vehicleHint()); // before the progress
+    m_fileMenu->addActions(m_archive->actions());
+    m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAct);
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addAction(m_wholeLogAct);
@@ -387,6 +401,8 @@ void MainWindow::retranslateUi()
     m_trajectoryChart->retranslate();
     if (m_report)
         m_report->retranslate();
+    if (m_archive)
+        m_archive->retranslate();
     m_runModel->refresh();
     if (m_recentMenu)
         updateRecentMenu();
@@ -441,6 +457,7 @@ void MainWindow::newSession()
     m_evalDirty = false;
     m_form->setForm(m_session.form);
     m_sessionPath.clear();
+    m_archivedTitle.clear();
     m_current = {};
     m_reopenFindings.clear();
     setModified(false);
@@ -495,18 +512,33 @@ bool MainWindow::openSession(const QString &path)
             emit loadingFinished();
         return false;
     }
+    m_sessionPath = QFileInfo(path).absoluteFilePath();
+    m_archivedTitle.clear();
+    loadSessionContent(*content, QFileInfo(path).absolutePath());
+    m_settings.recentFiles = AppSettings::addRecent(m_sessionPath);
+    updateRecentMenu();
+    return true;
+}
+
+void MainWindow::openArchivedTest(const core::SessionFileContent &content, const QString &title)
+{
+    m_sessionPath.clear();
+    m_archivedTitle = title;
+    loadSessionContent(content, QString());
+}
+
+void MainWindow::loadSessionContent(const core::SessionFileContent &content, const QString &dir)
+{
     cancelLoading();
     changeSources([this] { m_session.clear(); });
-    m_session.form = content->form;
-    m_session.settings = content->settings;
+    m_session.form = content.form;
+    m_session.settings = content.settings;
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
     m_form->setForm(m_session.form);
-    m_sessionPath = QFileInfo(path).absoluteFilePath();
     m_current = {};
     m_reopenFindings.clear();
-    const QString dir = QFileInfo(path).absolutePath();
-    for (const core::SessionSourceRef &ref : content->sources) {
+    for (const core::SessionSourceRef &ref : content.sources) {
         Pending p;
         p.request = makeRequest(ref.embedded ? ref.path : core::resolveSourcePath(ref, dir));
         p.request.format = ref.format;
@@ -519,12 +551,9 @@ bool MainWindow::openSession(const QString &path)
         enqueue(std::move(p));
     }
     setModified(false);
-    m_settings.recentFiles = AppSettings::addRecent(m_sessionPath);
-    updateRecentMenu();
     refreshViews();
-    if (content->sources.empty())
+    if (content.sources.empty())
         emit loadingFinished();
-    return true;
 }
 
 bool MainWindow::saveSession(const QString &path)
@@ -872,6 +901,8 @@ void MainWindow::refreshViews()
     m_runsTitle->setText(tr("Runs (%1)").arg(m_runModel->rowCount()));
     if (m_report)
         m_report->updateEnabled();
+    if (m_archive)
+        m_archive->updateEnabled();
 }
 
 void MainWindow::selectRun(int row)
@@ -942,8 +973,9 @@ void MainWindow::setModified(bool modified)
 
 void MainWindow::updateTitle()
 {
-    const QString name = m_sessionPath.isEmpty() ? tr("Untitled session")
-                                                 : QFileInfo(m_sessionPath).fileName();
+    const QString name = !m_sessionPath.isEmpty() ? QFileInfo(m_sessionPath).fileName()
+        : !m_archivedTitle.isEmpty()              ? m_archivedTitle
+                                                  : tr("Untitled session");
     setWindowTitle(tr("%1[*] — BrakeLab").arg(name));
     setWindowModified(m_modified);
 }

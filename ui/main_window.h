@@ -26,6 +26,7 @@ class QToolButton;
 
 namespace brakelab::ui {
 
+class ArchiveActions;
 class ChartView;
 class InspectionFormWidget;
 class LivePanel;
@@ -61,6 +62,9 @@ public:
     bool openSession(const QString &path);
     /// Writes the session; false (reported) on failure.
     bool saveSession(const QString &path);
+    /// Replaces the session by a test read from the archive (its logs embedded in `content`);
+    /// asynchronous like openSession(), with the same check of the results against the saved ones.
+    void openArchivedTest(const core::SessionFileContent &content, const QString &title);
     /// Starts an empty session with the default form.
     void newSession();
 
@@ -120,6 +124,7 @@ public:
     QProgressBar *progressBar() const { return m_progress; }
     LoadWorker *loadWorker() const { return m_worker; }
     LivePanel *livePanel() const { return m_live; }
+    ArchiveActions *archiveActions() const { return m_archive; }
     QDockWidget *liveDock() const { return m_liveDock; }
 
 signals:
@@ -154,6 +159,8 @@ private:
     void updateRecentMenu();
     void applySettings();
 
+    /// Loads a parsed session (file or archive) in place of the current one.
+    void loadSessionContent(const core::SessionFileContent &content, const QString &dir);
     void enqueue(Pending pending);
     void startNext();
     void onProgress(int ticket, int percent, int stage);
@@ -231,6 +238,8 @@ private:
     QLabel *m_evalLabel = nullptr;
     LivePanel *m_live = nullptr;
     ReportActions *m_report = nullptr;
+    ArchiveActions *m_archive = nullptr;
+    QString m_archivedTitle; ///< the session is an archived test (window title)
     QDockWidget *m_liveDock = nullptr;
 
     QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,

@@ -2,10 +2,12 @@
 #include "ui/settings_dialog.h"
 
 #include "core/analysis/limits.h"
+#include "core/archive/archive_location.h"
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
 
 #include <QComboBox>
+#include <QDir>
 #include <QDialogButtonBox>
 #include <QFormLayout>
 #include <QLabel>
@@ -69,6 +71,13 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
                            "ones are referenced by path and SHA-256."));
     form->addRow(tr("Embed logs in sessions up to"), m_embed);
 
+    m_archive = new QLineEdit(s.archiveLocation, this);
+    m_archive->setPlaceholderText(QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()));
+    m_archive->setToolTip(tr("The folder of the station archive (its database and the store of "
+                             "logs and records). Empty: the folder shown. The environment "
+                             "variable BRAKELAB_ARCHIVE takes precedence."));
+    form->addRow(tr("Archive folder"), m_archive);
+
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -100,6 +109,7 @@ AppSettings SettingsDialog::settings() const
                                                                                 : SpeedUnit::Kmh;
     s.base = core::formats::parseGeodeticOrigin(m_base->text().trimmed());
     s.embedLimitMb = m_embed->value();
+    s.archiveLocation = m_archive->text().trimmed();
     return s;
 }
 

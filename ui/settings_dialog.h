@@ -26,7 +26,7 @@ private:
 
     AppSettings m_settings;
     QComboBox *m_language, *m_preset, *m_filter, *m_speedUnit;
-    QLineEdit *m_base;
+    QLineEdit *m_base, *m_archive;
     QSpinBox *m_embed;
     QLabel *m_baseError;
 };

@@ -150,8 +150,10 @@ void ReportActions::onPrint()
     auto *dlg = new QPrintDialog(&printer, m_parent);
     dlg->setAttribute(Qt::WA_DeleteOnClose, false);
     dlg->setOption(QAbstractPrintDialog::PrintPageRange, true);
-    if (dlg->exec() == QDialog::Accepted)
+    if (dlg->exec() == QDialog::Accepted) {
         printTo(printer);
+        emit printed();
+    }
     delete dlg;
 }
 

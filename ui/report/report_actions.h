@@ -75,6 +75,8 @@ public:
 signals:
     /// A file was written (path), for the status bar.
     void exported(const QString &path);
+    /// The record was sent to a printer (Print…).
+    void printed();
     /// Something failed (title, text); the owner shows it.
     void failed(const QString &title, const QString &text);
 

@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "ui/archive/archive_messages.h"
+
+namespace brakelab::ui {
+
+QString ArchiveMessages::errorText(const archive::ArchiveError &e)
+{
+    using archive::ArchiveErrorCode;
+    QString text;
+    switch (e.code) {
+    case ArchiveErrorCode::NotFound:
+        text = tr("This test is not in the archive.");
+        break;
+    case ArchiveErrorCode::Conflict:
+        text = tr("This test was replaced by a newer version or voided. Amend or void its "
+                  "current version.");
+        break;
+    case ArchiveErrorCode::InvalidInput:
+        text = tr("This test cannot be archived.");
+        break;
+    case ArchiveErrorCode::DiskFull:
+        text = tr("The disk that holds the archive is full. Nothing was saved and the archive "
+                  "is unchanged. Free some space and save again.");
+        break;
+    case ArchiveErrorCode::ReadOnly:
+        text = tr("The archive cannot be written: its folder is read-only. Nothing was saved. "
+                  "Choose another archive folder in Preferences, or ask for write access.");
+        break;
+    case ArchiveErrorCode::Busy:
+        text = tr("Another program kept the archive locked. Nothing was saved; try again in a "
+                  "moment.");
+        break;
+    case ArchiveErrorCode::Corrupt:
+        text = tr("The archive database is damaged. Check it with 'brakelab-cli archive verify' "
+                  "and restore it from a backup.");
+        break;
+    case ArchiveErrorCode::NotAnArchive:
+        text = tr("The archive folder holds a file that is not a BrakeLab archive. Choose "
+                  "another archive folder in Preferences.");
+        break;
+    case ArchiveErrorCode::NewerSchema:
+        text = tr("The archive was made by a newer version of BrakeLab. Update BrakeLab to use "
+                  "it.");
+        break;
+    case ArchiveErrorCode::StoreMismatch:
+        text = tr("A file changed on the disk after it was read: its SHA-256 no longer matches. "
+                  "It was not archived; open the log again.");
+        break;
+    case ArchiveErrorCode::Io:
+        text = tr("The archive could not be read or written.");
+        break;
+    }
+    return e.detail.isEmpty() ? text : text + QStringLiteral("\n\n") + e.detail;
+}
+
+} // namespace brakelab::ui

@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/archive/archive_error.h"
+
+#include <QCoreApplication>
+#include <QString>
+
+namespace brakelab::ui {
+
+/// What an archive error means for the operator (STYLE 4: the core gives codes, the UI words),
+/// in the language of the interface, with the core's technical line after it.
+class ArchiveMessages
+{
+    Q_DECLARE_TR_FUNCTIONS(ArchiveMessages)
+
+public:
+    static QString errorText(const archive::ArchiveError &error);
+};
+
+} // namespace brakelab::ui

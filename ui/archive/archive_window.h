@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The Archive window (File > Archive…; docs/archive.md, "The desktop application"): every
+// archived test, newest first; search as you type over plate, VIN, make and model, operator and
+// site; filters for the test date and the verdict; the selected test's figures, files and
+// history as saved; open it into the session, reprint its record, export, amend, void. Every
+// query runs in the window's own ArchiveWorker thread, with its own connection: the window never
+// waits for the database.
+
+#include "core/archive/archive_types.h"
+#include "core/report/session.h"
+
+#include <QMainWindow>
+#include <QTemporaryDir>
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+class QCheckBox;
+class QComboBox;
+class QDateEdit;
+class QLabel;
+class QLineEdit;
+class QPushButton;
+class QTableView;
+class QTextBrowser;
+class QTimer;
+
+namespace brakelab::ui {
+
+class ArchiveListModel;
+class ArchiveWorker;
+
+class ArchiveWindow : public QMainWindow
+{
+    Q_OBJECT
+
+public:
+    explicit ArchiveWindow(QWidget *parent = nullptr);
+    ~ArchiveWindow() override;
+
+    /// The archive shown (the list is queried again).
+    void setFolder(const QString &folder);
+    QString folder() const;
+    /// Puts text into the search field (the list follows as when typed).
+    void setSearchText(const QString &text);
+    /// Queries the list again now.
+    void refresh();
+
+    void selectTest(qint64 id);
+    /// The selected row's version id, 0 for none.
+    qint64 currentId() const;
+    /// The selected test as last read (its details), if any.
+    const std::optional<archive::ArchivedVersion> &currentVersion() const { return m_current; }
+
+    // The actions without their dialogs (the buttons open the dialogs, then call these).
+    /// Reads the selected test's logs and emits openInSession().
+    void openCurrent();
+    /// Writes the logs, record.pdf and results.json into `folder`; exported() follows.
+    void exportCurrent(const QString &folder);
+    /// Marks the selected test void; changed() follows.
+    void voidCurrent(const QString &reason, const QString &operatorName);
+    /// Saves a corrected version: the archived logs evaluated with `form`, a new record printed
+    /// in the interface's language; changed() follows with the new version selected.
+    void amendCurrent(const core::InspectionForm &form, const core::RecordMetadata &meta,
+                      const QString &reason, const QString &operatorName);
+    /// Prints the archived record itself (byte for byte): to `toFile` when given, else with
+    /// `lp` (CUPS) on `printer` (empty: the default printer); without `lp` it opens in the
+    /// desktop's PDF viewer. printed() follows.
+    void reprintCurrent(const QString &printer, int copies, const QString &toFile = QString());
+
+    // Parts, for tests and screenshots.
+    ArchiveWorker *worker() const { return m_worker; }
+    ArchiveListModel *model() const { return m_model; }
+    QTableView *table() const { return m_table; }
+    QLineEdit *searchEdit() const { return m_search; }
+    QComboBox *verdictFilter() const { return m_verdict; }
+    QCheckBox *fromCheck() const { return m_fromCheck; }
+    QCheckBox *toCheck() const { return m_toCheck; }
+    QDateEdit *fromEdit() const { return m_from; }
+    QDateEdit *toEdit() const { return m_to; }
+    QTextBrowser *details() const { return m_details; }
+    QLabel *statusLabel() const { return m_status; }
+
+    /// The operator's name proposed for voids and amendments (remembered).
+    static QString defaultOperator();
+
+    /// title, text. Default: a window-modal message box; tests record them.
+    using ErrorReporter = std::function<void(const QString &, const QString &)>;
+    void setErrorReporter(ErrorReporter reporter) { m_reporter = std::move(reporter); }
+
+signals:
+    /// The list shows the result of the latest query.
+    void listed();
+    /// The details of this version are shown.
+    void detailsShown(qint64 id);
+    /// Open this archived test as the session (the main window loads it).
+    void openInSession(const brakelab::core::SessionFileContent &content, const QString &title);
+    void exported(const QString &folder);
+    void printed(const QString &where);
+    /// The archive changed (a void or an amendment was saved).
+    void changed(qint64 id);
+
+protected:
+    void changeEvent(QEvent *event) override;
+    void closeEvent(QCloseEvent *event) override;
+
+private:
+    void retranslateUi();
+    void scheduleQuery();
+    void runQuery();
+    void onSelectionChanged();
+    void showDetails(const archive::ArchivedVersion &v, const std::vector<archive::ArchivedVersion> &history);
+    void updateButtons();
+    void fail(const QString &title, const QString &text);
+    void onOpenClicked();
+    void onReprintClicked();
+    void onExportClicked();
+    void onAmendClicked();
+    void onVoidClicked();
+    QString detailsHtml(const archive::ArchivedVersion &v,
+                        const std::vector<archive::ArchivedVersion> &history) const;
+
+    ArchiveWorker *m_worker = nullptr;
+    ArchiveListModel *m_model = nullptr;
+    QTableView *m_table = nullptr;
+    QLineEdit *m_search = nullptr;
+    QCheckBox *m_fromCheck = nullptr, *m_toCheck = nullptr;
+    QDateEdit *m_from = nullptr, *m_to = nullptr;
+    QComboBox *m_verdict = nullptr;
+    QTextBrowser *m_details = nullptr;
+    QLabel *m_folderLabel = nullptr, *m_status = nullptr, *m_searchLabel = nullptr,
+           *m_verdictLabel = nullptr;
+    QPushButton *m_open = nullptr, *m_reprint = nullptr, *m_export = nullptr, *m_amend = nullptr,
+                *m_void = nullptr, *m_refresh = nullptr;
+    QTimer *m_typing = nullptr;
+    quint64 m_querySerial = 0;
+    quint64 m_detailSerial = 0;
+    qint64 m_selectAfterQuery = 0;
+    std::optional<archive::ArchivedVersion> m_current;
+    std::vector<archive::ArchivedVersion> m_history;
+    QString m_lastError;
+    ErrorReporter m_reporter;
+    QTemporaryDir m_tmp;
+};
+
+} // namespace brakelab::ui
