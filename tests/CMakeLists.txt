@@ -101,6 +101,9 @@ foreach(_t IN LISTS _archive_tests)
         BRAKELAB_ARCHIVE_WRITER="$<TARGET_FILE:archive_writer>"
         $<$<BOOL:${BRAKELAB_BUILD_GUI}>:BRAKELAB_CLI_PRINTS_RECORD>)
 endforeach()
+if(TARGET bench_archive)
+    target_link_libraries(bench_archive PRIVATE brakelab_archive)
+endif()
 
 # Long real-time tests (pseudo-terminals, the one-hour endurance run) are not repeated in the
 # sanitizer build; their logic runs there through the replay tests.

@@ -16,7 +16,9 @@
 #include "core/archive/archive_error.h"
 #include "core/archive/archive_types.h"
 #include "core/archive/content_store.h"
+#include "core/archive/sql_dialect.h"
 
+#include <QSet>
 #include <QString>
 
 #include <functional>
@@ -26,7 +28,6 @@
 namespace brakelab::archive {
 
 class Db;
-struct Dialect;
 
 class Archive
 {
@@ -98,9 +99,10 @@ private:
     std::optional<ArchiveError> appendChain(const QString &kind, qint64 refId,
                                             const QByteArray &entrySha256);
     ArchiveResult<ArchivedVersion> readVersion(qint64 id);
-    void verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress);
-    void verifyVersion(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha);
-    void verifyVoid(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha);
+    bool verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress);
+    QSet<qint64> verifyContents(VerifyReport &report, Stmt page, const char *what);
+    void verifyRows(VerifyReport &report, const QSet<qint64> &editedVersions,
+                    const QSet<qint64> &editedVoids);
 
     QString m_folder;
     Access m_access;

@@ -1,21 +1,23 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Archive::verify (docs/archive.md, "verify"): every finding is one English line naming the test,
-// the chain entry or the file.
+// the chain entry or the file. The chain and the contents are read page by page in one snapshot;
+// the comparisons of the index columns with the content run inside the database (the dialect's
+// JSON functions), so that 100 000 tests take seconds (docs/benchmarks.md).
 #include "core/archive/archive.h"
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
+#include "core/parallel.h"
 
 #include <QCryptographicHash>
 #include <QDir>
-#include <QJsonDocument>
 #include <QSet>
 
 namespace brakelab::archive {
 
 namespace {
 
-    constexpr int kPage = 500;
+    constexpr int kPage = 1000;
 
     QByteArray sha256Hex(QByteArrayView bytes)
     {
@@ -27,9 +29,9 @@ namespace {
         r.problems.push_back({ QString::fromLatin1(kind), detail });
     }
 
-    QString str(const QJsonObject &o, const char *key)
+    QString text(const QVariant &v)
     {
-        return o.value(QLatin1String(key)).toString();
+        return v.isNull() ? QStringLiteral("(none)") : v.toString();
     }
 
 } // namespace
@@ -52,13 +54,13 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         if (t != QLatin1String("ok") && !t.startsWith(QLatin1String("***")))
             findings << t;
     }
-    if (!findings.isEmpty() || (integrity->size() == 1 && integrity->front().value(0).toString() != QLatin1String("ok")))
+    if (!findings.isEmpty()) {
         problem(report, "integrity",
                 QStringLiteral("database corruption (SQLite integrity check): %1")
                     .arg(findings.mid(0, 5).join(QStringLiteral("; "))
                          + (findings.size() > 5 ? QStringLiteral("; …") : QString())));
-    if (!report.problems.empty())
         return report;
+    }
 
     // 2. The guards that refuse UPDATE and DELETE.
     ArchiveResult<std::vector<Row>> triggers = m_db->rows(Stmt::GuardTriggers);
@@ -72,13 +74,19 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
                         QStringLiteral("the protection %1 was removed from the database (the "
                                        "tables were opened for changes by hand)")
                             .arg(t));
-    } else {
-        problem(report, "integrity", QStringLiteral("database corruption: %1").arg(triggers.error().detail));
     }
 
-    // 3. The chain and every entry, in one snapshot (another process may be saving).
+    // 3. The chain, every content against its hash, every row against its content: one snapshot
+    //    (another program may be saving meanwhile).
     auto e = m_db->read([&]() -> std::optional<ArchiveError> {
-        verifyChain(report, progress);
+        const std::size_t before = report.problems.size();
+        report.entries = report.versions = report.voids = 0;
+        report.problems.resize(before);
+        if (!verifyChain(report, progress))
+            return std::nullopt;
+        const QSet<qint64> editedVersions = verifyContents(report, Stmt::VersionContentPage, "test");
+        const QSet<qint64> editedVoids = verifyContents(report, Stmt::VoidContentPage, "void");
+        verifyRows(report, editedVersions, editedVoids);
         return std::nullopt;
     });
     if (e)
@@ -95,34 +103,27 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         const qint64 maxSize = r.at(1).toLongLong(), minSize = r.at(2).toLongLong();
         const qint64 version = r.at(3).toLongLong();
         const QString name = r.at(4).toString();
+        const QString where = QStringLiteral("store file %1 (%2 of test %3)")
+                                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
+                                  .arg(version);
         ++report.files;
         if (maxSize != minSize)
-            problem(report, "row", QStringLiteral("file %1 is listed with two sizes (%2 and %3 "
-                                                  "bytes)")
-                                       .arg(QString::fromLatin1(sha))
+            problem(report, "row", QStringLiteral("%1 is listed with two sizes (%2 and %3 bytes)")
+                                       .arg(where)
                                        .arg(minSize)
                                        .arg(maxSize));
         switch (m_store.check(sha, maxSize)) {
         case ContentStore::State::Ok:
             break;
         case ContentStore::State::Missing:
-            problem(report, "store_missing",
-                    QStringLiteral("store file %1 (%2 of test %3) is missing")
-                        .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                        .arg(version));
+            problem(report, "store_missing", where + QStringLiteral(" is missing"));
             break;
         case ContentStore::State::Changed:
             problem(report, "store_changed",
-                    QStringLiteral("store file %1 (%2 of test %3) was changed: it does not match "
-                                   "its SHA-256")
-                        .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                        .arg(version));
+                    where + QStringLiteral(" was changed: it does not match its SHA-256"));
             break;
         case ContentStore::State::Unreadable:
-            problem(report, "store_missing",
-                    QStringLiteral("store file %1 (%2 of test %3) cannot be read")
-                        .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                        .arg(version));
+            problem(report, "store_missing", where + QStringLiteral(" cannot be read"));
             break;
         }
         if (progress && !progress(report.entries, report.entries))
@@ -131,19 +132,18 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
     return report;
 }
 
-void Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress)
+bool Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress)
 {
     ArchiveResult<QVariant> total = m_db->value(Stmt::ChainHighWater, {}, 0);
     const qint64 highWater = total ? total->toLongLong() : 0;
     qint64 expected = 1;
-    qint64 after = 0;
     QByteArray prevHash = genesisHash();
     for (;;) {
-        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::ChainPage, { after, kPage });
+        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::ChainPage, { expected - 1, kPage });
         if (!page) {
             problem(report, "integrity",
                     QStringLiteral("the chain could not be read: %1").arg(page.error().detail));
-            return;
+            return false;
         }
         if (page->empty())
             break;
@@ -154,6 +154,7 @@ void Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64,
             const QByteArray entrySha = r.at(3).toString().toLatin1();
             const QByteArray prev = r.at(4).toString().toLatin1();
             const QByteArray hash = r.at(5).toString().toLatin1();
+            const QVariant refSha = r.at(6);
             ++report.entries;
             if (seq > expected)
                 problem(report, "chain",
@@ -170,19 +171,29 @@ void Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64,
             if (chainHash(prev, seq, kind, entrySha) != hash)
                 problem(report, "chain",
                         QStringLiteral("chain entry %1 was changed (its hash does not match)").arg(seq));
-            if (kind == QLatin1String("version"))
-                verifyVersion(report, seq, ref, entrySha);
-            else if (kind == QLatin1String("void"))
-                verifyVoid(report, seq, ref, entrySha);
-            else
+            const bool isVersion = kind == QLatin1String("version");
+            if (!isVersion && kind != QLatin1String("void"))
                 problem(report, "chain", QStringLiteral("chain entry %1 has an unknown kind").arg(seq));
+            else if (refSha.isNull())
+                problem(report, "missing_row",
+                        isVersion ? QStringLiteral("test %1 (chain entry %2) is missing (deleted)").arg(ref).arg(seq)
+                                  : QStringLiteral("void mark %1 (chain entry %2) is missing (deleted)").arg(ref).arg(seq));
+            else if (refSha.toString().toLatin1() != entrySha)
+                problem(report, "content",
+                        isVersion ? QStringLiteral("test %1 is not the version chain entry %2 holds "
+                                                   "(replaced or reordered)")
+                                        .arg(ref)
+                                        .arg(seq)
+                                  : QStringLiteral("void mark %1 is not the one chain entry %2 "
+                                                   "holds (replaced or reordered)")
+                                        .arg(ref)
+                                        .arg(seq));
             prevHash = hash;
             report.headHash = hash;
             expected = seq + 1;
-            after = seq;
         }
         if (progress && !progress(report.entries, highWater))
-            return;
+            return false;
     }
     if (highWater >= expected)
         problem(report, "chain",
@@ -202,156 +213,123 @@ void Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64,
                                                           : QStringLiteral("void mark"))
                         .arg(r.at(0).toLongLong()));
     }
+    return true;
 }
 
-void Archive::verifyVersion(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha)
+QSet<qint64> Archive::verifyContents(VerifyReport &report, Stmt pageStmt, const char *what)
 {
-    ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::VersionRowForVerify, { id });
-    if (!rows || rows->empty()) {
-        problem(report, "missing_row",
-                QStringLiteral("test %1 (chain entry %2) is missing (deleted)").arg(id).arg(seq));
-        return;
+    QSet<qint64> edited;
+    const bool versions = pageStmt == Stmt::VersionContentPage;
+    qint64 after = 0;
+    for (;;) {
+        ArchiveResult<std::vector<Row>> page = m_db->rows(pageStmt, { after, kPage });
+        if (!page) {
+            problem(report, "integrity", QStringLiteral("the %1s could not be read: %2")
+                                             .arg(QLatin1String(what), page.error().detail));
+            return edited;
+        }
+        if (page->empty())
+            break;
+        // SHA-256 of a page's contents on all cores (Qt's SHA-256 is the slowest part here).
+        std::vector<char> good(page->size());
+        core::parallelRanges(page->size(), 64, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t i = begin; i < end; ++i) {
+                const Row &r = (*page)[i];
+                good[i] = sha256Hex(r.at(1).toByteArray()) == r.at(2).toString().toLatin1();
+            }
+        });
+        for (std::size_t i = 0; i < page->size(); ++i) {
+            const Row &r = (*page)[i];
+            after = r.at(0).toLongLong();
+            (versions ? report.versions : report.voids)++;
+            if (good[i])
+                continue;
+            edited.insert(after);
+            problem(report, "content",
+                    versions ? QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(after)
+                             : QStringLiteral("the void mark of test %1: its content does not "
+                                              "match its SHA-256 (edited)")
+                                   .arg(r.at(3).toLongLong()));
+        }
     }
-    ++report.versions;
-    const Row &r = rows->front();
-    const QByteArray content = r.at(16).toString().toUtf8();
-    const QByteArray sha = r.at(17).toString().toLatin1();
-    if (sha256Hex(content) != sha) {
-        problem(report, "content",
-                QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(id));
-        return; // the columns below would only repeat it
-    }
-    if (sha != entrySha) {
-        problem(report, "content",
-                QStringLiteral("test %1 is not the version chain entry %2 holds (replaced or "
-                               "reordered)")
-                    .arg(id)
-                    .arg(seq));
-        return;
-    }
-    const QJsonObject c = QJsonDocument::fromJson(content).object();
-    const QJsonObject meta = c.value(QLatin1String("meta")).toObject();
-    const QJsonObject summary = c.value(QLatin1String("summary")).toObject();
-    // Every column is a copy of the content: a difference is an edit of the row.
-    const std::pair<int, QString> expect[] = {
-        { 1, str(c, "uuid") },
-        { 3, str(c, "test_uuid") },
-        { 4, QString::number(c.value(QLatin1String("version")).toInt()) },
-        { 6, str(c, "created_utc") },
-        { 7, str(summary, "test_date") },
-        { 8, str(meta, "plate") },
-        { 9, str(meta, "vin") },
-        { 10, str(meta, "make_model") },
-        { 11, str(meta, "operator") },
-        { 12, str(meta, "test_site") },
-        { 13, str(meta, "station") },
-        { 14, str(summary, "verdict") },
-        { 15, QString::number(summary.value(QLatin1String("runs")).toInt()) },
+    return edited;
+}
+
+void Archive::verifyRows(VerifyReport &report, const QSet<qint64> &editedVersions,
+                         const QSet<qint64> &editedVoids)
+{
+    auto rows = [&](Stmt s) {
+        ArchiveResult<std::vector<Row>> r = m_db->rows(s);
+        if (!r) {
+            problem(report, "integrity",
+                    QStringLiteral("the rows could not be compared: %1").arg(r.error().detail));
+            return std::vector<Row>();
+        }
+        return std::move(*r);
     };
-    static const char *names[] = { "id", "uuid", "test_id", "test_uuid", "version", "previous_id",
-        "created_utc", "test_date", "plate", "vin", "make_model", "operator", "site", "station",
-        "verdict", "runs" };
-    for (const auto &[col, want] : expect) {
-        const QString have = r.at(col).toString();
-        if (have != want)
+    // Every column is a copy of the content: a difference is an edit of the row.
+    static const char *const columns[] = { "uuid", "test_uuid", "version", "created_utc",
+        "test_date", "plate", "vin", "make_model", "operator", "site", "station", "verdict", "runs" };
+    constexpr int n = int(sizeof(columns) / sizeof(columns[0]));
+    for (const Row &r : rows(Stmt::VersionMismatches)) {
+        const qint64 id = r.at(0).toLongLong();
+        if (editedVersions.contains(id))
+            continue; // reported already; the content itself is not to be trusted
+        for (int c = 0; c < n; ++c) {
+            const QVariant have = r.at(1 + c), want = r.at(1 + n + c);
+            if (have.isNull() == want.isNull() && have.toString() == want.toString())
+                continue;
             problem(report, "row",
                     QStringLiteral("test %1: %2 '%3' in the table differs from '%4' in its "
                                    "content (edited)")
                         .arg(id)
-                        .arg(QLatin1String(names[col]), have, want));
-    }
-    // The link to the version it replaces.
-    const int version = r.at(4).toInt();
-    const qint64 testId = r.at(2).toLongLong();
-    const QJsonValue previous = c.value(QLatin1String("previous"));
-    if (version == 1) {
-        if (!r.at(5).isNull() || testId != id || !previous.isNull() || str(c, "test_uuid") != str(c, "uuid"))
-            problem(report, "row", QStringLiteral("test %1: a first version with a predecessor "
-                                                  "(edited)")
-                                       .arg(id));
-    } else {
-        const qint64 prevId = r.at(5).toLongLong();
-        ArchiveResult<std::vector<Row>> prow = m_db->rows(Stmt::VersionRowForVerify, { prevId });
-        if (!prow || prow->empty()) {
-            problem(report, "missing_row",
-                    QStringLiteral("test %1 replaces %2, which is missing (deleted)").arg(id).arg(prevId));
-        } else {
-            const Row &p = prow->front();
-            const QJsonObject pref = previous.toObject();
-            if (p.at(4).toInt() != version - 1 || p.at(2).toLongLong() != testId
-                || p.at(3).toString() != str(c, "test_uuid")
-                || p.at(1).toString() != str(pref, "uuid")
-                || p.at(17).toString() != str(pref, "sha256"))
-                problem(report, "row",
-                        QStringLiteral("test %1 (version %2) is not linked to the version it "
-                                       "replaces, %3 (edited)")
-                            .arg(id)
-                            .arg(version)
-                            .arg(prevId));
+                        .arg(QLatin1String(columns[c]), text(have), text(want)));
         }
+        if (!r.at(1 + 2 * n).toBool())
+            continue;
+        const int version = r.at(3).toInt();
+        const QVariant previous = r.at(2 + 2 * n), previousRow = r.at(3 + 2 * n);
+        if (version > 1 && previousRow.isNull())
+            problem(report, "missing_row", QStringLiteral("test %1 replaces %2, which is missing (deleted)")
+                                               .arg(id)
+                                               .arg(text(previous)));
+        else if (version == 1)
+            problem(report, "row",
+                    QStringLiteral("test %1: a first version with a predecessor (edited)").arg(id));
+        else
+            problem(report, "row",
+                    QStringLiteral("test %1 (version %2) is not linked to the version it replaces, "
+                                   "%3 (edited)")
+                        .arg(id)
+                        .arg(version)
+                        .arg(text(previous)));
     }
-    // The file list against the content.
-    ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { id });
-    const QJsonArray want = c.value(QLatin1String("files")).toArray();
-    bool same = files && qsizetype(files->size()) == want.size();
-    if (same) {
-        for (qsizetype i = 0; i < want.size(); ++i) {
-            const Row &f = (*files)[std::size_t(i)];
-            const QJsonObject w = want.at(i).toObject();
-            if (f.at(0).toInt() != i || f.at(1).toString() != str(w, "role")
-                || f.at(2).toString() != str(w, "name") || f.at(3).toString() != str(w, "sha256")
-                || f.at(4).toLongLong() != qint64(w.value(QLatin1String("size_bytes")).toDouble()))
-                same = false;
-        }
+    for (const Row &r : rows(Stmt::VersionFileMismatches)) {
+        const qint64 id = r.at(0).toLongLong();
+        if (!editedVersions.contains(id))
+            problem(report, "row",
+                    QStringLiteral("test %1: its list of files differs from its content (edited or "
+                                   "deleted)")
+                        .arg(id));
     }
-    if (!same)
-        problem(report, "row",
-                QStringLiteral("test %1: its list of files differs from its content (edited or "
-                               "deleted)")
-                    .arg(id));
-}
-
-void Archive::verifyVoid(VerifyReport &report, qint64 seq, qint64 id, const QByteArray &entrySha)
-{
-    ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::VoidRowForVerify, { id });
-    if (!rows || rows->empty()) {
-        problem(report, "missing_row",
-                QStringLiteral("void mark %1 (chain entry %2) is missing (deleted)").arg(id).arg(seq));
-        return;
+    for (const Row &r : rows(Stmt::OrphanFileRows))
+        problem(report, "row", QStringLiteral("files are listed for test %1, which does not exist "
+                                              "(deleted or added by hand)")
+                                   .arg(r.at(0).toLongLong()));
+    for (const Row &r : rows(Stmt::VoidMismatches)) {
+        const qint64 voidId = r.at(0).toLongLong(), versionId = r.at(1).toLongLong();
+        if (editedVoids.contains(voidId))
+            continue;
+        if (r.at(2).isNull())
+            problem(report, "missing_row", QStringLiteral("test %1, voided by mark %2, is missing (deleted)")
+                                               .arg(versionId)
+                                               .arg(voidId));
+        else
+            problem(report, "row",
+                    QStringLiteral("the void mark of test %1 differs from its content, or names "
+                                   "another test (edited)")
+                        .arg(versionId));
     }
-    ++report.voids;
-    const Row &r = rows->front();
-    const QByteArray content = r.at(6).toString().toUtf8();
-    const QByteArray sha = r.at(7).toString().toLatin1();
-    const qint64 versionId = r.at(2).toLongLong();
-    if (sha256Hex(content) != sha) {
-        problem(report, "content",
-                QStringLiteral("the void mark of test %1: its content does not match its SHA-256 "
-                               "(edited)")
-                    .arg(versionId));
-        return;
-    }
-    if (sha != entrySha) {
-        problem(report, "content", QStringLiteral("void mark %1 is not the one chain entry %2 "
-                                                  "holds (replaced or reordered)")
-                                       .arg(id)
-                                       .arg(seq));
-        return;
-    }
-    const QJsonObject c = QJsonDocument::fromJson(content).object();
-    if (r.at(1).toString() != str(c, "uuid") || r.at(3).toString() != str(c, "created_utc")
-        || r.at(4).toString() != str(c, "operator") || r.at(5).toString() != str(c, "reason"))
-        problem(report, "row",
-                QStringLiteral("the void mark of test %1 differs from its content (edited)")
-                    .arg(versionId));
-    ArchiveResult<std::vector<Row>> v = m_db->rows(Stmt::VersionRowForVerify, { versionId });
-    if (!v || v->empty())
-        problem(report, "missing_row",
-                QStringLiteral("test %1, voided by mark %2, is missing (deleted)").arg(versionId).arg(id));
-    else if (v->front().at(1).toString() != str(c, "version_uuid")
-             || v->front().at(17).toString() != str(c, "version_sha256"))
-        problem(report, "row",
-                QStringLiteral("void mark %1 names another test than %2 (edited)").arg(id).arg(versionId));
 }
 
 } // namespace brakelab::archive

@@ -40,15 +40,24 @@ enum class Stmt {
     VersionFiles,      ///< version id -> position, role, name, sha256, size_bytes
     TestHistory,       ///< test id -> id, version, created_utc, sha256 (oldest first)
     StoreFileKnown,    ///< sha256 -> count of references
-    // Verifying
+    // Verifying (each query in the snapshot of one read transaction)
     IntegrityCheck,    ///< rows of text: "ok" or the problems
-    ChainPage,         ///< after seq, limit -> seq, kind, ref_id, entry_sha256, prev_hash, hash
+    ChainPage,         ///< after seq, limit -> seq, kind, ref_id, entry_sha256, prev_hash, hash,
+                       ///< the referenced row's sha256 (NULL: no such row)
     ChainHighWater,    ///< the largest chain seq ever issued (deleted newest rows show here)
-    VersionRowForVerify, ///< id -> the columns of InsertVersion (for the comparison with content)
-    VoidRowForVerify,  ///< id -> id, uuid, version_id, created_utc, operator, reason, content, sha256
+    VersionContentPage, ///< after id, limit -> id, content as bytes, sha256
+    VoidContentPage,   ///< after id, limit -> id, content as bytes, sha256, version_id
+    /// Versions whose index columns differ from their content or which are not linked as their
+    /// content says: id, the 13 columns uuid, test_uuid, version, created_utc, test_date, plate,
+    /// vin, make_model, operator, site, station, verdict, runs, the same 13 values read from the
+    /// content, then bad_link (0/1), previous_id and the previous row's id (NULL: missing).
+    VersionMismatches,
+    VersionFileMismatches, ///< ids of versions whose file rows differ from their content
+    OrphanFileRows,    ///< version ids of file rows without their version
+    VoidMismatches,    ///< void id, version id, the voided version's id (NULL: missing)
     UnchainedVersions, ///< ids of versions no chain entry names
     UnchainedVoids,
-    DistinctStoreFiles, ///< sha256, size_bytes, one referencing version id, name
+    DistinctStoreFiles, ///< sha256, max and min size_bytes, one referencing version id, name
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
     Count_

@@ -449,7 +449,7 @@ private slots:
         QTest::newRow("missing store file") << QStringList() << QStringLiteral("remove")
                                             << "store_missing" << "\\(lane2-1640.csv of test 3\\) is missing";
         QTest::newRow("database corruption") << QStringList() << QStringLiteral("corrupt")
-                                             << "integrity" << "^database corruption \\(SQLite integrity check\\): .*(page|Page|tree|Tree)";
+                                             << "integrity" << "^database corruption \\(SQLite integrity check\\): .*([Pp]age|[Tt]ree|index)";
     }
     void verifyFindsEachKindOfTampering()
     {

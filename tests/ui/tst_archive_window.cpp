@@ -20,6 +20,12 @@
 #include "ui/run_list_model.h"
 
 #include <QAction>
+#include <QApplication>
+#include <QDialog>
+#include <QDialogButtonBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QTimer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
@@ -452,6 +458,59 @@ private slots:
                                                           "that is not a BrakeLab archive")),
                  qPrintable(errors.first()));
         QVERIFY(w.archiveActions()->saveAction()->isEnabled()); // the operator may try again
+    }
+
+    // ---- The dialogs: a void needs a reason, so does an amendment ----------------------------
+    void voidAndAmendDialogs()
+    {
+        QVERIFY(!m_folder.isEmpty());
+        ArchiveWindow aw;
+        QSignalSpy listed(&aw, &ArchiveWindow::listed);
+        aw.setFolder(m_folder);
+        QVERIFY(listed.wait(10000));
+        aw.show();
+        QTRY_VERIFY_WITH_TIMEOUT(aw.currentVersion().has_value(), 10000);
+        const qint64 id = aw.currentId();
+        QVERIFY(!aw.currentVersion()->voided && !aw.currentVersion()->replacedBy);
+        auto button = [&aw](const QString &text) -> QPushButton * {
+            for (QPushButton *b : aw.findChildren<QPushButton *>())
+                if (b->text() == text)
+                    return b;
+            return nullptr;
+        };
+        for (const QString &which : { QStringLiteral("&Void…"), QStringLiteral("&Amend…") }) {
+            QPushButton *open = button(which);
+            QVERIFY(open && open->isEnabled());
+            bool seen = false, okBefore = true, okAfter = false;
+            QTimer::singleShot(200, &aw, [&] {
+                auto *dlg = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+                if (!dlg)
+                    return;
+                seen = true;
+                QPushButton *ok = nullptr;
+                for (QDialogButtonBox *box : dlg->findChildren<QDialogButtonBox *>())
+                    ok = box->button(QDialogButtonBox::Ok);
+                okBefore = ok && ok->isEnabled();
+                dlg->grab().save(QStringLiteral(BRAKELAB_BINARY_DIR "/archive_dialog_%1.png")
+                                     .arg(which.mid(1, 4).toLower()));
+                // The reason: a text box (void) or the line "Reason for the amendment".
+                if (auto *text = dlg->findChild<QPlainTextEdit *>())
+                    text->setPlainText(QStringLiteral("test"));
+                else
+                    for (QLineEdit *e : dlg->findChildren<QLineEdit *>())
+                        if (e->text().isEmpty() && !e->isReadOnly() && e->parent() == dlg)
+                            e->setText(QStringLiteral("test"));
+                okAfter = ok && ok->isEnabled();
+                dlg->reject(); // nothing is saved
+            });
+            open->click();
+            QVERIFY(seen);
+            QVERIFY2(!okBefore, "the dialog accepts without a reason");
+            QVERIFY(okAfter);
+        }
+        // Cancelled: the test is unchanged.
+        auto a = Archive::open(m_folder);
+        QVERIFY(!(*a)->version(id)->voided && !(*a)->version(id)->replacedBy);
     }
 
     // ---- Both languages, rendered ----------------------------------------------------------

@@ -407,6 +407,8 @@ QString ArchiveWindow::detailsHtml(const ArchivedVersion &v,
                               .arg(*v.previousId)
                               .arg(amendment.value(QLatin1String("reason")).toString(),
                                    amendment.value(QLatin1String("operator")).toString())));
+    // Two columns: the test on the left, its runs, files and versions on the right.
+    h += QStringLiteral("<table cellspacing='0' cellpadding='0'><tr><td valign='top'>");
     h += QStringLiteral("<table cellspacing='0' cellpadding='2'>");
     auto row = [&h](const QString &label, const QString &value) {
         if (!value.isEmpty())
@@ -437,10 +439,10 @@ QString ArchiveWindow::detailsHtml(const ArchivedVersion &v,
     row(tr("Verdict"), esc(ArchiveListModel::verdictText(v.verdict())));
     row(tr("Saved"), esc(tr("%1 by %2").arg(localTime(v.created),
                                             v.json.value(QLatin1String("software")).toString())));
-    h += QStringLiteral("</table>");
+    h += QStringLiteral("</table></td><td width='24'></td><td valign='top'>");
 
     // The figures exactly as saved (the printed precision of the record).
-    h += QStringLiteral("<p><b>%1</b></p><table border='1' cellspacing='0' cellpadding='3'>"
+    h += QStringLiteral("<b>%1</b><table border='1' cellspacing='0' cellpadding='3'>"
                         "<tr><th>%2</th><th>v<sub>a0</sub> km/h</th><th>S m</th>"
                         "<th>MFDD m/s²</th><th>t<sub>r</sub> s</th><th>S<sub>norm</sub> m</th>"
                         "<th>Δd m</th><th>%3</th></tr>")
@@ -472,6 +474,7 @@ QString ArchiveWindow::detailsHtml(const ArchivedVersion &v,
                      .arg(esc(tr("Version %1: test %2, saved %3").arg(e.version).arg(e.id).arg(localTime(e.created))));
         h += QStringLiteral("</ul>");
     }
+    h += QStringLiteral("</td></tr></table>");
     return h;
 }
 
