@@ -47,6 +47,10 @@
         <source>Axle %1</source>
         <translation>Axle %1</translation>
     </message>
+    <message>
+        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
+        <translation>No test saved yet: File &gt; Save to archive keeps the first one here</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::InspectionFormWidget</name>

@@ -47,6 +47,10 @@
         <source>Axle %1</source>
         <translation>轴 %1</translation>
     </message>
+    <message>
+        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
+        <translation>尚未保存任何检验：“文件 &gt; 保存到档案”会把第一项检验保存在这里</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::InspectionFormWidget</name>

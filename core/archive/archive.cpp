@@ -21,7 +21,8 @@ namespace {
     constexpr int kContentFormatVersion = 1;
     const QString kKindVersion = QStringLiteral("version");
     const QString kKindVoid = QStringLiteral("void");
-    constexpr int kChainPage = 500;
+    /// Substring searches that match at most this many tests go through the trigram index.
+    constexpr int kIndexedSearchCap = 1000;
 
     ArchiveError err(ArchiveErrorCode code, const QString &detail)
     {
@@ -69,15 +70,6 @@ namespace {
             if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
                 return false;
         return true;
-    }
-
-    QString likePattern(const QString &text)
-    {
-        QString t = text;
-        t.replace(u'\\', QStringLiteral("\\\\"));
-        t.replace(u'%', QStringLiteral("\\%"));
-        t.replace(u'_', QStringLiteral("\\_"));
-        return u'%' + t + u'%';
     }
 
     /// Binds `values` to a fragment: one value to every placeholder, or one per placeholder.
@@ -564,21 +556,38 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
         const QString low = plateKey(q.plate);
         add(l.platePrefix, { low, low + QString::fromUcs4(U"\U0010FFFF") });
     }
+    // A substring of 3 characters or more that few tests hold is found through the trigram index
+    // at once; a frequent one (or a shorter one) by the newest-first scan, which stops at the
+    // limit. Counting the matches up to kIndexedSearchCap decides (docs/archive.md, "Search").
+    auto rare = [this](const QString &query) {
+        ArchiveResult<QVariant> n = m_db->value(Stmt::SearchCount, { query, kIndexedSearchCap + 1 }, 0);
+        return n && n->toInt() <= kIndexedSearchCap;
+    };
+    auto upperAscii = [](const QString &t) {
+        QString u = t;
+        for (QChar &c : u)
+            if (c.unicode() < 128)
+                c = c.toUpper();
+        return u;
+    };
     const QString vin = vinKey(q.vin);
-    if (vin.size() >= 3)
-        add(l.vinSearch, { QStringLiteral("vin : ") + phrase(vin) });
+    const QString vinQuery = QStringLiteral("vin : ") + phrase(vin);
+    if (vin.size() >= 3 && rare(vinQuery))
+        add(l.vinSearch, { vinQuery });
     else if (!vin.isEmpty())
-        add(l.vinSubstring, { likePattern(vin) });
+        add(l.vinSubstring, { vin });
     const QString text = q.text.trimmed();
-    if (text.size() >= 3) {
-        // As written, or as a plate without dots and spaces ("粤B 12345" finds 粤B·12345).
-        const QString key = plateKey(text);
-        add(l.textSearch, { key.size() >= 3 && key != text
-                                ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
-                                : phrase(text) });
-    }
+    // As written, or as a plate without dots and spaces ("粤B 12345" finds 粤B·12345).
+    const QString key = plateKey(text);
+    const QString textQuery = key.size() >= 3 && key != text
+        ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
+        : phrase(text);
+    if (text.size() >= 3 && rare(textQuery))
+        add(l.textSearch, { textQuery });
+    else if (!text.isEmpty() && (key.isEmpty() || key == upperAscii(text)))
+        add(l.textLikeOne, { upperAscii(text) });
     else if (!text.isEmpty())
-        add(l.textLike, { likePattern(text) });
+        add(l.textLike, { upperAscii(text), key });
     if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {
         const QString p = plateKey(q.samePlate);
         const QString v = vinKey(q.sameVin);

@@ -87,7 +87,8 @@ namespace {
     };
 
     // Schema version 2: search. Plate and VIN normalised for comparison (粤B·12345 = 粤B12345 =
-    // 粤b 12345) as generated columns with their own indexes, and a trigram full-text index
+    // 粤b 12345) as generated columns with their own indexes, the searched text in the newest-first
+    // index, and a trigram full-text index
     // (SQLite FTS5) of plate (as written and normalised), VIN, make and model, operator and site
     // for substring search, kept
     // by a trigger. No saved row is touched: the generated columns are computed, the index is an
@@ -103,6 +104,15 @@ namespace {
         QStringLiteral("CREATE INDEX versions_vin_key ON versions (vin_key)"),
         QStringLiteral("DROP INDEX versions_plate"),
         QStringLiteral("DROP INDEX versions_vin"),
+        // Everything the text search looks at, upper case (ASCII), in one string; kept with the
+        // date order in one index, so that a search scans that index newest first, stops at the
+        // limit, and never reads the rows' content.
+        QStringLiteral(
+            "ALTER TABLE versions ADD COLUMN search_key TEXT GENERATED ALWAYS AS (upper(plate || "
+            "char(31) || plate_key || char(31) || vin || char(31) || make_model || char(31) || "
+            "operator || char(31) || site)) VIRTUAL"),
+        QStringLiteral("CREATE INDEX versions_newest ON versions (test_date, id, search_key, vin)"),
+        QStringLiteral("DROP INDEX versions_date"),
         QStringLiteral("CREATE VIRTUAL TABLE version_search USING fts5 (plate, plate_key, vin, "
                        "make_model, operator, site, tokenize = 'trigram')"),
         QStringLiteral("INSERT INTO version_search (rowid, plate, plate_key, vin, make_model, "
@@ -272,6 +282,8 @@ namespace {
         set(Stmt::GuardTriggers,
             "SELECT name FROM sqlite_master WHERE type = 'trigger' ORDER BY name");
         set(Stmt::CountVersions, "SELECT count(*) FROM versions");
+        set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
+                               "WHERE version_search MATCH ? LIMIT ?)");
 
         ListSql &l = d.list;
         l.select = QStringLiteral(
@@ -281,13 +293,15 @@ namespace {
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");
         l.platePrefix = QStringLiteral("v.plate_key >= ? AND v.plate_key < ?");
-        l.vinSubstring = QStringLiteral("v.vin_key LIKE ? ESCAPE '\\'");
+        // Substrings: through the trigram index when the text is rare (3 characters or more and
+        // at most a thousand tests, counted by SearchCount), else by a newest-first scan of the
+        // index versions_newest, which stops at the limit (a frequent text is found at once).
+        l.vinSubstring = QStringLiteral("instr(upper(v.vin), ?) > 0");
         l.vinSearch = QStringLiteral(
             "v.id IN (SELECT rowid FROM version_search WHERE version_search MATCH ?)");
         l.textSearch = l.vinSearch;
-        l.textLike = QStringLiteral(
-            "(v.plate LIKE ? ESCAPE '\\' OR v.vin LIKE ? ESCAPE '\\' OR v.make_model LIKE ? "
-            "ESCAPE '\\' OR v.operator LIKE ? ESCAPE '\\' OR v.site LIKE ? ESCAPE '\\')");
+        l.textLike = QStringLiteral("(instr(v.search_key, ?) > 0 OR instr(v.search_key, ?) > 0)");
+        l.textLikeOne = QStringLiteral("instr(v.search_key, ?) > 0");
         l.sameVehicle = QStringLiteral(
             "((? <> '' AND v.plate_key = ?) OR (? <> '' AND v.vin_key = ?)) AND v.test_id <> ?");
         l.dateFrom = QStringLiteral("v.test_date >= ?");

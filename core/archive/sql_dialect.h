@@ -60,6 +60,7 @@ enum class Stmt {
     DistinctStoreFiles, ///< sha256, max and min size_bytes, one referencing version id, name
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
+    SearchCount,       ///< search-index query, cap -> matches, counted up to the cap
     Count_
 };
 
@@ -70,10 +71,11 @@ struct ListSql {
     QString select;       ///< the current version of every test, with its void mark
     QString current;      ///< always: the version was not replaced
     QString platePrefix;  ///< normalised plate prefix: low, high (a range on an index)
-    QString vinSubstring; ///< LIKE pattern over the normalised VIN
+    QString vinSubstring; ///< upper-case VIN text (a scan, newest first)
     QString vinSearch;    ///< search-index query on the VIN column (3 characters or more)
-    QString textSearch;   ///< search-index phrase over every column (3 characters or more)
-    QString textLike;     ///< LIKE pattern over plate, VIN, make, operator, site (shorter text)
+    QString textSearch;   ///< search-index query over every column (3 characters or more)
+    QString textLike;     ///< upper-case text, the same as a plate key (a scan, newest first)
+    QString textLikeOne;  ///< the same when both are one text
     QString sameVehicle;  ///< normalised plate, normalised VIN, excluded test id
     QString dateFrom;     ///< YYYY-MM-DD
     QString dateTo;       ///< YYYY-MM-DD of the day after

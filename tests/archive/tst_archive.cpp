@@ -488,7 +488,7 @@ private slots:
                 QVERIFY(db.open());
                 QSqlQuery q(db);
                 QVERIFY(q.exec(QStringLiteral("SELECT rootpage FROM sqlite_master WHERE name = "
-                                              "'versions_date'")));
+                                              "'versions_newest'")));
                 QVERIFY(q.next());
                 page = q.value(0).toInt();
                 q.finish();

@@ -222,7 +222,8 @@ void ArchiveActions::saveSession()
                 m_window->refresh();
             emit saved(s.version.id);
             lookUpVehicle(plate, vin, s.version.testId);
-        });
+        },
+        true);
 }
 
 void ArchiveActions::offerToSave()

@@ -296,7 +296,13 @@ void ArchiveWindow::runQuery()
                 return; // a later query is on its way: the latest wins
             const qint64 keep = m_selectAfterQuery ? m_selectAfterQuery : currentId();
             m_selectAfterQuery = 0;
-            if (r.first) {
+            if (r.first && r.first->code == archive::ArchiveErrorCode::NotFound) {
+                // A station that has not saved a test yet.
+                m_model->setTests({});
+                m_lastError.clear();
+                m_status->setToolTip(QString());
+                m_status->setText(tr("No test saved yet: File > Save to archive keeps the first one here"));
+            } else if (r.first) {
                 m_model->setTests({});
                 m_status->setText(ArchiveMessages::errorText(*r.first).section(u'\n', 0, 0));
                 m_status->setToolTip(ArchiveMessages::errorText(*r.first));

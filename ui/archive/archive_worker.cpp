@@ -7,13 +7,15 @@ namespace brakelab::ui {
 class ArchiveWorker::Runner : public QObject
 {
 public:
-    void execute(const QString &folder, const std::function<void(const Access &)> &job)
+    void execute(const QString &folder, bool creates, const std::function<void(const Access &)> &job)
     {
         if (!m_archive || m_folder != folder) {
             m_archive.reset();
             m_folder = folder;
-            auto a = archive::Archive::open(folder, archive::Archive::Access::ReadWrite);
-            if (!a && a.error().code == archive::ArchiveErrorCode::ReadOnly)
+            // Looking does not create an archive; the first save does.
+            auto a = creates ? archive::Archive::open(folder, archive::Archive::Access::ReadWrite)
+                             : archive::Archive::openExisting(folder);
+            if (!a && creates && a.error().code == archive::ArchiveErrorCode::ReadOnly)
                 a = archive::Archive::openExisting(folder);
             if (a) {
                 m_archive = std::move(*a);
@@ -58,11 +60,12 @@ void ArchiveWorker::setFolder(const QString &folder)
     m_folder = folder;
 }
 
-void ArchiveWorker::run(std::function<void(const Access &)> job)
+void ArchiveWorker::run(bool creates, std::function<void(const Access &)> job)
 {
     const QString folder = m_folder;
     QMetaObject::invokeMethod(
-        m_runner, [runner = m_runner, folder, job = std::move(job)] { runner->execute(folder, job); },
+        m_runner,
+        [runner = m_runner, folder, creates, job = std::move(job)] { runner->execute(folder, creates, job); },
         Qt::QueuedConnection);
 }
 

@@ -35,13 +35,16 @@ public:
     using Access = archive::ArchiveResult<archive::Archive *>;
 
     /// Runs `job` on the worker thread, then `done(result)` on the thread of `context` (the GUI
-    /// thread) if `context` still exists. Jobs run one after another, in the order posted.
+    /// thread) if `context` still exists. Jobs run one after another, in the order posted. Only
+    /// a job that `creates` makes a new archive where there is none (a save); the others see
+    /// NotFound there.
     template<typename R>
-    void post(QObject *context, std::function<R(const Access &)> job, std::function<void(R)> done)
+    void post(QObject *context, std::function<R(const Access &)> job, std::function<void(R)> done,
+              bool creates = false)
     {
         auto result = std::make_shared<std::optional<R>>();
         QPointer<QObject> guard(context);
-        run([job = std::move(job), done = std::move(done), result, guard](const Access &a) mutable {
+        run(creates, [job = std::move(job), done = std::move(done), result, guard](const Access &a) mutable {
             *result = job(a);
             if (!guard)
                 return;
@@ -60,7 +63,7 @@ public:
 
 private:
     class Runner;
-    void run(std::function<void(const Access &)> job);
+    void run(bool creates, std::function<void(const Access &)> job);
 
     QThread m_thread;
     Runner *m_runner = nullptr;
