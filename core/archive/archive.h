@@ -100,9 +100,8 @@ private:
                                             const QByteArray &entrySha256);
     ArchiveResult<ArchivedVersion> readVersion(qint64 id);
     bool verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress);
-    QSet<qint64> verifyContents(VerifyReport &report, Stmt page, const char *what);
-    void verifyRows(VerifyReport &report, const QSet<qint64> &editedVersions,
-                    const QSet<qint64> &editedVoids);
+    void verifyVersions(VerifyReport &report);
+    void verifyVoids(VerifyReport &report);
 
     QString m_folder;
     Access m_access;

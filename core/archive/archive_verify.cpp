@@ -7,11 +7,17 @@
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
-#include "core/parallel.h"
 
 #include <QCryptographicHash>
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSet>
+
+#include <algorithm>
+#include <future>
+#include <memory>
 
 namespace brakelab::archive {
 
@@ -84,9 +90,8 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         report.problems.resize(before);
         if (!verifyChain(report, progress))
             return std::nullopt;
-        const QSet<qint64> editedVersions = verifyContents(report, Stmt::VersionContentPage, "test");
-        const QSet<qint64> editedVoids = verifyContents(report, Stmt::VoidContentPage, "void");
-        verifyRows(report, editedVersions, editedVoids);
+        verifyVersions(report);
+        verifyVoids(report);
         return std::nullopt;
     });
     if (e)
@@ -216,109 +221,159 @@ bool Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64,
     return true;
 }
 
-QSet<qint64> Archive::verifyContents(VerifyReport &report, Stmt pageStmt, const char *what)
+void Archive::verifyVersions(VerifyReport &report)
 {
-    QSet<qint64> edited;
-    const bool versions = pageStmt == Stmt::VersionContentPage;
-    qint64 after = 0;
-    for (;;) {
-        ArchiveResult<std::vector<Row>> page = m_db->rows(pageStmt, { after, kPage });
-        if (!page) {
-            problem(report, "integrity", QStringLiteral("the %1s could not be read: %2")
-                                             .arg(QLatin1String(what), page.error().detail));
-            return edited;
-        }
-        if (page->empty())
-            break;
-        // SHA-256 of a page's contents on all cores (Qt's SHA-256 is the slowest part here).
-        std::vector<char> good(page->size());
-        core::parallelRanges(page->size(), 64, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i) {
-                const Row &r = (*page)[i];
-                good[i] = sha256Hex(r.at(1).toByteArray()) == r.at(2).toString().toLatin1();
-            }
-        });
-        for (std::size_t i = 0; i < page->size(); ++i) {
-            const Row &r = (*page)[i];
-            after = r.at(0).toLongLong();
-            (versions ? report.versions : report.voids)++;
-            if (good[i])
-                continue;
-            edited.insert(after);
-            problem(report, "content",
-                    versions ? QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(after)
-                             : QStringLiteral("the void mark of test %1: its content does not "
-                                              "match its SHA-256 (edited)")
-                                   .arg(r.at(3).toLongLong()));
-        }
-    }
-    return edited;
-}
-
-void Archive::verifyRows(VerifyReport &report, const QSet<qint64> &editedVersions,
-                         const QSet<qint64> &editedVoids)
-{
-    auto rows = [&](Stmt s) {
-        ArchiveResult<std::vector<Row>> r = m_db->rows(s);
-        if (!r) {
-            problem(report, "integrity",
-                    QStringLiteral("the rows could not be compared: %1").arg(r.error().detail));
-            return std::vector<Row>();
-        }
-        return std::move(*r);
-    };
     // Every column is a copy of the content: a difference is an edit of the row.
     static const char *const columns[] = { "uuid", "test_uuid", "version", "created_utc",
         "test_date", "plate", "vin", "make_model", "operator", "site", "station", "verdict", "runs" };
     constexpr int n = int(sizeof(columns) / sizeof(columns[0]));
-    for (const Row &r : rows(Stmt::VersionMismatches)) {
-        const qint64 id = r.at(0).toLongLong();
-        if (editedVersions.contains(id))
-            continue; // reported already; the content itself is not to be trusted
-        for (int c = 0; c < n; ++c) {
-            const QVariant have = r.at(1 + c), want = r.at(1 + n + c);
-            if (have.isNull() == want.isNull() && have.toString() == want.toString())
+    enum { Id, Content, Sha, Columns, TestId = Columns + n, PreviousId, Parts, PrevRow, PrevVersion,
+           PrevTestId, PrevTestUuid, PrevUuid, PrevSha, FileRows };
+    using Page = std::vector<Row>;
+    using Found = std::vector<std::vector<VerifyProblem>>;
+    // A page is checked on a thread of its own while the next one is read (the database on this
+    // thread; Qt's SHA-256 of the contents, the slowest part, on the other core).
+    auto check = [](const Page &page) {
+        Found found(page.size());
+        for (std::size_t i = 0; i < page.size(); ++i) {
+            const Row &r = page[i];
+            std::vector<VerifyProblem> &out = found[i];
+            const qint64 id = r.at(Id).toLongLong();
+            auto add = [&out](const char *kind, const QString &detail) {
+                out.push_back({ QString::fromLatin1(kind), detail });
+            };
+            if (sha256Hex(r.at(Content).toByteArray()) != r.at(Sha).toString().toLatin1()) {
+                // The content itself is not to be trusted: nothing more to compare with it.
+                add("content", QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(id));
                 continue;
-            problem(report, "row",
-                    QStringLiteral("test %1: %2 '%3' in the table differs from '%4' in its "
-                                   "content (edited)")
-                        .arg(id)
-                        .arg(QLatin1String(columns[c]), text(have), text(want)));
+            }
+            const QJsonArray parts = QJsonDocument::fromJson(r.at(Parts).toString().toUtf8()).array();
+            const QJsonObject meta = parts.at(4).toObject(), summary = parts.at(5).toObject();
+            auto s = [](const QJsonObject &o, const char *k) { return o.value(QLatin1String(k)).toString(); };
+            const QString want[n] = {
+                parts.at(0).toString(), parts.at(1).toString(),
+                QString::number(qint64(parts.at(2).toDouble())), parts.at(3).toString(),
+                s(summary, "test_date"), s(meta, "plate"), s(meta, "vin"), s(meta, "make_model"),
+                s(meta, "operator"), s(meta, "test_site"), s(meta, "station"),
+                s(summary, "verdict"), QString::number(qint64(summary.value(QLatin1String("runs")).toDouble())),
+            };
+            for (int c = 0; c < n; ++c) {
+                const QString have = r.at(Columns + c).toString();
+                if (have != want[c])
+                    add("row", QStringLiteral("test %1: %2 '%3' in the table differs from '%4' in "
+                                              "its content (edited)")
+                                   .arg(id)
+                                   .arg(QLatin1String(columns[c]), have, want[c]));
+            }
+            // The link to the version it replaces.
+            const int version = r.at(Columns + 2).toInt();
+            const QJsonValue previous = parts.at(7);
+            if (version == 1) {
+                if (!r.at(PreviousId).isNull() || r.at(TestId).toLongLong() != id
+                    || r.at(Columns + 1).toString() != r.at(Columns).toString() || !previous.isNull())
+                    add("row", QStringLiteral("test %1: a first version with a predecessor (edited)").arg(id));
+            } else if (r.at(PrevRow).isNull()) {
+                add("missing_row", QStringLiteral("test %1 replaces %2, which is missing (deleted)")
+                                       .arg(id)
+                                       .arg(text(r.at(PreviousId))));
+            } else if (r.at(PrevVersion).toInt() != version - 1
+                       || r.at(PrevTestId).toLongLong() != r.at(TestId).toLongLong()
+                       || r.at(PrevTestUuid).toString() != r.at(Columns + 1).toString()
+                       || r.at(PrevUuid).toString() != s(previous.toObject(), "uuid")
+                       || r.at(PrevSha).toString() != s(previous.toObject(), "sha256")) {
+                add("row", QStringLiteral("test %1 (version %2) is not linked to the version it "
+                                          "replaces, %3 (edited)")
+                               .arg(id)
+                               .arg(version)
+                               .arg(text(r.at(PreviousId))));
+            }
+            // The file rows against the content's list, in order.
+            const QJsonArray files = parts.at(6).toArray();
+            QStringList rows = r.at(FileRows).toString().split(QChar(0x1e), Qt::SkipEmptyParts);
+            std::sort(rows.begin(), rows.end(), [](const QString &a, const QString &b) {
+                return a.section(QChar(0x1f), 0, 0).toInt() < b.section(QChar(0x1f), 0, 0).toInt();
+            });
+            bool same = rows.size() == files.size();
+            for (qsizetype k = 0; same && k < files.size(); ++k) {
+                const QJsonObject w = files.at(k).toObject();
+                same = rows.at(k)
+                    == QStringList { QString::number(k), s(w, "role"), s(w, "name"), s(w, "sha256"),
+                                     QString::number(qint64(w.value(QLatin1String("size_bytes")).toDouble())) }
+                           .join(QChar(0x1f));
+            }
+            if (!same)
+                add("row", QStringLiteral("test %1: its list of files differs from its content "
+                                          "(edited or deleted)")
+                               .arg(id));
         }
-        if (!r.at(1 + 2 * n).toBool())
-            continue;
-        const int version = r.at(3).toInt();
-        const QVariant previous = r.at(2 + 2 * n), previousRow = r.at(3 + 2 * n);
-        if (version > 1 && previousRow.isNull())
-            problem(report, "missing_row", QStringLiteral("test %1 replaces %2, which is missing (deleted)")
-                                               .arg(id)
-                                               .arg(text(previous)));
-        else if (version == 1)
-            problem(report, "row",
-                    QStringLiteral("test %1: a first version with a predecessor (edited)").arg(id));
-        else
-            problem(report, "row",
-                    QStringLiteral("test %1 (version %2) is not linked to the version it replaces, "
-                                   "%3 (edited)")
-                        .arg(id)
-                        .arg(version)
-                        .arg(text(previous)));
+        return found;
+    };
+    auto merge = [&report](const Found &found) {
+        for (const std::vector<VerifyProblem> &f : found) {
+            ++report.versions;
+            report.problems.insert(report.problems.end(), f.begin(), f.end());
+        }
+    };
+    std::shared_ptr<Page> inFlight;
+    std::future<Found> checking;
+    qint64 after = 0;
+    for (;;) {
+        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::VersionVerifyPage, { after, kPage });
+        if (checking.valid())
+            merge(checking.get());
+        if (!page) {
+            problem(report, "integrity",
+                    QStringLiteral("the tests could not be read: %1").arg(page.error().detail));
+            return;
+        }
+        if (page->empty())
+            break;
+        after = page->back().at(0).toLongLong();
+        inFlight = std::make_shared<Page>(std::move(*page));
+        checking = std::async(std::launch::async, [check, inFlight] { return check(*inFlight); });
     }
-    for (const Row &r : rows(Stmt::VersionFileMismatches)) {
-        const qint64 id = r.at(0).toLongLong();
-        if (!editedVersions.contains(id))
-            problem(report, "row",
-                    QStringLiteral("test %1: its list of files differs from its content (edited or "
-                                   "deleted)")
-                        .arg(id));
+    ArchiveResult<std::vector<Row>> orphans = m_db->rows(Stmt::OrphanFileRows);
+    if (orphans)
+        for (const Row &r : *orphans)
+            problem(report, "row", QStringLiteral("files are listed for test %1, which does not "
+                                                  "exist (deleted or added by hand)")
+                                       .arg(r.at(0).toLongLong()));
+}
+
+void Archive::verifyVoids(VerifyReport &report)
+{
+    QSet<qint64> edited;
+    qint64 after = 0;
+    for (;;) {
+        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::VoidContentPage, { after, kPage });
+        if (!page) {
+            problem(report, "integrity",
+                    QStringLiteral("the void marks could not be read: %1").arg(page.error().detail));
+            return;
+        }
+        if (page->empty())
+            break;
+        for (const Row &r : *page) {
+            after = r.at(0).toLongLong();
+            ++report.voids;
+            if (sha256Hex(r.at(1).toByteArray()) == r.at(2).toString().toLatin1())
+                continue;
+            edited.insert(after);
+            problem(report, "content",
+                    QStringLiteral("the void mark of test %1: its content does not match its "
+                                   "SHA-256 (edited)")
+                        .arg(r.at(3).toLongLong()));
+        }
     }
-    for (const Row &r : rows(Stmt::OrphanFileRows))
-        problem(report, "row", QStringLiteral("files are listed for test %1, which does not exist "
-                                              "(deleted or added by hand)")
-                                   .arg(r.at(0).toLongLong()));
-    for (const Row &r : rows(Stmt::VoidMismatches)) {
+    ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::VoidMismatches);
+    if (!rows) {
+        problem(report, "integrity",
+                QStringLiteral("the void marks could not be compared: %1").arg(rows.error().detail));
+        return;
+    }
+    for (const Row &r : *rows) {
         const qint64 voidId = r.at(0).toLongLong(), versionId = r.at(1).toLongLong();
-        if (editedVoids.contains(voidId))
+        if (edited.contains(voidId))
             continue;
         if (r.at(2).isNull())
             problem(report, "missing_row", QStringLiteral("test %1, voided by mark %2, is missing (deleted)")

@@ -207,58 +207,24 @@ namespace {
             "FROM chain c WHERE c.seq > ? ORDER BY c.seq LIMIT ?");
         set(Stmt::ChainHighWater, "SELECT coalesce(max(seq), 0) FROM sqlite_sequence "
                                   "WHERE name = 'chain'");
-        // The content as stored bytes: hashed as they are, without a text conversion.
-        set(Stmt::VersionContentPage,
-            "SELECT id, CAST(content AS BLOB), sha256 FROM versions WHERE id > ? ORDER BY id "
-            "LIMIT ?");
+        // One pass over the versions: the content as stored bytes (hashed as they are, without a
+        // text conversion) and what verify compares with it, the parts of the content in one call
+        // of SQLite's JSON function (one parse).
+        set(Stmt::VersionVerifyPage,
+            "SELECT v.id, CAST(v.content AS BLOB), v.sha256, "
+            "v.uuid, v.test_uuid, v.version, v.created_utc, v.test_date, v.plate, v.vin, "
+            "v.make_model, v.operator, v.site, v.station, v.verdict, v.runs, v.test_id, "
+            "v.previous_id, json_extract(v.content, '$.uuid', '$.test_uuid', '$.version', "
+            "'$.created_utc', '$.meta', '$.summary', '$.files', '$.previous'), "
+            "p.id, p.version, p.test_id, p.test_uuid, p.uuid, p.sha256, "
+            "(SELECT group_concat(position || char(31) || role || char(31) || name || char(31) "
+            "|| sha256 || char(31) || size_bytes, char(30)) FROM version_files f "
+            "WHERE f.version_id = v.id) "
+            "FROM versions v LEFT JOIN versions p ON p.id = v.previous_id "
+            "WHERE v.id > ? ORDER BY v.id LIMIT ?");
         set(Stmt::VoidContentPage,
             "SELECT id, CAST(content AS BLOB), sha256, version_id FROM voids WHERE id > ? "
             "ORDER BY id LIMIT ?");
-        // SQLite's JSON functions parse the content once per row and statement (their parse
-        // cache serves the further paths).
-        set(Stmt::VersionMismatches,
-            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
-            "operator, site, station, verdict, runs, c_uuid, c_test_uuid, c_version, c_created, "
-            "c_date, c_plate, c_vin, c_make, c_operator, c_site, c_station, c_verdict, c_runs, "
-            "bad_link, previous_id, prev_row FROM ("
-            "SELECT v.id, v.uuid, v.test_uuid, v.version, v.created_utc, v.test_date, v.plate, "
-            "v.vin, v.make_model, v.operator, v.site, v.station, v.verdict, v.runs, "
-            "json_extract(v.content, '$.uuid') AS c_uuid, "
-            "json_extract(v.content, '$.test_uuid') AS c_test_uuid, "
-            "json_extract(v.content, '$.version') AS c_version, "
-            "json_extract(v.content, '$.created_utc') AS c_created, "
-            "json_extract(v.content, '$.summary.test_date') AS c_date, "
-            "coalesce(json_extract(v.content, '$.meta.plate'), '') AS c_plate, "
-            "coalesce(json_extract(v.content, '$.meta.vin'), '') AS c_vin, "
-            "coalesce(json_extract(v.content, '$.meta.make_model'), '') AS c_make, "
-            "coalesce(json_extract(v.content, '$.meta.operator'), '') AS c_operator, "
-            "coalesce(json_extract(v.content, '$.meta.test_site'), '') AS c_site, "
-            "coalesce(json_extract(v.content, '$.meta.station'), '') AS c_station, "
-            "json_extract(v.content, '$.summary.verdict') AS c_verdict, "
-            "json_extract(v.content, '$.summary.runs') AS c_runs, "
-            "((v.version = 1 AND (v.previous_id IS NOT NULL OR v.test_id IS NOT v.id "
-            "OR v.test_uuid IS NOT v.uuid OR json_type(v.content, '$.previous') IS NOT 'null')) "
-            "OR (v.version > 1 AND (p.id IS NULL OR p.version IS NOT v.version - 1 "
-            "OR p.test_id IS NOT v.test_id OR p.test_uuid IS NOT v.test_uuid "
-            "OR json_extract(v.content, '$.previous.uuid') IS NOT p.uuid "
-            "OR json_extract(v.content, '$.previous.sha256') IS NOT p.sha256))) AS bad_link, "
-            "v.previous_id, p.id AS prev_row "
-            "FROM versions v LEFT JOIN versions p ON p.id = v.previous_id) "
-            "WHERE uuid IS NOT c_uuid OR test_uuid IS NOT c_test_uuid OR version IS NOT c_version "
-            "OR created_utc IS NOT c_created OR test_date IS NOT c_date OR plate IS NOT c_plate "
-            "OR vin IS NOT c_vin OR make_model IS NOT c_make OR operator IS NOT c_operator "
-            "OR site IS NOT c_site OR station IS NOT c_station OR verdict IS NOT c_verdict "
-            "OR runs IS NOT c_runs OR bad_link ORDER BY id");
-        set(Stmt::VersionFileMismatches,
-            "SELECT v.id FROM versions v WHERE "
-            "(SELECT count(*) FROM version_files f WHERE f.version_id = v.id) "
-            "IS NOT json_array_length(v.content, '$.files') "
-            "OR EXISTS (SELECT 1 FROM json_each(v.content, '$.files') j LEFT JOIN version_files f "
-            "ON f.version_id = v.id AND f.position = j.key WHERE f.version_id IS NULL "
-            "OR json_extract(j.value, '$.role') IS NOT f.role "
-            "OR json_extract(j.value, '$.name') IS NOT f.name "
-            "OR json_extract(j.value, '$.sha256') IS NOT f.sha256 "
-            "OR json_extract(j.value, '$.size_bytes') IS NOT f.size_bytes) ORDER BY v.id");
         set(Stmt::OrphanFileRows,
             "SELECT DISTINCT version_id FROM version_files "
             "WHERE version_id NOT IN (SELECT id FROM versions) ORDER BY version_id");

@@ -45,14 +45,14 @@ enum class Stmt {
     ChainPage,         ///< after seq, limit -> seq, kind, ref_id, entry_sha256, prev_hash, hash,
                        ///< the referenced row's sha256 (NULL: no such row)
     ChainHighWater,    ///< the largest chain seq ever issued (deleted newest rows show here)
-    VersionContentPage, ///< after id, limit -> id, content as bytes, sha256
+    /// after id, limit -> per version: id, the content as bytes, sha256, the 13 index columns
+    /// uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, operator, site,
+    /// station, verdict, runs, then test_id, previous_id; the JSON array of the content's uuid,
+    /// test_uuid, version, created_utc, meta, summary, files, previous; the previous row's id
+    /// (NULL: missing), version, test_id, test_uuid, uuid, sha256; and the file rows (position,
+    /// role, name, sha256, size_bytes joined by U+001F, rows by U+001E).
+    VersionVerifyPage,
     VoidContentPage,   ///< after id, limit -> id, content as bytes, sha256, version_id
-    /// Versions whose index columns differ from their content or which are not linked as their
-    /// content says: id, the 13 columns uuid, test_uuid, version, created_utc, test_date, plate,
-    /// vin, make_model, operator, site, station, verdict, runs, the same 13 values read from the
-    /// content, then bad_link (0/1), previous_id and the previous row's id (NULL: missing).
-    VersionMismatches,
-    VersionFileMismatches, ///< ids of versions whose file rows differ from their content
     OrphanFileRows,    ///< version ids of file rows without their version
     VoidMismatches,    ///< void id, version id, the voided version's id (NULL: missing)
     UnchainedVersions, ///< ids of versions no chain entry names
