@@ -650,6 +650,15 @@ namespace {
         auto v = a->version(id);
         if (!v)
             return archiveFailure(v.error());
+        // Refused before the logs are evaluated and a record printed (the save checks it again).
+        if (v->replacedBy)
+            return archiveFailure({ ArchiveErrorCode::Conflict,
+                                    QStringLiteral("test %1 was replaced by %2: amend %2")
+                                        .arg(id)
+                                        .arg(*v->replacedBy) });
+        if (v->voided)
+            return archiveFailure({ ArchiveErrorCode::Conflict,
+                                    QStringLiteral("test %1 is void and cannot be amended").arg(id) });
         QJsonObject merged = v->meta();
         const QJsonObject changes = QJsonDocument::fromJson(metaBytes).object();
         for (auto it = changes.begin(); it != changes.end(); ++it) {
