@@ -18,6 +18,8 @@
 #include "ui/main_window.h"
 #include "ui/report/report_actions.h"
 #include "ui/run_list_model.h"
+#include "ui/settings_dialog.h"
+#include "core/archive/archive_location.h"
 
 #include <QAction>
 #include <QApplication>
@@ -511,6 +513,30 @@ private slots:
         // Cancelled: the test is unchanged.
         auto a = Archive::open(m_folder);
         QVERIFY(!(*a)->version(id)->voided && !(*a)->version(id)->replacedBy);
+    }
+
+    // ---- Preferences: the archive folder ----------------------------------------------------
+    void preferencesHoldTheArchiveFolder()
+    {
+        ui::AppSettings s = ui::AppSettings::load();
+        s.archiveLocation = m_tmp.filePath(QStringLiteral("station-archive"));
+        ui::SettingsDialog dlg(s);
+        QLineEdit *folder = nullptr;
+        for (QLineEdit *e : dlg.findChildren<QLineEdit *>())
+            if (e->placeholderText() == QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()))
+                folder = e;
+        QVERIFY(folder);
+        QCOMPARE(folder->text(), s.archiveLocation);
+        folder->setText(m_tmp.filePath(QStringLiteral("other")));
+        QCOMPARE(dlg.settings().archiveLocation, m_tmp.filePath(QStringLiteral("other")));
+        dlg.settings().save();
+        QCOMPARE(ArchiveActions::folder(), m_tmp.filePath(QStringLiteral("other")));
+        dlg.show();
+        QVERIFY(dlg.grab().save(QStringLiteral(BRAKELAB_BINARY_DIR "/preferences_archive.png")));
+        // BRAKELAB_ARCHIVE takes precedence over Preferences.
+        qputenv("BRAKELAB_ARCHIVE", QFile::encodeName(m_tmp.filePath(QStringLiteral("env"))));
+        QCOMPARE(ArchiveActions::folder(), m_tmp.filePath(QStringLiteral("env")));
+        qunsetenv("BRAKELAB_ARCHIVE");
     }
 
     // ---- Both languages, rendered ----------------------------------------------------------

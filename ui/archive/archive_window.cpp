@@ -13,7 +13,6 @@
 #include "ui/report/record_painter.h"
 
 #include <QCheckBox>
-#include <QCloseEvent>
 #include <QComboBox>
 #include <QDateEdit>
 #include <QDesktopServices>
@@ -975,11 +974,6 @@ void ArchiveWindow::changeEvent(QEvent *event)
     if (event->type() == QEvent::LanguageChange && m_search)
         retranslateUi();
     QMainWindow::changeEvent(event);
-}
-
-void ArchiveWindow::closeEvent(QCloseEvent *event)
-{
-    event->accept();
 }
 
 } // namespace brakelab::ui
