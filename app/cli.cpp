@@ -47,7 +47,7 @@ const char *kUsage =
     "  record          record a receiver on a serial port, evaluating runs as they end\n"
     "  report FILE...  write the inspection record (GB/T 44415 Table A.1) as PDF\n"
     "  verify PDF RAW... confirm that a record PDF matches its raw logs\n"
-    "  archive ...     the station archive: add, list, show, export, amend, void, verify\n"
+    "  archive CMD     the station archive: add, list, show, export, amend, void, verify\n"
     "\n"
     "Run 'brakelab-cli <command> --help' for the options of a command.\n"
     "Exit status: 0 success, 2 bad arguments, 3 unreadable or invalid input (verify: 1 when\n"

@@ -192,6 +192,14 @@ namespace {
                     .arg(filter));
             return false;
         }
+        // Every other option of analyze, as analyze reads it (the antenna's lever arm, …).
+        TestConditions cond;
+        if (!readConditions(p, cond))
+            return false;
+        if (p.isSet(QStringLiteral("antenna-position"))) {
+            session.form.antennaForwardM = cond.antennaForwardM;
+            session.form.antennaLeftM = cond.antennaLeftM;
+        }
         formats::ReadOptions ro;
         if (!readReadOptions(p, ro))
             return false;

@@ -2,6 +2,488 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en" sourcelanguage="en">
 <context>
+    <name>ArchiveMessages</name>
+    <message>
+        <source>This test is not in the archive.</source>
+        <translation>This test is not in the archive.</translation>
+    </message>
+    <message>
+        <source>This test was replaced by a newer version or voided. Amend or void its current version.</source>
+        <translation>This test was replaced by a newer version or voided. Amend or void its current version.</translation>
+    </message>
+    <message>
+        <source>This test cannot be archived.</source>
+        <translation>This test cannot be archived.</translation>
+    </message>
+    <message>
+        <source>The disk that holds the archive is full. Nothing was saved and the archive is unchanged. Free some space and save again.</source>
+        <translation>The disk that holds the archive is full. Nothing was saved and the archive is unchanged. Free some space and save again.</translation>
+    </message>
+    <message>
+        <source>The archive cannot be written: its folder is read-only. Nothing was saved. Choose another archive folder in Preferences, or ask for write access.</source>
+        <translation>The archive cannot be written: its folder is read-only. Nothing was saved. Choose another archive folder in Preferences, or ask for write access.</translation>
+    </message>
+    <message>
+        <source>Another program kept the archive locked. Nothing was saved; try again in a moment.</source>
+        <translation>Another program kept the archive locked. Nothing was saved; try again in a moment.</translation>
+    </message>
+    <message>
+        <source>The archive database is damaged. Check it with &apos;brakelab-cli archive verify&apos; and restore it from a backup.</source>
+        <translation>The archive database is damaged. Check it with &apos;brakelab-cli archive verify&apos; and restore it from a backup.</translation>
+    </message>
+    <message>
+        <source>The archive folder holds a file that is not a BrakeLab archive. Choose another archive folder in Preferences.</source>
+        <translation>The archive folder holds a file that is not a BrakeLab archive. Choose another archive folder in Preferences.</translation>
+    </message>
+    <message>
+        <source>The archive was made by a newer version of BrakeLab. Update BrakeLab to use it.</source>
+        <translation>The archive was made by a newer version of BrakeLab. Update BrakeLab to use it.</translation>
+    </message>
+    <message>
+        <source>A file changed on the disk after it was read: its SHA-256 no longer matches. It was not archived; open the log again.</source>
+        <translation>A file changed on the disk after it was read: its SHA-256 no longer matches. It was not archived; open the log again.</translation>
+    </message>
+    <message>
+        <source>The archive could not be read or written.</source>
+        <translation>The archive could not be read or written.</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveActions</name>
+    <message>
+        <source>Save to a&amp;rchive</source>
+        <translation>Save to a&amp;rchive</translation>
+    </message>
+    <message>
+        <source>Keep this test in the station archive: the logs, the record and every result, unchangeable</source>
+        <translation>Keep this test in the station archive: the logs, the record and every result, unchangeable</translation>
+    </message>
+    <message>
+        <source>Arc&amp;hive…</source>
+        <translation>Arc&amp;hive…</translation>
+    </message>
+    <message>
+        <source>Find, open, reprint, amend or void archived tests</source>
+        <translation>Find, open, reprint, amend or void archived tests</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n earlier test(s) of this vehicle in the archive</source>
+        <translation>
+            <numerusform>%n earlier test of this vehicle in the archive</numerusform>
+            <numerusform>%n earlier tests of this vehicle in the archive</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot save to the archive</source>
+        <translation>Cannot save to the archive</translation>
+    </message>
+    <message>
+        <source>The record could not be printed: %1</source>
+        <translation>The record could not be printed: %1</translation>
+    </message>
+    <message>
+        <source>Saving to the archive…</source>
+        <translation>Saving to the archive…</translation>
+    </message>
+    <message>
+        <source>Saved to the archive as test %1</source>
+        <translation>Saved to the archive as test %1</translation>
+    </message>
+    <message>
+        <source>Save to archive</source>
+        <translation>Save to archive</translation>
+    </message>
+    <message>
+        <source>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</source>
+        <translation>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveListModel</name>
+    <message>
+        <source>Pass</source>
+        <translation>Pass</translation>
+    </message>
+    <message>
+        <source>Fail</source>
+        <translation>Fail</translation>
+    </message>
+    <message>
+        <source>Invalid</source>
+        <translation>Invalid</translation>
+    </message>
+    <message>
+        <source>Not judged</source>
+        <translation>Not judged</translation>
+    </message>
+    <message>
+        <source>Test %1 is void (see its details)</source>
+        <translation>Test %1 is void (see its details)</translation>
+    </message>
+    <message>
+        <source>Test %1, version %2</source>
+        <translation>Test %1, version %2</translation>
+    </message>
+    <message>
+        <source>Void</source>
+        <translation>Void</translation>
+    </message>
+    <message>
+        <source>Amended</source>
+        <translation>Amended</translation>
+    </message>
+    <message>
+        <source>Test date</source>
+        <translation>Test date</translation>
+    </message>
+    <message>
+        <source>Plate</source>
+        <translation>Plate</translation>
+    </message>
+    <message>
+        <source>VIN</source>
+        <translation>VIN</translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation>Make and model</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>Site</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>Runs</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>Version</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>Status</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveWindow</name>
+    <message>
+        <source>Archive: %1</source>
+        <translation>Archive: %1</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>Searching…</translation>
+    </message>
+    <message>
+        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
+        <translation>No test saved yet: File &gt; Save to archive keeps the first one here</translation>
+    </message>
+    <message>
+        <source>The newest 500 tests that match; narrow the search</source>
+        <translation>The newest 500 tests that match; narrow the search</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n test(s)</source>
+        <translation>
+            <numerusform>%n test</numerusform>
+            <numerusform>%n tests</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Test %1, version %2</source>
+        <translation>Test %1, version %2</translation>
+    </message>
+    <message>
+        <source>Void since %1, by %2: %3</source>
+        <translation>Void since %1, by %2: %3</translation>
+    </message>
+    <message>
+        <source>Replaced by test %1: this version is kept unchanged.</source>
+        <translation>Replaced by test %1: this version is kept unchanged.</translation>
+    </message>
+    <message>
+        <source>Amends test %1 (%2, by %3)</source>
+        <translation>Amends test %1 (%2, by %3)</translation>
+    </message>
+    <message>
+        <source>Plate</source>
+        <translation>Plate</translation>
+    </message>
+    <message>
+        <source>VIN</source>
+        <translation>VIN</translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation>Make and model</translation>
+    </message>
+    <message>
+        <source>Test date</source>
+        <translation>Test date</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>Site</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>Station</translation>
+    </message>
+    <message>
+        <source>Reviewer</source>
+        <translation>Reviewer</translation>
+    </message>
+    <message>
+        <source>GB 7258 preset</source>
+        <translation>GB 7258 preset</translation>
+    </message>
+    <message>
+        <source>none (no verdict)</source>
+        <translation>none (no verdict)</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>Verdict</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>Saved</translation>
+    </message>
+    <message>
+        <source>%1 by %2</source>
+        <translation>%1 by %2</translation>
+    </message>
+    <message>
+        <source>Runs as saved</source>
+        <translation>Runs as saved</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>Run</translation>
+    </message>
+    <message>
+        <source>Files (SHA-256)</source>
+        <translation>Files (SHA-256)</translation>
+    </message>
+    <message>
+        <source>Printed record</source>
+        <translation>Printed record</translation>
+    </message>
+    <message>
+        <source>Versions of this test</source>
+        <translation>Versions of this test</translation>
+    </message>
+    <message>
+        <source>Version %1: test %2, saved %3</source>
+        <translation>Version %1: test %2, saved %3</translation>
+    </message>
+    <message>
+        <source>Archived test %1</source>
+        <translation>Archived test %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the test</source>
+        <translation>Cannot open the test</translation>
+    </message>
+    <message>
+        <source>Export the test into a folder</source>
+        <translation>Export the test into a folder</translation>
+    </message>
+    <message>
+        <source>Cannot export the test</source>
+        <translation>Cannot export the test</translation>
+    </message>
+    <message>
+        <source>Exported to %1: %2</source>
+        <translation>Exported to %1: %2</translation>
+    </message>
+    <message>
+        <source>Reprint the archived record</source>
+        <translation>Reprint the archived record</translation>
+    </message>
+    <message>
+        <source>Cannot reprint the record</source>
+        <translation>Cannot reprint the record</translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation>%1 could not be written: %2</translation>
+    </message>
+    <message>
+        <source>The archived record of test %1 was written to %2</source>
+        <translation>The archived record of test %1 was written to %2</translation>
+    </message>
+    <message>
+        <source>No print service (CUPS lp) was found: the archived record is open in the PDF viewer; print it from there</source>
+        <translation>No print service (CUPS lp) was found: the archived record is open in the PDF viewer; print it from there</translation>
+    </message>
+    <message>
+        <source>Record of test %1</source>
+        <translation>Record of test %1</translation>
+    </message>
+    <message>
+        <source>The print service refused the record: %1</source>
+        <translation>The print service refused the record: %1</translation>
+    </message>
+    <message>
+        <source>The archived record of test %1 was sent to the printer %2</source>
+        <translation>The archived record of test %1 was sent to the printer %2</translation>
+    </message>
+    <message>
+        <source>(default)</source>
+        <translation>(default)</translation>
+    </message>
+    <message>
+        <source>Void test %1</source>
+        <translation>Void test %1</translation>
+    </message>
+    <message>
+        <source>A void test stays in the archive, marked void with the reason, who and when. It cannot be undone.</source>
+        <translation>A void test stays in the archive, marked void with the reason, who and when. It cannot be undone.</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>Reason</translation>
+    </message>
+    <message>
+        <source>Voided by</source>
+        <translation>Voided by</translation>
+    </message>
+    <message>
+        <source>Void the test</source>
+        <translation>Void the test</translation>
+    </message>
+    <message>
+        <source>Cannot void the test</source>
+        <translation>Cannot void the test</translation>
+    </message>
+    <message>
+        <source>Test %1 is void</source>
+        <translation>Test %1 is void</translation>
+    </message>
+    <message>
+        <source>Cannot amend the test</source>
+        <translation>Cannot amend the test</translation>
+    </message>
+    <message>
+        <source>Amend test %1</source>
+        <translation>Amend test %1</translation>
+    </message>
+    <message>
+        <source>The amendment is saved as a new version of the test, linked to this one, which stays in the archive unchanged. The archived logs are evaluated again with the corrected data and a new record is printed.</source>
+        <translation>The amendment is saved as a new version of the test, linked to this one, which stays in the archive unchanged. The archived logs are evaluated again with the corrected data and a new record is printed.</translation>
+    </message>
+    <message>
+        <source>Inspection body</source>
+        <translation>Inspection body</translation>
+    </message>
+    <message>
+        <source>Reason for the amendment</source>
+        <translation>Reason for the amendment</translation>
+    </message>
+    <message>
+        <source>Amended by</source>
+        <translation>Amended by</translation>
+    </message>
+    <message>
+        <source>Save the amendment</source>
+        <translation>Save the amendment</translation>
+    </message>
+    <message>
+        <source>Evaluating the archived logs with the corrected data…</source>
+        <translation>Evaluating the archived logs with the corrected data…</translation>
+    </message>
+    <message>
+        <source>Saved as test %1, which replaces test %2</source>
+        <translation>Saved as test %1, which replaces test %2</translation>
+    </message>
+    <message>
+        <source>Archive — BrakeLab</source>
+        <translation>Archive — BrakeLab</translation>
+    </message>
+    <message>
+        <source>&amp;Search</source>
+        <translation>&amp;Search</translation>
+    </message>
+    <message>
+        <source>Plate, VIN, make and model, operator or site</source>
+        <translation>Plate, VIN, make and model, operator or site</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>From</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>to</translation>
+    </message>
+    <message>
+        <source>&amp;Verdict</source>
+        <translation>&amp;Verdict</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>All</translation>
+    </message>
+    <message>
+        <source>&amp;Open in the session</source>
+        <translation>&amp;Open in the session</translation>
+    </message>
+    <message>
+        <source>Load the test&apos;s logs, form and settings into the main window (the results are checked against the archived ones)</source>
+        <translation>Load the test&apos;s logs, form and settings into the main window (the results are checked against the archived ones)</translation>
+    </message>
+    <message>
+        <source>&amp;Reprint record…</source>
+        <translation>&amp;Reprint record…</translation>
+    </message>
+    <message>
+        <source>Print the archived record exactly as it was issued</source>
+        <translation>Print the archived record exactly as it was issued</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>&amp;Export…</translation>
+    </message>
+    <message>
+        <source>Write the raw logs, record.pdf and results.json into a folder</source>
+        <translation>Write the raw logs, record.pdf and results.json into a folder</translation>
+    </message>
+    <message>
+        <source>&amp;Amend…</source>
+        <translation>&amp;Amend…</translation>
+    </message>
+    <message>
+        <source>Correct the test: a new version that replaces this one, which is kept</source>
+        <translation>Correct the test: a new version that replaces this one, which is kept</translation>
+    </message>
+    <message>
+        <source>&amp;Void…</source>
+        <translation>&amp;Void…</translation>
+    </message>
+    <message>
+        <source>Mark the test void, with a reason; it stays in the archive</source>
+        <translation>Mark the test void, with a reason; it stays in the archive</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>Refresh</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::HeavyVehicleForm</name>
     <message>
         <source>Heavy-vehicle data (ISO 15037-2 Annex A and B, optional)</source>
@@ -46,10 +528,6 @@
     <message>
         <source>Axle %1</source>
         <translation>Axle %1</translation>
-    </message>
-    <message>
-        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
-        <translation>No test saved yet: File &gt; Save to archive keeps the first one here</translation>
     </message>
 </context>
 <context>
@@ -1680,6 +2158,14 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Give latitude, longitude (degrees) and height (m), separated by commas.</source>
         <translation>Give latitude, longitude (degrees) and height (m), separated by commas.</translation>
+    </message>
+    <message>
+        <source>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
+        <translation>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</translation>
+    </message>
+    <message>
+        <source>Archive folder</source>
+        <translation>Archive folder</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,486 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
+    <name>ArchiveMessages</name>
+    <message>
+        <source>This test is not in the archive.</source>
+        <translation>档案中没有这项检验。</translation>
+    </message>
+    <message>
+        <source>This test was replaced by a newer version or voided. Amend or void its current version.</source>
+        <translation>这项检验已被更新的版本取代或已作废。请更正或作废它的当前版本。</translation>
+    </message>
+    <message>
+        <source>This test cannot be archived.</source>
+        <translation>这项检验无法存档。</translation>
+    </message>
+    <message>
+        <source>The disk that holds the archive is full. Nothing was saved and the archive is unchanged. Free some space and save again.</source>
+        <translation>存放档案的磁盘已满。未保存任何内容，档案保持不变。请释放一些空间后重新保存。</translation>
+    </message>
+    <message>
+        <source>The archive cannot be written: its folder is read-only. Nothing was saved. Choose another archive folder in Preferences, or ask for write access.</source>
+        <translation>档案无法写入：其文件夹为只读。未保存任何内容。请在首选项中选择其他档案文件夹，或申请写入权限。</translation>
+    </message>
+    <message>
+        <source>Another program kept the archive locked. Nothing was saved; try again in a moment.</source>
+        <translation>另一个程序一直锁定着档案。未保存任何内容；请稍后再试。</translation>
+    </message>
+    <message>
+        <source>The archive database is damaged. Check it with &apos;brakelab-cli archive verify&apos; and restore it from a backup.</source>
+        <translation>档案数据库已损坏。请用“brakelab-cli archive verify”检查，并从备份恢复。</translation>
+    </message>
+    <message>
+        <source>The archive folder holds a file that is not a BrakeLab archive. Choose another archive folder in Preferences.</source>
+        <translation>档案文件夹中的文件不是 BrakeLab 档案。请在首选项中选择其他档案文件夹。</translation>
+    </message>
+    <message>
+        <source>The archive was made by a newer version of BrakeLab. Update BrakeLab to use it.</source>
+        <translation>该档案由更新版本的 BrakeLab 创建。请升级 BrakeLab 后使用。</translation>
+    </message>
+    <message>
+        <source>A file changed on the disk after it was read: its SHA-256 no longer matches. It was not archived; open the log again.</source>
+        <translation>文件在读取后已在磁盘上被修改：其 SHA-256 已不一致。未存档；请重新打开该记录文件。</translation>
+    </message>
+    <message>
+        <source>The archive could not be read or written.</source>
+        <translation>无法读取或写入档案。</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveActions</name>
+    <message>
+        <source>Save to a&amp;rchive</source>
+        <translation>保存到档案(&amp;R)</translation>
+    </message>
+    <message>
+        <source>Keep this test in the station archive: the logs, the record and every result, unchangeable</source>
+        <translation>将这项检验保存到本站档案：记录文件、检验记录和全部结果，保存后不可更改</translation>
+    </message>
+    <message>
+        <source>Arc&amp;hive…</source>
+        <translation>检验档案(&amp;H)…</translation>
+    </message>
+    <message>
+        <source>Find, open, reprint, amend or void archived tests</source>
+        <translation>查找、打开、重新打印、更正或作废已存档的检验</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n earlier test(s) of this vehicle in the archive</source>
+        <translation>
+            <numerusform>档案中有该车辆以前的 %n 项检验</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Cannot save to the archive</source>
+        <translation>无法保存到档案</translation>
+    </message>
+    <message>
+        <source>The record could not be printed: %1</source>
+        <translation>无法生成检验记录：%1</translation>
+    </message>
+    <message>
+        <source>Saving to the archive…</source>
+        <translation>正在保存到档案…</translation>
+    </message>
+    <message>
+        <source>Saved to the archive as test %1</source>
+        <translation>已保存到档案，编号为检验 %1</translation>
+    </message>
+    <message>
+        <source>Save to archive</source>
+        <translation>保存到档案</translation>
+    </message>
+    <message>
+        <source>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</source>
+        <translation>这项检验尚未保存到本站档案。现在连同记录文件和所打印的检验记录一起保存吗？</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveListModel</name>
+    <message>
+        <source>Pass</source>
+        <translation>合格</translation>
+    </message>
+    <message>
+        <source>Fail</source>
+        <translation>不合格</translation>
+    </message>
+    <message>
+        <source>Invalid</source>
+        <translation>无效</translation>
+    </message>
+    <message>
+        <source>Not judged</source>
+        <translation>未判定</translation>
+    </message>
+    <message>
+        <source>Test %1 is void (see its details)</source>
+        <translation>检验 %1 已作废（见详细信息）</translation>
+    </message>
+    <message>
+        <source>Test %1, version %2</source>
+        <translation>检验 %1，第 %2 版</translation>
+    </message>
+    <message>
+        <source>Void</source>
+        <translation>已作废</translation>
+    </message>
+    <message>
+        <source>Amended</source>
+        <translation>已更正</translation>
+    </message>
+    <message>
+        <source>Test date</source>
+        <translation>检验日期</translation>
+    </message>
+    <message>
+        <source>Plate</source>
+        <translation>号牌号码</translation>
+    </message>
+    <message>
+        <source>VIN</source>
+        <translation>车辆识别代号 (VIN)</translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation>厂牌型号</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>检验员</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>试验地点</translation>
+    </message>
+    <message>
+        <source>Runs</source>
+        <translation>制动次数</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <source>Version</source>
+        <translation>版本</translation>
+    </message>
+    <message>
+        <source>Status</source>
+        <translation>状态</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveWindow</name>
+    <message>
+        <source>Archive: %1</source>
+        <translation>档案：%1</translation>
+    </message>
+    <message>
+        <source>Searching…</source>
+        <translation>正在查找…</translation>
+    </message>
+    <message>
+        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
+        <translation>尚未保存任何检验：“文件 &gt; 保存到档案”会把第一项检验保存在这里</translation>
+    </message>
+    <message>
+        <source>The newest 500 tests that match; narrow the search</source>
+        <translation>显示符合条件的最新 500 项检验；请缩小查找范围</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n test(s)</source>
+        <translation>
+            <numerusform>%n 项检验</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Test %1, version %2</source>
+        <translation>检验 %1，第 %2 版</translation>
+    </message>
+    <message>
+        <source>Void since %1, by %2: %3</source>
+        <translation>%1 由 %2 作废：%3</translation>
+    </message>
+    <message>
+        <source>Replaced by test %1: this version is kept unchanged.</source>
+        <translation>已被检验 %1 取代：本版本原样保留。</translation>
+    </message>
+    <message>
+        <source>Amends test %1 (%2, by %3)</source>
+        <translation>更正检验 %1（%2，更正人 %3）</translation>
+    </message>
+    <message>
+        <source>Plate</source>
+        <translation>号牌号码</translation>
+    </message>
+    <message>
+        <source>VIN</source>
+        <translation>车辆识别代号 (VIN)</translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation>厂牌型号</translation>
+    </message>
+    <message>
+        <source>Test date</source>
+        <translation>检验日期</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>试验地点</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>检验员</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>检验机构</translation>
+    </message>
+    <message>
+        <source>Reviewer</source>
+        <translation>审核人</translation>
+    </message>
+    <message>
+        <source>GB 7258 preset</source>
+        <translation>GB 7258 限值</translation>
+    </message>
+    <message>
+        <source>none (no verdict)</source>
+        <translation>无（不判定）</translation>
+    </message>
+    <message>
+        <source>Verdict</source>
+        <translation>判定</translation>
+    </message>
+    <message>
+        <source>Saved</source>
+        <translation>保存时间</translation>
+    </message>
+    <message>
+        <source>%1 by %2</source>
+        <translation>%1，%2</translation>
+    </message>
+    <message>
+        <source>Runs as saved</source>
+        <translation>保存时的制动结果</translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation>次序</translation>
+    </message>
+    <message>
+        <source>Files (SHA-256)</source>
+        <translation>文件（SHA-256）</translation>
+    </message>
+    <message>
+        <source>Printed record</source>
+        <translation>打印的检验记录</translation>
+    </message>
+    <message>
+        <source>Versions of this test</source>
+        <translation>这项检验的各版本</translation>
+    </message>
+    <message>
+        <source>Version %1: test %2, saved %3</source>
+        <translation>第 %1 版：检验 %2，保存于 %3</translation>
+    </message>
+    <message>
+        <source>Archived test %1</source>
+        <translation>存档检验 %1</translation>
+    </message>
+    <message>
+        <source>Cannot open the test</source>
+        <translation>无法打开这项检验</translation>
+    </message>
+    <message>
+        <source>Export the test into a folder</source>
+        <translation>将检验导出到文件夹</translation>
+    </message>
+    <message>
+        <source>Cannot export the test</source>
+        <translation>无法导出这项检验</translation>
+    </message>
+    <message>
+        <source>Exported to %1: %2</source>
+        <translation>已导出到 %1：%2</translation>
+    </message>
+    <message>
+        <source>Reprint the archived record</source>
+        <translation>重新打印存档的检验记录</translation>
+    </message>
+    <message>
+        <source>Cannot reprint the record</source>
+        <translation>无法重新打印检验记录</translation>
+    </message>
+    <message>
+        <source>%1 could not be written: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>The archived record of test %1 was written to %2</source>
+        <translation>检验 %1 的存档检验记录已写入 %2</translation>
+    </message>
+    <message>
+        <source>No print service (CUPS lp) was found: the archived record is open in the PDF viewer; print it from there</source>
+        <translation>未找到打印服务（CUPS lp）：存档的检验记录已在 PDF 阅读器中打开，请从那里打印</translation>
+    </message>
+    <message>
+        <source>Record of test %1</source>
+        <translation>检验 %1 的检验记录</translation>
+    </message>
+    <message>
+        <source>The print service refused the record: %1</source>
+        <translation>打印服务拒绝了该检验记录：%1</translation>
+    </message>
+    <message>
+        <source>The archived record of test %1 was sent to the printer %2</source>
+        <translation>检验 %1 的存档检验记录已发送到打印机 %2</translation>
+    </message>
+    <message>
+        <source>(default)</source>
+        <translation>（默认）</translation>
+    </message>
+    <message>
+        <source>Void test %1</source>
+        <translation>作废检验 %1</translation>
+    </message>
+    <message>
+        <source>A void test stays in the archive, marked void with the reason, who and when. It cannot be undone.</source>
+        <translation>作废的检验仍保留在档案中，并注明作废原因、作废人和时间。作废后不能撤销。</translation>
+    </message>
+    <message>
+        <source>Reason</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>Voided by</source>
+        <translation>作废人</translation>
+    </message>
+    <message>
+        <source>Void the test</source>
+        <translation>作废这项检验</translation>
+    </message>
+    <message>
+        <source>Cannot void the test</source>
+        <translation>无法作废这项检验</translation>
+    </message>
+    <message>
+        <source>Test %1 is void</source>
+        <translation>检验 %1 已作废</translation>
+    </message>
+    <message>
+        <source>Cannot amend the test</source>
+        <translation>无法更正这项检验</translation>
+    </message>
+    <message>
+        <source>Amend test %1</source>
+        <translation>更正检验 %1</translation>
+    </message>
+    <message>
+        <source>The amendment is saved as a new version of the test, linked to this one, which stays in the archive unchanged. The archived logs are evaluated again with the corrected data and a new record is printed.</source>
+        <translation>更正保存为这项检验的新版本，并与本版本关联；本版本原样保留在档案中。系统用更正后的数据重新评价存档的记录文件，并生成新的检验记录。</translation>
+    </message>
+    <message>
+        <source>Inspection body</source>
+        <translation>检验机构</translation>
+    </message>
+    <message>
+        <source>Reason for the amendment</source>
+        <translation>更正原因</translation>
+    </message>
+    <message>
+        <source>Amended by</source>
+        <translation>更正人</translation>
+    </message>
+    <message>
+        <source>Save the amendment</source>
+        <translation>保存更正</translation>
+    </message>
+    <message>
+        <source>Evaluating the archived logs with the corrected data…</source>
+        <translation>正在用更正后的数据评价存档的记录文件…</translation>
+    </message>
+    <message>
+        <source>Saved as test %1, which replaces test %2</source>
+        <translation>已保存为检验 %1，取代检验 %2</translation>
+    </message>
+    <message>
+        <source>Archive — BrakeLab</source>
+        <translation>检验档案 — BrakeLab</translation>
+    </message>
+    <message>
+        <source>&amp;Search</source>
+        <translation>查找(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Plate, VIN, make and model, operator or site</source>
+        <translation>号牌号码、VIN、厂牌型号、检验员或试验地点</translation>
+    </message>
+    <message>
+        <source>From</source>
+        <translation>从</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <source>&amp;Verdict</source>
+        <translation>判定(&amp;V)</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <source>&amp;Open in the session</source>
+        <translation>在会话中打开(&amp;O)</translation>
+    </message>
+    <message>
+        <source>Load the test&apos;s logs, form and settings into the main window (the results are checked against the archived ones)</source>
+        <translation>将这项检验的记录文件、检验记录表和设置载入主窗口（结果会与存档结果核对）</translation>
+    </message>
+    <message>
+        <source>&amp;Reprint record…</source>
+        <translation>重新打印检验记录(&amp;R)…</translation>
+    </message>
+    <message>
+        <source>Print the archived record exactly as it was issued</source>
+        <translation>按签发时的原样打印存档的检验记录</translation>
+    </message>
+    <message>
+        <source>&amp;Export…</source>
+        <translation>导出(&amp;E)…</translation>
+    </message>
+    <message>
+        <source>Write the raw logs, record.pdf and results.json into a folder</source>
+        <translation>将原始记录文件、record.pdf 和 results.json 写入文件夹</translation>
+    </message>
+    <message>
+        <source>&amp;Amend…</source>
+        <translation>更正(&amp;A)…</translation>
+    </message>
+    <message>
+        <source>Correct the test: a new version that replaces this one, which is kept</source>
+        <translation>更正这项检验：生成取代本版本的新版本，本版本仍保留</translation>
+    </message>
+    <message>
+        <source>&amp;Void…</source>
+        <translation>作废(&amp;V)…</translation>
+    </message>
+    <message>
+        <source>Mark the test void, with a reason; it stays in the archive</source>
+        <translation>注明原因并将这项检验作废；它仍保留在档案中</translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation>刷新</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::HeavyVehicleForm</name>
     <message>
         <source>Heavy-vehicle data (ISO 15037-2 Annex A and B, optional)</source>
@@ -46,10 +526,6 @@
     <message>
         <source>Axle %1</source>
         <translation>轴 %1</translation>
-    </message>
-    <message>
-        <source>No test saved yet: File &gt; Save to archive keeps the first one here</source>
-        <translation>尚未保存任何检验：“文件 &gt; 保存到档案”会把第一项检验保存在这里</translation>
     </message>
 </context>
 <context>
@@ -1677,6 +2153,14 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Give latitude, longitude (degrees) and height (m), separated by commas.</source>
         <translation>请输入纬度、经度（度）和高度（m），以逗号分隔。</translation>
+    </message>
+    <message>
+        <source>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
+        <translation>本站检验档案的文件夹（其中有数据库以及记录文件和检验记录的存储）。留空：使用所示文件夹。环境变量 BRAKELAB_ARCHIVE 优先。</translation>
+    </message>
+    <message>
+        <source>Archive folder</source>
+        <translation>档案文件夹</translation>
     </message>
 </context>
 <context>

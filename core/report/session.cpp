@@ -10,6 +10,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QTimeZone>
+#include <algorithm>
 
 #include <cmath>
 
@@ -161,7 +162,12 @@ TestConditions Session::conditions() const
     c.preset = preset();
     c.antennaForwardM = form.antennaForwardM;
     c.antennaLeftM = form.antennaLeftM;
-    c.environment = environmentChecks(form);
+    // A form with no environment field filled in is "not recorded" (one deviation, as analyze
+    // without a form says), not four values "not given".
+    std::vector<CheckResult> env = environmentChecks(form);
+    if (std::any_of(env.begin(), env.end(),
+                    [](const CheckResult &e) { return e.status != CheckStatus::NotEvaluable; }))
+        c.environment = std::move(env);
     return c;
 }
 

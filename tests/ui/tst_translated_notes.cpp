@@ -181,7 +181,7 @@ private slots:
                 QVERIFY2(hasHan(line) && !r->notes.contains(line), qPrintable(line));
 
         // Deviations from the standard (ISO 15037-2 5.1): RTK float, course over ground, and the
-        // environment values the empty form does not give, each in the screen's language.
+        // environment data the empty form does not record, each in the screen's language.
         const QStringList dev = view->deviationTexts();
         QCOMPARE(dev.size(), int(r->deviations.size()));
         QVERIFY2(dev.contains(fixText), qPrintable(dev.join(u'\n')));
@@ -189,9 +189,10 @@ private slots:
                                  : QStringLiteral("Heading from course over ground instead of a dual "
                                                   "antenna: the yaw angle is approximate.")),
                  qPrintable(dev.join(u'\n')));
-        QVERIFY2(dev.contains(zh ? QStringLiteral("风速未记录（GB/T 44415—2024 5.1、5.2.2）。")
-                                 : QStringLiteral("Wind speed not recorded (GB/T 44415-2024 5.1, "
-                                                  "5.2.2).")),
+        QVERIFY2(dev.contains(zh ? QStringLiteral("未记录环境数据：环境温度、风速、相对湿度和横向坡度"
+                                                  "（5.1、5.2.2）。")
+                                 : QStringLiteral("No environment data recorded: temperature, wind, "
+                                                  "humidity and transverse slope (5.1, 5.2.2).")),
                  qPrintable(dev.join(u'\n')));
         if (zh)
             for (const QString &line : dev)
