@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_common.h"
 
+#include <QFile>
+
 #include <cmath>
 #include <cstdio>
 
@@ -47,6 +49,107 @@ bool numberOption(const QCommandLineParser &p, const QString &name, double &valu
     return true;
 }
 
+void addAntennaOption(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("antenna-position"),
+                 QStringLiteral("Main antenna position from the vehicle centre, m: X forward, Y left "
+                                "(GB/T 44415-2024 6.2.3 puts it at the centre; default 0,0)."),
+                 QStringLiteral("X,Y")});
+}
+
+void addUncertaintyOptions(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("uncertainty"),
+                 QStringLiteral("Measurement uncertainty: gum (law of propagation, default), mc "
+                                "(Monte Carlo) or none."),
+                 QStringLiteral("METHOD"), QStringLiteral("gum")});
+    p.addOption({QStringLiteral("budget"),
+                 QStringLiteral("The receiver's certificate values and the noise (BUDGET.json, "
+                                "docs/uncertainty.md); default GB/T 44415 Table 1."),
+                 QStringLiteral("BUDGET.json")});
+    p.addOption({QStringLiteral("trials"),
+                 QStringLiteral("Monte Carlo trials (default: adaptive, GUM-S1 7.9)."),
+                 QStringLiteral("N")});
+    p.addOption({QStringLiteral("decision"),
+                 QStringLiteral("Decision rule: simple (default, shared risk) or guarded (guard "
+                                "band w = U; ILAC-G8)."),
+                 QStringLiteral("RULE"), QStringLiteral("simple")});
+}
+
+bool readAntenna(const QCommandLineParser &p, core::TestConditions &cond)
+{
+    if (p.isSet(QStringLiteral("antenna-position"))) {
+        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
+        bool okX = false, okY = false;
+        const double x = xy.size() == 2 ? xy[0].trimmed().toDouble(&okX) : 0.0;
+        const double y = xy.size() == 2 ? xy[1].trimmed().toDouble(&okY) : 0.0;
+        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > 50.0
+            || std::abs(y) > 10.0) {
+            err(QStringLiteral("brakelab-cli: --antenna-position must be X,Y in metres from the "
+                               "vehicle centre (X forward within 50 m, Y left within 10 m), not "
+                               "'%1'")
+                    .arg(p.value(QStringLiteral("antenna-position"))));
+            return false;
+        }
+        cond.antennaForwardM = x;
+        cond.antennaLeftM = y;
+    }
+    return true;
+}
+
+bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &u)
+{
+    {
+        const QString method = p.value(QStringLiteral("uncertainty"));
+        if (method == QLatin1String("gum"))
+            u.method = core::UncertaintyMethod::Gum;
+        else if (method == QLatin1String("mc"))
+            u.method = core::UncertaintyMethod::MonteCarlo;
+        else if (method == QLatin1String("none"))
+            u.method = core::UncertaintyMethod::None;
+        else {
+            err(QStringLiteral("brakelab-cli: --uncertainty must be gum, mc or none, not '%1'")
+                    .arg(method));
+            return false;
+        }
+        const QString rule = p.value(QStringLiteral("decision"));
+        if (rule == QLatin1String("simple"))
+            u.rule = core::DecisionRule::Simple;
+        else if (rule == QLatin1String("guarded"))
+            u.rule = core::DecisionRule::Guarded;
+        else {
+            err(QStringLiteral("brakelab-cli: --decision must be simple or guarded, not '%1'")
+                    .arg(rule));
+            return false;
+        }
+        if (p.isSet(QStringLiteral("trials"))) {
+            bool ok = false;
+            const qint64 n = p.value(QStringLiteral("trials")).toLongLong(&ok);
+            if (!ok || n < 100 || n > 100'000'000) {
+                err(QStringLiteral("brakelab-cli: --trials must be a whole number from 100 to "
+                                   "100000000"));
+                return false;
+            }
+            u.trials = n;
+        }
+        if (p.isSet(QStringLiteral("budget"))) {
+            const QString path = p.value(QStringLiteral("budget"));
+            QFile f(path);
+            if (!f.open(QIODevice::ReadOnly)) {
+                err(QStringLiteral("brakelab-cli: %1: %2").arg(path, f.errorString()));
+                return false;
+            }
+            const core::Result<core::UncertaintyBudget> b = core::UncertaintyBudget::fromJson(f.readAll());
+            if (!b) {
+                err(QStringLiteral("brakelab-cli: %1: %2").arg(path, b.error().toString()));
+                return false;
+            }
+            u.budget = *b;
+        }
+    }
+    return true;
+}
+
 void addConditionOptions(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("nominal-speed"),
@@ -64,10 +167,8 @@ void addConditionOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("preset"),
                  QStringLiteral("GB 7258-2017 limit preset (see 'brakelab-cli presets')."),
                  QStringLiteral("ID")});
-    p.addOption({QStringLiteral("antenna-position"),
-                 QStringLiteral("Main antenna position from the vehicle centre, m: X forward, Y left "
-                                "(GB/T 44415-2024 6.2.3 puts it at the centre; default 0,0)."),
-                 QStringLiteral("X,Y")});
+    addAntennaOption(p);
+    addUncertaintyOptions(p);
     p.addOption({QStringLiteral("filter"),
                  QStringLiteral("iso15037 (zero-phase low-pass, default) or none (recorded values "
                                 "as printed)."),
@@ -84,22 +185,8 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
         || !numberOption(p, QStringLiteral("mfdd-spec"), cond.mfddSpecMps2))
         return false;
     cond.nominalSpeedMps = nominalKmh / 3.6;
-    if (p.isSet(QStringLiteral("antenna-position"))) {
-        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
-        bool okX = false, okY = false;
-        const double x = xy.size() == 2 ? xy[0].trimmed().toDouble(&okX) : 0.0;
-        const double y = xy.size() == 2 ? xy[1].trimmed().toDouble(&okY) : 0.0;
-        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > 50.0
-            || std::abs(y) > 10.0) {
-            err(QStringLiteral("brakelab-cli: --antenna-position must be X,Y in metres from the "
-                               "vehicle centre (X forward within 50 m, Y left within 10 m), not "
-                               "'%1'")
-                    .arg(p.value(QStringLiteral("antenna-position"))));
-            return false;
-        }
-        cond.antennaForwardM = x;
-        cond.antennaLeftM = y;
-    }
+    if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty))
+        return false;
     const QString filter = p.value(QStringLiteral("filter"));
     if (filter == QLatin1String("iso15037")) {
         cond.filter = core::FilterMode::Iso15037;

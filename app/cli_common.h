@@ -38,6 +38,13 @@ void addConditionOptions(QCommandLineParser &p);
 /// Reads those options into conditions (SI); false with the message printed.
 bool readConditions(const QCommandLineParser &p, core::TestConditions &conditions);
 
+/// --antenna-position X,Y (GB/T 44415 6.2.3) and its reading into the conditions.
+void addAntennaOption(QCommandLineParser &p);
+bool readAntenna(const QCommandLineParser &p, core::TestConditions &conditions);
+/// --uncertainty, --budget, --trials, --decision (docs/uncertainty.md) and their reading.
+void addUncertaintyOptions(QCommandLineParser &p);
+bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &options);
+
 /// --format and --base.
 void addReadOptions(QCommandLineParser &p);
 /// Reads them; false with the message printed.

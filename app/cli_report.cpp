@@ -176,6 +176,8 @@ int reportCommand(const QStringList &args)
         QStringLiteral("NAME"), QStringLiteral("auto") });
     p.addOption({ QStringLiteral("base"), QStringLiteral("ENU origin (base station)."),
         QStringLiteral("LAT,LON,HEIGHT") });
+    addAntennaOption(p);
+    addUncertaintyOptions(p);
     int code = kExitOk;
     if (!parse(p, args, code))
         return code;
@@ -233,6 +235,19 @@ int reportCommand(const QStringList &args)
         err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
                 .arg(filter));
         return kExitUsage;
+    }
+    {
+        TestConditions cond;
+        if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty))
+            return kExitUsage;
+        if (p.isSet(QStringLiteral("antenna-position"))) {
+            session.form.antennaForwardM = cond.antennaForwardM;
+            session.form.antennaLeftM = cond.antennaLeftM;
+        }
+        session.settings.uncertaintyMethod = cond.uncertainty.method;
+        session.settings.budget = cond.uncertainty.budget;
+        session.settings.decisionRule = cond.uncertainty.rule;
+        session.settings.monteCarloTrials = cond.uncertainty.trials;
     }
     const auto format = formats::parseLogFormat(p.value(QStringLiteral("format")));
     if (!format) {

@@ -111,7 +111,7 @@ sample=$root/usr/share/brakelab/samples
     >"$scratch/built.json"
 cmp -s "$scratch/installed.json" "$scratch/built.json" \
     || fail "the installed brakelab-cli gives other results than the build tree's"
-runs=$(grep -c '"v_a0_kmh"' "$scratch/installed.json")
+runs=$(grep -o '"pedal_time_s"' "$scratch/installed.json" | wc -l)
 [ "$runs" = 3 ] || fail "installed analyze found $runs runs, the sample has 3"
 echo "   analyze: $runs runs, as the build tree's brakelab-cli"
 for lang in en zh_CN; do

@@ -107,7 +107,10 @@ endif()
 
 # Long real-time tests (pseudo-terminals, the one-hour endurance run) are not repeated in the
 # sanitizer build; their logic runs there through the replay tests.
-foreach(_t live_tst_live_endurance live_tst_live_pty)
+# The coverage proof of the uncertainty (3 x 1050 simulated runs) and its Monte Carlo validation
+# take minutes under the sanitizers; the uncertainty code runs there through analyze (GUM, and a
+# short Monte Carlo) in the CLI tests.
+foreach(_t live_tst_live_endurance live_tst_live_pty core_tst_uncertainty)
     if(TEST ${_t})
         set_tests_properties(${_t} PROPERTIES LABELS nosanitize)
     endif()

@@ -1095,6 +1095,78 @@
         <source>%1 not met: %2, limit %3</source>
         <translation>%1 not met: %2, limit %3</translation>
     </message>
+    <message>
+        <source>Conditional pass</source>
+        <translation>Conditional pass</translation>
+    </message>
+    <message>
+        <source>Conditional fail</source>
+        <translation>Conditional fail</translation>
+    </message>
+    <message>
+        <source>Receiver position noise</source>
+        <translation>Receiver position noise</translation>
+    </message>
+    <message>
+        <source>Receiver height noise</source>
+        <translation>Receiver height noise</translation>
+    </message>
+    <message>
+        <source>Receiver speed noise</source>
+        <translation>Receiver speed noise</translation>
+    </message>
+    <message>
+        <source>Receiver heading noise</source>
+        <translation>Receiver heading noise</translation>
+    </message>
+    <message>
+        <source>Pedal switch delay (5.4.2.3)</source>
+        <translation>Pedal switch delay (5.4.2.3)</translation>
+    </message>
+    <message>
+        <source>Speed MPE (Table 1)</source>
+        <translation>Speed MPE (Table 1)</translation>
+    </message>
+    <message>
+        <source>Position MPE (Table 1)</source>
+        <translation>Position MPE (Table 1)</translation>
+    </message>
+    <message>
+        <source>Heading MPE (Table 1)</source>
+        <translation>Heading MPE (Table 1)</translation>
+    </message>
+    <message>
+        <source>Time MPE (Table 1)</source>
+        <translation>Time MPE (Table 1)</translation>
+    </message>
+    <message>
+        <source>Processing (filter, interpolation)</source>
+        <translation>Processing (filter, interpolation)</translation>
+    </message>
+    <message>
+        <source>Epoch discretisation</source>
+        <translation>Epoch discretisation</translation>
+    </message>
+    <message>
+        <source>law of propagation (GUM, JJF 1059.1-2012)</source>
+        <translation>law of propagation (GUM, JJF 1059.1-2012)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo (JJF 1059.2-2012)</source>
+        <translation>Monte Carlo (JJF 1059.2-2012)</translation>
+    </message>
+    <message>
+        <source>not evaluated</source>
+        <translation>not evaluated</translation>
+    </message>
+    <message>
+        <source>guard band w = U (ILAC-G8:09/2019 4.2.2)</source>
+        <translation>guard band w = U (ILAC-G8:09/2019 4.2.2)</translation>
+    </message>
+    <message>
+        <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
+        <translation>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1672,10 +1744,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>BrakeLab sessions (*.brakelab)</translation>
     </message>
     <message>
-        <source>Filtering</source>
-        <translation>Filtering</translation>
-    </message>
-    <message>
         <source>Re-evaluate the open session with the new filtering setting?</source>
         <translation>Re-evaluate the open session with the new filtering setting?</translation>
     </message>
@@ -1750,6 +1818,33 @@ Recover it now and load its runs into the session?</translation>
             <numerusform>Re-evaluating %n run…</numerusform>
             <numerusform>Re-evaluating %n runs…</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Stop the Monte Carlo evaluation: the uncertainties are then those of the law of propagation (GUM).</source>
+        <translation>Stop the Monte Carlo evaluation: the uncertainties are then those of the law of propagation (GUM).</translation>
+    </message>
+    <message numerus="yes">
+        <source>Monte Carlo uncertainty of %n run(s)…</source>
+        <translation>
+            <numerusform>Monte Carlo uncertainty of %n run…</numerusform>
+            <numerusform>Monte Carlo uncertainty of %n runs…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Monte Carlo evaluation cancelled: the uncertainties shown are those of the law of propagation (GUM).</source>
+        <translation>Monte Carlo evaluation cancelled: the uncertainties shown are those of the law of propagation (GUM).</translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation>Preferences</translation>
+    </message>
+    <message>
+        <source>Re-evaluate the open session with the new filtering and measurement uncertainty settings?</source>
+        <translation>Re-evaluate the open session with the new filtering and measurement uncertainty settings?</translation>
+    </message>
+    <message>
+        <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
+        <translation>Re-evaluate the open session with the new measurement uncertainty settings?</translation>
     </message>
 </context>
 <context>
@@ -2061,6 +2156,57 @@ Recover it now and load its runs into the session?</translation>
         <source>Deviations from the standard (ISO 15037-2 5.1): %1</source>
         <translation>Deviations from the standard (ISO 15037-2 5.1): %1</translation>
     </message>
+    <message>
+        <source>Run %1: CONDITIONAL PASS — within the limit, but the uncertainty interval reaches beyond it: %2</source>
+        <translation>Run %1: CONDITIONAL PASS — within the limit, but the uncertainty interval reaches beyond it: %2</translation>
+    </message>
+    <message>
+        <source>Run %1: CONDITIONAL FAIL — beyond the limit, but the uncertainty interval reaches inside it: %2</source>
+        <translation>Run %1: CONDITIONAL FAIL — beyond the limit, but the uncertainty interval reaches inside it: %2</translation>
+    </message>
+    <message>
+        <source>Standard uncertainty u</source>
+        <translation>Standard uncertainty u</translation>
+    </message>
+    <message>
+        <source>Coverage interval, about 95 % (Monte Carlo)</source>
+        <translation>Coverage interval, about 95 % (Monte Carlo)</translation>
+    </message>
+    <message>
+        <source>Coverage interval, about 95 % (k = 2)</source>
+        <translation>Coverage interval, about 95 % (k = 2)</translation>
+    </message>
+    <message>
+        <source>%1 (%2 %)</source>
+        <translation>%1 (%2 %)</translation>
+    </message>
+    <message>
+        <source>Probability that the vehicle conforms</source>
+        <translation>Probability that the vehicle conforms</translation>
+    </message>
+    <message>
+        <source>Decision rule</source>
+        <translation>Decision rule</translation>
+    </message>
+    <message>
+        <source>Simple acceptance compares the measured value with the limit. With the guard band a verdict is pass or fail only when the whole interval ± U lies on one side of the limit; otherwise it is a conditional pass or conditional fail.</source>
+        <translation>Simple acceptance compares the measured value with the limit. With the guard band a verdict is pass or fail only when the whole interval ± U lies on one side of the limit; otherwise it is a conditional pass or conditional fail.</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n trials</source>
+        <translation>
+            <numerusform>, %n trial</numerusform>
+            <numerusform>, %n trials</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Measurement uncertainty</source>
+        <translation>Measurement uncertainty</translation>
+    </message>
+    <message>
+        <source>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</source>
+        <translation>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -2166,6 +2312,134 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Archive folder</source>
         <translation>Archive folder</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>General</translation>
+    </message>
+    <message>
+        <source>Law of propagation (GUM, JJF 1059.1)</source>
+        <translation>Law of propagation (GUM, JJF 1059.1)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo (JJF 1059.2)</source>
+        <translation>Monte Carlo (JJF 1059.2)</translation>
+    </message>
+    <message>
+        <source>Not evaluated</source>
+        <translation>Not evaluated</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>Method</translation>
+    </message>
+    <message>
+        <source>adaptive (GUM-S1 7.9)</source>
+        <translation>adaptive (GUM-S1 7.9)</translation>
+    </message>
+    <message>
+        <source>Monte Carlo trials</source>
+        <translation>Monte Carlo trials</translation>
+    </message>
+    <message>
+        <source>Simple acceptance (shared risk)</source>
+        <translation>Simple acceptance (shared risk)</translation>
+    </message>
+    <message>
+        <source>Guard band w = U (conditional pass / fail)</source>
+        <translation>Guard band w = U (conditional pass / fail)</translation>
+    </message>
+    <message>
+        <source>ILAC-G8:09/2019: with simple acceptance the measured value is compared with the limit; with the guard band a verdict is pass or fail only when the whole interval ± U is on one side of the limit.</source>
+        <translation>ILAC-G8:09/2019: with simple acceptance the measured value is compared with the limit; with the guard band a verdict is pass or fail only when the whole interval ± U is on one side of the limit.</translation>
+    </message>
+    <message>
+        <source>Decision rule</source>
+        <translation>Decision rule</translation>
+    </message>
+    <message>
+        <source>Receiver calibration certificate (maximum permissible errors)</source>
+        <translation>Receiver calibration certificate (maximum permissible errors)</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Speed</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Heading</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>Time</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>to</translation>
+    </message>
+    <message>
+        <source>Pedal switch delay (5.4.2.3)</source>
+        <translation>Pedal switch delay (5.4.2.3)</translation>
+    </message>
+    <message>
+        <source>Receiver noise</source>
+        <translation>Receiver noise</translation>
+    </message>
+    <message>
+        <source>Estimated from each run&apos;s own data</source>
+        <translation>Estimated from each run&apos;s own data</translation>
+    </message>
+    <message>
+        <source>Position σ per axis</source>
+        <translation>Position σ per axis</translation>
+    </message>
+    <message>
+        <source>Height σ</source>
+        <translation>Height σ</translation>
+    </message>
+    <message>
+        <source>Speed σ</source>
+        <translation>Speed σ</translation>
+    </message>
+    <message>
+        <source>Heading σ</source>
+        <translation>Heading σ</translation>
+    </message>
+    <message>
+        <source>Table 1 values</source>
+        <translation>Table 1 values</translation>
+    </message>
+    <message>
+        <source>The maximum permissible errors of GB/T 44415-2024 Table 1 and the pedal delay of 5.4.2.3; noise estimated from the data.</source>
+        <translation>The maximum permissible errors of GB/T 44415-2024 Table 1 and the pedal delay of 5.4.2.3; noise estimated from the data.</translation>
+    </message>
+    <message>
+        <source>Measurement uncertainty</source>
+        <translation>Measurement uncertainty</translation>
     </message>
 </context>
 <context>

@@ -1093,6 +1093,78 @@
         <source>%1 not met: %2, limit %3</source>
         <translation>%1 不符合：%2，限值 %3</translation>
     </message>
+    <message>
+        <source>Conditional pass</source>
+        <translation>有条件合格</translation>
+    </message>
+    <message>
+        <source>Conditional fail</source>
+        <translation>有条件不合格</translation>
+    </message>
+    <message>
+        <source>Receiver position noise</source>
+        <translation>接收机位置噪声</translation>
+    </message>
+    <message>
+        <source>Receiver height noise</source>
+        <translation>接收机高程噪声</translation>
+    </message>
+    <message>
+        <source>Receiver speed noise</source>
+        <translation>接收机速度噪声</translation>
+    </message>
+    <message>
+        <source>Receiver heading noise</source>
+        <translation>接收机航向噪声</translation>
+    </message>
+    <message>
+        <source>Pedal switch delay (5.4.2.3)</source>
+        <translation>制动踏板开关延迟（5.4.2.3）</translation>
+    </message>
+    <message>
+        <source>Speed MPE (Table 1)</source>
+        <translation>速度最大允许误差（表 1）</translation>
+    </message>
+    <message>
+        <source>Position MPE (Table 1)</source>
+        <translation>位置最大允许误差（表 1）</translation>
+    </message>
+    <message>
+        <source>Heading MPE (Table 1)</source>
+        <translation>航向最大允许误差（表 1）</translation>
+    </message>
+    <message>
+        <source>Time MPE (Table 1)</source>
+        <translation>时间最大允许误差（表 1）</translation>
+    </message>
+    <message>
+        <source>Processing (filter, interpolation)</source>
+        <translation>数据处理（滤波、插值）</translation>
+    </message>
+    <message>
+        <source>Epoch discretisation</source>
+        <translation>历元离散化</translation>
+    </message>
+    <message>
+        <source>law of propagation (GUM, JJF 1059.1-2012)</source>
+        <translation>不确定度传播律（GUM，JJF 1059.1-2012）</translation>
+    </message>
+    <message>
+        <source>Monte Carlo (JJF 1059.2-2012)</source>
+        <translation>蒙特卡洛法（JJF 1059.2-2012）</translation>
+    </message>
+    <message>
+        <source>not evaluated</source>
+        <translation>未评定</translation>
+    </message>
+    <message>
+        <source>guard band w = U (ILAC-G8:09/2019 4.2.2)</source>
+        <translation>保护带 w = U（ILAC-G8:09/2019 4.2.2）</translation>
+    </message>
+    <message>
+        <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
+        <translation>简单接受，风险共担（ILAC-G8:09/2019 4.2.1）</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1669,10 +1741,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>BrakeLab 会话 (*.brakelab)</translation>
     </message>
     <message>
-        <source>Filtering</source>
-        <translation>滤波</translation>
-    </message>
-    <message>
         <source>Re-evaluate the open session with the new filtering setting?</source>
         <translation>按新的滤波设置重新计算当前会话？</translation>
     </message>
@@ -1745,6 +1813,32 @@ Recover it now and load its runs into the session?</source>
         <translation>
             <numerusform>正在重新计算 %n 次制动…</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Stop the Monte Carlo evaluation: the uncertainties are then those of the law of propagation (GUM).</source>
+        <translation>停止蒙特卡洛评定：不确定度改用传播律（GUM）的结果。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Monte Carlo uncertainty of %n run(s)…</source>
+        <translation>
+            <numerusform>%n 次试验的蒙特卡洛不确定度评定…</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Monte Carlo evaluation cancelled: the uncertainties shown are those of the law of propagation (GUM).</source>
+        <translation>蒙特卡洛评定已取消：所示不确定度为传播律（GUM）的结果。</translation>
+    </message>
+    <message>
+        <source>Preferences</source>
+        <translation>首选项</translation>
+    </message>
+    <message>
+        <source>Re-evaluate the open session with the new filtering and measurement uncertainty settings?</source>
+        <translation>是否用新的滤波和测量不确定度设置重新评价当前会话？</translation>
+    </message>
+    <message>
+        <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
+        <translation>是否用新的测量不确定度设置重新评价当前会话？</translation>
     </message>
 </context>
 <context>
@@ -2056,6 +2150,56 @@ Recover it now and load its runs into the session?</source>
         <source>Deviations from the standard (ISO 15037-2 5.1): %1</source>
         <translation>与标准的偏离（ISO 15037-2 5.1）：%1 项</translation>
     </message>
+    <message>
+        <source>Run %1: CONDITIONAL PASS — within the limit, but the uncertainty interval reaches beyond it: %2</source>
+        <translation>第 %1 次：有条件合格 — 测量值在限值内，但不确定度区间超出限值：%2</translation>
+    </message>
+    <message>
+        <source>Run %1: CONDITIONAL FAIL — beyond the limit, but the uncertainty interval reaches inside it: %2</source>
+        <translation>第 %1 次：有条件不合格 — 测量值超出限值，但不确定度区间伸入限值内：%2</translation>
+    </message>
+    <message>
+        <source>Standard uncertainty u</source>
+        <translation>标准不确定度 u</translation>
+    </message>
+    <message>
+        <source>Coverage interval, about 95 % (Monte Carlo)</source>
+        <translation>包含区间，约 95 %（蒙特卡洛法）</translation>
+    </message>
+    <message>
+        <source>Coverage interval, about 95 % (k = 2)</source>
+        <translation>包含区间，约 95 %（k = 2）</translation>
+    </message>
+    <message>
+        <source>%1 (%2 %)</source>
+        <translation>%1（%2 %）</translation>
+    </message>
+    <message>
+        <source>Probability that the vehicle conforms</source>
+        <translation>车辆符合要求的概率</translation>
+    </message>
+    <message>
+        <source>Decision rule</source>
+        <translation>判定规则</translation>
+    </message>
+    <message>
+        <source>Simple acceptance compares the measured value with the limit. With the guard band a verdict is pass or fail only when the whole interval ± U lies on one side of the limit; otherwise it is a conditional pass or conditional fail.</source>
+        <translation>简单接受以测量值与限值比较。采用保护带时，仅当整个区间 ± U 位于限值一侧才判定合格或不合格，否则为有条件合格或有条件不合格。</translation>
+    </message>
+    <message numerus="yes">
+        <source>, %n trials</source>
+        <translation>
+            <numerusform>，%n 次抽样</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Measurement uncertainty</source>
+        <translation>测量不确定度</translation>
+    </message>
+    <message>
+        <source>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</source>
+        <translation>U = k·u，k = 2（约 95 %）。展开某一测量值的行可查看其不确定度分量。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -2161,6 +2305,134 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Archive folder</source>
         <translation>档案文件夹</translation>
+    </message>
+    <message>
+        <source>General</source>
+        <translation>常规</translation>
+    </message>
+    <message>
+        <source>Law of propagation (GUM, JJF 1059.1)</source>
+        <translation>不确定度传播律（GUM，JJF 1059.1）</translation>
+    </message>
+    <message>
+        <source>Monte Carlo (JJF 1059.2)</source>
+        <translation>蒙特卡洛法（JJF 1059.2）</translation>
+    </message>
+    <message>
+        <source>Not evaluated</source>
+        <translation>不评定</translation>
+    </message>
+    <message>
+        <source>Method</source>
+        <translation>评定方法</translation>
+    </message>
+    <message>
+        <source>adaptive (GUM-S1 7.9)</source>
+        <translation>自适应（GUM-S1 7.9）</translation>
+    </message>
+    <message>
+        <source>Monte Carlo trials</source>
+        <translation>蒙特卡洛抽样次数</translation>
+    </message>
+    <message>
+        <source>Simple acceptance (shared risk)</source>
+        <translation>简单接受（风险共担）</translation>
+    </message>
+    <message>
+        <source>Guard band w = U (conditional pass / fail)</source>
+        <translation>保护带 w = U（有条件合格/不合格）</translation>
+    </message>
+    <message>
+        <source>ILAC-G8:09/2019: with simple acceptance the measured value is compared with the limit; with the guard band a verdict is pass or fail only when the whole interval ± U is on one side of the limit.</source>
+        <translation>ILAC-G8:09/2019：简单接受以测量值与限值比较；采用保护带时，仅当整个区间 ± U 位于限值一侧才判定合格或不合格。</translation>
+    </message>
+    <message>
+        <source>Decision rule</source>
+        <translation>判定规则</translation>
+    </message>
+    <message>
+        <source>Receiver calibration certificate (maximum permissible errors)</source>
+        <translation>接收机校准证书（最大允许误差）</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>航向</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>to</source>
+        <translation>至</translation>
+    </message>
+    <message>
+        <source>Pedal switch delay (5.4.2.3)</source>
+        <translation>制动踏板开关延迟（5.4.2.3）</translation>
+    </message>
+    <message>
+        <source>Receiver noise</source>
+        <translation>接收机噪声</translation>
+    </message>
+    <message>
+        <source>Estimated from each run&apos;s own data</source>
+        <translation>由每次试验的数据估计</translation>
+    </message>
+    <message>
+        <source>Position σ per axis</source>
+        <translation>位置 σ（每轴）</translation>
+    </message>
+    <message>
+        <source>Height σ</source>
+        <translation>高程 σ</translation>
+    </message>
+    <message>
+        <source>Speed σ</source>
+        <translation>速度 σ</translation>
+    </message>
+    <message>
+        <source>Heading σ</source>
+        <translation>航向 σ</translation>
+    </message>
+    <message>
+        <source>Table 1 values</source>
+        <translation>表 1 默认值</translation>
+    </message>
+    <message>
+        <source>The maximum permissible errors of GB/T 44415-2024 Table 1 and the pedal delay of 5.4.2.3; noise estimated from the data.</source>
+        <translation>GB/T 44415-2024 表 1 的最大允许误差和 5.4.2.3 的踏板延迟；噪声由数据估计。</translation>
+    </message>
+    <message>
+        <source>Measurement uncertainty</source>
+        <translation>测量不确定度</translation>
     </message>
 </context>
 <context>

@@ -3,6 +3,7 @@
 
 #include "core/formats/log_reader.h"
 
+#include <QJsonDocument>
 #include <QSettings>
 
 namespace brakelab::ui {
@@ -16,6 +17,10 @@ const QString kBase = QStringLiteral("evaluation/base_station");
 const QString kEmbed = QStringLiteral("session/embed_limit_mb");
 const QString kRecent = QStringLiteral("files/recent");
 const QString kArchive = QStringLiteral("archive/location"); // archive::ArchiveLocation::settingsKey()
+const QString kUMethod = QStringLiteral("uncertainty/method");
+const QString kURule = QStringLiteral("uncertainty/decision_rule");
+const QString kUTrials = QStringLiteral("uncertainty/trials");
+const QString kUBudget = QStringLiteral("uncertainty/budget"); // BUDGET.json's form
 } // namespace
 
 AppSettings AppSettings::load()
@@ -32,6 +37,16 @@ AppSettings AppSettings::load()
     a.embedLimitMb = std::clamp(s.value(kEmbed, a.embedLimitMb).toInt(), 0, 4096);
     a.recentFiles = s.value(kRecent).toStringList();
     a.archiveLocation = s.value(kArchive).toString();
+    const QString method = s.value(kUMethod).toString();
+    a.uncertaintyMethod = method == QLatin1String("mc")     ? core::UncertaintyMethod::MonteCarlo
+                        : method == QLatin1String("none") ? core::UncertaintyMethod::None
+                                                          : core::UncertaintyMethod::Gum;
+    a.decisionRule = s.value(kURule).toString() == QLatin1String("guarded") ? core::DecisionRule::Guarded
+                                                                            : core::DecisionRule::Simple;
+    a.monteCarloTrials = std::clamp<qint64>(s.value(kUTrials, 0).toLongLong(), 0, 100000000);
+    // A budget the program cannot read (edited by hand) falls back to Table 1.
+    if (auto b = core::UncertaintyBudget::fromJson(s.value(kUBudget).toByteArray()); b)
+        a.budget = *b;
     return a;
 }
 
@@ -52,6 +67,10 @@ void AppSettings::save() const
     s.setValue(kEmbed, embedLimitMb);
     s.setValue(kRecent, recentFiles);
     s.setValue(kArchive, archiveLocation);
+    s.setValue(kUMethod, core::uncertaintyMethodKey(uncertaintyMethod));
+    s.setValue(kURule, core::decisionRuleKey(decisionRule));
+    s.setValue(kUTrials, monteCarloTrials);
+    s.setValue(kUBudget, QJsonDocument(budget.toJson()).toJson(QJsonDocument::Compact));
 }
 
 QStringList AppSettings::addRecent(const QString &path)

@@ -24,6 +24,12 @@ struct AppSettings {
     QString archiveLocation;            ///< the station archive's folder; empty = the default
                                         ///< (core/archive/archive_location.h)
     QStringList recentFiles;
+    /// Measurement uncertainty for new sessions (docs/uncertainty.md): the method, the decision
+    /// rule, the Monte Carlo trials (0 = adaptive) and the receiver's calibration certificate.
+    core::UncertaintyMethod uncertaintyMethod = core::UncertaintyMethod::Gum;
+    core::DecisionRule decisionRule = core::DecisionRule::Simple;
+    qint64 monteCarloTrials = 0;
+    core::UncertaintyBudget budget;
 
     static AppSettings load();
     void save() const;

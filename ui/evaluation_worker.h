@@ -28,6 +28,8 @@ struct EvaluationOutcome {
     quint64 serial = 0;
     bool skipped = false; ///< the logs changed before the job started: nothing was computed
     std::vector<core::Result<core::LogAnalysis>> analyses; ///< one per log, in order
+    /// The Monte Carlo evaluation was cancelled: the analyses carry the GUM's uncertainty.
+    bool monteCarloCancelled = false;
 };
 
 /// Re-evaluates the session's logs off the GUI thread after a form edit (STYLE 6): a QObject
@@ -55,16 +57,22 @@ public:
     /// Changes with every SourcesChange; a job carries the value of its request.
     quint64 logsGeneration() const { return m_logsGeneration.load(); }
 
+    /// Stops a running Monte Carlo evaluation (any thread): the job finishes with the GUM.
+    void cancelMonteCarlo() { m_cancel.store(true); }
+
 public slots:
     /// Runs the job in the worker's thread and emits finished().
     void evaluate(const brakelab::ui::EvaluationJob &job);
 
 signals:
     void finished(std::shared_ptr<brakelab::ui::EvaluationOutcome> outcome);
+    /// Progress of a Monte Carlo evaluation, per mille (at most every 100 ms).
+    void monteCarloProgress(int permille);
 
 private:
     std::mutex m_logsMutex; ///< held by a running job and by a SourcesChange
     std::atomic<quint64> m_logsGeneration{0};
+    std::atomic<bool> m_cancel{false};
 };
 
 } // namespace brakelab::ui

@@ -68,10 +68,61 @@ QString Labels::status(core::CheckStatus s)
         return tr("Pass");
     case core::CheckStatus::Fail:
         return tr("Fail");
+    case core::CheckStatus::ConditionalPass:
+        return tr("Conditional pass");
+    case core::CheckStatus::ConditionalFail:
+        return tr("Conditional fail");
     case core::CheckStatus::NotEvaluable:
         break;
     }
     return tr("Not evaluable");
+}
+
+QString Labels::uncertaintyInput(const QString &key)
+{
+    if (key == QLatin1String("position_noise"))
+        return tr("Receiver position noise");
+    if (key == QLatin1String("up_noise"))
+        return tr("Receiver height noise");
+    if (key == QLatin1String("speed_noise"))
+        return tr("Receiver speed noise");
+    if (key == QLatin1String("heading_noise"))
+        return tr("Receiver heading noise");
+    if (key == QLatin1String("pedal_delay"))
+        return tr("Pedal switch delay (5.4.2.3)");
+    if (key == QLatin1String("speed_mpe"))
+        return tr("Speed MPE (Table 1)");
+    if (key == QLatin1String("position_mpe"))
+        return tr("Position MPE (Table 1)");
+    if (key == QLatin1String("heading_mpe"))
+        return tr("Heading MPE (Table 1)");
+    if (key == QLatin1String("time_mpe"))
+        return tr("Time MPE (Table 1)");
+    if (key == QLatin1String("processing"))
+        return tr("Processing (filter, interpolation)");
+    if (key == QLatin1String("discretisation"))
+        return tr("Epoch discretisation");
+    return key;
+}
+
+QString Labels::uncertaintyMethod(core::UncertaintyMethod m)
+{
+    switch (m) {
+    case core::UncertaintyMethod::Gum:
+        return tr("law of propagation (GUM, JJF 1059.1-2012)");
+    case core::UncertaintyMethod::MonteCarlo:
+        return tr("Monte Carlo (JJF 1059.2-2012)");
+    case core::UncertaintyMethod::None:
+        break;
+    }
+    return tr("not evaluated");
+}
+
+QString Labels::decisionRule(core::DecisionRule r)
+{
+    return r == core::DecisionRule::Guarded
+        ? tr("guard band w = U (ILAC-G8:09/2019 4.2.2)")
+        : tr("simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)");
 }
 
 QString Labels::runStatus(const core::BrakeRunResult &r)
@@ -83,6 +134,10 @@ QString Labels::runStatus(const core::BrakeRunResult &r)
         return tr("Pass");
     case core::CheckStatus::Fail:
         return tr("Fail");
+    case core::CheckStatus::ConditionalPass:
+        return tr("Conditional pass");
+    case core::CheckStatus::ConditionalFail:
+        return tr("Conditional fail");
     case core::CheckStatus::NotEvaluable:
         break;
     }

@@ -35,6 +35,11 @@ public:
     /// "Passenger car, unladen (50 km/h)" in the current language.
     static QString preset(const core::LimitPreset &p);
     static QString filterMode(core::FilterMode m);
+    /// Measurement uncertainty (docs/uncertainty.md): an input of the budget ("pedal_delay", ...),
+    /// the method, the decision rule.
+    static QString uncertaintyInput(const QString &key);
+    static QString uncertaintyMethod(core::UncertaintyMethod m);
+    static QString decisionRule(core::DecisionRule r);
     static QString headingSource(core::HeadingSource s);
     static QString coordinationReference(core::CoordinationReference r);
     /// A note of the evaluation or the reason of a check (core::noteText is its English for the

@@ -89,7 +89,14 @@ void LoadWorker::load(const LoadRequest &req)
     emit progress(req.ticket, 90, 2);
     TestConditions cond = req.conditions;
     cond.preset = req.preset ? &*req.preset : nullptr;
+    if (cond.uncertainty.method == UncertaintyMethod::MonteCarlo)
+        cond.uncertainty.progress = [&](double f) {
+            emit progress(req.ticket, 90 + int(10 * f), 2);
+            return !m_cancel.load();
+        };
     Result<LogAnalysis> analysis = analyzeLog(*run, cond);
+    if (!analysis && analysis.error().code == ErrorCode::Cancelled)
+        return cancelled();
     if (!analysis) {
         out->analysisFailed = true;
         return fail(analysis.error());

@@ -98,6 +98,13 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
             Qt::QueuedConnection);
     connect(m_evaluator, &EvaluationWorker::finished, this, &MainWindow::onEvaluationFinished,
             Qt::QueuedConnection);
+    connect(m_evaluator, &EvaluationWorker::monteCarloProgress, this,
+            [this](int permille) {
+                m_evalProgress->setValue(permille);
+                m_evalProgress->show();
+                m_evalCancel->show();
+            },
+            Qt::QueuedConnection);
     m_evalThread.setObjectName(QStringLiteral("brakelab-evaluate"));
     m_evalThread.start();
 
@@ -220,8 +227,21 @@ void MainWindow::createLayout()
     connect(m_cancel, &QToolButton::clicked, this, &MainWindow::cancelLoading);
     m_evalLabel = new QLabel(this);
     m_evalLabel->hide();
+    m_evalProgress = new QProgressBar(this);
+    m_evalProgress->setRange(0, 1000);
+    m_evalProgress->setMaximumWidth(200);
+    m_evalProgress->setTextVisible(false);
+    m_evalProgress->hide();
+    m_evalCancel = new QToolButton(this);
+    m_evalCancel->setText(tr("Cancel"));
+    m_evalCancel->setToolTip(tr("Stop the Monte Carlo evaluation: the uncertainties are then "
+                                "those of the law of propagation (GUM)."));
+    m_evalCancel->hide();
+    connect(m_evalCancel, &QToolButton::clicked, this, [this] { m_evaluator->cancelMonteCarlo(); });
     statusBar()->addWidget(m_status, 1);
     statusBar()->addPermanentWidget(m_evalLabel);
+    statusBar()->addPermanentWidget(m_evalProgress);
+    statusBar()->addPermanentWidget(m_evalCancel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 
@@ -453,6 +473,7 @@ void MainWindow::newSession()
     m_session.form = f;
     m_session.settings.filter = m_settings.filter;
     m_session.settings.base = m_settings.base;
+    applyUncertaintySettings(m_session.settings);
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
     m_form->setForm(m_session.form);
@@ -840,7 +861,10 @@ void MainWindow::startEvaluation()
     for (const core::SessionSource &src : m_session.sources())
         job.logs.push_back(&src.log);
     m_evalInFlight = true;
-    m_evalLabel->setText(tr("Re-evaluating %n run(s)…", nullptr, int(m_session.runs().size())));
+    m_evalLabel->setText(job.conditions.uncertainty.method == core::UncertaintyMethod::MonteCarlo
+                             ? tr("Monte Carlo uncertainty of %n run(s)…", nullptr,
+                                  int(m_session.runs().size()))
+                             : tr("Re-evaluating %n run(s)…", nullptr, int(m_session.runs().size())));
     m_evalLabel->show();
     emit evaluationRequested(job);
 }
@@ -848,6 +872,12 @@ void MainWindow::startEvaluation()
 void MainWindow::onEvaluationFinished(std::shared_ptr<EvaluationOutcome> outcome)
 {
     m_evalInFlight = false;
+    m_evalProgress->hide();
+    m_evalCancel->hide();
+    m_evalProgress->setValue(0);
+    if (outcome->monteCarloCancelled)
+        m_status->setText(tr("Monte Carlo evaluation cancelled: the uncertainties shown are those "
+                             "of the law of propagation (GUM)."));
     if (m_evalDirty && !outcome->skipped && outcome->serial == m_evalSerial
         && outcome->analyses.size() == m_session.sources().size()) {
         for (std::size_t i = 0; i < outcome->analyses.size(); ++i)
@@ -1037,19 +1067,41 @@ void MainWindow::actionSettings()
     if (m_settings.language != old.language)
         Language::set(m_settings.language);
     applySettings();
-    // Filter mode and base station are session settings for new sessions; an open session
-    // keeps the ones it was evaluated with unless the operator asks otherwise.
-    if (m_settings.filter != m_session.settings.filter) {
+    // Filter mode, base station and the uncertainty settings are session settings for new
+    // sessions; an open session keeps the ones it was evaluated with unless the operator asks
+    // otherwise.
+    core::EvaluationSettings wanted = m_session.settings;
+    wanted.filter = m_settings.filter;
+    applyUncertaintySettings(wanted);
+    const bool filterChanged = wanted.filter != m_session.settings.filter;
+    const bool uncertaintyChanged = wanted.uncertaintyMethod != m_session.settings.uncertaintyMethod
+        || wanted.decisionRule != m_session.settings.decisionRule
+        || wanted.monteCarloTrials != m_session.settings.monteCarloTrials
+        || !(wanted.budget == m_session.settings.budget);
+    if (filterChanged || uncertaintyChanged) {
         const auto answer = QMessageBox::question(
-            this, tr("Filtering"),
-            tr("Re-evaluate the open session with the new filtering setting?"));
+            this, tr("Preferences"),
+            filterChanged && uncertaintyChanged
+                ? tr("Re-evaluate the open session with the new filtering and measurement "
+                     "uncertainty settings?")
+            : filterChanged ? tr("Re-evaluate the open session with the new filtering setting?")
+                            : tr("Re-evaluate the open session with the new measurement "
+                                 "uncertainty settings?"));
         if (answer == QMessageBox::Yes) {
-            m_session.settings.filter = m_settings.filter;
+            m_session.settings = wanted;
             ++m_conditionsGeneration;
             setModified(true);
             reevaluate();
         }
     }
+}
+
+void MainWindow::applyUncertaintySettings(core::EvaluationSettings &s) const
+{
+    s.uncertaintyMethod = m_settings.uncertaintyMethod;
+    s.decisionRule = m_settings.decisionRule;
+    s.monteCarloTrials = m_settings.monteCarloTrials;
+    s.budget = m_settings.budget;
 }
 
 void MainWindow::actionAbout()

@@ -171,6 +171,8 @@ private:
     void onFormChanged();
     /// The evaluation inputs changed: evaluate off the GUI thread (latest request wins).
     void reevaluate();
+    /// The uncertainty settings of the preferences into a session's settings.
+    void applyUncertaintySettings(core::EvaluationSettings &s) const;
     void startEvaluation();
     void onEvaluationFinished(std::shared_ptr<EvaluationOutcome> outcome);
     /// Every change of the session's list of logs goes through here (EvaluationWorker).
@@ -236,6 +238,8 @@ private:
     QToolButton *m_cancel = nullptr;
     QLabel *m_status = nullptr;
     QLabel *m_evalLabel = nullptr;
+    QProgressBar *m_evalProgress = nullptr; ///< Monte Carlo progress
+    QToolButton *m_evalCancel = nullptr;
     LivePanel *m_live = nullptr;
     ReportActions *m_report = nullptr;
     ArchiveActions *m_archive = nullptr;

@@ -11,6 +11,7 @@
 #include <QVBoxLayout>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace brakelab::ui {
@@ -27,6 +28,10 @@ QColor statusColor(core::CheckStatus s)
         return QColor(0x1e, 0x7d, 0x32);
     case core::CheckStatus::Fail:
         return QColor(0xc6, 0x28, 0x28);
+    case core::CheckStatus::ConditionalPass:
+        return QColor(0x8a, 0x6d, 0x00); // amber: inside the limit, not by the guard band
+    case core::CheckStatus::ConditionalFail:
+        return QColor(0xb3, 0x4d, 0x00);
     case core::CheckStatus::NotEvaluable:
         break;
     }
@@ -181,6 +186,26 @@ void ResultsView::rebuild()
                 failed << Labels::verdictName(v.id);
         text = tr("Run %1: FAIL — %2").arg(m_number).arg(failed.join(QStringLiteral(", ")));
         back = QColor(0xff, 0xc9, 0xc9);
+    } else if (r.overall == core::CheckStatus::ConditionalPass
+               || r.overall == core::CheckStatus::ConditionalFail) {
+        // The guard band (ILAC-G8 4.2.2): a limit lies inside the interval ± U.
+        QStringList near;
+        for (const core::VerdictResult &v : r.verdicts)
+            if ((v.status == core::CheckStatus::ConditionalPass
+                 || v.status == core::CheckStatus::ConditionalFail)
+                && v.id != QLatin1String("braking"))
+                near << Labels::verdictName(v.id);
+        text = r.overall == core::CheckStatus::ConditionalPass
+            ? tr("Run %1: CONDITIONAL PASS — within the limit, but the uncertainty interval "
+                 "reaches beyond it: %2")
+                  .arg(m_number)
+                  .arg(near.join(QStringLiteral(", ")))
+            : tr("Run %1: CONDITIONAL FAIL — beyond the limit, but the uncertainty interval "
+                 "reaches inside it: %2")
+                  .arg(m_number)
+                  .arg(near.join(QStringLiteral(", ")));
+        back = r.overall == core::CheckStatus::ConditionalPass ? QColor(0xf3, 0xe9, 0xb5)
+                                                               : QColor(0xf6, 0xd5, 0xb0);
     } else {
         QStringList missing;
         for (const core::VerdictResult &v : r.verdicts)
@@ -240,58 +265,132 @@ void ResultsView::rebuild()
     };
     const QString gbt = QStringLiteral("GB/T 44415 ");
     const QString gb = QStringLiteral("GB 7258 7.10.2");
+    // ---- Measurement uncertainty (docs/uncertainty.md) ----------------------------------------
+    // A figure reads "15.64 ± 0.05 m": U (k = 2) at the value's last digit, rounded up (GUM
+    // 7.2.6); its row opens onto the budget: u, the interval, each input's contribution.
+    const core::RunUncertainty &un = r.uncertainty;
+    auto figU = [&](core::UncertainFigure f) -> const core::FigureUncertainty * {
+        if (un.method == core::UncertaintyMethod::None)
+            return nullptr;
+        const core::FigureUncertainty &fu = un.figures[std::size_t(f)];
+        return std::isfinite(fu.U) ? &fu : nullptr;
+    };
+    auto withU = [&](core::UncertainFigure f, double valueSi, double scale, int decimals,
+                     const QString &suffix) -> QString {
+        if (!std::isfinite(valueSi))
+            return Units::missing();
+        QString shown = u.formatNumber(valueSi * scale, decimals);
+        if (const core::FigureUncertainty *fu = figU(f)) {
+            const double p = std::pow(10.0, decimals);
+            shown += QStringLiteral(" ± ") + u.formatNumber(std::ceil(fu->U * scale * p - 1e-6) / p, decimals);
+        }
+        return shown + suffix;
+    };
+    auto twoDigits = [&](double x) {
+        return x > 0 && std::isfinite(x) ? std::clamp(1 - int(std::floor(std::log10(x))), 0, 6) : 3;
+    };
+    auto budgetRows = [&](QTreeWidgetItem *item, core::UncertainFigure f, double scale,
+                          const QString &suffix) {
+        const core::FigureUncertainty *fu = figU(f);
+        if (!item || !fu)
+            return;
+        const int d = twoDigits(fu->u * scale);
+        auto child = [&](const QString &key, const QString &name, const QString &value) {
+            auto *c = new QTreeWidgetItem(item, {name, value});
+            c->setData(ColItem, KeyRole, key);
+            c->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
+            return c;
+        };
+        const QString figKey = item->data(ColItem, KeyRole).toString();
+        child(figKey + QStringLiteral(":u"), tr("Standard uncertainty u"),
+              u.formatNumber(fu->u * scale, d) + suffix);
+        child(figKey + QStringLiteral(":interval"),
+              fu->monteCarlo ? tr("Coverage interval, about 95 % (Monte Carlo)")
+                             : tr("Coverage interval, about 95 % (k = 2)"),
+              u.formatNumber(fu->low * scale, d) + QStringLiteral(" … ")
+                  + u.formatNumber(fu->high * scale, d) + suffix);
+        const double var = fu->u * fu->u;
+        for (const core::BudgetContribution &b : fu->budget) {
+            if (!(b.u > 0))
+                continue;
+            child(figKey + QStringLiteral(":") + b.input, Labels::uncertaintyInput(b.input),
+                  tr("%1 (%2 %)")
+                      .arg(u.formatNumber(b.u * scale, d) + suffix)
+                      .arg(u.formatNumber(var > 0 ? 100.0 * b.u * b.u / var : 0.0, 0)));
+        }
+        item->setExpanded(false);
+    };
+    const double vScale = u.speed(1.0);
+    const QString vSuffix = u' ' + u.speedSymbol();
+    const QString mSuffix = QStringLiteral(" m");
+    const QString aSuffix = QStringLiteral(" m/s²");
+
     auto dist = [&](double v) { return u.formatDistance(v); };
     auto decel = [&](double v) { return u.formatDecel(v); };
     auto time = [&](double v) { return u.formatTime(v); };
 
     // ---- Clause 7 figures --------------------------------------------------------------------
     QTreeWidgetItem *fig = section(tr("Results (GB/T 44415-2024 clause 7)"));
-    row(fig, QStringLiteral("v_a0"), tr("Initial braking speed v_a0"), u.formatSpeed(r.vA0Mps), {},
-        std::nullopt, gbt + QStringLiteral("7.1"));
-    row(fig, QStringLiteral("braking_distance"), tr("Braking distance S"),
-        u.formatDistance(r.brakingDistanceM), {}, std::nullopt, gbt + QStringLiteral("7.2"));
-    row(fig, QStringLiteral("mfdd"), tr("Mean fully developed deceleration MFDD"),
-        u.formatDecel(r.mfddMps2), limitOf(QStringLiteral("mfdd"), QStringLiteral("≥"), decel),
+    using UF = core::UncertainFigure;
+    budgetRows(row(fig, QStringLiteral("v_a0"), tr("Initial braking speed v_a0"),
+                   withU(UF::InitialSpeed, r.vA0Mps, vScale, 2, vSuffix), {}, std::nullopt,
+                   gbt + QStringLiteral("7.1")),
+               UF::InitialSpeed, vScale, vSuffix);
+    budgetRows(row(fig, QStringLiteral("braking_distance"), tr("Braking distance S"),
+                   withU(UF::BrakingDistance, r.brakingDistanceM, 1.0, 2, mSuffix), {},
+                   std::nullopt, gbt + QStringLiteral("7.2")),
+               UF::BrakingDistance, 1.0, mSuffix);
+    QTreeWidgetItem *mfddRow = row(fig, QStringLiteral("mfdd"), tr("Mean fully developed deceleration MFDD"),
+        withU(UF::Mfdd, r.mfddMps2, 1.0, 2, aSuffix), limitOf(QStringLiteral("mfdd"), QStringLiteral("≥"), decel),
         statusOf(QStringLiteral("mfdd")), gbt + QStringLiteral("7.3"),
         tr("v_b = %1, v_e = %2, S_b = %3, S_e = %4")
             .arg(u.formatSpeed(r.vBMps), u.formatSpeed(r.vEMps), u.formatDistance(r.sBM),
                  u.formatDistance(r.sEM)));
-    row(fig, QStringLiteral("coordination_time"), tr("Brake coordination time t_r"),
-        u.formatTime(r.coordinationTimeS),
+    budgetRows(mfddRow, UF::Mfdd, 1.0, aSuffix);
+    QTreeWidgetItem *trRow = row(fig, QStringLiteral("coordination_time"), tr("Brake coordination time t_r"),
+        withU(UF::CoordinationTime, r.coordinationTimeS, 1.0, 3, QStringLiteral(" s")),
         limitOf(QStringLiteral("coordination_time"), QStringLiteral("≤"), time),
         statusOf(QStringLiteral("coordination_time")), gbt + QStringLiteral("7.4"),
         tr("threshold %1 (%2)")
             .arg(u.formatDecel(r.coordinationThresholdMps2),
                  Labels::coordinationReference(r.coordinationReference)));
-    row(fig, QStringLiteral("corrected_distance"),
-        tr("Corrected braking distance S_norm (at %1)").arg(u.formatSpeed(r.nominalSpeedMps)),
-        u.formatDistance(r.correctedDistanceM),
-        limitOf(QStringLiteral("distance"), QStringLiteral("≤"), dist),
-        statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5"));
+    budgetRows(trRow, UF::CoordinationTime, 1.0, QStringLiteral(" s"));
+    budgetRows(row(fig, QStringLiteral("corrected_distance"),
+                   tr("Corrected braking distance S_norm (at %1)").arg(u.formatSpeed(r.nominalSpeedMps)),
+                   withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2, mSuffix),
+                   limitOf(QStringLiteral("distance"), QStringLiteral("≤"), dist),
+                   statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5")),
+               UF::CorrectedDistance, 1.0, mSuffix);
     row(fig, QStringLiteral("distance_correction"), tr("Distance correction ΔS = S_norm − S"),
         u.formatDistance(r.distanceCorrectionM), {}, std::nullopt,
         gbt + QStringLiteral("7.5 (8)"),
         tr("from v_a0 = %1 to v'0 = %2").arg(u.formatSpeed(r.vA0Mps),
                                               u.formatSpeed(r.nominalSpeedMps)));
-    row(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"), u.formatAngle(r.yawDeg), {}, std::nullopt,
-        gbt + QStringLiteral("7.6"),
-        tr("ψ_a0 = %1, ψ_d = %2").arg(u.formatAngle(r.headingA0Deg),
-                                     u.formatAngle(r.headingStopDeg)));
-    row(fig, QStringLiteral("stop_offset"), tr("Stop offset from the baseline d"),
-        u.formatDistance(r.stopOffsetM, 3), {}, std::nullopt, gbt + QStringLiteral("7.7.1"),
-        tr("signed (+ left of travel): %1").arg(u.formatDistance(r.stopOffsetSignedM, 3)));
-    row(fig, QStringLiteral("lateral_deviation"), tr("Lateral path deviation"),
-        u.formatDistance(r.lateralDeviationM, 3), {}, std::nullopt,
-        QStringLiteral("GB/T 44415 A.1"));
-    QString laneValue = u.formatDistance(r.laneDepartureM, 3);
+    budgetRows(row(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"),
+                   withU(UF::Yaw, r.yawDeg, 1.0, 2, QStringLiteral("°")), {}, std::nullopt,
+                   gbt + QStringLiteral("7.6"),
+                   tr("ψ_a0 = %1, ψ_d = %2").arg(u.formatAngle(r.headingA0Deg),
+                                                u.formatAngle(r.headingStopDeg))),
+               UF::Yaw, 1.0, QStringLiteral("°"));
+    budgetRows(row(fig, QStringLiteral("stop_offset"), tr("Stop offset from the baseline d"),
+                   withU(UF::StopOffset, r.stopOffsetM, 1.0, 3, mSuffix), {}, std::nullopt,
+                   gbt + QStringLiteral("7.7.1"),
+                   tr("signed (+ left of travel): %1").arg(u.formatDistance(r.stopOffsetSignedM, 3))),
+               UF::StopOffset, 1.0, mSuffix);
+    budgetRows(row(fig, QStringLiteral("lateral_deviation"), tr("Lateral path deviation"),
+                   withU(UF::LateralDeviation, r.lateralDeviationM, 1.0, 3, mSuffix), {},
+                   std::nullopt, QStringLiteral("GB/T 44415 A.1")),
+               UF::LateralDeviation, 1.0, mSuffix);
+    QString laneValue = withU(UF::LaneDeparture, r.laneDepartureM, 1.0, 3, mSuffix);
     if (std::isfinite(r.laneDepartureM))
         laneValue += r.laneDepartureM > 0 ? tr(" (leaves the lane)") : tr(" (inside)");
-    row(fig, QStringLiteral("lane_departure"), tr("Lane departure Δd"), laneValue,
+    budgetRows(row(fig, QStringLiteral("lane_departure"), tr("Lane departure Δd"), laneValue,
         limitOf(QStringLiteral("lane"), QStringLiteral("≤"), dist), statusOf(QStringLiteral("lane")),
         gbt + QStringLiteral("7.7.2"),
         tr("W_x = %1, L = %2, W = %3")
             .arg(u.formatDistance(r.laneWidthM), u.formatDistance(r.vehicleLengthM),
-                 u.formatDistance(r.vehicleWidthM)));
+                 u.formatDistance(r.vehicleWidthM))),
+               UF::LaneDeparture, 1.0, mSuffix);
 
     // ---- GB 7258 verdict ---------------------------------------------------------------------
     QTreeWidgetItem *ver = section(m_preset ? tr("Verdict, GB 7258-2017: %1").arg(m_presetName)
@@ -313,12 +412,37 @@ void ResultsView::rebuild()
             value = u.formatWithUnit(v.measured, v.unit);
             limit = QStringLiteral("≤ ") + u.formatWithUnit(v.limit, v.unit);
         }
-        row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id), value, limit,
-            v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
+        QTreeWidgetItem *vr = row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id),
+                                  value, limit, v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
+        if (std::isfinite(v.conformanceProbability)) {
+            auto *p = new QTreeWidgetItem(vr, {tr("Probability that the vehicle conforms"),
+                                               u.formatNumber(100.0 * v.conformanceProbability, 1)
+                                                   + QStringLiteral(" %")});
+            p->setData(ColItem, KeyRole, QStringLiteral("probability:") + v.id);
+            p->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
+            vr->setExpanded(true);
+        }
     }
     row(ver, QStringLiteral("overall"), tr("Overall"), Labels::runStatus(r), {},
         r.valid ? std::optional<core::CheckStatus>(r.overall)
                 : std::optional<core::CheckStatus>(core::CheckStatus::NotEvaluable));
+    if (!r.verdicts.empty())
+        row(ver, QStringLiteral("decision_rule"), tr("Decision rule"),
+            Labels::decisionRule(r.verdicts.front().rule), {}, std::nullopt,
+            QStringLiteral("ILAC-G8:09/2019"),
+            tr("Simple acceptance compares the measured value with the limit. With the guard "
+               "band a verdict is pass or fail only when the whole interval ± U lies on one side "
+               "of the limit; otherwise it is a conditional pass or conditional fail."));
+    {
+        QString method = Labels::uncertaintyMethod(un.method);
+        if (un.method == core::UncertaintyMethod::MonteCarlo)
+            method += tr(", %n trials", nullptr, int(std::min<qint64>(un.trials, INT_MAX)));
+        row(ver, QStringLiteral("uncertainty_method"), tr("Measurement uncertainty"), method, {},
+            std::nullopt, un.method == core::UncertaintyMethod::MonteCarlo
+                              ? QStringLiteral("JJF 1059.2-2012")
+                              : QStringLiteral("JJF 1059.1-2012"),
+            tr("U = k·u with k = 2 (about 95 %). Open a figure's row for its budget."));
+    }
 
     // ---- Validity checks ---------------------------------------------------------------------
     QTreeWidgetItem *chk = section(r.valid ? tr("Validity checks: all passed")

@@ -20,6 +20,10 @@ QColor statusColor(const QString &key)
         return QColor(0xd6, 0x27, 0x28);
     if (key == QLatin1String("invalid"))
         return QColor(0xe6, 0x9b, 0x00);
+    if (key == QLatin1String("conditional_pass"))
+        return QColor(0x8a, 0x6d, 0x00);
+    if (key == QLatin1String("conditional_fail"))
+        return QColor(0xb3, 0x4d, 0x00);
     return QColor(0x88, 0x88, 0x88);
 }
 
@@ -97,6 +101,10 @@ QString RunListModel::statusKey(const core::BrakeRunResult &r)
         return QStringLiteral("pass");
     if (r.overall == core::CheckStatus::Fail)
         return QStringLiteral("fail");
+    if (r.overall == core::CheckStatus::ConditionalPass)
+        return QStringLiteral("conditional_pass");
+    if (r.overall == core::CheckStatus::ConditionalFail)
+        return QStringLiteral("conditional_fail");
     return QStringLiteral("not_judged");
 }
 

@@ -6,7 +6,12 @@
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
 
+#include <QCheckBox>
 #include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QTabWidget>
 #include <QDir>
 #include <QDialogButtonBox>
 #include <QFormLayout>
@@ -23,8 +28,11 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
 {
     setWindowTitle(tr("Preferences"));
     auto *layout = new QVBoxLayout(this);
-    auto *form = new QFormLayout;
-    layout->addLayout(form);
+    m_tabs = new QTabWidget(this);
+    layout->addWidget(m_tabs);
+    auto *general = new QWidget(m_tabs);
+    auto *form = new QFormLayout(general);
+    m_tabs->addTab(general, tr("General"));
 
     m_language = new QComboBox(this);
     m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
@@ -78,6 +86,8 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
                              "variable BRAKELAB_ARCHIVE takes precedence."));
     form->addRow(tr("Archive folder"), m_archive);
 
+    buildUncertaintyPage(s);
+
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
@@ -87,6 +97,147 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
         buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty());
     });
     validate();
+}
+
+namespace {
+
+QDoubleSpinBox *spin(QWidget *parent, double max, int decimals, double step, const QString &suffix)
+{
+    auto *b = new QDoubleSpinBox(parent);
+    b->setRange(0.0, max);
+    b->setDecimals(decimals);
+    b->setSingleStep(step);
+    b->setSuffix(suffix);
+    return b;
+}
+
+} // namespace
+
+void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
+{
+    // The receiver's calibration certificate and the evaluation of measurement uncertainty
+    // (docs/uncertainty.md). Entered in the units of the certificate and of GB/T 44415 Table 1;
+    // stored in SI.
+    auto *page = new QWidget(m_tabs);
+    auto *v = new QVBoxLayout(page);
+    auto *top = new QFormLayout;
+    v->addLayout(top);
+    m_method = new QComboBox(page);
+    m_method->addItem(tr("Law of propagation (GUM, JJF 1059.1)"), QStringLiteral("gum"));
+    m_method->addItem(tr("Monte Carlo (JJF 1059.2)"), QStringLiteral("mc"));
+    m_method->addItem(tr("Not evaluated"), QStringLiteral("none"));
+    m_method->setCurrentIndex(std::max(0, m_method->findData(core::uncertaintyMethodKey(s.uncertaintyMethod))));
+    top->addRow(tr("Method"), m_method);
+    m_trials = new QSpinBox(page);
+    m_trials->setRange(0, 10000000);
+    m_trials->setSingleStep(10000);
+    m_trials->setSpecialValueText(tr("adaptive (GUM-S1 7.9)"));
+    m_trials->setValue(int(std::min<qint64>(s.monteCarloTrials, 10000000)));
+    top->addRow(tr("Monte Carlo trials"), m_trials);
+    m_rule = new QComboBox(page);
+    m_rule->addItem(tr("Simple acceptance (shared risk)"), QStringLiteral("simple"));
+    m_rule->addItem(tr("Guard band w = U (conditional pass / fail)"), QStringLiteral("guarded"));
+    m_rule->setCurrentIndex(s.decisionRule == core::DecisionRule::Guarded ? 1 : 0);
+    m_rule->setToolTip(tr("ILAC-G8:09/2019: with simple acceptance the measured value is compared "
+                          "with the limit; with the guard band a verdict is pass or fail only "
+                          "when the whole interval ± U is on one side of the limit."));
+    top->addRow(tr("Decision rule"), m_rule);
+
+    auto *cert = new QGroupBox(tr("Receiver calibration certificate (maximum permissible errors)"), page);
+    auto *cf = new QFormLayout(cert);
+    m_speedMpe = spin(cert, 5.0, 3, 0.01, tr(" km/h"));
+    m_positionMpe = spin(cert, 1000.0, 1, 1.0, tr(" mm"));
+    m_headingMpe = spin(cert, 10.0, 2, 0.05, tr(" °"));
+    m_timeMpe = spin(cert, 1000.0, 2, 0.5, tr(" µs"));
+    m_pedalMin = spin(cert, 100.0, 2, 0.5, tr(" ms"));
+    m_pedalMax = spin(cert, 100.0, 2, 0.5, tr(" ms"));
+    cf->addRow(tr("Speed"), m_speedMpe);
+    cf->addRow(tr("Position"), m_positionMpe);
+    cf->addRow(tr("Heading"), m_headingMpe);
+    cf->addRow(tr("Time"), m_timeMpe);
+    auto *pedal = new QHBoxLayout;
+    pedal->addWidget(m_pedalMin);
+    pedal->addWidget(new QLabel(tr("to"), cert));
+    pedal->addWidget(m_pedalMax);
+    cf->addRow(tr("Pedal switch delay (5.4.2.3)"), pedal);
+    v->addWidget(cert);
+
+    auto *noise = new QGroupBox(tr("Receiver noise"), page);
+    auto *nf = new QFormLayout(noise);
+    m_noiseFromData = new QCheckBox(tr("Estimated from each run's own data"), noise);
+    nf->addRow(m_noiseFromData);
+    m_noisePosition = spin(noise, 1000.0, 1, 1.0, tr(" mm"));
+    m_noiseUp = spin(noise, 1000.0, 1, 1.0, tr(" mm"));
+    m_noiseSpeed = spin(noise, 5.0, 3, 0.01, tr(" km/h"));
+    m_noiseHeading = spin(noise, 10.0, 2, 0.01, tr(" °"));
+    nf->addRow(tr("Position σ per axis"), m_noisePosition);
+    nf->addRow(tr("Height σ"), m_noiseUp);
+    nf->addRow(tr("Speed σ"), m_noiseSpeed);
+    nf->addRow(tr("Heading σ"), m_noiseHeading);
+    v->addWidget(noise);
+
+    auto *defaults = new QPushButton(tr("Table 1 values"), page);
+    defaults->setToolTip(tr("The maximum permissible errors of GB/T 44415-2024 Table 1 and the "
+                            "pedal delay of 5.4.2.3; noise estimated from the data."));
+    auto *row = new QHBoxLayout;
+    row->addWidget(defaults);
+    row->addStretch();
+    v->addLayout(row);
+    v->addStretch();
+    m_tabs->addTab(page, tr("Measurement uncertainty"));
+
+    setBudget(s.budget);
+    connect(defaults, &QPushButton::clicked, this, [this] { setBudget(core::UncertaintyBudget()); });
+    connect(m_noiseFromData, &QCheckBox::toggled, this, [this](bool fromData) {
+        for (QWidget *w : { static_cast<QWidget *>(m_noisePosition), static_cast<QWidget *>(m_noiseUp),
+                            static_cast<QWidget *>(m_noiseSpeed), static_cast<QWidget *>(m_noiseHeading) })
+            w->setEnabled(!fromData);
+    });
+    connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
+        m_trials->setEnabled(m_method->currentData().toString() == QLatin1String("mc"));
+    });
+    m_trials->setEnabled(s.uncertaintyMethod == core::UncertaintyMethod::MonteCarlo);
+    m_noisePosition->setEnabled(!s.budget.noiseFromData);
+    m_noiseUp->setEnabled(!s.budget.noiseFromData);
+    m_noiseSpeed->setEnabled(!s.budget.noiseFromData);
+    m_noiseHeading->setEnabled(!s.budget.noiseFromData);
+}
+
+void SettingsDialog::setBudget(const core::UncertaintyBudget &b)
+{
+    m_speedMpe->setValue(b.speedMpeMps * 3.6);
+    m_positionMpe->setValue(b.positionMpeM * 1000.0);
+    m_headingMpe->setValue(b.headingMpeDeg);
+    m_timeMpe->setValue(b.timeMpeS * 1e6);
+    m_pedalMin->setValue(b.pedalDelayMinS * 1000.0);
+    m_pedalMax->setValue(b.pedalDelayMaxS * 1000.0);
+    m_noiseFromData->setChecked(b.noiseFromData);
+    m_noisePosition->setValue(b.noisePositionM * 1000.0);
+    m_noiseUp->setValue(b.noiseUpM * 1000.0);
+    m_noiseSpeed->setValue(b.noiseSpeedMps * 3.6);
+    m_noiseHeading->setValue(b.noiseHeadingDeg);
+}
+
+core::UncertaintyBudget SettingsDialog::budget() const
+{
+    core::UncertaintyBudget b;
+    b.speedMpeMps = m_speedMpe->value() / 3.6;
+    b.positionMpeM = m_positionMpe->value() / 1000.0;
+    b.headingMpeDeg = m_headingMpe->value();
+    b.timeMpeS = m_timeMpe->value() * 1e-6;
+    b.pedalDelayMinS = std::min(m_pedalMin->value(), m_pedalMax->value()) / 1000.0;
+    b.pedalDelayMaxS = std::max(m_pedalMin->value(), m_pedalMax->value()) / 1000.0;
+    b.noiseFromData = m_noiseFromData->isChecked();
+    b.noisePositionM = m_noisePosition->value() / 1000.0;
+    b.noiseUpM = m_noiseUp->value() / 1000.0;
+    b.noiseSpeedMps = m_noiseSpeed->value() / 3.6;
+    b.noiseHeadingDeg = m_noiseHeading->value();
+    return b;
+}
+
+void SettingsDialog::showUncertaintyPage()
+{
+    m_tabs->setCurrentIndex(1);
 }
 
 void SettingsDialog::validate()
@@ -110,6 +261,14 @@ AppSettings SettingsDialog::settings() const
     s.base = core::formats::parseGeodeticOrigin(m_base->text().trimmed());
     s.embedLimitMb = m_embed->value();
     s.archiveLocation = m_archive->text().trimmed();
+    const QString method = m_method->currentData().toString();
+    s.uncertaintyMethod = method == QLatin1String("mc")     ? core::UncertaintyMethod::MonteCarlo
+                        : method == QLatin1String("none") ? core::UncertaintyMethod::None
+                                                          : core::UncertaintyMethod::Gum;
+    s.decisionRule = m_rule->currentData().toString() == QLatin1String("guarded")
+        ? core::DecisionRule::Guarded : core::DecisionRule::Simple;
+    s.monteCarloTrials = m_trials->value();
+    s.budget = budget();
     return s;
 }
 

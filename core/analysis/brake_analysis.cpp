@@ -7,6 +7,7 @@
 
 #include "core/analysis/channels.h"
 #include "core/analysis/clause7.h"
+#include "core/parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -167,7 +168,8 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     const std::size_t start = span.start, n = span.end;
     const QString gbt = QStringLiteral("GB/T 44415-2024 ");
 
-    const PedalWindow win = locatePedal(c, span, tA0);
+    const RunFigures f = evaluateFigures(c, span, tA0, cond);
+    const PedalWindow &win = f.window;
     r.firstEpoch = c.epoch[start];
     r.lastEpoch = c.epoch[n - 1];
     if (!win.inside) {
@@ -183,21 +185,19 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     r.epochA = c.epoch[a];
 
     // Formulas (1)-(4).
-    const InitialState s0 = initialState(c, win, tA0, cond.filter);
-    r.vA0Mps = s0.vA0Mps;
-    r.eastA0M = s0.eastM;
-    r.northA0M = s0.northM;
-    r.upA0M = s0.upM;
+    r.vA0Mps = f.initial.vA0Mps;
+    r.eastA0M = f.initial.eastM;
+    r.northA0M = f.initial.northM;
+    r.upA0M = f.initial.upM;
 
     // e0 (7.2.2) and formula (5).
-    const std::size_t e0 = findStop(c, a, n);
-    const bool stopped = e0 < n;
-    const std::size_t pathEnd = stopped ? e0 : n - 1;
-    PathLength path;
-    pathLength(c, a, pathEnd, s0, path);
+    const std::size_t e0 = f.e0;
+    const bool stopped = f.stopped;
+    const std::size_t pathEnd = f.pathEnd;
+    const PathLength &path = f.path;
     if (stopped) {
         r.epochE0 = c.epoch[e0];
-        r.brakingDistanceM = path.to(e0); // formula (5)
+        r.brakingDistanceM = f.brakingDistanceM;
         r.stopEastM = c.e[e0];
         r.stopNorthM = c.n[e0];
     } else {
@@ -205,7 +205,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     }
 
     // MFDD (7.3, formula 6).
-    const MfddStep m = mfdd(c, a, pathEnd, path, r.vA0Mps);
+    const MfddStep &m = f.mfdd;
     if (m.b >= 0) {
         r.epochB = c.epoch[std::size_t(m.b)];
         r.epochE = c.epoch[std::size_t(m.e)];
@@ -219,69 +219,56 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     }
 
     // t_r (7.4).
-    const double prescribed = std::isfinite(cond.mfddSpecMps2)
-        ? cond.mfddSpecMps2
-        : (cond.preset ? cond.preset->minMfddMps2 : kNaN);
-    const CoordinationStep tr = coordinationTime(c, a, pathEnd, tA0, prescribed, r.mfddMps2);
+    const CoordinationStep &tr = f.coordination;
     if (tr.prescribedNotReached)
-        addNote(r, note(NoteCode::PrescribedMfddNotReached, prescribed));
+        addNote(r, note(NoteCode::PrescribedMfddNotReached, f.prescribedMfddMps2));
     r.coordinationTimeS = tr.timeS;
     r.coordinationThresholdMps2 = tr.thresholdMps2;
     r.coordinationReference = tr.reference;
     if (!std::isfinite(r.coordinationTimeS))
         addNote(r, note(NoteCode::CoordinationTimeNotEvaluable));
 
-    // S_norm (7.5, formulas 7 and 8) at the nominal speed.
-    r.nominalSpeedMps = std::isfinite(cond.nominalSpeedMps)
-        ? cond.nominalSpeedMps
-        : (cond.preset ? cond.preset->initialSpeedMps : kNaN);
+    // S_norm (7.5).
+    r.nominalSpeedMps = f.nominalSpeedMps;
     if (!std::isfinite(r.nominalSpeedMps))
         addNote(r, note(NoteCode::NoNominalSpeed));
-    r.distanceCorrectionM
-        = distanceCorrection(r.coordinationTimeS, r.nominalSpeedMps, r.vA0Mps, r.mfddMps2);
-    r.correctedDistanceM = r.brakingDistanceM + r.distanceCorrectionM;
-    if (!std::isfinite(r.correctedDistanceM))
-        r.distanceCorrectionM = kNaN;
+    r.distanceCorrectionM = f.distanceCorrectionM;
+    r.correctedDistanceM = f.correctedDistanceM;
 
     // Heading at t_a0 and at the stop (7.6, formula 9).
-    const HeadingStep h = headings(c, win, e0, stopped, n, tA0, cond.filter);
+    const HeadingStep &h = f.heading;
     r.headingSource = h.source;
     r.headingA0Deg = h.a0Deg;
     r.headingStopDeg = h.stopDeg;
     if (h.stopFromMotion)
         addNote(r, note(NoteCode::HeadingFromCourseOverGround, kCogMinSpeedMps));
-    r.yawDeg = yawFormula(r.headingA0Deg, r.headingStopDeg);
+    r.yawDeg = f.yawDeg;
     if (!std::isfinite(r.yawDeg))
         addNote(r, note(NoteCode::NoHeading));
 
     // Baseline (7.7.1), d and the lateral path deviation.
-    const Baseline line = baseline(c, win);
-    if (line.ok) {
-        r.baselineEastM = line.eastM;
-        r.baselineNorthM = line.northM;
-        r.baselineDirEast = line.dirEast;
-        r.baselineDirNorth = line.dirNorth;
+    if (f.line.ok) {
+        r.baselineEastM = f.line.eastM;
+        r.baselineNorthM = f.line.northM;
+        r.baselineDirEast = f.line.dirEast;
+        r.baselineDirNorth = f.line.dirNorth;
         if (stopped) {
-            const OffsetStep o = offsets(c, line, a, e0, s0);
-            r.stopOffsetSignedM = o.signedM;
-            r.stopOffsetM = o.stopOffsetM;
-            r.lateralDeviationM = o.lateralDeviationM;
+            r.stopOffsetSignedM = f.offset.signedM;
+            r.stopOffsetM = f.offset.stopOffsetM;
+            r.lateralDeviationM = f.offset.lateralDeviationM;
         }
     } else {
         addNote(r, note(NoteCode::NoBaseline));
     }
 
     // Lane departure (7.7.2, formula 10).
-    r.laneWidthM = std::isfinite(cond.laneWidthM)
-        ? cond.laneWidthM
-        : (cond.preset ? cond.preset->laneWidthM : kNaN);
-    r.vehicleLengthM = cond.vehicleLengthM;
-    r.vehicleWidthM = cond.vehicleWidthM;
+    r.laneWidthM = f.laneWidthM;
+    r.vehicleLengthM = f.vehicleLengthM;
+    r.vehicleWidthM = f.vehicleWidthM;
     if (!std::isfinite(r.laneWidthM) || !std::isfinite(r.vehicleLengthM)
         || !std::isfinite(r.vehicleWidthM))
         addNote(r, note(NoteCode::LaneInputsMissing));
-    r.laneDepartureM = laneDepartureFormula(r.stopOffsetM, r.yawDeg, r.vehicleWidthM,
-                                            r.vehicleLengthM, r.laneWidthM);
+    r.laneDepartureM = f.laneDepartureM;
 
     // ---- Validity checks --------------------------------------------------------------------
     const std::size_t runEnd = pathEnd;
@@ -575,6 +562,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     std::size_t start = 0;
     double busyUntil = -std::numeric_limits<double>::infinity();
     double lastPedal = kNaN;
+    std::vector<RunSpan> spans; // the channels each run was evaluated on
     for (const EventMark &ev : events) {
         if (!std::isfinite(ev.timeS)) {
             out.warnings.push_back({ev.sourceLine, ev.sourceOffset,
@@ -593,6 +581,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
             continue;
         }
         const std::size_t n = c.t.size();
+        std::size_t runEnd = n;
         BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, int(out.runs.size()), cond,
                                        nominalDt);
         if (r.epochE0 < 0 && r.epochA >= 0) {
@@ -603,12 +592,15 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
             if (next != events.end()) {
                 const std::size_t end = std::size_t(
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());
-                if (end > start + 1)
+                if (end > start + 1) {
                     r = evaluateRun(c, {start, end}, ev.timeS, int(out.runs.size()), cond,
                                     nominalDt);
+                    runEnd = end;
+                }
             }
         }
         lastPedal = ev.timeS;
+        spans.push_back({start, runEnd});
         if (r.epochE0 >= 0) {
             // The next run starts after this run's stop (channel index of e0).
             const auto it = std::lower_bound(c.epoch.begin(), c.epoch.end(), r.epochE0);
@@ -617,6 +609,51 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         }
         out.runs.push_back(std::move(r));
     }
+
+    // Measurement uncertainty of every figure and the decision rule of every verdict
+    // (core/analysis/uncertainty.h). GUM runs are independent and cheap: all cores over the
+    // runs; Monte Carlo uses all cores within each run.
+    UncertaintyOptions uo = cond.uncertainty;
+    if (uo.method != UncertaintyMethod::None) {
+        const std::size_t count = out.runs.size();
+        if (uo.budget.noiseFromData && !uo.logNoise) {
+            std::vector<std::pair<std::size_t, std::size_t>> sp;
+            std::vector<double> pedals;
+            for (std::size_t i = 0; i < count; ++i)
+                if (out.runs[i].epochA >= 0) {
+                    sp.push_back({spans[i].start, spans[i].end});
+                    pedals.push_back(out.runs[i].pedalTimeS);
+                }
+            uo.logNoise = estimateLogNoise(raw, c, sp, pedals, cond);
+        }
+        auto one = [&](std::size_t i, const UncertaintyOptions &opt) {
+            BrakeRunResult &r = out.runs[i];
+            if (r.epochA < 0)
+                return;
+            r.uncertainty = evaluateRunUncertainty(raw, c, spans[i].start, spans[i].end, r, cond,
+                                                   nominalDt, opt);
+        };
+        if (uo.method == UncertaintyMethod::Gum) {
+            parallelRanges(count, 8, [&](std::size_t lo, std::size_t hi) {
+                for (std::size_t i = lo; i < hi; ++i)
+                    one(i, uo);
+            });
+        } else {
+            for (std::size_t i = 0; i < count; ++i) {
+                UncertaintyOptions opt = uo;
+                if (uo.progress)
+                    opt.progress = [&, i](double f) {
+                        return uo.progress((double(i) + f) / double(count));
+                    };
+                one(i, opt);
+                if (out.runs[i].uncertainty.cancelled)
+                    return Error{ErrorCode::Cancelled, -1, -1,
+                                 QStringLiteral("the uncertainty evaluation was cancelled")};
+            }
+        }
+    }
+    for (BrakeRunResult &r : out.runs)
+        applyDecisionRule(r, uo.method == UncertaintyMethod::None ? DecisionRule::Simple : uo.rule);
     return out;
 }
 

@@ -3,6 +3,7 @@
 
 #include "core/analysis/limits.h"
 #include "core/analysis/note.h"
+#include "core/analysis/uncertainty.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
 
@@ -19,7 +20,9 @@ enum class FilterMode {
     None,     ///< the recorded values exactly as the receiver printed them
 };
 
-enum class CheckStatus { Pass, Fail, NotEvaluable };
+/// The status of a check or a verdict. The conditional ones are verdicts under the guarded
+/// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2).
+enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail };
 
 /// One validity check of a run (test conditions of GB/T 44415 clauses 5 and 6, ISO 15037-2 6.2).
 struct CheckResult {
@@ -52,6 +55,9 @@ struct TestConditions {
     /// slope; Session::conditions() fills them from the form). Absent: the evaluation has no
     /// environment data and lists that as a deviation (ISO 15037-2 5.1).
     std::optional<std::vector<CheckResult>> environment;
+    /// Measurement uncertainty and decision rule (docs/uncertainty.md); none by default here,
+    /// `brakelab-cli` and the desktop application evaluate GUM.
+    UncertaintyOptions uncertainty = UncertaintyOptions::none();
 };
 
 /// One GB 7258 verdict.
@@ -63,6 +69,8 @@ struct VerdictResult {
     QString unit;
     QString detail; ///< the clause, and noteText(reason) where there is one
     Note reason;
+    DecisionRule rule = DecisionRule::Simple; ///< how the status was decided (ILAC-G8)
+    double conformanceProbability = kNaN;     ///< probability that the vehicle conforms
 };
 
 /// Where the t_r threshold (75 % of an MFDD) came from (7.4).
@@ -135,6 +143,7 @@ struct BrakeRunResult {
     std::vector<Note> noteCodes;   ///< the same notes as codes, in the same order: notes[i] is
                                    ///< noteText(noteCodes[i])
     std::vector<Deviation> deviations; ///< deviations from the standard (ISO 15037-2 5.1)
+    RunUncertainty uncertainty;        ///< of every figure (method None: not evaluated)
     bool valid = false;            ///< all checks pass
     CheckStatus overall = CheckStatus::NotEvaluable; ///< valid and every verdict passes
     RunSeries series;

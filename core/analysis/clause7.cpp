@@ -40,16 +40,23 @@ double wrap360(double deg)
 double lineAt(std::span<const double> t, std::span<const double> y, std::size_t from,
               std::size_t to, double tq)
 {
-    // Least squares through (t, y), time centred on tq for conditioning.
-    const Eigen::Index n = Eigen::Index(to - from);
-    Eigen::MatrixXd A(n, 2);
-    Eigen::VectorXd b(n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        A(i, 0) = 1.0;
-        A(i, 1) = t[from + std::size_t(i)] - tq;
-        b(i) = y[from + std::size_t(i)];
+    // Least squares through (t, y), in two passes about the means (well conditioned for GPS
+    // times of 1e9 s and windows of 1.5 s): y(tq) = mean(y) + slope (tq - mean(t)).
+    const double n = double(to - from);
+    double tm = 0.0, ym = 0.0;
+    for (std::size_t i = from; i < to; ++i) {
+        tm += t[i] - tq;
+        ym += y[i];
     }
-    return A.colPivHouseholderQr().solve(b)(0);
+    tm /= n;
+    ym /= n;
+    double sxy = 0.0, sxx = 0.0;
+    for (std::size_t i = from; i < to; ++i) {
+        const double dt = (t[i] - tq) - tm;
+        sxy += dt * (y[i] - ym);
+        sxx += dt * dt;
+    }
+    return sxx > 0.0 ? ym - (sxy / sxx) * tm : ym;
 }
 
 PedalWindow locatePedal(const Channels &c, RunSpan span, double tA0)
@@ -418,6 +425,51 @@ std::pair<double, double> halfWindowSpeeds(const Channels &c, const PedalWindow 
         }
     }
     return {n1 ? s1 / n1 : kNaN, n2 ? s2 / n2 : kNaN};
+}
+
+RunFigures evaluateFigures(const Channels &c, RunSpan span, double tA0, const TestConditions &cond)
+{
+    RunFigures f;
+    f.window = locatePedal(c, span, tA0);
+    if (!f.window.inside)
+        return f;
+    const std::size_t a = f.window.a, n = span.end;
+    f.initial = initialState(c, f.window, tA0, cond.filter);
+    f.e0 = findStop(c, a, n);
+    f.stopped = f.e0 < n;
+    f.pathEnd = f.stopped ? f.e0 : n - 1;
+    pathLength(c, a, f.pathEnd, f.initial, f.path);
+    if (f.stopped)
+        f.brakingDistanceM = f.path.to(f.e0); // formula (5)
+    f.mfdd = mfdd(c, a, f.pathEnd, f.path, f.initial.vA0Mps);
+    f.prescribedMfddMps2 = std::isfinite(cond.mfddSpecMps2)
+        ? cond.mfddSpecMps2
+        : (cond.preset ? cond.preset->minMfddMps2 : kNaN);
+    f.coordination = coordinationTime(c, a, f.pathEnd, tA0, f.prescribedMfddMps2, f.mfdd.mfddMps2);
+    // S_norm (7.5, formulas 7 and 8) at the nominal speed.
+    f.nominalSpeedMps = std::isfinite(cond.nominalSpeedMps)
+        ? cond.nominalSpeedMps
+        : (cond.preset ? cond.preset->initialSpeedMps : kNaN);
+    f.distanceCorrectionM = distanceCorrection(f.coordination.timeS, f.nominalSpeedMps,
+                                               f.initial.vA0Mps, f.mfdd.mfddMps2);
+    f.correctedDistanceM = f.brakingDistanceM + f.distanceCorrectionM;
+    if (!std::isfinite(f.correctedDistanceM))
+        f.distanceCorrectionM = kNaN;
+    // 7.6, formula (9).
+    f.heading = headings(c, f.window, f.e0, f.stopped, n, tA0, cond.filter);
+    f.yawDeg = yawFormula(f.heading.a0Deg, f.heading.stopDeg);
+    // 7.7.
+    f.line = baseline(c, f.window);
+    if (f.line.ok && f.stopped)
+        f.offset = offsets(c, f.line, a, f.e0, f.initial);
+    f.laneWidthM = std::isfinite(cond.laneWidthM)
+        ? cond.laneWidthM
+        : (cond.preset ? cond.preset->laneWidthM : kNaN);
+    f.vehicleLengthM = cond.vehicleLengthM;
+    f.vehicleWidthM = cond.vehicleWidthM;
+    f.laneDepartureM = laneDepartureFormula(f.offset.stopOffsetM, f.yawDeg, f.vehicleWidthM,
+                                            f.vehicleLengthM, f.laneWidthM);
+    return f;
 }
 
 } // namespace brakelab::core::clause7

@@ -137,6 +137,33 @@ double yawRateStdDev(const Channels &c, const PedalWindow &w, std::size_t end,
 /// ISO 15037-2 6.2.2: mean speeds over t1..t_ss and t_ss..t2 (docs R11): {first, second}.
 std::pair<double, double> halfWindowSpeeds(const Channels &c, const PedalWindow &w, double tA0);
 
+/// The clause 7 steps composed: every figure of a run and how it was found, SI. What
+/// analyzeLog reports and what the uncertainty evaluation perturbs and differentiates.
+struct RunFigures {
+    PedalWindow window;
+    InitialState initial;
+    std::size_t e0 = 0;
+    bool stopped = false;
+    std::size_t pathEnd = 0; ///< e0, or the last epoch of the span when not stopped
+    PathLength path;
+    double brakingDistanceM = kNaN;
+    MfddStep mfdd;
+    CoordinationStep coordination;
+    double prescribedMfddMps2 = kNaN;
+    double nominalSpeedMps = kNaN;
+    double distanceCorrectionM = kNaN, correctedDistanceM = kNaN;
+    HeadingStep heading;
+    double yawDeg = kNaN;
+    Baseline line;
+    OffsetStep offset;
+    double laneWidthM = kNaN, vehicleLengthM = kNaN, vehicleWidthM = kNaN;
+    double laneDepartureM = kNaN;
+};
+/// All figures of the run of the pedal event at tA0 on channels [span.start, span.end). When
+/// the pedal is not inside the data (window.inside false) nothing else is computed.
+RunFigures evaluateFigures(const Channels &c, RunSpan span, double tA0,
+                           const TestConditions &cond);
+
 /// Least-squares line through (t, y)[from, to) evaluated at tq.
 double lineAt(std::span<const double> t, std::span<const double> y, std::size_t from,
               std::size_t to, double tq);

@@ -22,6 +22,10 @@ QString checkStatusKey(CheckStatus s)
         return QStringLiteral("pass");
     case CheckStatus::Fail:
         return QStringLiteral("fail");
+    case CheckStatus::ConditionalPass:
+        return QStringLiteral("conditional_pass");
+    case CheckStatus::ConditionalFail:
+        return QStringLiteral("conditional_fail");
     case CheckStatus::NotEvaluable:
         break;
     }
@@ -121,6 +125,8 @@ QJsonObject runToJson(const BrakeRunResult &r)
         j[QLatin1String("measured")] = num(v.measured);
         j[QLatin1String("limit")] = num(v.limit);
         j[QLatin1String("unit")] = v.unit;
+        j[QLatin1String("decision_rule")] = decisionRuleKey(v.rule);
+        j[QLatin1String("conformance_probability")] = num(v.conformanceProbability);
         verdicts.append(j);
     }
     o[QLatin1String("verdicts")] = verdicts;
@@ -137,6 +143,53 @@ QJsonObject runToJson(const BrakeRunResult &r)
         deviations.append(j);
     }
     o[QLatin1String("deviations")] = deviations;
+    if (r.uncertainty.method != UncertaintyMethod::None)
+        o[QLatin1String("uncertainty")] = uncertaintyToJson(r.uncertainty);
+    return o;
+}
+
+QJsonObject uncertaintyToJson(const RunUncertainty &u)
+{
+    QJsonObject o;
+    o[QLatin1String("method")] = uncertaintyMethodKey(u.method);
+    o[QLatin1String("k")] = u.k;
+    o[QLatin1String("trials")] = u.method == UncertaintyMethod::MonteCarlo
+        ? QJsonValue(double(u.trials)) : QJsonValue(QJsonValue::Null);
+    if (u.method == UncertaintyMethod::MonteCarlo && !u.converged)
+        o[QLatin1String("converged")] = false;
+    QJsonObject figures;
+    for (int i = 0; i < kUncertainFigureCount; ++i) {
+        const UncertainFigure f = UncertainFigure(i);
+        const FigureUncertainty &fu = u.figures[std::size_t(i)];
+        const double scale = uncertainFigureScale(f);
+        QJsonObject j;
+        j[QLatin1String("u")] = num(fu.u, scale);
+        j[QLatin1String("U")] = num(fu.U, scale);
+        j[QLatin1String("interval")] = QJsonArray{num(fu.low, scale), num(fu.high, scale)};
+        j[QLatin1String("monte_carlo")] = fu.monteCarlo; // the interval is a sampled one (U7, U8)
+        QJsonArray budget;
+        for (const BudgetContribution &b : fu.budget) {
+            QJsonObject e;
+            e[QLatin1String("input")] = b.input;
+            e[QLatin1String("u")] = num(b.u, scale);
+            budget.append(e);
+        }
+        j[QLatin1String("budget")] = budget;
+        figures[QLatin1String(uncertainFigureKey(f))] = j;
+    }
+    o[QLatin1String("figures")] = figures;
+    const NoiseModel &n = u.noise;
+    QJsonObject noise;
+    noise[QLatin1String("from_data")] = n.fromData;
+    noise[QLatin1String("position_m")] = n.positionM;
+    noise[QLatin1String("up_m")] = n.upM;
+    noise[QLatin1String("speed_kmh")] = n.speedMps * 3.6;
+    noise[QLatin1String("heading_deg")] = n.headingDeg;
+    noise[QLatin1String("position_drift_m2_per_s")] = n.positionDriftM2PerS;
+    noise[QLatin1String("up_drift_m2_per_s")] = n.upDriftM2PerS;
+    noise[QLatin1String("heading_drift_deg2_per_s")] = n.headingDriftDeg2PerS;
+    noise[QLatin1String("standstill_used")] = n.standstillUsed;
+    o[QLatin1String("noise")] = noise;
     return o;
 }
 

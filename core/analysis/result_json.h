@@ -12,10 +12,14 @@ namespace brakelab::core {
 /// could not be evaluated is null.
 QJsonObject runToJson(const BrakeRunResult &run);
 
+/// {"method", "k", "trials", "figures": {KEY: {"u", "U", "interval", "budget"}}, "noise"}
+/// (docs/cli.md), figures in their printed units.
+QJsonObject uncertaintyToJson(const RunUncertainty &u);
+
 /// {"runs": [...], "warnings": [...], "nominal_rate_hz": ...}
 QJsonObject analysisToJson(const LogAnalysis &analysis);
 
-QString checkStatusKey(CheckStatus s);  ///< "pass", "fail", "not_evaluable"
+QString checkStatusKey(CheckStatus s);  ///< "pass", "fail", "not_evaluable", "conditional_pass", ...
 QString filterModeKey(FilterMode m);    ///< "iso15037", "none"
 QString headingSourceKey(HeadingSource s); ///< "dual_antenna", "course_over_ground", "none"
 

@@ -2,14 +2,16 @@
 #include "core/analysis/zero_phase_filter.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
+#include <utility>
 #include <numbers>
 
 namespace brakelab::core {
 
 ZeroPhaseFilter::ZeroPhaseFilter(double sampleRateHz, double cutoffHz, int order)
-    : m_fs(sampleRateHz), m_fc(cutoffHz), m_order(std::max(2, order + (order & 1)))
+    : m_fs(sampleRateHz), m_fc(cutoffHz), m_order(std::clamp(order + (order & 1), 2, 16))
 {
     // The cut-off must stay below Nyquist; clamp for very low rates (the data-rate check of
     // GB/T 44415 5.4.1.3 flags such runs anyway).
@@ -42,22 +44,165 @@ double ZeroPhaseFilter::designGain(double fHz) const
 
 void ZeroPhaseFilter::runForward(std::span<double> x) const
 {
-    // Transposed direct form II per section, started in the steady state of the first sample so
-    // that a constant signal passes unchanged from the very first sample.
-    for (const Biquad &s : m_sections) {
-        const double x0 = x[0];
+    // Transposed direct form II per section, started in the steady state of the section's first
+    // input sample so that a constant signal passes unchanged from the very first sample. The
+    // sections run as a cascade sample by sample (the same arithmetic as one section after the
+    // other, with one pass over the memory).
+    const std::size_t n = x.size(), ns = m_sections.size();
+    if (n == 0)
+        return;
+    std::array<double, 8> z1{}, z2{};
+    double in = x[0];
+    for (std::size_t i = 0; i < ns; ++i) {
+        const Biquad &s = m_sections[i];
         const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
-        const double y0 = gain * x0;
-        double z2 = s.b2 * x0 - s.a2 * y0;
-        double z1 = s.b1 * x0 - s.a1 * y0 + z2;
-        for (double &v : x) {
-            const double in = v;
-            const double out = s.b0 * in + z1;
-            z1 = s.b1 * in - s.a1 * out + z2;
-            z2 = s.b2 * in - s.a2 * out;
-            v = out;
+        const double y0 = gain * in;
+        z2[i] = s.b2 * in - s.a2 * y0;
+        z1[i] = s.b1 * in - s.a1 * y0 + z2[i];
+        const double out = s.b0 * in + z1[i];
+        z1[i] = s.b1 * in - s.a1 * out + z2[i];
+        z2[i] = s.b2 * in - s.a2 * out;
+        in = out;
+    }
+    x[0] = in;
+    if (ns == 2) {
+        // Order 4, the evaluation's filter: the states in registers.
+        const Biquad &s0 = m_sections[0], &s1 = m_sections[1];
+        double p1 = z1[0], p2 = z2[0], q1 = z1[1], q2 = z2[1];
+        for (std::size_t k = 1; k < n; ++k) {
+            const double a = x[k];
+            const double b = s0.b0 * a + p1;
+            p1 = s0.b1 * a - s0.a1 * b + p2;
+            p2 = s0.b2 * a - s0.a2 * b;
+            const double c = s1.b0 * b + q1;
+            q1 = s1.b1 * b - s1.a1 * c + q2;
+            q2 = s1.b2 * b - s1.a2 * c;
+            x[k] = c;
+        }
+        return;
+    }
+    for (std::size_t k = 1; k < n; ++k) {
+        in = x[k];
+        for (std::size_t i = 0; i < ns; ++i) {
+            const Biquad &s = m_sections[i];
+            const double out = s.b0 * in + z1[i];
+            z1[i] = s.b1 * in - s.a1 * out + z2[i];
+            z2[i] = s.b2 * in - s.a2 * out;
+            in = out;
+        }
+        x[k] = in;
+    }
+}
+
+namespace {
+
+/// One section's transpose over `C` interleaved columns (C known at compile time, so that the
+/// states stay in registers and the column loop vectorises).
+template<std::size_t C>
+void sectionTranspose(double *y, std::size_t n, double b0, double b1, double b2, double a1,
+                      double a2)
+{
+    // <h, y>: the zero-input response from the initial state of x[0] = 1.
+    const double gain = (b0 + b1 + b2) / (1.0 + a1 + a2);
+    double h2 = b2 - a2 * gain;
+    double h1 = b1 - a1 * gain + h2;
+    std::array<double, C> dot{}, z1{}, z2{};
+    for (std::size_t k = 0; k < n; ++k) {
+        const double out = h1;
+        h1 = -a1 * out + h2;
+        h2 = -a2 * out;
+        if (std::abs(out) < 1e-300)
+            break;
+        const double *row = y + k * C;
+        for (std::size_t c = 0; c < C; ++c)
+            dot[c] += out * row[c];
+    }
+    // reverse(H reverse(y)): the zero-state filter run backwards in time.
+    for (std::size_t k = n; k-- > 0;) {
+        double *row = y + k * C;
+        for (std::size_t c = 0; c < C; ++c) {
+            const double in = row[c];
+            const double out = b0 * in + z1[c];
+            z1[c] = b1 * in - a1 * out + z2[c];
+            z2[c] = b2 * in - a2 * out;
+            row[c] = out;
         }
     }
+    for (std::size_t c = 0; c < C; ++c)
+        y[c] += dot[c];
+}
+
+template<std::size_t... I>
+void sectionTransposeDispatch(std::size_t cols, double *y, std::size_t n, double b0, double b1,
+                              double b2, double a1, double a2, std::index_sequence<I...>)
+{
+    ((cols == I + 1 ? sectionTranspose<I + 1>(y, n, b0, b1, b2, a1, a2) : void()), ...);
+}
+
+} // namespace
+
+void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols) const
+{
+    // runForward is S_K o ... o S_1; its transpose applies S_1^T last. One section maps x to
+    // H x + x[0] h, with H the zero-state response (lower triangular Toeplitz) and h the response
+    // of the steady initial state for x[0] = 1 to zero input; its transpose is
+    // reverse(H reverse(y)) + e_0 <h, y>. Columns are independent (row-major storage).
+    const std::size_t n = y.size() / cols;
+    for (auto it = m_sections.rbegin(); it != m_sections.rend(); ++it) {
+        const Biquad &s = *it;
+        if (cols <= 8) {
+            sectionTransposeDispatch(cols, y.data(), n, s.b0, s.b1, s.b2, s.a1, s.a2,
+                                     std::make_index_sequence<8>{});
+            continue;
+        }
+        for (std::size_t c0 = 0; c0 < cols; ++c0) { // more columns than unrolled: one by one
+            std::vector<double> col(n);
+            for (std::size_t k = 0; k < n; ++k)
+                col[k] = y[k * cols + c0];
+            sectionTranspose<1>(col.data(), n, s.b0, s.b1, s.b2, s.a1, s.a2);
+            for (std::size_t k = 0; k < n; ++k)
+                y[k * cols + c0] = col[k];
+        }
+    }
+}
+
+void ZeroPhaseFilter::applyTranspose(std::span<double> y) const
+{
+    applyTransposeColumns(y, 1);
+}
+
+void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t cols) const
+{
+    const std::size_t n = y.size() / cols;
+    if (n < 2)
+        return;
+    // apply() = crop o reverse o F o reverse o F o pad; the transpose runs backwards through it.
+    const std::size_t pad = std::min<std::size_t>(
+        n - 1, std::max<std::size_t>(3 * m_order, static_cast<std::size_t>(std::lround(m_fs))));
+    const std::size_t rows = n + 2 * pad;
+    std::vector<double> buf(rows * cols, 0.0);
+    std::copy(y.begin(), y.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad * cols));
+    auto reverseRows = [&] {
+        for (std::size_t i = 0, j = rows - 1; i < j; ++i, --j)
+            std::swap_ranges(buf.begin() + std::ptrdiff_t(i * cols),
+                             buf.begin() + std::ptrdiff_t((i + 1) * cols),
+                             buf.begin() + std::ptrdiff_t(j * cols));
+    };
+    reverseRows();
+    runForwardTranspose(buf, cols);
+    reverseRows();
+    runForwardTranspose(buf, cols);
+    // pad^T: buf[i] = 2 x[0] - x[pad - i], buf[pad + n + i] = 2 x[n-1] - x[n-2-i].
+    std::copy(buf.begin() + std::ptrdiff_t(pad * cols), buf.begin() + std::ptrdiff_t((pad + n) * cols),
+              y.begin());
+    for (std::size_t i = 0; i < pad; ++i)
+        for (std::size_t c = 0; c < cols; ++c) {
+            const double head = buf[i * cols + c], tail = buf[(pad + n + i) * cols + c];
+            y[c] += 2.0 * head;
+            y[(pad - i) * cols + c] -= head;
+            y[(n - 1) * cols + c] += 2.0 * tail;
+            y[(n - 2 - i) * cols + c] -= tail;
+        }
 }
 
 void ZeroPhaseFilter::apply(std::span<double> x) const

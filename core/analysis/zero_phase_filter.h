@@ -23,7 +23,7 @@ public:
     static constexpr int kDefaultOrder = 4;
     static constexpr double kDefaultCutoffHz = 5.0;
 
-    /// Designs the filter for sample rate fsHz. order must be even (2, 4, 6, 8).
+    /// Designs the filter for sample rate fsHz. order must be even (2 to 16).
     explicit ZeroPhaseFilter(double sampleRateHz, double cutoffHz = kDefaultCutoffHz,
                              int order = kDefaultOrder);
 
@@ -31,6 +31,14 @@ public:
     /// ends do not droop (the convention of scipy.signal.filtfilt). Inputs shorter than 2 samples
     /// are left unchanged.
     void apply(std::span<double> x) const;
+
+    /// The transpose (adjoint) of apply() as a linear map of R^n: for every x and y,
+    /// <apply(x), y> = <x, applyTranspose(y)>. The uncertainty evaluation carries a figure's
+    /// sensitivity to the filtered samples back to the recorded ones with it.
+    void applyTranspose(std::span<double> y) const;
+    /// applyTranspose() of `columns` signals at once, stored row by row (sample k of column c at
+    /// y[k * columns + c]): the same arithmetic, one pass over the memory.
+    void applyTransposeColumns(std::span<double> y, std::size_t columns) const;
 
     /// Net (forward-backward) amplitude response at frequency fHz, from the design. The test
     /// measures the response independently; this is for documentation and the GUI.
@@ -45,6 +53,7 @@ private:
         double b0, b1, b2, a1, a2; // a0 normalised to 1
     };
     void runForward(std::span<double> x) const;
+    void runForwardTranspose(std::span<double> y, std::size_t columns) const;
 
     double m_fs;
     double m_fc;

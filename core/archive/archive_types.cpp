@@ -63,8 +63,6 @@ NewTest newTestFromSession(const core::Session &session, const core::RecordMetad
     t.meta[kReviewer] = meta.reviewer;
     t.settings = header.value(QLatin1String("settings")).toObject();
     t.settings[QLatin1String("limits")] = limitsJson(session.preset());
-    // The uncertainty budget of the evaluation, once BrakeLab computes one (docs/archive.md).
-    t.settings[QLatin1String("budget")] = QJsonValue(QJsonValue::Null);
     t.software = QStringLiteral("BrakeLab " BRAKELAB_VERSION);
     t.recordLanguage = recordLanguage;
     for (const core::SessionSource &s : session.sources()) {
@@ -108,6 +106,8 @@ QString runStatusKey(const QJsonObject &run)
     const QString overall = run.value(QLatin1String("overall")).toString();
     if (overall == QLatin1String("pass") || overall == QLatin1String("fail"))
         return overall;
+    // A conditional pass or fail of the guarded decision rule (docs/uncertainty.md) is neither:
+    // the archive lists it as not judged, never as a plain pass.
     return QStringLiteral("not_judged");
 }
 

@@ -209,13 +209,15 @@ namespace {
                                   "WHERE name = 'chain'");
         // One pass over the versions: the content as stored bytes (hashed as they are, without a
         // text conversion) and what verify compares with it, the parts of the content in one call
-        // of SQLite's JSON function (one parse).
+        // of SQLite's JSON function (one parse). A content edited into malformed JSON gives NULL
+        // parts (its hash then names it), not a failed query that would hide every other test.
         set(Stmt::VersionVerifyPage,
             "SELECT v.id, CAST(v.content AS BLOB), v.sha256, "
             "v.uuid, v.test_uuid, v.version, v.created_utc, v.test_date, v.plate, v.vin, "
             "v.make_model, v.operator, v.site, v.station, v.verdict, v.runs, v.test_id, "
-            "v.previous_id, json_extract(v.content, '$.uuid', '$.test_uuid', '$.version', "
-            "'$.created_utc', '$.meta', '$.summary', '$.files', '$.previous'), "
+            "v.previous_id, CASE WHEN json_valid(v.content) THEN json_extract(v.content, "
+            "'$.uuid', '$.test_uuid', '$.version', '$.created_utc', '$.meta', '$.summary', "
+            "'$.files', '$.previous') END, "
             "p.id, p.version, p.test_id, p.test_uuid, p.uuid, p.sha256, "
             "(SELECT group_concat(position || char(31) || role || char(31) || name || char(31) "
             "|| sha256 || char(31) || size_bytes, char(30)) FROM version_files f "

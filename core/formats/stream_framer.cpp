@@ -381,6 +381,11 @@ StreamFramer::Step StreamFramer::tryNmea(const char *p, qint64 avail, bool final
     } else {
         // CR-only line ends, or an unterminated sentence.
         const char *cr = findByte(p, window, '\r');
+        if (cr && cr == p + avail - 1 && !final && avail < kMaxNmeaBytes) {
+            // A CR as the last byte of the data so far: its LF may be the first of the next
+            // chunk. Framed now, the LF would start the next chunk as an unrecognised byte.
+            return Step::NeedMore;
+        }
         if (cr) {
             e = cr;
             len = cr - p + 1;

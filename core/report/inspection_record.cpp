@@ -96,6 +96,32 @@ double recordFigureValue(const BrakeRunResult &r, RecordFigure f)
     return kNaN;
 }
 
+UncertainFigure uncertainFigureOf(RecordFigure f)
+{
+    const char *key = recordFigureSpec(f).key;
+    for (int i = 0; i < kUncertainFigureCount; ++i)
+        if (qstrcmp(uncertainFigureKey(UncertainFigure(i)), key) == 0)
+            return UncertainFigure(i);
+    Q_UNREACHABLE();
+}
+
+double recordFigureU(const BrakeRunResult &r, RecordFigure f)
+{
+    if (r.uncertainty.method == UncertaintyMethod::None)
+        return kNaN;
+    const UncertainFigure uf = uncertainFigureOf(f);
+    const double U = r.uncertainty.figures[std::size_t(uf)].U;
+    return std::isfinite(recordFigureValue(r, f)) ? U * uncertainFigureScale(uf) : kNaN;
+}
+
+QString canonicalUncertainty(double U, int decimals)
+{
+    if (!std::isfinite(U))
+        return {};
+    const double p = std::pow(10.0, decimals);
+    return QString::number(std::ceil(U * p - 1e-6) / p, 'f', decimals);
+}
+
 QString canonicalNumber(double value, int decimals)
 {
     if (!std::isfinite(value))
@@ -154,6 +180,8 @@ InspectionRecord buildInspectionRecord(const Session &session, const RecordMetad
             const double v = recordFigureValue(*r, spec.figure);
             rr.values[std::size_t(spec.figure)] = v;
             rr.printed[std::size_t(spec.figure)] = canonicalNumber(v, spec.decimals);
+            rr.printedU[std::size_t(spec.figure)]
+                = canonicalUncertainty(recordFigureU(*r, spec.figure), spec.decimals);
         }
         rr.laneDeparted = std::isfinite(r->laneDepartureM) && r->laneDepartureM > 0;
         rr.nominalSpeedKmh = r->nominalSpeedMps * kKmhPerMps;
@@ -201,6 +229,23 @@ QJsonObject InspectionRecord::resultsJson() const
         for (const RecordFigureSpec &spec : recordFigureSpecs())
             figures[QLatin1String(spec.key)] = numOrNull(rr.printed[std::size_t(spec.figure)]);
         o[QLatin1String("figures")] = figures;
+        // The expanded uncertainty and the decision rule as printed (docs/uncertainty.md).
+        if (rr.result->uncertainty.method != UncertaintyMethod::None) {
+            QJsonObject U;
+            for (const RecordFigureSpec &spec : recordFigureSpecs())
+                U[QLatin1String(spec.key)] = numOrNull(rr.printedU[std::size_t(spec.figure)]);
+            o[QLatin1String("expanded_uncertainty")] = U;
+            o[QLatin1String("uncertainty_method")] = uncertaintyMethodKey(rr.result->uncertainty.method);
+        }
+        if (!rr.result->verdicts.empty()) {
+            o[QLatin1String("decision_rule")] = decisionRuleKey(rr.result->verdicts.front().rule);
+            QJsonObject p;
+            for (const VerdictResult &v : rr.result->verdicts)
+                if (std::isfinite(v.conformanceProbability))
+                    p[v.id] = numOrNull(canonicalNumber(100.0 * v.conformanceProbability, 1));
+            if (!p.isEmpty())
+                o[QLatin1String("conformance_percent")] = p;
+        }
         o[QLatin1String("lane_departed")] = rr.laneDeparted;
         o[QLatin1String("nominal_speed_kmh")]
             = numOrNull(canonicalNumber(rr.nominalSpeedKmh, RecordConditionPrecision::kSpeedKmh));
@@ -485,11 +530,17 @@ QByteArray recordResultsCsv(const InspectionRecord &record)
         QStringLiteral("pedal_time_s") };
     for (const RecordFigureSpec &spec : recordFigureSpecs())
         header << QString::fromLatin1(spec.key);
+    // The expanded uncertainty (k = 2) of each figure, as printed (empty: not evaluated).
+    for (const RecordFigureSpec &spec : recordFigureSpecs())
+        header << QStringLiteral("U_") + QString::fromLatin1(spec.key);
+    header << QStringLiteral("uncertainty_method") << QStringLiteral("decision_rule");
     header << QStringLiteral("lane_departed") << QStringLiteral("nominal_speed_kmh")
            << QStringLiteral("lane_width_m") << QStringLiteral("valid")
            << QStringLiteral("overall");
     for (const QString &v : verdictIds)
         header << QStringLiteral("verdict_") + v;
+    for (const QString &v : verdictIds)
+        header << QStringLiteral("conformance_percent_") + v;
     QByteArray out = "# brakelab-results, " + record.softwareVersion.toUtf8() + ", results_sha256 "
         + record.resultsSha256 + '\n';
     out += header.join(u',').toUtf8() + '\n';
@@ -500,6 +551,10 @@ QByteArray recordResultsCsv(const InspectionRecord &record)
             canonicalNumber(rr.pedalTimeS, 3) };
         for (const QString &p : rr.printed)
             row << p;
+        for (const QString &p : rr.printedU)
+            row << p;
+        row << uncertaintyMethodKey(rr.result->uncertainty.method)
+            << (rr.result->verdicts.empty() ? QString() : decisionRuleKey(rr.result->verdicts.front().rule));
         row << (rr.laneDeparted ? QStringLiteral("1") : QStringLiteral("0"))
             << canonicalNumber(rr.nominalSpeedKmh, RecordConditionPrecision::kSpeedKmh)
             << canonicalNumber(rr.laneWidthM, RecordConditionPrecision::kLaneWidthM)
@@ -507,6 +562,13 @@ QByteArray recordResultsCsv(const InspectionRecord &record)
             << checkStatusKey(rr.result->overall);
         for (const QString &v : verdictIds)
             row << verdictStatus(*rr.result, v);
+        for (const QString &v : verdictIds) {
+            double p = kNaN;
+            for (const VerdictResult &vr : rr.result->verdicts)
+                if (vr.id == v)
+                    p = vr.conformanceProbability;
+            row << canonicalNumber(100.0 * p, 1);
+        }
         out += row.join(u',').toUtf8() + '\n';
     }
     return out;

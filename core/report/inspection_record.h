@@ -47,6 +47,12 @@ struct RecordFigureSpec {
 };
 const std::array<RecordFigureSpec, kRecordFigureCount> &recordFigureSpecs();
 const RecordFigureSpec &recordFigureSpec(RecordFigure f);
+/// The uncertainty figure of a record figure (the same key).
+UncertainFigure uncertainFigureOf(RecordFigure f);
+/// U of a run's figure in the record figure's printed unit (NaN when not evaluated).
+double recordFigureU(const BrakeRunResult &r, RecordFigure f);
+/// A value rounded up to `decimals` (GUM 7.2.6: an uncertainty is never printed smaller).
+QString canonicalUncertainty(double U, int decimals);
 
 /// Precision of the test conditions printed in Table A.1.
 struct RecordConditionPrecision {
@@ -87,6 +93,9 @@ struct RecordRun {
     bool absoluteTime = false;
     std::array<double, kRecordFigureCount> values {}; ///< printed unit, full precision
     std::array<QString, kRecordFigureCount> printed; ///< canonicalNumber at the spec's decimals
+    /// The expanded uncertainty U (k = 2) of each figure at the spec's decimals, rounded up
+    /// (GUM 7.2.6); empty when not evaluated (docs/uncertainty.md).
+    std::array<QString, kRecordFigureCount> printedU;
     bool laneDeparted = false; ///< Δd > 0: the 出线 box is ticked
     double nominalSpeedKmh = kNaN; ///< v'_0 used (form or preset)
     double laneWidthM = kNaN; ///< W_x used

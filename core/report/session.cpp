@@ -162,6 +162,10 @@ TestConditions Session::conditions() const
     c.preset = preset();
     c.antennaForwardM = form.antennaForwardM;
     c.antennaLeftM = form.antennaLeftM;
+    c.uncertainty.method = settings.uncertaintyMethod;
+    c.uncertainty.budget = settings.budget;
+    c.uncertainty.rule = settings.decisionRule;
+    c.uncertainty.trials = settings.monteCarloTrials;
     // A form with no environment field filled in is "not recorded" (one deviation, as analyze
     // without a form says), not four values "not given".
     std::vector<CheckResult> env = environmentChecks(form);
@@ -321,6 +325,12 @@ QJsonObject settingsToJson(const EvaluationSettings &s)
         o[QLatin1String("base")] = QJsonValue(QJsonValue::Null);
     }
     o[QLatin1String("mfdd_spec_ms2")] = num(s.mfddSpecMps2);
+    QJsonObject u;
+    u[QLatin1String("method")] = uncertaintyMethodKey(s.uncertaintyMethod);
+    u[QLatin1String("decision_rule")] = decisionRuleKey(s.decisionRule);
+    u[QLatin1String("trials")] = double(s.monteCarloTrials);
+    u[QLatin1String("budget")] = s.budget.toJson();
+    o[QLatin1String("uncertainty")] = u;
     return o;
 }
 
@@ -349,6 +359,42 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
     QString bad;
     if (!readNum(o, "mfdd_spec_ms2", s.mfddSpecMps2, bad))
         return formatError(QStringLiteral("settings.mfdd_spec_ms2 must be a number or null"));
+    // Measurement uncertainty (absent in session files written before it: the defaults).
+    const QJsonValue uv = o.value(QLatin1String("uncertainty"));
+    if (uv.isObject()) {
+        const QJsonObject u = uv.toObject();
+        const QString method = str(u, "method");
+        if (method == QLatin1String("none"))
+            s.uncertaintyMethod = UncertaintyMethod::None;
+        else if (method == QLatin1String("mc"))
+            s.uncertaintyMethod = UncertaintyMethod::MonteCarlo;
+        else if (method.isEmpty() || method == QLatin1String("gum"))
+            s.uncertaintyMethod = UncertaintyMethod::Gum;
+        else
+            return formatError(QStringLiteral("settings.uncertainty.method must be gum, mc or none"));
+        const QString rule = str(u, "decision_rule");
+        if (rule == QLatin1String("guarded"))
+            s.decisionRule = DecisionRule::Guarded;
+        else if (rule.isEmpty() || rule == QLatin1String("simple"))
+            s.decisionRule = DecisionRule::Simple;
+        else
+            return formatError(QStringLiteral("settings.uncertainty.decision_rule must be simple or guarded"));
+        const double trials = u.value(QLatin1String("trials")).toDouble(0.0);
+        if (!(trials >= 0) || trials > 1e9 || trials != std::floor(trials))
+            return formatError(QStringLiteral("settings.uncertainty.trials must be a whole number >= 0"));
+        s.monteCarloTrials = qint64(trials);
+        const QJsonValue b = u.value(QLatin1String("budget"));
+        if (b.isObject()) {
+            Result<UncertaintyBudget> budget = UncertaintyBudget::fromJsonObject(b.toObject());
+            if (!budget)
+                return formatError(QStringLiteral("settings.uncertainty.budget: %1").arg(budget.error().detail));
+            s.budget = *budget;
+        } else if (!b.isNull() && !b.isUndefined()) {
+            return formatError(QStringLiteral("settings.uncertainty.budget must be an object"));
+        }
+    } else if (!uv.isNull() && !uv.isUndefined()) {
+        return formatError(QStringLiteral("settings.uncertainty must be an object"));
+    }
     return s;
 }
 

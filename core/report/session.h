@@ -61,6 +61,13 @@ struct EvaluationSettings {
     FilterMode filter = FilterMode::Iso15037;
     std::optional<GeodeticOrigin> base; ///< user ENU origin (base station), as `--base`
     double mfddSpecMps2 = kNaN;         ///< prescribed MFDD for t_r (7.4); NaN = the preset's
+    /// Measurement uncertainty and decision rule (docs/uncertainty.md): the method, the
+    /// receiver's certificate values (the budget), the rule and the Monte Carlo trials (0 =
+    /// adaptive). The progress callback of the options is not part of the settings.
+    UncertaintyMethod uncertaintyMethod = UncertaintyMethod::Gum;
+    UncertaintyBudget budget;
+    DecisionRule decisionRule = DecisionRule::Simple;
+    qint64 monteCarloTrials = 0;
 };
 
 /// The environmental conditions of GB/T 44415-2024 5.1 and the site's transverse slope (5.2.2) as

@@ -15,12 +15,26 @@ QString fmt(double v, int decimals, double scale = 1.0)
     return std::isfinite(v) ? QString::number(v * scale, 'f', decimals) : QStringLiteral("—");
 }
 
+/// "15.637 ± 0.046": the figure with its expanded uncertainty (k = 2) at the value's last digit,
+/// rounded up (GUM 7.2.6); the value alone when no uncertainty was evaluated.
+QString fmtU(const BrakeRunResult &r, UncertainFigure f, int decimals, double scale = 1.0)
+{
+    const double v = uncertainFigureValue(r, f);
+    QString s = fmt(v, decimals, scale);
+    const FigureUncertainty &fu = r.uncertainty.figures[std::size_t(f)];
+    if (std::isfinite(v) && r.uncertainty.method != UncertaintyMethod::None && std::isfinite(fu.U)) {
+        const double p = std::pow(10.0, decimals);
+        s += QStringLiteral(" ± ") + fmt(std::ceil(fu.U * scale * p - 1e-6) / p, decimals);
+    }
+    return s;
+}
+
 QString line(const QString &label, const QString &value, const QString &unit,
              const QString &where = {})
 {
     return QStringLiteral("  %1 %2 %3%4\n")
         .arg(label, -34)
-        .arg(value, 9)
+        .arg(value, 17)
         .arg(unit, -6)
         .arg(where.isEmpty() ? QString() : QStringLiteral("  ") + where);
 }
@@ -32,6 +46,10 @@ QString statusWord(CheckStatus s)
         return QStringLiteral("pass");
     case CheckStatus::Fail:
         return QStringLiteral("FAIL");
+    case CheckStatus::ConditionalPass:
+        return QStringLiteral("cond. pass");
+    case CheckStatus::ConditionalFail:
+        return QStringLiteral("cond. FAIL");
     case CheckStatus::NotEvaluable:
         break;
     }
@@ -99,6 +117,12 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         t += QStringLiteral("Limits: GB 7258-2017, %1 (%2)%3\n")
                  .arg(cond.preset->categoryEn, cond.preset->load,
                       cond.preset->uncertain ? QStringLiteral(" [row unconfirmed]") : QString());
+    if (cond.uncertainty.method != UncertaintyMethod::None)
+        t += QStringLiteral("Uncertainty: %1, expanded U = k·u with k = 2 (about 95 %); figures "
+                            "shown as value ± U\n")
+                 .arg(cond.uncertainty.method == UncertaintyMethod::MonteCarlo
+                          ? QStringLiteral("Monte Carlo (JJF 1059.2-2012)")
+                          : QStringLiteral("law of propagation (GUM, JJF 1059.1-2012)"));
     if (log.rejectedMessages > 0)
         t += QStringLiteral("Decoder rejects: %1 (see warnings)\n").arg(log.rejectedMessages);
     for (const Warning &w : log.warnings)
@@ -112,17 +136,19 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         QString state = r.valid ? QStringLiteral("valid") : QStringLiteral("INVALID");
         if (!r.verdicts.empty())
             state += QStringLiteral(", ")
-                + (r.overall == CheckStatus::Pass       ? QStringLiteral("PASS")
-                       : r.overall == CheckStatus::Fail ? QStringLiteral("FAIL")
-                                                        : QStringLiteral("not judged"));
+                + (r.overall == CheckStatus::Pass                  ? QStringLiteral("PASS")
+                       : r.overall == CheckStatus::Fail            ? QStringLiteral("FAIL")
+                       : r.overall == CheckStatus::ConditionalPass ? QStringLiteral("CONDITIONAL PASS")
+                       : r.overall == CheckStatus::ConditionalFail ? QStringLiteral("CONDITIONAL FAIL")
+                                                                   : QStringLiteral("not judged"));
         t += QStringLiteral("\nRun %1: pedal at %2 — %3\n")
                  .arg(r.index + 1)
                  .arg(formatGpsTime(r.pedalTimeS, log.absoluteTime), state);
-        t += line(QStringLiteral("Initial braking speed v_a0"), fmt(r.vA0Mps, 2, 3.6),
+        t += line(QStringLiteral("Initial braking speed v_a0"), fmtU(r, UncertainFigure::InitialSpeed, 2, 3.6),
                   QStringLiteral("km/h"), QStringLiteral("7.1 (1)"));
-        t += line(QStringLiteral("Braking distance S"), fmt(r.brakingDistanceM, 3),
+        t += line(QStringLiteral("Braking distance S"), fmtU(r, UncertainFigure::BrakingDistance, 3),
                   QStringLiteral("m"), QStringLiteral("7.2 (5)"));
-        t += line(QStringLiteral("MFDD"), fmt(r.mfddMps2, 2), QStringLiteral("m/s²"),
+        t += line(QStringLiteral("MFDD"), fmtU(r, UncertainFigure::Mfdd, 2), QStringLiteral("m/s²"),
                   QStringLiteral("7.3 (6), v_b %1, v_e %2 km/h")
                       .arg(fmt(r.vBMps, 2, 3.6), fmt(r.vEMps, 2, 3.6)));
         QString trRef;
@@ -132,25 +158,25 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         else if (r.coordinationReference == CoordinationReference::Measured)
             trRef = QStringLiteral("7.4, 75 % of measured MFDD: %1 m/s²")
                         .arg(fmt(r.coordinationThresholdMps2, 2));
-        t += line(QStringLiteral("Brake coordination time t_r"), fmt(r.coordinationTimeS, 3),
+        t += line(QStringLiteral("Brake coordination time t_r"), fmtU(r, UncertainFigure::CoordinationTime, 3),
                   QStringLiteral("s"), trRef);
         t += line(QStringLiteral("Corrected braking distance S_norm"),
-                  fmt(r.correctedDistanceM, 3), QStringLiteral("m"),
+                  fmtU(r, UncertainFigure::CorrectedDistance, 3), QStringLiteral("m"),
                   QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6)));
         t += line(QStringLiteral("Distance correction ΔS"), fmt(r.distanceCorrectionM, 3),
                   QStringLiteral("m"), QStringLiteral("7.5 (8): S_norm - S"));
-        t += line(QStringLiteral("Yaw angle Δψ"), fmt(r.yawDeg, 2), QStringLiteral("°"),
+        t += line(QStringLiteral("Yaw angle Δψ"), fmtU(r, UncertainFigure::Yaw, 2), QStringLiteral("°"),
                   QStringLiteral("7.6 (9), heading: %1").arg(headingSourceKey(r.headingSource)));
-        t += line(QStringLiteral("Stop offset d"), fmt(r.stopOffsetM, 3), QStringLiteral("m"),
+        t += line(QStringLiteral("Stop offset d"), fmtU(r, UncertainFigure::StopOffset, 3), QStringLiteral("m"),
                   QStringLiteral("7.7.1"));
-        t += line(QStringLiteral("Lateral path deviation"), fmt(r.lateralDeviationM, 3),
+        t += line(QStringLiteral("Lateral path deviation"), fmtU(r, UncertainFigure::LateralDeviation, 3),
                   QStringLiteral("m"), QStringLiteral("Table A.1"));
         QString lane;
         if (std::isfinite(r.laneDepartureM))
             lane = (r.laneDepartureM > 0 ? QStringLiteral("leaves the %1 m lane")
                                          : QStringLiteral("inside the %1 m lane"))
                        .arg(fmt(r.laneWidthM, 2));
-        t += line(QStringLiteral("Lane departure Δd"), fmt(r.laneDepartureM, 3),
+        t += line(QStringLiteral("Lane departure Δd"), fmtU(r, UncertainFigure::LaneDeparture, 3),
                   QStringLiteral("m"), QStringLiteral("7.7.2 (10), ") + lane);
         t += line(QStringLiteral("Steepest grade over 50 m"), fmt(r.roadSlope, 2, 100.0),
                   QStringLiteral("%"),
@@ -170,14 +196,19 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                      .arg(c.detail.isEmpty() ? QString() : QStringLiteral(" — ") + c.detail);
         }
         if (!r.verdicts.empty()) {
-            t += QStringLiteral("  Verdicts (GB 7258-2017 7.10.2):\n");
+            t += QStringLiteral("  Verdicts (GB 7258-2017 7.10.2), decision rule %1 (ILAC-G8:09/2019):\n")
+                     .arg(decisionRuleKey(r.verdicts.front().rule));
             for (const VerdictResult &v : r.verdicts) {
                 const int dec = v.unit == QLatin1String("s") ? 3 : 2;
-                t += QStringLiteral("    %1  %2 %3 %4 (limit %5)\n")
+                t += QStringLiteral("    %1  %2 %3 %4 (limit %5)%6\n")
                          .arg(statusWord(v.status)).arg(v.id, -20)
                          .arg(fmt(v.measured, dec), 9)
                          .arg(v.unit, -6)
-                         .arg(fmt(v.limit, dec));
+                         .arg(fmt(v.limit, dec))
+                         .arg(std::isfinite(v.conformanceProbability)
+                                  ? QStringLiteral(", probability of conformance %1 %")
+                                        .arg(fmt(100.0 * v.conformanceProbability, 1))
+                                  : QString());
             }
         }
         for (const QString &note : r.notes)

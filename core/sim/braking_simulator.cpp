@@ -77,11 +77,13 @@ namespace {
         }
         case Piece::Kind::Full: {
             const double w = p.omega;
-            const bool ripple = p.ripple != 0.0 && w > 0.0;
-            k.decel = p.full + (ripple ? p.ripple * std::sin(w * u) : 0.0);
-            k.speed = p.v0 - p.full * u - (ripple ? p.ripple / w * (1.0 - std::cos(w * u)) : 0.0);
+            // The modulation a = F + R sin(w (u - u0)) from u0 = rippleDelay on.
+            const double ur = u - p.rippleDelay;
+            const bool ripple = p.ripple != 0.0 && w > 0.0 && ur > 0.0;
+            k.decel = p.full + (ripple ? p.ripple * std::sin(w * ur) : 0.0);
+            k.speed = p.v0 - p.full * u - (ripple ? p.ripple / w * (1.0 - std::cos(w * ur)) : 0.0);
             k.distance = p.s0 + p.v0 * u - 0.5 * p.full * u * u
-                - (ripple ? p.ripple / w * (u - std::sin(w * u) / w) : 0.0);
+                - (ripple ? p.ripple / w * (ur - std::sin(w * ur) / w) : 0.0);
             k.yawRate = p.preYawDegS + p.brakeYawDegS;
             k.psiDeg = p.psi0Deg + (p.preYawDegS + p.brakeYawDegS) * u;
             k.slipDeg = p.slipDeg;
@@ -277,6 +279,8 @@ SimulatedSession simulate(const SimConfig &config)
     const int runs = std::max(1, c.runs);
     std::mt19937_64 paramRng(c.seed);
     std::mt19937_64 noiseRng(c.seed * 0x9E3779B97F4A7C15ull + 0x2545F4914F6CDD1Dull);
+    // Streams of their own, so that adding them left every other draw of a seed unchanged.
+    std::mt19937_64 onsetRng(c.seed * 0xD1B54A32D192ED03ull + 0x8CB92BA72F3D8DD7ull);
     auto uniform = [&](double lo, double hi) {
         return lo == hi ? lo : std::uniform_real_distribution<double>(lo, hi)(paramRng);
     };
@@ -379,6 +383,9 @@ SimulatedSession simulate(const SimConfig &config)
             fullPiece.full = full;
             fullPiece.ripple = std::min(std::abs(c.absRippleMps2), 0.9 * full);
             fullPiece.omega = 2.0 * kPi * std::max(c.absRippleHz, 0.0);
+            if (c.absRippleRandomOnset && c.absRippleHz > 0.0)
+                fullPiece.rippleDelay
+                    = std::uniform_real_distribution<double>(0.0, 1.0 / c.absRippleHz)(onsetRng);
             fullPiece.preYawDegS = preYaw;
             fullPiece.brakeYawDegS = yawRate;
             fullPiece.slipDeg = slip;
@@ -386,7 +393,7 @@ SimulatedSession simulate(const SimConfig &config)
             fullPiece.v0 = v;
             fullPiece.s0 = s;
             fullPiece.psi0Deg = psi;
-            const double upper = v / (full - fullPiece.ripple) + 1.0;
+            const double upper = v / (full - fullPiece.ripple) + fullPiece.rippleDelay + 1.0;
             fullPiece.t1 = solveSpeed(fullPiece, upper, 0.0);
             push(fullPiece);
         }
@@ -519,6 +526,17 @@ SimulatedSession simulate(const SimConfig &config)
                                .arg(runs));
     GeographicLib::LocalCartesian local(c.origin.latDeg, c.origin.lonDeg, c.origin.heightM);
     std::normal_distribution<double> gauss(0.0, 1.0);
+    std::mt19937_64 gmRng(c.seed * 0x94D049BB133111EBull + 0xBF58476D1CE4E5B9ull);
+    std::normal_distribution<double> gmGauss(0.0, 1.0);
+    const bool gm = c.gmSigmaHorizM > 0 || c.gmSigmaVertM > 0 || c.gmSigmaSpeedMps > 0
+        || c.gmSigmaHeadingDeg > 0;
+    const double gmRho = gm ? std::exp(-1.0 / (rate * std::max(c.gmTauS, 1e-6))) : 0.0;
+    const double gmSigmas[5] = {c.gmSigmaHorizM, c.gmSigmaHorizM, c.gmSigmaVertM,
+                                c.gmSigmaSpeedMps, c.gmSigmaHeadingDeg};
+    std::array<double, 5> gmState{};
+    if (gm)
+        for (int j = 0; j < 5; ++j)
+            gmState[std::size_t(j)] = gmSigmas[j] * gmGauss(gmRng); // stationary start
     const qint64 count = qint64(std::floor(traj->endRelativeS() * rate + 1e-9)) + 1;
     out.epochs.reserve(size_t(count));
     for (qint64 i = 0; i < count; ++i) {
@@ -527,6 +545,10 @@ SimulatedSession simulate(const SimConfig &config)
         std::array<double, 6> z;
         for (double &x : z)
             x = gauss(noiseRng);
+        if (gm)
+            for (int j = 0; j < 5; ++j)
+                gmState[std::size_t(j)] = gmRho * gmState[std::size_t(j)]
+                    + std::sqrt(1.0 - gmRho * gmRho) * gmSigmas[j] * gmGauss(gmRng);
         if (inWindows(c.dropoutWindows, tRel, pedalRel))
             continue;
         const bool isFloat = inWindows(c.floatWindows, tRel, pedalRel);
@@ -538,8 +560,8 @@ SimulatedSession simulate(const SimConfig &config)
         if (c.antennaForwardM != 0.0 || c.antennaLeftM != 0.0) {
             // r = X f + Y l with f = (sin psi, cos psi), l = (-cos psi, sin psi) (east, north);
             // dr/dt = psi' (-X l + Y f).
-            const double psi = st.headingDeg * kDegToRad, w = st.yawRateDegS * kDegToRad;
-            const double fe = std::sin(psi), fn = std::cos(psi), le = -std::cos(psi), ln = std::sin(psi);
+            const double yaw = st.headingDeg * kDegToRad, w = st.yawRateDegS * kDegToRad;
+            const double fe = std::sin(yaw), fn = std::cos(yaw), le = -std::cos(yaw), ln = std::sin(yaw);
             antE += c.antennaForwardM * fe + c.antennaLeftM * le;
             antN += c.antennaForwardM * fn + c.antennaLeftM * ln;
             const double course = st.courseDeg * kDegToRad;
@@ -549,14 +571,14 @@ SimulatedSession simulate(const SimConfig &config)
             if (antSpeed > 0.0)
                 antCourse = std::atan2(ve, vn) * kRadToDeg;
         }
-        ep.eastM = antE + scale * c.sigmaHorizM * z[0];
-        ep.northM = antN + scale * c.sigmaHorizM * z[1];
-        ep.upM = st.upM + scale * c.sigmaVertM * z[2];
-        const double along = antSpeed + c.sigmaSpeedMps * z[3];
+        ep.eastM = antE + scale * (c.sigmaHorizM * z[0] + gmState[0]);
+        ep.northM = antN + scale * (c.sigmaHorizM * z[1] + gmState[1]);
+        ep.upM = st.upM + scale * (c.sigmaVertM * z[2] + gmState[2]);
+        const double along = antSpeed + c.sigmaSpeedMps * z[3] + gmState[3];
         const double cross = c.sigmaSpeedMps * z[4];
         ep.speedMps = std::max(0.0, along);
         if (c.dualAntennaHeading) {
-            ep.headingDeg = wrapDeg360(st.headingDeg + c.sigmaHeadingDeg * z[5]);
+            ep.headingDeg = wrapDeg360(st.headingDeg + c.sigmaHeadingDeg * z[5] + gmState[4]);
             ep.headingSource = HeadingSource::DualAntenna;
         } else {
             ep.headingSource = HeadingSource::CourseOverGround;

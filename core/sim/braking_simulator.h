@@ -52,6 +52,10 @@ struct SimConfig {
     /// 0.9 F so the speed decreases monotonically.
     double absRippleMps2 = 0.5;
     double absRippleHz = 8.0;
+    /// The modulation starts at a random moment within its first period after the ramp (drawn
+    /// per run from its own stream), so that its phase at the 0.8 and 0.1 v_a0 crossings varies
+    /// from run to run as on a real vehicle; false: it starts at the end of the ramp.
+    bool absRippleRandomOnset = true;
     /// Yaw rate during braking, scaled by the ramp, until the stop. Per run the magnitude is
     /// multiplied by U(1 - yawSpread, 1 + yawSpread) and, with randomSigns, a random sign.
     double brakeYawRateDegS = 0.8;
@@ -72,6 +76,14 @@ struct SimConfig {
     double sigmaVertM = 0.015;
     double sigmaSpeedMps = 0.02; ///< along-track and cross-track velocity noise
     double sigmaHeadingDeg = 0.08;
+    /// Time-correlated noise on top of the white part: a first-order Gauss-Markov process per
+    /// channel (x_k = rho x_(k-1) + sqrt(1 - rho^2) sigma w, rho = exp(-dt / tau)), the RTK
+    /// multipath and atmosphere that drift over seconds. Standard deviations; 0 = none.
+    double gmSigmaHorizM = 0.0; ///< per ENU axis
+    double gmSigmaVertM = 0.0;
+    double gmSigmaSpeedMps = 0.0;
+    double gmSigmaHeadingDeg = 0.0;
+    double gmTauS = 2.0;
     /// true: heading = body yaw + noise (dual antenna); false: course over ground from the noisy
     /// velocity vector, NaN below cogMinSpeedMps.
     bool dualAntennaHeading = true;
@@ -120,6 +132,7 @@ public:
         double rise = 1; ///< Ramp: duration T
         RampShape shape = RampShape::RaisedCosine;
         double ripple = 0, omega = 0; ///< Full
+        double rippleDelay = 0; ///< Full: the modulation starts at t0 + rippleDelay
         double preYawDegS = 0, brakeYawDegS = 0, slipDeg = 0;
         double e0 = 0, n0 = 0; ///< position at t0
         std::vector<double> nodesE, nodesN; ///< cumulative position at t0 + k h

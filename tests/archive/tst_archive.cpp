@@ -149,7 +149,10 @@ private slots:
         QCOMPARE(v->settings().value(QLatin1String("filter")).toString(), QStringLiteral("iso15037"));
         QCOMPARE(v->settings().value(QLatin1String("limits")).toObject().value(QLatin1String("id")).toString(),
                  QStringLiteral("passenger-unladen"));
-        QVERIFY(v->settings().contains(QLatin1String("budget")));
+        // The receiver's certificate values the uncertainty was evaluated with (Table 1 here).
+        QCOMPARE(v->settings().value(QLatin1String("uncertainty")).toObject().value(QLatin1String("budget"))
+                     .toObject().value(QLatin1String("position_mpe_m")).toDouble(),
+                 0.025);
         QCOMPARE(v->verdict(), QStringLiteral("pass"));
         // The content is kept as hashed.
         QCOMPARE(core::sha256Hex(v->content), v->sha256Hex);
@@ -393,13 +396,20 @@ private slots:
         };
         QTest::newRow("edited figure")
             << (drops({ "versions_no_update" })
-                << QStringLiteral("UPDATE versions SET content = replace(content, "
-                                  "'\"braking_distance_m\":', '\"braking_distance_m\":1') WHERE id = 3"))
+                << QStringLiteral("UPDATE versions SET content = json_set(content, "
+                                  "'$.analysis[0].runs[0].braking_distance_m', 1.5 + json_extract(content, "
+                                  "'$.analysis[0].runs[0].braking_distance_m')) WHERE id = 3"))
+            << QString() << "content" << "test 3: its content does not match its SHA-256 \\(edited\\)";
+        QTest::newRow("content cut short (malformed JSON)")
+            << (drops({ "versions_no_update" })
+                << QStringLiteral("UPDATE versions SET content = substr(content, 1, length(content) - 1) "
+                                  "WHERE id = 3"))
             << QString() << "content" << "test 3: its content does not match its SHA-256 \\(edited\\)";
         QTest::newRow("edited figure with its hash")
             << (drops({ "versions_no_update" })
-                << QStringLiteral("UPDATE versions SET content = replace(content, "
-                                  "'\"braking_distance_m\":', '\"braking_distance_m\":1') WHERE id = 3")
+                << QStringLiteral("UPDATE versions SET content = json_set(content, "
+                                  "'$.analysis[0].runs[0].braking_distance_m', 1.5 + json_extract(content, "
+                                  "'$.analysis[0].runs[0].braking_distance_m')) WHERE id = 3")
                 << QStringLiteral("UPDATE versions SET sha256 = 'x' WHERE id = 3"))
             << QString() << "content" << "test 3: its content does not match its SHA-256";
         QTest::newRow("edited column")

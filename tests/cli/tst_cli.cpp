@@ -8,6 +8,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include <cmath>
+
 namespace {
 
 struct Run {
@@ -98,6 +100,14 @@ private slots:
         QTest::newRow("bad preset") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
                                                    QStringLiteral("--preset"), QStringLiteral("tank")};
         QTest::newRow("no file") << QStringList{QStringLiteral("analyze")};
+        QTest::newRow("bad uncertainty") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
+                                                        QStringLiteral("--uncertainty"), QStringLiteral("guess")};
+        QTest::newRow("bad decision") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
+                                                     QStringLiteral("--decision"), QStringLiteral("lenient")};
+        QTest::newRow("too few trials") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
+                                                       QStringLiteral("--trials"), QStringLiteral("10")};
+        QTest::newRow("missing budget") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
+                                                       QStringLiteral("--budget"), QStringLiteral("/nonexistent/b.json")};
     }
     void badArgumentsExit2()
     {
@@ -131,6 +141,76 @@ private slots:
         const Run r = cli({QStringLiteral("analyze"), path("nopedal.csv")});
         QCOMPARE(r.code, 3);
         QVERIFY(r.err.contains("pedal"));
+    }
+
+    void uncertaintyContract()
+    {
+        // docs/cli.md: every figure key with u, U, its interval and budget; every verdict with its
+        // rule and probability; GUM by default.
+        const QStringList base{QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--json"),
+                               QStringLiteral("--preset"), QStringLiteral("passenger-unladen"),
+                               QStringLiteral("--vehicle-length"), QStringLiteral("4.6"),
+                               QStringLiteral("--vehicle-width"), QStringLiteral("1.8")};
+        const Run r = cli(base);
+        QCOMPARE(r.code, 0);
+        const QJsonObject run = QJsonDocument::fromJson(r.out)[QLatin1String("runs")][0].toObject();
+        const QJsonObject un = run.value(QLatin1String("uncertainty")).toObject();
+        QCOMPARE(un.value(QLatin1String("method")).toString(), QStringLiteral("gum"));
+        QCOMPARE(un.value(QLatin1String("k")).toDouble(), 2.0);
+        QVERIFY(un.value(QLatin1String("trials")).isNull());
+        const QJsonObject figs = un.value(QLatin1String("figures")).toObject();
+        for (const char *key : {"v_a0_kmh", "braking_distance_m", "mfdd_ms2", "coordination_time_s",
+                                "corrected_distance_m", "yaw_deg", "stop_offset_m",
+                                "lateral_deviation_m", "lane_departure_m"}) {
+            const QJsonObject f = figs.value(QLatin1String(key)).toObject();
+            QVERIFY2(f.value(QLatin1String("u")).toDouble() > 0, key);
+            QVERIFY2(f.value(QLatin1String("U")).toDouble() >= 1.5 * f.value(QLatin1String("u")).toDouble(), key);
+            const QJsonArray iv = f.value(QLatin1String("interval")).toArray();
+            const double value = run.value(QLatin1String(key)).toDouble();
+            QVERIFY2(iv.size() == 2 && iv[0].toDouble() <= value + 1e-9 && iv[1].toDouble() >= value - 1e-9, key);
+            QVERIFY2(!f.value(QLatin1String("budget")).toArray().isEmpty(), key);
+        }
+        // The pedal switch's delay (0-5 ms, 5.4.2.3) is an input of S with about v_a0 x 1.44 ms.
+        double pedal = 0;
+        for (const QJsonValue &b : figs.value(QLatin1String("braking_distance_m"))[QLatin1String("budget")].toArray())
+            if (b[QLatin1String("input")].toString() == QLatin1String("pedal_delay"))
+                pedal = b[QLatin1String("u")].toDouble();
+        const double va0 = run.value(QLatin1String("v_a0_kmh")).toDouble() / 3.6;
+        QVERIFY2(std::abs(pedal - va0 * 0.005 / std::sqrt(12.0)) < 0.15 * va0 * 0.005 / std::sqrt(12.0),
+                 qPrintable(QString::number(pedal)));
+        for (const QJsonValue &v : run.value(QLatin1String("verdicts")).toArray()) {
+            QCOMPARE(v[QLatin1String("decision_rule")].toString(), QStringLiteral("simple"));
+            QVERIFY(v.toObject().contains(QLatin1String("conformance_probability")));
+        }
+        // A budget file removes the inputs it sets to 0; none leaves no uncertainty at all.
+        QFile bf(path("budget.json"));
+        QVERIFY(bf.open(QIODevice::WriteOnly));
+        bf.write(R"({"pedal_delay_s": [0, 0], "speed_mpe_kmh": 0})");
+        bf.close();
+        const Run b = cli(base + QStringList{QStringLiteral("--budget"), path("budget.json")});
+        QCOMPARE(b.code, 0);
+        const QJsonObject sb = QJsonDocument::fromJson(b.out)[QLatin1String("runs")][0][QLatin1String("uncertainty")]
+                                   [QLatin1String("figures")][QLatin1String("braking_distance_m")].toObject();
+        for (const QJsonValue &e : sb.value(QLatin1String("budget")).toArray())
+            if (e[QLatin1String("input")].toString() == QLatin1String("pedal_delay"))
+                QCOMPARE(e[QLatin1String("u")].toDouble(), 0.0);
+        QVERIFY(sb.value(QLatin1String("u")).toDouble()
+                < figs.value(QLatin1String("braking_distance_m"))[QLatin1String("u")].toDouble());
+        const Run none = cli(base + QStringList{QStringLiteral("--uncertainty"), QStringLiteral("none")});
+        QCOMPARE(none.code, 0);
+        QVERIFY(!QJsonDocument::fromJson(none.out)[QLatin1String("runs")][0].toObject().contains(QLatin1String("uncertainty")));
+        // A short Monte Carlo: the method and the number of trials asked for.
+        const Run mc = cli(base + QStringList{QStringLiteral("--uncertainty"), QStringLiteral("mc"),
+                                              QStringLiteral("--trials"), QStringLiteral("300")});
+        QCOMPARE(mc.code, 0);
+        const QJsonObject umc = QJsonDocument::fromJson(mc.out)[QLatin1String("runs")][0][QLatin1String("uncertainty")].toObject();
+        QCOMPARE(umc.value(QLatin1String("method")).toString(), QStringLiteral("mc"));
+        QCOMPARE(umc.value(QLatin1String("trials")).toInt(), 300);
+        // The text table: value ± U.
+        const Run text = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--preset"),
+                              QStringLiteral("passenger-unladen")});
+        QVERIFY(text.out.contains(" ± "));
+        QVERIFY(text.out.contains("decision rule simple"));
     }
 
     void literalFilterDiffers()

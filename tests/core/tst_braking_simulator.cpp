@@ -205,8 +205,14 @@ void TestBrakingSimulator::coordinationTimeOnLinearRamp()
     c.coastDecelMps2 = 0.0;
     c.absRippleMps2 = 0.6;
     c.absRippleHz = 10.0;
+    c.absRippleRandomOnset = false;
     t = simulate(c).truths[0];
     QVERIFY(std::abs(t.coordinationTimeS(8.3) - (0.52 + 1.0 / 120.0)) < 1e-8);
+    // With a random onset u0 within the first period, the same crossing comes u0 later.
+    c.absRippleRandomOnset = true;
+    t = simulate(c).truths[0];
+    const double delay = t.coordinationTimeS(8.3) - (0.52 + 1.0 / 120.0);
+    QVERIFY2(delay >= -1e-8 && delay < 0.1 + 1e-8, qPrintable(QString::number(delay)));
 }
 
 void TestBrakingSimulator::stepHalvingConverges()

@@ -83,7 +83,11 @@ QString difference(const Result<RecordedRun> &a, const Result<RecordedRun> &b)
         return QStringLiteral("%1 vs %2 warnings (first: %3)")
             .arg(x.warnings.size())
             .arg(y.warnings.size())
-            .arg(x.warnings.empty() ? QString() : x.warnings.front().detail);
+            .arg((x.warnings.empty() ? y : x).warnings.empty()
+                     ? QString()
+                     : QStringLiteral("line %1: %2")
+                           .arg((x.warnings.empty() ? y : x).warnings.front().line)
+                           .arg((x.warnings.empty() ? y : x).warnings.front().detail));
     for (std::size_t i = 0; i < x.warnings.size(); ++i) {
         const Warning &p = x.warnings[i], &q = y.warnings[i];
         if (p.line != q.line || p.offset != q.offset || p.detail != q.detail)

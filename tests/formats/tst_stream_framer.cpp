@@ -180,6 +180,8 @@ void TstStreamFramer::splitAtEveryByte()
         f.finish();
         QVERIFY2(c.frames == whole.frames, qPrintable(QStringLiteral("split at %1").arg(k)));
         QCOMPARE(c.rejects.size(), size_t(0));
+        // A split between a line's CR and LF leaves no stray LF behind (nothing skipped).
+        QVERIFY2(c.skipped == whole.skipped, qPrintable(QStringLiteral("split at %1: %2 skipped").arg(k).arg(c.skipped)));
     }
 }
 
@@ -192,6 +194,7 @@ void TstStreamFramer::byteByByte()
         f.feed(QByteArrayView(&ch, 1));
     f.finish();
     QVERIFY(c.frames == frameAll(s).frames);
+    QCOMPARE(c.skipped, frameAll(s).skipped);
     QCOMPARE(f.bytesFed(), s.size());
 }
 

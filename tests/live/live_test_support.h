@@ -139,12 +139,34 @@ inline QByteArray readAll(const QString &path)
 
 /// Compares two JSON values: strings, bools, nulls and integers exactly, other numbers within
 /// `tol` (absolute, or relative for large values). Differences are appended to `diffs`; the
-/// largest numeric difference goes to maxDiff.
+/// largest numeric difference goes to maxDiff. A run's `uncertainty` is compared by method and
+/// by each figure's U within a factor 1.5: a run evaluated live knows the receiver noise of the
+/// runs recorded so far, `analyze` of the whole log pools all of them (docs/uncertainty.md U3).
 inline void compareJson(const QJsonValue &x, const QJsonValue &y, const QString &path, double tol,
     QStringList &diffs, double &maxDiff)
 {
     if (x.type() != y.type()) {
         diffs << QStringLiteral("%1: type differs").arg(path);
+        return;
+    }
+    if (path.endsWith(QLatin1String("/uncertainty")) && x.isObject()) {
+        const QJsonObject a = x.toObject(), b = y.toObject();
+        if (a.value(QLatin1String("method")) != b.value(QLatin1String("method")))
+            diffs << QStringLiteral("%1: method differs").arg(path);
+        const QJsonObject fa = a.value(QLatin1String("figures")).toObject(),
+                          fb = b.value(QLatin1String("figures")).toObject();
+        if (fa.keys() != fb.keys())
+            diffs << QStringLiteral("%1: figures differ").arg(path);
+        for (const QString &k : fa.keys()) {
+            const QJsonValue ua = fa.value(k)[QLatin1String("U")], ub = fb.value(k)[QLatin1String("U")];
+            if (ua.isNull() != ub.isNull()) {
+                diffs << QStringLiteral("%1/%2: U given in one only").arg(path, k);
+            } else if (!ua.isNull()) {
+                const double r = ua.toDouble() / std::max(ub.toDouble(), 1e-12);
+                if (r < 1.0 / 1.5 || r > 1.5)
+                    diffs << QStringLiteral("%1/%2/U: %3 vs %4").arg(path, k).arg(ua.toDouble()).arg(ub.toDouble());
+            }
+        }
         return;
     }
     if (x.isObject()) {

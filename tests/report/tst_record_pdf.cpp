@@ -190,7 +190,8 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("横摆角"), QStringLiteral("侧向路径偏离"),
                QStringLiteral("车身出线量"), QStringLiteral("出线"), QStringLiteral("名义制动距离"),
                QStringLiteral("检验员"), QStringLiteral("审核员"),
-               QStringLiteral("第 1 页 共 4 页") };
+               QStringLiteral("第 1 页 共 5 页"), QStringLiteral("不确定度分量"),
+               QStringLiteral("判定规则") };
     QTest::newRow("en")
         << QStringLiteral("en")
         << QStringList { QStringLiteral("Table A.1 Inspection record"),
@@ -209,7 +210,9 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("Lateral path deviation"), QStringLiteral("Body lane departure"),
                QStringLiteral("Out of lane"), QStringLiteral("Nominal braking distance"),
                QStringLiteral("Operator:"), QStringLiteral("Reviewer:"),
-               QStringLiteral("Page 1 of 4") };
+               QStringLiteral("Page 1 of 5"),
+               QStringLiteral("Uncertainty budget (contribution of each input to u)"),
+               QStringLiteral("Decision rule") };
 }
 
 void TestRecordPdf::tableA1Text()
@@ -237,14 +240,20 @@ void TestRecordPdf::tableA1Text()
     // The core's figures at the printed precision, with their units.
     const BrakeRunResult &r = *s.run(s.runs().front());
     auto fixed = [](double v, int d) { return QString::number(v, 'f', d); };
-    const QStringList figures { fixed(r.vA0Mps * 3.6, 1) + QStringLiteral("km/h"),
-        fixed(r.brakingDistanceM, 2) + QStringLiteral("m"),
-        fixed(r.coordinationTimeS, 2) + QStringLiteral("s"),
-        fixed(r.mfddMps2, 2) + QStringLiteral("m/s²"),
-        canonicalNumber(r.yawDeg, 1) + QStringLiteral("°"),
-        canonicalNumber(r.lateralDeviationM, 2) + QStringLiteral("m"),
-        canonicalNumber(r.laneDepartureM, 2) + QStringLiteral("m"),
-        fixed(r.correctedDistanceM, 2) + QStringLiteral("m"),
+    // Each with its expanded uncertainty, rounded up at the printed digit (GUM 7.2.6).
+    auto withU = [&](double v, UncertainFigure f, int d, double scale) {
+        const double U = r.uncertainty.figures[std::size_t(f)].U * scale;
+        const double p = std::pow(10.0, d);
+        return canonicalNumber(v, d) + QStringLiteral("±") + fixed(std::ceil(U * p - 1e-6) / p, d);
+    };
+    const QStringList figures { withU(r.vA0Mps * 3.6, UncertainFigure::InitialSpeed, 1, 3.6) + QStringLiteral("km/h"),
+        withU(r.brakingDistanceM, UncertainFigure::BrakingDistance, 2, 1) + QStringLiteral("m"),
+        withU(r.coordinationTimeS, UncertainFigure::CoordinationTime, 2, 1) + QStringLiteral("s"),
+        withU(r.mfddMps2, UncertainFigure::Mfdd, 2, 1) + QStringLiteral("m/s²"),
+        withU(r.yawDeg, UncertainFigure::Yaw, 1, 1) + QStringLiteral("°"),
+        withU(r.lateralDeviationM, UncertainFigure::LateralDeviation, 2, 1) + QStringLiteral("m"),
+        withU(r.laneDepartureM, UncertainFigure::LaneDeparture, 2, 1) + QStringLiteral("m"),
+        withU(r.correctedDistanceM, UncertainFigure::CorrectedDistance, 2, 1) + QStringLiteral("m"),
         // Form values and the conditions used.
         QStringLiteral("4600mm"), QStringLiteral("1800mm"), QStringLiteral("12.5°C"),
         QStringLiteral("1.2m/s"), fixed(r.nominalSpeedMps * 3.6, 1) + QStringLiteral("km/h"),
@@ -304,7 +313,8 @@ void TestRecordPdf::pageCounts()
         QList<int> runsPerFile;
         int pages;
     };
-    const QList<Case> cases { { { 1 }, 4 }, { { 3 }, 10 }, { { 1, 2 }, 10 } };
+    // Per run: Table A.1, checks, charts, the uncertainty budget; then the summary.
+    const QList<Case> cases { { { 1 }, 5 }, { { 3 }, 13 }, { { 1, 2 }, 13 } };
     int k = 0;
     for (const Case &c : cases) {
         Session s;
@@ -432,7 +442,7 @@ void TestRecordPdf::exportsWithoutDialogs()
     actions.printTo(printer);
     QVERIFY(QFileInfo(printer.outputFileName()).size() > 1000);
     if (!tool("pdfinfo").isEmpty())
-        QCOMPARE(pdfPages(printer.outputFileName()), 7);
+        QCOMPARE(pdfPages(printer.outputFileName()), 9);
 }
 
 void TestRecordPdf::cliReportAndVerify()
@@ -458,7 +468,7 @@ void TestRecordPdf::cliReportAndVerify()
                 meta, QStringLiteral("--lang"), QStringLiteral("en") },
             &out),
         0);
-    QCOMPARE(pdfPages(pdf), 10);
+    QCOMPARE(pdfPages(pdf), 13);
     const QString text = squeezed(pdfText(pdf));
     QVERIFY(text.contains(QStringLiteral("Station7")));
     QVERIFY(text.contains(QStringLiteral("Summaryoftheruns(3)")));
@@ -636,11 +646,11 @@ void TestRecordPdf::annexPagesAndDeviations()
                  QStringLiteral("4.6"), QStringLiteral("--vehicle-width"), QStringLiteral("1.8") },
                  &out),
         0);
-    // 3 run pages + Annex A + Annex B + summary.
-    QCOMPARE(pdfPages(pdf), 6);
+    // 4 run pages (with the uncertainty budget) + Annex A + Annex B + summary.
+    QCOMPARE(pdfPages(pdf), 7);
     const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
-    QCOMPARE(pages.size(), 6);
-    const QString a = squeezed(pages.at(3)), b = squeezed(pages.at(4)), details = squeezed(pages.at(1));
+    QCOMPARE(pages.size(), 7);
+    const QString a = squeezed(pages.at(4)), b = squeezed(pages.at(5)), details = squeezed(pages.at(1));
     const QStringList annexA = zh
         ? QStringList { QStringLiteral("附录A"), QStringLiteral("生产商"), QStringLiteral("东风商用车"),
               QStringLiteral("重心相对于地面的高度(m)"), QStringLiteral("1.35"), QStringLiteral("ABS"),
@@ -679,7 +689,13 @@ void TestRecordPdf::annexPagesAndDeviations()
     const QString plain = m_dir.filePath(QStringLiteral("plain_%1.pdf").arg(language));
     QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), plain, QStringLiteral("--lang"),
                  language }, &out), 0);
-    QCOMPARE(pdfPages(plain), 4);
+    QCOMPARE(pdfPages(plain), 5);
+    // --uncertainty none: no budget page.
+    const QString bare = m_dir.filePath(QStringLiteral("bare_%1.pdf").arg(language));
+    QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), bare, QStringLiteral("--lang"),
+                 language, QStringLiteral("--uncertainty"), QStringLiteral("none") }, &out), 0);
+    QCOMPARE(pdfPages(bare), 4);
+    QVERIFY(!squeezed(pdfText(bare)).contains(QStringLiteral("±")));
     QVERIFY(!pdfText(plain).contains(zh ? QStringLiteral("附录 A") : QStringLiteral("Annex A")));
 }
 

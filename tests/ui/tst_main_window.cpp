@@ -234,17 +234,19 @@ private slots:
         const BrakeRunResult &r = ref.runs[0];
         const ui::Units u;
         ui::ResultsView *rv = w.resultsView();
-        QCOMPARE(rv->valueText(QStringLiteral("v_a0")), u.formatSpeed(r.vA0Mps));
-        QCOMPARE(rv->valueText(QStringLiteral("braking_distance")),
-                 u.formatDistance(r.brakingDistanceM));
-        QCOMPARE(rv->valueText(QStringLiteral("mfdd")), u.formatDecel(r.mfddMps2));
-        QCOMPARE(rv->valueText(QStringLiteral("coordination_time")),
-                 u.formatTime(r.coordinationTimeS));
-        QCOMPARE(rv->valueText(QStringLiteral("corrected_distance")),
-                 u.formatDistance(r.correctedDistanceM));
-        QCOMPARE(rv->valueText(QStringLiteral("yaw")), u.formatAngle(r.yawDeg));
-        QCOMPARE(rv->valueText(QStringLiteral("lateral_deviation")),
-                 u.formatDistance(r.lateralDeviationM, 3));
+        // Each figure as the core computed it, then " ± U" (tst_uncertainty_view checks U).
+        auto startsWithValue = [&](const char *key, const QString &value) {
+            const QString shown = rv->valueText(QLatin1String(key));
+            const QString number = value.section(u' ', 0, 0);
+            return shown.startsWith(number + QStringLiteral(" ± ")) && shown.endsWith(value.section(u' ', 1));
+        };
+        QVERIFY(startsWithValue("v_a0", u.formatSpeed(r.vA0Mps)));
+        QVERIFY(startsWithValue("braking_distance", u.formatDistance(r.brakingDistanceM)));
+        QVERIFY(startsWithValue("mfdd", u.formatDecel(r.mfddMps2)));
+        QVERIFY(startsWithValue("coordination_time", u.formatTime(r.coordinationTimeS)));
+        QVERIFY(startsWithValue("corrected_distance", u.formatDistance(r.correctedDistanceM)));
+        QVERIFY(rv->valueText(QStringLiteral("yaw")).startsWith(u.formatNumber(r.yawDeg, 2) + QStringLiteral(" ± ")));
+        QVERIFY(startsWithValue("lateral_deviation", u.formatDistance(r.lateralDeviationM, 3)));
         QCOMPARE(rv->limitText(QStringLiteral("mfdd")), QStringLiteral("≥ 6.20 m/s²"));
         QCOMPARE(rv->verdictText(QStringLiteral("mfdd")), QStringLiteral("Pass"));
         QCOMPARE(rv->verdictText(QStringLiteral("verdict:braking")), QStringLiteral("Pass"));

@@ -186,8 +186,13 @@ std::vector<RecordPainter::PageSpec> RecordPainter::pages() const
 {
     std::vector<PageSpec> out;
     for (int i = 0; i < int(m_record.runs.size()); ++i)
+    {
         for (PageKind k : {PageKind::RunTable, PageKind::RunDetails, PageKind::RunCharts})
             out.push_back({k, i});
+        // The uncertainty budget and the decision rule, when the uncertainty was evaluated.
+        if (m_record.runs[std::size_t(i)].result->uncertainty.method != core::UncertaintyMethod::None)
+            out.push_back({PageKind::RunUncertainty, i});
+    }
     for (int i = 0; i < annexPages(false); ++i)
         out.push_back({PageKind::AnnexA, i});
     for (int i = 0; i < annexPages(true); ++i)
@@ -249,9 +254,12 @@ namespace {
     QString figureText(const core::RecordRun &run, RecordFigure f)
     {
         const auto &spec = core::recordFigureSpec(f);
-        const QString &v = run.printed[std::size_t(f)];
+        QString v = run.printed[std::size_t(f)];
         if (v.isEmpty())
             return dash();
+        // With its expanded uncertainty (k = 2) when evaluated: "16.34 ± 0.05 m".
+        if (!run.printedU[std::size_t(f)].isEmpty())
+            v += QStringLiteral(" ± ") + run.printedU[std::size_t(f)];
         return f == RecordFigure::Yaw ? v + QStringLiteral("°") : v + u' ' + unitSymbol(spec.unit);
     }
 
@@ -271,9 +279,14 @@ namespace {
 
     QColor statusColor(core::CheckStatus s)
     {
-        return s == core::CheckStatus::Fail ? kFail
-            : s == core::CheckStatus::Pass  ? kPass
-                                            : QColor(0x55, 0x55, 0x55);
+        switch (s) {
+        case core::CheckStatus::Fail: return kFail;
+        case core::CheckStatus::Pass: return kPass;
+        case core::CheckStatus::ConditionalPass: return QColor(0x8a, 0x6d, 0x00);
+        case core::CheckStatus::ConditionalFail: return QColor(0xb3, 0x4d, 0x00);
+        case core::CheckStatus::NotEvaluable: break;
+        }
+        return QColor(0x55, 0x55, 0x55);
     }
 
 } // namespace
@@ -491,6 +504,25 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
                 Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(v.status));
             y += 6;
         }
+        if (!run.result->verdicts.empty()) {
+            // ILAC-G8:09/2019: which rule made the verdicts, and how likely the vehicle conforms.
+            QStringList probs;
+            for (const core::VerdictResult &v : run.result->verdicts)
+                if (std::isfinite(v.conformanceProbability) && v.id != QLatin1String("distance")
+                    && v.id != QLatin1String("mfdd"))
+                    probs << QStringLiteral("%1 %2 %").arg(Labels::verdictName(v.id),
+                                                         core::canonicalNumber(100.0 * v.conformanceProbability, 1));
+            QString ruleLine = tx("Decision rule: ", "判定规则：")
+                + Labels::decisionRule(run.result->verdicts.front().rule);
+            if (!probs.isEmpty())
+                ruleLine += tx(" · probability of conformance: ", " · 符合概率：")
+                    + probs.join(tx(", ", "，"));
+            const QFont rf = c.font(7.5);
+            const double rh = c.textHeight(c.w, ruleLine, rf) + 1.0;
+            c.text(0, y + 0.5, c.w, rh, ruleLine, rf, Qt::AlignLeft | Qt::AlignTop,
+                QColor(0x33, 0x33, 0x33));
+            y += rh;
+        }
         y += 2;
     }
     const core::CheckStatus overall
@@ -519,6 +551,204 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     y += 13;
     sign(0, tx("Signature:", "签字："), QString());
     sign(95, tx("Date:", "日期："), QString());
+}
+
+// ---- Page 4 of a run: measurement uncertainty and decision rule ---------------------------------
+// The budget of every figure (JJF 1059.1: each input's contribution to u), u, U and the coverage
+// interval, the receiver's certificate values and noise the evaluation used, and each verdict
+// with its rule and probability of conformance (docs/uncertainty.md).
+
+void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) const
+{
+    const core::BrakeRunResult &r = *run.result;
+    const core::RunUncertainty &un = r.uncertainty;
+    paintFrame(c, c.page,
+        tx("Run %1: measurement uncertainty and decision rule", "第 %1 次试验：测量不确定度与判定规则")
+            .arg(run.number));
+    double y = 16.0;
+    const QFont df = c.font(8.5);
+    auto para = [&](const QString &s, const QFont &f) {
+        const double h = c.textHeight(c.w, s, f) + 1.2;
+        c.text(0, y, c.w, h, s, f, Qt::AlignLeft | Qt::AlignTop);
+        y += h;
+    };
+
+    y = c.section(y, tx("Method", "评定方法"));
+    QString method = Labels::uncertaintyMethod(un.method);
+    if (un.method == core::UncertaintyMethod::MonteCarlo)
+        method += tx(", %1 trials", "，%1 次抽样").arg(un.trials)
+            + (un.converged ? QString() : tx(" (the adaptive procedure did not reach its tolerance)",
+                                             "（自适应程序未达到数值容差）"));
+    para(tx("Uncertainty evaluated by ", "不确定度评定：") + method
+            + tx("; expanded uncertainty U = k·u with k = 2 (coverage probability about 95 %).",
+                 "；扩展不确定度 U = k·u，k = 2（包含概率约 95 %）。"),
+        df);
+    const core::UncertaintyBudget &b = m_record.settings.budget;
+    para(tx("Receiver certificate (maximum permissible errors, GB/T 44415-2024 Table 1): speed ±%1 km/h, "
+            "position ±%2 mm, heading ±%3°, time ±%4 µs; pedal switch delay %5 to %6 ms (5.4.2.3).",
+            "接收机校准证书（最大允许误差，GB/T 44415-2024 表 1）：速度 ±%1 km/h，位置 ±%2 mm，"
+            "航向 ±%3°，时间 ±%4 µs；制动踏板开关延迟 %5～%6 ms（5.4.2.3）。")
+             .arg(core::canonicalNumber(b.speedMpeMps * 3.6, 2), core::canonicalNumber(b.positionMpeM * 1000, 1),
+                  core::canonicalNumber(b.headingMpeDeg, 2), core::canonicalNumber(b.timeMpeS * 1e6, 2),
+                  core::canonicalNumber(b.pedalDelayMinS * 1000, 1), core::canonicalNumber(b.pedalDelayMaxS * 1000, 1)),
+        df);
+    const core::NoiseModel &n = un.noise;
+    QString noise = tx("Receiver noise (1σ per epoch) %1: position %2 mm, height %3 mm, speed %4 km/h, heading %5°",
+                       "接收机噪声（每历元 1σ）%1：位置 %2 mm，高程 %3 mm，速度 %4 km/h，航向 %5°")
+                        .arg(n.fromData ? tx("estimated from this run's data", "由本次试验数据估计")
+                                        : tx("as given", "按给定值"),
+                             core::canonicalNumber(n.positionM * 1000, 1), core::canonicalNumber(n.upM * 1000, 1),
+                             core::canonicalNumber(n.speedMps * 3.6, 3), core::canonicalNumber(n.headingDeg, 3));
+    if (n.fromData)
+        noise += n.standstillUsed
+            ? tx("; drift over seconds from the standstill after the stop: position %1 mm/√s.",
+                 "；由停车后静止段估计的秒级漂移：位置 %1 mm/√s。")
+                  .arg(core::canonicalNumber(std::sqrt(std::max(0.0, n.positionDriftM2PerS)) * 1000, 1))
+            : tx("; no standstill recorded after the stop: the drift could not be estimated.",
+                 "；停车后未记录静止段，无法估计漂移。");
+    else
+        noise += tx(".", "。");
+    para(noise, df);
+    y += 2;
+
+    // The budget: inputs as rows, figures as columns, each cell the input's contribution to u.
+    y = c.section(y, tx("Uncertainty budget (contribution of each input to u)", "不确定度分量（各输入量对 u 的贡献）"));
+    struct Col { core::UncertainFigure f; QString name; QString unit; int dec; };
+    const Col cols[] = {
+        { core::UncertainFigure::InitialSpeed, QStringLiteral("v_a0"), QStringLiteral("km/h"), 2 },
+        { core::UncertainFigure::BrakingDistance, QStringLiteral("S"), QStringLiteral("m"), 3 },
+        { core::UncertainFigure::Mfdd, QStringLiteral("MFDD"), QStringLiteral("m/s²"), 3 },
+        { core::UncertainFigure::CoordinationTime, QStringLiteral("t_r"), QStringLiteral("s"), 4 },
+        { core::UncertainFigure::CorrectedDistance, QStringLiteral("S_norm"), QStringLiteral("m"), 3 },
+        { core::UncertainFigure::Yaw, QStringLiteral("Δψ"), QStringLiteral("°"), 3 },
+        { core::UncertainFigure::StopOffset, QStringLiteral("d"), QStringLiteral("m"), 3 },
+        { core::UncertainFigure::LateralDeviation, tx("lat. dev.", "侧向偏离"), QStringLiteral("m"), 3 },
+        { core::UncertainFigure::LaneDeparture, QStringLiteral("Δd"), QStringLiteral("m"), 3 },
+    };
+    const int nc = int(std::size(cols));
+    const double first = 46.0 * c.w / 180.0;
+    const double cwid = (c.w - first) / nc;
+    const double rh = 5.2;
+    const QFont hf = c.font(7.5, true), bf = c.font(7.5), nf = c.font(m_zh ? 7.5 : 7);
+    c.cell(0, y, first, 2 * rh, tx("Input", "输入量"), hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+    for (int i = 0; i < nc; ++i)
+        c.cell(first + i * cwid, y, cwid, 2 * rh, cols[i].name + u'\n' + cols[i].unit, hf,
+            Qt::AlignCenter, kShade);
+    y += 2 * rh;
+    auto contribution = [&](const core::FigureUncertainty &fu, const QString &input) {
+        for (const core::BudgetContribution &bc : fu.budget)
+            if (bc.input == input)
+                return bc.u;
+        return 0.0;
+    };
+    for (const QString &input : core::uncertaintyInputNames()) {
+        bool any = false;
+        for (const Col &col : cols)
+            any = any || contribution(un.figures[std::size_t(col.f)], input) > 0;
+        if (!any)
+            continue;
+        c.cell(0, y, first, rh, Labels::uncertaintyInput(input), nf);
+        for (int i = 0; i < nc; ++i) {
+            const core::FigureUncertainty &fu = un.figures[std::size_t(cols[i].f)];
+            const double s = core::uncertainFigureScale(cols[i].f);
+            const double v = contribution(fu, input) * s;
+            c.cell(first + i * cwid, y, cwid, rh, std::isfinite(fu.u) && v > 0 ? core::canonicalNumber(v, cols[i].dec) : dash(),
+                bf, Qt::AlignRight | Qt::AlignVCenter);
+        }
+        y += rh;
+    }
+    auto summaryRow = [&](const QString &label, auto value) {
+        c.cell(0, y, first, rh, label, c.font(m_zh ? 7.5 : 7, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        for (int i = 0; i < nc; ++i) {
+            const core::FigureUncertainty &fu = un.figures[std::size_t(cols[i].f)];
+            const double s = core::uncertainFigureScale(cols[i].f);
+            c.cell(first + i * cwid, y, cwid, rh, std::isfinite(fu.u) ? value(fu, s, cols[i].dec) : dash(),
+                c.font(7.5, true), Qt::AlignRight | Qt::AlignVCenter, kShade);
+        }
+        y += rh;
+    };
+    summaryRow(tx("Combined standard uncertainty u", "合成标准不确定度 u"),
+        [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.u * s, d); });
+    summaryRow(tx("Expanded uncertainty U (k = 2)", "扩展不确定度 U（k = 2）"),
+        [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalUncertainty(fu.U * s, d); });
+    summaryRow(tx("Interval, low end", "包含区间下限"),
+        [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.low * s, d); });
+    summaryRow(tx("Interval, high end", "包含区间上限"),
+        [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.high * s, d); });
+    y += 1.5;
+    para(tx("Contributions and u in the figure's unit. Noise: the receiver's random errors; MPE: the "
+            "certificate's maximum permissible errors taken as rectangular; processing: the ISO "
+            "15037-2 filter's own effect on a noise-free run; discretisation: the epochs at which the "
+            "formulas read the data. The interval is the Monte Carlo one where the figure is not "
+            "linear in its inputs (near d = 0 and Δd = 0).",
+            "各分量与 u 的单位同该测量值。噪声：接收机随机误差；MPE：校准证书的最大允许误差，按矩形分布；"
+            "数据处理：ISO 15037-2 滤波在无噪声数据上的影响；离散化：公式读取数据的历元位置。"
+            "测量值与输入量关系非线性时（d 与 Δd 接近 0），包含区间由蒙特卡洛法求得。"),
+        c.font(7));
+    y += 3;
+
+    // Decision rule and probability of conformance per verdict.
+    y = c.section(y, tx("Decision rule (ILAC-G8:09/2019, CNAS-GL015)", "判定规则（ILAC-G8:09/2019，CNAS-GL015）"));
+    if (r.verdicts.empty()) {
+        para(tx("No limit preset chosen: not judged.", "未选择限值：不作判定。"), df);
+        return;
+    }
+    const core::DecisionRule rule = r.verdicts.front().rule;
+    para(Labels::decisionRule(rule) + tx(". ", "。")
+            + (rule == core::DecisionRule::Guarded
+                   ? tx("A verdict is pass or fail only when the whole interval ± U lies on one side of "
+                        "the limit; otherwise it is a conditional pass or conditional fail.",
+                        "仅当整个区间 ± U 位于限值一侧时判定为合格或不合格；否则为有条件合格或有条件不合格。")
+                   : tx("The measured value is compared with the limit; the risk of a wrong "
+                        "decision is shared and shown as the probability of conformance.",
+                        "以测量值与限值比较；误判风险由双方分担，以符合概率表示。")),
+        df);
+    y += 1;
+    const double vw[5] = { 50.0 * c.w / 180.0, 40.0 * c.w / 180.0, 36.0 * c.w / 180.0,
+                           24.0 * c.w / 180.0, 30.0 * c.w / 180.0 };
+    double vx[5] = { 0 };
+    for (int i = 1; i < 5; ++i)
+        vx[i] = vx[i - 1] + vw[i - 1];
+    const QString hdr[5] = { tx("Item", "项目"), tx("Limit", "限值"), tx("Measured ± U", "实测值 ± U"),
+                             tx("Probability of conformance", "符合概率"), tx("Verdict", "判定") };
+    for (int i = 0; i < 5; ++i)
+        c.cell(vx[i], y, vw[i], 9, hdr[i], c.font(7.5, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
+    y += 9;
+    for (const core::VerdictResult &v : r.verdicts) {
+        QString limit, measured;
+        core::UncertainFigure uf = core::UncertainFigure::CorrectedDistance;
+        bool hasFigure = true;
+        if (v.id == QLatin1String("braking"))
+            hasFigure = false;
+        else if (v.id == QLatin1String("mfdd"))
+            uf = core::UncertainFigure::Mfdd;
+        else if (v.id == QLatin1String("lane"))
+            uf = core::UncertainFigure::LaneDeparture;
+        else if (v.id == QLatin1String("coordination_time"))
+            uf = core::UncertainFigure::CoordinationTime;
+        if (hasFigure) {
+            const bool lower = v.id == QLatin1String("mfdd");
+            limit = (lower ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + verdictValue(v.limit, v.unit);
+            measured = verdictValue(v.measured, v.unit);
+            const double U = un.figures[std::size_t(uf)].U;
+            if (std::isfinite(U) && std::isfinite(v.measured)) {
+                // "16.34 ± 0.05 m": the value and U at the record's two decimals, then the unit.
+                const QString unit = measured.section(u' ', 1);
+                measured = core::canonicalNumber(v.measured, 2) + QStringLiteral(" ± ")
+                    + core::canonicalUncertainty(U, 2) + (unit.isEmpty() ? QString() : u' ' + unit);
+            }
+        }
+        c.cell(vx[0], y, vw[0], 6, Labels::verdictName(v.id), c.font(8));
+        c.cell(vx[1], y, vw[1], 6, limit, c.font(8));
+        c.cell(vx[2], y, vw[2], 6, measured, c.font(8));
+        c.cell(vx[3], y, vw[3], 6,
+            std::isfinite(v.conformanceProbability) ? core::canonicalNumber(100.0 * v.conformanceProbability, 1) + QStringLiteral(" %")
+                                                    : dash(),
+            c.font(8), Qt::AlignRight | Qt::AlignVCenter);
+        c.cell(vx[4], y, vw[4], 6, Labels::status(v.status), c.font(8, true), Qt::AlignLeft | Qt::AlignVCenter,
+            QColor(), statusColor(v.status));
+        y += 6;
+    }
 }
 
 // ---- Page 2 of a run: checks, processing, notes, charts
@@ -924,6 +1154,10 @@ void RecordPainter::paintSummary(Ctx &c) const
             + QStringLiteral(" UTC"),
         c.font(8.5));
     kv(tx("Processing:", "数据处理："), Labels::filterMode(m_record.settings.filter), c.font(8.5));
+    kv(tx("Uncertainty:", "不确定度："),
+        Labels::uncertaintyMethod(m_record.settings.uncertaintyMethod)
+            + tx(" · decision rule: ", " · 判定规则：") + Labels::decisionRule(m_record.settings.decisionRule),
+        c.font(8.5));
     y += 2;
     const QString how = tx(
         "This PDF embeds the canonical record (the figures as printed, the SHA-256 of each raw log "
@@ -984,6 +1218,9 @@ void RecordPainter::paint(
             break;
         case PageKind::RunCharts:
             paintRunCharts(c, m_record.runs[std::size_t(spec.index)]);
+            break;
+        case PageKind::RunUncertainty:
+            paintRunUncertainty(c, m_record.runs[std::size_t(spec.index)]);
             break;
         case PageKind::AnnexA:
             paintAnnex(c, false, spec.index);

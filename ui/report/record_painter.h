@@ -59,7 +59,7 @@ public:
 
 private:
     struct Ctx;
-    enum class PageKind { RunTable, RunDetails, RunCharts, AnnexA, AnnexB, Summary };
+    enum class PageKind { RunTable, RunDetails, RunCharts, RunUncertainty, AnnexA, AnnexB, Summary };
     struct PageSpec {
         PageKind kind;
         int index; ///< run index, or page of the annex
@@ -68,6 +68,7 @@ private:
     void paintRunCharts(Ctx &c, const core::RecordRun &run) const;
     void paintRunTable(Ctx &c, const core::RecordRun &run) const;
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
+    void paintRunUncertainty(Ctx &c, const core::RecordRun &run) const;
     void paintSummary(Ctx &c) const;
     void paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) const;
     /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.

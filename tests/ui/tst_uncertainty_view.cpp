@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Measurement uncertainty in the desktop application (docs/uncertainty.md, "Where it shows"):
+// the results show value ± U and open onto each figure's budget, the guard band's conditional
+// verdicts are never a plain pass, Preferences keep the receiver's certificate values, in both
+// languages.
+#include "core/analysis/brake_analysis.h"
+#include "core/analysis/limits.h"
+#include "core/sim/braking_simulator.h"
+#include "ui/app_settings.h"
+#include "ui/labels.h"
+#include "ui/language.h"
+#include "ui/results_view.h"
+#include "ui/settings_dialog.h"
+
+#include <QCoreApplication>
+#include <QSettings>
+#include <QStandardPaths>
+#include <QTreeWidget>
+#include <QtTest>
+
+#include <cmath>
+
+using namespace brakelab;
+using namespace brakelab::core;
+using brakelab::ui::Labels;
+
+namespace {
+
+TestConditions conditions(DecisionRule rule)
+{
+    TestConditions c;
+    c.preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+    c.vehicleLengthM = 4.6;
+    c.vehicleWidthM = 1.8;
+    c.uncertainty.method = UncertaintyMethod::Gum;
+    c.uncertainty.rule = rule;
+    return c;
+}
+
+QTreeWidgetItem *findItem(QTreeWidget *tree, const QString &key)
+{
+    QList<QTreeWidgetItem *> stack;
+    for (int i = 0; i < tree->topLevelItemCount(); ++i)
+        stack << tree->topLevelItem(i);
+    while (!stack.isEmpty()) {
+        QTreeWidgetItem *it = stack.takeFirst();
+        if (it->data(0, Qt::UserRole + 1).toString() == key)
+            return it;
+        for (int i = 0; i < it->childCount(); ++i)
+            stack << it->child(i);
+    }
+    return nullptr;
+}
+
+} // namespace
+
+class TstUncertaintyView : public QObject
+{
+    Q_OBJECT
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_uncertainty_view"));
+        QSettings().clear();
+    }
+    void cleanupTestCase()
+    {
+        QSettings().clear();
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    void valuesWithTheirUncertaintyAndBudget_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+    void valuesWithTheirUncertaintyAndBudget()
+    {
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        sim::SimConfig cfg;
+        cfg.rateHz = 50;
+        cfg.seed = 21;
+        const sim::SimulatedSession s = sim::simulate(cfg);
+        const TestConditions cond = conditions(DecisionRule::Simple);
+        const Result<LogAnalysis> a = analyzeLog(s.run, cond);
+        QVERIFY(a);
+        const BrakeRunResult &r = a->runs.front();
+        ui::ResultsView view;
+        view.resize(900, 700);
+        view.setRun(s.run, r, cond.preset, QStringLiteral("M1"), 1);
+        // "16.34 ± 0.05 m": U (k = 2) at the value's last digit, rounded up.
+        const FigureUncertainty &fu = r.uncertainty.figures[std::size_t(UncertainFigure::BrakingDistance)];
+        const QString expected = QLocale().toString(r.brakingDistanceM, 'f', 2) + QStringLiteral(" ± ")
+            + QLocale().toString(std::ceil(fu.U * 100.0 - 1e-6) / 100.0, 'f', 2) + QStringLiteral(" m");
+        QCOMPARE(view.valueText(QStringLiteral("braking_distance")), expected);
+        // The budget under the figure: u, the interval and the pedal delay, in the language.
+        QTreeWidgetItem *pedal = findItem(view.tree(), QStringLiteral("braking_distance:pedal_delay"));
+        QVERIFY(pedal);
+        QCOMPARE(pedal->text(0), Labels::uncertaintyInput(QStringLiteral("pedal_delay")));
+        QVERIFY(lang == QLatin1String("en") ? pedal->text(0).contains(QStringLiteral("Pedal"))
+                                            : pedal->text(0).contains(QStringLiteral("踏板")));
+        QVERIFY(findItem(view.tree(), QStringLiteral("braking_distance:u")));
+        QVERIFY(findItem(view.tree(), QStringLiteral("braking_distance:interval")));
+        // The probability of conformance under the braking verdict and the rule.
+        QTreeWidgetItem *p = findItem(view.tree(), QStringLiteral("probability:braking"));
+        QVERIFY(p);
+        QVERIFY(p->text(1).endsWith(QStringLiteral(" %")));
+        QCOMPARE(view.valueText(QStringLiteral("decision_rule")), Labels::decisionRule(DecisionRule::Simple));
+    }
+
+    void guardBandIsNeverAPlainPass_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+    void guardBandIsNeverAPlainPass()
+    {
+        // A run whose S_norm lies within U of its limit: the preset's limit moved onto the value.
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        sim::SimConfig cfg;
+        cfg.rateHz = 50;
+        cfg.seed = 22;
+        const sim::SimulatedSession s = sim::simulate(cfg);
+        TestConditions cond = conditions(DecisionRule::Guarded);
+        const Result<LogAnalysis> first = analyzeLog(s.run, cond);
+        QVERIFY(first);
+        LimitPreset tight = *cond.preset;
+        const BrakeRunResult &r0 = first->runs.front();
+        const double U = r0.uncertainty.figures[std::size_t(UncertainFigure::CorrectedDistance)].U;
+        tight.maxDistanceM = r0.correctedDistanceM + 0.3 * U; // inside, by less than U
+        tight.minMfddMps2 = 20.0;                             // the MFDD cannot save it
+        cond.preset = &tight;
+        const Result<LogAnalysis> a = analyzeLog(s.run, cond);
+        QVERIFY(a);
+        const BrakeRunResult &r = a->runs.front();
+        QCOMPARE(r.overall, CheckStatus::ConditionalPass);
+        ui::ResultsView view;
+        view.resize(900, 700);
+        view.setRun(s.run, r, &tight, QStringLiteral("tight"), 1);
+        QCOMPARE(view.verdictText(QStringLiteral("overall")), Labels::status(CheckStatus::ConditionalPass));
+        QCOMPARE(view.verdictText(QStringLiteral("overall")),
+                 lang == QLatin1String("en") ? QStringLiteral("Conditional pass") : QStringLiteral("有条件合格"));
+        QVERIFY(!view.bannerText().contains(lang == QLatin1String("en") ? QStringLiteral(": PASS —")
+                                                                        : QStringLiteral("制动：合格 —")));
+        QVERIFY(view.bannerText().contains(lang == QLatin1String("en") ? QStringLiteral("CONDITIONAL PASS")
+                                                                       : QStringLiteral("有条件合格")));
+        // The same run with simple acceptance passes.
+        cond.uncertainty.rule = DecisionRule::Simple;
+        const Result<LogAnalysis> simple = analyzeLog(s.run, cond);
+        QVERIFY(simple);
+        QCOMPARE(simple->runs.front().overall, CheckStatus::Pass);
+    }
+
+    void preferencesKeepTheCertificate_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+    void preferencesKeepTheCertificate()
+    {
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        QSettings().clear();
+        ui::AppSettings s = ui::AppSettings::load();
+        QCOMPARE(s.uncertaintyMethod, UncertaintyMethod::Gum); // the default
+        s.uncertaintyMethod = UncertaintyMethod::MonteCarlo;
+        s.decisionRule = DecisionRule::Guarded;
+        s.monteCarloTrials = 50000;
+        s.budget.speedMpeMps = 0.1 / 3.6;
+        s.budget.positionMpeM = 0.02;
+        s.budget.pedalDelayMaxS = 0.003;
+        s.budget.noiseFromData = false;
+        s.budget.noisePositionM = 0.012;
+        // Through the dialog unchanged, then saved and loaded.
+        ui::SettingsDialog dlg(s);
+        dlg.showUncertaintyPage();
+        const ui::AppSettings back = dlg.settings();
+        QCOMPARE(back.uncertaintyMethod, UncertaintyMethod::MonteCarlo);
+        QCOMPARE(back.decisionRule, DecisionRule::Guarded);
+        QCOMPARE(back.monteCarloTrials, qint64(50000));
+        QCOMPARE(back.budget.speedMpeMps, 0.1 / 3.6);
+        QCOMPARE(back.budget.positionMpeM, 0.02);
+        QCOMPARE(back.budget.pedalDelayMaxS, 0.003);
+        QVERIFY(!back.budget.noiseFromData);
+        QCOMPARE(back.budget.noisePositionM, 0.012);
+        back.save();
+        const ui::AppSettings loaded = ui::AppSettings::load();
+        QCOMPARE(loaded.uncertaintyMethod, UncertaintyMethod::MonteCarlo);
+        QCOMPARE(loaded.decisionRule, DecisionRule::Guarded);
+        QCOMPARE(loaded.budget.positionMpeM, 0.02);
+        QCOMPARE(loaded.budget.noisePositionM, 0.012);
+        QSettings().clear();
+    }
+};
+
+QTEST_MAIN(TstUncertaintyView)
+#include "tst_uncertainty_view.moc"
