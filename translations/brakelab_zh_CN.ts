@@ -2352,7 +2352,7 @@ Recover it now and load its runs into the session?</source>
     </message>
     <message>
         <source>Receiver calibration certificate (maximum permissible errors)</source>
-        <translation>接收机校准证书（最大允许误差）</translation>
+        <translation>校准证书：最大允许误差</translation>
     </message>
     <message>
         <source> km/h</source>

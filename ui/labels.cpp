@@ -100,7 +100,7 @@ QString Labels::uncertaintyInput(const QString &key)
         return tr("Time MPE (Table 1)");
     if (key == QLatin1String("processing"))
         return tr("Processing (filter, interpolation)");
-    if (key == QLatin1String("discretisation"))
+    if (key == QLatin1String("epoch_discretisation"))
         return tr("Epoch discretisation");
     return key;
 }

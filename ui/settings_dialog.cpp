@@ -175,6 +175,9 @@ void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
     nf->addRow(tr("Speed σ"), m_noiseSpeed);
     nf->addRow(tr("Heading σ"), m_noiseHeading);
     v->addWidget(noise);
+    // A group box's size hint ignores its title: make room for it (both languages).
+    for (QGroupBox *g : { cert, noise })
+        g->setMinimumWidth(g->fontMetrics().horizontalAdvance(g->title()) + 48);
 
     auto *defaults = new QPushButton(tr("Table 1 values"), page);
     defaults->setToolTip(tr("The maximum permissible errors of GB/T 44415-2024 Table 1 and the "

@@ -260,6 +260,16 @@ private slots:
         audit.audit(&dlg);
         QVERIFY2(audit.failures().isEmpty(), qPrintable(report(QStringLiteral("preferences ") + lang, audit)));
         QVERIFY(audit.textsChecked() > 10);
+        // The second page: the measurement uncertainty and the receiver's certificate.
+        dlg.showUncertaintyPage();
+        settle(dlg);
+        QVERIFY(dlg.width() <= available.width() && dlg.height() <= available.height());
+        test::LayoutAudit second;
+        second.audit(&dlg);
+        QVERIFY2(second.failures().isEmpty(), qPrintable(report(QStringLiteral("preferences, uncertainty ") + lang, second)));
+        QVERIFY(second.textsChecked() > 10);
+        if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
+            dlg.grab().save(QStringLiteral("%1/preferences_uncertainty_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
     }
 
     // ---- The audit sees what it should --------------------------------------------------------

@@ -18,6 +18,7 @@
 #include <QTreeWidget>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace brakelab;
@@ -156,6 +157,22 @@ private slots:
         const Result<LogAnalysis> simple = analyzeLog(s.run, cond);
         QVERIFY(simple);
         QCOMPARE(simple->runs.front().overall, CheckStatus::Pass);
+    }
+
+    void everyInputHasItsName()
+    {
+        // The budget's input names as the operator reads them, never the JSON key.
+        for (const char *lang : { "en", "zh_CN" }) {
+            ui::Language::set(QLatin1String(lang));
+            for (const QString &key : uncertaintyInputNames()) {
+                const QString name = Labels::uncertaintyInput(key);
+                QVERIFY2(name != key && !name.contains(u'_'), qPrintable(key));
+                if (qstrcmp(lang, "zh_CN") == 0)
+                    QVERIFY2(std::any_of(name.begin(), name.end(), [](QChar c) { return c.unicode() >= 0x4E00 && c.unicode() <= 0x9FFF; }),
+                             qPrintable(name));
+            }
+        }
+        ui::Language::set(QStringLiteral("en"));
     }
 
     void preferencesKeepTheCertificate_data()

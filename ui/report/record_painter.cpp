@@ -430,8 +430,11 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     {
         c.cell(0, y, cw[0], rowH, tx("Body lane departure", "车身出线量"), label);
         c.box(x1, y, cw[1], rowH);
-        c.text(x1 + 1.5, y, 18, rowH, figureText(run, RecordFigure::LaneDeparture), value);
-        const double bx = x1 + 19.5, by = y + (rowH - 3.6) / 2, bs = 3.6;
+        // The value with its U ("-0.15 ± 0.04 m") takes the room before the box.
+        const QString lane = figureText(run, RecordFigure::LaneDeparture);
+        const double vw = run.printedU[std::size_t(RecordFigure::LaneDeparture)].isEmpty() ? 18.0 : 24.0;
+        c.text(x1 + 1.5, y, vw, rowH, lane, vw > 18.0 ? c.font(8.5) : value);
+        const double bx = x1 + vw + 1.5, by = y + (rowH - 3.6) / 2, bs = 3.6;
         c.box(bx, by, bs, bs, QColor(), 0.3);
         if (run.laneDeparted) {
             c.p->setPen(QPen(Qt::black, 0.45 * c.k, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
@@ -440,8 +443,8 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
                 QPointF((bx + 3.0) * c.k, (by + 0.6) * c.k) };
             c.p->drawPolyline(pts, 3);
         }
-        c.text(bx + bs + 1.0, y, cw[1] - 19.5 - bs - 1.2, rowH, tx("Out of lane", "出线"),
-            c.font(m_zh ? 9.5 : 7.5));
+        c.text(bx + bs + 1.0, y, cw[1] - (bx - x1) - bs - 1.2, rowH, tx("Out of lane", "出线"),
+            c.font(m_zh ? 9.5 : 7.0));
         c.cell(x2, y, cw[2], rowH, tx("Nominal braking distance", "名义制动距离"), label);
         c.cell(x3, y, cw[3], rowH, figureText(run, RecordFigure::CorrectedDistance), value);
         y += rowH;
@@ -579,7 +582,7 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
         method += tx(", %1 trials", "，%1 次抽样").arg(un.trials)
             + (un.converged ? QString() : tx(" (the adaptive procedure did not reach its tolerance)",
                                              "（自适应程序未达到数值容差）"));
-    para(tx("Uncertainty evaluated by ", "不确定度评定：") + method
+    para(tx("Method of evaluation: ", "评定方法：") + method
             + tx("; expanded uncertainty U = k·u with k = 2 (coverage probability about 95 %).",
                  "；扩展不确定度 U = k·u，k = 2（包含概率约 95 %）。"),
         df);
@@ -694,7 +697,10 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
         return;
     }
     const core::DecisionRule rule = r.verdicts.front().rule;
-    para(Labels::decisionRule(rule) + tx(". ", "。")
+    QString ruleName = Labels::decisionRule(rule);
+    if (!ruleName.isEmpty())
+        ruleName[0] = ruleName[0].toUpper();
+    para(ruleName + tx(". ", "。")
             + (rule == core::DecisionRule::Guarded
                    ? tx("A verdict is pass or fail only when the whole interval ± U lies on one side of "
                         "the limit; otherwise it is a conditional pass or conditional fail.",
