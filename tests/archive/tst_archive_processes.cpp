@@ -83,6 +83,16 @@ private slots:
                                QStringLiteral("K%1").arg(k) });
             QByteArray seen;
             QVERIFY2(waitForLine(p, "ready", seen, 20000), seen.constData());
+            // Every other program is killed only after its first save is reported: however slow
+            // the build (the sanitizers make a save ten times slower), some saves complete.
+            if (k % 2 == 1) {
+                QElapsedTimer t;
+                t.start();
+                while (!seen.contains("saved ") && t.elapsed() < 20000 && p.state() == QProcess::Running) {
+                    p.waitForReadyRead(20);
+                    seen += p.readAllStandardOutput();
+                }
+            }
             // Anywhere in the next saves: storing the files, inside the transaction, at the
             // commit, between two saves.
             QThread::usleep(rng.bounded(500, 40000));
