@@ -200,10 +200,7 @@ namespace {
             session.form.antennaForwardM = cond.antennaForwardM;
             session.form.antennaLeftM = cond.antennaLeftM;
         }
-        session.settings.uncertaintyMethod = cond.uncertainty.method;
-        session.settings.budget = cond.uncertainty.budget;
-        session.settings.decisionRule = cond.uncertainty.rule;
-        session.settings.monteCarloTrials = cond.uncertainty.trials;
+        session.settings.setUncertainty(cond.uncertainty);
         formats::ReadOptions ro;
         if (!readReadOptions(p, ro))
             return false;

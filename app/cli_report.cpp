@@ -244,10 +244,7 @@ int reportCommand(const QStringList &args)
             session.form.antennaForwardM = cond.antennaForwardM;
             session.form.antennaLeftM = cond.antennaLeftM;
         }
-        session.settings.uncertaintyMethod = cond.uncertainty.method;
-        session.settings.budget = cond.uncertainty.budget;
-        session.settings.decisionRule = cond.uncertainty.rule;
-        session.settings.monteCarloTrials = cond.uncertainty.trials;
+        session.settings.setUncertainty(cond.uncertainty);
     }
     const auto format = formats::parseLogFormat(p.value(QStringLiteral("format")));
     if (!format) {

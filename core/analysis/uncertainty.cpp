@@ -1075,6 +1075,25 @@ Limits limitsOf(const BrakeRunResult &r)
     return l;
 }
 
+/// A figure's u and probabilistically symmetric 95 % interval from samples of the final figures
+/// (U7, U8); U is the larger distance from the value to an end. Nothing for a figure not evaluated.
+void fromSamples(FigureUncertainty &fu, const std::vector<std::array<double, kUncertainFigureCount>> &samples,
+                 int figure, double value)
+{
+    if (!std::isfinite(value))
+        return;
+    std::vector<double> v;
+    v.reserve(samples.size());
+    for (const auto &x : samples)
+        v.push_back(x[std::size_t(figure)]);
+    const SampleStats st = sampleStats(std::move(v));
+    fu.u = st.u;
+    fu.low = st.low;
+    fu.high = st.high;
+    fu.U = std::max(value - st.low, st.high - value);
+    fu.monteCarlo = true;
+}
+
 /// Probabilities of conformance from samples of the final figures.
 void conformanceFromSamples(const std::vector<std::array<double, kUncertainFigureCount>> &ys,
                             const Limits &l, RunUncertainty &out)
@@ -1701,19 +1720,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
             for (const QVector &smp : qs)
                 ys.push_back(finalFigures(smp, fg));
             for (int fi : {6, 7, 8}) {
-                FigureUncertainty &fu = out.figures[std::size_t(fi)];
-                if (!std::isfinite(y[std::size_t(fi)]))
-                    continue;
-                std::vector<double> v;
-                v.reserve(ys.size());
-                for (const auto &x : ys)
-                    v.push_back(x[std::size_t(fi)]);
-                const SampleStats st = sampleStats(std::move(v));
-                fu.u = st.u;
-                fu.low = st.low;
-                fu.high = st.high;
-                fu.U = std::max(y[std::size_t(fi)] - st.low, st.high - y[std::size_t(fi)]);
-                fu.monteCarlo = true;
+                fromSamples(out.figures[std::size_t(fi)], ys, fi, y[std::size_t(fi)]);
             }
             conformanceFromSamples(ys, limits, out);
         } else {
@@ -1861,21 +1868,8 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         }
     }
     out.trials = qint64(all.size());
-    for (int fi = 0; fi < kUncertainFigureCount; ++fi) {
-        FigureUncertainty &fu = out.figures[std::size_t(fi)];
-        if (!std::isfinite(y[std::size_t(fi)]))
-            continue;
-        std::vector<double> v;
-        v.reserve(all.size());
-        for (const auto &x : all)
-            v.push_back(x[std::size_t(fi)]);
-        const SampleStats st = sampleStats(std::move(v));
-        fu.u = st.u;
-        fu.low = st.low;
-        fu.high = st.high;
-        fu.U = std::max(y[std::size_t(fi)] - st.low, st.high - y[std::size_t(fi)]);
-        fu.monteCarlo = true;
-    }
+    for (int fi = 0; fi < kUncertainFigureCount; ++fi)
+        fromSamples(out.figures[std::size_t(fi)], all, fi, y[std::size_t(fi)]);
     conformanceFromSamples(all, limits, out);
     return out;
 }

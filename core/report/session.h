@@ -68,6 +68,14 @@ struct EvaluationSettings {
     UncertaintyBudget budget;
     DecisionRule decisionRule = DecisionRule::Simple;
     qint64 monteCarloTrials = 0;
+    /// Takes the method, budget, rule and trials of options (as `analyze` reads them).
+    void setUncertainty(const UncertaintyOptions &options)
+    {
+        uncertaintyMethod = options.method;
+        budget = options.budget;
+        decisionRule = options.rule;
+        monteCarloTrials = options.trials;
+    }
 };
 
 /// The environmental conditions of GB/T 44415-2024 5.1 and the site's transverse slope (5.2.2) as
