@@ -226,7 +226,8 @@ struct RunCopy {
     Channels ch;
     std::size_t from = 0;   ///< global index of local 0
     RunSpan span;           ///< local
-    bool dirty = false;     ///< processed channels perturbed (perturbed())
+    /// What perturbed() changed: the speed, the horizontal position, the height, the heading.
+    bool dirtySpeed = false, dirtyPosition = false, dirtyUp = false, dirtyHeading = false;
 };
 
 void makeRawCopy(const RawChannels &src, std::size_t from, std::size_t to, RawChannels &dst)
@@ -292,8 +293,7 @@ ProcessOptions processOptions(const TestConditions &cond, double nominalDtS)
 struct Gradient {
     std::vector<double> e, n, u, v, fv, psi, rawV, rawPsi;
     explicit Gradient(std::size_t m = 0)
-        : e(m, 0.0), n(m, 0.0), u(m, 0.0), v(m, 0.0), fv(m, 0.0), psi(m, 0.0), rawV(m, 0.0),
-          rawPsi(m, 0.0)
+        : e(m), n(m), u(m), v(m), fv(m), psi(m), rawV(m), rawPsi(m) // zeros
     {
     }
     void add(const Gradient &o, double w)
@@ -550,46 +550,68 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
     std::array<std::vector<double>, kQ> fv;
     for (int q = 0; q < kQ; ++q)
         fv[std::size_t(q)] = std::move(gs[std::size_t(q)].fv);
-    // The transpose of one filter over [lo, hi) for every quantity whose gradient is not zero
-    // there, as columns of one pass.
-    std::vector<double> buf;
-    auto transpose = [&](const ZeroPhaseFilter &f, std::size_t lo, std::size_t hi,
-                         auto channelOf) {
-        std::vector<int> cols;
-        std::size_t first = hi, last = lo;
-        for (int q = 0; q < kQ; ++q) {
-            const std::vector<double> &v = channelOf(q);
-            std::size_t i = lo, j = hi;
-            while (i < j && v[i] == 0.0)
-                ++i;
-            while (j > i && v[j - 1] == 0.0)
-                --j;
-            if (j > i) {
-                cols.push_back(q);
-                first = std::min(first, i);
-                last = std::max(last, j);
-            }
+    // The channels a filter runs over: 0 fv, 1 e, 2 n, 3 u, 4 psi.
+    auto channel = [&](int ch, int q) -> std::vector<double> & {
+        RawGradient &r = rs[std::size_t(q)];
+        switch (ch) {
+        case 0: return fv[std::size_t(q)];
+        case 1: return r.e;
+        case 2: return r.n;
+        case 3: return r.u;
+        default: return r.psi;
         }
+    };
+    // The transpose of one filter over [lo, hi) for every channel and quantity whose gradient is
+    // not zero there, as columns of one pass.
+    std::vector<double> buf;
+    std::vector<std::pair<int, int>> cols;
+    auto transpose = [&](const ZeroPhaseFilter &f, std::size_t lo, std::size_t hi,
+                         std::initializer_list<int> channels) {
+        cols.clear();
+        std::size_t first = hi, last = lo;
+        for (int ch : channels)
+            for (int q = 0; q < kQ; ++q) {
+                const std::vector<double> &v = channel(ch, q);
+                std::size_t i = lo, j = hi;
+                while (i < j && v[i] == 0.0)
+                    ++i;
+                while (j > i && v[j - 1] == 0.0)
+                    --j;
+                if (j > i) {
+                    cols.push_back({ch, q});
+                    first = std::min(first, i);
+                    last = std::max(last, j);
+                }
+            }
         if (cols.empty())
             return;
-        // Where the sensitivities are: the filter forgets within a fraction of a second, so
-        // the transpose over their span plus 0.6 s each side is that of the whole stretch to
-        // far below the noise model's accuracy.
-        const std::size_t margin = std::size_t(std::lround(0.6 / nominalDtS));
-        lo = first > lo + margin ? first - margin : lo;
-        hi = std::min(hi, last + margin);
+        // Where the sensitivities are: the filter forgets within three periods of its cut-off
+        // (0.6 s at 5 Hz, 3 s for the height's 1 Hz), so the transpose over their span plus
+        // that margin each side is that of the whole stretch to far below the noise model's
+        // accuracy (checked against the whole copy: position noise within 3e-6 of its u). A cut
+        // end is not padded: the evaluation's filter runs on through it.
+        const std::size_t margin = std::size_t(std::lround(3.0 / f.cutoffHz() / nominalDtS));
+        ZeroPhaseFilter::Ends ends;
+        if (first > lo + margin) {
+            lo = first - margin;
+            ends.start = false;
+        }
+        if (last + margin < hi) {
+            hi = last + margin;
+            ends.end = false;
+        }
         if (hi - lo < 2)
             return;
         const std::size_t nc = cols.size(), n = hi - lo;
         buf.assign(n * nc, 0.0);
         for (std::size_t j = 0; j < nc; ++j) {
-            const std::vector<double> &v = channelOf(cols[j]);
+            const std::vector<double> &v = channel(cols[j].first, cols[j].second);
             for (std::size_t k = 0; k < n; ++k)
                 buf[k * nc + j] = v[lo + k];
         }
-        f.applyTransposeColumns(buf, nc);
+        f.applyTransposeColumns(buf, nc, ends);
         for (std::size_t j = 0; j < nc; ++j) {
-            std::vector<double> &v = channelOf(cols[j]);
+            std::vector<double> &v = channel(cols[j].first, cols[j].second);
             for (std::size_t k = 0; k < n; ++k)
                 v[lo + k] = buf[k * nc + j];
         }
@@ -599,11 +621,10 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
         std::size_t b1 = b0;
         while (b1 < m && c.block[b1] == c.block[b0])
             ++b1;
-        transpose(filter, b0, b1, [&](int q) -> std::vector<double> & { return fv[std::size_t(q)]; });
         if (iso) {
-            transpose(filter, b0, b1, [&](int q) -> std::vector<double> & { return rs[std::size_t(q)].e; });
-            transpose(filter, b0, b1, [&](int q) -> std::vector<double> & { return rs[std::size_t(q)].n; });
-            transpose(vertical, b0, b1, [&](int q) -> std::vector<double> & { return rs[std::size_t(q)].u; });
+            // The horizontal position and the speed from it share the filter: one pass.
+            transpose(filter, b0, b1, {0, 1, 2});
+            transpose(vertical, b0, b1, {3});
             // The heading is filtered per finite stretch.
             std::size_t i = b0;
             while (i < b1) {
@@ -613,9 +634,11 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
                 while (j < b1 && std::isfinite(c.rawPsi[j]))
                     ++j;
                 if (j > i)
-                    transpose(filter, i, j, [&](int q) -> std::vector<double> & { return rs[std::size_t(q)].psi; });
+                    transpose(filter, i, j, {4});
                 i = j;
             }
+        } else {
+            transpose(filter, b0, b1, {0});
         }
         b0 = b1;
     }
@@ -631,44 +654,51 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
 }
 
 
-/// The covariance of two linear functionals of a random walk with unit variance growth per
-/// second: -1/2 sum_ij a_i b_j |t_i - t_j| for functionals blind to a constant (their constant
-/// part is the systematic offset of the type B input), in O(n).
-double walkCovariance(const std::vector<double> &a, const std::vector<double> &b,
-                      std::span<const double> t)
+/// A linear functional sum_i a_i W(t_i) of a random walk W with unit variance growth per second,
+/// as the vector whose dot products give the covariances: with A_k = sum_(i>=k) a_i,
+/// cov(sum a_i W_i, sum b_j W_j) = sum_k A_k B_k (t_k - t_(k-1)) for functionals blind to a
+/// constant (their constant part is the systematic offset of the type B input; a functional
+/// that is not has its mean over all samples removed). w_k = A_k sqrt(t_k - t_(k-1)) over
+/// [lo, lo + w.size()); O(n) once per functional, a dot product per pair.
+struct WalkVector {
+    std::size_t lo = 0;
+    std::vector<double> w;
+};
+
+WalkVector walkVector(const std::vector<double> &a, std::span<const double> t)
 {
+    WalkVector out;
     const std::size_t n = a.size();
-    const Support sa = supportOf(a), sb = supportOf(b);
-    if (sa.hi <= sa.lo || sb.hi <= sb.lo)
-        return 0.0;
-    double suma = 0, absa = 0, sumb = 0, absb = 0;
+    const Support sa = supportOf(a);
+    if (sa.hi <= sa.lo)
+        return out;
+    double suma = 0, absa = 0;
     for (std::size_t k = sa.lo; k < sa.hi; ++k) {
         suma += a[k];
         absa += std::abs(a[k]);
     }
-    for (std::size_t k = sb.lo; k < sb.hi; ++k) {
-        sumb += b[k];
-        absb += std::abs(b[k]);
+    // A functional blind to a constant (its sum 0) needs only its support: A_k is 0 outside.
+    const bool zeroMean = std::abs(suma) <= 1e-12 * absa;
+    const double ma = zeroMean ? 0.0 : suma / double(n);
+    const std::size_t lo = zeroMean ? sa.lo : 0, hi = zeroMean ? sa.hi : n;
+    out.lo = lo;
+    out.w.assign(hi - lo, 0.0);
+    double tail = 0.0;
+    for (std::size_t k = hi; k-- > lo + 1;) {
+        tail += a[k] - ma;
+        out.w[k - lo] = tail * std::sqrt(std::max(0.0, t[k] - t[k - 1]));
     }
-    // A functional blind to a constant (its sum 0) needs only its support; otherwise remove its
-    // constant part over all samples.
-    const bool zeroMean = std::abs(suma) <= 1e-12 * absa && std::abs(sumb) <= 1e-12 * absb;
-    const double ma = zeroMean ? 0.0 : suma / double(n), mb = zeroMean ? 0.0 : sumb / double(n);
-    const std::size_t lo = zeroMean ? std::min(sa.lo, sb.lo) : 0;
-    const std::size_t hi = zeroMean ? std::max(sa.hi, sb.hi) : n;
-    // sum_{i<j} (a_i b_j + a_j b_i) (t_j - t_i) with prefix sums.
-    // Times relative to the first sample: GPS times of 1e9 s would cancel catastrophically.
-    const double t0 = t[lo];
-    double sumA = 0, sumAt = 0, sumB = 0, sumBt = 0, total = 0;
-    for (std::size_t j = lo; j < hi; ++j) {
-        const double aj = a[j] - ma, bj = b[j] - mb, tj = t[j] - t0;
-        total += bj * (tj * sumA - sumAt) + aj * (tj * sumB - sumBt);
-        sumA += aj;
-        sumAt += aj * tj;
-        sumB += bj;
-        sumBt += bj * tj;
-    }
-    return -0.5 * total;
+    return out;
+}
+
+double walkCovariance(const WalkVector &a, const WalkVector &b)
+{
+    const std::size_t lo = std::max(a.lo, b.lo);
+    const std::size_t hi = std::min(a.lo + a.w.size(), b.lo + b.w.size());
+    double s = 0.0;
+    for (std::size_t k = lo; k < hi; ++k)
+        s += a.w[k - a.lo] * b.w[k - b.lo];
+    return s;
 }
 
 // ---- Noise of the receiver from the run's own data (docs U3) ------------------------------
@@ -856,19 +886,26 @@ QVector perturbed(RunCopy &work, const RunCopy &base, const RunFigures &f, doubl
     auto reset = [&](std::span<double> dst, std::span<const double> src) {
         std::copy(src.begin(), src.end(), dst.begin());
     };
-    if (work.dirty) {
+    if (work.dirtyPosition) {
         reset(c.e, base.ch.e);
         reset(c.n, base.ch.n);
+    }
+    if (work.dirtyUp)
         reset(c.u, base.ch.u);
+    if (work.dirtySpeed) {
         reset(c.v, base.ch.v);
         reset(c.fv, base.ch.fv);
+        reset(work.raw.v, base.raw.v);
+    }
+    if (work.dirtyHeading) {
         reset(c.psi, base.ch.psi);
         reset(c.rawPsi, base.ch.rawPsi);
-        std::copy(base.raw.v.begin(), base.raw.v.end(), work.raw.v.begin());
-        work.dirty = false;
     }
-    work.dirty = p.speedMps != 0.0 || p.alongM != 0.0 || p.crossM != 0.0 || p.upM != 0.0
-        || p.headingDeg != 0.0;
+    work.dirtySpeed = p.speedMps != 0.0;
+    work.dirtyPosition = p.alongM != 0.0 || p.crossM != 0.0
+        || (p.headingDeg != 0.0 && c.leverArmApplied);
+    work.dirtyUp = p.upM != 0.0;
+    work.dirtyHeading = p.headingDeg != 0.0;
     const double tStop = f.stopped ? c.t[f.e0] : c.t[m - 1];
     const double span = std::max(tStop - tA0, 1e-3);
     const double de = f.line.ok ? f.line.dirEast : 0.0, dn = f.line.ok ? f.line.dirNorth : 0.0;
@@ -1040,15 +1077,19 @@ SampleStats sampleStats(std::vector<double> v)
         ss += (x - s.mean) * (x - s.mean);
     s.u = std::sqrt(ss / double(v.size() - 1));
     // Probabilistically symmetric 95 % coverage interval (GUM-S1 7.7): the 2.5 % and 97.5 %
-    // quantiles, interpolated between order statistics.
+    // quantiles, interpolated between order statistics. The upper one is selected among the
+    // elements the lower one's selection left above it.
+    std::size_t floorLo = 0;
     auto quantile = [&](double p) {
         const double x = p * double(v.size() - 1);
         const std::size_t i = std::size_t(std::floor(x));
-        std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(i), v.end());
+        const std::size_t first = i >= floorLo ? floorLo : 0;
+        std::nth_element(v.begin() + std::ptrdiff_t(first), v.begin() + std::ptrdiff_t(i), v.end());
         const double lo = v[i];
         const double hi = i + 1 < v.size()
             ? *std::min_element(v.begin() + std::ptrdiff_t(i) + 1, v.end())
             : lo;
+        floorLo = i + 1;
         return lo + (x - double(i)) * (hi - lo);
     };
     s.low = quantile(0.025);
@@ -1077,6 +1118,18 @@ Limits limitsOf(const BrakeRunResult &r)
 
 /// A figure's u and probabilistically symmetric 95 % interval from samples of the final figures
 /// (U7, U8); U is the larger distance from the value to an end. Nothing for a figure not evaluated.
+void fromSamples(FigureUncertainty &fu, std::vector<double> &&v, double value)
+{
+    if (!std::isfinite(value))
+        return;
+    const SampleStats st = sampleStats(std::move(v));
+    fu.u = st.u;
+    fu.low = st.low;
+    fu.high = st.high;
+    fu.U = std::max(value - st.low, st.high - value);
+    fu.monteCarlo = true;
+}
+
 void fromSamples(FigureUncertainty &fu, const std::vector<std::array<double, kUncertainFigureCount>> &samples,
                  int figure, double value)
 {
@@ -1086,12 +1139,7 @@ void fromSamples(FigureUncertainty &fu, const std::vector<std::array<double, kUn
     v.reserve(samples.size());
     for (const auto &x : samples)
         v.push_back(x[std::size_t(figure)]);
-    const SampleStats st = sampleStats(std::move(v));
-    fu.u = st.u;
-    fu.low = st.low;
-    fu.high = st.high;
-    fu.U = std::max(value - st.low, st.high - value);
-    fu.monteCarlo = true;
+    fromSamples(fu, std::move(v), value);
 }
 
 /// Probabilities of conformance from samples of the final figures.
@@ -1188,47 +1236,94 @@ double coverageHalfWidth(double sigma, double a, double p)
         return sigma / (2.0 * a)
             * (G((u + a) / sigma) - G((u - a) / sigma) - G((-u + a) / sigma) + G((-u - a) / sigma));
     };
-    double lo = 0.0, hi = a + 6.0 * sigma;
-    for (int i = 0; i < 60 && hi - lo > 1e-9 * (a + sigma); ++i) {
-        const double mid = 0.5 * (lo + hi);
-        (prob(mid) < p ? lo : hi) = mid;
+    // Newton on prob(u) = p, whose derivative is twice the density of the sum at u, kept inside
+    // a bracket that shrinks with every step (bisection where Newton would leave it).
+    auto density2 = [&](double u) {
+        return (normalCdf((u + a) / sigma) - normalCdf((u - a) / sigma)) / a;
+    };
+    double lo = 0.0, hi = a + 6.0 * sigma, u = std::min(hi, a * p + 2.0 * sigma);
+    for (int i = 0; i < 60; ++i) {
+        const double f = prob(u) - p;
+        (f < 0.0 ? lo : hi) = u;
+        const double d = density2(u);
+        double next = d > 0.0 ? u - f / d : 0.5 * (lo + hi);
+        if (!(next > lo && next < hi))
+            next = 0.5 * (lo + hi);
+        const bool done = std::abs(next - u) <= 1e-9 * (a + sigma);
+        u = next;
+        if (done || hi - lo <= 1e-9 * (a + sigma))
+            break;
     }
-    return 0.5 * (lo + hi);
+    return u;
 }
 
-/// Samples of the intermediate quantities from the linear model with the inputs' own
-/// distributions: one normal vector (the normal parts together) plus every rectangular input.
-std::vector<QVector> linearSamples(const QVector &q, const std::vector<Component> &comps,
-                                   int count, std::uint64_t seed)
+/// Samples of the last stage's inputs (yaw, X, Lat: the only quantities the non-linear final
+/// figures read, docs U8) from the linear model with the inputs' own distributions: one normal
+/// vector (the normal parts together, their 3 x 3 marginal) plus every rectangular input that
+/// moves one of them. The linear figures keep their normal distribution.
+struct StageSample {
+    double yaw, x, lat;
+};
+
+std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Component> &comps,
+                                      int count, std::uint64_t seed)
 {
-    QMatrix cov = QMatrix::Zero();
+    constexpr std::array<int, 3> rows{QYaw, QX, QLat};
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d finite, shifted;
+    for (int a = 0; a < 3; ++a) {
+        finite[a] = std::isfinite(q[rows[std::size_t(a)]]) ? 1.0 : 0.0;
+        shifted[a] = q[rows[std::size_t(a)]];
+    }
+    auto part = [&](const QVector &v) {
+        Eigen::Vector3d r;
+        for (int a = 0; a < 3; ++a)
+            r[a] = v[rows[std::size_t(a)]];
+        return Eigen::Vector3d(finite.cwiseProduct(r));
+    };
     for (const Component &c : comps)
         if (!c.rect)
-            cov += c.cov;
-    QVector finite;
-    for (int i = 0; i < kQ; ++i)
-        finite[i] = std::isfinite(q[i]) ? 1.0 : 0.0;
+            for (int a = 0; a < 3; ++a)
+                for (int b = 0; b < 3; ++b)
+                    cov(a, b) += c.cov(rows[std::size_t(a)], rows[std::size_t(b)]);
     cov = finite.asDiagonal() * cov * finite.asDiagonal();
-    // A square root of the (positive semi-definite) covariance by its eigen-decomposition.
-    const Eigen::SelfAdjointEigenSolver<QMatrix> eig(cov);
-    const QMatrix root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
-    // The rectangular inputs as columns: quantity change at the half-width.
-    std::vector<QVector> rect;
-    QVector shifted = q;
+    // The rectangular inputs as columns: quantity change at the half-width. One that carries
+    // less than a tenth of the variance of each of the three joins the normal part with its
+    // variance (as the linear figures' coverage keeps only the dominant rectangular one, U7):
+    // the shape of a small part does not show in the sum.
+    std::vector<Eigen::Vector3d> columns;
+    Eigen::Vector3d total = cov.diagonal();
     for (const Component &c : comps)
         if (c.rect) {
-            rect.push_back(finite.cwiseProduct(c.sens) * c.halfWidth);
-            shifted += finite.cwiseProduct(c.sens) * c.centre;
+            const Eigen::Vector3d s = part(c.sens);
+            shifted += s * c.centre;
+            if (s.cwiseAbs().maxCoeff() * c.halfWidth > 0.0) {
+                columns.push_back(s * c.halfWidth);
+                total += columns.back().cwiseAbs2() / 3.0;
+            }
         }
+    std::vector<Eigen::Vector3d> rect;
+    for (const Eigen::Vector3d &col : columns) {
+        bool dominant = false;
+        for (int a = 0; a < 3; ++a)
+            dominant = dominant || col[a] * col[a] / 3.0 >= 0.1 * total[a];
+        if (dominant)
+            rect.push_back(col);
+        else
+            cov += col * col.transpose() / 3.0;
+    }
+    // A square root of the (positive semi-definite) covariance by its eigen-decomposition.
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+    const Eigen::Matrix3d root =
+        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
     Rng rng(seed);
-    std::vector<QVector> out(std::size_t(count), shifted);
-    QVector z;
-    for (QVector &s : out) {
-        for (int a = 0; a < kQ; ++a)
-            z[a] = rng.normal();
-        s.noalias() += root * z;
-        for (const QVector &r : rect)
+    std::vector<StageSample> out(static_cast<std::size_t>(count));
+    for (StageSample &o : out) {
+        const Eigen::Vector3d z(rng.normal(), rng.normal(), rng.normal());
+        Eigen::Vector3d s = shifted + root * z;
+        for (const Eigen::Vector3d &r : rect)
             s.noalias() += r * (2.0 * rng.uniform() - 1.0);
+        o = {s[0], s[1], s[2]};
     }
     return out;
 }
@@ -1543,27 +1638,37 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
             sup[std::size_t(i)] = {supportOf(gr.e), supportOf(gr.n), supportOf(gr.u),
                                    supportOf(gr.v), supportOf(gr.psi)};
         }
-        auto empty = [](Support x) { return x.hi <= x.lo; };
+        // The drifting parts of position (e, n), up and heading: channels 0, 1, 2, 4.
+        std::array<std::array<WalkVector, 5>, kQ> walks;
+        const bool drift[5] = {nz.positionDriftM2PerS > 0, nz.positionDriftM2PerS > 0,
+                               nz.upDriftM2PerS > 0, false, nz.headingDriftDeg2PerS > 0};
+        for (int i = 0; i < kQ; ++i) {
+            const RawGradient &gr = r[std::size_t(i)];
+            const std::vector<double> *ch[5] = {&gr.e, &gr.n, &gr.u, &gr.v, &gr.psi};
+            for (int k = 0; k < 5; ++k)
+                if (drift[k])
+                    walks[std::size_t(i)][std::size_t(k)] = walkVector(*ch[k], t);
+        }
         for (int i = 0; i < kQ; ++i) {
             for (int j = i; j < kQ; ++j) {
                 const RawGradient &ga = r[std::size_t(i)], &gb = r[std::size_t(j)];
                 const auto &sa = sup[std::size_t(i)], &sb = sup[std::size_t(j)];
-                auto walk = [&](const std::vector<double> &x, const std::vector<double> &y, int ch) {
-                    return empty(sa[std::size_t(ch)]) || empty(sb[std::size_t(ch)])
-                        ? 0.0 : walkCovariance(x, y, t);
+                auto walk = [&](int ch) {
+                    return walkCovariance(walks[std::size_t(i)][std::size_t(ch)],
+                                          walks[std::size_t(j)][std::size_t(ch)]);
                 };
                 const double v[4] = {
                     nz.positionM * nz.positionM
                             * (dot(ga.e, gb.e, sa[0], sb[0]) + dot(ga.n, gb.n, sa[1], sb[1]))
                         + (nz.positionDriftM2PerS > 0
-                               ? nz.positionDriftM2PerS * (walk(ga.e, gb.e, 0) + walk(ga.n, gb.n, 1))
+                               ? nz.positionDriftM2PerS * (walk(0) + walk(1))
                                : 0.0),
                     nz.upM * nz.upM * dot(ga.u, gb.u, sa[2], sb[2])
-                        + (nz.upDriftM2PerS > 0 ? nz.upDriftM2PerS * walk(ga.u, gb.u, 2) : 0.0),
+                        + (nz.upDriftM2PerS > 0 ? nz.upDriftM2PerS * walk(2) : 0.0),
                     nz.speedMps * nz.speedMps * dot(ga.v, gb.v, sa[3], sb[3]),
                     nz.headingDeg * nz.headingDeg * dot(ga.psi, gb.psi, sa[4], sb[4])
                         + (nz.headingDriftDeg2PerS > 0
-                               ? nz.headingDriftDeg2PerS * walk(ga.psi, gb.psi, 4)
+                               ? nz.headingDriftDeg2PerS * walk(4)
                                : 0.0)};
                 for (int k = 0; k < 4; ++k) {
                     noiseCov[std::size_t(k)](i, j) = v[k];
@@ -1712,50 +1817,51 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
                 return upper ? double(v <= limit) : double(v >= limit);
             return normalCdf((upper ? limit - v : v - limit) / fu.u);
         };
+        // The verdict probabilities of the linear figures from the normal distribution, the
+        // braking one (distance or MFDD) from their joint normal distribution.
+        const double pDist = probability(4, limits.distance, true);
+        const double pMfdd = probability(2, limits.mfdd, false);
+        double pBrake = kNaN;
+        if (std::isfinite(pDist) && std::isfinite(pMfdd)) {
+            const QVector &js = jac[4], &jm = jac[2];
+            const double us = out.figures[4].u, um = out.figures[2].u;
+            const double rho = us > 0 && um > 0
+                ? double(js.transpose() * totalCov * jm) / (us * um) : 0.0;
+            const double za = (limits.distance - y[4] - shifts[4]) / std::max(us, 1e-300);
+            const double zb = (y[2] + shifts[2] - limits.mfdd) / std::max(um, 1e-300);
+            pBrake = pDist + pMfdd - bivariateNormalCdf(za, zb, -rho);
+            pBrake = std::clamp(pBrake, 0.0, 1.0);
+        }
+        double pLane = probability(8, 0.0, true);
         if (kink) {
-            const std::vector<QVector> qs = linearSamples(
+            // The last stage sampled: |X|, max(|Lat|, |X|) and formula (10) of the sampled
+            // yaw, X and Lat.
+            const std::vector<StageSample> ss = stageSamples(
                 q, comps, kStageSamples, mixSeed(opt.seed, quint64(run.index), 0x5747, 0));
-            std::vector<std::array<double, kUncertainFigureCount>> ys;
-            ys.reserve(qs.size());
-            for (const QVector &smp : qs)
-                ys.push_back(finalFigures(smp, fg));
-            for (int fi : {6, 7, 8}) {
-                fromSamples(out.figures[std::size_t(fi)], ys, fi, y[std::size_t(fi)]);
+            std::vector<double> d(ss.size()), lat(ss.size()), lane;
+            for (std::size_t k = 0; k < ss.size(); ++k) {
+                d[k] = std::abs(ss[k].x);
+                lat[k] = std::max(std::abs(ss[k].lat), d[k]);
             }
-            conformanceFromSamples(ys, limits, out);
-        } else {
-            // Linear throughout: the verdict probabilities from the normal distribution, the
-            // braking one (distance or MFDD) from their joint normal distribution.
-            const double pDist = probability(4, limits.distance, true);
-            const double pMfdd = probability(2, limits.mfdd, false);
-            double pBrake = kNaN;
-            if (std::isfinite(pDist) && std::isfinite(pMfdd)) {
-                const QVector &js = jac[4], &jm = jac[2];
-                const double us = out.figures[4].u, um = out.figures[2].u;
-                const double rho = us > 0 && um > 0
-                    ? double(js.transpose() * totalCov * jm) / (us * um) : 0.0;
-                const double za = (limits.distance - y[4] - shifts[4]) / std::max(us, 1e-300);
-                const double zb = (y[2] + shifts[2] - limits.mfdd) / std::max(um, 1e-300);
-                pBrake = pDist + pMfdd - bivariateNormalCdf(za, zb, -rho);
-                pBrake = std::clamp(pBrake, 0.0, 1.0);
+            fromSamples(out.figures[6], std::move(d), y[6]);
+            fromSamples(out.figures[7], std::move(lat), y[7]);
+            if (std::isfinite(y[8])) {
+                lane.resize(ss.size());
+                std::size_t in = 0;
+                for (std::size_t k = 0; k < ss.size(); ++k) {
+                    lane[k] = laneDepartureFormula(std::abs(ss[k].x), ss[k].yaw, fg.vehicleWidthM,
+                                                   fg.vehicleLengthM, fg.laneWidthM);
+                    in += lane[k] <= 0.0;
+                }
+                pLane = double(in) / double(ss.size());
+                fromSamples(out.figures[8], std::move(lane), y[8]);
             }
-            out.conformance = {{QStringLiteral("braking"), pBrake},
-                               {QStringLiteral("distance"), pDist},
-                               {QStringLiteral("mfdd"), pMfdd},
-                               {QStringLiteral("lane"), kNaN},
-                               {QStringLiteral("coordination_time"), kNaN}};
         }
-        // Single-figure verdicts on a linear figure: the normal distribution.
-        for (auto &[id, pr] : out.conformance) {
-            if (id == QLatin1String("distance"))
-                pr = probability(4, limits.distance, true);
-            else if (id == QLatin1String("mfdd"))
-                pr = probability(2, limits.mfdd, false);
-            else if (id == QLatin1String("coordination_time"))
-                pr = probability(3, limits.tr, true);
-            else if (id == QLatin1String("lane") && !kink)
-                pr = probability(8, 0.0, true);
-        }
+        out.conformance = {{QStringLiteral("braking"), pBrake},
+                           {QStringLiteral("distance"), pDist},
+                           {QStringLiteral("mfdd"), pMfdd},
+                           {QStringLiteral("lane"), pLane},
+                           {QStringLiteral("coordination_time"), probability(3, limits.tr, true)}};
         return out;
     }
 

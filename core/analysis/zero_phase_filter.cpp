@@ -97,21 +97,31 @@ void ZeroPhaseFilter::runForward(std::span<double> x) const
 namespace {
 
 /// One section's transpose over `C` interleaved columns (C known at compile time, so that the
-/// states stay in registers and the column loop vectorises).
+/// states stay in registers and the column loop vectorises). On x86-64 a clone for AVX2 is
+/// chosen at load time where the processor has it: the columns are independent, so the wider
+/// vectors give the same sums bit for bit (no FMA: the same roundings as the default clone).
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define BRAKELAB_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define BRAKELAB_VECTOR_CLONES
+#endif
 template<std::size_t C>
-void sectionTranspose(double *y, std::size_t n, double b0, double b1, double b2, double a1,
+BRAKELAB_VECTOR_CLONES void sectionTranspose(double *y, std::size_t n, double b0, double b1, double b2, double a1,
                       double a2)
 {
     // <h, y>: the zero-input response from the initial state of x[0] = 1.
     const double gain = (b0 + b1 + b2) / (1.0 + a1 + a2);
     double h2 = b2 - a2 * gain;
     double h1 = b1 - a1 * gain + h2;
+    // The response decays geometrically: past 1e-17 of its start its terms are below the
+    // rounding of every sample the dot product is added to.
     std::array<double, C> dot{}, z1{}, z2{};
+    const double tiny = 1e-17 * std::max(std::abs(h1), std::abs(h2));
     for (std::size_t k = 0; k < n; ++k) {
         const double out = h1;
         h1 = -a1 * out + h2;
         h2 = -a2 * out;
-        if (std::abs(out) < 1e-300)
+        if (std::abs(out) < tiny && std::abs(h1) < tiny)
             break;
         const double *row = y + k * C;
         for (std::size_t c = 0; c < C; ++c)
@@ -150,9 +160,9 @@ void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols)
     const std::size_t n = y.size() / cols;
     for (auto it = m_sections.rbegin(); it != m_sections.rend(); ++it) {
         const Biquad &s = *it;
-        if (cols <= 8) {
+        if (cols <= 16) {
             sectionTransposeDispatch(cols, y.data(), n, s.b0, s.b1, s.b2, s.a1, s.a2,
-                                     std::make_index_sequence<8>{});
+                                     std::make_index_sequence<16>{});
             continue;
         }
         for (std::size_t c0 = 0; c0 < cols; ++c0) { // more columns than unrolled: one by one
@@ -173,13 +183,19 @@ void ZeroPhaseFilter::applyTranspose(std::span<double> y) const
 
 void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t cols) const
 {
+    applyTransposeColumns(y, cols, Ends{});
+}
+
+void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t cols, Ends ends) const
+{
     const std::size_t n = y.size() / cols;
     if (n < 2)
         return;
     // apply() = crop o reverse o F o reverse o F o pad; the transpose runs backwards through it.
-    const std::size_t pad = std::min<std::size_t>(
+    const std::size_t padLength = std::min<std::size_t>(
         n - 1, std::max<std::size_t>(3 * m_order, static_cast<std::size_t>(std::lround(m_fs))));
-    const std::size_t rows = n + 2 * pad;
+    const std::size_t pad = ends.start ? padLength : 0, padEnd = ends.end ? padLength : 0;
+    const std::size_t rows = n + pad + padEnd;
     std::vector<double> buf(rows * cols, 0.0);
     std::copy(y.begin(), y.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad * cols));
     auto reverseRows = [&] {
@@ -197,9 +213,13 @@ void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t col
               y.begin());
     for (std::size_t i = 0; i < pad; ++i)
         for (std::size_t c = 0; c < cols; ++c) {
-            const double head = buf[i * cols + c], tail = buf[(pad + n + i) * cols + c];
+            const double head = buf[i * cols + c];
             y[c] += 2.0 * head;
             y[(pad - i) * cols + c] -= head;
+        }
+    for (std::size_t i = 0; i < padEnd; ++i)
+        for (std::size_t c = 0; c < cols; ++c) {
+            const double tail = buf[(pad + n + i) * cols + c];
             y[(n - 1) * cols + c] += 2.0 * tail;
             y[(n - 2 - i) * cols + c] -= tail;
         }
@@ -207,19 +227,25 @@ void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t col
 
 void ZeroPhaseFilter::apply(std::span<double> x) const
 {
+    apply(x, Ends{});
+}
+
+void ZeroPhaseFilter::apply(std::span<double> x, Ends ends) const
+{
     const std::size_t n = x.size();
     if (n < 2)
         return;
     // Padding of about one second (at least three times the filter order), limited by the data.
-    const std::size_t pad = std::min<std::size_t>(
+    const std::size_t padLength = std::min<std::size_t>(
         n - 1, std::max<std::size_t>(3 * m_order, static_cast<std::size_t>(std::lround(m_fs))));
-    std::vector<double> buf(n + 2 * pad);
+    const std::size_t pad = ends.start ? padLength : 0, padEnd = ends.end ? padLength : 0;
+    std::vector<double> buf(n + pad + padEnd);
     const double first = x[0];
     const double last = x[n - 1];
-    for (std::size_t i = 0; i < pad; ++i) {
+    for (std::size_t i = 0; i < pad; ++i)
         buf[i] = 2.0 * first - x[pad - i];
+    for (std::size_t i = 0; i < padEnd; ++i)
         buf[pad + n + i] = 2.0 * last - x[n - 2 - i];
-    }
     std::copy(x.begin(), x.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad));
     runForward(buf);
     std::reverse(buf.begin(), buf.end());

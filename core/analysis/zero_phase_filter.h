@@ -31,6 +31,15 @@ public:
     /// ends do not droop (the convention of scipy.signal.filtfilt). Inputs shorter than 2 samples
     /// are left unchanged.
     void apply(std::span<double> x) const;
+    /// Which ends of a stretch are the signal's own ends (padded as apply() does) and which are
+    /// cuts out of a longer signal, not padded: the filter runs in from the steady state of the
+    /// cut's sample. The uncertainty evaluation transposes the filter over stretches cut out of
+    /// a block of the log this way.
+    struct Ends {
+        bool start = true, end = true;
+    };
+    /// apply() with the given ends (apply(x) is apply(x, {true, true})).
+    void apply(std::span<double> x, Ends ends) const;
 
     /// The transpose (adjoint) of apply() as a linear map of R^n: for every x and y,
     /// <apply(x), y> = <x, applyTranspose(y)>. The uncertainty evaluation carries a figure's
@@ -39,6 +48,8 @@ public:
     /// applyTranspose() of `columns` signals at once, stored row by row (sample k of column c at
     /// y[k * columns + c]): the same arithmetic, one pass over the memory.
     void applyTransposeColumns(std::span<double> y, std::size_t columns) const;
+    /// The transpose of apply(x, ends), columns as above.
+    void applyTransposeColumns(std::span<double> y, std::size_t columns, Ends ends) const;
 
     /// Net (forward-backward) amplitude response at frequency fHz, from the design. The test
     /// measures the response independently; this is for documentation and the GUI.

@@ -12,6 +12,10 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QProcess>
+
+#include <algorithm>
+#include <vector>
 
 #include <cstdio>
 #include <ctime>
@@ -92,7 +96,24 @@ int main(int argc, char *argv[])
         if (!f.open(QIODevice::WriteOnly) || f.write(sim::writeNmea(s.run)) <= 0)
             return 1;
     }
-    for (int pass = 0; pass < 2; ++pass) {
+    // The analysis alone on the decoded log: where the difference lies.
+    if (Result<RecordedRun> log = formats::readLogFile(path, {})) {
+        Timing t[2];
+        for (int k = 0; k < 2; ++k) {
+            TestConditions c = cond;
+            c.uncertainty = UncertaintyOptions::none();
+            if (k == 1)
+                c.uncertainty.method = UncertaintyMethod::Gum;
+            t[k] = timed([&] { (void)analyzeLog(*log, c); });
+        }
+        std::printf("one-hour log, analyse only: %.3f s wall / %.3f s CPU without uncertainty, "
+                    "%.3f s wall / %.3f s CPU with GUM\n",
+                    t[0].wall, t[0].cpu, t[1].wall, t[1].cpu);
+    }
+    // Five interleaved passes; the ratio of the best of each (the least disturbed by the rest of
+    // the machine) besides every pass's own.
+    double best[2] = {1e300, 1e300};
+    for (int pass = 0; pass < 5; ++pass) {
         double total[2] = {0, 0};
         std::size_t runs = 0;
         for (int k = 0; k < 2; ++k) {
@@ -109,10 +130,38 @@ int main(int argc, char *argv[])
                     runs = a->runs.size();
             });
             total[k] = t.wall;
+            best[k] = std::min(best[k], t.wall);
         }
         std::printf("one-hour log (%zu runs), read + decode + analyse: %.3f s without uncertainty, "
                     "%.3f s with GUM (%.2fx)\n",
                     runs, total[0], total[1], total[1] / total[0]);
+    }
+    std::printf("best of five: %.3f s without uncertainty, %.3f s with GUM (%.2fx)\n", best[0],
+                best[1], best[1] / best[0]);
+
+    // The goal's own command: brakelab-cli analyze of the log (the build's, beside this bench),
+    // five interleaved pairs, the text table on standard output as an operator gets it.
+    const QString cli = QCoreApplication::applicationDirPath() + QStringLiteral("/../app/brakelab-cli");
+    if (QFile::exists(cli)) {
+        std::vector<double> times[2];
+        for (int pass = 0; pass < 5; ++pass)
+            for (int k = 0; k < 2; ++k) {
+                QProcess p;
+                p.setStandardOutputFile(QProcess::nullDevice());
+                QElapsedTimer t;
+                t.start();
+                p.start(cli, {QStringLiteral("analyze"), path, QStringLiteral("--uncertainty"),
+                              k == 0 ? QStringLiteral("none") : QStringLiteral("gum")});
+                if (!p.waitForFinished(120000) || p.exitCode() != 0)
+                    return 1;
+                times[k].push_back(double(t.nsecsElapsed()) * 1e-9);
+            }
+        for (auto &v : times)
+            std::sort(v.begin(), v.end());
+        std::printf("brakelab-cli analyze, five pairs: best %.3f s without uncertainty, %.3f s with "
+                    "GUM (%.2fx); median %.3f s, %.3f s (%.2fx)\n",
+                    times[0][0], times[1][0], times[1][0] / times[0][0], times[0][2], times[1][2],
+                    times[1][2] / times[0][2]);
     }
     return 0;
 }

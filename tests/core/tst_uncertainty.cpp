@@ -363,6 +363,28 @@ private slots:
                 }
                 QVERIFY2(std::abs(a - b) <= 1e-12 * scale,
                          qPrintable(QStringLiteral("order %1, n %2: %3 vs %4").arg(order).arg(len).arg(a).arg(b)));
+                // A stretch cut out of a longer signal at one end or both: its own operator
+                // (no padding at a cut) and that operator's transpose. The cut changes the
+                // operator: the padded and the cut filter differ near the cut.
+                for (const ZeroPhaseFilter::Ends ends : {ZeroPhaseFilter::Ends{false, true},
+                                                         ZeroPhaseFilter::Ends{true, false},
+                                                         ZeroPhaseFilter::Ends{false, false}}) {
+                    std::vector<double> gx = x, gty = y;
+                    f.apply(gx, ends);
+                    f.applyTransposeColumns(gty, 1, ends);
+                    double c = 0, d = 0, sc = 0, change = 0;
+                    for (std::size_t i = 0; i < len; ++i) {
+                        c += gx[i] * y[i];
+                        d += x[i] * gty[i];
+                        sc += std::abs(gx[i] * y[i]);
+                        change = std::max(change, std::abs(gx[i] - fx[i]));
+                    }
+                    QVERIFY2(std::abs(c - d) <= 1e-12 * sc,
+                             qPrintable(QStringLiteral("order %1, n %2, ends %3 %4: %5 vs %6")
+                                            .arg(order).arg(len).arg(ends.start).arg(ends.end)
+                                            .arg(c).arg(d)));
+                    QVERIFY(change > 1e-6);
+                }
                 // Three columns at once give each column's transpose.
                 std::vector<double> cols(3 * len);
                 for (std::size_t i = 0; i < len; ++i) {
