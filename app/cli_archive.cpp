@@ -7,6 +7,7 @@
 #include "core/analysis/limits.h"
 #include "core/archive/archive.h"
 #include "core/archive/archive_location.h"
+#include "core/archive/server_address.h"
 #include "core/report/inspection_record.h"
 #include "core/report/session.h"
 
@@ -55,9 +56,13 @@ namespace {
           "  amend ID --meta META.json   a corrected version of a test\n"
           "  void ID --reason TEXT       mark a test void\n"
           "  verify            check the archive against its hash chain and its store\n"
+          "  init              create the archive on a PostgreSQL server, with its roles\n"
+          "  grant USER --role operator|supervisor|auditor   give a server login its role\n"
           "\n"
           "Every command takes --db PATH (default: $BRAKELAB_ARCHIVE, the desktop application's\n"
-          "Preferences, or its data folder). Run 'brakelab-cli archive <command> --help'.\n";
+          "Preferences, or its data folder); PATH may be a server address\n"
+          "postgresql://USER@HOST[:PORT]/DBNAME (the password from ~/.pgpass or PGPASSWORD).\n"
+          "Run 'brakelab-cli archive <command> --help'.\n";
 
     void outLine(const QString &text)
     {
@@ -67,8 +72,9 @@ namespace {
     void addDbOption(QCommandLineParser &p)
     {
         p.addOption({ QStringLiteral("db"),
-            QStringLiteral("The archive folder (default: $BRAKELAB_ARCHIVE, Preferences, or the "
-                           "desktop application's data folder)."),
+            QStringLiteral("The archive folder, or the archive server "
+                           "postgresql://USER@HOST[:PORT]/DBNAME (default: $BRAKELAB_ARCHIVE, "
+                           "Preferences, or the desktop application's data folder)."),
             QStringLiteral("PATH") });
     }
 
@@ -118,21 +124,6 @@ namespace {
             return false;
         }
         return true;
-    }
-
-    /// Who amends or voids from the command line: the login name.
-    QString userName()
-    {
-        for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
-            const QString u = qEnvironmentVariable(var);
-            if (!u.isEmpty())
-                return u;
-        }
-#ifdef Q_OS_UNIX
-        if (const passwd *pw = ::getpwuid(::getuid()))
-            return QString::fromLocal8Bit(pw->pw_name);
-#endif
-        return QStringLiteral("unknown");
     }
 
     /// The options of `analyze` that set the evaluation, as `report` has them.
@@ -542,12 +533,17 @@ namespace {
                                         : QString())
                      .arg(v->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
                           v->json.value(QLatin1String("software")).toString());
+        if (!v->savedBy.isEmpty())
+            lines << QStringLiteral("Saved on the server by the login %1").arg(v->savedBy);
         if (v->replacedBy)
             lines << QStringLiteral("Replaced by test %1").arg(*v->replacedBy);
         if (v->voided)
-            lines << QStringLiteral("VOID since %1, by %2: %3")
+            lines << QStringLiteral("VOID since %1, by %2%4: %3")
                          .arg(v->voided->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
-                              v->voided->operatorName, v->voided->reason);
+                              v->voided->operatorName, v->voided->reason,
+                              v->voided->savedBy.isEmpty() || v->voided->savedBy == v->voided->operatorName
+                                  ? QString()
+                                  : QStringLiteral(" (login %1)").arg(v->voided->savedBy));
         lines << QStringLiteral("Plate %1, VIN %2, %3").arg(s("plate"), s("vin"), s("make_model"));
         lines << QStringLiteral("Date %1, site %2, operator %3, station %4")
                      .arg(v->json.value(QLatin1String("summary")).toObject().value(QLatin1String("test_date")).toString(),
@@ -714,7 +710,7 @@ namespace {
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
-                                                                : userName();
+                                                                : a->login();
         auto saved = a->amend(id, test, p.value(QStringLiteral("reason")), who);
         if (!saved)
             return archiveFailure(saved.error());
@@ -753,7 +749,7 @@ namespace {
         if (!a)
             return code;
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
-                                                                : userName();
+                                                                : a->login();
         auto mark = a->voidTest(id, p.value(QStringLiteral("reason")), who);
         if (!mark)
             return archiveFailure(mark.error());
@@ -823,6 +819,79 @@ namespace {
         return report.intact() ? kExitOk : kExitProblems;
     }
 
+    // ---- init, grant (the server) -----------------------------------------------------------
+
+    int initCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Create the archive in a database of a PostgreSQL server (or put its rights back): "
+            "the tables, the server's guards, and the group roles brakelab_operator (save and "
+            "read), brakelab_supervisor (also amend and void) and brakelab_auditor (read and "
+            "verify). Run by the station's administrator, whose login may create roles "
+            "(docs/archive.md)."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive init: --db postgresql://USER@HOST[:PORT]/DBNAME "
+                               "expected (a folder archive is created by its first save)"));
+            return kExitUsage;
+        }
+        auto a = Archive::initServer(url);
+        if (!a)
+            return archiveFailure(a.error());
+        outLine(QStringLiteral("archive ready on %1 (schema version %2); roles brakelab_operator, "
+                               "brakelab_supervisor, brakelab_auditor")
+                    .arg((*a)->folder())
+                    .arg((*a)->schemaVersion()));
+        return kExitOk;
+    }
+
+    int grantCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Put an existing login of the archive server into one of the archive's roles (and "
+            "out of the other two): operator saves and reads, supervisor also amends and voids, "
+            "auditor reads and verifies."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("USER"), QStringLiteral("The server login."));
+        p.addOption({ QStringLiteral("role"), QStringLiteral("operator, supervisor or auditor."),
+            QStringLiteral("ROLE") });
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const QStringList pos = p.positionalArguments();
+        const QString role = p.value(QStringLiteral("role"));
+        if (pos.size() != 1 || !Archive::serverRoles().contains(role)) {
+            err(QStringLiteral("brakelab-cli archive grant: USER --role operator|supervisor|auditor "
+                               "expected"));
+            return kExitUsage;
+        }
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive grant: roles are held by an archive server: "
+                               "--db postgresql://USER@HOST[:PORT]/DBNAME expected"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        if (auto e = a->grant(pos.first(), role))
+            return archiveFailure(*e);
+        outLine(QStringLiteral("%1 is now %2 (brakelab_%2) of %3").arg(pos.first(), role, a->folder()));
+        return kExitOk;
+    }
+
 } // namespace
 
 bool archiveNeedsGui(int argc, char *argv[])
@@ -860,6 +929,10 @@ int archiveCommand(const QStringList &args)
         return voidCommand(rest);
     if (command == QLatin1String("verify"))
         return verifyArchiveCommand(rest);
+    if (command == QLatin1String("init"))
+        return initCommand(rest);
+    if (command == QLatin1String("grant"))
+        return grantCommand(rest);
     err(QStringLiteral("brakelab-cli archive: unknown command '%1'\n").arg(command)
         + QString::fromLatin1(kArchiveUsage));
     return kExitUsage;

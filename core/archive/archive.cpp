@@ -6,11 +6,17 @@
 
 #include <QCryptographicHash>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QSaveFile>
 #include <QSet>
 #include <QUuid>
+
+#ifdef Q_OS_UNIX
+#include <pwd.h>
+#include <unistd.h>
+#endif
 
 namespace brakelab::archive {
 
@@ -89,6 +95,23 @@ namespace {
         return s.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(s);
     }
 
+    /// The system login (who saves into a folder archive).
+    QString systemLogin()
+    {
+        for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
+            const QString u = qEnvironmentVariable(var);
+            if (!u.isEmpty())
+                return u;
+        }
+#ifdef Q_OS_UNIX
+        if (const passwd *pw = ::getpwuid(::getuid()))
+            return QString::fromLocal8Bit(pw->pw_name);
+#endif
+        return QStringLiteral("unknown");
+    }
+
+    const char *const kRoleNames[] = { "operator", "supervisor", "auditor" };
+
 } // namespace
 
 // ---- Opening ---------------------------------------------------------------------------------
@@ -108,8 +131,119 @@ QString Archive::databasePath() const
     return m_folder + u'/' + databaseFileName();
 }
 
-ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Access access)
+bool Archive::isServer() const
 {
+    return m_db->dialect().server;
+}
+
+ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &location,
+                                                            Access access,
+                                                            const QString &password, bool init)
+{
+    ArchiveResult<ServerAddress> address = ServerAddress::parse(location);
+    if (!address)
+        return address.error();
+    ArchiveResult<std::unique_ptr<Db>> db = Db::openServer(
+        *address, password,
+        access == Access::ReadWrite ? Db::Access::ReadWrite : Db::Access::ReadOnly,
+        postgresDialect());
+    if (!db)
+        return db.error();
+    std::unique_ptr<Archive> a(new Archive(address->toString(), access, std::move(*db)));
+    ArchiveResult<QVariant> login = a->m_db->value(Stmt::SessionUser);
+    if (!login)
+        return login.error();
+    a->m_login = login->toString();
+    if (auto e = a->prepareSchema(init))
+        return *e;
+    if (init)
+        for (const QString &sql : postgresDialect().serverRoles)
+            if (auto e = a->m_db->execText(sql))
+                return *e;
+    return a;
+}
+
+ArchiveResult<std::unique_ptr<Archive>> Archive::initServer(const QString &address,
+                                                            const QString &password)
+{
+    if (!ServerAddress::isServer(address))
+        return err(ArchiveErrorCode::InvalidInput,
+                   QStringLiteral("archive init is for an archive server "
+                                  "(postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is "
+                                  "created by its first save"));
+    return openServer(address, Access::ReadWrite, password, true);
+}
+
+QStringList Archive::serverRoles()
+{
+    QStringList out;
+    for (const char *r : kRoleNames)
+        out << QString::fromLatin1(r);
+    return out;
+}
+
+std::optional<ArchiveError> Archive::grant(const QString &login, const QString &role)
+{
+    if (!isServer())
+        return err(ArchiveErrorCode::InvalidInput,
+                   QStringLiteral("roles are held by an archive server; a folder archive has none"));
+    if (!serverRoles().contains(role))
+        return err(ArchiveErrorCode::InvalidInput,
+                   QStringLiteral("unknown role '%1': operator, supervisor or auditor").arg(role));
+    ArchiveResult<std::vector<Row>> exists = m_db->rows(
+        QStringLiteral("SELECT rolcanlogin FROM pg_roles WHERE rolname = CAST(? AS name)"), { login });
+    if (!exists)
+        return exists.error();
+    if (exists->empty())
+        return err(ArchiveErrorCode::NotFound,
+                   QStringLiteral("the server %1 has no login '%2': its administrator creates "
+                                  "it first (createuser %2)")
+                       .arg(m_folder, login));
+    // The names are quoted by the server (format %I); no text of the caller enters SQL.
+    for (const QString &r : serverRoles()) {
+        const QString sql = r == role ? QStringLiteral("SELECT format('GRANT %I TO %I', CAST(? AS text), CAST(? AS text))")
+                                      : QStringLiteral("SELECT format('REVOKE %I FROM %I', CAST(? AS text), CAST(? AS text))");
+        ArchiveResult<std::vector<Row>> text
+            = m_db->rows(sql, { QStringLiteral("brakelab_") + r, login });
+        if (!text)
+            return text.error();
+        if (auto e = m_db->execText(text->front().front().toString()))
+            return e;
+    }
+    return std::nullopt;
+}
+
+ArchiveResult<QStringList> Archive::rolesOf(const QString &login)
+{
+    if (!isServer())
+        return QStringList {};
+    ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::LoginRoles, { login });
+    if (!rows)
+        return rows.error();
+    QStringList out;
+    for (const Row &r : *rows)
+        out << r.at(0).toString().mid(int(qstrlen("brakelab_")));
+    return out;
+}
+
+ArchiveError Archive::refused(const ArchiveError &e, const QString &action,
+                              const QString &role) const
+{
+    if (e.code != ArchiveErrorCode::PermissionDenied
+        || !e.detail.contains(QLatin1String("permission denied")))
+        return e;
+    return err(ArchiveErrorCode::PermissionDenied,
+               QStringLiteral("the archive server %1 does not let the login %2 %3: that needs the "
+                              "role %4 (%5)")
+                   .arg(m_folder, m_login, action, role,
+                        e.detail.section(QLatin1String("refuses this: "), -1)));
+}
+
+ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Access access,
+                                                      const QString &password)
+{
+    if (ServerAddress::isServer(path))
+        return openServer(path, access, password, false);
     QString folder = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     if (QFileInfo(folder).isFile()) {
         if (QFileInfo(folder).fileName() != databaseFileName())
@@ -141,13 +275,18 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
     if (!db)
         return db.error();
     std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db)));
-    if (auto e = a->prepareSchema())
+    a->m_login = systemLogin();
+    if (auto e = a->prepareSchema(true))
         return *e;
     return a;
 }
 
-ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &path)
+ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &path,
+                                                              const QString &password)
 {
+    // The server decides what the login may do; the connection is read-write.
+    if (ServerAddress::isServer(path))
+        return openServer(path, Access::ReadWrite, password, false);
     QString folder = QFileInfo(path).absoluteFilePath();
     if (QFileInfo(folder).isFile())
         folder = QFileInfo(folder).absolutePath();
@@ -160,7 +299,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &pat
     return a;
 }
 
-std::optional<ArchiveError> Archive::prepareSchema()
+std::optional<ArchiveError> Archive::prepareSchema(bool create)
 {
     const Dialect &d = m_db->dialect();
     const int current = d.schemaVersion();
@@ -207,6 +346,18 @@ std::optional<ArchiveError> Archive::prepareSchema()
         m_schemaVersion = current;
         return std::nullopt;
     }
+    if (!create)
+        return err(ArchiveErrorCode::NotAnArchive,
+                   *found == 0 ? QStringLiteral("the database %1 holds no BrakeLab archive yet: "
+                                                "its administrator creates it with "
+                                                "'brakelab-cli archive init --db %1'")
+                                     .arg(m_folder)
+                               : QStringLiteral("the archive %1 has schema version %2: its "
+                                                "administrator upgrades it to %3 with "
+                                                "'brakelab-cli archive init --db %1'")
+                                     .arg(m_folder)
+                                     .arg(*found)
+                                     .arg(current));
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly,
                    *found == 0
@@ -264,7 +415,7 @@ std::optional<ArchiveError> Archive::prepareSchema()
 
 // ---- Saving ----------------------------------------------------------------------------------
 
-std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
+std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
 {
     int logs = 0;
     QSet<QString> roles;
@@ -286,6 +437,41 @@ std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
     if (test.analysis.size() != logs)
         return err(ArchiveErrorCode::InvalidInput,
                    QStringLiteral("%1 logs but %2 results").arg(logs).arg(test.analysis.size()));
+    return std::nullopt;
+}
+
+std::optional<ArchiveError> Archive::storeFilesOnServer(const NewTest &test)
+{
+    // In the save's transaction: the files and the test are committed together.
+    for (const NewFile &f : test.files) {
+        QByteArray bytes = f.bytes;
+        if (bytes.isEmpty() && !f.path.isEmpty()) {
+            QFile in(f.path);
+            if (!in.open(QIODevice::ReadOnly))
+                return err(ArchiveErrorCode::Io, QStringLiteral("cannot read %1: %2")
+                                                     .arg(QDir::toNativeSeparators(f.path),
+                                                          in.errorString()));
+            bytes = in.readAll();
+        }
+        if (bytes.size() != f.sizeBytes)
+            return err(ArchiveErrorCode::InvalidInput,
+                       QStringLiteral("file %1: %2 bytes given, %3 declared")
+                           .arg(f.name)
+                           .arg(bytes.size())
+                           .arg(f.sizeBytes));
+        if (sha256Hex(bytes) != f.sha256Hex)
+            return err(ArchiveErrorCode::StoreMismatch,
+                       QStringLiteral("file %1 changed since it was read: its SHA-256 differs")
+                           .arg(f.name));
+        if (auto e = m_db->exec(Stmt::StorePut,
+                                { QString::fromLatin1(f.sha256Hex), f.sizeBytes, bytes }))
+            return e;
+    }
+    return std::nullopt;
+}
+
+std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
+{
     for (const NewFile &f : test.files) {
         if (!f.bytes.isEmpty() || f.path.isEmpty()) {
             if (f.bytes.size() != f.sizeBytes)
@@ -350,10 +536,14 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
                                                    .arg(QDir::toNativeSeparators(m_folder)));
-    // The files first: a process killed after this and before the commit leaves files that no
-    // test references (harmless; the next save of the same bytes finds them there).
-    if (auto e = storeFiles(test))
+    if (auto e = checkFiles(test))
         return *e;
+    // The files first: a process killed after this and before the commit leaves files that no
+    // test references (harmless; the next save of the same bytes finds them there). On a server
+    // they go into the save's transaction.
+    if (!isServer())
+        if (auto e = storeFiles(test))
+            return *e;
 
     const QString created = nowUtc();
     const QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
@@ -373,6 +563,9 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
 
     SavedVersion saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
+        if (isServer())
+            if (auto e2 = storeFilesOnServer(test))
+                return e2;
         ArchiveResult<QVariant> next = m_db->value(Stmt::NextVersionId, {}, 1);
         if (!next)
             return next.error();
@@ -468,7 +661,10 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         return std::nullopt;
     });
     if (e)
-        return *e;
+        return replaces ? refused(*e, QStringLiteral("amend tests"),
+                                  QStringLiteral("brakelab_supervisor"))
+                        : refused(*e, QStringLiteral("save tests"),
+                                  QStringLiteral("brakelab_operator or brakelab_supervisor"));
     return saved;
 }
 
@@ -531,10 +727,11 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
         mark.created = parseUtc(created);
         mark.operatorName = operatorName;
         mark.reason = reason.trimmed();
+        mark.savedBy = isServer() ? m_login : QString();
         return std::nullopt;
     });
     if (e)
-        return *e;
+        return refused(*e, QStringLiteral("void tests"), QStringLiteral("brakelab_supervisor"));
     return mark;
 }
 
@@ -624,6 +821,7 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
             s.runs = r.at(10).toInt();
             s.created = parseUtc(r.at(11).toString());
             s.voided = r.at(12).toBool();
+            s.savedBy = r.value(13).toString();
             out.push_back(std::move(s));
         }
         return std::nullopt;
@@ -652,6 +850,7 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
     v.created = parseUtc(r.at(6).toString());
     v.content = r.at(7).toString().toUtf8();
     v.sha256Hex = r.at(8).toString().toLatin1();
+    v.savedBy = r.value(9).toString();
     QJsonParseError pe;
     v.json = QJsonDocument::fromJson(v.content, &pe).object();
     if (pe.error != QJsonParseError::NoError)
@@ -685,6 +884,7 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
         m.created = parseUtc(voided->front().at(1).toString());
         m.operatorName = voided->front().at(2).toString();
         m.reason = voided->front().at(3).toString();
+        m.savedBy = voided->front().value(4).toString();
         v.voided = m;
     }
     return v;
@@ -728,7 +928,22 @@ ArchiveResult<std::vector<ArchivedVersion>> Archive::history(qint64 testId)
 
 ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
 {
-    return m_store.get(file.sha256Hex);
+    if (!isServer())
+        return m_store.get(file.sha256Hex);
+    ArchiveResult<std::vector<Row>> rows
+        = m_db->rows(Stmt::StoreGet, { QString::fromLatin1(file.sha256Hex) });
+    if (!rows)
+        return rows.error();
+    if (rows->empty())
+        return err(ArchiveErrorCode::NotFound,
+                   QStringLiteral("the archive %1 does not hold the file %2 (%3)")
+                       .arg(m_folder, file.name, QString::fromLatin1(file.sha256Hex)));
+    const QByteArray bytes = rows->front().front().toByteArray();
+    if (sha256Hex(bytes) != file.sha256Hex)
+        return err(ArchiveErrorCode::StoreMismatch,
+                   QStringLiteral("the file %1 in the archive %2 does not match its SHA-256")
+                       .arg(file.name, m_folder));
+    return bytes;
 }
 
 ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, const QString &folder) const

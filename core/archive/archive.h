@@ -10,6 +10,11 @@
 // time; nothing is deleted. Every version and every void is an entry of an append-only hash
 // chain, which verify() walks.
 //
+// The same archive lives on the station's PostgreSQL server when opened with an address
+// postgresql://USER@HOST[:PORT]/DBNAME (core/archive/server_address.h): the same tables, chain
+// and verify over Qt Sql, the files in the database, the rights held by the server (docs/
+// archive.md, "The archive on the station's server").
+//
 // An Archive object and its database connection belong to the thread that opened it; another
 // thread opens its own (the desktop application's workers do).
 
@@ -38,11 +43,33 @@ public:
     /// missing. The schema version is checked before any other query: an older schema is
     /// upgraded (one transaction), a newer one refused (NewerSchema). A path to the database
     /// file itself is taken as its folder.
+    /// A server address opens the archive on the server, which must have been created by
+    /// initServer (`password` empty: libpq's ~/.pgpass or PGPASSWORD).
     static ArchiveResult<std::unique_ptr<Archive>> open(const QString &folder,
-                                                        Access access = Access::ReadWrite);
+                                                        Access access = Access::ReadWrite,
+                                                        const QString &password = {});
     /// Read-write when the archive can be written, else read-only (list, show, export and
     /// verify on a read-only medium). The archive must exist.
-    static ArchiveResult<std::unique_ptr<Archive>> openExisting(const QString &folder);
+    static ArchiveResult<std::unique_ptr<Archive>> openExisting(const QString &folder,
+                                                                const QString &password = {});
+
+    /// `brakelab-cli archive init`: creates (or upgrades) the archive on the server and the
+    /// group roles brakelab_operator, brakelab_supervisor and brakelab_auditor with their
+    /// rights; run again, it only puts the rights back. The login needs CREATEROLE (or is a
+    /// superuser) and the right to create tables in the database.
+    static ArchiveResult<std::unique_ptr<Archive>> initServer(const QString &address,
+                                                              const QString &password = {});
+    /// The archive's roles, as `archive grant --role` names them.
+    static QStringList serverRoles();
+    /// Puts the existing server login `login` into the group role of `role` ("operator",
+    /// "supervisor", "auditor") and out of the other two. Server only.
+    std::optional<ArchiveError> grant(const QString &login, const QString &role);
+    /// The archive's roles `login` is in (server), e.g. {"operator"}.
+    ArchiveResult<QStringList> rolesOf(const QString &login);
+
+    bool isServer() const;
+    /// Who saves: the server login (session_user) on a server, the system login otherwise.
+    QString login() const { return m_login; }
     ~Archive();
 
     static QString databaseFileName() { return QStringLiteral("archive.sqlite"); }
@@ -92,8 +119,15 @@ public:
 
 private:
     Archive(QString folder, Access access, std::unique_ptr<Db> db);
-    std::optional<ArchiveError> prepareSchema();
+    static ArchiveResult<std::unique_ptr<Archive>> openServer(const QString &address,
+                                                              Access access,
+                                                              const QString &password, bool init);
+    std::optional<ArchiveError> prepareSchema(bool create);
+    std::optional<ArchiveError> checkFiles(const NewTest &test);
     std::optional<ArchiveError> storeFiles(const NewTest &test);
+    std::optional<ArchiveError> storeFilesOnServer(const NewTest &test);
+    /// A refusal of the server, in words of the action refused.
+    ArchiveError refused(const ArchiveError &e, const QString &action, const QString &role) const;
     ArchiveResult<SavedVersion> save(const NewTest &test, std::optional<qint64> replaces,
                                      const QString &reason, const QString &operatorName);
     std::optional<ArchiveError> appendChain(const QString &kind, qint64 refId,
@@ -109,6 +143,7 @@ private:
     ContentStore m_store;
     int m_schemaVersion = 0;
     int m_openedSchemaVersion = 0;
+    QString m_login;
 };
 
 } // namespace brakelab::archive

@@ -26,6 +26,10 @@ QString archiveErrorKey(ArchiveErrorCode code)
         return QStringLiteral("newer_schema");
     case ArchiveErrorCode::StoreMismatch:
         return QStringLiteral("store_mismatch");
+    case ArchiveErrorCode::PermissionDenied:
+        return QStringLiteral("permission_denied");
+    case ArchiveErrorCode::PasswordNeeded:
+        return QStringLiteral("password_needed");
     case ArchiveErrorCode::Io:
         break;
     }

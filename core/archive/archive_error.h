@@ -20,6 +20,8 @@ enum class ArchiveErrorCode {
     NotAnArchive,   ///< the file is no BrakeLab archive (or not a database at all)
     NewerSchema,    ///< made by a newer BrakeLab: this version cannot read it safely
     StoreMismatch,  ///< a file's bytes do not match their SHA-256 (changed on disk)
+    PermissionDenied, ///< the archive server refuses this to the login (its role, docs/archive.md)
+    PasswordNeeded, ///< the archive server wants a password that libpq did not find
     Io,             ///< any other error of the database or the file system
 };
 

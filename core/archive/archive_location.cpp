@@ -6,6 +6,8 @@
 #include <QSettings>
 #include <QStandardPaths>
 
+#include "core/archive/server_address.h"
+
 namespace brakelab::archive {
 
 namespace {
@@ -34,13 +36,17 @@ QString ArchiveLocation::defaultFolder()
 
 QString ArchiveLocation::resolve(const QString &explicitPath, const QString &settingsValue)
 {
+    // A server address is kept as written (cleanPath would fold its "//").
+    auto clean = [](const QString &s) {
+        return ServerAddress::isServer(s) ? s : QDir::cleanPath(s);
+    };
     if (!explicitPath.trimmed().isEmpty())
-        return QDir::cleanPath(explicitPath.trimmed());
+        return clean(explicitPath.trimmed());
     const QString env = qEnvironmentVariable(kEnvironment).trimmed();
     if (!env.isEmpty())
-        return QDir::cleanPath(env);
+        return clean(env);
     if (!settingsValue.trimmed().isEmpty())
-        return QDir::cleanPath(settingsValue.trimmed());
+        return clean(settingsValue.trimmed());
     return defaultFolder();
 }
 

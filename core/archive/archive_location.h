@@ -5,7 +5,8 @@
 
 namespace brakelab::archive {
 
-/// Where the archive is (docs/archive.md): `--db PATH` first, then the BRAKELAB_ARCHIVE
+/// Where the archive is (docs/archive.md): `--db PATH` (a folder, or a server address
+/// postgresql://USER@HOST[:PORT]/DBNAME, core/archive/server_address.h) first, then the BRAKELAB_ARCHIVE
 /// environment variable, then the folder set in the desktop application's Preferences, then the
 /// default, the desktop application's QStandardPaths::AppDataLocation + "/archive" (the same folder
 /// for the desktop application and brakelab-cli).

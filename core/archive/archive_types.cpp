@@ -204,6 +204,9 @@ QJsonObject versionToJson(const ArchivedVersion &v)
     o[QLatin1String("settings")] = v.settings();
     o[QLatin1String("verdict")] = v.verdict();
     o[QLatin1String("amendment")] = v.json.value(QLatin1String("amendment"));
+    // On a server: the login that saved it, as the server recorded it.
+    if (!v.savedBy.isEmpty())
+        o[QLatin1String("saved_by")] = v.savedBy;
     QJsonArray files;
     for (const StoredFile &f : v.files) {
         QJsonObject j;
@@ -222,6 +225,8 @@ QJsonObject versionToJson(const ArchivedVersion &v)
         j[QLatin1String("reason")] = v.voided->reason;
         j[QLatin1String("operator")] = v.voided->operatorName;
         j[QLatin1String("time")] = v.voided->created.toString(Qt::ISODateWithMs);
+        if (!v.voided->savedBy.isEmpty())
+            j[QLatin1String("saved_by")] = v.voided->savedBy;
         o[QLatin1String("voided")] = j;
     } else {
         o[QLatin1String("voided")] = QJsonValue(QJsonValue::Null);

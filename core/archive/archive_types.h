@@ -84,6 +84,7 @@ struct VoidMark {
     qint64 id = 0;
     QDateTime created;   ///< UTC
     QString operatorName;
+    QString savedBy;     ///< the server login that saved it (server archives; else empty)
     QString reason;
 };
 
@@ -101,6 +102,7 @@ struct ArchivedVersion {
     QJsonObject json;     ///< `content` parsed
     std::vector<StoredFile> files;
     std::optional<VoidMark> voided;
+    QString savedBy;      ///< the server login that saved it (server archives; else empty)
 
     QJsonObject meta() const { return json.value(QLatin1String("meta")).toObject(); }
     QJsonObject settings() const { return json.value(QLatin1String("settings")).toObject(); }
@@ -127,6 +129,7 @@ struct TestSummary {
     int runs = 0;
     QDateTime created;  ///< UTC, of the current version
     bool voided = false;
+    QString savedBy;    ///< the server login that saved the current version (or empty)
 };
 
 /// A search. Empty fields do not filter.

@@ -82,6 +82,17 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
                             .arg(t));
     }
 
+    // The server: no role may have been granted UPDATE, DELETE or TRUNCATE by hand.
+    if (!d.text(Stmt::ForbiddenGrants).isEmpty()) {
+        ArchiveResult<std::vector<Row>> grants = m_db->rows(Stmt::ForbiddenGrants);
+        if (grants)
+            for (const Row &r : *grants)
+                problem(report, "guard",
+                        QStringLiteral("the login or role %1 was given the right to %2 the table "
+                                       "%3 (nobody may)")
+                            .arg(r.at(0).toString(), r.at(2).toString().toLower(), r.at(1).toString()));
+    }
+
     // 3. The chain, every content against its hash, every row against its content: one snapshot
     //    (another program may be saving meanwhile).
     auto e = m_db->read([&]() -> std::optional<ArchiveError> {
@@ -108,16 +119,26 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         const qint64 maxSize = r.at(1).toLongLong(), minSize = r.at(2).toLongLong();
         const qint64 version = r.at(3).toLongLong();
         const QString name = r.at(4).toString();
-        const QString where = QStringLiteral("store file %1 (%2 of test %3)")
-                                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                                  .arg(version);
+        const QString where = isServer()
+            ? QStringLiteral("stored file %1 (%2 of test %3)").arg(QString::fromLatin1(sha), name).arg(version)
+            : QStringLiteral("store file %1 (%2 of test %3)")
+                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
+                  .arg(version);
         ++report.files;
         if (maxSize != minSize)
             problem(report, "row", QStringLiteral("%1 is listed with two sizes (%2 and %3 bytes)")
                                        .arg(where)
                                        .arg(minSize)
                                        .arg(maxSize));
-        switch (m_store.check(sha, maxSize)) {
+        // On a server the bytes are in the database; the server hashes them.
+        ContentStore::State state = ContentStore::State::Ok;
+        if (!isServer())
+            state = m_store.check(sha, maxSize);
+        else if (r.value(5).isNull())
+            state = ContentStore::State::Missing;
+        else if (r.value(5).toLongLong() != maxSize || r.value(6).toString().toLatin1() != sha)
+            state = ContentStore::State::Changed;
+        switch (state) {
         case ContentStore::State::Ok:
             break;
         case ContentStore::State::Missing:

@@ -91,9 +91,91 @@ ArchiveResult<std::unique_ptr<Db>> Db::open(const QString &file, Access access,
     return d;
 }
 
+ArchiveResult<std::unique_ptr<Db>> Db::openServer(const ServerAddress &address,
+                                                  const QString &password, Access access,
+                                                  const Dialect &dialect)
+{
+    if (!QSqlDatabase::isDriverAvailable(dialect.driver))
+        return error(ArchiveErrorCode::Io,
+                     QStringLiteral("the Qt database driver %1 is not installed (Debian: "
+                                    "libqt6sql6-psql)")
+                         .arg(dialect.driver));
+    std::unique_ptr<Db> d(new Db(dialect, address.toString(), access));
+    QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
+    db.setHostName(address.host);
+    db.setPort(address.port);
+    db.setUserName(address.user);
+    db.setDatabaseName(address.database);
+    if (!password.isEmpty())
+        db.setPassword(password);
+    db.setConnectOptions(dialect.connectOptions);
+    if (!db.open()) {
+        const QSqlError e = db.lastError();
+        return d->classify(e.nativeErrorCode(),
+                           e.databaseText().isEmpty() ? e.text() : e.databaseText(),
+                           QStringLiteral("cannot connect"));
+    }
+    for (const QString &sql : dialect.onOpen)
+        if (auto e = d->execText(sql))
+            return *e;
+    if (access == Access::ReadOnly)
+        if (auto e = d->execText(QStringLiteral("SET SESSION CHARACTERISTICS AS TRANSACTION "
+                                                "READ ONLY")))
+            return *e;
+    return d;
+}
+
 ArchiveError Db::classify(const QString &code, const QString &driverText,
                           const QString &what) const
 {
+    if (m_dialect.server) {
+        // One line: libpq's messages end in a newline and may hold a second line of detail
+        // (the CONTEXT of a trigger, not for the operator); Qt appends the SQLSTATE.
+        QString text = driverText.simplified();
+        text = text.section(QLatin1String(" CONTEXT:"), 0, 0);
+        if (!code.isEmpty())
+            text.remove(QStringLiteral(" (%1)").arg(code));
+        if (text.startsWith(QLatin1String("ERROR: ")))
+            text = text.mid(7);
+        const QString technical = QStringLiteral(" (%1: %2)").arg(what, text);
+        const QString where = m_file; // the server address, without password
+        if (m_dialect.passwordCodes.contains(code)
+            || text.contains(QLatin1String("no password supplied"))
+            || text.contains(QLatin1String("password authentication failed")))
+            return error(ArchiveErrorCode::PasswordNeeded,
+                         QStringLiteral("the archive server %1 did not accept the login without "
+                                        "its password (put it in ~/.pgpass or PGPASSWORD)%2")
+                             .arg(where, technical));
+        if (m_dialect.permissionCodes.contains(code))
+            return error(ArchiveErrorCode::PermissionDenied,
+                         QStringLiteral("the archive server %1 refuses this: %2")
+                             .arg(where, text));
+        if (m_dialect.busyCodes.contains(code))
+            return error(ArchiveErrorCode::Busy,
+                         QStringLiteral("the archive server %1 stayed busy with other saves; "
+                                        "nothing was saved%2").arg(where, technical));
+        if (m_dialect.fullCodes.contains(code))
+            return error(ArchiveErrorCode::DiskFull,
+                         QStringLiteral("the disk of the archive server %1 is full; nothing was "
+                                        "saved%2").arg(where, technical));
+        if (m_dialect.readOnlyCodes.contains(code))
+            return error(ArchiveErrorCode::ReadOnly,
+                         QStringLiteral("the archive on %1 is open read-only; nothing was saved%2")
+                             .arg(where, technical));
+        if (m_dialect.corruptCodes.contains(code))
+            return error(ArchiveErrorCode::Corrupt,
+                         QStringLiteral("the archive server %1 reports damaged data%2")
+                             .arg(where, technical));
+        if (m_dialect.notADatabaseCodes.contains(code))
+            return error(ArchiveErrorCode::NotAnArchive,
+                         QStringLiteral("%1 holds no BrakeLab archive%2").arg(where, technical));
+        if (code.isEmpty() || code.startsWith(QLatin1String("08"))
+            || m_dialect.ioCodes.contains(code))
+            return error(ArchiveErrorCode::Io,
+                         QStringLiteral("cannot reach the archive server %1%2").arg(where, technical));
+        return error(ArchiveErrorCode::Io, QStringLiteral("the archive server %1: %2: %3")
+                                               .arg(where, what, text));
+    }
     const QString folder = QFileInfo(m_file).absolutePath();
     const QString shownFolder = QDir::toNativeSeparators(folder);
     const QString technical = QStringLiteral(" (%1: %2)").arg(what, driverText);
@@ -247,12 +329,17 @@ ArchiveResult<QVariant> Db::value(Stmt stmt, const QVariantList &values, const Q
 }
 
 std::optional<ArchiveError>
-Db::transaction(const QString &begin, const std::function<std::optional<ArchiveError>()> &body)
+Db::transaction(const QString &begin, const QStringList &then,
+                const std::function<std::optional<ArchiveError>()> &body)
 {
     for (int attempt = 1;; ++attempt) {
         std::optional<ArchiveError> e = execText(begin);
         if (!e) {
-            e = body();
+            for (const QString &sql : then)
+                if (!e)
+                    e = execText(sql);
+            if (!e)
+                e = body();
             if (!e)
                 e = execText(m_dialect.commit);
             if (!e)
@@ -274,12 +361,12 @@ std::optional<ArchiveError> Db::write(const std::function<std::optional<ArchiveE
     if (m_access == Access::ReadOnly)
         return error(ArchiveErrorCode::ReadOnly,
                      QStringLiteral("%1 is open read-only").arg(QDir::toNativeSeparators(m_file)));
-    return transaction(m_dialect.beginWrite, body);
+    return transaction(m_dialect.beginWrite, m_dialect.writeLock, body);
 }
 
 std::optional<ArchiveError> Db::read(const std::function<std::optional<ArchiveError>()> &body)
 {
-    return transaction(m_dialect.beginRead, body);
+    return transaction(m_dialect.beginRead, {}, body);
 }
 
 } // namespace brakelab::archive

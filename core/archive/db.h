@@ -7,6 +7,7 @@
 // with the busy/locked handling in one place (bounded retries); errors classified once.
 
 #include "core/archive/archive_error.h"
+#include "core/archive/server_address.h"
 #include "core/archive/sql_dialect.h"
 
 #include <QHash>
@@ -36,6 +37,11 @@ public:
     /// Opens (and, read-write, creates) the database file. Runs the dialect's onOpen statements.
     static ArchiveResult<std::unique_ptr<Db>> open(const QString &file, Access access,
                                                    const Dialect &dialect);
+    /// Connects to the archive on a server (the dialect's driver). An empty password lets libpq
+    /// look in ~/.pgpass and PGPASSWORD; PasswordNeeded when the server wants one it did not find.
+    static ArchiveResult<std::unique_ptr<Db>> openServer(const ServerAddress &address,
+                                                         const QString &password, Access access,
+                                                         const Dialect &dialect);
     ~Db();
     Db(const Db &) = delete;
     Db &operator=(const Db &) = delete;
@@ -72,7 +78,7 @@ public:
 
 private:
     Db(const Dialect &dialect, QString file, Access access);
-    std::optional<ArchiveError> transaction(const QString &begin,
+    std::optional<ArchiveError> transaction(const QString &begin, const QStringList &then,
                                             const std::function<std::optional<ArchiveError>()> &body);
     ArchiveResult<QSqlQuery *> prepared(const QString &sql);
     std::optional<ArchiveError> run(QSqlQuery &q, const QVariantList &values, const QString &what);

@@ -188,10 +188,10 @@ namespace {
             "VALUES (?, ?, ?, ?, ?, ?)");
         set(Stmt::VersionById,
             "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
-            "sha256 FROM versions WHERE id = ?");
+            "sha256, '' FROM versions WHERE id = ?");
         set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
         set(Stmt::VoidOfVersion,
-            "SELECT id, created_utc, operator, reason FROM voids WHERE version_id = ?");
+            "SELECT id, created_utc, operator, reason, '' FROM voids WHERE version_id = ?");
         set(Stmt::VersionFiles,
             "SELECT position, role, name, sha256, size_bytes FROM version_files "
             "WHERE version_id = ? ORDER BY position");
@@ -256,7 +256,7 @@ namespace {
         ListSql &l = d.list;
         l.select = QStringLiteral(
             "SELECT v.id, v.test_id, v.version, v.plate, v.vin, v.make_model, v.operator, "
-            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided "
+            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided, '' "
             "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");

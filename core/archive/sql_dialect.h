@@ -61,6 +61,12 @@ enum class Stmt {
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
     SearchCount,       ///< search-index query, cap -> matches, counted up to the cap
+    // The server (PostgreSQL) only; empty in a dialect without them.
+    SessionUser,       ///< the login of this connection
+    StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)
+    StoreGet,          ///< sha256 -> bytes
+    LoginRoles,        ///< login -> the archive's group roles it is in (one per row)
+    ForbiddenGrants,   ///< grantee, table, privilege of every UPDATE, DELETE or TRUNCATE right
     Count_
 };
 
@@ -85,7 +91,10 @@ struct ListSql {
 
 /// One backend's SQL.
 struct Dialect {
-    QString driver;            ///< Qt Sql driver name ("QSQLITE")
+    QString driver;            ///< Qt Sql driver name ("QSQLITE", "QPSQL")
+    /// A database server (PostgreSQL): the files are kept in the database (store_files), the
+    /// schema is created by `archive init` only, and the server enforces the roles.
+    bool server = false;
     QString connectOptions;    ///< QSqlDatabase::setConnectOptions for read-write use
     QString readOnlyOption;    ///< appended for read-only use
     /// Read-only, when the database cannot be opened in place (a WAL database on a read-only
@@ -98,6 +107,8 @@ struct Dialect {
     /// Run when opened for writing (a busy database skips it: another program has it open).
     QStringList onOpenWrite;
     QString beginWrite;        ///< starts a write transaction that takes the write lock at once
+    /// Run after beginWrite: the lock that serialises the appends to the chain (the server).
+    QStringList writeLock;
     QString beginRead;
     QString commit;
     QString rollback;
@@ -107,9 +118,12 @@ struct Dialect {
     ListSql list;
     /// The triggers migrations create to refuse UPDATE and DELETE; verify reports a missing one.
     QStringList guardTriggers;
+    /// The server: run by `archive init` after the migrations, every time (idempotent): the
+    /// group roles and their rights.
+    QStringList serverRoles;
     /// Native error codes (QSqlError::nativeErrorCode) by meaning.
     QStringList busyCodes, fullCodes, readOnlyCodes, corruptCodes, notADatabaseCodes,
-        cantOpenCodes, ioCodes;
+        cantOpenCodes, ioCodes, permissionCodes, passwordCodes;
 
     int schemaVersion() const { return int(migrations.size()); }
     const QString &text(Stmt s) const { return sql[std::size_t(s)]; }
@@ -117,6 +131,10 @@ struct Dialect {
 
 /// SQLite 3 (Qt's QSQLITE driver, Debian libqt6sql6-sqlite): WAL journal, FULL synchronous.
 const Dialect &sqliteDialect();
+
+/// PostgreSQL 15 (Qt's QPSQL driver, Debian libqt6sql6-psql): the same tables, the files in
+/// a bytea table, the roles brakelab_operator, brakelab_supervisor and brakelab_auditor.
+const Dialect &postgresDialect();
 
 /// The schema version this BrakeLab writes.
 inline int currentSchemaVersion()

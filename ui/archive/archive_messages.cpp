@@ -46,6 +46,14 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
         text = tr("A file changed on the disk after it was read: its SHA-256 no longer matches. "
                   "It was not archived; open the log again.");
         break;
+    case ArchiveErrorCode::PermissionDenied:
+        text = tr("The archive server does not allow this to your login. Saving needs the role "
+                  "of an operator, amending and voiding that of a supervisor; ask the station's "
+                  "administrator.");
+        break;
+    case ArchiveErrorCode::PasswordNeeded:
+        text = tr("The archive server needs the password of your login.");
+        break;
     case ArchiveErrorCode::Io:
         text = tr("The archive could not be read or written.");
         break;

@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// A throwaway PostgreSQL server for the tests of the archive on a server (header only): initdb
+// and pg_ctl in a temporary folder, on a free port of 127.0.0.1, stopped and removed when the
+// object goes. Started once per test program. Run as root (a container), the server runs as the
+// unprivileged user "nobody" (PostgreSQL refuses root). The binaries are looked for in
+// $BRAKELAB_PG_BIN, then /usr/lib/postgresql/15/bin; without them (or without Qt's QPSQL
+// driver), available() is false and why() says what is missing: the tests skip.
+//
+// Logins: the administrator "brakelab_admin" (superuser, who runs archive init) and any made by
+// createLogin(); every one has the password password(), asked by the server over TCP
+// (scram-sha-256), found by libpq in PGPASSWORD, which the test program sets.
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QProcess>
+#include <QSqlDatabase>
+#include <QSqlError>
+#include <QSqlQuery>
+#include <QString>
+#include <QTemporaryDir>
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <memory>
+
+namespace brakelab::test {
+
+class PgTestServer
+{
+public:
+    static QString password() { return QStringLiteral("brakelab-test-pw"); }
+    static QString admin() { return QStringLiteral("brakelab_admin"); }
+
+    PgTestServer()
+    {
+        QString bin = qEnvironmentVariable("BRAKELAB_PG_BIN");
+        if (bin.isEmpty())
+            bin = QStringLiteral("/usr/lib/postgresql/15/bin");
+        m_bin = bin;
+        if (!QFileInfo(bin + QStringLiteral("/initdb")).isExecutable()
+            || !QFileInfo(bin + QStringLiteral("/pg_ctl")).isExecutable()) {
+            m_why = QStringLiteral("PostgreSQL is not installed (no initdb and pg_ctl in %1; "
+                                   "Debian: postgresql-15)")
+                        .arg(bin);
+            return;
+        }
+        if (!QSqlDatabase::isDriverAvailable(QStringLiteral("QPSQL"))) {
+            m_why = QStringLiteral("Qt's PostgreSQL driver is not installed (Debian: "
+                                   "libqt6sql6-psql)");
+            return;
+        }
+        m_dir = std::make_unique<QTemporaryDir>(QDir::tempPath() + QStringLiteral("/brakelab-pg-XXXXXX"));
+        if (!m_dir->isValid()) {
+            m_why = QStringLiteral("cannot create a temporary folder");
+            return;
+        }
+        m_asRoot = ::geteuid() == 0;
+        if (m_asRoot && !chownToNobody(m_dir->path())) {
+            m_why = QStringLiteral("running as root, and the folder cannot be given to 'nobody'");
+            return;
+        }
+        const QString pwfile = m_dir->filePath(QStringLiteral("pw"));
+        {
+            QFile f(pwfile);
+            if (!f.open(QIODevice::WriteOnly))
+                return;
+            f.write(password().toUtf8() + '\n');
+        }
+        chownToNobody(pwfile);
+        QString out;
+        if (!run(QStringLiteral("initdb"),
+                 { QStringLiteral("-D"), dataDir(), QStringLiteral("-U"), admin(),
+                   QStringLiteral("--pwfile=") + pwfile, QStringLiteral("--auth-local=trust"),
+                   QStringLiteral("--auth-host=scram-sha-256"), QStringLiteral("--encoding=UTF8"),
+                   QStringLiteral("--locale=C"), QStringLiteral("-N") },
+                 &out)) {
+            m_why = QStringLiteral("initdb failed: ") + out.right(400);
+            return;
+        }
+        // A free port: the system gives one to a socket bound to port 0; taken by the server a
+        // moment later (another program taking it meanwhile: a second try).
+        for (int attempt = 0; attempt < 3 && !m_running; ++attempt) {
+            m_port = freePort();
+            m_running = run(QStringLiteral("pg_ctl"),
+                            { QStringLiteral("-D"), dataDir(), QStringLiteral("-l"),
+                              m_dir->filePath(QStringLiteral("server.log")), QStringLiteral("-w"),
+                              QStringLiteral("-t"), QStringLiteral("60"), QStringLiteral("-o"),
+                              QStringLiteral("-p %1 -k %2 -c listen_addresses=127.0.0.1 -c "
+                                             "fsync=off -c synchronous_commit=off -c "
+                                             "max_connections=40")
+                                  .arg(m_port)
+                                  .arg(m_dir->path()),
+                              QStringLiteral("start") },
+                            &out);
+        }
+        if (!m_running) {
+            QFile log(m_dir->filePath(QStringLiteral("server.log")));
+            log.open(QIODevice::ReadOnly);
+            m_why = QStringLiteral("the PostgreSQL server did not start: ") + out.right(300)
+                + QString::fromUtf8(log.readAll().right(400));
+            return;
+        }
+        qputenv("PGPASSWORD", password().toUtf8());
+        // ~/.pgpass of the user must not answer for the test's server.
+        qputenv("PGPASSFILE", QFile::encodeName(m_dir->filePath(QStringLiteral("no-pgpass"))));
+    }
+
+    ~PgTestServer()
+    {
+        if (m_running)
+            run(QStringLiteral("pg_ctl"), { QStringLiteral("-D"), dataDir(), QStringLiteral("-w"),
+                                            QStringLiteral("-m"), QStringLiteral("immediate"),
+                                            QStringLiteral("stop") },
+                nullptr);
+    }
+
+    bool available() const { return m_running; }
+    QString why() const { return m_why; }
+    int port() const { return m_port; }
+
+    /// postgresql://USER@127.0.0.1:PORT/DATABASE
+    QString url(const QString &user, const QString &database) const
+    {
+        return QStringLiteral("postgresql://%1@127.0.0.1:%2/%3").arg(user).arg(m_port).arg(database);
+    }
+
+    /// Runs SQL as the administrator in `database`; the error text, or empty.
+    QString adminSql(const QString &sql, const QString &database = QStringLiteral("postgres")) const
+    {
+        return sqlAs(admin(), sql, database);
+    }
+
+    /// Runs SQL as `user` in `database` (a fresh connection); the server's error text, or empty.
+    QString sqlAs(const QString &user, const QString &sql, const QString &database) const
+    {
+        static int serial = 0;
+        const QString name = QStringLiteral("pg-test-%1").arg(++serial);
+        QString error;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
+            db.setHostName(QStringLiteral("127.0.0.1"));
+            db.setPort(m_port);
+            db.setUserName(user);
+            db.setPassword(password());
+            db.setDatabaseName(database);
+            if (!db.open()) {
+                error = db.lastError().text();
+            } else {
+                QSqlQuery q(db);
+                if (!q.exec(sql))
+                    error = q.lastError().databaseText().isEmpty() ? q.lastError().text()
+                                                                    : q.lastError().databaseText();
+                if (error.isEmpty())
+                    error.clear();
+            }
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(name);
+        return error.isEmpty() ? QString() : error.simplified();
+    }
+
+    /// A new, empty database owned by the administrator.
+    bool createDatabase(const QString &name) const
+    {
+        return adminSql(QStringLiteral("CREATE DATABASE \"%1\"").arg(name)).isEmpty();
+    }
+
+    /// A login (role with LOGIN) with password(); existing ones are kept.
+    bool createLogin(const QString &name) const
+    {
+        const QString e = adminSql(
+            QStringLiteral("CREATE ROLE \"%1\" LOGIN PASSWORD '%2'").arg(name, password()));
+        return e.isEmpty() || e.contains(QLatin1String("already exists"));
+    }
+
+private:
+    QString dataDir() const { return m_dir->filePath(QStringLiteral("data")); }
+
+    static bool chownToNobody(const QString &path)
+    {
+        return ::chown(QFile::encodeName(path).constData(), 65534, 65534) == 0;
+    }
+
+    static int freePort()
+    {
+        const int s = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in a {};
+        a.sin_family = AF_INET;
+        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+        a.sin_port = 0;
+        socklen_t len = sizeof a;
+        int port = 0;
+        if (::bind(s, reinterpret_cast<sockaddr *>(&a), sizeof a) == 0
+            && ::getsockname(s, reinterpret_cast<sockaddr *>(&a), &len) == 0)
+            port = ntohs(a.sin_port);
+        ::close(s);
+        return port;
+    }
+
+    bool run(const QString &tool, const QStringList &args, QString *out) const
+    {
+        QProcess p;
+        p.setProcessChannelMode(QProcess::MergedChannels);
+        const QString exe = m_bin + u'/' + tool;
+        if (m_asRoot)
+            p.start(QStringLiteral("setpriv"),
+                    QStringList { QStringLiteral("--reuid=65534"), QStringLiteral("--regid=65534"),
+                                  QStringLiteral("--clear-groups"), exe }
+                        + args);
+        else
+            p.start(exe, args);
+        if (!p.waitForStarted(10000)) {
+            if (out)
+                *out = p.errorString();
+            return false;
+        }
+        p.waitForFinished(120000);
+        if (out)
+            *out = QString::fromLocal8Bit(p.readAll());
+        return p.exitStatus() == QProcess::NormalExit && p.exitCode() == 0;
+    }
+
+    QString m_bin;
+    QString m_why;
+    std::unique_ptr<QTemporaryDir> m_dir;
+    bool m_asRoot = false;
+    bool m_running = false;
+    int m_port = 0;
+};
+
+} // namespace brakelab::test
