@@ -58,6 +58,7 @@ namespace {
           "  verify            check the archive against its hash chain and its store\n"
           "  init              create the archive on a PostgreSQL server, with its roles\n"
           "  grant USER --role operator|supervisor|auditor   give a server login its role\n"
+          "  sync --from LOCAL --db URL   upload a laptop's archive folder to the server\n"
           "\n"
           "Every command takes --db PATH (default: $BRAKELAB_ARCHIVE, the desktop application's\n"
           "Preferences, or its data folder); PATH may be a server address\n"
@@ -892,6 +893,77 @@ namespace {
         return kExitOk;
     }
 
+    int syncCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Upload to the archive server every test (and void mark) of a laptop's archive folder "
+            "that the server does not hold yet, each with its logs and record, its original save "
+            "time and operator and its SHA-256; mark them synced in the folder. Run it as often "
+            "as you like: nothing is uploaded twice. Prints one line per test uploaded; exit 1 "
+            "when the server refused some (an operator's login cannot upload amendments or "
+            "voids)."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("from"),
+            QStringLiteral("The laptop's archive folder (default: Preferences' folder, or the "
+                           "desktop application's data folder)."),
+            QStringLiteral("LOCAL") });
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        if (!p.positionalArguments().isEmpty()) {
+            err(QStringLiteral("brakelab-cli archive sync: no positional argument expected"));
+            return kExitUsage;
+        }
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive sync: --db postgresql://USER@HOST[:PORT]/DBNAME "
+                               "expected"));
+            return kExitUsage;
+        }
+        QString from = p.value(QStringLiteral("from"));
+        if (from.isEmpty()) {
+            const QString setting = archive::ArchiveLocation::desktopSetting();
+            from = archive::ServerAddress::isServer(setting) || setting.isEmpty()
+                ? archive::ArchiveLocation::defaultFolder()
+                : setting;
+        }
+        if (archive::ServerAddress::isServer(from)) {
+            err(QStringLiteral("brakelab-cli archive sync: --from is the laptop's archive folder"));
+            return kExitUsage;
+        }
+        auto local = Archive::openExisting(from);
+        if (!local)
+            return archiveFailure(local.error());
+        auto server = Archive::openExisting(url);
+        if (!server)
+            return archiveFailure(server.error());
+        auto report = (*local)->uploadTo(**server, [](const archive::SyncStep &s) {
+            outLine(QStringLiteral("%1 %2 %3 -> %4")
+                        .arg(s.uploaded ? QStringLiteral("uploaded") : QStringLiteral("found"),
+                             s.kind == QLatin1String("void") ? QStringLiteral("void mark")
+                                                             : QStringLiteral("test"))
+                        .arg(s.localId)
+                        .arg(s.serverId));
+        });
+        if (!report)
+            return archiveFailure(report.error());
+        for (const QString &r : report->refused)
+            err(QStringLiteral("brakelab-cli: archive sync: ") + r);
+        outLine(QStringLiteral("synced %1 with %2: %3 test versions and %4 void marks uploaded, %5 "
+                               "found on the server, %6 synced before, %7 refused")
+                    .arg(QDir::toNativeSeparators((*local)->folder()), (*server)->folder())
+                    .arg(report->versionsUploaded)
+                    .arg(report->voidsUploaded)
+                    .arg(report->alreadyThere)
+                    .arg(report->alreadyMarked)
+                    .arg(report->refused.size()));
+        return report->refused.isEmpty() ? kExitOk : kExitProblems;
+    }
+
 } // namespace
 
 bool archiveNeedsGui(int argc, char *argv[])
@@ -933,6 +1005,8 @@ int archiveCommand(const QStringList &args)
         return initCommand(rest);
     if (command == QLatin1String("grant"))
         return grantCommand(rest);
+    if (command == QLatin1String("sync"))
+        return syncCommand(rest);
     err(QStringLiteral("brakelab-cli archive: unknown command '%1'\n").arg(command)
         + QString::fromLatin1(kArchiveUsage));
     return kExitUsage;

@@ -822,6 +822,7 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
             s.created = parseUtc(r.at(11).toString());
             s.voided = r.at(12).toBool();
             s.savedBy = r.value(13).toString();
+            s.synced = r.value(14).toBool();
             out.push_back(std::move(s));
         }
         return std::nullopt;

@@ -67,6 +67,14 @@ public:
     /// The archive's roles `login` is in (server), e.g. {"operator"}.
     ArchiveResult<QStringList> rolesOf(const QString &login);
 
+    /// `archive sync`: uploads to `server` every version and void mark of this (folder)
+    /// archive that the server does not hold, oldest first, each in one server transaction, with
+    /// its content byte-identical (the original save time, operator and SHA-256 kept) and its
+    /// files; marks each one here as synced. Run again, or after an interrupted run, it uploads
+    /// nothing twice: the server is asked for each version's uuid. `step` sees every item.
+    ArchiveResult<SyncReport> uploadTo(Archive &server,
+                                       const std::function<void(const SyncStep &)> &step = {});
+
     bool isServer() const;
     /// Who saves: the server login (session_user) on a server, the system login otherwise.
     QString login() const { return m_login; }

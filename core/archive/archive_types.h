@@ -130,6 +130,7 @@ struct TestSummary {
     QDateTime created;  ///< UTC, of the current version
     bool voided = false;
     QString savedBy;    ///< the server login that saved the current version (or empty)
+    bool synced = false; ///< a folder archive's test uploaded to a server (archive sync)
 };
 
 /// A search. Empty fields do not filter.
@@ -151,6 +152,23 @@ struct SavedVersion {
     qint64 testId = 0;
     int version = 1;
     QByteArray sha256Hex;
+};
+
+/// What `archive sync` did (Archive::uploadTo).
+struct SyncReport {
+    int versionsUploaded = 0;
+    int voidsUploaded = 0;
+    int alreadyThere = 0;   ///< found on the server (an earlier or interrupted sync): only marked
+    int alreadyMarked = 0;  ///< marked as synced before this run
+    QStringList refused;    ///< one English line per test the server did not take (and why)
+};
+
+/// One step of a sync, for progress output.
+struct SyncStep {
+    QString kind;     ///< "version" or "void"
+    qint64 localId = 0;
+    qint64 serverId = 0;
+    bool uploaded = false; ///< false: it was on the server already
 };
 
 /// One finding of verify.

@@ -124,6 +124,23 @@ namespace {
                        "new.make_model, new.operator, new.site); END"),
     };
 
+    // Schema version 3: the marks of a laptop's tests uploaded to the station's server
+    // (`archive sync`), append-only like the rest.
+    const QStringList kSchemaV2toV3 {
+        QStringLiteral(
+            "CREATE TABLE synced ("
+            " uuid TEXT NOT NULL,"
+            " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+            " server TEXT NOT NULL,"
+            " server_id INTEGER NOT NULL,"
+            " synced_utc TEXT NOT NULL,"
+            " PRIMARY KEY (uuid, server))"),
+        QStringLiteral("CREATE TRIGGER synced_no_update BEFORE UPDATE ON synced BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER synced_no_delete BEFORE DELETE ON synced BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -148,11 +165,12 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1, kSchemaV1toV2 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3 };
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
-            QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update") };
+            QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update"),
+            QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
         d.fullCodes = { QStringLiteral("13") }; // FULL
@@ -252,11 +270,26 @@ namespace {
         set(Stmt::CountVersions, "SELECT count(*) FROM versions");
         set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
                                "WHERE version_search MATCH ? LIMIT ?)");
+        set(Stmt::SyncVersionPage,
+            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
+            "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
+            "ORDER BY id LIMIT ?");
+        set(Stmt::SyncVoidPage,
+            "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
+            "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
+            "LIMIT ?");
+        set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
+        set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
+        set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
+        set(Stmt::InsertSynced,
+            "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
+
 
         ListSql &l = d.list;
         l.select = QStringLiteral(
             "SELECT v.id, v.test_id, v.version, v.plate, v.vin, v.make_model, v.operator, "
-            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided, '' "
+            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided, '', "
+            "EXISTS (SELECT 1 FROM synced s WHERE s.uuid = v.uuid) "
             "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");

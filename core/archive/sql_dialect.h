@@ -61,6 +61,16 @@ enum class Stmt {
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
     SearchCount,       ///< search-index query, cap -> matches, counted up to the cap
+    // Sync (a laptop's folder archive uploaded to the server)
+    SyncVersionPage,   ///< after id, limit -> id, uuid, test_uuid, version, created_utc,
+                       ///< test_date, plate, vin, make_model, operator, site, station, verdict,
+                       ///< runs, content, sha256
+    SyncVoidPage,      ///< after id, limit -> id, uuid, created_utc, operator, reason, content,
+                       ///< sha256, the voided version's uuid
+    VersionByUuid,     ///< uuid -> id, test_id, sha256
+    VoidByUuid,        ///< uuid -> id, sha256
+    SyncedMarks,       ///< server -> uuid of every version and void mark uploaded to it
+    InsertSynced,      ///< uuid, kind, server, server_id, synced_utc
     // The server (PostgreSQL) only; empty in a dialect without them.
     SessionUser,       ///< the login of this connection
     StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)

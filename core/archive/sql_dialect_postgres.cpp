@@ -180,6 +180,26 @@ namespace {
         return s;
     }
 
+    /// Version 3: the table of the folder archive's sync marks (the same schema; a server
+    /// archive uploads nowhere, it stays empty).
+    QStringList schemaV3()
+    {
+        return {
+            QStringLiteral(
+                "CREATE TABLE synced ("
+                " uuid TEXT NOT NULL,"
+                " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+                " server TEXT NOT NULL,"
+                " server_id BIGINT NOT NULL,"
+                " synced_utc TEXT NOT NULL,"
+                " PRIMARY KEY (uuid, server))"),
+            QStringLiteral("CREATE TRIGGER synced_no_change BEFORE UPDATE OR DELETE ON synced "
+                           "FOR EACH ROW EXECUTE FUNCTION brakelab_refuse_change()"),
+            QStringLiteral("CREATE TRIGGER synced_no_truncate BEFORE TRUNCATE ON synced FOR EACH "
+                           "STATEMENT EXECUTE FUNCTION brakelab_refuse_change()"),
+        };
+    }
+
     /// The group roles and their rights; run by every `archive init` (idempotent).
     QStringList roles()
     {
@@ -193,12 +213,12 @@ namespace {
                 "IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'brakelab_auditor') THEN "
                 "CREATE ROLE brakelab_auditor NOLOGIN; END IF; END $f$"),
             QStringLiteral("REVOKE ALL ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT USAGE ON SCHEMA public TO brakelab_operator, "
                            "brakelab_supervisor, brakelab_auditor"),
             QStringLiteral("GRANT SELECT ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain TO brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced TO brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT INSERT ON versions, version_files, store_files, chain TO "
                            "brakelab_operator, brakelab_supervisor"),
@@ -226,7 +246,7 @@ namespace {
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
         // The server's archive begins at schema version 2 (search columns included).
-        d.migrations = { schema(), {} };
+        d.migrations = { schema(), {}, schemaV3() };
         d.serverRoles = roles();
         d.guardTriggers = { QStringLiteral("archive_meta_no_truncate"),
             QStringLiteral("chain_insert"), QStringLiteral("chain_no_change"),
@@ -235,7 +255,8 @@ namespace {
             QStringLiteral("version_files_no_truncate"), QStringLiteral("versions_insert"),
             QStringLiteral("versions_no_change"), QStringLiteral("versions_no_truncate"),
             QStringLiteral("voids_insert"), QStringLiteral("voids_no_change"),
-            QStringLiteral("voids_no_truncate") };
+            QStringLiteral("voids_no_truncate"), QStringLiteral("synced_no_change"),
+            QStringLiteral("synced_no_truncate") };
         // SQLSTATE codes (Qt's QPSQL driver reports them as the native error code).
         d.busyCodes = { QStringLiteral("40001"), QStringLiteral("40P01"), QStringLiteral("55P03") };
         d.fullCodes = { QStringLiteral("53100") };
@@ -254,7 +275,8 @@ namespace {
                                 "c.relnamespace WHERE n.nspname = current_schema()");
         set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
         set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");
-        set(Stmt::MetaSetVersion, "SELECT 1 WHERE CAST(? AS text) IS NULL"); // never upgraded yet
+        set(Stmt::MetaSetVersion,
+            "UPDATE archive_meta SET value = ? WHERE key = 'schema_version'");
         set(Stmt::NextVersionId, "SELECT coalesce(max(id), 0) + 1 FROM versions");
         set(Stmt::NextVoidId, "SELECT coalesce(max(id), 0) + 1 FROM voids");
         set(Stmt::LastChainEntry, "SELECT seq, hash FROM chain ORDER BY seq DESC LIMIT 1");
@@ -342,6 +364,19 @@ namespace {
         set(Stmt::CountVersions, "SELECT count(*) FROM versions");
         // No trigram index on the server: every substring search is the newest-first scan.
         set(Stmt::SearchCount, "SELECT 0 * length(CAST(? AS text)) + CAST(? AS integer)");
+        set(Stmt::SyncVersionPage,
+            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
+            "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
+            "ORDER BY id LIMIT ?");
+        set(Stmt::SyncVoidPage,
+            "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
+            "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
+            "LIMIT ?");
+        set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
+        set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
+        set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
+        set(Stmt::InsertSynced,
+            "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
         set(Stmt::SessionUser, "SELECT session_user");
         set(Stmt::StorePut, "INSERT INTO store_files (sha256, size_bytes, bytes) VALUES (?, ?, ?) "
                             "ON CONFLICT (sha256) DO NOTHING");
@@ -353,7 +388,7 @@ namespace {
         set(Stmt::ForbiddenGrants,
             "SELECT grantee, table_name, privilege_type FROM information_schema.role_table_grants "
             "WHERE table_schema = current_schema() AND table_name IN ('archive_meta', 'versions', "
-            "'version_files', 'store_files', 'voids', 'chain') AND privilege_type IN ('UPDATE', "
+            "'version_files', 'store_files', 'voids', 'chain', 'synced') AND privilege_type IN ('UPDATE', "
             "'DELETE', 'TRUNCATE') AND grantee NOT IN (SELECT tableowner FROM pg_tables WHERE "
             "schemaname = current_schema() AND tablename = table_name) ORDER BY 1, 2, 3");
 
@@ -361,7 +396,8 @@ namespace {
         l.select = QStringLiteral(
             "SELECT v.id, v.test_id, v.version, v.plate, v.vin, v.make_model, v.operator, "
             "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided, "
-            "v.saved_by FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
+            "v.saved_by, EXISTS (SELECT 1 FROM synced s WHERE s.uuid = v.uuid) "
+            "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");
         l.platePrefix = QStringLiteral("v.plate_key >= ? AND v.plate_key < ?");

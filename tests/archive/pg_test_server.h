@@ -24,6 +24,8 @@
 #include <QTemporaryDir>
 
 #include <arpa/inet.h>
+#include <cerrno>
+#include <csignal>
 #include <netinet/in.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -56,12 +58,19 @@ public:
                                    "libqt6sql6-psql)");
             return;
         }
+        m_asRoot = ::geteuid() == 0;
+        stopLeftovers();
         m_dir = std::make_unique<QTemporaryDir>(QDir::tempPath() + QStringLiteral("/brakelab-pg-XXXXXX"));
         if (!m_dir->isValid()) {
             m_why = QStringLiteral("cannot create a temporary folder");
             return;
         }
-        m_asRoot = ::geteuid() == 0;
+        {
+            // Whose server this is: a test program that crashed leaves it for the next one.
+            QFile owner(m_dir->filePath(QStringLiteral("owner.pid")));
+            if (owner.open(QIODevice::WriteOnly))
+                owner.write(QByteArray::number(QCoreApplication::applicationPid()));
+        }
         if (m_asRoot && !chownToNobody(m_dir->path())) {
             m_why = QStringLiteral("running as root, and the folder cannot be given to 'nobody'");
             return;
@@ -166,6 +175,33 @@ public:
         return error.isEmpty() ? QString() : error.simplified();
     }
 
+    /// The first column of every row of a query, as `user` in `database`, as text.
+    QStringList column(const QString &user, const QString &sql, const QString &database) const
+    {
+        static int serial = 0;
+        const QString name = QStringLiteral("pg-column-%1").arg(++serial);
+        QStringList out;
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
+            db.setHostName(QStringLiteral("127.0.0.1"));
+            db.setPort(m_port);
+            db.setUserName(user);
+            db.setPassword(password());
+            db.setDatabaseName(database);
+            if (db.open()) {
+                QSqlQuery q(db);
+                if (q.exec(sql))
+                    while (q.next())
+                        out << q.value(0).toString();
+                else
+                    out << QStringLiteral("error: ") + q.lastError().text();
+            }
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(name);
+        return out;
+    }
+
     /// A new, empty database owned by the administrator.
     bool createDatabase(const QString &name) const
     {
@@ -182,6 +218,27 @@ public:
 
 private:
     QString dataDir() const { return m_dir->filePath(QStringLiteral("data")); }
+
+    /// Stops and removes the servers of test programs that died without doing it (a crash, a
+    /// timeout of ctest).
+    void stopLeftovers() const
+    {
+        const QDir tmp(QDir::tempPath());
+        for (const QString &name : tmp.entryList({ QStringLiteral("brakelab-pg-*") }, QDir::Dirs)) {
+            const QString dir = tmp.filePath(name);
+            QFile owner(dir + QStringLiteral("/owner.pid"));
+            if (!owner.open(QIODevice::ReadOnly))
+                continue;
+            const qint64 pid = owner.readAll().trimmed().toLongLong();
+            if (pid <= 0 || ::kill(pid_t(pid), 0) == 0 || errno != ESRCH)
+                continue;
+            run(QStringLiteral("pg_ctl"), { QStringLiteral("-D"), dir + QStringLiteral("/data"),
+                                            QStringLiteral("-w"), QStringLiteral("-m"),
+                                            QStringLiteral("immediate"), QStringLiteral("stop") },
+                nullptr);
+            QDir(dir).removeRecursively();
+        }
+    }
 
     static bool chownToNobody(const QString &path)
     {

@@ -556,7 +556,7 @@ private slots:
         auto a = Archive::open(folder);
         QVERIFY2(a, qPrintable(a ? QString() : a.error().detail));
         QCOMPARE((*a)->openedSchemaVersion(), 1);
-        QCOMPARE((*a)->schemaVersion(), 2);
+        QCOMPARE((*a)->schemaVersion(), currentSchemaVersion());
         const VerifyReport r = (*a)->verify();
         QVERIFY2(r.intact(), qPrintable(lines(r).join(u'\n')));
         QCOMPARE(r.entries, qint64(4));
@@ -586,10 +586,10 @@ private slots:
         QVERIFY2(after.intact(), qPrintable(lines(after).join(u'\n')));
         QCOMPARE(after.entries, qint64(5));
         (*a).reset();
-        // Opened again: already at version 2, nothing to upgrade.
+        // Opened again: already at the current version, nothing to upgrade.
         auto again = Archive::open(folder);
         QVERIFY(again);
-        QCOMPARE((*again)->openedSchemaVersion(), 2);
+        QCOMPARE((*again)->openedSchemaVersion(), currentSchemaVersion());
     }
 
     void refusesANewerSchema()

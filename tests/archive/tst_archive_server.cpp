@@ -32,6 +32,14 @@ NewTest makeTest(const QString &plate, const QString &vin, const QString &op, in
                               QStringLiteral("en"));
 }
 
+template<typename F>
+ListQuery query(F set)
+{
+    ListQuery q;
+    set(q);
+    return q;
+}
+
 struct CliRun {
     int code = -1;
     QString out, err;
@@ -198,11 +206,11 @@ private slots:
             QVERIFY2(l && s, s ? "" : qPrintable(s.error().detail));
             QCOMPARE(s->id, l->id);
         }
-        for (const ListQuery &q : { ListQuery {}, ListQuery { .plate = QStringLiteral("粤B 1") },
-                                    ListQuery { .vin = QStringLiteral("e20") },
-                                    ListQuery { .text = QStringLiteral("王芳") },
-                                    ListQuery { .text = QStringLiteral("粤B67") },
-                                    ListQuery { .from = QDate(2025, 5, 4) } }) {
+        for (const ListQuery &q : { ListQuery {}, query([](ListQuery &x) { x.plate = QStringLiteral("粤B 1"); }),
+                                    query([](ListQuery &x) { x.vin = QStringLiteral("e20"); }),
+                                    query([](ListQuery &x) { x.text = QStringLiteral("王芳"); }),
+                                    query([](ListQuery &x) { x.text = QStringLiteral("粤B67"); }),
+                                    query([](ListQuery &x) { x.from = QDate(2025, 5, 4); }) }) {
             auto a = (*local)->list(q);
             auto b = server->list(q);
             QVERIFY2(a && b, b ? "" : qPrintable(b.error().detail));
@@ -498,6 +506,137 @@ private slots:
                  qPrintable(all));
     }
 
+    void syncUploadsEveryTestOnceWhateverHappens()
+    {
+        const QString db = freshArchive();
+        QTemporaryDir tmp;
+        const QString folder = tmp.filePath(QStringLiteral("laptop"));
+        auto local = Archive::open(folder);
+        QVERIFY(local);
+        auto addLocal = [&](int from, int to) {
+            for (int i = from; i < to; ++i)
+                if (!(*local)->add(makeTest(QStringLiteral("川A·%1").arg(i, 5, 10, QLatin1Char('0')),
+                                            QStringLiteral("VIN%1").arg(i), QStringLiteral("赵六"),
+                                            100 + i, 1 + i % 28)))
+                    return false;
+            return true;
+        };
+        QVERIFY(addLocal(0, 20));
+        // Amended and voided on the laptop (a folder archive has no roles).
+        auto amended = (*local)->amend(3, makeTest(QStringLiteral("川A·00003X"), QStringLiteral("VIN3"),
+                                                   QStringLiteral("赵六"), 103, 4),
+                                       QStringLiteral("plate misread"), QStringLiteral("赵六"));
+        QVERIFY(amended);
+        QVERIFY((*local)->voidTest(5, QStringLiteral("wrong vehicle"), QStringLiteral("赵六")));
+        const QString sup = m_pg->url(QStringLiteral("sup"), db);
+        auto sync = [&](const QString &url) {
+            return cli({ QStringLiteral("archive"), QStringLiteral("sync"), QStringLiteral("--from"), folder,
+                         QStringLiteral("--db"), url });
+        };
+        CliRun first = sync(sup);
+        QVERIFY2(first.code == 0, qPrintable(first.err));
+        QVERIFY2(first.out.contains(QLatin1String("21 test versions and 1 void marks uploaded, 0 found on "
+                                                  "the server, 0 synced before, 0 refused")),
+                 qPrintable(first.out));
+        CliRun second = sync(sup);
+        QVERIFY2(second.code == 0, qPrintable(second.err));
+        QVERIFY2(second.out.contains(QLatin1String("0 test versions and 0 void marks uploaded, 0 found on "
+                                                   "the server, 22 synced before")),
+                 qPrintable(second.out));
+        // More tests, and a sync killed in the middle.
+        QVERIFY(addLocal(20, 50));
+        QProcess killed;
+        killed.setProcessChannelMode(QProcess::SeparateChannels);
+        killed.start(QStringLiteral(BRAKELAB_CLI),
+                     { QStringLiteral("archive"), QStringLiteral("sync"), QStringLiteral("--from"), folder,
+                       QStringLiteral("--db"), sup });
+        QVERIFY(killed.waitForStarted());
+        QByteArray seen;
+        while (seen.count("uploaded test") < 10 && killed.state() == QProcess::Running) {
+            killed.waitForReadyRead(10000);
+            seen += killed.readAllStandardOutput();
+        }
+        killed.kill(); // SIGKILL
+        killed.waitForFinished();
+        QVERIFY2(seen.count("uploaded test") >= 10, seen.constData());
+        QVERIFY2(!seen.contains("synced "), "the sync ended before it was killed");
+        CliRun third = sync(sup);
+        QVERIFY2(third.code == 0, qPrintable(third.err));
+        CliRun fourth = sync(sup);
+        QVERIFY2(fourth.out.contains(QLatin1String("0 test versions and 0 void marks uploaded, 0 found on "
+                                                   "the server, 52 synced before, 0 refused")),
+                 qPrintable(fourth.out));
+        // Every test once on the server, byte-identical, on one unbroken chain.
+        const QStringList serverRows = m_pg->column(
+            QStringLiteral("aud"), QStringLiteral("SELECT uuid || ' ' || sha256 FROM versions ORDER BY 1"), db);
+        QStringList localRows;
+        {
+            auto all = (*local)->list(query([](ListQuery &x) { x.limit = 1000; }));
+            QVERIFY(all);
+            QCOMPARE(int(all->size()), 50);
+            for (const TestSummary &t : *all) {
+                QVERIFY(t.synced);
+                auto versions = (*local)->history(t.testId);
+                QVERIFY(versions);
+                for (const ArchivedVersion &v : *versions)
+                    localRows << v.uuid + u' ' + QString::fromLatin1(v.sha256Hex);
+            }
+        }
+        localRows.sort();
+        QCOMPARE(serverRows.size(), 51);
+        QCOMPARE(serverRows, localRows);
+        QCOMPARE(m_pg->column(QStringLiteral("aud"), QStringLiteral("SELECT count(*) FROM voids"), db),
+                 QStringList { QStringLiteral("1") });
+        auto server = openAs(QStringLiteral("aud"), db);
+        const VerifyReport r = server->verify();
+        QVERIFY2(r.intact(), r.problems.empty() ? "" : qPrintable(r.problems.front().detail));
+        QCOMPARE(r.entries, 52);
+        // The original save time and operator kept; the server records who uploaded.
+        auto lv = (*local)->version(amended->id);
+        auto onServer = server->list(query([](ListQuery &x) { x.plate = QStringLiteral("川A00003X"); }));
+        QVERIFY(lv && onServer && onServer->size() == 1);
+        auto sv = server->version(onServer->front().id);
+        QVERIFY(sv);
+        QCOMPARE(sv->content, lv->content);
+        QCOMPARE(sv->created, lv->created);
+        QCOMPARE(sv->version, 2);
+        QCOMPARE(sv->savedBy, QStringLiteral("sup"));
+        QCOMPARE(sv->meta().value(QLatin1String("operator")).toString(), QStringLiteral("赵六"));
+        QVERIFY(server->version(*sv->previousId));
+    }
+
+    void anOperatorsSyncLeavesAmendmentsAndVoidsToASupervisor()
+    {
+        const QString db = freshArchive();
+        QTemporaryDir tmp;
+        const QString folder = tmp.filePath(QStringLiteral("laptop"));
+        {
+            auto local = Archive::open(folder);
+            QVERIFY(local);
+            auto a = (*local)->add(makeTest(QStringLiteral("藏A·1"), QStringLiteral("V1"), QStringLiteral("X"), 201));
+            QVERIFY(a);
+            QVERIFY((*local)->add(makeTest(QStringLiteral("藏A·2"), QStringLiteral("V2"), QStringLiteral("X"), 202)));
+            QVERIFY((*local)->amend(a->id, makeTest(QStringLiteral("藏A·1B"), QStringLiteral("V1"), QStringLiteral("X"), 201),
+                                    QStringLiteral("typo"), QStringLiteral("X")));
+            QVERIFY((*local)->voidTest(2, QStringLiteral("wrong vehicle"), QStringLiteral("X")));
+        }
+        CliRun op = cli({ QStringLiteral("archive"), QStringLiteral("sync"), QStringLiteral("--from"), folder,
+                          QStringLiteral("--db"), m_pg->url(QStringLiteral("op"), db) });
+        QCOMPARE(op.code, 1);
+        QVERIFY2(op.out.contains(QLatin1String("2 test versions and 0 void marks uploaded")), qPrintable(op.out));
+        QVERIFY2(op.err.contains(QLatin1String("test 3 (version 2) was not uploaded: the archive server"))
+                     && op.err.contains(QLatin1String("only a supervisor amends a test")),
+                 qPrintable(op.err));
+        QVERIFY2(op.err.contains(QLatin1String("does not let the login op void tests")), qPrintable(op.err));
+        CliRun sup = cli({ QStringLiteral("archive"), QStringLiteral("sync"), QStringLiteral("--from"), folder,
+                           QStringLiteral("--db"), m_pg->url(QStringLiteral("sup"), db) });
+        QVERIFY2(sup.code == 0, qPrintable(sup.err));
+        QVERIFY2(sup.out.contains(QLatin1String("1 test versions and 1 void marks uploaded, 0 found on the "
+                                                "server, 2 synced before, 0 refused")),
+                 qPrintable(sup.out));
+        QVERIFY(openAs(QStringLiteral("aud"), db)->verify().intact());
+    }
+
     void threeLaptopsSavingAtOnceKeepOneChain()
     {
         const QString db = freshArchive();
@@ -523,7 +662,7 @@ private slots:
         QVERIFY2(r.intact(), r.problems.empty() ? "" : qPrintable(r.problems.front().detail));
         QCOMPARE(r.entries, 3 * kPerWriter);
         QCOMPARE(r.versions, 3 * kPerWriter);
-        auto all = aud->list({ .limit = 10000 });
+        auto all = aud->list(query([](ListQuery &x) { x.limit = 10000; }));
         QVERIFY(all);
         QCOMPARE(int(all->size()), 3 * kPerWriter);
     }

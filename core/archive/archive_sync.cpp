@@ -1,0 +1,267 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Archive::uploadTo (docs/archive.md, "A laptop that was offline"): a laptop's folder archive
+// uploaded to the station's server. Every version and void mark is known everywhere by its uuid
+// (in its content, unique on the server): what the server holds is never sent again, whatever
+// happened to an earlier run. An item goes up in one server transaction (its files, its row, its
+// chain entry on the server's chain); then it is marked here. A run killed between the two
+// leaves an item on the server without its mark: the next run finds it there and only marks it.
+#include "core/archive/archive.h"
+
+#include "core/archive/db.h"
+#include "core/archive/sql_dialect.h"
+
+#include <QDateTime>
+#include <QDir>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSet>
+
+namespace brakelab::archive {
+
+namespace {
+
+    constexpr int kPage = 200;
+
+    ArchiveError err(ArchiveErrorCode code, const QString &detail)
+    {
+        return ArchiveError { code, detail };
+    }
+
+    QString nowUtc()
+    {
+        return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+    }
+
+    /// The server without the login: one laptop's marks hold whoever uploads.
+    QString serverKey(const QString &address)
+    {
+        ArchiveResult<ServerAddress> a = ServerAddress::parse(address);
+        if (!a)
+            return address;
+        return QStringLiteral("postgresql://%1:%2/%3").arg(a->host).arg(a->port).arg(a->database);
+    }
+
+    /// Refusals of the server that concern one item (the others stop the sync).
+    bool concernsTheItem(const ArchiveError &e)
+    {
+        return e.code == ArchiveErrorCode::PermissionDenied || e.code == ArchiveErrorCode::Conflict
+            || e.code == ArchiveErrorCode::InvalidInput || e.code == ArchiveErrorCode::Io;
+    }
+
+} // namespace
+
+ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
+                                            const std::function<void(const SyncStep &)> &step)
+{
+    if (isServer() || !server.isServer())
+        return err(ArchiveErrorCode::InvalidInput,
+                   QStringLiteral("sync uploads a folder archive (--from) to an archive server "
+                                  "(--db postgresql://USER@HOST[:PORT]/DBNAME)"));
+    if (m_access == Access::ReadOnly)
+        return err(ArchiveErrorCode::ReadOnly,
+                   QStringLiteral("the archive %1 is read-only: its tests cannot be marked as "
+                                  "synced")
+                       .arg(QDir::toNativeSeparators(m_folder)));
+    const QString key = serverKey(server.folder());
+    SyncReport report;
+    QSet<QString> marked;
+    {
+        ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::SyncedMarks, { key });
+        if (!rows)
+            return rows.error();
+        for (const Row &r : *rows)
+            marked.insert(r.at(0).toString());
+    }
+    auto mark = [&](const QString &uuid, const QString &kind, qint64 serverId) {
+        return m_db->write([&]() -> std::optional<ArchiveError> {
+            return m_db->exec(Stmt::InsertSynced, { uuid, kind, key, serverId, nowUtc() });
+        });
+    };
+    // A test whose version was refused: its later versions are not sent either.
+    QSet<QString> refusedTests;
+
+    // ---- Versions, oldest first (a version's predecessor always goes up before it) ----------
+    for (qint64 after = 0;;) {
+        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::SyncVersionPage, { after, kPage });
+        if (!page)
+            return page.error();
+        if (page->empty())
+            break;
+        for (const Row &r : *page) {
+            const qint64 localId = r.at(0).toLongLong();
+            after = localId;
+            const QString uuid = r.at(1).toString();
+            const QString testUuid = r.at(2).toString();
+            const int version = r.at(3).toInt();
+            if (marked.contains(uuid)) {
+                ++report.alreadyMarked;
+                continue;
+            }
+            if (refusedTests.contains(testUuid)) {
+                report.refused << QStringLiteral("test %1 (version %2) was not uploaded: an earlier "
+                                                 "version of it was not")
+                                      .arg(localId)
+                                      .arg(version);
+                continue;
+            }
+            const QString content = r.at(14).toString();
+            const QString sha = r.at(15).toString();
+            const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
+            const QString previousUuid = json.value(QLatin1String("previous")).toObject()
+                                             .value(QLatin1String("uuid")).toString();
+            ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { localId });
+            if (!files)
+                return files.error();
+            std::vector<QByteArray> bytes;
+            for (const Row &f : *files) {
+                ArchiveResult<QByteArray> b = m_store.get(f.at(3).toString().toLatin1());
+                if (!b)
+                    return b.error();
+                bytes.push_back(std::move(*b));
+            }
+            qint64 serverId = 0;
+            bool uploaded = false;
+            auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
+                uploaded = false;
+                ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VersionByUuid, { uuid });
+                if (!there)
+                    return there.error();
+                if (!there->empty()) {
+                    serverId = there->front().at(0).toLongLong();
+                    if (there->front().at(2).toString() != sha)
+                        return err(ArchiveErrorCode::Conflict,
+                                   QStringLiteral("the server holds test %1 with other content")
+                                       .arg(serverId));
+                    return std::nullopt;
+                }
+                for (std::size_t i = 0; i < files->size(); ++i) {
+                    const Row &f = (*files)[i];
+                    if (auto e2 = server.m_db->exec(Stmt::StorePut,
+                                                    { f.at(3).toString(), f.at(4).toLongLong(), bytes[i] }))
+                        return e2;
+                }
+                ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVersionId, {}, 1);
+                if (!next)
+                    return next.error();
+                const qint64 id = next->toLongLong();
+                qint64 testId = id;
+                QVariant previousId(QMetaType::fromType<qint64>());
+                if (version > 1) {
+                    ArchiveResult<std::vector<Row>> first = server.m_db->rows(Stmt::VersionByUuid, { testUuid });
+                    ArchiveResult<std::vector<Row>> prev = server.m_db->rows(Stmt::VersionByUuid, { previousUuid });
+                    if (!first)
+                        return first.error();
+                    if (!prev)
+                        return prev.error();
+                    if (first->empty() || prev->empty())
+                        return err(ArchiveErrorCode::Conflict,
+                                   QStringLiteral("the version it replaces is not on the server"));
+                    testId = first->front().at(1).toLongLong();
+                    previousId = prev->front().at(0).toLongLong();
+                }
+                QVariantList values { id, uuid, testId, testUuid, version, previousId };
+                for (int c = 4; c <= 15; ++c)
+                    values << r.at(c);
+                if (auto e2 = server.m_db->exec(Stmt::InsertVersion, values))
+                    return e2;
+                for (const Row &f : *files)
+                    if (auto e2 = server.m_db->exec(Stmt::InsertVersionFile,
+                                                    { id, f.at(0), f.at(1), f.at(2), f.at(3), f.at(4) }))
+                        return e2;
+                if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
+                    return e2;
+                serverId = id;
+                uploaded = true;
+                return std::nullopt;
+            });
+            if (e) {
+                const ArchiveError shown = version > 1
+                    ? server.refused(*e, QStringLiteral("upload amended tests"), QStringLiteral("brakelab_supervisor"))
+                    : server.refused(*e, QStringLiteral("save tests"),
+                                     QStringLiteral("brakelab_operator or brakelab_supervisor"));
+                if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
+                    return shown;
+                report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
+                                      .arg(localId)
+                                      .arg(version)
+                                      .arg(shown.detail);
+                refusedTests.insert(testUuid);
+                continue;
+            }
+            if (auto e2 = mark(uuid, QStringLiteral("version"), serverId))
+                return *e2;
+            uploaded ? ++report.versionsUploaded : ++report.alreadyThere;
+            if (step)
+                step({ QStringLiteral("version"), localId, serverId, uploaded });
+        }
+    }
+
+    // ---- Void marks -------------------------------------------------------------------------
+    for (qint64 after = 0;;) {
+        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::SyncVoidPage, { after, kPage });
+        if (!page)
+            return page.error();
+        if (page->empty())
+            break;
+        for (const Row &r : *page) {
+            const qint64 localId = r.at(0).toLongLong();
+            after = localId;
+            const QString uuid = r.at(1).toString();
+            if (marked.contains(uuid)) {
+                ++report.alreadyMarked;
+                continue;
+            }
+            const QString sha = r.at(6).toString();
+            const QString versionUuid = r.at(7).toString();
+            qint64 serverId = 0;
+            bool uploaded = false;
+            auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
+                uploaded = false;
+                ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VoidByUuid, { uuid });
+                if (!there)
+                    return there.error();
+                if (!there->empty()) {
+                    serverId = there->front().at(0).toLongLong();
+                    return std::nullopt;
+                }
+                ArchiveResult<std::vector<Row>> target = server.m_db->rows(Stmt::VersionByUuid, { versionUuid });
+                if (!target)
+                    return target.error();
+                if (target->empty())
+                    return err(ArchiveErrorCode::Conflict,
+                               QStringLiteral("the test it voids is not on the server"));
+                ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVoidId, {}, 1);
+                if (!next)
+                    return next.error();
+                const qint64 id = next->toLongLong();
+                if (auto e2 = server.m_db->exec(Stmt::InsertVoid,
+                                                { id, uuid, target->front().at(0), r.at(2), r.at(3),
+                                                  r.at(4), r.at(5), sha }))
+                    return e2;
+                if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
+                    return e2;
+                serverId = id;
+                uploaded = true;
+                return std::nullopt;
+            });
+            if (e) {
+                const ArchiveError shown
+                    = server.refused(*e, QStringLiteral("void tests"), QStringLiteral("brakelab_supervisor"));
+                if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
+                    return shown;
+                report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
+                                      .arg(r.at(0).toLongLong())
+                                      .arg(shown.detail);
+                continue;
+            }
+            if (auto e2 = mark(uuid, QStringLiteral("void"), serverId))
+                return *e2;
+            uploaded ? ++report.voidsUploaded : ++report.alreadyThere;
+            if (step)
+                step({ QStringLiteral("void"), localId, serverId, uploaded });
+        }
+    }
+    return report;
+}
+
+} // namespace brakelab::archive
