@@ -47,6 +47,14 @@
         <source>The archive could not be read or written.</source>
         <translation>The archive could not be read or written.</translation>
     </message>
+    <message>
+        <source>The archive server does not allow this to your login. Saving needs the role of an operator, amending and voiding that of a supervisor; ask the station&apos;s administrator.</source>
+        <translation>The archive server does not allow this to your login. Saving needs the role of an operator, amending and voiding that of a supervisor; ask the station&apos;s administrator.</translation>
+    </message>
+    <message>
+        <source>The archive server needs the password of your login.</source>
+        <translation>The archive server needs the password of your login.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveActions</name>
@@ -171,6 +179,14 @@
     <message>
         <source>Status</source>
         <translation>Status</translation>
+    </message>
+    <message>
+        <source>Synced</source>
+        <translation>Synced</translation>
+    </message>
+    <message>
+        <source>%1, synced</source>
+        <translation>%1, synced</translation>
     </message>
 </context>
 <context>
@@ -481,6 +497,56 @@
     <message>
         <source>Refresh</source>
         <translation>Refresh</translation>
+    </message>
+    <message>
+        <source>Uploading to the station server…</source>
+        <translation>Uploading to the station server…</translation>
+    </message>
+    <message>
+        <source>Not synced</source>
+        <translation>Not synced</translation>
+    </message>
+    <message>
+        <source>Cannot sync with the station server</source>
+        <translation>Cannot sync with the station server</translation>
+    </message>
+    <message>
+        <source>Synced with %1: %2 uploaded, %3 already on the server.</source>
+        <translation>Synced with %1: %2 uploaded, %3 already on the server.</translation>
+    </message>
+    <message>
+        <source>Some tests were not uploaded</source>
+        <translation>Some tests were not uploaded</translation>
+    </message>
+    <message numerus="yes">
+        <source>The station server did not take %n test(s). Amendments and voids are uploaded by a supervisor&apos;s login; ask the station&apos;s supervisor to sync this computer.</source>
+        <translation>
+            <numerusform>The station server did not take %n test. Amendments and voids are uploaded by a supervisor&apos;s login; ask the station&apos;s supervisor to sync this computer.</numerusform>
+            <numerusform>The station server did not take %n tests. Amendments and voids are uploaded by a supervisor&apos;s login; ask the station&apos;s supervisor to sync this computer.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Server login</source>
+        <translation>Server login</translation>
+    </message>
+    <message>
+        <source>&amp;Sync to station server</source>
+        <translation>&amp;Sync to station server</translation>
+    </message>
+    <message>
+        <source>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
+        <translation>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveWorker</name>
+    <message>
+        <source>Password of the archive server</source>
+        <translation>Password of the archive server</translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks for the password of the login %2. BrakeLab keeps it until it is closed and never saves it.</source>
+        <translation>The archive server %1 asks for the password of the login %2. BrakeLab keeps it until it is closed and never saves it.</translation>
     </message>
 </context>
 <context>
@@ -2306,12 +2372,28 @@ Recover it now and load its runs into the session?</translation>
         <translation>Give latitude, longitude (degrees) and height (m), separated by commas.</translation>
     </message>
     <message>
-        <source>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
-        <translation>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</translation>
+        <source>The folder of the station archive (its database and the store of logs and records), or the station&apos;s archive server as postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
+        <translation>The folder of the station archive (its database and the store of logs and records), or the station&apos;s archive server as postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</translation>
     </message>
     <message>
-        <source>Archive folder</source>
-        <translation>Archive folder</translation>
+        <source>Archive folder or server</source>
+        <translation>Archive folder or server</translation>
+    </message>
+    <message>
+        <source>The station&apos;s archive server that this computer&apos;s archive folder is uploaded to with Sync in the Archive window. The password is not kept here: BrakeLab asks for it (or finds it in ~/.pgpass).</source>
+        <translation>The station&apos;s archive server that this computer&apos;s archive folder is uploaded to with Sync in the Archive window. The password is not kept here: BrakeLab asks for it (or finds it in ~/.pgpass).</translation>
+    </message>
+    <message>
+        <source>Station server for sync</source>
+        <translation>Station server for sync</translation>
+    </message>
+    <message>
+        <source>Do not write the password into the address: BrakeLab asks for it when the server wants it.</source>
+        <translation>Do not write the password into the address: BrakeLab asks for it when the server wants it.</translation>
+    </message>
+    <message>
+        <source>Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.</source>
+        <translation>Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.</translation>
     </message>
     <message>
         <source>General</source>

@@ -47,6 +47,14 @@
         <source>The archive could not be read or written.</source>
         <translation>无法读取或写入档案。</translation>
     </message>
+    <message>
+        <source>The archive server does not allow this to your login. Saving needs the role of an operator, amending and voiding that of a supervisor; ask the station&apos;s administrator.</source>
+        <translation>档案服务器不允许您的登录账号执行此操作。保存检验需要检验员角色，更正和作废需要主管角色；请联系本站管理员。</translation>
+    </message>
+    <message>
+        <source>The archive server needs the password of your login.</source>
+        <translation>档案服务器需要您登录账号的密码。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveActions</name>
@@ -170,6 +178,14 @@
     <message>
         <source>Status</source>
         <translation>状态</translation>
+    </message>
+    <message>
+        <source>Synced</source>
+        <translation>已同步</translation>
+    </message>
+    <message>
+        <source>%1, synced</source>
+        <translation>%1，已同步</translation>
     </message>
 </context>
 <context>
@@ -479,6 +495,55 @@
     <message>
         <source>Refresh</source>
         <translation>刷新</translation>
+    </message>
+    <message>
+        <source>Uploading to the station server…</source>
+        <translation>正在上传到站服务器…</translation>
+    </message>
+    <message>
+        <source>Not synced</source>
+        <translation>未同步</translation>
+    </message>
+    <message>
+        <source>Cannot sync with the station server</source>
+        <translation>无法与站服务器同步</translation>
+    </message>
+    <message>
+        <source>Synced with %1: %2 uploaded, %3 already on the server.</source>
+        <translation>已与 %1 同步：上传 %2，服务器上已有 %3 项。</translation>
+    </message>
+    <message>
+        <source>Some tests were not uploaded</source>
+        <translation>部分检验未上传</translation>
+    </message>
+    <message numerus="yes">
+        <source>The station server did not take %n test(s). Amendments and voids are uploaded by a supervisor&apos;s login; ask the station&apos;s supervisor to sync this computer.</source>
+        <translation>
+            <numerusform>站服务器未接收 %n 项检验。更正和作废须由主管的登录账号上传；请本站主管为这台计算机执行同步。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Server login</source>
+        <translation>服务器登录账号</translation>
+    </message>
+    <message>
+        <source>&amp;Sync to station server</source>
+        <translation>同步到站服务器(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
+        <translation>把本机档案中站服务器 %1 尚未保存的检验上传到服务器；不会重复上传</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::ArchiveWorker</name>
+    <message>
+        <source>Password of the archive server</source>
+        <translation>档案服务器密码</translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks for the password of the login %2. BrakeLab keeps it until it is closed and never saves it.</source>
+        <translation>档案服务器 %1 要求输入登录账号 %2 的密码。BrakeLab 仅在关闭前记住该密码，从不保存。</translation>
     </message>
 </context>
 <context>
@@ -2299,12 +2364,28 @@ Recover it now and load its runs into the session?</source>
         <translation>请输入纬度、经度（度）和高度（m），以逗号分隔。</translation>
     </message>
     <message>
-        <source>The folder of the station archive (its database and the store of logs and records). Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
-        <translation>本站检验档案的文件夹（其中有数据库以及记录文件和检验记录的存储）。留空：使用所示文件夹。环境变量 BRAKELAB_ARCHIVE 优先。</translation>
+        <source>The folder of the station archive (its database and the store of logs and records), or the station&apos;s archive server as postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
+        <translation>本站档案的文件夹（其数据库及记录文件和检验记录的存储），或本站的档案服务器，格式为 postgresql://登录账号@主机:端口/数据库。留空：使用所示文件夹。环境变量 BRAKELAB_ARCHIVE 优先。</translation>
     </message>
     <message>
-        <source>Archive folder</source>
-        <translation>档案文件夹</translation>
+        <source>Archive folder or server</source>
+        <translation>档案文件夹或服务器</translation>
+    </message>
+    <message>
+        <source>The station&apos;s archive server that this computer&apos;s archive folder is uploaded to with Sync in the Archive window. The password is not kept here: BrakeLab asks for it (or finds it in ~/.pgpass).</source>
+        <translation>在“检验档案”窗口中点“同步”时，本机档案文件夹上传到的本站档案服务器。此处不保存密码：BrakeLab 会询问密码（或从 ~/.pgpass 读取）。</translation>
+    </message>
+    <message>
+        <source>Station server for sync</source>
+        <translation>同步用站服务器</translation>
+    </message>
+    <message>
+        <source>Do not write the password into the address: BrakeLab asks for it when the server wants it.</source>
+        <translation>请勿把密码写进地址：服务器需要时 BrakeLab 会询问密码。</translation>
+    </message>
+    <message>
+        <source>Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.</source>
+        <translation>请按 postgresql://登录账号@主机:端口/数据库 的格式填写服务器。</translation>
     </message>
     <message>
         <source>General</source>

@@ -21,6 +21,7 @@ const QString kUMethod = QStringLiteral("uncertainty/method");
 const QString kURule = QStringLiteral("uncertainty/decision_rule");
 const QString kUTrials = QStringLiteral("uncertainty/trials");
 const QString kUBudget = QStringLiteral("uncertainty/budget"); // BUDGET.json's form
+const QString kArchiveServer = QStringLiteral("archive/server"); // ArchiveLocation::serverSettingsKey()
 } // namespace
 
 AppSettings AppSettings::load()
@@ -47,6 +48,7 @@ AppSettings AppSettings::load()
     // A budget the program cannot read (edited by hand) falls back to Table 1.
     if (auto b = core::UncertaintyBudget::fromJson(s.value(kUBudget).toByteArray()); b)
         a.budget = *b;
+    a.archiveServer = s.value(kArchiveServer).toString();
     return a;
 }
 
@@ -71,6 +73,7 @@ void AppSettings::save() const
     s.setValue(kURule, core::decisionRuleKey(decisionRule));
     s.setValue(kUTrials, monteCarloTrials);
     s.setValue(kUBudget, QJsonDocument(budget.toJson()).toJson(QJsonDocument::Compact));
+    s.setValue(kArchiveServer, archiveServer);
 }
 
 QStringList AppSettings::addRecent(const QString &path)

@@ -22,7 +22,11 @@ struct AppSettings {
     std::optional<core::GeodeticOrigin> base; ///< user ENU origin for new sessions
     int embedLimitMb = 16;              ///< logs up to this size are embedded in session files
     QString archiveLocation;            ///< the station archive's folder; empty = the default
-                                        ///< (core/archive/archive_location.h)
+                                        ///< (core/archive/archive_location.h); or a
+                                        ///< server address postgresql://USER@HOST/DB
+    /// The station's archive server a laptop's archive folder is synced to (Archive window,
+    /// Sync); empty: none. Never a password (libpq's ~/.pgpass, PGPASSWORD, or asked).
+    QString archiveServer;
     QStringList recentFiles;
     /// Measurement uncertainty for new sessions (docs/uncertainty.md): the method, the decision
     /// rule, the Monte Carlo trials (0 = adaptive) and the receiver's calibration certificate.

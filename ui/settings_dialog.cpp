@@ -3,6 +3,7 @@
 
 #include "core/analysis/limits.h"
 #include "core/archive/archive_location.h"
+#include "core/archive/server_address.h"
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
 
@@ -82,9 +83,20 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     m_archive = new QLineEdit(s.archiveLocation, this);
     m_archive->setPlaceholderText(QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()));
     m_archive->setToolTip(tr("The folder of the station archive (its database and the store of "
-                             "logs and records). Empty: the folder shown. The environment "
-                             "variable BRAKELAB_ARCHIVE takes precedence."));
-    form->addRow(tr("Archive folder"), m_archive);
+                             "logs and records), or the station's archive server as "
+                             "postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The "
+                             "environment variable BRAKELAB_ARCHIVE takes precedence."));
+    form->addRow(tr("Archive folder or server"), m_archive);
+    m_server = new QLineEdit(s.archiveServer, this);
+    m_server->setPlaceholderText(QStringLiteral("postgresql://LOGIN@HOST:5432/DATABASE"));
+    m_server->setToolTip(tr("The station's archive server that this computer's archive folder is "
+                            "uploaded to with Sync in the Archive window. The password is not "
+                            "kept here: BrakeLab asks for it (or finds it in ~/.pgpass)."));
+    form->addRow(tr("Station server for sync"), m_server);
+    m_serverError = new QLabel(this);
+    m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_serverError->setWordWrap(true);
+    form->addRow(QString(), m_serverError);
 
     buildUncertaintyPage(s);
 
@@ -93,9 +105,12 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     connect(m_base, &QLineEdit::textChanged, this, &SettingsDialog::validate);
-    connect(m_base, &QLineEdit::textChanged, this, [this, buttons] {
-        buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty());
-    });
+    for (QLineEdit *e : { m_base, m_server, m_archive })
+        connect(e, &QLineEdit::textChanged, this, [this, buttons] {
+            validate();
+            buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty()
+                                                              && m_serverError->text().isEmpty());
+        });
     validate();
 }
 
@@ -247,6 +262,21 @@ void SettingsDialog::validate()
                              ? QString()
                              : tr("Give latitude, longitude (degrees) and height (m), separated "
                                   "by commas."));
+    // A server address must be complete and hold no password.
+    QString serverProblem;
+    for (const QString &text : { m_archive->text().trimmed(), m_server->text().trimmed() }) {
+        if (!archive::ServerAddress::isServer(text))
+            continue;
+        auto a = archive::ServerAddress::parse(text);
+        if (!a && a.error().detail.contains(QLatin1String("password")))
+            serverProblem = tr("Do not write the password into the address: BrakeLab asks for it "
+                               "when the server wants it.");
+        else if (!a)
+            serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
+    }
+    if (!m_server->text().trimmed().isEmpty() && !archive::ServerAddress::isServer(m_server->text()))
+        serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
+    m_serverError->setText(serverProblem);
 }
 
 AppSettings SettingsDialog::settings() const
@@ -269,6 +299,7 @@ AppSettings SettingsDialog::settings() const
         ? core::DecisionRule::Guarded : core::DecisionRule::Simple;
     s.monteCarloTrials = m_trials->value();
     s.budget = budget();
+    s.archiveServer = m_server->text().trimmed();
     return s;
 }
 

@@ -36,7 +36,7 @@ private:
 
     AppSettings m_settings;
     QComboBox *m_language, *m_preset, *m_filter, *m_speedUnit;
-    QLineEdit *m_base, *m_archive;
+    QLineEdit *m_base, *m_archive, *m_server = nullptr;
     QSpinBox *m_embed;
     QLabel *m_baseError;
     QTabWidget *m_tabs;
@@ -45,6 +45,7 @@ private:
     QDoubleSpinBox *m_speedMpe, *m_positionMpe, *m_headingMpe, *m_timeMpe, *m_pedalMin, *m_pedalMax;
     QCheckBox *m_noiseFromData;
     QDoubleSpinBox *m_noisePosition, *m_noiseUp, *m_noiseSpeed, *m_noiseHeading;
+    QLabel *m_serverError = nullptr;
 };
 
 } // namespace brakelab::ui

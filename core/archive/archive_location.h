@@ -14,6 +14,8 @@ struct ArchiveLocation {
     static constexpr const char *kEnvironment = "BRAKELAB_ARCHIVE";
     /// The Preferences key (QSettings of the desktop application).
     static QString settingsKey() { return QStringLiteral("archive/location"); }
+    /// The station server a folder archive is synced to (Preferences; never a password).
+    static QString serverSettingsKey() { return QStringLiteral("archive/server"); }
     /// The default folder. In the desktop application, its own AppDataLocation; in a program
     /// without organisation name (brakelab-cli), the desktop application's.
     static QString defaultFolder();

@@ -131,6 +131,7 @@ ArchiveWindow *ArchiveActions::showArchive(const QString &search)
     } else if (m_window->folder() != folder()) {
         m_window->setFolder(folder());
     }
+    m_window->setSyncServer(QSettings().value(archive::ArchiveLocation::serverSettingsKey()).toString());
     if (!search.isNull())
         m_window->setSearchText(search);
     else
@@ -212,6 +213,11 @@ void ArchiveActions::saveSession()
         [this, print, plate, vin](Saved s) {
             m_saving = false;
             updateEnabled();
+            if (s.error && s.error->code == archive::ArchiveErrorCode::PasswordNeeded
+                && ArchiveWorker::askPassword(m_parent, folder())) {
+                saveSession(); // with the password typed
+                return;
+            }
             if (s.error) {
                 emit failed(tr("Cannot save to the archive"), ArchiveMessages::errorText(*s.error));
                 return;

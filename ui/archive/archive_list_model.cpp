@@ -128,7 +128,13 @@ QVariant ArchiveListModel::data(const QModelIndex &index, int role) const
     case ColVersion:
         return t->version;
     case ColStatus:
-        return t->voided ? tr("Void") : t->version > 1 ? tr("Amended") : QString();
+    {
+        QString status = t->voided ? tr("Void") : t->version > 1 ? tr("Amended") : QString();
+        // A laptop's test uploaded to the station's server (archive sync).
+        if (t->synced)
+            status = status.isEmpty() ? tr("Synced") : tr("%1, synced").arg(status);
+        return status;
+    }
     default:
         return {};
     }

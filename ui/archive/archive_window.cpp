@@ -2,6 +2,7 @@
 #include "ui/archive/archive_window.h"
 
 #include "core/archive/archive.h"
+#include "core/archive/server_address.h"
 #include "core/formats/log_reader.h"
 #include "core/report/inspection_record.h"
 #include "ui/archive/archive_list_model.h"
@@ -197,9 +198,12 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     m_amend = new QPushButton(central);
     m_void = new QPushButton(central);
     m_refresh = new QPushButton(central);
+    m_sync = new QPushButton(central);
+    m_sync->hide();
     for (QPushButton *b : { m_open, m_reprint, m_export, m_amend, m_void })
         buttons->addWidget(b);
     buttons->addStretch(1);
+    buttons->addWidget(m_sync);
     buttons->addWidget(m_refresh);
     layout->addLayout(buttons);
     setCentralWidget(central);
@@ -229,6 +233,7 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     connect(m_amend, &QPushButton::clicked, this, &ArchiveWindow::onAmendClicked);
     connect(m_void, &QPushButton::clicked, this, &ArchiveWindow::onVoidClicked);
     connect(m_refresh, &QPushButton::clicked, this, &ArchiveWindow::refresh);
+    connect(m_sync, &QPushButton::clicked, this, &ArchiveWindow::syncNow);
 
     retranslateUi();
     updateButtons();
@@ -237,9 +242,89 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
 
 ArchiveWindow::~ArchiveWindow() = default;
 
+void ArchiveWindow::setSyncServer(const QString &server)
+{
+    m_syncServer = server.trimmed();
+    m_sync->setVisible(archive::ServerAddress::isServer(m_syncServer)
+                       && !archive::ServerAddress::isServer(folder()));
+    retranslateUi();
+}
+
+void ArchiveWindow::syncNow()
+{
+    if (!archive::ServerAddress::isServer(m_syncServer))
+        return;
+    struct Synced {
+        std::optional<ArchiveError> error;
+        archive::SyncReport report;
+    };
+    const QString server = m_syncServer;
+    const QString password = ArchiveWorker::password(server);
+    m_sync->setEnabled(false);
+    m_status->setText(tr("Uploading to the station server…"));
+    m_worker->post<Synced>(
+        this,
+        [server, password](const Access &a) {
+            Synced o;
+            if (!a) {
+                o.error = a.error();
+                return o;
+            }
+            // The server's connection lives on this thread for the sync only.
+            auto s = archive::Archive::openExisting(server, password);
+            if (!s) {
+                o.error = s.error();
+                return o;
+            }
+            auto r = (*a)->uploadTo(**s);
+            if (!r)
+                o.error = r.error();
+            else
+                o.report = *r;
+            return o;
+        },
+        [this, server](Synced o) {
+            m_sync->setEnabled(true);
+            if (o.error && o.error->code == archive::ArchiveErrorCode::PasswordNeeded
+                && !m_askingPassword) {
+                m_askingPassword = true;
+                const bool typed = ArchiveWorker::askPassword(this, server);
+                m_askingPassword = false;
+                if (typed) {
+                    syncNow();
+                    return;
+                }
+            }
+            if (o.error) {
+                m_status->setText(tr("Not synced"));
+                fail(tr("Cannot sync with the station server"), ArchiveMessages::errorText(*o.error));
+                return;
+            }
+            const archive::SyncReport &r = o.report;
+            const QString summary
+                = tr("Synced with %1: %2 uploaded, %3 already on the server.")
+                      .arg(archive::ServerAddress::parse(server) ? archive::ServerAddress::parse(server)->host
+                                                                 : server)
+                      .arg(tr("%n test(s)", nullptr, r.versionsUploaded + r.voidsUploaded))
+                      .arg(r.alreadyThere + r.alreadyMarked);
+            m_status->setText(summary);
+            if (!r.refused.isEmpty())
+                fail(tr("Some tests were not uploaded"),
+                     tr("The station server did not take %n test(s). Amendments and voids are "
+                        "uploaded by a supervisor's login; ask the station's supervisor to sync "
+                        "this computer.",
+                        nullptr, int(r.refused.size()))
+                         + QStringLiteral("\n\n") + r.refused.join(u'\n'));
+            refresh();
+            emit synced(summary);
+        });
+}
+
 void ArchiveWindow::setFolder(const QString &folder)
 {
     m_worker->setFolder(folder);
+    m_sync->setVisible(archive::ServerAddress::isServer(m_syncServer)
+                       && !archive::ServerAddress::isServer(folder));
     m_folderLabel->setText(tr("Archive: %1").arg(QDir::toNativeSeparators(folder)));
     m_current.reset();
     m_details->clear();
@@ -301,6 +386,17 @@ void ArchiveWindow::runQuery()
                 m_lastError.clear();
                 m_status->setToolTip(QString());
                 m_status->setText(tr("No test saved yet: File > Save to archive keeps the first one here"));
+            } else if (r.first && r.first->code == archive::ArchiveErrorCode::PasswordNeeded
+                       && !m_askingPassword && isVisible()) {
+                // The server wants the password of the login: asked once, then the list again.
+                m_askingPassword = true;
+                const bool typed = ArchiveWorker::askPassword(this, folder());
+                m_askingPassword = false;
+                m_model->setTests({});
+                m_status->setText(ArchiveMessages::errorText(*r.first).section(u'\n', 0, 0));
+                if (typed)
+                    refresh();
+                return;
             } else if (r.first) {
                 m_model->setTests({});
                 m_status->setText(ArchiveMessages::errorText(*r.first).section(u'\n', 0, 0));
@@ -444,6 +540,9 @@ QString ArchiveWindow::detailsHtml(const ArchivedVersion &v,
     row(tr("Verdict"), esc(ArchiveListModel::verdictText(v.verdict())));
     row(tr("Saved"), esc(tr("%1 by %2").arg(localTime(v.created),
                                             v.json.value(QLatin1String("software")).toString())));
+    // On the station's server: the login that saved it, as the server recorded it.
+    if (!v.savedBy.isEmpty())
+        row(tr("Server login"), esc(v.savedBy));
     h += QStringLiteral("</table></td><td width='24'></td><td valign='top'>");
 
     // The figures exactly as saved (the printed precision of the record).
@@ -962,6 +1061,10 @@ void ArchiveWindow::retranslateUi()
     m_void->setText(tr("&Void…"));
     m_void->setToolTip(tr("Mark the test void, with a reason; it stays in the archive"));
     m_refresh->setText(tr("Refresh"));
+    m_sync->setText(tr("&Sync to station server"));
+    m_sync->setToolTip(tr("Upload the tests of this computer's archive that the station server "
+                          "%1 does not hold yet; nothing is uploaded twice")
+                           .arg(m_syncServer));
     if (!folder().isEmpty())
         m_folderLabel->setText(tr("Archive: %1").arg(QDir::toNativeSeparators(folder())));
     m_model->retranslate();

@@ -48,6 +48,13 @@ public:
     void setSearchText(const QString &text);
     /// Queries the list again now.
     void refresh();
+    /// The station's archive server this window's archive folder is synced to (Preferences);
+    /// the Sync button shows when there is one and the archive is a folder.
+    void setSyncServer(const QString &server);
+    QString syncServer() const { return m_syncServer; }
+    /// Uploads the archive folder's tests the server does not hold (archive sync); synced()
+    /// follows, or an error through the error reporter.
+    void syncNow();
 
     void selectTest(qint64 id);
     /// The selected row's version id, 0 for none.
@@ -83,6 +90,7 @@ public:
     QDateEdit *toEdit() const { return m_to; }
     QTextBrowser *details() const { return m_details; }
     QLabel *statusLabel() const { return m_status; }
+    QPushButton *syncButton() const { return m_sync; }
 
     /// The operator's name proposed for voids and amendments (remembered).
     static QString defaultOperator();
@@ -102,6 +110,8 @@ signals:
     void printed(const QString &where);
     /// The archive changed (a void or an amendment was saved).
     void changed(qint64 id);
+    /// A sync ended: what it did, in the interface's language.
+    void synced(const QString &summary);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -133,7 +143,9 @@ private:
     QLabel *m_folderLabel = nullptr, *m_status = nullptr, *m_searchLabel = nullptr,
            *m_verdictLabel = nullptr;
     QPushButton *m_open = nullptr, *m_reprint = nullptr, *m_export = nullptr, *m_amend = nullptr,
-                *m_void = nullptr, *m_refresh = nullptr;
+                *m_void = nullptr, *m_refresh = nullptr, *m_sync = nullptr;
+    QString m_syncServer;
+    bool m_askingPassword = false;
     QTimer *m_typing = nullptr;
     quint64 m_querySerial = 0;
     quint64 m_detailSerial = 0;

@@ -1,22 +1,31 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/archive/archive_worker.h"
 
+#include "core/archive/server_address.h"
+
+#include <QHash>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QMutex>
+
 namespace brakelab::ui {
 
 /// Lives on the worker thread and owns the archive (and so its connection) there.
 class ArchiveWorker::Runner : public QObject
 {
 public:
-    void execute(const QString &folder, bool creates, const std::function<void(const Access &)> &job)
+    void execute(const QString &folder, const QString &password, bool creates,
+                 const std::function<void(const Access &)> &job)
     {
-        if (!m_archive || m_folder != folder) {
+        if (!m_archive || m_folder != folder || m_password != password) {
             m_archive.reset();
             m_folder = folder;
+            m_password = password;
             // Looking does not create an archive; the first save does.
-            auto a = creates ? archive::Archive::open(folder, archive::Archive::Access::ReadWrite)
-                             : archive::Archive::openExisting(folder);
+            auto a = creates ? archive::Archive::open(folder, archive::Archive::Access::ReadWrite, password)
+                             : archive::Archive::openExisting(folder, password);
             if (!a && creates && a.error().code == archive::ArchiveErrorCode::ReadOnly)
-                a = archive::Archive::openExisting(folder);
+                a = archive::Archive::openExisting(folder, password);
             if (a) {
                 m_archive = std::move(*a);
                 m_error.reset();
@@ -34,6 +43,7 @@ public:
 
 private:
     QString m_folder;
+    QString m_password;
     std::unique_ptr<archive::Archive> m_archive;
     std::optional<archive::ArchiveError> m_error;
 };
@@ -63,10 +73,58 @@ void ArchiveWorker::setFolder(const QString &folder)
 void ArchiveWorker::run(bool creates, std::function<void(const Access &)> job)
 {
     const QString folder = m_folder;
+    const QString password = ArchiveWorker::password(folder);
     QMetaObject::invokeMethod(
         m_runner,
-        [runner = m_runner, folder, creates, job = std::move(job)] { runner->execute(folder, creates, job); },
+        [runner = m_runner, folder, password, creates, job = std::move(job)] {
+            runner->execute(folder, password, creates, job);
+        },
         Qt::QueuedConnection);
+}
+
+namespace {
+    QMutex g_passwordsLock;
+    QHash<QString, QString> g_passwords;
+    ArchiveWorker::PasswordAsker g_asker;
+} // namespace
+
+void ArchiveWorker::setPassword(const QString &server, const QString &password)
+{
+    QMutexLocker lock(&g_passwordsLock);
+    g_passwords.insert(server.trimmed(), password);
+}
+
+QString ArchiveWorker::password(const QString &server)
+{
+    QMutexLocker lock(&g_passwordsLock);
+    return g_passwords.value(server.trimmed());
+}
+
+void ArchiveWorker::setPasswordAsker(PasswordAsker asker)
+{
+    g_asker = std::move(asker);
+}
+
+bool ArchiveWorker::askPassword(QWidget *parent, const QString &server)
+{
+    QString typed;
+    bool ok = false;
+    if (g_asker) {
+        typed = g_asker(server);
+        ok = !typed.isEmpty();
+    } else {
+        auto address = archive::ServerAddress::parse(server);
+        typed = QInputDialog::getText(
+            parent, tr("Password of the archive server"),
+            tr("The archive server %1 asks for the password of the login %2. BrakeLab keeps it "
+               "until it is closed and never saves it.")
+                .arg(address ? address->host : server, address ? address->user : QString()),
+            QLineEdit::Password, QString(), &ok);
+        ok = ok && !typed.isEmpty();
+    }
+    if (ok)
+        setPassword(server, typed);
+    return ok;
 }
 
 } // namespace brakelab::ui

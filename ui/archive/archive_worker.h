@@ -14,6 +14,8 @@
 #include <QString>
 #include <QThread>
 
+class QWidget;
+
 #include <functional>
 #include <memory>
 
@@ -30,6 +32,17 @@ public:
     /// The archive folder the next job opens (the open archive is closed when it changes).
     void setFolder(const QString &folder);
     QString folder() const { return m_folder; }
+
+    /// Passwords of archive servers as the operator typed them in this run of the application
+    /// (memory only, never saved); none: libpq's ~/.pgpass or PGPASSWORD. Jobs open the server
+    /// with the one of its address.
+    static void setPassword(const QString &server, const QString &password);
+    static QString password(const QString &server);
+    /// Asks the operator for the password of `server` (a password field; the test's asker when
+    /// set) and keeps it; false when cancelled.
+    static bool askPassword(QWidget *parent, const QString &server);
+    using PasswordAsker = std::function<QString(const QString &server)>;
+    static void setPasswordAsker(PasswordAsker asker);
 
     /// The archive as a job sees it: open, or why it could not be opened.
     using Access = archive::ArchiveResult<archive::Archive *>;

@@ -1,0 +1,217 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Archive window on the station's server and a laptop's Sync to it, against a throwaway
+// PostgreSQL server (tests/archive/pg_test_server.h); rendered in both languages. Skips, saying
+// why, without PostgreSQL.
+#include "../archive/archive_test_support.h"
+#include "../archive/pg_test_server.h"
+
+#include "core/archive/archive.h"
+#include "core/archive/archive_location.h"
+#include "ui/app_settings.h"
+#include "ui/archive/archive_list_model.h"
+#include "ui/archive/archive_window.h"
+#include "ui/archive/archive_worker.h"
+#include "ui/fonts.h"
+#include "ui/language.h"
+#include "ui/settings_dialog.h"
+
+#include <QApplication>
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTextBrowser>
+#include <QtTest>
+
+using namespace brakelab;
+using namespace brakelab::archive;
+using brakelab::ui::ArchiveWindow;
+using brakelab::ui::ArchiveWorker;
+
+namespace {
+
+NewTest makeTest(const QString &plate, const QString &op, int seed, int day)
+{
+    const core::Session s = test::sessionOf(
+        { { QStringLiteral("lane-%1.csv").arg(seed), test::simulatedCsv(2, quint64(seed)) } },
+        test::formFor(plate, QStringLiteral("LSVAB4187E20%1").arg(seed, 5, 10, QLatin1Char('0')), op,
+                      QDateTime(QDate(2025, 6, day), QTime(10, 15))));
+    return newTestFromSession(s, {}, QByteArray("%PDF-1.4 record ") + plate.toUtf8(), QStringLiteral("zh_CN"));
+}
+
+} // namespace
+
+class TstArchiveServerWindow : public QObject
+{
+    Q_OBJECT
+
+    std::unique_ptr<test::PgTestServer> m_pg;
+    QTemporaryDir m_tmp;
+    const QString m_db = QStringLiteral("station");
+    QString m_laptop;
+
+    void render(QWidget &w, const QString &name)
+    {
+        w.show();
+        QTest::qWait(100);
+        const QString png = QStringLiteral(BRAKELAB_BINARY_DIR "/%1.png").arg(name);
+        QVERIFY(w.grab().save(png));
+        qInfo("rendered %s", qPrintable(png));
+    }
+
+private slots:
+    void initTestCase()
+    {
+        QStandardPaths::setTestModeEnabled(true);
+        ui::Fonts::install();
+        QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
+        QCoreApplication::setApplicationName(QStringLiteral("tst_archive_server_window"));
+        QSettings().clear();
+        qunsetenv("BRAKELAB_ARCHIVE");
+        m_pg = std::make_unique<test::PgTestServer>();
+        if (!m_pg->available())
+            QSKIP(qPrintable(QStringLiteral("no throwaway PostgreSQL server: ") + m_pg->why()));
+        for (const char *login : { "op", "sup", "aud" })
+            QVERIFY(m_pg->createLogin(QLatin1String(login)));
+        QVERIFY(m_pg->createDatabase(m_db));
+        auto admin = Archive::initServer(m_pg->url(test::PgTestServer::admin(), m_db));
+        QVERIFY2(admin, admin ? "" : qPrintable(admin.error().detail));
+        QVERIFY(!(*admin)->grant(QStringLiteral("op"), QStringLiteral("operator")));
+        QVERIFY(!(*admin)->grant(QStringLiteral("sup"), QStringLiteral("supervisor")));
+        QVERIFY(!(*admin)->grant(QStringLiteral("aud"), QStringLiteral("auditor")));
+        auto op = Archive::open(m_pg->url(QStringLiteral("op"), m_db));
+        QVERIFY(op);
+        QVERIFY((*op)->add(makeTest(QStringLiteral("粤B·12345"), QStringLiteral("张伟"), 1, 3)));
+        QVERIFY((*op)->add(makeTest(QStringLiteral("粤B·67890"), QStringLiteral("王芳"), 2, 4)));
+        // A laptop's folder archive with two tests the server does not hold.
+        m_laptop = m_tmp.filePath(QStringLiteral("laptop"));
+        auto local = Archive::open(m_laptop);
+        QVERIFY(local);
+        QVERIFY((*local)->add(makeTest(QStringLiteral("川A·00011"), QStringLiteral("赵六"), 11, 5)));
+        QVERIFY((*local)->add(makeTest(QStringLiteral("川A·00012"), QStringLiteral("赵六"), 12, 6)));
+    }
+
+    void cleanupTestCase() { m_pg.reset(); }
+
+    void init() { ui::Language::set(QStringLiteral("en")); }
+
+    void theWindowAsksForThePasswordOnce()
+    {
+        const QByteArray saved = qgetenv("PGPASSWORD");
+        qunsetenv("PGPASSWORD"); // libpq finds none: the window asks
+        int asked = 0;
+        QString askedFor;
+        ArchiveWorker::setPasswordAsker([&](const QString &server) {
+            ++asked;
+            askedFor = server;
+            return test::PgTestServer::password();
+        });
+        const QString url = m_pg->url(QStringLiteral("aud"), m_db);
+        ArchiveWindow w;
+        w.setErrorReporter([](const QString &t, const QString &x) { QFAIL(qPrintable(t + u' ' + x)); });
+        w.show();
+        QSignalSpy listed(&w, &ArchiveWindow::listed);
+        w.setFolder(url);
+        QTRY_COMPARE_WITH_TIMEOUT(w.model()->rowCount(), 2, 15000);
+        QCOMPARE(asked, 1);
+        QCOMPARE(askedFor, url);
+        QCOMPARE(ArchiveWorker::password(url), test::PgTestServer::password());
+        // The server archive has no Sync (it is the station's).
+        w.setSyncServer(url);
+        QVERIFY(!w.syncButton()->isVisible());
+        QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 10000);
+        QVERIFY(w.details()->toPlainText().contains(QLatin1String("Server login")));
+        QVERIFY(w.details()->toPlainText().contains(QLatin1String("op")));
+        // Never written to the settings.
+        QSettings settings;
+        for (const QString &k : settings.allKeys())
+            QVERIFY(!settings.value(k).toString().contains(test::PgTestServer::password()));
+        ArchiveWorker::setPasswordAsker({});
+        qputenv("PGPASSWORD", saved);
+    }
+
+    void syncUploadsTheLaptopsTests()
+    {
+        ArchiveWindow w;
+        QStringList errors;
+        w.setErrorReporter([&](const QString &t, const QString &x) { errors << t + u' ' + x; });
+        w.show();
+        w.setSyncServer(m_pg->url(QStringLiteral("op"), m_db));
+        w.setFolder(m_laptop);
+        QTRY_COMPARE_WITH_TIMEOUT(w.model()->rowCount(), 2, 15000);
+        QVERIFY(w.syncButton()->isVisible());
+        QSignalSpy synced(&w, &ArchiveWindow::synced);
+        w.syncButton()->click();
+        QVERIFY(synced.wait(30000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join(u'\n')));
+        QVERIFY2(synced.first().first().toString().contains(QLatin1String("2 tests uploaded, 0 already")),
+                 qPrintable(synced.first().first().toString()));
+        QTRY_COMPARE_WITH_TIMEOUT(w.model()->index(0, ui::ArchiveListModel::ColStatus).data().toString(),
+                                  QStringLiteral("Synced"), 10000);
+        auto server = Archive::open(m_pg->url(QStringLiteral("aud"), m_db));
+        QVERIFY(server);
+        QCOMPARE(int((*server)->list({})->size()), 4);
+        // Again: nothing twice.
+        synced.clear();
+        w.syncNow();
+        QVERIFY(synced.wait(30000));
+        QVERIFY2(synced.first().first().toString().contains(QLatin1String("0 tests uploaded, 2 already")),
+                 qPrintable(synced.first().first().toString()));
+        QCOMPARE(int((*server)->list({})->size()), 4);
+    }
+
+    void rendersInBothLanguages()
+    {
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            {
+                ArchiveWindow w;
+                w.resize(1180, 640);
+                w.setSyncServer(m_pg->url(QStringLiteral("sup"), m_db));
+                w.setFolder(m_laptop);
+                w.show();
+                QTRY_COMPARE_WITH_TIMEOUT(w.model()->rowCount(), 2, 15000);
+                QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 10000);
+                QCOMPARE(w.syncButton()->text(), lang == QLatin1String("en") ? QStringLiteral("&Sync to station server")
+                                                                             : QStringLiteral("同步到站服务器(&S)"));
+                render(w, QStringLiteral("archive_sync_%1").arg(lang));
+            }
+            {
+                ArchiveWindow w;
+                w.resize(1180, 640);
+                w.setFolder(m_pg->url(QStringLiteral("aud"), m_db));
+                w.show();
+                QTRY_COMPARE_WITH_TIMEOUT(w.model()->rowCount(), 4, 15000);
+                QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 10000);
+                render(w, QStringLiteral("archive_server_%1").arg(lang));
+            }
+            {
+                ui::AppSettings s;
+                s.archiveLocation = m_laptop;
+                s.archiveServer = QStringLiteral("postgresql://op:secret@db.station/archive");
+                ui::SettingsDialog dlg(s);
+                QLabel *problem = nullptr;
+                for (QLabel *l : dlg.findChildren<QLabel *>())
+                    if (l->text().contains(lang == QLatin1String("en") ? QStringLiteral("password") : QStringLiteral("密码")))
+                        problem = l;
+                QVERIFY2(problem, "a password in the address is refused");
+                render(dlg, QStringLiteral("preferences_server_bad_%1").arg(lang));
+                QLineEdit *server = nullptr;
+                for (QLineEdit *e : dlg.findChildren<QLineEdit *>())
+                    if (e->text() == s.archiveServer)
+                        server = e;
+                QVERIFY(server);
+                server->setText(QStringLiteral("postgresql://op@db.station:5432/archive"));
+                QCOMPARE(dlg.settings().archiveServer, QStringLiteral("postgresql://op@db.station:5432/archive"));
+                render(dlg, QStringLiteral("preferences_server_%1").arg(lang));
+            }
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+};
+
+QTEST_MAIN(TstArchiveServerWindow)
+#include "tst_archive_server_window.moc"
