@@ -48,6 +48,7 @@ const char *kUsage =
     "  report FILE...  write the inspection record (GB/T 44415 Table A.1) as PDF\n"
     "  verify PDF RAW... confirm that a record PDF matches its raw logs\n"
     "  archive CMD     the station archive: add, list, show, export, amend, void, verify\n"
+    "  keygen          make the station's signing key (Ed25519) for the archive\n"
     "\n"
     "Run 'brakelab-cli <command> --help' for the options of a command.\n"
     "Exit status: 0 success, 2 bad arguments, 3 unreadable or invalid input (verify: 1 when\n"
@@ -335,6 +336,8 @@ int runCli(const QStringList &args)
         return recordCommand(rest);
     if (command == QLatin1String("archive"))
         return archiveCommand(rest);
+    if (command == QLatin1String("keygen"))
+        return keygenCommand(rest);
 #ifdef BRAKELAB_CLI_REPORT
     if (command == QLatin1String("report"))
         return reportCommand(rest);

@@ -23,6 +23,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSettings>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -89,6 +90,34 @@ namespace {
     {
         err(QStringLiteral("brakelab-cli: archive: ") + e.detail);
         return kExitInput;
+    }
+
+    void addKeyOption(QCommandLineParser &p)
+    {
+        p.addOption({ QStringLiteral("key"),
+            QStringLiteral("Sign with the station key KEYFILE (default: $BRAKELAB_STATION_KEY, "
+                           "then the desktop application's Preferences; none: unsigned)."),
+            QStringLiteral("KEYFILE") });
+    }
+
+    /// Loads the station key of --key, $BRAKELAB_STATION_KEY or Preferences into the archive.
+    bool applyKey(const QCommandLineParser &p, Archive &a, int &code)
+    {
+        QString path = p.value(QStringLiteral("key"));
+        if (path.isEmpty())
+            path = qEnvironmentVariable("BRAKELAB_STATION_KEY");
+        if (path.isEmpty())
+            path = QSettings(QStringLiteral("BrakeLab"), QStringLiteral("BrakeLab"))
+                       .value(QStringLiteral("archive/key")).toString();
+        if (path.isEmpty())
+            return true;
+        auto key = archive::StationKey::load(path);
+        if (!key) {
+            code = archiveFailure(key.error());
+            return false;
+        }
+        a.setSigningKey(*key);
+        return true;
     }
 
     /// Opens for writing (created when missing).
@@ -326,6 +355,7 @@ namespace {
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addEvaluationOptions(p);
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -344,7 +374,7 @@ namespace {
             return code;
         // The archive is opened first: a read-only or full archive is reported before the work.
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         for (const QString &file : files) {
             QFile f(file);
@@ -566,6 +596,12 @@ namespace {
                          .arg(f.sizeBytes)
                          .arg(QString::fromLatin1(f.sha256Hex));
         lines << QStringLiteral("Content SHA-256 %1").arg(QString::fromLatin1(v->sha256Hex));
+        if (v->signature)
+            lines << (v->signature->valid
+                          ? QStringLiteral("Signed by the station key %1 on %2")
+                          : QStringLiteral("SIGNATURE INVALID: the station key %1 signed it on %2, "
+                                           "and it was changed since"))
+                         .arg(v->signature->fingerprint, v->signature->signedUtc);
         outLine(lines.join(u'\n'));
         return kExitOk;
     }
@@ -631,6 +667,7 @@ namespace {
         p.addOption({ QStringLiteral("json"),
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -654,7 +691,7 @@ namespace {
             return kExitInput;
         }
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         auto v = a->version(id);
         if (!v)
@@ -736,6 +773,7 @@ namespace {
         p.addOption({ QStringLiteral("operator"),
             QStringLiteral("Who voids it (default: the login name)."), QStringLiteral("NAME") });
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -747,7 +785,7 @@ namespace {
             return kExitUsage;
         }
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
                                                                 : a->login();
@@ -796,6 +834,16 @@ namespace {
             o[QLatin1String("voids")] = report.voids;
             o[QLatin1String("files")] = report.files;
             o[QLatin1String("head")] = QString::fromLatin1(report.headHash);
+            QJsonArray signers;
+            for (const auto &[fp, s] : report.signers) {
+                QJsonObject j;
+                j[QLatin1String("fingerprint")] = fp;
+                j[QLatin1String("signed")] = s.count;
+                j[QLatin1String("first")] = s.first;
+                j[QLatin1String("last")] = s.last;
+                signers.append(j);
+            }
+            o[QLatin1String("signers")] = signers;
             QJsonArray problems;
             for (const archive::VerifyProblem &pr : report.problems) {
                 QJsonObject j;
@@ -813,6 +861,10 @@ namespace {
                         .arg(report.voids)
                         .arg(report.files)
                         .arg(QString::fromLatin1(report.headHash)));
+            for (const auto &[fp, s] : report.signers)
+                outLine(QStringLiteral("signed: %1 by the station key %2, from %3 to %4")
+                            .arg(s.count)
+                            .arg(fp, s.first, s.last));
         } else {
             for (const archive::VerifyProblem &pr : report.problems)
                 outLine(pr.kind + QStringLiteral(": ") + pr.detail);
@@ -965,6 +1017,34 @@ namespace {
     }
 
 } // namespace
+
+int keygenCommand(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Make the station's Ed25519 key pair: KEYFILE (readable by its owner only; BrakeLab "
+        "refuses it otherwise) and KEYFILE.pub. With the key configured (--key, "
+        "$BRAKELAB_STATION_KEY or Preferences), every archived test is signed; archive verify "
+        "names the signer by the key's fingerprint, which this prints."));
+    p.addHelpOption();
+    p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
+        QStringLiteral("The key file to write (never overwritten)."), QStringLiteral("KEYFILE") });
+    int code = kExitOk;
+    if (!parseOrFail(p, args, code))
+        return code;
+    if (!p.isSet(QStringLiteral("output")) || !p.positionalArguments().isEmpty()) {
+        err(QStringLiteral("brakelab-cli keygen: -o KEYFILE expected"));
+        return kExitUsage;
+    }
+    auto key = archive::StationKey::generate();
+    if (!key)
+        return archiveFailure(key.error());
+    if (auto e = key->save(p.value(QStringLiteral("output"))))
+        return archiveFailure(*e);
+    outLine(QStringLiteral("station key %1 written to %2 (public key: %2.pub)")
+                .arg(key->fingerprint(), p.value(QStringLiteral("output"))));
+    return kExitOk;
+}
 
 bool archiveNeedsGui(int argc, char *argv[])
 {

@@ -9,6 +9,8 @@ namespace brakelab::app {
 /// `add` and `amend` print the record with the desktop application's painter when brakelab-cli
 /// is built with it (main() then creates a QApplication: archiveNeedsGui()).
 int archiveCommand(const QStringList &args);
+/// brakelab-cli keygen -o KEYFILE: the station's Ed25519 key pair (docs/archive.md).
+int keygenCommand(const QStringList &args);
 
 /// True for the archive commands that print a record (`add`, `amend`).
 bool archiveNeedsGui(int argc, char *argv[]);

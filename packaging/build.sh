@@ -16,7 +16,8 @@ mode=${1:-}
 
 packages=(build-essential cmake ninja-build ccache pkg-config
           qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools
-          qt6-l10n-tools libqt6opengl6-dev libgl-dev libeigen3-dev libgeographiclib-dev)
+          qt6-l10n-tools libqt6opengl6-dev libgl-dev libeigen3-dev libgeographiclib-dev
+          libsodium-dev) # the station key's Ed25519 signatures (core/archive/station_key.h)
 test_packages=(socat poppler-utils clang libclang-rt-14-dev util-linux # unshare: the archive's full-disk test
                postgresql-15) # the throwaway server of the tests of the archive on a server
 # What the programs load at run time (the package depends on them too): a CJK font, Qt's own

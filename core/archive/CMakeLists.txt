@@ -6,8 +6,14 @@ file(GLOB BRAKELAB_ARCHIVE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
                                                      ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 qt_add_library(brakelab_archive STATIC ${BRAKELAB_ARCHIVE_SOURCES})
 target_link_libraries(brakelab_archive PUBLIC brakelab_core Qt6::Sql)
+# The station key's Ed25519 signatures (core/archive/station_key.h): libsodium (Debian
+# libsodium-dev), the one library beyond Qt the archive uses.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
+target_link_libraries(brakelab_archive PRIVATE PkgConfig::SODIUM)
 
-# Layering guard: the archive adds only Qt6::Sql to the core (STYLE 2, 11).
+# Layering guard: the archive adds only Qt6::Sql (and libsodium, privately) to the core
+# (STYLE 2, 11).
 get_target_property(_archive_links brakelab_archive LINK_LIBRARIES)
 foreach(_lib IN LISTS _archive_links)
     if(_lib MATCHES "Qt6::(Gui|Widgets|Charts|PrintSupport|SerialPort)")

@@ -511,6 +511,16 @@ std::optional<ArchiveError> Archive::appendChain(const QString &kind, qint64 ref
                         QString::fromLatin1(chainHash(prev, seq, kind, entrySha256)) });
 }
 
+std::optional<ArchiveError> Archive::signEntry(const QString &kind, qint64 refId,
+                                               const QByteArray &content, const QString &when)
+{
+    if (!m_key)
+        return std::nullopt;
+    return m_db->exec(Stmt::InsertSignature,
+                      { kind, refId, QString::fromLatin1(m_key->publicKey().toHex()),
+                        QString::fromLatin1(m_key->sign(content).toHex()), when });
+}
+
 QByteArray Archive::chainHash(const QByteArray &previousHash, qint64 seq, const QString &kind,
                               const QByteArray &entrySha256)
 {
@@ -654,6 +664,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         }
         if (auto e2 = appendChain(kKindVersion, id, sha))
             return e2;
+        if (auto e2 = signEntry(kKindVersion, id, content, created))
+            return e2;
         saved.id = id;
         saved.testId = testId;
         saved.version = version;
@@ -722,6 +734,8 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
                                    QString::fromLatin1(sha) }))
             return e2;
         if (auto e2 = appendChain(kKindVoid, voidId, sha))
+            return e2;
+        if (auto e2 = signEntry(kKindVoid, voidId, content, created))
             return e2;
         mark.id = voidId;
         mark.created = parseUtc(created);
@@ -876,6 +890,19 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
         return successor.error();
     if (successor->isValid() && !successor->isNull())
         v.replacedBy = successor->toLongLong();
+    ArchiveResult<std::vector<Row>> signature = m_db->rows(Stmt::SignatureOf, { kKindVersion, id });
+    if (!signature)
+        return signature.error();
+    if (!signature->empty()) {
+        const Row &sr = signature->front();
+        Signature sg;
+        sg.publicKey = QByteArray::fromHex(sr.at(0).toString().toLatin1());
+        sg.fingerprint = StationKey::fingerprintOf(sg.publicKey);
+        sg.signedUtc = sr.at(2).toString();
+        sg.valid = StationKey::verify(sg.publicKey, v.content,
+                                      QByteArray::fromHex(sr.at(1).toString().toLatin1()));
+        v.signature = sg;
+    }
     ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
     if (!voided)
         return voided.error();

@@ -22,6 +22,7 @@
 #include "core/archive/archive_types.h"
 #include "core/archive/content_store.h"
 #include "core/archive/sql_dialect.h"
+#include "core/archive/station_key.h"
 
 #include <QSet>
 #include <QString>
@@ -74,6 +75,10 @@ public:
     /// nothing twice: the server is asked for each version's uuid. `step` sees every item.
     ArchiveResult<SyncReport> uploadTo(Archive &server,
                                        const std::function<void(const SyncStep &)> &step = {});
+
+    /// Signs every version and void mark saved from now on with the station key (docs/
+    /// archive.md, "Signed tests"); none: unsigned.
+    void setSigningKey(std::optional<StationKey> key) { m_key = std::move(key); }
 
     bool isServer() const;
     /// Who saves: the server login (session_user) on a server, the system login otherwise.
@@ -144,6 +149,9 @@ private:
     bool verifyChain(VerifyReport &report, const std::function<bool(qint64, qint64)> &progress);
     void verifyVersions(VerifyReport &report);
     void verifyVoids(VerifyReport &report);
+    void verifySignatures(VerifyReport &report);
+    std::optional<ArchiveError> signEntry(const QString &kind, qint64 refId,
+                                          const QByteArray &content, const QString &when);
 
     QString m_folder;
     Access m_access;
@@ -152,6 +160,7 @@ private:
     int m_schemaVersion = 0;
     int m_openedSchemaVersion = 0;
     QString m_login;
+    std::optional<StationKey> m_key;
 };
 
 } // namespace brakelab::archive

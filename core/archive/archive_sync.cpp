@@ -170,6 +170,15 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                         return e2;
                 if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
                     return e2;
+                // The laptop's seal goes with it (it signs the content, which is unchanged).
+                ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { QStringLiteral("version"), localId });
+                if (!sig)
+                    return sig.error();
+                if (!sig->empty())
+                    if (auto e2 = server.m_db->exec(Stmt::InsertSignature,
+                                                    { QStringLiteral("version"), id, sig->front().at(0),
+                                                      sig->front().at(1), sig->front().at(2) }))
+                        return e2;
                 serverId = id;
                 uploaded = true;
                 return std::nullopt;
@@ -240,6 +249,14 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                     return e2;
                 if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
                     return e2;
+                ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { QStringLiteral("void"), localId });
+                if (!sig)
+                    return sig.error();
+                if (!sig->empty())
+                    if (auto e2 = server.m_db->exec(Stmt::InsertSignature,
+                                                    { QStringLiteral("void"), id, sig->front().at(0),
+                                                      sig->front().at(1), sig->front().at(2) }))
+                        return e2;
                 serverId = id;
                 uploaded = true;
                 return std::nullopt;

@@ -16,6 +16,7 @@
 #include <QMetaType>
 #include <QString>
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -88,6 +89,14 @@ struct VoidMark {
     QString reason;
 };
 
+/// The station key's signature of a version (or void mark), as stored.
+struct Signature {
+    QString fingerprint;  ///< of the public key (StationKey::fingerprintOf)
+    QByteArray publicKey; ///< 32 bytes
+    QString signedUtc;    ///< when (the save time of what it signs)
+    bool valid = false;   ///< the signature matches the content as it is now
+};
+
 /// One saved version, as read back.
 struct ArchivedVersion {
     qint64 id = 0;        ///< the version's id (what the CLI prints)
@@ -103,6 +112,7 @@ struct ArchivedVersion {
     std::vector<StoredFile> files;
     std::optional<VoidMark> voided;
     QString savedBy;      ///< the server login that saved it (server archives; else empty)
+    std::optional<Signature> signature; ///< the station key's, when it was signed
 
     QJsonObject meta() const { return json.value(QLatin1String("meta")).toObject(); }
     QJsonObject settings() const { return json.value(QLatin1String("settings")).toObject(); }
@@ -185,6 +195,13 @@ struct VerifyReport {
     qint64 versions = 0;
     qint64 voids = 0;
     qint64 files = 0;    ///< distinct store files checked
+    /// Signed versions and void marks per signer's fingerprint: how many, first and last time.
+    struct Signer {
+        qint64 count = 0;
+        QString first, last;
+    };
+    std::map<QString, Signer> signers;
+    qint64 signatures = 0; ///< signatures checked
     QByteArray headHash; ///< hash of the newest chain entry (write it down: a later verify that
                          ///< finds another head at that entry shows a rewritten chain)
 };

@@ -7,6 +7,7 @@
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
+#include "core/archive/station_key.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -103,6 +104,7 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
             return std::nullopt;
         verifyVersions(report);
         verifyVoids(report);
+        verifySignatures(report);
         return std::nullopt;
     });
     if (e)
@@ -359,6 +361,55 @@ void Archive::verifyVersions(VerifyReport &report)
             problem(report, "row", QStringLiteral("files are listed for test %1, which does not "
                                                   "exist (deleted or added by hand)")
                                        .arg(r.at(0).toLongLong()));
+}
+
+void Archive::verifySignatures(VerifyReport &report)
+{
+    report.signers.clear();
+    report.signatures = 0;
+    QString afterKind;
+    qint64 afterId = 0;
+    for (;;) {
+        ArchiveResult<std::vector<Row>> page
+            = m_db->rows(Stmt::SignaturePage, { afterKind, afterId, kPage });
+        if (!page) {
+            problem(report, "integrity",
+                    QStringLiteral("the signatures could not be read: %1").arg(page.error().detail));
+            return;
+        }
+        if (page->empty())
+            break;
+        for (const Row &r : *page) {
+            afterKind = r.at(0).toString();
+            afterId = r.at(1).toLongLong();
+            const bool isVersion = afterKind == QLatin1String("version");
+            const QString what = isVersion ? QStringLiteral("test %1").arg(afterId)
+                                           : QStringLiteral("void mark %1").arg(afterId);
+            const QByteArray key = QByteArray::fromHex(r.at(2).toString().toLatin1());
+            const QString fp = StationKey::fingerprintOf(key);
+            const QString when = r.at(4).toString();
+            ++report.signatures;
+            if (r.at(5).isNull()) {
+                problem(report, "signature",
+                        QStringLiteral("%1, signed by %2, is missing (deleted)").arg(what, fp));
+                continue;
+            }
+            if (!StationKey::verify(key, r.at(5).toByteArray(),
+                                    QByteArray::fromHex(r.at(3).toString().toLatin1()))) {
+                problem(report, "signature",
+                        QStringLiteral("%1: its signature by %2 (%3) does not match its content: "
+                                       "it was changed after it was signed")
+                            .arg(what, fp, when));
+                continue;
+            }
+            VerifyReport::Signer &s = report.signers[fp];
+            ++s.count;
+            if (s.first.isEmpty() || when < s.first)
+                s.first = when;
+            if (when > s.last)
+                s.last = when;
+        }
+    }
 }
 
 void Archive::verifyVoids(VerifyReport &report)

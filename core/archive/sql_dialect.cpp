@@ -141,6 +141,23 @@ namespace {
                        "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
     };
 
+    // Schema version 4: the station key's signatures of versions and void marks (docs/
+    // archive.md, "Signed tests"), append-only.
+    const QStringList kSchemaV3toV4 {
+        QStringLiteral(
+            "CREATE TABLE signatures ("
+            " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+            " ref_id INTEGER NOT NULL,"
+            " public_key TEXT NOT NULL,"
+            " signature TEXT NOT NULL,"
+            " signed_utc TEXT NOT NULL,"
+            " PRIMARY KEY (kind, ref_id))"),
+        QStringLiteral("CREATE TRIGGER signatures_no_update BEFORE UPDATE ON signatures BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER signatures_no_delete BEFORE DELETE ON signatures BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -165,12 +182,13 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4 };
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
             QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update"),
-            QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update") };
+            QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update"),
+            QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
         d.fullCodes = { QStringLiteral("13") }; // FULL
@@ -281,6 +299,17 @@ namespace {
         set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
         set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
         set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
+        set(Stmt::InsertSignature,
+            "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
+            "VALUES (?, ?, ?, ?, ?)");
+        set(Stmt::SignatureOf,
+            "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
+        set(Stmt::SignaturePage,
+            "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
+            "CASE s.kind WHEN 'version' THEN (SELECT CAST(content AS BLOB) FROM versions WHERE id = "
+            "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END "
+            "FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id LIMIT ?");
+
         set(Stmt::InsertSynced,
             "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
 

@@ -71,6 +71,11 @@ enum class Stmt {
     VoidByUuid,        ///< uuid -> id, sha256
     SyncedMarks,       ///< server -> uuid of every version and void mark uploaded to it
     InsertSynced,      ///< uuid, kind, server, server_id, synced_utc
+    // Signatures of the station key (schema 4)
+    InsertSignature,   ///< kind, ref_id, public_key (hex), signature (hex), signed_utc
+    SignatureOf,       ///< kind, ref_id -> public_key, signature, signed_utc
+    SignaturePage,     ///< after (kind order, ref_id), limit -> kind, ref_id, public_key,
+                       ///< signature, signed_utc, the row's content as bytes (NULL: no row)
     // The server (PostgreSQL) only; empty in a dialect without them.
     SessionUser,       ///< the login of this connection
     StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)

@@ -200,6 +200,25 @@ namespace {
         };
     }
 
+    /// Version 4: the station key's signatures.
+    QStringList schemaV4()
+    {
+        return {
+            QStringLiteral(
+                "CREATE TABLE signatures ("
+                " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+                " ref_id BIGINT NOT NULL,"
+                " public_key TEXT NOT NULL,"
+                " signature TEXT NOT NULL,"
+                " signed_utc TEXT NOT NULL,"
+                " PRIMARY KEY (kind, ref_id))"),
+            QStringLiteral("CREATE TRIGGER signatures_no_change BEFORE UPDATE OR DELETE ON "
+                           "signatures FOR EACH ROW EXECUTE FUNCTION brakelab_refuse_change()"),
+            QStringLiteral("CREATE TRIGGER signatures_no_truncate BEFORE TRUNCATE ON signatures "
+                           "FOR EACH STATEMENT EXECUTE FUNCTION brakelab_refuse_change()"),
+        };
+    }
+
     /// The group roles and their rights; run by every `archive init` (idempotent).
     QStringList roles()
     {
@@ -213,15 +232,15 @@ namespace {
                 "IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'brakelab_auditor') THEN "
                 "CREATE ROLE brakelab_auditor NOLOGIN; END IF; END $f$"),
             QStringLiteral("REVOKE ALL ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT USAGE ON SCHEMA public TO brakelab_operator, "
                            "brakelab_supervisor, brakelab_auditor"),
             QStringLiteral("GRANT SELECT ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced TO brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures TO brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
-            QStringLiteral("GRANT INSERT ON versions, version_files, store_files, chain TO "
-                           "brakelab_operator, brakelab_supervisor"),
+            QStringLiteral("GRANT INSERT ON versions, version_files, store_files, chain, "
+                           "signatures TO brakelab_operator, brakelab_supervisor"),
             QStringLiteral("GRANT INSERT ON voids TO brakelab_supervisor"),
             QStringLiteral("REVOKE ALL ON FUNCTION brakelab_refuse_change(), "
                            "brakelab_version_insert(), brakelab_void_insert(), "
@@ -246,7 +265,7 @@ namespace {
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
         // The server's archive begins at schema version 2 (search columns included).
-        d.migrations = { schema(), {}, schemaV3() };
+        d.migrations = { schema(), {}, schemaV3(), schemaV4() };
         d.serverRoles = roles();
         d.guardTriggers = { QStringLiteral("archive_meta_no_truncate"),
             QStringLiteral("chain_insert"), QStringLiteral("chain_no_change"),
@@ -256,7 +275,8 @@ namespace {
             QStringLiteral("versions_no_change"), QStringLiteral("versions_no_truncate"),
             QStringLiteral("voids_insert"), QStringLiteral("voids_no_change"),
             QStringLiteral("voids_no_truncate"), QStringLiteral("synced_no_change"),
-            QStringLiteral("synced_no_truncate") };
+            QStringLiteral("synced_no_truncate"), QStringLiteral("signatures_no_change"),
+            QStringLiteral("signatures_no_truncate") };
         // SQLSTATE codes (Qt's QPSQL driver reports them as the native error code).
         d.busyCodes = { QStringLiteral("40001"), QStringLiteral("40P01"), QStringLiteral("55P03") };
         d.fullCodes = { QStringLiteral("53100") };
@@ -377,6 +397,17 @@ namespace {
         set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
         set(Stmt::InsertSynced,
             "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
+        set(Stmt::InsertSignature,
+            "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
+            "VALUES (?, ?, ?, ?, ?)");
+        set(Stmt::SignatureOf,
+            "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
+        set(Stmt::SignaturePage,
+            "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
+            "CASE s.kind WHEN 'version' THEN (SELECT convert_to(content, 'UTF8') FROM versions "
+            "WHERE id = s.ref_id) ELSE (SELECT convert_to(content, 'UTF8') FROM voids WHERE id = "
+            "s.ref_id) END FROM signatures s WHERE (s.kind, s.ref_id) > (CAST(? AS text), "
+            "CAST(? AS bigint)) ORDER BY s.kind, s.ref_id LIMIT ?");
         set(Stmt::SessionUser, "SELECT session_user");
         set(Stmt::StorePut, "INSERT INTO store_files (sha256, size_bytes, bytes) VALUES (?, ?, ?) "
                             "ON CONFLICT (sha256) DO NOTHING");
@@ -388,7 +419,7 @@ namespace {
         set(Stmt::ForbiddenGrants,
             "SELECT grantee, table_name, privilege_type FROM information_schema.role_table_grants "
             "WHERE table_schema = current_schema() AND table_name IN ('archive_meta', 'versions', "
-            "'version_files', 'store_files', 'voids', 'chain', 'synced') AND privilege_type IN ('UPDATE', "
+            "'version_files', 'store_files', 'voids', 'chain', 'synced', 'signatures') AND privilege_type IN ('UPDATE', "
             "'DELETE', 'TRUNCATE') AND grantee NOT IN (SELECT tableowner FROM pg_tables WHERE "
             "schemaname = current_schema() AND tablename = table_name) ORDER BY 1, 2, 3");
 

@@ -7,6 +7,7 @@
 
 #include "core/analysis/result_json.h"
 #include "core/archive/archive.h"
+#include "core/archive/station_key.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/sql_dialect.h"
 
@@ -529,6 +530,83 @@ private slots:
         for (const VerifyProblem &p : r.problems)
             hit = hit || (p.kind == kind && QRegularExpression(detail).match(p.detail).hasMatch());
         QVERIFY2(hit, qPrintable(found.join(u'\n')));
+    }
+
+    // ---- The station key -------------------------------------------------------------------
+    void theStationKeyIsOwnerOnly()
+    {
+        const QString path = m_tmp.filePath(QStringLiteral("station.key"));
+        auto k = StationKey::generate();
+        QVERIFY(k);
+        QVERIFY(!k->save(path));
+        QCOMPARE(QFileInfo(path).permissions() & (QFileDevice::ReadGroup | QFileDevice::ReadOther),
+                 QFileDevice::Permissions());
+        auto again = k->save(path);
+        QVERIFY(again); // never overwritten
+        auto loaded = StationKey::load(path);
+        QVERIFY2(loaded, loaded ? "" : qPrintable(loaded.error().detail));
+        QCOMPARE(loaded->fingerprint(), k->fingerprint());
+        QVERIFY(k->fingerprint().startsWith(QLatin1String("SHA256:")));
+        QCOMPARE(k->fingerprint().size(), 7 + 16 * 3 - 1);
+        // An Ed25519 signature checks against its message and no other.
+        const QByteArray sig = loaded->sign("abc");
+        QVERIFY(StationKey::verify(k->publicKey(), "abc", sig));
+        QVERIFY(!StationKey::verify(k->publicKey(), "abd", sig));
+        QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup);
+        auto open = StationKey::load(path);
+        QVERIFY(!open);
+        QCOMPARE(open.error().code, ArchiveErrorCode::PermissionDenied);
+        QVERIFY(open.error().detail.contains(QLatin1String("chmod 600")));
+    }
+
+    void signedTestsAreVerifiedAndAChangedOneRefuted()
+    {
+        const QString folder = freshFolder();
+        auto k = StationKey::generate();
+        QVERIFY(k);
+        auto a = openOrFail(folder);
+        a->setSigningKey(*k);
+        auto s1 = a->add(m_testA);
+        QVERIFY(s1);
+        QVERIFY(a->voidTest(s1->id, QStringLiteral("wrong car"), QStringLiteral("A")));
+        auto v = a->version(s1->id);
+        QVERIFY(v && v->signature);
+        QVERIFY(v->signature->valid);
+        QCOMPARE(v->signature->fingerprint, k->fingerprint());
+        QCOMPARE(v->signature->signedUtc, v->json.value(QLatin1String("created_utc")).toString());
+        VerifyReport r = a->verify();
+        QVERIFY(r.intact());
+        QCOMPARE(r.signatures, 2);
+        QCOMPARE(int(r.signers.size()), 1);
+        QCOMPARE(r.signers.begin()->first, k->fingerprint());
+        QCOMPARE(r.signers.begin()->second.count, 2);
+        // A test changed, its SHA-256 and its chain entry computed again, but not signed again:
+        // only the signature tells.
+        const QString content = QString::fromUtf8(v->content).replace(QStringLiteral("\"plate\":\""),
+                                                                   QStringLiteral("\"plate\":\"X"));
+        QVERIFY(content != QString::fromUtf8(v->content));
+        const QByteArray sha = core::sha256Hex(content.toUtf8());
+        const QByteArray hash = Archive::chainHash(Archive::genesisHash(), 1, QStringLiteral("version"), sha);
+        a.reset();
+        auto q = [](const QString &t) { return QString(t).replace(u'\'', QStringLiteral("''")); };
+        QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TRIGGER versions_no_update"),
+                                        QStringLiteral("DROP TRIGGER chain_no_update"),
+                                        QStringLiteral("DROP TRIGGER voids_no_update"),
+                                        QStringLiteral("UPDATE versions SET content = '%1', sha256 = '%2', plate = 'X' || plate WHERE id = 1")
+                                            .arg(q(content), QString::fromLatin1(sha)),
+                                        QStringLiteral("UPDATE chain SET entry_sha256 = '%1', hash = '%2' WHERE seq = 1")
+                                            .arg(QString::fromLatin1(sha), QString::fromLatin1(hash)) }),
+                 QString());
+        auto b = Archive::open(folder);
+        QVERIFY(b);
+        r = (*b)->verify();
+        QStringList found;
+        for (const VerifyProblem &p : r.problems)
+            found << p.kind + QStringLiteral(": ") + p.detail;
+        QVERIFY2(found.join(u'\n').contains(QStringLiteral("signature: test 1: its signature by %1").arg(k->fingerprint())),
+                 qPrintable(found.join(u'\n')));
+        auto changed = (*b)->version(1);
+        QVERIFY(changed && changed->signature && !changed->signature->valid);
     }
 
     // ---- Schema versions -------------------------------------------------------------------

@@ -637,6 +637,58 @@ private slots:
         QVERIFY(openAs(QStringLiteral("aud"), db)->verify().intact());
     }
 
+    void signedOnALaptopVerifiedOnTheServer()
+    {
+        const QString db = freshArchive();
+        QTemporaryDir tmp;
+        const QString keyFile = tmp.filePath(QStringLiteral("station.key"));
+        CliRun keygen = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), keyFile });
+        QVERIFY2(keygen.code == 0, qPrintable(keygen.err));
+        auto key = StationKey::load(keyFile);
+        QVERIFY(key);
+        QVERIFY(keygen.out.contains(key->fingerprint()));
+        const QString folder = tmp.filePath(QStringLiteral("laptop"));
+        {
+            auto local = Archive::open(folder);
+            QVERIFY(local);
+            (*local)->setSigningKey(*key);
+            QVERIFY((*local)->add(makeTest(QStringLiteral("黑A·1"), QStringLiteral("V1"), QStringLiteral("X"), 301)));
+        }
+        CliRun sync = cli({ QStringLiteral("archive"), QStringLiteral("sync"), QStringLiteral("--from"), folder,
+                            QStringLiteral("--db"), m_pg->url(QStringLiteral("op"), db) });
+        QVERIFY2(sync.code == 0, qPrintable(sync.err));
+        // Saved on the server with the key too.
+        const QString log = tmp.filePath(QStringLiteral("run.csv"));
+        {
+            QFile f(log);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write(test::simulatedCsv(1, 302));
+        }
+        CliRun add = cli({ QStringLiteral("archive"), QStringLiteral("add"), log, QStringLiteral("--key"), keyFile,
+                           QStringLiteral("--db"), m_pg->url(QStringLiteral("op"), db) });
+        QVERIFY2(add.code == 0, qPrintable(add.err));
+        CliRun verify = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"),
+                              m_pg->url(QStringLiteral("aud"), db) });
+        QVERIFY2(verify.code == 0, qPrintable(verify.out + verify.err));
+        QVERIFY2(verify.out.contains(QStringLiteral("signed: 2 by the station key %1").arg(key->fingerprint())),
+                 qPrintable(verify.out));
+        auto v = openAs(QStringLiteral("aud"), db)->version(1);
+        QVERIFY(v && v->signature && v->signature->valid);
+        // Re-hashed but not re-signed, by a superuser with the guards off: refuted.
+        for (const char *sql :
+             { "ALTER TABLE versions DISABLE TRIGGER versions_no_change",
+               "UPDATE versions SET content = replace(content, '\"make_model\":\"Demo sedan\"', "
+               "'\"make_model\":\"Demo truck\"'), make_model = 'Demo truck' WHERE id = 1",
+               "UPDATE versions SET sha256 = encode(sha256(convert_to(content, 'UTF8')), 'hex') WHERE id = 1" })
+            QCOMPARE(m_pg->adminSql(QString::fromUtf8(sql), db), QString());
+        const VerifyReport r = openAs(QStringLiteral("aud"), db)->verify();
+        QStringList found;
+        for (const VerifyProblem &p : r.problems)
+            found << p.kind + QStringLiteral(": ") + p.detail;
+        QVERIFY2(found.join(u'\n').contains(QStringLiteral("signature: test 1: its signature by %1").arg(key->fingerprint())),
+                 qPrintable(found.join(u'\n')));
+    }
+
     void threeLaptopsSavingAtOnceKeepOneChain()
     {
         const QString db = freshArchive();
