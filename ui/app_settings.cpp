@@ -22,6 +22,7 @@ const QString kURule = QStringLiteral("uncertainty/decision_rule");
 const QString kUTrials = QStringLiteral("uncertainty/trials");
 const QString kUBudget = QStringLiteral("uncertainty/budget"); // BUDGET.json's form
 const QString kArchiveServer = QStringLiteral("archive/server"); // ArchiveLocation::serverSettingsKey()
+const QString kArchiveKey = QStringLiteral("archive/key"); // ArchiveLocation::keySettingsKey()
 } // namespace
 
 AppSettings AppSettings::load()
@@ -49,6 +50,7 @@ AppSettings AppSettings::load()
     if (auto b = core::UncertaintyBudget::fromJson(s.value(kUBudget).toByteArray()); b)
         a.budget = *b;
     a.archiveServer = s.value(kArchiveServer).toString();
+    a.archiveKey = s.value(kArchiveKey).toString();
     return a;
 }
 
@@ -74,6 +76,7 @@ void AppSettings::save() const
     s.setValue(kUTrials, monteCarloTrials);
     s.setValue(kUBudget, QJsonDocument(budget.toJson()).toJson(QJsonDocument::Compact));
     s.setValue(kArchiveServer, archiveServer);
+    s.setValue(kArchiveKey, archiveKey);
 }
 
 QStringList AppSettings::addRecent(const QString &path)

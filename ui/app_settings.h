@@ -27,6 +27,9 @@ struct AppSettings {
     /// The station's archive server a laptop's archive folder is synced to (Archive window,
     /// Sync); empty: none. Never a password (libpq's ~/.pgpass, PGPASSWORD, or asked).
     QString archiveServer;
+    /// The station key file every archived test is signed with (brakelab-cli keygen); empty:
+    /// unsigned.
+    QString archiveKey;
     QStringList recentFiles;
     /// Measurement uncertainty for new sessions (docs/uncertainty.md): the method, the decision
     /// rule, the Monte Carlo trials (0 = adaptive) and the receiver's calibration certificate.

@@ -4,6 +4,7 @@
 #include "core/analysis/limits.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/server_address.h"
+#include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
 
@@ -93,6 +94,15 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
                             "uploaded to with Sync in the Archive window. The password is not "
                             "kept here: BrakeLab asks for it (or finds it in ~/.pgpass)."));
     form->addRow(tr("Station server for sync"), m_server);
+    m_key = new QLineEdit(s.archiveKey, this);
+    m_key->setPlaceholderText(tr("none: tests are archived unsigned"));
+    m_key->setToolTip(tr("The station's key file (made with 'brakelab-cli keygen -o FILE'): "
+                         "every test saved to the archive is signed with it. It must be readable "
+                         "by its owner only."));
+    form->addRow(tr("Station key file"), m_key);
+    m_keyInfo = new QLabel(this);
+    m_keyInfo->setWordWrap(true);
+    form->addRow(QString(), m_keyInfo);
     m_serverError = new QLabel(this);
     m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
     m_serverError->setWordWrap(true);
@@ -105,7 +115,7 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     connect(m_base, &QLineEdit::textChanged, this, &SettingsDialog::validate);
-    for (QLineEdit *e : { m_base, m_server, m_archive })
+    for (QLineEdit *e : { m_base, m_server, m_archive, m_key })
         connect(e, &QLineEdit::textChanged, this, [this, buttons] {
             validate();
             buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty()
@@ -277,6 +287,21 @@ void SettingsDialog::validate()
     if (!m_server->text().trimmed().isEmpty() && !archive::ServerAddress::isServer(m_server->text()))
         serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
     m_serverError->setText(serverProblem);
+    // The key file: its fingerprint, or why it cannot be used (not blocking: it may be fixed).
+    const QString keyPath = m_key->text().trimmed();
+    if (keyPath.isEmpty()) {
+        m_keyInfo->clear();
+    } else if (auto k = archive::StationKey::load(keyPath)) {
+        m_keyInfo->setStyleSheet(QString());
+        m_keyInfo->setText(tr("Fingerprint %1").arg(k->fingerprint()));
+    } else {
+        m_keyInfo->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_keyInfo->setText(k.error().code == archive::ArchiveErrorCode::PermissionDenied
+                               ? tr("Other users can read this key file: make it readable by its "
+                                    "owner only (chmod 600).")
+                               : tr("This is not a station key file (make one with 'brakelab-cli "
+                                    "keygen -o FILE')."));
+    }
 }
 
 AppSettings SettingsDialog::settings() const
@@ -300,6 +325,7 @@ AppSettings SettingsDialog::settings() const
     s.monteCarloTrials = m_trials->value();
     s.budget = budget();
     s.archiveServer = m_server->text().trimmed();
+    s.archiveKey = m_key->text().trimmed();
     return s;
 }
 

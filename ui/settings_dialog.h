@@ -36,7 +36,7 @@ private:
 
     AppSettings m_settings;
     QComboBox *m_language, *m_preset, *m_filter, *m_speedUnit;
-    QLineEdit *m_base, *m_archive, *m_server = nullptr;
+    QLineEdit *m_base, *m_archive, *m_server = nullptr, *m_key = nullptr;
     QSpinBox *m_embed;
     QLabel *m_baseError;
     QTabWidget *m_tabs;
@@ -46,6 +46,7 @@ private:
     QCheckBox *m_noiseFromData;
     QDoubleSpinBox *m_noisePosition, *m_noiseUp, *m_noiseSpeed, *m_noiseHeading;
     QLabel *m_serverError = nullptr;
+    QLabel *m_keyInfo = nullptr;
 };
 
 } // namespace brakelab::ui

@@ -16,6 +16,8 @@ struct ArchiveLocation {
     static QString settingsKey() { return QStringLiteral("archive/location"); }
     /// The station server a folder archive is synced to (Preferences; never a password).
     static QString serverSettingsKey() { return QStringLiteral("archive/server"); }
+    /// The station key file archived tests are signed with (Preferences).
+    static QString keySettingsKey() { return QStringLiteral("archive/key"); }
     /// The default folder. In the desktop application, its own AppDataLocation; in a program
     /// without organisation name (brakelab-cli), the desktop application's.
     static QString defaultFolder();

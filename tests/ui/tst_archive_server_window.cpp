@@ -7,6 +7,7 @@
 
 #include "core/archive/archive.h"
 #include "core/archive/archive_location.h"
+#include "core/archive/station_key.h"
 #include "ui/app_settings.h"
 #include "ui/archive/archive_list_model.h"
 #include "ui/archive/archive_window.h"
@@ -52,6 +53,7 @@ class TstArchiveServerWindow : public QObject
     QTemporaryDir m_tmp;
     const QString m_db = QStringLiteral("station");
     QString m_laptop;
+    QString m_keyFile, m_fingerprint, m_signedFolder;
 
     void render(QWidget &w, const QString &name)
     {
@@ -163,6 +165,48 @@ private slots:
         QCOMPARE(int((*server)->list({})->size()), 4);
     }
 
+    void theDesktopApplicationSignsWithTheStationKey()
+    {
+        const QString keyFile = m_tmp.filePath(QStringLiteral("station.key"));
+        auto key = StationKey::generate();
+        QVERIFY(key && !key->save(keyFile));
+        QSettings().setValue(ArchiveLocation::keySettingsKey(), keyFile);
+        const QString folder = m_tmp.filePath(QStringLiteral("signed"));
+        ArchiveWorker worker;
+        worker.setFolder(folder);
+        std::optional<bool> saved;
+        const NewTest t = makeTest(QStringLiteral("沪A·5"), QStringLiteral("钱七"), 31, 7);
+        worker.post<bool>(
+            this, [t](const ArchiveWorker::Access &a) { return a && bool((*a)->add(t)); },
+            [&saved](bool ok) { saved = ok; }, true);
+        QTRY_VERIFY_WITH_TIMEOUT(saved.has_value(), 15000);
+        QVERIFY(*saved);
+        {
+            ArchiveWindow w;
+            w.resize(1180, 640);
+            w.setFolder(folder);
+            w.show();
+            QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 15000);
+            QVERIFY(w.currentVersion()->signature && w.currentVersion()->signature->valid);
+            QVERIFY2(w.details()->toPlainText().contains(QStringLiteral("by the station key %1").arg(key->fingerprint())),
+                     qPrintable(w.details()->toPlainText()));
+            m_signedFolder = folder;
+        }
+        // A key file others can read stops saving, with a message saying what to do.
+        QFile::setPermissions(keyFile, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadOther);
+        ArchiveWorker other;
+        other.setFolder(m_tmp.filePath(QStringLiteral("signed2")));
+        std::optional<QString> why;
+        other.post<QString>(
+            this, [](const ArchiveWorker::Access &a) { return a ? QString() : a.error().detail; },
+            [&why](QString w) { why = w; }, true);
+        QTRY_VERIFY_WITH_TIMEOUT(why.has_value(), 15000);
+        QVERIFY2(why->contains(QLatin1String("chmod 600")), qPrintable(*why));
+        QFile::setPermissions(keyFile, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+        m_keyFile = keyFile;
+        m_fingerprint = key->fingerprint();
+    }
+
     void rendersInBothLanguages()
     {
         for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
@@ -188,9 +232,18 @@ private slots:
                 QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 10000);
                 render(w, QStringLiteral("archive_server_%1").arg(lang));
             }
+            if (!m_signedFolder.isEmpty()) {
+                ArchiveWindow w;
+                w.resize(1180, 640);
+                w.setFolder(m_signedFolder);
+                w.show();
+                QTRY_VERIFY_WITH_TIMEOUT(w.currentVersion().has_value(), 15000);
+                render(w, QStringLiteral("archive_signed_%1").arg(lang));
+            }
             {
                 ui::AppSettings s;
                 s.archiveLocation = m_laptop;
+                s.archiveKey = m_keyFile;
                 s.archiveServer = QStringLiteral("postgresql://op:secret@db.station/archive");
                 ui::SettingsDialog dlg(s);
                 QLabel *problem = nullptr;
@@ -206,6 +259,10 @@ private slots:
                 QVERIFY(server);
                 server->setText(QStringLiteral("postgresql://op@db.station:5432/archive"));
                 QCOMPARE(dlg.settings().archiveServer, QStringLiteral("postgresql://op@db.station:5432/archive"));
+                bool fingerprintShown = false;
+                for (QLabel *l : dlg.findChildren<QLabel *>())
+                    fingerprintShown = fingerprintShown || (!m_fingerprint.isEmpty() && l->text().contains(m_fingerprint));
+                QVERIFY(fingerprintShown);
                 render(dlg, QStringLiteral("preferences_server_%1").arg(lang));
             }
         }

@@ -543,6 +543,12 @@ QString ArchiveWindow::detailsHtml(const ArchivedVersion &v,
     // On the station's server: the login that saved it, as the server recorded it.
     if (!v.savedBy.isEmpty())
         row(tr("Server login"), esc(v.savedBy));
+    // The station's seal: who signed it, and whether it still holds.
+    if (v.signature)
+        row(tr("Signed"), esc(v.signature->valid
+                                  ? tr("by the station key %1").arg(v.signature->fingerprint)
+                                  : tr("INVALID: changed after the station key %1 signed it")
+                                        .arg(v.signature->fingerprint)));
     h += QStringLiteral("</table></td><td width='24'></td><td valign='top'>");
 
     // The figures exactly as saved (the printed precision of the record).

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/archive/archive_worker.h"
 
+#include "core/archive/archive_location.h"
 #include "core/archive/server_address.h"
+#include "core/archive/station_key.h"
 
 #include <QHash>
 #include <QInputDialog>
 #include <QLineEdit>
 #include <QMutex>
+#include <QSettings>
 
 namespace brakelab::ui {
 
@@ -26,6 +29,16 @@ public:
                              : archive::Archive::openExisting(folder, password);
             if (!a && creates && a.error().code == archive::ArchiveErrorCode::ReadOnly)
                 a = archive::Archive::openExisting(folder, password);
+            // The station key of Preferences signs what this archive saves; a key that cannot
+            // be used stops the saves (never silently unsigned).
+            const QString keyPath = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString();
+            if (a && !keyPath.trimmed().isEmpty()) {
+                auto key = archive::StationKey::load(keyPath.trimmed());
+                if (key)
+                    (*a)->setSigningKey(*key);
+                else
+                    a = key.error();
+            }
             if (a) {
                 m_archive = std::move(*a);
                 m_error.reset();
