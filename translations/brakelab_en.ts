@@ -537,6 +537,18 @@
         <source>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
         <translation>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</translation>
     </message>
+    <message>
+        <source>Signed</source>
+        <translation>Signed</translation>
+    </message>
+    <message>
+        <source>by the station key %1</source>
+        <translation>by the station key %1</translation>
+    </message>
+    <message>
+        <source>INVALID: changed after the station key %1 signed it</source>
+        <translation>INVALID: changed after the station key %1 signed it</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>
@@ -2522,6 +2534,30 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Measurement uncertainty</source>
         <translation>Measurement uncertainty</translation>
+    </message>
+    <message>
+        <source>none: tests are archived unsigned</source>
+        <translation>none: tests are archived unsigned</translation>
+    </message>
+    <message>
+        <source>The station&apos;s key file (made with &apos;brakelab-cli keygen -o FILE&apos;): every test saved to the archive is signed with it. It must be readable by its owner only.</source>
+        <translation>The station&apos;s key file (made with &apos;brakelab-cli keygen -o FILE&apos;): every test saved to the archive is signed with it. It must be readable by its owner only.</translation>
+    </message>
+    <message>
+        <source>Station key file</source>
+        <translation>Station key file</translation>
+    </message>
+    <message>
+        <source>Fingerprint %1</source>
+        <translation>Fingerprint %1</translation>
+    </message>
+    <message>
+        <source>Other users can read this key file: make it readable by its owner only (chmod 600).</source>
+        <translation>Other users can read this key file: make it readable by its owner only (chmod 600).</translation>
+    </message>
+    <message>
+        <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
+        <translation>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</translation>
     </message>
 </context>
 <context>

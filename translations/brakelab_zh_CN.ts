@@ -534,6 +534,18 @@
         <source>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
         <translation>把本机档案中站服务器 %1 尚未保存的检验上传到服务器；不会重复上传</translation>
     </message>
+    <message>
+        <source>Signed</source>
+        <translation>签名</translation>
+    </message>
+    <message>
+        <source>by the station key %1</source>
+        <translation>本站密钥 %1</translation>
+    </message>
+    <message>
+        <source>INVALID: changed after the station key %1 signed it</source>
+        <translation>无效：本站密钥 %1 签名后内容已被修改</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>
@@ -2514,6 +2526,30 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Measurement uncertainty</source>
         <translation>测量不确定度</translation>
+    </message>
+    <message>
+        <source>none: tests are archived unsigned</source>
+        <translation>无：存档的检验不签名</translation>
+    </message>
+    <message>
+        <source>The station&apos;s key file (made with &apos;brakelab-cli keygen -o FILE&apos;): every test saved to the archive is signed with it. It must be readable by its owner only.</source>
+        <translation>本站密钥文件（用“brakelab-cli keygen -o 文件”生成）：保存到档案的每项检验都用它签名。该文件只能由其所有者读取。</translation>
+    </message>
+    <message>
+        <source>Station key file</source>
+        <translation>本站密钥文件</translation>
+    </message>
+    <message>
+        <source>Fingerprint %1</source>
+        <translation>指纹 %1</translation>
+    </message>
+    <message>
+        <source>Other users can read this key file: make it readable by its owner only (chmod 600).</source>
+        <translation>其他用户可以读取此密钥文件：请将其设为仅所有者可读（chmod 600）。</translation>
+    </message>
+    <message>
+        <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
+        <translation>这不是本站密钥文件（请用“brakelab-cli keygen -o 文件”生成）。</translation>
     </message>
 </context>
 <context>
