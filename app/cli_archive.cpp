@@ -7,6 +7,7 @@
 #include "core/analysis/limits.h"
 #include "core/archive/archive.h"
 #include "core/archive/archive_location.h"
+#include "core/archive/server_address.h"
 #include "core/report/inspection_record.h"
 #include "core/report/session.h"
 
@@ -22,6 +23,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSettings>
 #include <QTemporaryDir>
 
 #include <cmath>
@@ -55,9 +57,14 @@ namespace {
           "  amend ID --meta META.json   a corrected version of a test\n"
           "  void ID --reason TEXT       mark a test void\n"
           "  verify            check the archive against its hash chain and its store\n"
+          "  init              create the archive on a PostgreSQL server, with its roles\n"
+          "  grant USER --role operator|supervisor|auditor   give a server login its role\n"
+          "  sync --from LOCAL --db URL   upload a laptop's archive folder to the server\n"
           "\n"
           "Every command takes --db PATH (default: $BRAKELAB_ARCHIVE, the desktop application's\n"
-          "Preferences, or its data folder). Run 'brakelab-cli archive <command> --help'.\n";
+          "Preferences, or its data folder); PATH may be a server address\n"
+          "postgresql://USER@HOST[:PORT]/DBNAME (the password from ~/.pgpass or PGPASSWORD).\n"
+          "Run 'brakelab-cli archive <command> --help'.\n";
 
     void outLine(const QString &text)
     {
@@ -67,8 +74,9 @@ namespace {
     void addDbOption(QCommandLineParser &p)
     {
         p.addOption({ QStringLiteral("db"),
-            QStringLiteral("The archive folder (default: $BRAKELAB_ARCHIVE, Preferences, or the "
-                           "desktop application's data folder)."),
+            QStringLiteral("The archive folder, or the archive server "
+                           "postgresql://USER@HOST[:PORT]/DBNAME (default: $BRAKELAB_ARCHIVE, "
+                           "Preferences, or the desktop application's data folder)."),
             QStringLiteral("PATH") });
     }
 
@@ -82,6 +90,34 @@ namespace {
     {
         err(QStringLiteral("brakelab-cli: archive: ") + e.detail);
         return kExitInput;
+    }
+
+    void addKeyOption(QCommandLineParser &p)
+    {
+        p.addOption({ QStringLiteral("key"),
+            QStringLiteral("Sign with the station key KEYFILE (default: $BRAKELAB_STATION_KEY, "
+                           "then the desktop application's Preferences; none: unsigned)."),
+            QStringLiteral("KEYFILE") });
+    }
+
+    /// Loads the station key of --key, $BRAKELAB_STATION_KEY or Preferences into the archive.
+    bool applyKey(const QCommandLineParser &p, Archive &a, int &code)
+    {
+        QString path = p.value(QStringLiteral("key"));
+        if (path.isEmpty())
+            path = qEnvironmentVariable("BRAKELAB_STATION_KEY");
+        if (path.isEmpty())
+            path = QSettings(QStringLiteral("BrakeLab"), QStringLiteral("BrakeLab"))
+                       .value(QStringLiteral("archive/key")).toString();
+        if (path.isEmpty())
+            return true;
+        auto key = archive::StationKey::load(path);
+        if (!key) {
+            code = archiveFailure(key.error());
+            return false;
+        }
+        a.setSigningKey(*key);
+        return true;
     }
 
     /// Opens for writing (created when missing).
@@ -118,21 +154,6 @@ namespace {
             return false;
         }
         return true;
-    }
-
-    /// Who amends or voids from the command line: the login name.
-    QString userName()
-    {
-        for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
-            const QString u = qEnvironmentVariable(var);
-            if (!u.isEmpty())
-                return u;
-        }
-#ifdef Q_OS_UNIX
-        if (const passwd *pw = ::getpwuid(::getuid()))
-            return QString::fromLocal8Bit(pw->pw_name);
-#endif
-        return QStringLiteral("unknown");
     }
 
     /// The options of `analyze` that set the evaluation, as `report` has them.
@@ -331,6 +352,7 @@ namespace {
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addEvaluationOptions(p);
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -349,7 +371,7 @@ namespace {
             return code;
         // The archive is opened first: a read-only or full archive is reported before the work.
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         for (const QString &file : files) {
             QFile f(file);
@@ -539,12 +561,17 @@ namespace {
                                         : QString())
                      .arg(v->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
                           v->json.value(QLatin1String("software")).toString());
+        if (!v->savedBy.isEmpty())
+            lines << QStringLiteral("Saved on the server by the login %1").arg(v->savedBy);
         if (v->replacedBy)
             lines << QStringLiteral("Replaced by test %1").arg(*v->replacedBy);
         if (v->voided)
-            lines << QStringLiteral("VOID since %1, by %2: %3")
+            lines << QStringLiteral("VOID since %1, by %2%4: %3")
                          .arg(v->voided->created.toString(QStringLiteral("yyyy-MM-dd HH:mm:ss 'UTC'")),
-                              v->voided->operatorName, v->voided->reason);
+                              v->voided->operatorName, v->voided->reason,
+                              v->voided->savedBy.isEmpty() || v->voided->savedBy == v->voided->operatorName
+                                  ? QString()
+                                  : QStringLiteral(" (login %1)").arg(v->voided->savedBy));
         lines << QStringLiteral("Plate %1, VIN %2, %3").arg(s("plate"), s("vin"), s("make_model"));
         lines << QStringLiteral("Date %1, site %2, operator %3, station %4")
                      .arg(v->json.value(QLatin1String("summary")).toObject().value(QLatin1String("test_date")).toString(),
@@ -566,6 +593,12 @@ namespace {
                          .arg(f.sizeBytes)
                          .arg(QString::fromLatin1(f.sha256Hex));
         lines << QStringLiteral("Content SHA-256 %1").arg(QString::fromLatin1(v->sha256Hex));
+        if (v->signature)
+            lines << (v->signature->valid
+                          ? QStringLiteral("Signed by the station key %1 on %2")
+                          : QStringLiteral("SIGNATURE INVALID: the station key %1 signed it on %2, "
+                                           "and it was changed since"))
+                         .arg(v->signature->fingerprint, v->signature->signedUtc);
         outLine(lines.join(u'\n'));
         return kExitOk;
     }
@@ -631,6 +664,7 @@ namespace {
         p.addOption({ QStringLiteral("json"),
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -654,7 +688,7 @@ namespace {
             return kExitInput;
         }
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         auto v = a->version(id);
         if (!v)
@@ -711,7 +745,7 @@ namespace {
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
-                                                                : userName();
+                                                                : a->login();
         auto saved = a->amend(id, test, p.value(QStringLiteral("reason")), who);
         if (!saved)
             return archiveFailure(saved.error());
@@ -736,6 +770,7 @@ namespace {
         p.addOption({ QStringLiteral("operator"),
             QStringLiteral("Who voids it (default: the login name)."), QStringLiteral("NAME") });
         addDbOption(p);
+        addKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -747,10 +782,10 @@ namespace {
             return kExitUsage;
         }
         std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a)
+        if (!a || !applyKey(p, *a, code))
             return code;
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
-                                                                : userName();
+                                                                : a->login();
         auto mark = a->voidTest(id, p.value(QStringLiteral("reason")), who);
         if (!mark)
             return archiveFailure(mark.error());
@@ -796,6 +831,16 @@ namespace {
             o[QLatin1String("voids")] = report.voids;
             o[QLatin1String("files")] = report.files;
             o[QLatin1String("head")] = QString::fromLatin1(report.headHash);
+            QJsonArray signers;
+            for (const auto &[fp, s] : report.signers) {
+                QJsonObject j;
+                j[QLatin1String("fingerprint")] = fp;
+                j[QLatin1String("signed")] = s.count;
+                j[QLatin1String("first")] = s.first;
+                j[QLatin1String("last")] = s.last;
+                signers.append(j);
+            }
+            o[QLatin1String("signers")] = signers;
             QJsonArray problems;
             for (const archive::VerifyProblem &pr : report.problems) {
                 QJsonObject j;
@@ -813,6 +858,10 @@ namespace {
                         .arg(report.voids)
                         .arg(report.files)
                         .arg(QString::fromLatin1(report.headHash)));
+            for (const auto &[fp, s] : report.signers)
+                outLine(QStringLiteral("signed: %1 by the station key %2, from %3 to %4")
+                            .arg(s.count)
+                            .arg(fp, s.first, s.last));
         } else {
             for (const archive::VerifyProblem &pr : report.problems)
                 outLine(pr.kind + QStringLiteral(": ") + pr.detail);
@@ -820,7 +869,179 @@ namespace {
         return report.intact() ? kExitOk : kExitProblems;
     }
 
+    // ---- init, grant (the server) -----------------------------------------------------------
+
+    int initCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Create the archive in a database of a PostgreSQL server (or put its rights back): "
+            "the tables, the server's guards, and the group roles brakelab_operator (save and "
+            "read), brakelab_supervisor (also amend and void) and brakelab_auditor (read and "
+            "verify). Run by the station's administrator, whose login may create roles "
+            "(docs/archive.md)."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive init: --db postgresql://USER@HOST[:PORT]/DBNAME "
+                               "expected (a folder archive is created by its first save)"));
+            return kExitUsage;
+        }
+        auto a = Archive::initServer(url);
+        if (!a)
+            return archiveFailure(a.error());
+        outLine(QStringLiteral("archive ready on %1 (schema version %2); roles brakelab_operator, "
+                               "brakelab_supervisor, brakelab_auditor")
+                    .arg((*a)->folder())
+                    .arg((*a)->schemaVersion()));
+        return kExitOk;
+    }
+
+    int grantCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Put an existing login of the archive server into one of the archive's roles (and "
+            "out of the other two): operator saves and reads, supervisor also amends and voids, "
+            "auditor reads and verifies."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("USER"), QStringLiteral("The server login."));
+        p.addOption({ QStringLiteral("role"), QStringLiteral("operator, supervisor or auditor."),
+            QStringLiteral("ROLE") });
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        const QStringList pos = p.positionalArguments();
+        const QString role = p.value(QStringLiteral("role"));
+        if (pos.size() != 1 || !Archive::serverRoles().contains(role)) {
+            err(QStringLiteral("brakelab-cli archive grant: USER --role operator|supervisor|auditor "
+                               "expected"));
+            return kExitUsage;
+        }
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive grant: roles are held by an archive server: "
+                               "--db postgresql://USER@HOST[:PORT]/DBNAME expected"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        if (auto e = a->grant(pos.first(), role))
+            return archiveFailure(*e);
+        outLine(QStringLiteral("%1 is now %2 (brakelab_%2) of %3").arg(pos.first(), role, a->folder()));
+        return kExitOk;
+    }
+
+    int syncCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Upload to the archive server every test (and void mark) of a laptop's archive folder "
+            "that the server does not hold yet, each with its logs and record, its original save "
+            "time and operator and its SHA-256; mark them synced in the folder. Run it as often "
+            "as you like: nothing is uploaded twice. Prints one line per test uploaded; exit 1 "
+            "when the server refused some (an operator's login cannot upload amendments or "
+            "voids)."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("from"),
+            QStringLiteral("The laptop's archive folder (default: Preferences' folder, or the "
+                           "desktop application's data folder)."),
+            QStringLiteral("LOCAL") });
+        p.addOption({ QStringLiteral("db"),
+            QStringLiteral("The archive server, postgresql://USER@HOST[:PORT]/DBNAME."),
+            QStringLiteral("URL") });
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        if (!p.positionalArguments().isEmpty()) {
+            err(QStringLiteral("brakelab-cli archive sync: no positional argument expected"));
+            return kExitUsage;
+        }
+        const QString url = archiveFolder(p);
+        if (!archive::ServerAddress::isServer(url)) {
+            err(QStringLiteral("brakelab-cli archive sync: --db postgresql://USER@HOST[:PORT]/DBNAME "
+                               "expected"));
+            return kExitUsage;
+        }
+        QString from = p.value(QStringLiteral("from"));
+        if (from.isEmpty()) {
+            const QString setting = archive::ArchiveLocation::desktopSetting();
+            from = archive::ServerAddress::isServer(setting) || setting.isEmpty()
+                ? archive::ArchiveLocation::defaultFolder()
+                : setting;
+        }
+        if (archive::ServerAddress::isServer(from)) {
+            err(QStringLiteral("brakelab-cli archive sync: --from is the laptop's archive folder"));
+            return kExitUsage;
+        }
+        auto local = Archive::openExisting(from);
+        if (!local)
+            return archiveFailure(local.error());
+        auto server = Archive::openExisting(url);
+        if (!server)
+            return archiveFailure(server.error());
+        auto report = (*local)->uploadTo(**server, [](const archive::SyncStep &s) {
+            outLine(QStringLiteral("%1 %2 %3 -> %4")
+                        .arg(s.uploaded ? QStringLiteral("uploaded") : QStringLiteral("found"),
+                             s.kind == QLatin1String("void") ? QStringLiteral("void mark")
+                                                             : QStringLiteral("test"))
+                        .arg(s.localId)
+                        .arg(s.serverId));
+        });
+        if (!report)
+            return archiveFailure(report.error());
+        for (const QString &r : report->refused)
+            err(QStringLiteral("brakelab-cli: archive sync: ") + r);
+        outLine(QStringLiteral("synced %1 with %2: %3 test versions and %4 void marks uploaded, %5 "
+                               "found on the server, %6 synced before, %7 refused")
+                    .arg(QDir::toNativeSeparators((*local)->folder()), (*server)->folder())
+                    .arg(report->versionsUploaded)
+                    .arg(report->voidsUploaded)
+                    .arg(report->alreadyThere)
+                    .arg(report->alreadyMarked)
+                    .arg(report->refused.size()));
+        return report->refused.isEmpty() ? kExitOk : kExitProblems;
+    }
+
 } // namespace
+
+int keygenCommand(const QStringList &args)
+{
+    QCommandLineParser p;
+    p.setApplicationDescription(QStringLiteral(
+        "Make the station's Ed25519 key pair: KEYFILE (readable by its owner only; BrakeLab "
+        "refuses it otherwise) and KEYFILE.pub. With the key configured (--key, "
+        "$BRAKELAB_STATION_KEY or Preferences), every archived test is signed; archive verify "
+        "names the signer by the key's fingerprint, which this prints."));
+    p.addHelpOption();
+    p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
+        QStringLiteral("The key file to write (never overwritten)."), QStringLiteral("KEYFILE") });
+    int code = kExitOk;
+    if (!parseOrFail(p, args, code))
+        return code;
+    if (!p.isSet(QStringLiteral("output")) || !p.positionalArguments().isEmpty()) {
+        err(QStringLiteral("brakelab-cli keygen: -o KEYFILE expected"));
+        return kExitUsage;
+    }
+    auto key = archive::StationKey::generate();
+    if (!key)
+        return archiveFailure(key.error());
+    if (auto e = key->save(p.value(QStringLiteral("output"))))
+        return archiveFailure(*e);
+    outLine(QStringLiteral("station key %1 written to %2 (public key: %2.pub)")
+                .arg(key->fingerprint(), p.value(QStringLiteral("output"))));
+    return kExitOk;
+}
 
 bool archiveNeedsGui(int argc, char *argv[])
 {
@@ -857,6 +1078,12 @@ int archiveCommand(const QStringList &args)
         return voidCommand(rest);
     if (command == QLatin1String("verify"))
         return verifyArchiveCommand(rest);
+    if (command == QLatin1String("init"))
+        return initCommand(rest);
+    if (command == QLatin1String("grant"))
+        return grantCommand(rest);
+    if (command == QLatin1String("sync"))
+        return syncCommand(rest);
     err(QStringLiteral("brakelab-cli archive: unknown command '%1'\n").arg(command)
         + QString::fromLatin1(kArchiveUsage));
     return kExitUsage;

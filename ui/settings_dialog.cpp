@@ -3,6 +3,8 @@
 
 #include "core/analysis/limits.h"
 #include "core/archive/archive_location.h"
+#include "core/archive/server_address.h"
+#include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
 
@@ -82,9 +84,29 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     m_archive = new QLineEdit(s.archiveLocation, this);
     m_archive->setPlaceholderText(QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()));
     m_archive->setToolTip(tr("The folder of the station archive (its database and the store of "
-                             "logs and records). Empty: the folder shown. The environment "
-                             "variable BRAKELAB_ARCHIVE takes precedence."));
-    form->addRow(tr("Archive folder"), m_archive);
+                             "logs and records), or the station's archive server as "
+                             "postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The "
+                             "environment variable BRAKELAB_ARCHIVE takes precedence."));
+    form->addRow(tr("Archive folder or server"), m_archive);
+    m_server = new QLineEdit(s.archiveServer, this);
+    m_server->setPlaceholderText(QStringLiteral("postgresql://LOGIN@HOST:5432/DATABASE"));
+    m_server->setToolTip(tr("The station's archive server that this computer's archive folder is "
+                            "uploaded to with Sync in the Archive window. The password is not "
+                            "kept here: BrakeLab asks for it (or finds it in ~/.pgpass)."));
+    form->addRow(tr("Station server for sync"), m_server);
+    m_key = new QLineEdit(s.archiveKey, this);
+    m_key->setPlaceholderText(tr("none: tests are archived unsigned"));
+    m_key->setToolTip(tr("The station's key file (made with 'brakelab-cli keygen -o FILE'): "
+                         "every test saved to the archive is signed with it. It must be readable "
+                         "by its owner only."));
+    form->addRow(tr("Station key file"), m_key);
+    m_keyInfo = new QLabel(this);
+    m_keyInfo->setWordWrap(true);
+    form->addRow(QString(), m_keyInfo);
+    m_serverError = new QLabel(this);
+    m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_serverError->setWordWrap(true);
+    form->addRow(QString(), m_serverError);
 
     buildUncertaintyPage(s);
 
@@ -93,9 +115,12 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     connect(m_base, &QLineEdit::textChanged, this, &SettingsDialog::validate);
-    connect(m_base, &QLineEdit::textChanged, this, [this, buttons] {
-        buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty());
-    });
+    for (QLineEdit *e : { m_base, m_server, m_archive, m_key })
+        connect(e, &QLineEdit::textChanged, this, [this, buttons] {
+            validate();
+            buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty()
+                                                              && m_serverError->text().isEmpty());
+        });
     validate();
 }
 
@@ -250,6 +275,36 @@ void SettingsDialog::validate()
                              ? QString()
                              : tr("Give latitude, longitude (degrees) and height (m), separated "
                                   "by commas."));
+    // A server address must be complete and hold no password.
+    QString serverProblem;
+    for (const QString &text : { m_archive->text().trimmed(), m_server->text().trimmed() }) {
+        if (!archive::ServerAddress::isServer(text))
+            continue;
+        auto a = archive::ServerAddress::parse(text);
+        if (!a && a.error().detail.contains(QLatin1String("password")))
+            serverProblem = tr("Do not write the password into the address: BrakeLab asks for it "
+                               "when the server wants it.");
+        else if (!a)
+            serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
+    }
+    if (!m_server->text().trimmed().isEmpty() && !archive::ServerAddress::isServer(m_server->text()))
+        serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
+    m_serverError->setText(serverProblem);
+    // The key file: its fingerprint, or why it cannot be used (not blocking: it may be fixed).
+    const QString keyPath = m_key->text().trimmed();
+    if (keyPath.isEmpty()) {
+        m_keyInfo->clear();
+    } else if (auto k = archive::StationKey::load(keyPath)) {
+        m_keyInfo->setStyleSheet(QString());
+        m_keyInfo->setText(tr("Fingerprint %1").arg(k->fingerprint()));
+    } else {
+        m_keyInfo->setStyleSheet(QStringLiteral("color: #b00020;"));
+        m_keyInfo->setText(k.error().code == archive::ArchiveErrorCode::PermissionDenied
+                               ? tr("Other users can read this key file: make it readable by its "
+                                    "owner only (chmod 600).")
+                               : tr("This is not a station key file (make one with 'brakelab-cli "
+                                    "keygen -o FILE')."));
+    }
 }
 
 AppSettings SettingsDialog::settings() const
@@ -272,6 +327,8 @@ AppSettings SettingsDialog::settings() const
         ? core::DecisionRule::Guarded : core::DecisionRule::Simple;
     s.monteCarloTrials = m_trials->value();
     s.budget = budget();
+    s.archiveServer = m_server->text().trimmed();
+    s.archiveKey = m_key->text().trimmed();
     return s;
 }
 

@@ -5,7 +5,8 @@
 
 namespace brakelab::archive {
 
-/// Where the archive is (docs/archive.md): `--db PATH` first, then the BRAKELAB_ARCHIVE
+/// Where the archive is (docs/archive.md): `--db PATH` (a folder, or a server address
+/// postgresql://USER@HOST[:PORT]/DBNAME, core/archive/server_address.h) first, then the BRAKELAB_ARCHIVE
 /// environment variable, then the folder set in the desktop application's Preferences, then the
 /// default, the desktop application's QStandardPaths::AppDataLocation + "/archive" (the same folder
 /// for the desktop application and brakelab-cli).
@@ -13,6 +14,10 @@ struct ArchiveLocation {
     static constexpr const char *kEnvironment = "BRAKELAB_ARCHIVE";
     /// The Preferences key (QSettings of the desktop application).
     static QString settingsKey() { return QStringLiteral("archive/location"); }
+    /// The station server a folder archive is synced to (Preferences; never a password).
+    static QString serverSettingsKey() { return QStringLiteral("archive/server"); }
+    /// The station key file archived tests are signed with (Preferences).
+    static QString keySettingsKey() { return QStringLiteral("archive/key"); }
     /// The default folder. In the desktop application, its own AppDataLocation; in a program
     /// without organisation name (brakelab-cli), the desktop application's.
     static QString defaultFolder();

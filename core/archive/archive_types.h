@@ -16,6 +16,7 @@
 #include <QMetaType>
 #include <QString>
 
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -84,7 +85,16 @@ struct VoidMark {
     qint64 id = 0;
     QDateTime created;   ///< UTC
     QString operatorName;
+    QString savedBy;     ///< the server login that saved it (server archives; else empty)
     QString reason;
+};
+
+/// The station key's signature of a version (or void mark), as stored.
+struct Signature {
+    QString fingerprint;  ///< of the public key (StationKey::fingerprintOf)
+    QByteArray publicKey; ///< 32 bytes
+    QString signedUtc;    ///< when (the save time of what it signs)
+    bool valid = false;   ///< the signature matches the content as it is now
 };
 
 /// One saved version, as read back.
@@ -101,6 +111,8 @@ struct ArchivedVersion {
     QJsonObject json;     ///< `content` parsed
     std::vector<StoredFile> files;
     std::optional<VoidMark> voided;
+    QString savedBy;      ///< the server login that saved it (server archives; else empty)
+    std::optional<Signature> signature; ///< the station key's, when it was signed
 
     QJsonObject meta() const { return json.value(QLatin1String("meta")).toObject(); }
     QJsonObject settings() const { return json.value(QLatin1String("settings")).toObject(); }
@@ -127,6 +139,8 @@ struct TestSummary {
     int runs = 0;
     QDateTime created;  ///< UTC, of the current version
     bool voided = false;
+    QString savedBy;    ///< the server login that saved the current version (or empty)
+    bool synced = false; ///< a folder archive's test uploaded to a server (archive sync)
 };
 
 /// A search. Empty fields do not filter.
@@ -150,6 +164,23 @@ struct SavedVersion {
     QByteArray sha256Hex;
 };
 
+/// What `archive sync` did (Archive::uploadTo).
+struct SyncReport {
+    int versionsUploaded = 0;
+    int voidsUploaded = 0;
+    int alreadyThere = 0;   ///< found on the server (an earlier or interrupted sync): only marked
+    int alreadyMarked = 0;  ///< marked as synced before this run
+    QStringList refused;    ///< one English line per test the server did not take (and why)
+};
+
+/// One step of a sync, for progress output.
+struct SyncStep {
+    QString kind;     ///< "version" or "void"
+    qint64 localId = 0;
+    qint64 serverId = 0;
+    bool uploaded = false; ///< false: it was on the server already
+};
+
 /// One finding of verify.
 struct VerifyProblem {
     QString kind;   ///< "integrity", "chain", "content", "row", "missing_row", "store_missing",
@@ -164,6 +195,13 @@ struct VerifyReport {
     qint64 versions = 0;
     qint64 voids = 0;
     qint64 files = 0;    ///< distinct store files checked
+    /// Signed versions and void marks per signer's fingerprint: how many, first and last time.
+    struct Signer {
+        qint64 count = 0;
+        QString first, last;
+    };
+    std::map<QString, Signer> signers;
+    qint64 signatures = 0; ///< signatures checked
     QByteArray headHash; ///< hash of the newest chain entry (write it down: a later verify that
                          ///< finds another head at that entry shows a rewritten chain)
 };

@@ -7,6 +7,7 @@
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
+#include "core/archive/station_key.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -82,6 +83,17 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
                             .arg(t));
     }
 
+    // The server: no role may have been granted UPDATE, DELETE or TRUNCATE by hand.
+    if (!d.text(Stmt::ForbiddenGrants).isEmpty()) {
+        ArchiveResult<std::vector<Row>> grants = m_db->rows(Stmt::ForbiddenGrants);
+        if (grants)
+            for (const Row &r : *grants)
+                problem(report, "guard",
+                        QStringLiteral("the login or role %1 was given the right to %2 the table "
+                                       "%3 (nobody may)")
+                            .arg(r.at(0).toString(), r.at(2).toString().toLower(), r.at(1).toString()));
+    }
+
     // 3. The chain, every content against its hash, every row against its content: one snapshot
     //    (another program may be saving meanwhile).
     auto e = m_db->read([&]() -> std::optional<ArchiveError> {
@@ -92,6 +104,7 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
             return std::nullopt;
         verifyVersions(report);
         verifyVoids(report);
+        verifySignatures(report);
         return std::nullopt;
     });
     if (e)
@@ -108,16 +121,26 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         const qint64 maxSize = r.at(1).toLongLong(), minSize = r.at(2).toLongLong();
         const qint64 version = r.at(3).toLongLong();
         const QString name = r.at(4).toString();
-        const QString where = QStringLiteral("store file %1 (%2 of test %3)")
-                                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                                  .arg(version);
+        const QString where = isServer()
+            ? QStringLiteral("stored file %1 (%2 of test %3)").arg(QString::fromLatin1(sha), name).arg(version)
+            : QStringLiteral("store file %1 (%2 of test %3)")
+                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
+                  .arg(version);
         ++report.files;
         if (maxSize != minSize)
             problem(report, "row", QStringLiteral("%1 is listed with two sizes (%2 and %3 bytes)")
                                        .arg(where)
                                        .arg(minSize)
                                        .arg(maxSize));
-        switch (m_store.check(sha, maxSize)) {
+        // On a server the bytes are in the database; the server hashes them.
+        ContentStore::State state = ContentStore::State::Ok;
+        if (!isServer())
+            state = m_store.check(sha, maxSize);
+        else if (r.value(5).isNull())
+            state = ContentStore::State::Missing;
+        else if (r.value(5).toLongLong() != maxSize || r.value(6).toString().toLatin1() != sha)
+            state = ContentStore::State::Changed;
+        switch (state) {
         case ContentStore::State::Ok:
             break;
         case ContentStore::State::Missing:
@@ -338,6 +361,55 @@ void Archive::verifyVersions(VerifyReport &report)
             problem(report, "row", QStringLiteral("files are listed for test %1, which does not "
                                                   "exist (deleted or added by hand)")
                                        .arg(r.at(0).toLongLong()));
+}
+
+void Archive::verifySignatures(VerifyReport &report)
+{
+    report.signers.clear();
+    report.signatures = 0;
+    QString afterKind;
+    qint64 afterId = 0;
+    for (;;) {
+        ArchiveResult<std::vector<Row>> page
+            = m_db->rows(Stmt::SignaturePage, { afterKind, afterId, kPage });
+        if (!page) {
+            problem(report, "integrity",
+                    QStringLiteral("the signatures could not be read: %1").arg(page.error().detail));
+            return;
+        }
+        if (page->empty())
+            break;
+        for (const Row &r : *page) {
+            afterKind = r.at(0).toString();
+            afterId = r.at(1).toLongLong();
+            const bool isVersion = afterKind == QLatin1String("version");
+            const QString what = isVersion ? QStringLiteral("test %1").arg(afterId)
+                                           : QStringLiteral("void mark %1").arg(afterId);
+            const QByteArray key = QByteArray::fromHex(r.at(2).toString().toLatin1());
+            const QString fp = StationKey::fingerprintOf(key);
+            const QString when = r.at(4).toString();
+            ++report.signatures;
+            if (r.at(5).isNull()) {
+                problem(report, "signature",
+                        QStringLiteral("%1, signed by %2, is missing (deleted)").arg(what, fp));
+                continue;
+            }
+            if (!StationKey::verify(key, r.at(5).toByteArray(),
+                                    QByteArray::fromHex(r.at(3).toString().toLatin1()))) {
+                problem(report, "signature",
+                        QStringLiteral("%1: its signature by %2 (%3) does not match its content: "
+                                       "it was changed after it was signed")
+                            .arg(what, fp, when));
+                continue;
+            }
+            VerifyReport::Signer &s = report.signers[fp];
+            ++s.count;
+            if (s.first.isEmpty() || when < s.first)
+                s.first = when;
+            if (when > s.last)
+                s.last = when;
+        }
+    }
 }
 
 void Archive::verifyVoids(VerifyReport &report)

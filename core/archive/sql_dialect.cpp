@@ -124,6 +124,40 @@ namespace {
                        "new.make_model, new.operator, new.site); END"),
     };
 
+    // Schema version 3: the marks of a laptop's tests uploaded to the station's server
+    // (`archive sync`), append-only like the rest.
+    const QStringList kSchemaV2toV3 {
+        QStringLiteral(
+            "CREATE TABLE synced ("
+            " uuid TEXT NOT NULL,"
+            " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+            " server TEXT NOT NULL,"
+            " server_id INTEGER NOT NULL,"
+            " synced_utc TEXT NOT NULL,"
+            " PRIMARY KEY (uuid, server))"),
+        QStringLiteral("CREATE TRIGGER synced_no_update BEFORE UPDATE ON synced BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER synced_no_delete BEFORE DELETE ON synced BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+    };
+
+    // Schema version 4: the station key's signatures of versions and void marks (docs/
+    // archive.md, "Signed tests"), append-only.
+    const QStringList kSchemaV3toV4 {
+        QStringLiteral(
+            "CREATE TABLE signatures ("
+            " kind TEXT NOT NULL CHECK (kind IN ('version', 'void')),"
+            " ref_id INTEGER NOT NULL,"
+            " public_key TEXT NOT NULL,"
+            " signature TEXT NOT NULL,"
+            " signed_utc TEXT NOT NULL,"
+            " PRIMARY KEY (kind, ref_id))"),
+        QStringLiteral("CREATE TRIGGER signatures_no_update BEFORE UPDATE ON signatures BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER signatures_no_delete BEFORE DELETE ON signatures BEGIN "
+                       "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -148,11 +182,13 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1, kSchemaV1toV2 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4 };
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
-            QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update") };
+            QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update"),
+            QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update"),
+            QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
         d.fullCodes = { QStringLiteral("13") }; // FULL
@@ -188,10 +224,10 @@ namespace {
             "VALUES (?, ?, ?, ?, ?, ?)");
         set(Stmt::VersionById,
             "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
-            "sha256 FROM versions WHERE id = ?");
+            "sha256, '' FROM versions WHERE id = ?");
         set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
         set(Stmt::VoidOfVersion,
-            "SELECT id, created_utc, operator, reason FROM voids WHERE version_id = ?");
+            "SELECT id, created_utc, operator, reason, '' FROM voids WHERE version_id = ?");
         set(Stmt::VersionFiles,
             "SELECT position, role, name, sha256, size_bytes FROM version_files "
             "WHERE version_id = ? ORDER BY position");
@@ -252,11 +288,37 @@ namespace {
         set(Stmt::CountVersions, "SELECT count(*) FROM versions");
         set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
                                "WHERE version_search MATCH ? LIMIT ?)");
+        set(Stmt::SyncVersionPage,
+            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
+            "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
+            "ORDER BY id LIMIT ?");
+        set(Stmt::SyncVoidPage,
+            "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
+            "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
+            "LIMIT ?");
+        set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
+        set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
+        set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
+        set(Stmt::InsertSignature,
+            "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
+            "VALUES (?, ?, ?, ?, ?)");
+        set(Stmt::SignatureOf,
+            "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
+        set(Stmt::SignaturePage,
+            "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
+            "CASE s.kind WHEN 'version' THEN (SELECT CAST(content AS BLOB) FROM versions WHERE id = "
+            "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END "
+            "FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id LIMIT ?");
+
+        set(Stmt::InsertSynced,
+            "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
+
 
         ListSql &l = d.list;
         l.select = QStringLiteral(
             "SELECT v.id, v.test_id, v.version, v.plate, v.vin, v.make_model, v.operator, "
-            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided "
+            "v.site, v.test_date, v.verdict, v.runs, v.created_utc, x.id IS NOT NULL AS voided, '', "
+            "EXISTS (SELECT 1 FROM synced s WHERE s.uuid = v.uuid) "
             "FROM versions v LEFT JOIN voids x ON x.version_id = v.id");
         l.current = QStringLiteral(
             "NOT EXISTS (SELECT 1 FROM versions n WHERE n.previous_id = v.id)");

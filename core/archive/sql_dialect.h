@@ -61,6 +61,27 @@ enum class Stmt {
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
     SearchCount,       ///< search-index query, cap -> matches, counted up to the cap
+    // Sync (a laptop's folder archive uploaded to the server)
+    SyncVersionPage,   ///< after id, limit -> id, uuid, test_uuid, version, created_utc,
+                       ///< test_date, plate, vin, make_model, operator, site, station, verdict,
+                       ///< runs, content, sha256
+    SyncVoidPage,      ///< after id, limit -> id, uuid, created_utc, operator, reason, content,
+                       ///< sha256, the voided version's uuid
+    VersionByUuid,     ///< uuid -> id, test_id, sha256
+    VoidByUuid,        ///< uuid -> id, sha256
+    SyncedMarks,       ///< server -> uuid of every version and void mark uploaded to it
+    InsertSynced,      ///< uuid, kind, server, server_id, synced_utc
+    // Signatures of the station key (schema 4)
+    InsertSignature,   ///< kind, ref_id, public_key (hex), signature (hex), signed_utc
+    SignatureOf,       ///< kind, ref_id -> public_key, signature, signed_utc
+    SignaturePage,     ///< after (kind order, ref_id), limit -> kind, ref_id, public_key,
+                       ///< signature, signed_utc, the row's content as bytes (NULL: no row)
+    // The server (PostgreSQL) only; empty in a dialect without them.
+    SessionUser,       ///< the login of this connection
+    StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)
+    StoreGet,          ///< sha256 -> bytes
+    LoginRoles,        ///< login -> the archive's group roles it is in (one per row)
+    ForbiddenGrants,   ///< grantee, table, privilege of every UPDATE, DELETE or TRUNCATE right
     Count_
 };
 
@@ -85,7 +106,10 @@ struct ListSql {
 
 /// One backend's SQL.
 struct Dialect {
-    QString driver;            ///< Qt Sql driver name ("QSQLITE")
+    QString driver;            ///< Qt Sql driver name ("QSQLITE", "QPSQL")
+    /// A database server (PostgreSQL): the files are kept in the database (store_files), the
+    /// schema is created by `archive init` only, and the server enforces the roles.
+    bool server = false;
     QString connectOptions;    ///< QSqlDatabase::setConnectOptions for read-write use
     QString readOnlyOption;    ///< appended for read-only use
     /// Read-only, when the database cannot be opened in place (a WAL database on a read-only
@@ -98,6 +122,8 @@ struct Dialect {
     /// Run when opened for writing (a busy database skips it: another program has it open).
     QStringList onOpenWrite;
     QString beginWrite;        ///< starts a write transaction that takes the write lock at once
+    /// Run after beginWrite: the lock that serialises the appends to the chain (the server).
+    QStringList writeLock;
     QString beginRead;
     QString commit;
     QString rollback;
@@ -107,9 +133,12 @@ struct Dialect {
     ListSql list;
     /// The triggers migrations create to refuse UPDATE and DELETE; verify reports a missing one.
     QStringList guardTriggers;
+    /// The server: run by `archive init` after the migrations, every time (idempotent): the
+    /// group roles and their rights.
+    QStringList serverRoles;
     /// Native error codes (QSqlError::nativeErrorCode) by meaning.
     QStringList busyCodes, fullCodes, readOnlyCodes, corruptCodes, notADatabaseCodes,
-        cantOpenCodes, ioCodes;
+        cantOpenCodes, ioCodes, permissionCodes, passwordCodes;
 
     int schemaVersion() const { return int(migrations.size()); }
     const QString &text(Stmt s) const { return sql[std::size_t(s)]; }
@@ -117,6 +146,10 @@ struct Dialect {
 
 /// SQLite 3 (Qt's QSQLITE driver, Debian libqt6sql6-sqlite): WAL journal, FULL synchronous.
 const Dialect &sqliteDialect();
+
+/// PostgreSQL 15 (Qt's QPSQL driver, Debian libqt6sql6-psql): the same tables, the files in
+/// a bytea table, the roles brakelab_operator, brakelab_supervisor and brakelab_auditor.
+const Dialect &postgresDialect();
 
 /// The schema version this BrakeLab writes.
 inline int currentSchemaVersion()
