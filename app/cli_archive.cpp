@@ -92,31 +92,14 @@ namespace {
         return kExitInput;
     }
 
-    void addKeyOption(QCommandLineParser &p)
-    {
-        p.addOption({ QStringLiteral("key"),
-            QStringLiteral("Sign with the station key KEYFILE (default: $BRAKELAB_STATION_KEY, "
-                           "then the desktop application's Preferences; none: unsigned)."),
-            QStringLiteral("KEYFILE") });
-    }
-
     /// Loads the station key of --key, $BRAKELAB_STATION_KEY or Preferences into the archive.
     bool applyKey(const QCommandLineParser &p, Archive &a, int &code)
     {
-        QString path = p.value(QStringLiteral("key"));
-        if (path.isEmpty())
-            path = qEnvironmentVariable("BRAKELAB_STATION_KEY");
-        if (path.isEmpty())
-            path = QSettings(QStringLiteral("BrakeLab"), QStringLiteral("BrakeLab"))
-                       .value(QStringLiteral("archive/key")).toString();
-        if (path.isEmpty())
-            return true;
-        auto key = archive::StationKey::load(path);
-        if (!key) {
-            code = archiveFailure(key.error());
+        std::optional<archive::StationKey> key;
+        if (!readStationKey(p, key, code))
             return false;
-        }
-        a.setSigningKey(*key);
+        if (key)
+            a.setSigningKey(*key);
         return true;
     }
 
@@ -276,12 +259,14 @@ namespace {
     /// The record PDF of the session, as `report` prints it; empty (with a warning) when this
     /// brakelab-cli was built without the desktop application's painter.
     bool recordPdf(const Session &session, const RecordMetadata &meta, const QString &lang,
-                   QByteArray &pdf)
+                   const std::optional<archive::StationKey> &key, QByteArray &pdf)
     {
 #ifdef BRAKELAB_CLI_REPORT
         ui::Language::set(lang);
-        const InspectionRecord record
+        InspectionRecord record
             = buildInspectionRecord(session, meta, lang, QDateTime::currentDateTimeUtc());
+        if (key)
+            archive::sealRecord(record, *key); // the record the archive holds is sealed too
         if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
             err(QStringLiteral("brakelab-cli: warning: no CJK font installed (install "
                                "fonts-wqy-microhei or fonts-noto-cjk); Chinese text will not "
@@ -303,6 +288,7 @@ namespace {
         Q_UNUSED(session)
         Q_UNUSED(meta)
         Q_UNUSED(lang)
+        Q_UNUSED(key)
         pdf.clear();
         err(QStringLiteral("brakelab-cli: warning: built without the desktop application: the "
                            "test is archived without its printed record"));
@@ -352,7 +338,7 @@ namespace {
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addEvaluationOptions(p);
         addDbOption(p);
-        addKeyOption(p);
+        addStationKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -385,7 +371,7 @@ namespace {
         if (!evaluate(session))
             return kExitInput;
         QByteArray pdf;
-        if (!recordPdf(session, meta, lang, pdf))
+        if (!recordPdf(session, meta, lang, a->signingKey(), pdf))
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, meta, pdf, lang);
         auto saved = a->add(test);
@@ -664,7 +650,7 @@ namespace {
         p.addOption({ QStringLiteral("json"),
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
         addDbOption(p);
-        addKeyOption(p);
+        addStationKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -741,7 +727,7 @@ namespace {
         if (!evaluate(session))
             return kExitInput;
         QByteArray pdf;
-        if (!recordPdf(session, form->second, lang, pdf))
+        if (!recordPdf(session, form->second, lang, a->signingKey(), pdf))
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
@@ -770,7 +756,7 @@ namespace {
         p.addOption({ QStringLiteral("operator"),
             QStringLiteral("Who voids it (default: the login name)."), QStringLiteral("NAME") });
         addDbOption(p);
-        addKeyOption(p);
+        addStationKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_common.h"
 
+#include <QSettings>
+
 #include <QFile>
 
 #include <cmath>
@@ -237,6 +239,37 @@ bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &ro
             return false;
         }
     }
+    return true;
+}
+
+void addStationKeyOption(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("key"),
+                 QStringLiteral("Seal with the station key KEYFILE (default: $BRAKELAB_STATION_KEY, "
+                                "then the desktop application's Preferences; none: not sealed)."),
+                 QStringLiteral("KEYFILE")});
+}
+
+bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationKey> &key,
+                    int &exitCode)
+{
+    key.reset();
+    QString path = p.value(QStringLiteral("key"));
+    if (path.isEmpty())
+        path = qEnvironmentVariable("BRAKELAB_STATION_KEY");
+    if (path.isEmpty())
+        path = QSettings(QStringLiteral("BrakeLab"), QStringLiteral("BrakeLab"))
+                   .value(QStringLiteral("archive/key"))
+                   .toString();
+    if (path.isEmpty())
+        return true;
+    auto k = archive::StationKey::load(path);
+    if (!k) {
+        err(QStringLiteral("brakelab-cli: station key: ") + k.error().detail);
+        exitCode = 3;
+        return false;
+    }
+    key = *k;
     return true;
 }
 

@@ -6,6 +6,7 @@
 // same options (docs/cli.md).
 
 #include "core/analysis/brake_analysis.h"
+#include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 
 #include <QByteArray>
@@ -49,5 +50,13 @@ bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &opti
 void addReadOptions(QCommandLineParser &p);
 /// Reads them; false with the message printed.
 bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &options);
+
+/// --key KEYFILE: the station key that seals records and archived tests.
+void addStationKeyOption(QCommandLineParser &p);
+/// The key of --key, else $BRAKELAB_STATION_KEY, else the desktop application's Preferences;
+/// none when all three are empty. False (message written, exit code 3) when the file given cannot
+/// be used: a record is never left unsealed because its key file was unreadable.
+bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationKey> &key,
+                    int &exitCode);
 
 } // namespace brakelab::app::cli

@@ -178,8 +178,12 @@ int reportCommand(const QStringList &args)
         QStringLiteral("LAT,LON,HEIGHT") });
     addAntennaOption(p);
     addUncertaintyOptions(p);
+    addStationKeyOption(p);
     int code = kExitOk;
     if (!parse(p, args, code))
+        return code;
+    std::optional<archive::StationKey> key;
+    if (!readStationKey(p, key, code))
         return code;
     const QStringList files = p.positionalArguments();
     if (files.isEmpty() || !p.isSet(QStringLiteral("output"))) {
@@ -288,7 +292,9 @@ int reportCommand(const QStringList &args)
     }
 
     ui::Language::set(lang);
-    const InspectionRecord record = buildInspectionRecord(session, meta, lang, created);
+    InspectionRecord record = buildInspectionRecord(session, meta, lang, created);
+    if (key)
+        archive::sealRecord(record, *key);
     if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
         err(QStringLiteral("brakelab-cli: warning: no CJK font installed (install "
                            "fonts-wqy-microhei or fonts-noto-cjk); Chinese text will not render"));
@@ -305,11 +311,13 @@ int reportCommand(const QStringList &args)
         && !writeFile(p.value(QStringLiteral("json")),
             QJsonDocument(recordResultsJson(record, session)).toJson()))
         return kExitInput;
-    out(QStringLiteral("%1: %2 runs, %3 pages, results SHA-256 %4")
+    out(QStringLiteral("%1: %2 runs, %3 pages, results SHA-256 %4%5")
             .arg(p.value(QStringLiteral("output")))
             .arg(record.runs.size())
             .arg(painter.pageCount())
-            .arg(QString::fromLatin1(record.resultsSha256)));
+            .arg(QString::fromLatin1(record.resultsSha256),
+                 record.seal ? QStringLiteral(", sealed by ") + record.seal->fingerprint()
+                             : QString()));
     return kExitOk;
 }
 
@@ -325,6 +333,10 @@ int verifyCommand(const QStringList &args)
         QStringLiteral("RAW"), QStringLiteral("Its raw logs."), QStringLiteral("RAW…"));
     p.addOption({ QStringLiteral("no-text"),
         QStringLiteral("Do not compare the visible text (pdftotext) with the record.") });
+    p.addOption({ QStringLiteral("seal"),
+        QStringLiteral("Refute unless the record is sealed by the station key of this fingerprint "
+                       "(SHA256:…, as brakelab-cli keygen and the record print it)."),
+        QStringLiteral("FINGERPRINT") });
     int code = kExitOk;
     if (!parse(p, args, code))
         return code;
@@ -355,6 +367,17 @@ int verifyCommand(const QStringList &args)
     const EmbeddedRecord &e = *embedded;
     if (sha256Hex(QJsonDocument(e.results).toJson(QJsonDocument::Compact)) != e.resultsSha256)
         return refute(QStringLiteral("the embedded results do not match their SHA-256"));
+    // The station's seal: a signature over the whole embedded record, so that a record changed
+    // and re-hashed after sealing is refuted even where the re-evaluation cannot see it (the
+    // station, the reviewer, the form).
+    if (e.seal && !archive::sealVerifies(e))
+        return refute(QStringLiteral("the station seal %1 does not match the record: it was "
+                                     "changed after it was sealed")
+                          .arg(e.seal->fingerprint()));
+    const QString wantSeal = p.value(QStringLiteral("seal")).trimmed();
+    if (!wantSeal.isEmpty() && (!e.seal || e.seal->fingerprint().compare(wantSeal, Qt::CaseInsensitive) != 0))
+        return refute(e.seal ? QStringLiteral("sealed by %1, not by %2").arg(e.seal->fingerprint(), wantSeal)
+                             : QStringLiteral("the record is not sealed (%1 expected)").arg(wantSeal));
 
     // Match the raw logs to the record's sources by SHA-256.
     std::vector<QString> matched(e.sources.size());
@@ -406,6 +429,7 @@ int verifyCommand(const QStringList &args)
         for (std::size_t s = 0; s < e.sources.size(); ++s)
             record.sources[s].name = e.sources[s].name;
         record.softwareVersion = e.softwareVersion;
+        record.seal = e.seal; // its fingerprint is printed: compared with the rest
         QTemporaryDir tmp;
         const QString again = tmp.filePath(QStringLiteral("expected.pdf"));
         QString why;
@@ -449,11 +473,16 @@ int verifyCommand(const QStringList &args)
         ? QString()
         : QStringLiteral(" (made by %1, checked by BrakeLab " BRAKELAB_VERSION ")")
               .arg(e.softwareVersion);
-    out(QStringLiteral("confirmed: %1 matches %2 raw logs, %3 runs, results SHA-256 %4%5%6")
+    const QString sealNote = e.seal
+        ? QStringLiteral("; sealed by %1 on %2 UTC")
+              .arg(e.seal->fingerprint(),
+                   e.created.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))
+        : QStringLiteral("; not sealed");
+    out(QStringLiteral("confirmed: %1 matches %2 raw logs, %3 runs, results SHA-256 %4%5%6%7")
             .arg(reportPath)
             .arg(e.sources.size())
             .arg(record.runs.size())
-            .arg(QString::fromLatin1(record.resultsSha256), versionNote, textNote));
+            .arg(QString::fromLatin1(record.resultsSha256), sealNote, versionNote, textNote));
     return kExitOk;
 }
 

@@ -57,6 +57,13 @@
     </message>
 </context>
 <context>
+    <name>ReportActions</name>
+    <message>
+        <source>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</source>
+        <translation>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::ArchiveActions</name>
     <message>
         <source>Save to a&amp;rchive</source>
@@ -1994,6 +2001,10 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Reviewer</source>
         <translation>Reviewer</translation>
+    </message>
+    <message>
+        <source>Print</source>
+        <translation>Print</translation>
     </message>
 </context>
 <context>

@@ -57,6 +57,13 @@
     </message>
 </context>
 <context>
+    <name>ReportActions</name>
+    <message>
+        <source>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</source>
+        <translation>无法使用本站密钥 %1 为记录加盖电子印章（%2）。请在“首选项”中修正或清除该密钥文件。</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::ArchiveActions</name>
     <message>
         <source>Save to a&amp;rchive</source>
@@ -1987,6 +1994,10 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Reviewer</source>
         <translation>审核人</translation>
+    </message>
+    <message>
+        <source>Print</source>
+        <translation>打印</translation>
     </message>
 </context>
 <context>

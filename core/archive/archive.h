@@ -79,6 +79,7 @@ public:
     /// Signs every version and void mark saved from now on with the station key (docs/
     /// archive.md, "Signed tests"); none: unsigned.
     void setSigningKey(std::optional<StationKey> key) { m_key = std::move(key); }
+    const std::optional<StationKey> &signingKey() const { return m_key; }
 
     bool isServer() const;
     /// Who saves: the server login (session_user) on a server, the system login otherwise.

@@ -118,8 +118,7 @@ QByteArray StationKey::sign(QByteArrayView message) const
 
 QString StationKey::fingerprintOf(const QByteArray &publicKey)
 {
-    const QByteArray h = QCryptographicHash::hash(publicKey, QCryptographicHash::Sha256).left(16);
-    return QStringLiteral("SHA256:") + QString::fromLatin1(h.toHex(':'));
+    return core::publicKeyFingerprint(publicKey);
 }
 
 bool StationKey::verify(const QByteArray &publicKey, QByteArrayView message, const QByteArray &signature)
@@ -131,6 +130,18 @@ bool StationKey::verify(const QByteArray &publicKey, QByteArrayView message, con
                                        static_cast<unsigned long long>(message.size()),
                                        reinterpret_cast<const unsigned char *>(publicKey.constData()))
         == 0;
+}
+
+void sealRecord(core::InspectionRecord &record, const StationKey &key)
+{
+    record.seal.reset();
+    record.seal = core::RecordSeal{key.publicKey(), key.sign(record.signedBytes())};
+}
+
+bool sealVerifies(const core::EmbeddedRecord &record)
+{
+    return record.seal
+        && StationKey::verify(record.seal->publicKey, record.signedBytes, record.seal->signature);
 }
 
 } // namespace brakelab::archive

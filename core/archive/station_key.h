@@ -11,6 +11,7 @@
 // read or write it, or when it belongs to another user. KEYFILE.pub holds the public part.
 
 #include "core/archive/archive_error.h"
+#include "core/report/inspection_record.h"
 
 #include <QByteArray>
 #include <QString>
@@ -42,5 +43,10 @@ private:
     QByteArray m_public;
     QByteArray m_secret;
 };
+
+/// Seals a record with the station key: RecordSeal over record.signedBytes().
+void sealRecord(core::InspectionRecord &record, const StationKey &key);
+/// Whether a record's seal is the station key's signature over the record as embedded.
+bool sealVerifies(const core::EmbeddedRecord &record);
 
 } // namespace brakelab::archive

@@ -5,6 +5,7 @@
 
 #include <QFileInfo>
 #include <QJsonArray>
+#include <QCryptographicHash>
 #include <QJsonDocument>
 #include <QSet>
 
@@ -303,7 +304,32 @@ QJsonObject InspectionRecord::toJson() const
     root[QLatin1String("sources")] = src;
     root[QLatin1String("results")] = resultsJson();
     root[QLatin1String("results_sha256")] = QString::fromLatin1(resultsSha256);
+    if (seal) {
+        QJsonObject o;
+        o[QLatin1String("algorithm")] = QStringLiteral("Ed25519");
+        o[QLatin1String("public_key")] = QString::fromLatin1(seal->publicKey.toHex());
+        o[QLatin1String("signature")] = QString::fromLatin1(seal->signature.toHex());
+        root[QLatin1String("seal")] = o;
+    }
     return root;
+}
+
+QByteArray InspectionRecord::signedBytes() const
+{
+    QJsonObject root = toJson();
+    root.remove(QLatin1String("seal"));
+    return QJsonDocument(root).toJson(QJsonDocument::Compact);
+}
+
+QString publicKeyFingerprint(const QByteArray &publicKey)
+{
+    const QByteArray h = QCryptographicHash::hash(publicKey, QCryptographicHash::Sha256).left(16);
+    return QStringLiteral("SHA256:") + QString::fromLatin1(h.toHex(':'));
+}
+
+QString RecordSeal::fingerprint() const
+{
+    return publicKeyFingerprint(publicKey);
 }
 
 QString InspectionRecord::recordId() const
@@ -362,6 +388,19 @@ Result<EmbeddedRecord> parseRecordJson(const QByteArray &json)
     e.resultsSha256 = str(root, "results_sha256").toLatin1().toLower();
     if (e.results.isEmpty() || e.resultsSha256.size() != 64)
         return formatError(QStringLiteral("record results or results_sha256 missing"));
+    if (root.contains(QLatin1String("seal"))) {
+        const QJsonObject o = root.value(QLatin1String("seal")).toObject();
+        RecordSeal seal;
+        seal.publicKey = QByteArray::fromHex(str(o, "public_key").toLatin1());
+        seal.signature = QByteArray::fromHex(str(o, "signature").toLatin1());
+        if (str(o, "algorithm") != QLatin1String("Ed25519") || seal.publicKey.size() != 32
+            || seal.signature.size() != 64)
+            return formatError(QStringLiteral("record seal is malformed"));
+        e.seal = seal;
+    }
+    QJsonObject unsealed = root;
+    unsealed.remove(QLatin1String("seal"));
+    e.signedBytes = QJsonDocument(unsealed).toJson(QJsonDocument::Compact);
     return e;
 }
 

@@ -111,6 +111,20 @@ struct RecordStatistic {
     double stddev = kNaN; ///< NaN for fewer than 2 values
 };
 
+/// The station's seal on a record (docs/report.md, "The station's seal"): an Ed25519 signature
+/// over InspectionRecord::signedBytes() by the station key (core/archive/station_key.h, which
+/// makes and checks it), with the public key it verifies under. The record prints the key's
+/// fingerprint; `verify` checks the signature and names the fingerprint.
+struct RecordSeal {
+    QByteArray publicKey; ///< 32 bytes
+    QByteArray signature; ///< 64 bytes
+    QString fingerprint() const; ///< publicKeyFingerprint(publicKey)
+};
+
+/// "SHA256:" and the first 16 bytes of the SHA-256 of an Ed25519 public key, hex pairs joined by
+/// ':' (what the record prints and verify reports; the station key's fingerprint).
+QString publicKeyFingerprint(const QByteArray &publicKey);
+
 /// Everything the printed record holds.
 struct InspectionRecord {
     InspectionForm form;
@@ -130,9 +144,15 @@ struct InspectionRecord {
 
     /// The printed results as canonical JSON (what resultsSha256 hashes; docs/report.md).
     QJsonObject resultsJson() const;
+    /// The station's seal, when a station key signed the record.
+    std::optional<RecordSeal> seal;
+
     /// The whole record as embedded in the PDF: form, metadata, settings, sources with hashes,
-    /// results, results hash, version, language, creation time.
+    /// results, results hash, version, language, creation time, and the seal when there is one.
     QJsonObject toJson() const;
+    /// What the seal signs: the compact JSON of toJson() without the seal (every key of the
+    /// record, the creation time included, so that the seal also dates it).
+    QByteArray signedBytes() const;
     /// Short identifier printed on every page: the first 16 hex digits of resultsSha256.
     QString recordId() const;
 };
@@ -152,6 +172,9 @@ struct EmbeddedRecord {
     std::vector<RecordSource> sources;
     QJsonObject results;
     QByteArray resultsSha256;
+    std::optional<RecordSeal> seal;
+    /// The compact JSON of the embedded record without its seal: what a seal must verify over.
+    QByteArray signedBytes;
 };
 
 /// Parses InspectionRecord::toJson() output. Error (Format) naming the bad key.

@@ -24,6 +24,7 @@
 #include <QPrinter>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -158,6 +159,8 @@ private slots:
     void exportsWithoutDialogs();
     void cliReportAndVerify();
     void verifyRefutesEditedRecord();
+    void verifyChecksTheSeal();
+    void desktopSealsWithPreferencesKey();
     void verifyAcceptsGuiLoadedNmea();
 
 private:
@@ -169,6 +172,10 @@ void TestRecordPdf::initTestCase()
     QStandardPaths::setTestModeEnabled(true);
     QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
     QVERIFY(m_dir.isValid());
+    // brakelab-cli runs as a child: its Preferences (a station key there would seal every
+    // record) and the environment's key are the test's own.
+    qputenv("XDG_CONFIG_HOME", m_dir.filePath(QStringLiteral("config")).toUtf8());
+    qunsetenv("BRAKELAB_STATION_KEY");
 }
 
 void TestRecordPdf::tableA1Text_data()
@@ -565,6 +572,134 @@ void TestRecordPdf::verifyRefutesEditedRecord()
     e.close();
     QCOMPARE(cli({ QStringLiteral("verify"), embedded, raw }, &out), 1);
     QVERIFY2(out.contains(QLatin1String("braking_distance_m")), qPrintable(out));
+}
+
+void TestRecordPdf::verifyChecksTheSeal()
+{
+    REQUIRE_POPPLER();
+    const QString raw = writeRuns(m_dir, QStringLiteral("seal.csv"), 1, 43);
+    const QString meta = m_dir.filePath(QStringLiteral("seal_meta.json"));
+    {
+        QFile f(meta);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"plate": "鄂A·54321", "preset": "passenger-unladen", "operator": "Zhang",
+                    "station": "Station 7", "reviewer": "Li"})");
+    }
+    // Two station keys; keygen prints each fingerprint.
+    QString out;
+    const QString key1 = m_dir.filePath(QStringLiteral("station1.key"));
+    const QString key2 = m_dir.filePath(QStringLiteral("station2.key"));
+    auto fingerprintOf = [](const QString &text) {
+        return QRegularExpression(QStringLiteral("SHA256(:[0-9a-f]{2}){16}")).match(text).captured(0);
+    };
+    QCOMPARE(cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key1 }, &out), 0);
+    const QString fp1 = fingerprintOf(out);
+    QCOMPARE(cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key2 }, &out), 0);
+    const QString fp2 = fingerprintOf(out);
+    QVERIFY(!fp1.isEmpty() && !fp2.isEmpty() && fp1 != fp2);
+
+    auto report = [&](const QString &name, const QStringList &extra) {
+        const QString pdf = m_dir.filePath(name);
+        QString o;
+        const int code = cli(QStringList { QStringLiteral("report"), raw, QStringLiteral("-o"), pdf,
+                                 QStringLiteral("--meta"), meta, QStringLiteral("--lang"),
+                                 QStringLiteral("en") }
+                + extra,
+            &o);
+        return code == 0 ? pdf : QString();
+    };
+    const QString sealed = report(QStringLiteral("sealed.pdf"), { QStringLiteral("--key"), key1 });
+    const QString plain = report(QStringLiteral("plain.pdf"), {});
+    const QString other = report(QStringLiteral("other.pdf"), { QStringLiteral("--key"), key2 });
+    QVERIFY(!sealed.isEmpty() && !plain.isEmpty() && !other.isEmpty());
+    // The record prints the fingerprint; verify names it and the time of the record.
+    QVERIFY(squeezed(pdfText(sealed)).contains(squeezed(fp1)));
+    QVERIFY(!squeezed(pdfText(plain)).contains(QStringLiteral("SHA256:")));
+    QCOMPARE(cli({ QStringLiteral("verify"), sealed, raw }, &out), 0);
+    QVERIFY2(out.contains(QStringLiteral("sealed by ") + fp1 + QStringLiteral(" on ")), qPrintable(out));
+    QCOMPARE(cli({ QStringLiteral("verify"), sealed, raw, QStringLiteral("--seal"), fp1 }, &out), 0);
+    QCOMPARE(cli({ QStringLiteral("verify"), plain, raw }, &out), 0);
+    QVERIFY2(out.contains(QLatin1String("not sealed")), qPrintable(out));
+    // Sealed by another key, or not at all, where the station's key is expected: refuted.
+    QCOMPARE(cli({ QStringLiteral("verify"), other, raw, QStringLiteral("--seal"), fp1 }, &out), 1);
+    QVERIFY2(out.contains(QStringLiteral("sealed by ") + fp2), qPrintable(out));
+    QCOMPARE(cli({ QStringLiteral("verify"), plain, raw, QStringLiteral("--seal"), fp1 }, &out), 1);
+    QVERIFY2(out.contains(QLatin1String("not sealed")), qPrintable(out));
+
+    // The reviewer changed in the embedded record, the results and their hash untouched: the
+    // re-evaluation cannot see it (the unsealed record is confirmed), the seal refutes it.
+    auto forge = [&](const QString &from, const QString &to, bool dropSeal) {
+        QFile f(from);
+        if (!f.open(QIODevice::ReadOnly))
+            return false;
+        QByteArray bytes = f.readAll();
+        const QByteArray json = extractRecordJson(bytes);
+        QJsonObject j = QJsonDocument::fromJson(json).object();
+        j[QLatin1String("reviewer")] = QStringLiteral("Wang");
+        if (dropSeal)
+            j.remove(QLatin1String("seal"));
+        bytes.replace(json.toBase64(), QJsonDocument(j).toJson(QJsonDocument::Compact).toBase64());
+        QFile g(to);
+        return !json.isEmpty() && g.open(QIODevice::WriteOnly) && g.write(bytes) == bytes.size();
+    };
+    const QString forgedPlain = m_dir.filePath(QStringLiteral("forged_plain.pdf"));
+    QVERIFY(forge(plain, forgedPlain, false));
+    QCOMPARE(cli({ QStringLiteral("verify"), forgedPlain, raw, QStringLiteral("--no-text") }, &out), 0);
+    const QString forgedSealed = m_dir.filePath(QStringLiteral("forged_sealed.pdf"));
+    QVERIFY(forge(sealed, forgedSealed, false));
+    QCOMPARE(cli({ QStringLiteral("verify"), forgedSealed, raw, QStringLiteral("--no-text") }, &out), 1);
+    QVERIFY2(out.contains(QStringLiteral("station seal ") + fp1)
+            && out.contains(QLatin1String("changed after it was sealed")),
+        qPrintable(out));
+    // The seal stripped with the edit: no longer the station's.
+    const QString stripped = m_dir.filePath(QStringLiteral("forged_stripped.pdf"));
+    QVERIFY(forge(sealed, stripped, true));
+    QCOMPARE(cli({ QStringLiteral("verify"), stripped, raw, QStringLiteral("--no-text"),
+                     QStringLiteral("--seal"), fp1 },
+                 &out),
+        1);
+    QVERIFY2(out.contains(QLatin1String("not sealed")), qPrintable(out));
+    // A key file others may read is refused, and no record is written with it.
+    QFile::setPermissions(key1, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadOther);
+    QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"),
+                     m_dir.filePath(QStringLiteral("refused.pdf")), QStringLiteral("--key"), key1 },
+                 &out),
+        3);
+    QVERIFY(!QFile::exists(m_dir.filePath(QStringLiteral("refused.pdf"))));
+}
+
+void TestRecordPdf::desktopSealsWithPreferencesKey()
+{
+    REQUIRE_POPPLER();
+    ui::Language::set(QStringLiteral("zh_CN"));
+    const QString raw = writeRuns(m_dir, QStringLiteral("gui_seal.csv"), 1, 44);
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, raw));
+    s.evaluate();
+    const QString key = m_dir.filePath(QStringLiteral("gui.key"));
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key }, &out), 0);
+    const QString fp
+        = QRegularExpression(QStringLiteral("SHA256(:[0-9a-f]{2}){16}")).match(out).captured(0);
+    QSettings().setValue(QStringLiteral("archive/key"), key);
+    ui::ReportActions actions(nullptr);
+    actions.setSession(&s);
+    // Export PDF… seals with the key of Preferences; the record prints its fingerprint.
+    const QString pdf = m_dir.filePath(QStringLiteral("gui_sealed.pdf"));
+    QString why;
+    QVERIFY2(actions.exportPdf(pdf, &why), qPrintable(why));
+    QVERIFY(squeezed(pdfText(pdf)).contains(squeezed(QStringLiteral("本站电子印章（Ed25519）：") + fp)));
+    QCOMPARE(cli({ QStringLiteral("verify"), pdf, raw, QStringLiteral("--seal"), fp }, &out), 0);
+    // A key file others may read: no record, and the operator is told why, in Chinese.
+    QFile::setPermissions(key, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadOther);
+    const QString refused = m_dir.filePath(QStringLiteral("gui_refused.pdf"));
+    QVERIFY(!actions.exportPdf(refused, &why));
+    QVERIFY2(why.contains(QStringLiteral("无法使用本站密钥")) && why.contains(key), qPrintable(why));
+    QVERIFY(!QFile::exists(refused));
+    QSettings().remove(QStringLiteral("archive/key"));
+    QVERIFY2(actions.exportPdf(refused, &why), qPrintable(why));
+    QVERIFY(!squeezed(pdfText(refused)).contains(QStringLiteral("SHA256:")));
 }
 
 void TestRecordPdf::verifyAcceptsGuiLoadedNmea()

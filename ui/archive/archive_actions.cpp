@@ -174,8 +174,13 @@ void ArchiveActions::saveSession()
     const QString lang = Language::current() == QLatin1String("zh_CN") ? QStringLiteral("zh_CN")
                                                                         : QStringLiteral("en");
     const core::RecordMetadata meta = m_report ? m_report->metadata() : core::RecordMetadata();
-    const core::InspectionRecord record
+    core::InspectionRecord record
         = core::buildInspectionRecord(*m_session, meta, lang, QDateTime::currentDateTimeUtc());
+    QString sealWhy;
+    if (!sealWithStationKey(record, &sealWhy)) {
+        emit failed(tr("Cannot save to the archive"), sealWhy);
+        return;
+    }
     QTemporaryDir tmp;
     const QString pdfPath = tmp.filePath(QStringLiteral("record.pdf"));
     QString why;

@@ -12,6 +12,7 @@
 #include "ui/labels.h"
 #include "ui/language.h"
 #include "ui/report/record_painter.h"
+#include "ui/report/report_actions.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -997,11 +998,11 @@ void ArchiveWindow::amendCurrent(const core::InspectionForm &form, const core::R
                 return;
             }
             const QString lang = recordLanguage();
-            const core::InspectionRecord record
+            core::InspectionRecord record
                 = core::buildInspectionRecord(*e.session, meta, lang, QDateTime::currentDateTimeUtc());
             const QString pdfPath = m_tmp.filePath(QStringLiteral("amended.pdf"));
             QString why;
-            if (!RecordPainter(record).writePdf(pdfPath, &why)) {
+            if (!sealWithStationKey(record, &why) || !RecordPainter(record).writePdf(pdfPath, &why)) {
                 fail(tr("Cannot amend the test"), why);
                 return;
             }

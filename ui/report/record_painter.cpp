@@ -538,7 +538,9 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
                                      "  (不满足试验条件，见第 %1 页)")
                                        .arg(c.page + 1)),
         c.font(11, true), Qt::AlignLeft | Qt::AlignVCenter, statusColor(overall));
-    y += 16;
+    // A sealed record prints the seal under the signatures: the rows close up to make room.
+    const bool sealed = m_record.seal.has_value();
+    y += sealed ? 12 : 16;
 
     // Signatures.
     const QFont sf = c.font(9.5);
@@ -551,9 +553,18 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     y += 5;
     sign(0, tx("Operator:", "检验员："), m_record.form.operatorName);
     sign(95, tx("Reviewer:", "审核员："), m_record.meta.reviewer);
-    y += 13;
+    y += sealed ? 11 : 13;
     sign(0, tx("Signature:", "签字："), QString());
     sign(95, tx("Date:", "日期："), QString());
+    // The station's electronic seal: the key's fingerprint, which brakelab-cli verify names.
+    if (sealed) {
+        y += 8;
+        c.text(0, y, c.w, 4.5,
+            tx("Electronic seal of the station (Ed25519): %1 — check with brakelab-cli verify",
+               "本站电子印章（Ed25519）：%1 — 可用 brakelab-cli verify 核验")
+                .arg(m_record.seal->fingerprint()),
+            c.font(8), Qt::AlignLeft | Qt::AlignVCenter, QColor(0x33, 0x33, 0x33));
+    }
 }
 
 // ---- Page 4 of a run: measurement uncertainty and decision rule ---------------------------------

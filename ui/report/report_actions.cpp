@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/report/report_actions.h"
+#include "core/archive/archive_location.h"
+#include "core/archive/station_key.h"
 
 #include "ui/language.h"
 #include "ui/report/record_painter.h"
 
 #include <QAction>
+#include <QCoreApplication>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QFileDialog>
@@ -95,19 +98,46 @@ void ReportActions::retranslate()
     m_station->setText(tr("Station and reviewer…"));
 }
 
+bool sealWithStationKey(core::InspectionRecord &record, QString *why)
+{
+    const QString path
+        = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString().trimmed();
+    if (path.isEmpty())
+        return true;
+    auto key = archive::StationKey::load(path);
+    if (!key) {
+        if (why)
+            *why = QCoreApplication::translate("ReportActions",
+                                               "The station key %1 cannot be used to seal the "
+                                               "record (%2). Fix or clear it in Preferences.")
+                       .arg(path, key.error().detail);
+        return false;
+    }
+    archive::sealRecord(record, *key);
+    return true;
+}
+
 core::InspectionRecord ReportActions::record() const
 {
     static const core::Session empty;
     if (m_beforeRecord)
         m_beforeRecord();
     const QString lang = Language::current().isEmpty() ? QStringLiteral("en") : Language::current();
-    return core::buildInspectionRecord(
+    core::InspectionRecord rec = core::buildInspectionRecord(
         m_session ? *m_session : empty, m_meta, lang, QDateTime::currentDateTimeUtc());
+    m_sealError.clear();
+    sealWithStationKey(rec, &m_sealError);
+    return rec;
 }
 
 bool ReportActions::exportPdf(const QString &path, QString *error) const
 {
     const core::InspectionRecord rec = record();
+    if (!m_sealError.isEmpty()) {
+        if (error)
+            *error = m_sealError;
+        return false;
+    }
     return RecordPainter(rec).writePdf(path, error);
 }
 
@@ -128,6 +158,8 @@ bool ReportActions::exportJson(const QString &path, QString *error) const
 void ReportActions::printTo(QPrinter &printer) const
 {
     const core::InspectionRecord rec = record();
+    if (!m_sealError.isEmpty())
+        return; // onPrint() said why
     const RecordPainter painter(rec);
     RecordPainter::setupPage(printer);
     printer.setDocName(painter.title());
@@ -151,8 +183,13 @@ void ReportActions::onPrint()
     dlg->setAttribute(Qt::WA_DeleteOnClose, false);
     dlg->setOption(QAbstractPrintDialog::PrintPageRange, true);
     if (dlg->exec() == QDialog::Accepted) {
-        printTo(printer);
-        emit printed();
+        (void)record();
+        if (!m_sealError.isEmpty()) {
+            emit failed(tr("Print"), m_sealError);
+        } else {
+            printTo(printer);
+            emit printed();
+        }
     }
     delete dlg;
 }

@@ -26,6 +26,12 @@ class QWidget;
 
 namespace brakelab::ui {
 
+/// Seals the record with the station key of Preferences (Archive: station key file), when one is
+/// set. False, with the reason in the operator's language, when that key file cannot be used:
+/// the record is then not issued (a station that seals its records never issues an unsealed one
+/// by accident).
+bool sealWithStationKey(core::InspectionRecord &record, QString *why);
+
 class ReportActions : public QObject
 {
     Q_OBJECT
@@ -92,6 +98,7 @@ private:
     core::RecordMetadata m_meta;
     FileNameProvider m_fileName;
     std::function<void()> m_beforeRecord;
+    mutable QString m_sealError; ///< why the last record() is not sealed though a key is set
     QAction *m_print = nullptr, *m_preview = nullptr, *m_exportPdf = nullptr,
             *m_exportCsv = nullptr, *m_exportJson = nullptr, *m_station = nullptr,
             *m_separator = nullptr;
