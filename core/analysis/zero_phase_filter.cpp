@@ -98,9 +98,10 @@ namespace {
 
 /// One section's transpose over `C` interleaved columns (C known at compile time, so that the
 /// states stay in registers and the column loop vectorises). On x86-64 a clone for AVX2 is
-/// chosen at load time where the processor has it: the columns are independent, so the wider
-/// vectors give the same sums bit for bit (no FMA: the same roundings as the default clone).
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+/// chosen at load time where the processor has it (GCC; Clang does not clone templates): the
+/// columns are independent, so the wider vectors give the same sums bit for bit (no FMA: the
+/// same roundings as the default clone).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
 #define BRAKELAB_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
 #else
 #define BRAKELAB_VECTOR_CLONES
