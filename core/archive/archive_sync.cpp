@@ -77,6 +77,17 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             return m_db->exec(Stmt::InsertSynced, { uuid, kind, key, serverId, nowUtc() });
         });
     };
+    // The laptop's seal goes with what it signs (the content is unchanged, so it stays valid).
+    auto copySignature = [&](const QString &kind, const QVariant &localId,
+                             const QVariant &serverId) -> std::optional<ArchiveError> {
+        ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { kind, localId });
+        if (!sig)
+            return sig.error();
+        if (sig->empty())
+            return std::nullopt;
+        return server.m_db->exec(Stmt::InsertSignature, { kind, serverId, sig->front().at(0),
+                                                          sig->front().at(1), sig->front().at(2) });
+    };
     // A test whose version was refused: its later versions are not sent either.
     QSet<QString> refusedTests;
 
@@ -170,15 +181,8 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                         return e2;
                 if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
                     return e2;
-                // The laptop's seal goes with it (it signs the content, which is unchanged).
-                ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { QStringLiteral("version"), localId });
-                if (!sig)
-                    return sig.error();
-                if (!sig->empty())
-                    if (auto e2 = server.m_db->exec(Stmt::InsertSignature,
-                                                    { QStringLiteral("version"), id, sig->front().at(0),
-                                                      sig->front().at(1), sig->front().at(2) }))
-                        return e2;
+                if (auto e2 = copySignature(QStringLiteral("version"), localId, id))
+                    return e2;
                 serverId = id;
                 uploaded = true;
                 return std::nullopt;
@@ -249,14 +253,8 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                     return e2;
                 if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
                     return e2;
-                ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { QStringLiteral("void"), localId });
-                if (!sig)
-                    return sig.error();
-                if (!sig->empty())
-                    if (auto e2 = server.m_db->exec(Stmt::InsertSignature,
-                                                    { QStringLiteral("void"), id, sig->front().at(0),
-                                                      sig->front().at(1), sig->front().at(2) }))
-                        return e2;
+                if (auto e2 = copySignature(QStringLiteral("void"), localId, id))
+                    return e2;
                 serverId = id;
                 uploaded = true;
                 return std::nullopt;

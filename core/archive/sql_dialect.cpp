@@ -199,48 +199,17 @@ namespace {
         d.ioCodes = { QStringLiteral("10") }; // IOERR
 
         auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
+        setPortableStatements(d);
         set(Stmt::HasMetaTable,
             "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'archive_meta'");
         set(Stmt::CountObjects, "SELECT count(*) FROM sqlite_master");
-        set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
-        set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");
-        set(Stmt::MetaSetVersion,
-            "UPDATE archive_meta SET value = ? WHERE key = 'schema_version'");
-        set(Stmt::NextVersionId, "SELECT coalesce(max(id), 0) + 1 FROM versions");
-        set(Stmt::NextVoidId, "SELECT coalesce(max(id), 0) + 1 FROM voids");
-        set(Stmt::LastChainEntry, "SELECT seq, hash FROM chain ORDER BY seq DESC LIMIT 1");
-        set(Stmt::InsertVersion,
-            "INSERT INTO versions (id, uuid, test_id, test_uuid, version, previous_id, "
-            "created_utc, test_date, plate, vin, make_model, operator, site, station, verdict, "
-            "runs, content, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertVersionFile,
-            "INSERT INTO version_files (version_id, position, role, name, sha256, size_bytes) "
-            "VALUES (?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertVoid,
-            "INSERT INTO voids (id, uuid, version_id, created_utc, operator, reason, content, "
-            "sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertChain,
-            "INSERT INTO chain (seq, kind, ref_id, entry_sha256, prev_hash, hash) "
-            "VALUES (?, ?, ?, ?, ?, ?)");
         set(Stmt::VersionById,
             "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
             "sha256, '' FROM versions WHERE id = ?");
-        set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
         set(Stmt::VoidOfVersion,
             "SELECT id, created_utc, operator, reason, '' FROM voids WHERE version_id = ?");
-        set(Stmt::VersionFiles,
-            "SELECT position, role, name, sha256, size_bytes FROM version_files "
-            "WHERE version_id = ? ORDER BY position");
-        set(Stmt::TestHistory,
-            "SELECT id, version, created_utc, sha256 FROM versions WHERE test_id = ? "
-            "ORDER BY version");
         set(Stmt::StoreFileKnown, "SELECT count(*) FROM version_files WHERE sha256 = ?");
         set(Stmt::IntegrityCheck, "PRAGMA integrity_check");
-        set(Stmt::ChainPage,
-            "SELECT c.seq, c.kind, c.ref_id, c.entry_sha256, c.prev_hash, c.hash, "
-            "CASE c.kind WHEN 'version' THEN (SELECT sha256 FROM versions WHERE id = c.ref_id) "
-            "WHEN 'void' THEN (SELECT sha256 FROM voids WHERE id = c.ref_id) END "
-            "FROM chain c WHERE c.seq > ? ORDER BY c.seq LIMIT ?");
         set(Stmt::ChainHighWater, "SELECT coalesce(max(seq), 0) FROM sqlite_sequence "
                                   "WHERE name = 'chain'");
         // One pass over the versions: the content as stored bytes (hashed as they are, without a
@@ -263,9 +232,6 @@ namespace {
         set(Stmt::VoidContentPage,
             "SELECT id, CAST(content AS BLOB), sha256, version_id FROM voids WHERE id > ? "
             "ORDER BY id LIMIT ?");
-        set(Stmt::OrphanFileRows,
-            "SELECT DISTINCT version_id FROM version_files "
-            "WHERE version_id NOT IN (SELECT id FROM versions) ORDER BY version_id");
         set(Stmt::VoidMismatches,
             "SELECT x.id, x.version_id, v.id FROM voids x LEFT JOIN versions v "
             "ON v.id = x.version_id WHERE x.uuid IS NOT json_extract(x.content, '$.uuid') "
@@ -274,44 +240,19 @@ namespace {
             "OR x.reason IS NOT json_extract(x.content, '$.reason') OR v.id IS NULL "
             "OR v.uuid IS NOT json_extract(x.content, '$.version_uuid') "
             "OR v.sha256 IS NOT json_extract(x.content, '$.version_sha256') ORDER BY x.id");
-        set(Stmt::UnchainedVersions,
-            "SELECT id FROM versions WHERE id NOT IN "
-            "(SELECT ref_id FROM chain WHERE kind = 'version') ORDER BY id");
-        set(Stmt::UnchainedVoids,
-            "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
-            "ORDER BY id");
         set(Stmt::DistinctStoreFiles,
             "SELECT sha256, max(size_bytes), min(size_bytes), min(version_id), min(name) "
             "FROM version_files GROUP BY sha256 ORDER BY sha256");
         set(Stmt::GuardTriggers,
             "SELECT name FROM sqlite_master WHERE type = 'trigger' ORDER BY name");
-        set(Stmt::CountVersions, "SELECT count(*) FROM versions");
         set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
                                "WHERE version_search MATCH ? LIMIT ?)");
-        set(Stmt::SyncVersionPage,
-            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
-            "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
-            "ORDER BY id LIMIT ?");
-        set(Stmt::SyncVoidPage,
-            "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
-            "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
-            "LIMIT ?");
-        set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
-        set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
-        set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
-        set(Stmt::InsertSignature,
-            "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
-            "VALUES (?, ?, ?, ?, ?)");
-        set(Stmt::SignatureOf,
-            "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
         set(Stmt::SignaturePage,
             "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
             "CASE s.kind WHEN 'version' THEN (SELECT CAST(content AS BLOB) FROM versions WHERE id = "
             "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END "
             "FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id LIMIT ?");
 
-        set(Stmt::InsertSynced,
-            "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
 
 
         ListSql &l = d.list;
@@ -342,6 +283,71 @@ namespace {
     }
 
 } // namespace
+
+void setPortableStatements(Dialect &d)
+{
+    auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
+    set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
+    set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");
+    set(Stmt::MetaSetVersion,
+        "UPDATE archive_meta SET value = ? WHERE key = 'schema_version'");
+    set(Stmt::NextVersionId, "SELECT coalesce(max(id), 0) + 1 FROM versions");
+    set(Stmt::NextVoidId, "SELECT coalesce(max(id), 0) + 1 FROM voids");
+    set(Stmt::LastChainEntry, "SELECT seq, hash FROM chain ORDER BY seq DESC LIMIT 1");
+    set(Stmt::InsertVersion,
+        "INSERT INTO versions (id, uuid, test_id, test_uuid, version, previous_id, "
+        "created_utc, test_date, plate, vin, make_model, operator, site, station, verdict, "
+        "runs, content, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    set(Stmt::InsertVersionFile,
+        "INSERT INTO version_files (version_id, position, role, name, sha256, size_bytes) "
+        "VALUES (?, ?, ?, ?, ?, ?)");
+    set(Stmt::InsertVoid,
+        "INSERT INTO voids (id, uuid, version_id, created_utc, operator, reason, content, "
+        "sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
+    set(Stmt::InsertChain,
+        "INSERT INTO chain (seq, kind, ref_id, entry_sha256, prev_hash, hash) "
+        "VALUES (?, ?, ?, ?, ?, ?)");
+    set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
+    set(Stmt::VersionFiles,
+        "SELECT position, role, name, sha256, size_bytes FROM version_files "
+        "WHERE version_id = ? ORDER BY position");
+    set(Stmt::TestHistory,
+        "SELECT id, version, created_utc, sha256 FROM versions WHERE test_id = ? "
+        "ORDER BY version");
+    set(Stmt::ChainPage,
+        "SELECT c.seq, c.kind, c.ref_id, c.entry_sha256, c.prev_hash, c.hash, "
+        "CASE c.kind WHEN 'version' THEN (SELECT sha256 FROM versions WHERE id = c.ref_id) "
+        "WHEN 'void' THEN (SELECT sha256 FROM voids WHERE id = c.ref_id) END "
+        "FROM chain c WHERE c.seq > ? ORDER BY c.seq LIMIT ?");
+    set(Stmt::OrphanFileRows,
+        "SELECT DISTINCT version_id FROM version_files "
+        "WHERE version_id NOT IN (SELECT id FROM versions) ORDER BY version_id");
+    set(Stmt::UnchainedVersions,
+        "SELECT id FROM versions WHERE id NOT IN "
+        "(SELECT ref_id FROM chain WHERE kind = 'version') ORDER BY id");
+    set(Stmt::UnchainedVoids,
+        "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
+        "ORDER BY id");
+    set(Stmt::CountVersions, "SELECT count(*) FROM versions");
+    set(Stmt::SyncVersionPage,
+        "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
+        "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
+        "ORDER BY id LIMIT ?");
+    set(Stmt::SyncVoidPage,
+        "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
+        "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
+        "LIMIT ?");
+    set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
+    set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
+    set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
+    set(Stmt::InsertSignature,
+        "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
+        "VALUES (?, ?, ?, ?, ?)");
+    set(Stmt::SignatureOf,
+        "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
+    set(Stmt::InsertSynced,
+        "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
+}
 
 const Dialect &sqliteDialect()
 {

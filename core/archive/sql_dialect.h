@@ -144,6 +144,10 @@ struct Dialect {
     const QString &text(Stmt s) const { return sql[std::size_t(s)]; }
 };
 
+/// The statements whose SQL is the same in both backends (portable SQL, `?` placeholders); each
+/// dialect sets them first and then its own.
+void setPortableStatements(Dialect &d);
+
 /// SQLite 3 (Qt's QSQLITE driver, Debian libqt6sql6-sqlite): WAL journal, FULL synchronous.
 const Dialect &sqliteDialect();
 

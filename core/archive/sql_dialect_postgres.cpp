@@ -289,50 +289,19 @@ namespace {
             QStringLiteral("08001"), QStringLiteral("08004"), QStringLiteral("57P01") };
 
         auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
+        setPortableStatements(d);
         set(Stmt::HasMetaTable, "SELECT count(*) FROM pg_tables WHERE schemaname = "
                                 "current_schema() AND tablename = 'archive_meta'");
         set(Stmt::CountObjects, "SELECT count(*) FROM pg_class c JOIN pg_namespace n ON n.oid = "
                                 "c.relnamespace WHERE n.nspname = current_schema()");
-        set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
-        set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");
-        set(Stmt::MetaSetVersion,
-            "UPDATE archive_meta SET value = ? WHERE key = 'schema_version'");
-        set(Stmt::NextVersionId, "SELECT coalesce(max(id), 0) + 1 FROM versions");
-        set(Stmt::NextVoidId, "SELECT coalesce(max(id), 0) + 1 FROM voids");
-        set(Stmt::LastChainEntry, "SELECT seq, hash FROM chain ORDER BY seq DESC LIMIT 1");
-        set(Stmt::InsertVersion,
-            "INSERT INTO versions (id, uuid, test_id, test_uuid, version, previous_id, "
-            "created_utc, test_date, plate, vin, make_model, operator, site, station, verdict, "
-            "runs, content, sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertVersionFile,
-            "INSERT INTO version_files (version_id, position, role, name, sha256, size_bytes) "
-            "VALUES (?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertVoid,
-            "INSERT INTO voids (id, uuid, version_id, created_utc, operator, reason, content, "
-            "sha256) VALUES (?, ?, ?, ?, ?, ?, ?, ?)");
-        set(Stmt::InsertChain,
-            "INSERT INTO chain (seq, kind, ref_id, entry_sha256, prev_hash, hash) "
-            "VALUES (?, ?, ?, ?, ?, ?)");
         set(Stmt::VersionById,
             "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
             "sha256, saved_by FROM versions WHERE id = ?");
-        set(Stmt::VersionSuccessor, "SELECT id FROM versions WHERE previous_id = ?");
         set(Stmt::VoidOfVersion,
             "SELECT id, created_utc, operator, reason, saved_by FROM voids WHERE version_id = ?");
-        set(Stmt::VersionFiles,
-            "SELECT position, role, name, sha256, size_bytes FROM version_files "
-            "WHERE version_id = ? ORDER BY position");
-        set(Stmt::TestHistory,
-            "SELECT id, version, created_utc, sha256 FROM versions WHERE test_id = ? "
-            "ORDER BY version");
         set(Stmt::StoreFileKnown, "SELECT count(*) FROM store_files WHERE sha256 = ?");
         // The server keeps its own pages' checksums; verify checks the archive's content.
         set(Stmt::IntegrityCheck, "SELECT 'ok'");
-        set(Stmt::ChainPage,
-            "SELECT c.seq, c.kind, c.ref_id, c.entry_sha256, c.prev_hash, c.hash, "
-            "CASE c.kind WHEN 'version' THEN (SELECT sha256 FROM versions WHERE id = c.ref_id) "
-            "WHEN 'void' THEN (SELECT sha256 FROM voids WHERE id = c.ref_id) END "
-            "FROM chain c WHERE c.seq > ? ORDER BY c.seq LIMIT ?");
         set(Stmt::ChainHighWater, "SELECT coalesce(max(seq), 0) FROM chain");
         set(Stmt::VersionVerifyPage,
             "SELECT v.id, convert_to(v.content, 'UTF8'), v.sha256, "
@@ -351,9 +320,6 @@ namespace {
         set(Stmt::VoidContentPage,
             "SELECT id, convert_to(content, 'UTF8'), sha256, version_id FROM voids WHERE id > ? "
             "ORDER BY id LIMIT ?");
-        set(Stmt::OrphanFileRows,
-            "SELECT DISTINCT version_id FROM version_files "
-            "WHERE version_id NOT IN (SELECT id FROM versions) ORDER BY version_id");
         set(Stmt::VoidMismatches,
             "SELECT x.id, x.version_id, v.id FROM voids x LEFT JOIN versions v "
             "ON v.id = x.version_id CROSS JOIN LATERAL (SELECT CAST(x.content AS json) AS c) j "
@@ -363,12 +329,6 @@ namespace {
             "OR x.reason IS DISTINCT FROM (j.c ->> 'reason') OR v.id IS NULL "
             "OR v.uuid IS DISTINCT FROM (j.c ->> 'version_uuid') "
             "OR v.sha256 IS DISTINCT FROM (j.c ->> 'version_sha256') ORDER BY x.id");
-        set(Stmt::UnchainedVersions,
-            "SELECT id FROM versions WHERE id NOT IN "
-            "(SELECT ref_id FROM chain WHERE kind = 'version') ORDER BY id");
-        set(Stmt::UnchainedVoids,
-            "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
-            "ORDER BY id");
         // The files in the database: also their stored size and the SHA-256 the server computes
         // of their bytes (NULL: not stored).
         set(Stmt::DistinctStoreFiles,
@@ -381,27 +341,8 @@ namespace {
             "SELECT t.tgname FROM pg_trigger t JOIN pg_class c ON c.oid = t.tgrelid JOIN "
             "pg_namespace n ON n.oid = c.relnamespace WHERE n.nspname = current_schema() AND "
             "NOT t.tgisinternal AND t.tgenabled <> 'D' ORDER BY t.tgname");
-        set(Stmt::CountVersions, "SELECT count(*) FROM versions");
         // No trigram index on the server: every substring search is the newest-first scan.
         set(Stmt::SearchCount, "SELECT 0 * length(CAST(? AS text)) + CAST(? AS integer)");
-        set(Stmt::SyncVersionPage,
-            "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
-            "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "
-            "ORDER BY id LIMIT ?");
-        set(Stmt::SyncVoidPage,
-            "SELECT x.id, x.uuid, x.created_utc, x.operator, x.reason, x.content, x.sha256, v.uuid "
-            "FROM voids x JOIN versions v ON v.id = x.version_id WHERE x.id > ? ORDER BY x.id "
-            "LIMIT ?");
-        set(Stmt::VersionByUuid, "SELECT id, test_id, sha256 FROM versions WHERE uuid = ?");
-        set(Stmt::VoidByUuid, "SELECT id, sha256 FROM voids WHERE uuid = ?");
-        set(Stmt::SyncedMarks, "SELECT uuid FROM synced WHERE server = ?");
-        set(Stmt::InsertSynced,
-            "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
-        set(Stmt::InsertSignature,
-            "INSERT INTO signatures (kind, ref_id, public_key, signature, signed_utc) "
-            "VALUES (?, ?, ?, ?, ?)");
-        set(Stmt::SignatureOf,
-            "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
         set(Stmt::SignaturePage,
             "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
             "CASE s.kind WHEN 'version' THEN (SELECT convert_to(content, 'UTF8') FROM versions "
