@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_common.h"
 
-#include <QSettings>
+#include "core/archive/archive_location.h"
+
 
 #include <QFile>
 
@@ -258,9 +259,7 @@ bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationK
     if (path.isEmpty())
         path = qEnvironmentVariable("BRAKELAB_STATION_KEY");
     if (path.isEmpty())
-        path = QSettings(QStringLiteral("BrakeLab"), QStringLiteral("BrakeLab"))
-                   .value(QStringLiteral("archive/key"))
-                   .toString();
+        path = archive::ArchiveLocation::desktopKeySetting();
     if (path.isEmpty())
         return true;
     auto k = archive::StationKey::load(path);

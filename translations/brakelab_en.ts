@@ -2006,6 +2006,10 @@ Recover it now and load its runs into the session?</translation>
         <source>Print</source>
         <translation>Print</translation>
     </message>
+    <message>
+        <source>The printer cannot be opened.</source>
+        <translation>The printer cannot be opened.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ResultsView</name>

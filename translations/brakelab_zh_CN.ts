@@ -1999,6 +1999,10 @@ Recover it now and load its runs into the session?</source>
         <source>Print</source>
         <translation>打印</translation>
     </message>
+    <message>
+        <source>The printer cannot be opened.</source>
+        <translation>无法打开打印机。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ResultsView</name>

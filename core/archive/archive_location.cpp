@@ -50,11 +50,23 @@ QString ArchiveLocation::resolve(const QString &explicitPath, const QString &set
     return defaultFolder();
 }
 
+namespace {
+    QString desktopValue(const QString &key)
+    {
+        if (QCoreApplication::organizationName() == kOrganisation)
+            return QSettings().value(key).toString();
+        return QSettings(kOrganisation, kApplication).value(key).toString();
+    }
+} // namespace
+
 QString ArchiveLocation::desktopSetting()
 {
-    if (QCoreApplication::organizationName() == kOrganisation)
-        return QSettings().value(settingsKey()).toString();
-    return QSettings(kOrganisation, kApplication).value(settingsKey()).toString();
+    return desktopValue(settingsKey());
+}
+
+QString ArchiveLocation::desktopKeySetting()
+{
+    return desktopValue(keySettingsKey());
 }
 
 } // namespace brakelab::archive

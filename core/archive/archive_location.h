@@ -25,6 +25,8 @@ struct ArchiveLocation {
     static QString resolve(const QString &explicitPath, const QString &settingsValue);
     /// The desktop application's Preferences value, read from its settings (for brakelab-cli).
     static QString desktopSetting();
+    /// The station key file of the desktop application's Preferences, read the same way.
+    static QString desktopKeySetting();
 };
 
 } // namespace brakelab::archive

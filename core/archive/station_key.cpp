@@ -134,8 +134,7 @@ bool StationKey::verify(const QByteArray &publicKey, QByteArrayView message, con
 
 void sealRecord(core::InspectionRecord &record, const StationKey &key)
 {
-    record.seal.reset();
-    record.seal = core::RecordSeal{key.publicKey(), key.sign(record.signedBytes())};
+    record.seal = core::RecordSeal{key.publicKey(), key.sign(record.signedBytes())}; // signedBytes() leaves any old seal out
 }
 
 bool sealVerifies(const core::EmbeddedRecord &record)

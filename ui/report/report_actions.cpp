@@ -123,22 +123,22 @@ core::InspectionRecord ReportActions::record() const
     if (m_beforeRecord)
         m_beforeRecord();
     const QString lang = Language::current().isEmpty() ? QStringLiteral("en") : Language::current();
-    core::InspectionRecord rec = core::buildInspectionRecord(
+    return core::buildInspectionRecord(
         m_session ? *m_session : empty, m_meta, lang, QDateTime::currentDateTimeUtc());
-    m_sealError.clear();
-    sealWithStationKey(rec, &m_sealError);
+}
+
+std::optional<core::InspectionRecord> ReportActions::issuedRecord(QString *why) const
+{
+    core::InspectionRecord rec = record();
+    if (!sealWithStationKey(rec, why))
+        return std::nullopt;
     return rec;
 }
 
 bool ReportActions::exportPdf(const QString &path, QString *error) const
 {
-    const core::InspectionRecord rec = record();
-    if (!m_sealError.isEmpty()) {
-        if (error)
-            *error = m_sealError;
-        return false;
-    }
-    return RecordPainter(rec).writePdf(path, error);
+    const std::optional<core::InspectionRecord> rec = issuedRecord(error);
+    return rec && RecordPainter(*rec).writePdf(path, error);
 }
 
 bool ReportActions::exportCsv(const QString &path, QString *error) const
@@ -155,17 +155,20 @@ bool ReportActions::exportJson(const QString &path, QString *error) const
         error);
 }
 
-void ReportActions::printTo(QPrinter &printer) const
+bool ReportActions::printTo(QPrinter &printer, QString *error) const
 {
-    const core::InspectionRecord rec = record();
-    if (!m_sealError.isEmpty())
-        return; // onPrint() said why
-    const RecordPainter painter(rec);
+    const std::optional<core::InspectionRecord> rec = issuedRecord(error);
+    if (!rec)
+        return false;
+    const RecordPainter painter(*rec);
     RecordPainter::setupPage(printer);
     printer.setDocName(painter.title());
     QPainter p;
-    if (!p.begin(&printer))
-        return;
+    if (!p.begin(&printer)) {
+        if (error)
+            *error = tr("The printer cannot be opened.");
+        return false;
+    }
     int from = 0, to = 0;
     if (printer.printRange() == QPrinter::PageRange) {
         from = printer.fromPage();
@@ -173,6 +176,7 @@ void ReportActions::printTo(QPrinter &printer) const
     }
     painter.paint(p, printer, from, to);
     p.end();
+    return true;
 }
 
 void ReportActions::onPrint()
@@ -183,13 +187,11 @@ void ReportActions::onPrint()
     dlg->setAttribute(Qt::WA_DeleteOnClose, false);
     dlg->setOption(QAbstractPrintDialog::PrintPageRange, true);
     if (dlg->exec() == QDialog::Accepted) {
-        (void)record();
-        if (!m_sealError.isEmpty()) {
-            emit failed(tr("Print"), m_sealError);
-        } else {
-            printTo(printer);
+        QString why;
+        if (printTo(printer, &why))
             emit printed();
-        }
+        else
+            emit failed(tr("Print"), why);
     }
     delete dlg;
 }
@@ -200,7 +202,11 @@ void ReportActions::onPreview()
     RecordPainter::setupPage(printer);
     QPrintPreviewDialog dlg(&printer, m_parent);
     dlg.setWindowTitle(tr("Print preview"));
-    connect(&dlg, &QPrintPreviewDialog::paintRequested, this, [this](QPrinter *p) { printTo(*p); });
+    connect(&dlg, &QPrintPreviewDialog::paintRequested, this, [this](QPrinter *p) {
+        QString why;
+        if (!printTo(*p, &why))
+            emit failed(tr("Print preview"), why);
+    });
     dlg.resize(900, 1000);
     dlg.exec();
 }

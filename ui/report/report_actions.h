@@ -19,6 +19,7 @@
 #include <QString>
 
 #include <functional>
+#include <optional>
 
 class QAction;
 class QPrinter;
@@ -57,15 +58,20 @@ public:
     /// All of them, in menu order (a separator action between printing and exporting).
     QList<QAction *> actions() const;
 
-    /// The record of the current session in the current language (Language::current()).
+    /// The record of the current session in the current language (Language::current()), not
+    /// sealed (the results exports, which carry no seal).
     core::InspectionRecord record() const;
+    /// record() sealed with the station key of Preferences: what is printed and exported as PDF.
+    /// Empty, with the reason in `why`, when the key set there cannot be used.
+    std::optional<core::InspectionRecord> issuedRecord(QString *why) const;
 
     /// Without dialogs: false with `error` set on failure.
     bool exportPdf(const QString &path, QString *error = nullptr) const;
     bool exportCsv(const QString &path, QString *error = nullptr) const;
     bool exportJson(const QString &path, QString *error = nullptr) const;
-    /// Paints the record on a printer (honours its page range).
-    void printTo(QPrinter &printer) const;
+    /// Paints the issued record on a printer (honours its page range); false, with the reason in
+    /// `error`, when it cannot be sealed (nothing is painted).
+    bool printTo(QPrinter &printer, QString *error = nullptr) const;
 
     /// Replaces the save-file dialog (tests): (caption, suggested name, filter) -> path or empty.
     using FileNameProvider
@@ -98,7 +104,6 @@ private:
     core::RecordMetadata m_meta;
     FileNameProvider m_fileName;
     std::function<void()> m_beforeRecord;
-    mutable QString m_sealError; ///< why the last record() is not sealed though a key is set
     QAction *m_print = nullptr, *m_preview = nullptr, *m_exportPdf = nullptr,
             *m_exportCsv = nullptr, *m_exportJson = nullptr, *m_station = nullptr,
             *m_separator = nullptr;
