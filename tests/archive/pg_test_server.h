@@ -149,56 +149,34 @@ public:
     /// Runs SQL as `user` in `database` (a fresh connection); the server's error text, or empty.
     QString sqlAs(const QString &user, const QString &sql, const QString &database) const
     {
-        static int serial = 0;
-        const QString name = QStringLiteral("pg-test-%1").arg(++serial);
         QString error;
-        {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
-            db.setHostName(QStringLiteral("127.0.0.1"));
-            db.setPort(m_port);
-            db.setUserName(user);
-            db.setPassword(password());
-            db.setDatabaseName(database);
+        connected(user, database, [&](QSqlDatabase &db) {
             if (!db.open()) {
                 error = db.lastError().text();
-            } else {
-                QSqlQuery q(db);
-                if (!q.exec(sql))
-                    error = q.lastError().databaseText().isEmpty() ? q.lastError().text()
-                                                                    : q.lastError().databaseText();
-                if (error.isEmpty())
-                    error.clear();
+                return;
             }
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(name);
-        return error.isEmpty() ? QString() : error.simplified();
+            QSqlQuery q(db);
+            if (!q.exec(sql))
+                error = q.lastError().databaseText().isEmpty() ? q.lastError().text()
+                                                                : q.lastError().databaseText();
+        });
+        return error.simplified();
     }
 
     /// The first column of every row of a query, as `user` in `database`, as text.
     QStringList column(const QString &user, const QString &sql, const QString &database) const
     {
-        static int serial = 0;
-        const QString name = QStringLiteral("pg-column-%1").arg(++serial);
         QStringList out;
-        {
-            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
-            db.setHostName(QStringLiteral("127.0.0.1"));
-            db.setPort(m_port);
-            db.setUserName(user);
-            db.setPassword(password());
-            db.setDatabaseName(database);
-            if (db.open()) {
-                QSqlQuery q(db);
-                if (q.exec(sql))
-                    while (q.next())
-                        out << q.value(0).toString();
-                else
-                    out << QStringLiteral("error: ") + q.lastError().text();
-            }
-            db.close();
-        }
-        QSqlDatabase::removeDatabase(name);
+        connected(user, database, [&](QSqlDatabase &db) {
+            if (!db.open())
+                return;
+            QSqlQuery q(db);
+            if (q.exec(sql))
+                while (q.next())
+                    out << q.value(0).toString();
+            else
+                out << QStringLiteral("error: ") + q.lastError().text();
+        });
         return out;
     }
 
@@ -217,6 +195,26 @@ public:
     }
 
 private:
+    /// A connection of its own as `user` to `database` (not opened), given to `use`, then closed
+    /// and removed.
+    template<class Fn>
+    void connected(const QString &user, const QString &database, Fn &&use) const
+    {
+        static int serial = 0;
+        const QString name = QStringLiteral("pg-test-%1").arg(++serial);
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QPSQL"), name);
+            db.setHostName(QStringLiteral("127.0.0.1"));
+            db.setPort(m_port);
+            db.setUserName(user);
+            db.setPassword(password());
+            db.setDatabaseName(database);
+            use(db);
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(name);
+    }
+
     QString dataDir() const { return m_dir->filePath(QStringLiteral("data")); }
 
     /// Stops and removes the servers of test programs that died without doing it (a crash, a
