@@ -4,6 +4,7 @@
 #include <QtGlobal>
 
 #include <algorithm>
+#include <atomic>
 #include <cstdlib>
 #include <thread>
 #include <vector>
@@ -41,6 +42,34 @@ void parallelRanges(std::size_t count, std::size_t minPerRange, Fn &&fn)
     for (std::size_t k = 1; k < n; ++k)
         workers.emplace_back([&fn, k, n, count] { fn(count * k / n, count * (k + 1) / n); });
     fn(std::size_t(0), count / n);
+    for (std::thread &t : workers)
+        t.join();
+}
+
+/// fn(i) for every i in [0, count), handed out one at a time to at most workerThreads() threads
+/// (the calling thread among them). For items of uneven cost (runs with and without a stage that
+/// samples), and on a machine whose host takes time from one core: no thread then waits for a
+/// fixed share another thread has not finished. fn must not throw; items must be independent.
+template<class Fn>
+void parallelItems(std::size_t count, Fn &&fn)
+{
+    const std::size_t n = std::min<std::size_t>(count, std::size_t(workerThreads()));
+    if (n <= 1) {
+        for (std::size_t i = 0; i < count; ++i)
+            fn(i);
+        return;
+    }
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t i = next.fetch_add(1, std::memory_order_relaxed); i < count;
+             i = next.fetch_add(1, std::memory_order_relaxed))
+            fn(i);
+    };
+    std::vector<std::thread> workers;
+    workers.reserve(n - 1);
+    for (std::size_t k = 1; k < n; ++k)
+        workers.emplace_back(work);
+    work();
     for (std::thread &t : workers)
         t.join();
 }

@@ -612,7 +612,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
 
     // Measurement uncertainty of every figure and the decision rule of every verdict
     // (core/analysis/uncertainty.h). GUM runs are independent and cheap: all cores over the
-    // runs; Monte Carlo uses all cores within each run.
+    // runs, handed out one by one; Monte Carlo uses all cores within each run.
     UncertaintyOptions uo = cond.uncertainty;
     if (uo.method != UncertaintyMethod::None) {
         const std::size_t count = out.runs.size();
@@ -634,10 +634,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                                                    nominalDt, opt);
         };
         if (uo.method == UncertaintyMethod::Gum) {
-            parallelRanges(count, 8, [&](std::size_t lo, std::size_t hi) {
-                for (std::size_t i = lo; i < hi; ++i)
-                    one(i, uo);
-            });
+            parallelItems(count, [&](std::size_t i) { one(i, uo); });
         } else {
             for (std::size_t i = 0; i < count; ++i) {
                 UncertaintyOptions opt = uo;

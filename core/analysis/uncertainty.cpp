@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdint>
+#include <limits>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -31,6 +33,7 @@ using namespace clause7;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kSqrt3 = 1.7320508075688772;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kSqrt12 = 3.4641016151377544;
 constexpr double kCoverageK = 2.0;
 /// Samples of the last-stage Monte Carlo of d, the lateral deviation, delta d and the verdict
@@ -1065,35 +1068,102 @@ struct SampleStats {
     double mean = kNaN, u = kNaN, low = kNaN, high = kNaN;
 };
 
+/// The order statistics i and i + 1 (0-based) of a sample for two ranks at once: exactly what
+/// sorting it would put there, in O(n) without sorting. The values are counted in 1024 equal
+/// buckets over [min, max] (the bucket index is monotone in the value, so the buckets are ordered
+/// as their values); only the bucket(s) holding a rank are gathered and sorted. Several times
+/// faster than nth_element on the few thousand samples of a last stage, whose partitions
+/// mispredict every other branch.
+class BucketSelect
+{
+public:
+    static constexpr std::size_t kBuckets = 1024;
+
+    void reset(double minimum, double maximum)
+    {
+        lo_ = minimum;
+        scale_ = maximum > minimum ? double(kBuckets) / (maximum - minimum) : 0.0;
+        count_.fill(0);
+    }
+    std::size_t bucket(double x) const
+    {
+        return std::min(kBuckets - 1, std::size_t((x - lo_) * scale_));
+    }
+    void add(double x) { ++count_[bucket(x)]; }
+
+    /// Ranks (i, i + 1) and (j, j + 1) of v, i + 1 and j + 1 < v.size(), all of v added.
+    std::array<double, 4> select(const std::vector<double> &v, std::size_t i, std::size_t j)
+    {
+        const Range ri = range(i), rj = range(j);
+        low_.clear();
+        high_.clear();
+        for (double x : v) {
+            const std::size_t k = bucket(x);
+            if (k >= ri.first && k <= ri.last)
+                low_.push_back(x);
+            if (k >= rj.first && k <= rj.last)
+                high_.push_back(x);
+        }
+        std::sort(low_.begin(), low_.end());
+        std::sort(high_.begin(), high_.end());
+        return {low_[i - ri.before], low_[i + 1 - ri.before], high_[j - rj.before],
+                high_[j + 1 - rj.before]};
+    }
+
+private:
+    struct Range {
+        std::size_t first, last, before;
+    };
+    /// The buckets that hold ranks r and r + 1, and how many values lie below them.
+    Range range(std::size_t r) const
+    {
+        std::size_t before = 0, b = 0;
+        while (before + count_[b] <= r)
+            before += count_[b++];
+        std::size_t last = b;
+        if (before + count_[b] <= r + 1) {
+            ++last;
+            while (count_[last] == 0)
+                ++last;
+        }
+        return {b, last, before};
+    }
+    std::array<std::uint32_t, kBuckets> count_{};
+    std::vector<double> low_, high_;
+    double lo_ = 0.0, scale_ = 0.0;
+};
+
 SampleStats sampleStats(std::vector<double> v)
 {
     SampleStats s;
-    v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
-    if (v.size() < 2)
-        return s;
-    s.mean = std::accumulate(v.begin(), v.end(), 0.0) / double(v.size());
-    double ss = 0.0;
+    std::size_t n = 0;
+    double sum = 0.0, minimum = kInf, maximum = -kInf;
     for (double x : v)
+        if (std::isfinite(x)) {
+            v[n++] = x;
+            sum += x;
+            minimum = std::min(minimum, x);
+            maximum = std::max(maximum, x);
+        }
+    v.resize(n);
+    if (n < 2)
+        return s;
+    s.mean = sum / double(n);
+    thread_local BucketSelect buckets;
+    buckets.reset(minimum, maximum);
+    double ss = 0.0;
+    for (double x : v) {
         ss += (x - s.mean) * (x - s.mean);
-    s.u = std::sqrt(ss / double(v.size() - 1));
+        buckets.add(x);
+    }
+    s.u = std::sqrt(ss / double(n - 1));
     // Probabilistically symmetric 95 % coverage interval (GUM-S1 7.7): the 2.5 % and 97.5 %
-    // quantiles, interpolated between order statistics. The upper one is selected among the
-    // elements the lower one's selection left above it.
-    std::size_t floorLo = 0;
-    auto quantile = [&](double p) {
-        const double x = p * double(v.size() - 1);
-        const std::size_t i = std::size_t(std::floor(x));
-        const std::size_t first = i >= floorLo ? floorLo : 0;
-        std::nth_element(v.begin() + std::ptrdiff_t(first), v.begin() + std::ptrdiff_t(i), v.end());
-        const double lo = v[i];
-        const double hi = i + 1 < v.size()
-            ? *std::min_element(v.begin() + std::ptrdiff_t(i) + 1, v.end())
-            : lo;
-        floorLo = i + 1;
-        return lo + (x - double(i)) * (hi - lo);
-    };
-    s.low = quantile(0.025);
-    s.high = quantile(0.975);
+    // quantiles, interpolated between order statistics.
+    const double xl = 0.025 * double(n - 1), xh = 0.975 * double(n - 1);
+    const std::size_t il = std::size_t(xl), ih = std::min(std::size_t(xh), n - 2);
+    const std::array<double, 4> o = buckets.select(v, il, ih);
+    s.low = o[0] + (xl - double(il)) * (o[1] - o[0]);
+    s.high = o[2] + (xh - double(ih)) * (o[3] - o[2]);
     return s;
 }
 
@@ -1259,53 +1329,57 @@ double coverageHalfWidth(double sigma, double a, double p)
 
 /// Samples of the last stage's inputs (yaw, X, Lat: the only quantities the non-linear final
 /// figures read, docs U8) from the linear model with the inputs' own distributions: one normal
-/// vector (the normal parts together, their 3 x 3 marginal) plus every rectangular input that
-/// moves one of them. The linear figures keep their normal distribution.
+/// vector (the normal parts together, their marginal) plus every rectangular input that moves
+/// one of them. The linear figures keep their normal distribution. Only the rows the figures
+/// being sampled read are drawn (`rows`, D of the three); the others keep the estimate.
 struct StageSample {
     double yaw, x, lat;
 };
 
+template<int D>
 std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Component> &comps,
-                                      int count, std::uint64_t seed)
+                                      const std::array<int, D> &rows, int count,
+                                      std::uint64_t seed)
 {
-    constexpr std::array<int, 3> rows{QYaw, QX, QLat};
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    Eigen::Vector3d finite, shifted;
-    for (int a = 0; a < 3; ++a) {
+    using Vec = Eigen::Matrix<double, D, 1>;
+    using Mat = Eigen::Matrix<double, D, D>;
+    Mat cov = Mat::Zero();
+    Vec finite, shifted;
+    for (int a = 0; a < D; ++a) {
         finite[a] = std::isfinite(q[rows[std::size_t(a)]]) ? 1.0 : 0.0;
         shifted[a] = q[rows[std::size_t(a)]];
     }
     auto part = [&](const QVector &v) {
-        Eigen::Vector3d r;
-        for (int a = 0; a < 3; ++a)
+        Vec r;
+        for (int a = 0; a < D; ++a)
             r[a] = v[rows[std::size_t(a)]];
-        return Eigen::Vector3d(finite.cwiseProduct(r));
+        return Vec(finite.cwiseProduct(r));
     };
     for (const Component &c : comps)
         if (!c.rect)
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b < 3; ++b)
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b)
                     cov(a, b) += c.cov(rows[std::size_t(a)], rows[std::size_t(b)]);
     cov = finite.asDiagonal() * cov * finite.asDiagonal();
     // The rectangular inputs as columns: quantity change at the half-width. One that carries
-    // less than a tenth of the variance of each of the three joins the normal part with its
-    // variance (as the linear figures' coverage keeps only the dominant rectangular one, U7):
-    // the shape of a small part does not show in the sum.
-    std::vector<Eigen::Vector3d> columns;
-    Eigen::Vector3d total = cov.diagonal();
+    // less than a tenth of the variance of each row joins the normal part with its variance (as
+    // the linear figures' coverage keeps only the dominant rectangular one, U7): the shape of a
+    // small part does not show in the sum.
+    std::vector<Vec> columns;
+    Vec total = cov.diagonal();
     for (const Component &c : comps)
         if (c.rect) {
-            const Eigen::Vector3d s = part(c.sens);
+            const Vec s = part(c.sens);
             shifted += s * c.centre;
             if (s.cwiseAbs().maxCoeff() * c.halfWidth > 0.0) {
                 columns.push_back(s * c.halfWidth);
                 total += columns.back().cwiseAbs2() / 3.0;
             }
         }
-    std::vector<Eigen::Vector3d> rect;
-    for (const Eigen::Vector3d &col : columns) {
+    std::vector<Vec> rect;
+    for (const Vec &col : columns) {
         bool dominant = false;
-        for (int a = 0; a < 3; ++a)
+        for (int a = 0; a < D; ++a)
             dominant = dominant || col[a] * col[a] / 3.0 >= 0.1 * total[a];
         if (dominant)
             rect.push_back(col);
@@ -1313,17 +1387,19 @@ std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Compon
             cov += col * col.transpose() / 3.0;
     }
     // A square root of the (positive semi-definite) covariance by its eigen-decomposition.
-    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-    const Eigen::Matrix3d root =
-        eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(cov);
+    const Mat root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
     Rng rng(seed);
-    std::vector<StageSample> out(static_cast<std::size_t>(count));
+    std::vector<StageSample> out(static_cast<std::size_t>(count), {q[QYaw], q[QX], q[QLat]});
     for (StageSample &o : out) {
-        const Eigen::Vector3d z(rng.normal(), rng.normal(), rng.normal());
-        Eigen::Vector3d s = shifted + root * z;
-        for (const Eigen::Vector3d &r : rect)
+        Vec z;
+        for (int a = 0; a < D; ++a)
+            z[a] = rng.normal();
+        Vec s = shifted + root * z;
+        for (const Vec &r : rect)
             s.noalias() += r * (2.0 * rng.uniform() - 1.0);
-        o = {s[0], s[1], s[2]};
+        for (int a = 0; a < D; ++a)
+            (rows[std::size_t(a)] == QYaw ? o.yaw : rows[std::size_t(a)] == QX ? o.x : o.lat) = s[a];
     }
     return out;
 }
@@ -1835,26 +1911,56 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         double pLane = probability(8, 0.0, true);
         if (kink) {
             // The last stage sampled: |X|, max(|Lat|, |X|) and formula (10) of the sampled
-            // yaw, X and Lat.
-            const std::vector<StageSample> ss = stageSamples(
-                q, comps, kStageSamples, mixSeed(opt.seed, quint64(run.index), 0x5747, 0));
-            std::vector<double> d(ss.size()), lat(ss.size()), lane;
-            for (std::size_t k = 0; k < ss.size(); ++k) {
-                d[k] = std::abs(ss[k].x);
-                lat[k] = std::max(std::abs(ss[k].lat), d[k]);
+            // yaw, X and Lat. Where Lat is X in value and in every input's effect (the largest
+            // offset is the stop's own, and no secant moved it elsewhere), the lateral deviation
+            // is |X| itself and Lat is not drawn; the yaw only for formula (10).
+            const bool lane = std::isfinite(y[8]);
+            bool latIsX = q[QLat] == q[QX];
+            for (const Component &cp : comps) {
+                if (!latIsX)
+                    break;
+                if (cp.rect)
+                    latIsX = cp.sens[QLat] == cp.sens[QX];
+                else
+                    latIsX = cp.cov(QLat, QLat) == cp.cov(QX, QX) && cp.cov(QLat, QX) == cp.cov(QX, QX)
+                        && cp.cov(QLat, QYaw) == cp.cov(QX, QYaw);
             }
-            fromSamples(out.figures[6], std::move(d), y[6]);
-            fromSamples(out.figures[7], std::move(lat), y[7]);
-            if (std::isfinite(y[8])) {
-                lane.resize(ss.size());
+            const std::uint64_t seed = mixSeed(opt.seed, quint64(run.index), 0x5747, 0);
+            const std::vector<StageSample> ss = lane
+                ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)
+                          : stageSamples<3>(q, comps, {QYaw, QX, QLat}, kStageSamples, seed))
+                : (latIsX ? stageSamples<1>(q, comps, {QX}, kStageSamples, seed)
+                          : stageSamples<2>(q, comps, {QX, QLat}, kStageSamples, seed));
+            std::vector<double> d(ss.size()), lat;
+            for (std::size_t k = 0; k < ss.size(); ++k)
+                d[k] = std::abs(ss[k].x);
+            if (!latIsX) {
+                lat.resize(ss.size());
+                for (std::size_t k = 0; k < ss.size(); ++k)
+                    lat[k] = std::max(std::abs(ss[k].lat), d[k]);
+                fromSamples(out.figures[7], std::move(lat), y[7]);
+            }
+            if (lane) {
+                std::vector<double> dd(ss.size());
                 std::size_t in = 0;
                 for (std::size_t k = 0; k < ss.size(); ++k) {
-                    lane[k] = laneDepartureFormula(std::abs(ss[k].x), ss[k].yaw, fg.vehicleWidthM,
-                                                   fg.vehicleLengthM, fg.laneWidthM);
-                    in += lane[k] <= 0.0;
+                    dd[k] = laneDepartureFormula(d[k], ss[k].yaw, fg.vehicleWidthM,
+                                                 fg.vehicleLengthM, fg.laneWidthM);
+                    in += dd[k] <= 0.0;
                 }
                 pLane = double(in) / double(ss.size());
-                fromSamples(out.figures[8], std::move(lane), y[8]);
+                fromSamples(out.figures[8], std::move(dd), y[8]);
+            }
+            fromSamples(out.figures[6], std::move(d), y[6]);
+            if (latIsX && std::isfinite(y[7])) {
+                // The budget stays the linear one of the lateral deviation (the same inputs).
+                FigureUncertainty &fl = out.figures[7];
+                const FigureUncertainty &fd = out.figures[6];
+                fl.u = fd.u;
+                fl.U = fd.U;
+                fl.low = fd.low;
+                fl.high = fd.high;
+                fl.monteCarlo = fd.monteCarlo;
             }
         }
         out.conformance = {{QStringLiteral("braking"), pBrake},
@@ -1904,19 +2010,19 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         const qint64 thisBlock = fixed ? target : kMcBlock;
         const int chunks = int((thisBlock + kMcChunk - 1) / kMcChunk);
         std::vector<std::vector<std::array<double, kUncertainFigureCount>>> parts(static_cast<std::size_t>(chunks));
-        parallelRanges(std::size_t(chunks), 1, [&](std::size_t lo, std::size_t hi) {
-            for (std::size_t k = lo; k < hi && !cancel.load(); ++k) {
-                const int count = int(std::min<qint64>(kMcChunk, thisBlock - qint64(k) * kMcChunk));
-                parts[k].reserve(std::size_t(count));
-                runTrials(ctx, mixSeed(opt.seed, quint64(run.index), quint64(block), k), count, parts[k]);
-                if (opt.progress) {
-                    const std::lock_guard lock(progressMutex);
-                    done += count;
-                    const double fraction = fixed ? double(done) / double(target)
-                                                  : std::min(0.99, double(block + 1) / 4.0);
-                    if (!opt.progress(fraction))
-                        cancel.store(true);
-                }
+        parallelItems(std::size_t(chunks), [&](std::size_t k) {
+            if (cancel.load())
+                return;
+            const int count = int(std::min<qint64>(kMcChunk, thisBlock - qint64(k) * kMcChunk));
+            parts[k].reserve(std::size_t(count));
+            runTrials(ctx, mixSeed(opt.seed, quint64(run.index), quint64(block), k), count, parts[k]);
+            if (opt.progress) {
+                const std::lock_guard lock(progressMutex);
+                done += count;
+                const double fraction = fixed ? double(done) / double(target)
+                                              : std::min(0.99, double(block + 1) / 4.0);
+                if (!opt.progress(fraction))
+                    cancel.store(true);
             }
         });
         if (cancel.load()) {
