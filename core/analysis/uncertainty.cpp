@@ -781,6 +781,19 @@ struct NoiseStats {
     Channel h, u, v, psi;
     bool standstill = false;
     bool dualAntenna = false;
+    void add(const NoiseStats &o)
+    {
+        for (auto [a, b] : {std::pair{&h, &o.h}, {&u, &o.u}, {&v, &o.v}, {&psi, &o.psi}}) {
+            a->ss += b->ss;
+            a->dof += b->dof;
+            a->d1 += b->d1;
+            a->dL += b->dL;
+            a->lag += b->lag;
+            a->pairs += b->pairs;
+        }
+        standstill = standstill || o.standstill;
+        dualAntenna = dualAntenna || o.dualAntenna;
+    }
 };
 
 /// Adds what one run's steady window and standstill tell of the noise.
@@ -1657,12 +1670,17 @@ NoiseModel estimateLogNoise(const RawChannels &raw, const Channels &c,
                             const std::vector<std::pair<std::size_t, std::size_t>> &spans,
                             const std::vector<double> &pedalTimesS, const TestConditions &cond)
 {
-    NoiseStats s;
-    for (std::size_t i = 0; i < spans.size() && i < pedalTimesS.size(); ++i) {
+    // Each run's statistics on all cores, added in the runs' order.
+    const std::size_t count = std::min(spans.size(), pedalTimesS.size());
+    std::vector<NoiseStats> each(count);
+    parallelItems(count, [&](std::size_t i) {
         const RunFigures f = evaluateFigures(c, {spans[i].first, spans[i].second}, pedalTimesS[i], cond);
         if (f.window.inside && f.window.count >= 2)
-            addNoiseStats(s, raw, c, f, spans[i].second);
-    }
+            addNoiseStats(each[i], raw, c, f, spans[i].second);
+    });
+    NoiseStats s;
+    for (const NoiseStats &x : each)
+        s.add(x);
     return noiseFromStats(s);
 }
 
@@ -1877,13 +1895,37 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         for (const Component &cp : comps)
             totalCov += cp.rect ? QMatrix(cp.sens * cp.sens.transpose() * cp.halfWidth * cp.halfWidth / 3.0)
                                 : cp.cov;
-        auto uq = [&](Q i) { return std::sqrt(std::max(0.0, totalCov(i, i))); };
         // The last stage by sampling the linear model with the inputs' own distributions where
         // it is not linear: |X| near 0, the largest |offset| and formula (10)'s |yaw| near 0
         // (docs U8). Elsewhere the linear result stands.
-        auto nearZero = [&](Q i) { return std::isfinite(q[i]) && std::abs(q[i]) < 4.0 * uq(i); };
+        // Near zero: the distribution of the linear combination w . q reaches zero, i.e. its
+        // expectation lies within the rectangular inputs' summed half-widths plus four standard
+        // deviations of its normal part (beyond, the probability of a change of sign is below
+        // 3e-5 and |.| or max(.) of it is linear). With no rectangular part this is 4 u.
+        auto reachesZero = [&](const QVector &w) {
+            double mean = w.dot(q), reach = 0.0, normalVar = 0.0;
+            if (!std::isfinite(mean))
+                return false;
+            for (const Component &cp : comps)
+                if (cp.rect) {
+                    mean += w.dot(cp.sens) * cp.centre;
+                    reach += std::abs(w.dot(cp.sens)) * cp.halfWidth;
+                } else {
+                    normalVar += std::max(0.0, double(w.transpose() * cp.cov * w));
+                }
+            return std::abs(mean) < reach + 4.0 * std::sqrt(normalVar);
+        };
+        auto nearZero = [&](Q i) { return std::isfinite(q[i]) && reachesZero(unit(i)); };
+        // The lateral deviation max(|Lat|, |X|) is not linear either where |Lat| - |X| may
+        // change sign (Lat at an epoch before the stop, hardly farther out than X).
+        QVector latOverX = QVector::Zero();
+        if (std::isfinite(q[QLat]) && std::isfinite(q[QX]) && q[QLat] != q[QX]) {
+            latOverX[QLat] = q[QLat] >= 0 ? 1.0 : -1.0;
+            latOverX[QX] = q[QX] >= 0 ? -1.0 : 1.0;
+        }
         const bool laneInputs = std::isfinite(fg.vehicleWidthM) && std::isfinite(fg.vehicleLengthM);
-        const bool kink = nearZero(QX) || nearZero(QLat) || (laneInputs && nearZero(QYaw));
+        const bool kink = nearZero(QX) || nearZero(QLat) || (laneInputs && nearZero(QYaw))
+            || (latOverX.any() && reachesZero(latOverX));
         auto probability = [&](int fi, double limit, bool upper) {
             const FigureUncertainty &fu = out.figures[std::size_t(fi)];
             const double v = y[std::size_t(fi)] + shifts[std::size_t(fi)]; // the expectation
