@@ -500,18 +500,27 @@ struct Support {
     std::size_t lo = 0, hi = 0;
 };
 
+/// [i, j): where v[lo, hi) is not zero (i == j when it all is). Four samples per test: most
+/// gradients are zero over most of a copy, and some over all of it.
+Support nonZeroSpan(const std::vector<double> &v, std::size_t lo, std::size_t hi)
+{
+    const double *x = v.data();
+    std::size_t i = lo;
+    while (i + 4 <= hi && ((x[i] == 0.0) & (x[i + 1] == 0.0) & (x[i + 2] == 0.0) & (x[i + 3] == 0.0)))
+        i += 4;
+    while (i < hi && x[i] == 0.0)
+        ++i;
+    std::size_t j = hi;
+    while (j >= i + 4 && ((x[j - 1] == 0.0) & (x[j - 2] == 0.0) & (x[j - 3] == 0.0) & (x[j - 4] == 0.0)))
+        j -= 4;
+    while (j > i && x[j - 1] == 0.0)
+        --j;
+    return {i, j};
+}
+
 Support supportOf(const std::vector<double> &v)
 {
-    Support s;
-    std::size_t i = 0;
-    while (i < v.size() && v[i] == 0.0)
-        ++i;
-    std::size_t j = v.size();
-    while (j > i && v[j - 1] == 0.0)
-        --j;
-    s.lo = i;
-    s.hi = j;
-    return s;
+    return nonZeroSpan(v, 0, v.size());
 }
 
 /// sum_k a_k b_k over the overlap of their supports.
@@ -574,12 +583,7 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
         std::size_t first = hi, last = lo;
         for (int ch : channels)
             for (int q = 0; q < kQ; ++q) {
-                const std::vector<double> &v = channel(ch, q);
-                std::size_t i = lo, j = hi;
-                while (i < j && v[i] == 0.0)
-                    ++i;
-                while (j > i && v[j - 1] == 0.0)
-                    --j;
+                const auto [i, j] = nonZeroSpan(channel(ch, q), lo, hi);
                 if (j > i) {
                     cols.push_back({ch, q});
                     first = std::min(first, i);
@@ -1345,12 +1349,12 @@ double coverageHalfWidth(double sigma, double a, double p)
 /// vector (the normal parts together, their marginal) plus every rectangular input that moves
 /// one of them. The linear figures keep their normal distribution. Only the rows the figures
 /// being sampled read are drawn (`rows`, D of the three); the others keep the estimate.
-struct StageSample {
-    double yaw, x, lat;
+struct StageDraws {
+    std::vector<double> yaw, x, lat; ///< empty where that row is not drawn
 };
 
 template<int D>
-std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Component> &comps,
+StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
                                       const std::array<int, D> &rows, int count,
                                       std::uint64_t seed)
 {
@@ -1403,8 +1407,16 @@ std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Compon
     const Eigen::SelfAdjointEigenSolver<Mat> eig(cov);
     const Mat root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
     Rng rng(seed);
-    std::vector<StageSample> out(static_cast<std::size_t>(count), {q[QYaw], q[QX], q[QLat]});
-    for (StageSample &o : out) {
+    StageDraws out;
+    std::array<double *, D> dst;
+    for (int a = 0; a < D; ++a) {
+        std::vector<double> &v = rows[std::size_t(a)] == QYaw ? out.yaw
+            : rows[std::size_t(a)] == QX                       ? out.x
+                                                               : out.lat;
+        v.resize(static_cast<std::size_t>(count));
+        dst[std::size_t(a)] = v.data();
+    }
+    for (int k = 0; k < count; ++k) {
         Vec z;
         for (int a = 0; a < D; ++a)
             z[a] = rng.normal();
@@ -1412,7 +1424,7 @@ std::vector<StageSample> stageSamples(const QVector &q, const std::vector<Compon
         for (const Vec &r : rect)
             s.noalias() += r * (2.0 * rng.uniform() - 1.0);
         for (int a = 0; a < D; ++a)
-            (rows[std::size_t(a)] == QYaw ? o.yaw : rows[std::size_t(a)] == QX ? o.x : o.lat) = s[a];
+            dst[std::size_t(a)][k] = s[a];
     }
     return out;
 }
@@ -1968,29 +1980,29 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
                         && cp.cov(QLat, QYaw) == cp.cov(QX, QYaw);
             }
             const std::uint64_t seed = mixSeed(opt.seed, quint64(run.index), 0x5747, 0);
-            const std::vector<StageSample> ss = lane
+            StageDraws ss = lane
                 ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)
                           : stageSamples<3>(q, comps, {QYaw, QX, QLat}, kStageSamples, seed))
                 : (latIsX ? stageSamples<1>(q, comps, {QX}, kStageSamples, seed)
                           : stageSamples<2>(q, comps, {QX, QLat}, kStageSamples, seed));
-            std::vector<double> d(ss.size()), lat;
-            for (std::size_t k = 0; k < ss.size(); ++k)
-                d[k] = std::abs(ss[k].x);
+            std::vector<double> d = std::move(ss.x);
+            for (double &x : d)
+                x = std::abs(x);
             if (!latIsX) {
-                lat.resize(ss.size());
-                for (std::size_t k = 0; k < ss.size(); ++k)
-                    lat[k] = std::max(std::abs(ss[k].lat), d[k]);
+                std::vector<double> lat = std::move(ss.lat);
+                for (std::size_t k = 0; k < lat.size(); ++k)
+                    lat[k] = std::max(std::abs(lat[k]), d[k]);
                 fromSamples(out.figures[7], std::move(lat), y[7]);
             }
             if (lane) {
-                std::vector<double> dd(ss.size());
+                std::vector<double> dd = std::move(ss.yaw);
                 std::size_t in = 0;
-                for (std::size_t k = 0; k < ss.size(); ++k) {
-                    dd[k] = laneDepartureFormula(d[k], ss[k].yaw, fg.vehicleWidthM,
-                                                 fg.vehicleLengthM, fg.laneWidthM);
+                for (std::size_t k = 0; k < dd.size(); ++k) {
+                    dd[k] = laneDepartureFormula(d[k], dd[k], fg.vehicleWidthM, fg.vehicleLengthM,
+                                                 fg.laneWidthM);
                     in += dd[k] <= 0.0;
                 }
-                pLane = double(in) / double(ss.size());
+                pLane = double(in) / double(dd.size());
                 fromSamples(out.figures[8], std::move(dd), y[8]);
             }
             fromSamples(out.figures[6], std::move(d), y[6]);
