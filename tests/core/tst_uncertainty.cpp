@@ -2,10 +2,11 @@
 // Measurement uncertainty (docs/uncertainty.md): the coverage of the intervals on simulated runs
 // whose truth the simulator computes from its continuous model (core/sim, independent of
 // core/analysis), the GUM interval against the Monte Carlo one (GUM-S1 clause 8), the filter's
-// transpose, BUDGET.json, Monte Carlo determinism whatever the threads, and the decision rule
-// (ILAC-G8:09/2019) on hand-made results.
+// transpose, BUDGET.json, Monte Carlo determinism whatever the threads, the sample quantiles
+// against a full sort, and the decision rule (ILAC-G8:09/2019) on hand-made results.
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/result_json.h"
+#include "core/analysis/sample_stats.h"
 #include "core/analysis/uncertainty.h"
 #include "core/analysis/zero_phase_filter.h"
 #include "core/formats/log_reader.h"
@@ -543,6 +544,66 @@ private slots:
         // Never a plain pass when a statement is conditional.
         if (overall == int(CheckStatus::ConditionalPass) || overall == int(CheckStatus::ConditionalFail))
             QVERIFY(guarded.overall != CheckStatus::Pass);
+    }
+
+    void sampleQuantilesAreThoseOfTheSortedSample_data()
+    {
+        QTest::addColumn<int>("kind");
+        QTest::addColumn<int>("count");
+        QTest::newRow("normal, 4000") << 0 << 4000;
+        QTest::newRow("normal, 100 000") << 0 << 100000;
+        QTest::newRow("folded normal (|x|), 4000") << 1 << 4000;
+        QTest::newRow("one far outlier (all but it in one bucket)") << 2 << 4000;
+        QTest::newRow("ties: four values") << 3 << 4001;
+        QTest::newRow("all equal") << 4 << 500;
+        QTest::newRow("two values") << 0 << 2;
+        QTest::newRow("three values") << 0 << 3;
+        QTest::newRow("with NaN and infinities left out") << 5 << 4000;
+        QTest::newRow("range whose reciprocal overflows") << 6 << 1000;
+    }
+    void sampleQuantilesAreThoseOfTheSortedSample()
+    {
+        QFETCH(int, kind);
+        QFETCH(int, count);
+        std::mt19937_64 gen(20261216u + std::uint64_t(kind * 7 + count));
+        std::normal_distribution<double> normal(3.0, 0.02);
+        std::vector<double> v(static_cast<std::size_t>(count));
+        for (std::size_t k = 0; k < v.size(); ++k) {
+            double x = normal(gen);
+            switch (kind) {
+            case 1: x = std::abs(x - 3.0); break;
+            case 2: x = k == 17 ? 1e9 : x; break;
+            case 3: x = double(k % 4); break;
+            case 4: x = 0.125; break;
+            case 5: x = k % 97 == 0 ? std::nan("") : k % 89 == 0 ? (k % 2 ? 1.0 : -1.0) / 0.0 : x; break;
+            case 6: x = k % 2 ? 5e-324 : 0.0; break;
+            default: break;
+            }
+            v[k] = x;
+        }
+        // Reference: the finite values sorted, p (n - 1) interpolated between neighbours.
+        std::vector<double> sorted;
+        for (double x : v)
+            if (std::isfinite(x))
+                sorted.push_back(x);
+        std::sort(sorted.begin(), sorted.end());
+        const std::size_t n = sorted.size();
+        auto quantile = [&](double p) {
+            const double x = p * double(n - 1);
+            const std::size_t i = std::min(std::size_t(x), n - 2);
+            return sorted[i] + (x - double(i)) * (sorted[i + 1] - sorted[i]);
+        };
+        double mean = 0.0;
+        for (double x : sorted)
+            mean += x;
+        mean /= double(n);
+        const SampleStats st = sampleStats(v);
+        QCOMPARE(st.low, quantile(0.025)); // exact: the same order statistics, the same arithmetic
+        QCOMPARE(st.high, quantile(0.975));
+        QVERIFY(std::abs(st.mean - mean) <= 1e-12 * std::max(1.0, std::abs(mean)));
+        if (kind == 4)
+            QCOMPARE(st.u, 0.0);
+        QVERIFY(st.low <= st.high);
     }
 
     void normalDistributionFunction()
