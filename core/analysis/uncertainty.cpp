@@ -960,6 +960,67 @@ QVector perturbed(RunCopy &work, const RunCopy &base, const RunFigures &f, doubl
     return quantities(g, c);
 }
 
+/// The sensitivities of the quantities to the position drifts of docs U5 (along the baseline,
+/// across it and up; 0 at t_a0, growing linearly to the stop), per metre reached at the stop. No
+/// step of clause 7 locates an epoch by position (b, e and e0 by speed) and the baseline is fitted
+/// to the window before t_a0, where the drift is 0: every quantity is linear in the drift, its
+/// gradient applied to it (the secant of perturbed() differs by the drift's square over the path,
+/// below 1e-6 of it), except Lat, the offset where it is largest, which may move to another epoch.
+/// Lat by the central secant over +-h across, on the run's own offsets as offsets() takes them.
+std::array<QVector, 3> positionDriftSensitivities(const std::array<Gradient, kQ> &g,
+                                                  const Channels &c, const RunFigures &f,
+                                                  double tA0, double h)
+{
+    std::array<QVector, 3> s;
+    for (QVector &x : s)
+        x.setZero();
+    const std::size_t m = c.size();
+    if (m == 0)
+        return s;
+    const double tStop = f.stopped ? c.t[f.e0] : c.t[m - 1];
+    const double span = std::max(tStop - tA0, 1e-3);
+    auto ramp = [&](std::size_t k) { return std::clamp((c.t[k] - tA0) / span, 0.0, 1.0); };
+    const double de = f.line.ok ? f.line.dirEast : 0.0, dn = f.line.ok ? f.line.dirNorth : 0.0;
+    for (std::size_t k = 0; k < m; ++k) {
+        const double r = ramp(k);
+        if (r == 0.0)
+            continue;
+        for (int q = 0; q < kQ; ++q) {
+            const Gradient &x = g[std::size_t(q)];
+            s[0][q] += r * (x.e[k] * de + x.n[k] * dn);
+            s[1][q] += r * (x.n[k] * de - x.e[k] * dn);
+            s[2][q] += r * x.u[k];
+        }
+    }
+    s[0][QLat] = s[1][QLat] = s[2][QLat] = 0.0;
+    if (f.line.ok && f.stopped && f.window.inside) {
+        // A drift across moves every offset by r_k times it (along and up move none).
+        const std::size_t a = f.window.a;
+        const double lambda = (tA0 - c.t[a - 1]) / (c.t[a] - c.t[a - 1]);
+        const double start = f.line.offset(f.initial.eastM, f.initial.northM);
+        const double rStart = lambda * ramp(a);
+        bool atStop = true;
+        auto lat = [&](double across) {
+            double best = start + rStart * across, dev = std::abs(best);
+            std::size_t where = a - 1; // the pedal point
+            for (std::size_t k = a; k <= f.e0; ++k) {
+                const double o = f.line.offset(c.e[k], c.n[k]) + ramp(k) * across;
+                if (std::abs(o) > dev) {
+                    dev = std::abs(o);
+                    best = o;
+                    where = k;
+                }
+            }
+            atStop = atStop && where == f.e0;
+            return best;
+        };
+        const double v = (lat(h) - lat(-h)) / (2.0 * h);
+        // Largest at the stop both ways: Lat is X, to the bit (the last stage then draws X only).
+        s[1][QLat] = atStop ? s[1][QX] : std::isfinite(v) ? v : 0.0;
+    }
+    return s;
+}
+
 /// Central-difference sensitivity of the quantities to one systematic input.
 QVector sensitivity(RunCopy &work, const RunCopy &base, const RunFigures &f, double tA0,
                     Perturbation p, const TestConditions &cond)
@@ -1627,9 +1688,13 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
 
     // ---- Linear model: the inputs' effects on the intermediate quantities -------------------
     std::vector<Component> comps;
+    // The position drifts' sensitivities (docs U5), from the gradients below.
+    const double driftStep = std::max(bu.positionMpeM / kSqrt3, 1e-3);
+    std::array<QVector, 3> driftSens;
     {
-        const std::array<RawGradient, kQ> r
-            = toRaw(gradients(base.ch, fb, tA0, cond.filter), base.ch, cond, nominalDtS);
+        std::array<Gradient, kQ> g = gradients(base.ch, fb, tA0, cond.filter);
+        driftSens = positionDriftSensitivities(g, base.ch, fb, tA0, driftStep);
+        const std::array<RawGradient, kQ> r = toRaw(std::move(g), base.ch, cond, nominalDtS);
         const NoiseModel &nz = out.noise;
         const std::span<const double> t = base.ch.t;
         std::array<QMatrix, 4> noiseCov;
@@ -1685,7 +1750,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
     }
     {
         // Systematic inputs (docs U5), rectangular over +-a: the sensitivities by secants on the
-        // processed copy.
+        // processed copy; the position drifts' from the gradients (positionDriftSensitivities).
         RunCopy work;
         copyFromLog(raw, c, from, to, work);
         auto add = [&](Input in, Perturbation p, double a) {
@@ -1715,12 +1780,9 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         p = {};
         p.speedMps = std::max(bu.speedMpeMps / kSqrt3, 1e-3);
         add(InSpeedMpe, p, bu.speedMpeMps);
-        for (int axis = 0; axis < 3; ++axis) {
-            p = {};
-            (axis == 0 ? p.alongM : axis == 1 ? p.crossM : p.upM)
-                = std::max(bu.positionMpeM / kSqrt3, 1e-3);
-            add(InPositionMpe, p, bu.positionMpeM);
-        }
+        if (bu.positionMpeM > 0.0)
+            for (const QVector &sens : driftSens) // along, across, up
+                comps.push_back(Component::rectangular(InPositionMpe, sens, bu.positionMpeM));
         p = {};
         p.headingDeg = std::max(bu.headingMpeDeg / kSqrt3, 1e-3);
         add(InHeadingMpe, p, bu.headingMpeDeg);
