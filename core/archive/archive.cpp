@@ -95,21 +95,6 @@ namespace {
         return s.isEmpty() ? QJsonValue(QJsonValue::Null) : QJsonValue(s);
     }
 
-    /// The system login (who saves into a folder archive).
-    QString systemLogin()
-    {
-        for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
-            const QString u = qEnvironmentVariable(var);
-            if (!u.isEmpty())
-                return u;
-        }
-#ifdef Q_OS_UNIX
-        if (const passwd *pw = ::getpwuid(::getuid()))
-            return QString::fromLocal8Bit(pw->pw_name);
-#endif
-        return QStringLiteral("unknown");
-    }
-
     const char *const kRoleNames[] = { "operator", "supervisor", "auditor" };
 
 } // namespace
@@ -134,6 +119,20 @@ QString Archive::databasePath() const
 bool Archive::isServer() const
 {
     return m_db->dialect().server;
+}
+
+QString systemLogin()
+{
+    for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
+        const QString u = qEnvironmentVariable(var);
+        if (!u.isEmpty())
+            return u;
+    }
+#ifdef Q_OS_UNIX
+    if (const passwd *pw = ::getpwuid(::getuid()))
+        return QString::fromLocal8Bit(pw->pw_name);
+#endif
+    return QString();
 }
 
 ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &location,
@@ -276,6 +275,8 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
         return db.error();
     std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db)));
     a->m_login = systemLogin();
+    if (a->m_login.isEmpty())
+        a->m_login = QStringLiteral("unknown");
     if (auto e = a->prepareSchema(true))
         return *e;
     return a;

@@ -33,6 +33,10 @@
 
 namespace brakelab::archive {
 
+/// The system login ($USER, $LOGNAME, $USERNAME, then the password database); empty when none is
+/// known. Who saves into a folder archive, and the operator a form starts with.
+QString systemLogin();
+
 class Db;
 
 class Archive

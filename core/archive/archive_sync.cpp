@@ -91,191 +91,196 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
     // A test whose version was refused: its later versions are not sent either.
     QSet<QString> refusedTests;
 
-    // ---- Versions, oldest first (a version's predecessor always goes up before it) ----------
-    for (qint64 after = 0;;) {
-        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::SyncVersionPage, { after, kPage });
-        if (!page)
-            return page.error();
-        if (page->empty())
-            break;
-        for (const Row &r : *page) {
-            const qint64 localId = r.at(0).toLongLong();
-            after = localId;
-            const QString uuid = r.at(1).toString();
-            const QString testUuid = r.at(2).toString();
-            const int version = r.at(3).toInt();
-            if (marked.contains(uuid)) {
-                ++report.alreadyMarked;
-                continue;
-            }
-            if (refusedTests.contains(testUuid)) {
-                report.refused << QStringLiteral("test %1 (version %2) was not uploaded: an earlier "
-                                                 "version of it was not")
-                                      .arg(localId)
-                                      .arg(version);
-                continue;
-            }
-            const QString content = r.at(14).toString();
-            const QString sha = r.at(15).toString();
-            const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
-            const QString previousUuid = json.value(QLatin1String("previous")).toObject()
-                                             .value(QLatin1String("uuid")).toString();
-            ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { localId });
-            if (!files)
-                return files.error();
-            std::vector<QByteArray> bytes;
-            for (const Row &f : *files) {
-                ArchiveResult<QByteArray> b = m_store.get(f.at(3).toString().toLatin1());
-                if (!b)
-                    return b.error();
-                bytes.push_back(std::move(*b));
-            }
-            qint64 serverId = 0;
-            bool uploaded = false;
-            auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
-                uploaded = false;
-                ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VersionByUuid, { uuid });
-                if (!there)
-                    return there.error();
-                if (!there->empty()) {
-                    serverId = there->front().at(0).toLongLong();
-                    if (there->front().at(2).toString() != sha)
-                        return err(ArchiveErrorCode::Conflict,
-                                   QStringLiteral("the server holds test %1 with other content")
-                                       .arg(serverId));
-                    return std::nullopt;
-                }
-                for (std::size_t i = 0; i < files->size(); ++i) {
-                    const Row &f = (*files)[i];
-                    if (auto e2 = server.m_db->exec(Stmt::StorePut,
-                                                    { f.at(3).toString(), f.at(4).toLongLong(), bytes[i] }))
-                        return e2;
-                }
-                ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVersionId, {}, 1);
-                if (!next)
-                    return next.error();
-                const qint64 id = next->toLongLong();
-                qint64 testId = id;
-                QVariant previousId(QMetaType::fromType<qint64>());
-                if (version > 1) {
-                    ArchiveResult<std::vector<Row>> first = server.m_db->rows(Stmt::VersionByUuid, { testUuid });
-                    ArchiveResult<std::vector<Row>> prev = server.m_db->rows(Stmt::VersionByUuid, { previousUuid });
-                    if (!first)
-                        return first.error();
-                    if (!prev)
-                        return prev.error();
-                    if (first->empty() || prev->empty())
-                        return err(ArchiveErrorCode::Conflict,
-                                   QStringLiteral("the version it replaces is not on the server"));
-                    testId = first->front().at(1).toLongLong();
-                    previousId = prev->front().at(0).toLongLong();
-                }
-                QVariantList values { id, uuid, testId, testUuid, version, previousId };
-                for (int c = 4; c <= 15; ++c)
-                    values << r.at(c);
-                if (auto e2 = server.m_db->exec(Stmt::InsertVersion, values))
-                    return e2;
-                for (const Row &f : *files)
-                    if (auto e2 = server.m_db->exec(Stmt::InsertVersionFile,
-                                                    { id, f.at(0), f.at(1), f.at(2), f.at(3), f.at(4) }))
-                        return e2;
-                if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
-                    return e2;
-                if (auto e2 = copySignature(QStringLiteral("version"), localId, id))
-                    return e2;
-                serverId = id;
-                uploaded = true;
+    // Every row of a sync page statement in the order of its local id, but those marked as synced
+    // before: item(row, localId, uuid) returns the error that stops the sync.
+    auto eachUnsynced = [&](Stmt pageStatement, const auto &item) -> std::optional<ArchiveError> {
+        for (qint64 after = 0;;) {
+            ArchiveResult<std::vector<Row>> page = m_db->rows(pageStatement, { after, kPage });
+            if (!page)
+                return page.error();
+            if (page->empty())
                 return std::nullopt;
-            });
-            if (e) {
-                const ArchiveError shown = version > 1
-                    ? server.refused(*e, QStringLiteral("upload amended tests"), QStringLiteral("brakelab_supervisor"))
-                    : server.refused(*e, QStringLiteral("save tests"),
-                                     QStringLiteral("brakelab_operator or brakelab_supervisor"));
-                if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
-                    return shown;
-                report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
-                                      .arg(localId)
-                                      .arg(version)
-                                      .arg(shown.detail);
-                refusedTests.insert(testUuid);
-                continue;
+            for (const Row &r : *page) {
+                const qint64 localId = r.at(0).toLongLong();
+                after = localId;
+                const QString uuid = r.at(1).toString();
+                if (marked.contains(uuid)) {
+                    ++report.alreadyMarked;
+                    continue;
+                }
+                if (auto e = item(r, localId, uuid))
+                    return e;
             }
-            if (auto e2 = mark(uuid, QStringLiteral("version"), serverId))
-                return *e2;
-            uploaded ? ++report.versionsUploaded : ++report.alreadyThere;
-            if (step)
-                step({ QStringLiteral("version"), localId, serverId, uploaded });
         }
-    }
+    };
+    // An item the server now holds (uploaded, or found there): marked as synced, counted, shown.
+    auto synced = [&](const QString &kind, const QString &uuid, qint64 localId, qint64 serverId,
+                      bool uploaded, int &uploads) -> std::optional<ArchiveError> {
+        if (auto e = mark(uuid, kind, serverId))
+            return e;
+        uploaded ? ++uploads : ++report.alreadyThere;
+        if (step)
+            step({ kind, localId, serverId, uploaded });
+        return std::nullopt;
+    };
+
+    // ---- Versions, oldest first (a version's predecessor always goes up before it) ----------
+    const auto uploadVersion = [&](const Row &r, qint64 localId,
+                                   const QString &uuid) -> std::optional<ArchiveError> {
+        const QString testUuid = r.at(2).toString();
+        const int version = r.at(3).toInt();
+        if (refusedTests.contains(testUuid)) {
+            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: an earlier "
+                                             "version of it was not")
+                                  .arg(localId)
+                                  .arg(version);
+            return std::nullopt;
+        }
+        const QString content = r.at(14).toString();
+        const QString sha = r.at(15).toString();
+        const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
+        const QString previousUuid = json.value(QLatin1String("previous")).toObject()
+                                         .value(QLatin1String("uuid")).toString();
+        ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { localId });
+        if (!files)
+            return files.error();
+        std::vector<QByteArray> bytes;
+        for (const Row &f : *files) {
+            ArchiveResult<QByteArray> b = m_store.get(f.at(3).toString().toLatin1());
+            if (!b)
+                return b.error();
+            bytes.push_back(std::move(*b));
+        }
+        qint64 serverId = 0;
+        bool uploaded = false;
+        auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
+            uploaded = false;
+            ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VersionByUuid, { uuid });
+            if (!there)
+                return there.error();
+            if (!there->empty()) {
+                serverId = there->front().at(0).toLongLong();
+                if (there->front().at(2).toString() != sha)
+                    return err(ArchiveErrorCode::Conflict,
+                               QStringLiteral("the server holds test %1 with other content")
+                                   .arg(serverId));
+                return std::nullopt;
+            }
+            for (std::size_t i = 0; i < files->size(); ++i) {
+                const Row &f = (*files)[i];
+                if (auto e2 = server.m_db->exec(Stmt::StorePut,
+                                                { f.at(3).toString(), f.at(4).toLongLong(), bytes[i] }))
+                    return e2;
+            }
+            ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVersionId, {}, 1);
+            if (!next)
+                return next.error();
+            const qint64 id = next->toLongLong();
+            qint64 testId = id;
+            QVariant previousId(QMetaType::fromType<qint64>());
+            if (version > 1) {
+                ArchiveResult<std::vector<Row>> first = server.m_db->rows(Stmt::VersionByUuid, { testUuid });
+                ArchiveResult<std::vector<Row>> prev = server.m_db->rows(Stmt::VersionByUuid, { previousUuid });
+                if (!first)
+                    return first.error();
+                if (!prev)
+                    return prev.error();
+                if (first->empty() || prev->empty())
+                    return err(ArchiveErrorCode::Conflict,
+                               QStringLiteral("the version it replaces is not on the server"));
+                testId = first->front().at(1).toLongLong();
+                previousId = prev->front().at(0).toLongLong();
+            }
+            QVariantList values { id, uuid, testId, testUuid, version, previousId };
+            for (int c = 4; c <= 15; ++c)
+                values << r.at(c);
+            if (auto e2 = server.m_db->exec(Stmt::InsertVersion, values))
+                return e2;
+            for (const Row &f : *files)
+                if (auto e2 = server.m_db->exec(Stmt::InsertVersionFile,
+                                                { id, f.at(0), f.at(1), f.at(2), f.at(3), f.at(4) }))
+                    return e2;
+            if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
+                return e2;
+            if (auto e2 = copySignature(QStringLiteral("version"), localId, id))
+                return e2;
+            serverId = id;
+            uploaded = true;
+            return std::nullopt;
+        });
+        if (e) {
+            const ArchiveError shown = version > 1
+                ? server.refused(*e, QStringLiteral("upload amended tests"), QStringLiteral("brakelab_supervisor"))
+                : server.refused(*e, QStringLiteral("save tests"),
+                                 QStringLiteral("brakelab_operator or brakelab_supervisor"));
+            if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
+                return shown;
+            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
+                                  .arg(localId)
+                                  .arg(version)
+                                  .arg(shown.detail);
+            refusedTests.insert(testUuid);
+            return std::nullopt;
+        }
+        return synced(QStringLiteral("version"), uuid, localId, serverId, uploaded,
+                      report.versionsUploaded);
+    };
+    if (auto e = eachUnsynced(Stmt::SyncVersionPage, uploadVersion))
+        return *e;
 
     // ---- Void marks -------------------------------------------------------------------------
-    for (qint64 after = 0;;) {
-        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::SyncVoidPage, { after, kPage });
-        if (!page)
-            return page.error();
-        if (page->empty())
-            break;
-        for (const Row &r : *page) {
-            const qint64 localId = r.at(0).toLongLong();
-            after = localId;
-            const QString uuid = r.at(1).toString();
-            if (marked.contains(uuid)) {
-                ++report.alreadyMarked;
-                continue;
-            }
-            const QString sha = r.at(6).toString();
-            const QString versionUuid = r.at(7).toString();
-            qint64 serverId = 0;
-            bool uploaded = false;
-            auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
-                uploaded = false;
-                ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VoidByUuid, { uuid });
-                if (!there)
-                    return there.error();
-                if (!there->empty()) {
-                    serverId = there->front().at(0).toLongLong();
-                    return std::nullopt;
-                }
-                ArchiveResult<std::vector<Row>> target = server.m_db->rows(Stmt::VersionByUuid, { versionUuid });
-                if (!target)
-                    return target.error();
-                if (target->empty())
-                    return err(ArchiveErrorCode::Conflict,
-                               QStringLiteral("the test it voids is not on the server"));
-                ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVoidId, {}, 1);
-                if (!next)
-                    return next.error();
-                const qint64 id = next->toLongLong();
-                if (auto e2 = server.m_db->exec(Stmt::InsertVoid,
-                                                { id, uuid, target->front().at(0), r.at(2), r.at(3),
-                                                  r.at(4), r.at(5), sha }))
-                    return e2;
-                if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
-                    return e2;
-                if (auto e2 = copySignature(QStringLiteral("void"), localId, id))
-                    return e2;
-                serverId = id;
-                uploaded = true;
+    const auto uploadVoid = [&](const Row &r, qint64 localId,
+                                const QString &uuid) -> std::optional<ArchiveError> {
+        const QString sha = r.at(6).toString();
+        const QString versionUuid = r.at(7).toString();
+        qint64 serverId = 0;
+        bool uploaded = false;
+        auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
+            uploaded = false;
+            ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VoidByUuid, { uuid });
+            if (!there)
+                return there.error();
+            if (!there->empty()) {
+                serverId = there->front().at(0).toLongLong();
                 return std::nullopt;
-            });
-            if (e) {
-                const ArchiveError shown
-                    = server.refused(*e, QStringLiteral("void tests"), QStringLiteral("brakelab_supervisor"));
-                if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
-                    return shown;
-                report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
-                                      .arg(r.at(0).toLongLong())
-                                      .arg(shown.detail);
-                continue;
             }
-            if (auto e2 = mark(uuid, QStringLiteral("void"), serverId))
-                return *e2;
-            uploaded ? ++report.voidsUploaded : ++report.alreadyThere;
-            if (step)
-                step({ QStringLiteral("void"), localId, serverId, uploaded });
+            ArchiveResult<std::vector<Row>> target = server.m_db->rows(Stmt::VersionByUuid, { versionUuid });
+            if (!target)
+                return target.error();
+            if (target->empty())
+                return err(ArchiveErrorCode::Conflict,
+                           QStringLiteral("the test it voids is not on the server"));
+            ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVoidId, {}, 1);
+            if (!next)
+                return next.error();
+            const qint64 id = next->toLongLong();
+            if (auto e2 = server.m_db->exec(Stmt::InsertVoid,
+                                            { id, uuid, target->front().at(0), r.at(2), r.at(3),
+                                              r.at(4), r.at(5), sha }))
+                return e2;
+            if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
+                return e2;
+            if (auto e2 = copySignature(QStringLiteral("void"), localId, id))
+                return e2;
+            serverId = id;
+            uploaded = true;
+            return std::nullopt;
+        });
+        if (e) {
+            const ArchiveError shown
+                = server.refused(*e, QStringLiteral("void tests"), QStringLiteral("brakelab_supervisor"));
+            if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
+                return shown;
+            report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
+                                  .arg(localId)
+                                  .arg(shown.detail);
+            return std::nullopt;
         }
-    }
+        return synced(QStringLiteral("void"), uuid, localId, serverId, uploaded,
+                      report.voidsUploaded);
+    };
+    if (auto e = eachUnsynced(Stmt::SyncVoidPage, uploadVoid))
+        return *e;
     return report;
 }
 

@@ -47,11 +47,6 @@
 
 #include <cmath>
 
-#ifdef Q_OS_UNIX
-#include <pwd.h>
-#include <unistd.h>
-#endif
-
 namespace brakelab::ui {
 
 namespace {
@@ -809,16 +804,7 @@ QString ArchiveWindow::defaultOperator()
     const QString saved = QSettings().value(kOperatorKey).toString();
     if (!saved.isEmpty())
         return saved;
-    for (const char *var : { "USER", "LOGNAME", "USERNAME" }) {
-        const QString u = qEnvironmentVariable(var);
-        if (!u.isEmpty())
-            return u;
-    }
-#ifdef Q_OS_UNIX
-    if (const passwd *pw = ::getpwuid(::getuid()))
-        return QString::fromLocal8Bit(pw->pw_name);
-#endif
-    return QString();
+    return archive::systemLogin();
 }
 
 void ArchiveWindow::onVoidClicked()
