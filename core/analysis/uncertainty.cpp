@@ -229,8 +229,9 @@ struct RunCopy {
     Channels ch;
     std::size_t from = 0;   ///< global index of local 0
     RunSpan span;           ///< local
-    /// What perturbed() changed: the speed, the horizontal position, the height, the heading.
-    bool dirtySpeed = false, dirtyPosition = false, dirtyUp = false, dirtyHeading = false;
+    /// What perturbed() changed: the speed, the horizontal position (through the lever arm), the
+    /// heading.
+    bool dirtySpeed = false, dirtyPosition = false, dirtyHeading = false;
 };
 
 void makeRawCopy(const RawChannels &src, std::size_t from, std::size_t to, RawChannels &dst)
@@ -892,7 +893,6 @@ NoiseModel estimateNoise(const RawChannels &raw, const Channels &c, const RunFig
 struct Perturbation {
     double tShiftS = 0;       ///< t_a0 moves by this
     double speedMps = 0;      ///< constant speed offset
-    double alongM = 0, crossM = 0, upM = 0; ///< position drift reached at the stop
     double headingDeg = 0;    ///< heading drift reached at the stop
 };
 
@@ -910,8 +910,6 @@ QVector perturbed(RunCopy &work, const RunCopy &base, const RunFigures &f, doubl
         reset(c.e, base.ch.e);
         reset(c.n, base.ch.n);
     }
-    if (work.dirtyUp)
-        reset(c.u, base.ch.u);
     if (work.dirtySpeed) {
         reset(c.v, base.ch.v);
         reset(c.fv, base.ch.fv);
@@ -922,13 +920,10 @@ QVector perturbed(RunCopy &work, const RunCopy &base, const RunFigures &f, doubl
         reset(c.rawPsi, base.ch.rawPsi);
     }
     work.dirtySpeed = p.speedMps != 0.0;
-    work.dirtyPosition = p.alongM != 0.0 || p.crossM != 0.0
-        || (p.headingDeg != 0.0 && c.leverArmApplied);
-    work.dirtyUp = p.upM != 0.0;
+    work.dirtyPosition = p.headingDeg != 0.0 && c.leverArmApplied;
     work.dirtyHeading = p.headingDeg != 0.0;
     const double tStop = f.stopped ? c.t[f.e0] : c.t[m - 1];
     const double span = std::max(tStop - tA0, 1e-3);
-    const double de = f.line.ok ? f.line.dirEast : 0.0, dn = f.line.ok ? f.line.dirNorth : 0.0;
     for (std::size_t k = 0; k < m; ++k) {
         if (p.speedMps != 0.0) {
             work.raw.v[k] += p.speedMps;
@@ -936,12 +931,6 @@ QVector perturbed(RunCopy &work, const RunCopy &base, const RunFigures &f, doubl
             c.fv[k] += p.speedMps;
         }
         const double r = std::clamp((c.t[k] - tA0) / span, 0.0, 1.0);
-        if (p.alongM != 0.0 || p.crossM != 0.0) {
-            c.e[k] += r * (p.alongM * de - p.crossM * dn);
-            c.n[k] += r * (p.alongM * dn + p.crossM * de);
-        }
-        if (p.upM != 0.0)
-            c.u[k] += r * p.upM;
         if (p.headingDeg != 0.0) {
             const double d = r * p.headingDeg;
             if (std::isfinite(c.psi[k])) {
@@ -1026,12 +1015,11 @@ QVector sensitivity(RunCopy &work, const RunCopy &base, const RunFigures &f, dou
                     Perturbation p, const TestConditions &cond)
 {
     Perturbation minus = p;
-    for (double *x : {&minus.tShiftS, &minus.speedMps, &minus.alongM, &minus.crossM, &minus.upM,
-                      &minus.headingDeg})
+    for (double *x : {&minus.tShiftS, &minus.speedMps, &minus.headingDeg})
         *x = -*x;
     const QVector a = perturbed(work, base, f, tA0, p, cond);
     const QVector b = perturbed(work, base, f, tA0, minus, cond);
-    const double h = p.tShiftS + p.speedMps + p.alongM + p.crossM + p.upM + p.headingDeg;
+    const double h = p.tShiftS + p.speedMps + p.headingDeg;
     QVector s = (a - b) / (2.0 * h);
     for (int i = 0; i < kQ; ++i)
         if (!std::isfinite(s[i]))
