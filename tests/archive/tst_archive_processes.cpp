@@ -16,6 +16,7 @@
 #include <QThread>
 #include <QtTest>
 
+#include <algorithm>
 #include <csignal>
 #include <unistd.h>
 
@@ -72,6 +73,36 @@ private slots:
 
     void killedAtRandomMomentsOfSaves()
     {
+        // How long one save takes here (from "begin" to "saved" as this process sees them): the
+        // sanitizers make it ten times slower, and a writer spends most of its time preparing
+        // the next test, so kills at moments unrelated to the saves would rarely land in one.
+        qint64 saveUs = 0;
+        {
+            QProcess p;
+            p.start(kWriter, { QStringLiteral("save-loop"), m_tmp.filePath(QStringLiteral("timed")),
+                               QStringLiteral("7"), QStringLiteral("T") });
+            QVector<qint64> durations;
+            QElapsedTimer clock;
+            clock.start();
+            qint64 begun = -1;
+            QByteArray pending;
+            for (bool running = true; running;) {
+                running = p.state() != QProcess::NotRunning && clock.elapsed() < 120000;
+                p.waitForReadyRead(5);
+                pending += p.readAllStandardOutput();
+                const qint64 now = clock.nsecsElapsed() / 1000;
+                for (int nl; (nl = int(pending.indexOf('\n'))) >= 0; pending.remove(0, nl + 1)) {
+                    if (pending.startsWith("begin "))
+                        begun = now;
+                    else if (pending.startsWith("saved ") && begun >= 0)
+                        durations << now - begun;
+                }
+            }
+            QCOMPARE(p.exitCode(), 0);
+            QCOMPARE(durations.size(), 7);
+            std::sort(durations.begin(), durations.end());
+            saveUs = std::max<qint64>(durations[3], 200);
+        }
         const QString folder = m_tmp.filePath(QStringLiteral("killed"));
         QRandomGenerator rng(20251216); // reproducible moments
         constexpr int kKills = 60;
@@ -83,19 +114,24 @@ private slots:
                                QStringLiteral("K%1").arg(k) });
             QByteArray seen;
             QVERIFY2(waitForLine(p, "ready", seen, 20000), seen.constData());
-            // Every other program is killed only after its first save is reported: however slow
-            // the build (the sanitizers make a save ten times slower), some saves complete.
-            if (k % 2 == 1) {
+            // A third of the programs is killed at any moment after it starts, a third inside a
+            // save (after a "begin": storing the files, in the transaction, at the commit, or
+            // just after it), a third after a save is reported (between two saves). However
+            // slow the build, some saves complete and some kills land in one.
+            const int mode = k % 3;
+            if (mode > 0) {
+                const QByteArray wanted = mode == 1 ? QByteArrayLiteral("begin ") : QByteArrayLiteral("saved ");
                 QElapsedTimer t;
                 t.start();
-                while (!seen.contains("saved ") && t.elapsed() < 20000 && p.state() == QProcess::Running) {
-                    p.waitForReadyRead(20);
+                while (!seen.contains(wanted) && t.elapsed() < 20000 && p.state() == QProcess::Running) {
+                    p.waitForReadyRead(5);
                     seen += p.readAllStandardOutput();
                 }
             }
-            // Anywhere in the next saves: storing the files, inside the transaction, at the
-            // commit, between two saves.
-            QThread::usleep(rng.bounded(500, 40000));
+            if (mode == 1)
+                QThread::usleep(rng.bounded(qint64(0), saveUs * 3 / 2));
+            else
+                QThread::usleep(rng.bounded(500, 40000));
             QCOMPARE(::kill(pid_t(p.processId()), SIGKILL), 0);
             QVERIFY(p.waitForFinished(10000));
             seen += p.readAllStandardOutput();
@@ -127,8 +163,8 @@ private slots:
             saved = r.versions;
         }
         qInfo("%d kills: %d in the middle of a save (%d of those after its commit), %lld tests "
-              "saved whole",
-              kKills, midSave, committedUnreported, saved);
+              "saved whole; a save takes %lld us here",
+              kKills, midSave, committedUnreported, saved, saveUs);
         QVERIFY(midSave > 0);
         QVERIFY(saved > 0);
     }
