@@ -35,11 +35,13 @@ QStringList outputLines(QProcess &p)
     return out;
 }
 
-bool waitForLine(QProcess &p, const QByteArray &line, QByteArray &seen, int timeoutMs)
+// Reads the program's output into seen until it holds text (a whole line "ready\n", or the start
+// of one, "begin "); waitForReadyRead returns as soon as output arrives, so the moment is exact.
+bool waitForOutput(QProcess &p, const QByteArray &text, QByteArray &seen, int timeoutMs)
 {
     QElapsedTimer t;
     t.start();
-    while (!seen.contains(line + '\n')) {
+    while (!seen.contains(text)) {
         if (t.elapsed() > timeoutMs || p.state() == QProcess::NotRunning)
             return false;
         p.waitForReadyRead(50);
@@ -113,21 +115,14 @@ private slots:
             p.start(kWriter, { QStringLiteral("save-loop"), folder, QStringLiteral("100000"),
                                QStringLiteral("K%1").arg(k) });
             QByteArray seen;
-            QVERIFY2(waitForLine(p, "ready", seen, 20000), seen.constData());
+            QVERIFY2(waitForOutput(p, "ready\n", seen, 20000), seen.constData());
             // A third of the programs is killed at any moment after it starts, a third inside a
             // save (after a "begin": storing the files, in the transaction, at the commit, or
             // just after it), a third after a save is reported (between two saves). However
             // slow the build, some saves complete and some kills land in one.
             const int mode = k % 3;
-            if (mode > 0) {
-                const QByteArray wanted = mode == 1 ? QByteArrayLiteral("begin ") : QByteArrayLiteral("saved ");
-                QElapsedTimer t;
-                t.start();
-                while (!seen.contains(wanted) && t.elapsed() < 20000 && p.state() == QProcess::Running) {
-                    p.waitForReadyRead(5);
-                    seen += p.readAllStandardOutput();
-                }
-            }
+            if (mode > 0)
+                QVERIFY2(waitForOutput(p, mode == 1 ? "begin " : "saved ", seen, 20000), seen.constData());
             if (mode == 1)
                 QThread::usleep(rng.bounded(qint64(0), saveUs * 3 / 2));
             else
