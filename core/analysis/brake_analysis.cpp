@@ -155,6 +155,21 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
     return out;
 }
 
+/// Every check of the run passes, and the run was made under the test conditions of GB/T
+/// 44415-2024 5.1 (temperature 0-40 degC, wind <= 3 m/s, humidity <= 95 %) and on a road of 5.2.2
+/// (transverse slope <= 2.0 %). Clause 5 states them as "检验要求", requirements of the
+/// inspection like the data rate of 5.4.1.3, so a run made outside them is no test (docs R13).
+/// A condition not given is not a failure: ISO 15037-2 5.1 lists it as a deviation.
+/// Keeps the environment checks in r.environment.
+bool runValid(BrakeRunResult &r, const TestConditions &cond)
+{
+    r.environment = cond.environment ? *cond.environment : std::vector<CheckResult>{};
+    const auto pass = [](const CheckResult &x) { return x.status == CheckStatus::Pass; };
+    const auto fail = [](const CheckResult &x) { return x.status == CheckStatus::Fail; };
+    return std::all_of(r.checks.begin(), r.checks.end(), pass)
+        && std::none_of(r.environment.begin(), r.environment.end(), fail);
+}
+
 /// Evaluates the run of one pedal event on channels [span.start, span.end).
 BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int index,
                            const TestConditions &cond, double nominalDt)
@@ -176,6 +191,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"),
                                  false, tA0, kNaN, QStringLiteral("s"), win.why));
         addNote(r, win.why);
+        r.valid = runValid(r, cond);
         r.deviations = collectDeviations(r, cond, c, start, n - 1);
         return r;
     }
@@ -415,8 +431,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
             r.checks.push_back(std::move(chk));
         }
     }
-    r.valid = std::all_of(r.checks.begin(), r.checks.end(),
-                          [](const CheckResult &x) { return x.status == CheckStatus::Pass; });
+    r.valid = runValid(r, cond);
 
     // ---- GB 7258-2017 verdicts --------------------------------------------------------------
     if (cond.preset) {

@@ -138,13 +138,17 @@ struct BrakeRunResult {
     double antennaForwardM = 0.0, antennaLeftM = 0.0; ///< lever arm used (6.2.3)
 
     std::vector<CheckResult> checks;
+    /// The test conditions of the form (TestConditions::environment) this run was made under:
+    /// one out of range makes the run invalid (GB/T 44415-2024 5.1, 5.2.2; docs R13), one not
+    /// given is only a deviation. Empty when the evaluation had no environment data.
+    std::vector<CheckResult> environment;
     std::vector<VerdictResult> verdicts;
     QStringList notes;             ///< why figures are missing, which fallbacks were taken (English)
     std::vector<Note> noteCodes;   ///< the same notes as codes, in the same order: notes[i] is
                                    ///< noteText(noteCodes[i])
     std::vector<Deviation> deviations; ///< deviations from the standard (ISO 15037-2 5.1)
     RunUncertainty uncertainty;        ///< of every figure (method None: not evaluated)
-    bool valid = false;            ///< all checks pass
+    bool valid = false;            ///< all checks pass and no environment check fails
     CheckStatus overall = CheckStatus::NotEvaluable; ///< valid and every verdict passes
     RunSeries series;
 };

@@ -103,20 +103,27 @@ QJsonObject runToJson(const BrakeRunResult &r)
     o[QLatin1String("detail")] = detail;
     o[QLatin1String("filter")] = filterModeKey(r.filter);
 
-    QJsonArray checks;
-    for (const CheckResult &c : r.checks) {
-        QJsonObject j;
-        j[QLatin1String("id")] = c.id;
-        j[QLatin1String("clause")] = c.clause;
-        j[QLatin1String("status")] = checkStatusKey(c.status);
-        j[QLatin1String("measured")] = num(c.measured);
-        j[QLatin1String("limit")] = num(c.limit);
-        j[QLatin1String("unit")] = c.unit;
-        if (!c.detail.isEmpty())
-            j[QLatin1String("detail")] = c.detail;
-        checks.append(j);
-    }
-    o[QLatin1String("checks")] = checks;
+    auto checkArray = [](const std::vector<CheckResult> &list) {
+        QJsonArray out;
+        for (const CheckResult &c : list) {
+            QJsonObject j;
+            j[QLatin1String("id")] = c.id;
+            j[QLatin1String("clause")] = c.clause;
+            j[QLatin1String("status")] = checkStatusKey(c.status);
+            j[QLatin1String("measured")] = num(c.measured);
+            j[QLatin1String("limit")] = num(c.limit);
+            j[QLatin1String("unit")] = c.unit;
+            if (!c.detail.isEmpty())
+                j[QLatin1String("detail")] = c.detail;
+            out.append(j);
+        }
+        return out;
+    };
+    o[QLatin1String("checks")] = checkArray(r.checks);
+    // The test conditions of the form (GB/T 44415-2024 5.1, 5.2.2): one that fails makes the run
+    // invalid (docs/clause7-readings.md R13). Only when the evaluation had them.
+    if (!r.environment.empty())
+        o[QLatin1String("environment")] = checkArray(r.environment);
     QJsonArray verdicts;
     for (const VerdictResult &v : r.verdicts) {
         QJsonObject j;

@@ -185,16 +185,22 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
             t += QStringLiteral("  Main antenna %1 m ahead, %2 m left of the vehicle centre "
                                 "(6.2.3): positions are the centre's\n")
                      .arg(fmt(r.antennaForwardM, 2), fmt(r.antennaLeftM, 2));
-        t += QStringLiteral("  Checks:\n");
-        for (const CheckResult &c : r.checks) {
-            t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
-                     .arg(statusWord(c.status)).arg(c.id, -20)
-                     .arg(checkValue(c, c.measured), 12)
-                     .arg(std::isfinite(c.limit) ? QStringLiteral("(limit %1)").arg(checkValue(c, c.limit))
-                                                 : QString())
-                     .arg(c.clause)
-                     .arg(c.detail.isEmpty() ? QString() : QStringLiteral(" — ") + c.detail);
-        }
+        auto checkLines = [&](const QString &title, const std::vector<CheckResult> &list) {
+            if (list.empty())
+                return;
+            t += title;
+            for (const CheckResult &c : list) {
+                t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
+                         .arg(statusWord(c.status)).arg(c.id, -20)
+                         .arg(checkValue(c, c.measured), 12)
+                         .arg(std::isfinite(c.limit) ? QStringLiteral("(limit %1)").arg(checkValue(c, c.limit))
+                                                     : QString())
+                         .arg(c.clause)
+                         .arg(c.detail.isEmpty() ? QString() : QStringLiteral(" — ") + c.detail);
+            }
+        };
+        checkLines(QStringLiteral("  Checks:\n"), r.checks);
+        checkLines(QStringLiteral("  Test conditions (5.1, 5.2.2):\n"), r.environment);
         if (!r.verdicts.empty()) {
             t += QStringLiteral("  Verdicts (GB 7258-2017 7.10.2), decision rule %1 (ILAC-G8:09/2019):\n")
                      .arg(decisionRuleKey(r.verdicts.front().rule));

@@ -72,6 +72,7 @@ private slots:
     void leverArmWithoutHeading();
     void deviationsFloatAndCourseOverGround();
     void deviationsEnvironmentAndLimits();
+    void environmentOutOfRangeMakesRunInvalid();
     void distanceCorrection();
     void annexRoundTripMetaAndSession();
     void annexRejectsBadValues();
@@ -375,6 +376,74 @@ void TestTestConditions::deviationsEnvironmentAndLimits()
                     .contains(QStringLiteral("limit_uncertain")));
         break;
     }
+}
+
+void TestTestConditions::environmentOutOfRangeMakesRunInvalid()
+{
+    // GB/T 44415-2024 5.1.2: wind <= 3 m/s. A run braked in 6.5 m/s of wind is no test: invalid
+    // (not "fail"), in the result, its JSON and (through valid) the record's summary (docs R13).
+    const RecordedRun log = sim::simulate(quietConfig(50.0, 1)).run;
+    const LimitPreset *preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+    QVERIFY(preset);
+    auto judged = [&](double windMps, double humidityPct) {
+        InspectionForm f;
+        f.ambientTempC = 20.0;
+        f.windSpeedMps = windMps;
+        f.humidityPct = humidityPct;
+        f.transverseSlope = 0.01;
+        TestConditions cond;
+        cond.preset = preset;
+        cond.vehicleLengthM = 4.6;
+        cond.vehicleWidthM = 1.8;
+        cond.environment = environmentChecks(f);
+        return analyze(log, cond);
+    };
+    const LogAnalysis calm = judged(2.0, 60.0);
+    QVERIFY(calm.runs[0].valid);
+    QCOMPARE(calm.runs[0].overall, CheckStatus::Pass);
+    QCOMPARE(int(calm.runs[0].environment.size()), 4);
+
+    const LogAnalysis windy = judged(6.5, 60.0);
+    const BrakeRunResult &r = windy.runs[0];
+    QVERIFY(!r.valid);
+    QCOMPARE(r.overall, CheckStatus::NotEvaluable);
+    // Every run check still passes: it is the condition that invalidates the run.
+    for (const CheckResult &c : r.checks)
+        QVERIFY2(c.status == CheckStatus::Pass, qPrintable(c.id));
+    const auto wind = std::find_if(r.environment.begin(), r.environment.end(),
+                                   [](const CheckResult &c) { return c.id == QLatin1String("wind_speed"); });
+    QVERIFY(wind != r.environment.end());
+    QCOMPARE(wind->status, CheckStatus::Fail);
+    QCOMPARE(wind->measured, 6.5);
+    QCOMPARE(wind->clause, QStringLiteral("GB/T 44415-2024 5.1.2"));
+    const QJsonObject o = analysisToJson(windy).value(QLatin1String("runs")).toArray()[0].toObject();
+    QCOMPARE(o.value(QLatin1String("valid")).toBool(), false);
+    QCOMPARE(o.value(QLatin1String("overall")).toString(), QStringLiteral("not_evaluable"));
+    bool windInJson = false;
+    for (const QJsonValue &v : o.value(QLatin1String("environment")).toArray())
+        windInJson = windInJson
+            || (v[QLatin1String("id")].toString() == QLatin1String("wind_speed")
+                && v[QLatin1String("status")].toString() == QLatin1String("fail"));
+    QVERIFY(windInJson);
+
+    // A condition not given is a deviation, not a failure: the run stays valid.
+    const LogAnalysis unknown = judged(2.0, kNaN);
+    QVERIFY(unknown.runs[0].valid);
+    QVERIFY(deviationCodes(unknown.runs[0]).contains(QStringLiteral("environment_missing")));
+
+    // The session reads the form the same way: the record's data says invalid too.
+    Session session;
+    session.form.windSpeedMps = 6.5;
+    session.form.presetId = QStringLiteral("passenger-unladen");
+    SessionSource src;
+    src.log = log;
+    session.addSource(std::move(src));
+    session.evaluate();
+    QCOMPARE(int(session.runs().size()), 1);
+    QVERIFY(!session.run(session.runs().front())->valid);
+    const InspectionRecord rec = buildInspectionRecord(session, RecordMetadata{}, QStringLiteral("en"),
+                                                       QDateTime::currentDateTimeUtc());
+    QCOMPARE(rec.summary[0].count, 0); // no valid run enters the mean
 }
 
 void TestTestConditions::distanceCorrection()
