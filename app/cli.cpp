@@ -12,6 +12,7 @@
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
 #include "core/analysis/result_json.h"
+#include "core/report/session.h"
 #include "core/report/text_report.h"
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
@@ -81,6 +82,7 @@ int analyze(const QStringList &args)
     p.addOption({QStringLiteral("json"), QStringLiteral("Print one JSON object {\"runs\": [...]}.")});
     addConditionOptions(p);
     addReadOptions(p);
+    addMetaOption(p);
     int code = kExitOk;
     if (!parseOrFail(p, args, code))
         return code;
@@ -88,7 +90,17 @@ int analyze(const QStringList &args)
         err(QStringLiteral("brakelab-cli analyze: exactly one FILE expected"));
         return kExitUsage;
     }
+    // META.json gives the conditions as the record reads them (the form's vehicle, preset and
+    // the test conditions of 5.1 and 5.2.2); the options of analyze take precedence.
+    Session session;
+    RecordMetadata meta;
+    if (!readMeta(p, session.form, meta, code))
+        return code;
     TestConditions cond;
+    if (p.isSet(QStringLiteral("meta"))) {
+        session.updatePreset();
+        cond = session.conditions(); // its preset points into session
+    }
     if (!readConditions(p, cond))
         return kExitUsage;
     RecordedRun run;

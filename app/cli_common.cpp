@@ -187,7 +187,8 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
         || !numberOption(p, QStringLiteral("vehicle-width"), cond.vehicleWidthM)
         || !numberOption(p, QStringLiteral("mfdd-spec"), cond.mfddSpecMps2))
         return false;
-    cond.nominalSpeedMps = nominalKmh / 3.6;
+    if (std::isfinite(nominalKmh))
+        cond.nominalSpeedMps = nominalKmh / 3.6;
     if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty))
         return false;
     const QString filter = p.value(QStringLiteral("filter"));
@@ -207,6 +208,38 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
             return false;
         }
     }
+    return true;
+}
+
+void addMetaOption(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("meta"),
+                 QStringLiteral("Form fields and station data as JSON (docs/report.md): the "
+                                "vehicle, the test conditions of GB/T 44415-2024 5.1 and 5.2.2, "
+                                "the preset."),
+                 QStringLiteral("META.json")});
+}
+
+bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::RecordMetadata &meta,
+              int &exitCode)
+{
+    if (!p.isSet(QStringLiteral("meta")))
+        return true;
+    const QString path = p.value(QStringLiteral("meta"));
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        err(QStringLiteral("brakelab-cli: cannot read %1: %2").arg(path, f.errorString()));
+        exitCode = kExitInput;
+        return false;
+    }
+    auto m = core::parseRecordMeta(f.readAll());
+    if (!m) {
+        err(QStringLiteral("brakelab-cli: %1: %2").arg(path, m.error().toString()));
+        exitCode = kExitInput;
+        return false;
+    }
+    form = m->first;
+    meta = m->second;
     return true;
 }
 

@@ -8,6 +8,7 @@
 #include "core/analysis/brake_analysis.h"
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
+#include "core/report/inspection_record.h"
 
 #include <QByteArray>
 #include <QCommandLineParser>
@@ -45,6 +46,13 @@ bool readAntenna(const QCommandLineParser &p, core::TestConditions &conditions);
 /// --uncertainty, --budget, --trials, --decision (docs/uncertainty.md) and their reading.
 void addUncertaintyOptions(QCommandLineParser &p);
 bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &options);
+
+/// --meta META.json: the form fields and station data of the record (docs/report.md).
+void addMetaOption(QCommandLineParser &p);
+/// Reads the file of --meta into form and meta (unchanged when the option is absent); false,
+/// message written and exitCode 3, when it cannot be read or parsed.
+bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::RecordMetadata &meta,
+              int &exitCode);
 
 /// --format and --base.
 void addReadOptions(QCommandLineParser &p);

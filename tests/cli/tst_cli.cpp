@@ -78,6 +78,68 @@ private slots:
         }
     }
 
+    void analyzeMetaEnvironmentOutOfRangeIsInvalid()
+    {
+        // analyze --meta reads META.json as report and archive add do: the form's vehicle and
+        // preset, and the test conditions of GB/T 44415-2024 5.1, so its JSON says what the
+        // record will say. Wind 6.5 m/s > 3 m/s (5.1.2): every run invalid, not "fail".
+        auto meta = [&](const char *name, double windMs) {
+            QFile f(path(name));
+            if (!f.open(QIODevice::WriteOnly))
+                return QString();
+            QJsonObject o;
+            o[QLatin1String("preset")] = QStringLiteral("passenger-unladen");
+            o[QLatin1String("vehicle_length_m")] = 4.6;
+            o[QLatin1String("vehicle_width_m")] = 1.8;
+            o[QLatin1String("ambient_temperature_c")] = 18.0;
+            o[QLatin1String("wind_speed_ms")] = windMs;
+            o[QLatin1String("humidity_percent")] = 60.0;
+            o[QLatin1String("transverse_slope_percent")] = 1.0;
+            f.write(QJsonDocument(o).toJson());
+            return f.fileName();
+        };
+        auto runs = [&](const QString &metaPath) {
+            const Run r = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--json"),
+                               QStringLiteral("--uncertainty"), QStringLiteral("none"),
+                               QStringLiteral("--meta"), metaPath});
+            if (r.code != 0)
+                qWarning("%s", r.err.constData());
+            return QJsonDocument::fromJson(r.out).object().value(QLatin1String("runs")).toArray();
+        };
+        const QJsonArray calm = runs(meta("calm.json", 2.0));
+        QCOMPARE(calm.size(), 2);
+        for (const QJsonValue &v : calm) {
+            QCOMPARE(v[QLatin1String("valid")].toBool(), true);
+            // The preset and the vehicle of META.json: judged.
+            QCOMPARE(v[QLatin1String("overall")].toString(), QStringLiteral("pass"));
+        }
+        const QJsonArray windy = runs(meta("windy.json", 6.5));
+        QCOMPARE(windy.size(), 2);
+        for (const QJsonValue &v : windy) {
+            QCOMPARE(v[QLatin1String("valid")].toBool(), false);
+            QCOMPARE(v[QLatin1String("overall")].toString(), QStringLiteral("not_evaluable"));
+            QString wind;
+            for (const QJsonValue &e : v[QLatin1String("environment")].toArray())
+                if (e[QLatin1String("id")].toString() == QLatin1String("wind_speed"))
+                    wind = e[QLatin1String("status")].toString();
+            QCOMPARE(wind, QStringLiteral("fail"));
+        }
+        // An option of analyze still takes precedence over META.json.
+        const Run noPreset = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--json"),
+                                  QStringLiteral("--meta"), path("calm.json"),
+                                  QStringLiteral("--preset"), QStringLiteral("nonexistent")});
+        QCOMPARE(noPreset.code, 2);
+        // A META.json that is not one is exit 3, naming the file.
+        QFile bad(path("bad-meta.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{\"wind\": 1}");
+        bad.close();
+        const Run badMeta = cli({QStringLiteral("analyze"), path("two.csv"),
+                                 QStringLiteral("--meta"), path("bad-meta.json")});
+        QCOMPARE(badMeta.code, 3);
+        QVERIFY(badMeta.err.contains("bad-meta.json"));
+    }
+
     void readableTable()
     {
         const Run r = cli({QStringLiteral("analyze"), path("two.csv")});
