@@ -382,12 +382,55 @@ void LivePipeline::finalizeRun()
         m_runs.push_back(std::move(run));
         ++m_status.runsCompleted;
     }
+    endRun();
+}
+
+void LivePipeline::endRun()
+{
     m_status.phase = RunPhase::Idle;
     m_status.armedPedalTimeS = kNaN;
     m_status.standstillSinceS = kNaN;
     m_fastTimeS = kNaN;
     m_peakSpeedMps = 0;
     pruneHistory();
+}
+
+void LivePipeline::linkLost()
+{
+    // What the receiver said last no longer describes it: no rate, no fix until it is back.
+    m_rateTimes.clear();
+    m_status.updateRateHz = kNaN;
+    m_status.warnings &= ~(warning::kLowRate | warning::kNotRtkFixed);
+    m_prevFix = -1;
+    if (m_status.phase == RunPhase::Idle)
+        return;
+    if (m_status.phase == RunPhase::Standstill) {
+        // The stop is recorded (e0 and the standstill after it): the run is complete but for
+        // the rest of the hold, and is evaluated.
+        finalizeRun();
+        return;
+    }
+    // A run cut by the link is no measurement of the vehicle: its last epoch is where the cable
+    // went, not where the vehicle stopped (GB/T 44415-2024 7.2.2 needs e0), and the recording
+    // has no gap before the cut (6.3.5 would pass). It ends here, said so, and is not judged.
+    LiveNotice n;
+    n.kind = LiveNotice::Kind::RunInterrupted;
+    n.runIndex = m_runIndex++;
+    n.pedalTimeS = m_pedal.timeS;
+    n.timeS = std::isfinite(m_lastEpochTimeS) ? m_lastEpochTimeS : kNaN;
+    n.absoluteTime = std::isfinite(n.timeS) && n.timeS > kAbsoluteTimeThresholdS;
+    n.journalOffset = m_bytesFed;
+    n.pedalInputEverSeen = true;
+    n.detail = QStringLiteral("run %1 (pedal at %2 s): recording interrupted at %3 s (receiver "
+                              "disconnected); not evaluated")
+                   .arg(n.runIndex + 1)
+                   .arg(m_pedal.timeS, 0, 'f', 3)
+                   .arg(n.timeS, 0, 'f', 3);
+    m_notices.push_back(n);
+    ++m_status.noticesRaised;
+    // The next run starts after the cut, as after a stop.
+    m_prevStopIndex = m_historyBase + qint64(m_history.size());
+    endRun();
 }
 
 void LivePipeline::maybeRotateDecoder()

@@ -42,6 +42,10 @@ public:
     void feed(QByteArrayView bytes);
     /// The link was lost and reopened: the bytes that follow may start mid-message.
     void markGap();
+    /// The link to the receiver was lost (cable pulled, receiver off): call after flushIdle().
+    /// A run in progress ends as interrupted at the last epoch (LiveNotice::RunInterrupted), not
+    /// evaluated; the update rate and the fix are no longer known (status).
+    void linkLost();
     /// No bytes for a while: deliver the epochs the decoder still holds (it finishes an epoch
     /// only when the next one starts, 0.5 s later). SerialReader calls it after 0.5 s of silence
     /// and when the link is lost. Harmless at any time.
@@ -83,6 +87,7 @@ private:
     void applyEventsUpTo(double timeS);
     void arm(const core::EventMark &ev);
     void finalizeRun();
+    void endRun();
     void noteOrigin(const GnssEpoch &e);
     void maybeRotateDecoder();
     bool restartDecoder(bool flushOld);

@@ -140,6 +140,9 @@ struct LiveNotice {
         LeftRtkFixed, ///< the fix left RTK fixed
         RunNotEvaluable, ///< an armed run whose analysis failed (detail says why)
         Gap, ///< the port was lost and reopened
+        /// The link was lost while a run was in progress: the run ends there, not evaluated (its
+        /// data would judge the vehicle for the cable: "did not stop", no gap before the cut).
+        RunInterrupted,
     };
     Kind kind = Kind::StopWithoutPedal;
     double timeS = core::kNaN; ///< GNSS time (stop time, epoch time)
@@ -147,6 +150,9 @@ struct LiveNotice {
     double decelMps2 = core::kNaN; ///< StopWithoutPedal: mean decel from 20 km/h to the stop
     bool pedalInputEverSeen = false;
     qint64 journalOffset = -1;
+    int runIndex = -1; ///< RunInterrupted, RunNotEvaluable: 0-based run number in the session
+    double pedalTimeS = core::kNaN; ///< RunInterrupted: the pedal event of the run
+    bool absoluteTime = false; ///< the times are GPS time of week + week (not seconds of day)
     QString detail; ///< English sentence for logs and the CLI
 };
 

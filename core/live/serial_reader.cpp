@@ -245,6 +245,7 @@ void SerialReader::linkLost(const QString &why)
     m_device.release()->deleteLater();
     m_port = nullptr;
     m_pipeline->flushIdle(); // the epochs before the cut are complete: deliver them now
+    m_pipeline->linkLost(); // a run in progress ends here, interrupted
     deliver();
     QJsonObject f;
     f[QLatin1String("reason")] = why;

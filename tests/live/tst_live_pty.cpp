@@ -355,7 +355,7 @@ private slots:
         const double gapS = double(gapClock.elapsed()) / 1000.0;
         QVERIFY(writer.open(pair.a()));
         QVERIFY(writer.writeUntil(s.chunks.size()));
-        QVERIFY(waitFor([&] { return runs.size() == 2; }, 20000));
+        QVERIFY(waitFor([&] { return runs.size() == 1; }, 20000));
         QVERIFY(session.stopAndWait());
 
         const QByteArray journal
@@ -379,14 +379,78 @@ private slots:
         for (const LiveNotice &n : notices)
             gapNotice = gapNotice || n.kind == LiveNotice::Kind::Gap;
         QVERIFY(gapNotice);
-        // The cut run is evaluated and says why it is invalid; the next one is clean.
-        QCOMPARE(runs[0].result.valid, false);
-        bool gapCheckFailed = false;
-        for (const CheckResult &c : runs[0].result.checks)
-            gapCheckFailed = gapCheckFailed
-                || (c.id == QLatin1String("no_gap") && c.status == CheckStatus::Fail);
-        QVERIFY(gapCheckFailed);
-        QCOMPARE(runs[1].result.valid, true);
+        // The cut run ends at the cut, interrupted and not judged; the next one is clean and
+        // keeps its number.
+        int interrupted = 0;
+        for (const LiveNotice &n : notices)
+            if (n.kind == LiveNotice::Kind::RunInterrupted) {
+                ++interrupted;
+                QCOMPARE(n.runIndex, 0);
+                QVERIFY(n.detail.contains(QLatin1String("recording interrupted")));
+            }
+        QCOMPARE(interrupted, 1);
+        QCOMPARE(runs.size(), std::size_t(1));
+        QCOMPARE(runs[0].index, 1);
+        QCOMPARE(runs[0].result.valid, true);
+    }
+
+    void ptyPulledMidRunIsNotJudged()
+    {
+        // The cable pulled while braking and not put back: no run is judged "did not stop" with
+        // "no gap" passing; the run ends as interrupted at its last epoch, and the status no
+        // longer reports the receiver's rate and fix.
+        BRAKELAB_REQUIRE_SOCAT();
+        const QString d = dir(QStringLiteral("pulled"));
+        test::PtyPair pair(d);
+        QVERIFY(pair.start());
+        RecorderSettings settings;
+        settings.serial.portName = pair.b();
+        settings.outDir = QDir(d).filePath(QStringLiteral("rec"));
+        settings.reconnectIntervalMs = 200;
+        LiveSession session;
+        std::vector<LiveRun> runs;
+        std::vector<LiveNotice> notices;
+        connect(&session, &LiveSession::runCompleted, this,
+            [&](const LiveRun &r) { runs.push_back(r); });
+        connect(&session, &LiveSession::noticeRaised, this,
+            [&](const LiveNotice &n) { notices.push_back(n); });
+        QVERIFY(session.start(settings));
+        QVERIFY(waitFor(
+            [&] { return session.status().connection == ConnectionState::Connected; }, 10000));
+        const Stream s = nmeaStream(50, 1);
+        PacedWriter writer(s.bytes, s.chunks, s.times, 2.0);
+        QVERIFY(writer.open(pair.a()));
+        const std::size_t cut = firstEpochAfter(s, s.session.run.pedalEvents[0].timeS + 0.6);
+        QVERIFY(writer.writeUntil(cut));
+        const qsizetype before = writer.sent().size();
+        QVERIFY(waitFor([&] { return session.status().bytesReceived == before; }, 5000));
+        QVERIFY(waitFor([&] { return session.status().phase == RunPhase::Braking; }, 5000));
+        QVERIFY(std::isfinite(session.status().updateRateHz));
+        writer.close();
+        pair.stop();
+        QVERIFY(waitFor(
+            [&] { return session.status().connection == ConnectionState::Reconnecting; }, 5000));
+        QVERIFY(waitFor(
+            [&] {
+                return std::any_of(notices.begin(), notices.end(), [](const LiveNotice &n) {
+                    return n.kind == LiveNotice::Kind::RunInterrupted;
+                });
+            },
+            5000));
+        const LiveStatus st = session.status();
+        QVERIFY(!std::isfinite(st.updateRateHz));
+        QCOMPARE(st.phase, RunPhase::Idle);
+        QVERIFY(st.warnings & warning::kDisconnected);
+        QVERIFY(session.stopAndWait());
+        QVERIFY(runs.empty()); // nothing judged, also not at the stop
+        const auto it = std::find_if(notices.begin(), notices.end(), [](const LiveNotice &n) {
+            return n.kind == LiveNotice::Kind::RunInterrupted;
+        });
+        QCOMPARE(it->runIndex, 0);
+        QCOMPARE(it->pedalTimeS, s.session.run.pedalEvents[0].timeS);
+        // Interrupted at the last epoch received: the one before the cut.
+        QCOMPARE(it->timeS, s.times[cut - 1]);
+        QVERIFY(it->detail.contains(QLatin1String("receiver disconnected")));
     }
 
     void garbageAndWrongBaudRate()

@@ -313,6 +313,43 @@ private slots:
         QCOMPARE(ui::findUnclosedJournals(root).size(), 1);
     }
 
+    void receiverGoneShowsNoFixRateOrSpeed()
+    {
+        // After a pulled cable the last epoch (RTK fixed, 50 Hz, 46.7 km/h) describes a receiver
+        // that is gone: the panel shows it disconnected, not its last values.
+        ui::Language::set(QStringLiteral("en"));
+        LivePanel panel;
+        live::LiveStatus st;
+        st.connection = live::ConnectionState::Connected;
+        st.hasEpoch = true;
+        st.last.fixQuality = fix::kRtkFixed;
+        st.last.satellites = 18;
+        st.last.speedMps = 46.7 / 3.6;
+        st.updateRateHz = 50.0;
+        panel.showStatus(st);
+        QCOMPARE(panel.itemText(LivePanel::Item::Fix), QStringLiteral("RTK fixed"));
+        QCOMPARE(panel.itemText(LivePanel::Item::Rate), QStringLiteral("50.0 Hz"));
+        QCOMPARE(panel.itemText(LivePanel::Item::Speed), QStringLiteral("46.70 km/h"));
+        st.connection = live::ConnectionState::Reconnecting;
+        st.warnings |= live::warning::kDisconnected;
+        panel.showStatus(st);
+        for (LivePanel::Item i : {LivePanel::Item::Fix, LivePanel::Item::Rate,
+                                  LivePanel::Item::Speed, LivePanel::Item::Satellites})
+            QCOMPARE(panel.itemText(i), ui::Units::missing());
+        QVERIFY(panel.itemText(LivePanel::Item::Connection).contains(QStringLiteral("Link lost")));
+        // The interrupted run's notice, translated, with its time.
+        live::LiveNotice n;
+        n.kind = live::LiveNotice::Kind::RunInterrupted;
+        n.runIndex = 2;
+        n.timeS = 45296.5;
+        QCOMPARE(LivePanel::noticeText(n, ui::Units()),
+                 QStringLiteral("Run 3: recording interrupted at 45296.500 s of the GPS day "
+                                "(receiver disconnected); not judged."));
+        ui::Language::set(QStringLiteral("zh_CN"));
+        QVERIFY(LivePanel::noticeText(n, ui::Units()).contains(QStringLiteral("接收机断开")));
+        ui::Language::set(QStringLiteral("en"));
+    }
+
     void chineseTerms()
     {
         // The standard's terms, through the same translation the application installs.

@@ -578,7 +578,11 @@ void LivePanel::showStatus(const live::LiveStatus &st)
         conn += QStringLiteral("\n") + st.detail;
     set(Item::Connection, conn, connStyle);
 
-    if (st.hasEpoch) {
+    // The receiver's fix, speed and rate only while it is connected: after a pulled cable the
+    // last values would describe a receiver that is gone.
+    const bool receiverHere = st.connection == live::ConnectionState::Connected
+        || st.connection == live::ConnectionState::Closed;
+    if (st.hasEpoch && receiverHere) {
         const int q = st.last.fixQuality;
         set(Item::Fix, fixName(q),
             q == core::fix::kRtkFixed ? kOk : q == core::fix::kRtkFloat ? kWarn : kBad);
@@ -597,11 +601,9 @@ void LivePanel::showStatus(const live::LiveStatus &st)
                        Item::Heading})
             set(i, dash);
     }
-    set(Item::Rate,
-        std::isfinite(st.updateRateHz) ? tr("%1 Hz").arg(m_units.formatNumber(st.updateRateHz, 1))
-                                       : dash,
-        !std::isfinite(st.updateRateHz) ? QString()
-            : (st.warnings & live::warning::kLowRate) ? kBad : kOk);
+    const bool rateKnown = std::isfinite(st.updateRateHz) && receiverHere;
+    set(Item::Rate, rateKnown ? tr("%1 Hz").arg(m_units.formatNumber(st.updateRateHz, 1)) : dash,
+        !rateKnown ? QString() : (st.warnings & live::warning::kLowRate) ? kBad : kOk);
     const double since = st.secondsSinceLastEpoch();
     set(Item::SinceLastEpoch,
         std::isfinite(since) && rec ? m_units.formatTime(since, 1) : dash,
@@ -817,6 +819,10 @@ QString LivePanel::noticeText(const live::LiveNotice &n, const Units &units)
         return tr("A run could not be evaluated: %1").arg(n.detail);
     case live::LiveNotice::Kind::Gap:
         return tr("The receiver link was lost and reopened; the gap is marked in the journal.");
+    case live::LiveNotice::Kind::RunInterrupted:
+        return tr("Run %1: recording interrupted at %2 (receiver disconnected); not judged.")
+            .arg(n.runIndex + 1)
+            .arg(Labels::gpsTime(n.timeS, n.absoluteTime));
     }
     return n.detail;
 }
