@@ -1252,6 +1252,54 @@
         <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
         <translation>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</translation>
     </message>
+    <message>
+        <source>%1 not evaluable</source>
+        <translation>%1 not evaluable</translation>
+    </message>
+    <message>
+        <source>Pedal event outside the recorded data</source>
+        <translation>Pedal event outside the recorded data</translation>
+    </message>
+    <message>
+        <source>Did not stop (lowest speed %1)</source>
+        <translation>Did not stop (lowest speed %1)</translation>
+    </message>
+    <message>
+        <source>Gap of %1 in the recording (limit %2)</source>
+        <translation>Gap of %1 in the recording (limit %2)</translation>
+    </message>
+    <message>
+        <source>Only %1 of steady driving before the pedal (required %2)</source>
+        <translation>Only %1 of steady driving before the pedal (required %2)</translation>
+    </message>
+    <message>
+        <source>Speed before the pedal varies by %1 (limit %2)</source>
+        <translation>Speed before the pedal varies by %1 (limit %2)</translation>
+    </message>
+    <message>
+        <source>Mean speeds of the two halves before the pedal differ by %1 (limit %2)</source>
+        <translation>Mean speeds of the two halves before the pedal differ by %1 (limit %2)</translation>
+    </message>
+    <message>
+        <source>%1 %2 (required %3)</source>
+        <translation>%1 %2 (required %3)</translation>
+    </message>
+    <message>
+        <source>%1 %2 (limit %3)</source>
+        <translation>%1 %2 (limit %3)</translation>
+    </message>
+    <message>
+        <source>Leaves the lane by %1</source>
+        <translation>Leaves the lane by %1</translation>
+    </message>
+    <message>
+        <source>Brake coordination time %1 (limit %2)</source>
+        <translation>Brake coordination time %1 (limit %2)</translation>
+    </message>
+    <message>
+        <source>Braking: S_norm %1 (limit %2), MFDD %3 (limit %4)</source>
+        <translation>Braking: S_norm %1 (limit %2), MFDD %3 (limit %4)</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1622,6 +1670,10 @@ then log out and log in again (or restart the computer), then start the recordin
     <message>
         <source>Last run: run %1 of this recording</source>
         <translation>Last run: run %1 of this recording</translation>
+    </message>
+    <message>
+        <source>Run %1: recording interrupted at %2 (receiver disconnected); not judged.</source>
+        <translation>Run %1: recording interrupted at %2 (receiver disconnected); not judged.</translation>
     </message>
 </context>
 <context>
@@ -2138,10 +2190,6 @@ Recover it now and load its runs into the session?</translation>
         <translation>S_norm %1, MFDD %2</translation>
     </message>
     <message>
-        <source>S_norm ≤ %1 or MFDD ≥ %2</source>
-        <translation>S_norm ≤ %1 or MFDD ≥ %2</translation>
-    </message>
-    <message>
         <source>Overall</source>
         <translation>Overall</translation>
     </message>
@@ -2200,10 +2248,6 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Rejected messages</source>
         <translation>Rejected messages</translation>
-    </message>
-    <message>
-        <source>Epochs a / b / e / e0</source>
-        <translation>Epochs a / b / e / e0</translation>
     </message>
     <message>
         <source>Notes from the evaluation</source>
@@ -2299,6 +2343,18 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</source>
         <translation>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</translation>
+    </message>
+    <message>
+        <source>S_norm %1 or MFDD %2</source>
+        <translation>S_norm %1 or MFDD %2</translation>
+    </message>
+    <message>
+        <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): none out of range</source>
+        <translation>Test conditions (GB/T 44415-2024 5.1, 5.2.2): none out of range</translation>
+    </message>
+    <message>
+        <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</source>
+        <translation>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</translation>
     </message>
 </context>
 <context>

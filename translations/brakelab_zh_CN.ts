@@ -1249,6 +1249,54 @@
         <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
         <translation>简单接受，风险共担（ILAC-G8:09/2019 4.2.1）</translation>
     </message>
+    <message>
+        <source>%1 not evaluable</source>
+        <translation>%1无法评价</translation>
+    </message>
+    <message>
+        <source>Pedal event outside the recorded data</source>
+        <translation>制动踏板促动信号不在记录数据内</translation>
+    </message>
+    <message>
+        <source>Did not stop (lowest speed %1)</source>
+        <translation>未完全停止（最低车速 %1）</translation>
+    </message>
+    <message>
+        <source>Gap of %1 in the recording (limit %2)</source>
+        <translation>记录中断 %1（限值 %2）</translation>
+    </message>
+    <message>
+        <source>Only %1 of steady driving before the pedal (required %2)</source>
+        <translation>踏板促动前稳定行驶仅 %1（要求 %2）</translation>
+    </message>
+    <message>
+        <source>Speed before the pedal varies by %1 (limit %2)</source>
+        <translation>踏板促动前车速波动 %1（限值 %2）</translation>
+    </message>
+    <message>
+        <source>Mean speeds of the two halves before the pedal differ by %1 (limit %2)</source>
+        <translation>踏板促动前前后两段平均车速相差 %1（限值 %2）</translation>
+    </message>
+    <message>
+        <source>%1 %2 (required %3)</source>
+        <translation>%1 %2（要求 %3）</translation>
+    </message>
+    <message>
+        <source>%1 %2 (limit %3)</source>
+        <translation>%1 %2（限值 %3）</translation>
+    </message>
+    <message>
+        <source>Leaves the lane by %1</source>
+        <translation>出线 %1</translation>
+    </message>
+    <message>
+        <source>Brake coordination time %1 (limit %2)</source>
+        <translation>制动协调时间 %1（限值 %2）</translation>
+    </message>
+    <message>
+        <source>Braking: S_norm %1 (limit %2), MFDD %3 (limit %4)</source>
+        <translation>制动性能：S_norm %1（限值 %2），MFDD %3（限值 %4）</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1619,6 +1667,10 @@ then log out and log in again (or restart the computer), then start the recordin
     <message>
         <source>Last run: run %1 of this recording</source>
         <translation>上一次制动：本次记录第 %1 次</translation>
+    </message>
+    <message>
+        <source>Run %1: recording interrupted at %2 (receiver disconnected); not judged.</source>
+        <translation>第 %1 次制动：记录于 %2 中断（接收机断开），不作判定。</translation>
     </message>
 </context>
 <context>
@@ -2131,10 +2183,6 @@ Recover it now and load its runs into the session?</source>
         <translation>S_norm %1，MFDD %2</translation>
     </message>
     <message>
-        <source>S_norm ≤ %1 or MFDD ≥ %2</source>
-        <translation>S_norm ≤ %1 或 MFDD ≥ %2</translation>
-    </message>
-    <message>
         <source>Overall</source>
         <translation>总评</translation>
     </message>
@@ -2193,10 +2241,6 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Rejected messages</source>
         <translation>被拒绝的报文</translation>
-    </message>
-    <message>
-        <source>Epochs a / b / e / e0</source>
-        <translation>测量点 a / b / e / e0</translation>
     </message>
     <message>
         <source>Notes from the evaluation</source>
@@ -2291,6 +2335,18 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</source>
         <translation>U = k·u，k = 2（约 95 %）。展开某一测量值的行可查看其不确定度分量。</translation>
+    </message>
+    <message>
+        <source>S_norm %1 or MFDD %2</source>
+        <translation>S_norm %1 或 MFDD %2</translation>
+    </message>
+    <message>
+        <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): none out of range</source>
+        <translation>试验条件（GB/T 44415—2024 5.1、5.2.2）：均在范围内</translation>
+    </message>
+    <message>
+        <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</source>
+        <translation>试验条件（GB/T 44415—2024 5.1、5.2.2）：%1 项超出范围</translation>
     </message>
 </context>
 <context>

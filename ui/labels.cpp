@@ -3,6 +3,7 @@
 
 #include "ui/language.h"
 
+#include "core/report/inspection_record.h"
 #include "core/report/text_report.h"
 
 #include <cmath>
@@ -76,6 +77,117 @@ QString Labels::status(core::CheckStatus s)
         break;
     }
     return tr("Not evaluable");
+}
+
+namespace {
+
+const core::VerdictResult *findVerdict(const core::BrakeRunResult &r, const QString &id)
+{
+    for (const core::VerdictResult &v : r.verdicts)
+        if (v.id == id)
+            return &v;
+    return nullptr;
+}
+
+/// Values of the form in the units Table A.1 prints (wind in m/s, whatever the display speed
+/// unit); grades as percentages with two decimals.
+QString shownValue(const core::CheckResult &c, double v, const Units &u)
+{
+    if (c.id == QLatin1String("road_slope") || c.id == QLatin1String("transverse_slope"))
+        return std::isfinite(v) ? u.formatNumber(v * 100.0, 2) + QStringLiteral(" %")
+                                : Units::missing();
+    if (c.id == QLatin1String("wind_speed"))
+        return std::isfinite(v) ? u.formatNumber(v, 1) + QStringLiteral(" m/s") : Units::missing();
+    return u.formatWithUnit(v, c.unit);
+}
+
+} // namespace
+
+int Labels::laneDecimals()
+{
+    return core::recordFigureSpec(core::RecordFigure::LaneDeparture).decimals;
+}
+
+QString Labels::checkValue(const core::CheckResult &c, const Units &u, bool absoluteTime)
+{
+    // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
+    if (c.id == QLatin1String("pedal_event"))
+        return std::isfinite(c.measured) ? gpsTime(c.measured, absoluteTime) : Units::missing();
+    return shownValue(c, c.measured, u);
+}
+
+QString Labels::checkLimit(const core::CheckResult &c, const Units &u)
+{
+    if (!std::isfinite(c.limit))
+        return QString();
+    if (c.id == QLatin1String("ambient_temperature"))
+        return QStringLiteral("%1 … %2").arg(u.formatNumber(0.0, 1), u.formatNumber(40.0, 1))
+            + QStringLiteral(" °C");
+    if (c.id == QLatin1String("rtk_fixed"))
+        return shownValue(c, c.limit, u); // all of them, not "at least"
+    const bool atLeast = c.id == QLatin1String("data_rate")
+        || c.id == QLatin1String("pre_pedal_duration");
+    const bool below = c.id == QLatin1String("stopped");
+    return (atLeast ? QStringLiteral("≥ ") : below ? QStringLiteral("< ") : QStringLiteral("≤ "))
+        + shownValue(c, c.limit, u);
+}
+
+QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool absoluteTime)
+{
+    const QString value = checkValue(c, u, absoluteTime);
+    const QString limit = checkLimit(c, u);
+    if (c.status == core::CheckStatus::NotEvaluable)
+        return tr("%1 not evaluable").arg(checkName(c.id));
+    if (c.id == QLatin1String("pedal_event"))
+        return tr("Pedal event outside the recorded data");
+    if (c.id == QLatin1String("stopped"))
+        return tr("Did not stop (lowest speed %1)").arg(value);
+    if (c.id == QLatin1String("no_gap"))
+        return tr("Gap of %1 in the recording (limit %2)").arg(value, limit);
+    if (c.id == QLatin1String("pre_pedal_duration"))
+        return tr("Only %1 of steady driving before the pedal (required %2)").arg(value, limit);
+    if (c.id == QLatin1String("speed_steadiness"))
+        return tr("Speed before the pedal varies by %1 (limit %2)").arg(value, limit);
+    if (c.id == QLatin1String("speed_halves"))
+        return tr("Mean speeds of the two halves before the pedal differ by %1 (limit %2)")
+            .arg(value, limit);
+    if (c.id == QLatin1String("rtk_fixed") || c.id == QLatin1String("data_rate"))
+        return tr("%1 %2 (required %3)").arg(checkName(c.id), value, limit);
+    return tr("%1 %2 (limit %3)").arg(checkName(c.id), value, limit);
+}
+
+QString Labels::verdictLimit(const core::VerdictResult &v, const Units &u)
+{
+    if (!std::isfinite(v.limit))
+        return QString();
+    const QString cmp = v.id == QLatin1String("mfdd") ? QStringLiteral("≥ ") : QStringLiteral("≤ ");
+    // The limit with the precision of its value, as the record prints it.
+    if (v.id == QLatin1String("lane"))
+        return cmp + u.formatDistance(v.limit, laneDecimals());
+    if (v.id == QLatin1String("distance"))
+        return cmp + u.formatDistance(v.limit, 2);
+    return cmp + u.formatWithUnit(v.limit, v.unit);
+}
+
+QString Labels::verdictFailure(const core::BrakeRunResult &r, const core::VerdictResult &v,
+                               const Units &u)
+{
+    if (v.id == QLatin1String("lane"))
+        return tr("Leaves the lane by %1").arg(u.formatDistance(v.measured, laneDecimals()));
+    if (v.id == QLatin1String("coordination_time"))
+        return tr("Brake coordination time %1 (limit %2)")
+            .arg(u.formatTime(v.measured, 3), verdictLimit(v, u));
+    if (v.id == QLatin1String("braking")) {
+        const core::VerdictResult *d = findVerdict(r, QStringLiteral("distance"));
+        const core::VerdictResult *m = findVerdict(r, QStringLiteral("mfdd"));
+        return tr("Braking: S_norm %1 (limit %2), MFDD %3 (limit %4)")
+            .arg(d ? u.formatDistance(d->measured, 2) : Units::missing(),
+                 d ? verdictLimit(*d, u) : Units::missing(),
+                 m ? u.formatDecel(m->measured) : Units::missing(),
+                 m ? verdictLimit(*m, u) : Units::missing());
+    }
+    return tr("%1 %2 (limit %3)")
+        .arg(verdictName(v.id), u.formatWithUnit(v.measured, v.unit), verdictLimit(v, u));
 }
 
 QString Labels::uncertaintyInput(const QString &key)

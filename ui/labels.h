@@ -23,6 +23,21 @@ public:
     static QString checkName(const QString &id);   ///< validity / environment check ids
     static QString verdictName(const QString &id); ///< "braking", "distance", ...
     static QString status(core::CheckStatus s);
+    /// A check's measured value and its limit with the comparison ("≥ 20.0 Hz"), as the results
+    /// view lists them; the banner quotes the same texts.
+    static QString checkValue(const core::CheckResult &c, const Units &units, bool absoluteTime);
+    static QString checkLimit(const core::CheckResult &c, const Units &units);
+    /// What went wrong, for a check that did not pass: "RTK fixed solution 0.0 % (required
+    /// 100.0 %)", "Did not stop (lowest speed 46.70 km/h)", "Wind speed 6.5 m/s (limit ≤ 3.0 m/s)".
+    static QString checkFailure(const core::CheckResult &c, const Units &units, bool absoluteTime);
+    /// A GB 7258 verdict's limit with its comparison, and what went wrong for a failed one
+    /// ("Leaves the lane by 0.140 m").
+    static QString verdictLimit(const core::VerdictResult &v, const Units &units);
+    /// Decimals of Δd wherever it is shown: the record's (core::recordFigureSpec), so the run
+    /// list, the results view and the record agree.
+    static int laneDecimals();
+    static QString verdictFailure(const core::BrakeRunResult &r, const core::VerdictResult &v,
+                                  const Units &units);
     /// Pass / Fail / Invalid / Not judged for a whole run.
     static QString runStatus(const core::BrakeRunResult &r);
     static QString errorText(core::ErrorCode code);

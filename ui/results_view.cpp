@@ -165,15 +165,23 @@ void ResultsView::rebuild()
     const core::BrakeRunResult &r = m_run;
     const Units &u = m_units;
 
-    // ---- Banner: valid? passes? why not? --------------------------------------------------
+    // ---- Banner: valid? passes? what went wrong? -------------------------------------------
+    // It says the failure with its value ("RTK fixed solution 0.0 % (required 100.0 %)"), not
+    // the requirement: a run is invalid for the checks and the test conditions that fail.
     QStringList why;
+    int notPassed = 0;
     for (const core::CheckResult &c : r.checks)
-        if (c.status != core::CheckStatus::Pass)
-            why << Labels::checkName(c.id);
+        if (c.status != core::CheckStatus::Pass) {
+            why << Labels::checkFailure(c, u, m_absoluteTime);
+            ++notPassed;
+        }
+    for (const core::CheckResult &c : r.environment)
+        if (c.status == core::CheckStatus::Fail)
+            why << Labels::checkFailure(c, u, m_absoluteTime);
     QString text;
     QColor back;
     if (!r.valid) {
-        text = tr("Run %1: INVALID — %2").arg(m_number).arg(why.join(QStringLiteral(", ")));
+        text = tr("Run %1: INVALID — %2").arg(m_number).arg(why.join(QStringLiteral("; ")));
         back = QColor(0xff, 0xe0, 0xa0);
     } else if (r.overall == core::CheckStatus::Pass) {
         text = tr("Run %1: PASS — valid run, every GB 7258 limit met").arg(m_number);
@@ -183,8 +191,8 @@ void ResultsView::rebuild()
         for (const core::VerdictResult &v : r.verdicts)
             if (v.status == core::CheckStatus::Fail && v.id != QLatin1String("distance")
                 && v.id != QLatin1String("mfdd"))
-                failed << Labels::verdictName(v.id);
-        text = tr("Run %1: FAIL — %2").arg(m_number).arg(failed.join(QStringLiteral(", ")));
+                failed << Labels::verdictFailure(r, v, u);
+        text = tr("Run %1: FAIL — %2").arg(m_number).arg(failed.join(QStringLiteral("; ")));
         back = QColor(0xff, 0xc9, 0xc9);
     } else if (r.overall == core::CheckStatus::ConditionalPass
                || r.overall == core::CheckStatus::ConditionalFail) {
@@ -255,9 +263,9 @@ void ResultsView::rebuild()
                 it->setToolTip(c, tip);
         return it;
     };
-    auto limitOf = [&](const QString &id, const QString &cmp, auto fmt) -> QString {
+    auto limitOf = [&](const QString &id) -> QString {
         const core::VerdictResult *v = verdict(r, id);
-        return v && std::isfinite(v->limit) ? cmp + u' ' + fmt(v->limit) : QString();
+        return v ? Labels::verdictLimit(*v, u) : QString();
     };
     auto statusOf = [&](const QString &id) -> std::optional<core::CheckStatus> {
         const core::VerdictResult *v = verdict(r, id);
@@ -325,10 +333,6 @@ void ResultsView::rebuild()
     const QString mSuffix = QStringLiteral(" m");
     const QString aSuffix = QStringLiteral(" m/s²");
 
-    auto dist = [&](double v) { return u.formatDistance(v); };
-    auto decel = [&](double v) { return u.formatDecel(v); };
-    auto time = [&](double v) { return u.formatTime(v); };
-
     // ---- Clause 7 figures --------------------------------------------------------------------
     QTreeWidgetItem *fig = section(tr("Results (GB/T 44415-2024 clause 7)"));
     using UF = core::UncertainFigure;
@@ -341,7 +345,7 @@ void ResultsView::rebuild()
                    std::nullopt, gbt + QStringLiteral("7.2")),
                UF::BrakingDistance, 1.0, mSuffix);
     QTreeWidgetItem *mfddRow = row(fig, QStringLiteral("mfdd"), tr("Mean fully developed deceleration MFDD"),
-        withU(UF::Mfdd, r.mfddMps2, 1.0, 2, aSuffix), limitOf(QStringLiteral("mfdd"), QStringLiteral("≥"), decel),
+        withU(UF::Mfdd, r.mfddMps2, 1.0, 2, aSuffix), limitOf(QStringLiteral("mfdd")),
         statusOf(QStringLiteral("mfdd")), gbt + QStringLiteral("7.3"),
         tr("v_b = %1, v_e = %2, S_b = %3, S_e = %4")
             .arg(u.formatSpeed(r.vBMps), u.formatSpeed(r.vEMps), u.formatDistance(r.sBM),
@@ -349,7 +353,7 @@ void ResultsView::rebuild()
     budgetRows(mfddRow, UF::Mfdd, 1.0, aSuffix);
     QTreeWidgetItem *trRow = row(fig, QStringLiteral("coordination_time"), tr("Brake coordination time t_r"),
         withU(UF::CoordinationTime, r.coordinationTimeS, 1.0, 3, QStringLiteral(" s")),
-        limitOf(QStringLiteral("coordination_time"), QStringLiteral("≤"), time),
+        limitOf(QStringLiteral("coordination_time")),
         statusOf(QStringLiteral("coordination_time")), gbt + QStringLiteral("7.4"),
         tr("threshold %1 (%2)")
             .arg(u.formatDecel(r.coordinationThresholdMps2),
@@ -358,7 +362,7 @@ void ResultsView::rebuild()
     budgetRows(row(fig, QStringLiteral("corrected_distance"),
                    tr("Corrected braking distance S_norm (at %1)").arg(u.formatSpeed(r.nominalSpeedMps)),
                    withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2, mSuffix),
-                   limitOf(QStringLiteral("distance"), QStringLiteral("≤"), dist),
+                   limitOf(QStringLiteral("distance")),
                    statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5")),
                UF::CorrectedDistance, 1.0, mSuffix);
     row(fig, QStringLiteral("distance_correction"), tr("Distance correction ΔS = S_norm − S"),
@@ -381,11 +385,11 @@ void ResultsView::rebuild()
                    withU(UF::LateralDeviation, r.lateralDeviationM, 1.0, 3, mSuffix), {},
                    std::nullopt, QStringLiteral("GB/T 44415 A.1")),
                UF::LateralDeviation, 1.0, mSuffix);
-    QString laneValue = withU(UF::LaneDeparture, r.laneDepartureM, 1.0, 3, mSuffix);
+    QString laneValue = withU(UF::LaneDeparture, r.laneDepartureM, 1.0, Labels::laneDecimals(), mSuffix);
     if (std::isfinite(r.laneDepartureM))
         laneValue += r.laneDepartureM > 0 ? tr(" (leaves the lane)") : tr(" (inside)");
     budgetRows(row(fig, QStringLiteral("lane_departure"), tr("Lane departure Δd"), laneValue,
-        limitOf(QStringLiteral("lane"), QStringLiteral("≤"), dist), statusOf(QStringLiteral("lane")),
+        limitOf(QStringLiteral("lane")), statusOf(QStringLiteral("lane")),
         gbt + QStringLiteral("7.7.2"),
         tr("W_x = %1, L = %2, W = %3")
             .arg(u.formatDistance(r.laneWidthM), u.formatDistance(r.vehicleLengthM),
@@ -405,12 +409,13 @@ void ResultsView::rebuild()
             value = tr("S_norm %1, MFDD %2")
                         .arg(d ? u.formatDistance(d->measured) : Units::missing(),
                              m ? u.formatDecel(m->measured) : Units::missing());
-            limit = tr("S_norm ≤ %1 or MFDD ≥ %2")
-                        .arg(d ? u.formatDistance(d->limit, 1) : Units::missing(),
-                             m ? u.formatDecel(m->limit) : Units::missing());
+            limit = tr("S_norm %1 or MFDD %2")
+                        .arg(d ? Labels::verdictLimit(*d, u) : Units::missing(),
+                             m ? Labels::verdictLimit(*m, u) : Units::missing());
         } else {
-            value = u.formatWithUnit(v.measured, v.unit);
-            limit = QStringLiteral("≤ ") + u.formatWithUnit(v.limit, v.unit);
+            value = v.id == QLatin1String("lane") ? u.formatDistance(v.measured, Labels::laneDecimals())
+                                                  : u.formatWithUnit(v.measured, v.unit);
+            limit = Labels::verdictLimit(v, u);
         }
         QTreeWidgetItem *vr = row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id),
                                   value, limit, v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
@@ -445,32 +450,33 @@ void ResultsView::rebuild()
     }
 
     // ---- Validity checks ---------------------------------------------------------------------
-    QTreeWidgetItem *chk = section(r.valid ? tr("Validity checks: all passed")
-                                           : tr("Validity checks: %1 not passed").arg(why.size()));
+    QTreeWidgetItem *chk = section(notPassed == 0 ? tr("Validity checks: all passed")
+                                                  : tr("Validity checks: %1 not passed").arg(notPassed));
     auto slopeText = [&](double ratio) {
         return std::isfinite(ratio) ? u.formatNumber(ratio * 100.0, 2) + QStringLiteral(" %")
                                     : Units::missing();
     };
-    for (const core::CheckResult &c : r.checks) {
-        const bool slope = c.id == QLatin1String("road_slope");
-        QString limit;
-        if (slope) {
-            limit = QStringLiteral("≤ ") + slopeText(c.limit);
-        } else if (std::isfinite(c.limit)) {
-            const bool atLeast = c.id == QLatin1String("data_rate")
-                || c.id == QLatin1String("pre_pedal_duration") || c.id == QLatin1String("rtk_fixed");
-            const bool below = c.id == QLatin1String("stopped");
-            limit = (atLeast ? QStringLiteral("≥ ") : below ? QStringLiteral("< ")
-                                                            : QStringLiteral("≤ "))
-                + u.formatWithUnit(c.limit, c.unit);
-        }
-        // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
-        QString value = c.id == QLatin1String("pedal_event") && std::isfinite(c.measured)
-            ? Labels::gpsTime(c.measured, m_absoluteTime)
-            : slope ? slopeText(c.measured)
-                    : u.formatWithUnit(c.measured, c.unit);
-        row(chk, QStringLiteral("check:") + c.id, Labels::checkName(c.id), value, limit, c.status,
-            c.clause, Labels::note(c.reason, u, m_absoluteTime));
+    auto checkRows = [&](QTreeWidgetItem *parent, const std::vector<core::CheckResult> &list,
+                         const QString &keyPrefix) {
+        for (const core::CheckResult &c : list)
+            row(parent, keyPrefix + c.id, Labels::checkName(c.id),
+                Labels::checkValue(c, u, m_absoluteTime), Labels::checkLimit(c, u), c.status,
+                c.clause, Labels::note(c.reason, u, m_absoluteTime));
+    };
+    checkRows(chk, r.checks, QStringLiteral("check:"));
+    // ---- Test conditions of the form (GB/T 44415-2024 5.1, 5.2.2): one out of range makes the
+    // run invalid (docs/clause7-readings.md R13); one not given is a deviation.
+    if (!r.environment.empty()) {
+        const auto failed = std::count_if(r.environment.begin(), r.environment.end(),
+                                          [](const core::CheckResult &c) {
+                                              return c.status == core::CheckStatus::Fail;
+                                          });
+        QTreeWidgetItem *env = section(failed == 0
+                                           ? tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): "
+                                                "none out of range")
+                                           : tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): "
+                                                "%1 out of range").arg(failed));
+        checkRows(env, r.environment, QStringLiteral("environment:"));
     }
 
     // ---- Processing --------------------------------------------------------------------------
@@ -517,8 +523,6 @@ void ResultsView::rebuild()
     row(proc, QStringLiteral("origin"), tr("ENU origin"), origin, {}, std::nullopt,
         QStringLiteral("GB/T 44415 5.4.1.5"));
     row(proc, QStringLiteral("rejected"), tr("Rejected messages"), QString::number(m_rejected));
-    row(proc, QStringLiteral("epochs"), tr("Epochs a / b / e / e0"),
-        QStringLiteral("%1 / %2 / %3 / %4").arg(r.epochA).arg(r.epochB).arg(r.epochE).arg(r.epochE0));
 
     // ---- Notes -------------------------------------------------------------------------------
     // Why each check did not pass (also the check's tooltip), then the core's notes; a reason

@@ -143,7 +143,7 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
     case ColTr:
         return m_units.formatNumber(r->coordinationTimeS, 3);
     case ColLane:
-        return m_units.formatNumber(r->laneDepartureM, 2);
+        return m_units.formatNumber(r->laneDepartureM, Labels::laneDecimals());
     case ColStatus:
         return Labels::runStatus(*r);
     default:

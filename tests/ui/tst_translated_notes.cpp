@@ -5,6 +5,7 @@
 // en, with the core's numbers in the display units.
 #include "core/analysis/brake_analysis.h"
 #include "core/formats/csv_run.h"
+#include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "ui/fonts.h"
 #include "ui/labels.h"
@@ -207,8 +208,15 @@ private slots:
         const QString gapText = zh ? QStringLiteral("记录中断 %1。") : QStringLiteral("The recording has a gap of %1.");
         QCOMPARE(view->detailText(QStringLiteral("check:no_gap")),
                  gapText.arg(units.formatTime(gap->reason.values[0])));
-        QVERIFY(view->bannerText().contains(zh ? QStringLiteral("记录无中断")
-                                               : QStringLiteral("No gap in the recording")));
+        // The banner says the failure with its value, not the requirement's name.
+        QVERIFY2(view->bannerText().contains(
+                     (zh ? QStringLiteral("记录中断 %1（限值 %2）")
+                         : QStringLiteral("Gap of %1 in the recording (limit %2)"))
+                         .arg(view->valueText(QStringLiteral("check:no_gap")),
+                              view->limitText(QStringLiteral("check:no_gap")))),
+                 qPrintable(view->bannerText()));
+        QVERIFY(!view->bannerText().contains(zh ? QStringLiteral("记录无中断")
+                                                : QStringLiteral("No gap in the recording")));
 
         // The other language at once, without reloading.
         w.setLanguage(zh ? QStringLiteral("en") : QStringLiteral("zh_CN"));
@@ -217,6 +225,102 @@ private slots:
                                  : QStringLiteral("记录中断 %1。");
         QCOMPARE(view->detailText(QStringLiteral("check:no_gap")),
                  other.arg(units.formatTime(gap->reason.values[0])));
+    }
+
+    // ---- The banner names the failure, with its value -------------------------------------------
+    void bannerSaysTheFailure_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+        QTest::newRow("en") << QStringLiteral("en");
+    }
+
+    void bannerSaysTheFailure()
+    {
+        QFETCH(QString, lang);
+        const bool zh = lang == QLatin1String("zh_CN");
+        ui::Language::set(lang);
+        const LimitPreset *preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+        QVERIFY(preset);
+        sim::SimConfig cfg;
+        cfg.rateHz = 50;
+        cfg.runs = 1;
+        cfg.seed = 5;
+        const RecordedRun log = sim::simulate(cfg).run;
+        TestConditions cond;
+        cond.preset = preset;
+        cond.vehicleLengthM = 4.6;
+        cond.vehicleWidthM = 1.8;
+        auto evaluate = [&](const RecordedRun &l, const TestConditions &c) {
+            Result<LogAnalysis> a = analyzeLog(l, c);
+            if (!a || a->runs.empty())
+                qFatal("no run");
+            return a->runs.front();
+        };
+        ui::ResultsView view;
+        view.resize(1000, 700);
+        const ui::Units units;
+
+        // A car that leaves a 1.9 m lane: "FAIL — leaves the lane by 0.xx m", not "within the
+        // lane"; the limit with the value's precision in both places.
+        TestConditions narrow = cond;
+        narrow.laneWidthM = 1.9;
+        const BrakeRunResult lane = evaluate(log, narrow);
+        QCOMPARE(lane.overall, CheckStatus::Fail);
+        view.setRun(log, lane, preset, QStringLiteral("preset"), 1);
+        const QString dd = units.formatDistance(lane.laneDepartureM, 2);
+        QCOMPARE(view.bannerText(), zh ? QStringLiteral("第 1 次制动：不合格 — 出线 %1").arg(dd)
+                                       : QStringLiteral("Run 1: FAIL — Leaves the lane by %1").arg(dd));
+        QCOMPARE(view.limitText(QStringLiteral("lane_departure")), QStringLiteral("≤ 0.00 m"));
+        QCOMPARE(view.limitText(QStringLiteral("verdict:lane")), QStringLiteral("≤ 0.00 m"));
+        QCOMPARE(view.valueText(QStringLiteral("verdict:lane")), dd);
+        // Internals stay off the screen: no epoch indices.
+        QVERIFY(view.valueText(QStringLiteral("epochs")).isEmpty());
+
+        // A recording that ends while braking: "did not stop (lowest speed …)".
+        RecordedRun cut = log;
+        const double until = log.pedalEvents.front().timeS + 0.8;
+        cut.epochs.erase(std::remove_if(cut.epochs.begin(), cut.epochs.end(),
+                                        [&](const GnssEpoch &e) { return e.timeS > until; }),
+                         cut.epochs.end());
+        const BrakeRunResult moving = evaluate(cut, cond);
+        QVERIFY(!moving.valid);
+        view.setRun(cut, moving, preset, QStringLiteral("preset"), 1);
+        const QString lowest = view.valueText(QStringLiteral("check:stopped"));
+        QVERIFY2(view.bannerText().contains(zh ? QStringLiteral("未完全停止（最低车速 %1）").arg(lowest)
+                                               : QStringLiteral("Did not stop (lowest speed %1)").arg(lowest)),
+                 qPrintable(view.bannerText()));
+        QVERIFY(!view.bannerText().contains(zh ? QStringLiteral("车辆完全停止")
+                                               : QStringLiteral("Vehicle came to a stop")));
+
+        // 0 % RTK fixed: the share and the requirement.
+        RecordedRun floating = log;
+        for (GnssEpoch &e : floating.epochs)
+            e.fixQuality = fix::kRtkFloat;
+        const BrakeRunResult fl = evaluate(floating, cond);
+        view.setRun(floating, fl, preset, QStringLiteral("preset"), 1);
+        const QString zero = units.formatNumber(0.0, 1) + QStringLiteral(" %");
+        const QString all = units.formatNumber(100.0, 1) + QStringLiteral(" %");
+        QVERIFY2(view.bannerText().contains(zh ? QStringLiteral("RTK 固定解 %1（要求 %2）").arg(zero, all)
+                                               : QStringLiteral("RTK fixed solution %1 (required %2)")
+                                                     .arg(zero, all)),
+                 qPrintable(view.bannerText()));
+
+        // Wind 6.5 m/s (5.1.2): invalid, the condition listed out of range, the checks passed.
+        InspectionForm form;
+        form.windSpeedMps = 6.5;
+        TestConditions windy = cond;
+        windy.environment = environmentChecks(form);
+        const BrakeRunResult w = evaluate(log, windy);
+        view.setRun(log, w, preset, QStringLiteral("preset"), 1);
+        QCOMPARE(view.bannerText(),
+                 zh ? QStringLiteral("第 1 次制动：无效 — 风速 6.5 m/s（限值 ≤ 3.0 m/s）")
+                    : QStringLiteral("Run 1: INVALID — Wind speed 6.5 m/s (limit ≤ 3.0 m/s)"));
+        QCOMPARE(view.verdictText(QStringLiteral("environment:wind_speed")),
+                 Labels::status(CheckStatus::Fail));
+        QCOMPARE(view.valueText(QStringLiteral("overall")), Labels::runStatus(w));
+        QCOMPARE(Labels::runStatus(w), zh ? QStringLiteral("无效") : QStringLiteral("Invalid"));
+        ui::Language::set(QStringLiteral("en"));
     }
 
     // ---- Decoder diagnostics stay as the receiver's words, their place is translated -----------
