@@ -162,6 +162,8 @@ private slots:
     void verifyChecksTheSeal();
     void desktopSealsWithPreferencesKey();
     void verifyAcceptsGuiLoadedNmea();
+    void environmentOutOfRangeRecordInvalid_data();
+    void environmentOutOfRangeRecordInvalid();
 
 private:
     QTemporaryDir m_dir;
@@ -832,6 +834,49 @@ void TestRecordPdf::annexPagesAndDeviations()
     QCOMPARE(pdfPages(bare), 4);
     QVERIFY(!squeezed(pdfText(bare)).contains(QStringLiteral("±")));
     QVERIFY(!pdfText(plain).contains(zh ? QStringLiteral("附录 A") : QStringLiteral("Annex A")));
+}
+
+void TestRecordPdf::environmentOutOfRangeRecordInvalid_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    QTest::newRow("en") << QStringLiteral("en");
+}
+
+void TestRecordPdf::environmentOutOfRangeRecordInvalid()
+{
+    // Wind 6.5 m/s > 3 m/s (GB/T 44415-2024 5.1.2): page 2 lists it not met, and the run is
+    // invalid on page 1 and in the summary too, as `analyze --meta` says (docs R13).
+    REQUIRE_POPPLER();
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    const QString log = writeRuns(m_dir, QStringLiteral("windy_%1.csv").arg(lang), 2, 41);
+    const QString meta = m_dir.filePath(QStringLiteral("windy_%1.json").arg(lang));
+    {
+        QFile f(meta);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"vehicle_length_m": 4.6, "vehicle_width_m": 1.8, "ambient_temperature_c": 18,
+                    "wind_speed_ms": 6.5, "humidity_percent": 60, "transverse_slope_percent": 1.0,
+                    "preset": "passenger-unladen"})");
+    }
+    const QString pdf = m_dir.filePath(QStringLiteral("windy_%1.pdf").arg(lang));
+    QCOMPARE(cli({ QStringLiteral("report"), log, QStringLiteral("-o"), pdf, QStringLiteral("--meta"),
+                 meta, QStringLiteral("--lang"), lang }),
+        0);
+    const QString text = squeezed(pdfText(pdf));
+    const QString conclusion = zh ? QStringLiteral("检验结论：无效(不满足试验条件")
+                                  : QStringLiteral("Conclusion:Invalid(thetestconditionswerenotmet");
+    QCOMPARE(text.count(conclusion), 2);
+    QVERIFY(!text.contains(zh ? QStringLiteral("检验结论：合格") : QStringLiteral("Conclusion:Pass")));
+    QVERIFY(!text.contains(zh ? QStringLiteral("检验结论：不合格") : QStringLiteral("Conclusion:Fail")));
+    // The summary counts no valid run.
+    const QString layout = run(tool("pdftotext"), { QStringLiteral("-enc"), QStringLiteral("UTF-8"),
+                                                    QStringLiteral("-layout"), pdf, QStringLiteral("-") });
+    const QRegularExpression none(
+        zh ? QStringLiteral("^\\s*(0\\s+){%1}有效次数").arg(kRecordFigureCount)
+           : QStringLiteral("^\\s*(0\\s+){%1}Valid runs").arg(kRecordFigureCount),
+        QRegularExpression::MultilineOption);
+    QVERIFY2(none.match(layout).hasMatch(), qPrintable(layout.right(1500)));
 }
 
 QTEST_MAIN(TestRecordPdf)
