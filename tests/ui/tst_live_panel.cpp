@@ -337,6 +337,10 @@ private slots:
                                   LivePanel::Item::Speed, LivePanel::Item::Satellites})
             QCOMPARE(panel.itemText(i), ui::Units::missing());
         QVERIFY(panel.itemText(LivePanel::Item::Connection).contains(QStringLiteral("Link lost")));
+        if (const QString png = qEnvironmentVariable("BRAKELAB_LIVE_GONE_SCREENSHOT"); !png.isEmpty()) {
+            panel.resize(420, 760);
+            panel.grab().save(png);
+        }
         // The interrupted run's notice, translated, with its time.
         live::LiveNotice n;
         n.kind = live::LiveNotice::Kind::RunInterrupted;

@@ -258,8 +258,15 @@ private slots:
             return a->runs.front();
         };
         ui::ResultsView view;
-        view.resize(1000, 700);
+        view.resize(900, 760);
         const ui::Units units;
+        // BRAKELAB_RESULTS_SCREENSHOTS=DIR: each case rendered to DIR/results_<case>_<lang>.png.
+        const QString shots = qEnvironmentVariable("BRAKELAB_RESULTS_SCREENSHOTS");
+        auto shot = [&](const char *name) {
+            if (!shots.isEmpty())
+                view.grab().save(QDir(shots).filePath(
+                    QStringLiteral("results_%1_%2.png").arg(QLatin1String(name), lang)));
+        };
 
         // A car that leaves a 1.9 m lane: "FAIL — leaves the lane by 0.xx m", not "within the
         // lane"; the limit with the value's precision in both places.
@@ -276,6 +283,7 @@ private slots:
         QCOMPARE(view.valueText(QStringLiteral("verdict:lane")), dd);
         // Internals stay off the screen: no epoch indices.
         QVERIFY(view.valueText(QStringLiteral("epochs")).isEmpty());
+        shot("lane");
 
         // A recording that ends while braking: "did not stop (lowest speed …)".
         RecordedRun cut = log;
@@ -286,6 +294,7 @@ private slots:
         const BrakeRunResult moving = evaluate(cut, cond);
         QVERIFY(!moving.valid);
         view.setRun(cut, moving, preset, QStringLiteral("preset"), 1);
+        shot("not_stopped");
         const QString lowest = view.valueText(QStringLiteral("check:stopped"));
         QVERIFY2(view.bannerText().contains(zh ? QStringLiteral("未完全停止（最低车速 %1）").arg(lowest)
                                                : QStringLiteral("Did not stop (lowest speed %1)").arg(lowest)),
@@ -299,6 +308,7 @@ private slots:
             e.fixQuality = fix::kRtkFloat;
         const BrakeRunResult fl = evaluate(floating, cond);
         view.setRun(floating, fl, preset, QStringLiteral("preset"), 1);
+        shot("rtk");
         const QString zero = units.formatNumber(0.0, 1) + QStringLiteral(" %");
         const QString all = units.formatNumber(100.0, 1) + QStringLiteral(" %");
         QVERIFY2(view.bannerText().contains(zh ? QStringLiteral("RTK 固定解 %1（要求 %2）").arg(zero, all)
@@ -313,6 +323,8 @@ private slots:
         windy.environment = environmentChecks(form);
         const BrakeRunResult w = evaluate(log, windy);
         view.setRun(log, w, preset, QStringLiteral("preset"), 1);
+        view.show();
+        shot("wind");
         QCOMPARE(view.bannerText(),
                  zh ? QStringLiteral("第 1 次制动：无效 — 风速 6.5 m/s（限值 ≤ 3.0 m/s）")
                     : QStringLiteral("Run 1: INVALID — Wind speed 6.5 m/s (limit ≤ 3.0 m/s)"));
