@@ -12,10 +12,10 @@
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
 #include "core/analysis/result_json.h"
-#include "core/report/session.h"
-#include "core/report/text_report.h"
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
+#include "core/report/session.h"
+#include "core/report/text_report.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
 

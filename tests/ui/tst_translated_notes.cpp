@@ -8,12 +8,15 @@
 #include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "ui/fonts.h"
+#include "ui/inspection_form.h"
 #include "ui/labels.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
 #include "ui/results_view.h"
+#include "ui/run_list_model.h"
 #include "ui/units.h"
 
+#include <QDoubleSpinBox>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -333,6 +336,46 @@ private slots:
         QCOMPARE(view.valueText(QStringLiteral("overall")), Labels::runStatus(w));
         QCOMPARE(Labels::runStatus(w), zh ? QStringLiteral("无效") : QStringLiteral("Invalid"));
         ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- The window: wind out of range makes the run invalid in the list and the view ----------
+    void windOutOfRangeInvalidInTheWindow()
+    {
+        ui::Language::set(QStringLiteral("en"));
+        QSettings().clear();
+        const QString clean = m_dir.filePath(QStringLiteral("clean.csv"));
+        {
+            sim::SimConfig cfg;
+            cfg.rateHz = 50;
+            cfg.runs = 1;
+            cfg.seed = 21;
+            QFile f(clean);
+            const QByteArray bytes = formats::writeRunCsv(sim::simulate(cfg).run, true);
+            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size());
+        }
+        MainWindow w;
+        w.show();
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        w.openFiles({clean});
+        QVERIFY(loaded.count() > 0 || loaded.wait(30000));
+        w.selectRun(0);
+        auto status = [&] {
+            return w.runModel()->index(0, 0).data(ui::RunListModel::StatusKeyRole).toString();
+        };
+        QCOMPARE(status(), QStringLiteral("not_judged")); // valid, no preset
+        QSignalSpy finished(&w, &MainWindow::evaluationFinished);
+        w.formWidget()->windEdit()->setValue(6.5);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(status(), QStringLiteral("invalid"));
+        QVERIFY(!w.session().run({0, 0})->valid);
+        QVERIFY2(w.resultsView()->bannerText().contains(
+                     QStringLiteral("INVALID — Wind speed 6.5 m/s (limit ≤ 3.0 m/s)")),
+                 qPrintable(w.resultsView()->bannerText()));
+        QCOMPARE(w.resultsView()->verdictText(QStringLiteral("environment:wind_speed")),
+                 QStringLiteral("Fail"));
+        w.formWidget()->windEdit()->setValue(2.0);
+        QVERIFY(finished.wait(20000));
+        QCOMPARE(status(), QStringLiteral("not_judged"));
     }
 
     // ---- Decoder diagnostics stay as the receiver's words, their place is translated -----------
