@@ -16,6 +16,7 @@
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_panel.h"
 #include "ui/main_window.h"
+#include "ui/report/report_actions.h"
 #include "ui/run_list_model.h"
 #include "ui/settings_dialog.h"
 #include "ui/units.h"
@@ -28,6 +29,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QTimer>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -270,6 +272,78 @@ private slots:
         QVERIFY(second.textsChecked() > 10);
         if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
             dlg.grab().save(QStringLiteral("%1/preferences_uncertainty_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
+    }
+
+    // ---- The record's dialogs fit the screen and show what they hold --------------------------
+    void printPreviewFitsTheScreen()
+    {
+        ui::Language::set(QStringLiteral("en"));
+        MainWindow w;
+        w.setErrorReporter([](const QString &t, const QString &m) { QFAIL(qPrintable(t + m)); });
+        w.showOnScreen();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        w.openFiles({demoSession()});
+        QVERIFY(loaded.wait(20000));
+        auto *report = w.findChild<ui::ReportActions *>();
+        QVERIFY(report);
+        const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+        QRect seen;
+        QTimer::singleShot(300, &w, [&] {
+            QWidget *dlg = QApplication::activeModalWidget();
+            if (!dlg)
+                return;
+            seen = dlg->frameGeometry();
+            if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
+                dlg->grab().save(qEnvironmentVariable("BRAKELAB_SHOTS") + QStringLiteral("/preview.png"));
+            qobject_cast<QDialog *>(dlg)->reject();
+        });
+        report->previewAction()->trigger();
+        QVERIFY(seen.isValid());
+        QVERIFY2(seen.width() <= available.width() && seen.height() <= available.height(),
+                 qPrintable(QStringLiteral("preview %1x%2, screen %3x%4")
+                                .arg(seen.width()).arg(seen.height())
+                                .arg(available.width()).arg(available.height())));
+    }
+
+    void stationDialogShowsTheWholeName_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+
+    void stationDialogShowsTheWholeName()
+    {
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        QSettings().setValue(QStringLiteral("report/station"),
+                             QStringLiteral("广东省佛山市顺德区机动车安全技术检验有限公司（第二检测站）"));
+        QSettings().setValue(QStringLiteral("report/reviewer"), QStringLiteral("王建国"));
+        QWidget parent;
+        ui::ReportActions report(&parent);
+        QStringList failures;
+        int width = 0;
+        bool seen = false;
+        QTimer::singleShot(200, &parent, [&] {
+            auto *dlg = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dlg)
+                return;
+            seen = true;
+            settle(*dlg);
+            width = dlg->width();
+            test::LayoutAudit audit;
+            audit.audit(dlg);
+            failures = audit.failures();
+            if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
+                dlg->grab().save(QStringLiteral("%1/station_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
+            dlg->reject();
+        });
+        report.stationAction()->trigger();
+        QVERIFY(seen);
+        QVERIFY2(failures.isEmpty(), qPrintable(failures.join(u'\n')));
+        QVERIFY(width <= QGuiApplication::primaryScreen()->availableGeometry().width());
+        QSettings().remove(QStringLiteral("report"));
     }
 
     // ---- The audit sees what it should --------------------------------------------------------

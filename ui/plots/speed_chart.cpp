@@ -4,6 +4,7 @@
 #include "ui/plots/chart_style.h"
 #include "ui/plots/decimator.h"
 
+#include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
 #include <QLegendMarker>
@@ -73,7 +74,23 @@ void placeVertical(QLineSeries *s, double x, double top, const QString &label)
     s->setVisible(true);
 }
 
-void placePoint(QScatterSeries *s, double x, double y, const QString &label)
+/// Where a point's label goes: centred above it, or above and to its right (Qt Charts centres
+/// point labels; the braking curve falls to the right of b and e, so a label there clears it).
+enum class LabelSide { Above, AboveRight };
+
+/// Qt Charts draws a point label centred over its point: spaces as wide as the label (and a
+/// gap) before it put the visible text to the right of the point.
+QString labelRightOfPoint(const QString &label, const QFont &font)
+{
+    const QFontMetricsF fm(font);
+    const double space = fm.horizontalAdvance(u' ');
+    const int n = int(std::ceil((fm.horizontalAdvance(label) + 2 * fm.horizontalAdvance(u'x'))
+                                / std::max(space, 1.0)));
+    return QString(n, u' ') + label;
+}
+
+void placePoint(QScatterSeries *s, double x, double y, const QString &label,
+                LabelSide side = LabelSide::Above)
 {
     if (!std::isfinite(x) || !std::isfinite(y)) {
         s->clear();
@@ -81,7 +98,9 @@ void placePoint(QScatterSeries *s, double x, double y, const QString &label)
         return;
     }
     s->replace(QList<QPointF>{QPointF(x, y)});
-    s->setPointLabelsFormat(label);
+    s->setPointLabelsFormat(side == LabelSide::AboveRight
+                                ? labelRightOfPoint(label, s->pointLabelsFont())
+                                : label);
     s->setPointLabelsVisible(true);
     s->setVisible(true);
 }
@@ -306,12 +325,16 @@ void SpeedChart::fill(Parts &p, bool resetRange)
     }
 
     const Markers &m = m_markers;
-    placeVertical(p.pedal, m.pedalX, top, QStringLiteral("t_a0"));
-    placeVertical(p.tr, std::isfinite(m.trX) ? m.trX : qQNaN(), top * 0.9, QStringLiteral("t_r"));
-    placeVertical(p.e0, m.e0X, top * 0.8, QStringLiteral("e0"));
+    // The lines' labels sit above their top points: the highest stays a label's height under the
+    // top of the plot, which would cut it.
+    placeVertical(p.pedal, m.pedalX, top * 0.92, QStringLiteral("t_a0"));
+    placeVertical(p.tr, std::isfinite(m.trX) ? m.trX : qQNaN(), top * 0.84, QStringLiteral("t_r"));
+    placeVertical(p.e0, m.e0X, top * 0.76, QStringLiteral("e0"));
     placePoint(p.va0, m.pedalX, m_units.speed(m.vA0Mps), QStringLiteral("v_a0"));
-    placePoint(p.b, m.bX, m_units.speed(m.vBMps), QStringLiteral("b (0.8 v_a0)"));
-    placePoint(p.e, m.eX, m_units.speed(m.vEMps), QStringLiteral("e (0.1 v_a0)"));
+    placePoint(p.b, m.bX, m_units.speed(m.vBMps), QStringLiteral("b (0.8 v_a0)"),
+               LabelSide::AboveRight);
+    placePoint(p.e, m.eX, m_units.speed(m.vEMps), QStringLiteral("e (0.1 v_a0)"),
+               LabelSide::AboveRight);
     if (std::isfinite(m.thresholdMps2) && m_mode == Mode::Run) {
         p.threshold->replace(QList<QPointF>{QPointF(m_xMin, m.thresholdMps2),
                                             QPointF(m_xMax, m.thresholdMps2)});

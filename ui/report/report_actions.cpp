@@ -13,6 +13,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGuiApplication>
 #include <QJsonDocument>
 #include <QLineEdit>
 #include <QPainter>
@@ -20,7 +21,10 @@
 #include <QPrintPreviewDialog>
 #include <QPrinter>
 #include <QSaveFile>
+#include <QScreen>
 #include <QSettings>
+
+#include <algorithm>
 
 namespace brakelab::ui {
 
@@ -179,6 +183,16 @@ bool ReportActions::printTo(QPrinter &printer, QString *error) const
     return true;
 }
 
+namespace {
+/// The available area of the screen a window opens on.
+QRect availableArea(const QWidget *parent)
+{
+    const QScreen *screen = parent && parent->screen() ? parent->screen()
+                                                       : QGuiApplication::primaryScreen();
+    return screen ? screen->availableGeometry() : QRect(0, 0, 1366, 768);
+}
+} // namespace
+
 void ReportActions::onPrint()
 {
     QPrinter printer(QPrinter::HighResolution);
@@ -207,7 +221,9 @@ void ReportActions::onPreview()
         if (!printTo(*p, &why))
             emit failed(tr("Print preview"), why);
     });
-    dlg.resize(900, 1000);
+    // An A4 page at a readable size where the screen has room, else what the screen has (a
+    // laptop's 768 pixels): the window and its frame inside the screen's available area.
+    dlg.resize(QSize(900, 1000).boundedTo(availableArea(m_parent).size() - QSize(16, 48)));
     dlg.exec();
 }
 
@@ -250,6 +266,13 @@ void ReportActions::onStation()
     auto *form = new QFormLayout(&dlg);
     auto *station = new QLineEdit(m_meta.stationName, &dlg);
     auto *reviewer = new QLineEdit(m_meta.reviewer, &dlg);
+    // Room for a station's full name (they are long: "……机动车安全技术检验有限公司") and more,
+    // within the screen.
+    const QFontMetrics fm(station->font());
+    const int room = std::max({fm.horizontalAdvance(QString(36, u'中')),
+                               fm.horizontalAdvance(m_meta.stationName) + fm.averageCharWidth() * 4,
+                               fm.horizontalAdvance(m_meta.reviewer) + fm.averageCharWidth() * 4});
+    station->setMinimumWidth(std::min(room, availableArea(m_parent).width() * 2 / 3));
     form->addRow(tr("Inspection body"), station);
     form->addRow(tr("Reviewer"), reviewer);
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
