@@ -62,7 +62,7 @@ int main(int argc, char *argv[])
     const AppSettings settings = AppSettings::load();
     QString lang = parser.value(langOpt);
     if (lang.isEmpty())
-        lang = settings.language.isEmpty() ? Language::systemDefault() : settings.language;
+        lang = Language::resolve(settings.language);
     if (!Language::available().contains(lang)) {
         std::fprintf(stderr, "brakelab: --lang must be one of %s\n",
                      qPrintable(Language::available().join(QStringLiteral(", "))));

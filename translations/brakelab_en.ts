@@ -314,10 +314,6 @@
         <translation>Version %1: test %2, saved %3</translation>
     </message>
     <message>
-        <source>Archived test %1</source>
-        <translation>Archived test %1</translation>
-    </message>
-    <message>
         <source>Cannot open the test</source>
         <translation>Cannot open the test</translation>
     </message>
@@ -555,6 +551,18 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>INVALID: changed after the station key %1 signed it</translation>
+    </message>
+    <message>
+        <source>Discard the changes</source>
+        <translation>Discard the changes</translation>
+    </message>
+    <message>
+        <source>What was typed into this dialog is lost. Discard it?</source>
+        <translation>What was typed into this dialog is lost. Discard it?</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>Close</translation>
     </message>
 </context>
 <context>
@@ -1714,10 +1722,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>Cancel</translation>
     </message>
     <message>
-        <source>Runs</source>
-        <translation>Runs</translation>
-    </message>
-    <message>
         <source>Inspection data (GB/T 44415-2024 Table A.1)</source>
         <translation>Inspection data (GB/T 44415-2024 Table A.1)</translation>
     </message>
@@ -1930,6 +1934,30 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
         <translation>Re-evaluate the open session with the new measurement uncertainty settings?</translation>
+    </message>
+    <message>
+        <source>Archived test %1</source>
+        <translation>Archived test %1</translation>
+    </message>
+    <message>
+        <source>The session has unsaved changes, and a recording is running. The recording is stopped first; a run in progress is added to the session.
+
+Save the session?</source>
+        <translation>The session has unsaved changes, and a recording is running. The recording is stopped first; a run in progress is added to the session.
+
+Save the session?</translation>
+    </message>
+    <message>
+        <source>A recording is running. Stop it and quit?</source>
+        <translation>A recording is running. Stop it and quit?</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>Recording</translation>
+    </message>
+    <message>
+        <source>The session has unsaved changes. Save them before the session is replaced?</source>
+        <translation>The session has unsaved changes. Save them before the session is replaced?</translation>
     </message>
 </context>
 <context>
@@ -2573,6 +2601,10 @@ Recover it now and load its runs into the session?</translation>
     <message>
         <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
         <translation>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</translation>
+    </message>
+    <message>
+        <source>System (%1)</source>
+        <translation>System (%1)</translation>
     </message>
 </context>
 <context>

@@ -312,10 +312,6 @@
         <translation>第 %1 版：检验 %2，保存于 %3</translation>
     </message>
     <message>
-        <source>Archived test %1</source>
-        <translation>存档检验 %1</translation>
-    </message>
-    <message>
         <source>Cannot open the test</source>
         <translation>无法打开这项检验</translation>
     </message>
@@ -552,6 +548,18 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>无效：本站密钥 %1 签名后内容已被修改</translation>
+    </message>
+    <message>
+        <source>Discard the changes</source>
+        <translation>放弃修改</translation>
+    </message>
+    <message>
+        <source>What was typed into this dialog is lost. Discard it?</source>
+        <translation>在此对话框中填写的内容将丢失。是否放弃？</translation>
+    </message>
+    <message>
+        <source>Close</source>
+        <translation>关闭</translation>
     </message>
 </context>
 <context>
@@ -1711,10 +1719,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>取消</translation>
     </message>
     <message>
-        <source>Runs</source>
-        <translation>制动过程</translation>
-    </message>
-    <message>
         <source>Inspection data (GB/T 44415-2024 Table A.1)</source>
         <translation>检验记录（GB/T 44415—2024 表 A.1）</translation>
     </message>
@@ -1923,6 +1927,30 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
         <translation>是否用新的测量不确定度设置重新评价当前会话？</translation>
+    </message>
+    <message>
+        <source>Archived test %1</source>
+        <translation>存档检验 %1</translation>
+    </message>
+    <message>
+        <source>The session has unsaved changes, and a recording is running. The recording is stopped first; a run in progress is added to the session.
+
+Save the session?</source>
+        <translation>会话有未保存的修改，且正在实时记录。将先停止记录；正在进行的制动过程会加入会话。
+
+是否保存会话？</translation>
+    </message>
+    <message>
+        <source>A recording is running. Stop it and quit?</source>
+        <translation>正在实时记录。是否停止记录并退出？</translation>
+    </message>
+    <message>
+        <source>Recording</source>
+        <translation>实时记录</translation>
+    </message>
+    <message>
+        <source>The session has unsaved changes. Save them before the session is replaced?</source>
+        <translation>会话有未保存的修改。替换会话前是否保存？</translation>
     </message>
 </context>
 <context>
@@ -2565,6 +2593,10 @@ Recover it now and load its runs into the session?</source>
     <message>
         <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
         <translation>这不是本站密钥文件（请用“brakelab-cli keygen -o 文件”生成）。</translation>
+    </message>
+    <message>
+        <source>System (%1)</source>
+        <translation>跟随系统（%1）</translation>
     </message>
 </context>
 <context>

@@ -25,6 +25,16 @@ QString Language::systemDefault()
                                                             : QStringLiteral("en");
 }
 
+QString Language::resolve(const QString &choice)
+{
+    return choice.isEmpty() ? systemDefault() : choice;
+}
+
+QString Language::nativeName(const QString &code)
+{
+    return code == QLatin1String("zh_CN") ? QStringLiteral("中文") : QStringLiteral("English");
+}
+
 QString Language::current()
 {
     return g_current;

@@ -20,6 +20,10 @@ public:
     static QStringList available();
     /// The shipped language closest to the system locale.
     static QString systemDefault();
+    /// The language a stored choice means: empty (none chosen) is the system's, systemDefault().
+    static QString resolve(const QString &choice);
+    /// The language's name in its own words ("English", "中文").
+    static QString nativeName(const QString &code);
 };
 
 } // namespace brakelab::ui

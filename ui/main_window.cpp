@@ -290,7 +290,10 @@ void MainWindow::createActions()
     connect(m_saveAsAct, &QAction::triggered, this, &MainWindow::actionSaveAs);
     m_newAct = new QAction(st->standardIcon(QStyle::SP_FileIcon), QString(), this);
     m_newAct->setShortcut(QKeySequence::New);
-    connect(m_newAct, &QAction::triggered, this, &MainWindow::newSession);
+    connect(m_newAct, &QAction::triggered, this, [this] {
+        if (mayReplaceSession())
+            newSession();
+    });
     m_removeAct = new QAction(this);
     connect(m_removeAct, &QAction::triggered, this, [this] {
         if (m_current.source < 0)
@@ -300,6 +303,7 @@ void MainWindow::createActions()
         m_current = {};
         setModified(true);
         refreshViews();
+        showSessionStatus();
     });
     m_quitAct = new QAction(this);
     m_quitAct->setShortcut(QKeySequence::Quit);
@@ -410,7 +414,7 @@ void MainWindow::retranslateUi()
     m_settingsAct->setText(tr("&Preferences…"));
     m_aboutAct->setText(tr("&About BrakeLab"));
     m_cancel->setText(tr("Cancel"));
-    m_runsTitle->setText(tr("Runs"));
+    m_runsTitle->setText(tr("Runs (%1)").arg(m_runModel->rowCount()));
     m_formTitle->setText(tr("Inspection data (GB/T 44415-2024 Table A.1)"));
     m_liveDock->setWindowTitle(tr("Live recording"));
     m_liveDock->toggleViewAction()->setToolTip(
@@ -427,11 +431,16 @@ void MainWindow::retranslateUi()
     if (m_recentMenu)
         updateRecentMenu();
     updateTitle();
-    if (!isLoading())
-        m_status->setText(m_session.sources().empty()
-                              ? tr("Open a log: File > Open, drag and drop, or the command line.")
-                              : tr("%n run(s) in the session", nullptr,
-                                   int(m_session.runs().size())));
+    showSessionStatus();
+}
+
+void MainWindow::showSessionStatus()
+{
+    if (isLoading())
+        return; // the load's progress
+    m_status->setText(m_session.sources().empty()
+                          ? tr("Open a log: File > Open, drag and drop, or the command line.")
+                          : tr("%n run(s) in the session", nullptr, int(m_session.runs().size())));
 }
 
 void MainWindow::changeEvent(QEvent *event)
@@ -478,11 +487,12 @@ void MainWindow::newSession()
     m_evalDirty = false;
     m_form->setForm(m_session.form);
     m_sessionPath.clear();
-    m_archivedTitle.clear();
+    m_archivedTest = 0;
     m_current = {};
     m_reopenFindings.clear();
     setModified(false);
     refreshViews();
+    showSessionStatus();
 }
 
 void MainWindow::openFiles(const QStringList &paths)
@@ -533,18 +543,25 @@ bool MainWindow::openSession(const QString &path)
             emit loadingFinished();
         return false;
     }
+    if (!mayReplaceSession()) {
+        if (!isLoading())
+            emit loadingFinished();
+        return false;
+    }
     m_sessionPath = QFileInfo(path).absoluteFilePath();
-    m_archivedTitle.clear();
+    m_archivedTest = 0;
     loadSessionContent(*content, QFileInfo(path).absolutePath());
     m_settings.recentFiles = AppSettings::addRecent(m_sessionPath);
     updateRecentMenu();
     return true;
 }
 
-void MainWindow::openArchivedTest(const core::SessionFileContent &content, const QString &title)
+void MainWindow::openArchivedTest(const core::SessionFileContent &content, qint64 testId)
 {
+    if (!mayReplaceSession())
+        return;
     m_sessionPath.clear();
-    m_archivedTitle = title;
+    m_archivedTest = testId;
     loadSessionContent(content, QString());
 }
 
@@ -573,6 +590,7 @@ void MainWindow::loadSessionContent(const core::SessionFileContent &content, con
     }
     setModified(false);
     refreshViews();
+    showSessionStatus();
     if (content.sources.empty())
         emit loadingFinished();
 }
@@ -610,6 +628,7 @@ void MainWindow::enqueue(Pending pending)
         m_batchTotal = 0;
         m_batchDone = 0;
         m_batchErrors.clear();
+        m_batchSelected = false;
     }
     ++m_batchTotal;
     m_queue.push_back(std::move(pending));
@@ -720,10 +739,14 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
                        int(src.analysis.runs.size())),
                     10000);
         }
-        const bool select = m_current.source < 0;
+        // The first run of the file the operator just opened is shown (of a batch: the first
+        // file's), and of a session the first run.
+        const bool select = m_current.source < 0 || (!done.fromSession && !m_batchSelected);
         refreshViews();
-        if (select && !m_session.sources().back().analysis.runs.empty())
+        if (select && !m_session.sources().back().analysis.runs.empty()) {
             selectRun(m_runModel->rowOf({index, 0}));
+            m_batchSelected = !done.fromSession;
+        }
         break;
     }
     case LoadOutcome::Status::Cancelled:
@@ -965,6 +988,10 @@ QString MainWindow::presetName() const
 
 void MainWindow::showRun(core::RunRef ref)
 {
+    // The read-out under the cursor belongs to the run shown before; the next mouse move shows
+    // this one's.
+    m_speedView->hideReadout();
+    m_trajectoryView->hideReadout();
     const core::BrakeRunResult *r = m_session.run(ref);
     if (!r) {
         m_speedChart->clear();
@@ -1004,7 +1031,7 @@ void MainWindow::setModified(bool modified)
 void MainWindow::updateTitle()
 {
     const QString name = !m_sessionPath.isEmpty() ? QFileInfo(m_sessionPath).fileName()
-        : !m_archivedTitle.isEmpty()              ? m_archivedTitle
+        : m_archivedTest > 0                      ? tr("Archived test %1").arg(m_archivedTest)
                                                   : tr("Untitled session");
     setWindowTitle(tr("%1[*] — BrakeLab").arg(name));
     setWindowModified(m_modified);
@@ -1064,8 +1091,11 @@ void MainWindow::actionSettings()
     m_settings = dlg.settings();
     m_settings.recentFiles = AppSettings::load().recentFiles;
     m_settings.save();
-    if (m_settings.language != old.language)
-        Language::set(m_settings.language);
+    // The interface switches when the operator chose another language (an empty choice is the
+    // system's) and it is not the one in use.
+    if (m_settings.language != old.language
+        && Language::resolve(m_settings.language) != Language::current())
+        Language::set(Language::resolve(m_settings.language));
     applySettings();
     // Filter mode, base station and the uncertainty settings are session settings for new
     // sessions; an open session keeps the ones it was evaluated with unless the operator asks
@@ -1172,19 +1202,27 @@ void MainWindow::updateLiveLayout()
 
 void MainWindow::closeEvent(QCloseEvent *event)
 {
-    // A recording ends cleanly (journal closed, a run in progress evaluated and added) before
-    // the unsaved-session question.
-    if (m_live->isRecording())
-        m_live->liveSession()->stopAndWait(5000);
-    if (m_modified && !m_session.sources().empty()) {
-        const auto answer = QMessageBox::question(
-            this, tr("Unsaved session"), tr("The session has unsaved changes. Save them?"),
-            QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
-        if (answer == QMessageBox::Cancel) {
+    // The operator is asked before anything happens: on Cancel a recording goes on untouched.
+    // Then the recording ends cleanly (journal closed, a run in progress evaluated and added),
+    // and the session is saved with that run when the operator asked for it.
+    const bool recording = m_live->isRecording();
+    const bool unsaved = m_modified && !m_session.sources().empty();
+    if (recording || unsaved) {
+        const QString text = unsaved && recording
+            ? tr("The session has unsaved changes, and a recording is running. The recording "
+                 "is stopped first; a run in progress is added to the session.\n\nSave the "
+                 "session?")
+            : unsaved ? tr("The session has unsaved changes. Save them?")
+                      : tr("A recording is running. Stop it and quit?");
+        const UnsavedAnswer answer = askUnsaved(
+            unsaved ? tr("Unsaved session") : tr("Recording"), text, unsaved);
+        if (answer == UnsavedAnswer::Cancel) {
             event->ignore();
             return;
         }
-        if (answer == QMessageBox::Save) {
+        if (recording)
+            m_live->liveSession()->stopAndWait(5000);
+        if (answer == UnsavedAnswer::Save) {
             actionSave();
             if (m_modified) {
                 event->ignore();
@@ -1196,6 +1234,35 @@ void MainWindow::closeEvent(QCloseEvent *event)
     settings.setValue(QStringLiteral("window/maximized"), isMaximized());
     settings.setValue(QStringLiteral("window/geometry"), saveGeometry());
     event->accept();
+}
+
+bool MainWindow::mayReplaceSession()
+{
+    if (!m_modified || m_session.sources().empty())
+        return true;
+    const UnsavedAnswer answer = askUnsaved(
+        tr("Unsaved session"),
+        tr("The session has unsaved changes. Save them before the session is replaced?"), true);
+    if (answer == UnsavedAnswer::Cancel)
+        return false;
+    if (answer == UnsavedAnswer::Save) {
+        actionSave();
+        return !m_modified; // a failed or cancelled save keeps the session
+    }
+    return true;
+}
+
+MainWindow::UnsavedAnswer MainWindow::askUnsaved(const QString &title, const QString &text,
+                                                 bool canSave)
+{
+    if (m_unsavedAsker)
+        return m_unsavedAsker(title, text, canSave);
+    const auto buttons = canSave ? QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel
+                                 : QMessageBox::Ok | QMessageBox::Cancel;
+    const auto answer = QMessageBox::question(this, title, text, buttons, QMessageBox::Cancel);
+    return answer == QMessageBox::Save  ? UnsavedAnswer::Save
+        : answer == QMessageBox::Cancel ? UnsavedAnswer::Cancel
+                                        : UnsavedAnswer::Discard;
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent *event)

@@ -50,6 +50,11 @@ public:
     using ErrorReporter = std::function<void(const QString &, const QString &)>;
     /// title, text -> yes? (default: QMessageBox::question; tests answer it themselves)
     using QuestionAsker = std::function<bool(const QString &, const QString &)>;
+    /// What the operator answers when unsaved changes would be lost.
+    enum class UnsavedAnswer { Save, Discard, Cancel };
+    /// title, text, whether Save is offered -> the answer (default: a QMessageBox with Save,
+    /// Discard and Cancel; tests answer it themselves).
+    using UnsavedAsker = std::function<UnsavedAnswer(const QString &, const QString &, bool)>;
 
     explicit MainWindow(QWidget *parent = nullptr);
     ~MainWindow() override;
@@ -58,15 +63,22 @@ public:
     /// files open as sessions instead. Asynchronous: loadingFinished() follows.
     void openFiles(const QStringList &paths);
     /// Replaces the session by a `.brakelab` file. Asynchronous for its logs; false (with the
-    /// error reported) when the file cannot be parsed, the current session is then kept.
+    /// error reported) when the file cannot be parsed, or when the operator keeps a session with
+    /// unsaved changes (mayReplaceSession()); the current session is then kept.
     bool openSession(const QString &path);
     /// Writes the session; false (reported) on failure.
     bool saveSession(const QString &path);
     /// Replaces the session by a test read from the archive (its logs embedded in `content`);
     /// asynchronous like openSession(), with the same check of the results against the saved ones.
-    void openArchivedTest(const core::SessionFileContent &content, const QString &title);
-    /// Starts an empty session with the default form.
+    /// A session with unsaved changes is kept when the operator says so (mayReplaceSession()).
+    void openArchivedTest(const core::SessionFileContent &content, qint64 testId);
+    /// Starts an empty session with the default form (File > New session asks first, this does
+    /// not).
     void newSession();
+    /// Before the session is replaced (New session, a session file, a test from the archive):
+    /// true when it has no unsaved changes or the operator saved or discarded them; false when
+    /// the operator cancelled (or the save failed).
+    bool mayReplaceSession();
 
     /// Shows the window on its screen (docs/gui.md, "Small screens"): the geometry saved at the
     /// last close where it fits the screen's available area, else 1500 × 950 centred in it, or
@@ -95,6 +107,7 @@ public:
 
     void setErrorReporter(ErrorReporter reporter) { m_reporter = std::move(reporter); }
     void setQuestionAsker(QuestionAsker asker) { m_asker = std::move(asker); }
+    void setUnsavedAsker(UnsavedAsker asker) { m_unsavedAsker = std::move(asker); }
 
     /// Live recording: adds a run the recorder completed to the session at once (its run file
     /// as the source, embedded like any log) and selects it.
@@ -182,8 +195,12 @@ private:
     void onRunRowChanged();
     void setModified(bool modified);
     void updateTitle();
+    /// The status bar's note of the session (its runs, or how to open a log) unless loading.
+    void showSessionStatus();
     void updateLiveLayout();
     void reportError(const QString &title, const QString &text);
+    /// Asks through the unsaved asker (or a message box).
+    UnsavedAnswer askUnsaved(const QString &title, const QString &text, bool canSave);
     QString presetName() const;
 
     void actionOpen();
@@ -210,6 +227,7 @@ private:
     quint64 m_conditionsGeneration = 0;
     quint64 m_runningGeneration = 0;
     QStringList m_batchErrors;
+    bool m_batchSelected = false; ///< a run of this batch's files was selected
 
     // Re-evaluation (docs/gui.md, "Form edits")
     QThread m_evalThread;
@@ -220,6 +238,7 @@ private:
 
     ErrorReporter m_reporter;
     QuestionAsker m_asker;
+    UnsavedAsker m_unsavedAsker;
 
     // Widgets
     RunListModel *m_runModel = nullptr;
@@ -243,7 +262,7 @@ private:
     LivePanel *m_live = nullptr;
     ReportActions *m_report = nullptr;
     ArchiveActions *m_archive = nullptr;
-    QString m_archivedTitle; ///< the session is an archived test (window title)
+    qint64 m_archivedTest = 0; ///< the session is this archived test (window title); 0: not
     QDockWidget *m_liveDock = nullptr;
 
     QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,

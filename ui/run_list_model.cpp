@@ -4,6 +4,7 @@
 #include "ui/labels.h"
 
 #include <QColor>
+#include <QDir>
 #include <QFileInfo>
 #include <QPainter>
 #include <QPixmap>
@@ -42,6 +43,19 @@ QPixmap badge(const QColor &c)
 } // namespace
 
 RunListModel::RunListModel(QObject *parent) : QAbstractTableModel(parent) {}
+
+QString RunListModel::fileLabel(int source) const
+{
+    // Live recordings name their runs run-001.csv, run-002.csv ... in a folder per recording: a
+    // name that two files of the session share is told apart by its folder.
+    const std::vector<core::SessionSource> &sources = m_session->sources();
+    const QFileInfo info(sources[std::size_t(source)].path);
+    const QString name = info.fileName();
+    for (int i = 0; i < int(sources.size()); ++i)
+        if (i != source && QFileInfo(sources[std::size_t(i)].path).fileName() == name)
+            return info.dir().dirName() + u'/' + name;
+    return name;
+}
 
 void RunListModel::setSession(const core::Session *session)
 {
@@ -133,7 +147,7 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
     case ColRun:
         return index.row() + 1;
     case ColFile:
-        return QFileInfo(m_session->sources()[std::size_t(ref.source)].path).fileName();
+        return fileLabel(ref.source);
     case ColSpeed:
         return m_units.formatNumber(m_units.speed(r->vA0Mps), 2);
     case ColDistance:

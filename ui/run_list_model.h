@@ -39,6 +39,9 @@ public:
     QVariant headerData(int section, Qt::Orientation o, int role) const override;
 
     static QString statusKey(const core::BrakeRunResult &r);
+    /// The file column of a source: its file name, with its folder where another file of the
+    /// session has the same name (two live recordings' run-001.csv).
+    QString fileLabel(int source) const;
 
 private:
     const core::Session *m_session = nullptr;

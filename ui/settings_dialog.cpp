@@ -7,6 +7,7 @@
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "ui/labels.h"
+#include "ui/language.h"
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -36,9 +37,13 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     auto *form = new QFormLayout(general);
     m_tabs->addTab(general, tr("General"));
 
+    // What is in use: the system's language (no choice stored: the interface follows the
+    // system), or one chosen. Each language is named in its own words.
     m_language = new QComboBox(this);
-    m_language->addItem(QStringLiteral("English"), QStringLiteral("en"));
-    m_language->addItem(QStringLiteral("中文（简体）"), QStringLiteral("zh_CN"));
+    m_language->addItem(tr("System (%1)").arg(Language::nativeName(Language::systemDefault())),
+                        QString());
+    for (const QString &code : Language::available())
+        m_language->addItem(Language::nativeName(code), code);
     m_language->setCurrentIndex(std::max(0, m_language->findData(s.language)));
     form->addRow(tr("Language"), m_language);
 

@@ -474,6 +474,7 @@ private slots:
         QTRY_VERIFY_WITH_TIMEOUT(aw.currentVersion().has_value(), 10000);
         const qint64 id = aw.currentId();
         QVERIFY(!aw.currentVersion()->voided && !aw.currentVersion()->replacedBy);
+        aw.setQuestionAsker([](const QString &, const QString &) { return true; });
         auto button = [&aw](const QString &text) -> QPushButton * {
             for (QPushButton *b : aw.findChildren<QPushButton *>())
                 if (b->text() == text)
@@ -513,6 +514,103 @@ private slots:
         // Cancelled: the test is unchanged.
         auto a = Archive::open(m_folder);
         QVERIFY(!(*a)->version(id)->voided && !(*a)->version(id)->replacedBy);
+    }
+
+    // ---- The amend dialog keeps what was typed until the operator lets it go ---------------
+    void amendDialogAsksBeforeDroppingEdits()
+    {
+        QVERIFY(!m_folder.isEmpty());
+        QSettings().remove(QStringLiteral("archive/operator")); // nobody remembered
+        ArchiveWindow aw;
+        QSignalSpy listed(&aw, &ArchiveWindow::listed);
+        aw.setFolder(m_folder);
+        QVERIFY(listed.wait(10000));
+        aw.show();
+        QTRY_VERIFY_WITH_TIMEOUT(aw.currentVersion().has_value(), 10000);
+        const QString formOperator
+            = aw.currentVersion()->meta().value(QLatin1String("operator")).toString();
+        QVERIFY(!formOperator.isEmpty());
+        QVERIFY(formOperator != archive::systemLogin());
+        QStringList asked;
+        bool discard = false;
+        aw.setQuestionAsker([&](const QString &, const QString &text) {
+            asked << text;
+            return discard;
+        });
+        QPushButton *amend = nullptr;
+        for (QPushButton *b : aw.findChildren<QPushButton *>())
+            if (b->text() == QStringLiteral("&Amend…"))
+                amend = b;
+        QVERIFY(amend && amend->isEnabled());
+        QString amendedBy;
+        bool openAfterFirstEscape = false, closedAfterSecond = false, seen = false;
+        QTimer::singleShot(200, &aw, [&] {
+            auto *dlg = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dlg)
+                return;
+            seen = true;
+            // The line edits of the dialog itself (not the form's): station, reviewer, reason,
+            // amended by.
+            QList<QLineEdit *> own;
+            for (QLineEdit *e : dlg->findChildren<QLineEdit *>())
+                if (e->parent() == dlg)
+                    own << e;
+            if (own.size() == 4)
+                amendedBy = own[3]->text();
+            // An edit of the form: Escape asks, and "no" keeps the dialog open.
+            auto *form = dlg->findChild<ui::InspectionFormWidget *>();
+            if (!form)
+                return;
+            form->plateEdit()->setText(QStringLiteral("粤B·99999"));
+            QTest::keyClick(dlg, Qt::Key_Escape);
+            openAfterFirstEscape = dlg->isVisible();
+            discard = true;
+            QTest::keyClick(dlg, Qt::Key_Escape);
+            closedAfterSecond = !dlg->isVisible();
+            if (dlg->isVisible())
+                dlg->done(QDialog::Rejected);
+        });
+        amend->click();
+        QVERIFY(seen);
+        QCOMPARE(amendedBy, formOperator);
+        QVERIFY2(openAfterFirstEscape, "Escape dropped the edits without asking");
+        QCOMPARE(asked.size(), 2);
+        QVERIFY(closedAfterSecond);
+
+        // Untouched, Escape asks nothing.
+        asked.clear();
+        bool closed = false;
+        QTimer::singleShot(200, &aw, [&] {
+            auto *dlg = qobject_cast<QDialog *>(QApplication::activeModalWidget());
+            if (!dlg)
+                return;
+            QTest::keyClick(dlg, Qt::Key_Escape);
+            closed = !dlg->isVisible();
+            if (dlg->isVisible())
+                dlg->done(QDialog::Rejected);
+        });
+        amend->click();
+        QVERIFY(closed);
+        QVERIFY(asked.isEmpty());
+    }
+
+    // ---- The Archive window closes like a dialog ------------------------------------------
+    void archiveWindowCloses()
+    {
+        ArchiveWindow aw;
+        aw.setFolder(freshFolder());
+        aw.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&aw));
+        QVERIFY(aw.closeButton() && aw.closeButton()->isVisible());
+        QCOMPARE(aw.closeButton()->text(), QStringLiteral("Close"));
+        aw.closeButton()->click();
+        QVERIFY(!aw.isVisible());
+        aw.show();
+        aw.activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(&aw));
+        aw.searchEdit()->setFocus();
+        QTest::keyClick(aw.windowHandle(), Qt::Key_Escape);
+        QTRY_VERIFY(!aw.isVisible());
     }
 
     // ---- Preferences: the archive folder ----------------------------------------------------

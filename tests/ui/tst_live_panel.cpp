@@ -11,6 +11,7 @@
 #include "core/formats/log_reader.h"
 #include "core/live/journal.h"
 #include "core/live/live_session.h"
+#include "core/live/serial_ports.h"
 #include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
@@ -125,6 +126,13 @@ sim::SimConfig simConfig(double rateHz, int runs)
     cfg.seed = 11;
     return cfg;
 }
+
+/// A machine without serial ports.
+class NoPorts : public live::PortEnumerator
+{
+public:
+    QList<live::PortDescription> ports() const override { return {}; }
+};
 
 bool near(double a, double b, double tol)
 {
@@ -311,6 +319,62 @@ private slots:
                     .contains("\"recovered\""));
         QCOMPARE(test::readAll(QDir(root).filePath(QStringLiteral("a/journal.raw"))), bytes);
         QCOMPARE(ui::findUnclosedJournals(root).size(), 1);
+    }
+
+    // ---- Quit while recording: asked first, Cancel leaves the recording running ---------------
+    void quitWhileRecordingAsksFirst()
+    {
+        const sim::SimulatedSession s = sim::simulate(simConfig(50, 3));
+        MainWindow w;
+        w.liveDock()->show();
+        w.show();
+        LivePanel *panel = w.livePanel();
+        panel->setRecordingFolder(m_dir.filePath(QStringLiteral("quit")));
+        panel->setDeviceFactory(pacedFactory(s.run, 5, 20));
+        QSignalSpy runs(panel, &LivePanel::runCompleted);
+        QVERIFY(panel->start());
+        QVERIFY(runs.wait(20000)); // a live run: the session has unsaved changes
+        QStringList asked;
+        bool recordingWhenAsked = false;
+        MainWindow::UnsavedAnswer answer = MainWindow::UnsavedAnswer::Cancel;
+        w.setUnsavedAsker([&](const QString &, const QString &text, bool canSave) {
+            asked << text;
+            recordingWhenAsked = panel->isRecording();
+            return canSave ? answer : MainWindow::UnsavedAnswer::Cancel;
+        });
+        QVERIFY(!w.close());
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(recordingWhenAsked, "the recording was stopped before the question");
+        QVERIFY(asked.front().contains(QStringLiteral("recording is running")));
+        // Cancelled: the window stays, the recording goes on and still adds its runs.
+        QVERIFY(w.isVisible());
+        QVERIFY(panel->isRecording());
+        const int before = int(runs.count());
+        QVERIFY(runs.wait(20000));
+        QVERIFY(runs.count() > before);
+        QVERIFY(panel->isRecording());
+        // Discarded: the recording ends cleanly (journal closed), the window closes.
+        answer = MainWindow::UnsavedAnswer::Discard;
+        QVERIFY(w.close());
+        QCOMPARE(asked.size(), 2);
+        QVERIFY(!panel->isRecording());
+        QVERIFY(!live::findUnclosedJournal(panel->currentRecordingDir()));
+    }
+
+    // ---- The hint under the port box follows the language -------------------------------------
+    void portHintFollowsTheLanguage()
+    {
+        ui::Language::set(QStringLiteral("zh_CN"));
+        LivePanel panel;
+        panel.setPortEnumerator(std::make_shared<const NoPorts>());
+        panel.refreshPorts();
+        panel.setPort(QStringLiteral("/dev/ttyGNSS"));
+        const QString zh = panel.portDetailsText();
+        QVERIFY2(zh.contains(QStringLiteral("串口")), qPrintable(zh));
+        ui::Language::set(QStringLiteral("en"));
+        QCoreApplication::processEvents();
+        QCOMPARE(panel.portDetailsText(),
+                 QStringLiteral("Not in the list of ports: the name is used as typed."));
     }
 
     void chineseTerms()

@@ -15,6 +15,9 @@
 #include "ui/language.h"
 #include "ui/load_worker.h"
 #include "ui/main_window.h"
+#include "ui/app_settings.h"
+#include "ui/settings_dialog.h"
+#include "core/live/live_types.h"
 #include "ui/plots/chart_view.h"
 #include "ui/plots/decimator.h"
 #include "ui/plots/speed_chart.h"
@@ -32,6 +35,9 @@
 #include <QTreeWidget>
 #include <QLineSeries>
 #include <QMenuBar>
+#include <QLabel>
+#include <QStatusBar>
+#include <QFontMetricsF>
 #include <QMessageBox>
 #include <QPainter>
 #include <QScatterSeries>
@@ -81,7 +87,7 @@ QXYSeries *seriesWithLabel(QChart *chart, const QString &label)
 {
     for (QAbstractSeries *s : chart->series())
         if (auto *xy = qobject_cast<QXYSeries *>(s))
-            if (xy->pointLabelsFormat() == label && xy->isVisible())
+            if (xy->pointLabelsFormat().trimmed() == label && xy->isVisible())
                 return xy;
     return nullptr;
 }
@@ -94,6 +100,23 @@ LogAnalysis coreAnalysis(const QString &path, const Session &session)
         return {};
     Result<LogAnalysis> a = analyzeLog(*log, session.conditions());
     return a ? *a : LogAnalysis();
+}
+
+QAction *actionWithShortcut(QWidget &w, QKeySequence::StandardKey key)
+{
+    for (QAction *a : w.findChildren<QAction *>())
+        if (a->shortcut() == QKeySequence(key))
+            return a;
+    return nullptr;
+}
+
+/// The texts of the status bar's labels.
+QStringList statusTexts(QMainWindow &w)
+{
+    QStringList out;
+    for (QLabel *l : w.statusBar()->findChildren<QLabel *>())
+        out << l->text();
+    return out;
 }
 
 } // namespace
@@ -672,6 +695,248 @@ private slots:
         // Zoomed in to 500 samples: full detail (plus the neighbours at the edges).
         const QList<QPointF> z = ui::Decimator::decimate(x, y, 100.0, 100.4995, 800);
         QCOMPARE(z.size(), 502);
+    }
+
+    // ---- Nothing the operator did is thrown away without asking -----------------------------
+    void newSessionAsksBeforeDroppingRuns()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv}));
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        QStringList asked;
+        MainWindow::UnsavedAnswer answer = MainWindow::UnsavedAnswer::Cancel;
+        w.setUnsavedAsker([&](const QString &, const QString &text, bool canSave) {
+            asked << text;
+            return canSave ? answer : MainWindow::UnsavedAnswer::Cancel;
+        });
+        QAction *newAct = actionWithShortcut(w, QKeySequence::New);
+        QVERIFY(newAct);
+        // Cancel keeps the session, runs and all.
+        newAct->trigger();
+        QCOMPARE(asked.size(), 1);
+        QVERIFY(asked.front().contains(QStringLiteral("unsaved changes")));
+        QCOMPARE(w.session().sources().size(), std::size_t(1));
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        // Discard: an empty session, with nothing left of the old one on the screen.
+        w.selectRun(1);
+        QVERIFY(!statusTexts(w).filter(QStringLiteral("2 runs in the session")).isEmpty());
+        const QRectF plot = w.speedChart()->chart()->plotArea();
+        w.speedView()->showReadoutAt(w.speedView()->mapFromScene(
+            w.speedChart()->chart()->mapToScene(plot.center())));
+        QVERIFY(!w.speedView()->readoutText().isEmpty());
+        answer = MainWindow::UnsavedAnswer::Discard;
+        newAct->trigger();
+        QCOMPARE(asked.size(), 2);
+        QCOMPARE(w.session().sources().size(), std::size_t(0));
+        QCOMPARE(w.runModel()->rowCount(), 0);
+        QCOMPARE(w.speedView()->readoutText(), QString());
+        QVERIFY2(statusTexts(w).filter(QStringLiteral("in the session")).isEmpty(),
+                 qPrintable(statusTexts(w).join(u'|')));
+        // Nothing to lose: no question.
+        newAct->trigger();
+        QCOMPARE(asked.size(), 2);
+    }
+
+    void openingASessionOrAnArchivedTestAsksBeforeDroppingRuns()
+    {
+        // A session file with one log, and one archived test (its content as the Archive window
+        // hands it over).
+        const QString sessionPath = m_dir.filePath(QStringLiteral("replace.brakelab"));
+        {
+            MainWindow w;
+            QVERIFY(openAndWait(w, {m_csv}));
+            QVERIFY(w.saveSession(sessionPath));
+        }
+        QFile f(sessionPath);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const Result<SessionFileContent> content = parseSessionJson(f.readAll());
+        QVERIFY(content.ok());
+
+        const QString copy = m_dir.filePath(QStringLiteral("replace_me.csv"));
+        QFile::remove(copy);
+        QVERIFY(QFile::copy(m_csv, copy));
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {copy, m_csv})); // two runs of each: four
+        QCOMPARE(w.runModel()->rowCount(), 4);
+        int asked = 0;
+        MainWindow::UnsavedAnswer answer = MainWindow::UnsavedAnswer::Cancel;
+        w.setUnsavedAsker([&](const QString &, const QString &, bool) {
+            ++asked;
+            return answer;
+        });
+        w.openArchivedTest(*content, 7);
+        QCOMPARE(asked, 1);
+        QCOMPARE(w.runModel()->rowCount(), 4);
+        QVERIFY(!w.windowTitle().contains(QStringLiteral("Archived test")));
+        QVERIFY(!w.openSession(sessionPath));
+        QCOMPARE(asked, 2);
+        QCOMPARE(w.runModel()->rowCount(), 4);
+        QVERIFY(w.sessionPath().isEmpty());
+        // Discarded: the archived test replaces the session.
+        answer = MainWindow::UnsavedAnswer::Discard;
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        w.openArchivedTest(*content, 7);
+        QVERIFY(loaded.count() > 0 || loaded.wait(30000));
+        QCOMPARE(asked, 3);
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        QVERIFY2(w.windowTitle().startsWith(QStringLiteral("Archived test 7")),
+                 qPrintable(w.windowTitle()));
+        // Its title follows the language of the moment.
+        w.setLanguage(QStringLiteral("zh_CN"));
+        QCoreApplication::processEvents();
+        QVERIFY2(!w.windowTitle().contains(QStringLiteral("Archived")), qPrintable(w.windowTitle()));
+        w.setLanguage(QStringLiteral("en"));
+        QCoreApplication::processEvents();
+        QVERIFY2(w.windowTitle().startsWith(QStringLiteral("Archived test 7")),
+                 qPrintable(w.windowTitle()));
+        // Opened as it was saved: nothing to ask about.
+        QVERIFY(w.openSession(sessionPath));
+        QCOMPARE(asked, 3);
+    }
+
+    // ---- The run list and the status bar speak the interface's language -----------------------
+    void runListHeadingKeepsItsCount()
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv}));
+        auto heading = [&w] {
+            for (QLabel *l : w.findChildren<QLabel *>())
+                if (l->text().startsWith(QStringLiteral("Runs")))
+                    return l->text();
+            return QString();
+        };
+        QCOMPARE(heading(), QStringLiteral("Runs (2)"));
+        w.setLanguage(QStringLiteral("zh_CN"));
+        w.setLanguage(QStringLiteral("en"));
+        QCoreApplication::processEvents();
+        QCOMPARE(heading(), QStringLiteral("Runs (2)"));
+    }
+
+    // ---- The run of a file just opened is the one shown ---------------------------------------
+    void fileJustOpenedIsSelected()
+    {
+        const QString other = writeFile(m_dir, QStringLiteral("one_run.csv"),
+                                        formats::writeRunCsv(sim::simulate(simConfig(1)).run, true));
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {m_csv}));
+        QCOMPARE(w.currentRun(), (RunRef{0, 0}));
+        w.selectRun(1);
+        QVERIFY(openAndWait(w, {other}));
+        QCOMPARE(w.runModel()->rowCount(), 3);
+        QCOMPARE(w.currentRun(), (RunRef{1, 0}));
+        QCOMPARE(w.runView()->currentIndex().row(), 2);
+        QVERIFY(w.resultsView()->bannerText().startsWith(QStringLiteral("Run 3:")));
+    }
+
+    // ---- Two live recordings' run-001.csv are told apart --------------------------------------
+    void liveRunsOfTwoRecordingsAreToldApart()
+    {
+        const sim::SimulatedSession one = sim::simulate(simConfig(1));
+        MainWindow w;
+        for (const QString &rec : {QStringLiteral("rec-0930"), QStringLiteral("rec-1015")}) {
+            QVERIFY(QDir(m_dir.path()).mkpath(rec));
+            live::LiveRun run;
+            run.index = 0;
+            run.run = one.run;
+            run.csvPath = writeFile(m_dir, rec + QStringLiteral("/run-001.csv"),
+                                    formats::writeRunCsv(one.run, true));
+            QVERIFY(!run.csvPath.isEmpty());
+            w.addLiveRun(run);
+        }
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        const QString a = w.runModel()->index(0, ui::RunListModel::ColFile).data().toString();
+        const QString b = w.runModel()->index(1, ui::RunListModel::ColFile).data().toString();
+        QCOMPARE(a, QStringLiteral("rec-0930/run-001.csv"));
+        QCOMPARE(b, QStringLiteral("rec-1015/run-001.csv"));
+        // A name of its own stays a plain file name.
+        QVERIFY(openAndWait(w, {m_csv}));
+        QCOMPARE(w.runModel()->index(2, ui::RunListModel::ColFile).data().toString(),
+                 QStringLiteral("two_runs.csv"));
+    }
+
+    // ---- The speed chart's labels: inside the plot, off the curve -----------------------------
+    void speedChartLabelsAreReadable()
+    {
+        MainWindow w;
+        w.resize(1366, 768);
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(openAndWait(w, {m_csv}));
+        w.selectRun(0);
+        for (int i = 0; i < 5; ++i) {
+            QCoreApplication::processEvents();
+            QTest::qWait(20);
+        }
+        QChart *chart = w.speedChart()->chart();
+        const QRectF plot = chart->plotArea();
+        // Where Qt Charts draws a point label: centred over the point, its baseline `offset` + 2
+        // above it (QXYSeriesPrivate::drawSeriesPointLabels); only the visible glyphs count.
+        auto labelRect = [chart](QXYSeries *s, int i, double offset) {
+            const QString format = s->pointLabelsFormat();
+            const QFontMetricsF fm(s->pointLabelsFont());
+            const QPointF at = chart->mapToPosition(s->at(i), s);
+            const double left = at.x() - fm.horizontalAdvance(format) / 2;
+            const qsizetype lead = format.size() - QStringView(format).trimmed().size();
+            const double x0 = left + fm.horizontalAdvance(format.left(lead));
+            const double baseline = at.y() - offset - 2;
+            return QRectF(x0, baseline - fm.ascent(), fm.horizontalAdvance(format.trimmed()),
+                          fm.ascent() + fm.descent());
+        };
+        for (const QString &name : {QStringLiteral("t_a0"), QStringLiteral("t_r"),
+                                    QStringLiteral("e0")}) {
+            QXYSeries *line = seriesWithLabel(chart, name);
+            QVERIFY2(line, qPrintable(name));
+            const QRectF r = labelRect(line, 1, 1);
+            QVERIFY2(r.top() >= plot.top(), qPrintable(QStringLiteral("%1 label at %2, plot from %3")
+                                                           .arg(name).arg(r.top()).arg(plot.top())));
+        }
+        // The speed curve, as drawn.
+        QLineSeries *speed = w.speedChart()->speedSeries();
+        QList<QPointF> curve;
+        for (int i = 0; i < speed->count(); ++i)
+            curve << chart->mapToPosition(speed->at(i), speed);
+        for (const QString &name : {QStringLiteral("b (0.8 v_a0)"), QStringLiteral("e (0.1 v_a0)")}) {
+            auto *point = qobject_cast<QScatterSeries *>(seriesWithLabel(chart, name));
+            QVERIFY2(point, qPrintable(name));
+            const QRectF r = labelRect(point, 0, point->markerSize() / 2);
+            for (qsizetype i = 1; i < curve.size(); ++i) {
+                // A segment crosses the label's box where its points sample it (1 px apart).
+                const QPointF a = curve[i - 1], b = curve[i];
+                const int steps = std::max(1, int(QLineF(a, b).length()));
+                for (int k = 0; k <= steps; ++k) {
+                    const QPointF p = a + (b - a) * (double(k) / steps);
+                    QVERIFY2(!r.contains(p), qPrintable(QStringLiteral("%1's label over the curve at "
+                                                                      "%2,%3")
+                                                            .arg(name).arg(p.x()).arg(p.y())));
+                }
+            }
+        }
+    }
+
+    // ---- Preferences show the language in use ----------------------------------------------
+    void preferencesShowTheLanguageInUse()
+    {
+        const QString system = ui::Language::nativeName(ui::Language::systemDefault());
+        for (const auto &[stored, shown] :
+             {std::pair{QString(), QStringLiteral("System (%1)").arg(system)},
+              std::pair{QStringLiteral("zh_CN"), QStringLiteral("中文")},
+              std::pair{QStringLiteral("en"), QStringLiteral("English")}}) {
+            ui::AppSettings s;
+            s.language = stored;
+            ui::SettingsDialog dlg(s);
+            QComboBox *box = nullptr;
+            for (QComboBox *c : dlg.findChildren<QComboBox *>())
+                if (c->findData(QStringLiteral("zh_CN")) >= 0)
+                    box = c;
+            QVERIFY(box);
+            QCOMPARE(box->currentText(), shown);
+            // OK without touching it keeps the choice: the system's stays the system's.
+            QCOMPARE(dlg.settings().language, stored);
+        }
     }
 
     void renderPaintsIntoAnyDevice()

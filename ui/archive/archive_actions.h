@@ -90,7 +90,7 @@ signals:
     /// A message for the status bar.
     void message(const QString &text);
     /// The Archive window asks to open a test as the session.
-    void openInSession(const brakelab::core::SessionFileContent &content, const QString &title);
+    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId);
     /// The earlier tests of the vehicle were looked up (count may be 0).
     void earlierTestsLookedUp(int count);
 

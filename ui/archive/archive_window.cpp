@@ -36,6 +36,7 @@
 #include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
+#include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
 #include <QStatusBar>
@@ -94,7 +95,7 @@ namespace {
         std::optional<ArchiveError> error;
         QString problem;
         core::SessionFileContent content;
-        QString title;
+        qint64 testId = 0;
     };
 
     /// The logs of a version decoded and evaluated with a form (the amendment), on the worker.
@@ -109,6 +110,23 @@ namespace {
         qint64 id = 0;
         QString text;
         QByteArray bytes;
+    };
+
+    /// A dialog that asks before it drops what was typed into it: Escape, Cancel and the
+    /// window's close button all go through reject().
+    class EditDialog : public QDialog
+    {
+    public:
+        using QDialog::QDialog;
+        std::function<bool()> edited;      ///< anything typed?
+        std::function<bool()> mayDiscard;  ///< the operator's yes to dropping it
+
+        void reject() override
+        {
+            if (edited && edited() && mayDiscard && !mayDiscard())
+                return;
+            QDialog::reject();
+        }
     };
 
     QString recordLanguage()
@@ -196,11 +214,13 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     m_refresh = new QPushButton(central);
     m_sync = new QPushButton(central);
     m_sync->hide();
+    m_close = new QPushButton(central);
     for (QPushButton *b : { m_open, m_reprint, m_export, m_amend, m_void })
         buttons->addWidget(b);
     buttons->addStretch(1);
     buttons->addWidget(m_sync);
     buttons->addWidget(m_refresh);
+    buttons->addWidget(m_close);
     layout->addLayout(buttons);
     setCentralWidget(central);
     m_status = new QLabel(this);
@@ -230,6 +250,10 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     connect(m_void, &QPushButton::clicked, this, &ArchiveWindow::onVoidClicked);
     connect(m_refresh, &QPushButton::clicked, this, &ArchiveWindow::refresh);
     connect(m_sync, &QPushButton::clicked, this, &ArchiveWindow::syncNow);
+    connect(m_close, &QPushButton::clicked, this, &QWidget::close);
+    // A window of its own, closed like a dialog (the main window stays open).
+    auto *escape = new QShortcut(QKeySequence(Qt::Key_Escape), this);
+    connect(escape, &QShortcut::activated, this, &QWidget::close);
 
     retranslateUi();
     updateButtons();
@@ -596,6 +620,17 @@ void ArchiveWindow::updateButtons()
     m_void->setEnabled(open);
 }
 
+bool ArchiveWindow::confirmDiscard(QWidget *dialog)
+{
+    const QString title = tr("Discard the changes");
+    const QString text = tr("What was typed into this dialog is lost. Discard it?");
+    if (m_asker)
+        return m_asker(title, text);
+    return QMessageBox::question(dialog, title, text, QMessageBox::Discard | QMessageBox::Cancel,
+                                 QMessageBox::Cancel)
+        == QMessageBox::Discard;
+}
+
 void ArchiveWindow::fail(const QString &title, const QString &text)
 {
     if (m_reporter) {
@@ -619,10 +654,9 @@ void ArchiveWindow::openCurrent()
     if (!m_current)
         return;
     const ArchivedVersion v = *m_current;
-    const QString title = tr("Archived test %1").arg(v.id);
     m_worker->post<Opened>(
         this,
-        [v, title](const Access &a) {
+        [v](const Access &a) {
             Opened o;
             if (!a) {
                 o.error = a.error();
@@ -657,7 +691,7 @@ void ArchiveWindow::openCurrent()
                 ref.savedResults = resultsOnly(analysis.at(log++).toObject());
                 o.content.sources.push_back(std::move(ref));
             }
-            o.title = title;
+            o.testId = v.id;
             return o;
         },
         [this](Opened o) {
@@ -666,7 +700,7 @@ void ArchiveWindow::openCurrent()
                      o.error ? ArchiveMessages::errorText(*o.error) : o.problem);
                 return;
             }
-            emit openInSession(o.content, o.title);
+            emit openInSession(o.content, o.testId);
         });
 }
 
@@ -811,7 +845,7 @@ void ArchiveWindow::onVoidClicked()
 {
     if (!m_current)
         return;
-    QDialog dlg(this);
+    EditDialog dlg(this);
     dlg.setWindowTitle(tr("Void test %1").arg(m_current->id));
     auto *form = new QFormLayout(&dlg);
     auto *note = new QLabel(tr("A void test stays in the archive, marked void with the reason, "
@@ -821,7 +855,12 @@ void ArchiveWindow::onVoidClicked()
     form->addRow(note);
     auto *reason = new QPlainTextEdit(&dlg);
     reason->setMinimumHeight(70);
-    auto *who = new QLineEdit(defaultOperator(), &dlg);
+    const QString proposed = defaultOperator();
+    auto *who = new QLineEdit(proposed, &dlg);
+    dlg.edited = [reason, who, proposed] {
+        return !reason->toPlainText().trimmed().isEmpty() || who->text() != proposed;
+    };
+    dlg.mayDiscard = [this, &dlg] { return confirmDiscard(&dlg); };
     form->addRow(tr("Reason"), reason);
     form->addRow(tr("Voided by"), who);
     auto *box = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, &dlg);
@@ -880,7 +919,7 @@ void ArchiveWindow::onAmendClicked()
         fail(tr("Cannot amend the test"), form.error().toString());
         return;
     }
-    QDialog dlg(this);
+    EditDialog dlg(this);
     dlg.setWindowTitle(tr("Amend test %1").arg(m_current->id));
     auto *layout = new QVBoxLayout(&dlg);
     auto *note = new QLabel(tr("The amendment is saved as a new version of the test, linked to "
@@ -900,7 +939,21 @@ void ArchiveWindow::onAmendClicked()
     auto *station = new QLineEdit(form->second.stationName, &dlg);
     auto *reviewer = new QLineEdit(form->second.reviewer, &dlg);
     auto *reason = new QLineEdit(&dlg);
-    auto *who = new QLineEdit(defaultOperator(), &dlg);
+    // The amendment is the operator's of the test, as the form names them; the name typed last
+    // time where the form has none.
+    const QString proposed = !form->first.operatorName.trimmed().isEmpty()
+        ? form->first.operatorName.trimmed()
+        : defaultOperator();
+    auto *who = new QLineEdit(proposed, &dlg);
+    // What the editor shows before any edit (its widgets round some values: compared with what
+    // they give back, not with the archived form).
+    dlg.edited = [editor, station, reviewer, reason, who, proposed, shown = editor->form(),
+                  meta = form->second] {
+        return !(editor->form() == shown) || station->text() != meta.stationName
+            || reviewer->text() != meta.reviewer || !reason->text().trimmed().isEmpty()
+            || who->text() != proposed;
+    };
+    dlg.mayDiscard = [this, &dlg] { return confirmDiscard(&dlg); };
     more->addRow(tr("Inspection body"), station);
     more->addRow(tr("Reviewer"), reviewer);
     more->addRow(tr("Reason for the amendment"), reason);
@@ -1054,6 +1107,7 @@ void ArchiveWindow::retranslateUi()
     m_void->setText(tr("&Void…"));
     m_void->setToolTip(tr("Mark the test void, with a reason; it stays in the archive"));
     m_refresh->setText(tr("Refresh"));
+    m_close->setText(tr("Close"));
     m_sync->setText(tr("&Sync to station server"));
     m_sync->setToolTip(tr("Upload the tests of this computer's archive that the station server "
                           "%1 does not hold yet; nothing is uploaded twice")

@@ -91,6 +91,7 @@ public:
     QTextBrowser *details() const { return m_details; }
     QLabel *statusLabel() const { return m_status; }
     QPushButton *syncButton() const { return m_sync; }
+    QPushButton *closeButton() const { return m_close; }
 
     /// The operator's name proposed for voids and amendments (remembered).
     static QString defaultOperator();
@@ -98,14 +99,20 @@ public:
     /// title, text. Default: a window-modal message box; tests record them.
     using ErrorReporter = std::function<void(const QString &, const QString &)>;
     void setErrorReporter(ErrorReporter reporter) { m_reporter = std::move(reporter); }
+    /// title, text -> yes? Asked before the void or amend dialog drops what was typed into it
+    /// (Escape, Cancel, its close button). Default: a message box with Discard and Cancel;
+    /// tests answer themselves.
+    using QuestionAsker = std::function<bool(const QString &, const QString &)>;
+    void setQuestionAsker(QuestionAsker asker) { m_asker = std::move(asker); }
 
 signals:
     /// The list shows the result of the latest query.
     void listed();
     /// The details of this version are shown.
     void detailsShown(qint64 id);
-    /// Open this archived test as the session (the main window loads it).
-    void openInSession(const brakelab::core::SessionFileContent &content, const QString &title);
+    /// Open this archived test as the session (the main window loads it and names it by the
+    /// test's number, in the language of the moment).
+    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId);
     void exported(const QString &folder);
     void printed(const QString &where);
     /// The archive changed (a void or an amendment was saved).
@@ -124,6 +131,8 @@ private:
     void showDetails(const archive::ArchivedVersion &v, const std::vector<archive::ArchivedVersion> &history);
     void updateButtons();
     void fail(const QString &title, const QString &text);
+    /// The operator's yes to dropping what was typed into a dialog.
+    bool confirmDiscard(QWidget *dialog);
     void onOpenClicked();
     void onReprintClicked();
     void onExportClicked();
@@ -143,7 +152,7 @@ private:
     QLabel *m_folderLabel = nullptr, *m_status = nullptr, *m_searchLabel = nullptr,
            *m_verdictLabel = nullptr;
     QPushButton *m_open = nullptr, *m_reprint = nullptr, *m_export = nullptr, *m_amend = nullptr,
-                *m_void = nullptr, *m_refresh = nullptr, *m_sync = nullptr;
+                *m_void = nullptr, *m_refresh = nullptr, *m_sync = nullptr, *m_close = nullptr;
     QString m_syncServer;
     bool m_askingPassword = false;
     QTimer *m_typing = nullptr;
@@ -154,6 +163,7 @@ private:
     std::vector<archive::ArchivedVersion> m_history;
     QString m_lastError;
     ErrorReporter m_reporter;
+    QuestionAsker m_asker;
     QTemporaryDir m_tmp;
 };
 

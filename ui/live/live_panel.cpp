@@ -879,6 +879,7 @@ void LivePanel::retranslateUi()
     m_chartTitle->setText(tr("Live speed (last 60 s)"));
     m_noticeTitle->setText(tr("Notices"));
     m_chart->retranslate();
+    updatePortInfo(); // the hint under the port box is a text of this language too
     if (m_hasStatus)
         showStatus(m_last);
     else

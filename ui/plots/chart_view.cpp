@@ -66,6 +66,12 @@ QString ChartView::readoutText() const
     return m_readout->isVisible() ? m_readout->text() : QString();
 }
 
+void ChartView::hideReadout()
+{
+    m_readout->hide();
+    m_readoutBack->hide();
+}
+
 void ChartView::showReadoutAt(QPointF viewPos)
 {
     const QPointF scenePos = mapToScene(viewPos.toPoint());

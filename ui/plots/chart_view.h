@@ -24,6 +24,8 @@ public:
     QString readoutText() const;
     /// Shows the read-out for a position in view coordinates (what a mouse move does).
     void showReadoutAt(QPointF viewPos);
+    /// Hides the read-out (another run is shown: the next mouse move shows its values).
+    void hideReadout();
 
 protected:
     void wheelEvent(QWheelEvent *event) override;
