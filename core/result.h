@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/message.h"
+
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 #include <utility>
@@ -25,7 +28,17 @@ struct Error {
     ErrorCode code = ErrorCode::Format;
     qint64 line = -1;
     qint64 offset = -1;
-    QString detail;
+    QString detail; ///< English, for the CLI, logs and JSON: messageText(message, args) if coded
+    MessageCode message = MessageCode::None; ///< what the ui words in its language (STYLE 4)
+    QStringList args = {};                   ///< the message's names and numbers (message.h)
+
+    /// An error whose detail is the English text of `message` with `args`.
+    static Error coded(ErrorCode code, MessageCode message, QStringList args = {},
+                       qint64 line = -1, qint64 offset = -1)
+    {
+        Error e{code, line, offset, messageText(message, args), message, std::move(args)};
+        return e;
+    }
 
     /// One line for stderr and logs: "line 12: detail" / "offset 4711: detail".
     QString toString() const

@@ -5,6 +5,8 @@
 
 #include "core/report/text_report.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace brakelab::ui {
@@ -165,11 +167,124 @@ QString Labels::errorText(core::ErrorCode code)
 
 QString Labels::errorDetail(const core::Error &e)
 {
+    const QString what = e.message == core::MessageCode::None ? e.detail
+                                                               : message(e.message, e.args);
     if (e.line >= 0)
-        return tr("Line %1: %2").arg(e.line).arg(e.detail);
+        return tr("Line %1: %2").arg(e.line).arg(what);
     if (e.offset >= 0)
-        return tr("Byte offset %1: %2").arg(e.offset).arg(e.detail);
-    return e.detail;
+        return tr("Byte offset %1: %2").arg(e.offset).arg(what);
+    return what;
+}
+
+namespace {
+
+/// What a receiver stream held, in words (core::StreamSummary).
+QString streamSummary(const core::StreamSummary &s)
+{
+    auto n = [](qint64 v) { return int(std::min<qint64>(v, INT_MAX)); };
+    //: separator of a list ("3 NMEA messages, 1 UBX message")
+    const QString sep = Labels::tr(", ");
+    QStringList frames;
+    for (const auto &[name, frameCount] : s.frames)
+        frames << Labels::tr("%n %1 message(s)", nullptr, n(frameCount)).arg(name);
+    QStringList rest{Labels::tr("%n message(s) rejected", nullptr, n(s.rejected)),
+                     Labels::tr("%n byte(s) unrecognised", nullptr, n(s.unrecognisedBytes))};
+    if (s.unsupportedFrames > 0)
+        rest << Labels::tr("%n message(s) of a protocol this version does not decode", nullptr,
+                           n(s.unsupportedFrames));
+    if (s.ignoredFrames > 0)
+        rest << Labels::tr("%n message(s) of other protocols ignored (format %1)", nullptr,
+                           n(s.ignoredFrames))
+                    .arg(s.format.toUpper());
+    //: what a receiver log held: "5000 bytes: 3 NMEA messages; 1 message rejected, 4 bytes
+    //: unrecognised"
+    return Labels::tr("%1: %2; %3")
+        .arg(Labels::tr("%n byte(s)", nullptr, n(s.bytes)),
+             frames.isEmpty() ? Labels::tr("no receiver message") : frames.join(sep),
+             rest.join(sep));
+}
+
+QString arg(const QStringList &args, int i)
+{
+    return i < args.size() ? args.at(i) : QString();
+}
+
+} // namespace
+
+QString Labels::message(core::MessageCode code, const QStringList &a)
+{
+    using core::MessageCode;
+    switch (code) {
+    case MessageCode::None:
+        break;
+    // The system's own words (args[1]) are English: the code says enough.
+    case MessageCode::FileNotOpened:
+        return tr("The file cannot be opened.");
+    case MessageCode::FileNotFound:
+        return tr("The file does not exist: it was moved, renamed or deleted.");
+    case MessageCode::FileNotReadable:
+        return tr("This user may not read the file: check its permissions.");
+    case MessageCode::FileNotRead:
+        return tr("The file could not be read to its end: the disk or the network drive may "
+                  "have failed.");
+    case MessageCode::FileEmpty:
+        return tr("The file is empty (0 bytes).");
+    case MessageCode::CsvVersion:
+        return tr("The run CSV is of version %1; this version of BrakeLab reads version 1.")
+            .arg(arg(a, 0));
+    case MessageCode::CsvPedalLine:
+        return tr("The pedal event line has no valid time: '%1'.").arg(arg(a, 0));
+    case MessageCode::CsvOriginLine:
+        return tr("The origin line needs latitude, longitude and height: '%1'.").arg(arg(a, 0));
+    case MessageCode::CsvNoMagic:
+        return tr("Not a BrakeLab run CSV: its first line must be '# brakelab-run 1'.");
+    case MessageCode::CsvMissingColumn:
+        return tr("The column header lacks the column '%1'.").arg(arg(a, 0));
+    case MessageCode::CsvTimeBackwards:
+        return tr("The time goes backwards: %1 s after %2 s (line %3).")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::CsvNoHeader:
+        return tr("The run CSV has no column header line: the file is cut short.");
+    case MessageCode::CsvEmpty:
+        return tr("The file holds only blank lines.");
+    case MessageCode::CsvNoDataRow:
+        return tr("The run CSV holds no valid data row: the file is cut short or damaged.");
+    case MessageCode::StreamNotALog:
+        return tr("No receiver message BrakeLab can decode was found (%1).")
+            .arg(streamSummary(core::StreamSummary::fromArgs(a, 0)));
+    case MessageCode::StreamNoPosition:
+        return tr("No epoch with a position or speed was decoded (%1 epochs; %2).")
+            .arg(arg(a, 0), streamSummary(core::StreamSummary::fromArgs(a, 1)));
+    case MessageCode::VboNoDataSection:
+        return tr("Not a VBO file: no [data] section in its %1 lines.").arg(arg(a, 0));
+    case MessageCode::VboNoDataRow:
+        return tr("The VBO file has no readable data row (%1 rows rejected).").arg(arg(a, 0));
+    case MessageCode::TooFewTimedEpochs:
+        return tr("The log holds fewer than two epochs with a time.");
+    case MessageCode::TooFewUsableEpochs:
+        return tr("The log holds fewer than two epochs with time, position and speed.");
+    case MessageCode::NoPedalEvent:
+        return tr("The log holds no brake-pedal event: connect the pedal switch to the "
+                  "receiver's event input (GB/T 44415-2024 5.4.2.4).");
+    case MessageCode::JournalFolderNotCreated:
+        return tr("The recording folder %1 cannot be created.").arg(arg(a, 0));
+    case MessageCode::JournalNotClosed:
+        return tr("%1 holds a recording that was not closed cleanly: recover it, or record into "
+                  "another folder.")
+            .arg(arg(a, 0));
+    case MessageCode::JournalExists:
+        return tr("%1 already holds a recording: record into another folder.").arg(arg(a, 0));
+    case MessageCode::JournalFileNotCreated:
+        return tr("The journal file %1 cannot be created: check that the folder can be written "
+                  "and the disk is not full.")
+            .arg(arg(a, 0));
+    case MessageCode::JournalNotMarked:
+        return tr("%1 cannot be written.").arg(arg(a, 0));
+    case MessageCode::JournalWriteFailed:
+        return tr("The received bytes could not be written to the journal: check that the disk "
+                  "is not full.");
+    }
+    return QString();
 }
 
 QString Labels::transmission(const QString &key)

@@ -26,9 +26,12 @@ public:
     /// Pass / Fail / Invalid / Not judged for a whole run.
     static QString runStatus(const core::BrakeRunResult &r);
     static QString errorText(core::ErrorCode code);
-    /// The core's detail of an error with its place in the file in words ("Line 12: …",
-    /// "Byte offset 4096: …"); the detail itself is the decoder's English diagnostic.
+    /// What an error says in the interface's language with its place in the file ("Line 12: …",
+    /// "Byte offset 4096: …"): message() of its code, or the core's English detail where the error
+    /// carries no code.
     static QString errorDetail(const core::Error &e);
+    /// The words of a core message (core/message.h) with its arguments; empty for None.
+    static QString message(core::MessageCode code, const QStringList &args);
     static QString transmission(const QString &key); ///< "manual", "automatic", "other"
     static QString brakeSystem(const QString &key);  ///< "hydraulic", "air", "articulated"
     static QString load(const QString &key);         ///< "unladen", "laden", "any"

@@ -39,19 +39,18 @@ void LoadWorker::load(const LoadRequest &req)
     } else {
         QFile file(req.path);
         if (!file.open(QIODevice::ReadOnly))
-            return fail({ErrorCode::Io, -1, -1,
-                         QStringLiteral("cannot open %1: %2").arg(req.path, file.errorString())});
+            return fail(formats::openError(req.path, file.errorString()));
         const qint64 size = file.size();
         if (size == 0)
-            return fail({ErrorCode::NoData, -1, -1, QStringLiteral("%1 is empty").arg(req.path)});
+            return fail(Error::coded(ErrorCode::NoData, MessageCode::FileEmpty, {req.path}));
         bytes.reserve(size);
         while (!file.atEnd()) {
             if (m_cancel.load())
                 return cancelled();
             const QByteArray chunk = file.read(kChunkBytes);
             if (chunk.isEmpty() && file.error() != QFileDevice::NoError)
-                return fail({ErrorCode::Io, -1, -1,
-                             QStringLiteral("cannot read %1: %2").arg(req.path, file.errorString())});
+                return fail(Error::coded(ErrorCode::Io, MessageCode::FileNotRead,
+                                         {req.path, file.errorString()}));
             hash.addData(chunk);
             bytes.append(chunk);
             emit progress(req.ticket, int(30 * bytes.size() / std::max<qint64>(size, 1)), 0);

@@ -533,8 +533,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
             dts.push_back(dt);
     }
     if (dts.empty())
-        return Error{ErrorCode::NoData, -1, -1,
-                     QStringLiteral("the log holds fewer than two epochs with a time")};
+        return Error::coded(ErrorCode::NoData, MessageCode::TooFewTimedEpochs);
     const double nominalDt = medianOf(std::move(dts));
     out.nominalRateHz = 1.0 / nominalDt;
 
@@ -547,14 +546,9 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     Channels c;
     processChannels(raw, 0, raw.size(), po, c);
     if (c.t.size() < 2)
-        return Error{ErrorCode::NoData, -1, -1,
-                     QStringLiteral("the log holds fewer than two epochs with time, position "
-                                    "and speed")};
+        return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
     if (log.pedalEvents.empty())
-        return Error{ErrorCode::NotEvaluable, -1, -1,
-                     QStringLiteral("the log holds no brake-pedal event: connect the pedal "
-                                    "switch to the receiver's event input (GB/T 44415-2024 "
-                                    "5.4.2.4)")};
+        return Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent);
 
     std::vector<EventMark> events = log.pedalEvents;
     std::stable_sort(events.begin(), events.end(),

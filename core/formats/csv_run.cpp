@@ -100,16 +100,13 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                 haveMagic = true;
                 const std::string_view version = trim(body.substr(12));
                 if (version != "1")
-                    return Error{ErrorCode::Format, lineNo, offset,
-                                 QStringLiteral("unsupported run CSV version '%1' (this BrakeLab "
-                                                "reads version 1)")
-                                     .arg(q(version))};
+                    return Error::coded(ErrorCode::Format, MessageCode::CsvVersion, {q(version)},
+                                        lineNo, offset);
             } else if (body.starts_with("pedal,")) {
                 double t = 0;
                 if (!parseNumber(body.substr(6), t))
-                    return Error{ErrorCode::Format, lineNo, offset,
-                                 QStringLiteral("pedal event line without a valid time: '%1'")
-                                     .arg(q(line))};
+                    return Error::coded(ErrorCode::Format, MessageCode::CsvPedalLine, {q(line)},
+                                        lineNo, offset);
                 run.pedalEvents.push_back({t, 1, lineNo, offset});
             } else if (body.starts_with("origin,")) {
                 double v[3] = {};
@@ -121,9 +118,8 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                     count = i + 1;
                 });
                 if (bad || count != 3)
-                    return Error{ErrorCode::Format, lineNo, offset,
-                                 QStringLiteral("origin line needs LAT,LON,HEIGHT: '%1'")
-                                     .arg(q(line))};
+                    return Error::coded(ErrorCode::Format, MessageCode::CsvOriginLine, {q(line)},
+                                        lineNo, offset);
                 run.origin = {v[0], v[1], v[2]};
                 run.originSource = OriginSource::File;
             } else {
@@ -133,9 +129,8 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
         }
         if (!haveHeader) {
             if (!haveMagic)
-                return Error{ErrorCode::Format, lineNo, offset,
-                             QStringLiteral("not a BrakeLab run CSV: the first line must be "
-                                            "'# brakelab-run 1'")};
+                return Error::coded(ErrorCode::Format, MessageCode::CsvNoMagic, {}, lineNo,
+                                    offset);
             splitFields(line, [&](int i, std::string_view f) {
                 for (int c = 0; c < kColumnCount; ++c)
                     if (f == kNames[std::size_t(c)] && col[std::size_t(c)] < 0)
@@ -143,9 +138,8 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
             });
             for (int c = 0; c < kRequired; ++c)
                 if (col[std::size_t(c)] < 0)
-                    return Error{ErrorCode::Format, lineNo, offset,
-                                 QStringLiteral("the header lacks the column '%1'")
-                                     .arg(q(kNames[std::size_t(c)]))};
+                    return Error::coded(ErrorCode::Format, MessageCode::CsvMissingColumn,
+                                        {q(kNames[std::size_t(c)])}, lineNo, offset);
             haveHeader = true;
             continue;
         }
@@ -199,11 +193,11 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
         if (!run.epochs.empty()) {
             const GnssEpoch &prev = run.epochs.back();
             if (ep.timeS < prev.timeS)
-                return Error{ErrorCode::Format, lineNo, offset,
-                             QStringLiteral("time goes backwards: %1 s after %2 s (line %3)")
-                                 .arg(ep.timeS, 0, 'f', 4)
-                                 .arg(prev.timeS, 0, 'f', 4)
-                                 .arg(prev.sourceLine)};
+                return Error::coded(ErrorCode::Format, MessageCode::CsvTimeBackwards,
+                                    {QString::number(ep.timeS, 'f', 4),
+                                     QString::number(prev.timeS, 'f', 4),
+                                     QString::number(prev.sourceLine)},
+                                    lineNo, offset);
             if (ep.timeS == prev.timeS) {
                 if (skippedRows++ < 20)
                     run.warnings.push_back({lineNo, offset,
@@ -217,15 +211,14 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
         run.epochs.push_back(ep);
     }
     if (!haveHeader)
-        return Error{ErrorCode::Format, lineNo, -1,
-                     haveMagic ? QStringLiteral("the run CSV has no column header line")
-                               : QStringLiteral("not a BrakeLab run CSV (empty file)")};
+        return Error::coded(ErrorCode::Format,
+                            haveMagic ? MessageCode::CsvNoHeader : MessageCode::CsvEmpty, {},
+                            lineNo);
     if (skippedRows > 20)
         run.warnings.push_back({-1, -1, QStringLiteral("%1 rows skipped in all").arg(skippedRows)});
     run.rejectedMessages = skippedRows;
     if (run.epochs.empty())
-        return Error{ErrorCode::NoData, lineNo, -1,
-                     QStringLiteral("the run CSV holds no valid data row")};
+        return Error::coded(ErrorCode::NoData, MessageCode::CsvNoDataRow, {}, lineNo);
     run.absoluteTime = run.epochs.front().timeS > 2.0 * 604800.0;
     return run;
 }

@@ -11,6 +11,7 @@
 #include "core/memory_advice.h"
 
 #include <QFile>
+#include <QFileInfo>
 
 #include <cmath>
 
@@ -135,15 +136,24 @@ Result<RecordedRun> readLogData(QByteArrayView data, const QString &sourcePath,
     return run;
 }
 
+Error openError(const QString &path, const QString &systemText)
+{
+    // The system's words are English (strerror); the code lets the ui say it in its language.
+    const QFileInfo info(path);
+    const MessageCode what = !info.exists()       ? MessageCode::FileNotFound
+                             : !info.isReadable() ? MessageCode::FileNotReadable
+                                                  : MessageCode::FileNotOpened;
+    return Error::coded(ErrorCode::Io, what, {path, systemText});
+}
+
 Result<RecordedRun> readLogFile(const QString &path, const ReadOptions &options)
 {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly))
-        return Error{ErrorCode::Io, -1, -1,
-                     QStringLiteral("cannot open %1: %2").arg(path, file.errorString())};
+        return openError(path, file.errorString());
     const qint64 size = file.size();
     if (size == 0)
-        return Error{ErrorCode::NoData, -1, -1, QStringLiteral("%1 is empty").arg(path)};
+        return Error::coded(ErrorCode::NoData, MessageCode::FileEmpty, {path});
     // Map the file (no copy), all pages at once; fall back to reading it.
     if (uchar *mapped = file.map(0, size)) {
         advisePopulateRead(mapped, std::size_t(size));
@@ -154,8 +164,7 @@ Result<RecordedRun> readLogFile(const QString &path, const ReadOptions &options)
     }
     const QByteArray all = file.readAll();
     if (all.size() != size)
-        return Error{ErrorCode::Io, -1, -1,
-                     QStringLiteral("cannot read %1: %2").arg(path, file.errorString())};
+        return Error::coded(ErrorCode::Io, MessageCode::FileNotRead, {path, file.errorString()});
     return readLogData(all, path, options);
 }
 

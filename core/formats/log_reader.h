@@ -51,6 +51,10 @@ struct ReadOptions {
 /// Granularity of ReadOptions::progress.
 inline constexpr qint64 kProgressChunkBytes = qint64(4) << 20;
 
+/// The Io error of a file that cannot be opened: not found, not readable or another reason (the
+/// system's words in args[1]), each its own MessageCode, one English detail.
+Error openError(const QString &path, const QString &systemText);
+
 /// Read and decode a whole log file. Io error if unreadable; Format/NoData error if nothing
 /// decodable; otherwise the run with warnings and rejectedMessages. run.sourcePath = path.
 Result<RecordedRun> readLogFile(const QString &path, const ReadOptions &options = {});

@@ -179,28 +179,22 @@ std::vector<EventMark> StreamDecoder::takeEvents()
     return out;
 }
 
-QString StreamDecoder::summary() const
+StreamSummary StreamDecoder::summary() const
 {
-    QStringList parts;
+    StreamSummary s;
     for (int k = 0; k < kFrameKindCount; ++k) {
         const qint64 n = m_framer.frames(FrameKind(k)) + m_absorbedFrames[k];
         if (n > 0)
-            parts << QStringLiteral("%1 %2").arg(n).arg(QLatin1String(frameKindName(FrameKind(k))));
+            s.frames.append({QLatin1String(frameKindName(FrameKind(k))), n});
     }
-    QString s = QStringLiteral("%1 bytes: ").arg(m_bytesTotal >= 0 ? m_bytesTotal : m_framer.bytesFed());
-    s += parts.isEmpty() ? QStringLiteral("no receiver messages") : parts.join(QStringLiteral(", "));
-    s += QStringLiteral("; %1 rejected, %2 bytes unrecognised")
-             .arg(m_ctx.rejected)
-             .arg(m_framer.skippedBytes() + m_absorbedSkipped);
-    if (m_ctx.unsupportedFrames > 0)
-        s += QStringLiteral(", %1 frames of an undecoded protocol").arg(m_ctx.unsupportedFrames);
-    qint64 disabled = 0;
+    s.bytes = m_bytesTotal >= 0 ? m_bytesTotal : m_framer.bytesFed();
+    s.rejected = m_ctx.rejected;
+    s.unrecognisedBytes = m_framer.skippedBytes() + m_absorbedSkipped;
+    s.unsupportedFrames = m_ctx.unsupportedFrames;
     for (qint64 d : m_disabledFrames)
-        disabled += d;
-    if (disabled > 0)
-        s += QStringLiteral(", %1 frames of other protocols ignored (format %2)")
-                 .arg(disabled)
-                 .arg(m_formatName);
+        s.ignoredFrames += d;
+    if (s.ignoredFrames > 0)
+        s.format = m_formatName;
     return s;
 }
 
@@ -254,12 +248,9 @@ Result<RecordedRun> StreamDecoder::buildRun()
         for (qint64 n : m_absorbedFrames)
             frames += n;
         if (frames == 0)
-            return Error{ErrorCode::Format, -1, -1,
-                         QStringLiteral("not a receiver log BrakeLab understands (%1)").arg(summary())};
-        return Error{ErrorCode::NoData, -1, -1,
-                     QStringLiteral("no epoch with a position or speed (%1 epochs; %2)")
-                         .arg(run.epochs.size())
-                         .arg(summary())};
+            return Error::coded(ErrorCode::Format, MessageCode::StreamNotALog, summary().toArgs());
+        return Error::coded(ErrorCode::NoData, MessageCode::StreamNoPosition,
+                            QStringList{QString::number(run.epochs.size())} + summary().toArgs());
     }
     applyLocalFrame(run, m_ctx.options.base, m_ctx.stationOrigin);
     run.warnings = std::move(m_ctx.warnings);

@@ -80,7 +80,7 @@ private:
     void onSkipped(qint64 offset, qint64 line, qint64 length) override;
     void onComment(QByteArrayView text, qint64 offset, qint64 line) override;
     void collectReady();
-    QString summary() const;
+    StreamSummary summary() const;
 
     QString m_formatName;
     FrameKindMask m_kinds;

@@ -333,12 +333,11 @@ Result<RecordedRun> VboDecoder::finish()
         m_partial.clear();
     }
     if (m_section != Section::Data && m_epochs.empty())
-        return Error{ErrorCode::Format, m_lineNo, -1,
-                     QStringLiteral("not a VBO file: no [data] section in %1 lines").arg(m_lineNo)};
+        return Error::coded(ErrorCode::Format, MessageCode::VboNoDataSection,
+                            {QString::number(m_lineNo)}, m_lineNo);
     if (m_epochs.empty())
-        return Error{ErrorCode::NoData, m_lineNo, -1,
-                     QStringLiteral("VBO file has no readable data row (%1 rows rejected)")
-                         .arg(m_rejected)};
+        return Error::coded(ErrorCode::NoData, MessageCode::VboNoDataRow,
+                            {QString::number(m_rejected)}, m_lineNo);
     RecordedRun run;
     run.epochs = std::move(m_epochs);
     EpochAssembler::sortAndMergeEpochs(run.epochs);

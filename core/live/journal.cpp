@@ -17,6 +17,7 @@ namespace brakelab::live {
 
 using core::Error;
 using core::ErrorCode;
+using core::MessageCode;
 using core::Result;
 
 namespace {
@@ -71,17 +72,12 @@ QString Journal::rawPath() const
 Result<bool> Journal::open(const QString &dir, const QJsonObject &meta)
 {
     if (!QDir().mkpath(dir))
-        return Error { ErrorCode::Io, -1, -1, QStringLiteral("cannot create folder %1").arg(dir) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalFolderNotCreated, { dir });
     const QDir d(dir);
     if (QFileInfo::exists(d.filePath(openMarkerName())))
-        return Error { ErrorCode::Io, -1, -1,
-            QStringLiteral("%1 holds a journal that was not closed cleanly; recover it "
-                           "(brakelab-cli record --recover %1) or record into another "
-                           "folder")
-                .arg(dir) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalNotClosed, { dir });
     if (QFileInfo::exists(d.filePath(rawName())))
-        return Error { ErrorCode::Io, -1, -1,
-            QStringLiteral("%1 already holds a recording; record into another folder").arg(dir) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalExists, { dir });
     m_dir = d.absolutePath();
     QJsonObject marker = meta;
     marker[QLatin1String("pid")] = double(QCoreApplication::applicationPid());
@@ -89,8 +85,8 @@ Result<bool> Journal::open(const QString &dir, const QJsonObject &meta)
     {
         QFile f(d.filePath(openMarkerName()));
         if (!f.open(QIODevice::WriteOnly | QIODevice::NewOnly))
-            return Error { ErrorCode::Io, -1, -1,
-                QStringLiteral("cannot create %1: %2").arg(f.fileName(), f.errorString()) };
+            return Error::coded(ErrorCode::Io, MessageCode::JournalFileNotCreated,
+                                { f.fileName(), f.errorString() });
         f.write(QJsonDocument(marker).toJson(QJsonDocument::Compact) + '\n');
         f.flush();
         ::fsync(f.handle());
@@ -101,15 +97,15 @@ Result<bool> Journal::open(const QString &dir, const QJsonObject &meta)
     if (!m_raw.open(QIODevice::WriteOnly | QIODevice::NewOnly | QIODevice::Unbuffered)) {
         m_error = m_raw.errorString();
         QFile::remove(d.filePath(openMarkerName()));
-        return Error { ErrorCode::Io, -1, -1,
-            QStringLiteral("cannot create %1: %2").arg(m_raw.fileName(), m_error) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalFileNotCreated,
+                            { m_raw.fileName(), m_error });
     }
     m_index.setFileName(d.filePath(indexName()));
     if (!m_index.open(QIODevice::WriteOnly | QIODevice::Append | QIODevice::Unbuffered)) {
         m_error = m_index.errorString();
         m_raw.close();
-        return Error { ErrorCode::Io, -1, -1,
-            QStringLiteral("cannot create %1: %2").arg(m_index.fileName(), m_error) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalFileNotCreated,
+                            { m_index.fileName(), m_error });
     }
     m_size = 0;
     mark(QStringLiteral("open"), meta);
@@ -189,8 +185,8 @@ Result<bool> markJournalRecovered(const QString &dir, const QJsonObject &fields)
     o[QLatin1String("offset")] = double(QFileInfo(d.filePath(Journal::rawName())).size());
     o[QLatin1String("host_time")] = hostTime();
     if (!appendLine(d.filePath(Journal::indexName()), o))
-        return Error { ErrorCode::Io, -1, -1,
-            QStringLiteral("cannot write %1").arg(d.filePath(Journal::indexName())) };
+        return Error::coded(ErrorCode::Io, MessageCode::JournalNotMarked,
+                            { d.filePath(Journal::indexName()) });
     QFile::remove(d.filePath(Journal::openMarkerName()));
     fsyncDir(d.absolutePath());
     return true;

@@ -357,6 +357,11 @@ void LivePipeline::finalizeRun()
         n.timeS = m_pedal.timeS;
         n.journalOffset = m_bytesFed;
         n.pedalInputEverSeen = true;
+        n.run = index + 1;
+        if (!r)
+            n.error = r.error();
+        else
+            n.error = core::Error{core::ErrorCode::NotEvaluable, -1, -1, QString()};
         n.detail = QStringLiteral("run %1 (pedal at %2 s) could not be evaluated: %3")
                        .arg(index + 1)
                        .arg(m_pedal.timeS, 0, 'f', 3)

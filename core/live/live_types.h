@@ -87,6 +87,9 @@ struct LiveStatus {
     QString portName;
     qint32 baudRate = 0;
     QString detail; ///< English text: last error, "waiting for /dev/ttyUSB0", ...
+    /// The error that stopped or spoils the recording (the journal's), with its code for the
+    /// GUI's words; MessageCode::None when there is none or the port's problem explains it.
+    core::Error fault;
     QString format; ///< decoder's format name ("nmea", "ubx", "novatel", ...), "" = not yet
 
     qint64 bytesReceived = 0; ///< = journal length
@@ -148,6 +151,9 @@ struct LiveNotice {
     bool pedalInputEverSeen = false;
     qint64 journalOffset = -1;
     QString detail; ///< English sentence for logs and the CLI
+    int run = 0; ///< RunNotEvaluable: the run's number in the session (1-based)
+    /// RunNotEvaluable: why the analysis failed (MessageCode::None and no detail: no run found)
+    core::Error error;
 };
 
 /// Settings of the live pipeline (decode, status, run detection, evaluation).

@@ -51,6 +51,7 @@ void SerialReader::start()
         const core::Result<bool> r = m_journal.open(m_settings.outDir, meta);
         if (!r) {
             m_fatal = r.error().detail;
+            m_fault = r.error();
             m_state = ConnectionState::Failed;
             m_detail = m_fatal;
             m_running = false;
@@ -224,7 +225,9 @@ void SerialReader::onData(const QByteArray &bytes)
     m_bytesSinceConnect += bytes.size();
     // Journal first: the bytes are safe before anything can go wrong in decoding.
     if (m_journal.isOpen() && !m_journal.append(bytes)) {
-        m_fatal = QStringLiteral("journal write failed: %1").arg(m_journal.lastError());
+        m_fault = core::Error::coded(core::ErrorCode::Io, core::MessageCode::JournalWriteFailed,
+                                     {m_journal.lastError()});
+        m_fatal = m_fault.detail;
         m_detail = m_fatal;
     }
     m_pipeline->feed(bytes);
@@ -331,6 +334,7 @@ LiveStatus SerialReader::currentStatus() const
     s.portName = m_port ? m_port->portName() : m_settings.serial.portName;
     s.baudRate = m_settings.serial.baudRate;
     s.detail = m_fatal.isEmpty() ? m_detail : m_fatal;
+    s.fault = m_fault;
     const qint64 now = monotonicMs();
     if (m_state != ConnectionState::Connected)
         s.warnings |= warning::kDisconnected;

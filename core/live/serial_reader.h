@@ -128,6 +128,7 @@ private:
     QElapsedTimer m_sinceSync;
     qint64 m_firstByteMs = -1;
     QString m_fatal;
+    core::Error m_fault; ///< the journal's error behind m_fatal, with its code (LiveStatus::fault)
 };
 
 } // namespace brakelab::live

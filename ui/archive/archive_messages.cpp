@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/archive/archive_messages.h"
 
+#include "ui/language.h"
+
 namespace brakelab::ui {
 
 QString ArchiveMessages::errorText(const archive::ArchiveError &e)
@@ -58,7 +60,11 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
         text = tr("The archive could not be read or written.");
         break;
     }
-    return e.detail.isEmpty() ? text : text + QStringLiteral("\n\n") + e.detail;
+    // The core's technical line (the file, the id, the database's own words) is English: it
+    // follows in an English interface only; brakelab-cli prints it in any case.
+    if (e.detail.isEmpty() || Language::current() != QLatin1String("en"))
+        return text;
+    return text + QStringLiteral("\n\n") + e.detail;
 }
 
 } // namespace brakelab::ui

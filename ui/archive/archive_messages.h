@@ -9,7 +9,8 @@
 namespace brakelab::ui {
 
 /// What an archive error means for the operator (STYLE 4: the core gives codes, the UI words),
-/// in the language of the interface, with the core's technical line after it.
+/// in the language of the interface; in an English interface the core's technical line (English)
+/// follows it.
 class ArchiveMessages
 {
     Q_DECLARE_TR_FUNCTIONS(ArchiveMessages)

@@ -962,7 +962,7 @@ void ArchiveWindow::amendCurrent(const core::InspectionForm &form, const core::R
                 src.format = fmt ? *fmt : core::formats::LogFormat::Auto;
                 auto log = core::formats::readLogData(*bytes, f.name, s->readOptions(src.format));
                 if (!log) {
-                    e.problem = f.name + QStringLiteral(": ") + log.error().toString();
+                    e.problem = tr("%1: %2").arg(f.name, Labels::errorDetail(log.error()));
                     return e;
                 }
                 src.path = f.name;

@@ -478,12 +478,14 @@ void LivePanel::stop()
 void LivePanel::recordingStopped(const QString &error)
 {
     m_lastError = error;
-    // A port problem has its translated explanation; other errors (journal) the core's words.
-    const bool explained = m_hasStatus && m_last.port.problem != live::PortProblem::None
-        && m_last.port.problem != live::PortProblem::Other;
+    // A port problem and the journal's errors in words; anything else in the core's.
+    const bool explained = m_hasStatus && m_last.port.problem != live::PortProblem::None;
+    const bool coded = m_hasStatus && m_last.fault.message != core::MessageCode::None;
     if (!error.isEmpty())
         addNoticeLine(tr("Recording stopped with an error: %1")
-                          .arg(explained ? problemText(m_last.port) : error));
+                          .arg(explained ? problemText(m_last.port)
+                               : coded   ? Labels::errorDetail(m_last.fault)
+                                         : error));
     else
         addNoticeLine(tr("Recording stopped; the journal is closed."));
     updateButtons();
@@ -569,13 +571,17 @@ void LivePanel::showStatus(const live::LiveStatus &st)
         connStyle = kBad;
         break;
     }
-    // The core's English detail (device error) only where no translated explanation of the
-    // port's problem is shown in the warning block.
-    const bool explained = st.port.problem != live::PortProblem::None
-        && st.port.problem != live::PortProblem::Other;
-    if (!st.detail.isEmpty() && !explained && st.connection != live::ConnectionState::Connected
-        && st.connection != live::ConnectionState::Closed)
-        conn += QStringLiteral("\n") + st.detail;
+    // What went wrong, where the warning block does not explain the port's problem: the
+    // journal's error in words, else the core's own detail (the replay device).
+    if (st.port.problem == live::PortProblem::None
+        && st.connection != live::ConnectionState::Connected
+        && st.connection != live::ConnectionState::Closed) {
+        const QString why = st.fault.message != core::MessageCode::None
+            ? Labels::errorDetail(st.fault)
+            : st.detail;
+        if (!why.isEmpty())
+            conn += QStringLiteral("\n") + why;
+    }
     set(Item::Connection, conn, connStyle);
 
     if (st.hasEpoch) {
@@ -814,7 +820,11 @@ QString LivePanel::noticeText(const live::LiveNotice &n, const Units &units)
     case live::LiveNotice::Kind::LeftRtkFixed:
         return tr("The fix left RTK fixed.");
     case live::LiveNotice::Kind::RunNotEvaluable:
-        return tr("A run could not be evaluated: %1").arg(n.detail);
+        return tr("Run %1 could not be evaluated: %2")
+            .arg(n.run)
+            .arg(n.error.message == core::MessageCode::None && n.error.detail.isEmpty()
+                     ? tr("no braking run was found in its data.")
+                     : Labels::errorDetail(n.error));
     case live::LiveNotice::Kind::Gap:
         return tr("The receiver link was lost and reopened; the gap is marked in the journal.");
     }

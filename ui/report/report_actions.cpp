@@ -98,6 +98,25 @@ void ReportActions::retranslate()
     m_station->setText(tr("Station and reviewer…"));
 }
 
+/// Why a station key cannot be used, in words (the core's detail is English).
+static QString stationKeyProblem(const archive::ArchiveError &e)
+{
+    switch (e.code) {
+    case archive::ArchiveErrorCode::NotFound:
+        return QCoreApplication::translate("ReportActions", "the file does not exist.");
+    case archive::ArchiveErrorCode::PermissionDenied:
+        return QCoreApplication::translate("ReportActions",
+                                           "it belongs to another user, or other users can read "
+                                           "or change it; it must be readable by its owner only.");
+    case archive::ArchiveErrorCode::InvalidInput:
+        return QCoreApplication::translate("ReportActions",
+                                           "it is not a BrakeLab station key, or it is damaged.");
+    default:
+        break;
+    }
+    return QCoreApplication::translate("ReportActions", "it cannot be read.");
+}
+
 bool sealWithStationKey(core::InspectionRecord &record, QString *why)
 {
     const QString path
@@ -109,8 +128,8 @@ bool sealWithStationKey(core::InspectionRecord &record, QString *why)
         if (why)
             *why = QCoreApplication::translate("ReportActions",
                                                "The station key %1 cannot be used to seal the "
-                                               "record (%2). Fix or clear it in Preferences.")
-                       .arg(path, key.error().detail);
+                                               "record: %2 Fix or clear it in Preferences.")
+                       .arg(path, stationKeyProblem(key.error()));
         return false;
     }
     archive::sealRecord(record, *key);
