@@ -59,8 +59,24 @@
 <context>
     <name>ReportActions</name>
     <message>
-        <source>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</source>
-        <translation>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</translation>
+        <source>the file does not exist.</source>
+        <translation>the file does not exist.</translation>
+    </message>
+    <message>
+        <source>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</source>
+        <translation>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</translation>
+    </message>
+    <message>
+        <source>it is not a BrakeLab station key, or it is damaged.</source>
+        <translation>it is not a BrakeLab station key, or it is damaged.</translation>
+    </message>
+    <message>
+        <source>it cannot be read.</source>
+        <translation>it cannot be read.</translation>
+    </message>
+    <message>
+        <source>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</source>
+        <translation>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</translation>
     </message>
 </context>
 <context>
@@ -555,6 +571,10 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>INVALID: changed after the station key %1 signed it</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>
@@ -1252,6 +1272,170 @@
         <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
         <translation>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</translation>
     </message>
+    <message>
+        <source>, </source>
+        <extracomment>separator of a list (&quot;3 NMEA messages, 1 UBX message&quot;)</extracomment>
+        <translation>, </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n %1 message(s)</source>
+        <translation>
+            <numerusform>%n %1 message</numerusform>
+            <numerusform>%n %1 messages</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) rejected</source>
+        <translation>
+            <numerusform>%n message rejected</numerusform>
+            <numerusform>%n messages rejected</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n byte(s) unrecognised</source>
+        <translation>
+            <numerusform>%n byte unrecognised</numerusform>
+            <numerusform>%n bytes unrecognised</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) of a protocol this version does not decode</source>
+        <translation>
+            <numerusform>%n message of a protocol this version does not decode</numerusform>
+            <numerusform>%n messages of a protocol this version does not decode</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) of other protocols ignored (format %1)</source>
+        <translation>
+            <numerusform>%n message of other protocols ignored (format %1)</numerusform>
+            <numerusform>%n messages of other protocols ignored (format %1)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: %2; %3</source>
+        <extracomment>what a receiver log held: &quot;5000 bytes: 3 NMEA messages; 1 message rejected, 4 bytes unrecognised&quot;</extracomment>
+        <translation>%1: %2; %3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n byte(s)</source>
+        <translation>
+            <numerusform>%n byte</numerusform>
+            <numerusform>%n bytes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no receiver message</source>
+        <translation>no receiver message</translation>
+    </message>
+    <message>
+        <source>The file cannot be opened.</source>
+        <translation>The file cannot be opened.</translation>
+    </message>
+    <message>
+        <source>The file does not exist: it was moved, renamed or deleted.</source>
+        <translation>The file does not exist: it was moved, renamed or deleted.</translation>
+    </message>
+    <message>
+        <source>This user may not read the file: check its permissions.</source>
+        <translation>This user may not read the file: check its permissions.</translation>
+    </message>
+    <message>
+        <source>The file could not be read to its end: the disk or the network drive may have failed.</source>
+        <translation>The file could not be read to its end: the disk or the network drive may have failed.</translation>
+    </message>
+    <message>
+        <source>The file is empty (0 bytes).</source>
+        <translation>The file is empty (0 bytes).</translation>
+    </message>
+    <message>
+        <source>The run CSV is of version %1; this version of BrakeLab reads version 1.</source>
+        <translation>The run CSV is of version %1; this version of BrakeLab reads version 1.</translation>
+    </message>
+    <message>
+        <source>The pedal event line has no valid time: &apos;%1&apos;.</source>
+        <translation>The pedal event line has no valid time: &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>The origin line needs latitude, longitude and height: &apos;%1&apos;.</source>
+        <translation>The origin line needs latitude, longitude and height: &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>Not a BrakeLab run CSV: its first line must be &apos;# brakelab-run 1&apos;.</source>
+        <translation>Not a BrakeLab run CSV: its first line must be &apos;# brakelab-run 1&apos;.</translation>
+    </message>
+    <message>
+        <source>The column header lacks the column &apos;%1&apos;.</source>
+        <translation>The column header lacks the column &apos;%1&apos;.</translation>
+    </message>
+    <message>
+        <source>The time goes backwards: %1 s after %2 s (line %3).</source>
+        <translation>The time goes backwards: %1 s after %2 s (line %3).</translation>
+    </message>
+    <message>
+        <source>The run CSV has no column header line: the file is cut short.</source>
+        <translation>The run CSV has no column header line: the file is cut short.</translation>
+    </message>
+    <message>
+        <source>The file holds only blank lines.</source>
+        <translation>The file holds only blank lines.</translation>
+    </message>
+    <message>
+        <source>The run CSV holds no valid data row: the file is cut short or damaged.</source>
+        <translation>The run CSV holds no valid data row: the file is cut short or damaged.</translation>
+    </message>
+    <message>
+        <source>No receiver message BrakeLab can decode was found (%1).</source>
+        <translation>No receiver message BrakeLab can decode was found (%1).</translation>
+    </message>
+    <message>
+        <source>No epoch with a position or speed was decoded (%1 epochs; %2).</source>
+        <translation>No epoch with a position or speed was decoded (%1 epochs; %2).</translation>
+    </message>
+    <message>
+        <source>Not a VBO file: no [data] section in its %1 lines.</source>
+        <translation>Not a VBO file: no [data] section in its %1 lines.</translation>
+    </message>
+    <message>
+        <source>The VBO file has no readable data row (%1 rows rejected).</source>
+        <translation>The VBO file has no readable data row (%1 rows rejected).</translation>
+    </message>
+    <message>
+        <source>The log holds fewer than two epochs with a time.</source>
+        <translation>The log holds fewer than two epochs with a time.</translation>
+    </message>
+    <message>
+        <source>The log holds fewer than two epochs with time, position and speed.</source>
+        <translation>The log holds fewer than two epochs with time, position and speed.</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</translation>
+    </message>
+    <message>
+        <source>The recording folder %1 cannot be created.</source>
+        <translation>The recording folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>%1 holds a recording that was not closed cleanly: recover it, or record into another folder.</source>
+        <translation>%1 holds a recording that was not closed cleanly: recover it, or record into another folder.</translation>
+    </message>
+    <message>
+        <source>%1 already holds a recording: record into another folder.</source>
+        <translation>%1 already holds a recording: record into another folder.</translation>
+    </message>
+    <message>
+        <source>The journal file %1 cannot be created: check that the folder can be written and the disk is not full.</source>
+        <translation>The journal file %1 cannot be created: check that the folder can be written and the disk is not full.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written.</source>
+        <translation>%1 cannot be written.</translation>
+    </message>
+    <message>
+        <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
+        <translation>The received bytes could not be written to the journal: check that the disk is not full.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1410,10 +1594,6 @@
     <message>
         <source>The fix left RTK fixed.</source>
         <translation>The fix left RTK fixed.</translation>
-    </message>
-    <message>
-        <source>A run could not be evaluated: %1</source>
-        <translation>A run could not be evaluated: %1</translation>
     </message>
     <message>
         <source>The receiver link was lost and reopened; the gap is marked in the journal.</source>
@@ -1622,6 +1802,14 @@ then log out and log in again (or restart the computer), then start the recordin
     <message>
         <source>Last run: run %1 of this recording</source>
         <translation>Last run: run %1 of this recording</translation>
+    </message>
+    <message>
+        <source>Run %1 could not be evaluated: %2</source>
+        <translation>Run %1 could not be evaluated: %2</translation>
+    </message>
+    <message>
+        <source>no braking run was found in its data.</source>
+        <translation>no braking run was found in its data.</translation>
     </message>
 </context>
 <context>

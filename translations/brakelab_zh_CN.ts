@@ -59,8 +59,24 @@
 <context>
     <name>ReportActions</name>
     <message>
-        <source>The station key %1 cannot be used to seal the record (%2). Fix or clear it in Preferences.</source>
-        <translation>无法使用本站密钥 %1 为记录加盖电子印章（%2）。请在“首选项”中修正或清除该密钥文件。</translation>
+        <source>the file does not exist.</source>
+        <translation>该文件不存在。</translation>
+    </message>
+    <message>
+        <source>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</source>
+        <translation>它属于其他用户，或其他用户可以读取或修改它；它必须只能由其所有者读取。</translation>
+    </message>
+    <message>
+        <source>it is not a BrakeLab station key, or it is damaged.</source>
+        <translation>它不是 BrakeLab 本站密钥，或已损坏。</translation>
+    </message>
+    <message>
+        <source>it cannot be read.</source>
+        <translation>无法读取它。</translation>
+    </message>
+    <message>
+        <source>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</source>
+        <translation>无法使用本站密钥 %1 为记录加盖电子印章：%2请在“首选项”中修正或清除该密钥文件。</translation>
     </message>
 </context>
 <context>
@@ -552,6 +568,10 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>无效：本站密钥 %1 签名后内容已被修改</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>
@@ -1249,6 +1269,164 @@
         <source>simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)</source>
         <translation>简单接受，风险共担（ILAC-G8:09/2019 4.2.1）</translation>
     </message>
+    <message>
+        <source>, </source>
+        <extracomment>separator of a list (&quot;3 NMEA messages, 1 UBX message&quot;)</extracomment>
+        <translation>、</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n %1 message(s)</source>
+        <translation>
+            <numerusform>%n 条 %1 报文</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) rejected</source>
+        <translation>
+            <numerusform>%n 条报文被拒收</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n byte(s) unrecognised</source>
+        <translation>
+            <numerusform>%n 字节无法识别</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) of a protocol this version does not decode</source>
+        <translation>
+            <numerusform>%n 条报文属于本版本不解码的协议</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n message(s) of other protocols ignored (format %1)</source>
+        <translation>
+            <numerusform>已忽略 %n 条其他协议的报文（格式 %1）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: %2; %3</source>
+        <extracomment>what a receiver log held: &quot;5000 bytes: 3 NMEA messages; 1 message rejected, 4 bytes unrecognised&quot;</extracomment>
+        <translation>%1：%2；%3</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n byte(s)</source>
+        <translation>
+            <numerusform>%n 字节</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>no receiver message</source>
+        <translation>没有接收机报文</translation>
+    </message>
+    <message>
+        <source>The file cannot be opened.</source>
+        <translation>无法打开该文件。</translation>
+    </message>
+    <message>
+        <source>The file does not exist: it was moved, renamed or deleted.</source>
+        <translation>文件不存在：可能已被移动、重命名或删除。</translation>
+    </message>
+    <message>
+        <source>This user may not read the file: check its permissions.</source>
+        <translation>当前用户无权读取该文件：请检查文件权限。</translation>
+    </message>
+    <message>
+        <source>The file could not be read to its end: the disk or the network drive may have failed.</source>
+        <translation>无法完整读取该文件：磁盘或网络驱动器可能出现故障。</translation>
+    </message>
+    <message>
+        <source>The file is empty (0 bytes).</source>
+        <translation>文件是空的（0 字节）。</translation>
+    </message>
+    <message>
+        <source>The run CSV is of version %1; this version of BrakeLab reads version 1.</source>
+        <translation>该制动过程 CSV 为版本 %1；本版 BrakeLab 只能读取版本 1。</translation>
+    </message>
+    <message>
+        <source>The pedal event line has no valid time: &apos;%1&apos;.</source>
+        <translation>制动踏板促动信号行没有有效时间：“%1”。</translation>
+    </message>
+    <message>
+        <source>The origin line needs latitude, longitude and height: &apos;%1&apos;.</source>
+        <translation>原点行须包含纬度、经度和高度：“%1”。</translation>
+    </message>
+    <message>
+        <source>Not a BrakeLab run CSV: its first line must be &apos;# brakelab-run 1&apos;.</source>
+        <translation>不是 BrakeLab 制动过程 CSV：第一行必须是“# brakelab-run 1”。</translation>
+    </message>
+    <message>
+        <source>The column header lacks the column &apos;%1&apos;.</source>
+        <translation>列标题行缺少列“%1”。</translation>
+    </message>
+    <message>
+        <source>The time goes backwards: %1 s after %2 s (line %3).</source>
+        <translation>时间倒退：%2 s 之后出现 %1 s（第 %3 行）。</translation>
+    </message>
+    <message>
+        <source>The run CSV has no column header line: the file is cut short.</source>
+        <translation>制动过程 CSV 没有列标题行：文件不完整。</translation>
+    </message>
+    <message>
+        <source>The file holds only blank lines.</source>
+        <translation>文件中只有空行。</translation>
+    </message>
+    <message>
+        <source>The run CSV holds no valid data row: the file is cut short or damaged.</source>
+        <translation>制动过程 CSV 中没有有效数据行：文件不完整或已损坏。</translation>
+    </message>
+    <message>
+        <source>No receiver message BrakeLab can decode was found (%1).</source>
+        <translation>未找到 BrakeLab 能解码的接收机报文（%1）。</translation>
+    </message>
+    <message>
+        <source>No epoch with a position or speed was decoded (%1 epochs; %2).</source>
+        <translation>没有解码出带位置或速度的测量点（%1 个测量点；%2）。</translation>
+    </message>
+    <message>
+        <source>Not a VBO file: no [data] section in its %1 lines.</source>
+        <translation>不是 VBO 文件：%1 行中没有 [data] 段。</translation>
+    </message>
+    <message>
+        <source>The VBO file has no readable data row (%1 rows rejected).</source>
+        <translation>VBO 文件中没有可读的数据行（%1 行被拒收）。</translation>
+    </message>
+    <message>
+        <source>The log holds fewer than two epochs with a time.</source>
+        <translation>记录中带时间的测量点少于两个。</translation>
+    </message>
+    <message>
+        <source>The log holds fewer than two epochs with time, position and speed.</source>
+        <translation>记录中同时带时间、位置和速度的测量点少于两个。</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。</translation>
+    </message>
+    <message>
+        <source>The recording folder %1 cannot be created.</source>
+        <translation>无法创建记录文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>%1 holds a recording that was not closed cleanly: recover it, or record into another folder.</source>
+        <translation>%1 中有一次未正常结束的记录：请先恢复它，或记录到其他文件夹。</translation>
+    </message>
+    <message>
+        <source>%1 already holds a recording: record into another folder.</source>
+        <translation>%1 中已有一次记录：请记录到其他文件夹。</translation>
+    </message>
+    <message>
+        <source>The journal file %1 cannot be created: check that the folder can be written and the disk is not full.</source>
+        <translation>无法创建原始数据日志文件 %1：请检查该文件夹是否可写、磁盘是否已满。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written.</source>
+        <translation>无法写入 %1。</translation>
+    </message>
+    <message>
+        <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
+        <translation>收到的数据无法写入原始数据日志：请检查磁盘是否已满。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -1407,10 +1585,6 @@
     <message>
         <source>The fix left RTK fixed.</source>
         <translation>定位状态已脱离 RTK 固定解。</translation>
-    </message>
-    <message>
-        <source>A run could not be evaluated: %1</source>
-        <translation>一次制动无法评价：%1</translation>
     </message>
     <message>
         <source>The receiver link was lost and reopened; the gap is marked in the journal.</source>
@@ -1619,6 +1793,14 @@ then log out and log in again (or restart the computer), then start the recordin
     <message>
         <source>Last run: run %1 of this recording</source>
         <translation>上一次制动：本次记录第 %1 次</translation>
+    </message>
+    <message>
+        <source>Run %1 could not be evaluated: %2</source>
+        <translation>第 %1 次制动无法评价：%2</translation>
+    </message>
+    <message>
+        <source>no braking run was found in its data.</source>
+        <translation>其数据中没有找到制动过程。</translation>
     </message>
 </context>
 <context>
