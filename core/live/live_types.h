@@ -87,6 +87,9 @@ struct LiveStatus {
     QString portName;
     qint32 baudRate = 0;
     QString detail; ///< English text: last error, "waiting for /dev/ttyUSB0", ...
+    /// The error that stopped or spoils the recording (the journal's), with its code for the
+    /// GUI's words; MessageCode::None when there is none or the port's problem explains it.
+    core::Error fault;
     QString format; ///< decoder's format name ("nmea", "ubx", "novatel", ...), "" = not yet
 
     qint64 bytesReceived = 0; ///< = journal length
@@ -154,6 +157,9 @@ struct LiveNotice {
     double pedalTimeS = core::kNaN; ///< RunInterrupted: the pedal event of the run
     bool absoluteTime = false; ///< the times are GPS time of week + week (not seconds of day)
     QString detail; ///< English sentence for logs and the CLI
+    int run = 0; ///< RunNotEvaluable: the run's number in the session (1-based)
+    /// RunNotEvaluable: why the analysis failed (MessageCode::None and no detail: no run found)
+    core::Error error;
 };
 
 /// Settings of the live pipeline (decode, status, run detection, evaluation).
