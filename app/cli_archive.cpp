@@ -23,6 +23,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSaveFile>
 #include <QSettings>
 #include <QTemporaryDir>
 
@@ -54,6 +55,7 @@ namespace {
           "                    --verdict, --limit)\n"
           "  show ID           one test: meta, files, runs\n"
           "  export ID -o DIR  the raw logs, record.pdf and results.json of a test\n"
+          "  reprint ID -o FILE.pdf [--lang CODE]   the record (a void test's marked VOID)\n"
           "  amend ID --meta META.json   a corrected version of a test\n"
           "  void ID --reason TEXT       mark a test void\n"
           "  verify            check the archive against its hash chain and its store\n"
@@ -259,12 +261,16 @@ namespace {
     /// The record PDF of the session, as `report` prints it; empty (with a warning) when this
     /// brakelab-cli was built without the desktop application's painter.
     bool recordPdf(const Session &session, const RecordMetadata &meta, const QString &lang,
-                   const std::optional<archive::StationKey> &key, QByteArray &pdf)
+                   const std::optional<archive::StationKey> &key, QByteArray &pdf,
+                   const std::optional<RecordAmendment> &amendment = std::nullopt,
+                   const std::optional<RecordVoid> &voided = std::nullopt)
     {
 #ifdef BRAKELAB_CLI_REPORT
         ui::Language::set(lang);
         InspectionRecord record
             = buildInspectionRecord(session, meta, lang, QDateTime::currentDateTimeUtc());
+        record.amendment = amendment;
+        record.voided = voided;
         if (key)
             archive::sealRecord(record, *key); // the record the archive holds is sealed too
         if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
@@ -289,6 +295,8 @@ namespace {
         Q_UNUSED(meta)
         Q_UNUSED(lang)
         Q_UNUSED(key)
+        Q_UNUSED(amendment)
+        Q_UNUSED(voided)
         pdf.clear();
         err(QStringLiteral("brakelab-cli: warning: built without the desktop application: the "
                            "test is archived without its printed record"));
@@ -336,6 +344,9 @@ namespace {
             QStringLiteral("CODE"), QStringLiteral("zh_CN") });
         p.addOption({ QStringLiteral("json"),
             QStringLiteral("Print {\"id\", \"version\", \"sha256\"}.") });
+        p.addOption({ QStringLiteral("duplicate"),
+            QStringLiteral("Keep a second test of logs and a form that are archived already "
+                           "(refused without it: 'already archived as test N').") });
         addEvaluationOptions(p);
         addDbOption(p);
         addStationKeyOption(p);
@@ -374,7 +385,7 @@ namespace {
         if (!recordPdf(session, meta, lang, a->signingKey(), pdf))
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, meta, pdf, lang);
-        auto saved = a->add(test);
+        auto saved = a->add(test, p.isSet(QStringLiteral("duplicate")));
         if (!saved)
             return archiveFailure(saved.error());
         if (p.isSet(QStringLiteral("json")))
@@ -726,8 +737,14 @@ namespace {
         }
         if (!evaluate(session))
             return kExitInput;
+        // The new record says which record it replaces, and why.
+        std::optional<RecordAmendment> amendment;
+        if (auto issued = a->issuedRecord(*v))
+            amendment = Archive::amendmentOf(*issued, p.value(QStringLiteral("reason")));
+        else if (issued.error().code != ArchiveErrorCode::NotFound)
+            return archiveFailure(issued.error());
         QByteArray pdf;
-        if (!recordPdf(session, form->second, lang, a->signingKey(), pdf))
+        if (!recordPdf(session, form->second, lang, a->signingKey(), pdf, amendment))
             return kExitInput;
         const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
@@ -739,6 +756,113 @@ namespace {
             cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
         else
             outLine(QString::number(saved->id));
+        return kExitOk;
+    }
+
+    // ---- reprint ---------------------------------------------------------------------------
+
+    int reprintCommand(const QStringList &args)
+    {
+        QCommandLineParser p;
+        p.setApplicationDescription(QStringLiteral(
+            "Write the record of an archived test as a PDF. A valid test's record is the "
+            "archived one, byte for byte; in another language (--lang) it is printed anew from "
+            "the archived logs, with a record number of its own. A void test's record is "
+            "printed anew with 作废 / VOID across every page, the reason, the date and who "
+            "voided it."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("ID"), QStringLiteral("Test (version) ID."));
+        p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
+            QStringLiteral("The PDF to write."), QStringLiteral("FILE.pdf") });
+        p.addOption({ QStringLiteral("lang"),
+            QStringLiteral("Language: zh_CN or en (default: that of the archived record)."),
+            QStringLiteral("CODE") });
+        addDbOption(p);
+        addStationKeyOption(p);
+        int code = kExitOk;
+        if (!parseOrFail(p, args, code))
+            return code;
+        qint64 id = 0;
+        if (!readId(p, id, "reprint"))
+            return kExitUsage;
+        if (!p.isSet(QStringLiteral("output"))) {
+            err(QStringLiteral("brakelab-cli archive reprint: -o FILE.pdf expected"));
+            return kExitUsage;
+        }
+        std::unique_ptr<Archive> a = openForReading(p, code);
+        if (!a)
+            return code;
+        std::optional<archive::StationKey> key;
+        if (!readStationKey(p, key, code))
+            return code;
+        auto v = a->version(id);
+        if (!v)
+            return archiveFailure(v.error());
+        auto issued = a->issuedRecord(*v);
+        if (!issued && issued.error().code != ArchiveErrorCode::NotFound)
+            return archiveFailure(issued.error());
+        QString lang = issued ? issued->language : v->json.value(QLatin1String("record_language")).toString();
+        if (lang.isEmpty())
+            lang = QStringLiteral("zh_CN");
+        const QString archivedLang = lang;
+        if (!langOption(p, lang))
+            return kExitUsage;
+        const QString out = p.value(QStringLiteral("output"));
+        QByteArray pdf;
+        QString what;
+        if (!v->voided && issued && lang == archivedLang && v->record()) {
+            // The record as it was issued.
+            auto bytes = a->fileBytes(*v->record());
+            if (!bytes)
+                return archiveFailure(bytes.error());
+            pdf = *bytes;
+            what = QStringLiteral("the archived record %1").arg(issued->number);
+        } else {
+            auto voided = a->recordVoid(*v);
+            if (!voided)
+                return archiveFailure(voided.error());
+            auto amendment = a->recordAmendment(*v);
+            if (!amendment)
+                return archiveFailure(amendment.error());
+            auto form = archive::metaToForm(v->meta());
+            auto settings = archive::settingsFromJson(v->settings());
+            if (!form || !settings) {
+                err(QStringLiteral("brakelab-cli: archive: test %1: %2")
+                        .arg(id)
+                        .arg(!form ? form.error().toString() : settings.error().toString()));
+                return kExitInput;
+            }
+            Session session;
+            session.form = form->first;
+            session.settings = *settings;
+            for (const archive::StoredFile &f : v->files) {
+                if (f.role != QLatin1String("log"))
+                    continue;
+                auto bytes = a->fileBytes(f);
+                if (!bytes)
+                    return archiveFailure(bytes.error());
+                const auto fmt = formats::parseLogFormat(f.format);
+                if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
+                    return kExitInput;
+            }
+            if (!evaluate(session))
+                return kExitInput;
+            if (!recordPdf(session, form->second, lang, key, pdf, *amendment, *voided))
+                return kExitInput;
+            if (pdf.isEmpty())
+                return kExitInput;
+            const auto rec = parseRecordJson(extractRecordJson(pdf));
+            what = QStringLiteral("record %1").arg(rec ? rec->printedNumber() : QStringLiteral("—"));
+            if (*voided)
+                what += QStringLiteral(", VOID since %1 (%2)")
+                            .arg((*voided)->voided.toString(Qt::ISODate), (*voided)->reason);
+        }
+        QSaveFile f(out);
+        if (!f.open(QIODevice::WriteOnly) || f.write(pdf) != pdf.size() || !f.commit()) {
+            err(QStringLiteral("brakelab-cli: cannot write %1: %2").arg(out, f.errorString()));
+            return kExitInput;
+        }
+        outLine(QStringLiteral("%1: test %2, %3").arg(out).arg(id).arg(what));
         return kExitOk;
     }
 
@@ -1032,7 +1156,8 @@ int keygenCommand(const QStringList &args)
 bool archiveNeedsGui(int argc, char *argv[])
 {
     return argc > 2 && qstrcmp(argv[1], "archive") == 0
-        && (qstrcmp(argv[2], "add") == 0 || qstrcmp(argv[2], "amend") == 0);
+        && (qstrcmp(argv[2], "add") == 0 || qstrcmp(argv[2], "amend") == 0
+            || qstrcmp(argv[2], "reprint") == 0);
 }
 
 int archiveCommand(const QStringList &args)
@@ -1060,6 +1185,8 @@ int archiveCommand(const QStringList &args)
         return exportCommand(rest);
     if (command == QLatin1String("amend"))
         return amendCommand(rest);
+    if (command == QLatin1String("reprint"))
+        return reprintCommand(rest);
     if (command == QLatin1String("void"))
         return voidCommand(rest);
     if (command == QLatin1String("verify"))

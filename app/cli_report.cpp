@@ -311,13 +311,14 @@ int reportCommand(const QStringList &args)
         && !writeFile(p.value(QStringLiteral("json")),
             QJsonDocument(recordResultsJson(record, session)).toJson()))
         return kExitInput;
-    out(QStringLiteral("%1: %2 runs, %3 pages, results SHA-256 %4%5")
+    out(QStringLiteral("%1: record %6, %2 runs, %3 pages, results SHA-256 %4%5")
             .arg(p.value(QStringLiteral("output")))
             .arg(record.runs.size())
             .arg(painter.pageCount())
             .arg(QString::fromLatin1(record.resultsSha256),
                  record.seal ? QStringLiteral(", sealed by ") + record.seal->fingerprint()
-                             : QString()));
+                             : QString(),
+                 record.recordId()));
     return kExitOk;
 }
 
@@ -367,6 +368,12 @@ int verifyCommand(const QStringList &args)
     const EmbeddedRecord &e = *embedded;
     if (sha256Hex(QJsonDocument(e.results).toJson(QJsonDocument::Compact)) != e.resultsSha256)
         return refute(QStringLiteral("the embedded results do not match their SHA-256"));
+    // The record number covers the whole record: one changed key and it is another record's.
+    // (A record made before record numbers has none: it prints the results' first digits.)
+    if (!e.number.isEmpty() && e.number != e.contentNumber)
+        return refute(QStringLiteral("the record number %1 does not match the record's content "
+                                     "(%2): it was changed after it was issued")
+                          .arg(e.number, e.contentNumber));
     // The station's seal: a signature over the whole embedded record, so that a record changed
     // and re-hashed after sealing is refuted even where the re-evaluation cannot see it (the
     // station, the reviewer, the form).
@@ -430,6 +437,9 @@ int verifyCommand(const QStringList &args)
             record.sources[s].name = e.sources[s].name;
         record.softwareVersion = e.softwareVersion;
         record.seal = e.seal; // its fingerprint is printed: compared with the rest
+        record.amendment = e.amendment;
+        record.voided = e.voided;
+        record.fixedNumber = e.printedNumber();
         QTemporaryDir tmp;
         const QString again = tmp.filePath(QStringLiteral("expected.pdf"));
         QString why;
@@ -478,11 +488,13 @@ int verifyCommand(const QStringList &args)
               .arg(e.seal->fingerprint(),
                    e.created.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")))
         : QStringLiteral("; not sealed");
-    out(QStringLiteral("confirmed: %1 matches %2 raw logs, %3 runs, results SHA-256 %4%5%6%7")
+    out(QStringLiteral("confirmed: %1 (record %8) matches %2 raw logs, %3 runs, results SHA-256 "
+                       "%4%5%6%7")
             .arg(reportPath)
             .arg(e.sources.size())
             .arg(record.runs.size())
-            .arg(QString::fromLatin1(record.resultsSha256), sealNote, versionNote, textNote));
+            .arg(QString::fromLatin1(record.resultsSha256), sealNote, versionNote, textNote,
+                 e.printedNumber()));
     return kExitOk;
 }
 

@@ -530,9 +530,149 @@ QByteArray Archive::chainHash(const QByteArray &previousHash, qint64 seq, const 
     return sha256Hex(text);
 }
 
-ArchiveResult<SavedVersion> Archive::add(const NewTest &test)
+ArchiveResult<SavedVersion> Archive::add(const NewTest &test, bool allowDuplicate)
 {
-    return save(test, std::nullopt, QString(), QString());
+    return save(test, std::nullopt, QString(), QString(), allowDuplicate);
+}
+
+ArchiveResult<qint64> Archive::duplicateOf(const NewTest &test)
+{
+    const QByteArray want = inputsSha256(test);
+    QByteArray firstLog;
+    for (const NewFile &f : test.files)
+        if (f.role == QLatin1String("log")) {
+            firstLog = f.sha256Hex;
+            break;
+        }
+    if (firstLog.isEmpty())
+        return qint64(0);
+    ArchiveResult<std::vector<Row>> ids
+        = m_db->rows(Stmt::VersionsWithFile, { QString::fromLatin1(firstLog) });
+    if (!ids)
+        return ids.error();
+    for (const Row &r : *ids) {
+        const qint64 id = r.at(0).toLongLong();
+        ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { id });
+        if (!successor)
+            return successor.error();
+        if (successor->isValid() && !successor->isNull())
+            continue; // replaced: its current version is checked on its own
+        ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
+        if (!voided)
+            return voided.error();
+        if (!voided->empty())
+            continue;
+        ArchiveResult<std::vector<Row>> v = m_db->rows(Stmt::VersionById, { id });
+        if (!v)
+            return v.error();
+        if (v->empty())
+            continue;
+        const QJsonObject c = QJsonDocument::fromJson(v->front().at(7).toByteArray()).object();
+        QByteArrayList logs;
+        for (const QJsonValue &f : c.value(QLatin1String("files")).toArray())
+            if (f.toObject().value(QLatin1String("role")).toString() == QLatin1String("log"))
+                logs << f.toObject().value(QLatin1String("sha256")).toString().toLatin1();
+        if (inputsSha256(c.value(QLatin1String("meta")).toObject(),
+                         c.value(QLatin1String("settings")).toObject(), logs)
+            == want)
+            return id;
+    }
+    return qint64(0);
+}
+
+ArchiveResult<std::optional<qint64>> Archive::findDuplicate(const NewTest &test)
+{
+    std::optional<qint64> out;
+    auto e = m_db->read([&]() -> std::optional<ArchiveError> {
+        ArchiveResult<qint64> id = duplicateOf(test);
+        if (!id)
+            return id.error();
+        if (*id > 0)
+            out = *id;
+        return std::nullopt;
+    });
+    if (e)
+        return *e;
+    return out;
+}
+
+core::RecordAmendment Archive::amendmentOf(const IssuedRecord &replaced, const QString &reason)
+{
+    core::RecordAmendment a;
+    a.replacesNumber = replaced.number;
+    a.replacesIssued = replaced.issued;
+    a.reason = reason;
+    return a;
+}
+
+ArchiveResult<std::optional<core::RecordAmendment>>
+Archive::recordAmendment(const ArchivedVersion &version)
+{
+    if (!version.previousId)
+        return std::optional<core::RecordAmendment>();
+    ArchiveResult<ArchivedVersion> previous = this->version(*version.previousId);
+    if (!previous)
+        return previous.error();
+    ArchiveResult<IssuedRecord> issued = issuedRecord(*previous);
+    if (!issued)
+        return issued.error();
+    const QString reason = version.json.value(QLatin1String("amendment"))
+                               .toObject()
+                               .value(QLatin1String("reason"))
+                               .toString();
+    return std::optional<core::RecordAmendment>(amendmentOf(*issued, reason));
+}
+
+ArchiveResult<std::optional<core::RecordVoid>> Archive::recordVoid(const ArchivedVersion &version) const
+{
+    if (!version.voided)
+        return std::optional<core::RecordVoid>();
+    core::RecordVoid v;
+    ArchiveResult<IssuedRecord> issued = issuedRecord(version);
+    if (issued) {
+        v.recordNumber = issued->number;
+        v.recordIssued = issued->issued;
+    } else if (issued.error().code == ArchiveErrorCode::NotFound) {
+        // Archived without a printed record: the void names the test's save instead.
+        v.recordNumber = QStringLiteral("—");
+        v.recordIssued = version.created.toUTC();
+    } else {
+        return issued.error();
+    }
+    v.voided = version.voided->created.toUTC();
+    v.by = version.voided->operatorName;
+    v.reason = version.voided->reason;
+    return std::optional<core::RecordVoid>(v);
+}
+
+ArchiveResult<IssuedRecord> Archive::issuedRecord(const ArchivedVersion &version) const
+{
+    const StoredFile *file = version.record();
+    IssuedRecord r;
+    if (file) {
+        ArchiveResult<QByteArray> pdf = fileBytes(*file);
+        if (!pdf)
+            return pdf.error();
+        r.json = core::extractRecordJson(*pdf);
+        if (auto rec = core::parseRecordJson(r.json)) {
+            r.number = rec->printedNumber();
+            r.issued = rec->created.toUTC();
+            r.language = rec->language;
+        } else {
+            r.json.clear();
+        }
+    }
+    // The number kept with the version is the one it was saved with.
+    if (!version.recordNumber().isEmpty())
+        r.number = version.recordNumber();
+    if (r.number.isEmpty())
+        return ArchiveError { ArchiveErrorCode::NotFound,
+                              QStringLiteral("test %1 holds no printed record").arg(version.id) };
+    if (!r.issued.isValid())
+        r.issued = version.created.toUTC();
+    if (r.language.isEmpty())
+        r.language = version.json.value(QLatin1String("record_language")).toString();
+    return r;
 }
 
 ArchiveResult<SavedVersion> Archive::amend(qint64 id, const NewTest &test, const QString &reason,
@@ -542,7 +682,8 @@ ArchiveResult<SavedVersion> Archive::amend(qint64 id, const NewTest &test, const
 }
 
 ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qint64> replaces,
-                                          const QString &reason, const QString &operatorName)
+                                          const QString &reason, const QString &operatorName,
+                                          bool allowDuplicate)
 {
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
@@ -574,6 +715,20 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
 
     SavedVersion saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
+        // Saving the same test twice makes one test (the check in the save's transaction: two
+        // stations saving at once cannot both pass it).
+        if (!replaces && !allowDuplicate) {
+            ArchiveResult<qint64> dup = duplicateOf(test);
+            if (!dup)
+                return dup.error();
+            if (*dup > 0)
+                return ArchiveError { ArchiveErrorCode::Duplicate,
+                                      QStringLiteral("these logs with this form are already "
+                                                     "archived as test %1 (amend it, or add "
+                                                     "--duplicate to keep a second test)")
+                                          .arg(*dup),
+                                      *dup };
+        }
         if (isServer())
             if (auto e2 = storeFilesOnServer(test))
                 return e2;
@@ -631,6 +786,7 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         c[QLatin1String("created_utc")] = created;
         c[QLatin1String("software")] = test.software;
         c[QLatin1String("record_language")] = nullable(test.recordLanguage);
+        c[QLatin1String("record_number")] = nullable(test.recordNumber);
         c[QLatin1String("meta")] = test.meta;
         c[QLatin1String("settings")] = test.settings;
         c[QLatin1String("files")] = files;

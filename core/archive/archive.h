@@ -100,8 +100,24 @@ public:
     const ContentStore &store() const { return m_store; }
 
     /// Saves a new test: its files into the store, then one transaction with the version, its
-    /// file list and its chain entry.
-    ArchiveResult<SavedVersion> add(const NewTest &test);
+    /// file list and its chain entry. The same logs with the same form and settings as a test
+    /// that is current and not void are refused (Duplicate, with that test's id) unless
+    /// `allowDuplicate`.
+    ArchiveResult<SavedVersion> add(const NewTest &test, bool allowDuplicate = false);
+    /// The current, not void test that holds the same inputs as `test` (inputsSha256), if any.
+    ArchiveResult<std::optional<qint64>> findDuplicate(const NewTest &test);
+    /// The record a version holds, as issued: its number and issue time from the version (or,
+    /// saved before record numbers, from the record PDF's embedded record). NotFound when the
+    /// version has no record.
+    ArchiveResult<IssuedRecord> issuedRecord(const ArchivedVersion &version) const;
+    /// What a new record of `version` says it replaces (ISO/IEC 17025 7.8.8): for an amended
+    /// version, the record of the version it replaced and the amendment's reason; else none.
+    ArchiveResult<std::optional<core::RecordAmendment>> recordAmendment(const ArchivedVersion &version);
+    /// The amendment line of a record that replaces `replaced` now.
+    static core::RecordAmendment amendmentOf(const IssuedRecord &replaced, const QString &reason);
+    /// The void mark a reprint of `version` prints: its record, when, who and why; none when
+    /// the test is not void.
+    ArchiveResult<std::optional<core::RecordVoid>> recordVoid(const ArchivedVersion &version) const;
     /// Saves `test` as the next version of the one with `id`, which it replaces (Conflict when
     /// that one was replaced already or voided).
     ArchiveResult<SavedVersion> amend(qint64 id, const NewTest &test, const QString &reason,
@@ -147,7 +163,10 @@ private:
     /// A refusal of the server, in words of the action refused.
     ArchiveError refused(const ArchiveError &e, const QString &action, const QString &role) const;
     ArchiveResult<SavedVersion> save(const NewTest &test, std::optional<qint64> replaces,
-                                     const QString &reason, const QString &operatorName);
+                                     const QString &reason, const QString &operatorName,
+                                     bool allowDuplicate = true);
+    /// In a transaction: the id of the current, not void version with `test`'s inputs, or 0.
+    ArchiveResult<qint64> duplicateOf(const NewTest &test);
     std::optional<ArchiveError> appendChain(const QString &kind, qint64 refId,
                                             const QByteArray &entrySha256);
     ArchiveResult<ArchivedVersion> readVersion(qint64 id);

@@ -30,6 +30,8 @@ QString archiveErrorKey(ArchiveErrorCode code)
         return QStringLiteral("permission_denied");
     case ArchiveErrorCode::PasswordNeeded:
         return QStringLiteral("password_needed");
+    case ArchiveErrorCode::Duplicate:
+        return QStringLiteral("duplicate");
     case ArchiveErrorCode::Io:
         break;
     }

@@ -22,12 +22,14 @@ enum class ArchiveErrorCode {
     StoreMismatch,  ///< a file's bytes do not match their SHA-256 (changed on disk)
     PermissionDenied, ///< the archive server refuses this to the login (its role, docs/archive.md)
     PasswordNeeded, ///< the archive server wants a password that libpq did not find
+    Duplicate,      ///< the same logs with the same form are archived already (ArchiveError::id)
     Io,             ///< any other error of the database or the file system
 };
 
 struct ArchiveError {
     ArchiveErrorCode code = ArchiveErrorCode::Io;
     QString detail; ///< English, one line, names the file or id concerned
+    qint64 id = 0;  ///< Duplicate: the test (its current version) that holds them
 
     QString toString() const { return detail; }
 };

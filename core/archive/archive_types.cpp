@@ -92,6 +92,8 @@ NewTest newTestFromSession(const core::Session &session, const core::RecordMetad
         r.role = QStringLiteral("record");
         r.format = QStringLiteral("pdf");
         r.sha256Hex = core::sha256Hex(recordPdf);
+        if (auto rec = core::parseRecordJson(core::extractRecordJson(recordPdf)))
+            t.recordNumber = rec->printedNumber();
         r.sizeBytes = recordPdf.size();
         r.bytes = recordPdf;
         t.files.push_back(std::move(r));
@@ -165,6 +167,28 @@ core::Result<core::EvaluationSettings> settingsFromJson(const QJsonObject &setti
     return c->settings;
 }
 
+QByteArray inputsSha256(const QJsonObject &meta, const QJsonObject &settings,
+                        const QByteArrayList &logSha256)
+{
+    QJsonObject o;
+    o[QLatin1String("meta")] = meta;
+    o[QLatin1String("settings")] = settings;
+    QJsonArray logs;
+    for (const QByteArray &s : logSha256)
+        logs.append(QString::fromLatin1(s));
+    o[QLatin1String("logs")] = logs;
+    return core::sha256Hex(QJsonDocument(o).toJson(QJsonDocument::Compact));
+}
+
+QByteArray inputsSha256(const NewTest &test)
+{
+    QByteArrayList logs;
+    for (const NewFile &f : test.files)
+        if (f.role == QLatin1String("log"))
+            logs << f.sha256Hex;
+    return inputsSha256(test.meta, test.settings, logs);
+}
+
 QString plateKey(const QString &plate)
 {
     QString k;
@@ -204,6 +228,8 @@ QJsonObject versionToJson(const ArchivedVersion &v)
     o[QLatin1String("settings")] = v.settings();
     o[QLatin1String("verdict")] = v.verdict();
     o[QLatin1String("amendment")] = v.json.value(QLatin1String("amendment"));
+    // The printed record's number (记录编号); null when archived without one.
+    o[QLatin1String("record_number")] = v.recordNumber().isEmpty() ? QJsonValue() : QJsonValue(v.recordNumber());
     // On a server: the login that saved it, as the server recorded it.
     if (!v.savedBy.isEmpty())
         o[QLatin1String("saved_by")] = v.savedBy;

@@ -42,6 +42,21 @@ struct NewTest {
     std::vector<NewFile> files; ///< the logs (in the order of `analysis`), then the record
     QString software;      ///< "BrakeLab 0.1.0"
     QString recordLanguage; ///< language the record was printed in ("zh_CN", "en"), or empty
+    QString recordNumber;  ///< the printed record's number (记录编号), or empty: no record
+};
+
+/// The SHA-256 of what makes a test the same test: the form and station data (meta), the
+/// settings and the logs' SHA-256 in order. Two saves with the same inputs are one test.
+QByteArray inputsSha256(const QJsonObject &meta, const QJsonObject &settings,
+                        const QByteArrayList &logSha256);
+QByteArray inputsSha256(const NewTest &test);
+
+/// The record a version holds, as it was issued.
+struct IssuedRecord {
+    QString number;      ///< 记录编号 as printed
+    QDateTime issued;    ///< its issue time (UTC)
+    QString language;    ///< "zh_CN" or "en"
+    QByteArray json;     ///< the canonical record embedded in its PDF (empty: none found)
 };
 
 /// The test of a session as it is now: form, settings and every log's results (each log's bytes
@@ -115,6 +130,8 @@ struct ArchivedVersion {
     std::optional<Signature> signature; ///< the station key's, when it was signed
 
     QJsonObject meta() const { return json.value(QLatin1String("meta")).toObject(); }
+    /// The record number kept with the version (empty: none, or saved before record numbers).
+    QString recordNumber() const { return json.value(QLatin1String("record_number")).toString(); }
     QJsonObject settings() const { return json.value(QLatin1String("settings")).toObject(); }
     QJsonArray analysis() const { return json.value(QLatin1String("analysis")).toArray(); }
     QJsonArray runs() const { return flattenRuns(analysis()); }

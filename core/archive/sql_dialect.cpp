@@ -286,6 +286,8 @@ namespace {
 
 void setPortableStatements(Dialect &d)
 {
+    d.sql[std::size_t(Stmt::VersionsWithFile)] = QStringLiteral(
+        "SELECT DISTINCT version_id FROM version_files WHERE sha256 = ? ORDER BY version_id");
     auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
     set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
     set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");

@@ -304,6 +304,24 @@ QJsonObject InspectionRecord::toJson() const
     root[QLatin1String("sources")] = src;
     root[QLatin1String("results")] = resultsJson();
     root[QLatin1String("results_sha256")] = QString::fromLatin1(resultsSha256);
+    if (amendment) {
+        QJsonObject o;
+        o[QLatin1String("replaces_record")] = amendment->replacesNumber;
+        o[QLatin1String("replaces_issued_utc")] = amendment->replacesIssued.toUTC().toString(Qt::ISODate);
+        o[QLatin1String("reason")] = amendment->reason;
+        root[QLatin1String("amends")] = o;
+    }
+    if (voided) {
+        QJsonObject o;
+        o[QLatin1String("record")] = voided->recordNumber;
+        o[QLatin1String("record_issued_utc")] = voided->recordIssued.toUTC().toString(Qt::ISODate);
+        o[QLatin1String("voided_utc")] = voided->voided.toUTC().toString(Qt::ISODate);
+        o[QLatin1String("by")] = voided->by;
+        o[QLatin1String("reason")] = voided->reason;
+        root[QLatin1String("void")] = o;
+    }
+    // The number covers everything above; a number read back is kept as it was.
+    root[QLatin1String("record_number")] = fixedNumber.isEmpty() ? recordNumberOf(root) : fixedNumber;
     if (seal) {
         QJsonObject o;
         o[QLatin1String("algorithm")] = QStringLiteral("Ed25519");
@@ -332,9 +350,22 @@ QString RecordSeal::fingerprint() const
     return publicKeyFingerprint(publicKey);
 }
 
+QString recordNumberOf(QJsonObject record)
+{
+    record.remove(QLatin1String("record_number"));
+    record.remove(QLatin1String("seal"));
+    return QString::fromLatin1(
+        sha256Hex(QJsonDocument(record).toJson(QJsonDocument::Compact)).left(16));
+}
+
+QString InspectionRecord::contentNumber() const
+{
+    return recordNumberOf(toJson());
+}
+
 QString InspectionRecord::recordId() const
 {
-    return QString::fromLatin1(resultsSha256.left(16));
+    return fixedNumber.isEmpty() ? contentNumber() : fixedNumber;
 }
 
 // ---- Reading back ------------------------------------------------------------------------------
@@ -398,6 +429,33 @@ Result<EmbeddedRecord> parseRecordJson(const QByteArray &json)
             return formatError(QStringLiteral("record seal is malformed"));
         e.seal = seal;
     }
+    auto utc = [](const QJsonObject &o, const char *key) {
+        return QDateTime::fromString(str(o, key), Qt::ISODate).toUTC();
+    };
+    if (root.contains(QLatin1String("amends"))) {
+        const QJsonObject o = root.value(QLatin1String("amends")).toObject();
+        RecordAmendment a;
+        a.replacesNumber = str(o, "replaces_record");
+        a.replacesIssued = utc(o, "replaces_issued_utc");
+        a.reason = str(o, "reason");
+        if (a.replacesNumber.isEmpty() || !a.replacesIssued.isValid())
+            return formatError(QStringLiteral("record amends is malformed"));
+        e.amendment = a;
+    }
+    if (root.contains(QLatin1String("void"))) {
+        const QJsonObject o = root.value(QLatin1String("void")).toObject();
+        RecordVoid v;
+        v.recordNumber = str(o, "record");
+        v.recordIssued = utc(o, "record_issued_utc");
+        v.voided = utc(o, "voided_utc");
+        v.by = str(o, "by");
+        v.reason = str(o, "reason");
+        if (v.recordNumber.isEmpty() || !v.voided.isValid())
+            return formatError(QStringLiteral("record void is malformed"));
+        e.voided = v;
+    }
+    e.number = str(root, "record_number");
+    e.contentNumber = recordNumberOf(root);
     QJsonObject unsealed = root;
     unsealed.remove(QLatin1String("seal"));
     e.signedBytes = QJsonDocument(unsealed).toJson(QJsonDocument::Compact);

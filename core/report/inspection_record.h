@@ -125,6 +125,24 @@ struct RecordSeal {
 /// ':' (what the record prints and verify reports; the station key's fingerprint).
 QString publicKeyFingerprint(const QByteArray &publicKey);
 
+/// What the record of an amended test replaces (ISO/IEC 17025 7.8.8): printed on its first page.
+struct RecordAmendment {
+    QString replacesNumber; ///< the record number of the record it replaces
+    QDateTime replacesIssued; ///< when that record was issued (UTC)
+    QString reason;
+    bool operator==(const RecordAmendment &) const = default;
+};
+
+/// The void mark of a test, printed across every page of its reprint (ISO/IEC 17025 7.5).
+struct RecordVoid {
+    QString recordNumber; ///< the number of the record the void applies to (as issued)
+    QDateTime recordIssued; ///< when that record was issued (UTC)
+    QDateTime voided; ///< when the test was voided (UTC)
+    QString by; ///< who voided it
+    QString reason;
+    bool operator==(const RecordVoid &) const = default;
+};
+
 /// Everything the printed record holds.
 struct InspectionRecord {
     InspectionForm form;
@@ -146,15 +164,29 @@ struct InspectionRecord {
     QJsonObject resultsJson() const;
     /// The station's seal, when a station key signed the record.
     std::optional<RecordSeal> seal;
+    /// Set on the record of an amended test: the record it replaces.
+    std::optional<RecordAmendment> amendment;
+    /// Set on the reprint of a voided test.
+    std::optional<RecordVoid> voided;
+    /// The number read back from an embedded record (verify prints it as it was); empty: the
+    /// number is computed from the content (recordNumber()).
+    QString fixedNumber;
 
     /// The whole record as embedded in the PDF: form, metadata, settings, sources with hashes,
-    /// results, results hash, version, language, creation time, and the seal when there is one.
+    /// results, results hash, version, language, creation time, the amendment and void mark
+    /// when there are, the record number, and the seal when there is one.
     QJsonObject toJson() const;
     /// What the seal signs: the compact JSON of toJson() without the seal (every key of the
     /// record, the creation time included, so that the seal also dates it).
     QByteArray signedBytes() const;
-    /// Short identifier printed on every page: the first 16 hex digits of resultsSha256.
+    /// The record number printed on every page (记录编号; docs/report.md, "The record
+    /// number"): the first 16 hex digits of the SHA-256 of the compact JSON of toJson() without
+    /// "record_number" and "seal", so that it covers the form, the station, the language, the
+    /// issue time, the results, the amendment and the void mark: every issued record has its
+    /// own. fixedNumber when set.
     QString recordId() const;
+    /// The number computed from the content (what recordId() is without fixedNumber).
+    QString contentNumber() const;
 };
 
 /// Builds the record of every run of the session. `created` is rounded to whole seconds (UTC).
@@ -173,9 +205,25 @@ struct EmbeddedRecord {
     QJsonObject results;
     QByteArray resultsSha256;
     std::optional<RecordSeal> seal;
+    std::optional<RecordAmendment> amendment;
+    std::optional<RecordVoid> voided;
+    /// "record_number" as embedded; empty in a record made before record numbers (its printed
+    /// number is the first 16 hex digits of results_sha256).
+    QString number;
+    /// The number the content gives (recordNumberOf): `number` must be it.
+    QString contentNumber;
+    /// The number the record prints.
+    QString printedNumber() const
+    {
+        return number.isEmpty() ? QString::fromLatin1(resultsSha256.left(16)) : number;
+    }
     /// The compact JSON of the embedded record without its seal: what a seal must verify over.
     QByteArray signedBytes;
 };
+
+/// The record number of a canonical record object: the first 16 hex digits of the SHA-256 of
+/// its compact JSON without "record_number" and "seal".
+QString recordNumberOf(QJsonObject record);
 
 /// Parses InspectionRecord::toJson() output. Error (Format) naming the bad key.
 Result<EmbeddedRecord> parseRecordJson(const QByteArray &json);

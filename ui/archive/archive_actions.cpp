@@ -12,7 +12,11 @@
 #include "ui/report/report_actions.h"
 
 #include <QAction>
+#include <QAbstractButton>
+#include <QPushButton>
 #include <QFile>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QJsonDocument>
 #include <QLabel>
 #include <QMessageBox>
@@ -35,6 +39,24 @@ namespace {
         std::optional<archive::ArchiveError> error;
         int count = 0;
     };
+
+    /// Before a save: a test of the archive with the same inputs, and the test this session was
+    /// saved as or opened from, when it is still current.
+    struct Lookup {
+        std::optional<archive::ArchiveError> error;
+        qint64 duplicate = 0;
+        std::optional<archive::ArchivedVersion> known;
+        std::optional<archive::IssuedRecord> issued; ///< the known test's record
+    };
+
+    QByteArrayList logHashes(const archive::NewTest &t)
+    {
+        QByteArrayList out;
+        for (const archive::NewFile &f : t.files)
+            if (f.role == QLatin1String("log"))
+                out << f.sha256Hex;
+        return out;
+    }
 } // namespace
 
 ArchiveActions::ArchiveActions(QWidget *dialogParent, QObject *parent)
@@ -126,6 +148,18 @@ ArchiveWindow *ArchiveActions::showArchive(const QString &search)
     if (!m_window) {
         m_window = new ArchiveWindow(m_parent);
         m_window->setAttribute(Qt::WA_DeleteOnClose, false);
+        // A test opened from the archive is that test: saving it changed is offered as its
+        // amendment.
+        connect(m_window, &ArchiveWindow::openInSession, this, [this] {
+            if (!m_window || !m_window->currentVersion())
+                return;
+            const archive::ArchivedVersion &v = *m_window->currentVersion();
+            m_archivedId = v.id;
+            m_archivedLogs.clear();
+            for (const archive::StoredFile &f : v.files)
+                if (f.role == QLatin1String("log"))
+                    m_archivedLogs << f.sha256Hex;
+        });
         connect(m_window, &ArchiveWindow::openInSession, this, &ArchiveActions::openInSession);
         m_window->setFolder(folder());
     } else if (m_window->folder() != folder()) {
@@ -164,18 +198,131 @@ bool ArchiveActions::sessionArchived() const
     return !m_archivedFingerprint.isEmpty() && m_archivedFingerprint == fingerprint();
 }
 
+QString ArchiveActions::recordLanguage()
+{
+    // The record as Print… would print it now, in the interface's language.
+    return Language::current() == QLatin1String("zh_CN") ? QStringLiteral("zh_CN")
+                                                          : QStringLiteral("en");
+}
+
 void ArchiveActions::saveSession()
 {
     if (m_beforeSave)
         m_beforeSave();
     if (!m_session || m_session->runs().empty() || m_saving)
         return;
-    // The record as Print… would print it now, in the interface's language.
-    const QString lang = Language::current() == QLatin1String("zh_CN") ? QStringLiteral("zh_CN")
-                                                                        : QStringLiteral("en");
     const core::RecordMetadata meta = m_report ? m_report->metadata() : core::RecordMetadata();
+    const archive::NewTest inputs
+        = archive::newTestFromSession(*m_session, meta, {}, recordLanguage());
+    // The test this session was saved as (or opened from), when its logs are these.
+    const qint64 known = m_archivedId > 0 && m_archivedLogs == logHashes(inputs) ? m_archivedId : 0;
+    m_saving = true;
+    updateEnabled();
+    m_worker->setFolder(folder());
+    m_worker->post<Lookup>(
+        this,
+        [inputs, known](const ArchiveWorker::Access &a) {
+            Lookup l;
+            // An archive that does not exist yet holds nothing (it is created on save).
+            if (!a) {
+                if (a.error().code == archive::ArchiveErrorCode::PasswordNeeded)
+                    l.error = a.error();
+                return l;
+            }
+            auto dup = (*a)->findDuplicate(inputs);
+            if (!dup) {
+                l.error = dup.error();
+                return l;
+            }
+            l.duplicate = dup->value_or(0);
+            if (known > 0 && l.duplicate == 0) {
+                auto v = (*a)->version(known);
+                if (v && !v->replacedBy && !v->voided) {
+                    l.known = *v;
+                    if (auto issued = (*a)->issuedRecord(*v))
+                        l.issued = *issued;
+                }
+            }
+            return l;
+        },
+        [this, meta](Lookup l) {
+            m_saving = false;
+            updateEnabled();
+            if (l.error && l.error->code == archive::ArchiveErrorCode::PasswordNeeded
+                && ArchiveWorker::askPassword(m_parent, folder())) {
+                saveSession(); // with the password typed
+                return;
+            }
+            if (l.error) {
+                emit failed(tr("Cannot save to the archive"), ArchiveMessages::errorText(*l.error));
+                return;
+            }
+            if (l.duplicate > 0) {
+                // Saving the same test twice would make two tests of one.
+                archive::ArchiveError e { archive::ArchiveErrorCode::Duplicate, QString(), l.duplicate };
+                emit failed(tr("Cannot save to the archive"), ArchiveMessages::errorText(e));
+                return;
+            }
+            if (!l.known) {
+                printAndSave(meta, 0, QString(), std::nullopt);
+                return;
+            }
+            // Changed since it was archived: a new test, or the amendment of the archived one.
+            const qint64 id = l.known->id;
+            const QString title = tr("Save to archive");
+            const QString text = tr("This test was archived as test %1 and has changed since. "
+                                    "Save it as a new test, or as an amendment of test %1 (a "
+                                    "new version that replaces it; test %1 stays in the archive)?")
+                                     .arg(id);
+            const QStringList choices { tr("Save as a new test"), tr("Amend test %1").arg(id) };
+            const int choice = m_chooser ? m_chooser(title, text, choices) : askChoice(title, text, choices);
+            if (choice == 0) {
+                printAndSave(meta, 0, QString(), std::nullopt);
+            } else if (choice == 1) {
+                const QString label = tr("Reason for the amendment of test %1:").arg(id);
+                const std::optional<QString> reason
+                    = m_textAsker ? m_textAsker(tr("Amend test %1").arg(id), label)
+                                  : askText(tr("Amend test %1").arg(id), label);
+                if (!reason || reason->trimmed().isEmpty())
+                    return;
+                std::optional<core::RecordAmendment> amendment;
+                if (l.issued)
+                    amendment = archive::Archive::amendmentOf(*l.issued, reason->trimmed());
+                printAndSave(meta, id, reason->trimmed(), amendment);
+            }
+        },
+        true);
+}
+
+int ArchiveActions::askChoice(const QString &title, const QString &text, const QStringList &choices)
+{
+    QMessageBox box(QMessageBox::Question, title, text, QMessageBox::Cancel, m_parent);
+    QList<QAbstractButton *> buttons;
+    for (const QString &c : choices)
+        buttons << box.addButton(c, QMessageBox::AcceptRole);
+    box.exec();
+    return int(buttons.indexOf(box.clickedButton()));
+}
+
+std::optional<QString> ArchiveActions::askText(const QString &title, const QString &label)
+{
+    bool ok = false;
+    const QString text = QInputDialog::getText(m_parent, title, label, QLineEdit::Normal, QString(), &ok);
+    if (!ok)
+        return std::nullopt;
+    return text;
+}
+
+void ArchiveActions::printAndSave(const core::RecordMetadata &meta, qint64 amendId,
+                                  const QString &reason,
+                                  const std::optional<core::RecordAmendment> &amendment)
+{
+    if (!m_session || m_session->runs().empty() || m_saving)
+        return;
+    const QString lang = recordLanguage();
     core::InspectionRecord record
         = core::buildInspectionRecord(*m_session, meta, lang, QDateTime::currentDateTimeUtc());
+    record.amendment = amendment;
     QString sealWhy;
     if (!sealWithStationKey(record, &sealWhy)) {
         emit failed(tr("Cannot save to the archive"), sealWhy);
@@ -195,27 +342,29 @@ void ArchiveActions::saveSession()
         pdf = f.readAll();
     const archive::NewTest test = archive::newTestFromSession(*m_session, meta, pdf, lang);
     const QByteArray print = fingerprint();
+    const QByteArrayList logs = logHashes(test);
     const QString plate = m_session->form.plate, vin = m_session->form.vin;
+    const QString who = ArchiveWindow::defaultOperator();
     m_saving = true;
     updateEnabled();
     emit message(tr("Saving to the archive…"));
     m_worker->setFolder(folder());
     m_worker->post<Saved>(
         this,
-        [test](const ArchiveWorker::Access &a) {
+        [test, amendId, reason, who](const ArchiveWorker::Access &a) {
             Saved s;
             if (!a) {
                 s.error = a.error();
                 return s;
             }
-            auto r = (*a)->add(test);
+            auto r = amendId > 0 ? (*a)->amend(amendId, test, reason, who) : (*a)->add(test);
             if (!r)
                 s.error = r.error();
             else
                 s.version = *r;
             return s;
         },
-        [this, print, plate, vin](Saved s) {
+        [this, print, logs, plate, vin, amendId](Saved s) {
             m_saving = false;
             updateEnabled();
             if (s.error && s.error->code == archive::ArchiveErrorCode::PasswordNeeded
@@ -228,7 +377,14 @@ void ArchiveActions::saveSession()
                 return;
             }
             m_archivedFingerprint = print;
-            emit message(tr("Saved to the archive as test %1").arg(s.version.id));
+            m_archivedId = s.version.id;
+            m_archivedLogs = logs;
+            emit message(amendId > 0 ? tr("Saved to the archive as version %1 of test %2, which "
+                                          "replaces test %3")
+                                           .arg(s.version.version)
+                                           .arg(s.version.id)
+                                           .arg(amendId)
+                                     : tr("Saved to the archive as test %1").arg(s.version.id));
             if (m_window)
                 m_window->refresh();
             emit saved(s.version.id);

@@ -22,7 +22,11 @@
 #include <QPointer>
 #include <QString>
 
+#include <QByteArrayList>
+#include <QStringList>
+
 #include <functional>
+#include <optional>
 
 class QAction;
 class QLabel;
@@ -53,6 +57,13 @@ public:
     /// title, text -> yes? (default QMessageBox::question; tests answer themselves).
     using QuestionAsker = std::function<bool(const QString &, const QString &)>;
     void setQuestionAsker(QuestionAsker asker) { m_asker = std::move(asker); }
+    /// title, text, choices -> the index chosen, -1 for cancel (default: a message box with a
+    /// button per choice). Asked when a test archived before is saved again changed.
+    using ChoiceAsker = std::function<int(const QString &, const QString &, const QStringList &)>;
+    void setChoiceAsker(ChoiceAsker asker) { m_chooser = std::move(asker); }
+    /// title, label -> the text typed, nullopt for cancel (default: QInputDialog).
+    using TextAsker = std::function<std::optional<QString>(const QString &, const QString &)>;
+    void setTextAsker(TextAsker asker) { m_textAsker = std::move(asker); }
 
     QAction *saveAction() const { return m_save; }
     QAction *archiveAction() const { return m_open; }
@@ -72,7 +83,10 @@ public:
     ArchiveWorker *worker() const { return m_worker; }
 
     /// Saves the session as a new test, with its record printed now (asynchronous: saved() or
-    /// failed() follows).
+    /// failed() follows). The same logs with the same form as an archived test are refused
+    /// ("already archived as test N"); a test saved (or opened from the archive) before and
+    /// changed since is offered as a new test or as the amendment of that test, whose record
+    /// then says which record it replaces.
     void saveSession();
     /// The session, as it is now, was saved to the archive by the last saveSession().
     bool sessionArchived() const;
@@ -96,6 +110,13 @@ signals:
 
 private:
     void offerToSave();
+    static QString recordLanguage();
+    int askChoice(const QString &title, const QString &text, const QStringList &choices);
+    std::optional<QString> askText(const QString &title, const QString &label);
+    /// Prints the record and saves it: as a new test, or (amendId > 0) as the amendment of
+    /// that test.
+    void printAndSave(const core::RecordMetadata &meta, qint64 amendId, const QString &reason,
+                      const std::optional<core::RecordAmendment> &amendment);
     void lookUpVehicle(const QString &plate, const QString &vin, qint64 excludeTestId);
     QByteArray fingerprint() const;
 
@@ -104,6 +125,10 @@ private:
     QPointer<ReportActions> m_report;
     std::function<void()> m_beforeSave;
     QuestionAsker m_asker;
+    ChoiceAsker m_chooser;
+    TextAsker m_textAsker;
+    qint64 m_archivedId = 0; ///< the test the session was saved as or opened from
+    QByteArrayList m_archivedLogs; ///< its logs' SHA-256
     ArchiveWorker *m_worker = nullptr;
     QPointer<ArchiveWindow> m_window;
     QAction *m_save = nullptr, *m_open = nullptr;

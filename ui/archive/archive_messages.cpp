@@ -54,6 +54,11 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
     case ArchiveErrorCode::PasswordNeeded:
         text = tr("The archive server needs the password of your login.");
         break;
+    case ArchiveErrorCode::Duplicate:
+        // The detail repeats it in English: the translated line is enough.
+        return tr("These logs with this form are already archived as test %1. Nothing was "
+                  "saved. A corrected test is saved as an amendment of test %1.")
+            .arg(e.id);
     case ArchiveErrorCode::Io:
         text = tr("The archive could not be read or written.");
         break;

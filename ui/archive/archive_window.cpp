@@ -102,7 +102,49 @@ namespace {
         std::optional<ArchiveError> error;
         QString problem;
         std::shared_ptr<core::Session> session;
+        std::optional<core::RecordAmendment> amendment; ///< what the new record replaces
+        std::optional<core::RecordVoid> voided;          ///< a void test's reprint
+        QString language;                                ///< the archived record's
     };
+
+    /// The archived logs of `v` decoded into a session with `form` and the archived settings.
+    void evaluateArchived(const archive::Archive &a, const ArchivedVersion &v,
+                          const core::InspectionForm &form, Evaluated &e)
+    {
+        auto settings = archive::settingsFromJson(v.settings());
+        if (!settings) {
+            e.problem = settings.error().toString();
+            return;
+        }
+        auto s = std::make_shared<core::Session>();
+        s->form = form;
+        s->settings = *settings;
+        for (const archive::StoredFile &f : v.files) {
+            if (f.role != QLatin1String("log"))
+                continue;
+            auto bytes = a.fileBytes(f);
+            if (!bytes) {
+                e.error = bytes.error();
+                return;
+            }
+            const auto fmt = core::formats::parseLogFormat(f.format);
+            core::SessionSource src;
+            src.format = fmt ? *fmt : core::formats::LogFormat::Auto;
+            auto log = core::formats::readLogData(*bytes, f.name, s->readOptions(src.format));
+            if (!log) {
+                e.problem = f.name + QStringLiteral(": ") + log.error().toString();
+                return;
+            }
+            src.path = f.name;
+            src.sha256Hex = f.sha256Hex;
+            src.sizeBytes = f.sizeBytes;
+            src.rawData = std::move(*bytes);
+            src.log = std::move(*log);
+            s->addSource(std::move(src));
+        }
+        s->evaluate();
+        e.session = s;
+    }
 
     struct Outcome {
         std::optional<ArchiveError> error;
@@ -711,9 +753,29 @@ void ArchiveWindow::exportCurrent(const QString &folder)
         });
 }
 
+bool ArchiveWindow::confirmVoidReprint()
+{
+    if (!m_current || !m_current->voided)
+        return true;
+    const archive::VoidMark &v = *m_current->voided;
+    const QString title = tr("Reprint a void test");
+    const QString text = tr("Test %1 is void since %2 (voided by %3: %4).\n\nIts record is "
+                            "printed anew with VOID across every page, with the reason, the date "
+                            "and who voided it. Reprint it?")
+                             .arg(m_current->id)
+                             .arg(localTime(v.created), v.operatorName, v.reason);
+    if (m_asker)
+        return m_asker(title, text);
+    return QMessageBox::warning(this, title, text, QMessageBox::Yes | QMessageBox::Cancel,
+                                QMessageBox::Cancel)
+        == QMessageBox::Yes;
+}
+
 void ArchiveWindow::onReprintClicked()
 {
     if (!m_current || !m_current->record())
+        return;
+    if (!confirmVoidReprint())
         return;
     QPrinter printer(QPrinter::HighResolution);
     QPrintDialog dlg(&printer, this);
@@ -721,14 +783,79 @@ void ArchiveWindow::onReprintClicked()
     dlg.setOptions(QAbstractPrintDialog::PrintToFile);
     if (dlg.exec() != QDialog::Accepted)
         return;
-    reprintCurrent(printer.printerName(), printer.copyCount(), printer.outputFileName());
+    startReprint(printer.printerName(), printer.copyCount(), printer.outputFileName());
 }
 
 void ArchiveWindow::reprintCurrent(const QString &printer, int copies, const QString &toFile)
 {
     if (!m_current || !m_current->record())
         return;
+    if (!confirmVoidReprint())
+        return;
+    startReprint(printer, copies, toFile);
+}
+
+void ArchiveWindow::startReprint(const QString &printer, int copies, const QString &toFile)
+{
+    if (!m_current || !m_current->record())
+        return;
     const ArchivedVersion v = *m_current;
+    if (v.voided) {
+        // A void test's record is printed anew, marked void on every page (the archived one
+        // stays as it was issued: export gives it).
+        auto form = archive::metaToForm(v.meta());
+        if (!form) {
+            fail(tr("Cannot reprint the record"), form.error().toString());
+            return;
+        }
+        m_worker->post<Evaluated>(
+            this,
+            [v, f = form->first](const Access &a) {
+                Evaluated e;
+                if (!a) {
+                    e.error = a.error();
+                    return e;
+                }
+                auto voided = (*a)->recordVoid(v);
+                auto amendment = (*a)->recordAmendment(v);
+                auto issued = (*a)->issuedRecord(v);
+                if (!voided || !amendment) {
+                    e.error = !voided ? voided.error() : amendment.error();
+                    return e;
+                }
+                e.voided = *voided;
+                e.amendment = *amendment;
+                e.language = issued ? issued->language : QString();
+                evaluateArchived(**a, v, f, e);
+                return e;
+            },
+            [this, v, meta = form->second, printer, copies, toFile](Evaluated e) {
+                if (e.error || !e.problem.isEmpty()) {
+                    fail(tr("Cannot reprint the record"),
+                         e.error ? ArchiveMessages::errorText(*e.error) : e.problem);
+                    return;
+                }
+                const QString lang = e.language.isEmpty() ? recordLanguage() : e.language;
+                core::InspectionRecord record = core::buildInspectionRecord(
+                    *e.session, meta, lang, QDateTime::currentDateTimeUtc());
+                record.amendment = e.amendment;
+                record.voided = e.voided;
+                const QString pdfPath = m_tmp.filePath(QStringLiteral("void-reprint.pdf"));
+                QString why;
+                if (!sealWithStationKey(record, &why) || !RecordPainter(record).writePdf(pdfPath, &why)) {
+                    fail(tr("Cannot reprint the record"), why);
+                    return;
+                }
+                QFile pdf(pdfPath);
+                QByteArray bytes;
+                if (pdf.open(QIODevice::ReadOnly))
+                    bytes = pdf.readAll();
+                pdf.close();
+                QFile::remove(pdfPath);
+                deliverReprint(bytes, printer, copies, toFile, v.id);
+            });
+        return;
+    }
     const archive::StoredFile record = *v.record();
     m_worker->post<Outcome>(
         this,
@@ -751,50 +878,56 @@ void ArchiveWindow::reprintCurrent(const QString &printer, int copies, const QSt
                 return;
             }
             // The archived PDF itself: the reprint is the record as it was issued.
-            const QString path = toFile.isEmpty()
-                ? m_tmp.filePath(QStringLiteral("record-test-%1.pdf").arg(id))
-                : toFile;
-            QSaveFile f(path);
-            if (!f.open(QIODevice::WriteOnly) || f.write(o.bytes) != o.bytes.size() || !f.commit()) {
-                fail(tr("Cannot reprint the record"),
-                     tr("%1 could not be written: %2").arg(QDir::toNativeSeparators(path), f.errorString()));
-                return;
-            }
-            if (!toFile.isEmpty()) {
-                m_status->setText(tr("The archived record of test %1 was written to %2")
-                                      .arg(id).arg(QDir::toNativeSeparators(path)));
-                emit printed(path);
-                return;
-            }
-            const QString lp = QStandardPaths::findExecutable(QStringLiteral("lp"));
-            if (lp.isEmpty()) {
-                QDesktopServices::openUrl(QUrl::fromLocalFile(path));
-                m_status->setText(tr("No print service (CUPS lp) was found: the archived record "
-                                     "is open in the PDF viewer; print it from there"));
-                emit printed(path);
-                return;
-            }
-            QStringList args;
-            if (!printer.isEmpty())
-                args << QStringLiteral("-d") << printer;
-            args << QStringLiteral("-n") << QString::number(std::max(1, copies))
-                 << QStringLiteral("-t") << tr("Record of test %1").arg(id) << path;
-            auto *proc = new QProcess(this);
-            connect(proc, &QProcess::finished, this, [this, proc, id, printer](int code, QProcess::ExitStatus st) {
-                proc->deleteLater();
-                if (st != QProcess::NormalExit || code != 0) {
-                    fail(tr("Cannot reprint the record"),
-                         tr("The print service refused the record: %1")
-                             .arg(QString::fromLocal8Bit(proc->readAllStandardError()).trimmed()));
-                    return;
-                }
-                m_status->setText(tr("The archived record of test %1 was sent to the printer %2")
-                                      .arg(id)
-                                      .arg(printer.isEmpty() ? tr("(default)") : printer));
-                emit printed(printer);
-            });
-            proc->start(lp, args);
+            deliverReprint(o.bytes, printer, copies, toFile, id);
         });
+}
+
+void ArchiveWindow::deliverReprint(const QByteArray &bytes, const QString &printer, int copies,
+                                   const QString &toFile, qint64 id)
+{
+    const QString path = toFile.isEmpty()
+        ? m_tmp.filePath(QStringLiteral("record-test-%1.pdf").arg(id))
+        : toFile;
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        fail(tr("Cannot reprint the record"),
+             tr("%1 could not be written: %2").arg(QDir::toNativeSeparators(path), f.errorString()));
+        return;
+    }
+    if (!toFile.isEmpty()) {
+        m_status->setText(tr("The archived record of test %1 was written to %2")
+                              .arg(id).arg(QDir::toNativeSeparators(path)));
+        emit printed(path);
+        return;
+    }
+    const QString lp = QStandardPaths::findExecutable(QStringLiteral("lp"));
+    if (lp.isEmpty()) {
+        QDesktopServices::openUrl(QUrl::fromLocalFile(path));
+        m_status->setText(tr("No print service (CUPS lp) was found: the archived record "
+                             "is open in the PDF viewer; print it from there"));
+        emit printed(path);
+        return;
+    }
+    QStringList args;
+    if (!printer.isEmpty())
+        args << QStringLiteral("-d") << printer;
+    args << QStringLiteral("-n") << QString::number(std::max(1, copies))
+         << QStringLiteral("-t") << tr("Record of test %1").arg(id) << path;
+    auto *proc = new QProcess(this);
+    connect(proc, &QProcess::finished, this, [this, proc, id, printer](int code, QProcess::ExitStatus st) {
+        proc->deleteLater();
+        if (st != QProcess::NormalExit || code != 0) {
+            fail(tr("Cannot reprint the record"),
+                 tr("The print service refused the record: %1")
+                     .arg(QString::fromLocal8Bit(proc->readAllStandardError()).trimmed()));
+            return;
+        }
+        m_status->setText(tr("The archived record of test %1 was sent to the printer %2")
+                              .arg(id)
+                              .arg(printer.isEmpty() ? tr("(default)") : printer));
+        emit printed(printer);
+    });
+    proc->start(lp, args);
 }
 
 // ---- Void and amend --------------------------------------------------------------------------
@@ -935,45 +1068,20 @@ void ArchiveWindow::amendCurrent(const core::InspectionForm &form, const core::R
     // 1. On the worker: the archived logs, decoded and evaluated with the corrected form.
     m_worker->post<Evaluated>(
         this,
-        [v, form](const Access &a) {
+        [v, form, reason](const Access &a) {
             Evaluated e;
             if (!a) {
                 e.error = a.error();
                 return e;
             }
-            auto settings = archive::settingsFromJson(v.settings());
-            if (!settings) {
-                e.problem = settings.error().toString();
+            // The new record names the record it replaces.
+            if (auto issued = (*a)->issuedRecord(v))
+                e.amendment = archive::Archive::amendmentOf(*issued, reason);
+            else if (issued.error().code != archive::ArchiveErrorCode::NotFound) {
+                e.error = issued.error();
                 return e;
             }
-            auto s = std::make_shared<core::Session>();
-            s->form = form;
-            s->settings = *settings;
-            for (const archive::StoredFile &f : v.files) {
-                if (f.role != QLatin1String("log"))
-                    continue;
-                auto bytes = (*a)->fileBytes(f);
-                if (!bytes) {
-                    e.error = bytes.error();
-                    return e;
-                }
-                const auto fmt = core::formats::parseLogFormat(f.format);
-                core::SessionSource src;
-                src.format = fmt ? *fmt : core::formats::LogFormat::Auto;
-                auto log = core::formats::readLogData(*bytes, f.name, s->readOptions(src.format));
-                if (!log) {
-                    e.problem = f.name + QStringLiteral(": ") + log.error().toString();
-                    return e;
-                }
-                src.path = f.name;
-                src.sha256Hex = f.sha256Hex;
-                src.sizeBytes = f.sizeBytes;
-                src.rawData = std::move(*bytes);
-                src.log = std::move(*log);
-                s->addSource(std::move(src));
-            }
-            s->evaluate();
-            e.session = s;
+            evaluateArchived(**a, v, form, e);
             return e;
         },
         // 2. On the GUI thread: the new record printed; 3. on the worker: saved.
@@ -986,6 +1094,7 @@ void ArchiveWindow::amendCurrent(const core::InspectionForm &form, const core::R
             const QString lang = recordLanguage();
             core::InspectionRecord record
                 = core::buildInspectionRecord(*e.session, meta, lang, QDateTime::currentDateTimeUtc());
+            record.amendment = e.amendment;
             const QString pdfPath = m_tmp.filePath(QStringLiteral("amended.pdf"));
             QString why;
             if (!sealWithStationKey(record, &why) || !RecordPainter(record).writePdf(pdfPath, &why)) {
@@ -1046,7 +1155,8 @@ void ArchiveWindow::retranslateUi()
     m_open->setToolTip(tr("Load the test's logs, form and settings into the main window (the "
                           "results are checked against the archived ones)"));
     m_reprint->setText(tr("&Reprint record…"));
-    m_reprint->setToolTip(tr("Print the archived record exactly as it was issued"));
+    m_reprint->setToolTip(tr("Print the archived record exactly as it was issued; a void "
+                             "test's record is printed anew, marked VOID on every page"));
     m_export->setText(tr("&Export…"));
     m_export->setToolTip(tr("Write the raw logs, record.pdf and results.json into a folder"));
     m_amend->setText(tr("&Amend…"));

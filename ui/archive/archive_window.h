@@ -75,7 +75,8 @@ public:
                       const QString &reason, const QString &operatorName);
     /// Prints the archived record itself (byte for byte): to `toFile` when given, else with
     /// `lp` (CUPS) on `printer` (empty: the default printer); without `lp` it opens in the
-    /// desktop's PDF viewer. printed() follows.
+    /// desktop's PDF viewer. printed() follows. A void test is said to be void first (the
+    /// question asker); its record is printed anew with VOID across every page.
     void reprintCurrent(const QString &printer, int copies, const QString &toFile = QString());
 
     // Parts, for tests and screenshots.
@@ -98,6 +99,9 @@ public:
     /// title, text. Default: a window-modal message box; tests record them.
     using ErrorReporter = std::function<void(const QString &, const QString &)>;
     void setErrorReporter(ErrorReporter reporter) { m_reporter = std::move(reporter); }
+    /// title, text -> go on? Default: a warning box (Yes/Cancel); tests answer themselves.
+    using QuestionAsker = std::function<bool(const QString &, const QString &)>;
+    void setQuestionAsker(QuestionAsker asker) { m_asker = std::move(asker); }
 
 signals:
     /// The list shows the result of the latest query.
@@ -126,6 +130,11 @@ private:
     void fail(const QString &title, const QString &text);
     void onOpenClicked();
     void onReprintClicked();
+    /// Reprinting a void test: says so and asks; true to go on (always for a valid test).
+    bool confirmVoidReprint();
+    void startReprint(const QString &printer, int copies, const QString &toFile);
+    void deliverReprint(const QByteArray &bytes, const QString &printer, int copies,
+                        const QString &toFile, qint64 id);
     void onExportClicked();
     void onAmendClicked();
     void onVoidClicked();
@@ -154,6 +163,7 @@ private:
     std::vector<archive::ArchivedVersion> m_history;
     QString m_lastError;
     ErrorReporter m_reporter;
+    QuestionAsker m_asker;
     QTemporaryDir m_tmp;
 };
 

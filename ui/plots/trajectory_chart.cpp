@@ -387,6 +387,9 @@ void TrajectoryChart::render(QPainter &painter, const QRectF &target)
     m_printChart->setGeometry(local);
     m_printChart->layout()->activate();
     fill(*m_print);
+    // The print chart's series are named here (the legend of the record): retranslate() names
+    // only the parts that exist when it runs.
+    retranslate();
     // The axis labels may have changed the plot area; fit once more on the final layout.
     m_printChart->layout()->activate();
     applyScale(*m_print, m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0),

@@ -236,6 +236,21 @@ namespace {
         return Units::missing();
     }
 
+    /// A limit of a validity check with its comparison ("≥ 20 Hz", "≤ 0.50 m/s²"): most limits
+    /// are maxima; the data rate and the recorded time before the pedal are minima, the
+    /// temperature is either end of its range.
+    QString limitWithComparison(const core::CheckResult &ch, const QString &limit)
+    {
+        if (limit.isEmpty() || limit == dash())
+            return limit;
+        const bool atLeast = ch.id == QLatin1String("data_rate")
+            || ch.id == QLatin1String("pre_pedal_duration")
+            || ch.id == QLatin1String("rtk_fixed")
+            || (ch.id == QLatin1String("ambient_temperature") && std::isfinite(ch.measured)
+                && ch.measured < ch.limit);
+        return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
+    }
+
     QString withUnit(const QString &value, const QString &unit)
     {
         return value.isEmpty() ? dash() : value + u' ' + unit;
@@ -319,6 +334,73 @@ void RecordPainter::paintFrame(Ctx &c, int page, const QString &subtitle) const
         c.font(8), Qt::AlignRight | Qt::AlignVCenter);
 }
 
+QString RecordPainter::gpsTime(double timeS, bool absoluteTime) const
+{
+    if (!std::isfinite(timeS))
+        return dash();
+    if (!absoluteTime)
+        return tx("%1 s of the GPS day", "GPS 日内第 %1 s").arg(timeS, 0, 'f', 3);
+    const core::GpsTimeParts t = core::gpsTimeParts(timeS);
+    return tx("%1 UTC (GPS week %2, %3 s)", "%1 UTC（GPS 周 %2，周内秒 %3 s）")
+        .arg(t.utc)
+        .arg(t.week)
+        .arg(t.towS, 0, 'f', 3);
+}
+
+QString RecordPainter::logFormatText(const core::RecordRun &run) const
+{
+    const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
+    const QString decoded = run.log && !run.log->format.isEmpty()
+        ? run.log->format.toUpper()
+        : core::formats::logFormatName(src.format).toUpper();
+    return src.format == core::formats::LogFormat::Auto
+        ? tx("%1, recognised automatically", "%1，自动识别").arg(decoded)
+        : decoded;
+}
+
+void RecordPainter::paintVoid(Ctx &c) const
+{
+    if (!m_record.voided)
+        return;
+    const core::RecordVoid &v = *m_record.voided;
+    auto utc = [](const QDateTime &t) {
+        return t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")) + QStringLiteral(" UTC");
+    };
+    QPainter &p = *c.p;
+    p.save();
+    // The stamp: large, red, half transparent, diagonal over the page.
+    QColor red = kFail;
+    red.setAlpha(80);
+    p.translate(c.r(0, 0, c.w, c.h).center());
+    p.rotate(-35.0);
+    QFont big = c.font(m_zh ? 110 : 120, true);
+    p.setFont(big);
+    p.setPen(red);
+    const double bw = c.w * 1.2, bh = 60.0;
+    p.drawText(c.r(-bw / 2, -bh / 2 - 10.0, bw, bh), Qt::AlignCenter, tx("VOID", "作废"));
+    p.restore();
+    // The notice, level under the stamp: whose record, when, by whom and why.
+    const QString notice = m_zh
+        ? QStringLiteral("作废：记录 %1（%2 出具）已于 %3 由 %4 作废。作废原因：%5")
+              .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided),
+                  v.by.isEmpty() ? dash() : v.by, v.reason)
+        : QStringLiteral("VOID: record %1 (issued %2) was voided on %3 by %4. Reason: %5")
+              .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided),
+                  v.by.isEmpty() ? dash() : v.by, v.reason);
+    const QFont nf = c.font(10, true);
+    const double nw = c.w - 20.0;
+    const double nh = c.textHeight(nw - 6.0, notice, nf) + 4.0;
+    const double ny = c.h / 2 + 22.0;
+    QColor fill(Qt::white);
+    fill.setAlpha(225);
+    p.save();
+    p.setPen(QPen(kFail, 0.6 * c.k));
+    p.setBrush(fill);
+    p.drawRect(c.r(10.0, ny, nw, nh));
+    p.restore();
+    c.text(13.0, ny, nw - 6.0, nh, notice, nf, Qt::AlignHCenter | Qt::AlignVCenter, kFail);
+}
+
 // ---- Page 1 of a run: Table A.1, GB 7258 verdicts, signatures
 // -------------------------------------
 
@@ -330,21 +412,39 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         m_zh ? QStringLiteral("表 A.1 检验记录") : QStringLiteral("Table A.1 Inspection record"));
     double y = 16.0;
     const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
+    const QString pedal = gpsTime(run.pedalTimeS, run.absoluteTime);
     const QString runLine = m_zh
         ? QStringLiteral("第 %1 次试验 (共 %2 次) · 原始数据 %3 第 %4 次制动 · 制动踏板促动 %5")
               .arg(run.number)
               .arg(n)
               .arg(src.name)
               .arg(run.ref.run + 1)
-              .arg(core::formatGpsTime(run.pedalTimeS, run.absoluteTime))
+              .arg(pedal)
         : QStringLiteral("Run %1 of %2 · raw log %3, braking %4 · pedal %5")
               .arg(run.number)
               .arg(n)
               .arg(src.name)
               .arg(run.ref.run + 1)
-              .arg(core::formatGpsTime(run.pedalTimeS, run.absoluteTime));
+              .arg(pedal);
     c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
     y += 7.0;
+    // The record of an amended test says on its first page which record it replaces and why
+    // (ISO/IEC 17025 7.8.8).
+    if (m_record.amendment && c.page == 1) {
+        const core::RecordAmendment &a = *m_record.amendment;
+        const QString date = a.replacesIssued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+            + QStringLiteral(" UTC");
+        const QString line = m_zh
+            ? QStringLiteral("更正：本记录替代 %2 出具的记录 %1，更正原因：%3").arg(a.replacesNumber, date, a.reason)
+            : QStringLiteral("Amended: replaces record %1 of %2, reason: %3").arg(a.replacesNumber, date, a.reason);
+        const QFont af = c.font(8.5, true);
+        const double ah = std::max(6.0, c.textHeight(c.w - 4.0, line, af) + 1.5);
+        c.box(0, y - 1.0, c.w, ah, QColor(0xfd, 0xf1, 0xd8), 0.3);
+        c.text(2.0, y - 1.0, c.w - 4.0, ah, line, af, Qt::AlignLeft | Qt::AlignVCenter,
+            QColor(0x7a, 0x4a, 0x00));
+        y += ah + 1.0;
+    }
+    const double tableTop = y;
 
     // Table A.1: label | value | label | value, as the standard lays it out.
     const double u = c.w / 180.0; // column widths are designed for 180 mm
@@ -449,7 +549,7 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         c.cell(x3, y, cw[3], rowH, figureText(run, RecordFigure::CorrectedDistance), value);
         y += rowH;
     }
-    c.box(0, 23.0, c.w, y - 23.0, QColor(), 0.5); // outer frame
+    c.box(0, tableTop, c.w, y - tableTop, QColor(), 0.5); // outer frame
     y += 1.5;
     c.text(0, y, c.w, 8,
         tx("Nominal braking distance = braking distance corrected to the nominal initial speed "
@@ -813,7 +913,7 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             return units.formatWithUnit(v, ch.unit);
         };
         c.cell(cx[2], y, cw[2], rowH, shown(ch.measured), bf);
-        c.cell(cx[3], y, cw[3], rowH, shown(ch.limit), bf);
+        c.cell(cx[3], y, cw[3], rowH, limitWithComparison(ch, shown(ch.limit)), bf);
         c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
         y += rowH;
@@ -851,9 +951,7 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             + Labels::coordinationReference(r.coordinationReference) + QStringLiteral(" = ")
             + verdictValue(r.coordinationThresholdMps2, QStringLiteral("m/s^2")),
         tx("Raw log: ", "原始数据：") + m_record.sources[std::size_t(run.ref.source)].name
-            + QStringLiteral(" (")
-            + core::formats::logFormatName(m_record.sources[std::size_t(run.ref.source)].format)
-            + QStringLiteral(") · ")
+            + QStringLiteral(" (") + logFormatText(run) + QStringLiteral(") · ")
             + (m_record.settings.base ? tx("ENU origin: user base ", "坐标原点：用户基站 ")
                         + QStringLiteral("%1, %2, %3 m")
                               .arg(m_record.settings.base->latDeg, 0, 'f', 8)
@@ -1159,10 +1257,13 @@ void RecordPainter::paintSummary(Ctx &c) const
     y += 3;
     const double lw = 42.0;
     auto kv = [&](const QString &k, const QString &v, const QFont &vf) {
+        // A value longer than a line wraps and the row grows with it (a fixed row clipped it).
+        const double h = std::max(5.5, c.textHeight(c.w - lw, v, vf) + 0.6);
         c.text(0, y, lw, 5.5, k, c.font(8.5, true));
-        c.text(lw, y, c.w - lw, 5.5, v, vf);
-        y += 5.8;
+        c.text(lw, y, c.w - lw, h, v, vf, h > 5.5 ? Qt::AlignLeft | Qt::AlignTop : Qt::AlignLeft | Qt::AlignVCenter);
+        y += h + 0.3;
     };
+    kv(tx("Record number:", "记录编号："), m_record.recordId(), mono);
     kv(tx("Results SHA-256:", "检验结果 SHA-256："), QString::fromLatin1(m_record.resultsSha256),
         mono);
     kv(tx("Software:", "软件版本："), m_record.softwareVersion, c.font(8.5));
@@ -1250,6 +1351,7 @@ void RecordPainter::paint(
             break;
         }
         painter.restore();
+        paintVoid(c);
     }
     if (switchLanguage && !previous.isEmpty())
         Language::set(previous);

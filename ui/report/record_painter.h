@@ -74,6 +74,12 @@ private:
     /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.
     int annexPages(bool testConditions) const;
     void paintFrame(Ctx &c, int page, const QString &subtitle) const;
+    /// 作废 / VOID across the page with the reason, the date and who voided the test.
+    void paintVoid(Ctx &c) const;
+    /// A GNSS time in the record's language.
+    QString gpsTime(double timeS, bool absoluteTime) const;
+    /// The decoder of a run's raw log ("NMEA", "CSV, recognised automatically").
+    QString logFormatText(const core::RecordRun &run) const;
     QString tx(const char *en, const char *zh) const;
 
     const core::InspectionRecord &m_record;
