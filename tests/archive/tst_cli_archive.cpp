@@ -7,6 +7,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
+#include <QRegularExpression>
+#include <QStandardPaths>
 #include <QSqlDatabase>
 #include <QSqlQuery>
 #include <QTemporaryDir>
@@ -320,6 +322,164 @@ private slots:
         QCOMPARE(r.code, 3);
         QVERIFY(r.err.startsWith("brakelab-cli: archive: no archive in"));
         QVERIFY(!QFileInfo::exists(path(QStringLiteral("none"))));
+    }
+
+    void sameTestTwiceIsRefused()
+    {
+        const QString d = path(QStringLiteral("twice"));
+        const QStringList add = QStringList { QStringLiteral("archive"), QStringLiteral("add"),
+                                              path(QStringLiteral("one.csv")), QStringLiteral("--meta"),
+                                              path(QStringLiteral("meta.json")), QStringLiteral("--db"), d }
+            + evaluation();
+        Run r = cli(add);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("1\n"));
+        // The same logs with the same form: one test, not two.
+        r = cli(add);
+        QCOMPARE(r.code, 3);
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY2(r.err.contains("already archived as test 1"), r.err.constData());
+        // Unless a second test is what is wanted.
+        r = cli(add + QStringList { QStringLiteral("--duplicate") });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("2\n"));
+        // Another form with the same logs is another test.
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                              QStringLiteral("--meta"), path(QStringLiteral("meta2.json")), QStringLiteral("--db"), d }
+                + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("3\n"));
+        // A void test no longer holds its logs: they may be archived again.
+        QCOMPARE(cli({ QStringLiteral("archive"), QStringLiteral("void"), QStringLiteral("3"), QStringLiteral("--reason"),
+                       QStringLiteral("wrong vehicle"), QStringLiteral("--db"), d }).code, 0);
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                              QStringLiteral("--meta"), path(QStringLiteral("meta2.json")), QStringLiteral("--db"), d }
+                + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+    }
+
+#ifdef BRAKELAB_CLI_PRINTS_RECORD
+    QStringList pdfPages(const QString &pdf) const
+    {
+        QProcess p;
+        p.start(QStandardPaths::findExecutable(QStringLiteral("pdftotext")),
+                { QStringLiteral("-enc"), QStringLiteral("UTF-8"), pdf, QStringLiteral("-") });
+        p.waitForFinished(60000);
+        QStringList pages = QString::fromUtf8(p.readAllStandardOutput()).split(u'\f');
+        if (!pages.isEmpty() && pages.last().trimmed().isEmpty())
+            pages.removeLast();
+        for (QString &page : pages)
+            page.remove(QRegularExpression(QStringLiteral("\\s+")));
+        return pages;
+    }
+
+    /// The record number printed in the footer of the first page (after the version).
+    static QString numberOf(const QStringList &pages)
+    {
+        const auto m = QRegularExpression(QStringLiteral("BrakeLab[0-9.]+·(?:record|记录编号)([0-9a-f]{16})·"))
+                           .match(pages.value(0));
+        return m.captured(1);
+    }
+#endif
+
+    void recordsIdentifyThemselves()
+    {
+#ifndef BRAKELAB_CLI_PRINTS_RECORD
+        QSKIP("brakelab-cli built without the record painter");
+#else
+        if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
+            QSKIP("pdftotext (poppler-utils) not installed");
+        const QString d = path(QStringLiteral("records"));
+        auto archive = [&](const QStringList &args) {
+            return cli(QStringList { QStringLiteral("archive") } + args + QStringList { QStringLiteral("--db"), d });
+        };
+        auto exported = [&](int id) {
+            const QString out = path(QStringLiteral("records-export-%1").arg(id));
+            const Run r = archive({ QStringLiteral("export"), QString::number(id), QStringLiteral("-o"), out });
+            return r.code == 0 ? out + QStringLiteral("/record.pdf") : QString();
+        };
+        QCOMPARE(archive(QStringList { QStringLiteral("add"), path(QStringLiteral("two.csv")), QStringLiteral("--meta"),
+                                       path(QStringLiteral("meta.json")), QStringLiteral("--lang"), QStringLiteral("en") }
+                         + evaluation()).out,
+                 QByteArray("1\n"));
+        // The same log and results, another VIN: another record, another number.
+        QCOMPARE(archive(QStringList { QStringLiteral("add"), path(QStringLiteral("two.csv")), QStringLiteral("--meta"),
+                                       path(QStringLiteral("meta2.json")), QStringLiteral("--lang"), QStringLiteral("en") }
+                         + evaluation()).out,
+                 QByteArray("2\n"));
+        const QString first = exported(1), second = exported(2);
+        QVERIFY(!first.isEmpty() && !second.isEmpty());
+        const QStringList pages1 = pdfPages(first);
+        const QString n1 = numberOf(pages1), n2 = numberOf(pdfPages(second));
+        QVERIFY2(!n1.isEmpty() && !n2.isEmpty(), qPrintable(pages1.value(0)));
+        QVERIFY(n1 != n2);
+        // On every page.
+        for (const QString &page : pages1)
+            QVERIFY2(page.contains(n1), qPrintable(page.left(200)));
+        // Kept with the version.
+        Run r = archive({ QStringLiteral("show"), QStringLiteral("1"), QStringLiteral("--json") });
+        QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QLatin1String("record_number")).toString(), n1);
+        // The record reprinted as issued is the archived one, byte for byte.
+        r = archive({ QStringLiteral("reprint"), QStringLiteral("1"), QStringLiteral("-o"), path(QStringLiteral("again.pdf")) });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(readAll(path(QStringLiteral("again.pdf"))), readAll(first));
+        // The Chinese print of the same test is another record.
+        r = archive({ QStringLiteral("reprint"), QStringLiteral("1"), QStringLiteral("--lang"), QStringLiteral("zh_CN"),
+                      QStringLiteral("-o"), path(QStringLiteral("zh.pdf")) });
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QStringList zh = pdfPages(path(QStringLiteral("zh.pdf")));
+        QVERIFY(zh.value(0).contains(QStringLiteral("记录编号")));
+        const QString n3 = numberOf(zh);
+        QVERIFY(!n3.isEmpty() && n3 != n1 && n3 != n2);
+
+        // The amendment says what it replaces, on its first page.
+        r = archive({ QStringLiteral("amend"), QStringLiteral("1"), QStringLiteral("--meta"), path(QStringLiteral("fix.json")),
+                      QStringLiteral("--reason"), QStringLiteral("plate misread") });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("3\n"));
+        const QString amended = exported(3);
+        const QStringList pages3 = pdfPages(amended);
+        const QString n4 = numberOf(pages3);
+        QVERIFY(!n4.isEmpty() && n4 != n1);
+        const QString issued1 = QJsonDocument::fromJson(archive({ QStringLiteral("show"), QStringLiteral("1"),
+                                                                   QStringLiteral("--json") }).out)
+                                    .object().value(QLatin1String("created")).toString().left(10);
+        QVERIFY2(pages3.value(0).contains(QStringLiteral("Amended:replacesrecord%1of%2").arg(n1, issued1)),
+                 qPrintable(pages3.value(0).left(400)));
+        QVERIFY(pages3.value(0).contains(QStringLiteral("reason:platemisread")));
+        QVERIFY(!pages3.value(1).contains(QStringLiteral("Amended")));
+        const QByteArray amendedBytes = readAll(amended);
+
+        // A void test reprints marked void on every page, with the reason, when and who.
+        QCOMPARE(archive({ QStringLiteral("void"), QStringLiteral("3"), QStringLiteral("--reason"),
+                           QStringLiteral("pedal switch loose"), QStringLiteral("--operator"), QStringLiteral("李娜") }).code,
+                 0);
+        r = archive({ QStringLiteral("reprint"), QStringLiteral("3"), QStringLiteral("-o"), path(QStringLiteral("void.pdf")) });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(r.out.contains("VOID"));
+        const QStringList voided = pdfPages(path(QStringLiteral("void.pdf")));
+        QCOMPARE(voided.size(), pages3.size());
+        for (const QString &page : voided) {
+            QVERIFY2(page.contains(QStringLiteral("VOID:record%1").arg(n4)), qPrintable(page.left(300)));
+            QVERIFY(page.contains(QStringLiteral("李娜")));
+            QVERIFY(page.contains(QStringLiteral("Reason:pedalswitchloose")));
+        }
+        // It still says what it replaced, and has its own number.
+        QVERIFY(voided.value(0).contains(QStringLiteral("replacesrecord%1").arg(n1)));
+        QVERIFY(numberOf(voided) != n4);
+        // The export keeps the record as it was issued.
+        QCOMPARE(readAll(exported(3)), amendedBytes);
+        // The void reprint is a record `verify` confirms against the logs.
+        r = cli({ QStringLiteral("verify"), path(QStringLiteral("void.pdf")), path(QStringLiteral("two.csv")) });
+        QVERIFY2(r.code == 0, (r.out + r.err).constData());
+        // In Chinese: 作废.
+        r = archive({ QStringLiteral("reprint"), QStringLiteral("3"), QStringLiteral("--lang"), QStringLiteral("zh_CN"),
+                      QStringLiteral("-o"), path(QStringLiteral("void-zh.pdf")) });
+        QVERIFY2(r.code == 0, r.err.constData());
+        for (const QString &page : pdfPages(path(QStringLiteral("void-zh.pdf"))))
+            QVERIFY2(page.contains(QStringLiteral("作废：记录%1").arg(n4)) && page.contains(QStringLiteral("李娜")),
+                     qPrintable(page.left(300)));
+#endif
     }
 
     void badArgumentsAndUnknownTests_data()

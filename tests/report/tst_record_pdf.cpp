@@ -24,6 +24,7 @@
 #include <QPrinter>
 #include <QProcess>
 #include <QRegularExpression>
+#include <QSet>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTemporaryDir>
@@ -162,6 +163,11 @@ private slots:
     void verifyChecksTheSeal();
     void desktopSealsWithPreferencesKey();
     void verifyAcceptsGuiLoadedNmea();
+    void recordNumbers();
+    void amendmentAndVoidPrinted_data();
+    void amendmentAndVoidPrinted();
+    void chineseRecordWithoutEnglish();
+    void trajectoryChartHasLegend();
 
 private:
     QTemporaryDir m_dir;
@@ -564,10 +570,21 @@ void TestRecordPdf::verifyRefutesEditedRecord()
     QByteArray pdfBytes = g.readAll();
     const QByteArray oldB64 = extractRecordJson(pdfBytes).toBase64();
     QVERIFY(!oldB64.isEmpty());
+    const QByteArray original = pdfBytes;
     pdfBytes.replace(oldB64, QJsonDocument(j).toJson(QJsonDocument::Compact).toBase64());
     const QString embedded = m_dir.filePath(QStringLiteral("edit_embedded.pdf"));
     QFile e(embedded);
     QVERIFY(e.open(QIODevice::WriteOnly));
+    e.write(pdfBytes);
+    e.close();
+    // The record number covers the results: it no longer matches.
+    QCOMPARE(cli({ QStringLiteral("verify"), embedded, raw }, &out), 1);
+    QVERIFY2(out.contains(QLatin1String("record number")), qPrintable(out));
+    // The number made again as well: the re-evaluation finds the figure.
+    j[QLatin1String("record_number")] = recordNumberOf(j);
+    pdfBytes = original;
+    pdfBytes.replace(oldB64, QJsonDocument(j).toJson(QJsonDocument::Compact).toBase64());
+    QVERIFY(e.open(QIODevice::WriteOnly | QIODevice::Truncate));
     e.write(pdfBytes);
     e.close();
     QCOMPARE(cli({ QStringLiteral("verify"), embedded, raw }, &out), 1);
@@ -626,9 +643,10 @@ void TestRecordPdf::verifyChecksTheSeal()
     QCOMPARE(cli({ QStringLiteral("verify"), plain, raw, QStringLiteral("--seal"), fp1 }, &out), 1);
     QVERIFY2(out.contains(QLatin1String("not sealed")), qPrintable(out));
 
-    // The reviewer changed in the embedded record, the results and their hash untouched: the
-    // re-evaluation cannot see it (the unsealed record is confirmed), the seal refutes it.
-    auto forge = [&](const QString &from, const QString &to, bool dropSeal) {
+    // The reviewer changed in the embedded record, the results and their hash untouched, the
+    // record number made again: the re-evaluation cannot see it (the unsealed record is
+    // confirmed), the seal refutes it. (Without the number made again, the number refutes it.)
+    auto forge = [&](const QString &from, const QString &to, bool dropSeal, bool renumber = true) {
         QFile f(from);
         if (!f.open(QIODevice::ReadOnly))
             return false;
@@ -638,6 +656,8 @@ void TestRecordPdf::verifyChecksTheSeal()
         j[QLatin1String("reviewer")] = QStringLiteral("Wang");
         if (dropSeal)
             j.remove(QLatin1String("seal"));
+        if (renumber)
+            j[QLatin1String("record_number")] = recordNumberOf(j);
         bytes.replace(json.toBase64(), QJsonDocument(j).toJson(QJsonDocument::Compact).toBase64());
         QFile g(to);
         return !json.isEmpty() && g.open(QIODevice::WriteOnly) && g.write(bytes) == bytes.size();
@@ -645,6 +665,9 @@ void TestRecordPdf::verifyChecksTheSeal()
     const QString forgedPlain = m_dir.filePath(QStringLiteral("forged_plain.pdf"));
     QVERIFY(forge(plain, forgedPlain, false));
     QCOMPARE(cli({ QStringLiteral("verify"), forgedPlain, raw, QStringLiteral("--no-text") }, &out), 0);
+    QVERIFY(forge(plain, forgedPlain, false, false));
+    QCOMPARE(cli({ QStringLiteral("verify"), forgedPlain, raw, QStringLiteral("--no-text") }, &out), 1);
+    QVERIFY2(out.contains(QLatin1String("record number")), qPrintable(out));
     const QString forgedSealed = m_dir.filePath(QStringLiteral("forged_sealed.pdf"));
     QVERIFY(forge(sealed, forgedSealed, false));
     QCOMPARE(cli({ QStringLiteral("verify"), forgedSealed, raw, QStringLiteral("--no-text") }, &out), 1);
@@ -832,6 +855,179 @@ void TestRecordPdf::annexPagesAndDeviations()
     QCOMPARE(pdfPages(bare), 4);
     QVERIFY(!squeezed(pdfText(bare)).contains(QStringLiteral("±")));
     QVERIFY(!pdfText(plain).contains(zh ? QStringLiteral("附录 A") : QStringLiteral("Annex A")));
+}
+
+// ---- Records that identify themselves (ISO/IEC 17025 7.5, 7.8.8) -------------------------------
+
+void TestRecordPdf::recordNumbers()
+{
+    REQUIRE_POPPLER();
+    ui::Language::set(QStringLiteral("zh_CN"));
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, writeRuns(m_dir, QStringLiteral("numbers.csv"), 1, 51)));
+    s.evaluate();
+    const RecordMetadata meta { QStringLiteral("Station 7"), QStringLiteral("李娜") };
+    const QDateTime t0(QDate(2026, 1, 6), QTime(9, 0), Qt::UTC);
+    const InspectionRecord first = buildInspectionRecord(s, meta, QStringLiteral("zh_CN"), t0);
+    // The same log and results with another VIN, the English print, a later print, another
+    // station, an amendment: each its own number.
+    Session other = s;
+    other.form.vin = QStringLiteral("LFV2A21K6A3000001");
+    other.evaluate();
+    QCOMPARE(buildInspectionRecord(other, meta, QStringLiteral("zh_CN"), t0).resultsSha256,
+             first.resultsSha256);
+    InspectionRecord amended = first;
+    amended.amendment = RecordAmendment { first.recordId(), t0, QStringLiteral("VIN misread") };
+    const QStringList numbers {
+        first.recordId(),
+        buildInspectionRecord(other, meta, QStringLiteral("zh_CN"), t0).recordId(),
+        buildInspectionRecord(s, meta, QStringLiteral("en"), t0).recordId(),
+        buildInspectionRecord(s, meta, QStringLiteral("zh_CN"), t0.addSecs(1)).recordId(),
+        buildInspectionRecord(s, { QStringLiteral("Station 8"), QStringLiteral("李娜") }, QStringLiteral("zh_CN"), t0).recordId(),
+        amended.recordId(),
+    };
+    QCOMPARE(QSet<QString>(numbers.begin(), numbers.end()).size(), int(numbers.size()));
+    // The same record built again has the same number: it is the record's, not the moment's.
+    QCOMPARE(buildInspectionRecord(s, meta, QStringLiteral("zh_CN"), t0).recordId(), first.recordId());
+    QCOMPARE(first.recordId().size(), 16);
+
+    // Inside what is embedded and sealed, and checked when read back.
+    const QJsonObject json = first.toJson();
+    QCOMPARE(json.value(QLatin1String("record_number")).toString(), first.recordId());
+    QVERIFY(first.signedBytes().contains(first.recordId().toLatin1()));
+    auto back = parseRecordJson(QJsonDocument(json).toJson(QJsonDocument::Compact));
+    QVERIFY(back);
+    QCOMPARE(back->number, first.recordId());
+    QCOMPARE(back->contentNumber, first.recordId());
+    QJsonObject edited = json;
+    edited[QLatin1String("station")] = QStringLiteral("Station 9");
+    back = parseRecordJson(QJsonDocument(edited).toJson(QJsonDocument::Compact));
+    QVERIFY(back);
+    QVERIFY(back->contentNumber != back->number);
+    // A record made before record numbers has none: it prints the results' first digits.
+    QJsonObject old = json;
+    old.remove(QLatin1String("record_number"));
+    back = parseRecordJson(QJsonDocument(old).toJson(QJsonDocument::Compact));
+    QVERIFY(back);
+    QVERIFY(back->number.isEmpty());
+    QCOMPARE(back->printedNumber(), QString::fromLatin1(first.resultsSha256.left(16)));
+
+    // Printed on every page.
+    const QString pdf = m_dir.filePath(QStringLiteral("numbers.pdf"));
+    QVERIFY(ui::RecordPainter(first).writePdf(pdf));
+    const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    QCOMPARE(pages.size(), ui::RecordPainter(first).pageCount());
+    for (const QString &page : pages)
+        QVERIFY2(squeezed(page).contains(QStringLiteral("记录编号") + first.recordId()),
+                 qPrintable(page.right(300)));
+    // And `verify` names it.
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("verify"), pdf, m_dir.filePath(QStringLiteral("numbers.csv")) }, &out), 0);
+    QVERIFY2(out.contains(first.recordId()), qPrintable(out));
+}
+
+void TestRecordPdf::amendmentAndVoidPrinted_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::addColumn<QString>("amendedLine");
+    QTest::addColumn<QString>("voidLine");
+    QTest::addColumn<QString>("stamp");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN")
+                           << QStringLiteral("更正：本记录替代 2026-01-06 09:00 UTC 出具的记录 %1，更正原因：车牌号码录入错误")
+                           << QStringLiteral("作废：记录 %1（2026-01-07 08:00 UTC 出具）已于 2026-01-08 10:30 UTC 由 李娜 作废。作废原因：制动踏板开关松动")
+                           << QStringLiteral("作废");
+    QTest::newRow("en") << QStringLiteral("en")
+                        << QStringLiteral("Amended: replaces record %1 of 2026-01-06 09:00 UTC, reason: 车牌号码录入错误")
+                        << QStringLiteral("VOID: record %1 (issued 2026-01-07 08:00 UTC) was voided on 2026-01-08 10:30 UTC by 李娜. Reason: 制动踏板开关松动")
+                        << QStringLiteral("VOID");
+}
+
+void TestRecordPdf::amendmentAndVoidPrinted()
+{
+    REQUIRE_POPPLER();
+    QFETCH(QString, lang);
+    QFETCH(QString, amendedLine);
+    QFETCH(QString, voidLine);
+    QFETCH(QString, stamp);
+    ui::Language::set(lang);
+    Session s;
+    s.form = fullForm();
+    const QString log = writeRuns(m_dir, QStringLiteral("amend_%1.csv").arg(lang), 1, 52);
+    QVERIFY(addFile(s, log));
+    s.evaluate();
+    InspectionRecord rec = buildInspectionRecord(s, {}, lang, QDateTime(QDate(2026, 1, 7), QTime(8, 0), Qt::UTC));
+    const QString replaced = QStringLiteral("0123456789abcdef");
+    rec.amendment = RecordAmendment { replaced, QDateTime(QDate(2026, 1, 6), QTime(9, 0), Qt::UTC),
+                                      QStringLiteral("车牌号码录入错误") };
+    const QString pdf = m_dir.filePath(QStringLiteral("amended_%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    QVERIFY(squeezed(pages.value(0)).contains(squeezed(amendedLine.arg(replaced))));
+    for (int i = 1; i < pages.size(); ++i)
+        QVERIFY(!squeezed(pages.at(i)).contains(replaced));
+    QVERIFY(!squeezed(pages.join(QString())).contains(stamp));
+
+    // Voided: every page says so, whose record, when, who and why.
+    const QString number = rec.recordId();
+    rec.voided = RecordVoid { number, rec.created, QDateTime(QDate(2026, 1, 8), QTime(10, 30), Qt::UTC),
+                              QStringLiteral("李娜"), QStringLiteral("制动踏板开关松动") };
+    QVERIFY(rec.recordId() != number);
+    const QString voidPdf = m_dir.filePath(QStringLiteral("void_%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(voidPdf));
+    pages = pdfText(voidPdf).split(u'\f', Qt::SkipEmptyParts);
+    QCOMPARE(pages.size(), ui::RecordPainter(rec).pageCount());
+    for (const QString &page : pages) {
+        QVERIFY2(squeezed(page).contains(squeezed(voidLine.arg(number))), qPrintable(page.left(400)));
+        QVERIFY(squeezed(page).contains(stamp));
+    }
+    // The amended, voided record is still a record verify confirms (the text compared too).
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("verify"), voidPdf, log }, &out), 0);
+    QVERIFY2(out.contains(QLatin1String("confirmed")), qPrintable(out));
+}
+
+void TestRecordPdf::chineseRecordWithoutEnglish()
+{
+    REQUIRE_POPPLER();
+    ui::Language::set(QStringLiteral("zh_CN"));
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, writeRuns(m_dir, QStringLiteral("zh_only.csv"), 1, 53)));
+    s.evaluate();
+    QVERIFY(s.sources().front().log.absoluteTime);
+    const InspectionRecord rec = buildInspectionRecord(s, {}, QStringLiteral("zh_CN"), {});
+    const QString pdf = m_dir.filePath(QStringLiteral("zh_only.pdf"));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    // Page 1: the pedal time in Chinese.
+    QVERIFY2(!pages.value(0).contains(QLatin1String("GPS week")), qPrintable(pages.value(0).left(600)));
+    QVERIFY(squeezed(pages.value(0)).contains(QStringLiteral("GPS周")));
+    // Page 2: the decoder in Chinese, and each limit with its comparison.
+    const QString details = squeezed(pages.value(1));
+    QVERIFY2(!details.contains(QLatin1String("(auto)")), qPrintable(details));
+    QVERIFY(details.contains(QStringLiteral("(CSV，自动识别)")));
+    QVERIFY2(details.contains(QStringLiteral("≥20.0Hz")), qPrintable(details));
+    QVERIFY(details.contains(QStringLiteral("≤")));
+    QVERIFY(!details.contains(QStringLiteral("(auto)")));
+}
+
+void TestRecordPdf::trajectoryChartHasLegend()
+{
+    REQUIRE_POPPLER();
+    ui::Language::set(QStringLiteral("en"));
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, writeRuns(m_dir, QStringLiteral("legend.csv"), 1, 54)));
+    s.evaluate();
+    const InspectionRecord rec = buildInspectionRecord(s, {}, QStringLiteral("en"), {});
+    const QString pdf = m_dir.filePath(QStringLiteral("legend.pdf"));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QString charts = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts).value(2);
+    // The speed chart's legend was there before; the trajectory's names its lines too.
+    QVERIFY(charts.contains(QLatin1String("Speed")));
+    for (const char *name : { "Path", "Baseline", "Virtual lane", "Vehicle at stop" })
+        QVERIFY2(charts.contains(QLatin1String(name)), name);
 }
 
 QTEST_MAIN(TestRecordPdf)

@@ -20,6 +20,7 @@
 #include "ui/run_list_model.h"
 #include "ui/settings_dialog.h"
 #include "core/archive/archive_location.h"
+#include "core/report/inspection_record.h"
 
 #include <QAction>
 #include <QApplication>
@@ -398,6 +399,8 @@ private slots:
         w.newSession();
         QVERIFY(openAndWait(w, { m_logA }));
         looked.clear();
+        // (The same logs as test 1 with another form: a new test, not its amendment.)
+        actions->setChoiceAsker([](const QString &, const QString &, const QStringList &) { return 0; });
         QCOMPARE(saveThroughMenu(w, QStringLiteral("粤B12345"), QString()), qint64(2));
         QTRY_COMPARE_WITH_TIMEOUT(actions->earlierTests(), 1, 10000);
         QVERIFY(!actions->vehicleHint()->isHidden());
@@ -412,6 +415,157 @@ private slots:
         ArchiveWindow *aw = actions->archiveWindow();
         QVERIFY(aw && aw->isVisible());
         QTRY_COMPARE_WITH_TIMEOUT(listedIds(*aw), QList<qint64>({ 2, 1 }), 10000);
+    }
+
+    // ---- Saving twice: one test; a changed test: a new test or an amendment --------------
+    void savingTheSameTestTwiceIsOneTest()
+    {
+        const QString folder = useFreshArchive();
+        MainWindow w;
+        w.setErrorReporter([](const QString &, const QString &) {});
+        w.show();
+        QVERIFY(openAndWait(w, { m_logB }));
+        ArchiveActions *actions = w.archiveActions();
+        QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6789"), QStringLiteral("LFV2A21K6A3000001")), qint64(1));
+        QStringList offered;
+        int answer = -1;
+        actions->setChoiceAsker([&](const QString &, const QString &text, const QStringList &choices) {
+            offered = choices;
+            offered.prepend(text);
+            return answer;
+        });
+        actions->setTextAsker([](const QString &, const QString &) { return std::optional<QString>(QStringLiteral("VIN misread")); });
+        // The same logs and form again: refused, saying which test holds them.
+        QSignalSpy failed(actions, &ArchiveActions::failed);
+        QSignalSpy saved(actions, &ArchiveActions::saved);
+        actions->saveAction()->trigger();
+        QVERIFY(failed.wait(30000));
+        QVERIFY2(failed.first().at(1).toString().contains(QStringLiteral("already archived as test 1")),
+                 qPrintable(failed.first().at(1).toString()));
+        QVERIFY(offered.isEmpty());
+        QCOMPARE(saved.count(), 0);
+
+        // Changed since: offered as a new test or as the amendment of test 1; cancelled, nothing.
+        core::InspectionForm f = w.session().form;
+        f.vin = QStringLiteral("LFV2A21K6A3000002");
+        w.formWidget()->setForm(f);
+        emit w.formWidget()->formChanged();
+        actions->saveAction()->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(!offered.isEmpty(), 30000);
+        QCOMPARE(offered.mid(1), QStringList({ QStringLiteral("Save as a new test"), QStringLiteral("Amend test 1") }));
+        QVERIFY(offered.first().contains(QStringLiteral("archived as test 1")));
+        QTest::qWait(200);
+        QCOMPARE(saved.count(), 0);
+        // The amendment: version 2 of the test, its record naming the record it replaces.
+        answer = 1;
+        offered.clear();
+        actions->saveAction()->trigger();
+        QVERIFY(saved.wait(30000));
+        const qint64 amended = saved.first().first().toLongLong();
+        QCOMPARE(amended, qint64(2));
+        {
+            auto a = Archive::open(folder);
+            QVERIFY(a);
+            auto v1 = (*a)->version(1);
+            auto v2 = (*a)->version(2);
+            QCOMPARE(v2->previousId, std::optional<qint64>(1));
+            QCOMPARE(v2->json.value(QLatin1String("amendment")).toObject().value(QLatin1String("reason")).toString(),
+                     QStringLiteral("VIN misread"));
+            auto rec = core::parseRecordJson(core::extractRecordJson((*a)->fileBytes(*v2->record()).value()));
+            QVERIFY(rec && rec->amendment);
+            QVERIFY(!v1->recordNumber().isEmpty());
+            QCOMPARE(rec->amendment->replacesNumber, v1->recordNumber());
+            QCOMPARE(rec->amendment->reason, QStringLiteral("VIN misread"));
+            QCOMPARE(rec->number, v2->recordNumber());
+            QVERIFY(rec->number != v1->recordNumber());
+        }
+        // Changed again, saved as a new test: a test of its own.
+        f.vin = QStringLiteral("LFV2A21K6A3000003");
+        w.formWidget()->setForm(f);
+        emit w.formWidget()->formChanged();
+        answer = 0;
+        saved.clear();
+        actions->saveAction()->trigger();
+        QVERIFY(saved.wait(30000));
+        QCOMPARE(offered.mid(1).value(1), QStringLiteral("Amend test 2"));
+        auto a = Archive::open(folder);
+        auto v3 = (*a)->version(saved.first().first().toLongLong());
+        QVERIFY(v3);
+        QVERIFY(!v3->previousId);
+        QCOMPARE(int((*a)->list({})->size()), 2);
+    }
+
+    // ---- A void test's reprint: said first, marked VOID ------------------------------------
+    void reprintOfAVoidTestWarnsFirst()
+    {
+        const QString folder = useFreshArchive();
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, { m_logB }));
+        QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6789"), QStringLiteral("LFV2A21K6A3000001")), qint64(1));
+        ArchiveWindow *aw = openWindow(w);
+        QStringList errors;
+        aw->setErrorReporter([&](const QString &t, const QString &x) { errors << t + u' ' + x; });
+        QStringList asked;
+        bool goOn = false;
+        aw->setQuestionAsker([&](const QString &t, const QString &text) {
+            asked << t + u'\n' + text;
+            return goOn;
+        });
+        QVERIFY(select(aw, 1));
+        QByteArray stored;
+        {
+            auto a = Archive::open(folder);
+            stored = (*a)->fileBytes(*(*a)->version(1)->record()).value();
+        }
+        // A valid test reprints without a question.
+        QSignalSpy printed(aw, &ArchiveWindow::printed);
+        const QString valid = m_tmp.filePath(QStringLiteral("valid-reprint.pdf"));
+        aw->reprintCurrent(QString(), 1, valid);
+        QVERIFY(printed.wait(10000));
+        QVERIFY(asked.isEmpty());
+        QCOMPARE(readAll(valid), stored);
+
+        QSignalSpy changed(aw, &ArchiveWindow::changed);
+        aw->voidCurrent(QStringLiteral("踏板开关线松动"), QStringLiteral("李娜"));
+        QVERIFY(changed.wait(10000));
+        QTRY_VERIFY_WITH_TIMEOUT(aw->currentVersion() && aw->currentVersion()->voided, 10000);
+        // Said before printing; declined, nothing is printed.
+        printed.clear();
+        const QString toFile = m_tmp.filePath(QStringLiteral("void-reprint.pdf"));
+        aw->reprintCurrent(QString(), 1, toFile);
+        QCOMPARE(asked.size(), 1);
+        QVERIFY(asked.first().contains(QStringLiteral("void")));
+        QVERIFY(asked.first().contains(QStringLiteral("踏板开关线松动")));
+        QVERIFY(asked.first().contains(QStringLiteral("李娜")));
+        QTest::qWait(300);
+        QCOMPARE(printed.count(), 0);
+        QVERIFY(!QFileInfo::exists(toFile));
+        // Accepted: printed anew, marked void, naming the record as issued.
+        goOn = true;
+        aw->reprintCurrent(QString(), 1, toFile);
+        QVERIFY(printed.wait(30000));
+        QVERIFY2(errors.isEmpty(), qPrintable(errors.join(u'\n')));
+        const QByteArray reprint = readAll(toFile);
+        QVERIFY(reprint != stored);
+        auto rec = core::parseRecordJson(core::extractRecordJson(reprint));
+        auto original = core::parseRecordJson(core::extractRecordJson(stored));
+        QVERIFY(rec && original && rec->voided);
+        QCOMPARE(rec->voided->reason, QStringLiteral("踏板开关线松动"));
+        QCOMPARE(rec->voided->by, QStringLiteral("李娜"));
+        QCOMPARE(rec->voided->recordNumber, original->number);
+        QCOMPARE(rec->language, original->language);
+        // The archive keeps the record as issued.
+        auto a = Archive::open(folder);
+        QCOMPARE((*a)->fileBytes(*(*a)->version(1)->record()).value(), stored);
+        // In Chinese too.
+        ui::Language::set(QStringLiteral("zh_CN"));
+        asked.clear();
+        goOn = false;
+        aw->reprintCurrent(QString(), 1, toFile);
+        QCOMPARE(asked.size(), 1);
+        QVERIFY2(asked.first().contains(QStringLiteral("作废")), qPrintable(asked.first()));
+        ui::Language::set(QStringLiteral("en"));
     }
 
     void exportingTheRecordOffersToArchive()

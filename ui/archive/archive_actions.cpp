@@ -379,10 +379,10 @@ void ArchiveActions::printAndSave(const core::RecordMetadata &meta, qint64 amend
             m_archivedFingerprint = print;
             m_archivedId = s.version.id;
             m_archivedLogs = logs;
-            emit message(amendId > 0 ? tr("Saved to the archive as version %1 of test %2, which "
+            emit message(amendId > 0 ? tr("Saved to the archive as test %1 (version %2), which "
                                           "replaces test %3")
-                                           .arg(s.version.version)
                                            .arg(s.version.id)
+                                           .arg(s.version.version)
                                            .arg(amendId)
                                      : tr("Saved to the archive as test %1").arg(s.version.id));
             if (m_window)

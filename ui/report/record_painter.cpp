@@ -17,6 +17,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
+#include <QPainterPath>
 #include <QPdfWriter>
 
 #include <cmath>
@@ -246,7 +247,8 @@ namespace {
         const bool atLeast = ch.id == QLatin1String("data_rate")
             || ch.id == QLatin1String("pre_pedal_duration")
             || ch.id == QLatin1String("rtk_fixed")
-            || (ch.id == QLatin1String("ambient_temperature") && std::isfinite(ch.measured)
+            // Below the range, the limit is its lower end.
+            || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
                 && ch.measured < ch.limit);
         return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
     }
@@ -358,47 +360,59 @@ QString RecordPainter::logFormatText(const core::RecordRun &run) const
         : decoded;
 }
 
-void RecordPainter::paintVoid(Ctx &c) const
+QString RecordPainter::voidNotice() const
 {
-    if (!m_record.voided)
-        return;
     const core::RecordVoid &v = *m_record.voided;
     auto utc = [](const QDateTime &t) {
         return t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")) + QStringLiteral(" UTC");
     };
+    const QString by = v.by.isEmpty() ? dash() : v.by;
+    return m_zh ? QStringLiteral("作废：记录 %1（%2 出具）已于 %3 由 %4 作废。作废原因：%5")
+                      .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided), by, v.reason)
+                : QStringLiteral("VOID: record %1 (issued %2) was voided on %3 by %4. Reason: %5")
+                      .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided), by, v.reason);
+}
+
+double RecordPainter::paintVoidNotice(Ctx &c) const
+{
+    if (!m_record.voided)
+        return 0.0;
+    // A band of its own above the page (no other text on its lines: verify reads it whole).
+    const QString notice = voidNotice();
+    const QFont nf = c.font(9, true);
+    const double nh = c.textHeight(c.w - 6.0, notice, nf) + 2.5;
+    c.p->save();
+    c.p->setPen(QPen(kFail, 0.5 * c.k));
+    c.p->setBrush(QColor(0xfb, 0xe4, 0xe4));
+    c.p->drawRect(c.r(0, 0, c.w, nh));
+    c.p->restore();
+    c.text(3.0, 0, c.w - 6.0, nh, notice, nf, Qt::AlignLeft | Qt::AlignVCenter, kFail);
+    return nh + 2.0;
+}
+
+void RecordPainter::paintVoidStamp(Ctx &c) const
+{
+    if (!m_record.voided)
+        return;
+    // Large, red, half transparent, diagonal across the page.
     QPainter &p = *c.p;
     p.save();
-    // The stamp: large, red, half transparent, diagonal over the page.
     QColor red = kFail;
-    red.setAlpha(80);
+    red.setAlpha(70);
     p.translate(c.r(0, 0, c.w, c.h).center());
     p.rotate(-35.0);
-    QFont big = c.font(m_zh ? 110 : 120, true);
-    p.setFont(big);
-    p.setPen(red);
-    const double bw = c.w * 1.2, bh = 60.0;
-    p.drawText(c.r(-bw / 2, -bh / 2 - 10.0, bw, bh), Qt::AlignCenter, tx("VOID", "作废"));
+    // As outlines, not text: the words of the page stay in their order for pdftotext (verify
+    // compares them); the notice band says it in words.
+    QPainterPath stamp;
+    QFont big = c.font(12, true);
+    big.setPixelSize(int((m_zh ? 110 : 120) / 72.0 * 25.4 * c.k)); // the device's units
+    stamp.addText(0, 0, big, tx("VOID", "作废"));
+    const QRectF box = stamp.boundingRect();
+    p.translate(-box.center());
+    p.setPen(Qt::NoPen);
+    p.setBrush(red);
+    p.drawPath(stamp);
     p.restore();
-    // The notice, level under the stamp: whose record, when, by whom and why.
-    const QString notice = m_zh
-        ? QStringLiteral("作废：记录 %1（%2 出具）已于 %3 由 %4 作废。作废原因：%5")
-              .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided),
-                  v.by.isEmpty() ? dash() : v.by, v.reason)
-        : QStringLiteral("VOID: record %1 (issued %2) was voided on %3 by %4. Reason: %5")
-              .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided),
-                  v.by.isEmpty() ? dash() : v.by, v.reason);
-    const QFont nf = c.font(10, true);
-    const double nw = c.w - 20.0;
-    const double nh = c.textHeight(nw - 6.0, notice, nf) + 4.0;
-    const double ny = c.h / 2 + 22.0;
-    QColor fill(Qt::white);
-    fill.setAlpha(225);
-    p.save();
-    p.setPen(QPen(kFail, 0.6 * c.k));
-    p.setBrush(fill);
-    p.drawRect(c.r(10.0, ny, nw, nh));
-    p.restore();
-    c.text(13.0, ny, nw - 6.0, nh, notice, nf, Qt::AlignHCenter | Qt::AlignVCenter, kFail);
 }
 
 // ---- Page 1 of a run: Table A.1, GB 7258 verdicts, signatures
@@ -1326,6 +1340,12 @@ void RecordPainter::paint(
         firstPainted = false;
         c.page = page;
         painter.save();
+        // A void test's reprint: the notice in a band above the page, the page below it.
+        const double fullH = c.h;
+        if (const double band = paintVoidNotice(c); band > 0) {
+            painter.translate(0, band * c.k);
+            c.h = fullH - band;
+        }
         const PageSpec spec = layout[std::size_t(page - 1)];
         switch (spec.kind) {
         case PageKind::RunTable:
@@ -1351,7 +1371,8 @@ void RecordPainter::paint(
             break;
         }
         painter.restore();
-        paintVoid(c);
+        c.h = fullH;
+        paintVoidStamp(c);
     }
     if (switchLanguage && !previous.isEmpty())
         Language::set(previous);

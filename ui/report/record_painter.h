@@ -74,8 +74,11 @@ private:
     /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.
     int annexPages(bool testConditions) const;
     void paintFrame(Ctx &c, int page, const QString &subtitle) const;
-    /// 作废 / VOID across the page with the reason, the date and who voided the test.
-    void paintVoid(Ctx &c) const;
+    /// A void test's reprint: "作废：记录 N … 作废原因：…" in a band at the top of the page
+    /// (returns its height in mm, 0 when not void), and 作废 / VOID across the page.
+    double paintVoidNotice(Ctx &c) const;
+    void paintVoidStamp(Ctx &c) const;
+    QString voidNotice() const;
     /// A GNSS time in the record's language.
     QString gpsTime(double timeS, bool absoluteTime) const;
     /// The decoder of a run's raw log ("NMEA", "CSV, recognised automatically").
