@@ -55,6 +55,10 @@
         <source>The archive server needs the password of your login.</source>
         <translation>The archive server needs the password of your login.</translation>
     </message>
+    <message>
+        <source>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</source>
+        <translation>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>
@@ -111,6 +115,26 @@
     <message>
         <source>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</source>
         <translation>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</translation>
+    </message>
+    <message>
+        <source>This test was archived as test %1 and has changed since. Save it as a new test, or as an amendment of test %1 (a new version that replaces it; test %1 stays in the archive)?</source>
+        <translation>This test was archived as test %1 and has changed since. Save it as a new test, or as an amendment of test %1 (a new version that replaces it; test %1 stays in the archive)?</translation>
+    </message>
+    <message>
+        <source>Save as a new test</source>
+        <translation>Save as a new test</translation>
+    </message>
+    <message>
+        <source>Amend test %1</source>
+        <translation>Amend test %1</translation>
+    </message>
+    <message>
+        <source>Reason for the amendment of test %1:</source>
+        <translation>Reason for the amendment of test %1:</translation>
+    </message>
+    <message>
+        <source>Saved to the archive as test %1 (version %2), which replaces test %3</source>
+        <translation>Saved to the archive as test %1 (version %2), which replaces test %3</translation>
     </message>
 </context>
 <context>
@@ -474,10 +498,6 @@
         <translation>&amp;Reprint record…</translation>
     </message>
     <message>
-        <source>Print the archived record exactly as it was issued</source>
-        <translation>Print the archived record exactly as it was issued</translation>
-    </message>
-    <message>
         <source>&amp;Export…</source>
         <translation>&amp;Export…</translation>
     </message>
@@ -555,6 +575,22 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>INVALID: changed after the station key %1 signed it</translation>
+    </message>
+    <message>
+        <source>Reprint a void test</source>
+        <translation>Reprint a void test</translation>
+    </message>
+    <message>
+        <source>Test %1 is void since %2 (voided by %3: %4).
+
+Its record is printed anew with VOID across every page, with the reason, the date and who voided it. Reprint it?</source>
+        <translation>Test %1 is void since %2 (voided by %3: %4).
+
+Its record is printed anew with VOID across every page, with the reason, the date and who voided it. Reprint it?</translation>
+    </message>
+    <message>
+        <source>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</source>
+        <translation>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</translation>
     </message>
 </context>
 <context>

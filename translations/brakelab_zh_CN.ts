@@ -55,6 +55,10 @@
         <source>The archive server needs the password of your login.</source>
         <translation>档案服务器需要您登录账号的密码。</translation>
     </message>
+    <message>
+        <source>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</source>
+        <translation>这些原始数据和表单已存档为检验 %1，未重复保存。如需更正，请将其保存为检验 %1 的更正。</translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>
@@ -110,6 +114,26 @@
     <message>
         <source>This test is not in the station archive yet. Save it there now, with its logs and the record as printed?</source>
         <translation>这项检验尚未保存到本站档案。现在连同记录文件和所打印的检验记录一起保存吗？</translation>
+    </message>
+    <message>
+        <source>This test was archived as test %1 and has changed since. Save it as a new test, or as an amendment of test %1 (a new version that replaces it; test %1 stays in the archive)?</source>
+        <translation>这项检验已存档为检验 %1，此后有改动。另存为新检验，还是作为检验 %1 的更正保存（新版本取代检验 %1，检验 %1 仍保留在档案中）？</translation>
+    </message>
+    <message>
+        <source>Save as a new test</source>
+        <translation>另存为新检验</translation>
+    </message>
+    <message>
+        <source>Amend test %1</source>
+        <translation>更正检验 %1</translation>
+    </message>
+    <message>
+        <source>Reason for the amendment of test %1:</source>
+        <translation>更正检验 %1 的原因：</translation>
+    </message>
+    <message>
+        <source>Saved to the archive as test %1 (version %2), which replaces test %3</source>
+        <translation>已存档为检验 %1（第 %2 版），取代检验 %3</translation>
     </message>
 </context>
 <context>
@@ -472,10 +496,6 @@
         <translation>重新打印检验记录(&amp;R)…</translation>
     </message>
     <message>
-        <source>Print the archived record exactly as it was issued</source>
-        <translation>按签发时的原样打印存档的检验记录</translation>
-    </message>
-    <message>
         <source>&amp;Export…</source>
         <translation>导出(&amp;E)…</translation>
     </message>
@@ -552,6 +572,22 @@
     <message>
         <source>INVALID: changed after the station key %1 signed it</source>
         <translation>无效：本站密钥 %1 签名后内容已被修改</translation>
+    </message>
+    <message>
+        <source>Reprint a void test</source>
+        <translation>重新打印已作废的检验</translation>
+    </message>
+    <message>
+        <source>Test %1 is void since %2 (voided by %3: %4).
+
+Its record is printed anew with VOID across every page, with the reason, the date and who voided it. Reprint it?</source>
+        <translation>检验 %1 已于 %2 作废（作废人 %3：%4）。
+
+其检验记录将重新生成，每页均印有“作废”字样及作废原因、日期和作废人。是否重新打印？</translation>
+    </message>
+    <message>
+        <source>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</source>
+        <translation>按出具时的原样打印存档的检验记录；已作废检验的记录重新生成，每页标注“作废”</translation>
     </message>
 </context>
 <context>
