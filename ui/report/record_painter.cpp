@@ -379,15 +379,15 @@ double RecordPainter::paintVoidNotice(Ctx &c) const
         return 0.0;
     // A band of its own above the page (no other text on its lines: verify reads it whole).
     const QString notice = voidNotice();
-    const QFont nf = c.font(9, true);
-    const double nh = c.textHeight(c.w - 6.0, notice, nf) + 2.5;
+    const QFont nf = c.font(8.5, true);
+    const double nh = c.textHeight(c.w - 6.0, notice, nf) + 2.0;
     c.p->save();
     c.p->setPen(QPen(kFail, 0.5 * c.k));
     c.p->setBrush(QColor(0xfb, 0xe4, 0xe4));
     c.p->drawRect(c.r(0, 0, c.w, nh));
     c.p->restore();
     c.text(3.0, 0, c.w - 6.0, nh, notice, nf, Qt::AlignLeft | Qt::AlignVCenter, kFail);
-    return nh + 2.0;
+    return nh + 1.5;
 }
 
 void RecordPainter::paintVoidStamp(Ctx &c) const
@@ -405,7 +405,7 @@ void RecordPainter::paintVoidStamp(Ctx &c) const
     // compares them); the notice band says it in words.
     QPainterPath stamp;
     QFont big = c.font(12, true);
-    big.setPixelSize(int((m_zh ? 110 : 120) / 72.0 * 25.4 * c.k)); // the device's units
+    big.setPixelSize(int((m_zh ? 170 : 150) / 72.0 * 25.4 * c.k)); // the device's units
     stamp.addText(0, 0, big, tx("VOID", "作废"));
     const QRectF box = stamp.boundingRect();
     p.translate(-box.center());
@@ -654,7 +654,21 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         c.font(11, true), Qt::AlignLeft | Qt::AlignVCenter, statusColor(overall));
     // A sealed record prints the seal under the signatures: the rows close up to make room.
     const bool sealed = m_record.seal.has_value();
-    y += sealed ? 12 : 16;
+    // The gaps close up when the page is shorter (a void test's notice) or fuller (the
+    // amendment's line): the signatures stay above the footer.
+    double g1 = sealed ? 12 : 16, g2 = sealed ? 11 : 13, gs = 8;
+    {
+        const double need = 10 + g1 + 5 + g2 + 7 + (sealed ? gs + 4.5 : 0);
+        const double room = (c.h - 6.5) - y;
+        const double slack = (g1 - 6) + (g2 - 8) + (sealed ? gs - 5 : 0);
+        if (need > room && slack > 0) {
+            const double f = std::min(1.0, (need - room) / slack);
+            g1 -= (g1 - 6) * f;
+            g2 -= (g2 - 8) * f;
+            gs -= (gs - 5) * f;
+        }
+    }
+    y += g1;
 
     // Signatures.
     const QFont sf = c.font(9.5);
@@ -667,12 +681,12 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     y += 5;
     sign(0, tx("Operator:", "检验员："), m_record.form.operatorName);
     sign(95, tx("Reviewer:", "审核员："), m_record.meta.reviewer);
-    y += sealed ? 11 : 13;
+    y += g2;
     sign(0, tx("Signature:", "签字："), QString());
     sign(95, tx("Date:", "日期："), QString());
     // The station's electronic seal: the key's fingerprint, which brakelab-cli verify names.
     if (sealed) {
-        y += 8;
+        y += gs;
         c.text(0, y, c.w, 4.5,
             tx("Electronic seal of the station (Ed25519): %1 — check with brakelab-cli verify",
                "本站电子印章（Ed25519）：%1 — 可用 brakelab-cli verify 核验")
