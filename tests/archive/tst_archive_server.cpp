@@ -236,8 +236,12 @@ private slots:
         for (std::size_t i = 0; i < sv->files.size(); ++i)
             QCOMPARE(*server->fileBytes(sv->files[i]), *(*local)->fileBytes(lv->files[i]));
         QCOMPARE(sv->savedBy, QStringLiteral("op"));
-        // One copy of a file however many tests keep it.
-        QVERIFY(server->add(tests[0]));
+        // One copy of a file however many tests keep it (a second test of the same logs on
+        // purpose: the same form would be refused as already archived).
+        auto again = server->add(tests[0]);
+        QVERIFY(!again);
+        QCOMPARE(again.error().code, ArchiveErrorCode::Duplicate);
+        QVERIFY(server->add(tests[0], true));
         QCOMPARE(m_pg->adminSql(QStringLiteral("DO $$ BEGIN IF (SELECT count(*) FROM store_files) "
                                                "<> 6 THEN RAISE EXCEPTION 'not 6'; END IF; END $$"),
                                 db),
@@ -307,7 +311,7 @@ private slots:
                      || voided.error().detail.contains(QLatin1String("does not let the login op void tests")),
                  qPrintable(voided.error().detail));
         // Auditor: reads, verifies, saves nothing.
-        auto audAdd = aud->add(t);
+        auto audAdd = aud->add(t, true);
         QVERIFY(!audAdd);
         QCOMPARE(audAdd.error().code, ArchiveErrorCode::PermissionDenied);
         QVERIFY2(audAdd.error().detail.contains(QLatin1String("does not let the login aud save tests")),
@@ -420,7 +424,8 @@ private slots:
                            QStringLiteral("en"), QStringLiteral("--db"), url("op") });
         QVERIFY2(add.code == 0, qPrintable(add.err));
         QCOMPARE(add.out.trimmed(), QStringLiteral("1"));
-        CliRun audAdd = cli({ QStringLiteral("archive"), QStringLiteral("add"), log, QStringLiteral("--db"), url("aud") });
+        CliRun audAdd = cli({ QStringLiteral("archive"), QStringLiteral("add"), log, QStringLiteral("--duplicate"),
+                              QStringLiteral("--db"), url("aud") });
         QCOMPARE(audAdd.code, 3);
         QVERIFY2(audAdd.err.contains(QLatin1String("does not let the login aud save tests: that needs the role "
                                                    "brakelab_operator or brakelab_supervisor")),
