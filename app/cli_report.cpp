@@ -440,6 +440,7 @@ int verifyCommand(const QStringList &args)
         record.amendment = e.amendment;
         record.voided = e.voided;
         record.fixedNumber = e.printedNumber();
+        record.legacyLayout = e.number.isEmpty(); // made before record numbers
         QTemporaryDir tmp;
         const QString again = tmp.filePath(QStringLiteral("expected.pdf"));
         QString why;

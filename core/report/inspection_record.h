@@ -171,6 +171,10 @@ struct InspectionRecord {
     /// The number read back from an embedded record (verify prints it as it was); empty: the
     /// number is computed from the content (recordNumber()).
     QString fixedNumber;
+    /// A record made before record numbers, read back by verify: painted with the wording and
+    /// layout of then (the pedal time and decoder in English, check limits without their
+    /// comparison, no record number row on the last page), so that its visible text compares.
+    bool legacyLayout = false;
 
     /// The whole record as embedded in the PDF: form, metadata, settings, sources with hashes,
     /// results, results hash, version, language, creation time, the amendment and void mark

@@ -168,6 +168,7 @@ private slots:
     void amendmentAndVoidPrinted();
     void chineseRecordWithoutEnglish();
     void trajectoryChartHasLegend();
+    void verifyConfirmsARecordMadeBeforeRecordNumbers();
 
 private:
     QTemporaryDir m_dir;
@@ -1028,6 +1029,27 @@ void TestRecordPdf::trajectoryChartHasLegend()
     QVERIFY(charts.contains(QLatin1String("Speed")));
     for (const char *name : { "Path", "Baseline", "Virtual lane", "Vehicle at stop" })
         QVERIFY2(charts.contains(QLatin1String(name)), name);
+}
+
+void TestRecordPdf::verifyConfirmsARecordMadeBeforeRecordNumbers()
+{
+    REQUIRE_POPPLER();
+    // Printed by the BrakeLab before record numbers (tests/data/README.md): no record_number,
+    // the pedal time and the decoder in English, the check limits without their comparison.
+    const QString dir = QStringLiteral(BRAKELAB_TEST_DATA_DIR "/record-before-numbers");
+    QFile f(dir + QStringLiteral("/record-zh.pdf"));
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray json = extractRecordJson(f.readAll());
+    QVERIFY(!json.isEmpty());
+    QVERIFY(!QJsonDocument::fromJson(json).object().contains(QLatin1String("record_number")));
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("verify"), dir + QStringLiteral("/record-zh.pdf"),
+                   dir + QStringLiteral("/lane2-0915.csv") },
+                 &out),
+             0);
+    QVERIFY2(out.contains(QLatin1String("confirmed")) && out.contains(QLatin1String("(record be006289e6e21ae4)")),
+             qPrintable(out));
+    QVERIFY2(!out.contains(QLatin1String("not compared")), qPrintable(out));
 }
 
 QTEST_MAIN(TestRecordPdf)

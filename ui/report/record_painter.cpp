@@ -338,6 +338,8 @@ void RecordPainter::paintFrame(Ctx &c, int page, const QString &subtitle) const
 
 QString RecordPainter::gpsTime(double timeS, bool absoluteTime) const
 {
+    if (m_record.legacyLayout)
+        return core::formatGpsTime(timeS, absoluteTime);
     if (!std::isfinite(timeS))
         return dash();
     if (!absoluteTime)
@@ -352,6 +354,8 @@ QString RecordPainter::gpsTime(double timeS, bool absoluteTime) const
 QString RecordPainter::logFormatText(const core::RecordRun &run) const
 {
     const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
+    if (m_record.legacyLayout)
+        return core::formats::logFormatName(src.format);
     const QString decoded = run.log && !run.log->format.isEmpty()
         ? run.log->format.toUpper()
         : core::formats::logFormatName(src.format).toUpper();
@@ -941,7 +945,8 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             return units.formatWithUnit(v, ch.unit);
         };
         c.cell(cx[2], y, cw[2], rowH, shown(ch.measured), bf);
-        c.cell(cx[3], y, cw[3], rowH, limitWithComparison(ch, shown(ch.limit)), bf);
+        c.cell(cx[3], y, cw[3], rowH,
+            m_record.legacyLayout ? shown(ch.limit) : limitWithComparison(ch, shown(ch.limit)), bf);
         c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
         y += rowH;
@@ -1286,12 +1291,13 @@ void RecordPainter::paintSummary(Ctx &c) const
     const double lw = 42.0;
     auto kv = [&](const QString &k, const QString &v, const QFont &vf) {
         // A value longer than a line wraps and the row grows with it (a fixed row clipped it).
-        const double h = std::max(5.5, c.textHeight(c.w - lw, v, vf) + 0.6);
+        const double h = m_record.legacyLayout ? 5.5 : std::max(5.5, c.textHeight(c.w - lw, v, vf) + 0.6);
         c.text(0, y, lw, 5.5, k, c.font(8.5, true));
         c.text(lw, y, c.w - lw, h, v, vf, h > 5.5 ? Qt::AlignLeft | Qt::AlignTop : Qt::AlignLeft | Qt::AlignVCenter);
-        y += h + 0.3;
+        y += m_record.legacyLayout ? 5.8 : h + 0.3;
     };
-    kv(tx("Record number:", "记录编号："), m_record.recordId(), mono);
+    if (!m_record.legacyLayout)
+        kv(tx("Record number:", "记录编号："), m_record.recordId(), mono);
     kv(tx("Results SHA-256:", "检验结果 SHA-256："), QString::fromLatin1(m_record.resultsSha256),
         mono);
     kv(tx("Software:", "软件版本："), m_record.softwareVersion, c.font(8.5));
