@@ -75,7 +75,8 @@ public:
                       const QString &reason, const QString &operatorName);
     /// Prints the archived record itself (byte for byte): to `toFile` when given, else with
     /// `lp` (CUPS) on `printer` (empty: the default printer); without `lp` it opens in the
-    /// desktop's PDF viewer. printed() follows.
+    /// desktop's PDF viewer. printed() follows. A void test is said to be void first (the
+    /// question asker); its record is printed anew with VOID across every page.
     void reprintCurrent(const QString &printer, int copies, const QString &toFile = QString());
 
     // Parts, for tests and screenshots.
@@ -100,8 +101,8 @@ public:
     using ErrorReporter = std::function<void(const QString &, const QString &)>;
     void setErrorReporter(ErrorReporter reporter) { m_reporter = std::move(reporter); }
     /// title, text -> yes? Asked before the void or amend dialog drops what was typed into it
-    /// (Escape, Cancel, its close button). Default: a message box with Discard and Cancel;
-    /// tests answer themselves.
+    /// (Escape, Cancel, its close button) and before a void test is reprinted. Default: a
+    /// message box; tests answer themselves.
     using QuestionAsker = std::function<bool(const QString &, const QString &)>;
     void setQuestionAsker(QuestionAsker asker) { m_asker = std::move(asker); }
 
@@ -135,6 +136,11 @@ private:
     bool confirmDiscard(QWidget *dialog);
     void onOpenClicked();
     void onReprintClicked();
+    /// Reprinting a void test: says so and asks; true to go on (always for a valid test).
+    bool confirmVoidReprint();
+    void startReprint(const QString &printer, int copies, const QString &toFile);
+    void deliverReprint(const QByteArray &bytes, const QString &printer, int copies,
+                        const QString &toFile, qint64 id);
     void onExportClicked();
     void onAmendClicked();
     void onVoidClicked();

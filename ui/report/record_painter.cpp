@@ -17,6 +17,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPainter>
+#include <QPainterPath>
 #include <QPdfWriter>
 
 #include <cmath>
@@ -236,6 +237,22 @@ namespace {
         return Units::missing();
     }
 
+    /// A limit of a validity check with its comparison ("≥ 20 Hz", "≤ 0.50 m/s²"): most limits
+    /// are maxima; the data rate and the recorded time before the pedal are minima, the
+    /// temperature is either end of its range.
+    QString limitWithComparison(const core::CheckResult &ch, const QString &limit)
+    {
+        if (limit.isEmpty() || limit == dash())
+            return limit;
+        const bool atLeast = ch.id == QLatin1String("data_rate")
+            || ch.id == QLatin1String("pre_pedal_duration")
+            || ch.id == QLatin1String("rtk_fixed")
+            // Below the range, the limit is its lower end.
+            || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
+                && ch.measured < ch.limit);
+        return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
+    }
+
     QString withUnit(const QString &value, const QString &unit)
     {
         return value.isEmpty() ? dash() : value + u' ' + unit;
@@ -319,6 +336,89 @@ void RecordPainter::paintFrame(Ctx &c, int page, const QString &subtitle) const
         c.font(8), Qt::AlignRight | Qt::AlignVCenter);
 }
 
+QString RecordPainter::gpsTime(double timeS, bool absoluteTime) const
+{
+    if (m_record.legacyLayout)
+        return core::formatGpsTime(timeS, absoluteTime);
+    if (!std::isfinite(timeS))
+        return dash();
+    if (!absoluteTime)
+        return tx("%1 s of the GPS day", "GPS 日内第 %1 s").arg(timeS, 0, 'f', 3);
+    const core::GpsTimeParts t = core::gpsTimeParts(timeS);
+    return tx("%1 UTC (GPS week %2, %3 s)", "%1 UTC（GPS 周 %2，周内秒 %3 s）")
+        .arg(t.utc)
+        .arg(t.week)
+        .arg(t.towS, 0, 'f', 3);
+}
+
+QString RecordPainter::logFormatText(const core::RecordRun &run) const
+{
+    const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
+    if (m_record.legacyLayout)
+        return core::formats::logFormatName(src.format);
+    const QString decoded = run.log && !run.log->format.isEmpty()
+        ? run.log->format.toUpper()
+        : core::formats::logFormatName(src.format).toUpper();
+    return src.format == core::formats::LogFormat::Auto
+        ? tx("%1, recognised automatically", "%1，自动识别").arg(decoded)
+        : decoded;
+}
+
+QString RecordPainter::voidNotice() const
+{
+    const core::RecordVoid &v = *m_record.voided;
+    auto utc = [](const QDateTime &t) {
+        return t.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm")) + QStringLiteral(" UTC");
+    };
+    const QString by = v.by.isEmpty() ? dash() : v.by;
+    return m_zh ? QStringLiteral("作废：记录 %1（%2 出具）已于 %3 由 %4 作废。作废原因：%5")
+                      .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided), by, v.reason)
+                : QStringLiteral("VOID: record %1 (issued %2) was voided on %3 by %4. Reason: %5")
+                      .arg(v.recordNumber, utc(v.recordIssued), utc(v.voided), by, v.reason);
+}
+
+double RecordPainter::paintVoidNotice(Ctx &c) const
+{
+    if (!m_record.voided)
+        return 0.0;
+    // A band of its own above the page (no other text on its lines: verify reads it whole).
+    const QString notice = voidNotice();
+    const QFont nf = c.font(8.5, true);
+    const double nh = c.textHeight(c.w - 6.0, notice, nf) + 2.0;
+    c.p->save();
+    c.p->setPen(QPen(kFail, 0.5 * c.k));
+    c.p->setBrush(QColor(0xfb, 0xe4, 0xe4));
+    c.p->drawRect(c.r(0, 0, c.w, nh));
+    c.p->restore();
+    c.text(3.0, 0, c.w - 6.0, nh, notice, nf, Qt::AlignLeft | Qt::AlignVCenter, kFail);
+    return nh + 1.5;
+}
+
+void RecordPainter::paintVoidStamp(Ctx &c) const
+{
+    if (!m_record.voided)
+        return;
+    // Large, red, half transparent, diagonal across the page.
+    QPainter &p = *c.p;
+    p.save();
+    QColor red = kFail;
+    red.setAlpha(70);
+    p.translate(c.r(0, 0, c.w, c.h).center());
+    p.rotate(-35.0);
+    // As outlines, not text: the words of the page stay in their order for pdftotext (verify
+    // compares them); the notice band says it in words.
+    QPainterPath stamp;
+    QFont big = c.font(12, true);
+    big.setPixelSize(int((m_zh ? 170 : 150) / 72.0 * 25.4 * c.k)); // the device's units
+    stamp.addText(0, 0, big, tx("VOID", "作废"));
+    const QRectF box = stamp.boundingRect();
+    p.translate(-box.center());
+    p.setPen(Qt::NoPen);
+    p.setBrush(red);
+    p.drawPath(stamp);
+    p.restore();
+}
+
 // ---- Page 1 of a run: Table A.1, GB 7258 verdicts, signatures
 // -------------------------------------
 
@@ -330,21 +430,39 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         m_zh ? QStringLiteral("表 A.1 检验记录") : QStringLiteral("Table A.1 Inspection record"));
     double y = 16.0;
     const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
+    const QString pedal = gpsTime(run.pedalTimeS, run.absoluteTime);
     const QString runLine = m_zh
         ? QStringLiteral("第 %1 次试验 (共 %2 次) · 原始数据 %3 第 %4 次制动 · 制动踏板促动 %5")
               .arg(run.number)
               .arg(n)
               .arg(src.name)
               .arg(run.ref.run + 1)
-              .arg(core::formatGpsTime(run.pedalTimeS, run.absoluteTime))
+              .arg(pedal)
         : QStringLiteral("Run %1 of %2 · raw log %3, braking %4 · pedal %5")
               .arg(run.number)
               .arg(n)
               .arg(src.name)
               .arg(run.ref.run + 1)
-              .arg(core::formatGpsTime(run.pedalTimeS, run.absoluteTime));
+              .arg(pedal);
     c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
     y += 7.0;
+    // The record of an amended test says on its first page which record it replaces and why
+    // (ISO/IEC 17025 7.8.8).
+    if (m_record.amendment && c.page == 1) {
+        const core::RecordAmendment &a = *m_record.amendment;
+        const QString date = a.replacesIssued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+            + QStringLiteral(" UTC");
+        const QString line = m_zh
+            ? QStringLiteral("更正：本记录替代 %2 出具的记录 %1，更正原因：%3").arg(a.replacesNumber, date, a.reason)
+            : QStringLiteral("Amended: replaces record %1 of %2, reason: %3").arg(a.replacesNumber, date, a.reason);
+        const QFont af = c.font(8.5, true);
+        const double ah = std::max(6.0, c.textHeight(c.w - 4.0, line, af) + 1.5);
+        c.box(0, y - 1.0, c.w, ah, QColor(0xfd, 0xf1, 0xd8), 0.3);
+        c.text(2.0, y - 1.0, c.w - 4.0, ah, line, af, Qt::AlignLeft | Qt::AlignVCenter,
+            QColor(0x7a, 0x4a, 0x00));
+        y += ah + 1.0;
+    }
+    const double tableTop = y;
 
     // Table A.1: label | value | label | value, as the standard lays it out.
     const double u = c.w / 180.0; // column widths are designed for 180 mm
@@ -449,7 +567,7 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         c.cell(x3, y, cw[3], rowH, figureText(run, RecordFigure::CorrectedDistance), value);
         y += rowH;
     }
-    c.box(0, 23.0, c.w, y - 23.0, QColor(), 0.5); // outer frame
+    c.box(0, tableTop, c.w, y - tableTop, QColor(), 0.5); // outer frame
     y += 1.5;
     c.text(0, y, c.w, 8,
         tx("Nominal braking distance = braking distance corrected to the nominal initial speed "
@@ -540,7 +658,21 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         c.font(11, true), Qt::AlignLeft | Qt::AlignVCenter, statusColor(overall));
     // A sealed record prints the seal under the signatures: the rows close up to make room.
     const bool sealed = m_record.seal.has_value();
-    y += sealed ? 12 : 16;
+    // The gaps close up when the page is shorter (a void test's notice) or fuller (the
+    // amendment's line): the signatures stay above the footer.
+    double g1 = sealed ? 12 : 16, g2 = sealed ? 11 : 13, gs = 8;
+    {
+        const double need = 10 + g1 + 5 + g2 + 7 + (sealed ? gs + 4.5 : 0);
+        const double room = (c.h - 6.5) - y;
+        const double slack = (g1 - 6) + (g2 - 8) + (sealed ? gs - 5 : 0);
+        if (need > room && slack > 0) {
+            const double f = std::min(1.0, (need - room) / slack);
+            g1 -= (g1 - 6) * f;
+            g2 -= (g2 - 8) * f;
+            gs -= (gs - 5) * f;
+        }
+    }
+    y += g1;
 
     // Signatures.
     const QFont sf = c.font(9.5);
@@ -553,12 +685,12 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     y += 5;
     sign(0, tx("Operator:", "检验员："), m_record.form.operatorName);
     sign(95, tx("Reviewer:", "审核员："), m_record.meta.reviewer);
-    y += sealed ? 11 : 13;
+    y += g2;
     sign(0, tx("Signature:", "签字："), QString());
     sign(95, tx("Date:", "日期："), QString());
     // The station's electronic seal: the key's fingerprint, which brakelab-cli verify names.
     if (sealed) {
-        y += 8;
+        y += gs;
         c.text(0, y, c.w, 4.5,
             tx("Electronic seal of the station (Ed25519): %1 — check with brakelab-cli verify",
                "本站电子印章（Ed25519）：%1 — 可用 brakelab-cli verify 核验")
@@ -813,7 +945,8 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             return units.formatWithUnit(v, ch.unit);
         };
         c.cell(cx[2], y, cw[2], rowH, shown(ch.measured), bf);
-        c.cell(cx[3], y, cw[3], rowH, shown(ch.limit), bf);
+        c.cell(cx[3], y, cw[3], rowH,
+            m_record.legacyLayout ? shown(ch.limit) : limitWithComparison(ch, shown(ch.limit)), bf);
         c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
         y += rowH;
@@ -851,9 +984,7 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             + Labels::coordinationReference(r.coordinationReference) + QStringLiteral(" = ")
             + verdictValue(r.coordinationThresholdMps2, QStringLiteral("m/s^2")),
         tx("Raw log: ", "原始数据：") + m_record.sources[std::size_t(run.ref.source)].name
-            + QStringLiteral(" (")
-            + core::formats::logFormatName(m_record.sources[std::size_t(run.ref.source)].format)
-            + QStringLiteral(") · ")
+            + QStringLiteral(" (") + logFormatText(run) + QStringLiteral(") · ")
             + (m_record.settings.base ? tx("ENU origin: user base ", "坐标原点：用户基站 ")
                         + QStringLiteral("%1, %2, %3 m")
                               .arg(m_record.settings.base->latDeg, 0, 'f', 8)
@@ -1159,10 +1290,14 @@ void RecordPainter::paintSummary(Ctx &c) const
     y += 3;
     const double lw = 42.0;
     auto kv = [&](const QString &k, const QString &v, const QFont &vf) {
+        // A value longer than a line wraps and the row grows with it (a fixed row clipped it).
+        const double h = m_record.legacyLayout ? 5.5 : std::max(5.5, c.textHeight(c.w - lw, v, vf) + 0.6);
         c.text(0, y, lw, 5.5, k, c.font(8.5, true));
-        c.text(lw, y, c.w - lw, 5.5, v, vf);
-        y += 5.8;
+        c.text(lw, y, c.w - lw, h, v, vf, h > 5.5 ? Qt::AlignLeft | Qt::AlignTop : Qt::AlignLeft | Qt::AlignVCenter);
+        y += m_record.legacyLayout ? 5.8 : h + 0.3;
     };
+    if (!m_record.legacyLayout)
+        kv(tx("Record number:", "记录编号："), m_record.recordId(), mono);
     kv(tx("Results SHA-256:", "检验结果 SHA-256："), QString::fromLatin1(m_record.resultsSha256),
         mono);
     kv(tx("Software:", "软件版本："), m_record.softwareVersion, c.font(8.5));
@@ -1225,6 +1360,12 @@ void RecordPainter::paint(
         firstPainted = false;
         c.page = page;
         painter.save();
+        // A void test's reprint: the notice in a band above the page, the page below it.
+        const double fullH = c.h;
+        if (const double band = paintVoidNotice(c); band > 0) {
+            painter.translate(0, band * c.k);
+            c.h = fullH - band;
+        }
         const PageSpec spec = layout[std::size_t(page - 1)];
         switch (spec.kind) {
         case PageKind::RunTable:
@@ -1250,6 +1391,8 @@ void RecordPainter::paint(
             break;
         }
         painter.restore();
+        c.h = fullH;
+        paintVoidStamp(c);
     }
     if (switchLanguage && !previous.isEmpty())
         Language::set(previous);
