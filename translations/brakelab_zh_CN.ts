@@ -1272,7 +1272,7 @@
     <message>
         <source>, </source>
         <extracomment>separator of a list (&quot;3 NMEA messages, 1 UBX message&quot;)</extracomment>
-        <translation>、</translation>
+        <translation>，</translation>
     </message>
     <message numerus="yes">
         <source>%n %1 message(s)</source>

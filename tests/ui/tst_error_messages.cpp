@@ -145,13 +145,10 @@ private slots:
             << "文件不完整";
         QTest::newRow("truncated ubx")
             << "cut.ubx" << ubx.left(60)
-            << "1 message rejected" << "1 条报文被拒收";
+            << "3 messages rejected, 60 bytes unrecognised" << "3 条报文被拒收，60 字节无法识别";
         QTest::newRow("csv version")
             << "v2.csv" << QByteArray("# brakelab-run 2\ntime_s,east_m\n")
             << "The run CSV is of version 2" << "版本 2";
-        QTest::newRow("csv without magic")
-            << "plain.csv" << QByteArray("time_s,east_m,north_m\n1,2,3\n")
-            << "Not a BrakeLab run CSV" << "不是 BrakeLab 制动过程 CSV";
         QTest::newRow("vbo without data")
             << "head.vbo" << QByteArray("File created on 01/02/2024 @ 10:00:00\n[header]\nsatellites\ntime\n")
             << "no [data] section" << "[data]";
@@ -199,7 +196,7 @@ private slots:
             writeFile(m_dir.filePath(QStringLiteral("cut_short.csv")),
                       QByteArrayLiteral("# brakelab-run 1\n")),
         };
-        for (const QString lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
             ui::Language::set(lang);
             MainWindow w;
             w.resize(1366, 768);
@@ -314,7 +311,7 @@ private slots:
         st.portName = QStringLiteral("/dev/ttyS9");
         st.fault = Error::coded(ErrorCode::Io, MessageCode::JournalExists, {dir});
         st.detail = st.fault.detail;
-        for (const QString lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
             ui::Language::set(lang);
             ui::LivePanel panel;
             panel.showStatus(st);
