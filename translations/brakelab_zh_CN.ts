@@ -1364,7 +1364,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>, </source>
         <extracomment>separator of a list (&quot;3 NMEA messages, 1 UBX message&quot;)</extracomment>
-        <translation>、</translation>
+        <translation>，</translation>
     </message>
     <message numerus="yes">
         <source>%n %1 message(s)</source>
