@@ -871,50 +871,81 @@ private slots:
             QCoreApplication::processEvents();
             QTest::qWait(20);
         }
-        QChart *chart = w.speedChart()->chart();
-        const QRectF plot = chart->plotArea();
-        // Where Qt Charts draws a point label: centred over the point, its baseline `offset` + 2
-        // above it (QXYSeriesPrivate::drawSeriesPointLabels); only the visible glyphs count.
-        auto labelRect = [chart](QXYSeries *s, int i, double offset) {
-            const QString format = s->pointLabelsFormat();
-            const QFontMetricsF fm(s->pointLabelsFont());
-            const QPointF at = chart->mapToPosition(s->at(i), s);
-            const double left = at.x() - fm.horizontalAdvance(format) / 2;
-            const qsizetype lead = format.size() - QStringView(format).trimmed().size();
-            const double x0 = left + fm.horizontalAdvance(format.left(lead));
-            const double baseline = at.y() - offset - 2;
-            return QRectF(x0, baseline - fm.ascent(), fm.horizontalAdvance(format.trimmed()),
-                          fm.ascent() + fm.descent());
-        };
-        for (const QString &name : {QStringLiteral("t_a0"), QStringLiteral("t_r"),
-                                    QStringLiteral("e0")}) {
-            QXYSeries *line = seriesWithLabel(chart, name);
-            QVERIFY2(line, qPrintable(name));
-            const QRectF r = labelRect(line, 1, 1);
-            QVERIFY2(r.top() >= plot.top(), qPrintable(QStringLiteral("%1 label at %2, plot from %3")
-                                                           .arg(name).arg(r.top()).arg(plot.top())));
-        }
-        // The speed curve, as drawn.
-        QLineSeries *speed = w.speedChart()->speedSeries();
-        QList<QPointF> curve;
-        for (int i = 0; i < speed->count(); ++i)
-            curve << chart->mapToPosition(speed->at(i), speed);
-        for (const QString &name : {QStringLiteral("b (0.8 v_a0)"), QStringLiteral("e (0.1 v_a0)")}) {
-            auto *point = qobject_cast<QScatterSeries *>(seriesWithLabel(chart, name));
-            QVERIFY2(point, qPrintable(name));
-            const QRectF r = labelRect(point, 0, point->markerSize() / 2);
-            for (qsizetype i = 1; i < curve.size(); ++i) {
-                // A segment crosses the label's box where its points sample it (1 px apart).
-                const QPointF a = curve[i - 1], b = curve[i];
-                const int steps = std::max(1, int(QLineF(a, b).length()));
-                for (int k = 0; k <= steps; ++k) {
-                    const QPointF p = a + (b - a) * (double(k) / steps);
-                    QVERIFY2(!r.contains(p), qPrintable(QStringLiteral("%1's label over the curve at "
-                                                                      "%2,%3")
-                                                            .arg(name).arg(p.x()).arg(p.y())));
-                }
+        ui::SpeedChart *sc = w.speedChart();
+        // Every marker label inside the plot, clear of each other and of the curves and marker
+        // lines as drawn (segments sampled 1 px apart), on screen and in a record-sized render.
+        auto check = [&](QChart *chart, bool print) {
+            const QRectF plot = sc->plotArea(print);
+            const QList<ui::SpeedChart::LabelBox> boxes = sc->labelBoxes(print);
+            QStringList texts;
+            for (const auto &l : boxes)
+                texts << l.text;
+            for (const QString &name : {QStringLiteral("t_a0"), QStringLiteral("t_r"),
+                                        QStringLiteral("e0"), QStringLiteral("v_a0"),
+                                        QStringLiteral("b (0.8 v_a0)"),
+                                        QStringLiteral("e (0.1 v_a0)")}) {
+                QVERIFY2(texts.contains(name), qPrintable(name));
+                QVERIFY2(seriesWithLabel(chart, name), qPrintable(name));
             }
+            QList<QList<QPointF>> curves;
+            for (QAbstractSeries *as : chart->series()) {
+                auto *s = qobject_cast<QLineSeries *>(as);
+                if (!s || !s->isVisible() || qobject_cast<QScatterSeries *>(as))
+                    continue;
+                QList<QPointF> c;
+                for (int i = 0; i < s->count(); ++i)
+                    c << chart->mapToPosition(s->at(i), s);
+                curves << c;
+            }
+            QVERIFY(curves.size() >= 5); // speed, deceleration, threshold, three marker lines
+            for (qsizetype j = 0; j < boxes.size(); ++j) {
+                const QRectF r = boxes[j].box;
+                const QString name = boxes[j].text;
+                QVERIFY2(r.width() > 10 && r.height() > 5, qPrintable(name));
+                QVERIFY2(plot.contains(r), qPrintable(QStringLiteral("%1 label %2,%3 %4x%5 outside "
+                                                                     "the plot %6,%7 %8x%9")
+                                                          .arg(name).arg(r.x()).arg(r.y())
+                                                          .arg(r.width()).arg(r.height())
+                                                          .arg(plot.x()).arg(plot.y())
+                                                          .arg(plot.width()).arg(plot.height())));
+                for (qsizetype k = j + 1; k < boxes.size(); ++k)
+                    QVERIFY2(!r.intersects(boxes[k].box),
+                             qPrintable(name + QStringLiteral(" over ") + boxes[k].text));
+                for (const QList<QPointF> &curve : curves)
+                    for (qsizetype i = 1; i < curve.size(); ++i) {
+                        const QPointF a = curve[i - 1], b = curve[i];
+                        const int steps = std::max(1, int(QLineF(a, b).length()));
+                        for (int k = 0; k <= steps; ++k) {
+                            const QPointF p = a + (b - a) * (double(k) / steps);
+                            QVERIFY2(!r.contains(p),
+                                     qPrintable(QStringLiteral("%1's label over a line at %2,%3%4")
+                                                    .arg(name).arg(p.x()).arg(p.y())
+                                                    .arg(print ? QStringLiteral(" (render)")
+                                                               : QString())));
+                        }
+                    }
+            }
+        };
+        check(sc->chart(), false);
+        if (QTest::currentTestFailed())
+            return;
+        if (const QString png = qEnvironmentVariable("BRAKELAB_SPEED_CHART_SCREENSHOT");
+            !png.isEmpty())
+            w.grab().save(png);
+        // The record's chart: the size the record painter gives it.
+        QImage img(760, 330, QImage::Format_ARGB32);
+        for (int pass = 0; pass < 2; ++pass) { // as the record painter: a pass to lay it out
+            img.fill(Qt::white);
+            QPainter painter(&img);
+            sc->render(painter, QRectF(0, 0, img.width(), img.height()));
+            painter.end();
+            QCoreApplication::sendPostedEvents();
         }
+        if (const QString png = qEnvironmentVariable("BRAKELAB_SPEED_CHART_SCREENSHOT");
+            !png.isEmpty())
+            img.save(QString(png).replace(QStringLiteral(".png"), QStringLiteral("_render.png")));
+        QVERIFY(sc->printChart());
+        check(sc->printChart(), true);
     }
 
     // ---- Preferences show the language in use ----------------------------------------------

@@ -7,6 +7,7 @@
 #include <QFontMetricsF>
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
+#include <QGraphicsSimpleTextItem>
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QPainter>
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace brakelab::ui {
 
@@ -26,6 +28,13 @@ struct SpeedChart::Parts {
     QLineSeries *pedal = nullptr, *tr = nullptr, *e0 = nullptr; ///< vertical lines
     QScatterSeries *va0 = nullptr, *b = nullptr, *e = nullptr;
     std::vector<QLineSeries *> events;            ///< log mode
+    /// The markers' labels, drawn as items of the chart and placed by layoutLabels(): Qt Charts
+    /// only centres a point label over its point, where it crosses the falling curve.
+    struct Label {
+        QXYSeries *series = nullptr; ///< the marker; its labelled point is the last one
+        QGraphicsSimpleTextItem *item = nullptr;
+    };
+    std::vector<Label> labels;
 };
 
 namespace {
@@ -68,29 +77,10 @@ void placeVertical(QLineSeries *s, double x, double top, const QString &label)
     }
     s->replace(QList<QPointF>{QPointF(x, 0.0), QPointF(x, top)});
     s->setPointLabelsFormat(label);
-    s->setPointLabelsVisible(true);
-    s->setPointConfiguration(0, QXYSeries::PointConfiguration::LabelVisibility, false);
-    s->setPointConfiguration(1, QXYSeries::PointConfiguration::LabelVisibility, true);
     s->setVisible(true);
 }
 
-/// Where a point's label goes: centred above it, or above and to its right (Qt Charts centres
-/// point labels; the braking curve falls to the right of b and e, so a label there clears it).
-enum class LabelSide { Above, AboveRight };
-
-/// Qt Charts draws a point label centred over its point: spaces as wide as the label (and a
-/// gap) before it put the visible text to the right of the point.
-QString labelRightOfPoint(const QString &label, const QFont &font)
-{
-    const QFontMetricsF fm(font);
-    const double space = fm.horizontalAdvance(u' ');
-    const int n = int(std::ceil((fm.horizontalAdvance(label) + 2 * fm.horizontalAdvance(u'x'))
-                                / std::max(space, 1.0)));
-    return QString(n, u' ') + label;
-}
-
-void placePoint(QScatterSeries *s, double x, double y, const QString &label,
-                LabelSide side = LabelSide::Above)
+void placePoint(QScatterSeries *s, double x, double y, const QString &label)
 {
     if (!std::isfinite(x) || !std::isfinite(y)) {
         s->clear();
@@ -98,11 +88,26 @@ void placePoint(QScatterSeries *s, double x, double y, const QString &label,
         return;
     }
     s->replace(QList<QPointF>{QPointF(x, y)});
-    s->setPointLabelsFormat(side == LabelSide::AboveRight
-                                ? labelRightOfPoint(label, s->pointLabelsFont())
-                                : label);
-    s->setPointLabelsVisible(true);
+    s->setPointLabelsFormat(label);
     s->setVisible(true);
+}
+
+/// True when the segment a-b touches the rectangle.
+bool segmentHits(const QPointF &a, const QPointF &b, const QRectF &r)
+{
+    if (r.contains(a) || r.contains(b))
+        return true;
+    if (std::max(a.x(), b.x()) < r.left() || std::min(a.x(), b.x()) > r.right()
+        || std::max(a.y(), b.y()) < r.top() || std::min(a.y(), b.y()) > r.bottom())
+        return false;
+    const QLineF seg(a, b);
+    const QLineF edges[] = {QLineF(r.topLeft(), r.topRight()), QLineF(r.topRight(), r.bottomRight()),
+                            QLineF(r.bottomRight(), r.bottomLeft()),
+                            QLineF(r.bottomLeft(), r.topLeft())};
+    for (const QLineF &e : edges)
+        if (seg.intersects(e, nullptr) == QLineF::BoundedIntersection)
+            return true;
+    return false;
 }
 
 /// A "nice" upper bound for an axis.
@@ -127,6 +132,7 @@ SpeedChart::SpeedChart(QObject *parent) : QObject(parent)
     m_speed = m_screen->speed;
     m_decel = m_screen->decel;
     connect(m_screen->x, &QValueAxis::rangeChanged, this, &SpeedChart::onRangeChanged);
+    connect(m_screen->ySpeed, &QValueAxis::rangeChanged, this, &SpeedChart::onRangeChanged);
     connect(m_chart, &QChart::plotAreaChanged, this, &SpeedChart::onRangeChanged);
     retranslate();
 }
@@ -192,6 +198,118 @@ void SpeedChart::build(QChart *chart, Parts &p)
                                static_cast<QAbstractSeries *>(p.b),
                                static_cast<QAbstractSeries *>(p.e)})
         hideLegend(chart, s);
+    for (QXYSeries *s : {static_cast<QXYSeries *>(p.pedal), static_cast<QXYSeries *>(p.tr),
+                         static_cast<QXYSeries *>(p.e0), static_cast<QXYSeries *>(p.va0),
+                         static_cast<QXYSeries *>(p.b), static_cast<QXYSeries *>(p.e)}) {
+        auto *item = new QGraphicsSimpleTextItem(chart);
+        item->setBrush(s->pointLabelsColor());
+        item->setFont(s->pointLabelsFont());
+        item->setZValue(1000); // over the series
+        item->setVisible(false);
+        p.labels.push_back({s, item});
+    }
+}
+
+void SpeedChart::layoutLabels(Parts &p) const
+{
+    QChart *chart = p.chart;
+    const QRectF plot = chart->plotArea();
+    // What a label must not cross: the curves as drawn, the marker lines, the threshold.
+    std::vector<std::vector<QPointF>> obstacles;
+    for (QXYSeries *s : {static_cast<QXYSeries *>(p.speed), static_cast<QXYSeries *>(p.decel),
+                         static_cast<QXYSeries *>(p.threshold), static_cast<QXYSeries *>(p.pedal),
+                         static_cast<QXYSeries *>(p.tr), static_cast<QXYSeries *>(p.e0)}) {
+        if (!s->isVisible() || s->count() == 0)
+            continue;
+        std::vector<QPointF> pts;
+        pts.reserve(std::size_t(s->count()));
+        for (int i = 0; i < s->count(); ++i)
+            pts.push_back(chart->mapToPosition(s->at(i), s));
+        obstacles.push_back(std::move(pts));
+    }
+    std::vector<QRectF> taken;
+    // Marker points (v_a0, b, e) are dots to keep clear of too.
+    for (QXYSeries *s : {static_cast<QXYSeries *>(p.va0), static_cast<QXYSeries *>(p.b),
+                         static_cast<QXYSeries *>(p.e)})
+        if (s->isVisible() && s->count() > 0) {
+            const QPointF c = chart->mapToPosition(s->at(0), s);
+            taken.emplace_back(c.x() - 5, c.y() - 5, 10, 10);
+        }
+    auto conflicts = [&](const QRectF &r) {
+        int n = 0;
+        for (const std::vector<QPointF> &pts : obstacles)
+            for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+                if (segmentHits(pts[i], pts[i + 1], r)) {
+                    ++n;
+                    break;
+                }
+        for (const QRectF &t : taken)
+            if (t.intersects(r))
+                ++n;
+        return n;
+    };
+    for (const Parts::Label &l : p.labels) {
+        const bool shown = l.series->isVisible() && l.series->count() > 0;
+        l.item->setVisible(shown);
+        if (!shown)
+            continue;
+        l.item->setText(l.series->pointLabelsFormat());
+        const QRectF box = l.item->boundingRect();
+        const double w = box.width(), h = box.height(), gap = 4;
+        const QPointF at = chart->mapToPosition(l.series->at(l.series->count() - 1), l.series);
+        // Candidates by preference: beside the point, then further out along the axes.
+        std::vector<QPointF> tops;
+        for (double dy : {0.0, 1.0, 2.0, 3.0, 4.0})
+            for (double dx : {0.0, 1.0, 2.0}) {
+                const double ox = gap + dx * w * 0.5, oy = gap + dy * h;
+                tops.emplace_back(at.x() + ox, at.y() - oy - h);     // above right
+                tops.emplace_back(at.x() - ox - w, at.y() - oy - h); // above left
+                tops.emplace_back(at.x() + ox, at.y() + oy);         // below right
+                tops.emplace_back(at.x() - ox - w, at.y() + oy);     // below left
+            }
+        QRectF best;
+        int bestN = std::numeric_limits<int>::max();
+        for (const QPointF &tl : tops) {
+            QRectF r(tl, QSizeF(w, h));
+            // Inside the plot: move it in rather than drop it.
+            r.moveLeft(std::clamp(r.left(), plot.left() + 1, std::max(plot.left() + 1,
+                                                                       plot.right() - w - 1)));
+            r.moveTop(std::clamp(r.top(), plot.top() + 1, std::max(plot.top() + 1,
+                                                                    plot.bottom() - h - 1)));
+            const int n = conflicts(r);
+            if (n < bestN) {
+                bestN = n;
+                best = r;
+                if (n == 0)
+                    break;
+            }
+        }
+        l.item->setPos(best.topLeft() - box.topLeft());
+        taken.push_back(best);
+    }
+}
+
+QList<SpeedChart::LabelBox> SpeedChart::labelBoxes(bool print) const
+{
+    QList<LabelBox> out;
+    const Parts *p = print ? m_print.get() : m_screen.get();
+    if (!p)
+        return out;
+    for (const Parts::Label &l : p->labels)
+        if (l.item->isVisible())
+            out.push_back({l.item->text(), l.item->mapRectToParent(l.item->boundingRect())});
+    return out;
+}
+
+QRectF SpeedChart::plotArea(bool print) const
+{
+    const Parts *p = print ? m_print.get() : m_screen.get();
+    return p ? p->chart->plotArea() : QRectF();
+}
+
+QChart *SpeedChart::printChart() const
+{
+    return m_printChart;
 }
 
 void SpeedChart::retranslate()
@@ -331,10 +449,8 @@ void SpeedChart::fill(Parts &p, bool resetRange)
     placeVertical(p.tr, std::isfinite(m.trX) ? m.trX : qQNaN(), top * 0.84, QStringLiteral("t_r"));
     placeVertical(p.e0, m.e0X, top * 0.76, QStringLiteral("e0"));
     placePoint(p.va0, m.pedalX, m_units.speed(m.vA0Mps), QStringLiteral("v_a0"));
-    placePoint(p.b, m.bX, m_units.speed(m.vBMps), QStringLiteral("b (0.8 v_a0)"),
-               LabelSide::AboveRight);
-    placePoint(p.e, m.eX, m_units.speed(m.vEMps), QStringLiteral("e (0.1 v_a0)"),
-               LabelSide::AboveRight);
+    placePoint(p.b, m.bX, m_units.speed(m.vBMps), QStringLiteral("b (0.8 v_a0)"));
+    placePoint(p.e, m.eX, m_units.speed(m.vEMps), QStringLiteral("e (0.1 v_a0)"));
     if (std::isfinite(m.thresholdMps2) && m_mode == Mode::Run) {
         p.threshold->replace(QList<QPointF>{QPointF(m_xMin, m.thresholdMps2),
                                             QPointF(m_xMax, m.thresholdMps2)});
@@ -370,11 +486,16 @@ void SpeedChart::fill(Parts &p, bool resetRange)
         s->attachAxis(p.x);
         s->attachAxis(p.ySpeed);
         placeVertical(s, x, top, label);
+        // A run's name over its pedal line (log mode has no other labels to keep clear of).
+        s->setPointLabelsVisible(true);
+        s->setPointConfiguration(0, QXYSeries::PointConfiguration::LabelVisibility, false);
+        s->setPointConfiguration(1, QXYSeries::PointConfiguration::LabelVisibility, true);
         hideLegend(p.chart, s);
         p.events.push_back(s);
     }
     const int columns = std::max(50, int(p.chart->plotArea().width()));
     decimateInto(p, p.x->min(), p.x->max(), columns);
+    layoutLabels(p);
     if (&p == m_screen.get())
         m_printDirty = true;
 }
@@ -395,6 +516,7 @@ void SpeedChart::refreshDecimation()
     m_inRefresh = true;
     const int columns = std::max(50, int(m_chart->plotArea().width()));
     decimateInto(*m_screen, m_screen->x->min(), m_screen->x->max(), columns);
+    layoutLabels(*m_screen);
     m_inRefresh = false;
 }
 
@@ -500,6 +622,7 @@ void SpeedChart::render(QPainter &painter, const QRectF &target)
     const double scale = painter.device() ? painter.device()->devicePixelRatioF() : 1.0;
     const int columns = std::max(50, int(m_printChart->plotArea().width() * scale));
     decimateInto(*m_print, m_print->x->min(), m_print->x->max(), columns);
+    layoutLabels(*m_print);
     m_printScene->setSceneRect(local);
     m_printScene->render(&painter, target, local, Qt::IgnoreAspectRatio);
 }

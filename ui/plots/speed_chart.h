@@ -100,12 +100,24 @@ public:
     // Names for tests.
     QLineSeries *speedSeries() const { return m_speed; }
     QLineSeries *decelSeries() const { return m_decel; }
+    /// The markers' labels as placed (chart coordinates) on screen or in the last render().
+    struct LabelBox {
+        QString text;
+        QRectF box;
+    };
+    QList<LabelBox> labelBoxes(bool print = false) const;
+    QRectF plotArea(bool print = false) const;
+    /// The chart render() paints (null before the first render()).
+    QChart *printChart() const;
 
 private:
     struct Parts;
     void build(QChart *chart, Parts &parts);
     void fill(Parts &parts, bool resetRange);
     void decimateInto(Parts &parts, double x0, double x1, int columns) const;
+    /// Places the marker labels clear of the curves, the marker lines and each other, inside
+    /// the plot area.
+    void layoutLabels(Parts &parts) const;
     void onRangeChanged();
 
     std::vector<double> m_x, m_speed_mps, m_decel_mps2;
