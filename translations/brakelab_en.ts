@@ -1009,10 +1009,6 @@
         <translation>Loading was cancelled.</translation>
     </message>
     <message>
-        <source>%1 s of the GPS day</source>
-        <translation>%1 s of the GPS day</translation>
-    </message>
-    <message>
         <source>%1 UTC (GPS week %2, %3 s)</source>
         <translation>%1 UTC (GPS week %2, %3 s)</translation>
     </message>
@@ -1491,6 +1487,11 @@
     <message>
         <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
         <translation>The received bytes could not be written to the journal: check that the disk is not full.</translation>
+    </message>
+    <message>
+        <source>%1 UTC</source>
+        <comment>a UTC date and time of day, or a time of day</comment>
+        <translation>%1 UTC</translation>
     </message>
 </context>
 <context>

@@ -1006,10 +1006,6 @@
         <translation>已取消载入。</translation>
     </message>
     <message>
-        <source>%1 s of the GPS day</source>
-        <translation>GPS 日内第 %1 s</translation>
-    </message>
-    <message>
         <source>%1 UTC (GPS week %2, %3 s)</source>
         <translation>%1 UTC（GPS 周 %2，周内秒 %3 s）</translation>
     </message>
@@ -1482,6 +1478,11 @@
     <message>
         <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
         <translation>收到的数据无法写入原始数据日志：请检查磁盘是否已满。</translation>
+    </message>
+    <message>
+        <source>%1 UTC</source>
+        <comment>a UTC date and time of day, or a time of day</comment>
+        <translation>%1 UTC</translation>
     </message>
 </context>
 <context>

@@ -5,6 +5,7 @@
 
 #include "core/report/inspection_record.h"
 #include "core/report/text_report.h"
+#include "core/formats/gnss_time.h"
 
 #include <algorithm>
 #include <climits>
@@ -474,12 +475,48 @@ QString Labels::coordinationReference(core::CoordinationReference r)
     return tr("None");
 }
 
+QString Labels::clockTime(double timeS, bool absoluteTime, int decimals)
+{
+    if (!std::isfinite(timeS))
+        return Units::missing();
+    const qint64 unit = qint64(std::llround(std::pow(10.0, 9 - decimals))); // ns per last digit
+    QString date;
+    qint64 utcNs = 0;
+    if (absoluteTime) {
+        core::formats::CalendarDate d;
+        core::formats::utcFromGpsNs(qint64(std::llround(timeS * 1e9 / double(unit))) * unit, d,
+                                    utcNs);
+        date = QStringLiteral("%1-%2-%3 ")
+                   .arg(d.year)
+                   .arg(d.month, 2, 10, QLatin1Char('0'))
+                   .arg(d.day, 2, 10, QLatin1Char('0'));
+    } else {
+        // GPS seconds of day: the decoders add GPS - UTC to the receiver's UTC time of day
+        // (the receiver's value, else the one in force since 2017).
+        const qint64 day = core::formats::kNsPerDay;
+        const qint64 gpsNs = qint64(std::llround(timeS * 1e9 / double(unit))) * unit;
+        utcNs = ((gpsNs - qint64(core::formats::kCurrentLeapSeconds) * core::formats::kNsPerS)
+                     % day
+                 + day)
+                % day;
+    }
+    const qint64 s = utcNs / core::formats::kNsPerS;
+    const qint64 frac = (utcNs % core::formats::kNsPerS) / unit;
+    QString clock = QStringLiteral("%1:%2:%3")
+                        .arg(s / 3600, 2, 10, QLatin1Char('0'))
+                        .arg(s / 60 % 60, 2, 10, QLatin1Char('0'))
+                        .arg(s % 60, 2, 10, QLatin1Char('0'));
+    if (decimals > 0)
+        clock += QLatin1Char('.') + QStringLiteral("%1").arg(frac, decimals, 10, QLatin1Char('0'));
+    return tr("%1 UTC", "a UTC date and time of day, or a time of day").arg(date + clock);
+}
+
 QString Labels::gpsTime(double timeS, bool absoluteTime)
 {
     if (!std::isfinite(timeS))
         return Units::missing();
     if (!absoluteTime)
-        return tr("%1 s of the GPS day").arg(timeS, 0, 'f', 3);
+        return clockTime(timeS, false, 3);
     const core::GpsTimeParts t = core::gpsTimeParts(timeS);
     return tr("%1 UTC (GPS week %2, %3 s)").arg(t.utc).arg(t.week).arg(t.towS, 0, 'f', 3);
 }

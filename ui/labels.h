@@ -67,8 +67,12 @@ public:
     /// A deviation from the standard (ISO 15037-2 5.1), in words.
     static QString deviation(const core::Deviation &d, const Units &units, bool absoluteTime);
     /// A GPS time: UTC date and time with GPS week and time of week when the log carries an
-    /// absolute time, otherwise seconds of the GPS day.
+    /// absolute time, otherwise the UTC time of day (clockTime()).
     static QString gpsTime(double timeS, bool absoluteTime);
+    /// A GPS time as an operator reads a clock: "2026-01-06 07:33:05.0 UTC" when the log carries
+    /// a date, "12:34:38.5 UTC" (UTC time of day) for GPS seconds of day; `decimals` digits of
+    /// the second.
+    static QString clockTime(double timeS, bool absoluteTime, int decimals = 1);
 };
 
 } // namespace brakelab::ui

@@ -354,11 +354,22 @@ private slots:
         n.kind = live::LiveNotice::Kind::RunInterrupted;
         n.runIndex = 2;
         n.timeS = 45296.5;
+        // GPS seconds of day 45296.5 is 12:34:56.5 GPS, 12:34:38.5 UTC (GPS - UTC = 18 s).
         QCOMPARE(LivePanel::noticeText(n, ui::Units()),
-                 QStringLiteral("Run 3: recording interrupted at 45296.500 s of the GPS day "
+                 QStringLiteral("Run 3: recording interrupted at 12:34:38.5 UTC "
+                                "(receiver disconnected); not judged."));
+        // With a date: GPS week 2400, 200003.016 s is 2026-01-06 07:33:05.016 UTC.
+        live::LiveNotice dated = n;
+        dated.absoluteTime = true;
+        dated.timeS = 2400.0 * 604800.0 + 200003.016;
+        QCOMPARE(LivePanel::noticeText(dated, ui::Units()),
+                 QStringLiteral("Run 3: recording interrupted at 2026-01-06 07:33:05.0 UTC "
                                 "(receiver disconnected); not judged."));
         ui::Language::set(QStringLiteral("zh_CN"));
-        QVERIFY(LivePanel::noticeText(n, ui::Units()).contains(QStringLiteral("接收机断开")));
+        const QString zh = LivePanel::noticeText(n, ui::Units());
+        QVERIFY2(zh.contains(QStringLiteral("接收机断开")) && zh.contains(QStringLiteral("12:34:38.5"))
+                     && !zh.contains(QStringLiteral("GPS")) && !zh.contains(QStringLiteral("45296")),
+                 qPrintable(zh));
         ui::Language::set(QStringLiteral("en"));
     }
 

@@ -832,7 +832,7 @@ QString LivePanel::noticeText(const live::LiveNotice &n, const Units &units)
     case live::LiveNotice::Kind::RunInterrupted:
         return tr("Run %1: recording interrupted at %2 (receiver disconnected); not judged.")
             .arg(n.runIndex + 1)
-            .arg(Labels::gpsTime(n.timeS, n.absoluteTime));
+            .arg(Labels::clockTime(n.timeS, n.absoluteTime));
     }
     return n.detail;
 }
