@@ -2934,8 +2934,8 @@ Save the session?</translation>
         <translation>Lateral deviation</translation>
     </message>
     <message>
-        <source>Lateral path deviation %1   Lane departure Δd %2</source>
-        <translation>Lateral path deviation %1   Lane departure Δd %2</translation>
+        <source>Lateral path deviation %1; lane departure Δd %2</source>
+        <translation>Lateral path deviation %1; lane departure Δd %2</translation>
     </message>
 </context>
 </TS>

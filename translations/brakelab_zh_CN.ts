@@ -2920,8 +2920,8 @@ Save the session?</source>
         <translation>侧向路径偏离</translation>
     </message>
     <message>
-        <source>Lateral path deviation %1   Lane departure Δd %2</source>
-        <translation>侧向路径偏离 %1   车身出线量 Δd %2</translation>
+        <source>Lateral path deviation %1; lane departure Δd %2</source>
+        <translation>侧向路径偏离 %1；车身出线量 Δd %2</translation>
     </message>
 </context>
 </TS>

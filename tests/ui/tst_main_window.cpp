@@ -948,6 +948,25 @@ private slots:
         check(sc->printChart(), true);
     }
 
+    // ---- The trajectory chart's title keeps its two figures apart ----------------------------
+    void trajectoryTitleSeparatesItsFigures()
+    {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+            ui::Language::set(lang);
+            MainWindow w;
+            w.show();
+            QVERIFY(openAndWait(w, {m_csv}));
+            w.selectRun(0);
+            const QString title = w.trajectoryChart()->chart()->title();
+            // QChart draws its title as rich text, where a run of spaces shows as one.
+            QVERIFY2(!title.contains(QStringLiteral("  ")), qPrintable(title));
+            QVERIFY2(title.contains(lang == QStringLiteral("en") ? QStringLiteral(" m; lane departure")
+                                                                 : QStringLiteral(" m；车身出线量")),
+                     qPrintable(title));
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
     // ---- Preferences show the language in use ----------------------------------------------
     void preferencesShowTheLanguageInUse()
     {

@@ -130,7 +130,8 @@ void TrajectoryChart::retranslate()
         p->deviationPoint->setName(tr("Lateral deviation"));
         p->chart->setTitle(m_geo.path.isEmpty()
                                ? QString()
-                               : tr("Lateral path deviation %1   Lane departure Δd %2")
+                               // The title is rich text: runs of spaces collapse to one.
+                               : tr("Lateral path deviation %1; lane departure Δd %2")
                                      .arg(m_units.formatDistance(m_geo.lateralDeviationM, 3),
                                           m_units.formatDistance(m_geo.laneDepartureM, 3)));
         for (QLineSeries *s : p->outside)
