@@ -1045,10 +1045,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>Loading was cancelled.</translation>
     </message>
     <message>
-        <source>%1 s of the GPS day</source>
-        <translation>%1 s of the GPS day</translation>
-    </message>
-    <message>
         <source>%1 UTC (GPS week %2, %3 s)</source>
         <translation>%1 UTC (GPS week %2, %3 s)</translation>
     </message>
@@ -1527,6 +1523,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
         <translation>The received bytes could not be written to the journal: check that the disk is not full.</translation>
+    </message>
+    <message>
+        <source>%1 UTC</source>
+        <comment>a UTC date and time of day, or a time of day</comment>
+        <translation>%1 UTC</translation>
     </message>
 </context>
 <context>
@@ -2969,8 +2970,8 @@ Save the session?</translation>
         <translation>Lateral deviation</translation>
     </message>
     <message>
-        <source>Lateral path deviation %1   Lane departure Δd %2</source>
-        <translation>Lateral path deviation %1   Lane departure Δd %2</translation>
+        <source>Lateral path deviation %1; lane departure Δd %2</source>
+        <translation>Lateral path deviation %1; lane departure Δd %2</translation>
     </message>
 </context>
 </TS>

@@ -1042,10 +1042,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>已取消载入。</translation>
     </message>
     <message>
-        <source>%1 s of the GPS day</source>
-        <translation>GPS 日内第 %1 s</translation>
-    </message>
-    <message>
         <source>%1 UTC (GPS week %2, %3 s)</source>
         <translation>%1 UTC（GPS 周 %2，周内秒 %3 s）</translation>
     </message>
@@ -1518,6 +1514,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>The received bytes could not be written to the journal: check that the disk is not full.</source>
         <translation>收到的数据无法写入原始数据日志：请检查磁盘是否已满。</translation>
+    </message>
+    <message>
+        <source>%1 UTC</source>
+        <comment>a UTC date and time of day, or a time of day</comment>
+        <translation>%1 UTC</translation>
     </message>
 </context>
 <context>
@@ -2955,8 +2956,8 @@ Save the session?</source>
         <translation>侧向路径偏离</translation>
     </message>
     <message>
-        <source>Lateral path deviation %1   Lane departure Δd %2</source>
-        <translation>侧向路径偏离 %1   车身出线量 Δd %2</translation>
+        <source>Lateral path deviation %1; lane departure Δd %2</source>
+        <translation>侧向路径偏离 %1；车身出线量 Δd %2</translation>
     </message>
 </context>
 </TS>
