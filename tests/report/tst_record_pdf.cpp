@@ -901,6 +901,8 @@ void TestRecordPdf::environmentOutOfRangeRecordInvalid()
            : QStringLiteral("^\\s*(0\\s+){%1}Valid runs").arg(kRecordFigureCount),
         QRegularExpression::MultilineOption);
     QVERIFY2(none.match(layout).hasMatch(), qPrintable(layout.right(1500)));
+}
+
 // ---- Records that identify themselves (ISO/IEC 17025 7.5, 7.8.8) -------------------------------
 
 void TestRecordPdf::recordNumbers()
