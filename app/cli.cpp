@@ -14,6 +14,7 @@
 #include "core/analysis/result_json.h"
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
+#include "core/live/journal.h"
 #include "core/report/session.h"
 #include "core/report/text_report.h"
 #include "core/sim/braking_simulator.h"
@@ -70,6 +71,8 @@ bool readInput(const QCommandLineParser &p, const QString &path, RecordedRun &ru
         return false;
     }
     run = std::move(r).value();
+    // A live journal: its cuts of the receiver link end the runs they cut, as live.
+    live::readJournalCuts(run, path);
     return true;
 }
 

@@ -161,12 +161,16 @@ namespace {
             err(QStringLiteral("brakelab-cli: %1: %2").arg(raw, run.error().toString()));
             return kExitInput;
         }
+        // The journal's cuts of the receiver link end the runs they cut, as they did live.
+        readJournalCuts(*run, raw);
         const Result<LogAnalysis> res = analyzeLog(*run, cond);
         if (!res) {
             err(QStringLiteral("brakelab-cli: %1: %2").arg(raw, res.error().toString()));
             return kExitInput;
         }
         const bool json = p.isSet(QStringLiteral("json"));
+        for (const InterruptedRun &r : res->interrupted)
+            err(QStringLiteral("notice: ") + r.detail);
         for (const BrakeRunResult &r : res->runs)
             out(json ? jsonLine(r) : runLine(r));
         QJsonObject all = analysisToJson(*res);
@@ -181,14 +185,19 @@ namespace {
         if (open) {
             QJsonObject fields;
             fields[QLatin1String("runs")] = int(res->runs.size());
+            fields[QLatin1String("interrupted")] = int(res->interrupted.size());
             fields[QLatin1String("epochs")] = double(run->epochs.size());
             markJournalRecovered(dir, fields);
         }
-        err(QStringLiteral("recovered %1: %2 bytes, %3 epochs, %4 runs%5")
+        err(QStringLiteral("recovered %1: %2 bytes, %3 epochs, %4 runs%5%6")
                 .arg(raw)
                 .arg(QFileInfo(raw).size())
                 .arg(run->epochs.size())
                 .arg(res->runs.size())
+                .arg(res->interrupted.empty()
+                        ? QString()
+                        : QStringLiteral(", %1 interrupted (receiver disconnected)")
+                              .arg(res->interrupted.size()))
                 .arg(open ? QStringLiteral(" (journal had not been closed)") : QString()));
         return kExitOk;
     }

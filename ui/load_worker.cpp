@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/load_worker.h"
 
+#include "core/live/journal.h"
+
 #include <QCryptographicHash>
 #include <QFile>
 #include <QFileInfo>
@@ -84,6 +86,9 @@ void LoadWorker::load(const LoadRequest &req)
         return fail(run.error());
     if (m_cancel.load())
         return cancelled();
+    // A live journal (a recording folder's journal.raw): its cuts of the receiver link end the
+    // runs they cut, as they did live.
+    live::readJournalCuts(*run, req.path);
 
     // ---- Evaluating (90-100 %) ----------------------------------------------------------
     emit progress(req.ticket, 90, 2);

@@ -701,6 +701,18 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         }
         if (!done.fromSession)
             setModified(true);
+        // Runs a lost receiver link cut before their stop (a live journal): not judged, said so.
+        QStringList cuts;
+        for (const core::InterruptedRun &r : m_session.sources().back().analysis.interrupted) {
+            live::LiveNotice n;
+            n.kind = live::LiveNotice::Kind::RunInterrupted;
+            n.runIndex = r.index;
+            n.timeS = r.timeS;
+            n.absoluteTime = m_session.sources().back().log.absoluteTime;
+            cuts << LivePanel::noticeText(n, m_units);
+        }
+        if (!cuts.isEmpty())
+            statusBar()->showMessage(tr("%1: %2").arg(name, cuts.join(u' ')), 30000);
         if (!done.recoverJournalDir.isEmpty()) {
             // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
             const core::SessionSource &src = m_session.sources().back();
@@ -717,8 +729,9 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
             else
                 statusBar()->showMessage(
                     tr("Recording recovered: %n run(s) loaded", nullptr,
-                       int(src.analysis.runs.size())),
-                    10000);
+                       int(src.analysis.runs.size()))
+                        + (cuts.isEmpty() ? QString() : u' ' + cuts.join(u' ')),
+                    cuts.isEmpty() ? 10000 : 30000);
         }
         const bool select = m_current.source < 0;
         refreshViews();

@@ -536,6 +536,34 @@ double laneDepartureFormula(double stopOffsetM, double yawDeg, double vehicleWid
         - laneWidthM / 2.0;
 }
 
+namespace {
+
+/// The first cut of the receiver link that falls after the pedal event and before the stop
+/// (epoch index e0, -1 when none): by the order of the bytes in the journal where both have an
+/// offset, by time otherwise.
+const LinkCut *cutBeforeStop(const RecordedRun &log, const EventMark &ev, int e0)
+{
+    for (const LinkCut &cut : log.linkCuts) {
+        const bool afterPedal = ev.sourceOffset >= 0 && cut.offset >= 0
+            ? ev.sourceOffset < cut.offset
+            : ev.timeS <= cut.timeS;
+        if (!afterPedal)
+            continue;
+        if (e0 < 0)
+            return &cut;
+        const GnssEpoch &stop = log.epochs[std::size_t(e0)];
+        const bool stopAfter = stop.sourceOffset >= 0 && cut.offset >= 0
+            ? stop.sourceOffset >= cut.offset
+            : !(stop.timeS <= cut.timeS);
+        if (stopAfter)
+            return &cut;
+        return nullptr; // stopped before this cut; later cuts are later still
+    }
+    return nullptr;
+}
+
+} // namespace
+
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
 {
     LogAnalysis out;
@@ -578,6 +606,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     double busyUntil = -std::numeric_limits<double>::infinity();
     double lastPedal = kNaN;
     std::vector<RunSpan> spans; // the channels each run was evaluated on
+    int runNumber = 0;          // runs cut by the link keep their number, as live
     for (const EventMark &ev : events) {
         if (!std::isfinite(ev.timeS)) {
             out.warnings.push_back({ev.sourceLine, ev.sourceOffset,
@@ -597,7 +626,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         }
         const std::size_t n = c.t.size();
         std::size_t runEnd = n;
-        BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, int(out.runs.size()), cond,
+        BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, runNumber, cond,
                                        nominalDt);
         if (r.epochE0 < 0 && r.epochA >= 0) {
             // No stop before the end of the log: the run cannot extend past the next pedal event,
@@ -608,13 +637,37 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                 const std::size_t end = std::size_t(
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());
                 if (end > start + 1) {
-                    r = evaluateRun(c, {start, end}, ev.timeS, int(out.runs.size()), cond,
+                    r = evaluateRun(c, {start, end}, ev.timeS, runNumber, cond,
                                     nominalDt);
                     runEnd = end;
                 }
             }
         }
         lastPedal = ev.timeS;
+        if (const LinkCut *cut = cutBeforeStop(log, ev, r.epochE0)) {
+            // The receiver link was cut between the pedal and the stop: the run's last epoch is
+            // where the cable went, not where the vehicle stopped (7.2.2 needs e0), and its data
+            // before the cut have no gap (6.3.5 would pass). Not evaluated, as live.
+            InterruptedRun ir;
+            ir.index = runNumber++;
+            ir.pedalTimeS = ev.timeS;
+            ir.timeS = cut->timeS;
+            ir.journalOffset = cut->offset;
+            ir.detail = QStringLiteral("run %1 (pedal at %2 s): recording interrupted at %3 s "
+                                       "(receiver disconnected); not evaluated")
+                            .arg(ir.index + 1)
+                            .arg(ir.pedalTimeS, 0, 'f', 3)
+                            .arg(ir.timeS, 0, 'f', 3);
+            out.interrupted.push_back(std::move(ir));
+            // The next run starts after the cut, as after a stop.
+            if (std::isfinite(cut->timeS)) {
+                const auto it = std::upper_bound(c.t.begin(), c.t.end(), cut->timeS);
+                start = std::min(std::size_t(it - c.t.begin()), n - 1);
+                busyUntil = cut->timeS;
+            }
+            continue;
+        }
+        ++runNumber;
         spans.push_back({start, runEnd});
         if (r.epochE0 >= 0) {
             // The next run starts after this run's stop (channel index of e0).

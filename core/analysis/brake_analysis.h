@@ -153,9 +153,21 @@ struct BrakeRunResult {
     RunSeries series;
 };
 
+/// A run the receiver link was cut in before its stop (RecordedRun::linkCuts): its last epoch is
+/// where the cable went, not where the vehicle stopped, so it is not evaluated — as the live
+/// recorder ends it (LiveNotice::RunInterrupted).
+struct InterruptedRun {
+    int index = 0;            ///< 0-based run number in the log (the runs after it keep theirs)
+    double pedalTimeS = kNaN; ///< t_a0
+    double timeS = kNaN;      ///< GNSS time of the last epoch before the cut
+    qint64 journalOffset = -1; ///< the cut in the journal
+    QString detail;           ///< English sentence, as the live recorder's notice
+};
+
 /// The log-level outcome: one result per accepted pedal event.
 struct LogAnalysis {
-    std::vector<BrakeRunResult> runs;
+    std::vector<BrakeRunResult> runs;     ///< the evaluated runs (index: their number)
+    std::vector<InterruptedRun> interrupted; ///< runs cut by a lost receiver link, not evaluated
     std::vector<Warning> warnings; ///< ignored pedal events, skipped epochs, ...
     double nominalRateHz = kNaN;
 };

@@ -212,8 +212,20 @@ QJsonObject analysisToJson(const LogAnalysis &a)
         j[QLatin1String("detail")] = w.detail;
         warnings.append(j);
     }
+    QJsonArray interrupted;
+    for (const InterruptedRun &r : a.interrupted) {
+        QJsonObject j;
+        j[QLatin1String("index")] = r.index;
+        j[QLatin1String("pedal_time_s")] = num(r.pedalTimeS);
+        j[QLatin1String("interrupted_at_s")] = num(r.timeS);
+        j[QLatin1String("journal_offset")] = double(r.journalOffset);
+        j[QLatin1String("reason")] = QStringLiteral("receiver_disconnected");
+        j[QLatin1String("detail")] = r.detail;
+        interrupted.append(j);
+    }
     QJsonObject o;
     o[QLatin1String("runs")] = runs;
+    o[QLatin1String("interrupted")] = interrupted;
     o[QLatin1String("warnings")] = warnings;
     o[QLatin1String("nominal_rate_hz")] = num(a.nominalRateHz);
     return o;

@@ -7,7 +7,9 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 
+#include <algorithm>
 #include <cerrno>
+#include <cmath>
 
 #include <fcntl.h>
 #include <signal.h>
@@ -194,6 +196,34 @@ Result<bool> markJournalRecovered(const QString &dir, const QJsonObject &fields)
     QFile::remove(d.filePath(Journal::openMarkerName()));
     fsyncDir(d.absolutePath());
     return true;
+}
+
+void readJournalCuts(core::RecordedRun &run, const QString &rawPath)
+{
+    run.linkCuts.clear();
+    const QFileInfo raw(rawPath);
+    if (raw.fileName() != Journal::rawName())
+        return;
+    QFile idx(raw.dir().filePath(Journal::indexName()));
+    if (!idx.open(QIODevice::ReadOnly))
+        return;
+    while (!idx.atEnd()) {
+        const QJsonObject o = QJsonDocument::fromJson(idx.readLine()).object();
+        if (o.value(QLatin1String("event")).toString() != QLatin1String("disconnect"))
+            continue;
+        core::LinkCut cut;
+        cut.offset = qint64(o.value(QLatin1String("offset")).toDouble(-1));
+        if (cut.offset < 0)
+            continue;
+        // The last epoch received before the cut: the one the live recorder ended the run at.
+        for (const core::GnssEpoch &e : run.epochs)
+            if (e.sourceOffset >= 0 && e.sourceOffset < cut.offset && std::isfinite(e.timeS)
+                && !(e.timeS <= cut.timeS))
+                cut.timeS = e.timeS;
+        run.linkCuts.push_back(cut);
+    }
+    std::sort(run.linkCuts.begin(), run.linkCuts.end(),
+        [](const core::LinkCut &a, const core::LinkCut &b) { return a.offset < b.offset; });
 }
 
 bool syncFile(const QString &path)

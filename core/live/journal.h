@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/model/recorded_run.h"
 #include "core/result.h"
 
 #include <QByteArrayView>
@@ -73,6 +74,13 @@ std::optional<UnclosedJournal> findUnclosedJournal(const QString &dir);
 /// changed. Call after the journal was evaluated (readLogFile + analyzeLog, or `record
 /// --recover`).
 core::Result<bool> markJournalRecovered(const QString &dir, const QJsonObject &fields = {});
+
+/// The cuts of the receiver link a journal's index records ("disconnect" lines) into
+/// run.linkCuts, each with the time of the last epoch of `run` before it; `rawPath` is the
+/// journal.raw that `run` was decoded from. Nothing when the file is not a journal (no
+/// journal.idx beside a journal.raw). analyzeLog then ends a run cut before its stop as
+/// interrupted, as the live recorder does.
+void readJournalCuts(core::RecordedRun &run, const QString &rawPath);
 
 /// fsync of a file by path (run files after writing).
 bool syncFile(const QString &path);

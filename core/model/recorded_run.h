@@ -22,6 +22,14 @@ struct GeodeticOrigin {
 /// Where the origin came from, for the report.
 enum class OriginSource : quint8 { Unknown, FirstEpoch, BaseStationMessage, UserSetting, File };
 
+/// Where a live recording lost its receiver (a journal's "disconnect" record,
+/// docs/live-recording.md): the journal offset of the cut and the GNSS time of the last epoch
+/// received before it (NaN when there was none).
+struct LinkCut {
+    qint64 offset = -1;
+    double timeS = kNaN;
+};
+
 /// A recorded log: epochs on one GPS timeline plus the pedal events, as decoded. One log may hold
 /// several braking runs (one per pedal event); the analysis segments it.
 struct RecordedRun {
@@ -35,6 +43,9 @@ struct RecordedRun {
     QStringList comments;      ///< free comment lines kept from the source
     std::vector<Warning> warnings; ///< non-fatal findings while decoding
     qint64 rejectedMessages = 0;   ///< checksum or malformed rejects
+    /// A live journal's cuts of the receiver link, in offset order (live::readJournalCuts);
+    /// empty for any other log. A run cut before its stop is not evaluated (analyzeLog).
+    std::vector<LinkCut> linkCuts;
 };
 
 } // namespace brakelab::core

@@ -5,6 +5,7 @@
 #include "core/formats/gnss_time.h"
 
 #include <cmath>
+#include <limits>
 
 namespace brakelab::core {
 
@@ -132,7 +133,22 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         t += QStringLiteral("warning: %1\n")
                  .arg(Error{ErrorCode::Format, w.line, w.offset, w.detail}.toString());
 
+    // Runs cut by a lost receiver link (not evaluated) in their place among the others.
+    std::size_t nextCut = 0;
+    auto interruptedUpTo = [&](int index) {
+        for (; nextCut < analysis.interrupted.size()
+             && analysis.interrupted[nextCut].index < index;
+             ++nextCut) {
+            const InterruptedRun &r = analysis.interrupted[nextCut];
+            t += QStringLiteral("\nRun %1: pedal at %2 — recording interrupted at %3 (receiver "
+                                "disconnected); not judged\n")
+                     .arg(r.index + 1)
+                     .arg(formatGpsTime(r.pedalTimeS, log.absoluteTime),
+                          formatGpsTime(r.timeS, log.absoluteTime));
+        }
+    };
     for (const BrakeRunResult &r : analysis.runs) {
+        interruptedUpTo(r.index);
         QString state = r.valid ? QStringLiteral("valid") : QStringLiteral("INVALID");
         if (!r.verdicts.empty())
             state += QStringLiteral(", ")
@@ -202,12 +218,15 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         checkLines(QStringLiteral("  Checks:\n"), r.checks);
         checkLines(QStringLiteral("  Test conditions (5.1, 5.2.2):\n"), r.environment);
         if (!r.verdicts.empty()) {
-            t += QStringLiteral("  Verdicts (GB 7258-2017 7.10.2), decision rule %1 (ILAC-G8:09/2019):\n")
-                     .arg(decisionRuleKey(r.verdicts.front().rule));
+            t += QStringLiteral("  Verdicts (GB 7258-2017 7.10.2), decision rule %1 (ILAC-G8:09/2019)%2:\n")
+                     .arg(decisionRuleKey(r.verdicts.front().rule),
+                          r.valid ? QString()
+                                  : QStringLiteral(", not judged: the run is invalid"));
             for (const VerdictResult &v : r.verdicts) {
                 const int dec = v.unit == QLatin1String("s") ? 3 : 2;
                 t += QStringLiteral("    %1  %2 %3 %4 (limit %5)%6\n")
-                         .arg(statusWord(v.status)).arg(v.id, -20)
+                         .arg(r.valid ? statusWord(v.status) : QStringLiteral("—   "))
+                         .arg(v.id, -20)
                          .arg(fmt(v.measured, dec), 9)
                          .arg(v.unit, -6)
                          .arg(fmt(v.limit, dec))
@@ -222,6 +241,7 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         for (const Deviation &d : r.deviations)
             t += QStringLiteral("  deviation (ISO 15037-2 5.1): %1\n").arg(d.detail);
     }
+    interruptedUpTo(std::numeric_limits<int>::max());
     return t;
 }
 
