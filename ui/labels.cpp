@@ -237,6 +237,17 @@ QString Labels::decisionRule(core::DecisionRule r)
         : tr("simple acceptance, shared risk (ILAC-G8:09/2019 4.2.1)");
 }
 
+QString Labels::verdictStatus(const core::BrakeRunResult &r, const core::VerdictResult &v)
+{
+    return r.valid ? status(v.status) : tr("Not judged");
+}
+
+core::CheckStatus Labels::shownVerdictStatus(const core::BrakeRunResult &r,
+                                             const core::VerdictResult &v)
+{
+    return r.valid ? v.status : core::CheckStatus::NotEvaluable;
+}
+
 QString Labels::runStatus(const core::BrakeRunResult &r)
 {
     if (!r.valid)

@@ -38,6 +38,12 @@ public:
     static int laneDecimals();
     static QString verdictFailure(const core::BrakeRunResult &r, const core::VerdictResult &v,
                                   const Units &units);
+    /// A GB 7258 verdict as shown beside its run: "Not judged" for an invalid run (its figures
+    /// are no measurement of the vehicle under the test conditions), else status(v.status).
+    static QString verdictStatus(const core::BrakeRunResult &r, const core::VerdictResult &v);
+    /// The status a verdict is shown with: NotEvaluable for an invalid run, else v.status.
+    static core::CheckStatus shownVerdictStatus(const core::BrakeRunResult &r,
+                                                const core::VerdictResult &v);
     /// Pass / Fail / Invalid / Not judged for a whole run.
     static QString runStatus(const core::BrakeRunResult &r);
     static QString errorText(core::ErrorCode code);

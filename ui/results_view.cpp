@@ -8,6 +8,7 @@
 #include <QLabel>
 #include <QStyledItemDelegate>
 #include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QVBoxLayout>
 
 #include <algorithm>
@@ -448,6 +449,28 @@ void ResultsView::rebuild()
                               : QStringLiteral("JJF 1059.1-2012"),
             tr("U = k·u with k = 2 (about 95 %). Open a figure's row for its budget."));
     }
+
+    // An invalid run is not judged: its verdicts (with their figures and in this section) say so
+    // instead of a pass or fail that no measurement under the test conditions made.
+    if (!r.valid)
+        for (QTreeWidgetItemIterator it(m_tree); *it; ++it) {
+            const QString key = (*it)->data(ColItem, KeyRole).toString();
+            QString id = key.startsWith(QLatin1String("verdict:")) ? key.mid(8)
+                : key == QLatin1String("corrected_distance")      ? QStringLiteral("distance")
+                : key == QLatin1String("lane_departure")          ? QStringLiteral("lane")
+                : key == QLatin1String("mfdd") || key == QLatin1String("coordination_time")
+                ? key
+                : QString();
+            if (key == QLatin1String("overall") && !r.verdicts.empty()) {
+                (*it)->setText(ColVerdict, Labels::verdictStatus(r, r.verdicts.front()));
+                continue;
+            }
+            const core::VerdictResult *v = id.isEmpty() ? nullptr : verdict(r, id);
+            if (!v)
+                continue;
+            (*it)->setText(ColVerdict, Labels::verdictStatus(r, *v));
+            (*it)->setForeground(ColVerdict, statusColor(Labels::shownVerdictStatus(r, *v)));
+        }
 
     // ---- Validity checks ---------------------------------------------------------------------
     QTreeWidgetItem *chk = section(notPassed == 0 ? tr("Validity checks: all passed")

@@ -877,6 +877,17 @@ void TestRecordPdf::environmentOutOfRangeRecordInvalid()
            : QStringLiteral("^\\s*(0\\s+){%1}Valid runs").arg(kRecordFigureCount),
         QRegularExpression::MultilineOption);
     QVERIFY2(none.match(layout).hasMatch(), qPrintable(layout.right(1500)));
+    // An invalid run is not judged: its verdict rows say so, none reads pass beside "invalid".
+    int laneRows = 0;
+    for (const QString &line : layout.split(u'\n'))
+        if (line.contains(QStringLiteral("Δd ≤ 0 m"))) {
+            ++laneRows;
+            QVERIFY2(line.contains(zh ? QStringLiteral("未判定") : QStringLiteral("Not judged"))
+                    && !line.contains(zh ? QStringLiteral("合格") : QStringLiteral("Pass")),
+                qPrintable(line));
+        }
+    QCOMPARE(laneRows, 2);
+    QVERIFY(text.count(zh ? QStringLiteral("未判定") : QStringLiteral("Notjudged")) >= 10);
 }
 
 QTEST_MAIN(TestRecordPdf)

@@ -283,6 +283,21 @@ private slots:
         QTRY_COMPARE(status(), QStringLiteral("pass"));
         QTRY_VERIFY(!w.isReevaluating());
         QCOMPARE(w.resultsView()->verdictText(QStringLiteral("verdict:lane")), QStringLiteral("Pass"));
+        // Wind out of range (GB/T 44415-2024 5.1): the run is invalid, so it is not judged — no
+        // verdict row beside "Invalid" reads pass.
+        f->windEdit()->setValue(6.5);
+        QTRY_COMPARE(status(), QStringLiteral("invalid"));
+        QTRY_VERIFY(!w.isReevaluating());
+        for (const char *key : {"verdict:braking", "verdict:lane", "verdict:coordination_time",
+                 "mfdd", "coordination_time", "corrected_distance", "lane_departure", "overall"})
+            QCOMPARE(w.resultsView()->verdictText(QLatin1String(key)), QStringLiteral("Not judged"));
+        QCOMPARE(w.resultsView()->valueText(QStringLiteral("overall")), QStringLiteral("Invalid"));
+        QCOMPARE(w.resultsView()->verdictText(QStringLiteral("check:data_rate")),
+            QStringLiteral("Pass")); // the checks keep theirs
+        f->windEdit()->setValue(1.0);
+        QTRY_COMPARE(status(), QStringLiteral("pass"));
+        QTRY_VERIFY(!w.isReevaluating());
+        QCOMPARE(w.resultsView()->verdictText(QStringLiteral("verdict:lane")), QStringLiteral("Pass"));
         QCOMPARE(w.trajectoryChart()->geometry().vehicle.size(), 4);
         QVERIFY(w.trajectoryChart()->geometry().outsideLane.empty());
         // A lane as narrow as the car: it leaves the lane, the run fails, red edges appear.

@@ -503,8 +503,9 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
             c.cell(vx[0], y, vw[0], 6, Labels::verdictName(v.id), bf);
             c.cell(vx[1], y, vw[1], 6, limit, c.font(limit.size() > 22 ? 7 : 9));
             c.cell(vx[2], y, vw[2], 6, measured, bf);
-            c.cell(vx[3], y, vw[3], 6, Labels::status(v.status), c.font(9, true),
-                Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(v.status));
+            c.cell(vx[3], y, vw[3], 6, Labels::verdictStatus(*run.result, v), c.font(9, true),
+                Qt::AlignLeft | Qt::AlignVCenter, QColor(),
+                statusColor(Labels::shownVerdictStatus(*run.result, v)));
             y += 6;
         }
         if (!run.result->verdicts.empty()) {
@@ -762,8 +763,8 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
             std::isfinite(v.conformanceProbability) ? core::canonicalNumber(100.0 * v.conformanceProbability, 1) + QStringLiteral(" %")
                                                     : dash(),
             c.font(8), Qt::AlignRight | Qt::AlignVCenter);
-        c.cell(vx[4], y, vw[4], 6, Labels::status(v.status), c.font(8, true), Qt::AlignLeft | Qt::AlignVCenter,
-            QColor(), statusColor(v.status));
+        c.cell(vx[4], y, vw[4], 6, Labels::verdictStatus(r, v), c.font(8, true), Qt::AlignLeft | Qt::AlignVCenter,
+            QColor(), statusColor(Labels::shownVerdictStatus(r, v)));
         y += 6;
     }
 }
