@@ -420,7 +420,7 @@ void ResultsView::rebuild()
         }
         QTreeWidgetItem *vr = row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id),
                                   value, limit, v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
-        if (std::isfinite(v.conformanceProbability)) {
+        if (std::isfinite(v.conformanceProbability) && r.valid) { // an invalid run: not judged
             auto *p = new QTreeWidgetItem(vr, {tr("Probability that the vehicle conforms"),
                                                u.formatNumber(100.0 * v.conformanceProbability, 1)
                                                    + QStringLiteral(" %")});

@@ -12,6 +12,7 @@
 #include "core/sim/sim_writers.h"
 #include "ui/fonts.h"
 #include "ui/inspection_form.h"
+#include "ui/labels.h"
 #include "ui/language.h"
 #include "ui/load_worker.h"
 #include "ui/main_window.h"
@@ -283,6 +284,10 @@ private slots:
         QTRY_COMPARE(status(), QStringLiteral("pass"));
         QTRY_VERIFY(!w.isReevaluating());
         QCOMPARE(w.resultsView()->verdictText(QStringLiteral("verdict:lane")), QStringLiteral("Pass"));
+        // The trajectory's title gives Δd at the precision of the list and the results view.
+        QVERIFY2(w.trajectoryChart()->chart()->title().endsWith(ui::Units().formatDistance(
+                     w.session().run({0, 0})->laneDepartureM, ui::Labels::laneDecimals())),
+            qPrintable(w.trajectoryChart()->chart()->title()));
         // Wind out of range (GB/T 44415-2024 5.1): the run is invalid, so it is not judged — no
         // verdict row beside "Invalid" reads pass.
         f->windEdit()->setValue(6.5);

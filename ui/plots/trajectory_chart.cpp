@@ -2,6 +2,7 @@
 #include "ui/plots/trajectory_chart.h"
 
 #include "ui/plots/chart_style.h"
+#include "ui/labels.h"
 
 #include <QGraphicsLayout>
 #include <QGraphicsScene>
@@ -132,7 +133,8 @@ void TrajectoryChart::retranslate()
                                ? QString()
                                : tr("Lateral path deviation %1   Lane departure Δd %2")
                                      .arg(m_units.formatDistance(m_geo.lateralDeviationM, 3),
-                                          m_units.formatDistance(m_geo.laneDepartureM, 3)));
+                                          m_units.formatDistance(m_geo.laneDepartureM,
+                                              Labels::laneDecimals())));
         for (QLineSeries *s : p->outside)
             s->setName(tr("Outside the lane"));
     }
