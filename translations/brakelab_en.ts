@@ -1983,6 +1983,10 @@ Recover it now and load its runs into the session?</translation>
         <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
         <translation>Re-evaluate the open session with the new measurement uncertainty settings?</translation>
     </message>
+    <message>
+        <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
+        <translation>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -1976,6 +1976,10 @@ Recover it now and load its runs into the session?</source>
         <source>Re-evaluate the open session with the new measurement uncertainty settings?</source>
         <translation>是否用新的测量不确定度设置重新评价当前会话？</translation>
     </message>
+    <message>
+        <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
+        <translation>%1：%2 制动的过程不作判定：记录于 %3 中断（接收机断开）。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -623,7 +623,9 @@ void MainWindow::startNext()
         m_running.reset();
         m_progress->hide();
         m_cancel->hide();
-        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size())));
+        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size()))
+            + (m_loadNotices.isEmpty() ? QString() : QStringLiteral("  ·  ") + m_loadNotices.join(u' ')));
+        m_loadNotices.clear();
         if (!m_batchErrors.isEmpty()) {
             const QStringList errors = m_batchErrors;
             m_batchErrors.clear();
@@ -701,18 +703,14 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         }
         if (!done.fromSession)
             setModified(true);
-        // Runs a lost receiver link cut before their stop (a live journal): not judged, said so.
-        QStringList cuts;
-        for (const core::InterruptedRun &r : m_session.sources().back().analysis.interrupted) {
-            live::LiveNotice n;
-            n.kind = live::LiveNotice::Kind::RunInterrupted;
-            n.runIndex = r.index;
-            n.timeS = r.timeS;
-            n.absoluteTime = m_session.sources().back().log.absoluteTime;
-            cuts << LivePanel::noticeText(n, m_units);
-        }
-        if (!cuts.isEmpty())
-            statusBar()->showMessage(tr("%1: %2").arg(name, cuts.join(u' ')), 30000);
+        // Runs a lost receiver link cut before their stop (a live journal): not in the run list,
+        // not judged, said so beside the run count. By the pedal time: the list numbers its rows.
+        const bool absolute = m_session.sources().back().log.absoluteTime;
+        for (const core::InterruptedRun &r : m_session.sources().back().analysis.interrupted)
+            m_loadNotices << tr("%1: the run braked at %2 is not judged: recording interrupted at "
+                                "%3 (receiver disconnected).")
+                                 .arg(name, Labels::gpsTime(r.pedalTimeS, absolute),
+                                      Labels::gpsTime(r.timeS, absolute));
         if (!done.recoverJournalDir.isEmpty()) {
             // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
             const core::SessionSource &src = m_session.sources().back();
@@ -729,9 +727,8 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
             else
                 statusBar()->showMessage(
                     tr("Recording recovered: %n run(s) loaded", nullptr,
-                       int(src.analysis.runs.size()))
-                        + (cuts.isEmpty() ? QString() : u' ' + cuts.join(u' ')),
-                    cuts.isEmpty() ? 10000 : 30000);
+                       int(src.analysis.runs.size())),
+                    10000);
         }
         const bool select = m_current.source < 0;
         refreshViews();

@@ -209,6 +209,7 @@ private:
     int m_batchTotal = 0, m_batchDone = 0;
     quint64 m_conditionsGeneration = 0;
     quint64 m_runningGeneration = 0;
+    QStringList m_loadNotices; ///< what the loads of a batch found besides runs (cut runs)
     QStringList m_batchErrors;
 
     // Re-evaluation (docs/gui.md, "Form edits")
