@@ -888,6 +888,8 @@ void TestRecordPdf::environmentOutOfRangeRecordInvalid()
         }
     QCOMPARE(laneRows, 2);
     QVERIFY(text.count(zh ? QStringLiteral("未判定") : QStringLiteral("Notjudged")) >= 10);
+    // ... and page 1 gives no probability that an unjudged vehicle conforms.
+    QVERIFY(!text.contains(zh ? QStringLiteral("·符合概率：") : QStringLiteral("·probabilityofconformance:")));
 }
 
 QTEST_MAIN(TestRecordPdf)

@@ -512,7 +512,8 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
             // ILAC-G8:09/2019: which rule made the verdicts, and how likely the vehicle conforms.
             QStringList probs;
             for (const core::VerdictResult &v : run.result->verdicts)
-                if (std::isfinite(v.conformanceProbability) && v.id != QLatin1String("distance")
+                if (run.result->valid && std::isfinite(v.conformanceProbability) // not judged: none
+                    && v.id != QLatin1String("distance")
                     && v.id != QLatin1String("mfdd"))
                     probs << QStringLiteral("%1 %2 %").arg(Labels::verdictName(v.id),
                                                          core::canonicalNumber(100.0 * v.conformanceProbability, 1));
