@@ -2236,6 +2236,10 @@ Save the session?</translation>
         <source>The session has unsaved changes. Save them before the session is replaced?</source>
         <translation>The session has unsaved changes. Save them before the session is replaced?</translation>
     </message>
+    <message>
+        <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
+        <translation>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

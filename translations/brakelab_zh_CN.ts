@@ -2223,6 +2223,10 @@ Save the session?</source>
         <source>The session has unsaved changes. Save them before the session is replaced?</source>
         <translation>会话有未保存的修改。替换会话前是否保存？</translation>
     </message>
+    <message>
+        <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
+        <translation>%1：%2 制动的过程不作判定：记录于 %3 中断（接收机断开）。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -642,7 +642,9 @@ void MainWindow::startNext()
         m_running.reset();
         m_progress->hide();
         m_cancel->hide();
-        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size())));
+        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size()))
+            + (m_loadNotices.isEmpty() ? QString() : QStringLiteral("  ·  ") + m_loadNotices.join(u' ')));
+        m_loadNotices.clear();
         if (!m_batchErrors.isEmpty()) {
             const QStringList errors = m_batchErrors;
             m_batchErrors.clear();
@@ -720,6 +722,14 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         }
         if (!done.fromSession)
             setModified(true);
+        // Runs a lost receiver link cut before their stop (a live journal): not in the run list,
+        // not judged, said so beside the run count. By the pedal time: the list numbers its rows.
+        const bool absolute = m_session.sources().back().log.absoluteTime;
+        for (const core::InterruptedRun &r : m_session.sources().back().analysis.interrupted)
+            m_loadNotices << tr("%1: the run braked at %2 is not judged: recording interrupted at "
+                                "%3 (receiver disconnected).")
+                                 .arg(name, Labels::gpsTime(r.pedalTimeS, absolute),
+                                      Labels::gpsTime(r.timeS, absolute));
         if (!done.recoverJournalDir.isEmpty()) {
             // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
             const core::SessionSource &src = m_session.sources().back();

@@ -226,6 +226,7 @@ private:
     int m_batchTotal = 0, m_batchDone = 0;
     quint64 m_conditionsGeneration = 0;
     quint64 m_runningGeneration = 0;
+    QStringList m_loadNotices; ///< what the loads of a batch found besides runs (cut runs)
     QStringList m_batchErrors;
     bool m_batchSelected = false; ///< a run of this batch's files was selected
 
