@@ -637,6 +637,24 @@ namespace {
         return kExitOk;
     }
 
+    /// The archived logs of `v` decoded into `session` (its form and settings already set) and
+    /// evaluated, as amend and reprint need them: kExitOk, or the exit code of the first failure,
+    /// said on stderr.
+    int evaluateArchivedLogs(const Archive &a, const archive::ArchivedVersion &v, Session &session)
+    {
+        for (const archive::StoredFile &f : v.files) {
+            if (f.role != QLatin1String("log"))
+                continue;
+            auto bytes = a.fileBytes(f);
+            if (!bytes)
+                return archiveFailure(bytes.error());
+            const auto fmt = formats::parseLogFormat(f.format);
+            if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
+                return kExitInput;
+        }
+        return evaluate(session) ? kExitOk : kExitInput;
+    }
+
     // ---- amend -----------------------------------------------------------------------------
 
     int amendCommand(const QStringList &args)
@@ -725,18 +743,8 @@ namespace {
         Session session;
         session.form = form->first;
         session.settings = *settings;
-        for (const archive::StoredFile &f : v->files) {
-            if (f.role != QLatin1String("log"))
-                continue;
-            auto bytes = a->fileBytes(f);
-            if (!bytes)
-                return archiveFailure(bytes.error());
-            const auto fmt = formats::parseLogFormat(f.format);
-            if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
-                return kExitInput;
-        }
-        if (!evaluate(session))
-            return kExitInput;
+        if ((code = evaluateArchivedLogs(*a, *v, session)) != kExitOk)
+            return code;
         // The new record says which record it replaces, and why.
         std::optional<RecordAmendment> amendment;
         if (auto issued = a->issuedRecord(*v))
@@ -835,18 +843,8 @@ namespace {
             Session session;
             session.form = form->first;
             session.settings = *settings;
-            for (const archive::StoredFile &f : v->files) {
-                if (f.role != QLatin1String("log"))
-                    continue;
-                auto bytes = a->fileBytes(f);
-                if (!bytes)
-                    return archiveFailure(bytes.error());
-                const auto fmt = formats::parseLogFormat(f.format);
-                if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
-                    return kExitInput;
-            }
-            if (!evaluate(session))
-                return kExitInput;
+            if ((code = evaluateArchivedLogs(*a, *v, session)) != kExitOk)
+                return code;
             if (!recordPdf(session, form->second, lang, key, pdf, *amendment, *voided))
                 return kExitInput;
             if (pdf.isEmpty())

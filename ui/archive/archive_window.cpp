@@ -47,6 +47,7 @@
 #include <QVBoxLayout>
 
 #include <cmath>
+#include <optional>
 
 namespace brakelab::ui {
 
@@ -107,6 +108,24 @@ namespace {
         std::optional<core::RecordVoid> voided;          ///< a void test's reprint
         QString language;                                ///< the archived record's
     };
+
+    /// `record` sealed with the station key and printed through the temporary file `pdfPath`:
+    /// the PDF's bytes, or nothing with `why` said.
+    std::optional<QByteArray> sealedPdf(core::InspectionRecord &record, const QString &pdfPath,
+                                        QString *why)
+    {
+        if (!sealWithStationKey(record, why) || !RecordPainter(record).writePdf(pdfPath, why))
+            return std::nullopt;
+        QFile pdf(pdfPath);
+        std::optional<QByteArray> bytes;
+        if (pdf.open(QIODevice::ReadOnly))
+            bytes = pdf.readAll();
+        else
+            *why = pdf.errorString();
+        pdf.close();
+        QFile::remove(pdfPath);
+        return bytes;
+    }
 
     /// The archived logs of `v` decoded into a session with `form` and the archived settings.
     void evaluateArchived(const archive::Archive &a, const ArchivedVersion &v,
@@ -874,19 +893,13 @@ void ArchiveWindow::startReprint(const QString &printer, int copies, const QStri
                     *e.session, meta, lang, QDateTime::currentDateTimeUtc());
                 record.amendment = e.amendment;
                 record.voided = e.voided;
-                const QString pdfPath = m_tmp.filePath(QStringLiteral("void-reprint.pdf"));
                 QString why;
-                if (!sealWithStationKey(record, &why) || !RecordPainter(record).writePdf(pdfPath, &why)) {
+                const auto bytes = sealedPdf(record, m_tmp.filePath(QStringLiteral("void-reprint.pdf")), &why);
+                if (!bytes) {
                     fail(tr("Cannot reprint the record"), why);
                     return;
                 }
-                QFile pdf(pdfPath);
-                QByteArray bytes;
-                if (pdf.open(QIODevice::ReadOnly))
-                    bytes = pdf.readAll();
-                pdf.close();
-                QFile::remove(pdfPath);
-                deliverReprint(bytes, printer, copies, toFile, v.id);
+                deliverReprint(*bytes, printer, copies, toFile, v.id);
             });
         return;
     }
@@ -1148,18 +1161,13 @@ void ArchiveWindow::amendCurrent(const core::InspectionForm &form, const core::R
             core::InspectionRecord record
                 = core::buildInspectionRecord(*e.session, meta, lang, QDateTime::currentDateTimeUtc());
             record.amendment = e.amendment;
-            const QString pdfPath = m_tmp.filePath(QStringLiteral("amended.pdf"));
             QString why;
-            if (!sealWithStationKey(record, &why) || !RecordPainter(record).writePdf(pdfPath, &why)) {
+            const auto pdf = sealedPdf(record, m_tmp.filePath(QStringLiteral("amended.pdf")), &why);
+            if (!pdf) {
                 fail(tr("Cannot amend the test"), why);
                 return;
             }
-            QFile pdf(pdfPath);
-            QByteArray bytes;
-            if (pdf.open(QIODevice::ReadOnly))
-                bytes = pdf.readAll();
-            pdf.close();
-            QFile::remove(pdfPath);
+            const QByteArray &bytes = *pdf;
             const archive::NewTest test = archive::newTestFromSession(*e.session, meta, bytes, lang);
             const qint64 id = v.id;
             m_worker->post<Outcome>(
