@@ -62,8 +62,14 @@ QString checkValue(const CheckResult &c, double v)
 {
     if (c.unit == QLatin1String("ratio"))
         return fmt(v, 1, 100.0) + QStringLiteral(" %");
+    // The wind as GB/T 44415-2024 5.1.2 states its limit (3 m/s), not as a vehicle speed.
+    if (c.id == QLatin1String("wind_speed"))
+        return fmt(v, 1) + QStringLiteral(" m/s");
     if (c.unit == QLatin1String("m/s"))
         return fmt(v, 2, 3.6) + QStringLiteral(" km/h");
+    // The form's temperature and humidity are read off instruments to a tenth at best.
+    if (c.unit == QLatin1String("degC") || c.unit == QLatin1String("%"))
+        return fmt(v, 1) + u' ' + c.unit;
     return fmt(v, c.unit == QLatin1String("Hz") ? 1 : 3) + u' ' + c.unit;
 }
 
@@ -230,7 +236,7 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                          .arg(fmt(v.measured, dec), 9)
                          .arg(v.unit, -6)
                          .arg(fmt(v.limit, dec))
-                         .arg(std::isfinite(v.conformanceProbability)
+                         .arg(r.valid && std::isfinite(v.conformanceProbability)
                                   ? QStringLiteral(", probability of conformance %1 %")
                                         .arg(fmt(100.0 * v.conformanceProbability, 1))
                                   : QString());

@@ -3,6 +3,7 @@
 // line. Runs the real executable on files made in a temporary folder.
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QRegularExpression>
 #include <QJsonObject>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -124,6 +125,18 @@ private slots:
                     wind = e[QLatin1String("status")].toString();
             QCOMPARE(wind, QStringLiteral("fail"));
         }
+        // The text report states the wind as 5.1.2 does, in m/s, and gives an invalid run's
+        // verdicts no probability of conformance (they are not judged).
+        const Run text = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--meta"),
+                              path("windy.json")});
+        QCOMPARE(text.code, 0);
+        const QString out = QString::fromUtf8(text.out);
+        QVERIFY2(QRegularExpression(QStringLiteral("FAIL  wind_speed +6\\.5 m/s \\(limit 3\\.0 m/s\\)"))
+                     .match(out).hasMatch(),
+                 qPrintable(out));
+        QVERIFY2(out.contains(QLatin1String("18.0 degC (limit 40.0 degC)")), qPrintable(out));
+        QVERIFY2(out.contains(QLatin1String("not judged: the run is invalid")), qPrintable(out));
+        QVERIFY2(!out.contains(QLatin1String("probability of conformance")), qPrintable(out));
         // An option of analyze still takes precedence over META.json.
         const Run noPreset = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--json"),
                                   QStringLiteral("--meta"), path("calm.json"),
