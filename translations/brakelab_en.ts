@@ -2359,10 +2359,6 @@ Save the session?</translation>
         <translation>Run %1: FAIL — %2</translation>
     </message>
     <message>
-        <source>Run %1: valid, not judged — not evaluable: %2 (check the inspection data, e.g. vehicle length and width)</source>
-        <translation>Run %1: valid, not judged — not evaluable: %2 (check the inspection data, e.g. vehicle length and width)</translation>
-    </message>
-    <message>
         <source>Run %1: valid, not judged — choose a GB 7258 preset</source>
         <translation>Run %1: valid, not judged — choose a GB 7258 preset</translation>
     </message>
@@ -2612,6 +2608,38 @@ Save the session?</translation>
     <message>
         <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</source>
         <translation>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: enter the vehicle&apos;s length and width in the inspection data</source>
+        <translation>lane departure Δd not evaluable: enter the vehicle&apos;s length and width in the inspection data</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: enter the lane width in the inspection data</source>
+        <translation>lane departure Δd not evaluable: enter the lane width in the inspection data</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: no stop offset from the baseline (GB/T 44415-2024 7.7.1)</source>
+        <translation>lane departure Δd not evaluable: no stop offset from the baseline (GB/T 44415-2024 7.7.1)</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: no yaw angle (GB/T 44415-2024 7.6)</source>
+        <translation>lane departure Δd not evaluable: no yaw angle (GB/T 44415-2024 7.6)</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable</source>
+        <translation>lane departure Δd not evaluable</translation>
+    </message>
+    <message>
+        <source>brake coordination time t_r not evaluable</source>
+        <translation>brake coordination time t_r not evaluable</translation>
+    </message>
+    <message>
+        <source>%1 not evaluable</source>
+        <translation>%1 not evaluable</translation>
+    </message>
+    <message>
+        <source>Run %1: valid, not judged — %2</source>
+        <translation>Run %1: valid, not judged — %2</translation>
     </message>
 </context>
 <context>

@@ -2346,10 +2346,6 @@ Save the session?</source>
         <translation>第 %1 次制动：不合格 — %2</translation>
     </message>
     <message>
-        <source>Run %1: valid, not judged — not evaluable: %2 (check the inspection data, e.g. vehicle length and width)</source>
-        <translation>第 %1 次制动：数据有效，未判定 — 无法评价：%2（请检查检验记录，例如车辆长度和宽度）</translation>
-    </message>
-    <message>
         <source>Run %1: valid, not judged — choose a GB 7258 preset</source>
         <translation>第 %1 次制动：数据有效，未判定 — 请选择 GB 7258 限值</translation>
     </message>
@@ -2598,6 +2594,38 @@ Save the session?</source>
     <message>
         <source>Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range</source>
         <translation>试验条件（GB/T 44415—2024 5.1、5.2.2）：%1 项超出范围</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: enter the vehicle&apos;s length and width in the inspection data</source>
+        <translation>车身出线量 Δd 无法评价：请在检验记录中填写车辆长度和车辆宽度</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: enter the lane width in the inspection data</source>
+        <translation>车身出线量 Δd 无法评价：请在检验记录中填写车道规定宽度</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: no stop offset from the baseline (GB/T 44415-2024 7.7.1)</source>
+        <translation>车身出线量 Δd 无法评价：无停止位置距制动行驶基线的距离（GB/T 44415—2024 7.7.1）</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable: no yaw angle (GB/T 44415-2024 7.6)</source>
+        <translation>车身出线量 Δd 无法评价：无横摆角（GB/T 44415—2024 7.6）</translation>
+    </message>
+    <message>
+        <source>lane departure Δd not evaluable</source>
+        <translation>车身出线量 Δd 无法评价</translation>
+    </message>
+    <message>
+        <source>brake coordination time t_r not evaluable</source>
+        <translation>制动协调时间 t_r 无法评价</translation>
+    </message>
+    <message>
+        <source>%1 not evaluable</source>
+        <translation>%1 无法评价</translation>
+    </message>
+    <message>
+        <source>Run %1: valid, not judged — %2</source>
+        <translation>第 %1 次制动：数据有效，未判定 — %2</translation>
     </message>
 </context>
 <context>

@@ -79,6 +79,30 @@ private:
     QTreeView *m_tree;
 };
 
+/// Why verdict `id` of a valid run could not be judged, naming the figure and what it lacks.
+QString notEvaluableReason(const core::BrakeRunResult &r, const QString &id)
+{
+    if (id == QLatin1String("lane")) {
+        // Formula (10) needs d, the yaw angle, the vehicle's L and W and the lane width W_x.
+        if (!std::isfinite(r.vehicleLengthM) || !std::isfinite(r.vehicleWidthM))
+            return ResultsView::tr("lane departure Δd not evaluable: enter the vehicle's length "
+                                   "and width in the inspection data");
+        if (!std::isfinite(r.laneWidthM))
+            return ResultsView::tr("lane departure Δd not evaluable: enter the lane width in "
+                                   "the inspection data");
+        if (!std::isfinite(r.stopOffsetM))
+            return ResultsView::tr("lane departure Δd not evaluable: no stop offset from the "
+                                   "baseline (GB/T 44415-2024 7.7.1)");
+        if (!std::isfinite(r.yawDeg))
+            return ResultsView::tr("lane departure Δd not evaluable: no yaw angle (GB/T "
+                                   "44415-2024 7.6)");
+        return ResultsView::tr("lane departure Δd not evaluable");
+    }
+    if (id == QLatin1String("coordination_time"))
+        return ResultsView::tr("brake coordination time t_r not evaluable");
+    return ResultsView::tr("%1 not evaluable").arg(Labels::verdictName(id));
+}
+
 } // namespace
 
 ResultsView::ResultsView(QWidget *parent) : QWidget(parent)
@@ -216,15 +240,16 @@ void ResultsView::rebuild()
         back = r.overall == core::CheckStatus::ConditionalPass ? QColor(0xf3, 0xe9, 0xb5)
                                                                : QColor(0xf6, 0xd5, 0xb0);
     } else {
+        // What could not be evaluated and why, in the operator's terms: the figure (Δd, t_r),
+        // not the requirement it would be judged against.
         QStringList missing;
         for (const core::VerdictResult &v : r.verdicts)
             if (v.status == core::CheckStatus::NotEvaluable && v.id != QLatin1String("distance")
                 && v.id != QLatin1String("mfdd"))
-                missing << Labels::verdictName(v.id);
-        text = m_preset ? tr("Run %1: valid, not judged — not evaluable: %2 (check the "
-                             "inspection data, e.g. vehicle length and width)")
+                missing << notEvaluableReason(r, v.id);
+        text = m_preset ? tr("Run %1: valid, not judged — %2")
                               .arg(m_number)
-                              .arg(missing.join(QStringLiteral(", ")))
+                              .arg(missing.join(QStringLiteral("; ")))
                         : tr("Run %1: valid, not judged — choose a GB 7258 preset")
                               .arg(m_number);
         back = QColor(0xe4, 0xe4, 0xe4);

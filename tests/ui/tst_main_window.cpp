@@ -297,8 +297,13 @@ private slots:
         auto status = [&] {
             return w.runModel()->index(0, 0).data(ui::RunListModel::StatusKeyRole).toString();
         };
-        // Without L and W the lane verdict is not evaluable: not judged.
+        // Without L and W the lane verdict is not evaluable: not judged. The banner names the
+        // figure and what it lacks, not the requirement ("Within the lane").
         QCOMPARE(status(), QStringLiteral("not_judged"));
+        QVERIFY2(w.resultsView()->bannerText().contains(QStringLiteral(
+                     "lane departure Δd not evaluable: enter the vehicle's length and width")),
+            qPrintable(w.resultsView()->bannerText()));
+        QVERIFY(!w.resultsView()->bannerText().contains(QStringLiteral("Within the lane")));
         QVERIFY(!w.isReevaluating());
         f->vehicleLengthEdit()->setValue(4600);
         f->vehicleWidthEdit()->setValue(1800);
