@@ -258,14 +258,16 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
     const double satsRaw = col(m_cSats);
     bool trigger = false;
     bool dgps = false;
-    if (std::isfinite(satsRaw) && satsRaw >= 0) {
+    // The sats column is one byte: satellites in bits 0-5, brake trigger 64, DGPS 128. A value
+    // outside it is not a sats field (and would not fit an int): the epoch has no count.
+    if (std::isfinite(satsRaw) && satsRaw >= 0 && satsRaw < 256) {
         const int s = int(satsRaw);
         trigger = (s & 64) != 0;
         dgps = (s & 128) != 0;
         e.satellites = qint16(s & 63);
     }
     const double sol = col(m_cSolution);
-    if (std::isfinite(sol)) {
+    if (std::isfinite(sol) && std::fabs(sol) < 1e6) { // a solution type, not any number
         switch (int(sol)) {
         case 0: e.fixQuality = fix::kNone; break;
         case 1: e.fixQuality = fix::kAutonomous; break;

@@ -63,6 +63,7 @@ private slots:
     void noDate();
     void chunked();
     void notVbo();
+    void satsOutOfRange();
 };
 
 void TstVboDecoder::realVbox3iLog()
@@ -167,6 +168,26 @@ void TstVboDecoder::chunked()
             QCOMPARE(r->epochs[i].sourceOffset, whole.epochs[i].sourceOffset);
         }
     }
+}
+
+void TstVboDecoder::satsOutOfRange()
+{
+    // A sats field that is no byte (a fuzzed 1.3e46, 256) gives no satellite count and no pedal,
+    // and a solution type beyond any int no fix: never a number cast out of range.
+    QByteArray s = "File created on 14/05/2026 @ 10:00:00\r\n\r\n[column names]\r\n"
+                   "sats time lat long velocity heading Solution_Type\r\n\r\n[data]\r\n";
+    s += "13444444444444444444444444444444444444444444447 100000.00 +01800.00000 -06600.00000 "
+         "050.000 090.00 4\r\n";
+    s += "256 100000.05 +01800.00000 -06600.00100 050.000 090.00 1e300\r\n";
+    s += "076 100000.10 +01800.00000 -06600.00200 050.000 090.00 4\r\n";
+    const RecordedRun run = decode(s);
+    QCOMPARE(run.epochs.size(), size_t(3));
+    QCOMPARE(run.epochs[0].satellites, qint16(-1));
+    QCOMPARE(run.epochs[1].satellites, qint16(-1));
+    QCOMPARE(int(run.epochs[1].fixQuality), int(GnssEpoch().fixQuality));
+    QCOMPARE(run.epochs[2].satellites, qint16(12)); // 76 = 64 (trigger) + 12
+    QCOMPARE(int(run.epochs[2].fixQuality), fix::kRtkFixed);
+    QCOMPARE(run.pedalEvents.size(), size_t(1)); // the trigger of row 3 only
 }
 
 void TstVboDecoder::notVbo()
