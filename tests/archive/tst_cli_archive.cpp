@@ -337,7 +337,13 @@ private slots:
         // The same logs with the same form: one test, not two.
         r = cli(add);
         QCOMPARE(r.code, 3);
-        QCOMPARE(r.err.count('\n'), 1);
+        // One message: a brakelab-cli built without the desktop application's painter says
+        // first, on a line of its own, that it saves no record.
+        QList<QByteArray> lines = r.err.trimmed().split('\n');
+        lines.removeIf([](const QByteArray &l) {
+            return l.startsWith("brakelab-cli: warning: built without the desktop application");
+        });
+        QCOMPARE(lines.size(), 1);
         QVERIFY2(r.err.contains("already archived as test 1"), r.err.constData());
         // Unless a second test is what is wanted.
         r = cli(add + QStringList { QStringLiteral("--duplicate") });
