@@ -488,6 +488,8 @@ void MainWindow::newSession()
     m_form->setForm(m_session.form);
     m_sessionPath.clear();
     m_archivedTest = 0;
+    m_archivedVoid = false;
+    m_report->setVoidMark(std::nullopt);
     m_current = {};
     m_reopenFindings.clear();
     setModified(false);
@@ -550,19 +552,39 @@ bool MainWindow::openSession(const QString &path)
     }
     m_sessionPath = QFileInfo(path).absoluteFilePath();
     m_archivedTest = 0;
+    m_archivedVoid = false;
+    m_report->setVoidMark(std::nullopt);
     loadSessionContent(*content, QFileInfo(path).absolutePath());
     m_settings.recentFiles = AppSettings::addRecent(m_sessionPath);
     updateRecentMenu();
     return true;
 }
 
-void MainWindow::openArchivedTest(const core::SessionFileContent &content, qint64 testId)
+void MainWindow::openArchivedTest(const core::SessionFileContent &content, qint64 testId,
+                                  const std::optional<core::RecordVoid> &voided)
 {
     if (!mayReplaceSession())
         return;
     m_sessionPath.clear();
     m_archivedTest = testId;
+    m_archivedVoid = voided.has_value();
+    m_report->setVoidMark(voided);
     loadSessionContent(content, QString());
+    if (!voided)
+        return;
+    // A void test may be looked at again, but what is printed from it must not pass for a valid
+    // record (ISO/IEC 17025 7.5): said now, in the title, and on every page printed.
+    const QString text
+        = tr("Test %1 is void since %2 (voided by %3: %4).\n\nIt is open for review. Every record "
+             "printed or exported from this session is marked void on every page.")
+              .arg(testId)
+              .arg(voided->voided.toLocalTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")), voided->by,
+                   voided->reason);
+    statusBar()->showMessage(tr("Test %1 is void: its records are printed marked void").arg(testId));
+    auto *box = new QMessageBox(QMessageBox::Information, tr("A void test"), text, QMessageBox::Ok, this);
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setObjectName(QStringLiteral("brakelabVoidNotice"));
+    box->open();
 }
 
 void MainWindow::loadSessionContent(const core::SessionFileContent &content, const QString &dir)
@@ -1041,6 +1063,7 @@ void MainWindow::setModified(bool modified)
 void MainWindow::updateTitle()
 {
     const QString name = !m_sessionPath.isEmpty() ? QFileInfo(m_sessionPath).fileName()
+        : m_archivedTest > 0 && m_archivedVoid    ? tr("Archived test %1 (void)").arg(m_archivedTest)
         : m_archivedTest > 0                      ? tr("Archived test %1").arg(m_archivedTest)
                                                   : tr("Untitled session");
     setWindowTitle(tr("%1[*] — BrakeLab").arg(name));

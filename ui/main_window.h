@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/live/live_types.h"
+#include "core/report/inspection_record.h"
 #include "core/report/session.h"
 #include "ui/app_settings.h"
 #include "ui/evaluation_worker.h"
@@ -71,7 +72,10 @@ public:
     /// Replaces the session by a test read from the archive (its logs embedded in `content`);
     /// asynchronous like openSession(), with the same check of the results against the saved ones.
     /// A session with unsaved changes is kept when the operator says so (mayReplaceSession()).
-    void openArchivedTest(const core::SessionFileContent &content, qint64 testId);
+    /// A void test (`voided`) says so when it opens and in the title, and every record printed or
+    /// exported from it carries the void mark, as its reprint from the Archive window does.
+    void openArchivedTest(const core::SessionFileContent &content, qint64 testId,
+                          const std::optional<core::RecordVoid> &voided = std::nullopt);
     /// Starts an empty session with the default form (File > New session asks first, this does
     /// not).
     void newSession();
@@ -264,6 +268,7 @@ private:
     ReportActions *m_report = nullptr;
     ArchiveActions *m_archive = nullptr;
     qint64 m_archivedTest = 0; ///< the session is this archived test (window title); 0: not
+    bool m_archivedVoid = false; ///< ... and that test is void
     QDockWidget *m_liveDock = nullptr;
 
     QMenu *m_fileMenu = nullptr, *m_recentMenu = nullptr, *m_viewMenu = nullptr,

@@ -35,6 +35,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -566,6 +567,60 @@ private slots:
         QCOMPARE(asked.size(), 1);
         QVERIFY2(asked.first().contains(QStringLiteral("作废")), qPrintable(asked.first()));
         ui::Language::set(QStringLiteral("en"));
+    }
+
+    // A void test opened again in the session: it says so, and nothing printed from it passes
+    // for a valid record.
+    void aVoidTestOpenedInTheSessionPrintsMarkedVoid()
+    {
+        useFreshArchive();
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, { m_logB }));
+        QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·V0001"), QStringLiteral("LFV2A21K6A3000002")), qint64(1));
+        ArchiveWindow *aw = openWindow(w);
+        QVERIFY(select(aw, 1));
+        ui::ReportActions *report = w.findChild<ui::ReportActions *>();
+        QVERIFY(report);
+        // Before the void: the session opened from the test prints an ordinary record.
+        w.newSession();
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        aw->openCurrent();
+        QVERIFY(loaded.wait(30000));
+        QVERIFY(!w.windowTitle().contains(QStringLiteral("void")));
+        QVERIFY(!report->record().voided);
+        QVERIFY(!w.findChild<QMessageBox *>(QStringLiteral("brakelabVoidNotice")));
+
+        QSignalSpy changed(aw, &ArchiveWindow::changed);
+        aw->voidCurrent(QStringLiteral("车辆识别代号与行驶证不符"), QStringLiteral("李娜"));
+        QVERIFY(changed.wait(10000));
+        QTRY_VERIFY_WITH_TIMEOUT(aw->currentVersion() && aw->currentVersion()->voided, 10000);
+        loaded.clear();
+        aw->openCurrent();
+        QVERIFY(loaded.wait(30000));
+        QVERIFY2(w.windowTitle().contains(QStringLiteral("Archived test 1 (void)")), qPrintable(w.windowTitle()));
+        auto *notice = w.findChild<QMessageBox *>(QStringLiteral("brakelabVoidNotice"));
+        QVERIFY(notice);
+        QVERIFY(notice->text().contains(QStringLiteral("车辆识别代号与行驶证不符")));
+        QVERIFY(notice->text().contains(QStringLiteral("李娜")));
+        notice->close();
+        // The exported record carries the void mark of the record as it was issued.
+        const QString pdf = m_tmp.filePath(QStringLiteral("void-from-session.pdf"));
+        QString error;
+        QVERIFY2(report->exportPdf(pdf, &error), qPrintable(error));
+        auto rec = core::parseRecordJson(core::extractRecordJson(readAll(pdf)));
+        QVERIFY(rec && rec->voided);
+        QCOMPARE(rec->voided->reason, QStringLiteral("车辆识别代号与行驶证不符"));
+        QCOMPARE(rec->voided->by, QStringLiteral("李娜"));
+        auto a = Archive::open(QSettings().value(QStringLiteral("archive/location")).toString());
+        QVERIFY(a);
+        auto issued = core::parseRecordJson(core::extractRecordJson((*a)->fileBytes(*(*a)->version(1)->record()).value()));
+        QVERIFY(issued);
+        QCOMPARE(rec->voided->recordNumber, issued->number);
+        // A new session is an ordinary one again.
+        w.newSession();
+        QVERIFY(!w.windowTitle().contains(QStringLiteral("void")));
+        QVERIFY(!report->record().voided);
     }
 
     void exportingTheRecordOffersToArchive()

@@ -11,6 +11,7 @@
 #include "core/sim/sim_writers.h"
 #include "layout_audit.h"
 #include "ui/app_settings.h"
+#include "ui/archive/archive_window.h"
 #include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/live/journal_recovery.h"
@@ -304,6 +305,22 @@ private slots:
                  qPrintable(QStringLiteral("preview %1x%2, screen %3x%4")
                                 .arg(seen.width()).arg(seen.height())
                                 .arg(available.width()).arg(available.height())));
+    }
+
+    // The Archive window opens with its buttons and status line on the screen (a laptop's
+    // 768 pixels, less the title bar), not below it.
+    void archiveWindowFitsTheScreen()
+    {
+        ui::Language::set(QStringLiteral("zh_CN"));
+        ui::ArchiveWindow aw(nullptr);
+        aw.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&aw));
+        const QRect available = QGuiApplication::primaryScreen()->availableGeometry();
+        QVERIFY2(aw.width() + 16 <= available.width() && aw.height() + 48 <= available.height(),
+                 qPrintable(QStringLiteral("archive window %1x%2, screen %3x%4")
+                                .arg(aw.width()).arg(aw.height())
+                                .arg(available.width()).arg(available.height())));
+        ui::Language::set(QStringLiteral("en"));
     }
 
     void stationDialogShowsTheWholeName_data()

@@ -15,6 +15,7 @@
 // Saving runs in a worker thread with its own connection; the Archive window has its own.
 
 #include "core/archive/archive_types.h"
+#include "core/report/inspection_record.h"
 #include "core/report/session.h"
 
 #include <QList>
@@ -103,8 +104,9 @@ signals:
     void failed(const QString &title, const QString &text);
     /// A message for the status bar.
     void message(const QString &text);
-    /// The Archive window asks to open a test as the session.
-    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId);
+    /// The Archive window asks to open a test as the session (`voided`: it is void).
+    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId,
+                       const std::optional<brakelab::core::RecordVoid> &voided);
     /// The earlier tests of the vehicle were looked up (count may be 0).
     void earlierTestsLookedUp(int count);
 

@@ -36,6 +36,8 @@
 #include <QSaveFile>
 #include <QScrollArea>
 #include <QSettings>
+#include <QGuiApplication>
+#include <QScreen>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -52,6 +54,16 @@
 namespace brakelab::ui {
 
 namespace {
+
+/// `wanted`, but no larger than the available area of the screen `w` opens on, less the window
+/// frame (title bar and borders: a laptop's 768 pixels leave about 720 for a window's content).
+QSize fitScreen(const QWidget *w, QSize wanted)
+{
+    const QScreen *screen = w && w->screen() ? w->screen() : QGuiApplication::primaryScreen();
+    if (!screen)
+        return wanted;
+    return wanted.boundedTo(screen->availableGeometry().size() - QSize(16, 48));
+}
 
     using archive::ArchiveError;
     using archive::ArchivedVersion;
@@ -97,6 +109,7 @@ namespace {
         QString problem;
         core::SessionFileContent content;
         qint64 testId = 0;
+        std::optional<core::RecordVoid> voided; ///< a void test: its records are marked so
     };
 
     /// The logs of a version decoded and evaluated with a form (the amendment), on the worker.
@@ -318,7 +331,7 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
 
     retranslateUi();
     updateButtons();
-    resize(1180, 760);
+    resize(fitScreen(this, QSize(1180, 760)));
 }
 
 ArchiveWindow::~ArchiveWindow() = default;
@@ -753,6 +766,14 @@ void ArchiveWindow::openCurrent()
                 o.content.sources.push_back(std::move(ref));
             }
             o.testId = v.id;
+            if (v.voided) {
+                auto voided = (*a)->recordVoid(v);
+                if (!voided) {
+                    o.error = voided.error();
+                    return o;
+                }
+                o.voided = *voided;
+            }
             return o;
         },
         [this](Opened o) {
@@ -761,7 +782,7 @@ void ArchiveWindow::openCurrent()
                      o.error ? ArchiveMessages::errorText(*o.error) : o.problem);
                 return;
             }
-            emit openInSession(o.content, o.testId);
+            emit openInSession(o.content, o.testId, o.voided);
         });
 }
 
@@ -1114,7 +1135,7 @@ void ArchiveWindow::onAmendClicked()
     connect(box, &QDialogButtonBox::accepted, &dlg, &QDialog::accept);
     connect(box, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
     layout->addWidget(box);
-    dlg.resize(560, 760);
+    dlg.resize(fitScreen(this, QSize(560, 760)));
     if (dlg.exec() != QDialog::Accepted)
         return;
     core::RecordMetadata meta;

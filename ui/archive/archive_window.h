@@ -9,6 +9,7 @@
 // waits for the database.
 
 #include "core/archive/archive_types.h"
+#include "core/report/inspection_record.h"
 #include "core/report/session.h"
 
 #include <QMainWindow>
@@ -112,8 +113,10 @@ signals:
     /// The details of this version are shown.
     void detailsShown(qint64 id);
     /// Open this archived test as the session (the main window loads it and names it by the
-    /// test's number, in the language of the moment).
-    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId);
+    /// test's number, in the language of the moment). `voided`: the test is void, and every
+    /// record printed from the session carries this mark.
+    void openInSession(const brakelab::core::SessionFileContent &content, qint64 testId,
+                       const std::optional<brakelab::core::RecordVoid> &voided);
     void exported(const QString &folder);
     void printed(const QString &where);
     /// The archive changed (a void or an amendment was saved).

@@ -146,8 +146,10 @@ core::InspectionRecord ReportActions::record() const
     if (m_beforeRecord)
         m_beforeRecord();
     const QString lang = Language::current().isEmpty() ? QStringLiteral("en") : Language::current();
-    return core::buildInspectionRecord(
+    core::InspectionRecord rec = core::buildInspectionRecord(
         m_session ? *m_session : empty, m_meta, lang, QDateTime::currentDateTimeUtc());
+    rec.voided = m_void;
+    return rec;
 }
 
 std::optional<core::InspectionRecord> ReportActions::issuedRecord(QString *why) const

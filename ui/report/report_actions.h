@@ -48,6 +48,11 @@ public:
     /// ("report/station", "report/reviewer"), saved by the Station dialog.
     void setMetadata(const core::RecordMetadata &meta);
     core::RecordMetadata metadata() const { return m_meta; }
+    /// The session is a void archived test (opened from the Archive window): every record printed
+    /// or exported from it carries this void mark on every page, as the Archive window's reprint
+    /// does (ISO/IEC 17025 7.5). std::nullopt: an ordinary session.
+    void setVoidMark(const std::optional<core::RecordVoid> &mark) { m_void = mark; }
+    const std::optional<core::RecordVoid> &voidMark() const { return m_void; }
 
     QAction *printAction() const { return m_print; }
     QAction *previewAction() const { return m_preview; }
@@ -102,6 +107,7 @@ private:
     QWidget *m_parent = nullptr;
     const core::Session *m_session = nullptr;
     core::RecordMetadata m_meta;
+    std::optional<core::RecordVoid> m_void;
     FileNameProvider m_fileName;
     std::function<void()> m_beforeRecord;
     QAction *m_print = nullptr, *m_preview = nullptr, *m_exportPdf = nullptr,
