@@ -122,6 +122,8 @@ namespace {
             parts << QStringLiteral("no pedal event input seen");
         if (w & warning::kNoEpochs)
             parts << QStringLiteral("bytes but no decodable epoch");
+        if (w & warning::kTimeWentBack)
+            parts << QStringLiteral("epochs not advancing in time, not used");
         if (w & warning::kStale)
             parts << QStringLiteral("no epoch for more than 1 s");
         return parts.join(QStringLiteral(", "));

@@ -202,11 +202,15 @@ void LivePipeline::acceptEpoch(GnssEpoch e)
     if (!std::isfinite(e.timeS))
         return;
     if (e.timeS <= m_lastEpochTimeS) {
-        if (e.timeS > m_overlapUntilS)
+        if (e.timeS > m_overlapUntilS) {
             ++m_status.epochsOutOfOrder; // not a re-read after rotation: the stream went back
+            m_status.droppedEpochTimeS = e.timeS;
+            m_status.droppedEpochAbsolute = e.timeS > kAbsoluteTimeThresholdS;
+        }
         return;
     }
     ++m_decoderEpochs;
+    m_status.droppedEpochTimeS = kNaN;
     if (e.sourceOffset >= 0) {
         e.sourceOffset += m_decoderBase;
         m_lastEpochStreamOffset = e.sourceOffset;

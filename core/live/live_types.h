@@ -52,6 +52,10 @@ namespace warning {
     inline constexpr quint32 kStale = 1u << 4; ///< no epoch for more than 1 s
     inline constexpr quint32 kDisconnected = 1u << 5; ///< port closed / reconnecting
     inline constexpr quint32 kNoData = 1u << 6; ///< port open, but no byte for noDataMs
+    /// Epochs decode, but their time is not after the last epoch's (a replayed log, another
+    /// receiver, a clock reset): they are not used. Instead of kNoEpochs, which would send the
+    /// operator to the baud rate.
+    inline constexpr quint32 kTimeWentBack = 1u << 7;
 } // namespace warning
 
 /// Why the receiver's port cannot be used (docs/live-recording.md, "Ports and their problems").
@@ -95,6 +99,10 @@ struct LiveStatus {
     qint64 bytesReceived = 0; ///< = journal length
     qint64 epochsDecoded = 0; ///< epochs accepted (time-ordered, de-duplicated)
     qint64 epochsOutOfOrder = 0; ///< epochs dropped live because their time did not advance
+    /// The time of the latest epoch dropped so since the last accepted one (NaN: none), and
+    /// whether it counts from the GPS epoch (else GPS seconds of day), for kTimeWentBack's text.
+    double droppedEpochTimeS = core::kNaN;
+    bool droppedEpochAbsolute = false;
     qint64 eventsSeen = 0; ///< pedal events accepted
     qint64 runsCompleted = 0;
     qint64 noticesRaised = 0;

@@ -353,7 +353,15 @@ LiveStatus SerialReader::currentStatus() const
     if (m_state == ConnectionState::Connected && m_pipeline
         && m_pipeline->bytesSinceLastEpoch() > 0) {
         const qint64 since = std::max(s.lastEpochMonotonicMs, m_firstByteMs);
-        if (since >= 0 && now - since > kUndecodableMs) {
+        if (since >= 0 && now - since > kUndecodableMs && std::isfinite(s.droppedEpochTimeS)) {
+            // They decode, but go back in time: not the baud rate.
+            s.warnings |= warning::kTimeWentBack;
+            if (s.detail.isEmpty())
+                s.detail = QStringLiteral("epochs decode but their time (%1 s) is not after the "
+                                          "last epoch's (%2 s): they are not used")
+                               .arg(s.droppedEpochTimeS, 0, 'f', 2)
+                               .arg(s.last.timeS, 0, 'f', 2);
+        } else if (since >= 0 && now - since > kUndecodableMs) {
             s.warnings |= warning::kNoEpochs;
             if (s.port.problem == PortProblem::None) {
                 s.port.problem = PortProblem::Undecodable;

@@ -121,6 +121,24 @@ QByteArray nmeaBurst()
     return b;
 }
 
+/// `count` GGA epochs at 10 Hz from `hhmmss` (UTC time of day, whole seconds).
+QByteArray nmeaEpochs(int hhmmss, int count)
+{
+    QByteArray b;
+    for (int i = 0; i < count; ++i) {
+        const int s = hhmmss % 100 + i / 10, m = hhmmss / 100 % 100 + s / 60, h = hhmmss / 10000 + m / 60;
+        const QByteArray t = QByteArray::number(h % 24).rightJustified(2, '0')
+            + QByteArray::number(m % 60).rightJustified(2, '0')
+            + QByteArray::number(s % 60).rightJustified(2, '0') + '.' + QByteArray::number(i % 10) + '0';
+        const QByteArray body = "GPGGA," + t + ",3030.0000,N,11418.0000,E,4,12,0.8,25.0,M,0.0,M,1.0,0000";
+        quint8 sum = 0;
+        for (char c : body)
+            sum ^= quint8(c);
+        b += '$' + body + '*' + QByteArray::number(sum, 16).rightJustified(2, '0').toUpper() + "\r\n";
+    }
+    return b;
+}
+
 /// The port list of a machine as a test wants it (read from the recorder's thread).
 class FakePorts : public PortEnumerator
 {
@@ -293,6 +311,33 @@ private slots:
         QVERIFY2(r.waitErr("is open but nothing arrives", 15000), r.err.constData());
         QCOMPARE(r.finish(20000), 3);
         QVERIFY2(r.err.contains("nothing was received"), r.err.constData());
+    }
+
+    // ---- Epochs that go back in time: said so, not sent to the baud rate ---------------------
+    void epochsGoingBackInTimeAreNamedNotTheBaudRate()
+    {
+        Pty pty;
+        QVERIFY(pty.ok());
+        Recorder r;
+        r.start({QStringLiteral("record"), QStringLiteral("--port"), pty.path(),
+                 QStringLiteral("--out"), dir(QStringLiteral("backwards"))});
+        QVERIFY2(r.waitErr("status: connected", 10000), r.err.constData());
+        pty.write(nmeaEpochs(120000, 30)); // 12:00:00.0 to 12:00:02.9
+        QVERIFY2(r.waitErr("warnings:", 10000), r.err.constData());
+        // Then a stream from an hour earlier (a replayed log, another receiver): it decodes,
+        // but no epoch is after the last one.
+        const bool said = waitFor(
+            [&] {
+                pty.write(nmeaEpochs(110000, 10));
+                r.pump();
+                return r.err.contains("epochs not advancing in time");
+            },
+            15000);
+        QVERIFY2(said, r.err.constData());
+        QVERIFY2(!r.err.contains("bytes but no decodable epoch"), r.err.constData());
+        QVERIFY2(r.err.contains("is not after the last epoch's"), r.err.constData());
+        ::kill(pid_t(r.p.processId()), SIGINT);
+        QCOMPARE(r.finish(20000), 0);
     }
 
     // ---- Unplugged while recording -----------------------------------------------------------

@@ -650,6 +650,12 @@ void LivePanel::showStatus(const live::LiveStatus &st)
     if (w & live::warning::kNoEpochs)
         lines << tr("Bytes arrive but nothing decodes: check the baud rate and the receiver's "
                     "output messages.");
+    if (w & live::warning::kTimeWentBack)
+        lines << tr("The receiver's epochs do not advance in time (%1, after %2): they are not used. "
+                    "Was the receiver restarted or another one plugged in? Stop and start the "
+                    "recording.")
+                     .arg(Labels::clockTime(st.droppedEpochTimeS, st.droppedEpochAbsolute),
+                          Labels::clockTime(st.last.timeS, st.droppedEpochAbsolute));
     if (w & live::warning::kStale)
         lines << tr("No epoch for %1.").arg(m_units.formatTime(since, 1));
     if (w & live::warning::kLowRate)
