@@ -606,6 +606,11 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
         return tr("Not given");
     case NoteCode::DistanceOrMfddSuffices:
         return tr("Braking distance or MFDD: one of the two suffices (GB 7258-2017 7.10.2).");
+    case NoteCode::DistanceLimitAtOtherSpeed:
+        return tr("S_norm is corrected to %1, but the GB 7258 distance limit holds at %2: the "
+                  "distance is not judged (set the nominal braking speed to %2, or choose the "
+                  "preset of that speed).")
+            .arg(u.formatSpeed(a), u.formatSpeed(b));
     case NoteCode::RoadSlopeTooSteep:
         if (std::isfinite(b))
             return tr("The longitudinal grade of the %1 recorded exceeds %2 (5.2.2).")

@@ -79,6 +79,15 @@ CheckResult notEvaluable(QString id, QString clause, QString unit, Note reason,
             std::move(unit), noteText(reason), reason};
 }
 
+/// The form's nominal speed v'0 (to which S_norm is corrected, 7.5) is not the preset's initial
+/// speed, at which GB 7258-2017 7.10.2's distance limit holds (more than 0.5 km/h apart: the
+/// form's spin box steps in 1 km/h).
+bool nominalIsNotPresetSpeed(const BrakeRunResult &r, const LimitPreset &p)
+{
+    return std::isfinite(r.nominalSpeedMps) && std::isfinite(p.initialSpeedMps)
+        && std::abs(r.nominalSpeedMps - p.initialSpeedMps) > 0.5 / 3.6;
+}
+
 Deviation deviation(QString code, Note n, QString checkId = {}, QString unit = {})
 {
     QString text = noteText(n);
@@ -136,6 +145,10 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
         out.push_back(deviation(QStringLiteral("nominal_speed_far"),
                                 note(NoteCode::DeviationNominalSpeedFar, r.vA0Mps,
                                      r.nominalSpeedMps)));
+    if (cond.preset && nominalIsNotPresetSpeed(r, *cond.preset))
+        out.push_back(deviation(QStringLiteral("nominal_speed_not_preset"),
+                                note(NoteCode::DistanceLimitAtOtherSpeed, r.nominalSpeedMps,
+                                     cond.preset->initialSpeedMps)));
     if (!cond.environment) {
         out.push_back(deviation(QStringLiteral("environment_not_recorded"),
                                 note(NoteCode::DeviationEnvironmentNotRecorded)));
@@ -448,8 +461,16 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         // corrected to that speed (3.6), when it could be computed (docs R9).
         const double sJudged = std::isfinite(r.correctedDistanceM) ? r.correctedDistanceM
                                                                    : kNaN;
-        const VerdictResult dist = verdict(QStringLiteral("distance"), sJudged, p.maxDistanceM,
-                                           sJudged <= p.maxDistanceM, QStringLiteral("m"));
+        VerdictResult dist = verdict(QStringLiteral("distance"), sJudged, p.maxDistanceM,
+                                     sJudged <= p.maxDistanceM, QStringLiteral("m"));
+        // S_norm is corrected to the form's nominal speed v'0; GB 7258's distance limit holds at
+        // the preset's initial speed. Another v'0 gives a distance the limit does not speak of
+        // (docs/clause7-readings.md R9).
+        if (nominalIsNotPresetSpeed(r, p)) {
+            dist.status = CheckStatus::NotEvaluable;
+            dist.reason = note(NoteCode::DistanceLimitAtOtherSpeed, r.nominalSpeedMps,
+                               p.initialSpeedMps);
+        }
         const VerdictResult mf = verdict(QStringLiteral("mfdd"), r.mfddMps2, p.minMfddMps2,
                                          r.mfddMps2 >= p.minMfddMps2, QStringLiteral("m/s^2"));
         const Note either = note(NoteCode::DistanceOrMfddSuffices);

@@ -91,6 +91,10 @@ QString noteText(const Note &note)
         return QStringLiteral("not given");
     case NoteCode::DistanceOrMfddSuffices:
         return QStringLiteral("distance or MFDD suffices");
+    case NoteCode::DistanceLimitAtOtherSpeed:
+        return QStringLiteral("S_norm is corrected to %1 km/h, the distance limit holds at %2 km/h: "
+                              "the distance is not judged")
+            .arg(plain(a * 3.6), plain(b * 3.6));
     case NoteCode::RoadSlopeTooSteep:
         if (std::isfinite(b))
             return QStringLiteral("the longitudinal grade of the %1 m recorded exceeds %2 %")

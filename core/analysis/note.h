@@ -60,6 +60,9 @@ enum class NoteCode {
     DeviationLimitUncertain,    ///< the GB 7258 row is not confirmed
     DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (7.5)
     DeviationEnvironmentNotRecorded, ///< no environment data at all (5.1, 5.2.2)
+    /// verdict "distance" not judged: [0] v'_0 m/s of S_norm, [1] the preset's initial speed m/s,
+    /// at which GB 7258's distance limit holds; also the deviation "nominal_speed_not_preset"
+    DistanceLimitAtOtherSpeed,
     CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
 };
 

@@ -2104,12 +2104,29 @@ void applyDecisionRule(BrakeRunResult &r, DecisionRule rule)
         low = fu.low;
         high = fu.high;
     };
+    double pMfdd = kNaN;
+    bool distanceNotJudged = false;
     for (VerdictResult &v : r.verdicts) {
         v.rule = rule;
         v.conformanceProbability = kNaN;
         for (const auto &[id, p] : un.conformance)
             if (id == v.id)
                 v.conformanceProbability = p;
+        if (v.id == QLatin1String("mfdd"))
+            pMfdd = v.conformanceProbability;
+        if (v.id == QLatin1String("distance") && v.status == CheckStatus::NotEvaluable
+            && v.reason.code == NoteCode::DistanceLimitAtOtherSpeed)
+            distanceNotJudged = true;
+    }
+    if (distanceNotJudged) {
+        // The distance is not judged (S_norm at another speed than the limit's): braking is the
+        // MFDD's alone, and so is its probability of conformance.
+        for (VerdictResult &v : r.verdicts) {
+            if (v.id == QLatin1String("distance"))
+                v.conformanceProbability = kNaN;
+            else if (v.id == QLatin1String("braking"))
+                v.conformanceProbability = pMfdd;
+        }
     }
     if (rule == DecisionRule::Guarded && un.method != UncertaintyMethod::None) {
         // Guard band w = U: pass when the whole interval conforms, fail when none of it does,

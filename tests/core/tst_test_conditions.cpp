@@ -74,6 +74,7 @@ private slots:
     void deviationsEnvironmentAndLimits();
     void environmentOutOfRangeMakesRunInvalid();
     void distanceCorrection();
+    void distanceLimitOnlyAtThePresetSpeed();
     void annexRoundTripMetaAndSession();
     void annexRejectsBadValues();
 };
@@ -477,6 +478,47 @@ void TestTestConditions::distanceCorrection()
     cond.nominalSpeedMps = 41.0 * kKmh;
     QVERIFY(!deviationCodes(analyze(sim::simulate(c).run, cond).runs.front())
                  .contains(QStringLiteral("nominal_speed_far")));
+}
+
+void TestTestConditions::distanceLimitOnlyAtThePresetSpeed()
+{
+    // GB 7258-2017 7.10.2's distance limit holds at the preset's initial speed (50 km/h for a
+    // passenger car): S_norm corrected to another nominal speed is not judged against it, the
+    // braking verdict is then the MFDD's, and the deviation says both speeds.
+    const LimitPreset *preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+    QVERIFY(preset);
+    QCOMPARE(preset->initialSpeedMps, 50.0 * kKmh);
+    sim::SimConfig c = quietConfig(50.0, 1); // 50 Hz
+    c.nominalSpeedKmh = 60.0;
+    c.speedSpreadKmh = 0.0;
+    TestConditions cond;
+    cond.preset = preset;
+    cond.nominalSpeedMps = 60.0 * kKmh;
+    const BrakeRunResult r = analyze(sim::simulate(c).run, cond).runs.front();
+    auto verdictOf = [](const BrakeRunResult &run, const char *id) {
+        for (const VerdictResult &v : run.verdicts)
+            if (v.id == QLatin1String(id))
+                return v;
+        return VerdictResult{};
+    };
+    QVERIFY(std::isfinite(r.correctedDistanceM)); // the figure stays: 7.5 is computed
+    const VerdictResult dist = verdictOf(r, "distance");
+    QCOMPARE(dist.status, CheckStatus::NotEvaluable);
+    QCOMPARE(dist.reason.code, NoteCode::DistanceLimitAtOtherSpeed);
+    QCOMPARE(dist.reason.values[0], 60.0 * kKmh);
+    QCOMPARE(dist.reason.values[1], 50.0 * kKmh);
+    QCOMPARE(verdictOf(r, "braking").status, verdictOf(r, "mfdd").status);
+    QVERIFY(deviationCodes(r).contains(QStringLiteral("nominal_speed_not_preset")));
+    // At the preset's speed, the distance is judged.
+    cond.nominalSpeedMps = kNaN; // the preset's 50 km/h
+    c = quietConfig(50.0, 1);
+    c.nominalSpeedKmh = 50.0;
+    c.speedSpreadKmh = 0.0;
+    const BrakeRunResult at50 = analyze(sim::simulate(c).run, cond).runs.front();
+    QVERIFY(verdictOf(at50, "distance").status != CheckStatus::NotEvaluable);
+    QCOMPARE(verdictOf(at50, "distance").status,
+             at50.correctedDistanceM <= preset->maxDistanceM ? CheckStatus::Pass : CheckStatus::Fail);
+    QVERIFY(!deviationCodes(at50).contains(QStringLiteral("nominal_speed_not_preset")));
 }
 
 void TestTestConditions::annexRoundTripMetaAndSession()

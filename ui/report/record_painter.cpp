@@ -614,6 +614,13 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
             } else if (v.id == QLatin1String("lane")) {
                 limit = QStringLiteral("Δd ≤ 0 m");
                 measured = verdictValue(v.measured, v.unit);
+            } else if (v.id == QLatin1String("distance") && std::isfinite(p.initialSpeedMps)) {
+                // The limit holds at the preset's initial speed; S_norm at another nominal speed
+                // is not judged (the deviation on the run's second page says both).
+                const QString at = core::canonicalNumber(p.initialSpeedMps * 3.6, 0);
+                limit = QStringLiteral("≤ ") + verdictValue(v.limit, v.unit)
+                    + tx(" at %1 km/h", "（%1 km/h 时）").arg(at);
+                measured = verdictValue(v.measured, v.unit);
             } else {
                 limit = QStringLiteral("≤ ") + verdictValue(v.limit, v.unit);
                 measured = verdictValue(v.measured, v.unit);
