@@ -2,6 +2,7 @@
 #include "cli_common.h"
 
 #include "core/archive/archive_location.h"
+#include "core/formats/format_table.h"
 
 
 #include <QFile>
@@ -246,8 +247,8 @@ bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::Rec
 void addReadOptions(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("format"),
-                 QStringLiteral("Input format: auto (detected from the bytes, default), csv, nmea, "
-                                "ubx, novatel, vbo."),
+                 QStringLiteral("Input format: %1 (auto, the default: detected from the bytes).")
+                     .arg(core::formats::logFormatNameList()),
                  QStringLiteral("NAME"), QStringLiteral("auto")});
     p.addOption({QStringLiteral("base"),
                  QStringLiteral("ENU origin (base station): latitude, longitude in degrees, "
@@ -259,9 +260,8 @@ bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &ro
 {
     const auto fmt = core::formats::parseLogFormat(p.value(QStringLiteral("format")));
     if (!fmt) {
-        err(QStringLiteral("brakelab-cli: unknown --format '%1' (auto, csv, nmea, ubx, novatel, "
-                           "vbo)")
-                .arg(p.value(QStringLiteral("format"))));
+        err(QStringLiteral("brakelab-cli: unknown --format '%1' (%2)")
+                .arg(p.value(QStringLiteral("format")), core::formats::logFormatNameList()));
         return false;
     }
     ro.format = *fmt;

@@ -6,6 +6,7 @@
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
 #include "core/analysis/result_json.h"
+#include "core/formats/format_table.h"
 #include "core/formats/log_reader.h"
 #include "core/live/journal.h"
 #include "core/live/live_session.h"
@@ -60,7 +61,8 @@ namespace {
             return false;
         if (ro.format == formats::LogFormat::Csv) {
             err(QStringLiteral("brakelab-cli: --format csv is a file format, not a receiver "
-                               "stream (auto, nmea, ubx, novatel, vbo)"));
+                               "stream (%1)")
+                    .arg(formats::logFormatNameList(true)));
             return false;
         }
         format = ro.format;

@@ -6,6 +6,7 @@
 #include "cli.h"
 
 #include "core/analysis/limits.h"
+#include "core/formats/format_table.h"
 #include "core/report/inspection_record.h"
 #include "core/report/session.h"
 #include "ui/fonts.h"
@@ -172,7 +173,7 @@ int reportCommand(const QStringList &args)
     p.addOption({ QStringLiteral("filter"), QStringLiteral("iso15037 (default) or none."),
         QStringLiteral("MODE"), QStringLiteral("iso15037") });
     p.addOption({ QStringLiteral("format"),
-        QStringLiteral("Input format: auto, csv, nmea, ubx, novatel, vbo (default auto)."),
+        QStringLiteral("Input format: %1 (default auto).").arg(formats::logFormatNameList()),
         QStringLiteral("NAME"), QStringLiteral("auto") });
     p.addOption({ QStringLiteral("base"), QStringLiteral("ENU origin (base station)."),
         QStringLiteral("LAT,LON,HEIGHT") });

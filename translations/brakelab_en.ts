@@ -2094,10 +2094,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>%1[*] — BrakeLab</translation>
     </message>
     <message>
-        <source>Logs and sessions (*.csv *.nmea *.txt *.log *.ubx *.gps *.vbo *.ascii *.bin *.dat *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
-        <translation>Logs and sessions (*.csv *.nmea *.txt *.log *.ubx *.gps *.vbo *.ascii *.bin *.dat *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</translation>
-    </message>
-    <message>
         <source>Open logs</source>
         <translation>Open logs</translation>
     </message>
@@ -2239,6 +2235,10 @@ Save the session?</translation>
     <message>
         <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
         <translation>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</translation>
+    </message>
+    <message>
+        <source>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
+        <translation>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</translation>
     </message>
 </context>
 <context>

@@ -2084,10 +2084,6 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>%1[*] — BrakeLab</translation>
     </message>
     <message>
-        <source>Logs and sessions (*.csv *.nmea *.txt *.log *.ubx *.gps *.vbo *.ascii *.bin *.dat *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
-        <translation>记录文件和会话 (*.csv *.nmea *.txt *.log *.ubx *.gps *.vbo *.ascii *.bin *.dat *.brakelab);;BrakeLab 会话 (*.brakelab);;所有文件 (*)</translation>
-    </message>
-    <message>
         <source>Open logs</source>
         <translation>打开记录文件</translation>
     </message>
@@ -2226,6 +2222,10 @@ Save the session?</source>
     <message>
         <source>%1: the run braked at %2 is not judged: recording interrupted at %3 (receiver disconnected).</source>
         <translation>%1：%2 制动的过程不作判定：记录于 %3 中断（接收机断开）。</translation>
+    </message>
+    <message>
+        <source>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
+        <translation>记录文件和会话 (%1 *.brakelab);;BrakeLab 会话 (*.brakelab);;所有文件 (*)</translation>
     </message>
 </context>
 <context>

@@ -16,6 +16,7 @@
 #include "ui/run_list_model.h"
 #include "ui/settings_dialog.h"
 
+#include "core/formats/format_table.h"
 #include "core/formats/log_reader.h"
 #include "core/live/journal.h"
 
@@ -1064,9 +1065,10 @@ void MainWindow::reportError(const QString &title, const QString &text)
 
 void MainWindow::actionOpen()
 {
-    const QString filter = tr("Logs and sessions (*.csv *.nmea *.txt *.log *.ubx *.gps *.vbo "
-                              "*.ascii *.bin *.dat *.brakelab);;BrakeLab sessions (*.brakelab);;"
-                              "All files (*)");
+    // The log patterns come from the format table; %1 is a list such as "*.csv *.nmea".
+    const QString filter = tr("Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;"
+                              "All files (*)")
+                               .arg(core::formats::logFilePatterns().join(QLatin1Char(' ')));
     const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open logs"), QString(),
                                                             filter);
     if (!paths.isEmpty())

@@ -1,13 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/log_reader.h"
 
-#include "core/formats/csv_run.h"
-#include "core/formats/local_frame.h"
-#include "core/formats/nmea_decoder.h"
-#include "core/formats/novatel_decoder.h"
+#include "core/formats/format_table.h"
 #include "core/formats/stream_decoder.h"
-#include "core/formats/ubx_decoder.h"
-#include "core/formats/vbo_decoder.h"
 #include "core/memory_advice.h"
 
 #include <QFile>
@@ -20,74 +15,37 @@ namespace brakelab::core::formats {
 std::optional<LogFormat> parseLogFormat(QStringView name)
 {
     const QString n = name.trimmed().toString().toLower();
-    if (n == QLatin1String("auto"))
-        return LogFormat::Auto;
-    if (n == QLatin1String("csv"))
-        return LogFormat::Csv;
-    if (n == QLatin1String("nmea"))
-        return LogFormat::Nmea;
-    if (n == QLatin1String("ubx"))
-        return LogFormat::Ubx;
-    if (n == QLatin1String("novatel") || n == QLatin1String("unicore"))
-        return LogFormat::Novatel;
-    if (n == QLatin1String("vbo"))
-        return LogFormat::Vbo;
-    if (n == QLatin1String("mixed"))
-        return LogFormat::Mixed;
+    for (const LogFormatRow &row : logFormatTable()) {
+        if (n == QLatin1String(row.name))
+            return row.format;
+        for (const QString &alias : QString::fromLatin1(row.aliases).split(QLatin1Char(' '), Qt::SkipEmptyParts))
+            if (n == alias)
+                return row.format;
+    }
     return std::nullopt;
 }
 
 QString logFormatName(LogFormat format)
 {
-    switch (format) {
-    case LogFormat::Auto: return QStringLiteral("auto");
-    case LogFormat::Csv: return QStringLiteral("csv");
-    case LogFormat::Nmea: return QStringLiteral("nmea");
-    case LogFormat::Ubx: return QStringLiteral("ubx");
-    case LogFormat::Novatel: return QStringLiteral("novatel");
-    case LogFormat::Vbo: return QStringLiteral("vbo");
-    case LogFormat::Mixed: return QStringLiteral("mixed");
-    }
-    return QString();
+    if (int(format) >= kLogFormatCount)
+        return QString();
+    return QLatin1String(logFormatRow(format).name);
 }
 
 LogFormat detectLogFormat(QByteArrayView head)
 {
     head = head.first(std::min<qsizetype>(head.size(), 8192));
-    // Skip a UTF-8 BOM and leading blank lines.
-    qsizetype i = 0;
-    if (head.size() >= 3 && quint8(head[0]) == 0xEF && quint8(head[1]) == 0xBB
-        && quint8(head[2]) == 0xBF)
-        i = 3;
-    while (i < head.size() && (head[i] == '\r' || head[i] == '\n' || head[i] == ' '))
-        ++i;
-    const QByteArrayView rest = head.sliced(i);
-    if (rest.startsWith("# brakelab-run"))
-        return LogFormat::Csv;
-    if (rest.startsWith("File created on") || head.indexOf("\n[header]") >= 0
-        || rest.startsWith("[header]"))
-        return LogFormat::Vbo;
+    for (const LogFormatRow &row : logFormatTable())
+        if (row.sniff && row.sniff(head))
+            return row.format;
     return LogFormat::Mixed;
 }
 
 std::unique_ptr<Decoder> makeDecoder(LogFormat format, const DecoderOptions &options)
 {
-    switch (format) {
-    case LogFormat::Nmea:
-        return std::make_unique<NmeaDecoder>(options);
-    case LogFormat::Ubx:
-        return std::make_unique<UbxDecoder>(options);
-    case LogFormat::Novatel:
-        return std::make_unique<NovatelDecoder>(options);
-    case LogFormat::Vbo:
-        return std::make_unique<VboDecoder>(options);
-    case LogFormat::Auto:
-    case LogFormat::Mixed:
-        return std::make_unique<MixedStreamDecoder>(options);
-    case LogFormat::Csv:
+    if (int(format) >= kLogFormatCount || !logFormatRow(format).make)
         return nullptr;
-    }
-    return nullptr;
+    return logFormatRow(format).make(options);
 }
 
 Result<RecordedRun> readLogData(QByteArrayView data, const QString &sourcePath,
@@ -96,16 +54,8 @@ Result<RecordedRun> readLogData(QByteArrayView data, const QString &sourcePath,
     LogFormat format = options.format;
     if (format == LogFormat::Auto)
         format = detectLogFormat(data);
-    if (format == LogFormat::Csv) {
-        Result<RecordedRun> run = readRunCsv(data, sourcePath);
-        if (run && options.base && options.base->valid()) {
-            // A CSV carries ENU already; a user base only re-bases runs that kept lat/lon.
-            const bool geodetic = !run->epochs.empty() && std::isfinite(run->epochs.front().latDeg);
-            if (geodetic)
-                applyLocalFrame(run.value(), options.base);
-        }
-        return run;
-    }
+    if (int(format) < kLogFormatCount && logFormatRow(format).readWhole)
+        return logFormatRow(format).readWhole(data, sourcePath, options);
     DecoderOptions dopts;
     dopts.base = options.base;
     dopts.acceptNmeaWithoutChecksum = options.acceptNmeaWithoutChecksum;

@@ -13,7 +13,8 @@
 #include <memory>
 #include <optional>
 
-/// Reader registry: format detection, decoder factory, whole-file reading.
+/// Reader registry: format detection, decoder factory, whole-file reading, all from the format
+/// table (format_table.h).
 namespace brakelab::core::formats {
 
 enum class LogFormat : quint8 {
@@ -24,9 +25,13 @@ enum class LogFormat : quint8 {
     Novatel, ///< NovAtel/Unicore ASCII + binary (+ RTCM3)
     Vbo,     ///< Racelogic VBOX .vbo
     Mixed,   ///< NMEA + NovAtel/Unicore + UBX + RTCM3 interleaved (what Auto uses for streams)
+    // A new format's enumerator goes here, its row in format_table.cpp (docs/decoding.md).
+    Count ///< not a format: the number of formats
 };
+inline constexpr int kLogFormatCount = int(LogFormat::Count);
 
-/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed" (case-insensitive); nullopt otherwise.
+/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed" (case-insensitive; the rows of
+/// format_table.cpp); nullopt otherwise.
 std::optional<LogFormat> parseLogFormat(QStringView name);
 QString logFormatName(LogFormat format);
 

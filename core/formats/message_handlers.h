@@ -37,13 +37,14 @@
 ///     `ctx.ignoredMessages++` (silently), a frame it cannot decode (wrong length for its id,
 ///     invalid fields) with `ctx.reject(frame, reason)`, and a frame type it has no decoder
 ///     for at all with `ctx.unsupported(frame)`.
-///  5. keeps protocol state between frames in its own struct behind `ctx.ubxState` /
-///     `ctx.novatelState` (std::shared_ptr<void>, created on first use with
+///  5. keeps protocol state between frames in its own struct behind
+///     `ctx.stateSlot<YourState>()` (std::shared_ptr<void>, created on first use with
 ///     std::make_shared<YourState>()), and registers a flush in `ctx.finishHooks` if it holds
 ///     parts back. Never throws, never reads outside frame.bytes (length-check each message).
 ///  6. must be fast: no heap allocation per frame on the hot path (QByteArrayView, std::from_chars).
 ///
-/// The handlers are free functions so each protocol lives in its own file:
+/// The handlers are free functions so each protocol lives in its own file; each is named in its
+/// row of the protocol table (frame_protocol.cpp):
 ///  - handleNmeaFrame           nmea_decoder.cpp     (framework engineer)
 ///  - handleRtcm3Frame          rtcm3.cpp            (framework engineer; 1005/1006 base)
 ///  - handleUbxFrame            ubx_decoder.cpp      (UBX engineer)
@@ -107,9 +108,22 @@ struct DecodeContext {
     std::array<qint64, kFrameKindCount> usedFrames{}; ///< frames that contributed to epochs
     QStringList comments;
 
-    std::shared_ptr<void> nmeaState;
-    std::shared_ptr<void> ubxState;
-    std::shared_ptr<void> novatelState;
+    /// A protocol's state kept between frames, one slot per state type (NmeaState, UbxState,
+    /// ...): empty until the handler fills it with std::make_shared<T>() on first use.
+    template <class T>
+    std::shared_ptr<void> &stateSlot()
+    {
+        for (auto &[key, slot] : m_states)
+            if (key == &kStateKey<T>)
+                return slot;
+        return m_states.emplace_back(&kStateKey<T>, nullptr).second;
+    }
+    /// The state of type T, nullptr when the stream has none yet.
+    template <class T>
+    T *stateIf()
+    {
+        return static_cast<T *>(stateSlot<T>().get());
+    }
     /// Called once by StreamDecoder::finish() before the assembler is flushed.
     std::vector<std::function<void(DecodeContext &)>> finishHooks;
 
@@ -139,7 +153,10 @@ struct DecodeContext {
     void noteAbsoluteGpsTime(qint64 gpsNs);
 
 private:
+    template <class T>
+    static constexpr char kStateKey = 0; ///< its address names T's slot
     quint64 m_once = 0; ///< bit per OnceTag
+    std::vector<std::pair<const void *, std::shared_ptr<void>>> m_states;
 };
 
 /// NMEA 0183 sentence (nmea_decoder.cpp).

@@ -554,7 +554,7 @@ void submit(NmeaState &st, DecodeContext &ctx, EpochPart &part)
 
 void finishNmea(DecodeContext &ctx)
 {
-    auto *st = static_cast<NmeaState *>(ctx.nmeaState.get());
+    auto *st = ctx.stateIf<NmeaState>();
     if (!st || st->held.empty())
         return;
     if (!st->anchored && !anchorFromHint(*st, ctx, st->held.front().timeNs)) {
@@ -570,11 +570,12 @@ void finishNmea(DecodeContext &ctx)
 
 NmeaState &state(DecodeContext &ctx)
 {
-    if (!ctx.nmeaState) {
-        ctx.nmeaState = std::make_shared<NmeaState>();
+    std::shared_ptr<void> &slot = ctx.stateSlot<NmeaState>();
+    if (!slot) {
+        slot = std::make_shared<NmeaState>();
         ctx.finishHooks.push_back(&finishNmea);
     }
-    return *static_cast<NmeaState *>(ctx.nmeaState.get());
+    return *static_cast<NmeaState *>(slot.get());
 }
 
 /// Time field -> stream key; false when empty or malformed.

@@ -31,17 +31,18 @@ struct MarkInput {
     std::vector<EventMark> posEvents; ///< MARKxPOS times, used only without any MARKxTIME
 };
 
-/// Protocol state kept between frames (DecodeContext::novatelState).
+/// Protocol state kept between frames (DecodeContext::stateSlot).
 struct NovatelState {
     std::array<MarkInput, kMarkInputs + 1> marks; ///< index = input 1..4
 };
 
 NovatelState &stateOf(DecodeContext &ctx)
 {
-    if (!ctx.novatelState) {
-        ctx.novatelState = std::make_shared<NovatelState>();
+    std::shared_ptr<void> &slot = ctx.stateSlot<NovatelState>();
+    if (!slot) {
+        slot = std::make_shared<NovatelState>();
         ctx.finishHooks.push_back([](DecodeContext &c) {
-            auto *s = static_cast<NovatelState *>(c.novatelState.get());
+            auto *s = c.stateIf<NovatelState>();
             if (!s)
                 return;
             for (int ch = 1; ch <= kMarkInputs; ++ch) {
@@ -58,7 +59,7 @@ NovatelState &stateOf(DecodeContext &ctx)
             }
         });
     }
-    return *static_cast<NovatelState *>(ctx.novatelState.get());
+    return *static_cast<NovatelState *>(slot.get());
 }
 
 /// Header time on the GPS timeline, ns (headers carry whole milliseconds).

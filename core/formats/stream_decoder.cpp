@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/stream_decoder.h"
 
+#include "core/formats/frame_protocol.h"
 #include "core/formats/nmea_decoder.h"
 #include "core/parallel.h"
 
@@ -64,18 +65,28 @@ QString StreamDecoder::formatName() const
 {
     if (!m_formatName.isEmpty())
         return m_formatName;
-    const auto &u = m_ctx.usedFrames;
-    const qint64 nmea = u[int(FrameKind::Nmea)];
-    const qint64 ubx = u[int(FrameKind::Ubx)];
-    const qint64 novatel = u[int(FrameKind::NovatelAscii)] + u[int(FrameKind::NovatelBinary)]
-        + u[int(FrameKind::UnicoreBinary)];
-    if (nmea == 0 && ubx == 0 && novatel == 0)
-        return QStringLiteral("mixed");
-    if (ubx >= nmea && ubx >= novatel)
-        return QStringLiteral("ubx");
-    if (novatel >= nmea)
-        return QStringLiteral("novatel");
-    return QStringLiteral("nmea");
+    // The family (protocol table) whose frames contributed most; a tie goes to the family whose
+    // first row comes later (ubx over novatel over nmea).
+    const char *best = nullptr;
+    qint64 bestFrames = 0;
+    const auto rows = frameProtocols();
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        const char *family = rows[i].family;
+        bool seen = !*family;
+        for (std::size_t j = 0; j < i && !seen; ++j)
+            seen = qstrcmp(rows[j].family, family) == 0;
+        if (seen) // no family, or counted at its first row
+            continue;
+        qint64 n = 0;
+        for (const FrameProtocol &other : rows)
+            if (qstrcmp(other.family, family) == 0)
+                n += m_ctx.usedFrames[int(other.kind)];
+        if (n > 0 && n >= bestFrames) {
+            best = family;
+            bestFrames = n;
+        }
+    }
+    return best ? QLatin1String(best) : QStringLiteral("mixed");
 }
 
 void StreamDecoder::feed(QByteArrayView bytes)
@@ -98,24 +109,7 @@ void StreamDecoder::onFrame(const Frame &frame)
         ++m_disabledFrames[int(frame.kind)];
         return;
     }
-    switch (frame.kind) {
-    case FrameKind::Nmea:
-        handleNmeaFrame(frame, m_ctx);
-        break;
-    case FrameKind::NovatelAscii:
-        handleNovatelAsciiFrame(frame, m_ctx);
-        break;
-    case FrameKind::Ubx:
-        handleUbxFrame(frame, m_ctx);
-        break;
-    case FrameKind::Rtcm3:
-        handleRtcm3Frame(frame, m_ctx);
-        break;
-    case FrameKind::NovatelBinary:
-    case FrameKind::UnicoreBinary:
-        handleNovatelBinaryFrame(frame, m_ctx);
-        break;
-    }
+    frameProtocol(frame.kind).handle(frame, m_ctx);
 }
 
 void StreamDecoder::onReject(const FrameReject &reject)

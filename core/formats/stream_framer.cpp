@@ -2,6 +2,7 @@
 #include "core/formats/stream_framer.h"
 
 #include "core/formats/checksums.h"
+#include "core/formats/frame_protocol.h"
 
 #include <algorithm>
 #include <cstring>
@@ -16,16 +17,6 @@ using bytes::le_u2;
 using bytes::le_u4;
 
 namespace {
-
-struct SyncTable {
-    bool t[256] = {};
-    constexpr SyncTable()
-    {
-        t[quint8('$')] = t[quint8('!')] = t[quint8('#')] = t[quint8('%')] = true;
-        t[0xB5] = t[0xD3] = t[0xAA] = true;
-    }
-};
-constexpr SyncTable kSync;
 
 const char *findByte(const char *p, qint64 n, char c)
 {
@@ -138,18 +129,7 @@ bool isNameChar(char c) { return isUpper(c) || (c >= '0' && c <= '9') || c == '_
 
 } // namespace
 
-const char *frameKindName(FrameKind kind)
-{
-    switch (kind) {
-    case FrameKind::Nmea: return "NMEA";
-    case FrameKind::NovatelAscii: return "NovAtel/Unicore ASCII";
-    case FrameKind::Ubx: return "UBX";
-    case FrameKind::Rtcm3: return "RTCM3";
-    case FrameKind::NovatelBinary: return "NovAtel binary";
-    case FrameKind::UnicoreBinary: return "Unicore binary";
-    }
-    return "?";
-}
+const char *frameKindName(FrameKind kind) { return frameProtocol(kind).name; }
 
 const char *rejectReasonName(RejectReason reason)
 {
@@ -164,7 +144,7 @@ const char *rejectReasonName(RejectReason reason)
 }
 
 StreamFramer::StreamFramer(FrameSink &sink, FramerOptions options)
-    : m_sink(sink), m_options(options)
+    : m_sink(sink), m_options(options), m_sync(&frameSyncIndex())
 {
 }
 
@@ -238,6 +218,7 @@ void StreamFramer::advanceLines(const char *p, qint64 n) { m_line += countLf(p, 
 
 qint64 StreamFramer::process(const char *data, qint64 size, bool final)
 {
+    using Step = FrameStep;
     qint64 p = 0;
     auto skip = [&](qint64 n, bool afterReject) {
         if (m_skipLen == 0) {
@@ -253,57 +234,28 @@ qint64 StreamFramer::process(const char *data, qint64 size, bool final)
     while (p < size) {
         const char *cur = data + p;
         const quint8 c = quint8(*cur);
-        if (!kSync.t[c]) {
+        if (!m_sync->bySync[c]) {
             qint64 q = p + 1;
-            while (q < size && !kSync.t[quint8(data[q])])
+            while (q < size && !m_sync->bySync[quint8(data[q])])
                 ++q;
             skip(q - p, false);
             continue;
         }
         const qint64 avail = size - p;
-        const bool lineStart = p > 0 ? data[p - 1] == '\n' : m_atLineStart;
-        qint64 len = 0;
-        FrameReject rej;
-        rej.offset = m_streamOffset + p;
-        rej.line = m_line;
+        const FrameProtocol &proto = *m_sync->bySync[c];
+        FrameMatch match;
+        match.kind = proto.kind;
+        match.rej.offset = m_streamOffset + p;
+        match.rej.line = m_line;
+        const FrameProbe probe{cur, avail, final, p > 0 ? data[p - 1] == '\n' : m_atLineStart,
+                               m_options};
+        const Step step = proto.probe(probe, match);
+        const qint64 len = match.len;
+        const qint64 frameBytes = match.frameBytes; // the frame proper (without the line end)
+        FrameReject &rej = match.rej;
         Frame frame;
-        frame.kind = FrameKind::Nmea;
-        Step step = Step::NotSync;
-        qint64 frameBytes = 0; // bytes of the frame proper (without the line end)
-        switch (c) {
-        case '$':
-        case '!': {
-            bool hasCk = true;
-            step = tryNmea(cur, avail, final, len, rej, hasCk, frameBytes);
-            frame.kind = FrameKind::Nmea;
-            frame.checksumPresent = hasCk;
-            break;
-        }
-        case '#':
-        case '%':
-            step = tryAscii(cur, avail, final, lineStart && c == '#', len, rej, frameBytes);
-            frame.kind = FrameKind::NovatelAscii;
-            break;
-        case 0xB5:
-            step = tryUbx(cur, avail, len, rej);
-            frame.kind = FrameKind::Ubx;
-            frameBytes = len;
-            break;
-        case 0xD3:
-            step = tryRtcm3(cur, avail, len, rej);
-            frame.kind = FrameKind::Rtcm3;
-            frameBytes = len;
-            break;
-        case 0xAA: {
-            FrameKind kind = FrameKind::NovatelBinary;
-            step = tryNovatelBinary(cur, avail, len, rej, kind);
-            frame.kind = kind;
-            frameBytes = len;
-            break;
-        }
-        default:
-            break;
-        }
+        frame.kind = match.kind;
+        frame.checksumPresent = match.checksumPresent;
 
         switch (step) {
         case Step::Frame:
@@ -314,7 +266,7 @@ qint64 StreamFramer::process(const char *data, qint64 size, bool final)
             ++m_frames[int(frame.kind)];
             m_sink.onFrame(frame);
             // Text frames end at their first line end: at most one LF, the last byte.
-            if (frame.kind == FrameKind::Nmea || frame.kind == FrameKind::NovatelAscii)
+            if (frameProtocol(frame.kind).textLine)
                 m_line += cur[len - 1] == '\n' ? 1 : 0;
             else
                 advanceLines(cur, len);
@@ -362,9 +314,17 @@ qint64 StreamFramer::process(const char *data, qint64 size, bool final)
     return p;
 }
 
-StreamFramer::Step StreamFramer::tryNmea(const char *p, qint64 avail, bool final, qint64 &len,
-                                         FrameReject &rej, bool &hasCk, qint64 &frameBytes)
+FrameStep probeNmea(const FrameProbe &in, FrameMatch &out)
 {
+    using Step = FrameStep;
+    const char *p = in.p;
+    const qint64 avail = in.avail;
+    const bool final = in.final;
+    qint64 &len = out.len;
+    qint64 &frameBytes = out.frameBytes;
+    FrameReject &rej = out.rej;
+    bool &hasCk = out.checksumPresent;
+    constexpr qint64 kMaxNmeaBytes = StreamFramer::kMaxNmeaBytes;
     rej.kind = FrameKind::Nmea;
     // "$$GPTXT..." (ST Teseo) and other doubled start characters: the first is dropped silently.
     if (avail >= 2 && (p[1] == '$' || p[1] == '!'))
@@ -462,7 +422,7 @@ StreamFramer::Step StreamFramer::tryNmea(const char *p, qint64 avail, bool final
             rej.reason = RejectReason::Malformed;
             return Step::Reject;
         }
-        if (!m_options.acceptNmeaWithoutChecksum || e - p < 6 || !nmeaTextClean(p + 1, e)) {
+        if (!in.options.acceptNmeaWithoutChecksum || e - p < 6 || !nmeaTextClean(p + 1, e)) {
             rej.reason = RejectReason::MissingChecksum;
             return Step::Reject;
         }
@@ -475,9 +435,17 @@ StreamFramer::Step StreamFramer::tryNmea(const char *p, qint64 avail, bool final
     return Step::Frame;
 }
 
-StreamFramer::Step StreamFramer::tryAscii(const char *p, qint64 avail, bool final, bool lineStart,
-                                          qint64 &len, FrameReject &rej, qint64 &frameBytes)
+FrameStep probeNovatelAscii(const FrameProbe &in, FrameMatch &out)
 {
+    using Step = FrameStep;
+    const char *p = in.p;
+    const qint64 avail = in.avail;
+    const bool final = in.final;
+    const bool lineStart = in.lineStart && p[0] == '#'; // `%` never starts a comment
+    qint64 &len = out.len;
+    qint64 &frameBytes = out.frameBytes;
+    FrameReject &rej = out.rej;
+    constexpr qint64 kMaxAsciiLogBytes = StreamFramer::kMaxAsciiLogBytes;
     rej.kind = FrameKind::NovatelAscii;
     // Header: `#` NAME `,` with NAME = upper-case letter then [A-Z0-9_]; otherwise a comment
     // line (at a line start) or no sync at all.
@@ -569,8 +537,14 @@ StreamFramer::Step StreamFramer::tryAscii(const char *p, qint64 avail, bool fina
     return Step::Frame;
 }
 
-StreamFramer::Step StreamFramer::tryUbx(const char *p, qint64 avail, qint64 &len, FrameReject &rej)
+FrameStep probeUbx(const FrameProbe &in, FrameMatch &out)
 {
+    using Step = FrameStep;
+    const char *p = in.p;
+    const qint64 avail = in.avail;
+    qint64 &len = out.len;
+    FrameReject &rej = out.rej;
+    constexpr qint64 kMaxUbxPayload = StreamFramer::kMaxUbxPayload;
     rej.kind = FrameKind::Ubx;
     if (avail < 2)
         return Step::NeedMore;
@@ -594,11 +568,17 @@ StreamFramer::Step StreamFramer::tryUbx(const char *p, qint64 avail, qint64 &len
         return Step::Reject;
     }
     len = total;
+    out.frameBytes = total;
     return Step::Frame;
 }
 
-StreamFramer::Step StreamFramer::tryRtcm3(const char *p, qint64 avail, qint64 &len, FrameReject &rej)
+FrameStep probeRtcm3(const FrameProbe &in, FrameMatch &out)
 {
+    using Step = FrameStep;
+    const char *p = in.p;
+    const qint64 avail = in.avail;
+    qint64 &len = out.len;
+    FrameReject &rej = out.rej;
     rej.kind = FrameKind::Rtcm3;
     if (avail < 3)
         return Step::NeedMore;
@@ -616,12 +596,19 @@ StreamFramer::Step StreamFramer::tryRtcm3(const char *p, qint64 avail, qint64 &l
         return Step::Reject;
     }
     len = total;
+    out.frameBytes = total;
     return Step::Frame;
 }
 
-StreamFramer::Step StreamFramer::tryNovatelBinary(const char *p, qint64 avail, qint64 &len,
-                                                  FrameReject &rej, FrameKind &kind)
+FrameStep probeNovatelBinary(const FrameProbe &in, FrameMatch &out)
 {
+    using Step = FrameStep;
+    const char *p = in.p;
+    const qint64 avail = in.avail;
+    qint64 &len = out.len;
+    FrameReject &rej = out.rej;
+    FrameKind &kind = out.kind;
+    constexpr qint64 kMaxNovatelBody = StreamFramer::kMaxNovatelBody;
     rej.kind = FrameKind::NovatelBinary;
     if (avail < 3)
         return Step::NeedMore;
@@ -673,6 +660,7 @@ StreamFramer::Step StreamFramer::tryNovatelBinary(const char *p, qint64 avail, q
         return Step::Reject;
     }
     len = total;
+    out.frameBytes = total;
     return Step::Frame;
 }
 

@@ -8,7 +8,7 @@
 
 /// Splits an arbitrary receiver byte stream into checksummed frames.
 ///
-/// Recognised (receiver-formats.md sections 1-3; RTCM 10403.x for RTCM3):
+/// Recognised (the rows of frame_protocol.cpp; receiver-formats.md sections 1-3; RTCM 10403.x):
 ///  - NMEA 0183      `$`/`!` ... `*hh` CR/LF, up to kMaxNmeaBytes, XOR checksum (hex any case)
 ///  - NovAtel/Unicore ASCII `#`/`%` NAME ... `;` ... `*xxxxxxxx` CR/LF, CRC-32 between # and *
 ///  - UBX            B5 62 class id len16 payload CK_A CK_B (8-bit Fletcher)
@@ -38,8 +38,10 @@ enum class FrameKind : quint8 {
     Rtcm3,         ///< RTCM 3.x
     NovatelBinary, ///< NovAtel OEM binary (AA 44 12 long or AA 44 13 short header)
     UnicoreBinary, ///< Unicore binary (AA 44 B5)
+    // A new protocol's kind goes here, its row in frame_protocol.cpp (docs/decoding.md).
+    Count ///< not a kind: the number of kinds
 };
-inline constexpr int kFrameKindCount = 6;
+inline constexpr int kFrameKindCount = int(FrameKind::Count);
 /// Short name for messages and statistics ("NMEA", "UBX", ...).
 const char *frameKindName(FrameKind kind);
 
@@ -96,6 +98,8 @@ struct FramerOptions {
     bool acceptNmeaWithoutChecksum = false; ///< NMEA without `*hh`: deliver instead of reject
 };
 
+struct FrameSyncIndex; // frame_protocol.h
+
 /// Incremental framer; see the namespace brief. Not thread-safe; one per stream.
 class StreamFramer
 {
@@ -131,20 +135,13 @@ public:
     qint64 skippedBytes() const { return m_skippedBytes; }
 
 private:
-    enum class Step : quint8 { Frame, Reject, NeedMore, NotSync, Comment, Doubled };
     qint64 process(const char *data, qint64 size, bool final);
-    Step tryNmea(const char *p, qint64 avail, bool final, qint64 &len, FrameReject &rej, bool &hasCk,
-                 qint64 &frameBytes);
-    Step tryAscii(const char *p, qint64 avail, bool final, bool lineStart, qint64 &len,
-                  FrameReject &rej, qint64 &frameBytes);
-    Step tryUbx(const char *p, qint64 avail, qint64 &len, FrameReject &rej);
-    Step tryRtcm3(const char *p, qint64 avail, qint64 &len, FrameReject &rej);
-    Step tryNovatelBinary(const char *p, qint64 avail, qint64 &len, FrameReject &rej, FrameKind &kind);
     void flushSkipped();
     void advanceLines(const char *p, qint64 n);
 
     FrameSink &m_sink;
     FramerOptions m_options;
+    const FrameSyncIndex *m_sync; ///< sync byte -> protocol row (frame_protocol.h)
     QByteArray m_buf;          ///< unconsumed tail of previous chunks
     qint64 m_streamOffset = 0; ///< stream offset of m_buf[0] / of the chunk being framed
     qint64 m_line = 1;         ///< line number at the framing position

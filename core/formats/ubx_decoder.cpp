@@ -28,7 +28,7 @@ struct HeldEvent {
     qint64 gpsNs = 0; ///< absolute GPS ns
 };
 
-/// Protocol state kept between frames (DecodeContext::ubxState).
+/// Protocol state kept between frames (DecodeContext::stateSlot).
 struct UbxState {
     std::vector<HeldPart> heldParts;
     std::vector<HeldEvent> heldEvents;
@@ -142,16 +142,16 @@ void noteAbsolute(DecodeContext &ctx, UbxState &st, qint64 gpsNs)
 
 UbxState &stateOf(DecodeContext &ctx)
 {
-    if (!ctx.ubxState) {
-        auto state = std::make_shared<UbxState>();
-        ctx.ubxState = state;
+    std::shared_ptr<void> &slot = ctx.stateSlot<UbxState>();
+    if (!slot) {
+        slot = std::make_shared<UbxState>();
         ctx.finishHooks.push_back([](DecodeContext &c) {
-            auto *s = static_cast<UbxState *>(c.ubxState.get());
+            auto *s = c.stateIf<UbxState>();
             if (s && (!s->heldParts.empty() || !s->heldEvents.empty()))
                 fallBackToSecondsOfDay(c, *s, -1, -1);
         });
     }
-    return *static_cast<UbxState *>(ctx.ubxState.get());
+    return *static_cast<UbxState *>(slot.get());
 }
 
 /// The base station from a rover position and the base -> rover vector (NED, m): the vector is
