@@ -7,6 +7,7 @@
 #include "core/formats/nmea_decoder.h"
 #include "core/formats/stream_decoder.h"
 #include "core/formats/ubx_decoder.h"
+#include "core/formats/vbb_decoder.h"
 #include "core/formats/vbo_decoder.h"
 
 #include <array>
@@ -43,6 +44,12 @@ bool isVbo(QByteArrayView head)
         || rest.startsWith("[header]");
 }
 
+/// "VBB" and a format version Racelogic's readers know (vbb_decoder.h).
+bool isVbb(QByteArrayView head)
+{
+    return head.size() >= 4 && head.startsWith("VBB") && (head[3] == 1 || head[3] == 2);
+}
+
 Result<RecordedRun> readCsv(QByteArrayView data, const QString &sourcePath, const ReadOptions &options)
 {
     Result<RecordedRun> run = readRunCsv(data, sourcePath);
@@ -64,6 +71,7 @@ constexpr std::array<LogFormatRow, kLogFormatCount> kRows{{
     {LogFormat::Novatel, "novatel", "unicore", "*.ascii", nullptr, &make<NovatelDecoder>, nullptr},
     {LogFormat::Vbo, "vbo", "", "*.vbo", &isVbo, &make<VboDecoder>, nullptr},
     {LogFormat::Mixed, "mixed", "", "*.bin *.dat", nullptr, &make<MixedStreamDecoder>, nullptr},
+    {LogFormat::Vbb, "vbb", "", "*.vbb", &isVbb, &make<VbbDecoder>, nullptr},
 }};
 
 constexpr bool rowsInFormatOrder()

@@ -3,6 +3,7 @@
 
 #include "core/formats/epoch_assembler.h"
 #include "core/formats/gnss_time.h"
+#include "core/formats/vbox_common.h"
 
 #include <QRegularExpression>
 
@@ -266,23 +267,12 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
         dgps = (s & 128) != 0;
         e.satellites = qint16(s & 63);
     }
-    const double sol = col(m_cSolution);
-    if (std::isfinite(sol) && std::fabs(sol) < 1e6) { // a solution type, not any number
-        switch (int(sol)) {
-        case 0: e.fixQuality = fix::kNone; break;
-        case 1: e.fixQuality = fix::kAutonomous; break;
-        case 2: e.fixQuality = fix::kDifferential; break;
-        case 3: e.fixQuality = fix::kRtkFloat; break;
-        case 4: e.fixQuality = fix::kRtkFixed; break;
-        case 5: e.fixQuality = fix::kManual; break;
-        case 6: e.fixQuality = fix::kDeadReckoning; break;
-        default: e.fixQuality = fix::kAutonomous; break;
-        }
-    } else if (dgps) {
+    if (const std::optional<int> f = vbox::fixOfSolutionType(col(m_cSolution)))
+        e.fixQuality = qint8(*f);
+    else if (dgps)
         e.fixQuality = fix::kDifferential;
-    } else {
+    else
         e.fixQuality = e.satellites > 0 ? fix::kAutonomous : fix::kNone;
-    }
     e.sourceLine = lineNo;
     e.sourceOffset = offset;
 
@@ -291,16 +281,14 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
         m.channel = 1;
         m.sourceLine = lineNo;
         m.sourceOffset = offset;
-        const double ev = col(m_cEvent);
-        // event-1: time from the previous sample to the trigger edge (VB20SL manual).
-        if (std::isfinite(ev) && ev > 0 && std::isfinite(m_prevTimeS) && ev <= e.timeS - m_prevTimeS + 1e-6)
-            m.timeS = m_prevTimeS + ev;
-        else
-            m.timeS = e.timeS;
+        // event-1 counts back from this sample to the trigger edge (vbox_common.h).
+        const vbox::EventTime t = vbox::eventTime(e.timeS, col(m_cEvent));
+        m.timeS = t.timeS;
+        if (!t.fits && m_warnings.size() < size_t(m_options.maxWarnings))
+            m_warnings.push_back(Warning{lineNo, offset, QStringLiteral("VBO ") + t.why});
         m_events.push_back(m);
     }
     m_prevTrigger = trigger;
-    m_prevTimeS = e.timeS;
     m_epochs.push_back(e);
 }
 

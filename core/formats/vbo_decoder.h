@@ -15,10 +15,11 @@
 /// [column names], [data] (others skipped). Columns are mapped by name (first occurrence of a
 /// duplicated name wins): sats, time (UTC HHMMSS.SS), lat/long (MINUTES, +N / +W), velocity
 /// (km/h; knots when [header] says "velocity knots"), heading, height, event-1/event1 (time from
-/// the previous sample to the trigger edge, s), Solution_Type (VBOX 3i: 0 none, 1 GNSS, 2 DGPS,
-/// 3 RTK float, 4 RTK fixed, 5 fixed position, 6 IMU coast). sats: +64 brake-trigger input
-/// active (a rising edge = pedal event at previous sample time + event-1, or at the sample
-/// time without event-1), +128 DGPS. Numbers may use scientific notation.
+/// the trigger edge back to this sample, s; vbox_common.h), Solution_Type (VBOX 3i: 0 none,
+/// 1 GNSS, 2 DGPS, 3 RTK float, 4 RTK fixed, 5 fixed position, 6 IMU coast). sats: +64
+/// brake-trigger input active (a rising edge = pedal event at the sample time - event-1; at the
+/// sample time, with a warning naming the line, when event-1 is absent or does not fit),
+/// +128 DGPS. Numbers may use scientific notation.
 ///
 /// Time: UTC of the header date + time of day (+1 day per midnight wrap) -> GPS with the leap
 /// second table, or with a "GPS Time offset by -N seconds" comment (leap = N, VBOX firmware
@@ -62,7 +63,6 @@ private:
     qint64 m_lastTodNs = -1;
     int m_dayWraps = 0;
     bool m_prevTrigger = false;
-    double m_prevTimeS = kNaN;
     std::vector<GnssEpoch> m_epochs;
     std::size_t m_taken = 0;
     std::vector<EventMark> m_events;

@@ -64,6 +64,8 @@ private slots:
     void chunked();
     void notVbo();
     void satsOutOfRange();
+    void eventTimeThatDoesNotFit();
+    void realBrakeStopEventTime();
 };
 
 void TstVboDecoder::realVbox3iLog()
@@ -130,9 +132,10 @@ void TstVboDecoder::synthetic()
     QCOMPARE(int(run.epochs[4].fixQuality), fix::kRtkFloat);
     QVERIFY(near(e.headingDeg, 90.0, 1e-12));          // first "heading" column wins
     QVERIFY(near(run.epochs[2].speedMps, 98.0 / 3.6, 1e-12)); // scientific notation
-    // Pedal: sats 204 = 128 + 64 + 12 from row 4; edge 0.04 s after row 3.
+    // Pedal: sats 204 = 128 + 64 + 12 from row 4, whose event-1 says the edge was 0.04 s
+    // before it (the time counts back from the sample that carries it; vbox_common.h).
     QCOMPARE(run.pedalEvents.size(), size_t(1));
-    QVERIFY(near(run.pedalEvents[0].timeS - run.epochs[2].timeS, 0.04, 1e-6));
+    QVERIFY(near(run.pedalEvents[0].timeS - run.epochs[3].timeS, -0.04, 1e-6));
     QCOMPARE(run.pedalEvents[0].sourceLine, 24);
     // Header date 14/05/2026 (DD/MM/YYYY), 10:00:00 UTC, table leap 18 s.
     QVERIFY(near(e.timeS,
@@ -188,6 +191,58 @@ void TstVboDecoder::satsOutOfRange()
     QCOMPARE(run.epochs[2].satellites, qint16(12)); // 76 = 64 (trigger) + 12
     QCOMPARE(int(run.epochs[2].fixQuality), fix::kRtkFixed);
     QCOMPARE(run.pedalEvents.size(), size_t(1)); // the trigger of row 3 only
+}
+
+void TstVboDecoder::eventTimeThatDoesNotFit()
+{
+    // A trigger with an event time of 0.9 s (no capture delay is that long), one with 0 (no
+    // capture) and one in a file without event-1: each pedal event at its sample time, each
+    // with a warning naming its line and offset.
+    QByteArray s = "File created on 14/05/2026 @ 10:00:00\r\n\r\n[column names]\r\n"
+                   "sats time lat long velocity heading event-1\r\n\r\n[data]\r\n";
+    s += "012 100000.00 +01800.00000 -06600.00000 050.000 090.00 0.0\r\n";
+    s += "076 100000.10 +01800.00000 -06600.00100 050.000 090.00 0.9\r\n";
+    s += "012 100000.20 +01800.00000 -06600.00200 050.000 090.00 0.0\r\n";
+    s += "076 100000.30 +01800.00000 -06600.00300 050.000 090.00 0.0\r\n";
+    const RecordedRun run = decode(s);
+    QCOMPARE(run.pedalEvents.size(), size_t(2));
+    QCOMPARE(run.pedalEvents[0].timeS, run.epochs[1].timeS);
+    QCOMPARE(run.pedalEvents[1].timeS, run.epochs[3].timeS);
+    QCOMPARE(run.warnings.size(), size_t(2));
+    QCOMPARE(run.warnings[0].line, qint64(8));
+    QCOMPARE(run.warnings[0].offset, run.epochs[1].sourceOffset);
+    QVERIFY2(run.warnings[0].detail.contains(QStringLiteral("0.9 s does not fit")),
+             qPrintable(run.warnings[0].detail));
+    QCOMPARE(run.warnings[1].line, qint64(10));
+    QVERIFY2(run.warnings[1].detail.contains(QStringLiteral("without an event time")),
+             qPrintable(run.warnings[1].detail));
+
+    QByteArray noColumn = "File created on 14/05/2026 @ 10:00:00\r\n\r\n[column names]\r\n"
+                          "sats time lat long velocity heading\r\n\r\n[data]\r\n";
+    noColumn += "012 100000.00 +01800.00000 -06600.00000 050.000 090.00\r\n";
+    noColumn += "076 100000.10 +01800.00000 -06600.00100 050.000 090.00\r\n";
+    const RecordedRun n = decode(noColumn);
+    QCOMPARE(n.pedalEvents.size(), size_t(1));
+    QCOMPARE(n.pedalEvents[0].timeS, n.epochs[1].timeS);
+    QCOMPARE(n.warnings.size(), size_t(1));
+    QCOMPARE(n.warnings[0].line, qint64(8));
+}
+
+void TstVboDecoder::realBrakeStopEventTime()
+{
+    // The brake stop of Racelogic's ExampleBrakeStop re-encoded as .vbo: the trigger flag on
+    // the row of 11:28:30.970 with event-1 = 0.011581 s, longer than the 10 ms interval. The
+    // edge is 0.011581 s before that row (11:28:30.958419 UTC; the .vbb's "GNSS Event time"
+    // record puts the capture there, tst_vbb_decoder), not 0.011581 s after the row before.
+    BRAKELAB_REQUIRE_SHARED(path, "real/racelogic-brakestop-100hz.vbo");
+    const Result<RecordedRun> r = readLogFile(path);
+    QVERIFY(r);
+    QCOMPARE(r->pedalEvents.size(), size_t(1));
+    QVERIFY(r->warnings.empty());
+    const qint64 row = gpsNsFromUtc(CalendarDate{2023, 10, 20},
+                                    (11 * 3600 + 28 * 60 + 30) * kNsPerS + 970 * kNsPerMs);
+    QVERIFY(near(r->pedalEvents[0].timeS, double(row) * 1e-9 - 0.011581, 1e-6));
+    QCOMPARE(r->pedalEvents[0].sourceLine, qint64(7813));
 }
 
 void TstVboDecoder::notVbo()

@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+#include "core/model/gnss_epoch.h"
+
+#include <QString>
+
+#include <optional>
+
+/// What the two Racelogic VBOX readers (.vbo text, .vbb binary) read the same way: the solution
+/// type and the brake-trigger event time.
+namespace brakelab::core::formats::vbox {
+
+/// The fix of a VBOX "Solution Type" (VBOX 3i: 0 none, 1 GNSS, 2 DGPS, 3 RTK float, 4 RTK fixed,
+/// 5 fixed position, 6 IMU coast); nullopt for a value that is no solution type.
+std::optional<int> fixOfSolutionType(double solutionType);
+
+/// The longest "Event 1 time" that is still a capture delay, s. The VBOX reports a trigger's
+/// capture with the sample that follows it, up to its GNSS engine's latency later (11.6 ms at
+/// 100 Hz in Racelogic's ExampleBrakeStop.vbb); half a second covers a 2 Hz logger.
+inline constexpr double kMaxEventTimeS = 0.5;
+
+/// The brake-trigger time of a sample that reports a trigger. The VBOX's "Event 1 time" counts
+/// back from the sample that carries it to the trigger edge (Racelogic: "the value ... between
+/// the trigger event and the last GPS sample"; docs/decoding.md, "VBOX event time").
+struct EventTime {
+    double timeS = kNaN; ///< sample time - event time, or the sample time when it does not fit
+    bool fits = false;
+    QString why; ///< English, for the warning when it does not fit
+};
+/// `eventS` NaN: the log has no event time column or the field is unreadable; 0: no capture.
+EventTime eventTime(double sampleTimeS, double eventS);
+
+} // namespace brakelab::core::formats::vbox
