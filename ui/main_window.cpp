@@ -1063,14 +1063,17 @@ void MainWindow::reportError(const QString &title, const QString &text)
 
 // ---- Actions ------------------------------------------------------------------------------------
 
-void MainWindow::actionOpen()
+QString MainWindow::openDialogFilter()
 {
     // The log patterns come from the format table; %1 is a list such as "*.csv *.nmea".
-    const QString filter = tr("Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;"
-                              "All files (*)")
-                               .arg(core::formats::logFilePatterns().join(QLatin1Char(' ')));
+    return tr("Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)")
+        .arg(core::formats::logFilePatterns().join(QLatin1Char(' ')));
+}
+
+void MainWindow::actionOpen()
+{
     const QStringList paths = QFileDialog::getOpenFileNames(this, tr("Open logs"), QString(),
-                                                            filter);
+                                                            openDialogFilter());
     if (!paths.isEmpty())
         openFiles(paths);
 }

@@ -87,6 +87,8 @@ public:
     /// What showOnScreen() does on a screen whose available area is `available`, with the saved
     /// normal geometry `saved` (null: none): the geometry to use, or a null rect for maximised.
     static QRect initialGeometry(const QRect &available, const QRect &saved);
+    /// The File > Open filter: the format table's file patterns and sessions.
+    static QString openDialogFilter();
     /// The run list and the form step aside while the live panel is open on a window narrower
     /// than kRoomyWidth (docs/gui.md, "Small screens"); true while they do.
     bool isCompactLive() const { return m_compactLive; }

@@ -628,10 +628,9 @@ Result<RecordedRun> VbbDecoder::finish()
                      .arg(quint8(m_buf[m_pos]))
                      .arg(m_buf.size() - m_pos));
     }
-    const QString stopped = m_failed ? QStringLiteral("VBB decoding stopped at offset %1: %2")
-                                           .arg(m_failOffset)
-                                           .arg(m_failWhy)
-                                     : QString();
+    // The offset is the Error's or Warning's own field (printed before the text).
+    const QString stopped =
+        m_failed ? QStringLiteral("VBB decoding stopped: %1").arg(m_failWhy) : QString();
     if (m_epochs.empty()) {
         if (m_failed)
             return Error{ErrorCode::Format, -1, m_failOffset, stopped};

@@ -34,7 +34,8 @@
 /// pedal event at the sample time - event time (vbox_common.h).
 ///
 /// A damaged file decodes up to the damage: the run keeps the epochs before it and a warning
-/// names the offset; without any epoch the Error does.
+/// ("VBB decoding stopped: ...") carries the damage's byte offset; without any epoch the Error
+/// does.
 namespace brakelab::core::formats {
 
 /// What the .vbb header tells about the logger (dictionary items of group 0).

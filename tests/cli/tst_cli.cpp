@@ -9,6 +9,8 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "tests/test_support.h"
+
 #include <cmath>
 
 namespace {
@@ -300,6 +302,35 @@ private slots:
         const double sRaw = QJsonDocument::fromJson(raw.out)[QLatin1String("runs")][0]
                                 [QLatin1String("braking_distance_m")].toDouble();
         QVERIFY2(sRaw - sIso > 0.1, qPrintable(QStringLiteral("%1 %2").arg(sIso).arg(sRaw)));
+    }
+
+    void analyzeVbb()
+    {
+        // A Racelogic .vbb is read like any log (detected from its "VBB" start) and gives the
+        // stop its .vbo re-encoding gives; a broken one exits 3 naming the offset.
+        BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        const Run a = cli({QStringLiteral("analyze"), vbb, QStringLiteral("--json")});
+        const Run b = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json")});
+        QCOMPARE(a.code, 0);
+        QCOMPARE(b.code, 0);
+        const QJsonObject ra = QJsonDocument::fromJson(a.out)[QLatin1String("runs")][0].toObject();
+        const QJsonObject rb = QJsonDocument::fromJson(b.out)[QLatin1String("runs")][0].toObject();
+        QVERIFY(qAbs(ra[QLatin1String("braking_distance_m")].toDouble()
+                     - rb[QLatin1String("braking_distance_m")].toDouble()) < 0.02);
+        QVERIFY(qAbs(ra[QLatin1String("v_a0_kmh")].toDouble() - rb[QLatin1String("v_a0_kmh")].toDouble())
+                < 0.05);
+        QVERIFY(ra[QLatin1String("v_a0_kmh")].toDouble() > 100);
+        QFile in(vbb);
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QFile cut(path("cut.vbb"));
+        QVERIFY(cut.open(QIODevice::WriteOnly));
+        cut.write(in.read(5000)); // ends inside the first EEPROM dump
+        cut.close();
+        const Run c = cli({QStringLiteral("analyze"), path("cut.vbb")});
+        QCOMPARE(c.code, 3);
+        QCOMPARE(c.err.count('\n'), 1);
+        QVERIFY2(c.err.contains("offset"), c.err.constData());
     }
 };
 

@@ -216,7 +216,7 @@ void TstVbbDecoder::truncated()
     const Warning &w = r->warnings.back();
     QVERIFY(w.offset > 0 && w.offset < cut);
     QVERIFY2(w.detail.contains(QStringLiteral("ends inside a record")), qPrintable(w.detail));
-    QVERIFY(w.detail.contains(QString::number(w.offset)));
+    QVERIFY(w.detail.startsWith(QStringLiteral("VBB decoding stopped: ")));
     // Cut inside the header: no epoch, an error with the offset.
     for (qsizetype n : {qsizetype(2), qsizetype(10), qsizetype(60)}) {
         const Result<RecordedRun> h = decodeVbb(s.first(n));

@@ -26,12 +26,14 @@
 #include "ui/results_view.h"
 #include "ui/run_list_model.h"
 #include "ui/units.h"
+#include "tests/test_support.h"
 
 #include <QDoubleSpinBox>
 #include <QComboBox>
 #include <QImage>
 #include <QJsonDocument>
 #include <QLineEdit>
+#include <QMimeData>
 #include <QProgressBar>
 #include <QTreeWidget>
 #include <QLineSeries>
@@ -841,6 +843,31 @@ private slots:
     }
 
     // ---- The run of a file just opened is the one shown ---------------------------------------
+    // ---- A Racelogic .vbb opens from the Open dialog's list and by drag and drop --------------
+    void vbbOpensByDragAndDrop()
+    {
+        QVERIFY(MainWindow::openDialogFilter().contains(QStringLiteral("*.vbb")));
+        QVERIFY(MainWindow::openDialogFilter().contains(QStringLiteral("*.vbo")));
+        BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+        MainWindow w;
+        w.show();
+        QSignalSpy spy(&w, &MainWindow::loadingFinished);
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(vbb)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(spy.count() > 0 || spy.wait(30000));
+        QCOMPARE(w.runModel()->rowCount(), 1);
+        QVERIFY2(w.resultsView()->bannerText().startsWith(QStringLiteral("Run 1:")),
+                 qPrintable(w.resultsView()->bannerText()));
+        const LogAnalysis core = coreAnalysis(vbb, w.session());
+        QCOMPARE(core.runs.size(), size_t(1));
+        QVERIFY(core.runs[0].vA0Mps * 3.6 > 100);
+    }
+
     void fileJustOpenedIsSelected()
     {
         const QString other = writeFile(m_dir, QStringLiteral("one_run.csv"),
