@@ -41,4 +41,12 @@
       <match type="string" value="File created on" offset="0"/>
     </magic>
   </mime-type>
+  <mime-type type="application/x-vbb">
+    <comment>Racelogic VBOX binary log</comment>
+    <comment xml:lang="zh_CN">Racelogic VBOX 二进制记录</comment>
+    <glob pattern="*.vbb"/>
+    <magic priority="50">
+      <match type="string" value="VBB" offset="0"/>
+    </magic>
+  </mime-type>
 </mime-info>
