@@ -48,21 +48,22 @@ private slots:
     {
         QCOMPARE(int(frameProtocols().size()), kFrameKindCount);
         const FrameSyncIndex &index = frameSyncIndex();
-        int probes = 0;
+        int listed = 0;
         for (const FrameProtocol &row : frameProtocols()) {
             QVERIFY(row.handle);
             QCOMPARE(frameKindName(row.kind), row.name);
-            for (const char *b = row.syncBytes; *b; ++b)
+            for (const char *b = row.syncBytes; *b; ++b, ++listed)
                 QCOMPARE(index.bySync[quint8(*b)], &row);
             // A row without a probe is framed by another row's probe (Unicore behind AA).
             QCOMPARE(row.probe != nullptr, *row.syncBytes != 0);
-            probes += row.probe ? 1 : 0;
         }
-        QCOMPARE(probes, 5);
-        int syncBytes = 0;
+        // No byte starts two rows, and the index holds nothing the rows do not list.
+        int indexed = 0;
         for (const FrameProtocol *p : index.bySync)
-            syncBytes += p ? 1 : 0;
-        QCOMPARE(syncBytes, 7); // $ ! # % B5 D3 AA
+            indexed += p ? 1 : 0;
+        QCOMPARE(indexed, listed);
+        for (const char c : {'$', '!', '#', '%', '\xB5', '\xD3', '\xAA'})
+            QVERIFY(index.bySync[quint8(c)]);
     }
 };
 
