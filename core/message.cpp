@@ -10,6 +10,21 @@ QString arg(const QStringList &args, int i)
     return i < args.size() ? args.at(i) : QString();
 }
 
+/// "a or b", "a, b or c".
+QString orList(const QStringList &values)
+{
+    if (values.size() < 2)
+        return values.join(QString());
+    return values.mid(0, values.size() - 1).join(QStringLiteral(", ")) + QStringLiteral(" or ")
+        + values.last();
+}
+
+/// The technical tail of an archive message: " (what: the database's words)".
+QString technical(const QStringList &a, int i)
+{
+    return QStringLiteral(" (%1: %2)").arg(arg(a, i), arg(a, i + 1));
+}
+
 QString summaryText(const StreamSummary &s)
 {
     QStringList parts;
@@ -121,6 +136,273 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("cannot write %1").arg(arg(a, 0));
     case MessageCode::JournalWriteFailed:
         return QStringLiteral("journal write failed: %1").arg(arg(a, 0));
+    case MessageCode::SessionNotJson:
+        return QStringLiteral("not JSON: %1").arg(arg(a, 0));
+    case MessageCode::SessionNoObject:
+        return QStringLiteral("not a BrakeLab session (no JSON object)");
+    case MessageCode::SessionFormatKey:
+        return QStringLiteral("not a BrakeLab session (format key)");
+    case MessageCode::SessionVersion:
+        return QStringLiteral("session file version %1 is not supported").arg(arg(a, 0));
+    case MessageCode::KeyNotDateTime:
+        return QStringLiteral("%1 is not an ISO 8601 date-time").arg(arg(a, 0));
+    case MessageCode::KeyNotNumberOrNull:
+        return QStringLiteral("%1 must be a number or null").arg(arg(a, 0));
+    case MessageCode::KeyNotNumber:
+        return QStringLiteral("%1 must be a number").arg(arg(a, 0));
+    case MessageCode::KeyNotWholeNumber:
+        return QStringLiteral("%1 must be a whole number >= 0").arg(arg(a, 0));
+    case MessageCode::KeyNotBool:
+        return QStringLiteral("%1 must be true or false").arg(arg(a, 0));
+    case MessageCode::KeyNotText:
+        return QStringLiteral("%1 must be text").arg(arg(a, 0));
+    case MessageCode::KeyNotObject:
+        return QStringLiteral("%1 must be an object").arg(arg(a, 0));
+    case MessageCode::KeyNotObjectOrNull:
+        return QStringLiteral("%1 must be an object or null").arg(arg(a, 0));
+    case MessageCode::KeyNotArray:
+        return QStringLiteral("%1 must be an array").arg(arg(a, 0));
+    case MessageCode::KeyNotOneOf:
+        return QStringLiteral("%1 must be %2").arg(arg(a, 0), orList(a.mid(1)));
+    case MessageCode::KeyUnknown:
+        return QStringLiteral("%1: unknown key '%2'").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyTooManyAxles:
+        return QStringLiteral("%1: at most %2 axles").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyBaseIncomplete:
+        return QStringLiteral("%1 needs lat_deg, lon_deg, height_m").arg(arg(a, 0));
+    case MessageCode::KeyBadBudget:
+        return QStringLiteral("%1: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::SourceFormatUnknown:
+        return QStringLiteral("sources[%1].format is unknown").arg(arg(a, 0));
+    case MessageCode::SourceEncodingUnknown:
+        return QStringLiteral("sources[%1].data.encoding is unknown").arg(arg(a, 0));
+    case MessageCode::SourceDataCorrupt:
+        return QStringLiteral("sources[%1].data is corrupt").arg(arg(a, 0));
+    case MessageCode::SourceNoSha:
+        return QStringLiteral("sources[%1].sha256 is missing").arg(arg(a, 0));
+    case MessageCode::SourceShaMismatch:
+        return QStringLiteral("sources[%1]: the embedded data do not match their SHA-256")
+            .arg(arg(a, 0));
+    case MessageCode::SourceNoData:
+        return QStringLiteral("sources[%1] has neither data nor a path").arg(arg(a, 0));
+    case MessageCode::ArchiveInitNeedsServer:
+        return QStringLiteral("archive init is for an archive server "
+                              "(postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is "
+                              "created by its first save");
+    case MessageCode::ArchiveNoRolesInFolder:
+        return QStringLiteral("roles are held by an archive server; a folder archive has none");
+    case MessageCode::ArchiveUnknownRole:
+        return QStringLiteral("unknown role '%1': operator, supervisor or auditor").arg(arg(a, 0));
+    case MessageCode::ArchiveNoLogin:
+        return QStringLiteral("the server %1 has no login '%2': its administrator creates "
+                              "it first (createuser %2)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveRoleNeeded:
+        return QStringLiteral("the archive server %1 does not let the login %2 %3: that needs the "
+                              "role %4 (%5)")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3), arg(a, 4));
+    case MessageCode::ArchiveIsAFile:
+        return QStringLiteral("%1 is a file; an archive is a folder holding %2")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveFolderNotCreated:
+        return QStringLiteral("cannot create the archive folder %1").arg(arg(a, 0));
+    case MessageCode::ArchiveFolderReadOnly:
+        return QStringLiteral("the archive folder %1 is read-only: tests cannot be saved there")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNone:
+        return QStringLiteral("no archive in %1").arg(arg(a, 0));
+    case MessageCode::ArchiveNoSchemaVersion:
+        return QStringLiteral("%1 has no valid schema version").arg(arg(a, 0));
+    case MessageCode::ArchiveNotArchiveOrDamaged:
+        return QStringLiteral("%1 is not a BrakeLab archive or is damaged (%2)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNewerSchema:
+        return QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version "
+                              "%2; this BrakeLab %4 knows up to %3)")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::ArchiveServerNotCreated:
+        return QStringLiteral("the database %1 holds no BrakeLab archive yet: its administrator "
+                              "creates it with 'brakelab-cli archive init --db %1'")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerOldSchema:
+        return QStringLiteral("the archive %1 has schema version %2: its administrator upgrades "
+                              "it to %3 with 'brakelab-cli archive init --db %1'")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFolderHoldsNone:
+        return QStringLiteral("%1 holds no archive").arg(arg(a, 0));
+    case MessageCode::ArchiveNeedsUpgrade:
+        return QStringLiteral("the archive %1 has schema version %2 and must be upgraded to %3, "
+                              "which needs write access")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveForeignDatabase:
+        return QStringLiteral("%1 is a database but not a BrakeLab archive").arg(arg(a, 0));
+    case MessageCode::ArchiveFileRole:
+        return QStringLiteral("file %1 has an unknown role '%2'").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNotFileName:
+        return QStringLiteral("'%1' is not a file name").arg(arg(a, 0));
+    case MessageCode::ArchiveFileNoSha:
+        return QStringLiteral("file %1 has no SHA-256").arg(arg(a, 0));
+    case MessageCode::ArchiveNoLog:
+        return QStringLiteral("a test needs at least one log");
+    case MessageCode::ArchiveLogsResults:
+        return QStringLiteral("%1 logs but %2 results").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveFileNotRead:
+        return QStringLiteral("cannot read %1: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveFileSize:
+        return QStringLiteral("file %1: %2 bytes given, %3 declared")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFileChanged:
+        return QStringLiteral("file %1 changed since it was read: its SHA-256 differs")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoRecord:
+        return QStringLiteral("test %1 holds no printed record").arg(arg(a, 0));
+    case MessageCode::ArchiveOpenReadOnly:
+        return QStringLiteral("the archive %1 is open read-only").arg(arg(a, 0));
+    case MessageCode::ArchiveNoTest:
+        return QStringLiteral("the archive has no test %1").arg(arg(a, 0));
+    case MessageCode::ArchiveReplacedAmend:
+        return QStringLiteral("test %1 was replaced by %2: amend %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveVoidNotAmended:
+        return QStringLiteral("test %1 is void and cannot be amended").arg(arg(a, 0));
+    case MessageCode::ArchiveVoidNeedsReason:
+        return QStringLiteral("a test is voided with a reason");
+    case MessageCode::ArchiveReplacedVoid:
+        return QStringLiteral("test %1 was replaced by %2: void %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveVoidedOn:
+        return QStringLiteral("test %1 was voided on %2 by %3")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveContentNotJson:
+        return QStringLiteral("test %1: its content is not JSON (%2)").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveMissingFile:
+        return QStringLiteral("the archive %1 does not hold the file %2 (%3)")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFileMismatch:
+        return QStringLiteral("the file %1 in the archive %2 does not match its SHA-256")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNotCreated:
+        return QStringLiteral("cannot create %1").arg(arg(a, 0));
+    case MessageCode::ArchiveFileNotWritten:
+        return QStringLiteral("cannot write %1: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveSyncDirection:
+        return QStringLiteral("sync uploads a folder archive (--from) to an archive server "
+                              "(--db postgresql://USER@HOST[:PORT]/DBNAME)");
+    case MessageCode::ArchiveSyncReadOnly:
+        return QStringLiteral("the archive %1 is read-only: its tests cannot be marked as synced")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerOtherContent:
+        return QStringLiteral("the server holds test %1 with other content").arg(arg(a, 0));
+    case MessageCode::ArchiveSyncNoPrevious:
+        return QStringLiteral("the version it replaces is not on the server");
+    case MessageCode::ArchiveSyncNoVoided:
+        return QStringLiteral("the test it voids is not on the server");
+    case MessageCode::ArchiveStoreDiskFull:
+        return QStringLiteral("the disk of the archive is full; nothing was saved (%1)")
+            .arg(arg(a, 1));
+    case MessageCode::ArchiveStoreReadOnly:
+        return QStringLiteral("the archive's store cannot be written (read-only); nothing was "
+                              "saved (%1)")
+            .arg(arg(a, 1));
+    case MessageCode::ArchiveCannotWriteInto:
+        return QStringLiteral("cannot write into %1: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveCannotMakeReadOnly:
+        return QStringLiteral("cannot make %1 read-only: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveCannotStore:
+        if (arg(a, 1).isEmpty())
+            return QStringLiteral("cannot store %1").arg(arg(a, 0));
+        return QStringLiteral("cannot store %1: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNotSha:
+        return QStringLiteral("'%1' is not a SHA-256").arg(arg(a, 0));
+    case MessageCode::ArchiveStoreFolderNotCreated:
+        return QStringLiteral("cannot create the store folder %1").arg(arg(a, 0));
+    case MessageCode::ArchiveStoreChanged:
+        return QStringLiteral("%1 changed since it was read: its SHA-256 is no longer %2")
+            .arg(arg(a, 0).isEmpty() ? QStringLiteral("the data") : arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveStoreMissing:
+        return QStringLiteral("the store has no file %1 (missing)").arg(arg(a, 0));
+    case MessageCode::ArchiveStoreMismatch:
+        return QStringLiteral("%1 does not match its SHA-256 (changed)").arg(arg(a, 0));
+    case MessageCode::ArchiveDriverMissing:
+        return QStringLiteral("the Qt database driver %1 is not installed (Debian: %2)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveServerPassword:
+        return QStringLiteral("the archive server %1 did not accept the login without its "
+                              "password (put it in ~/.pgpass or PGPASSWORD)%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerRefuses:
+        return QStringLiteral("the archive server %1 refuses this: %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveServerBusy:
+        return QStringLiteral("the archive server %1 stayed busy with other saves; nothing was "
+                              "saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerFull:
+        return QStringLiteral("the disk of the archive server %1 is full; nothing was saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerReadOnly:
+        return QStringLiteral("the archive on %1 is open read-only; nothing was saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerDamaged:
+        return QStringLiteral("the archive server %1 reports damaged data%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerNoArchive:
+        return QStringLiteral("%1 holds no BrakeLab archive%2").arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerUnreachable:
+        return QStringLiteral("cannot reach the archive server %1%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveServerError:
+        return QStringLiteral("the archive server %1: %2: %3").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveDiskFull:
+        return QStringLiteral("the disk of the archive %1 is full; nothing was saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveReadOnly:
+        return QStringLiteral("the archive %1 cannot be written (read-only); nothing was saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveLocked:
+        return QStringLiteral("the archive %1 stayed locked by another program; nothing was "
+                              "saved%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveDamaged:
+        return QStringLiteral("the archive database %1 is damaged%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveNotBrakeLab:
+        return QStringLiteral("%1 is not a BrakeLab archive%2").arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveDatabaseError:
+        return QStringLiteral("%1: %2").arg(arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveNoStatement:
+        return QStringLiteral("statement not defined for %1").arg(arg(a, 0));
+    case MessageCode::ArchiveDatabaseReadOnly:
+        return QStringLiteral("%1 is open read-only").arg(arg(a, 0));
+    case MessageCode::ArchiveBadAddress:
+        return QStringLiteral("'%1' is not an archive server address (%2); the form is "
+                              "postgresql://USER@HOST[:PORT]/DBNAME")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveAddressPassword:
+        return QStringLiteral("the archive server address must not hold the password: put it in "
+                              "~/.pgpass (or PGPASSWORD), or let the desktop application ask for "
+                              "it");
+    case MessageCode::StationKeyNoSodium:
+        return QStringLiteral("libsodium could not be initialised");
+    case MessageCode::StationKeyExists:
+        return QStringLiteral("%1 exists already: a station key is never overwritten")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyPubNotWritten:
+        return QStringLiteral("cannot write %1.pub").arg(arg(a, 0));
+    case MessageCode::StationKeyNone:
+        return QStringLiteral("no station key %1").arg(arg(a, 0));
+    case MessageCode::StationKeyOtherOwner:
+        return QStringLiteral("the station key %1 belongs to another user: it is used only by its "
+                              "owner")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyOthersAccess:
+        return QStringLiteral("the station key %1 can be read or changed by other users: make it "
+                              "readable by its owner only (chmod 600 %1)")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyNotAKey:
+        return QStringLiteral("%1 is not a BrakeLab station key (make one with brakelab-cli "
+                              "keygen -o FILE)")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyDamaged:
+        return QStringLiteral("the station key %1 is damaged: its two halves do not match")
+            .arg(arg(a, 0));
     }
     return QString();
 }

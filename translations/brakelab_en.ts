@@ -620,6 +620,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</source>
         <translation>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</translation>
     </message>
+    <message>
+        <source>The archived inspection data or settings of this test cannot be read.
+
+%1</source>
+        <translation>The archived inspection data or settings of this test cannot be read.
+
+%1</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>
@@ -1528,6 +1536,434 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 UTC</source>
         <comment>a UTC date and time of day, or a time of day</comment>
         <translation>%1 UTC</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> or </translation>
+    </message>
+    <message>
+        <source>The file is not valid JSON: it is damaged or cut short.</source>
+        <translation>The file is not valid JSON: it is damaged or cut short.</translation>
+    </message>
+    <message>
+        <source>The file holds JSON, but no BrakeLab session.</source>
+        <translation>The file holds JSON, but no BrakeLab session.</translation>
+    </message>
+    <message>
+        <source>The file is not a BrakeLab session: it lacks the mark of a session file.</source>
+        <translation>The file is not a BrakeLab session: it lacks the mark of a session file.</translation>
+    </message>
+    <message>
+        <source>The session file is of version %1; this version of BrakeLab reads session files up to version %2.</source>
+        <translation>The session file is of version %1; this version of BrakeLab reads session files up to version %2.</translation>
+    </message>
+    <message>
+        <source>%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).</source>
+        <translation>%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).</translation>
+    </message>
+    <message>
+        <source>%1 must be a number or empty.</source>
+        <translation>%1 must be a number or empty.</translation>
+    </message>
+    <message>
+        <source>%1 must be a number.</source>
+        <translation>%1 must be a number.</translation>
+    </message>
+    <message>
+        <source>%1 must be a whole number, 0 or more.</source>
+        <translation>%1 must be a whole number, 0 or more.</translation>
+    </message>
+    <message>
+        <source>%1 must be yes or no (true or false).</source>
+        <translation>%1 must be yes or no (true or false).</translation>
+    </message>
+    <message>
+        <source>%1 must be text.</source>
+        <translation>%1 must be text.</translation>
+    </message>
+    <message>
+        <source>%1 must be a group of values ({…}).</source>
+        <translation>%1 must be a group of values ({…}).</translation>
+    </message>
+    <message>
+        <source>%1 must be a group of values ({…}) or empty.</source>
+        <translation>%1 must be a group of values ({…}) or empty.</translation>
+    </message>
+    <message>
+        <source>%1 must be a list ([…]).</source>
+        <translation>%1 must be a list ([…]).</translation>
+    </message>
+    <message>
+        <source>%1 must be one of: %2.</source>
+        <translation>%1 must be one of: %2.</translation>
+    </message>
+    <message>
+        <source>%1 holds the unknown key &apos;%2&apos;.</source>
+        <translation>%1 holds the unknown key &apos;%2&apos;.</translation>
+    </message>
+    <message>
+        <source>%1 lists more than %2 axles.</source>
+        <translation>%1 lists more than %2 axles.</translation>
+    </message>
+    <message>
+        <source>%1 needs a valid latitude, longitude and height of the base station.</source>
+        <translation>%1 needs a valid latitude, longitude and height of the base station.</translation>
+    </message>
+    <message>
+        <source>%1 is not a valid measurement uncertainty budget.</source>
+        <translation>%1 is not a valid measurement uncertainty budget.</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session is of an unknown format.</source>
+        <translation>Log file %1 of the session is of an unknown format.</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session are of an unknown encoding.</source>
+        <translation>The data embedded for log file %1 of the session are of an unknown encoding.</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session are damaged.</source>
+        <translation>The data embedded for log file %1 of the session are damaged.</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session has no SHA-256.</source>
+        <translation>Log file %1 of the session has no SHA-256.</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session do not match their SHA-256: they were changed.</source>
+        <translation>The data embedded for log file %1 of the session do not match their SHA-256: they were changed.</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session has neither embedded data nor a path to its file.</source>
+        <translation>Log file %1 of the session has neither embedded data nor a path to its file.</translation>
+    </message>
+    <message>
+        <source>Only an archive server is initialised (postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is created by its first save.</source>
+        <translation>Only an archive server is initialised (postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is created by its first save.</translation>
+    </message>
+    <message>
+        <source>Roles are held by an archive server; a folder archive has none.</source>
+        <translation>Roles are held by an archive server; a folder archive has none.</translation>
+    </message>
+    <message>
+        <source>Unknown role &apos;%1&apos;: operator, supervisor or auditor.</source>
+        <translation>Unknown role &apos;%1&apos;: operator, supervisor or auditor.</translation>
+    </message>
+    <message>
+        <source>The server %1 has no login &apos;%2&apos;: its administrator creates it first.</source>
+        <translation>The server %1 has no login &apos;%2&apos;: its administrator creates it first.</translation>
+    </message>
+    <message>
+        <source>The archive server %1 does not let the login %2 do this: it needs the role %3.</source>
+        <translation>The archive server %1 does not let the login %2 do this: it needs the role %3.</translation>
+    </message>
+    <message>
+        <source>%1 is a file; an archive is a folder holding %2.</source>
+        <translation>%1 is a file; an archive is a folder holding %2.</translation>
+    </message>
+    <message>
+        <source>The archive folder %1 cannot be created.</source>
+        <translation>The archive folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>The archive folder %1 is read-only: tests cannot be saved there.</source>
+        <translation>The archive folder %1 is read-only: tests cannot be saved there.</translation>
+    </message>
+    <message>
+        <source>There is no archive in %1.</source>
+        <translation>There is no archive in %1.</translation>
+    </message>
+    <message>
+        <source>%1 has no valid schema version.</source>
+        <translation>%1 has no valid schema version.</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab archive or is damaged.</source>
+        <translation>%1 is not a BrakeLab archive or is damaged.</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2; this BrakeLab %4 reads up to version %3.</source>
+        <translation>The archive %1 has schema version %2; this BrakeLab %4 reads up to version %3.</translation>
+    </message>
+    <message>
+        <source>The database %1 holds no BrakeLab archive yet: its administrator creates it first.</source>
+        <translation>The database %1 holds no BrakeLab archive yet: its administrator creates it first.</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2: its administrator upgrades it to version %3.</source>
+        <translation>The archive %1 has schema version %2: its administrator upgrades it to version %3.</translation>
+    </message>
+    <message>
+        <source>%1 holds no archive (opened read-only: none can be created).</source>
+        <translation>%1 holds no archive (opened read-only: none can be created).</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2 and must be upgraded to version %3, which needs write access.</source>
+        <translation>The archive %1 has schema version %2 and must be upgraded to version %3, which needs write access.</translation>
+    </message>
+    <message>
+        <source>%1 is a database, but not a BrakeLab archive.</source>
+        <translation>%1 is a database, but not a BrakeLab archive.</translation>
+    </message>
+    <message>
+        <source>The file %1 has an unknown role &apos;%2&apos;.</source>
+        <translation>The file %1 has an unknown role &apos;%2&apos;.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a file name.</source>
+        <translation>&apos;%1&apos; is not a file name.</translation>
+    </message>
+    <message>
+        <source>The file %1 has no SHA-256.</source>
+        <translation>The file %1 has no SHA-256.</translation>
+    </message>
+    <message>
+        <source>A test needs at least one log file.</source>
+        <translation>A test needs at least one log file.</translation>
+    </message>
+    <message>
+        <source>%1 log files but %2 results.</source>
+        <translation>%1 log files but %2 results.</translation>
+    </message>
+    <message>
+        <source>The file %1 cannot be read.</source>
+        <translation>The file %1 cannot be read.</translation>
+    </message>
+    <message>
+        <source>The file %1 has %2 bytes, but %3 were declared.</source>
+        <translation>The file %1 has %2 bytes, but %3 were declared.</translation>
+    </message>
+    <message>
+        <source>The file %1 changed after it was read: its SHA-256 differs.</source>
+        <translation>The file %1 changed after it was read: its SHA-256 differs.</translation>
+    </message>
+    <message>
+        <source>Test %1 holds no printed record.</source>
+        <translation>Test %1 holds no printed record.</translation>
+    </message>
+    <message>
+        <source>The archive %1 is open read-only.</source>
+        <translation>The archive %1 is open read-only.</translation>
+    </message>
+    <message>
+        <source>The archive has no test %1.</source>
+        <translation>The archive has no test %1.</translation>
+    </message>
+    <message>
+        <source>Test %1 was replaced by test %2: amend test %2.</source>
+        <translation>Test %1 was replaced by test %2: amend test %2.</translation>
+    </message>
+    <message>
+        <source>Test %1 is void and cannot be amended.</source>
+        <translation>Test %1 is void and cannot be amended.</translation>
+    </message>
+    <message>
+        <source>A test is voided with a reason.</source>
+        <translation>A test is voided with a reason.</translation>
+    </message>
+    <message>
+        <source>Test %1 was replaced by test %2: void test %2.</source>
+        <translation>Test %1 was replaced by test %2: void test %2.</translation>
+    </message>
+    <message>
+        <source>Test %1 was voided on %2 by %3.</source>
+        <translation>Test %1 was voided on %2 by %3.</translation>
+    </message>
+    <message>
+        <source>The archived content of test %1 is damaged (not JSON).</source>
+        <translation>The archived content of test %1 is damaged (not JSON).</translation>
+    </message>
+    <message>
+        <source>The archive %1 does not hold the file %2 (SHA-256 %3).</source>
+        <translation>The archive %1 does not hold the file %2 (SHA-256 %3).</translation>
+    </message>
+    <message>
+        <source>The file %1 in the archive %2 does not match its SHA-256.</source>
+        <translation>The file %1 in the archive %2 does not match its SHA-256.</translation>
+    </message>
+    <message>
+        <source>The folder %1 cannot be created.</source>
+        <translation>The folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>The file %1 cannot be written.</source>
+        <translation>The file %1 cannot be written.</translation>
+    </message>
+    <message>
+        <source>Sync uploads a folder archive to an archive server.</source>
+        <translation>Sync uploads a folder archive to an archive server.</translation>
+    </message>
+    <message>
+        <source>The archive %1 is read-only: its tests cannot be marked as synced.</source>
+        <translation>The archive %1 is read-only: its tests cannot be marked as synced.</translation>
+    </message>
+    <message>
+        <source>The server holds test %1 with other content.</source>
+        <translation>The server holds test %1 with other content.</translation>
+    </message>
+    <message>
+        <source>The version it replaces is not on the server.</source>
+        <translation>The version it replaces is not on the server.</translation>
+    </message>
+    <message>
+        <source>The test it voids is not on the server.</source>
+        <translation>The test it voids is not on the server.</translation>
+    </message>
+    <message>
+        <source>The disk of the archive is full: %1 cannot be written; nothing was saved.</source>
+        <translation>The disk of the archive is full: %1 cannot be written; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive&apos;s file store cannot be written (read-only): %1; nothing was saved.</source>
+        <translation>The archive&apos;s file store cannot be written (read-only): %1; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>Nothing can be written into %1.</source>
+        <translation>Nothing can be written into %1.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be made read-only.</source>
+        <translation>%1 cannot be made read-only.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be stored.</source>
+        <translation>%1 cannot be stored.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a SHA-256.</source>
+        <translation>&apos;%1&apos; is not a SHA-256.</translation>
+    </message>
+    <message>
+        <source>The store folder %1 cannot be created.</source>
+        <translation>The store folder %1 cannot be created.</translation>
+    </message>
+    <message>
+        <source>The data changed after they were read: their SHA-256 is no longer %1.</source>
+        <translation>The data changed after they were read: their SHA-256 is no longer %1.</translation>
+    </message>
+    <message>
+        <source>%1 changed after it was read: its SHA-256 is no longer %2.</source>
+        <translation>%1 changed after it was read: its SHA-256 is no longer %2.</translation>
+    </message>
+    <message>
+        <source>The file %1 is missing from the store.</source>
+        <translation>The file %1 is missing from the store.</translation>
+    </message>
+    <message>
+        <source>%1 does not match its SHA-256: it was changed.</source>
+        <translation>%1 does not match its SHA-256: it was changed.</translation>
+    </message>
+    <message>
+        <source>The database driver %1 is not installed (package %2).</source>
+        <translation>The database driver %1 is not installed (package %2).</translation>
+    </message>
+    <message>
+        <source>The archive server %1 did not accept the login without its password (put it in ~/.pgpass or PGPASSWORD).</source>
+        <translation>The archive server %1 did not accept the login without its password (put it in ~/.pgpass or PGPASSWORD).</translation>
+    </message>
+    <message>
+        <source>The archive server %1 refuses this.</source>
+        <translation>The archive server %1 refuses this.</translation>
+    </message>
+    <message>
+        <source>The archive server %1 stayed busy with other saves; nothing was saved.</source>
+        <translation>The archive server %1 stayed busy with other saves; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The disk of the archive server %1 is full; nothing was saved.</source>
+        <translation>The disk of the archive server %1 is full; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive on %1 is open read-only; nothing was saved.</source>
+        <translation>The archive on %1 is open read-only; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive server %1 reports damaged data.</source>
+        <translation>The archive server %1 reports damaged data.</translation>
+    </message>
+    <message>
+        <source>%1 holds no BrakeLab archive.</source>
+        <translation>%1 holds no BrakeLab archive.</translation>
+    </message>
+    <message>
+        <source>The archive server %1 cannot be reached: check the network and the address.</source>
+        <translation>The archive server %1 cannot be reached: check the network and the address.</translation>
+    </message>
+    <message>
+        <source>The archive server %1 reported an error.</source>
+        <translation>The archive server %1 reported an error.</translation>
+    </message>
+    <message>
+        <source>The disk of the archive %1 is full; nothing was saved.</source>
+        <translation>The disk of the archive %1 is full; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive %1 cannot be written (read-only); nothing was saved.</source>
+        <translation>The archive %1 cannot be written (read-only); nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive %1 stayed locked by another program; nothing was saved.</source>
+        <translation>The archive %1 stayed locked by another program; nothing was saved.</translation>
+    </message>
+    <message>
+        <source>The archive database %1 is damaged.</source>
+        <translation>The archive database %1 is damaged.</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab archive.</source>
+        <translation>%1 is not a BrakeLab archive.</translation>
+    </message>
+    <message>
+        <source>The archive database %1 reported an error.</source>
+        <translation>The archive database %1 reported an error.</translation>
+    </message>
+    <message>
+        <source>This version of BrakeLab has no statement for the database driver %1.</source>
+        <translation>This version of BrakeLab has no statement for the database driver %1.</translation>
+    </message>
+    <message>
+        <source>%1 is open read-only.</source>
+        <translation>%1 is open read-only.</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an archive server address; the form is postgresql://USER@HOST[:PORT]/DBNAME.</source>
+        <translation>&apos;%1&apos; is not an archive server address; the form is postgresql://USER@HOST[:PORT]/DBNAME.</translation>
+    </message>
+    <message>
+        <source>The archive server address must not hold the password: put it in ~/.pgpass (or PGPASSWORD), or let BrakeLab ask for it.</source>
+        <translation>The archive server address must not hold the password: put it in ~/.pgpass (or PGPASSWORD), or let BrakeLab ask for it.</translation>
+    </message>
+    <message>
+        <source>The signing library could not be initialised.</source>
+        <translation>The signing library could not be initialised.</translation>
+    </message>
+    <message>
+        <source>%1 exists already: a station key is never overwritten.</source>
+        <translation>%1 exists already: a station key is never overwritten.</translation>
+    </message>
+    <message>
+        <source>The public key file of the station key %1 cannot be written.</source>
+        <translation>The public key file of the station key %1 cannot be written.</translation>
+    </message>
+    <message>
+        <source>There is no station key %1.</source>
+        <translation>There is no station key %1.</translation>
+    </message>
+    <message>
+        <source>The station key %1 belongs to another user: only its owner uses it.</source>
+        <translation>The station key %1 belongs to another user: only its owner uses it.</translation>
+    </message>
+    <message>
+        <source>The station key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation>The station key %1 can be read or changed by other users: make it readable by its owner only.</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab station key.</source>
+        <translation>%1 is not a BrakeLab station key.</translation>
+    </message>
+    <message>
+        <source>The station key %1 is damaged: its two halves do not match.</source>
+        <translation>The station key %1 is damaged: its two halves do not match.</translation>
     </message>
 </context>
 <context>

@@ -617,6 +617,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</source>
         <translation>按出具时的原样打印存档的检验记录；已作废检验的记录重新生成，每页标注“作废”</translation>
     </message>
+    <message>
+        <source>The archived inspection data or settings of this test cannot be read.
+
+%1</source>
+        <translation>无法读取这项检验存档的检验记录表或设置。
+
+%1</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>
@@ -1519,6 +1527,434 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 UTC</source>
         <comment>a UTC date and time of day, or a time of day</comment>
         <translation>%1 UTC</translation>
+    </message>
+    <message>
+        <source> or </source>
+        <translation> 或 </translation>
+    </message>
+    <message>
+        <source>The file is not valid JSON: it is damaged or cut short.</source>
+        <translation>该文件不是有效的 JSON 文件：文件已损坏或不完整。</translation>
+    </message>
+    <message>
+        <source>The file holds JSON, but no BrakeLab session.</source>
+        <translation>该文件虽是 JSON 格式，但不是 BrakeLab 会话。</translation>
+    </message>
+    <message>
+        <source>The file is not a BrakeLab session: it lacks the mark of a session file.</source>
+        <translation>该文件不是 BrakeLab 会话：缺少会话文件的格式标识。</translation>
+    </message>
+    <message>
+        <source>The session file is of version %1; this version of BrakeLab reads session files up to version %2.</source>
+        <translation>会话文件的版本为 %1；本版本 BrakeLab 最高只能读取版本 %2 的会话文件。</translation>
+    </message>
+    <message>
+        <source>%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).</source>
+        <translation>%1 不是日期和时间（应为 ISO 8601 格式，如 2025-03-14T09:30:00）。</translation>
+    </message>
+    <message>
+        <source>%1 must be a number or empty.</source>
+        <translation>%1 必须是数值或空值。</translation>
+    </message>
+    <message>
+        <source>%1 must be a number.</source>
+        <translation>%1 必须是数值。</translation>
+    </message>
+    <message>
+        <source>%1 must be a whole number, 0 or more.</source>
+        <translation>%1 必须是不小于 0 的整数。</translation>
+    </message>
+    <message>
+        <source>%1 must be yes or no (true or false).</source>
+        <translation>%1 必须是“是”或“否”。</translation>
+    </message>
+    <message>
+        <source>%1 must be text.</source>
+        <translation>%1 必须是文字。</translation>
+    </message>
+    <message>
+        <source>%1 must be a group of values ({…}).</source>
+        <translation>%1 必须是一组数据（{…}）。</translation>
+    </message>
+    <message>
+        <source>%1 must be a group of values ({…}) or empty.</source>
+        <translation>%1 必须是一组数据（{…}）或空值。</translation>
+    </message>
+    <message>
+        <source>%1 must be a list ([…]).</source>
+        <translation>%1 必须是列表（[…]）。</translation>
+    </message>
+    <message>
+        <source>%1 must be one of: %2.</source>
+        <translation>%1 只能取以下值之一：%2。</translation>
+    </message>
+    <message>
+        <source>%1 holds the unknown key &apos;%2&apos;.</source>
+        <translation>%1 中有未知的键“%2”。</translation>
+    </message>
+    <message>
+        <source>%1 lists more than %2 axles.</source>
+        <translation>%1 中列出的车轴超过 %2 根。</translation>
+    </message>
+    <message>
+        <source>%1 needs a valid latitude, longitude and height of the base station.</source>
+        <translation>%1 需要有效的基准站纬度、经度和高度。</translation>
+    </message>
+    <message>
+        <source>%1 is not a valid measurement uncertainty budget.</source>
+        <translation>%1 不是有效的测量不确定度预算。</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session is of an unknown format.</source>
+        <translation>会话中的第 %1 个记录文件格式未知。</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session are of an unknown encoding.</source>
+        <translation>会话中第 %1 个记录文件的内嵌数据编码未知。</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session are damaged.</source>
+        <translation>会话中第 %1 个记录文件的内嵌数据已损坏。</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session has no SHA-256.</source>
+        <translation>会话中第 %1 个记录文件缺少 SHA-256。</translation>
+    </message>
+    <message>
+        <source>The data embedded for log file %1 of the session do not match their SHA-256: they were changed.</source>
+        <translation>会话中第 %1 个记录文件的内嵌数据与其 SHA-256 不一致：数据已被改动。</translation>
+    </message>
+    <message>
+        <source>Log file %1 of the session has neither embedded data nor a path to its file.</source>
+        <translation>会话中第 %1 个记录文件既无内嵌数据，也无文件路径。</translation>
+    </message>
+    <message>
+        <source>Only an archive server is initialised (postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is created by its first save.</source>
+        <translation>只有档案服务器需要初始化（postgresql://登录账号@主机[:端口]/数据库）；文件夹档案在第一次保存时自动创建。</translation>
+    </message>
+    <message>
+        <source>Roles are held by an archive server; a folder archive has none.</source>
+        <translation>角色只存在于档案服务器上；文件夹档案没有角色。</translation>
+    </message>
+    <message>
+        <source>Unknown role &apos;%1&apos;: operator, supervisor or auditor.</source>
+        <translation>未知角色“%1”：只能是检验员、主管或审核员。</translation>
+    </message>
+    <message>
+        <source>The server %1 has no login &apos;%2&apos;: its administrator creates it first.</source>
+        <translation>服务器 %1 上没有登录账号“%2”：请管理员先创建该账号。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 does not let the login %2 do this: it needs the role %3.</source>
+        <translation>档案服务器 %1 不允许登录账号 %2 执行此操作：需要 %3 角色。</translation>
+    </message>
+    <message>
+        <source>%1 is a file; an archive is a folder holding %2.</source>
+        <translation>%1 是一个文件；档案应是存放 %2 的文件夹。</translation>
+    </message>
+    <message>
+        <source>The archive folder %1 cannot be created.</source>
+        <translation>无法创建档案文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>The archive folder %1 is read-only: tests cannot be saved there.</source>
+        <translation>档案文件夹 %1 为只读：无法在其中保存检验。</translation>
+    </message>
+    <message>
+        <source>There is no archive in %1.</source>
+        <translation>%1 中没有档案。</translation>
+    </message>
+    <message>
+        <source>%1 has no valid schema version.</source>
+        <translation>%1 没有有效的数据库结构版本。</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab archive or is damaged.</source>
+        <translation>%1 不是 BrakeLab 档案，或已损坏。</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2; this BrakeLab %4 reads up to version %3.</source>
+        <translation>档案 %1 的数据库结构版本为 %2；本 BrakeLab %4 最高只能读取版本 %3。</translation>
+    </message>
+    <message>
+        <source>The database %1 holds no BrakeLab archive yet: its administrator creates it first.</source>
+        <translation>数据库 %1 中还没有 BrakeLab 档案：请管理员先创建档案。</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2: its administrator upgrades it to version %3.</source>
+        <translation>档案 %1 的数据库结构版本为 %2：请管理员将其升级到版本 %3。</translation>
+    </message>
+    <message>
+        <source>%1 holds no archive (opened read-only: none can be created).</source>
+        <translation>%1 中没有档案（以只读方式打开，无法新建）。</translation>
+    </message>
+    <message>
+        <source>The archive %1 has schema version %2 and must be upgraded to version %3, which needs write access.</source>
+        <translation>档案 %1 的数据库结构版本为 %2，须升级到版本 %3，这需要写入权限。</translation>
+    </message>
+    <message>
+        <source>%1 is a database, but not a BrakeLab archive.</source>
+        <translation>%1 是数据库，但不是 BrakeLab 档案。</translation>
+    </message>
+    <message>
+        <source>The file %1 has an unknown role &apos;%2&apos;.</source>
+        <translation>文件 %1 的用途“%2”未知。</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a file name.</source>
+        <translation>“%1”不是文件名。</translation>
+    </message>
+    <message>
+        <source>The file %1 has no SHA-256.</source>
+        <translation>文件 %1 缺少 SHA-256。</translation>
+    </message>
+    <message>
+        <source>A test needs at least one log file.</source>
+        <translation>一项检验至少需要一个记录文件。</translation>
+    </message>
+    <message>
+        <source>%1 log files but %2 results.</source>
+        <translation>有 %1 个记录文件，却有 %2 份结果。</translation>
+    </message>
+    <message>
+        <source>The file %1 cannot be read.</source>
+        <translation>无法读取文件 %1。</translation>
+    </message>
+    <message>
+        <source>The file %1 has %2 bytes, but %3 were declared.</source>
+        <translation>文件 %1 有 %2 字节，但登记的是 %3 字节。</translation>
+    </message>
+    <message>
+        <source>The file %1 changed after it was read: its SHA-256 differs.</source>
+        <translation>文件 %1 在读取后已被修改：其 SHA-256 不一致。</translation>
+    </message>
+    <message>
+        <source>Test %1 holds no printed record.</source>
+        <translation>检验 %1 没有已打印的检验记录。</translation>
+    </message>
+    <message>
+        <source>The archive %1 is open read-only.</source>
+        <translation>档案 %1 以只读方式打开。</translation>
+    </message>
+    <message>
+        <source>The archive has no test %1.</source>
+        <translation>档案中没有检验 %1。</translation>
+    </message>
+    <message>
+        <source>Test %1 was replaced by test %2: amend test %2.</source>
+        <translation>检验 %1 已被检验 %2 取代：请更正检验 %2。</translation>
+    </message>
+    <message>
+        <source>Test %1 is void and cannot be amended.</source>
+        <translation>检验 %1 已作废，不能更正。</translation>
+    </message>
+    <message>
+        <source>A test is voided with a reason.</source>
+        <translation>作废检验必须填写原因。</translation>
+    </message>
+    <message>
+        <source>Test %1 was replaced by test %2: void test %2.</source>
+        <translation>检验 %1 已被检验 %2 取代：请作废检验 %2。</translation>
+    </message>
+    <message>
+        <source>Test %1 was voided on %2 by %3.</source>
+        <translation>检验 %1 已于 %2 由 %3 作废。</translation>
+    </message>
+    <message>
+        <source>The archived content of test %1 is damaged (not JSON).</source>
+        <translation>检验 %1 的存档内容已损坏（不是 JSON）。</translation>
+    </message>
+    <message>
+        <source>The archive %1 does not hold the file %2 (SHA-256 %3).</source>
+        <translation>档案 %1 中没有文件 %2（SHA-256 %3）。</translation>
+    </message>
+    <message>
+        <source>The file %1 in the archive %2 does not match its SHA-256.</source>
+        <translation>档案 %2 中的文件 %1 与其 SHA-256 不一致。</translation>
+    </message>
+    <message>
+        <source>The folder %1 cannot be created.</source>
+        <translation>无法创建文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>The file %1 cannot be written.</source>
+        <translation>无法写入文件 %1。</translation>
+    </message>
+    <message>
+        <source>Sync uploads a folder archive to an archive server.</source>
+        <translation>同步是把文件夹档案上传到档案服务器。</translation>
+    </message>
+    <message>
+        <source>The archive %1 is read-only: its tests cannot be marked as synced.</source>
+        <translation>档案 %1 为只读：无法把其中的检验标记为已同步。</translation>
+    </message>
+    <message>
+        <source>The server holds test %1 with other content.</source>
+        <translation>服务器上的检验 %1 内容与本地不同。</translation>
+    </message>
+    <message>
+        <source>The version it replaces is not on the server.</source>
+        <translation>它所取代的版本不在服务器上。</translation>
+    </message>
+    <message>
+        <source>The test it voids is not on the server.</source>
+        <translation>它所作废的检验不在服务器上。</translation>
+    </message>
+    <message>
+        <source>The disk of the archive is full: %1 cannot be written; nothing was saved.</source>
+        <translation>档案所在磁盘已满：无法写入 %1；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive&apos;s file store cannot be written (read-only): %1; nothing was saved.</source>
+        <translation>档案的文件存储无法写入（只读）：%1；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>Nothing can be written into %1.</source>
+        <translation>无法在 %1 中写入文件。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be made read-only.</source>
+        <translation>无法将 %1 设为只读。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be stored.</source>
+        <translation>无法存储 %1。</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a SHA-256.</source>
+        <translation>“%1”不是 SHA-256。</translation>
+    </message>
+    <message>
+        <source>The store folder %1 cannot be created.</source>
+        <translation>无法创建文件存储文件夹 %1。</translation>
+    </message>
+    <message>
+        <source>The data changed after they were read: their SHA-256 is no longer %1.</source>
+        <translation>数据在读取后已被修改：其 SHA-256 已不再是 %1。</translation>
+    </message>
+    <message>
+        <source>%1 changed after it was read: its SHA-256 is no longer %2.</source>
+        <translation>%1 在读取后已被修改：其 SHA-256 已不再是 %2。</translation>
+    </message>
+    <message>
+        <source>The file %1 is missing from the store.</source>
+        <translation>文件存储中缺少文件 %1。</translation>
+    </message>
+    <message>
+        <source>%1 does not match its SHA-256: it was changed.</source>
+        <translation>%1 与其 SHA-256 不一致：文件已被改动。</translation>
+    </message>
+    <message>
+        <source>The database driver %1 is not installed (package %2).</source>
+        <translation>未安装数据库驱动 %1（软件包 %2）。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 did not accept the login without its password (put it in ~/.pgpass or PGPASSWORD).</source>
+        <translation>档案服务器 %1 不接受无密码的登录（请将密码写入 ~/.pgpass 或 PGPASSWORD）。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 refuses this.</source>
+        <translation>档案服务器 %1 拒绝了此操作。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 stayed busy with other saves; nothing was saved.</source>
+        <translation>档案服务器 %1 一直忙于其他保存；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The disk of the archive server %1 is full; nothing was saved.</source>
+        <translation>档案服务器 %1 的磁盘已满；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive on %1 is open read-only; nothing was saved.</source>
+        <translation>%1 上的档案以只读方式打开；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 reports damaged data.</source>
+        <translation>档案服务器 %1 报告数据已损坏。</translation>
+    </message>
+    <message>
+        <source>%1 holds no BrakeLab archive.</source>
+        <translation>%1 上没有 BrakeLab 档案。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 cannot be reached: check the network and the address.</source>
+        <translation>无法连接档案服务器 %1：请检查网络和地址。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 reported an error.</source>
+        <translation>档案服务器 %1 报告了错误。</translation>
+    </message>
+    <message>
+        <source>The disk of the archive %1 is full; nothing was saved.</source>
+        <translation>档案 %1 所在磁盘已满；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive %1 cannot be written (read-only); nothing was saved.</source>
+        <translation>档案 %1 无法写入（只读）；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive %1 stayed locked by another program; nothing was saved.</source>
+        <translation>档案 %1 一直被其他程序锁定；未保存任何内容。</translation>
+    </message>
+    <message>
+        <source>The archive database %1 is damaged.</source>
+        <translation>档案数据库 %1 已损坏。</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab archive.</source>
+        <translation>%1 不是 BrakeLab 档案。</translation>
+    </message>
+    <message>
+        <source>The archive database %1 reported an error.</source>
+        <translation>档案数据库 %1 报告了错误。</translation>
+    </message>
+    <message>
+        <source>This version of BrakeLab has no statement for the database driver %1.</source>
+        <translation>本版本 BrakeLab 没有适用于数据库驱动 %1 的语句。</translation>
+    </message>
+    <message>
+        <source>%1 is open read-only.</source>
+        <translation>%1 以只读方式打开。</translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not an archive server address; the form is postgresql://USER@HOST[:PORT]/DBNAME.</source>
+        <translation>“%1”不是档案服务器地址；格式为 postgresql://登录账号@主机[:端口]/数据库。</translation>
+    </message>
+    <message>
+        <source>The archive server address must not hold the password: put it in ~/.pgpass (or PGPASSWORD), or let BrakeLab ask for it.</source>
+        <translation>档案服务器地址中不得包含密码：请将密码写入 ~/.pgpass（或 PGPASSWORD），或由 BrakeLab 询问。</translation>
+    </message>
+    <message>
+        <source>The signing library could not be initialised.</source>
+        <translation>无法初始化签名库。</translation>
+    </message>
+    <message>
+        <source>%1 exists already: a station key is never overwritten.</source>
+        <translation>%1 已存在：本站密钥从不覆盖。</translation>
+    </message>
+    <message>
+        <source>The public key file of the station key %1 cannot be written.</source>
+        <translation>无法写入本站密钥 %1 的公钥文件。</translation>
+    </message>
+    <message>
+        <source>There is no station key %1.</source>
+        <translation>本站密钥 %1 不存在。</translation>
+    </message>
+    <message>
+        <source>The station key %1 belongs to another user: only its owner uses it.</source>
+        <translation>本站密钥 %1 属于其他用户：只有其所有者才能使用。</translation>
+    </message>
+    <message>
+        <source>The station key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation>其他用户可以读取或修改本站密钥 %1：请将其设为仅所有者可读。</translation>
+    </message>
+    <message>
+        <source>%1 is not a BrakeLab station key.</source>
+        <translation>%1 不是 BrakeLab 本站密钥。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is damaged: its two halves do not match.</source>
+        <translation>本站密钥 %1 已损坏：其两部分不一致。</translation>
     </message>
 </context>
 <context>

@@ -333,6 +333,18 @@ QString arg(const QStringList &args, int i)
     return i < args.size() ? args.at(i) : QString();
 }
 
+/// The number of a session's log file as the operator counts it (the file counts from 0).
+QString sourceNumber(const QStringList &args)
+{
+    return QString::number(arg(args, 0).toLongLong() + 1);
+}
+
+/// "brakelab_operator or brakelab_supervisor" in the words of the interface.
+QString roles(const QString &names)
+{
+    return names.split(QLatin1String(" or ")).join(Labels::tr(" or "));
+}
+
 } // namespace
 
 QString Labels::message(core::MessageCode code, const QStringList &a)
@@ -407,6 +419,323 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::JournalWriteFailed:
         return tr("The received bytes could not be written to the journal: check that the disk "
                   "is not full.");
+    case MessageCode::SessionNotJson:
+        return tr("The file is not valid JSON: it is damaged or cut short.");
+    case MessageCode::SessionNoObject:
+        return tr("The file holds JSON, but no BrakeLab session.");
+    case MessageCode::SessionFormatKey:
+        return tr("The file is not a BrakeLab session: it lacks the mark of a session file.");
+    case MessageCode::SessionVersion:
+        return tr("The session file is of version %1; this version of BrakeLab reads session "
+                  "files up to version %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyNotDateTime:
+        return tr("%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotNumberOrNull:
+        return tr("%1 must be a number or empty.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotNumber:
+        return tr("%1 must be a number.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotWholeNumber:
+        return tr("%1 must be a whole number, 0 or more.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotBool:
+        return tr("%1 must be yes or no (true or false).")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotText:
+        return tr("%1 must be text.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotObject:
+        return tr("%1 must be a group of values ({…}).")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotObjectOrNull:
+        return tr("%1 must be a group of values ({…}) or empty.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotArray:
+        return tr("%1 must be a list ([…]).")
+            .arg(arg(a, 0));
+    case MessageCode::KeyNotOneOf:
+        return tr("%1 must be one of: %2.")
+            .arg(arg(a, 0), a.mid(1).join(tr(", ")));
+    case MessageCode::KeyUnknown:
+        return tr("%1 holds the unknown key '%2'.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyTooManyAxles:
+        return tr("%1 lists more than %2 axles.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyBaseIncomplete:
+        return tr("%1 needs a valid latitude, longitude and height of the base station.")
+            .arg(arg(a, 0));
+    case MessageCode::KeyBadBudget:
+        return tr("%1 is not a valid measurement uncertainty budget.")
+            .arg(arg(a, 0));
+    case MessageCode::SourceFormatUnknown:
+        return tr("Log file %1 of the session is of an unknown format.")
+            .arg(sourceNumber(a));
+    case MessageCode::SourceEncodingUnknown:
+        return tr("The data embedded for log file %1 of the session are of an unknown encoding.")
+            .arg(sourceNumber(a));
+    case MessageCode::SourceDataCorrupt:
+        return tr("The data embedded for log file %1 of the session are damaged.")
+            .arg(sourceNumber(a));
+    case MessageCode::SourceNoSha:
+        return tr("Log file %1 of the session has no SHA-256.")
+            .arg(sourceNumber(a));
+    case MessageCode::SourceShaMismatch:
+        return tr("The data embedded for log file %1 of the session do not match their "
+                  "SHA-256: they were changed.")
+            .arg(sourceNumber(a));
+    case MessageCode::SourceNoData:
+        return tr("Log file %1 of the session has neither embedded data nor a path to its file.")
+            .arg(sourceNumber(a));
+    case MessageCode::ArchiveInitNeedsServer:
+        return tr("Only an archive server is initialised "
+                  "(postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is created by "
+                  "its first save.");
+    case MessageCode::ArchiveNoRolesInFolder:
+        return tr("Roles are held by an archive server; a folder archive has none.");
+    case MessageCode::ArchiveUnknownRole:
+        return tr("Unknown role '%1': operator, supervisor or auditor.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoLogin:
+        return tr("The server %1 has no login '%2': its administrator creates it first.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveRoleNeeded:
+        return tr("The archive server %1 does not let the login %2 do this: it needs the role %3.")
+            .arg(arg(a, 0), arg(a, 1), roles(arg(a, 3)));
+    case MessageCode::ArchiveIsAFile:
+        return tr("%1 is a file; an archive is a folder holding %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveFolderNotCreated:
+        return tr("The archive folder %1 cannot be created.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveFolderReadOnly:
+        return tr("The archive folder %1 is read-only: tests cannot be saved there.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNone:
+        return tr("There is no archive in %1.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoSchemaVersion:
+        return tr("%1 has no valid schema version.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNotArchiveOrDamaged:
+        return tr("%1 is not a BrakeLab archive or is damaged.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNewerSchema:
+        return tr("The archive %1 has schema version %2; this BrakeLab %4 reads up to version %3.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::ArchiveServerNotCreated:
+        return tr("The database %1 holds no BrakeLab archive yet: its administrator "
+                  "creates it first.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerOldSchema:
+        return tr("The archive %1 has schema version %2: its administrator upgrades it to "
+                  "version %3.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFolderHoldsNone:
+        return tr("%1 holds no archive (opened read-only: none can be created).")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNeedsUpgrade:
+        return tr("The archive %1 has schema version %2 and must be upgraded to version "
+                  "%3, which needs write access.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveForeignDatabase:
+        return tr("%1 is a database, but not a BrakeLab archive.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveFileRole:
+        return tr("The file %1 has an unknown role '%2'.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNotFileName:
+        return tr("'%1' is not a file name.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveFileNoSha:
+        return tr("The file %1 has no SHA-256.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoLog:
+        return tr("A test needs at least one log file.");
+    case MessageCode::ArchiveLogsResults:
+        return tr("%1 log files but %2 results.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveFileNotRead:
+        return tr("The file %1 cannot be read.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveFileSize:
+        return tr("The file %1 has %2 bytes, but %3 were declared.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFileChanged:
+        return tr("The file %1 changed after it was read: its SHA-256 differs.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoRecord:
+        return tr("Test %1 holds no printed record.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveOpenReadOnly:
+        return tr("The archive %1 is open read-only.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoTest:
+        return tr("The archive has no test %1.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveReplacedAmend:
+        return tr("Test %1 was replaced by test %2: amend test %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveVoidNotAmended:
+        return tr("Test %1 is void and cannot be amended.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveVoidNeedsReason:
+        return tr("A test is voided with a reason.");
+    case MessageCode::ArchiveReplacedVoid:
+        return tr("Test %1 was replaced by test %2: void test %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveVoidedOn:
+        return tr("Test %1 was voided on %2 by %3.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveContentNotJson:
+        return tr("The archived content of test %1 is damaged (not JSON).")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveMissingFile:
+        return tr("The archive %1 does not hold the file %2 (SHA-256 %3).")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::ArchiveFileMismatch:
+        return tr("The file %1 in the archive %2 does not match its SHA-256.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveNotCreated:
+        return tr("The folder %1 cannot be created.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveFileNotWritten:
+        return tr("The file %1 cannot be written.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveSyncDirection:
+        return tr("Sync uploads a folder archive to an archive server.");
+    case MessageCode::ArchiveSyncReadOnly:
+        return tr("The archive %1 is read-only: its tests cannot be marked as synced.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerOtherContent:
+        return tr("The server holds test %1 with other content.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveSyncNoPrevious:
+        return tr("The version it replaces is not on the server.");
+    case MessageCode::ArchiveSyncNoVoided:
+        return tr("The test it voids is not on the server.");
+    case MessageCode::ArchiveStoreDiskFull:
+        return tr("The disk of the archive is full: %1 cannot be written; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveStoreReadOnly:
+        return tr("The archive's file store cannot be written (read-only): %1; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveCannotWriteInto:
+        return tr("Nothing can be written into %1.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveCannotMakeReadOnly:
+        return tr("%1 cannot be made read-only.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveCannotStore:
+        return tr("%1 cannot be stored.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNotSha:
+        return tr("'%1' is not a SHA-256.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveStoreFolderNotCreated:
+        return tr("The store folder %1 cannot be created.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveStoreChanged:
+        if (arg(a, 0).isEmpty())
+            return tr("The data changed after they were read: their SHA-256 is no longer %1.")
+                .arg(arg(a, 1));
+        return tr("%1 changed after it was read: its SHA-256 is no longer %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveStoreMissing:
+        return tr("The file %1 is missing from the store.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveStoreMismatch:
+        return tr("%1 does not match its SHA-256: it was changed.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveDriverMissing:
+        return tr("The database driver %1 is not installed (package %2).")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveServerPassword:
+        return tr("The archive server %1 did not accept the login without its password "
+                  "(put it in ~/.pgpass or PGPASSWORD).")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerRefuses:
+        return tr("The archive server %1 refuses this.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerBusy:
+        return tr("The archive server %1 stayed busy with other saves; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerFull:
+        return tr("The disk of the archive server %1 is full; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerReadOnly:
+        return tr("The archive on %1 is open read-only; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerDamaged:
+        return tr("The archive server %1 reports damaged data.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerNoArchive:
+        return tr("%1 holds no BrakeLab archive.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerUnreachable:
+        return tr("The archive server %1 cannot be reached: check the network and the address.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveServerError:
+        return tr("The archive server %1 reported an error.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveDiskFull:
+        return tr("The disk of the archive %1 is full; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveReadOnly:
+        return tr("The archive %1 cannot be written (read-only); nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveLocked:
+        return tr("The archive %1 stayed locked by another program; nothing was saved.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveDamaged:
+        return tr("The archive database %1 is damaged.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNotBrakeLab:
+        return tr("%1 is not a BrakeLab archive.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveDatabaseError:
+        return tr("The archive database %1 reported an error.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveNoStatement:
+        return tr("This version of BrakeLab has no statement for the database driver %1.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveDatabaseReadOnly:
+        return tr("%1 is open read-only.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveBadAddress:
+        return tr("'%1' is not an archive server address; the form is "
+                  "postgresql://USER@HOST[:PORT]/DBNAME.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveAddressPassword:
+        return tr("The archive server address must not hold the password: put it in "
+                  "~/.pgpass (or PGPASSWORD), or let BrakeLab ask for it.");
+    case MessageCode::StationKeyNoSodium:
+        return tr("The signing library could not be initialised.");
+    case MessageCode::StationKeyExists:
+        return tr("%1 exists already: a station key is never overwritten.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyPubNotWritten:
+        return tr("The public key file of the station key %1 cannot be written.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyNone:
+        return tr("There is no station key %1.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyOtherOwner:
+        return tr("The station key %1 belongs to another user: only its owner uses it.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyOthersAccess:
+        return tr("The station key %1 can be read or changed by other users: make it "
+                  "readable by its owner only.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyNotAKey:
+        return tr("%1 is not a BrakeLab station key.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyDamaged:
+        return tr("The station key %1 is damaged: its two halves do not match.")
+            .arg(arg(a, 0));
     }
     return QString();
 }

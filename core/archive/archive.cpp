@@ -30,9 +30,11 @@ namespace {
     /// Substring searches that match at most this many tests go through the trigram index.
     constexpr int kIndexedSearchCap = 1000;
 
-    ArchiveError err(ArchiveErrorCode code, const QString &detail)
+    using core::MessageCode;
+
+    ArchiveError err(ArchiveErrorCode code, MessageCode message, QStringList args = {})
     {
-        return ArchiveError { code, detail };
+        return ArchiveError::coded(code, message, std::move(args));
     }
 
     QByteArray sha256Hex(QByteArrayView bytes)
@@ -166,10 +168,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::initServer(const QString &addre
                                                             const QString &password)
 {
     if (!ServerAddress::isServer(address))
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("archive init is for an archive server "
-                                  "(postgresql://USER@HOST[:PORT]/DBNAME); a folder archive is "
-                                  "created by its first save"));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveInitNeedsServer);
     return openServer(address, Access::ReadWrite, password, true);
 }
 
@@ -184,20 +183,15 @@ QStringList Archive::serverRoles()
 std::optional<ArchiveError> Archive::grant(const QString &login, const QString &role)
 {
     if (!isServer())
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("roles are held by an archive server; a folder archive has none"));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNoRolesInFolder);
     if (!serverRoles().contains(role))
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("unknown role '%1': operator, supervisor or auditor").arg(role));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveUnknownRole, { role });
     ArchiveResult<std::vector<Row>> exists = m_db->rows(
         QStringLiteral("SELECT rolcanlogin FROM pg_roles WHERE rolname = CAST(? AS name)"), { login });
     if (!exists)
         return exists.error();
     if (exists->empty())
-        return err(ArchiveErrorCode::NotFound,
-                   QStringLiteral("the server %1 has no login '%2': its administrator creates "
-                                  "it first (createuser %2)")
-                       .arg(m_folder, login));
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoLogin, { m_folder, login });
     // The names are quoted by the server (format %I); no text of the caller enters SQL.
     for (const QString &r : serverRoles()) {
         const QString sql = r == role ? QStringLiteral("SELECT format('GRANT %I TO %I', CAST(? AS text), CAST(? AS text))")
@@ -229,13 +223,11 @@ ArchiveError Archive::refused(const ArchiveError &e, const QString &action,
                               const QString &role) const
 {
     if (e.code != ArchiveErrorCode::PermissionDenied
-        || !e.detail.contains(QLatin1String("permission denied")))
+        || e.message != MessageCode::ArchiveServerRefuses
+        || !e.args.value(1).contains(QLatin1String("permission denied")))
         return e;
-    return err(ArchiveErrorCode::PermissionDenied,
-               QStringLiteral("the archive server %1 does not let the login %2 %3: that needs the "
-                              "role %4 (%5)")
-                   .arg(m_folder, m_login, action, role,
-                        e.detail.section(QLatin1String("refuses this: "), -1)));
+    return err(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveRoleNeeded,
+               { m_folder, m_login, action, role, e.args.value(1) });
 }
 
 ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Access access,
@@ -246,9 +238,8 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
     QString folder = QDir::cleanPath(QFileInfo(path).absoluteFilePath());
     if (QFileInfo(folder).isFile()) {
         if (QFileInfo(folder).fileName() != databaseFileName())
-            return err(ArchiveErrorCode::NotAnArchive,
-                       QStringLiteral("%1 is a file; an archive is a folder holding %2")
-                           .arg(QDir::toNativeSeparators(folder), databaseFileName()));
+            return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveIsAFile,
+                       { QDir::toNativeSeparators(folder), databaseFileName() });
         folder = QFileInfo(folder).absolutePath();
     }
     const QString dbFile = folder + u'/' + databaseFileName();
@@ -258,15 +249,13 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
             return err(QFileInfo(QFileInfo(folder).absolutePath()).isWritable()
                            ? ArchiveErrorCode::Io
                            : ArchiveErrorCode::ReadOnly,
-                       QStringLiteral("cannot create the archive folder %1").arg(shown));
+                       MessageCode::ArchiveFolderNotCreated, { shown });
         // The database's journal files are created beside it, and the store too.
         if (!QFileInfo(folder).isWritable()
             || (QFileInfo::exists(dbFile) && !QFileInfo(dbFile).isWritable()))
-            return err(ArchiveErrorCode::ReadOnly,
-                       QStringLiteral("the archive folder %1 is read-only: tests cannot be saved "
-                                      "there").arg(shown));
+            return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveFolderReadOnly, { shown });
     } else if (!QFileInfo::exists(dbFile)) {
-        return err(ArchiveErrorCode::NotFound, QStringLiteral("no archive in %1").arg(shown));
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNone, { shown });
     }
     ArchiveResult<std::unique_ptr<Db>> db = Db::open(
         dbFile, access == Access::ReadWrite ? Db::Access::ReadWrite : Db::Access::ReadOnly,
@@ -292,8 +281,8 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &pat
     if (QFileInfo(folder).isFile())
         folder = QFileInfo(folder).absolutePath();
     if (!QFileInfo::exists(folder + u'/' + databaseFileName()))
-        return err(ArchiveErrorCode::NotFound,
-                   QStringLiteral("no archive in %1").arg(QDir::toNativeSeparators(folder)));
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNone,
+                   { QDir::toNativeSeparators(folder) });
     ArchiveResult<std::unique_ptr<Archive>> a = open(folder, Access::ReadWrite);
     if (!a && a.error().code == ArchiveErrorCode::ReadOnly)
         return open(folder, Access::ReadOnly);
@@ -317,9 +306,8 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
         bool ok = false;
         const int n = v->toString().toInt(&ok);
         if (!ok || n < 1)
-            return err(ArchiveErrorCode::NotAnArchive,
-                       QStringLiteral("%1 has no valid schema version")
-                           .arg(QDir::toNativeSeparators(databasePath())));
+            return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveNoSchemaVersion,
+                       { QDir::toNativeSeparators(databasePath()) });
         return n;
     };
     // Before any other query: the version this database was written with.
@@ -327,18 +315,15 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
     if (!found) {
         ArchiveError e = found.error();
         if (e.code == ArchiveErrorCode::NotAnArchive || e.code == ArchiveErrorCode::Corrupt)
-            e.detail = QStringLiteral("%1 is not a BrakeLab archive or is damaged (%2)")
-                           .arg(QDir::toNativeSeparators(databasePath()), e.detail);
+            e = err(e.code, MessageCode::ArchiveNotArchiveOrDamaged,
+                    { QDir::toNativeSeparators(databasePath()), e.detail });
         return e;
     }
     m_openedSchemaVersion = *found;
     if (*found > current)
-        return err(ArchiveErrorCode::NewerSchema,
-                   QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version "
-                                  "%2; this BrakeLab " BRAKELAB_VERSION " knows up to %3)")
-                       .arg(QDir::toNativeSeparators(m_folder))
-                       .arg(*found)
-                       .arg(current));
+        return err(ArchiveErrorCode::NewerSchema, MessageCode::ArchiveNewerSchema,
+                   { QDir::toNativeSeparators(m_folder), QString::number(*found),
+                     QString::number(current), QStringLiteral(BRAKELAB_VERSION) });
     if (m_access == Access::ReadWrite && *found > 0)
         for (const QString &sql : d.onOpenWrite)
             if (auto e = m_db->execText(sql); e && e->code != ArchiveErrorCode::Busy)
@@ -348,35 +333,24 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
         return std::nullopt;
     }
     if (!create)
-        return err(ArchiveErrorCode::NotAnArchive,
-                   *found == 0 ? QStringLiteral("the database %1 holds no BrakeLab archive yet: "
-                                                "its administrator creates it with "
-                                                "'brakelab-cli archive init --db %1'")
-                                     .arg(m_folder)
-                               : QStringLiteral("the archive %1 has schema version %2: its "
-                                                "administrator upgrades it to %3 with "
-                                                "'brakelab-cli archive init --db %1'")
-                                     .arg(m_folder)
-                                     .arg(*found)
-                                     .arg(current));
+        return *found == 0
+            ? err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNotCreated, { m_folder })
+            : err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerOldSchema,
+                  { m_folder, QString::number(*found), QString::number(current) });
     if (m_access == Access::ReadOnly)
-        return err(ArchiveErrorCode::ReadOnly,
-                   *found == 0
-                       ? QStringLiteral("%1 holds no archive").arg(QDir::toNativeSeparators(m_folder))
-                       : QStringLiteral("the archive %1 has schema version %2 and must be "
-                                        "upgraded to %3, which needs write access")
-                             .arg(QDir::toNativeSeparators(m_folder))
-                             .arg(*found)
-                             .arg(current));
+        return *found == 0 ? err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveFolderHoldsNone,
+                                 { QDir::toNativeSeparators(m_folder) })
+                           : err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveNeedsUpgrade,
+                                 { QDir::toNativeSeparators(m_folder), QString::number(*found),
+                                   QString::number(current) });
     if (*found == 0) {
         // A new, empty database; one that holds other tables is not ours.
         ArchiveResult<QVariant> objects = m_db->value(Stmt::CountObjects, {}, 0);
         if (!objects)
             return objects.error();
         if (objects->toInt() > 0)
-            return err(ArchiveErrorCode::NotAnArchive,
-                       QStringLiteral("%1 is a database but not a BrakeLab archive")
-                           .arg(QDir::toNativeSeparators(databasePath())));
+            return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveForeignDatabase,
+                       { QDir::toNativeSeparators(databasePath()) });
         for (const QString &sql : d.onCreate)
             if (auto e = m_db->execText(sql))
                 return e;
@@ -424,20 +398,18 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         if (f.role == QLatin1String("log"))
             ++logs;
         else if (f.role != QLatin1String("record"))
-            return err(ArchiveErrorCode::InvalidInput,
-                       QStringLiteral("file %1 has an unknown role '%2'").arg(f.name, f.role));
+            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileRole,
+                       { f.name, f.role });
         if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\'))
-            return err(ArchiveErrorCode::InvalidInput,
-                       QStringLiteral("'%1' is not a file name").arg(f.name));
+            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNotFileName, { f.name });
         if (!isHex64(f.sha256Hex))
-            return err(ArchiveErrorCode::InvalidInput,
-                       QStringLiteral("file %1 has no SHA-256").arg(f.name));
+            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileNoSha, { f.name });
     }
     if (logs == 0)
-        return err(ArchiveErrorCode::InvalidInput, QStringLiteral("a test needs at least one log"));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNoLog);
     if (test.analysis.size() != logs)
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("%1 logs but %2 results").arg(logs).arg(test.analysis.size()));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveLogsResults,
+                   { QString::number(logs), QString::number(test.analysis.size()) });
     return std::nullopt;
 }
 
@@ -449,21 +421,16 @@ std::optional<ArchiveError> Archive::storeFilesOnServer(const NewTest &test)
         if (bytes.isEmpty() && !f.path.isEmpty()) {
             QFile in(f.path);
             if (!in.open(QIODevice::ReadOnly))
-                return err(ArchiveErrorCode::Io, QStringLiteral("cannot read %1: %2")
-                                                     .arg(QDir::toNativeSeparators(f.path),
-                                                          in.errorString()));
+                return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead,
+                           { QDir::toNativeSeparators(f.path), in.errorString() });
             bytes = in.readAll();
         }
         if (bytes.size() != f.sizeBytes)
-            return err(ArchiveErrorCode::InvalidInput,
-                       QStringLiteral("file %1: %2 bytes given, %3 declared")
-                           .arg(f.name)
-                           .arg(bytes.size())
-                           .arg(f.sizeBytes));
+            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
+                       { f.name, QString::number(bytes.size()), QString::number(f.sizeBytes) });
         if (sha256Hex(bytes) != f.sha256Hex)
-            return err(ArchiveErrorCode::StoreMismatch,
-                       QStringLiteral("file %1 changed since it was read: its SHA-256 differs")
-                           .arg(f.name));
+            return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileChanged,
+                       { f.name });
         if (auto e = m_db->exec(Stmt::StorePut,
                                 { QString::fromLatin1(f.sha256Hex), f.sizeBytes, bytes }))
             return e;
@@ -476,11 +443,9 @@ std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
     for (const NewFile &f : test.files) {
         if (!f.bytes.isEmpty() || f.path.isEmpty()) {
             if (f.bytes.size() != f.sizeBytes)
-                return err(ArchiveErrorCode::InvalidInput,
-                           QStringLiteral("file %1: %2 bytes given, %3 declared")
-                               .arg(f.name)
-                               .arg(f.bytes.size())
-                               .arg(f.sizeBytes));
+                return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
+                           { f.name, QString::number(f.bytes.size()),
+                             QString::number(f.sizeBytes) });
             if (auto e = m_store.put(f.bytes, f.sha256Hex))
                 return e;
         } else if (auto e = m_store.putFile(f.path, f.sha256Hex)) {
@@ -666,8 +631,8 @@ ArchiveResult<IssuedRecord> Archive::issuedRecord(const ArchivedVersion &version
     if (!version.recordNumber().isEmpty())
         r.number = version.recordNumber();
     if (r.number.isEmpty())
-        return ArchiveError { ArchiveErrorCode::NotFound,
-                              QStringLiteral("test %1 holds no printed record").arg(version.id) };
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoRecord,
+                   { QString::number(version.id) });
     if (!r.issued.isValid())
         r.issued = version.created.toUTC();
     if (r.language.isEmpty())
@@ -686,8 +651,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
                                           bool allowDuplicate)
 {
     if (m_access == Access::ReadOnly)
-        return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
-                                                   .arg(QDir::toNativeSeparators(m_folder)));
+        return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
+                   { QDir::toNativeSeparators(m_folder) });
     if (auto e = checkFiles(test))
         return *e;
     // The files first: a process killed after this and before the commit leaves files that no
@@ -746,23 +711,22 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
             if (!prev)
                 return prev.error();
             if (prev->empty())
-                return err(ArchiveErrorCode::NotFound,
-                           QStringLiteral("the archive has no test %1").arg(*replaces));
+                return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
+                           { QString::number(*replaces) });
             const Row &p = prev->front();
             ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { *replaces });
             if (!successor)
                 return successor.error();
             if (successor->isValid() && !successor->isNull())
-                return err(ArchiveErrorCode::Conflict,
-                           QStringLiteral("test %1 was replaced by %2: amend %2")
-                               .arg(*replaces)
-                               .arg(successor->toLongLong()));
+                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
+                           { QString::number(*replaces),
+                             QString::number(successor->toLongLong()) });
             ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { *replaces });
             if (!voided)
                 return voided.error();
             if (!voided->empty())
-                return err(ArchiveErrorCode::Conflict,
-                           QStringLiteral("test %1 is void and cannot be amended").arg(*replaces));
+                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
+                           { QString::number(*replaces) });
             testId = p.at(2).toLongLong();
             testUuid = p.at(3).toString();
             version = p.at(4).toInt() + 1;
@@ -841,33 +805,30 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
                                           const QString &operatorName)
 {
     if (reason.trimmed().isEmpty())
-        return err(ArchiveErrorCode::InvalidInput, QStringLiteral("a test is voided with a reason"));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveVoidNeedsReason);
     if (m_access == Access::ReadOnly)
-        return err(ArchiveErrorCode::ReadOnly, QStringLiteral("the archive %1 is open read-only")
-                                                   .arg(QDir::toNativeSeparators(m_folder)));
+        return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
+                   { QDir::toNativeSeparators(m_folder) });
     VoidMark mark;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         ArchiveResult<std::vector<Row>> row = m_db->rows(Stmt::VersionById, { id });
         if (!row)
             return row.error();
         if (row->empty())
-            return err(ArchiveErrorCode::NotFound, QStringLiteral("the archive has no test %1").arg(id));
+            return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest, { QString::number(id) });
         ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { id });
         if (!successor)
             return successor.error();
         if (successor->isValid() && !successor->isNull())
-            return err(ArchiveErrorCode::Conflict,
-                       QStringLiteral("test %1 was replaced by %2: void %2")
-                           .arg(id)
-                           .arg(successor->toLongLong()));
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedVoid,
+                       { QString::number(id), QString::number(successor->toLongLong()) });
         ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
         if (!voided)
             return voided.error();
         if (!voided->empty())
-            return err(ArchiveErrorCode::Conflict,
-                       QStringLiteral("test %1 was voided on %2 by %3")
-                           .arg(id)
-                           .arg(voided->front().at(1).toString(), voided->front().at(2).toString()));
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidedOn,
+                       { QString::number(id), voided->front().at(1).toString(),
+                         voided->front().at(2).toString() });
         ArchiveResult<QVariant> next = m_db->value(Stmt::NextVoidId, {}, 1);
         if (!next)
             return next.error();
@@ -1009,7 +970,7 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
     if (!rows)
         return rows.error();
     if (rows->empty())
-        return err(ArchiveErrorCode::NotFound, QStringLiteral("the archive has no test %1").arg(id));
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest, { QString::number(id) });
     const Row &r = rows->front();
     ArchivedVersion v;
     v.id = r.at(0).toLongLong();
@@ -1026,8 +987,8 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
     QJsonParseError pe;
     v.json = QJsonDocument::fromJson(v.content, &pe).object();
     if (pe.error != QJsonParseError::NoError)
-        return err(ArchiveErrorCode::Corrupt,
-                   QStringLiteral("test %1: its content is not JSON (%2)").arg(id).arg(pe.errorString()));
+        return err(ArchiveErrorCode::Corrupt, MessageCode::ArchiveContentNotJson,
+                   { QString::number(id), pe.errorString() });
     ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { id });
     if (!files)
         return files.error();
@@ -1120,28 +1081,25 @@ ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
     if (!rows)
         return rows.error();
     if (rows->empty())
-        return err(ArchiveErrorCode::NotFound,
-                   QStringLiteral("the archive %1 does not hold the file %2 (%3)")
-                       .arg(m_folder, file.name, QString::fromLatin1(file.sha256Hex)));
+        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveMissingFile,
+                   { m_folder, file.name, QString::fromLatin1(file.sha256Hex) });
     const QByteArray bytes = rows->front().front().toByteArray();
     if (sha256Hex(bytes) != file.sha256Hex)
-        return err(ArchiveErrorCode::StoreMismatch,
-                   QStringLiteral("the file %1 in the archive %2 does not match its SHA-256")
-                       .arg(file.name, m_folder));
+        return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileMismatch,
+                   { file.name, m_folder });
     return bytes;
 }
 
 ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, const QString &folder) const
 {
     if (!QDir().mkpath(folder))
-        return err(ArchiveErrorCode::Io,
-                   QStringLiteral("cannot create %1").arg(QDir::toNativeSeparators(folder)));
+        return err(ArchiveErrorCode::Io, MessageCode::ArchiveNotCreated,
+                   { QDir::toNativeSeparators(folder) });
     auto write = [&](const QString &name, const QByteArray &bytes) -> std::optional<ArchiveError> {
         QSaveFile f(QDir(folder).filePath(name));
         if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
-            return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1: %2")
-                                                 .arg(QDir::toNativeSeparators(f.fileName()),
-                                                      f.errorString()));
+            return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten,
+                       { QDir::toNativeSeparators(f.fileName()), f.errorString() });
         return std::nullopt;
     };
     QStringList written;

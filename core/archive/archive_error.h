@@ -30,6 +30,17 @@ struct ArchiveError {
     ArchiveErrorCode code = ArchiveErrorCode::Io;
     QString detail; ///< English, one line, names the file or id concerned
     qint64 id = 0;  ///< Duplicate: the test (its current version) that holds them
+    /// What the detail says, for the ui to word in its language (core/message.h).
+    core::MessageCode message = core::MessageCode::None;
+    QStringList args = {}; ///< the message's names and numbers
+
+    /// An error whose detail is the English text of `message` with `args`.
+    static ArchiveError coded(ArchiveErrorCode code, core::MessageCode message,
+                              QStringList args = {})
+    {
+        ArchiveError e{code, core::messageText(message, args), 0, message, std::move(args)};
+        return e;
+    }
 
     QString toString() const { return detail; }
 };

@@ -22,9 +22,11 @@ namespace {
 
     constexpr int kPage = 200;
 
-    ArchiveError err(ArchiveErrorCode code, const QString &detail)
+    using core::MessageCode;
+
+    ArchiveError err(ArchiveErrorCode code, MessageCode message, QStringList args = {})
     {
-        return ArchiveError { code, detail };
+        return ArchiveError::coded(code, message, std::move(args));
     }
 
     QString nowUtc()
@@ -54,14 +56,10 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                             const std::function<void(const SyncStep &)> &step)
 {
     if (isServer() || !server.isServer())
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("sync uploads a folder archive (--from) to an archive server "
-                                  "(--db postgresql://USER@HOST[:PORT]/DBNAME)"));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveSyncDirection);
     if (m_access == Access::ReadOnly)
-        return err(ArchiveErrorCode::ReadOnly,
-                   QStringLiteral("the archive %1 is read-only: its tests cannot be marked as "
-                                  "synced")
-                       .arg(QDir::toNativeSeparators(m_folder)));
+        return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveSyncReadOnly,
+                   { QDir::toNativeSeparators(m_folder) });
     const QString key = serverKey(server.folder());
     SyncReport report;
     QSet<QString> marked;
@@ -161,9 +159,8 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             if (!there->empty()) {
                 serverId = there->front().at(0).toLongLong();
                 if (there->front().at(2).toString() != sha)
-                    return err(ArchiveErrorCode::Conflict,
-                               QStringLiteral("the server holds test %1 with other content")
-                                   .arg(serverId));
+                    return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveServerOtherContent,
+                               { QString::number(serverId) });
                 return std::nullopt;
             }
             for (std::size_t i = 0; i < files->size(); ++i) {
@@ -186,8 +183,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                 if (!prev)
                     return prev.error();
                 if (first->empty() || prev->empty())
-                    return err(ArchiveErrorCode::Conflict,
-                               QStringLiteral("the version it replaces is not on the server"));
+                    return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoPrevious);
                 testId = first->front().at(1).toLongLong();
                 previousId = prev->front().at(0).toLongLong();
             }
@@ -248,8 +244,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             if (!target)
                 return target.error();
             if (target->empty())
-                return err(ArchiveErrorCode::Conflict,
-                           QStringLiteral("the test it voids is not on the server"));
+                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoVoided);
             ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVoidId, {}, 1);
             if (!next)
                 return next.error();

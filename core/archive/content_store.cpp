@@ -33,18 +33,18 @@ namespace {
     }
 
 #ifdef Q_OS_UNIX
-    ArchiveError fromErrno(int err, const QString &what)
+    /// `what` failed on `path` (a message whose args are the path and the system's words).
+    ArchiveError fromErrno(int err, core::MessageCode what, const QString &path)
     {
-        const QString text = what + QStringLiteral(": ") + QString::fromLocal8Bit(std::strerror(err));
+        const QStringList args { path, QString::fromLocal8Bit(std::strerror(err)) };
+        const QString text = core::messageText(what, args);
         if (err == ENOSPC || err == EDQUOT || err == EFBIG)
-            return { ArchiveErrorCode::DiskFull,
-                QStringLiteral("the disk of the archive is full; nothing was saved (%1)").arg(text) };
+            return ArchiveError::coded(ArchiveErrorCode::DiskFull,
+                                       core::MessageCode::ArchiveStoreDiskFull, { path, text });
         if (err == EROFS || err == EACCES || err == EPERM)
-            return { ArchiveErrorCode::ReadOnly,
-                QStringLiteral("the archive's store cannot be written (read-only); nothing was "
-                               "saved (%1)")
-                    .arg(text) };
-        return { ArchiveErrorCode::Io, text };
+            return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
+                                       core::MessageCode::ArchiveStoreReadOnly, { path, text });
+        return ArchiveError::coded(ArchiveErrorCode::Io, what, args);
     }
 
     bool writeAll(int fd, const char *data, qint64 size)
@@ -99,8 +99,8 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
                                                 const QString *path)
 {
     if (!isSha256Hex(sha))
-        return ArchiveError { ArchiveErrorCode::InvalidInput,
-            QStringLiteral("'%1' is not a SHA-256").arg(QString::fromLatin1(sha)) };
+        return ArchiveError::coded(ArchiveErrorCode::InvalidInput, core::MessageCode::ArchiveNotSha,
+                                   { QString::fromLatin1(sha) });
     const QString target = pathOf(sha);
     const QString shown = QDir::toNativeSeparators(target);
     if (QFileInfo::exists(target))
@@ -108,20 +108,18 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     const QString tmpFolder = m_folder + QStringLiteral("/tmp");
     const QString targetFolder = QFileInfo(target).absolutePath();
     if (!QDir().mkpath(tmpFolder) || !QDir().mkpath(targetFolder)) {
-        const QString what = QStringLiteral("cannot create the store folder %1")
-                                 .arg(QDir::toNativeSeparators(m_folder));
         const QFileInfo fi(m_folder);
-        return ArchiveError { fi.exists() && !fi.isWritable() ? ArchiveErrorCode::ReadOnly
-                                                              : ArchiveErrorCode::Io,
-            what };
+        return ArchiveError::coded(fi.exists() && !fi.isWritable() ? ArchiveErrorCode::ReadOnly
+                                                                   : ArchiveErrorCode::Io,
+                                   core::MessageCode::ArchiveStoreFolderNotCreated,
+                                   { QDir::toNativeSeparators(m_folder) });
     }
     QFile source;
     if (path) {
         source.setFileName(*path);
         if (!source.open(QIODevice::ReadOnly))
-            return ArchiveError { ArchiveErrorCode::Io, QStringLiteral("cannot read %1: %2")
-                                                            .arg(QDir::toNativeSeparators(*path),
-                                                                 source.errorString()) };
+            return ArchiveError::coded(ArchiveErrorCode::Io, core::MessageCode::ArchiveFileNotRead,
+                                       { QDir::toNativeSeparators(*path), source.errorString() });
     }
     const QString tmp = tmpFolder + QStringLiteral("/%1.%2.%3")
                                         .arg(QString::fromLatin1(sha.left(16)))
@@ -132,17 +130,17 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     const QByteArray tmpName = QFile::encodeName(tmp);
     const int fd = ::open(tmpName.constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd < 0)
-        return fromErrno(errno, QStringLiteral("cannot write into %1")
-                                    .arg(QDir::toNativeSeparators(tmpFolder)));
-    auto fail = [&](int err, const QString &what) {
+        return fromErrno(errno, core::MessageCode::ArchiveCannotWriteInto,
+                         QDir::toNativeSeparators(tmpFolder));
+    auto fail = [&](int err, core::MessageCode what) {
         ::close(fd);
         ::unlink(tmpName.constData());
-        return fromErrno(err, what);
+        return fromErrno(err, what, shown);
     };
     if (bytes) {
         hash.addData(*bytes);
         if (!writeAll(fd, bytes->constData(), bytes->size()))
-            return fail(errno, QStringLiteral("cannot write %1").arg(shown));
+            return fail(errno, core::MessageCode::ArchiveFileNotWritten);
     } else {
         QByteArray chunk;
         while (!source.atEnd()) {
@@ -150,32 +148,33 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
             if (chunk.isEmpty() && source.error() != QFileDevice::NoError) {
                 ::close(fd);
                 ::unlink(tmpName.constData());
-                return ArchiveError { ArchiveErrorCode::Io,
-                    QStringLiteral("cannot read %1: %2")
-                        .arg(QDir::toNativeSeparators(*path), source.errorString()) };
+                return ArchiveError::coded(ArchiveErrorCode::Io,
+                                           core::MessageCode::ArchiveFileNotRead,
+                                           { QDir::toNativeSeparators(*path),
+                                             source.errorString() });
             }
             hash.addData(chunk);
             if (!writeAll(fd, chunk.constData(), chunk.size()))
-                return fail(errno, QStringLiteral("cannot write %1").arg(shown));
+                return fail(errno, core::MessageCode::ArchiveFileNotWritten);
         }
     }
     if (hash.result().toHex() != sha) {
         ::close(fd);
         ::unlink(tmpName.constData());
-        return ArchiveError { ArchiveErrorCode::StoreMismatch,
-            QStringLiteral("%1 changed since it was read: its SHA-256 is no longer %2")
-                .arg(path ? QDir::toNativeSeparators(*path) : QStringLiteral("the data"),
-                     QString::fromLatin1(sha)) };
+        return ArchiveError::coded(ArchiveErrorCode::StoreMismatch,
+                                   core::MessageCode::ArchiveStoreChanged,
+                                   { path ? QDir::toNativeSeparators(*path) : QString(),
+                                     QString::fromLatin1(sha) });
     }
     // On the disk before anything refers to it; read-only from the start.
     if (::fsync(fd) != 0)
-        return fail(errno, QStringLiteral("cannot write %1").arg(shown));
+        return fail(errno, core::MessageCode::ArchiveFileNotWritten);
     if (::fchmod(fd, 0444) != 0)
-        return fail(errno, QStringLiteral("cannot make %1 read-only").arg(shown));
+        return fail(errno, core::MessageCode::ArchiveCannotMakeReadOnly);
     if (::close(fd) != 0) {
         const int err = errno;
         ::unlink(tmpName.constData());
-        return fromErrno(err, QStringLiteral("cannot write %1").arg(shown));
+        return fromErrno(err, core::MessageCode::ArchiveFileNotWritten, shown);
     }
     // link() never replaces an existing name: a file in the store is never rewritten. EEXIST:
     // another process stored the same bytes meanwhile.
@@ -183,7 +182,7 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     const int linkErr = errno;
     ::unlink(tmpName.constData());
     if (linked != 0 && linkErr != EEXIST)
-        return fromErrno(linkErr, QStringLiteral("cannot store %1").arg(shown));
+        return fromErrno(linkErr, core::MessageCode::ArchiveCannotStore, shown);
     syncFolder(targetFolder);
     return std::nullopt;
 #else
@@ -227,17 +226,16 @@ ArchiveResult<QByteArray> ContentStore::get(const QByteArray &sha) const
     const QString path = pathOf(sha);
     QFile f(path);
     if (!f.exists())
-        return ArchiveError { ArchiveErrorCode::NotFound,
-            QStringLiteral("the store has no file %1 (missing)").arg(QDir::toNativeSeparators(path)) };
+        return ArchiveError::coded(ArchiveErrorCode::NotFound, core::MessageCode::ArchiveStoreMissing,
+                                   { QDir::toNativeSeparators(path) });
     if (!f.open(QIODevice::ReadOnly))
-        return ArchiveError { ArchiveErrorCode::Io, QStringLiteral("cannot read %1: %2")
-                                                        .arg(QDir::toNativeSeparators(path),
-                                                             f.errorString()) };
+        return ArchiveError::coded(ArchiveErrorCode::Io, core::MessageCode::ArchiveFileNotRead,
+                                   { QDir::toNativeSeparators(path), f.errorString() });
     QByteArray bytes = f.readAll();
     if (QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex() != sha)
-        return ArchiveError { ArchiveErrorCode::StoreMismatch,
-            QStringLiteral("%1 does not match its SHA-256 (changed)")
-                .arg(QDir::toNativeSeparators(path)) };
+        return ArchiveError::coded(ArchiveErrorCode::StoreMismatch,
+                                   core::MessageCode::ArchiveStoreMismatch,
+                                   { QDir::toNativeSeparators(path) });
     return bytes;
 }
 

@@ -20,9 +20,11 @@ namespace {
     /// Less than this free on the archive's file system makes an I/O error a full disk.
     constexpr qint64 kFullDiskBytes = 4 * 1024 * 1024;
 
-    ArchiveError error(ArchiveErrorCode code, const QString &detail)
+    using core::MessageCode;
+
+    ArchiveError error(ArchiveErrorCode code, MessageCode message, QStringList args = {})
     {
-        return ArchiveError { code, detail };
+        return ArchiveError::coded(code, message, std::move(args));
     }
 
 } // namespace
@@ -55,10 +57,8 @@ ArchiveResult<std::unique_ptr<Db>> Db::open(const QString &file, Access access,
                                             const Dialect &dialect)
 {
     if (!QSqlDatabase::isDriverAvailable(dialect.driver))
-        return error(ArchiveErrorCode::Io,
-                     QStringLiteral("the Qt database driver %1 is not installed (Debian: "
-                                    "libqt6sql6-sqlite)")
-                         .arg(dialect.driver));
+        return error(ArchiveErrorCode::Io, MessageCode::ArchiveDriverMissing,
+                     { dialect.driver, QStringLiteral("libqt6sql6-sqlite") });
     auto attempt = [&](bool fallback) -> ArchiveResult<std::unique_ptr<Db>> {
         std::unique_ptr<Db> d(new Db(dialect, file, access));
         QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
@@ -96,10 +96,8 @@ ArchiveResult<std::unique_ptr<Db>> Db::openServer(const ServerAddress &address,
                                                   const Dialect &dialect)
 {
     if (!QSqlDatabase::isDriverAvailable(dialect.driver))
-        return error(ArchiveErrorCode::Io,
-                     QStringLiteral("the Qt database driver %1 is not installed (Debian: "
-                                    "libqt6sql6-psql)")
-                         .arg(dialect.driver));
+        return error(ArchiveErrorCode::Io, MessageCode::ArchiveDriverMissing,
+                     { dialect.driver, QStringLiteral("libqt6sql6-psql") });
     std::unique_ptr<Db> d(new Db(dialect, address.toString(), access));
     QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
     db.setHostName(address.host);
@@ -137,48 +135,34 @@ ArchiveError Db::classify(const QString &code, const QString &driverText,
             text.remove(QStringLiteral(" (%1)").arg(code));
         if (text.startsWith(QLatin1String("ERROR: ")))
             text = text.mid(7);
-        const QString technical = QStringLiteral(" (%1: %2)").arg(what, text);
         const QString where = m_file; // the server address, without password
+        const QStringList technical { where, what, text };
         if (m_dialect.passwordCodes.contains(code)
             || text.contains(QLatin1String("no password supplied"))
             || text.contains(QLatin1String("password authentication failed")))
-            return error(ArchiveErrorCode::PasswordNeeded,
-                         QStringLiteral("the archive server %1 did not accept the login without "
-                                        "its password (put it in ~/.pgpass or PGPASSWORD)%2")
-                             .arg(where, technical));
+            return error(ArchiveErrorCode::PasswordNeeded, MessageCode::ArchiveServerPassword,
+                         technical);
         if (m_dialect.permissionCodes.contains(code))
-            return error(ArchiveErrorCode::PermissionDenied,
-                         QStringLiteral("the archive server %1 refuses this: %2")
-                             .arg(where, text));
+            return error(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveServerRefuses,
+                         { where, text });
         if (m_dialect.busyCodes.contains(code))
-            return error(ArchiveErrorCode::Busy,
-                         QStringLiteral("the archive server %1 stayed busy with other saves; "
-                                        "nothing was saved%2").arg(where, technical));
+            return error(ArchiveErrorCode::Busy, MessageCode::ArchiveServerBusy, technical);
         if (m_dialect.fullCodes.contains(code))
-            return error(ArchiveErrorCode::DiskFull,
-                         QStringLiteral("the disk of the archive server %1 is full; nothing was "
-                                        "saved%2").arg(where, technical));
+            return error(ArchiveErrorCode::DiskFull, MessageCode::ArchiveServerFull, technical);
         if (m_dialect.readOnlyCodes.contains(code))
-            return error(ArchiveErrorCode::ReadOnly,
-                         QStringLiteral("the archive on %1 is open read-only; nothing was saved%2")
-                             .arg(where, technical));
+            return error(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveServerReadOnly, technical);
         if (m_dialect.corruptCodes.contains(code))
-            return error(ArchiveErrorCode::Corrupt,
-                         QStringLiteral("the archive server %1 reports damaged data%2")
-                             .arg(where, technical));
+            return error(ArchiveErrorCode::Corrupt, MessageCode::ArchiveServerDamaged, technical);
         if (m_dialect.notADatabaseCodes.contains(code))
-            return error(ArchiveErrorCode::NotAnArchive,
-                         QStringLiteral("%1 holds no BrakeLab archive%2").arg(where, technical));
+            return error(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNoArchive,
+                         technical);
         if (code.isEmpty() || code.startsWith(QLatin1String("08"))
             || m_dialect.ioCodes.contains(code))
-            return error(ArchiveErrorCode::Io,
-                         QStringLiteral("cannot reach the archive server %1%2").arg(where, technical));
-        return error(ArchiveErrorCode::Io, QStringLiteral("the archive server %1: %2: %3")
-                                               .arg(where, what, text));
+            return error(ArchiveErrorCode::Io, MessageCode::ArchiveServerUnreachable, technical);
+        return error(ArchiveErrorCode::Io, MessageCode::ArchiveServerError, technical);
     }
     const QString folder = QFileInfo(m_file).absolutePath();
     const QString shownFolder = QDir::toNativeSeparators(folder);
-    const QString technical = QStringLiteral(" (%1: %2)").arg(what, driverText);
     ArchiveErrorCode c = ArchiveErrorCode::Io;
     if (m_dialect.busyCodes.contains(code)) {
         c = ArchiveErrorCode::Busy;
@@ -201,36 +185,29 @@ ArchiveError Db::classify(const QString &code, const QString &driverText,
         else if (m_access == Access::ReadWrite && !QFileInfo(folder).isWritable())
             c = ArchiveErrorCode::ReadOnly;
     }
+    const QString shownFile = QDir::toNativeSeparators(m_file);
     switch (c) {
     case ArchiveErrorCode::DiskFull:
-        return error(c, QStringLiteral("the disk of the archive %1 is full; nothing was saved%2")
-                            .arg(shownFolder, technical));
+        return error(c, MessageCode::ArchiveDiskFull, { shownFolder, what, driverText });
     case ArchiveErrorCode::ReadOnly:
-        return error(c, QStringLiteral("the archive %1 cannot be written (read-only); nothing "
-                                       "was saved%2")
-                            .arg(shownFolder, technical));
+        return error(c, MessageCode::ArchiveReadOnly, { shownFolder, what, driverText });
     case ArchiveErrorCode::Busy:
-        return error(c, QStringLiteral("the archive %1 stayed locked by another program; nothing "
-                                       "was saved%2")
-                            .arg(shownFolder, technical));
+        return error(c, MessageCode::ArchiveLocked, { shownFolder, what, driverText });
     case ArchiveErrorCode::Corrupt:
-        return error(c, QStringLiteral("the archive database %1 is damaged%2")
-                            .arg(QDir::toNativeSeparators(m_file), technical));
+        return error(c, MessageCode::ArchiveDamaged, { shownFile, what, driverText });
     case ArchiveErrorCode::NotAnArchive:
-        return error(c, QStringLiteral("%1 is not a BrakeLab archive%2")
-                            .arg(QDir::toNativeSeparators(m_file), technical));
+        return error(c, MessageCode::ArchiveNotBrakeLab, { shownFile, what, driverText });
     default:
         break;
     }
-    return error(c, what + QStringLiteral(": ") + driverText);
+    return error(c, MessageCode::ArchiveDatabaseError, { shownFile, what, driverText });
 }
 
 ArchiveResult<QSqlQuery *> Db::prepared(const QString &sql)
 {
     Q_ASSERT(QThread::currentThread() == m_thread);
     if (sql.isEmpty())
-        return error(ArchiveErrorCode::Io, QStringLiteral("statement not defined for %1")
-                                               .arg(m_dialect.driver));
+        return error(ArchiveErrorCode::Io, MessageCode::ArchiveNoStatement, { m_dialect.driver });
     auto it = m_cache.find(sql);
     if (it != m_cache.end())
         return it.value().get();
@@ -359,8 +336,8 @@ Db::transaction(const QString &begin, const QStringList &then,
 std::optional<ArchiveError> Db::write(const std::function<std::optional<ArchiveError>()> &body)
 {
     if (m_access == Access::ReadOnly)
-        return error(ArchiveErrorCode::ReadOnly,
-                     QStringLiteral("%1 is open read-only").arg(QDir::toNativeSeparators(m_file)));
+        return error(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveDatabaseReadOnly,
+                     { QDir::toNativeSeparators(m_file) });
     return transaction(m_dialect.beginWrite, m_dialect.writeLock, body);
 }
 

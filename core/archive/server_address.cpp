@@ -8,10 +8,8 @@ namespace brakelab::archive {
 namespace {
     ArchiveError bad(const QString &location, const QString &why)
     {
-        return ArchiveError { ArchiveErrorCode::InvalidInput,
-            QStringLiteral("'%1' is not an archive server address (%2); the form is "
-                           "postgresql://USER@HOST[:PORT]/DBNAME")
-                .arg(location, why) };
+        return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
+                                   core::MessageCode::ArchiveBadAddress, { location, why });
     }
 } // namespace
 
@@ -36,9 +34,8 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
     if (!url.isValid())
         return bad(l, url.errorString());
     if (!url.password().isEmpty())
-        return ArchiveError { ArchiveErrorCode::InvalidInput,
-            QStringLiteral("the archive server address must not hold the password: put it in "
-                           "~/.pgpass (or PGPASSWORD), or let the desktop application ask for it") };
+        return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
+                                   core::MessageCode::ArchiveAddressPassword);
     ServerAddress a;
     a.user = url.userName();
     a.host = url.host();

@@ -15,9 +15,11 @@ namespace brakelab::archive {
 namespace {
     const QByteArray kHeader = "BrakeLab station key (Ed25519)";
 
-    ArchiveError err(ArchiveErrorCode code, const QString &detail)
+    using core::MessageCode;
+
+    ArchiveError err(ArchiveErrorCode code, MessageCode message, QStringList args = {})
     {
-        return ArchiveError { code, detail };
+        return ArchiveError::coded(code, message, std::move(args));
     }
 
     bool ready()
@@ -30,7 +32,7 @@ namespace {
 ArchiveResult<StationKey> StationKey::generate()
 {
     if (!ready())
-        return err(ArchiveErrorCode::Io, QStringLiteral("libsodium could not be initialised"));
+        return err(ArchiveErrorCode::Io, MessageCode::StationKeyNoSodium);
     StationKey k;
     k.m_public.resize(crypto_sign_PUBLICKEYBYTES);
     k.m_secret.resize(crypto_sign_SECRETKEYBYTES);
@@ -43,49 +45,45 @@ std::optional<ArchiveError> StationKey::save(const QString &path) const
 {
     const QString shown = QDir::toNativeSeparators(path);
     if (QFileInfo::exists(path))
-        return err(ArchiveErrorCode::Conflict,
-                   QStringLiteral("%1 exists already: a station key is never overwritten").arg(shown));
+        return err(ArchiveErrorCode::Conflict, MessageCode::StationKeyExists, { shown });
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1: %2").arg(shown, f.errorString()));
+        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
     // Owner-only before a byte of the secret is written.
     f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     f.write(kHeader + "\npublic: " + m_public.toHex() + "\nsecret: " + m_secret.toHex() + '\n');
     if (!f.commit())
-        return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1: %2").arg(shown, f.errorString()));
+        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
     QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     QSaveFile pub(path + QStringLiteral(".pub"));
     if (!pub.open(QIODevice::WriteOnly))
-        return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1.pub").arg(shown));
+        return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten, { shown });
     pub.write(kHeader + " public key\npublic: " + m_public.toHex() + "\nfingerprint: "
               + fingerprint().toLatin1() + '\n');
     if (!pub.commit())
-        return err(ArchiveErrorCode::Io, QStringLiteral("cannot write %1.pub").arg(shown));
+        return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten, { shown });
     return std::nullopt;
 }
 
 ArchiveResult<StationKey> StationKey::load(const QString &path)
 {
     if (!ready())
-        return err(ArchiveErrorCode::Io, QStringLiteral("libsodium could not be initialised"));
+        return err(ArchiveErrorCode::Io, MessageCode::StationKeyNoSodium);
     const QString shown = QDir::toNativeSeparators(path);
     const QFileInfo fi(path);
     if (!fi.exists())
-        return err(ArchiveErrorCode::NotFound, QStringLiteral("no station key %1").arg(shown));
+        return err(ArchiveErrorCode::NotFound, MessageCode::StationKeyNone, { shown });
     if (fi.ownerId() != ::geteuid())
-        return err(ArchiveErrorCode::PermissionDenied,
-                   QStringLiteral("the station key %1 belongs to another user: it is used only by "
-                                  "its owner").arg(shown));
+        return err(ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOtherOwner, { shown });
     const QFileDevice::Permissions others = QFileDevice::ReadGroup | QFileDevice::WriteGroup
         | QFileDevice::ExeGroup | QFileDevice::ReadOther | QFileDevice::WriteOther
         | QFileDevice::ExeOther;
     if (fi.permissions() & others)
-        return err(ArchiveErrorCode::PermissionDenied,
-                   QStringLiteral("the station key %1 can be read or changed by other users: make "
-                                  "it readable by its owner only (chmod 600 %1)").arg(shown));
+        return err(ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOthersAccess,
+                   { shown });
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return err(ArchiveErrorCode::Io, QStringLiteral("cannot read %1: %2").arg(shown, f.errorString()));
+        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead, { shown, f.errorString() });
     const QList<QByteArray> lines = f.read(4096).split('\n');
     StationKey k;
     for (const QByteArray &l : lines) {
@@ -96,13 +94,10 @@ ArchiveResult<StationKey> StationKey::load(const QString &path)
     }
     if (lines.value(0).trimmed() != kHeader || k.m_public.size() != crypto_sign_PUBLICKEYBYTES
         || k.m_secret.size() != crypto_sign_SECRETKEYBYTES)
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("%1 is not a BrakeLab station key (make one with brakelab-cli "
-                                  "keygen -o FILE)").arg(shown));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::StationKeyNotAKey, { shown });
     // The public key is the second half of the secret one.
     if (k.m_secret.right(crypto_sign_PUBLICKEYBYTES) != k.m_public)
-        return err(ArchiveErrorCode::InvalidInput,
-                   QStringLiteral("the station key %1 is damaged: its two halves do not match").arg(shown));
+        return err(ArchiveErrorCode::InvalidInput, MessageCode::StationKeyDamaged, { shown });
     return k;
 }
 

@@ -9,9 +9,10 @@ namespace {
 
 using K = AnnexFieldKind;
 
-Error formatError(const QString &detail)
+/// args[0] names the key from heavy_vehicle on; a session file prefixes "form." to it.
+Error formatError(MessageCode message, QStringList args)
 {
-    return Error{ErrorCode::Format, -1, -1, detail};
+    return Error::coded(ErrorCode::Format, message, std::move(args));
 }
 
 bool given(const QJsonValue &v)
@@ -39,7 +40,7 @@ Result<QJsonObject> checked(const QJsonObject &o, bool perAxle, const QString &w
     for (auto it = o.begin(); it != o.end(); ++it) {
         const AnnexField *f = annexField(it.key(), perAxle);
         if (!f)
-            return formatError(QStringLiteral("%1: unknown key '%2'").arg(where, it.key()));
+            return formatError(MessageCode::KeyUnknown, {where, it.key()});
         const QJsonValue v = it.value();
         if (!given(v))
             continue;
@@ -47,15 +48,15 @@ Result<QJsonObject> checked(const QJsonObject &o, bool perAxle, const QString &w
         switch (f->kind) {
         case K::Number:
             if (!v.isDouble() || !std::isfinite(v.toDouble()))
-                return formatError(QStringLiteral("%1 must be a number").arg(name));
+                return formatError(MessageCode::KeyNotNumber, {name});
             break;
         case K::YesNo:
             if (!v.isBool())
-                return formatError(QStringLiteral("%1 must be true or false").arg(name));
+                return formatError(MessageCode::KeyNotBool, {name});
             break;
         case K::Text:
             if (!v.isString())
-                return formatError(QStringLiteral("%1 must be text").arg(name));
+                return formatError(MessageCode::KeyNotText, {name});
             break;
         }
         out.insert(it.key(), v.isString() ? QJsonValue(v.toString().trimmed()) : v);
@@ -237,7 +238,7 @@ Result<AnnexData> parseAnnexData(const QJsonValue &json)
     if (json.isNull() || json.isUndefined())
         return d;
     if (!json.isObject())
-        return formatError(QStringLiteral("heavy_vehicle must be an object"));
+        return formatError(MessageCode::KeyNotObject, {QStringLiteral("heavy_vehicle")});
     QJsonObject o = json.toObject();
     const QJsonValue axles = o.take(QLatin1String("axles"));
     Result<QJsonObject> v = checked(o, false, QStringLiteral("heavy_vehicle"));
@@ -246,14 +247,15 @@ Result<AnnexData> parseAnnexData(const QJsonValue &json)
     d.values = *v;
     if (!axles.isUndefined() && !axles.isNull()) {
         if (!axles.isArray())
-            return formatError(QStringLiteral("heavy_vehicle.axles must be an array"));
+            return formatError(MessageCode::KeyNotArray, {QStringLiteral("heavy_vehicle.axles")});
         const QJsonArray list = axles.toArray();
         if (list.size() > kMaxAnnexAxles)
-            return formatError(QStringLiteral("heavy_vehicle.axles: at most %1 axles")
-                                   .arg(kMaxAnnexAxles));
+            return formatError(MessageCode::KeyTooManyAxles,
+                               {QStringLiteral("heavy_vehicle.axles"), QString::number(kMaxAnnexAxles)});
         for (qsizetype i = 0; i < list.size(); ++i) {
             if (!list.at(i).isObject())
-                return formatError(QStringLiteral("heavy_vehicle.axles[%1] must be an object").arg(i));
+                return formatError(MessageCode::KeyNotObject,
+                                   {QStringLiteral("heavy_vehicle.axles[%1]").arg(i)});
             Result<QJsonObject> ax = checked(list.at(i).toObject(), true,
                                              QStringLiteral("heavy_vehicle.axles[%1]").arg(i));
             if (!ax)

@@ -223,6 +223,9 @@ private slots:
         auto r = a->add(t);
         QVERIFY(!r);
         QCOMPARE(r.error().code, ArchiveErrorCode::InvalidInput);
+        // brakelab-cli's English as before; the code for the desktop application's words.
+        QCOMPARE(r.error().detail, QStringLiteral("a test needs at least one log"));
+        QCOMPARE(r.error().message, core::MessageCode::ArchiveNoLog);
     }
 
     // ---- Finding tests ---------------------------------------------------------------------
@@ -346,7 +349,9 @@ private slots:
         auto r1 = a->amend(1, m_testA, QString(), QString());
         QVERIFY(!r1);
         QCOMPARE(r1.error().code, ArchiveErrorCode::Conflict);
-        QVERIFY(r1.error().detail.contains(QStringLiteral("replaced by 4")));
+        QCOMPARE(r1.error().detail, QStringLiteral("test 1 was replaced by 4: amend 4"));
+        QCOMPARE(r1.error().message, core::MessageCode::ArchiveReplacedAmend);
+        QCOMPARE(r1.error().args, QStringList({ QStringLiteral("1"), QStringLiteral("4") }));
         auto r2 = a->voidTest(1, QStringLiteral("x"), QString());
         QVERIFY(!r2);
         QCOMPARE(r2.error().code, ArchiveErrorCode::Conflict);
@@ -680,7 +685,13 @@ private slots:
         auto a = Archive::open(folder);
         QVERIFY(!a);
         QCOMPARE(a.error().code, ArchiveErrorCode::NewerSchema);
-        QVERIFY(a.error().detail.contains(QStringLiteral("newer BrakeLab (schema version 99")));
+        QCOMPARE(a.error().detail,
+                 QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version 99; "
+                                "this BrakeLab " BRAKELAB_VERSION " knows up to %2)")
+                     .arg(QDir::toNativeSeparators(folder))
+                     .arg(sqliteDialect().schemaVersion()));
+        QCOMPARE(a.error().message, core::MessageCode::ArchiveNewerSchema);
+        QCOMPARE(a.error().args.value(1), QStringLiteral("99"));
     }
 
     void refusesWhatIsNoArchive()
@@ -709,10 +720,17 @@ private slots:
         auto b = Archive::open(other);
         QVERIFY(!b);
         QCOMPARE(b.error().code, ArchiveErrorCode::NotAnArchive);
+        QCOMPARE(b.error().detail, QStringLiteral("%1/archive.sqlite is a database but not a "
+                                                  "BrakeLab archive")
+                                       .arg(QDir::toNativeSeparators(QFileInfo(other).absoluteFilePath())));
+        QCOMPARE(b.error().message, core::MessageCode::ArchiveForeignDatabase);
         // A file given as the archive.
         auto c = Archive::open(m_tmp.filePath(QStringLiteral("big.csv")));
         QVERIFY(!c);
         QCOMPARE(c.error().code, ArchiveErrorCode::NotAnArchive);
+        QCOMPARE(c.error().detail,
+                 QStringLiteral("%1 is a file; an archive is a folder holding archive.sqlite")
+                     .arg(QDir::toNativeSeparators(m_tmp.filePath(QStringLiteral("big.csv")))));
     }
 
     // ---- Where the archive is ------------------------------------------------------------

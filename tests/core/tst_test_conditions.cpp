@@ -541,10 +541,30 @@ void TestTestConditions::annexRejectsBadValues()
         R"({"antenna_forward_m": "2"})",
         R"({"transverse_slope_percent": "1"})",
     };
-    for (const char *json : bad) {
-        const auto r = parseRecordMeta(QByteArray(json));
-        QVERIFY2(!r, json);
-        QVERIFY(!r.error().detail.isEmpty());
+    // The English of brakelab-cli, word for word as before the messages had codes; the code and
+    // its arguments name the same key for the desktop application (ui/labels.cpp).
+    const char *english[] = {
+        "form.heavy_vehicle: unknown key 'colour'",
+        "form.heavy_vehicle.units must be a number",
+        "form.heavy_vehicle.abs must be true or false",
+        "form.heavy_vehicle.axles[0].track_m must be a number",
+        "form.heavy_vehicle.axles[0]: unknown key 'manufacturer'",
+        "form.heavy_vehicle.axles: at most 10 axles",
+        "form.antenna_forward_m must be a number or null",
+        "form.transverse_slope_percent must be a number or null",
+    };
+    const MessageCode codes[] = {
+        MessageCode::KeyUnknown,      MessageCode::KeyNotNumber,       MessageCode::KeyNotBool,
+        MessageCode::KeyNotNumber,    MessageCode::KeyUnknown,         MessageCode::KeyTooManyAxles,
+        MessageCode::KeyNotNumberOrNull, MessageCode::KeyNotNumberOrNull,
+    };
+    for (size_t i = 0; i < std::size(bad); ++i) {
+        const auto r = parseRecordMeta(QByteArray(bad[i]));
+        QVERIFY2(!r, bad[i]);
+        QCOMPARE(r.error().detail, QString::fromLatin1(english[i]));
+        QCOMPARE(int(r.error().message), int(codes[i]));
+        QVERIFY2(r.error().args.value(0).startsWith(QLatin1String("form.")),
+                 qPrintable(r.error().args.join(u'|')));
     }
     const auto named = parseRecordMeta(R"({"heavy_vehicle": {"axles": [{}, {"track_m": "x"}]}})");
     QVERIFY(!named);

@@ -40,6 +40,8 @@
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QMessageBox>
+#include <QRegularExpression>
 #include <QTextBrowser>
 #include <QtTest>
 
@@ -614,6 +616,93 @@ private slots:
                                                           "that is not a BrakeLab archive")),
                  qPrintable(errors.first()));
         QVERIFY(w.archiveActions()->saveAction()->isEnabled()); // the operator may try again
+    }
+
+    /// The technical line of an archive error is worded in the interface's language: in Chinese
+    /// it names the file and what is wrong without English words (the save dialog and the
+    /// Archive window); with BRAKELAB_SHOT_DIR set, the save dialog is grabbed to PNG.
+    void errorDetailsInTheInterfacesLanguage()
+    {
+        // Latin words left once the names are taken out (BrakeLab is a name too).
+        auto foreign = [](QString text, const QStringList &names) {
+            for (const QString &n : names)
+                text.remove(n);
+            text.remove(QStringLiteral("BrakeLab"));
+            QStringList words;
+            static const QRegularExpression word(QStringLiteral("[A-Za-z]{2,}"));
+            for (auto it = word.globalMatch(text); it.hasNext();)
+                words << it.next().captured();
+            return words;
+        };
+        const QString bad = m_tmp.filePath(QStringLiteral("not-an-archive-zh"));
+        QVERIFY(QDir().mkpath(bad));
+        QVERIFY(!writeFile(bad + QStringLiteral("/archive.sqlite"), QByteArray(4096, 'x')).isEmpty());
+        const QString db = QDir::toNativeSeparators(bad + QStringLiteral("/archive.sqlite"));
+        QSettings().setValue(QStringLiteral("archive/location"), bad);
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            MainWindow w;
+            w.resize(1366, 768);
+            w.show();
+            QVERIFY(openAndWait(w, { m_logB }));
+            QSignalSpy failed(w.archiveActions(), &ArchiveActions::failed);
+            w.archiveActions()->saveAction()->trigger(); // the default reporter: a message box
+            QVERIFY(failed.wait(10000));
+            QMessageBox *box = nullptr;
+            for (int i = 0; i < 50 && !box; ++i) {
+                for (QWidget *tw : QApplication::topLevelWidgets())
+                    if (auto *b = qobject_cast<QMessageBox *>(tw); b && b->isVisible())
+                        box = b;
+                if (!box)
+                    QTest::qWait(20);
+            }
+            QVERIFY(box);
+            const QString text = box->windowTitle() + u'\n' + box->text();
+            QVERIFY2(text.contains(db), qPrintable(text));
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(text.contains(db + QStringLiteral(" is not a BrakeLab archive (")),
+                         qPrintable(text));
+            } else {
+                QVERIFY2(text.contains(db + QStringLiteral(" 不是 BrakeLab 档案。")), qPrintable(text));
+                QVERIFY2(foreign(text, { db }).isEmpty(), qPrintable(text));
+            }
+            const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
+            if (!shots.isEmpty()) {
+                QCoreApplication::processEvents();
+                box->grab().save(QDir(shots).filePath(QStringLiteral("archive_save_error_%1.png").arg(lang)));
+            }
+            box->close();
+        }
+
+        // The Archive window: an export into a folder that cannot be created.
+        ui::Language::set(QStringLiteral("en"));
+        useFreshArchive();
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, { m_logB }));
+        QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6790"), QStringLiteral("LFV2A21K6A3000002")), qint64(1));
+        ArchiveWindow *aw = openWindow(w);
+        QStringList errors;
+        aw->setErrorReporter([&](const QString &t, const QString &x) { errors << t + u'\n' + x; });
+        QVERIFY(select(aw, 1));
+        const QString blocker = writeFile(m_tmp.filePath(QStringLiteral("a-file")), "x");
+        QVERIFY(!blocker.isEmpty());
+        const QString target = QDir::toNativeSeparators(blocker + QStringLiteral("/export"));
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            errors.clear();
+            aw->exportCurrent(target);
+            QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 10000);
+            const QString text = errors.first();
+            QVERIFY2(text.contains(target), qPrintable(text));
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(text.contains(QStringLiteral("cannot create ") + target), qPrintable(text));
+            } else {
+                QVERIFY2(text.contains(QStringLiteral("无法创建文件夹 ") + target), qPrintable(text));
+                QVERIFY2(foreign(text, { target }).isEmpty(), qPrintable(text));
+            }
+        }
+        ui::Language::set(QStringLiteral("en"));
     }
 
     // ---- The dialogs: a void needs a reason, so does an amendment ----------------------------

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/archive/archive_messages.h"
 
+#include "ui/labels.h"
 #include "ui/language.h"
 
 namespace brakelab::ui {
@@ -65,11 +66,18 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
         text = tr("The archive could not be read or written.");
         break;
     }
-    // The core's technical line (the file, the id, the database's own words) is English: it
-    // follows in an English interface only; brakelab-cli prints it in any case.
-    if (e.detail.isEmpty() || Language::current() != QLatin1String("en"))
+    // The technical line (the file, the id): in an English interface the core's own, with the
+    // database's words; in another language the words of its code, without the database's
+    // (English) ones, or nothing where the error carries no code. brakelab-cli prints the core's
+    // line in any case.
+    QString detail;
+    if (Language::current() == QLatin1String("en"))
+        detail = e.detail;
+    else if (e.message != core::MessageCode::None)
+        detail = Labels::message(e.message, e.args);
+    if (detail.isEmpty())
         return text;
-    return text + QStringLiteral("\n\n") + e.detail;
+    return text + QStringLiteral("\n\n") + detail;
 }
 
 } // namespace brakelab::ui

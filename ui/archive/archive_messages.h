@@ -9,8 +9,8 @@
 namespace brakelab::ui {
 
 /// What an archive error means for the operator (STYLE 4: the core gives codes, the UI words),
-/// in the language of the interface; in an English interface the core's technical line (English)
-/// follows it.
+/// in the language of the interface, followed by its technical line (the file, the id): the core's
+/// English one in an English interface, the words of its code (Labels::message) in another.
 class ArchiveMessages
 {
     Q_DECLARE_TR_FUNCTIONS(ArchiveMessages)

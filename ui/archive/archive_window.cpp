@@ -127,13 +127,21 @@ namespace {
         return bytes;
     }
 
+    /// Why the archived form or settings of a test cannot be used, in the interface's language.
+    QString unreadable(const core::Error &e)
+    {
+        return ArchiveWindow::tr("The archived inspection data or settings of this test cannot be "
+                                 "read.\n\n%1")
+            .arg(Labels::errorDetail(e));
+    }
+
     /// The archived logs of `v` decoded into a session with `form` and the archived settings.
     void evaluateArchived(const archive::Archive &a, const ArchivedVersion &v,
                           const core::InspectionForm &form, Evaluated &e)
     {
         auto settings = archive::settingsFromJson(v.settings());
         if (!settings) {
-            e.problem = settings.error().toString();
+            e.problem = unreadable(settings.error());
             return;
         }
         auto s = std::make_shared<core::Session>();
@@ -726,7 +734,7 @@ void ArchiveWindow::openCurrent()
             auto form = archive::metaToForm(v.meta());
             auto settings = archive::settingsFromJson(v.settings());
             if (!form || !settings) {
-                o.problem = !form ? form.error().toString() : settings.error().toString();
+                o.problem = unreadable(!form ? form.error() : settings.error());
                 return o;
             }
             o.content.form = form->first;
@@ -858,7 +866,7 @@ void ArchiveWindow::startReprint(const QString &printer, int copies, const QStri
         // stays as it was issued: export gives it).
         auto form = archive::metaToForm(v.meta());
         if (!form) {
-            fail(tr("Cannot reprint the record"), form.error().toString());
+            fail(tr("Cannot reprint the record"), unreadable(form.error()));
             return;
         }
         m_worker->post<Evaluated>(
@@ -1062,7 +1070,7 @@ void ArchiveWindow::onAmendClicked()
         return;
     auto form = archive::metaToForm(m_current->meta());
     if (!form) {
-        fail(tr("Cannot amend the test"), form.error().toString());
+        fail(tr("Cannot amend the test"), unreadable(form.error()));
         return;
     }
     EditDialog dlg(this);
