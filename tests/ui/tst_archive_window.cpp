@@ -705,6 +705,47 @@ private slots:
         ui::Language::set(QStringLiteral("en"));
     }
 
+    /// An archived test whose form cannot be read (changed behind the archive's back) is refused
+    /// with the key that is wrong, in the interface's language.
+    void anUnreadableArchivedFormIsNamed()
+    {
+        const QString folder = useFreshArchive();
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(openAndWait(w, { m_logB }));
+            QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6791"), QStringLiteral("LFV2A21K6A3000003")), qint64(1));
+        }
+        QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TRIGGER versions_no_update"),
+                                        QStringLiteral("UPDATE versions SET content = json_set(content, "
+                                                       "'$.meta.wind_speed_ms', 'calm') WHERE id = 1") }),
+                 QString());
+        MainWindow w;
+        w.show();
+        ArchiveWindow *aw = openWindow(w);
+        QStringList errors;
+        aw->setErrorReporter([&](const QString &t, const QString &x) { errors << t + u'\n' + x; });
+        QVERIFY(select(aw, 1));
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            errors.clear();
+            aw->openCurrent();
+            QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 10000);
+            const QString text = errors.first();
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms must be a number or empty.")),
+                         qPrintable(text));
+            } else {
+                QVERIFY2(text.contains(QStringLiteral("无法读取这项检验存档的检验记录表或设置。")), qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms 必须是数值或空值。")), qPrintable(text));
+                QString rest = text;
+                rest.remove(QStringLiteral("form.wind_speed_ms"));
+                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))), qPrintable(text));
+            }
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
     // ---- The dialogs: a void needs a reason, so does an amendment ----------------------------
     void voidAndAmendDialogs()
     {
