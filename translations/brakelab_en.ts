@@ -59,6 +59,18 @@
         <source>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</source>
         <translation>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</translation>
     </message>
+    <message>
+        <source>Test %1 (version %2) was not uploaded: an earlier version of it was not.</source>
+        <translation>Test %1 (version %2) was not uploaded: an earlier version of it was not.</translation>
+    </message>
+    <message>
+        <source>The void mark %1 was not uploaded: %2</source>
+        <translation>The void mark %1 was not uploaded: %2</translation>
+    </message>
+    <message>
+        <source>Test %1 (version %2) was not uploaded: %3</source>
+        <translation>Test %1 (version %2) was not uploaded: %3</translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>

@@ -59,6 +59,18 @@
         <source>These logs with this form are already archived as test %1. Nothing was saved. A corrected test is saved as an amendment of test %1.</source>
         <translation>这些原始数据和表单已存档为检验 %1，未重复保存。如需更正，请将其保存为检验 %1 的更正。</translation>
     </message>
+    <message>
+        <source>Test %1 (version %2) was not uploaded: an earlier version of it was not.</source>
+        <translation>检验 %1（版本 %2）未上传：它的较早版本未能上传。</translation>
+    </message>
+    <message>
+        <source>The void mark %1 was not uploaded: %2</source>
+        <translation>作废标记 %1 未上传：%2</translation>
+    </message>
+    <message>
+        <source>Test %1 (version %2) was not uploaded: %3</source>
+        <translation>检验 %1（版本 %2）未上传：%3</translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>

@@ -132,6 +132,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                              "version of it was not")
                                   .arg(localId)
                                   .arg(version);
+            report.refusals.push_back({ localId, version, true, {} });
             return std::nullopt;
         }
         const QString content = r.at(14).toString();
@@ -215,6 +216,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                   .arg(localId)
                                   .arg(version)
                                   .arg(shown.detail);
+            report.refusals.push_back({ localId, version, false, shown });
             refusedTests.insert(testUuid);
             return std::nullopt;
         }
@@ -269,6 +271,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
                                   .arg(localId)
                                   .arg(shown.detail);
+            report.refusals.push_back({ localId, 0, false, shown });
             return std::nullopt;
         }
         return synced(QStringLiteral("void"), uuid, localId, serverId, uploaded,

@@ -5,6 +5,7 @@
 // canonical JSON (`content`), hashed; everything else is an index of it.
 
 #include "core/analysis/limits.h"
+#include "core/archive/archive_error.h"
 #include "core/report/inspection_record.h"
 #include "core/report/session.h"
 
@@ -182,12 +183,21 @@ struct SavedVersion {
 };
 
 /// What `archive sync` did (Archive::uploadTo).
+/// A test (or void mark) the server did not take, for the ui to word in its language.
+struct SyncRefusal {
+    qint64 localId = 0;
+    int version = 0;             ///< the version's number; 0: a void mark
+    bool earlierRefused = false; ///< an earlier version of the test was not taken (no error)
+    ArchiveError error;          ///< why the server did not take it
+};
+
 struct SyncReport {
     int versionsUploaded = 0;
     int voidsUploaded = 0;
     int alreadyThere = 0;   ///< found on the server (an earlier or interrupted sync): only marked
     int alreadyMarked = 0;  ///< marked as synced before this run
     QStringList refused;    ///< one English line per test the server did not take (and why)
+    std::vector<SyncRefusal> refusals; ///< the same, one per line of `refused`
 };
 
 /// One step of a sync, for progress output.

@@ -19,7 +19,9 @@
 #include <QApplication>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
@@ -265,6 +267,62 @@ private slots:
                 QVERIFY(fingerprintShown);
                 render(dlg, QStringLiteral("preferences_server_%1").arg(lang));
             }
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    /// An amendment an operator's login may not upload: the window says which test and why, in
+    /// Chinese without the server's English; with BRAKELAB_SHOT_DIR set, grabbed to PNG. Last:
+    /// it leaves a test on the server.
+    void aRefusedUploadIsWorded()
+    {
+        const QString laptop = m_tmp.filePath(QStringLiteral("laptop-amended"));
+        {
+            auto local = Archive::open(laptop);
+            QVERIFY(local);
+            QVERIFY((*local)->add(makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 7)));
+            QVERIFY((*local)->amend(1, makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 8),
+                                    QStringLiteral("时间填错"), QStringLiteral("赵六")));
+        }
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            ArchiveWindow w;
+            w.show();
+            w.setSyncServer(m_pg->url(QStringLiteral("op"), m_db));
+            w.setFolder(laptop);
+            QTRY_COMPARE_WITH_TIMEOUT(w.model()->rowCount(), 1, 15000);
+            QSignalSpy synced(&w, &ArchiveWindow::synced);
+            w.syncNow(); // the default reporter: a message box
+            QVERIFY(synced.wait(30000));
+            QMessageBox *box = nullptr;
+            for (int i = 0; i < 50 && !box; ++i) {
+                for (QWidget *tw : QApplication::topLevelWidgets())
+                    if (auto *b = qobject_cast<QMessageBox *>(tw); b && b->isVisible())
+                        box = b;
+                if (!box)
+                    QTest::qWait(20);
+            }
+            QVERIFY(box);
+            const QString text = box->text();
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(text.contains(QStringLiteral("Test 2 (version 2) was not uploaded: the archive "
+                                                      "server")),
+                         qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("refuses this: only a supervisor amends a test")),
+                         qPrintable(text));
+            } else {
+                QVERIFY2(text.contains(QStringLiteral("检验 2（版本 2）未上传：档案服务器")), qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("拒绝了此操作。")), qPrintable(text));
+                QString rest = text;
+                rest.remove(m_pg->url(QStringLiteral("op"), m_db));
+                for (const QString &name : { QStringLiteral("brakelab_supervisor"), QStringLiteral("op") })
+                    rest.remove(name);
+                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))), qPrintable(text));
+            }
+            const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
+            if (!shots.isEmpty())
+                box->grab().save(QDir(shots).filePath(QStringLiteral("sync_refused_%1.png").arg(lang)));
+            box->close();
         }
         ui::Language::set(QStringLiteral("en"));
     }

@@ -70,14 +70,34 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
     // database's words; in another language the words of its code, without the database's
     // (English) ones, or nothing where the error carries no code. brakelab-cli prints the core's
     // line in any case.
-    QString detail;
-    if (Language::current() == QLatin1String("en"))
-        detail = e.detail;
-    else if (e.message != core::MessageCode::None)
-        detail = Labels::message(e.message, e.args);
+    const QString detail = detailText(e);
     if (detail.isEmpty())
         return text;
     return text + QStringLiteral("\n\n") + detail;
+}
+
+QString ArchiveMessages::detailText(const archive::ArchiveError &e)
+{
+    if (Language::current() == QLatin1String("en"))
+        return e.detail;
+    if (e.message != core::MessageCode::None)
+        return Labels::message(e.message, e.args);
+    return QString();
+}
+
+QString ArchiveMessages::refusalText(const archive::SyncRefusal &r)
+{
+    if (r.earlierRefused)
+        return tr("Test %1 (version %2) was not uploaded: an earlier version of it was not.")
+            .arg(r.localId)
+            .arg(r.version);
+    // The error's own sentence where its technical line is not shown (Duplicate, no code).
+    QString why = detailText(r.error);
+    if (why.isEmpty())
+        why = errorText(r.error);
+    if (r.version == 0)
+        return tr("The void mark %1 was not uploaded: %2").arg(r.localId).arg(why);
+    return tr("Test %1 (version %2) was not uploaded: %3").arg(r.localId).arg(r.version).arg(why);
 }
 
 } // namespace brakelab::ui

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/archive/archive_error.h"
+#include "core/archive/archive_types.h"
 
 #include <QCoreApplication>
 #include <QString>
@@ -17,6 +18,11 @@ class ArchiveMessages
 
 public:
     static QString errorText(const archive::ArchiveError &error);
+    /// The technical line alone (the file, the id): the core's English in an English interface,
+    /// the words of its code in another; empty where there is none to show.
+    static QString detailText(const archive::ArchiveError &error);
+    /// Why the server did not take a test of a sync, one line.
+    static QString refusalText(const archive::SyncRefusal &refusal);
 };
 
 } // namespace brakelab::ui

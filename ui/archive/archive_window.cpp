@@ -397,13 +397,16 @@ void ArchiveWindow::syncNow()
                       .arg(tr("%n test(s)", nullptr, r.versionsUploaded + r.voidsUploaded))
                       .arg(r.alreadyThere + r.alreadyMarked);
             m_status->setText(summary);
-            if (!r.refused.isEmpty())
+            QStringList refusals;
+            for (const archive::SyncRefusal &refusal : r.refusals)
+                refusals << ArchiveMessages::refusalText(refusal);
+            if (!refusals.isEmpty())
                 fail(tr("Some tests were not uploaded"),
                      tr("The station server did not take %n test(s). Amendments and voids are "
                         "uploaded by a supervisor's login; ask the station's supervisor to sync "
                         "this computer.",
-                        nullptr, int(r.refused.size()))
-                         + QStringLiteral("\n\n") + r.refused.join(u'\n'));
+                        nullptr, int(refusals.size()))
+                         + QStringLiteral("\n\n") + refusals.join(u'\n'));
             refresh();
             emit synced(summary);
         });
