@@ -18,148 +18,148 @@ enum class MessageCode {
     None, ///< no code: `detail` alone says what happened
     // Reading the file.
     FileNotOpened, ///< [0] path, [1] the system's words
-    FileNotFound,  ///< [0] path, [1] the system's words: there is no such file
+    FileNotFound, ///< [0] path, [1] the system's words: there is no such file
     FileNotReadable, ///< [0] path, [1] the system's words: this user may not read it
-    FileNotRead,   ///< [0] path, [1] the system's words
-    FileEmpty,     ///< [0] path
+    FileNotRead, ///< [0] path, [1] the system's words
+    FileEmpty, ///< [0] path
     // BrakeLab run CSV (csv_run.h).
-    CsvVersion,         ///< [0] the version the file names
-    CsvPedalLine,       ///< [0] the line as written
-    CsvOriginLine,      ///< [0] the line as written
-    CsvNoMagic,         ///< the first line is not "# brakelab-run 1"
-    CsvMissingColumn,   ///< [0] column name
-    CsvTimeBackwards,   ///< [0] time s, [1] earlier time s, [2] line of the earlier time
-    CsvNoHeader,        ///< magic line, but no column header line
-    CsvEmpty,           ///< nothing but blank lines
-    CsvNoDataRow,       ///< a header, but no valid data row
+    CsvVersion, ///< [0] the version the file names
+    CsvPedalLine, ///< [0] the line as written
+    CsvOriginLine, ///< [0] the line as written
+    CsvNoMagic, ///< the first line is not "# brakelab-run 1"
+    CsvMissingColumn, ///< [0] column name
+    CsvTimeBackwards, ///< [0] time s, [1] earlier time s, [2] line of the earlier time
+    CsvNoHeader, ///< magic line, but no column header line
+    CsvEmpty, ///< nothing but blank lines
+    CsvNoDataRow, ///< a header, but no valid data row
     // Receiver streams (stream_decoder.h): a summary of what the bytes held follows the
     // code's own arguments, see StreamSummary below.
-    StreamNotALog,    ///< [0..] summary
+    StreamNotALog, ///< [0..] summary
     StreamNoPosition, ///< [0] epochs, [1..] summary
     // VBOX files (vbo_decoder.h).
     VboNoDataSection, ///< [0] lines read
-    VboNoDataRow,     ///< [0] rows rejected
+    VboNoDataRow, ///< [0] rows rejected
     // Evaluation (brake_analysis.h).
-    TooFewTimedEpochs,  ///< fewer than two epochs with a time
+    TooFewTimedEpochs, ///< fewer than two epochs with a time
     TooFewUsableEpochs, ///< fewer than two epochs with time, position and speed
-    NoPedalEvent,       ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4)
+    NoPedalEvent, ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4)
     // The live recorder's journal (core/live/journal.h).
     JournalFolderNotCreated, ///< [0] folder
-    JournalNotClosed,        ///< [0] folder: it holds a journal that was not closed cleanly
-    JournalExists,           ///< [0] folder: it holds a recording already
-    JournalFileNotCreated,   ///< [0] file, [1] the system's words
-    JournalNotMarked,        ///< [0] index file that could not be written
-    JournalWriteFailed,      ///< [0] the system's words: the received bytes could not be written
+    JournalNotClosed, ///< [0] folder: it holds a journal that was not closed cleanly
+    JournalExists, ///< [0] folder: it holds a recording already
+    JournalFileNotCreated, ///< [0] file, [1] the system's words
+    JournalNotMarked, ///< [0] index file that could not be written
+    JournalWriteFailed, ///< [0] the system's words: the received bytes could not be written
     // A session file (core/report/session.h) and the form and settings of an archived test
     // (core/archive/archive_types.h). A key is named as written in the file ("form.wind_speed_ms",
     // "heavy_vehicle.axles[1].brake_force_n"); sources are counted from 0 as in the file.
-    SessionNotJson,        ///< [0] the JSON parser's words (the error carries the byte offset)
-    SessionNoObject,       ///< the file holds JSON, but no object
-    SessionFormatKey,      ///< its "format" is not "brakelab-session"
-    SessionVersion,        ///< [0] the file's version, [1] the newest version this build reads
-    KeyNotDateTime,        ///< [0] key: not an ISO 8601 date-time
-    KeyNotNumberOrNull,    ///< [0] key
-    KeyNotNumber,          ///< [0] key
-    KeyNotWholeNumber,     ///< [0] key: not a whole number >= 0
-    KeyNotBool,            ///< [0] key
-    KeyNotText,            ///< [0] key
-    KeyNotObject,          ///< [0] key
-    KeyNotObjectOrNull,    ///< [0] key
-    KeyNotArray,           ///< [0] key
-    KeyNotOneOf,           ///< [0] key, [1..] the values it may take
-    KeyUnknown,            ///< [0] the object, [1] the key it does not know
-    KeyTooManyAxles,       ///< [0] key, [1] the most axles
-    KeyBaseIncomplete,     ///< [0] key: needs lat_deg, lon_deg, height_m
-    KeyBadBudget,          ///< [0] key, [1] what the budget's reader said (English)
-    SourceFormatUnknown,   ///< [0] source index
+    SessionNotJson, ///< [0] the JSON parser's words (the error carries the byte offset)
+    SessionNoObject, ///< the file holds JSON, but no object
+    SessionFormatKey, ///< its "format" is not "brakelab-session"
+    SessionVersion, ///< [0] the file's version, [1] the newest version this build reads
+    KeyNotDateTime, ///< [0] key: not an ISO 8601 date-time
+    KeyNotNumberOrNull, ///< [0] key
+    KeyNotNumber, ///< [0] key
+    KeyNotWholeNumber, ///< [0] key: not a whole number >= 0
+    KeyNotBool, ///< [0] key
+    KeyNotText, ///< [0] key
+    KeyNotObject, ///< [0] key
+    KeyNotObjectOrNull, ///< [0] key
+    KeyNotArray, ///< [0] key
+    KeyNotOneOf, ///< [0] key, [1..] the values it may take
+    KeyUnknown, ///< [0] the object, [1] the key it does not know
+    KeyTooManyAxles, ///< [0] key, [1] the most axles
+    KeyBaseIncomplete, ///< [0] key: needs lat_deg, lon_deg, height_m
+    KeyBadBudget, ///< [0] key, [1] what the budget's reader said (English)
+    SourceFormatUnknown, ///< [0] source index
     SourceEncodingUnknown, ///< [0] source index
-    SourceDataCorrupt,     ///< [0] source index
-    SourceNoSha,           ///< [0] source index
-    SourceShaMismatch,     ///< [0] source index
-    SourceNoData,          ///< [0] source index
+    SourceDataCorrupt, ///< [0] source index
+    SourceNoSha, ///< [0] source index
+    SourceShaMismatch, ///< [0] source index
+    SourceNoData, ///< [0] source index
     // The archive (core/archive, archive_error.h). "Technical" args: [i] what was being done,
     // [i+1] the database's own words (both English; the interface leaves them out).
-    ArchiveInitNeedsServer,     ///< archive init names no server
-    ArchiveNoRolesInFolder,     ///< roles asked of a folder archive
-    ArchiveUnknownRole,         ///< [0] role
-    ArchiveNoLogin,             ///< [0] server, [1] login
-    ArchiveRoleNeeded,          ///< [0] server, [1] login, [2] action, [3] role, [4] server's words
-    ArchiveIsAFile,             ///< [0] path, [1] database file name
-    ArchiveFolderNotCreated,    ///< [0] folder
-    ArchiveFolderReadOnly,      ///< [0] folder
-    ArchiveNone,                ///< [0] folder: no archive in it
-    ArchiveNoSchemaVersion,     ///< [0] database file
+    ArchiveInitNeedsServer, ///< archive init names no server
+    ArchiveNoRolesInFolder, ///< roles asked of a folder archive
+    ArchiveUnknownRole, ///< [0] role
+    ArchiveNoLogin, ///< [0] server, [1] login
+    ArchiveRoleNeeded, ///< [0] server, [1] login, [2] action, [3] role, [4] server's words
+    ArchiveIsAFile, ///< [0] path, [1] database file name
+    ArchiveFolderNotCreated, ///< [0] folder
+    ArchiveFolderReadOnly, ///< [0] folder
+    ArchiveNone, ///< [0] folder: no archive in it
+    ArchiveNoSchemaVersion, ///< [0] database file
     ArchiveNotArchiveOrDamaged, ///< [0] database file, [1] the detail found (English)
-    ArchiveNewerSchema,         ///< [0] archive, [1] its schema, [2] this build's, [3] version
-    ArchiveServerNotCreated,    ///< [0] server
-    ArchiveServerOldSchema,     ///< [0] server, [1] its schema, [2] this build's
-    ArchiveFolderHoldsNone,     ///< [0] folder (opened read-only)
-    ArchiveNeedsUpgrade,        ///< [0] folder, [1] its schema, [2] this build's
-    ArchiveForeignDatabase,     ///< [0] database file
-    ArchiveFileRole,            ///< [0] file name, [1] role
-    ArchiveNotFileName,         ///< [0] name
-    ArchiveFileNoSha,           ///< [0] file name
-    ArchiveNoLog,               ///< a test without a log
-    ArchiveLogsResults,         ///< [0] logs, [1] results
-    ArchiveFileNotRead,         ///< [0] path, [1] the system's words
-    ArchiveFileSize,            ///< [0] file name, [1] bytes given, [2] bytes declared
-    ArchiveFileChanged,         ///< [0] file name
-    ArchiveNoRecord,            ///< [0] test id
-    ArchiveOpenReadOnly,        ///< [0] archive
-    ArchiveNoTest,              ///< [0] test id
-    ArchiveReplacedAmend,       ///< [0] test id, [1] the id that replaced it
-    ArchiveVoidNotAmended,      ///< [0] test id
-    ArchiveVoidNeedsReason,     ///< a void without a reason
-    ArchiveReplacedVoid,        ///< [0] test id, [1] the id that replaced it
-    ArchiveVoidedOn,            ///< [0] test id, [1] when, [2] by whom
-    ArchiveContentNotJson,      ///< [0] test id, [1] the JSON parser's words
-    ArchiveMissingFile,         ///< [0] archive, [1] file name, [2] SHA-256
-    ArchiveFileMismatch,        ///< [0] file name, [1] archive
-    ArchiveNotCreated,          ///< [0] folder
-    ArchiveFileNotWritten,      ///< [0] path, [1] the system's words
-    ArchiveSyncDirection,       ///< sync given the wrong kinds of archive
-    ArchiveSyncReadOnly,        ///< [0] folder
-    ArchiveServerOtherContent,  ///< [0] test id on the server
-    ArchiveSyncNoPrevious,      ///< the version an amendment replaces is not on the server
-    ArchiveSyncNoVoided,        ///< the test a void voids is not on the server
-    ArchiveStoreDiskFull,       ///< [0] path, [1] what failed (English)
-    ArchiveStoreReadOnly,       ///< [0] path, [1] what failed (English)
-    ArchiveCannotWriteInto,     ///< [0] folder, [1] the system's words
-    ArchiveCannotMakeReadOnly,  ///< [0] path, [1] the system's words
-    ArchiveCannotStore,         ///< [0] path, [1] the system's words (may be empty)
-    ArchiveNotSha,              ///< [0] the text given
+    ArchiveNewerSchema, ///< [0] archive, [1] its schema, [2] this build's, [3] version
+    ArchiveServerNotCreated, ///< [0] server
+    ArchiveServerOldSchema, ///< [0] server, [1] its schema, [2] this build's
+    ArchiveFolderHoldsNone, ///< [0] folder (opened read-only)
+    ArchiveNeedsUpgrade, ///< [0] folder, [1] its schema, [2] this build's
+    ArchiveForeignDatabase, ///< [0] database file
+    ArchiveFileRole, ///< [0] file name, [1] role
+    ArchiveNotFileName, ///< [0] name
+    ArchiveFileNoSha, ///< [0] file name
+    ArchiveNoLog, ///< a test without a log
+    ArchiveLogsResults, ///< [0] logs, [1] results
+    ArchiveFileNotRead, ///< [0] path, [1] the system's words
+    ArchiveFileSize, ///< [0] file name, [1] bytes given, [2] bytes declared
+    ArchiveFileChanged, ///< [0] file name
+    ArchiveNoRecord, ///< [0] test id
+    ArchiveOpenReadOnly, ///< [0] archive
+    ArchiveNoTest, ///< [0] test id
+    ArchiveReplacedAmend, ///< [0] test id, [1] the id that replaced it
+    ArchiveVoidNotAmended, ///< [0] test id
+    ArchiveVoidNeedsReason, ///< a void without a reason
+    ArchiveReplacedVoid, ///< [0] test id, [1] the id that replaced it
+    ArchiveVoidedOn, ///< [0] test id, [1] when, [2] by whom
+    ArchiveContentNotJson, ///< [0] test id, [1] the JSON parser's words
+    ArchiveMissingFile, ///< [0] archive, [1] file name, [2] SHA-256
+    ArchiveFileMismatch, ///< [0] file name, [1] archive
+    ArchiveNotCreated, ///< [0] folder
+    ArchiveFileNotWritten, ///< [0] path, [1] the system's words
+    ArchiveSyncDirection, ///< sync given the wrong kinds of archive
+    ArchiveSyncReadOnly, ///< [0] folder
+    ArchiveServerOtherContent, ///< [0] test id on the server
+    ArchiveSyncNoPrevious, ///< the version an amendment replaces is not on the server
+    ArchiveSyncNoVoided, ///< the test a void voids is not on the server
+    ArchiveStoreDiskFull, ///< [0] path, [1] what failed (English)
+    ArchiveStoreReadOnly, ///< [0] path, [1] what failed (English)
+    ArchiveCannotWriteInto, ///< [0] folder, [1] the system's words
+    ArchiveCannotMakeReadOnly, ///< [0] path, [1] the system's words
+    ArchiveCannotStore, ///< [0] path, [1] the system's words (may be empty)
+    ArchiveNotSha, ///< [0] the text given
     ArchiveStoreFolderNotCreated, ///< [0] folder
-    ArchiveStoreChanged,        ///< [0] path (empty: bytes in memory), [1] SHA-256
-    ArchiveStoreMissing,        ///< [0] path
-    ArchiveStoreMismatch,       ///< [0] path
-    ArchiveDriverMissing,       ///< [0] Qt driver, [1] Debian package
-    ArchiveServerPassword,      ///< [0] server, [1..2] technical
-    ArchiveServerRefuses,       ///< [0] server, [1] the server's words
-    ArchiveServerBusy,          ///< [0] server, [1..2] technical
-    ArchiveServerFull,          ///< [0] server, [1..2] technical
-    ArchiveServerReadOnly,      ///< [0] server, [1..2] technical
-    ArchiveServerDamaged,       ///< [0] server, [1..2] technical
-    ArchiveServerNoArchive,     ///< [0] server, [1..2] technical
-    ArchiveServerUnreachable,   ///< [0] server, [1..2] technical
-    ArchiveServerError,         ///< [0] server, [1..2] technical
-    ArchiveDiskFull,            ///< [0] folder, [1..2] technical
-    ArchiveReadOnly,            ///< [0] folder, [1..2] technical
-    ArchiveLocked,              ///< [0] folder, [1..2] technical
-    ArchiveDamaged,             ///< [0] database file, [1..2] technical
-    ArchiveNotBrakeLab,         ///< [0] database file, [1..2] technical
-    ArchiveDatabaseError,       ///< [0] database file, [1..2] technical
-    ArchiveNoStatement,         ///< [0] Qt driver
-    ArchiveDatabaseReadOnly,    ///< [0] database file
-    ArchiveBadAddress,          ///< [0] address, [1] why (English)
-    ArchiveAddressPassword,     ///< a server address holding a password
-    StationKeyNoSodium,         ///< libsodium could not be initialised
-    StationKeyExists,           ///< [0] path
-    StationKeyPubNotWritten,    ///< [0] path of the key (".pub" follows)
-    StationKeyNone,             ///< [0] path
-    StationKeyOtherOwner,       ///< [0] path
-    StationKeyOthersAccess,     ///< [0] path
-    StationKeyNotAKey,          ///< [0] path
-    StationKeyDamaged,          ///< [0] path
+    ArchiveStoreChanged, ///< [0] path (empty: bytes in memory), [1] SHA-256
+    ArchiveStoreMissing, ///< [0] path
+    ArchiveStoreMismatch, ///< [0] path
+    ArchiveDriverMissing, ///< [0] Qt driver, [1] Debian package
+    ArchiveServerPassword, ///< [0] server, [1..2] technical
+    ArchiveServerRefuses, ///< [0] server, [1] the server's words
+    ArchiveServerBusy, ///< [0] server, [1..2] technical
+    ArchiveServerFull, ///< [0] server, [1..2] technical
+    ArchiveServerReadOnly, ///< [0] server, [1..2] technical
+    ArchiveServerDamaged, ///< [0] server, [1..2] technical
+    ArchiveServerNoArchive, ///< [0] server, [1..2] technical
+    ArchiveServerUnreachable, ///< [0] server, [1..2] technical
+    ArchiveServerError, ///< [0] server, [1..2] technical
+    ArchiveDiskFull, ///< [0] folder, [1..2] technical
+    ArchiveReadOnly, ///< [0] folder, [1..2] technical
+    ArchiveLocked, ///< [0] folder, [1..2] technical
+    ArchiveDamaged, ///< [0] database file, [1..2] technical
+    ArchiveNotBrakeLab, ///< [0] database file, [1..2] technical
+    ArchiveDatabaseError, ///< [0] database file, [1..2] technical
+    ArchiveNoStatement, ///< [0] Qt driver
+    ArchiveDatabaseReadOnly, ///< [0] database file
+    ArchiveBadAddress, ///< [0] address, [1] why (English)
+    ArchiveAddressPassword, ///< a server address holding a password
+    StationKeyNoSodium, ///< libsodium could not be initialised
+    StationKeyExists, ///< [0] path
+    StationKeyPubNotWritten, ///< [0] path of the key (".pub" follows)
+    StationKeyNone, ///< [0] path
+    StationKeyOtherOwner, ///< [0] path
+    StationKeyOthersAccess, ///< [0] path
+    StationKeyNotAKey, ///< [0] path
+    StationKeyDamaged, ///< [0] path
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.

@@ -430,50 +430,36 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "files up to version %2.")
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::KeyNotDateTime:
-        return tr("%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).")
-            .arg(arg(a, 0));
+        return tr("%1 is not a date and time (ISO 8601, e.g. 2025-03-14T09:30:00).").arg(arg(a, 0));
     case MessageCode::KeyNotNumberOrNull:
-        return tr("%1 must be a number or empty.")
-            .arg(arg(a, 0));
+        return tr("%1 must be a number or empty.").arg(arg(a, 0));
     case MessageCode::KeyNotNumber:
-        return tr("%1 must be a number.")
-            .arg(arg(a, 0));
+        return tr("%1 must be a number.").arg(arg(a, 0));
     case MessageCode::KeyNotWholeNumber:
-        return tr("%1 must be a whole number, 0 or more.")
-            .arg(arg(a, 0));
+        return tr("%1 must be a whole number, 0 or more.").arg(arg(a, 0));
     case MessageCode::KeyNotBool:
-        return tr("%1 must be yes or no (true or false).")
-            .arg(arg(a, 0));
+        return tr("%1 must be yes or no (true or false).").arg(arg(a, 0));
     case MessageCode::KeyNotText:
-        return tr("%1 must be text.")
-            .arg(arg(a, 0));
+        return tr("%1 must be text.").arg(arg(a, 0));
     case MessageCode::KeyNotObject:
-        return tr("%1 must be a group of values ({…}).")
-            .arg(arg(a, 0));
+        return tr("%1 must be a group of values ({…}).").arg(arg(a, 0));
     case MessageCode::KeyNotObjectOrNull:
-        return tr("%1 must be a group of values ({…}) or empty.")
-            .arg(arg(a, 0));
+        return tr("%1 must be a group of values ({…}) or empty.").arg(arg(a, 0));
     case MessageCode::KeyNotArray:
-        return tr("%1 must be a list ([…]).")
-            .arg(arg(a, 0));
+        return tr("%1 must be a list ([…]).").arg(arg(a, 0));
     case MessageCode::KeyNotOneOf:
-        return tr("%1 must be one of: %2.")
-            .arg(arg(a, 0), a.mid(1).join(tr(", ")));
+        return tr("%1 must be one of: %2.").arg(arg(a, 0), a.mid(1).join(tr(", ")));
     case MessageCode::KeyUnknown:
-        return tr("%1 holds the unknown key '%2'.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("%1 holds the unknown key '%2'.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::KeyTooManyAxles:
-        return tr("%1 lists more than %2 axles.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("%1 lists more than %2 axles.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::KeyBaseIncomplete:
         return tr("%1 needs a valid latitude, longitude and height of the base station.")
             .arg(arg(a, 0));
     case MessageCode::KeyBadBudget:
-        return tr("%1 is not a valid measurement uncertainty budget.")
-            .arg(arg(a, 0));
+        return tr("%1 is not a valid measurement uncertainty budget.").arg(arg(a, 0));
     case MessageCode::SourceFormatUnknown:
-        return tr("Log file %1 of the session is of an unknown format.")
-            .arg(sourceNumber(a));
+        return tr("Log file %1 of the session is of an unknown format.").arg(sourceNumber(a));
     case MessageCode::SourceEncodingUnknown:
         return tr("The data embedded for log file %1 of the session are of an unknown encoding.")
             .arg(sourceNumber(a));
@@ -481,8 +467,7 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The data embedded for log file %1 of the session are damaged.")
             .arg(sourceNumber(a));
     case MessageCode::SourceNoSha:
-        return tr("Log file %1 of the session has no SHA-256.")
-            .arg(sourceNumber(a));
+        return tr("Log file %1 of the session has no SHA-256.").arg(sourceNumber(a));
     case MessageCode::SourceShaMismatch:
         return tr("The data embedded for log file %1 of the session do not match their "
                   "SHA-256: they were changed.")
@@ -497,8 +482,7 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::ArchiveNoRolesInFolder:
         return tr("Roles are held by an archive server; a folder archive has none.");
     case MessageCode::ArchiveUnknownRole:
-        return tr("Unknown role '%1': operator, supervisor or auditor.")
-            .arg(arg(a, 0));
+        return tr("Unknown role '%1': operator, supervisor or auditor.").arg(arg(a, 0));
     case MessageCode::ArchiveNoLogin:
         return tr("The server %1 has no login '%2': its administrator creates it first.")
             .arg(arg(a, 0), arg(a, 1));
@@ -506,23 +490,18 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The archive server %1 does not let the login %2 do this: it needs the role %3.")
             .arg(arg(a, 0), arg(a, 1), roles(arg(a, 3)));
     case MessageCode::ArchiveIsAFile:
-        return tr("%1 is a file; an archive is a folder holding %2.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("%1 is a file; an archive is a folder holding %2.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveFolderNotCreated:
-        return tr("The archive folder %1 cannot be created.")
-            .arg(arg(a, 0));
+        return tr("The archive folder %1 cannot be created.").arg(arg(a, 0));
     case MessageCode::ArchiveFolderReadOnly:
         return tr("The archive folder %1 is read-only: tests cannot be saved there.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveNone:
-        return tr("There is no archive in %1.")
-            .arg(arg(a, 0));
+        return tr("There is no archive in %1.").arg(arg(a, 0));
     case MessageCode::ArchiveNoSchemaVersion:
-        return tr("%1 has no valid schema version.")
-            .arg(arg(a, 0));
+        return tr("%1 has no valid schema version.").arg(arg(a, 0));
     case MessageCode::ArchiveNotArchiveOrDamaged:
-        return tr("%1 is not a BrakeLab archive or is damaged.")
-            .arg(arg(a, 0));
+        return tr("%1 is not a BrakeLab archive or is damaged.").arg(arg(a, 0));
     case MessageCode::ArchiveNewerSchema:
         return tr("The archive %1 has schema version %2; this BrakeLab %4 reads up to version %3.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
@@ -535,64 +514,48 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "version %3.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::ArchiveFolderHoldsNone:
-        return tr("%1 holds no archive (opened read-only: none can be created).")
-            .arg(arg(a, 0));
+        return tr("%1 holds no archive (opened read-only: none can be created).").arg(arg(a, 0));
     case MessageCode::ArchiveNeedsUpgrade:
         return tr("The archive %1 has schema version %2 and must be upgraded to version "
                   "%3, which needs write access.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::ArchiveForeignDatabase:
-        return tr("%1 is a database, but not a BrakeLab archive.")
-            .arg(arg(a, 0));
+        return tr("%1 is a database, but not a BrakeLab archive.").arg(arg(a, 0));
     case MessageCode::ArchiveFileRole:
-        return tr("The file %1 has an unknown role '%2'.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("The file %1 has an unknown role '%2'.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveNotFileName:
-        return tr("'%1' is not a file name.")
-            .arg(arg(a, 0));
+        return tr("'%1' is not a file name.").arg(arg(a, 0));
     case MessageCode::ArchiveFileNoSha:
-        return tr("The file %1 has no SHA-256.")
-            .arg(arg(a, 0));
+        return tr("The file %1 has no SHA-256.").arg(arg(a, 0));
     case MessageCode::ArchiveNoLog:
         return tr("A test needs at least one log file.");
     case MessageCode::ArchiveLogsResults:
-        return tr("%1 log files but %2 results.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("%1 log files but %2 results.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveFileNotRead:
-        return tr("The file %1 cannot be read.")
-            .arg(arg(a, 0));
+        return tr("The file %1 cannot be read.").arg(arg(a, 0));
     case MessageCode::ArchiveFileSize:
         return tr("The file %1 has %2 bytes, but %3 were declared.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::ArchiveFileChanged:
-        return tr("The file %1 changed after it was read: its SHA-256 differs.")
-            .arg(arg(a, 0));
+        return tr("The file %1 changed after it was read: its SHA-256 differs.").arg(arg(a, 0));
     case MessageCode::ArchiveNoRecord:
-        return tr("Test %1 holds no printed record.")
-            .arg(arg(a, 0));
+        return tr("Test %1 holds no printed record.").arg(arg(a, 0));
     case MessageCode::ArchiveOpenReadOnly:
-        return tr("The archive %1 is open read-only.")
-            .arg(arg(a, 0));
+        return tr("The archive %1 is open read-only.").arg(arg(a, 0));
     case MessageCode::ArchiveNoTest:
-        return tr("The archive has no test %1.")
-            .arg(arg(a, 0));
+        return tr("The archive has no test %1.").arg(arg(a, 0));
     case MessageCode::ArchiveReplacedAmend:
-        return tr("Test %1 was replaced by test %2: amend test %2.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("Test %1 was replaced by test %2: amend test %2.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveVoidNotAmended:
-        return tr("Test %1 is void and cannot be amended.")
-            .arg(arg(a, 0));
+        return tr("Test %1 is void and cannot be amended.").arg(arg(a, 0));
     case MessageCode::ArchiveVoidNeedsReason:
         return tr("A test is voided with a reason.");
     case MessageCode::ArchiveReplacedVoid:
-        return tr("Test %1 was replaced by test %2: void test %2.")
-            .arg(arg(a, 0), arg(a, 1));
+        return tr("Test %1 was replaced by test %2: void test %2.").arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveVoidedOn:
-        return tr("Test %1 was voided on %2 by %3.")
-            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+        return tr("Test %1 was voided on %2 by %3.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::ArchiveContentNotJson:
-        return tr("The archived content of test %1 is damaged (not JSON).")
-            .arg(arg(a, 0));
+        return tr("The archived content of test %1 is damaged (not JSON).").arg(arg(a, 0));
     case MessageCode::ArchiveMissingFile:
         return tr("The archive %1 does not hold the file %2 (SHA-256 %3).")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
@@ -600,19 +563,16 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The file %1 in the archive %2 does not match its SHA-256.")
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveNotCreated:
-        return tr("The folder %1 cannot be created.")
-            .arg(arg(a, 0));
+        return tr("The folder %1 cannot be created.").arg(arg(a, 0));
     case MessageCode::ArchiveFileNotWritten:
-        return tr("The file %1 cannot be written.")
-            .arg(arg(a, 0));
+        return tr("The file %1 cannot be written.").arg(arg(a, 0));
     case MessageCode::ArchiveSyncDirection:
         return tr("Sync uploads a folder archive to an archive server.");
     case MessageCode::ArchiveSyncReadOnly:
         return tr("The archive %1 is read-only: its tests cannot be marked as synced.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveServerOtherContent:
-        return tr("The server holds test %1 with other content.")
-            .arg(arg(a, 0));
+        return tr("The server holds test %1 with other content.").arg(arg(a, 0));
     case MessageCode::ArchiveSyncNoPrevious:
         return tr("The version it replaces is not on the server.");
     case MessageCode::ArchiveSyncNoVoided:
@@ -624,20 +584,15 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The archive's file store cannot be written (read-only): %1; nothing was saved.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveCannotWriteInto:
-        return tr("Nothing can be written into %1.")
-            .arg(arg(a, 0));
+        return tr("Nothing can be written into %1.").arg(arg(a, 0));
     case MessageCode::ArchiveCannotMakeReadOnly:
-        return tr("%1 cannot be made read-only.")
-            .arg(arg(a, 0));
+        return tr("%1 cannot be made read-only.").arg(arg(a, 0));
     case MessageCode::ArchiveCannotStore:
-        return tr("%1 cannot be stored.")
-            .arg(arg(a, 0));
+        return tr("%1 cannot be stored.").arg(arg(a, 0));
     case MessageCode::ArchiveNotSha:
-        return tr("'%1' is not a SHA-256.")
-            .arg(arg(a, 0));
+        return tr("'%1' is not a SHA-256.").arg(arg(a, 0));
     case MessageCode::ArchiveStoreFolderNotCreated:
-        return tr("The store folder %1 cannot be created.")
-            .arg(arg(a, 0));
+        return tr("The store folder %1 cannot be created.").arg(arg(a, 0));
     case MessageCode::ArchiveStoreChanged:
         if (arg(a, 0).isEmpty())
             return tr("The data changed after they were read: their SHA-256 is no longer %1.")
@@ -645,11 +600,9 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("%1 changed after it was read: its SHA-256 is no longer %2.")
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveStoreMissing:
-        return tr("The file %1 is missing from the store.")
-            .arg(arg(a, 0));
+        return tr("The file %1 is missing from the store.").arg(arg(a, 0));
     case MessageCode::ArchiveStoreMismatch:
-        return tr("%1 does not match its SHA-256: it was changed.")
-            .arg(arg(a, 0));
+        return tr("%1 does not match its SHA-256: it was changed.").arg(arg(a, 0));
     case MessageCode::ArchiveDriverMissing:
         return tr("The database driver %1 is not installed (package %2).")
             .arg(arg(a, 0), arg(a, 1));
@@ -658,32 +611,25 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "(put it in ~/.pgpass or PGPASSWORD).")
             .arg(arg(a, 0));
     case MessageCode::ArchiveServerRefuses:
-        return tr("The archive server %1 refuses this.")
-            .arg(arg(a, 0));
+        return tr("The archive server %1 refuses this.").arg(arg(a, 0));
     case MessageCode::ArchiveServerBusy:
         return tr("The archive server %1 stayed busy with other saves; nothing was saved.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveServerFull:
-        return tr("The disk of the archive server %1 is full; nothing was saved.")
-            .arg(arg(a, 0));
+        return tr("The disk of the archive server %1 is full; nothing was saved.").arg(arg(a, 0));
     case MessageCode::ArchiveServerReadOnly:
-        return tr("The archive on %1 is open read-only; nothing was saved.")
-            .arg(arg(a, 0));
+        return tr("The archive on %1 is open read-only; nothing was saved.").arg(arg(a, 0));
     case MessageCode::ArchiveServerDamaged:
-        return tr("The archive server %1 reports damaged data.")
-            .arg(arg(a, 0));
+        return tr("The archive server %1 reports damaged data.").arg(arg(a, 0));
     case MessageCode::ArchiveServerNoArchive:
-        return tr("%1 holds no BrakeLab archive.")
-            .arg(arg(a, 0));
+        return tr("%1 holds no BrakeLab archive.").arg(arg(a, 0));
     case MessageCode::ArchiveServerUnreachable:
         return tr("The archive server %1 cannot be reached: check the network and the address.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveServerError:
-        return tr("The archive server %1 reported an error.")
-            .arg(arg(a, 0));
+        return tr("The archive server %1 reported an error.").arg(arg(a, 0));
     case MessageCode::ArchiveDiskFull:
-        return tr("The disk of the archive %1 is full; nothing was saved.")
-            .arg(arg(a, 0));
+        return tr("The disk of the archive %1 is full; nothing was saved.").arg(arg(a, 0));
     case MessageCode::ArchiveReadOnly:
         return tr("The archive %1 cannot be written (read-only); nothing was saved.")
             .arg(arg(a, 0));
@@ -691,20 +637,16 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The archive %1 stayed locked by another program; nothing was saved.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveDamaged:
-        return tr("The archive database %1 is damaged.")
-            .arg(arg(a, 0));
+        return tr("The archive database %1 is damaged.").arg(arg(a, 0));
     case MessageCode::ArchiveNotBrakeLab:
-        return tr("%1 is not a BrakeLab archive.")
-            .arg(arg(a, 0));
+        return tr("%1 is not a BrakeLab archive.").arg(arg(a, 0));
     case MessageCode::ArchiveDatabaseError:
-        return tr("The archive database %1 reported an error.")
-            .arg(arg(a, 0));
+        return tr("The archive database %1 reported an error.").arg(arg(a, 0));
     case MessageCode::ArchiveNoStatement:
         return tr("This version of BrakeLab has no statement for the database driver %1.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveDatabaseReadOnly:
-        return tr("%1 is open read-only.")
-            .arg(arg(a, 0));
+        return tr("%1 is open read-only.").arg(arg(a, 0));
     case MessageCode::ArchiveBadAddress:
         return tr("'%1' is not an archive server address; the form is "
                   "postgresql://USER@HOST[:PORT]/DBNAME.")
@@ -715,14 +657,11 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::StationKeyNoSodium:
         return tr("The signing library could not be initialised.");
     case MessageCode::StationKeyExists:
-        return tr("%1 exists already: a station key is never overwritten.")
-            .arg(arg(a, 0));
+        return tr("%1 exists already: a station key is never overwritten.").arg(arg(a, 0));
     case MessageCode::StationKeyPubNotWritten:
-        return tr("The public key file of the station key %1 cannot be written.")
-            .arg(arg(a, 0));
+        return tr("The public key file of the station key %1 cannot be written.").arg(arg(a, 0));
     case MessageCode::StationKeyNone:
-        return tr("There is no station key %1.")
-            .arg(arg(a, 0));
+        return tr("There is no station key %1.").arg(arg(a, 0));
     case MessageCode::StationKeyOtherOwner:
         return tr("The station key %1 belongs to another user: only its owner uses it.")
             .arg(arg(a, 0));
@@ -731,11 +670,9 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "readable by its owner only.")
             .arg(arg(a, 0));
     case MessageCode::StationKeyNotAKey:
-        return tr("%1 is not a BrakeLab station key.")
-            .arg(arg(a, 0));
+        return tr("%1 is not a BrakeLab station key.").arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
-        return tr("The station key %1 is damaged: its two halves do not match.")
-            .arg(arg(a, 0));
+        return tr("The station key %1 is damaged: its two halves do not match.").arg(arg(a, 0));
     }
     return QString();
 }

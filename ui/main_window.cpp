@@ -530,9 +530,8 @@ bool MainWindow::openSession(const QString &path)
     if (!f.open(QIODevice::ReadOnly)) {
         // The system's words are English: the code says it in the interface's language.
         reportError(tr("Cannot open the session"),
-                    tr("%1 could not be opened: %2")
-                        .arg(path, Labels::errorDetail(
-                                       core::formats::openError(path, f.errorString()))));
+            tr("%1 could not be opened: %2")
+                .arg(path, Labels::errorDetail(core::formats::openError(path, f.errorString()))));
         if (!isLoading())
             emit loadingFinished(); // nothing else will end this open (e.g. --screenshot waits)
         return false;

@@ -227,7 +227,7 @@ ArchiveError Archive::refused(const ArchiveError &e, const QString &action,
         || !e.args.value(1).contains(QLatin1String("permission denied")))
         return e;
     return err(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveRoleNeeded,
-               { m_folder, m_login, action, role, e.args.value(1) });
+        { m_folder, m_login, action, role, e.args.value(1) });
 }
 
 ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Access access,
@@ -239,7 +239,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
     if (QFileInfo(folder).isFile()) {
         if (QFileInfo(folder).fileName() != databaseFileName())
             return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveIsAFile,
-                       { QDir::toNativeSeparators(folder), databaseFileName() });
+                { QDir::toNativeSeparators(folder), databaseFileName() });
         folder = QFileInfo(folder).absolutePath();
     }
     const QString dbFile = folder + u'/' + databaseFileName();
@@ -247,9 +247,9 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
     if (access == Access::ReadWrite) {
         if (!QDir().mkpath(folder))
             return err(QFileInfo(QFileInfo(folder).absolutePath()).isWritable()
-                           ? ArchiveErrorCode::Io
-                           : ArchiveErrorCode::ReadOnly,
-                       MessageCode::ArchiveFolderNotCreated, { shown });
+                    ? ArchiveErrorCode::Io
+                    : ArchiveErrorCode::ReadOnly,
+                MessageCode::ArchiveFolderNotCreated, { shown });
         // The database's journal files are created beside it, and the store too.
         if (!QFileInfo(folder).isWritable()
             || (QFileInfo::exists(dbFile) && !QFileInfo(dbFile).isWritable()))
@@ -282,7 +282,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &pat
         folder = QFileInfo(folder).absolutePath();
     if (!QFileInfo::exists(folder + u'/' + databaseFileName()))
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNone,
-                   { QDir::toNativeSeparators(folder) });
+            { QDir::toNativeSeparators(folder) });
     ArchiveResult<std::unique_ptr<Archive>> a = open(folder, Access::ReadWrite);
     if (!a && a.error().code == ArchiveErrorCode::ReadOnly)
         return open(folder, Access::ReadOnly);
@@ -307,7 +307,7 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
         const int n = v->toString().toInt(&ok);
         if (!ok || n < 1)
             return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveNoSchemaVersion,
-                       { QDir::toNativeSeparators(databasePath()) });
+                { QDir::toNativeSeparators(databasePath()) });
         return n;
     };
     // Before any other query: the version this database was written with.
@@ -316,14 +316,14 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
         ArchiveError e = found.error();
         if (e.code == ArchiveErrorCode::NotAnArchive || e.code == ArchiveErrorCode::Corrupt)
             e = err(e.code, MessageCode::ArchiveNotArchiveOrDamaged,
-                    { QDir::toNativeSeparators(databasePath()), e.detail });
+                { QDir::toNativeSeparators(databasePath()), e.detail });
         return e;
     }
     m_openedSchemaVersion = *found;
     if (*found > current)
         return err(ArchiveErrorCode::NewerSchema, MessageCode::ArchiveNewerSchema,
-                   { QDir::toNativeSeparators(m_folder), QString::number(*found),
-                     QString::number(current), QStringLiteral(BRAKELAB_VERSION) });
+            { QDir::toNativeSeparators(m_folder), QString::number(*found), QString::number(current),
+                QStringLiteral(BRAKELAB_VERSION) });
     if (m_access == Access::ReadWrite && *found > 0)
         for (const QString &sql : d.onOpenWrite)
             if (auto e = m_db->execText(sql); e && e->code != ArchiveErrorCode::Busy)
@@ -334,14 +334,15 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
     }
     if (!create)
         return *found == 0
-            ? err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNotCreated, { m_folder })
+            ? err(
+                ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNotCreated, { m_folder })
             : err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerOldSchema,
-                  { m_folder, QString::number(*found), QString::number(current) });
+                { m_folder, QString::number(*found), QString::number(current) });
     if (m_access == Access::ReadOnly)
         return *found == 0 ? err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveFolderHoldsNone,
-                                 { QDir::toNativeSeparators(m_folder) })
+                   { QDir::toNativeSeparators(m_folder) })
                            : err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveNeedsUpgrade,
-                                 { QDir::toNativeSeparators(m_folder), QString::number(*found),
+                               { QDir::toNativeSeparators(m_folder), QString::number(*found),
                                    QString::number(current) });
     if (*found == 0) {
         // A new, empty database; one that holds other tables is not ours.
@@ -350,7 +351,7 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
             return objects.error();
         if (objects->toInt() > 0)
             return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveForeignDatabase,
-                       { QDir::toNativeSeparators(databasePath()) });
+                { QDir::toNativeSeparators(databasePath()) });
         for (const QString &sql : d.onCreate)
             if (auto e = m_db->execText(sql))
                 return e;
@@ -398,8 +399,8 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         if (f.role == QLatin1String("log"))
             ++logs;
         else if (f.role != QLatin1String("record"))
-            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileRole,
-                       { f.name, f.role });
+            return err(
+                ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileRole, { f.name, f.role });
         if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\'))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNotFileName, { f.name });
         if (!isHex64(f.sha256Hex))
@@ -409,7 +410,7 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNoLog);
     if (test.analysis.size() != logs)
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveLogsResults,
-                   { QString::number(logs), QString::number(test.analysis.size()) });
+            { QString::number(logs), QString::number(test.analysis.size()) });
     return std::nullopt;
 }
 
@@ -422,15 +423,15 @@ std::optional<ArchiveError> Archive::storeFilesOnServer(const NewTest &test)
             QFile in(f.path);
             if (!in.open(QIODevice::ReadOnly))
                 return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead,
-                           { QDir::toNativeSeparators(f.path), in.errorString() });
+                    { QDir::toNativeSeparators(f.path), in.errorString() });
             bytes = in.readAll();
         }
         if (bytes.size() != f.sizeBytes)
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                       { f.name, QString::number(bytes.size()), QString::number(f.sizeBytes) });
+                { f.name, QString::number(bytes.size()), QString::number(f.sizeBytes) });
         if (sha256Hex(bytes) != f.sha256Hex)
-            return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileChanged,
-                       { f.name });
+            return err(
+                ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileChanged, { f.name });
         if (auto e = m_db->exec(Stmt::StorePut,
                                 { QString::fromLatin1(f.sha256Hex), f.sizeBytes, bytes }))
             return e;
@@ -444,8 +445,7 @@ std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
         if (!f.bytes.isEmpty() || f.path.isEmpty()) {
             if (f.bytes.size() != f.sizeBytes)
                 return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                           { f.name, QString::number(f.bytes.size()),
-                             QString::number(f.sizeBytes) });
+                    { f.name, QString::number(f.bytes.size()), QString::number(f.sizeBytes) });
             if (auto e = m_store.put(f.bytes, f.sha256Hex))
                 return e;
         } else if (auto e = m_store.putFile(f.path, f.sha256Hex)) {
@@ -632,7 +632,7 @@ ArchiveResult<IssuedRecord> Archive::issuedRecord(const ArchivedVersion &version
         r.number = version.recordNumber();
     if (r.number.isEmpty())
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoRecord,
-                   { QString::number(version.id) });
+            { QString::number(version.id) });
     if (!r.issued.isValid())
         r.issued = version.created.toUTC();
     if (r.language.isEmpty())
@@ -652,7 +652,7 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
 {
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
-                   { QDir::toNativeSeparators(m_folder) });
+            { QDir::toNativeSeparators(m_folder) });
     if (auto e = checkFiles(test))
         return *e;
     // The files first: a process killed after this and before the commit leaves files that no
@@ -712,21 +712,20 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
                 return prev.error();
             if (prev->empty())
                 return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
-                           { QString::number(*replaces) });
+                    { QString::number(*replaces) });
             const Row &p = prev->front();
             ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { *replaces });
             if (!successor)
                 return successor.error();
             if (successor->isValid() && !successor->isNull())
                 return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
-                           { QString::number(*replaces),
-                             QString::number(successor->toLongLong()) });
+                    { QString::number(*replaces), QString::number(successor->toLongLong()) });
             ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { *replaces });
             if (!voided)
                 return voided.error();
             if (!voided->empty())
                 return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
-                           { QString::number(*replaces) });
+                    { QString::number(*replaces) });
             testId = p.at(2).toLongLong();
             testUuid = p.at(3).toString();
             version = p.at(4).toInt() + 1;
@@ -808,27 +807,28 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveVoidNeedsReason);
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
-                   { QDir::toNativeSeparators(m_folder) });
+            { QDir::toNativeSeparators(m_folder) });
     VoidMark mark;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         ArchiveResult<std::vector<Row>> row = m_db->rows(Stmt::VersionById, { id });
         if (!row)
             return row.error();
         if (row->empty())
-            return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest, { QString::number(id) });
+            return err(
+                ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest, { QString::number(id) });
         ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { id });
         if (!successor)
             return successor.error();
         if (successor->isValid() && !successor->isNull())
             return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedVoid,
-                       { QString::number(id), QString::number(successor->toLongLong()) });
+                { QString::number(id), QString::number(successor->toLongLong()) });
         ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { id });
         if (!voided)
             return voided.error();
         if (!voided->empty())
             return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidedOn,
-                       { QString::number(id), voided->front().at(1).toString(),
-                         voided->front().at(2).toString() });
+                { QString::number(id), voided->front().at(1).toString(),
+                    voided->front().at(2).toString() });
         ArchiveResult<QVariant> next = m_db->value(Stmt::NextVoidId, {}, 1);
         if (!next)
             return next.error();
@@ -988,7 +988,7 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
     v.json = QJsonDocument::fromJson(v.content, &pe).object();
     if (pe.error != QJsonParseError::NoError)
         return err(ArchiveErrorCode::Corrupt, MessageCode::ArchiveContentNotJson,
-                   { QString::number(id), pe.errorString() });
+            { QString::number(id), pe.errorString() });
     ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { id });
     if (!files)
         return files.error();
@@ -1082,11 +1082,11 @@ ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
         return rows.error();
     if (rows->empty())
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveMissingFile,
-                   { m_folder, file.name, QString::fromLatin1(file.sha256Hex) });
+            { m_folder, file.name, QString::fromLatin1(file.sha256Hex) });
     const QByteArray bytes = rows->front().front().toByteArray();
     if (sha256Hex(bytes) != file.sha256Hex)
         return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileMismatch,
-                   { file.name, m_folder });
+            { file.name, m_folder });
     return bytes;
 }
 
@@ -1094,12 +1094,12 @@ ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, cons
 {
     if (!QDir().mkpath(folder))
         return err(ArchiveErrorCode::Io, MessageCode::ArchiveNotCreated,
-                   { QDir::toNativeSeparators(folder) });
+            { QDir::toNativeSeparators(folder) });
     auto write = [&](const QString &name, const QByteArray &bytes) -> std::optional<ArchiveError> {
         QSaveFile f(QDir(folder).filePath(name));
         if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit())
             return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten,
-                       { QDir::toNativeSeparators(f.fileName()), f.errorString() });
+                { QDir::toNativeSeparators(f.fileName()), f.errorString() });
         return std::nullopt;
     };
     QStringList written;

@@ -35,10 +35,10 @@ struct ArchiveError {
     QStringList args = {}; ///< the message's names and numbers
 
     /// An error whose detail is the English text of `message` with `args`.
-    static ArchiveError coded(ArchiveErrorCode code, core::MessageCode message,
-                              QStringList args = {})
+    static ArchiveError coded(
+        ArchiveErrorCode code, core::MessageCode message, QStringList args = {})
     {
-        ArchiveError e{code, core::messageText(message, args), 0, message, std::move(args)};
+        ArchiveError e { code, core::messageText(message, args), 0, message, std::move(args) };
         return e;
     }
 

@@ -59,7 +59,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveSyncDirection);
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveSyncReadOnly,
-                   { QDir::toNativeSeparators(m_folder) });
+            { QDir::toNativeSeparators(m_folder) });
     const QString key = serverKey(server.folder());
     SyncReport report;
     QSet<QString> marked;
@@ -161,7 +161,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                 serverId = there->front().at(0).toLongLong();
                 if (there->front().at(2).toString() != sha)
                     return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveServerOtherContent,
-                               { QString::number(serverId) });
+                        { QString::number(serverId) });
                 return std::nullopt;
             }
             for (std::size_t i = 0; i < files->size(); ++i) {

@@ -186,9 +186,9 @@ struct SavedVersion {
 /// A test (or void mark) the server did not take, for the ui to word in its language.
 struct SyncRefusal {
     qint64 localId = 0;
-    int version = 0;             ///< the version's number; 0: a void mark
+    int version = 0; ///< the version's number; 0: a void mark
     bool earlierRefused = false; ///< an earlier version of the test was not taken (no error)
-    ArchiveError error;          ///< why the server did not take it
+    ArchiveError error; ///< why the server did not take it
 };
 
 struct SyncReport {

@@ -40,10 +40,10 @@ namespace {
         const QString text = core::messageText(what, args);
         if (err == ENOSPC || err == EDQUOT || err == EFBIG)
             return ArchiveError::coded(ArchiveErrorCode::DiskFull,
-                                       core::MessageCode::ArchiveStoreDiskFull, { path, text });
+                core::MessageCode::ArchiveStoreDiskFull, { path, text });
         if (err == EROFS || err == EACCES || err == EPERM)
             return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
-                                       core::MessageCode::ArchiveStoreReadOnly, { path, text });
+                core::MessageCode::ArchiveStoreReadOnly, { path, text });
         return ArchiveError::coded(ArchiveErrorCode::Io, what, args);
     }
 
@@ -100,7 +100,7 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
 {
     if (!isSha256Hex(sha))
         return ArchiveError::coded(ArchiveErrorCode::InvalidInput, core::MessageCode::ArchiveNotSha,
-                                   { QString::fromLatin1(sha) });
+            { QString::fromLatin1(sha) });
     const QString target = pathOf(sha);
     const QString shown = QDir::toNativeSeparators(target);
     if (QFileInfo::exists(target))
@@ -109,17 +109,17 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     const QString targetFolder = QFileInfo(target).absolutePath();
     if (!QDir().mkpath(tmpFolder) || !QDir().mkpath(targetFolder)) {
         const QFileInfo fi(m_folder);
-        return ArchiveError::coded(fi.exists() && !fi.isWritable() ? ArchiveErrorCode::ReadOnly
-                                                                   : ArchiveErrorCode::Io,
-                                   core::MessageCode::ArchiveStoreFolderNotCreated,
-                                   { QDir::toNativeSeparators(m_folder) });
+        return ArchiveError::coded(
+            fi.exists() && !fi.isWritable() ? ArchiveErrorCode::ReadOnly : ArchiveErrorCode::Io,
+            core::MessageCode::ArchiveStoreFolderNotCreated,
+            { QDir::toNativeSeparators(m_folder) });
     }
     QFile source;
     if (path) {
         source.setFileName(*path);
         if (!source.open(QIODevice::ReadOnly))
             return ArchiveError::coded(ArchiveErrorCode::Io, core::MessageCode::ArchiveFileNotRead,
-                                       { QDir::toNativeSeparators(*path), source.errorString() });
+                { QDir::toNativeSeparators(*path), source.errorString() });
     }
     const QString tmp = tmpFolder + QStringLiteral("/%1.%2.%3")
                                         .arg(QString::fromLatin1(sha.left(16)))
@@ -130,8 +130,8 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     const QByteArray tmpName = QFile::encodeName(tmp);
     const int fd = ::open(tmpName.constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
     if (fd < 0)
-        return fromErrno(errno, core::MessageCode::ArchiveCannotWriteInto,
-                         QDir::toNativeSeparators(tmpFolder));
+        return fromErrno(
+            errno, core::MessageCode::ArchiveCannotWriteInto, QDir::toNativeSeparators(tmpFolder));
     auto fail = [&](int err, core::MessageCode what) {
         ::close(fd);
         ::unlink(tmpName.constData());
@@ -149,9 +149,8 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
                 ::close(fd);
                 ::unlink(tmpName.constData());
                 return ArchiveError::coded(ArchiveErrorCode::Io,
-                                           core::MessageCode::ArchiveFileNotRead,
-                                           { QDir::toNativeSeparators(*path),
-                                             source.errorString() });
+                    core::MessageCode::ArchiveFileNotRead,
+                    { QDir::toNativeSeparators(*path), source.errorString() });
             }
             hash.addData(chunk);
             if (!writeAll(fd, chunk.constData(), chunk.size()))
@@ -162,9 +161,8 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
         ::close(fd);
         ::unlink(tmpName.constData());
         return ArchiveError::coded(ArchiveErrorCode::StoreMismatch,
-                                   core::MessageCode::ArchiveStoreChanged,
-                                   { path ? QDir::toNativeSeparators(*path) : QString(),
-                                     QString::fromLatin1(sha) });
+            core::MessageCode::ArchiveStoreChanged,
+            { path ? QDir::toNativeSeparators(*path) : QString(), QString::fromLatin1(sha) });
     }
     // On the disk before anything refers to it; read-only from the start.
     if (::fsync(fd) != 0)
@@ -226,16 +224,15 @@ ArchiveResult<QByteArray> ContentStore::get(const QByteArray &sha) const
     const QString path = pathOf(sha);
     QFile f(path);
     if (!f.exists())
-        return ArchiveError::coded(ArchiveErrorCode::NotFound, core::MessageCode::ArchiveStoreMissing,
-                                   { QDir::toNativeSeparators(path) });
+        return ArchiveError::coded(ArchiveErrorCode::NotFound,
+            core::MessageCode::ArchiveStoreMissing, { QDir::toNativeSeparators(path) });
     if (!f.open(QIODevice::ReadOnly))
         return ArchiveError::coded(ArchiveErrorCode::Io, core::MessageCode::ArchiveFileNotRead,
-                                   { QDir::toNativeSeparators(path), f.errorString() });
+            { QDir::toNativeSeparators(path), f.errorString() });
     QByteArray bytes = f.readAll();
     if (QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex() != sha)
         return ArchiveError::coded(ArchiveErrorCode::StoreMismatch,
-                                   core::MessageCode::ArchiveStoreMismatch,
-                                   { QDir::toNativeSeparators(path) });
+            core::MessageCode::ArchiveStoreMismatch, { QDir::toNativeSeparators(path) });
     return bytes;
 }
 

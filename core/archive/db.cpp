@@ -58,7 +58,7 @@ ArchiveResult<std::unique_ptr<Db>> Db::open(const QString &file, Access access,
 {
     if (!QSqlDatabase::isDriverAvailable(dialect.driver))
         return error(ArchiveErrorCode::Io, MessageCode::ArchiveDriverMissing,
-                     { dialect.driver, QStringLiteral("libqt6sql6-sqlite") });
+            { dialect.driver, QStringLiteral("libqt6sql6-sqlite") });
     auto attempt = [&](bool fallback) -> ArchiveResult<std::unique_ptr<Db>> {
         std::unique_ptr<Db> d(new Db(dialect, file, access));
         QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
@@ -97,7 +97,7 @@ ArchiveResult<std::unique_ptr<Db>> Db::openServer(const ServerAddress &address,
 {
     if (!QSqlDatabase::isDriverAvailable(dialect.driver))
         return error(ArchiveErrorCode::Io, MessageCode::ArchiveDriverMissing,
-                     { dialect.driver, QStringLiteral("libqt6sql6-psql") });
+            { dialect.driver, QStringLiteral("libqt6sql6-psql") });
     std::unique_ptr<Db> d(new Db(dialect, address.toString(), access));
     QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
     db.setHostName(address.host);
@@ -140,11 +140,11 @@ ArchiveError Db::classify(const QString &code, const QString &driverText,
         if (m_dialect.passwordCodes.contains(code)
             || text.contains(QLatin1String("no password supplied"))
             || text.contains(QLatin1String("password authentication failed")))
-            return error(ArchiveErrorCode::PasswordNeeded, MessageCode::ArchiveServerPassword,
-                         technical);
+            return error(
+                ArchiveErrorCode::PasswordNeeded, MessageCode::ArchiveServerPassword, technical);
         if (m_dialect.permissionCodes.contains(code))
             return error(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveServerRefuses,
-                         { where, text });
+                { where, text });
         if (m_dialect.busyCodes.contains(code))
             return error(ArchiveErrorCode::Busy, MessageCode::ArchiveServerBusy, technical);
         if (m_dialect.fullCodes.contains(code))
@@ -154,8 +154,8 @@ ArchiveError Db::classify(const QString &code, const QString &driverText,
         if (m_dialect.corruptCodes.contains(code))
             return error(ArchiveErrorCode::Corrupt, MessageCode::ArchiveServerDamaged, technical);
         if (m_dialect.notADatabaseCodes.contains(code))
-            return error(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNoArchive,
-                         technical);
+            return error(
+                ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNoArchive, technical);
         if (code.isEmpty() || code.startsWith(QLatin1String("08"))
             || m_dialect.ioCodes.contains(code))
             return error(ArchiveErrorCode::Io, MessageCode::ArchiveServerUnreachable, technical);
@@ -337,7 +337,7 @@ std::optional<ArchiveError> Db::write(const std::function<std::optional<ArchiveE
 {
     if (m_access == Access::ReadOnly)
         return error(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveDatabaseReadOnly,
-                     { QDir::toNativeSeparators(m_file) });
+            { QDir::toNativeSeparators(m_file) });
     return transaction(m_dialect.beginWrite, m_dialect.writeLock, body);
 }
 

@@ -9,7 +9,7 @@ namespace {
     ArchiveError bad(const QString &location, const QString &why)
     {
         return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
-                                   core::MessageCode::ArchiveBadAddress, { location, why });
+            core::MessageCode::ArchiveBadAddress, { location, why });
     }
 } // namespace
 
@@ -34,8 +34,8 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
     if (!url.isValid())
         return bad(l, url.errorString());
     if (!url.password().isEmpty())
-        return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
-                                   core::MessageCode::ArchiveAddressPassword);
+        return ArchiveError::coded(
+            ArchiveErrorCode::InvalidInput, core::MessageCode::ArchiveAddressPassword);
     ServerAddress a;
     a.user = url.userName();
     a.host = url.host();

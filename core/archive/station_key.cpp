@@ -48,12 +48,14 @@ std::optional<ArchiveError> StationKey::save(const QString &path) const
         return err(ArchiveErrorCode::Conflict, MessageCode::StationKeyExists, { shown });
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
-        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
+        return err(
+            ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
     // Owner-only before a byte of the secret is written.
     f.setPermissions(QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     f.write(kHeader + "\npublic: " + m_public.toHex() + "\nsecret: " + m_secret.toHex() + '\n');
     if (!f.commit())
-        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
+        return err(
+            ArchiveErrorCode::Io, MessageCode::ArchiveFileNotWritten, { shown, f.errorString() });
     QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
     QSaveFile pub(path + QStringLiteral(".pub"));
     if (!pub.open(QIODevice::WriteOnly))
@@ -74,16 +76,18 @@ ArchiveResult<StationKey> StationKey::load(const QString &path)
     if (!fi.exists())
         return err(ArchiveErrorCode::NotFound, MessageCode::StationKeyNone, { shown });
     if (fi.ownerId() != ::geteuid())
-        return err(ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOtherOwner, { shown });
+        return err(
+            ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOtherOwner, { shown });
     const QFileDevice::Permissions others = QFileDevice::ReadGroup | QFileDevice::WriteGroup
         | QFileDevice::ExeGroup | QFileDevice::ReadOther | QFileDevice::WriteOther
         | QFileDevice::ExeOther;
     if (fi.permissions() & others)
-        return err(ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOthersAccess,
-                   { shown });
+        return err(
+            ArchiveErrorCode::PermissionDenied, MessageCode::StationKeyOthersAccess, { shown });
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
-        return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead, { shown, f.errorString() });
+        return err(
+            ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead, { shown, f.errorString() });
     const QList<QByteArray> lines = f.read(4096).split('\n');
     StationKey k;
     for (const QByteArray &l : lines) {

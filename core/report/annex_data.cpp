@@ -40,7 +40,7 @@ Result<QJsonObject> checked(const QJsonObject &o, bool perAxle, const QString &w
     for (auto it = o.begin(); it != o.end(); ++it) {
         const AnnexField *f = annexField(it.key(), perAxle);
         if (!f)
-            return formatError(MessageCode::KeyUnknown, {where, it.key()});
+            return formatError(MessageCode::KeyUnknown, { where, it.key() });
         const QJsonValue v = it.value();
         if (!given(v))
             continue;
@@ -48,15 +48,15 @@ Result<QJsonObject> checked(const QJsonObject &o, bool perAxle, const QString &w
         switch (f->kind) {
         case K::Number:
             if (!v.isDouble() || !std::isfinite(v.toDouble()))
-                return formatError(MessageCode::KeyNotNumber, {name});
+                return formatError(MessageCode::KeyNotNumber, { name });
             break;
         case K::YesNo:
             if (!v.isBool())
-                return formatError(MessageCode::KeyNotBool, {name});
+                return formatError(MessageCode::KeyNotBool, { name });
             break;
         case K::Text:
             if (!v.isString())
-                return formatError(MessageCode::KeyNotText, {name});
+                return formatError(MessageCode::KeyNotText, { name });
             break;
         }
         out.insert(it.key(), v.isString() ? QJsonValue(v.toString().trimmed()) : v);
@@ -238,7 +238,7 @@ Result<AnnexData> parseAnnexData(const QJsonValue &json)
     if (json.isNull() || json.isUndefined())
         return d;
     if (!json.isObject())
-        return formatError(MessageCode::KeyNotObject, {QStringLiteral("heavy_vehicle")});
+        return formatError(MessageCode::KeyNotObject, { QStringLiteral("heavy_vehicle") });
     QJsonObject o = json.toObject();
     const QJsonValue axles = o.take(QLatin1String("axles"));
     Result<QJsonObject> v = checked(o, false, QStringLiteral("heavy_vehicle"));
@@ -247,15 +247,15 @@ Result<AnnexData> parseAnnexData(const QJsonValue &json)
     d.values = *v;
     if (!axles.isUndefined() && !axles.isNull()) {
         if (!axles.isArray())
-            return formatError(MessageCode::KeyNotArray, {QStringLiteral("heavy_vehicle.axles")});
+            return formatError(MessageCode::KeyNotArray, { QStringLiteral("heavy_vehicle.axles") });
         const QJsonArray list = axles.toArray();
         if (list.size() > kMaxAnnexAxles)
             return formatError(MessageCode::KeyTooManyAxles,
-                               {QStringLiteral("heavy_vehicle.axles"), QString::number(kMaxAnnexAxles)});
+                { QStringLiteral("heavy_vehicle.axles"), QString::number(kMaxAnnexAxles) });
         for (qsizetype i = 0; i < list.size(); ++i) {
             if (!list.at(i).isObject())
                 return formatError(MessageCode::KeyNotObject,
-                                   {QStringLiteral("heavy_vehicle.axles[%1]").arg(i)});
+                    { QStringLiteral("heavy_vehicle.axles[%1]").arg(i) });
             Result<QJsonObject> ax = checked(list.at(i).toObject(), true,
                                              QStringLiteral("heavy_vehicle.axles[%1]").arg(i));
             if (!ax)

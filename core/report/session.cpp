@@ -281,7 +281,7 @@ Result<InspectionForm> formFromJson(const QJsonObject &o)
     if (!t.isEmpty()) {
         f.testTime = QDateTime::fromString(t, Qt::ISODate);
         if (!f.testTime.isValid())
-            return formatError(MessageCode::KeyNotDateTime, {QStringLiteral("form.test_time")});
+            return formatError(MessageCode::KeyNotDateTime, { QStringLiteral("form.test_time") });
     }
     QString bad;
     if (!readNum(o, "vehicle_length_m", f.vehicleLengthM, bad)
@@ -295,11 +295,11 @@ Result<InspectionForm> formFromJson(const QJsonObject &o)
                     o.contains(QLatin1String("nominal_speed_ms")) ? 1.0 : kKmhPerMps)
         || !readNum(o, "lane_width_m", f.laneWidthM, bad)
         || !readNum(o, "transverse_slope_percent", f.transverseSlope, bad, 100.0))
-        return formatError(MessageCode::KeyNotNumberOrNull, {QStringLiteral("form.") + bad});
+        return formatError(MessageCode::KeyNotNumberOrNull, { QStringLiteral("form.") + bad });
     for (const char *key : {"antenna_forward_m", "antenna_left_m"}) {
         double v = kNaN;
         if (!readNum(o, key, v, bad))
-            return formatError(MessageCode::KeyNotNumberOrNull, {QStringLiteral("form.") + bad});
+            return formatError(MessageCode::KeyNotNumberOrNull, { QStringLiteral("form.") + bad });
         (QLatin1String(key) == QLatin1String("antenna_forward_m") ? f.antennaForwardM
                                                                   : f.antennaLeftM)
             = std::isfinite(v) ? v : 0.0;
@@ -349,9 +349,9 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
     else if (filter.isEmpty() || filter == QLatin1String("iso15037"))
         s.filter = FilterMode::Iso15037;
     else
-        return formatError(MessageCode::KeyNotOneOf, {QStringLiteral("settings.filter"),
-                                                       QStringLiteral("iso15037"),
-                                                       QStringLiteral("none")});
+        return formatError(MessageCode::KeyNotOneOf,
+            { QStringLiteral("settings.filter"), QStringLiteral("iso15037"),
+                QStringLiteral("none") });
     const QJsonValue base = o.value(QLatin1String("base"));
     if (base.isObject()) {
         GeodeticOrigin g;
@@ -359,14 +359,15 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
         const QJsonObject b = base.toObject();
         if (!readNum(b, "lat_deg", g.latDeg, bad) || !readNum(b, "lon_deg", g.lonDeg, bad)
             || !readNum(b, "height_m", g.heightM, bad) || !g.valid())
-            return formatError(MessageCode::KeyBaseIncomplete, {QStringLiteral("settings.base")});
+            return formatError(MessageCode::KeyBaseIncomplete, { QStringLiteral("settings.base") });
         s.base = g;
     } else if (!base.isNull() && !base.isUndefined()) {
-        return formatError(MessageCode::KeyNotObjectOrNull, {QStringLiteral("settings.base")});
+        return formatError(MessageCode::KeyNotObjectOrNull, { QStringLiteral("settings.base") });
     }
     QString bad;
     if (!readNum(o, "mfdd_spec_ms2", s.mfddSpecMps2, bad))
-        return formatError(MessageCode::KeyNotNumberOrNull, {QStringLiteral("settings.mfdd_spec_ms2")});
+        return formatError(
+            MessageCode::KeyNotNumberOrNull, { QStringLiteral("settings.mfdd_spec_ms2") });
     // Measurement uncertainty (absent in session files written before it: the defaults).
     const QJsonValue uv = o.value(QLatin1String("uncertainty"));
     if (uv.isObject()) {
@@ -380,8 +381,8 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
             s.uncertaintyMethod = UncertaintyMethod::Gum;
         else
             return formatError(MessageCode::KeyNotOneOf,
-                               {QStringLiteral("settings.uncertainty.method"), QStringLiteral("gum"),
-                                QStringLiteral("mc"), QStringLiteral("none")});
+                { QStringLiteral("settings.uncertainty.method"), QStringLiteral("gum"),
+                    QStringLiteral("mc"), QStringLiteral("none") });
         const QString rule = str(u, "decision_rule");
         if (rule == QLatin1String("guarded"))
             s.decisionRule = DecisionRule::Guarded;
@@ -389,25 +390,26 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
             s.decisionRule = DecisionRule::Simple;
         else
             return formatError(MessageCode::KeyNotOneOf,
-                               {QStringLiteral("settings.uncertainty.decision_rule"),
-                                QStringLiteral("simple"), QStringLiteral("guarded")});
+                { QStringLiteral("settings.uncertainty.decision_rule"), QStringLiteral("simple"),
+                    QStringLiteral("guarded") });
         const double trials = u.value(QLatin1String("trials")).toDouble(0.0);
         if (!(trials >= 0) || trials > 1e9 || trials != std::floor(trials))
-            return formatError(MessageCode::KeyNotWholeNumber,
-                               {QStringLiteral("settings.uncertainty.trials")});
+            return formatError(
+                MessageCode::KeyNotWholeNumber, { QStringLiteral("settings.uncertainty.trials") });
         s.monteCarloTrials = qint64(trials);
         const QJsonValue b = u.value(QLatin1String("budget"));
         if (b.isObject()) {
             Result<UncertaintyBudget> budget = UncertaintyBudget::fromJsonObject(b.toObject());
             if (!budget)
-                return formatError(MessageCode::KeyBadBudget, {QStringLiteral("settings.uncertainty.budget"),
-                                                               budget.error().detail});
+                return formatError(MessageCode::KeyBadBudget,
+                    { QStringLiteral("settings.uncertainty.budget"), budget.error().detail });
             s.budget = *budget;
         } else if (!b.isNull() && !b.isUndefined()) {
-            return formatError(MessageCode::KeyNotObject, {QStringLiteral("settings.uncertainty.budget")});
+            return formatError(
+                MessageCode::KeyNotObject, { QStringLiteral("settings.uncertainty.budget") });
         }
     } else if (!uv.isNull() && !uv.isUndefined()) {
-        return formatError(MessageCode::KeyNotObject, {QStringLiteral("settings.uncertainty")});
+        return formatError(MessageCode::KeyNotObject, { QStringLiteral("settings.uncertainty") });
     }
     return s;
 }
@@ -453,8 +455,8 @@ Result<SessionFileContent> parseSessionJson(const QByteArray &json)
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &pe);
     if (pe.error != QJsonParseError::NoError)
-        return Error::coded(ErrorCode::Format, MessageCode::SessionNotJson, {pe.errorString()}, -1,
-                            pe.offset);
+        return Error::coded(
+            ErrorCode::Format, MessageCode::SessionNotJson, { pe.errorString() }, -1, pe.offset);
     if (!doc.isObject())
         return formatError(MessageCode::SessionNoObject);
     const QJsonObject root = doc.object();
@@ -463,7 +465,7 @@ Result<SessionFileContent> parseSessionJson(const QByteArray &json)
     const int version = root.value(QLatin1String("version")).toInt(-1);
     if (version < 1 || version > kSessionFileVersion)
         return formatError(MessageCode::SessionVersion,
-                           {QString::number(version), QString::number(kSessionFileVersion)});
+            { QString::number(version), QString::number(kSessionFileVersion) });
     SessionFileContent c;
     Result<InspectionForm> f = formFromJson(root.value(QLatin1String("form")).toObject());
     if (!f)
@@ -483,25 +485,25 @@ Result<SessionFileContent> parseSessionJson(const QByteArray &json)
         r.sizeBytes = qint64(o.value(QLatin1String("size_bytes")).toDouble(-1));
         const auto fmt = formats::parseLogFormat(str(o, "format"));
         if (!fmt)
-            return formatError(MessageCode::SourceFormatUnknown, {QString::number(i)});
+            return formatError(MessageCode::SourceFormatUnknown, { QString::number(i) });
         r.format = *fmt;
         r.savedResults = o.value(QLatin1String("results")).toObject();
         const QJsonValue data = o.value(QLatin1String("data"));
         if (data.isObject()) {
             const QJsonObject d = data.toObject();
             if (str(d, "encoding") != QLatin1String("zlib-base64"))
-                return formatError(MessageCode::SourceEncodingUnknown, {QString::number(i)});
+                return formatError(MessageCode::SourceEncodingUnknown, { QString::number(i) });
             r.embeddedData = qUncompress(QByteArray::fromBase64(str(d, "bytes").toLatin1()));
             r.embedded = true;
             if (r.embeddedData.isEmpty())
-                return formatError(MessageCode::SourceDataCorrupt, {QString::number(i)});
+                return formatError(MessageCode::SourceDataCorrupt, { QString::number(i) });
         }
         if (r.sha256Hex.size() != 64)
-            return formatError(MessageCode::SourceNoSha, {QString::number(i)});
+            return formatError(MessageCode::SourceNoSha, { QString::number(i) });
         if (r.embedded && sha256Hex(r.embeddedData) != r.sha256Hex)
-            return formatError(MessageCode::SourceShaMismatch, {QString::number(i)});
+            return formatError(MessageCode::SourceShaMismatch, { QString::number(i) });
         if (!r.embedded && r.path.isEmpty() && r.relativePath.isEmpty())
-            return formatError(MessageCode::SourceNoData, {QString::number(i)});
+            return formatError(MessageCode::SourceNoData, { QString::number(i) });
         c.sources.push_back(std::move(r));
     }
     return c;

@@ -686,10 +686,10 @@ private slots:
         QVERIFY(!a);
         QCOMPARE(a.error().code, ArchiveErrorCode::NewerSchema);
         QCOMPARE(a.error().detail,
-                 QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version 99; "
-                                "this BrakeLab " BRAKELAB_VERSION " knows up to %2)")
-                     .arg(QDir::toNativeSeparators(folder))
-                     .arg(sqliteDialect().schemaVersion()));
+            QStringLiteral("the archive %1 was made by a newer BrakeLab (schema version 99; "
+                           "this BrakeLab " BRAKELAB_VERSION " knows up to %2)")
+                .arg(QDir::toNativeSeparators(folder))
+                .arg(sqliteDialect().schemaVersion()));
         QCOMPARE(a.error().message, core::MessageCode::ArchiveNewerSchema);
         QCOMPARE(a.error().args.value(1), QStringLiteral("99"));
     }
@@ -720,17 +720,18 @@ private slots:
         auto b = Archive::open(other);
         QVERIFY(!b);
         QCOMPARE(b.error().code, ArchiveErrorCode::NotAnArchive);
-        QCOMPARE(b.error().detail, QStringLiteral("%1/archive.sqlite is a database but not a "
-                                                  "BrakeLab archive")
-                                       .arg(QDir::toNativeSeparators(QFileInfo(other).absoluteFilePath())));
+        QCOMPARE(b.error().detail,
+            QStringLiteral("%1/archive.sqlite is a database but not a "
+                           "BrakeLab archive")
+                .arg(QDir::toNativeSeparators(QFileInfo(other).absoluteFilePath())));
         QCOMPARE(b.error().message, core::MessageCode::ArchiveForeignDatabase);
         // A file given as the archive.
         auto c = Archive::open(m_tmp.filePath(QStringLiteral("big.csv")));
         QVERIFY(!c);
         QCOMPARE(c.error().code, ArchiveErrorCode::NotAnArchive);
         QCOMPARE(c.error().detail,
-                 QStringLiteral("%1 is a file; an archive is a folder holding archive.sqlite")
-                     .arg(QDir::toNativeSeparators(m_tmp.filePath(QStringLiteral("big.csv")))));
+            QStringLiteral("%1 is a file; an archive is a folder holding archive.sqlite")
+                .arg(QDir::toNativeSeparators(m_tmp.filePath(QStringLiteral("big.csv")))));
     }
 
     // ---- Where the archive is ------------------------------------------------------------

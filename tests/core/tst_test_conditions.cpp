@@ -554,9 +554,14 @@ void TestTestConditions::annexRejectsBadValues()
         "form.transverse_slope_percent must be a number or null",
     };
     const MessageCode codes[] = {
-        MessageCode::KeyUnknown,      MessageCode::KeyNotNumber,       MessageCode::KeyNotBool,
-        MessageCode::KeyNotNumber,    MessageCode::KeyUnknown,         MessageCode::KeyTooManyAxles,
-        MessageCode::KeyNotNumberOrNull, MessageCode::KeyNotNumberOrNull,
+        MessageCode::KeyUnknown,
+        MessageCode::KeyNotNumber,
+        MessageCode::KeyNotBool,
+        MessageCode::KeyNotNumber,
+        MessageCode::KeyUnknown,
+        MessageCode::KeyTooManyAxles,
+        MessageCode::KeyNotNumberOrNull,
+        MessageCode::KeyNotNumberOrNull,
     };
     for (size_t i = 0; i < std::size(bad); ++i) {
         const auto r = parseRecordMeta(QByteArray(bad[i]));
@@ -564,7 +569,7 @@ void TestTestConditions::annexRejectsBadValues()
         QCOMPARE(r.error().detail, QString::fromLatin1(english[i]));
         QCOMPARE(int(r.error().message), int(codes[i]));
         QVERIFY2(r.error().args.value(0).startsWith(QLatin1String("form.")),
-                 qPrintable(r.error().args.join(u'|')));
+            qPrintable(r.error().args.join(u'|')));
     }
     const auto named = parseRecordMeta(R"({"heavy_vehicle": {"axles": [{}, {"track_m": "x"}]}})");
     QVERIFY(!named);

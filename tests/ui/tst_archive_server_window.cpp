@@ -280,9 +280,11 @@ private slots:
         {
             auto local = Archive::open(laptop);
             QVERIFY(local);
-            QVERIFY((*local)->add(makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 7)));
-            QVERIFY((*local)->amend(1, makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 8),
-                                    QStringLiteral("时间填错"), QStringLiteral("赵六")));
+            QVERIFY((*local)->add(
+                makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 7)));
+            QVERIFY((*local)->amend(1,
+                makeTest(QStringLiteral("川A·00021"), QStringLiteral("赵六"), 21, 8),
+                QStringLiteral("时间填错"), QStringLiteral("赵六")));
         }
         for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
             ui::Language::set(lang);
@@ -305,23 +307,29 @@ private slots:
             QVERIFY(box);
             const QString text = box->text();
             if (lang == QLatin1String("en")) {
-                QVERIFY2(text.contains(QStringLiteral("Test 2 (version 2) was not uploaded: the archive "
-                                                      "server")),
-                         qPrintable(text));
-                QVERIFY2(text.contains(QStringLiteral("refuses this: only a supervisor amends a test")),
-                         qPrintable(text));
+                QVERIFY2(
+                    text.contains(QStringLiteral("Test 2 (version 2) was not uploaded: the archive "
+                                                 "server")),
+                    qPrintable(text));
+                QVERIFY2(
+                    text.contains(QStringLiteral("refuses this: only a supervisor amends a test")),
+                    qPrintable(text));
             } else {
-                QVERIFY2(text.contains(QStringLiteral("检验 2（版本 2）未上传：档案服务器")), qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("检验 2（版本 2）未上传：档案服务器")),
+                    qPrintable(text));
                 QVERIFY2(text.contains(QStringLiteral("拒绝了此操作。")), qPrintable(text));
                 QString rest = text;
                 rest.remove(m_pg->url(QStringLiteral("op"), m_db));
-                for (const QString &name : { QStringLiteral("brakelab_supervisor"), QStringLiteral("op") })
+                for (const QString &name :
+                    { QStringLiteral("brakelab_supervisor"), QStringLiteral("op") })
                     rest.remove(name);
-                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))), qPrintable(text));
+                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))),
+                    qPrintable(text));
             }
             const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
             if (!shots.isEmpty())
-                box->grab().save(QDir(shots).filePath(QStringLiteral("sync_refused_%1.png").arg(lang)));
+                box->grab().save(
+                    QDir(shots).filePath(QStringLiteral("sync_refused_%1.png").arg(lang)));
             box->close();
         }
         ui::Language::set(QStringLiteral("en"));

@@ -24,25 +24,25 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QPlainTextEdit>
-#include <QPushButton>
-#include <QTimer>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateEdit>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTemporaryDir>
-#include <QMessageBox>
-#include <QRegularExpression>
 #include <QTextBrowser>
+#include <QTimer>
 #include <QtTest>
 
 using namespace brakelab;
@@ -636,7 +636,8 @@ private slots:
         };
         const QString bad = m_tmp.filePath(QStringLiteral("not-an-archive-zh"));
         QVERIFY(QDir().mkpath(bad));
-        QVERIFY(!writeFile(bad + QStringLiteral("/archive.sqlite"), QByteArray(4096, 'x')).isEmpty());
+        QVERIFY(
+            !writeFile(bad + QStringLiteral("/archive.sqlite"), QByteArray(4096, 'x')).isEmpty());
         const QString db = QDir::toNativeSeparators(bad + QStringLiteral("/archive.sqlite"));
         QSettings().setValue(QStringLiteral("archive/location"), bad);
         for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
@@ -661,15 +662,17 @@ private slots:
             QVERIFY2(text.contains(db), qPrintable(text));
             if (lang == QLatin1String("en")) {
                 QVERIFY2(text.contains(db + QStringLiteral(" is not a BrakeLab archive (")),
-                         qPrintable(text));
+                    qPrintable(text));
             } else {
-                QVERIFY2(text.contains(db + QStringLiteral(" 不是 BrakeLab 档案。")), qPrintable(text));
+                QVERIFY2(
+                    text.contains(db + QStringLiteral(" 不是 BrakeLab 档案。")), qPrintable(text));
                 QVERIFY2(foreign(text, { db }).isEmpty(), qPrintable(text));
             }
             const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
             if (!shots.isEmpty()) {
                 QCoreApplication::processEvents();
-                box->grab().save(QDir(shots).filePath(QStringLiteral("archive_save_error_%1.png").arg(lang)));
+                box->grab().save(
+                    QDir(shots).filePath(QStringLiteral("archive_save_error_%1.png").arg(lang)));
             }
             box->close();
         }
@@ -680,7 +683,9 @@ private slots:
         MainWindow w;
         w.show();
         QVERIFY(openAndWait(w, { m_logB }));
-        QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6790"), QStringLiteral("LFV2A21K6A3000002")), qint64(1));
+        QCOMPARE(
+            saveThroughMenu(w, QStringLiteral("鄂A·D6790"), QStringLiteral("LFV2A21K6A3000002")),
+            qint64(1));
         ArchiveWindow *aw = openWindow(w);
         QStringList errors;
         aw->setErrorReporter([&](const QString &t, const QString &x) { errors << t + u'\n' + x; });
@@ -696,9 +701,11 @@ private slots:
             const QString text = errors.first();
             QVERIFY2(text.contains(target), qPrintable(text));
             if (lang == QLatin1String("en")) {
-                QVERIFY2(text.contains(QStringLiteral("cannot create ") + target), qPrintable(text));
+                QVERIFY2(
+                    text.contains(QStringLiteral("cannot create ") + target), qPrintable(text));
             } else {
-                QVERIFY2(text.contains(QStringLiteral("无法创建文件夹 ") + target), qPrintable(text));
+                QVERIFY2(
+                    text.contains(QStringLiteral("无法创建文件夹 ") + target), qPrintable(text));
                 QVERIFY2(foreign(text, { target }).isEmpty(), qPrintable(text));
             }
         }
@@ -714,12 +721,15 @@ private slots:
             MainWindow w;
             w.show();
             QVERIFY(openAndWait(w, { m_logB }));
-            QCOMPARE(saveThroughMenu(w, QStringLiteral("鄂A·D6791"), QStringLiteral("LFV2A21K6A3000003")), qint64(1));
+            QCOMPARE(saveThroughMenu(
+                         w, QStringLiteral("鄂A·D6791"), QStringLiteral("LFV2A21K6A3000003")),
+                qint64(1));
         }
-        QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TRIGGER versions_no_update"),
-                                        QStringLiteral("UPDATE versions SET content = json_set(content, "
-                                                       "'$.meta.wind_speed_ms', 'calm') WHERE id = 1") }),
-                 QString());
+        QCOMPARE(test::tamper(folder,
+                     { QStringLiteral("DROP TRIGGER versions_no_update"),
+                         QStringLiteral("UPDATE versions SET content = json_set(content, "
+                                        "'$.meta.wind_speed_ms', 'calm') WHERE id = 1") }),
+            QString());
         MainWindow w;
         w.show();
         ArchiveWindow *aw = openWindow(w);
@@ -733,14 +743,18 @@ private slots:
             QTRY_COMPARE_WITH_TIMEOUT(errors.size(), 1, 10000);
             const QString text = errors.first();
             if (lang == QLatin1String("en")) {
-                QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms must be a number or empty.")),
-                         qPrintable(text));
+                QVERIFY2(
+                    text.contains(QStringLiteral("form.wind_speed_ms must be a number or empty.")),
+                    qPrintable(text));
             } else {
-                QVERIFY2(text.contains(QStringLiteral("无法读取这项检验存档的检验记录表或设置。")), qPrintable(text));
-                QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms 必须是数值或空值。")), qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("无法读取这项检验存档的检验记录表或设置。")),
+                    qPrintable(text));
+                QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms 必须是数值或空值。")),
+                    qPrintable(text));
                 QString rest = text;
                 rest.remove(QStringLiteral("form.wind_speed_ms"));
-                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))), qPrintable(text));
+                QVERIFY2(!rest.contains(QRegularExpression(QStringLiteral("[A-Za-z]{2,}"))),
+                    qPrintable(text));
             }
         }
         ui::Language::set(QStringLiteral("en"));

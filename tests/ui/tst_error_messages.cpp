@@ -39,15 +39,32 @@ namespace {
 
 /// The Latin words a Chinese message may keep: format and protocol names, units, standards.
 const QStringList kAllowed = {
-    QStringLiteral("BrakeLab"), QStringLiteral("CSV"),     QStringLiteral("NMEA"),
-    QStringLiteral("UBX"),      QStringLiteral("RTCM3"),   QStringLiteral("NovAtel"),
-    QStringLiteral("Unicore"),  QStringLiteral("ASCII"),   QStringLiteral("binary"),
-    QStringLiteral("VBO"),      QStringLiteral("GNSS"),    QStringLiteral("RTK"),
-    QStringLiteral("GB"),       QStringLiteral("T"),       QStringLiteral("s"),
-    QStringLiteral("ms"),       QStringLiteral("Hz"),      QStringLiteral("data"),
-    QStringLiteral("brakelab"), QStringLiteral("run"),     QStringLiteral("JSON"),
-    QStringLiteral("SHA"),      QStringLiteral("ISO"),     QStringLiteral("postgresql"),
-    QStringLiteral("pgpass"),   QStringLiteral("PGPASSWORD"),
+    QStringLiteral("BrakeLab"),
+    QStringLiteral("CSV"),
+    QStringLiteral("NMEA"),
+    QStringLiteral("UBX"),
+    QStringLiteral("RTCM3"),
+    QStringLiteral("NovAtel"),
+    QStringLiteral("Unicore"),
+    QStringLiteral("ASCII"),
+    QStringLiteral("binary"),
+    QStringLiteral("VBO"),
+    QStringLiteral("GNSS"),
+    QStringLiteral("RTK"),
+    QStringLiteral("GB"),
+    QStringLiteral("T"),
+    QStringLiteral("s"),
+    QStringLiteral("ms"),
+    QStringLiteral("Hz"),
+    QStringLiteral("data"),
+    QStringLiteral("brakelab"),
+    QStringLiteral("run"),
+    QStringLiteral("JSON"),
+    QStringLiteral("SHA"),
+    QStringLiteral("ISO"),
+    QStringLiteral("postgresql"),
+    QStringLiteral("pgpass"),
+    QStringLiteral("PGPASSWORD"),
 };
 
 /// The Latin words of `text` that a Chinese message should not hold, after the names of the
@@ -108,9 +125,11 @@ QByteArray sessionJson(const std::function<void(QJsonObject &)> &change)
     QJsonObject root;
     root[QStringLiteral("format")] = QStringLiteral("brakelab-session");
     root[QStringLiteral("version")] = 1;
-    root[QStringLiteral("form")] = QJsonObject{{QStringLiteral("plate"), QStringLiteral("京A12345")}};
-    root[QStringLiteral("settings")] = QJsonObject{{QStringLiteral("filter"), QStringLiteral("none")}};
-    root[QStringLiteral("sources")] = QJsonArray{source, source};
+    root[QStringLiteral("form")]
+        = QJsonObject { { QStringLiteral("plate"), QStringLiteral("京A12345") } };
+    root[QStringLiteral("settings")]
+        = QJsonObject { { QStringLiteral("filter"), QStringLiteral("none") } };
+    root[QStringLiteral("sources")] = QJsonArray { source, source };
     change(root);
     return QJsonDocument(root).toJson();
 }
@@ -234,69 +253,65 @@ private slots:
     void brokenSessions_data()
     {
         QTest::addColumn<QByteArray>("bytes");
-        QTest::addColumn<QString>("key");     ///< the key both languages name ("" for none)
+        QTest::addColumn<QString>("key"); ///< the key both languages name ("" for none)
         QTest::addColumn<QString>("english"); ///< the English dialog holds this
         QTest::addColumn<QString>("chinese"); ///< the Chinese dialog holds this
 
-        QTest::newRow("moved away") << QByteArray() << QString()
-                                    << "could not be opened: The file does not exist"
-                                    << "文件不存在";
+        QTest::newRow("moved away")
+            << QByteArray() << QString() << "could not be opened: The file does not exist"
+            << "文件不存在";
         QTest::newRow("cut short") << QByteArray("{\"format\": \"brakelab-session\", \"vers")
                                    << QString() << "Byte offset 37: The file is not valid JSON"
                                    << "字节偏移 37：该文件不是有效的 JSON 文件";
-        QTest::newRow("other JSON")
-            << sessionJson([](QJsonObject &r) { r[QStringLiteral("format")] = QStringLiteral("gpx"); })
-            << QString() << "not a BrakeLab session" << "不是 BrakeLab 会话";
+        QTest::newRow("other JSON") << sessionJson([](QJsonObject &r) {
+            r[QStringLiteral("format")] = QStringLiteral("gpx");
+        }) << QString() << "not a BrakeLab session"
+                                    << "不是 BrakeLab 会话";
         QTest::newRow("newer version")
             << sessionJson([](QJsonObject &r) { r[QStringLiteral("version")] = 99; }) << QString()
-            << "The session file is of version 99" << "会话文件的版本为 99";
-        QTest::newRow("wind as text")
-            << sessionJson([](QJsonObject &r) {
-                   setIn(r, {QStringLiteral("form"), QStringLiteral("wind_speed_ms")},
-                         QStringLiteral("calm"));
-               })
-            << "form.wind_speed_ms" << "form.wind_speed_ms must be a number or empty."
-            << "form.wind_speed_ms 必须是数值或空值。";
-        QTest::newRow("test time")
-            << sessionJson([](QJsonObject &r) {
-                   setIn(r, {QStringLiteral("form"), QStringLiteral("test_time")},
-                         QStringLiteral("yesterday"));
-               })
-            << "form.test_time" << "form.test_time is not a date and time"
-            << "form.test_time 不是日期和时间";
+            << "The session file is of version 99"
+            << "会话文件的版本为 99";
+        QTest::newRow("wind as text") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("form"), QStringLiteral("wind_speed_ms") },
+                QStringLiteral("calm"));
+        }) << "form.wind_speed_ms"
+                                      << "form.wind_speed_ms must be a number or empty."
+                                      << "form.wind_speed_ms 必须是数值或空值。";
+        QTest::newRow("test time") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("form"), QStringLiteral("test_time") },
+                QStringLiteral("yesterday"));
+        }) << "form.test_time"
+                                   << "form.test_time is not a date and time"
+                                   << "form.test_time 不是日期和时间";
         QTest::newRow("axle key")
             << sessionJson([](QJsonObject &r) {
-                   setIn(r, {QStringLiteral("form"), QStringLiteral("heavy_vehicle")},
-                         QJsonObject{{QStringLiteral("axles"),
-                                      QJsonArray{QJsonObject{{QStringLiteral("tyre_colour"), 4}}}}});
+                   setIn(r, { QStringLiteral("form"), QStringLiteral("heavy_vehicle") },
+                       QJsonObject { { QStringLiteral("axles"),
+                           QJsonArray { QJsonObject { { QStringLiteral("tyre_colour"), 4 } } } } });
                })
             << "form.heavy_vehicle.axles[0]"
             << "form.heavy_vehicle.axles[0] holds the unknown key 'tyre_colour'."
             << "form.heavy_vehicle.axles[0] 中有未知的键“tyre_colour”。";
-        QTest::newRow("filter")
-            << sessionJson([](QJsonObject &r) {
-                   setIn(r, {QStringLiteral("settings"), QStringLiteral("filter")},
-                         QStringLiteral("median"));
-               })
-            << "settings.filter" << "settings.filter must be one of: iso15037, none."
-            << "settings.filter 只能取以下值之一：iso15037，none。";
-        QTest::newRow("trials")
-            << sessionJson([](QJsonObject &r) {
-                   setIn(r, {QStringLiteral("settings"), QStringLiteral("uncertainty")},
-                         QJsonObject{{QStringLiteral("trials"), 2.5}});
-               })
-            << "settings.uncertainty.trials" << "must be a whole number, 0 or more."
-            << "settings.uncertainty.trials 必须是不小于 0 的整数。";
-        QTest::newRow("second log without SHA-256")
-            << sessionJson([](QJsonObject &r) {
-                   QJsonArray sources = r.value(QStringLiteral("sources")).toArray();
-                   QJsonObject second = sources.at(1).toObject();
-                   second.remove(QStringLiteral("sha256"));
-                   sources[1] = second;
-                   r[QStringLiteral("sources")] = sources;
-               })
-            << QString() << "Log file 2 of the session has no SHA-256."
-            << "会话中第 2 个记录文件缺少 SHA-256。";
+        QTest::newRow("filter") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("settings"), QStringLiteral("filter") },
+                QStringLiteral("median"));
+        }) << "settings.filter"
+                                << "settings.filter must be one of: iso15037, none."
+                                << "settings.filter 只能取以下值之一：iso15037，none。";
+        QTest::newRow("trials") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("settings"), QStringLiteral("uncertainty") },
+                QJsonObject { { QStringLiteral("trials"), 2.5 } });
+        }) << "settings.uncertainty.trials"
+                                << "must be a whole number, 0 or more."
+                                << "settings.uncertainty.trials 必须是不小于 0 的整数。";
+        QTest::newRow("second log without SHA-256") << sessionJson([](QJsonObject &r) {
+            QJsonArray sources = r.value(QStringLiteral("sources")).toArray();
+            QJsonObject second = sources.at(1).toObject();
+            second.remove(QStringLiteral("sha256"));
+            sources[1] = second;
+            r[QStringLiteral("sources")] = sources;
+        }) << QString() << "Log file 2 of the session has no SHA-256."
+                                                    << "会话中第 2 个记录文件缺少 SHA-256。";
     }
 
     void brokenSessions()
@@ -305,7 +320,8 @@ private slots:
         QFETCH(QString, key);
         QFETCH(QString, english);
         QFETCH(QString, chinese);
-        const QString name = QStringLiteral("broken-%1.brakelab").arg(QString::fromLatin1(QTest::currentDataTag()))
+        const QString name = QStringLiteral("broken-%1.brakelab")
+                                 .arg(QString::fromLatin1(QTest::currentDataTag()))
                                  .replace(u' ', u'-');
         const QString path = m_dir.filePath(name);
         if (!bytes.isNull())
@@ -320,15 +336,16 @@ private slots:
         const QString zh = sessionError(path);
         QVERIFY2(zh.contains(chinese), qPrintable(zh));
         QVERIFY2(zh.contains(path), qPrintable(zh));
-        QStringList names{path};
+        QStringList names { path };
         if (!key.isEmpty())
             names << key;
         // The values the file may take are keys too ("iso15037, none").
-        names << QStringLiteral("iso15037") << QStringLiteral("none") << QStringLiteral("tyre_colour");
+        names << QStringLiteral("iso15037") << QStringLiteral("none")
+              << QStringLiteral("tyre_colour");
         const QStringList foreign = foreignWords(zh, names);
         QVERIFY2(foreign.isEmpty(),
-                 qPrintable(QStringLiteral("%1\nEnglish words: %2")
-                                .arg(zh, foreign.join(QStringLiteral(", ")))));
+            qPrintable(QStringLiteral("%1\nEnglish words: %2")
+                           .arg(zh, foreign.join(QStringLiteral(", ")))));
         ui::Language::set(QStringLiteral("en"));
     }
 
@@ -338,11 +355,11 @@ private slots:
     {
         const QString path = writeFile(
             m_dir.filePath(QStringLiteral("lane1-0915.brakelab")), sessionJson([](QJsonObject &r) {
-                setIn(r, {QStringLiteral("form"), QStringLiteral("wind_speed_ms")},
-                      QStringLiteral("2 m/s"));
+                setIn(r, { QStringLiteral("form"), QStringLiteral("wind_speed_ms") },
+                    QStringLiteral("2 m/s"));
             }));
         QVERIFY(!path.isEmpty());
-        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
             ui::Language::set(lang);
             MainWindow w;
             w.resize(1366, 768);
@@ -360,13 +377,14 @@ private slots:
             QVERIFY2(text.contains(QStringLiteral("form.wind_speed_ms")), qPrintable(text));
             if (lang != QLatin1String("en")) {
                 const QStringList foreign = foreignWords(
-                    text + box->windowTitle(), {path, QStringLiteral("form.wind_speed_ms")});
+                    text + box->windowTitle(), { path, QStringLiteral("form.wind_speed_ms") });
                 QVERIFY2(foreign.isEmpty(), qPrintable(text + u'\n' + foreign.join(u' ')));
             }
             const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
             if (!shots.isEmpty()) {
                 QCoreApplication::processEvents();
-                box->grab().save(QDir(shots).filePath(QStringLiteral("session_error_%1.png").arg(lang)));
+                box->grab().save(
+                    QDir(shots).filePath(QStringLiteral("session_error_%1.png").arg(lang)));
             }
             box->close();
         }

@@ -584,15 +584,16 @@ private slots:
         QCOMPARE(errors.size(), 1);
         QCOMPARE(w.runModel()->rowCount(), 2);
         // Where the JSON breaks and what that means, in the interface's language.
-        QVERIFY2(errors.first().contains(QStringLiteral("Byte offset 17: The file is not valid JSON")),
-                 qPrintable(errors.first()));
+        QVERIFY2(
+            errors.first().contains(QStringLiteral("Byte offset 17: The file is not valid JSON")),
+            qPrintable(errors.first()));
         ui::Language::set(QStringLiteral("zh_CN"));
         errors.clear();
         QVERIFY(!w.openSession(badSession));
         ui::Language::set(QStringLiteral("en"));
         QCOMPARE(errors.size(), 1);
         QVERIFY2(errors.first().contains(QStringLiteral("字节偏移 17：该文件不是有效的 JSON 文件")),
-                 qPrintable(errors.first()));
+            qPrintable(errors.first()));
         QVERIFY2(!errors.first().contains(QStringLiteral("not JSON")), qPrintable(errors.first()));
         QCOMPARE(w.runModel()->rowCount(), 2);
     }

@@ -402,11 +402,11 @@ void ArchiveWindow::syncNow()
                 refusals << ArchiveMessages::refusalText(refusal);
             if (!refusals.isEmpty())
                 fail(tr("Some tests were not uploaded"),
-                     tr("The station server did not take %n test(s). Amendments and voids are "
-                        "uploaded by a supervisor's login; ask the station's supervisor to sync "
-                        "this computer.",
+                    tr("The station server did not take %n test(s). Amendments and voids are "
+                       "uploaded by a supervisor's login; ask the station's supervisor to sync "
+                       "this computer.",
                         nullptr, int(refusals.size()))
-                         + QStringLiteral("\n\n") + refusals.join(u'\n'));
+                        + QStringLiteral("\n\n") + refusals.join(u'\n'));
             refresh();
             emit synced(summary);
         });
