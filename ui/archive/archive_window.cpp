@@ -140,13 +140,21 @@ QSize fitScreen(const QWidget *w, QSize wanted)
         return bytes;
     }
 
+    /// Why the archived form or settings of a test cannot be used, in the interface's language.
+    QString unreadable(const core::Error &e)
+    {
+        return ArchiveWindow::tr("The archived inspection data or settings of this test cannot be "
+                                 "read.\n\n%1")
+            .arg(Labels::errorDetail(e));
+    }
+
     /// The archived logs of `v` decoded into a session with `form` and the archived settings.
     void evaluateArchived(const archive::Archive &a, const ArchivedVersion &v,
                           const core::InspectionForm &form, Evaluated &e)
     {
         auto settings = archive::settingsFromJson(v.settings());
         if (!settings) {
-            e.problem = settings.error().toString();
+            e.problem = unreadable(settings.error());
             return;
         }
         auto s = std::make_shared<core::Session>();
@@ -402,13 +410,16 @@ void ArchiveWindow::syncNow()
                       .arg(tr("%n test(s)", nullptr, r.versionsUploaded + r.voidsUploaded))
                       .arg(r.alreadyThere + r.alreadyMarked);
             m_status->setText(summary);
-            if (!r.refused.isEmpty())
+            QStringList refusals;
+            for (const archive::SyncRefusal &refusal : r.refusals)
+                refusals << ArchiveMessages::refusalText(refusal);
+            if (!refusals.isEmpty())
                 fail(tr("Some tests were not uploaded"),
-                     tr("The station server did not take %n test(s). Amendments and voids are "
-                        "uploaded by a supervisor's login; ask the station's supervisor to sync "
-                        "this computer.",
-                        nullptr, int(r.refused.size()))
-                         + QStringLiteral("\n\n") + r.refused.join(u'\n'));
+                    tr("The station server did not take %n test(s). Amendments and voids are "
+                       "uploaded by a supervisor's login; ask the station's supervisor to sync "
+                       "this computer.",
+                        nullptr, int(refusals.size()))
+                        + QStringLiteral("\n\n") + refusals.join(u'\n'));
             refresh();
             emit synced(summary);
         });
@@ -739,7 +750,7 @@ void ArchiveWindow::openCurrent()
             auto form = archive::metaToForm(v.meta());
             auto settings = archive::settingsFromJson(v.settings());
             if (!form || !settings) {
-                o.problem = !form ? form.error().toString() : settings.error().toString();
+                o.problem = unreadable(!form ? form.error() : settings.error());
                 return o;
             }
             o.content.form = form->first;
@@ -879,7 +890,7 @@ void ArchiveWindow::startReprint(const QString &printer, int copies, const QStri
         // stays as it was issued: export gives it).
         auto form = archive::metaToForm(v.meta());
         if (!form) {
-            fail(tr("Cannot reprint the record"), form.error().toString());
+            fail(tr("Cannot reprint the record"), unreadable(form.error()));
             return;
         }
         m_worker->post<Evaluated>(
@@ -1083,7 +1094,7 @@ void ArchiveWindow::onAmendClicked()
         return;
     auto form = archive::metaToForm(m_current->meta());
     if (!form) {
-        fail(tr("Cannot amend the test"), form.error().toString());
+        fail(tr("Cannot amend the test"), unreadable(form.error()));
         return;
     }
     EditDialog dlg(this);
