@@ -34,6 +34,9 @@
 #include <QLineEdit>
 #include <QProgressBar>
 #include <QTreeWidget>
+#include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QLabel>
@@ -990,6 +993,65 @@ private slots:
                      qPrintable(title));
         }
         ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- A run that never stopped has no vehicle at a stop on the trajectory ---------------
+    void trajectoryOfARunThatNeverStopped()
+    {
+        // The first simulated run, its log cut 1.2 s after the pedal while still braking.
+        RecordedRun cut = m_sim.run;
+        QVERIFY(!cut.pedalEvents.empty());
+        const double tCut = cut.pedalEvents.front().timeS + 1.2;
+        cut.pedalEvents.resize(1);
+        std::erase_if(cut.epochs, [&](const GnssEpoch &e) { return e.timeS > tCut; });
+        TestConditions cond;
+        cond.vehicleLengthM = 4.5; // an outline would be drawn at a stop
+        cond.vehicleWidthM = 1.8;
+        cond.laneWidthM = 3.5;
+        Result<LogAnalysis> a = analyzeLog(cut, cond);
+        QVERIFY(a && a->runs.size() == 1);
+        const BrakeRunResult &r = a->runs.front();
+        QCOMPARE(r.epochE0, -1);
+        QVERIFY(r.epochA >= 0);
+
+        auto legendVisible = [](QChart *chart, const QString &name) {
+            for (QLegendMarker *mk : chart->legend()->markers())
+                if (mk->label() == name)
+                    return mk->isVisible();
+            return false;
+        };
+        const QString atStop = QStringLiteral("Vehicle at stop");
+        const QString endOfLog = QStringLiteral("End of log, no stop");
+        ui::TrajectoryChart tc;
+        QChartView view(tc.chart()); // a marker is visible only in a shown chart
+        view.resize(800, 500);
+        view.show();
+        tc.setRun(cut, r);
+        const ui::TrajectoryChart::Geometry &g = tc.geometry();
+        QVERIFY(g.path.size() > 10);
+        QVERIFY(g.vehicle.isEmpty());
+        QVERIFY(!std::isfinite(g.stop.x()));
+        // What is true is drawn instead: the path's last point, named the end of the log.
+        QVERIFY(!g.stopped);
+        QCOMPARE(g.end, g.path.back());
+        QVERIFY(!legendVisible(tc.chart(), atStop));
+        QVERIFY(legendVisible(tc.chart(), endOfLog));
+        bool endDrawn = false;
+        for (QAbstractSeries *s : tc.chart()->series())
+            if (s->name() == endOfLog)
+                endDrawn = qobject_cast<QXYSeries *>(s)->count() == 1
+                    && qobject_cast<QXYSeries *>(s)->at(0) == g.path.back();
+        QVERIFY(endDrawn);
+
+        // The same chart given a run that stopped: the vehicle at the stop and no end of log.
+        Result<LogAnalysis> full = analyzeLog(m_sim.run, cond);
+        QVERIFY(full && !full->runs.empty() && full->runs.front().epochE0 >= 0);
+        tc.setRun(m_sim.run, full->runs.front());
+        QVERIFY(tc.geometry().stopped);
+        QCOMPARE(tc.geometry().vehicle.size(), 4);
+        QVERIFY(!std::isfinite(tc.geometry().end.x()));
+        QVERIFY(legendVisible(tc.chart(), atStop));
+        QVERIFY(!legendVisible(tc.chart(), endOfLog));
     }
 
     // ---- Preferences show the language in use ----------------------------------------------

@@ -24,7 +24,7 @@ struct TrajectoryChart::Parts {
     QLineSeries *path = nullptr, *baseline = nullptr, *laneLeft = nullptr, *laneRight = nullptr;
     QLineSeries *vehicle = nullptr, *deviation = nullptr;
     std::vector<QLineSeries *> outside;
-    QScatterSeries *points = nullptr, *deviationPoint = nullptr;
+    QScatterSeries *points = nullptr, *deviationPoint = nullptr, *endOfLog = nullptr;
 };
 
 namespace {
@@ -104,10 +104,17 @@ void TrajectoryChart::build(QChart *chart, Parts &p)
     p.deviationPoint->setBorderColor(Qt::white);
     p.deviationPoint->setPointLabelsClipping(false);
     p.deviationPoint->setPointLabelsColor(chartstyle::kMfddColor.darker(130));
+    // A run that never stopped has no e0 and no vehicle at a stop: its path ends where the log
+    // (or the run, at the next pedal) ends, drawn as a hollow square.
+    p.endOfLog = new QScatterSeries(chart);
+    p.endOfLog->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+    p.endOfLog->setMarkerSize(9);
+    p.endOfLog->setColor(Qt::white);
+    p.endOfLog->setBorderColor(chartstyle::kMarkerColor);
     for (QAbstractSeries *s :
          std::initializer_list<QAbstractSeries *>{p.laneLeft, p.laneRight, p.baseline, p.path,
                                                   p.vehicle, p.deviation, p.points,
-                                                  p.deviationPoint}) {
+                                                  p.deviationPoint, p.endOfLog}) {
         chart->addSeries(s);
         s->attachAxis(p.x);
         s->attachAxis(p.y);
@@ -129,6 +136,7 @@ void TrajectoryChart::retranslate()
         p->laneLeft->setName(tr("Virtual lane"));
         p->vehicle->setName(tr("Vehicle at stop"));
         p->deviationPoint->setName(tr("Lateral deviation"));
+        p->endOfLog->setName(tr("End of log, no stop"));
         p->chart->setTitle(m_geo.path.isEmpty()
                                ? QString()
                                // The title is rich text: runs of spaces collapse to one.
@@ -175,6 +183,9 @@ void TrajectoryChart::setRun(const core::RecordedRun &log, const core::BrakeRunR
     }
     g.pedal = QPointF(r.eastA0M, r.northA0M);
     g.stop = QPointF(r.stopEastM, r.stopNorthM);
+    g.stopped = r.epochE0 >= 0;
+    if (!g.stopped && !g.path.isEmpty())
+        g.end = g.path.back();
     g.lateralDeviationM = r.lateralDeviationM;
     g.laneDepartureM = r.laneDepartureM;
 
@@ -282,6 +293,16 @@ void TrajectoryChart::fill(Parts &p)
         if (std::isfinite(q.x()))
             pts.append(q);
     p.points->replace(pts);
+    if (std::isfinite(m_geo.end.x()))
+        p.endOfLog->replace(QList<QPointF>{m_geo.end});
+    else
+        p.endOfLog->clear();
+    // A legend entry names only what is drawn: "Vehicle at stop" for a run that stopped (its
+    // point, and the outline with L and W), "End of log, no stop" for one that did not.
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.vehicle))
+        mk->setVisible(m_geo.stopped);
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.endOfLog))
+        mk->setVisible(std::isfinite(m_geo.end.x()));
     if (std::isfinite(m_geo.deviationPoint.x())) {
         p.deviationPoint->replace(QList<QPointF>{m_geo.deviationPoint});
         p.deviation->replace(QList<QPointF>{m_geo.deviationFoot, m_geo.deviationPoint});

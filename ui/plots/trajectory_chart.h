@@ -60,6 +60,10 @@ public:
         QPointF deviationPoint{qQNaN(), qQNaN()}; ///< path point farthest from the baseline
         QPointF deviationFoot{qQNaN(), qQNaN()};  ///< its foot on the baseline
         QPointF pedal{qQNaN(), qQNaN()}, stop{qQNaN(), qQNaN()};
+        bool stopped = false; ///< the run has e0 (7.2.2): `stop` and `vehicle` are drawn there
+        /// The path's last point when the run did not stop (no e0): where the log, or the run at
+        /// the next pedal event, ends. NaN for a run that stopped.
+        QPointF end{qQNaN(), qQNaN()};
         double lateralDeviationM = qQNaN(); ///< the core's figure
         double laneDepartureM = qQNaN();
     };
