@@ -3,6 +3,7 @@
 
 #include "ui/language.h"
 
+#include "core/analysis/clause7.h"
 #include "core/report/inspection_record.h"
 #include "core/report/text_report.h"
 #include "core/formats/gnss_time.h"
@@ -644,13 +645,20 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
                   "standard.");
     case NoteCode::DeviationNominalSpeedFar:
         return tr("The initial braking speed %1 differs from the nominal %2 by more than 5 %: the "
-                  "corrected distance extrapolates formula (8) (6.3.4, 7.5).")
+                  "vehicle did not brake at the nominal speed (6.3.4).")
             .arg(u.formatSpeed(a), u.formatSpeed(b));
     case NoteCode::DeviationEnvironmentNotRecorded:
         return tr("No environment data recorded: temperature, wind, humidity and transverse slope "
                   "(5.1, 5.2.2).");
     case NoteCode::CheckFailed:
         return tr("failed");
+    case NoteCode::NominalSpeedOutOfRange:
+        return tr("Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 "
+                  "is more than 5 % from the nominal braking speed v'0 = %2 (allowed %3 to %4; "
+                  "6.3.4, 7.5).")
+            .arg(u.formatSpeed(a), u.formatSpeed(b),
+                 u.formatSpeed(b * (1 - core::clause7::kNominalSpeedTolerance)),
+                 u.formatSpeed(b * (1 + core::clause7::kNominalSpeedTolerance)));
     }
     return QString();
 }

@@ -385,17 +385,27 @@ void ResultsView::rebuild()
             .arg(u.formatDecel(r.coordinationThresholdMps2),
                  Labels::coordinationReference(r.coordinationReference)));
     budgetRows(trRow, UF::CoordinationTime, 1.0, QStringLiteral(" s"));
+    // v_a0 too far from v'_0: S_norm and ΔS are not evaluable, and the row says why (R14).
+    QString nominalWhy;
+    for (const core::Note &n : r.noteCodes)
+        if (n.code == core::NoteCode::NominalSpeedOutOfRange)
+            nominalWhy = Labels::note(n, u, m_absoluteTime);
     budgetRows(row(fig, QStringLiteral("corrected_distance"),
                    tr("Corrected braking distance S_norm (at %1)").arg(u.formatSpeed(r.nominalSpeedMps)),
-                   withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2, mSuffix),
+                   nominalWhy.isEmpty()
+                       ? withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2, mSuffix)
+                       : tr("not evaluable"),
                    limitOf(QStringLiteral("distance")),
-                   statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5")),
+                   statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5"), nominalWhy),
                UF::CorrectedDistance, 1.0, mSuffix);
-    row(fig, QStringLiteral("distance_correction"), tr("Distance correction ΔS = S_norm − S"),
-        u.formatDistance(r.distanceCorrectionM), {}, std::nullopt,
-        gbt + QStringLiteral("7.5 (8)"),
-        tr("from v_a0 = %1 to v'0 = %2").arg(u.formatSpeed(r.vA0Mps),
-                                              u.formatSpeed(r.nominalSpeedMps)));
+    // Short enough for one line of the item column at 1366 × 768 (docs/gui.md).
+    row(fig, QStringLiteral("distance_correction"), tr("Correction ΔS = S_norm − S"),
+        nominalWhy.isEmpty() ? u.formatDistance(r.distanceCorrectionM) : tr("not evaluable"), {},
+        std::nullopt, gbt + QStringLiteral("7.5 (8)"),
+        nominalWhy.isEmpty()
+            ? tr("Distance correction from v_a0 = %1 to v'0 = %2")
+                  .arg(u.formatSpeed(r.vA0Mps), u.formatSpeed(r.nominalSpeedMps))
+            : nominalWhy);
     budgetRows(row(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"),
                    withU(UF::Yaw, r.yawDeg, 1.0, 2, QStringLiteral("°")), {}, std::nullopt,
                    gbt + QStringLiteral("7.6"),

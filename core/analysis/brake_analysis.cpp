@@ -29,7 +29,6 @@ constexpr double kSpeedSteadiness = 0.03;    // ISO 15037-2 6.2.2: +-3 %
 constexpr double kGapFactor = 1.5;           // an interval > 1.5 nominal periods is a gap
 constexpr double kSeriesMarginS = 1.0;       // plot context after the stop
 constexpr double kMaxLongitudinalSlope = 0.010; // 5.2.2: <= 1.0 % over any 50 m
-constexpr double kNominalSpeedTolerance = 0.05; // 7.5 / 6.3.4: the correction extrapolates beyond
 
 /// Least-squares slope of y over x (mean rate of change); NaN for fewer than 2 points.
 double lsSlope(const double *x, const double *y, std::size_t n)
@@ -131,8 +130,7 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
     if (cond.preset && cond.preset->uncertain)
         out.push_back(deviation(QStringLiteral("limit_uncertain"),
                                 note(NoteCode::DeviationLimitUncertain)));
-    if (std::isfinite(r.vA0Mps) && std::isfinite(r.nominalSpeedMps) && r.nominalSpeedMps > 0
-        && std::abs(r.vA0Mps - r.nominalSpeedMps) > kNominalSpeedTolerance * r.nominalSpeedMps)
+    if (nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps))
         out.push_back(deviation(QStringLiteral("nominal_speed_far"),
                                 note(NoteCode::DeviationNominalSpeedFar, r.vA0Mps,
                                      r.nominalSpeedMps)));
@@ -248,6 +246,8 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     r.nominalSpeedMps = f.nominalSpeedMps;
     if (!std::isfinite(r.nominalSpeedMps))
         addNote(r, note(NoteCode::NoNominalSpeed));
+    else if (f.nominalSpeedOutOfRange)
+        addNote(r, note(NoteCode::NominalSpeedOutOfRange, r.vA0Mps, r.nominalSpeedMps));
     r.distanceCorrectionM = f.distanceCorrectionM;
     r.correctedDistanceM = f.correctedDistanceM;
 
@@ -448,8 +448,13 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         // corrected to that speed (3.6), when it could be computed (docs R9).
         const double sJudged = std::isfinite(r.correctedDistanceM) ? r.correctedDistanceM
                                                                    : kNaN;
-        const VerdictResult dist = verdict(QStringLiteral("distance"), sJudged, p.maxDistanceM,
-                                           sJudged <= p.maxDistanceM, QStringLiteral("m"));
+        VerdictResult dist = verdict(QStringLiteral("distance"), sJudged, p.maxDistanceM,
+                                     sJudged <= p.maxDistanceM, QStringLiteral("m"));
+        if (nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps)) {
+            // The limit holds at v'_0, and this run was not braked near it (R14).
+            dist.reason = note(NoteCode::NominalSpeedOutOfRange, r.vA0Mps, r.nominalSpeedMps);
+            dist.detail = gb + QStringLiteral(": ") + noteText(dist.reason);
+        }
         const VerdictResult mf = verdict(QStringLiteral("mfdd"), r.mfddMps2, p.minMfddMps2,
                                          r.mfddMps2 >= p.minMfddMps2, QStringLiteral("m/s^2"));
         const Note either = note(NoteCode::DistanceOrMfddSuffices);

@@ -427,6 +427,12 @@ std::pair<double, double> halfWindowSpeeds(const Channels &c, const PedalWindow 
     return {n1 ? s1 / n1 : kNaN, n2 ? s2 / n2 : kNaN};
 }
 
+bool nominalSpeedOutOfRange(double vA0Mps, double nominalSpeedMps)
+{
+    return std::isfinite(vA0Mps) && std::isfinite(nominalSpeedMps) && nominalSpeedMps > 0
+        && std::abs(vA0Mps - nominalSpeedMps) > kNominalSpeedTolerance * nominalSpeedMps;
+}
+
 RunFigures evaluateFigures(const Channels &c, RunSpan span, double tA0, const TestConditions &cond)
 {
     RunFigures f;
@@ -450,9 +456,14 @@ RunFigures evaluateFigures(const Channels &c, RunSpan span, double tA0, const Te
     f.nominalSpeedMps = std::isfinite(cond.nominalSpeedMps)
         ? cond.nominalSpeedMps
         : (cond.preset ? cond.preset->initialSpeedMps : kNaN);
-    f.distanceCorrectionM = distanceCorrection(f.coordination.timeS, f.nominalSpeedMps,
-                                               f.initial.vA0Mps, f.mfdd.mfddMps2);
-    f.correctedDistanceM = f.brakingDistanceM + f.distanceCorrectionM;
+    // Formula (8) corrects the driver's miss of v'_0, not a run braked at another speed: beyond
+    // the tolerance there is no S_norm (docs/clause7-readings.md R14).
+    f.nominalSpeedOutOfRange = nominalSpeedOutOfRange(f.initial.vA0Mps, f.nominalSpeedMps);
+    if (!f.nominalSpeedOutOfRange) {
+        f.distanceCorrectionM = distanceCorrection(f.coordination.timeS, f.nominalSpeedMps,
+                                                   f.initial.vA0Mps, f.mfdd.mfddMps2);
+        f.correctedDistanceM = f.brakingDistanceM + f.distanceCorrectionM;
+    }
     if (!std::isfinite(f.correctedDistanceM))
         f.distanceCorrectionM = kNaN;
     // 7.6, formula (9).

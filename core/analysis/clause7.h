@@ -139,6 +139,14 @@ std::pair<double, double> halfWindowSpeeds(const Channels &c, const PedalWindow 
 
 /// The clause 7 steps composed: every figure of a run and how it was found, SI. What
 /// analyzeLog reports and what the uncertainty evaluation perturbs and differentiates.
+/// How far v_a0 may lie from the nominal braking speed v'_0 for formula (8) to correct the
+/// distance to v'_0: 5 % of v'_0 (6.3.4 brakes when the vehicle has coasted to v'_0; 7.5 corrects
+/// the remaining miss; docs/clause7-readings.md R14). Beyond it S_norm is not evaluable.
+inline constexpr double kNominalSpeedTolerance = 0.05;
+
+/// True when both speeds are known and |v_a0 - v'_0| > kNominalSpeedTolerance * v'_0.
+bool nominalSpeedOutOfRange(double vA0Mps, double nominalSpeedMps);
+
 struct RunFigures {
     PedalWindow window;
     InitialState initial;
@@ -151,6 +159,7 @@ struct RunFigures {
     CoordinationStep coordination;
     double prescribedMfddMps2 = kNaN;
     double nominalSpeedMps = kNaN;
+    bool nominalSpeedOutOfRange = false; ///< v_a0 too far from v'_0: no S_norm (R14)
     double distanceCorrectionM = kNaN, correctedDistanceM = kNaN;
     HeadingStep heading;
     double yawDeg = kNaN;

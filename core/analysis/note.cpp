@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/analysis/note.h"
 
+#include "core/analysis/clause7.h"
+
 #include <cmath>
 
 namespace brakelab::core {
@@ -129,14 +131,21 @@ QString noteText(const Note &note)
                               "of the standard");
     case NoteCode::DeviationNominalSpeedFar:
         return QStringLiteral("initial braking speed %1 km/h differs from the nominal %2 km/h by "
-                              "more than 5 %: the corrected distance extrapolates formula (8) "
-                              "(6.3.4, 7.5)")
+                              "more than 5 %: the vehicle did not brake at the nominal speed "
+                              "(6.3.4)")
             .arg(fixed(a * 3.6, 1), fixed(b * 3.6, 1));
     case NoteCode::DeviationEnvironmentNotRecorded:
         return QStringLiteral("no environment data recorded (temperature, wind, humidity, "
                               "transverse slope; 5.1, 5.2.2)");
     case NoteCode::CheckFailed:
         return QStringLiteral("failed");
+    case NoteCode::NominalSpeedOutOfRange:
+        return QStringLiteral("corrected distance not evaluable: the initial braking speed v_a0 "
+                              "%1 km/h is more than 5 % from the nominal braking speed v'0 %2 km/h "
+                              "(allowed %3 to %4 km/h; 6.3.4, 7.5)")
+            .arg(fixed(a * 3.6, 1), fixed(b * 3.6, 1),
+                 fixed(b * 3.6 * (1 - clause7::kNominalSpeedTolerance), 1),
+                 fixed(b * 3.6 * (1 + clause7::kNominalSpeedTolerance), 1));
     }
     return QString();
 }

@@ -58,13 +58,15 @@ enum class NoteCode {
     DeviationAntennaOffCentre,  ///< [0] forward m, [1] left m of the vehicle centre (6.2.3)
     DeviationLeverArmNoHeading, ///< lever arm given, but a stretch had no heading
     DeviationLimitUncertain,    ///< the GB 7258 row is not confirmed
-    DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (7.5)
+    DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (6.3.4)
     DeviationEnvironmentNotRecorded, ///< no environment data at all (5.1, 5.2.2)
     CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
+    // The nominal speed v'_0 and the run's v_a0 (7.5, 6.3.4; docs/clause7-readings.md R14).
+    NominalSpeedOutOfRange, ///< [0] v_a0 m/s, [1] v'_0 m/s: S_norm not evaluable
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::CheckFailed) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::NominalSpeedOutOfRange) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

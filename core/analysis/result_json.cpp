@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/analysis/result_json.h"
 
+#include "core/analysis/clause7.h"
+
 #include <QJsonArray>
 
 #include <cmath>
@@ -74,6 +76,9 @@ QJsonObject runToJson(const BrakeRunResult &r)
     detail[QLatin1String("s_b_m")] = num(r.sBM);
     detail[QLatin1String("s_e_m")] = num(r.sEM);
     detail[QLatin1String("nominal_speed_kmh")] = num(r.nominalSpeedMps, kToKmh);
+    // v_a0 more than 5 % from v'_0: corrected_distance_m is null for that reason (R14).
+    detail[QLatin1String("nominal_speed_out_of_range")] =
+        clause7::nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps);
     detail[QLatin1String("coordination_threshold_ms2")] = num(r.coordinationThresholdMps2);
     detail[QLatin1String("coordination_reference")] =
         r.coordinationReference == CoordinationReference::Prescribed ? QStringLiteral("prescribed")

@@ -211,7 +211,9 @@ std::array<double, kUncertainFigureCount> finalFigures(const QVector &q, const R
     y[1] = q[QS];
     y[2] = q[QMfdd];
     y[3] = q[QTr];
-    y[4] = q[QS] + distanceCorrection(q[QTr], f.nominalSpeedMps, q[QVa0], q[QMfdd]);
+    y[4] = f.nominalSpeedOutOfRange // no S_norm far from v'_0 (R14), as the figure itself
+        ? kNaN
+        : q[QS] + distanceCorrection(q[QTr], f.nominalSpeedMps, q[QVa0], q[QMfdd]);
     y[5] = q[QYaw];
     y[6] = std::abs(q[QX]);
     y[7] = std::max(std::abs(q[QLat]), std::abs(q[QX]));

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/report/text_report.h"
 
+#include "core/analysis/clause7.h"
 #include "core/analysis/result_json.h"
 #include "core/formats/gnss_time.h"
 
@@ -182,9 +183,15 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                         .arg(fmt(r.coordinationThresholdMps2, 2));
         t += line(QStringLiteral("Brake coordination time t_r"), fmtU(r, UncertainFigure::CoordinationTime, 3),
                   QStringLiteral("s"), trRef);
+        // v_a0 too far from v'_0: no S_norm, and the line says why (docs/clause7-readings.md R14).
+        const QString nominalWhy = clause7::nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps)
+            ? QStringLiteral(": not evaluable, v_a0 %1 km/h is more than 5 % from it")
+                  .arg(fmt(r.vA0Mps, 2, 3.6))
+            : QString();
         t += line(QStringLiteral("Corrected braking distance S_norm"),
                   fmtU(r, UncertainFigure::CorrectedDistance, 3), QStringLiteral("m"),
-                  QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6)));
+                  QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6))
+                      + nominalWhy);
         t += line(QStringLiteral("Distance correction ΔS"), fmt(r.distanceCorrectionM, 3),
                   QStringLiteral("m"), QStringLiteral("7.5 (8): S_norm - S"));
         t += line(QStringLiteral("Yaw angle Δψ"), fmtU(r, UncertainFigure::Yaw, 2), QStringLiteral("°"),

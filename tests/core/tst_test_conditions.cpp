@@ -448,35 +448,74 @@ void TestTestConditions::environmentOutOfRangeMakesRunInvalid()
 
 void TestTestConditions::distanceCorrection()
 {
-    // A run braked at 40 km/h judged at a nominal 50 km/h: formula (8) by hand from the run's own
-    // t_r, v_a0 and MFDD, and the deviation for |v_a0 - v'_0| > 5 % of v'_0 with both numbers.
+    // A run braked near 40 km/h judged at a nominal 41 km/h (within 5 %): formula (8) by hand
+    // from the run's own t_r, v_a0 and MFDD, and no deviation.
     sim::SimConfig c = quietConfig(50.0, 1);
     c.nominalSpeedKmh = 40.0;
     c.speedSpreadKmh = 0.0;
     TestConditions cond;
-    cond.nominalSpeedMps = 50.0 * kKmh;
+    cond.nominalSpeedMps = 41.0 * kKmh;
     cond.mfddSpecMps2 = 6.2;
+    const LimitPreset *preset = LimitTable::builtin().find(QStringLiteral("passenger-unladen"));
+    QVERIFY(preset);
+    cond.preset = preset;
     const BrakeRunResult r = analyze(sim::simulate(c).run, cond).runs.front();
-    const double v0 = 50.0 * kKmh, va = r.vA0Mps;
+    const double v0 = cond.nominalSpeedMps, va = r.vA0Mps;
+    QVERIFY(std::abs(va - v0) < 0.05 * v0);
     const double expected = r.coordinationTimeS * (v0 - va) + (v0 * v0 - va * va) / (2 * r.mfddMps2);
     QVERIFY(std::abs(r.distanceCorrectionM - expected) < 1e-12);
     QVERIFY(std::abs(r.correctedDistanceM - r.brakingDistanceM - r.distanceCorrectionM) < 1e-12);
-    QVERIFY(r.distanceCorrectionM > 3.0); // about 4.5 m from 40 to 50 km/h
+    QVERIFY(std::abs(r.distanceCorrectionM) > 0.1);
     const QJsonObject j = runToJson(r);
     QCOMPARE(j[QLatin1String("distance_correction_m")].toDouble(), r.distanceCorrectionM);
-    bool far = false;
-    for (const Deviation &d : r.deviations)
-        if (d.code == QLatin1String("nominal_speed_far")) {
-            far = true;
-            QCOMPARE(d.note.values[0], va);
-            QCOMPARE(d.note.values[1], v0);
-            QVERIFY(d.detail.contains(QLatin1String("km/h")));
+    QVERIFY(!deviationCodes(r).contains(QStringLiteral("nominal_speed_far")));
+
+    // The same run judged at 50 km/h: v_a0 lies more than 5 % from v'_0, so formula (8) does not
+    // correct it (docs/clause7-readings.md R14): S_norm and ΔS are not evaluable, the note and
+    // the distance verdict name both speeds, and the deviation is listed.
+    cond.nominalSpeedMps = 50.0 * kKmh;
+    cond.uncertainty = UncertaintyOptions();
+    const BrakeRunResult far = analyze(sim::simulate(c).run, cond).runs.front();
+    QVERIFY(std::isfinite(far.brakingDistanceM));
+    QVERIFY(!std::isfinite(far.correctedDistanceM));
+    QVERIFY(!std::isfinite(far.distanceCorrectionM));
+    QVERIFY(!std::isfinite(
+        far.uncertainty.figures[std::size_t(UncertainFigure::CorrectedDistance)].u));
+    const Note *why = nullptr;
+    for (const Note &n : far.noteCodes)
+        if (n.code == NoteCode::NominalSpeedOutOfRange)
+            why = &n;
+    QVERIFY(why);
+    QCOMPARE(why->values[0], far.vA0Mps);
+    QCOMPARE(why->values[1], cond.nominalSpeedMps);
+    const QString text = noteText(*why);
+    QVERIFY2(text.contains(QStringLiteral("%1 km/h").arg(far.vA0Mps * 3.6, 0, 'f', 1))
+                 && text.contains(QStringLiteral("50.0 km/h")),
+             qPrintable(text));
+    bool verdictSaysWhy = false;
+    for (const VerdictResult &v : far.verdicts)
+        if (v.id == QLatin1String("distance")) {
+            QCOMPARE(v.status, CheckStatus::NotEvaluable);
+            verdictSaysWhy = v.reason.code == NoteCode::NominalSpeedOutOfRange
+                && v.detail.contains(text);
         }
-    QVERIFY(far);
-    // Within 5 %: no deviation.
-    cond.nominalSpeedMps = 41.0 * kKmh;
-    QVERIFY(!deviationCodes(analyze(sim::simulate(c).run, cond).runs.front())
-                 .contains(QStringLiteral("nominal_speed_far")));
+    QVERIFY(verdictSaysWhy);
+    const QJsonObject jf = runToJson(far);
+    QVERIFY(jf[QLatin1String("corrected_distance_m")].isNull());
+    QVERIFY(jf[QLatin1String("notes")].toArray().contains(text));
+    bool listed = false;
+    for (const Deviation &d : far.deviations)
+        if (d.code == QLatin1String("nominal_speed_far")) {
+            listed = true;
+            QCOMPARE(d.note.values[0], far.vA0Mps);
+            QCOMPARE(d.note.values[1], cond.nominalSpeedMps);
+        }
+    QVERIFY(listed);
+    // The evaluability is the same inside the tolerance's edge: 4.9 % from v'_0 corrects.
+    cond.nominalSpeedMps = far.vA0Mps / 0.951;
+    QVERIFY(std::isfinite(analyze(sim::simulate(c).run, cond).runs.front().correctedDistanceM));
+    cond.nominalSpeedMps = far.vA0Mps / 0.949;
+    QVERIFY(!std::isfinite(analyze(sim::simulate(c).run, cond).runs.front().correctedDistanceM));
 }
 
 void TestTestConditions::annexRoundTripMetaAndSession()

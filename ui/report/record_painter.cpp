@@ -569,6 +569,16 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     }
     c.box(0, tableTop, c.w, y - tableTop, QColor(), 0.5); // outer frame
     y += 1.5;
+    // Why the nominal braking distance is empty when v_a0 lay too far from v'_0 (7.5, R14).
+    if (run.result)
+        for (const core::Note &n : run.result->noteCodes)
+            if (n.code == core::NoteCode::NominalSpeedOutOfRange) {
+                const QString why = Labels::note(n, Units(), run.absoluteTime);
+                const QFont wf = c.font(8);
+                const double h = c.textHeight(c.w, why, wf);
+                c.text(0, y, c.w, h, why, wf, Qt::AlignLeft | Qt::AlignTop);
+                y += h + 1.0;
+            }
     c.text(0, y, c.w, 8,
         tx("Nominal braking distance = braking distance corrected to the nominal initial speed "
            "S_norm (7.5). Lateral path deviation = largest distance of the path from the "
