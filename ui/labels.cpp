@@ -114,9 +114,11 @@ int Labels::laneDecimals()
 
 QString Labels::checkValue(const core::CheckResult &c, const Units &u, bool absoluteTime)
 {
-    // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
+    // The pedal check's value is the GPS time of t_a0: shown as the UTC time of day (the run's
+    // heading gives the date), not a number of seconds.
     if (c.id == QLatin1String("pedal_event"))
-        return std::isfinite(c.measured) ? gpsTime(c.measured, absoluteTime) : Units::missing();
+        return std::isfinite(c.measured) ? core::formatUtcTimeOfDay(c.measured, absoluteTime)
+                                         : Units::missing();
     return shownValue(c, c.measured, u);
 }
 

@@ -108,6 +108,27 @@ QString formatGpsTime(double timeS, bool absolute)
     return QStringLiteral("%1 UTC (GPS week %2, %3 s)").arg(t.utc).arg(t.week).arg(t.towS, 0, 'f', 3);
 }
 
+QString formatUtcTimeOfDay(double timeS, bool absolute)
+{
+    if (!std::isfinite(timeS))
+        return QStringLiteral("—");
+    qint64 utcNs = 0;
+    const qint64 ns = qint64(std::llround(timeS * 1e6)) * 1000; // to the microsecond, then ms
+    if (absolute) {
+        formats::CalendarDate date;
+        formats::utcFromGpsNs(ns, date, utcNs);
+    } else {
+        const qint64 day = formats::kNsPerDay;
+        utcNs = ((ns - qint64(formats::kCurrentLeapSeconds) * formats::kNsPerS) % day + day) % day;
+    }
+    const qint64 ms = (utcNs + 500'000) / 1'000'000;
+    return QStringLiteral("%1:%2:%3.%4 UTC")
+        .arg(ms / 3'600'000 % 24, 2, 10, QLatin1Char('0'))
+        .arg(ms / 60'000 % 60, 2, 10, QLatin1Char('0'))
+        .arg(ms / 1000 % 60, 2, 10, QLatin1Char('0'))
+        .arg(ms % 1000, 3, 10, QLatin1Char('0'));
+}
+
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        const TestConditions &cond)
 {
@@ -206,7 +227,8 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                                          : QStringLiteral("inside the %1 m lane"))
                        .arg(fmt(r.laneWidthM, 2));
         t += line(QStringLiteral("Lane departure Δd"), fmtU(r, UncertainFigure::LaneDeparture, 3),
-                  QStringLiteral("m"), QStringLiteral("7.7.2 (10), ") + lane);
+                  QStringLiteral("m"),
+                  lane.isEmpty() ? QStringLiteral("7.7.2 (10)") : QStringLiteral("7.7.2 (10), ") + lane);
         t += line(QStringLiteral("Steepest grade over 50 m"), fmt(r.roadSlope, 2, 100.0),
                   QStringLiteral("%"),
                   QStringLiteral("5.2.2, over %1 m of track").arg(fmt(r.roadSlopeTrackM, 1)));
@@ -221,7 +243,9 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
             for (const CheckResult &c : list) {
                 t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
                          .arg(statusWord(c.status)).arg(c.id, -20)
-                         .arg(checkValue(c, c.measured), 12)
+                         .arg(c.id == QLatin1String("pedal_event")
+                                  ? formatUtcTimeOfDay(c.measured, log.absoluteTime)
+                                  : checkValue(c, c.measured), 12)
                          .arg(std::isfinite(c.limit) ? QStringLiteral("(limit %1)").arg(checkValue(c, c.limit))
                                                      : QString())
                          .arg(c.clause)

@@ -25,4 +25,9 @@ GpsTimeParts gpsTimeParts(double timeS);
 /// "… s of the GPS day" when the log carried no date.
 QString formatGpsTime(double timeS, bool absolute);
 
+/// The UTC time of day of a GPS time, "11:28:30.970 UTC" (absolute: s since the GPS epoch;
+/// otherwise GPS seconds of the day, less the leap seconds in force since 2017); "—" for NaN.
+/// How a pedal time is shown where a check's value stands (pedal_event).
+QString formatUtcTimeOfDay(double timeS, bool absolute);
+
 } // namespace brakelab::core

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The brakelab-cli contract (docs/cli.md): exit codes, JSON keys, one-line errors naming the
 // line. Runs the real executable on files made in a temporary folder.
+#include "tests/test_support.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QRegularExpression>
@@ -159,6 +161,56 @@ private slots:
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.contains("Braking distance S"));
         QVERIFY(r.out.contains("Run 2"));
+    }
+
+    // ---- The real VBOX brake stop from about 112 km/h -----------------------------------
+    void realBrakeStopAtAnotherNominalSpeed()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        // The preset's 50 km/h is not the speed this run was braked at: no S_norm, and the text
+        // and the JSON say why with both speeds (docs/clause7-readings.md R14).
+        const Run t = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--preset"),
+                           QStringLiteral("passenger-unladen")});
+        QCOMPARE(t.code, 0);
+        const QString text = QString::fromUtf8(t.out);
+        QVERIFY2(!text.contains(QStringLiteral("12.5")) && !text.contains(QStringLiteral("-48.")),
+                 qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("at 50.00 km/h: not evaluable, v_a0 112.12 km/h is "
+                                              "more than 5 % from it")),
+                 qPrintable(text));
+        QVERIFY(text.contains(QStringLiteral("v_a0 112.1 km/h is more than 5 % from the nominal "
+                                             "braking speed v'0 50.0 km/h")));
+        const Run j = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--preset"),
+                           QStringLiteral("passenger-unladen"), QStringLiteral("--json")});
+        QCOMPARE(j.code, 0);
+        const QJsonObject run = QJsonDocument::fromJson(j.out).object()[QLatin1String("runs")]
+                                    .toArray().first().toObject();
+        QVERIFY(run[QLatin1String("corrected_distance_m")].isNull());
+        QVERIFY(run[QLatin1String("distance_correction_m")].isNull());
+        QVERIFY(run[QLatin1String("detail")].toObject()[QLatin1String("nominal_speed_out_of_range")]
+                    .toBool());
+        // At its own speed the distance is corrected (a nominal 110 km/h is within 5 %).
+        const Run at110 = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                               QStringLiteral("--nominal-speed"), QStringLiteral("110")});
+        const QJsonObject r110 = QJsonDocument::fromJson(at110.out).object()[QLatin1String("runs")]
+                                     .toArray().first().toObject();
+        QVERIFY(r110[QLatin1String("corrected_distance_m")].toDouble() > 50.0);
+    }
+
+    void realBrakeStopTextShowsClockTimes()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        const Run t = cli({QStringLiteral("analyze"), vbo});
+        QCOMPARE(t.code, 0);
+        const QString text = QString::fromUtf8(t.out);
+        // The pedal check's value is the UTC time of day, not GPS seconds.
+        static const QRegularExpression pedal(QStringLiteral("pedal_event +11:28:30\\.970 UTC "));
+        QVERIFY2(pedal.match(text).hasMatch(), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("1381836528")));
+        // Δd is not evaluable without L and W: the clause ends without a dangling separator.
+        static const QRegularExpression lane(QStringLiteral("Lane departure Δd .*7\\.7\\.2 \\(10\\)\\n"));
+        QVERIFY2(lane.match(text).hasMatch(), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("7.7.2 (10), \n")));
     }
 
     void badArgumentsExit2_data()

@@ -946,11 +946,13 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
         c.cell(cx[0], y, cw[0], rowH, Labels::checkName(ch.id), bf);
         c.cell(cx[1], y, cw[1], rowH, clause, c.font(7));
-        // The pedal check's "measured" is the pedal time (page 1 prints it); wind is m/s as in
-        // Table A.1, not the display speed unit.
+        // The pedal check's "measured" is the pedal time: its UTC time of day (page 1 prints the
+        // date); wind is m/s as in Table A.1, not the display speed unit.
         auto shown = [&](double v) {
             if (ch.id == QLatin1String("pedal_event"))
-                return QString();
+                return !m_record.legacyLayout && std::isfinite(v)
+                    ? core::formatUtcTimeOfDay(v, run.absoluteTime)
+                    : QString();
             if (ch.id == QLatin1String("wind_speed"))
                 return std::isfinite(v) ? core::canonicalNumber(v, 1) + QStringLiteral(" m/s")
                                         : dash();
