@@ -121,6 +121,34 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("cannot write %1").arg(arg(a, 0));
     case MessageCode::JournalWriteFailed:
         return QStringLiteral("journal write failed: %1").arg(arg(a, 0));
+    case MessageCode::EpochsWithoutSpeed: {
+        const QString f = arg(a, 3);
+        const QString source = f == QLatin1String("novatel") ? QStringLiteral(" (NovAtel BESTVEL)")
+            : f == QLatin1String("nmea")                     ? QStringLiteral(" (NMEA RMC or VTG)")
+            : f == QLatin1String("ubx")                      ? QStringLiteral(" (UBX NAV-PVT)")
+                                                             : QString();
+        return QStringLiteral("no speed: of %1 epochs with a time, %2 have a position but only %3 "
+                              "a speed over ground%4; a braking run needs the receiver's Doppler "
+                              "speed at every epoch. BrakeLab can still convert the positions to "
+                              "a run CSV (brakelab-cli convert)")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), source);
+    }
+    case MessageCode::EpochsWithoutPosition:
+        return QStringLiteral("no position: of %1 epochs with a time, only %2 have a position "
+                              "(%3 have a speed); a braking run needs both at every epoch")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::NmeaWithoutGga:
+        return QStringLiteral("no GGA sentence: %2 of %1 epochs have RMC's time, position and "
+                              "speed, but the fix quality (RTK fixed) and the height come from "
+                              "GGA, which the log does not hold; record GGA with RMC. BrakeLab can "
+                              "still convert the horizontal track to a run CSV (brakelab-cli "
+                              "convert)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::EpochsWithoutHeight:
+        return QStringLiteral("no height: %2 of %1 epochs have a time, a horizontal position and "
+                              "a speed, but none has a height. BrakeLab can still convert the "
+                              "horizontal track to a run CSV (brakelab-cli convert)")
+            .arg(arg(a, 0), arg(a, 1));
     }
     return QString();
 }

@@ -50,10 +50,16 @@ enum class MessageCode {
     JournalFileNotCreated,   ///< [0] file, [1] the system's words
     JournalNotMarked,        ///< [0] index file that could not be written
     JournalWriteFailed,      ///< [0] the system's words: the received bytes could not be written
+    // Evaluation: what a log without two usable epochs lacks (analyzeLog; instead of
+    // TooFewUsableEpochs where the missing quantity is known). [0] epochs with a time.
+    EpochsWithoutSpeed,    ///< [1] with a position, [2] with a speed, [3] format name
+    EpochsWithoutPosition, ///< [1] with a position, [2] with a speed
+    NmeaWithoutGga,        ///< [1] with a horizontal position and a speed (RMC), none with a height
+    EpochsWithoutHeight,   ///< [1] with a horizontal position and a speed, none with a height
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::JournalWriteFailed) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::EpochsWithoutHeight) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

@@ -410,6 +410,38 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::JournalWriteFailed:
         return tr("The received bytes could not be written to the journal: check that the disk "
                   "is not full.");
+    case MessageCode::EpochsWithoutSpeed: {
+        const QString f = arg(a, 3);
+        const QString source = f == QLatin1String("novatel") ? QStringLiteral("NovAtel BESTVEL")
+            : f == QLatin1String("nmea")                     ? QStringLiteral("NMEA RMC / VTG")
+            : f == QLatin1String("ubx")                      ? QStringLiteral("UBX NAV-PVT")
+                                                             : QString();
+        return (source.isEmpty()
+                    ? tr("No speed: of %1 epochs with a time, %2 have a position but only %3 a "
+                         "speed over ground. A braking run needs the receiver's speed at every "
+                         "epoch. BrakeLab can still convert the positions to a run CSV "
+                         "(brakelab-cli convert).")
+                    : tr("No speed: of %1 epochs with a time, %2 have a position but only %3 a "
+                         "speed over ground (%4). A braking run needs the receiver's speed at "
+                         "every epoch. BrakeLab can still convert the positions to a run CSV "
+                         "(brakelab-cli convert)."))
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), source);
+    }
+    case MessageCode::EpochsWithoutPosition:
+        return tr("No position: of %1 epochs with a time, only %2 have a position (%3 have a "
+                  "speed). A braking run needs both at every epoch.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::NmeaWithoutGga:
+        return tr("No GGA sentence: %2 of %1 epochs have the time, position and speed of RMC, but "
+                  "the fix quality (RTK fixed) and the height come from GGA, which the log does "
+                  "not hold. Record GGA together with RMC. BrakeLab can still convert the "
+                  "horizontal track to a run CSV (brakelab-cli convert).")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::EpochsWithoutHeight:
+        return tr("No height: %2 of %1 epochs have a time, a horizontal position and a speed, but "
+                  "none has a height. BrakeLab can still convert the horizontal track to a run "
+                  "CSV (brakelab-cli convert).")
+            .arg(arg(a, 0), arg(a, 1));
     }
     return QString();
 }
@@ -661,6 +693,10 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
             .arg(u.formatSpeed(a), u.formatSpeed(b),
                  u.formatSpeed(b * (1 - core::clause7::kNominalSpeedTolerance)),
                  u.formatSpeed(b * (1 + core::clause7::kNominalSpeedTolerance)));
+    case NoteCode::NoPrescribedMfdd:
+        return tr("No prescribed MFDD (no limit preset): the brake coordination time refers to "
+                  "75 % of the measured MFDD %1 (7.4).")
+            .arg(u.formatDecel(a));
     }
     return QString();
 }

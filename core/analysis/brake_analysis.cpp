@@ -236,6 +236,11 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     const CoordinationStep &tr = f.coordination;
     if (tr.prescribedNotReached)
         addNote(r, note(NoteCode::PrescribedMfddNotReached, f.prescribedMfddMps2));
+    else if (tr.reference == CoordinationReference::Measured
+             && !std::isfinite(f.prescribedMfddMps2))
+        // 7.4's fallback: say so, since an inspection with a preset refers to its limit and
+        // gives another t_r for the same log (docs/clause7-readings.md R5).
+        addNote(r, note(NoteCode::NoPrescribedMfdd, f.mfdd.mfddMps2));
     r.coordinationTimeS = tr.timeS;
     r.coordinationThresholdMps2 = tr.thresholdMps2;
     r.coordinationReference = tr.reference;
@@ -567,6 +572,37 @@ const LinkCut *cutBeforeStop(const RecordedRun &log, const EventMark &ev, int e0
     return nullptr;
 }
 
+/// Why a log has fewer than two epochs with time, position and speed: the quantity it lacks, so
+/// the operator knows what to record (a static log without velocity, NMEA with RMC but no GGA).
+Error tooFewUsableEpochs(const RecordedRun &log)
+{
+    qint64 timed = 0, positioned = 0, withSpeed = 0, horizontalAndSpeed = 0, withHeight = 0;
+    for (const GnssEpoch &e : log.epochs) {
+        if (!std::isfinite(e.timeS))
+            continue;
+        ++timed;
+        const bool horizontal = std::isfinite(e.eastM) && std::isfinite(e.northM);
+        const bool speed = std::isfinite(e.speedMps);
+        positioned += e.hasPosition();
+        withSpeed += speed;
+        horizontalAndSpeed += horizontal && speed;
+        withHeight += std::isfinite(e.upM);
+    }
+    auto n = [](qint64 v) { return QString::number(v); };
+    if (horizontalAndSpeed >= 2 && withHeight == 0)
+        return Error::coded(ErrorCode::NoData,
+                            log.format == QLatin1String("nmea") ? MessageCode::NmeaWithoutGga
+                                                                : MessageCode::EpochsWithoutHeight,
+                            {n(timed), n(horizontalAndSpeed)});
+    if (positioned >= 2 && withSpeed < 2)
+        return Error::coded(ErrorCode::NoData, MessageCode::EpochsWithoutSpeed,
+                            {n(timed), n(positioned), n(withSpeed), log.format});
+    if (positioned < 2 && horizontalAndSpeed < 2)
+        return Error::coded(ErrorCode::NoData, MessageCode::EpochsWithoutPosition,
+                            {n(timed), n(positioned), n(withSpeed)});
+    return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
+}
+
 } // namespace
 
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
@@ -594,7 +630,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     Channels c;
     processChannels(raw, 0, raw.size(), po, c);
     if (c.t.size() < 2)
-        return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
+        return tooFewUsableEpochs(log);
     if (log.pedalEvents.empty())
         return Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent);
 

@@ -146,6 +146,10 @@ QString noteText(const Note &note)
             .arg(fixed(a * 3.6, 1), fixed(b * 3.6, 1),
                  fixed(b * 3.6 * (1 - clause7::kNominalSpeedTolerance), 1),
                  fixed(b * 3.6 * (1 + clause7::kNominalSpeedTolerance), 1));
+    case NoteCode::NoPrescribedMfdd:
+        return QStringLiteral("no prescribed MFDD (no limit preset, no prescribed MFDD given): t_r "
+                              "refers to 75 % of the measured MFDD %1 m/s^2 (7.4)")
+            .arg(fixed(a, 2));
     }
     return QString();
 }

@@ -63,10 +63,13 @@ enum class NoteCode {
     CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
     // The nominal speed v'_0 and the run's v_a0 (7.5, 6.3.4; docs/clause7-readings.md R14).
     NominalSpeedOutOfRange, ///< [0] v_a0 m/s, [1] v'_0 m/s: S_norm not evaluable
+    /// No prescribed MFDD (no preset, no --mfdd-spec): t_r refers to 75 % of the measured MFDD
+    /// [0] m/s^2 (7.4), not to the limit an inspection prescribes.
+    NoPrescribedMfdd,
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::NominalSpeedOutOfRange) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::NoPrescribedMfdd) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

@@ -197,6 +197,81 @@ private slots:
         QVERIFY(r110[QLatin1String("corrected_distance_m")].toDouble() > 50.0);
     }
 
+    void realBrakeStopCoordinationTimeNamesItsReference()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        // Without a preset there is no prescribed MFDD: 7.4 falls back to 75 % of the measured
+        // MFDD, and the run says so. With the application's default preset (passenger-unladen,
+        // 6.2 m/s²) t_r refers to 75 % of 6.2 m/s², as in the application's window.
+        auto firstRun = [](const Run &r) {
+            return QJsonDocument::fromJson(r.out).object()[QLatin1String("runs")].toArray().first()
+                .toObject();
+        };
+        const QJsonObject bare = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json")}));
+        const QJsonObject preset = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                                                 QStringLiteral("--preset"),
+                                                 QStringLiteral("passenger-unladen")}));
+        const QJsonObject bd = bare[QLatin1String("detail")].toObject();
+        const QJsonObject pd = preset[QLatin1String("detail")].toObject();
+        QCOMPARE(bd[QLatin1String("coordination_reference")].toString(), QStringLiteral("measured"));
+        QVERIFY(std::abs(bd[QLatin1String("coordination_threshold_ms2")].toDouble()
+                         - 0.75 * bare[QLatin1String("mfdd_ms2")].toDouble()) < 1e-9);
+        QCOMPARE(pd[QLatin1String("coordination_reference")].toString(), QStringLiteral("prescribed"));
+        QVERIFY(std::abs(pd[QLatin1String("coordination_threshold_ms2")].toDouble() - 0.75 * 6.2) < 1e-9);
+        const double trBare = bare[QLatin1String("coordination_time_s")].toDouble();
+        const double trPreset = preset[QLatin1String("coordination_time_s")].toDouble();
+        QVERIFY2(trBare > trPreset + 0.01, qPrintable(QStringLiteral("%1 %2").arg(trBare).arg(trPreset)));
+        // Only the fallback carries the note that explains the difference.
+        auto hasNote = [](const QJsonObject &run) {
+            for (const QJsonValue &n : run[QLatin1String("notes")].toArray())
+                if (n.toString().startsWith(QStringLiteral("no prescribed MFDD")))
+                    return true;
+            return false;
+        };
+        QVERIFY(hasNote(bare));
+        QVERIFY(!hasNote(preset));
+        // The same with --mfdd-spec 6.2 and no preset: the prescribed MFDD is what decides.
+        const QJsonObject spec = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                                               QStringLiteral("--mfdd-spec"), QStringLiteral("6.2")}));
+        QCOMPARE(spec[QLatin1String("coordination_time_s")].toDouble(), trPreset);
+    }
+
+    // ---- A log that cannot hold a braking run says what it lacks ---------------------------
+    void staticLogWithoutSpeedSaysSo()
+    {
+        BRAKELAB_REQUIRE_SHARED(asc, "real/novatel-oemv-static-1hz.asc");
+        const Run r = cli({QStringLiteral("analyze"), asc});
+        QCOMPARE(r.code, 3);
+        const QString err = QString::fromUtf8(r.err);
+        // 84 BESTPOS epochs, one BESTVEL: positions but no speed, and what can still be done.
+        QVERIFY2(err.contains(QStringLiteral("no speed: of ")) && err.contains(QStringLiteral("BESTVEL"))
+                     && err.contains(QStringLiteral("brakelab-cli convert")),
+                 qPrintable(err));
+        QVERIFY(!err.contains(QStringLiteral("fewer than two epochs")));
+        QCOMPARE(cli({QStringLiteral("convert"), asc, QStringLiteral("-o"), path("static.csv")}).code, 0);
+    }
+
+    void rmcOnlyNmeaNamesTheMissingSentence()
+    {
+        const Run sim = cli({QStringLiteral("simulate"), QStringLiteral("--format"),
+                             QStringLiteral("nmea"), QStringLiteral("--rate"), QStringLiteral("20")});
+        QCOMPARE(sim.code, 0);
+        QByteArray rmcOnly;
+        for (const QByteArray &l : sim.out.split('\n'))
+            if (!l.contains("GGA,"))
+                rmcOnly += l + '\n';
+        QFile f(path("rmc-only.nmea"));
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(rmcOnly) == rmcOnly.size());
+        f.close();
+        const Run r = cli({QStringLiteral("analyze"), path("rmc-only.nmea")});
+        QCOMPARE(r.code, 3);
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains(QStringLiteral("no GGA sentence")) && err.contains(QStringLiteral("RMC"))
+                     && err.contains(QStringLiteral("fix quality")) && err.contains(QStringLiteral("height")),
+                 qPrintable(err));
+        QVERIFY(!err.contains(QStringLiteral("fewer than two epochs")));
+    }
+
     void realBrakeStopTextShowsClockTimes()
     {
         BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");

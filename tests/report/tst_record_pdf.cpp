@@ -4,6 +4,7 @@
 // back with poppler-utils (pdftotext, pdffonts, pdfinfo; skipped when missing). `brakelab-cli
 // report` and `verify` are run as a user would.
 #include "core/analysis/limits.h"
+#include "tests/test_support.h"
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
 #include "core/report/inspection_record.h"
@@ -171,6 +172,8 @@ private slots:
     void chineseRecordWithoutEnglish();
     void trajectoryChartHasLegend();
     void verifyConfirmsARecordMadeBeforeRecordNumbers();
+    void realStopAtAnotherNominalSpeed_data();
+    void realStopAtAnotherNominalSpeed();
 
 private:
     QTemporaryDir m_dir;
@@ -1108,6 +1111,42 @@ void TestRecordPdf::verifyConfirmsARecordMadeBeforeRecordNumbers()
     QVERIFY2(out.contains(QLatin1String("confirmed")) && out.contains(QLatin1String("(record be006289e6e21ae4)")),
              qPrintable(out));
     QVERIFY2(!out.contains(QLatin1String("not compared")), qPrintable(out));
+}
+
+void TestRecordPdf::realStopAtAnotherNominalSpeed_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
+
+void TestRecordPdf::realStopAtAnotherNominalSpeed()
+{
+    REQUIRE_POPPLER();
+    BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    ui::Language::set(lang);
+    // The real VBOX stop from 112 km/h on the passenger-car preset (50 km/h): Table A.1 leaves
+    // the nominal braking distance empty and says why with both speeds (R14); the check table
+    // gives the pedal's UTC time of day, not GPS seconds.
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, vbo));
+    s.evaluate();
+    const InspectionRecord rec = buildInspectionRecord(s, {}, lang, {});
+    const QString pdf = m_dir.filePath(QStringLiteral("vbo-%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    const QString page1 = squeezed(pages.value(0));
+    const QString why = zh ? QStringLiteral("修正制动距离无法评价：制动初速度v_a0=112.12km/h与名义制动初速度v'0=50.00km/h相差超过5%")
+                           : QStringLiteral("Correctedbrakingdistancenotevaluable:theinitialbrakingspeedv_a0=112.12km/hismorethan5%fromthenominalbrakingspeedv'0=50.00km/h");
+    QVERIFY2(page1.contains(why), qPrintable(pages.value(0)));
+    QVERIFY(!page1.contains(QStringLiteral("12.5")));
+    const QString page2 = squeezed(pages.value(1));
+    QVERIFY2(page2.contains(QStringLiteral("11:28:30.970UTC")), qPrintable(pages.value(1)));
+    QVERIFY(!page2.contains(QStringLiteral("1381836528")));
+    ui::Language::set(QStringLiteral("en"));
 }
 
 QTEST_MAIN(TestRecordPdf)

@@ -41,6 +41,10 @@ const QStringList kAllowed = {
     QStringLiteral("GB"),       QStringLiteral("T"),       QStringLiteral("s"),
     QStringLiteral("ms"),       QStringLiteral("Hz"),      QStringLiteral("data"),
     QStringLiteral("brakelab"), QStringLiteral("run"),
+    // Sentence and message names, and the command that still converts a log without speed.
+    QStringLiteral("GGA"),      QStringLiteral("RMC"),     QStringLiteral("VTG"),
+    QStringLiteral("BESTVEL"),  QStringLiteral("NAV"),     QStringLiteral("PVT"),
+    QStringLiteral("cli"),      QStringLiteral("convert"),
 };
 
 /// The Latin words of `text` that a Chinese message should not hold, after the names of the
@@ -155,6 +159,14 @@ private slots:
         QTest::newRow("nmea without position")
             << "gsv.nmea" << sim::nmeaSentence("GPGSV,1,1,01,05,40,083,46").repeated(30)
             << "No epoch with a position or speed was decoded" << "没有解码出带位置或速度的测量点";
+        // RMC gives time, position and speed; the fix quality and the height come from GGA.
+        QByteArray rmcOnly;
+        for (const QByteArray &l : sim::writeNmea(simulatedRun()).split('\n'))
+            if (!l.contains("GGA,"))
+                rmcOnly += l + '\n';
+        QTest::newRow("nmea without gga")
+            << "rmc.nmea" << rmcOnly
+            << "No GGA sentence: " << "没有 GGA 语句";
     }
 
     void loadErrors()

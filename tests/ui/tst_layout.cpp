@@ -16,6 +16,7 @@
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_panel.h"
 #include "ui/main_window.h"
+#include "ui/results_view.h"
 #include "ui/report/report_actions.h"
 #include "ui/run_list_model.h"
 #include "ui/settings_dialog.h"
@@ -30,6 +31,8 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QTimer>
+#include <QTreeWidget>
+#include <QTreeWidgetItemIterator>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -239,6 +242,46 @@ private slots:
             QVERIFY(big >= 4);
             w.livePanel()->liveSession()->stopAndWait(5000);
         }
+    }
+
+    void distanceCorrectionRowOnOneLine_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+
+    /// The ΔS row of the results view is one line high on the laptop screen, like v_a0's.
+    void distanceCorrectionRowOnOneLine()
+    {
+        QFETCH(QString, lang);
+        QSettings().remove(QStringLiteral("window"));
+        ui::Language::set(lang);
+        MainWindow w;
+        w.showOnScreen();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        w.openFiles({demoSession()});
+        QVERIFY(loaded.wait(20000));
+        w.selectRun(0);
+        settle(w);
+        QTreeWidget *tree = w.resultsView()->tree();
+        QTreeWidgetItem *va0 = nullptr, *dS = nullptr;
+        for (QTreeWidgetItemIterator it(tree); *it; ++it) {
+            const QString clause = (*it)->text(4);
+            if (clause == QStringLiteral("GB/T 44415 7.1"))
+                va0 = *it;
+            else if (clause == QStringLiteral("GB/T 44415 7.5 (8)"))
+                dS = *it;
+        }
+        QVERIFY(va0 && dS);
+        const int one = tree->visualItemRect(va0).height();
+        QVERIFY(one > 0);
+        QVERIFY2(tree->visualItemRect(dS).height() <= one,
+                 qPrintable(QStringLiteral("%1: %2 px high, one line is %3 px (window %4 px wide)")
+                                .arg(dS->text(0)).arg(tree->visualItemRect(dS).height()).arg(one)
+                                .arg(w.width())));
+        ui::Language::set(QStringLiteral("en"));
     }
 
     void preferencesTextsFit_data()

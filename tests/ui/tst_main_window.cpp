@@ -26,6 +26,7 @@
 #include "ui/results_view.h"
 #include "ui/run_list_model.h"
 #include "ui/units.h"
+#include "tests/test_support.h"
 
 #include <QDoubleSpinBox>
 #include <QComboBox>
@@ -991,6 +992,35 @@ private slots:
             QVERIFY2(title.contains(lang == QStringLiteral("en") ? QStringLiteral(" m; lane departure")
                                                                  : QStringLiteral(" m；车身出线量")),
                      qPrintable(title));
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- The real 112 km/h stop on the default preset's 50 km/h ----------------------------
+    void realStopAtAnotherNominalSpeed()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+            const bool zh = lang == QStringLiteral("zh_CN");
+            ui::Language::set(lang);
+            MainWindow w;
+            w.show();
+            QVERIFY(openAndWait(w, {vbo}));
+            w.selectRun(0);
+            ui::ResultsView *rv = w.resultsView();
+            // No S_norm 12.5 m and no ΔS −48 m: not evaluable, and the row says why.
+            const QString notEvaluable = zh ? QStringLiteral("无法评价") : QStringLiteral("not evaluable");
+            QCOMPARE(rv->valueText(QStringLiteral("corrected_distance")), notEvaluable);
+            QCOMPARE(rv->valueText(QStringLiteral("distance_correction")), notEvaluable);
+            const QString why = rv->detailText(QStringLiteral("corrected_distance"));
+            QVERIFY2(why.contains(QStringLiteral("112.12 km/h")) && why.contains(QStringLiteral("50.00 km/h"))
+                         && why.contains(zh ? QStringLiteral("修正制动距离无法评价")
+                                            : QStringLiteral("Corrected braking distance not evaluable")),
+                     qPrintable(why));
+            QVERIFY(rv->noteTexts().contains(why));
+            QVERIFY(rv->verdictText(QStringLiteral("verdict:distance")) != ui::Labels::status(CheckStatus::Pass));
+            // The pedal check gives the pedal's UTC time of day.
+            QCOMPARE(rv->valueText(QStringLiteral("check:pedal_event")), QStringLiteral("11:28:30.970 UTC"));
         }
         ui::Language::set(QStringLiteral("en"));
     }
