@@ -3025,7 +3025,7 @@ Save the session?</source>
     </message>
     <message>
         <source>End of log, no stop</source>
-        <translation>记录结束，车辆未停止</translation>
+        <translation>记录末点</translation>
     </message>
 </context>
 </TS>
