@@ -1066,12 +1066,26 @@ private slots:
         QCOMPARE(g.end, g.path.back());
         QVERIFY(!legendVisible(tc.chart(), atStop));
         QVERIFY(legendVisible(tc.chart(), endOfLog));
+        // Without a stop there is no lateral path deviation (Table A.1): no point for it either.
+        QVERIFY(!std::isfinite(r.lateralDeviationM));
+        QVERIFY(!std::isfinite(g.deviationPoint.x()));
+        QVERIFY(!legendVisible(tc.chart(), QStringLiteral("Lateral deviation")));
         bool endDrawn = false;
         for (QAbstractSeries *s : tc.chart()->series())
             if (s->name() == endOfLog)
                 endDrawn = qobject_cast<QXYSeries *>(s)->count() == 1
                     && qobject_cast<QXYSeries *>(s)->at(0) == g.path.back();
         QVERIFY(endDrawn);
+        // Still fitted once the legend has its entries: the whole path is inside the axes.
+        QCoreApplication::processEvents();
+        auto *ax = qobject_cast<QValueAxis *>(tc.chart()->axes(Qt::Horizontal).first());
+        auto *ay = qobject_cast<QValueAxis *>(tc.chart()->axes(Qt::Vertical).first());
+        const QRectF b = g.path.boundingRect();
+        QVERIFY2(ax->min() <= b.left() && ax->max() >= b.right() && ay->min() <= b.top()
+                     && ay->max() >= b.bottom(),
+                 qPrintable(QStringLiteral("axes %1..%2, %3..%4; path %5..%6, %7..%8")
+                                .arg(ax->min()).arg(ax->max()).arg(ay->min()).arg(ay->max())
+                                .arg(b.left()).arg(b.right()).arg(b.top()).arg(b.bottom())));
 
         // The same chart given a run that stopped: the vehicle at the stop and no end of log.
         Result<LogAnalysis> full = analyzeLog(m_sim.run, cond);
@@ -1082,6 +1096,8 @@ private slots:
         QVERIFY(!std::isfinite(tc.geometry().end.x()));
         QVERIFY(legendVisible(tc.chart(), atStop));
         QVERIFY(!legendVisible(tc.chart(), endOfLog));
+        QVERIFY(std::isfinite(tc.geometry().deviationPoint.x()));
+        QVERIFY(legendVisible(tc.chart(), QStringLiteral("Lateral deviation")));
     }
 
     // ---- Preferences show the language in use ----------------------------------------------

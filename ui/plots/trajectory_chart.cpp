@@ -211,9 +211,11 @@ void TrajectoryChart::setRun(const core::RecordedRun &log, const core::BrakeRunR
             g.laneRight = QLineF(g.baseline.p1() - h, g.baseline.p2() - h);
         }
         // Where the core's lateral deviation lies: the path point farthest from the baseline
-        // between the pedal and the stop (Table A.1, docs/clause7-readings.md R7).
+        // between the pedal and the stop (Table A.1, docs/clause7-readings.md R7). A run without
+        // a stop has no such figure, and no point is drawn for it.
         double best = -1;
-        for (qsizetype i = qsizetype(pedalIndex); i < g.path.size(); ++i) {
+        for (qsizetype i = qsizetype(pedalIndex);
+             std::isfinite(r.lateralDeviationM) && i < g.path.size(); ++i) {
             const double d = std::abs(dot(g.path[i] - b0, left));
             if (d > best) {
                 best = d;
@@ -303,6 +305,8 @@ void TrajectoryChart::fill(Parts &p)
         mk->setVisible(m_geo.stopped);
     for (QLegendMarker *mk : p.chart->legend()->markers(p.endOfLog))
         mk->setVisible(std::isfinite(m_geo.end.x()));
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.deviationPoint))
+        mk->setVisible(std::isfinite(m_geo.deviationPoint.x()));
     if (std::isfinite(m_geo.deviationPoint.x())) {
         p.deviationPoint->replace(QList<QPointF>{m_geo.deviationPoint});
         p.deviation->replace(QList<QPointF>{m_geo.deviationFoot, m_geo.deviationPoint});
@@ -335,6 +339,7 @@ void TrajectoryChart::fill(Parts &p)
     if (&p == m_screen.get()) {
         m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
         m_mpp = mpp;
+        m_fitted = true;
     }
 }
 
@@ -360,8 +365,12 @@ void TrajectoryChart::onPlotAreaChanged(const QRectF &area)
 {
     if (m_inFit || area.width() <= 0)
         return;
-    if (m_mpp <= 0)
+    // Until the operator zooms or pans, the run stays fitted: the legend (its entries depend on
+    // the run) and the window may change the plot area after fill().
+    if (m_mpp <= 0 || m_fitted) {
         m_mpp = fitScale(area);
+        m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
+    }
     applyScale(*m_screen, m_center, m_mpp);
 }
 
@@ -370,6 +379,7 @@ void TrajectoryChart::zoomBy(double factor, QPointF anchor, Qt::KeyboardModifier
     if (!(factor > 0) || m_mpp <= 0)
         return;
     // Keep the anchor under the cursor: c' = a + (c - a) / factor.
+    m_fitted = false;
     m_center = anchor + (m_center - anchor) / factor;
     m_mpp = std::clamp(m_mpp / factor, 1e-4, 100.0);
     applyScale(*m_screen, m_center, m_mpp);
@@ -379,6 +389,7 @@ void TrajectoryChart::panBy(QPointF pixels)
 {
     if (m_mpp <= 0)
         return;
+    m_fitted = false;
     m_center -= QPointF(pixels.x() * m_mpp, -pixels.y() * m_mpp);
     applyScale(*m_screen, m_center, m_mpp);
 }
@@ -387,6 +398,7 @@ void TrajectoryChart::resetView()
 {
     m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
     m_mpp = fitScale(m_chart->plotArea());
+    m_fitted = true;
     applyScale(*m_screen, m_center, m_mpp);
 }
 

@@ -91,6 +91,7 @@ private:
     QPointF m_center;
     double m_mpp = 0.0; ///< metres per pixel on screen; 0 = fit
     bool m_inFit = false;
+    bool m_fitted = false; ///< the view shows the whole run (not zoomed or panned since)
 
     std::unique_ptr<QGraphicsScene> m_printScene;
     QChart *m_printChart = nullptr;
