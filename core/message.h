@@ -160,10 +160,16 @@ enum class MessageCode {
     StationKeyOthersAccess, ///< [0] path
     StationKeyNotAKey, ///< [0] path
     StationKeyDamaged, ///< [0] path
+    // Evaluation: what a log without two usable epochs lacks (analyzeLog; instead of
+    // TooFewUsableEpochs where the missing quantity is known). [0] epochs with a time.
+    EpochsWithoutSpeed,    ///< [1] with a position, [2] with a speed, [3] format name
+    EpochsWithoutPosition, ///< [1] with a position, [2] with a speed
+    NmeaWithoutGga,        ///< [1] with a horizontal position and a speed (RMC), none with a height
+    EpochsWithoutHeight,   ///< [1] with a horizontal position and a speed, none with a height
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::StationKeyDamaged) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::EpochsWithoutHeight) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

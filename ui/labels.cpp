@@ -3,6 +3,7 @@
 
 #include "ui/language.h"
 
+#include "core/analysis/clause7.h"
 #include "core/report/inspection_record.h"
 #include "core/report/text_report.h"
 #include "core/formats/gnss_time.h"
@@ -113,9 +114,11 @@ int Labels::laneDecimals()
 
 QString Labels::checkValue(const core::CheckResult &c, const Units &u, bool absoluteTime)
 {
-    // The pedal check's value is the GPS time of t_a0: shown as a date, not a number.
+    // The pedal check's value is the GPS time of t_a0: shown as the UTC time of day (the run's
+    // heading gives the date), not a number of seconds.
     if (c.id == QLatin1String("pedal_event"))
-        return std::isfinite(c.measured) ? gpsTime(c.measured, absoluteTime) : Units::missing();
+        return std::isfinite(c.measured) ? core::formatUtcTimeOfDay(c.measured, absoluteTime)
+                                         : Units::missing();
     return shownValue(c, c.measured, u);
 }
 
@@ -673,6 +676,38 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("%1 is not a BrakeLab station key.").arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
         return tr("The station key %1 is damaged: its two halves do not match.").arg(arg(a, 0));
+    case MessageCode::EpochsWithoutSpeed: {
+        const QString f = arg(a, 3);
+        const QString source = f == QLatin1String("novatel") ? QStringLiteral("NovAtel BESTVEL")
+            : f == QLatin1String("nmea")                     ? QStringLiteral("NMEA RMC / VTG")
+            : f == QLatin1String("ubx")                      ? QStringLiteral("UBX NAV-PVT")
+                                                             : QString();
+        return (source.isEmpty()
+                    ? tr("No speed: of %1 epochs with a time, %2 have a position but only %3 a "
+                         "speed over ground. A braking run needs the receiver's speed at every "
+                         "epoch. BrakeLab can still convert the positions to a run CSV "
+                         "(brakelab-cli convert).")
+                    : tr("No speed: of %1 epochs with a time, %2 have a position but only %3 a "
+                         "speed over ground (%4). A braking run needs the receiver's speed at "
+                         "every epoch. BrakeLab can still convert the positions to a run CSV "
+                         "(brakelab-cli convert)."))
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), source);
+    }
+    case MessageCode::EpochsWithoutPosition:
+        return tr("No position: of %1 epochs with a time, only %2 have a position (%3 have a "
+                  "speed). A braking run needs both at every epoch.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::NmeaWithoutGga:
+        return tr("No GGA sentence: %2 of %1 epochs have the time, position and speed of RMC, but "
+                  "the fix quality (RTK fixed) and the height come from GGA, which the log does "
+                  "not hold. Record GGA together with RMC. BrakeLab can still convert the "
+                  "horizontal track to a run CSV (brakelab-cli convert).")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::EpochsWithoutHeight:
+        return tr("No height: %2 of %1 epochs have a time, a horizontal position and a speed, but "
+                  "none has a height. BrakeLab can still convert the horizontal track to a run "
+                  "CSV (brakelab-cli convert).")
+            .arg(arg(a, 0), arg(a, 1));
     }
     return QString();
 }
@@ -915,13 +950,24 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
                   "standard.");
     case NoteCode::DeviationNominalSpeedFar:
         return tr("The initial braking speed %1 differs from the nominal %2 by more than 5 %: the "
-                  "corrected distance extrapolates formula (8) (6.3.4, 7.5).")
+                  "vehicle did not brake at the nominal speed (6.3.4).")
             .arg(u.formatSpeed(a), u.formatSpeed(b));
     case NoteCode::DeviationEnvironmentNotRecorded:
         return tr("No environment data recorded: temperature, wind, humidity and transverse slope "
                   "(5.1, 5.2.2).");
     case NoteCode::CheckFailed:
         return tr("failed");
+    case NoteCode::NominalSpeedOutOfRange:
+        return tr("Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 "
+                  "is more than 5 % from the nominal braking speed v'0 = %2 (allowed %3 to %4; "
+                  "6.3.4, 7.5).")
+            .arg(u.formatSpeed(a), u.formatSpeed(b),
+                 u.formatSpeed(b * (1 - core::clause7::kNominalSpeedTolerance)),
+                 u.formatSpeed(b * (1 + core::clause7::kNominalSpeedTolerance)));
+    case NoteCode::NoPrescribedMfdd:
+        return tr("No prescribed MFDD (no limit preset): the brake coordination time refers to "
+                  "75 % of the measured MFDD %1 (7.4).")
+            .arg(u.formatDecel(a));
     }
     return QString();
 }

@@ -29,7 +29,6 @@ constexpr double kSpeedSteadiness = 0.03;    // ISO 15037-2 6.2.2: +-3 %
 constexpr double kGapFactor = 1.5;           // an interval > 1.5 nominal periods is a gap
 constexpr double kSeriesMarginS = 1.0;       // plot context after the stop
 constexpr double kMaxLongitudinalSlope = 0.010; // 5.2.2: <= 1.0 % over any 50 m
-constexpr double kNominalSpeedTolerance = 0.05; // 7.5 / 6.3.4: the correction extrapolates beyond
 
 /// Least-squares slope of y over x (mean rate of change); NaN for fewer than 2 points.
 double lsSlope(const double *x, const double *y, std::size_t n)
@@ -140,8 +139,7 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
     if (cond.preset && cond.preset->uncertain)
         out.push_back(deviation(QStringLiteral("limit_uncertain"),
                                 note(NoteCode::DeviationLimitUncertain)));
-    if (std::isfinite(r.vA0Mps) && std::isfinite(r.nominalSpeedMps) && r.nominalSpeedMps > 0
-        && std::abs(r.vA0Mps - r.nominalSpeedMps) > kNominalSpeedTolerance * r.nominalSpeedMps)
+    if (nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps))
         out.push_back(deviation(QStringLiteral("nominal_speed_far"),
                                 note(NoteCode::DeviationNominalSpeedFar, r.vA0Mps,
                                      r.nominalSpeedMps)));
@@ -251,6 +249,11 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     const CoordinationStep &tr = f.coordination;
     if (tr.prescribedNotReached)
         addNote(r, note(NoteCode::PrescribedMfddNotReached, f.prescribedMfddMps2));
+    else if (tr.reference == CoordinationReference::Measured
+             && !std::isfinite(f.prescribedMfddMps2))
+        // 7.4's fallback: say so, since an inspection with a preset refers to its limit and
+        // gives another t_r for the same log (docs/clause7-readings.md R5).
+        addNote(r, note(NoteCode::NoPrescribedMfdd, f.mfdd.mfddMps2));
     r.coordinationTimeS = tr.timeS;
     r.coordinationThresholdMps2 = tr.thresholdMps2;
     r.coordinationReference = tr.reference;
@@ -261,6 +264,8 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     r.nominalSpeedMps = f.nominalSpeedMps;
     if (!std::isfinite(r.nominalSpeedMps))
         addNote(r, note(NoteCode::NoNominalSpeed));
+    else if (f.nominalSpeedOutOfRange)
+        addNote(r, note(NoteCode::NominalSpeedOutOfRange, r.vA0Mps, r.nominalSpeedMps));
     r.distanceCorrectionM = f.distanceCorrectionM;
     r.correctedDistanceM = f.correctedDistanceM;
 
@@ -470,6 +475,11 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
             dist.status = CheckStatus::NotEvaluable;
             dist.reason = note(NoteCode::DistanceLimitAtOtherSpeed, r.nominalSpeedMps,
                                p.initialSpeedMps);
+            dist.detail = gb + QStringLiteral(": ") + noteText(dist.reason);
+        } else if (nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps)) {
+            // The limit holds at v'_0, and this run was not braked near it (R14).
+            dist.reason = note(NoteCode::NominalSpeedOutOfRange, r.vA0Mps, r.nominalSpeedMps);
+            dist.detail = gb + QStringLiteral(": ") + noteText(dist.reason);
         }
         const VerdictResult mf = verdict(QStringLiteral("mfdd"), r.mfddMps2, p.minMfddMps2,
                                          r.mfddMps2 >= p.minMfddMps2, QStringLiteral("m/s^2"));
@@ -583,6 +593,37 @@ const LinkCut *cutBeforeStop(const RecordedRun &log, const EventMark &ev, int e0
     return nullptr;
 }
 
+/// Why a log has fewer than two epochs with time, position and speed: the quantity it lacks, so
+/// the operator knows what to record (a static log without velocity, NMEA with RMC but no GGA).
+Error tooFewUsableEpochs(const RecordedRun &log)
+{
+    qint64 timed = 0, positioned = 0, withSpeed = 0, horizontalAndSpeed = 0, withHeight = 0;
+    for (const GnssEpoch &e : log.epochs) {
+        if (!std::isfinite(e.timeS))
+            continue;
+        ++timed;
+        const bool horizontal = std::isfinite(e.eastM) && std::isfinite(e.northM);
+        const bool speed = std::isfinite(e.speedMps);
+        positioned += e.hasPosition();
+        withSpeed += speed;
+        horizontalAndSpeed += horizontal && speed;
+        withHeight += std::isfinite(e.upM);
+    }
+    auto n = [](qint64 v) { return QString::number(v); };
+    if (horizontalAndSpeed >= 2 && withHeight == 0)
+        return Error::coded(ErrorCode::NoData,
+                            log.format == QLatin1String("nmea") ? MessageCode::NmeaWithoutGga
+                                                                : MessageCode::EpochsWithoutHeight,
+                            {n(timed), n(horizontalAndSpeed)});
+    if (positioned >= 2 && withSpeed < 2)
+        return Error::coded(ErrorCode::NoData, MessageCode::EpochsWithoutSpeed,
+                            {n(timed), n(positioned), n(withSpeed), log.format});
+    if (positioned < 2 && horizontalAndSpeed < 2)
+        return Error::coded(ErrorCode::NoData, MessageCode::EpochsWithoutPosition,
+                            {n(timed), n(positioned), n(withSpeed)});
+    return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
+}
+
 } // namespace
 
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
@@ -610,7 +651,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     Channels c;
     processChannels(raw, 0, raw.size(), po, c);
     if (c.t.size() < 2)
-        return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
+        return tooFewUsableEpochs(log);
     if (log.pedalEvents.empty())
         return Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent);
 

@@ -58,16 +58,21 @@ enum class NoteCode {
     DeviationAntennaOffCentre,  ///< [0] forward m, [1] left m of the vehicle centre (6.2.3)
     DeviationLeverArmNoHeading, ///< lever arm given, but a stretch had no heading
     DeviationLimitUncertain,    ///< the GB 7258 row is not confirmed
-    DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (7.5)
+    DeviationNominalSpeedFar,   ///< [0] v_a0 m/s, [1] v'_0 m/s: |v_a0 - v'_0| > 5 % v'_0 (6.3.4)
     DeviationEnvironmentNotRecorded, ///< no environment data at all (5.1, 5.2.2)
+    CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
+    // The nominal speed v'_0 and the run's v_a0 (7.5, 6.3.4; docs/clause7-readings.md R14).
+    NominalSpeedOutOfRange, ///< [0] v_a0 m/s, [1] v'_0 m/s: S_norm not evaluable
+    /// No prescribed MFDD (no preset, no --mfdd-spec): t_r refers to 75 % of the measured MFDD
+    /// [0] m/s^2 (7.4), not to the limit an inspection prescribes.
+    NoPrescribedMfdd,
     /// verdict "distance" not judged: [0] v'_0 m/s of S_norm, [1] the preset's initial speed m/s,
     /// at which GB 7258's distance limit holds; also the deviation "nominal_speed_not_preset"
     DistanceLimitAtOtherSpeed,
-    CheckFailed, ///< a check without a reason of its own failed: [0] measured, [1] limit
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::CheckFailed) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::DistanceLimitAtOtherSpeed) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

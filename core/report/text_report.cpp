@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/report/text_report.h"
 
+#include "core/analysis/clause7.h"
 #include "core/analysis/result_json.h"
 #include "core/formats/gnss_time.h"
 
@@ -107,6 +108,27 @@ QString formatGpsTime(double timeS, bool absolute)
     return QStringLiteral("%1 UTC (GPS week %2, %3 s)").arg(t.utc).arg(t.week).arg(t.towS, 0, 'f', 3);
 }
 
+QString formatUtcTimeOfDay(double timeS, bool absolute)
+{
+    if (!std::isfinite(timeS))
+        return QStringLiteral("—");
+    qint64 utcNs = 0;
+    const qint64 ns = qint64(std::llround(timeS * 1e6)) * 1000; // to the microsecond, then ms
+    if (absolute) {
+        formats::CalendarDate date;
+        formats::utcFromGpsNs(ns, date, utcNs);
+    } else {
+        const qint64 day = formats::kNsPerDay;
+        utcNs = ((ns - qint64(formats::kCurrentLeapSeconds) * formats::kNsPerS) % day + day) % day;
+    }
+    const qint64 ms = (utcNs + 500'000) / 1'000'000;
+    return QStringLiteral("%1:%2:%3.%4 UTC")
+        .arg(ms / 3'600'000 % 24, 2, 10, QLatin1Char('0'))
+        .arg(ms / 60'000 % 60, 2, 10, QLatin1Char('0'))
+        .arg(ms / 1000 % 60, 2, 10, QLatin1Char('0'))
+        .arg(ms % 1000, 3, 10, QLatin1Char('0'));
+}
+
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        const TestConditions &cond)
 {
@@ -182,9 +204,15 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                         .arg(fmt(r.coordinationThresholdMps2, 2));
         t += line(QStringLiteral("Brake coordination time t_r"), fmtU(r, UncertainFigure::CoordinationTime, 3),
                   QStringLiteral("s"), trRef);
+        // v_a0 too far from v'_0: no S_norm, and the line says why (docs/clause7-readings.md R14).
+        const QString nominalWhy = clause7::nominalSpeedOutOfRange(r.vA0Mps, r.nominalSpeedMps)
+            ? QStringLiteral(": not evaluable, v_a0 %1 km/h is more than 5 % from it")
+                  .arg(fmt(r.vA0Mps, 2, 3.6))
+            : QString();
         t += line(QStringLiteral("Corrected braking distance S_norm"),
                   fmtU(r, UncertainFigure::CorrectedDistance, 3), QStringLiteral("m"),
-                  QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6)));
+                  QStringLiteral("7.5 (7)(8) at %1 km/h").arg(fmt(r.nominalSpeedMps, 2, 3.6))
+                      + nominalWhy);
         t += line(QStringLiteral("Distance correction ΔS"), fmt(r.distanceCorrectionM, 3),
                   QStringLiteral("m"), QStringLiteral("7.5 (8): S_norm - S"));
         t += line(QStringLiteral("Yaw angle Δψ"), fmtU(r, UncertainFigure::Yaw, 2), QStringLiteral("°"),
@@ -199,7 +227,8 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                                          : QStringLiteral("inside the %1 m lane"))
                        .arg(fmt(r.laneWidthM, 2));
         t += line(QStringLiteral("Lane departure Δd"), fmtU(r, UncertainFigure::LaneDeparture, 3),
-                  QStringLiteral("m"), QStringLiteral("7.7.2 (10), ") + lane);
+                  QStringLiteral("m"),
+                  lane.isEmpty() ? QStringLiteral("7.7.2 (10)") : QStringLiteral("7.7.2 (10), ") + lane);
         t += line(QStringLiteral("Steepest grade over 50 m"), fmt(r.roadSlope, 2, 100.0),
                   QStringLiteral("%"),
                   QStringLiteral("5.2.2, over %1 m of track").arg(fmt(r.roadSlopeTrackM, 1)));
@@ -214,7 +243,9 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
             for (const CheckResult &c : list) {
                 t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
                          .arg(statusWord(c.status)).arg(c.id, -20)
-                         .arg(checkValue(c, c.measured), 12)
+                         .arg(c.id == QLatin1String("pedal_event")
+                                  ? formatUtcTimeOfDay(c.measured, log.absoluteTime)
+                                  : checkValue(c, c.measured), 12)
                          .arg(std::isfinite(c.limit) ? QStringLiteral("(limit %1)").arg(checkValue(c, c.limit))
                                                      : QString())
                          .arg(c.clause)

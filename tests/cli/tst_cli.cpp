@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The brakelab-cli contract (docs/cli.md): exit codes, JSON keys, one-line errors naming the
 // line. Runs the real executable on files made in a temporary folder.
+#include "tests/test_support.h"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QRegularExpression>
@@ -161,6 +163,131 @@ private slots:
         QCOMPARE(r.code, 0);
         QVERIFY(r.out.contains("Braking distance S"));
         QVERIFY(r.out.contains("Run 2"));
+    }
+
+    // ---- The real VBOX brake stop from about 112 km/h -----------------------------------
+    void realBrakeStopAtAnotherNominalSpeed()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        // The preset's 50 km/h is not the speed this run was braked at: no S_norm, and the text
+        // and the JSON say why with both speeds (docs/clause7-readings.md R14).
+        const Run t = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--preset"),
+                           QStringLiteral("passenger-unladen")});
+        QCOMPARE(t.code, 0);
+        const QString text = QString::fromUtf8(t.out);
+        QVERIFY2(!text.contains(QStringLiteral("12.5")) && !text.contains(QStringLiteral("-48.")),
+                 qPrintable(text));
+        QVERIFY2(text.contains(QStringLiteral("at 50.00 km/h: not evaluable, v_a0 112.12 km/h is "
+                                              "more than 5 % from it")),
+                 qPrintable(text));
+        QVERIFY(text.contains(QStringLiteral("v_a0 112.1 km/h is more than 5 % from the nominal "
+                                             "braking speed v'0 50.0 km/h")));
+        const Run j = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--preset"),
+                           QStringLiteral("passenger-unladen"), QStringLiteral("--json")});
+        QCOMPARE(j.code, 0);
+        const QJsonObject run = QJsonDocument::fromJson(j.out).object()[QLatin1String("runs")]
+                                    .toArray().first().toObject();
+        QVERIFY(run[QLatin1String("corrected_distance_m")].isNull());
+        QVERIFY(run[QLatin1String("distance_correction_m")].isNull());
+        QVERIFY(run[QLatin1String("detail")].toObject()[QLatin1String("nominal_speed_out_of_range")]
+                    .toBool());
+        // At its own speed the distance is corrected (a nominal 110 km/h is within 5 %).
+        const Run at110 = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                               QStringLiteral("--nominal-speed"), QStringLiteral("110")});
+        const QJsonObject r110 = QJsonDocument::fromJson(at110.out).object()[QLatin1String("runs")]
+                                     .toArray().first().toObject();
+        QVERIFY(r110[QLatin1String("corrected_distance_m")].toDouble() > 50.0);
+    }
+
+    void realBrakeStopCoordinationTimeNamesItsReference()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        // Without a preset there is no prescribed MFDD: 7.4 falls back to 75 % of the measured
+        // MFDD, and the run says so. With the application's default preset (passenger-unladen,
+        // 6.2 m/s²) t_r refers to 75 % of 6.2 m/s², as in the application's window.
+        auto firstRun = [](const Run &r) {
+            return QJsonDocument::fromJson(r.out).object()[QLatin1String("runs")].toArray().first()
+                .toObject();
+        };
+        const QJsonObject bare = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json")}));
+        const QJsonObject preset = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                                                 QStringLiteral("--preset"),
+                                                 QStringLiteral("passenger-unladen")}));
+        const QJsonObject bd = bare[QLatin1String("detail")].toObject();
+        const QJsonObject pd = preset[QLatin1String("detail")].toObject();
+        QCOMPARE(bd[QLatin1String("coordination_reference")].toString(), QStringLiteral("measured"));
+        QVERIFY(std::abs(bd[QLatin1String("coordination_threshold_ms2")].toDouble()
+                         - 0.75 * bare[QLatin1String("mfdd_ms2")].toDouble()) < 1e-9);
+        QCOMPARE(pd[QLatin1String("coordination_reference")].toString(), QStringLiteral("prescribed"));
+        QVERIFY(std::abs(pd[QLatin1String("coordination_threshold_ms2")].toDouble() - 0.75 * 6.2) < 1e-9);
+        const double trBare = bare[QLatin1String("coordination_time_s")].toDouble();
+        const double trPreset = preset[QLatin1String("coordination_time_s")].toDouble();
+        QVERIFY2(trBare > trPreset + 0.01, qPrintable(QStringLiteral("%1 %2").arg(trBare).arg(trPreset)));
+        // Only the fallback carries the note that explains the difference.
+        auto hasNote = [](const QJsonObject &run) {
+            for (const QJsonValue &n : run[QLatin1String("notes")].toArray())
+                if (n.toString().startsWith(QStringLiteral("no prescribed MFDD")))
+                    return true;
+            return false;
+        };
+        QVERIFY(hasNote(bare));
+        QVERIFY(!hasNote(preset));
+        // The same with --mfdd-spec 6.2 and no preset: the prescribed MFDD is what decides.
+        const QJsonObject spec = firstRun(cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                                               QStringLiteral("--mfdd-spec"), QStringLiteral("6.2")}));
+        QCOMPARE(spec[QLatin1String("coordination_time_s")].toDouble(), trPreset);
+    }
+
+    // ---- A log that cannot hold a braking run says what it lacks ---------------------------
+    void staticLogWithoutSpeedSaysSo()
+    {
+        BRAKELAB_REQUIRE_SHARED(asc, "real/novatel-oemv-static-1hz.asc");
+        const Run r = cli({QStringLiteral("analyze"), asc});
+        QCOMPARE(r.code, 3);
+        const QString err = QString::fromUtf8(r.err);
+        // 84 BESTPOS epochs, one BESTVEL: positions but no speed, and what can still be done.
+        QVERIFY2(err.contains(QStringLiteral("no speed: of ")) && err.contains(QStringLiteral("BESTVEL"))
+                     && err.contains(QStringLiteral("brakelab-cli convert")),
+                 qPrintable(err));
+        QVERIFY(!err.contains(QStringLiteral("fewer than two epochs")));
+        QCOMPARE(cli({QStringLiteral("convert"), asc, QStringLiteral("-o"), path("static.csv")}).code, 0);
+    }
+
+    void rmcOnlyNmeaNamesTheMissingSentence()
+    {
+        const Run sim = cli({QStringLiteral("simulate"), QStringLiteral("--format"),
+                             QStringLiteral("nmea"), QStringLiteral("--rate"), QStringLiteral("20")});
+        QCOMPARE(sim.code, 0);
+        QByteArray rmcOnly;
+        for (const QByteArray &l : sim.out.split('\n'))
+            if (!l.contains("GGA,"))
+                rmcOnly += l + '\n';
+        QFile f(path("rmc-only.nmea"));
+        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(rmcOnly) == rmcOnly.size());
+        f.close();
+        const Run r = cli({QStringLiteral("analyze"), path("rmc-only.nmea")});
+        QCOMPARE(r.code, 3);
+        const QString err = QString::fromUtf8(r.err);
+        QVERIFY2(err.contains(QStringLiteral("no GGA sentence")) && err.contains(QStringLiteral("RMC"))
+                     && err.contains(QStringLiteral("fix quality")) && err.contains(QStringLiteral("height")),
+                 qPrintable(err));
+        QVERIFY(!err.contains(QStringLiteral("fewer than two epochs")));
+    }
+
+    void realBrakeStopTextShowsClockTimes()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        const Run t = cli({QStringLiteral("analyze"), vbo});
+        QCOMPARE(t.code, 0);
+        const QString text = QString::fromUtf8(t.out);
+        // The pedal check's value is the UTC time of day, not GPS seconds.
+        static const QRegularExpression pedal(QStringLiteral("pedal_event +11:28:30\\.970 UTC "));
+        QVERIFY2(pedal.match(text).hasMatch(), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("1381836528")));
+        // Δd is not evaluable without L and W: the clause ends without a dangling separator.
+        static const QRegularExpression lane(QStringLiteral("Lane departure Δd .*7\\.7\\.2 \\(10\\)\\n"));
+        QVERIFY2(lane.match(text).hasMatch(), qPrintable(text));
+        QVERIFY(!text.contains(QStringLiteral("7.7.2 (10), \n")));
     }
 
     void badArgumentsExit2_data()

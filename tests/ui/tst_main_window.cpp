@@ -36,6 +36,9 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QTreeWidget>
+#include <QChartView>
+#include <QLegend>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QMenuBar>
 #include <QLabel>
@@ -1030,6 +1033,110 @@ private slots:
                      qPrintable(title));
         }
         ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- The real 112 km/h stop on the default preset's 50 km/h ----------------------------
+    void realStopAtAnotherNominalSpeed()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+            const bool zh = lang == QStringLiteral("zh_CN");
+            ui::Language::set(lang);
+            MainWindow w;
+            w.show();
+            QVERIFY(openAndWait(w, {vbo}));
+            w.selectRun(0);
+            ui::ResultsView *rv = w.resultsView();
+            // No S_norm 12.5 m and no ΔS −48 m: not evaluable, and the row says why.
+            const QString notEvaluable = zh ? QStringLiteral("无法评价") : QStringLiteral("not evaluable");
+            QCOMPARE(rv->valueText(QStringLiteral("corrected_distance")), notEvaluable);
+            QCOMPARE(rv->valueText(QStringLiteral("distance_correction")), notEvaluable);
+            const QString why = rv->detailText(QStringLiteral("corrected_distance"));
+            QVERIFY2(why.contains(QStringLiteral("112.12 km/h")) && why.contains(QStringLiteral("50.00 km/h"))
+                         && why.contains(zh ? QStringLiteral("修正制动距离无法评价")
+                                            : QStringLiteral("Corrected braking distance not evaluable")),
+                     qPrintable(why));
+            QVERIFY(rv->noteTexts().contains(why));
+            QVERIFY(rv->verdictText(QStringLiteral("verdict:distance")) != ui::Labels::status(CheckStatus::Pass));
+            // The pedal check gives the pedal's UTC time of day.
+            QCOMPARE(rv->valueText(QStringLiteral("check:pedal_event")), QStringLiteral("11:28:30.970 UTC"));
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- A run that never stopped has no vehicle at a stop on the trajectory ---------------
+    void trajectoryOfARunThatNeverStopped()
+    {
+        // The first simulated run, its log cut 1.2 s after the pedal while still braking.
+        RecordedRun cut = m_sim.run;
+        QVERIFY(!cut.pedalEvents.empty());
+        const double tCut = cut.pedalEvents.front().timeS + 1.2;
+        cut.pedalEvents.resize(1);
+        std::erase_if(cut.epochs, [&](const GnssEpoch &e) { return e.timeS > tCut; });
+        TestConditions cond;
+        cond.vehicleLengthM = 4.5; // an outline would be drawn at a stop
+        cond.vehicleWidthM = 1.8;
+        cond.laneWidthM = 3.5;
+        Result<LogAnalysis> a = analyzeLog(cut, cond);
+        QVERIFY(a && a->runs.size() == 1);
+        const BrakeRunResult &r = a->runs.front();
+        QCOMPARE(r.epochE0, -1);
+        QVERIFY(r.epochA >= 0);
+
+        auto legendVisible = [](QChart *chart, const QString &name) {
+            for (QLegendMarker *mk : chart->legend()->markers())
+                if (mk->label() == name)
+                    return mk->isVisible();
+            return false;
+        };
+        const QString atStop = QStringLiteral("Vehicle at stop");
+        const QString endOfLog = QStringLiteral("End of log, no stop");
+        ui::TrajectoryChart tc;
+        QChartView view(tc.chart()); // a marker is visible only in a shown chart
+        view.resize(800, 500);
+        view.show();
+        tc.setRun(cut, r);
+        const ui::TrajectoryChart::Geometry &g = tc.geometry();
+        QVERIFY(g.path.size() > 10);
+        QVERIFY(g.vehicle.isEmpty());
+        QVERIFY(!std::isfinite(g.stop.x()));
+        // What is true is drawn instead: the path's last point, named the end of the log.
+        QVERIFY(!g.stopped);
+        QCOMPARE(g.end, g.path.back());
+        QVERIFY(!legendVisible(tc.chart(), atStop));
+        QVERIFY(legendVisible(tc.chart(), endOfLog));
+        // Without a stop there is no lateral path deviation (Table A.1): no point for it either.
+        QVERIFY(!std::isfinite(r.lateralDeviationM));
+        QVERIFY(!std::isfinite(g.deviationPoint.x()));
+        QVERIFY(!legendVisible(tc.chart(), QStringLiteral("Lateral deviation")));
+        bool endDrawn = false;
+        for (QAbstractSeries *s : tc.chart()->series())
+            if (s->name() == endOfLog)
+                endDrawn = qobject_cast<QXYSeries *>(s)->count() == 1
+                    && qobject_cast<QXYSeries *>(s)->at(0) == g.path.back();
+        QVERIFY(endDrawn);
+        // Still fitted once the legend has its entries: the whole path is inside the axes.
+        QCoreApplication::processEvents();
+        auto *ax = qobject_cast<QValueAxis *>(tc.chart()->axes(Qt::Horizontal).first());
+        auto *ay = qobject_cast<QValueAxis *>(tc.chart()->axes(Qt::Vertical).first());
+        const QRectF b = g.path.boundingRect();
+        QVERIFY2(ax->min() <= b.left() && ax->max() >= b.right() && ay->min() <= b.top()
+                     && ay->max() >= b.bottom(),
+                 qPrintable(QStringLiteral("axes %1..%2, %3..%4; path %5..%6, %7..%8")
+                                .arg(ax->min()).arg(ax->max()).arg(ay->min()).arg(ay->max())
+                                .arg(b.left()).arg(b.right()).arg(b.top()).arg(b.bottom())));
+
+        // The same chart given a run that stopped: the vehicle at the stop and no end of log.
+        Result<LogAnalysis> full = analyzeLog(m_sim.run, cond);
+        QVERIFY(full && !full->runs.empty() && full->runs.front().epochE0 >= 0);
+        tc.setRun(m_sim.run, full->runs.front());
+        QVERIFY(tc.geometry().stopped);
+        QCOMPARE(tc.geometry().vehicle.size(), 4);
+        QVERIFY(!std::isfinite(tc.geometry().end.x()));
+        QVERIFY(legendVisible(tc.chart(), atStop));
+        QVERIFY(!legendVisible(tc.chart(), endOfLog));
+        QVERIFY(std::isfinite(tc.geometry().deviationPoint.x()));
+        QVERIFY(legendVisible(tc.chart(), QStringLiteral("Lateral deviation")));
     }
 
     // ---- Preferences show the language in use ----------------------------------------------

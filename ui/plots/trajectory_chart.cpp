@@ -24,7 +24,7 @@ struct TrajectoryChart::Parts {
     QLineSeries *path = nullptr, *baseline = nullptr, *laneLeft = nullptr, *laneRight = nullptr;
     QLineSeries *vehicle = nullptr, *deviation = nullptr;
     std::vector<QLineSeries *> outside;
-    QScatterSeries *points = nullptr, *deviationPoint = nullptr;
+    QScatterSeries *points = nullptr, *deviationPoint = nullptr, *endOfLog = nullptr;
 };
 
 namespace {
@@ -104,10 +104,17 @@ void TrajectoryChart::build(QChart *chart, Parts &p)
     p.deviationPoint->setBorderColor(Qt::white);
     p.deviationPoint->setPointLabelsClipping(false);
     p.deviationPoint->setPointLabelsColor(chartstyle::kMfddColor.darker(130));
+    // A run that never stopped has no e0 and no vehicle at a stop: its path ends where the log
+    // (or the run, at the next pedal) ends, drawn as a hollow square.
+    p.endOfLog = new QScatterSeries(chart);
+    p.endOfLog->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+    p.endOfLog->setMarkerSize(9);
+    p.endOfLog->setColor(Qt::white);
+    p.endOfLog->setBorderColor(chartstyle::kMarkerColor);
     for (QAbstractSeries *s :
          std::initializer_list<QAbstractSeries *>{p.laneLeft, p.laneRight, p.baseline, p.path,
                                                   p.vehicle, p.deviation, p.points,
-                                                  p.deviationPoint}) {
+                                                  p.deviationPoint, p.endOfLog}) {
         chart->addSeries(s);
         s->attachAxis(p.x);
         s->attachAxis(p.y);
@@ -129,6 +136,7 @@ void TrajectoryChart::retranslate()
         p->laneLeft->setName(tr("Virtual lane"));
         p->vehicle->setName(tr("Vehicle at stop"));
         p->deviationPoint->setName(tr("Lateral deviation"));
+        p->endOfLog->setName(tr("End of log, no stop"));
         p->chart->setTitle(m_geo.path.isEmpty()
                                ? QString()
                                // The title is rich text: runs of spaces collapse to one.
@@ -175,6 +183,9 @@ void TrajectoryChart::setRun(const core::RecordedRun &log, const core::BrakeRunR
     }
     g.pedal = QPointF(r.eastA0M, r.northA0M);
     g.stop = QPointF(r.stopEastM, r.stopNorthM);
+    g.stopped = r.epochE0 >= 0;
+    if (!g.stopped && !g.path.isEmpty())
+        g.end = g.path.back();
     g.lateralDeviationM = r.lateralDeviationM;
     g.laneDepartureM = r.laneDepartureM;
 
@@ -200,9 +211,11 @@ void TrajectoryChart::setRun(const core::RecordedRun &log, const core::BrakeRunR
             g.laneRight = QLineF(g.baseline.p1() - h, g.baseline.p2() - h);
         }
         // Where the core's lateral deviation lies: the path point farthest from the baseline
-        // between the pedal and the stop (Table A.1, docs/clause7-readings.md R7).
+        // between the pedal and the stop (Table A.1, docs/clause7-readings.md R7). A run without
+        // a stop has no such figure, and no point is drawn for it.
         double best = -1;
-        for (qsizetype i = qsizetype(pedalIndex); i < g.path.size(); ++i) {
+        for (qsizetype i = qsizetype(pedalIndex);
+             std::isfinite(r.lateralDeviationM) && i < g.path.size(); ++i) {
             const double d = std::abs(dot(g.path[i] - b0, left));
             if (d > best) {
                 best = d;
@@ -282,6 +295,18 @@ void TrajectoryChart::fill(Parts &p)
         if (std::isfinite(q.x()))
             pts.append(q);
     p.points->replace(pts);
+    if (std::isfinite(m_geo.end.x()))
+        p.endOfLog->replace(QList<QPointF>{m_geo.end});
+    else
+        p.endOfLog->clear();
+    // A legend entry names only what is drawn: "Vehicle at stop" for a run that stopped (its
+    // point, and the outline with L and W), "End of log, no stop" for one that did not.
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.vehicle))
+        mk->setVisible(m_geo.stopped);
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.endOfLog))
+        mk->setVisible(std::isfinite(m_geo.end.x()));
+    for (QLegendMarker *mk : p.chart->legend()->markers(p.deviationPoint))
+        mk->setVisible(std::isfinite(m_geo.deviationPoint.x()));
     if (std::isfinite(m_geo.deviationPoint.x())) {
         p.deviationPoint->replace(QList<QPointF>{m_geo.deviationPoint});
         p.deviation->replace(QList<QPointF>{m_geo.deviationFoot, m_geo.deviationPoint});
@@ -314,6 +339,7 @@ void TrajectoryChart::fill(Parts &p)
     if (&p == m_screen.get()) {
         m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
         m_mpp = mpp;
+        m_fitted = true;
     }
 }
 
@@ -339,8 +365,12 @@ void TrajectoryChart::onPlotAreaChanged(const QRectF &area)
 {
     if (m_inFit || area.width() <= 0)
         return;
-    if (m_mpp <= 0)
+    // Until the operator zooms or pans, the run stays fitted: the legend (its entries depend on
+    // the run) and the window may change the plot area after fill().
+    if (m_mpp <= 0 || m_fitted) {
         m_mpp = fitScale(area);
+        m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
+    }
     applyScale(*m_screen, m_center, m_mpp);
 }
 
@@ -349,6 +379,7 @@ void TrajectoryChart::zoomBy(double factor, QPointF anchor, Qt::KeyboardModifier
     if (!(factor > 0) || m_mpp <= 0)
         return;
     // Keep the anchor under the cursor: c' = a + (c - a) / factor.
+    m_fitted = false;
     m_center = anchor + (m_center - anchor) / factor;
     m_mpp = std::clamp(m_mpp / factor, 1e-4, 100.0);
     applyScale(*m_screen, m_center, m_mpp);
@@ -358,6 +389,7 @@ void TrajectoryChart::panBy(QPointF pixels)
 {
     if (m_mpp <= 0)
         return;
+    m_fitted = false;
     m_center -= QPointF(pixels.x() * m_mpp, -pixels.y() * m_mpp);
     applyScale(*m_screen, m_center, m_mpp);
 }
@@ -366,6 +398,7 @@ void TrajectoryChart::resetView()
 {
     m_center = m_bounds.isValid() ? m_bounds.center() : QPointF(0, 0);
     m_mpp = fitScale(m_chart->plotArea());
+    m_fitted = true;
     applyScale(*m_screen, m_center, m_mpp);
 }
 

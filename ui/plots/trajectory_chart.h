@@ -60,6 +60,10 @@ public:
         QPointF deviationPoint{qQNaN(), qQNaN()}; ///< path point farthest from the baseline
         QPointF deviationFoot{qQNaN(), qQNaN()};  ///< its foot on the baseline
         QPointF pedal{qQNaN(), qQNaN()}, stop{qQNaN(), qQNaN()};
+        bool stopped = false; ///< the run has e0 (7.2.2): `stop` and `vehicle` are drawn there
+        /// The path's last point when the run did not stop (no e0): where the log, or the run at
+        /// the next pedal event, ends. NaN for a run that stopped.
+        QPointF end{qQNaN(), qQNaN()};
         double lateralDeviationM = qQNaN(); ///< the core's figure
         double laneDepartureM = qQNaN();
     };
@@ -87,6 +91,7 @@ private:
     QPointF m_center;
     double m_mpp = 0.0; ///< metres per pixel on screen; 0 = fit
     bool m_inFit = false;
+    bool m_fitted = false; ///< the view shows the whole run (not zoomed or panned since)
 
     std::unique_ptr<QGraphicsScene> m_printScene;
     QChart *m_printChart = nullptr;

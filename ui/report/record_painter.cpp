@@ -569,6 +569,16 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     }
     c.box(0, tableTop, c.w, y - tableTop, QColor(), 0.5); // outer frame
     y += 1.5;
+    // Why the nominal braking distance is empty when v_a0 lay too far from v'_0 (7.5, R14).
+    if (run.result)
+        for (const core::Note &n : run.result->noteCodes)
+            if (n.code == core::NoteCode::NominalSpeedOutOfRange) {
+                const QString why = Labels::note(n, Units(), run.absoluteTime);
+                const QFont wf = c.font(8);
+                const double h = c.textHeight(c.w, why, wf);
+                c.text(0, y, c.w, h, why, wf, Qt::AlignLeft | Qt::AlignTop);
+                y += h + 1.0;
+            }
     c.text(0, y, c.w, 8,
         tx("Nominal braking distance = braking distance corrected to the nominal initial speed "
            "S_norm (7.5). Lateral path deviation = largest distance of the path from the "
@@ -943,11 +953,13 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
         c.cell(cx[0], y, cw[0], rowH, Labels::checkName(ch.id), bf);
         c.cell(cx[1], y, cw[1], rowH, clause, c.font(7));
-        // The pedal check's "measured" is the pedal time (page 1 prints it); wind is m/s as in
-        // Table A.1, not the display speed unit.
+        // The pedal check's "measured" is the pedal time: its UTC time of day (page 1 prints the
+        // date); wind is m/s as in Table A.1, not the display speed unit.
         auto shown = [&](double v) {
             if (ch.id == QLatin1String("pedal_event"))
-                return QString();
+                return !m_record.legacyLayout && std::isfinite(v)
+                    ? core::formatUtcTimeOfDay(v, run.absoluteTime)
+                    : QString();
             if (ch.id == QLatin1String("wind_speed"))
                 return std::isfinite(v) ? core::canonicalNumber(v, 1) + QStringLiteral(" m/s")
                                         : dash();
