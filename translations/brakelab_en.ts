@@ -1229,10 +1229,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>The GB 7258-2017 limit row used is not confirmed against a primary copy of the standard.</translation>
     </message>
     <message>
-        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</source>
-        <translation>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</translation>
-    </message>
-    <message>
         <source>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</source>
         <translation>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</translation>
     </message>
@@ -1977,6 +1973,42 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>The station key %1 is damaged: its two halves do not match.</source>
         <translation>The station key %1 is damaged: its two halves do not match.</translation>
     </message>
+    <message>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <translation>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</translation>
+    </message>
+    <message>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground (%4). A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <translation>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground (%4). A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</translation>
+    </message>
+    <message>
+        <source>No position: of %1 epochs with a time, only %2 have a position (%3 have a speed). A braking run needs both at every epoch.</source>
+        <translation>No position: of %1 epochs with a time, only %2 have a position (%3 have a speed). A braking run needs both at every epoch.</translation>
+    </message>
+    <message>
+        <source>No GGA sentence: %2 of %1 epochs have the time, position and speed of RMC, but the fix quality (RTK fixed) and the height come from GGA, which the log does not hold. Record GGA together with RMC. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</source>
+        <translation>No GGA sentence: %2 of %1 epochs have the time, position and speed of RMC, but the fix quality (RTK fixed) and the height come from GGA, which the log does not hold. Record GGA together with RMC. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</translation>
+    </message>
+    <message>
+        <source>No height: %2 of %1 epochs have a time, a horizontal position and a speed, but none has a height. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</source>
+        <translation>No height: %2 of %1 epochs have a time, a horizontal position and a speed, but none has a height. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</translation>
+    </message>
+    <message>
+        <source>S_norm is corrected to %1, but the GB 7258 distance limit holds at %2: the distance is not judged (set the nominal braking speed to %2, or choose the preset of that speed).</source>
+        <translation>S_norm is corrected to %1, but the GB 7258 distance limit holds at %2: the distance is not judged (set the nominal braking speed to %2, or choose the preset of that speed).</translation>
+    </message>
+    <message>
+        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the vehicle did not brake at the nominal speed (6.3.4).</source>
+        <translation>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the vehicle did not brake at the nominal speed (6.3.4).</translation>
+    </message>
+    <message>
+        <source>Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 is more than 5 % from the nominal braking speed v&apos;0 = %2 (allowed %3 to %4; 6.3.4, 7.5).</source>
+        <translation>Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 is more than 5 % from the nominal braking speed v&apos;0 = %2 (allowed %3 to %4; 6.3.4, 7.5).</translation>
+    </message>
+    <message>
+        <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
+        <translation>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -2356,6 +2388,10 @@ then log out and log in again (or restart the computer), then start the recordin
         <source>no braking run was found in its data.</source>
         <translation>no braking run was found in its data.</translation>
     </message>
+    <message>
+        <source>The receiver&apos;s epochs do not advance in time (%1, after %2): they are not used. Was the receiver restarted or another one plugged in? Stop and start the recording.</source>
+        <translation>The receiver&apos;s epochs do not advance in time (%1, after %2): they are not used. Was the receiver restarted or another one plugged in? Stop and start the recording.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>
@@ -2688,6 +2724,26 @@ Save the session?</translation>
         <source>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
         <translation>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</translation>
     </message>
+    <message>
+        <source>Test %1 is void since %2 (voided by %3: %4).
+
+It is open for review. Every record printed or exported from this session is marked void on every page.</source>
+        <translation>Test %1 is void since %2 (voided by %3: %4).
+
+It is open for review. Every record printed or exported from this session is marked void on every page.</translation>
+    </message>
+    <message>
+        <source>Test %1 is void: its records are printed marked void</source>
+        <translation>Test %1 is void: its records are printed marked void</translation>
+    </message>
+    <message>
+        <source>A void test</source>
+        <translation>A void test</translation>
+    </message>
+    <message>
+        <source>Archived test %1 (void)</source>
+        <translation>Archived test %1 (void)</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>
@@ -2959,14 +3015,6 @@ Save the session?</translation>
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>Distance correction ΔS = S_norm − S</source>
-        <translation>Distance correction ΔS = S_norm − S</translation>
-    </message>
-    <message>
-        <source>from v_a0 = %1 to v&apos;0 = %2</source>
-        <translation>from v_a0 = %1 to v&apos;0 = %2</translation>
-    </message>
-    <message>
         <source>Main antenna from the vehicle centre</source>
         <translation>Main antenna from the vehicle centre</translation>
     </message>
@@ -3088,6 +3136,18 @@ Save the session?</translation>
     <message>
         <source>Run %1: valid, not judged — %2</source>
         <translation>Run %1: valid, not judged — %2</translation>
+    </message>
+    <message>
+        <source>not evaluable</source>
+        <translation>not evaluable</translation>
+    </message>
+    <message>
+        <source>Correction ΔS = S_norm − S</source>
+        <translation>Correction ΔS = S_norm − S</translation>
+    </message>
+    <message>
+        <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
+        <translation>Distance correction from v_a0 = %1 to v&apos;0 = %2</translation>
     </message>
 </context>
 <context>
@@ -3452,6 +3512,10 @@ Save the session?</translation>
     <message>
         <source>Lateral path deviation %1; lane departure Δd %2</source>
         <translation>Lateral path deviation %1; lane departure Δd %2</translation>
+    </message>
+    <message>
+        <source>End of log, no stop</source>
+        <translation>End of log, no stop</translation>
     </message>
 </context>
 </TS>

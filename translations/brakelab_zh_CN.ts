@@ -1226,10 +1226,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>所用 GB 7258—2017 限值行尚未与标准原文核实。</translation>
     </message>
     <message>
-        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the corrected distance extrapolates formula (8) (6.3.4, 7.5).</source>
-        <translation>制动初速度 %1 与名义制动初速度 %2 相差超过 5%：修正制动距离为公式 (8) 的外推（6.3.4、7.5）。</translation>
-    </message>
-    <message>
         <source>No environment data recorded: temperature, wind, humidity and transverse slope (5.1, 5.2.2).</source>
         <translation>未记录环境数据：环境温度、风速、相对湿度和横向坡度（5.1、5.2.2）。</translation>
     </message>
@@ -1968,6 +1964,42 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>The station key %1 is damaged: its two halves do not match.</source>
         <translation>本站密钥 %1 已损坏：其两部分不一致。</translation>
     </message>
+    <message>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <translation>没有车速：%1 个带时间的测量点中，%2 个有位置，但只有 %3 个有对地速度。评价制动过程需要每个测量点都有接收机测得的车速。BrakeLab 仍可将这些位置转换为制动过程 CSV（brakelab-cli convert）。</translation>
+    </message>
+    <message>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground (%4). A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <translation>没有车速：%1 个带时间的测量点中，%2 个有位置，但只有 %3 个有对地速度（%4）。评价制动过程需要每个测量点都有接收机测得的车速。BrakeLab 仍可将这些位置转换为制动过程 CSV（brakelab-cli convert）。</translation>
+    </message>
+    <message>
+        <source>No position: of %1 epochs with a time, only %2 have a position (%3 have a speed). A braking run needs both at every epoch.</source>
+        <translation>没有位置：%1 个带时间的测量点中，只有 %2 个有位置（%3 个有车速）。评价制动过程需要每个测量点都有位置和车速。</translation>
+    </message>
+    <message>
+        <source>No GGA sentence: %2 of %1 epochs have the time, position and speed of RMC, but the fix quality (RTK fixed) and the height come from GGA, which the log does not hold. Record GGA together with RMC. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</source>
+        <translation>没有 GGA 语句：%1 个测量点中有 %2 个带有 RMC 的时间、位置和车速，但定位质量（RTK 固定解）和高程来自 GGA，而记录中没有 GGA。请同时记录 GGA 和 RMC。BrakeLab 仍可将水平轨迹转换为制动过程 CSV（brakelab-cli convert）。</translation>
+    </message>
+    <message>
+        <source>No height: %2 of %1 epochs have a time, a horizontal position and a speed, but none has a height. BrakeLab can still convert the horizontal track to a run CSV (brakelab-cli convert).</source>
+        <translation>没有高程：%1 个测量点中有 %2 个带有时间、水平位置和车速，但都没有高程。BrakeLab 仍可将水平轨迹转换为制动过程 CSV（brakelab-cli convert）。</translation>
+    </message>
+    <message>
+        <source>S_norm is corrected to %1, but the GB 7258 distance limit holds at %2: the distance is not judged (set the nominal braking speed to %2, or choose the preset of that speed).</source>
+        <translation>S_norm 修正到 %1，而 GB 7258 的制动距离限值对应 %2：制动距离不作判定（请将名义制动初速度设为 %2，或选择该速度的限值预设）。</translation>
+    </message>
+    <message>
+        <source>The initial braking speed %1 differs from the nominal %2 by more than 5 %: the vehicle did not brake at the nominal speed (6.3.4).</source>
+        <translation>制动初速度 %1 与名义制动初速度 %2 相差超过 5%：车辆未在名义制动初速度下制动（6.3.4）。</translation>
+    </message>
+    <message>
+        <source>Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 is more than 5 % from the nominal braking speed v&apos;0 = %2 (allowed %3 to %4; 6.3.4, 7.5).</source>
+        <translation>修正制动距离无法评价：制动初速度 v_a0 = %1 与名义制动初速度 v&apos;0 = %2 相差超过 5%（允许 %3～%4；6.3.4、7.5）。</translation>
+    </message>
+    <message>
+        <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
+        <translation>没有规定的充分发出的平均减速度（未选择限值）：制动协调时间以本次测得的 MFDD %1 的 75% 为基准（7.4）。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -2347,6 +2379,10 @@ then log out and log in again (or restart the computer), then start the recordin
         <source>no braking run was found in its data.</source>
         <translation>其数据中没有找到制动过程。</translation>
     </message>
+    <message>
+        <source>The receiver&apos;s epochs do not advance in time (%1, after %2): they are not used. Was the receiver restarted or another one plugged in? Stop and start the recording.</source>
+        <translation>接收机历元的时间没有向前推进（%1，在 %2 之后）：这些历元未被采用。接收机是否重启过或换接了另一台？请停止并重新开始记录。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LiveSpeedChart</name>
@@ -2675,6 +2711,26 @@ Save the session?</source>
         <source>Logs and sessions (%1 *.brakelab);;BrakeLab sessions (*.brakelab);;All files (*)</source>
         <translation>记录文件和会话 (%1 *.brakelab);;BrakeLab 会话 (*.brakelab);;所有文件 (*)</translation>
     </message>
+    <message>
+        <source>Test %1 is void since %2 (voided by %3: %4).
+
+It is open for review. Every record printed or exported from this session is marked void on every page.</source>
+        <translation>检验 %1 已于 %2 作废（作废人 %3：%4）。
+
+现打开仅供查阅。从本会话打印或导出的每份检验记录，每页均标有“作废”字样。</translation>
+    </message>
+    <message>
+        <source>Test %1 is void: its records are printed marked void</source>
+        <translation>检验 %1 已作废：其检验记录打印时均标有“作废”</translation>
+    </message>
+    <message>
+        <source>A void test</source>
+        <translation>已作废的检验</translation>
+    </message>
+    <message>
+        <source>Archived test %1 (void)</source>
+        <translation>存档检验 %1（已作废）</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>
@@ -2946,14 +3002,6 @@ Save the session?</source>
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>Distance correction ΔS = S_norm − S</source>
-        <translation>制动距离修正量 ΔS = S_norm − S</translation>
-    </message>
-    <message>
-        <source>from v_a0 = %1 to v&apos;0 = %2</source>
-        <translation>由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
-    </message>
-    <message>
         <source>Main antenna from the vehicle centre</source>
         <translation>主天线相对车辆中心位置</translation>
     </message>
@@ -3074,6 +3122,18 @@ Save the session?</source>
     <message>
         <source>Run %1: valid, not judged — %2</source>
         <translation>第 %1 次制动：数据有效，未判定 — %2</translation>
+    </message>
+    <message>
+        <source>not evaluable</source>
+        <translation>无法评价</translation>
+    </message>
+    <message>
+        <source>Correction ΔS = S_norm − S</source>
+        <translation>修正量 ΔS = S_norm − S</translation>
+    </message>
+    <message>
+        <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
+        <translation>制动距离修正量：由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
     </message>
 </context>
 <context>
@@ -3438,6 +3498,10 @@ Save the session?</source>
     <message>
         <source>Lateral path deviation %1; lane departure Δd %2</source>
         <translation>侧向路径偏离 %1；车身出线量 Δd %2</translation>
+    </message>
+    <message>
+        <source>End of log, no stop</source>
+        <translation>记录末点</translation>
     </message>
 </context>
 </TS>
