@@ -137,7 +137,7 @@ int simulateCommand(const QStringList &args)
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")},
                  QStringLiteral("Output file (default: standard output)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("format"),
-                 QStringLiteral("csv (default), nmea (NMEA + #MARK1TIMEA), novatel, ubx."),
+                 QStringLiteral("csv (default), nmea (NMEA + #MARK1TIMEA), novatel, ubx, sbf (Septentrio)."),
                  QStringLiteral("NAME"), QStringLiteral("csv")});
     p.addOption({QStringLiteral("truth"), QStringLiteral("Write the ground truth as JSON here."),
                  QStringLiteral("FILE")});
@@ -219,8 +219,9 @@ int simulateCommand(const QStringList &args)
     cfg.dualAntennaHeading = !p.isSet(QStringLiteral("cog"));
     const QString format = p.value(QStringLiteral("format"));
     if (format != QLatin1String("csv") && format != QLatin1String("nmea")
-        && format != QLatin1String("novatel") && format != QLatin1String("ubx")) {
-        err(QStringLiteral("brakelab-cli simulate: --format must be csv, nmea, novatel or ubx"));
+        && format != QLatin1String("novatel") && format != QLatin1String("ubx")
+        && format != QLatin1String("sbf")) {
+        err(QStringLiteral("brakelab-cli simulate: --format must be csv, nmea, novatel, ubx or sbf"));
         return kExitUsage;
     }
     const sim::SimulatedSession session = sim::simulate(cfg);
@@ -231,6 +232,8 @@ int simulateCommand(const QStringList &args)
         bytes = sim::writeNmea(session.run);
     else if (format == QLatin1String("novatel"))
         bytes = sim::writeNovatelAscii(session.run);
+    else if (format == QLatin1String("sbf"))
+        bytes = sim::writeSbf(session.run);
     else
         bytes = sim::writeUbx(session.run);
 

@@ -459,9 +459,11 @@ int streamSimulation(const QCommandLineParser &p, const RecordedRun &run, const 
         writer = &sim::writeNovatelAscii;
     else if (format == QLatin1String("ubx"))
         writer = &sim::writeUbx;
+    else if (format == QLatin1String("sbf"))
+        writer = &sim::writeSbf;
     if (!writer) {
         err(QStringLiteral("brakelab-cli simulate: --serial needs a receiver format (--format "
-                           "nmea, novatel or ubx)"));
+                           "nmea, novatel, ubx or sbf)"));
         return kExitUsage;
     }
     // Cut the stream into one chunk per epoch: the epoch's messages and the pedal events that

@@ -69,7 +69,7 @@ cp /usr/share/mime/packages/freedesktop.org.xml "$root/usr/share/mime/packages/b
 XDG_DATA_DIRS=$scratch/share update-mime-database "$mime" 2>"$scratch/mime.log" || { cat "$scratch/mime.log"; fail "update-mime-database"; }
 [ ! -s "$scratch/mime.log" ] || { cat "$scratch/mime.log"; fail "update-mime-database warnings"; }
 for pair in application/x-brakelab-session:*.brakelab application/x-ubx:*.ubx text/x-nmea:*.nmea \
-            text/x-vbo:*.vbo application/x-vbb:*.vbb; do
+            text/x-vbo:*.vbo application/x-vbb:*.vbb application/x-sbf:*.sbf; do
     grep -qxF "50:$pair" "$mime/globs2" || fail "MIME glob $pair missing"
     type=${pair%%:*}
     grep -q "MimeType=.*$type;" "$root/usr/share/applications/org.brakelab.BrakeLab.desktop" \

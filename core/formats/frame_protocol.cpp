@@ -21,6 +21,8 @@ constexpr std::array<FrameProtocol, kFrameKindCount> kProtocols{{
      &handleNovatelBinaryFrame, false},
     {FrameKind::UnicoreBinary, "Unicore binary", "novatel", "", nullptr, &handleNovatelBinaryFrame,
      false},
+    // `$` starts NMEA; probeNmea hands `$@` to probeSbf.
+    {FrameKind::Sbf, "SBF", "sbf", "", nullptr, &handleSbfFrame, false},
 }};
 
 constexpr bool rowsInKindOrder()

@@ -78,5 +78,7 @@ FrameStep probeNovatelAscii(const FrameProbe &in, FrameMatch &out);
 FrameStep probeUbx(const FrameProbe &in, FrameMatch &out);
 FrameStep probeRtcm3(const FrameProbe &in, FrameMatch &out);
 FrameStep probeNovatelBinary(const FrameProbe &in, FrameMatch &out);
+/// Septentrio SBF block at `$@` (sbf_decoder.cpp), called by probeNmea.
+FrameStep probeSbf(const FrameProbe &in, FrameMatch &out);
 
 } // namespace brakelab::core::formats

@@ -51,6 +51,7 @@
 ///  - handleNovatelAsciiFrame   novatel_decoder.cpp  (NovAtel/Unicore engineer; also Unicore ASCII,
 ///                              distinguished by header field 2 = GPS|BDS)
 ///  - handleNovatelBinaryFrame  novatel_decoder.cpp  (frame.kind NovatelBinary or UnicoreBinary)
+///  - handleSbfFrame            sbf_decoder.cpp      (Septentrio SBF)
 /// Each handler must be defined exactly once in the library. (During the parallel development a
 /// handler_stubs.cpp held weak no-op definitions counting frames as unsupported; it was deleted
 /// when ubx_decoder.cpp / novatel_decoder.cpp landed. A new protocol gets the same treatment.)
@@ -170,5 +171,7 @@ void handleNovatelAsciiFrame(const Frame &frame, DecodeContext &ctx);
 /// NovAtel (AA 44 12 / AA 44 13) or Unicore (AA 44 B5) binary log, CRC verified, bytes = sync ..
 /// CRC (novatel_decoder.cpp).
 void handleNovatelBinaryFrame(const Frame &frame, DecodeContext &ctx);
+/// Septentrio SBF block, CRC verified, bytes = `$@` .. end of block (sbf_decoder.cpp).
+void handleSbfFrame(const Frame &frame, DecodeContext &ctx);
 
 } // namespace brakelab::core::formats

@@ -326,6 +326,9 @@ FrameStep probeNmea(const FrameProbe &in, FrameMatch &out)
     bool &hasCk = out.checksumPresent;
     constexpr qint64 kMaxNmeaBytes = StreamFramer::kMaxNmeaBytes;
     rej.kind = FrameKind::Nmea;
+    // `$@` starts a Septentrio SBF block, not a sentence (frame_protocol.cpp).
+    if (avail >= 2 && p[0] == '$' && p[1] == '@')
+        return probeSbf(in, out);
     // "$$GPTXT..." (ST Teseo) and other doubled start characters: the first is dropped silently.
     if (avail >= 2 && (p[1] == '$' || p[1] == '!'))
         return Step::Doubled;

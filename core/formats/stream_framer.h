@@ -15,6 +15,7 @@
 ///  - RTCM3          D3 (6 zero bits) len10 payload CRC-24Q
 ///  - NovAtel binary AA 44 12 (28-byte header) / AA 44 13 (12-byte short header), CRC-32
 ///  - Unicore binary AA 44 B5 (24-byte header), CRC-32
+///  - Septentrio SBF `$@` CRC16 ID len16 (whole block, multiple of 4), CRC-16-CCITT
 ///
 /// The stream may be fed in chunks of any size, may start mid-message and may hold garbage. A
 /// candidate that fails its checksum or framing is reported to FrameSink::onReject and scanning
@@ -38,6 +39,7 @@ enum class FrameKind : quint8 {
     Rtcm3,         ///< RTCM 3.x
     NovatelBinary, ///< NovAtel OEM binary (AA 44 12 long or AA 44 13 short header)
     UnicoreBinary, ///< Unicore binary (AA 44 B5)
+    Sbf,           ///< Septentrio SBF (`$@`, framed by the NMEA probe)
     // A new protocol's kind goes here, its row in frame_protocol.cpp (docs/decoding.md).
     Count ///< not a kind: the number of kinds
 };

@@ -2,6 +2,7 @@
 #include "core/sim/sim_writers.h"
 
 #include "core/formats/checksums.h"
+#include "core/formats/sbf_decoder.h"
 
 #include <GeographicLib/LocalCartesian.hpp>
 
@@ -12,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <bit>
 #include <numbers>
 
 namespace brakelab::core::sim {
@@ -228,6 +230,13 @@ namespace {
         void u2(int offset, quint16 v) { put(offset, v, 2); }
         void u4(int offset, quint32 v) { put(offset, v, 4); }
         void i4(int offset, qint32 v) { put(offset, quint32(v), 4); }
+        void f4(int offset, float v) { put(offset, std::bit_cast<quint32>(v), 4); }
+        void f8(int offset, double v) { put(offset, std::bit_cast<quint64>(v), 8); }
+        void text(int offset, QByteArrayView s, int size)
+        {
+            for (int k = 0; k < size && k < s.size(); ++k)
+                m_bytes[offset + k] = s[k];
+        }
         const QByteArray &bytes() const { return m_bytes; }
 
     private:
@@ -556,6 +565,112 @@ QByteArray writeUbx(const RecordedRun &run, const WriterOptions &o)
         tm.u4(20, 0);
         tm.u4(24, 20);
         out += ubxFrame(0x0D, 0x03, tm.bytes());
+    };
+    interleave(run, o, epoch, event);
+    return out;
+}
+
+QByteArray sbfBlock(quint16 number, quint8 revision, QByteArrayView body)
+{
+    // Header + time stamp + body, padded to a multiple of 4 (receiver-formats.md section 4).
+    const int length = int((8 + body.size() + 3) / 4 * 4);
+    QByteArray out(length, '\0');
+    out[0] = '$';
+    out[1] = '@';
+    const quint16 id = quint16((number & 0x1FFF) | (quint16(revision) << 13));
+    out[4] = char(id & 0xff);
+    out[5] = char(id >> 8);
+    out[6] = char(length & 0xff);
+    out[7] = char(length >> 8);
+    std::copy(body.begin(), body.end(), out.begin() + 8);
+    const quint16 crc = formats::sbfCrc16(QByteArrayView(out).sliced(4));
+    out[2] = char(crc & 0xff);
+    out[3] = char(crc >> 8);
+    return out;
+}
+
+QByteArray writeSbf(const RecordedRun &run, const WriterOptions &o)
+{
+    QByteArray out;
+    const GeodeticSource geo(run);
+    // Body offsets below are those of the reference guide minus the 8-byte header.
+    {
+        Payload setup(348 - 8); // ReceiverSetup revision 3 (up to ProductName)
+        const double t0 = run.epochs.empty() ? o.gpsDayStartS : absoluteGps(run, run.epochs.front().timeS, o);
+        const WeekTime w = weekTime(t0, 3);
+        setup.u4(0, quint32(std::llround(w.towS * 1000.0)));
+        setup.u2(4, quint16(w.week));
+        setup.text(16 - 8, "BRAKELAB-SIM", 60);          // MarkerName
+        setup.text(156 - 8, "3012345", 20);              // RxName
+        setup.text(176 - 8, "4.14.10", 20);              // RxVersion
+        setup.text(268 - 8, "4.14.10.1", 40);            // GNSSFWVersion
+        setup.text(308 - 8, "mosaic-H (simulated)", 40); // ProductName
+        out += sbfBlock(formats::sbf::kReceiverSetup, 3, setup.bytes());
+    }
+    auto epoch = [&](const GnssEpoch &e) {
+        const Geodetic g = geo.of(e);
+        if (!g.valid())
+            return;
+        const double t = absoluteGps(run, e.timeS, o);
+        const WeekTime w = weekTime(t, 3);
+        const quint32 tow = quint32(std::llround(w.towS * 1000.0));
+        const double speed = std::isfinite(e.speedMps) ? e.speedMps : 0.0;
+        const double motion = std::isfinite(e.headingDeg) ? e.headingDeg : 0.0;
+        const int mode = e.fixQuality == fix::kRtkFixed ? 4
+            : e.fixQuality == fix::kRtkFloat            ? 5
+            : e.fixQuality == fix::kDifferential        ? 2
+            : e.fixQuality > fix::kNone                 ? 1
+                                                        : 0;
+        Payload pvt(96 - 8); // PVTGeodetic revision 2
+        pvt.u4(0, tow);
+        pvt.u2(4, quint16(w.week));
+        pvt.u1(14 - 8, quint8(mode));
+        pvt.u1(15 - 8, mode == 0 ? 1 : 0); // Error 1: not enough measurements
+        pvt.f8(16 - 8, g.latDeg * kDegToRad);
+        pvt.f8(24 - 8, g.lonDeg * kDegToRad);
+        pvt.f8(32 - 8, g.heightM);
+        pvt.f4(40 - 8, float(o.geoidSeparationM));
+        pvt.f4(44 - 8, float(speed * std::cos(motion * kDegToRad)));
+        pvt.f4(48 - 8, float(speed * std::sin(motion * kDegToRad)));
+        pvt.f4(52 - 8, 0.0f);
+        pvt.f4(56 - 8, speed >= 0.1 ? float(motion) : float(formats::sbf::kDoNotUse));
+        pvt.f8(60 - 8, 0.0); // RxClkBias, ms
+        pvt.f4(68 - 8, 0.0f);
+        pvt.u1(72 - 8, 0); // TimeSystem GPS
+        pvt.u1(74 - 8, quint8(std::max(0, int(e.satellites))));
+        const double age = std::isfinite(e.correctionAgeS) ? double(e.correctionAgeS) : -1.0;
+        pvt.u2(78 - 8, age >= 0 ? quint16(std::min(65534.0, std::round(age * 100.0))) : 65535);
+        pvt.u2(90 - 8, std::isfinite(e.hAccM) ? quint16(std::min(65534.0, std::round(e.hAccM * 100.0))) : 1);
+        pvt.u2(92 - 8, std::isfinite(e.vAccM) ? quint16(std::min(65534.0, std::round(e.vAccM * 100.0))) : 2);
+        out += sbfBlock(formats::sbf::kPvtGeodetic, 2, pvt.bytes());
+
+        if (dualHeading(e)) {
+            Payload att(48 - 8); // AttEuler revision 0 (44 bytes, padded)
+            att.u4(0, tow);
+            att.u2(4, quint16(w.week));
+            att.u1(14 - 8, quint8(std::max(0, int(e.satellites))));
+            att.u2(16 - 8, mode == 4 ? 2 : 1); // heading and pitch, fixed / float ambiguities
+            att.f4(20 - 8, float(e.headingDeg));
+            att.f4(24 - 8, 0.0f);
+            att.f4(28 - 8, float(formats::sbf::kDoNotUse)); // roll: one baseline
+            out += sbfBlock(formats::sbf::kAttEuler, 0, att.bytes());
+        }
+    };
+    auto event = [&](const EventMark &m) {
+        // Receiver time = GPS + clock bias; TOW is the whole ms below, Offset the rest.
+        const double rx = absoluteGps(run, m.timeS, o) + o.markClockOffsetS;
+        const int week = int(std::floor(rx / kWeekS));
+        const double towS = rx - week * kWeekS;
+        const qint64 ms = qint64(std::floor(towS * 1000.0));
+        Payload ev(32 - 8); // ExtEvent revision 1
+        ev.u4(0, quint32(ms));
+        ev.u2(4, quint16(week));
+        ev.u1(14 - 8, m.channel == 2 ? 2 : 1);
+        ev.u1(15 - 8, 0); // rising edge
+        ev.f4(16 - 8, float(towS - double(ms) / 1000.0));
+        ev.f8(20 - 8, o.markClockOffsetS);
+        ev.u2(28 - 8, 0);
+        out += sbfBlock(formats::sbf::kExtEvent, 1, ev.bytes());
     };
     interleave(run, o, epoch, event);
     return out;

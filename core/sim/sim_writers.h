@@ -64,4 +64,12 @@ QByteArray writeNovatelAscii(const RecordedRun &run, const WriterOptions &option
 /// epoch not later than the event.
 QByteArray writeUbx(const RecordedRun &run, const WriterOptions &options = {});
 
+/// One Septentrio SBF block: `$@`, CRC-16, ID (number | revision << 13), length, `body` (TOW,
+/// WNc and the fields after them), padded to a multiple of 4.
+QByteArray sbfBlock(quint16 number, quint8 revision, QByteArrayView body);
+/// Septentrio SBF: ReceiverSetup (rev 3) once, then per epoch PVTGeodetic (rev 2) and AttEuler
+/// (dual-antenna heading only); ExtEvent (rev 1, EventA, TOW + Offset in receiver time, RxClkBias
+/// = markClockOffsetS) per pedal event after the last epoch not later than the event.
+QByteArray writeSbf(const RecordedRun &run, const WriterOptions &options = {});
+
 } // namespace brakelab::core::sim

@@ -49,4 +49,9 @@
       <match type="string" value="VBB" offset="0"/>
     </magic>
   </mime-type>
+  <mime-type type="application/x-sbf">
+    <comment>Septentrio SBF log</comment>
+    <comment xml:lang="zh_CN">Septentrio SBF 记录</comment>
+    <glob pattern="*.sbf"/>
+  </mime-type>
 </mime-info>

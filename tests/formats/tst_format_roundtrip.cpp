@@ -40,6 +40,8 @@ private slots:
         QTest::newRow("novatel 20 Hz") << QStringLiteral("novatel") << 20.0;
         QTest::newRow("ubx 20 Hz") << QStringLiteral("ubx") << 20.0;
         QTest::newRow("ubx 100 Hz") << QStringLiteral("ubx") << 100.0;
+        QTest::newRow("sbf 20 Hz") << QStringLiteral("sbf") << 20.0;
+        QTest::newRow("sbf 100 Hz") << QStringLiteral("sbf") << 100.0;
     }
     void sameRunsAsCsv()
     {
@@ -55,6 +57,8 @@ private slots:
             bytes = sim::writeNmea(s.run);
         else if (format == QLatin1String("novatel"))
             bytes = sim::writeNovatelAscii(s.run);
+        else if (format == QLatin1String("sbf"))
+            bytes = sim::writeSbf(s.run);
         else
             bytes = sim::writeUbx(s.run);
         formats::ReadOptions ro;

@@ -37,6 +37,7 @@ private slots:
             }
         }
         QCOMPARE(parseLogFormat(u"unicore"), std::optional<LogFormat>(LogFormat::Novatel));
+        QVERIFY(logFilePatterns().contains(QLatin1String("*.sbf")));
         QVERIFY(!logFormatNameList(true).contains(QLatin1String("csv")));
         // The Open dialog offers what it offered before the table.
         for (const char *p : {"*.csv", "*.nmea", "*.txt", "*.log", "*.ubx", "*.gps", "*.vbo",

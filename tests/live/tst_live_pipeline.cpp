@@ -118,6 +118,19 @@ private slots:
         }
     }
 
+    void sbf20HzRunsEqualAnalyze()
+    {
+        // Septentrio SBF fed in chunks cut anywhere, format detected from the first bytes.
+        const sim::SimulatedSession s = session(20, 2, 11);
+        const QByteArray bytes = sim::writeSbf(s.run);
+        LiveConfig cfg;
+        cfg.conditions = conditions();
+        const Fed fed = feedAll(bytes, cfg, 97);
+        QCOMPARE(fed.runs.size(), std::size_t(2));
+        QCOMPARE(fed.status.epochsDecoded, qint64(s.run.epochs.size()));
+        QCOMPARE(fed.status.eventsSeen, qint64(2));
+        compareWithAnalyze(bytes, fed.runs, cfg.conditions);
+    }
     void ubx20HzRunsEqualAnalyze()
     {
         const sim::SimulatedSession s = session(20, 2, 5);

@@ -1,0 +1,306 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// probeSbf and handleSbfFrame: Septentrio SBF blocks -> EpochParts / pedal events (contract:
+// message_handlers.h). Field offsets are from the block start (sync = 0), as the reference
+// guides list them after the 8-byte header and the TOW/WNc time stamp.
+#include "core/formats/sbf_decoder.h"
+
+#include "core/formats/frame_protocol.h"
+#include "core/formats/gnss_time.h"
+#include "core/formats/le_reader.h"
+#include "core/formats/message_handlers.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace brakelab::core::formats {
+
+quint16 sbfCrc16(QByteArrayView bytes)
+{
+    quint16 crc = 0;
+    for (const char ch : bytes) {
+        crc ^= quint16(quint8(ch)) << 8;
+        for (int k = 0; k < 8; ++k)
+            crc = (crc & 0x8000) ? quint16((crc << 1) ^ 0x1021) : quint16(crc << 1);
+    }
+    return crc;
+}
+
+FrameStep probeSbf(const FrameProbe &in, FrameMatch &out)
+{
+    out.kind = FrameKind::Sbf;
+    out.rej.kind = FrameKind::Sbf;
+    if (in.avail < sbf::kHeaderBytes)
+        return FrameStep::NeedMore;
+    const LeReader r(QByteArrayView(in.p, sbf::kHeaderBytes));
+    const qint64 length = r.u2(6);
+    if (length < sbf::kTimeBytes || length % 4 != 0) {
+        out.rej.reason = RejectReason::Malformed;
+        out.rej.length = sbf::kHeaderBytes;
+        return FrameStep::Reject;
+    }
+    if (length > sbf::kMaxBlockBytes) {
+        out.rej.reason = RejectReason::TooLong;
+        out.rej.length = sbf::kHeaderBytes;
+        return FrameStep::Reject;
+    }
+    if (in.avail < length)
+        return FrameStep::NeedMore;
+    if (sbfCrc16(QByteArrayView(in.p + 4, length - 4)) != r.u2(2)) {
+        out.rej.reason = RejectReason::BadChecksum;
+        out.rej.length = length;
+        return FrameStep::Reject;
+    }
+    out.len = length;
+    out.frameBytes = length;
+    return FrameStep::Frame;
+}
+
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr quint32 kTowDoNotUse = 4294967295u;
+constexpr quint16 kWncDoNotUse = 65535;
+constexpr quint32 kMsPerWeek = 604800000u;
+constexpr int kMaxWeek = 10000;
+
+/// A float field that is neither the do-not-use value nor garbage.
+bool usable(double v) { return std::isfinite(v) && v > -1e10; }
+
+/// State kept between blocks (DecodeContext::stateSlot).
+struct SbfState {
+    bool setupSeen = false;
+    bool clockBiasWarned = false;
+};
+
+SbfState &stateOf(DecodeContext &ctx)
+{
+    std::shared_ptr<void> &slot = ctx.stateSlot<SbfState>();
+    if (!slot)
+        slot = std::make_shared<SbfState>();
+    return *static_cast<SbfState *>(slot.get());
+}
+
+/// GGA quality of a PVT Mode type (bits 0-3), receiver-formats.md section 0.
+int fixQualityOf(int type)
+{
+    switch (type) {
+    case 0: return fix::kNone;
+    case 1: return fix::kAutonomous;
+    case 2: return fix::kDifferential;
+    case 3: return fix::kManual;      // fixed location (static position entered)
+    case 4: return fix::kRtkFixed;
+    case 5: return fix::kRtkFloat;
+    case 6: return fix::kDifferential; // SBAS aided
+    case 7: return fix::kRtkFixed;    // moving-base RTK fixed
+    case 8: return fix::kRtkFloat;    // moving-base RTK float
+    case 10: return fix::kDifferential; // PPP
+    default: return fix::kAutonomous;
+    }
+}
+
+QString tooShort(const char *name, qsizetype got, qsizetype need)
+{
+    return QStringLiteral("%1 block of %2 bytes, at least %3 expected")
+        .arg(QLatin1StringView(name))
+        .arg(got)
+        .arg(need);
+}
+
+EpochPart basePart(const Frame &frame, qint64 timeNs)
+{
+    EpochPart part;
+    part.timeNs = timeNs;
+    part.sourceLine = frame.line;
+    part.sourceOffset = frame.offset;
+    return part;
+}
+
+void handlePvtGeodetic(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64 timeNs)
+{
+    constexpr qsizetype kMinBytes = 85; // revision 0: up to AlertFlag
+    if (frame.bytes.size() < kMinBytes) {
+        ctx.reject(frame, tooShort("PVTGeodetic", frame.bytes.size(), kMinBytes));
+        return;
+    }
+    const int type = r.u1(14) & 0x0F;
+    const bool error = r.u1(15) != 0;
+    EpochPart part = basePart(frame, timeNs);
+    part.fixQuality = error ? fix::kNone : fixQualityOf(type);
+    part.fixRank = rank::kFixBinary;
+    if (const quint8 nrSv = r.u1(74); nrSv != 255)
+        part.satellites = nrSv;
+    if (part.fixQuality != fix::kNone) {
+        const double lat = r.f8(16), lon = r.f8(24), h = r.f8(32);
+        if (usable(lat) && usable(lon) && std::abs(lat) <= std::numbers::pi / 2
+            && std::abs(lon) <= 2 * std::numbers::pi) {
+            part.latDeg = lat * kRadToDeg;
+            part.lonDeg = lon * kRadToDeg;
+            part.heightM = usable(h) ? h : kNaN;
+            part.positionRank = rank::kOrdinary;
+        }
+        const double vn = r.f4(44), ve = r.f4(48);
+        if (usable(vn) && usable(ve)) {
+            part.speedMps = std::hypot(vn, ve);
+            part.speedRank = rank::kSpeedBinary;
+        }
+        if (const double cog = r.f4(56); usable(cog))
+            part.courseDeg = cog;
+        if (const quint16 age = r.u2(78);
+            age != 65535 && part.fixQuality >= fix::kDifferential && part.fixQuality <= fix::kRtkFloat)
+            part.correctionAgeS = float(age * 0.01);
+        if (frame.bytes.size() >= 94) { // revision 2: HAccuracy, VAccuracy (cm)
+            if (const quint16 ha = r.u2(90); ha != 65535)
+                part.hAccM = float(ha * 0.01);
+            if (const quint16 va = r.u2(92); va != 65535)
+                part.vAccM = float(va * 0.01);
+        }
+    }
+    ctx.assembler.add(part);
+    ctx.used(frame);
+}
+
+void handleAttEuler(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64 timeNs)
+{
+    constexpr qsizetype kMinBytes = 24; // up to Heading
+    if (frame.bytes.size() < kMinBytes) {
+        ctx.reject(frame, tooShort("AttEuler", frame.bytes.size(), kMinBytes));
+        return;
+    }
+    const double heading = r.f4(20);
+    if (r.u1(15) != 0 || r.u2(16) == 0 || !usable(heading) || heading < -360.0 || heading > 720.0) {
+        ++ctx.ignoredMessages; // no attitude this epoch
+        return;
+    }
+    EpochPart part = basePart(frame, timeNs);
+    part.trueHeadingDeg = std::fmod(heading + 360.0, 360.0);
+    ctx.assembler.add(part);
+    ctx.used(frame);
+}
+
+void handleExtEvent(const Frame &frame, const LeReader &r, DecodeContext &ctx, SbfState &st,
+                    qint64 timeNs)
+{
+    constexpr qsizetype kMinBytes = 28; // up to RxClkBias
+    if (frame.bytes.size() < kMinBytes) {
+        ctx.reject(frame, tooShort("ExtEvent", frame.bytes.size(), kMinBytes));
+        return;
+    }
+    const quint8 source = r.u1(14);
+    const double offsetS = r.f4(16);
+    double biasS = r.f8(20);
+    if (!std::isfinite(offsetS) || std::abs(offsetS) > 1.0) {
+        ctx.reject(frame, QStringLiteral("ExtEvent offset %1 s is implausible").arg(offsetS));
+        return;
+    }
+    if (!usable(biasS) || std::abs(biasS) > 1.0) {
+        if (!st.clockBiasWarned) {
+            st.clockBiasWarned = true;
+            ctx.warn(frame.line, frame.offset,
+                     QStringLiteral("SBF ExtEvent without a receiver clock bias (no PVT in the "
+                                    "last 10 minutes): event taken in receiver time"));
+        }
+        biasS = 0.0;
+    }
+    EventMark mark;
+    mark.channel = source == 2 ? 2 : 1; // EventA is input 1, EventB input 2
+    mark.sourceLine = frame.line;
+    mark.sourceOffset = frame.offset;
+    // Reference guide, ExtEvent: t_ext,GNSS = TOW / 1000 + Offset - RxClkBias. Offset and bias
+    // are applied in ns so the whole-ms TOW keeps its exact value.
+    const qint64 ns = timeNs + std::llround((offsetS - biasS) * 1e9);
+    mark.timeS = double(ns) / double(kNsPerS);
+    ctx.assembler.event(mark);
+    ctx.used(frame);
+}
+
+/// A fixed-size character field without its trailing NULs and blanks.
+QString textField(QByteArrayView block, qsizetype at, qsizetype size)
+{
+    if (at + size > block.size())
+        return {};
+    QByteArrayView f = block.sliced(at, size);
+    const qsizetype nul = f.indexOf('\0');
+    if (nul >= 0)
+        f = f.first(nul);
+    return QString::fromLatin1(f).trimmed();
+}
+
+void handleReceiverSetup(const Frame &frame, DecodeContext &ctx, SbfState &st)
+{
+    if (frame.bytes.size() < 196) { // up to RxVersion
+        ctx.reject(frame, tooShort("ReceiverSetup", frame.bytes.size(), 196));
+        return;
+    }
+    if (st.setupSeen) {
+        ++ctx.ignoredMessages; // the same setup repeated
+        return;
+    }
+    st.setupSeen = true;
+    const QByteArrayView b = frame.bytes;
+    const struct {
+        const char *label;
+        qsizetype at, size;
+    } fields[] = {
+        {"product", 308, 40},       // ProductName, revision 3
+        {"receiver", 156, 20},      // RxName
+        {"firmware", 176, 20},      // RxVersion
+        {"GNSS firmware", 268, 40}, // GNSSFWVersion, revision 2
+        {"marker", 16, 60},         // MarkerName
+    };
+    for (const auto &f : fields) {
+        const QString v = textField(b, f.at, f.size);
+        if (!v.isEmpty())
+            ctx.comments.append(QStringLiteral("Septentrio %1 %2").arg(QLatin1StringView(f.label), v));
+    }
+    ctx.used(frame);
+}
+
+} // namespace
+
+void handleSbfFrame(const Frame &frame, DecodeContext &ctx)
+{
+    SbfState &st = stateOf(ctx);
+    const QByteArrayView b = frame.bytes;
+    const LeReader r(b);
+    if (b.size() < sbf::kTimeBytes || r.u2(6) != b.size()) {
+        ctx.reject(frame, QStringLiteral("length field %1 does not match the block of %2 bytes")
+                              .arg(r.u2(6))
+                              .arg(b.size()));
+        return;
+    }
+    const quint16 number = r.u2(4) & 0x1FFF;
+    const quint32 tow = r.u4(8);
+    const quint16 wnc = r.u2(12);
+    if (number == sbf::kReceiverSetup)
+        return handleReceiverSetup(frame, ctx, st);
+    if (number != sbf::kPvtGeodetic && number != sbf::kAttEuler && number != sbf::kExtEvent
+        && number != sbf::kReceiverTime) {
+        ++ctx.ignoredMessages; // PVTCartesian, measurements, status, navigation data ...
+        return;
+    }
+    if (number == sbf::kReceiverTime) {
+        // DeltaLS @20 (i1, s; do-not-use -128): GPS - UTC.
+        if (b.size() >= 22 && r.i1(20) != -128 && r.i1(20) >= 0 && r.i1(20) < 64)
+            ctx.leapSeconds = r.i1(20);
+        ++ctx.ignoredMessages;
+        return;
+    }
+    if (tow == kTowDoNotUse || wnc == kWncDoNotUse) {
+        ++ctx.ignoredMessages; // not time-tagged yet (first seconds after start-up)
+        return;
+    }
+    if (tow >= kMsPerWeek || wnc >= kMaxWeek) {
+        ctx.reject(frame, QStringLiteral("time stamp week %1, %2 ms is implausible").arg(wnc).arg(tow));
+        return;
+    }
+    const qint64 timeNs = gpsNsFromWeekTowMs(wnc, tow);
+    ctx.noteAbsoluteGpsTime(timeNs);
+    switch (number) {
+    case sbf::kPvtGeodetic: return handlePvtGeodetic(frame, r, ctx, timeNs);
+    case sbf::kAttEuler: return handleAttEuler(frame, r, ctx, timeNs);
+    case sbf::kExtEvent: return handleExtEvent(frame, r, ctx, st, timeNs);
+    default: break;
+    }
+}
+
+} // namespace brakelab::core::formats
