@@ -868,6 +868,31 @@ private slots:
         QVERIFY(core.runs[0].vA0Mps * 3.6 > 100);
     }
 
+    // ---- A Septentrio .sbf opens from the Open dialog's list and by drag and drop ------------
+    void sbfOpensByDragAndDrop()
+    {
+        QVERIFY(MainWindow::openDialogFilter().contains(QStringLiteral("*.sbf")));
+        const sim::SimulatedSession s = sim::simulate(simConfig(2));
+        const QString sbf = writeFile(m_dir, QStringLiteral("two_runs.sbf"), sim::writeSbf(s.run));
+        MainWindow w;
+        w.show();
+        QSignalSpy spy(&w, &MainWindow::loadingFinished);
+        QMimeData mime;
+        mime.setUrls({QUrl::fromLocalFile(sbf)});
+        QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &enter);
+        QVERIFY(enter.isAccepted());
+        QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+        QApplication::sendEvent(&w, &drop);
+        QVERIFY(spy.count() > 0 || spy.wait(30000));
+        QCOMPARE(w.runModel()->rowCount(), 2);
+        QVERIFY2(w.resultsView()->bannerText().startsWith(QStringLiteral("Run 1:")),
+                 qPrintable(w.resultsView()->bannerText()));
+        const LogAnalysis core = coreAnalysis(sbf, w.session());
+        QCOMPARE(core.runs.size(), size_t(2));
+        QCOMPARE(core.runs[0].headingSource, HeadingSource::DualAntenna);
+    }
+
     void fileJustOpenedIsSelected()
     {
         const QString other = writeFile(m_dir, QStringLiteral("one_run.csv"),
