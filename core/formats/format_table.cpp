@@ -51,20 +51,6 @@ bool isVbb(QByteArrayView head)
     return head.size() >= 4 && head.startsWith("VBB") && (head[3] == 1 || head[3] == 2);
 }
 
-/// A log that starts with a whole SBF block with a valid CRC (a Septentrio log file; a stream
-/// that starts elsewhere, or mixes SBF with other protocols, is read as mixed and named after
-/// the protocol that contributed most).
-bool isSbf(QByteArrayView head)
-{
-    if (head.size() < sbf::kTimeBytes || !head.startsWith("$@"))
-        return false;
-    const qsizetype length = qsizetype(quint8(head[6])) | qsizetype(quint8(head[7])) << 8;
-    if (length < sbf::kTimeBytes || length % 4 != 0 || length > head.size())
-        return false;
-    const quint16 crc = quint16(quint8(head[2]) | quint8(head[3]) << 8);
-    return sbfCrc16(head.sliced(4, length - 4)) == crc;
-}
-
 Result<RecordedRun> readCsv(QByteArrayView data, const QString &sourcePath, const ReadOptions &options)
 {
     Result<RecordedRun> run = readRunCsv(data, sourcePath);
@@ -87,7 +73,7 @@ constexpr std::array<LogFormatRow, kLogFormatCount> kRows{{
     {LogFormat::Vbo, "vbo", "", "*.vbo", &isVbo, &make<VboDecoder>, nullptr},
     {LogFormat::Mixed, "mixed", "", "*.bin *.dat", nullptr, &make<MixedStreamDecoder>, nullptr},
     {LogFormat::Vbb, "vbb", "", "*.vbb", &isVbb, &make<VbbDecoder>, nullptr},
-    {LogFormat::Sbf, "sbf", "", "*.sbf", &isSbf, &make<SbfDecoder>, nullptr},
+    {LogFormat::Sbf, "sbf", "", "*.sbf", nullptr, &make<SbfDecoder>, nullptr},
 }};
 
 constexpr bool rowsInFormatOrder()

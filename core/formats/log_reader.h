@@ -38,7 +38,7 @@ std::optional<LogFormat> parseLogFormat(QStringView name);
 QString logFormatName(LogFormat format);
 
 /// Content sniffing of the first few KB: "# brakelab-run" -> Csv; "File created on" or
-/// "[header]" -> Vbo; "VBB" + version 1 or 2 -> Vbb; an SBF block with a valid CRC at the start -> Sbf; anything else -> Mixed (never Auto).
+/// "[header]" -> Vbo; "VBB" + version 1 or 2 -> Vbb; anything else -> Mixed (never Auto).
 LogFormat detectLogFormat(QByteArrayView head);
 
 /// Incremental decoder for a stream format (Nmea, Ubx, Novatel, Vbo, Mixed, Vbb, Sbf; Auto = Mixed).

@@ -232,10 +232,12 @@ void handleReceiverSetup(const Frame &frame, DecodeContext &ctx, SbfState &st)
         return;
     }
     if (st.setupSeen) {
+        ctx.cutSensitive = true;
         ++ctx.ignoredMessages; // the same setup repeated
         return;
     }
     st.setupSeen = true;
+    ctx.cutSensitive = true; // which setup block is the first depends on where a stream is cut
     const QByteArrayView b = frame.bytes;
     const struct {
         const char *label;

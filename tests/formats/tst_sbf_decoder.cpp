@@ -39,7 +39,7 @@ Decoded decode(const QByteArray &bytes, std::unique_ptr<StreamDecoder> d, int ch
     else
         for (qsizetype i = 0; i < bytes.size(); i += chunk)
             d->feed(QByteArrayView(bytes).sliced(i, std::min<qsizetype>(chunk, bytes.size() - i)));
-    Decoded out{d->finish()};
+    Decoded out{d->finish(), 0, 0, 0, 0, {}};
     out.sbfFrames = d->framer().frames(FrameKind::Sbf);
     out.rejects = d->framer().rejects();
     out.ignored = d->context().ignoredMessages;
@@ -185,7 +185,7 @@ private slots:
         put<float>(pvt, 40, 4.0f);
         put<float>(pvt, 48, float(sbf::kDoNotUse));
         const QByteArray bytes = block(sbf::kPvtGeodetic, 2, pvt) + block(sbf::kExtEvent, 1, ev);
-        QCOMPARE(detectLogFormat(bytes), LogFormat::Sbf);
+        QCOMPARE(detectLogFormat(bytes), LogFormat::Mixed); // as UBX: read mixed, named by family
         const Decoded d = decode(bytes, std::make_unique<SbfDecoder>());
         QVERIFY(d.run.ok());
         QCOMPARE(d.run->pedalEvents.size(), std::size_t(1));
@@ -205,7 +205,7 @@ private slots:
         sim::WriterOptions wo;
         wo.markClockOffsetS = 0.000437; // receiver clock ahead of GPS
         const QByteArray bytes = sim::writeSbf(s.run, wo);
-        QCOMPARE(detectLogFormat(bytes), LogFormat::Sbf);
+        QCOMPARE(detectLogFormat(bytes), LogFormat::Mixed); // as UBX: read mixed, named by family
         const Decoded whole = decode(bytes, std::make_unique<SbfDecoder>());
         const Decoded chunked = decode(bytes, std::make_unique<SbfDecoder>(), 7);
         QVERIFY(whole.run.ok() && chunked.run.ok());
