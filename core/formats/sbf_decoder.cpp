@@ -195,7 +195,7 @@ void handleExtEvent(const Frame &frame, const LeReader &r, DecodeContext &ctx, S
     if (!usable(biasS) || std::abs(biasS) > 1.0) {
         if (!st.clockBiasWarned) {
             st.clockBiasWarned = true;
-            ctx.warn(frame.line, frame.offset,
+            ctx.warn(-1, frame.offset, // binary: the offset names it, not a line
                      QStringLiteral("SBF ExtEvent without a receiver clock bias (no PVT in the "
                                     "last 10 minutes): event taken in receiver time"));
         }

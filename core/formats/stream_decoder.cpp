@@ -24,10 +24,16 @@ void DecodeContext::warn(qint64 line, qint64 offset, const QString &detail, Once
     warningTags.push_back(tag);
 }
 
+namespace {
+/// The line a warning names: a binary frame has none (its LF bytes are data), so its warning
+/// names the byte offset ("offset N: ..."), a text frame its line.
+qint64 warningLine(FrameKind kind, qint64 line) { return frameProtocol(kind).textLine ? line : -1; }
+} // namespace
+
 void DecodeContext::reject(const Frame &frame, const QString &detail)
 {
     ++rejected;
-    warn(frame.line, frame.offset,
+    warn(warningLine(frame.kind, frame.line), frame.offset,
          QStringLiteral("%1 message rejected: %2").arg(QLatin1String(frameKindName(frame.kind)), detail));
 }
 
@@ -117,7 +123,7 @@ void StreamDecoder::onReject(const FrameReject &reject)
     if (!(m_kinds & frameKindBit(reject.kind)) && reject.reason != RejectReason::Truncated)
         return; // a protocol this decoder does not read: its damage is not our reject
     ++m_ctx.rejected;
-    m_ctx.warn(reject.line, reject.offset,
+    m_ctx.warn(warningLine(reject.kind, reject.line), reject.offset,
                QStringLiteral("%1 frame rejected: %2 (%3 bytes)")
                    .arg(QLatin1String(frameKindName(reject.kind)),
                         QLatin1String(rejectReasonName(reject.reason)))

@@ -158,7 +158,8 @@ private slots:
         QCOMPARE(d.rejects, qint64(1));
         bool offsetNamed = false;
         for (const Warning &w : d.warnings)
-            offsetNamed |= w.offset == 0 && w.detail.contains(QLatin1String("SBF"));
+            offsetNamed |= w.offset == 0 && w.line == -1 // "offset 0: ...", not a line
+                && w.detail == QLatin1String("SBF frame rejected: malformed (8 bytes)");
         QVERIFY(offsetNamed);
         const Result<RecordedRun> run = readLogFile(path);
         QVERIFY(!run.ok()); // no PVT block in it
