@@ -5,6 +5,7 @@
 #include "core/formats/local_frame.h"
 #include "core/formats/novatel_decoder.h"
 #include "core/formats/nmea_decoder.h"
+#include "core/formats/sbf_decoder.h"
 #include "core/formats/stream_decoder.h"
 #include "core/formats/ubx_decoder.h"
 #include "core/formats/vbb_decoder.h"
@@ -72,6 +73,7 @@ constexpr std::array<LogFormatRow, kLogFormatCount> kRows{{
     {LogFormat::Vbo, "vbo", "", "*.vbo", &isVbo, &make<VboDecoder>, nullptr},
     {LogFormat::Mixed, "mixed", "", "*.bin *.dat", nullptr, &make<MixedStreamDecoder>, nullptr},
     {LogFormat::Vbb, "vbb", "", "*.vbb", &isVbb, &make<VbbDecoder>, nullptr},
+    {LogFormat::Sbf, "sbf", "", "*.sbf", nullptr, &make<SbfDecoder>, nullptr},
 }};
 
 constexpr bool rowsInFormatOrder()
