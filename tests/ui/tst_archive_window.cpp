@@ -618,6 +618,20 @@ private slots:
         auto issued = core::parseRecordJson(core::extractRecordJson((*a)->fileBytes(*(*a)->version(1)->record()).value()));
         QVERIFY(issued);
         QCOMPARE(rec->voided->recordNumber, issued->number);
+        // ... and is not offered to the archive as a new test.
+        int offered = 0;
+        w.archiveActions()->setQuestionAsker([&](const QString &, const QString &) {
+            ++offered;
+            return false;
+        });
+        // (changed since it was archived: the VIN corrected, as the void's reason asks)
+        core::InspectionForm f = w.session().form;
+        f.vin = QStringLiteral("LFV2A21K6A3000003");
+        w.formWidget()->setForm(f);
+        emit w.formWidget()->formChanged();
+        QVERIFY(!w.archiveActions()->sessionArchived());
+        emit report->exported(pdf);
+        QCOMPARE(offered, 0);
         // A new session is an ordinary one again.
         w.newSession();
         QVERIFY(!w.windowTitle().contains(QStringLiteral("void")));

@@ -397,6 +397,9 @@ void ArchiveActions::offerToSave()
 {
     if (!m_session || m_session->runs().empty() || m_saving || sessionArchived())
         return;
+    // A void test's record, printed again for review, is not a new test to archive.
+    if (m_report && m_report->voidMark())
+        return;
     const QString title = tr("Save to archive");
     const QString text = tr("This test is not in the station archive yet. Save it there now, with "
                             "its logs and the record as printed?");
