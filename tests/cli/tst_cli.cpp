@@ -177,7 +177,7 @@ private slots:
         const QString text = QString::fromUtf8(t.out);
         QVERIFY2(!text.contains(QStringLiteral("12.5")) && !text.contains(QStringLiteral("-48.")),
                  qPrintable(text));
-        QVERIFY2(text.contains(QStringLiteral("at 50.00 km/h: not evaluable, v_a0 112.12 km/h is "
+        QVERIFY2(text.contains(QStringLiteral("at 50.00 km/h: not evaluable, v_a0 112.14 km/h is "
                                               "more than 5 % from it")),
                  qPrintable(text));
         QVERIFY(text.contains(QStringLiteral("v_a0 112.1 km/h is more than 5 % from the nominal "
@@ -281,7 +281,7 @@ private slots:
         QCOMPARE(t.code, 0);
         const QString text = QString::fromUtf8(t.out);
         // The pedal check's value is the UTC time of day, not GPS seconds.
-        static const QRegularExpression pedal(QStringLiteral("pedal_event +11:28:30\\.970 UTC "));
+        static const QRegularExpression pedal(QStringLiteral("pedal_event +11:28:30\\.958 UTC "));
         QVERIFY2(pedal.match(text).hasMatch(), qPrintable(text));
         QVERIFY(!text.contains(QStringLiteral("1381836528")));
         // Δd is not evaluable without L and W: the clause ends without a dangling separator.

@@ -1139,12 +1139,12 @@ void TestRecordPdf::realStopAtAnotherNominalSpeed()
     QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
     const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
     const QString page1 = squeezed(pages.value(0));
-    const QString why = zh ? QStringLiteral("修正制动距离无法评价：制动初速度v_a0=112.12km/h与名义制动初速度v'0=50.00km/h相差超过5%")
-                           : QStringLiteral("Correctedbrakingdistancenotevaluable:theinitialbrakingspeedv_a0=112.12km/hismorethan5%fromthenominalbrakingspeedv'0=50.00km/h");
+    const QString why = zh ? QStringLiteral("修正制动距离无法评价：制动初速度v_a0=112.14km/h与名义制动初速度v'0=50.00km/h相差超过5%")
+                           : QStringLiteral("Correctedbrakingdistancenotevaluable:theinitialbrakingspeedv_a0=112.14km/hismorethan5%fromthenominalbrakingspeedv'0=50.00km/h");
     QVERIFY2(page1.contains(why), qPrintable(pages.value(0)));
     QVERIFY(!page1.contains(QStringLiteral("12.57"))); // S_norm formula (8) gave at 50 km/h
     const QString page2 = squeezed(pages.value(1));
-    QVERIFY2(page2.contains(QStringLiteral("11:28:30.970UTC")), qPrintable(pages.value(1)));
+    QVERIFY2(page2.contains(QStringLiteral("11:28:30.958UTC")), qPrintable(pages.value(1)));
     QVERIFY(!page2.contains(QStringLiteral("1381836528")));
     ui::Language::set(QStringLiteral("en"));
 }

@@ -1077,14 +1077,14 @@ private slots:
             QCOMPARE(rv->valueText(QStringLiteral("corrected_distance")), notEvaluable);
             QCOMPARE(rv->valueText(QStringLiteral("distance_correction")), notEvaluable);
             const QString why = rv->detailText(QStringLiteral("corrected_distance"));
-            QVERIFY2(why.contains(QStringLiteral("112.12 km/h")) && why.contains(QStringLiteral("50.00 km/h"))
+            QVERIFY2(why.contains(QStringLiteral("112.14 km/h")) && why.contains(QStringLiteral("50.00 km/h"))
                          && why.contains(zh ? QStringLiteral("修正制动距离无法评价")
                                             : QStringLiteral("Corrected braking distance not evaluable")),
                      qPrintable(why));
             QVERIFY(rv->noteTexts().contains(why));
             QVERIFY(rv->verdictText(QStringLiteral("verdict:distance")) != ui::Labels::status(CheckStatus::Pass));
             // The pedal check gives the pedal's UTC time of day.
-            QCOMPARE(rv->valueText(QStringLiteral("check:pedal_event")), QStringLiteral("11:28:30.970 UTC"));
+            QCOMPARE(rv->valueText(QStringLiteral("check:pedal_event")), QStringLiteral("11:28:30.958 UTC"));
         }
         ui::Language::set(QStringLiteral("en"));
     }

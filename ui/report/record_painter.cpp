@@ -624,7 +624,8 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
             } else if (v.id == QLatin1String("lane")) {
                 limit = QStringLiteral("Δd ≤ 0 m");
                 measured = verdictValue(v.measured, v.unit);
-            } else if (v.id == QLatin1String("distance") && std::isfinite(p.initialSpeedMps)) {
+            } else if (v.id == QLatin1String("distance") && std::isfinite(p.initialSpeedMps)
+                       && !m_record.legacyLayout) {
                 // The limit holds at the preset's initial speed; S_norm at another nominal speed
                 // is not judged (the deviation on the run's second page says both).
                 const QString at = core::canonicalNumber(p.initialSpeedMps * 3.6, 0);
