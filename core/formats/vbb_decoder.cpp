@@ -337,8 +337,11 @@ VbbDecoder::Step VbbDecoder::parseRecord()
         if (const int n = fixedSize(vt)) {
             const quint64 raw = c.uint(n);
             number = numberOf(raw, vt);
-            value = vt == kF32 || vt == kF64 ? QString::number(*number, 'g', 10)
-                                             : QString::number(qint64(*number));
+            // An integer beyond qint64 (a damaged or u64 field) is written as the double it is,
+            // never cast out of range (undefined behaviour found by fuzz_vbb).
+            value = vt == kF32 || vt == kF64 || !(std::abs(*number) < 9.0e18)
+                ? QString::number(*number, 'g', 10)
+                : QString::number(qint64(*number));
         } else if (vt == kDateTime) {
             const int bytes = m_info.formatVersion == 2 ? 8 : 7;
             const char *p = c.take(bytes);
