@@ -63,4 +63,20 @@ bool applyLocalFrame(RecordedRun &run, const std::optional<GeodeticOrigin> &user
     return true;
 }
 
+void toEnuLive(LocalFrame &frame, std::vector<GnssEpoch> &batch,
+               const std::optional<GeodeticOrigin> &userBase,
+               const std::optional<GeodeticOrigin> &stationBase)
+{
+    if (!frame.hasOrigin()) {
+        if (userBase && userBase->valid())
+            frame.setOrigin(*userBase, OriginSource::UserSetting);
+        else if (stationBase)
+            frame.setOrigin(*stationBase, OriginSource::BaseStationMessage);
+        else if (auto first = firstEpochOrigin(batch))
+            frame.setOrigin(*first, OriginSource::FirstEpoch);
+    }
+    for (GnssEpoch &e : batch)
+        frame.toEnu(e);
+}
+
 } // namespace brakelab::core::formats

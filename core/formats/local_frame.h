@@ -44,4 +44,20 @@ bool applyLocalFrame(RecordedRun &run, const std::optional<GeodeticOrigin> &user
 /// The origin applyLocalFrame would pick from the epochs alone (first with position).
 std::optional<GeodeticOrigin> firstEpochOrigin(const std::vector<GnssEpoch> &epochs);
 
+/// A live decoder's takeEpochs(): the items of `all` after `taken` (which it advances) ...
+template <class T>
+std::vector<T> takeSince(const std::vector<T> &all, std::size_t &taken)
+{
+    std::vector<T> out(all.begin() + qsizetype(taken), all.end());
+    taken = all.size();
+    return out;
+}
+
+/// ... in ENU about the live origin: the first batch with a position fixes `frame`'s origin as
+/// applyLocalFrame would (userBase, else stationBase, else the batch's first position), and
+/// every batch is converted about it, so that live epochs and the saved log's agree.
+void toEnuLive(LocalFrame &frame, std::vector<GnssEpoch> &batch,
+               const std::optional<GeodeticOrigin> &userBase,
+               const std::optional<GeodeticOrigin> &stationBase = std::nullopt);
+
 } // namespace brakelab::core::formats

@@ -157,26 +157,14 @@ void StreamDecoder::collectReady()
 
 std::vector<GnssEpoch> StreamDecoder::takeEpochs()
 {
-    std::vector<GnssEpoch> out(m_all.begin() + qsizetype(m_taken), m_all.end());
-    m_taken = m_all.size();
-    if (!m_liveFrame.hasOrigin()) {
-        if (m_ctx.options.base && m_ctx.options.base->valid())
-            m_liveFrame.setOrigin(*m_ctx.options.base, OriginSource::UserSetting);
-        else if (m_ctx.stationOrigin)
-            m_liveFrame.setOrigin(*m_ctx.stationOrigin, OriginSource::BaseStationMessage);
-        else if (auto first = firstEpochOrigin(out))
-            m_liveFrame.setOrigin(*first, OriginSource::FirstEpoch);
-    }
-    for (GnssEpoch &e : out)
-        m_liveFrame.toEnu(e);
+    std::vector<GnssEpoch> out = takeSince(m_all, m_taken);
+    toEnuLive(m_liveFrame, out, m_ctx.options.base, m_ctx.stationOrigin);
     return out;
 }
 
 std::vector<EventMark> StreamDecoder::takeEvents()
 {
-    std::vector<EventMark> out(m_allEvents.begin() + qsizetype(m_eventsTaken), m_allEvents.end());
-    m_eventsTaken = m_allEvents.size();
-    return out;
+    return takeSince(m_allEvents, m_eventsTaken);
 }
 
 StreamSummary StreamDecoder::summary() const

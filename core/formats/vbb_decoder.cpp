@@ -597,24 +597,14 @@ void VbbDecoder::sample(const Group &g, const char *p, qint64 offset)
 
 std::vector<GnssEpoch> VbbDecoder::takeEpochs()
 {
-    std::vector<GnssEpoch> out(m_epochs.begin() + qsizetype(m_taken), m_epochs.end());
-    m_taken = m_epochs.size();
-    if (!m_liveFrame.hasOrigin()) {
-        if (m_options.base && m_options.base->valid())
-            m_liveFrame.setOrigin(*m_options.base, OriginSource::UserSetting);
-        else if (auto first = firstEpochOrigin(out))
-            m_liveFrame.setOrigin(*first, OriginSource::FirstEpoch);
-    }
-    for (GnssEpoch &e : out)
-        m_liveFrame.toEnu(e);
+    std::vector<GnssEpoch> out = takeSince(m_epochs, m_taken);
+    toEnuLive(m_liveFrame, out, m_options.base);
     return out;
 }
 
 std::vector<EventMark> VbbDecoder::takeEvents()
 {
-    std::vector<EventMark> out(m_events.begin() + qsizetype(m_eventsTaken), m_events.end());
-    m_eventsTaken = m_events.size();
-    return out;
+    return takeSince(m_events, m_eventsTaken);
 }
 
 Result<RecordedRun> VbbDecoder::finish()
