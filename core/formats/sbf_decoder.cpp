@@ -9,19 +9,32 @@
 #include "core/formats/le_reader.h"
 #include "core/formats/message_handlers.h"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
 namespace brakelab::core::formats {
 
+namespace {
+/// CRC-16-CCITT (polynomial 0x1021, MSB first) of every byte value: one lookup per byte
+/// instead of eight shifts (the bitwise loop was half of an SBF log's decoding time).
+constexpr std::array<quint16, 256> kCrc16Table = [] {
+    std::array<quint16, 256> t{};
+    for (int b = 0; b < 256; ++b) {
+        quint16 crc = quint16(b << 8);
+        for (int k = 0; k < 8; ++k)
+            crc = (crc & 0x8000) ? quint16((crc << 1) ^ 0x1021) : quint16(crc << 1);
+        t[std::size_t(b)] = crc;
+    }
+    return t;
+}();
+} // namespace
+
 quint16 sbfCrc16(QByteArrayView bytes)
 {
     quint16 crc = 0;
-    for (const char ch : bytes) {
-        crc ^= quint16(quint8(ch)) << 8;
-        for (int k = 0; k < 8; ++k)
-            crc = (crc & 0x8000) ? quint16((crc << 1) ^ 0x1021) : quint16(crc << 1);
-    }
+    for (const char ch : bytes)
+        crc = quint16((crc << 8) ^ kCrc16Table[std::size_t(((crc >> 8) ^ quint8(ch)) & 0xFF)]);
     return crc;
 }
 
