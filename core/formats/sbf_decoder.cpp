@@ -9,6 +9,8 @@
 #include "core/formats/le_reader.h"
 #include "core/formats/message_handlers.h"
 
+#include <GeographicLib/Geocentric.hpp>
+
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -128,11 +130,62 @@ EpochPart basePart(const Frame &frame, qint64 timeNs)
     return part;
 }
 
-void handlePvtGeodetic(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64 timeNs)
+/// The position and horizontal velocity of a PVT block: PVTGeodetic gives them as latitude,
+/// longitude, height (rad, rad, m) and north/east velocity; PVTCartesian as WGS-84 ECEF X, Y, Z
+/// and ECEF velocity (m, m/s), turned here to geodetic and to east/north at the position. Both
+/// blocks have the same layout apart from that (Septentrio reference guides: the fields at 16-55).
+struct PvtGeometry {
+    double latDeg = kNaN, lonDeg = kNaN, heightM = kNaN;
+    double vnMps = kNaN, veMps = kNaN;
+};
+
+PvtGeometry geodeticGeometry(const LeReader &r)
+{
+    PvtGeometry g;
+    const double lat = r.f8(16), lon = r.f8(24), h = r.f8(32);
+    if (usable(lat) && usable(lon) && std::abs(lat) <= std::numbers::pi / 2
+        && std::abs(lon) <= 2 * std::numbers::pi) {
+        g.latDeg = lat * kRadToDeg;
+        g.lonDeg = lon * kRadToDeg;
+        g.heightM = usable(h) ? h : kNaN;
+    }
+    if (const double vn = r.f4(44), ve = r.f4(48); usable(vn) && usable(ve)) {
+        g.vnMps = vn;
+        g.veMps = ve;
+    }
+    return g;
+}
+
+PvtGeometry cartesianGeometry(const LeReader &r)
+{
+    PvtGeometry g;
+    const double x = r.f8(16), y = r.f8(24), z = r.f8(32);
+    const double radius = std::sqrt(x * x + y * y + z * z);
+    // Do-not-use is -2e10; a position off the Earth's surface by more than 100 km is garbage.
+    if (!usable(x) || !usable(y) || !usable(z) || radius < 6.25e6 || radius > 6.5e6)
+        return g;
+    double lat = 0, lon = 0, h = 0;
+    GeographicLib::Geocentric::WGS84().Reverse(x, y, z, lat, lon, h);
+    g.latDeg = lat;
+    g.lonDeg = lon;
+    g.heightM = h;
+    if (const double vx = r.f4(44), vy = r.f4(48), vz = r.f4(52);
+        usable(vx) && usable(vy) && usable(vz)) {
+        const double phi = lat / kRadToDeg, lambda = lon / kRadToDeg;
+        g.veMps = -std::sin(lambda) * vx + std::cos(lambda) * vy;
+        g.vnMps = -std::sin(phi) * std::cos(lambda) * vx - std::sin(phi) * std::sin(lambda) * vy
+            + std::cos(phi) * vz;
+    }
+    return g;
+}
+
+void handlePvt(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64 timeNs,
+               bool cartesian)
 {
     constexpr qsizetype kMinBytes = 85; // revision 0: up to AlertFlag
     if (frame.bytes.size() < kMinBytes) {
-        ctx.reject(frame, tooShort("PVTGeodetic", frame.bytes.size(), kMinBytes));
+        ctx.reject(frame, tooShort(cartesian ? "PVTCartesian" : "PVTGeodetic", frame.bytes.size(),
+                                   kMinBytes));
         return;
     }
     const int type = r.u1(14) & 0x0F;
@@ -143,17 +196,15 @@ void handlePvtGeodetic(const Frame &frame, const LeReader &r, DecodeContext &ctx
     if (const quint8 nrSv = r.u1(74); nrSv != 255)
         part.satellites = nrSv;
     if (part.fixQuality != fix::kNone) {
-        const double lat = r.f8(16), lon = r.f8(24), h = r.f8(32);
-        if (usable(lat) && usable(lon) && std::abs(lat) <= std::numbers::pi / 2
-            && std::abs(lon) <= 2 * std::numbers::pi) {
-            part.latDeg = lat * kRadToDeg;
-            part.lonDeg = lon * kRadToDeg;
-            part.heightM = usable(h) ? h : kNaN;
+        const PvtGeometry g = cartesian ? cartesianGeometry(r) : geodeticGeometry(r);
+        if (std::isfinite(g.latDeg)) {
+            part.latDeg = g.latDeg;
+            part.lonDeg = g.lonDeg;
+            part.heightM = g.heightM;
             part.positionRank = rank::kOrdinary;
         }
-        const double vn = r.f4(44), ve = r.f4(48);
-        if (usable(vn) && usable(ve)) {
-            part.speedMps = std::hypot(vn, ve);
+        if (std::isfinite(g.vnMps)) {
+            part.speedMps = std::hypot(g.vnMps, g.veMps);
             part.speedRank = rank::kSpeedBinary;
         }
         if (const double cog = r.f4(56); usable(cog))
@@ -288,9 +339,9 @@ void handleSbfFrame(const Frame &frame, DecodeContext &ctx)
     const quint16 wnc = r.u2(12);
     if (number == sbf::kReceiverSetup)
         return handleReceiverSetup(frame, ctx, st);
-    if (number != sbf::kPvtGeodetic && number != sbf::kAttEuler && number != sbf::kExtEvent
-        && number != sbf::kReceiverTime) {
-        ++ctx.ignoredMessages; // PVTCartesian, measurements, status, navigation data ...
+    if (number != sbf::kPvtGeodetic && number != sbf::kPvtCartesian && number != sbf::kAttEuler
+        && number != sbf::kExtEvent && number != sbf::kReceiverTime) {
+        ++ctx.ignoredMessages; // measurements, status, navigation data ...
         return;
     }
     if (number == sbf::kReceiverTime) {
@@ -311,7 +362,8 @@ void handleSbfFrame(const Frame &frame, DecodeContext &ctx)
     const qint64 timeNs = gpsNsFromWeekTowMs(wnc, tow);
     ctx.noteAbsoluteGpsTime(timeNs);
     switch (number) {
-    case sbf::kPvtGeodetic: return handlePvtGeodetic(frame, r, ctx, timeNs);
+    case sbf::kPvtGeodetic: return handlePvt(frame, r, ctx, timeNs, false);
+    case sbf::kPvtCartesian: return handlePvt(frame, r, ctx, timeNs, true);
     case sbf::kAttEuler: return handleAttEuler(frame, r, ctx, timeNs);
     case sbf::kExtEvent: return handleExtEvent(frame, r, ctx, st, timeNs);
     default: break;

@@ -21,6 +21,8 @@
 ///    4 RTK fixed 4, 5 RTK float 5, 6 SBAS 2, 7 moving-base RTK fixed 4, 8 moving-base RTK float
 ///    5, 10 PPP 2; 0 or Error != 0: no PVT. Do-not-use values (-2e10 floats, all-ones integers)
 ///    contribute nothing.
+///  - PVTCartesian 4006: the same from WGS-84 ECEF X, Y, Z (m) and Vx, Vy, Vz (m/s), turned to
+///    geodetic (GeographicLib::Geocentric) and to east/north velocity at the position.
 ///  - AttEuler 5938: Heading as dual-antenna true heading when Error is 0, Mode is not 0 (no
 ///    attitude) and Heading is not do-not-use.
 ///  - ExtEvent 5924: pedal event at t_GNSS = TOW/1000 + Offset - RxClkBias (s; reference guide,
@@ -37,6 +39,7 @@ namespace sbf {
 inline constexpr qsizetype kHeaderBytes = 8;  ///< sync, CRC, ID, Length
 inline constexpr qsizetype kTimeBytes = 14;   ///< header + TOW + WNc
 inline constexpr qsizetype kMaxBlockBytes = 16384;
+inline constexpr quint16 kPvtCartesian = 4006;
 inline constexpr quint16 kPvtGeodetic = 4007;
 inline constexpr quint16 kAttEuler = 5938;
 inline constexpr quint16 kExtEvent = 5924;

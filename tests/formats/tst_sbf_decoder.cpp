@@ -97,6 +97,33 @@ private slots:
         QVERIFY(!std::isfinite(e.headingDeg)); // COG do-not-use: no -2e10 heading
     }
 
+    void realPvtCartesian()
+    {
+        // sbfdata.log (mosaic-X5) holds 58 PVTCartesian blocks, one a second, and no PVTGeodetic.
+        BRAKELAB_REQUIRE_SHARED(path, "sbf/sbfdata.log");
+        ReadOptions ro;
+        ro.format = LogFormat::Sbf;
+        const Result<RecordedRun> run = readLogFile(path, ro);
+        QVERIFY2(run.ok(), qPrintable(run.ok() ? QString() : run.error().toString()));
+        QCOMPARE(run->epochs.size(), std::size_t(58));
+        QVERIFY(run->warnings.empty());
+        const GnssEpoch &e = run->epochs.front();
+        // By hand (python struct on the block at offset 0): TOW 218303000 ms, WNc 2367, Mode 1,
+        // X 3803640.7362816357, Y -148798.1177624689, Z 5100638.07201242 m, Vx 0.0045911926,
+        // Vy 0.00088811346, Vz -0.0022744148 m/s, NrSV 15, H/V accuracy 943/1059 cm. Geodetic by
+        // Heiskanen-Moritz iteration in python (not GeographicLib): 53.45071392648109 deg,
+        // -2.240263913972691 deg, 81.2779485359788 m; east/north speed 0.005124345684989399 m/s.
+        QCOMPARE(e.timeS, 2367 * 604800.0 + 218303.0);
+        QVERIFY(std::abs(e.latDeg - 53.45071392648109) < 1e-10);
+        QVERIFY(std::abs(e.lonDeg - -2.240263913972691) < 1e-10);
+        QVERIFY(std::abs(e.heightM - 81.2779485359788) < 1e-4);
+        QVERIFY(std::abs(e.speedMps - 0.005124345684989399) < 1e-9);
+        QCOMPARE(int(e.fixQuality), fix::kAutonomous);
+        QCOMPARE(int(e.satellites), 15);
+        QVERIFY(std::abs(e.hAccM - 9.43f) < 1e-5f);
+        QCOMPARE(run->epochs[1].timeS, 2367 * 604800.0 + 218304.0);
+    }
+
     void realAttEulerDoNotUse()
     {
         // The mosaic-X5 AttEuler block has Error 128, NrSV 255 and every angle -2e10.
