@@ -431,6 +431,130 @@ QString messageText(MessageCode code, const QStringList &a)
                               "a speed, but none has a height. BrakeLab can still convert the "
                               "horizontal track to a run CSV (brakelab-cli convert)")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbNotVbb:
+        return QStringLiteral("not a VBOX .vbb file (no \"VBB\" at its start)");
+    case MessageCode::VbbVersion:
+        return QStringLiteral("VBB format version %1 is not known (1 and 2 are)").arg(arg(a, 0));
+    case MessageCode::VbbRecordTooLong:
+        return QStringLiteral("VBB record %1 holds a length beyond %2 bytes").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbUnknownGroup:
+        return QStringLiteral("VBB sample of channel group %1, which no channel group record defines").arg(arg(a, 0));
+    case MessageCode::VbbValueTypeSize:
+        return QStringLiteral("VBB dictionary item \"%1\" has value type %2, whose size is not known").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbDumpType:
+        return QStringLiteral("VBB binary dump of value type %1 (13 expected)").arg(arg(a, 0));
+    case MessageCode::VbbRecordType:
+        return QStringLiteral("VBB record type %1 is not known").arg(arg(a, 0));
+    case MessageCode::VbbGroupChannel:
+        return QStringLiteral("VBB channel group %1 names channel %2, which no channel definition defines").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbChannelType:
+        return QStringLiteral("VBB channel \"%1\" has value type %2, which a sample cannot hold").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbGroupEmpty:
+        return QStringLiteral("VBB channel group %1 has no channels").arg(arg(a, 0));
+    case MessageCode::VbbEndsInHeader:
+        return QStringLiteral("VBB file ends inside its header (%1 bytes)").arg(arg(a, 0));
+    case MessageCode::VbbEndsInRecord:
+        return QStringLiteral("VBB file ends inside a record (type %1, %2 bytes of it)").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbNoSample:
+        return QStringLiteral("VBB file holds no sample with time, latitude and longitude (%1 samples of other channel groups, %2 rejected)").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnProtocolNotDecoded:
+        return QStringLiteral("%1 messages are not decoded by this build; they are skipped").arg(arg(a, 0));
+    case MessageCode::WarnFrameRejected:
+        return QStringLiteral("%1 frame rejected: %2 (%3 bytes)").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::WarnBytesSkipped:
+        return QStringLiteral("%1 unrecognised bytes skipped").arg(arg(a, 0));
+    case MessageCode::WarnFramesIgnored:
+        return QStringLiteral("%1 %2 frames ignored: format is %3").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::WarnFurtherWarnings:
+        return QStringLiteral("%1 further warnings not listed").arg(arg(a, 0));
+    case MessageCode::RejectTooShort:
+        return QStringLiteral("%1 message rejected: %2 block of %3 bytes, at least %4 expected").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectWrongLength:
+        return QStringLiteral("%1 message rejected: %2 payload of %3 bytes, expected %4").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectSbfEventOffset:
+        return QStringLiteral("%1 message rejected: ExtEvent offset %2 s is implausible").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::RejectBlockLength:
+        return QStringLiteral("%1 message rejected: length field %2 does not match the block of %3 bytes").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectFrameLength:
+        return QStringLiteral("%1 message rejected: length field %2 does not match the frame of %3 bytes").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectTimeStamp:
+        return QStringLiteral("%1 message rejected: time stamp week %2, %3 ms is implausible").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectNovatelBody:
+        return QStringLiteral("%1 message rejected: %2 (id %3): body of %4 bytes does not parse").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectNovatelMarkTime:
+        return QStringLiteral("%1 message rejected: MARK%2TIME at week %3, %4 s (offset %5 s) is implausible").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3), arg(a, 4));
+    case MessageCode::RejectMalformedHeader:
+        return QStringLiteral("%1 message rejected: malformed log header").arg(arg(a, 0));
+    case MessageCode::RejectBadCrc:
+        return QStringLiteral("%1 message rejected: bad CRC").arg(arg(a, 0));
+    case MessageCode::RejectTruncatedHeader:
+        return QStringLiteral("%1 message rejected: malformed or truncated log header").arg(arg(a, 0));
+    case MessageCode::RejectUbxItow:
+        return QStringLiteral("%1 message rejected: %2 iTOW %3 ms is beyond one week").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectUbxRelposned:
+        return QStringLiteral("%1 message rejected: NAV-RELPOSNED version %2 with %3 payload bytes (expected version 0 with 40 or version 1 with 64)").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectUbxTm2Edge:
+        return QStringLiteral("%1 message rejected: TIM-TM2 rising edge at week %2, %3 ms + %4 ns is implausible").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectUbxTm2TimeBase:
+        return QStringLiteral("%1 message rejected: TIM-TM2 with reserved time base 3").arg(arg(a, 0));
+    case MessageCode::RejectFrameTooShort:
+        return QStringLiteral("%1 message rejected: frame of %2 bytes is too short").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnSbfNoClockBias:
+        return QStringLiteral("SBF ExtEvent without a receiver clock bias (no PVT in the last 10 minutes): event taken in receiver time");
+    case MessageCode::WarnUbxEdgesMissed:
+        return QStringLiteral("UBX TIM-TM2 EXTINT%1: edge count jumped from %2 to %3, %4 rising edge(s) missed").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::WarnUbxTm2Utc:
+        return QStringLiteral("UBX TIM-TM2 in UTC before the stream gave GPS-UTC: %1 s assumed").arg(arg(a, 0));
+    case MessageCode::WarnUbxTm2ReceiverTime:
+        return QStringLiteral("UBX TIM-TM2 time base is receiver time, taken as GPS time");
+    case MessageCode::WarnUbxNoDate:
+        return QStringLiteral("UBX stream without a GPS week or UTC date: times are GPS seconds of day");
+    case MessageCode::WarnNovatelMarkFromPos:
+        return QStringLiteral("NovAtel mark input %1: no MARK%1TIME in the stream, events taken from the MARK%1POS header times").arg(arg(a, 0));
+    case MessageCode::WarnNovatelMarkClock:
+        return QStringLiteral("NovAtel MARK%1TIME with clock status %2 (not VALID): event time may be off by the clock offset").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelMarkTimePos:
+        return QStringLiteral("NovAtel MARK%1TIME and MARK%1POS differ by %2 ms").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelMarkPosTime:
+        return QStringLiteral("NovAtel MARK%1POS and MARK%1TIME differ by %2 ms").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelUnknownTime:
+        return QStringLiteral("%1 logs with time status UNKNOWN skipped").arg(arg(a, 0));
+    case MessageCode::WarnNmeaDateJump:
+        return QStringLiteral("NMEA date %1 disagrees with the date of the earlier sentences; kept the first date").arg(arg(a, 0));
+    case MessageCode::WarnNmeaNoDate:
+        return QStringLiteral("NMEA stream has no date (no valid RMC/ZDA): times are GPS seconds of day");
+    case MessageCode::WarnNmeaNoSeparation:
+        return QStringLiteral("NMEA altitude without geoid separation: ellipsoidal height unknown, up left empty");
+    case MessageCode::WarnNmeaNoChecksum:
+        return QStringLiteral("NMEA sentences without checksum accepted");
+    case MessageCode::WarnStationMoved:
+        return QStringLiteral("RTCM3 %1: base station position changed; the first one is the ENU origin").arg(arg(a, 0));
+    case MessageCode::WarnCsvRowInvalid:
+        return QStringLiteral("row skipped: empty or invalid %1").arg(arg(a, 0));
+    case MessageCode::WarnCsvRowDuplicate:
+        return QStringLiteral("row skipped: duplicate time %1 s (also on line %2)").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnRowsSkipped:
+        return QStringLiteral("%1 rows skipped in all").arg(arg(a, 0));
+    case MessageCode::WarnVboxNoEventTime:
+        return QStringLiteral("%1 brake trigger without an event time: pedal event taken at the sample time").arg(arg(a, 0));
+    case MessageCode::WarnVboxEventTimeUnfit:
+        return QStringLiteral("%1 brake trigger event time %2 s does not fit (0 < t <= %3 s): pedal event taken at the sample time").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::WarnVboHeaderDate:
+        return QStringLiteral("VBO header date is invalid");
+    case MessageCode::WarnVboColumns:
+        return QStringLiteral("VBO [column names] lack time/lat/long");
+    case MessageCode::WarnVboRowRejected:
+        return QStringLiteral("VBO row rejected: %1 of %2 columns, time/lat/long unreadable").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnFileNoDate:
+        return QStringLiteral("%1 file has no date: times are GPS seconds of day").arg(arg(a, 0));
+    case MessageCode::WarnVbbSampleRange:
+        return QStringLiteral("VBB sample rejected: time/latitude/longitude out of range");
+    case MessageCode::WarnPedalNoTime:
+        return QStringLiteral("pedal event without a valid time ignored");
+    case MessageCode::WarnPedalInsideRun:
+        return QStringLiteral("pedal event at %1 s ignored: it falls inside the run started at %2 s").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnEpochsSkipped:
+        return QStringLiteral("%1 epochs without time, position or speed, or out of time order, were not evaluated").arg(arg(a, 0));
     }
     return QString();
 }

@@ -166,10 +166,74 @@ enum class MessageCode {
     EpochsWithoutPosition, ///< [1] with a position, [2] with a speed
     NmeaWithoutGga,        ///< [1] with a horizontal position and a speed (RMC), none with a height
     EpochsWithoutHeight,   ///< [1] with a horizontal position and a speed, none with a height
+    // VBOX .vbb files (vbb_decoder.h): why decoding stopped, at the error's byte offset.
+    VbbNotVbb,        ///< no "VBB" at the start
+    VbbVersion,       ///< [0] the format version the file names
+    VbbRecordTooLong, ///< [0] record type, [1] the longest record read
+    VbbUnknownGroup,  ///< [0] channel group of a sample that no record defines
+    VbbValueTypeSize, ///< [0] dictionary item, [1] value type of unknown size
+    VbbDumpType,      ///< [0] value type of a binary dump
+    VbbRecordType,    ///< [0] record type not known
+    VbbGroupChannel,  ///< [0] channel group, [1] channel no definition defines
+    VbbChannelType,   ///< [0] channel, [1] value type a sample cannot hold
+    VbbGroupEmpty,    ///< [0] channel group without channels
+    VbbEndsInHeader,  ///< [0] bytes of the header there are
+    VbbEndsInRecord,  ///< [0] record type, [1] bytes of it there are
+    VbbNoSample,      ///< [0] samples of other channel groups, [1] samples rejected    // Warnings of decoding and evaluating a log (Warning::message). The Reject* codes are a
+    // message that a decoder rejected: [0] is always the protocol ("UBX", "SBF", ...).
+    WarnProtocolNotDecoded, ///< [0] protocol
+    WarnFrameRejected, ///< [0] protocol, [1] reason ("bad checksum", "no checksum", "truncated", "too long", "malformed"), [2] bytes
+    WarnBytesSkipped, ///< [0] bytes
+    WarnFramesIgnored, ///< [0] frames, [1] protocol, [2] the format read
+    WarnFurtherWarnings, ///< [0] warnings
+    RejectTooShort, ///< [0] protocol, [1] block, [2] bytes, [3] bytes at least
+    RejectWrongLength, ///< [0] protocol, [1] message, [2] bytes, [3] bytes expected
+    RejectSbfEventOffset, ///< [0] protocol, [1] offset s
+    RejectBlockLength, ///< [0] protocol, [1] length field, [2] bytes of the block
+    RejectFrameLength, ///< [0] protocol, [1] length field, [2] bytes of the frame
+    RejectTimeStamp, ///< [0] protocol, [1] week, [2] ms of week
+    RejectNovatelBody, ///< [0] protocol, [1] log, [2] message id, [3] bytes
+    RejectNovatelMarkTime, ///< [0] protocol, [1] input, [2] week, [3] seconds, [4] offset s
+    RejectMalformedHeader, ///< [0] protocol
+    RejectBadCrc, ///< [0] protocol
+    RejectTruncatedHeader, ///< [0] protocol
+    RejectUbxItow, ///< [0] protocol, [1] message, [2] iTOW ms
+    RejectUbxRelposned, ///< [0] protocol, [1] version, [2] payload bytes
+    RejectUbxTm2Edge, ///< [0] protocol, [1] week, [2] ms, [3] ns
+    RejectUbxTm2TimeBase, ///< [0] protocol
+    RejectFrameTooShort, ///< [0] protocol, [1] bytes
+    WarnSbfNoClockBias,
+    WarnUbxEdgesMissed, ///< [0] input, [1] count before, [2] count, [3] edges missed
+    WarnUbxTm2Utc, ///< [0] leap seconds assumed
+    WarnUbxTm2ReceiverTime,
+    WarnUbxNoDate,
+    WarnNovatelMarkFromPos, ///< [0] input
+    WarnNovatelMarkClock, ///< [0] input, [1] clock status
+    WarnNovatelMarkTimePos, ///< [0] input, [1] ms
+    WarnNovatelMarkPosTime, ///< [0] input, [1] ms
+    WarnNovatelUnknownTime, ///< [0] protocol
+    WarnNmeaDateJump, ///< [0] date yyyy-mm-dd
+    WarnNmeaNoDate,
+    WarnNmeaNoSeparation,
+    WarnNmeaNoChecksum,
+    WarnStationMoved, ///< [0] RTCM message number
+    WarnCsvRowInvalid, ///< [0] column
+    WarnCsvRowDuplicate, ///< [0] time s, [1] line of the same time
+    WarnRowsSkipped, ///< [0] rows
+    WarnVboxNoEventTime, ///< [0] format ("VBO", "VBB")
+    WarnVboxEventTimeUnfit, ///< [0] format, [1] event time s, [2] longest s
+    WarnVboHeaderDate,
+    WarnVboColumns,
+    WarnVboRowRejected, ///< [0] columns read, [1] columns named
+    WarnFileNoDate, ///< [0] format ("VBO", "VBB")
+    WarnVbbSampleRange,
+    WarnPedalNoTime,
+    WarnPedalInsideRun, ///< [0] event time s, [1] the run's pedal time s
+    WarnEpochsSkipped, ///< [0] epochs
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::EpochsWithoutHeight) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::WarnEpochsSkipped) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of
@@ -187,6 +251,10 @@ struct StreamSummary {
     QStringList toArgs() const;
     static StreamSummary fromArgs(const QStringList &args, int first);
 };
+
+/// A number as QString::arg(double) writes it (shortest 'g'), for a message's arguments, so that
+/// the English text stays what it was when the number was formatted in place.
+inline QString argNumber(double v) { return QStringLiteral("%1").arg(v); }
 
 /// The English text of a message, as Error::detail carries it; empty for MessageCode::None.
 QString messageText(MessageCode code, const QStringList &args);

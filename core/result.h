@@ -56,7 +56,16 @@ struct Error {
 struct Warning {
     qint64 line = -1;
     qint64 offset = -1;
-    QString detail;
+    QString detail; ///< English, for the CLI, logs and JSON: messageText(message, args) if coded
+    MessageCode message = MessageCode::None; ///< what the ui words in its language (STYLE 4)
+    QStringList args = {};                   ///< the message's names and numbers (message.h)
+
+    /// A warning whose detail is the English text of `message` with `args`.
+    static Warning coded(qint64 line, qint64 offset, MessageCode message, QStringList args = {})
+    {
+        Warning w{line, offset, messageText(message, args), message, std::move(args)};
+        return w;
+    }
 };
 
 /// A value or an Error (another error type where a module has its own, e.g. the archive's).

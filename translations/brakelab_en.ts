@@ -2009,6 +2009,275 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</translation>
     </message>
+    <message>
+        <source>bad checksum</source>
+        <translation>bad checksum</translation>
+    </message>
+    <message>
+        <source>no checksum</source>
+        <translation>no checksum</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>cut short</translation>
+    </message>
+    <message>
+        <source>too long</source>
+        <translation>too long</translation>
+    </message>
+    <message>
+        <source>malformed</source>
+        <translation>malformed</translation>
+    </message>
+    <message>
+        <source>This is not a VBOX .vbb file: it does not begin with “VBB”.</source>
+        <translation>This is not a VBOX .vbb file: it does not begin with “VBB”.</translation>
+    </message>
+    <message>
+        <source>The VBB file is of format version %1, which this version does not know (it reads versions 1 and 2).</source>
+        <translation>The VBB file is of format version %1, which this version does not know (it reads versions 1 and 2).</translation>
+    </message>
+    <message>
+        <source>A record of type %1 in the VBB file claims more than %2 bytes: the file is damaged here.</source>
+        <translation>A record of type %1 in the VBB file claims more than %2 bytes: the file is damaged here.</translation>
+    </message>
+    <message>
+        <source>A sample of channel group %1, which the VBB file never defines: the file is damaged here.</source>
+        <translation>A sample of channel group %1, which the VBB file never defines: the file is damaged here.</translation>
+    </message>
+    <message>
+        <source>The VBB header item “%1” has value type %2, whose size is not known: the file is damaged or of a newer kind.</source>
+        <translation>The VBB header item “%1” has value type %2, whose size is not known: the file is damaged or of a newer kind.</translation>
+    </message>
+    <message>
+        <source>A binary block of the VBB file has value type %1 (13 expected): the file is damaged here.</source>
+        <translation>A binary block of the VBB file has value type %1 (13 expected): the file is damaged here.</translation>
+    </message>
+    <message>
+        <source>The VBB file holds a record of type %1, which this version does not know: the file is damaged or of a newer kind.</source>
+        <translation>The VBB file holds a record of type %1, which this version does not know: the file is damaged or of a newer kind.</translation>
+    </message>
+    <message>
+        <source>Channel group %1 of the VBB file names channel %2, which the file never defines.</source>
+        <translation>Channel group %1 of the VBB file names channel %2, which the file never defines.</translation>
+    </message>
+    <message>
+        <source>The VBB channel “%1” has value type %2, which a sample cannot hold.</source>
+        <translation>The VBB channel “%1” has value type %2, which a sample cannot hold.</translation>
+    </message>
+    <message>
+        <source>Channel group %1 of the VBB file has no channels.</source>
+        <translation>Channel group %1 of the VBB file has no channels.</translation>
+    </message>
+    <message>
+        <source>The VBB file ends inside its header (%1 bytes): it was cut short.</source>
+        <translation>The VBB file ends inside its header (%1 bytes): it was cut short.</translation>
+    </message>
+    <message>
+        <source>The VBB file ends inside a record (type %1, %2 bytes of it): it was cut short; the samples before are kept.</source>
+        <translation>The VBB file ends inside a record (type %1, %2 bytes of it): it was cut short; the samples before are kept.</translation>
+    </message>
+    <message>
+        <source>The VBB file holds no sample with time, latitude and longitude (%1 samples of other channel groups, %2 rejected).</source>
+        <translation>The VBB file holds no sample with time, latitude and longitude (%1 samples of other channel groups, %2 rejected).</translation>
+    </message>
+    <message>
+        <source>%1 messages are not decoded by this version; they are skipped.</source>
+        <translation>%1 messages are not decoded by this version; they are skipped.</translation>
+    </message>
+    <message>
+        <source>%1 frame rejected: %2 (%3 bytes).</source>
+        <extracomment>a receiver frame rejected by the framer: protocol, reason, length</extracomment>
+        <translation>%1 frame rejected: %2 (%3 bytes).</translation>
+    </message>
+    <message>
+        <source>%1 unrecognised bytes skipped.</source>
+        <translation>%1 unrecognised bytes skipped.</translation>
+    </message>
+    <message>
+        <source>%1 %2 frames ignored: the log was read as %3.</source>
+        <translation>%1 %2 frames ignored: the log was read as %3.</translation>
+    </message>
+    <message>
+        <source>%1 further warnings are not listed.</source>
+        <translation>%1 further warnings are not listed.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 block has %3 bytes, at least %4 expected.</source>
+        <translation>%1 message rejected: the %2 block has %3 bytes, at least %4 expected.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 payload has %3 bytes, %4 expected.</source>
+        <translation>%1 message rejected: the %2 payload has %3 bytes, %4 expected.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the ExtEvent offset of %2 s is implausible.</source>
+        <translation>%1 message rejected: the ExtEvent offset of %2 s is implausible.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its length field %2 does not match the block of %3 bytes.</source>
+        <translation>%1 message rejected: its length field %2 does not match the block of %3 bytes.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its length field %2 does not match the frame of %3 bytes.</source>
+        <translation>%1 message rejected: its length field %2 does not match the frame of %3 bytes.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its time stamp (week %2, %3 ms) is implausible.</source>
+        <translation>%1 message rejected: its time stamp (week %2, %3 ms) is implausible.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %4-byte body of %2 (id %3) cannot be read.</source>
+        <translation>%1 message rejected: the %4-byte body of %2 (id %3) cannot be read.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: MARK%2TIME at week %3, %4 s (offset %5 s) is implausible.</source>
+        <translation>%1 message rejected: MARK%2TIME at week %3, %4 s (offset %5 s) is implausible.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its log header is malformed.</source>
+        <translation>%1 message rejected: its log header is malformed.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: bad CRC.</source>
+        <translation>%1 message rejected: bad CRC.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its log header is malformed or cut short.</source>
+        <translation>%1 message rejected: its log header is malformed or cut short.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 time of week %3 ms is beyond one week.</source>
+        <translation>%1 message rejected: the %2 time of week %3 ms is beyond one week.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: NAV-RELPOSNED version %2 with %3 payload bytes (version 0 with 40 or version 1 with 64 expected).</source>
+        <translation>%1 message rejected: NAV-RELPOSNED version %2 with %3 payload bytes (version 0 with 40 or version 1 with 64 expected).</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the TIM-TM2 rising edge at week %2, %3 ms + %4 ns is implausible.</source>
+        <translation>%1 message rejected: the TIM-TM2 rising edge at week %2, %3 ms + %4 ns is implausible.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: TIM-TM2 with the reserved time base 3.</source>
+        <translation>%1 message rejected: TIM-TM2 with the reserved time base 3.</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: a frame of %2 bytes is too short.</source>
+        <translation>%1 message rejected: a frame of %2 bytes is too short.</translation>
+    </message>
+    <message>
+        <source>SBF ExtEvent without a receiver clock bias (no PVT in the last 10 minutes): the event is taken in receiver time.</source>
+        <translation>SBF ExtEvent without a receiver clock bias (no PVT in the last 10 minutes): the event is taken in receiver time.</translation>
+    </message>
+    <message>
+        <source>UBX TIM-TM2 EXTINT%1: the edge count jumped from %2 to %3; %4 rising edge(s) were missed.</source>
+        <translation>UBX TIM-TM2 EXTINT%1: the edge count jumped from %2 to %3; %4 rising edge(s) were missed.</translation>
+    </message>
+    <message>
+        <source>UBX TIM-TM2 in UTC before the stream gave GPS−UTC: %1 s assumed.</source>
+        <translation>UBX TIM-TM2 in UTC before the stream gave GPS−UTC: %1 s assumed.</translation>
+    </message>
+    <message>
+        <source>The UBX TIM-TM2 time base is receiver time; it is taken as GPS time.</source>
+        <translation>The UBX TIM-TM2 time base is receiver time; it is taken as GPS time.</translation>
+    </message>
+    <message>
+        <source>The UBX stream has no GPS week or UTC date: times are GPS seconds of day.</source>
+        <translation>The UBX stream has no GPS week or UTC date: times are GPS seconds of day.</translation>
+    </message>
+    <message>
+        <source>NovAtel event input %1: no MARK%1TIME in the stream; the events are taken from the MARK%1POS header times.</source>
+        <translation>NovAtel event input %1: no MARK%1TIME in the stream; the events are taken from the MARK%1POS header times.</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1TIME with clock status %2 (not VALID): the event time may be off by the clock offset.</source>
+        <translation>NovAtel MARK%1TIME with clock status %2 (not VALID): the event time may be off by the clock offset.</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1TIME and MARK%1POS differ by %2 ms.</source>
+        <translation>NovAtel MARK%1TIME and MARK%1POS differ by %2 ms.</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1POS and MARK%1TIME differ by %2 ms.</source>
+        <translation>NovAtel MARK%1POS and MARK%1TIME differ by %2 ms.</translation>
+    </message>
+    <message>
+        <source>%1 logs with time status UNKNOWN were skipped.</source>
+        <translation>%1 logs with time status UNKNOWN were skipped.</translation>
+    </message>
+    <message>
+        <source>The NMEA date %1 disagrees with the date of the earlier sentences; the first date is kept.</source>
+        <translation>The NMEA date %1 disagrees with the date of the earlier sentences; the first date is kept.</translation>
+    </message>
+    <message>
+        <source>The NMEA stream has no date (no valid RMC or ZDA): times are GPS seconds of day.</source>
+        <translation>The NMEA stream has no date (no valid RMC or ZDA): times are GPS seconds of day.</translation>
+    </message>
+    <message>
+        <source>NMEA altitude without the geoid separation: the ellipsoidal height is unknown; the height channel is left empty.</source>
+        <translation>NMEA altitude without the geoid separation: the ellipsoidal height is unknown; the height channel is left empty.</translation>
+    </message>
+    <message>
+        <source>NMEA sentences without a checksum were accepted.</source>
+        <translation>NMEA sentences without a checksum were accepted.</translation>
+    </message>
+    <message>
+        <source>RTCM3 %1: the base station position changed; the first one is the origin of the local frame.</source>
+        <translation>RTCM3 %1: the base station position changed; the first one is the origin of the local frame.</translation>
+    </message>
+    <message>
+        <source>Row skipped: %1 is empty or invalid.</source>
+        <translation>Row skipped: %1 is empty or invalid.</translation>
+    </message>
+    <message>
+        <source>Row skipped: the time %1 s is repeated (also on line %2).</source>
+        <translation>Row skipped: the time %1 s is repeated (also on line %2).</translation>
+    </message>
+    <message>
+        <source>%1 rows skipped in all.</source>
+        <translation>%1 rows skipped in all.</translation>
+    </message>
+    <message>
+        <source>%1 brake trigger without an event time: the pedal event is taken at the sample time.</source>
+        <translation>%1 brake trigger without an event time: the pedal event is taken at the sample time.</translation>
+    </message>
+    <message>
+        <source>%1 brake trigger event time %2 s does not fit (0 &lt; t ≤ %3 s): the pedal event is taken at the sample time.</source>
+        <translation>%1 brake trigger event time %2 s does not fit (0 &lt; t ≤ %3 s): the pedal event is taken at the sample time.</translation>
+    </message>
+    <message>
+        <source>The date in the VBO header is invalid.</source>
+        <translation>The date in the VBO header is invalid.</translation>
+    </message>
+    <message>
+        <source>The VBO [column names] lack time, latitude or longitude.</source>
+        <translation>The VBO [column names] lack time, latitude or longitude.</translation>
+    </message>
+    <message>
+        <source>VBO row rejected: %1 of %2 columns; time, latitude or longitude unreadable.</source>
+        <translation>VBO row rejected: %1 of %2 columns; time, latitude or longitude unreadable.</translation>
+    </message>
+    <message>
+        <source>The %1 file has no date: times are GPS seconds of day.</source>
+        <translation>The %1 file has no date: times are GPS seconds of day.</translation>
+    </message>
+    <message>
+        <source>VBB sample rejected: time, latitude or longitude out of range.</source>
+        <translation>VBB sample rejected: time, latitude or longitude out of range.</translation>
+    </message>
+    <message>
+        <source>A pedal event without a valid time was ignored.</source>
+        <translation>A pedal event without a valid time was ignored.</translation>
+    </message>
+    <message>
+        <source>The pedal event at %1 s was ignored: it falls inside the run that started at %2 s.</source>
+        <translation>The pedal event at %1 s was ignored: it falls inside the run that started at %2 s.</translation>
+    </message>
+    <message>
+        <source>%1 epochs without time, position or speed, or out of time order, were not evaluated.</source>
+        <translation>%1 epochs without time, position or speed, or out of time order, were not evaluated.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -3148,6 +3417,14 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
         <translation>Distance correction from v_a0 = %1 to v&apos;0 = %2</translation>
+    </message>
+    <message>
+        <source>Messages from reading the log: %1</source>
+        <translation>Messages from reading the log: %1</translation>
+    </message>
+    <message>
+        <source>… and %1 more (brakelab-cli analyze lists them all)</source>
+        <translation>… and %1 more (brakelab-cli analyze lists them all)</translation>
     </message>
 </context>
 <context>

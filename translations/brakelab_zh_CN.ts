@@ -2000,6 +2000,275 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>没有规定的充分发出的平均减速度（未选择限值）：制动协调时间以本次测得的 MFDD %1 的 75% 为基准（7.4）。</translation>
     </message>
+    <message>
+        <source>bad checksum</source>
+        <translation>校验和错误</translation>
+    </message>
+    <message>
+        <source>no checksum</source>
+        <translation>缺少校验和</translation>
+    </message>
+    <message>
+        <source>cut short</source>
+        <translation>不完整</translation>
+    </message>
+    <message>
+        <source>too long</source>
+        <translation>过长</translation>
+    </message>
+    <message>
+        <source>malformed</source>
+        <translation>格式错误</translation>
+    </message>
+    <message>
+        <source>This is not a VBOX .vbb file: it does not begin with “VBB”.</source>
+        <translation>该文件不是 VBOX .vbb 文件：其开头不是“VBB”。</translation>
+    </message>
+    <message>
+        <source>The VBB file is of format version %1, which this version does not know (it reads versions 1 and 2).</source>
+        <translation>该 VBB 文件的格式版本为 %1，本版本不支持（可读取版本 1 和 2）。</translation>
+    </message>
+    <message>
+        <source>A record of type %1 in the VBB file claims more than %2 bytes: the file is damaged here.</source>
+        <translation>VBB 文件中类型为 %1 的记录声明长度超过 %2 字节：文件在此处已损坏。</translation>
+    </message>
+    <message>
+        <source>A sample of channel group %1, which the VBB file never defines: the file is damaged here.</source>
+        <translation>采样属于通道组 %1，但 VBB 文件中没有定义该通道组：文件在此处已损坏。</translation>
+    </message>
+    <message>
+        <source>The VBB header item “%1” has value type %2, whose size is not known: the file is damaged or of a newer kind.</source>
+        <translation>VBB 文件头条目“%1”的值类型为 %2，其长度未知：文件已损坏或为更新的格式。</translation>
+    </message>
+    <message>
+        <source>A binary block of the VBB file has value type %1 (13 expected): the file is damaged here.</source>
+        <translation>VBB 文件中的二进制块值类型为 %1（应为 13）：文件在此处已损坏。</translation>
+    </message>
+    <message>
+        <source>The VBB file holds a record of type %1, which this version does not know: the file is damaged or of a newer kind.</source>
+        <translation>VBB 文件含有类型为 %1 的记录，本版本不认识：文件已损坏或为更新的格式。</translation>
+    </message>
+    <message>
+        <source>Channel group %1 of the VBB file names channel %2, which the file never defines.</source>
+        <translation>VBB 文件的通道组 %1 引用了通道 %2，但文件中没有定义该通道。</translation>
+    </message>
+    <message>
+        <source>The VBB channel “%1” has value type %2, which a sample cannot hold.</source>
+        <translation>VBB 通道“%1”的值类型为 %2，采样中无法容纳该类型。</translation>
+    </message>
+    <message>
+        <source>Channel group %1 of the VBB file has no channels.</source>
+        <translation>VBB 文件的通道组 %1 不含任何通道。</translation>
+    </message>
+    <message>
+        <source>The VBB file ends inside its header (%1 bytes): it was cut short.</source>
+        <translation>VBB 文件在文件头中途结束（%1 字节）：文件不完整。</translation>
+    </message>
+    <message>
+        <source>The VBB file ends inside a record (type %1, %2 bytes of it): it was cut short; the samples before are kept.</source>
+        <translation>VBB 文件在记录中途结束（类型 %1，已有 %2 字节）：文件不完整；此前的采样均已保留。</translation>
+    </message>
+    <message>
+        <source>The VBB file holds no sample with time, latitude and longitude (%1 samples of other channel groups, %2 rejected).</source>
+        <translation>VBB 文件中没有同时含时间、纬度和经度的采样（其他通道组采样 %1 个，拒收 %2 个）。</translation>
+    </message>
+    <message>
+        <source>%1 messages are not decoded by this version; they are skipped.</source>
+        <translation>本版本不解码 %1 报文，已跳过。</translation>
+    </message>
+    <message>
+        <source>%1 frame rejected: %2 (%3 bytes).</source>
+        <extracomment>a receiver frame rejected by the framer: protocol, reason, length</extracomment>
+        <translation>%1 帧被拒收：%2（%3 字节）。</translation>
+    </message>
+    <message>
+        <source>%1 unrecognised bytes skipped.</source>
+        <translation>跳过了 %1 个无法识别的字节。</translation>
+    </message>
+    <message>
+        <source>%1 %2 frames ignored: the log was read as %3.</source>
+        <translation>忽略了 %1 个 %2 帧：该记录按 %3 格式读取。</translation>
+    </message>
+    <message>
+        <source>%1 further warnings are not listed.</source>
+        <translation>另有 %1 条提示未列出。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 block has %3 bytes, at least %4 expected.</source>
+        <translation>%1 报文被拒收：%2 数据块仅 %3 字节，至少应有 %4 字节。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 payload has %3 bytes, %4 expected.</source>
+        <translation>%1 报文被拒收：%2 数据长度为 %3 字节，应为 %4 字节。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the ExtEvent offset of %2 s is implausible.</source>
+        <translation>%1 报文被拒收：ExtEvent 时间偏移 %2 s 不合理。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its length field %2 does not match the block of %3 bytes.</source>
+        <translation>%1 报文被拒收：长度字段 %2 与 %3 字节的数据块不符。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its length field %2 does not match the frame of %3 bytes.</source>
+        <translation>%1 报文被拒收：长度字段 %2 与 %3 字节的帧不符。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its time stamp (week %2, %3 ms) is implausible.</source>
+        <translation>%1 报文被拒收：时间戳（第 %2 周，%3 ms）不合理。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %4-byte body of %2 (id %3) cannot be read.</source>
+        <translation>%1 报文被拒收：%2（编号 %3）的 %4 字节报文体无法解析。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: MARK%2TIME at week %3, %4 s (offset %5 s) is implausible.</source>
+        <translation>%1 报文被拒收：MARK%2TIME 的时间（第 %3 周，%4 s，偏移 %5 s）不合理。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its log header is malformed.</source>
+        <translation>%1 报文被拒收：日志头格式错误。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: bad CRC.</source>
+        <translation>%1 报文被拒收：CRC 校验错误。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: its log header is malformed or cut short.</source>
+        <translation>%1 报文被拒收：日志头格式错误或不完整。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the %2 time of week %3 ms is beyond one week.</source>
+        <translation>%1 报文被拒收：%2 的周内时 %3 ms 超过一周。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: NAV-RELPOSNED version %2 with %3 payload bytes (version 0 with 40 or version 1 with 64 expected).</source>
+        <translation>%1 报文被拒收：NAV-RELPOSNED 版本 %2、数据 %3 字节（应为版本 0 含 40 字节或版本 1 含 64 字节）。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: the TIM-TM2 rising edge at week %2, %3 ms + %4 ns is implausible.</source>
+        <translation>%1 报文被拒收：TIM-TM2 上升沿时间（第 %2 周，%3 ms + %4 ns）不合理。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: TIM-TM2 with the reserved time base 3.</source>
+        <translation>%1 报文被拒收：TIM-TM2 使用了保留的时间基准 3。</translation>
+    </message>
+    <message>
+        <source>%1 message rejected: a frame of %2 bytes is too short.</source>
+        <translation>%1 报文被拒收：%2 字节的帧过短。</translation>
+    </message>
+    <message>
+        <source>SBF ExtEvent without a receiver clock bias (no PVT in the last 10 minutes): the event is taken in receiver time.</source>
+        <translation>SBF ExtEvent 缺少接收机钟差（最近 10 分钟内无 PVT）：事件按接收机时间取用。</translation>
+    </message>
+    <message>
+        <source>UBX TIM-TM2 EXTINT%1: the edge count jumped from %2 to %3; %4 rising edge(s) were missed.</source>
+        <translation>UBX TIM-TM2 EXTINT%1：边沿计数由 %2 跳至 %3，漏记 %4 个上升沿。</translation>
+    </message>
+    <message>
+        <source>UBX TIM-TM2 in UTC before the stream gave GPS−UTC: %1 s assumed.</source>
+        <translation>UBX TIM-TM2 为 UTC 时间，而数据流尚未给出 GPS−UTC：按 %1 s 计。</translation>
+    </message>
+    <message>
+        <source>The UBX TIM-TM2 time base is receiver time; it is taken as GPS time.</source>
+        <translation>UBX TIM-TM2 的时间基准为接收机时间，按 GPS 时间取用。</translation>
+    </message>
+    <message>
+        <source>The UBX stream has no GPS week or UTC date: times are GPS seconds of day.</source>
+        <translation>UBX 数据流中没有 GPS 周或 UTC 日期：时间按 GPS 日内秒计。</translation>
+    </message>
+    <message>
+        <source>NovAtel event input %1: no MARK%1TIME in the stream; the events are taken from the MARK%1POS header times.</source>
+        <translation>NovAtel 事件输入 %1：数据流中没有 MARK%1TIME，事件时间取自 MARK%1POS 的日志头时间。</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1TIME with clock status %2 (not VALID): the event time may be off by the clock offset.</source>
+        <translation>NovAtel MARK%1TIME 的时钟状态为 %2（非 VALID）：事件时间可能偏差一个钟差。</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1TIME and MARK%1POS differ by %2 ms.</source>
+        <translation>NovAtel MARK%1TIME 与 MARK%1POS 相差 %2 ms。</translation>
+    </message>
+    <message>
+        <source>NovAtel MARK%1POS and MARK%1TIME differ by %2 ms.</source>
+        <translation>NovAtel MARK%1POS 与 MARK%1TIME 相差 %2 ms。</translation>
+    </message>
+    <message>
+        <source>%1 logs with time status UNKNOWN were skipped.</source>
+        <translation>时间状态为 UNKNOWN 的 %1 日志已跳过。</translation>
+    </message>
+    <message>
+        <source>The NMEA date %1 disagrees with the date of the earlier sentences; the first date is kept.</source>
+        <translation>NMEA 日期 %1 与此前语句的日期不一致；沿用最初的日期。</translation>
+    </message>
+    <message>
+        <source>The NMEA stream has no date (no valid RMC or ZDA): times are GPS seconds of day.</source>
+        <translation>NMEA 数据流中没有日期（无有效 RMC 或 ZDA）：时间按 GPS 日内秒计。</translation>
+    </message>
+    <message>
+        <source>NMEA altitude without the geoid separation: the ellipsoidal height is unknown; the height channel is left empty.</source>
+        <translation>NMEA 海拔缺少大地水准面差距：椭球高未知，高程通道留空。</translation>
+    </message>
+    <message>
+        <source>NMEA sentences without a checksum were accepted.</source>
+        <translation>已接受不带校验和的 NMEA 语句。</translation>
+    </message>
+    <message>
+        <source>RTCM3 %1: the base station position changed; the first one is the origin of the local frame.</source>
+        <translation>RTCM3 %1：基准站位置发生变化；以第一个位置作为局部坐标系原点。</translation>
+    </message>
+    <message>
+        <source>Row skipped: %1 is empty or invalid.</source>
+        <translation>已跳过该行：%1 为空或无效。</translation>
+    </message>
+    <message>
+        <source>Row skipped: the time %1 s is repeated (also on line %2).</source>
+        <translation>已跳过该行：时间 %1 s 重复（第 %2 行已有）。</translation>
+    </message>
+    <message>
+        <source>%1 rows skipped in all.</source>
+        <translation>共跳过 %1 行。</translation>
+    </message>
+    <message>
+        <source>%1 brake trigger without an event time: the pedal event is taken at the sample time.</source>
+        <translation>%1 制动触发没有事件时间：踏板事件按采样时刻取用。</translation>
+    </message>
+    <message>
+        <source>%1 brake trigger event time %2 s does not fit (0 &lt; t ≤ %3 s): the pedal event is taken at the sample time.</source>
+        <translation>%1 制动触发事件时间 %2 s 不在合理范围内（应大于 0 且不超过 %3 s）：踏板事件按采样时刻取用。</translation>
+    </message>
+    <message>
+        <source>The date in the VBO header is invalid.</source>
+        <translation>VBO 文件头中的日期无效。</translation>
+    </message>
+    <message>
+        <source>The VBO [column names] lack time, latitude or longitude.</source>
+        <translation>VBO 的 [column names] 缺少时间、纬度或经度列。</translation>
+    </message>
+    <message>
+        <source>VBO row rejected: %1 of %2 columns; time, latitude or longitude unreadable.</source>
+        <translation>VBO 数据行被拒收：仅 %1/%2 列，时间、纬度或经度无法读取。</translation>
+    </message>
+    <message>
+        <source>The %1 file has no date: times are GPS seconds of day.</source>
+        <translation>%1 文件中没有日期：时间按 GPS 日内秒计。</translation>
+    </message>
+    <message>
+        <source>VBB sample rejected: time, latitude or longitude out of range.</source>
+        <translation>VBB 采样被拒收：时间、纬度或经度超出范围。</translation>
+    </message>
+    <message>
+        <source>A pedal event without a valid time was ignored.</source>
+        <translation>已忽略一个没有有效时间的踏板事件。</translation>
+    </message>
+    <message>
+        <source>The pedal event at %1 s was ignored: it falls inside the run that started at %2 s.</source>
+        <translation>已忽略 %1 s 处的踏板事件：它位于 %2 s 开始的制动过程之内。</translation>
+    </message>
+    <message>
+        <source>%1 epochs without time, position or speed, or out of time order, were not evaluated.</source>
+        <translation>%1 个缺少时间、位置或速度，或时间顺序错乱的历元未参与评价。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -3134,6 +3403,14 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
         <translation>制动距离修正量：由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
+    </message>
+    <message>
+        <source>Messages from reading the log: %1</source>
+        <translation>读取记录时的提示：%1 条</translation>
+    </message>
+    <message>
+        <source>… and %1 more (brakelab-cli analyze lists them all)</source>
+        <translation>……另有 %1 条（brakelab-cli analyze 可列出全部）</translation>
     </message>
 </context>
 <context>

@@ -292,6 +292,17 @@ QString Labels::errorText(core::ErrorCode code)
     return tr("No braking run could be evaluated in this file.");
 }
 
+QString Labels::warningDetail(const core::Warning &w)
+{
+    const QString what = w.message == core::MessageCode::None ? w.detail
+                                                               : message(w.message, w.args);
+    if (w.line >= 0)
+        return tr("Line %1: %2").arg(w.line).arg(what);
+    if (w.offset >= 0)
+        return tr("Byte offset %1: %2").arg(w.offset).arg(what);
+    return what;
+}
+
 QString Labels::errorDetail(const core::Error &e)
 {
     const QString what = e.message == core::MessageCode::None ? e.detail
@@ -346,6 +357,22 @@ QString sourceNumber(const QStringList &args)
 QString roles(const QString &names)
 {
     return names.split(QLatin1String(" or ")).join(Labels::tr(" or "));
+}
+
+/// The framer's reason for a reject (core rejectReasonName), in the words of the interface.
+QString rejectReason(const QString &name)
+{
+    if (name == QLatin1String("bad checksum"))
+        return Labels::tr("bad checksum");
+    if (name == QLatin1String("no checksum"))
+        return Labels::tr("no checksum");
+    if (name == QLatin1String("truncated"))
+        return Labels::tr("cut short");
+    if (name == QLatin1String("too long"))
+        return Labels::tr("too long");
+    if (name == QLatin1String("malformed"))
+        return Labels::tr("malformed");
+    return name;
 }
 
 } // namespace
@@ -708,6 +735,131 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "none has a height. BrakeLab can still convert the horizontal track to a run "
                   "CSV (brakelab-cli convert).")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbNotVbb:
+        return tr("This is not a VBOX .vbb file: it does not begin with “VBB”.");
+    case MessageCode::VbbVersion:
+        return tr("The VBB file is of format version %1, which this version does not know (it reads versions 1 and 2).").arg(arg(a, 0));
+    case MessageCode::VbbRecordTooLong:
+        return tr("A record of type %1 in the VBB file claims more than %2 bytes: the file is damaged here.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbUnknownGroup:
+        return tr("A sample of channel group %1, which the VBB file never defines: the file is damaged here.").arg(arg(a, 0));
+    case MessageCode::VbbValueTypeSize:
+        return tr("The VBB header item “%1” has value type %2, whose size is not known: the file is damaged or of a newer kind.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbDumpType:
+        return tr("A binary block of the VBB file has value type %1 (13 expected): the file is damaged here.").arg(arg(a, 0));
+    case MessageCode::VbbRecordType:
+        return tr("The VBB file holds a record of type %1, which this version does not know: the file is damaged or of a newer kind.").arg(arg(a, 0));
+    case MessageCode::VbbGroupChannel:
+        return tr("Channel group %1 of the VBB file names channel %2, which the file never defines.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbChannelType:
+        return tr("The VBB channel “%1” has value type %2, which a sample cannot hold.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbGroupEmpty:
+        return tr("Channel group %1 of the VBB file has no channels.").arg(arg(a, 0));
+    case MessageCode::VbbEndsInHeader:
+        return tr("The VBB file ends inside its header (%1 bytes): it was cut short.").arg(arg(a, 0));
+    case MessageCode::VbbEndsInRecord:
+        return tr("The VBB file ends inside a record (type %1, %2 bytes of it): it was cut short; the samples before are kept.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::VbbNoSample:
+        return tr("The VBB file holds no sample with time, latitude and longitude (%1 samples of other channel groups, %2 rejected).").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnProtocolNotDecoded:
+        return tr("%1 messages are not decoded by this version; they are skipped.").arg(arg(a, 0));
+    case MessageCode::WarnFrameRejected:
+        //: a receiver frame rejected by the framer: protocol, reason, length
+        return tr("%1 frame rejected: %2 (%3 bytes).").arg(arg(a, 0), rejectReason(arg(a, 1)), arg(a, 2));
+    case MessageCode::WarnBytesSkipped:
+        return tr("%1 unrecognised bytes skipped.").arg(arg(a, 0));
+    case MessageCode::WarnFramesIgnored:
+        return tr("%1 %2 frames ignored: the log was read as %3.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::WarnFurtherWarnings:
+        return tr("%1 further warnings are not listed.").arg(arg(a, 0));
+    case MessageCode::RejectTooShort:
+        return tr("%1 message rejected: the %2 block has %3 bytes, at least %4 expected.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectWrongLength:
+        return tr("%1 message rejected: the %2 payload has %3 bytes, %4 expected.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectSbfEventOffset:
+        return tr("%1 message rejected: the ExtEvent offset of %2 s is implausible.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::RejectBlockLength:
+        return tr("%1 message rejected: its length field %2 does not match the block of %3 bytes.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectFrameLength:
+        return tr("%1 message rejected: its length field %2 does not match the frame of %3 bytes.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectTimeStamp:
+        return tr("%1 message rejected: its time stamp (week %2, %3 ms) is implausible.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectNovatelBody:
+        return tr("%1 message rejected: the %4-byte body of %2 (id %3) cannot be read.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectNovatelMarkTime:
+        return tr("%1 message rejected: MARK%2TIME at week %3, %4 s (offset %5 s) is implausible.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3), arg(a, 4));
+    case MessageCode::RejectMalformedHeader:
+        return tr("%1 message rejected: its log header is malformed.").arg(arg(a, 0));
+    case MessageCode::RejectBadCrc:
+        return tr("%1 message rejected: bad CRC.").arg(arg(a, 0));
+    case MessageCode::RejectTruncatedHeader:
+        return tr("%1 message rejected: its log header is malformed or cut short.").arg(arg(a, 0));
+    case MessageCode::RejectUbxItow:
+        return tr("%1 message rejected: the %2 time of week %3 ms is beyond one week.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectUbxRelposned:
+        return tr("%1 message rejected: NAV-RELPOSNED version %2 with %3 payload bytes (version 0 with 40 or version 1 with 64 expected).").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::RejectUbxTm2Edge:
+        return tr("%1 message rejected: the TIM-TM2 rising edge at week %2, %3 ms + %4 ns is implausible.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::RejectUbxTm2TimeBase:
+        return tr("%1 message rejected: TIM-TM2 with the reserved time base 3.").arg(arg(a, 0));
+    case MessageCode::RejectFrameTooShort:
+        return tr("%1 message rejected: a frame of %2 bytes is too short.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnSbfNoClockBias:
+        return tr("SBF ExtEvent without a receiver clock bias (no PVT in the last 10 minutes): the event is taken in receiver time.");
+    case MessageCode::WarnUbxEdgesMissed:
+        return tr("UBX TIM-TM2 EXTINT%1: the edge count jumped from %2 to %3; %4 rising edge(s) were missed.").arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::WarnUbxTm2Utc:
+        return tr("UBX TIM-TM2 in UTC before the stream gave GPS−UTC: %1 s assumed.").arg(arg(a, 0));
+    case MessageCode::WarnUbxTm2ReceiverTime:
+        return tr("The UBX TIM-TM2 time base is receiver time; it is taken as GPS time.");
+    case MessageCode::WarnUbxNoDate:
+        return tr("The UBX stream has no GPS week or UTC date: times are GPS seconds of day.");
+    case MessageCode::WarnNovatelMarkFromPos:
+        return tr("NovAtel event input %1: no MARK%1TIME in the stream; the events are taken from the MARK%1POS header times.").arg(arg(a, 0));
+    case MessageCode::WarnNovatelMarkClock:
+        return tr("NovAtel MARK%1TIME with clock status %2 (not VALID): the event time may be off by the clock offset.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelMarkTimePos:
+        return tr("NovAtel MARK%1TIME and MARK%1POS differ by %2 ms.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelMarkPosTime:
+        return tr("NovAtel MARK%1POS and MARK%1TIME differ by %2 ms.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnNovatelUnknownTime:
+        return tr("%1 logs with time status UNKNOWN were skipped.").arg(arg(a, 0));
+    case MessageCode::WarnNmeaDateJump:
+        return tr("The NMEA date %1 disagrees with the date of the earlier sentences; the first date is kept.").arg(arg(a, 0));
+    case MessageCode::WarnNmeaNoDate:
+        return tr("The NMEA stream has no date (no valid RMC or ZDA): times are GPS seconds of day.");
+    case MessageCode::WarnNmeaNoSeparation:
+        return tr("NMEA altitude without the geoid separation: the ellipsoidal height is unknown; the height channel is left empty.");
+    case MessageCode::WarnNmeaNoChecksum:
+        return tr("NMEA sentences without a checksum were accepted.");
+    case MessageCode::WarnStationMoved:
+        return tr("RTCM3 %1: the base station position changed; the first one is the origin of the local frame.").arg(arg(a, 0));
+    case MessageCode::WarnCsvRowInvalid:
+        return tr("Row skipped: %1 is empty or invalid.").arg(arg(a, 0));
+    case MessageCode::WarnCsvRowDuplicate:
+        return tr("Row skipped: the time %1 s is repeated (also on line %2).").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnRowsSkipped:
+        return tr("%1 rows skipped in all.").arg(arg(a, 0));
+    case MessageCode::WarnVboxNoEventTime:
+        return tr("%1 brake trigger without an event time: the pedal event is taken at the sample time.").arg(arg(a, 0));
+    case MessageCode::WarnVboxEventTimeUnfit:
+        return tr("%1 brake trigger event time %2 s does not fit (0 < t ≤ %3 s): the pedal event is taken at the sample time.").arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::WarnVboHeaderDate:
+        return tr("The date in the VBO header is invalid.");
+    case MessageCode::WarnVboColumns:
+        return tr("The VBO [column names] lack time, latitude or longitude.");
+    case MessageCode::WarnVboRowRejected:
+        return tr("VBO row rejected: %1 of %2 columns; time, latitude or longitude unreadable.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnFileNoDate:
+        return tr("The %1 file has no date: times are GPS seconds of day.").arg(arg(a, 0));
+    case MessageCode::WarnVbbSampleRange:
+        return tr("VBB sample rejected: time, latitude or longitude out of range.");
+    case MessageCode::WarnPedalNoTime:
+        return tr("A pedal event without a valid time was ignored.");
+    case MessageCode::WarnPedalInsideRun:
+        return tr("The pedal event at %1 s was ignored: it falls inside the run that started at %2 s.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::WarnEpochsSkipped:
+        return tr("%1 epochs without time, position or speed, or out of time order, were not evaluated.").arg(arg(a, 0));
     }
     return QString();
 }

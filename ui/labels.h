@@ -51,6 +51,9 @@ public:
     /// "Byte offset 4096: …"): message() of its code, or the core's English detail where the error
     /// carries no code.
     static QString errorDetail(const core::Error &e);
+    /// A decoder's or the evaluation's warning with its line or byte offset, in the language of
+    /// the interface (an uncoded warning keeps the core's English).
+    static QString warningDetail(const core::Warning &w);
     /// The words of a core message (core/message.h) with its arguments; empty for None.
     static QString message(core::MessageCode code, const QStringList &args);
     static QString transmission(const QString &key); ///< "manual", "automatic", "other"

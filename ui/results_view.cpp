@@ -160,6 +160,7 @@ void ResultsView::setRun(const core::RecordedRun &log, const core::BrakeRunResul
     m_format = log.format;
     m_originSource = log.originSource;
     m_rejected = log.rejectedMessages;
+    m_warnings = log.warnings;
     m_absoluteTime = log.absoluteTime;
     m_preset = preset ? std::optional<core::LimitPreset>(*preset) : std::nullopt;
     m_presetName = presetName;
@@ -618,6 +619,24 @@ void ResultsView::rebuild()
             it->setFirstColumnSpanned(true);
         }
     }
+    // ---- What reading the log found (rejected messages, gaps, the time base) -----------------
+    if (!m_warnings.empty()) {
+        QTreeWidgetItem *dec = section(tr("Messages from reading the log: %1").arg(m_warnings.size()));
+        dec->setData(ColItem, KeyRole, QStringLiteral("decoding"));
+        constexpr std::size_t kShown = 100; // the decoder stores at most 200 and counts the rest
+        for (std::size_t i = 0; i < std::min(m_warnings.size(), kShown); ++i) {
+            auto *it = new QTreeWidgetItem(dec, {Labels::warningDetail(m_warnings[i])});
+            it->setData(ColItem, KeyRole, QStringLiteral("decoding:%1").arg(i));
+            it->setFirstColumnSpanned(true);
+        }
+        if (m_warnings.size() > kShown) {
+            auto *it = new QTreeWidgetItem(
+                dec, {tr("… and %1 more (brakelab-cli analyze lists them all)")
+                          .arg(m_warnings.size() - kShown)});
+            it->setFirstColumnSpanned(true);
+        }
+        dec->setExpanded(m_warnings.size() <= 5);
+    }
 }
 
 QTreeWidgetItem *ResultsView::find(const QString &key) const
@@ -667,6 +686,14 @@ QStringList ResultsView::deviationTexts() const
 {
     QStringList out;
     for (int i = 0; const QTreeWidgetItem *it = find(QStringLiteral("deviation:%1").arg(i)); ++i)
+        out << it->text(ColItem);
+    return out;
+}
+
+QStringList ResultsView::decodingTexts() const
+{
+    QStringList out;
+    for (int i = 0; const QTreeWidgetItem *it = find(QStringLiteral("decoding:%1").arg(i)); ++i)
         out << it->text(ColItem);
     return out;
 }

@@ -45,6 +45,8 @@ public:
     QStringList noteTexts() const;
     /// The deviations section's lines (ISO 15037-2 5.1).
     QStringList deviationTexts() const;
+    /// The lines of "Messages from reading the log", in order (for tests).
+    QStringList decodingTexts() const;
     QString bannerText() const;
     QTreeWidget *tree() const { return m_tree; }
 
@@ -64,6 +66,7 @@ private:
     QString m_format;
     core::OriginSource m_originSource = core::OriginSource::Unknown;
     qint64 m_rejected = 0;
+    std::vector<core::Warning> m_warnings; ///< the decoder's, as the log has them
     bool m_absoluteTime = false;
     std::optional<core::LimitPreset> m_preset;
     QString m_presetName;

@@ -665,19 +665,16 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     int runNumber = 0;          // runs cut by the link keep their number, as live
     for (const EventMark &ev : events) {
         if (!std::isfinite(ev.timeS)) {
-            out.warnings.push_back({ev.sourceLine, ev.sourceOffset,
-                                    QStringLiteral("pedal event without a valid time ignored")});
+            out.warnings.push_back(
+                Warning::coded(ev.sourceLine, ev.sourceOffset, MessageCode::WarnPedalNoTime));
             continue;
         }
         if (ev.timeS <= busyUntil) {
             // A run starts after the previous run's stop: switch bounce or a second press while
             // the vehicle is still braking belongs to the run in progress.
-            out.warnings.push_back(
-                {ev.sourceLine, ev.sourceOffset,
-                 QStringLiteral("pedal event at %1 s ignored: it falls inside the run started at "
-                                "%2 s")
-                     .arg(ev.timeS, 0, 'f', 3)
-                     .arg(lastPedal, 0, 'f', 3)});
+            out.warnings.push_back(Warning::coded(
+                ev.sourceLine, ev.sourceOffset, MessageCode::WarnPedalInsideRun,
+                {QString::number(ev.timeS, 'f', 3), QString::number(lastPedal, 'f', 3)}));
             continue;
         }
         const std::size_t n = c.t.size();

@@ -138,10 +138,8 @@ RawChannels selectEpochs(const RecordedRun &log, std::vector<Warning> &warnings)
         lastTime = ep.timeS;
     }
     if (skipped > 0)
-        warnings.push_back({firstSkippedLine, -1,
-                            QStringLiteral("%1 epochs without time, position or speed, or out of "
-                                           "time order, were not evaluated")
-                                .arg(skipped)});
+        warnings.push_back(Warning::coded(firstSkippedLine, -1, MessageCode::WarnEpochsSkipped,
+                                          {QString::number(skipped)}));
     return raw;
 }
 

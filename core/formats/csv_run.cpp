@@ -164,9 +164,8 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                 bad = c;
         if (bad >= 0) {
             if (skippedRows++ < 20)
-                run.warnings.push_back({lineNo, offset,
-                                        QStringLiteral("row skipped: empty or invalid %1")
-                                            .arg(q(kNames[std::size_t(bad)]))});
+                run.warnings.push_back(Warning::coded(lineNo, offset, MessageCode::WarnCsvRowInvalid,
+                                                      {q(kNames[std::size_t(bad)])}));
             continue;
         }
         ep.timeS = v[kTime];
@@ -200,11 +199,9 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                                     lineNo, offset);
             if (ep.timeS == prev.timeS) {
                 if (skippedRows++ < 20)
-                    run.warnings.push_back({lineNo, offset,
-                                            QStringLiteral("row skipped: duplicate time %1 s "
-                                                           "(also on line %2)")
-                                                .arg(ep.timeS, 0, 'f', 4)
-                                                .arg(prev.sourceLine)});
+                    run.warnings.push_back(Warning::coded(
+                        lineNo, offset, MessageCode::WarnCsvRowDuplicate,
+                        {QString::number(ep.timeS, 'f', 4), QString::number(prev.sourceLine)}));
                 continue;
             }
         }
@@ -215,7 +212,8 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                             haveMagic ? MessageCode::CsvNoHeader : MessageCode::CsvEmpty, {},
                             lineNo);
     if (skippedRows > 20)
-        run.warnings.push_back({-1, -1, QStringLiteral("%1 rows skipped in all").arg(skippedRows)});
+        run.warnings.push_back(
+            Warning::coded(-1, -1, MessageCode::WarnRowsSkipped, {QString::number(skippedRows)}));
     run.rejectedMessages = skippedRows;
     if (run.epochs.empty())
         return Error::coded(ErrorCode::NoData, MessageCode::CsvNoDataRow, {}, lineNo);

@@ -129,7 +129,18 @@ struct DecodeContext {
     std::vector<std::function<void(DecodeContext &)>> finishHooks;
 
     /// Store a warning (capped at options.maxWarnings).
-    void warn(qint64 line, qint64 offset, const QString &detail, OnceTag tag = OnceTag::None);
+    void warn(Warning w, OnceTag tag = OnceTag::None);
+    /// An uncoded warning: the application shows `detail` as it is (English).
+    void warn(qint64 line, qint64 offset, const QString &detail, OnceTag tag = OnceTag::None)
+    {
+        warn(Warning{line, offset, detail}, tag);
+    }
+    /// Store a coded warning: its English text is messageText(code, args) (core/message.h).
+    void warn(qint64 line, qint64 offset, MessageCode code, QStringList args = {},
+              OnceTag tag = OnceTag::None)
+    {
+        warn(Warning::coded(line, offset, code, std::move(args)), tag);
+    }
     /// True the first time `tag` is asked for in this stream.
     bool firstTime(OnceTag tag)
     {
@@ -139,12 +150,16 @@ struct DecodeContext {
         return first;
     }
     /// warn() the first time `tag` occurs in this stream.
-    void warnOnce(OnceTag tag, qint64 line, qint64 offset, const QString &detail)
+    void warnOnce(OnceTag tag, qint64 line, qint64 offset, MessageCode code, QStringList args = {})
     {
         if (firstTime(tag))
-            warn(line, offset, detail, tag);
+            warn(line, offset, code, std::move(args), tag);
     }
-    /// Count a reject and warn: "<KIND> at offset N: detail".
+    /// Count a reject and warn "<KIND> message rejected: why". `why` is one of the Reject* codes
+    /// of message.h; `args` are its arguments after the protocol's name, which reject() puts
+    /// first.
+    void reject(const Frame &frame, MessageCode why, QStringList args = {});
+    /// An uncoded reject: "<KIND> message rejected: detail" (English in the application too).
     void reject(const Frame &frame, const QString &detail);
     /// Count a recognised frame without a decoder (one warning per protocol kind).
     void unsupported(const Frame &frame);

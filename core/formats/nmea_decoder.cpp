@@ -492,12 +492,11 @@ void anchorDate(NmeaState &st, DecodeContext &ctx, const CalendarDate &date, qin
     const qint64 day = daysFromCivil(date.year, date.month, date.day) - floorDivDay(key);
     if (st.anchored) {
         if (day != st.baseDay && ctx.firstTime(OnceTag::NmeaDateJump)) {
-            ctx.warn(frame.line, frame.offset,
-                     QStringLiteral("NMEA date %1-%2-%3 disagrees with the date of the earlier "
-                                    "sentences; kept the first date")
-                         .arg(date.year)
-                         .arg(date.month, 2, 10, QLatin1Char('0'))
-                         .arg(date.day, 2, 10, QLatin1Char('0')),
+            ctx.warn(frame.line, frame.offset, MessageCode::WarnNmeaDateJump,
+                     {QStringLiteral("%1-%2-%3")
+                          .arg(date.year)
+                          .arg(date.month, 2, 10, QLatin1Char('0'))
+                          .arg(date.day, 2, 10, QLatin1Char('0'))},
                      OnceTag::NmeaDateJump);
         }
         return;
@@ -561,9 +560,7 @@ void finishNmea(DecodeContext &ctx)
         st->todMode = true;
         if (ctx.timeMode == TimeMode::Unknown)
             ctx.timeMode = TimeMode::SecondsOfDay;
-        ctx.warn(-1, -1,
-                 QStringLiteral("NMEA stream has no date (no valid RMC/ZDA): times are GPS "
-                                "seconds of day"));
+        ctx.warn(-1, -1, MessageCode::WarnNmeaNoDate);
     }
     releaseHeld(*st, ctx);
 }
@@ -621,8 +618,7 @@ void ellipsoidalHeight(DecodeContext &ctx, const Frame &frame, EpochPart &p, con
         p.heightM = a + s;
     } else if (std::isfinite(a)) {
         ctx.warnOnce(OnceTag::NmeaNoSeparation, frame.line, frame.offset,
-                     QStringLiteral("NMEA altitude without geoid separation: ellipsoidal height "
-                                    "unknown, up left empty"));
+                     MessageCode::WarnNmeaNoSeparation);
     }
 }
 
@@ -683,7 +679,7 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
     const char *e = frame.bytes.data() + frame.bytes.size() - (frame.checksumPresent ? 3 : 0);
     if (!frame.checksumPresent)
         ctx.warnOnce(OnceTag::NmeaNoChecksum, frame.line, frame.offset,
-                     QStringLiteral("NMEA sentences without checksum accepted"));
+                     MessageCode::WarnNmeaNoChecksum);
     if (e <= b)
         return;
     Fields f;

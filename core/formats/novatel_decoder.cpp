@@ -50,9 +50,7 @@ NovatelState &stateOf(DecodeContext &ctx)
                 if (in.anyMarkTime || in.posEvents.empty())
                     continue;
                 c.warn(in.posEvents.front().sourceLine, in.posEvents.front().sourceOffset,
-                    QStringLiteral("NovAtel mark input %1: no MARK%1TIME in the stream, "
-                                   "events taken from the MARK%1POS header times")
-                        .arg(ch));
+                       MessageCode::WarnNovatelMarkFromPos, {QString::number(ch)});
                 for (const EventMark &m : in.posEvents)
                     c.assembler.event(m);
                 in.posEvents.clear();
@@ -104,11 +102,9 @@ EpochPart basePart(const Log &log, qint64 timeNs)
 void rejectBody(const Log &log, DecodeContext &ctx, const char *what)
 {
     // DecodeContext::reject prefixes the frame kind.
-    ctx.reject(log.frame,
-        QStringLiteral("%1 (id %2): body of %3 bytes does not parse")
-            .arg(QLatin1StringView(what))
-            .arg(log.header.messageId)
-            .arg(log.body.size()));
+    ctx.reject(log.frame, MessageCode::RejectNovatelBody,
+               {QLatin1String(what), QString::number(log.header.messageId),
+                QString::number(log.body.size())});
 }
 
 /// Position part of BESTPOS / BESTNAV.
@@ -214,24 +210,17 @@ void handleMarkTime(const Log &log, DecodeContext &ctx, NovatelState &st)
     const int ch = novatelMarkChannel(log.header.messageId);
     if (m->week == 0 || m->week >= 10000 || !(m->secondsS >= 0.0 && m->secondsS <= 604801.0)
         || !(std::abs(m->offsetS) < 1000.0)) {
-        ctx.reject(log.frame,
-            QStringLiteral("MARK%1TIME at week %2, %3 s (offset %4 s) is "
-                           "implausible")
-                .arg(ch)
-                .arg(m->week)
-                .arg(m->secondsS)
-                .arg(m->offsetS));
+        ctx.reject(log.frame, MessageCode::RejectNovatelMarkTime,
+                   {QString::number(ch), QString::number(m->week), argNumber(m->secondsS),
+                    argNumber(m->offsetS)});
         return;
     }
     // GPS = receiver seconds - receiver clock offset (MARKxTIME log reference).
     const qint64 ns
         = qint64(m->week) * kNsPerWeek + std::llround((m->secondsS - m->offsetS) * double(kNsPerS));
     if (m->clockStatus != novatel::kClockValid)
-        ctx.warn(log.frame.line, log.frame.offset,
-            QStringLiteral("NovAtel MARK%1TIME with clock status %2 (not VALID): event time "
-                           "may be off by the clock offset")
-                .arg(ch)
-                .arg(m->clockStatus));
+        ctx.warn(log.frame.line, log.frame.offset, MessageCode::WarnNovatelMarkClock,
+                 {QString::number(ch), QString::number(m->clockStatus)});
     EventMark mark;
     mark.timeS = double(ns) / double(kNsPerS);
     mark.channel = ch;
@@ -246,10 +235,9 @@ void handleMarkTime(const Log &log, DecodeContext &ctx, NovatelState &st)
     if (in.lastPosNs >= 0 && !in.posPaired && std::llabs(in.lastPosNs - ns) < kMarkPairWindowNs) {
         in.posPaired = in.timePaired = true;
         if (std::llabs(in.lastPosNs - ns) > kMarkCrossCheckNs)
-            ctx.warn(log.frame.line, log.frame.offset,
-                QStringLiteral("NovAtel MARK%1TIME and MARK%1POS differ by %2 ms")
-                    .arg(ch)
-                    .arg(double(ns - in.lastPosNs) / double(kNsPerMs), 0, 'f', 3));
+            ctx.warn(log.frame.line, log.frame.offset, MessageCode::WarnNovatelMarkTimePos,
+                     {QString::number(ch),
+                      QString::number(double(ns - in.lastPosNs) / double(kNsPerMs), 'f', 3)});
     }
     ctx.used(log.frame);
 }
@@ -269,10 +257,9 @@ void handleMarkPos(const Log &log, DecodeContext &ctx, NovatelState &st, qint64 
         && std::llabs(in.lastTimeNs - timeNs) < kMarkPairWindowNs) {
         in.posPaired = in.timePaired = true;
         if (std::llabs(in.lastTimeNs - timeNs) > kMarkCrossCheckNs)
-            ctx.warn(log.frame.line, log.frame.offset,
-                QStringLiteral("NovAtel MARK%1POS and MARK%1TIME differ by %2 ms")
-                    .arg(ch)
-                    .arg(double(timeNs - in.lastTimeNs) / double(kNsPerMs), 0, 'f', 3));
+            ctx.warn(log.frame.line, log.frame.offset, MessageCode::WarnNovatelMarkPosTime,
+                     {QString::number(ch),
+                      QString::number(double(timeNs - in.lastTimeNs) / double(kNsPerMs), 'f', 3)});
     }
     if (!in.anyMarkTime) {
         EventMark mark;
@@ -315,10 +302,8 @@ void handleLog(const Log &log, DecodeContext &ctx)
     if (!h.timeUsable()) {
         ++ctx.ignoredMessages;
         if (ctx.firstTime(OnceTag::NovatelUnknownTime))
-            ctx.warn(log.frame.line, log.frame.offset,
-                QStringLiteral("%1 logs with time status UNKNOWN skipped")
-                    .arg(QLatin1StringView(kindText(log.frame))),
-                OnceTag::NovatelUnknownTime);
+            ctx.warn(log.frame.line, log.frame.offset, MessageCode::WarnNovatelUnknownTime,
+                     {QLatin1String(kindText(log.frame))}, OnceTag::NovatelUnknownTime);
         return;
     }
     const qint64 timeNs = headerGpsNs(h);
@@ -348,12 +333,12 @@ void handleNovatelAsciiFrame(const Frame &frame, DecodeContext &ctx)
 {
     const auto log = parseNovatelAsciiLog(frame.bytes);
     if (!log) {
-        ctx.reject(frame, QStringLiteral("malformed log header"));
+        ctx.reject(frame, MessageCode::RejectMalformedHeader);
         return;
     }
     if (!log->crcValid) {
         // The framer verified the CRC already; this only guards a caller that did not.
-        ctx.reject(frame, QStringLiteral("bad CRC"));
+        ctx.reject(frame, MessageCode::RejectBadCrc);
         return;
     }
     handleLog(Log { frame, log->header, log->body, false }, ctx);
@@ -364,7 +349,7 @@ void handleNovatelBinaryFrame(const Frame &frame, DecodeContext &ctx)
     ctx.cutSensitive = true;
     const auto header = parseNovatelBinaryHeader(frame.bytes);
     if (!header) {
-        ctx.reject(frame, QStringLiteral("malformed or truncated log header"));
+        ctx.reject(frame, MessageCode::RejectTruncatedHeader);
         return;
     }
     handleLog(

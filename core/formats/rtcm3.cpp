@@ -62,8 +62,8 @@ void handleRtcm3Frame(const Frame &frame, DecodeContext &ctx)
                 || std::abs(arp->lonDeg - ctx.stationOrigin->lonDeg) > 1e-5
                 || std::abs(arp->heightM - ctx.stationOrigin->heightM) > 1.0))
             ctx.warnOnce(OnceTag::StationMoved, frame.line, frame.offset,
-                         QStringLiteral("RTCM3 %1: base station position changed; the first one "
-                                        "is the ENU origin").arg(rtcm3MessageNumber(frame.bytes)));
+                         MessageCode::WarnStationMoved,
+                         {QString::number(rtcm3MessageNumber(frame.bytes))});
         if (!ctx.stationOrigin)
             ctx.stationOrigin = arp;
         ctx.used(frame);

@@ -113,12 +113,10 @@ int fixQualityOf(int type)
     }
 }
 
-QString tooShort(const char *name, qsizetype got, qsizetype need)
+/// The arguments of MessageCode::RejectTooShort after the protocol.
+QStringList tooShort(const char *name, qsizetype got, qsizetype need)
 {
-    return QStringLiteral("%1 block of %2 bytes, at least %3 expected")
-        .arg(QLatin1StringView(name))
-        .arg(got)
-        .arg(need);
+    return {QLatin1String(name), QString::number(got), QString::number(need)};
 }
 
 EpochPart basePart(const Frame &frame, qint64 timeNs)
@@ -184,8 +182,8 @@ void handlePvt(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64
 {
     constexpr qsizetype kMinBytes = 85; // revision 0: up to AlertFlag
     if (frame.bytes.size() < kMinBytes) {
-        ctx.reject(frame, tooShort(cartesian ? "PVTCartesian" : "PVTGeodetic", frame.bytes.size(),
-                                   kMinBytes));
+        ctx.reject(frame, MessageCode::RejectTooShort,
+                   tooShort(cartesian ? "PVTCartesian" : "PVTGeodetic", frame.bytes.size(), kMinBytes));
         return;
     }
     const int type = r.u1(14) & 0x0F;
@@ -227,7 +225,7 @@ void handleAttEuler(const Frame &frame, const LeReader &r, DecodeContext &ctx, q
 {
     constexpr qsizetype kMinBytes = 24; // up to Heading
     if (frame.bytes.size() < kMinBytes) {
-        ctx.reject(frame, tooShort("AttEuler", frame.bytes.size(), kMinBytes));
+        ctx.reject(frame, MessageCode::RejectTooShort, tooShort("AttEuler", frame.bytes.size(), kMinBytes));
         return;
     }
     const double heading = r.f4(20);
@@ -246,22 +244,21 @@ void handleExtEvent(const Frame &frame, const LeReader &r, DecodeContext &ctx, S
 {
     constexpr qsizetype kMinBytes = 28; // up to RxClkBias
     if (frame.bytes.size() < kMinBytes) {
-        ctx.reject(frame, tooShort("ExtEvent", frame.bytes.size(), kMinBytes));
+        ctx.reject(frame, MessageCode::RejectTooShort, tooShort("ExtEvent", frame.bytes.size(), kMinBytes));
         return;
     }
     const quint8 source = r.u1(14);
     const double offsetS = r.f4(16);
     double biasS = r.f8(20);
     if (!std::isfinite(offsetS) || std::abs(offsetS) > 1.0) {
-        ctx.reject(frame, QStringLiteral("ExtEvent offset %1 s is implausible").arg(offsetS));
+        ctx.reject(frame, MessageCode::RejectSbfEventOffset, {argNumber(offsetS)});
         return;
     }
     if (!usable(biasS) || std::abs(biasS) > 1.0) {
         if (!st.clockBiasWarned) {
             st.clockBiasWarned = true;
             ctx.warn(-1, frame.offset, // binary: the offset names it, not a line
-                     QStringLiteral("SBF ExtEvent without a receiver clock bias (no PVT in the "
-                                    "last 10 minutes): event taken in receiver time"));
+                     MessageCode::WarnSbfNoClockBias);
         }
         biasS = 0.0;
     }
@@ -292,7 +289,7 @@ QString textField(QByteArrayView block, qsizetype at, qsizetype size)
 void handleReceiverSetup(const Frame &frame, DecodeContext &ctx, SbfState &st)
 {
     if (frame.bytes.size() < 196) { // up to RxVersion
-        ctx.reject(frame, tooShort("ReceiverSetup", frame.bytes.size(), 196));
+        ctx.reject(frame, MessageCode::RejectTooShort, tooShort("ReceiverSetup", frame.bytes.size(), 196));
         return;
     }
     if (st.setupSeen) {
@@ -329,9 +326,8 @@ void handleSbfFrame(const Frame &frame, DecodeContext &ctx)
     const QByteArrayView b = frame.bytes;
     const LeReader r(b);
     if (b.size() < sbf::kTimeBytes || r.u2(6) != b.size()) {
-        ctx.reject(frame, QStringLiteral("length field %1 does not match the block of %2 bytes")
-                              .arg(r.u2(6))
-                              .arg(b.size()));
+        ctx.reject(frame, MessageCode::RejectBlockLength,
+                   {QString::number(r.u2(6)), QString::number(b.size())});
         return;
     }
     const quint16 number = r.u2(4) & 0x1FFF;
@@ -356,7 +352,7 @@ void handleSbfFrame(const Frame &frame, DecodeContext &ctx)
         return;
     }
     if (tow >= kMsPerWeek || wnc >= kMaxWeek) {
-        ctx.reject(frame, QStringLiteral("time stamp week %1, %2 ms is implausible").arg(wnc).arg(tow));
+        ctx.reject(frame, MessageCode::RejectTimeStamp, {QString::number(wnc), QString::number(tow)});
         return;
     }
     const qint64 timeNs = gpsNsFromWeekTowMs(wnc, tow);

@@ -14,13 +14,13 @@ namespace brakelab::core::formats {
 
 // ---- DecodeContext -----------------------------------------------------------------------------
 
-void DecodeContext::warn(qint64 line, qint64 offset, const QString &detail, OnceTag tag)
+void DecodeContext::warn(Warning w, OnceTag tag)
 {
     if (int(warnings.size()) >= options.maxWarnings) {
         ++suppressedWarnings;
         return;
     }
-    warnings.push_back(Warning{line, offset, detail});
+    warnings.push_back(std::move(w));
     warningTags.push_back(tag);
 }
 
@@ -29,6 +29,13 @@ namespace {
 /// names the byte offset ("offset N: ..."), a text frame its line.
 qint64 warningLine(FrameKind kind, qint64 line) { return frameProtocol(kind).textLine ? line : -1; }
 } // namespace
+
+void DecodeContext::reject(const Frame &frame, MessageCode why, QStringList args)
+{
+    ++rejected;
+    args.prepend(QLatin1String(frameKindName(frame.kind)));
+    warn(warningLine(frame.kind, frame.line), frame.offset, why, std::move(args));
+}
 
 void DecodeContext::reject(const Frame &frame, const QString &detail)
 {
@@ -42,10 +49,8 @@ void DecodeContext::unsupported(const Frame &frame)
     ++unsupportedFrames;
     const auto tag = OnceTag(int(OnceTag::Unsupported) + int(frame.kind));
     if (firstTime(tag))
-        warn(frame.line, frame.offset,
-             QStringLiteral("%1 messages are not decoded by this build; they are skipped")
-                 .arg(QLatin1String(frameKindName(frame.kind))),
-             tag);
+        warn(frame.line, frame.offset, MessageCode::WarnProtocolNotDecoded,
+             {QLatin1String(frameKindName(frame.kind))}, tag);
 }
 
 void DecodeContext::noteAbsoluteGpsTime(qint64 gpsNs)
@@ -124,16 +129,15 @@ void StreamDecoder::onReject(const FrameReject &reject)
         return; // a protocol this decoder does not read: its damage is not our reject
     ++m_ctx.rejected;
     m_ctx.warn(warningLine(reject.kind, reject.line), reject.offset,
-               QStringLiteral("%1 frame rejected: %2 (%3 bytes)")
-                   .arg(QLatin1String(frameKindName(reject.kind)),
-                        QLatin1String(rejectReasonName(reject.reason)))
-                   .arg(reject.length));
+               MessageCode::WarnFrameRejected,
+               {QLatin1String(frameKindName(reject.kind)),
+                QLatin1String(rejectReasonName(reject.reason)), QString::number(reject.length)});
 }
 
 void StreamDecoder::onSkipped(qint64 offset, qint64 line, qint64 length)
 {
     ++m_skippedRuns;
-    m_ctx.warn(line, offset, QStringLiteral("%1 unrecognised bytes skipped").arg(length));
+    m_ctx.warn(line, offset, MessageCode::WarnBytesSkipped, {QString::number(length)});
 }
 
 void StreamDecoder::onComment(QByteArrayView text, qint64 offset, qint64 line)
@@ -211,10 +215,9 @@ Result<RecordedRun> StreamDecoder::buildRun()
 {
     for (int k = 0; k < kFrameKindCount; ++k) {
         if (m_disabledFrames[k] > 0)
-            m_ctx.warn(-1, -1,
-                       QStringLiteral("%1 %2 frames ignored: format is %3")
-                           .arg(m_disabledFrames[k])
-                           .arg(QLatin1String(frameKindName(FrameKind(k))), m_formatName));
+            m_ctx.warn(-1, -1, MessageCode::WarnFramesIgnored,
+                       {QString::number(m_disabledFrames[k]),
+                        QLatin1String(frameKindName(FrameKind(k))), m_formatName});
     }
 
     RecordedRun run;
@@ -243,9 +246,8 @@ Result<RecordedRun> StreamDecoder::buildRun()
     applyLocalFrame(run, m_ctx.options.base, m_ctx.stationOrigin);
     run.warnings = std::move(m_ctx.warnings);
     if (m_ctx.suppressedWarnings > 0)
-        run.warnings.push_back(Warning{-1, -1,
-                                       QStringLiteral("%1 further warnings not listed")
-                                           .arg(m_ctx.suppressedWarnings)});
+        run.warnings.push_back(Warning::coded(-1, -1, MessageCode::WarnFurtherWarnings,
+                                              {QString::number(m_ctx.suppressedWarnings)}));
     return run;
 }
 
@@ -301,7 +303,7 @@ bool StreamDecoder::absorb(StreamDecoder &next, qint64 lineBase)
         if (tag != OnceTag::None && !a.firstTime(tag))
             continue;
         shiftLine(w.line, lineBase);
-        a.warn(w.line, w.offset, w.detail, tag);
+        a.warn(std::move(w), tag);
     }
     a.suppressedWarnings += b.suppressedWarnings;
     a.rejected += b.rejected;

@@ -112,9 +112,7 @@ void fallBackToSecondsOfDay(DecodeContext &ctx, UbxState &st, qint64 line, qint6
         ctx.timeMode = TimeMode::SecondsOfDay;
         if (!st.undatedWarned) {
             st.undatedWarned = true;
-            ctx.warn(line, offset,
-                QStringLiteral("UBX stream without a GPS week or UTC date: times are GPS "
-                               "seconds of day"));
+            ctx.warn(line, offset, MessageCode::WarnUbxNoDate);
         }
     }
     releaseHeld(ctx, st);
@@ -209,10 +207,7 @@ bool rejectBadTow(const Frame &frame, DecodeContext &ctx, const char *name, quin
 {
     if (iTowMs < kMsPerWeek)
         return false;
-    ctx.reject(frame,
-        QStringLiteral("%1 iTOW %2 ms is beyond one week")
-            .arg(QLatin1StringView(name))
-            .arg(iTowMs));
+    ctx.reject(frame, MessageCode::RejectUbxItow, {QLatin1String(name), QString::number(iTowMs)});
     return true;
 }
 
@@ -224,19 +219,17 @@ EpochPart basePart(const Frame &frame)
     return part;
 }
 
-QString wrongLength(const char *name, qsizetype got, qsizetype expected)
+/// The arguments of MessageCode::RejectWrongLength after the protocol.
+QStringList wrongLength(const char *name, qsizetype got, qsizetype expected)
 {
-    return QStringLiteral("%1 payload of %2 bytes, expected %3")
-        .arg(QLatin1StringView(name))
-        .arg(got)
-        .arg(expected);
+    return {QLatin1String(name), QString::number(got), QString::number(expected)};
 }
 
 void handleNavPvt(const Frame &frame, QByteArrayView payload, DecodeContext &ctx, UbxState &st)
 {
     const auto m = parseUbxNavPvt(payload);
     if (!m) {
-        ctx.reject(frame, wrongLength("NAV-PVT", payload.size(), ubx::kNavPvtBytes));
+        ctx.reject(frame, MessageCode::RejectWrongLength, wrongLength("NAV-PVT", payload.size(), ubx::kNavPvtBytes));
         return;
     }
     if (rejectBadTow(frame, ctx, "NAV-PVT", m->iTowMs))
@@ -282,7 +275,7 @@ void handleNavHpposllh(const Frame &frame, QByteArrayView payload, DecodeContext
 {
     const auto m = parseUbxNavHpposllh(payload);
     if (!m) {
-        ctx.reject(frame, wrongLength("NAV-HPPOSLLH", payload.size(), ubx::kNavHpposllhBytes));
+        ctx.reject(frame, MessageCode::RejectWrongLength, wrongLength("NAV-HPPOSLLH", payload.size(), ubx::kNavHpposllhBytes));
         return;
     }
     if (rejectBadTow(frame, ctx, "NAV-HPPOSLLH", m->iTowMs))
@@ -308,11 +301,9 @@ void handleNavRelposned(
 {
     const auto m = parseUbxNavRelposned(payload);
     if (!m) {
-        ctx.reject(frame,
-            QStringLiteral("NAV-RELPOSNED version %1 with %2 payload bytes "
-                           "(expected version 0 with 40 or version 1 with 64)")
-                .arg(payload.isEmpty() ? -1 : int(quint8(payload[0])))
-                .arg(payload.size()));
+        ctx.reject(frame, MessageCode::RejectUbxRelposned,
+                   {QString::number(payload.isEmpty() ? -1 : int(quint8(payload[0]))),
+                    QString::number(payload.size())});
         return;
     }
     if (rejectBadTow(frame, ctx, "NAV-RELPOSNED", m->iTowMs))
@@ -341,7 +332,7 @@ void handleNavTimegps(const Frame &frame, QByteArrayView payload, DecodeContext 
 {
     const auto m = parseUbxNavTimegps(payload);
     if (!m) {
-        ctx.reject(frame, wrongLength("NAV-TIMEGPS", payload.size(), ubx::kNavTimegpsBytes));
+        ctx.reject(frame, MessageCode::RejectWrongLength, wrongLength("NAV-TIMEGPS", payload.size(), ubx::kNavTimegpsBytes));
         return;
     }
     if (m->leapSValid())
@@ -357,7 +348,7 @@ void handleNavTimels(const Frame &frame, QByteArrayView payload, DecodeContext &
 {
     const auto m = parseUbxNavTimels(payload);
     if (!m) {
-        ctx.reject(frame, wrongLength("NAV-TIMELS", payload.size(), ubx::kNavTimelsBytes));
+        ctx.reject(frame, MessageCode::RejectWrongLength, wrongLength("NAV-TIMELS", payload.size(), ubx::kNavTimelsBytes));
         return;
     }
     // srcOfCurrLs 0 is the firmware default, possibly outdated: only use it as a last resort.
@@ -370,7 +361,7 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
 {
     const auto m = parseUbxTimTm2(payload);
     if (!m) {
-        ctx.reject(frame, wrongLength("TIM-TM2", payload.size(), ubx::kTimTm2Bytes));
+        ctx.reject(frame, MessageCode::RejectWrongLength, wrongLength("TIM-TM2", payload.size(), ubx::kTimTm2Bytes));
         return;
     }
     if (!m->hasRisingEdge()) {
@@ -378,12 +369,9 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
         return;
     }
     if (m->wnR >= kMaxWeek || m->towMsR >= kMsPerWeek || m->towSubMsR >= 1000000u) {
-        ctx.reject(frame,
-            QStringLiteral("TIM-TM2 rising edge at week %1, %2 ms + %3 ns is "
-                           "implausible")
-                .arg(m->wnR)
-                .arg(m->towMsR)
-                .arg(m->towSubMsR));
+        ctx.reject(frame, MessageCode::RejectUbxTm2Edge,
+                   {QString::number(m->wnR), QString::number(m->towMsR),
+                    QString::number(m->towSubMsR)});
         return;
     }
     qint32 &last = st.lastTm2Count[m->channel];
@@ -394,13 +382,9 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
             return;
         }
         if (step > 1)
-            ctx.warn(frame.line, frame.offset,
-                QStringLiteral("UBX TIM-TM2 EXTINT%1: edge count jumped from %2 to %3, "
-                               "%4 rising edge(s) missed")
-                    .arg(m->channel)
-                    .arg(last)
-                    .arg(m->count)
-                    .arg(step - 1));
+            ctx.warn(frame.line, frame.offset, MessageCode::WarnUbxEdgesMissed,
+                     {QString::number(m->channel), QString::number(last),
+                      QString::number(m->count), QString::number(step - 1)});
     }
     last = m->count;
 
@@ -411,22 +395,19 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
     case UbxTimTm2::TimeBase::Utc:
         if (!ctx.leapSeconds && !st.utcLeapAssumedWarned) {
             st.utcLeapAssumedWarned = true;
-            ctx.warn(frame.line, frame.offset,
-                QStringLiteral("UBX TIM-TM2 in UTC before the stream gave GPS-UTC: %1 s "
-                               "assumed")
-                    .arg(kCurrentLeapSeconds));
+            ctx.warn(frame.line, frame.offset, MessageCode::WarnUbxTm2Utc,
+                     {QString::number(kCurrentLeapSeconds)});
         }
         ns += qint64(ctx.leapSeconds.value_or(kCurrentLeapSeconds)) * kNsPerS;
         break;
     case UbxTimTm2::TimeBase::Receiver:
         if (!st.receiverTimeBaseWarned) {
             st.receiverTimeBaseWarned = true;
-            ctx.warn(frame.line, frame.offset,
-                QStringLiteral("UBX TIM-TM2 time base is receiver time, taken as GPS time"));
+            ctx.warn(frame.line, frame.offset, MessageCode::WarnUbxTm2ReceiverTime);
         }
         break;
     case UbxTimTm2::TimeBase::Reserved:
-        ctx.reject(frame, QStringLiteral("TIM-TM2 with reserved time base 3"));
+        ctx.reject(frame, MessageCode::RejectUbxTm2TimeBase);
         return;
     }
     EventMark mark;
@@ -451,18 +432,15 @@ void handleUbxFrame(const Frame &frame, DecodeContext &ctx)
 
     const QByteArrayView bytes = frame.bytes;
     if (bytes.size() < ubx::kOverheadBytes) {
-        ctx.reject(frame, QStringLiteral("frame of %1 bytes is too short").arg(bytes.size()));
+        ctx.reject(frame, MessageCode::RejectFrameTooShort, {QString::number(bytes.size())});
         return;
     }
     const quint8 cls = quint8(bytes[2]);
     const quint8 id = quint8(bytes[3]);
     const qsizetype length = qsizetype(quint8(bytes[4])) | (qsizetype(quint8(bytes[5])) << 8);
     if (bytes.size() != length + ubx::kOverheadBytes) {
-        ctx.reject(frame,
-            QStringLiteral("length field %1 does not match the frame of %2 "
-                           "bytes")
-                .arg(length)
-                .arg(bytes.size()));
+        ctx.reject(frame, MessageCode::RejectFrameLength,
+                   {QString::number(length), QString::number(bytes.size())});
         return;
     }
     const QByteArrayView payload = bytes.sliced(ubx::kHeaderBytes, length);

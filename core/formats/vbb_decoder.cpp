@@ -216,11 +216,12 @@ void VbbDecoder::feed(QByteArrayView bytes)
     parse();
 }
 
-void VbbDecoder::fail(qint64 offset, const QString &why)
+void VbbDecoder::fail(qint64 offset, MessageCode why, QStringList args)
 {
     m_failed = true;
     m_failOffset = offset;
-    m_failWhy = why;
+    m_failCode = why;
+    m_failArgs = std::move(args);
 }
 
 void VbbDecoder::parse()
@@ -243,13 +244,12 @@ VbbDecoder::Step VbbDecoder::parseHeader()
     if (m_buf.size() < 8)
         return Step::NeedMore;
     if (!m_buf.startsWith("VBB")) {
-        fail(0, QStringLiteral("not a VBOX .vbb file (no \"VBB\" at its start)"));
+        fail(0, MessageCode::VbbNotVbb);
         return Step::Failed;
     }
     m_info.formatVersion = quint8(m_buf[3]);
     if (m_info.formatVersion != 1 && m_info.formatVersion != 2) {
-        fail(3, QStringLiteral("VBB format version %1 is not known (1 and 2 are)")
-                    .arg(m_info.formatVersion));
+        fail(3, MessageCode::VbbVersion, {QString::number(m_info.formatVersion)});
         return Step::Failed;
     }
     // The flags are read big-endian; bit 0 says how the rest of the file is written.
@@ -283,9 +283,7 @@ VbbDecoder::Step VbbDecoder::parseRecord()
         return v ? QString::fromUtf8(v->data(), v->size()) : QString();
     };
     auto tooLong = [&] {
-        fail(at, QStringLiteral("VBB record %1 holds a length beyond %2 bytes")
-                     .arg(type)
-                     .arg(kMaxBlockBytes));
+        fail(at, MessageCode::VbbRecordTooLong, {QString::number(type), QString::number(kMaxBlockBytes)});
         return Step::Failed;
     };
 
@@ -297,9 +295,7 @@ VbbDecoder::Step VbbDecoder::parseRecord()
         const int id = int(c.uint(1));
         Group &g = m_groups[std::size_t(id)];
         if (!g.defined) {
-            fail(at, QStringLiteral("VBB sample of channel group %1, which no channel group "
-                                    "record defines")
-                         .arg(id));
+            fail(at, MessageCode::VbbUnknownGroup, {QString::number(id)});
             return Step::Failed;
         }
         if (g.fields.empty() && !resolve(g, id, at))
@@ -367,10 +363,7 @@ VbbDecoder::Step VbbDecoder::parseRecord()
             if (vt == kString)
                 value = text(v).trimmed();
         } else if (vt != kNone) {
-            fail(at, QStringLiteral("VBB dictionary item \"%1\" has value type %2, whose size "
-                                    "is not known")
-                         .arg(text(name))
-                         .arg(vt));
+            fail(at, MessageCode::VbbValueTypeSize, {text(name), QString::number(vt)});
             return Step::Failed;
         }
         if (c.shortOfBytes())
@@ -417,7 +410,7 @@ VbbDecoder::Step VbbDecoder::parseRecord()
         c.block(bad); // name
         const quint8 vt = quint8(c.uint(1));
         if (!bad && !c.shortOfBytes() && vt != kByteArray && vt != kString) {
-            fail(at, QStringLiteral("VBB binary dump of value type %1 (13 expected)").arg(vt));
+            fail(at, MessageCode::VbbDumpType, {QString::number(vt)});
             return Step::Failed;
         }
         c.block(bad);
@@ -428,7 +421,7 @@ VbbDecoder::Step VbbDecoder::parseRecord()
         break;
     }
     default:
-        fail(at, QStringLiteral("VBB record type %1 is not known").arg(type));
+        fail(at, MessageCode::VbbRecordType, {QString::number(type)});
         return Step::Failed;
     }
     ++m_records;
@@ -463,18 +456,12 @@ bool VbbDecoder::resolve(Group &g, int id, qint64 at)
         const auto it = std::find_if(m_channels.begin(), m_channels.end(),
                                      [&](const Channel &ch) { return ch.id == cid; });
         if (it == m_channels.end()) {
-            fail(at, QStringLiteral("VBB channel group %1 names channel %2, which no channel "
-                                    "definition defines")
-                         .arg(id)
-                         .arg(cid));
+            fail(at, MessageCode::VbbGroupChannel, {QString::number(id), QString::number(cid)});
             return false;
         }
         const int size = fixedSize(it->type);
         if (size == 0) {
-            fail(at, QStringLiteral("VBB channel \"%1\" has value type %2, which a sample "
-                                    "cannot hold")
-                         .arg(it->name)
-                         .arg(it->type));
+            fail(at, MessageCode::VbbChannelType, {it->name, QString::number(it->type)});
             return false;
         }
         g.fields.push_back(Group::Field{size, it->type, it->scale, it->offset});
@@ -515,7 +502,7 @@ bool VbbDecoder::resolve(Group &g, int id, qint64 at)
             set(g.solution);
     }
     if (g.fields.empty()) {
-        fail(at, QStringLiteral("VBB channel group %1 has no channels").arg(id));
+        fail(at, MessageCode::VbbGroupEmpty, {QString::number(id)});
         return false;
     }
     return true;
@@ -541,9 +528,7 @@ void VbbDecoder::sample(const Group &g, const char *p, qint64 offset)
         || !std::isfinite(lonMin) || std::fabs(latMin) > 90.0 * 60 || std::fabs(lonMin) > 180.0 * 60) {
         ++m_rejected;
         if (m_warnings.size() < size_t(m_options.maxWarnings))
-            m_warnings.push_back(Warning{-1, offset,
-                                         QStringLiteral("VBB sample rejected: time/latitude/"
-                                                        "longitude out of range")});
+            m_warnings.push_back(Warning::coded(-1, offset, MessageCode::WarnVbbSampleRange));
         return;
     }
     const qint64 tod = std::llround(todS * 1e9);
@@ -589,7 +574,7 @@ void VbbDecoder::sample(const Group &g, const char *p, qint64 offset)
         m.timeS = t.timeS;
         m.sourceOffset = offset;
         if (!t.fits && m_warnings.size() < size_t(m_options.maxWarnings))
-            m_warnings.push_back(Warning{-1, offset, QStringLiteral("VBB ") + t.why});
+            m_warnings.push_back(t.warning("VBB", -1, offset));
         m_events.push_back(m);
     }
     m_epochs.push_back(e);
@@ -611,27 +596,26 @@ Result<RecordedRun> VbbDecoder::finish()
 {
     if (!m_headerDone && !m_failed) {
         if (QByteArrayView("VBB").startsWith(QByteArrayView(m_buf).first(std::min<qsizetype>(3, m_buf.size()))) && !m_buf.isEmpty())
-            fail(m_buf.size(), QStringLiteral("VBB file ends inside its header (%1 bytes)").arg(m_buf.size()));
+            fail(m_buf.size(), MessageCode::VbbEndsInHeader, {QString::number(m_buf.size())});
         else
-            fail(0, QStringLiteral("not a VBOX .vbb file (no \"VBB\" at its start)"));
+            fail(0, MessageCode::VbbNotVbb);
     }
     if (!m_failed && m_pos < m_buf.size()) {
         const qint64 at = m_bufOffset + m_pos;
-        fail(at, QStringLiteral("VBB file ends inside a record (type %1, %2 bytes of it)")
-                     .arg(quint8(m_buf[m_pos]))
-                     .arg(m_buf.size() - m_pos));
+        fail(at, MessageCode::VbbEndsInRecord,
+             {QString::number(quint8(m_buf[m_pos])), QString::number(m_buf.size() - m_pos)});
     }
     // The offset is the Error's or Warning's own field (printed before the text).
-    const QString stopped =
-        m_failed ? QStringLiteral("VBB decoding stopped: %1").arg(m_failWhy) : QString();
+    // The English detail says that decoding stopped; the code names why (the application words
+    // it in its language).
+    Error stopped = Error::coded(ErrorCode::Format, m_failCode, m_failArgs, -1, m_failOffset);
+    stopped.detail = QStringLiteral("VBB decoding stopped: %1").arg(stopped.detail);
     if (m_epochs.empty()) {
         if (m_failed)
-            return Error{ErrorCode::Format, -1, m_failOffset, stopped};
-        return Error{ErrorCode::NoData, -1, m_bufOffset + m_pos,
-                     QStringLiteral("VBB file holds no sample with time, latitude and longitude "
-                                    "(%1 samples of other channel groups, %2 rejected)")
-                         .arg(m_otherSamples)
-                         .arg(m_rejected)};
+            return stopped;
+        return Error::coded(ErrorCode::NoData, MessageCode::VbbNoSample,
+                            {QString::number(m_otherSamples), QString::number(m_rejected)}, -1,
+                            m_bufOffset + m_pos);
     }
     RecordedRun run;
     run.epochs = std::move(m_epochs);
@@ -643,11 +627,11 @@ Result<RecordedRun> VbbDecoder::finish()
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected + (m_failed ? 1 : 0);
     if (m_failed)
-        run.warnings.push_back(Warning{-1, m_failOffset, stopped});
+        run.warnings.push_back(
+            Warning{-1, m_failOffset, stopped.detail, stopped.message, stopped.args});
     if (!m_date)
-        run.warnings.push_back(Warning{-1, -1,
-                                       QStringLiteral("VBB file has no date: times are GPS "
-                                                      "seconds of day")});
+        run.warnings.push_back(
+            Warning::coded(-1, -1, MessageCode::WarnFileNoDate, {QStringLiteral("VBB")}));
     applyLocalFrame(run, m_options.base);
     return run;
 }

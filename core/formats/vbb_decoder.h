@@ -75,7 +75,7 @@ private:
     void dictionaryItem(const QString &name, const QString &value, std::optional<double> number);
     bool resolve(Group &group, int id, qint64 at);
     void sample(const Group &group, const char *p, qint64 offset);
-    void fail(qint64 offset, const QString &why);
+    void fail(qint64 offset, MessageCode why, QStringList args = {});
 
     DecoderOptions m_options;
     QByteArray m_buf;        ///< unparsed bytes
@@ -85,7 +85,8 @@ private:
     bool m_bigEndian = true;
     bool m_failed = false;
     qint64 m_failOffset = -1;
-    QString m_failWhy;
+    MessageCode m_failCode = MessageCode::None;
+    QStringList m_failArgs;
     VbbInfo m_info;
     std::optional<CalendarDate> m_date;
     bool m_dateFromDictionary = false;

@@ -110,8 +110,8 @@ void VboDecoder::line(QByteArrayView text, qint64 lineNo, qint64 offset)
                     m_month = date.month;
                     m_day = date.day;
                 } else {
-                    m_warnings.push_back(Warning{lineNo, offset,
-                                                 QStringLiteral("VBO header date is invalid")});
+                    m_warnings.push_back(
+                        Warning::coded(lineNo, offset, MessageCode::WarnVboHeaderDate));
                 }
             }
             m_comments.append(QString::fromLatin1(t.data(), t.size()));
@@ -194,8 +194,7 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
     ++m_dataRows;
     if (m_cTime < 0 || m_cLat < 0 || m_cLon < 0) {
         if (m_dataRows == 1)
-            m_warnings.push_back(Warning{lineNo, offset,
-                                         QStringLiteral("VBO [column names] lack time/lat/long")});
+            m_warnings.push_back(Warning::coded(lineNo, offset, MessageCode::WarnVboColumns));
         ++m_rejected;
         return;
     }
@@ -225,11 +224,9 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
     if (tod < 0 || !std::isfinite(latMin) || !std::isfinite(lonMin)) {
         ++m_rejected;
         if (m_warnings.size() < size_t(m_options.maxWarnings))
-            m_warnings.push_back(Warning{lineNo, offset,
-                                         QStringLiteral("VBO row rejected: %1 of %2 columns, "
-                                                        "time/lat/long unreadable")
-                                             .arg(count)
-                                             .arg(m_columnCount)});
+            m_warnings.push_back(Warning::coded(lineNo, offset, MessageCode::WarnVboRowRejected,
+                                                {QString::number(count),
+                                                 QString::number(m_columnCount)}));
         return;
     }
     if (m_lastTodNs >= 0 && tod < m_lastTodNs - kNsPerDay / 2)
@@ -285,7 +282,7 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
         const vbox::EventTime t = vbox::eventTime(e.timeS, col(m_cEvent));
         m.timeS = t.timeS;
         if (!t.fits && m_warnings.size() < size_t(m_options.maxWarnings))
-            m_warnings.push_back(Warning{lineNo, offset, QStringLiteral("VBO ") + t.why});
+            m_warnings.push_back(t.warning("VBO", lineNo, offset));
         m_events.push_back(m);
     }
     m_prevTrigger = trigger;
@@ -328,9 +325,8 @@ Result<RecordedRun> VboDecoder::finish()
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected;
     if (!m_haveDate)
-        run.warnings.push_back(Warning{-1, -1,
-                                       QStringLiteral("VBO file has no date: times are GPS "
-                                                      "seconds of day")});
+        run.warnings.push_back(
+            Warning::coded(-1, -1, MessageCode::WarnFileNoDate, {QStringLiteral("VBO")}));
     applyLocalFrame(run, m_options.base);
     return run;
 }

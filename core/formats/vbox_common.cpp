@@ -26,13 +26,10 @@ EventTime eventTime(double sampleTimeS, double eventS)
     EventTime t;
     t.timeS = sampleTimeS;
     if (!std::isfinite(eventS) || eventS == 0.0) { // VBOX writes 0 without a capture
-        t.why = QStringLiteral("brake trigger without an event time: pedal event taken at the "
-                               "sample time");
+        t.why = MessageCode::WarnVboxNoEventTime;
     } else if (eventS <= 0.0 || eventS > kMaxEventTimeS) {
-        t.why = QStringLiteral("brake trigger event time %1 s does not fit (0 < t <= %2 s): "
-                               "pedal event taken at the sample time")
-                    .arg(eventS, 0, 'g', 6)
-                    .arg(kMaxEventTimeS);
+        t.why = MessageCode::WarnVboxEventTimeUnfit;
+        t.args = {QString::number(eventS, 'g', 6), argNumber(kMaxEventTimeS)};
     } else {
         t.timeS = sampleTimeS - eventS;
         t.fits = true;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/model/gnss_epoch.h"
+#include "core/result.h"
 
 #include <QString>
 
@@ -26,7 +27,14 @@ inline constexpr double kMaxEventTimeS = 0.5;
 struct EventTime {
     double timeS = kNaN; ///< sample time - event time, or the sample time when it does not fit
     bool fits = false;
-    QString why; ///< English, for the warning when it does not fit
+    /// Why it does not fit: MessageCode::WarnVboxNoEventTime or WarnVboxEventTimeUnfit.
+    MessageCode why = MessageCode::None;
+    QStringList args; ///< its arguments after the format's name ("VBO", "VBB")
+    /// The warning of a time that does not fit, for the format `format` ("VBO", "VBB").
+    Warning warning(const char *format, qint64 line, qint64 offset) const
+    {
+        return Warning::coded(line, offset, why, QStringList{QLatin1String(format)} + args);
+    }
 };
 /// `eventS` NaN: the log has no event time column or the field is unreadable; 0: no capture.
 EventTime eventTime(double sampleTimeS, double eventS);

@@ -224,6 +224,8 @@ void TstVbbDecoder::truncated()
         QCOMPARE(h.error().code, ErrorCode::Format);
         QVERIFY(h.error().offset >= 0 && h.error().offset <= n);
         QVERIFY2(h.error().detail.contains(QStringLiteral("VBB")), qPrintable(h.error().detail));
+        if (n < 24) // the header is 8 bytes and two 8-byte date-times
+            QCOMPARE(h.error().message, MessageCode::VbbEndsInHeader);
     }
 }
 
@@ -235,6 +237,7 @@ void TstVbbDecoder::broken()
     QVERIFY(!notVbb);
     QCOMPARE(notVbb.error().code, ErrorCode::Format);
     QCOMPARE(notVbb.error().offset, qint64(0));
+    QCOMPARE(notVbb.error().message, MessageCode::VbbNotVbb); // worded by the application
     // An unknown record type where the fourth sample starts: three epochs, then a warning with
     // that offset.
     const Result<RecordedRun> whole = decodeVbb(s);

@@ -12,6 +12,7 @@
 #include "ui/language.h"
 #include "ui/live/live_panel.h"
 #include "ui/main_window.h"
+#include "ui/results_view.h"
 #include "ui/units.h"
 
 #include <QApplication>
@@ -74,6 +75,29 @@ const QStringList kAllowed = {
     QStringLiteral("PVT"),
     QStringLiteral("cli"),
     QStringLiteral("convert"),
+    // Names in the messages of reading a log: formats, blocks, logs, fields and their values.
+    QStringLiteral("VBB"),
+    QStringLiteral("vbb"), // the file name extension
+    QStringLiteral("RTCM"), // "RTCM3" as the word pattern splits it
+    QStringLiteral("VBOX"),
+    QStringLiteral("SBF"),
+    QStringLiteral("ExtEvent"),
+    QStringLiteral("TIM"),
+    QStringLiteral("TM"),
+    QStringLiteral("EXTINT"),
+    QStringLiteral("MARK"),
+    QStringLiteral("TIME"),
+    QStringLiteral("POS"),
+    QStringLiteral("UNKNOWN"),
+    QStringLiteral("VALID"),
+    QStringLiteral("GPS"),
+    QStringLiteral("UTC"),
+    QStringLiteral("ZDA"),
+    QStringLiteral("RELPOSNED"),
+    QStringLiteral("CRC"),
+    QStringLiteral("ns"),
+    QStringLiteral("column"), // the VBO section "[column names]"
+    QStringLiteral("names"),
 };
 
 /// The Latin words of `text` that a Chinese message should not hold, after the names of the
@@ -81,7 +105,7 @@ const QStringList kAllowed = {
 QStringList foreignWords(QString text, const QStringList &names)
 {
     for (const QString &n : names)
-        text.remove(n);
+        text.replace(n, QStringLiteral(" ")); // "MARK" + name + "TIME" is two words, not one
     QStringList words;
     static const QRegularExpression word(QStringLiteral("[A-Za-z]+"));
     for (auto it = word.globalMatch(text); it.hasNext();) {
@@ -263,6 +287,45 @@ private slots:
         QVERIFY2(foreign.isEmpty(),
                  qPrintable(QStringLiteral("%1\nEnglish words: %2")
                                 .arg(zh, foreign.join(QStringLiteral(", ")))));
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    // ---- What reading a log found, shown with the run, in both languages ----------------
+    void decodingMessagesShownInBothLanguages()
+    {
+        // A simulated NMEA run with two sentences damaged (checksum) and a line of noise: the run
+        // is evaluated, and the window lists the rejects with their lines.
+        sim::SimConfig cfg;
+        cfg.rateHz = 20;
+        QByteArray nmea = sim::writeNmea(sim::simulate(cfg).run);
+        QList<QByteArray> lines = nmea.split('\n');
+        QVERIFY(lines.size() > 200);
+        for (const int i : {100, 150}) { // one hex digit of the checksum changed
+            const qsizetype star = lines[i].lastIndexOf('*');
+            QVERIFY(star > 0);
+            lines[i][star + 1] = lines[i].at(star + 1) == '0' ? '1' : '0';
+        }
+        lines.insert(120, QByteArray("~~~~ line noise ~~~~\r"));
+        const QString path = writeFile(m_dir.filePath(QStringLiteral("damaged.nmea")), lines.join('\n'));
+        QVERIFY(!path.isEmpty());
+        for (const QString lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+            ui::Language::set(lang);
+            MainWindow w;
+            QSignalSpy spy(&w, &MainWindow::loadingFinished);
+            w.openFiles({path});
+            QVERIFY(spy.count() > 0 || spy.wait(30000));
+            const QStringList texts = w.resultsView()->decodingTexts();
+            QVERIFY2(texts.size() >= 3, qPrintable(texts.join(u'\n')));
+            const QString all = texts.join(u'\n');
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(all.contains(QStringLiteral("Line 101: NMEA frame rejected: bad checksum")), qPrintable(all));
+                QVERIFY2(all.contains(QStringLiteral("Line 121:")) && all.contains(QStringLiteral("unrecognised bytes skipped.")), qPrintable(all));
+            } else {
+                QVERIFY2(all.contains(QStringLiteral("第 101 行：NMEA 帧被拒收：校验和错误")), qPrintable(all));
+                const QStringList foreign = foreignWords(all, {});
+                QVERIFY2(foreign.isEmpty(), qPrintable(all + QStringLiteral("\nEnglish: ") + foreign.join(u',')));
+            }
+        }
         ui::Language::set(QStringLiteral("en"));
     }
 
