@@ -119,6 +119,7 @@ int analyze(const QStringList &args)
         QJsonObject o = analysisToJson(*res);
         o[QLatin1String("source")] = run.sourcePath;
         o[QLatin1String("format")] = run.format;
+        o[QLatin1String("receiver")] = receiverToJson(run.receiver);
         o[QLatin1String("rejected_messages")] = double(run.rejectedMessages);
         out(QJsonDocument(o).toJson(QJsonDocument::Indented));
     } else {

@@ -180,6 +180,7 @@ namespace {
         QJsonObject all = analysisToJson(*res);
         all[QLatin1String("source")] = raw;
         all[QLatin1String("format")] = run->format;
+        all[QLatin1String("receiver")] = receiverToJson(run->receiver);
         all[QLatin1String("rejected_messages")] = double(run->rejectedMessages);
         QSaveFile f(QDir(dir).filePath(QStringLiteral("recovered.json")));
         if (f.open(QIODevice::WriteOnly)) {

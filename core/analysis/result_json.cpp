@@ -236,4 +236,22 @@ QJsonObject analysisToJson(const LogAnalysis &a)
     return o;
 }
 
+QJsonObject receiverToJson(const ReceiverIdentity &receiver)
+{
+    QJsonObject o;
+    auto text = [&o](const char *key, const QString &v) {
+        if (!v.isEmpty())
+            o[QLatin1String(key)] = v;
+    };
+    text("vendor", receiver.vendor);
+    text("model", receiver.model);
+    text("serial", receiver.serial);
+    text("firmware", receiver.firmware);
+    if (!receiver.constellations.isEmpty())
+        o[QLatin1String("constellations")] = QJsonArray::fromStringList(receiver.constellations);
+    if (!receiver.frequencies.isEmpty())
+        o[QLatin1String("frequencies")] = QJsonArray::fromStringList(receiver.frequencies);
+    return o;
+}
+
 } // namespace brakelab::core

@@ -19,6 +19,10 @@ QJsonObject uncertaintyToJson(const RunUncertainty &u);
 /// {"runs": [...], "warnings": [...], "nominal_rate_hz": ...}
 QJsonObject analysisToJson(const LogAnalysis &analysis);
 
+/// {"vendor", "model", "serial", "firmware", "constellations": [...], "frequencies": [...]}:
+/// what the log says of its receiver (RecordedRun::receiver); a key is absent when unknown.
+QJsonObject receiverToJson(const ReceiverIdentity &receiver);
+
 QString checkStatusKey(CheckStatus s);  ///< "pass", "fail", "not_evaluable", "conditional_pass", ...
 QString filterModeKey(FilterMode m);    ///< "iso15037", "none"
 QString headingSourceKey(HeadingSource s); ///< "dual_antenna", "course_over_ground", "none"

@@ -3,6 +3,7 @@
 
 #include "core/formats/decoder.h"
 #include "core/formats/epoch_assembler.h"
+#include "core/formats/receiver_signals.h"
 #include "core/formats/stream_framer.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
@@ -108,6 +109,26 @@ struct DecodeContext {
     qint64 ignoredMessages = 0;   ///< valid, known, deliberately unused messages
     std::array<qint64, kFrameKindCount> usedFrames{}; ///< frames that contributed to epochs
     QStringList comments;
+    /// What the stream says about its receiver (MON-VER, VERSION, ReceiverSetup, ...): the
+    /// first value of each field wins; RecordedRun::receiver at the end.
+    ReceiverIdentity receiver;
+    /// Constellations and bands the receiver says it used (GSA, NAV-SIG, BESTPOS masks, ...),
+    /// added to `receiver` at the end in canonical order.
+    SignalSet signalsUsed;
+    /// Bands tracked per constellation (NMEA GSV signal ids, which do not say "used"): only
+    /// those of a constellation in signalsUsed reach `receiver` (docs/decoding.md).
+    std::array<quint32, int(Gnss::Count)> bandsTracked{};
+    /// `receiver` with the used constellations and bands added (RecordedRun::receiver).
+    ReceiverIdentity receiverWithSignals() const
+    {
+        ReceiverIdentity id = receiver;
+        SignalSet used = signalsUsed;
+        for (int g = 0; g < int(Gnss::Count); ++g)
+            if (used.gnss >> g & 1u)
+                used.bands |= bandsTracked[std::size_t(g)];
+        used.addTo(id);
+        return id;
+    }
 
     /// A protocol's state kept between frames, one slot per state type (NmeaState, UbxState,
     /// ...): empty until the handler fills it with std::make_shared<T>() on first use.

@@ -674,6 +674,136 @@ void heading(NmeaState &st, DecodeContext &ctx, const Frame &frame, const Field 
     ctx.used(frame);
 }
 
+/// The constellation a talker id names (GP GPS, GL GLONASS, GA Galileo, GB/BD BeiDou, GQ/QZ
+/// QZSS, GI NavIC); nullopt for GN and others.
+std::optional<Gnss> talkerGnss(const Field &tag)
+{
+    const char a = tag.b[0], b = tag.b[1];
+    if (a == 'G' && b == 'P') return Gnss::Gps;
+    if (a == 'G' && b == 'L') return Gnss::Glo;
+    if (a == 'G' && b == 'A') return Gnss::Gal;
+    if ((a == 'G' && b == 'B') || (a == 'B' && b == 'D')) return Gnss::Bds;
+    if ((a == 'G' && b == 'Q') || (a == 'Q' && b == 'Z')) return Gnss::Qzss;
+    if (a == 'G' && b == 'I') return Gnss::NavIc;
+    return std::nullopt;
+}
+
+/// NMEA 4.10 GNSS System ID: 1 GPS, 2 GLONASS, 3 Galileo, 4 BeiDou, 5 QZSS, 6 NavIC.
+std::optional<Gnss> systemIdGnss(int id)
+{
+    switch (id) {
+    case 1: return Gnss::Gps;
+    case 2: return Gnss::Glo;
+    case 3: return Gnss::Gal;
+    case 4: return Gnss::Bds;
+    case 5: return Gnss::Qzss;
+    case 6: return Gnss::NavIc;
+    default: return std::nullopt;
+    }
+}
+
+/// NMEA 4.11 Signal ID of a constellation (hex digit; 0 = all signals): its band.
+std::optional<Band> signalIdBand(Gnss g, int sig)
+{
+    switch (g) {
+    case Gnss::Gps: // 1 L1 C/A, 2 L1 P(Y), 3 L1 M, 4 L2 P(Y), 5 L2C-M, 6 L2C-L, 7 L5-I, 8 L5-Q
+        if (sig >= 1 && sig <= 3) return Band::L1;
+        if (sig >= 4 && sig <= 6) return Band::L2;
+        if (sig == 7 || sig == 8) return Band::L5;
+        break;
+    case Gnss::Glo: // 1 G1 C/A, 2 G1 P, 3 G2 C/A, 4 G2 P
+        if (sig == 1 || sig == 2) return Band::G1;
+        if (sig == 3 || sig == 4) return Band::G2;
+        break;
+    case Gnss::Gal: // 1 E5a, 2 E5b, 3 E5 a+b, 4 E6-A, 5 E6-BC, 6 L1-A, 7 L1-BC
+        if (sig == 1) return Band::E5a;
+        if (sig == 2) return Band::E5b;
+        if (sig == 3) return Band::E5AltBoc;
+        if (sig == 4 || sig == 5) return Band::E6;
+        if (sig == 6 || sig == 7) return Band::E1;
+        break;
+    case Gnss::Bds: // 1 B1I, 2 B1Q, 3 B1C, 4 B1A, 5 B2a, 6 B2b, 8 B3I, 9 B3Q, 10 B3A, 11 B2I, 12 B2Q
+        if (sig == 1 || sig == 2) return Band::B1I;
+        if (sig == 3 || sig == 4) return Band::B1C;
+        if (sig == 5) return Band::B2a;
+        if (sig == 6) return Band::B2b;
+        if (sig >= 8 && sig <= 10) return Band::B3I;
+        if (sig == 11 || sig == 12) return Band::B2I;
+        break;
+    case Gnss::Qzss: // 1 L1 C/A, 2 L1C(D), 3 L1C(P), 4 L1S, 5 L2C-M, 6 L2C-L, 7 L5-I, 8 L5-Q, 9/10 L6
+        if (sig >= 1 && sig <= 4) return Band::L1;
+        if (sig == 5 || sig == 6) return Band::L2;
+        if (sig == 7 || sig == 8) return Band::L5;
+        if (sig == 9 || sig == 10) return Band::L6;
+        break;
+    case Gnss::NavIc: // 1 L5-SPS, 3 L5-RS (2, 4 are S band)
+        if (sig == 1 || sig == 3) return Band::L5;
+        break;
+    default:
+        break;
+    }
+    return std::nullopt;
+}
+
+int hexDigit(const Field &f)
+{
+    return f.size() == 1 ? bytes::hexValue(f.c0()) : -1;
+}
+
+/// GSA: the satellites used in the solution. Their constellation is the NMEA 4.10 system id
+/// (field 18), else a single-constellation talker (GL, GA, GB/BD, GQ/QZ, GI); for GPS, GP and
+/// GN (receivers list SBAS, and before NMEA 4.10 GLONASS, satellites there too) the satellite
+/// number: 1-32 GPS, 33-64 SBAS, 65-96 GLONASS.
+void gsa(DecodeContext &ctx, const Field &tag, const Fields &f)
+{
+    const int fixType = integer(f[2], -1);
+    if (fixType < 2) { // 1 = no fix: nothing used
+        ++ctx.ignoredMessages;
+        return;
+    }
+    std::optional<Gnss> sys = systemIdGnss(integer(f[18], -1));
+    if (!sys)
+        sys = talkerGnss(tag);
+    // By number for GPS too: SBAS (33-64) comes under GPS.
+    const Gnss named = sys.value_or(Gnss::Gps);
+    const bool byNumber = named == Gnss::Gps;
+    for (int i = 3; i <= 14; ++i) {
+        const int prn = integer(f[i], -1);
+        if (prn <= 0)
+            continue;
+        if (!byNumber)
+            ctx.signalsUsed.add(named);
+        else if (prn <= 32)
+            ctx.signalsUsed.add(Gnss::Gps);
+        else if (prn <= 64)
+            ctx.signalsUsed.add(Gnss::Sbas);
+        else if (prn <= 96)
+            ctx.signalsUsed.add(Gnss::Glo);
+    }
+    ++ctx.ignoredMessages; // read for the receiver, no epoch data: counted as before
+}
+
+/// GSV: the satellites in view. Only the NMEA 4.10 signal id (the field after the last
+/// satellite) is taken, as a band tracked on the talker's constellation when at least one
+/// satellite of the sentence has a C/N0.
+void gsv(DecodeContext &ctx, const Field &tag, const Fields &f)
+{
+    const std::optional<Gnss> sys = talkerGnss(tag);
+    const int after = f.n - 4; // fields after "total, number, in view"
+    if (!sys || after < 1 || after % 4 != 1) {
+        ++ctx.ignoredMessages;
+        return;
+    }
+    bool heard = false;
+    for (int i = 4; i + 3 < f.n; i += 4)
+        heard = heard || integer(f[i + 3], 0) > 0;
+    const int sig = hexDigit(f[f.n - 1]);
+    if (heard && sig > 0)
+        if (const auto band = signalIdBand(*sys, sig))
+            ctx.bandsTracked[std::size_t(*sys)] |= quint32(1) << int(*band);
+    ++ctx.ignoredMessages; // read for the receiver, no epoch data: counted as before
+}
+
 } // namespace
 
 void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
@@ -853,6 +983,10 @@ void handleNmeaFrame(const Frame &frame, DecodeContext &ctx)
             fixedPosition(ctx, frame, p, f, 10, 11);
         submit(st, ctx, p);
         ctx.used(frame);
+    } else if (isType("GSA")) {
+        gsa(ctx, tag, f);
+    } else if (isType("GSV")) {
+        gsv(ctx, tag, f);
     } else {
         ++ctx.ignoredMessages;
     }

@@ -154,6 +154,8 @@ void handleBestPos(const Log &log, DecodeContext &ctx, qint64 timeNs)
         = log.binary ? parseNovatelBestPosBinary(log.body) : parseNovatelBestPosAscii(log.body);
     if (!m)
         return rejectBody(log, ctx, "BESTPOS");
+    if (log.header.dialect == NovatelDialect::NovAtel && m->solStatus == novatel::kSolComputed)
+        addNovatelSignalMasks(m->galBdsSigMask, m->gpsGloSigMask, ctx.signalsUsed);
     ctx.noteAbsoluteGpsTime(timeNs);
     addBestPos(log, ctx, timeNs, *m);
     ctx.used(log.frame);
@@ -296,6 +298,27 @@ void handleTime(const Log &log, DecodeContext &ctx)
     ctx.used(log.frame);
 }
 
+/// NovAtel VERSION: the receiver card's model (after its hardware platform), serial number and
+/// firmware. The time tag does not matter (VERSION is often logged before the time is known).
+void handleVersion(const Log &log, DecodeContext &ctx)
+{
+    const auto v
+        = log.binary ? parseNovatelVersionBinary(log.body) : parseNovatelVersionAscii(log.body);
+    if (!v)
+        return rejectBody(log, ctx, "VERSION");
+    ReceiverIdentity id;
+    id.vendor = QStringLiteral("NovAtel");
+    // hw version is "platform-revision" ("OEMV3G-4.00-X2T"); the platform names the card.
+    const QString platform = v->hwVersion.section(QLatin1Char('-'), 0, 0);
+    id.model = platform.isEmpty() ? v->model
+        : v->model.isEmpty()      ? platform
+                                  : QStringLiteral("%1 %2").arg(platform, v->model);
+    id.serial = v->serial;
+    id.firmware = v->swVersion;
+    ctx.receiver.merge(id);
+    ++ctx.ignoredMessages; // read for the receiver; contributes no epoch
+}
+
 void handleLog(const Log &log, DecodeContext &ctx)
 {
     NovatelState &st = stateOf(ctx);
@@ -308,7 +331,9 @@ void handleLog(const Log &log, DecodeContext &ctx)
         return handleMarkTime(log, ctx, st); // own week/seconds, independent of the header
     if (id == novatel::kIdTime)
         return handleTime(log, ctx);
-    if (id == 0) {
+    if (id == novatel::kIdVersion && h.dialect == NovatelDialect::NovAtel)
+        return handleVersion(log, ctx);
+    if (id == 0 || id == novatel::kIdVersion) {
         ++ctx.ignoredMessages; // RANGE, RXSTATUS, ...: valid but not needed
         return;
     }

@@ -206,6 +206,7 @@ constexpr NamedId kMessageIds[] = {
     { "MARK3POS", novatel::kIdMark3Pos },
     { "MARK4POS", novatel::kIdMark4Pos },
     { "BESTNAV", novatel::kIdBestNav },
+    { "VERSION", novatel::kIdVersion },
 };
 
 bool isUnicoreTimeRef(QByteArrayView f)
@@ -506,6 +507,8 @@ std::optional<NovatelBestPos> parseNovatelBestPosAscii(QByteArrayView body)
     m.numSolnL1Sv = toInt<quint8>(f[15]).value_or(0);
     m.numSolnMultiSv = toInt<quint8>(f[16]).value_or(0);
     m.extSolStat = toInt<quint8>(f[18], 16).value_or(0);
+    m.galBdsSigMask = toInt<quint8>(f[19], 16).value_or(0);
+    m.gpsGloSigMask = toInt<quint8>(f[20], 16).value_or(0);
     return m;
 }
 
@@ -663,6 +666,8 @@ std::optional<NovatelBestPos> parseNovatelBestPosBinary(QByteArrayView body)
     m.numSolnL1Sv = r.u1(66);
     m.numSolnMultiSv = r.u1(67);
     m.extSolStat = r.u1(69);
+    m.galBdsSigMask = r.u1(70);
+    m.gpsGloSigMask = r.u1(71);
     if (!std::isfinite(m.latDeg) || !std::isfinite(m.lonDeg) || !std::isfinite(m.hgtMslM))
         return std::nullopt;
     return m;
@@ -741,6 +746,76 @@ std::optional<NovatelTime> parseNovatelTimeBinary(QByteArrayView body)
     m.utcMs = r.u4(36);
     m.utcStatus = r.u4(40);
     return m;
+}
+
+// ---- VERSION -------------------------------------------------------------------------------
+
+namespace {
+QString unquoted(QByteArrayView f)
+{
+    f = f.trimmed();
+    if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
+        f = f.sliced(1, f.size() - 2);
+    return QString::fromLatin1(f).trimmed();
+}
+
+QString charField(QByteArrayView body, qsizetype at, qsizetype size)
+{
+    QByteArrayView f = body.sliced(at, size);
+    const qsizetype nul = f.indexOf('\0');
+    if (nul >= 0)
+        f = f.first(nul);
+    return QString::fromLatin1(f).trimmed();
+}
+} // namespace
+
+std::optional<NovatelVersion> parseNovatelVersionAscii(QByteArrayView body)
+{
+    const Fields f(body);
+    const auto comps = toInt<int>(f[0]);
+    if (!comps || *comps < 1 || f.size() < 1 + 8)
+        return std::nullopt;
+    int pick = -1;
+    for (int c = 0; c < *comps && 1 + 8 * c + 8 <= f.size(); ++c) {
+        if (pick < 0 || f[1 + 8 * c] == QByteArrayView("GPSCARD")) {
+            const bool card = f[1 + 8 * c] == QByteArrayView("GPSCARD");
+            pick = c;
+            if (card)
+                break;
+        }
+    }
+    if (pick < 0)
+        return std::nullopt;
+    const int at = 1 + 8 * pick;
+    NovatelVersion v;
+    v.model = unquoted(f[at + 1]);
+    v.serial = unquoted(f[at + 2]);
+    v.hwVersion = unquoted(f[at + 3]);
+    v.swVersion = unquoted(f[at + 4]);
+    return v;
+}
+
+std::optional<NovatelVersion> parseNovatelVersionBinary(QByteArrayView body)
+{
+    constexpr qsizetype kComp = 108;
+    if (body.size() < 4 + kComp)
+        return std::nullopt;
+    const LeReader r(body);
+    const quint32 comps = r.u4(0);
+    if (comps < 1 || qsizetype(comps) > (body.size() - 4) / kComp)
+        return std::nullopt;
+    qsizetype at = 4;
+    for (quint32 c = 0; c < comps; ++c)
+        if (r.u4(4 + qsizetype(c) * kComp) == 1) { // GPSCARD
+            at = 4 + qsizetype(c) * kComp;
+            break;
+        }
+    NovatelVersion v;
+    v.model = charField(body, at + 4, 16);
+    v.serial = charField(body, at + 20, 16);
+    v.hwVersion = charField(body, at + 36, 16);
+    v.swVersion = charField(body, at + 52, 16);
+    return v;
 }
 
 } // namespace brakelab::core::formats

@@ -11,6 +11,7 @@
 // Unicore header: rtklibexplorer/RTKLIB src/rcv/unicore.c@968da9a.
 
 #include <QByteArrayView>
+#include <QString>
 #include <QtGlobal>
 
 #include <cmath>
@@ -31,6 +32,7 @@ inline constexpr qsizetype kUnicoreHeaderBytes = 24;
 inline constexpr qsizetype kCrcBytes = 4;
 
 /// Message IDs (NovAtel OEM7 logs reference; Unicore reuses 42/99/971 and adds UNIHEADING).
+inline constexpr quint16 kIdVersion = 37;
 inline constexpr quint16 kIdBestPos = 42;
 inline constexpr quint16 kIdBestVel = 99;
 inline constexpr quint16 kIdTime = 101;
@@ -170,6 +172,8 @@ struct NovatelBestPos {
     quint8 numSolnL1Sv = 0;
     quint8 numSolnMultiSv = 0;
     quint8 extSolStat = 0;
+    quint8 galBdsSigMask = 0; ///< "Galileo and BeiDou signals used" (NovAtel OEM7)
+    quint8 gpsGloSigMask = 0; ///< "GPS and GLONASS signals used"
 
     double ellipsoidHeightM() const { return hgtMslM + undulationM; }
     int fixQuality() const { return novatelFixQuality(solStatus, posType); }
@@ -248,6 +252,20 @@ std::optional<UnicoreBestNav> parseUnicoreBestNavAscii(QByteArrayView body);
 
 /// Binary bodies (header and CRC removed). Nullopt when the body is shorter than the layout.
 std::optional<NovatelBestPos> parseNovatelBestPosBinary(QByteArrayView body);
+
+/// NovAtel VERSION: the receiver card's component (type GPSCARD, else the first one).
+struct NovatelVersion {
+    QString model;     ///< "L12LRVA"
+    QString serial;    ///< product serial number, "DAB07280012"
+    QString hwVersion; ///< "OEMV3G-4.00-X2T": hardware platform - revision
+    QString swVersion; ///< firmware, "3.301"
+};
+/// ASCII body: #comp, then per component type, "model", "psn", "hw version", "sw version",
+/// "boot version", "comp date", "comp time".
+std::optional<NovatelVersion> parseNovatelVersionAscii(QByteArrayView body);
+/// Binary body: #comp u4, then 108 bytes per component: type u4 (1 GPSCARD), model char[16],
+/// psn char[16], hw version char[16], sw version char[16], boot char[16], date/time char[12].
+std::optional<NovatelVersion> parseNovatelVersionBinary(QByteArrayView body);
 std::optional<NovatelBestVel> parseNovatelBestVelBinary(QByteArrayView body);
 std::optional<NovatelHeading> parseNovatelHeadingBinary(QByteArrayView body, bool twoStationIds);
 std::optional<NovatelMarkTime> parseNovatelMarkTimeBinary(QByteArrayView body);

@@ -145,6 +145,14 @@ void handlePvtGeodetic(const Frame &frame, const LeReader &r, DecodeContext &ctx
         }
         if (const double cog = r.f4(56); usable(cog))
             part.courseDeg = cog;
+        // SignalInfo @80: bit i set = signal type i used in this solution.
+        if (const quint32 used = r.u4(80); used != 0xFFFFFFFFu)
+            for (int sig = 0; sig < 32; ++sig) {
+                Gnss g;
+                Band band;
+                if ((used >> sig & 1u) && sbfSignal(sig, g, band))
+                    ctx.signalsUsed.add(g, band);
+            }
         if (const quint16 age = r.u2(78);
             age != 65535 && part.fixQuality >= fix::kDifferential && part.fixQuality <= fix::kRtkFloat)
             part.correctionAgeS = float(age * 0.01);
@@ -227,8 +235,8 @@ QString textField(QByteArrayView block, qsizetype at, qsizetype size)
 
 void handleReceiverSetup(const Frame &frame, DecodeContext &ctx, SbfState &st)
 {
-    if (frame.bytes.size() < 196) { // up to RxVersion
-        ctx.reject(frame, tooShort("ReceiverSetup", frame.bytes.size(), 196));
+    if (frame.bytes.size() < 216) { // up to RxVersion
+        ctx.reject(frame, tooShort("ReceiverSetup", frame.bytes.size(), 216));
         return;
     }
     if (st.setupSeen) {
@@ -239,21 +247,32 @@ void handleReceiverSetup(const Frame &frame, DecodeContext &ctx, SbfState &st)
     st.setupSeen = true;
     ctx.cutSensitive = true; // which setup block is the first depends on where a stream is cut
     const QByteArrayView b = frame.bytes;
+    // Offsets from the block start (reference guide, ReceiverSetup): MarkerName @16,
+    // MarkerNumber @76, Observer @96, Agency @116, RxSerialNumber @156, RxName @176,
+    // RxVersion @196, AntSerialNbr @216, AntType @236, deltaH/E/N @256, MarkerType @268
+    // (revision 1), GNSSFWVersion @288 (revision 2), ProductName @328 (revision 3).
+    const QString product = textField(b, 328, 40);
+    const QString name = textField(b, 176, 20);
+    const QString serial = textField(b, 156, 20);
+    const QString firmware = textField(b, 196, 20);
+    const QString gnssFirmware = textField(b, 288, 40);
+    const QString marker = textField(b, 16, 60);
     const struct {
         const char *label;
-        qsizetype at, size;
+        const QString &value;
     } fields[] = {
-        {"product", 308, 40},       // ProductName, revision 3
-        {"receiver", 156, 20},      // RxName
-        {"firmware", 176, 20},      // RxVersion
-        {"GNSS firmware", 268, 40}, // GNSSFWVersion, revision 2
-        {"marker", 16, 60},         // MarkerName
+        {"product", product},        {"receiver", name},   {"serial", serial},
+        {"firmware", firmware},      {"GNSS firmware", gnssFirmware}, {"marker", marker},
     };
-    for (const auto &f : fields) {
-        const QString v = textField(b, f.at, f.size);
-        if (!v.isEmpty())
-            ctx.comments.append(QStringLiteral("Septentrio %1 %2").arg(QLatin1StringView(f.label), v));
-    }
+    for (const auto &f : fields)
+        if (!f.value.isEmpty())
+            ctx.comments.append(QStringLiteral("Septentrio %1 %2").arg(QLatin1StringView(f.label), f.value));
+    ReceiverIdentity id;
+    id.vendor = QStringLiteral("Septentrio");
+    id.model = product.isEmpty() ? name : product;
+    id.serial = serial;
+    id.firmware = firmware;
+    ctx.receiver.merge(id);
     ctx.used(frame);
 }
 

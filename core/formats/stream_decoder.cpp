@@ -227,6 +227,7 @@ Result<RecordedRun> StreamDecoder::buildRun()
     run.format = formatName();
     run.comments = m_ctx.comments;
     run.rejectedMessages = m_ctx.rejected;
+    run.receiver = m_ctx.receiverWithSignals();
 
     const bool usable = std::any_of(run.epochs.begin(), run.epochs.end(), [](const GnssEpoch &e) {
         return std::isfinite(e.latDeg) || std::isfinite(e.speedMps);
@@ -317,6 +318,10 @@ bool StreamDecoder::absorb(StreamDecoder &next, qint64 lineBase)
             a.comments.append(c);
     if (!a.stationOrigin)
         a.stationOrigin = b.stationOrigin;
+    a.receiver.merge(b.receiver); // the earlier piece's fields first, as one pass keeps them
+    a.signalsUsed.add(b.signalsUsed);
+    for (std::size_t g = 0; g < a.bandsTracked.size(); ++g)
+        a.bandsTracked[g] |= b.bandsTracked[g];
     m_skippedRuns += next.m_skippedRuns;
     m_absorbedSkipped += next.m_framer.skippedBytes() + next.m_absorbedSkipped;
     return true;

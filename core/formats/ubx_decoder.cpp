@@ -440,6 +440,74 @@ void handleTimTm2(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
     ctx.used(frame);
 }
 
+/// MON-VER: vendor u-blox, model from "MOD=", firmware from "FWVER=" (else the software
+/// version), the hardware version when no module name is given.
+void handleMonVer(const Frame &frame, QByteArrayView payload, DecodeContext &ctx)
+{
+    const std::optional<UbxMonVer> m = parseUbxMonVer(payload);
+    if (!m) {
+        ctx.reject(frame, QStringLiteral("MON-VER of %1 bytes is not 40 + 30 N").arg(payload.size()));
+        return;
+    }
+    ReceiverIdentity id;
+    id.vendor = QStringLiteral("u-blox");
+    id.model = m->extension(QLatin1StringView("MOD"));
+    if (id.model.isEmpty() && !m->hwVersion.isEmpty())
+        id.model = QStringLiteral("hardware %1").arg(m->hwVersion);
+    id.firmware = m->extension(QLatin1StringView("FWVER"));
+    if (id.firmware.isEmpty())
+        id.firmware = m->swVersion;
+    ctx.receiver.merge(id);
+    ++ctx.ignoredMessages; // read for the receiver; contributes no epoch
+}
+
+/// SEC-UNIQID: the chip's unique id (5 bytes, 6 from version 2) as the serial number, in hex.
+void handleSecUniqid(const Frame &frame, QByteArrayView payload, DecodeContext &ctx)
+{
+    const qsizetype idBytes = payload.size() - 4;
+    if (payload.size() < 1 || (idBytes != 5 && idBytes != 6)) {
+        ctx.reject(frame, QStringLiteral("SEC-UNIQID of %1 bytes").arg(payload.size()));
+        return;
+    }
+    if (ctx.receiver.serial.isEmpty())
+        ctx.receiver.serial = QString::fromLatin1(payload.sliced(4).toByteArray().toHex().toUpper());
+    ++ctx.ignoredMessages; // read for the receiver; contributes no epoch
+}
+
+/// NAV-SAT (12 bytes per satellite, flags bit 3 svUsed) and NAV-SIG (16 bytes per signal,
+/// sigFlags bit 3..5 pseudorange/carrier/Doppler used): what the solution used.
+void handleNavSatSig(const Frame &frame, QByteArrayView payload, DecodeContext &ctx, bool sig)
+{
+    const qsizetype each = sig ? 16 : 12;
+    if (payload.size() < 8 || payload.size() != 8 + each * quint8(payload[5])) {
+        ctx.reject(frame, QStringLiteral("%1 of %2 bytes does not hold its %3 entries")
+                              .arg(QLatin1StringView(sig ? "NAV-SIG" : "NAV-SAT"))
+                              .arg(payload.size())
+                              .arg(payload.size() >= 6 ? quint8(payload[5]) : 0));
+        return;
+    }
+    const auto *p = reinterpret_cast<const quint8 *>(payload.data());
+    for (qsizetype at = 8; at + each <= payload.size(); at += each) {
+        const quint8 gnssId = p[at];
+        if (sig) {
+            const quint16 flags = quint16(p[at + 10] | (p[at + 11] << 8));
+            if (!(flags & 0x38))
+                continue;
+            if (const auto g = ubxGnss(gnssId))
+                ctx.signalsUsed.add(*g);
+            if (const auto b = ubxBand(gnssId, p[at + 2]))
+                ctx.signalsUsed.add(*b);
+        } else {
+            const quint32 flags = quint32(p[at + 8]) | (quint32(p[at + 9]) << 8);
+            if (!(flags & 0x08))
+                continue;
+            if (const auto g = ubxGnss(gnssId))
+                ctx.signalsUsed.add(*g);
+        }
+    }
+    ++ctx.ignoredMessages; // read for the receiver; contributes no epoch
+}
+
 } // namespace
 
 void handleUbxFrame(const Frame &frame, DecodeContext &ctx)
@@ -479,13 +547,22 @@ void handleUbxFrame(const Frame &frame, DecodeContext &ctx)
             return handleNavTimegps(frame, payload, ctx, st);
         case ubx::kIdNavTimels:
             return handleNavTimels(frame, payload, ctx);
+        case ubx::kIdNavSat:
+        case ubx::kIdNavSig:
+            if (payload.isEmpty())
+                break; // the host's poll
+            return handleNavSatSig(frame, payload, ctx, id == ubx::kIdNavSig);
         default:
             break;
         }
     } else if (cls == ubx::kClassTim && id == ubx::kIdTimTm2) {
         return handleTimTm2(frame, payload, ctx, st);
+    } else if (cls == ubx::kClassMon && id == ubx::kIdMonVer && !payload.isEmpty()) {
+        return handleMonVer(frame, payload, ctx); // (an empty one is the host's poll)
+    } else if (cls == ubx::kClassSec && id == ubx::kIdSecUniqid && !payload.isEmpty()) {
+        return handleSecUniqid(frame, payload, ctx);
     }
-    // Any other UBX message (NAV-SAT, MON-VER, ACK, CFG...) is valid but not needed.
+    // Any other UBX message (RXM-RAWX, ACK, CFG...) is valid but not needed.
     ++ctx.ignoredMessages;
 }
 

@@ -284,4 +284,39 @@ const char *ubxMessageName(quint8 msgClass, quint8 msgId)
     return nullptr;
 }
 
+namespace {
+/// A NUL-padded char[size] field.
+QString ubxText(QByteArrayView payload, qsizetype at, qsizetype size)
+{
+    QByteArrayView f = payload.sliced(at, size);
+    const qsizetype nul = f.indexOf('\0');
+    if (nul >= 0)
+        f = f.first(nul);
+    return QString::fromLatin1(f).trimmed();
+}
+} // namespace
+
+std::optional<UbxMonVer> parseUbxMonVer(QByteArrayView payload)
+{
+    if (payload.size() < 40 || (payload.size() - 40) % 30 != 0)
+        return std::nullopt;
+    UbxMonVer m;
+    m.swVersion = ubxText(payload, 0, 30);
+    m.hwVersion = ubxText(payload, 30, 10);
+    for (qsizetype at = 40; at < payload.size(); at += 30) {
+        const QString e = ubxText(payload, at, 30);
+        if (!e.isEmpty())
+            m.extensions.append(e);
+    }
+    return m;
+}
+
+QString UbxMonVer::extension(QLatin1StringView key) const
+{
+    for (const QString &e : extensions)
+        if (e.size() > key.size() && e.startsWith(key) && e.at(key.size()) == QLatin1Char('='))
+            return e.mid(key.size() + 1).trimmed();
+    return {};
+}
+
 } // namespace brakelab::core::formats

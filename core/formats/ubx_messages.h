@@ -12,6 +12,10 @@
 #include <QtGlobal>
 
 #include <cmath>
+#include <QLatin1StringView>
+#include <QString>
+#include <QStringList>
+
 #include <limits>
 #include <optional>
 
@@ -32,6 +36,12 @@ inline constexpr quint8 kIdNavTimegps = 0x20;
 inline constexpr quint8 kIdNavTimels = 0x26;
 inline constexpr quint8 kIdNavRelposned = 0x3C;
 inline constexpr quint8 kIdTimTm2 = 0x03;
+inline constexpr quint8 kClassMon = 0x0A;
+inline constexpr quint8 kClassSec = 0x27;
+inline constexpr quint8 kIdMonVer = 0x04;
+inline constexpr quint8 kIdNavSat = 0x35;
+inline constexpr quint8 kIdNavSig = 0x43;
+inline constexpr quint8 kIdSecUniqid = 0x03;
 
 inline constexpr qsizetype kNavPvtBytes = 92;
 inline constexpr qsizetype kNavHpposllhBytes = 36;
@@ -50,6 +60,18 @@ struct UbxChecksum {
     quint8 b = 0;
     friend bool operator==(const UbxChecksum &, const UbxChecksum &) = default;
 };
+
+/// MON-VER: software version (char[30]), hardware version (char[10]) and the extension strings
+/// (char[30] each, e.g. "FWVER=HPG 1.32", "MOD=ZED-F9P", "PROTVER=27.31").
+struct UbxMonVer {
+    QString swVersion;
+    QString hwVersion;
+    QStringList extensions;
+    /// The value of the extension "KEY=value", empty when absent.
+    QString extension(QLatin1StringView key) const;
+};
+/// Nullopt when the payload is not 40 + 30·N bytes.
+std::optional<UbxMonVer> parseUbxMonVer(QByteArrayView payload);
 
 /// Fletcher checksum over `bytes`, which must be class, id, length and payload (no sync bytes).
 UbxChecksum ubxChecksum(QByteArrayView bytes);

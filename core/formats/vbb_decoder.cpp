@@ -640,6 +640,7 @@ Result<RecordedRun> VbbDecoder::finish()
     run.absoluteTime = m_date.has_value();
     run.format = formatName();
     run.comments = m_comments;
+    run.receiver = vbox::identityFromVbbHeader(m_info.unitType, m_info.serialNumber, m_info.versions);
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected + (m_failed ? 1 : 0);
     if (m_failed)

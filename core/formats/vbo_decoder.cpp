@@ -325,6 +325,7 @@ Result<RecordedRun> VboDecoder::finish()
     run.absoluteTime = m_haveDate;
     run.format = formatName();
     run.comments = m_comments;
+    run.receiver = vbox::identityFromVboComments(m_comments);
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected;
     if (!m_haveDate)

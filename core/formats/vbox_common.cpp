@@ -40,4 +40,74 @@ EventTime eventTime(double sampleTimeS, double eventS)
     return t;
 }
 
+namespace {
+QString withEngine(const QString &firmware, const QString &engine)
+{
+    if (engine.isEmpty())
+        return firmware;
+    if (firmware.isEmpty())
+        return QStringLiteral("GNSS engine %1").arg(engine);
+    return QStringLiteral("%1 (GNSS engine %2)").arg(firmware, engine);
+}
+} // namespace
+
+ReceiverIdentity identityFromVboComments(const QStringList &comments)
+{
+    ReceiverIdentity id;
+    QString firmware, engine;
+    bool inGnss = false;
+    for (const QString &line : comments) {
+        const QString t = line.trimmed();
+        if (t.startsWith(QLatin1Char('<'))) { // "<Unit Info>", "<GNSS>", "<SYNC>"
+            inGnss = t.compare(QLatin1String("<GNSS>"), Qt::CaseInsensitive) == 0;
+            continue;
+        }
+        if (t.contains(QLatin1String("Racelogic"), Qt::CaseInsensitive) && t.size() <= 20)
+            id.vendor = QStringLiteral("Racelogic"); // "Racelogic", "(c) Racelogic"
+        const qsizetype colon = t.indexOf(QLatin1Char(':'));
+        if (colon <= 0)
+            continue;
+        const QString label = t.left(colon).trimmed().toLower();
+        const QString value = t.mid(colon + 1).trimmed();
+        if (value.isEmpty())
+            continue;
+        if (label == QLatin1String("type") && id.model.isEmpty()) {
+            id.model = value;
+        } else if ((label == QLatin1String("serial") || label == QLatin1String("serial number"))
+                   && id.serial.isEmpty()) {
+            if (value.count(QLatin1Char('#')) != value.size())
+                id.serial = value;
+        } else if (label == QLatin1String("firmware") && firmware.isEmpty()) {
+            firmware = value.section(QLatin1Char(' '), 0, 0);
+        } else if (inGnss && label == QLatin1String("engine") && engine.isEmpty()) {
+            // "uBlox fw:4.040 hw:190000.000 protocol:32.010 ...": the maker and its firmware
+            const qsizetype hw = value.indexOf(QLatin1String(" hw:"));
+            engine = (hw > 0 ? value.left(hw) : value).trimmed();
+        }
+    }
+    id.firmware = withEngine(firmware, engine);
+    if (id.vendor.isEmpty() && !id.isEmpty())
+        id.vendor = QStringLiteral("Racelogic"); // a VBOX's own header lines
+    return id;
+}
+
+ReceiverIdentity identityFromVbbHeader(const QString &unitType, const QString &serialNumber,
+                                       const QList<QPair<QString, QString>> &versions)
+{
+    ReceiverIdentity id;
+    id.vendor = QStringLiteral("Racelogic");
+    if (!unitType.trimmed().isEmpty())
+        id.model = QStringLiteral("unit type %1").arg(unitType.trimmed());
+    id.serial = serialNumber.trimmed();
+    QString firmware, engine;
+    for (const auto &[name, value] : versions) {
+        if (name == QLatin1String("PPC Version") && firmware.isEmpty())
+            firmware = value.trimmed();
+        else if (name == QLatin1String("GNSS Version") && engine.isEmpty())
+            engine = value.trimmed();
+    }
+    id.firmware = withEngine(firmware, engine);
+    return id;
+}
+
 } // namespace brakelab::core::formats::vbox

@@ -2,8 +2,12 @@
 #pragma once
 
 #include "core/model/gnss_epoch.h"
+#include "core/model/recorded_run.h"
 
+#include <QList>
+#include <QPair>
 #include <QString>
+#include <QStringList>
 
 #include <optional>
 
@@ -30,5 +34,18 @@ struct EventTime {
 };
 /// `eventS` NaN: the log has no event time column or the field is unreadable; 0: no capture.
 EventTime eventTime(double sampleTimeS, double eventS);
+
+/// The logger a .vbo's comment lines name: a "Racelogic" line gives the vendor; "Type : ..."
+/// the model; "Serial : ..." or "Serial Number : ..." the serial (a masked "#####" is unknown);
+/// "Firmware : 01.05.05.03 <date> <time>" the firmware (its first word) and a "<GNSS>" block's
+/// "Engine : uBlox fw:4.040 hw:..." the GNSS engine, added to the firmware as
+/// "01.05.05.03 (GNSS engine uBlox fw:4.040)". The VBOX is the instrument, its engine a part.
+ReceiverIdentity identityFromVboComments(const QStringList &comments);
+
+/// The logger a .vbb header names: vendor Racelogic, model "unit type <UnitType>", the serial
+/// number, and the firmware from "PPC Version" with "GNSS Version" as the GNSS engine
+/// ("00.00 build 0543 (GNSS engine 5.5.2+2306270006)").
+ReceiverIdentity identityFromVbbHeader(const QString &unitType, const QString &serialNumber,
+                                       const QList<QPair<QString, QString>> &versions);
 
 } // namespace brakelab::core::formats::vbox

@@ -595,16 +595,17 @@ QByteArray writeSbf(const RecordedRun &run, const WriterOptions &o)
     const GeodeticSource geo(run);
     // Body offsets below are those of the reference guide minus the 8-byte header.
     {
-        Payload setup(348 - 8); // ReceiverSetup revision 3 (up to ProductName)
+        Payload setup(368 - 8); // ReceiverSetup revision 3 (up to ProductName)
         const double t0 = run.epochs.empty() ? o.gpsDayStartS : absoluteGps(run, run.epochs.front().timeS, o);
         const WeekTime w = weekTime(t0, 3);
         setup.u4(0, quint32(std::llround(w.towS * 1000.0)));
         setup.u2(4, quint16(w.week));
         setup.text(16 - 8, "BRAKELAB-SIM", 60);          // MarkerName
-        setup.text(156 - 8, "3012345", 20);              // RxName
-        setup.text(176 - 8, "4.14.10", 20);              // RxVersion
-        setup.text(268 - 8, "4.14.10.1", 40);            // GNSSFWVersion
-        setup.text(308 - 8, "mosaic-H (simulated)", 40); // ProductName
+        setup.text(156 - 8, "3012345", 20);              // RxSerialNumber
+        setup.text(176 - 8, "BRAKELAB-SIM", 20);         // RxName
+        setup.text(196 - 8, "4.14.10", 20);              // RxVersion
+        setup.text(288 - 8, "4.14.10.1", 40);            // GNSSFWVersion
+        setup.text(328 - 8, "mosaic-H (simulated)", 40); // ProductName
         out += sbfBlock(formats::sbf::kReceiverSetup, 3, setup.bytes());
     }
     auto epoch = [&](const GnssEpoch &e) {

@@ -227,7 +227,8 @@ private slots:
         }
         QVERIFY2(whole.run->comments.contains(QStringLiteral("Septentrio product mosaic-H (simulated)")),
                  qPrintable(whole.run->comments.join(u'|')));
-        QVERIFY(whole.run->comments.contains(QStringLiteral("Septentrio receiver 3012345")));
+        QVERIFY(whole.run->comments.contains(QStringLiteral("Septentrio serial 3012345")));
+        QVERIFY(whole.run->comments.contains(QStringLiteral("Septentrio receiver BRAKELAB-SIM")));
         QVERIFY(whole.run->comments.contains(QStringLiteral("Septentrio firmware 4.14.10")));
         // A corrupted CRC: that block is rejected, the rest still read.
         QByteArray bad = bytes;
