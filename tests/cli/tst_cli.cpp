@@ -83,6 +83,28 @@ private slots:
         }
     }
 
+    void analyzeJsonNamesTheReceiver()
+    {
+        // The log-level "receiver": what the .vbb header says; absent keys when unknown.
+        BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+        const Run a = cli({QStringLiteral("analyze"), vbb, QStringLiteral("--json")});
+        QCOMPARE(a.code, 0);
+        const QJsonObject rx = QJsonDocument::fromJson(a.out)[QLatin1String("receiver")].toObject();
+        QCOMPARE(rx.value(QLatin1String("vendor")).toString(), QStringLiteral("Racelogic"));
+        QCOMPARE(rx.value(QLatin1String("model")).toString(), QStringLiteral("unit type 27490"));
+        QCOMPARE(rx.value(QLatin1String("serial")).toString(), QStringLiteral("12411"));
+        QCOMPARE(rx.value(QLatin1String("firmware")).toString(),
+                 QStringLiteral("00.00 build 0543 (GNSS engine 5.5.2+2306270006)"));
+        QVERIFY(!rx.contains(QLatin1String("constellations")));
+        QVERIFY(!rx.contains(QLatin1String("frequencies")));
+        // A run CSV says nothing of its receiver: an empty object.
+        const Run c = cli({QStringLiteral("analyze"), path("two.csv"), QStringLiteral("--json")});
+        QCOMPARE(c.code, 0);
+        const QJsonObject root = QJsonDocument::fromJson(c.out).object();
+        QVERIFY(root.contains(QLatin1String("receiver")));
+        QVERIFY(root.value(QLatin1String("receiver")).toObject().isEmpty());
+    }
+
     void analyzeMetaEnvironmentOutOfRangeIsInvalid()
     {
         // analyze --meta reads META.json as report and archive add do: the form's vehicle and
