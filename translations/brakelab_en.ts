@@ -3149,6 +3149,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
         <translation>Distance correction from v_a0 = %1 to v&apos;0 = %2</translation>
     </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>serial number %1</translation>
+    </message>
+    <message>
+        <source>firmware %1</source>
+        <translation>firmware %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Receiver</source>
+        <translation>Receiver</translation>
+    </message>
+    <message>
+        <source>Not stated in the log</source>
+        <translation>Not stated in the log</translation>
+    </message>
+    <message>
+        <source>Constellations and frequencies used</source>
+        <translation>Constellations and frequencies used</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>

@@ -3135,6 +3135,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
         <translation>制动距离修正量：由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
     </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>序列号 %1</translation>
+    </message>
+    <message>
+        <source>firmware %1</source>
+        <translation>固件 %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>Receiver</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Not stated in the log</source>
+        <translation>记录中未注明</translation>
+    </message>
+    <message>
+        <source>Constellations and frequencies used</source>
+        <translation>使用的卫星系统与频点</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>

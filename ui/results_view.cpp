@@ -159,6 +159,7 @@ void ResultsView::setRun(const core::RecordedRun &log, const core::BrakeRunResul
     m_run.series = core::RunSeries(); // the view needs no samples
     m_format = log.format;
     m_originSource = log.originSource;
+    m_receiver = log.receiver;
     m_rejected = log.rejectedMessages;
     m_absoluteTime = log.absoluteTime;
     m_preset = preset ? std::optional<core::LimitPreset>(*preset) : std::nullopt;
@@ -560,6 +561,27 @@ void ResultsView::rebuild()
             + u.formatDecel(r.coordinationThresholdMps2),
         {}, std::nullopt, gbt + QStringLiteral("7.4"));
     row(proc, QStringLiteral("decoder"), tr("Log format"), m_format);
+    {
+        // What the log says of its receiver (the names as the receiver gives them).
+        QString rx = QStringList{m_receiver.vendor, m_receiver.model}.join(QLatin1Char(' ')).trimmed();
+        QStringList more;
+        if (!m_receiver.serial.isEmpty())
+            more << tr("serial number %1").arg(m_receiver.serial);
+        if (!m_receiver.firmware.isEmpty())
+            more << tr("firmware %1").arg(m_receiver.firmware);
+        if (!more.isEmpty())
+            rx = rx.isEmpty() ? more.join(tr(", ")) : rx + tr(", ") + more.join(tr(", "));
+        row(proc, QStringLiteral("receiver"), tr("Receiver"),
+            rx.isEmpty() ? tr("Not stated in the log") : rx, {}, std::nullopt,
+            QStringLiteral("GB/T 44415 5.4.1.1"));
+        QStringList used;
+        if (!m_receiver.constellations.isEmpty())
+            used << m_receiver.constellations.join(QStringLiteral(", "));
+        if (!m_receiver.frequencies.isEmpty())
+            used << m_receiver.frequencies.join(QStringLiteral(", "));
+        row(proc, QStringLiteral("receiver_signals"), tr("Constellations and frequencies used"),
+            used.isEmpty() ? tr("Not stated in the log") : used.join(QStringLiteral("; ")));
+    }
     QString origin;
     switch (m_originSource) {
     case core::OriginSource::FirstEpoch:

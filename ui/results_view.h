@@ -63,6 +63,7 @@ private:
     int m_number = 0; ///< banner number, 1-based
     QString m_format;
     core::OriginSource m_originSource = core::OriginSource::Unknown;
+    core::ReceiverIdentity m_receiver; ///< what the log says of its receiver
     qint64 m_rejected = 0;
     bool m_absoluteTime = false;
     std::optional<core::LimitPreset> m_preset;

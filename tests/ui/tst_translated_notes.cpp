@@ -339,6 +339,50 @@ private slots:
     }
 
     // ---- The window: wind out of range makes the run invalid in the list and the view ----------
+    // ---- What the log says of its receiver, next to the log format --------------------------
+    void resultsViewNamesTheReceiver_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+        QTest::newRow("en") << QStringLiteral("en");
+    }
+
+    void resultsViewNamesTheReceiver()
+    {
+        QFETCH(QString, lang);
+        const bool zh = lang == QLatin1String("zh_CN");
+        ui::Language::set(lang);
+        sim::SimConfig cfg;
+        cfg.rateHz = 20;
+        cfg.runs = 1;
+        cfg.seed = 5;
+        RecordedRun log = sim::simulate(cfg).run;
+        const Result<LogAnalysis> a = analyzeLog(log, TestConditions{});
+        QVERIFY(a && !a->runs.empty());
+        ui::ResultsView view;
+        view.resize(900, 900);
+        // Nothing known: said so, in the language.
+        view.setRun(log, a->runs.front(), nullptr, QString(), 1);
+        QCOMPARE(view.valueText(QStringLiteral("receiver")),
+                 zh ? QStringLiteral("记录中未注明") : QStringLiteral("Not stated in the log"));
+        log.receiver.vendor = QStringLiteral("Racelogic");
+        log.receiver.model = QStringLiteral("VBVDHD2-V12 2cam HDMI 25Hz");
+        log.receiver.serial = QStringLiteral("013449");
+        log.receiver.firmware = QStringLiteral("01.05.05.03 (GNSS engine uBlox fw:4.040)");
+        log.receiver.constellations = QStringList{QStringLiteral("GPS"), QStringLiteral("BDS")};
+        log.receiver.frequencies = QStringList{QStringLiteral("L1"), QStringLiteral("B1I")};
+        view.setRun(log, a->runs.front(), nullptr, QString(), 1);
+        QCOMPARE(view.valueText(QStringLiteral("receiver")),
+                 zh ? QStringLiteral("Racelogic VBVDHD2-V12 2cam HDMI 25Hz，序列号 013449，"
+                                     "固件 01.05.05.03 (GNSS engine uBlox fw:4.040)")
+                    : QStringLiteral("Racelogic VBVDHD2-V12 2cam HDMI 25Hz, serial number 013449, "
+                                     "firmware 01.05.05.03 (GNSS engine uBlox fw:4.040)"));
+        QCOMPARE(view.valueText(QStringLiteral("receiver_signals")), QStringLiteral("GPS, BDS; L1, B1I"));
+        const QString shots = qEnvironmentVariable("BRAKELAB_RESULTS_SCREENSHOTS");
+        if (!shots.isEmpty())
+            view.grab().save(QDir(shots).filePath(QStringLiteral("results_receiver_%1.png").arg(lang)));
+    }
+
     void windOutOfRangeInvalidInTheWindow()
     {
         ui::Language::set(QStringLiteral("en"));
