@@ -46,8 +46,8 @@ QString withEngine(const QString &firmware, const QString &engine)
     if (engine.isEmpty())
         return firmware;
     if (firmware.isEmpty())
-        return QStringLiteral("GNSS engine %1").arg(engine);
-    return QStringLiteral("%1 (GNSS engine %2)").arg(firmware, engine);
+        return QStringLiteral("GNSS %1").arg(engine);
+    return QStringLiteral("%1 / GNSS %2").arg(firmware, engine);
 }
 } // namespace
 

@@ -39,12 +39,12 @@ EventTime eventTime(double sampleTimeS, double eventS);
 /// the model; "Serial : ..." or "Serial Number : ..." the serial (a masked "#####" is unknown);
 /// "Firmware : 01.05.05.03 <date> <time>" the firmware (its first word) and a "<GNSS>" block's
 /// "Engine : uBlox fw:4.040 hw:..." the GNSS engine, added to the firmware as
-/// "01.05.05.03 (GNSS engine uBlox fw:4.040)". The VBOX is the instrument, its engine a part.
+/// "01.05.05.03 / GNSS uBlox fw:4.040". The VBOX is the instrument, its engine a part.
 ReceiverIdentity identityFromVboComments(const QStringList &comments);
 
 /// The logger a .vbb header names: vendor Racelogic, model "unit type <UnitType>", the serial
 /// number, and the firmware from "PPC Version" with "GNSS Version" as the GNSS engine
-/// ("00.00 build 0543 (GNSS engine 5.5.2+2306270006)").
+/// ("00.00 build 0543 / GNSS 5.5.2+2306270006").
 ReceiverIdentity identityFromVbbHeader(const QString &unitType, const QString &serialNumber,
                                        const QList<QPair<QString, QString>> &versions);
 

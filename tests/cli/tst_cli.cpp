@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(rx.value(QLatin1String("model")).toString(), QStringLiteral("unit type 27490"));
         QCOMPARE(rx.value(QLatin1String("serial")).toString(), QStringLiteral("12411"));
         QCOMPARE(rx.value(QLatin1String("firmware")).toString(),
-                 QStringLiteral("00.00 build 0543 (GNSS engine 5.5.2+2306270006)"));
+                 QStringLiteral("00.00 build 0543 / GNSS 5.5.2+2306270006"));
         QVERIFY(!rx.contains(QLatin1String("constellations")));
         QVERIFY(!rx.contains(QLatin1String("frequencies")));
         // A run CSV says nothing of its receiver: an empty object.

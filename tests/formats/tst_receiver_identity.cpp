@@ -266,7 +266,7 @@ void TstReceiverIdentity::realVbb()
     QCOMPARE(r->receiver.vendor, QStringLiteral("Racelogic"));
     QCOMPARE(r->receiver.model, QStringLiteral("unit type 27490"));
     QCOMPARE(r->receiver.serial, QStringLiteral("12411"));
-    QCOMPARE(r->receiver.firmware, QStringLiteral("00.00 build 0543 (GNSS engine 5.5.2+2306270006)"));
+    QCOMPARE(r->receiver.firmware, QStringLiteral("00.00 build 0543 / GNSS 5.5.2+2306270006"));
     QVERIFY(r->receiver.constellations.isEmpty());
 }
 
@@ -280,7 +280,7 @@ void TstReceiverIdentity::realVboRaceCar()
     QCOMPARE(r->receiver.vendor, QStringLiteral("Racelogic"));
     QCOMPARE(r->receiver.model, QStringLiteral("VBVDHD2-V12 2cam HDMI 25Hz"));
     QCOMPARE(r->receiver.serial, QStringLiteral("013449"));
-    QCOMPARE(r->receiver.firmware, QStringLiteral("01.05.05.03 (GNSS engine uBlox fw:4.040)"));
+    QCOMPARE(r->receiver.firmware, QStringLiteral("01.05.05.03 / GNSS uBlox fw:4.040"));
 }
 
 void TstReceiverIdentity::realVboBrakeStop()

@@ -368,15 +368,15 @@ private slots:
         log.receiver.vendor = QStringLiteral("Racelogic");
         log.receiver.model = QStringLiteral("VBVDHD2-V12 2cam HDMI 25Hz");
         log.receiver.serial = QStringLiteral("013449");
-        log.receiver.firmware = QStringLiteral("01.05.05.03 (GNSS engine uBlox fw:4.040)");
+        log.receiver.firmware = QStringLiteral("01.05.05.03 / GNSS uBlox fw:4.040");
         log.receiver.constellations = QStringList{QStringLiteral("GPS"), QStringLiteral("BDS")};
         log.receiver.frequencies = QStringList{QStringLiteral("L1"), QStringLiteral("B1I")};
         view.setRun(log, a->runs.front(), nullptr, QString(), 1);
         QCOMPARE(view.valueText(QStringLiteral("receiver")),
                  zh ? QStringLiteral("Racelogic VBVDHD2-V12 2cam HDMI 25Hz，序列号 013449，"
-                                     "固件 01.05.05.03 (GNSS engine uBlox fw:4.040)")
+                                     "固件 01.05.05.03 / GNSS uBlox fw:4.040")
                     : QStringLiteral("Racelogic VBVDHD2-V12 2cam HDMI 25Hz, serial number 013449, "
-                                     "firmware 01.05.05.03 (GNSS engine uBlox fw:4.040)"));
+                                     "firmware 01.05.05.03 / GNSS uBlox fw:4.040"));
         QCOMPARE(view.valueText(QStringLiteral("receiver_signals")), QStringLiteral("GPS, BDS; L1, B1I"));
         const QString shots = qEnvironmentVariable("BRAKELAB_RESULTS_SCREENSHOTS");
         if (!shots.isEmpty())
