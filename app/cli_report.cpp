@@ -442,6 +442,7 @@ int verifyCommand(const QStringList &args)
         record.voided = e.voided;
         record.fixedNumber = e.printedNumber();
         record.legacyLayout = e.number.isEmpty(); // made before record numbers
+        record.layout = e.layout;                  // before the receiver row: without it
         QTemporaryDir tmp;
         const QString again = tmp.filePath(QStringLiteral("expected.pdf"));
         QString why;

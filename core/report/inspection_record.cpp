@@ -285,6 +285,8 @@ QJsonObject InspectionRecord::toJson() const
     QJsonObject root;
     root[QLatin1String("format")] = kRecordFormat;
     root[QLatin1String("version")] = kRecordVersion;
+    if (layout >= 2) // a layout-1 record has no key (it was printed before there was one)
+        root[QLatin1String("layout")] = layout;
     root[QLatin1String("software")] = softwareVersion;
     root[QLatin1String("language")] = language;
     root[QLatin1String("created_utc")] = created.toUTC().toString(Qt::ISODate);
@@ -382,6 +384,9 @@ Result<EmbeddedRecord> parseRecordJson(const QByteArray &json)
     if (root.value(QLatin1String("version")).toInt(-1) != kRecordVersion)
         return formatError(QStringLiteral("record version %1 is not supported")
                                .arg(root.value(QLatin1String("version")).toInt(-1)));
+    const int layout = root.value(QLatin1String("layout")).toInt(1);
+    if (layout < 1 || layout > kRecordLayout)
+        return formatError(QStringLiteral("record layout %1 is not supported").arg(layout));
     // Form and settings go back through the session file's parser (same schema).
     QJsonObject sessionLike;
     sessionLike[QLatin1String("format")] = QStringLiteral("brakelab-session");
@@ -393,6 +398,7 @@ Result<EmbeddedRecord> parseRecordJson(const QByteArray &json)
     if (!content)
         return content.error();
     EmbeddedRecord e;
+    e.layout = layout;
     e.form = content->form;
     e.settings = content->settings;
     e.meta.stationName = str(root, "station");

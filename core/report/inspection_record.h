@@ -23,6 +23,10 @@
 
 namespace brakelab::core {
 
+/// The current record layout (InspectionRecord::layout): 2 prints the receiver the raw log
+/// names (vendor, model, serial number, firmware) in Table A.1's test conditions.
+inline constexpr int kRecordLayout = 2;
+
 /// The Table A.1 results (检验结果) of one run, in the order the record prints them.
 enum class RecordFigure {
     InitialSpeed, ///< 制动初速度 v_a0, km/h
@@ -175,6 +179,10 @@ struct InspectionRecord {
     /// layout of then (the pedal time and decoder in English, check limits without their
     /// comparison, no record number row on the last page), so that its visible text compares.
     bool legacyLayout = false;
+    /// The record's layout (docs/report.md, "Record layouts"): 1 before the receiver row of
+    /// Table A.1, 2 with it. A new record has kRecordLayout; verify repaints an embedded record
+    /// with the layout it was printed in, so that records issued before still compare.
+    int layout = kRecordLayout;
 
     /// The whole record as embedded in the PDF: form, metadata, settings, sources with hashes,
     /// results, results hash, version, language, creation time, the amendment and void mark
@@ -199,6 +207,7 @@ InspectionRecord buildInspectionRecord(const Session &session, const RecordMetad
 
 /// What `verify` reads back from a report: the canonical record's inputs and printed results.
 struct EmbeddedRecord {
+    int layout = 1; ///< "layout" as embedded; 1 when absent (records before the receiver row)
     InspectionForm form;
     EvaluationSettings settings;
     RecordMetadata meta;

@@ -129,6 +129,31 @@ QString formatUtcTimeOfDay(double timeS, bool absolute)
         .arg(ms % 1000, 3, 10, QLatin1Char('0'));
 }
 
+QString receiverSummary(const ReceiverIdentity &receiver, bool zh)
+{
+    QString name = receiver.vendor;
+    if (!receiver.model.isEmpty())
+        name += (name.isEmpty() ? QString() : QStringLiteral(" ")) + receiver.model;
+    QStringList parts;
+    if (!name.isEmpty())
+        parts << name;
+    if (!receiver.serial.isEmpty())
+        parts << (zh ? QStringLiteral("序列号 %1") : QStringLiteral("serial number %1")).arg(receiver.serial);
+    if (!receiver.firmware.isEmpty())
+        parts << (zh ? QStringLiteral("固件 %1") : QStringLiteral("firmware %1")).arg(receiver.firmware);
+    return parts.join(zh ? QStringLiteral("，") : QStringLiteral(", "));
+}
+
+QString receiverSignalsSummary(const ReceiverIdentity &receiver)
+{
+    QStringList parts;
+    if (!receiver.constellations.isEmpty())
+        parts << receiver.constellations.join(QStringLiteral(", "));
+    if (!receiver.frequencies.isEmpty())
+        parts << receiver.frequencies.join(QStringLiteral(", "));
+    return parts.join(QStringLiteral("; "));
+}
+
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        const TestConditions &cond)
 {
@@ -137,6 +162,10 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
              .arg(QStringLiteral(BRAKELAB_VERSION), log.sourcePath, log.format)
              .arg(log.epochs.size())
              .arg(analysis.nominalRateHz, 0, 'f', 1);
+    if (const QString rx = receiverSummary(log.receiver, false); !rx.isEmpty())
+        t += QStringLiteral("Receiver: %1\n").arg(rx);
+    if (const QString used = receiverSignalsSummary(log.receiver); !used.isEmpty())
+        t += QStringLiteral("Constellations and frequencies used: %1\n").arg(used);
     t += QStringLiteral("Processing: %1\n")
              .arg(cond.filter == FilterMode::Iso15037
                       ? QStringLiteral("ISO 15037-2 4.3.5 zero-phase low-pass (Butterworth 4th "

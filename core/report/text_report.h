@@ -12,6 +12,13 @@ namespace brakelab::core {
 QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        const TestConditions &conditions);
 
+/// The receiver as the record and the text report name it: "vendor model, serial number S,
+/// firmware F" ("vendor model，序列号 S，固件 F" in Chinese); only what the log gives, empty
+/// when it gives nothing of these.
+QString receiverSummary(const ReceiverIdentity &receiver, bool zh);
+/// The constellations and frequencies used, "GPS, BDS; L1, B1I"; empty when the log names none.
+QString receiverSignalsSummary(const ReceiverIdentity &receiver);
+
 /// An absolute GPS time (s since the GPS epoch) as printed: UTC "2026-01-06 07:33:05.016", GPS
 /// week and seconds of the week.
 struct GpsTimeParts {

@@ -174,6 +174,8 @@ private slots:
     void verifyConfirmsARecordMadeBeforeRecordNumbers();
     void realStopAtAnotherNominalSpeed_data();
     void realStopAtAnotherNominalSpeed();
+    void receiverNamedInTableA1_data();
+    void receiverNamedInTableA1();
 
 private:
     QTemporaryDir m_dir;
@@ -1146,6 +1148,51 @@ void TestRecordPdf::realStopAtAnotherNominalSpeed()
     const QString page2 = squeezed(pages.value(1));
     QVERIFY2(page2.contains(QStringLiteral("11:28:30.958UTC")), qPrintable(pages.value(1)));
     QVERIFY(!page2.contains(QStringLiteral("1381836528")));
+    ui::Language::set(QStringLiteral("en"));
+}
+
+void TestRecordPdf::receiverNamedInTableA1_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    QTest::newRow("en") << QStringLiteral("en");
+}
+
+void TestRecordPdf::receiverNamedInTableA1()
+{
+    REQUIRE_POPPLER();
+    BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    ui::Language::set(lang);
+    // Table A.1's test conditions name the instrument as the .vbb header gives it (UnitType
+    // 27490, SerialNumber 12411, PPC Version "00.00 build 0543", GNSS Version
+    // "5.5.2+2306270006"); verify confirms the record, the row included.
+    const QString pdf = m_dir.filePath(QStringLiteral("vbb-%1.pdf").arg(lang));
+    QString out;
+    QCOMPARE(cli({ QStringLiteral("report"), vbb, QStringLiteral("-o"), pdf, QStringLiteral("--lang"), lang },
+                 &out),
+             0);
+    const QString page1 = squeezed(pdfText(pdf).split(u'\f', Qt::SkipEmptyParts).value(0));
+    const QString row = zh
+        ? QStringLiteral("检测仪器（GNSS接收机）Racelogicunittype27490，序列号12411，固件00.00build0543/GNSS5.5.2+2306270006")
+        : QStringLiteral("Testinstrument(GNSSreceiver)Racelogicunittype27490,serialnumber12411,firmware00.00build0543/GNSS5.5.2+2306270006");
+    QVERIFY2(page1.contains(row), qPrintable(page1));
+    QVERIFY2(cli({ QStringLiteral("verify"), pdf, vbb }, &out) == 0, qPrintable(out));
+
+    // A record printed before the receiver row (layout 1: no "layout" key) verifies: it is
+    // painted again without the row, whose text it does not have.
+    Session s;
+    s.form = fullForm();
+    QVERIFY(addFile(s, vbb));
+    s.evaluate();
+    InspectionRecord old = buildInspectionRecord(s, {}, lang, QDateTime::currentDateTimeUtc());
+    old.layout = 1;
+    QVERIFY(!old.toJson().contains(QLatin1String("layout")));
+    const QString oldPdf = m_dir.filePath(QStringLiteral("vbb-layout1-%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(old).writePdf(oldPdf));
+    QVERIFY(!squeezed(pdfText(oldPdf)).contains(QStringLiteral("unittype27490")));
+    QVERIFY2(cli({ QStringLiteral("verify"), oldPdf, vbb }, &out) == 0, qPrintable(out));
     ui::Language::set(QStringLiteral("en"));
 }
 

@@ -524,6 +524,15 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
                     : t.toString(QStringLiteral("yyyy-MM-dd HH:mm"));
     }
     wide(tx("Date and time", "日期"), date);
+    if (m_record.layout >= 2 && !m_record.legacyLayout) {
+        // The instrument as the raw log names it (GB/T 44415 5.4.1.1; the record's layout 2).
+        const QString rx = run.log ? core::receiverSummary(run.log->receiver, m_zh) : QString();
+        const QString v = rx.isEmpty() ? tx("not stated in the raw log", "原始数据中未注明") : rx;
+        const double h = std::max(rowH, c.textHeight(c.w - x1 - 3.0, v, value) + 1.5);
+        c.cell(0, y, cw[0], h, tx("Test instrument (GNSS receiver)", "检测仪器（GNSS 接收机）"), label);
+        c.cell(x1, y, c.w - x1, h, v, value);
+        y += h;
+    }
     using P = core::RecordConditionPrecision;
     pair(tx("Ambient temperature", "环境温度"),
         withUnit(core::canonicalNumber(f.ambientTempC, P::kTemperatureC), QStringLiteral("°C")),
@@ -989,7 +998,7 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         return std::isfinite(ratio) ? core::canonicalNumber(ratio * 100.0, 2) + QStringLiteral(" %")
                                     : dash();
     };
-    const QStringList proc { tx("Filter: ", "滤波：") + filterText,
+    QStringList proc { tx("Filter: ", "滤波：") + filterText,
         tx("Main antenna from the vehicle centre (6.2.3): ", "主天线相对车辆中心位置 (6.2.3)：")
             + (m_zh ? QStringLiteral("前 %1 m，左 %2 m") : QStringLiteral("%1 m ahead, %2 m left"))
                   .arg(core::canonicalNumber(r.antennaForwardM, 2),
@@ -1013,6 +1022,13 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
                               .arg(m_record.settings.base->lonDeg, 0, 'f', 8)
                               .arg(m_record.settings.base->heightM, 0, 'f', 3)
                                       : tx("ENU origin from the log", "坐标原点取自原始数据")) };
+    if (m_record.layout >= 2 && !m_record.legacyLayout && run.log) {
+        const QString used = core::receiverSignalsSummary(run.log->receiver);
+        if (!used.isEmpty())
+            proc.append(tx("Constellations and frequencies used (from the raw log): ",
+                           "使用的卫星系统与频点（取自原始数据）：")
+                        + used);
+    }
     const QFont pf = c.font(8);
     for (const QString &line : proc) {
         const double h = c.textHeight(c.w, line, pf);
