@@ -444,6 +444,8 @@ QJsonObject Session::toJson(const QString &sessionDir, qint64 embedLimitBytes) c
         if (!s.analysisError.isEmpty())
             results[QLatin1String("error")] = s.analysisError;
         o[QLatin1String("results")] = results;
+        // For readers of the file; a reopened session reads the receiver again from the log.
+        o[QLatin1String("receiver")] = receiverToJson(s.log.receiver);
         sources.append(o);
     }
     root[QLatin1String("sources")] = sources;

@@ -9,6 +9,8 @@
 #include "core/formats/novatel_messages.h"
 #include "core/formats/receiver_signals.h"
 #include "core/formats/stream_decoder.h"
+#include "core/report/session.h"
+#include "core/report/text_report.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
 
@@ -16,6 +18,7 @@
 
 #include <QFile>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
 
@@ -102,6 +105,7 @@ private slots:
     void nmeaGsaGsv();
     void realGpsdNmea();
     void mergeAndJson();
+    void sessionFileAndTextReport();
 };
 
 void TstReceiverIdentity::signalTables()
@@ -398,6 +402,43 @@ void TstReceiverIdentity::mergeAndJson()
     QVERIFY(!o.contains(QStringLiteral("frequencies")));
     QCOMPARE(o.value(QStringLiteral("constellations")).toArray().size(), 2);
     QVERIFY(receiverToJson(ReceiverIdentity{}).isEmpty());
+}
+
+void TstReceiverIdentity::sessionFileAndTextReport()
+{
+    // The session file keeps the receiver of each source for its readers; the text report of
+    // analyze names it.
+    const QByteArray bytes = sim::writeSbf(simulatedRun());
+    Result<RecordedRun> r = decodeBytes(bytes, LogFormat::Sbf);
+    QVERIFY(r);
+    Session s;
+    SessionSource src;
+    src.path = QStringLiteral("/tmp/run.sbf");
+    src.sha256Hex = sha256Hex(bytes);
+    src.sizeBytes = bytes.size();
+    src.format = LogFormat::Sbf;
+    src.log = *r;
+    s.addSource(std::move(src));
+    s.evaluate();
+    const QJsonObject rx = s.toJson(QString(), 0)
+                               .value(QStringLiteral("sources"))
+                               .toArray()
+                               .at(0)
+                               .toObject()
+                               .value(QStringLiteral("receiver"))
+                               .toObject();
+    QCOMPARE(rx.value(QStringLiteral("vendor")).toString(), QStringLiteral("Septentrio"));
+    QCOMPARE(rx.value(QStringLiteral("serial")).toString(), QStringLiteral("3012345"));
+    // The session file reads back (the key is for readers; parsing ignores it).
+    QVERIFY(parseSessionJson(QJsonDocument(s.toJson(QString(), 0)).toJson()));
+    const Result<LogAnalysis> a = analyzeLog(*r, TestConditions{});
+    QVERIFY(a);
+    const QString text = analysisToText(*r, *a, TestConditions{});
+    QVERIFY2(text.contains(QStringLiteral("\nReceiver: Septentrio mosaic-H (simulated), serial number "
+                                          "3012345, firmware 4.14.10\n")),
+             qPrintable(text));
+    QCOMPARE(receiverSummary(r->receiver, true),
+             QStringLiteral("Septentrio mosaic-H (simulated)，序列号 3012345，固件 4.14.10"));
 }
 
 QTEST_GUILESS_MAIN(TstReceiverIdentity)
