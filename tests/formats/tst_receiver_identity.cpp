@@ -104,6 +104,7 @@ private slots:
     void simulatedSbfSetup();
     void nmeaGsaGsv();
     void realGpsdNmea();
+    void parallelPiecesJoinTheirSignals();
     void mergeAndJson();
     void sessionFileAndTextReport();
 };
@@ -378,6 +379,34 @@ void TstReceiverIdentity::realGpsdNmea()
     QVERIFY2(q, qPrintable(q ? QString() : q.error().toString()));
     QCOMPARE(q->receiver.constellations, names({"GPS", "GLO", "BDS"}));
     QVERIFY(q->receiver.frequencies.isEmpty());
+}
+
+void TstReceiverIdentity::parallelPiecesJoinTheirSignals()
+{
+    // A long NMEA log decoded in pieces: a GPS GSA in the first piece, a BeiDou GSA in the
+    // second, a BeiDou GSV (signal 1, B1I) in the last: the joined run names them all, as one
+    // pass does.
+    sim::SimConfig cfg;
+    cfg.rateHz = 20;
+    cfg.runs = 3;
+    cfg.seed = 4;
+    const QByteArray nmea = sim::writeNmea(sim::simulate(cfg).run);
+    const qsizetype mid = nmea.indexOf("\n$GNRMC", nmea.size() / 3) + 1;
+    QVERIFY(mid > 0);
+    const QByteArray bytes = sim::nmeaSentence("GNGSA,A,3,05,12,,,,,,,,,,,1.2,0.7,1.0,1")
+        + nmea.left(mid) + sim::nmeaSentence("GNGSA,A,3,21,23,,,,,,,,,,,1.2,0.7,1.0,4")
+        + nmea.mid(mid) + sim::nmeaSentence("GBGSV,1,1,01,21,40,100,35,1");
+    BufferDecodeOptions o;
+    o.threads = 4;
+    o.minPieceBytes = 4096;
+    o.cutSearchBytes = 4096;
+    BufferDecodeStats stats;
+    const Result<RecordedRun> r = StreamDecoder::decodeBuffer(
+        [] { return std::make_unique<MixedStreamDecoder>(); }, bytes, {}, o, &stats);
+    QVERIFY2(r, qPrintable(r ? QString() : r.error().toString()));
+    QVERIFY(stats.pieces > 1 && stats.joined);
+    QCOMPARE(r->receiver.constellations, names({"GPS", "BDS"}));
+    QCOMPARE(r->receiver.frequencies, names({"B1I"}));
 }
 
 void TstReceiverIdentity::mergeAndJson()
