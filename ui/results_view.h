@@ -65,6 +65,7 @@ private:
     int m_number = 0; ///< banner number, 1-based
     QString m_format;
     core::OriginSource m_originSource = core::OriginSource::Unknown;
+    core::ReceiverIdentity m_receiver; ///< what the log says of its receiver
     qint64 m_rejected = 0;
     std::vector<core::Warning> m_warnings; ///< the decoder's, as the log has them
     bool m_absoluteTime = false;
