@@ -202,6 +202,8 @@ namespace {
         TestConditions cond;
         if (!readConditions(p, cond))
             return false;
+        if (p.isSet(QStringLiteral("trigger")))
+            session.form.trigger = cond.trigger;
         if (p.isSet(QStringLiteral("antenna-position"))) {
             session.form.antennaForwardM = cond.antennaForwardM;
             session.form.antennaLeftM = cond.antennaLeftM;

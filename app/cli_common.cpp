@@ -154,6 +154,30 @@ bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &u)
     return true;
 }
 
+void addTriggerOption(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("trigger"),
+                 QStringLiteral("What starts a run: pedal (the pedal event, default; GB/T 44415 "
+                                "5.4.2.4), CHANNEL>VALUE (a logged channel rising above VALUE, "
+                                "e.g. Brake_Pressure_Front>2) or decel>VALUE (the filtered "
+                                "deceleration rising above VALUE m/s^2). A run started by a "
+                                "trigger is listed as a deviation."),
+                 QStringLiteral("TRIGGER")});
+}
+
+bool readTrigger(const QCommandLineParser &p, core::RunTrigger &trigger)
+{
+    if (!p.isSet(QStringLiteral("trigger")))
+        return true;
+    const core::Result<core::RunTrigger> t = core::parseTrigger(p.value(QStringLiteral("trigger")));
+    if (!t) {
+        err(QStringLiteral("brakelab-cli: --trigger: %1").arg(t.error().detail));
+        return false;
+    }
+    trigger = *t;
+    return true;
+}
+
 void addConditionOptions(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("nominal-speed"),
@@ -173,6 +197,7 @@ void addConditionOptions(QCommandLineParser &p)
                  QStringLiteral("ID")});
     addAntennaOption(p);
     addUncertaintyOptions(p);
+    addTriggerOption(p);
     p.addOption({QStringLiteral("filter"),
                  QStringLiteral("iso15037 (zero-phase low-pass, default) or none (recorded values "
                                 "as printed)."),
@@ -190,7 +215,8 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
         return false;
     if (std::isfinite(nominalKmh))
         cond.nominalSpeedMps = nominalKmh / 3.6;
-    if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty))
+    if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty)
+        || !readTrigger(p, cond.trigger))
         return false;
     const QString filter = p.value(QStringLiteral("filter"));
     if (filter == QLatin1String("iso15037")) {

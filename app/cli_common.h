@@ -42,6 +42,10 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &condition
 
 /// --antenna-position X,Y (GB/T 44415 6.2.3) and its reading into the conditions.
 void addAntennaOption(QCommandLineParser &p);
+/// `--trigger pedal|CHANNEL>VALUE|decel>VALUE` (core/analysis/run_trigger.h).
+void addTriggerOption(QCommandLineParser &p);
+/// Reads --trigger into `trigger` when given; false (message printed) when it does not parse.
+bool readTrigger(const QCommandLineParser &p, core::RunTrigger &trigger);
 bool readAntenna(const QCommandLineParser &p, core::TestConditions &conditions);
 /// --uncertainty, --budget, --trials, --decision (docs/uncertainty.md) and their reading.
 void addUncertaintyOptions(QCommandLineParser &p);

@@ -179,6 +179,7 @@ int reportCommand(const QStringList &args)
         QStringLiteral("LAT,LON,HEIGHT") });
     addAntennaOption(p);
     addUncertaintyOptions(p);
+    addTriggerOption(p);
     addStationKeyOption(p);
     int code = kExitOk;
     if (!parse(p, args, code))
@@ -243,7 +244,8 @@ int reportCommand(const QStringList &args)
     }
     {
         TestConditions cond;
-        if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty))
+        if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty)
+            || !readTrigger(p, session.form.trigger))
             return kExitUsage;
         if (p.isSet(QStringLiteral("antenna-position"))) {
             session.form.antennaForwardM = cond.antennaForwardM;

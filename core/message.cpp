@@ -120,7 +120,12 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("the log holds fewer than two epochs with time, position and speed");
     case MessageCode::NoPedalEvent:
         return QStringLiteral("the log holds no brake-pedal event: connect the pedal switch to the "
-                              "receiver's event input (GB/T 44415-2024 5.4.2.4)");
+                              "receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this "
+                              "log anyway, start the runs with --trigger CHANNEL>VALUE (%1) or "
+                              "--trigger decel>VALUE (the deceleration in m/s^2); such runs are "
+                              "listed as a deviation")
+            .arg(a.isEmpty() ? QStringLiteral("the log has no further channel")
+                             : QStringLiteral("channels in the log: ") + a.join(QStringLiteral(", ")));
     case MessageCode::JournalFolderNotCreated:
         return QStringLiteral("cannot create folder %1").arg(arg(a, 0));
     case MessageCode::JournalNotClosed:
@@ -431,6 +436,25 @@ QString messageText(MessageCode code, const QStringList &a)
                               "a speed, but none has a height. BrakeLab can still convert the "
                               "horizontal track to a run CSV (brakelab-cli convert)")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::TriggerSyntax:
+        return QStringLiteral("trigger \"%1\" is not pedal, CHANNEL>VALUE or decel>VALUE (e.g. "
+                              "Brake_Pressure_Front>2, decel>3)")
+            .arg(arg(a, 0));
+    case MessageCode::TriggerThreshold:
+        return QStringLiteral("trigger \"%1\": the threshold \"%2\" is not a number (for "
+                              "decel: a deceleration in m/s^2 greater than 0)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::TriggerChannelUnknown:
+        return QStringLiteral("trigger channel \"%1\" is not in the log (%2)")
+            .arg(arg(a, 0),
+                 a.size() > 1 ? QStringLiteral("channels in the log: ")
+                                    + a.mid(1).join(QStringLiteral(", "))
+                              : QStringLiteral("the log has no further channel"));
+    case MessageCode::TriggerNoCrossing:
+        return QStringLiteral("trigger %1 found no run: the value never rises above the threshold "
+                              "after being at or below it%2")
+            .arg(arg(a, 0), arg(a, 1).isEmpty() ? QString()
+                                                 : QStringLiteral(" (highest %1)").arg(arg(a, 1)));
     }
     return QString();
 }

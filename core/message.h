@@ -42,7 +42,8 @@ enum class MessageCode {
     // Evaluation (brake_analysis.h).
     TooFewTimedEpochs, ///< fewer than two epochs with a time
     TooFewUsableEpochs, ///< fewer than two epochs with time, position and speed
-    NoPedalEvent, ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4)
+    NoPedalEvent, ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4); [0..] the channels
+                  ///< the log has (a trigger can start its runs instead, run_trigger.h)
     // The live recorder's journal (core/live/journal.h).
     JournalFolderNotCreated, ///< [0] folder
     JournalNotClosed, ///< [0] folder: it holds a journal that was not closed cleanly
@@ -166,10 +167,15 @@ enum class MessageCode {
     EpochsWithoutPosition, ///< [1] with a position, [2] with a speed
     NmeaWithoutGga,        ///< [1] with a horizontal position and a speed (RMC), none with a height
     EpochsWithoutHeight,   ///< [1] with a horizontal position and a speed, none with a height
+    // The trigger of the runs (core/analysis/run_trigger.h).
+    TriggerSyntax,         ///< [0] the text: not pedal, CHANNEL>VALUE or decel>VALUE
+    TriggerThreshold,      ///< [0] the text, [1] its threshold, not a number (decel: not > 0)
+    TriggerChannelUnknown, ///< [0] the channel named, [1..] the channels the log has
+    TriggerNoCrossing,     ///< [0] the trigger's text, [1] the highest value found (or "")
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::EpochsWithoutHeight) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::TriggerNoCrossing) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

@@ -12,6 +12,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QHBoxLayout>
 #include <QLineEdit>
 #include <QVBoxLayout>
 
@@ -102,11 +103,28 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     m_nominalSpeed = spin(this, 0, 200, 1, 5);
     m_laneWidth = spin(this, 0, 10, 2, 0.1);
     m_transverse = spin(this, -10.01, 10, 2, 0.1);
+    // What starts a run: GB/T 44415 5.4.2.4's pedal switch, or a trigger (a deviation).
+    auto *triggerRow = new QWidget(this);
+    auto *triggerLayout = new QHBoxLayout(triggerRow);
+    triggerLayout->setContentsMargins(0, 0, 0, 0);
+    m_triggerSource = new QComboBox(triggerRow);
+    for (int s : {int(core::TriggerSource::PedalEvent), int(core::TriggerSource::Channel),
+                  int(core::TriggerSource::Deceleration)})
+        m_triggerSource->addItem(QString(), s);
+    m_triggerChannel = new QComboBox(triggerRow);
+    m_triggerChannel->setEditable(true);
+    m_triggerChannel->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    m_triggerChannel->setMinimumContentsLength(12);
+    m_triggerThreshold = spin(triggerRow, -1e6, 1e6, 2, 0.5);
+    m_triggerThreshold->setValue(2.0);
+    triggerLayout->addWidget(m_triggerSource);
+    triggerLayout->addWidget(m_triggerChannel, 1);
+    triggerLayout->addWidget(m_triggerThreshold);
     for (QWidget *w : {static_cast<QWidget *>(m_site), static_cast<QWidget *>(m_time),
                        static_cast<QWidget *>(m_temperature), static_cast<QWidget *>(m_wind),
                        static_cast<QWidget *>(m_humidity), static_cast<QWidget *>(m_transverse),
                        static_cast<QWidget *>(m_nominalSpeed),
-                       static_cast<QWidget *>(m_laneWidth)})
+                       static_cast<QWidget *>(m_laneWidth), triggerRow})
         m_conditionsForm->addRow(new QLabel(this), w);
 
     m_preset = new QComboBox(this);
@@ -145,7 +163,39 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     connect(m_transmission, &QComboBox::currentIndexChanged, this,
             &InspectionFormWidget::onOtherEdited);
     connect(m_time, &QDateTimeEdit::dateTimeChanged, this, &InspectionFormWidget::onOtherEdited);
+    connect(m_triggerSource, &QComboBox::currentIndexChanged, this, [this] {
+        updateTriggerEdits();
+        onConditionEdited();
+    });
+    // A typed channel name is taken when it is complete (Enter, focus out), not per keystroke.
+    connect(m_triggerChannel, &QComboBox::activated, this,
+            &InspectionFormWidget::onConditionEdited);
+    connect(m_triggerChannel->lineEdit(), &QLineEdit::editingFinished, this,
+            &InspectionFormWidget::onConditionEdited);
+    connect(m_triggerThreshold, &QDoubleSpinBox::valueChanged, this,
+            &InspectionFormWidget::onConditionEdited);
     retranslateUi();
+    updateTriggerEdits();
+}
+
+void InspectionFormWidget::updateTriggerEdits()
+{
+    const auto s = core::TriggerSource(m_triggerSource->currentData().toInt());
+    m_triggerChannel->setVisible(s == core::TriggerSource::Channel);
+    m_triggerThreshold->setVisible(s != core::TriggerSource::PedalEvent);
+    m_triggerThreshold->setSuffix(s == core::TriggerSource::Deceleration ? tr(" m/s²") : QString());
+}
+
+void InspectionFormWidget::setTriggerChannels(const QStringList &names)
+{
+    const bool was = m_loading;
+    m_loading = true;
+    const QString current = m_triggerChannel->currentText();
+    m_triggerChannel->clear();
+    m_triggerChannel->addItems(names);
+    m_triggerChannel->setCurrentText(current.isEmpty() && !names.isEmpty() ? names.front()
+                                                                           : current);
+    m_loading = was;
 }
 
 void InspectionFormWidget::changeEvent(QEvent *event)
@@ -182,6 +232,16 @@ void InspectionFormWidget::retranslateUi()
     label(m_conditionsForm, 5, tr("Transverse slope of the road"));
     label(m_conditionsForm, 6, tr("Nominal braking speed"));
     label(m_conditionsForm, 7, tr("Lane width"));
+    label(m_conditionsForm, 8, tr("Start of the run"));
+    m_triggerSource->setItemText(0, tr("Brake pedal switch (event input)"));
+    m_triggerSource->setItemText(1, tr("Channel of the log above"));
+    m_triggerSource->setItemText(2, tr("Deceleration above"));
+    m_triggerSource->setToolTip(tr("GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the "
+                                   "receiver's event input. A log without it can be evaluated "
+                                   "from a channel it logged (e.g. brake pressure) or from the "
+                                   "deceleration crossing a threshold; such runs are listed as a "
+                                   "deviation and never conform."));
+    updateTriggerEdits();
     label(m_limitsForm, 0, tr("GB 7258 preset"));
     label(m_limitsForm, 1, tr("Brake system"));
     label(m_limitsForm, 2, tr("Operator"));
@@ -255,6 +315,12 @@ core::InspectionForm InspectionFormWidget::form() const
     f.antennaForwardM = m_antennaForward->value();
     f.antennaLeftM = m_antennaLeft->value();
     f.heavyVehicle = m_heavy->data();
+    f.trigger.source = core::TriggerSource(m_triggerSource->currentData().toInt());
+    if (!f.trigger.isPedalEvent()) {
+        f.trigger.threshold = m_triggerThreshold->value();
+        if (f.trigger.source == core::TriggerSource::Channel)
+            f.trigger.channel = m_triggerChannel->currentText().trimmed();
+    }
     return f;
 }
 
@@ -281,6 +347,13 @@ void InspectionFormWidget::setForm(const core::InspectionForm &f)
     m_antennaForward->setValue(f.antennaForwardM);
     m_antennaLeft->setValue(f.antennaLeftM);
     m_heavy->setData(f.heavyVehicle);
+    m_triggerSource->setCurrentIndex(
+        std::max(0, m_triggerSource->findData(int(f.trigger.source))));
+    if (f.trigger.source == core::TriggerSource::Channel)
+        m_triggerChannel->setCurrentText(f.trigger.channel);
+    if (!f.trigger.isPedalEvent())
+        m_triggerThreshold->setValue(f.trigger.threshold);
+    updateTriggerEdits();
     m_loading = false;
     updateFlags();
 }

@@ -50,6 +50,12 @@ public:
     QDoubleSpinBox *antennaForwardEdit() const { return m_antennaForward; }
     QDoubleSpinBox *antennaLeftEdit() const { return m_antennaLeft; }
     HeavyVehicleForm *heavyVehicleForm() const { return m_heavy; }
+    /// What starts a run (run_trigger.h): pedal switch, a channel of the log, the deceleration.
+    QComboBox *triggerSourceEdit() const { return m_triggerSource; }
+    QComboBox *triggerChannelEdit() const { return m_triggerChannel; }
+    QDoubleSpinBox *triggerThresholdEdit() const { return m_triggerThreshold; }
+    /// The channels the open logs have, offered for a trigger by channel.
+    void setTriggerChannels(const QStringList &names);
 
 signals:
     /// Any value changed (the session is modified).
@@ -75,6 +81,9 @@ private:
     QDoubleSpinBox *m_length, *m_width, *m_temperature, *m_wind, *m_humidity, *m_nominalSpeed,
         *m_laneWidth, *m_transverse, *m_antennaForward, *m_antennaLeft;
     HeavyVehicleForm *m_heavy;
+    QComboBox *m_triggerSource, *m_triggerChannel;
+    QDoubleSpinBox *m_triggerThreshold;
+    void updateTriggerEdits();
     QDateTimeEdit *m_time;
     QLabel *m_flags;
     bool m_loading = false;

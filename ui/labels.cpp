@@ -8,6 +8,8 @@
 #include "core/report/text_report.h"
 #include "core/formats/gnss_time.h"
 
+#include <QLocale>
+
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -77,6 +79,8 @@ QString Labels::status(core::CheckStatus s)
         return tr("Conditional pass");
     case core::CheckStatus::ConditionalFail:
         return tr("Conditional fail");
+    case core::CheckStatus::Deviation:
+        return tr("Deviation");
     case core::CheckStatus::NotEvaluable:
         break;
     }
@@ -268,6 +272,7 @@ QString Labels::runStatus(const core::BrakeRunResult &r)
     case core::CheckStatus::ConditionalFail:
         return tr("Conditional fail");
     case core::CheckStatus::NotEvaluable:
+    case core::CheckStatus::Deviation: // a check's status, never a run's
         break;
     }
     return tr("Not judged");
@@ -403,8 +408,16 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::TooFewUsableEpochs:
         return tr("The log holds fewer than two epochs with time, position and speed.");
     case MessageCode::NoPedalEvent:
+        if (a.isEmpty())
+            return tr("The log holds no brake-pedal event: connect the pedal switch to the "
+                      "receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log "
+                      "anyway, choose a trigger in the inspection form: the deceleration above a "
+                      "threshold. Such runs are listed as a deviation.");
         return tr("The log holds no brake-pedal event: connect the pedal switch to the "
-                  "receiver's event input (GB/T 44415-2024 5.4.2.4).");
+                  "receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log "
+                  "anyway, choose a trigger in the inspection form: a channel of the log above "
+                  "a threshold (%1) or the deceleration. Such runs are listed as a deviation.")
+            .arg(a.join(QStringLiteral(", ")));
     case MessageCode::JournalFolderNotCreated:
         return tr("The recording folder %1 cannot be created.").arg(arg(a, 0));
     case MessageCode::JournalNotClosed:
@@ -708,6 +721,29 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "none has a height. BrakeLab can still convert the horizontal track to a run "
                   "CSV (brakelab-cli convert).")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::TriggerSyntax:
+        return tr("The trigger \"%1\" is not understood: write CHANNEL>VALUE or decel>VALUE "
+                  "(e.g. Brake_Pressure_Front>2, decel>3).")
+            .arg(arg(a, 0));
+    case MessageCode::TriggerThreshold:
+        return tr("The trigger \"%1\": its threshold \"%2\" is not a number (for the "
+                  "deceleration: a value in m/s² greater than 0).")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::TriggerChannelUnknown:
+        if (a.size() > 1)
+            return tr("The trigger channel \"%1\" is not in the log. Channels in the log: %2.")
+                .arg(arg(a, 0), a.mid(1).join(QStringLiteral(", ")));
+        return tr("The trigger channel \"%1\" is not in the log: it holds no further channel; "
+                  "choose the deceleration as the trigger.")
+            .arg(arg(a, 0));
+    case MessageCode::TriggerNoCrossing:
+        if (!arg(a, 1).isEmpty())
+            return tr("The trigger %1 found no run: the value never rises above the threshold "
+                      "after being at or below it (highest %2).")
+                .arg(arg(a, 0), arg(a, 1));
+        return tr("The trigger %1 found no run: the value never rises above the threshold after "
+                  "being at or below it.")
+            .arg(arg(a, 0));
     }
     return QString();
 }
@@ -968,8 +1004,30 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
         return tr("No prescribed MFDD (no limit preset): the brake coordination time refers to "
                   "75 % of the measured MFDD %1 (7.4).")
             .arg(u.formatDecel(a));
+    case NoteCode::TriggerChannel:
+        return tr("Run started by a channel of the log rising above %1, not by the brake pedal "
+                  "switch on the receiver's event input (GB/T 44415-2024 5.4.2.4).")
+            .arg(u.formatNumber(a, 2));
+    case NoteCode::TriggerDeceleration:
+        return tr("Run started by the deceleration rising above %1, not by the brake pedal switch "
+                  "on the receiver's event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than "
+                  "the pedal's.")
+            .arg(u.formatDecel(a));
     }
     return QString();
+}
+
+QString Labels::trigger(const core::RunTrigger &t)
+{
+    switch (t.source) {
+    case core::TriggerSource::PedalEvent:
+        break;
+    case core::TriggerSource::Channel:
+        return tr("Channel %1 above %2").arg(t.channel, QLocale().toString(t.threshold, 'g', 6));
+    case core::TriggerSource::Deceleration:
+        return tr("Deceleration above %1").arg(Units().formatDecel(t.threshold));
+    }
+    return tr("Brake pedal switch (event input)");
 }
 
 QString Labels::deviation(const core::Deviation &d, const Units &u, bool absoluteTime)

@@ -728,6 +728,15 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         const bool stale = m_runningGeneration != m_conditionsGeneration;
         changeSources([&] { m_session.addSource(std::move(outcome->source)); });
         const int index = int(m_session.sources().size()) - 1;
+        {
+            // The channels the logs have, offered in the form for a trigger by channel.
+            QStringList channels;
+            for (const core::SessionSource &s : m_session.sources())
+                for (const core::LoggedChannel &ch : s.log.channels)
+                    if (!channels.contains(ch.name))
+                        channels << ch.name;
+            m_form->setTriggerChannels(channels);
+        }
         if (stale)
             reevaluate(); // the form changed while it loaded
         if (done.fromSession && !done.savedResults.isEmpty()

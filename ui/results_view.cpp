@@ -33,6 +33,8 @@ QColor statusColor(core::CheckStatus s)
         return QColor(0x8a, 0x6d, 0x00); // amber: inside the limit, not by the guard band
     case core::CheckStatus::ConditionalFail:
         return QColor(0xb3, 0x4d, 0x00);
+    case core::CheckStatus::Deviation:
+        return QColor(0x8a, 0x4b, 0x9e); // violet: replaced by the operator's choice, not failed
     case core::CheckStatus::NotEvaluable:
         break;
     }

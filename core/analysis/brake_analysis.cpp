@@ -107,6 +107,12 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
     for (const CheckResult &chk : r.checks) {
         if (chk.status == CheckStatus::Pass)
             continue;
+        if (chk.status == CheckStatus::Deviation) {
+            // A run started by a trigger, not by the pedal switch (5.4.2.4): its own code.
+            out.push_back(deviation(QStringLiteral("trigger"), chk.reason));
+            out.back().detail = chk.detail;
+            continue;
+        }
         if (chk.id == QLatin1String("rtk_fixed") && chk.status == CheckStatus::Fail) {
             out.push_back(deviation(QStringLiteral("rtk_float"), chk.reason));
             continue;
@@ -118,6 +124,14 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
                                                                 : QStringLiteral("check_not_evaluable"),
                                 why, chk.id, chk.unit));
     }
+    if (!r.trigger.isPedalEvent()
+        && std::none_of(out.begin(), out.end(),
+                        [](const Deviation &d) { return d.code == QLatin1String("trigger"); }))
+        out.push_back(deviation(QStringLiteral("trigger"),
+                                note(r.trigger.source == TriggerSource::Channel
+                                         ? NoteCode::TriggerChannel
+                                         : NoteCode::TriggerDeceleration,
+                                     r.trigger.threshold)));
     if (r.filter == FilterMode::None)
         out.push_back(deviation(QStringLiteral("filter_none"), note(NoteCode::DeviationFilterNone)));
     if (r.headingSource == HeadingSource::CourseOverGround)
@@ -188,6 +202,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     BrakeRunResult r;
     r.index = index;
     r.pedalTimeS = tA0;
+    r.trigger = cond.trigger;
     r.filter = cond.filter;
     r.antennaForwardM = cond.antennaForwardM;
     r.antennaLeftM = cond.antennaLeftM;
@@ -208,6 +223,27 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     }
     r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"), true,
                              tA0, kNaN, QStringLiteral("s")));
+    if (!cond.trigger.isPedalEvent()) {
+        // Evaluated in full, but never conforming: 5.4.2.4 wants the pedal switch.
+        CheckResult &chk = r.checks.back();
+        chk.status = CheckStatus::Deviation;
+        chk.limit = cond.trigger.threshold;
+        const bool channel = cond.trigger.source == TriggerSource::Channel;
+        chk.unit = channel ? QString() : QStringLiteral("m/s^2");
+        chk.reason = note(channel ? NoteCode::TriggerChannel : NoteCode::TriggerDeceleration,
+                          cond.trigger.threshold);
+        chk.detail = channel
+            ? QStringLiteral("run started by the trigger %1 (channel %2 rising above %3), not by "
+                             "the brake pedal switch on the receiver's event input (GB/T "
+                             "44415-2024 5.4.2.4)")
+                  .arg(triggerText(cond.trigger), cond.trigger.channel,
+                       QString::number(cond.trigger.threshold, 'g', 6))
+            : QStringLiteral("run started by the trigger %1 (deceleration rising above %2 m/s^2), "
+                             "not by the brake pedal switch on the receiver's event input (GB/T "
+                             "44415-2024 5.4.2.4): t_a0 is later than the pedal's")
+                  .arg(triggerText(cond.trigger),
+                       QString::number(cond.trigger.threshold, 'g', 6));
+    }
     const std::size_t a = win.a, w0 = win.w0, wCount = win.count;
     r.epochA = c.epoch[a];
 
@@ -624,6 +660,69 @@ Error tooFewUsableEpochs(const RecordedRun &log)
     return Error::coded(ErrorCode::NoData, MessageCode::TooFewUsableEpochs);
 }
 
+/// The channels a log has beside its epochs, for the messages that name them.
+QStringList channelNames(const RecordedRun &log)
+{
+    QStringList names;
+    for (const LoggedChannel &ch : log.channels)
+        names << ch.name;
+    return names;
+}
+
+/// The events that start the runs: the pedal events of the log, or the crossings of the trigger
+/// (run_trigger.h) as events without a source line.
+Result<std::vector<EventMark>> runStarts(const RecordedRun &log, const RunTrigger &trigger,
+                                         const Channels &c)
+{
+    if (trigger.isPedalEvent()) {
+        if (log.pedalEvents.empty())
+            return Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent,
+                                channelNames(log));
+        return log.pedalEvents;
+    }
+    std::vector<double> times;
+    double highest = kNaN;
+    if (trigger.source == TriggerSource::Channel) {
+        const LoggedChannel *found = nullptr;
+        for (const LoggedChannel &ch : log.channels)
+            if (ch.name == trigger.channel) {
+                found = &ch;
+                break;
+            }
+        if (!found) // "brake_pressure_front" for "Brake_Pressure_Front", when only one fits
+            for (const LoggedChannel &ch : log.channels)
+                if (ch.name.compare(trigger.channel, Qt::CaseInsensitive) == 0) {
+                    if (found) {
+                        found = nullptr;
+                        break;
+                    }
+                    found = &ch;
+                }
+        if (!found)
+            return Error::coded(ErrorCode::InvalidArgument, MessageCode::TriggerChannelUnknown,
+                                QStringList{trigger.channel} + channelNames(log));
+        times = risingCrossings(found->timeS, found->values, trigger.threshold);
+        for (double v : found->values)
+            if (std::isfinite(v) && !(v <= highest))
+                highest = v;
+    } else {
+        times = risingCrossings(c.t, c.decel, trigger.threshold, c.block);
+        for (double v : c.decel)
+            if (std::isfinite(v) && !(v <= highest))
+                highest = v;
+    }
+    if (times.empty())
+        return Error::coded(ErrorCode::NotEvaluable, MessageCode::TriggerNoCrossing,
+                            {triggerText(trigger),
+                             std::isfinite(highest) ? QString::number(highest, 'g', 6)
+                                                    : QString()});
+    std::vector<EventMark> events;
+    events.reserve(times.size());
+    for (double t : times)
+        events.push_back({t, 1, -1, -1});
+    return events;
+}
+
 } // namespace
 
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
@@ -652,10 +751,14 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     processChannels(raw, 0, raw.size(), po, c);
     if (c.t.size() < 2)
         return tooFewUsableEpochs(log);
-    if (log.pedalEvents.empty())
-        return Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent);
+    Result<std::vector<EventMark>> starts = runStarts(log, cond.trigger, c);
+    if (!starts)
+        return starts.error();
+    const bool byTrigger = !cond.trigger.isPedalEvent();
+    qint64 crossingsInRuns = 0;     // a trigger's crossings inside a run: one warning for all
+    double firstCrossingInRun = kNaN;
 
-    std::vector<EventMark> events = log.pedalEvents;
+    std::vector<EventMark> events = std::move(*starts);
     std::stable_sort(events.begin(), events.end(),
                      [](const EventMark &x, const EventMark &y) { return x.timeS < y.timeS; });
     std::size_t start = 0;
@@ -667,6 +770,13 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         if (!std::isfinite(ev.timeS)) {
             out.warnings.push_back({ev.sourceLine, ev.sourceOffset,
                                     QStringLiteral("pedal event without a valid time ignored")});
+            continue;
+        }
+        if (ev.timeS <= busyUntil && byTrigger) {
+            // A brake-pressure channel pulses (ABS, a second press) while the vehicle is still
+            // braking: the crossing belongs to the run in progress (docs R17).
+            if (crossingsInRuns++ == 0)
+                firstCrossingInRun = ev.timeS;
             continue;
         }
         if (ev.timeS <= busyUntil) {
@@ -733,6 +843,15 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         }
         out.runs.push_back(std::move(r));
     }
+
+    if (crossingsInRuns > 0)
+        out.warnings.push_back(
+            {-1, -1,
+             QStringLiteral("%1 crossing(s) of the trigger %2 inside a run in progress ignored "
+                            "(the first at %3 s): a run starts after the previous run's stop")
+                 .arg(crossingsInRuns)
+                 .arg(triggerText(cond.trigger))
+                 .arg(firstCrossingInRun, 0, 'f', 3)});
 
     // Measurement uncertainty of every figure and the decision rule of every verdict
     // (core/analysis/uncertainty.h). GUM runs are independent and cheap: all cores over the

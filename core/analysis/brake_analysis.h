@@ -3,6 +3,7 @@
 
 #include "core/analysis/limits.h"
 #include "core/analysis/note.h"
+#include "core/analysis/run_trigger.h"
 #include "core/analysis/uncertainty.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
@@ -21,8 +22,10 @@ enum class FilterMode {
 };
 
 /// The status of a check or a verdict. The conditional ones are verdicts under the guarded
-/// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2).
-enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail };
+/// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2). Deviation:
+/// the requirement was replaced by something else the operator chose (check "pedal_event" of a
+/// run started by a trigger, run_trigger.h); never a pass.
+enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail, Deviation };
 
 /// One validity check of a run (test conditions of GB/T 44415 clauses 5 and 6, ISO 15037-2 6.2).
 struct CheckResult {
@@ -58,6 +61,9 @@ struct TestConditions {
     /// Measurement uncertainty and decision rule (docs/uncertainty.md); none by default here,
     /// `brakelab-cli` and the desktop application evaluate GUM.
     UncertaintyOptions uncertainty = UncertaintyOptions::none();
+    /// What starts the runs: the pedal event of 5.4.2.4 by default; a channel or the deceleration
+    /// crossing a threshold (`--trigger`, the form) makes every run a deviation.
+    RunTrigger trigger;
 };
 
 /// One GB 7258 verdict.
@@ -102,6 +108,7 @@ struct RunSeries {
 struct BrakeRunResult {
     int index = 0;               ///< 0-based run number in the log
     double pedalTimeS = kNaN;    ///< t_a0
+    RunTrigger trigger;          ///< what gave t_a0 (the pedal event unless a trigger was chosen)
     FilterMode filter = FilterMode::Iso15037;
     // Epoch indices into RecordedRun::epochs (-1 when absent).
     int epochA = -1;  ///< a: first epoch with t >= t_a0 (7.1)

@@ -154,6 +154,16 @@ QString noteText(const Note &note)
         return QStringLiteral("no prescribed MFDD (no limit preset, no prescribed MFDD given): t_r "
                               "refers to 75 % of the measured MFDD %1 m/s^2 (7.4)")
             .arg(fixed(a, 2));
+    case NoteCode::TriggerChannel:
+        return QStringLiteral("run started by a logged channel rising above %1, not by the brake "
+                              "pedal switch on the receiver's event input (GB/T 44415-2024 "
+                              "5.4.2.4)")
+            .arg(QString::number(a, 'g', 6));
+    case NoteCode::TriggerDeceleration:
+        return QStringLiteral("run started by the deceleration rising above %1 m/s^2, not by the "
+                              "brake pedal switch on the receiver's event input (GB/T 44415-2024 "
+                              "5.4.2.4): t_a0 is later than the pedal's")
+            .arg(QString::number(a, 'g', 6));
     }
     return QString();
 }

@@ -69,10 +69,15 @@ enum class NoteCode {
     /// verdict "distance" not judged: [0] v'_0 m/s of S_norm, [1] the preset's initial speed m/s,
     /// at which GB 7258's distance limit holds; also the deviation "nominal_speed_not_preset"
     DistanceLimitAtOtherSpeed,
+    /// Check "pedal_event" (status deviation) and deviation "trigger": the run was started by a
+    /// logged channel rising above [0] (in the channel's unit), not by the pedal switch (5.4.2.4)
+    TriggerChannel,
+    /// The same for the filtered deceleration rising above [0] m/s^2
+    TriggerDeceleration,
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::DistanceLimitAtOtherSpeed) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::TriggerDeceleration) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

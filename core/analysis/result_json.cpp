@@ -28,6 +28,8 @@ QString checkStatusKey(CheckStatus s)
         return QStringLiteral("conditional_pass");
     case CheckStatus::ConditionalFail:
         return QStringLiteral("conditional_fail");
+    case CheckStatus::Deviation:
+        return QStringLiteral("deviation");
     case CheckStatus::NotEvaluable:
         break;
     }
@@ -57,6 +59,16 @@ QJsonObject runToJson(const BrakeRunResult &r)
     QJsonObject o;
     o[QLatin1String("index")] = r.index;
     o[QLatin1String("pedal_time_s")] = num(r.pedalTimeS);
+    {
+        // What gave t_a0 (run_trigger.h): the pedal event, or a trigger (a deviation).
+        QJsonObject t;
+        t[QLatin1String("source")] = triggerSourceKey(r.trigger.source);
+        if (r.trigger.source == TriggerSource::Channel)
+            t[QLatin1String("channel")] = r.trigger.channel;
+        if (!r.trigger.isPedalEvent())
+            t[QLatin1String("threshold")] = num(r.trigger.threshold);
+        o[QLatin1String("trigger")] = t;
+    }
     o[QLatin1String("v_a0_kmh")] = num(r.vA0Mps, kToKmh);
     o[QLatin1String("braking_distance_m")] = num(r.brakingDistanceM);
     o[QLatin1String("mfdd_ms2")] = num(r.mfddMps2);

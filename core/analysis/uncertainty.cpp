@@ -2166,7 +2166,8 @@ void applyDecisionRule(BrakeRunResult &r, DecisionRule rule)
                 case CheckStatus::ConditionalPass: return 3;
                 case CheckStatus::ConditionalFail: return 2;
                 case CheckStatus::Fail: return 1;
-                case CheckStatus::NotEvaluable: break;
+                case CheckStatus::NotEvaluable:
+                case CheckStatus::Deviation: break;
                 }
                 return 0;
             };

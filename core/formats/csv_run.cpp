@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/csv_run.h"
 
+#include "core/formats/channel_collector.h"
+
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -84,6 +86,7 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
     std::size_t pos = 0;
     const std::size_t size = text.size();
     std::array<std::string_view, 64> fields{};
+    ChannelCollector channels; // the columns not read into epochs (docs/run-csv.md)
 
     while (pos < size) {
         const std::size_t nl = text.find('\n', pos);
@@ -131,11 +134,20 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
             if (!haveMagic)
                 return Error::coded(ErrorCode::Format, MessageCode::CsvNoMagic, {}, lineNo,
                                     offset);
+            std::vector<std::pair<int, std::string_view>> others;
             splitFields(line, [&](int i, std::string_view f) {
+                bool known = false;
                 for (int c = 0; c < kColumnCount; ++c)
-                    if (f == kNames[std::size_t(c)] && col[std::size_t(c)] < 0)
-                        col[std::size_t(c)] = i;
+                    if (f == kNames[std::size_t(c)]) {
+                        known = true;
+                        if (col[std::size_t(c)] < 0)
+                            col[std::size_t(c)] = i;
+                    }
+                if (!known && !f.empty() && i < int(fields.size()))
+                    others.push_back({i, f});
             });
+            for (const auto &[i, f] : others)
+                channels.addColumn(i, q(f), QString());
             for (int c = 0; c < kRequired; ++c)
                 if (col[std::size_t(c)] < 0)
                     return Error::coded(ErrorCode::Format, MessageCode::CsvMissingColumn,
@@ -208,8 +220,13 @@ Result<RecordedRun> readRunCsv(QByteArrayView data, const QString &sourcePath)
                 continue;
             }
         }
+        channels.row(ep.timeS, [&](int i) {
+            double y = kNaN;
+            return i < count && parseNumber(fields[std::size_t(i)], y) ? y : kNaN;
+        });
         run.epochs.push_back(ep);
     }
+    run.channels = channels.take();
     if (!haveHeader)
         return Error::coded(ErrorCode::Format,
                             haveMagic ? MessageCode::CsvNoHeader : MessageCode::CsvEmpty, {},
@@ -239,7 +256,22 @@ QByteArray writeRunCsv(const RecordedRun &run, bool geodetic)
     for (const EventMark &ev : run.pedalEvents)
         out += "# pedal," + QByteArray::number(ev.timeS, 'f', 6) + '\n';
     out += "time_s,east_m,north_m,up_m,speed_kmh,heading_deg,fix";
-    out += geodetic ? ",lat_deg,lon_deg,height_m,heading_source\n" : ",heading_source\n";
+    out += geodetic ? ",lat_deg,lon_deg,height_m,heading_source" : ",heading_source";
+    // The further channels, at the epochs' times (a sample at another time is not written; a
+    // name that is not a plain column name, or one of the columns above, neither).
+    std::vector<const LoggedChannel *> channels;
+    for (const LoggedChannel &ch : run.channels) {
+        const std::string name = ch.name.toStdString();
+        const bool plain = !ch.name.isEmpty() && !ch.name.contains(QLatin1Char(','))
+            && !ch.name.startsWith(QLatin1Char('#')) && ch.name.trimmed() == ch.name
+            && std::find(kNames.begin(), kNames.end(), std::string_view(name)) == kNames.end();
+        if (plain && channels.size() < 32) {
+            channels.push_back(&ch);
+            out += ',' + ch.name.toUtf8();
+        }
+    }
+    out += '\n';
+    std::vector<std::size_t> next(channels.size(), 0);
     char buf[64];
     auto num = [&](double v, int decimals) {
         if (!std::isfinite(v))
@@ -272,6 +304,18 @@ QByteArray writeRunCsv(const RecordedRun &run, bool geodetic)
         out += ',';
         if (std::isfinite(e.headingDeg))
             out += e.headingSource == HeadingSource::CourseOverGround ? "cog" : "dual";
+        for (std::size_t k = 0; k < channels.size(); ++k) {
+            out += ',';
+            const LoggedChannel &ch = *channels[k];
+            std::size_t &i = next[k];
+            while (i < ch.timeS.size() && ch.timeS[i] < e.timeS)
+                ++i;
+            if (i < ch.timeS.size() && ch.timeS[i] == e.timeS && i < ch.values.size()
+                && std::isfinite(ch.values[i])) {
+                const auto r = std::to_chars(buf, buf + sizeof buf, ch.values[i]);
+                out.append(buf, qsizetype(r.ptr - buf));
+            }
+        }
         out += '\n';
     }
     return out;

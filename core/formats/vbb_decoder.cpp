@@ -458,6 +458,7 @@ bool VbbDecoder::resolve(Group &g, int id, qint64 at)
 {
     g.fields.clear();
     g.bytes = 0;
+    std::vector<std::pair<int, const Channel *>> unread;
     for (std::size_t i = 0; i < g.channelIds.size(); ++i) {
         const quint16 cid = g.channelIds[i];
         const auto it = std::find_if(m_channels.begin(), m_channels.end(),
@@ -513,6 +514,15 @@ bool VbbDecoder::resolve(Group &g, int id, qint64 at)
             set(g.event);
         else if (n == QLatin1String("solution type") || n == QLatin1String("solution_type"))
             set(g.solution);
+        else
+            unread.push_back({f, &*it});
+    }
+    // The channels of the (first) group with epochs that are not read into them are kept, for a
+    // trigger by channel.
+    if (g.epochs() && m_loggedGroup < 0) {
+        m_loggedGroup = id;
+        for (const auto &[field, ch] : unread)
+            m_logged.addColumn(field, ch->name.trimmed(), ch->units.trimmed());
     }
     if (g.fields.empty()) {
         fail(at, QStringLiteral("VBB channel group %1 has no channels").arg(id));
@@ -579,6 +589,8 @@ void VbbDecoder::sample(const Group &g, const char *p, qint64 offset)
     else
         e.fixQuality = e.satellites > 0 ? fix::kAutonomous : fix::kNone;
     e.sourceOffset = offset;
+    if (m_loggedGroup >= 0 && &g == &m_groups[std::size_t(m_loggedGroup)])
+        m_logged.row(e.timeS, col);
 
     // A brake trigger: "Event 1 time" is non-zero on the sample that reports its capture.
     const double ev = col(g.event);
@@ -640,6 +652,7 @@ Result<RecordedRun> VbbDecoder::finish()
     run.absoluteTime = m_date.has_value();
     run.format = formatName();
     run.comments = m_comments;
+    run.channels = m_logged.take();
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected + (m_failed ? 1 : 0);
     if (m_failed)

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/formats/channel_collector.h"
 #include "core/formats/decoder.h"
 #include "core/formats/gnss_time.h"
 #include "core/formats/local_frame.h"
@@ -91,6 +92,8 @@ private:
     bool m_dateFromDictionary = false;
     std::vector<Channel> m_channels;
     std::vector<Group> m_groups; ///< index: group id (0..255)
+    int m_loggedGroup = -1;      ///< the group whose further channels are kept
+    ChannelCollector m_logged;   ///< its channels not read into epochs
     qint64 m_records = 0;
     qint64 m_samples = 0;
     qint64 m_otherSamples = 0;

@@ -77,6 +77,11 @@ void VboDecoder::line(QByteArrayView text, qint64 lineNo, qint64 offset)
         return;
     }
     const QByteArrayView t = text.trimmed();
+    if (m_section == Section::Units && !(t.startsWith('[') && t.endsWith(']'))) {
+        // One line per channel, blank for none (docs/decoding.md): blank lines count here.
+        m_units.append(t == "(null)" ? QString() : QString::fromUtf8(t.data(), t.size()));
+        return;
+    }
     if (t.isEmpty())
         return;
     if (t.front() == '[' && t.back() == ']') {
@@ -147,6 +152,16 @@ void VboDecoder::line(QByteArrayView text, qint64 lineNo, qint64 offset)
 void VboDecoder::setColumns(QByteArrayView text)
 {
     m_cSats = m_cTime = m_cLat = m_cLon = m_cVel = m_cHead = m_cHeight = m_cEvent = m_cSolution = -1;
+    m_channels.clear();
+    // [channel units] lists the units of the last channels of [header] (the non-standard ones,
+    // Racelogic's VBO file structure), the blank line closing the section aside.
+    while (!m_units.isEmpty() && m_units.back().isEmpty())
+        m_units.removeLast();
+    struct Unread {
+        int column;
+        QString name;
+    };
+    std::vector<Unread> unread;
     int index = 0;
     qsizetype i = 0;
     const qsizetype n = text.size();
@@ -181,10 +196,20 @@ void VboDecoder::setColumns(QByteArrayView text)
             set(m_cEvent);
         else if (name == "solution_type" || name == "solutiontype")
             set(m_cSolution);
+        else
+            unread.push_back({index, QString::fromUtf8(text.sliced(i, j - i))});
         ++index;
         i = j;
     }
     m_columnCount = index;
+    // Every column not read into epochs is kept as a channel (a trigger by channel).
+    const qsizetype unitBase = m_headerNames.size() - m_units.size();
+    for (const Unread &u : unread) {
+        const qsizetype k = u.column - unitBase;
+        const bool sameCount = m_headerNames.size() == index;
+        m_channels.addColumn(u.column, u.name,
+                             sameCount && k >= 0 && k < m_units.size() ? m_units[k] : QString());
+    }
 }
 
 void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
@@ -289,6 +314,7 @@ void VboDecoder::dataLine(QByteArrayView text, qint64 lineNo, qint64 offset)
         m_events.push_back(m);
     }
     m_prevTrigger = trigger;
+    m_channels.row(e.timeS, col);
     m_epochs.push_back(e);
 }
 
@@ -325,6 +351,7 @@ Result<RecordedRun> VboDecoder::finish()
     run.absoluteTime = m_haveDate;
     run.format = formatName();
     run.comments = m_comments;
+    run.channels = m_channels.take();
     run.warnings = std::move(m_warnings);
     run.rejectedMessages = m_rejected;
     if (!m_haveDate)

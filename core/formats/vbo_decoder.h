@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/formats/decoder.h"
+#include "core/formats/channel_collector.h"
 #include "core/formats/local_frame.h"
 
 #include <QByteArray>
@@ -54,6 +55,8 @@ private:
     std::optional<int> m_leapSeconds;
     int m_year = 0, m_month = 0, m_day = 0;
     QStringList m_headerNames;
+    QStringList m_units; ///< [channel units], blank lines included
+    ChannelCollector m_channels; ///< the columns not read into epochs
     QStringList m_comments;
     // column indexes, -1 absent
     int m_cSats = -1, m_cTime = -1, m_cLat = -1, m_cLon = -1, m_cVel = -1, m_cHead = -1,

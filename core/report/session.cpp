@@ -107,7 +107,7 @@ bool InspectionForm::operator==(const InspectionForm &o) const
         && presetId == o.presetId && brakeSystem == o.brakeSystem
         && operatorName == o.operatorName && same(transverseSlope, o.transverseSlope)
         && antennaForwardM == o.antennaForwardM && antennaLeftM == o.antennaLeftM
-        && heavyVehicle == o.heavyVehicle;
+        && heavyVehicle == o.heavyVehicle && trigger == o.trigger;
 }
 
 // ---- Session ---------------------------------------------------------------------------------
@@ -162,6 +162,7 @@ TestConditions Session::conditions() const
     c.preset = preset();
     c.antennaForwardM = form.antennaForwardM;
     c.antennaLeftM = form.antennaLeftM;
+    c.trigger = form.trigger;
     c.uncertainty.method = settings.uncertaintyMethod;
     c.uncertainty.budget = settings.budget;
     c.uncertainty.rule = settings.decisionRule;
@@ -263,6 +264,9 @@ QJsonObject formToJson(const InspectionForm &f)
     const QJsonObject heavy = f.heavyVehicle.toJson();
     if (!heavy.isEmpty())
         o[QLatin1String("heavy_vehicle")] = heavy;
+    // Only when not the pedal event: files of tests made with the pedal switch stay as they were.
+    if (!f.trigger.isPedalEvent())
+        o[QLatin1String("trigger")] = triggerText(f.trigger);
     return o;
 }
 
@@ -277,6 +281,15 @@ Result<InspectionForm> formFromJson(const QJsonObject &o)
     f.presetId = str(o, "preset");
     f.brakeSystem = str(o, "brake_system");
     f.operatorName = str(o, "operator");
+    const QJsonValue trig = o.value(QLatin1String("trigger"));
+    if (!trig.isUndefined() && !trig.isNull()) {
+        if (!trig.isString())
+            return formatError(MessageCode::KeyNotText, { QStringLiteral("form.trigger") });
+        Result<RunTrigger> rt = parseTrigger(trig.toString());
+        if (!rt)
+            return formatError(rt.error().message, rt.error().args);
+        f.trigger = *rt;
+    }
     const QString t = str(o, "test_time");
     if (!t.isEmpty()) {
         f.testTime = QDateTime::fromString(t, Qt::ISODate);

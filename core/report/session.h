@@ -50,6 +50,9 @@ struct InspectionForm {
     double antennaLeftM = 0.0;
     /// ISO 15037-2 Annex A/B heavy-vehicle report data (optional).
     AnnexData heavyVehicle;
+    /// What starts the runs: the pedal event of 5.4.2.4 (default), or a logged channel or the
+    /// deceleration crossing a threshold (`--trigger`; every such run is a deviation).
+    RunTrigger trigger;
 
     /// Field by field; two NaN ("not given") values compare equal.
     bool operator==(const InspectionForm &other) const;

@@ -52,6 +52,8 @@ QString statusWord(CheckStatus s)
         return QStringLiteral("cond. pass");
     case CheckStatus::ConditionalFail:
         return QStringLiteral("cond. FAIL");
+    case CheckStatus::Deviation:
+        return QStringLiteral("DEVIATION");
     case CheckStatus::NotEvaluable:
         break;
     }
@@ -185,9 +187,16 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                        : r.overall == CheckStatus::ConditionalPass ? QStringLiteral("CONDITIONAL PASS")
                        : r.overall == CheckStatus::ConditionalFail ? QStringLiteral("CONDITIONAL FAIL")
                                                                    : QStringLiteral("not judged"));
-        t += QStringLiteral("\nRun %1: pedal at %2 — %3\n")
-                 .arg(r.index + 1)
-                 .arg(formatGpsTime(r.pedalTimeS, log.absoluteTime), state);
+        if (r.trigger.isPedalEvent())
+            t += QStringLiteral("\nRun %1: pedal at %2 — %3\n")
+                     .arg(r.index + 1)
+                     .arg(formatGpsTime(r.pedalTimeS, log.absoluteTime), state);
+        else
+            t += QStringLiteral("\nRun %1: trigger %2 at %3 (not the pedal switch of 5.4.2.4: a "
+                                "deviation) — %4\n")
+                     .arg(r.index + 1)
+                     .arg(triggerText(r.trigger), formatGpsTime(r.pedalTimeS, log.absoluteTime),
+                          state);
         t += line(QStringLiteral("Initial braking speed v_a0"), fmtU(r, UncertainFigure::InitialSpeed, 2, 3.6),
                   QStringLiteral("km/h"), QStringLiteral("7.1 (1)"));
         t += line(QStringLiteral("Braking distance S"), fmtU(r, UncertainFigure::BrakingDistance, 3),

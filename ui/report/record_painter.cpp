@@ -301,6 +301,7 @@ namespace {
         case core::CheckStatus::Pass: return kPass;
         case core::CheckStatus::ConditionalPass: return QColor(0x8a, 0x6d, 0x00);
         case core::CheckStatus::ConditionalFail: return QColor(0xb3, 0x4d, 0x00);
+        case core::CheckStatus::Deviation: return QColor(0x8a, 0x4b, 0x9e);
         case core::CheckStatus::NotEvaluable: break;
         }
         return QColor(0x55, 0x55, 0x55);
@@ -431,7 +432,17 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     double y = 16.0;
     const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
     const QString pedal = gpsTime(run.pedalTimeS, run.absoluteTime);
-    const QString runLine = m_zh
+    // A run started by a trigger instead of the pedal switch (5.4.2.4) says so on its page.
+    const core::RunTrigger trigger = run.result ? run.result->trigger : core::RunTrigger{};
+    const QString runLine = !trigger.isPedalEvent()
+        ? (m_zh ? QStringLiteral("第 %1 次试验 (共 %2 次) · 原始数据 %3 第 %4 次制动 · 触发 %5")
+                : QStringLiteral("Run %1 of %2 · raw log %3, braking %4 · trigger %5"))
+              .arg(run.number)
+              .arg(n)
+              .arg(src.name)
+              .arg(run.ref.run + 1)
+              .arg(pedal)
+        : m_zh
         ? QStringLiteral("第 %1 次试验 (共 %2 次) · 原始数据 %3 第 %4 次制动 · 制动踏板促动 %5")
               .arg(run.number)
               .arg(n)
@@ -533,6 +544,16 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         withUnit(core::canonicalNumber(run.nominalSpeedKmh, P::kSpeedKmh), QStringLiteral("km/h")),
         tx("Prescribed lane width", "车道规定宽度"),
         withUnit(core::canonicalNumber(run.laneWidthM, P::kLaneWidthM), QStringLiteral("m")));
+    if (!trigger.isPedalEvent()) {
+        const QString threshold = QString::number(trigger.threshold, 'g', 6);
+        const QString what = trigger.source == core::TriggerSource::Channel
+            ? tx("channel %1 rising above %2", "通道 %1 上升超过 %2").arg(trigger.channel, threshold)
+            : tx("deceleration rising above %1 m/s²", "减速度上升超过 %1 m/s²").arg(threshold);
+        wide(tx("Start of braking t_a0", "制动起始时刻 t_a0"),
+            what
+                + tx(" — not the brake pedal switch (GB/T 44415-2024 5.4.2.4): a deviation",
+                    " — 非制动踏板开关触发 (GB/T 44415-2024 5.4.2.4)，属偏离"));
+    }
 
     header(tx("Test results", "检验结果"));
     pair(tx("Initial braking speed", "制动初速度"), figureText(run, RecordFigure::InitialSpeed),
