@@ -794,11 +794,34 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         std::size_t runEnd = n;
         BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, runNumber, cond,
                                        nominalDt);
-        if (r.epochE0 < 0 && r.epochA >= 0) {
+        const auto nextEvent = std::upper_bound(events.begin(), events.end(), ev.timeS,
+                                                [](double t, const EventMark &m) { return t < m.timeS; });
+        // A trigger's next crossing before this run's stop, after the vehicle sped up again
+        // (more than kReaccelMps over its lowest speed since t_a0): the driver braked and drove on
+        // (a race car's braking before a bend), so this run does not stop (docs R17).
+        bool droveOn = false;
+        auto cutAt = nextEvent;
+        if (byTrigger && r.epochA >= 0) {
+            constexpr double kReaccelMps = 1.0;
+            const double stopT = r.epochE0 < 0 ? std::numeric_limits<double>::infinity()
+                                               : log.epochs[std::size_t(r.epochE0)].timeS;
+            double lowest = std::numeric_limits<double>::infinity();
+            std::size_t k = start;
+            for (; cutAt != events.end() && cutAt->timeS < stopT && !droveOn; ++cutAt) {
+                for (; k < n && c.t[k] <= cutAt->timeS && !droveOn; ++k) {
+                    if (c.t[k] < ev.timeS)
+                        continue;
+                    lowest = std::min(lowest, c.v[k]);
+                    droveOn = c.v[k] > lowest + kReaccelMps;
+                }
+                if (droveOn)
+                    break;
+            }
+        }
+        if ((r.epochE0 < 0 || droveOn) && r.epochA >= 0) {
             // No stop before the end of the log: the run cannot extend past the next pedal event,
             // or it would borrow the next run's braking for its MFDD.
-            const auto next = std::upper_bound(events.begin(), events.end(), ev.timeS,
-                                               [](double t, const EventMark &m) { return t < m.timeS; });
+            const auto next = droveOn ? cutAt : nextEvent;
             if (next != events.end()) {
                 const std::size_t end = std::size_t(
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());

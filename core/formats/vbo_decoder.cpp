@@ -79,7 +79,7 @@ void VboDecoder::line(QByteArrayView text, qint64 lineNo, qint64 offset)
     const QByteArrayView t = text.trimmed();
     if (m_section == Section::Units && !(t.startsWith('[') && t.endsWith(']'))) {
         // One line per channel, blank for none (docs/decoding.md): blank lines count here.
-        m_units.append(t == "(null)" ? QString() : QString::fromUtf8(t.data(), t.size()));
+        m_units.append(QString::fromUtf8(t.data(), t.size())); // "(null)": no unit
         return;
     }
     if (t.isEmpty())
@@ -207,8 +207,9 @@ void VboDecoder::setColumns(QByteArrayView text)
     for (const Unread &u : unread) {
         const qsizetype k = u.column - unitBase;
         const bool sameCount = m_headerNames.size() == index;
+        const QString unit = sameCount && k >= 0 && k < m_units.size() ? m_units[k] : QString();
         m_channels.addColumn(u.column, u.name,
-                             sameCount && k >= 0 && k < m_units.size() ? m_units[k] : QString());
+                             unit == QLatin1String("(null)") ? QString() : unit);
     }
 }
 

@@ -8,7 +8,7 @@
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
 #include "core/sim/braking_simulator.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -175,7 +175,9 @@ private slots:
         const Result<LogAnalysis> p = analyzeLog(s.run, pedal);
         QVERIFY(p && p->runs.size() == 1);
         QVERIFY(p->runs[0].valid);
-        QCOMPARE(p->runs[0].overall, CheckStatus::Pass);
+        QCOMPARE(check(runToJson(p->runs[0]), QStringLiteral("pedal_event"))
+                     .value(QLatin1String("status")).toString(),
+                 QStringLiteral("pass"));
         QCOMPARE(runToJson(p->runs[0]).value(QLatin1String("trigger")).toObject(),
                  QJsonObject({{QStringLiteral("source"), QStringLiteral("pedal_event")}}));
     }
