@@ -774,7 +774,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         }
         if (ev.timeS <= busyUntil && byTrigger) {
             // A brake-pressure channel pulses (ABS, a second press) while the vehicle is still
-            // braking: the crossing belongs to the run in progress (docs R17).
+            // braking: the crossing belongs to the run in progress (docs R15).
             if (crossingsInRuns++ == 0)
                 firstCrossingInRun = ev.timeS;
             continue;
@@ -798,7 +798,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                                                 [](double t, const EventMark &m) { return t < m.timeS; });
         // A trigger's next crossing before this run's stop, after the vehicle sped up again
         // (more than kReaccelMps over its lowest speed since t_a0): the driver braked and drove on
-        // (a race car's braking before a bend), so this run does not stop (docs R17).
+        // (a race car's braking before a bend), so this run does not stop (docs R15).
         bool droveOn = false;
         auto cutAt = nextEvent;
         if (byTrigger && r.epochA >= 0) {

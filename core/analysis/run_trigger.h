@@ -5,7 +5,7 @@
 // receiver's event input, and that is the default; a log without one (an older log, a VBOX
 // analogue or CAN brake-pressure column) can be evaluated from a logged channel crossing a
 // threshold or from the deceleration, but such a run never looks conforming (check
-// "pedal_event" status deviation, deviation "trigger"; docs/clause7-readings.md R17).
+// "pedal_event" status deviation, deviation "trigger"; docs/clause7-readings.md R15).
 
 #include "core/model/gnss_epoch.h"
 #include "core/result.h"
