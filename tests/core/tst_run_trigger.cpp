@@ -7,10 +7,12 @@
 #include "core/analysis/result_json.h"
 #include "core/formats/csv_run.h"
 #include "core/formats/log_reader.h"
+#include "core/report/session.h"
 #include "core/sim/braking_simulator.h"
 #include "tests/test_support.h"
 
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QtTest>
 
@@ -247,6 +249,68 @@ private slots:
         QCOMPARE(b.error().message, MessageCode::NoPedalEvent);
         QVERIFY(b.error().detail.contains(QLatin1String("--trigger")));
         QVERIFY(b.error().detail.contains(QLatin1String("brake_pressure")));
+    }
+
+    /// The session file keeps the form's trigger as its text; a pedal form writes no key.
+    void sessionFileKeepsTheTrigger()
+    {
+        Session s;
+        QVERIFY(!s.toJson(QString(), 0)
+                     .value(QLatin1String("form"))
+                     .toObject()
+                     .contains(QLatin1String("trigger")));
+        s.form.trigger = *parseTrigger(QStringLiteral("Brake_Pressure_Front>2.5"));
+        const QJsonObject j = s.toJson(QString(), 0);
+        QCOMPARE(j.value(QLatin1String("form")).toObject().value(QLatin1String("trigger")).toString(),
+                 QStringLiteral("Brake_Pressure_Front>2.5"));
+        const Result<SessionFileContent> back = parseSessionJson(QJsonDocument(j).toJson());
+        QVERIFY(back);
+        QVERIFY(back->form == s.form);
+        QCOMPARE(s.conditions().trigger, s.form.trigger);
+        QJsonObject bad = j;
+        QJsonObject form = bad.value(QLatin1String("form")).toObject();
+        form[QLatin1String("trigger")] = QStringLiteral("decel>0");
+        bad[QLatin1String("form")] = form;
+        const Result<SessionFileContent> no = parseSessionJson(QJsonDocument(bad).toJson());
+        QVERIFY(!no);
+        QCOMPARE(no.error().message, MessageCode::TriggerThreshold);
+    }
+
+    /// The VBOX brake stop as .vbb and as its .vbo re-encoding: the same further channels, with
+    /// the VBB channels' units and the VBO's [channel units] (blank lines counted).
+    void vbbAndVboKeepTheirFurtherChannels()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/racelogic-brakestop-100hz.vbo");
+        BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+        const Result<RecordedRun> a = formats::readLogFile(vbo);
+        const Result<RecordedRun> b = formats::readLogFile(vbb);
+        QVERIFY(a && b);
+        auto find = [](const RecordedRun &r, const QString &name) -> const LoggedChannel * {
+            for (const LoggedChannel &c : r.channels)
+                if (c.name.compare(name, Qt::CaseInsensitive) == 0)
+                    return &c;
+            return nullptr;
+        };
+        const LoggedChannel *hpos = find(*a, QStringLiteral("RMS_HPOS"));
+        QVERIFY(hpos);
+        QCOMPARE(hpos->unit, QStringLiteral("m"));
+        QCOMPARE(find(*a, QStringLiteral("RMS_HVEL"))->unit, QStringLiteral("m/s"));
+        QVERIFY(find(*a, QStringLiteral("Longacc")));
+        QVERIFY(!find(*a, QStringLiteral("velocity"))); // read into epochs, not a channel
+        QCOMPARE(hpos->timeS.size(), hpos->values.size());
+        QVERIFY(std::is_sorted(hpos->timeS.begin(), hpos->timeS.end()));
+        // The VBB names its channels by their titles ("Long accel", unit "g"), the .vbo by its
+        // column names ("Longacc"): the same samples.
+        const LoggedChannel *bl = find(*b, QStringLiteral("Long accel"));
+        const LoggedChannel *al = find(*a, QStringLiteral("Longacc"));
+        QVERIFY(bl && al);
+        QCOMPARE(bl->unit, QStringLiteral("g"));
+        QVERIFY(!find(*b, QStringLiteral("Velocity")));
+        QCOMPARE(bl->values.size(), al->values.size());
+        const std::size_t mid = bl->values.size() / 2;
+        QVERIFY2(std::abs(bl->values[mid] - al->values[mid]) < 1e-3,
+                 qPrintable(QStringLiteral("%1 %2").arg(bl->values[mid]).arg(al->values[mid])));
+        QVERIFY(std::abs(bl->timeS[mid] - al->timeS[mid]) < 1e-3);
     }
 
     /// The real race car log (VBOX HD2, 25 Hz, CAN brake pressure, no trigger column).
