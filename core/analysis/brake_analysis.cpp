@@ -227,9 +227,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         // Evaluated in full, but never conforming: 5.4.2.4 wants the pedal switch.
         CheckResult &chk = r.checks.back();
         chk.status = CheckStatus::Deviation;
-        chk.limit = cond.trigger.threshold;
         const bool channel = cond.trigger.source == TriggerSource::Channel;
-        chk.unit = channel ? QString() : QStringLiteral("m/s^2");
         chk.reason = note(channel ? NoteCode::TriggerChannel : NoteCode::TriggerDeceleration,
                           cond.trigger.threshold);
         chk.detail = channel

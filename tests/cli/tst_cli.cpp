@@ -310,6 +310,12 @@ private slots:
                                                      QStringLiteral("--decision"), QStringLiteral("lenient")};
         QTest::newRow("too few trials") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
                                                        QStringLiteral("--trials"), QStringLiteral("10")};
+        QTest::newRow("trigger without threshold")
+            << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"), QStringLiteral("--trigger"),
+                           QStringLiteral("Brake_Pressure_Front")};
+        QTest::newRow("trigger threshold not a number")
+            << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"), QStringLiteral("--trigger"),
+                           QStringLiteral("decel>hard")};
         QTest::newRow("missing budget") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
                                                        QStringLiteral("--budget"), QStringLiteral("/nonexistent/b.json")};
     }
@@ -345,6 +351,50 @@ private slots:
         const Run r = cli({QStringLiteral("analyze"), path("nopedal.csv")});
         QCOMPARE(r.code, 3);
         QVERIFY(r.err.contains("pedal"));
+    }
+
+    /// The real race car log has no pedal event: the message names --trigger and its channels;
+    /// with --trigger Brake_Pressure_Front>2 its runs are found (the pit stop at 19:03:27.2569
+    /// UTC, by hand from the file: 27.240 + (2 - 1.59) / (2.56 - 1.59) * 0.040 s).
+    void raceCarByTrigger()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/vbox-hd2-racecar-25hz.vbo");
+        const Run none = cli({QStringLiteral("analyze"), vbo});
+        QCOMPARE(none.code, 3);
+        QVERIFY(none.err.contains("--trigger"));
+        QVERIFY(none.err.contains("Brake_Pressure_Front"));
+        const Run typo = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--trigger"),
+                              QStringLiteral("Brake_Presure_Front>2")});
+        QCOMPARE(typo.code, 3);
+        QVERIFY(typo.err.contains("\"Brake_Presure_Front\" is not in the log"));
+        QVERIFY(typo.err.contains("Brake_Pressure_Front"));
+        const Run r = cli({QStringLiteral("analyze"), vbo, QStringLiteral("--json"),
+                           QStringLiteral("--trigger"), QStringLiteral("Brake_Pressure_Front>2")});
+        QCOMPARE(r.code, 0);
+        const QJsonArray runs = QJsonDocument::fromJson(r.out).object().value(QLatin1String("runs")).toArray();
+        QCOMPARE(runs.size(), 23);
+        const QJsonObject pit = runs.last().toObject();
+        const QJsonObject trig = pit.value(QLatin1String("trigger")).toObject();
+        QCOMPARE(trig.value(QLatin1String("source")).toString(), QStringLiteral("channel"));
+        QCOMPARE(trig.value(QLatin1String("channel")).toString(), QStringLiteral("Brake_Pressure_Front"));
+        QCOMPARE(trig.value(QLatin1String("threshold")).toDouble(), 2.0);
+        // 19:03:27.256907 UTC of 2025-08-01 as GPS seconds (18 leap seconds): GPS week 2377.
+        const double expected = 2377 * 604800.0 + 5 * 86400.0 + 19 * 3600 + 3 * 60 + 27.256907 + 18;
+        QVERIFY2(std::abs(pit.value(QLatin1String("pedal_time_s")).toDouble() - expected) < 1e-4,
+                 qPrintable(QString::number(pit.value(QLatin1String("pedal_time_s")).toDouble(), 'f', 6)));
+        QVERIFY(!pit.value(QLatin1String("valid")).toBool());
+        bool deviation = false;
+        for (const QJsonValue &c : pit.value(QLatin1String("checks")).toArray())
+            if (c.toObject().value(QLatin1String("id")).toString() == QLatin1String("pedal_event"))
+                deviation = c.toObject().value(QLatin1String("status")).toString() == QLatin1String("deviation");
+        QVERIFY(deviation);
+        int notStopped = 0;
+        for (const QJsonValue &v : runs)
+            for (const QJsonValue &c : v.toObject().value(QLatin1String("checks")).toArray())
+                if (c.toObject().value(QLatin1String("id")).toString() == QLatin1String("stopped")
+                    && c.toObject().value(QLatin1String("status")).toString() == QLatin1String("fail"))
+                    ++notStopped;
+        QCOMPARE(notStopped, 22);
     }
 
     void uncertaintyContract()
