@@ -873,6 +873,30 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>at most 2.0 %</source>
         <translation>at most 2.0 %</translation>
     </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>Start of the run</source>
+        <translation>Start of the run</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>Brake pedal switch (event input)</translation>
+    </message>
+    <message>
+        <source>Channel of the log above</source>
+        <translation>Channel of the log above</translation>
+    </message>
+    <message>
+        <source>Deceleration above</source>
+        <translation>Deceleration above</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
+        <translation>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -1513,10 +1537,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>The log holds fewer than two epochs with time, position and speed.</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
-        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</translation>
-    </message>
-    <message>
         <source>The recording folder %1 cannot be created.</source>
         <translation>The recording folder %1 cannot be created.</translation>
     </message>
@@ -2008,6 +2028,62 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</translation>
+    </message>
+    <message>
+        <source>Deviation</source>
+        <translation>Deviation</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
+        <translation>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</source>
+        <translation>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</source>
+        <translation>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
+        <translation>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</source>
+        <translation>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</source>
+        <translation>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</translation>
+    </message>
+    <message>
+        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</translation>
+    </message>
+    <message>
+        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
+        <translation>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</translation>
+    </message>
+    <message>
+        <source>Channel %1 above %2</source>
+        <translation>Channel %1 above %2</translation>
+    </message>
+    <message>
+        <source>Deceleration above %1</source>
+        <translation>Deceleration above %1</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>Brake pedal switch (event input)</translation>
     </message>
 </context>
 <context>

@@ -870,6 +870,30 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>at most 2.0 %</source>
         <translation>不大于 2.0%</translation>
     </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>Start of the run</source>
+        <translation>制动起始触发</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>制动踏板开关（事件输入）</translation>
+    </message>
+    <message>
+        <source>Channel of the log above</source>
+        <translation>记录通道超过</translation>
+    </message>
+    <message>
+        <source>Deceleration above</source>
+        <translation>减速度超过</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
+        <translation>GB/T 44415-2024 5.4.2.4 要求将制动踏板开关接入接收机的事件输入端。没有踏板信号的记录，可以用其记录的某个通道（如制动压力）或减速度超过阈值作为制动起始；这样的试验列为偏离，不会判为符合。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -1504,10 +1528,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>记录中同时带时间、位置和速度的测量点少于两个。</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
-        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。</translation>
-    </message>
-    <message>
         <source>The recording folder %1 cannot be created.</source>
         <translation>无法创建记录文件夹 %1。</translation>
     </message>
@@ -1999,6 +2019,62 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>没有规定的充分发出的平均减速度（未选择限值）：制动协调时间以本次测得的 MFDD %1 的 75% 为基准（7.4）。</translation>
+    </message>
+    <message>
+        <source>Deviation</source>
+        <translation>偏离</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式：减速度超过阈值。这样的试验列为偏离。</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式：记录中某个通道超过阈值（%1），或减速度超过阈值。这样的试验列为偏离。</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
+        <translation>无法识别触发方式“%1”：请写成 通道名&gt;阈值 或 decel&gt;阈值（例如 Brake_Pressure_Front&gt;2、decel&gt;3）。</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</source>
+        <translation>触发方式“%1”：阈值“%2”不是数值（减速度阈值须大于 0）。</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</source>
+        <translation>记录中没有触发通道“%1”。记录中的通道：%2。</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
+        <translation>记录中没有触发通道“%1”：该记录没有其他通道，请选择减速度作为触发方式。</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</source>
+        <translation>触发方式 %1 未找到制动过程：数值在不高于阈值之后从未上升超过阈值（最大值 %2）。</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</source>
+        <translation>触发方式 %1 未找到制动过程：数值在不高于阈值之后从未上升超过阈值。</translation>
+    </message>
+    <message>
+        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>本次制动的起始由记录通道上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）。</translation>
+    </message>
+    <message>
+        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
+        <translation>本次制动的起始由减速度上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）：t_a0 晚于踩下踏板的时刻。</translation>
+    </message>
+    <message>
+        <source>Channel %1 above %2</source>
+        <translation>通道 %1 超过 %2</translation>
+    </message>
+    <message>
+        <source>Deceleration above %1</source>
+        <translation>减速度超过 %1</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>制动踏板开关（事件输入）</translation>
     </message>
 </context>
 <context>

@@ -74,6 +74,11 @@ const QStringList kAllowed = {
     QStringLiteral("PVT"),
     QStringLiteral("cli"),
     QStringLiteral("convert"),
+    // The trigger as it is written (decel>3, Brake_Pressure_Front>2).
+    QStringLiteral("decel"),
+    QStringLiteral("Brake"),
+    QStringLiteral("Pressure"),
+    QStringLiteral("Front"),
 };
 
 /// The Latin words of `text` that a Chinese message should not hold, after the names of the
@@ -496,7 +501,15 @@ private slots:
         const Error e = Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent);
         QCOMPARE(e.detail, QStringLiteral("the log holds no brake-pedal event: connect the pedal "
                                           "switch to the receiver's event input (GB/T 44415-2024 "
-                                          "5.4.2.4)"));
+                                          "5.4.2.4). To evaluate this log anyway, start the runs "
+                                          "with --trigger CHANNEL>VALUE (the log has no further "
+                                          "channel) or --trigger decel>VALUE (the deceleration in "
+                                          "m/s^2); such runs are listed as a deviation"));
+        // With channels, it names them (the real race car log: Brake_Pressure_Front).
+        QVERIFY(Error::coded(ErrorCode::NotEvaluable, MessageCode::NoPedalEvent,
+                             {QStringLiteral("Engine_Speed"), QStringLiteral("Brake_Pressure_Front")})
+                    .detail.contains(QLatin1String("channels in the log: Engine_Speed, "
+                                                   "Brake_Pressure_Front")));
         StreamSummary s;
         s.bytes = 100;
         s.rejected = 1;
