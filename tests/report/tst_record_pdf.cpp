@@ -174,6 +174,8 @@ private slots:
     void verifyConfirmsARecordMadeBeforeRecordNumbers();
     void realStopAtAnotherNominalSpeed_data();
     void realStopAtAnotherNominalSpeed();
+    void triggerRunPrinted_data();
+    void triggerRunPrinted();
 
 private:
     QTemporaryDir m_dir;
@@ -1146,6 +1148,41 @@ void TestRecordPdf::realStopAtAnotherNominalSpeed()
     const QString page2 = squeezed(pages.value(1));
     QVERIFY2(page2.contains(QStringLiteral("11:28:30.958UTC")), qPrintable(pages.value(1)));
     QVERIFY(!page2.contains(QStringLiteral("1381836528")));
+    ui::Language::set(QStringLiteral("en"));
+}
+
+void TestRecordPdf::triggerRunPrinted_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
+
+/// The real race car log evaluated by its brake pressure: each run's page says the run was started
+/// by the channel, not by the pedal switch, and its check table shows the deviation.
+void TestRecordPdf::triggerRunPrinted()
+{
+    REQUIRE_POPPLER();
+    BRAKELAB_REQUIRE_SHARED(vbo, "real/vbox-hd2-racecar-25hz.vbo");
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    ui::Language::set(lang);
+    Session s;
+    s.form = fullForm();
+    s.form.trigger = *parseTrigger(QStringLiteral("Brake_Pressure_Front>2"));
+    QVERIFY(addFile(s, vbo));
+    s.evaluate();
+    QCOMPARE(int(s.runs().size()), 23);
+    const InspectionRecord rec = buildInspectionRecord(s, {}, lang, {});
+    const QString pdf = m_dir.filePath(QStringLiteral("trigger-%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QString text = squeezed(pdfText(pdf));
+    const QString line = zh ? QStringLiteral("通道Brake_Pressure_Front上升超过2—非制动踏板开关触发")
+                            : QStringLiteral("channelBrake_Pressure_Frontrisingabove2—notthebrakepedalswitch");
+    QCOMPARE(int(text.count(line)), 23);
+    QVERIFY(text.contains(zh ? QStringLiteral("第23次试验(共23次)·原始数据vbox-hd2-racecar-25hz.vbo第23次制动·触发")
+                             : QStringLiteral("Run23of23·rawlogvbox-hd2-racecar-25hz.vbo,braking23·trigger")));
+    QVERIFY(text.contains(zh ? QStringLiteral("偏离") : QStringLiteral("Deviation")));
     ui::Language::set(QStringLiteral("en"));
 }
 
