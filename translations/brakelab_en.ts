@@ -897,6 +897,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
         <translation>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</translation>
     </message>
+    <message>
+        <source>Trigger threshold</source>
+        <translation>Trigger threshold</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -2034,12 +2038,12 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>Deviation</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</source>
-        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</translation>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
-        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</translation>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</translation>
     </message>
     <message>
         <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
@@ -2084,6 +2088,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>Brake pedal switch (event input)</source>
         <translation>Brake pedal switch (event input)</translation>
+    </message>
+    <message>
+        <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
+        <translation>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</translation>
     </message>
 </context>
 <context>

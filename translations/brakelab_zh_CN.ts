@@ -894,6 +894,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
         <translation>GB/T 44415-2024 5.4.2.4 要求将制动踏板开关接入接收机的事件输入端。没有踏板信号的记录，可以用其记录的某个通道（如制动压力）或减速度超过阈值作为制动起始；这样的试验列为偏离，不会判为符合。</translation>
     </message>
+    <message>
+        <source>Trigger threshold</source>
+        <translation>触发阈值</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -2025,12 +2029,12 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>偏离</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: the deceleration above a threshold. Such runs are listed as a deviation.</source>
-        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式：减速度超过阈值。这样的试验列为偏离。</translation>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：减速度超过阈值。这样的试验列为偏离。</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger in the inspection form: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
-        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式：记录中某个通道超过阈值（%1），或减速度超过阈值。这样的试验列为偏离。</translation>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：记录中某个通道超过阈值（%1），或减速度超过阈值。这样的试验列为偏离。</translation>
     </message>
     <message>
         <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
@@ -2075,6 +2079,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>Brake pedal switch (event input)</source>
         <translation>制动踏板开关（事件输入）</translation>
+    </message>
+    <message>
+        <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
+        <translation>由所选触发方式而非制动踏板开关确定制动起始（GB/T 44415-2024 5.4.2.4）</translation>
     </message>
 </context>
 <context>

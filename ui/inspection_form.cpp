@@ -104,10 +104,12 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     m_laneWidth = spin(this, 0, 10, 2, 0.1);
     m_transverse = spin(this, -10.01, 10, 2, 0.1);
     // What starts a run: GB/T 44415 5.4.2.4's pedal switch, or a trigger (a deviation).
+    // Two rows: the source, then (for a trigger) the channel and the threshold, so that a long
+    // channel name fits the form's width.
     auto *triggerRow = new QWidget(this);
     auto *triggerLayout = new QHBoxLayout(triggerRow);
     triggerLayout->setContentsMargins(0, 0, 0, 0);
-    m_triggerSource = new QComboBox(triggerRow);
+    m_triggerSource = new QComboBox(this);
     for (int s : {int(core::TriggerSource::PedalEvent), int(core::TriggerSource::Channel),
                   int(core::TriggerSource::Deceleration)})
         m_triggerSource->addItem(QString(), s);
@@ -117,14 +119,14 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     m_triggerChannel->setMinimumContentsLength(12);
     m_triggerThreshold = spin(triggerRow, -1e6, 1e6, 2, 0.5);
     m_triggerThreshold->setValue(2.0);
-    triggerLayout->addWidget(m_triggerSource);
     triggerLayout->addWidget(m_triggerChannel, 1);
     triggerLayout->addWidget(m_triggerThreshold);
     for (QWidget *w : {static_cast<QWidget *>(m_site), static_cast<QWidget *>(m_time),
                        static_cast<QWidget *>(m_temperature), static_cast<QWidget *>(m_wind),
                        static_cast<QWidget *>(m_humidity), static_cast<QWidget *>(m_transverse),
                        static_cast<QWidget *>(m_nominalSpeed),
-                       static_cast<QWidget *>(m_laneWidth), triggerRow})
+                       static_cast<QWidget *>(m_laneWidth),
+                       static_cast<QWidget *>(m_triggerSource), triggerRow})
         m_conditionsForm->addRow(new QLabel(this), w);
 
     m_preset = new QComboBox(this);
@@ -168,7 +170,7 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
         onConditionEdited();
     });
     // A typed channel name is taken when it is complete (Enter, focus out), not per keystroke.
-    connect(m_triggerChannel, &QComboBox::activated, this,
+    connect(m_triggerChannel, &QComboBox::currentIndexChanged, this,
             &InspectionFormWidget::onConditionEdited);
     connect(m_triggerChannel->lineEdit(), &QLineEdit::editingFinished, this,
             &InspectionFormWidget::onConditionEdited);
@@ -182,7 +184,7 @@ void InspectionFormWidget::updateTriggerEdits()
 {
     const auto s = core::TriggerSource(m_triggerSource->currentData().toInt());
     m_triggerChannel->setVisible(s == core::TriggerSource::Channel);
-    m_triggerThreshold->setVisible(s != core::TriggerSource::PedalEvent);
+    m_conditionsForm->setRowVisible(9, s != core::TriggerSource::PedalEvent);
     m_triggerThreshold->setSuffix(s == core::TriggerSource::Deceleration ? tr(" m/s²") : QString());
 }
 
@@ -233,6 +235,7 @@ void InspectionFormWidget::retranslateUi()
     label(m_conditionsForm, 6, tr("Nominal braking speed"));
     label(m_conditionsForm, 7, tr("Lane width"));
     label(m_conditionsForm, 8, tr("Start of the run"));
+    label(m_conditionsForm, 9, tr("Trigger threshold"));
     m_triggerSource->setItemText(0, tr("Brake pedal switch (event input)"));
     m_triggerSource->setItemText(1, tr("Channel of the log above"));
     m_triggerSource->setItemText(2, tr("Deceleration above"));

@@ -148,6 +148,8 @@ QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool ab
     const QString limit = checkLimit(c, u);
     if (c.status == core::CheckStatus::NotEvaluable)
         return tr("%1 not evaluable").arg(checkName(c.id));
+    if (c.status == core::CheckStatus::Deviation)
+        return tr("Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)");
     if (c.id == QLatin1String("pedal_event"))
         return tr("Pedal event outside the recorded data");
     if (c.id == QLatin1String("stopped"))
@@ -411,12 +413,14 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         if (a.isEmpty())
             return tr("The log holds no brake-pedal event: connect the pedal switch to the "
                       "receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log "
-                      "anyway, choose a trigger in the inspection form: the deceleration above a "
-                      "threshold. Such runs are listed as a deviation.");
+                      "anyway, choose a trigger under \"Start of the run\" in the inspection "
+                      "form and open the log again: the deceleration above a threshold. Such "
+                      "runs are listed as a deviation.");
         return tr("The log holds no brake-pedal event: connect the pedal switch to the "
                   "receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log "
-                  "anyway, choose a trigger in the inspection form: a channel of the log above "
-                  "a threshold (%1) or the deceleration. Such runs are listed as a deviation.")
+                  "anyway, choose a trigger under \"Start of the run\" in the inspection form "
+                  "and open the log again: a channel of the log above a threshold (%1) or the "
+                  "deceleration. Such runs are listed as a deviation.")
             .arg(a.join(QStringLiteral(", ")));
     case MessageCode::JournalFolderNotCreated:
         return tr("The recording folder %1 cannot be created.").arg(arg(a, 0));

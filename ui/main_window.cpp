@@ -810,6 +810,12 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         m_batchErrors << text;
         if (done.fromSession)
             m_reopenFindings << text;
+        // A log without a pedal event (or with another trigger channel): its channels are
+        // offered for the trigger in the form, before the log is opened again.
+        if (outcome->error.message == core::MessageCode::NoPedalEvent)
+            m_form->setTriggerChannels(outcome->error.args);
+        else if (outcome->error.message == core::MessageCode::TriggerChannelUnknown)
+            m_form->setTriggerChannels(outcome->error.args.mid(1));
         break;
     }
     }

@@ -136,6 +136,68 @@ class TstMainWindow : public QObject
     sim::SimulatedSession m_sim;
 
 private slots:
+    /// The real race car log has no pedal event: opening it says so, names its channels and
+    /// offers them in the form; with the trigger chosen there (Brake_Pressure_Front > 2) and the
+    /// log opened again, its 23 runs are listed, invalid, their pedal check a deviation.
+    void raceCarByTriggerInTheForm_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+    void raceCarByTriggerInTheForm()
+    {
+        BRAKELAB_REQUIRE_SHARED(vbo, "real/vbox-hd2-racecar-25hz.vbo");
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        MainWindow w;
+        w.resize(1366, 768);
+        w.show();
+        QStringList errors;
+        w.setErrorReporter([&](const QString &, const QString &text) { errors << text; });
+        QVERIFY(openAndWait(w, {vbo}));
+        QCOMPARE(w.session().sources().size(), std::size_t(0));
+        QCOMPARE(errors.size(), 1);
+        QVERIFY2(errors[0].contains(QLatin1String("Brake_Pressure_Front")), qPrintable(errors[0]));
+        QVERIFY2(errors[0].contains(lang == QLatin1String("en") ? QStringLiteral("Start of the run")
+                                                                : QStringLiteral("制动起始触发")),
+                 qPrintable(errors[0]));
+        ui::InspectionFormWidget *f = w.formWidget();
+        QVERIFY(f->triggerChannelEdit()->findText(QStringLiteral("Brake_Pressure_Front")) >= 0);
+        f->triggerSourceEdit()->setCurrentIndex(1);
+        QVERIFY(f->triggerChannelEdit()->isVisibleTo(f));
+        f->triggerChannelEdit()->setCurrentIndex(
+            f->triggerChannelEdit()->findText(QStringLiteral("Brake_Pressure_Front")));
+        f->triggerThresholdEdit()->setValue(2.0);
+        QCOMPARE(f->form().trigger.channel, QStringLiteral("Brake_Pressure_Front"));
+        QCOMPARE(triggerText(f->form().trigger), QStringLiteral("Brake_Pressure_Front>2"));
+        QVERIFY(openAndWait(w, {vbo}));
+        QTRY_VERIFY(!w.isReevaluating());
+        QCOMPARE(w.session().form.trigger.source, TriggerSource::Channel);
+        QVERIFY2(errors.size() == 1, qPrintable(errors.join(QStringLiteral("\n"))));
+        QCOMPARE(w.runModel()->rowCount(), 23);
+        QCOMPARE(w.runModel()->index(22, 0).data(ui::RunListModel::StatusKeyRole).toString(),
+                 QStringLiteral("invalid"));
+        const BrakeRunResult *r = w.session().run({0, 22});
+        QVERIFY(r);
+        QCOMPARE(r->checks.front().status, CheckStatus::Deviation);
+        QCOMPARE(ui::Labels::status(r->checks.front().status),
+                 lang == QLatin1String("en") ? QStringLiteral("Deviation") : QStringLiteral("偏离"));
+        // Why the run is invalid, as the results view says it: the trigger, not a pedal outside
+        // the data.
+        const QString why = ui::Labels::checkFailure(r->checks.front(), ui::Units(), true);
+        QVERIFY2(why.contains(lang == QLatin1String("en") ? QStringLiteral("trigger")
+                                                          : QStringLiteral("触发")),
+                 qPrintable(why));
+        w.selectRun(22);
+        if (const QString dir = qEnvironmentVariable("BRAKELAB_TRIGGER_SCREENSHOTS"); !dir.isEmpty()) {
+            QTest::qWait(400);
+            w.grab().save(QDir(dir).filePath(QStringLiteral("trigger_window_%1.png").arg(lang)));
+            f->grab().save(QDir(dir).filePath(QStringLiteral("trigger_form_%1.png").arg(lang)));
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
     void initTestCase()
     {
         QStandardPaths::setTestModeEnabled(true);
