@@ -267,6 +267,13 @@ int recordCommand(const QStringList &args)
     if (p.isSet(QStringLiteral("recover")))
         return recoverJournal(
             p, p.value(QStringLiteral("recover")), live.conditions, live.format, base);
+    if (!live.conditions.trigger.isPedalEvent()) {
+        // Live, a run starts at the pedal event (the receiver's event input); a trigger evaluates
+        // the recording afterwards (docs/cli.md).
+        err(QStringLiteral("brakelab-cli record: --trigger applies to --recover DIR (the "
+                           "recording's journal); live runs start at the pedal event"));
+        return kExitUsage;
+    }
 
     if ((!p.isSet(QStringLiteral("port")) && !p.isSet(QStringLiteral("serial-number")))
         || !p.isSet(QStringLiteral("out"))) {

@@ -353,7 +353,11 @@ void LivePipeline::finalizeRun()
     slice.format = m_decoder ? m_decoder->formatName() : QString();
     const qint64 sliceStart = m_historyBase + qint64(first);
 
-    const Result<LogAnalysis> r = analyzeLog(slice, m_config.conditions);
+    // The slice is cut at a pedal event: it is evaluated from it, whatever trigger the form
+    // chose for logs without one (a live slice keeps no further channels).
+    TestConditions cond = m_config.conditions;
+    cond.trigger = {};
+    const Result<LogAnalysis> r = analyzeLog(slice, cond);
     const int index = m_runIndex++;
     if (!r || r->runs.empty()) {
         LiveNotice n;

@@ -316,6 +316,10 @@ private slots:
         QTest::newRow("trigger threshold not a number")
             << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"), QStringLiteral("--trigger"),
                            QStringLiteral("decel>hard")};
+        QTest::newRow("trigger on a live recording")
+            << QStringList{QStringLiteral("record"), QStringLiteral("--port"), QStringLiteral("/dev/null"),
+                           QStringLiteral("--out"), QStringLiteral("/nonexistent/rec"),
+                           QStringLiteral("--trigger"), QStringLiteral("decel>3")};
         QTest::newRow("missing budget") << QStringList{QStringLiteral("analyze"), QStringLiteral("x.csv"),
                                                        QStringLiteral("--budget"), QStringLiteral("/nonexistent/b.json")};
     }
