@@ -399,6 +399,18 @@ private slots:
                     && c.toObject().value(QLatin1String("status")).toString() == QLatin1String("fail"))
                     ++notStopped;
         QCOMPARE(notStopped, 22);
+
+        // convert keeps the further channels as run CSV columns: the same runs from the CSV.
+        QCOMPARE(cli({QStringLiteral("convert"), vbo, QStringLiteral("-o"), path("race.csv")}).code, 0);
+        const Run c = cli({QStringLiteral("analyze"), path("race.csv"), QStringLiteral("--json"),
+                           QStringLiteral("--trigger"), QStringLiteral("Brake_Pressure_Front>2")});
+        QCOMPARE(c.code, 0);
+        const QJsonArray again = QJsonDocument::fromJson(c.out).object().value(QLatin1String("runs")).toArray();
+        QCOMPARE(again.size(), 23);
+        QVERIFY(std::abs(again.last().toObject().value(QLatin1String("pedal_time_s")).toDouble()
+                         - pit.value(QLatin1String("pedal_time_s")).toDouble()) < 1e-4);
+        QVERIFY(std::abs(again.last().toObject().value(QLatin1String("braking_distance_m")).toDouble()
+                         - pit.value(QLatin1String("braking_distance_m")).toDouble()) < 1e-3);
     }
 
     void uncertaintyContract()
