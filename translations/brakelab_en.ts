@@ -2078,18 +2078,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</translation>
     </message>
     <message>
-        <source>Channel %1 above %2</source>
-        <translation>Channel %1 above %2</translation>
-    </message>
-    <message>
-        <source>Deceleration above %1</source>
-        <translation>Deceleration above %1</translation>
-    </message>
-    <message>
-        <source>Brake pedal switch (event input)</source>
-        <translation>Brake pedal switch (event input)</translation>
-    </message>
-    <message>
         <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
         <translation>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</translation>
     </message>

@@ -2069,18 +2069,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>本次制动的起始由减速度上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）：t_a0 晚于踩下踏板的时刻。</translation>
     </message>
     <message>
-        <source>Channel %1 above %2</source>
-        <translation>通道 %1 超过 %2</translation>
-    </message>
-    <message>
-        <source>Deceleration above %1</source>
-        <translation>减速度超过 %1</translation>
-    </message>
-    <message>
-        <source>Brake pedal switch (event input)</source>
-        <translation>制动踏板开关（事件输入）</translation>
-    </message>
-    <message>
         <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
         <translation>由所选触发方式而非制动踏板开关确定制动起始（GB/T 44415-2024 5.4.2.4）</translation>
     </message>

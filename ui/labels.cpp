@@ -8,8 +8,6 @@
 #include "core/report/text_report.h"
 #include "core/formats/gnss_time.h"
 
-#include <QLocale>
-
 #include <algorithm>
 #include <climits>
 #include <cmath>
@@ -1019,19 +1017,6 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
             .arg(u.formatDecel(a));
     }
     return QString();
-}
-
-QString Labels::trigger(const core::RunTrigger &t)
-{
-    switch (t.source) {
-    case core::TriggerSource::PedalEvent:
-        break;
-    case core::TriggerSource::Channel:
-        return tr("Channel %1 above %2").arg(t.channel, QLocale().toString(t.threshold, 'g', 6));
-    case core::TriggerSource::Deceleration:
-        return tr("Deceleration above %1").arg(Units().formatDecel(t.threshold));
-    }
-    return tr("Brake pedal switch (event input)");
 }
 
 QString Labels::deviation(const core::Deviation &d, const Units &u, bool absoluteTime)

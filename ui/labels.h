@@ -46,9 +46,6 @@ public:
                                                 const core::VerdictResult &v);
     /// Pass / Fail / Invalid / Not judged for a whole run.
     static QString runStatus(const core::BrakeRunResult &r);
-    /// What started a run: the pedal switch, "Channel Brake_Pressure_Front above 2",
-    /// "Deceleration above 3.00 m/s²".
-    static QString trigger(const core::RunTrigger &t);
     static QString errorText(core::ErrorCode code);
     /// What an error says in the interface's language with its place in the file ("Line 12: …",
     /// "Byte offset 4096: …"): message() of its code, or the core's English detail where the error

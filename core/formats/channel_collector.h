@@ -53,6 +53,11 @@ public:
                     v->swap(tmp);
                 }
         }
+        // A long log's vectors grew by doubling: give back what they do not use.
+        for (LoggedChannel &ch : m_channels) {
+            ch.timeS.shrink_to_fit();
+            ch.values.shrink_to_fit();
+        }
         m_columns.clear();
         return std::move(m_channels);
     }
