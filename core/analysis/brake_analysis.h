@@ -171,7 +171,7 @@ struct InterruptedRun {
     QString detail;           ///< English sentence, as the live recorder's notice
 };
 
-/// The log-level outcome: one result per accepted pedal event.
+/// The log-level outcome: one result per accepted pedal event (or crossing of the trigger).
 struct LogAnalysis {
     std::vector<BrakeRunResult> runs;     ///< the evaluated runs (index: their number)
     std::vector<InterruptedRun> interrupted; ///< runs cut by a lost receiver link, not evaluated
@@ -180,8 +180,9 @@ struct LogAnalysis {
 };
 
 /// Evaluates every braking run of a log (GB/T 44415-2024 clause 7). Fails only when there is
-/// nothing to evaluate at all (no usable epoch, no pedal event); run-level problems are reported
-/// as checks and NaN figures with notes.
+/// nothing to evaluate at all (no usable epoch, no pedal event — its args name the log's channels
+/// —, a trigger channel the log does not have, a trigger that never crosses); run-level problems
+/// are reported as checks and NaN figures with notes.
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &conditions);
 
 // ---- The clause 7 formulas, exposed for tests and tools. Speeds in m/s, distances in m. ----
