@@ -42,7 +42,8 @@ enum class MessageCode {
     // Evaluation (brake_analysis.h).
     TooFewTimedEpochs, ///< fewer than two epochs with a time
     TooFewUsableEpochs, ///< fewer than two epochs with time, position and speed
-    NoPedalEvent, ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4)
+    NoPedalEvent, ///< no brake-pedal event in the log (GB/T 44415-2024 5.4.2.4); [0..] the channels
+                  ///< the log has (a trigger can start its runs instead, run_trigger.h)
     // The live recorder's journal (core/live/journal.h).
     JournalFolderNotCreated, ///< [0] folder
     JournalNotClosed, ///< [0] folder: it holds a journal that was not closed cleanly
@@ -179,7 +180,8 @@ enum class MessageCode {
     VbbGroupEmpty,    ///< [0] channel group without channels
     VbbEndsInHeader,  ///< [0] bytes of the header there are
     VbbEndsInRecord,  ///< [0] record type, [1] bytes of it there are
-    VbbNoSample,      ///< [0] samples of other channel groups, [1] samples rejected    // Warnings of decoding and evaluating a log (Warning::message). The Reject* codes are a
+    VbbNoSample,      ///< [0] samples of other channel groups, [1] samples rejected
+    // Warnings of decoding and evaluating a log (Warning::message). The Reject* codes are a
     // message that a decoder rejected: [0] is always the protocol ("UBX", "SBF", ...).
     WarnProtocolNotDecoded, ///< [0] protocol
     WarnFrameRejected, ///< [0] protocol, [1] reason ("bad checksum", "no checksum", "truncated", "too long", "malformed"), [2] bytes
@@ -230,10 +232,15 @@ enum class MessageCode {
     WarnPedalNoTime,
     WarnPedalInsideRun, ///< [0] event time s, [1] the run's pedal time s
     WarnEpochsSkipped, ///< [0] epochs
+    // The trigger of the runs (core/analysis/run_trigger.h).
+    TriggerSyntax,         ///< [0] the text: not pedal, CHANNEL>VALUE or decel>VALUE
+    TriggerThreshold,      ///< [0] the text, [1] its threshold, not a number (decel: not > 0)
+    TriggerChannelUnknown, ///< [0] the channel named, [1..] the channels the log has
+    TriggerNoCrossing,     ///< [0] the trigger's text, [1] the highest value found (or "")
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::WarnEpochsSkipped) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::TriggerNoCrossing) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

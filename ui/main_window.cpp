@@ -728,6 +728,15 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         const bool stale = m_runningGeneration != m_conditionsGeneration;
         changeSources([&] { m_session.addSource(std::move(outcome->source)); });
         const int index = int(m_session.sources().size()) - 1;
+        {
+            // The channels the logs have, offered in the form for a trigger by channel.
+            QStringList channels;
+            for (const core::SessionSource &s : m_session.sources())
+                for (const core::LoggedChannel &ch : s.log.channels)
+                    if (!channels.contains(ch.name))
+                        channels << ch.name;
+            m_form->setTriggerChannels(channels);
+        }
         if (stale)
             reevaluate(); // the form changed while it loaded
         if (done.fromSession && !done.savedResults.isEmpty()
@@ -801,6 +810,12 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         m_batchErrors << text;
         if (done.fromSession)
             m_reopenFindings << text;
+        // A log without a pedal event (or with another trigger channel): its channels are
+        // offered for the trigger in the form, before the log is opened again.
+        if (outcome->error.message == core::MessageCode::NoPedalEvent)
+            m_form->setTriggerChannels(outcome->error.args);
+        else if (outcome->error.message == core::MessageCode::TriggerChannelUnknown)
+            m_form->setTriggerChannels(outcome->error.args.mid(1));
         break;
     }
     }

@@ -3,6 +3,7 @@
 
 #include "core/analysis/limits.h"
 #include "core/analysis/note.h"
+#include "core/analysis/run_trigger.h"
 #include "core/analysis/uncertainty.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
@@ -21,8 +22,10 @@ enum class FilterMode {
 };
 
 /// The status of a check or a verdict. The conditional ones are verdicts under the guarded
-/// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2).
-enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail };
+/// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2). Deviation:
+/// the requirement was replaced by something else the operator chose (check "pedal_event" of a
+/// run started by a trigger, run_trigger.h); never a pass.
+enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail, Deviation };
 
 /// One validity check of a run (test conditions of GB/T 44415 clauses 5 and 6, ISO 15037-2 6.2).
 struct CheckResult {
@@ -58,6 +61,9 @@ struct TestConditions {
     /// Measurement uncertainty and decision rule (docs/uncertainty.md); none by default here,
     /// `brakelab-cli` and the desktop application evaluate GUM.
     UncertaintyOptions uncertainty = UncertaintyOptions::none();
+    /// What starts the runs: the pedal event of 5.4.2.4 by default; a channel or the deceleration
+    /// crossing a threshold (`--trigger`, the form) makes every run a deviation.
+    RunTrigger trigger;
 };
 
 /// One GB 7258 verdict.
@@ -102,6 +108,7 @@ struct RunSeries {
 struct BrakeRunResult {
     int index = 0;               ///< 0-based run number in the log
     double pedalTimeS = kNaN;    ///< t_a0
+    RunTrigger trigger;          ///< what gave t_a0 (the pedal event unless a trigger was chosen)
     FilterMode filter = FilterMode::Iso15037;
     // Epoch indices into RecordedRun::epochs (-1 when absent).
     int epochA = -1;  ///< a: first epoch with t >= t_a0 (7.1)
@@ -164,7 +171,7 @@ struct InterruptedRun {
     QString detail;           ///< English sentence, as the live recorder's notice
 };
 
-/// The log-level outcome: one result per accepted pedal event.
+/// The log-level outcome: one result per accepted pedal event (or crossing of the trigger).
 struct LogAnalysis {
     std::vector<BrakeRunResult> runs;     ///< the evaluated runs (index: their number)
     std::vector<InterruptedRun> interrupted; ///< runs cut by a lost receiver link, not evaluated
@@ -173,8 +180,9 @@ struct LogAnalysis {
 };
 
 /// Evaluates every braking run of a log (GB/T 44415-2024 clause 7). Fails only when there is
-/// nothing to evaluate at all (no usable epoch, no pedal event); run-level problems are reported
-/// as checks and NaN figures with notes.
+/// nothing to evaluate at all (no usable epoch, no pedal event — its args name the log's channels
+/// —, a trigger channel the log does not have, a trigger that never crosses); run-level problems
+/// are reported as checks and NaN figures with notes.
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &conditions);
 
 // ---- The clause 7 formulas, exposed for tests and tools. Speeds in m/s, distances in m. ----

@@ -176,6 +176,8 @@ private slots:
     void realStopAtAnotherNominalSpeed();
     void receiverNamedInTableA1_data();
     void receiverNamedInTableA1();
+    void triggerRunPrinted_data();
+    void triggerRunPrinted();
 
 private:
     QTemporaryDir m_dir;
@@ -1193,6 +1195,38 @@ void TestRecordPdf::receiverNamedInTableA1()
     QVERIFY(ui::RecordPainter(old).writePdf(oldPdf));
     QVERIFY(!squeezed(pdfText(oldPdf)).contains(QStringLiteral("unittype27490")));
     QVERIFY2(cli({ QStringLiteral("verify"), oldPdf, vbb }, &out) == 0, qPrintable(out));
+void TestRecordPdf::triggerRunPrinted_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
+
+/// The real race car log evaluated by its brake pressure: each run's page says the run was started
+/// by the channel, not by the pedal switch, and its check table shows the deviation.
+void TestRecordPdf::triggerRunPrinted()
+{
+    REQUIRE_POPPLER();
+    BRAKELAB_REQUIRE_SHARED(vbo, "real/vbox-hd2-racecar-25hz.vbo");
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    ui::Language::set(lang);
+    Session s;
+    s.form = fullForm();
+    s.form.trigger = *parseTrigger(QStringLiteral("Brake_Pressure_Front>2"));
+    QVERIFY(addFile(s, vbo));
+    s.evaluate();
+    QCOMPARE(int(s.runs().size()), 23);
+    const InspectionRecord rec = buildInspectionRecord(s, {}, lang, {});
+    const QString pdf = m_dir.filePath(QStringLiteral("trigger-%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QString text = squeezed(pdfText(pdf));
+    const QString line = zh ? QStringLiteral("通道Brake_Pressure_Front上升超过2—非制动踏板开关触发")
+                            : QStringLiteral("channelBrake_Pressure_Frontrisingabove2—notthebrakepedalswitch");
+    QCOMPARE(int(text.count(line)), 23);
+    QVERIFY(text.contains(zh ? QStringLiteral("第23次试验(共23次)·原始数据vbox-hd2-racecar-25hz.vbo第23次制动·触发")
+                             : QStringLiteral("Run23of23·rawlogvbox-hd2-racecar-25hz.vbo,braking23·trigger")));
+    QVERIFY(text.contains(zh ? QStringLiteral("偏离") : QStringLiteral("Deviation")));
     ui::Language::set(QStringLiteral("en"));
 }
 
