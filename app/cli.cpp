@@ -137,7 +137,8 @@ int simulateCommand(const QStringList &args)
     p.addOption({{QStringLiteral("o"), QStringLiteral("output")},
                  QStringLiteral("Output file (default: standard output)."), QStringLiteral("FILE")});
     p.addOption({QStringLiteral("format"),
-                 QStringLiteral("csv (default), nmea (NMEA + #MARK1TIMEA), novatel, ubx, sbf (Septentrio)."),
+                 QStringLiteral("csv (default), nmea (NMEA + #MARK1TIMEA), novatel, ubx, sbf (Septentrio), "
+                                "unicore (BESTNAVB + UNIHEADINGB + #MARK1TIMEA)."),
                  QStringLiteral("NAME"), QStringLiteral("csv")});
     p.addOption({QStringLiteral("truth"), QStringLiteral("Write the ground truth as JSON here."),
                  QStringLiteral("FILE")});
@@ -220,8 +221,9 @@ int simulateCommand(const QStringList &args)
     const QString format = p.value(QStringLiteral("format"));
     if (format != QLatin1String("csv") && format != QLatin1String("nmea")
         && format != QLatin1String("novatel") && format != QLatin1String("ubx")
-        && format != QLatin1String("sbf")) {
-        err(QStringLiteral("brakelab-cli simulate: --format must be csv, nmea, novatel, ubx or sbf"));
+        && format != QLatin1String("sbf") && format != QLatin1String("unicore")) {
+        err(QStringLiteral("brakelab-cli simulate: --format must be csv, nmea, novatel, ubx, sbf or "
+                           "unicore"));
         return kExitUsage;
     }
     const sim::SimulatedSession session = sim::simulate(cfg);
@@ -234,6 +236,8 @@ int simulateCommand(const QStringList &args)
         bytes = sim::writeNovatelAscii(session.run);
     else if (format == QLatin1String("sbf"))
         bytes = sim::writeSbf(session.run);
+    else if (format == QLatin1String("unicore"))
+        bytes = sim::writeUnicore(session.run);
     else
         bytes = sim::writeUbx(session.run);
 

@@ -16,7 +16,7 @@ seed() { # seed DIR FILE: the first 8 KiB of FILE into DIR
     mkdir -p "$1"
     head -c 8192 "$2" > "$1/$(basename "$2").seed"
 }
-for f in csv nmea ubx novatel sbf; do
+for f in csv nmea ubx novatel sbf unicore; do
     "$cli" simulate --rate 20 --speed 20 --format "$f" -o "$work/sim.$f"
 done
 seed "$work/csv" "$work/sim.csv"
@@ -27,6 +27,10 @@ for f in sim.nmea sim.ubx sim.novatel; do seed "$work/mixed" "$work/$f"; done
 # SBF is binary from its first byte: its seeds begin with the harness's chunk-size byte.
 mkdir -p "$work/sbf"
 { printf '\x40'; head -c 8191 "$work/sim.sbf"; } > "$work/sbf/sim.sbf.seed"
+# Unicore binary too (AA 44 B5 from the first byte); its ASCII mark lines also seed mixed.
+mkdir -p "$work/unicore"
+{ printf '\x40'; head -c 8191 "$work/sim.unicore"; } > "$work/unicore/sim.unicore.seed"
+{ printf '\x13'; head -c 8191 "$work/sim.unicore"; } > "$work/mixed/sim.unicore.seed"
 if [ -d "$shared/testdata" ]; then
     for f in "$shared"/testdata/gpsd/*.log "$shared"/testdata/pyubx2/* "$shared"/testdata/novatel/*; do
         [ -f "$f" ] && seed "$work/mixed" "$f"
@@ -48,7 +52,7 @@ printf '\x07\x56\x42\x42\x02\x00\x00\x00\x01\x48\xdb\xd1\x5d\xd3\xe4\xad\x40\x48
 printf 'File created on 01/02/2024 @ 10:00:00\r\n\r\n[column names]\r\nsats time lat long velocity heading height\r\n\r\n[data]\r\n137 100000.00 +01800.00000 -06600.00000 050.00 090.00 +00010.00\r\n' > "$work/vbo/tiny.vbo"
 
 status=0
-for f in csv nmea ubx novatel vbo mixed vbb sbf; do
+for f in csv nmea ubx novatel vbo mixed vbb sbf unicore; do
     echo "== fuzz_$f (${seconds} s)"
     if ! "$asan/fuzz/fuzz_$f" -max_total_time="$seconds" -max_len=16384 -rss_limit_mb=2048 \
             -timeout=10 -print_final_stats=1 -artifact_prefix="$work/crash-$f-" "$work/$f" \

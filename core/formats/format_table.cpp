@@ -69,11 +69,15 @@ constexpr std::array<LogFormatRow, kLogFormatCount> kRows{{
     {LogFormat::Csv, "csv", "", "*.csv", &isRunCsv, nullptr, &readCsv},
     {LogFormat::Nmea, "nmea", "", "*.nmea *.txt *.log *.gps", nullptr, &make<NmeaDecoder>, nullptr},
     {LogFormat::Ubx, "ubx", "", "*.ubx", nullptr, &make<UbxDecoder>, nullptr},
-    {LogFormat::Novatel, "novatel", "unicore", "*.ascii", nullptr, &make<NovatelDecoder>, nullptr},
+    {LogFormat::Novatel, "novatel", "", "*.ascii", nullptr, &make<NovatelDecoder>, nullptr},
     {LogFormat::Vbo, "vbo", "", "*.vbo", &isVbo, &make<VboDecoder>, nullptr},
     {LogFormat::Mixed, "mixed", "", "*.bin *.dat", nullptr, &make<MixedStreamDecoder>, nullptr},
     {LogFormat::Vbb, "vbb", "", "*.vbb", &isVbb, &make<VbbDecoder>, nullptr},
     {LogFormat::Sbf, "sbf", "", "*.sbf", nullptr, &make<SbfDecoder>, nullptr},
+    // Unicore binary has no content sniff (AA 44 is NovAtel's too): read as mixed, named unicore
+    // when Unicore binary contributed most (frame_protocol.cpp's family).
+    {LogFormat::Unicore, "unicore", "", "", nullptr, &make<UnicoreDecoder>,
+     nullptr},
 }};
 
 constexpr bool rowsInFormatOrder()

@@ -19,7 +19,7 @@ constexpr std::array<FrameProtocol, kFrameKindCount> kProtocols{{
     {FrameKind::Rtcm3, "RTCM3", "", "\xD3", &probeRtcm3, &handleRtcm3Frame, false},
     {FrameKind::NovatelBinary, "NovAtel binary", "novatel", "\xAA", &probeNovatelBinary,
      &handleNovatelBinaryFrame, false},
-    {FrameKind::UnicoreBinary, "Unicore binary", "novatel", "", nullptr, &handleNovatelBinaryFrame,
+    {FrameKind::UnicoreBinary, "Unicore binary", "unicore", "", nullptr, &handleNovatelBinaryFrame,
      false},
     // `$` starts NMEA; probeNmea hands `$@` to probeSbf.
     {FrameKind::Sbf, "SBF", "sbf", "", nullptr, &handleSbfFrame, false},

@@ -27,12 +27,13 @@ enum class LogFormat : quint8 {
     Mixed,   ///< NMEA + NovAtel/Unicore + UBX + RTCM3 interleaved (what Auto uses for streams)
     Vbb,     ///< Racelogic VBOX .vbb binary (vbb_decoder.h)
     Sbf,     ///< Septentrio SBF (+ RTCM3), sbf_decoder.h
+    Unicore, ///< Unicore binary AA 44 B5 and ASCII (+ RTCM3), novatel_decoder.h UnicoreDecoder
     // A new format's enumerator goes here, its row in format_table.cpp (docs/decoding.md).
     Count ///< not a format: the number of formats
 };
 inline constexpr int kLogFormatCount = int(LogFormat::Count);
 
-/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed", "vbb", "sbf" (case-insensitive; the rows of
+/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed", "vbb", "sbf", "unicore" (case-insensitive; the rows of
 /// format_table.cpp); nullopt otherwise.
 std::optional<LogFormat> parseLogFormat(QStringView name);
 QString logFormatName(LogFormat format);
@@ -41,7 +42,7 @@ QString logFormatName(LogFormat format);
 /// "[header]" -> Vbo; "VBB" + version 1 or 2 -> Vbb; anything else -> Mixed (never Auto).
 LogFormat detectLogFormat(QByteArrayView head);
 
-/// Incremental decoder for a stream format (Nmea, Ubx, Novatel, Vbo, Mixed, Vbb, Sbf; Auto = Mixed).
+/// Incremental decoder for a stream format (Nmea, Ubx, Novatel, Vbo, Mixed, Vbb, Sbf, Unicore; Auto = Mixed).
 /// Csv has no incremental decoder: returns nullptr.
 std::unique_ptr<Decoder> makeDecoder(LogFormat format, const DecoderOptions &options = {});
 

@@ -95,6 +95,8 @@ struct DecodeContext {
     qint64 lastAbsoluteGpsNs = -1;
     /// Base-station position from the stream (RTCM 1005/1006 ARP, ...).
     std::optional<GeodeticOrigin> stationOrigin;
+    /// What the stream says of its receiver (Unicore VERSION, ...): RecordedRun::receiver.
+    ReceiverIdentity receiver;
 
     std::vector<Warning> warnings;
     std::vector<OnceTag> warningTags; ///< parallel to warnings: the OnceTag of each, or None

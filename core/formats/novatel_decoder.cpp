@@ -6,6 +6,7 @@
 #include "core/formats/gnss_time.h"
 #include "core/formats/message_handlers.h"
 #include "core/formats/novatel_messages.h"
+#include "core/formats/unicore_messages.h"
 
 #include <array>
 #include <cmath>
@@ -175,11 +176,8 @@ void handleBestVel(const Log &log, DecodeContext &ctx, qint64 timeNs)
 
 void handleBestNav(const Log &log, DecodeContext &ctx, qint64 timeNs)
 {
-    if (log.binary) {
-        ++ctx.ignoredMessages; // BESTNAVB layout not verified from a public source
-        return;
-    }
-    const auto m = parseUnicoreBestNavAscii(log.body);
+    const auto m
+        = log.binary ? parseUnicoreBestNavBinary(log.body) : parseUnicoreBestNavAscii(log.body);
     if (!m)
         return rejectBody(log, ctx, "BESTNAV");
     ctx.noteAbsoluteGpsTime(timeNs);
@@ -285,6 +283,23 @@ void handleMarkPos(const Log &log, DecodeContext &ctx, NovatelState &st, qint64 
     ctx.used(log.frame);
 }
 
+/// Unicore VERSION: vendor, model, firmware and serial number (PSN) of the receiver.
+void handleUnicoreVersion(const Log &log, DecodeContext &ctx)
+{
+    const auto v = log.binary ? parseUnicoreVersionBinary(log.body)
+                              : parseUnicoreVersionAscii(log.body);
+    if (!v)
+        return rejectBody(log, ctx, "VERSION");
+    ReceiverIdentity id;
+    id.vendor = QStringLiteral("Unicore");
+    id.model = v->model;
+    id.firmware = v->firmware;
+    id.serial = v->serial;
+    // The first VERSION names the receiver; a later one of another receiver is not mixed in.
+    ctx.receiver.merge(id);
+    ++ctx.ignoredMessages; // identity only: no epoch from it
+}
+
 void handleTime(const Log &log, DecodeContext &ctx)
 {
     const auto m = log.binary ? parseNovatelTimeBinary(log.body) : parseNovatelTimeAscii(log.body);
@@ -308,6 +323,8 @@ void handleLog(const Log &log, DecodeContext &ctx)
         return handleMarkTime(log, ctx, st); // own week/seconds, independent of the header
     if (id == novatel::kIdTime)
         return handleTime(log, ctx);
+    if (unicoreIsVersion(h))
+        return handleUnicoreVersion(log, ctx);
     if (id == 0) {
         ++ctx.ignoredMessages; // RANGE, RXSTATUS, ...: valid but not needed
         return;

@@ -14,8 +14,9 @@
 ///    σlon), vAcc = σhgt; differential age.
 ///  - BESTVEL: horizontal speed and track over ground (course), time-tagged at header time -
 ///    latency (a non-zero latency therefore lands in the epoch it belongs to).
-///  - Unicore BESTNAVA: BESTPOS + BESTVEL in one log (ASCII only; BESTNAVB is counted as
-///    ignored until its layout is verified).
+///  - Unicore BESTNAVA / BESTNAVB (2118): BESTPOS + BESTVEL in one log (unicore_messages.h).
+///  - Unicore VERSIONA / VERSIONB (37): vendor "Unicore", model, firmware, serial (PSN) into
+///    RecordedRun::receiver.
 ///  - HEADING2 / HEADING / UNIHEADING: dual-antenna heading (SOL_COMPUTED only).
 ///  - MARK1TIME..MARK4TIME, MARKTIME: pedal event at GPS = week * 604800 + seconds - offset,
 ///    channel = mark input (MARKTIME = 1). A clock status other than VALID warns.
@@ -37,6 +38,20 @@ public:
         : StreamDecoder(QStringLiteral("novatel"),
             frameKindBit(FrameKind::NovatelAscii) | frameKindBit(FrameKind::NovatelBinary)
                 | frameKindBit(FrameKind::UnicoreBinary) | frameKindBit(FrameKind::Rtcm3),
+            std::move(options))
+    {
+    }
+};
+
+/// Unicore-only decoder (`--format unicore`): Unicore binary (AA 44 B5) and Unicore/NovAtel ASCII
+/// logs (plus RTCM3), the same handlers as NovatelDecoder; NovAtel binary frames are ignored.
+class UnicoreDecoder : public StreamDecoder
+{
+public:
+    explicit UnicoreDecoder(DecoderOptions options = {})
+        : StreamDecoder(QStringLiteral("unicore"),
+            frameKindBit(FrameKind::NovatelAscii) | frameKindBit(FrameKind::UnicoreBinary)
+                | frameKindBit(FrameKind::Rtcm3),
             std::move(options))
     {
     }

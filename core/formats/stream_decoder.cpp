@@ -227,6 +227,7 @@ Result<RecordedRun> StreamDecoder::buildRun()
     run.format = formatName();
     run.comments = m_ctx.comments;
     run.rejectedMessages = m_ctx.rejected;
+    run.receiver = m_ctx.receiver;
 
     const bool usable = std::any_of(run.epochs.begin(), run.epochs.end(), [](const GnssEpoch &e) {
         return std::isfinite(e.latDeg) || std::isfinite(e.speedMps);
@@ -317,6 +318,7 @@ bool StreamDecoder::absorb(StreamDecoder &next, qint64 lineBase)
             a.comments.append(c);
     if (!a.stationOrigin)
         a.stationOrigin = b.stationOrigin;
+    a.receiver.merge(b.receiver);
     m_skippedRuns += next.m_skippedRuns;
     m_absorbedSkipped += next.m_framer.skippedBytes() + next.m_absorbedSkipped;
     return true;

@@ -589,6 +589,112 @@ QByteArray sbfBlock(quint16 number, quint8 revision, QByteArrayView body)
     return out;
 }
 
+QByteArray unicoreBinaryLog(quint16 id, double gpsS, QByteArrayView body, int leapSecondsS)
+{
+    const WeekTime w = weekTime(gpsS, 3);
+    Payload h(24);
+    h.u1(0, 0xAA);
+    h.u1(1, 0x44);
+    h.u1(2, 0xB5);
+    h.u1(3, 40); // CPU idle, %
+    h.u2(4, id);
+    h.u2(6, quint16(body.size()));
+    h.u1(8, 0); // time reference GPST
+    h.u1(9, 160); // time status FINE
+    h.u2(10, quint16(w.week));
+    h.u4(12, quint32(std::llround(w.towS * 1000.0)));
+    h.u4(16, 0);
+    h.u1(20, 1); // version
+    h.u1(21, quint8(leapSecondsS));
+    h.u2(22, 10); // output delay, ms
+    QByteArray out = h.bytes() + body.toByteArray();
+    const quint32 crc = novatelCrc32Value(out);
+    for (int k = 0; k < 4; ++k)
+        out.append(char((crc >> (8 * k)) & 0xff));
+    return out;
+}
+
+QByteArray writeUnicore(const RecordedRun &run, const WriterOptions &o)
+{
+    QByteArray out;
+    const GeodeticSource geo(run);
+    {
+        Payload ver(308); // VERSIONB: device, firmware, auth type, PSN, efuse id, compile time
+        ver.u4(0, 17); // UM982
+        ver.text(4, "R4.10Build00000", 33);
+        ver.text(37, "HRPT00-S10C-P", 129);
+        ver.text(166, "BRAKELAB-SIM-0001", 66);
+        ver.text(232, "0000000000000000", 33);
+        ver.text(265, "2026/01/06", 43);
+        const double t0 = run.epochs.empty() ? o.gpsDayStartS : absoluteGps(run, run.epochs.front().timeS, o);
+        out += unicoreBinaryLog(37, t0, ver.bytes(), o.leapSecondsS);
+    }
+    auto epoch = [&](const GnssEpoch &e) {
+        const Geodetic g = geo.of(e);
+        if (!g.valid())
+            return;
+        const double t = absoluteGps(run, e.timeS, o);
+        const quint32 posType = e.fixQuality == fix::kRtkFixed ? 50
+            : e.fixQuality == fix::kRtkFloat                   ? 34
+            : e.fixQuality == fix::kDifferential               ? 17
+            : e.fixQuality > fix::kNone                        ? 16
+                                                               : 0;
+        const quint32 solStat = posType == 0 ? 1 : 0; // SOL_COMPUTED or INSUFFICIENT_OBS
+        const float hAcc = std::isfinite(e.hAccM) ? e.hAccM : 0.01f;
+        const float vAcc = std::isfinite(e.vAccM) ? e.vAccM : 0.02f;
+        const float age = std::isfinite(e.correctionAgeS) ? e.correctionAgeS : 0.0f;
+        const quint8 sats = quint8(std::clamp(int(e.satellites), 0, 255));
+        const double speed = std::isfinite(e.speedMps) ? e.speedMps : 0.0;
+        const double trk = std::isfinite(e.headingDeg) ? e.headingDeg : 0.0;
+        Payload nav(120); // BESTNAVB (2118)
+        nav.u4(0, solStat);
+        nav.u4(4, posType);
+        nav.f8(8, g.latDeg);
+        nav.f8(16, g.lonDeg);
+        nav.f8(24, g.heightM - o.geoidSeparationM);
+        nav.f4(32, float(o.geoidSeparationM));
+        nav.u4(36, 61); // WGS84
+        nav.f4(40, hAcc);
+        nav.f4(44, hAcc);
+        nav.f4(48, vAcc);
+        nav.text(52, QByteArray::number(o.stationId), 4);
+        nav.f4(56, age);
+        nav.f4(60, 0.0f);
+        nav.u1(64, sats);
+        nav.u1(65, sats);
+        nav.u1(69, 0x01);
+        nav.u4(72, solStat);
+        nav.u4(76, posType);
+        nav.f4(80, 0.0f); // latency
+        nav.f4(84, age);
+        nav.f8(88, speed);
+        nav.f8(96, trk);
+        nav.f8(104, 0.0);
+        nav.f4(112, 0.02f);
+        nav.f4(116, 0.02f);
+        out += unicoreBinaryLog(2118, t, nav.bytes(), o.leapSecondsS);
+        if (dualHeading(e)) {
+            Payload hdg(44); // UNIHEADINGB (972)
+            hdg.u4(0, solStat);
+            hdg.u4(4, posType);
+            hdg.f4(8, float(o.headingBaselineM));
+            hdg.f4(12, float(e.headingDeg));
+            hdg.f4(16, 0.0f);
+            hdg.f4(24, float(o.headingSigmaDeg));
+            hdg.f4(28, float(2.0 * o.headingSigmaDeg));
+            hdg.text(32, "999", 4);
+            hdg.u1(36, sats);
+            hdg.u1(37, sats);
+            hdg.u1(38, sats);
+            hdg.u1(39, sats);
+            out += unicoreBinaryLog(972, t, hdg.bytes(), o.leapSecondsS);
+        }
+    };
+    auto event = [&](const EventMark &m) { out += markLog(m, absoluteGps(run, m.timeS, o), o); };
+    interleave(run, o, epoch, event);
+    return out;
+}
+
 QByteArray writeSbf(const RecordedRun &run, const WriterOptions &o)
 {
     QByteArray out;

@@ -64,6 +64,16 @@ QByteArray writeNovatelAscii(const RecordedRun &run, const WriterOptions &option
 /// epoch not later than the event.
 QByteArray writeUbx(const RecordedRun &run, const WriterOptions &options = {});
 
+/// One Unicore binary log: AA 44 B5, the 24-byte header (GPS time reference, time status FINE,
+/// week, ms of week, leap seconds), `body`, CRC-32.
+QByteArray unicoreBinaryLog(quint16 id, double gpsS, QByteArrayView body, int leapSecondsS = 18);
+/// Unicore UM98x binary: VERSIONB (UM982) once, then per epoch BESTNAVB (120 B: position part
+/// with hgt = MSL and undulation, velocity part with latency 0) and UNIHEADINGB (44 B,
+/// dual-antenna heading only). Unicore documents no event-mark log for these receivers, so the
+/// pedal events are written as NovAtel #MARKnTIMEA ASCII lines (a stand-in that gives the
+/// simulated run its truth pedal time; docs/decoding.md, "Unicore binary").
+QByteArray writeUnicore(const RecordedRun &run, const WriterOptions &options = {});
+
 /// One Septentrio SBF block: `$@`, CRC-16, ID (number | revision << 13), length, `body` (TOW,
 /// WNc and the fields after them), padded to a multiple of 4.
 QByteArray sbfBlock(quint16 number, quint8 revision, QByteArrayView body);

@@ -36,7 +36,7 @@ private slots:
                 QVERIFY(logFilePatterns().contains(p));
             }
         }
-        QCOMPARE(parseLogFormat(u"unicore"), std::optional<LogFormat>(LogFormat::Novatel));
+        QCOMPARE(parseLogFormat(u"unicore"), std::optional<LogFormat>(LogFormat::Unicore));
         QVERIFY(logFilePatterns().contains(QLatin1String("*.sbf")));
         QVERIFY(!logFormatNameList(true).contains(QLatin1String("csv")));
         // The Open dialog offers what it offered before the table.
