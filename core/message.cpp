@@ -426,6 +426,12 @@ QString messageText(MessageCode code, const QStringList &a)
                               "still convert the horizontal track to a run CSV (brakelab-cli "
                               "convert)")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ProfileUnfitField:
+        return QStringLiteral("receiver profile: %1 field %2 should hold the %3 but holds '%4'")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::ProfileNoSentence:
+        return QStringLiteral("receiver profile '%1': the log holds no %2 sentence")
+            .arg(arg(a, 0), arg(a, 1));
     case MessageCode::EpochsWithoutHeight:
         return QStringLiteral("no height: %2 of %1 epochs have a time, a horizontal position and "
                               "a speed, but none has a height. BrakeLab can still convert the "

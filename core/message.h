@@ -166,10 +166,14 @@ enum class MessageCode {
     EpochsWithoutPosition, ///< [1] with a position, [2] with a speed
     NmeaWithoutGga,        ///< [1] with a horizontal position and a speed (RMC), none with a height
     EpochsWithoutHeight,   ///< [1] with a horizontal position and a speed, none with a height
+    // A receiver profile (core/formats/receiver_profile.h) that does not fit the log; the
+    // error carries the line and byte offset.
+    ProfileUnfitField, ///< [0] sentence tag, [1] field number, [2] what it should hold, [3] text
+    ProfileNoSentence, ///< [0] profile name, [1] its tags
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::EpochsWithoutHeight) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::ProfileNoSentence) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

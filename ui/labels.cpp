@@ -708,6 +708,13 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
                   "none has a height. BrakeLab can still convert the horizontal track to a run "
                   "CSV (brakelab-cli convert).")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ProfileUnfitField:
+        return tr("The receiver profile does not fit this log: field %2 of the %1 sentence should "
+                  "hold the %3, but it holds “%4”.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2), arg(a, 3));
+    case MessageCode::ProfileNoSentence:
+        return tr("The receiver profile “%1” does not fit this log: it holds no %2 sentence.")
+            .arg(arg(a, 0), arg(a, 1));
     }
     return QString();
 }

@@ -7,12 +7,15 @@
 #include <QByteArrayView>
 #include <QString>
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 /// The incremental decoder interface (STYLE 5): one class per format, the same object decodes a
 /// file (one feed() with the whole content) and a live serial stream (many small feed() calls).
 namespace brakelab::core::formats {
+
+struct ReceiverProfile; // receiver_profile.h
 
 /// Settings common to all decoders.
 struct DecoderOptions {
@@ -24,6 +27,9 @@ struct DecoderOptions {
     bool acceptNmeaWithoutChecksum = false;
     /// At most this many Warnings are stored; the rest are counted in one summary warning.
     int maxWarnings = 200;
+    /// A receiver described as data (receiver_profile.h, docs/receiver-profile.md): its sentences
+    /// are read beside the protocols the decoder knows; none = no profile.
+    std::shared_ptr<const ReceiverProfile> receiverProfile;
 };
 
 class Decoder

@@ -59,6 +59,7 @@ Result<RecordedRun> readLogData(QByteArrayView data, const QString &sourcePath,
     DecoderOptions dopts;
     dopts.base = options.base;
     dopts.acceptNmeaWithoutChecksum = options.acceptNmeaWithoutChecksum;
+    dopts.receiverProfile = options.receiverProfile;
     std::unique_ptr<Decoder> decoder = makeDecoder(format, dopts);
     if (!decoder)
         return Error{ErrorCode::InvalidArgument, -1, -1, QStringLiteral("no decoder for this format")};

@@ -50,6 +50,9 @@ struct ReadOptions {
     LogFormat format = LogFormat::Auto;
     std::optional<GeodeticOrigin> base; ///< CLI --base: user ENU origin
     bool acceptNmeaWithoutChecksum = false;
+    /// A receiver described as data (receiver_profile.h): its sentences are read beside the
+    /// stream formats (not from a run CSV or a VBOX file).
+    std::shared_ptr<const ReceiverProfile> receiverProfile;
     /// Called while a stream format decodes, with the bytes decoded so far and the total
     /// (about every kProgressChunkBytes); returning false cancels: readLogData then returns
     /// ErrorCode::Cancelled. Called on the reading thread.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/stream_decoder.h"
 
+#include "core/formats/receiver_profile.h"
+
 #include "core/formats/frame_protocol.h"
 #include "core/formats/nmea_decoder.h"
 #include "core/parallel.h"
@@ -61,7 +63,7 @@ StreamDecoder::StreamDecoder(QString formatName, FrameKindMask kinds, DecoderOpt
     : m_formatName(std::move(formatName)),
       m_kinds(kinds),
       m_ctx(options),
-      m_framer(*this, FramerOptions{options.acceptNmeaWithoutChecksum})
+      m_framer(*this, FramerOptions{options.acceptNmeaWithoutChecksum, options.receiverProfile})
 {
 }
 
@@ -138,7 +140,17 @@ void StreamDecoder::onSkipped(qint64 offset, qint64 line, qint64 length)
 
 void StreamDecoder::onComment(QByteArrayView text, qint64 offset, qint64 line)
 {
-    Q_UNUSED(offset) Q_UNUSED(line)
+    if (const ReceiverProfile *profile = m_ctx.options.receiverProfile.get()) {
+        if (const ProfileSentence *s = profile->match(text)) {
+            Frame frame;
+            frame.kind = FrameKind::Nmea;
+            frame.bytes = text;
+            frame.offset = offset;
+            frame.line = line;
+            handleProfileFrame(frame, *s, m_ctx);
+            return;
+        }
+    }
     if (m_ctx.comments.size() < 1000)
         m_ctx.comments.append(QString::fromUtf8(text.data(), text.size()));
 }
@@ -217,6 +229,10 @@ Result<RecordedRun> StreamDecoder::buildRun()
                            .arg(QLatin1String(frameKindName(FrameKind(k))), m_formatName));
     }
 
+    if (const ReceiverProfile *profile = m_ctx.options.receiverProfile.get()) {
+        if (std::optional<Error> e = profileVerdict(*profile, m_ctx))
+            return *e; // a profile that fits no line of the log names what did not fit
+    }
     RecordedRun run;
     run.epochs = std::move(m_all);
     EpochAssembler::sortAndMergeEpochs(run.epochs);
@@ -228,6 +244,12 @@ Result<RecordedRun> StreamDecoder::buildRun()
     run.comments = m_ctx.comments;
     run.rejectedMessages = m_ctx.rejected;
     run.receiver = m_ctx.receiver;
+    if (const ReceiverProfile *profile = m_ctx.options.receiverProfile.get()) {
+        ReceiverIdentity id;
+        id.vendor = profile->vendor;
+        id.model = profile->model;
+        run.receiver.merge(id); // what the log says comes first
+    }
 
     const bool usable = std::any_of(run.epochs.begin(), run.epochs.end(), [](const GnssEpoch &e) {
         return std::isfinite(e.latDeg) || std::isfinite(e.speedMps);

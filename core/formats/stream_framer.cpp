@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/formats/stream_framer.h"
 
+#include "core/formats/receiver_profile.h"
+
 #include "core/formats/checksums.h"
 #include "core/formats/frame_protocol.h"
 
@@ -314,8 +316,44 @@ qint64 StreamFramer::process(const char *data, qint64 size, bool final)
     return p;
 }
 
+/// A line of the receiver profile's sentences (FramerOptions::profile): delivered whole as a
+/// comment line. False when the line is not one.
+bool probeProfileLine(const FrameProbe &in, FrameMatch &out, FrameStep &step)
+{
+    const ReceiverProfile *profile = in.options.profile.get();
+    if (!profile)
+        return false;
+    constexpr qint64 kMaxLine = StreamFramer::kMaxAsciiLogBytes;
+    const qint64 window = std::min<qint64>(in.avail, kMaxLine);
+    const char *lf = findByte(in.p, window, '\n');
+    qint64 n = lf ? lf - in.p : window;
+    if (!lf && !in.final && in.avail < kMaxLine) {
+        // Decide once the line is complete, unless it cannot be a profile line already.
+        for (const ProfileSentence &s : profile->sentences) {
+            const QByteArray tag = s.tag.toLatin1();
+            const qint64 k = std::min<qint64>(n, tag.size());
+            if (std::memcmp(in.p, tag.constData(), std::size_t(k)) == 0) {
+                step = FrameStep::NeedMore;
+                return true;
+            }
+        }
+        return false;
+    }
+    qint64 body = n;
+    if (body > 0 && in.p[body - 1] == '\r')
+        --body;
+    if (!profile->match(QByteArrayView(in.p, body)))
+        return false;
+    out.len = lf ? n + 1 : n;
+    out.frameBytes = body;
+    step = FrameStep::Comment;
+    return true;
+}
+
 FrameStep probeNmea(const FrameProbe &in, FrameMatch &out)
 {
+    if (FrameStep step; probeProfileLine(in, out, step))
+        return step;
     using Step = FrameStep;
     const char *p = in.p;
     const qint64 avail = in.avail;
@@ -440,6 +478,8 @@ FrameStep probeNmea(const FrameProbe &in, FrameMatch &out)
 
 FrameStep probeNovatelAscii(const FrameProbe &in, FrameMatch &out)
 {
+    if (FrameStep step; probeProfileLine(in, out, step))
+        return step;
     using Step = FrameStep;
     const char *p = in.p;
     const qint64 avail = in.avail;

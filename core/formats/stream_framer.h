@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include <memory>
+
 #include <QByteArray>
 #include <QByteArrayView>
 
@@ -96,8 +98,14 @@ public:
     }
 };
 
+struct ReceiverProfile; // receiver_profile.h
+
 struct FramerOptions {
     bool acceptNmeaWithoutChecksum = false; ///< NMEA without `*hh`: deliver instead of reject
+    /// A receiver profile: a `$` or `#` line that starts with one of its tags is delivered whole
+    /// as a comment line (onComment), whatever its checksum; the stream decoder hands it to the
+    /// profile's handler.
+    std::shared_ptr<const ReceiverProfile> profile;
 };
 
 struct FrameSyncIndex; // frame_protocol.h
