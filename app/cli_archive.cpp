@@ -213,6 +213,7 @@ namespace {
         format = ro.format;
         if (ro.base)
             session.settings.base = ro.base;
+        session.receiverProfile = ro.receiverProfile;
         code = kExitOk;
         return true;
     }

@@ -3,6 +3,7 @@
 
 #include "core/archive/archive_location.h"
 #include "core/formats/format_table.h"
+#include "core/formats/receiver_profile.h"
 
 
 #include <QFile>
@@ -254,6 +255,30 @@ void addReadOptions(QCommandLineParser &p)
                  QStringLiteral("ENU origin (base station): latitude, longitude in degrees, "
                                 "ellipsoidal height in m."),
                  QStringLiteral("LAT,LON,HEIGHT")});
+    addReceiverProfileOption(p);
+}
+
+void addReceiverProfileOption(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("receiver-profile"),
+                 QStringLiteral("Read the receiver's own sentences as this receiver profile "
+                                "describes them (JSON, docs/receiver-profile.md)."),
+                 QStringLiteral("FILE")});
+}
+
+bool readReceiverProfileOption(const QCommandLineParser &p,
+                               std::shared_ptr<const core::formats::ReceiverProfile> &profile)
+{
+    if (!p.isSet(QStringLiteral("receiver-profile")))
+        return true;
+    const QString path = p.value(QStringLiteral("receiver-profile"));
+    core::Result<core::formats::ReceiverProfile> r = core::formats::readReceiverProfile(path);
+    if (!r) {
+        err(QStringLiteral("brakelab-cli: %1: %2").arg(path, r.error().toString()));
+        return false;
+    }
+    profile = std::make_shared<core::formats::ReceiverProfile>(std::move(r).value());
+    return true;
 }
 
 bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &ro)
@@ -265,6 +290,8 @@ bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &ro
         return false;
     }
     ro.format = *fmt;
+    if (!readReceiverProfileOption(p, ro.receiverProfile))
+        return false;
     if (p.isSet(QStringLiteral("base"))) {
         ro.base = core::formats::parseGeodeticOrigin(p.value(QStringLiteral("base")));
         if (!ro.base) {

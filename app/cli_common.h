@@ -56,6 +56,11 @@ bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::Rec
 
 /// --format and --base.
 void addReadOptions(QCommandLineParser &p);
+/// --receiver-profile FILE (part of addReadOptions; `report` adds it alone).
+void addReceiverProfileOption(QCommandLineParser &p);
+/// Reads the --receiver-profile file when given; false (message printed) when it is malformed.
+bool readReceiverProfileOption(const QCommandLineParser &p,
+                               std::shared_ptr<const core::formats::ReceiverProfile> &profile);
 /// Reads them; false with the message printed.
 bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &options);
 

@@ -54,7 +54,8 @@ namespace {
     }
 
     bool readConditions(const QCommandLineParser &p, TestConditions &cond,
-        formats::LogFormat &format, std::optional<GeodeticOrigin> &base)
+        formats::LogFormat &format, std::optional<GeodeticOrigin> &base,
+        std::shared_ptr<const formats::ReceiverProfile> &profile)
     {
         formats::ReadOptions ro;
         if (!cli::readConditions(p, cond) || !readReadOptions(p, ro))
@@ -67,6 +68,7 @@ namespace {
         }
         format = ro.format;
         base = ro.base;
+        profile = ro.receiverProfile;
         return true;
     }
 
@@ -160,6 +162,8 @@ namespace {
         formats::ReadOptions ro;
         ro.format = format;
         ro.base = base;
+        if (!readReceiverProfileOption(p, ro.receiverProfile))
+            return kExitUsage;
         Result<RecordedRun> run = formats::readLogFile(raw, ro);
         if (!run) {
             err(QStringLiteral("brakelab-cli: %1: %2").arg(raw, run.error().toString()));
@@ -261,9 +265,11 @@ int recordCommand(const QStringList &args)
         return listPorts();
     LiveConfig live;
     std::optional<GeodeticOrigin> base;
-    if (!readConditions(p, live.conditions, live.format, base))
+    std::shared_ptr<const formats::ReceiverProfile> profile;
+    if (!readConditions(p, live.conditions, live.format, base, profile))
         return kExitUsage;
     live.decoderOptions.base = base;
+    live.decoderOptions.receiverProfile = profile;
     if (p.isSet(QStringLiteral("recover")))
         return recoverJournal(
             p, p.value(QStringLiteral("recover")), live.conditions, live.format, base);

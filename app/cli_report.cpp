@@ -177,6 +177,7 @@ int reportCommand(const QStringList &args)
         QStringLiteral("NAME"), QStringLiteral("auto") });
     p.addOption({ QStringLiteral("base"), QStringLiteral("ENU origin (base station)."),
         QStringLiteral("LAT,LON,HEIGHT") });
+    addReceiverProfileOption(p);
     addAntennaOption(p);
     addUncertaintyOptions(p);
     addStationKeyOption(p);
@@ -272,6 +273,8 @@ int reportCommand(const QStringList &args)
             return kExitUsage;
         }
     }
+    if (!readReceiverProfileOption(p, session.receiverProfile))
+        return kExitUsage;
     for (const QString &file : files)
         if (!addSource(session, file, *format))
             return kExitInput;

@@ -357,13 +357,7 @@ Result<ReceiverProfile> readReceiverProfile(const QString &path)
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly))
         return openError(path, f.errorString());
-    Result<ReceiverProfile> p = parseReceiverProfile(f.readAll());
-    if (!p) {
-        Error e = p.error();
-        e.detail = path + QStringLiteral(": ") + e.detail;
-        return e;
-    }
-    return p;
+    return parseReceiverProfile(f.readAll());
 }
 
 // ---- Decoding -------------------------------------------------------------------------------
@@ -638,6 +632,27 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
     }
 }
 
+bool profileFitted(DecodeContext &ctx) { return stateOf(ctx).fitted > 0; }
+
+std::shared_ptr<const ReceiverProfile> combineProfiles(const std::vector<ReceiverProfile> &profiles)
+{
+    if (profiles.empty())
+        return nullptr;
+    auto all = std::make_shared<ReceiverProfile>();
+    QStringList names;
+    for (const ReceiverProfile &p : profiles) {
+        names.append(p.name);
+        all->sentences.insert(all->sentences.end(), p.sentences.begin(), p.sentences.end());
+    }
+    all->name = names.join(QStringLiteral(", "));
+    if (profiles.size() == 1) {
+        all->vendor = profiles.front().vendor;
+        all->model = profiles.front().model;
+    }
+    all->required = false;
+    return all;
+}
+
 std::optional<Error> profileVerdict(const ReceiverProfile &profile, DecodeContext &ctx)
 {
     ProfileState &st = stateOf(ctx);
@@ -645,6 +660,8 @@ std::optional<Error> profileVerdict(const ReceiverProfile &profile, DecodeContex
         return std::nullopt;
     if (st.firstUnfit)
         return st.firstUnfit;
+    if (!profile.required)
+        return std::nullopt;
     QStringList tags;
     for (const ProfileSentence &s : profile.sentences)
         tags.append(s.tag);

@@ -54,6 +54,10 @@ struct ReceiverProfile {
     QString vendor; ///< written to RecordedRun::receiver when the log names no vendor
     QString model;
     std::vector<ProfileSentence> sentences;
+    /// True (a profile named for this log, `--receiver-profile`): a log without any of its
+    /// sentences is an error. False (the station's imported profiles, tried on every log): only
+    /// lines of its sentences that do not fit are.
+    bool required = true;
 
     /// The sentence whose tag starts `line` (`$`/`#` included), nullptr for none.
     const ProfileSentence *match(QByteArrayView line) const;
@@ -65,11 +69,16 @@ struct ReceiverProfile {
 Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json);
 /// Reads and parses a profile file (Io error when unreadable).
 Result<ReceiverProfile> readReceiverProfile(const QString &path);
+/// The station's imported profiles as one, tried on every log (required = false); nullptr when
+/// there are none.
+std::shared_ptr<const ReceiverProfile> combineProfiles(const std::vector<ReceiverProfile> &profiles);
 
 /// Decodes one line of a profile sentence (frame.bytes: the line without its end) into an
 /// event or an epoch part; a field that does not fit is a warning naming the line and field
 /// (and counted for the error at the end when nothing fit, see profileFinish).
 void handleProfileFrame(const Frame &frame, const ProfileSentence &sentence, DecodeContext &ctx);
+/// True when at least one line of the log fit the profile.
+bool profileFitted(DecodeContext &ctx);
 /// The decode's verdict on the profile: an Error (ProfileNoSentence, ProfileUnfitField) when no
 /// line of the log fit the profile; nullopt when at least one did.
 std::optional<Error> profileVerdict(const ReceiverProfile &profile, DecodeContext &ctx);

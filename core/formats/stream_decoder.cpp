@@ -244,7 +244,8 @@ Result<RecordedRun> StreamDecoder::buildRun()
     run.comments = m_ctx.comments;
     run.rejectedMessages = m_ctx.rejected;
     run.receiver = m_ctx.receiver;
-    if (const ReceiverProfile *profile = m_ctx.options.receiverProfile.get()) {
+    if (const ReceiverProfile *profile = m_ctx.options.receiverProfile.get();
+        profile && !profileVerdict(*profile, m_ctx) && (profile->required || profileFitted(m_ctx))) {
         ReceiverIdentity id;
         id.vendor = profile->vendor;
         id.model = profile->model;

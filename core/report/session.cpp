@@ -180,6 +180,7 @@ formats::ReadOptions Session::readOptions(formats::LogFormat format) const
     formats::ReadOptions o;
     o.format = format;
     o.base = settings.base;
+    o.receiverProfile = receiverProfile;
     return o;
 }
 

@@ -109,6 +109,9 @@ class Session
 public:
     InspectionForm form;
     EvaluationSettings settings;
+    /// The receiver profile the logs are read with (`--receiver-profile`, the station's imported
+    /// profiles); not saved with the session: the station's Preferences give it again.
+    std::shared_ptr<const formats::ReceiverProfile> receiverProfile;
 
     const std::vector<SessionSource> &sources() const { return m_sources; }
     /// Appends a decoded log (its analysis is recomputed by evaluate()).

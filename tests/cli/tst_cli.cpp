@@ -459,6 +459,100 @@ private slots:
         QCOMPARE(c.err.count('\n'), 1);
         QVERIFY2(c.err.contains("offset"), c.err.constData());
     }
+    void simulateUnicoreIsReadBack()
+    {
+        const Run sim = cli({QStringLiteral("simulate"), QStringLiteral("--format"),
+                             QStringLiteral("unicore"), QStringLiteral("--rate"), QStringLiteral("50"),
+                             QStringLiteral("-o"), path("sim.unicore"), QStringLiteral("--truth"),
+                             path("sim.unicore.truth.json")});
+        QCOMPARE(sim.code, 0);
+        const Run r = cli({QStringLiteral("analyze"), path("sim.unicore"), QStringLiteral("--json")});
+        QCOMPARE(r.code, 0);
+        const QJsonObject root = QJsonDocument::fromJson(r.out).object();
+        QCOMPARE(root[QLatin1String("format")].toString(), QStringLiteral("unicore"));
+        QFile tf(path("sim.unicore.truth.json"));
+        QVERIFY(tf.open(QIODevice::ReadOnly));
+        const QJsonObject t = QJsonDocument::fromJson(tf.readAll()).object()[QLatin1String("runs")]
+                                  .toArray()[0].toObject();
+        const QJsonObject o = root[QLatin1String("runs")].toArray()[0].toObject();
+        QVERIFY(qAbs(o[QLatin1String("braking_distance_m")].toDouble()
+                     - t[QLatin1String("braking_distance_m")].toDouble()) < 0.05);
+        QVERIFY(qAbs(o[QLatin1String("v_a0_kmh")].toDouble() - t[QLatin1String("v_a0_kmh")].toDouble())
+                < 0.1);
+    }
+
+    void receiverProfileOption()
+    {
+        const Run sim = cli({QStringLiteral("simulate"), QStringLiteral("--format"),
+                             QStringLiteral("nmea"), QStringLiteral("--runs"), QStringLiteral("2"),
+                             QStringLiteral("--rate"), QStringLiteral("20"), QStringLiteral("-o"),
+                             path("p.nmea")});
+        QCOMPARE(sim.code, 0);
+        // The same log with the vendor's pedal sentence instead of #MARK1TIMEA (same time: the
+        // MARK1TIMEA body's GPS seconds of week - 18 s as UTC time of day).
+        QFile in(path("p.nmea"));
+        QVERIFY(in.open(QIODevice::ReadOnly));
+        QByteArray vendor;
+        for (const QByteArray &line : in.readAll().split('\n')) {
+            if (!line.startsWith("#MARK1TIMEA")) {
+                if (!line.isEmpty())
+                    vendor += line + '\n';
+                continue;
+            }
+            const QList<QByteArray> body = line.mid(line.indexOf(';') + 1).split(',');
+            const double tod = std::fmod(body[1].toDouble() - 18.0, 86400.0);
+            const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
+            const QByteArray text = "PXYZ,EVT," + QByteArray::number(hh).rightJustified(2, '0')
+                + QByteArray::number(mm).rightJustified(2, '0')
+                + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7).rightJustified(10, '0') + ",1";
+            quint8 x = 0;
+            for (char c : text)
+                x ^= quint8(c);
+            vendor += "$" + text + "*" + QByteArray::number(x, 16).rightJustified(2, '0').toUpper() + "\r\n";
+        }
+        QFile vf(path("p-vendor.nmea"));
+        QVERIFY(vf.open(QIODevice::WriteOnly));
+        vf.write(vendor);
+        vf.close();
+        QFile pf(path("xyz.json"));
+        QVERIFY(pf.open(QIODevice::WriteOnly));
+        pf.write("{\n  \"name\": \"XYZ\",\n  \"sentences\": [ { \"tag\": \"$PXYZ,EVT\",\n"
+                 "    \"time\": { \"field\": 2, \"format\": \"hhmmss\" } } ]\n}\n");
+        pf.close();
+        auto pedalTimes = [](const Run &r) {
+            QList<double> t;
+            for (const QJsonValue &v : QJsonDocument::fromJson(r.out).object()[QLatin1String("runs")].toArray())
+                t.append(v.toObject()[QLatin1String("pedal_time_s")].toDouble());
+            return t;
+        };
+        const Run ref = cli({QStringLiteral("analyze"), path("p.nmea"), QStringLiteral("--json")});
+        const Run got = cli({QStringLiteral("analyze"), path("p-vendor.nmea"), QStringLiteral("--json"),
+                             QStringLiteral("--receiver-profile"), path("xyz.json")});
+        QCOMPARE(got.code, 0);
+        const QList<double> a = pedalTimes(ref), b = pedalTimes(got);
+        QCOMPARE(b.size(), 2);
+        QCOMPARE(a.size(), b.size());
+        for (int i = 0; i < a.size(); ++i)
+            QVERIFY(qAbs(a[i] - b[i]) < 1e-6);
+        // Without the profile the vendor's log has no pedal event.
+        const Run none = cli({QStringLiteral("analyze"), path("p-vendor.nmea")});
+        QVERIFY(none.code != 0);
+        // A malformed profile: the file, its line and the key.
+        QFile bad(path("bad.json"));
+        QVERIFY(bad.open(QIODevice::WriteOnly));
+        bad.write("{\n  \"name\": \"XYZ\",\n  \"sentences\": [ { \"tag\": \"$PXYZ,EVT\", \"chanel\": 1,\n"
+                  "    \"time\": { \"field\": 2 } } ]\n}\n");
+        bad.close();
+        const Run m = cli({QStringLiteral("analyze"), path("p-vendor.nmea"), QStringLiteral("--receiver-profile"),
+                           path("bad.json")});
+        QCOMPARE(m.code, 2);
+        QVERIFY2(m.err.contains("bad.json: line 3:") && m.err.contains("chanel"), m.err.constData());
+        // A profile that does not fit the log names its sentence.
+        const Run unfit = cli({QStringLiteral("analyze"), path("p.nmea"), QStringLiteral("--receiver-profile"),
+                               path("xyz.json")});
+        QCOMPARE(unfit.code, 3);
+        QVERIFY2(unfit.err.contains("no $PXYZ,EVT sentence"), unfit.err.constData());
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)
