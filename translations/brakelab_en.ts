@@ -2009,6 +2009,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</translation>
     </message>
+    <message>
+        <source>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</source>
+        <translation>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</translation>
+    </message>
+    <message>
+        <source>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</source>
+        <translation>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -3426,6 +3434,58 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>System (%1)</source>
         <translation>System (%1)</translation>
+    </message>
+    <message>
+        <source>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
+        <translation>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>Import…</translation>
+    </message>
+    <message>
+        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</source>
+        <translation>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Remove</translation>
+    </message>
+    <message>
+        <source>Receivers</source>
+        <translation>Receivers</translation>
+    </message>
+    <message>
+        <source>Import receiver profile</source>
+        <translation>Import receiver profile</translation>
+    </message>
+    <message>
+        <source>Receiver profiles (*.json)</source>
+        <translation>Receiver profiles (*.json)</translation>
+    </message>
+    <message>
+        <source>(a profile this version cannot read)</source>
+        <translation>(a profile this version cannot read)</translation>
+    </message>
+    <message>
+        <source>%1 — sentences %2</source>
+        <translation>%1 — sentences %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>%1 (%2) — sentences %3</source>
+        <translation>%1 (%2) — sentences %3</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

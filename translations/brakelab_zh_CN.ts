@@ -2000,6 +2000,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
         <translation>没有规定的充分发出的平均减速度（未选择限值）：制动协调时间以本次测得的 MFDD %1 的 75% 为基准（7.4）。</translation>
     </message>
+    <message>
+        <source>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</source>
+        <translation>接收机配置文件与本记录不符：%1 语句的第 %2 个字段应为 %3，实际为“%4”。</translation>
+    </message>
+    <message>
+        <source>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</source>
+        <translation>接收机配置文件“%1”与本记录不符：记录中没有 %2 语句。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -3412,6 +3420,58 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>System (%1)</source>
         <translation>跟随系统（%1）</translation>
+    </message>
+    <message>
+        <source>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
+        <translation>接收机配置文件说明 BrakeLab 如何读取本站仪器的专有语句：哪个字段是制动踏板事件的时间，以及（可选）位置、速度、航向和定位质量。此处列出的配置文件在打开记录和实时记录时都会使用。</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>导入…</translation>
+    </message>
+    <message>
+        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</source>
+        <translation>添加接收机配置文件（JSON 文件，见 docs/receiver-profile.md）；它保存在本站的设置中。</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Receivers</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Import receiver profile</source>
+        <translation>导入接收机配置文件</translation>
+    </message>
+    <message>
+        <source>Receiver profiles (*.json)</source>
+        <translation>接收机配置文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>(a profile this version cannot read)</source>
+        <translation>（本版本无法读取的配置文件）</translation>
+    </message>
+    <message>
+        <source>%1 — sentences %2</source>
+        <translation>%1 — 语句 %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>%1 (%2) — sentences %3</source>
+        <translation>%1（%2）— 语句 %3</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,7 @@
 #include "ui/app_settings.h"
 
 #include "core/formats/log_reader.h"
+#include "core/formats/receiver_profile.h"
 
 #include <QJsonDocument>
 #include <QSettings>
@@ -23,6 +24,7 @@ const QString kUTrials = QStringLiteral("uncertainty/trials");
 const QString kUBudget = QStringLiteral("uncertainty/budget"); // BUDGET.json's form
 const QString kArchiveServer = QStringLiteral("archive/server"); // ArchiveLocation::serverSettingsKey()
 const QString kArchiveKey = QStringLiteral("archive/key"); // ArchiveLocation::keySettingsKey()
+const QString kReceiverProfiles = QStringLiteral("receivers/profiles"); // the JSON texts
 } // namespace
 
 AppSettings AppSettings::load()
@@ -51,6 +53,7 @@ AppSettings AppSettings::load()
         a.budget = *b;
     a.archiveServer = s.value(kArchiveServer).toString();
     a.archiveKey = s.value(kArchiveKey).toString();
+    a.receiverProfiles = s.value(kReceiverProfiles).toStringList();
     return a;
 }
 
@@ -77,6 +80,16 @@ void AppSettings::save() const
     s.setValue(kUBudget, QJsonDocument(budget.toJson()).toJson(QJsonDocument::Compact));
     s.setValue(kArchiveServer, archiveServer);
     s.setValue(kArchiveKey, archiveKey);
+    s.setValue(kReceiverProfiles, receiverProfiles);
+}
+
+std::shared_ptr<const core::formats::ReceiverProfile> AppSettings::receiverProfile() const
+{
+    std::vector<core::formats::ReceiverProfile> list;
+    for (const QString &json : receiverProfiles)
+        if (auto p = core::formats::parseReceiverProfile(json.toUtf8()))
+            list.push_back(std::move(p).value());
+    return core::formats::combineProfiles(list);
 }
 
 QStringList AppSettings::addRecent(const QString &path)

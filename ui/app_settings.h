@@ -8,7 +8,12 @@
 #include <QString>
 #include <QStringList>
 
+#include <memory>
 #include <optional>
+
+namespace brakelab::core::formats {
+struct ReceiverProfile;
+}
 
 namespace brakelab::ui {
 
@@ -37,6 +42,12 @@ struct AppSettings {
     core::DecisionRule decisionRule = core::DecisionRule::Simple;
     qint64 monteCarloTrials = 0;
     core::UncertaintyBudget budget;
+    /// The receiver profiles the station imported (Preferences > Receivers), each as the JSON
+    /// text of its file (docs/receiver-profile.md): used when logs are opened and live.
+    QStringList receiverProfiles;
+    /// The imported profiles as one (core::formats::combineProfiles), nullptr for none; a
+    /// profile that no longer parses is left out.
+    std::shared_ptr<const core::formats::ReceiverProfile> receiverProfile() const;
 
     static AppSettings load();
     void save() const;

@@ -256,6 +256,7 @@ void MainWindow::createLayout()
         if (m_session.preset())
             e.preset = *m_session.preset();
         e.base = m_session.settings.base;
+        e.receiverProfile = m_session.receiverProfile;
         return e;
     });
     connect(m_live, &LivePanel::runCompleted, this, &MainWindow::addLiveRun);
@@ -483,6 +484,7 @@ void MainWindow::newSession()
     m_session.form = f;
     m_session.settings.filter = m_settings.filter;
     m_session.settings.base = m_settings.base;
+    m_session.receiverProfile = m_settings.receiverProfile();
     applyUncertaintySettings(m_session.settings);
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
@@ -1048,6 +1050,8 @@ void MainWindow::showRun(core::RunRef ref)
 
 void MainWindow::applySettings()
 {
+    // Logs opened from now on (and the live recording) read the station's receiver profiles.
+    m_session.receiverProfile = m_settings.receiverProfile();
     m_units.speedUnit = m_settings.speedUnit;
     m_runModel->setUnits(m_units);
     m_live->setUnits(m_units);

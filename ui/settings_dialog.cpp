@@ -6,6 +6,7 @@
 #include "core/archive/server_address.h"
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
+#include "core/formats/receiver_profile.h"
 #include "ui/labels.h"
 #include "ui/language.h"
 
@@ -17,6 +18,10 @@
 #include <QTabWidget>
 #include <QDir>
 #include <QDialogButtonBox>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QListWidget>
 #include <QFormLayout>
 #include <QLabel>
 #include <QLineEdit>
@@ -114,6 +119,8 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     form->addRow(QString(), m_serverError);
 
     buildUncertaintyPage(s);
+    m_profiles = s.receiverProfiles;
+    buildReceiversPage();
 
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -273,6 +280,130 @@ void SettingsDialog::showUncertaintyPage()
     m_tabs->setCurrentIndex(1);
 }
 
+void SettingsDialog::buildReceiversPage()
+{
+    // Receivers described as data (docs/receiver-profile.md): the station's own sentences
+    // (a brake box's pedal sentence, a receiver's proprietary output) read through profiles.
+    auto *page = new QWidget(m_tabs);
+    auto *v = new QVBoxLayout(page);
+    auto *intro = new QLabel(tr("A receiver profile tells BrakeLab how to read a sentence of the "
+                                "station's own instrument: which field holds the pedal event's "
+                                "time, and optionally position, speed, heading and fix quality. "
+                                "The profiles listed here are used whenever a log is opened and "
+                                "while recording live."),
+                             page);
+    intro->setWordWrap(true);
+    v->addWidget(intro);
+    m_profileList = new QListWidget(page);
+    m_profileList->setMinimumHeight(m_profileList->fontMetrics().height() * 6);
+    v->addWidget(m_profileList, 1);
+    m_profileError = new QLabel(page);
+    m_profileError->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_profileError->setWordWrap(true);
+    v->addWidget(m_profileError);
+    auto *row = new QHBoxLayout;
+    auto *import = new QPushButton(tr("Import…"), page);
+    import->setToolTip(tr("Add a receiver profile (a JSON file, docs/receiver-profile.md); it is "
+                          "kept in this station's settings."));
+    m_removeProfile = new QPushButton(tr("Remove"), page);
+    row->addWidget(import);
+    row->addWidget(m_removeProfile);
+    row->addStretch();
+    v->addLayout(row);
+    m_tabs->addTab(page, tr("Receivers"));
+    connect(import, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getOpenFileName(
+            this, tr("Import receiver profile"), QString(), tr("Receiver profiles (*.json)"));
+        if (!path.isEmpty())
+            importReceiverProfile(path);
+    });
+    connect(m_removeProfile, &QPushButton::clicked, this,
+            [this] { removeReceiverProfile(m_profileList->currentRow()); });
+    connect(m_profileList, &QListWidget::currentRowChanged, this,
+            [this](int r) { m_removeProfile->setEnabled(r >= 0); });
+    refreshReceivers();
+}
+
+void SettingsDialog::refreshReceivers()
+{
+    m_profileList->clear();
+    for (const QString &json : m_profiles) {
+        const auto p = core::formats::parseReceiverProfile(json.toUtf8());
+        if (!p) {
+            m_profileList->addItem(tr("(a profile this version cannot read)"));
+            continue;
+        }
+        QStringList tags;
+        for (const core::formats::ProfileSentence &s : p->sentences)
+            tags.append(s.tag);
+        QString who = p->vendor;
+        if (!p->model.isEmpty())
+            who += (who.isEmpty() ? QString() : QStringLiteral(" ")) + p->model;
+        const QString text = who.isEmpty()
+            ? tr("%1 — sentences %2").arg(p->name, tags.join(tr(", ")))
+            : tr("%1 (%2) — sentences %3").arg(p->name, who, tags.join(tr(", ")));
+        m_profileList->addItem(text);
+        m_profileList->item(m_profileList->count() - 1)->setData(Qt::UserRole, p->name);
+    }
+    m_removeProfile->setEnabled(m_profileList->currentRow() >= 0);
+}
+
+void SettingsDialog::showReceiversPage()
+{
+    m_tabs->setCurrentIndex(2);
+}
+
+bool SettingsDialog::importReceiverProfile(const QString &path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly)) {
+        m_profileError->setText(tr("%1 cannot be read: %2")
+                                    .arg(QDir::toNativeSeparators(path), f.errorString()));
+        return false;
+    }
+    const QByteArray json = f.readAll();
+    const auto p = core::formats::parseReceiverProfile(json);
+    if (!p) {
+        m_profileError->setText(
+            tr("%1: %2").arg(QFileInfo(path).fileName(), Labels::errorDetail(p.error())));
+        return false;
+    }
+    m_profileError->clear();
+    // A profile of the same name replaces the one imported before.
+    for (int i = 0; i < m_profiles.size(); ++i) {
+        const auto old = core::formats::parseReceiverProfile(m_profiles[i].toUtf8());
+        if (old && old->name == p->name) {
+            m_profiles.removeAt(i);
+            break;
+        }
+    }
+    m_profiles.append(QString::fromUtf8(json));
+    refreshReceivers();
+    m_profileList->setCurrentRow(m_profileList->count() - 1);
+    return true;
+}
+
+QString SettingsDialog::importError() const
+{
+    return m_profileError->text();
+}
+
+QStringList SettingsDialog::receiverProfileNames() const
+{
+    QStringList names;
+    for (int i = 0; i < m_profileList->count(); ++i)
+        names.append(m_profileList->item(i)->data(Qt::UserRole).toString());
+    return names;
+}
+
+void SettingsDialog::removeReceiverProfile(int row)
+{
+    if (row < 0 || row >= m_profiles.size())
+        return;
+    m_profiles.removeAt(row);
+    refreshReceivers();
+}
+
 void SettingsDialog::validate()
 {
     const QString t = m_base->text().trimmed();
@@ -334,6 +465,7 @@ AppSettings SettingsDialog::settings() const
     s.budget = budget();
     s.archiveServer = m_server->text().trimmed();
     s.archiveKey = m_key->text().trimmed();
+    s.receiverProfiles = m_profiles;
     return s;
 }
 

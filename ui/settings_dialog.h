@@ -12,6 +12,8 @@ class QTabWidget;
 class QLineEdit;
 class QSpinBox;
 class QLabel;
+class QListWidget;
+class QPushButton;
 
 namespace brakelab::ui {
 
@@ -27,10 +29,23 @@ public:
     AppSettings settings() const;
     /// Opens on the page of the measurement uncertainty (the receiver's certificate).
     void showUncertaintyPage();
+    /// Opens on the page of the receiver profiles.
+    void showReceiversPage();
+    /// Imports the receiver profile file `path` (what Import… does after its file dialog): true
+    /// when it was added; otherwise the page says why (the key or field and line) and
+    /// importError() returns it.
+    bool importReceiverProfile(const QString &path);
+    QString importError() const;
+    /// The names of the imported profiles, as listed.
+    QStringList receiverProfileNames() const;
+    /// Removes the profile listed at `row` (what Remove does).
+    void removeReceiverProfile(int row);
 
 private:
     void validate();
     void buildUncertaintyPage(const AppSettings &s);
+    void buildReceiversPage();
+    void refreshReceivers();
     void setBudget(const core::UncertaintyBudget &b);
     core::UncertaintyBudget budget() const;
 
@@ -47,6 +62,10 @@ private:
     QDoubleSpinBox *m_noisePosition, *m_noiseUp, *m_noiseSpeed, *m_noiseHeading;
     QLabel *m_serverError = nullptr;
     QLabel *m_keyInfo = nullptr;
+    QStringList m_profiles; ///< JSON texts (AppSettings::receiverProfiles)
+    QListWidget *m_profileList = nullptr;
+    QLabel *m_profileError = nullptr;
+    QPushButton *m_removeProfile = nullptr;
 };
 
 } // namespace brakelab::ui

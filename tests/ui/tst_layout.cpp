@@ -316,6 +316,22 @@ private slots:
         QVERIFY(second.textsChecked() > 10);
         if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
             dlg.grab().save(QStringLiteral("%1/preferences_uncertainty_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
+        // The third page: the receiver profiles, with one imported.
+        QTemporaryDir dir;
+        QFile f(dir.filePath(QStringLiteral("xyz.json")));
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(R"({"name": "XYZ brake box", "vendor": "XYZ Instruments", "model": "BB-2",
+                    "sentences": [{"tag": "$PXYZ,EVT", "time": {"field": 2, "format": "hhmmss"}}]})");
+        f.close();
+        QVERIFY(dlg.importReceiverProfile(f.fileName()));
+        dlg.showReceiversPage();
+        settle(dlg);
+        QVERIFY(dlg.width() <= available.width() && dlg.height() <= available.height());
+        test::LayoutAudit third;
+        third.audit(&dlg);
+        QVERIFY2(third.failures().isEmpty(), qPrintable(report(QStringLiteral("preferences, receivers ") + lang, third)));
+        if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
+            dlg.grab().save(QStringLiteral("%1/preferences_receivers_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
     }
 
     // ---- The record's dialogs fit the screen and show what they hold --------------------------

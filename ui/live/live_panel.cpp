@@ -439,6 +439,7 @@ bool LivePanel::start()
         s.live.conditions = e.conditions;
         s.live.conditions.preset = m_preset ? &*m_preset : nullptr;
         s.live.decoderOptions.base = e.base;
+        s.live.decoderOptions.receiverProfile = e.receiverProfile;
     }
 
     m_chart->setSource(nullptr);

@@ -30,6 +30,8 @@ struct LiveEvaluation {
     core::TestConditions conditions;
     std::optional<core::LimitPreset> preset;
     std::optional<core::GeodeticOrigin> base;
+    /// The station's receiver profiles (Preferences > Receivers), read beside the stream.
+    std::shared_ptr<const core::formats::ReceiverProfile> receiverProfile;
 };
 
 /// The live-recording panel (docs/gui.md, "Live recording"): port, baud rate, recording folder,
