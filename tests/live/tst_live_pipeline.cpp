@@ -8,6 +8,7 @@
 #include "core/live/live_pipeline.h"
 #include "core/live/live_session.h"
 #include "core/sim/braking_simulator.h"
+#include "core/formats/receiver_profile.h"
 #include "core/sim/sim_writers.h"
 #include "live_test_support.h"
 
@@ -131,6 +132,69 @@ private slots:
         QCOMPARE(fed.status.eventsSeen, qint64(2));
         compareWithAnalyze(bytes, fed.runs, cfg.conditions);
     }
+    void unicore20HzRunsEqualAnalyze()
+    {
+        // Unicore binary (BESTNAVB, UNIHEADINGB; pedal as #MARK1TIMEA) in chunks cut anywhere.
+        const sim::SimulatedSession s = session(20, 2, 13);
+        const QByteArray bytes = sim::writeUnicore(s.run);
+        LiveConfig cfg;
+        cfg.conditions = conditions();
+        const Fed fed = feedAll(bytes, cfg, 97);
+        QCOMPARE(fed.runs.size(), std::size_t(2));
+        QCOMPARE(fed.status.epochsDecoded, qint64(s.run.epochs.size()));
+        QCOMPARE(fed.status.eventsSeen, qint64(2));
+        compareWithAnalyze(bytes, fed.runs, cfg.conditions);
+    }
+
+    void receiverProfileLive()
+    {
+        // The brake box's own pedal sentence instead of #MARK1TIMEA, read live through the
+        // station's profile: the same runs as the file read through it.
+        const sim::SimulatedSession s = session(20, 2, 17);
+        QByteArray bytes;
+        for (const QByteArray &line : sim::writeNmea(s.run).split('\n')) {
+            if (line.isEmpty())
+                continue;
+            if (!line.startsWith("#MARK1TIMEA")) {
+                bytes += line + '\n';
+                continue;
+            }
+            const double sow = line.mid(line.indexOf(';') + 1).split(',').at(1).toDouble();
+            const double tod = std::fmod(sow - 18.0, 86400.0);
+            const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
+            bytes += sim::nmeaSentence("PXYZ,EVT," + QByteArray::number(hh).rightJustified(2, '0')
+                                       + QByteArray::number(mm).rightJustified(2, '0')
+                                       + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7)
+                                             .rightJustified(10, '0'));
+        }
+        const auto profile = formats::parseReceiverProfile(
+            R"({"name": "XYZ", "sentences": [{"tag": "$PXYZ,EVT",
+                "time": {"field": 2, "format": "hhmmss"}}]})");
+        QVERIFY(profile.ok());
+        auto shared = std::make_shared<formats::ReceiverProfile>(*profile);
+        shared->required = false; // as the application's imported profiles
+        LiveConfig cfg;
+        cfg.conditions = conditions();
+        cfg.decoderOptions.receiverProfile = shared;
+        const Fed fed = feedAll(bytes, cfg, 97);
+        QCOMPARE(fed.status.eventsSeen, qint64(2));
+        QCOMPARE(fed.runs.size(), std::size_t(2));
+        formats::ReadOptions ro;
+        ro.receiverProfile = shared;
+        const Result<RecordedRun> file = formats::readLogData(bytes, QStringLiteral("replay"), ro);
+        QVERIFY(file.ok());
+        const Result<LogAnalysis> ref = analyzeLog(*file, cfg.conditions);
+        QVERIFY(ref.ok());
+        QCOMPARE(ref->runs.size(), fed.runs.size());
+        for (std::size_t i = 0; i < fed.runs.size(); ++i)
+            QVERIFY(std::abs(ref->runs[i].pedalTimeS - fed.runs[i].result.pedalTimeS) < 1e-6);
+        // Without the profile the same bytes hold no pedal event.
+        LiveConfig plain;
+        plain.conditions = conditions();
+        const Fed none = feedAll(bytes, plain, 97);
+        QCOMPARE(none.status.eventsSeen, qint64(0));
+    }
+
     void ubx20HzRunsEqualAnalyze()
     {
         const sim::SimulatedSession s = session(20, 2, 5);
