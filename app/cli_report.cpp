@@ -342,6 +342,7 @@ int verifyCommand(const QStringList &args)
         QStringLiteral("Refute unless the record is sealed by the station key of this fingerprint "
                        "(SHA256:…, as brakelab-cli keygen and the record print it)."),
         QStringLiteral("FINGERPRINT") });
+    addReceiverProfileOption(p); // the profile the record's logs were read with
     int code = kExitOk;
     if (!parse(p, args, code))
         return code;
@@ -422,6 +423,8 @@ int verifyCommand(const QStringList &args)
     Session session;
     session.form = e.form;
     session.settings = e.settings;
+    if (!readReceiverProfileOption(p, session.receiverProfile))
+        return kExitUsage;
     for (std::size_t s = 0; s < e.sources.size(); ++s)
         if (!addSource(session, matched[s], e.sources[s].format))
             return kExitInput;

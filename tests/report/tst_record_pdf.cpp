@@ -160,6 +160,7 @@ private slots:
     void summaryStatistics();
     void exportsWithoutDialogs();
     void cliReportAndVerify();
+    void cliReportAndVerifyWithReceiverProfile();
     void verifyRefutesEditedRecord();
     void verifyChecksTheSeal();
     void desktopSealsWithPreferencesKey();
@@ -523,6 +524,52 @@ void TestRecordPdf::cliReportAndVerify()
     QVERIFY2(out.contains(QLatin1String("not given")), qPrintable(out));
     // Not a record at all.
     QCOMPARE(cli({ QStringLiteral("verify"), a, a }, &out), 1);
+}
+
+void TestRecordPdf::cliReportAndVerifyWithReceiverProfile()
+{
+    REQUIRE_POPPLER();
+    // A log whose pedal events are a brake box's own sentence, read through a receiver profile.
+    sim::SimConfig cfg;
+    cfg.rateHz = 20;
+    cfg.seed = 71;
+    QByteArray vendor;
+    for (const QByteArray &line : sim::writeNmea(sim::simulate(cfg).run).split('\n')) {
+        if (line.isEmpty())
+            continue;
+        if (!line.startsWith("#MARK1TIMEA")) {
+            vendor += line + '\n';
+            continue;
+        }
+        const double sow = line.mid(line.indexOf(';') + 1).split(',').at(1).toDouble();
+        const double tod = std::fmod(sow - 18.0, 86400.0);
+        const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
+        vendor += sim::nmeaSentence("PXYZ,EVT," + QByteArray::number(hh).rightJustified(2, '0')
+                                    + QByteArray::number(mm).rightJustified(2, '0')
+                                    + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7)
+                                          .rightJustified(10, '0'));
+    }
+    const QString log = m_dir.filePath(QStringLiteral("vendor.nmea"));
+    const QString profile = m_dir.filePath(QStringLiteral("xyz.json"));
+    for (const auto &[path, bytes] :
+         {std::pair{log, vendor},
+          std::pair{profile, QByteArray(R"({"name": "XYZ", "sentences": [{"tag": "$PXYZ,EVT",
+                                           "time": {"field": 2, "format": "hhmmss"}}]})")}}) {
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(bytes);
+    }
+    const QString pdf = m_dir.filePath(QStringLiteral("vendor.pdf"));
+    QString out;
+    QCOMPARE(cli({QStringLiteral("report"), log, QStringLiteral("-o"), pdf, QStringLiteral("--lang"),
+                  QStringLiteral("en"), QStringLiteral("--receiver-profile"), profile},
+                 &out),
+             0);
+    QVERIFY(squeezed(pdfText(pdf)).contains(QStringLiteral("Run1of1")));
+    QCOMPARE(cli({QStringLiteral("verify"), pdf, log, QStringLiteral("--receiver-profile"), profile}, &out), 0);
+    QVERIFY2(out.contains(QLatin1String("confirmed")), qPrintable(out));
+    // Without the profile the log holds no pedal event: the record is refuted.
+    QCOMPARE(cli({QStringLiteral("verify"), pdf, log}, &out), 1);
 }
 
 void TestRecordPdf::verifyRefutesEditedRecord()
