@@ -909,6 +909,46 @@ private slots:
         QCOMPARE(core.runs[0].headingSource, HeadingSource::DualAntenna);
     }
 
+    // ---- A log read through the station's receiver profile (Preferences > Receivers) ---------
+    void logReadThroughTheStationsReceiverProfile()
+    {
+        const sim::SimulatedSession s = sim::simulate(simConfig(2));
+        QByteArray vendor;
+        for (const QByteArray &line : sim::writeNmea(s.run).split('\n')) {
+            if (line.isEmpty())
+                continue;
+            if (!line.startsWith("#MARK1TIMEA")) {
+                vendor += line + '\n';
+                continue;
+            }
+            const double sow = line.mid(line.indexOf(';') + 1).split(',').at(1).toDouble();
+            const double tod = std::fmod(sow - 18.0, 86400.0);
+            const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
+            vendor += sim::nmeaSentence("PXYZ,EVT," + QByteArray::number(hh).rightJustified(2, '0')
+                                        + QByteArray::number(mm).rightJustified(2, '0')
+                                        + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7)
+                                              .rightJustified(10, '0'));
+        }
+        const QString log = writeFile(m_dir, QStringLiteral("vendor.nmea"), vendor);
+        ui::AppSettings st = ui::AppSettings::load();
+        st.receiverProfiles = {QStringLiteral(R"({"name": "XYZ", "vendor": "XYZ Instruments",
+            "sentences": [{"tag": "$PXYZ,EVT", "time": {"field": 2, "format": "hhmmss"}}]})")};
+        st.save();
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(openAndWait(w, {log}));
+            QCOMPARE(w.runModel()->rowCount(), 2);
+            QCOMPARE(w.session().sources().front().log.receiver.vendor, QStringLiteral("XYZ Instruments"));
+        }
+        st.receiverProfiles.clear();
+        st.save();
+        MainWindow w;
+        w.show();
+        QVERIFY(openAndWait(w, {log}));
+        QCOMPARE(w.runModel()->rowCount(), 0); // no pedal event without the profile
+    }
+
     void fileJustOpenedIsSelected()
     {
         const QString other = writeFile(m_dir, QStringLiteral("one_run.csv"),
