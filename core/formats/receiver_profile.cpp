@@ -234,7 +234,7 @@ const QStringList kAngleFormats{QStringLiteral("deg"), QStringLiteral("ddmm"), Q
 const ProfileSentence *ReceiverProfile::match(QByteArrayView line) const
 {
     for (const ProfileSentence &s : sentences) {
-        const QByteArray tag = s.tag.toLatin1();
+        const QByteArray &tag = s.tagBytes;
         if (line.startsWith(tag)
             && (line.size() == tag.size() || line[tag.size()] == s.delimiter
                 || line[tag.size()] == '*'))
@@ -284,6 +284,7 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
                        QStringLiteral("fix")});
         ProfileSentence s;
         s.tag = r.text(o, path, QStringLiteral("tag"), true);
+        s.tagBytes = s.tag.toLatin1();
         if (!r.error && (s.tag.size() < 2 || (s.tag[0] != u'$' && s.tag[0] != u'#')
                          || s.tag.toLatin1() != s.tag.toUtf8()))
             r.fail(MessageCode::KeyNotOneOf, path + QStringLiteral(".tag"),

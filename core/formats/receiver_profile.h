@@ -37,6 +37,7 @@ struct ProfileField {
 struct ProfileSentence {
     enum class Kind { Event, Epoch };
     QString tag;               ///< "$PXYZ,EVT": the line starts with it, then a delimiter or the end
+    QByteArray tagBytes;       ///< the tag as bytes (Latin-1), for the framer's hot path
     char delimiter = ',';
     enum class Checksum { Nmea, None } checksum = Checksum::Nmea;
     Kind kind = Kind::Event;

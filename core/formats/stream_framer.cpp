@@ -323,22 +323,25 @@ bool probeProfileLine(const FrameProbe &in, FrameMatch &out, FrameStep &step)
     const ReceiverProfile *profile = in.options.profile.get();
     if (!profile)
         return false;
+    // Most lines start with no tag of the profile: tell them by their first bytes alone.
+    bool prefix = false;
+    for (const ProfileSentence &s : profile->sentences) {
+        const qint64 k = std::min<qint64>(in.avail, s.tagBytes.size());
+        if (std::memcmp(in.p, s.tagBytes.constData(), std::size_t(k)) == 0) {
+            prefix = true;
+            break;
+        }
+    }
+    if (!prefix)
+        return false;
     constexpr qint64 kMaxLine = StreamFramer::kMaxAsciiLogBytes;
     const qint64 window = std::min<qint64>(in.avail, kMaxLine);
     const char *lf = findByte(in.p, window, '\n');
-    qint64 n = lf ? lf - in.p : window;
     if (!lf && !in.final && in.avail < kMaxLine) {
-        // Decide once the line is complete, unless it cannot be a profile line already.
-        for (const ProfileSentence &s : profile->sentences) {
-            const QByteArray tag = s.tag.toLatin1();
-            const qint64 k = std::min<qint64>(n, tag.size());
-            if (std::memcmp(in.p, tag.constData(), std::size_t(k)) == 0) {
-                step = FrameStep::NeedMore;
-                return true;
-            }
-        }
-        return false;
+        step = FrameStep::NeedMore; // decide once the line is complete
+        return true;
     }
+    const qint64 n = lf ? lf - in.p : window;
     qint64 body = n;
     if (body > 0 && in.p[body - 1] == '\r')
         --body;
