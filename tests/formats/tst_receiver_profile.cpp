@@ -11,6 +11,7 @@
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
 
+#include <QRandomGenerator>
 #include <QtTest>
 
 #include <cmath>
@@ -205,6 +206,34 @@ private slots:
         QVERIFY(!p.ok());
         QCOMPARE(p.error().message, MessageCode::SessionNotJson);
         QCOMPARE(p.error().line, qint64(2));
+    }
+
+    void damagedProfilesNeverCrash()
+    {
+        // Profile texts with bytes changed, dropped or doubled: parsed to a profile or refused
+        // with a line inside the text, never a crash; a parsed one reads a log without one.
+        QRandomGenerator rng(44415);
+        const QByteArray log = sim::writeNmea(sim::simulate(sim::SimConfig{}).run).left(30000)
+            + sim::nmeaSentence("PXYZ,EVT,123000.5,1");
+        for (int round = 0; round < 2000; ++round) {
+            QByteArray b = kEventProfile;
+            for (int k = 0; k < 1 + int(rng.bounded(6)); ++k) {
+                const qsizetype at = qsizetype(rng.bounded(quint32(b.size())));
+                switch (rng.bounded(3)) {
+                case 0: b[at] = char(rng.bounded(256)); break;
+                case 1: b.remove(at, 1 + qsizetype(rng.bounded(8))); break;
+                default: b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(8)))); break;
+                }
+            }
+            const auto p = parseReceiverProfile(b);
+            if (!p.ok()) {
+                QVERIFY(p.error().line <= b.count('\n') + 1);
+                continue;
+            }
+            ReadOptions ro;
+            ro.receiverProfile = std::make_shared<ReceiverProfile>(*p);
+            (void)readLogData(log, QStringLiteral("x.nmea"), ro);
+        }
     }
 
     void profileThatDoesNotFitTheLog()

@@ -11,6 +11,7 @@
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
 
+#include <QRandomGenerator>
 #include <QtTest>
 
 #include <cmath>
@@ -299,6 +300,38 @@ private slots:
         const auto live = d->finish();
         QVERIFY(live.ok());
         QCOMPARE(live->epochs.size(), std::size_t(4));
+    }
+
+    void randomDamageNeverCrashes()
+    {
+        // A simulated Unicore stream with bytes changed, dropped and doubled at random, fed in
+        // chunks of random size: decoding ends with a run or an error, never a crash or hang.
+        sim::SimConfig cfg;
+        cfg.rateHz = 20;
+        cfg.seed = 972;
+        const QByteArray clean = sim::writeUnicore(sim::simulate(cfg).run).left(20000);
+        QRandomGenerator rng(2118);
+        for (int round = 0; round < 300; ++round) {
+            QByteArray b = clean;
+            for (int k = 0; k < 1 + int(rng.bounded(20)); ++k) {
+                const qsizetype at = qsizetype(rng.bounded(quint32(b.size())));
+                switch (rng.bounded(3)) {
+                case 0: b[at] = char(rng.bounded(256)); break;
+                case 1: b.remove(at, 1 + qsizetype(rng.bounded(30))); break;
+                default: b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(30)))); break;
+                }
+            }
+            std::unique_ptr<Decoder> d = makeDecoder(round % 2 ? LogFormat::Unicore : LogFormat::Auto);
+            for (qsizetype pos = 0; pos < b.size();) {
+                const qsizetype n = std::min<qsizetype>(b.size() - pos, 1 + rng.bounded(300));
+                d->feed(QByteArrayView(b).sliced(pos, n));
+                pos += n;
+                (void)d->takeEpochs();
+            }
+            const auto run = d->finish();
+            if (run.ok())
+                QVERIFY(run->epochs.size() <= 2 * std::size_t(clean.size() / 148 + 1));
+        }
     }
 
     void tableRow()
