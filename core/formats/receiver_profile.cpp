@@ -21,213 +21,224 @@ namespace brakelab::core::formats {
 
 namespace {
 
-// ---- Where each key of the JSON text is written ----------------------------------------------
+    // ---- Where each key of the JSON text is written
+    // ----------------------------------------------
 
-/// Lines of every key path ("sentences[0].time.format") of a JSON text, from a small scanner
-/// of its own: QJsonDocument keeps no positions.
-class KeyLines
-{
-public:
-    explicit KeyLines(QByteArrayView text) : m_t(text) { value(QString()); }
-    int line(const QString &path) const { return m_lines.value(path, -1); }
-
-private:
-    void ws()
+    /// Lines of every key path ("sentences[0].time.format") of a JSON text, from a small scanner
+    /// of its own: QJsonDocument keeps no positions.
+    class KeyLines
     {
-        while (m_p < m_t.size() && (m_t[m_p] == ' ' || m_t[m_p] == '\t' || m_t[m_p] == '\r'
-                                    || m_t[m_p] == '\n')) {
-            if (m_t[m_p] == '\n')
-                ++m_line;
-            ++m_p;
+    public:
+        explicit KeyLines(QByteArrayView text)
+            : m_t(text)
+        {
+            value(QString());
         }
-    }
-    QString string()
-    {
-        QByteArray s;
-        ++m_p; // opening quote
-        while (m_p < m_t.size() && m_t[m_p] != '"') {
-            if (m_t[m_p] == '\\' && m_p + 1 < m_t.size())
+        int line(const QString &path) const { return m_lines.value(path, -1); }
+
+    private:
+        void ws()
+        {
+            while (m_p < m_t.size()
+                && (m_t[m_p] == ' ' || m_t[m_p] == '\t' || m_t[m_p] == '\r' || m_t[m_p] == '\n')) {
+                if (m_t[m_p] == '\n')
+                    ++m_line;
                 ++m_p;
-            s.append(m_t[m_p++]);
+            }
         }
-        ++m_p;
-        return QString::fromUtf8(s);
-    }
-    void value(const QString &path)
-    {
-        if (++m_depth > 64)
-            return;
-        ws();
-        if (m_p >= m_t.size())
-            return;
-        const char c = m_t[m_p];
-        if (c == '{') {
-            ++m_p;
-            for (;;) {
-                ws();
-                if (m_p >= m_t.size() || m_t[m_p] == '}') {
+        QString string()
+        {
+            QByteArray s;
+            ++m_p; // opening quote
+            while (m_p < m_t.size() && m_t[m_p] != '"') {
+                if (m_t[m_p] == '\\' && m_p + 1 < m_t.size())
                     ++m_p;
-                    break;
-                }
-                if (m_t[m_p] == ',') {
-                    ++m_p;
-                    continue;
-                }
-                if (m_t[m_p] != '"')
-                    return;
-                const int keyLine = m_line;
-                const QString key = string();
-                const QString child = path.isEmpty() ? key : path + QLatin1Char('.') + key;
-                m_lines.insert(child, keyLine);
-                ws();
-                if (m_p < m_t.size() && m_t[m_p] == ':')
-                    ++m_p;
-                value(child);
+                s.append(m_t[m_p++]);
             }
-        } else if (c == '[') {
             ++m_p;
-            int i = 0;
-            for (;;) {
-                ws();
-                if (m_p >= m_t.size() || m_t[m_p] == ']') {
-                    ++m_p;
-                    break;
-                }
-                if (m_t[m_p] == ',') {
-                    ++m_p;
-                    continue;
-                }
-                const QString child = QStringLiteral("%1[%2]").arg(path).arg(i++);
-                m_lines.insert(child, m_line);
-                value(child);
-            }
-        } else if (c == '"') {
-            string();
-        } else {
-            while (m_p < m_t.size() && m_t[m_p] != ',' && m_t[m_p] != '}' && m_t[m_p] != ']'
-                   && m_t[m_p] != '\n')
+            return QString::fromUtf8(s);
+        }
+        void value(const QString &path)
+        {
+            if (++m_depth > 64)
+                return;
+            ws();
+            if (m_p >= m_t.size())
+                return;
+            const char c = m_t[m_p];
+            if (c == '{') {
                 ++m_p;
-        }
-        --m_depth;
-    }
-
-    QByteArrayView m_t;
-    qsizetype m_p = 0;
-    int m_line = 1;
-    int m_depth = 0;
-    QHash<QString, int> m_lines;
-};
-
-// ---- Reading the profile --------------------------------------------------------------------
-
-class Reader
-{
-public:
-    explicit Reader(QByteArrayView text) : m_lines(text) {}
-
-    /// The first error found, if any.
-    std::optional<Error> error;
-
-    void fail(MessageCode code, const QString &key, QStringList more = {})
-    {
-        if (error)
-            return;
-        QStringList args{QStringLiteral("receiver profile: ") + key};
-        args += more;
-        error = Error::coded(ErrorCode::Format, code, args, m_lines.line(key));
-    }
-    void unknownKeys(const QJsonObject &o, const QString &path, const QStringList &known)
-    {
-        for (auto it = o.begin(); it != o.end(); ++it)
-            if (!known.contains(it.key())) {
-                const QString key = path.isEmpty() ? it.key() : path + QLatin1Char('.') + it.key();
-                if (!error)
-                    error = Error::coded(ErrorCode::Format, MessageCode::KeyUnknown,
-                                         {QStringLiteral("receiver profile: ")
-                                              + (path.isEmpty() ? QStringLiteral("(top level)") : path),
-                                          it.key()},
-                                         m_lines.line(key));
+                for (;;) {
+                    ws();
+                    if (m_p >= m_t.size() || m_t[m_p] == '}') {
+                        ++m_p;
+                        break;
+                    }
+                    if (m_t[m_p] == ',') {
+                        ++m_p;
+                        continue;
+                    }
+                    if (m_t[m_p] != '"')
+                        return;
+                    const int keyLine = m_line;
+                    const QString key = string();
+                    const QString child = path.isEmpty() ? key : path + QLatin1Char('.') + key;
+                    m_lines.insert(child, keyLine);
+                    ws();
+                    if (m_p < m_t.size() && m_t[m_p] == ':')
+                        ++m_p;
+                    value(child);
+                }
+            } else if (c == '[') {
+                ++m_p;
+                int i = 0;
+                for (;;) {
+                    ws();
+                    if (m_p >= m_t.size() || m_t[m_p] == ']') {
+                        ++m_p;
+                        break;
+                    }
+                    if (m_t[m_p] == ',') {
+                        ++m_p;
+                        continue;
+                    }
+                    const QString child = QStringLiteral("%1[%2]").arg(path).arg(i++);
+                    m_lines.insert(child, m_line);
+                    value(child);
+                }
+            } else if (c == '"') {
+                string();
+            } else {
+                while (m_p < m_t.size() && m_t[m_p] != ',' && m_t[m_p] != '}' && m_t[m_p] != ']'
+                    && m_t[m_p] != '\n')
+                    ++m_p;
             }
-    }
-    QString text(const QJsonObject &o, const QString &path, const QString &key, bool required,
-                 const QStringList &oneOf = {})
-    {
-        const QString full = path.isEmpty() ? key : path + QLatin1Char('.') + key;
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined()) {
-            if (required)
-                fail(MessageCode::KeyNotText, full);
-            return oneOf.isEmpty() ? QString() : oneOf.first();
+            --m_depth;
         }
-        if (!v.isString()) {
-            if (oneOf.isEmpty())
-                fail(MessageCode::KeyNotText, full);
-            else
+
+        QByteArrayView m_t;
+        qsizetype m_p = 0;
+        int m_line = 1;
+        int m_depth = 0;
+        QHash<QString, int> m_lines;
+    };
+
+    // ---- Reading the profile --------------------------------------------------------------------
+
+    class Reader
+    {
+    public:
+        explicit Reader(QByteArrayView text)
+            : m_lines(text)
+        {
+        }
+
+        /// The first error found, if any.
+        std::optional<Error> error;
+
+        void fail(MessageCode code, const QString &key, QStringList more = {})
+        {
+            if (error)
+                return;
+            QStringList args { QStringLiteral("receiver profile: ") + key };
+            args += more;
+            error = Error::coded(ErrorCode::Format, code, args, m_lines.line(key));
+        }
+        void unknownKeys(const QJsonObject &o, const QString &path, const QStringList &known)
+        {
+            for (auto it = o.begin(); it != o.end(); ++it)
+                if (!known.contains(it.key())) {
+                    const QString key
+                        = path.isEmpty() ? it.key() : path + QLatin1Char('.') + it.key();
+                    if (!error)
+                        error = Error::coded(ErrorCode::Format, MessageCode::KeyUnknown,
+                            { QStringLiteral("receiver profile: ")
+                                    + (path.isEmpty() ? QStringLiteral("(top level)") : path),
+                                it.key() },
+                            m_lines.line(key));
+                }
+        }
+        QString text(const QJsonObject &o, const QString &path, const QString &key, bool required,
+            const QStringList &oneOf = {})
+        {
+            const QString full = path.isEmpty() ? key : path + QLatin1Char('.') + key;
+            const QJsonValue v = o.value(key);
+            if (v.isUndefined()) {
+                if (required)
+                    fail(MessageCode::KeyNotText, full);
+                return oneOf.isEmpty() ? QString() : oneOf.first();
+            }
+            if (!v.isString()) {
+                if (oneOf.isEmpty())
+                    fail(MessageCode::KeyNotText, full);
+                else
+                    fail(MessageCode::KeyNotOneOf, full, oneOf);
+                return {};
+            }
+            if (!oneOf.isEmpty() && !oneOf.contains(v.toString()))
                 fail(MessageCode::KeyNotOneOf, full, oneOf);
-            return {};
+            return v.toString();
         }
-        if (!oneOf.isEmpty() && !oneOf.contains(v.toString()))
-            fail(MessageCode::KeyNotOneOf, full, oneOf);
-        return v.toString();
-    }
-    double number(const QJsonObject &o, const QString &path, const QString &key, double fallback,
-                  bool whole = false)
-    {
-        const QString full = path + QLatin1Char('.') + key;
-        const QJsonValue v = o.value(key);
-        if (v.isUndefined())
-            return fallback;
-        if (!v.isDouble() || (whole && (v.toDouble() < 0 || v.toDouble() != std::floor(v.toDouble())))) {
-            fail(whole ? MessageCode::KeyNotWholeNumber : MessageCode::KeyNotNumber, full);
-            return fallback;
+        double number(const QJsonObject &o, const QString &path, const QString &key,
+            double fallback, bool whole = false)
+        {
+            const QString full = path + QLatin1Char('.') + key;
+            const QJsonValue v = o.value(key);
+            if (v.isUndefined())
+                return fallback;
+            if (!v.isDouble()
+                || (whole && (v.toDouble() < 0 || v.toDouble() != std::floor(v.toDouble())))) {
+                fail(whole ? MessageCode::KeyNotWholeNumber : MessageCode::KeyNotNumber, full);
+                return fallback;
+            }
+            return v.toDouble();
         }
-        return v.toDouble();
-    }
-    ProfileField field(const QJsonObject &s, const QString &path, const QString &key,
-                       const QStringList &formats, const QStringList &units)
-    {
-        ProfileField f;
-        const QJsonValue v = s.value(key);
-        if (v.isUndefined())
+        ProfileField field(const QJsonObject &s, const QString &path, const QString &key,
+            const QStringList &formats, const QStringList &units)
+        {
+            ProfileField f;
+            const QJsonValue v = s.value(key);
+            if (v.isUndefined())
+                return f;
+            const QString full = path + QLatin1Char('.') + key;
+            if (!v.isObject()) {
+                fail(MessageCode::KeyNotObject, full);
+                return f;
+            }
+            const QJsonObject o = v.toObject();
+            QStringList known { QStringLiteral("field"), QStringLiteral("scale") };
+            if (!formats.isEmpty())
+                known << QStringLiteral("format");
+            if (!units.isEmpty())
+                known << QStringLiteral("unit");
+            if (key == QLatin1String("latitude") || key == QLatin1String("longitude"))
+                known << QStringLiteral("hemisphere_field");
+            if (key == QLatin1String("height"))
+                known << QStringLiteral("reference");
+            if (key == QLatin1String("heading"))
+                known << QStringLiteral("source");
+            if (key == QLatin1String("fix"))
+                known << QStringLiteral("map");
+            unknownKeys(o, full, known);
+            if (!o.contains(QStringLiteral("field")))
+                fail(MessageCode::KeyNotWholeNumber, full + QStringLiteral(".field"));
+            f.index = int(number(o, full, QStringLiteral("field"), -1, true));
+            f.scale = number(o, full, QStringLiteral("scale"), 1.0);
+            f.hemisphereIndex = int(number(o, full, QStringLiteral("hemisphere_field"), -1, true));
+            if (!formats.isEmpty())
+                f.format = text(o, full, QStringLiteral("format"), false, formats);
+            if (!units.isEmpty())
+                f.unit = text(o, full, QStringLiteral("unit"), false, units);
             return f;
-        const QString full = path + QLatin1Char('.') + key;
-        if (!v.isObject()) {
-            fail(MessageCode::KeyNotObject, full);
-            return f;
         }
-        const QJsonObject o = v.toObject();
-        QStringList known{QStringLiteral("field"), QStringLiteral("scale")};
-        if (!formats.isEmpty())
-            known << QStringLiteral("format");
-        if (!units.isEmpty())
-            known << QStringLiteral("unit");
-        if (key == QLatin1String("latitude") || key == QLatin1String("longitude"))
-            known << QStringLiteral("hemisphere_field");
-        if (key == QLatin1String("height"))
-            known << QStringLiteral("reference");
-        if (key == QLatin1String("heading"))
-            known << QStringLiteral("source");
-        if (key == QLatin1String("fix"))
-            known << QStringLiteral("map");
-        unknownKeys(o, full, known);
-        if (!o.contains(QStringLiteral("field")))
-            fail(MessageCode::KeyNotWholeNumber, full + QStringLiteral(".field"));
-        f.index = int(number(o, full, QStringLiteral("field"), -1, true));
-        f.scale = number(o, full, QStringLiteral("scale"), 1.0);
-        f.hemisphereIndex = int(number(o, full, QStringLiteral("hemisphere_field"), -1, true));
-        if (!formats.isEmpty())
-            f.format = text(o, full, QStringLiteral("format"), false, formats);
-        if (!units.isEmpty())
-            f.unit = text(o, full, QStringLiteral("unit"), false, units);
-        return f;
-    }
 
-    KeyLines m_lines;
-};
+        KeyLines m_lines;
+    };
 
-const QStringList kTimeFormats{QStringLiteral("hhmmss"), QStringLiteral("gps_sow"),
-                               QStringLiteral("unix")};
-const QStringList kAngleFormats{QStringLiteral("deg"), QStringLiteral("ddmm"), QStringLiteral("rad")};
+    const QStringList kTimeFormats { QStringLiteral("hhmmss"), QStringLiteral("gps_sow"),
+        QStringLiteral("unix") };
+    const QStringList kAngleFormats { QStringLiteral("deg"), QStringLiteral("ddmm"),
+        QStringLiteral("rad") };
 
 } // namespace
 
@@ -249,19 +260,22 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
     const QJsonDocument doc = QJsonDocument::fromJson(json.toByteArray(), &pe);
     if (pe.error != QJsonParseError::NoError) {
         const qint64 line = 1 + json.first(std::min<qsizetype>(pe.offset, json.size())).count('\n');
-        return Error::coded(ErrorCode::Format, MessageCode::SessionNotJson, {pe.errorString()}, line,
-                            pe.offset);
+        return Error::coded(
+            ErrorCode::Format, MessageCode::SessionNotJson, { pe.errorString() }, line, pe.offset);
     }
     if (!doc.isObject())
         return Error::coded(ErrorCode::Format, MessageCode::SessionNoObject, {}, 1);
     Reader r(json);
     const QJsonObject root = doc.object();
     r.unknownKeys(root, QString(),
-                  {QStringLiteral("brakelab_receiver_profile"), QStringLiteral("name"),
-                   QStringLiteral("vendor"), QStringLiteral("model"), QStringLiteral("sentences")});
+        { QStringLiteral("brakelab_receiver_profile"), QStringLiteral("name"),
+            QStringLiteral("vendor"), QStringLiteral("model"), QStringLiteral("sentences") });
     ReceiverProfile p;
-    if (r.number(root, QStringLiteral("(top level)"), QStringLiteral("brakelab_receiver_profile"), 1, true) != 1)
-        r.fail(MessageCode::KeyNotOneOf, QStringLiteral("brakelab_receiver_profile"), {QStringLiteral("1")});
+    if (r.number(root, QStringLiteral("(top level)"), QStringLiteral("brakelab_receiver_profile"),
+            1, true)
+        != 1)
+        r.fail(MessageCode::KeyNotOneOf, QStringLiteral("brakelab_receiver_profile"),
+            { QStringLiteral("1") });
     p.name = r.text(root, QString(), QStringLiteral("name"), true);
     p.vendor = r.text(root, QString(), QStringLiteral("vendor"), false);
     p.model = r.text(root, QString(), QStringLiteral("model"), false);
@@ -277,18 +291,19 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
         }
         const QJsonObject o = list[i].toObject();
         r.unknownKeys(o, path,
-                      {QStringLiteral("tag"), QStringLiteral("delimiter"), QStringLiteral("checksum"),
-                       QStringLiteral("kind"), QStringLiteral("channel"), QStringLiteral("time"),
-                       QStringLiteral("week"), QStringLiteral("latitude"), QStringLiteral("longitude"),
-                       QStringLiteral("height"), QStringLiteral("speed"), QStringLiteral("heading"),
-                       QStringLiteral("fix")});
+            { QStringLiteral("tag"), QStringLiteral("delimiter"), QStringLiteral("checksum"),
+                QStringLiteral("kind"), QStringLiteral("channel"), QStringLiteral("time"),
+                QStringLiteral("week"), QStringLiteral("latitude"), QStringLiteral("longitude"),
+                QStringLiteral("height"), QStringLiteral("speed"), QStringLiteral("heading"),
+                QStringLiteral("fix") });
         ProfileSentence s;
         s.tag = r.text(o, path, QStringLiteral("tag"), true);
         s.tagBytes = s.tag.toLatin1();
-        if (!r.error && (s.tag.size() < 2 || (s.tag[0] != u'$' && s.tag[0] != u'#')
-                         || s.tag.toLatin1() != s.tag.toUtf8()))
+        if (!r.error
+            && (s.tag.size() < 2 || (s.tag[0] != u'$' && s.tag[0] != u'#')
+                || s.tag.toLatin1() != s.tag.toUtf8()))
             r.fail(MessageCode::KeyNotOneOf, path + QStringLiteral(".tag"),
-                   {QStringLiteral("\"$...\""), QStringLiteral("\"#...\"")});
+                { QStringLiteral("\"$...\""), QStringLiteral("\"#...\"") });
         const QString delim = r.text(o, path, QStringLiteral("delimiter"), false);
         if (!delim.isNull()) {
             if (delim.size() != 1 || delim[0].unicode() > 0x7E || delim[0] == u'*')
@@ -297,12 +312,12 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
                 s.delimiter = char(delim[0].unicode());
         }
         s.checksum = r.text(o, path, QStringLiteral("checksum"), false,
-                            {QStringLiteral("nmea"), QStringLiteral("none")})
+                         { QStringLiteral("nmea"), QStringLiteral("none") })
                 == QLatin1String("none")
             ? ProfileSentence::Checksum::None
             : ProfileSentence::Checksum::Nmea;
         s.kind = r.text(o, path, QStringLiteral("kind"), false,
-                        {QStringLiteral("event"), QStringLiteral("epoch")})
+                     { QStringLiteral("event"), QStringLiteral("epoch") })
                 == QLatin1String("epoch")
             ? ProfileSentence::Kind::Epoch
             : ProfileSentence::Kind::Event;
@@ -313,23 +328,25 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
         s.week = r.field(o, path, QStringLiteral("week"), {}, {});
         s.latitude = r.field(o, path, QStringLiteral("latitude"), kAngleFormats, {});
         s.longitude = r.field(o, path, QStringLiteral("longitude"), kAngleFormats, {});
-        s.height = r.field(o, path, QStringLiteral("height"), {},
-                           {QStringLiteral("m"), QStringLiteral("ft")});
+        s.height = r.field(
+            o, path, QStringLiteral("height"), {}, { QStringLiteral("m"), QStringLiteral("ft") });
         s.speed = r.field(o, path, QStringLiteral("speed"), {},
-                          {QStringLiteral("m/s"), QStringLiteral("km/h"), QStringLiteral("knots"),
-                           QStringLiteral("mph")});
+            { QStringLiteral("m/s"), QStringLiteral("km/h"), QStringLiteral("knots"),
+                QStringLiteral("mph") });
         s.heading = r.field(o, path, QStringLiteral("heading"), {},
-                            {QStringLiteral("deg"), QStringLiteral("rad")});
+            { QStringLiteral("deg"), QStringLiteral("rad") });
         s.fix = r.field(o, path, QStringLiteral("fix"), {}, {});
         const QJsonObject h = o.value(QStringLiteral("height")).toObject();
         s.heightAboveMsl = r.text(h, path + QStringLiteral(".height"), QStringLiteral("reference"),
-                                  false, {QStringLiteral("ellipsoid"), QStringLiteral("msl")})
+                               false, { QStringLiteral("ellipsoid"), QStringLiteral("msl") })
             == QLatin1String("msl");
         const QJsonObject hd = o.value(QStringLiteral("heading")).toObject();
-        s.headingDualAntenna = r.text(hd, path + QStringLiteral(".heading"), QStringLiteral("source"),
-                                      false, {QStringLiteral("course"), QStringLiteral("dual_antenna")})
+        s.headingDualAntenna
+            = r.text(hd, path + QStringLiteral(".heading"), QStringLiteral("source"), false,
+                  { QStringLiteral("course"), QStringLiteral("dual_antenna") })
             == QLatin1String("dual_antenna");
-        const QJsonValue map = o.value(QStringLiteral("fix")).toObject().value(QStringLiteral("map"));
+        const QJsonValue map
+            = o.value(QStringLiteral("fix")).toObject().value(QStringLiteral("map"));
         if (!map.isUndefined()) {
             if (!map.isObject())
                 r.fail(MessageCode::KeyNotObject, path + QStringLiteral(".fix.map"));
@@ -337,7 +354,8 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json)
             for (auto it = m.begin(); it != m.end(); ++it) {
                 const double q = it.value().toDouble(-1);
                 if (!it.value().isDouble() || q < 0 || q > 8 || q != std::floor(q))
-                    r.fail(MessageCode::KeyNotWholeNumber, path + QStringLiteral(".fix.map.") + it.key());
+                    r.fail(MessageCode::KeyNotWholeNumber,
+                        path + QStringLiteral(".fix.map.") + it.key());
                 s.fixMap[it.key()] = int(q);
             }
         }
@@ -365,39 +383,39 @@ Result<ReceiverProfile> readReceiverProfile(const QString &path)
 
 namespace {
 
-/// Counts of the decode, for the verdict (DecodeContext::stateSlot).
-struct ProfileState {
-    qint64 matched = 0;
-    qint64 fitted = 0;
-    std::optional<Error> firstUnfit;
-};
+    /// Counts of the decode, for the verdict (DecodeContext::stateSlot).
+    struct ProfileState {
+        qint64 matched = 0;
+        qint64 fitted = 0;
+        std::optional<Error> firstUnfit;
+    };
 
-ProfileState &stateOf(DecodeContext &ctx)
-{
-    std::shared_ptr<void> &slot = ctx.stateSlot<ProfileState>();
-    if (!slot)
-        slot = std::make_shared<ProfileState>();
-    return *static_cast<ProfileState *>(slot.get());
-}
+    ProfileState &stateOf(DecodeContext &ctx)
+    {
+        std::shared_ptr<void> &slot = ctx.stateSlot<ProfileState>();
+        if (!slot)
+            slot = std::make_shared<ProfileState>();
+        return *static_cast<ProfileState *>(slot.get());
+    }
 
-std::optional<double> toNumber(QByteArrayView f)
-{
-    f = f.trimmed();
-    if (!f.isEmpty() && f[0] == '+')
-        f = f.sliced(1);
-    if (f.isEmpty())
-        return std::nullopt;
-    double v = 0;
-    const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
-    if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
-        return std::nullopt;
-    return v;
-}
+    std::optional<double> toNumber(QByteArrayView f)
+    {
+        f = f.trimmed();
+        if (!f.isEmpty() && f[0] == '+')
+            f = f.sliced(1);
+        if (f.isEmpty())
+            return std::nullopt;
+        double v = 0;
+        const auto r = std::from_chars(f.data(), f.data() + f.size(), v);
+        if (r.ec != std::errc() || r.ptr != f.data() + f.size() || !std::isfinite(v))
+            return std::nullopt;
+        return v;
+    }
 
-struct Unfit {
-    int index;
-    const char *role;
-};
+    struct Unfit {
+        int index;
+        const char *role;
+    };
 
 } // namespace
 
@@ -415,13 +433,14 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
         bool ok = star > 0 && star + 3 == line.size();
         for (qsizetype i = 1; ok && i < star; ++i)
             x ^= quint8(line[i]);
-        ok = ok && QByteArray::number(x, 16).rightJustified(2, '0').toUpper()
-                       == line.sliced(star + 1).toByteArray().toUpper();
+        ok = ok
+            && QByteArray::number(x, 16).rightJustified(2, '0').toUpper()
+                == line.sliced(star + 1).toByteArray().toUpper();
         if (!ok) {
             const Error e = Error::coded(ErrorCode::Format, MessageCode::ProfileUnfitField,
-                                         {s.tag, QStringLiteral("*"), QStringLiteral("NMEA checksum"),
-                                          QString::fromLatin1(star > 0 ? line.sliced(star) : QByteArrayView())},
-                                         frame.line, frame.offset);
+                { s.tag, QStringLiteral("*"), QStringLiteral("NMEA checksum"),
+                    QString::fromLatin1(star > 0 ? line.sliced(star) : QByteArrayView()) },
+                frame.line, frame.offset);
             ++ctx.rejected;
             ctx.warn(frame.line, frame.offset, e.detail);
             if (!st.firstUnfit)
@@ -441,13 +460,14 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
             start = i + 1;
         }
     auto fieldText = [&](const ProfileField &pf) -> QByteArrayView {
-        return pf.index >= 0 && std::size_t(pf.index) < f.size() ? f[std::size_t(pf.index)].trimmed()
-                                                                 : QByteArrayView();
+        return pf.index >= 0 && std::size_t(pf.index) < f.size()
+            ? f[std::size_t(pf.index)].trimmed()
+            : QByteArrayView();
     };
     std::optional<Unfit> unfit;
     auto bad = [&](const ProfileField &pf, const char *role) {
         if (!unfit)
-            unfit = Unfit{pf.index, role};
+            unfit = Unfit { pf.index, role };
     };
 
     // Time on the GPS timeline, ns.
@@ -535,8 +555,9 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
             deg *= 180.0 / std::numbers::pi;
         }
         if (pf.hemisphereIndex >= 0) {
-            const QByteArrayView h = pf.hemisphereIndex < int(f.size()) ? f[pf.hemisphereIndex].trimmed()
-                                                                        : QByteArrayView();
+            const QByteArrayView h = pf.hemisphereIndex < int(f.size())
+                ? f[pf.hemisphereIndex].trimmed()
+                : QByteArrayView();
             if (h == "S" || h == "W")
                 deg = -deg;
             else if (h != "N" && h != "E") {
@@ -562,14 +583,15 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
         if (!v)
             bad(s.height, "height");
         else
-            part.heightM = *v * s.height.scale * (s.height.unit == QLatin1String("ft") ? 0.3048 : 1.0);
+            part.heightM
+                = *v * s.height.scale * (s.height.unit == QLatin1String("ft") ? 0.3048 : 1.0);
     }
     if (s.speed.valid()) {
         const auto v = toNumber(fieldText(s.speed));
         const double k = s.speed.unit == QLatin1String("km/h") ? 1 / 3.6
-            : s.speed.unit == QLatin1String("knots")         ? 1852.0 / 3600.0
-            : s.speed.unit == QLatin1String("mph")           ? 0.44704
-                                                             : 1.0;
+            : s.speed.unit == QLatin1String("knots")           ? 1852.0 / 3600.0
+            : s.speed.unit == QLatin1String("mph")             ? 0.44704
+                                                               : 1.0;
         if (!v || *v * s.speed.scale < 0)
             bad(s.speed, "speed");
         else {
@@ -607,13 +629,13 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
     }
 
     if (unfit || timeNs < 0) {
-        const Unfit u = unfit.value_or(Unfit{s.time.index, "time"});
+        const Unfit u = unfit.value_or(Unfit { s.time.index, "time" });
         const QString text = u.index >= 0 && std::size_t(u.index) < f.size()
             ? QString::fromLatin1(f[std::size_t(u.index)])
             : QString();
         const Error e = Error::coded(ErrorCode::Format, MessageCode::ProfileUnfitField,
-                                     {s.tag, QString::number(u.index), QLatin1String(u.role), text},
-                                     frame.line, frame.offset);
+            { s.tag, QString::number(u.index), QLatin1String(u.role), text }, frame.line,
+            frame.offset);
         ++ctx.rejected;
         ctx.warn(frame.line, frame.offset, e.detail);
         if (!st.firstUnfit)
@@ -633,7 +655,10 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
     }
 }
 
-bool profileFitted(DecodeContext &ctx) { return stateOf(ctx).fitted > 0; }
+bool profileFitted(DecodeContext &ctx)
+{
+    return stateOf(ctx).fitted > 0;
+}
 
 std::shared_ptr<const ReceiverProfile> combineProfiles(const std::vector<ReceiverProfile> &profiles)
 {
@@ -667,7 +692,7 @@ std::optional<Error> profileVerdict(const ReceiverProfile &profile, DecodeContex
     for (const ProfileSentence &s : profile.sentences)
         tags.append(s.tag);
     return Error::coded(ErrorCode::NoData, MessageCode::ProfileNoSentence,
-                        {profile.name, tags.join(QStringLiteral(", "))});
+        { profile.name, tags.join(QStringLiteral(", ")) });
 }
 
 } // namespace brakelab::core::formats

@@ -25,10 +25,10 @@ struct Frame;
 /// One field of a profile sentence: its position (0 = the first token, the tag's first part)
 /// and how its text becomes a number.
 struct ProfileField {
-    int index = -1;         ///< -1: not in this sentence
-    QString format;         ///< time: hhmmss | gps_sow | unix; lat/lon: deg | ddmm | rad
-    QString unit;           ///< height: m | ft; speed: m/s | km/h | knots | mph; heading: deg | rad
-    double scale = 1.0;     ///< the value read is multiplied by this before the unit applies
+    int index = -1; ///< -1: not in this sentence
+    QString format; ///< time: hhmmss | gps_sow | unix; lat/lon: deg | ddmm | rad
+    QString unit; ///< height: m | ft; speed: m/s | km/h | knots | mph; heading: deg | rad
+    double scale = 1.0; ///< the value read is multiplied by this before the unit applies
     int hemisphereIndex = -1; ///< lat/lon: field holding N/S or E/W (S and W negate)
     bool valid() const { return index >= 0; }
 };
@@ -36,22 +36,22 @@ struct ProfileField {
 /// One sentence the profile knows.
 struct ProfileSentence {
     enum class Kind { Event, Epoch };
-    QString tag;               ///< "$PXYZ,EVT": the line starts with it, then a delimiter or the end
-    QByteArray tagBytes;       ///< the tag as bytes (Latin-1), for the framer's hot path
+    QString tag; ///< "$PXYZ,EVT": the line starts with it, then a delimiter or the end
+    QByteArray tagBytes; ///< the tag as bytes (Latin-1), for the framer's hot path
     char delimiter = ',';
     enum class Checksum { Nmea, None } checksum = Checksum::Nmea;
     Kind kind = Kind::Event;
-    int channel = 1;           ///< event input number of an event sentence
-    ProfileField time;         ///< required
-    ProfileField week;         ///< gps_sow: the GPS week (else the stream's week)
+    int channel = 1; ///< event input number of an event sentence
+    ProfileField time; ///< required
+    ProfileField week; ///< gps_sow: the GPS week (else the stream's week)
     ProfileField latitude, longitude, height, speed, heading, fix;
-    bool heightAboveMsl = false;  ///< height.reference "msl": no geoid model, taken as ellipsoidal
+    bool heightAboveMsl = false; ///< height.reference "msl": no geoid model, taken as ellipsoidal
     bool headingDualAntenna = false; ///< heading.source "dual_antenna" (else course over ground)
     std::map<QString, int> fixMap; ///< field text -> GGA quality (0 none ... 4 RTK fixed, 5 float)
 };
 
 struct ReceiverProfile {
-    QString name;   ///< shown in Preferences and messages
+    QString name; ///< shown in Preferences and messages
     QString vendor; ///< written to RecordedRun::receiver when the log names no vendor
     QString model;
     std::vector<ProfileSentence> sentences;
@@ -72,7 +72,8 @@ Result<ReceiverProfile> parseReceiverProfile(QByteArrayView json);
 Result<ReceiverProfile> readReceiverProfile(const QString &path);
 /// The station's imported profiles as one, tried on every log (required = false); nullptr when
 /// there are none.
-std::shared_ptr<const ReceiverProfile> combineProfiles(const std::vector<ReceiverProfile> &profiles);
+std::shared_ptr<const ReceiverProfile> combineProfiles(
+    const std::vector<ReceiverProfile> &profiles);
 
 /// Decodes one line of a profile sentence (frame.bytes: the line without its end) into an
 /// event or an epoch part; a field that does not fit is a warning naming the line and field

@@ -11,37 +11,54 @@ namespace brakelab::core::formats {
 
 namespace {
 
-/// NUL-padded text field of `n` bytes at `at`, trimmed; non-printable bytes end it.
-QString textField(QByteArrayView body, qsizetype at, qsizetype n)
-{
-    QByteArrayView f = body.sliced(at, n);
-    qsizetype len = 0;
-    while (len < f.size() && quint8(f[len]) >= 0x20 && quint8(f[len]) < 0x7F)
-        ++len;
-    return QString::fromLatin1(f.first(len)).trimmed();
-}
+    /// NUL-padded text field of `n` bytes at `at`, trimmed; non-printable bytes end it.
+    QString textField(QByteArrayView body, qsizetype at, qsizetype n)
+    {
+        QByteArrayView f = body.sliced(at, n);
+        qsizetype len = 0;
+        while (len < f.size() && quint8(f[len]) >= 0x20 && quint8(f[len]) < 0x7F)
+            ++len;
+        return QString::fromLatin1(f.first(len)).trimmed();
+    }
 
-QString unquoted(QByteArrayView f)
-{
-    f = f.trimmed();
-    if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
-        f = f.sliced(1, f.size() - 2);
-    return QString::fromLatin1(f).trimmed();
-}
+    QString unquoted(QByteArrayView f)
+    {
+        f = f.trimmed();
+        if (f.size() >= 2 && f.front() == '"' && f.back() == '"')
+            f = f.sliced(1, f.size() - 2);
+        return QString::fromLatin1(f).trimmed();
+    }
 
-struct Device {
-    quint32 code;
-    const char *name;
-};
+    struct Device {
+        quint32 code;
+        const char *name;
+    };
 
-// Hardware device codes of VERSION (N4 reference manual, as tabulated by pyunigps).
-constexpr Device kDevices[] = {
-    {1, "UB4B0"},   {2, "UM4B0"},   {3, "UM480"},   {4, "UM440"},   {5, "UM482"},
-    {6, "UM442"},   {7, "UB482"},   {8, "UT4B0"},   {10, "UB362L"}, {11, "UB4B0M"},
-    {12, "UB4B0J"}, {13, "UM482L"}, {14, "UM4B0L"}, {16, "CLAP-B"}, {17, "UM982"},
-    {18, "UM980"},  {19, "UM960"},  {21, "UM980A"}, {23, "CLAP-C"}, {24, "UM960L"},
-    {26, "UM981"},  {52, "UB9A0"},
-};
+    // Hardware device codes of VERSION (N4 reference manual, as tabulated by pyunigps).
+    constexpr Device kDevices[] = {
+        { 1, "UB4B0" },
+        { 2, "UM4B0" },
+        { 3, "UM480" },
+        { 4, "UM440" },
+        { 5, "UM482" },
+        { 6, "UM442" },
+        { 7, "UB482" },
+        { 8, "UT4B0" },
+        { 10, "UB362L" },
+        { 11, "UB4B0M" },
+        { 12, "UB4B0J" },
+        { 13, "UM482L" },
+        { 14, "UM4B0L" },
+        { 16, "CLAP-B" },
+        { 17, "UM982" },
+        { 18, "UM980" },
+        { 19, "UM960" },
+        { 21, "UM980A" },
+        { 23, "CLAP-C" },
+        { 24, "UM960L" },
+        { 26, "UM981" },
+        { 52, "UB9A0" },
+    };
 
 } // namespace
 
@@ -53,7 +70,7 @@ std::optional<UnicoreBestNav> parseUnicoreBestNavBinary(QByteArrayView body)
     const auto vel = parseNovatelBestVelBinary(body.sliced(unicore::kBestNavVelAt));
     if (!pos || !vel)
         return std::nullopt;
-    return UnicoreBestNav{*pos, *vel};
+    return UnicoreBestNav { *pos, *vel };
 }
 
 QString unicoreDeviceName(quint32 code)

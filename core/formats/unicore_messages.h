@@ -15,13 +15,13 @@
 namespace brakelab::core::formats {
 
 namespace unicore {
-inline constexpr quint16 kIdVersion = 37;
-/// BESTNAVB body: BESTPOS part 0..71, BESTVEL part 72..111, σvert/σhor speed 112..119.
-inline constexpr qsizetype kBestNavBytes = 120;
-inline constexpr qsizetype kBestNavVelAt = 72;
-/// VERSIONB body: device u4, then NUL-padded text: firmware 33, auth type 129, PSN 66,
-/// efuse id 33, compile time 43.
-inline constexpr qsizetype kVersionBytes = 308;
+    inline constexpr quint16 kIdVersion = 37;
+    /// BESTNAVB body: BESTPOS part 0..71, BESTVEL part 72..111, σvert/σhor speed 112..119.
+    inline constexpr qsizetype kBestNavBytes = 120;
+    inline constexpr qsizetype kBestNavVelAt = 72;
+    /// VERSIONB body: device u4, then NUL-padded text: firmware 33, auth type 129, PSN 66,
+    /// efuse id 33, compile time 43.
+    inline constexpr qsizetype kVersionBytes = 308;
 } // namespace unicore
 
 /// Unicore BESTNAVB. Nullopt when the body is shorter than 120 bytes or the position is not a
@@ -30,10 +30,10 @@ std::optional<UnicoreBestNav> parseUnicoreBestNavBinary(QByteArrayView body);
 
 /// What Unicore VERSION says of the receiver.
 struct UnicoreVersion {
-    QString model;       ///< "UM982" (binary: from the device code)
-    QString firmware;    ///< "R4.10Build15434"
-    QString serial;      ///< PSN, "2310415000012-LR23A2225208904"
-    QString authType;    ///< "HRPT00-S10C-P"
+    QString model; ///< "UM982" (binary: from the device code)
+    QString firmware; ///< "R4.10Build15434"
+    QString serial; ///< PSN, "2310415000012-LR23A2225208904"
+    QString authType; ///< "HRPT00-S10C-P"
     QString compileTime; ///< "2024/08/08"
 };
 

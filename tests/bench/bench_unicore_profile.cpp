@@ -22,7 +22,7 @@ using namespace brakelab::core;
 namespace {
 
 void measure(const char *name, const QByteArray &bytes, formats::LogFormat format,
-             std::shared_ptr<const formats::ReceiverProfile> profile = nullptr)
+    std::shared_ptr<const formats::ReceiverProfile> profile = nullptr)
 {
     double best = 1e30;
     std::size_t epochs = 0, events = 0;
@@ -44,8 +44,8 @@ void measure(const char *name, const QByteArray &bytes, formats::LogFormat forma
         events = run->pedalEvents.size();
     }
     std::printf("%-34s %8.1f MB %8.3f s %7.0f MB/s %9.0f epochs/s (%zu epochs, %zu events)\n", name,
-                double(bytes.size()) / 1e6, best, double(bytes.size()) / 1e6 / best,
-                double(epochs) / best, epochs, events);
+        double(bytes.size()) / 1e6, best, double(bytes.size()) / 1e6 / best, double(epochs) / best,
+        epochs, events);
 }
 
 } // namespace
@@ -73,9 +73,8 @@ int main(int argc, char *argv[])
         const double tod = std::fmod(sow - 18.0, 86400.0);
         const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
         vendor += sim::nmeaSentence("PXYZ,EVT," + QByteArray::number(hh).rightJustified(2, '0')
-                                    + QByteArray::number(mm).rightJustified(2, '0')
-                                    + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7)
-                                          .rightJustified(10, '0'));
+            + QByteArray::number(mm).rightJustified(2, '0')
+            + QByteArray::number(tod - hh * 3600 - mm * 60, 'f', 7).rightJustified(10, '0'));
     }
     const auto profile = formats::parseReceiverProfile(
         R"({"name": "XYZ", "sentences": [{"tag": "$PXYZ,EVT", "time": {"field": 2, "format": "hhmmss"}}]})");

@@ -45,13 +45,15 @@ QByteArray utcTimeOfDay(double gpsS, int leapS)
     const double tod = utc - 86400.0 * std::floor(utc / 86400.0);
     const int hh = int(tod / 3600), mm = int((tod - hh * 3600) / 60);
     const double ss = tod - hh * 3600 - mm * 60;
-    return QByteArray::number(hh).rightJustified(2, '0') + QByteArray::number(mm).rightJustified(2, '0')
+    return QByteArray::number(hh).rightJustified(2, '0')
+        + QByteArray::number(mm).rightJustified(2, '0')
         + QByteArray::number(ss, 'f', 7).rightJustified(10, '0');
 }
 
 /// The NMEA stream with every #MARK1TIMEA line replaced by the vendor's $PXYZ,EVT sentence of
 /// the same pedal time (from the truth's events, not from the replaced line).
-QByteArray vendorStream(const QByteArray &nmea, const RecordedRun &truthRun, const sim::WriterOptions &o)
+QByteArray vendorStream(
+    const QByteArray &nmea, const RecordedRun &truthRun, const sim::WriterOptions &o)
 {
     std::vector<double> events;
     for (const EventMark &m : truthRun.pedalEvents)
@@ -63,7 +65,8 @@ QByteArray vendorStream(const QByteArray &nmea, const RecordedRun &truthRun, con
         if (line.isEmpty())
             continue;
         if (line.startsWith("#MARK1TIMEA")) {
-            out += sim::nmeaSentence("PXYZ,EVT," + utcTimeOfDay(events.at(next++), o.leapSecondsS) + ",1");
+            out += sim::nmeaSentence(
+                "PXYZ,EVT," + utcTimeOfDay(events.at(next++), o.leapSecondsS) + ",1");
             continue;
         }
         out += line + '\n';
@@ -132,7 +135,7 @@ private slots:
             const BrakeRunResult &y = b->runs[i];
             QVERIFY(y.valid);
             QVERIFY2(std::abs(x.pedalTimeS - y.pedalTimeS) < 1e-6,
-                     qPrintable(QString::number(x.pedalTimeS - y.pedalTimeS)));
+                qPrintable(QString::number(x.pedalTimeS - y.pedalTimeS)));
             QVERIFY(std::abs(x.brakingDistanceM - y.brakingDistanceM) < 1e-4);
             QVERIFY(std::abs(x.vA0Mps - y.vA0Mps) * 3.6 < 1e-4);
             QVERIFY(std::abs(y.pedalTimeS - s.truths[i].pedalTimeS) < 1e-6);
@@ -193,7 +196,8 @@ private slots:
         QVERIFY(!p.ok());
         QCOMPARE(p.error().message, MessageCode::KeyNotWholeNumber);
         QCOMPARE(p.error().line, qint64(12));
-        QVERIFY2(p.error().detail.contains(u"sentences[0].time.field"), qPrintable(p.error().detail));
+        QVERIFY2(
+            p.error().detail.contains(u"sentences[0].time.field"), qPrintable(p.error().detail));
 
         QByteArray badFormat = kEventProfile;
         badFormat.replace("\"hhmmss\"", "\"hh:mm:ss\"");
@@ -213,16 +217,22 @@ private slots:
         // Profile texts with bytes changed, dropped or doubled: parsed to a profile or refused
         // with a line inside the text, never a crash; a parsed one reads a log without one.
         QRandomGenerator rng(44415);
-        const QByteArray log = sim::writeNmea(sim::simulate(sim::SimConfig{}).run).left(30000)
+        const QByteArray log = sim::writeNmea(sim::simulate(sim::SimConfig {}).run).left(30000)
             + sim::nmeaSentence("PXYZ,EVT,123000.5,1");
         for (int round = 0; round < 2000; ++round) {
             QByteArray b = kEventProfile;
             for (int k = 0; k < 1 + int(rng.bounded(6)); ++k) {
                 const qsizetype at = qsizetype(rng.bounded(quint32(b.size())));
                 switch (rng.bounded(3)) {
-                case 0: b[at] = char(rng.bounded(256)); break;
-                case 1: b.remove(at, 1 + qsizetype(rng.bounded(8))); break;
-                default: b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(8)))); break;
+                case 0:
+                    b[at] = char(rng.bounded(256));
+                    break;
+                case 1:
+                    b.remove(at, 1 + qsizetype(rng.bounded(8)));
+                    break;
+                default:
+                    b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(8))));
+                    break;
                 }
             }
             const auto p = parseReceiverProfile(b);

@@ -72,8 +72,20 @@ private:
 QByteArray frame(quint16 id, quint16 week, quint32 ms, const QByteArray &body)
 {
     LeWriter w;
-    w.u1(0xAA).u1(0x44).u1(0xB5).u1(40).u2(id).u2(quint32(body.size())).u1(0).u1(160).u2(week).u4(ms)
-        .u4(0).u1(1).u1(18).u2(10);
+    w.u1(0xAA)
+        .u1(0x44)
+        .u1(0xB5)
+        .u1(40)
+        .u2(id)
+        .u2(quint32(body.size()))
+        .u1(0)
+        .u1(160)
+        .u2(week)
+        .u4(ms)
+        .u4(0)
+        .u1(1)
+        .u1(18)
+        .u2(10);
     QByteArray f = w.bytes() + body;
     LeWriter crc;
     crc.u4(refCrc(f));
@@ -81,12 +93,31 @@ QByteArray frame(quint16 id, quint16 week, quint32 ms, const QByteArray &body)
 }
 
 /// BESTNAVB body from the N4 layout: position part @0..71, velocity part @72..119.
-QByteArray bestNavBody(quint32 posType, double lat, double lon, double hMsl, float und,
-                       double horSpd, double trk)
+QByteArray bestNavBody(
+    quint32 posType, double lat, double lon, double hMsl, float und, double horSpd, double trk)
 {
     LeWriter w;
-    w.u4(0).u4(posType).f8(lat).f8(lon).f8(hMsl).f4(und).u4(61).f4(0.012f).f4(0.015f).f4(0.03f)
-        .text("0", 4).f4(1.0f).f4(0.0f).u1(28).u1(26).u1(0).u1(0).u1(0).u1(1).u1(0x33).u1(0x77);
+    w.u4(0)
+        .u4(posType)
+        .f8(lat)
+        .f8(lon)
+        .f8(hMsl)
+        .f4(und)
+        .u4(61)
+        .f4(0.012f)
+        .f4(0.015f)
+        .f4(0.03f)
+        .text("0", 4)
+        .f4(1.0f)
+        .f4(0.0f)
+        .u1(28)
+        .u1(26)
+        .u1(0)
+        .u1(0)
+        .u1(0)
+        .u1(1)
+        .u1(0x33)
+        .u1(0x77);
     w.u4(0).u4(posType).f4(0.0f).f4(1.0f).f8(horSpd).f8(trk).f8(0.05).f4(0.02f).f4(0.03f);
     return w.bytes();
 }
@@ -107,8 +138,8 @@ class TestUnicoreDecoder : public QObject
 private slots:
     void bestNavBinaryByHand()
     {
-        const QByteArray body = bestNavBody(50, 31.2304567891, 121.4737012345, 10.25, 8.5f, 13.8889,
-                                            45.5);
+        const QByteArray body
+            = bestNavBody(50, 31.2304567891, 121.4737012345, 10.25, 8.5f, 13.8889, 45.5);
         QCOMPARE(body.size(), qsizetype(120)); // the manual's BESTNAVB body length
         const auto m = parseUnicoreBestNavBinary(body);
         QVERIFY(m);
@@ -124,8 +155,8 @@ private slots:
         QByteArray s;
         for (int i = 0; i < 3; ++i)
             s += frame(2118, 2400, 302400000 + 50 * quint32(i),
-                       bestNavBody(i == 2 ? 34 : 50, 31.2304567891 + i * 1e-6, 121.4737012345,
-                                   10.25, 8.5f, 13.8889 - i * 0.1, 45.5));
+                bestNavBody(i == 2 ? 34 : 50, 31.2304567891 + i * 1e-6, 121.4737012345, 10.25, 8.5f,
+                    13.8889 - i * 0.1, 45.5));
         const auto run = decode(s);
         QVERIFY2(run.ok(), qPrintable(run.ok() ? QString() : run.error().toString()));
         QCOMPARE(run->format, QStringLiteral("unicore"));
@@ -147,11 +178,28 @@ private slots:
         // UNIHEADINGB written out byte by byte: SOL_COMPUTED, NARROW_INT, baseline 1.5 m
         // (0x3FC00000), heading 90.0° (0x42B40000), pitch 0, reserved, σ 0.1° (0x3DCCCCCD) twice,
         // station "999", 27/21/21/15 satellites, reserved, ext status 01, masks 03 f3.
-        const QByteArray header = QByteArray::fromHex(
-            "aa44b528" "cc03" "2c00" "00" "a0" "6009" "00420612" "00000000" "01" "12" "0a00");
-        const QByteArray body = QByteArray::fromHex("00000000" "32000000" "0000c03f" "0000b442"
-                                                    "00000000" "00000000" "cdcccc3d" "cdcccc3d"
-                                                    "39393900" "1b15150f" "000103f3");
+        const QByteArray header = QByteArray::fromHex("aa44b528"
+                                                      "cc03"
+                                                      "2c00"
+                                                      "00"
+                                                      "a0"
+                                                      "6009"
+                                                      "00420612"
+                                                      "00000000"
+                                                      "01"
+                                                      "12"
+                                                      "0a00");
+        const QByteArray body = QByteArray::fromHex("00000000"
+                                                    "32000000"
+                                                    "0000c03f"
+                                                    "0000b442"
+                                                    "00000000"
+                                                    "00000000"
+                                                    "cdcccc3d"
+                                                    "cdcccc3d"
+                                                    "39393900"
+                                                    "1b15150f"
+                                                    "000103f3");
         QCOMPARE(header.size(), qsizetype(24));
         QCOMPARE(body.size(), qsizetype(44));
         LeWriter crc;
@@ -159,8 +207,8 @@ private slots:
         const QByteArray hdg = header + body + crc.bytes();
         // With a BESTNAVB of the same epoch (week 2400, 302400.000 s): one epoch, dual-antenna
         // heading 90° beats the 45.5° course over ground.
-        const QByteArray s = frame(2118, 2400, 302400000,
-                                   bestNavBody(50, 31.23, 121.47, 10.0, 8.0f, 10.0, 45.5))
+        const QByteArray s
+            = frame(2118, 2400, 302400000, bestNavBody(50, 31.23, 121.47, 10.0, 8.0f, 10.0, 45.5))
             + hdg;
         const auto run = decode(s, LogFormat::Unicore);
         QVERIFY(run.ok());
@@ -186,8 +234,8 @@ private slots:
         QCOMPARE(ver->firmware, QStringLiteral("R4.10Build15434"));
         QCOMPARE(ver->serial, QStringLiteral("2310415000012-LR23A2225208904"));
         // In a stream: the run carries the identity.
-        const auto run = decode(v + frame(2118, 2326, 378237000,
-                                          bestNavBody(16, 31.23, 121.47, 10.0, 8.0f, 0.0, 0.0)));
+        const auto run = decode(
+            v + frame(2118, 2326, 378237000, bestNavBody(16, 31.23, 121.47, 10.0, 8.0f, 0.0, 0.0)));
         QVERIFY(run.ok());
         QCOMPARE(run->receiver.vendor, QStringLiteral("Unicore"));
         QCOMPARE(run->receiver.model, QStringLiteral("UM982"));
@@ -198,8 +246,11 @@ private slots:
     void versionBinaryByHand()
     {
         LeWriter w;
-        w.u4(18).text("R4.10Build11826", 33).text("HRPT00-S10C-P", 129)
-            .text("2310415000001-MD22B1224962616", 66).text("ff3b1e9611b3b07b", 33)
+        w.u4(18)
+            .text("R4.10Build11826", 33)
+            .text("HRPT00-S10C-P", 129)
+            .text("2310415000001-MD22B1224962616", 66)
+            .text("ff3b1e9611b3b07b", 33)
             .text("2023/11/24", 43);
         QCOMPARE(w.bytes().size(), qsizetype(308));
         const auto ver = parseUnicoreVersionBinary(w.bytes());
@@ -210,8 +261,7 @@ private slots:
         QCOMPARE(ver->compileTime, QStringLiteral("2023/11/24"));
         QVERIFY(!parseUnicoreVersionBinary(w.bytes().first(300)));
         const auto run = decode(frame(37, 2400, 302400000, w.bytes())
-                                + frame(2118, 2400, 302400000,
-                                        bestNavBody(50, 31.23, 121.47, 10.0, 8.0f, 1.0, 2.0)));
+            + frame(2118, 2400, 302400000, bestNavBody(50, 31.23, 121.47, 10.0, 8.0f, 1.0, 2.0)));
         QVERIFY(run.ok());
         QCOMPARE(run->receiver.model, QStringLiteral("UM980"));
         QCOMPARE(run->receiver.vendor, QStringLiteral("Unicore"));
@@ -258,8 +308,8 @@ private slots:
         }
         const double n = double(s.truths.size());
         qInfo("RMS: S %.2f cm, v_a0 %.3f km/h, MFDD %.3f m/s2, t_r %.1f ms, yaw %.3f deg",
-              100 * std::sqrt(s2 / n), std::sqrt(v2 / n), std::sqrt(m2 / n), 1000 * std::sqrt(t2 / n),
-              std::sqrt(y2 / n));
+            100 * std::sqrt(s2 / n), std::sqrt(v2 / n), std::sqrt(m2 / n), 1000 * std::sqrt(t2 / n),
+            std::sqrt(y2 / n));
         QVERIFY(std::sqrt(s2 / n) <= 0.010);
         QVERIFY(std::sqrt(v2 / n) <= 0.03);
         QVERIFY(std::sqrt(m2 / n) <= 0.03);
@@ -272,7 +322,7 @@ private slots:
         QByteArray s;
         for (int i = 0; i < 5; ++i)
             s += frame(2118, 2400, 302400000 + 50 * quint32(i),
-                       bestNavBody(50, 31.23 + i * 1e-6, 121.47, 10.0, 8.0f, 10.0, 45.5));
+                bestNavBody(50, 31.23 + i * 1e-6, 121.47, 10.0, 8.0f, 10.0, 45.5));
         const qsizetype frameBytes = 24 + 120 + 4;
         QCOMPARE(s.size(), 5 * frameBytes);
         const qsizetype damagedAt = 2 * frameBytes; // third frame: one body byte changed
@@ -280,14 +330,15 @@ private slots:
         const qsizetype cutAt = s.size();
         s += frame(2118, 2400, 302400250, bestNavBody(50, 31.23, 121.47, 10.0, 8.0f, 10.0, 45.5))
                  .left(100); // cut mid-body
-        for (const LogFormat f : {LogFormat::Auto, LogFormat::Unicore}) {
+        for (const LogFormat f : { LogFormat::Auto, LogFormat::Unicore }) {
             const auto run = decode(s, f);
             QVERIFY(run.ok());
             QCOMPARE(run->epochs.size(), std::size_t(4));
             QVERIFY(run->rejectedMessages >= 1);
             bool crcAtOffset = false, cutNamed = false;
             for (const Warning &w : run->warnings) {
-                crcAtOffset = crcAtOffset || (w.offset == damagedAt && w.detail.contains(u"Unicore"));
+                crcAtOffset
+                    = crcAtOffset || (w.offset == damagedAt && w.detail.contains(u"Unicore"));
                 cutNamed = cutNamed || w.offset == cutAt;
             }
             QVERIFY2(crcAtOffset, "the damaged frame is reported at its byte offset");
@@ -316,12 +367,19 @@ private slots:
             for (int k = 0; k < 1 + int(rng.bounded(20)); ++k) {
                 const qsizetype at = qsizetype(rng.bounded(quint32(b.size())));
                 switch (rng.bounded(3)) {
-                case 0: b[at] = char(rng.bounded(256)); break;
-                case 1: b.remove(at, 1 + qsizetype(rng.bounded(30))); break;
-                default: b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(30)))); break;
+                case 0:
+                    b[at] = char(rng.bounded(256));
+                    break;
+                case 1:
+                    b.remove(at, 1 + qsizetype(rng.bounded(30)));
+                    break;
+                default:
+                    b.insert(at, b.mid(at, 1 + qsizetype(rng.bounded(30))));
+                    break;
                 }
             }
-            std::unique_ptr<Decoder> d = makeDecoder(round % 2 ? LogFormat::Unicore : LogFormat::Auto);
+            std::unique_ptr<Decoder> d
+                = makeDecoder(round % 2 ? LogFormat::Unicore : LogFormat::Auto);
             for (qsizetype pos = 0; pos < b.size();) {
                 const qsizetype n = std::min<qsizetype>(b.size() - pos, 1 + rng.bounded(300));
                 d->feed(QByteArrayView(b).sliced(pos, n));

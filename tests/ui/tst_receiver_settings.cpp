@@ -17,9 +17,10 @@ using namespace brakelab;
 
 namespace {
 
-const QByteArray kProfile = "{\n  \"name\": \"XYZ brake box\",\n  \"vendor\": \"XYZ Instruments\",\n"
-                            "  \"sentences\": [ { \"tag\": \"$PXYZ,EVT\",\n"
-                            "    \"time\": { \"field\": 2, \"format\": \"hhmmss\" } } ]\n}\n";
+const QByteArray kProfile
+    = "{\n  \"name\": \"XYZ brake box\",\n  \"vendor\": \"XYZ Instruments\",\n"
+      "  \"sentences\": [ { \"tag\": \"$PXYZ,EVT\",\n"
+      "    \"time\": { \"field\": 2, \"format\": \"hhmmss\" } } ]\n}\n";
 
 QString write(const QTemporaryDir &dir, const char *name, const QByteArray &bytes)
 {
@@ -50,7 +51,7 @@ private slots:
         ui::AppSettings s;
         ui::SettingsDialog dlg(s);
         QVERIFY(dlg.importReceiverProfile(write(m_dir, "xyz.json", kProfile)));
-        QCOMPARE(dlg.receiverProfileNames(), QStringList{QStringLiteral("XYZ brake box")});
+        QCOMPARE(dlg.receiverProfileNames(), QStringList { QStringLiteral("XYZ brake box") });
         // Imported again: replaced, not listed twice.
         QVERIFY(dlg.importReceiverProfile(write(m_dir, "xyz.json", kProfile)));
         QCOMPARE(dlg.receiverProfileNames().size(), 1);
@@ -87,12 +88,12 @@ private slots:
         ui::Language::set(lang);
         QByteArray bad = kProfile;
         bad.replace("\"tag\": \"$PXYZ,EVT\",", "\"tag\": \"$PXYZ,EVT\", \"chanel\": 1,");
-        ui::SettingsDialog dlg(ui::AppSettings{});
+        ui::SettingsDialog dlg(ui::AppSettings {});
         QVERIFY(!dlg.importReceiverProfile(write(m_dir, "bad.json", bad)));
         QVERIFY(dlg.receiverProfileNames().isEmpty());
         const QString e = dlg.importError();
         QVERIFY2(e.contains(QStringLiteral("bad.json")) && e.contains(words) && e.contains(u'4'),
-                 qPrintable(e));
+            qPrintable(e));
         if (lang == QLatin1String("zh_CN"))
             QVERIFY2(e.contains(QStringLiteral("行")), qPrintable(e));
         ui::Language::set(QStringLiteral("en"));
