@@ -5,7 +5,6 @@
 #include "core/formats/format_table.h"
 #include "core/formats/receiver_profile.h"
 
-
 #include <QFile>
 
 #include <cmath>
