@@ -177,6 +177,7 @@ int reportCommand(const QStringList &args)
         QStringLiteral("NAME"), QStringLiteral("auto") });
     p.addOption({ QStringLiteral("base"), QStringLiteral("ENU origin (base station)."),
         QStringLiteral("LAT,LON,HEIGHT") });
+    addReceiverProfileOption(p);
     addAntennaOption(p);
     addUncertaintyOptions(p);
     addTriggerOption(p);
@@ -274,6 +275,8 @@ int reportCommand(const QStringList &args)
             return kExitUsage;
         }
     }
+    if (!readReceiverProfileOption(p, session.receiverProfile))
+        return kExitUsage;
     for (const QString &file : files)
         if (!addSource(session, file, *format))
             return kExitInput;
@@ -341,6 +344,7 @@ int verifyCommand(const QStringList &args)
         QStringLiteral("Refute unless the record is sealed by the station key of this fingerprint "
                        "(SHA256:…, as brakelab-cli keygen and the record print it)."),
         QStringLiteral("FINGERPRINT") });
+    addReceiverProfileOption(p); // the profile the record's logs were read with
     int code = kExitOk;
     if (!parse(p, args, code))
         return code;
@@ -421,6 +425,8 @@ int verifyCommand(const QStringList &args)
     Session session;
     session.form = e.form;
     session.settings = e.settings;
+    if (!readReceiverProfileOption(p, session.receiverProfile))
+        return kExitUsage;
     for (std::size_t s = 0; s < e.sources.size(); ++s)
         if (!addSource(session, matched[s], e.sources[s].format))
             return kExitInput;

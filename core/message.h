@@ -237,10 +237,14 @@ enum class MessageCode {
     TriggerThreshold,      ///< [0] the text, [1] its threshold, not a number (decel: not > 0)
     TriggerChannelUnknown, ///< [0] the channel named, [1..] the channels the log has
     TriggerNoCrossing,     ///< [0] the trigger's text, [1] the highest value found (or "")
+    // A receiver profile (core/formats/receiver_profile.h) that does not fit the log; the
+    // error carries the line and byte offset.
+    ProfileUnfitField, ///< [0] sentence tag, [1] field number, [2] what it should hold, [3] text
+    ProfileNoSentence, ///< [0] profile name, [1] its tags
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::TriggerNoCrossing) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::ProfileNoSentence) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

@@ -27,12 +27,13 @@ enum class LogFormat : quint8 {
     Mixed,   ///< NMEA + NovAtel/Unicore + UBX + RTCM3 interleaved (what Auto uses for streams)
     Vbb,     ///< Racelogic VBOX .vbb binary (vbb_decoder.h)
     Sbf,     ///< Septentrio SBF (+ RTCM3), sbf_decoder.h
+    Unicore, ///< Unicore binary AA 44 B5 and ASCII (+ RTCM3), novatel_decoder.h UnicoreDecoder
     // A new format's enumerator goes here, its row in format_table.cpp (docs/decoding.md).
     Count ///< not a format: the number of formats
 };
 inline constexpr int kLogFormatCount = int(LogFormat::Count);
 
-/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed", "vbb", "sbf" (case-insensitive; the rows of
+/// "auto", "csv", "nmea", "ubx", "novatel", "vbo", "mixed", "vbb", "sbf", "unicore" (case-insensitive; the rows of
 /// format_table.cpp); nullopt otherwise.
 std::optional<LogFormat> parseLogFormat(QStringView name);
 QString logFormatName(LogFormat format);
@@ -41,7 +42,7 @@ QString logFormatName(LogFormat format);
 /// "[header]" -> Vbo; "VBB" + version 1 or 2 -> Vbb; anything else -> Mixed (never Auto).
 LogFormat detectLogFormat(QByteArrayView head);
 
-/// Incremental decoder for a stream format (Nmea, Ubx, Novatel, Vbo, Mixed, Vbb, Sbf; Auto = Mixed).
+/// Incremental decoder for a stream format (Nmea, Ubx, Novatel, Vbo, Mixed, Vbb, Sbf, Unicore; Auto = Mixed).
 /// Csv has no incremental decoder: returns nullptr.
 std::unique_ptr<Decoder> makeDecoder(LogFormat format, const DecoderOptions &options = {});
 
@@ -49,6 +50,9 @@ struct ReadOptions {
     LogFormat format = LogFormat::Auto;
     std::optional<GeodeticOrigin> base; ///< CLI --base: user ENU origin
     bool acceptNmeaWithoutChecksum = false;
+    /// A receiver described as data (receiver_profile.h): its sentences are read beside the
+    /// stream formats (not from a run CSV or a VBOX file).
+    std::shared_ptr<const ReceiverProfile> receiverProfile;
     /// Called while a stream format decodes, with the bytes decoded so far and the total
     /// (about every kProgressChunkBytes); returning false cancels: readLogData then returns
     /// ErrorCode::Cancelled. Called on the reading thread.
