@@ -873,6 +873,34 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>at most 2.0 %</source>
         <translation>at most 2.0 %</translation>
     </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>Start of the run</source>
+        <translation>Start of the run</translation>
+    </message>
+    <message>
+        <source>Trigger threshold</source>
+        <translation>Trigger threshold</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>Brake pedal switch (event input)</translation>
+    </message>
+    <message>
+        <source>Channel of the log above</source>
+        <translation>Channel of the log above</translation>
+    </message>
+    <message>
+        <source>Deceleration above</source>
+        <translation>Deceleration above</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
+        <translation>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -1511,10 +1539,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>The log holds fewer than two epochs with time, position and speed.</source>
         <translation>The log holds fewer than two epochs with time, position and speed.</translation>
-    </message>
-    <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
-        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</translation>
     </message>
     <message>
         <source>The recording folder %1 cannot be created.</source>
@@ -2277,6 +2301,62 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>%1 epochs without time, position or speed, or out of time order, were not evaluated.</source>
         <translation>%1 epochs without time, position or speed, or out of time order, were not evaluated.</translation>
+    </message>
+    <message>
+        <source>Deviation</source>
+        <translation>Deviation</translation>
+    </message>
+    <message>
+        <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
+        <translation>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
+        <translation>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</source>
+        <translation>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</source>
+        <translation>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
+        <translation>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</source>
+        <translation>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</source>
+        <translation>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</translation>
+    </message>
+    <message>
+        <source>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</source>
+        <translation>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</translation>
+    </message>
+    <message>
+        <source>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</source>
+        <translation>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</translation>
+    </message>
+    <message>
+        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</translation>
+    </message>
+    <message>
+        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
+        <translation>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</translation>
     </message>
 </context>
 <context>
@@ -3426,6 +3506,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>… and %1 more (brakelab-cli analyze lists them all)</source>
         <translation>… and %1 more (brakelab-cli analyze lists them all)</translation>
     </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>serial number %1</translation>
+    </message>
+    <message>
+        <source>firmware %1</source>
+        <translation>firmware %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>Receiver</source>
+        <translation>Receiver</translation>
+    </message>
+    <message>
+        <source>Not stated in the log</source>
+        <translation>Not stated in the log</translation>
+    </message>
+    <message>
+        <source>Constellations and frequencies used</source>
+        <translation>Constellations and frequencies used</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -3703,6 +3807,58 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>System (%1)</source>
         <translation>System (%1)</translation>
+    </message>
+    <message>
+        <source>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
+        <translation>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>Import…</translation>
+    </message>
+    <message>
+        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</source>
+        <translation>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>Remove</translation>
+    </message>
+    <message>
+        <source>Receivers</source>
+        <translation>Receivers</translation>
+    </message>
+    <message>
+        <source>Import receiver profile</source>
+        <translation>Import receiver profile</translation>
+    </message>
+    <message>
+        <source>Receiver profiles (*.json)</source>
+        <translation>Receiver profiles (*.json)</translation>
+    </message>
+    <message>
+        <source>(a profile this version cannot read)</source>
+        <translation>(a profile this version cannot read)</translation>
+    </message>
+    <message>
+        <source>%1 — sentences %2</source>
+        <translation>%1 — sentences %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>%1 (%2) — sentences %3</source>
+        <translation>%1 (%2) — sentences %3</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

@@ -870,6 +870,34 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>at most 2.0 %</source>
         <translation>不大于 2.0%</translation>
     </message>
+    <message>
+        <source> m/s²</source>
+        <translation> m/s²</translation>
+    </message>
+    <message>
+        <source>Start of the run</source>
+        <translation>制动起始触发</translation>
+    </message>
+    <message>
+        <source>Trigger threshold</source>
+        <translation>触发阈值</translation>
+    </message>
+    <message>
+        <source>Brake pedal switch (event input)</source>
+        <translation>制动踏板开关（事件输入）</translation>
+    </message>
+    <message>
+        <source>Channel of the log above</source>
+        <translation>记录通道超过</translation>
+    </message>
+    <message>
+        <source>Deceleration above</source>
+        <translation>减速度超过</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
+        <translation>GB/T 44415-2024 5.4.2.4 要求将制动踏板开关接入接收机的事件输入端。没有踏板信号的记录，可以用其记录的某个通道（如制动压力）或减速度超过阈值作为制动起始；这样的试验列为偏离，不会判为符合。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -1502,10 +1530,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>The log holds fewer than two epochs with time, position and speed.</source>
         <translation>记录中同时带时间、位置和速度的测量点少于两个。</translation>
-    </message>
-    <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
-        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。</translation>
     </message>
     <message>
         <source>The recording folder %1 cannot be created.</source>
@@ -2268,6 +2292,62 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>%1 epochs without time, position or speed, or out of time order, were not evaluated.</source>
         <translation>%1 个缺少时间、位置或速度，或时间顺序错乱的历元未参与评价。</translation>
+    </message>
+    <message>
+        <source>Deviation</source>
+        <translation>偏离</translation>
+    </message>
+    <message>
+        <source>Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)</source>
+        <translation>由所选触发方式而非制动踏板开关确定制动起始（GB/T 44415-2024 5.4.2.4）</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：减速度超过阈值。这样的试验列为偏离。</translation>
+    </message>
+    <message>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：记录中某个通道超过阈值（%1），或减速度超过阈值。这样的试验列为偏离。</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
+        <translation>无法识别触发方式“%1”：请写成 通道名&gt;阈值 或 decel&gt;阈值（例如 Brake_Pressure_Front&gt;2、decel&gt;3）。</translation>
+    </message>
+    <message>
+        <source>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</source>
+        <translation>触发方式“%1”：阈值“%2”不是数值（减速度阈值须大于 0）。</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</source>
+        <translation>记录中没有触发通道“%1”。记录中的通道：%2。</translation>
+    </message>
+    <message>
+        <source>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
+        <translation>记录中没有触发通道“%1”：该记录没有其他通道，请选择减速度作为触发方式。</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it (highest %2).</source>
+        <translation>触发方式 %1 未找到制动过程：数值在不高于阈值之后从未上升超过阈值（最大值 %2）。</translation>
+    </message>
+    <message>
+        <source>The trigger %1 found no run: the value never rises above the threshold after being at or below it.</source>
+        <translation>触发方式 %1 未找到制动过程：数值在不高于阈值之后从未上升超过阈值。</translation>
+    </message>
+    <message>
+        <source>The receiver profile does not fit this log: field %2 of the %1 sentence should hold the %3, but it holds “%4”.</source>
+        <translation>接收机配置文件与本记录不符：%1 语句的第 %2 个字段应为 %3，实际为“%4”。</translation>
+    </message>
+    <message>
+        <source>The receiver profile “%1” does not fit this log: it holds no %2 sentence.</source>
+        <translation>接收机配置文件“%1”与本记录不符：记录中没有 %2 语句。</translation>
+    </message>
+    <message>
+        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
+        <translation>本次制动的起始由记录通道上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）。</translation>
+    </message>
+    <message>
+        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
+        <translation>本次制动的起始由减速度上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）：t_a0 晚于踩下踏板的时刻。</translation>
     </message>
 </context>
 <context>
@@ -3412,6 +3492,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>… and %1 more (brakelab-cli analyze lists them all)</source>
         <translation>……另有 %1 条（brakelab-cli analyze 可列出全部）</translation>
     </message>
+    <message>
+        <source>serial number %1</source>
+        <translation>序列号 %1</translation>
+    </message>
+    <message>
+        <source>firmware %1</source>
+        <translation>固件 %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>Receiver</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Not stated in the log</source>
+        <translation>记录中未注明</translation>
+    </message>
+    <message>
+        <source>Constellations and frequencies used</source>
+        <translation>使用的卫星系统与频点</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -3689,6 +3793,58 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>System (%1)</source>
         <translation>跟随系统（%1）</translation>
+    </message>
+    <message>
+        <source>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
+        <translation>接收机配置文件说明 BrakeLab 如何读取本站仪器的专有语句：哪个字段是制动踏板事件的时间，以及（可选）位置、速度、航向和定位质量。此处列出的配置文件在打开记录和实时记录时都会使用。</translation>
+    </message>
+    <message>
+        <source>Import…</source>
+        <translation>导入…</translation>
+    </message>
+    <message>
+        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</source>
+        <translation>添加接收机配置文件（JSON 文件，见 docs/receiver-profile.md）；它保存在本站的设置中。</translation>
+    </message>
+    <message>
+        <source>Remove</source>
+        <translation>移除</translation>
+    </message>
+    <message>
+        <source>Receivers</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Import receiver profile</source>
+        <translation>导入接收机配置文件</translation>
+    </message>
+    <message>
+        <source>Receiver profiles (*.json)</source>
+        <translation>接收机配置文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>(a profile this version cannot read)</source>
+        <translation>（本版本无法读取的配置文件）</translation>
+    </message>
+    <message>
+        <source>%1 — sentences %2</source>
+        <translation>%1 — 语句 %2</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>%1 (%2) — sentences %3</source>
+        <translation>%1（%2）— 语句 %3</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>

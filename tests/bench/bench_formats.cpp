@@ -74,6 +74,7 @@ int main(int argc, char *argv[])
     add(QStringLiteral("novatel ascii"), sim::writeNovatelAscii(s.run));
     add(QStringLiteral("ubx"), sim::writeUbx(s.run));
     add(QStringLiteral("sbf"), sim::writeSbf(s.run));
+    add(QStringLiteral("unicore binary"), sim::writeUnicore(s.run));
     for (const char *real : {"racelogic-brakestop-100hz.vbo", "racelogic-brakestop-100hz.vbb",
                              "vbox-hd2-racecar-25hz.vbo"}) {
         const QString p = sharedReal(real);

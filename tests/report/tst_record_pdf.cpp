@@ -1242,6 +1242,9 @@ void TestRecordPdf::receiverNamedInTableA1()
     QVERIFY(ui::RecordPainter(old).writePdf(oldPdf));
     QVERIFY(!squeezed(pdfText(oldPdf)).contains(QStringLiteral("unittype27490")));
     QVERIFY2(cli({ QStringLiteral("verify"), oldPdf, vbb }, &out) == 0, qPrintable(out));
+    ui::Language::set(QStringLiteral("en"));
+}
+
 void TestRecordPdf::triggerRunPrinted_data()
 {
     QTest::addColumn<QString>("lang");
