@@ -3093,6 +3093,13 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Archived test %1 (void)</source>
         <translation>Archived test %1 (void)</translation>
     </message>
+    <message numerus="yes">
+        <source>%n message(s) from reading the logs, listed at the end of the results</source>
+        <translation>
+            <numerusform>%n message from reading the logs, listed at the end of the results</numerusform>
+            <numerusform>%n messages from reading the logs, listed at the end of the results</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

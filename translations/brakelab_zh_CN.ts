@@ -3080,6 +3080,12 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Archived test %1 (void)</source>
         <translation>存档检验 %1（已作废）</translation>
     </message>
+    <message numerus="yes">
+        <source>%n message(s) from reading the logs, listed at the end of the results</source>
+        <translation>
+            <numerusform>读取记录时有 %n 条提示，列在结果末尾</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -442,7 +442,20 @@ void MainWindow::showSessionStatus()
         return; // the load's progress
     m_status->setText(m_session.sources().empty()
                           ? tr("Open a log: File > Open, drag and drop, or the command line.")
-                          : tr("%n run(s) in the session", nullptr, int(m_session.runs().size())));
+                          : sessionSummary());
+}
+
+QString MainWindow::sessionSummary() const
+{
+    QString text = tr("%n run(s) in the session", nullptr, int(m_session.runs().size()));
+    std::size_t warnings = 0;
+    for (const core::SessionSource &s : m_session.sources())
+        warnings += s.log.warnings.size();
+    if (warnings > 0)
+        text += QStringLiteral("  ·  ")
+            + tr("%n message(s) from reading the logs, listed at the end of the results", nullptr,
+                 int(warnings));
+    return text;
 }
 
 void MainWindow::changeEvent(QEvent *event)
@@ -669,7 +682,7 @@ void MainWindow::startNext()
         m_running.reset();
         m_progress->hide();
         m_cancel->hide();
-        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size()))
+        m_status->setText(sessionSummary()
             + (m_loadNotices.isEmpty() ? QString() : QStringLiteral("  ·  ") + m_loadNotices.join(u' ')));
         m_loadNotices.clear();
         if (!m_batchErrors.isEmpty()) {
@@ -863,7 +876,7 @@ void MainWindow::addLiveRun(const live::LiveRun &run)
     if (!m_session.sources().back().analysis.runs.empty())
         selectRun(m_runModel->rowOf({index, 0}));
     if (!isLoading())
-        m_status->setText(tr("%n run(s) in the session", nullptr, int(m_session.runs().size())));
+        m_status->setText(sessionSummary());
     statusBar()->showMessage(tr("Live run %1 evaluated and added to the session")
                                  .arg(run.index + 1),
                              10000);

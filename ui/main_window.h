@@ -203,6 +203,8 @@ private:
     void updateTitle();
     /// The status bar's note of the session (its runs, or how to open a log) unless loading.
     void showSessionStatus();
+    /// "3 runs in the session", and how many messages reading the logs gave, if any.
+    QString sessionSummary() const;
     void updateLiveLayout();
     void reportError(const QString &title, const QString &text);
     /// Asks through the unsaved asker (or a message box).

@@ -27,6 +27,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -313,12 +314,18 @@ private slots:
         lines.insert(120, QByteArray("~~~~ line noise ~~~~\r"));
         const QString path = writeFile(m_dir.filePath(QStringLiteral("damaged.nmea")), lines.join('\n'));
         QVERIFY(!path.isEmpty());
-        for (const QString lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
+        for (const QString &lang : {QStringLiteral("en"), QStringLiteral("zh_CN")}) {
             ui::Language::set(lang);
             MainWindow w;
             QSignalSpy spy(&w, &MainWindow::loadingFinished);
             w.openFiles({path});
             QVERIFY(spy.count() > 0 || spy.wait(30000));
+            QString status;
+            for (QLabel *l : w.statusBar()->findChildren<QLabel *>())
+                status += l->text();
+            QVERIFY2(status.contains(lang == QLatin1String("en") ? QStringLiteral("3 messages from reading the logs")
+                                                                 : QStringLiteral("读取记录时有 3 条提示")),
+                     qPrintable(status));
             const QStringList texts = w.resultsView()->decodingTexts();
             QVERIFY2(texts.size() >= 3, qPrintable(texts.join(u'\n')));
             const QString all = texts.join(u'\n');
