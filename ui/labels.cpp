@@ -297,26 +297,30 @@ QString Labels::errorText(core::ErrorCode code)
     return tr("No braking run could be evaluated in this file.");
 }
 
+namespace {
+/// An error's or a warning's text with its place in the file (a line, else a byte offset): the
+/// message code worded in the interface's language, or the core's English without a code.
+template <class Finding>
+QString placed(const Finding &f)
+{
+    const QString what = f.message == core::MessageCode::None ? f.detail
+                                                               : Labels::message(f.message, f.args);
+    if (f.line >= 0)
+        return Labels::tr("Line %1: %2").arg(f.line).arg(what);
+    if (f.offset >= 0)
+        return Labels::tr("Byte offset %1: %2").arg(f.offset).arg(what);
+    return what;
+}
+} // namespace
+
 QString Labels::warningDetail(const core::Warning &w)
 {
-    const QString what = w.message == core::MessageCode::None ? w.detail
-                                                               : message(w.message, w.args);
-    if (w.line >= 0)
-        return tr("Line %1: %2").arg(w.line).arg(what);
-    if (w.offset >= 0)
-        return tr("Byte offset %1: %2").arg(w.offset).arg(what);
-    return what;
+    return placed(w);
 }
 
 QString Labels::errorDetail(const core::Error &e)
 {
-    const QString what = e.message == core::MessageCode::None ? e.detail
-                                                               : message(e.message, e.args);
-    if (e.line >= 0)
-        return tr("Line %1: %2").arg(e.line).arg(what);
-    if (e.offset >= 0)
-        return tr("Byte offset %1: %2").arg(e.offset).arg(what);
-    return what;
+    return placed(e);
 }
 
 namespace {
