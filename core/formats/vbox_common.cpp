@@ -94,7 +94,7 @@ ReceiverIdentity identityFromVbbHeader(const QString &unitType, const QString &s
     ReceiverIdentity id;
     id.vendor = QStringLiteral("Racelogic");
     if (!unitType.trimmed().isEmpty())
-        id.model = QStringLiteral("unit type %1").arg(unitType.trimmed());
+        id.model = QStringLiteral("VBOX %1").arg(unitType.trimmed()); // a name in every language
     id.serial = serialNumber.trimmed();
     QString firmware, engine;
     for (const auto &[name, value] : versions) {

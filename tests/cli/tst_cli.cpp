@@ -91,7 +91,7 @@ private slots:
         QCOMPARE(a.code, 0);
         const QJsonObject rx = QJsonDocument::fromJson(a.out)[QLatin1String("receiver")].toObject();
         QCOMPARE(rx.value(QLatin1String("vendor")).toString(), QStringLiteral("Racelogic"));
-        QCOMPARE(rx.value(QLatin1String("model")).toString(), QStringLiteral("unit type 27490"));
+        QCOMPARE(rx.value(QLatin1String("model")).toString(), QStringLiteral("VBOX 27490"));
         QCOMPARE(rx.value(QLatin1String("serial")).toString(), QStringLiteral("12411"));
         QCOMPARE(rx.value(QLatin1String("firmware")).toString(),
                  QStringLiteral("00.00 build 0543 / GNSS 5.5.2+2306270006"));

@@ -269,7 +269,7 @@ void TstReceiverIdentity::realVbb()
     // Header dictionary (strings of the file): UnitType 27490, SerialNumber 12411,
     // "PPC Version" "00.00 build 0543", "GNSS Version" " 5.5.2+2306270006".
     QCOMPARE(r->receiver.vendor, QStringLiteral("Racelogic"));
-    QCOMPARE(r->receiver.model, QStringLiteral("unit type 27490"));
+    QCOMPARE(r->receiver.model, QStringLiteral("VBOX 27490"));
     QCOMPARE(r->receiver.serial, QStringLiteral("12411"));
     QCOMPARE(r->receiver.firmware, QStringLiteral("00.00 build 0543 / GNSS 5.5.2+2306270006"));
     QVERIFY(r->receiver.constellations.isEmpty());

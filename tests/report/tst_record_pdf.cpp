@@ -1224,8 +1224,8 @@ void TestRecordPdf::receiverNamedInTableA1()
              0);
     const QString page1 = squeezed(pdfText(pdf).split(u'\f', Qt::SkipEmptyParts).value(0));
     const QString row = zh
-        ? QStringLiteral("检测仪器（GNSS接收机）Racelogicunittype27490，序列号12411，固件00.00build0543/GNSS5.5.2+2306270006")
-        : QStringLiteral("Testinstrument(GNSSreceiver)Racelogicunittype27490,serialnumber12411,firmware00.00build0543/GNSS5.5.2+2306270006");
+        ? QStringLiteral("检测仪器（GNSS接收机）RacelogicVBOX27490，序列号12411，固件00.00build0543/GNSS5.5.2+2306270006")
+        : QStringLiteral("Testinstrument(GNSSreceiver)RacelogicVBOX27490,serialnumber12411,firmware00.00build0543/GNSS5.5.2+2306270006");
     QVERIFY2(page1.contains(row), qPrintable(page1));
     QVERIFY2(cli({ QStringLiteral("verify"), pdf, vbb }, &out) == 0, qPrintable(out));
 
@@ -1240,7 +1240,7 @@ void TestRecordPdf::receiverNamedInTableA1()
     QVERIFY(!old.toJson().contains(QLatin1String("layout")));
     const QString oldPdf = m_dir.filePath(QStringLiteral("vbb-layout1-%1.pdf").arg(lang));
     QVERIFY(ui::RecordPainter(old).writePdf(oldPdf));
-    QVERIFY(!squeezed(pdfText(oldPdf)).contains(QStringLiteral("unittype27490")));
+    QVERIFY(!squeezed(pdfText(oldPdf)).contains(QStringLiteral("VBOX27490")));
     QVERIFY2(cli({ QStringLiteral("verify"), oldPdf, vbb }, &out) == 0, qPrintable(out));
     ui::Language::set(QStringLiteral("en"));
 }
@@ -1279,6 +1279,7 @@ void TestRecordPdf::triggerRunPrinted()
     QVERIFY(text.contains(zh ? QStringLiteral("偏离") : QStringLiteral("Deviation")));
     ui::Language::set(QStringLiteral("en"));
 }
+
 
 QTEST_MAIN(TestRecordPdf)
 #include "tst_record_pdf.moc"

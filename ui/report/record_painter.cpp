@@ -455,8 +455,17 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
               .arg(src.name)
               .arg(run.ref.run + 1)
               .arg(pedal);
-    c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
-    y += 7.0;
+    if (m_record.layout >= 2 && !m_record.legacyLayout) {
+        // A long file name wraps the line: it takes the height it needs below the title (a
+        // record of layout 1 drew it in 5 mm centred on its middle, the first line of two
+        // over the title).
+        const double h = std::max(5.0, c.textHeight(c.w, runLine, c.font(8)) + 0.5);
+        c.text(0, y, c.w, h, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
+        y += h + 2.0;
+    } else {
+        c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
+        y += 7.0;
+    }
     // The record of an amended test says on its first page which record it replaces and why
     // (ISO/IEC 17025 7.8.8).
     if (m_record.amendment && c.page == 1) {
