@@ -442,7 +442,7 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
                     QString::fromLatin1(star > 0 ? line.sliced(star) : QByteArrayView()) },
                 frame.line, frame.offset);
             ++ctx.rejected;
-            ctx.warn(frame.line, frame.offset, e.detail);
+            ctx.warn(Warning{frame.line, frame.offset, e.detail, e.message, e.args});
             if (!st.firstUnfit)
                 st.firstUnfit = e;
             return;
@@ -637,7 +637,7 @@ void handleProfileFrame(const Frame &frame, const ProfileSentence &s, DecodeCont
             { s.tag, QString::number(u.index), QLatin1String(u.role), text }, frame.line,
             frame.offset);
         ++ctx.rejected;
-        ctx.warn(frame.line, frame.offset, e.detail);
+        ctx.warn(Warning{frame.line, frame.offset, e.detail, e.message, e.args});
         if (!st.firstUnfit)
             st.firstUnfit = e;
         return;

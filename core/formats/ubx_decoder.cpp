@@ -427,14 +427,15 @@ void handleMonVer(const Frame &frame, QByteArrayView payload, DecodeContext &ctx
 {
     const std::optional<UbxMonVer> m = parseUbxMonVer(payload);
     if (!m) {
-        ctx.reject(frame, QStringLiteral("MON-VER of %1 bytes is not 40 + 30 N").arg(payload.size()));
+        ctx.reject(frame, MessageCode::RejectWrongLength,
+                   {QStringLiteral("MON-VER"), QString::number(payload.size()), QStringLiteral("40 + 30 N")});
         return;
     }
     ReceiverIdentity id;
     id.vendor = QStringLiteral("u-blox");
     id.model = m->extension(QLatin1StringView("MOD"));
     if (id.model.isEmpty() && !m->hwVersion.isEmpty())
-        id.model = QStringLiteral("hardware %1").arg(m->hwVersion);
+        id.model = m->hwVersion; // the hardware version: a name in every language
     id.firmware = m->extension(QLatin1StringView("FWVER"));
     if (id.firmware.isEmpty())
         id.firmware = m->swVersion;
@@ -447,7 +448,8 @@ void handleSecUniqid(const Frame &frame, QByteArrayView payload, DecodeContext &
 {
     const qsizetype idBytes = payload.size() - 4;
     if (payload.size() < 1 || (idBytes != 5 && idBytes != 6)) {
-        ctx.reject(frame, QStringLiteral("SEC-UNIQID of %1 bytes").arg(payload.size()));
+        ctx.reject(frame, MessageCode::RejectWrongLength,
+                   {QStringLiteral("SEC-UNIQID"), QString::number(payload.size()), QStringLiteral("9 / 10")});
         return;
     }
     if (ctx.receiver.serial.isEmpty())
@@ -461,10 +463,9 @@ void handleNavSatSig(const Frame &frame, QByteArrayView payload, DecodeContext &
 {
     const qsizetype each = sig ? 16 : 12;
     if (payload.size() < 8 || payload.size() != 8 + each * quint8(payload[5])) {
-        ctx.reject(frame, QStringLiteral("%1 of %2 bytes does not hold its %3 entries")
-                              .arg(QLatin1StringView(sig ? "NAV-SIG" : "NAV-SAT"))
-                              .arg(payload.size())
-                              .arg(payload.size() >= 6 ? quint8(payload[5]) : 0));
+        ctx.reject(frame, MessageCode::RejectWrongLength,
+                   {QLatin1String(sig ? "NAV-SIG" : "NAV-SAT"), QString::number(payload.size()),
+                    QString::number(8 + each * (payload.size() >= 6 ? quint8(payload[5]) : 0))});
         return;
     }
     const auto *p = reinterpret_cast<const quint8 *>(payload.data());

@@ -173,7 +173,7 @@ void TstReceiverIdentity::ubxMonVerAndSignals()
     const QByteArray m8 = text("ROM CORE 3.01 (107888)", 30) + text("00080000", 10);
     const Result<RecordedRun> r8 = decodeBytes(ubxFrame(0x0A, 0x04, m8) + sim::writeUbx(truth));
     QVERIFY(r8);
-    QCOMPARE(r8->receiver.model, QStringLiteral("hardware 00080000"));
+    QCOMPARE(r8->receiver.model, QStringLiteral("00080000")); // no MOD=: the hardware version
     QCOMPARE(r8->receiver.firmware, QStringLiteral("ROM CORE 3.01 (107888)"));
     QVERIFY(r8->receiver.serial.isEmpty());
     // A MON-VER whose length is not 40 + 30 N is rejected, not read.
@@ -182,6 +182,10 @@ void TstReceiverIdentity::ubxMonVerAndSignals()
     QVERIFY(bad);
     QCOMPARE(bad->rejectedMessages, 1);
     QVERIFY(bad->receiver.vendor.isEmpty());
+    // ... with a coded warning that the application words in its language.
+    QVERIFY(std::any_of(bad->warnings.begin(), bad->warnings.end(), [](const Warning &w) {
+        return w.message == MessageCode::RejectWrongLength && w.args.value(1) == QLatin1String("MON-VER");
+    }));
 }
 
 void TstReceiverIdentity::ubxNavSatOnlyUsed()
