@@ -10,6 +10,7 @@
 #include "core/formats/unicore_messages.h"
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
+#include "tests/accuracy_support.h"
 
 #include <QRandomGenerator>
 #include <QtTest>
@@ -285,36 +286,7 @@ private slots:
         QCOMPARE(run->format, QStringLiteral("unicore"));
         QCOMPARE(run->rejectedMessages, 0);
         QCOMPARE(run->receiver.model, QStringLiteral("UM982"));
-        TestConditions cond;
-        cond.mfddSpecMps2 = 6.2;
-        cond.nominalSpeedMps = 50 / 3.6;
-        cond.vehicleLengthM = 4.6;
-        cond.vehicleWidthM = 1.8;
-        cond.laneWidthM = 2.5;
-        const Result<LogAnalysis> a = analyzeLog(*run, cond);
-        QVERIFY(a.ok());
-        QCOMPARE(a->runs.size(), s.truths.size());
-        double s2 = 0, v2 = 0, m2 = 0, t2 = 0, y2 = 0;
-        for (std::size_t i = 0; i < s.truths.size(); ++i) {
-            const sim::RunTruth &t = s.truths[i];
-            const BrakeRunResult &r = a->runs[i];
-            QVERIFY2(r.valid, qPrintable(r.notes.join(u';')));
-            QVERIFY(std::abs(r.pedalTimeS - t.pedalTimeS) < 1e-6);
-            s2 += std::pow(r.brakingDistanceM - t.brakingDistanceM, 2);
-            v2 += std::pow((r.vA0Mps - t.vA0Mps) * 3.6, 2);
-            m2 += std::pow(r.mfddMps2 - t.mfddMps2, 2);
-            t2 += std::pow(r.coordinationTimeS - t.coordinationTimeS(0.75 * cond.mfddSpecMps2), 2);
-            y2 += std::pow(r.yawDeg - t.yawDeg, 2);
-        }
-        const double n = double(s.truths.size());
-        qInfo("RMS: S %.2f cm, v_a0 %.3f km/h, MFDD %.3f m/s2, t_r %.1f ms, yaw %.3f deg",
-            100 * std::sqrt(s2 / n), std::sqrt(v2 / n), std::sqrt(m2 / n), 1000 * std::sqrt(t2 / n),
-            std::sqrt(y2 / n));
-        QVERIFY(std::sqrt(s2 / n) <= 0.010);
-        QVERIFY(std::sqrt(v2 / n) <= 0.03);
-        QVERIFY(std::sqrt(m2 / n) <= 0.03);
-        QVERIFY(std::sqrt(t2 / n) <= 0.010);
-        QVERIFY(std::sqrt(y2 / n) <= 0.05);
+        brakelab::test::verifyAccuracyGoals(*run, s);
     }
 
     void brokenAndTruncatedStream()
