@@ -437,6 +437,23 @@ QString messageText(MessageCode code, const QStringList &a)
     case MessageCode::ProfileNoSentence:
         return QStringLiteral("receiver profile '%1': the log holds no %2 sentence")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyNotDate:
+        return QStringLiteral("%1 is not a date YYYY-MM-DD").arg(arg(a, 0));
+    case MessageCode::KeyMissing:
+        return QStringLiteral("%1: the key '%2' is missing").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyTooLong:
+        return QStringLiteral("%1 is longer than %2 characters").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::RegisterNotJson:
+        return QStringLiteral("not an instrument register: %1").arg(arg(a, 0));
+    case MessageCode::RegisterNoList:
+        return QStringLiteral("not an instrument register: no object with an \"instruments\" "
+                              "list");
+    case MessageCode::RegisterTooMany:
+        return QStringLiteral("the instrument register holds more than %1 instruments")
+            .arg(arg(a, 0));
+    case MessageCode::RegisterDuplicateSerial:
+        return QStringLiteral("two instruments in service have the serial number %1")
+            .arg(arg(a, 0));
     case MessageCode::EpochsWithoutHeight:
         return QStringLiteral("no height: %2 of %1 epochs have a time, a horizontal position and "
                               "a speed, but none has a height. BrakeLab can still convert the "

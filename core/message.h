@@ -241,10 +241,18 @@ enum class MessageCode {
     // error carries the line and byte offset.
     ProfileUnfitField, ///< [0] sentence tag, [1] field number, [2] what it should hold, [3] text
     ProfileNoSentence, ///< [0] profile name, [1] its tags
+    // The instrument register and the preparation answers (core/model/instruments.h).
+    KeyNotDate, ///< [0] key: not a date YYYY-MM-DD
+    KeyMissing, ///< [0] the object, [1] the key it must have
+    KeyTooLong, ///< [0] key, [1] the most characters
+    RegisterNotJson, ///< [0] the JSON parser's words (the error carries the byte offset)
+    RegisterNoList, ///< the file holds no object with an "instruments" list
+    RegisterTooMany, ///< [0] the most instruments
+    RegisterDuplicateSerial, ///< [0] serial held by two instruments in service
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::ProfileNoSentence) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::RegisterDuplicateSerial) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

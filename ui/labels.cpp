@@ -79,6 +79,8 @@ QString Labels::status(core::CheckStatus s)
         return tr("Conditional fail");
     case core::CheckStatus::Deviation:
         return tr("Deviation");
+    case core::CheckStatus::NotRecorded:
+        return tr("Not recorded");
     case core::CheckStatus::NotEvaluable:
         break;
     }
@@ -273,6 +275,7 @@ QString Labels::runStatus(const core::BrakeRunResult &r)
         return tr("Conditional fail");
     case core::CheckStatus::NotEvaluable:
     case core::CheckStatus::Deviation: // a check's status, never a run's
+    case core::CheckStatus::NotRecorded:
         break;
     }
     return tr("Not judged");
@@ -909,6 +912,20 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::ProfileNoSentence:
         return tr("The receiver profile “%1” does not fit this log: it holds no %2 sentence.")
             .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyNotDate:
+        return tr("%1 is not a date of the form YYYY-MM-DD.").arg(arg(a, 0));
+    case MessageCode::KeyMissing:
+        return tr("%1 lacks the entry “%2”.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::KeyTooLong:
+        return tr("%1 is longer than %2 characters.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::RegisterNotJson:
+        return tr("This file is not an instrument register: %1").arg(arg(a, 0));
+    case MessageCode::RegisterNoList:
+        return tr("This file is not an instrument register: it has no list “instruments”.");
+    case MessageCode::RegisterTooMany:
+        return tr("The instrument register holds more than %1 instruments.").arg(arg(a, 0));
+    case MessageCode::RegisterDuplicateSerial:
+        return tr("Two instruments in service have the serial number %1.").arg(arg(a, 0));
     }
     return QString();
 }

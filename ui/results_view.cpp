@@ -35,6 +35,8 @@ QColor statusColor(core::CheckStatus s)
         return QColor(0xb3, 0x4d, 0x00);
     case core::CheckStatus::Deviation:
         return QColor(0x8a, 0x4b, 0x9e); // violet: replaced by the operator's choice, not failed
+    case core::CheckStatus::NotRecorded:
+        return QColor(0x1f, 0x5f, 0x9e); // blue: the station has not recorded it, not failed
     case core::CheckStatus::NotEvaluable:
         break;
     }

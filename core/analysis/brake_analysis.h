@@ -5,6 +5,7 @@
 #include "core/analysis/note.h"
 #include "core/analysis/run_trigger.h"
 #include "core/analysis/uncertainty.h"
+#include "core/model/instruments.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
 
@@ -24,8 +25,12 @@ enum class FilterMode {
 /// The status of a check or a verdict. The conditional ones are verdicts under the guarded
 /// decision rule whose coverage interval contains the limit (ILAC-G8:09/2019 4.2.2). Deviation:
 /// the requirement was replaced by something else the operator chose (check "pedal_event" of a
-/// run started by a trigger, run_trigger.h); never a pass.
-enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail, Deviation };
+/// run started by a trigger, run_trigger.h); never a pass. NotRecorded: what the check needs was
+/// not recorded (no instrument register, a preparation item not answered): listed as the
+/// deviation "not_recorded", never a pass, but the run stays valid (nothing fails that could
+/// not be known).
+enum class CheckStatus { Pass, Fail, NotEvaluable, ConditionalPass, ConditionalFail, Deviation,
+                         NotRecorded };
 
 /// One validity check of a run (test conditions of GB/T 44415 clauses 5 and 6, ISO 15037-2 6.2).
 struct CheckResult {
@@ -37,6 +42,21 @@ struct CheckResult {
     QString unit;     ///< unit of measured/limit as stored (SI): "Hz", "m/s^2", "deg/s", ...
     QString detail;   ///< English explanation when failed or not evaluable: noteText(reason)
     Note reason;      ///< the same explanation as a code, for translation
+};
+
+/// The instruments and the preparation of a test (ISO/IEC 17025 6.4, 7.5; GB/T 44415-2024 5.4,
+/// clause 6, 5.2.1, 5.2.3): what the checks instrument_calibration, instrument_accuracy,
+/// gnss_signals, pedal_device and preparation judge (core/analysis/station_checks.h).
+struct StationSetup {
+    /// The station's register (`--instruments`, the archive's); none: the instruments are not
+    /// recorded.
+    std::optional<InstrumentRegister> instruments;
+    QString receiverSerial; ///< `--receiver-serial`: when the log names no serial of the register
+    QString pedalSerial;    ///< `--pedal-serial`: when the register has more than one pedal device
+    /// The day the certificates are judged on: the form's test date; invalid: the log's first
+    /// epoch's UTC date (absolute-time logs), else not known.
+    QDate testDate;
+    PreparationRecord preparation; ///< the answers of the form or META.json "preparation"
 };
 
 /// Test conditions of GB/T 44415 Table A.1 that enter the evaluation, SI. NaN means "not given":
@@ -64,6 +84,8 @@ struct TestConditions {
     /// What starts the runs: the pedal event of 5.4.2.4 by default; a channel or the deceleration
     /// crossing a threshold (`--trigger`, the form) makes every run a deviation.
     RunTrigger trigger;
+    /// The instruments and preparation of the test (checks of station_checks.h).
+    StationSetup station;
 };
 
 /// One GB 7258 verdict.
@@ -177,6 +199,12 @@ struct LogAnalysis {
     std::vector<InterruptedRun> interrupted; ///< runs cut by a lost receiver link, not evaluated
     std::vector<Warning> warnings; ///< ignored pedal events, skipped epochs, ...
     double nominalRateHz = kNaN;
+    /// The instruments the log was measured with (TestConditions::station resolved for this
+    /// log's receiver); registerGiven false: no register.
+    RunInstruments instruments;
+    /// The uncertainty budget's maximum errors came from the receiver's (and pedal device's)
+    /// certificate, not from the defaults of Table 1 (docs/uncertainty.md).
+    bool budgetFromCertificate = false;
 };
 
 /// Evaluates every braking run of a log (GB/T 44415-2024 clause 7). Fails only when there is

@@ -9,6 +9,7 @@
 #include "core/model/gnss_epoch.h"
 
 #include <QString>
+#include <QStringList>
 
 #include <array>
 
@@ -83,6 +84,9 @@ inline constexpr int kNoteCodeCount = int(NoteCode::TriggerDeceleration) + 1;
 struct Note {
     NoteCode code = NoteCode::None;
     std::array<double, 2> values{kNaN, kNaN};
+    /// What the note names beside its numbers (a serial, a certificate, preparation item ids),
+    /// listed per code; not translated.
+    QStringList names = {};
 
     bool isEmpty() const { return code == NoteCode::None; }
 };

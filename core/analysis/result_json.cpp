@@ -30,6 +30,8 @@ QString checkStatusKey(CheckStatus s)
         return QStringLiteral("conditional_fail");
     case CheckStatus::Deviation:
         return QStringLiteral("deviation");
+    case CheckStatus::NotRecorded:
+        return QStringLiteral("not_recorded");
     case CheckStatus::NotEvaluable:
         break;
     }

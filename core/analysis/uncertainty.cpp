@@ -2167,7 +2167,8 @@ void applyDecisionRule(BrakeRunResult &r, DecisionRule rule)
                 case CheckStatus::ConditionalFail: return 2;
                 case CheckStatus::Fail: return 1;
                 case CheckStatus::NotEvaluable:
-                case CheckStatus::Deviation: break;
+                case CheckStatus::Deviation:
+                case CheckStatus::NotRecorded: break;
                 }
                 return 0;
             };

@@ -71,6 +71,9 @@ struct NoiseModel {
 struct UncertaintyOptions {
     UncertaintyMethod method = UncertaintyMethod::Gum;
     UncertaintyBudget budget;
+    /// The budget was given (`--budget`, a budget of the settings other than the defaults): the
+    /// certificates of the register do not replace its maximum errors.
+    bool budgetGiven = false;
     DecisionRule rule = DecisionRule::Simple;
     /// Monte Carlo trials: 0 = adaptive (GUM-S1 7.9, blocks of 10 000, at least two), else this
     /// fixed number.

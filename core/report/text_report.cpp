@@ -54,6 +54,8 @@ QString statusWord(CheckStatus s)
         return QStringLiteral("cond. FAIL");
     case CheckStatus::Deviation:
         return QStringLiteral("DEVIATION");
+    case CheckStatus::NotRecorded:
+        return QStringLiteral("not recorded");
     case CheckStatus::NotEvaluable:
         break;
     }

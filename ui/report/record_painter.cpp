@@ -302,6 +302,7 @@ namespace {
         case core::CheckStatus::ConditionalPass: return QColor(0x8a, 0x6d, 0x00);
         case core::CheckStatus::ConditionalFail: return QColor(0xb3, 0x4d, 0x00);
         case core::CheckStatus::Deviation: return QColor(0x8a, 0x4b, 0x9e);
+        case core::CheckStatus::NotRecorded: return QColor(0x1f, 0x5f, 0x9e);
         case core::CheckStatus::NotEvaluable: break;
         }
         return QColor(0x55, 0x55, 0x55);

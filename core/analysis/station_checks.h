@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+
+// The checks of a test's instruments and preparation (ISO/IEC 17025 6.4; GB/T 44415-2024
+// 5.4.1.1, 5.4.1.5 Table 1, 5.4.2.1-5.4.2.3, clause 6, 5.2.1, 5.2.3), judged once per log from
+// the station's register, the recording's receiver identity and the form's answers. They are
+// independent of the run's figures; analyzeLog adds them to every run's checks.
+
+#include "core/analysis/brake_analysis.h"
+
+namespace brakelab::core {
+
+/// The instruments of a log: `setup`'s register resolved for the receiver the log names, judged
+/// on `setup.testDate` or, when that is not given, on `logDate`.
+RunInstruments runInstruments(const StationSetup &setup, const ReceiverIdentity &recorded,
+                              const QDate &logDate);
+
+/// The checks "instrument_calibration", "instrument_accuracy", "gnss_signals", "pedal_device"
+/// and "preparation", in that order. Without a register the instrument checks are NotRecorded;
+/// an unanswered preparation item makes "preparation" NotRecorded, one answered "no" Fail.
+std::vector<CheckResult> stationChecks(const RunInstruments &instruments,
+                                       const ReceiverIdentity &recorded,
+                                       const PreparationRecord &preparation);
+
+} // namespace brakelab::core
