@@ -107,7 +107,8 @@ bool InspectionForm::operator==(const InspectionForm &o) const
         && presetId == o.presetId && brakeSystem == o.brakeSystem
         && operatorName == o.operatorName && same(transverseSlope, o.transverseSlope)
         && antennaForwardM == o.antennaForwardM && antennaLeftM == o.antennaLeftM
-        && heavyVehicle == o.heavyVehicle && trigger == o.trigger;
+        && heavyVehicle == o.heavyVehicle && trigger == o.trigger
+        && preparation == o.preparation;
 }
 
 // ---- Session ---------------------------------------------------------------------------------
@@ -163,8 +164,14 @@ TestConditions Session::conditions() const
     c.antennaForwardM = form.antennaForwardM;
     c.antennaLeftM = form.antennaLeftM;
     c.trigger = form.trigger;
+    c.station.instruments = instruments;
+    c.station.receiverSerial = receiverSerial;
+    c.station.pedalSerial = pedalSerial;
+    c.station.testDate = form.testTime.isValid() ? form.testTime.date() : QDate();
+    c.station.preparation = form.preparation;
     c.uncertainty.method = settings.uncertaintyMethod;
     c.uncertainty.budget = settings.budget;
+    c.uncertainty.budgetGiven = !(settings.budget == UncertaintyBudget{});
     c.uncertainty.rule = settings.decisionRule;
     c.uncertainty.trials = settings.monteCarloTrials;
     // A form with no environment field filled in is "not recorded" (one deviation, as analyze

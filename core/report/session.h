@@ -53,6 +53,9 @@ struct InspectionForm {
     /// What starts the runs: the pedal event of 5.4.2.4 (default), or a logged channel or the
     /// deceleration crossing a threshold (`--trigger`; every such run is a deviation).
     RunTrigger trigger;
+    /// The preparation of GB/T 44415-2024 clause 6 and the site of 5.2.1 / 5.2.3, as answered
+    /// (META.json and the session file's "preparation"; core/model/instruments.h).
+    PreparationRecord preparation;
 
     /// Field by field; two NaN ("not given") values compare equal.
     bool operator==(const InspectionForm &other) const;
@@ -115,6 +118,11 @@ public:
     /// The receiver profile the logs are read with (`--receiver-profile`, the station's imported
     /// profiles); not saved with the session: the station's Preferences give it again.
     std::shared_ptr<const formats::ReceiverProfile> receiverProfile;
+    /// The station's instrument register (`--instruments`, the archive's, Preferences >
+    /// Instruments) and the serials that choose from it; not saved with the session: the record
+    /// keeps the instruments it was issued with.
+    std::optional<InstrumentRegister> instruments;
+    QString receiverSerial, pedalSerial;
 
     const std::vector<SessionSource> &sources() const { return m_sources; }
     /// Appends a decoded log (its analysis is recomputed by evaluate()).
