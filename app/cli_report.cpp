@@ -425,6 +425,10 @@ int verifyCommand(const QStringList &args)
     Session session;
     session.form = e.form;
     session.settings = e.settings;
+    // The instruments as the record names them (layout 3), not today's register.
+    session.instruments = e.instruments;
+    session.receiverSerial = e.receiverSerial;
+    session.pedalSerial = e.pedalSerial;
     if (!readReceiverProfileOption(p, session.receiverProfile))
         return kExitUsage;
     for (std::size_t s = 0; s < e.sources.size(); ++s)
@@ -432,7 +436,8 @@ int verifyCommand(const QStringList &args)
             return kExitInput;
     session.evaluate();
     ui::Language::set(e.language);
-    InspectionRecord record = buildInspectionRecord(session, e.meta, e.language, e.created);
+    InspectionRecord record
+        = buildInspectionRecord(session, e.meta, e.language, e.created, e.layout);
     const QString diff = firstResultsDifference(e.results, record.resultsJson());
     if (!diff.isEmpty())
         return refute(diff);

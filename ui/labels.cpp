@@ -48,6 +48,16 @@ QString Labels::checkName(const QString &id)
         return tr("Yaw rate steadiness before the pedal");
     if (id == QLatin1String("speed_halves"))
         return tr("Mean speed of the two halves before the pedal");
+    if (id == QLatin1String("instrument_calibration"))
+        return tr("Instruments calibrated on the test date");
+    if (id == QLatin1String("instrument_accuracy"))
+        return tr("Receiver's certified errors within Table 1");
+    if (id == QLatin1String("gnss_signals"))
+        return tr("Multi-frequency receiver with BeiDou");
+    if (id == QLatin1String("pedal_device"))
+        return tr("Pedal switch or force meter");
+    if (id == QLatin1String("preparation"))
+        return tr("Vehicle, instrument and site preparation");
     return id;
 }
 
@@ -1219,6 +1229,8 @@ QString Labels::deviation(const core::Deviation &d, const Units &u, bool absolut
         return tr("%1 not evaluable: %2").arg(checkName(d.checkId), why);
     if (d.code == QLatin1String("environment_missing"))
         return tr("%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).").arg(checkName(d.checkId));
+    if (d.code == QLatin1String("not_recorded"))
+        return tr("%1 not recorded: %2").arg(checkName(d.checkId), why);
     return why;
 }
 

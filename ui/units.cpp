@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/units.h"
 
+#include <QCoreApplication>
 #include <QLocale>
 
 #include <cmath>
@@ -110,6 +111,16 @@ QString Units::formatWithUnit(double value, const QString &unitKey) const
         return formatDistance(value, 3);
     if (unitKey == QLatin1String("m/s"))
         return formatSpeed(value); // speeds follow the display unit
+    // The counts of the instrument and preparation checks (core/analysis/station_checks.h).
+    if (unitKey == QLatin1String("d"))
+        return QCoreApplication::translate("brakelab::ui::Units", "%1 days")
+            .arg(formatNumber(value, 0));
+    if (unitKey == QLatin1String("bands"))
+        return QCoreApplication::translate("brakelab::ui::Units", "%1 frequency bands")
+            .arg(formatNumber(value, 0));
+    if (unitKey == QLatin1String("items"))
+        return QCoreApplication::translate("brakelab::ui::Units", "%1 items")
+            .arg(formatNumber(value, 0));
     return formatNumber(value, 3) + (unitKey.isEmpty() ? QString() : u' ' + unitKey);
 }
 

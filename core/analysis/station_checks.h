@@ -22,4 +22,14 @@ std::vector<CheckResult> stationChecks(const RunInstruments &instruments,
                                        const ReceiverIdentity &recorded,
                                        const PreparationRecord &preparation);
 
+/// The ids of stationChecks(), in their order.
+inline const QStringList &stationCheckIds()
+{
+    static const QStringList ids = {QStringLiteral("instrument_calibration"),
+                                    QStringLiteral("instrument_accuracy"),
+                                    QStringLiteral("gnss_signals"), QStringLiteral("pedal_device"),
+                                    QStringLiteral("preparation")};
+    return ids;
+}
+
 } // namespace brakelab::core

@@ -2,6 +2,7 @@
 #include "core/report/inspection_record.h"
 
 #include "core/analysis/result_json.h"
+#include "core/analysis/station_checks.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -9,6 +10,7 @@
 #include <QJsonDocument>
 #include <QSet>
 
+#include <algorithm>
 #include <cmath>
 
 namespace brakelab::core {
@@ -143,9 +145,10 @@ QString canonicalNumber(double value, int decimals)
 // ---- Building --------------------------------------------------------------------------------
 
 InspectionRecord buildInspectionRecord(const Session &session, const RecordMetadata &meta,
-    const QString &language, const QDateTime &created)
+    const QString &language, const QDateTime &created, int layout)
 {
     InspectionRecord rec;
+    rec.layout = layout;
     rec.form = session.form;
     rec.settings = session.settings;
     if (const LimitPreset *p = session.preset())
@@ -164,6 +167,23 @@ InspectionRecord buildInspectionRecord(const Session &session, const RecordMetad
         rec.sources.push_back(rs);
     }
     rec.environment = environmentChecks(session.form);
+    if (layout >= 3 && session.instruments) {
+        std::vector<Instrument> used;
+        for (const SessionSource &s : session.sources())
+            for (const Instrument &i : s.analysis.instruments.all())
+                if (std::none_of(used.begin(), used.end(), [&i](const Instrument &u) {
+                        return u.role == i.role && u.serial == i.serial;
+                    }))
+                    used.push_back(i);
+        std::stable_sort(used.begin(), used.end(), [](const Instrument &a, const Instrument &b) {
+            return int(a.role) < int(b.role);
+        });
+        rec.instruments = std::move(used);
+        rec.receiverSerial = session.receiverSerial;
+        if (!session.sources().empty())
+            rec.instrumentsDate = session.sources().front().analysis.instruments.testDate;
+        rec.pedalSerial = session.pedalSerial;
+    }
 
     int number = 0;
     for (const RunRef &ref : session.runs()) {
@@ -260,7 +280,8 @@ QJsonObject InspectionRecord::resultsJson() const
         o[QLatin1String("verdicts")] = verdicts;
         QJsonObject checks;
         for (const CheckResult &c : rr.result->checks)
-            checks[c.id] = checkStatusKey(c.status);
+            if (layout >= 3 || !stationCheckIds().contains(c.id)) // before layout 3: none
+                checks[c.id] = checkStatusKey(c.status);
         o[QLatin1String("checks")] = checks;
         runList.append(o);
     }
@@ -304,6 +325,18 @@ QJsonObject InspectionRecord::toJson() const
         src.append(o);
     }
     root[QLatin1String("sources")] = src;
+    if (layout >= 3 && instruments) {
+        QJsonObject o;
+        QJsonArray list;
+        for (const Instrument &i : *instruments)
+            list.append(i.toJson());
+        o[QLatin1String("instruments")] = list;
+        if (!receiverSerial.isEmpty())
+            o[QLatin1String("receiver_serial")] = receiverSerial;
+        if (!pedalSerial.isEmpty())
+            o[QLatin1String("pedal_serial")] = pedalSerial;
+        root[QLatin1String("instruments")] = o;
+    }
     root[QLatin1String("results")] = resultsJson();
     root[QLatin1String("results_sha256")] = QString::fromLatin1(resultsSha256);
     if (amendment) {
@@ -459,6 +492,17 @@ Result<EmbeddedRecord> parseRecordJson(const QByteArray &json)
         if (v.recordNumber.isEmpty() || !v.voided.isValid())
             return formatError(QStringLiteral("record void is malformed"));
         e.voided = v;
+    }
+    if (root.contains(QLatin1String("instruments"))) {
+        const QJsonObject o = root.value(QLatin1String("instruments")).toObject();
+        const QByteArray list = QJsonDocument(QJsonObject{
+            {QStringLiteral("instruments"), o.value(QLatin1String("instruments"))}}).toJson();
+        Result<InstrumentRegister> reg = InstrumentRegister::fromJson(list);
+        if (!reg)
+            return formatError(QStringLiteral("record instruments: ") + reg.error().detail);
+        e.instruments = std::move(*reg);
+        e.receiverSerial = str(o, "receiver_serial");
+        e.pedalSerial = str(o, "pedal_serial");
     }
     e.number = str(root, "record_number");
     e.contentNumber = recordNumberOf(root);

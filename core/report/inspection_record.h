@@ -24,8 +24,10 @@
 namespace brakelab::core {
 
 /// The current record layout (InspectionRecord::layout): 2 prints the receiver the raw log
-/// names (vendor, model, serial number, firmware) in Table A.1's test conditions.
-inline constexpr int kRecordLayout = 2;
+/// names (vendor, model, serial number, firmware) in Table A.1's test conditions; 3 adds the
+/// page "Instruments and preparation" (ISO/IEC 17025 6.4, 7.5; GB/T 44415-2024 5.4, clause 6)
+/// and the checks of core/analysis/station_checks.h to the results.
+inline constexpr int kRecordLayout = 3;
 
 /// The Table A.1 results (检验结果) of one run, in the order the record prints them.
 enum class RecordFigure {
@@ -159,6 +161,13 @@ struct InspectionRecord {
     std::vector<RecordSource> sources;
     std::vector<RecordRun> runs;
     std::vector<CheckResult> environment; ///< environmentChecks(form)
+    /// The instruments the runs were measured with (layout 3): those of every source's
+    /// LogAnalysis::instruments, once each, in the order receiver, pedal device, base station;
+    /// none (std::nullopt) when the session had no register. What verify evaluates again with.
+    std::optional<std::vector<Instrument>> instruments;
+    QString receiverSerial, pedalSerial; ///< the session's choice (`--receiver-serial`, ...)
+    /// The day the certificates were judged on (the first source's RunInstruments::testDate).
+    QDate instrumentsDate;
     std::array<RecordStatistic, kRecordFigureCount> summary; ///< over the valid runs
     /// SHA-256 (lowercase hex) of the compact JSON of resultsJson(): the printed figures and
     /// verdicts of every run and the summary. Changes whenever a printed result changes.
@@ -202,8 +211,10 @@ struct InspectionRecord {
 };
 
 /// Builds the record of every run of the session. `created` is rounded to whole seconds (UTC).
+/// `layout` is the record's (verify builds an embedded record again with the layout it was
+/// printed in: the results of a layout below 3 hold no station checks).
 InspectionRecord buildInspectionRecord(const Session &session, const RecordMetadata &meta,
-    const QString &language, const QDateTime &created);
+    const QString &language, const QDateTime &created, int layout = kRecordLayout);
 
 /// What `verify` reads back from a report: the canonical record's inputs and printed results.
 struct EmbeddedRecord {
@@ -220,6 +231,10 @@ struct EmbeddedRecord {
     std::optional<RecordSeal> seal;
     std::optional<RecordAmendment> amendment;
     std::optional<RecordVoid> voided;
+    /// Layout 3: the instruments of the record ("instruments"; nullopt: no register) and the
+    /// serials chosen, as a register to evaluate the raw logs again with.
+    std::optional<InstrumentRegister> instruments;
+    QString receiverSerial, pedalSerial;
     /// "record_number" as embedded; empty in a record made before record numbers (its printed
     /// number is the first 16 hex digits of results_sha256).
     QString number;

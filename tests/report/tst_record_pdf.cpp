@@ -179,6 +179,8 @@ private slots:
     void receiverNamedInTableA1();
     void triggerRunPrinted_data();
     void triggerRunPrinted();
+    void instrumentsAndPreparationPrinted_data();
+    void instrumentsAndPreparationPrinted();
 
 private:
     QTemporaryDir m_dir;
@@ -214,7 +216,7 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("横摆角"), QStringLiteral("侧向路径偏离"),
                QStringLiteral("车身出线量"), QStringLiteral("出线"), QStringLiteral("名义制动距离"),
                QStringLiteral("检验员"), QStringLiteral("审核员"),
-               QStringLiteral("第 1 页 共 5 页"), QStringLiteral("不确定度分量"),
+               QStringLiteral("第 1 页 共 6 页"), QStringLiteral("不确定度分量"),
                QStringLiteral("判定规则") };
     QTest::newRow("en")
         << QStringLiteral("en")
@@ -234,7 +236,7 @@ void TestRecordPdf::tableA1Text_data()
                QStringLiteral("Lateral path deviation"), QStringLiteral("Body lane departure"),
                QStringLiteral("Out of lane"), QStringLiteral("Nominal braking distance"),
                QStringLiteral("Operator:"), QStringLiteral("Reviewer:"),
-               QStringLiteral("Page 1 of 5"),
+               QStringLiteral("Page 1 of 6"),
                QStringLiteral("Uncertainty budget (contribution of each input to u)"),
                QStringLiteral("Decision rule") };
 }
@@ -337,8 +339,9 @@ void TestRecordPdf::pageCounts()
         QList<int> runsPerFile;
         int pages;
     };
-    // Per run: Table A.1, checks, charts, the uncertainty budget; then the summary.
-    const QList<Case> cases { { { 1 }, 5 }, { { 3 }, 13 }, { { 1, 2 }, 13 } };
+    // Per run: Table A.1, checks, charts, the uncertainty budget; then the instruments and
+    // preparation, and the summary.
+    const QList<Case> cases { { { 1 }, 6 }, { { 3 }, 14 }, { { 1, 2 }, 14 } };
     int k = 0;
     for (const Case &c : cases) {
         Session s;
@@ -466,7 +469,7 @@ void TestRecordPdf::exportsWithoutDialogs()
     actions.printTo(printer);
     QVERIFY(QFileInfo(printer.outputFileName()).size() > 1000);
     if (!tool("pdfinfo").isEmpty())
-        QCOMPARE(pdfPages(printer.outputFileName()), 9);
+        QCOMPARE(pdfPages(printer.outputFileName()), 10);
 }
 
 void TestRecordPdf::cliReportAndVerify()
@@ -492,7 +495,7 @@ void TestRecordPdf::cliReportAndVerify()
                 meta, QStringLiteral("--lang"), QStringLiteral("en") },
             &out),
         0);
-    QCOMPARE(pdfPages(pdf), 13);
+    QCOMPARE(pdfPages(pdf), 14);
     const QString text = squeezed(pdfText(pdf));
     QVERIFY(text.contains(QStringLiteral("Station7")));
     QVERIFY(text.contains(QStringLiteral("Summaryoftheruns(3)")));
@@ -861,10 +864,10 @@ void TestRecordPdf::annexPagesAndDeviations()
                  QStringLiteral("4.6"), QStringLiteral("--vehicle-width"), QStringLiteral("1.8") },
                  &out),
         0);
-    // 4 run pages (with the uncertainty budget) + Annex A + Annex B + summary.
-    QCOMPARE(pdfPages(pdf), 7);
+    // 4 run pages (with the uncertainty budget) + Annex A + Annex B + instruments + summary.
+    QCOMPARE(pdfPages(pdf), 8);
     const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
-    QCOMPARE(pages.size(), 7);
+    QCOMPARE(pages.size(), 8);
     const QString a = squeezed(pages.at(4)), b = squeezed(pages.at(5)), details = squeezed(pages.at(1));
     const QStringList annexA = zh
         ? QStringList { QStringLiteral("附录A"), QStringLiteral("生产商"), QStringLiteral("东风商用车"),
@@ -1235,8 +1238,8 @@ void TestRecordPdf::receiverNamedInTableA1()
     s.form = fullForm();
     QVERIFY(addFile(s, vbb));
     s.evaluate();
-    InspectionRecord old = buildInspectionRecord(s, {}, lang, QDateTime::currentDateTimeUtc());
-    old.layout = 1;
+    InspectionRecord old
+        = buildInspectionRecord(s, {}, lang, QDateTime::currentDateTimeUtc(), /*layout*/ 1);
     QVERIFY(!old.toJson().contains(QLatin1String("layout")));
     const QString oldPdf = m_dir.filePath(QStringLiteral("vbb-layout1-%1.pdf").arg(lang));
     QVERIFY(ui::RecordPainter(old).writePdf(oldPdf));
@@ -1279,7 +1282,84 @@ void TestRecordPdf::triggerRunPrinted()
     QVERIFY(text.contains(zh ? QStringLiteral("偏离") : QStringLiteral("Deviation")));
     ui::Language::set(QStringLiteral("en"));
 }
+void TestRecordPdf::instrumentsAndPreparationPrinted_data()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
 
+/// Layout 3 (ISO/IEC 17025 6.4, 7.5): the page "Instruments and preparation" names the receiver
+/// the raw log names (the .vbb's serial 12411) as the register holds it, with its certificate and
+/// its status on the test date, the pedal switch, the five checks and the preparation answers;
+/// verify evaluates again with the embedded instruments (no register given to it) and confirms.
+void TestRecordPdf::instrumentsAndPreparationPrinted()
+{
+    REQUIRE_POPPLER();
+    BRAKELAB_REQUIRE_SHARED(vbb, "real/racelogic-brakestop-100hz.vbb");
+    QFETCH(QString, lang);
+    const bool zh = lang == QLatin1String("zh_CN");
+    ui::Language::set(lang);
+    const QByteArray reg = R"({"instruments": [
+        {"role": "receiver", "vendor": "Racelogic", "model": "VBOX 3i", "serial": "12411",
+         "constellations": ["GPS", "BDS"], "frequencies": ["L1", "L2", "B1I"],
+         "certificate": "JZ-2025-0815", "laboratory": "Hubei Metrology Institute",
+         "calibrated": "2025-03-01", "valid_until": "2026-01-20",
+         "mpe": {"speed_kmh": 0.1, "position_m": 0.02, "heading_deg": 0.2, "time_s": 1e-6}},
+        {"role": "pedal_switch", "model": "PS-10", "serial": "P-77", "certificate": "JZ-2025-0901",
+         "valid_until": "2027-02-28", "trigger_force_n": 8, "delay_ms": 3},
+        {"role": "receiver", "model": "Spare", "serial": "99999", "certificate": "X",
+         "valid_until": "2027-01-01"}
+    ]})";
+    Result<InstrumentRegister> parsed = InstrumentRegister::fromJson(reg);
+    QVERIFY2(parsed.ok(), qPrintable(parsed ? QString() : parsed.error().detail));
+    Session s;
+    s.form = fullForm(); // tested 2026-01-06: the receiver's certificate ends in 14 days
+    s.form.preparation.answers[QStringLiteral("tyres")] = PreparationAnswer::Yes;
+    s.form.preparation.answers[QStringLiteral("air_reservoir")] = PreparationAnswer::NotApplicable;
+    s.form.preparation.notes[QStringLiteral("tyres")] = QStringLiteral("230 kPa");
+    s.instruments = *parsed;
+    QVERIFY(addFile(s, vbb));
+    s.evaluate();
+    QCOMPARE(s.sources().front().log.receiver.serial, QStringLiteral("12411"));
+    const RunInstruments &ri = s.sources().front().analysis.instruments;
+    QVERIFY(ri.receiver && ri.pedalDevice);
+    QCOMPARE(ri.receiver->certificate, QStringLiteral("JZ-2025-0815"));
+    const InspectionRecord rec = buildInspectionRecord(s, {}, lang, QDateTime::currentDateTimeUtc());
+    QCOMPARE(rec.layout, 3);
+    QVERIFY(rec.instruments);
+    QCOMPARE(int(rec.instruments->size()), 2); // the spare receiver is not this test's
+    const QString pdf = m_dir.filePath(QStringLiteral("instruments-%1.pdf").arg(lang));
+    QVERIFY(ui::RecordPainter(rec).writePdf(pdf));
+    const QStringList pages = pdfText(pdf).split(u'\f', Qt::SkipEmptyParts);
+    QString page;
+    for (const QString &p : pages)
+        if (squeezed(p).contains(zh ? QStringLiteral("检验仪器与准备") : QStringLiteral("Instrumentsandpreparation")))
+            page = squeezed(p);
+    QVERIFY2(!page.isEmpty(), "no instruments page");
+    QVERIFY2(page.contains(QStringLiteral("12411")) && page.contains(QStringLiteral("JZ-2025-0815"))
+                 && page.contains(QStringLiteral("2026-01-20")) && page.contains(QStringLiteral("P-77")),
+             qPrintable(page));
+    QVERIFY2(!page.contains(QStringLiteral("99999")), qPrintable(page));
+    // 14 days of validity left on 2026-01-06: valid, expires soon.
+    QVERIFY2(page.contains(zh ? QStringLiteral("有效，即将到期") : QStringLiteral("valid,expiressoon")),
+             qPrintable(page));
+    QVERIFY2(page.contains(zh ? QStringLiteral("14天") : QStringLiteral("14days")), qPrintable(page));
+    QVERIFY2(page.contains(zh ? QStringLiteral("230kPa") : QStringLiteral("230kPa")), qPrintable(page));
+    QVERIFY2(page.contains(zh ? QStringLiteral("不适用") : QStringLiteral("notapplicable")), qPrintable(page));
+    // The run's own page of checks leaves them out and points here.
+    const QString text = squeezed(pages.join(QString()));
+    QCOMPARE(int(text.count(zh ? QStringLiteral("列于“检验仪器与准备”页")
+                               : QStringLiteral("listedonthepage“Instrumentsandpreparation”"))),
+             int(rec.runs.size()));
+    // The embedded record holds the instruments; verify needs no register to confirm it.
+    const QJsonObject json = rec.toJson();
+    QCOMPARE(json.value(QLatin1String("instruments")).toObject().value(QLatin1String("instruments"))
+                 .toArray().size(), 2);
+    QString out;
+    QVERIFY2(cli({ QStringLiteral("verify"), pdf, vbb }, &out) == 0, qPrintable(out));
+    ui::Language::set(QStringLiteral("en"));
+}
 
 QTEST_MAIN(TestRecordPdf)
 #include "tst_record_pdf.moc"

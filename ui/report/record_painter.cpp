@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/report/record_painter.h"
 
+#include "core/analysis/station_checks.h"
 #include "core/report/text_report.h"
 #include "ui/fonts.h"
 #include "ui/labels.h"
@@ -198,6 +199,8 @@ std::vector<RecordPainter::PageSpec> RecordPainter::pages() const
         out.push_back({PageKind::AnnexA, i});
     for (int i = 0; i < annexPages(true); ++i)
         out.push_back({PageKind::AnnexB, i});
+    if (m_record.layout >= 3 && !m_record.legacyLayout)
+        out.push_back({PageKind::Instruments, 0});
     out.push_back({PageKind::Summary, 0});
     return out;
 }
@@ -247,6 +250,8 @@ namespace {
         const bool atLeast = ch.id == QLatin1String("data_rate")
             || ch.id == QLatin1String("pre_pedal_duration")
             || ch.id == QLatin1String("rtk_fixed")
+            || ch.id == QLatin1String("instrument_calibration") // days of validity left
+            || ch.id == QLatin1String("gnss_signals")           // frequency bands
             // Below the range, the limit is its lower end.
             || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
                 && ch.measured < ch.limit);
@@ -986,7 +991,13 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
     for (int i = 0; i < 5; ++i)
         c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
     y += rowH;
-    std::vector<core::CheckResult> checks = r.checks;
+    std::vector<core::CheckResult> checks;
+    // Layout 3: the instrument and preparation checks are the test's, printed once on the page
+    // "Instruments and preparation".
+    const bool stationPage = m_record.layout >= 3 && !m_record.legacyLayout;
+    for (const core::CheckResult &ch : r.checks)
+        if (!stationPage || !core::stationCheckIds().contains(ch.id))
+            checks.push_back(ch);
     checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
     const Units units;
     for (const core::CheckResult &ch : checks) {
@@ -1085,6 +1096,15 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         }
     }
     // ISO 15037-2 5.1: "any deviation from this standard shall be listed in the test report".
+    // Those of the instruments and the preparation are listed on their own page (layout 3).
+    std::vector<core::Deviation> deviations;
+    int stationDeviations = 0;
+    for (const core::Deviation &d : r.deviations) {
+        if (stationPage && core::stationCheckIds().contains(d.checkId))
+            ++stationDeviations;
+        else
+            deviations.push_back(d);
+    }
     y += 2;
     y = c.section(y,
         m_zh ? QStringLiteral("与标准的偏离 (ISO 15037-2 5.1)：%1 项").arg(r.deviations.size())
@@ -1096,12 +1116,22 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
             c.text(0, y, c.w, 4.5, tx("None.", "无。"), df);
             y += 5.0;
         }
-        const int shown = std::min<int>(int(r.deviations.size()), 8);
+        if (stationDeviations > 0) {
+            const QString line = m_zh
+                ? QStringLiteral("检验仪器与准备：%1 项，列于“检验仪器与准备”页。").arg(stationDeviations)
+                : QStringLiteral("Instruments and preparation: %1, listed on the page "
+                                 "\u201cInstruments and preparation\u201d.")
+                      .arg(stationDeviations);
+            const double h = c.textHeight(c.w, line, df);
+            c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
+            y += h + 0.5;
+        }
+        const int shown = std::min<int>(int(deviations.size()), 8);
         for (int i = 0; i < shown; ++i) {
             QString line = QStringLiteral("%1. ").arg(i + 1)
-                + Labels::deviation(r.deviations[std::size_t(i)], units, run.absoluteTime);
-            if (i == shown - 1 && int(r.deviations.size()) > shown)
-                line += tx(" (and %1 more)", " (另有 %1 项)").arg(int(r.deviations.size()) - shown);
+                + Labels::deviation(deviations[std::size_t(i)], units, run.absoluteTime);
+            if (i == shown - 1 && int(deviations.size()) > shown)
+                line += tx(" (and %1 more)", " (另有 %1 项)").arg(int(deviations.size()) - shown);
             const double h = c.textHeight(c.w, line, df);
             c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
             y += h + 0.5;
@@ -1258,6 +1288,204 @@ void RecordPainter::paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) con
 
 // ---- Last page: summary of the runs, traceability
 // ---------------------------------------------------
+
+void RecordPainter::paintInstruments(Ctx &c) const
+{
+    // ISO/IEC 17025 6.4 and 7.5: which instruments, which certificates, which preparation.
+    paintFrame(c, c.page, tx("Instruments and preparation", "检验仪器与准备"));
+    double y = 17.0;
+    const QFont hf = c.font(7.5, true), bf = c.font(7.5), sf = c.font(7);
+    const double rowH = 5.2;
+    const Units units;
+    const QDate testDate = m_record.instrumentsDate;
+    y = c.section(y, m_zh ? QStringLiteral("检验仪器 (ISO/IEC 17025 6.4；GB/T 44415-2024 5.4)")
+                          : QStringLiteral("Instruments (ISO/IEC 17025 6.4; GB/T 44415-2024 5.4)"));
+    if (!m_record.instruments) {
+        const QString line = tx("No instrument register was given: the instruments, their "
+                                "calibration and their maximum errors are not recorded (listed "
+                                "below as not recorded).",
+                                "未提供仪器登记：检验仪器、校准及最大允许误差未记录（下列检查为“未记录”）。");
+        const double h = c.textHeight(c.w, line, bf);
+        c.text(0, y, c.w, h, line, bf, Qt::AlignLeft | Qt::AlignTop);
+        y += h + 2.0;
+    } else if (m_record.instruments->empty()) {
+        const QString line = tx("The register names no instrument of this test.",
+                                "仪器登记中没有本次检验所用的仪器。");
+        c.text(0, y, c.w, 5, line, bf);
+        y += 7.0;
+    } else {
+        const double u = c.w / 180.0;
+        const double cw[7] = { 24 * u, 34 * u, 24 * u, 28 * u, 28 * u, 20 * u, 22 * u };
+        double cx[7] = { 0 };
+        for (int i = 1; i < 7; ++i)
+            cx[i] = cx[i - 1] + cw[i - 1];
+        const QString hdr[7] = { tx("Instrument", "仪器"), tx("Make and model", "厂牌型号"),
+            tx("Serial number", "出厂编号"), tx("Certificate", "校准证书编号"),
+            tx("Laboratory", "校准机构"), tx("Valid until", "有效期至"),
+            tx("On the test date", "检验日状态") };
+        for (int i = 0; i < 7; ++i)
+            c.cell(cx[i], y, cw[i], rowH + 1.5, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        y += rowH + 1.5;
+        for (const core::Instrument &ins : *m_record.instruments) {
+            QString role;
+            switch (ins.role) {
+            case core::InstrumentRole::Receiver: role = tx("RTK receiver", "RTK 接收机"); break;
+            case core::InstrumentRole::PedalSwitch: role = tx("Pedal switch", "踏板触发开关"); break;
+            case core::InstrumentRole::ForceMeter: role = tx("Pedal force meter", "踏板作用力计"); break;
+            case core::InstrumentRole::BaseStation: role = tx("Base station", "基准站"); break;
+            }
+            const QString model = QStringList{ ins.vendor, ins.model }.join(u' ').trimmed();
+            const core::CalibrationStatus st = core::calibrationStatus(ins, testDate);
+            QString status;
+            QColor colour = kPass;
+            switch (st) {
+            case core::CalibrationStatus::Valid: status = tx("valid", "有效"); break;
+            case core::CalibrationStatus::ExpiresSoon:
+                status = tx("valid, expires soon", "有效，即将到期");
+                colour = QColor(0x8a, 0x6d, 0x00);
+                break;
+            case core::CalibrationStatus::Expired:
+                status = tx("expired", "已过期");
+                colour = kFail;
+                break;
+            case core::CalibrationStatus::NoCertificate:
+                status = tx("no certificate", "无校准证书");
+                colour = kFail;
+                break;
+            }
+            if (!testDate.isValid())
+                status = tx("test date unknown", "检验日期未知"), colour = QColor(0x55, 0x55, 0x55);
+            const QString cells[7] = { role, model.isEmpty() ? dash() : model, ins.serial,
+                ins.certificate.isEmpty() ? dash() : ins.certificate,
+                ins.laboratory.isEmpty() ? dash() : ins.laboratory,
+                ins.validUntil.isValid() ? ins.validUntil.toString(Qt::ISODate) : dash(), status };
+            double h = rowH;
+            for (int i = 0; i < 7; ++i)
+                h = std::max(h, c.textHeight(cw[i] - 3.0, cells[i], bf) + 1.2);
+            for (int i = 0; i < 6; ++i)
+                c.cell(cx[i], y, cw[i], h, cells[i], bf);
+            c.cell(cx[6], y, cw[6], h, cells[6], c.font(7.5, true), Qt::AlignLeft | Qt::AlignVCenter,
+                QColor(), colour);
+            y += h;
+        }
+        y += 1.0;
+        QStringList selection;
+        if (testDate.isValid())
+            selection << tx("Certificates judged on ", "证书有效性判定日期：") + testDate.toString(Qt::ISODate);
+        if (!m_record.receiverSerial.isEmpty())
+            selection << tx("receiver chosen by serial ", "指定接收机编号 ") + m_record.receiverSerial;
+        if (!m_record.pedalSerial.isEmpty())
+            selection << tx("pedal device chosen by serial ", "指定踏板装置编号 ") + m_record.pedalSerial;
+        if (!selection.isEmpty()) {
+            c.text(0, y, c.w, 4.5, selection.join(tx(" · ", "；")), sf);
+            y += 5.0;
+        }
+        y += 1.5;
+    }
+
+    // The checks of the instruments and the preparation, of every raw log's first run (they are
+    // the test's, the same for each of its runs).
+    y = c.section(y, tx("Checks of the instruments and the preparation",
+                        "检验仪器与准备的检查"));
+    {
+        const double u = c.w / 180.0;
+        const double cw[5] = { 58.0 * u, 34.0 * u, 28.0 * u, 28.0 * u, 32.0 * u };
+        double cx[5] = { 0 };
+        for (int i = 1; i < 5; ++i)
+            cx[i] = cx[i - 1] + cw[i - 1];
+        const QString hdr[5] = { tx("Check", "检查项目"), tx("Requirement", "依据"),
+            tx("Measured", "实测值"), tx("Limit", "限值"), tx("Result", "结果") };
+        for (int i = 0; i < 5; ++i)
+            c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        y += rowH;
+        std::vector<int> firstRunOfSource;
+        for (std::size_t i = 0; i < m_record.runs.size(); ++i) {
+            const int src = m_record.runs[i].ref.source;
+            bool seen = false;
+            for (int k : firstRunOfSource)
+                seen = seen || m_record.runs[std::size_t(k)].ref.source == src;
+            if (!seen)
+                firstRunOfSource.push_back(int(i));
+        }
+        QStringList reasons;
+        for (int k : firstRunOfSource) {
+            const core::RecordRun &run = m_record.runs[std::size_t(k)];
+            for (const core::CheckResult &ch : run.result->checks) {
+                if (!core::stationCheckIds().contains(ch.id))
+                    continue;
+                QString name = Labels::checkName(ch.id);
+                if (firstRunOfSource.size() > 1)
+                    name = (m_zh ? QStringLiteral("原始数据 %1：") : QStringLiteral("Log %1: "))
+                               .arg(run.ref.source + 1) + name;
+                QString clause = ch.clause;
+                clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
+                const double h = std::max(rowH, c.textHeight(cw[1] - 3.0, clause, c.font(7)) + 1.2);
+                c.cell(cx[0], y, cw[0], h, name, bf);
+                c.cell(cx[1], y, cw[1], h, clause, c.font(7));
+                c.cell(cx[2], y, cw[2], h, units.formatWithUnit(ch.measured, ch.unit), bf);
+                c.cell(cx[3], y, cw[3], h,
+                    limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit)), bf);
+                c.cell(cx[4], y, cw[4], h, Labels::status(ch.status), c.font(7.5, true),
+                    Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
+                y += h;
+                if (!ch.reason.isEmpty())
+                    reasons << Labels::checkName(ch.id) + tx(": ", "：")
+                            + Labels::note(ch.reason, units, run.absoluteTime);
+            }
+        }
+        y += 1.0;
+        for (const QString &line : reasons) {
+            const QString text = QStringLiteral("• ") + line;
+            const double h = c.textHeight(c.w, text, sf);
+            c.text(0, y, c.w, h, text, sf, Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
+            y += h + 0.4;
+        }
+        y += 2.0;
+    }
+
+    // The preparation of clause 6 and the site of 5.2.1 / 5.2.3, as answered.
+    y = c.section(y, tx("Preparation (GB/T 44415-2024 5.2.1, 5.2.3, clause 6)",
+                        "检验准备 (GB/T 44415-2024 5.2.1、5.2.3、第 6 章)"));
+    {
+        const double u = c.w / 180.0;
+        const double cw[4] = { 20.0 * u, 104.0 * u, 20.0 * u, 36.0 * u };
+        double cx[4] = { 0 };
+        for (int i = 1; i < 4; ++i)
+            cx[i] = cx[i - 1] + cw[i - 1];
+        const QString hdr[4] = { tx("Clause", "条款"), tx("Item", "项目"), tx("Answer", "结果"),
+            tx("Note", "备注") };
+        for (int i = 0; i < 4; ++i)
+            c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        y += rowH;
+        const core::PreparationRecord &prep = m_record.form.preparation;
+        for (const core::PreparationItem &item : core::preparationItems()) {
+            const QString id = QString::fromLatin1(item.id);
+            const core::PreparationAnswer a = prep.answer(id);
+            QString answer;
+            QColor colour = Qt::black;
+            switch (a) {
+            case core::PreparationAnswer::Yes: answer = tx("yes", "是"); colour = kPass; break;
+            case core::PreparationAnswer::No: answer = tx("no", "否"); colour = kFail; break;
+            case core::PreparationAnswer::NotApplicable: answer = tx("not applicable", "不适用"); break;
+            case core::PreparationAnswer::Unanswered:
+                answer = tx("not recorded", "未记录");
+                colour = QColor(0x1f, 0x5f, 0x9e);
+                break;
+            }
+            const auto n = prep.notes.find(id);
+            const QString note = n == prep.notes.end() ? QString() : n->second;
+            const QString text = m_zh ? QString::fromUtf8(item.zh) : QString::fromUtf8(item.en);
+            const double h = std::max({ rowH, c.textHeight(cw[1] - 3.0, text, sf) + 1.2,
+                c.textHeight(cw[3] - 3.0, note, sf) + 1.2 });
+            c.cell(cx[0], y, cw[0], h, QString::fromLatin1(item.clause), sf);
+            c.cell(cx[1], y, cw[1], h, text, sf);
+            c.cell(cx[2], y, cw[2], h, answer, c.font(7.5, true), Qt::AlignLeft | Qt::AlignVCenter,
+                QColor(), colour);
+            c.cell(cx[3], y, cw[3], h, note, sf);
+            y += h;
+        }
+    }
+}
 
 void RecordPainter::paintSummary(Ctx &c) const
 {
@@ -1454,6 +1682,9 @@ void RecordPainter::paint(
             break;
         case PageKind::AnnexB:
             paintAnnex(c, true, spec.index);
+            break;
+        case PageKind::Instruments:
+            paintInstruments(c);
             break;
         case PageKind::Summary:
             paintSummary(c);

@@ -59,7 +59,8 @@ public:
 
 private:
     struct Ctx;
-    enum class PageKind { RunTable, RunDetails, RunCharts, RunUncertainty, AnnexA, AnnexB, Summary };
+    enum class PageKind { RunTable, RunDetails, RunCharts, RunUncertainty, AnnexA, AnnexB,
+                          Instruments, Summary };
     struct PageSpec {
         PageKind kind;
         int index; ///< run index, or page of the annex
@@ -70,6 +71,9 @@ private:
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
     void paintRunUncertainty(Ctx &c, const core::RecordRun &run) const;
     void paintSummary(Ctx &c) const;
+    /// Layout 3: the instruments with their certificates, the checks of the instruments and the
+    /// preparation, and the preparation answers (ISO/IEC 17025 6.4, 7.5).
+    void paintInstruments(Ctx &c) const;
     void paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) const;
     /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.
     int annexPages(bool testConditions) const;
