@@ -263,6 +263,54 @@ private slots:
         QVERIFY2(c.meanU(s) <= 1.5 * 2.0 * c.rms(s), qPrintable(coverageTable(c)));
     }
 
+    /// A fast rise of the deceleration (0.1 s): the zero-phase filter and the central difference
+    /// cross 75 % of the prescribed MFDD (62 % of the rise here) about 5 ms late, far beyond the
+    /// validation's bound of the processing row (0.8 ms at 50 Hz). The interval moves by the
+    /// shift estimated on each run (docs U6): its centre's mean offset matches the mean error,
+    /// and the truth is inside in most runs (31 % without the shift, on these runs).
+    void coordinationTimeProcessingShiftOfAFastRise()
+    {
+        sim::SimConfig cfg = whiteConfig();
+        cfg.riseTimeS = 0.1;
+        double sumErr = 0, sumCentre = 0;
+        int n = 0, inside = 0;
+        for (int k = 0; k < 14; ++k) {
+            sim::SimConfig c = cfg;
+            c.runs = 15;
+            c.seed = 7000 + quint64(k);
+            c.initialHeadingDeg = 37.0 + 71.0 * k;
+            const sim::SimulatedSession s = sim::simulate(c);
+            UncertaintyOptions u;
+            u.method = UncertaintyMethod::Gum;
+            u.budget = fromDataOnly();
+            TestConditions cond = conditions(u);
+            cond.mfddSpecMps2 = 6.2;
+            const Result<LogAnalysis> a = analyzeLog(s.run, cond);
+            QVERIFY(a.ok());
+            QCOMPARE(a->runs.size(), s.truths.size());
+            for (std::size_t i = 0; i < s.truths.size(); ++i) {
+                const BrakeRunResult &r = a->runs[i];
+                if (!r.valid)
+                    continue;
+                const double truth = s.truths[i].coordinationTimeS(0.75 * 6.2);
+                const FigureUncertainty &fu
+                    = r.uncertainty.figures[int(UncertainFigure::CoordinationTime)];
+                QVERIFY(std::isfinite(fu.low) && std::isfinite(fu.high));
+                ++n;
+                sumErr += r.coordinationTimeS - truth;
+                sumCentre += r.coordinationTimeS - 0.5 * (fu.low + fu.high);
+                inside += truth >= fu.low && truth <= fu.high ? 1 : 0;
+            }
+        }
+        QVERIFY(n >= 200);
+        const double bias = sumErr / n, moved = sumCentre / n;
+        qInfo("t_r, rise 0.1 s: mean error %.2f ms, interval moved by %.2f ms, %d of %d inside",
+              1000 * bias, 1000 * moved, inside, n);
+        QVERIFY(bias > 0.004); // the processing crosses late
+        QVERIFY2(std::abs(moved - bias) < 0.002, qPrintable(QString::number(moved - bias)));
+        QVERIFY(double(inside) / n > 0.80);
+    }
+
     void gumAgreesWithMonteCarlo_data()
     {
         QTest::addColumn<QString>("source");
