@@ -26,6 +26,7 @@
 
 #include <QSet>
 #include <QString>
+#include <QVariantList>
 
 #include <functional>
 #include <memory>
@@ -38,6 +39,7 @@ namespace brakelab::archive {
 QString systemLogin();
 
 class Db;
+using Row = QVariantList;
 
 class Archive
 {
@@ -140,6 +142,36 @@ public:
     ArchiveResult<QStringList> exportVersion(const ArchivedVersion &version,
                                              const QString &folder) const;
 
+    // ---- The instrument register (ISO/IEC 17025 6.4; docs/archive.md, "The instrument
+    // register"). Each instrument is a chain of versions, never edited in place: adding an
+    // instrument, changing it (a new certificate) or retiring it appends a version hashed with
+    // the hash of the version before (and signed with the station key when there is one). On a
+    // server only brakelab_supervisor adds versions (PermissionDenied otherwise).
+
+    /// The current version of every instrument, in service and retired, in the order they were
+    /// first added.
+    ArchiveResult<core::InstrumentRegister> instrumentRegister();
+    /// The same, as saved (with version, time and login).
+    ArchiveResult<std::vector<InstrumentVersion>> currentInstruments();
+    /// True when the archive holds at least one instrument version.
+    ArchiveResult<bool> hasInstrumentRegister();
+    /// Every version of the instrument `serial`, oldest first, each with what changed; empty
+    /// when the archive has no such instrument.
+    ArchiveResult<std::vector<InstrumentVersion>> instrumentHistory(const QString &serial);
+    /// Saves `instrument` as a new instrument or the next version of the one with its serial;
+    /// none when it is the same as its current version (nothing saved).
+    ArchiveResult<std::optional<InstrumentVersion>> saveInstrument(const core::Instrument &instrument);
+    /// Saves every instrument of `reg` that differs from its current version, in one
+    /// transaction; returns the versions saved (an instrument the register does not name is
+    /// left as it is).
+    ArchiveResult<std::vector<InstrumentVersion>> saveInstruments(const core::InstrumentRegister &reg);
+    /// Retires the instrument `serial` on `date`: its next version with "retired" set. NotFound
+    /// for an unknown serial, Conflict when it is retired already.
+    ArchiveResult<InstrumentVersion> retireInstrument(const QString &serial, const QDate &date);
+    /// SHA-256 of a version's place in its instrument's chain (docs/archive.md).
+    static QByteArray instrumentHash(const QByteArray &previousHash, const QString &serial,
+                                     int version, const QByteArray &contentSha256);
+
     /// Checks everything (docs/archive.md, "verify"): SQLite integrity, the tables' guards, the
     /// chain entry by entry, every version's and void's content against its hash and its
     /// columns, the links between versions, and every stored file against its SHA-256.
@@ -174,6 +206,14 @@ private:
     void verifyVersions(VerifyReport &report);
     void verifyVoids(VerifyReport &report);
     void verifySignatures(VerifyReport &report);
+    void verifyInstruments(VerifyReport &report);
+    /// In a write transaction: appends the next version of `json`'s instrument, or none when
+    /// its newest version holds the same instrument.
+    ArchiveResult<std::optional<InstrumentVersion>> appendInstrument(const QJsonObject &json);
+    /// One row of Stmt::InstrumentRows / InstrumentHistory.
+    static ArchiveResult<InstrumentVersion> instrumentVersionOf(const Row &row);
+    ArchiveResult<std::vector<InstrumentVersion>> writeInstruments(
+        const std::vector<QJsonObject> &instruments, const QString &action);
     std::optional<ArchiveError> signEntry(const QString &kind, qint64 refId,
                                           const QByteArray &content, const QString &when);
 

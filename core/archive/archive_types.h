@@ -208,10 +208,30 @@ struct SyncStep {
     bool uploaded = false; ///< false: it was on the server already
 };
 
+/// One version of an instrument of the station's register (docs/archive.md, "The instrument
+/// register"): saved once, never changed; a change or a retirement is the next version.
+struct InstrumentVersion {
+    qint64 id = 0;
+    QString serial;
+    int version = 0;     ///< 1, 2, … per serial
+    QDateTime created;   ///< when it was saved (UTC)
+    QString login;       ///< who saved it: the system login (folder) or the server login
+    core::Instrument instrument;
+    QJsonObject instrumentJson; ///< the instrument as saved (Instrument::toJson)
+    QByteArray content;  ///< the canonical JSON its SHA-256 is of
+    QByteArray sha256Hex;
+    QByteArray hash;     ///< its place in the instrument's chain
+    std::optional<Signature> signature;
+    /// instrumentHistory(): the keys of the instrument that differ from the version before
+    /// (added, changed or removed); every key of the first version.
+    QStringList changed;
+    bool retired() const { return instrument.retired.isValid(); }
+};
+
 /// One finding of verify.
 struct VerifyProblem {
     QString kind;   ///< "integrity", "chain", "content", "row", "missing_row", "store_missing",
-                    ///< "store_changed", "guard", "schema"
+                    ///< "store_changed", "guard", "schema", "signature", "register"
     QString detail; ///< one English line naming the test, the entry or the file
 };
 
@@ -229,6 +249,8 @@ struct VerifyReport {
     };
     std::map<QString, Signer> signers;
     qint64 signatures = 0; ///< signatures checked
+    qint64 instrumentVersions = 0; ///< versions of the instrument register checked
+    qint64 instruments = 0;        ///< distinct instruments (serials) among them
     QByteArray headHash; ///< hash of the newest chain entry (write it down: a later verify that
                          ///< finds another head at that entry shows a rewritten chain)
 };

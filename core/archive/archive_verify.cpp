@@ -105,6 +105,7 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         verifyVersions(report);
         verifyVoids(report);
         verifySignatures(report);
+        verifyInstruments(report);
         return std::nullopt;
     });
     if (e)

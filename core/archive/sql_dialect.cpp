@@ -158,6 +158,36 @@ namespace {
                        "SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
     };
 
+    // Schema version 5: the station's instrument register (ISO/IEC 17025 6.4; docs/archive.md,
+    // "The instrument register"). Every row is one version of one instrument, never changed: an
+    // instrument added, changed (a new certificate) or retired is a new row whose prev_hash is the
+    // hash of the instrument's previous version. AUTOINCREMENT: an id is never issued twice, so
+    // that a deleted newest version is seen by verify.
+    const QStringList kSchemaV4toV5 {
+        QStringLiteral(
+            "CREATE TABLE instrument_versions ("
+            " id INTEGER PRIMARY KEY AUTOINCREMENT,"
+            " serial TEXT NOT NULL,"
+            " version INTEGER NOT NULL CHECK (version >= 1),"
+            " role TEXT NOT NULL,"
+            " retired TEXT NOT NULL,"
+            " created_utc TEXT NOT NULL,"
+            " login TEXT NOT NULL,"
+            " content TEXT NOT NULL,"
+            " sha256 TEXT NOT NULL,"
+            " prev_hash TEXT NOT NULL,"
+            " hash TEXT NOT NULL UNIQUE,"
+            " public_key TEXT NOT NULL,"
+            " signature TEXT NOT NULL,"
+            " UNIQUE (serial, version))"),
+        QStringLiteral("CREATE TRIGGER instrument_versions_no_update BEFORE UPDATE ON "
+                       "instrument_versions BEGIN SELECT RAISE(ABORT, 'the instrument register "
+                       "is never changed: a change is a new version'); END"),
+        QStringLiteral("CREATE TRIGGER instrument_versions_no_delete BEFORE DELETE ON "
+                       "instrument_versions BEGIN SELECT RAISE(ABORT, 'the instrument register "
+                       "is never deleted: retire the instrument'); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -182,13 +212,15 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4, kSchemaV4toV5 };
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
             QStringLiteral("voids_no_delete"), QStringLiteral("voids_no_update"),
             QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update"),
-            QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update") };
+            QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update"),
+            QStringLiteral("instrument_versions_no_delete"),
+            QStringLiteral("instrument_versions_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
         d.fullCodes = { QStringLiteral("13") }; // FULL
@@ -253,7 +285,23 @@ namespace {
             "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END "
             "FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id LIMIT ?");
 
-
+        set(Stmt::NextInstrumentId,
+            "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = "
+            "'instrument_versions'), 0), coalesce((SELECT max(id) FROM instrument_versions), 0)) "
+            "+ 1");
+        set(Stmt::InstrumentRows,
+            "SELECT id, serial, version, created_utc, login, content, sha256, hash, public_key, "
+            "signature, '' FROM instrument_versions ORDER BY id");
+        set(Stmt::InstrumentHistory,
+            "SELECT id, serial, version, created_utc, login, content, sha256, hash, public_key, "
+            "signature, '' FROM instrument_versions WHERE serial = ? ORDER BY version");
+        set(Stmt::InstrumentVerifyRows,
+            "SELECT id, serial, version, role, retired, created_utc, login, CAST(content AS BLOB), "
+            "sha256, prev_hash, hash, public_key, signature FROM instrument_versions "
+            "ORDER BY serial, version");
+        set(Stmt::InstrumentHighWater,
+            "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = "
+            "'instrument_versions'), 0), coalesce((SELECT max(id) FROM instrument_versions), 0))");
 
         ListSql &l = d.list;
         l.select = QStringLiteral(
@@ -347,6 +395,14 @@ void setPortableStatements(Dialect &d)
         "VALUES (?, ?, ?, ?, ?)");
     set(Stmt::SignatureOf,
         "SELECT public_key, signature, signed_utc FROM signatures WHERE kind = ? AND ref_id = ?");
+    set(Stmt::InstrumentLatest,
+        "SELECT id, version, content, hash FROM instrument_versions WHERE serial = ? "
+        "ORDER BY version DESC LIMIT 1");
+    set(Stmt::InsertInstrumentVersion,
+        "INSERT INTO instrument_versions (id, serial, version, role, retired, created_utc, login, "
+        "content, sha256, prev_hash, hash, public_key, signature) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    set(Stmt::CountInstrumentVersions, "SELECT count(*) FROM instrument_versions");
     set(Stmt::InsertSynced,
         "INSERT INTO synced (uuid, kind, server, server_id, synced_utc) VALUES (?, ?, ?, ?, ?)");
 }

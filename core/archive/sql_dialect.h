@@ -77,6 +77,21 @@ enum class Stmt {
     SignatureOf,       ///< kind, ref_id -> public_key, signature, signed_utc
     SignaturePage,     ///< after (kind order, ref_id), limit -> kind, ref_id, public_key,
                        ///< signature, signed_utc, the row's content as bytes (NULL: no row)
+    // The instrument register (schema 5; docs/archive.md, "The instrument register")
+    NextInstrumentId,  ///< the id the next instrument version gets (never one issued before)
+    InstrumentLatest,  ///< serial -> id, version, content, hash of its newest version
+    /// id, serial, version, role, retired, created_utc, login, content, sha256, prev_hash, hash,
+    /// public_key, signature
+    InsertInstrumentVersion,
+    /// -> id, serial, version, created_utc, login, content, sha256, hash, public_key, signature,
+    /// saved_by (the server's login; '' in a folder), oldest first
+    InstrumentRows,
+    InstrumentHistory, ///< serial -> the columns of InstrumentRows, by version
+    /// -> id, serial, version, role, retired, created_utc, login, content as bytes, sha256,
+    /// prev_hash, hash, public_key, signature; by serial, then version
+    InstrumentVerifyRows,
+    InstrumentHighWater, ///< the largest instrument version id ever issued
+    CountInstrumentVersions,
     // The server (PostgreSQL) only; empty in a dialect without them.
     SessionUser,       ///< the login of this connection
     StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)

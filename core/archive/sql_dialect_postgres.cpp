@@ -219,6 +219,69 @@ namespace {
         };
     }
 
+    /// Version 5: the instrument register (ISO/IEC 17025 6.4). Only a supervisor adds a
+    /// version (the grant, and the trigger for the owner); the trigger also refuses a version
+    /// that does not follow the instrument's newest one with the hash computed as BrakeLab
+    /// computes it, or whose content does not match its SHA-256, and writes saved_by/saved_at.
+    QStringList schemaV5()
+    {
+        return {
+            QStringLiteral(
+                "CREATE TABLE instrument_versions ("
+                " id BIGINT PRIMARY KEY,"
+                " serial TEXT NOT NULL,"
+                " version INTEGER NOT NULL CHECK (version >= 1),"
+                " role TEXT NOT NULL,"
+                " retired TEXT NOT NULL,"
+                " created_utc TEXT NOT NULL,"
+                " login TEXT NOT NULL,"
+                " content TEXT NOT NULL,"
+                " sha256 TEXT NOT NULL,"
+                " prev_hash TEXT NOT NULL,"
+                " hash TEXT NOT NULL UNIQUE,"
+                " public_key TEXT NOT NULL,"
+                " signature TEXT NOT NULL,"
+                " saved_by TEXT NOT NULL DEFAULT session_user,"
+                " saved_at TEXT NOT NULL DEFAULT '',"
+                " UNIQUE (serial, version))"),
+            QStringLiteral(
+                "CREATE FUNCTION brakelab_instrument_insert() RETURNS trigger LANGUAGE plpgsql AS "
+                "$f$ DECLARE last_version INTEGER; last_hash TEXT; "
+                "BEGIN "
+                "IF NOT pg_has_role(session_user, 'brakelab_supervisor', 'MEMBER') THEN RAISE "
+                "EXCEPTION 'only a supervisor changes the instrument register: the login % is not "
+                "in the role brakelab_supervisor', session_user USING ERRCODE = '42501'; END IF; "
+                "IF NEW.login <> session_user THEN RAISE EXCEPTION 'instrument % version %: saved "
+                "as %, not by the login of the connection', NEW.serial, NEW.version, NEW.login; "
+                "END IF; "
+                "IF NEW.sha256 <> encode(sha256(convert_to(NEW.content, 'UTF8')), 'hex') THEN "
+                "RAISE EXCEPTION 'instrument % version %: its content does not match its SHA-256', "
+                "NEW.serial, NEW.version; END IF; "
+                "PERFORM pg_advisory_xact_lock(4778953946134495554); "
+                "SELECT version, hash INTO last_version, last_hash FROM instrument_versions WHERE "
+                "serial = NEW.serial ORDER BY version DESC LIMIT 1; "
+                "IF NEW.version <> coalesce(last_version, 0) + 1 OR NEW.prev_hash <> "
+                "coalesce(last_hash, repeat('0', 64)) THEN RAISE EXCEPTION 'instrument % version "
+                "% does not follow its newest version %', NEW.serial, NEW.version, "
+                "coalesce(last_version, 0) USING ERRCODE = '40001'; END IF; "
+                "IF NEW.hash <> encode(sha256(convert_to('brakelab-instrument-chain' || chr(10) || "
+                "NEW.prev_hash || chr(10) || NEW.serial || chr(10) || NEW.version || chr(10) || "
+                "NEW.sha256, 'UTF8')), 'hex') THEN RAISE EXCEPTION 'instrument % version %: its "
+                "hash is not the hash of its place in its chain', NEW.serial, NEW.version; END IF; "
+                "NEW.saved_by := session_user; NEW.saved_at := ") + utcNow() + QStringLiteral("; "
+                "RETURN NEW; END $f$"),
+            QStringLiteral("CREATE TRIGGER instrument_versions_insert BEFORE INSERT ON "
+                           "instrument_versions FOR EACH ROW EXECUTE FUNCTION "
+                           "brakelab_instrument_insert()"),
+            QStringLiteral("CREATE TRIGGER instrument_versions_no_change BEFORE UPDATE OR DELETE "
+                           "ON instrument_versions FOR EACH ROW EXECUTE FUNCTION "
+                           "brakelab_refuse_change()"),
+            QStringLiteral("CREATE TRIGGER instrument_versions_no_truncate BEFORE TRUNCATE ON "
+                           "instrument_versions FOR EACH STATEMENT EXECUTE FUNCTION "
+                           "brakelab_refuse_change()"),
+        };
+    }
+
     /// The group roles and their rights; run by every `archive init` (idempotent).
     QStringList roles()
     {
@@ -232,19 +295,21 @@ namespace {
                 "IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'brakelab_auditor') THEN "
                 "CREATE ROLE brakelab_auditor NOLOGIN; END IF; END $f$"),
             QStringLiteral("REVOKE ALL ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced, signatures FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures, instrument_versions FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT USAGE ON SCHEMA public TO brakelab_operator, "
                            "brakelab_supervisor, brakelab_auditor"),
             QStringLiteral("GRANT SELECT ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced, signatures TO brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures, instrument_versions TO brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT INSERT ON versions, version_files, store_files, chain, "
                            "signatures TO brakelab_operator, brakelab_supervisor"),
             QStringLiteral("GRANT INSERT ON voids TO brakelab_supervisor"),
+            // The instrument register: only a supervisor changes it (ISO/IEC 17025 6.4.1, 6.2.6).
+            QStringLiteral("GRANT INSERT ON instrument_versions TO brakelab_supervisor"),
             QStringLiteral("REVOKE ALL ON FUNCTION brakelab_refuse_change(), "
                            "brakelab_version_insert(), brakelab_void_insert(), "
-                           "brakelab_chain_insert() FROM PUBLIC"),
+                           "brakelab_chain_insert(), brakelab_instrument_insert() FROM PUBLIC"),
         };
         return s;
     }
@@ -265,7 +330,7 @@ namespace {
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
         // The server's archive begins at schema version 2 (search columns included).
-        d.migrations = { schema(), {}, schemaV3(), schemaV4() };
+        d.migrations = { schema(), {}, schemaV3(), schemaV4(), schemaV5() };
         d.serverRoles = roles();
         d.guardTriggers = { QStringLiteral("archive_meta_no_truncate"),
             QStringLiteral("chain_insert"), QStringLiteral("chain_no_change"),
@@ -276,7 +341,9 @@ namespace {
             QStringLiteral("voids_insert"), QStringLiteral("voids_no_change"),
             QStringLiteral("voids_no_truncate"), QStringLiteral("synced_no_change"),
             QStringLiteral("synced_no_truncate"), QStringLiteral("signatures_no_change"),
-            QStringLiteral("signatures_no_truncate") };
+            QStringLiteral("signatures_no_truncate"), QStringLiteral("instrument_versions_insert"),
+            QStringLiteral("instrument_versions_no_change"),
+            QStringLiteral("instrument_versions_no_truncate") };
         // SQLSTATE codes (Qt's QPSQL driver reports them as the native error code).
         d.busyCodes = { QStringLiteral("40001"), QStringLiteral("40P01"), QStringLiteral("55P03") };
         d.fullCodes = { QStringLiteral("53100") };
@@ -360,9 +427,23 @@ namespace {
         set(Stmt::ForbiddenGrants,
             "SELECT grantee, table_name, privilege_type FROM information_schema.role_table_grants "
             "WHERE table_schema = current_schema() AND table_name IN ('archive_meta', 'versions', "
-            "'version_files', 'store_files', 'voids', 'chain', 'synced', 'signatures') AND privilege_type IN ('UPDATE', "
+            "'version_files', 'store_files', 'voids', 'chain', 'synced', 'signatures', "
+            "'instrument_versions') AND privilege_type IN ('UPDATE', "
             "'DELETE', 'TRUNCATE') AND grantee NOT IN (SELECT tableowner FROM pg_tables WHERE "
             "schemaname = current_schema() AND tablename = table_name) ORDER BY 1, 2, 3");
+
+        set(Stmt::NextInstrumentId, "SELECT coalesce(max(id), 0) + 1 FROM instrument_versions");
+        set(Stmt::InstrumentRows,
+            "SELECT id, serial, version, created_utc, login, content, sha256, hash, public_key, "
+            "signature, saved_by FROM instrument_versions ORDER BY id");
+        set(Stmt::InstrumentHistory,
+            "SELECT id, serial, version, created_utc, login, content, sha256, hash, public_key, "
+            "signature, saved_by FROM instrument_versions WHERE serial = ? ORDER BY version");
+        set(Stmt::InstrumentVerifyRows,
+            "SELECT id, serial, version, role, retired, created_utc, login, convert_to(content, "
+            "'UTF8'), sha256, prev_hash, hash, public_key, signature FROM instrument_versions "
+            "ORDER BY serial COLLATE \"C\", version");
+        set(Stmt::InstrumentHighWater, "SELECT coalesce(max(id), 0) FROM instrument_versions");
 
         ListSql &l = d.list;
         l.select = QStringLiteral(
