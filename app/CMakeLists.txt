@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 qt_add_executable(brakelab-cli cli_main.cpp cli.cpp cli.h cli_common.cpp cli_common.h cli_live.cpp
-                  cli_live.h cli_archive.cpp cli_archive.h)
+                  cli_live.h cli_archive.cpp cli_archive.h cli_instruments.cpp cli_instruments.h)
 target_link_libraries(brakelab-cli PRIVATE brakelab_core brakelab_live brakelab_archive)
 install(TARGETS brakelab-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -4,6 +4,7 @@
 #include "cli.h"
 #include "cli_archive.h"
 #include "cli_common.h"
+#include "cli_instruments.h"
 #include "cli_live.h"
 #ifdef BRAKELAB_CLI_REPORT
 #include "cli_report.h"
@@ -50,6 +51,7 @@ const char *kUsage =
     "  report FILE...  write the inspection record (GB/T 44415 Table A.1) as PDF\n"
     "  verify PDF RAW... confirm that a record PDF matches its raw logs\n"
     "  archive CMD     the station archive: add, list, show, export, amend, void, verify\n"
+    "  instruments CMD the station's instrument register: list, show, add, retire\n"
     "  keygen          make the station's signing key (Ed25519) for the archive\n"
     "\n"
     "Run 'brakelab-cli <command> --help' for the options of a command.\n"
@@ -359,6 +361,8 @@ int runCli(const QStringList &args)
         return recordCommand(rest);
     if (command == QLatin1String("archive"))
         return archiveCommand(rest);
+    if (command == QLatin1String("instruments"))
+        return instrumentsCommand(rest);
     if (command == QLatin1String("keygen"))
         return keygenCommand(rest);
 #ifdef BRAKELAB_CLI_REPORT

@@ -3,6 +3,7 @@
 // built by core/report and painted by ui/report/RecordPainter, as `report` does.
 #include "cli_archive.h"
 #include "cli_common.h"
+#include "cli_instruments.h"
 
 #include "core/analysis/limits.h"
 #include "core/archive/archive.h"
@@ -373,6 +374,10 @@ namespace {
         std::unique_ptr<Archive> a = openForWriting(p, code);
         if (!a || !applyKey(p, *a, code))
             return code;
+        // register from the archive when --instruments is not given: its instruments in service
+        // name the run's receiver and pedal device for the checks (ISO/IEC 17025 6.4).
+        if (!session.instruments)
+            session.instruments = archiveRegisterForRun(*a);
         for (const QString &file : files) {
             QFile f(file);
             if (!f.open(QIODevice::ReadOnly)) {
@@ -911,12 +916,14 @@ namespace {
         QCommandLineParser p;
         p.setApplicationDescription(QStringLiteral(
             "Check the archive: SQLite's integrity check, the hash chain entry by entry, every "
-            "test's content against its SHA-256 and its table rows, and every stored file "
-            "against its SHA-256. Exit 0 intact; 1 and one line per problem."));
+            "test's content against its SHA-256 and its table rows, every stored file against "
+            "its SHA-256, and the chain of every instrument of the register. Exit 0 intact; 1 "
+            "and one line per problem."));
         p.addHelpOption();
         p.addOption({ QStringLiteral("json"),
             QStringLiteral("Print {\"intact\", \"entries\", \"tests\", \"voids\", \"files\", "
-                           "\"head\", \"problems\": [{\"kind\", \"detail\"}]}.") });
+                           "\"head\", \"instrument_versions\", \"instruments\", \"signers\", "
+                           "\"problems\": [{\"kind\", \"detail\"}]}.") });
         addDbOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
@@ -942,6 +949,8 @@ namespace {
             o[QLatin1String("voids")] = report.voids;
             o[QLatin1String("files")] = report.files;
             o[QLatin1String("head")] = QString::fromLatin1(report.headHash);
+            o[QLatin1String("instrument_versions")] = report.instrumentVersions;
+            o[QLatin1String("instruments")] = report.instruments;
             QJsonArray signers;
             for (const auto &[fp, s] : report.signers) {
                 QJsonObject j;
@@ -969,6 +978,11 @@ namespace {
                         .arg(report.voids)
                         .arg(report.files)
                         .arg(QString::fromLatin1(report.headHash)));
+            if (report.instrumentVersions > 0)
+                outLine(QStringLiteral("register: %1 instrument versions of %2 instruments, each "
+                                       "chained to the one before")
+                            .arg(report.instrumentVersions)
+                            .arg(report.instruments));
             for (const auto &[fp, s] : report.signers)
                 outLine(QStringLiteral("signed: %1 by the station key %2, from %3 to %4")
                             .arg(s.count)
