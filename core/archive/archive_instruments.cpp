@@ -192,10 +192,9 @@ Archive::writeInstruments(const std::vector<QJsonObject> &instruments, const QSt
 {
     Q_UNUSED(action)
     if (m_access == Access::ReadOnly)
-        return plain(ArchiveErrorCode::ReadOnly,
-                     QStringLiteral("the archive %1 is open read-only: the instrument register "
-                                    "cannot be changed")
-                         .arg(QDir::toNativeSeparators(m_folder)));
+        return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
+                                   core::MessageCode::ArchiveOpenReadOnly,
+                                   { QDir::toNativeSeparators(m_folder) });
     std::vector<InstrumentVersion> saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         saved.clear();
@@ -242,10 +241,9 @@ ArchiveResult<InstrumentVersion> Archive::retireInstrument(const QString &serial
         return plain(ArchiveErrorCode::InvalidInput,
                      QStringLiteral("retiring an instrument needs the date it was retired"));
     if (m_access == Access::ReadOnly)
-        return plain(ArchiveErrorCode::ReadOnly,
-                     QStringLiteral("the archive %1 is open read-only: the instrument register "
-                                    "cannot be changed")
-                         .arg(QDir::toNativeSeparators(m_folder)));
+        return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
+                                   core::MessageCode::ArchiveOpenReadOnly,
+                                   { QDir::toNativeSeparators(m_folder) });
     std::optional<InstrumentVersion> out;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         out.reset();

@@ -189,6 +189,23 @@ private slots:
         QCOMPARE(o.value(QLatin1String("instruments")).toInt(), 2);
     }
 
+    void archiveAddReadsTheArchivesRegister()
+    {
+        // An archive with a register (the test above): archive add reads it for the run's
+        // checks without a word on stderr, and saves the test.
+        QCOMPARE(cli({ QStringLiteral("simulate"), QStringLiteral("--runs"), QStringLiteral("1"),
+                       QStringLiteral("--rate"), QStringLiteral("20"), QStringLiteral("-o"),
+                       path(QStringLiteral("one.csv")) })
+                     .code,
+                 0);
+        const Run r = cli({ QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                            QStringLiteral("--lang"), QStringLiteral("en"), QStringLiteral("--db"), db(),
+                            QStringLiteral("--preset"), QStringLiteral("passenger-unladen") });
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("1\n"));
+        QVERIFY2(!r.err.contains("instrument register"), r.err.constData());
+    }
+
     void aBadFileIsNamedWithItsKey_data()
     {
         QTest::addColumn<QByteArray>("json");
