@@ -66,8 +66,8 @@ namespace {
 
     QString archiveFolder(const QCommandLineParser &p)
     {
-        return archive::ArchiveLocation::resolve(p.value(QStringLiteral("db")),
-                                                 archive::ArchiveLocation::desktopSetting());
+        return archive::ArchiveLocation::resolve(
+            p.value(QStringLiteral("db")), archive::ArchiveLocation::desktopSetting());
     }
 
     int archiveFailure(const ArchiveError &e)
@@ -143,11 +143,13 @@ namespace {
             "List the station's instruments (their current versions, in service and retired) "
             "with the status of their calibration certificate: valid, expires_soon (within 30 "
             "days), expired, no_certificate, or retired."));
-        addCommonOptions(p, QStringLiteral(
-            "Print {\"date\", \"instruments\": [{… the register file's keys, \"version\", "
-            "\"status\"}]}."));
-        p.addOption({ QStringLiteral("date"),
-            QStringLiteral("The status on this day (default today)."), QStringLiteral("YYYY-MM-DD") });
+        addCommonOptions(p,
+            QStringLiteral(
+                "Print {\"date\", \"instruments\": [{… the register file's keys, \"version\", "
+                "\"status\"}]}."));
+        p.addOption(
+            { QStringLiteral("date"), QStringLiteral("The status on this day (default today)."),
+                QStringLiteral("YYYY-MM-DD") });
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -200,7 +202,7 @@ namespace {
                         .arg(i.certificate.isEmpty() ? QStringLiteral("-") : i.certificate, -16)
                         .arg(i.validUntil.isValid() ? i.validUntil.toString(Qt::ISODate)
                                                     : QStringLiteral("-"),
-                             -11)
+                            -11)
                         .arg(statusText(i, date));
         }
         cli::out(text.toUtf8());
@@ -215,7 +217,7 @@ namespace {
         const QString name = QStringList { i.vendor, i.model }.join(u' ').trimmed();
         l << QStringLiteral("%1  %2%3")
                  .arg(i.serial, instrumentRoleKey(i.role),
-                      name.isEmpty() ? QString() : QStringLiteral("  ") + name);
+                     name.isEmpty() ? QString() : QStringLiteral("  ") + name);
         if (!i.firmware.isEmpty())
             l << QStringLiteral("firmware: ") + i.firmware;
         if (!i.constellations.isEmpty())
@@ -224,13 +226,14 @@ namespace {
             l << QStringLiteral("frequencies: ") + i.frequencies.join(QStringLiteral(", "));
         l << QStringLiteral("certificate: %1%2%3")
                  .arg(i.certificate.isEmpty() ? QStringLiteral("none") : i.certificate,
-                      i.laboratory.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(i.laboratory),
-                      i.calibrated.isValid()
-                          ? QStringLiteral(", calibrated ") + i.calibrated.toString(Qt::ISODate)
-                          : QString());
+                     i.laboratory.isEmpty() ? QString() : QStringLiteral(" (%1)").arg(i.laboratory),
+                     i.calibrated.isValid()
+                         ? QStringLiteral(", calibrated ") + i.calibrated.toString(Qt::ISODate)
+                         : QString());
         l << QStringLiteral("valid until: %1 (%2 on %3)")
-                 .arg(i.validUntil.isValid() ? i.validUntil.toString(Qt::ISODate) : QStringLiteral("-"),
-                      statusText(i, date), date.toString(Qt::ISODate));
+                 .arg(i.validUntil.isValid() ? i.validUntil.toString(Qt::ISODate)
+                                             : QStringLiteral("-"),
+                     statusText(i, date), date.toString(Qt::ISODate));
         QStringList mpe;
         if (std::isfinite(i.mpe.timeS))
             mpe << QStringLiteral("time %1 s").arg(number(i.mpe.timeS));
@@ -272,13 +275,15 @@ namespace {
         p.setApplicationDescription(QStringLiteral(
             "One instrument of the register as it is now, and its history: every version, when "
             "and by which login it was saved, what changed."));
-        addCommonOptions(p, QStringLiteral(
-            "Print {\"instrument\": {… \"version\", \"status\"}, \"history\": [{\"version\", "
-            "\"created_utc\", \"login\", \"changed\", \"sha256\", \"hash\", \"signed_by\", "
-            "\"instrument\"}]}."));
+        addCommonOptions(p,
+            QStringLiteral(
+                "Print {\"instrument\": {… \"version\", \"status\"}, \"history\": [{\"version\", "
+                "\"created_utc\", \"login\", \"changed\", \"sha256\", \"hash\", \"signed_by\", "
+                "\"instrument\"}]}."));
         p.addPositionalArgument(QStringLiteral("SERIAL"), QStringLiteral("The serial number."));
-        p.addOption({ QStringLiteral("date"),
-            QStringLiteral("The status on this day (default today)."), QStringLiteral("YYYY-MM-DD") });
+        p.addOption(
+            { QStringLiteral("date"), QStringLiteral("The status on this day (default today)."),
+                QStringLiteral("YYYY-MM-DD") });
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
             return code;
@@ -335,7 +340,8 @@ namespace {
             if (v.signature)
                 sig = v.signature->valid
                     ? QStringLiteral("  [signed by %1]").arg(v.signature->fingerprint)
-                    : QStringLiteral("  [its signature by %1 does not match]").arg(v.signature->fingerprint);
+                    : QStringLiteral("  [its signature by %1 does not match]")
+                          .arg(v.signature->fingerprint);
             text += QStringLiteral("  version %1  %2  by %3  %4%5\n")
                         .arg(v.version)
                         .arg(utcText(v.created), v.login, changeText(v), sig);
@@ -363,7 +369,8 @@ namespace {
             || doc.object().contains(QLatin1String("instruments"))) {
             parsed = InstrumentRegister::fromJson(bytes);
         } else {
-            Result<Instrument> one = Instrument::fromJson(doc.object(), QStringLiteral("instrument"));
+            Result<Instrument> one
+                = Instrument::fromJson(doc.object(), QStringLiteral("instrument"));
             if (one) {
                 InstrumentRegister r;
                 r.instruments.push_back(std::move(*one));
@@ -393,8 +400,9 @@ namespace {
             "next version when anything changed (a new certificate), an unchanged one is left "
             "as it is. Instruments the file does not name are not touched (retire them). Prints "
             "one line per version saved."));
-        addCommonOptions(p, QStringLiteral(
-            "Print {\"saved\": [{\"serial\", \"version\", \"sha256\"}], \"unchanged\": N}."));
+        addCommonOptions(p,
+            QStringLiteral(
+                "Print {\"saved\": [{\"serial\", \"version\", \"sha256\"}], \"unchanged\": N}."));
         p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Register file (JSON)."));
         addStationKeyOption(p);
         int code = kExitOk;
@@ -458,10 +466,12 @@ namespace {
         p.setApplicationDescription(QStringLiteral(
             "Retire an instrument: its next version, with the date it left service. It stays in "
             "the register and its history; a run is no longer measured with it."));
-        addCommonOptions(p, QStringLiteral("Print {\"serial\", \"version\", \"retired\", \"sha256\"}."));
+        addCommonOptions(
+            p, QStringLiteral("Print {\"serial\", \"version\", \"retired\", \"sha256\"}."));
         p.addPositionalArgument(QStringLiteral("SERIAL"), QStringLiteral("The serial number."));
-        p.addOption({ QStringLiteral("date"),
-            QStringLiteral("The day it was retired (default today)."), QStringLiteral("YYYY-MM-DD") });
+        p.addOption(
+            { QStringLiteral("date"), QStringLiteral("The day it was retired (default today)."),
+                QStringLiteral("YYYY-MM-DD") });
         addStationKeyOption(p);
         int code = kExitOk;
         if (!parseOrFail(p, args, code))
@@ -504,7 +514,8 @@ namespace {
 std::optional<InstrumentRegister> archiveRegisterForRun(Archive &a)
 {
     auto has = a.hasInstrumentRegister();
-    auto reg = has && *has ? a.instrumentRegister() : archive::ArchiveResult<InstrumentRegister>(InstrumentRegister {});
+    auto reg = has && *has ? a.instrumentRegister()
+                           : archive::ArchiveResult<InstrumentRegister>(InstrumentRegister {});
     if (!has || !reg) {
         err(QStringLiteral("brakelab-cli: warning: the instrument register of the archive cannot "
                            "be read (%1): the run's instruments are not recorded")
