@@ -23,9 +23,16 @@ QJsonValue dateJson(const QDate &d)
     return d.isValid() ? QJsonValue(d.toString(Qt::ISODate)) : QJsonValue();
 }
 
+/// A number converted back to the file's unit (km/h, ms) at 12 significant digits, so that a
+/// register read and written again is byte-identical (0.1 km/h stays 0.1, not 0.10000000000000001).
+double fileUnit(double v)
+{
+    return QString::number(v, 'g', 12).toDouble();
+}
+
 QJsonValue numberJson(double v)
 {
-    return std::isfinite(v) ? QJsonValue(v) : QJsonValue();
+    return std::isfinite(v) ? QJsonValue(fileUnit(v)) : QJsonValue();
 }
 
 /// Reads one key of an instrument object, checking its type. The reader keeps the first error.
@@ -171,7 +178,7 @@ QJsonObject Instrument::toJson() const
                 m.insert(QLatin1String(key), v);
         };
         putM("time_s", mpe.timeS);
-        putM("speed_kmh", mpe.speedMps * 3.6);
+        putM("speed_kmh", fileUnit(mpe.speedMps * 3.6));
         putM("position_m", mpe.positionM);
         putM("heading_deg", mpe.headingDeg);
         putM("force_n", mpe.forceN);
@@ -267,7 +274,7 @@ Result<InstrumentRegister> InstrumentRegister::fromJson(const QByteArray &json)
     const QJsonObject top = doc.object();
     for (auto it = top.begin(); it != top.end(); ++it)
         if (it.key() != QLatin1String("instruments"))
-            return formatError(MessageCode::KeyUnknown, {QString(), it.key()});
+            return formatError(MessageCode::KeyUnknown, {QStringLiteral("register"), it.key()});
     const QJsonArray list = top.value(QLatin1String("instruments")).toArray();
     if (list.size() > kMaxInstruments)
         return formatError(MessageCode::RegisterTooMany, {QString::number(kMaxInstruments)});
@@ -331,7 +338,10 @@ CalibrationStatus calibrationStatus(const Instrument &i, const QDate &onDate)
         return CalibrationStatus::NoCertificate;
     if (!onDate.isValid())
         return CalibrationStatus::Valid; // judged by the caller, who knows no date
-    if (onDate > i.validUntil || (i.calibrated.isValid() && onDate < i.calibrated))
+    // A certificate issued after the test date was no certificate on it.
+    if (i.calibrated.isValid() && onDate < i.calibrated)
+        return CalibrationStatus::NoCertificate;
+    if (onDate > i.validUntil)
         return CalibrationStatus::Expired;
     if (onDate.daysTo(i.validUntil) <= kExpiresSoonDays)
         return CalibrationStatus::ExpiresSoon;

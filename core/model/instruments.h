@@ -97,8 +97,8 @@ enum class CalibrationStatus { Valid, ExpiresSoon, Expired, NoCertificate };
 QString calibrationStatusKey(CalibrationStatus s); ///< "valid", "expires_soon", ...
 /// A certificate "expires soon" within this many days of the test date.
 inline constexpr int kExpiresSoonDays = 30;
-/// No certificate number or no validity: NoCertificate; valid_until before the date: Expired;
-/// within kExpiresSoonDays of it: ExpiresSoon.
+/// No certificate number or no validity, or calibrated after the date: NoCertificate;
+/// valid_until before the date: Expired; within kExpiresSoonDays of it: ExpiresSoon.
 CalibrationStatus calibrationStatus(const Instrument &i, const QDate &onDate);
 
 /// The instruments a run was measured with, as resolved from the register, and why one could
