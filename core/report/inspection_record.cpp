@@ -543,7 +543,8 @@ Result<std::pair<InspectionForm, RecordMetadata>> parseRecordMeta(const QByteArr
         QStringLiteral("preset"), QStringLiteral("brake_system"), QStringLiteral("operator"),
         QStringLiteral("station"), QStringLiteral("reviewer"),
         QStringLiteral("transverse_slope_percent"), QStringLiteral("antenna_forward_m"),
-        QStringLiteral("antenna_left_m"), QStringLiteral("heavy_vehicle") };
+        QStringLiteral("antenna_left_m"), QStringLiteral("heavy_vehicle"),
+        QStringLiteral("preparation") };
     for (const QString &k : o.keys())
         if (!known.contains(k))
             return formatError(QStringLiteral("unknown key '%1'").arg(k));

@@ -275,6 +275,10 @@ QJsonObject formToJson(const InspectionForm &f)
     // Only when not the pedal event: files of tests made with the pedal switch stay as they were.
     if (!f.trigger.isPedalEvent())
         o[QLatin1String("trigger")] = triggerText(f.trigger);
+    // GB/T 44415-2024 clause 6 and 5.2.1/5.2.3 as answered; only when something was answered, so
+    // that files of sessions without it stay as they were.
+    if (!f.preparation.isEmpty())
+        o[QLatin1String("preparation")] = f.preparation.toJson();
     return o;
 }
 
@@ -335,6 +339,17 @@ Result<InspectionForm> formFromJson(const QJsonObject &o)
         return formatError(e.message, args);
     }
     f.heavyVehicle = *heavy;
+    Result<PreparationRecord> prep
+        = PreparationRecord::fromJson(o.value(QLatin1String("preparation")));
+    if (!prep) {
+        // Named from the form on, as for the heavy-vehicle data.
+        const Error &e = prep.error();
+        QStringList args = e.args;
+        if (!args.isEmpty())
+            args[0].prepend(QStringLiteral("form."));
+        return formatError(e.message, args);
+    }
+    f.preparation = *prep;
     return f;
 }
 
