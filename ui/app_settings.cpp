@@ -25,6 +25,7 @@ const QString kUBudget = QStringLiteral("uncertainty/budget"); // BUDGET.json's 
 const QString kArchiveServer = QStringLiteral("archive/server"); // ArchiveLocation::serverSettingsKey()
 const QString kArchiveKey = QStringLiteral("archive/key"); // ArchiveLocation::keySettingsKey()
 const QString kReceiverProfiles = QStringLiteral("receivers/profiles"); // the JSON texts
+const QString kInstruments = QStringLiteral("instruments/register"); // the register file's JSON
 } // namespace
 
 AppSettings AppSettings::load()
@@ -54,6 +55,7 @@ AppSettings AppSettings::load()
     a.archiveServer = s.value(kArchiveServer).toString();
     a.archiveKey = s.value(kArchiveKey).toString();
     a.receiverProfiles = s.value(kReceiverProfiles).toStringList();
+    a.instrumentRegister = s.value(kInstruments).toByteArray();
     return a;
 }
 
@@ -81,6 +83,7 @@ void AppSettings::save() const
     s.setValue(kArchiveServer, archiveServer);
     s.setValue(kArchiveKey, archiveKey);
     s.setValue(kReceiverProfiles, receiverProfiles);
+    s.setValue(kInstruments, instrumentRegister);
 }
 
 std::shared_ptr<const core::formats::ReceiverProfile> AppSettings::receiverProfile() const
@@ -90,6 +93,16 @@ std::shared_ptr<const core::formats::ReceiverProfile> AppSettings::receiverProfi
         if (auto p = core::formats::parseReceiverProfile(json.toUtf8()))
             list.push_back(std::move(p).value());
     return core::formats::combineProfiles(list);
+}
+
+std::optional<core::InstrumentRegister> AppSettings::instruments() const
+{
+    if (instrumentRegister.trimmed().isEmpty())
+        return std::nullopt;
+    core::Result<core::InstrumentRegister> reg = core::InstrumentRegister::fromJson(instrumentRegister);
+    if (!reg || reg->isEmpty())
+        return std::nullopt;
+    return std::move(reg).value();
 }
 
 QStringList AppSettings::addRecent(const QString &path)

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/analysis/brake_analysis.h"
+#include "core/model/instruments.h"
 #include "core/model/recorded_run.h"
 #include "ui/units.h"
 
@@ -48,6 +49,13 @@ struct AppSettings {
     /// The imported profiles as one (core::formats::combineProfiles), nullptr for none; a
     /// profile that no longer parses is left out.
     std::shared_ptr<const core::formats::ReceiverProfile> receiverProfile() const;
+    /// The station's instrument register (Preferences > Instruments; ISO/IEC 17025 6.4) as the
+    /// JSON of its file (core::InstrumentRegister::toJsonBytes, docs/report.md); empty: none.
+    QByteArray instrumentRegister;
+    /// The register the sessions are evaluated with (core::Session::instruments): nullopt when
+    /// none is kept, when it lists no instrument, or when it no longer parses (the checks of the
+    /// instruments are then "not recorded", never failed on a guess).
+    std::optional<core::InstrumentRegister> instruments() const;
 
     static AppSettings load();
     void save() const;

@@ -3,6 +3,7 @@
 
 #include "ui/heavy_vehicle_form.h"
 #include "ui/labels.h"
+#include "ui/preparation_form.h"
 #include "ui/units.h"
 
 #include <QComboBox>
@@ -14,6 +15,7 @@
 #include <QLabel>
 #include <QHBoxLayout>
 #include <QLineEdit>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -53,8 +55,18 @@ void setValueOf(QDoubleSpinBox *s, double v, double scale = 1.0)
 
 InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
 {
-    auto *layout = new QVBoxLayout(this);
+    // Two pages: Table A.1 and the limits, then the preparation (GB/T 44415-2024 clause 6).
+    auto *outer = new QVBoxLayout(this);
+    outer->setContentsMargins(0, 0, 0, 0);
+    m_pages = new QTabWidget(this);
+    m_pages->setDocumentMode(true);
+    outer->addWidget(m_pages);
+    auto *formPage = new QWidget(m_pages);
+    auto *layout = new QVBoxLayout(formPage);
     layout->setContentsMargins(0, 0, 0, 0);
+    m_preparation = new PreparationFormWidget(m_pages);
+    m_pages->addTab(formPage, QString());
+    m_pages->addTab(m_preparation, QString());
     m_vehicleBox = new QGroupBox(this);
     m_conditionsBox = new QGroupBox(this);
     m_limitsBox = new QGroupBox(this);
@@ -152,6 +164,12 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_heavy);
     layout->addStretch(1);
     connect(m_heavy, &HeavyVehicleForm::changed, this, &InspectionFormWidget::onOtherEdited);
+    connect(m_preparation, &PreparationFormWidget::answerChanged, this,
+            &InspectionFormWidget::onConditionEdited);
+    connect(m_preparation, &PreparationFormWidget::noteFinished, this,
+            &InspectionFormWidget::onConditionEdited);
+    connect(m_preparation, &PreparationFormWidget::noteEdited, this,
+            &InspectionFormWidget::onOtherEdited);
 
     for (QDoubleSpinBox *s : {m_length, m_width, m_nominalSpeed, m_laneWidth, m_antennaForward,
                               m_antennaLeft, m_temperature, m_wind, m_humidity, m_transverse})
@@ -211,6 +229,10 @@ void InspectionFormWidget::retranslateUi()
 {
     const bool was = m_loading;
     m_loading = true;
+    m_pages->setTabText(0, tr("Vehicle and conditions"));
+    m_pages->setTabText(1, tr("Preparation"));
+    m_pages->setTabToolTip(1, tr("The preparation of GB/T 44415-2024 clause 6 and the site of "
+                                 "5.2.1 and 5.2.3, answered once per test"));
     m_vehicleBox->setTitle(tr("Vehicle"));
     m_conditionsBox->setTitle(tr("Test conditions"));
     m_limitsBox->setTitle(tr("Limits and operator"));
@@ -318,6 +340,7 @@ core::InspectionForm InspectionFormWidget::form() const
     f.antennaForwardM = m_antennaForward->value();
     f.antennaLeftM = m_antennaLeft->value();
     f.heavyVehicle = m_heavy->data();
+    f.preparation = m_preparation->record();
     f.trigger.source = core::TriggerSource(m_triggerSource->currentData().toInt());
     if (!f.trigger.isPedalEvent()) {
         f.trigger.threshold = m_triggerThreshold->value();
@@ -350,6 +373,7 @@ void InspectionFormWidget::setForm(const core::InspectionForm &f)
     m_antennaForward->setValue(f.antennaForwardM);
     m_antennaLeft->setValue(f.antennaLeftM);
     m_heavy->setData(f.heavyVehicle);
+    m_preparation->setRecord(f.preparation);
     m_triggerSource->setCurrentIndex(
         std::max(0, m_triggerSource->findData(int(f.trigger.source))));
     if (f.trigger.source == core::TriggerSource::Channel)

@@ -12,14 +12,17 @@ class QFormLayout;
 class QGroupBox;
 class QLabel;
 class QLineEdit;
+class QTabWidget;
 
 namespace brakelab::ui {
 
 class HeavyVehicleForm;
+class PreparationFormWidget;
 
 /// The inspection data of GB/T 44415-2024 Table A.1 (vehicle, test conditions) with the
 /// relative humidity of 5.1.3, the GB 7258 preset (category, load, brake system for the t_r
-/// limit) and the operator. Values that enter the evaluation emit conditionsChanged() at once;
+/// limit) and the operator; on a page of its own the preparation of clause 6 and the site of
+/// 5.2.1 / 5.2.3 (PreparationFormWidget). Values that enter the evaluation emit conditionsChanged() at once;
 /// values outside GB/T 44415 5.1 (0-40 °C, wind <= 3 m/s, humidity <= 95 %) are flagged.
 class InspectionFormWidget : public QWidget
 {
@@ -50,6 +53,9 @@ public:
     QDoubleSpinBox *antennaForwardEdit() const { return m_antennaForward; }
     QDoubleSpinBox *antennaLeftEdit() const { return m_antennaLeft; }
     HeavyVehicleForm *heavyVehicleForm() const { return m_heavy; }
+    PreparationFormWidget *preparationForm() const { return m_preparation; }
+    /// The pages: the vehicle and test conditions, then the preparation.
+    QTabWidget *pages() const { return m_pages; }
     /// What starts a run (run_trigger.h): pedal switch, a channel of the log, the deceleration.
     QComboBox *triggerSourceEdit() const { return m_triggerSource; }
     QComboBox *triggerChannelEdit() const { return m_triggerChannel; }
@@ -61,8 +67,8 @@ signals:
     /// Any value changed (the session is modified).
     void formChanged();
     /// A value that enters the evaluation changed (vehicle size, antenna position, nominal speed,
-    /// lane width, preset, brake system, and the environment values the deviations list):
-    /// re-evaluate.
+    /// lane width, preset, brake system, the environment values the deviations list, the
+    /// preparation answers and notes): re-evaluate.
     void conditionsChanged();
 
 protected:
@@ -81,6 +87,8 @@ private:
     QDoubleSpinBox *m_length, *m_width, *m_temperature, *m_wind, *m_humidity, *m_nominalSpeed,
         *m_laneWidth, *m_transverse, *m_antennaForward, *m_antennaLeft;
     HeavyVehicleForm *m_heavy;
+    PreparationFormWidget *m_preparation;
+    QTabWidget *m_pages;
     QComboBox *m_triggerSource, *m_triggerChannel;
     QDoubleSpinBox *m_triggerThreshold;
     void updateTriggerEdits();

@@ -498,6 +498,7 @@ void MainWindow::newSession()
     m_session.settings.filter = m_settings.filter;
     m_session.settings.base = m_settings.base;
     m_session.receiverProfile = m_settings.receiverProfile();
+    m_session.instruments = m_settings.instruments();
     applyUncertaintySettings(m_session.settings);
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
@@ -1080,6 +1081,8 @@ void MainWindow::applySettings()
 {
     // Logs opened from now on (and the live recording) read the station's receiver profiles.
     m_session.receiverProfile = m_settings.receiverProfile();
+    // Every evaluation from now on names the station's instruments (ISO/IEC 17025 6.4).
+    m_session.instruments = m_settings.instruments();
     m_units.speedUnit = m_settings.speedUnit;
     m_runModel->setUnits(m_units);
     m_live->setUnits(m_units);
@@ -1169,6 +1172,13 @@ void MainWindow::actionSettings()
         && Language::resolve(m_settings.language) != Language::current())
         Language::set(Language::resolve(m_settings.language));
     applySettings();
+    // The instrument register is the station's, not the session's: the open session is judged
+    // with the changed register at once (its certificates decide whether a result is issued).
+    if (m_settings.instrumentRegister != old.instrumentRegister && !m_session.sources().empty()) {
+        ++m_conditionsGeneration;
+        setModified(true);
+        reevaluate();
+    }
     // Filter mode, base station and the uncertainty settings are session settings for new
     // sessions; an open session keeps the ones it was evaluated with unless the operator asks
     // otherwise.

@@ -7,6 +7,7 @@
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "core/formats/receiver_profile.h"
+#include "ui/instruments_page.h"
 #include "ui/labels.h"
 #include "ui/language.h"
 
@@ -121,6 +122,8 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     buildUncertaintyPage(s);
     m_profiles = s.receiverProfiles;
     buildReceiversPage();
+    m_instruments = new InstrumentsPage(s.instrumentRegister, m_tabs);
+    m_tabs->addTab(m_instruments, tr("Instruments"));
 
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -353,6 +356,11 @@ void SettingsDialog::showReceiversPage()
     m_tabs->setCurrentIndex(2);
 }
 
+void SettingsDialog::showInstrumentsPage()
+{
+    m_tabs->setCurrentWidget(m_instruments);
+}
+
 bool SettingsDialog::importReceiverProfile(const QString &path)
 {
     QFile f(path);
@@ -466,6 +474,7 @@ AppSettings SettingsDialog::settings() const
     s.archiveServer = m_server->text().trimmed();
     s.archiveKey = m_key->text().trimmed();
     s.receiverProfiles = m_profiles;
+    s.instrumentRegister = m_instruments->registerJson();
     return s;
 }
 

@@ -17,9 +17,12 @@ class QPushButton;
 
 namespace brakelab::ui {
 
+class InstrumentsPage;
+
 /// Preferences: language, default preset, filtering, display units, base station, embedding,
 /// archive folder; on a second page the measurement uncertainty (method, decision rule, the
-/// receiver's calibration certificate).
+/// receiver's calibration certificate); then the receiver profiles and the station's instrument
+/// register (Preferences > Instruments).
 class SettingsDialog : public QDialog
 {
     Q_OBJECT
@@ -40,6 +43,9 @@ public:
     QStringList receiverProfileNames() const;
     /// Removes the profile listed at `row` (what Remove does).
     void removeReceiverProfile(int row);
+    /// Opens on the page of the instrument register.
+    void showInstrumentsPage();
+    InstrumentsPage *instrumentsPage() const { return m_instruments; }
 
 private:
     void validate();
@@ -66,6 +72,7 @@ private:
     QListWidget *m_profileList = nullptr;
     QLabel *m_profileError = nullptr;
     QPushButton *m_removeProfile = nullptr;
+    InstrumentsPage *m_instruments = nullptr;
 };
 
 } // namespace brakelab::ui

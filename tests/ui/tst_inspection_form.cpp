@@ -2,22 +2,27 @@
 // The inspection form's test-condition fields (transverse slope, antenna position) and the
 // collapsible ISO 15037-2 Annex A/B section: what the operator types reaches core::InspectionForm
 // and back, an edit re-evaluates the session, and the section is built from the schema in both
-// languages. With BRAKELAB_SCREENSHOT_DIR set, the expanded form is saved as PNG for review.
+// languages; the page "Preparation" (GB/T 44415-2024 clause 6, 5.2.1, 5.2.3) fills
+// InspectionForm::preparation, re-evaluates like the other edits, and is kept by the session file.
+// With BRAKELAB_SCREENSHOT_DIR set, the expanded form and the preparation page are saved as PNG.
 #include "core/report/annex_data.h"
 #include "core/report/session.h"
 #include "ui/fonts.h"
 #include "ui/heavy_vehicle_form.h"
 #include "ui/inspection_form.h"
 #include "ui/language.h"
+#include "ui/preparation_form.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QJsonDocument>
 #include <QLabel>
 #include <QLineEdit>
 #include <QScrollArea>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QtTest>
 
 using namespace brakelab;
@@ -146,6 +151,151 @@ private slots:
             area.show();
             QCoreApplication::processEvents();
             w.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/form_%1.png").arg(lang));
+            area.takeWidget();
+        }
+    }
+
+    void preparationPage()
+    {
+        ui::Language::set(QStringLiteral("en"));
+        ui::InspectionFormWidget w;
+        w.setForm(InspectionForm());
+        ui::PreparationFormWidget *p = w.preparationForm();
+        QVERIFY(p);
+        QCOMPARE(w.pages()->count(), 2);
+        QCOMPARE(w.pages()->tabText(1), QStringLiteral("Preparation"));
+        // Every item of the table, with its wording; "not applicable" only where it may be.
+        for (const PreparationItem &item : preparationItems()) {
+            const QString id = QString::fromLatin1(item.id);
+            QVERIFY2(p->answerEdit(id), item.id);
+            QCOMPARE(p->answerEdit(id)->count(), item.mayBeNotApplicable ? 4 : 3);
+            QCOMPARE(p->itemText(id)->text(), QString::fromUtf8(item.en));
+        }
+        QVERIFY(w.form().preparation.isEmpty());
+        QCOMPARE(p->summary(), QStringLiteral("0 of 12 items answered."));
+
+        QSignalSpy conditions(&w, &ui::InspectionFormWidget::conditionsChanged);
+        QSignalSpy changed(&w, &ui::InspectionFormWidget::formChanged);
+        const auto answer = [p](const char *id, PreparationAnswer a) {
+            QComboBox *c = p->answerEdit(QString::fromLatin1(id));
+            c->setCurrentIndex(c->findData(int(a)));
+        };
+        answer("tyres", PreparationAnswer::Yes);
+        QCOMPARE(conditions.count(), 1);
+        QCOMPARE(changed.count(), 1);
+        answer("air_reservoir", PreparationAnswer::NotApplicable);
+        answer("coast_gear", PreparationAnswer::No);
+        QCOMPARE(conditions.count(), 3);
+        PreparationRecord got = w.form().preparation;
+        QCOMPARE(got.answer(QStringLiteral("tyres")), PreparationAnswer::Yes);
+        QCOMPARE(got.answer(QStringLiteral("air_reservoir")), PreparationAnswer::NotApplicable);
+        QCOMPARE(got.answer(QStringLiteral("coast_gear")), PreparationAnswer::No);
+        QCOMPARE(got.answer(QStringLiteral("open_site")), PreparationAnswer::Unanswered);
+        QCOMPARE(int(got.answers.size()), 3);
+        QCOMPARE(p->summary(),
+                 QStringLiteral("3 of 12 items answered. Not met: 6.3.3. The result is not issued."));
+
+        // A note: typing modifies the session; finishing it re-evaluates once.
+        QLineEdit *note = p->noteEdit(QStringLiteral("base_station_site"));
+        note->setText(QStringLiteral("  CORS network, no local base  "));
+        emit note->textEdited(note->text());
+        QCOMPARE(changed.count(), 4);
+        QCOMPARE(conditions.count(), 3);
+        emit note->editingFinished();
+        QCOMPARE(conditions.count(), 4);
+        emit note->editingFinished(); // unchanged: no second evaluation
+        QCOMPARE(conditions.count(), 4);
+        got = w.form().preparation;
+        QCOMPARE(got.notes.at(QStringLiteral("base_station_site")),
+                 QStringLiteral("CORS network, no local base"));
+        QCOMPARE(got.answer(QStringLiteral("base_station_site")), PreparationAnswer::Unanswered);
+
+        // The session file keeps the answers and the note; a form is shown again as saved.
+        Session s;
+        s.form = w.form();
+        const QJsonObject json = s.toJson(QString(), 0);
+        const QJsonObject prep = json.value(QLatin1String("form")).toObject()
+                                     .value(QLatin1String("preparation")).toObject();
+        QCOMPARE(prep.value(QLatin1String("tyres")).toString(), QStringLiteral("yes"));
+        QCOMPARE(prep.value(QLatin1String("air_reservoir")).toString(), QStringLiteral("na"));
+        QCOMPARE(prep.value(QLatin1String("coast_gear")).toString(), QStringLiteral("no"));
+        QCOMPARE(prep.value(QLatin1String("base_station_site")).toObject()
+                     .value(QLatin1String("note")).toString(),
+                 QStringLiteral("CORS network, no local base"));
+        const Result<SessionFileContent> back = parseSessionJson(QJsonDocument(json).toJson());
+        QVERIFY(back);
+        QVERIFY(back->form.preparation == s.form.preparation);
+        QVERIFY(back->form == s.form);
+        // The evaluation gets them.
+        QVERIFY(s.conditions().station.preparation == s.form.preparation);
+
+        ui::InspectionFormWidget shown;
+        QSignalSpy quiet(&shown, &ui::InspectionFormWidget::conditionsChanged);
+        shown.setForm(back->form);
+        QCOMPARE(quiet.count(), 0);
+        QVERIFY(shown.form() == back->form);
+        QCOMPARE(shown.preparationForm()->answerEdit(QStringLiteral("coast_gear"))->currentText(),
+                 QStringLiteral("No"));
+        QCOMPARE(shown.preparationForm()->noteEdit(QStringLiteral("base_station_site"))->text(),
+                 QStringLiteral("CORS network, no local base"));
+        // Answered back to "not answered": gone from the record.
+        shown.preparationForm()->answerEdit(QStringLiteral("coast_gear"))->setCurrentIndex(0);
+        QCOMPARE(quiet.count(), 1);
+        QCOMPARE(shown.form().preparation.answer(QStringLiteral("coast_gear")),
+                 PreparationAnswer::Unanswered);
+        QVERIFY(!shown.preparationForm()->summary().contains(QLatin1String("Not met")));
+    }
+
+    void preparationFollowsTheLanguage_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+        QTest::newRow("en") << QStringLiteral("en");
+    }
+
+    void preparationFollowsTheLanguage()
+    {
+        QFETCH(QString, lang);
+        ui::Language::set(lang);
+        const bool zh = lang == QLatin1String("zh_CN");
+        ui::InspectionFormWidget w;
+        PreparationRecord r;
+        r.answers[QStringLiteral("tyres")] = PreparationAnswer::Yes;
+        r.answers[QStringLiteral("regeneration_mode")] = PreparationAnswer::NotApplicable;
+        r.answers[QStringLiteral("open_site")] = PreparationAnswer::No;
+        r.notes[QStringLiteral("open_site")] = QStringLiteral("高压线 80 m");
+        InspectionForm f;
+        f.preparation = r;
+        w.setForm(f);
+        ui::PreparationFormWidget *p = w.preparationForm();
+        const PreparationItem *tyres = preparationItem(QStringLiteral("tyres"));
+        QCOMPARE(p->itemText(QStringLiteral("tyres"))->text(),
+                 QString::fromUtf8(zh ? tyres->zh : tyres->en));
+        QCOMPARE(p->answerEdit(QStringLiteral("regeneration_mode"))->currentText(),
+                 zh ? QStringLiteral("不适用") : QStringLiteral("Not applicable"));
+        QCOMPARE(w.pages()->tabText(1), zh ? QStringLiteral("试验准备") : QStringLiteral("Preparation"));
+        QVERIFY(p->summary().contains(QLatin1String("5.2.3")));
+        // Switching the language retranslates the page in place.
+        ui::Language::set(zh ? QStringLiteral("en") : QStringLiteral("zh_CN"));
+        QCoreApplication::processEvents(); // the posted QEvent::LanguageChange
+        QCOMPARE(p->itemText(QStringLiteral("tyres"))->text(),
+                 QString::fromUtf8(zh ? tyres->en : tyres->zh));
+        QVERIFY(w.form().preparation == r);
+        ui::Language::set(lang);
+
+        if (const QByteArray dir = qgetenv("BRAKELAB_SCREENSHOT_DIR"); !dir.isEmpty()) {
+            QScrollArea area;
+            area.setWidget(&w);
+            area.setWidgetResizable(true);
+            w.pages()->setCurrentIndex(1);
+            area.resize(400, 900);
+            area.show();
+            for (int i = 0; i < 4; ++i) {
+                QCoreApplication::processEvents();
+                QTest::qWait(20);
+            }
+            area.grab().save(QString::fromLocal8Bit(dir)
+                             + QStringLiteral("/preparation_%1.png").arg(lang));
             area.takeWidget();
         }
     }
