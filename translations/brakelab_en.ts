@@ -3516,6 +3516,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>%1 of %2 items answered. Not met: %3. The result is not issued.</source>
         <translation>%1 of %2 items answered. Not met: %3. The result is not issued.</translation>
     </message>
+    <message>
+        <source>Receiver</source>
+        <translation>Receiver</translation>
+    </message>
+    <message>
+        <source>Pedal device</source>
+        <translation>Pedal device</translation>
+    </message>
+    <message>
+        <source>the one the log names, else the only one</source>
+        <translation>the one the log names, else the only one</translation>
+    </message>
+    <message>
+        <source>the only one in the register</source>
+        <translation>the only one in the register</translation>
+    </message>
+    <message>
+        <source>%1 %2, serial number %3</source>
+        <translation>%1 %2, serial number %3</translation>
+    </message>
+    <message>
+        <source>No instrument register: Preferences &gt; Instruments</source>
+        <translation>No instrument register: Preferences &gt; Instruments</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -3502,6 +3502,30 @@ It is open for review. Every record printed or exported from this session is mar
         <source>%1 of %2 items answered. Not met: %3. The result is not issued.</source>
         <translation>已回答 %1 / %2 项。不符合：%3。不出具结果。</translation>
     </message>
+    <message>
+        <source>Receiver</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Pedal device</source>
+        <translation>踏板装置</translation>
+    </message>
+    <message>
+        <source>the one the log names, else the only one</source>
+        <translation>记录中注明的，否则为唯一的一台</translation>
+    </message>
+    <message>
+        <source>the only one in the register</source>
+        <translation>台账中唯一的一台</translation>
+    </message>
+    <message>
+        <source>%1 %2, serial number %3</source>
+        <translation>%1 %2，出厂编号 %3</translation>
+    </message>
+    <message>
+        <source>No instrument register: Preferences &gt; Instruments</source>
+        <translation>无仪器台账：首选项 &gt; 仪器</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ReportActions</name>

@@ -9,6 +9,7 @@
 #include "ui/live/journal_recovery.h"
 #include "ui/live/live_panel.h"
 #include "ui/plots/chart_view.h"
+#include "ui/preparation_form.h"
 #include "ui/plots/speed_chart.h"
 #include "ui/plots/trajectory_chart.h"
 #include "ui/report/report_actions.h"
@@ -169,6 +170,14 @@ void MainWindow::createLayout()
     connect(m_form, &InspectionFormWidget::conditionsChanged, this,
             &MainWindow::onConditionsChanged);
     connect(m_form, &InspectionFormWidget::formChanged, this, &MainWindow::onFormChanged);
+    // The receiver and pedal device of the station's register that measured this session (not
+    // saved with it: the record names the instruments it was issued with).
+    connect(m_form->preparationForm(), &PreparationFormWidget::instrumentsChosen, this, [this] {
+        m_session.receiverSerial = m_form->preparationForm()->receiverSerial();
+        m_session.pedalSerial = m_form->preparationForm()->pedalSerial();
+        ++m_conditionsGeneration;
+        reevaluate();
+    });
     auto *formScroll = new QScrollArea(this);
     formScroll->setWidget(m_form);
     formScroll->setWidgetResizable(true);
@@ -499,6 +508,10 @@ void MainWindow::newSession()
     m_session.settings.base = m_settings.base;
     m_session.receiverProfile = m_settings.receiverProfile();
     m_session.instruments = m_settings.instruments();
+    m_session.receiverSerial.clear();
+    m_session.pedalSerial.clear();
+    m_form->preparationForm()->setSerials(QString(), QString());
+    m_form->preparationForm()->setInstruments(m_session.instruments);
     applyUncertaintySettings(m_session.settings);
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
@@ -612,6 +625,9 @@ void MainWindow::loadSessionContent(const core::SessionFileContent &content, con
     changeSources([this] { m_session.clear(); });
     m_session.form = content.form;
     m_session.settings = content.settings;
+    m_session.receiverSerial.clear(); // the instruments of another session: chosen again
+    m_session.pedalSerial.clear();
+    m_form->preparationForm()->setSerials(QString(), QString());
     m_session.evaluate(); // no logs yet: the preset only
     m_evalDirty = false;
     m_form->setForm(m_session.form);
@@ -1083,6 +1099,9 @@ void MainWindow::applySettings()
     m_session.receiverProfile = m_settings.receiverProfile();
     // Every evaluation from now on names the station's instruments (ISO/IEC 17025 6.4).
     m_session.instruments = m_settings.instruments();
+    m_form->preparationForm()->setInstruments(m_session.instruments);
+    m_session.receiverSerial = m_form->preparationForm()->receiverSerial();
+    m_session.pedalSerial = m_form->preparationForm()->pedalSerial();
     m_units.speedUnit = m_settings.speedUnit;
     m_runModel->setUnits(m_units);
     m_live->setUnits(m_units);

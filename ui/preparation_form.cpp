@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/preparation_form.h"
 
+#include "ui/instruments_page.h"
 #include "ui/language.h"
 
 #include <QComboBox>
@@ -26,6 +27,27 @@ PreparationFormWidget::PreparationFormWidget(QWidget *parent) : QWidget(parent)
 {
     auto *v = new QVBoxLayout(this);
     v->setContentsMargins(6, 6, 6, 6);
+    // The instruments of this test (ISO/IEC 17025 7.5: the record names them).
+    auto *instruments = new QGridLayout;
+    instruments->setColumnStretch(1, 1);
+    m_receiverLabel = new QLabel(this);
+    m_pedalLabel = new QLabel(this);
+    m_receiver = new QComboBox(this);
+    m_pedal = new QComboBox(this);
+    for (QComboBox *c : {m_receiver, m_pedal}) {
+        c->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+        c->setMinimumContentsLength(16);
+        connect(c, &QComboBox::currentIndexChanged, this, [this] {
+            if (!m_loading)
+                emit instrumentsChosen();
+        });
+    }
+    instruments->addWidget(m_receiverLabel, 0, 0);
+    instruments->addWidget(m_receiver, 0, 1);
+    instruments->addWidget(m_pedalLabel, 1, 0);
+    instruments->addWidget(m_pedal, 1, 1);
+    v->addLayout(instruments);
+    v->addSpacing(6);
     m_intro = new QLabel(this);
     m_intro->setWordWrap(true);
     v->addWidget(m_intro);
@@ -103,6 +125,9 @@ void PreparationFormWidget::retranslateUi()
 {
     const bool was = m_loading;
     m_loading = true;
+    m_receiverLabel->setText(tr("Receiver"));
+    m_pedalLabel->setText(tr("Pedal device"));
+    fillInstruments();
     m_intro->setText(tr("Asked once per test (GB/T 44415-2024 clause 6, site 5.2.1 and 5.2.3). A "
                         "required item answered No stops the result; an item not answered is "
                         "listed as not recorded."));
@@ -154,6 +179,66 @@ void PreparationFormWidget::setRecord(const core::PreparationRecord &record)
     }
     m_loading = was;
     updateSummary();
+}
+
+void PreparationFormWidget::setInstruments(const std::optional<core::InstrumentRegister> &reg)
+{
+    m_register = reg;
+    fillInstruments();
+}
+
+void PreparationFormWidget::fillInstruments()
+{
+    const bool was = m_loading;
+    m_loading = true;
+    const QString rx = receiverSerial(), pedal = pedalSerial();
+    m_receiver->clear();
+    m_pedal->clear();
+    m_receiver->addItem(tr("the one the log names, else the only one"), QString());
+    m_pedal->addItem(tr("the only one in the register"), QString());
+    if (m_register) {
+        for (const core::Instrument &i : m_register->instruments) {
+            if (i.retired.isValid())
+                continue;
+            const QString text = tr("%1 %2, serial number %3")
+                                     .arg(InstrumentLabels::role(i.role), i.model, i.serial)
+                                     .simplified();
+            if (i.role == core::InstrumentRole::Receiver)
+                m_receiver->addItem(text, i.serial);
+            else if (i.isPedalDevice())
+                m_pedal->addItem(text, i.serial);
+        }
+    }
+    m_receiver->setCurrentIndex(std::max(0, m_receiver->findData(rx)));
+    m_pedal->setCurrentIndex(std::max(0, m_pedal->findData(pedal)));
+    const QString none = tr("No instrument register: Preferences > Instruments");
+    for (QComboBox *c : {m_receiver, m_pedal}) {
+        c->setEnabled(m_register.has_value());
+        c->setToolTip(m_register ? QString() : none);
+    }
+    m_loading = was;
+    // A choice that is no longer offered fell back to the default: the evaluation follows.
+    if (!m_loading && (receiverSerial() != rx || pedalSerial() != pedal))
+        emit instrumentsChosen();
+}
+
+QString PreparationFormWidget::receiverSerial() const
+{
+    return m_receiver->currentData().toString();
+}
+
+QString PreparationFormWidget::pedalSerial() const
+{
+    return m_pedal->currentData().toString();
+}
+
+void PreparationFormWidget::setSerials(const QString &receiver, const QString &pedal)
+{
+    const bool was = m_loading;
+    m_loading = true;
+    m_receiver->setCurrentIndex(std::max(0, m_receiver->findData(receiver)));
+    m_pedal->setCurrentIndex(std::max(0, m_pedal->findData(pedal)));
+    m_loading = was;
 }
 
 QComboBox *PreparationFormWidget::answerEdit(const QString &id) const

@@ -4,12 +4,15 @@
 // The form's page "Preparation": the preparation steps of GB/T 44415-2024 clause 6 and the site
 // of 5.2.1 / 5.2.3 (core::preparationItems()), each asked once per test with its clause, answered
 // yes / no / not applicable (only where the item allows it) with an optional note. A required
-// item answered "no" stops the result (docs/report.md, "Preparation items").
+// item answered "no" stops the result (docs/report.md, "Preparation items"). Above the items, the
+// instruments of this test: which receiver and which pedal device of the station's register
+// (Preferences > Instruments) measured it, when the log does not name them.
 
 #include "core/model/instruments.h"
 
 #include <QWidget>
 
+#include <optional>
 #include <vector>
 
 class QComboBox;
@@ -37,6 +40,20 @@ public:
     /// The line under the items: how many are answered, which are not met.
     QString summary() const;
 
+    /// The station's register the instrument choices offer (the receivers and pedal devices in
+    /// service); nullopt: none, the choices are disabled. A chosen serial no longer offered falls
+    /// back to the default.
+    void setInstruments(const std::optional<core::InstrumentRegister> &reg);
+    /// The receiver chosen for this test (core::Session::receiverSerial): empty = the one the
+    /// log names, else the only one in the register.
+    QString receiverSerial() const;
+    /// The pedal device chosen (core::Session::pedalSerial): empty = the only one.
+    QString pedalSerial() const;
+    /// Shows a choice without emitting signals.
+    void setSerials(const QString &receiver, const QString &pedal);
+    QComboBox *receiverEdit() const { return m_receiver; }
+    QComboBox *pedalEdit() const { return m_pedal; }
+
 signals:
     /// An answer changed: the preparation check changes, re-evaluate.
     void answerChanged();
@@ -44,6 +61,8 @@ signals:
     void noteEdited();
     /// A note was finished (Enter, focus out) and differs from before: re-evaluate.
     void noteFinished();
+    /// Another receiver or pedal device was chosen: re-evaluate.
+    void instrumentsChosen();
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -51,6 +70,7 @@ protected:
 private:
     void retranslateUi();
     void updateSummary();
+    void fillInstruments();
 
     struct Row {
         QString id;
@@ -61,7 +81,9 @@ private:
         QString lastNote; ///< as of the last noteFinished()
     };
     std::vector<Row> m_rows;
-    QLabel *m_intro, *m_summary;
+    QLabel *m_intro, *m_summary, *m_receiverLabel, *m_pedalLabel;
+    QComboBox *m_receiver, *m_pedal;
+    std::optional<core::InstrumentRegister> m_register;
     bool m_loading = false;
 };
 

@@ -246,6 +246,45 @@ private slots:
         QVERIFY(!shown.preparationForm()->summary().contains(QLatin1String("Not met")));
     }
 
+    void instrumentChoice()
+    {
+        ui::Language::set(QStringLiteral("en"));
+        ui::PreparationFormWidget p;
+        // No register: only the default, disabled.
+        QCOMPARE(p.receiverEdit()->count(), 1);
+        QVERIFY(!p.receiverEdit()->isEnabled());
+        QVERIFY(p.receiverSerial().isEmpty());
+        const Result<InstrumentRegister> reg = InstrumentRegister::fromJson(R"({"instruments": [
+            {"role": "receiver", "model": "V200", "serial": "RX-A"},
+            {"role": "force_meter", "model": "FM-500", "serial": "FM-5"},
+            {"role": "pedal_switch", "serial": "PS-1"},
+            {"role": "receiver", "serial": "RX-OLD", "retired": "2025-12-31"},
+            {"role": "base_station", "serial": "BS-1"}]})");
+        QVERIFY(reg);
+        QSignalSpy chosen(&p, &ui::PreparationFormWidget::instrumentsChosen);
+        p.setInstruments(*reg);
+        QCOMPARE(chosen.count(), 0); // the default stays
+        QVERIFY(p.receiverEdit()->isEnabled());
+        QCOMPARE(p.receiverEdit()->count(), 2); // default, RX-A (RX-OLD is retired)
+        QCOMPARE(p.pedalEdit()->count(), 3);    // default, the force meter, the switch
+        QCOMPARE(p.receiverEdit()->itemText(1), QStringLiteral("Receiver V200, serial number RX-A"));
+        p.pedalEdit()->setCurrentIndex(p.pedalEdit()->findData(QStringLiteral("PS-1")));
+        QCOMPARE(chosen.count(), 1);
+        QCOMPARE(p.pedalSerial(), QStringLiteral("PS-1"));
+        // Shown without a signal.
+        p.setSerials(QStringLiteral("RX-A"), QStringLiteral("FM-5"));
+        QCOMPARE(chosen.count(), 1);
+        QCOMPARE(p.receiverSerial(), QStringLiteral("RX-A"));
+        QCOMPARE(p.pedalSerial(), QStringLiteral("FM-5"));
+        // The register without the chosen force meter: back to the default, and re-evaluated.
+        InstrumentRegister fewer = *reg;
+        fewer.instruments.erase(fewer.instruments.begin() + 1);
+        p.setInstruments(fewer);
+        QCOMPARE(chosen.count(), 2);
+        QVERIFY(p.pedalSerial().isEmpty());
+        QCOMPARE(p.receiverSerial(), QStringLiteral("RX-A"));
+    }
+
     void preparationFollowsTheLanguage_data()
     {
         QTest::addColumn<QString>("lang");
@@ -268,6 +307,15 @@ private slots:
         f.preparation = r;
         w.setForm(f);
         ui::PreparationFormWidget *p = w.preparationForm();
+        const Result<InstrumentRegister> reg = InstrumentRegister::fromJson(R"({"instruments": [
+            {"role": "receiver", "model": "V200", "serial": "RX-2041"},
+            {"role": "pedal_switch", "model": "PS-10", "serial": "PS-77"}]})");
+        QVERIFY(reg);
+        p->setInstruments(*reg);
+        p->setSerials(QStringLiteral("RX-2041"), QString());
+        QCOMPARE(p->receiverEdit()->currentText(),
+                 zh ? QStringLiteral("接收机 V200，出厂编号 RX-2041")
+                    : QStringLiteral("Receiver V200, serial number RX-2041"));
         const PreparationItem *tyres = preparationItem(QStringLiteral("tyres"));
         QCOMPARE(p->itemText(QStringLiteral("tyres"))->text(),
                  QString::fromUtf8(zh ? tyres->zh : tyres->en));

@@ -16,6 +16,7 @@
 #include "ui/language.h"
 #include "ui/load_worker.h"
 #include "ui/main_window.h"
+#include "ui/preparation_form.h"
 #include "ui/app_settings.h"
 #include "ui/settings_dialog.h"
 #include "core/live/live_types.h"
@@ -1009,6 +1010,55 @@ private slots:
         w.show();
         QVERIFY(openAndWait(w, {log}));
         QCOMPARE(w.runModel()->rowCount(), 0); // no pedal event without the profile
+    }
+
+    void instrumentRegisterReachesTheSession()
+    {
+        // Preferences > Instruments: the register kept in the settings is given to the session;
+        // the form's choice of receiver and the preparation answers reach its test conditions.
+        ui::AppSettings st = ui::AppSettings::load();
+        st.instrumentRegister = R"({"instruments": [
+            {"role": "receiver", "model": "V200", "serial": "RX-A", "certificate": "C-1",
+             "valid_until": "2030-01-01"},
+            {"role": "receiver", "model": "V300", "serial": "RX-B"},
+            {"role": "pedal_switch", "serial": "PS-1", "retired": "2026-01-01"}]})";
+        st.save();
+        {
+            MainWindow w;
+            w.show();
+            QVERIFY(w.session().instruments);
+            QCOMPARE(int(w.session().instruments->instruments.size()), 3);
+            QVERIFY(openAndWait(w, {m_csv}));
+            ui::PreparationFormWidget *p = w.formWidget()->preparationForm();
+            QCOMPARE(p->receiverEdit()->count(), 3); // "from the log" and the two receivers
+            QCOMPARE(p->pedalEdit()->count(), 1);    // the retired switch is not offered
+            QVERIFY(p->receiverEdit()->isEnabled());
+            QVERIFY(w.session().receiverSerial.isEmpty());
+            QSignalSpy finished(&w, &MainWindow::evaluationFinished);
+            p->receiverEdit()->setCurrentIndex(p->receiverEdit()->findData(QStringLiteral("RX-B")));
+            QVERIFY(w.isReevaluating());
+            QCOMPARE(w.session().receiverSerial, QStringLiteral("RX-B"));
+            const TestConditions c = w.session().conditions();
+            QCOMPARE(c.station.receiverSerial, QStringLiteral("RX-B"));
+            QVERIFY(c.station.instruments);
+            QCOMPARE(c.station.instruments->inService(QStringLiteral("RX-A"))->certificate,
+                     QStringLiteral("C-1"));
+            QVERIFY(finished.wait(10000));
+            // A preparation answer re-evaluates and reaches the conditions.
+            QComboBox *tyres = p->answerEdit(QStringLiteral("tyres"));
+            tyres->setCurrentIndex(tyres->findData(int(PreparationAnswer::Yes)));
+            QVERIFY(w.isReevaluating());
+            QCOMPARE(w.session().conditions().station.preparation.answer(QStringLiteral("tyres")),
+                     PreparationAnswer::Yes);
+            QVERIFY(finished.wait(10000));
+        }
+        // No register kept: none given, the choice is disabled.
+        st.instrumentRegister.clear();
+        st.save();
+        MainWindow w;
+        QVERIFY(!w.session().instruments);
+        QVERIFY(!w.formWidget()->preparationForm()->receiverEdit()->isEnabled());
+        QVERIFY(!w.session().conditions().station.instruments);
     }
 
     void fileJustOpenedIsSelected()
