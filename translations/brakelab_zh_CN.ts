@@ -2700,7 +2700,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>%1 is not a date of the form YYYY-MM-DD.</source>
-        <translation>%1 不是 YYYY-MM-DD 格式的日期。</translation>
+        <translation>%1 不是“年-月-日”格式的日期（例如 2026-03-01）。</translation>
     </message>
     <message>
         <source>%1 lacks the entry “%2”.</source>
@@ -2716,7 +2716,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>This file is not an instrument register: it has no list “instruments”.</source>
-        <translation>该文件不是仪器台账：其中没有列表“instruments”。</translation>
+        <translation>该文件不是仪器台账：其中没有仪器列表。</translation>
     </message>
     <message>
         <source>The instrument register holds more than %1 instruments.</source>

@@ -290,7 +290,7 @@ private slots:
         QTest::newRow("en date") << QStringLiteral("en") << badDate
                                  << QStringLiteral("instruments[0].valid_until") << QStringLiteral("YYYY-MM-DD");
         QTest::newRow("zh date") << QStringLiteral("zh_CN") << badDate
-                                 << QStringLiteral("instruments[0].valid_until") << QStringLiteral("日期");
+                                 << QStringLiteral("instruments[0].valid_until") << QStringLiteral("年-月-日");
         QTest::newRow("en type") << QStringLiteral("en") << badType
                                  << QStringLiteral("instruments[0].mpe.speed_kmh") << QStringLiteral("number");
         QTest::newRow("zh type") << QStringLiteral("zh_CN") << badType
