@@ -7,6 +7,7 @@
 
 #include "core/analysis/channels.h"
 #include "core/analysis/clause7.h"
+#include "core/analysis/station_checks.h"
 #include "core/parallel.h"
 
 #include <algorithm>
@@ -107,6 +108,13 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
     for (const CheckResult &chk : r.checks) {
         if (chk.status == CheckStatus::Pass)
             continue;
+        if (chk.status == CheckStatus::NotRecorded) {
+            // The station has not recorded what the check needs (no register, an unanswered
+            // preparation item): listed, never a silent pass, but not a failure.
+            out.push_back(deviation(QStringLiteral("not_recorded"), chk.reason, chk.id,
+                                    chk.unit));
+            continue;
+        }
         if (chk.status == CheckStatus::Deviation) {
             // A run started by a trigger, not by the pedal switch (5.4.2.4): its own code.
             out.push_back(deviation(QStringLiteral("trigger"), chk.reason));
@@ -184,20 +192,28 @@ std::vector<Deviation> collectDeviations(const BrakeRunResult &r, const TestCond
 /// 44415-2024 5.1 (temperature 0-40 degC, wind <= 3 m/s, humidity <= 95 %) and on a road of 5.2.2
 /// (transverse slope <= 2.0 %). Clause 5 states them as "检验要求", requirements of the
 /// inspection like the data rate of 5.4.1.3, so a run made outside them is no test (docs R13).
-/// A condition not given is not a failure: ISO 15037-2 5.1 lists it as a deviation.
+/// A condition not given is not a failure: ISO 15037-2 5.1 lists it as a deviation; nor is a
+/// check whose inputs the station has not recorded (NotRecorded: no instrument register, an
+/// unanswered preparation item). A station check that fails (an expired certificate, ISO/IEC
+/// 17025 6.4; a preparation item answered "no") makes the run invalid: its result is not issued.
 /// Keeps the environment checks in r.environment.
 bool runValid(BrakeRunResult &r, const TestConditions &cond)
 {
     r.environment = cond.environment ? *cond.environment : std::vector<CheckResult>{};
-    const auto pass = [](const CheckResult &x) { return x.status == CheckStatus::Pass; };
+    const auto pass = [](const CheckResult &x) {
+        return x.status == CheckStatus::Pass || x.status == CheckStatus::NotRecorded;
+    };
     const auto fail = [](const CheckResult &x) { return x.status == CheckStatus::Fail; };
     return std::all_of(r.checks.begin(), r.checks.end(), pass)
         && std::none_of(r.environment.begin(), r.environment.end(), fail);
 }
 
 /// Evaluates the run of one pedal event on channels [span.start, span.end).
+/// `station`: the checks of the log's instruments and preparation (station_checks.h), added
+/// after the run's own.
 BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int index,
-                           const TestConditions &cond, double nominalDt)
+                           const TestConditions &cond, double nominalDt,
+                           const std::vector<CheckResult> &station)
 {
     BrakeRunResult r;
     r.index = index;
@@ -217,6 +233,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"),
                                  false, tA0, kNaN, QStringLiteral("s"), win.why));
         addNote(r, win.why);
+        r.checks.insert(r.checks.end(), station.begin(), station.end());
         r.valid = runValid(r, cond);
         r.deviations = collectDeviations(r, cond, c, start, n - 1);
         return r;
@@ -483,6 +500,7 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
             r.checks.push_back(std::move(chk));
         }
     }
+    r.checks.insert(r.checks.end(), station.begin(), station.end());
     r.valid = runValid(r, cond);
 
     // ---- GB 7258-2017 verdicts --------------------------------------------------------------
@@ -753,6 +771,11 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     if (!starts)
         return starts.error();
     const bool byTrigger = !cond.trigger.isPedalEvent();
+    // The instruments and the preparation, once per log (ISO/IEC 17025 6.4; GB/T 44415-2024
+    // 5.4, clause 6): the same checks for every run.
+    out.instruments = runInstruments(cond.station, log.receiver, firstEpochUtcDate(log));
+    const std::vector<CheckResult> station =
+        stationChecks(out.instruments, log.receiver, cond.station.preparation);
     qint64 crossingsInRuns = 0;     // a trigger's crossings inside a run: one warning for all
     double firstCrossingInRun = kNaN;
 
@@ -788,7 +811,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         const std::size_t n = c.t.size();
         std::size_t runEnd = n;
         BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, runNumber, cond,
-                                       nominalDt);
+                                       nominalDt, station);
         const auto nextEvent = std::upper_bound(events.begin(), events.end(), ev.timeS,
                                                 [](double t, const EventMark &m) { return t < m.timeS; });
         // A trigger's next crossing before this run's stop, after the vehicle sped up again
@@ -822,7 +845,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());
                 if (end > start + 1) {
                     r = evaluateRun(c, {start, end}, ev.timeS, runNumber, cond,
-                                    nominalDt);
+                                    nominalDt, station);
                     runEnd = end;
                 }
             }
@@ -875,6 +898,10 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     // (core/analysis/uncertainty.h). GUM runs are independent and cheap: all cores over the
     // runs, handed out one by one; Monte Carlo uses all cores within each run.
     UncertaintyOptions uo = cond.uncertainty;
+    // The certificate's maximum errors replace the defaults of Table 1 unless a budget was given
+    // (docs/uncertainty.md): the budget of this log only.
+    if (!uo.budgetGiven)
+        out.budgetFromCertificate = budgetFromCertificate(out.instruments, uo.budget);
     if (uo.method != UncertaintyMethod::None) {
         const std::size_t count = out.runs.size();
         if (uo.budget.noiseFromData && !uo.logNoise) {

@@ -30,6 +30,7 @@ QString count(double v)
 QString noteText(const Note &note)
 {
     const double a = note.values[0], b = note.values[1];
+    const QString names = note.names.join(QStringLiteral(", "));
     switch (note.code) {
     case NoteCode::None:
         break;
@@ -164,6 +165,55 @@ QString noteText(const Note &note)
                               "brake pedal switch on the receiver's event input (GB/T 44415-2024 "
                               "5.4.2.4): t_a0 is later than the pedal's")
             .arg(QString::number(a, 'g', 6));
+    case NoteCode::InstrumentsNotRecorded:
+        return QStringLiteral("no instrument register: the instruments and their calibration are "
+                              "not recorded (ISO/IEC 17025 6.4)");
+    case NoteCode::ReceiverNotResolved:
+        return QStringLiteral("the register holds %1 receivers and neither the log nor "
+                              "--receiver-serial names one of them")
+            .arg(count(a));
+    case NoteCode::TestDateNotKnown:
+        return QStringLiteral("no test date: the certificates cannot be judged");
+    case NoteCode::InstrumentNotInRegister:
+        return QStringLiteral("not in the instrument register: %1").arg(names);
+    case NoteCode::CertificateExpired:
+        if (!std::isfinite(a))
+            return QStringLiteral("calibration certificate not valid on the test date: %1")
+                .arg(names);
+        return QStringLiteral("calibration certificate expired %1 day(s) before the test: %2")
+            .arg(count(a), names);
+    case NoteCode::NoCertificate:
+        return QStringLiteral("no calibration certificate (number and validity): %1").arg(names);
+    case NoteCode::CertificateExpiresSoon:
+        return QStringLiteral("calibration certificate expires in %1 day(s): %2")
+            .arg(count(a), names);
+    case NoteCode::MpeNotStated:
+        return QStringLiteral("the receiver's certificate states no maximum error (5.4.1.5 "
+                              "Table 1)");
+    case NoteCode::MpeAboveTable1:
+        return QStringLiteral("certified maximum error above GB/T 44415-2024 Table 1 (%1 times "
+                              "the allowed): %2")
+            .arg(QString::number(a, 'g', 3), names);
+    case NoteCode::SignalsNotRecorded:
+        return QStringLiteral("the signals used are recorded neither in the log nor in the "
+                              "register (5.4.1.1)");
+    case NoteCode::NoBeidou:
+        return QStringLiteral("BeiDou not used (5.4.1.1); constellations: %1")
+            .arg(names.isEmpty() ? QStringLiteral("none") : names);
+    case NoteCode::SingleFrequency:
+        return QStringLiteral("not multi-frequency (5.4.1.1): at most %1 band(s) of one "
+                              "constellation: %2")
+            .arg(count(a), names);
+    case NoteCode::PedalDeviceNotRecorded:
+        return QStringLiteral("no pedal switch or force meter with trigger force, delay or "
+                              "force error in the register (5.4.2)");
+    case NoteCode::PedalDeviceOutOfLimit:
+        return QStringLiteral("pedal device outside 5.4.2 (%1 times the limit): %2")
+            .arg(QString::number(a, 'g', 3), names);
+    case NoteCode::PreparationAnsweredNo:
+        return QStringLiteral("preparation not done: %1").arg(names);
+    case NoteCode::PreparationUnanswered:
+        return QStringLiteral("preparation not answered: %1").arg(names);
     }
     return QString();
 }

@@ -75,10 +75,28 @@ enum class NoteCode {
     TriggerChannel,
     /// The same for the filtered deceleration rising above [0] m/s^2
     TriggerDeceleration,
+    // The instruments and the preparation of the test (core/analysis/station_checks.h); the
+    // serials, quantities and item ids are in Note::names.
+    InstrumentsNotRecorded,    ///< no instrument register (ISO/IEC 17025 6.4)
+    ReceiverNotResolved,       ///< [0] receivers in service: the log and --receiver-serial name none
+    TestDateNotKnown,          ///< no test date: the certificates cannot be judged
+    InstrumentNotInRegister,   ///< names: serials of the log or the options the register lacks
+    CertificateExpired,        ///< [0] days past validity (of the first), names: serials
+    NoCertificate,             ///< names: serials without certificate number or validity
+    CertificateExpiresSoon,    ///< [0] days of validity left, names: serial (a notice, a pass)
+    MpeNotStated,              ///< the receiver's certificate states no maximum error (Table 1)
+    MpeAboveTable1,            ///< [0] largest ratio certified/allowed, names: quantities above
+    SignalsNotRecorded,        ///< neither the recording nor the register names the signals
+    NoBeidou,                  ///< names: the constellations used (5.4.1.1)
+    SingleFrequency,           ///< [0] bands of the best-tracked constellation, names: bands
+    PedalDeviceNotRecorded,    ///< no pedal device in the register, or none of its values given
+    PedalDeviceOutOfLimit,     ///< [0] largest ratio value/limit, names: quantities above
+    PreparationAnsweredNo,     ///< names: item ids answered "no"
+    PreparationUnanswered,     ///< names: item ids not answered
 };
 
 /// Number of NoteCode values (None included), for code that walks all of them.
-inline constexpr int kNoteCodeCount = int(NoteCode::TriggerDeceleration) + 1;
+inline constexpr int kNoteCodeCount = int(NoteCode::PreparationUnanswered) + 1;
 
 /// One note or check explanation: code and values (see NoteCode for their meaning).
 struct Note {

@@ -219,11 +219,33 @@ QJsonObject uncertaintyToJson(const RunUncertainty &u)
     return o;
 }
 
+QJsonArray instrumentsToJson(const RunInstruments &ri)
+{
+    QJsonArray out;
+    for (const Instrument &i : ri.all()) {
+        QJsonObject j;
+        j[QLatin1String("role")] = instrumentRoleKey(i.role);
+        j[QLatin1String("model")] = i.model;
+        j[QLatin1String("serial")] = i.serial;
+        j[QLatin1String("certificate")] = i.certificate;
+        j[QLatin1String("valid_until")] = i.validUntil.isValid()
+            ? QJsonValue(i.validUntil.toString(Qt::ISODate)) : QJsonValue(QJsonValue::Null);
+        j[QLatin1String("status")] = calibrationStatusKey(calibrationStatus(i, ri.testDate));
+        out.append(j);
+    }
+    return out;
+}
+
 QJsonObject analysisToJson(const LogAnalysis &a)
 {
     QJsonArray runs;
-    for (const BrakeRunResult &r : a.runs)
-        runs.append(runToJson(r));
+    for (const BrakeRunResult &r : a.runs) {
+        QJsonObject j = runToJson(r);
+        // The instruments the run was measured with (ISO/IEC 17025 7.5): only with a register.
+        if (a.instruments.registerGiven)
+            j[QLatin1String("instruments")] = instrumentsToJson(a.instruments);
+        runs.append(j);
+    }
     QJsonArray warnings;
     for (const Warning &w : a.warnings) {
         QJsonObject j;
@@ -247,6 +269,8 @@ QJsonObject analysisToJson(const LogAnalysis &a)
     o[QLatin1String("interrupted")] = interrupted;
     o[QLatin1String("warnings")] = warnings;
     o[QLatin1String("nominal_rate_hz")] = num(a.nominalRateHz);
+    // The uncertainty budgets' maximum errors came from the certificates (docs/uncertainty.md).
+    o[QLatin1String("budget_from_certificate")] = a.budgetFromCertificate;
     return o;
 }
 

@@ -3,6 +3,7 @@
 
 #include "core/analysis/brake_analysis.h"
 
+#include <QJsonArray>
 #include <QJsonObject>
 
 namespace brakelab::core {
@@ -22,6 +23,10 @@ QJsonObject analysisToJson(const LogAnalysis &analysis);
 /// {"vendor", "model", "serial", "firmware", "constellations": [...], "frequencies": [...]}:
 /// what the log says of its receiver (RecordedRun::receiver); a key is absent when unknown.
 QJsonObject receiverToJson(const ReceiverIdentity &receiver);
+
+/// [{"role", "model", "serial", "certificate", "valid_until", "status"}]: the instruments of a
+/// log (RunInstruments::all()), `status` the certificate's on the test date.
+QJsonArray instrumentsToJson(const RunInstruments &instruments);
 
 QString checkStatusKey(CheckStatus s);  ///< "pass", "fail", "not_evaluable", "conditional_pass", ...
 QString filterModeKey(FilterMode m);    ///< "iso15037", "none"

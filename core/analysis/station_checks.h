@@ -22,4 +22,14 @@ std::vector<CheckResult> stationChecks(const RunInstruments &instruments,
                                        const ReceiverIdentity &recorded,
                                        const PreparationRecord &preparation);
 
+/// The UTC date of the first epoch of an absolute-time log; invalid for a log of GPS seconds of
+/// day (no date) or without epochs.
+QDate firstEpochUtcDate(const RecordedRun &log);
+
+/// The certificate's maximum errors replace the budget's (GB/T 44415-2024 5.4.1.5; ISO/IEC 17025
+/// 6.4, docs/uncertainty.md): the receiver's stated speed, position, heading and time MPEs and
+/// the pedal device's delay (the upper end of the switch delay, 5.4.2.3). Those the certificate
+/// does not state keep the budget's. Returns whether any was replaced.
+bool budgetFromCertificate(const RunInstruments &instruments, UncertaintyBudget &budget);
+
 } // namespace brakelab::core

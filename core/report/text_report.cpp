@@ -75,6 +75,10 @@ QString checkValue(const CheckResult &c, double v)
     // The form's temperature and humidity are read off instruments to a tenth at best.
     if (c.unit == QLatin1String("degC") || c.unit == QLatin1String("%"))
         return fmt(v, 1) + u' ' + c.unit;
+    // Whole days of a certificate's validity, frequency bands, preparation items.
+    if (c.unit == QLatin1String("d") || c.unit == QLatin1String("bands")
+        || c.unit == QLatin1String("items"))
+        return fmt(v, 0) + u' ' + c.unit;
     return fmt(v, c.unit == QLatin1String("Hz") ? 1 : 3) + u' ' + c.unit;
 }
 
@@ -185,6 +189,14 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                  .arg(cond.uncertainty.method == UncertaintyMethod::MonteCarlo
                           ? QStringLiteral("Monte Carlo (JJF 1059.2-2012)")
                           : QStringLiteral("law of propagation (GUM, JJF 1059.1-2012)"));
+    if (analysis.budgetFromCertificate)
+        t += QStringLiteral("Uncertainty budget: maximum errors from the certificate%1 (not the "
+                            "defaults of GB/T 44415-2024 Table 1)\n")
+                 .arg(analysis.instruments.receiver
+                          ? QStringLiteral(" %1 of receiver %2")
+                                .arg(analysis.instruments.receiver->certificate,
+                                     analysis.instruments.receiver->serial)
+                          : QString());
     if (log.rejectedMessages > 0)
         t += QStringLiteral("Decoder rejects: %1 (see warnings)\n").arg(log.rejectedMessages);
     for (const Warning &w : log.warnings)
@@ -292,6 +304,27 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                          .arg(c.detail.isEmpty() ? QString() : QStringLiteral(" — ") + c.detail);
             }
         };
+        // The instruments of the run (ISO/IEC 17025 6.4, 7.5): only with a register.
+        if (analysis.instruments.registerGiven) {
+            const RunInstruments &ri = analysis.instruments;
+            t += QStringLiteral("  Instruments (ISO/IEC 17025 6.4), certificates judged on %1:\n")
+                     .arg(ri.testDate.isValid() ? ri.testDate.toString(Qt::ISODate)
+                                                : QStringLiteral("no date known"));
+            const std::vector<Instrument> all = ri.all();
+            if (all.empty())
+                t += QStringLiteral("    none of the register could be named\n");
+            for (const Instrument &i : all)
+                t += QStringLiteral("    %1 %2 serial %3, certificate %4 (%5), valid until %6: "
+                                    "%7\n")
+                         .arg(instrumentRoleKey(i.role), -12)
+                         .arg(i.model.isEmpty() ? QStringLiteral("—") : i.model, i.serial,
+                              i.certificate.isEmpty() ? QStringLiteral("—") : i.certificate,
+                              i.laboratory.isEmpty() ? QStringLiteral("laboratory not given")
+                                                     : i.laboratory,
+                              i.validUntil.isValid() ? i.validUntil.toString(Qt::ISODate)
+                                                     : QStringLiteral("—"),
+                              calibrationStatusKey(calibrationStatus(i, ri.testDate)));
+        }
         checkLines(QStringLiteral("  Checks:\n"), r.checks);
         checkLines(QStringLiteral("  Test conditions (5.1, 5.2.2):\n"), r.environment);
         if (!r.verdicts.empty()) {
