@@ -84,6 +84,7 @@ int analyze(const QStringList &args)
     p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Log file."));
     p.addOption({QStringLiteral("json"), QStringLiteral("Print one JSON object {\"runs\": [...]}.")});
     addConditionOptions(p);
+    addInstrumentOptions(p);
     addReadOptions(p);
     addMetaOption(p);
     int code = kExitOk;
@@ -104,7 +105,7 @@ int analyze(const QStringList &args)
         session.updatePreset();
         cond = session.conditions(); // its preset points into session
     }
-    if (!readConditions(p, cond))
+    if (!readConditions(p, cond) || !readInstrumentOptions(p, cond.station))
         return kExitUsage;
     RecordedRun run;
     if (!readInput(p, p.positionalArguments().first(), run, code))

@@ -145,6 +145,7 @@ namespace {
     void addEvaluationOptions(QCommandLineParser &p)
     {
         addConditionOptions(p);
+        addInstrumentOptions(p);
         addReadOptions(p);
     }
 
@@ -209,6 +210,11 @@ namespace {
             session.form.antennaLeftM = cond.antennaLeftM;
         }
         session.settings.setUncertainty(cond.uncertainty);
+        if (!readInstrumentOptions(p, cond.station))
+            return false;
+        session.instruments = cond.station.instruments;
+        session.receiverSerial = cond.station.receiverSerial;
+        session.pedalSerial = cond.station.pedalSerial;
         formats::ReadOptions ro;
         if (!readReadOptions(p, ro))
             return false;

@@ -149,6 +149,8 @@ bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &u)
                 return false;
             }
             u.budget = *b;
+            // A budget given replaces the certificates' maximum errors (docs/uncertainty.md).
+            u.budgetGiven = true;
         }
     }
     return true;
@@ -235,6 +237,47 @@ bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
             return false;
         }
     }
+    return true;
+}
+
+void addInstrumentOptions(QCommandLineParser &p)
+{
+    p.addOption({QStringLiteral("instruments"),
+                 QStringLiteral("The station's instrument register (JSON, docs/report.md): the "
+                                "receiver, pedal device and base station with their calibration "
+                                "certificates (ISO/IEC 17025 6.4)."),
+                 QStringLiteral("FILE")});
+    p.addOption({QStringLiteral("receiver-serial"),
+                 QStringLiteral("The register's receiver that made the logs, when the log names "
+                                "no serial number of the register."),
+                 QStringLiteral("SERIAL")});
+    p.addOption({QStringLiteral("pedal-serial"),
+                 QStringLiteral("The register's pedal switch or force meter, when it holds more "
+                                "than one."),
+                 QStringLiteral("SERIAL")});
+}
+
+bool readInstrumentOptions(const QCommandLineParser &p, core::StationSetup &setup)
+{
+    if (p.isSet(QStringLiteral("instruments"))) {
+        const QString path = p.value(QStringLiteral("instruments"));
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly)) {
+            err(QStringLiteral("brakelab-cli: cannot read %1: %2").arg(path, f.errorString()));
+            return false;
+        }
+        core::Result<core::InstrumentRegister> reg =
+            core::InstrumentRegister::fromJson(f.readAll());
+        if (!reg) {
+            err(QStringLiteral("brakelab-cli: %1: %2").arg(path, reg.error().toString()));
+            return false;
+        }
+        setup.instruments = std::move(reg).value();
+    }
+    if (p.isSet(QStringLiteral("receiver-serial")))
+        setup.receiverSerial = p.value(QStringLiteral("receiver-serial")).trimmed();
+    if (p.isSet(QStringLiteral("pedal-serial")))
+        setup.pedalSerial = p.value(QStringLiteral("pedal-serial")).trimmed();
     return true;
 }
 

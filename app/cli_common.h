@@ -51,6 +51,14 @@ bool readAntenna(const QCommandLineParser &p, core::TestConditions &conditions);
 void addUncertaintyOptions(QCommandLineParser &p);
 bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &options);
 
+/// --instruments FILE (the station's instrument register, docs/report.md "Instruments and
+/// preparation"), --receiver-serial SERIAL and --pedal-serial SERIAL: `analyze`, `report` and
+/// `archive add`.
+void addInstrumentOptions(QCommandLineParser &p);
+/// Reads them into `setup` (register, serials; unchanged when absent); false, with the message
+/// naming the file and the key printed, when the register cannot be read.
+bool readInstrumentOptions(const QCommandLineParser &p, core::StationSetup &setup);
+
 /// --meta META.json: the form fields and station data of the record (docs/report.md).
 void addMetaOption(QCommandLineParser &p);
 /// Reads the file of --meta into form and meta (unchanged when the option is absent); false,

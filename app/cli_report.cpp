@@ -181,6 +181,7 @@ int reportCommand(const QStringList &args)
     addAntennaOption(p);
     addUncertaintyOptions(p);
     addTriggerOption(p);
+    addInstrumentOptions(p);
     addStationKeyOption(p);
     int code = kExitOk;
     if (!parse(p, args, code))
@@ -253,6 +254,12 @@ int reportCommand(const QStringList &args)
             session.form.antennaLeftM = cond.antennaLeftM;
         }
         session.settings.setUncertainty(cond.uncertainty);
+        // The instruments (ISO/IEC 17025 6.4): the register and the serials choosing from it.
+        if (!readInstrumentOptions(p, cond.station))
+            return kExitUsage;
+        session.instruments = cond.station.instruments;
+        session.receiverSerial = cond.station.receiverSerial;
+        session.pedalSerial = cond.station.pedalSerial;
     }
     const auto format = formats::parseLogFormat(p.value(QStringLiteral("format")));
     if (!format) {

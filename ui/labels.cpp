@@ -48,6 +48,16 @@ QString Labels::checkName(const QString &id)
         return tr("Yaw rate steadiness before the pedal");
     if (id == QLatin1String("speed_halves"))
         return tr("Mean speed of the two halves before the pedal");
+    if (id == QLatin1String("instrument_calibration"))
+        return tr("Instruments calibrated and within validity");
+    if (id == QLatin1String("instrument_accuracy"))
+        return tr("Receiver's certified maximum errors");
+    if (id == QLatin1String("gnss_signals"))
+        return tr("BeiDou and multi-frequency signals");
+    if (id == QLatin1String("pedal_device"))
+        return tr("Pedal switch or force meter");
+    if (id == QLatin1String("preparation"))
+        return tr("Preparation of the test");
     return id;
 }
 
@@ -106,7 +116,58 @@ QString shownValue(const core::CheckResult &c, double v, const Units &u)
                                 : Units::missing();
     if (c.id == QLatin1String("wind_speed"))
         return std::isfinite(v) ? u.formatNumber(v, 1) + QStringLiteral(" m/s") : Units::missing();
+    // Whole days, bands and items of the station checks.
+    if (c.unit == QLatin1String("d"))
+        return std::isfinite(v) ? Labels::tr("%1 d", "days").arg(u.formatNumber(v, 0))
+                                : Units::missing();
+    if (c.unit == QLatin1String("bands") || c.unit == QLatin1String("items"))
+        return std::isfinite(v) ? u.formatNumber(v, 0) : Units::missing();
     return u.formatWithUnit(v, c.unit);
+}
+
+/// A quantity the station checks name (Note::names of MpeAboveTable1, PedalDeviceOutOfLimit).
+QString quantityName(const QString &key)
+{
+    if (key == QLatin1String("time"))
+        return Labels::tr("time");
+    if (key == QLatin1String("speed"))
+        return Labels::tr("speed");
+    if (key == QLatin1String("position"))
+        return Labels::tr("position");
+    if (key == QLatin1String("heading"))
+        return Labels::tr("heading");
+    if (key == QLatin1String("trigger_force"))
+        return Labels::tr("trigger force");
+    if (key == QLatin1String("delay"))
+        return Labels::tr("switch delay");
+    if (key == QLatin1String("force_error"))
+        return Labels::tr("force error");
+    return key;
+}
+
+/// Preparation items by their clause and wording in the language shown.
+QString preparationItemNames(const QStringList &ids)
+{
+    const bool zh = Language::current() == QLatin1String("zh_CN");
+    QStringList out;
+    for (const QString &id : ids) {
+        const core::PreparationItem *item = core::preparationItem(id);
+        if (!item) {
+            out << id;
+            continue;
+        }
+        out << QStringLiteral("%1 %2").arg(QString::fromUtf8(item->clause),
+                                            QString::fromUtf8(zh ? item->zh : item->en));
+    }
+    return out.join(Labels::tr("; "));
+}
+
+QString listOf(const QStringList &names, QString (*one)(const QString &))
+{
+    QStringList out;
+    for (const QString &n : names)
+        out << one(n);
+    return out.join(Labels::tr(", "));
 }
 
 } // namespace
@@ -136,7 +197,8 @@ QString Labels::checkLimit(const core::CheckResult &c, const Units &u)
     if (c.id == QLatin1String("rtk_fixed"))
         return shownValue(c, c.limit, u); // all of them, not "at least"
     const bool atLeast = c.id == QLatin1String("data_rate")
-        || c.id == QLatin1String("pre_pedal_duration");
+        || c.id == QLatin1String("pre_pedal_duration") || c.id == QLatin1String("gnss_signals")
+        || c.id == QLatin1String("instrument_calibration");
     const bool below = c.id == QLatin1String("stopped");
     return (atLeast ? QStringLiteral("≥ ") : below ? QStringLiteral("< ") : QStringLiteral("≤ "))
         + shownValue(c, c.limit, u);
@@ -148,6 +210,8 @@ QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool ab
     const QString limit = checkLimit(c, u);
     if (c.status == core::CheckStatus::NotEvaluable)
         return tr("%1 not evaluable").arg(checkName(c.id));
+    if (c.status == core::CheckStatus::NotRecorded)
+        return tr("%1 not recorded").arg(checkName(c.id));
     if (c.status == core::CheckStatus::Deviation)
         return tr("Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)");
     if (c.id == QLatin1String("pedal_event"))
@@ -1195,6 +1259,55 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
                   "on the receiver's event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than "
                   "the pedal's.")
             .arg(u.formatDecel(a));
+    case NoteCode::InstrumentsNotRecorded:
+        return tr("No instrument register: the instruments and their calibration are not "
+                  "recorded (ISO/IEC 17025 6.4).");
+    case NoteCode::ReceiverNotResolved:
+        return tr("The instrument register holds %1 receivers and neither the log nor the chosen "
+                  "receiver serial number names one of them.")
+            .arg(u.formatNumber(a, 0));
+    case NoteCode::TestDateNotKnown:
+        return tr("No test date: the calibration certificates cannot be judged.");
+    case NoteCode::InstrumentNotInRegister:
+        return tr("Not in the instrument register: %1.").arg(n.names.join(tr(", ")));
+    case NoteCode::CertificateExpired:
+        if (!std::isfinite(a))
+            return tr("Calibration certificate not valid on the test date: %1.")
+                .arg(n.names.join(tr(", ")));
+        return tr("Calibration certificate expired %1 day(s) before the test: %2.")
+            .arg(u.formatNumber(a, 0), n.names.join(tr(", ")));
+    case NoteCode::NoCertificate:
+        return tr("No calibration certificate (number and validity): %1.")
+            .arg(n.names.join(tr(", ")));
+    case NoteCode::CertificateExpiresSoon:
+        return tr("Calibration certificate expires in %1 day(s): %2.")
+            .arg(u.formatNumber(a, 0), n.names.join(tr(", ")));
+    case NoteCode::MpeNotStated:
+        return tr("The receiver's certificate states no maximum error (GB/T 44415-2024 5.4.1.5 "
+                  "Table 1).");
+    case NoteCode::MpeAboveTable1:
+        return tr("Certified maximum error above GB/T 44415-2024 Table 1 (%1 of the allowed): "
+                  "%2.")
+            .arg(u.formatWithUnit(a, QStringLiteral("ratio")), listOf(n.names, quantityName));
+    case NoteCode::SignalsNotRecorded:
+        return tr("The signals used are recorded neither in the log nor in the instrument "
+                  "register (5.4.1.1).");
+    case NoteCode::NoBeidou:
+        return tr("BeiDou not used (5.4.1.1); constellations: %1.")
+            .arg(n.names.isEmpty() ? tr("none") : n.names.join(tr(", ")));
+    case NoteCode::SingleFrequency:
+        return tr("Not multi-frequency (5.4.1.1): at most %1 band(s) of one constellation: %2.")
+            .arg(u.formatNumber(a, 0), n.names.join(tr(", ")));
+    case NoteCode::PedalDeviceNotRecorded:
+        return tr("No pedal switch or force meter with trigger force, delay or force error in the "
+                  "instrument register (5.4.2).");
+    case NoteCode::PedalDeviceOutOfLimit:
+        return tr("Pedal device outside GB/T 44415-2024 5.4.2 (%1 of the limit): %2.")
+            .arg(u.formatWithUnit(a, QStringLiteral("ratio")), listOf(n.names, quantityName));
+    case NoteCode::PreparationAnsweredNo:
+        return tr("Preparation not done: %1.").arg(preparationItemNames(n.names));
+    case NoteCode::PreparationUnanswered:
+        return tr("Preparation not answered: %1.").arg(preparationItemNames(n.names));
     }
     return QString();
 }
@@ -1217,6 +1330,8 @@ QString Labels::deviation(const core::Deviation &d, const Units &u, bool absolut
     }
     if (d.code == QLatin1String("check_not_evaluable"))
         return tr("%1 not evaluable: %2").arg(checkName(d.checkId), why);
+    if (d.code == QLatin1String("not_recorded"))
+        return tr("%1 not recorded: %2").arg(checkName(d.checkId), why);
     if (d.code == QLatin1String("environment_missing"))
         return tr("%1 not recorded (GB/T 44415-2024 5.1, 5.2.2).").arg(checkName(d.checkId));
     return why;

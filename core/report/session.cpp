@@ -584,10 +584,22 @@ bool savedSubset(const QJsonValue &saved, const QJsonValue &now)
             }
             return true;
         }
-        if (a.size() != b.size())
-            return false;
-        for (qsizetype i = 0; i < a.size(); ++i)
-            if (!savedSubset(a.at(i), b.at(i)))
+        // Deviations: a newer version lists what an older one could not know was missing
+        // ("not_recorded": the instruments, the preparation); every other one in the same order.
+        const auto isNotRecorded = [](const QJsonValue &v) {
+            return v.isObject()
+                && v.toObject().value(QLatin1String("code")).toString()
+                == QLatin1String("not_recorded");
+        };
+        qsizetype j = 0;
+        for (qsizetype i = 0; i < a.size(); ++i, ++j) {
+            while (j < b.size() && !isNotRecorded(a.at(i)) && isNotRecorded(b.at(j)))
+                ++j;
+            if (j >= b.size() || !savedSubset(a.at(i), b.at(j)))
+                return false;
+        }
+        for (; j < b.size(); ++j)
+            if (!isNotRecorded(b.at(j)))
                 return false;
         return true;
     }

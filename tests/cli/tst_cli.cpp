@@ -641,6 +641,243 @@ private slots:
         QCOMPARE(unfit.code, 3);
         QVERIFY2(unfit.err.contains("no $PXYZ,EVT sentence"), unfit.err.constData());
     }
+
+    // ---- The instrument register: --instruments, --receiver-serial, --pedal-serial ---------
+    QString writeFile(const char *name, const QByteArray &bytes)
+    {
+        QFile f(path(name));
+        if (!f.open(QIODevice::WriteOnly))
+            return QString();
+        f.write(bytes);
+        return f.fileName();
+    }
+
+    /// The receivers given and a pedal switch of 8 N, 3 ms; `speedKmh` the receivers' speed MPE.
+    static QByteArray registerJson(const QByteArray &receivers, const char *speedKmh = "0.25")
+    {
+        return QStringLiteral(R"({"instruments": [%1,
+  {"role": "pedal_switch", "model": "PS-1", "serial": "PS001", "certificate": "CAL-P",
+   "valid_until": "2099-12-31", "trigger_force_n": 8, "delay_ms": 3}]})")
+            .arg(QString::fromUtf8(receivers))
+            .arg(QString::fromLatin1(speedKmh))
+            .toUtf8();
+    }
+
+    /// A receiver of Table 1's errors except the speed ("%1", filled by registerJson).
+    static QByteArray receiver(const char *serial, const char *validUntil)
+    {
+        return QStringLiteral(R"(
+  {"role": "receiver", "model": "RX-9", "serial": "%1", "certificate": "CAL-%1",
+   "valid_until": "%2", "constellations": ["GPS", "BDS"], "frequencies": ["L1", "L5", "B1I", "B3I"],
+   "mpe": {"time_s": 1e-6, "speed_kmh": %3, "position_m": 0.025, "heading_deg": 0.3}})")
+                .arg(QString::fromLatin1(serial), QString::fromLatin1(validUntil),
+                     QStringLiteral("%1"))
+            .toUtf8();
+    }
+
+    QJsonObject analyzeJson(const QStringList &extra, int expectedCode = 0)
+    {
+        const Run r = cli(QStringList{QStringLiteral("analyze"), path("two.csv"),
+                                      QStringLiteral("--json"), QStringLiteral("--preset"),
+                                      QStringLiteral("passenger-unladen"),
+                                      QStringLiteral("--vehicle-length"), QStringLiteral("4.6"),
+                                      QStringLiteral("--vehicle-width"), QStringLiteral("1.8")}
+                          + extra);
+        if (r.code != expectedCode)
+            qWarning("exit %d: %s", r.code, r.err.constData());
+        return QJsonDocument::fromJson(r.out).object();
+    }
+
+    static QJsonObject checkOf(const QJsonObject &run, const char *id)
+    {
+        for (const QJsonValue &c : run.value(QLatin1String("checks")).toArray())
+            if (c[QLatin1String("id")].toString() == QLatin1String(id))
+                return c.toObject();
+        return {};
+    }
+
+    static bool hasDeviation(const QJsonObject &run, const char *code, const char *check)
+    {
+        for (const QJsonValue &d : run.value(QLatin1String("deviations")).toArray())
+            if (d[QLatin1String("code")].toString() == QLatin1String(code)
+                && d[QLatin1String("check")].toString() == QLatin1String(check))
+                return true;
+        return false;
+    }
+
+    void instrumentsDecideWhetherTheResultIsIssued()
+    {
+        const QString good = writeFile("reg-good.json",
+                                       registerJson(receiver("RX001", "2099-12-31")));
+        const QString expired = writeFile("reg-expired.json",
+                                          registerJson(receiver("RX001", "2000-01-01")));
+        const QStringList quiet{QStringLiteral("--uncertainty"), QStringLiteral("none")};
+        // A valid certificate: judged, and the run names its instruments.
+        const QJsonArray ok = analyzeJson(quiet + QStringList{QStringLiteral("--instruments"), good})
+                                  .value(QLatin1String("runs")).toArray();
+        QCOMPARE(ok.size(), 2);
+        for (const QJsonValue &v : ok) {
+            const QJsonObject run = v.toObject();
+            QCOMPARE(run.value(QLatin1String("valid")).toBool(), true);
+            QCOMPARE(run.value(QLatin1String("overall")).toString(), QStringLiteral("pass"));
+            QCOMPARE(checkOf(run, "instrument_calibration").value(QLatin1String("status")).toString(),
+                     QStringLiteral("pass"));
+            QCOMPARE(checkOf(run, "instrument_accuracy").value(QLatin1String("measured")).toDouble(),
+                     1.0); // Table 1's own values
+            QCOMPARE(checkOf(run, "gnss_signals").value(QLatin1String("status")).toString(),
+                     QStringLiteral("pass"));
+            QCOMPARE(checkOf(run, "pedal_device").value(QLatin1String("measured")).toDouble(), 0.8);
+            const QJsonArray inst = run.value(QLatin1String("instruments")).toArray();
+            QCOMPARE(inst.size(), 2);
+            const QJsonObject rx = inst.at(0).toObject();
+            QCOMPARE(rx.value(QLatin1String("role")).toString(), QStringLiteral("receiver"));
+            QCOMPARE(rx.value(QLatin1String("model")).toString(), QStringLiteral("RX-9"));
+            QCOMPARE(rx.value(QLatin1String("serial")).toString(), QStringLiteral("RX001"));
+            QCOMPARE(rx.value(QLatin1String("certificate")).toString(), QStringLiteral("CAL-RX001"));
+            QCOMPARE(rx.value(QLatin1String("valid_until")).toString(), QStringLiteral("2099-12-31"));
+            QCOMPARE(rx.value(QLatin1String("status")).toString(), QStringLiteral("valid"));
+            // The preparation was not answered: listed, the run stays valid.
+            QVERIFY(hasDeviation(run, "not_recorded", "preparation"));
+        }
+        // An expired certificate: not judged, and the deviation names the check.
+        const QJsonArray bad =
+            analyzeJson(quiet + QStringList{QStringLiteral("--instruments"), expired})
+                .value(QLatin1String("runs")).toArray();
+        QCOMPARE(bad.size(), 2);
+        for (const QJsonValue &v : bad) {
+            const QJsonObject run = v.toObject();
+            QCOMPARE(run.value(QLatin1String("valid")).toBool(), false);
+            QCOMPARE(run.value(QLatin1String("overall")).toString(), QStringLiteral("not_evaluable"));
+            const QJsonObject cal = checkOf(run, "instrument_calibration");
+            QCOMPARE(cal.value(QLatin1String("status")).toString(), QStringLiteral("fail"));
+            QCOMPARE(cal.value(QLatin1String("unit")).toString(), QStringLiteral("d"));
+            QVERIFY(cal.value(QLatin1String("measured")).toDouble() < -9000); // 2000 -> 2026
+            QVERIFY(cal.value(QLatin1String("detail")).toString().contains(QLatin1String("RX001")));
+            QVERIFY(hasDeviation(run, "check_failed", "instrument_calibration"));
+            QCOMPARE(run.value(QLatin1String("instruments")).toArray().at(0)
+                         [QLatin1String("status")].toString(),
+                     QStringLiteral("expired"));
+        }
+        // The guarded rule does not issue it either.
+        const QJsonArray guarded =
+            analyzeJson({QStringLiteral("--instruments"), expired, QStringLiteral("--decision"),
+                         QStringLiteral("guarded")})
+                .value(QLatin1String("runs")).toArray();
+        QCOMPARE(guarded.at(0)[QLatin1String("overall")].toString(), QStringLiteral("not_evaluable"));
+        // Without a register: the checks are not recorded, listed, and nothing fails.
+        const QJsonObject none = analyzeJson(quiet);
+        const QJsonObject run = none.value(QLatin1String("runs")).toArray().at(0).toObject();
+        QVERIFY(!run.contains(QLatin1String("instruments")));
+        QCOMPARE(run.value(QLatin1String("valid")).toBool(), true);
+        for (const char *id : {"instrument_calibration", "instrument_accuracy", "gnss_signals",
+                               "pedal_device", "preparation"}) {
+            QCOMPARE(checkOf(run, id).value(QLatin1String("status")).toString(),
+                     QStringLiteral("not_recorded"));
+            QVERIFY2(hasDeviation(run, "not_recorded", id), id);
+        }
+        QCOMPARE(none.value(QLatin1String("budget_from_certificate")).toBool(true), false);
+        // The text report lists the instruments and the checks.
+        const Run text = cli({QStringLiteral("analyze"), path("two.csv"),
+                              QStringLiteral("--instruments"), expired});
+        QCOMPARE(text.code, 0);
+        const QString t = QString::fromUtf8(text.out);
+        QVERIFY2(t.contains(QLatin1String("Instruments (ISO/IEC 17025 6.4)"))
+                     && t.contains(QLatin1String("serial RX001, certificate CAL-RX001"))
+                     && t.contains(QLatin1String("valid until 2000-01-01: expired")),
+                 qPrintable(t));
+        QVERIFY2(QRegularExpression(QStringLiteral("FAIL +instrument_calibration"))
+                     .match(t).hasMatch(),
+                 qPrintable(t));
+    }
+
+    void receiverChosenBySerial()
+    {
+        // Two receivers, one expired: the log (a run CSV) names none, --receiver-serial does.
+        const QString two = writeFile(
+            "reg-two.json",
+            registerJson(receiver("RXA", "2000-01-01") + "," + receiver("RXB", "2099-12-31")));
+        const QStringList base{QStringLiteral("--uncertainty"), QStringLiteral("none"),
+                               QStringLiteral("--instruments"), two};
+        auto first = [](const QJsonObject &o) {
+            return o.value(QLatin1String("runs")).toArray().at(0).toObject();
+        };
+        const QJsonObject b = first(analyzeJson(base + QStringList{QStringLiteral("--receiver-serial"),
+                                                                   QStringLiteral("RXB")}));
+        QCOMPARE(b.value(QLatin1String("instruments")).toArray().at(0)[QLatin1String("serial")]
+                     .toString(),
+                 QStringLiteral("RXB"));
+        QCOMPARE(b.value(QLatin1String("valid")).toBool(), true);
+        const QJsonObject a = first(analyzeJson(base + QStringList{QStringLiteral("--receiver-serial"),
+                                                                   QStringLiteral("RXA")}));
+        QCOMPARE(a.value(QLatin1String("valid")).toBool(), false);
+        // None chosen: which receiver measured is not recorded; the run stays valid.
+        const QJsonObject n = first(analyzeJson(base));
+        QCOMPARE(checkOf(n, "instrument_calibration").value(QLatin1String("status")).toString(),
+                 QStringLiteral("not_recorded"));
+        QCOMPARE(n.value(QLatin1String("valid")).toBool(), true);
+        // A serial the register does not hold: measured by an unknown instrument.
+        const QJsonObject z = first(analyzeJson(base + QStringList{QStringLiteral("--receiver-serial"),
+                                                                   QStringLiteral("ZZ9")}));
+        const QJsonObject cal = checkOf(z, "instrument_calibration");
+        QCOMPARE(cal.value(QLatin1String("status")).toString(), QStringLiteral("fail"));
+        QVERIFY(cal.value(QLatin1String("detail")).toString().contains(QLatin1String("ZZ9")));
+        QCOMPARE(z.value(QLatin1String("valid")).toBool(), false);
+        // The pedal device by --pedal-serial: one the register lacks fails too.
+        const QJsonObject p = first(analyzeJson(base + QStringList{QStringLiteral("--receiver-serial"),
+                                                                   QStringLiteral("RXB"),
+                                                                   QStringLiteral("--pedal-serial"),
+                                                                   QStringLiteral("PS404")}));
+        QVERIFY(checkOf(p, "instrument_calibration").value(QLatin1String("detail")).toString()
+                    .contains(QLatin1String("PS404")));
+    }
+
+    void badRegisterExit2NamingFileAndKey()
+    {
+        const QString bad = writeFile(
+            "reg-bad.json",
+            R"({"instruments": [{"role": "receiver", "serail": "RX001"}]})");
+        const Run r = cli({QStringLiteral("analyze"), path("two.csv"),
+                           QStringLiteral("--instruments"), bad});
+        QCOMPARE(r.code, 2);
+        QVERIFY2(r.err.contains("reg-bad.json") && r.err.contains("instruments[0]")
+                     && r.err.contains("serail"),
+                 r.err.constData());
+        const Run missing = cli({QStringLiteral("analyze"), path("two.csv"),
+                                 QStringLiteral("--instruments"), path("absent.json")});
+        QCOMPARE(missing.code, 2);
+        QVERIFY(missing.err.contains("absent.json"));
+    }
+
+    void certificateReplacesTheBudgetUnlessGiven()
+    {
+        // Half Table 1's speed error: the speed_mpe input of v_a0 halves; --budget overrides.
+        const QString half = writeFile("reg-half.json",
+                                       registerJson(receiver("RX001", "2099-12-31"), "0.125"));
+        auto speedMpe = [](const QJsonObject &o) {
+            for (const QJsonValue &b : o[QLatin1String("runs")][0][QLatin1String("uncertainty")]
+                                        [QLatin1String("figures")][QLatin1String("v_a0_kmh")]
+                                        [QLatin1String("budget")].toArray())
+                if (b[QLatin1String("input")].toString() == QLatin1String("speed_mpe"))
+                    return b[QLatin1String("u")].toDouble();
+            return -1.0;
+        };
+        const QJsonObject table1 = analyzeJson({});
+        const QJsonObject cert = analyzeJson({QStringLiteral("--instruments"), half});
+        QCOMPARE(cert.value(QLatin1String("budget_from_certificate")).toBool(), true);
+        // u = a / sqrt(3): 0.25 km/h -> 0.1443 km/h, 0.125 km/h -> 0.0722 km/h.
+        QVERIFY2(std::abs(speedMpe(table1) - 0.25 / std::sqrt(3.0)) < 1e-3,
+                 qPrintable(QString::number(speedMpe(table1))));
+        QVERIFY2(std::abs(speedMpe(cert) - 0.125 / std::sqrt(3.0)) < 1e-3,
+                 qPrintable(QString::number(speedMpe(cert))));
+        QFile bf(path("budget-default.json"));
+        QVERIFY(bf.open(QIODevice::WriteOnly));
+        bf.write("{}");
+        bf.close();
+        const QJsonObject given = analyzeJson({QStringLiteral("--instruments"), half,
+                                               QStringLiteral("--budget"), bf.fileName()});
+        QCOMPARE(given.value(QLatin1String("budget_from_certificate")).toBool(true), false);
+        QVERIFY(std::abs(speedMpe(given) - speedMpe(table1)) < 1e-9);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)

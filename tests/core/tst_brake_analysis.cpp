@@ -339,11 +339,21 @@ private slots:
 
     void stepRunIsValid()
     {
-        // 100 Hz, straight, constant speed for 3.8 s before the pedal, RTK fixed: all checks pass.
+        // 100 Hz, straight, constant speed for 3.8 s before the pedal, RTK fixed: all checks of
+        // the run pass; those of the instruments and the preparation are not recorded (no
+        // register, nothing answered), which leaves the run valid.
         const Result<LogAnalysis> res = analyzeLog(stepRun(), TestConditions{});
         const BrakeRunResult &r = res->runs.front();
+        const QStringList station = {QStringLiteral("instrument_calibration"),
+                                     QStringLiteral("instrument_accuracy"),
+                                     QStringLiteral("gnss_signals"),
+                                     QStringLiteral("pedal_device"),
+                                     QStringLiteral("preparation")};
+        QCOMPARE(r.checks.size(), std::size_t(12 + 5));
         for (const CheckResult &c : r.checks)
-            QVERIFY2(c.status == CheckStatus::Pass, qPrintable(c.id + u' ' + c.detail));
+            QVERIFY2(c.status == (station.contains(c.id) ? CheckStatus::NotRecorded
+                                                         : CheckStatus::Pass),
+                     qPrintable(c.id + u' ' + c.detail));
         QVERIFY(r.valid);
     }
 

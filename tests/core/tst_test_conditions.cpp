@@ -408,9 +408,16 @@ void TestTestConditions::environmentOutOfRangeMakesRunInvalid()
     const BrakeRunResult &r = windy.runs[0];
     QVERIFY(!r.valid);
     QCOMPARE(r.overall, CheckStatus::NotEvaluable);
-    // Every run check still passes: it is the condition that invalidates the run.
+    // Every run check still passes (those of the instruments and the preparation are not
+    // recorded, which invalidates nothing): it is the condition that invalidates the run.
     for (const CheckResult &c : r.checks)
-        QVERIFY2(c.status == CheckStatus::Pass, qPrintable(c.id));
+        QVERIFY2(c.status
+                     == (c.reason.code == NoteCode::InstrumentsNotRecorded
+                                 || c.id == QLatin1String("gnss_signals")
+                                 || c.id == QLatin1String("preparation")
+                             ? CheckStatus::NotRecorded
+                             : CheckStatus::Pass),
+                 qPrintable(c.id));
     const auto wind = std::find_if(r.environment.begin(), r.environment.end(),
                                    [](const CheckResult &c) { return c.id == QLatin1String("wind_speed"); });
     QVERIFY(wind != r.environment.end());
