@@ -2358,6 +2358,175 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
         <translation>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</translation>
     </message>
+    <message>
+        <source>Instruments calibrated and within validity</source>
+        <translation>Instruments calibrated and within validity</translation>
+    </message>
+    <message>
+        <source>Receiver&apos;s certified maximum errors</source>
+        <translation>Receiver&apos;s certified maximum errors</translation>
+    </message>
+    <message>
+        <source>BeiDou and multi-frequency signals</source>
+        <translation>BeiDou and multi-frequency signals</translation>
+    </message>
+    <message>
+        <source>Pedal switch or force meter</source>
+        <translation>Pedal switch or force meter</translation>
+    </message>
+    <message>
+        <source>Preparation of the test</source>
+        <translation>Preparation of the test</translation>
+    </message>
+    <message>
+        <source>Not recorded</source>
+        <translation>Not recorded</translation>
+    </message>
+    <message>
+        <source>%1 d</source>
+        <comment>days</comment>
+        <translation>%1 d</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>time</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>speed</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>position</translation>
+    </message>
+    <message>
+        <source>heading</source>
+        <translation>heading</translation>
+    </message>
+    <message>
+        <source>trigger force</source>
+        <translation>trigger force</translation>
+    </message>
+    <message>
+        <source>switch delay</source>
+        <translation>switch delay</translation>
+    </message>
+    <message>
+        <source>force error</source>
+        <translation>force error</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>; </translation>
+    </message>
+    <message>
+        <source>%1 not recorded</source>
+        <translation>%1 not recorded</translation>
+    </message>
+    <message>
+        <source>%1 is not a date of the form YYYY-MM-DD.</source>
+        <translation>%1 is not a date of the form YYYY-MM-DD.</translation>
+    </message>
+    <message>
+        <source>%1 lacks the entry “%2”.</source>
+        <translation>%1 lacks the entry “%2”.</translation>
+    </message>
+    <message>
+        <source>%1 is longer than %2 characters.</source>
+        <translation>%1 is longer than %2 characters.</translation>
+    </message>
+    <message>
+        <source>This file is not an instrument register: %1</source>
+        <translation>This file is not an instrument register: %1</translation>
+    </message>
+    <message>
+        <source>This file is not an instrument register: it has no list “instruments”.</source>
+        <translation>This file is not an instrument register: it has no list “instruments”.</translation>
+    </message>
+    <message>
+        <source>The instrument register holds more than %1 instruments.</source>
+        <translation>The instrument register holds more than %1 instruments.</translation>
+    </message>
+    <message>
+        <source>Two instruments in service have the serial number %1.</source>
+        <translation>Two instruments in service have the serial number %1.</translation>
+    </message>
+    <message>
+        <source>No instrument register: the instruments and their calibration are not recorded (ISO/IEC 17025 6.4).</source>
+        <translation>No instrument register: the instruments and their calibration are not recorded (ISO/IEC 17025 6.4).</translation>
+    </message>
+    <message>
+        <source>The instrument register holds %1 receivers and neither the log nor the chosen receiver serial number names one of them.</source>
+        <translation>The instrument register holds %1 receivers and neither the log nor the chosen receiver serial number names one of them.</translation>
+    </message>
+    <message>
+        <source>No test date: the calibration certificates cannot be judged.</source>
+        <translation>No test date: the calibration certificates cannot be judged.</translation>
+    </message>
+    <message>
+        <source>Not in the instrument register: %1.</source>
+        <translation>Not in the instrument register: %1.</translation>
+    </message>
+    <message>
+        <source>Calibration certificate not valid on the test date: %1.</source>
+        <translation>Calibration certificate not valid on the test date: %1.</translation>
+    </message>
+    <message>
+        <source>Calibration certificate expired %1 day(s) before the test: %2.</source>
+        <translation>Calibration certificate expired %1 day(s) before the test: %2.</translation>
+    </message>
+    <message>
+        <source>No calibration certificate (number and validity): %1.</source>
+        <translation>No calibration certificate (number and validity): %1.</translation>
+    </message>
+    <message>
+        <source>Calibration certificate expires in %1 day(s): %2.</source>
+        <translation>Calibration certificate expires in %1 day(s): %2.</translation>
+    </message>
+    <message>
+        <source>The receiver&apos;s certificate states no maximum error (GB/T 44415-2024 5.4.1.5 Table 1).</source>
+        <translation>The receiver&apos;s certificate states no maximum error (GB/T 44415-2024 5.4.1.5 Table 1).</translation>
+    </message>
+    <message>
+        <source>Certified maximum error above GB/T 44415-2024 Table 1 (%1 of the allowed): %2.</source>
+        <translation>Certified maximum error above GB/T 44415-2024 Table 1 (%1 of the allowed): %2.</translation>
+    </message>
+    <message>
+        <source>The signals used are recorded neither in the log nor in the instrument register (5.4.1.1).</source>
+        <translation>The signals used are recorded neither in the log nor in the instrument register (5.4.1.1).</translation>
+    </message>
+    <message>
+        <source>BeiDou not used (5.4.1.1); constellations: %1.</source>
+        <translation>BeiDou not used (5.4.1.1); constellations: %1.</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>Not multi-frequency (5.4.1.1): at most %1 band(s) of one constellation: %2.</source>
+        <translation>Not multi-frequency (5.4.1.1): at most %1 band(s) of one constellation: %2.</translation>
+    </message>
+    <message>
+        <source>No pedal switch or force meter with trigger force, delay or force error in the instrument register (5.4.2).</source>
+        <translation>No pedal switch or force meter with trigger force, delay or force error in the instrument register (5.4.2).</translation>
+    </message>
+    <message>
+        <source>Pedal device outside GB/T 44415-2024 5.4.2 (%1 of the limit): %2.</source>
+        <translation>Pedal device outside GB/T 44415-2024 5.4.2 (%1 of the limit): %2.</translation>
+    </message>
+    <message>
+        <source>Preparation not done: %1.</source>
+        <translation>Preparation not done: %1.</translation>
+    </message>
+    <message>
+        <source>Preparation not answered: %1.</source>
+        <translation>Preparation not answered: %1.</translation>
+    </message>
+    <message>
+        <source>%1 not recorded: %2</source>
+        <translation>%1 not recorded: %2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

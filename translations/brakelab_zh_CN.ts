@@ -2349,6 +2349,175 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
         <translation>本次制动的起始由减速度上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）：t_a0 晚于踩下踏板的时刻。</translation>
     </message>
+    <message>
+        <source>Instruments calibrated and within validity</source>
+        <translation>仪器已校准且在有效期内</translation>
+    </message>
+    <message>
+        <source>Receiver&apos;s certified maximum errors</source>
+        <translation>接收机校准证书的最大允许误差</translation>
+    </message>
+    <message>
+        <source>BeiDou and multi-frequency signals</source>
+        <translation>北斗及多频信号</translation>
+    </message>
+    <message>
+        <source>Pedal switch or force meter</source>
+        <translation>踏板触发开关或踏板作用力计</translation>
+    </message>
+    <message>
+        <source>Preparation of the test</source>
+        <translation>试验准备</translation>
+    </message>
+    <message>
+        <source>Not recorded</source>
+        <translation>未记录</translation>
+    </message>
+    <message>
+        <source>%1 d</source>
+        <comment>days</comment>
+        <translation>%1 天</translation>
+    </message>
+    <message>
+        <source>time</source>
+        <translation>时间</translation>
+    </message>
+    <message>
+        <source>speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source>position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source>heading</source>
+        <translation>航向</translation>
+    </message>
+    <message>
+        <source>trigger force</source>
+        <translation>触发力</translation>
+    </message>
+    <message>
+        <source>switch delay</source>
+        <translation>开关延迟</translation>
+    </message>
+    <message>
+        <source>force error</source>
+        <translation>作用力误差</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
+    <message>
+        <source>%1 not recorded</source>
+        <translation>%1未记录</translation>
+    </message>
+    <message>
+        <source>%1 is not a date of the form YYYY-MM-DD.</source>
+        <translation>%1 不是“年-月-日”格式的日期（如 2026-03-01）。</translation>
+    </message>
+    <message>
+        <source>%1 lacks the entry “%2”.</source>
+        <translation>%1 缺少“%2”一项。</translation>
+    </message>
+    <message>
+        <source>%1 is longer than %2 characters.</source>
+        <translation>%1 超过 %2 个字符。</translation>
+    </message>
+    <message>
+        <source>This file is not an instrument register: %1</source>
+        <translation>此文件不是仪器登记表：%1</translation>
+    </message>
+    <message>
+        <source>This file is not an instrument register: it has no list “instruments”.</source>
+        <translation>此文件不是仪器登记表：缺少仪器列表。</translation>
+    </message>
+    <message>
+        <source>The instrument register holds more than %1 instruments.</source>
+        <translation>仪器登记表中的仪器超过 %1 台。</translation>
+    </message>
+    <message>
+        <source>Two instruments in service have the serial number %1.</source>
+        <translation>两台在用仪器的序列号同为 %1。</translation>
+    </message>
+    <message>
+        <source>No instrument register: the instruments and their calibration are not recorded (ISO/IEC 17025 6.4).</source>
+        <translation>无仪器登记表：未记录所用仪器及其校准情况（ISO/IEC 17025 6.4）。</translation>
+    </message>
+    <message>
+        <source>The instrument register holds %1 receivers and neither the log nor the chosen receiver serial number names one of them.</source>
+        <translation>仪器登记表中有 %1 台接收机，数据记录和所选接收机序列号均未指明其中一台。</translation>
+    </message>
+    <message>
+        <source>No test date: the calibration certificates cannot be judged.</source>
+        <translation>无试验日期：无法判断校准证书是否有效。</translation>
+    </message>
+    <message>
+        <source>Not in the instrument register: %1.</source>
+        <translation>不在仪器登记表中：%1。</translation>
+    </message>
+    <message>
+        <source>Calibration certificate not valid on the test date: %1.</source>
+        <translation>校准证书在试验日无效：%1。</translation>
+    </message>
+    <message>
+        <source>Calibration certificate expired %1 day(s) before the test: %2.</source>
+        <translation>校准证书已于试验前 %1 天过期：%2。</translation>
+    </message>
+    <message>
+        <source>No calibration certificate (number and validity): %1.</source>
+        <translation>无校准证书（编号及有效期）：%1。</translation>
+    </message>
+    <message>
+        <source>Calibration certificate expires in %1 day(s): %2.</source>
+        <translation>校准证书将于 %1 天后到期：%2。</translation>
+    </message>
+    <message>
+        <source>The receiver&apos;s certificate states no maximum error (GB/T 44415-2024 5.4.1.5 Table 1).</source>
+        <translation>接收机校准证书未给出最大允许误差（GB/T 44415-2024 5.4.1.5 表 1）。</translation>
+    </message>
+    <message>
+        <source>Certified maximum error above GB/T 44415-2024 Table 1 (%1 of the allowed): %2.</source>
+        <translation>校准证书的最大允许误差超出 GB/T 44415-2024 表 1（为允许值的 %1）：%2。</translation>
+    </message>
+    <message>
+        <source>The signals used are recorded neither in the log nor in the instrument register (5.4.1.1).</source>
+        <translation>数据记录和仪器登记表均未给出所用信号（5.4.1.1）。</translation>
+    </message>
+    <message>
+        <source>BeiDou not used (5.4.1.1); constellations: %1.</source>
+        <translation>未使用北斗（5.4.1.1）；所用星座：%1。</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Not multi-frequency (5.4.1.1): at most %1 band(s) of one constellation: %2.</source>
+        <translation>非多频（5.4.1.1）：单一星座至多 %1 个频点：%2。</translation>
+    </message>
+    <message>
+        <source>No pedal switch or force meter with trigger force, delay or force error in the instrument register (5.4.2).</source>
+        <translation>仪器登记表中无注明触发力、延迟或作用力误差的踏板触发开关或踏板作用力计（5.4.2）。</translation>
+    </message>
+    <message>
+        <source>Pedal device outside GB/T 44415-2024 5.4.2 (%1 of the limit): %2.</source>
+        <translation>踏板装置不符合 GB/T 44415-2024 5.4.2（为限值的 %1）：%2。</translation>
+    </message>
+    <message>
+        <source>Preparation not done: %1.</source>
+        <translation>试验准备未完成：%1。</translation>
+    </message>
+    <message>
+        <source>Preparation not answered: %1.</source>
+        <translation>试验准备未填写：%1。</translation>
+    </message>
+    <message>
+        <source>%1 not recorded: %2</source>
+        <translation>%1未记录：%2</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
