@@ -212,6 +212,13 @@ QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool ab
         return tr("%1 not evaluable").arg(checkName(c.id));
     if (c.status == core::CheckStatus::NotRecorded)
         return tr("%1 not recorded").arg(checkName(c.id));
+    // The instruments and the preparation: the note names the serial, quantity or item.
+    if (!c.reason.isEmpty()
+        && (c.id == QLatin1String("instrument_calibration")
+            || c.id == QLatin1String("instrument_accuracy")
+            || c.id == QLatin1String("gnss_signals") || c.id == QLatin1String("pedal_device")
+            || c.id == QLatin1String("preparation")))
+        return tr("%1 not met: %2").arg(checkName(c.id), note(c.reason, u, absoluteTime));
     if (c.status == core::CheckStatus::Deviation)
         return tr("Started by a trigger, not by the brake pedal switch (GB/T 44415-2024 5.4.2.4)");
     if (c.id == QLatin1String("pedal_event"))

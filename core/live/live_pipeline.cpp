@@ -66,6 +66,14 @@ qint64 LivePipeline::skippedBytes() const
     return n;
 }
 
+core::ReceiverIdentity LivePipeline::receiverSoFar() const
+{
+    core::ReceiverIdentity id = m_receiverBefore;
+    if (const auto *sd = dynamic_cast<const formats::StreamDecoder *>(m_decoder.get()))
+        id.merge(sd->context().receiverWithSignals());
+    return id;
+}
+
 void LivePipeline::ensureDecoder(bool force)
 {
     if (m_decoder || (!force && m_head.size() < kDetectBytes))
@@ -351,6 +359,9 @@ void LivePipeline::finalizeRun()
         = !slice.epochs.empty() && slice.epochs.front().timeS > kAbsoluteTimeThresholdS;
     slice.sourcePath = m_sourcePath;
     slice.format = m_decoder ? m_decoder->formatName() : QString();
+    // The receiver as the whole log names it: its serial chooses the register's receiver, its
+    // signals are what gnss_signals judges (as analyze of the journal does).
+    slice.receiver = receiverSoFar();
     const qint64 sliceStart = m_historyBase + qint64(first);
 
     // The slice is cut at a pedal event: it is evaluated from it, whatever trigger the form
@@ -495,6 +506,7 @@ bool LivePipeline::restartDecoder(bool flushOld)
         takeFinishedEpochs();
     m_rejectedBefore = rejectedMessages();
     m_skippedBefore = skippedBytes();
+    m_receiverBefore = receiverSoFar();
     m_decoder = std::move(next);
     qint64 from = m_lastEpochStreamOffset;
     if (from < m_tailBase || from > m_bytesFed)

@@ -93,6 +93,9 @@ private:
     bool restartDecoder(bool flushOld);
     void takeFinishedEpochs();
     void pruneHistory();
+    /// What the stream said of its receiver so far, as RecordedRun::receiver of the whole log
+    /// (the checks of the signals used, GB/T 44415-2024 5.4.1.1, read it).
+    core::ReceiverIdentity receiverSoFar() const;
 
     LiveConfig m_config;
     QString m_sourcePath;
@@ -107,6 +110,8 @@ private:
     qint64 m_decoderEpochs = 0;
     qint64 m_rotations = 0;
     qint64 m_rejectedBefore = 0, m_skippedBefore = 0; ///< of replaced decoders
+    /// What the replaced decoders learnt of the receiver (its identity and the signals used).
+    core::ReceiverIdentity m_receiverBefore;
     double m_overlapUntilS = -std::numeric_limits<double>::infinity();
     qint64 m_lastEpochStreamOffset = -1;
     bool m_finished = false;

@@ -341,10 +341,15 @@ private slots:
         QCOMPARE(rv->limitText(QStringLiteral("mfdd")), QStringLiteral("≥ 6.20 m/s²"));
         QCOMPARE(rv->verdictText(QStringLiteral("mfdd")), QStringLiteral("Pass"));
         QCOMPARE(rv->verdictText(QStringLiteral("verdict:braking")), QStringLiteral("Pass"));
+        // The checks of the instruments and the preparation are not recorded here (no
+        // register, no answers): shown so, not as a failure.
         for (const CheckResult &c : r.checks)
             QCOMPARE(rv->verdictText(QStringLiteral("check:") + c.id),
-                     c.status == CheckStatus::Pass ? QStringLiteral("Pass")
-                                                   : QStringLiteral("Fail"));
+                     c.status == CheckStatus::Pass          ? QStringLiteral("Pass")
+                         : c.status == CheckStatus::NotRecorded ? QStringLiteral("Not recorded")
+                                                                : QStringLiteral("Fail"));
+        QCOMPARE(rv->verdictText(QStringLiteral("check:instrument_calibration")),
+                 QStringLiteral("Not recorded"));
         QCOMPARE(rv->valueText(QStringLiteral("check:data_rate")), QStringLiteral("50.0 Hz"));
         QCOMPARE(rv->valueText(QStringLiteral("filter")),
                  QStringLiteral("ISO 15037-2 zero-phase low-pass"));
