@@ -185,13 +185,14 @@ CheckResult signalsCheck(const RunInstruments &ri, const ReceiverIdentity &recor
         constellations = ri.receiver->constellations;
     if (frequencies.isEmpty() && ri.receiver)
         frequencies = ri.receiver->frequencies;
+    // Constellations without BeiDou fail whether or not the bands are known.
+    const double bands = frequencies.isEmpty() ? kNaN : double(bandsOfOneSystem(frequencies));
+    if (!constellations.isEmpty() && !constellations.contains(QLatin1String("BDS")))
+        return result(id, clause, CheckStatus::Fail, bands, kMinBands, unit,
+                      note(NoteCode::NoBeidou, kNaN, constellations));
     if (constellations.isEmpty() || frequencies.isEmpty())
         return result(id, clause, CheckStatus::NotRecorded, kNaN, kMinBands, unit,
                       note(NoteCode::SignalsNotRecorded));
-    const int bands = bandsOfOneSystem(frequencies);
-    if (!constellations.contains(QLatin1String("BDS")))
-        return result(id, clause, CheckStatus::Fail, bands, kMinBands, unit,
-                      note(NoteCode::NoBeidou, kNaN, constellations));
     if (bands < kMinBands)
         return result(id, clause, CheckStatus::Fail, bands, kMinBands, unit,
                       note(NoteCode::SingleFrequency, bands, frequencies));

@@ -332,6 +332,18 @@ private slots:
         QCOMPARE(g.measured, 2.0); // L1 + L2 of GPS
         QCOMPARE(g.reason.names, rec.constellations);
 
+        // Constellations without BeiDou fail even when the log names no band.
+        ReceiverIdentity noBands;
+        noBands.constellations = {QStringLiteral("GPS"), QStringLiteral("GLO")};
+        g = checkOf(stationChecks(RunInstruments{}, noBands, allDone()), "gnss_signals");
+        QCOMPARE(g.status, CheckStatus::Fail);
+        QCOMPARE(g.reason.code, NoteCode::NoBeidou);
+        QVERIFY(std::isnan(g.measured));
+        // BeiDou named, the bands not (and no register): not recorded.
+        noBands.constellations << QStringLiteral("BDS");
+        g = checkOf(stationChecks(RunInstruments{}, noBands, allDone()), "gnss_signals");
+        QCOMPARE(g.status, CheckStatus::NotRecorded);
+
         // BeiDou on one band and GPS on one: two bands in all, but one per system.
         rec.constellations = {QStringLiteral("GPS"), QStringLiteral("BDS")};
         rec.frequencies = {QStringLiteral("L1"), QStringLiteral("B1I")};
