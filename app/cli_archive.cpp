@@ -146,6 +146,7 @@ namespace {
     void addEvaluationOptions(QCommandLineParser &p)
     {
         addConditionOptions(p);
+        addInstrumentOptions(p);
         addReadOptions(p);
     }
 
@@ -210,6 +211,11 @@ namespace {
             session.form.antennaLeftM = cond.antennaLeftM;
         }
         session.settings.setUncertainty(cond.uncertainty);
+        if (!readInstrumentOptions(p, cond.station))
+            return false;
+        session.instruments = cond.station.instruments;
+        session.receiverSerial = cond.station.receiverSerial;
+        session.pedalSerial = cond.station.pedalSerial;
         formats::ReadOptions ro;
         if (!readReadOptions(p, ro))
             return false;
