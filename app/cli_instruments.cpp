@@ -381,8 +381,6 @@ namespace {
         }
         if (!parsed) {
             QString why = parsed.error().toString();
-            if (why.startsWith(QLatin1String(": "))) // a key of the file's top level
-                why = why.mid(2);
             err(QStringLiteral("brakelab-cli: %1: %2").arg(path, why));
             return false;
         }

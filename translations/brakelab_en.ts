@@ -901,6 +901,351 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
         <translation>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</translation>
     </message>
+    <message>
+        <source>Vehicle and conditions</source>
+        <translation>Vehicle and conditions</translation>
+    </message>
+    <message>
+        <source>Preparation</source>
+        <translation>Preparation</translation>
+    </message>
+    <message>
+        <source>The preparation of GB/T 44415-2024 clause 6 and the site of 5.2.1 and 5.2.3, answered once per test</source>
+        <translation>The preparation of GB/T 44415-2024 clause 6 and the site of 5.2.1 and 5.2.3, answered once per test</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentDialog</name>
+    <message>
+        <source>New instrument</source>
+        <translation>New instrument</translation>
+    </message>
+    <message>
+        <source>Instrument %1</source>
+        <translation>Instrument %1</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>not given</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>Identification</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Role</translation>
+    </message>
+    <message>
+        <source>Vendor</source>
+        <translation>Vendor</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>Serial number</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>Firmware</translation>
+    </message>
+    <message>
+        <source>Constellations</source>
+        <translation>Constellations</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+    <message>
+        <source>e.g. GPS, BDS</source>
+        <translation>e.g. GPS, BDS</translation>
+    </message>
+    <message>
+        <source>Frequencies</source>
+        <translation>Frequencies</translation>
+    </message>
+    <message>
+        <source>e.g. L1, L5, B1I, B3I</source>
+        <translation>e.g. L1, L5, B1I, B3I</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.1.1: a multi-frequency receiver using BeiDou (BDS).</source>
+        <translation>GB/T 44415-2024 5.4.1.1: a multi-frequency receiver using BeiDou (BDS).</translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>Calibration certificate</translation>
+    </message>
+    <message>
+        <source>Certificate number</source>
+        <translation>Certificate number</translation>
+    </message>
+    <message>
+        <source>Calibration laboratory</source>
+        <translation>Calibration laboratory</translation>
+    </message>
+    <message>
+        <source>Calibrated on</source>
+        <translation>Calibrated on</translation>
+    </message>
+    <message>
+        <source>Valid until</source>
+        <translation>Valid until</translation>
+    </message>
+    <message>
+        <source>Maximum permissible errors (certificate)</source>
+        <translation>Maximum permissible errors (certificate)</translation>
+    </message>
+    <message>
+        <source>Time (PPS against UTC)</source>
+        <translation>Time (PPS against UTC)</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>Speed</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>Position</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>Heading</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Force (force meter)</source>
+        <translation>Force (force meter)</translation>
+    </message>
+    <message>
+        <source> N</source>
+        <translation> N</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 Table 1: time ±1 µs, speed ±0.25 km/h, position ±25 mm, heading ±0.3°; 5.4.2.3: a force meter within ±5 N.</source>
+        <translation>GB/T 44415-2024 Table 1: time ±1 µs, speed ±0.25 km/h, position ±25 mm, heading ±0.3°; 5.4.2.3: a force meter within ±5 N.</translation>
+    </message>
+    <message>
+        <source>Pedal device (GB/T 44415-2024 5.4.2)</source>
+        <translation>Pedal device (GB/T 44415-2024 5.4.2)</translation>
+    </message>
+    <message>
+        <source>Trigger force</source>
+        <translation>Trigger force</translation>
+    </message>
+    <message>
+        <source>Switch delay</source>
+        <translation>Switch delay</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>5.4.2.2: the switch fires before the pedal force reaches 10 N; 5.4.2.3: its delay is at most 5 ms.</source>
+        <translation>5.4.2.2: the switch fires before the pedal force reaches 10 N; 5.4.2.3: its delay is at most 5 ms.</translation>
+    </message>
+    <message>
+        <source>Other</source>
+        <translation>Other</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <source>Retired on</source>
+        <translation>Retired on</translation>
+    </message>
+    <message>
+        <source>in service</source>
+        <translation>in service</translation>
+    </message>
+    <message>
+        <source>Give the serial number: the logs and the record name the instrument by it.</source>
+        <translation>Give the serial number: the logs and the record name the instrument by it.</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentLabels</name>
+    <message>
+        <source>Receiver</source>
+        <translation>Receiver</translation>
+    </message>
+    <message>
+        <source>Pedal switch</source>
+        <translation>Pedal switch</translation>
+    </message>
+    <message>
+        <source>Pedal force meter</source>
+        <translation>Pedal force meter</translation>
+    </message>
+    <message>
+        <source>Base station</source>
+        <translation>Base station</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>valid</translation>
+    </message>
+    <message>
+        <source>expires soon</source>
+        <translation>expires soon</translation>
+    </message>
+    <message>
+        <source>expired</source>
+        <translation>expired</translation>
+    </message>
+    <message>
+        <source>no certificate</source>
+        <translation>no certificate</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentsPage</name>
+    <message>
+        <source>The station&apos;s instruments and their calibration certificates (ISO/IEC 17025 6.4). Every log is evaluated with them: the receiver the log names (or the only one), the pedal device and the base station. A run measured with an instrument whose certificate has expired or is missing is not judged; the certified errors are the inputs of the uncertainty budget.</source>
+        <translation>The station&apos;s instruments and their calibration certificates (ISO/IEC 17025 6.4). Every log is evaluated with them: the receiver the log names (or the only one), the pedal device and the base station. A run measured with an instrument whose certificate has expired or is missing is not judged; the certified errors are the inputs of the uncertainty budget.</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>Role</translation>
+    </message>
+    <message>
+        <source>Vendor and model</source>
+        <translation>Vendor and model</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>Serial number</translation>
+    </message>
+    <message>
+        <source>Certificate</source>
+        <translation>Certificate</translation>
+    </message>
+    <message>
+        <source>Laboratory</source>
+        <translation>Laboratory</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>Calibrated</translation>
+    </message>
+    <message>
+        <source>Valid until</source>
+        <translation>Valid until</translation>
+    </message>
+    <message>
+        <source>Status today</source>
+        <translation>Status today</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>Add…</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>Edit…</translation>
+    </message>
+    <message>
+        <source>Retire…</source>
+        <translation>Retire…</translation>
+    </message>
+    <message>
+        <source>Import register…</source>
+        <translation>Import register…</translation>
+    </message>
+    <message>
+        <source>Export register…</source>
+        <translation>Export register…</translation>
+    </message>
+    <message>
+        <source>A retired instrument stays in the register, greyed, and is no longer chosen for a run (ISO/IEC 17025 6.4.13: the records of the tests it measured still name it).</source>
+        <translation>A retired instrument stays in the register, greyed, and is no longer chosen for a run (ISO/IEC 17025 6.4.13: the records of the tests it measured still name it).</translation>
+    </message>
+    <message>
+        <source>The register kept in the settings cannot be read (%1); it is kept as it is until another is imported or an instrument added.</source>
+        <translation>The register kept in the settings cannot be read (%1); it is kept as it is until another is imported or an instrument added.</translation>
+    </message>
+    <message>
+        <source>retired on %1</source>
+        <translation>retired on %1</translation>
+    </message>
+    <message>
+        <source>Valid for %1 more days (until %2)</source>
+        <translation>Valid for %1 more days (until %2)</translation>
+    </message>
+    <message>
+        <source>Calibrated only on %1</source>
+        <translation>Calibrated only on %1</translation>
+    </message>
+    <message>
+        <source>Expired on %1</source>
+        <translation>Expired on %1</translation>
+    </message>
+    <message>
+        <source>No certificate number or no date of validity: runs measured with it are not judged.</source>
+        <translation>No certificate number or no date of validity: runs measured with it are not judged.</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>%1 cannot be read: %2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written: %2</source>
+        <translation>%1 cannot be written: %2</translation>
+    </message>
+    <message>
+        <source>Retire an instrument</source>
+        <translation>Retire an instrument</translation>
+    </message>
+    <message>
+        <source>%1 %2 (serial number %3) is retired on the day below. It stays in the register, greyed, and is no longer chosen for a run.</source>
+        <translation>%1 %2 (serial number %3) is retired on the day below. It stays in the register, greyed, and is no longer chosen for a run.</translation>
+    </message>
+    <message>
+        <source>Retired on</source>
+        <translation>Retired on</translation>
+    </message>
+    <message>
+        <source>Import instrument register</source>
+        <translation>Import instrument register</translation>
+    </message>
+    <message>
+        <source>Instrument registers (*.json)</source>
+        <translation>Instrument registers (*.json)</translation>
+    </message>
+    <message>
+        <source>Replace the %1 instruments of the register by those of %2?</source>
+        <translation>Replace the %1 instruments of the register by those of %2?</translation>
+    </message>
+    <message>
+        <source>Export instrument register</source>
+        <translation>Export instrument register</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -3271,6 +3616,69 @@ It is open for review. Every record printed or exported from this session is mar
     </message>
 </context>
 <context>
+    <name>brakelab::ui::PreparationFormWidget</name>
+    <message>
+        <source>Receiver</source>
+        <translation>Receiver</translation>
+    </message>
+    <message>
+        <source>Pedal device</source>
+        <translation>Pedal device</translation>
+    </message>
+    <message>
+        <source>Asked once per test (GB/T 44415-2024 clause 6, site 5.2.1 and 5.2.3). A required item answered No stops the result; an item not answered is listed as not recorded.</source>
+        <translation>Asked once per test (GB/T 44415-2024 clause 6, site 5.2.1 and 5.2.3). A required item answered No stops the result; an item not answered is listed as not recorded.</translation>
+    </message>
+    <message>
+        <source>not answered</source>
+        <translation>not answered</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>Yes</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>No</translation>
+    </message>
+    <message>
+        <source>Not applicable</source>
+        <translation>Not applicable</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>note</translation>
+    </message>
+    <message>
+        <source>the one the log names, else the only one</source>
+        <translation>the one the log names, else the only one</translation>
+    </message>
+    <message>
+        <source>the only one in the register</source>
+        <translation>the only one in the register</translation>
+    </message>
+    <message>
+        <source>%1 %2, serial number %3</source>
+        <translation>%1 %2, serial number %3</translation>
+    </message>
+    <message>
+        <source>No instrument register: Preferences &gt; Instruments</source>
+        <translation>No instrument register: Preferences &gt; Instruments</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items answered.</source>
+        <translation>%1 of %2 items answered.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items answered. Not met: %3. The result is not issued.</source>
+        <translation>%1 of %2 items answered. Not met: %3. The result is not issued.</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::ReportActions</name>
     <message>
         <source>&amp;Print record…</source>
@@ -3706,6 +4114,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Constellations and frequencies used</source>
         <translation>Constellations and frequencies used</translation>
     </message>
+    <message>
+        <source>Validity checks: all recorded ones passed, %1 not recorded</source>
+        <translation>Validity checks: all recorded ones passed, %1 not recorded</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -4036,6 +4448,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>Instruments</source>
+        <translation>Instruments</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::SpeedChart</name>
@@ -4125,6 +4541,21 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>End of log, no stop</source>
         <translation>End of log, no stop</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::Units</name>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 days</translation>
+    </message>
+    <message>
+        <source>%1 frequency bands</source>
+        <translation>%1 frequency bands</translation>
+    </message>
+    <message>
+        <source>%1 items</source>
+        <translation>%1 items</translation>
     </message>
 </context>
 </TS>

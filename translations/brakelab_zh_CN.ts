@@ -898,6 +898,351 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
         <translation>GB/T 44415-2024 5.4.2.4 要求将制动踏板开关接入接收机的事件输入端。没有踏板信号的记录，可以用其记录的某个通道（如制动压力）或减速度超过阈值作为制动起始；这样的试验列为偏离，不会判为符合。</translation>
     </message>
+    <message>
+        <source>Vehicle and conditions</source>
+        <translation>车辆与试验条件</translation>
+    </message>
+    <message>
+        <source>Preparation</source>
+        <translation>试验准备</translation>
+    </message>
+    <message>
+        <source>The preparation of GB/T 44415-2024 clause 6 and the site of 5.2.1 and 5.2.3, answered once per test</source>
+        <translation>GB/T 44415—2024 第 6 章的试验准备及 5.2.1、5.2.3 的场地要求，每次检验确认一次</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentDialog</name>
+    <message>
+        <source>New instrument</source>
+        <translation>新仪器</translation>
+    </message>
+    <message>
+        <source>Instrument %1</source>
+        <translation>仪器 %1</translation>
+    </message>
+    <message>
+        <source>not given</source>
+        <translation>未填写</translation>
+    </message>
+    <message>
+        <source>Identification</source>
+        <translation>标识</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>用途</translation>
+    </message>
+    <message>
+        <source>Vendor</source>
+        <translation>生产厂家</translation>
+    </message>
+    <message>
+        <source>Model</source>
+        <translation>型号</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>出厂编号</translation>
+    </message>
+    <message>
+        <source>Firmware</source>
+        <translation>固件版本</translation>
+    </message>
+    <message>
+        <source>Constellations</source>
+        <translation>卫星系统</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+    <message>
+        <source>e.g. GPS, BDS</source>
+        <translation>例如 GPS, BDS</translation>
+    </message>
+    <message>
+        <source>Frequencies</source>
+        <translation>频点</translation>
+    </message>
+    <message>
+        <source>e.g. L1, L5, B1I, B3I</source>
+        <translation>例如 L1, L5, B1I, B3I</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 5.4.1.1: a multi-frequency receiver using BeiDou (BDS).</source>
+        <translation>GB/T 44415—2024 5.4.1.1：应使用支持北斗（BDS）的多频接收机。</translation>
+    </message>
+    <message>
+        <source>Calibration certificate</source>
+        <translation>校准证书</translation>
+    </message>
+    <message>
+        <source>Certificate number</source>
+        <translation>证书编号</translation>
+    </message>
+    <message>
+        <source>Calibration laboratory</source>
+        <translation>校准机构</translation>
+    </message>
+    <message>
+        <source>Calibrated on</source>
+        <translation>校准日期</translation>
+    </message>
+    <message>
+        <source>Valid until</source>
+        <translation>有效期至</translation>
+    </message>
+    <message>
+        <source>Maximum permissible errors (certificate)</source>
+        <translation>证书给出的最大允许误差</translation>
+    </message>
+    <message>
+        <source>Time (PPS against UTC)</source>
+        <translation>时间（秒脉冲相对 UTC）</translation>
+    </message>
+    <message>
+        <source> µs</source>
+        <translation> µs</translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation>速度</translation>
+    </message>
+    <message>
+        <source> km/h</source>
+        <translation> km/h</translation>
+    </message>
+    <message>
+        <source>Position</source>
+        <translation>位置</translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation> mm</translation>
+    </message>
+    <message>
+        <source>Heading</source>
+        <translation>航向</translation>
+    </message>
+    <message>
+        <source> °</source>
+        <translation> °</translation>
+    </message>
+    <message>
+        <source>Force (force meter)</source>
+        <translation>力值（踏板力计）</translation>
+    </message>
+    <message>
+        <source> N</source>
+        <translation> N</translation>
+    </message>
+    <message>
+        <source>GB/T 44415-2024 Table 1: time ±1 µs, speed ±0.25 km/h, position ±25 mm, heading ±0.3°; 5.4.2.3: a force meter within ±5 N.</source>
+        <translation>GB/T 44415—2024 表 1：时间 ±1 µs，速度 ±0.25 km/h，位置 ±25 mm，航向 ±0.3°；5.4.2.3：踏板力计误差不超过 ±5 N。</translation>
+    </message>
+    <message>
+        <source>Pedal device (GB/T 44415-2024 5.4.2)</source>
+        <translation>踏板装置：GB/T 44415—2024 5.4.2</translation>
+    </message>
+    <message>
+        <source>Trigger force</source>
+        <translation>触发力</translation>
+    </message>
+    <message>
+        <source>Switch delay</source>
+        <translation>开关延迟</translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation> ms</translation>
+    </message>
+    <message>
+        <source>5.4.2.2: the switch fires before the pedal force reaches 10 N; 5.4.2.3: its delay is at most 5 ms.</source>
+        <translation>5.4.2.2：踏板力达到 10 N 之前开关即应触发；5.4.2.3：其延迟不超过 5 ms。</translation>
+    </message>
+    <message>
+        <source>Other</source>
+        <translation>其他</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>Retired on</source>
+        <translation>停用日期</translation>
+    </message>
+    <message>
+        <source>in service</source>
+        <translation>在用</translation>
+    </message>
+    <message>
+        <source>Give the serial number: the logs and the record name the instrument by it.</source>
+        <translation>请填写出厂编号：原始记录和检验记录都以它标识仪器。</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentLabels</name>
+    <message>
+        <source>Receiver</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Pedal switch</source>
+        <translation>踏板触发开关</translation>
+    </message>
+    <message>
+        <source>Pedal force meter</source>
+        <translation>踏板作用力计</translation>
+    </message>
+    <message>
+        <source>Base station</source>
+        <translation>基准站</translation>
+    </message>
+    <message>
+        <source>valid</source>
+        <translation>有效</translation>
+    </message>
+    <message>
+        <source>expires soon</source>
+        <translation>即将到期</translation>
+    </message>
+    <message>
+        <source>expired</source>
+        <translation>已过期</translation>
+    </message>
+    <message>
+        <source>no certificate</source>
+        <translation>无证书</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::InstrumentsPage</name>
+    <message>
+        <source>The station&apos;s instruments and their calibration certificates (ISO/IEC 17025 6.4). Every log is evaluated with them: the receiver the log names (or the only one), the pedal device and the base station. A run measured with an instrument whose certificate has expired or is missing is not judged; the certified errors are the inputs of the uncertainty budget.</source>
+        <translation>本站的仪器及其校准证书（ISO/IEC 17025 6.4）。每份原始记录都据此评价：记录中注明的接收机（或唯一的一台）、踏板装置和基准站。所用仪器的证书已过期或缺失时，该次制动不作判定；证书给出的误差作为不确定度评定的输入量。</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>用途</translation>
+    </message>
+    <message>
+        <source>Vendor and model</source>
+        <translation>厂家与型号</translation>
+    </message>
+    <message>
+        <source>Serial number</source>
+        <translation>出厂编号</translation>
+    </message>
+    <message>
+        <source>Certificate</source>
+        <translation>证书</translation>
+    </message>
+    <message>
+        <source>Laboratory</source>
+        <translation>校准机构</translation>
+    </message>
+    <message>
+        <source>Calibrated</source>
+        <translation>校准日期</translation>
+    </message>
+    <message>
+        <source>Valid until</source>
+        <translation>有效期至</translation>
+    </message>
+    <message>
+        <source>Status today</source>
+        <translation>今日状态</translation>
+    </message>
+    <message>
+        <source>Add…</source>
+        <translation>添加…</translation>
+    </message>
+    <message>
+        <source>Edit…</source>
+        <translation>编辑…</translation>
+    </message>
+    <message>
+        <source>Retire…</source>
+        <translation>停用…</translation>
+    </message>
+    <message>
+        <source>Import register…</source>
+        <translation>导入仪器台账…</translation>
+    </message>
+    <message>
+        <source>Export register…</source>
+        <translation>导出仪器台账…</translation>
+    </message>
+    <message>
+        <source>A retired instrument stays in the register, greyed, and is no longer chosen for a run (ISO/IEC 17025 6.4.13: the records of the tests it measured still name it).</source>
+        <translation>停用的仪器仍保留在台账中（灰色显示），不再用于制动试验（ISO/IEC 17025 6.4.13：用它完成的检验记录仍注明该仪器）。</translation>
+    </message>
+    <message>
+        <source>The register kept in the settings cannot be read (%1); it is kept as it is until another is imported or an instrument added.</source>
+        <translation>设置中保存的仪器台账无法读取（%1）；在导入新台账或添加仪器之前保持原样。</translation>
+    </message>
+    <message>
+        <source>retired on %1</source>
+        <translation>%1 停用</translation>
+    </message>
+    <message>
+        <source>Valid for %1 more days (until %2)</source>
+        <translation>还有 %1 天有效（至 %2）</translation>
+    </message>
+    <message>
+        <source>Calibrated only on %1</source>
+        <translation>%1 才校准</translation>
+    </message>
+    <message>
+        <source>Expired on %1</source>
+        <translation>已于 %1 过期</translation>
+    </message>
+    <message>
+        <source>No certificate number or no date of validity: runs measured with it are not judged.</source>
+        <translation>无证书编号或无有效期：用它测得的制动不作判定。</translation>
+    </message>
+    <message>
+        <source>%1 cannot be read: %2</source>
+        <translation>无法读取 %1：%2</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>%1 cannot be written: %2</source>
+        <translation>无法写入 %1：%2</translation>
+    </message>
+    <message>
+        <source>Retire an instrument</source>
+        <translation>停用仪器</translation>
+    </message>
+    <message>
+        <source>%1 %2 (serial number %3) is retired on the day below. It stays in the register, greyed, and is no longer chosen for a run.</source>
+        <translation>%1 %2（出厂编号 %3）自下列日期起停用。它仍保留在台账中（灰色显示），不再用于制动试验。</translation>
+    </message>
+    <message>
+        <source>Retired on</source>
+        <translation>停用日期</translation>
+    </message>
+    <message>
+        <source>Import instrument register</source>
+        <translation>导入仪器台账</translation>
+    </message>
+    <message>
+        <source>Instrument registers (*.json)</source>
+        <translation>仪器台账 (*.json)</translation>
+    </message>
+    <message>
+        <source>Replace the %1 instruments of the register by those of %2?</source>
+        <translation>用 %2 中的仪器替换台账中现有的 %1 台仪器吗？</translation>
+    </message>
+    <message>
+        <source>Export instrument register</source>
+        <translation>导出仪器台账</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -3257,6 +3602,69 @@ It is open for review. Every record printed or exported from this session is mar
     </message>
 </context>
 <context>
+    <name>brakelab::ui::PreparationFormWidget</name>
+    <message>
+        <source>Receiver</source>
+        <translation>接收机</translation>
+    </message>
+    <message>
+        <source>Pedal device</source>
+        <translation>踏板装置</translation>
+    </message>
+    <message>
+        <source>Asked once per test (GB/T 44415-2024 clause 6, site 5.2.1 and 5.2.3). A required item answered No stops the result; an item not answered is listed as not recorded.</source>
+        <translation>每次检验确认一次（GB/T 44415—2024 第 6 章，场地 5.2.1 和 5.2.3）。必备项目答“否”时不出具结果；未回答的项目列为“未记录”。</translation>
+    </message>
+    <message>
+        <source>not answered</source>
+        <translation>未回答</translation>
+    </message>
+    <message>
+        <source>Yes</source>
+        <translation>是</translation>
+    </message>
+    <message>
+        <source>No</source>
+        <translation>否</translation>
+    </message>
+    <message>
+        <source>Not applicable</source>
+        <translation>不适用</translation>
+    </message>
+    <message>
+        <source>note</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>the one the log names, else the only one</source>
+        <translation>记录中注明的，否则为唯一的一台</translation>
+    </message>
+    <message>
+        <source>the only one in the register</source>
+        <translation>台账中唯一的一台</translation>
+    </message>
+    <message>
+        <source>%1 %2, serial number %3</source>
+        <translation>%1 %2，出厂编号 %3</translation>
+    </message>
+    <message>
+        <source>No instrument register: Preferences &gt; Instruments</source>
+        <translation>无仪器台账：首选项 &gt; 仪器</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items answered.</source>
+        <translation>已回答 %1 / %2 项。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 items answered. Not met: %3. The result is not issued.</source>
+        <translation>已回答 %1 / %2 项。不符合：%3。不出具结果。</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>，</translation>
+    </message>
+</context>
+<context>
     <name>brakelab::ui::ReportActions</name>
     <message>
         <source>&amp;Print record…</source>
@@ -3691,6 +4099,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>Constellations and frequencies used</source>
         <translation>使用的卫星系统与频点</translation>
     </message>
+    <message>
+        <source>Validity checks: all recorded ones passed, %1 not recorded</source>
+        <translation>有效性检查：已记录的项目全部通过，%1 项未记录</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>
@@ -4021,6 +4433,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
+    <message>
+        <source>Instruments</source>
+        <translation>仪器</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::SpeedChart</name>
@@ -4110,6 +4526,21 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>End of log, no stop</source>
         <translation>记录末点</translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::Units</name>
+    <message>
+        <source>%1 days</source>
+        <translation>%1 天</translation>
+    </message>
+    <message>
+        <source>%1 frequency bands</source>
+        <translation>%1 个频点</translation>
+    </message>
+    <message>
+        <source>%1 items</source>
+        <translation>%1 项</translation>
     </message>
 </context>
 </TS>

@@ -1233,6 +1233,7 @@ void MainWindow::applyUncertaintySettings(core::EvaluationSettings &s) const
     s.decisionRule = m_settings.decisionRule;
     s.monteCarloTrials = m_settings.monteCarloTrials;
     s.budget = m_settings.budget;
+    s.uncertaintyModel = core::kUncertaintyModel; // an evaluation asked for now: today's model
 }
 
 void MainWindow::actionAbout()

@@ -200,9 +200,11 @@ void ResultsView::rebuild()
     // It says the failure with its value ("RTK fixed solution 0.0 % (required 100.0 %)"), not
     // the requirement: a run is invalid for the checks and the test conditions that fail.
     QStringList why;
-    int notPassed = 0;
+    int notPassed = 0, notRecorded = 0;
     for (const core::CheckResult &c : r.checks)
-        if (c.status != core::CheckStatus::Pass) {
+        if (c.status == core::CheckStatus::NotRecorded) {
+            ++notRecorded; // a deviation, not why the run is invalid
+        } else if (c.status != core::CheckStatus::Pass) {
             why << Labels::checkFailure(c, u, m_absoluteTime);
             ++notPassed;
         }
@@ -514,8 +516,11 @@ void ResultsView::rebuild()
         }
 
     // ---- Validity checks ---------------------------------------------------------------------
-    QTreeWidgetItem *chk = section(notPassed == 0 ? tr("Validity checks: all passed")
-                                                  : tr("Validity checks: %1 not passed").arg(notPassed));
+    QTreeWidgetItem *chk = section(
+        notPassed > 0     ? tr("Validity checks: %1 not passed").arg(notPassed)
+        : notRecorded > 0 ? tr("Validity checks: all recorded ones passed, %1 not recorded")
+                                .arg(notRecorded)
+                          : tr("Validity checks: all passed"));
     auto slopeText = [&](double ratio) {
         return std::isfinite(ratio) ? u.formatNumber(ratio * 100.0, 2) + QStringLiteral(" %")
                                     : Units::missing();

@@ -1935,7 +1935,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
     // figure does not correct: it moves the interval (as the pedal delay's mean does), and the
     // validation's bound stays as the uncertainty of that estimate.
     double trSpread = 0.0;
-    const double trShift = cond.filter == FilterMode::Iso15037
+    const double trShift = cond.filter == FilterMode::Iso15037 && opt.model >= 2
         ? coordinationProcessingShift(base.ch, fb, 1.0 / nominalDtS, &trSpread)
         : 0.0;
     const double trHalfWidth = std::hypot(proc[QTr] * kSqrt3, trSpread);

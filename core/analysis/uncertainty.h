@@ -67,9 +67,16 @@ struct NoiseModel {
     bool standstillUsed = false; ///< the drift could be estimated (a standstill was recorded)
 };
 
+/// The uncertainty model's version (docs/uncertainty.md): 1 as first issued; 2 moves t_r's
+/// interval by the processing's shift of the crossing (U6). A session, an archived test and a
+/// record keep theirs (settings.uncertainty.model, absent = 1), so that they evaluate again to
+/// the figures they were issued with.
+inline constexpr int kUncertaintyModel = 2;
+
 /// How the uncertainty is evaluated (TestConditions::uncertainty).
 struct UncertaintyOptions {
     UncertaintyMethod method = UncertaintyMethod::Gum;
+    int model = kUncertaintyModel;
     UncertaintyBudget budget;
     /// The budget was given (`--budget`, a budget of the settings other than the defaults): the
     /// certificates of the register do not replace its maximum errors.

@@ -174,6 +174,7 @@ TestConditions Session::conditions() const
     c.uncertainty.budgetGiven = !(settings.budget == UncertaintyBudget{});
     c.uncertainty.rule = settings.decisionRule;
     c.uncertainty.trials = settings.monteCarloTrials;
+    c.uncertainty.model = settings.uncertaintyModel;
     // A form with no environment field filled in is "not recorded" (one deviation, as analyze
     // without a form says), not four values "not given".
     std::vector<CheckResult> env = environmentChecks(form);
@@ -371,6 +372,8 @@ QJsonObject settingsToJson(const EvaluationSettings &s)
     u[QLatin1String("method")] = uncertaintyMethodKey(s.uncertaintyMethod);
     u[QLatin1String("decision_rule")] = decisionRuleKey(s.decisionRule);
     u[QLatin1String("trials")] = double(s.monteCarloTrials);
+    if (s.uncertaintyModel >= 2) // model 1 wrote no key
+        u[QLatin1String("model")] = s.uncertaintyModel;
     u[QLatin1String("budget")] = s.budget.toJson();
     o[QLatin1String("uncertainty")] = u;
     return o;
@@ -404,7 +407,9 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
     if (!readNum(o, "mfdd_spec_ms2", s.mfddSpecMps2, bad))
         return formatError(
             MessageCode::KeyNotNumberOrNull, { QStringLiteral("settings.mfdd_spec_ms2") });
-    // Measurement uncertainty (absent in session files written before it: the defaults).
+    // Measurement uncertainty (absent in session files written before it: the defaults, of the
+    // model of then).
+    s.uncertaintyModel = 1;
     const QJsonValue uv = o.value(QLatin1String("uncertainty"));
     if (uv.isObject()) {
         const QJsonObject u = uv.toObject();
@@ -433,6 +438,15 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
             return formatError(
                 MessageCode::KeyNotWholeNumber, { QStringLiteral("settings.uncertainty.trials") });
         s.monteCarloTrials = qint64(trials);
+        const QJsonValue model = u.value(QLatin1String("model"));
+        if (!model.isUndefined()) {
+            const double m = model.toDouble(-1);
+            if (!model.isDouble() || m != std::floor(m) || m < 1 || m > kUncertaintyModel)
+                return formatError(MessageCode::KeyNotOneOf,
+                    { QStringLiteral("settings.uncertainty.model"), QStringLiteral("1"),
+                        QStringLiteral("2") });
+            s.uncertaintyModel = int(m);
+        }
         const QJsonValue b = u.value(QLatin1String("budget"));
         if (b.isObject()) {
             Result<UncertaintyBudget> budget = UncertaintyBudget::fromJsonObject(b.toObject());

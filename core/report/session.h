@@ -74,10 +74,12 @@ struct EvaluationSettings {
     UncertaintyBudget budget;
     DecisionRule decisionRule = DecisionRule::Simple;
     qint64 monteCarloTrials = 0;
+    int uncertaintyModel = kUncertaintyModel; ///< settings.uncertainty.model (absent: 1)
     /// Takes the method, budget, rule and trials of options (as `analyze` reads them).
     void setUncertainty(const UncertaintyOptions &options)
     {
         uncertaintyMethod = options.method;
+        uncertaintyModel = options.model;
         budget = options.budget;
         decisionRule = options.rule;
         monteCarloTrials = options.trials;

@@ -216,7 +216,7 @@ private slots:
             << QStringLiteral("instruments[1]: unknown key 'colour'");
         QTest::addRow("unknown key of the file")
             << QByteArray(R"({"instruments": [], "station": "x"})")
-            << QStringLiteral("bad.json: unknown key 'station'");
+            << QStringLiteral("bad.json: register: unknown key 'station'");
         QTest::addRow("wrong type")
             << QByteArray(R"({"instruments": [{"role": "pedal_switch", "serial": "P", "trigger_force_n": "8"}]})")
             << QStringLiteral("instruments[0].trigger_force_n");

@@ -907,12 +907,12 @@ void TestRecordPdf::annexPagesAndDeviations()
     const QString plain = m_dir.filePath(QStringLiteral("plain_%1.pdf").arg(language));
     QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), plain, QStringLiteral("--lang"),
                  language }, &out), 0);
-    QCOMPARE(pdfPages(plain), 5);
+    QCOMPARE(pdfPages(plain), 6);
     // --uncertainty none: no budget page.
     const QString bare = m_dir.filePath(QStringLiteral("bare_%1.pdf").arg(language));
     QCOMPARE(cli({ QStringLiteral("report"), raw, QStringLiteral("-o"), bare, QStringLiteral("--lang"),
                  language, QStringLiteral("--uncertainty"), QStringLiteral("none") }, &out), 0);
-    QCOMPARE(pdfPages(bare), 4);
+    QCOMPARE(pdfPages(bare), 5);
     QVERIFY(!squeezed(pdfText(bare)).contains(QStringLiteral("±")));
     QVERIFY(!pdfText(plain).contains(zh ? QStringLiteral("附录 A") : QStringLiteral("Annex A")));
 }

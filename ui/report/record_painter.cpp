@@ -994,9 +994,10 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
     std::vector<core::CheckResult> checks;
     // Layout 3: the instrument and preparation checks are the test's, printed once on the page
     // "Instruments and preparation".
+    // A record of an earlier layout was printed before these checks existed: without them.
     const bool stationPage = m_record.layout >= 3 && !m_record.legacyLayout;
     for (const core::CheckResult &ch : r.checks)
-        if (!stationPage || !core::stationCheckIds().contains(ch.id))
+        if (!core::stationCheckIds().contains(ch.id))
             checks.push_back(ch);
     checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
     const Units units;
@@ -1100,19 +1101,20 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
     std::vector<core::Deviation> deviations;
     int stationDeviations = 0;
     for (const core::Deviation &d : r.deviations) {
-        if (stationPage && core::stationCheckIds().contains(d.checkId))
-            ++stationDeviations;
+        if (core::stationCheckIds().contains(d.checkId))
+            stationDeviations += stationPage ? 1 : 0;
         else
             deviations.push_back(d);
     }
+    const int deviationCount = int(deviations.size()) + stationDeviations;
     y += 2;
     y = c.section(y,
-        m_zh ? QStringLiteral("与标准的偏离 (ISO 15037-2 5.1)：%1 项").arg(r.deviations.size())
+        m_zh ? QStringLiteral("与标准的偏离 (ISO 15037-2 5.1)：%1 项").arg(deviationCount)
              : QStringLiteral("Deviations from the standard (ISO 15037-2 5.1): %1")
-                   .arg(r.deviations.size()));
+                   .arg(deviationCount));
     {
         const QFont df = c.font(7.5);
-        if (r.deviations.empty()) {
+        if (deviationCount == 0) {
             c.text(0, y, c.w, 4.5, tx("None.", "无。"), df);
             y += 5.0;
         }
