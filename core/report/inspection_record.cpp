@@ -207,6 +207,15 @@ InspectionRecord buildInspectionRecord(const Session &session, const RecordMetad
         rr.laneDeparted = std::isfinite(r->laneDepartureM) && r->laneDepartureM > 0;
         rr.nominalSpeedKmh = r->nominalSpeedMps * kKmhPerMps;
         rr.laneWidthM = r->laneWidthM;
+        rr.budget = session.settings.budget;
+        const LogAnalysis &la = session.sources()[std::size_t(ref.source)].analysis;
+        if (la.budgetFromCertificate) {
+            budgetFromCertificate(la.instruments, rr.budget);
+            for (const std::optional<Instrument> *i : {&la.instruments.receiver, &la.instruments.pedalDevice})
+                if (*i && !(*i)->certificate.isEmpty())
+                    rr.budgetCertificates
+                        << QStringLiteral("%1 (%2)").arg((*i)->certificate, (*i)->serial);
+        }
         rec.runs.push_back(std::move(rr));
     }
 

@@ -105,6 +105,11 @@ struct RecordRun {
     bool laneDeparted = false; ///< Δd > 0: the 出线 box is ticked
     double nominalSpeedKmh = kNaN; ///< v'_0 used (form or preset)
     double laneWidthM = kNaN; ///< W_x used
+    /// The uncertainty budget the run was evaluated with: the settings', or the certificate's
+    /// maximum errors in its place (LogAnalysis::budgetFromCertificate), and then the
+    /// certificates that gave them, with the instrument's serial ("JZ-2026-0301 (12411)"), for the budget page.
+    UncertaintyBudget budget;
+    QStringList budgetCertificates;
     /// Points to the session's data: valid while the session is unchanged (charts, notes).
     const BrakeRunResult *result = nullptr;
     const RecordedRun *log = nullptr;

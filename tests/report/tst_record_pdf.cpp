@@ -1347,6 +1347,12 @@ void TestRecordPdf::instrumentsAndPreparationPrinted()
     QVERIFY2(page.contains(zh ? QStringLiteral("14天") : QStringLiteral("14days")), qPrintable(page));
     QVERIFY2(page.contains(zh ? QStringLiteral("230kPa") : QStringLiteral("230kPa")), qPrintable(page));
     QVERIFY2(page.contains(zh ? QStringLiteral("不适用") : QStringLiteral("notapplicable")), qPrintable(page));
+    // The budget page names the certificates whose maximum errors it used (0.1 km/h, not
+    // Table 1's 0.25 km/h).
+    QVERIFY(s.sources().front().analysis.budgetFromCertificate);
+    QCOMPARE(rec.runs.front().budget.speedMpeMps * 3.6, 0.1);
+    QVERIFY2(squeezed(pages.join(QString())).contains(QStringLiteral("JZ-2025-0815(12411)")),
+             "the budget page does not name the certificate");
     // The run's own page of checks leaves them out and points here.
     const QString text = squeezed(pages.join(QString()));
     QCOMPARE(int(text.count(zh ? QStringLiteral("列于“检验仪器与准备”页")

@@ -794,7 +794,13 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
             + tx("; expanded uncertainty U = k·u with k = 2 (coverage probability about 95 %).",
                  "；扩展不确定度 U = k·u，k = 2（包含概率约 95 %）。"),
         df);
-    const core::UncertaintyBudget &b = m_record.settings.budget;
+    const core::UncertaintyBudget &b = run.budget;
+    if (!run.budgetCertificates.isEmpty())
+        para(tx("Maximum permissible errors from the calibration certificates ",
+                "最大允许误差取自校准证书 ")
+                + run.budgetCertificates.join(tx(", ", "、"))
+                + tx(" (in place of the defaults of Table 1).", "（代替表 1 的默认值）。"),
+            df);
     para(tx("Receiver certificate (maximum permissible errors, GB/T 44415-2024 Table 1): speed ±%1 km/h, "
             "position ±%2 mm, heading ±%3°, time ±%4 µs; pedal switch delay %5 to %6 ms (5.4.2.3).",
             "接收机校准证书（最大允许误差，GB/T 44415-2024 表 1）：速度 ±%1 km/h，位置 ±%2 mm，"
