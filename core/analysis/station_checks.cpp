@@ -131,6 +131,34 @@ CheckResult calibrationCheck(const RunInstruments &ri)
                   soon.isEmpty() ? Note{} : note(NoteCode::CertificateExpiresSoon, nearest, soon));
 }
 
+/// A check of values against their limits as ratios value/limit (NaN: not stated): the measured
+/// value is the largest ratio, the limit 1; none stated is NotRecorded (`none`), one above 1
+/// fails (`above`, naming the quantities). Compared with a relative margin: a certificate
+/// stating exactly Table 1's value in other units (0.25 km/h) lies within it.
+template<std::size_t N>
+CheckResult ratioCheck(const QString &id, const QString &clause,
+                       const std::pair<const char *, double> (&ratios)[N], NoteCode none,
+                       NoteCode aboveLimit)
+{
+    const QString unit = QStringLiteral("ratio");
+    double largest = kNaN;
+    QStringList above;
+    for (const auto &[name, ratio] : ratios) {
+        if (!std::isfinite(ratio))
+            continue;
+        if (!(largest >= ratio))
+            largest = ratio;
+        if (ratio > 1.0 + 1e-9)
+            above << QLatin1String(name);
+    }
+    if (!std::isfinite(largest))
+        return result(id, clause, CheckStatus::NotRecorded, kNaN, 1.0, unit, note(none));
+    if (!above.isEmpty())
+        return result(id, clause, CheckStatus::Fail, largest, 1.0, unit,
+                      note(aboveLimit, largest, above));
+    return result(id, clause, CheckStatus::Pass, largest, 1.0, unit);
+}
+
 CheckResult accuracyCheck(const RunInstruments &ri)
 {
     const QString id = QStringLiteral("instrument_accuracy");
@@ -152,25 +180,7 @@ CheckResult accuracyCheck(const RunInstruments &ri)
         {"position", m.positionM / kTable1PositionM},
         {"heading", m.headingDeg / kTable1HeadingDeg},
     };
-    double largest = kNaN;
-    QStringList above;
-    for (const auto &[name, ratio] : ratios) {
-        if (!std::isfinite(ratio))
-            continue;
-        if (!(largest >= ratio))
-            largest = ratio;
-        // Compared with a relative margin: a certificate stating exactly Table 1's value in
-        // other units (0.25 km/h) lies within it.
-        if (ratio > 1.0 + 1e-9)
-            above << QLatin1String(name);
-    }
-    if (!std::isfinite(largest))
-        return result(id, clause, CheckStatus::NotRecorded, kNaN, 1.0, unit,
-                      note(NoteCode::MpeNotStated));
-    if (!above.isEmpty())
-        return result(id, clause, CheckStatus::Fail, largest, 1.0, unit,
-                      note(NoteCode::MpeAboveTable1, largest, above));
-    return result(id, clause, CheckStatus::Pass, largest, 1.0, unit);
+    return ratioCheck(id, clause, ratios, NoteCode::MpeNotStated, NoteCode::MpeAboveTable1);
 }
 
 CheckResult signalsCheck(const RunInstruments &ri, const ReceiverIdentity &recorded)
@@ -216,23 +226,8 @@ CheckResult pedalCheck(const RunInstruments &ri)
         {"delay", p.delayS / kMaxPedalDelayS},
         {"force_error", p.mpe.forceN / kMaxForceErrorN},
     };
-    double largest = kNaN;
-    QStringList above;
-    for (const auto &[name, ratio] : ratios) {
-        if (!std::isfinite(ratio))
-            continue;
-        if (!(largest >= ratio))
-            largest = ratio;
-        if (ratio > 1.0 + 1e-9)
-            above << QLatin1String(name);
-    }
-    if (!std::isfinite(largest))
-        return result(id, clause, CheckStatus::NotRecorded, kNaN, 1.0, unit,
-                      note(NoteCode::PedalDeviceNotRecorded));
-    if (!above.isEmpty())
-        return result(id, clause, CheckStatus::Fail, largest, 1.0, unit,
-                      note(NoteCode::PedalDeviceOutOfLimit, largest, above));
-    return result(id, clause, CheckStatus::Pass, largest, 1.0, unit);
+    return ratioCheck(id, clause, ratios, NoteCode::PedalDeviceNotRecorded,
+                      NoteCode::PedalDeviceOutOfLimit);
 }
 
 CheckResult preparationCheck(const PreparationRecord &prep)

@@ -37,24 +37,6 @@ namespace {
         return ArchiveError::coded(code, message, std::move(args));
     }
 
-    QByteArray sha256Hex(QByteArrayView bytes)
-    {
-        return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
-    }
-
-    QString nowUtc()
-    {
-        return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
-    }
-
-    QDateTime parseUtc(const QString &s)
-    {
-        QDateTime t = QDateTime::fromString(s, Qt::ISODateWithMs);
-        if (!t.isValid())
-            t = QDateTime::fromString(s, Qt::ISODate);
-        return t.toUTC();
-    }
-
     QString str(const QJsonObject &o, const char *key)
     {
         return o.value(QLatin1String(key)).toString();

@@ -27,24 +27,6 @@ namespace {
     const QString kInstrumentFormat = QStringLiteral("brakelab-instrument-version");
     constexpr int kInstrumentFormatVersion = 1;
 
-    QByteArray sha256Hex(QByteArrayView bytes)
-    {
-        return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
-    }
-
-    QString nowUtc()
-    {
-        return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
-    }
-
-    QDateTime parseUtc(const QString &s)
-    {
-        QDateTime t = QDateTime::fromString(s, Qt::ISODateWithMs);
-        if (!t.isValid())
-            t = QDateTime::fromString(s, Qt::ISODate);
-        return t.toUTC();
-    }
-
     ArchiveError plain(ArchiveErrorCode code, const QString &detail)
     {
         ArchiveError e;

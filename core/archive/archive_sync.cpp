@@ -29,11 +29,6 @@ namespace {
         return ArchiveError::coded(code, message, std::move(args));
     }
 
-    QString nowUtc()
-    {
-        return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
-    }
-
     /// The server without the login: one laptop's marks hold whoever uploads.
     QString serverKey(const QString &address)
     {

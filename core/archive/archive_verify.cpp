@@ -26,10 +26,6 @@ namespace {
 
     constexpr int kPage = 1000;
 
-    QByteArray sha256Hex(QByteArrayView bytes)
-    {
-        return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
-    }
 
     void problem(VerifyReport &r, const char *kind, const QString &detail)
     {

@@ -10,6 +10,8 @@
 #include "core/archive/server_address.h"
 #include "core/archive/sql_dialect.h"
 
+#include <QCryptographicHash>
+#include <QDateTime>
 #include <QHash>
 #include <QSqlDatabase>
 #include <QSqlQuery>
@@ -25,6 +27,27 @@
 class QThread;
 
 namespace brakelab::archive {
+
+/// SHA-256 of bytes, lowercase hex (the content hashes of the archive's rows).
+inline QByteArray sha256Hex(QByteArrayView bytes)
+{
+    return QCryptographicHash::hash(bytes, QCryptographicHash::Sha256).toHex();
+}
+
+/// Now, UTC, with milliseconds: the archive's time stamps.
+inline QString nowUtc()
+{
+    return QDateTime::currentDateTimeUtc().toString(Qt::ISODateWithMs);
+}
+
+/// A time stamp of the archive (with or without milliseconds), UTC.
+inline QDateTime parseUtc(const QString &s)
+{
+    QDateTime t = QDateTime::fromString(s, Qt::ISODateWithMs);
+    if (!t.isValid())
+        t = QDateTime::fromString(s, Qt::ISODate);
+    return t.toUTC();
+}
 
 /// One result row, by column position.
 using Row = QVariantList;
