@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // GB/T 44415-2024 clause 7 evaluation of braking runs: the steps of core/analysis/clause7.h
-// composed into figures, the validity checks of clauses 5 and 6 (and ISO 15037-2 6.2), the
+// composed into figures, the validity checks of clauses 5 and 6 (and ISO 15037-2 6.2; one
+// table, core/analysis/run_checks.h), the
 // GB 7258-2017 verdicts and the deviations ISO 15037-2 5.1 asks to list. The readings of
 // ambiguous clauses are written down in docs/clause7-readings.md.
 #include "core/analysis/brake_analysis.h"
 
 #include "core/analysis/channels.h"
 #include "core/analysis/clause7.h"
+#include "core/analysis/run_checks.h"
 #include "core/analysis/station_checks.h"
 #include "core/parallel.h"
 
@@ -22,34 +24,7 @@ namespace {
 
 using namespace clause7;
 
-constexpr double kMaxLongAccelMps2 = 0.3;    // 6.3.2
-constexpr double kMaxYawRateDegS = 0.5;      // 6.3.2; ISO 15037-2 6.2.2 (mean and std)
-constexpr double kMinRateHz = 20.0;          // 5.4.1.3
-constexpr double kRateTolerance = 0.995;     // receiver clock jitter allowance on 20 Hz
-constexpr double kSpeedSteadiness = 0.03;    // ISO 15037-2 6.2.2: +-3 %
-constexpr double kGapFactor = 1.5;           // an interval > 1.5 nominal periods is a gap
-constexpr double kSeriesMarginS = 1.0;       // plot context after the stop
-constexpr double kMaxLongitudinalSlope = 0.010; // 5.2.2: <= 1.0 % over any 50 m
-
-/// Least-squares slope of y over x (mean rate of change); NaN for fewer than 2 points.
-double lsSlope(const double *x, const double *y, std::size_t n)
-{
-    if (n < 2)
-        return kNaN;
-    double mx = 0, my = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        mx += x[i];
-        my += y[i];
-    }
-    mx /= double(n);
-    my /= double(n);
-    double sxy = 0, sxx = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        sxy += (x[i] - mx) * (y[i] - my);
-        sxx += (x[i] - mx) * (x[i] - mx);
-    }
-    return sxx > 0 ? sxy / sxx : kNaN;
-}
+constexpr double kSeriesMarginS = 1.0; // plot context after the stop
 
 Note note(NoteCode code, double a = kNaN, double b = kNaN)
 {
@@ -60,23 +35,6 @@ void addNote(BrakeRunResult &r, Note n)
 {
     r.notes << noteText(n);
     r.noteCodes.push_back(n);
-}
-
-/// A check; the reason is kept only when it fails.
-CheckResult check(QString id, QString clause, bool pass, double measured, double limit,
-                  QString unit, Note reason = {})
-{
-    if (pass)
-        reason = {};
-    return {std::move(id), std::move(clause), pass ? CheckStatus::Pass : CheckStatus::Fail,
-            measured, limit, std::move(unit), noteText(reason), reason};
-}
-
-CheckResult notEvaluable(QString id, QString clause, QString unit, Note reason,
-                         double limit = kNaN)
-{
-    return {std::move(id), std::move(clause), CheckStatus::NotEvaluable, kNaN, limit,
-            std::move(unit), noteText(reason), reason};
 }
 
 /// The form's nominal speed v'0 (to which S_norm is corrected, 7.5) is not the preset's initial
@@ -208,12 +166,11 @@ bool runValid(BrakeRunResult &r, const TestConditions &cond)
         && std::none_of(r.environment.begin(), r.environment.end(), fail);
 }
 
-/// Evaluates the run of one pedal event on channels [span.start, span.end).
-/// `station`: the checks of the log's instruments and preparation (station_checks.h), added
-/// after the run's own.
+/// Evaluates the run of one pedal event on channels [span.start, span.end). `instruments` and
+/// `receiver` are the log's, for the checks of the instruments (run_checks.h).
 BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int index,
                            const TestConditions &cond, double nominalDt,
-                           const std::vector<CheckResult> &station)
+                           const RunInstruments &instruments, const ReceiverIdentity &receiver)
 {
     BrakeRunResult r;
     r.index = index;
@@ -230,36 +187,15 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     r.firstEpoch = c.epoch[start];
     r.lastEpoch = c.epoch[n - 1];
     if (!win.inside) {
-        r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"),
-                                 false, tA0, kNaN, QStringLiteral("s"), win.why));
+        const SlopeStep noSlope;
+        r.checks = judgeRunChecks(
+            {c, span, f, tA0, nominalDt, n - 1, noSlope, cond, instruments, receiver});
         addNote(r, win.why);
-        r.checks.insert(r.checks.end(), station.begin(), station.end());
         r.valid = runValid(r, cond);
         r.deviations = collectDeviations(r, cond, c, start, n - 1);
         return r;
     }
-    r.checks.push_back(check(QStringLiteral("pedal_event"), gbt + QStringLiteral("5.4.2.4"), true,
-                             tA0, kNaN, QStringLiteral("s")));
-    if (!cond.trigger.isPedalEvent()) {
-        // Evaluated in full, but never conforming: 5.4.2.4 wants the pedal switch.
-        CheckResult &chk = r.checks.back();
-        chk.status = CheckStatus::Deviation;
-        const bool channel = cond.trigger.source == TriggerSource::Channel;
-        chk.reason = note(channel ? NoteCode::TriggerChannel : NoteCode::TriggerDeceleration,
-                          cond.trigger.threshold);
-        chk.detail = channel
-            ? QStringLiteral("run started by the trigger %1 (channel %2 rising above %3), not by "
-                             "the brake pedal switch on the receiver's event input (GB/T "
-                             "44415-2024 5.4.2.4)")
-                  .arg(triggerText(cond.trigger), cond.trigger.channel,
-                       QString::number(cond.trigger.threshold, 'g', 6))
-            : QStringLiteral("run started by the trigger %1 (deceleration rising above %2 m/s^2), "
-                             "not by the brake pedal switch on the receiver's event input (GB/T "
-                             "44415-2024 5.4.2.4): t_a0 is later than the pedal's")
-                  .arg(triggerText(cond.trigger),
-                       QString::number(cond.trigger.threshold, 'g', 6));
-    }
-    const std::size_t a = win.a, w0 = win.w0, wCount = win.count;
+    const std::size_t a = win.a, w0 = win.w0;
     r.epochA = c.epoch[a];
 
     // Formulas (1)-(4).
@@ -272,7 +208,6 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     const std::size_t e0 = f.e0;
     const bool stopped = f.stopped;
     const std::size_t pathEnd = f.pathEnd;
-    const PathLength &path = f.path;
     if (stopped) {
         r.epochE0 = c.epoch[e0];
         r.brakingDistanceM = f.brakingDistanceM;
@@ -355,152 +290,14 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
         addNote(r, note(NoteCode::LaneInputsMissing));
     r.laneDepartureM = f.laneDepartureM;
 
-    // ---- Validity checks --------------------------------------------------------------------
+    // ---- Validity checks (one table, run_checks.h) ----------------------------------------------
     const std::size_t runEnd = pathEnd;
-    {
-        std::vector<double> dts;
-        for (std::size_t k = std::max(w0, start + 1); k <= runEnd; ++k)
-            if (c.block[k] == c.block[k - 1])
-                dts.push_back(c.t[k] - c.t[k - 1]);
-        const double rate = dts.empty() ? 1.0 / nominalDt : 1.0 / medianOf(std::move(dts));
-        r.checks.push_back(check(QStringLiteral("data_rate"), gbt + QStringLiteral("5.4.1.3"),
-                                 rate >= kMinRateHz * kRateTolerance, rate, kMinRateHz,
-                                 QStringLiteral("Hz"),
-                                 note(NoteCode::DataRateBelowMinimum, rate, kMinRateHz)));
-    }
-    {
-        std::size_t fixed = 0, total = 0;
-        for (std::size_t k = w0; k <= runEnd; ++k, ++total)
-            fixed += c.fix[k] == fix::kRtkFixed ? 1 : 0;
-        const double share = total ? double(fixed) / double(total) : 0.0;
-        r.checks.push_back(check(QStringLiteral("rtk_fixed"), gbt + QStringLiteral("6.2.6"),
-                                 fixed == total, share, 1.0, QStringLiteral("ratio"),
-                                 note(NoteCode::NotRtkFixed, double(total - fixed),
-                                      double(total))));
-    }
-    {
-        double maxGap = 0;
-        for (std::size_t k = std::max(w0, start + 1); k <= runEnd; ++k)
-            maxGap = std::max(maxGap, c.t[k] - c.t[k - 1]);
-        const bool gapBefore = w0 > start && c.block[w0] != c.block[w0 - 1]
-            && c.t[w0 - 1] >= tA0 - kPrePedalWindowS - kGapFactor * nominalDt;
-        if (gapBefore)
-            maxGap = std::max(maxGap, c.t[w0] - c.t[w0 - 1]);
-        const bool ok = !path.gap && !gapBefore && maxGap <= kGapFactor * nominalDt;
-        r.checks.push_back(check(QStringLiteral("no_gap"), gbt + QStringLiteral("6.3.5"), ok,
-                                 maxGap, kGapFactor * nominalDt, QStringLiteral("s"),
-                                 note(NoteCode::RecordingGap, maxGap)));
-    }
-    const bool windowComplete = win.coveredS >= kPrePedalWindowS - kTimeSlackS;
-    r.checks.push_back(check(QStringLiteral("pre_pedal_duration"), gbt + QStringLiteral("6.3.4"),
-                             windowComplete, win.coveredS, kPrePedalWindowS, QStringLiteral("s"),
-                             note(NoteCode::PrePedalTooShort, win.coveredS, kPrePedalWindowS)));
-    const QString iso622 = QStringLiteral("ISO 15037-2 6.2.2");
-    if (wCount >= 2) {
-        // Steadiness over the pre-pedal window by its mean rates (docs R7).
-        std::vector<double> tt(c.t.begin() + std::ptrdiff_t(w0), c.t.begin() + std::ptrdiff_t(a));
-        std::vector<double> vv(c.v.begin() + std::ptrdiff_t(w0), c.v.begin() + std::ptrdiff_t(a));
-        const double accel = lsSlope(tt.data(), vv.data(), wCount);
-        r.checks.push_back(check(QStringLiteral("longitudinal_accel"),
-                                 gbt + QStringLiteral("6.3.2"),
-                                 std::abs(accel) <= kMaxLongAccelMps2, std::abs(accel),
-                                 kMaxLongAccelMps2, QStringLiteral("m/s^2"),
-                                 note(NoteCode::AccelerationBeforePedal, kMaxLongAccelMps2)));
-        std::vector<double> pp(c.psi.begin() + std::ptrdiff_t(w0),
-                               c.psi.begin() + std::ptrdiff_t(a));
-        const bool headingOk = std::all_of(pp.begin(), pp.end(), [](double x) { return std::isfinite(x); });
-        if (headingOk) {
-            const double yawRate = lsSlope(tt.data(), pp.data(), wCount);
-            r.checks.push_back(check(QStringLiteral("yaw_rate"), gbt + QStringLiteral("6.3.2"),
-                                     std::abs(yawRate) <= kMaxYawRateDegS, std::abs(yawRate),
-                                     kMaxYawRateDegS, QStringLiteral("deg/s"),
-                                     note(NoteCode::YawRateBeforePedal, kMaxYawRateDegS)));
-        } else {
-            r.checks.push_back(notEvaluable(QStringLiteral("yaw_rate"),
-                                            gbt + QStringLiteral("6.3.2"), QStringLiteral("deg/s"),
-                                            note(NoteCode::NoHeadingBeforePedal),
-                                            kMaxYawRateDegS));
-        }
-        const double meanV = std::accumulate(vv.begin(), vv.end(), 0.0) / double(wCount);
-        double maxDev = 0;
-        for (double x : vv)
-            maxDev = std::max(maxDev, std::abs(x - meanV));
-        const double rel = meanV > 0 ? maxDev / meanV : kNaN;
-        r.checks.push_back(check(QStringLiteral("speed_steadiness"), iso622,
-                                 rel <= kSpeedSteadiness, rel, kSpeedSteadiness,
-                                 QStringLiteral("ratio"),
-                                 note(NoteCode::SpeedNotSteady, kSpeedSteadiness)));
-    } else {
-        for (const char *id : {"longitudinal_accel", "yaw_rate", "speed_steadiness"})
-            r.checks.push_back(notEvaluable(QString::fromLatin1(id), gbt + QStringLiteral("6.3.2"),
-                                            QString(), note(NoteCode::NoDataBeforePedal)));
-    }
-    {
-        double minV = r.vA0Mps;
-        for (std::size_t k = a; k <= runEnd; ++k)
-            minV = std::min(minV, c.v[k]);
-        r.checks.push_back(check(QStringLiteral("stopped"), gbt + QStringLiteral("7.2.2"), stopped,
-                                 minV, kStopSpeedMps, QStringLiteral("m/s"),
-                                 note(NoteCode::NotStopped)));
-    }
-    // ISO 15037-2 6.2.2 in full: the yaw rate's standard deviation and the two half-window mean
-    // speeds (docs R11).
-    if (wCount >= 3) {
-        const double sd = yawRateStdDev(c, win, n, nominalDt);
-        if (std::isfinite(sd))
-            r.checks.push_back(check(QStringLiteral("yaw_rate_stddev"), iso622,
-                                     sd <= kMaxYawRateDegS, sd, kMaxYawRateDegS,
-                                     QStringLiteral("deg/s"),
-                                     note(NoteCode::YawRateNotSteady, kMaxYawRateDegS)));
-        else
-            r.checks.push_back(notEvaluable(QStringLiteral("yaw_rate_stddev"), iso622,
-                                            QStringLiteral("deg/s"),
-                                            note(NoteCode::NoHeadingBeforePedal), kMaxYawRateDegS));
-        const auto [v1, v2] = halfWindowSpeeds(c, win, tA0);
-        const double ref = 0.5 * (v1 + v2);
-        const double rel = ref > 0 ? std::abs(v2 - v1) / ref : kNaN;
-        if (std::isfinite(rel))
-            r.checks.push_back(check(QStringLiteral("speed_halves"), iso622,
-                                     rel <= kSpeedSteadiness, rel, kSpeedSteadiness,
-                                     QStringLiteral("ratio"),
-                                     note(NoteCode::SpeedHalvesDiffer, kSpeedSteadiness)));
-        else
-            r.checks.push_back(notEvaluable(QStringLiteral("speed_halves"), iso622,
-                                            QStringLiteral("ratio"),
-                                            note(NoteCode::NoDataBeforePedal), kSpeedSteadiness));
-    } else {
-        for (const char *id : {"yaw_rate_stddev", "speed_halves"})
-            r.checks.push_back(notEvaluable(QString::fromLatin1(id), iso622, QString(),
-                                            note(NoteCode::NoDataBeforePedal)));
-    }
-    // 5.2.2: longitudinal grade over any 50 m of the track (docs R10).
-    {
-        const SlopeStep slope = roadSlope(c, span, a, runEnd);
-        r.roadSlope = slope.steepest;
-        r.roadSlopeSigned = slope.signedGrade;
-        r.roadSlopeTrackM = slope.trackM;
-        const QString clause = gbt + QStringLiteral("5.2.2");
-        if (!std::isfinite(slope.steepest)) {
-            r.checks.push_back(notEvaluable(QStringLiteral("road_slope"), clause,
-                                            QStringLiteral("ratio"),
-                                            note(NoteCode::RoadSlopeNotEvaluable),
-                                            kMaxLongitudinalSlope));
-        } else {
-            const bool shortTrack = slope.trackM < kSlopeWindowM;
-            const bool pass = slope.steepest <= kMaxLongitudinalSlope;
-            CheckResult chk = check(QStringLiteral("road_slope"), clause, pass, slope.steepest,
-                                    kMaxLongitudinalSlope, QStringLiteral("ratio"),
-                                    note(NoteCode::RoadSlopeTooSteep, kMaxLongitudinalSlope,
-                                         shortTrack ? slope.trackM : kNaN));
-            if (pass && shortTrack) {
-                // Judged over what there is, and said so.
-                chk.reason = note(NoteCode::RoadSlopeShortTrack, slope.trackM, kSlopeWindowM);
-                chk.detail = noteText(chk.reason);
-            }
-            r.checks.push_back(std::move(chk));
-        }
-    }
-    r.checks.insert(r.checks.end(), station.begin(), station.end());
+    const SlopeStep slope = roadSlope(c, span, a, runEnd);
+    r.roadSlope = slope.steepest;
+    r.roadSlopeSigned = slope.signedGrade;
+    r.roadSlopeTrackM = slope.trackM;
+    r.checks = judgeRunChecks(
+        {c, span, f, tA0, nominalDt, runEnd, slope, cond, instruments, receiver});
     r.valid = runValid(r, cond);
 
     // ---- GB 7258-2017 verdicts --------------------------------------------------------------
@@ -774,8 +571,6 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     // The instruments and the preparation, once per log (ISO/IEC 17025 6.4; GB/T 44415-2024
     // 5.4, clause 6): the same checks for every run.
     out.instruments = runInstruments(cond.station, log.receiver, firstEpochUtcDate(log));
-    const std::vector<CheckResult> station =
-        stationChecks(out.instruments, log.receiver, cond.station.preparation);
     qint64 crossingsInRuns = 0;     // a trigger's crossings inside a run: one warning for all
     double firstCrossingInRun = kNaN;
 
@@ -811,7 +606,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
         const std::size_t n = c.t.size();
         std::size_t runEnd = n;
         BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, runNumber, cond,
-                                       nominalDt, station);
+                                       nominalDt, out.instruments, log.receiver);
         const auto nextEvent = std::upper_bound(events.begin(), events.end(), ev.timeS,
                                                 [](double t, const EventMark &m) { return t < m.timeS; });
         // A trigger's next crossing before this run's stop, after the vehicle sped up again
@@ -845,7 +640,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());
                 if (end > start + 1) {
                     r = evaluateRun(c, {start, end}, ev.timeS, runNumber, cond,
-                                    nominalDt, station);
+                                    nominalDt, out.instruments, log.receiver);
                     runEnd = end;
                 }
             }

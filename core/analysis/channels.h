@@ -7,7 +7,7 @@
 // Split in two steps so that the uncertainty evaluation can perturb the raw arrays of one run and
 // process them again exactly as the evaluation does (core/analysis/uncertainty.h).
 
-#include "core/analysis/brake_analysis.h"
+#include "core/analysis/run_result.h"
 #include "core/model/recorded_run.h"
 #include "core/result.h"
 

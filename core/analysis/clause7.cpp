@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // GB/T 44415-2024 clause 7, step by step. Every formula cites its clause; the readings of
 // ambiguous clauses are written down in docs/clause7-readings.md.
+#include "core/analysis/brake_analysis.h"
 #include "core/analysis/clause7.h"
 
 #include "core/analysis/zero_phase_filter.h"

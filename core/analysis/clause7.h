@@ -6,7 +6,7 @@
 // again on perturbed channels and differentiates them (core/analysis/uncertainty.h). Indices are
 // channel indices. Readings of ambiguous clauses: docs/clause7-readings.md (R1-R9).
 
-#include "core/analysis/brake_analysis.h"
+#include "core/analysis/run_result.h"
 #include "core/analysis/channels.h"
 
 #include <cstddef>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-#include "core/analysis/brake_analysis.h"
+#include "core/analysis/run_result.h"
 
 #include <QJsonArray>
 #include <QJsonObject>

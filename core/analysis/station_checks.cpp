@@ -230,7 +230,7 @@ CheckResult pedalCheck(const RunInstruments &ri)
                       NoteCode::PedalDeviceOutOfLimit);
 }
 
-CheckResult preparationCheck(const PreparationRecord &prep)
+CheckResult preparationItemsCheck(const PreparationRecord &prep)
 {
     const QString id = QStringLiteral("preparation");
     const QString clause = kGbt + QStringLiteral("6, 5.2.1, 5.2.3");
@@ -281,13 +281,38 @@ RunInstruments runInstruments(const StationSetup &setup, const ReceiverIdentity 
                                  setup.pedalSerial, testDate);
 }
 
+CheckResult instrumentCalibrationCheck(const RunInstruments &instruments)
+{
+    return calibrationCheck(instruments);
+}
+
+CheckResult instrumentAccuracyCheck(const RunInstruments &instruments)
+{
+    return accuracyCheck(instruments);
+}
+
+CheckResult gnssSignalsCheck(const RunInstruments &instruments, const ReceiverIdentity &recorded)
+{
+    return signalsCheck(instruments, recorded);
+}
+
+CheckResult pedalDeviceCheck(const RunInstruments &instruments)
+{
+    return pedalCheck(instruments);
+}
+
+CheckResult preparationCheck(const PreparationRecord &preparation)
+{
+    return preparationItemsCheck(preparation);
+}
+
 std::vector<CheckResult> stationChecks(const RunInstruments &instruments,
                                        const ReceiverIdentity &recorded,
                                        const PreparationRecord &preparation)
 {
     return {calibrationCheck(instruments), accuracyCheck(instruments),
             signalsCheck(instruments, recorded), pedalCheck(instruments),
-            preparationCheck(preparation)};
+            preparationItemsCheck(preparation)};
 }
 
 bool budgetFromCertificate(const RunInstruments &instruments, UncertaintyBudget &budget)

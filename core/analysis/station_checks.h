@@ -6,7 +6,7 @@
 // the station's register, the recording's receiver identity and the form's answers. They are
 // independent of the run's figures; analyzeLog adds them to every run's checks.
 
-#include "core/analysis/brake_analysis.h"
+#include "core/analysis/run_result.h"
 
 namespace brakelab::core {
 
@@ -21,6 +21,13 @@ RunInstruments runInstruments(const StationSetup &setup, const ReceiverIdentity 
 std::vector<CheckResult> stationChecks(const RunInstruments &instruments,
                                        const ReceiverIdentity &recorded,
                                        const PreparationRecord &preparation);
+
+/// The five checks one by one (the entries of the table of core/analysis/run_checks.h).
+CheckResult instrumentCalibrationCheck(const RunInstruments &instruments);
+CheckResult instrumentAccuracyCheck(const RunInstruments &instruments);
+CheckResult gnssSignalsCheck(const RunInstruments &instruments, const ReceiverIdentity &recorded);
+CheckResult pedalDeviceCheck(const RunInstruments &instruments);
+CheckResult preparationCheck(const PreparationRecord &preparation);
 
 /// The ids of stationChecks(), in their order.
 inline const QStringList &stationCheckIds()

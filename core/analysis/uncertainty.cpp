@@ -1052,15 +1052,9 @@ struct RiseShiftTable {
             Row row;
             double riseSum = 0.0;
             for (int shape = 0; shape < 2; ++shape) {
-                // a(u) on [0, T] from 0 to 1; speed falls by its integral.
-                const auto ramp = [&](double u) {
-                    if (u <= 0.0)
-                        return 0.0;
-                    if (u >= T)
-                        return 1.0;
-                    return shape == 0 ? 0.5 * (1.0 - std::cos(M_PI * u / T)) : u / T;
-                };
-                const auto integral = [&](double u) { // of ramp over [0, u]
+                // The ramp a(u) rises on [0, T] from 0 to 1 (raised cosine or linear); the
+                // speed falls by its integral over [0, u].
+                const auto integral = [&](double u) {
                     if (u <= 0.0)
                         return 0.0;
                     const double w = std::min(u, T);

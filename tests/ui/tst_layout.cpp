@@ -102,7 +102,10 @@ private slots:
     {
         QStandardPaths::setTestModeEnabled(true);
         QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_layout"));
+        // ctest runs this test twice at once (ui_tst_layout_scaled sets QT_SCALE_FACTOR): each
+        // keeps its own settings, so that one's saved window does not reach the other.
+        QCoreApplication::setApplicationName(
+            QStringLiteral("tst_layout") + QString::fromLocal8Bit(qgetenv("QT_SCALE_FACTOR")));
         QSettings().clear();
         ui::Fonts::install();
         QVERIFY(m_dir.isValid());
