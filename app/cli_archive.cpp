@@ -656,6 +656,9 @@ namespace {
     /// said on stderr.
     int evaluateArchivedLogs(const Archive &a, const archive::ArchivedVersion &v, Session &session)
     {
+        // The instruments the record was issued with, not today's register.
+        if (auto issued = a.issuedRecord(v))
+            archive::restoreIssuedInstruments(*issued, session);
         for (const archive::StoredFile &f : v.files) {
             if (f.role != QLatin1String("log"))
                 continue;

@@ -53,6 +53,18 @@ QJsonValue limitsJson(const core::LimitPreset *p)
     return o;
 }
 
+void restoreIssuedInstruments(const IssuedRecord &issued, core::Session &session)
+{
+    if (issued.json.isEmpty())
+        return;
+    const auto rec = core::parseRecordJson(issued.json);
+    if (!rec || !rec->instruments)
+        return;
+    session.instruments = rec->instruments;
+    session.receiverSerial = rec->receiverSerial;
+    session.pedalSerial = rec->pedalSerial;
+}
+
 NewTest newTestFromSession(const core::Session &session, const core::RecordMetadata &meta,
                            const QByteArray &recordPdf, const QString &recordLanguage)
 {

@@ -60,6 +60,11 @@ struct IssuedRecord {
     QByteArray json;     ///< the canonical record embedded in its PDF (empty: none found)
 };
 
+/// The instruments the issued record names (record layout 3) and the serials chosen then, into
+/// `session`: an archived test is evaluated again (reprint, open) with the instruments it was
+/// issued with, not with today's register. Nothing when the record names none.
+void restoreIssuedInstruments(const IssuedRecord &issued, core::Session &session);
+
 /// The test of a session as it is now: form, settings and every log's results (each log's bytes
 /// from SessionSource::rawData, or else its path), with the record PDF printed from it (may be
 /// empty: no record).

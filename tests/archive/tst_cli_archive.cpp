@@ -488,6 +488,44 @@ private slots:
 #endif
     }
 
+    /// A void test's reprint is evaluated again with the instruments its record was issued
+    /// with (record layout 3), not with today's register: the reprint names the same receiver
+    /// and certificate, and verify confirms it without a register.
+    void voidReprintKeepsTheIssuedInstruments()
+    {
+#ifndef BRAKELAB_CLI_PRINTS_RECORD
+        QSKIP("brakelab-cli built without the record painter");
+#else
+        if (QStandardPaths::findExecutable(QStringLiteral("pdftotext")).isEmpty())
+            QSKIP("pdftotext (poppler-utils) not installed");
+        const QString d = path(QStringLiteral("issued-instruments"));
+        writeJson(QStringLiteral("register.json"),
+                  R"({"instruments": [{"role": "receiver", "model": "RX-9", "serial": "SN-4711",
+                      "certificate": "CERT-2025-77", "valid_until": "2026-01-31",
+                      "constellations": ["GPS", "BDS"], "frequencies": ["L1", "L5", "B1I", "B2a"]}]})");
+        auto archive = [&](const QStringList &args) {
+            return cli(QStringList { QStringLiteral("archive") } + args + QStringList { QStringLiteral("--db"), d });
+        };
+        Run r = archive(QStringList { QStringLiteral("add"), path(QStringLiteral("one.csv")), QStringLiteral("--meta"),
+                                      path(QStringLiteral("meta.json")), QStringLiteral("--lang"), QStringLiteral("en"),
+                                      QStringLiteral("--instruments"), path(QStringLiteral("register.json")) }
+                        + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.out, QByteArray("1\n"));
+        QCOMPARE(archive({ QStringLiteral("void"), QStringLiteral("1"), QStringLiteral("--reason"),
+                           QStringLiteral("wrong vehicle"), QStringLiteral("--operator"), QStringLiteral("李娜") }).code,
+                 0);
+        r = archive({ QStringLiteral("reprint"), QStringLiteral("1"), QStringLiteral("-o"), path(QStringLiteral("void-instr.pdf")) });
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QString all = pdfPages(path(QStringLiteral("void-instr.pdf"))).join(QString());
+        QVERIFY2(all.contains(QStringLiteral("SN-4711")) && all.contains(QStringLiteral("CERT-2025-77")),
+                 "the reprint does not name the issued receiver");
+        QVERIFY(!all.contains(QStringLiteral("Noinstrumentregisterwasgiven")));
+        r = cli({ QStringLiteral("verify"), path(QStringLiteral("void-instr.pdf")), path(QStringLiteral("one.csv")) });
+        QVERIFY2(r.code == 0, (r.out + r.err).constData());
+#endif
+    }
+
     void badArgumentsAndUnknownTests_data()
     {
         QTest::addColumn<QStringList>("args");

@@ -160,6 +160,8 @@ QSize fitScreen(const QWidget *w, QSize wanted)
         auto s = std::make_shared<core::Session>();
         s->form = form;
         s->settings = *settings;
+        if (auto issued = a.issuedRecord(v))
+            archive::restoreIssuedInstruments(*issued, *s);
         for (const archive::StoredFile &f : v.files) {
             if (f.role != QLatin1String("log"))
                 continue;
