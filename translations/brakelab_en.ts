@@ -2728,11 +2728,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>Not recorded</translation>
     </message>
     <message>
-        <source>%1 d</source>
-        <comment>days</comment>
-        <translation>%1 d</translation>
-    </message>
-    <message>
         <source>time</source>
         <translation>time</translation>
     </message>
@@ -2821,8 +2816,8 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>Calibration certificate expired %1 day(s) before the test: %2.</translation>
     </message>
     <message>
-        <source>No calibration certificate (number and validity): %1.</source>
-        <translation>No calibration certificate (number and validity): %1.</translation>
+        <source>No calibration certificate valid on the test date (none with number and validity, or one issued after the test): %1.</source>
+        <translation>No calibration certificate valid on the test date (none with number and validity, or one issued after the test): %1.</translation>
     </message>
     <message>
         <source>Calibration certificate expires in %1 day(s): %2.</source>

@@ -2719,11 +2719,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>未记录</translation>
     </message>
     <message>
-        <source>%1 d</source>
-        <comment>days</comment>
-        <translation>%1 天</translation>
-    </message>
-    <message>
         <source>time</source>
         <translation>时间</translation>
     </message>
@@ -2812,8 +2807,8 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>校准证书已于试验前 %1 天过期：%2。</translation>
     </message>
     <message>
-        <source>No calibration certificate (number and validity): %1.</source>
-        <translation>无校准证书（编号及有效期）：%1。</translation>
+        <source>No calibration certificate valid on the test date (none with number and validity, or one issued after the test): %1.</source>
+        <translation>检验日无有效校准证书（未登记证书编号及有效期，或证书在检验日之后出具）：%1。</translation>
     </message>
     <message>
         <source>Calibration certificate expires in %1 day(s): %2.</source>

@@ -116,13 +116,7 @@ QString shownValue(const core::CheckResult &c, double v, const Units &u)
                                 : Units::missing();
     if (c.id == QLatin1String("wind_speed"))
         return std::isfinite(v) ? u.formatNumber(v, 1) + QStringLiteral(" m/s") : Units::missing();
-    // Whole days, bands and items of the station checks.
-    if (c.unit == QLatin1String("d"))
-        return std::isfinite(v) ? Labels::tr("%1 d", "days").arg(u.formatNumber(v, 0))
-                                : Units::missing();
-    if (c.unit == QLatin1String("bands") || c.unit == QLatin1String("items"))
-        return std::isfinite(v) ? u.formatNumber(v, 0) : Units::missing();
-    return u.formatWithUnit(v, c.unit);
+    return u.formatWithUnit(v, c.unit); // days, bands and items of the station checks too
 }
 
 /// A quantity the station checks name (Note::names of MpeAboveTable1, PedalDeviceOutOfLimit).
@@ -1284,7 +1278,8 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
         return tr("Calibration certificate expired %1 day(s) before the test: %2.")
             .arg(u.formatNumber(a, 0), n.names.join(tr(", ")));
     case NoteCode::NoCertificate:
-        return tr("No calibration certificate (number and validity): %1.")
+        return tr("No calibration certificate valid on the test date (none with number and "
+                  "validity, or one issued after the test): %1.")
             .arg(n.names.join(tr(", ")));
     case NoteCode::CertificateExpiresSoon:
         return tr("Calibration certificate expires in %1 day(s): %2.")

@@ -570,7 +570,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     const bool byTrigger = !cond.trigger.isPedalEvent();
     // The instruments and the preparation, once per log (ISO/IEC 17025 6.4; GB/T 44415-2024
     // 5.4, clause 6): the same checks for every run.
-    out.instruments = runInstruments(cond.station, log.receiver, firstEpochUtcDate(log));
+    out.instruments = runInstruments(cond.station, log.receiver, firstEpochUtc(log).date());
     qint64 crossingsInRuns = 0;     // a trigger's crossings inside a run: one warning for all
     double firstCrossingInRun = kNaN;
 

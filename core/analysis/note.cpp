@@ -183,7 +183,9 @@ QString noteText(const Note &note)
         return QStringLiteral("calibration certificate expired %1 day(s) before the test: %2")
             .arg(count(a), names);
     case NoteCode::NoCertificate:
-        return QStringLiteral("no calibration certificate (number and validity): %1").arg(names);
+        return QStringLiteral("no calibration certificate valid on the test date (none with "
+                              "number and validity, or issued after the test): %1")
+            .arg(names);
     case NoteCode::CertificateExpiresSoon:
         return QStringLiteral("calibration certificate expires in %1 day(s): %2")
             .arg(count(a), names);

@@ -7,6 +7,8 @@
 
 #include "core/formats/gnss_time.h"
 
+#include <QTimeZone>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -256,16 +258,21 @@ CheckResult preparationItemsCheck(const PreparationRecord &prep)
 
 } // namespace
 
-QDate firstEpochUtcDate(const RecordedRun &log)
+QDateTime firstEpochUtc(const RecordedRun &log)
 {
     // The first epoch of an absolute-time log: its GPS time counts from the GPS epoch (a time of
     // day alone names no date).
     if (!log.absoluteTime || log.epochs.empty() || !std::isfinite(log.epochs.front().timeS))
         return {};
+    const qint64 gpsNs = qint64(std::llround(log.epochs.front().timeS * 1e9));
     formats::CalendarDate date;
     qint64 nsOfDay = 0;
-    formats::utcFromGpsNs(qint64(std::llround(log.epochs.front().timeS * 1e9)), date, nsOfDay);
-    return date.valid() ? QDate(date.year, date.month, date.day) : QDate();
+    formats::utcFromGpsNs(gpsNs, date, nsOfDay);
+    if (!date.valid())
+        return {};
+    return QDateTime(QDate(date.year, date.month, date.day),
+                     QTime::fromMSecsSinceStartOfDay(int(nsOfDay / formats::kNsPerMs)),
+                     QTimeZone::utc());
 }
 
 RunInstruments runInstruments(const StationSetup &setup, const ReceiverIdentity &recorded,

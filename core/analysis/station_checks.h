@@ -38,9 +38,10 @@ inline const QStringList &stationCheckIds()
                                     QStringLiteral("preparation")};
     return ids;
 }
-/// The UTC date of the first epoch of an absolute-time log; invalid for a log of GPS seconds of
-/// day (no date) or without epochs.
-QDate firstEpochUtcDate(const RecordedRun &log);
+/// GPS time of a log's first epoch as a UTC date-time (absolute-time logs only): the form's
+/// default test date and the day certificates are judged on without one; invalid for a log of
+/// GPS seconds of day (no date) or without epochs.
+QDateTime firstEpochUtc(const RecordedRun &log);
 
 /// The certificate's maximum errors replace the budget's (GB/T 44415-2024 5.4.1.5; ISO/IEC 17025
 /// 6.4, docs/uncertainty.md): the receiver's stated speed, position, heading and time MPEs and

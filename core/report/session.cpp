@@ -646,19 +646,5 @@ bool sameResults(const QJsonObject &saved, const LogAnalysis &recomputed)
     return savedSubset(s, now);
 }
 
-QDateTime firstEpochUtc(const RecordedRun &log)
-{
-    if (!log.absoluteTime || log.epochs.empty() || !std::isfinite(log.epochs.front().timeS))
-        return {};
-    const qint64 gpsNs = qint64(std::llround(log.epochs.front().timeS * 1e9));
-    formats::CalendarDate date;
-    qint64 nsOfDay = 0;
-    formats::utcFromGpsNs(gpsNs, date, nsOfDay);
-    if (!date.valid())
-        return {};
-    return QDateTime(QDate(date.year, date.month, date.day),
-                     QTime::fromMSecsSinceStartOfDay(int(nsOfDay / formats::kNsPerMs)),
-                     QTimeZone::utc());
-}
 
 } // namespace brakelab::core

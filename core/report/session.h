@@ -8,6 +8,7 @@
 
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/limits.h"
+#include "core/analysis/station_checks.h" // firstEpochUtc
 #include "core/report/annex_data.h"
 #include "core/formats/log_reader.h"
 #include "core/model/recorded_run.h"
@@ -197,10 +198,6 @@ QString resolveSourcePath(const SessionSourceRef &ref, const QString &sessionDir
 
 /// The results as saved (analysisToJson) and as recomputed agree exactly.
 bool sameResults(const QJsonObject &saved, const LogAnalysis &recomputed);
-
-/// GPS time of a log's first epoch as a UTC date-time (absolute-time logs only), for the form's
-/// default test date; invalid otherwise.
-QDateTime firstEpochUtc(const RecordedRun &log);
 
 inline constexpr int kSessionFileVersion = 1;
 

@@ -65,6 +65,8 @@ QString statusWord(CheckStatus s)
 /// Value in the unit the check reports, for display.
 QString checkValue(const CheckResult &c, double v)
 {
+    if (!std::isfinite(v)) // not measured: no unit after the dash
+        return fmt(v, 0);
     if (c.unit == QLatin1String("ratio"))
         return fmt(v, 1, 100.0) + QStringLiteral(" %");
     // The wind as GB/T 44415-2024 5.1.2 states its limit (3 m/s), not as a vehicle speed.

@@ -137,10 +137,10 @@ private slots:
     void logDateIsTheFirstEpochsUtcDate()
     {
         const sim::SimulatedSession s = session();
-        QCOMPARE(firstEpochUtcDate(s.run), kLogDate);
+        QCOMPARE(firstEpochUtc(s.run).date(), kLogDate);
         RecordedRun ofDay = s.run;
         ofDay.absoluteTime = false; // seconds of a GPS day name no date
-        QVERIFY(!firstEpochUtcDate(ofDay).isValid());
+        QVERIFY(!firstEpochUtc(ofDay).isValid());
     }
 
     void expiredCertificateStopsTheVerdict_data()
