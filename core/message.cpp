@@ -384,6 +384,46 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("the archive server address must not hold the password: put it in "
                               "~/.pgpass (or PGPASSWORD), or let the desktop application ask for "
                               "it");
+    case MessageCode::ArchiveTlsRequired:
+        return QStringLiteral("%1: a connection to a server on another machine must be encrypted "
+                              "and the server verified: add ?sslmode=verify-full&sslrootcert=FILE "
+                              "(the station's CA certificate) to the address%2 (docs/archive.md, "
+                              "\"The connection to the server\")")
+            .arg(arg(a, 0),
+                 arg(a, 2).isEmpty() ? QString()
+                                     : QStringLiteral("; sslmode=%1 does not verify %2")
+                                           .arg(arg(a, 2), arg(a, 1)));
+    case MessageCode::ArchiveAddressParameter:
+        return QStringLiteral("the server address parameter '%1' is not taken (%2)")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsFileMissing:
+        return QStringLiteral("%1: cannot read %2").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsKeyAccess:
+        return QStringLiteral("the client key %1 can be read or changed by other users: make it "
+                              "readable by its owner only (chmod 600 %1)")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveTlsNotOffered:
+        return QStringLiteral("the archive server %1 offers no encrypted connection%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveTlsUntrusted:
+        return QStringLiteral("the archive server %1 is refused: its certificate is not signed by "
+                              "the station's CA %2%3")
+            .arg(arg(a, 0), arg(a, 1), technical(a, 2));
+    case MessageCode::ArchiveTlsWrongHost:
+        return QStringLiteral("the archive server %1 is refused: its certificate is not for the "
+                              "host name %2%3")
+            .arg(arg(a, 0), arg(a, 1), technical(a, 2));
+    case MessageCode::ArchiveTlsExpired:
+        return QStringLiteral("the archive server %1 is refused: its certificate has expired or is "
+                              "not valid yet%2")
+            .arg(arg(a, 0), technical(a, 1));
+    case MessageCode::ArchiveTlsClientRefused:
+        return QStringLiteral("the archive server %1 refuses the client certificate of %2%3")
+            .arg(arg(a, 0), arg(a, 1), technical(a, 2));
+    case MessageCode::ArchiveTlsClientNeeded:
+        return QStringLiteral("the archive server %1 asks %2 for a client certificate "
+                              "(sslcert and sslkey)%3")
+            .arg(arg(a, 0), arg(a, 1), technical(a, 2));
     case MessageCode::StationKeyNoSodium:
         return QStringLiteral("libsodium could not be initialised");
     case MessageCode::StationKeyExists:
@@ -407,6 +447,24 @@ QString messageText(MessageCode code, const QStringList &a)
             .arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
         return QStringLiteral("the station key %1 is damaged: its two halves do not match")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyPassphraseNeeded:
+        return QStringLiteral("the station key %1 is protected by a passphrase: enter it when "
+                              "asked, or set BRAKELAB_KEY_PASSPHRASE")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyWrongPassphrase:
+        return QStringLiteral("wrong passphrase for the station key %1").arg(arg(a, 0));
+    case MessageCode::StationKeyUnprotected:
+        return QStringLiteral("the station key %1 is stored without a passphrase: protect it with "
+                              "brakelab-cli keygen --protect %1")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyPassphraseMismatch:
+        return QStringLiteral("the two passphrases differ");
+    case MessageCode::StationKeyPassphraseTooShort:
+        return QStringLiteral("the passphrase must have at least %1 characters").arg(arg(a, 0));
+    case MessageCode::StationKeyAlreadyProtected:
+        return QStringLiteral("the station key %1 is protected already (change its passphrase "
+                              "with brakelab-cli keygen --change-passphrase %1)")
             .arg(arg(a, 0));
     case MessageCode::EpochsWithoutSpeed: {
         const QString f = arg(a, 3);
@@ -454,6 +512,14 @@ QString messageText(MessageCode code, const QStringList &a)
     case MessageCode::RegisterDuplicateSerial:
         return QStringLiteral("two instruments in service have the serial number %1")
             .arg(arg(a, 0));
+    case MessageCode::FileTooLarge:
+        return QStringLiteral("%1 is %3 bytes: the most taken is %2 bytes")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::NotUtf8:
+        return QStringLiteral("%1 is not UTF-8 text (at byte %2)").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::FieldTooLong:
+        return QStringLiteral("%1 has %3 characters: the most taken is %2")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::EpochsWithoutHeight:
         return QStringLiteral("no height: %2 of %1 epochs have a time, a horizontal position and "
                               "a speed, but none has a height. BrakeLab can still convert the "

@@ -153,6 +153,18 @@ enum class MessageCode {
     ArchiveDatabaseReadOnly, ///< [0] database file
     ArchiveBadAddress, ///< [0] address, [1] why (English)
     ArchiveAddressPassword, ///< a server address holding a password
+    // TLS to the station server (docs/archive.md, "The connection to the server"). [0] is the
+    // server as shown (no password); [n..n+1] where named are the technical tail (what, words).
+    ArchiveTlsRequired, ///< [0] server, [1] host, [2] the sslmode the address asks for ("" none)
+    ArchiveAddressParameter, ///< [0] the parameter after '?' not taken, [1] why (English)
+    ArchiveTlsFileMissing, ///< [0] parameter (sslrootcert, sslcert, sslkey), [1] path
+    ArchiveTlsKeyAccess, ///< [0] the client key file, readable or writable by others
+    ArchiveTlsNotOffered, ///< [0] server, [1..2] technical: the server offers no TLS
+    ArchiveTlsUntrusted, ///< [0] server, [1] CA file, [2..3] technical: not signed by that CA
+    ArchiveTlsWrongHost, ///< [0] server, [1] host name, [2..3] technical: certificate for another
+    ArchiveTlsExpired, ///< [0] server, [1..2] technical: certificate expired or not yet valid
+    ArchiveTlsClientRefused, ///< [0] server, [1] login, [2..3] technical: client certificate refused
+    ArchiveTlsClientNeeded, ///< [0] server, [1] login, [2..3] technical: a certificate is required
     StationKeyNoSodium, ///< libsodium could not be initialised
     StationKeyExists, ///< [0] path
     StationKeyPubNotWritten, ///< [0] path of the key (".pub" follows)
@@ -161,6 +173,13 @@ enum class MessageCode {
     StationKeyOthersAccess, ///< [0] path
     StationKeyNotAKey, ///< [0] path
     StationKeyDamaged, ///< [0] path
+    // The station key's passphrase (docs/archive.md, "The station key at rest").
+    StationKeyPassphraseNeeded, ///< [0] path: protected, and no passphrase given
+    StationKeyWrongPassphrase, ///< [0] path
+    StationKeyUnprotected, ///< [0] path: stored without a passphrase (a notice)
+    StationKeyPassphraseMismatch, ///< the two entries of a new passphrase differ
+    StationKeyPassphraseTooShort, ///< [0] the fewest characters
+    StationKeyAlreadyProtected, ///< [0] path
     // Evaluation: what a log without two usable epochs lacks (analyzeLog; instead of
     // TooFewUsableEpochs where the missing quantity is known). [0] epochs with a time.
     EpochsWithoutSpeed,    ///< [1] with a position, [2] with a speed, [3] format name
@@ -249,10 +268,14 @@ enum class MessageCode {
     RegisterNoList, ///< the file holds no object with an "instruments" list
     RegisterTooMany, ///< [0] the most instruments
     RegisterDuplicateSerial, ///< [0] serial held by two instruments in service
+    // Limits of what is read (docs/archive.md, "Limits").
+    FileTooLarge, ///< [0] file, [1] the most bytes, [2] its bytes
+    NotUtf8, ///< [0] file, [1] byte offset of the first sequence that is not UTF-8
+    FieldTooLong, ///< [0] field, [1] the most characters, [2] its characters
 };
 
 /// Number of MessageCode values (None included), for code that walks all of them.
-inline constexpr int kMessageCodeCount = int(MessageCode::RegisterDuplicateSerial) + 1;
+inline constexpr int kMessageCodeCount = int(MessageCode::FieldTooLong) + 1;
 
 /// The layout of a stream decoder's summary inside an Error's args (from `first` on):
 /// [first] bytes, [first+1] messages rejected, [first+2] bytes unrecognised, [first+3] frames of

@@ -771,6 +771,42 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::ArchiveAddressPassword:
         return tr("The archive server address must not hold the password: put it in "
                   "~/.pgpass (or PGPASSWORD), or let BrakeLab ask for it.");
+    case MessageCode::ArchiveTlsRequired:
+        return tr("The connection to the archive server %1 would not be encrypted and verified. "
+                  "A server on another machine needs sslmode=verify-full and the station's CA "
+                  "certificate: set them in Preferences > Archive.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveAddressParameter:
+        return tr("The server address setting '%1' is not taken.").arg(arg(a, 0));
+    case MessageCode::ArchiveTlsFileMissing:
+        return tr("The certificate file %2 (%1) cannot be read.").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsKeyAccess:
+        return tr("The client key %1 can be read or changed by other users: make it readable "
+                  "by its owner only.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveTlsNotOffered:
+        return tr("The archive server %1 offers no encrypted connection: ask the station's IT "
+                  "to turn TLS on.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveTlsUntrusted:
+        return tr("The archive server %1 was refused: its certificate is not signed by the "
+                  "station's CA certificate %2. This may not be the station's server.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsWrongHost:
+        return tr("The archive server %1 was refused: its certificate is for another host name "
+                  "than %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsExpired:
+        return tr("The archive server %1 was refused: its certificate has expired or is not yet "
+                  "valid.")
+            .arg(arg(a, 0));
+    case MessageCode::ArchiveTlsClientRefused:
+        return tr("The archive server %1 refused the client certificate of %2.")
+            .arg(arg(a, 0), arg(a, 1));
+    case MessageCode::ArchiveTlsClientNeeded:
+        return tr("The archive server %1 asks %2 for a client certificate: set the certificate "
+                  "and its key in Preferences > Archive.")
+            .arg(arg(a, 0), arg(a, 1));
     case MessageCode::StationKeyNoSodium:
         return tr("The signing library could not be initialised.");
     case MessageCode::StationKeyExists:
@@ -790,6 +826,20 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("%1 is not a BrakeLab station key.").arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
         return tr("The station key %1 is damaged: its two halves do not match.").arg(arg(a, 0));
+    case MessageCode::StationKeyPassphraseNeeded:
+        return tr("The station key %1 is protected by a passphrase: enter it.").arg(arg(a, 0));
+    case MessageCode::StationKeyWrongPassphrase:
+        return tr("Wrong passphrase for the station key %1.").arg(arg(a, 0));
+    case MessageCode::StationKeyUnprotected:
+        return tr("The station key %1 is stored without a passphrase: whoever copies the file "
+                  "can seal records. Protect it with a passphrase.")
+            .arg(arg(a, 0));
+    case MessageCode::StationKeyPassphraseMismatch:
+        return tr("The two passphrases differ.");
+    case MessageCode::StationKeyPassphraseTooShort:
+        return tr("The passphrase must have at least %1 characters.").arg(arg(a, 0));
+    case MessageCode::StationKeyAlreadyProtected:
+        return tr("The station key %1 is protected by a passphrase already.").arg(arg(a, 0));
     case MessageCode::EpochsWithoutSpeed: {
         const QString f = arg(a, 3);
         const QString source = f == QLatin1String("novatel") ? QStringLiteral("NovAtel BESTVEL")
@@ -991,6 +1041,14 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("The instrument register holds more than %1 instruments.").arg(arg(a, 0));
     case MessageCode::RegisterDuplicateSerial:
         return tr("Two instruments in service have the serial number %1.").arg(arg(a, 0));
+    case MessageCode::FileTooLarge:
+        return tr("%1 is %3 bytes long: BrakeLab takes at most %2 bytes.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+    case MessageCode::NotUtf8:
+        return tr("%1 is not UTF-8 text (at byte %2).").arg(arg(a, 0), arg(a, 1));
+    case MessageCode::FieldTooLong:
+        return tr("%1 has %3 characters: BrakeLab takes at most %2.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     }
     return QString();
 }
