@@ -1246,6 +1246,26 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Export instrument register</source>
         <translation>Export instrument register</translation>
     </message>
+    <message>
+        <source>Changes made while the archive could not be reached are saved there at the next chance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The register of the station archive %1. What you change here is saved there when you press OK, as a new version of each instrument changed; earlier versions are kept.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The register of the station server %1. Only a supervisor changes it (ISO/IEC 17025 6.4): you can look at it and export it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station archive %1 holds no register yet: the one below is saved there when you press OK.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station archive %1 could not be read (%2). This is the copy kept on this computer; what you change is saved to the archive as soon as it can be reached.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -2867,6 +2887,82 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 not recorded: %2</source>
         <translation>%1 not recorded: %2</translation>
     </message>
+    <message>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate file %2 (%1) cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The client key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is for another host name than %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate has expired or is not yet valid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 refused the client certificate of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase: enter it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrong passphrase for the station key %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is stored without a passphrase: whoever copies the file can seal records. Protect it with a passphrase.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passphrases differ.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The passphrase must have at least %1 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text (at byte %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -3608,6 +3704,33 @@ It is open for review. Every record printed or exported from this session is mar
             <numerusform>%n message from reading the logs, listed at the end of the results</numerusform>
             <numerusform>%n messages from reading the logs, listed at the end of the results</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The instrument register is the station archive&apos;s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>The instrument register was saved to the station archive (%n instrument(s) with a new version).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Instrument register</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The instrument register is kept on this computer and used for the evaluations, but it could not be saved to the station archive; it is saved there at the next chance.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Your changes to the instrument register are kept on this computer only: only a supervisor changes the station server&apos;s register.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The instrument register was read from the station archive.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -1243,6 +1243,26 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Export instrument register</source>
         <translation>导出仪器台账</translation>
     </message>
+    <message>
+        <source>Changes made while the archive could not be reached are saved there at the next chance.</source>
+        <translation>无法连接档案时所作的更改，将在下次连接时保存到档案。</translation>
+    </message>
+    <message>
+        <source>The register of the station archive %1. What you change here is saved there when you press OK, as a new version of each instrument changed; earlier versions are kept.</source>
+        <translation>本站档案 %1 中的仪器台账。在此所作的更改在按“确定”后保存到该档案，每台更改过的仪器保存为新的版本，以前的版本全部保留。</translation>
+    </message>
+    <message>
+        <source>The register of the station server %1. Only a supervisor changes it (ISO/IEC 17025 6.4): you can look at it and export it.</source>
+        <translation>本站服务器 %1 中的仪器台账。只有技术负责人可以更改（ISO/IEC 17025 6.4）：您可以查看和导出。</translation>
+    </message>
+    <message>
+        <source>The station archive %1 holds no register yet: the one below is saved there when you press OK.</source>
+        <translation>本站档案 %1 中还没有仪器台账：按“确定”后，下面的台账将保存到该档案。</translation>
+    </message>
+    <message>
+        <source>The station archive %1 could not be read (%2). This is the copy kept on this computer; what you change is saved to the archive as soon as it can be reached.</source>
+        <translation>无法读取本站档案 %1（%2）。这里显示的是本机保存的副本；所作的更改将在能够连接档案时保存到档案。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::Labels</name>
@@ -2768,15 +2788,15 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>This file is not an instrument register: %1</source>
-        <translation>此文件不是仪器登记表：%1</translation>
+        <translation>此文件不是仪器台账表：%1</translation>
     </message>
     <message>
         <source>This file is not an instrument register: it has no list “instruments”.</source>
-        <translation>此文件不是仪器登记表：缺少仪器列表。</translation>
+        <translation>此文件不是仪器台账表：缺少仪器列表。</translation>
     </message>
     <message>
         <source>The instrument register holds more than %1 instruments.</source>
-        <translation>仪器登记表中的仪器超过 %1 台。</translation>
+        <translation>仪器台账表中的仪器超过 %1 台。</translation>
     </message>
     <message>
         <source>Two instruments in service have the serial number %1.</source>
@@ -2784,11 +2804,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>No instrument register: the instruments and their calibration are not recorded (ISO/IEC 17025 6.4).</source>
-        <translation>无仪器登记表：未记录所用仪器及其校准情况（ISO/IEC 17025 6.4）。</translation>
+        <translation>无仪器台账表：未记录所用仪器及其校准情况（ISO/IEC 17025 6.4）。</translation>
     </message>
     <message>
         <source>The instrument register holds %1 receivers and neither the log nor the chosen receiver serial number names one of them.</source>
-        <translation>仪器登记表中有 %1 台接收机，数据记录和所选接收机序列号均未指明其中一台。</translation>
+        <translation>仪器台账表中有 %1 台接收机，数据记录和所选接收机序列号均未指明其中一台。</translation>
     </message>
     <message>
         <source>No test date: the calibration certificates cannot be judged.</source>
@@ -2796,7 +2816,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>Not in the instrument register: %1.</source>
-        <translation>不在仪器登记表中：%1。</translation>
+        <translation>不在仪器台账表中：%1。</translation>
     </message>
     <message>
         <source>Calibration certificate not valid on the test date: %1.</source>
@@ -2824,7 +2844,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>The signals used are recorded neither in the log nor in the instrument register (5.4.1.1).</source>
-        <translation>数据记录和仪器登记表均未给出所用信号（5.4.1.1）。</translation>
+        <translation>数据记录和仪器台账表均未给出所用信号（5.4.1.1）。</translation>
     </message>
     <message>
         <source>BeiDou not used (5.4.1.1); constellations: %1.</source>
@@ -2840,7 +2860,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>No pedal switch or force meter with trigger force, delay or force error in the instrument register (5.4.2).</source>
-        <translation>仪器登记表中无注明触发力、延迟或作用力误差的踏板触发开关或踏板作用力计（5.4.2）。</translation>
+        <translation>仪器台账表中无注明触发力、延迟或作用力误差的踏板触发开关或踏板作用力计（5.4.2）。</translation>
     </message>
     <message>
         <source>Pedal device outside GB/T 44415-2024 5.4.2 (%1 of the limit): %2.</source>
@@ -2857,6 +2877,82 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>%1 not recorded: %2</source>
         <translation>%1未记录：%2</translation>
+    </message>
+    <message>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
+        <translation>不接受服务器地址中的设置“%1”。</translation>
+    </message>
+    <message>
+        <source>The certificate file %2 (%1) cannot be read.</source>
+        <translation>无法读取证书文件 %2（%1）。</translation>
+    </message>
+    <message>
+        <source>The client key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation>其他用户可以读取或修改客户端密钥 %1：请将其设为仅所有者可读。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
+        <translation>档案服务器 %1 不提供加密连接：请本站信息管理人员在服务器上启用加密。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
+        <translation>已拒绝档案服务器 %1：其证书不是由本站根证书 %2 签发的。这可能不是本站的服务器。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is for another host name than %2.</source>
+        <translation>已拒绝档案服务器 %1：其证书所属的主机名不是 %2。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate has expired or is not yet valid.</source>
+        <translation>已拒绝档案服务器 %1：其证书已过期或尚未生效。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 refused the client certificate of %2.</source>
+        <translation>档案服务器 %1 拒绝了 %2 的客户端证书。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase: enter it.</source>
+        <translation>本站密钥 %1 受口令保护：请输入口令。</translation>
+    </message>
+    <message>
+        <source>Wrong passphrase for the station key %1.</source>
+        <translation>本站密钥 %1 的口令不正确。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is stored without a passphrase: whoever copies the file can seal records. Protect it with a passphrase.</source>
+        <translation>本站密钥 %1 未用口令保护：任何复制该文件的人都能为记录盖章。请用口令加以保护。</translation>
+    </message>
+    <message>
+        <source>The two passphrases differ.</source>
+        <translation>两次输入的口令不一致。</translation>
+    </message>
+    <message>
+        <source>The passphrase must have at least %1 characters.</source>
+        <translation>口令至少需要 %1 个字符。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase already.</source>
+        <translation>本站密钥 %1 已受口令保护。</translation>
+    </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation>%1 大小为 %3 字节：BrakeLab 最多接受 %2 字节。</translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text (at byte %2).</source>
+        <translation>%1 不是 UTF-8 编码的文本（第 %2 字节处）。</translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation>%1 有 %3 个字符：BrakeLab 最多接受 %2 个字符。</translation>
+    </message>
+    <message>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences.</source>
+        <translation>与档案服务器 %1 的连接不会加密，也不会验证服务器身份。连接其他计算机上的服务器时，必须加密并用本站的根证书验证服务器：请在首选项中设置。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences.</source>
+        <translation>档案服务器 %1 要求 %2 提供客户端证书：请在首选项中设置证书及其密钥。</translation>
     </message>
 </context>
 <context>
@@ -3594,6 +3690,32 @@ It is open for review. Every record printed or exported from this session is mar
         <translation>
             <numerusform>读取记录时有 %n 条提示，列在结果末尾</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>The instrument register is the station archive&apos;s.</source>
+        <translation>仪器台账与本站档案一致。</translation>
+    </message>
+    <message numerus="yes">
+        <source>The instrument register was saved to the station archive (%n instrument(s) with a new version).</source>
+        <translation>
+            <numerusform>仪器台账已保存到本站档案（%n 台仪器保存为新版本）。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Instrument register</source>
+        <translation>仪器台账</translation>
+    </message>
+    <message>
+        <source>The instrument register is kept on this computer and used for the evaluations, but it could not be saved to the station archive; it is saved there at the next chance.</source>
+        <translation>仪器台账已保存在本机并用于评价，但未能保存到本站档案；将在下次连接档案时保存。</translation>
+    </message>
+    <message>
+        <source>Your changes to the instrument register are kept on this computer only: only a supervisor changes the station server&apos;s register.</source>
+        <translation>您对仪器台账的更改只保存在本机：本站服务器上的仪器台账只有技术负责人可以更改。</translation>
+    </message>
+    <message>
+        <source>The instrument register was read from the station archive.</source>
+        <translation>已从本站档案读取仪器台账。</translation>
     </message>
 </context>
 <context>

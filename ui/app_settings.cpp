@@ -26,6 +26,7 @@ const QString kArchiveServer = QStringLiteral("archive/server"); // ArchiveLocat
 const QString kArchiveKey = QStringLiteral("archive/key"); // ArchiveLocation::keySettingsKey()
 const QString kReceiverProfiles = QStringLiteral("receivers/profiles"); // the JSON texts
 const QString kInstruments = QStringLiteral("instruments/register"); // the register file's JSON
+const QString kInstrumentsPending = QStringLiteral("instruments/pending"); // not yet in the archive
 } // namespace
 
 AppSettings AppSettings::load()
@@ -56,6 +57,7 @@ AppSettings AppSettings::load()
     a.archiveKey = s.value(kArchiveKey).toString();
     a.receiverProfiles = s.value(kReceiverProfiles).toStringList();
     a.instrumentRegister = s.value(kInstruments).toByteArray();
+    a.instrumentsPending = s.value(kInstrumentsPending, false).toBool();
     return a;
 }
 
@@ -84,6 +86,7 @@ void AppSettings::save() const
     s.setValue(kArchiveKey, archiveKey);
     s.setValue(kReceiverProfiles, receiverProfiles);
     s.setValue(kInstruments, instrumentRegister);
+    s.setValue(kInstrumentsPending, instrumentsPending);
 }
 
 std::shared_ptr<const core::formats::ReceiverProfile> AppSettings::receiverProfile() const

@@ -52,6 +52,9 @@ struct AppSettings {
     /// The station's instrument register (Preferences > Instruments; ISO/IEC 17025 6.4) as the
     /// JSON of its file (core::InstrumentRegister::toJsonBytes, docs/report.md); empty: none.
     QByteArray instrumentRegister;
+    /// The register above holds changes not yet saved to the station archive (made while it
+    /// could not be reached; ui/archive/archive_register.h): saved there at the next chance.
+    bool instrumentsPending = false;
     /// The register the sessions are evaluated with (core::Session::instruments): nullopt when
     /// none is kept, when it lists no instrument, or when it no longer parses (the checks of the
     /// instruments are then "not recorded", never failed on a guess).

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/instruments_page.h"
 
+#include "ui/archive/archive_messages.h"
+
 #include "ui/labels.h"
 
 #include <QComboBox>
@@ -323,6 +325,10 @@ InstrumentsPage::InstrumentsPage(const QByteArray &registerJson, QWidget *parent
         this);
     intro->setWordWrap(true);
     v->addWidget(intro);
+    m_sourceLabel = new QLabel(this);
+    m_sourceLabel->setWordWrap(true);
+    m_sourceLabel->hide();
+    v->addWidget(m_sourceLabel);
     m_table = new QTableWidget(0, ColumnCount, this);
     m_table->setHorizontalHeaderLabels({tr("Role"), tr("Vendor and model"), tr("Serial number"),
                                         tr("Certificate"), tr("Laboratory"), tr("Calibrated"),
@@ -341,10 +347,10 @@ InstrumentsPage::InstrumentsPage(const QByteArray &registerJson, QWidget *parent
     v->addWidget(m_error);
 
     auto *row = new QHBoxLayout;
-    auto *add = new QPushButton(tr("Add…"), this);
+    auto *add = m_add = new QPushButton(tr("Add…"), this);
     m_edit = new QPushButton(tr("Edit…"), this);
     m_retire = new QPushButton(tr("Retire…"), this);
-    auto *import = new QPushButton(tr("Import register…"), this);
+    auto *import = m_import = new QPushButton(tr("Import register…"), this);
     m_export = new QPushButton(tr("Export register…"), this);
     m_retire->setToolTip(tr("A retired instrument stays in the register, greyed, and is no longer "
                             "chosen for a run (ISO/IEC 17025 6.4.13: the records of the tests it "
@@ -454,9 +460,59 @@ void InstrumentsPage::updateButtons()
     const int r = m_table->currentRow();
     const bool selected = r >= 0 && r < int(m_register.instruments.size())
         && !m_table->selectedItems().isEmpty();
-    m_edit->setEnabled(selected);
-    m_retire->setEnabled(selected && !m_register.instruments[std::size_t(r)].retired.isValid());
+    const bool editable = m_source.editable();
+    m_add->setEnabled(editable);
+    m_import->setEnabled(editable);
+    m_edit->setEnabled(editable && selected);
+    m_retire->setEnabled(editable && selected
+                         && !m_register.instruments[std::size_t(r)].retired.isValid());
     m_export->setEnabled(!m_register.isEmpty());
+}
+
+void InstrumentsPage::setSource(const RegisterSource &source)
+{
+    m_source = source;
+    const QString where = QDir::toNativeSeparators(source.location);
+    m_sourceLabel->setText(sourceText());
+    m_sourceLabel->setVisible(!m_sourceLabel->text().isEmpty());
+    m_sourceLabel->setToolTip(source.error ? ArchiveMessages::errorText(*source.error) : where);
+    updateButtons();
+}
+
+QString InstrumentsPage::sourceText() const
+{
+    const QString where = QDir::toNativeSeparators(m_source.location);
+    const QString pending = m_source.pending
+        ? QStringLiteral(" ")
+            + tr("Changes made while the archive could not be reached are saved there at the next "
+                 "chance.")
+        : QString();
+    switch (m_source.kind) {
+    case RegisterSource::Kind::NotRead:
+        return QString();
+    case RegisterSource::Kind::Archive:
+        return tr("The register of the station archive %1. What you change here is saved there "
+                  "when you press OK, as a new version of each instrument changed; earlier "
+                  "versions are kept.")
+                   .arg(where)
+            + pending;
+    case RegisterSource::Kind::ArchiveOnly:
+        return tr("The register of the station server %1. Only a supervisor changes it "
+                  "(ISO/IEC 17025 6.4): you can look at it and export it.")
+            .arg(where);
+    case RegisterSource::Kind::Empty:
+        return tr("The station archive %1 holds no register yet: the one below is saved there "
+                  "when you press OK.")
+            .arg(where);
+    case RegisterSource::Kind::Unreachable:
+        return tr("The station archive %1 could not be read (%2). This is the copy kept on this "
+                  "computer; what you change is saved to the archive as soon as it can be "
+                  "reached.")
+            .arg(where,
+                 m_source.error ? ArchiveMessages::errorText(*m_source.error).section(u'\n', 0, 0)
+                                : QString());
+    }
+    return QString();
 }
 
 bool InstrumentsPage::take(core::InstrumentRegister reg)

@@ -7,6 +7,7 @@
 // settings as the JSON of its file (docs/report.md, "Instruments and preparation").
 
 #include "core/model/instruments.h"
+#include "ui/archive/archive_register.h"
 
 #include <QColor>
 #include <QCoreApplication>
@@ -99,6 +100,12 @@ public:
     /// register's file (InstrumentRegister::toJsonBytes).
     QByteArray registerJson() const;
     const core::InstrumentRegister &instrumentRegister() const { return m_register; }
+    /// Where the register comes from (the station archive, or the copy on this computer): said
+    /// above the table; a register only a supervisor changes is shown without Add, Edit, Retire
+    /// and Import.
+    void setSource(const RegisterSource &source);
+    QString sourceText() const;
+    bool editable() const { return m_source.editable(); }
     /// The day the status column is judged on (today unless a test sets another).
     void setToday(const QDate &day);
     QTableWidget *table() const { return m_table; }
@@ -147,7 +154,9 @@ private:
     QDate m_today = QDate::currentDate();
     QTableWidget *m_table;
     QLabel *m_error;
-    QPushButton *m_edit, *m_retire, *m_export;
+    QLabel *m_sourceLabel;
+    RegisterSource m_source;
+    QPushButton *m_add, *m_edit, *m_retire, *m_import, *m_export;
 };
 
 } // namespace brakelab::ui

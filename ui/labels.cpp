@@ -774,7 +774,7 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::ArchiveTlsRequired:
         return tr("The connection to the archive server %1 would not be encrypted and verified. "
                   "A server on another machine needs sslmode=verify-full and the station's CA "
-                  "certificate: set them in Preferences > Archive.")
+                  "certificate: set them in Preferences.")
             .arg(arg(a, 0));
     case MessageCode::ArchiveAddressParameter:
         return tr("The server address setting '%1' is not taken.").arg(arg(a, 0));
@@ -805,7 +805,7 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::ArchiveTlsClientNeeded:
         return tr("The archive server %1 asks %2 for a client certificate: set the certificate "
-                  "and its key in Preferences > Archive.")
+                  "and its key in Preferences.")
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::StationKeyNoSodium:
         return tr("The signing library could not be initialised.");

@@ -3,6 +3,9 @@
 
 #include "ui/app_icon.h"
 #include "ui/archive/archive_actions.h"
+#include "ui/archive/archive_messages.h"
+#include "ui/archive/archive_register.h"
+#include "ui/instruments_page.h"
 #include "ui/inspection_form.h"
 #include "ui/labels.h"
 #include "ui/language.h"
@@ -47,6 +50,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableView>
+#include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -376,6 +380,30 @@ void MainWindow::createActions()
     m_fileMenu->addActions(m_archive->actions());
     m_fileMenu->addSeparator();
     m_fileMenu->addAction(m_quitAct);
+    // The instrument register is the station archive's; the settings keep the copy in use.
+    m_register = new ArchiveRegister(m_archive->worker(), this);
+    connect(m_register, &ArchiveRegister::fetched, this, &MainWindow::registerFetched);
+    connect(m_register, &ArchiveRegister::saved, this, [this](int versions) {
+        m_settings.instrumentsPending = false;
+        m_settings.recentFiles = AppSettings::load().recentFiles;
+        m_settings.save();
+        statusBar()->showMessage(
+            versions == 0 ? tr("The instrument register is the station archive's.")
+                          : tr("The instrument register was saved to the station archive (%n "
+                               "instrument(s) with a new version).",
+                               nullptr, versions),
+            10000);
+    });
+    connect(m_register, &ArchiveRegister::saveFailed, this,
+            [this](const archive::ArchiveError &e) {
+                reportError(tr("Instrument register"),
+                            tr("The instrument register is kept on this computer and used for "
+                               "the evaluations, but it could not be saved to the station "
+                               "archive; it is saved there at the next chance.")
+                                + QStringLiteral("\n\n") + ArchiveMessages::errorText(e));
+            });
+    m_register->setPending(m_settings.instrumentsPending);
+    QTimer::singleShot(0, this, [this] { m_register->fetch(ArchiveActions::folder()); });
     m_viewMenu = menuBar()->addMenu(QString());
     m_viewMenu->addAction(m_wholeLogAct);
     m_viewMenu->addAction(m_resetViewAct);
@@ -1179,10 +1207,17 @@ void MainWindow::actionSaveAs()
 void MainWindow::actionSettings()
 {
     SettingsDialog dlg(m_settings, this);
+    dlg.instrumentsPage()->setSource(m_register->source());
     if (dlg.exec() != QDialog::Accepted)
         return;
+    applyPreferences(dlg.settings());
+}
+
+void MainWindow::applyPreferences(const AppSettings &chosen)
+{
     const AppSettings old = m_settings;
-    m_settings = dlg.settings();
+    m_settings = chosen;
+    const QString oldArchive = ArchiveActions::folder();
     m_settings.recentFiles = AppSettings::load().recentFiles;
     m_settings.save();
     // The interface switches when the operator chose another language (an empty choice is the
@@ -1197,6 +1232,20 @@ void MainWindow::actionSettings()
         ++m_conditionsGeneration;
         setModified(true);
         reevaluate();
+    }
+    // What the operator changed in the register goes to the station archive (a new version of
+    // each instrument changed); a register kept only on this computer goes there too.
+    const RegisterSource::Kind kind = m_register->source().kind;
+    if (ArchiveActions::folder() != oldArchive) {
+        m_register->fetch(ArchiveActions::folder());
+    } else if (m_register->source().editable()
+               && (m_settings.instrumentRegister != old.instrumentRegister
+                   || m_settings.instrumentsPending
+                   || (kind == RegisterSource::Kind::Empty && m_settings.instruments()))) {
+        m_settings.instrumentsPending = true; // until the archive has it
+        m_settings.save();
+        m_register->setPending(true);
+        saveRegisterToArchive();
     }
     // Filter mode, base station and the uncertainty settings are session settings for new
     // sessions; an open session keeps the ones it was evaluated with unless the operator asks
@@ -1224,6 +1273,51 @@ void MainWindow::actionSettings()
             setModified(true);
             reevaluate();
         }
+    }
+}
+
+void MainWindow::saveRegisterToArchive()
+{
+    if (const std::optional<core::InstrumentRegister> reg = m_settings.instruments())
+        m_register->save(ArchiveActions::folder(), *reg);
+}
+
+void MainWindow::registerFetched(const std::optional<core::InstrumentRegister> &reg)
+{
+    const RegisterSource &src = m_register->source();
+    if (m_settings.instrumentsPending) {
+        // Changes made while the archive could not be reached: saved now that it can be (the
+        // archive's history keeps the versions they follow). A server that only a supervisor
+        // changes keeps them on this computer, said once.
+        if (src.kind == RegisterSource::Kind::Archive || src.kind == RegisterSource::Kind::Empty)
+            saveRegisterToArchive();
+        else if (src.kind == RegisterSource::Kind::ArchiveOnly)
+            statusBar()->showMessage(tr("Your changes to the instrument register are kept on this "
+                                        "computer only: only a supervisor changes the station "
+                                        "server's register."),
+                                     10000);
+        return;
+    }
+    if (!reg)
+        return; // none in the archive, or out of reach: the copy stays in use
+    const std::optional<core::InstrumentRegister> mine = m_settings.instruments();
+    if (mine && mine->toJsonBytes() == reg->toJsonBytes())
+        return;
+    adoptRegister(reg->toJsonBytes());
+    statusBar()->showMessage(tr("The instrument register was read from the station archive."),
+                             10000);
+}
+
+void MainWindow::adoptRegister(const QByteArray &json)
+{
+    m_settings.instrumentRegister = json;
+    m_settings.recentFiles = AppSettings::load().recentFiles;
+    m_settings.save();
+    applySettings();
+    if (!m_session.sources().empty()) {
+        ++m_conditionsGeneration;
+        setModified(true);
+        reevaluate();
     }
 }
 

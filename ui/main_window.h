@@ -28,6 +28,7 @@ class QToolButton;
 namespace brakelab::ui {
 
 class ArchiveActions;
+class ArchiveRegister;
 class ChartView;
 class InspectionFormWidget;
 class LivePanel;
@@ -125,6 +126,12 @@ public:
     int offerJournalRecovery(const QString &folder = QString());
     /// Switches the language now and stores it in the settings.
     void setLanguage(const QString &code);
+
+    /// What OK in Preferences does with the settings chosen there: keeps them, applies them to
+    /// the session and saves a changed instrument register to the station archive.
+    void applyPreferences(const AppSettings &chosen);
+    const AppSettings &settings() const { return m_settings; }
+    ArchiveRegister *instrumentRegisterLink() const { return m_register; }
 
     const core::Session &session() const { return m_session; }
     QString sessionPath() const { return m_sessionPath; }
@@ -271,6 +278,12 @@ private:
     LivePanel *m_live = nullptr;
     ReportActions *m_report = nullptr;
     ArchiveActions *m_archive = nullptr;
+    /// The instrument register of the station archive (ui/archive/archive_register.h).
+    ArchiveRegister *m_register = nullptr;
+    void registerFetched(const std::optional<core::InstrumentRegister> &reg);
+    void saveRegisterToArchive();
+    /// Takes `reg` as the register the sessions are evaluated with (the open one again).
+    void adoptRegister(const QByteArray &json);
     qint64 m_archivedTest = 0; ///< the session is this archived test (window title); 0: not
     bool m_archivedVoid = false; ///< ... and that test is void
     QDockWidget *m_liveDock = nullptr;

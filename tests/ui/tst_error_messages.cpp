@@ -49,6 +49,7 @@ const QStringList kAllowed = {
     QStringLiteral("NovAtel"),
     QStringLiteral("Unicore"),
     QStringLiteral("ASCII"),
+    QStringLiteral("UTF"), // "UTF-8 编码", as Chinese texts write it
     QStringLiteral("binary"),
     QStringLiteral("VBO"),
     QStringLiteral("GNSS"),
