@@ -171,7 +171,7 @@ TestConditions Session::conditions() const
     c.station.preparation = form.preparation;
     c.uncertainty.method = settings.uncertaintyMethod;
     c.uncertainty.budget = settings.budget;
-    c.uncertainty.budgetGiven = !(settings.budget == UncertaintyBudget{});
+    c.uncertainty.budgetGiven = settings.budgetGiven || !(settings.budget == UncertaintyBudget{});
     c.uncertainty.rule = settings.decisionRule;
     c.uncertainty.trials = settings.monteCarloTrials;
     c.uncertainty.model = settings.uncertaintyModel;
@@ -375,6 +375,8 @@ QJsonObject settingsToJson(const EvaluationSettings &s)
     if (s.uncertaintyModel >= 2) // model 1 wrote no key
         u[QLatin1String("model")] = s.uncertaintyModel;
     u[QLatin1String("budget")] = s.budget.toJson();
+    if (s.budgetGiven)
+        u[QLatin1String("budget_given")] = true;
     o[QLatin1String("uncertainty")] = u;
     return o;
 }
@@ -447,6 +449,11 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
                         QStringLiteral("2") });
             s.uncertaintyModel = int(m);
         }
+        const QJsonValue given = u.value(QLatin1String("budget_given"));
+        if (!given.isUndefined() && !given.isBool())
+            return formatError(
+                MessageCode::KeyNotBool, { QStringLiteral("settings.uncertainty.budget_given") });
+        s.budgetGiven = given.toBool(false);
         const QJsonValue b = u.value(QLatin1String("budget"));
         if (b.isObject()) {
             Result<UncertaintyBudget> budget = UncertaintyBudget::fromJsonObject(b.toObject());

@@ -76,12 +76,18 @@ struct EvaluationSettings {
     DecisionRule decisionRule = DecisionRule::Simple;
     qint64 monteCarloTrials = 0;
     int uncertaintyModel = kUncertaintyModel; ///< settings.uncertainty.model (absent: 1)
+    /// The budget was given (`--budget FILE`): it replaces the certificates' maximum errors even
+    /// where it equals Table 1 (settings.uncertainty.budget_given, written when true). A budget
+    /// that differs from Table 1 counts as given without it (the desktop application's
+    /// Preferences, sessions written before the key).
+    bool budgetGiven = false;
     /// Takes the method, budget, rule and trials of options (as `analyze` reads them).
     void setUncertainty(const UncertaintyOptions &options)
     {
         uncertaintyMethod = options.method;
         uncertaintyModel = options.model;
         budget = options.budget;
+        budgetGiven = options.budgetGiven;
         decisionRule = options.rule;
         monteCarloTrials = options.trials;
     }

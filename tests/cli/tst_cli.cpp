@@ -878,6 +878,37 @@ private slots:
         QCOMPARE(given.value(QLatin1String("budget_from_certificate")).toBool(true), false);
         QVERIFY(std::abs(speedMpe(given) - speedMpe(table1)) < 1e-9);
     }
+
+    /// `report --budget` with Table 1's values is a budget given, as in `analyze`: the record is
+    /// evaluated with it, not with the certificate's errors.
+    void reportTakesABudgetEqualToTable1AsGiven()
+    {
+        const QString half = writeFile("reg-half2.json",
+                                       registerJson(receiver("RX001", "2099-12-31"), "0.125"));
+        const QString budget = writeFile("budget-table1.json", "{}");
+        auto report = [&](const QStringList &extra) {
+            const QString json = path("report-budget.json");
+            QFile::remove(json);
+            const Run r = cli(QStringList{QStringLiteral("report"), path("two.csv"),
+                                          QStringLiteral("-o"), path("report-budget.pdf"),
+                                          QStringLiteral("--json"), json,
+                                          QStringLiteral("--instruments"), half}
+                              + extra);
+            if (r.code != 0)
+                qWarning("exit %d: %s", r.code, r.err.constData());
+            QFile f(json);
+            f.open(QIODevice::ReadOnly);
+            // {"analysis": [one per log], "record": …}
+            return QJsonDocument::fromJson(f.readAll())
+                .object()[QLatin1String("analysis")][0]
+                .toObject();
+        };
+        QCOMPARE(report({}).value(QLatin1String("budget_from_certificate")).toBool(false), true);
+        QCOMPARE(report({QStringLiteral("--budget"), budget})
+                     .value(QLatin1String("budget_from_certificate"))
+                     .toBool(true),
+                 false);
+    }
 };
 
 QTEST_GUILESS_MAIN(TestCli)
