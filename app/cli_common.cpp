@@ -4,6 +4,7 @@
 #include "core/archive/archive_location.h"
 #include "core/formats/format_table.h"
 #include "core/formats/receiver_profile.h"
+#include "core/report/text_limits.h"
 
 #include <QFile>
 
@@ -296,13 +297,12 @@ bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::Rec
     if (!p.isSet(QStringLiteral("meta")))
         return true;
     const QString path = p.value(QStringLiteral("meta"));
-    QFile f(path);
-    if (!f.open(QIODevice::ReadOnly)) {
-        err(QStringLiteral("brakelab-cli: cannot read %1: %2").arg(path, f.errorString()));
+    const std::optional<QByteArray> bytes = readMetaFile(path);
+    if (!bytes) {
         exitCode = kExitInput;
         return false;
     }
-    auto m = core::parseRecordMeta(f.readAll());
+    auto m = core::parseRecordMeta(*bytes);
     if (!m) {
         err(QStringLiteral("brakelab-cli: %1: %2").arg(path, m.error().toString()));
         exitCode = kExitInput;
@@ -311,6 +311,16 @@ bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::Rec
     form = m->first;
     meta = m->second;
     return true;
+}
+
+std::optional<QByteArray> readMetaFile(const QString &path)
+{
+    core::Result<QByteArray> bytes = core::readTextFile(path, core::kMaxMetaJsonBytes);
+    if (!bytes) {
+        err(QStringLiteral("brakelab-cli: ") + bytes.error().detail);
+        return std::nullopt;
+    }
+    return std::move(bytes).value();
 }
 
 void addReadOptions(QCommandLineParser &p)

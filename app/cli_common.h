@@ -15,6 +15,8 @@
 #include <QString>
 #include <QStringList>
 
+#include <optional>
+
 namespace brakelab::app::cli {
 
 inline constexpr int kExitOk = 0;
@@ -65,6 +67,9 @@ void addMetaOption(QCommandLineParser &p);
 /// message written and exitCode 3, when it cannot be read or parsed.
 bool readMeta(const QCommandLineParser &p, core::InspectionForm &form, core::RecordMetadata &meta,
               int &exitCode);
+/// The bytes of META.json at `path`: at most core::kMaxMetaJsonBytes (a larger file is refused by
+/// its size, unread), UTF-8 (docs/archive.md, "Limits"); nullopt, message written, when not.
+std::optional<QByteArray> readMetaFile(const QString &path);
 
 /// --format and --base.
 void addReadOptions(QCommandLineParser &p);

@@ -203,13 +203,10 @@ int reportCommand(const QStringList &args)
     Session session;
     RecordMetadata meta;
     if (p.isSet(QStringLiteral("meta"))) {
-        QFile f(p.value(QStringLiteral("meta")));
-        if (!f.open(QIODevice::ReadOnly)) {
-            err(QStringLiteral("brakelab-cli: cannot read %1: %2")
-                    .arg(p.value(QStringLiteral("meta")), f.errorString()));
+        const std::optional<QByteArray> bytes = readMetaFile(p.value(QStringLiteral("meta")));
+        if (!bytes)
             return kExitInput;
-        }
-        auto m = parseRecordMeta(f.readAll());
+        auto m = parseRecordMeta(*bytes);
         if (!m) {
             err(QStringLiteral("brakelab-cli: %1: %2")
                     .arg(p.value(QStringLiteral("meta")), m.error().toString()));

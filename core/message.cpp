@@ -516,7 +516,8 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("%1 is %3 bytes: the most taken is %2 bytes")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::NotUtf8:
-        return QStringLiteral("%1 is not UTF-8 text (at byte %2)").arg(arg(a, 0), arg(a, 1));
+        return QStringLiteral("%1 is not UTF-8 text without NUL characters (at byte %2)")
+            .arg(arg(a, 0), arg(a, 1));
     case MessageCode::FieldTooLong:
         return QStringLiteral("%1 has %3 characters: the most taken is %2")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));

@@ -3,6 +3,7 @@
 
 #include "core/analysis/result_json.h"
 #include "core/analysis/station_checks.h"
+#include "core/report/text_limits.h"
 
 #include <QFileInfo>
 #include <QJsonArray>
@@ -578,6 +579,11 @@ QString firstResultsDifference(const QJsonObject &reported, const QJsonObject &r
 
 Result<std::pair<InspectionForm, RecordMetadata>> parseRecordMeta(const QByteArray &json)
 {
+    // UTF-8 or nothing: Qt's parser would turn a stray byte into U+FFFD (docs/archive.md,
+    // "Limits").
+    if (const qsizetype bad = firstInvalidUtf8(json); bad >= 0)
+        return Error::coded(ErrorCode::Format, MessageCode::NotUtf8,
+            { QStringLiteral("META.json"), QString::number(bad) });
     QJsonParseError pe;
     const QJsonDocument doc = QJsonDocument::fromJson(json, &pe);
     if (pe.error != QJsonParseError::NoError)
@@ -601,6 +607,8 @@ Result<std::pair<InspectionForm, RecordMetadata>> parseRecordMeta(const QByteArr
     for (const QString &k : o.keys())
         if (!known.contains(k))
             return formatError(QStringLiteral("unknown key '%1'").arg(k));
+    if (auto e = checkTextFields(o))
+        return *e;
     for (const char *k : { "transmission", "brake_system" }) {
         const QString v = str(o, k);
         const QStringList allowed = QLatin1String(k) == QLatin1String("transmission")
