@@ -32,6 +32,7 @@
 
 #ifdef Q_OS_UNIX
 #include <pwd.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #endif
 
@@ -155,14 +156,13 @@ namespace {
                                 formats::LogFormat &format, int &code)
     {
         if (p.isSet(QStringLiteral("meta"))) {
-            QFile f(p.value(QStringLiteral("meta")));
-            if (!f.open(QIODevice::ReadOnly)) {
-                err(QStringLiteral("brakelab-cli: cannot read %1: %2")
-                        .arg(p.value(QStringLiteral("meta")), f.errorString()));
+            const std::optional<QByteArray> bytes
+                = readMetaFile(p.value(QStringLiteral("meta")));
+            if (!bytes) {
                 code = kExitInput;
                 return false;
             }
-            auto m = parseRecordMeta(f.readAll());
+            auto m = parseRecordMeta(*bytes);
             if (!m) {
                 err(QStringLiteral("brakelab-cli: %1: %2")
                         .arg(p.value(QStringLiteral("meta")), m.error().toString()));
@@ -707,13 +707,10 @@ namespace {
             err(QStringLiteral("brakelab-cli archive amend: --meta META.json expected"));
             return kExitUsage;
         }
-        QFile mf(p.value(QStringLiteral("meta")));
-        if (!mf.open(QIODevice::ReadOnly)) {
-            err(QStringLiteral("brakelab-cli: cannot read %1: %2")
-                    .arg(p.value(QStringLiteral("meta")), mf.errorString()));
+        const std::optional<QByteArray> metaFile = readMetaFile(p.value(QStringLiteral("meta")));
+        if (!metaFile)
             return kExitInput;
-        }
-        const QByteArray metaBytes = mf.readAll();
+        const QByteArray metaBytes = *metaFile;
         if (auto check = parseRecordMeta(metaBytes); !check) {
             err(QStringLiteral("brakelab-cli: %1: %2")
                     .arg(p.value(QStringLiteral("meta")), check.error().toString()));
@@ -920,6 +917,30 @@ namespace {
 
     // ---- verify ----------------------------------------------------------------------------
 
+    /// A notice on stderr when other users of the computer may read a folder archive (its
+    /// folder or its database readable by others): BrakeLab creates it 0700 / 0600, but never
+    /// changes the mode of an existing one (docs/archive.md, "Rights of a folder archive").
+    void noticeOpenToOthers(const Archive &a)
+    {
+#ifdef Q_OS_UNIX
+        if (a.isServer())
+            return;
+        for (const QString &path : { a.folder(), a.databasePath() }) {
+            struct stat st {};
+            if (::stat(QFile::encodeName(path).constData(), &st) != 0 || !(st.st_mode & 0004))
+                continue;
+            const QString shown = QDir::toNativeSeparators(path);
+            err(QStringLiteral("brakelab-cli: notice: other users of this computer may read %1 "
+                               "(mode %2); `chmod %3 %4` keeps it to its owner")
+                    .arg(shown, QString::number(st.st_mode & 0777, 8),
+                         S_ISDIR(st.st_mode) ? QStringLiteral("700") : QStringLiteral("600"),
+                         shown));
+        }
+#else
+        Q_UNUSED(a);
+#endif
+    }
+
     int verifyArchiveCommand(const QStringList &args)
     {
         QCommandLineParser p;
@@ -949,6 +970,7 @@ namespace {
                 QStringLiteral("database corruption: ") + a.error().detail });
         } else {
             report = (*a)->verify();
+            noticeOpenToOthers(**a);
         }
         if (json) {
             QJsonObject o;

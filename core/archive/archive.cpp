@@ -3,6 +3,7 @@
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
+#include "core/report/text_limits.h"
 
 #include <QCryptographicHash>
 #include <QDir>
@@ -14,7 +15,9 @@
 #include <QUuid>
 
 #ifdef Q_OS_UNIX
+#include <fcntl.h>
 #include <pwd.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #endif
 
@@ -80,6 +83,55 @@ namespace {
     }
 
     const char *const kRoleNames[] = { "operator", "supervisor", "auditor" };
+
+    /// The texts of a save or a void against their limits (docs/archive.md, "Limits"): the
+    /// archive is fed by the form, the CLI and sync alike, and keeps nothing it could not print,
+    /// index or hold on the server (PostgreSQL's text has no NUL).
+    std::optional<ArchiveError> checkTexts(const QJsonObject &meta, const QString &reason,
+                                           const QString &operatorName)
+    {
+        std::optional<core::Error> e = core::checkTextFields(meta);
+        if (!e)
+            e = core::checkText(QStringLiteral("reason"), reason, core::kMaxReasonLength);
+        if (!e)
+            e = core::checkText(QStringLiteral("operator"), operatorName,
+                                core::textFieldLimit(QLatin1StringView("operator")));
+        if (!e)
+            return std::nullopt;
+        return err(ArchiveErrorCode::InvalidInput, e->message, e->args);
+    }
+
+    /// A new folder archive is the owner's alone (docs/archive.md, "Rights of a folder
+    /// archive"): the folder 0700 and the database 0600 from their creation (SQLite gives its
+    /// -wal and -shm files the database's mode). An existing folder or database keeps its mode.
+    bool createOwnerOnly(const QString &folder, const QString &dbFile)
+    {
+        if (!QFileInfo::exists(folder)) {
+            if (!QDir().mkpath(QFileInfo(folder).absolutePath()))
+                return false;
+#ifdef Q_OS_UNIX
+            if (::mkdir(QFile::encodeName(folder).constData(), 0700) != 0 && errno != EEXIST)
+                return false;
+#else
+            if (!QDir().mkdir(folder) && !QFileInfo(folder).isDir())
+                return false;
+#endif
+        }
+        if (!QFileInfo(folder).isDir())
+            return false;
+#ifdef Q_OS_UNIX
+        if (!QFileInfo::exists(dbFile) && QFileInfo(folder).isWritable()) {
+            // An empty file is a new database to SQLite.
+            const int fd = ::open(QFile::encodeName(dbFile).constData(),
+                                  O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+            if (fd >= 0)
+                ::close(fd);
+        }
+#else
+        Q_UNUSED(dbFile);
+#endif
+        return true;
+    }
 
 } // namespace
 
@@ -223,11 +275,14 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
             return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveIsAFile,
                 { QDir::toNativeSeparators(folder), databaseFileName() });
         folder = QFileInfo(folder).absolutePath();
+    } else if (!QFileInfo::exists(folder) && QFileInfo(folder).fileName() == databaseFileName()) {
+        // DIR/archive.sqlite of a new archive is that file in DIR, not a folder of that name.
+        folder = QFileInfo(folder).absolutePath();
     }
     const QString dbFile = folder + u'/' + databaseFileName();
     const QString shown = QDir::toNativeSeparators(folder);
     if (access == Access::ReadWrite) {
-        if (!QDir().mkpath(folder))
+        if (!createOwnerOnly(folder, dbFile))
             return err(QFileInfo(QFileInfo(folder).absolutePath()).isWritable()
                     ? ArchiveErrorCode::Io
                     : ArchiveErrorCode::ReadOnly,
@@ -260,7 +315,8 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &pat
     if (ServerAddress::isServer(path))
         return openServer(path, Access::ReadWrite, password, false);
     QString folder = QFileInfo(path).absoluteFilePath();
-    if (QFileInfo(folder).isFile())
+    if (QFileInfo(folder).isFile()
+        || (!QFileInfo::exists(folder) && QFileInfo(folder).fileName() == databaseFileName()))
         folder = QFileInfo(folder).absolutePath();
     if (!QFileInfo::exists(folder + u'/' + databaseFileName()))
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNone,
@@ -383,7 +439,8 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         else if (f.role != QLatin1String("record"))
             return err(
                 ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileRole, { f.name, f.role });
-        if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\'))
+        if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\')
+            || f.name.contains(QChar(u'\0')))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNotFileName, { f.name });
         if (!isHex64(f.sha256Hex))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileNoSha, { f.name });
@@ -637,6 +694,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
             { QDir::toNativeSeparators(m_folder) });
     if (auto e = checkFiles(test))
         return *e;
+    if (auto e = checkTexts(test.meta, reason, operatorName))
+        return *e;
     // The files first: a process killed after this and before the commit leaves files that no
     // test references (harmless; the next save of the same bytes finds them there). On a server
     // they go into the save's transaction.
@@ -787,6 +846,8 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
 {
     if (reason.trimmed().isEmpty())
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveVoidNeedsReason);
+    if (auto e = checkTexts({}, reason, operatorName))
+        return *e;
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
             { QDir::toNativeSeparators(m_folder) });
@@ -861,7 +922,20 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
         where << fragment;
         bindFragment(fragment, v, values);
     };
-    // The search index needs three characters (trigrams); shorter text is matched by LIKE.
+    // Every text is a bound value (no user text enters the SQL), and matched as it is: instr()
+    // and strpos() take no wildcards, and the search index is given one quoted phrase. A NUL,
+    // which no saved text holds (docs/archive.md, "Limits"), matches nothing.
+    for (const QString *t : { &q.plate, &q.vin, &q.text, &q.samePlate, &q.sameVin })
+        if (t->contains(QChar(u'\0')))
+            return std::vector<TestSummary> {};
+    // The search index needs three characters (trigrams, counted in code points: an emoji is
+    // one); shorter text is matched by instr().
+    auto characters = [](const QString &t) {
+        qsizetype n = 0;
+        for (QChar c : t)
+            n += c.isLowSurrogate() ? 0 : 1;
+        return n;
+    };
     auto phrase = [](QString t) { return u'"' + t.replace(u'"', QStringLiteral("\"\"")) + u'"'; };
     if (!q.plate.trimmed().isEmpty()) {
         const QString low = plateKey(q.plate);
@@ -883,17 +957,17 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
     };
     const QString vin = vinKey(q.vin);
     const QString vinQuery = QStringLiteral("vin : ") + phrase(vin);
-    if (vin.size() >= 3 && rare(vinQuery))
+    if (characters(vin) >= 3 && rare(vinQuery))
         add(l.vinSearch, { vinQuery });
     else if (!vin.isEmpty())
         add(l.vinSubstring, { vin });
     const QString text = q.text.trimmed();
     // As written, or as a plate without dots and spaces ("粤B 12345" finds 粤B·12345).
     const QString key = plateKey(text);
-    const QString textQuery = key.size() >= 3 && key != text
+    const QString textQuery = characters(key) >= 3 && key != text
         ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
         : phrase(text);
-    if (text.size() >= 3 && rare(textQuery))
+    if (characters(text) >= 3 && rare(textQuery))
         add(l.textSearch, { textQuery });
     else if (!text.isEmpty() && (key.isEmpty() || key == upperAscii(text)))
         add(l.textLikeOne, { upperAscii(text) });

@@ -62,6 +62,36 @@ namespace {
         return true;
     }
 
+    /// The modes of the store's folders and files from the archive folder's (docs/archive.md,
+    /// "Rights of a folder archive"): read by whoever may read the archive. In a new archive
+    /// (0700) the folders are 0700 and the files 0400; an archive a station opened to its group
+    /// (0750) keeps it readable there (0750, 0440).
+    struct StoreModes {
+        mode_t folder = 0700;
+        mode_t file = 0400;
+    };
+    StoreModes storeModes(const QString &archiveFolder)
+    {
+        StoreModes m;
+        struct stat st {};
+        if (::stat(QFile::encodeName(archiveFolder).constData(), &st) == 0) {
+            m.folder = (st.st_mode & 0777) | 0700;
+            m.file = 0400 | (st.st_mode & 0040) | (st.st_mode & 0004);
+        }
+        return m;
+    }
+
+    /// `path` and the folders above it that are missing, each with `mode`.
+    bool makeFolders(const QString &path, mode_t mode)
+    {
+        if (QFileInfo(path).isDir())
+            return true;
+        const QString parent = QFileInfo(path).absolutePath();
+        if (parent == path || !makeFolders(parent, mode))
+            return false;
+        return ::mkdir(QFile::encodeName(path).constData(), mode) == 0 || errno == EEXIST;
+    }
+
     void syncFolder(const QString &folder)
     {
         const int fd = ::open(QFile::encodeName(folder).constData(), O_RDONLY | O_DIRECTORY);
@@ -107,7 +137,14 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
         return std::nullopt; // stored before (content-addressed: the same bytes); never rewritten
     const QString tmpFolder = m_folder + QStringLiteral("/tmp");
     const QString targetFolder = QFileInfo(target).absolutePath();
-    if (!QDir().mkpath(tmpFolder) || !QDir().mkpath(targetFolder)) {
+#ifdef Q_OS_UNIX
+    const StoreModes modes = storeModes(QFileInfo(m_folder).absolutePath());
+    const bool folders = makeFolders(tmpFolder, modes.folder)
+        && makeFolders(targetFolder, modes.folder);
+#else
+    const bool folders = QDir().mkpath(tmpFolder) && QDir().mkpath(targetFolder);
+#endif
+    if (!folders) {
         const QFileInfo fi(m_folder);
         return ArchiveError::coded(
             fi.exists() && !fi.isWritable() ? ArchiveErrorCode::ReadOnly : ArchiveErrorCode::Io,
@@ -167,7 +204,7 @@ std::optional<ArchiveError> ContentStore::store(const QByteArray &sha, const QBy
     // On the disk before anything refers to it; read-only from the start.
     if (::fsync(fd) != 0)
         return fail(errno, core::MessageCode::ArchiveFileNotWritten);
-    if (::fchmod(fd, 0444) != 0)
+    if (::fchmod(fd, modes.file) != 0)
         return fail(errno, core::MessageCode::ArchiveCannotMakeReadOnly);
     if (::close(fd) != 0) {
         const int err = errno;

@@ -171,7 +171,7 @@ private slots:
         const QString stored = a->store().pathOf(v->files[0].sha256Hex);
         struct stat st {};
         QCOMPARE(::stat(QFile::encodeName(stored).constData(), &st), 0);
-        QCOMPARE(int(st.st_mode & 0777), 0444);
+        QCOMPARE(int(st.st_mode & 0777), 0400); // a new archive is the owner's alone
 
         // The same log in a second test is stored once.
         NewTest again = m_testA;

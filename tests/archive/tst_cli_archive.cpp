@@ -3,6 +3,8 @@
 // keys and exit codes, the runs exactly as `analyze --json` prints them, byte-identical exports,
 // where the archive is. Runs the real executable on archives in a temporary folder.
 #include <QCryptographicHash>
+#include <QDirIterator>
+#include <QElapsedTimer>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -13,6 +15,8 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
+
+#include <sys/stat.h>
 
 namespace {
 
@@ -30,6 +34,26 @@ QByteArray readAll(const QString &path)
 {
     QFile f(path);
     return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray();
+}
+
+int modeOf(const QString &path)
+{
+    struct stat st {};
+    return ::stat(QFile::encodeName(path).constData(), &st) == 0 ? int(st.st_mode & 0777) : -1;
+}
+
+/// The files of a folder archive's store (not store/tmp), by path.
+QStringList storeFiles(const QString &archive)
+{
+    QStringList out;
+    QDirIterator it(archive + QStringLiteral("/store"), QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString f = it.next();
+        if (!f.contains(QLatin1String("/store/tmp/")))
+            out << f;
+    }
+    out.sort();
+    return out;
 }
 
 QSet<QString> keys(const QJsonObject &o)
@@ -524,6 +548,140 @@ private slots:
         r = cli({ QStringLiteral("verify"), path(QStringLiteral("void-instr.pdf")), path(QStringLiteral("one.csv")) });
         QVERIFY2(r.code == 0, (r.out + r.err).constData());
 #endif
+    }
+
+    void metaJsonAboveItsLimitsIsRefused()
+    {
+        // docs/archive.md, "Limits": nothing is saved, nothing created.
+        const QString d = path(QStringLiteral("limits"));
+        auto add = [&](const QString &meta) {
+            return cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                                     QStringLiteral("--meta"), meta, QStringLiteral("--db"), d }
+                       + evaluation());
+        };
+        // A plate of 1 MB: 1,000,000 characters (the file, 1,000,014 bytes, is under 1 MiB).
+        {
+            QFile f(path(QStringLiteral("plate-1mb.json")));
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{\"plate\": \"");
+            f.write(QByteArray(1000000, 'A'));
+            f.write("\", \"vin\": \"LSVAB4187E2012345\"}");
+        }
+        Run r = add(path(QStringLiteral("plate-1mb.json")));
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("plate has 1000000 characters: the most taken is 20"), r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1);
+        QVERIFY(!QFileInfo::exists(d));
+
+        // A META.json of 100 MB (sparse: no 100 MB on the disk or in this test's memory) is refused
+        // by its size, unread: the message gives its exact size (reading it would find NUL bytes,
+        // not JSON). `analyze --meta` reads it the same way.
+        const QString big = path(QStringLiteral("meta-100mb.json"));
+        {
+            QFile f(big);
+            QVERIFY(f.open(QIODevice::WriteOnly));
+            f.write("{\"plate\": \"");
+            QVERIFY(f.resize(100 * 1024 * 1024));
+        }
+        QCOMPARE(QFileInfo(big).size(), qint64(104857600));
+        QElapsedTimer t;
+        t.start();
+        r = add(big);
+        const qint64 ms = t.elapsed();
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains(big.toUtf8() + " is 104857600 bytes: the most taken is 1048576 bytes"),
+                 r.err.constData());
+        QVERIFY2(ms < 20000, QByteArray::number(ms).constData());
+        r = cli({ QStringLiteral("analyze"), path(QStringLiteral("one.csv")), QStringLiteral("--meta"), big });
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("is 104857600 bytes: the most taken is 1048576 bytes"), r.err.constData());
+
+        // Invalid UTF-8, at its byte: 0xFF after `{"plate": "粤B` (11 + 3 + 1 bytes), an overlong
+        // '/' (C0 AF), a surrogate (ED A0 80), a sequence cut off at the end.
+        const std::vector<std::pair<QByteArray, int>> bad {
+            { QByteArray("{\"plate\": \"\xE7\xB2\xA4" "B\xFF" "12345\"}"), 15 },
+            { QByteArray("{\"plate\": \"a\xC0\xAF\"}"), 12 },
+            { QByteArray("{\"make_model\": \"\xED\xA0\x80\"}"), 16 },
+            { QByteArray("{\"plate\": \"\xE7\xB2"), 11 },
+        };
+        for (const auto &[bytes, offset] : bad) {
+            writeJson(QStringLiteral("bad-utf8.json"), bytes);
+            r = add(path(QStringLiteral("bad-utf8.json")));
+            QCOMPARE(r.code, 3);
+            QVERIFY2(r.err.contains(path(QStringLiteral("bad-utf8.json")).toUtf8() + " is not UTF-8 text")
+                         && r.err.contains(QByteArray("(at byte ") + QByteArray::number(offset) + ')'),
+                     r.err.constData());
+        }
+        // A NUL (\u0000 in JSON) in a text: refused naming the field and where.
+        writeJson(QStringLiteral("nul.json"), R"({"plate": "粤B\u000012345"})");
+        r = add(path(QStringLiteral("nul.json")));
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("plate is not UTF-8 text without NUL characters (at byte 4)"), r.err.constData());
+        // A station name of 201 characters (the most is 200), in the record's station data.
+        writeJson(QStringLiteral("station.json"), "{\"station\": \"" + QByteArray(201, 'S') + "\"}");
+        r = add(path(QStringLiteral("station.json")));
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("station has 201 characters: the most taken is 200"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(d));
+    }
+
+    void aNewFolderArchiveIsTheOwnersAlone()
+    {
+        // --db DIR/archive.sqlite of a new archive: that file in DIR (docs/archive.md).
+        const QString dir = path(QStringLiteral("bydb"));
+        const QString file = dir + QStringLiteral("/archive.sqlite");
+        Run r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("one.csv")),
+                                  QStringLiteral("--db"), file }
+                    + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo(file).isFile());
+        QVERIFY(!QFileInfo::exists(file + QStringLiteral("/archive.sqlite")));
+        // Folder 0700, database (and its journal files) 0600, the store's files 0400.
+        QCOMPARE(modeOf(dir), 0700);
+        QCOMPARE(modeOf(file), 0600);
+        for (const char *journal : { "-wal", "-shm" })
+            if (QFileInfo::exists(file + QLatin1String(journal)))
+                QCOMPARE(modeOf(file + QLatin1String(journal)), 0600);
+        const QStringList first = storeFiles(dir);
+        QCOMPARE(first.size(), 2); // the log and the record
+        for (const QString &f : first)
+            QCOMPARE(modeOf(f), 0400);
+        QCOMPARE(modeOf(QFileInfo(first.front()).absolutePath()), 0700);
+        // The folder and the file name one archive.
+        for (const QString &db : { dir, file }) {
+            r = cli({ QStringLiteral("archive"), QStringLiteral("list"), QStringLiteral("--json"), QStringLiteral("--db"), db });
+            QCOMPARE(r.code, 0);
+            QCOMPARE(QJsonDocument::fromJson(r.out).object().value(QLatin1String("tests")).toArray().size(), 1);
+        }
+        r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"), dir });
+        QCOMPARE(r.code, 0);
+        QCOMPARE(r.err, QByteArray()); // owner-only: no notice
+
+        // An existing archive that its station opened to others keeps its mode, and the new files
+        // of its store are readable where the archive is; verify gives a notice (exit 0).
+        QVERIFY(QFile::setPermissions(dir, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ExeOwner
+                                               | QFileDevice::ReadGroup | QFileDevice::ExeGroup
+                                               | QFileDevice::ReadOther | QFileDevice::ExeOther));
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"), path(QStringLiteral("two.csv")),
+                              QStringLiteral("--db"), dir }
+                + evaluation());
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(modeOf(dir), 0755);
+        QCOMPARE(modeOf(file), 0600);
+        QStringList added = storeFiles(dir);
+        for (const QString &f : first)
+            added.removeAll(f);
+        QCOMPARE(added.size(), 2);
+        for (const QString &f : added)
+            QCOMPARE(modeOf(f), 0444);
+        for (const QString &f : first)
+            QCOMPARE(modeOf(f), 0400);
+        r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"), dir });
+        QCOMPARE(r.code, 0);
+        QVERIFY2(r.err.contains("notice: other users of this computer may read " + QDir::toNativeSeparators(dir).toUtf8()
+                                + " (mode 755); `chmod 700 "),
+                 r.err.constData());
+        QCOMPARE(r.err.count('\n'), 1); // the database is 0600
     }
 
     void badArgumentsAndUnknownTests_data()
