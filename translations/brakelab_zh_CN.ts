@@ -2858,6 +2858,18 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 not recorded: %2</source>
         <translation>%1未记录：%2</translation>
     </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation>%1 大小为 %3 字节：BrakeLab 最多接受 %2 字节。</translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text without NUL characters (at byte %2).</source>
+        <translation>%1 不是不含空字符的 UTF-8 文本（位于第 %2 字节）。</translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation>%1 有 %3 个字符：BrakeLab 最多接受 %2 个。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/heavy_vehicle_form.h"
+#include "core/report/text_limits.h"
 
 #include "ui/language.h"
 
@@ -82,9 +83,12 @@ HeavyVehicleForm::HeavyVehicleForm(QWidget *parent) : QWidget(parent)
         for (const core::AnnexField &f : s.fields) {
             QWidget *w = nullptr;
             switch (f.kind) {
-            case core::AnnexFieldKind::Text:
-                w = new QLineEdit(box);
+            case core::AnnexFieldKind::Text: {
+                auto *e = new QLineEdit(box);
+                e->setMaxLength(core::kMaxNestedTextLength); // docs/archive.md, "Limits"
+                w = e;
                 break;
+            }
             case core::AnnexFieldKind::Number: {
                 auto *e = new QLineEdit(box);
                 auto *v = new QDoubleValidator(e);

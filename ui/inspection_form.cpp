@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/inspection_form.h"
+#include "core/report/text_limits.h"
 
 #include "ui/heavy_vehicle_form.h"
 #include "ui/labels.h"
@@ -82,10 +83,16 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_conditionsBox);
     layout->addWidget(m_limitsBox);
 
+    // The limits of the archive and of META.json (docs/archive.md, "Limits").
+    auto limit = [](QLineEdit *e, const char *key) {
+        e->setMaxLength(core::textFieldLimit(QLatin1StringView(key)));
+    };
     m_plate = new QLineEdit(this);
+    limit(m_plate, "plate");
     m_vin = new QLineEdit(this);
-    m_vin->setMaxLength(17);
+    limit(m_vin, "vin");
     m_makeModel = new QLineEdit(this);
+    limit(m_makeModel, "make_model");
     m_transmission = new QComboBox(this);
     for (const char *k : {"", "manual", "automatic", "other"})
         m_transmission->addItem(QString(), QString::fromLatin1(k));
@@ -104,6 +111,7 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
         m_vehicleForm->addRow(new QLabel(this), w);
 
     m_site = new QLineEdit(this);
+    limit(m_site, "test_site");
     m_time = new QDateTimeEdit(this);
     m_time->setCalendarPopup(true);
     m_time->setMinimumDateTime(kNoTime);
@@ -151,6 +159,7 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     for (const char *k : {"", "hydraulic", "air", "articulated"})
         m_brakeSystem->addItem(QString(), QString::fromLatin1(k));
     m_operator = new QLineEdit(this);
+    limit(m_operator, "operator");
     for (QWidget *w : {static_cast<QWidget *>(m_preset), static_cast<QWidget *>(m_brakeSystem),
                        static_cast<QWidget *>(m_operator)})
         m_limitsForm->addRow(new QLabel(this), w);

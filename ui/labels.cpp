@@ -1045,7 +1045,8 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("%1 is %3 bytes long: BrakeLab takes at most %2 bytes.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::NotUtf8:
-        return tr("%1 is not UTF-8 text (at byte %2).").arg(arg(a, 0), arg(a, 1));
+        return tr("%1 is not UTF-8 text without NUL characters (at byte %2).")
+            .arg(arg(a, 0), arg(a, 1));
     case MessageCode::FieldTooLong:
         return tr("%1 has %3 characters: BrakeLab takes at most %2.")
             .arg(arg(a, 0), arg(a, 1), arg(a, 2));

@@ -20,6 +20,7 @@
 #include "core/formats/format_table.h"
 #include "core/formats/log_reader.h"
 #include "core/live/journal.h"
+#include "core/report/text_limits.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -568,7 +569,17 @@ bool MainWindow::openSession(const QString &path)
             emit loadingFinished(); // nothing else will end this open (e.g. --screenshot waits)
         return false;
     }
-    const core::Result<core::SessionFileContent> content = core::parseSessionJson(f.readAll());
+    // Text the form keeps whole or not at all (docs/archive.md, "Limits"): UTF-8, and every
+    // field within its limit (the form's line edits would cut a longer one silently).
+    const QByteArray bytes = f.readAll();
+    core::Result<core::SessionFileContent> content = core::parseSessionJson(bytes);
+    if (const qsizetype bad = core::firstInvalidUtf8(bytes); bad >= 0)
+        content = core::Error::coded(core::ErrorCode::Format, core::MessageCode::NotUtf8,
+                                     { QFileInfo(path).fileName(), QString::number(bad) });
+    else if (content)
+        if (std::optional<core::Error> e
+            = core::checkFormTexts(content->form, QStringLiteral("form.")))
+            content = *e;
     if (!content) {
         reportError(tr("Cannot open the session"),
                     tr("%1 is not a valid BrakeLab session.\n\n%2")

@@ -64,6 +64,7 @@ const QStringList kAllowed = {
     QStringLiteral("JSON"),
     QStringLiteral("SHA"),
     QStringLiteral("ISO"),
+    QStringLiteral("UTF"), // UTF-8
     QStringLiteral("postgresql"),
     QStringLiteral("pgpass"),
     QStringLiteral("PGPASSWORD"),
@@ -171,6 +172,17 @@ QByteArray sessionJson(const std::function<void(QJsonObject &)> &change)
     root[QStringLiteral("sources")] = QJsonArray { source, source };
     change(root);
     return QJsonDocument(root).toJson();
+}
+
+/// A session file whose bytes are not UTF-8: a lone 0xB1 where the plate's 京 began; `offset`
+/// is its byte offset (docs/archive.md, "Limits").
+QByteArray notUtf8Session(int *offset)
+{
+    QByteArray b = sessionJson([](QJsonObject &) {});
+    const QByteArray plate = QStringLiteral("京A12345").toUtf8();
+    *offset = int(b.indexOf(plate));
+    b.replace(plate, QByteArray("\xB1" "A12345"));
+    return b;
 }
 
 /// Replaces the value at `path` ("form", "wind_speed_ms") in `root`.
@@ -404,6 +416,23 @@ private slots:
             r[QStringLiteral("sources")] = sources;
         }) << QString() << "Log file 2 of the session has no SHA-256."
                                                     << "会话中第 2 个记录文件缺少 SHA-256。";
+        QTest::newRow("plate too long") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("form"), QStringLiteral("plate") }, QString(1000000, u'A'));
+        }) << "form.plate"
+                                        << "form.plate has 1000000 characters: BrakeLab takes at most 20."
+                                        << "form.plate 有 1000000 个字符：BrakeLab 最多接受 20 个。";
+        QTest::newRow("NUL in the operator") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("form"), QStringLiteral("operator") },
+                QStringLiteral("张伟") + QChar(u'\0'));
+        }) << "form.operator"
+                                             << "form.operator is not UTF-8 text without NUL characters (at byte 6)."
+                                             << "form.operator 不是不含空字符的 UTF-8 文本（位于第 6 字节）。";
+        int offset = 0;
+        const QByteArray notUtf8 = notUtf8Session(&offset);
+        QTest::newRow("not UTF-8")
+            << notUtf8 << QStringLiteral("broken-not-UTF-8.brakelab")
+            << QStringLiteral("is not UTF-8 text without NUL characters (at byte %1).").arg(offset)
+            << QStringLiteral("不是不含空字符的 UTF-8 文本（位于第 %1 字节）。").arg(offset);
     }
 
     void brokenSessions()
@@ -479,6 +508,61 @@ private slots:
                     QDir(shots).filePath(QStringLiteral("session_error_%1.png").arg(lang)));
             }
             box->close();
+        }
+        ui::Language::set(QStringLiteral("en"));
+    }
+
+    /// The dialogs of a session file above the limits (a plate of 1 000 000 characters, bytes
+    /// that are not UTF-8); with BRAKELAB_SHOT_DIR set, grabbed to PNG in both languages.
+    void limitDialogsAsShown()
+    {
+        int offset = 0;
+        const QString tooLong = writeFile(
+            m_dir.filePath(QStringLiteral("lane2-1030.brakelab")), sessionJson([](QJsonObject &r) {
+                setIn(r, { QStringLiteral("form"), QStringLiteral("plate") }, QString(1000000, u'A'));
+            }));
+        const QString notUtf8
+            = writeFile(m_dir.filePath(QStringLiteral("lane2-1045.brakelab")), notUtf8Session(&offset));
+        QVERIFY(!tooLong.isEmpty() && !notUtf8.isEmpty());
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            for (const auto &[path, shot] : { std::pair { tooLong, "too_long" }, std::pair { notUtf8, "not_utf8" } }) {
+                ui::Language::set(lang);
+                MainWindow w;
+                w.resize(1366, 768);
+                w.show();
+                QTimer::singleShot(0, &w, [&w, path] { w.openSession(path); });
+                QMessageBox *box = nullptr;
+                for (int i = 0; i < 200 && !box; ++i) {
+                    QTest::qWait(20);
+                    for (QWidget *tw : QApplication::topLevelWidgets())
+                        if (auto *b = qobject_cast<QMessageBox *>(tw); b && b->isVisible())
+                            box = b;
+                }
+                QVERIFY(box);
+                const QString text = box->text();
+                const bool zh = lang != QLatin1String("en");
+                if (QLatin1String(shot) == QLatin1String("too_long"))
+                    QVERIFY2(text.contains(zh ? QStringLiteral("form.plate 有 1000000 个字符：BrakeLab 最多接受 20 个。")
+                                              : QStringLiteral("form.plate has 1000000 characters: BrakeLab takes at most 20.")),
+                             qPrintable(text));
+                else
+                    QVERIFY2(text.contains(zh ? QStringLiteral("（位于第 %1 字节）").arg(offset)
+                                              : QStringLiteral("(at byte %1)").arg(offset)),
+                             qPrintable(text));
+                if (zh) {
+                    const QStringList foreign = foreignWords(
+                        text + box->windowTitle(),
+                        { path, QFileInfo(path).fileName(), QStringLiteral("form.plate") });
+                    QVERIFY2(foreign.isEmpty(), qPrintable(text + u'\n' + foreign.join(u' ')));
+                }
+                const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
+                if (!shots.isEmpty()) {
+                    QCoreApplication::processEvents();
+                    box->grab().save(QDir(shots).filePath(
+                        QStringLiteral("session_%1_%2.png").arg(QLatin1String(shot), lang)));
+                }
+                box->close();
+            }
         }
         ui::Language::set(QStringLiteral("en"));
     }

@@ -107,6 +107,28 @@ private slots:
         QCOMPARE(cog->text(), QStringLiteral("1.35"));
     }
 
+    void fieldsTakeNoMoreThanTheArchive()
+    {
+        // docs/archive.md, "Limits": the line edits stop where the archive and META.json do.
+        ui::InspectionFormWidget w;
+        QCOMPARE(w.plateEdit()->maxLength(), 20);
+        QTest::keyClicks(w.plateEdit(), QString(25, u'A'));
+        QCOMPARE(w.plateEdit()->text(), QString(20, u'A'));
+        QCOMPARE(w.form().plate.size(), 20);
+        int vin = 0, make = 0, site = 0;
+        for (const QLineEdit *e : w.findChildren<QLineEdit *>()) {
+            vin += e->maxLength() == 17;
+            make += e->maxLength() == 100;
+            site += e->maxLength() == 200;
+        }
+        QCOMPARE(vin, 1);
+        QCOMPARE(make, 2); // make and model, operator
+        QCOMPARE(site, 1);
+        auto *model = qobject_cast<QLineEdit *>(w.heavyVehicleForm()->editor(QStringLiteral("model")));
+        QVERIFY(model);
+        QCOMPARE(model->maxLength(), 500);
+    }
+
     void labelsFollowTheLanguage_data()
     {
         QTest::addColumn<QString>("lang");

@@ -5,6 +5,7 @@
 #include "core/archive/server_address.h"
 #include "core/formats/log_reader.h"
 #include "core/report/inspection_record.h"
+#include "core/report/text_limits.h"
 #include "ui/archive/archive_list_model.h"
 #include "ui/archive/archive_messages.h"
 #include "ui/archive/archive_worker.h"
@@ -242,6 +243,7 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     m_searchLabel = new QLabel(central);
     m_search = new QLineEdit(central);
     m_search->setClearButtonEnabled(true);
+    m_search->setMaxLength(core::kMaxSearchLength); // docs/archive.md, "Limits"
     m_search->setMinimumWidth(260);
     m_searchLabel->setBuddy(m_search);
     m_fromCheck = new QCheckBox(central);
@@ -1037,6 +1039,7 @@ void ArchiveWindow::onVoidClicked()
     reason->setMinimumHeight(70);
     const QString proposed = defaultOperator();
     auto *who = new QLineEdit(proposed, &dlg);
+    who->setMaxLength(core::textFieldLimit(QLatin1StringView("operator")));
     dlg.edited = [reason, who, proposed] {
         return !reason->toPlainText().trimmed().isEmpty() || who->text() != proposed;
     };
@@ -1119,12 +1122,16 @@ void ArchiveWindow::onAmendClicked()
     auto *station = new QLineEdit(form->second.stationName, &dlg);
     auto *reviewer = new QLineEdit(form->second.reviewer, &dlg);
     auto *reason = new QLineEdit(&dlg);
+    station->setMaxLength(core::textFieldLimit(QLatin1StringView("station")));
+    reviewer->setMaxLength(core::textFieldLimit(QLatin1StringView("reviewer")));
+    reason->setMaxLength(core::kMaxReasonLength);
     // The amendment is the operator's of the test, as the form names them; the name typed last
     // time where the form has none.
     const QString proposed = !form->first.operatorName.trimmed().isEmpty()
         ? form->first.operatorName.trimmed()
         : defaultOperator();
     auto *who = new QLineEdit(proposed, &dlg);
+    who->setMaxLength(core::textFieldLimit(QLatin1StringView("operator")));
     // What the editor shows before any edit (its widgets round some values: compared with what
     // they give back, not with the archived form).
     dlg.edited = [editor, station, reviewer, reason, who, proposed, shown = editor->form(),

@@ -2,6 +2,7 @@
 #include "ui/report/report_actions.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/station_key.h"
+#include "core/report/text_limits.h"
 
 #include "ui/language.h"
 #include "ui/report/record_painter.h"
@@ -287,6 +288,8 @@ void ReportActions::onStation()
     auto *form = new QFormLayout(&dlg);
     auto *station = new QLineEdit(m_meta.stationName, &dlg);
     auto *reviewer = new QLineEdit(m_meta.reviewer, &dlg);
+    station->setMaxLength(core::textFieldLimit(QLatin1StringView("station")));
+    reviewer->setMaxLength(core::textFieldLimit(QLatin1StringView("reviewer")));
     // Room for a station's full name (they are long: "……机动车安全技术检验有限公司") and more,
     // within the screen.
     const QFontMetrics fm(station->font());
