@@ -6,6 +6,7 @@
 // chain entry on the server's chain); then it is marked here. A run killed between the two
 // leaves an item on the server without its mark: the next run finds it there and only marks it.
 #include "core/archive/archive.h"
+#include "core/report/text_limits.h"
 
 #include "core/archive/db.h"
 #include "core/archive/sql_dialect.h"
@@ -130,6 +131,26 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             report.refusals.push_back({ localId, version, true, {} });
             return std::nullopt;
         }
+        // A NUL in a row an earlier BrakeLab saved: PostgreSQL's text cannot hold it (and Qt's
+        // driver would cut the statement there), so the server is not asked (docs/archive.md,
+        // "Limits").
+        static const char *const kColumns[] = { "plate", "vin", "make_model", "operator",
+                                                "test_site", "station" };
+        for (int c = 6; c <= 11; ++c) {
+            std::optional<core::Error> nul = core::checkText(
+                QLatin1String(kColumns[c - 6]), r.at(c).toString(), 0);
+            if (!nul)
+                continue;
+            const ArchiveError shown
+                = ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
+            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
+                                  .arg(localId)
+                                  .arg(version)
+                                  .arg(shown.detail);
+            report.refusals.push_back({ localId, version, false, shown });
+            refusedTests.insert(testUuid);
+            return std::nullopt;
+        }
         const QString content = r.at(14).toString();
         const QString sha = r.at(15).toString();
         const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
@@ -226,6 +247,19 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                 const QString &uuid) -> std::optional<ArchiveError> {
         const QString sha = r.at(6).toString();
         const QString versionUuid = r.at(7).toString();
+        for (const auto &[column, name] : { std::pair { 3, "operator" }, std::pair { 4, "reason" } }) {
+            std::optional<core::Error> nul
+                = core::checkText(QLatin1String(name), r.at(column).toString(), 0);
+            if (!nul)
+                continue;
+            const ArchiveError shown
+                = ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
+            report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
+                                  .arg(localId)
+                                  .arg(shown.detail);
+            report.refusals.push_back({ localId, 0, false, shown });
+            return std::nullopt;
+        }
         qint64 serverId = 0;
         bool uploaded = false;
         auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {

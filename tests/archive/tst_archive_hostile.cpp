@@ -214,6 +214,43 @@ private slots:
         QCOMPARE(r.versions, qint64(1));
         QCOMPARE(r.voids, qint64(0));
     }
+
+    void syncRefusesAVersionWithANulSavedBefore()
+    {
+        // A laptop's archive whose version holds a NUL in its table row (an earlier BrakeLab
+        // took it; here written by hand): the server's text cannot hold it, so sync refuses that
+        // test, naming the field, uploads the others and keeps the server's archive intact.
+        if (!m_pg || !m_pg->available())
+            QSKIP(qPrintable(QStringLiteral("no throwaway PostgreSQL server: ") + m_pg->why()));
+        const QString folder = m_tmp.filePath(QStringLiteral("laptop-nul"));
+        std::unique_ptr<Archive> server = fresh(QStringLiteral("server"));
+        QVERIFY(server);
+        {
+            auto laptop = Archive::open(folder);
+            QVERIFY(laptop);
+            QVERIFY((*laptop)->add(makeTest(QStringLiteral("粤B·00001"), 50)));
+            QVERIFY((*laptop)->add(makeTest(QStringLiteral("粤B·00002"), 51)));
+        }
+        QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TRIGGER versions_no_update"),
+                                        QStringLiteral("UPDATE versions SET make_model = 'Demo' || "
+                                                       "char(0) || 'x' WHERE id = 1") }),
+                 QString());
+        auto laptop = Archive::open(folder);
+        QVERIFY(laptop);
+        auto report = (*laptop)->uploadTo(*server);
+        QVERIFY2(report, report ? "" : qPrintable(report.error().detail));
+        QCOMPARE(report->versionsUploaded, 1);
+        QCOMPARE(report->refused.size(), 1);
+        QVERIFY2(report->refused.front().contains(QLatin1String("test 1 (version 1) was not uploaded: make_model is not UTF-8 text without NUL characters (at byte 4)")),
+                 qPrintable(report->refused.front()));
+        const VerifyReport r = server->verify();
+        QVERIFY2(r.intact(), r.problems.empty() ? "" : qPrintable(r.problems.front().detail));
+        QCOMPARE(r.versions, qint64(1));
+        auto listed = server->list({});
+        QVERIFY(listed);
+        QCOMPARE(int(listed->size()), 1);
+        QCOMPARE(listed->front().plate, QStringLiteral("粤B·00002"));
+    }
 };
 
 QTEST_GUILESS_MAIN(TstArchiveHostile)
