@@ -19,6 +19,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace brakelab::ui {
@@ -362,13 +363,19 @@ core::InspectionForm InspectionFormWidget::form() const
 void InspectionFormWidget::setForm(const core::InspectionForm &f)
 {
     m_loading = true;
-    m_plate->setText(f.plate);
-    m_vin->setText(f.vin);
-    m_makeModel->setText(f.makeModel);
+    // A text the form is given is shown whole: a test an earlier BrakeLab archived may hold a
+    // longer one (the limit then stops further typing, and a save names the field).
+    auto show = [](QLineEdit *e, const char *key, const QString &text) {
+        e->setMaxLength(std::max<int>(core::textFieldLimit(QLatin1StringView(key)), int(text.size())));
+        e->setText(text);
+    };
+    show(m_plate, "plate", f.plate);
+    show(m_vin, "vin", f.vin);
+    show(m_makeModel, "make_model", f.makeModel);
     m_transmission->setCurrentIndex(std::max(0, m_transmission->findData(f.transmission)));
     setValueOf(m_length, f.vehicleLengthM, kMmPerM);
     setValueOf(m_width, f.vehicleWidthM, kMmPerM);
-    m_site->setText(f.testSite);
+    show(m_site, "test_site", f.testSite);
     m_time->setDateTime(f.testTime.isValid() ? f.testTime.toLocalTime() : kNoTime);
     setValueOf(m_temperature, f.ambientTempC);
     setValueOf(m_wind, f.windSpeedMps);
@@ -377,7 +384,7 @@ void InspectionFormWidget::setForm(const core::InspectionForm &f)
     setValueOf(m_laneWidth, f.laneWidthM);
     m_preset->setCurrentIndex(std::max(0, m_preset->findData(f.presetId)));
     m_brakeSystem->setCurrentIndex(std::max(0, m_brakeSystem->findData(f.brakeSystem)));
-    m_operator->setText(f.operatorName);
+    show(m_operator, "operator", f.operatorName);
     setValueOf(m_transverse, f.transverseSlope, 100.0);
     m_antennaForward->setValue(f.antennaForwardM);
     m_antennaLeft->setValue(f.antennaLeftM);

@@ -127,6 +127,14 @@ private slots:
         auto *model = qobject_cast<QLineEdit *>(w.heavyVehicleForm()->editor(QStringLiteral("model")));
         QVERIFY(model);
         QCOMPARE(model->maxLength(), 500);
+        // A longer plate an earlier BrakeLab archived is shown whole, not cut, and the limit
+        // comes back with the next form.
+        InspectionForm old;
+        old.plate = QString(24, u'B');
+        w.setForm(old);
+        QCOMPARE(w.form().plate, QString(24, u'B'));
+        w.setForm(InspectionForm {});
+        QCOMPARE(w.plateEdit()->maxLength(), 20);
     }
 
     void labelsFollowTheLanguage_data()
