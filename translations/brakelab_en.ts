@@ -2948,10 +2948,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>%1 is not UTF-8 text (at byte %2).</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2961,6 +2957,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text without NUL characters (at byte %2).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

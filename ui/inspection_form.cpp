@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/inspection_form.h"
+#include "core/report/text_limits.h"
 
 #include "ui/heavy_vehicle_form.h"
 #include "ui/labels.h"
@@ -18,6 +19,7 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace brakelab::ui {
@@ -82,10 +84,16 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     layout->addWidget(m_conditionsBox);
     layout->addWidget(m_limitsBox);
 
+    // The limits of the archive and of META.json (docs/archive.md, "Limits").
+    auto limit = [](QLineEdit *e, const char *key) {
+        e->setMaxLength(core::textFieldLimit(QLatin1StringView(key)));
+    };
     m_plate = new QLineEdit(this);
+    limit(m_plate, "plate");
     m_vin = new QLineEdit(this);
-    m_vin->setMaxLength(17);
+    limit(m_vin, "vin");
     m_makeModel = new QLineEdit(this);
+    limit(m_makeModel, "make_model");
     m_transmission = new QComboBox(this);
     for (const char *k : {"", "manual", "automatic", "other"})
         m_transmission->addItem(QString(), QString::fromLatin1(k));
@@ -104,6 +112,7 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
         m_vehicleForm->addRow(new QLabel(this), w);
 
     m_site = new QLineEdit(this);
+    limit(m_site, "test_site");
     m_time = new QDateTimeEdit(this);
     m_time->setCalendarPopup(true);
     m_time->setMinimumDateTime(kNoTime);
@@ -151,6 +160,7 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
     for (const char *k : {"", "hydraulic", "air", "articulated"})
         m_brakeSystem->addItem(QString(), QString::fromLatin1(k));
     m_operator = new QLineEdit(this);
+    limit(m_operator, "operator");
     for (QWidget *w : {static_cast<QWidget *>(m_preset), static_cast<QWidget *>(m_brakeSystem),
                        static_cast<QWidget *>(m_operator)})
         m_limitsForm->addRow(new QLabel(this), w);
@@ -353,13 +363,19 @@ core::InspectionForm InspectionFormWidget::form() const
 void InspectionFormWidget::setForm(const core::InspectionForm &f)
 {
     m_loading = true;
-    m_plate->setText(f.plate);
-    m_vin->setText(f.vin);
-    m_makeModel->setText(f.makeModel);
+    // A text the form is given is shown whole: a test an earlier BrakeLab archived may hold a
+    // longer one (the limit then stops further typing, and a save names the field).
+    auto show = [](QLineEdit *e, const char *key, const QString &text) {
+        e->setMaxLength(std::max<int>(core::textFieldLimit(QLatin1StringView(key)), int(text.size())));
+        e->setText(text);
+    };
+    show(m_plate, "plate", f.plate);
+    show(m_vin, "vin", f.vin);
+    show(m_makeModel, "make_model", f.makeModel);
     m_transmission->setCurrentIndex(std::max(0, m_transmission->findData(f.transmission)));
     setValueOf(m_length, f.vehicleLengthM, kMmPerM);
     setValueOf(m_width, f.vehicleWidthM, kMmPerM);
-    m_site->setText(f.testSite);
+    show(m_site, "test_site", f.testSite);
     m_time->setDateTime(f.testTime.isValid() ? f.testTime.toLocalTime() : kNoTime);
     setValueOf(m_temperature, f.ambientTempC);
     setValueOf(m_wind, f.windSpeedMps);
@@ -368,7 +384,7 @@ void InspectionFormWidget::setForm(const core::InspectionForm &f)
     setValueOf(m_laneWidth, f.laneWidthM);
     m_preset->setCurrentIndex(std::max(0, m_preset->findData(f.presetId)));
     m_brakeSystem->setCurrentIndex(std::max(0, m_brakeSystem->findData(f.brakeSystem)));
-    m_operator->setText(f.operatorName);
+    show(m_operator, "operator", f.operatorName);
     setValueOf(m_transverse, f.transverseSlope, 100.0);
     m_antennaForward->setValue(f.antennaForwardM);
     m_antennaLeft->setValue(f.antennaLeftM);
