@@ -1149,31 +1149,145 @@ namespace {
 
 } // namespace
 
+namespace {
+    /// A new passphrase: $`variable`, else asked twice on the terminal (the two must agree),
+    /// at least StationKey::kMinPassphraseChars characters. None, message written, otherwise.
+    std::optional<QByteArray> newPassphrase(const char *variable, const QString &what)
+    {
+        const bool fromVariable = qEnvironmentVariableIsSet(variable);
+        std::optional<QByteArray> first = passphrase(
+            variable, QStringLiteral("New passphrase of %1 (at least %2 characters): ")
+                          .arg(what)
+                          .arg(archive::StationKey::kMinPassphraseChars));
+        if (!first) {
+            err(QStringLiteral("brakelab-cli keygen: the passphrase is asked on a terminal, and "
+                               "standard input is none: set %1 (docs/archive.md, \"The station "
+                               "key at rest\")")
+                    .arg(QLatin1String(variable)));
+            return std::nullopt;
+        }
+        std::optional<QByteArray> second = fromVariable
+            ? first
+            : passphrase(variable, QStringLiteral("The same passphrase again: "));
+        auto problem = archive::StationKey::checkNewPassphrase(*first, second.value_or(QByteArray()));
+        if (second && second != first)
+            wipe(*second);
+        if (problem) {
+            wipe(*first);
+            err(QStringLiteral("brakelab-cli keygen: ") + problem->detail);
+            return std::nullopt;
+        }
+        return first;
+    }
+} // namespace
+
 int keygenCommand(const QStringList &args)
 {
     QCommandLineParser p;
     p.setApplicationDescription(QStringLiteral(
         "Make the station's Ed25519 key pair: KEYFILE (readable by its owner only; BrakeLab "
-        "refuses it otherwise) and KEYFILE.pub. With the key configured (--key, "
+        "refuses it otherwise) and KEYFILE.pub. The secret key is stored encrypted under a "
+        "passphrase (Argon2id, asked twice on the terminal, or $BRAKELAB_KEY_PASSPHRASE); every "
+        "use asks for it once, or takes the variable. With the key configured (--key, "
         "$BRAKELAB_STATION_KEY or Preferences), every archived test is signed; archive verify "
-        "names the signer by the key's fingerprint, which this prints."));
+        "names the signer by the key's fingerprint, which this prints.\n"
+        "--protect KEYFILE encrypts a key file of the earlier, unencrypted kind; "
+        "--change-passphrase KEYFILE asks for the current passphrase ($BRAKELAB_KEY_PASSPHRASE) "
+        "and the new one ($BRAKELAB_KEY_NEW_PASSPHRASE)."));
     p.addHelpOption();
     p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
         QStringLiteral("The key file to write (never overwritten)."), QStringLiteral("KEYFILE") });
+    p.addOption({ QStringLiteral("protect"),
+        QStringLiteral("Encrypt the unencrypted key file KEYFILE under a new passphrase."),
+        QStringLiteral("KEYFILE") });
+    p.addOption({ QStringLiteral("change-passphrase"),
+        QStringLiteral("Give the protected key file KEYFILE a new passphrase."),
+        QStringLiteral("KEYFILE") });
     int code = kExitOk;
     if (!parseOrFail(p, args, code))
         return code;
-    if (!p.isSet(QStringLiteral("output")) || !p.positionalArguments().isEmpty()) {
-        err(QStringLiteral("brakelab-cli keygen: -o KEYFILE expected"));
+    const int modes = int(p.isSet(QStringLiteral("output"))) + int(p.isSet(QStringLiteral("protect")))
+        + int(p.isSet(QStringLiteral("change-passphrase")));
+    if (modes != 1 || !p.positionalArguments().isEmpty()) {
+        err(QStringLiteral("brakelab-cli keygen: -o KEYFILE, --protect KEYFILE or "
+                           "--change-passphrase KEYFILE expected"));
         return kExitUsage;
     }
+    if (p.isSet(QStringLiteral("protect"))) {
+        const QString path = p.value(QStringLiteral("protect"));
+        auto info = archive::StationKey::inspect(path);
+        if (!info)
+            return archiveFailure(info.error());
+        if (info->isProtected)
+            return archiveFailure(archive::ArchiveError::coded(
+                ArchiveErrorCode::Conflict, core::MessageCode::StationKeyAlreadyProtected,
+                { path }));
+        std::optional<QByteArray> phrase = newPassphrase("BRAKELAB_KEY_PASSPHRASE", path);
+        if (!phrase)
+            return kExitInput;
+        auto e = archive::StationKey::protect(path, *phrase);
+        wipe(*phrase);
+        if (e)
+            return archiveFailure(*e);
+        outLine(QStringLiteral("station key %1 in %2 is protected by its passphrase now")
+                    .arg(info->fingerprint, path));
+        return kExitOk;
+    }
+    if (p.isSet(QStringLiteral("change-passphrase"))) {
+        const QString path = p.value(QStringLiteral("change-passphrase"));
+        auto info = archive::StationKey::inspect(path);
+        if (!info)
+            return archiveFailure(info.error());
+        if (!info->isProtected) {
+            err(QStringLiteral("brakelab-cli keygen: ")
+                + core::messageText(core::MessageCode::StationKeyUnprotected, { path }));
+            return kExitInput;
+        }
+        std::optional<QByteArray> old = passphrase(
+            "BRAKELAB_KEY_PASSPHRASE",
+            QStringLiteral("Current passphrase of %1: ").arg(path));
+        if (!old)
+            return archiveFailure(archive::ArchiveError::coded(
+                ArchiveErrorCode::PasswordNeeded, core::MessageCode::StationKeyPassphraseNeeded,
+                { path }));
+        // The current one first: a wrong one is told before a new one is typed twice.
+        if (auto check = archive::StationKey::load(path, *old); !check) {
+            wipe(*old);
+            return archiveFailure(check.error());
+        }
+        std::optional<QByteArray> phrase = newPassphrase("BRAKELAB_KEY_NEW_PASSPHRASE", path);
+        if (!phrase) {
+            wipe(*old);
+            return kExitInput;
+        }
+        auto e = archive::StationKey::changePassphrase(path, *old, *phrase);
+        wipe(*old);
+        wipe(*phrase);
+        if (e)
+            return archiveFailure(*e);
+        outLine(QStringLiteral("station key %1 in %2 has its new passphrase")
+                    .arg(info->fingerprint, path));
+        return kExitOk;
+    }
+    const QString path = p.value(QStringLiteral("output"));
+    if (QFileInfo::exists(path))
+        return archiveFailure(archive::ArchiveError::coded(
+            ArchiveErrorCode::Conflict, core::MessageCode::StationKeyExists, { path }));
+    std::optional<QByteArray> phrase = newPassphrase("BRAKELAB_KEY_PASSPHRASE", path);
+    if (!phrase)
+        return kExitInput;
     auto key = archive::StationKey::generate();
-    if (!key)
+    if (!key) {
+        wipe(*phrase);
         return archiveFailure(key.error());
-    if (auto e = key->save(p.value(QStringLiteral("output"))))
+    }
+    auto e = key->save(path, *phrase);
+    wipe(*phrase);
+    if (e)
         return archiveFailure(*e);
-    outLine(QStringLiteral("station key %1 written to %2 (public key: %2.pub)")
-                .arg(key->fingerprint(), p.value(QStringLiteral("output"))));
+    outLine(QStringLiteral("station key %1 written to %2 (public key: %2.pub), protected by its "
+                           "passphrase")
+                .arg(key->fingerprint(), path));
     return kExitOk;
 }
 

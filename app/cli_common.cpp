@@ -9,6 +9,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+
+#include <termios.h>
+#include <unistd.h>
 
 namespace brakelab::app::cli {
 
@@ -379,6 +383,47 @@ void addStationKeyOption(QCommandLineParser &p)
                  QStringLiteral("KEYFILE")});
 }
 
+void wipe(QByteArray &bytes)
+{
+    volatile char *p = bytes.data();
+    for (qsizetype i = 0; i < bytes.size(); ++i)
+        p[i] = 0;
+    bytes.clear();
+}
+
+std::optional<QByteArray> passphrase(const char *variable, const QString &prompt)
+{
+    if (qEnvironmentVariableIsSet(variable))
+        return qgetenv(variable);
+    if (!::isatty(STDIN_FILENO))
+        return std::nullopt;
+    std::fputs(qPrintable(prompt), stderr);
+    std::fflush(stderr);
+    // Not echoed (termios), as ssh-keygen does; the terminal's settings come back afterwards.
+    termios saved {};
+    const bool quiet = ::tcgetattr(STDIN_FILENO, &saved) == 0;
+    if (quiet) {
+        termios t = saved;
+        t.c_lflag &= ~tcflag_t(ECHO);
+        t.c_lflag |= ECHONL;
+        ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &t);
+    }
+    char buf[1024];
+    const bool got = std::fgets(buf, sizeof buf, stdin) != nullptr;
+    if (quiet)
+        ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &saved);
+    if (!got)
+        return std::nullopt;
+    size_t n = std::strlen(buf);
+    while (n > 0 && (buf[n - 1] == '\n' || buf[n - 1] == '\r'))
+        --n;
+    QByteArray phrase(buf, qsizetype(n));
+    volatile char *v = buf;
+    for (size_t i = 0; i < sizeof buf; ++i)
+        v[i] = 0;
+    return phrase;
+}
+
 bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationKey> &key,
                     int &exitCode)
 {
@@ -390,13 +435,56 @@ bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationK
         path = archive::ArchiveLocation::desktopKeySetting();
     if (path.isEmpty())
         return true;
-    auto k = archive::StationKey::load(path);
-    if (!k) {
-        err(QStringLiteral("brakelab-cli: station key: ") + k.error().detail);
-        exitCode = 3;
-        return false;
+    // Once per process: the key opened first serves every later use.
+    static std::optional<std::pair<QString, archive::StationKey>> unlocked;
+    if (unlocked && unlocked->first == path) {
+        key = unlocked->second;
+        return true;
     }
-    key = *k;
+    auto fail = [&](const archive::ArchiveError &e) {
+        err(QStringLiteral("brakelab-cli: station key: ") + e.detail);
+        exitCode = kExitInput;
+        return false;
+    };
+    auto info = archive::StationKey::inspect(path);
+    if (!info)
+        return fail(info.error());
+    std::optional<archive::StationKey> k;
+    if (!info->isProtected) {
+        auto plain = archive::StationKey::load(path);
+        if (!plain)
+            return fail(plain.error());
+        k = *plain;
+        static bool told = false;
+        if (!told)
+            err(QStringLiteral("brakelab-cli: notice: ")
+                + core::messageText(core::MessageCode::StationKeyUnprotected, { path }));
+        told = true;
+    } else {
+        // From the variable one try; on a terminal three, as ssh does.
+        const bool fromVariable = qEnvironmentVariableIsSet("BRAKELAB_KEY_PASSPHRASE");
+        for (int attempt = 0; attempt < (fromVariable ? 1 : 3) && !k; ++attempt) {
+            std::optional<QByteArray> phrase = passphrase(
+                "BRAKELAB_KEY_PASSPHRASE",
+                QStringLiteral("Passphrase of the station key %1 (%2): ")
+                    .arg(path, info->fingerprint));
+            if (!phrase)
+                return fail(archive::ArchiveError::coded(
+                    archive::ArchiveErrorCode::PasswordNeeded,
+                    core::MessageCode::StationKeyPassphraseNeeded, { path }));
+            auto opened = archive::StationKey::load(path, *phrase);
+            wipe(*phrase);
+            if (opened)
+                k = *opened;
+            else if (opened.error().message != core::MessageCode::StationKeyWrongPassphrase
+                     || fromVariable || attempt == 2)
+                return fail(opened.error());
+            else
+                err(QStringLiteral("brakelab-cli: ") + opened.error().detail);
+        }
+    }
+    unlocked.emplace(path, *k);
+    key = k;
     return true;
 }
 

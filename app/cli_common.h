@@ -79,9 +79,20 @@ bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &op
 /// --key KEYFILE: the station key that seals records and archived tests.
 void addStationKeyOption(QCommandLineParser &p);
 /// The key of --key, else $BRAKELAB_STATION_KEY, else the desktop application's Preferences;
-/// none when all three are empty. False (message written, exit code 3) when the file given cannot
-/// be used: a record is never left unsealed because its key file was unreadable.
+/// none when all three are empty. A protected key (docs/archive.md, "The station key at rest")
+/// takes $BRAKELAB_KEY_PASSPHRASE, else asks for its passphrase on the terminal, once per process
+/// (the key stays unlocked for the rest of it). A key of the earlier, unencrypted kind is used and
+/// a notice on standard error says, once, to protect it. False (message written, exit code 3)
+/// when the file given cannot be used, or its passphrase is missing or wrong: a record is never
+/// left unsealed because its key could not be opened.
 bool readStationKey(const QCommandLineParser &p, std::optional<archive::StationKey> &key,
                     int &exitCode);
+
+/// A passphrase: the value of the environment variable `variable` when it is set, else asked on
+/// the terminal with `prompt` (standard error), not echoed. None when it is not set and standard
+/// input is no terminal.
+std::optional<QByteArray> passphrase(const char *variable, const QString &prompt);
+/// Overwrites the bytes of a passphrase before they are released.
+void wipe(QByteArray &bytes);
 
 } // namespace brakelab::app::cli

@@ -543,12 +543,13 @@ private slots:
         const QString path = m_tmp.filePath(QStringLiteral("station.key"));
         auto k = StationKey::generate();
         QVERIFY(k);
-        QVERIFY(!k->save(path));
+        const QByteArray phrase = "owner only, eight+";
+        QVERIFY(!k->save(path, phrase, KeyDerivationLimits::leastForTests()));
         QCOMPARE(QFileInfo(path).permissions() & (QFileDevice::ReadGroup | QFileDevice::ReadOther),
                  QFileDevice::Permissions());
-        auto again = k->save(path);
+        auto again = k->save(path, phrase, KeyDerivationLimits::leastForTests());
         QVERIFY(again); // never overwritten
-        auto loaded = StationKey::load(path);
+        auto loaded = StationKey::load(path, phrase);
         QVERIFY2(loaded, loaded ? "" : qPrintable(loaded.error().detail));
         QCOMPARE(loaded->fingerprint(), k->fingerprint());
         QVERIFY(k->fingerprint().startsWith(QLatin1String("SHA256:")));
@@ -558,7 +559,7 @@ private slots:
         QVERIFY(StationKey::verify(k->publicKey(), "abc", sig));
         QVERIFY(!StationKey::verify(k->publicKey(), "abd", sig));
         QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadGroup);
-        auto open = StationKey::load(path);
+        auto open = StationKey::load(path, phrase);
         QVERIFY(!open);
         QCOMPARE(open.error().code, ArchiveErrorCode::PermissionDenied);
         QVERIFY(open.error().detail.contains(QLatin1String("chmod 600")));
