@@ -95,17 +95,6 @@ namespace {
         return kExitInput;
     }
 
-    /// Loads the station key of --key, $BRAKELAB_STATION_KEY or Preferences into the archive.
-    bool applyKey(const QCommandLineParser &p, Archive &a, int &code)
-    {
-        std::optional<archive::StationKey> key;
-        if (!readStationKey(p, key, code))
-            return false;
-        if (key)
-            a.setSigningKey(*key);
-        return true;
-    }
-
     /// Opens for writing (created when missing).
     std::unique_ptr<Archive> openForWriting(const QCommandLineParser &p, int &code)
     {
@@ -115,6 +104,19 @@ namespace {
             return nullptr;
         }
         return std::move(*a);
+    }
+
+    /// The station key first (its passphrase; nothing is created when it cannot be opened), then
+    /// the archive opened for writing with it.
+    std::unique_ptr<Archive> openForSigning(const QCommandLineParser &p, int &code)
+    {
+        std::optional<archive::StationKey> key;
+        if (!readStationKey(p, key, code))
+            return nullptr;
+        std::unique_ptr<Archive> a = openForWriting(p, code);
+        if (a && key)
+            a->setSigningKey(*key);
+        return a;
     }
 
     /// Opens an existing archive, read-only when it cannot be written.
@@ -377,8 +379,8 @@ namespace {
         if (!applyEvaluationOptions(p, session, meta, format, code))
             return code;
         // The archive is opened first: a read-only or full archive is reported before the work.
-        std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a || !applyKey(p, *a, code))
+        std::unique_ptr<Archive> a = openForSigning(p, code);
+        if (!a)
             return code;
         // register from the archive when --instruments is not given: its instruments in service
         // name the run's receiver and pedal device for the checks (ISO/IEC 17025 6.4).
@@ -719,8 +721,8 @@ namespace {
                     .arg(p.value(QStringLiteral("meta")), check.error().toString()));
             return kExitInput;
         }
-        std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a || !applyKey(p, *a, code))
+        std::unique_ptr<Archive> a = openForSigning(p, code);
+        if (!a)
             return code;
         auto v = a->version(id);
         if (!v)
@@ -906,8 +908,8 @@ namespace {
             err(QStringLiteral("brakelab-cli archive void: --reason TEXT expected"));
             return kExitUsage;
         }
-        std::unique_ptr<Archive> a = openForWriting(p, code);
-        if (!a || !applyKey(p, *a, code))
+        std::unique_ptr<Archive> a = openForSigning(p, code);
+        if (!a)
             return code;
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
                                                                 : a->login();

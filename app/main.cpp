@@ -8,6 +8,8 @@
 #include "ui/app_settings.h"
 #include "ui/archive/archive_actions.h"
 #include "ui/archive/archive_window.h"
+#include "ui/archive/passphrase_dialog.h"
+#include "ui/archive/station_key_store.h"
 #include "ui/fonts.h"
 #include "ui/language.h"
 #include "ui/main_window.h"
@@ -17,6 +19,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QPixmap>
+#include <QStatusBar>
 #include <QTimer>
 
 #include <cstdio>
@@ -78,9 +81,20 @@ int main(int argc, char *argv[])
             window.openFiles(files);
         if (parser.isSet(archiveOpt))
             window.archiveActions()->showArchive();
-        // An unclosed journal in the recording folder (crash, power loss): offer to recover it.
-        QTimer::singleShot(0, &window, [&window] { window.offerJournalRecovery(); });
-        return app.exec();
+        // The station key's passphrase, once after the start (docs/archive.md, "The station key
+        // at rest"); the unlocked key lives in memory only and is wiped at quit.
+        QObject::connect(&app, &QCoreApplication::aboutToQuit, [] { StationKeyStore::forget(); });
+        QTimer::singleShot(0, &window, [&window] {
+            PassphraseDialog::askIfLocked(&window, [&window](const QString &notice) {
+                window.statusBar()->showMessage(notice, 30000);
+            });
+            // An unclosed journal in the recording folder (crash, power loss): offer to recover
+            // it.
+            window.offerJournalRecovery();
+        });
+        const int code = app.exec();
+        StationKeyStore::forget();
+        return code;
     }
 
     // ---- --screenshot ----------------------------------------------------------------------

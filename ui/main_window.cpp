@@ -16,6 +16,7 @@
 #include "ui/results_view.h"
 #include "ui/run_list_model.h"
 #include "ui/settings_dialog.h"
+#include "ui/archive/passphrase_dialog.h"
 
 #include "core/formats/format_table.h"
 #include "core/formats/log_reader.h"
@@ -1191,6 +1192,11 @@ void MainWindow::actionSettings()
         && Language::resolve(m_settings.language) != Language::current())
         Language::set(Language::resolve(m_settings.language));
     applySettings();
+    // A station key chosen now, or one skipped after the start: its passphrase is asked.
+    if (isVisible())
+        PassphraseDialog::askIfLocked(this, [this](const QString &notice) {
+            statusBar()->showMessage(notice, 30000);
+        });
     // The instrument register is the station's, not the session's: the open session is judged
     // with the changed register at once (its certificates decide whether a result is issued).
     if (m_settings.instrumentRegister != old.instrumentRegister && !m_session.sources().empty()) {

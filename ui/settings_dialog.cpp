@@ -7,6 +7,7 @@
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "core/formats/receiver_profile.h"
+#include "ui/archive/passphrase_dialog.h"
 #include "ui/instruments_page.h"
 #include "ui/labels.h"
 #include "ui/language.h"
@@ -113,7 +114,26 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     form->addRow(tr("Station key file"), m_key);
     m_keyInfo = new QLabel(this);
     m_keyInfo->setWordWrap(true);
-    form->addRow(QString(), m_keyInfo);
+    // Protect a key of the earlier, unencrypted kind, or change the passphrase of a protected
+    // one (docs/archive.md, "The station key at rest").
+    m_keyPassphrase = new QPushButton(this);
+    m_keyPassphrase->setVisible(false);
+    connect(m_keyPassphrase, &QPushButton::clicked, this, [this] {
+        const QString path = m_key->text().trimmed();
+        PassphraseDialog dlg(archive::StationKey::isProtected(path)
+                                 ? PassphraseDialog::Mode::Change
+                                 : PassphraseDialog::Mode::Protect,
+                             path, this);
+        dlg.exec();
+        validate();
+    });
+    {
+        auto *row = new QHBoxLayout;
+        row->setContentsMargins(0, 0, 0, 0);
+        row->addWidget(m_keyInfo, 1);
+        row->addWidget(m_keyPassphrase, 0, Qt::AlignTop);
+        form->addRow(QString(), row);
+    }
     m_serverError = new QLabel(this);
     m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
     m_serverError->setWordWrap(true);
@@ -434,21 +454,32 @@ void SettingsDialog::validate()
     if (!m_server->text().trimmed().isEmpty() && !archive::ServerAddress::isServer(m_server->text()))
         serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
     m_serverError->setText(serverProblem);
-    // The key file: its fingerprint, or why it cannot be used (not blocking: it may be fixed).
+    // The key file: its fingerprint and whether a passphrase protects it, or why it cannot be
+    // used (not blocking: it may be fixed).
     const QString keyPath = m_key->text().trimmed();
+    m_keyPassphrase->setVisible(false);
     if (keyPath.isEmpty()) {
         m_keyInfo->clear();
-    } else if (auto k = archive::StationKey::load(keyPath)) {
-        m_keyInfo->setStyleSheet(QString());
-        m_keyInfo->setText(tr("Fingerprint %1").arg(k->fingerprint()));
+    } else if (auto k = archive::StationKey::inspect(keyPath)) {
+        m_keyInfo->setStyleSheet(k->isProtected ? QString() : QStringLiteral("color: #8a5a00;"));
+        m_keyInfo->setText(k->isProtected
+                               ? tr("Fingerprint %1. Protected by a passphrase.")
+                                     .arg(k->fingerprint)
+                               : tr("Fingerprint %1. Stored without a passphrase: whoever copies "
+                                    "the file can seal records.")
+                                     .arg(k->fingerprint));
+        m_keyPassphrase->setText(k->isProtected ? tr("Change passphrase…")
+                                                : tr("Protect with a passphrase…"));
+        m_keyPassphrase->setVisible(true);
     } else {
         m_keyInfo->setStyleSheet(QStringLiteral("color: #b00020;"));
-        m_keyInfo->setText(k.error().code == archive::ArchiveErrorCode::PermissionDenied
-                               ? tr("Other users can read this key file: make it readable by its "
-                                    "owner only (chmod 600).")
-                               : tr("This is not a station key file (make one with 'brakelab-cli "
-                                    "keygen -o FILE')."));
+        m_keyInfo->setText(Labels::message(k.error().message, k.error().args));
     }
+}
+
+QString SettingsDialog::stationKeyInfo() const
+{
+    return m_keyInfo->text();
 }
 
 AppSettings SettingsDialog::settings() const

@@ -46,6 +46,10 @@ public:
     /// Opens on the page of the instrument register.
     void showInstrumentsPage();
     InstrumentsPage *instrumentsPage() const { return m_instruments; }
+    /// The station key's row: its fingerprint and whether it is protected, or why it cannot be
+    /// used; the button that protects it or changes its passphrase (hidden when neither applies).
+    QString stationKeyInfo() const;
+    QPushButton *stationKeyPassphraseButton() const { return m_keyPassphrase; }
 
 private:
     void validate();
@@ -68,6 +72,7 @@ private:
     QDoubleSpinBox *m_noisePosition, *m_noiseUp, *m_noiseSpeed, *m_noiseHeading;
     QLabel *m_serverError = nullptr;
     QLabel *m_keyInfo = nullptr;
+    QPushButton *m_keyPassphrase = nullptr; ///< "Protect with a passphrase…" / "Change passphrase…"
     QStringList m_profiles; ///< JSON texts (AppSettings::receiverProfiles)
     QListWidget *m_profileList = nullptr;
     QLabel *m_profileError = nullptr;

@@ -647,9 +647,11 @@ private slots:
         const QString db = freshArchive();
         QTemporaryDir tmp;
         const QString keyFile = tmp.filePath(QStringLiteral("station.key"));
+        qputenv("BRAKELAB_KEY_PASSPHRASE", "laptop key passphrase");
         CliRun keygen = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), keyFile });
+        qunsetenv("BRAKELAB_KEY_PASSPHRASE");
         QVERIFY2(keygen.code == 0, qPrintable(keygen.err));
-        auto key = StationKey::load(keyFile);
+        auto key = StationKey::load(keyFile, QByteArray("laptop key passphrase"));
         QVERIFY(key);
         QVERIFY(keygen.out.contains(key->fingerprint()));
         const QString folder = tmp.filePath(QStringLiteral("laptop"));

@@ -2,6 +2,8 @@
 // The contract of `brakelab-cli archive` (docs/cli.md, docs/archive.md): the commands, their JSON
 // keys and exit codes, the runs exactly as `analyze --json` prints them, byte-identical exports,
 // where the archive is. Runs the real executable on archives in a temporary folder.
+#include "core/archive/station_key.h"
+
 #include <QCryptographicHash>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -13,6 +15,8 @@
 #include <QSqlQuery>
 #include <QTemporaryDir>
 #include <QtTest>
+
+using namespace brakelab;
 
 namespace {
 
@@ -524,6 +528,140 @@ private slots:
         r = cli({ QStringLiteral("verify"), path(QStringLiteral("void-instr.pdf")), path(QStringLiteral("one.csv")) });
         QVERIFY2(r.code == 0, (r.out + r.err).constData());
 #endif
+    }
+
+    // ---- The station key at rest (docs/archive.md) ------------------------------------------
+    void keygenProtectsTheKeyAndEveryUseAsksForIt()
+    {
+        const QString key = path(QStringLiteral("station.key"));
+        const QString keyArg = QStringLiteral("--key");
+        QProcessEnvironment env = m_env;
+        env.remove(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"));
+        env.remove(QStringLiteral("BRAKELAB_STATION_KEY"));
+        // No terminal (standard input is a pipe here) and no variable: a clear error, no file.
+        Run r = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key }, &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("BRAKELAB_KEY_PASSPHRASE") && r.err.contains("terminal"),
+                 r.err.constData());
+        QVERIFY(!QFileInfo::exists(key));
+        // Seven characters: too short.
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("seven77"));
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key }, &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("at least 8 characters"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(key));
+        // The variable: written encrypted, at the moderate limits; the fingerprint printed.
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("Teststrecke 2024"));
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key }, &env);
+        QVERIFY2(r.code == 0, r.err.constData());
+        const QString fp = QRegularExpression(QStringLiteral("SHA256(:[0-9a-f]{2}){16}"))
+                               .match(QString::fromUtf8(r.out))
+                               .captured(0);
+        QVERIFY2(!fp.isEmpty(), r.out.constData());
+        const QByteArray text = readAll(key);
+        QVERIFY(text.contains("\nformat: 2\n"));
+        QVERIFY(text.contains("\nopslimit: 3\nmemlimit: 268435456\n"));
+        QVERIFY(!text.contains("\nsecret: "));
+        QVERIFY(text.contains("\nfingerprint: " + fp.toLatin1() + '\n'));
+        QVERIFY(readAll(key + QStringLiteral(".pub")).contains(fp.toLatin1()));
+
+        // report sealed with the passphrase of the variable: the PDF carries the seal.
+        const QString sealed = path(QStringLiteral("key_sealed.pdf"));
+        QStringList report { QStringLiteral("report"), path(QStringLiteral("one.csv")),
+                             QStringLiteral("--meta"), path(QStringLiteral("meta.json")),
+                             QStringLiteral("--lang"), QStringLiteral("en"), keyArg, key,
+                             QStringLiteral("-o") };
+        report += evaluation();
+        report.insert(report.indexOf(QStringLiteral("-o")) + 1, sealed);
+        r = cli(report, &env);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(QFileInfo(sealed).size() > 1000);
+        QVERIFY2(!r.err.contains("notice"), r.err.constData()); // protected: no notice
+        r = cli({ QStringLiteral("verify"), sealed, path(QStringLiteral("one.csv")),
+                  QStringLiteral("--seal"), fp },
+                &env);
+        QVERIFY2(r.code == 0, (r.out + r.err).constData());
+
+        // A wrong passphrase: exit code 3 as for the other key errors, and no PDF at all (not an
+        // unsealed one).
+        const QString refused = path(QStringLiteral("key_refused.pdf"));
+        report.replace(report.indexOf(sealed), refused);
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("Teststrecke 2025"));
+        r = cli(report, &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("wrong passphrase for the station key " + key.toUtf8()),
+                 r.err.constData());
+        QVERIFY(!QFileInfo::exists(refused));
+        // No passphrase at all (no terminal, no variable): the same.
+        env.remove(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"));
+        r = cli(report, &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("is protected by a passphrase"), r.err.constData());
+        QVERIFY(!QFileInfo::exists(refused));
+        // archive add with the wrong one: nothing archived unsigned.
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("Teststrecke 2025"));
+        const QString keyDb = path(QStringLiteral("keyed_archive"));
+        r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"),
+                              path(QStringLiteral("one.csv")), QStringLiteral("--db"), keyDb,
+                              keyArg, key }
+                    + evaluation(),
+                &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY(!QFileInfo::exists(keyDb + QStringLiteral("/archive.sqlite")));
+
+        // --change-passphrase: the current one from BRAKELAB_KEY_PASSPHRASE, the new from
+        // BRAKELAB_KEY_NEW_PASSPHRASE; a wrong current one changes nothing.
+        env.insert(QStringLiteral("BRAKELAB_KEY_NEW_PASSPHRASE"), QStringLiteral("Bremsweg neu 1"));
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("--change-passphrase"), key }, &env);
+        QCOMPARE(r.code, 3);
+        QCOMPARE(readAll(key), text);
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("Teststrecke 2024"));
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("--change-passphrase"), key }, &env);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(readAll(key) != text);
+        auto changed = archive::StationKey::load(key, QByteArray("Bremsweg neu 1"));
+        QVERIFY2(changed, changed ? "" : qPrintable(changed.error().detail));
+        QCOMPARE(changed->fingerprint(), fp);
+        // --protect on a protected key: refused.
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("--protect"), key }, &env);
+        QCOMPARE(r.code, 3);
+        QVERIFY2(r.err.contains("is protected already"), r.err.constData());
+    }
+
+    void anEarlierKeyStillSealsAndSaysOnceToProtectIt()
+    {
+        auto k = archive::StationKey::generate();
+        QVERIFY(k);
+        const QString key = path(QStringLiteral("plain.key"));
+        QVERIFY(!k->saveUnprotected(key));
+        QProcessEnvironment env = m_env;
+        env.remove(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"));
+        const QString plainDb = path(QStringLiteral("plain_key_archive"));
+        Run r = cli(QStringList { QStringLiteral("archive"), QStringLiteral("add"),
+                                  path(QStringLiteral("one.csv")), QStringLiteral("--db"), plainDb,
+                                  QStringLiteral("--key"), key }
+                        + evaluation(),
+                    &env);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QCOMPARE(r.err.count("notice: the station key " + key.toUtf8()
+                             + " is stored without a passphrase: protect it with brakelab-cli "
+                               "keygen --protect "
+                             + key.toUtf8()),
+                 1);
+        r = cli({ QStringLiteral("archive"), QStringLiteral("verify"), QStringLiteral("--db"),
+                  plainDb },
+                &env);
+        QVERIFY2(r.code == 0 && r.out.contains(k->fingerprint().toLatin1()),
+                 (r.out + r.err).constData());
+        // --protect: encrypted under the variable's passphrase; the key stays the same.
+        env.insert(QStringLiteral("BRAKELAB_KEY_PASSPHRASE"), QStringLiteral("protect me now"));
+        r = cli({ QStringLiteral("keygen"), QStringLiteral("--protect"), key }, &env);
+        QVERIFY2(r.code == 0, r.err.constData());
+        QVERIFY(archive::StationKey::isProtected(key));
+        QVERIFY(!readAll(key).contains("\nsecret: "));
+        auto opened = archive::StationKey::load(key, QByteArray("protect me now"));
+        QVERIFY(opened);
+        QCOMPARE(opened->sign("m"), k->sign("m"));
     }
 
     void badArgumentsAndUnknownTests_data()

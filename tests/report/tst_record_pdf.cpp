@@ -662,7 +662,9 @@ void TestRecordPdf::verifyChecksTheSeal()
         f.write(R"({"plate": "鄂A·54321", "preset": "passenger-unladen", "operator": "Zhang",
                     "station": "Station 7", "reviewer": "Li"})");
     }
-    // Two station keys; keygen prints each fingerprint.
+    // Two station keys; keygen prints each fingerprint. Their passphrase comes from the
+    // variable (every use below derives its key once: libsodium's moderate limits).
+    qputenv("BRAKELAB_KEY_PASSPHRASE", "record pdf passphrase");
     QString out;
     const QString key1 = m_dir.filePath(QStringLiteral("station1.key"));
     const QString key2 = m_dir.filePath(QStringLiteral("station2.key"));
@@ -761,6 +763,7 @@ void TestRecordPdf::desktopSealsWithPreferencesKey()
     QVERIFY(addFile(s, raw));
     s.evaluate();
     const QString key = m_dir.filePath(QStringLiteral("gui.key"));
+    qputenv("BRAKELAB_KEY_PASSPHRASE", "record pdf passphrase");
     QString out;
     QCOMPARE(cli({ QStringLiteral("keygen"), QStringLiteral("-o"), key }, &out), 0);
     const QString fp

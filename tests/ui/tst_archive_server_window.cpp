@@ -171,7 +171,7 @@ private slots:
     {
         const QString keyFile = m_tmp.filePath(QStringLiteral("station.key"));
         auto key = StationKey::generate();
-        QVERIFY(key && !key->save(keyFile));
+        QVERIFY(key && !key->saveUnprotected(keyFile));
         QSettings().setValue(ArchiveLocation::keySettingsKey(), keyFile);
         const QString folder = m_tmp.filePath(QStringLiteral("signed"));
         ArchiveWorker worker;

@@ -4,6 +4,7 @@
 #include "core/archive/archive_location.h"
 #include "core/archive/server_address.h"
 #include "core/archive/station_key.h"
+#include "ui/archive/station_key_store.h"
 
 #include <QHash>
 #include <QInputDialog>
@@ -33,7 +34,9 @@ public:
             // be used stops the saves (never silently unsigned).
             const QString keyPath = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString();
             if (a && !keyPath.trimmed().isEmpty()) {
-                auto key = archive::StationKey::load(keyPath.trimmed());
+                // The key unlocked after the start (a protected one is never read here
+                // without its passphrase: a locked key stops the saves as an unusable one does).
+                auto key = StationKeyStore::forSealing(keyPath.trimmed());
                 if (key)
                     (*a)->setSigningKey(*key);
                 else

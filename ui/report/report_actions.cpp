@@ -2,6 +2,8 @@
 #include "ui/report/report_actions.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/station_key.h"
+#include "ui/archive/station_key_store.h"
+#include "ui/labels.h"
 
 #include "ui/language.h"
 #include "ui/report/record_painter.h"
@@ -102,38 +104,21 @@ void ReportActions::retranslate()
     m_station->setText(tr("Station and reviewer…"));
 }
 
-/// Why a station key cannot be used, in words (the core's detail is English).
-static QString stationKeyProblem(const archive::ArchiveError &e)
-{
-    switch (e.code) {
-    case archive::ArchiveErrorCode::NotFound:
-        return QCoreApplication::translate("ReportActions", "the file does not exist.");
-    case archive::ArchiveErrorCode::PermissionDenied:
-        return QCoreApplication::translate("ReportActions",
-                                           "it belongs to another user, or other users can read "
-                                           "or change it; it must be readable by its owner only.");
-    case archive::ArchiveErrorCode::InvalidInput:
-        return QCoreApplication::translate("ReportActions",
-                                           "it is not a BrakeLab station key, or it is damaged.");
-    default:
-        break;
-    }
-    return QCoreApplication::translate("ReportActions", "it cannot be read.");
-}
-
 bool sealWithStationKey(core::InspectionRecord &record, QString *why)
 {
     const QString path
         = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString().trimmed();
     if (path.isEmpty())
         return true;
-    auto key = archive::StationKey::load(path);
+    // The key unlocked after the start (docs/archive.md, "The station key at rest"): a locked,
+    // unreadable or wrongly unlocked key issues nothing, never an unsealed record.
+    auto key = StationKeyStore::forSealing(path);
     if (!key) {
         if (why)
             *why = QCoreApplication::translate("ReportActions",
                                                "The station key %1 cannot be used to seal the "
                                                "record: %2 Fix or clear it in Preferences.")
-                       .arg(path, stationKeyProblem(key.error()));
+                       .arg(path, Labels::message(key.error().message, key.error().args));
         return false;
     }
     archive::sealRecord(record, *key);
