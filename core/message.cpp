@@ -446,7 +446,8 @@ QString messageText(MessageCode code, const QStringList &a)
                               "keygen -o FILE)")
             .arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
-        return QStringLiteral("the station key %1 is damaged: its two halves do not match")
+        return QStringLiteral("the station key %1 is damaged: its parts do not match (restore "
+                              "it from its backup)")
             .arg(arg(a, 0));
     case MessageCode::StationKeyPassphraseNeeded:
         return QStringLiteral("the station key %1 is protected by a passphrase: enter it when "

@@ -825,9 +825,13 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
     case MessageCode::StationKeyNotAKey:
         return tr("%1 is not a BrakeLab station key.").arg(arg(a, 0));
     case MessageCode::StationKeyDamaged:
-        return tr("The station key %1 is damaged: its two halves do not match.").arg(arg(a, 0));
+        return tr("The station key %1 is damaged: its parts do not match. Restore it from its "
+                  "backup.")
+            .arg(arg(a, 0));
     case MessageCode::StationKeyPassphraseNeeded:
-        return tr("The station key %1 is protected by a passphrase: enter it.").arg(arg(a, 0));
+        return tr("The station key %1 is protected by a passphrase, and it has not been "
+                  "entered: BrakeLab asks for it after the start and after Preferences.")
+            .arg(arg(a, 0));
     case MessageCode::StationKeyWrongPassphrase:
         return tr("Wrong passphrase for the station key %1.").arg(arg(a, 0));
     case MessageCode::StationKeyUnprotected:

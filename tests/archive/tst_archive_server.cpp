@@ -647,9 +647,9 @@ private slots:
         const QString db = freshArchive();
         QTemporaryDir tmp;
         const QString keyFile = tmp.filePath(QStringLiteral("station.key"));
+        // The key's passphrase for keygen and every later use of the key by brakelab-cli.
         qputenv("BRAKELAB_KEY_PASSPHRASE", "laptop key passphrase");
         CliRun keygen = cli({ QStringLiteral("keygen"), QStringLiteral("-o"), keyFile });
-        qunsetenv("BRAKELAB_KEY_PASSPHRASE");
         QVERIFY2(keygen.code == 0, qPrintable(keygen.err));
         auto key = StationKey::load(keyFile, QByteArray("laptop key passphrase"));
         QVERIFY(key);

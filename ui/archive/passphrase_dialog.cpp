@@ -13,6 +13,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QSettings>
+#include <QShowEvent>
 #include <QVBoxLayout>
 
 namespace brakelab::ui {
@@ -44,8 +45,9 @@ PassphraseDialog::PassphraseDialog(Mode mode, const QString &keyPath, QWidget *p
     const auto info = archive::StationKey::inspect(keyPath);
     const QString fingerprint = info ? info->fingerprint : QString();
     auto *layout = new QVBoxLayout(this);
-    auto *intro = new QLabel(this);
+    auto *intro = m_intro = new QLabel(this);
     intro->setWordWrap(true);
+    intro->setMinimumWidth(480);
     intro->setTextFormat(Qt::PlainText);
     auto *form = new QFormLayout;
     auto *buttons = new QDialogButtonBox(this);
@@ -121,6 +123,23 @@ void PassphraseDialog::setReason(const QString &reason)
 {
     m_reason->setText(reason);
     m_reason->setVisible(!reason.isEmpty());
+    if (isVisible())
+        fitHeights();
+}
+
+void PassphraseDialog::showEvent(QShowEvent *event)
+{
+    QDialog::showEvent(event);
+    fitHeights();
+}
+
+void PassphraseDialog::fitHeights()
+{
+    layout()->activate();
+    for (QLabel *l : { m_intro, m_reason })
+        if (l->isVisible())
+            l->setMinimumHeight(l->heightForWidth(l->width()));
+    adjustSize();
 }
 
 QString PassphraseDialog::reason() const

@@ -51,14 +51,19 @@ public:
     /// be protected. Nothing is asked when no key is configured.
     static void askIfLocked(QWidget *parent, const std::function<void(const QString &)> &notice);
 
+protected:
+    void showEvent(QShowEvent *event) override;
+
 private:
     void clearFields();
+    /// The word-wrapped texts as high as their width needs (a dialog does not grow for them).
+    void fitHeights();
 
     Mode m_mode;
     QString m_path;
     archive::KeyDerivationLimits m_limits = archive::KeyDerivationLimits::moderate();
     QLineEdit *m_current = nullptr, *m_new = nullptr, *m_repeat = nullptr;
-    QLabel *m_reason = nullptr;
+    QLabel *m_intro = nullptr, *m_reason = nullptr;
     QPushButton *m_ok = nullptr, *m_skip = nullptr;
 };
 
