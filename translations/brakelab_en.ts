@@ -75,22 +75,6 @@
 <context>
     <name>ReportActions</name>
     <message>
-        <source>the file does not exist.</source>
-        <translation>the file does not exist.</translation>
-    </message>
-    <message>
-        <source>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</source>
-        <translation>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</translation>
-    </message>
-    <message>
-        <source>it is not a BrakeLab station key, or it is damaged.</source>
-        <translation>it is not a BrakeLab station key, or it is damaged.</translation>
-    </message>
-    <message>
-        <source>it cannot be read.</source>
-        <translation>it cannot be read.</translation>
-    </message>
-    <message>
         <source>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</source>
         <translation>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</translation>
     </message>
@@ -2339,10 +2323,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 is not a BrakeLab station key.</translation>
     </message>
     <message>
-        <source>The station key %1 is damaged: its two halves do not match.</source>
-        <translation>The station key %1 is damaged: its two halves do not match.</translation>
-    </message>
-    <message>
         <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
         <translation>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</translation>
     </message>
@@ -2866,6 +2846,86 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>%1 not recorded: %2</source>
         <translation>%1 not recorded: %2</translation>
+    </message>
+    <message>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences &gt; Archive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate file %2 (%1) cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The client key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is for another host name than %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate has expired or is not yet valid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 refused the client certificate of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences &gt; Archive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is damaged: its parts do not match. Restore it from its backup.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase, and it has not been entered: BrakeLab asks for it after the start and after Preferences.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrong passphrase for the station key %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is stored without a passphrase: whoever copies the file can seal records. Protect it with a passphrase.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passphrases differ.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The passphrase must have at least %1 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text (at byte %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3608,6 +3668,71 @@ It is open for review. Every record printed or exported from this session is mar
             <numerusform>%n message from reading the logs, listed at the end of the results</numerusform>
             <numerusform>%n messages from reading the logs, listed at the end of the results</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::PassphraseDialog</name>
+    <message>
+        <source>Station key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 (fingerprint %2) seals the records and the archived tests of this computer. Enter its passphrase: BrakeLab keeps the unlocked key in memory only, until it quits.
+
+Skip: no record is sealed, and so none is issued, until the passphrase is entered (after Preferences, or at the next start).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Passphrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protect the station key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 (fingerprint %2) is stored without a passphrase: whoever copies the file can seal records. Choose a passphrase of at least %3 characters; BrakeLab asks for it once after each start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change the passphrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Enter the current passphrase of the station key %1 (fingerprint %2), then the new one twice (at least %3 characters).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current passphrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>New passphrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Repeat the new passphrase</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation type="unfinished">Cancel</translation>
     </message>
 </context>
 <context>
@@ -4376,18 +4501,6 @@ It is open for review. Every record printed or exported from this session is mar
         <translation>Station key file</translation>
     </message>
     <message>
-        <source>Fingerprint %1</source>
-        <translation>Fingerprint %1</translation>
-    </message>
-    <message>
-        <source>Other users can read this key file: make it readable by its owner only (chmod 600).</source>
-        <translation>Other users can read this key file: make it readable by its owner only (chmod 600).</translation>
-    </message>
-    <message>
-        <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
-        <translation>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</translation>
-    </message>
-    <message>
         <source>System (%1)</source>
         <translation>System (%1)</translation>
     </message>
@@ -4446,6 +4559,22 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>Instruments</source>
         <translation>Instruments</translation>
+    </message>
+    <message>
+        <source>Fingerprint %1. Protected by a passphrase.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Fingerprint %1. Stored without a passphrase: whoever copies the file can seal records.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Change passphrase…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Protect with a passphrase…</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>

@@ -75,22 +75,6 @@
 <context>
     <name>ReportActions</name>
     <message>
-        <source>the file does not exist.</source>
-        <translation>该文件不存在。</translation>
-    </message>
-    <message>
-        <source>it belongs to another user, or other users can read or change it; it must be readable by its owner only.</source>
-        <translation>它属于其他用户，或其他用户可以读取或修改它；它必须只能由其所有者读取。</translation>
-    </message>
-    <message>
-        <source>it is not a BrakeLab station key, or it is damaged.</source>
-        <translation>它不是 BrakeLab 本站密钥，或已损坏。</translation>
-    </message>
-    <message>
-        <source>it cannot be read.</source>
-        <translation>无法读取它。</translation>
-    </message>
-    <message>
         <source>The station key %1 cannot be used to seal the record: %2 Fix or clear it in Preferences.</source>
         <translation>无法使用本站密钥 %1 为记录加盖电子印章：%2请在“首选项”中修正或清除该密钥文件。</translation>
     </message>
@@ -2330,10 +2314,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 不是 BrakeLab 本站密钥。</translation>
     </message>
     <message>
-        <source>The station key %1 is damaged: its two halves do not match.</source>
-        <translation>本站密钥 %1 已损坏：其两部分不一致。</translation>
-    </message>
-    <message>
         <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
         <translation>没有车速：%1 个带时间的测量点中，%2 个有位置，但只有 %3 个有对地速度。评价制动过程需要每个测量点都有接收机测得的车速。BrakeLab 仍可将这些位置转换为制动过程 CSV（brakelab-cli convert）。</translation>
     </message>
@@ -2857,6 +2837,86 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>%1 not recorded: %2</source>
         <translation>%1未记录：%2</translation>
+    </message>
+    <message>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences &gt; Archive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate file %2 (%1) cannot be read.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The client key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is for another host name than %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate has expired or is not yet valid.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 refused the client certificate of %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences &gt; Archive.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is damaged: its parts do not match. Restore it from its backup.</source>
+        <translation>本站密钥 %1 已损坏：其各部分互不相符。请从备份中恢复。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase, and it has not been entered: BrakeLab asks for it after the start and after Preferences.</source>
+        <translation>本站密钥 %1 受口令保护，但尚未输入口令：BrakeLab 在启动后以及关闭“首选项”后会询问口令。</translation>
+    </message>
+    <message>
+        <source>Wrong passphrase for the station key %1.</source>
+        <translation>本站密钥 %1 的口令错误。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is stored without a passphrase: whoever copies the file can seal records. Protect it with a passphrase.</source>
+        <translation>本站密钥 %1 未用口令保护：任何复制该文件的人都能为记录加盖电子印章。请为其设置口令。</translation>
+    </message>
+    <message>
+        <source>The two passphrases differ.</source>
+        <translation>两次输入的口令不一致。</translation>
+    </message>
+    <message>
+        <source>The passphrase must have at least %1 characters.</source>
+        <translation>口令至少需要 %1 个字符。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase already.</source>
+        <translation>本站密钥 %1 已受口令保护。</translation>
+    </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text (at byte %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -3594,6 +3654,73 @@ It is open for review. Every record printed or exported from this session is mar
         <translation>
             <numerusform>读取记录时有 %n 条提示，列在结果末尾</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>brakelab::ui::PassphraseDialog</name>
+    <message>
+        <source>Station key</source>
+        <translation>本站密钥</translation>
+    </message>
+    <message>
+        <source>The station key %1 (fingerprint %2) seals the records and the archived tests of this computer. Enter its passphrase: BrakeLab keeps the unlocked key in memory only, until it quits.
+
+Skip: no record is sealed, and so none is issued, until the passphrase is entered (after Preferences, or at the next start).</source>
+        <translation>本站密钥 %1（指纹 %2）为本机的记录和存档检验加盖电子印章。请输入其口令：解锁后的密钥仅保存在内存中，直到 BrakeLab 退出。
+
+跳过：在输入口令之前（关闭“首选项”后或下次启动时），不为任何记录加盖印章，因此也不出具任何记录。</translation>
+    </message>
+    <message>
+        <source>Passphrase</source>
+        <translation>口令</translation>
+    </message>
+    <message>
+        <source>Unlock</source>
+        <translation>解锁</translation>
+    </message>
+    <message>
+        <source>Skip</source>
+        <translation>跳过</translation>
+    </message>
+    <message>
+        <source>Protect the station key</source>
+        <translation>保护本站密钥</translation>
+    </message>
+    <message>
+        <source>The station key %1 (fingerprint %2) is stored without a passphrase: whoever copies the file can seal records. Choose a passphrase of at least %3 characters; BrakeLab asks for it once after each start.</source>
+        <translation>本站密钥 %1（指纹 %2）未用口令保护：任何复制该文件的人都能为记录加盖电子印章。请设置至少 %3 个字符的口令；BrakeLab 每次启动后询问一次。</translation>
+    </message>
+    <message>
+        <source>Change the passphrase</source>
+        <translation>更改口令</translation>
+    </message>
+    <message>
+        <source>Enter the current passphrase of the station key %1 (fingerprint %2), then the new one twice (at least %3 characters).</source>
+        <translation>请输入本站密钥 %1（指纹 %2）的当前口令，然后输入两次新口令（至少 %3 个字符）。</translation>
+    </message>
+    <message>
+        <source>Current passphrase</source>
+        <translation>当前口令</translation>
+    </message>
+    <message>
+        <source>New passphrase</source>
+        <translation>新口令</translation>
+    </message>
+    <message>
+        <source>Repeat the new passphrase</source>
+        <translation>再次输入新口令</translation>
+    </message>
+    <message>
+        <source>Protect</source>
+        <translation>保护</translation>
+    </message>
+    <message>
+        <source>Change</source>
+        <translation>更改</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
     </message>
 </context>
 <context>
@@ -4361,18 +4488,6 @@ It is open for review. Every record printed or exported from this session is mar
         <translation>本站密钥文件</translation>
     </message>
     <message>
-        <source>Fingerprint %1</source>
-        <translation>指纹 %1</translation>
-    </message>
-    <message>
-        <source>Other users can read this key file: make it readable by its owner only (chmod 600).</source>
-        <translation>其他用户可以读取此密钥文件：请将其设为仅所有者可读（chmod 600）。</translation>
-    </message>
-    <message>
-        <source>This is not a station key file (make one with &apos;brakelab-cli keygen -o FILE&apos;).</source>
-        <translation>这不是本站密钥文件（请用“brakelab-cli keygen -o 文件”生成）。</translation>
-    </message>
-    <message>
         <source>System (%1)</source>
         <translation>跟随系统（%1）</translation>
     </message>
@@ -4431,6 +4546,22 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>Instruments</source>
         <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Fingerprint %1. Protected by a passphrase.</source>
+        <translation>指纹 %1。已受口令保护。</translation>
+    </message>
+    <message>
+        <source>Fingerprint %1. Stored without a passphrase: whoever copies the file can seal records.</source>
+        <translation>指纹 %1。未用口令保护：任何复制该文件的人都能为记录加盖电子印章。</translation>
+    </message>
+    <message>
+        <source>Change passphrase…</source>
+        <translation>更改口令…</translation>
+    </message>
+    <message>
+        <source>Protect with a passphrase…</source>
+        <translation>用口令保护…</translation>
     </message>
 </context>
 <context>

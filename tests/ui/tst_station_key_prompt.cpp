@@ -352,7 +352,7 @@ private slots:
         const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
         auto noEnglish = [&](QString text) {
             text.remove(QDir::toNativeSeparators(path)).remove(key.fingerprint());
-            text.remove(QStringLiteral("SHA256"));
+            text.remove(QStringLiteral("SHA256")).remove(QStringLiteral("BrakeLab")); // the name
             return !english.match(text).hasMatch();
         };
         for (auto mode : { PassphraseDialog::Mode::Unlock, PassphraseDialog::Mode::Protect,
