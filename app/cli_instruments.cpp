@@ -418,11 +418,12 @@ namespace {
                     .arg(p.positionalArguments().first()));
             return kExitInput;
         }
-        std::unique_ptr<Archive> a = openArchive(p, true, code);
-        if (!a)
-            return code;
+        // The station key first: a refused passphrase creates no archive.
         std::optional<archive::StationKey> key;
         if (!readStationKey(p, key, code))
+            return code;
+        std::unique_ptr<Archive> a = openArchive(p, true, code);
+        if (!a)
             return code;
         if (key)
             a->setSigningKey(*key);
@@ -481,11 +482,12 @@ namespace {
         QDate date;
         if (!dateOption(p, "retire", date))
             return kExitUsage;
-        std::unique_ptr<Archive> a = openArchive(p, false, code);
-        if (!a)
-            return code;
+        // The station key first: a refused passphrase creates no archive.
         std::optional<archive::StationKey> key;
         if (!readStationKey(p, key, code))
+            return code;
+        std::unique_ptr<Archive> a = openArchive(p, false, code);
+        if (!a)
             return code;
         if (key)
             a->setSigningKey(*key);
