@@ -379,7 +379,8 @@ void addStationKeyOption(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("key"),
                  QStringLiteral("Seal with the station key KEYFILE (default: $BRAKELAB_STATION_KEY, "
-                                "then the desktop application's Preferences; none: not sealed)."),
+                                "then the desktop application's Preferences; none: not sealed). "
+                                "Its passphrase: $BRAKELAB_KEY_PASSPHRASE, else asked once."),
                  QStringLiteral("KEYFILE")});
 }
 
