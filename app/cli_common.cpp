@@ -8,6 +8,7 @@
 #include <QFile>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 
@@ -392,6 +393,18 @@ void wipe(QByteArray &bytes)
     bytes.clear();
 }
 
+namespace {
+    /// The terminal's settings while a passphrase is read without echo: put back by Ctrl-C too.
+    termios g_terminal {};
+
+    extern "C" void restoreTerminal(int sig)
+    {
+        ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &g_terminal);
+        std::signal(sig, SIG_DFL);
+        std::raise(sig);
+    }
+} // namespace
+
 std::optional<QByteArray> passphrase(const char *variable, const QString &prompt)
 {
     if (qEnvironmentVariableIsSet(variable))
@@ -401,18 +414,24 @@ std::optional<QByteArray> passphrase(const char *variable, const QString &prompt
     std::fputs(qPrintable(prompt), stderr);
     std::fflush(stderr);
     // Not echoed (termios), as ssh-keygen does; the terminal's settings come back afterwards.
-    termios saved {};
-    const bool quiet = ::tcgetattr(STDIN_FILENO, &saved) == 0;
+    const bool quiet = ::tcgetattr(STDIN_FILENO, &g_terminal) == 0;
+    void (*oldInt)(int) = SIG_DFL;
+    void (*oldTerm)(int) = SIG_DFL;
     if (quiet) {
-        termios t = saved;
+        oldInt = std::signal(SIGINT, restoreTerminal);
+        oldTerm = std::signal(SIGTERM, restoreTerminal);
+        termios t = g_terminal;
         t.c_lflag &= ~tcflag_t(ECHO);
         t.c_lflag |= ECHONL;
         ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &t);
     }
     char buf[1024];
     const bool got = std::fgets(buf, sizeof buf, stdin) != nullptr;
-    if (quiet)
-        ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &saved);
+    if (quiet) {
+        ::tcsetattr(STDIN_FILENO, TCSAFLUSH, &g_terminal);
+        std::signal(SIGINT, oldInt);
+        std::signal(SIGTERM, oldTerm);
+    }
     if (!got)
         return std::nullopt;
     size_t n = std::strlen(buf);
