@@ -42,6 +42,10 @@ const KeyDerivationLimits kFast = KeyDerivationLimits::leastForTests();
 /// Runs `fill` on the modal PassphraseDialog once it is open (askIfLocked's exec()), or records
 /// that none came within two seconds.
 struct WhenPrompted {
+    explicit WhenPrompted(std::function<void(PassphraseDialog *)> f)
+        : fill(std::move(f))
+    {
+    }
     std::function<void(PassphraseDialog *)> fill;
     bool prompted = false;
     QString reason;
