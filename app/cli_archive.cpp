@@ -66,7 +66,9 @@ namespace {
           "\n"
           "Every command takes --db PATH (default: $BRAKELAB_ARCHIVE, the desktop application's\n"
           "Preferences, or its data folder); PATH may be a server address\n"
-          "postgresql://USER@HOST[:PORT]/DBNAME (the password from ~/.pgpass or PGPASSWORD).\n"
+          "postgresql://USER@HOST[:PORT]/DBNAME (the password from ~/.pgpass or PGPASSWORD),\n"
+          "with ?sslmode=verify-full&sslrootcert=CA.crt[&sslcert=C.crt&sslkey=C.key] for a\n"
+          "server on another machine (docs/archive.md, \"The connection to the server\").\n"
           "Run 'brakelab-cli archive <command> --help'.\n";
 
     void outLine(const QString &text)
@@ -1005,6 +1007,48 @@ namespace {
 
     // ---- init, grant (the server) -----------------------------------------------------------
 
+    /// The server's settings that go with the archive (docs/archive.md, "The connection to the
+    /// server"): TLS on with the station's certificates, and pg_hba.conf lines that take the
+    /// archive's roles over TLS only (hostssl), by password (scram-sha-256) or by the client
+    /// certificate the station issued (cert); no `host` line, which would take them unencrypted.
+    /// ISO/IEC 17025:2017 7.11.3: the records protected against unauthorised access and change.
+    QString serverSettings(const QString &database)
+    {
+        QStringList l;
+        l << QStringLiteral("")
+          << QStringLiteral("The server's settings that go with it (docs/archive.md, \"The "
+                            "connection to the server\"); the file names are examples.")
+          << QStringLiteral("postgresql.conf:")
+          << QStringLiteral("    ssl = on")
+          << QStringLiteral("    ssl_cert_file = 'server.crt'   # this server's certificate, "
+                            "signed by the station's CA")
+          << QStringLiteral("    ssl_key_file = 'server.key'    # its key: owner postgres, "
+                            "mode 0600")
+          << QStringLiteral("    ssl_ca_file = 'station-ca.crt' # the station's CA: laptops' "
+                            "certificates are checked against it")
+          << QStringLiteral("    ssl_crl_file = 'station-ca.crl' # optional: laptops' "
+                            "certificates withdrawn")
+          << QStringLiteral("    ssl_min_protocol_version = 'TLSv1.2'")
+          << QStringLiteral("    password_encryption = scram-sha-256")
+          << QStringLiteral("pg_hba.conf (only hostssl lines for the archive; no host lines, "
+                            "which would take a login unencrypted):")
+          << QStringLiteral("    # TYPE  DATABASE  USER  ADDRESS  METHOD");
+        const QString db = database.contains(u' ') ? u'"' + database + u'"' : database;
+        for (const QString &method : { QStringLiteral("scram-sha-256"), QStringLiteral("cert") }) {
+            l << (method == QLatin1String("cert")
+                      ? QStringLiteral("    # or, logging in with the certificate the station "
+                                       "issued to the login (CN = login), no password:")
+                      : QStringLiteral("    # logging in with a password:"));
+            for (const QString &role : Archive::serverRoles())
+                l << QStringLiteral("    hostssl %1 +brakelab_%2 samenet %3")
+                         .arg(db, role, method);
+        }
+        l << QStringLiteral("Each laptop's address: postgresql://LOGIN@HOST/%1?sslmode=verify-full"
+                            "&sslrootcert=station-ca.crt[&sslcert=LOGIN.crt&sslkey=LOGIN.key]")
+                 .arg(database);
+        return l.join(u'\n');
+    }
+
     int initCommand(const QStringList &args)
     {
         QCommandLineParser p;
@@ -1034,6 +1078,7 @@ namespace {
                                "brakelab_supervisor, brakelab_auditor")
                     .arg((*a)->folder())
                     .arg((*a)->schemaVersion()));
+        outLine(serverSettings(archive::ServerAddress::parse(url)->database));
         return kExitOk;
     }
 

@@ -11,8 +11,12 @@ target_link_libraries(brakelab_archive PUBLIC brakelab_core Qt6::Sql)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(SODIUM REQUIRED IMPORTED_TARGET libsodium)
 target_link_libraries(brakelab_archive PRIVATE PkgConfig::SODIUM)
+# Why a server certificate did not verify (core/archive/tls_probe.h): OpenSSL's libssl, which
+# libpq (and so Qt's QPSQL driver) uses already (Debian libssl-dev to build).
+find_package(OpenSSL REQUIRED)
+target_link_libraries(brakelab_archive PRIVATE OpenSSL::SSL)
 
-# Layering guard: the archive adds only Qt6::Sql (and libsodium, privately) to the core
+# Layering guard: the archive adds only Qt6::Sql (and libsodium and libssl, privately) to the core
 # (STYLE 2, 11).
 get_target_property(_archive_links brakelab_archive LINK_LIBRARIES)
 foreach(_lib IN LISTS _archive_links)

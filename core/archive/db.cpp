@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/archive/db.h"
 
+#include "core/archive/tls_probe.h"
+
 #include <QAtomicInteger>
 #include <QDir>
 #include <QFileInfo>
@@ -25,6 +27,51 @@ namespace {
     ArchiveError error(ArchiveErrorCode code, MessageCode message, QStringList args = {})
     {
         return ArchiveError::coded(code, message, std::move(args));
+    }
+
+    /// libpq's words (PostgreSQL 15 with OpenSSL 3, found by connecting psql to a server set up
+    /// each way, tests/archive/tst_archive_tls.cpp) for the connection's TLS failing: which check
+    /// failed, for which host, in the operator's words. nullopt for any other failure.
+    std::optional<ArchiveError> tlsError(const ServerAddress &address, const QString &driverText)
+    {
+        const QString text = driverText.simplified();
+        const QString server = address.toString();
+        const QString what = QStringLiteral("cannot connect");
+        auto has = [&](const char *words) {
+            return text.contains(QLatin1String(words), Qt::CaseInsensitive);
+        };
+        if (has("server does not support SSL"))
+            return error(ArchiveErrorCode::Io, MessageCode::ArchiveTlsNotOffered,
+                { server, what, text });
+        if (has("does not match host name"))
+            return error(ArchiveErrorCode::Io, MessageCode::ArchiveTlsWrongHost,
+                { server, address.host, what, text });
+        // The server's own certificate: OpenSSL's verification on this side.
+        if (has("certificate has expired") || has("certificate is not yet valid"))
+            return error(ArchiveErrorCode::Io, MessageCode::ArchiveTlsExpired, { server, what, text });
+        if (has("certificate verify failed")) {
+            if (const std::optional<bool> expired = serverCertificateOutOfDate(address))
+                if (*expired)
+                    return error(ArchiveErrorCode::Io, MessageCode::ArchiveTlsExpired,
+                        { server, what, text });
+            return error(ArchiveErrorCode::Io, MessageCode::ArchiveTlsUntrusted,
+                { server, address.parameter(QStringLiteral("sslrootcert")), what, text });
+        }
+        // This side's certificate, judged by the server (its TLS alert, or its pg_hba.conf).
+        if (has("connection requires a valid client certificate"))
+            return error(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveTlsClientNeeded,
+                { server, address.user, what, text });
+        if (has("alert unknown ca") || has("alert certificate revoked")
+            || has("alert bad certificate") || has("alert certificate unknown")
+            || has("alert certificate expired") || has("alert unsupported certificate")
+            || has("certificate authentication failed"))
+            return error(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveTlsClientRefused,
+                { server, address.user, what, text });
+        // A server that takes only encrypted connections (hostssl), asked without TLS.
+        if (has("no pg_hba.conf entry") && has("no encryption"))
+            return error(ArchiveErrorCode::PermissionDenied, MessageCode::ArchiveTlsRequired,
+                { server, address.host, address.parameter(QStringLiteral("sslmode")) });
+        return std::nullopt;
     }
 
 } // namespace
@@ -98,6 +145,10 @@ ArchiveResult<std::unique_ptr<Db>> Db::openServer(const ServerAddress &address,
     if (!QSqlDatabase::isDriverAvailable(dialect.driver))
         return error(ArchiveErrorCode::Io, MessageCode::ArchiveDriverMissing,
             { dialect.driver, QStringLiteral("libqt6sql6-psql") });
+    // Refused before any byte goes to the network: an unverified connection off this machine,
+    // a certificate file that is not there, a client key others can read.
+    if (auto e = address.checkSecurity())
+        return *e;
     std::unique_ptr<Db> d(new Db(dialect, address.toString(), access));
     QSqlDatabase db = QSqlDatabase::addDatabase(dialect.driver, d->m_connection);
     db.setHostName(address.host);
@@ -106,12 +157,21 @@ ArchiveResult<std::unique_ptr<Db>> Db::openServer(const ServerAddress &address,
     db.setDatabaseName(address.database);
     if (!password.isEmpty())
         db.setPassword(password);
-    db.setConnectOptions(dialect.connectOptions);
+    // The dialect's defaults, then the address's parameters (which take the place of a default
+    // of the same name).
+    QStringList options;
+    for (const QString &o : dialect.connectOptions.split(u';', Qt::SkipEmptyParts))
+        if (address.parameter(o.section(u'=', 0, 0).trimmed()).isEmpty())
+            options << o;
+    if (!address.parameters.isEmpty())
+        options << address.connectOptions();
+    db.setConnectOptions(options.join(u';'));
     if (!db.open()) {
         const QSqlError e = db.lastError();
-        return d->classify(e.nativeErrorCode(),
-                           e.databaseText().isEmpty() ? e.text() : e.databaseText(),
-                           QStringLiteral("cannot connect"));
+        const QString text = e.databaseText().isEmpty() ? e.text() : e.databaseText();
+        if (auto tls = tlsError(address, text))
+            return *tls;
+        return d->classify(e.nativeErrorCode(), text, QStringLiteral("cannot connect"));
     }
     for (const QString &sql : dialect.onOpen)
         if (auto e = d->execText(sql))
