@@ -385,8 +385,8 @@ QString messageText(MessageCode code, const QStringList &a)
                               "~/.pgpass (or PGPASSWORD), or let the desktop application ask for "
                               "it");
     case MessageCode::ArchiveTlsRequired:
-        return QStringLiteral("%1: a connection to a server on another machine must be encrypted "
-                              "and the server verified: add ?sslmode=verify-full&sslrootcert=FILE "
+        return QStringLiteral("%1: the connection must be encrypted and the server verified "
+                              "(a server on another machine is reached no other way): add ?sslmode=verify-full&sslrootcert=FILE "
                               "(the station's CA certificate) to the address%2 (docs/archive.md, "
                               "\"The connection to the server\")")
             .arg(arg(a, 0),

@@ -2858,6 +2858,82 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 not recorded: %2</source>
         <translation>%1未记录：%2</translation>
     </message>
+    <message>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences &gt; Archive.</source>
+        <translation>与档案服务器 %1 的连接不会加密，服务器也不会经过验证。其他计算机上的服务器必须用本站的根证书验证：请在“首选项 &gt; 档案”中设置。</translation>
+    </message>
+    <message>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
+        <translation>服务器地址中的设置“%1”不被接受。</translation>
+    </message>
+    <message>
+        <source>The certificate file %2 (%1) cannot be read.</source>
+        <translation>无法读取证书文件 %2（%1）。</translation>
+    </message>
+    <message>
+        <source>The client key %1 can be read or changed by other users: make it readable by its owner only.</source>
+        <translation>其他用户可以读取或修改客户端私钥 %1：请设为仅其所有者可读。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
+        <translation>档案服务器 %1 不提供加密连接：请本站的信息技术人员开启加密。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
+        <translation>已拒绝档案服务器 %1：其证书不是由本站根证书 %2 签发的。它可能不是本站的服务器。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate is for another host name than %2.</source>
+        <translation>已拒绝档案服务器 %1：其证书签发给的主机名不是 %2。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 was refused: its certificate has expired or is not yet valid.</source>
+        <translation>已拒绝档案服务器 %1：其证书已过期或尚未生效。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 refused the client certificate of %2.</source>
+        <translation>档案服务器 %1 拒绝了 %2 的客户端证书。</translation>
+    </message>
+    <message>
+        <source>The archive server %1 asks %2 for a client certificate: set the certificate and its key in Preferences &gt; Archive.</source>
+        <translation>档案服务器 %1 要求 %2 提供客户端证书：请在“首选项 &gt; 档案”中设置证书及其私钥。</translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase: enter it.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrong passphrase for the station key %1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is stored without a passphrase: whoever copies the file can seal records. Protect it with a passphrase.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The two passphrases differ.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The passphrase must have at least %1 characters.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station key %1 is protected by a passphrase already.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is %3 bytes long: BrakeLab takes at most %2 bytes.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is not UTF-8 text (at byte %2).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -4431,6 +4507,62 @@ It is open for review. Every record printed or exported from this session is mar
     <message>
         <source>Instruments</source>
         <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Connection to the station server</source>
+        <translation>与本站服务器的连接</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>选择…</translation>
+    </message>
+    <message>
+        <source>Certificates (*.crt *.pem);;All files (*)</source>
+        <translation>证书 (*.crt *.pem);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Station&apos;s CA certificate</source>
+        <translation>本站根证书</translation>
+    </message>
+    <message>
+        <source>The station&apos;s CA certificate</source>
+        <translation>本站根证书</translation>
+    </message>
+    <message>
+        <source>The certificate of the station&apos;s own certificate authority (sslrootcert): the server must show a certificate it signed, for the host name of the address.</source>
+        <translation>本站自己的证书颁发机构的证书：服务器出示的证书必须由它签发，并且签发给地址中的主机名。</translation>
+    </message>
+    <message>
+        <source>This computer&apos;s certificate</source>
+        <translation>本机证书</translation>
+    </message>
+    <message>
+        <source>A certificate the station issued to this computer&apos;s login (sslcert); optional.</source>
+        <translation>本站为本机登录名签发的证书；可不填。</translation>
+    </message>
+    <message>
+        <source>Its key</source>
+        <translation>其私钥</translation>
+    </message>
+    <message>
+        <source>The key of this computer&apos;s certificate</source>
+        <translation>本机证书的私钥</translation>
+    </message>
+    <message>
+        <source>Keys (*.key *.pem);;All files (*)</source>
+        <translation>私钥 (*.key *.pem);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The private key of that certificate (sslkey), readable by its owner only.</source>
+        <translation>该证书的私钥，须仅其所有者可读。</translation>
+    </message>
+    <message>
+        <source>The station&apos;s CA certificate protects against a machine that pretends to be the station&apos;s server (on the Wi-Fi of the test track, say): BrakeLab connects only to the server whose certificate the station signed, and the connection is encrypted, so nobody on the network reads the password or the tests, or changes them on the way. A server on another computer is not connected to without it. This computer&apos;s certificate and its key log in instead of a password; whoever copies the key can log in as this computer, so it must be readable by you only. A server on this computer needs none of them.</source>
+        <translation>本站根证书防止有机器冒充本站服务器（例如在试验场的无线网络上）：本软件只连接证书由本站签发的服务器，并且连接是加密的，网络上的任何人都无法读取密码或检验，也无法在传输途中篡改。没有根证书，就不会连接其他计算机上的服务器。本机证书及其私钥可代替密码登录；任何人复制了私钥就能以本机身份登录，因此私钥必须仅您本人可读。本机上的服务器不需要这些文件。</translation>
+    </message>
+    <message>
+        <source>Archive</source>
+        <translation>档案</translation>
     </message>
 </context>
 <context>

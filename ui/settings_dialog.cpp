@@ -32,6 +32,60 @@
 
 namespace brakelab::ui {
 
+/// The files of the connection to the station server, as the Archive page shows them.
+struct TlsFiles {
+    QString ca, cert, key;
+};
+
+namespace {
+
+    /// A server address without the parameters the Archive page shows in fields of their own
+    /// (sslrootcert, sslcert, sslkey, and the sslmode=verify-full that goes with the CA); their
+    /// values into `files` (the first address that has them). Anything else: unchanged.
+    QString withoutTls(const QString &text, TlsFiles *files)
+    {
+        if (!archive::ServerAddress::isServer(text))
+            return text;
+        auto a = archive::ServerAddress::parse(text);
+        if (!a)
+            return text;
+        const QString ca = a->parameter(QStringLiteral("sslrootcert"));
+        const QString cert = a->parameter(QStringLiteral("sslcert"));
+        const QString key = a->parameter(QStringLiteral("sslkey"));
+        if (ca.isEmpty() && cert.isEmpty() && key.isEmpty())
+            return text;
+        if (files->ca.isEmpty() && files->cert.isEmpty() && files->key.isEmpty())
+            *files = { ca, cert, key };
+        for (const char *name : { "sslrootcert", "sslcert", "sslkey" })
+            a->setParameter(QLatin1String(name), QString());
+        if (!ca.isEmpty() && a->parameter(QStringLiteral("sslmode")) == QLatin1String("verify-full"))
+            a->setParameter(QStringLiteral("sslmode"), QString());
+        return a->toString();
+    }
+
+    /// The address with the page's files as its parameters: the CA certificate with
+    /// sslmode=verify-full (unless the address asks for verify-ca), the client certificate and
+    /// key. An address that cannot be parsed, or no files: unchanged.
+    QString withTls(const QString &text, const TlsFiles &files)
+    {
+        if (!archive::ServerAddress::isServer(text)
+            || (files.ca.isEmpty() && files.cert.isEmpty() && files.key.isEmpty()))
+            return text;
+        auto a = archive::ServerAddress::parse(text);
+        if (!a)
+            return text;
+        if (!files.ca.isEmpty()) {
+            if (a->parameter(QStringLiteral("sslmode")) != QLatin1String("verify-ca"))
+                a->setParameter(QStringLiteral("sslmode"), QStringLiteral("verify-full"));
+            a->setParameter(QStringLiteral("sslrootcert"), QDir::fromNativeSeparators(files.ca));
+        }
+        a->setParameter(QStringLiteral("sslcert"), QDir::fromNativeSeparators(files.cert));
+        a->setParameter(QStringLiteral("sslkey"), QDir::fromNativeSeparators(files.key));
+        return a->toString();
+    }
+
+} // namespace
+
 SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     : QDialog(parent), m_settings(s)
 {
@@ -92,45 +146,19 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
                            "ones are referenced by path and SHA-256."));
     form->addRow(tr("Embed logs in sessions up to"), m_embed);
 
-    m_archive = new QLineEdit(s.archiveLocation, this);
-    m_archive->setPlaceholderText(QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()));
-    m_archive->setToolTip(tr("The folder of the station archive (its database and the store of "
-                             "logs and records), or the station's archive server as "
-                             "postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The "
-                             "environment variable BRAKELAB_ARCHIVE takes precedence."));
-    form->addRow(tr("Archive folder or server"), m_archive);
-    m_server = new QLineEdit(s.archiveServer, this);
-    m_server->setPlaceholderText(QStringLiteral("postgresql://LOGIN@HOST:5432/DATABASE"));
-    m_server->setToolTip(tr("The station's archive server that this computer's archive folder is "
-                            "uploaded to with Sync in the Archive window. The password is not "
-                            "kept here: BrakeLab asks for it (or finds it in ~/.pgpass)."));
-    form->addRow(tr("Station server for sync"), m_server);
-    m_key = new QLineEdit(s.archiveKey, this);
-    m_key->setPlaceholderText(tr("none: tests are archived unsigned"));
-    m_key->setToolTip(tr("The station's key file (made with 'brakelab-cli keygen -o FILE'): "
-                         "every test saved to the archive is signed with it. It must be readable "
-                         "by its owner only."));
-    form->addRow(tr("Station key file"), m_key);
-    m_keyInfo = new QLabel(this);
-    m_keyInfo->setWordWrap(true);
-    form->addRow(QString(), m_keyInfo);
-    m_serverError = new QLabel(this);
-    m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
-    m_serverError->setWordWrap(true);
-    form->addRow(QString(), m_serverError);
-
     buildUncertaintyPage(s);
     m_profiles = s.receiverProfiles;
     buildReceiversPage();
     m_instruments = new InstrumentsPage(s.instrumentRegister, m_tabs);
     m_tabs->addTab(m_instruments, tr("Instruments"));
+    buildArchivePage(s);
 
     auto *buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     layout->addWidget(buttons);
     connect(m_base, &QLineEdit::textChanged, this, &SettingsDialog::validate);
-    for (QLineEdit *e : { m_base, m_server, m_archive, m_key })
+    for (QLineEdit *e : { m_base, m_server, m_archive, m_key, m_caFile, m_clientCert, m_clientKey })
         connect(e, &QLineEdit::textChanged, this, [this, buttons] {
             validate();
             buttons->button(QDialogButtonBox::Ok)->setEnabled(m_baseError->text().isEmpty()
@@ -327,6 +355,104 @@ void SettingsDialog::buildReceiversPage()
     refreshReceivers();
 }
 
+void SettingsDialog::buildArchivePage(const AppSettings &s)
+{
+    auto *page = new QWidget(m_tabs);
+    auto *v = new QVBoxLayout(page);
+    auto *af = new QFormLayout;
+    v->addLayout(af);
+    m_archive = new QLineEdit(s.archiveLocation, page);
+    m_archive->setPlaceholderText(QDir::toNativeSeparators(archive::ArchiveLocation::defaultFolder()));
+    m_archive->setToolTip(tr("The folder of the station archive (its database and the store of "
+                             "logs and records), or the station's archive server as "
+                             "postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The "
+                             "environment variable BRAKELAB_ARCHIVE takes precedence."));
+    af->addRow(tr("Archive folder or server"), m_archive);
+    m_server = new QLineEdit(s.archiveServer, page);
+    m_server->setPlaceholderText(QStringLiteral("postgresql://LOGIN@HOST:5432/DATABASE"));
+    m_server->setToolTip(tr("The station's archive server that this computer's archive folder is "
+                            "uploaded to with Sync in the Archive window. The password is not "
+                            "kept here: BrakeLab asks for it (or finds it in ~/.pgpass)."));
+    af->addRow(tr("Station server for sync"), m_server);
+    m_key = new QLineEdit(s.archiveKey, page);
+    m_key->setPlaceholderText(tr("none: tests are archived unsigned"));
+    m_key->setToolTip(tr("The station's key file (made with 'brakelab-cli keygen -o FILE'): "
+                         "every test saved to the archive is signed with it. It must be readable "
+                         "by its owner only."));
+    af->addRow(tr("Station key file"), m_key);
+    m_keyInfo = new QLabel(page);
+    m_keyInfo->setWordWrap(true);
+    af->addRow(QString(), m_keyInfo);
+    m_serverError = new QLabel(page);
+    m_serverError->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_serverError->setWordWrap(true);
+    af->addRow(QString(), m_serverError);
+
+
+    // The connection to the station server (docs/archive.md, "The connection to the server"):
+    // three files, kept as parameters of the server addresses (ISO/IEC 17025:2017 7.11.3).
+    TlsFiles files;
+    const QString archiveShown = withoutTls(m_archive->text(), &files);
+    const QString serverShown = withoutTls(m_server->text(), &files);
+    m_archive->setText(archiveShown);
+    m_server->setText(serverShown);
+    auto *box = new QGroupBox(tr("Connection to the station server"), page);
+    auto *bf = new QFormLayout(box);
+    auto fileRow = [&](const QString &label, const QString &value, const QString &title,
+                       const QString &filter, const QString &tip) {
+        auto *edit = new QLineEdit(value, box);
+        edit->setToolTip(tip);
+        edit->setClearButtonEnabled(true);
+        auto *choose = new QPushButton(tr("Choose…"), box);
+        auto *row = new QHBoxLayout;
+        row->addWidget(edit, 1);
+        row->addWidget(choose);
+        bf->addRow(label, row);
+        connect(choose, &QPushButton::clicked, this, [this, edit, title, filter] {
+            const QString path = QFileDialog::getOpenFileName(this, title, edit->text(), filter);
+            if (!path.isEmpty())
+                edit->setText(QDir::toNativeSeparators(path));
+        });
+        return edit;
+    };
+    const QString certificates = tr("Certificates (*.crt *.pem);;All files (*)");
+    m_caFile = fileRow(tr("Station's CA certificate"), files.ca, tr("The station's CA certificate"),
+                       certificates,
+                       tr("The certificate of the station's own certificate authority "
+                          "(sslrootcert): the server must show a certificate it signed, for the "
+                          "host name of the address."));
+    m_clientCert = fileRow(tr("This computer's certificate"), files.cert,
+                           tr("This computer's certificate"), certificates,
+                           tr("A certificate the station issued to this computer's login "
+                              "(sslcert); optional."));
+    m_clientKey = fileRow(tr("Its key"), files.key, tr("The key of this computer's certificate"),
+                          tr("Keys (*.key *.pem);;All files (*)"),
+                          tr("The private key of that certificate (sslkey), readable by its "
+                             "owner only."));
+    m_caFile->setObjectName(QStringLiteral("sslrootcert"));
+    m_clientCert->setObjectName(QStringLiteral("sslcert"));
+    m_clientKey->setObjectName(QStringLiteral("sslkey"));
+    auto *explain = new QLabel(
+        tr("The station's CA certificate protects against a machine that pretends to be the "
+           "station's server (on the Wi-Fi of the test track, say): BrakeLab connects only to the "
+           "server whose certificate the station signed, and the connection is encrypted, so "
+           "nobody on the network reads the password or the tests, or changes them on the way. "
+           "A server on another computer is not connected to without it. This computer's "
+           "certificate and its key log in instead of a password; whoever copies the key can "
+           "log in as this computer, so it must be readable by you only. A server on this "
+           "computer needs none of them."),
+        box);
+    explain->setWordWrap(true);
+    bf->addRow(explain);
+    m_tlsProblem = new QLabel(box);
+    m_tlsProblem->setStyleSheet(QStringLiteral("color: #b00020;"));
+    m_tlsProblem->setWordWrap(true);
+    bf->addRow(m_tlsProblem);
+    v->addWidget(box);
+    v->addStretch();
+    m_tabs->addTab(page, tr("Archive"));
+}
+
 void SettingsDialog::refreshReceivers()
 {
     m_profileList->clear();
@@ -354,6 +480,11 @@ void SettingsDialog::refreshReceivers()
 void SettingsDialog::showReceiversPage()
 {
     m_tabs->setCurrentIndex(2);
+}
+
+void SettingsDialog::showArchivePage()
+{
+    m_tabs->setCurrentIndex(m_tabs->count() - 1);
 }
 
 void SettingsDialog::showInstrumentsPage()
@@ -434,6 +565,20 @@ void SettingsDialog::validate()
     if (!m_server->text().trimmed().isEmpty() && !archive::ServerAddress::isServer(m_server->text()))
         serverProblem = tr("Write the server as postgresql://LOGIN@HOST:PORT/DATABASE.");
     m_serverError->setText(serverProblem);
+    // The connection's rules, as BrakeLab will check them before connecting (not blocking: a
+    // certificate on a stick not mounted yet, say).
+    QString tlsProblem;
+    if (serverProblem.isEmpty())
+        for (const QLineEdit *e : { m_archive, m_server }) {
+            auto a = archive::ServerAddress::parse(withTls(e->text().trimmed(), tlsFiles()));
+            if (!a)
+                continue;
+            if (auto problem = a->checkSecurity()) {
+                tlsProblem = Labels::message(problem->message, problem->args);
+                break;
+            }
+        }
+    m_tlsProblem->setText(tlsProblem);
     // The key file: its fingerprint, or why it cannot be used (not blocking: it may be fixed).
     const QString keyPath = m_key->text().trimmed();
     if (keyPath.isEmpty()) {
@@ -451,6 +596,12 @@ void SettingsDialog::validate()
     }
 }
 
+TlsFiles SettingsDialog::tlsFiles() const
+{
+    return { m_caFile->text().trimmed(), m_clientCert->text().trimmed(),
+             m_clientKey->text().trimmed() };
+}
+
 AppSettings SettingsDialog::settings() const
 {
     AppSettings s = m_settings;
@@ -462,7 +613,7 @@ AppSettings SettingsDialog::settings() const
                                                                                 : SpeedUnit::Kmh;
     s.base = core::formats::parseGeodeticOrigin(m_base->text().trimmed());
     s.embedLimitMb = m_embed->value();
-    s.archiveLocation = m_archive->text().trimmed();
+    s.archiveLocation = withTls(m_archive->text().trimmed(), tlsFiles());
     const QString method = m_method->currentData().toString();
     s.uncertaintyMethod = method == QLatin1String("mc")     ? core::UncertaintyMethod::MonteCarlo
                         : method == QLatin1String("none") ? core::UncertaintyMethod::None
@@ -471,7 +622,7 @@ AppSettings SettingsDialog::settings() const
         ? core::DecisionRule::Guarded : core::DecisionRule::Simple;
     s.monteCarloTrials = m_trials->value();
     s.budget = budget();
-    s.archiveServer = m_server->text().trimmed();
+    s.archiveServer = withTls(m_server->text().trimmed(), tlsFiles());
     s.archiveKey = m_key->text().trimmed();
     s.receiverProfiles = m_profiles;
     s.instrumentRegister = m_instruments->registerJson();

@@ -17,6 +17,8 @@ class QPushButton;
 
 namespace brakelab::ui {
 
+struct TlsFiles;
+
 class InstrumentsPage;
 
 /// Preferences: language, default preset, filtering, display units, base station, embedding,
@@ -43,12 +45,17 @@ public:
     QStringList receiverProfileNames() const;
     /// Removes the profile listed at `row` (what Remove does).
     void removeReceiverProfile(int row);
+    /// Opens on the Archive page (the archive, the station server and the connection to it).
+    void showArchivePage();
     /// Opens on the page of the instrument register.
     void showInstrumentsPage();
     InstrumentsPage *instrumentsPage() const { return m_instruments; }
 
 private:
     void validate();
+    void buildArchivePage(const AppSettings &s);
+    /// The Archive page's files of the connection to the station server.
+    TlsFiles tlsFiles() const;
     void buildUncertaintyPage(const AppSettings &s);
     void buildReceiversPage();
     void refreshReceivers();
@@ -68,6 +75,8 @@ private:
     QDoubleSpinBox *m_noisePosition, *m_noiseUp, *m_noiseSpeed, *m_noiseHeading;
     QLabel *m_serverError = nullptr;
     QLabel *m_keyInfo = nullptr;
+    QLineEdit *m_caFile = nullptr, *m_clientCert = nullptr, *m_clientKey = nullptr;
+    QLabel *m_tlsProblem = nullptr;
     QStringList m_profiles; ///< JSON texts (AppSettings::receiverProfiles)
     QListWidget *m_profileList = nullptr;
     QLabel *m_profileError = nullptr;

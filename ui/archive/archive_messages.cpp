@@ -9,6 +9,29 @@ namespace brakelab::ui {
 QString ArchiveMessages::errorText(const archive::ArchiveError &e)
 {
     using archive::ArchiveErrorCode;
+    using core::MessageCode;
+    // The connection to the station server (docs/archive.md, "The connection to the server"):
+    // no category sentence fits (it is neither the test nor the login); the code's own words say
+    // which check failed, then in English the core's line with libpq's words.
+    switch (e.message) {
+    case MessageCode::ArchiveTlsRequired:
+    case MessageCode::ArchiveAddressParameter:
+    case MessageCode::ArchiveTlsFileMissing:
+    case MessageCode::ArchiveTlsKeyAccess:
+    case MessageCode::ArchiveTlsNotOffered:
+    case MessageCode::ArchiveTlsUntrusted:
+    case MessageCode::ArchiveTlsWrongHost:
+    case MessageCode::ArchiveTlsExpired:
+    case MessageCode::ArchiveTlsClientRefused:
+    case MessageCode::ArchiveTlsClientNeeded: {
+        const QString words = Labels::message(e.message, e.args);
+        return Language::current() == QLatin1String("en")
+            ? words + QStringLiteral("\n\n") + e.detail
+            : words;
+    }
+    default:
+        break;
+    }
     QString text;
     switch (e.code) {
     case ArchiveErrorCode::NotFound:
