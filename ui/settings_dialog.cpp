@@ -556,7 +556,9 @@ void SettingsDialog::validate()
         if (!archive::ServerAddress::isServer(text))
             continue;
         auto a = archive::ServerAddress::parse(text);
-        if (!a && a.error().detail.contains(QLatin1String("password")))
+        if (!a && a.error().message == core::MessageCode::ArchiveAddressParameter)
+            serverProblem = Labels::message(a.error().message, a.error().args);
+        else if (!a && a.error().detail.contains(QLatin1String("password")))
             serverProblem = tr("Do not write the password into the address: BrakeLab asks for it "
                                "when the server wants it.");
         else if (!a)

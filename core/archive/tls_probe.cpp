@@ -6,6 +6,7 @@
 #ifdef Q_OS_UNIX
 #include <netdb.h>
 #include <openssl/ssl.h>
+#include <openssl/x509.h>
 #include <openssl/x509_vfy.h>
 #include <sys/socket.h>
 #include <sys/time.h>
@@ -76,7 +77,27 @@ std::optional<bool> serverCertificateOutOfDate(const ServerAddress &address)
                 SSL_set_tlsext_host_name(ssl, address.host.toUtf8().constData());
                 if (SSL_connect(ssl) == 1) {
                     const long r = SSL_get_verify_result(ssl);
-                    verdict = r == X509_V_ERR_CERT_HAS_EXPIRED || r == X509_V_ERR_CERT_NOT_YET_VALID;
+                    verdict = false;
+                    // Out of date, and only that: the same chain verifies when the dates are
+                    // not checked (a certificate of another CA that is also expired is named
+                    // as of another CA).
+                    if (r == X509_V_ERR_CERT_HAS_EXPIRED || r == X509_V_ERR_CERT_NOT_YET_VALID) {
+#if OPENSSL_VERSION_NUMBER >= 0x30000000L
+                        X509 *peer = SSL_get1_peer_certificate(ssl);
+#else
+                        X509 *peer = SSL_get_peer_certificate(ssl);
+#endif
+                        X509_STORE_CTX *check = X509_STORE_CTX_new();
+                        if (peer && check
+                            && X509_STORE_CTX_init(check, SSL_CTX_get_cert_store(ctx), peer,
+                                                   SSL_get_peer_cert_chain(ssl))
+                                == 1) {
+                            X509_STORE_CTX_set_flags(check, X509_V_FLAG_NO_CHECK_TIME);
+                            verdict = X509_verify_cert(check) == 1;
+                        }
+                        X509_STORE_CTX_free(check);
+                        X509_free(peer);
+                    }
                 }
                 SSL_free(ssl);
             }

@@ -15,6 +15,8 @@
 #include "ui/settings_dialog.h"
 
 #include <QApplication>
+#include <QDialogButtonBox>
+#include <QPushButton>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
@@ -129,6 +131,12 @@ private slots:
             QVERIFY2(!labelWith(dlg, access).isEmpty(), qPrintable(lang));
             render(dlg, QStringLiteral("preferences_archive_tls_key_%1").arg(lang));
             QFile::setPermissions(key, rw);
+            // A parameter BrakeLab does not take: named, and OK is not possible.
+            server->setText(QStringLiteral("postgresql://lina@db.station:5432/brakelab?passfile=/tmp/p"));
+            QVERIFY2(!labelWith(dlg, QStringLiteral("'passfile'")).isEmpty()
+                         || !labelWith(dlg, QStringLiteral("“passfile”")).isEmpty(),
+                     qPrintable(lang));
+            QVERIFY(!dlg.findChild<QDialogButtonBox *>()->button(QDialogButtonBox::Ok)->isEnabled());
             // An address that asks for verify-ca keeps it.
             server->setText(QStringLiteral("postgresql://lina@db.station:5432/brakelab?sslmode=verify-ca"));
             QVERIFY(dlg.settings().archiveServer.startsWith(QStringLiteral(

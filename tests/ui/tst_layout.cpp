@@ -335,6 +335,16 @@ private slots:
         QVERIFY2(third.failures().isEmpty(), qPrintable(report(QStringLiteral("preferences, receivers ") + lang, third)));
         if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
             dlg.grab().save(QStringLiteral("%1/preferences_receivers_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
+        // The Archive page: the archive, the station server and the connection to it.
+        dlg.showArchivePage();
+        settle(dlg);
+        QVERIFY(dlg.width() <= available.width() && dlg.height() <= available.height());
+        test::LayoutAudit archive;
+        archive.audit(&dlg);
+        QVERIFY2(archive.failures().isEmpty(), qPrintable(report(QStringLiteral("preferences, archive ") + lang, archive)));
+        QVERIFY(archive.textsChecked() > 8);
+        if (qEnvironmentVariableIsSet("BRAKELAB_SHOTS"))
+            dlg.grab().save(QStringLiteral("%1/preferences_archive_%2.png").arg(qEnvironmentVariable("BRAKELAB_SHOTS"), lang));
     }
 
     // ---- The record's dialogs fit the screen and show what they hold --------------------------
