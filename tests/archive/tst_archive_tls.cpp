@@ -67,11 +67,13 @@ class TestArchiveTls : public QObject
     std::unique_ptr<test::PgTestServer> m_pg;
     QString m_db;
 
-    CliRun cli(const QStringList &args) const
+    CliRun cli(const QStringList &args, const QString &archiveVariable = {}) const
     {
         QProcess p;
         QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
         env.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+        if (!archiveVariable.isEmpty())
+            env.insert(QStringLiteral("BRAKELAB_ARCHIVE"), archiveVariable);
         p.setProcessEnvironment(env);
         p.start(QStringLiteral(BRAKELAB_CLI), args);
         p.waitForFinished(120000);
@@ -338,6 +340,12 @@ private slots:
         QVERIFY2(sync.out.contains(QLatin1String("3 test versions and 0 void marks uploaded")),
                  qPrintable(sync.out));
         QCOMPARE((*sup)->list({})->size(), size_t(5));
+        // BRAKELAB_ARCHIVE takes the full address too.
+        CliRun listed = cli({ QStringLiteral("archive"), QStringLiteral("list") },
+                          m_pg->tlsUrl(QStringLiteral("op"), m_db));
+        QVERIFY2(listed.code == 0, qPrintable(listed.err));
+        QVERIFY2(listed.out.count(QStringLiteral("川A·T")) == 3, qPrintable(listed.out));
+        QVERIFY(listed.out.contains(QStringLiteral("京A·T0002")));
     }
 
     void aClientCertificateLogsIn()
