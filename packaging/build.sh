@@ -17,9 +17,11 @@ mode=${1:-}
 packages=(build-essential cmake ninja-build ccache pkg-config
           qt6-base-dev qt6-charts-dev qt6-serialport-dev qt6-tools-dev qt6-tools-dev-tools
           qt6-l10n-tools libqt6opengl6-dev libgl-dev libeigen3-dev libgeographiclib-dev
-          libsodium-dev) # the station key's Ed25519 signatures (core/archive/station_key.h)
+          libsodium-dev # the station key's Ed25519 signatures (core/archive/station_key.h)
+          libssl-dev) # why a server certificate did not verify (core/archive/tls_probe.h)
 test_packages=(socat poppler-utils clang libclang-rt-14-dev util-linux # unshare: the archive's full-disk test
-               postgresql-15) # the throwaway server of the tests of the archive on a server
+               postgresql-15 # the throwaway server of the tests of the archive on a server
+               openssl) # its certificates for the TLS tests (tests/archive/tst_archive_tls.cpp)
 # What the programs load at run time (the package depends on them too): a CJK font, Qt's own
 # translations (OK/Cancel and file dialogs in Chinese), the archive's SQL drivers.
 font_packages=(fonts-wqy-microhei qt6-translations-l10n libqt6sql6-sqlite libqt6sql6-psql)
