@@ -16,14 +16,14 @@ namespace {
 
     ArchiveError bad(const QString &location, const QString &why)
     {
-        return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
-            MessageCode::ArchiveBadAddress, { location, why });
+        return ArchiveError::coded(
+            ArchiveErrorCode::InvalidInput, MessageCode::ArchiveBadAddress, { location, why });
     }
 
     ArchiveError badParameter(const QString &name, const QString &why)
     {
-        return ArchiveError::coded(ArchiveErrorCode::InvalidInput,
-            MessageCode::ArchiveAddressParameter, { name, why });
+        return ArchiveError::coded(
+            ArchiveErrorCode::InvalidInput, MessageCode::ArchiveAddressParameter, { name, why });
     }
 
     ArchiveError fileMissing(const QString &parameter, const QString &path)
@@ -33,8 +33,8 @@ namespace {
     }
 
     const QStringList kSslModes { QStringLiteral("disable"), QStringLiteral("allow"),
-                                  QStringLiteral("prefer"), QStringLiteral("require"),
-                                  QStringLiteral("verify-ca"), QStringLiteral("verify-full") };
+        QStringLiteral("prefer"), QStringLiteral("require"), QStringLiteral("verify-ca"),
+        QStringLiteral("verify-full") };
 
     /// The parameters that name a file.
     bool namesFile(const QString &name)
@@ -67,17 +67,17 @@ namespace {
 
 const QStringList &ServerAddress::parameterNames()
 {
-    static const QStringList names { QStringLiteral("sslmode"),        QStringLiteral("sslrootcert"),
-                                     QStringLiteral("sslcert"),        QStringLiteral("sslkey"),
-                                     QStringLiteral("sslcrl"),         QStringLiteral("connect_timeout"),
-                                     QStringLiteral("application_name") };
+    static const QStringList names { QStringLiteral("sslmode"), QStringLiteral("sslrootcert"),
+        QStringLiteral("sslcert"), QStringLiteral("sslkey"), QStringLiteral("sslcrl"),
+        QStringLiteral("connect_timeout"), QStringLiteral("application_name") };
     return names;
 }
 
 QString ServerAddress::toString() const
 {
     const QString shownHost = host.contains(u':') ? u'[' + host + u']' : host;
-    QString s = QStringLiteral("postgresql://%1@%2:%3/%4").arg(user, shownHost).arg(port).arg(database);
+    QString s
+        = QStringLiteral("postgresql://%1@%2:%3/%4").arg(user, shownHost).arg(port).arg(database);
     QStringList query;
     for (const auto &[name, value] : parameters)
         query << name + u'=' + QString::fromLatin1(QUrl::toPercentEncoding(value, "/:,"));
@@ -132,16 +132,16 @@ std::optional<ArchiveError> ServerAddress::checkKeyFile(const QString &path)
     if (!readableFile(path))
         return fileMissing(QStringLiteral("sslkey"), path);
 #ifdef Q_OS_UNIX
-    struct stat st {};
+    struct stat st;
     if (::stat(QFile::encodeName(path).constData(), &st) != 0)
         return fileMissing(QStringLiteral("sslkey"), path);
     // fe-secure-openssl.c (PostgreSQL 15): a key owned by root (a system-wide certificate) may
     // be readable by its group (0640); any other must be u=rw or less (0600).
-    const mode_t forbidden = st.st_uid == 0 ? mode_t(S_IWGRP | S_IXGRP | S_IRWXO)
-                                            : mode_t(S_IRWXG | S_IRWXO);
+    const mode_t forbidden
+        = st.st_uid == 0 ? mode_t(S_IWGRP | S_IXGRP | S_IRWXO) : mode_t(S_IRWXG | S_IRWXO);
     if ((st.st_mode & forbidden) != 0)
-        return ArchiveError::coded(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveTlsKeyAccess,
-            { path });
+        return ArchiveError::coded(
+            ArchiveErrorCode::InvalidInput, MessageCode::ArchiveTlsKeyAccess, { path });
 #endif
     return std::nullopt;
 }
@@ -149,7 +149,8 @@ std::optional<ArchiveError> ServerAddress::checkKeyFile(const QString &path)
 std::optional<ArchiveError> ServerAddress::checkSecurity() const
 {
     const QString mode = parameter(QStringLiteral("sslmode"));
-    const bool verifies = mode == QLatin1String("verify-full") || mode == QLatin1String("verify-ca");
+    const bool verifies
+        = mode == QLatin1String("verify-full") || mode == QLatin1String("verify-ca");
     // GB/T 44415-2024 leaves the records' transport open; ISO/IEC 17025:2017 7.11.3 asks that
     // they be protected from unauthorised access and change: off this machine, only an
     // encrypted connection to the server the station's CA vouches for.
@@ -160,8 +161,8 @@ std::optional<ArchiveError> ServerAddress::checkSecurity() const
     if (verifies && root.isEmpty())
         return ArchiveError::coded(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveTlsRequired,
             { toString(), host, QString() });
-    for (const QString &name : { QStringLiteral("sslrootcert"), QStringLiteral("sslcrl"),
-                                 QStringLiteral("sslcert") }) {
+    for (const QString &name :
+        { QStringLiteral("sslrootcert"), QStringLiteral("sslcrl"), QStringLiteral("sslcert") }) {
         const QString path = parameter(name);
         if (!path.isEmpty() && !readableFile(path))
             return fileMissing(name, path);
@@ -211,8 +212,9 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
             return ArchiveError::coded(
                 ArchiveErrorCode::InvalidInput, MessageCode::ArchiveAddressPassword);
         if (!parameterNames().contains(name))
-            return badParameter(name, QStringLiteral("BrakeLab takes only ")
-                                          + parameterNames().join(QLatin1String(", ")));
+            return badParameter(name,
+                QStringLiteral("BrakeLab takes only ")
+                    + parameterNames().join(QLatin1String(", ")));
         if (!a.parameter(name).isEmpty())
             return badParameter(name, QStringLiteral("given twice"));
         if (value.isEmpty())
@@ -222,7 +224,8 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
             if (c == u';' || c.category() == QChar::Other_Control)
                 return badParameter(name, QStringLiteral("a ';' or a control character"));
         if (name == QLatin1String("sslmode") && !kSslModes.contains(value))
-            return badParameter(name, QStringLiteral("one of ") + kSslModes.join(QLatin1String(", ")));
+            return badParameter(
+                name, QStringLiteral("one of ") + kSslModes.join(QLatin1String(", ")));
         if (name == QLatin1String("connect_timeout")) {
             bool ok = false;
             const int s = value.toInt(&ok);
@@ -237,9 +240,10 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
     if (a.parameter(QStringLiteral("sslcert")).isEmpty()
         != a.parameter(QStringLiteral("sslkey")).isEmpty())
         return badParameter(a.parameter(QStringLiteral("sslcert")).isEmpty()
-                                ? QStringLiteral("sslkey") : QStringLiteral("sslcert"),
-                            QStringLiteral("a client certificate (sslcert) goes with its key "
-                                           "(sslkey)"));
+                ? QStringLiteral("sslkey")
+                : QStringLiteral("sslcert"),
+            QStringLiteral("a client certificate (sslcert) goes with its key "
+                           "(sslkey)"));
     return a;
 }
 

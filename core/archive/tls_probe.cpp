@@ -27,8 +27,8 @@ namespace {
         hints.ai_family = AF_UNSPEC;
         hints.ai_socktype = SOCK_STREAM;
         addrinfo *found = nullptr;
-        if (::getaddrinfo(host.toUtf8().constData(), QByteArray::number(port).constData(), &hints,
-                          &found)
+        if (::getaddrinfo(
+                host.toUtf8().constData(), QByteArray::number(port).constData(), &hints, &found)
             != 0)
             return -1;
         int fd = -1;
@@ -68,7 +68,8 @@ std::optional<bool> serverCertificateOutOfDate(const ServerAddress &address)
     if (::send(fd, request, sizeof request, MSG_NOSIGNAL) == ssize_t(sizeof request)
         && ::recv(fd, &answer, 1, 0) == 1 && answer == 'S') {
         SSL_CTX *ctx = SSL_CTX_new(TLS_client_method());
-        if (ctx && SSL_CTX_load_verify_locations(ctx, QFile::encodeName(root).constData(), nullptr)
+        if (ctx
+            && SSL_CTX_load_verify_locations(ctx, QFile::encodeName(root).constData(), nullptr)
                 == 1) {
             // Not verified here on purpose: the handshake completes and OpenSSL's verdict is read.
             SSL_CTX_set_verify(ctx, SSL_VERIFY_NONE, nullptr);
@@ -90,7 +91,7 @@ std::optional<bool> serverCertificateOutOfDate(const ServerAddress &address)
                         X509_STORE_CTX *check = X509_STORE_CTX_new();
                         if (peer && check
                             && X509_STORE_CTX_init(check, SSL_CTX_get_cert_store(ctx), peer,
-                                                   SSL_get_peer_cert_chain(ssl))
+                                   SSL_get_peer_cert_chain(ssl))
                                 == 1) {
                             X509_STORE_CTX_set_flags(check, X509_V_FLAG_NO_CHECK_TIME);
                             verdict = X509_verify_cert(check) == 1;
