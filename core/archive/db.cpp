@@ -35,7 +35,7 @@ namespace {
     std::optional<ArchiveError> tlsError(const ServerAddress &address, const QString &driverText)
     {
         const QString text = driverText.simplified();
-        const QString server = address.toString();
+        const QString server = address.serverName();
         const QString what = QStringLiteral("cannot connect");
         auto has = [&](const char *words) {
             return text.contains(QLatin1String(words), Qt::CaseInsensitive);

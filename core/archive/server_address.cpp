@@ -73,11 +73,15 @@ const QStringList &ServerAddress::parameterNames()
     return names;
 }
 
-QString ServerAddress::toString() const
+QString ServerAddress::serverName() const
 {
     const QString shownHost = host.contains(u':') ? u'[' + host + u']' : host;
-    QString s
-        = QStringLiteral("postgresql://%1@%2:%3/%4").arg(user, shownHost).arg(port).arg(database);
+    return QStringLiteral("postgresql://%1@%2:%3/%4").arg(user, shownHost).arg(port).arg(database);
+}
+
+QString ServerAddress::toString() const
+{
+    QString s = serverName();
     QStringList query;
     for (const auto &[name, value] : parameters)
         query << name + u'=' + QString::fromLatin1(QUrl::toPercentEncoding(value, "/:,"));
@@ -156,11 +160,11 @@ std::optional<ArchiveError> ServerAddress::checkSecurity() const
     // encrypted connection to the server the station's CA vouches for.
     if (!isLoopback() && !verifies)
         return ArchiveError::coded(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveTlsRequired,
-            { toString(), host, mode });
+            { serverName(), host, mode });
     const QString root = parameter(QStringLiteral("sslrootcert"));
     if (verifies && root.isEmpty())
         return ArchiveError::coded(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveTlsRequired,
-            { toString(), host, QString() });
+            { serverName(), host, QString() });
     for (const QString &name :
         { QStringLiteral("sslrootcert"), QStringLiteral("sslcrl"), QStringLiteral("sslcert") }) {
         const QString path = parameter(name);

@@ -39,6 +39,10 @@ struct ServerAddress {
     /// the parameters name files, never their content).
     QString toString() const;
 
+    /// "postgresql://USER@HOST:PORT/DBNAME" without the parameters: the server as messages
+    /// name it (the files are named apart where they matter).
+    QString serverName() const;
+
     /// The value of a parameter, or empty.
     QString parameter(const QString &name) const;
     /// Sets (or, with an empty value, removes) a parameter; a new one goes last.

@@ -161,6 +161,7 @@ private slots:
         QCOMPARE(a->toString(), QStringLiteral("postgresql://lina@dbhost:5432/brakelab?sslmode="
                                                "verify-full&sslrootcert=/etc/brakelab/station-ca.crt"
                                                "&connect_timeout=5"));
+        QCOMPARE(a->serverName(), QStringLiteral("postgresql://lina@dbhost:5432/brakelab"));
         QCOMPARE(a->connectOptions(), QStringLiteral("sslmode='verify-full';sslrootcert='/etc/"
                                                      "brakelab/station-ca.crt';connect_timeout='5'"));
         // A file name with a space and a quote: percent-encoded in the address, quoted for libpq.
@@ -223,6 +224,7 @@ private slots:
             auto e = a->checkSecurity();
             QVERIFY(e);
             QCOMPARE(e->message, MessageCode::ArchiveTlsRequired);
+            QCOMPARE(e->args.value(0), a->serverName());
             QCOMPARE(e->args.value(2), QString()); // no sslmode asked for
         }
         QTemporaryDir dir;
