@@ -2,6 +2,7 @@
 #include "core/archive/server_address.h"
 
 #include <QFileInfo>
+#include <QRegularExpression>
 #include <QUrl>
 #include <QUrlQuery>
 
@@ -75,8 +76,14 @@ const QStringList &ServerAddress::parameterNames()
 
 QString ServerAddress::serverName() const
 {
-    const QString shownHost = host.contains(u':') ? u'[' + host + u']' : host;
-    return QStringLiteral("postgresql://%1@%2:%3/%4").arg(user, shownHost).arg(port).arg(database);
+    // A Unix socket folder is percent-encoded, as libpq writes it (%2Fvar%2Frun%2Fpostgresql).
+    const QString shownHost = host.startsWith(u'/')
+        ? QString::fromLatin1(QUrl::toPercentEncoding(host))
+        : host.contains(u':') ? u'[' + host + u']'
+                              : host;
+    // Put together, not arg(): a percent-encoded host holds "%2F".
+    return QStringLiteral("postgresql://") + user + u'@' + shownHost + u':' + QString::number(port)
+        + u'/' + database;
 }
 
 QString ServerAddress::toString() const
@@ -190,7 +197,18 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
     const QString l = location.trimmed();
     if (!isServer(l))
         return bad(l, QStringLiteral("it does not begin with postgresql://"));
-    const QUrl url(l, QUrl::StrictMode);
+    // libpq's form of a Unix socket folder as the host, "%2Fvar%2Frun%2Fpostgresql", which QUrl
+    // does not take as a host name: parsed with a stand-in host, then put back.
+    static const QRegularExpression socketHost(
+        QStringLiteral("^(postgres(?:ql)?://[^@/?#]*@)(%2F[^:/?#]*)(.*)$"),
+        QRegularExpression::CaseInsensitiveOption);
+    const QRegularExpressionMatch socket = socketHost.match(l);
+    const QString socketFolder
+        = socket.hasMatch() ? QUrl::fromPercentEncoding(socket.captured(2).toLatin1()) : QString();
+    const QUrl url(socket.hasMatch()
+                       ? socket.captured(1) + QStringLiteral("localhost") + socket.captured(3)
+                       : l,
+        QUrl::StrictMode);
     if (!url.isValid())
         return bad(l, url.errorString());
     if (!url.password().isEmpty())
@@ -198,7 +216,7 @@ ArchiveResult<ServerAddress> ServerAddress::parse(const QString &location)
             ArchiveErrorCode::InvalidInput, MessageCode::ArchiveAddressPassword);
     ServerAddress a;
     a.user = url.userName();
-    a.host = url.host();
+    a.host = socket.hasMatch() ? socketFolder : url.host();
     a.port = url.port(5432);
     a.database = url.path().mid(1);
     if (a.user.isEmpty())

@@ -185,6 +185,8 @@ public:
     }
 
     bool available() const { return m_running; }
+    /// The folder of the server's Unix socket.
+    QString socketFolder() const { return m_dir->path(); }
     QString why() const { return m_why; }
     int port() const { return m_port; }
 

@@ -217,6 +217,14 @@ private slots:
             QVERIFY2(a && a->isLoopback(), h);
             QVERIFY(!a->checkSecurity());
         }
+        // A Unix socket folder, as libpq writes it.
+        auto socket = ServerAddress::parse(QStringLiteral("postgresql://lina@%2Fvar%2Frun%2Fpostgresql:5433/b"));
+        QVERIFY(socket);
+        QCOMPARE(socket->host, QStringLiteral("/var/run/postgresql"));
+        QCOMPARE(socket->port, 5433);
+        QVERIFY(socket->isLoopback());
+        QVERIFY(!socket->checkSecurity());
+        QCOMPARE(socket->toString(), QStringLiteral("postgresql://lina@%2Fvar%2Frun%2Fpostgresql:5433/b"));
         for (const char *h : { "dbhost", "192.168.1.20", "128.0.0.1", "localhost.example.net",
                                "[2001:db8::1]", "127.0.0.1.example.net" }) {
             auto a = ServerAddress::parse(QStringLiteral("postgresql://lina@%1/b").arg(QLatin1String(h)));
@@ -402,6 +410,20 @@ private slots:
                                        .arg(m_db));
         QCOMPARE(messageOf(plain), MessageCode::ArchiveTlsRequired);
         QCOMPARE(plain.error().args.value(2), QStringLiteral("disable"));
+    }
+
+    void theServersOwnSocketNeedsNoTls()
+    {
+        if (!serverReady())
+            QSKIP(qPrintable(QStringLiteral("no TLS test server: ") + m_pg->why()));
+        // The Unix socket of the server (pg_hba.conf: local ... trust): on this machine, no TLS.
+        const QString address = QStringLiteral("postgresql://op@")
+            + QString::fromLatin1(QUrl::toPercentEncoding(m_pg->socketFolder())) + u':'
+            + QString::number(m_pg->port()) + u'/' + m_db;
+        auto a = Archive::open(address);
+        QVERIFY2(a, qPrintable(a ? QString() : a.error().detail));
+        QCOMPARE((*a)->login(), QStringLiteral("op"));
+        QVERIFY((*a)->list({}));
     }
 
     /// Last: the server's certificate and TLS switched by reloading its settings.
