@@ -350,6 +350,16 @@ private slots:
         QVERIFY2(sync.out.contains(QLatin1String("3 test versions and 0 void marks uploaded")),
                  qPrintable(sync.out));
         QCOMPARE((*sup)->list({})->size(), size_t(5));
+        // A CA file whose name has a space and a quote: percent-encoded in the address, quoted
+        // for libpq by BrakeLab.
+        QTemporaryDir odd;
+        QVERIFY(QDir().mkpath(odd.filePath(QStringLiteral("usb stick"))));
+        const QString oddCa = odd.filePath(QStringLiteral("usb stick/lina's ca.crt"));
+        QVERIFY(QFile::copy(m_pg->tlsFile(QStringLiteral("ca.crt")), oddCa));
+        auto oddOpen = Archive::open(m_pg->tlsUrl(QStringLiteral("op"), m_db).replace(
+            m_pg->tlsFile(QStringLiteral("ca.crt")),
+            QString::fromLatin1(QUrl::toPercentEncoding(oddCa, "/"))));
+        QVERIFY2(oddOpen, qPrintable(oddOpen ? QString() : oddOpen.error().detail));
         // BRAKELAB_ARCHIVE takes the full address too.
         CliRun listed = cli({ QStringLiteral("archive"), QStringLiteral("list") },
                           m_pg->tlsUrl(QStringLiteral("op"), m_db));
