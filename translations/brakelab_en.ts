@@ -4623,6 +4623,62 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <source>Protect with a passphrase…</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Connection to the station server</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Certificates (*.crt *.pem);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Station&apos;s CA certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station&apos;s CA certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The certificate of the station&apos;s own certificate authority (sslrootcert): the server must show a certificate it signed, for the host name of the address.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>This computer&apos;s certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A certificate the station issued to this computer&apos;s login (sslcert); optional.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Its key</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The key of this computer&apos;s certificate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Keys (*.key *.pem);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The private key of that certificate (sslkey), readable by its owner only.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The station&apos;s CA certificate protects against a machine that pretends to be the station&apos;s server (on the Wi-Fi of the test track, say): BrakeLab connects only to the server whose certificate the station signed, and the connection is encrypted, so nobody on the network reads the password or the tests, or changes them on the way. A server on another computer is not connected to without it. This computer&apos;s certificate and its key log in instead of a password; whoever copies the key can log in as this computer, so it must be readable by you only. A server on this computer needs none of them.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Archive</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::SpeedChart</name>

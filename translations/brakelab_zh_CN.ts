@@ -4608,6 +4608,62 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <source>Protect with a passphrase…</source>
         <translation>用口令保护…</translation>
     </message>
+    <message>
+        <source>Connection to the station server</source>
+        <translation>与本站服务器的连接</translation>
+    </message>
+    <message>
+        <source>Choose…</source>
+        <translation>选择…</translation>
+    </message>
+    <message>
+        <source>Certificates (*.crt *.pem);;All files (*)</source>
+        <translation>证书 (*.crt *.pem);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Station's CA certificate</source>
+        <translation>本站根证书</translation>
+    </message>
+    <message>
+        <source>The station's CA certificate</source>
+        <translation>本站根证书</translation>
+    </message>
+    <message>
+        <source>The certificate of the station's own certificate authority (sslrootcert): the server must show a certificate it signed, for the host name of the address.</source>
+        <translation>本站自己的证书颁发机构的证书：服务器出示的证书必须由它签发，并且签发给地址中的主机名。</translation>
+    </message>
+    <message>
+        <source>This computer's certificate</source>
+        <translation>本机证书</translation>
+    </message>
+    <message>
+        <source>A certificate the station issued to this computer's login (sslcert); optional.</source>
+        <translation>本站为本机登录名签发的证书；可不填。</translation>
+    </message>
+    <message>
+        <source>Its key</source>
+        <translation>其私钥</translation>
+    </message>
+    <message>
+        <source>The key of this computer's certificate</source>
+        <translation>本机证书的私钥</translation>
+    </message>
+    <message>
+        <source>Keys (*.key *.pem);;All files (*)</source>
+        <translation>私钥 (*.key *.pem);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The private key of that certificate (sslkey), readable by its owner only.</source>
+        <translation>该证书的私钥，须仅其所有者可读。</translation>
+    </message>
+    <message>
+        <source>The station's CA certificate protects against a machine that pretends to be the station's server (on the Wi-Fi of the test track, say): BrakeLab connects only to the server whose certificate the station signed, and the connection is encrypted, so nobody on the network reads the password or the tests, or changes them on the way. A server on another computer is not connected to without it. This computer's certificate and its key log in instead of a password; whoever copies the key can log in as this computer, so it must be readable by you only. A server on this computer needs none of them.</source>
+        <translation>本站根证书防止有机器冒充本站服务器（例如在试验场的无线网络上）：本软件只连接证书由本站签发的服务器，并且连接是加密的，网络上的任何人都无法读取密码或检验，也无法在传输途中篡改。没有根证书，就不会连接其他计算机上的服务器。本机证书及其私钥可代替密码登录；任何人复制了私钥就能以本机身份登录，因此私钥必须仅您本人可读。本机上的服务器不需要这些文件。</translation>
+    </message>
+    <message>
+        <source>Archive</source>
+        <translation>档案</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::SpeedChart</name>
