@@ -2915,7 +2915,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>%1 has %3 characters: BrakeLab takes at most %2.</source>
-        <translation>%1 有 %3 个字符：BrakeLab 最多接受 %2 个字符。</translation>
+        <translation>%1 有 %3 个字符：BrakeLab 最多接受 %2 个。</translation>
     </message>
     <message>
         <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station's CA certificate: set them in Preferences.</source>

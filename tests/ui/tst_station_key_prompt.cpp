@@ -317,6 +317,7 @@ private slots:
         s.archiveKey = prot;
         {
             ui::SettingsDialog dlg(s);
+            dlg.showArchivePage(); // the key's row is on Preferences > Archive
             QVERIFY(dlg.stationKeyInfo().contains(a.fingerprint()));
             QVERIFY(dlg.stationKeyInfo().contains(QStringLiteral("Protected by a passphrase")));
             QVERIFY(dlg.stationKeyPassphraseButton()->isVisibleTo(&dlg));
@@ -325,6 +326,7 @@ private slots:
         s.archiveKey = plain;
         {
             ui::SettingsDialog dlg(s);
+            dlg.showArchivePage();
             QVERIFY(dlg.stationKeyInfo().contains(b.fingerprint()));
             QVERIFY(dlg.stationKeyInfo().contains(QStringLiteral("Stored without a passphrase")));
             QCOMPARE(dlg.stationKeyPassphraseButton()->text(),
@@ -334,6 +336,7 @@ private slots:
         s.archiveKey.clear();
         {
             ui::SettingsDialog dlg(s);
+            dlg.showArchivePage();
             QVERIFY(dlg.stationKeyInfo().isEmpty());
             QVERIFY(!dlg.stationKeyPassphraseButton()->isVisibleTo(&dlg));
         }
