@@ -88,6 +88,8 @@ int main(int argc, char *argv[])
             PassphraseDialog::askIfLocked(&window, [&window](const QString &notice) {
                 window.statusBar()->showMessage(notice, 30000);
             });
+            // The archive opens with its key usable: its instrument register again, now.
+            window.refreshInstrumentRegister();
             // An unclosed journal in the recording folder (crash, power loss): offer to recover
             // it.
             window.offerJournalRecovery();

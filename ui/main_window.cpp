@@ -1293,6 +1293,11 @@ void MainWindow::applyPreferences(const AppSettings &chosen)
     }
 }
 
+void MainWindow::refreshInstrumentRegister()
+{
+    m_register->fetch(ArchiveActions::folder());
+}
+
 void MainWindow::saveRegisterToArchive()
 {
     if (const std::optional<core::InstrumentRegister> reg = m_settings.instruments())

@@ -132,6 +132,9 @@ public:
     void applyPreferences(const AppSettings &chosen);
     const AppSettings &settings() const { return m_settings; }
     ArchiveRegister *instrumentRegisterLink() const { return m_register; }
+    /// Reads the station archive's instrument register again (after the station key was
+    /// unlocked: the archive opens only with its key usable).
+    void refreshInstrumentRegister();
 
     const core::Session &session() const { return m_session; }
     QString sessionPath() const { return m_sessionPath; }

@@ -394,6 +394,7 @@ private slots:
         for (const QString &p : { path, plain }) {
             s.archiveKey = p;
             ui::SettingsDialog dlg(s);
+            dlg.showArchivePage();
             dlg.resize(760, 640);
             dlg.show();
             QVERIFY(QTest::qWaitForWindowExposed(&dlg));
