@@ -118,6 +118,17 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
         return std::nullopt;
     };
 
+    // A version the server did not take: listed, and the test's later versions are not sent.
+    auto refuse = [&](qint64 localId, int version, const QString &testUuid,
+                      const ArchiveError &shown) {
+        report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
+                              .arg(localId)
+                              .arg(version)
+                              .arg(shown.detail);
+        report.refusals.push_back({ localId, version, false, shown });
+        refusedTests.insert(testUuid);
+    };
+
     // ---- Versions, oldest first (a version's predecessor always goes up before it) ----------
     const auto uploadVersion = [&](const Row &r, qint64 localId,
                                    const QString &uuid) -> std::optional<ArchiveError> {
@@ -143,12 +154,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                 continue;
             const ArchiveError shown
                 = ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
-            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
-                                  .arg(localId)
-                                  .arg(version)
-                                  .arg(shown.detail);
-            report.refusals.push_back({ localId, version, false, shown });
-            refusedTests.insert(testUuid);
+            refuse(localId, version, testUuid, shown);
             return std::nullopt;
         }
         const QString content = r.at(14).toString();
@@ -228,12 +234,7 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                  QStringLiteral("brakelab_operator or brakelab_supervisor"));
             if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
                 return shown;
-            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
-                                  .arg(localId)
-                                  .arg(version)
-                                  .arg(shown.detail);
-            report.refusals.push_back({ localId, version, false, shown });
-            refusedTests.insert(testUuid);
+            refuse(localId, version, testUuid, shown);
             return std::nullopt;
         }
         return synced(QStringLiteral("version"), uuid, localId, serverId, uploaded,

@@ -242,14 +242,8 @@ std::optional<ArchiveError> StationKey::write(const QString &path, const QByteAr
     return writeFile(path, text, replace);
 }
 
-std::optional<ArchiveError> StationKey::save(const QString &path, const QByteArray &passphrase,
-                                             const KeyDerivationLimits &limits) const
+std::optional<ArchiveError> StationKey::writePublic(const QString &path) const
 {
-    if (QFileInfo::exists(path))
-        return err(ArchiveErrorCode::Conflict, MessageCode::StationKeyExists,
-                   { QDir::toNativeSeparators(path) });
-    if (auto e = write(path, passphrase, limits, false))
-        return e;
     QSaveFile pub(path + QStringLiteral(".pub"));
     if (!pub.open(QIODevice::WriteOnly))
         return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten,
@@ -260,6 +254,17 @@ std::optional<ArchiveError> StationKey::save(const QString &path, const QByteArr
         return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten,
                    { QDir::toNativeSeparators(path) });
     return std::nullopt;
+}
+
+std::optional<ArchiveError> StationKey::save(const QString &path, const QByteArray &passphrase,
+                                             const KeyDerivationLimits &limits) const
+{
+    if (QFileInfo::exists(path))
+        return err(ArchiveErrorCode::Conflict, MessageCode::StationKeyExists,
+                   { QDir::toNativeSeparators(path) });
+    if (auto e = write(path, passphrase, limits, false))
+        return e;
+    return writePublic(path);
 }
 
 std::optional<ArchiveError> StationKey::saveUnprotected(const QString &path) const
@@ -276,16 +281,7 @@ std::optional<ArchiveError> StationKey::saveUnprotected(const QString &path) con
     text.bytes[text.bytes.size() - 1] = '\n';
     if (auto e = writeFile(path, text.bytes, false))
         return e;
-    QSaveFile pub(path + QStringLiteral(".pub"));
-    if (!pub.open(QIODevice::WriteOnly))
-        return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten,
-                   { QDir::toNativeSeparators(path) });
-    pub.write(kHeader + " public key\npublic: " + m_public.toHex() + "\nfingerprint: "
-              + fingerprint().toLatin1() + '\n');
-    if (!pub.commit())
-        return err(ArchiveErrorCode::Io, MessageCode::StationKeyPubNotWritten,
-                   { QDir::toNativeSeparators(path) });
-    return std::nullopt;
+    return writePublic(path);
 }
 
 namespace {

@@ -132,6 +132,8 @@ public:
 private:
     std::optional<ArchiveError> write(const QString &path, const QByteArray &passphrase,
                                       const KeyDerivationLimits &limits, bool replace) const;
+    /// KEYFILE.pub: the public key and its fingerprint.
+    std::optional<ArchiveError> writePublic(const QString &path) const;
 
     QByteArray m_public;
     std::shared_ptr<const Secret> m_secret;
