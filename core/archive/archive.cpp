@@ -685,13 +685,20 @@ ArchiveResult<SavedVersion> Archive::amend(qint64 id, const NewTest &test, const
     return save(test, id, reason, operatorName);
 }
 
-ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qint64> replaces,
-                                          const QString &reason, const QString &operatorName,
-                                          bool allowDuplicate)
+std::optional<ArchiveError> Archive::writeRefusal() const
 {
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
             { QDir::toNativeSeparators(m_folder) });
+    return m_savesRefused;
+}
+
+ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qint64> replaces,
+                                          const QString &reason, const QString &operatorName,
+                                          bool allowDuplicate)
+{
+    if (auto refused = writeRefusal())
+        return *refused;
     if (auto e = checkFiles(test))
         return *e;
     if (auto e = checkTexts(test.meta, reason, operatorName))
@@ -848,9 +855,8 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveVoidNeedsReason);
     if (auto e = checkTexts({}, reason, operatorName))
         return *e;
-    if (m_access == Access::ReadOnly)
-        return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveOpenReadOnly,
-            { QDir::toNativeSeparators(m_folder) });
+    if (auto refused = writeRefusal())
+        return *refused;
     VoidMark mark;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         ArchiveResult<std::vector<Row>> row = m_db->rows(Stmt::VersionById, { id });

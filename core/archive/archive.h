@@ -86,6 +86,12 @@ public:
     /// archive.md, "Signed tests"); none: unsigned.
     void setSigningKey(std::optional<StationKey> key) { m_key = std::move(key); }
     const std::optional<StationKey> &signingKey() const { return m_key; }
+    /// Refuses every save, amendment, void and change of the register with `why` from now on
+    /// (none: saves as usual), while everything is read as usual: the station key configured
+    /// but not usable (its passphrase not entered), so that nothing is saved unsigned.
+    void refuseSaves(std::optional<ArchiveError> why) { m_savesRefused = std::move(why); }
+    /// Why a save would be refused now (opened read-only, or refuseSaves()); none: it would not.
+    std::optional<ArchiveError> writeRefusal() const;
 
     bool isServer() const;
     /// Who saves: the server login (session_user) on a server, the system login otherwise.
@@ -225,6 +231,7 @@ private:
     int m_openedSchemaVersion = 0;
     QString m_login;
     std::optional<StationKey> m_key;
+    std::optional<ArchiveError> m_savesRefused;
 };
 
 } // namespace brakelab::archive

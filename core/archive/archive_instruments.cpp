@@ -173,10 +173,8 @@ ArchiveResult<std::vector<InstrumentVersion>>
 Archive::writeInstruments(const std::vector<QJsonObject> &instruments, const QString &action)
 {
     Q_UNUSED(action)
-    if (m_access == Access::ReadOnly)
-        return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
-                                   core::MessageCode::ArchiveOpenReadOnly,
-                                   { QDir::toNativeSeparators(m_folder) });
+    if (auto refused = writeRefusal())
+        return *refused;
     std::vector<InstrumentVersion> saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         saved.clear();
@@ -222,10 +220,8 @@ ArchiveResult<InstrumentVersion> Archive::retireInstrument(const QString &serial
     if (!date.isValid())
         return plain(ArchiveErrorCode::InvalidInput,
                      QStringLiteral("retiring an instrument needs the date it was retired"));
-    if (m_access == Access::ReadOnly)
-        return ArchiveError::coded(ArchiveErrorCode::ReadOnly,
-                                   core::MessageCode::ArchiveOpenReadOnly,
-                                   { QDir::toNativeSeparators(m_folder) });
+    if (auto refused = writeRefusal())
+        return *refused;
     std::optional<InstrumentVersion> out;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
         out.reset();

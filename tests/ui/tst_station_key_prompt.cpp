@@ -5,9 +5,11 @@
 // records unsealed and so not issued; BRAKELAB_KEY_PASSPHRASE serves without a prompt;
 // Preferences shows whether the key is protected and protects it or changes its passphrase.
 // Both languages fit. With BRAKELAB_SHOT_DIR set, the prompt and the key row are saved as PNG.
+#include "core/archive/archive.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/station_key.h"
 #include "layout_audit.h"
+#include "ui/archive/archive_worker.h"
 #include "ui/archive/passphrase_dialog.h"
 #include "ui/archive/station_key_store.h"
 #include "ui/app_settings.h"
@@ -217,6 +219,83 @@ private slots:
         QVERIFY(!sealedWith(key, &why));
         QVERIFY2(why.contains(QStringLiteral("other users")), qPrintable(why));
         QFile::setPermissions(path, QFileDevice::ReadOwner | QFileDevice::WriteOwner);
+    }
+
+    /// A station key whose passphrase was not entered stops the application's saves to the
+    /// archive (nothing saved unsigned) but not its reading (lists, search, the register); once
+    /// the key is unlocked the same worker saves, signed.
+    void aLockedKeyStopsSavesNotReading()
+    {
+        StationKey key;
+        const QString path = newKey("archive.key", "Archiv 5678", &key);
+        const QString folder = m_dir.filePath(QStringLiteral("keyed-archive"));
+        core::Instrument rx;
+        rx.role = core::InstrumentRole::Receiver;
+        rx.serial = QStringLiteral("RX-9");
+        rx.certificate = QStringLiteral("C-1");
+        rx.validUntil = QDate(2099, 1, 1);
+        {
+            auto a = archive::Archive::open(folder);
+            QVERIFY(a);
+            QVERIFY((*a)->saveInstrument(rx));
+        }
+        configure(path);
+        ui::ArchiveWorker worker;
+        worker.setFolder(folder);
+        QObject context;
+        struct Outcome {
+            bool done = false;
+            QString error;
+            QStringList certificates;
+            bool signedVersion = false;
+        };
+        auto run = [&](const QString &certificate) -> Outcome {
+            Outcome out;
+            worker.post<Outcome>(
+                &context,
+                [certificate](const ui::ArchiveWorker::Access &a) {
+                    Outcome o;
+                    o.done = true;
+                    if (!a) {
+                        o.error = a.error().detail;
+                        return o;
+                    }
+                    auto reg = (*a)->instrumentRegister();
+                    if (reg)
+                        for (const core::Instrument &i : reg->instruments)
+                            o.certificates << i.certificate;
+                    core::Instrument next;
+                    next.role = core::InstrumentRole::Receiver;
+                    next.serial = QStringLiteral("RX-9");
+                    next.certificate = certificate;
+                    next.validUntil = QDate(2099, 1, 1);
+                    auto saved = (*a)->saveInstrument(next);
+                    if (!saved)
+                        o.error = saved.error().detail;
+                    else
+                        o.signedVersion = *saved && (*saved)->signature.has_value();
+                    return o;
+                },
+                [&out](Outcome o) { out = o; });
+            QTest::qWaitFor([&out] { return out.done; }, 20000);
+            return out;
+        };
+        const Outcome locked = run(QStringLiteral("C-2"));
+        QVERIFY(locked.done);
+        QCOMPARE(locked.certificates, QStringList{QStringLiteral("C-1")}); // read
+        QVERIFY2(locked.error.contains(QLatin1String("protected by a passphrase")),
+                 qPrintable(locked.error)); // not saved
+        ui::StationKeyStore::keep(path, key);
+        const Outcome unlocked = run(QStringLiteral("C-3"));
+        QVERIFY2(unlocked.error.isEmpty(), qPrintable(unlocked.error));
+        QVERIFY(unlocked.signedVersion);
+        auto a = archive::Archive::openExisting(folder);
+        QVERIFY(a);
+        auto history = (*a)->instrumentHistory(QStringLiteral("RX-9"));
+        QVERIFY(history);
+        QCOMPARE(int(history->size()), 2); // C-1 and C-3: nothing of the locked attempt
+        QCOMPARE(history->back().instrument.certificate, QStringLiteral("C-3"));
+        configure(QString());
     }
 
     void theVariableServesTheApplication()

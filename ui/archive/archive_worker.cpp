@@ -21,8 +21,14 @@ public:
     void execute(const QString &folder, const QString &password, bool creates,
                  const std::function<void(const Access &)> &job)
     {
-        if (!m_archive || m_folder != folder || m_password != password) {
+        const QString keyPath = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString().trimmed();
+        // Opened while the station key could not be used: opened again once it is unlocked.
+        const bool keyNowUsable = m_keyRefused && StationKeyStore::isUnlocked(keyPath);
+        if (!m_archive || m_folder != folder || m_password != password || keyNowUsable
+            || keyPath != m_keyPath) {
             m_archive.reset();
+            m_keyRefused = false;
+            m_keyPath = keyPath;
             m_folder = folder;
             m_password = password;
             // Looking does not create an archive; the first save does.
@@ -31,16 +37,18 @@ public:
             if (!a && creates && a.error().code == archive::ArchiveErrorCode::ReadOnly)
                 a = archive::Archive::openExisting(folder, password);
             // The station key of Preferences signs what this archive saves; a key that cannot
-            // be used stops the saves (never silently unsigned).
-            const QString keyPath = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString();
-            if (a && !keyPath.trimmed().isEmpty()) {
+            // be used (its passphrase not entered, a damaged file) stops the saves, never
+            // silently unsigned, while the archive is still read (lists, search, the register).
+            if (a && !keyPath.isEmpty()) {
                 // The key unlocked after the start (a protected one is never read here
-                // without its passphrase: a locked key stops the saves as an unusable one does).
-                auto key = StationKeyStore::forSealing(keyPath.trimmed());
-                if (key)
+                // without its passphrase).
+                auto key = StationKeyStore::forSealing(keyPath);
+                if (key) {
                     (*a)->setSigningKey(*key);
-                else
-                    a = key.error();
+                } else {
+                    (*a)->refuseSaves(key.error());
+                    m_keyRefused = true;
+                }
             }
             if (a) {
                 m_archive = std::move(*a);
@@ -62,6 +70,8 @@ private:
     QString m_password;
     std::unique_ptr<archive::Archive> m_archive;
     std::optional<archive::ArchiveError> m_error;
+    bool m_keyRefused = false; ///< m_archive refuses saves: the station key was not usable
+    QString m_keyPath;         ///< the station key m_archive was opened with (Preferences)
 };
 
 ArchiveWorker::ArchiveWorker(QObject *parent)
