@@ -194,13 +194,21 @@ private slots:
                      qPrintable(w.details()->toPlainText()));
             m_signedFolder = folder;
         }
-        // A key file others can read stops saving, with a message saying what to do.
+        // A key file others can read stops saving (the archive is still read), with a message
+        // saying what to do.
         QFile::setPermissions(keyFile, QFileDevice::ReadOwner | QFileDevice::WriteOwner | QFileDevice::ReadOther);
         ArchiveWorker other;
         other.setFolder(m_tmp.filePath(QStringLiteral("signed2")));
         std::optional<QString> why;
+        const NewTest t2 = makeTest(QStringLiteral("沪A·6"), QStringLiteral("钱七"), 32, 7);
         other.post<QString>(
-            this, [](const ArchiveWorker::Access &a) { return a ? QString() : a.error().detail; },
+            this,
+            [t2](const ArchiveWorker::Access &a) {
+                if (!a)
+                    return a.error().detail;
+                auto added = (*a)->add(t2);
+                return added ? QString() : added.error().detail;
+            },
             [&why](QString w) { why = w; }, true);
         QTRY_VERIFY_WITH_TIMEOUT(why.has_value(), 15000);
         QVERIFY2(why->contains(QLatin1String("chmod 600")), qPrintable(*why));
