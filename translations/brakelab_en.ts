@@ -2947,6 +2947,34 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>The station key %1 is protected by a passphrase, and it has not been entered: BrakeLab asks for it after the start and after Preferences.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Plate number</source>
+        <translation type="unfinished">Plate number</translation>
+    </message>
+    <message>
+        <source>Vehicle identification number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation type="unfinished">Make and model</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation type="unfinished">Operator</translation>
+    </message>
+    <message>
+        <source>Test site</source>
+        <translation type="unfinished">Test site</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation type="unfinished">Station</translation>
+    </message>
+    <message>
+        <source>Reviewer</source>
+        <translation type="unfinished">Reviewer</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

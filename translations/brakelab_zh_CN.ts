@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="zh_CN" sourcelanguage="en">
 <context>
     <name>ArchiveMessages</name>
@@ -27,7 +28,7 @@
         <translation>另一个程序一直锁定着档案。未保存任何内容；请稍后再试。</translation>
     </message>
     <message>
-        <source>The archive database is damaged. Check it with 'brakelab-cli archive verify' and restore it from a backup.</source>
+        <source>The archive database is damaged. Check it with &apos;brakelab-cli archive verify&apos; and restore it from a backup.</source>
         <translation>档案数据库已损坏。请用“brakelab-cli archive verify”检查，并从备份恢复。</translation>
     </message>
     <message>
@@ -47,7 +48,7 @@
         <translation>无法读取或写入档案。</translation>
     </message>
     <message>
-        <source>The archive server does not allow this to your login. Saving needs the role of an operator, amending and voiding that of a supervisor; ask the station's administrator.</source>
+        <source>The archive server does not allow this to your login. Saving needs the role of an operator, amending and voiding that of a supervisor; ask the station&apos;s administrator.</source>
         <translation>档案服务器不允许您的登录账号执行此操作。保存检验需要检验员角色，更正和作废需要主管角色；请联系本站管理员。</translation>
     </message>
     <message>
@@ -495,7 +496,7 @@
         <translation>在会话中打开(&amp;O)</translation>
     </message>
     <message>
-        <source>Load the test's logs, form and settings into the main window (the results are checked against the archived ones)</source>
+        <source>Load the test&apos;s logs, form and settings into the main window (the results are checked against the archived ones)</source>
         <translation>将这项检验的记录文件、检验记录表和设置载入主窗口（结果会与存档结果核对）</translation>
     </message>
     <message>
@@ -551,7 +552,7 @@
         <translation>部分检验未上传</translation>
     </message>
     <message numerus="yes">
-        <source>The station server did not take %n test(s). Amendments and voids are uploaded by a supervisor's login; ask the station's supervisor to sync this computer.</source>
+        <source>The station server did not take %n test(s). Amendments and voids are uploaded by a supervisor&apos;s login; ask the station&apos;s supervisor to sync this computer.</source>
         <translation>
             <numerusform>站服务器未接收 %n 项检验。更正和作废须由主管的登录账号上传；请本站主管为这台计算机执行同步。</numerusform>
         </translation>
@@ -565,7 +566,7 @@
         <translation>同步到站服务器(&amp;S)</translation>
     </message>
     <message>
-        <source>Upload the tests of this computer's archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
+        <source>Upload the tests of this computer&apos;s archive that the station server %1 does not hold yet; nothing is uploaded twice</source>
         <translation>把本机档案中站服务器 %1 尚未保存的检验上传到服务器；不会重复上传</translation>
     </message>
     <message>
@@ -609,7 +610,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
 其检验记录将重新生成，每页均印有“作废”字样及作废原因、日期和作废人。是否重新打印？</translation>
     </message>
     <message>
-        <source>Print the archived record exactly as it was issued; a void test's record is printed anew, marked VOID on every page</source>
+        <source>Print the archived record exactly as it was issued; a void test&apos;s record is printed anew, marked VOID on every page</source>
         <translation>按出具时的原样打印存档的检验记录；已作废检验的记录重新生成，每页标注“作废”</translation>
     </message>
     <message>
@@ -878,7 +879,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>减速度超过</translation>
     </message>
     <message>
-        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver's event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
+        <source>GB/T 44415-2024 5.4.2.4 wants the brake pedal switch on the receiver&apos;s event input. A log without it can be evaluated from a channel it logged (e.g. brake pressure) or from the deceleration crossing a threshold; such runs are listed as a deviation and never conform.</source>
         <translation>GB/T 44415-2024 5.4.2.4 要求将制动踏板开关接入接收机的事件输入端。没有踏板信号的记录，可以用其记录的某个通道（如制动压力）或减速度超过阈值作为制动起始；这样的试验列为偏离，不会判为符合。</translation>
     </message>
     <message>
@@ -1103,7 +1104,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
 <context>
     <name>brakelab::ui::InstrumentsPage</name>
     <message>
-        <source>The station's instruments and their calibration certificates (ISO/IEC 17025 6.4). Every log is evaluated with them: the receiver the log names (or the only one), the pedal device and the base station. A run measured with an instrument whose certificate has expired or is missing is not judged; the certified errors are the inputs of the uncertainty budget.</source>
+        <source>The station&apos;s instruments and their calibration certificates (ISO/IEC 17025 6.4). Every log is evaluated with them: the receiver the log names (or the only one), the pedal device and the base station. A run measured with an instrument whose certificate has expired or is missing is not judged; the certified errors are the inputs of the uncertainty budget.</source>
         <translation>本站的仪器及其校准证书（ISO/IEC 17025 6.4）。每份原始记录都据此评价：记录中注明的接收机（或唯一的一台）、踏板装置和基准站。所用仪器的证书已过期或缺失时，该次制动不作判定；证书给出的误差作为不确定度评定的输入量。</translation>
     </message>
     <message>
@@ -1751,7 +1752,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>, </source>
-        <extracomment>separator of a list ("3 NMEA messages, 1 UBX message")</extracomment>
+        <extracomment>separator of a list (&quot;3 NMEA messages, 1 UBX message&quot;)</extracomment>
         <translation>，</translation>
     </message>
     <message numerus="yes">
@@ -1786,7 +1787,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     </message>
     <message>
         <source>%1: %2; %3</source>
-        <extracomment>what a receiver log held: "5000 bytes: 3 NMEA messages; 1 message rejected, 4 bytes unrecognised"</extracomment>
+        <extracomment>what a receiver log held: &quot;5000 bytes: 3 NMEA messages; 1 message rejected, 4 bytes unrecognised&quot;</extracomment>
         <translation>%1：%2；%3</translation>
     </message>
     <message numerus="yes">
@@ -1824,19 +1825,19 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>该制动过程 CSV 为版本 %1；本版 BrakeLab 只能读取版本 1。</translation>
     </message>
     <message>
-        <source>The pedal event line has no valid time: '%1'.</source>
+        <source>The pedal event line has no valid time: &apos;%1&apos;.</source>
         <translation>制动踏板促动信号行没有有效时间：“%1”。</translation>
     </message>
     <message>
-        <source>The origin line needs latitude, longitude and height: '%1'.</source>
+        <source>The origin line needs latitude, longitude and height: &apos;%1&apos;.</source>
         <translation>原点行须包含纬度、经度和高度：“%1”。</translation>
     </message>
     <message>
-        <source>Not a BrakeLab run CSV: its first line must be '# brakelab-run 1'.</source>
+        <source>Not a BrakeLab run CSV: its first line must be &apos;# brakelab-run 1&apos;.</source>
         <translation>不是 BrakeLab 制动过程 CSV：第一行必须是“# brakelab-run 1”。</translation>
     </message>
     <message>
-        <source>The column header lacks the column '%1'.</source>
+        <source>The column header lacks the column &apos;%1&apos;.</source>
         <translation>列标题行缺少列“%1”。</translation>
     </message>
     <message>
@@ -1969,7 +1970,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 只能取以下值之一：%2。</translation>
     </message>
     <message>
-        <source>%1 holds the unknown key '%2'.</source>
+        <source>%1 holds the unknown key &apos;%2&apos;.</source>
         <translation>%1 中有未知的键“%2”。</translation>
     </message>
     <message>
@@ -2017,11 +2018,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>角色只存在于档案服务器上；文件夹档案没有角色。</translation>
     </message>
     <message>
-        <source>Unknown role '%1': operator, supervisor or auditor.</source>
+        <source>Unknown role &apos;%1&apos;: operator, supervisor or auditor.</source>
         <translation>未知角色“%1”：只能是检验员、主管或审核员。</translation>
     </message>
     <message>
-        <source>The server %1 has no login '%2': its administrator creates it first.</source>
+        <source>The server %1 has no login &apos;%2&apos;: its administrator creates it first.</source>
         <translation>服务器 %1 上没有登录账号“%2”：请管理员先创建该账号。</translation>
     </message>
     <message>
@@ -2077,11 +2078,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 是数据库，但不是 BrakeLab 档案。</translation>
     </message>
     <message>
-        <source>The file %1 has an unknown role '%2'.</source>
+        <source>The file %1 has an unknown role &apos;%2&apos;.</source>
         <translation>文件 %1 的用途“%2”未知。</translation>
     </message>
     <message>
-        <source>'%1' is not a file name.</source>
+        <source>&apos;%1&apos; is not a file name.</source>
         <translation>“%1”不是文件名。</translation>
     </message>
     <message>
@@ -2185,7 +2186,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>档案所在磁盘已满：无法写入 %1；未保存任何内容。</translation>
     </message>
     <message>
-        <source>The archive's file store cannot be written (read-only): %1; nothing was saved.</source>
+        <source>The archive&apos;s file store cannot be written (read-only): %1; nothing was saved.</source>
         <translation>档案的文件存储无法写入（只读）：%1；未保存任何内容。</translation>
     </message>
     <message>
@@ -2201,7 +2202,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>无法存储 %1。</translation>
     </message>
     <message>
-        <source>'%1' is not a SHA-256.</source>
+        <source>&apos;%1&apos; is not a SHA-256.</source>
         <translation>“%1”不是 SHA-256。</translation>
     </message>
     <message>
@@ -2297,7 +2298,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 以只读方式打开。</translation>
     </message>
     <message>
-        <source>'%1' is not an archive server address; the form is postgresql://USER@HOST[:PORT]/DBNAME.</source>
+        <source>&apos;%1&apos; is not an archive server address; the form is postgresql://USER@HOST[:PORT]/DBNAME.</source>
         <translation>“%1”不是档案服务器地址；格式为 postgresql://登录账号@主机[:端口]/数据库。</translation>
     </message>
     <message>
@@ -2333,11 +2334,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 不是 BrakeLab 本站密钥。</translation>
     </message>
     <message>
-        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver's speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground. A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
         <translation>没有车速：%1 个带时间的测量点中，%2 个有位置，但只有 %3 个有对地速度。评价制动过程需要每个测量点都有接收机测得的车速。BrakeLab 仍可将这些位置转换为制动过程 CSV（brakelab-cli convert）。</translation>
     </message>
     <message>
-        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground (%4). A braking run needs the receiver's speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
+        <source>No speed: of %1 epochs with a time, %2 have a position but only %3 a speed over ground (%4). A braking run needs the receiver&apos;s speed at every epoch. BrakeLab can still convert the positions to a run CSV (brakelab-cli convert).</source>
         <translation>没有车速：%1 个带时间的测量点中，%2 个有位置，但只有 %3 个有对地速度（%4）。评价制动过程需要每个测量点都有接收机测得的车速。BrakeLab 仍可将这些位置转换为制动过程 CSV（brakelab-cli convert）。</translation>
     </message>
     <message>
@@ -2361,8 +2362,8 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>制动初速度 %1 与名义制动初速度 %2 相差超过 5%：车辆未在名义制动初速度下制动（6.3.4）。</translation>
     </message>
     <message>
-        <source>Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 is more than 5 % from the nominal braking speed v'0 = %2 (allowed %3 to %4; 6.3.4, 7.5).</source>
-        <translation>修正制动距离无法评价：制动初速度 v_a0 = %1 与名义制动初速度 v'0 = %2 相差超过 5%（允许 %3～%4；6.3.4、7.5）。</translation>
+        <source>Corrected braking distance not evaluable: the initial braking speed v_a0 = %1 is more than 5 % from the nominal braking speed v&apos;0 = %2 (allowed %3 to %4; 6.3.4, 7.5).</source>
+        <translation>修正制动距离无法评价：制动初速度 v_a0 = %1 与名义制动初速度 v&apos;0 = %2 相差超过 5%（允许 %3～%4；6.3.4、7.5）。</translation>
     </message>
     <message>
         <source>No prescribed MFDD (no limit preset): the brake coordination time refers to 75 % of the measured MFDD %1 (7.4).</source>
@@ -2646,27 +2647,27 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>由所选触发方式而非制动踏板开关确定制动起始（GB/T 44415-2024 5.4.2.4）</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under "Start of the run" in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: the deceleration above a threshold. Such runs are listed as a deviation.</source>
         <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：减速度超过阈值。这样的试验列为偏离。</translation>
     </message>
     <message>
-        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver's event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under "Start of the run" in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
+        <source>The log holds no brake-pedal event: connect the pedal switch to the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4). To evaluate this log anyway, choose a trigger under &quot;Start of the run&quot; in the inspection form and open the log again: a channel of the log above a threshold (%1) or the deceleration. Such runs are listed as a deviation.</source>
         <translation>记录中没有制动踏板促动信号：请将制动踏板开关接到接收机的事件输入端（GB/T 44415-2024 5.4.2.4）。如仍要评价这份记录，请在检验表单的“制动起始触发”中选择触发方式后重新打开该记录：记录中某个通道超过阈值（%1），或减速度超过阈值。这样的试验列为偏离。</translation>
     </message>
     <message>
-        <source>The trigger "%1" is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
+        <source>The trigger &quot;%1&quot; is not understood: write CHANNEL&gt;VALUE or decel&gt;VALUE (e.g. Brake_Pressure_Front&gt;2, decel&gt;3).</source>
         <translation>无法识别触发方式“%1”：请写成 通道名&gt;阈值 或 decel&gt;阈值（例如 Brake_Pressure_Front&gt;2、decel&gt;3）。</translation>
     </message>
     <message>
-        <source>The trigger "%1": its threshold "%2" is not a number (for the deceleration: a value in m/s² greater than 0).</source>
+        <source>The trigger &quot;%1&quot;: its threshold &quot;%2&quot; is not a number (for the deceleration: a value in m/s² greater than 0).</source>
         <translation>触发方式“%1”：阈值“%2”不是数值（减速度阈值须大于 0）。</translation>
     </message>
     <message>
-        <source>The trigger channel "%1" is not in the log. Channels in the log: %2.</source>
+        <source>The trigger channel &quot;%1&quot; is not in the log. Channels in the log: %2.</source>
         <translation>记录中没有触发通道“%1”。记录中的通道：%2。</translation>
     </message>
     <message>
-        <source>The trigger channel "%1" is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
+        <source>The trigger channel &quot;%1&quot; is not in the log: it holds no further channel; choose the deceleration as the trigger.</source>
         <translation>记录中没有触发通道“%1”：该记录没有其他通道，请选择减速度作为触发方式。</translation>
     </message>
     <message>
@@ -2686,11 +2687,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>接收机配置文件“%1”与本记录不符：记录中没有 %2 语句。</translation>
     </message>
     <message>
-        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver's event input (GB/T 44415-2024 5.4.2.4).</source>
+        <source>Run started by a channel of the log rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4).</source>
         <translation>本次制动的起始由记录通道上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）。</translation>
     </message>
     <message>
-        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver's event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal's.</source>
+        <source>Run started by the deceleration rising above %1, not by the brake pedal switch on the receiver&apos;s event input (GB/T 44415-2024 5.4.2.4): t_a0 is later than the pedal&apos;s.</source>
         <translation>本次制动的起始由减速度上升超过 %1 触发，而不是由接入接收机事件输入端的制动踏板开关触发（GB/T 44415-2024 5.4.2.4）：t_a0 晚于踩下踏板的时刻。</translation>
     </message>
     <message>
@@ -2698,7 +2699,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>仪器已校准且在有效期内</translation>
     </message>
     <message>
-        <source>Receiver's certified maximum errors</source>
+        <source>Receiver&apos;s certified maximum errors</source>
         <translation>接收机校准证书的最大允许误差</translation>
     </message>
     <message>
@@ -2814,7 +2815,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>校准证书将于 %1 天后到期：%2。</translation>
     </message>
     <message>
-        <source>The receiver's certificate states no maximum error (GB/T 44415-2024 5.4.1.5 Table 1).</source>
+        <source>The receiver&apos;s certificate states no maximum error (GB/T 44415-2024 5.4.1.5 Table 1).</source>
         <translation>接收机校准证书未给出最大允许误差（GB/T 44415-2024 5.4.1.5 表 1）。</translation>
     </message>
     <message>
@@ -2858,7 +2859,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1未记录：%2</translation>
     </message>
     <message>
-        <source>The server address setting '%1' is not taken.</source>
+        <source>The server address setting &apos;%1&apos; is not taken.</source>
         <translation>不接受服务器地址中的设置“%1”。</translation>
     </message>
     <message>
@@ -2870,11 +2871,11 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>其他用户可以读取或修改客户端密钥 %1：请将其设为仅所有者可读。</translation>
     </message>
     <message>
-        <source>The archive server %1 offers no encrypted connection: ask the station's IT to turn TLS on.</source>
+        <source>The archive server %1 offers no encrypted connection: ask the station&apos;s IT to turn TLS on.</source>
         <translation>档案服务器 %1 不提供加密连接：请本站信息管理人员在服务器上启用加密。</translation>
     </message>
     <message>
-        <source>The archive server %1 was refused: its certificate is not signed by the station's CA certificate %2. This may not be the station's server.</source>
+        <source>The archive server %1 was refused: its certificate is not signed by the station&apos;s CA certificate %2. This may not be the station&apos;s server.</source>
         <translation>已拒绝档案服务器 %1：其证书不是由本站根证书 %2 签发的。这可能不是本站的服务器。</translation>
     </message>
     <message>
@@ -2918,7 +2919,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>%1 有 %3 个字符：BrakeLab 最多接受 %2 个。</translation>
     </message>
     <message>
-        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station's CA certificate: set them in Preferences.</source>
+        <source>The connection to the archive server %1 would not be encrypted and verified. A server on another machine needs sslmode=verify-full and the station&apos;s CA certificate: set them in Preferences.</source>
         <translation>与档案服务器 %1 的连接不会加密，也不会验证服务器身份。连接其他计算机上的服务器时，必须加密并用本站的根证书验证服务器：请在首选项中设置。</translation>
     </message>
     <message>
@@ -2937,6 +2938,34 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>The station key %1 is protected by a passphrase, and it has not been entered: BrakeLab asks for it after the start and after Preferences.</source>
         <translation>本站密钥 %1 受口令保护，但尚未输入口令：BrakeLab 在启动后以及关闭“首选项”后会询问口令。</translation>
     </message>
+    <message>
+        <source>Plate number</source>
+        <translation>号牌号码</translation>
+    </message>
+    <message>
+        <source>Vehicle identification number</source>
+        <translation>车辆识别代号</translation>
+    </message>
+    <message>
+        <source>Make and model</source>
+        <translation>厂牌型号</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>检验员</translation>
+    </message>
+    <message>
+        <source>Test site</source>
+        <translation>试验地点</translation>
+    </message>
+    <message>
+        <source>Station</source>
+        <translation>检验机构</translation>
+    </message>
+    <message>
+        <source>Reviewer</source>
+        <translation>审核人</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>
@@ -2945,7 +2974,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>记录文件夹</translation>
     </message>
     <message>
-        <source>Choose the receiver's serial port first.</source>
+        <source>Choose the receiver&apos;s serial port first.</source>
         <translation>请先选择接收机的串口。</translation>
     </message>
     <message>
@@ -3061,7 +3090,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>接收机已断开：正在重新连接，原始数据日志继续记录。</translation>
     </message>
     <message>
-        <source>Bytes arrive but nothing decodes: check the baud rate and the receiver's output messages.</source>
+        <source>Bytes arrive but nothing decodes: check the baud rate and the receiver&apos;s output messages.</source>
         <translation>收到数据但无法解码：请检查波特率和接收机的输出语句。</translation>
     </message>
     <message>
@@ -3077,7 +3106,7 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>当前不是 RTK 固定解（%1）：此时的制动试验无效（6.2.6）。</translation>
     </message>
     <message>
-        <source>No brake pedal event input seen yet: check the pedal switch on the receiver's event input.</source>
+        <source>No brake pedal event input seen yet: check the pedal switch on the receiver&apos;s event input.</source>
         <translation>尚未收到制动踏板信号：请检查接收机事件输入端的制动踏板开关。</translation>
     </message>
     <message>
@@ -3249,7 +3278,7 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>%1 已打开，但没有收到任何数据：该串口上没有接收机？请检查接收机是否已开机、是否连接在该串口上并在该串口输出数据。</translation>
     </message>
     <message>
-        <source>Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver's output messages.</source>
+        <source>Bytes arrive on %1 but nothing decodes: check the baud rate and the receiver&apos;s output messages.</source>
         <translation>%1 上有数据到达，但无法解码：请检查波特率和接收机的输出语句。</translation>
     </message>
     <message>
@@ -3317,7 +3346,7 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>其数据中没有找到制动过程。</translation>
     </message>
     <message>
-        <source>The receiver's epochs do not advance in time (%1, after %2): they are not used. Was the receiver restarted or another one plugged in? Stop and start the recording.</source>
+        <source>The receiver&apos;s epochs do not advance in time (%1, after %2): they are not used. Was the receiver restarted or another one plugged in? Stop and start the recording.</source>
         <translation>接收机历元的时间没有向前推进（%1，在 %2 之后）：这些历元未被采用。接收机是否重启过或换接了另一台？请停止并重新开始记录。</translation>
     </message>
 </context>
@@ -3379,7 +3408,7 @@ then log out and log in again (or restart the computer), then start the recordin
         <translation>新建会话(&amp;N)</translation>
     </message>
     <message>
-        <source>&amp;Remove the selected run's file</source>
+        <source>&amp;Remove the selected run&apos;s file</source>
         <translation>移除所选制动过程的文件(&amp;R)</translation>
     </message>
     <message>
@@ -3675,7 +3704,7 @@ It is open for review. Every record printed or exported from this session is mar
         </translation>
     </message>
     <message>
-        <source>The instrument register is the station archive's.</source>
+        <source>The instrument register is the station archive&apos;s.</source>
         <translation>仪器台账与本站档案一致。</translation>
     </message>
     <message numerus="yes">
@@ -3693,7 +3722,7 @@ It is open for review. Every record printed or exported from this session is mar
         <translation>仪器台账已保存在本机并用于评价，但未能保存到本站档案；将在下次连接档案时保存。</translation>
     </message>
     <message>
-        <source>Your changes to the instrument register are kept on this computer only: only a supervisor changes the station server's register.</source>
+        <source>Your changes to the instrument register are kept on this computer only: only a supervisor changes the station server&apos;s register.</source>
         <translation>您对仪器台账的更改只保存在本机：本站服务器上的仪器台账只有技术负责人可以更改。</translation>
     </message>
     <message>
@@ -4175,7 +4204,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>测量不确定度</translation>
     </message>
     <message>
-        <source>U = k·u with k = 2 (about 95 %). Open a figure's row for its budget.</source>
+        <source>U = k·u with k = 2 (about 95 %). Open a figure&apos;s row for its budget.</source>
         <translation>U = k·u，k = 2（约 95 %）。展开某一测量值的行可查看其不确定度分量。</translation>
     </message>
     <message>
@@ -4191,7 +4220,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>试验条件（GB/T 44415—2024 5.1、5.2.2）：%1 项超出范围</translation>
     </message>
     <message>
-        <source>lane departure Δd not evaluable: enter the vehicle's length and width in the inspection data</source>
+        <source>lane departure Δd not evaluable: enter the vehicle&apos;s length and width in the inspection data</source>
         <translation>车身出线量 Δd 无法评价：请在检验记录中填写车辆长度和车辆宽度</translation>
     </message>
     <message>
@@ -4231,8 +4260,8 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>修正量 ΔS = S_norm − S</translation>
     </message>
     <message>
-        <source>Distance correction from v_a0 = %1 to v'0 = %2</source>
-        <translation>制动距离修正量：由 v_a0 = %1 修正到 v'0 = %2</translation>
+        <source>Distance correction from v_a0 = %1 to v&apos;0 = %2</source>
+        <translation>制动距离修正量：由 v_a0 = %1 修正到 v&apos;0 = %2</translation>
     </message>
     <message>
         <source>Messages from reading the log: %1</source>
@@ -4369,7 +4398,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>请输入纬度、经度（度）和高度（m），以逗号分隔。</translation>
     </message>
     <message>
-        <source>The folder of the station archive (its database and the store of logs and records), or the station's archive server as postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
+        <source>The folder of the station archive (its database and the store of logs and records), or the station&apos;s archive server as postgresql://LOGIN@HOST:PORT/DATABASE. Empty: the folder shown. The environment variable BRAKELAB_ARCHIVE takes precedence.</source>
         <translation>本站档案的文件夹（其数据库及记录文件和检验记录的存储），或本站的档案服务器，格式为 postgresql://登录账号@主机:端口/数据库。留空：使用所示文件夹。环境变量 BRAKELAB_ARCHIVE 优先。</translation>
     </message>
     <message>
@@ -4377,7 +4406,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>档案文件夹或服务器</translation>
     </message>
     <message>
-        <source>The station's archive server that this computer's archive folder is uploaded to with Sync in the Archive window. The password is not kept here: BrakeLab asks for it (or finds it in ~/.pgpass).</source>
+        <source>The station&apos;s archive server that this computer&apos;s archive folder is uploaded to with Sync in the Archive window. The password is not kept here: BrakeLab asks for it (or finds it in ~/.pgpass).</source>
         <translation>在“检验档案”窗口中点“同步”时，本机档案文件夹上传到的本站档案服务器。此处不保存密码：BrakeLab 会询问密码（或从 ~/.pgpass 读取）。</translation>
     </message>
     <message>
@@ -4489,7 +4518,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>接收机噪声</translation>
     </message>
     <message>
-        <source>Estimated from each run's own data</source>
+        <source>Estimated from each run&apos;s own data</source>
         <translation>由每次试验的数据估计</translation>
     </message>
     <message>
@@ -4525,7 +4554,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>无：存档的检验不签名</translation>
     </message>
     <message>
-        <source>The station's key file (made with 'brakelab-cli keygen -o FILE'): every test saved to the archive is signed with it. It must be readable by its owner only.</source>
+        <source>The station&apos;s key file (made with &apos;brakelab-cli keygen -o FILE&apos;): every test saved to the archive is signed with it. It must be readable by its owner only.</source>
         <translation>本站密钥文件（用“brakelab-cli keygen -o 文件”生成）：保存到档案的每项检验都用它签名。该文件只能由其所有者读取。</translation>
     </message>
     <message>
@@ -4537,7 +4566,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>跟随系统（%1）</translation>
     </message>
     <message>
-        <source>A receiver profile tells BrakeLab how to read a sentence of the station's own instrument: which field holds the pedal event's time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
+        <source>A receiver profile tells BrakeLab how to read a sentence of the station&apos;s own instrument: which field holds the pedal event&apos;s time, and optionally position, speed, heading and fix quality. The profiles listed here are used whenever a log is opened and while recording live.</source>
         <translation>接收机配置文件说明 BrakeLab 如何读取本站仪器的专有语句：哪个字段是制动踏板事件的时间，以及（可选）位置、速度、航向和定位质量。此处列出的配置文件在打开记录和实时记录时都会使用。</translation>
     </message>
     <message>
@@ -4545,7 +4574,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>导入…</translation>
     </message>
     <message>
-        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station's settings.</source>
+        <source>Add a receiver profile (a JSON file, docs/receiver-profile.md); it is kept in this station&apos;s settings.</source>
         <translation>添加接收机配置文件（JSON 文件，见 docs/receiver-profile.md）；它保存在本站的设置中。</translation>
     </message>
     <message>
@@ -4621,23 +4650,23 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>证书 (*.crt *.pem);;所有文件 (*)</translation>
     </message>
     <message>
-        <source>Station's CA certificate</source>
+        <source>Station&apos;s CA certificate</source>
         <translation>本站根证书</translation>
     </message>
     <message>
-        <source>The station's CA certificate</source>
+        <source>The station&apos;s CA certificate</source>
         <translation>本站根证书</translation>
     </message>
     <message>
-        <source>The certificate of the station's own certificate authority (sslrootcert): the server must show a certificate it signed, for the host name of the address.</source>
+        <source>The certificate of the station&apos;s own certificate authority (sslrootcert): the server must show a certificate it signed, for the host name of the address.</source>
         <translation>本站自己的证书颁发机构的证书：服务器出示的证书必须由它签发，并且签发给地址中的主机名。</translation>
     </message>
     <message>
-        <source>This computer's certificate</source>
+        <source>This computer&apos;s certificate</source>
         <translation>本机证书</translation>
     </message>
     <message>
-        <source>A certificate the station issued to this computer's login (sslcert); optional.</source>
+        <source>A certificate the station issued to this computer&apos;s login (sslcert); optional.</source>
         <translation>本站为本机登录名签发的证书；可不填。</translation>
     </message>
     <message>
@@ -4645,7 +4674,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>其私钥</translation>
     </message>
     <message>
-        <source>The key of this computer's certificate</source>
+        <source>The key of this computer&apos;s certificate</source>
         <translation>本机证书的私钥</translation>
     </message>
     <message>
@@ -4657,7 +4686,7 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <translation>该证书的私钥，须仅其所有者可读。</translation>
     </message>
     <message>
-        <source>The station's CA certificate protects against a machine that pretends to be the station's server (on the Wi-Fi of the test track, say): BrakeLab connects only to the server whose certificate the station signed, and the connection is encrypted, so nobody on the network reads the password or the tests, or changes them on the way. A server on another computer is not connected to without it. This computer's certificate and its key log in instead of a password; whoever copies the key can log in as this computer, so it must be readable by you only. A server on this computer needs none of them.</source>
+        <source>The station&apos;s CA certificate protects against a machine that pretends to be the station&apos;s server (on the Wi-Fi of the test track, say): BrakeLab connects only to the server whose certificate the station signed, and the connection is encrypted, so nobody on the network reads the password or the tests, or changes them on the way. A server on another computer is not connected to without it. This computer&apos;s certificate and its key log in instead of a password; whoever copies the key can log in as this computer, so it must be readable by you only. A server on this computer needs none of them.</source>
         <translation>本站根证书防止有机器冒充本站服务器（例如在试验场的无线网络上）：本软件只连接证书由本站签发的服务器，并且连接是加密的，网络上的任何人都无法读取密码或检验，也无法在传输途中篡改。没有根证书，就不会连接其他计算机上的服务器。本机证书及其私钥可代替密码登录；任何人复制了私钥就能以本机身份登录，因此私钥必须仅您本人可读。本机上的服务器不需要这些文件。</translation>
     </message>
     <message>

@@ -424,6 +424,24 @@ QString arg(const QStringList &args, int i)
     return i < args.size() ? args.at(i) : QString();
 }
 
+/// A text field of a test named by its key path ("plate", "form.plate", "heavy_vehicle.axles[1]
+/// .tyre") as the form names it, where it is one of the form's fields; the path otherwise.
+QString fieldName(const QString &path)
+{
+    QString key = path;
+    if (key.startsWith(QLatin1String("form.")))
+        key = key.mid(5);
+    static const char *const kKeys[] = { "plate", "vin", "make_model", "operator", "test_site",
+                                         "station", "reviewer" };
+    const QString names[] = { Labels::tr("Plate number"), Labels::tr("Vehicle identification number"),
+                              Labels::tr("Make and model"), Labels::tr("Operator"),
+                              Labels::tr("Test site"), Labels::tr("Station"), Labels::tr("Reviewer") };
+    for (std::size_t i = 0; i < std::size(kKeys); ++i)
+        if (key == QLatin1String(kKeys[i]))
+            return names[i];
+    return path;
+}
+
 /// The number of a session's log file as the operator counts it (the file counts from 0).
 QString sourceNumber(const QStringList &args)
 {
@@ -1053,7 +1071,7 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
             .arg(arg(a, 0), arg(a, 1));
     case MessageCode::FieldTooLong:
         return tr("%1 has %3 characters: BrakeLab takes at most %2.")
-            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
+            .arg(fieldName(arg(a, 0)), arg(a, 1), arg(a, 2));
     }
     return QString();
 }

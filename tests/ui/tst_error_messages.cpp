@@ -420,8 +420,8 @@ private slots:
         QTest::newRow("plate too long") << sessionJson([](QJsonObject &r) {
             setIn(r, { QStringLiteral("form"), QStringLiteral("plate") }, QString(1000000, u'A'));
         }) << "form.plate"
-                                        << "form.plate has 1000000 characters: BrakeLab takes at most 20."
-                                        << "form.plate 有 1000000 个字符：BrakeLab 最多接受 20 个。";
+                                        << "Plate number has 1000000 characters: BrakeLab takes at most 20."
+                                        << "号牌号码 有 1000000 个字符：BrakeLab 最多接受 20 个。";
         QTest::newRow("NUL in the operator") << sessionJson([](QJsonObject &r) {
             setIn(r, { QStringLiteral("form"), QStringLiteral("operator") },
                 QStringLiteral("张伟") + QChar(u'\0'));
@@ -543,8 +543,8 @@ private slots:
                 const QString text = box->text();
                 const bool zh = lang != QLatin1String("en");
                 if (QLatin1String(shot) == QLatin1String("too_long"))
-                    QVERIFY2(text.contains(zh ? QStringLiteral("form.plate 有 1000000 个字符：BrakeLab 最多接受 20 个。")
-                                              : QStringLiteral("form.plate has 1000000 characters: BrakeLab takes at most 20.")),
+                    QVERIFY2(text.contains(zh ? QStringLiteral("号牌号码 有 1000000 个字符：BrakeLab 最多接受 20 个。")
+                                              : QStringLiteral("Plate number has 1000000 characters: BrakeLab takes at most 20.")),
                              qPrintable(text));
                 else
                     QVERIFY2(text.contains(zh ? QStringLiteral("（位于第 %1 字节）").arg(offset)
