@@ -47,7 +47,8 @@ foreach(_t IN LISTS _cli_tests)
     brakelab_add_test(${_t} brakelab_core)
     get_filename_component(_name "${_t}" NAME_WE)
     add_dependencies(cli_${_name} brakelab-cli)
-    target_compile_definitions(cli_${_name} PRIVATE BRAKELAB_CLI="$<TARGET_FILE:brakelab-cli>")
+    target_compile_definitions(cli_${_name} PRIVATE BRAKELAB_CLI="$<TARGET_FILE:brakelab-cli>"
+        $<$<BOOL:${BRAKELAB_BUILD_GUI}>:BRAKELAB_CLI_PRINTS_RECORD>)
 endforeach()
 
 # GUI tests (QTEST_MAIN, offscreen platform from brakelab_add_test) and the GUI benchmarks.

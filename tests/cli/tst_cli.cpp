@@ -883,6 +883,9 @@ private slots:
     /// evaluated with it, not with the certificate's errors.
     void reportTakesABudgetEqualToTable1AsGiven()
     {
+#ifndef BRAKELAB_CLI_PRINTS_RECORD
+        QSKIP("brakelab-cli built without the record painter");
+#endif
         const QString half = writeFile("reg-half2.json",
                                        registerJson(receiver("RX001", "2099-12-31"), "0.125"));
         const QString budget = writeFile("budget-table1.json", "{}");
