@@ -624,6 +624,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
 
 %1</translation>
     </message>
+    <message>
+        <source>The station key is locked: this archive can be read, but no test can be saved, amended or voided until the key is unlocked.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&amp;Unlock the station key…</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>

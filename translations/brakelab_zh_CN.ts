@@ -621,6 +621,14 @@ Its record is printed anew with VOID across every page, with the reason, the dat
 
 %1</translation>
     </message>
+    <message>
+        <source>The station key is locked: this archive can be read, but no test can be saved, amended or voided until the key is unlocked.</source>
+        <translation>站点密钥已锁定：可以查阅本档案，但在解锁密钥之前，不能保存、更正或作废任何检测。</translation>
+    </message>
+    <message>
+        <source>&amp;Unlock the station key…</source>
+        <translation>解锁站点密钥(&amp;U)…</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::ArchiveWorker</name>

@@ -9,6 +9,7 @@
 #include "core/archive/archive_location.h"
 #include "core/archive/station_key.h"
 #include "layout_audit.h"
+#include "ui/archive/archive_window.h"
 #include "ui/archive/archive_worker.h"
 #include "ui/archive/passphrase_dialog.h"
 #include "ui/archive/station_key_store.h"
@@ -419,6 +420,58 @@ private slots:
             QVERIFY(dlg.stationKeyInfo().isEmpty());
             QVERIFY(!dlg.stationKeyPassphraseButton()->isVisibleTo(&dlg));
         }
+    }
+
+    void theArchiveWindowSaysALockedKeyAtOnce()
+    {
+        StationKey key;
+        const QString path = newKey("banner.key", "Banner 2468", &key);
+        const QString plain = newKey("banner_plain.key", QByteArray());
+        const QString folder = m_dir.filePath(QStringLiteral("banner-archive"));
+        QVERIFY(archive::Archive::open(folder));
+        ui::ArchiveWindow w;
+        w.setFolder(folder);
+        // No key configured: nothing to say.
+        configure(QString());
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QVERIFY(!w.keyBanner()->isVisible());
+        // A protected key nobody unlocked (Skip at the start): said before any save is tried.
+        configure(path);
+        w.updateKeyBanner();
+        QVERIFY(w.keyBanner()->isVisible());
+        const QString shots = qEnvironmentVariable("BRAKELAB_SHOT_DIR");
+        if (!shots.isEmpty())
+            w.grab().save(shots + QStringLiteral("/archive_key_banner_en.png"));
+        // Unlocked (as the banner's button does through the dialog): the line goes.
+        ui::StationKeyStore::keep(path, key);
+        w.updateKeyBanner();
+        QVERIFY(!w.keyBanner()->isVisible());
+        ui::StationKeyStore::forget();
+        // The passphrase in the environment serves the saves: nothing locked.
+        qputenv("BRAKELAB_KEY_PASSPHRASE", "Banner 2468");
+        w.updateKeyBanner();
+        QVERIFY(!w.keyBanner()->isVisible());
+        qunsetenv("BRAKELAB_KEY_PASSPHRASE");
+        // A key of the earlier, unencrypted kind seals without a passphrase.
+        configure(plain);
+        w.updateKeyBanner();
+        QVERIFY(!w.keyBanner()->isVisible());
+        // Chinese: the line and its button in Chinese only.
+        configure(path);
+        ui::Language::set(QStringLiteral("zh_CN"));
+        QCoreApplication::processEvents(); // the language change reaches the window
+        w.updateKeyBanner();
+        QVERIFY(w.keyBanner()->isVisible());
+        const QRegularExpression english(QStringLiteral("[A-Za-z]{3,}"));
+        for (QLabel *l : w.keyBanner()->findChildren<QLabel *>())
+            QVERIFY2(!english.match(l->text()).hasMatch(), qPrintable(l->text()));
+        QVERIFY2(!english.match(w.unlockButton()->text()).hasMatch(),
+                 qPrintable(w.unlockButton()->text()));
+        if (!shots.isEmpty())
+            w.grab().save(shots + QStringLiteral("/archive_key_banner_zh.png"));
+        ui::Language::set(QStringLiteral("en"));
+        configure(QString());
     }
 
     void bothLanguagesFit_data()

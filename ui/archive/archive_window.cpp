@@ -2,6 +2,7 @@
 #include "ui/archive/archive_window.h"
 
 #include "core/archive/archive.h"
+#include "core/archive/archive_location.h"
 #include "core/archive/server_address.h"
 #include "core/formats/log_reader.h"
 #include "core/report/inspection_record.h"
@@ -9,6 +10,8 @@
 #include "ui/archive/archive_list_model.h"
 #include "ui/archive/archive_messages.h"
 #include "ui/archive/archive_worker.h"
+#include "ui/archive/passphrase_dialog.h"
+#include "ui/archive/station_key_store.h"
 #include "ui/inspection_form.h"
 #include "ui/labels.h"
 #include "ui/language.h"
@@ -239,6 +242,40 @@ ArchiveWindow::ArchiveWindow(QWidget *parent)
     m_folderLabel->setWordWrap(true);
     layout->addWidget(m_folderLabel);
 
+    // The station key locked (Skip at the start): the archive opens for reading and refuses
+    // every save, amendment and void; said here at once rather than at the first refusal.
+    m_keyBanner = new QWidget(central);
+    m_keyBanner->setObjectName(QStringLiteral("keyBanner"));
+    m_keyBanner->setAutoFillBackground(true);
+    {
+        QPalette pal = m_keyBanner->palette();
+        pal.setColor(QPalette::Window, QColor(0xff, 0xf4, 0xce));
+        pal.setColor(QPalette::WindowText, QColor(0x3b, 0x2f, 0x00));
+        m_keyBanner->setPalette(pal);
+    }
+    auto *bannerLayout = new QHBoxLayout(m_keyBanner);
+    bannerLayout->setContentsMargins(8, 4, 8, 4);
+    m_keyBannerText = new QLabel(m_keyBanner);
+    m_keyBannerText->setWordWrap(true);
+    m_unlock = new QPushButton(m_keyBanner);
+    bannerLayout->addWidget(m_keyBannerText, 1);
+    bannerLayout->addWidget(m_unlock);
+    m_keyBanner->hide();
+    layout->addWidget(m_keyBanner);
+    connect(m_unlock, &QPushButton::clicked, this, [this] {
+        const QString path = QSettings()
+                                 .value(archive::ArchiveLocation::keySettingsKey())
+                                 .toString()
+                                 .trimmed();
+        if (path.isEmpty())
+            return;
+        PassphraseDialog dlg(PassphraseDialog::Mode::Unlock, path, this);
+        dlg.exec();
+        updateKeyBanner();
+        if (StationKeyStore::isUnlocked(path))
+            refresh(); // the worker opens the archive again, now for saving
+    });
+
     auto *filters = new QHBoxLayout;
     m_searchLabel = new QLabel(central);
     m_search = new QLineEdit(central);
@@ -438,6 +475,25 @@ void ArchiveWindow::setFolder(const QString &folder)
     m_current.reset();
     m_details->clear();
     refresh();
+}
+
+void ArchiveWindow::updateKeyBanner()
+{
+    const QString path
+        = QSettings().value(archive::ArchiveLocation::keySettingsKey()).toString().trimmed();
+    bool locked = false;
+    if (!path.isEmpty() && !StationKeyStore::isUnlocked(path)
+        && !qEnvironmentVariableIsSet("BRAKELAB_KEY_PASSPHRASE")) {
+        const auto info = archive::StationKey::inspect(path);
+        locked = info && info->isProtected;
+    }
+    m_keyBanner->setVisible(locked);
+}
+
+void ArchiveWindow::showEvent(QShowEvent *event)
+{
+    updateKeyBanner();
+    QMainWindow::showEvent(event);
 }
 
 QString ArchiveWindow::folder() const
@@ -1267,6 +1323,9 @@ void ArchiveWindow::retranslateUi()
     m_void->setToolTip(tr("Mark the test void, with a reason; it stays in the archive"));
     m_refresh->setText(tr("Refresh"));
     m_close->setText(tr("Close"));
+    m_keyBannerText->setText(tr("The station key is locked: this archive can be read, but no "
+                                "test can be saved, amended or voided until the key is unlocked."));
+    m_unlock->setText(tr("&Unlock the station key…"));
     m_sync->setText(tr("&Sync to station server"));
     m_sync->setToolTip(tr("Upload the tests of this computer's archive that the station server "
                           "%1 does not hold yet; nothing is uploaded twice")
@@ -1280,8 +1339,13 @@ void ArchiveWindow::retranslateUi()
 
 void ArchiveWindow::changeEvent(QEvent *event)
 {
-    if (event->type() == QEvent::LanguageChange && m_search)
+    if (event->type() == QEvent::LanguageChange && m_search) {
         retranslateUi();
+        // The status line ("12 tests", "Searching…") is the last query's: asked again, it
+        // speaks the new language.
+        if (!folder().isEmpty())
+            refresh();
+    }
     QMainWindow::changeEvent(event);
 }
 

@@ -93,6 +93,12 @@ public:
     QTextBrowser *details() const { return m_details; }
     QLabel *statusLabel() const { return m_status; }
     QPushButton *syncButton() const { return m_sync; }
+    /// The line above the list that says the station key is locked (saves refused), with its
+    /// Unlock… button; hidden while the key can seal.
+    QWidget *keyBanner() const { return m_keyBanner; }
+    QPushButton *unlockButton() const { return m_unlock; }
+    /// Shows or hides keyBanner() for the station key set in Preferences, as it is now.
+    void updateKeyBanner();
     QPushButton *closeButton() const { return m_close; }
 
     /// The operator's name proposed for voids and amendments (remembered).
@@ -126,6 +132,7 @@ signals:
 
 protected:
     void changeEvent(QEvent *event) override;
+    void showEvent(QShowEvent *event) override;
 
 private:
     void retranslateUi();
@@ -162,6 +169,9 @@ private:
            *m_verdictLabel = nullptr;
     QPushButton *m_open = nullptr, *m_reprint = nullptr, *m_export = nullptr, *m_amend = nullptr,
                 *m_void = nullptr, *m_refresh = nullptr, *m_sync = nullptr, *m_close = nullptr;
+    QWidget *m_keyBanner = nullptr;
+    QLabel *m_keyBannerText = nullptr;
+    QPushButton *m_unlock = nullptr;
     QString m_syncServer;
     bool m_askingPassword = false;
     QTimer *m_typing = nullptr;
