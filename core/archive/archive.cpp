@@ -550,8 +550,13 @@ ArchiveResult<qint64> Archive::duplicateOf(const NewTest &test)
         }
     if (firstLog.isEmpty())
         return qint64(0);
-    ArchiveResult<std::vector<Row>> ids
-        = m_db->rows(Stmt::VersionsWithFile, { QString::fromLatin1(firstLog) });
+    // Only versions with the same form can hold the same inputs: the index columns are copies of
+    // the form's texts, compared before any content is read and parsed.
+    const QJsonObject &m = test.meta;
+    ArchiveResult<std::vector<Row>> ids = m_db->rows(
+        Stmt::VersionsWithFile,
+        { str(m, "plate"), str(m, "vin"), str(m, "make_model"), str(m, "operator"),
+          str(m, "test_site"), str(m, "station"), str(m, "plate"), QString::fromLatin1(firstLog) });
     if (!ids)
         return ids.error();
     for (const Row &r : *ids) {

@@ -334,8 +334,15 @@ namespace {
 
 void setPortableStatements(Dialect &d)
 {
+    // The form's columns narrow the candidates before their contents are read: a duplicate has
+    // the same form, so the same plate, VIN, make, operator, site and station; the plate's key
+    // (the generated column's own expression of the bound plate) finds them by its index.
     d.sql[std::size_t(Stmt::VersionsWithFile)] = QStringLiteral(
-        "SELECT DISTINCT version_id FROM version_files WHERE sha256 = ? ORDER BY version_id");
+        "SELECT v.id FROM versions v WHERE v.plate = ? AND v.vin = ? AND v.make_model = ? "
+        "AND v.operator = ? AND v.site = ? AND v.station = ? AND v.plate_key = upper(replace("
+        "replace(replace(replace(replace(?, ' ', ''), char(9), ''), char(183), ''), '-', ''), "
+        "'.', '')) AND EXISTS (SELECT 1 FROM version_files f WHERE f.version_id = v.id AND "
+        "f.sha256 = ?) ORDER BY v.id");
     auto set = [&d](Stmt s, const char *text) { d.sql[std::size_t(s)] = QString::fromUtf8(text); };
     set(Stmt::MetaGet, "SELECT value FROM archive_meta WHERE key = ?");
     set(Stmt::MetaPut, "INSERT INTO archive_meta (key, value) VALUES (?, ?)");

@@ -40,7 +40,9 @@ enum class Stmt {
     VersionFiles,      ///< version id -> position, role, name, sha256, size_bytes
     TestHistory,       ///< test id -> id, version, created_utc, sha256 (oldest first)
     StoreFileKnown,    ///< sha256 -> count of references
-    VersionsWithFile,  ///< sha256 -> ids of the versions that hold the file (ascending)
+    /// plate, vin, make_model, operator, site, station, plate again, sha256 -> ids of the
+    /// versions with these form columns that hold the file (ascending)
+    VersionsWithFile,
     // Verifying (each query in the snapshot of one read transaction)
     IntegrityCheck,    ///< rows of text: "ok" or the problems
     ChainPage,         ///< after seq, limit -> seq, kind, ref_id, entry_sha256, prev_hash, hash,

@@ -416,6 +416,12 @@ namespace {
             "WHERE id = s.ref_id) ELSE (SELECT convert_to(content, 'UTF8') FROM voids WHERE id = "
             "s.ref_id) END FROM signatures s WHERE (s.kind, s.ref_id) > (CAST(? AS text), "
             "CAST(? AS bigint)) ORDER BY s.kind, s.ref_id LIMIT ?");
+        set(Stmt::VersionsWithFile,
+            "SELECT v.id FROM versions v WHERE v.plate = ? AND v.vin = ? AND v.make_model = ? "
+            "AND v.operator = ? AND v.site = ? AND v.station = ? AND v.plate_key = upper(replace("
+            "replace(replace(replace(replace(CAST(? AS text), ' ', ''), chr(9), ''), chr(183), ''), "
+            "'-', ''), '.', '')) AND EXISTS (SELECT 1 FROM version_files f WHERE f.version_id = "
+            "v.id AND f.sha256 = ?) ORDER BY v.id");
         set(Stmt::SessionUser, "SELECT session_user");
         set(Stmt::StorePut, "INSERT INTO store_files (sha256, size_bytes, bytes) VALUES (?, ?, ?) "
                             "ON CONFLICT (sha256) DO NOTHING");
