@@ -84,6 +84,48 @@ namespace {
 
     const char *const kRoleNames[] = { "operator", "supervisor", "auditor" };
 
+    /// The keys whose values a folder archive keeps compressed (schema 6): a run's checks and
+    /// its uncertainty with every budget, most of a content's bytes.
+    const QByteArray kPartKeys[] = { QByteArrayLiteral("\"checks\":"),
+                                     QByteArrayLiteral("\"uncertainty\":") };
+
+    /// The end of the JSON array or object that starts at `i`, or -1.
+    qsizetype endOfValue(const QByteArray &s, qsizetype i)
+    {
+        int depth = 0;
+        bool inString = false;
+        for (; i < s.size(); ++i) {
+            const char c = s.at(i);
+            if (inString) {
+                if (c == '\\')
+                    ++i;
+                else if (c == '"')
+                    inString = false;
+            } else if (c == '"') {
+                inString = true;
+            } else if (c == '[' || c == '{') {
+                ++depth;
+            } else if ((c == ']' || c == '}') && --depth == 0) {
+                return i + 1;
+            }
+        }
+        return -1;
+    }
+
+    /// The next key of kPartKeys at or after `from`: its position and length, or -1.
+    std::pair<qsizetype, qsizetype> nextPartKey(const QByteArray &s, qsizetype from)
+    {
+        qsizetype at = -1, length = 0;
+        for (const QByteArray &k : kPartKeys) {
+            const qsizetype i = s.indexOf(k, from);
+            if (i >= 0 && (at < 0 || i < at)) {
+                at = i;
+                length = k.size();
+            }
+        }
+        return { at, length };
+    }
+
     /// The texts of a save or a void against their limits (docs/archive.md, "Limits"): the
     /// archive is fed by the form, the CLI and sync alike, and keeps nothing it could not print,
     /// index or hold on the server (PostgreSQL's text has no NUL).
@@ -494,6 +536,94 @@ std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
     return std::nullopt;
 }
 
+std::optional<std::pair<QByteArray, QByteArray>> Archive::splitContent(const QByteArray &content)
+{
+    // A key in canonical JSON cannot be inside a string (its quotes would be escaped there).
+    QByteArray stored, parts;
+    stored.reserve(content.size() / 3);
+    qsizetype from = 0;
+    int n = 0;
+    for (;;) {
+        const auto [at, length] = nextPartKey(content, from);
+        if (at < 0)
+            break;
+        const qsizetype value = at + length;
+        const char c = value < content.size() ? content.at(value) : 0;
+        const qsizetype end = c == '[' || c == '{' ? endOfValue(content, value) : -1;
+        if (end < 0) {
+            stored += QByteArrayView(content).sliced(from, value - from);
+            from = value;
+            continue;
+        }
+        stored += QByteArrayView(content).sliced(from, value - from);
+        stored += '0';
+        if (n++ > 0)
+            parts += '\n';
+        parts += QByteArrayView(content).sliced(value, end - value);
+        from = end;
+    }
+    if (n == 0)
+        return std::nullopt;
+    stored += QByteArrayView(content).sliced(from);
+    std::pair<QByteArray, QByteArray> out { stored, qCompress(parts) };
+    if (wholeContent(out.first, out.second) != content)
+        return std::nullopt;
+    return out;
+}
+
+QByteArray Archive::wholeContent(const QByteArray &stored, const QVariant &parts)
+{
+    if (parts.isNull() || !parts.isValid())
+        return stored;
+    const QByteArray joined = qUncompress(parts.toByteArray());
+    if (joined.isEmpty())
+        return stored;
+    const QList<QByteArray> values = joined.split('\n');
+    QByteArray out;
+    out.reserve(stored.size() + joined.size());
+    qsizetype from = 0;
+    qsizetype next = 0;
+    for (;;) {
+        const auto [at, length] = nextPartKey(stored, from);
+        if (at < 0)
+            break;
+        const qsizetype value = at + length;
+        // A placeholder is the number 0 alone: "checks":0 followed by , or }.
+        const bool placeholder = value + 1 < stored.size() && stored.at(value) == '0'
+            && (stored.at(value + 1) == ',' || stored.at(value + 1) == '}');
+        out += QByteArrayView(stored).sliced(from, value - from);
+        from = value;
+        if (!placeholder)
+            continue;
+        if (next >= values.size())
+            return stored;
+        out += values.at(next++);
+        from = value + 1;
+    }
+    if (next != values.size())
+        return stored;
+    out += QByteArrayView(stored).sliced(from);
+    return out;
+}
+
+std::optional<ArchiveError> Archive::insertVersion(QVariantList values)
+{
+    const Dialect &d = m_db->dialect();
+    const qint64 id = values.at(0).toLongLong();
+    std::optional<std::pair<QByteArray, QByteArray>> split;
+    if (d.partsTable) {
+        split = splitContent(values.at(16).toString().toUtf8());
+        if (split)
+            values[16] = QString::fromUtf8(split->first);
+    }
+    if (auto e = m_db->exec(Stmt::InsertVersion, values))
+        return e;
+    if (split)
+        if (auto e = m_db->exec(Stmt::InsertVersionParts, { id, split->second }))
+            return e;
+    return m_db->exec(Stmt::InsertVersionGrams, { id });
+}
+
 std::optional<ArchiveError> Archive::appendChain(const QString &kind, qint64 refId,
                                                  const QByteArray &entrySha256)
 {
@@ -576,7 +706,8 @@ ArchiveResult<qint64> Archive::duplicateOf(const NewTest &test)
             return v.error();
         if (v->empty())
             continue;
-        const QJsonObject c = QJsonDocument::fromJson(v->front().at(7).toByteArray()).object();
+        const QJsonObject c = QJsonDocument::fromJson(
+            wholeContent(v->front().at(7).toString().toUtf8(), v->front().value(10))).object();
         QByteArrayList logs;
         for (const QJsonValue &f : c.value(QLatin1String("files")).toArray())
             if (f.toObject().value(QLatin1String("role")).toString() == QLatin1String("log"))
@@ -821,12 +952,11 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
         const QByteArray sha = sha256Hex(content);
         const QJsonObject &m = test.meta;
-        if (auto e2 = m_db->exec(Stmt::InsertVersion,
-                                 { id, uuid, testId, testUuid, version, previousId, created, date,
-                                   str(m, "plate"), str(m, "vin"), str(m, "make_model"),
-                                   str(m, "operator"), str(m, "test_site"), str(m, "station"),
-                                   verdict, runs, QString::fromUtf8(content),
-                                   QString::fromLatin1(sha) }))
+        if (auto e2 = insertVersion({ id, uuid, testId, testUuid, version, previousId, created,
+                                      date, str(m, "plate"), str(m, "vin"), str(m, "make_model"),
+                                      str(m, "operator"), str(m, "test_site"), str(m, "station"),
+                                      verdict, runs, QString::fromUtf8(content),
+                                      QString::fromLatin1(sha) }))
             return e2;
         for (int i = 0; i < int(test.files.size()); ++i) {
             const NewFile &f = test.files[std::size_t(i)];
@@ -978,9 +1108,26 @@ ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
     const QString textQuery = characters(key) >= 3 && key != text
         ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
         : phrase(text);
+    // One or two characters (the trigram index needs three): the table of every test's
+    // characters and character pairs (schema 6) when few tests hold them, so that a text held by
+    // no test or by few is answered without reading every test; a frequent one by the scan.
+    // Both give the tests whose search_key holds the text, or its plate key, as a substring.
+    const bool one = key.isEmpty() || key == upperAscii(text);
+    auto rareGram = [&]() {
+        const QString second = one ? upperAscii(text) : key;
+        ArchiveResult<QVariant> n = m_db->value(
+            Stmt::GramCount, { upperAscii(text), second, kIndexedSearchCap + 1 }, 0);
+        return n && n->toInt() <= kIndexedSearchCap;
+    };
+    const bool shortText = !text.isEmpty() && characters(text) <= 2
+        && !l.gramOne.isEmpty();
     if (characters(text) >= 3 && rare(textQuery))
         add(l.textSearch, { textQuery });
-    else if (!text.isEmpty() && (key.isEmpty() || key == upperAscii(text)))
+    else if (shortText && one && rareGram())
+        add(l.gramOne, { upperAscii(text) });
+    else if (shortText && rareGram())
+        add(l.gramTwo, { upperAscii(text), key });
+    else if (!text.isEmpty() && one)
         add(l.textLikeOne, { upperAscii(text) });
     else if (!text.isEmpty())
         add(l.textLike, { upperAscii(text), key });
@@ -1048,7 +1195,7 @@ ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)
     if (!r.at(5).isNull())
         v.previousId = r.at(5).toLongLong();
     v.created = parseUtc(r.at(6).toString());
-    v.content = r.at(7).toString().toUtf8();
+    v.content = wholeContent(r.at(7).toString().toUtf8(), r.value(10));
     v.sha256Hex = r.at(8).toString().toLatin1();
     v.savedBy = r.value(9).toString();
     QJsonParseError pe;

@@ -189,6 +189,17 @@ public:
                                 const QByteArray &entrySha256);
     static QByteArray genesisHash() { return QByteArray(64, '0'); }
 
+    /// A folder archive's new version is kept as its canonical content with the value of every
+    /// "checks" and "uncertainty" key written as 0, and those values, joined by newlines,
+    /// compressed (qCompress: the length as 4 bytes big-endian, then a zlib stream) in
+    /// version_parts (docs/archive.md, "Size"). Splits `content` so; nullopt when its parts
+    /// would not give it back exactly (it is then kept whole).
+    static std::optional<std::pair<QByteArray, QByteArray>> splitContent(const QByteArray &content);
+    /// The whole content, the bytes that were hashed and signed: `stored` with the parts put
+    /// back in order; `stored` itself without parts (a version saved whole) or when the parts
+    /// do not fit it (an edited row: its hash then tells).
+    static QByteArray wholeContent(const QByteArray &stored, const QVariant &parts);
+
 private:
     Archive(QString folder, Access access, std::unique_ptr<Db> db);
     static ArchiveResult<std::unique_ptr<Archive>> openServer(const QString &address,
@@ -205,6 +216,9 @@ private:
                                      bool allowDuplicate = true);
     /// In a transaction: the id of the current, not void version with `test`'s inputs, or 0.
     ArchiveResult<qint64> duplicateOf(const NewTest &test);
+    /// In a write transaction: the version row of Stmt::InsertVersion's `values` (the whole
+    /// content at 16), its parts (a folder archive) and its rows of version_grams.
+    std::optional<ArchiveError> insertVersion(QVariantList values);
     std::optional<ArchiveError> appendChain(const QString &kind, qint64 refId,
                                             const QByteArray &entrySha256);
     ArchiveResult<ArchivedVersion> readVersion(qint64 id);

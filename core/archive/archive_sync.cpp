@@ -157,7 +157,8 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
             refuse(localId, version, testUuid, shown);
             return std::nullopt;
         }
-        const QString content = r.at(14).toString();
+        const QString content
+            = QString::fromUtf8(wholeContent(r.at(14).toString().toUtf8(), r.value(16)));
         const QString sha = r.at(15).toString();
         const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
         const QString previousUuid = json.value(QLatin1String("previous")).toObject()
@@ -211,9 +212,10 @@ ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                 previousId = prev->front().at(0).toLongLong();
             }
             QVariantList values { id, uuid, testId, testUuid, version, previousId };
-            for (int c = 4; c <= 15; ++c)
+            for (int c = 4; c <= 13; ++c)
                 values << r.at(c);
-            if (auto e2 = server.m_db->exec(Stmt::InsertVersion, values))
+            values << content << sha;
+            if (auto e2 = server.insertVersion(values))
                 return e2;
             for (const Row &f : *files)
                 if (auto e2 = server.m_db->exec(Stmt::InsertVersionFile,

@@ -248,7 +248,7 @@ void Archive::verifyVersions(VerifyReport &report)
         "test_date", "plate", "vin", "make_model", "operator", "site", "station", "verdict", "runs" };
     constexpr int n = int(sizeof(columns) / sizeof(columns[0]));
     enum { Id, Content, Sha, Columns, TestId = Columns + n, PreviousId, Parts, PrevRow, PrevVersion,
-           PrevTestId, PrevTestUuid, PrevUuid, PrevSha, FileRows };
+           PrevTestId, PrevTestUuid, PrevUuid, PrevSha, FileRows, StoredParts };
     using Page = std::vector<Row>;
     using Found = std::vector<std::vector<VerifyProblem>>;
     // A page is checked on a thread of its own while the next one is read (the database on this
@@ -262,7 +262,9 @@ void Archive::verifyVersions(VerifyReport &report)
             auto add = [&out](const char *kind, const QString &detail) {
                 out.push_back({ QString::fromLatin1(kind), detail });
             };
-            if (sha256Hex(r.at(Content).toByteArray()) != r.at(Sha).toString().toLatin1()) {
+            // The whole content: the stored one with its compressed parts put back (schema 6).
+            if (sha256Hex(wholeContent(r.at(Content).toByteArray(), r.value(StoredParts)))
+                != r.at(Sha).toString().toLatin1()) {
                 // The content itself is not to be trusted: nothing more to compare with it.
                 add("content", QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(id));
                 continue;
@@ -391,7 +393,7 @@ void Archive::verifySignatures(VerifyReport &report)
                         QStringLiteral("%1, signed by %2, is missing (deleted)").arg(what, fp));
                 continue;
             }
-            if (!StationKey::verify(key, r.at(5).toByteArray(),
+            if (!StationKey::verify(key, wholeContent(r.at(5).toByteArray(), r.value(6)),
                                     QByteArray::fromHex(r.at(3).toString().toLatin1()))) {
                 problem(report, "signature",
                         QStringLiteral("%1: its signature by %2 (%3) does not match its content: "

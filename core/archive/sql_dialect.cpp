@@ -188,6 +188,41 @@ namespace {
                        "is never deleted: retire the instrument'); END"),
     };
 
+    // Schema version 6: speed and size at the scale of a busy station (docs/archive.md, "Search",
+    // "Size").
+    //  - version_grams: every character and every pair of adjacent characters (code points, not
+    //    bytes) of each version's search_key, once per version, so that a text of one or two
+    //    characters, which the trigram index cannot serve, is found (or found in no test) through
+    //    an index instead of a scan of every test. Filled here for the tests already saved; a
+    //    save adds its own rows (InsertVersionGrams, the same expression).
+    //  - version_parts: the large parts of a new version's content (every "checks" array and
+    //    "uncertainty" object), zlib-compressed; the version's content column then holds the
+    //    canonical JSON with each of those values written as 0. The whole content, the bytes that
+    //    were hashed and signed, is the content with the parts put back (Archive::wholeContent).
+    //    Versions saved before keep their whole content as it was (nothing saved is rewritten).
+    const QStringList kSchemaV5toV6 {
+        QStringLiteral("CREATE TABLE version_grams ("
+                       " gram TEXT NOT NULL,"
+                       " id INTEGER NOT NULL,"
+                       " PRIMARY KEY (gram, id)) WITHOUT ROWID"),
+        QStringLiteral(
+            "WITH RECURSIVE p(id, k, i) AS (SELECT id, search_key, 1 FROM versions "
+            "WHERE length(search_key) > 0 UNION ALL SELECT id, k, i + 1 FROM p WHERE i < length(k)) "
+            "INSERT OR IGNORE INTO version_grams (gram, id) SELECT substr(k, i, n), id FROM p, "
+            "(SELECT 1 AS n UNION ALL SELECT 2) WHERE i + n - 1 <= length(k)"),
+        QStringLiteral("CREATE TABLE version_parts ("
+                       " id INTEGER PRIMARY KEY REFERENCES versions (id),"
+                       " parts BLOB NOT NULL)"),
+        QStringLiteral("CREATE TRIGGER version_grams_no_update BEFORE UPDATE ON version_grams "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER version_grams_no_delete BEFORE DELETE ON version_grams "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+        QStringLiteral("CREATE TRIGGER version_parts_no_update BEFORE UPDATE ON version_parts "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+        QStringLiteral("CREATE TRIGGER version_parts_no_delete BEFORE DELETE ON version_parts "
+                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
+    };
+
     Dialect makeSqlite()
     {
         Dialect d;
@@ -212,7 +247,9 @@ namespace {
         d.beginRead = QStringLiteral("BEGIN");
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
-        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4, kSchemaV4toV5 };
+        d.migrations = { kSchemaV1, kSchemaV1toV2, kSchemaV2toV3, kSchemaV3toV4, kSchemaV4toV5,
+            kSchemaV5toV6 };
+        d.partsTable = true;
         d.guardTriggers = { QStringLiteral("chain_no_delete"), QStringLiteral("chain_no_update"),
             QStringLiteral("version_files_no_delete"), QStringLiteral("version_files_no_update"),
             QStringLiteral("versions_no_delete"), QStringLiteral("versions_no_update"),
@@ -220,7 +257,9 @@ namespace {
             QStringLiteral("synced_no_delete"), QStringLiteral("synced_no_update"),
             QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update"),
             QStringLiteral("instrument_versions_no_delete"),
-            QStringLiteral("instrument_versions_no_update") };
+            QStringLiteral("instrument_versions_no_update"),
+            QStringLiteral("version_grams_no_delete"), QStringLiteral("version_grams_no_update"),
+            QStringLiteral("version_parts_no_delete"), QStringLiteral("version_parts_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
         d.fullCodes = { QStringLiteral("13") }; // FULL
@@ -236,8 +275,9 @@ namespace {
             "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'archive_meta'");
         set(Stmt::CountObjects, "SELECT count(*) FROM sqlite_master");
         set(Stmt::VersionById,
-            "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
-            "sha256, '' FROM versions WHERE id = ?");
+            "SELECT v.id, v.uuid, v.test_id, v.test_uuid, v.version, v.previous_id, v.created_utc, "
+            "v.content, v.sha256, '', p.parts FROM versions v LEFT JOIN version_parts p ON p.id = "
+            "v.id WHERE v.id = ?");
         set(Stmt::VoidOfVersion,
             "SELECT id, created_utc, operator, reason, '' FROM voids WHERE version_id = ?");
         set(Stmt::StoreFileKnown, "SELECT count(*) FROM version_files WHERE sha256 = ?");
@@ -258,7 +298,8 @@ namespace {
             "p.id, p.version, p.test_id, p.test_uuid, p.uuid, p.sha256, "
             "(SELECT group_concat(position || char(31) || role || char(31) || name || char(31) "
             "|| sha256 || char(31) || size_bytes, char(30)) FROM version_files f "
-            "WHERE f.version_id = v.id) "
+            "WHERE f.version_id = v.id), "
+            "(SELECT parts FROM version_parts z WHERE z.id = v.id) "
             "FROM versions v LEFT JOIN versions p ON p.id = v.previous_id "
             "WHERE v.id > ? ORDER BY v.id LIMIT ?");
         set(Stmt::VoidContentPage,
@@ -279,11 +320,19 @@ namespace {
             "SELECT name FROM sqlite_master WHERE type = 'trigger' ORDER BY name");
         set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
                                "WHERE version_search MATCH ? LIMIT ?)");
+        set(Stmt::InsertVersionParts, "INSERT INTO version_parts (id, parts) VALUES (?, ?)");
+        set(Stmt::SyncVersionPage,
+            "SELECT v.id, v.uuid, v.test_uuid, v.version, v.created_utc, v.test_date, v.plate, "
+            "v.vin, v.make_model, v.operator, v.site, v.station, v.verdict, v.runs, v.content, "
+            "v.sha256, p.parts FROM versions v LEFT JOIN version_parts p ON p.id = v.id "
+            "WHERE v.id > ? ORDER BY v.id LIMIT ?");
         set(Stmt::SignaturePage,
             "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
             "CASE s.kind WHEN 'version' THEN (SELECT CAST(content AS BLOB) FROM versions WHERE id = "
-            "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END "
-            "FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id LIMIT ?");
+            "s.ref_id) ELSE (SELECT CAST(content AS BLOB) FROM voids WHERE id = s.ref_id) END, "
+            "CASE s.kind WHEN 'version' THEN (SELECT parts FROM version_parts WHERE id = s.ref_id) "
+            "END FROM signatures s WHERE (s.kind, s.ref_id) > (?, ?) ORDER BY s.kind, s.ref_id "
+            "LIMIT ?");
 
         set(Stmt::NextInstrumentId,
             "SELECT max(coalesce((SELECT seq FROM sqlite_sequence WHERE name = "
@@ -321,6 +370,8 @@ namespace {
         l.textSearch = l.vinSearch;
         l.textLike = QStringLiteral("(instr(v.search_key, ?) > 0 OR instr(v.search_key, ?) > 0)");
         l.textLikeOne = QStringLiteral("instr(v.search_key, ?) > 0");
+        l.gramOne = QStringLiteral("v.id IN (SELECT id FROM version_grams WHERE gram = ?)");
+        l.gramTwo = QStringLiteral("v.id IN (SELECT id FROM version_grams WHERE gram IN (?, ?))");
         l.sameVehicle = QStringLiteral(
             "((? <> '' AND v.plate_key = ?) OR (? <> '' AND v.vin_key = ?)) AND v.test_id <> ?");
         l.dateFrom = QStringLiteral("v.test_date >= ?");
@@ -386,6 +437,15 @@ void setPortableStatements(Dialect &d)
         "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
         "ORDER BY id");
     set(Stmt::CountVersions, "SELECT count(*) FROM versions");
+    // The characters and pairs of adjacent characters of one version's search_key (substr and
+    // length count characters, in SQLite and PostgreSQL alike).
+    set(Stmt::InsertVersionGrams,
+        "WITH RECURSIVE k(id, s) AS (SELECT id, search_key FROM versions WHERE id = ?), "
+        "p(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM p WHERE i < (SELECT length(s) FROM k)) "
+        "INSERT INTO version_grams (gram, id) SELECT DISTINCT substr(k.s, p.i, n.n), k.id "
+        "FROM k, p, (SELECT 1 AS n UNION ALL SELECT 2) n WHERE p.i + n.n - 1 <= length(k.s)");
+    set(Stmt::GramCount,
+        "SELECT count(*) FROM (SELECT 1 FROM version_grams WHERE gram IN (?, ?) LIMIT ?) c");
     set(Stmt::SyncVersionPage,
         "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
         "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "

@@ -34,7 +34,7 @@ enum class Stmt {
     InsertChain,       ///< seq, kind, ref_id, entry_sha256, prev_hash, hash
     // Reading
     VersionById,       ///< id -> id, uuid, test_id, test_uuid, version, previous_id, created_utc,
-                       ///< content, sha256
+                       ///< content, sha256, saved_by, the content's compressed parts (NULL: none)
     VersionSuccessor,  ///< id -> id of the version that replaced it
     VoidOfVersion,     ///< version id -> id, created_utc, operator, reason
     VersionFiles,      ///< version id -> position, role, name, sha256, size_bytes
@@ -53,7 +53,8 @@ enum class Stmt {
     /// station, verdict, runs, then test_id, previous_id; the JSON array of the content's uuid,
     /// test_uuid, version, created_utc, meta, summary, files, previous; the previous row's id
     /// (NULL: missing), version, test_id, test_uuid, uuid, sha256; and the file rows (position,
-    /// role, name, sha256, size_bytes joined by U+001F, rows by U+001E).
+    /// role, name, sha256, size_bytes joined by U+001F, rows by U+001E); the content's compressed
+    /// parts (NULL: none).
     VersionVerifyPage,
     VoidContentPage,   ///< after id, limit -> id, content as bytes, sha256, version_id
     OrphanFileRows,    ///< version ids of file rows without their version
@@ -64,10 +65,14 @@ enum class Stmt {
     GuardTriggers,     ///< names of the triggers that keep the tables append-only
     CountVersions,
     SearchCount,       ///< search-index query, cap -> matches, counted up to the cap
+    /// Schema 6 (docs/archive.md, "Search"): a text of one or two characters
+    GramCount,         ///< gram, gram (the same twice for one), cap -> versions, up to the cap
+    InsertVersionGrams, ///< version id: its characters and character pairs into version_grams
+    InsertVersionParts, ///< version id, the compressed parts of its content (a folder archive)
     // Sync (a laptop's folder archive uploaded to the server)
     SyncVersionPage,   ///< after id, limit -> id, uuid, test_uuid, version, created_utc,
                        ///< test_date, plate, vin, make_model, operator, site, station, verdict,
-                       ///< runs, content, sha256
+                       ///< runs, content, sha256, the content's compressed parts (NULL: none)
     SyncVoidPage,      ///< after id, limit -> id, uuid, created_utc, operator, reason, content,
                        ///< sha256, the voided version's uuid
     VersionByUuid,     ///< uuid -> id, test_id, sha256
@@ -78,7 +83,8 @@ enum class Stmt {
     InsertSignature,   ///< kind, ref_id, public_key (hex), signature (hex), signed_utc
     SignatureOf,       ///< kind, ref_id -> public_key, signature, signed_utc
     SignaturePage,     ///< after (kind order, ref_id), limit -> kind, ref_id, public_key,
-                       ///< signature, signed_utc, the row's content as bytes (NULL: no row)
+                       ///< signature, signed_utc, the row's content as bytes (NULL: no row),
+                       ///< a version's compressed parts (NULL: none)
     // The instrument register (schema 5; docs/archive.md, "The instrument register")
     NextInstrumentId,  ///< the id the next instrument version gets (never one issued before)
     InstrumentLatest,  ///< serial -> id, version, content, hash of its newest version
@@ -115,6 +121,8 @@ struct ListSql {
     QString textSearch;   ///< search-index query over every column (3 characters or more)
     QString textLike;     ///< upper-case text, the same as a plate key (a scan, newest first)
     QString textLikeOne;  ///< the same when both are one text
+    QString gramOne;      ///< a text of one or two characters (the gram table): the text
+    QString gramTwo;      ///< the same: the text, the plate key
     QString sameVehicle;  ///< normalised plate, normalised VIN, excluded test id
     QString dateFrom;     ///< YYYY-MM-DD
     QString dateTo;       ///< YYYY-MM-DD of the day after
@@ -128,6 +136,9 @@ struct Dialect {
     /// A database server (PostgreSQL): the files are kept in the database (store_files), the
     /// schema is created by `archive init` only, and the server enforces the roles.
     bool server = false;
+    /// A new version's large parts are kept compressed in version_parts (a folder archive; the
+    /// server compresses large values itself).
+    bool partsTable = false;
     QString connectOptions;    ///< QSqlDatabase::setConnectOptions for read-write use
     QString readOnlyOption;    ///< appended for read-only use
     /// Read-only, when the database cannot be opened in place (a WAL database on a read-only

@@ -282,6 +282,29 @@ namespace {
         };
     }
 
+    /// Version 6: the characters and character pairs of every version's search_key, for the
+    /// search of a text of one or two characters (docs/archive.md, "Search"); filled for the
+    /// tests already saved. (The server keeps large contents compressed itself: TOAST.)
+    QStringList schemaV6()
+    {
+        return {
+            QStringLiteral("CREATE TABLE version_grams ("
+                           " gram TEXT COLLATE \"C\" NOT NULL,"
+                           " id BIGINT NOT NULL REFERENCES versions (id),"
+                           " PRIMARY KEY (gram, id))"),
+            QStringLiteral(
+                "INSERT INTO version_grams (gram, id) SELECT DISTINCT substr(v.search_key, p.i, "
+                "n.n), v.id FROM versions v CROSS JOIN LATERAL generate_series(1, "
+                "length(v.search_key)) AS p(i) CROSS JOIN (VALUES (1), (2)) AS n(n) "
+                "WHERE p.i + n.n - 1 <= length(v.search_key)"),
+            QStringLiteral("CREATE TRIGGER version_grams_no_change BEFORE UPDATE OR DELETE ON "
+                           "version_grams FOR EACH ROW EXECUTE FUNCTION brakelab_refuse_change()"),
+            QStringLiteral("CREATE TRIGGER version_grams_no_truncate BEFORE TRUNCATE ON "
+                           "version_grams FOR EACH STATEMENT EXECUTE FUNCTION "
+                           "brakelab_refuse_change()"),
+        };
+    }
+
     /// The group roles and their rights; run by every `archive init` (idempotent).
     QStringList roles()
     {
@@ -295,15 +318,15 @@ namespace {
                 "IF NOT EXISTS (SELECT FROM pg_roles WHERE rolname = 'brakelab_auditor') THEN "
                 "CREATE ROLE brakelab_auditor NOLOGIN; END IF; END $f$"),
             QStringLiteral("REVOKE ALL ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced, signatures, instrument_versions FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures, instrument_versions, version_grams FROM PUBLIC, brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT USAGE ON SCHEMA public TO brakelab_operator, "
                            "brakelab_supervisor, brakelab_auditor"),
             QStringLiteral("GRANT SELECT ON archive_meta, versions, version_files, store_files, "
-                           "voids, chain, synced, signatures, instrument_versions TO brakelab_operator, brakelab_supervisor, "
+                           "voids, chain, synced, signatures, instrument_versions, version_grams TO brakelab_operator, brakelab_supervisor, "
                            "brakelab_auditor"),
             QStringLiteral("GRANT INSERT ON versions, version_files, store_files, chain, "
-                           "signatures TO brakelab_operator, brakelab_supervisor"),
+                           "signatures, version_grams TO brakelab_operator, brakelab_supervisor"),
             QStringLiteral("GRANT INSERT ON voids TO brakelab_supervisor"),
             // The instrument register: only a supervisor changes it (ISO/IEC 17025 6.4.1, 6.2.6).
             QStringLiteral("GRANT INSERT ON instrument_versions TO brakelab_supervisor"),
@@ -330,7 +353,7 @@ namespace {
         d.commit = QStringLiteral("COMMIT");
         d.rollback = QStringLiteral("ROLLBACK");
         // The server's archive begins at schema version 2 (search columns included).
-        d.migrations = { schema(), {}, schemaV3(), schemaV4(), schemaV5() };
+        d.migrations = { schema(), {}, schemaV3(), schemaV4(), schemaV5(), schemaV6() };
         d.serverRoles = roles();
         d.guardTriggers = { QStringLiteral("archive_meta_no_truncate"),
             QStringLiteral("chain_insert"), QStringLiteral("chain_no_change"),
@@ -343,7 +366,8 @@ namespace {
             QStringLiteral("synced_no_truncate"), QStringLiteral("signatures_no_change"),
             QStringLiteral("signatures_no_truncate"), QStringLiteral("instrument_versions_insert"),
             QStringLiteral("instrument_versions_no_change"),
-            QStringLiteral("instrument_versions_no_truncate") };
+            QStringLiteral("instrument_versions_no_truncate"),
+            QStringLiteral("version_grams_no_change"), QStringLiteral("version_grams_no_truncate") };
         // SQLSTATE codes (Qt's QPSQL driver reports them as the native error code).
         d.busyCodes = { QStringLiteral("40001"), QStringLiteral("40P01"), QStringLiteral("55P03") };
         d.fullCodes = { QStringLiteral("53100") };
@@ -363,7 +387,7 @@ namespace {
                                 "c.relnamespace WHERE n.nspname = current_schema()");
         set(Stmt::VersionById,
             "SELECT id, uuid, test_id, test_uuid, version, previous_id, created_utc, content, "
-            "sha256, saved_by FROM versions WHERE id = ?");
+            "sha256, saved_by, NULL FROM versions WHERE id = ?");
         set(Stmt::VoidOfVersion,
             "SELECT id, created_utc, operator, reason, saved_by FROM voids WHERE version_id = ?");
         set(Stmt::StoreFileKnown, "SELECT count(*) FROM store_files WHERE sha256 = ?");
@@ -380,7 +404,7 @@ namespace {
             "p.id, p.version, p.test_id, p.test_uuid, p.uuid, p.sha256, "
             "(SELECT string_agg(CAST(f.position AS text) || chr(31) || f.role || chr(31) || "
             "f.name || chr(31) || f.sha256 || chr(31) || CAST(f.size_bytes AS text), chr(30)) "
-            "FROM version_files f WHERE f.version_id = v.id) "
+            "FROM version_files f WHERE f.version_id = v.id), NULL "
             "FROM versions v CROSS JOIN LATERAL (SELECT CAST(v.content AS json) AS c) j "
             "LEFT JOIN versions p ON p.id = v.previous_id "
             "WHERE v.id > ? ORDER BY v.id LIMIT ?");
@@ -414,7 +438,7 @@ namespace {
             "SELECT s.kind, s.ref_id, s.public_key, s.signature, s.signed_utc, "
             "CASE s.kind WHEN 'version' THEN (SELECT convert_to(content, 'UTF8') FROM versions "
             "WHERE id = s.ref_id) ELSE (SELECT convert_to(content, 'UTF8') FROM voids WHERE id = "
-            "s.ref_id) END FROM signatures s WHERE (s.kind, s.ref_id) > (CAST(? AS text), "
+            "s.ref_id) END, NULL FROM signatures s WHERE (s.kind, s.ref_id) > (CAST(? AS text), "
             "CAST(? AS bigint)) ORDER BY s.kind, s.ref_id LIMIT ?");
         set(Stmt::VersionsWithFile,
             "SELECT v.id FROM versions v WHERE v.plate = ? AND v.vin = ? AND v.make_model = ? "
@@ -422,6 +446,8 @@ namespace {
             "replace(replace(replace(replace(CAST(? AS text), ' ', ''), chr(9), ''), chr(183), ''), "
             "'-', ''), '.', '')) AND EXISTS (SELECT 1 FROM version_files f WHERE f.version_id = "
             "v.id AND f.sha256 = ?) ORDER BY v.id");
+        set(Stmt::GramCount, "SELECT count(*) FROM (SELECT 1 FROM version_grams WHERE gram IN "
+                             "(CAST(? AS text), CAST(? AS text)) LIMIT CAST(? AS integer)) c");
         set(Stmt::SessionUser, "SELECT session_user");
         set(Stmt::StorePut, "INSERT INTO store_files (sha256, size_bytes, bytes) VALUES (?, ?, ?) "
                             "ON CONFLICT (sha256) DO NOTHING");
@@ -434,7 +460,7 @@ namespace {
             "SELECT grantee, table_name, privilege_type FROM information_schema.role_table_grants "
             "WHERE table_schema = current_schema() AND table_name IN ('archive_meta', 'versions', "
             "'version_files', 'store_files', 'voids', 'chain', 'synced', 'signatures', "
-            "'instrument_versions') AND privilege_type IN ('UPDATE', "
+            "'instrument_versions', 'version_grams') AND privilege_type IN ('UPDATE', "
             "'DELETE', 'TRUNCATE') AND grantee NOT IN (SELECT tableowner FROM pg_tables WHERE "
             "schemaname = current_schema() AND tablename = table_name) ORDER BY 1, 2, 3");
 
@@ -465,6 +491,10 @@ namespace {
         l.textSearch = QStringLiteral("strpos(v.search_key, ?) > 0");
         l.textLike = QStringLiteral("(strpos(v.search_key, ?) > 0 OR strpos(v.search_key, ?) > 0)");
         l.textLikeOne = QStringLiteral("strpos(v.search_key, ?) > 0");
+        l.gramOne = QStringLiteral(
+            "v.id IN (SELECT id FROM version_grams WHERE gram = CAST(? AS text))");
+        l.gramTwo = QStringLiteral("v.id IN (SELECT id FROM version_grams WHERE gram IN (CAST(? "
+                                   "AS text), CAST(? AS text)))");
         l.sameVehicle = QStringLiteral(
             "((CAST(? AS text) <> '' AND v.plate_key = ?) OR (CAST(? AS text) <> '' AND "
             "v.vin_key = ?)) AND v.test_id <> ?");

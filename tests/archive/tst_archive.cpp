@@ -46,6 +46,62 @@ std::unique_ptr<Archive> openOrFail(const QString &folder)
     return a ? std::move(*a) : nullptr;
 }
 
+QString upperAscii(QString t)
+{
+    for (QChar &c : t)
+        if (c.unicode() < 128)
+            c = c.toUpper();
+    return t;
+}
+
+QString fromCodePoints(const QList<uint> &cp)
+{
+    return QString::fromUcs4(reinterpret_cast<const char32_t *>(cp.constData()), cp.size());
+}
+
+/// The text search by a plain scan: the tests (newest first) whose plate, plate key, VIN, make
+/// and model, operator or site, joined as search_key joins them, hold the text (upper case in
+/// ASCII) or its plate key as a substring.
+QList<qint64> scanFor(const std::vector<TestSummary> &all, const QString &query)
+{
+    const QString text = upperAscii(query.trimmed());
+    const QString key = plateKey(query.trimmed());
+    const QChar us(0x1f);
+    QList<qint64> out;
+    for (const TestSummary &t : all) {
+        const QString k = upperAscii(t.plate + us + plateKey(t.plate) + us + t.vin + us
+                                     + t.makeModel + us + t.operatorName + us + t.site);
+        if (k.contains(text) || (!key.isEmpty() && k.contains(key)))
+            out << t.id;
+    }
+    return out;
+}
+
+/// Every search of `texts` gives what the plain scan of every current test gives.
+QStringList searchesDisagreeingWithAScan(Archive &a, const QStringList &texts)
+{
+    ListQuery every;
+    every.limit = 1000000;
+    const std::vector<TestSummary> all = *a.list(every);
+    QStringList wrong;
+    for (const QString &t : texts) {
+        ListQuery q;
+        q.limit = 1000000;
+        q.text = t;
+        QList<qint64> found;
+        const std::vector<TestSummary> listed = *a.list(q);
+        for (const TestSummary &s : listed)
+            found << s.id;
+        if (found != scanFor(all, t)) {
+            QStringList f, w;
+            for (qint64 i : found) f << QString::number(i);
+            for (qint64 i : scanFor(all, t)) w << QString::number(i);
+            wrong << t + QStringLiteral(" found ") + f.join(u',') + QStringLiteral(" scan ") + w.join(u',');
+        }
+    }
+    return wrong;
+}
+
 /// The problems of a report as "kind: detail" lines.
 QStringList lines(const VerifyReport &r)
 {
@@ -313,6 +369,243 @@ private slots:
         q.samePlate = QString(); // an empty plate matches no test without plate
         q.sameVin = QStringLiteral("X");
         QCOMPARE(ids(q), QList<qint64>());
+    }
+
+    // ---- Texts of one or two characters (schema 6) ------------------------------------------
+    void shortTextsAreFoundAsAScanFindsThem()
+    {
+        auto a = openOrFail(freshFolder());
+        QVERIFY(a);
+        const char *const provinces[] = { "京", "粤", "沪", "鄂" };
+        const char *const operators[] = { "张伟", "王芳", "李娜" };
+        const char *const sites[] = { "1 号试验道", "Lane 4", "East track" };
+        const char *const makes[] = { "大众 SVW7183", "Demo van", "比亚迪 BYD7005" };
+        for (int i = 0; i < 36; ++i) {
+            NewTest t = m_testA;
+            t.meta[QLatin1String("plate")] = QStringLiteral("%1%2·%3")
+                                                 .arg(QString::fromUtf8(provinces[i % 4]))
+                                                 .arg(QChar(u'A' + i % 5))
+                                                 .arg(10000 + 37 * i);
+            t.meta[QLatin1String("vin")] = QStringLiteral("LSV%1E2%2").arg(QChar(u'A' + i % 7)).arg(1000000 + i);
+            t.meta[QLatin1String("operator")] = QString::fromUtf8(operators[i % 3]);
+            t.meta[QLatin1String("test_site")] = QString::fromUtf8(sites[i % 3]);
+            t.meta[QLatin1String("make_model")] = QString::fromUtf8(makes[(i / 3) % 3]);
+            t.meta[QLatin1String("test_time")] = local(1 + i % 28, 8 + i % 9).toString(Qt::ISODate);
+            auto saved = a->add(t);
+            QVERIFY2(saved, qPrintable(saved ? QString() : saved.error().detail));
+        }
+        // Amended and voided tests too: the current version only, a void one listed.
+        NewTest fixed = m_testA;
+        fixed.meta[QLatin1String("plate")] = QStringLiteral("京Q·88888");
+        fixed.meta[QLatin1String("operator")] = QStringLiteral("赵敏");
+        QVERIFY(a->amend(5, fixed, QStringLiteral("plate misread"), QStringLiteral("李娜")));
+        QVERIFY(a->voidTest(7, QStringLiteral("pedal switch loose"), QStringLiteral("李娜")));
+        const QStringList texts {
+            QStringLiteral("京A"), QStringLiteral("京a"), QStringLiteral("京"), QStringLiteral("粤"),
+            QStringLiteral("张伟"), QStringLiteral("张"), QStringLiteral("赵敏"), QStringLiteral("李"),
+            QStringLiteral("号试"), QStringLiteral("验道"), QStringLiteral("比"), QStringLiteral("大众"),
+            QStringLiteral("A"), QStringLiteral("a"), QStringLiteral("q"), QStringLiteral("Q8"),
+            QStringLiteral("4"), QStringLiteral("10"), QStringLiteral("·1"), QStringLiteral("A·"),
+            QStringLiteral("·"), QStringLiteral(" 号"), QStringLiteral("an"), QStringLiteral("LS"),
+            // Held by no test: characters, a pair across two fields, an astral character.
+            QStringLiteral("无"), QStringLiteral("无人"), QStringLiteral("京Z"), QStringLiteral("伟1"),
+            QStringLiteral("Z9"), QStringLiteral("检"), QString::fromUcs4(U"𠀀"),
+            QString::fromUcs4(U"𠀀京"), QStringLiteral("%"), QStringLiteral("_"),
+        };
+        const QStringList wrong = searchesDisagreeingWithAScan(*a, texts);
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong.join(u'\n')));
+        // A few by hand: 京A is the plates 京A·… (i = 0, 20): tests 1 and 21 …
+        ListQuery q;
+        q.text = QStringLiteral("京A");
+        QList<qint64> ids;
+        const std::vector<TestSummary> listed = *a->list(q);
+        for (const TestSummary &t : listed)
+            ids << t.id;
+        std::sort(ids.begin(), ids.end());
+        QCOMPARE(ids, QList<qint64>({ 1, 21 }));
+        // … and none holds 无 or 京Z; 赵敏 is the amendment alone (test 5's version 2, id 37).
+        q.text = QStringLiteral("无");
+        QVERIFY(a->list(q)->empty());
+        q.text = QStringLiteral("京Z");
+        QVERIFY(a->list(q)->empty());
+        q.text = QStringLiteral("赵敏");
+        QCOMPARE(int(a->list(q)->size()), 1);
+        QCOMPARE(a->list(q)->front().id, qint64(37));
+
+        // The table holds each version's characters and character pairs, once: counted here
+        // from its plate, VIN, make, operator and site.
+        const auto v1 = a->version(1);
+        QVERIFY(v1);
+        const QJsonObject m = v1->json.value(QLatin1String("meta")).toObject();
+        const QChar us(0x1f);
+        const QString plate = m.value(QLatin1String("plate")).toString();
+        const QString key = upperAscii(plate + us + plateKey(plate) + us
+                                       + m.value(QLatin1String("vin")).toString() + us
+                                       + m.value(QLatin1String("make_model")).toString() + us
+                                       + m.value(QLatin1String("operator")).toString() + us
+                                       + m.value(QLatin1String("test_site")).toString());
+        const QList<uint> cp = key.toUcs4();
+        QSet<QList<uint>> grams;
+        for (qsizetype i = 0; i < cp.size(); ++i) {
+            grams.insert(cp.mid(i, 1));
+            if (i + 1 < cp.size())
+                grams.insert(cp.mid(i, 2));
+        }
+        const QString path = a->databasePath();
+        a.reset();
+        const QString name = QStringLiteral("grams");
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            db.setDatabaseName(path);
+            QVERIFY(db.open());
+            QSqlQuery g(db);
+            QVERIFY(g.exec(QStringLiteral("SELECT gram FROM version_grams WHERE id = 1")));
+            QSet<QList<uint>> stored;
+            int rows = 0;
+            while (g.next()) {
+                stored.insert(g.value(0).toString().toUcs4());
+                ++rows;
+            }
+            QCOMPARE(rows, int(grams.size()));
+            QVERIFY(stored == grams);
+            g.finish();
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(name);
+    }
+
+    void shortTextsAreFoundInAnUpgradedArchive()
+    {
+        const QString folder = freshFolder();
+        const QString fixture = QStringLiteral(BRAKELAB_TEST_DATA_DIR "/archive-v1");
+        QVERIFY(QDir().mkpath(folder));
+        QCOMPARE(test::loadDump(fixture + QStringLiteral("/archive.sql"),
+                                folder + QStringLiteral("/archive.sqlite")),
+                 QString());
+        QVERIFY(test::copyTree(fixture + QStringLiteral("/store"), folder + QStringLiteral("/store")));
+        auto a = openOrFail(folder);
+        QVERIFY(a);
+        QCOMPARE(a->openedSchemaVersion(), 1);
+        ListQuery every;
+        const std::vector<TestSummary> all = *a->list(every);
+        QCOMPARE(int(all.size()), 2);
+        // The old rows' characters went into the table by the upgrade: each character and pair
+        // of their texts is found, and only there.
+        QStringList texts { QStringLiteral("无"), QStringLiteral("Q9"), QStringLiteral("·") };
+        for (const TestSummary &t : all)
+            for (const QString &f : { t.plate, t.vin, t.makeModel, t.operatorName, t.site }) {
+                const QList<uint> cp = f.toUcs4();
+                for (qsizetype i = 0; i < cp.size(); ++i) {
+                    texts << fromCodePoints(cp.mid(i, 1));
+                    if (i + 1 < cp.size())
+                        texts << fromCodePoints(cp.mid(i, 2));
+                }
+            }
+        const QStringList wrong = searchesDisagreeingWithAScan(*a, texts);
+        QVERIFY2(wrong.isEmpty(), qPrintable(wrong.join(u'\n')));
+        ListQuery q;
+        q.text = QStringLiteral("粤b");
+        QCOMPARE(int(a->list(q)->size()), 1);
+        QVERIFY(a->verify().intact());
+    }
+
+    // ---- Size: the large parts compressed (schema 6) ----------------------------------------
+    void largePartsAreKeptCompressedAndGiveTheContentBack()
+    {
+        const QString folder = freshFolder();
+        auto a = openOrFail(folder);
+        QVERIFY(a);
+        auto saved = a->add(m_testA);
+        QVERIFY(saved);
+        const auto v = a->version(saved->id);
+        QVERIFY(v);
+        // Read back: the bytes hashed at the save, with every figure, check and budget.
+        QCOMPARE(core::sha256Hex(v->content), saved->sha256Hex);
+        QCOMPARE(compact(v->runs()), compact(flattenRuns(m_testA.analysis)));
+        const QString path = a->databasePath();
+        a.reset();
+        QByteArray stored, parts;
+        const QString name = QStringLiteral("parts");
+        {
+            QSqlDatabase db = QSqlDatabase::addDatabase(QStringLiteral("QSQLITE"), name);
+            db.setDatabaseName(path);
+            QVERIFY(db.open());
+            QSqlQuery g(db);
+            QVERIFY(g.exec(QStringLiteral("SELECT v.content, p.parts FROM versions v JOIN "
+                                          "version_parts p ON p.id = v.id WHERE v.id = 1")));
+            QVERIFY(g.next());
+            stored = g.value(0).toString().toUtf8();
+            parts = g.value(1).toByteArray();
+            g.finish();
+            db.close();
+        }
+        QSqlDatabase::removeDatabase(name);
+        // Less than half of the content's bytes in all (the checks and budgets are most of it).
+        QVERIFY2(stored.size() + parts.size() < v->content.size() / 2,
+                 qPrintable(QStringLiteral("%1 + %2 of %3").arg(stored.size()).arg(parts.size()).arg(v->content.size())));
+        QCOMPARE(Archive::wholeContent(stored, parts), v->content);
+        // The stored content is JSON with the figures; each run's checks and uncertainty are 0.
+        const QJsonObject json = QJsonDocument::fromJson(stored).object();
+        const QJsonObject run = json.value(QLatin1String("analysis")).toArray().at(0).toObject()
+                                    .value(QLatin1String("runs")).toArray().at(0).toObject();
+        const QJsonObject whole = flattenRuns(v->json.value(QLatin1String("analysis")).toArray()).at(0).toObject();
+        QCOMPARE(run.value(QLatin1String("checks")), QJsonValue(0));
+        QCOMPARE(run.value(QLatin1String("uncertainty")), QJsonValue(0));
+        QVERIFY(whole.value(QLatin1String("checks")).toArray().size() > 3);
+        QCOMPARE(run.value(QLatin1String("braking_distance_m")), whole.value(QLatin1String("braking_distance_m")));
+        QVERIFY(openOrFail(folder)->verify().intact());
+
+        // A budget edited inside the compressed parts: verify names the test.
+        QByteArray joined = qUncompress(parts);
+        const qsizetype at = joined.indexOf("\"u\":0.");
+        QVERIFY(at > 0);
+        joined[at + 6] = joined.at(at + 6) == '9' ? '8' : '9';
+        QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TRIGGER version_parts_no_update"),
+                                        QStringLiteral("UPDATE version_parts SET parts = X'%1' WHERE id = 1")
+                                            .arg(QString::fromLatin1(qCompress(joined).toHex())) }),
+                 QString());
+        const VerifyReport r = openOrFail(folder)->verify();
+        QVERIFY(lines(r).contains(QStringLiteral("content: test 1: its content does not match its SHA-256 (edited)")));
+        QVERIFY(lines(r).contains(QStringLiteral("guard: the protection version_parts_no_update was removed from the database (the tables were opened for changes by hand)")));
+    }
+
+    void contentSplitsOnlyWhereItsPartsGiveItBack()
+    {
+        // Nothing to compress: kept whole.
+        QVERIFY(!Archive::splitContent("{\"a\":1,\"b\":[2]}"));
+        // A key inside a string is text, not a key; a bracket in a string is no bracket.
+        const QByteArray c = "{\"a\":\"\\\"checks\\\":[1]\",\"checks\":[2,\"]\\\\\"],\"x\":{\"uncertainty\":{\"u\":3}}}";
+        const auto s = Archive::splitContent(c);
+        QVERIFY(s);
+        QCOMPARE(s->first, QByteArray("{\"a\":\"\\\"checks\\\":[1]\",\"checks\":0,\"x\":{\"uncertainty\":0}}"));
+        QCOMPARE(qUncompress(s->second), QByteArray("[2,\"]\\\\\"]\n{\"u\":3}"));
+        QCOMPARE(Archive::wholeContent(s->first, s->second), c);
+        // A content that holds "checks":0 itself would take a part in the wrong place: whole.
+        QVERIFY(!Archive::splitContent("{\"checks\":0,\"y\":{\"checks\":[1]}}"));
+        // Parts that do not fit the stored content: the stored content as it is.
+        QCOMPARE(Archive::wholeContent(s->first, qCompress("[1]")), s->first);
+        QCOMPARE(Archive::wholeContent(s->first, QByteArray("not zlib")), s->first);
+        QCOMPARE(Archive::wholeContent(s->first, QVariant()), s->first);
+    }
+
+    void aDuplicateIsTheSameLogsWithTheSameForm()
+    {
+        auto a = openOrFail(freshFolder());
+        QVERIFY(a);
+        QVERIFY(a->add(m_testA));
+        auto again = a->add(m_testA);
+        QVERIFY(!again);
+        QCOMPARE(again.error().code, ArchiveErrorCode::Duplicate);
+        // The same logs with another form are another test, whichever text of the form differs.
+        for (const char *k : { "plate", "vin", "make_model", "operator", "test_site", "station",
+                               "reviewer" }) {
+            NewTest other = m_testA;
+            QString t = other.meta.value(QLatin1String(k)).toString();
+            t.back() = t.back() == u'2' ? u'3' : u'2';
+            other.meta[QLatin1String(k)] = t;
+            auto s = a->add(other);
+            QVERIFY2(s, qPrintable(QLatin1String(k) + u' ' + (s ? QString() : s.error().detail)));
+        }
     }
 
     // ---- Nothing changed, nothing lost ----------------------------------------------------
