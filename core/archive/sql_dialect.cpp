@@ -191,32 +191,30 @@ namespace {
     // Schema version 6: speed and size at the scale of a busy station (docs/archive.md, "Search",
     // "Size").
     //  - version_grams: every character and every pair of adjacent characters (code points, not
-    //    bytes) of each version's search_key, once per version, so that a text of one or two
-    //    characters, which the trigram index cannot serve, is found (or found in no test) through
-    //    an index instead of a scan of every test. Filled here for the tests already saved; a
-    //    save adds its own rows (InsertVersionGrams, the same expression).
+    //    bytes) of each version's search_key, so that a text of one or two characters, which the
+    //    trigram index cannot serve, is found (or found in no test) through an index instead of
+    //    a scan of every test. A full-text index (FTS5, contentless, without positions) whose
+    //    terms are the characters' UTF-8 bytes in hex ("京A" is the term E4BAAC41): its segments
+    //    are appended and merged, so that a save writes a few pages, not one page of a b-tree per
+    //    character pair. Filled here for the tests already saved; a save adds its own row
+    //    (InsertVersionGrams, the same expression).
     //  - version_parts: the large parts of a new version's content (every "checks" array and
     //    "uncertainty" object), zlib-compressed; the version's content column then holds the
     //    canonical JSON with each of those values written as 0. The whole content, the bytes that
     //    were hashed and signed, is the content with the parts put back (Archive::wholeContent).
     //    Versions saved before keep their whole content as it was (nothing saved is rewritten).
     const QStringList kSchemaV5toV6 {
-        QStringLiteral("CREATE TABLE version_grams ("
-                       " gram TEXT NOT NULL,"
-                       " id INTEGER NOT NULL,"
-                       " PRIMARY KEY (gram, id)) WITHOUT ROWID"),
+        QStringLiteral("CREATE VIRTUAL TABLE version_grams USING fts5 (grams, content = '', "
+                       "detail = none, tokenize = 'ascii')"),
         QStringLiteral(
             "WITH RECURSIVE p(id, k, i) AS (SELECT id, search_key, 1 FROM versions "
             "WHERE length(search_key) > 0 UNION ALL SELECT id, k, i + 1 FROM p WHERE i < length(k)) "
-            "INSERT OR IGNORE INTO version_grams (gram, id) SELECT substr(k, i, n), id FROM p, "
-            "(SELECT 1 AS n UNION ALL SELECT 2) WHERE i + n - 1 <= length(k)"),
+            "INSERT INTO version_grams (rowid, grams) SELECT id, group_concat(hex(substr(k, i, n)), "
+            "' ') FROM p, (SELECT 1 AS n UNION ALL SELECT 2) WHERE i + n - 1 <= length(k) "
+            "GROUP BY id ORDER BY id"),
         QStringLiteral("CREATE TABLE version_parts ("
                        " id INTEGER PRIMARY KEY REFERENCES versions (id),"
                        " parts BLOB NOT NULL)"),
-        QStringLiteral("CREATE TRIGGER version_grams_no_update BEFORE UPDATE ON version_grams "
-                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
-        QStringLiteral("CREATE TRIGGER version_grams_no_delete BEFORE DELETE ON version_grams "
-                       "BEGIN SELECT RAISE(ABORT, 'archived tests are never deleted'); END"),
         QStringLiteral("CREATE TRIGGER version_parts_no_update BEFORE UPDATE ON version_parts "
                        "BEGIN SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
         QStringLiteral("CREATE TRIGGER version_parts_no_delete BEFORE DELETE ON version_parts "
@@ -258,7 +256,6 @@ namespace {
             QStringLiteral("signatures_no_delete"), QStringLiteral("signatures_no_update"),
             QStringLiteral("instrument_versions_no_delete"),
             QStringLiteral("instrument_versions_no_update"),
-            QStringLiteral("version_grams_no_delete"), QStringLiteral("version_grams_no_update"),
             QStringLiteral("version_parts_no_delete"), QStringLiteral("version_parts_no_update") };
         // sqlite3.h primary result codes (Qt's driver reports those).
         d.busyCodes = { QStringLiteral("5"), QStringLiteral("6") }; // BUSY, LOCKED
@@ -321,6 +318,15 @@ namespace {
         set(Stmt::SearchCount, "SELECT count(*) FROM (SELECT rowid FROM version_search "
                                "WHERE version_search MATCH ? LIMIT ?)");
         set(Stmt::InsertVersionParts, "INSERT INTO version_parts (id, parts) VALUES (?, ?)");
+        set(Stmt::InsertVersionGrams,
+            "WITH RECURSIVE k(id, s) AS (SELECT id, search_key FROM versions WHERE id = ?), "
+            "p(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM p WHERE i < (SELECT length(s) FROM k)) "
+            "INSERT INTO version_grams (rowid, grams) SELECT k.id, coalesce((SELECT "
+            "group_concat(hex(substr(k.s, p.i, n.n)), ' ') FROM p, (SELECT 1 AS n UNION ALL "
+            "SELECT 2) n WHERE p.i + n.n - 1 <= length(k.s)), '') FROM k");
+        set(Stmt::GramCount,
+            "SELECT count(*) FROM (SELECT rowid FROM version_grams WHERE version_grams MATCH "
+            "'\"' || hex(?) || '\" OR \"' || hex(?) || '\"' LIMIT ?)");
         set(Stmt::SyncVersionPage,
             "SELECT v.id, v.uuid, v.test_uuid, v.version, v.created_utc, v.test_date, v.plate, "
             "v.vin, v.make_model, v.operator, v.site, v.station, v.verdict, v.runs, v.content, "
@@ -370,8 +376,10 @@ namespace {
         l.textSearch = l.vinSearch;
         l.textLike = QStringLiteral("(instr(v.search_key, ?) > 0 OR instr(v.search_key, ?) > 0)");
         l.textLikeOne = QStringLiteral("instr(v.search_key, ?) > 0");
-        l.gramOne = QStringLiteral("v.id IN (SELECT id FROM version_grams WHERE gram = ?)");
-        l.gramTwo = QStringLiteral("v.id IN (SELECT id FROM version_grams WHERE gram IN (?, ?))");
+        l.gramOne = QStringLiteral("v.id IN (SELECT rowid FROM version_grams WHERE version_grams "
+                                   "MATCH '\"' || hex(?) || '\"')");
+        l.gramTwo = QStringLiteral("v.id IN (SELECT rowid FROM version_grams WHERE version_grams "
+                                   "MATCH '\"' || hex(?) || '\" OR \"' || hex(?) || '\"')");
         l.sameVehicle = QStringLiteral(
             "((? <> '' AND v.plate_key = ?) OR (? <> '' AND v.vin_key = ?)) AND v.test_id <> ?");
         l.dateFrom = QStringLiteral("v.test_date >= ?");
@@ -437,15 +445,6 @@ void setPortableStatements(Dialect &d)
         "SELECT id FROM voids WHERE id NOT IN (SELECT ref_id FROM chain WHERE kind = 'void') "
         "ORDER BY id");
     set(Stmt::CountVersions, "SELECT count(*) FROM versions");
-    // The characters and pairs of adjacent characters of one version's search_key (substr and
-    // length count characters, in SQLite and PostgreSQL alike).
-    set(Stmt::InsertVersionGrams,
-        "WITH RECURSIVE k(id, s) AS (SELECT id, search_key FROM versions WHERE id = ?), "
-        "p(i) AS (SELECT 1 UNION ALL SELECT i + 1 FROM p WHERE i < (SELECT length(s) FROM k)) "
-        "INSERT INTO version_grams (gram, id) SELECT DISTINCT substr(k.s, p.i, n.n), k.id "
-        "FROM k, p, (SELECT 1 AS n UNION ALL SELECT 2) n WHERE p.i + n.n - 1 <= length(k.s)");
-    set(Stmt::GramCount,
-        "SELECT count(*) FROM (SELECT 1 FROM version_grams WHERE gram IN (?, ?) LIMIT ?) c");
     set(Stmt::SyncVersionPage,
         "SELECT id, uuid, test_uuid, version, created_utc, test_date, plate, vin, make_model, "
         "operator, site, station, verdict, runs, content, sha256 FROM versions WHERE id > ? "

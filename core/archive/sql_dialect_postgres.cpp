@@ -446,6 +446,13 @@ namespace {
             "replace(replace(replace(replace(CAST(? AS text), ' ', ''), chr(9), ''), chr(183), ''), "
             "'-', ''), '.', '')) AND EXISTS (SELECT 1 FROM version_files f WHERE f.version_id = "
             "v.id AND f.sha256 = ?) ORDER BY v.id");
+        // The characters and pairs of adjacent characters of one version's search_key (substr
+        // and length count characters).
+        set(Stmt::InsertVersionGrams,
+            "INSERT INTO version_grams (gram, id) SELECT DISTINCT substr(v.search_key, p.i, n.n), "
+            "v.id FROM versions v CROSS JOIN LATERAL generate_series(1, length(v.search_key)) AS "
+            "p(i) CROSS JOIN (VALUES (1), (2)) AS n(n) WHERE v.id = ? AND p.i + n.n - 1 <= "
+            "length(v.search_key)");
         set(Stmt::GramCount, "SELECT count(*) FROM (SELECT 1 FROM version_grams WHERE gram IN "
                              "(CAST(? AS text), CAST(? AS text)) LIMIT CAST(? AS integer)) c");
         set(Stmt::SessionUser, "SELECT session_user");

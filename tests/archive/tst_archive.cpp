@@ -432,8 +432,8 @@ private slots:
         QCOMPARE(int(a->list(q)->size()), 1);
         QCOMPARE(a->list(q)->front().id, qint64(37));
 
-        // The table holds each version's characters and character pairs, once: counted here
-        // from its plate, VIN, make, operator and site.
+        // The index holds each version's characters and character pairs: those of test 1,
+        // counted here from its plate, VIN, make, operator and site, each find it.
         const auto v1 = a->version(1);
         QVERIFY(v1);
         const QJsonObject m = v1->json.value(QLatin1String("meta")).toObject();
@@ -445,12 +445,13 @@ private slots:
                                        + m.value(QLatin1String("operator")).toString() + us
                                        + m.value(QLatin1String("test_site")).toString());
         const QList<uint> cp = key.toUcs4();
-        QSet<QList<uint>> grams;
+        QStringList grams;
         for (qsizetype i = 0; i < cp.size(); ++i) {
-            grams.insert(cp.mid(i, 1));
+            grams << fromCodePoints(cp.mid(i, 1));
             if (i + 1 < cp.size())
-                grams.insert(cp.mid(i, 2));
+                grams << fromCodePoints(cp.mid(i, 2));
         }
+        QVERIFY(grams.contains(QStringLiteral("京A")) && grams.contains(QString(us) + u'1'));
         const QString path = a->databasePath();
         a.reset();
         const QString name = QStringLiteral("grams");
@@ -459,15 +460,16 @@ private slots:
             db.setDatabaseName(path);
             QVERIFY(db.open());
             QSqlQuery g(db);
-            QVERIFY(g.exec(QStringLiteral("SELECT gram FROM version_grams WHERE id = 1")));
-            QSet<QList<uint>> stored;
-            int rows = 0;
-            while (g.next()) {
-                stored.insert(g.value(0).toString().toUcs4());
-                ++rows;
+            QVERIFY(g.prepare(QStringLiteral("SELECT count(*) FROM version_grams WHERE "
+                                             "version_grams MATCH '\"' || hex(?) || '\"' AND rowid = 1")));
+            QStringList missing;
+            for (const QString &t : grams + QStringList { QStringLiteral("京B"), QStringLiteral("无") }) {
+                g.addBindValue(t);
+                QVERIFY(g.exec() && g.next());
+                if (g.value(0).toInt() != (grams.contains(t) ? 1 : 0))
+                    missing << t;
             }
-            QCOMPARE(rows, int(grams.size()));
-            QVERIFY(stored == grams);
+            QVERIFY2(missing.isEmpty(), qPrintable(missing.join(u' ')));
             g.finish();
             db.close();
         }

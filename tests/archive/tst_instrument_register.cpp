@@ -338,14 +338,23 @@ private slots:
             QVERIFY(saved);
             content = a->version(saved->id)->content;
         }
+        // Schema 4 held the content whole, and neither the table of characters nor the parts
+        // of schema 6.
+        auto q = [](const QByteArray &t) { return QString::fromUtf8(t).replace(u'\'', QStringLiteral("''")); };
         QCOMPARE(test::tamper(folder, { QStringLiteral("DROP TABLE instrument_versions"),
                                         QStringLiteral("DELETE FROM sqlite_sequence WHERE name = 'instrument_versions'"),
+                                        QStringLiteral("DROP TRIGGER versions_no_update"),
+                                        QStringLiteral("UPDATE versions SET content = '%1' WHERE id = 1").arg(q(content)),
+                                        QStringLiteral("CREATE TRIGGER versions_no_update BEFORE UPDATE ON versions BEGIN "
+                                                       "SELECT RAISE(ABORT, 'archived tests are never changed'); END"),
+                                        QStringLiteral("DROP TABLE version_parts"),
+                                        QStringLiteral("DROP TABLE version_grams"),
                                         QStringLiteral("UPDATE archive_meta SET value = '4' WHERE key = 'schema_version'") }),
                  QString());
         auto a = openOrFail(folder);
         QCOMPARE(a->openedSchemaVersion(), 4);
-        QCOMPARE(a->schemaVersion(), 5);
-        QCOMPARE(currentSchemaVersion(), 5);
+        QCOMPARE(a->schemaVersion(), 6);
+        QCOMPARE(currentSchemaVersion(), 6);
         QCOMPARE(a->version(1)->content, content);
         QVERIFY(a->saveInstrument(instrument(kReceiver)));
         const VerifyReport r = a->verify();
