@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 
 using namespace brakelab;
 using namespace brakelab::archive;
@@ -113,6 +114,14 @@ double ms(const QElapsedTimer &t)
     return double(t.nsecsElapsed()) / 1e6;
 }
 
+/// CPU time of this thread in ms: robust against other programs on a shared machine.
+double threadCpuMs()
+{
+    timespec t {};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) / 1e6;
+}
+
 } // namespace
 
 int main(int argc, char *argv[])
@@ -123,7 +132,10 @@ int main(int argc, char *argv[])
     const int target = args.size() > 2 ? args.at(2).toInt() : 100000;
     const std::vector<NewTest> tmpl = templates();
 
+    QElapsedTimer openTimer;
+    openTimer.start();
     auto opened = Archive::open(folder);
+    const double openMs = ms(openTimer);
     if (!opened) {
         std::fprintf(stderr, "cannot open %s: %s\n", qPrintable(folder), qPrintable(opened.error().detail));
         return 1;
@@ -131,6 +143,9 @@ int main(int argc, char *argv[])
     Archive &a = **opened;
     std::printf("archive %s on %s (%s)\n", qPrintable(folder),
                 QStorageInfo(folder).device().constData(), QStorageInfo(folder).fileSystemType().constData());
+    std::printf("opened in %.1f s (schema %d, now %d)\n", openMs / 1000, a.openedSchemaVersion(),
+                a.schemaVersion());
+    std::fflush(stdout);
 
     // ---- Build (top up) ----------------------------------------------------------------------
     auto count = [&a] {
@@ -179,36 +194,51 @@ int main(int argc, char *argv[])
 
     // ---- Save on the full archive ------------------------------------------------------------
     {
-        std::vector<double> t;
+        std::vector<double> t, cpu;
         for (int i = 0; i < 200; ++i) {
             const NewTest n = testOf(tmpl, have + i);
             QElapsedTimer e;
             e.start();
+            const double c0 = threadCpuMs();
             auto s = a.add(n);
+            cpu.push_back(threadCpuMs() - c0);
             t.push_back(ms(e));
             if (!s)
                 return 1;
         }
         have += 200;
-        const Stats st = stats(t);
+        // The slowest saves, by CPU: a merge of the full-text indexes shows here.
+        std::vector<int> order(t.size());
+        for (int i = 0; i < int(order.size()); ++i)
+            order[std::size_t(i)] = i;
+        std::sort(order.begin(), order.end(), [&cpu](int x, int y) { return cpu[std::size_t(x)] > cpu[std::size_t(y)]; });
+        std::printf("slowest saves by CPU:");
+        for (int k = 0; k < 5; ++k)
+            std::printf(" #%d %.1f ms (wall %.1f)", order[std::size_t(k)], cpu[std::size_t(order[std::size_t(k)])],
+                        t[std::size_t(order[std::size_t(k)])]);
+        std::printf("\n");
+        const Stats st = stats(t), sc = stats(cpu);
         std::printf("save (logs already stored): median %.2f ms, p95 %.2f ms, max %.2f ms over 200 saves "
-                    "(goal <= 20 ms)\n",
-                    st.median, st.p95, st.max);
+                    "(goal <= 20 ms); CPU median %.2f ms, p95 %.2f ms, max %.2f ms\n",
+                    st.median, st.p95, st.max, sc.median, sc.p95, sc.max);
     }
 
     // ---- Queries ---------------------------------------------------------------------------
     auto query = [&a](const char *what, const ListQuery &q) {
-        std::vector<double> t;
+        std::vector<double> t, cpu;
         std::size_t n = 0;
         for (int i = 0; i < 21; ++i) {
             QElapsedTimer e;
             e.start();
+            const double c0 = threadCpuMs();
             auto r = a.list(q);
+            cpu.push_back(threadCpuMs() - c0);
             t.push_back(ms(e));
             n = r ? r->size() : 0;
         }
-        const Stats st = stats(t);
-        std::printf("%-52s %6.2f ms median, %6.2f ms max, %zu found\n", what, st.median, st.max, n);
+        const Stats st = stats(t), sc = stats(cpu);
+        std::printf("%-52s %6.2f ms median, %6.2f ms max (CPU %.2f / %.2f ms), %zu found\n", what,
+                    st.median, st.max, sc.median, sc.max, n);
         return st.median;
     };
     // Tests that exist whatever the size: picked at fractions of it.
@@ -237,7 +267,13 @@ int main(int argc, char *argv[])
     q.text = QStringLiteral("李娜");
     query("text '李娜' (2 characters, 1 in 12 tests: scan)", q);
     q.text = QStringLiteral("无人");
-    query("text '无人' (2 characters, in no test: whole scan)", q);
+    query("text '无人' (2 characters, in no test)", q);
+    q.text = QStringLiteral("无");
+    query("text '无' (1 character, in no test)", q);
+    q.text = QStringLiteral("京A");
+    query("text '京A' (plate fragment, 1 in 160 tests)", q);
+    q.text = QStringLiteral("京Z");
+    query("text '京Z' (plate fragment, in no test)", q);
     q.text = QStringLiteral("张伟");
     q.from = QDate(2025, 3, 1);
     q.to = QDate(2025, 3, 31);
@@ -286,6 +322,8 @@ int main(int argc, char *argv[])
     }
 
     // ---- Verify ------------------------------------------------------------------------------
+    if (qEnvironmentVariableIsSet("BRAKELAB_BENCH_NO_VERIFY"))
+        return 0;
     {
         QElapsedTimer e;
         e.start();
