@@ -224,6 +224,22 @@ private slots:
             for (const TestSummary &t : *b)
                 QCOMPARE(t.savedBy, QStringLiteral("op"));
         }
+        // Texts of one or two characters (the table of characters and pairs, schema 6): the
+        // server finds what the folder finds, held by some tests or by none.
+        for (const char *t : { "张", "粤B", "b·", "B6", "A·", "无人", "无", "9", "伟王" }) {
+            ListQuery q;
+            q.text = QString::fromUtf8(t);
+            auto a = (*local)->list(q);
+            auto b = server->list(q);
+            QVERIFY2(a && b, b ? "" : qPrintable(b.error().detail));
+            QStringList ia, ib;
+            for (const TestSummary &x : *a)
+                ia << QString::number(x.id);
+            for (const TestSummary &x : *b)
+                ib << QString::number(x.id);
+            QCOMPARE(ib, ia);
+            QCOMPARE(ia.isEmpty(), QByteArray(t) == "无人" || QByteArray(t) == "无" || QByteArray(t) == "伟王");
+        }
         auto lv = (*local)->version(2);
         auto sv = server->version(2);
         QVERIFY(lv && sv);
@@ -253,6 +269,50 @@ private slots:
         QCOMPARE(r.files, 6);
         // The chain's head is the hash of its last entry, computed as the folder archive does.
         QCOMPARE(r.headHash.size(), 64);
+    }
+
+    void anArchiveOfSchema5IsUpgradedByInit()
+    {
+        // A server archive of schema 5 (no table of characters): `archive init` upgrades it,
+        // filling the table from the saved tests, which keep everything and stay intact.
+        const QString db = freshArchive();
+        QByteArray content;
+        {
+            auto op = openAs(QStringLiteral("op"), db);
+            QVERIFY(op->add(makeTest(QStringLiteral("京A·12345"), QStringLiteral("LSVAB4187E2012345"), QStringLiteral("张伟"), 1, 3)));
+            QVERIFY(op->add(makeTest(QStringLiteral("粤B·67890"), QStringLiteral("LFV2A21K6A3000001"), QStringLiteral("王芳"), 2, 4)));
+            content = op->version(1)->content;
+        }
+        QCOMPARE(m_pg->adminSql(QStringLiteral("DROP TABLE version_grams; UPDATE archive_meta SET value = '5' "
+                                               "WHERE key = 'schema_version'"),
+                                db),
+                 QString());
+        auto old = Archive::open(m_pg->url(QStringLiteral("op"), db));
+        QVERIFY(!old);
+        QCOMPARE(old.error().message, core::MessageCode::ArchiveServerOldSchema);
+        auto init = Archive::initServer(m_pg->url(test::PgTestServer::admin(), db));
+        QVERIFY2(init, init ? "" : qPrintable(init.error().detail));
+        QCOMPARE((*init)->openedSchemaVersion(), 5);
+        QCOMPARE((*init)->schemaVersion(), currentSchemaVersion());
+        init->reset();
+        auto op = openAs(QStringLiteral("op"), db);
+        QCOMPARE(op->version(1)->content, content);
+        for (const auto &[text, id] : { std::pair { "京A", 1 }, std::pair { "王芳", 2 }, std::pair { "无", 0 } }) {
+            ListQuery q;
+            q.text = QString::fromUtf8(text);
+            auto found = op->list(q);
+            QVERIFY(found);
+            QCOMPARE(int(found->size()), id ? 1 : 0);
+            if (id)
+                QCOMPARE(found->front().id, qint64(id));
+        }
+        QVERIFY(op->add(makeTest(QStringLiteral("鄂A·D6789"), QStringLiteral("LSVAB4187E2099999"), QStringLiteral("李娜"), 3, 5)));
+        ListQuery q;
+        q.text = QStringLiteral("李娜");
+        QCOMPARE(op->list(q)->front().id, qint64(3));
+        const VerifyReport r = op->verify();
+        QVERIFY2(r.intact(), r.problems.empty() ? "" : qPrintable(r.problems.front().detail));
+        QCOMPARE(r.versions, 3);
     }
 
     void theOperatorOfAVersionIsTheServerLogin()
