@@ -11,6 +11,7 @@
 #endif
 
 #include "core/analysis/brake_analysis.h"
+#include "core/analysis/json_text.h"
 #include "core/analysis/limits.h"
 #include "core/analysis/result_json.h"
 #include "core/formats/csv_run.h"
@@ -119,12 +120,14 @@ int analyze(const QStringList &args)
         return kExitInput;
     }
     if (p.isSet(QStringLiteral("json"))) {
-        QJsonObject o = analysisToJson(*res);
-        o[QLatin1String("source")] = run.sourcePath;
-        o[QLatin1String("format")] = run.format;
-        o[QLatin1String("receiver")] = receiverToJson(run.receiver);
-        o[QLatin1String("rejected_messages")] = double(run.rejectedMessages);
-        out(QJsonDocument(o).toJson(QJsonDocument::Indented));
+        // Written as it is made, in 64 kB pieces: the text of logAnalysisToJson() without its
+        // tree (a one-hour log's document is some 14 MB).
+        JsonTextWriter w([](std::string_view text) {
+            std::fwrite(text.data(), 1, text.size(), stdout);
+        });
+        writeLogAnalysisJson(w, *res, run);
+        w.flush();
+        std::fflush(stdout);
     } else {
         out(analysisToText(run, *res, cond).toUtf8());
     }

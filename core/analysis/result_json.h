@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/analysis/run_result.h"
+#include "core/model/recorded_run.h"
 
 #include <QJsonArray>
 #include <QJsonObject>
@@ -19,6 +20,16 @@ QJsonObject uncertaintyToJson(const RunUncertainty &u);
 
 /// {"runs": [...], "warnings": [...], "nominal_rate_hz": ...}
 QJsonObject analysisToJson(const LogAnalysis &analysis);
+
+/// The document `brakelab-cli analyze --json` prints: analysisToJson() with the log's "source",
+/// "format", "receiver" and "rejected_messages".
+QJsonObject logAnalysisToJson(const LogAnalysis &analysis, const RecordedRun &log);
+
+class JsonTextWriter;
+/// The same document written straight to text: byte for byte
+/// QJsonDocument(logAnalysisToJson(analysis, log)).toJson(QJsonDocument::Indented), without the
+/// QJsonObject tree of every run (tests/core/tst_json_text.cpp compares the two).
+void writeLogAnalysisJson(JsonTextWriter &out, const LogAnalysis &analysis, const RecordedRun &log);
 
 /// {"vendor", "model", "serial", "firmware", "constellations": [...], "frequencies": [...]}:
 /// what the log says of its receiver (RecordedRun::receiver); a key is absent when unknown.
