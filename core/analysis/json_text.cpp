@@ -8,11 +8,13 @@ namespace brakelab::core {
 
 namespace {
 
-/// QJsonValue keeps an integral double within qint64 as an integer (Qt 6), and QJsonDocument
-/// prints it as one: 1e6 is "1000000", not "1e+06".
+/// QJsonValue keeps an integral double of magnitude up to 2^53 (where every integer is a double)
+/// as an integer (Qt 6), and QJsonDocument prints it as one: 1e6 is "1000000", not "1e+06",
+/// while 1e16 stays the double "1e+16".
 bool integralInRange(double v, qint64 &out)
 {
-    if (!(v >= -9223372036854775808.0 && v < 9223372036854775808.0) || std::trunc(v) != v)
+    constexpr double kExact = 9007199254740992.0; // 2^53
+    if (!(std::abs(v) <= kExact) || std::trunc(v) != v)
         return false;
     out = qint64(v);
     return true;

@@ -37,9 +37,10 @@ public:
     void boolean(bool v);
     /// An integer as QJsonValue(qint64) prints it.
     void integer(qint64 v);
-    /// A double as QJsonValue(double) prints it: null when not finite; an integral value within
-    /// qint64 as that integer (QJsonValue stores it so); otherwise the shortest text that reads
-    /// back the same double, in QByteArray::number(v, 'g', QLocale::FloatingPointShortest) form.
+    /// A double as QJsonValue(double) prints it: null when not finite; an integral value of
+    /// magnitude up to 2^53 as that integer (QJsonValue stores it so); otherwise the shortest
+    /// text that reads back the same double, in QByteArray::number(v, 'g',
+    /// QLocale::FloatingPointShortest) form.
     void number(double v);
     void string(QStringView v);
     /// An ASCII string that needs no escaping (keys of enumerations).
