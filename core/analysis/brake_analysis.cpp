@@ -5,6 +5,7 @@
 // GB 7258-2017 verdicts and the deviations ISO 15037-2 5.1 asks to list. The readings of
 // ambiguous clauses are written down in docs/clause7-readings.md.
 #include "core/analysis/brake_analysis.h"
+#include "core/analysis/log_evaluation.h"
 
 #include "core/analysis/channels.h"
 #include "core/analysis/clause7.h"
@@ -538,9 +539,41 @@ Result<std::vector<EventMark>> runStarts(const RecordedRun &log, const RunTrigge
 
 } // namespace
 
-Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
-{
+/// What prepare() keeps for finishRun(): its own copies, no reference into the caller's data.
+struct LogEvaluation::State {
+    TestConditions cond;                ///< the caller's, its preset pointing to `preset`
+    std::optional<LimitPreset> preset;
+    RawChannels raw;
+    Channels c; ///< views of `raw`: State is never moved (held by pointer)
+    double nominalDt = kNaN;
+    std::vector<RunSpan> spans; ///< the channels each run was evaluated on
+    UncertaintyOptions uo;      ///< with the log's noise and the certificate's budget
+    DecisionRule rule = DecisionRule::Simple;
     LogAnalysis out;
+};
+
+LogEvaluation::LogEvaluation(std::unique_ptr<State> state) : m_state(std::move(state)) {}
+LogEvaluation::LogEvaluation(LogEvaluation &&) noexcept = default;
+LogEvaluation &LogEvaluation::operator=(LogEvaluation &&) noexcept = default;
+LogEvaluation::~LogEvaluation() = default;
+
+std::size_t LogEvaluation::runCount() const { return m_state->out.runs.size(); }
+LogAnalysis &LogEvaluation::analysis() { return m_state->out; }
+const LogAnalysis &LogEvaluation::analysis() const { return m_state->out; }
+const TestConditions &LogEvaluation::conditions() const { return m_state->cond; }
+
+Result<LogEvaluation> LogEvaluation::prepare(const RecordedRun &log,
+                                             const TestConditions &conditions)
+{
+    auto state = std::make_unique<State>();
+    State &st = *state;
+    st.cond = conditions;
+    if (conditions.preset) {
+        st.preset = *conditions.preset;
+        st.cond.preset = &*st.preset;
+    }
+    const TestConditions &cond = st.cond;
+    LogAnalysis &out = st.out;
     // Nominal epoch interval: the median positive interval of the log.
     std::vector<double> dts;
     dts.reserve(log.epochs.size());
@@ -551,16 +584,18 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     }
     if (dts.empty())
         return Error::coded(ErrorCode::NoData, MessageCode::TooFewTimedEpochs);
-    const double nominalDt = medianOf(std::move(dts));
+    st.nominalDt = medianOf(std::move(dts));
+    const double nominalDt = st.nominalDt;
     out.nominalRateHz = 1.0 / nominalDt;
 
-    const RawChannels raw = selectEpochs(log, out.warnings);
+    st.raw = selectEpochs(log, out.warnings);
+    const RawChannels &raw = st.raw;
     ProcessOptions po;
     po.filter = cond.filter;
     po.nominalDtS = nominalDt;
     po.antennaForwardM = cond.antennaForwardM;
     po.antennaLeftM = cond.antennaLeftM;
-    Channels c;
+    Channels &c = st.c;
     processChannels(raw, 0, raw.size(), po, c);
     if (c.t.size() < 2)
         return tooFewUsableEpochs(log);
@@ -580,7 +615,7 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
     std::size_t start = 0;
     double busyUntil = -std::numeric_limits<double>::infinity();
     double lastPedal = kNaN;
-    std::vector<RunSpan> spans; // the channels each run was evaluated on
+    std::vector<RunSpan> &spans = st.spans;
     int runNumber = 0;          // runs cut by the link keep their number, as live
     for (const EventMark &ev : events) {
         if (!std::isfinite(ev.timeS)) {
@@ -690,51 +725,77 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                  .arg(firstCrossingInRun, 0, 'f', 3)});
 
     // Measurement uncertainty of every figure and the decision rule of every verdict
-    // (core/analysis/uncertainty.h). GUM runs are independent and cheap: all cores over the
-    // runs, handed out one by one; Monte Carlo uses all cores within each run.
-    UncertaintyOptions uo = cond.uncertainty;
+    // (core/analysis/uncertainty.h), run by run in finishRun().
+    UncertaintyOptions &uo = st.uo;
+    uo = cond.uncertainty;
     // The certificate's maximum errors replace the defaults of Table 1 unless a budget was given
     // (docs/uncertainty.md): the budget of this log only.
     if (!uo.budgetGiven)
         out.budgetFromCertificate = budgetFromCertificate(out.instruments, uo.budget);
-    if (uo.method != UncertaintyMethod::None) {
-        const std::size_t count = out.runs.size();
-        if (uo.budget.noiseFromData && !uo.logNoise) {
-            std::vector<std::pair<std::size_t, std::size_t>> sp;
-            std::vector<double> pedals;
-            for (std::size_t i = 0; i < count; ++i)
-                if (out.runs[i].epochA >= 0) {
-                    sp.push_back({spans[i].start, spans[i].end});
-                    pedals.push_back(out.runs[i].pedalTimeS);
-                }
-            uo.logNoise = estimateLogNoise(raw, c, sp, pedals, cond);
-        }
-        auto one = [&](std::size_t i, const UncertaintyOptions &opt) {
-            BrakeRunResult &r = out.runs[i];
-            if (r.epochA < 0)
-                return;
-            r.uncertainty = evaluateRunUncertainty(raw, c, spans[i].start, spans[i].end, r, cond,
-                                                   nominalDt, opt);
-        };
-        if (uo.method == UncertaintyMethod::Gum) {
-            parallelItems(count, [&](std::size_t i) { one(i, uo); });
-        } else {
-            for (std::size_t i = 0; i < count; ++i) {
-                UncertaintyOptions opt = uo;
-                if (uo.progress)
-                    opt.progress = [&, i](double f) {
-                        return uo.progress((double(i) + f) / double(count));
-                    };
-                one(i, opt);
-                if (out.runs[i].uncertainty.cancelled)
-                    return Error{ErrorCode::Cancelled, -1, -1,
-                                 QStringLiteral("the uncertainty evaluation was cancelled")};
+    if (uo.method != UncertaintyMethod::None && uo.budget.noiseFromData && !uo.logNoise) {
+        std::vector<std::pair<std::size_t, std::size_t>> sp;
+        std::vector<double> pedals;
+        for (std::size_t i = 0; i < out.runs.size(); ++i)
+            if (out.runs[i].epochA >= 0) {
+                sp.push_back({spans[i].start, spans[i].end});
+                pedals.push_back(out.runs[i].pedalTimeS);
             }
+        uo.logNoise = estimateLogNoise(raw, c, sp, pedals, cond);
+    }
+    st.rule = uo.method == UncertaintyMethod::None ? DecisionRule::Simple : uo.rule;
+    return LogEvaluation(std::move(state));
+}
+
+bool LogEvaluation::finishRun(std::size_t i, const std::function<bool(double)> &progress)
+{
+    State &st = *m_state;
+    BrakeRunResult &r = st.out.runs[i];
+    if (st.uo.method != UncertaintyMethod::None && r.epochA >= 0) {
+        if (progress) {
+            UncertaintyOptions opt = st.uo;
+            opt.progress = progress;
+            r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
+                                                   st.spans[i].end, r, st.cond, st.nominalDt, opt);
+        } else {
+            r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
+                                                   st.spans[i].end, r, st.cond, st.nominalDt,
+                                                   st.uo);
+        }
+        if (r.uncertainty.cancelled)
+            return false;
+    }
+    applyDecisionRule(r, st.rule);
+    return true;
+}
+
+Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
+{
+    Result<LogEvaluation> prepared = LogEvaluation::prepare(log, cond);
+    if (!prepared)
+        return prepared.error();
+    LogEvaluation &ev = *prepared;
+    const std::size_t count = ev.runCount();
+    // GUM runs are independent and cheap: all cores over the runs, handed out one by one; Monte
+    // Carlo uses all cores within each run, with the progress over all of them.
+    if (cond.uncertainty.method == UncertaintyMethod::None) {
+        for (std::size_t i = 0; i < count; ++i)
+            ev.finishRun(i); // the decision rule only
+    } else if (cond.uncertainty.method == UncertaintyMethod::Gum) {
+        parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
+    } else {
+        const std::function<bool(double)> &progress = cond.uncertainty.progress;
+        for (std::size_t i = 0; i < count; ++i) {
+            std::function<bool(double)> runProgress;
+            if (progress)
+                runProgress = [&, i](double f) {
+                    return progress((double(i) + f) / double(count));
+                };
+            if (!ev.finishRun(i, runProgress))
+                return Error{ErrorCode::Cancelled, -1, -1,
+                             QStringLiteral("the uncertainty evaluation was cancelled")};
         }
     }
-    for (BrakeRunResult &r : out.runs)
-        applyDecisionRule(r, uo.method == UncertaintyMethod::None ? DecisionRule::Simple : uo.rule);
-    return out;
+    return std::move(ev.analysis());
 }
 
 } // namespace brakelab::core
