@@ -2,7 +2,8 @@
 // brakelab: the desktop application (docs/gui.md). Wiring only (STYLE 2.4):
 //   brakelab [FILE…] [--lang zh_CN|en] [--archive] [--screenshot PNG] [--size WxH]
 // With --screenshot the files are opened, the main window is rendered with the first run
-// selected, written to PNG, and the program exits (documentation and tests). --archive opens the
+// selected as soon as it is shown (a long log's other runs may still be evaluated), written to
+// PNG, and the program exits (documentation and tests). --archive opens the
 // Archive window (with --screenshot: renders it, its newest test selected, instead).
 #include "ui/app_icon.h"
 #include "ui/app_settings.h"
@@ -23,6 +24,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <memory>
 
 int main(int argc, char *argv[])
 {
@@ -143,8 +145,20 @@ int main(int argc, char *argv[])
             app.exit(exitCode);
         });
     };
-    QObject::connect(&window, &MainWindow::loadingFinished, &window, shoot,
-                     Qt::SingleShotConnection);
+    // The window as the operator first sees it: a log's first run in (the others of a long log
+    // still being evaluated, docs/gui.md "Opening a large log"), or the load over (an error).
+    auto shot = std::make_shared<bool>(false);
+    auto shootOnce = [shoot, shot] {
+        if (!*shot) {
+            *shot = true;
+            shoot();
+        }
+    };
+    QObject::connect(&window, &MainWindow::firstRunShown, &window, [&window, shootOnce] {
+        if (window.queuedLoads() == 0) // the last of the files (one that fails: exit code 3)
+            shootOnce();
+    });
+    QObject::connect(&window, &MainWindow::loadingFinished, &window, shootOnce);
     if (files.isEmpty())
         QTimer::singleShot(0, &window, shoot);
     else

@@ -68,6 +68,11 @@ if(BRAKELAB_BUILD_GUI)
         get_filename_component(_name "${_b}" NAME_WE)
         target_link_libraries(${_name} PRIVATE brakelab_ui)
     endforeach()
+    # The start-up benchmark runs the application itself (docs/benchmarks.md).
+    if(TARGET bench_ui_startup)
+        add_dependencies(bench_ui_startup brakelab)
+        target_compile_definitions(bench_ui_startup PRIVATE BRAKELAB_APP="$<TARGET_FILE:brakelab>")
+    endif()
 endif()
 
 # Live recording (core/live): replay and pipeline tests, and the pseudo-terminal tests, which run

@@ -116,6 +116,18 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_evalThread.setObjectName(QStringLiteral("brakelab-evaluate"));
     m_evalThread.start();
 
+    m_background = new BackgroundEvaluator;
+    m_background->moveToThread(&m_bgThread);
+    connect(&m_bgThread, &QThread::finished, m_background, &QObject::deleteLater);
+    connect(this, &MainWindow::backgroundRequested, m_background, &BackgroundEvaluator::evaluate,
+            Qt::QueuedConnection);
+    connect(m_background, &BackgroundEvaluator::runsEvaluated, this,
+            &MainWindow::onBackgroundRuns, Qt::QueuedConnection);
+    connect(m_background, &BackgroundEvaluator::finished, this,
+            &MainWindow::onBackgroundFinished, Qt::QueuedConnection);
+    m_bgThread.setObjectName(QStringLiteral("brakelab-runs"));
+    m_bgThread.start(QThread::LowPriority);
+
     createLayout();
     createActions();
     retranslateUi();
@@ -136,8 +148,16 @@ MainWindow::~MainWindow()
     }
     if (m_worker)
         m_worker->cancel();
+    if (m_bg) {
+        // The background evaluation stops at its next batch (Monte Carlo: within the run), the
+        // hash at its next MB; nothing more is delivered.
+        m_bg->pending->cancel.store(true);
+        m_bg->pending->hash->cancel();
+    }
     m_thread.quit();
     m_thread.wait();
+    m_bgThread.quit();
+    m_bgThread.wait();
     m_evalThread.quit(); // a running evaluation ends first (at most one, ~0.2 s for an hour)
     m_evalThread.wait();
     // The views own the charts' QChart objects; the chart wrappers are children of this window
@@ -160,6 +180,9 @@ void MainWindow::createLayout()
     m_runView->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_runView->horizontalHeader()->setSectionResizeMode(RunListModel::ColFile,
                                                         QHeaderView::Stretch);
+    // The columns fit the rows in view, not the first 1000: a one-hour log's 500 rows, arriving
+    // in batches, would otherwise be measured again with every batch.
+    m_runView->horizontalHeader()->setResizeContentsPrecision(0);
     m_runView->setTextElideMode(Qt::ElideMiddle);
     m_runView->setAlternatingRowColors(true);
     m_runView->setWordWrap(false);
@@ -316,7 +339,13 @@ void MainWindow::createActions()
         if (m_current.source < 0)
             return;
         const int index = m_current.source;
-        changeSources([&] { m_session.removeSource(index); });
+        if (m_bg && m_bg->source == index) {
+            dropBackground(); // its runs are still being evaluated: they stop
+        } else {
+            if (m_bg && m_bg->source > index)
+                --m_bg->source;
+            changeSources([&] { m_session.removeSource(index); });
+        }
         m_current = {};
         setModified(true);
         refreshViews();
@@ -477,8 +506,10 @@ void MainWindow::retranslateUi()
 
 void MainWindow::showSessionStatus()
 {
-    if (isLoading())
-        return; // the load's progress
+    if (isLoading()) {
+        showBackgroundStatus(); // or the load's progress
+        return;
+    }
     m_status->setText(m_session.sources().empty()
                           ? tr("Open a log: File > Open, drag and drop, or the command line.")
                           : sessionSummary());
@@ -715,7 +746,12 @@ bool MainWindow::saveSession(const QString &path)
 
 bool MainWindow::isLoading() const
 {
-    return m_running.has_value() || !m_queue.empty();
+    return m_running.has_value() || !m_queue.empty() || m_bg.has_value();
+}
+
+QString MainWindow::statusText() const
+{
+    return m_status->text();
 }
 
 void MainWindow::enqueue(Pending pending)
@@ -729,8 +765,8 @@ void MainWindow::enqueue(Pending pending)
     }
     ++m_batchTotal;
     m_queue.push_back(std::move(pending));
-    if (!m_running)
-        startNext();
+    if (!m_running && !m_bg)
+        startNext(); // else when the load or the background evaluation in progress ends
 }
 
 void MainWindow::startNext()
@@ -774,6 +810,8 @@ void MainWindow::cancelLoading()
         m_worker->cancel();
         m_running->fromSession = false;
     }
+    if (m_bg && m_bg->source >= 0)
+        dropBackground();
 }
 
 void MainWindow::onProgress(int ticket, int percent, int stage)
@@ -809,13 +847,19 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
                         channels << ch.name;
             m_form->setTriggerChannels(channels);
         }
+        // Its other runs (and its hash) are evaluated in the background from now on; the next
+        // queued load waits for them.
+        Background bg;
+        bg.ticket = outcome->ticket;
+        bg.source = index;
+        bg.delivered = int(m_session.sources().back().analysis.runs.size());
+        bg.total = outcome->runCount;
+        bg.generation = m_runningGeneration;
+        bg.pending = outcome->pending;
+        bg.done = std::move(done);
+        m_bg = std::move(bg);
         if (stale)
             reevaluate(); // the form changed while it loaded
-        if (done.fromSession && !done.savedResults.isEmpty()
-            && !core::sameResults(done.savedResults, m_session.sources().back().analysis))
-            m_reopenFindings << tr("%1: the results differ from the ones saved in the session "
-                                   "(different BrakeLab version?)")
-                                    .arg(name);
         if (first && !m_session.form.testTime.isValid()) {
             const QDateTime t = core::firstEpochUtc(m_session.sources().back().log);
             if (t.isValid()) {
@@ -826,7 +870,7 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
                 m_form->setForm(m_session.form);
             }
         }
-        if (!done.fromSession)
+        if (!m_bg->done.fromSession)
             setModified(true);
         // Runs a lost receiver link cut before their stop (a live journal): not in the run list,
         // not judged, said so beside the run count. By the pedal time: the list numbers its rows.
@@ -836,34 +880,19 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
                                 "%3 (receiver disconnected).")
                                  .arg(name, Labels::gpsTime(r.pedalTimeS, absolute),
                                       Labels::gpsTime(r.timeS, absolute));
-        if (!done.recoverJournalDir.isEmpty()) {
-            // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
-            const core::SessionSource &src = m_session.sources().back();
-            QJsonObject fields;
-            fields[QLatin1String("runs")] = int(src.analysis.runs.size());
-            fields[QLatin1String("epochs")] = qint64(src.log.epochs.size());
-            fields[QLatin1String("program")] = QStringLiteral("brakelab");
-            const core::Result<bool> marked
-                = live::markJournalRecovered(done.recoverJournalDir, fields);
-            if (!marked)
-                m_batchErrors << tr("%1: the journal could not be marked recovered: %2")
-                                     .arg(QDir::toNativeSeparators(done.recoverJournalDir),
-                                          Labels::errorDetail(marked.error()));
-            else
-                statusBar()->showMessage(
-                    tr("Recording recovered: %n run(s) loaded", nullptr,
-                       int(src.analysis.runs.size())),
-                    10000);
-        }
         // The first run of the file the operator just opened is shown (of a batch: the first
         // file's), and of a session the first run.
-        const bool select = m_current.source < 0 || (!done.fromSession && !m_batchSelected);
+        const bool fromSession = m_bg->done.fromSession;
+        const bool select = m_current.source < 0 || (!fromSession && !m_batchSelected);
         refreshViews();
         if (select && !m_session.sources().back().analysis.runs.empty()) {
             selectRun(m_runModel->rowOf({index, 0}));
-            m_batchSelected = !done.fromSession;
+            m_batchSelected = !fromSession;
         }
-        break;
+        showBackgroundStatus();
+        emit firstRunShown();
+        emit backgroundRequested(m_bg->pending);
+        return; // onBackgroundFinished() goes on with the queue
     }
     case LoadOutcome::Status::Cancelled:
         m_queue.clear();
@@ -891,10 +920,129 @@ void MainWindow::onLoadFinished(std::shared_ptr<LoadOutcome> outcome)
         break;
     }
     }
-    if (done.fromSession && m_reopenFindings.size() > 0 && m_queue.empty()
-        && outcome->status == LoadOutcome::Status::Ok)
-        statusBar()->showMessage(m_reopenFindings.join(QStringLiteral("; ")), 10000);
     startNext();
+}
+
+void MainWindow::onBackgroundRuns(int ticket,
+                                  std::shared_ptr<std::vector<core::BrakeRunResult>> runs,
+                                  int done, int total)
+{
+    if (!m_bg || ticket != m_bg->ticket || !m_bg->runsWanted || m_bg->source < 0)
+        return; // cancelled, or superseded by a re-evaluation of every run
+    // O(batch) here: the rows are inserted, the run shown stays as it is.
+    const int first = m_bg->delivered;
+    const int count = int(runs->size());
+    m_session.appendRuns(m_bg->source, std::move(*runs));
+    m_runModel->insertRuns(m_bg->source, first, count);
+    m_bg->delivered = done;
+    m_bg->total = total;
+    m_runsTitle->setText(tr("Runs (%1)").arg(m_runModel->rowCount()));
+    showBackgroundStatus();
+}
+
+void MainWindow::onBackgroundFinished(int ticket, QByteArray sha256Hex, bool cancelled)
+{
+    if (!m_bg || ticket != m_bg->ticket)
+        return;
+    Background bg = std::move(*m_bg);
+    m_bg.reset();
+    if (bg.source >= 0 && cancelled) {
+        // Stopped from outside the window (a cancelled Monte Carlo evaluation in the thread):
+        // the log is not complete, it leaves the session as a cancelled load does.
+        changeSources([&] { m_session.removeSource(bg.source); });
+        if (m_current.source == bg.source)
+            m_current = {};
+        refreshViews();
+        statusBar()->showMessage(tr("Loading cancelled"), 5000);
+    } else if (bg.source >= 0) {
+        m_session.setSha256(bg.source, sha256Hex);
+        finishLoad(bg.done, bg.source, bg.generation == m_conditionsGeneration);
+    }
+    startNext();
+}
+
+void MainWindow::finishLoad(const Pending &done, int index, bool sameConditions)
+{
+    const core::SessionSource &src = m_session.sources()[std::size_t(index)];
+    // The reopen check compares the results of the session's conditions; after a form edit
+    // during the load they are another form's.
+    if (sameConditions && done.fromSession && !done.savedResults.isEmpty()
+        && !core::sameResults(done.savedResults, src.analysis))
+        m_reopenFindings << tr("%1: the results differ from the ones saved in the session "
+                               "(different BrakeLab version?)")
+                                .arg(done.displayName);
+    if (!done.recoverJournalDir.isEmpty()) {
+        // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
+        QJsonObject fields;
+        fields[QLatin1String("runs")] = int(src.analysis.runs.size());
+        fields[QLatin1String("epochs")] = qint64(src.log.epochs.size());
+        fields[QLatin1String("program")] = QStringLiteral("brakelab");
+        const core::Result<bool> marked
+            = live::markJournalRecovered(done.recoverJournalDir, fields);
+        if (!marked)
+            m_batchErrors << tr("%1: the journal could not be marked recovered: %2")
+                                 .arg(QDir::toNativeSeparators(done.recoverJournalDir),
+                                      Labels::errorDetail(marked.error()));
+        else
+            statusBar()->showMessage(
+                tr("Recording recovered: %n run(s) loaded", nullptr,
+                   int(src.analysis.runs.size())),
+                10000);
+    }
+    if (done.fromSession && m_reopenFindings.size() > 0 && m_queue.empty())
+        statusBar()->showMessage(m_reopenFindings.join(QStringLiteral("; ")), 10000);
+    // The whole-log chart marks every run: now all of them.
+    if (m_wholeLogAct && m_wholeLogAct->isChecked() && m_current.source == index)
+        showRun(m_current);
+    if (m_report)
+        m_report->updateEnabled();
+    if (m_archive)
+        m_archive->updateEnabled();
+}
+
+void MainWindow::stopBackgroundRuns()
+{
+    if (!m_bg || !m_bg->runsWanted)
+        return;
+    m_bg->runsWanted = false;
+    m_bg->pending->runsWanted.store(false);
+    showBackgroundStatus();
+}
+
+void MainWindow::dropBackground()
+{
+    if (!m_bg || m_bg->source < 0)
+        return;
+    m_bg->pending->cancel.store(true);
+    m_bg->pending->hash->cancel();
+    const int index = m_bg->source;
+    m_bg->source = -1;
+    m_bg->runsWanted = false;
+    changeSources([&] { m_session.removeSource(index); });
+    if (m_current.source == index)
+        m_current = {};
+    else if (m_current.source > index)
+        --m_current.source;
+    refreshViews();
+    statusBar()->showMessage(tr("Loading cancelled"), 5000);
+}
+
+void MainWindow::showBackgroundStatus()
+{
+    if (!m_bg || m_running)
+        return;
+    if (m_bg->runsWanted && m_bg->delivered < m_bg->total) {
+        m_status->setText(tr("Evaluating runs: %1 of %2").arg(m_bg->delivered).arg(m_bg->total));
+        m_progress->setValue(100 * m_bg->delivered / std::max(1, m_bg->total));
+        m_progress->setFormat(QStringLiteral("%1 %p%").arg(tr("evaluating")));
+        m_progress->show();
+        m_cancel->show();
+    } else {
+        // Every run is in (or on its way from a re-evaluation); the hash finishes.
+        m_status->setText(sessionSummary());
+        m_progress->hide();
+        m_cancel->hide();
+    }
 }
 
 // ---- Evaluation and display ---------------------------------------------------------------------
@@ -991,6 +1139,7 @@ void MainWindow::reevaluate()
 {
     ++m_evalSerial;
     m_evalDirty = true;
+    stopBackgroundRuns(); // of the previous conditions: this evaluation brings every run
     if (!m_evalInFlight)
         startEvaluation();
 }
@@ -1040,6 +1189,19 @@ void MainWindow::onEvaluationFinished(std::shared_ptr<EvaluationOutcome> outcome
 
 void MainWindow::settleEvaluation()
 {
+    if (m_bg && m_bg->source >= 0) {
+        // A log whose runs are still evaluated in the background: all of them now (the same
+        // conditions, the same figures), and its SHA-256, which the session file and the
+        // archive carry.
+        if (m_bg->runsWanted) {
+            stopBackgroundRuns();
+            if (!m_evalDirty) {
+                m_session.evaluateSource(m_bg->source);
+                refreshViews();
+            }
+        }
+        m_session.setSha256(m_bg->source, m_bg->pending->hash->wait());
+    }
     if (!m_evalDirty)
         return;
     // The running job only reads the logs; its result will not match the serial any more.

@@ -40,8 +40,10 @@ class TrajectoryChart;
 
 /// The operator's screen: run list with badges, speed/deceleration and trajectory charts,
 /// results, and the inspection form of the session. Logs load off the GUI thread (LoadWorker)
-/// with progress and cancel in the status bar; a form edit re-evaluates the session off the GUI
-/// thread too (EvaluationWorker: the latest edit wins, results of older ones are dropped). Errors go through an injectable reporter
+/// with progress and cancel in the status bar; a log shows with its first run and the others
+/// fill the run list as a thread of low priority evaluates them (BackgroundEvaluator); a form
+/// edit re-evaluates the session off the GUI thread too (EvaluationWorker: the latest edit wins,
+/// results of older ones are dropped). Errors go through an injectable reporter
 /// (default: a window-modal QMessageBox opened without a nested event loop).
 class MainWindow : public QMainWindow
 {
@@ -62,7 +64,8 @@ public:
     ~MainWindow() override;
 
     /// Adds logs to the session (several files = several runs of one vehicle); `.brakelab`
-    /// files open as sessions instead. Asynchronous: loadingFinished() follows.
+    /// files open as sessions instead. Asynchronous: firstRunShown() follows for each log that
+    /// loads, loadingFinished() once all are loaded and every run evaluated.
     void openFiles(const QStringList &paths);
     /// Replaces the session by a `.brakelab` file. Asynchronous for its logs; false (with the
     /// error reported) when the file cannot be parsed, or when the operator keeps a session with
@@ -99,14 +102,25 @@ public:
     bool isCompactLive() const { return m_compactLive; }
     static constexpr int kRoomyWidth = 1600;
 
+    /// Logs are being read, or the runs of one evaluated in the background (its first run is
+    /// in the window): loadingFinished() follows.
     bool isLoading() const;
+    /// The runs of a log being opened are still being evaluated in the background (the run list
+    /// has the first of them).
+    bool isEvaluatingRuns() const { return m_bg.has_value() && m_bg->runsWanted; }
+    /// Files waiting for the load in progress (or its background evaluation) to end.
+    int queuedLoads() const { return int(m_queue.size()); }
+    /// The status bar's text (what the session holds, or how far a load is).
+    QString statusText() const;
     /// A form edit (or a changed filter setting) is being evaluated: the views still show the
     /// results of the previous conditions. evaluationFinished() follows.
     bool isReevaluating() const { return m_evalDirty; }
     /// Brings the results up to date with the form now, on this thread, if they are not (before
-    /// saving or printing).
+    /// saving or printing): the runs of a log still evaluated in the background too, and its
+    /// SHA-256 is waited for.
     void settleEvaluation();
-    /// Cancels the running load and drops the queued ones.
+    /// Cancels the running load and drops the queued ones; a log whose runs are still evaluated
+    /// in the background leaves the session.
     void cancelLoading();
 
     void selectRun(int row);
@@ -152,12 +166,17 @@ public:
     QTableView *runView() const { return m_runView; }
     QProgressBar *progressBar() const { return m_progress; }
     LoadWorker *loadWorker() const { return m_worker; }
+    BackgroundEvaluator *backgroundEvaluator() const { return m_background; }
     LivePanel *livePanel() const { return m_live; }
     ArchiveActions *archiveActions() const { return m_archive; }
     QDockWidget *liveDock() const { return m_liveDock; }
 
 signals:
-    /// Every queued load is done (or cancelled); the run list is up to date.
+    /// A log was read and its first run evaluated and shown (selected when it is the first of
+    /// the files just opened); its other runs are evaluated in the background.
+    void firstRunShown();
+    /// Every queued load is done (or cancelled), every run of the logs evaluated; the run list is
+    /// complete.
     void loadingFinished();
     /// The request to the worker thread (queued connection).
     void loadRequested(const brakelab::ui::LoadRequest &request);
@@ -165,6 +184,8 @@ signals:
     void evaluationFinished();
     /// The request to the evaluation thread (queued connection).
     void evaluationRequested(const brakelab::ui::EvaluationJob &job);
+    /// The rest of a log to the background thread (queued connection).
+    void backgroundRequested(const std::shared_ptr<brakelab::ui::PendingEvaluation> &pending);
 
 protected:
     void changeEvent(QEvent *event) override;
@@ -194,6 +215,18 @@ private:
     void startNext();
     void onProgress(int ticket, int percent, int stage);
     void onLoadFinished(std::shared_ptr<LoadOutcome> outcome);
+    void onBackgroundRuns(int ticket, std::shared_ptr<std::vector<core::BrakeRunResult>> runs,
+                          int done, int total);
+    void onBackgroundFinished(int ticket, QByteArray sha256Hex, bool cancelled);
+    /// What a load does once every run of its log is in: the reopen check of a session's log,
+    /// the recovered journal's mark.
+    void finishLoad(const Pending &done, int index, bool sameConditions);
+    /// The runs still to come are not wanted (a re-evaluation or settleEvaluation() brings them
+    /// all); the background only finishes the hash.
+    void stopBackgroundRuns();
+    /// Cancels the background evaluation; its log leaves the session.
+    void dropBackground();
+    void showBackgroundStatus();
     LoadRequest makeRequest(const QString &path) const;
 
     void onConditionsChanged();
@@ -247,6 +280,22 @@ private:
     QStringList m_loadNotices; ///< what the loads of a batch found besides runs (cut runs)
     QStringList m_batchErrors;
     bool m_batchSelected = false; ///< a run of this batch's files was selected
+
+    // The runs of the log loaded last, evaluated in the background (docs/gui.md, "Opening a
+    // large log"). The next queued load starts when it is done.
+    struct Background {
+        Pending done;          ///< the load it finishes
+        int ticket = 0;
+        int source = -1;       ///< in the session; -1: the log left the session (cancelled)
+        int delivered = 0;     ///< runs in the session
+        int total = 0;         ///< runs of the log
+        bool runsWanted = true;
+        quint64 generation = 0; ///< m_conditionsGeneration of its evaluation
+        std::shared_ptr<PendingEvaluation> pending;
+    };
+    QThread m_bgThread;
+    BackgroundEvaluator *m_background = nullptr;
+    std::optional<Background> m_bg;
 
     // Re-evaluation (docs/gui.md, "Form edits")
     QThread m_evalThread;

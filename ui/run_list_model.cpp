@@ -9,6 +9,8 @@
 #include <QPainter>
 #include <QPixmap>
 
+#include <algorithm>
+
 namespace brakelab::ui {
 
 namespace {
@@ -63,6 +65,26 @@ void RunListModel::setSession(const core::Session *session)
     m_session = session;
     m_rows = session ? session->runs() : std::vector<core::RunRef>();
     endResetModel();
+}
+
+void RunListModel::insertRuns(int source, int firstRun, int count)
+{
+    if (!m_session || count <= 0)
+        return;
+    const core::RunRef at{source, firstRun};
+    const auto pos = std::lower_bound(m_rows.begin(), m_rows.end(), at,
+                                      [](const core::RunRef &a, const core::RunRef &b) {
+                                          return a.source != b.source ? a.source < b.source
+                                                                      : a.run < b.run;
+                                      });
+    const int row = int(pos - m_rows.begin());
+    beginInsertRows(QModelIndex(), row, row + count - 1);
+    std::vector<core::RunRef> added;
+    added.reserve(std::size_t(count));
+    for (int k = 0; k < count; ++k)
+        added.push_back({source, firstRun + k});
+    m_rows.insert(m_rows.begin() + row, added.begin(), added.end());
+    endInsertRows();
 }
 
 void RunListModel::setUnits(const Units &units)

@@ -29,6 +29,10 @@ public:
     void setUnits(const Units &units);
     /// Call after the session's results changed (re-evaluation): same rows, new values.
     void refresh();
+    /// Rows for runs [firstRun, firstRun + count) of `source`, just appended to its analysis (a
+    /// log's runs evaluated in the background): inserted, the other rows and the selection
+    /// stay.
+    void insertRuns(int source, int firstRun, int count);
 
     core::RunRef runAt(int row) const;
     int rowOf(core::RunRef ref) const;

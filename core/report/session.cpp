@@ -223,6 +223,21 @@ void Session::setAnalysis(int index, Result<LogAnalysis> r)
     }
 }
 
+void Session::appendRuns(int index, std::vector<BrakeRunResult> runs)
+{
+    if (index < 0 || index >= int(m_sources.size()))
+        return;
+    std::vector<BrakeRunResult> &to = m_sources[std::size_t(index)].analysis.runs;
+    to.insert(to.end(), std::make_move_iterator(runs.begin()),
+              std::make_move_iterator(runs.end()));
+}
+
+void Session::setSha256(int index, QByteArray sha256Hex)
+{
+    if (index >= 0 && index < int(m_sources.size()))
+        m_sources[std::size_t(index)].sha256Hex = std::move(sha256Hex);
+}
+
 std::vector<RunRef> Session::runs() const
 {
     std::vector<RunRef> out;

@@ -157,6 +157,12 @@ public:
     /// Stores the analysis of source `index` made elsewhere with conditions() (the desktop
     /// application evaluates on a worker thread), exactly as evaluateSource() stores its own.
     void setAnalysis(int index, Result<LogAnalysis> analysis);
+    /// Appends runs evaluated elsewhere, in order, to the analysis of source `index`: the desktop
+    /// application adds a long log with its first run and the rest as they are evaluated in the
+    /// background (docs/gui.md, "Opening a large log"), each run as analyzeLog gives it.
+    void appendRuns(int index, std::vector<BrakeRunResult> runs);
+    /// The SHA-256 of source `index`'s bytes, when it was computed after the source was added.
+    void setSha256(int index, QByteArray sha256Hex);
 
     /// Every run of every source, in order.
     std::vector<RunRef> runs() const;
