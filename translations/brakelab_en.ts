@@ -3744,6 +3744,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>The instrument register was read from the station archive.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Evaluating runs: %1 of %2</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::PassphraseDialog</name>

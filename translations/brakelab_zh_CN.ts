@@ -3729,6 +3729,10 @@ It is open for review. Every record printed or exported from this session is mar
         <source>The instrument register was read from the station archive.</source>
         <translation>已从本站档案读取仪器台账。</translation>
     </message>
+    <message>
+        <source>Evaluating runs: %1 of %2</source>
+        <translation>正在计算制动：第 %1 次，共 %2 次</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::PassphraseDialog</name>
