@@ -91,7 +91,7 @@ Run runApp(const QString &log)
     env.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
     env.insert(QStringLiteral("XDG_RUNTIME_DIR"), out.path()); // private (0700), as Qt wants
     p.setProcessEnvironment(env);
-    p.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    p.setProcessChannelMode(QProcess::SeparateChannels); // its messages only when it fails
     const QString png = out.filePath(QStringLiteral("out.png"));
     const double cpu0 = cpuOfChildrenS();
     QElapsedTimer t;
@@ -101,7 +101,8 @@ Run runApp(const QString &log)
              QStringLiteral("1366x768")});
     if (!p.waitForFinished(120000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0
         || !QFileInfo(png).size()) {
-        std::fprintf(stderr, "brakelab %s failed (exit %d)\n", qPrintable(log), p.exitCode());
+        std::fprintf(stderr, "brakelab %s failed (exit %d)\n%s\n", qPrintable(log), p.exitCode(),
+                     p.readAllStandardError().constData());
         return {};
     }
     Run r;

@@ -820,6 +820,10 @@ void TestRecordPdf::verifyAcceptsGuiLoadedNmea()
     req.preset = *s.preset();
     worker.load(req);
     QVERIFY(outcome && outcome->status == ui::LoadOutcome::Status::Ok);
+    // The worker hands over the first run at once and hashes beside (docs/gui.md, "Opening a
+    // large log"): the SHA-256 comes from the outcome's pending hash, as the window takes it.
+    QVERIFY(outcome->pending && outcome->pending->hash);
+    outcome->source.sha256Hex = outcome->pending->hash->wait();
     s.addSource(outcome->source);
     s.evaluate();
     QCOMPARE(int(s.runs().size()), 2);
