@@ -956,12 +956,12 @@ void MainWindow::onBackgroundFinished(int ticket, QByteArray sha256Hex, bool can
         statusBar()->showMessage(tr("Loading cancelled"), 5000);
     } else if (bg.source >= 0) {
         m_session.setSha256(bg.source, sha256Hex);
-        finishLoad(bg.done, bg.source, bg.generation == m_conditionsGeneration);
+        finishLoad(bg.done, bg.source, bg.total, bg.generation == m_conditionsGeneration);
     }
     startNext();
 }
 
-void MainWindow::finishLoad(const Pending &done, int index, bool sameConditions)
+void MainWindow::finishLoad(const Pending &done, int index, int runs, bool sameConditions)
 {
     const core::SessionSource &src = m_session.sources()[std::size_t(index)];
     // The reopen check compares the results of the session's conditions; after a form edit
@@ -974,7 +974,8 @@ void MainWindow::finishLoad(const Pending &done, int index, bool sameConditions)
     if (!done.recoverJournalDir.isEmpty()) {
         // Evaluated: now the journal may be marked recovered (docs/live-recording.md).
         QJsonObject fields;
-        fields[QLatin1String("runs")] = int(src.analysis.runs.size());
+        // The log's runs (a form edit meanwhile may still be re-evaluating some of them).
+        fields[QLatin1String("runs")] = runs;
         fields[QLatin1String("epochs")] = qint64(src.log.epochs.size());
         fields[QLatin1String("program")] = QStringLiteral("brakelab");
         const core::Result<bool> marked
@@ -985,9 +986,7 @@ void MainWindow::finishLoad(const Pending &done, int index, bool sameConditions)
                                       Labels::errorDetail(marked.error()));
         else
             statusBar()->showMessage(
-                tr("Recording recovered: %n run(s) loaded", nullptr,
-                   int(src.analysis.runs.size())),
-                10000);
+                tr("Recording recovered: %n run(s) loaded", nullptr, runs), 10000);
     }
     if (done.fromSession && m_reopenFindings.size() > 0 && m_queue.empty())
         statusBar()->showMessage(m_reopenFindings.join(QStringLiteral("; ")), 10000);

@@ -219,8 +219,8 @@ private:
                           int done, int total);
     void onBackgroundFinished(int ticket, QByteArray sha256Hex, bool cancelled);
     /// What a load does once every run of its log is in: the reopen check of a session's log,
-    /// the recovered journal's mark.
-    void finishLoad(const Pending &done, int index, bool sameConditions);
+    /// the recovered journal's mark. `runs`: the log's runs.
+    void finishLoad(const Pending &done, int index, int runs, bool sameConditions);
     /// The runs still to come are not wanted (a re-evaluation or settleEvaluation() brings them
     /// all); the background only finishes the hash.
     void stopBackgroundRuns();
