@@ -21,6 +21,8 @@
 #include <atomic>
 #include <cstdint>
 #include <limits>
+#include <map>
+#include <memory>
 #include <cmath>
 #include <mutex>
 #include <numbers>
@@ -526,16 +528,6 @@ Support supportOf(const std::vector<double> &v)
     return nonZeroSpan(v, 0, v.size());
 }
 
-/// sum_k a_k b_k over the overlap of their supports.
-double dot(const std::vector<double> &a, const std::vector<double> &b, Support sa, Support sb)
-{
-    const std::size_t lo = std::max(sa.lo, sb.lo), hi = std::min(sa.hi, sb.hi);
-    double s = 0.0;
-    for (std::size_t k = lo; k < hi; ++k)
-        s += a[k] * b[k];
-    return s;
-}
-
 std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels &c,
                                   const TestConditions &cond, double nominalDtS)
 {
@@ -612,15 +604,18 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
         }
         if (hi - lo < 2)
             return;
-        const std::size_t nc = cols.size(), n = hi - lo;
+        // Columns in groups of four (zero columns added): the filter's column loop then runs
+        // in whole vectors; the columns are independent, so the others' sums are unchanged.
+        const std::size_t used = cols.size(), nc = used > 1 ? (used + 3) / 4 * 4 : used;
+        const std::size_t n = hi - lo;
         buf.assign(n * nc, 0.0);
-        for (std::size_t j = 0; j < nc; ++j) {
+        for (std::size_t j = 0; j < used; ++j) {
             const std::vector<double> &v = channel(cols[j].first, cols[j].second);
             for (std::size_t k = 0; k < n; ++k)
                 buf[k * nc + j] = v[lo + k];
         }
         f.applyTransposeColumns(buf, nc, ends);
-        for (std::size_t j = 0; j < nc; ++j) {
+        for (std::size_t j = 0; j < used; ++j) {
             std::vector<double> &v = channel(cols[j].first, cols[j].second);
             for (std::size_t k = 0; k < n; ++k)
                 v[lo + k] = buf[k * nc + j];
@@ -664,51 +659,91 @@ std::array<RawGradient, kQ> toRaw(std::array<Gradient, kQ> &&gs, const Channels 
 }
 
 
-/// A linear functional sum_i a_i W(t_i) of a random walk W with unit variance growth per second,
-/// as the vector whose dot products give the covariances: with A_k = sum_(i>=k) a_i,
-/// cov(sum a_i W_i, sum b_j W_j) = sum_k A_k B_k (t_k - t_(k-1)) for functionals blind to a
-/// constant (their constant part is the systematic offset of the type B input; a functional
-/// that is not has its mean over all samples removed). w_k = A_k sqrt(t_k - t_(k-1)) over
-/// [lo, lo + w.size()); O(n) once per functional, a dot product per pair.
-struct WalkVector {
-    std::size_t lo = 0;
-    std::vector<double> w;
-};
-
-WalkVector walkVector(const std::vector<double> &a, std::span<const double> t)
+/// The white noise's and the random walk's Gram matrices of the raw gradients, per channel (e,
+/// n, u, v, psi): white[c](i, j) = sum_k g_i[k] g_j[k], and walk[c] (only where `drift[c]`,
+/// else zero) the covariances of the linear functionals sum_k a_k W(t_k) of a random walk W
+/// with unit variance growth per second. With A_k = sum_(i>=k) a_i, cov(sum a_i W_i,
+/// sum b_j W_j) = sum_k A_k B_k (t_k - t_(k-1)) for functionals blind to a constant (their
+/// constant part is the systematic offset of the type B input; a functional that is not has
+/// its mean over all samples removed): the Gram matrix of w_k = A_k sqrt(t_k - t_(k-1)). A
+/// dot product per pair over the overlap of their supports.
+/// sum_k a[k] b[k] over [lo, hi), in order.
+double dotRange(const double *a, const double *b, std::size_t lo, std::size_t hi)
 {
-    WalkVector out;
-    const std::size_t n = a.size();
-    const Support sa = supportOf(a);
-    if (sa.hi <= sa.lo)
-        return out;
-    double suma = 0, absa = 0;
-    for (std::size_t k = sa.lo; k < sa.hi; ++k) {
-        suma += a[k];
-        absa += std::abs(a[k]);
-    }
-    // A functional blind to a constant (its sum 0) needs only its support: A_k is 0 outside.
-    const bool zeroMean = std::abs(suma) <= 1e-12 * absa;
-    const double ma = zeroMean ? 0.0 : suma / double(n);
-    const std::size_t lo = zeroMean ? sa.lo : 0, hi = zeroMean ? sa.hi : n;
-    out.lo = lo;
-    out.w.assign(hi - lo, 0.0);
-    double tail = 0.0;
-    for (std::size_t k = hi; k-- > lo + 1;) {
-        tail += a[k] - ma;
-        out.w[k - lo] = tail * std::sqrt(std::max(0.0, t[k] - t[k - 1]));
-    }
-    return out;
-}
-
-double walkCovariance(const WalkVector &a, const WalkVector &b)
-{
-    const std::size_t lo = std::max(a.lo, b.lo);
-    const std::size_t hi = std::min(a.lo + a.w.size(), b.lo + b.w.size());
     double s = 0.0;
     for (std::size_t k = lo; k < hi; ++k)
-        s += a.w[k - a.lo] * b.w[k - b.lo];
+        s += a[k] * b[k];
     return s;
+}
+
+void gradientGrams(const std::array<RawGradient, kQ> &r, std::span<const double> t,
+                   const bool drift[5], std::array<QMatrix, 5> &white,
+                   std::array<QMatrix, 5> &walk)
+{
+    const std::size_t m = t.size();
+    std::vector<double> sqrtDt(m, 0.0);
+    for (std::size_t k = 1; k < m; ++k)
+        sqrtDt[k] = std::sqrt(std::max(0.0, t[k] - t[k - 1]));
+    std::array<std::vector<double>, kQ> w;
+    std::array<Support, kQ> sup, wsup;
+    for (int ch = 0; ch < 5; ++ch) {
+        auto vec = [&](int q) -> const std::vector<double> & {
+            const RawGradient &x = r[std::size_t(q)];
+            switch (ch) {
+            case 0: return x.e;
+            case 1: return x.n;
+            case 2: return x.u;
+            case 3: return x.v;
+            default: return x.psi;
+            }
+        };
+        for (int q = 0; q < kQ; ++q)
+            sup[std::size_t(q)] = supportOf(vec(q));
+        QMatrix &g = white[std::size_t(ch)];
+        for (int i = 0; i < kQ; ++i)
+            for (int j = i; j < kQ; ++j) {
+                const Support a = sup[std::size_t(i)], b = sup[std::size_t(j)];
+                const std::size_t lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+                g(i, j) = g(j, i) = lo < hi ? dotRange(vec(i).data(), vec(j).data(), lo, hi) : 0.0;
+            }
+        QMatrix &c = walk[std::size_t(ch)];
+        c.setZero();
+        if (!drift[ch])
+            continue;
+        // w of every quantity over its range [lo, hi). A functional blind to a constant (its
+        // sum 0) needs only its support: A_k is 0 outside.
+        for (int q = 0; q < kQ; ++q) {
+            const std::vector<double> &a = vec(q);
+            const Support sa = sup[std::size_t(q)];
+            wsup[std::size_t(q)] = {};
+            if (sa.hi <= sa.lo)
+                continue;
+            double suma = 0, absa = 0;
+            for (std::size_t k = sa.lo; k < sa.hi; ++k) {
+                suma += a[k];
+                absa += std::abs(a[k]);
+            }
+            const bool zeroMean = std::abs(suma) <= 1e-12 * absa;
+            const double ma = zeroMean ? 0.0 : suma / double(m);
+            const std::size_t lo = zeroMean ? sa.lo : 0, hi = zeroMean ? sa.hi : m;
+            std::vector<double> &x = w[std::size_t(q)];
+            x.assign(m, 0.0);
+            double tail = 0.0;
+            for (std::size_t k = hi; k-- > lo + 1;) {
+                tail += a[k] - ma;
+                x[k] = tail * sqrtDt[k];
+            }
+            wsup[std::size_t(q)] = {lo, hi};
+        }
+        for (int i = 0; i < kQ; ++i)
+            for (int j = i; j < kQ; ++j) {
+                const Support a = wsup[std::size_t(i)], b = wsup[std::size_t(j)];
+                const std::size_t lo = std::max(a.lo, b.lo), hi = std::min(a.hi, b.hi);
+                c(i, j) = c(j, i) = lo < hi
+                    ? dotRange(w[std::size_t(i)].data(), w[std::size_t(j)].data(), lo, hi)
+                    : 0.0;
+            }
+    }
 }
 
 // ---- Noise of the receiver from the run's own data (docs U3) ------------------------------
@@ -1097,6 +1132,25 @@ struct RiseShiftTable {
     }
 };
 
+/// The table of a sample rate, computed once for all threads (the threads of one log share
+/// its rate; each remembers the last one it used).
+const RiseShiftTable &riseShiftTable(double rate)
+{
+    thread_local double cachedRate = 0.0;
+    thread_local const RiseShiftTable *cached = nullptr;
+    if (cached && cachedRate == rate)
+        return *cached;
+    static std::mutex mutex;
+    static std::map<double, std::unique_ptr<const RiseShiftTable>> tables;
+    const std::lock_guard lock(mutex);
+    std::unique_ptr<const RiseShiftTable> &t = tables[rate];
+    if (!t)
+        t = std::make_unique<const RiseShiftTable>(rate);
+    cachedRate = rate;
+    cached = t.get();
+    return *t;
+}
+
 /// Where the processing moves t_r's crossing of the threshold (docs U6): the zero-phase filter
 /// and the central difference smooth the deceleration's rise, and a level above the middle of a
 /// short rise is crossed late (by 5-8 ms for a rise of 0.1 s at 62 % of it). From the run: the
@@ -1134,13 +1188,7 @@ double coordinationProcessingShift(const Channels &c, const RunFigures &f, doubl
     const double level = (tr.thresholdMps2 - coast) / (full - coast);
     if (!std::isfinite(rise) || !(level > 0.0 && level < 1.0))
         return 0.0;
-    thread_local double cachedRate = 0.0;
-    thread_local std::optional<RiseShiftTable> table;
-    if (!table || cachedRate != rate) {
-        table.emplace(rate);
-        cachedRate = rate;
-    }
-    const auto &rows = table->rows;
+    const auto &rows = riseShiftTable(rate).rows;
     // Interpolate in the processed rise (clamped to the table) and in the level.
     std::size_t r = 1;
     while (r + 1 < rows.size() && rows[r].processedRiseS < rise)
@@ -1825,54 +1873,23 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         driftSens = positionDriftSensitivities(g, base.ch, fb, tA0, driftStep);
         const std::array<RawGradient, kQ> r = toRaw(std::move(g), base.ch, cond, nominalDtS);
         const NoiseModel &nz = out.noise;
-        const std::span<const double> t = base.ch.t;
-        std::array<QMatrix, 4> noiseCov;
-        for (QMatrix &x : noiseCov)
-            x.setZero();
-        std::array<std::array<Support, 5>, kQ> sup;
-        for (int i = 0; i < kQ; ++i) {
-            const RawGradient &gr = r[std::size_t(i)];
-            sup[std::size_t(i)] = {supportOf(gr.e), supportOf(gr.n), supportOf(gr.u),
-                                   supportOf(gr.v), supportOf(gr.psi)};
-        }
-        // The drifting parts of position (e, n), up and heading: channels 0, 1, 2, 4.
-        std::array<std::array<WalkVector, 5>, kQ> walks;
+        // Per channel (e, n, u, v, psi) the Gram matrices of the raw gradients (white noise)
+        // and of their walk vectors (drift), all quantities at once (docs U4).
         const bool drift[5] = {nz.positionDriftM2PerS > 0, nz.positionDriftM2PerS > 0,
                                nz.upDriftM2PerS > 0, false, nz.headingDriftDeg2PerS > 0};
-        for (int i = 0; i < kQ; ++i) {
-            const RawGradient &gr = r[std::size_t(i)];
-            const std::vector<double> *ch[5] = {&gr.e, &gr.n, &gr.u, &gr.v, &gr.psi};
-            for (int k = 0; k < 5; ++k)
-                if (drift[k])
-                    walks[std::size_t(i)][std::size_t(k)] = walkVector(*ch[k], t);
-        }
-        for (int i = 0; i < kQ; ++i) {
-            for (int j = i; j < kQ; ++j) {
-                const RawGradient &ga = r[std::size_t(i)], &gb = r[std::size_t(j)];
-                const auto &sa = sup[std::size_t(i)], &sb = sup[std::size_t(j)];
-                auto walk = [&](int ch) {
-                    return walkCovariance(walks[std::size_t(i)][std::size_t(ch)],
-                                          walks[std::size_t(j)][std::size_t(ch)]);
-                };
-                const double v[4] = {
-                    nz.positionM * nz.positionM
-                            * (dot(ga.e, gb.e, sa[0], sb[0]) + dot(ga.n, gb.n, sa[1], sb[1]))
-                        + (nz.positionDriftM2PerS > 0
-                               ? nz.positionDriftM2PerS * (walk(0) + walk(1))
-                               : 0.0),
-                    nz.upM * nz.upM * dot(ga.u, gb.u, sa[2], sb[2])
-                        + (nz.upDriftM2PerS > 0 ? nz.upDriftM2PerS * walk(2) : 0.0),
-                    nz.speedMps * nz.speedMps * dot(ga.v, gb.v, sa[3], sb[3]),
-                    nz.headingDeg * nz.headingDeg * dot(ga.psi, gb.psi, sa[4], sb[4])
-                        + (nz.headingDriftDeg2PerS > 0
-                               ? nz.headingDriftDeg2PerS * walk(4)
-                               : 0.0)};
-                for (int k = 0; k < 4; ++k) {
-                    noiseCov[std::size_t(k)](i, j) = v[k];
-                    noiseCov[std::size_t(k)](j, i) = v[k];
-                }
-            }
-        }
+        std::array<QMatrix, 5> white, walk;
+        gradientGrams(r, base.ch.t, drift, white, walk);
+        std::array<QMatrix, 4> noiseCov;
+        noiseCov[0] = nz.positionM * nz.positionM * (white[0] + white[1]);
+        if (nz.positionDriftM2PerS > 0)
+            noiseCov[0] += nz.positionDriftM2PerS * (walk[0] + walk[1]);
+        noiseCov[1] = nz.upM * nz.upM * white[2];
+        if (nz.upDriftM2PerS > 0)
+            noiseCov[1] += nz.upDriftM2PerS * walk[2];
+        noiseCov[2] = nz.speedMps * nz.speedMps * white[3];
+        noiseCov[3] = nz.headingDeg * nz.headingDeg * white[4];
+        if (nz.headingDriftDeg2PerS > 0)
+            noiseCov[3] += nz.headingDriftDeg2PerS * walk[4];
         for (auto [in, k] : {std::pair{InPositionNoise, 0}, {InUpNoise, 1}, {InSpeedNoise, 2},
                              {InHeadingNoise, 3}})
             comps.push_back(Component::normal(in, noiseCov[std::size_t(k)]));
