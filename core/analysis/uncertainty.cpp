@@ -4,6 +4,7 @@
 // sample and numeric ones to the systematic inputs, and the Monte Carlo method (JJF 1059.2-2012 /
 // GUM-S1 7, adaptive number of trials 7.9) on the same model. Decision rules: ILAC-G8:09/2019.
 #include "core/analysis/uncertainty.h"
+#include "core/analysis/uncertainty_last_stage.h"
 
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/channels.h"
@@ -1485,15 +1486,31 @@ struct StageDraws {
     std::vector<double> yaw, x, lat; ///< empty where that row is not drawn
 };
 
+/// The linear model of the rows being sampled: the expectation (the estimate moved by the
+/// rectangular inputs' centres), the normal part's covariance and the rectangular inputs kept as
+/// such, as columns of their change at the half-width. One that carries less than a tenth of the
+/// variance of each row joins the normal part with its variance (as the linear figures' coverage
+/// keeps only the dominant rectangular one, U7): the shape of a small part does not show in the
+/// sum.
 template<int D>
-StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
-                                      const std::array<int, D> &rows, int count,
-                                      std::uint64_t seed)
-{
+struct StageModel {
     using Vec = Eigen::Matrix<double, D, 1>;
     using Mat = Eigen::Matrix<double, D, D>;
-    Mat cov = Mat::Zero();
-    Vec finite, shifted;
+    Vec shifted;
+    Mat cov;
+    std::vector<Vec> rect;
+};
+
+template<int D>
+StageModel<D> stageModel(const QVector &q, const std::vector<Component> &comps,
+                         const std::array<int, D> &rows)
+{
+    using Vec = typename StageModel<D>::Vec;
+    StageModel<D> out;
+    typename StageModel<D>::Mat &cov = out.cov;
+    Vec &shifted = out.shifted;
+    cov.setZero();
+    Vec finite;
     for (int a = 0; a < D; ++a) {
         finite[a] = std::isfinite(q[rows[std::size_t(a)]]) ? 1.0 : 0.0;
         shifted[a] = q[rows[std::size_t(a)]];
@@ -1510,10 +1527,6 @@ StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
                 for (int b = 0; b < D; ++b)
                     cov(a, b) += c.cov(rows[std::size_t(a)], rows[std::size_t(b)]);
     cov = finite.asDiagonal() * cov * finite.asDiagonal();
-    // The rectangular inputs as columns: quantity change at the half-width. One that carries
-    // less than a tenth of the variance of each row joins the normal part with its variance (as
-    // the linear figures' coverage keeps only the dominant rectangular one, U7): the shape of a
-    // small part does not show in the sum.
     std::vector<Vec> columns;
     Vec total = cov.diagonal();
     for (const Component &c : comps)
@@ -1525,16 +1538,28 @@ StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
                 total += columns.back().cwiseAbs2() / 3.0;
             }
         }
-    std::vector<Vec> rect;
     for (const Vec &col : columns) {
         bool dominant = false;
         for (int a = 0; a < D; ++a)
             dominant = dominant || col[a] * col[a] / 3.0 >= 0.1 * total[a];
         if (dominant)
-            rect.push_back(col);
+            out.rect.push_back(col);
         else
             cov += col * col.transpose() / 3.0;
     }
+    return out;
+}
+
+template<int D>
+StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
+                        const std::array<int, D> &rows, int count, std::uint64_t seed)
+{
+    using Vec = Eigen::Matrix<double, D, 1>;
+    using Mat = Eigen::Matrix<double, D, D>;
+    const StageModel<D> model = stageModel<D>(q, comps, rows);
+    const Vec &shifted = model.shifted;
+    const Mat &cov = model.cov;
+    const std::vector<Vec> &rect = model.rect;
     // A square root of the (positive semi-definite) covariance by its eigen-decomposition.
     const Eigen::SelfAdjointEigenSolver<Mat> eig(cov);
     const Mat root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
@@ -1559,6 +1584,51 @@ StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
             dst[std::size_t(a)][k] = s[a];
     }
     return out;
+}
+
+/// d and the lateral deviation (figures 6 and 7) of the last stage from the distributions of
+/// X and Lat in closed form (core/analysis/uncertainty_last_stage.h), where the stage's model
+/// keeps at most one rectangular input; false (nothing set) otherwise. Lat is not read where it
+/// is X (`latIsX`).
+bool offsetsInClosedForm(const QVector &q, const std::vector<Component> &comps, bool latIsX,
+                         const std::array<double, kUncertainFigureCount> &y, RunUncertainty &out)
+{
+    OffsetModel om;
+    if (latIsX) {
+        const StageModel<1> sm = stageModel<1>(q, comps, {QX});
+        if (sm.rect.size() > 1)
+            return false;
+        om.meanX = sm.shifted[0];
+        om.varX = sm.cov(0, 0);
+        om.rectX = sm.rect.empty() ? 0.0 : sm.rect[0][0];
+    } else {
+        const StageModel<2> sm = stageModel<2>(q, comps, {QX, QLat});
+        if (sm.rect.size() > 1)
+            return false;
+        om.meanX = sm.shifted[0];
+        om.meanLat = sm.shifted[1];
+        om.varX = sm.cov(0, 0);
+        om.covXLat = sm.cov(0, 1);
+        om.varLat = sm.cov(1, 1);
+        om.rectX = sm.rect.empty() ? 0.0 : sm.rect[0][0];
+        om.rectLat = sm.rect.empty() ? 0.0 : sm.rect[0][1];
+    }
+    auto set = [&](int fi, const DistributionStats &st) {
+        FigureUncertainty &fu = out.figures[std::size_t(fi)];
+        fu.u = st.u;
+        fu.low = st.low;
+        fu.high = st.high;
+        fu.U = std::max(y[std::size_t(fi)] - st.low, st.high - y[std::size_t(fi)]);
+        fu.monteCarlo = true; // the last stage's own interval, not the linear one (U8)
+    };
+    if (!std::isfinite(om.meanX) || (!latIsX && !std::isfinite(om.meanLat)))
+        return false;
+    const DistributionStats d = stopOffsetStats(om);
+    if (std::isfinite(y[6]))
+        set(6, d);
+    if (std::isfinite(y[7]))
+        set(7, latIsX ? d : lateralDeviationStats(om));
+    return true;
 }
 
 /// What the Monte Carlo draws beside the receiver noise, and how it enters.
@@ -2092,42 +2162,49 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
                     latIsX = cp.cov(QLat, QLat) == cp.cov(QX, QX) && cp.cov(QLat, QX) == cp.cov(QX, QX)
                         && cp.cov(QLat, QYaw) == cp.cov(QX, QYaw);
             }
-            const std::uint64_t seed = mixSeed(opt.seed, quint64(run.index), 0x5747, 0);
-            StageDraws ss = lane
-                ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)
-                          : stageSamples<3>(q, comps, {QYaw, QX, QLat}, kStageSamples, seed))
-                : (latIsX ? stageSamples<1>(q, comps, {QX}, kStageSamples, seed)
-                          : stageSamples<2>(q, comps, {QX, QLat}, kStageSamples, seed));
-            std::vector<double> d = std::move(ss.x);
-            for (double &x : d)
-                x = std::abs(x);
-            if (!latIsX) {
-                std::vector<double> lat = std::move(ss.lat);
-                for (std::size_t k = 0; k < lat.size(); ++k)
-                    lat[k] = std::max(std::abs(lat[k]), d[k]);
-                fromSamples(out.figures[7], std::move(lat), y[7]);
-            }
-            if (lane) {
-                std::vector<double> dd = std::move(ss.yaw);
-                std::size_t in = 0;
-                for (std::size_t k = 0; k < dd.size(); ++k) {
-                    dd[k] = laneDepartureFormula(d[k], dd[k], fg.vehicleWidthM, fg.vehicleLengthM,
-                                                 fg.laneWidthM);
-                    in += dd[k] <= 0.0;
+            // Without lane inputs and with at most one rectangular input kept as such (the
+            // position MPE across, as a rule), d and the lateral deviation from their
+            // distributions in closed form instead of samples (docs U8).
+            // Otherwise (and always with the lane inputs: formula (10) reads the yaw) by
+            // sampling the same model. The budgets stay the linear ones (the same inputs).
+            if (lane || !offsetsInClosedForm(q, comps, latIsX, y, out)) {
+                const std::uint64_t seed = mixSeed(opt.seed, quint64(run.index), 0x5747, 0);
+                StageDraws ss = lane
+                    ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)
+                              : stageSamples<3>(q, comps, {QYaw, QX, QLat}, kStageSamples, seed))
+                    : (latIsX ? stageSamples<1>(q, comps, {QX}, kStageSamples, seed)
+                              : stageSamples<2>(q, comps, {QX, QLat}, kStageSamples, seed));
+                std::vector<double> d = std::move(ss.x);
+                for (double &x : d)
+                    x = std::abs(x);
+                if (!latIsX) {
+                    std::vector<double> lat = std::move(ss.lat);
+                    for (std::size_t k = 0; k < lat.size(); ++k)
+                        lat[k] = std::max(std::abs(lat[k]), d[k]);
+                    fromSamples(out.figures[7], std::move(lat), y[7]);
                 }
-                pLane = double(in) / double(dd.size());
-                fromSamples(out.figures[8], std::move(dd), y[8]);
-            }
-            fromSamples(out.figures[6], std::move(d), y[6]);
-            if (latIsX && std::isfinite(y[7])) {
-                // The budget stays the linear one of the lateral deviation (the same inputs).
-                FigureUncertainty &fl = out.figures[7];
-                const FigureUncertainty &fd = out.figures[6];
-                fl.u = fd.u;
-                fl.U = fd.U;
-                fl.low = fd.low;
-                fl.high = fd.high;
-                fl.monteCarlo = fd.monteCarlo;
+                if (lane) {
+                    std::vector<double> dd = std::move(ss.yaw);
+                    std::size_t in = 0;
+                    for (std::size_t k = 0; k < dd.size(); ++k) {
+                        dd[k] = laneDepartureFormula(d[k], dd[k], fg.vehicleWidthM,
+                                                     fg.vehicleLengthM, fg.laneWidthM);
+                        in += dd[k] <= 0.0;
+                    }
+                    pLane = double(in) / double(dd.size());
+                    fromSamples(out.figures[8], std::move(dd), y[8]);
+                }
+                fromSamples(out.figures[6], std::move(d), y[6]);
+                if (latIsX && std::isfinite(y[7])) {
+                    // The budget stays the linear one of the lateral deviation (the same inputs).
+                    FigureUncertainty &fl = out.figures[7];
+                    const FigureUncertainty &fd = out.figures[6];
+                    fl.u = fd.u;
+                    fl.U = fd.U;
+                    fl.low = fd.low;
+                    fl.high = fd.high;
+                    fl.monteCarlo = fd.monteCarlo;
+                }
             }
         }
         out.conformance = {{QStringLiteral("braking"), pBrake},
