@@ -220,7 +220,7 @@ DistributionStats lateralDeviationStats(const OffsetModel &m)
         return 0.5 * (integralOverU(t - l0, u1, u2) - integralOverU(-t - l0, u1, u2));
     };
     constexpr double kZ = 6.5; // beyond, the normal's mass is below 1e-10
-    // The normal weight resolved to 1e-8 (6 nodes on pieces 2 wide).
+    // The normal weight resolved to 2e-7 (6 nodes on pieces 3 wide, 3.5 in the tails).
     auto cdf = [&](double t) {
         if (sigmaX == 0.0)
             return given(0.0, t);
@@ -230,9 +230,9 @@ DistributionStats lateralDeviationStats(const OffsetModel &m)
         if (zhi <= zlo)
             return 0.0;
         // The kinks: where the interval of U reaches -1 or 1.
-        const std::array<double, 9> cuts{(t - cX - muX) / sigmaX, (t + cX - muX) / sigmaX,
+        const std::array<double, 7> cuts{(t - cX - muX) / sigmaX, (t + cX - muX) / sigmaX,
                                          (-t - cX - muX) / sigmaX, (-t + cX - muX) / sigmaX,
-                                         -4.0, -2.0, 0.0, 2.0, 4.0};
+                                         -3.0, 0.0, 3.0};
         return std::clamp(
             integratePieces([&](double z) { return normPdf(z) * given(z, t); }, zlo, zhi, cuts),
             0.0, 1.0);
@@ -250,7 +250,7 @@ DistributionStats lateralDeviationStats(const OffsetModel &m)
         const double lo = std::max(solveIncreasing(cdfD, p, 0.0, top, tol),
                                    solveIncreasing(cdfL, p, 0.0, top, tol));
         const double hi = std::max(lo, solveIncreasing(both, 1.0 + p, 0.0, top, tol));
-        // The quadrature is good to about 1e-8 of the distribution function (1e-9 of the
+        // The quadrature is good to about 2e-7 of the distribution function (1e-8 of the
         // figure's scale at the quantiles' densities).
         return solveIncreasing(cdf, p, lo, hi, tol, 1e-8);
     };
