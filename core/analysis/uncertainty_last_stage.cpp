@@ -237,7 +237,8 @@ DistributionStats lateralDeviationStats(const OffsetModel &m)
             integratePieces([&](double z) { return normPdf(z) * given(z, t); }, zlo, zhi, cuts),
             0.0, 1.0);
     };
-    const double top = std::max(std::abs(muX) + std::abs(cX) + 8.0 * std::sqrt(std::max(0.0, m.varX)),
+    const double sdX = std::sqrt(std::max(0.0, m.varX));
+    const double top = std::max(std::abs(muX) + std::abs(cX) + 8.0 * sdX,
                                 std::abs(muL) + std::abs(cL) + 8.0 * sdL);
     // Brackets from the marginals, in closed form: M >= |X| and M >= |Lat|, so F_M <= F_|X| and
     // F_M <= F_|Lat|; and F_M >= F_|X| + F_|Lat| - 1 (Bonferroni).

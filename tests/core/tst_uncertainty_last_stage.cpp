@@ -2,8 +2,11 @@
 // The GUM's last stage in closed form (docs/uncertainty.md U8): the stop offset d = |X| and the
 // lateral deviation max(|Lat|, |X|) of a normal plus one rectangular input, against a large
 // sample of the same model drawn here with the standard library's generators (independent of
-// core/analysis and of its random numbers).
+// core/analysis and of its random numbers), and the coverage of d and the lateral deviation on
+// simulated runs without lane inputs, where the GUM takes the closed form.
+#include "core/analysis/brake_analysis.h"
 #include "core/analysis/uncertainty_last_stage.h"
+#include "core/sim/braking_simulator.h"
 
 #include <QtTest>
 
@@ -136,6 +139,70 @@ private slots:
             QVERIFY2(std::abs(r.cdf(s.high) - 0.975) <= pTol, qPrintable(what));
             QVERIFY2(std::abs(s.u - r.sd) <= 0.003 * r.sd, qPrintable(what));
             QVERIFY(s.low >= 0.0 && s.low < s.high);
+        }
+    }
+
+    /// The coverage proof of docs/uncertainty.md for d and the lateral deviation where the GUM
+    /// takes the closed form (no lane inputs): 50 simulated sessions of 21 runs at 50 Hz, white
+    /// noise at the true sigma as the only input (as `coverageOfTheIntervals` of
+    /// tst_uncertainty.cpp), the truth from the simulator's continuous model. d: inside the
+    /// interval in 93-97 % of the runs. The lateral deviation: 92.0 % on these runs, and 91.9 %
+    /// with the last stage sampled as before (measured with the closed form switched off): the
+    /// shortfall is the model's (the largest offset of a noisy path is biased up, U8), not the
+    /// closed form's, and stays open (docs/uncertainty.md); here it must not fall below 90 %.
+    void coverageWithoutLaneInputs()
+    {
+        int count[2] = {0, 0}, inside[2] = {0, 0}, closed[2] = {0, 0};
+        for (int k = 0; k < 50; ++k) {
+            sim::SimConfig cfg;
+            cfg.rateHz = 50.0;
+            cfg.runs = 21;
+            cfg.seed = 21000 + quint64(k);
+            cfg.initialHeadingDeg = 37.0 + 71.0 * k;
+            const sim::SimulatedSession s = sim::simulate(cfg);
+            TestConditions cond;
+            cond.nominalSpeedMps = 50.0 / 3.6;
+            cond.mfddSpecMps2 = 5.8;
+            cond.uncertainty.method = UncertaintyMethod::Gum;
+            UncertaintyBudget &b = cond.uncertainty.budget;
+            b.speedMpeMps = b.positionMpeM = b.headingMpeDeg = b.timeMpeS = 0.0;
+            b.pedalDelayMinS = b.pedalDelayMaxS = 0.0;
+            b.noiseFromData = false;
+            b.noisePositionM = cfg.sigmaHorizM;
+            b.noiseUpM = cfg.sigmaVertM;
+            b.noiseSpeedMps = cfg.sigmaSpeedMps;
+            b.noiseHeadingDeg = cfg.sigmaHeadingDeg;
+            const Result<LogAnalysis> a = analyzeLog(s.run, cond);
+            QVERIFY(a.ok());
+            QCOMPARE(a->runs.size(), s.truths.size());
+            for (std::size_t i = 0; i < s.truths.size(); ++i) {
+                const BrakeRunResult &r = a->runs[i];
+                QVERIFY(r.valid);
+                const double truth[2] = {s.truths[i].stopOffsetM, s.truths[i].lateralDeviationM};
+                const UncertainFigure fig[2] = {UncertainFigure::StopOffset,
+                                                UncertainFigure::LateralDeviation};
+                for (int f = 0; f < 2; ++f) {
+                    const FigureUncertainty &fu = r.uncertainty.figures[int(fig[f])];
+                    if (!std::isfinite(truth[f]) || !std::isfinite(fu.U))
+                        continue;
+                    ++count[f];
+                    closed[f] += fu.monteCarlo ? 1 : 0;
+                    inside[f] += truth[f] >= fu.low && truth[f] <= fu.high ? 1 : 0;
+                }
+            }
+        }
+        for (int f = 0; f < 2; ++f) {
+            const double rate = double(inside[f]) / count[f];
+            const QString what = QStringLiteral("%1: %2 of %3 inside (%4 %), %5 by the last stage")
+                                     .arg(QLatin1String(f == 0 ? "d" : "lateral deviation"))
+                                     .arg(inside[f])
+                                     .arg(count[f])
+                                     .arg(100.0 * rate, 0, 'f', 1)
+                                     .arg(closed[f]);
+            qInfo("%s", qPrintable(what));
+            QVERIFY2(count[f] >= 1000, qPrintable(what));
+            QVERIFY2(closed[f] >= 500, qPrintable(what)); // the closed form is what is tested
+            QVERIFY2(rate >= (f == 0 ? 0.93 : 0.90) && rate <= 0.97, qPrintable(what));
         }
     }
 
