@@ -2167,7 +2167,9 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
             // distributions in closed form instead of samples (docs U8).
             // Otherwise (and always with the lane inputs: formula (10) reads the yaw) by
             // sampling the same model. The budgets stay the linear ones (the same inputs).
-            if (lane || !offsetsInClosedForm(q, comps, latIsX, y, out)) {
+            // Model 3 (docs U8): records and sessions of models 1 and 2 evaluate again to the
+            // sampled figures they were issued with.
+            if (lane || opt.model < 3 || !offsetsInClosedForm(q, comps, latIsX, y, out)) {
                 const std::uint64_t seed = mixSeed(opt.seed, quint64(run.index), 0x5747, 0);
                 StageDraws ss = lane
                     ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)

@@ -164,6 +164,7 @@ private slots:
             cond.nominalSpeedMps = 50.0 / 3.6;
             cond.mfddSpecMps2 = 5.8;
             cond.uncertainty.method = UncertaintyMethod::Gum;
+            cond.uncertainty.model = 3; // the closed form's model (docs/uncertainty.md U8)
             UncertaintyBudget &b = cond.uncertainty.budget;
             b.speedMpeMps = b.positionMpeM = b.headingMpeDeg = b.timeMpeS = 0.0;
             b.pedalDelayMinS = b.pedalDelayMaxS = 0.0;
