@@ -68,10 +68,11 @@ struct NoiseModel {
 };
 
 /// The uncertainty model's version (docs/uncertainty.md): 1 as first issued; 2 moves t_r's
-/// interval by the processing's shift of the crossing (U6). A session, an archived test and a
+/// interval by the processing's shift of the crossing (U6); 3 gives d's and the lateral
+/// deviation's interval of the last stage in closed form instead of sampling it (U8). A session, an archived test and a
 /// record keep theirs (settings.uncertainty.model, absent = 1), so that they evaluate again to
 /// the figures they were issued with.
-inline constexpr int kUncertaintyModel = 2;
+inline constexpr int kUncertaintyModel = 3;
 
 /// How the uncertainty is evaluated (TestConditions::uncertainty).
 struct UncertaintyOptions {
