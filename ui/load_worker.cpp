@@ -151,8 +151,12 @@ void LoadWorker::load(const LoadRequest &req)
             bytes->size = bytes->data.size();
         }
     }
-    auto hash = std::make_shared<LogHash>(bytes);
+    // The SHA-256 is computed beside: at once for a session's log, which must be checked first;
+    // otherwise once the first run is evaluated, so that it takes no core from the decode and
+    // the evaluation the operator waits for.
+    std::shared_ptr<LogHash> hash;
     if (!req.expectedSha256.isEmpty()) {
+        hash = std::make_shared<LogHash>(bytes);
         // A session's log must be the one it was saved with before anything of it is shown.
         const QByteArray sha = hash->wait();
         if (sha != req.expectedSha256) {
@@ -197,7 +201,6 @@ void LoadWorker::load(const LoadRequest &req)
     }
     auto pending = std::make_shared<PendingEvaluation>();
     pending->ticket = req.ticket;
-    pending->hash = hash;
     LogEvaluation &ev = *prepared;
     const std::size_t count = ev.runCount();
     if (count > 0) {
@@ -210,6 +213,9 @@ void LoadWorker::load(const LoadRequest &req)
         if (!ev.finishRun(0, mcProgress) || m_cancel.load())
             return cancelled();
     }
+    if (!hash)
+        hash = std::make_shared<LogHash>(bytes);
+    pending->hash = hash;
     // The log-level findings and the first run go to the window now; the other runs follow.
     LogAnalysis &all = ev.analysis();
     LogAnalysis first;
