@@ -4325,6 +4325,10 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <source>Validity checks: all recorded ones passed, %1 not recorded</source>
         <translation>Validity checks: all recorded ones passed, %1 not recorded</translation>
     </message>
+    <message>
+        <source>Coverage interval, about 95 % (from its distribution)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>

@@ -4311,6 +4311,10 @@ Skip: no record is sealed, and so none is issued, until the passphrase is entere
         <source>Validity checks: all recorded ones passed, %1 not recorded</source>
         <translation>有效性检查：已记录的项目全部通过，%1 项未记录</translation>
     </message>
+    <message>
+        <source>Coverage interval, about 95 % (from its distribution)</source>
+        <translation>包含区间，约 95 %（由其分布求得）</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::RunListModel</name>

@@ -347,8 +347,13 @@ void ResultsView::rebuild()
         child(figKey + QStringLiteral(":u"), tr("Standard uncertainty u"),
               u.formatNumber(fu->u * scale, d) + suffix);
         child(figKey + QStringLiteral(":interval"),
-              fu->monteCarlo ? tr("Coverage interval, about 95 % (Monte Carlo)")
-                             : tr("Coverage interval, about 95 % (k = 2)"),
+              // Monte Carlo of the whole evaluation; or, in the GUM, the folded figures' interval
+              // from their distribution (sampled, or in closed form from uncertainty model 3:
+              // docs/uncertainty.md U8), not ±k·u.
+              un.method == core::UncertaintyMethod::MonteCarlo
+                  ? tr("Coverage interval, about 95 % (Monte Carlo)")
+                  : fu->monteCarlo ? tr("Coverage interval, about 95 % (from its distribution)")
+                                   : tr("Coverage interval, about 95 % (k = 2)"),
               u.formatNumber(fu->low * scale, d) + QStringLiteral(" … ")
                   + u.formatNumber(fu->high * scale, d) + suffix);
         const double var = fu->u * fu->u;

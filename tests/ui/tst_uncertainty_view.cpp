@@ -106,7 +106,22 @@ private slots:
         QVERIFY(lang == QLatin1String("en") ? pedal->text(0).contains(QStringLiteral("Pedal"))
                                             : pedal->text(0).contains(QStringLiteral("踏板")));
         QVERIFY(findItem(view.tree(), QStringLiteral("braking_distance:u")));
-        QVERIFY(findItem(view.tree(), QStringLiteral("braking_distance:interval")));
+        QTreeWidgetItem *linear = findItem(view.tree(), QStringLiteral("braking_distance:interval"));
+        QVERIFY(linear);
+        QCOMPARE(linear->text(0).contains(QStringLiteral("k = 2")), !fu.monteCarlo);
+        // d's interval comes from its distribution (folded: sampled, or in closed form), which
+        // the GUM row says; "Monte Carlo" is said only of the Monte Carlo method.
+        const FigureUncertainty &du = r.uncertainty.figures[std::size_t(UncertainFigure::StopOffset)];
+        QTreeWidgetItem *folded = findItem(view.tree(), QStringLiteral("stop_offset:interval"));
+        QVERIFY(folded);
+        QVERIFY(du.monteCarlo);
+        QVERIFY2(!folded->text(0).contains(QStringLiteral("k = 2")), qPrintable(folded->text(0)));
+        QVERIFY2(!folded->text(0).contains(lang == QLatin1String("en") ? QStringLiteral("Monte Carlo")
+                                                                       : QStringLiteral("蒙特卡洛")),
+                 qPrintable(folded->text(0)));
+        QVERIFY2(folded->text(0).contains(lang == QLatin1String("en") ? QStringLiteral("distribution")
+                                                                      : QStringLiteral("分布")),
+                 qPrintable(folded->text(0)));
         // The probability of conformance under the braking verdict and the rule.
         QTreeWidgetItem *p = findItem(view.tree(), QStringLiteral("probability:braking"));
         QVERIFY(p);
