@@ -26,9 +26,10 @@ QJsonObject analysisToJson(const LogAnalysis &analysis);
 QJsonObject logAnalysisToJson(const LogAnalysis &analysis, const RecordedRun &log);
 
 class JsonTextWriter;
-/// The same document written straight to text: byte for byte
-/// QJsonDocument(logAnalysisToJson(analysis, log)).toJson(QJsonDocument::Indented), without the
-/// QJsonObject tree of every run (tests/core/tst_json_text.cpp compares the two).
+/// The same document written straight to text, without the QJsonObject tree of every run: byte
+/// for byte QJsonDocument(logAnalysisToJson(analysis, log)).toJson(QJsonDocument::Indented)
+/// (tests/core/tst_json_text.cpp). Every function here is this writer's text: the QJsonObject
+/// forms read it back, so that a key is defined once.
 void writeLogAnalysisJson(JsonTextWriter &out, const LogAnalysis &analysis, const RecordedRun &log);
 
 /// {"vendor", "model", "serial", "firmware", "constellations": [...], "frequencies": [...]}:

@@ -2,11 +2,13 @@
 // The JSON written straight to text (core/analysis/json_text.h) against QJsonDocument's text of
 // the same values: numbers over every digit count and exponent and random bit patterns, strings
 // with escapes, UTF-8 and broken surrogates, and the whole `analyze --json` document
-// (writeLogAnalysisJson against logAnalysisToJson) of simulated sessions with the GUM, without
-// uncertainty and with Monte Carlo, with a trigger, a register of instruments and the form's test
-// conditions, and of results edited to hold what a log rarely does (NaN and absent values, notes
-// and details in Chinese, control characters, warnings, interrupted runs). The two forms must
-// give the same bytes, so that they cannot drift apart.
+// (writeLogAnalysisJson, read back by QJsonDocument and written again by it) of simulated
+// sessions with the GUM, without uncertainty and with Monte Carlo, with a trigger, a register of
+// instruments and the form's test conditions, and of results edited to hold what a log rarely
+// does (NaN and absent values, notes and details in Chinese, control characters, warnings,
+// interrupted runs). Qt must give back the same bytes: the writer keeps QJsonObject's key order
+// and Qt's number and string forms, so that the document read back (logAnalysisToJson, what a
+// session stores) and the document printed are one.
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/json_text.h"
 #include "core/analysis/result_json.h"
