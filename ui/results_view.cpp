@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <optional>
 
 namespace brakelab::ui {
 
@@ -107,6 +108,221 @@ QString notEvaluableReason(const core::BrakeRunResult &r, const QString &id)
     return ResultsView::tr("%1 not evaluable").arg(Labels::verdictName(id));
 }
 
+/// Why a run is invalid: the failures of its checks and of its test conditions, with their
+/// values ("RTK fixed solution 0.0 % (required 100.0 %)"). A check not recorded is a deviation,
+/// not a reason.
+QStringList invalidReasons(const core::BrakeRunResult &r, const Units &u, bool absoluteTime)
+{
+    QStringList why;
+    for (const core::CheckResult &c : r.checks)
+        if (c.status != core::CheckStatus::NotRecorded && c.status != core::CheckStatus::Pass)
+            why << Labels::checkFailure(c, u, absoluteTime);
+    for (const core::CheckResult &c : r.environment)
+        if (c.status == core::CheckStatus::Fail)
+            why << Labels::checkFailure(c, u, absoluteTime);
+    return why;
+}
+
+/// The verdicts of status `s` that the banner names: "braking" stands for its S_norm and MFDD.
+std::vector<const core::VerdictResult *> shownVerdicts(const core::BrakeRunResult &r,
+                                                       core::CheckStatus s)
+{
+    std::vector<const core::VerdictResult *> out;
+    for (const core::VerdictResult &v : r.verdicts)
+        if (v.status == s && v.id != QLatin1String("distance") && v.id != QLatin1String("mfdd"))
+            out.push_back(&v);
+    return out;
+}
+
+/// The guard band (ILAC-G8 4.2.2): the verdicts whose limit lies inside the interval ± U.
+QStringList nearLimit(const core::BrakeRunResult &r)
+{
+    QStringList near;
+    for (const core::VerdictResult &v : r.verdicts)
+        if ((v.status == core::CheckStatus::ConditionalPass
+             || v.status == core::CheckStatus::ConditionalFail)
+            && v.id != QLatin1String("braking"))
+            near << Labels::verdictName(v.id);
+    return near;
+}
+
+/// A bold section heading spanning the row, open.
+QTreeWidgetItem *addSection(QTreeWidget *tree, const QString &title)
+{
+    auto *it = new QTreeWidgetItem(tree, {title});
+    QFont f = it->font(0);
+    f.setBold(true);
+    it->setFont(0, f);
+    it->setFirstColumnSpanned(true);
+    it->setExpanded(true);
+    return it;
+}
+
+/// One row: item, value and limit right-aligned, the verdict in its colour, the clause; `tip` on
+/// every cell.
+QTreeWidgetItem *addRow(QTreeWidgetItem *parent, const QString &key, const QString &name,
+                        const QString &value, const QString &limit = {},
+                        std::optional<core::CheckStatus> status = std::nullopt,
+                        const QString &clause = {}, const QString &tip = {})
+{
+    auto *it = new QTreeWidgetItem(parent, {name, value, limit,
+                                            status ? Labels::status(*status) : QString(),
+                                            clause});
+    it->setData(ColItem, KeyRole, key);
+    it->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
+    it->setTextAlignment(ColLimit, Qt::AlignRight | Qt::AlignVCenter);
+    if (status) {
+        it->setForeground(ColVerdict, statusColor(*status));
+        QFont f = it->font(ColVerdict);
+        f.setBold(true);
+        it->setFont(ColVerdict, f);
+    }
+    if (!tip.isEmpty())
+        for (int c = 0; c < ColCount; ++c)
+            it->setToolTip(c, tip);
+    return it;
+}
+
+/// A line spanning the row (notes, deviations, messages of the decoder).
+QTreeWidgetItem *addLine(QTreeWidgetItem *parent, const QString &text, const QString &key = {})
+{
+    auto *it = new QTreeWidgetItem(parent, {text});
+    if (!key.isEmpty())
+        it->setData(ColItem, KeyRole, key);
+    it->setFirstColumnSpanned(true);
+    return it;
+}
+
+/// The rows of a list of checks (validity checks, test conditions), keyed `keyPrefix` + id.
+void addCheckRows(QTreeWidgetItem *parent, const std::vector<core::CheckResult> &list,
+                  const QString &keyPrefix, const Units &u, bool absoluteTime)
+{
+    for (const core::CheckResult &c : list)
+        addRow(parent, keyPrefix + c.id, Labels::checkName(c.id),
+               Labels::checkValue(c, u, absoluteTime), Labels::checkLimit(c, u), c.status,
+               c.clause, Labels::note(c.reason, u, absoluteTime));
+}
+
+QString verdictLimitOf(const core::BrakeRunResult &r, const QString &id, const Units &u)
+{
+    const core::VerdictResult *v = verdict(r, id);
+    return v ? Labels::verdictLimit(*v, u) : QString();
+}
+
+std::optional<core::CheckStatus> verdictStatusOf(const core::BrakeRunResult &r, const QString &id)
+{
+    const core::VerdictResult *v = verdict(r, id);
+    return v ? std::optional<core::CheckStatus>(v->status) : std::nullopt;
+}
+
+/// Decimals that show `x` with two significant digits (3 when it is not a positive number).
+int twoDigits(double x)
+{
+    return x > 0 && std::isfinite(x) ? std::clamp(1 - int(std::floor(std::log10(x))), 0, 6) : 3;
+}
+
+/// The measurement uncertainty of the figures (docs/uncertainty.md): a figure reads
+/// "15.64 ± 0.05 m", U (k = 2) at the value's last digit, rounded up (GUM 7.2.6); its row opens
+/// onto the budget: u, the interval, each input's contribution.
+class FigureUncertainties
+{
+public:
+    FigureUncertainties(const core::RunUncertainty &un, const Units &u) : m_un(un), m_u(u) {}
+
+    /// The figure's uncertainty, or null when it was not evaluated.
+    const core::FigureUncertainty *of(core::UncertainFigure f) const
+    {
+        if (m_un.method == core::UncertaintyMethod::None)
+            return nullptr;
+        const core::FigureUncertainty &fu = m_un.figures[std::size_t(f)];
+        return std::isfinite(fu.U) ? &fu : nullptr;
+    }
+
+    /// "15.64 ± 0.05 m" (the value alone when its uncertainty was not evaluated).
+    QString withU(core::UncertainFigure f, double valueSi, double scale, int decimals,
+                  const QString &suffix) const
+    {
+        if (!std::isfinite(valueSi))
+            return Units::missing();
+        QString shown = m_u.formatNumber(valueSi * scale, decimals);
+        if (const core::FigureUncertainty *fu = of(f)) {
+            const double p = std::pow(10.0, decimals);
+            shown += QStringLiteral(" ± ") + m_u.formatNumber(std::ceil(fu->U * scale * p - 1e-6) / p, decimals);
+        }
+        return shown + suffix;
+    }
+
+    /// The budget under a figure's row (closed): u, the coverage interval, each input's share.
+    void addBudgetRows(QTreeWidgetItem *item, core::UncertainFigure f, double scale,
+                       const QString &suffix) const
+    {
+        const core::FigureUncertainty *fu = of(f);
+        if (!item || !fu)
+            return;
+        const int d = twoDigits(fu->u * scale);
+        auto child = [&](const QString &key, const QString &name, const QString &value) {
+            auto *c = new QTreeWidgetItem(item, {name, value});
+            c->setData(ColItem, KeyRole, key);
+            c->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
+            return c;
+        };
+        const QString figKey = item->data(ColItem, KeyRole).toString();
+        child(figKey + QStringLiteral(":u"), ResultsView::tr("Standard uncertainty u"),
+              m_u.formatNumber(fu->u * scale, d) + suffix);
+        child(figKey + QStringLiteral(":interval"), intervalName(*fu),
+              m_u.formatNumber(fu->low * scale, d) + QStringLiteral(" … ")
+                  + m_u.formatNumber(fu->high * scale, d) + suffix);
+        const double var = fu->u * fu->u;
+        for (const core::BudgetContribution &b : fu->budget) {
+            if (!(b.u > 0))
+                continue;
+            child(figKey + QStringLiteral(":") + b.input, Labels::uncertaintyInput(b.input),
+                  ResultsView::tr("%1 (%2 %)")
+                      .arg(m_u.formatNumber(b.u * scale, d) + suffix)
+                      .arg(m_u.formatNumber(var > 0 ? 100.0 * b.u * b.u / var : 0.0, 0)));
+        }
+        item->setExpanded(false);
+    }
+
+private:
+    /// Monte Carlo of the whole evaluation; or, in the GUM, the folded figures' interval from
+    /// their distribution (sampled, or in closed form from uncertainty model 3:
+    /// docs/uncertainty.md U8), not ±k·u.
+    QString intervalName(const core::FigureUncertainty &fu) const
+    {
+        return m_un.method == core::UncertaintyMethod::MonteCarlo
+            ? ResultsView::tr("Coverage interval, about 95 % (Monte Carlo)")
+            : fu.monteCarlo ? ResultsView::tr("Coverage interval, about 95 % (from its distribution)")
+                            : ResultsView::tr("Coverage interval, about 95 % (k = 2)");
+    }
+
+    const core::RunUncertainty &m_un;
+    const Units &m_u;
+};
+
+/// Where the ENU origin came from (GB/T 44415 5.4.1.5).
+QString originText(core::OriginSource source)
+{
+    switch (source) {
+    case core::OriginSource::FirstEpoch:
+        return ResultsView::tr("First epoch");
+    case core::OriginSource::BaseStationMessage:
+        return ResultsView::tr("Base station message");
+    case core::OriginSource::UserSetting:
+        return ResultsView::tr("Base station from the settings");
+    case core::OriginSource::File:
+        return ResultsView::tr("From the file");
+    case core::OriginSource::Unknown:
+        return ResultsView::tr("Unknown");
+    }
+    return QString();
+}
+
+const QString kGbt = QStringLiteral("GB/T 44415 ");
+const QString kGb7258 = QStringLiteral("GB 7258 7.10.2");
+const QString kMetres = QStringLiteral(" m");
+const QString kMps2 = QStringLiteral(" m/s²");
+
 } // namespace
 
 ResultsView::ResultsView(QWidget *parent) : QWidget(parent)
@@ -185,57 +401,52 @@ void ResultsView::rebuild()
     m_tree->clear();
     m_tree->setHeaderLabels({tr("Item"), tr("Value"), tr("Limit"), tr("Verdict"),
                              tr("Clause")});
-    QPalette pal = m_banner->palette();
     if (!m_hasRun) {
+        QPalette pal = m_banner->palette();
         m_banner->setText(tr("Open a log (File > Open) or drop it here."));
         pal.setColor(QPalette::Window, palette().color(QPalette::Window));
         pal.setColor(QPalette::WindowText, palette().color(QPalette::WindowText));
         m_banner->setPalette(pal);
         return;
     }
+    showBanner();
+    addFigures();
+    addVerdicts();
+    markUnjudgedVerdicts();
+    addValidityChecks();
+    addTestConditions();
+    addProcessing();
+    addNotes();
+    addDeviations();
+    addDecodingMessages();
+}
+
+// ---- Banner: valid? passes? what went wrong? -----------------------------------------------
+// It says the failure with its value, not the requirement: a run is invalid for the checks and
+// the test conditions that fail.
+void ResultsView::showBanner()
+{
     const core::BrakeRunResult &r = m_run;
     const Units &u = m_units;
-
-    // ---- Banner: valid? passes? what went wrong? -------------------------------------------
-    // It says the failure with its value ("RTK fixed solution 0.0 % (required 100.0 %)"), not
-    // the requirement: a run is invalid for the checks and the test conditions that fail.
-    QStringList why;
-    int notPassed = 0, notRecorded = 0;
-    for (const core::CheckResult &c : r.checks)
-        if (c.status == core::CheckStatus::NotRecorded) {
-            ++notRecorded; // a deviation, not why the run is invalid
-        } else if (c.status != core::CheckStatus::Pass) {
-            why << Labels::checkFailure(c, u, m_absoluteTime);
-            ++notPassed;
-        }
-    for (const core::CheckResult &c : r.environment)
-        if (c.status == core::CheckStatus::Fail)
-            why << Labels::checkFailure(c, u, m_absoluteTime);
     QString text;
     QColor back;
     if (!r.valid) {
-        text = tr("Run %1: INVALID — %2").arg(m_number).arg(why.join(QStringLiteral("; ")));
+        text = tr("Run %1: INVALID — %2")
+                   .arg(m_number)
+                   .arg(invalidReasons(r, u, m_absoluteTime).join(QStringLiteral("; ")));
         back = QColor(0xff, 0xe0, 0xa0);
     } else if (r.overall == core::CheckStatus::Pass) {
         text = tr("Run %1: PASS — valid run, every GB 7258 limit met").arg(m_number);
         back = QColor(0xc8, 0xee, 0xcf);
     } else if (r.overall == core::CheckStatus::Fail) {
         QStringList failed;
-        for (const core::VerdictResult &v : r.verdicts)
-            if (v.status == core::CheckStatus::Fail && v.id != QLatin1String("distance")
-                && v.id != QLatin1String("mfdd"))
-                failed << Labels::verdictFailure(r, v, u);
+        for (const core::VerdictResult *v : shownVerdicts(r, core::CheckStatus::Fail))
+            failed << Labels::verdictFailure(r, *v, u);
         text = tr("Run %1: FAIL — %2").arg(m_number).arg(failed.join(QStringLiteral("; ")));
         back = QColor(0xff, 0xc9, 0xc9);
     } else if (r.overall == core::CheckStatus::ConditionalPass
                || r.overall == core::CheckStatus::ConditionalFail) {
-        // The guard band (ILAC-G8 4.2.2): a limit lies inside the interval ± U.
-        QStringList near;
-        for (const core::VerdictResult &v : r.verdicts)
-            if ((v.status == core::CheckStatus::ConditionalPass
-                 || v.status == core::CheckStatus::ConditionalFail)
-                && v.id != QLatin1String("braking"))
-                near << Labels::verdictName(v.id);
+        const QStringList near = nearLimit(r);
         text = r.overall == core::CheckStatus::ConditionalPass
             ? tr("Run %1: CONDITIONAL PASS — within the limit, but the uncertainty interval "
                  "reaches beyond it: %2")
@@ -251,10 +462,8 @@ void ResultsView::rebuild()
         // What could not be evaluated and why, in the operator's terms: the figure (Δd, t_r),
         // not the requirement it would be judged against.
         QStringList missing;
-        for (const core::VerdictResult &v : r.verdicts)
-            if (v.status == core::CheckStatus::NotEvaluable && v.id != QLatin1String("distance")
-                && v.id != QLatin1String("mfdd"))
-                missing << notEvaluableReason(r, v.id);
+        for (const core::VerdictResult *v : shownVerdicts(r, core::CheckStatus::NotEvaluable))
+            missing << notEvaluableReason(r, v->id);
         text = m_preset ? tr("Run %1: valid, not judged — %2")
                               .arg(m_number)
                               .arg(missing.join(QStringLiteral("; ")))
@@ -263,191 +472,139 @@ void ResultsView::rebuild()
         back = QColor(0xe4, 0xe4, 0xe4);
     }
     m_banner->setText(text);
+    QPalette pal = m_banner->palette();
     pal.setColor(QPalette::Window, back);
     pal.setColor(QPalette::WindowText, Qt::black);
     m_banner->setPalette(pal);
+}
 
-    auto section = [&](const QString &title) {
-        auto *it = new QTreeWidgetItem(m_tree, {title});
-        QFont f = it->font(0);
-        f.setBold(true);
-        it->setFont(0, f);
-        it->setFirstColumnSpanned(true);
-        it->setExpanded(true);
-        return it;
-    };
-    auto row = [&](QTreeWidgetItem *parent, const QString &key, const QString &name,
-                   const QString &value, const QString &limit = {},
-                   std::optional<core::CheckStatus> status = std::nullopt,
-                   const QString &clause = {}, const QString &tip = {}) {
-        auto *it = new QTreeWidgetItem(parent, {name, value, limit,
-                                                status ? Labels::status(*status) : QString(),
-                                                clause});
-        it->setData(ColItem, KeyRole, key);
-        it->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
-        it->setTextAlignment(ColLimit, Qt::AlignRight | Qt::AlignVCenter);
-        if (status) {
-            it->setForeground(ColVerdict, statusColor(*status));
-            QFont f = it->font(ColVerdict);
-            f.setBold(true);
-            it->setFont(ColVerdict, f);
-        }
-        if (!tip.isEmpty())
-            for (int c = 0; c < ColCount; ++c)
-                it->setToolTip(c, tip);
-        return it;
-    };
-    auto limitOf = [&](const QString &id) -> QString {
-        const core::VerdictResult *v = verdict(r, id);
-        return v ? Labels::verdictLimit(*v, u) : QString();
-    };
-    auto statusOf = [&](const QString &id) -> std::optional<core::CheckStatus> {
-        const core::VerdictResult *v = verdict(r, id);
-        return v ? std::optional<core::CheckStatus>(v->status) : std::nullopt;
-    };
-    const QString gbt = QStringLiteral("GB/T 44415 ");
-    const QString gb = QStringLiteral("GB 7258 7.10.2");
-    // ---- Measurement uncertainty (docs/uncertainty.md) ----------------------------------------
-    // A figure reads "15.64 ± 0.05 m": U (k = 2) at the value's last digit, rounded up (GUM
-    // 7.2.6); its row opens onto the budget: u, the interval, each input's contribution.
-    const core::RunUncertainty &un = r.uncertainty;
-    auto figU = [&](core::UncertainFigure f) -> const core::FigureUncertainty * {
-        if (un.method == core::UncertaintyMethod::None)
-            return nullptr;
-        const core::FigureUncertainty &fu = un.figures[std::size_t(f)];
-        return std::isfinite(fu.U) ? &fu : nullptr;
-    };
-    auto withU = [&](core::UncertainFigure f, double valueSi, double scale, int decimals,
-                     const QString &suffix) -> QString {
-        if (!std::isfinite(valueSi))
-            return Units::missing();
-        QString shown = u.formatNumber(valueSi * scale, decimals);
-        if (const core::FigureUncertainty *fu = figU(f)) {
-            const double p = std::pow(10.0, decimals);
-            shown += QStringLiteral(" ± ") + u.formatNumber(std::ceil(fu->U * scale * p - 1e-6) / p, decimals);
-        }
-        return shown + suffix;
-    };
-    auto twoDigits = [&](double x) {
-        return x > 0 && std::isfinite(x) ? std::clamp(1 - int(std::floor(std::log10(x))), 0, 6) : 3;
-    };
-    auto budgetRows = [&](QTreeWidgetItem *item, core::UncertainFigure f, double scale,
-                          const QString &suffix) {
-        const core::FigureUncertainty *fu = figU(f);
-        if (!item || !fu)
-            return;
-        const int d = twoDigits(fu->u * scale);
-        auto child = [&](const QString &key, const QString &name, const QString &value) {
-            auto *c = new QTreeWidgetItem(item, {name, value});
-            c->setData(ColItem, KeyRole, key);
-            c->setTextAlignment(ColValue, Qt::AlignRight | Qt::AlignVCenter);
-            return c;
-        };
-        const QString figKey = item->data(ColItem, KeyRole).toString();
-        child(figKey + QStringLiteral(":u"), tr("Standard uncertainty u"),
-              u.formatNumber(fu->u * scale, d) + suffix);
-        child(figKey + QStringLiteral(":interval"),
-              // Monte Carlo of the whole evaluation; or, in the GUM, the folded figures' interval
-              // from their distribution (sampled, or in closed form from uncertainty model 3:
-              // docs/uncertainty.md U8), not ±k·u.
-              un.method == core::UncertaintyMethod::MonteCarlo
-                  ? tr("Coverage interval, about 95 % (Monte Carlo)")
-                  : fu->monteCarlo ? tr("Coverage interval, about 95 % (from its distribution)")
-                                   : tr("Coverage interval, about 95 % (k = 2)"),
-              u.formatNumber(fu->low * scale, d) + QStringLiteral(" … ")
-                  + u.formatNumber(fu->high * scale, d) + suffix);
-        const double var = fu->u * fu->u;
-        for (const core::BudgetContribution &b : fu->budget) {
-            if (!(b.u > 0))
-                continue;
-            child(figKey + QStringLiteral(":") + b.input, Labels::uncertaintyInput(b.input),
-                  tr("%1 (%2 %)")
-                      .arg(u.formatNumber(b.u * scale, d) + suffix)
-                      .arg(u.formatNumber(var > 0 ? 100.0 * b.u * b.u / var : 0.0, 0)));
-        }
-        item->setExpanded(false);
-    };
+// ---- Clause 7 figures ----------------------------------------------------------------------
+
+void ResultsView::addFigures()
+{
+    QTreeWidgetItem *fig = addSection(m_tree, tr("Results (GB/T 44415-2024 clause 7)"));
+    addBrakingFigures(fig);
+    addCorrectedDistance(fig);
+    addPathFigures(fig);
+}
+
+/// v_a0, S, MFDD and t_r (GB/T 44415-2024 7.1 to 7.4), each with its budget.
+void ResultsView::addBrakingFigures(QTreeWidgetItem *fig)
+{
+    using UF = core::UncertainFigure;
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
+    const FigureUncertainties un(r.uncertainty, u);
     const double vScale = u.speed(1.0);
     const QString vSuffix = u' ' + u.speedSymbol();
-    const QString mSuffix = QStringLiteral(" m");
-    const QString aSuffix = QStringLiteral(" m/s²");
-
-    // ---- Clause 7 figures --------------------------------------------------------------------
-    QTreeWidgetItem *fig = section(tr("Results (GB/T 44415-2024 clause 7)"));
-    using UF = core::UncertainFigure;
-    budgetRows(row(fig, QStringLiteral("v_a0"), tr("Initial braking speed v_a0"),
-                   withU(UF::InitialSpeed, r.vA0Mps, vScale, 2, vSuffix), {}, std::nullopt,
-                   gbt + QStringLiteral("7.1")),
-               UF::InitialSpeed, vScale, vSuffix);
-    budgetRows(row(fig, QStringLiteral("braking_distance"), tr("Braking distance S"),
-                   withU(UF::BrakingDistance, r.brakingDistanceM, 1.0, 2, mSuffix), {},
-                   std::nullopt, gbt + QStringLiteral("7.2")),
-               UF::BrakingDistance, 1.0, mSuffix);
-    QTreeWidgetItem *mfddRow = row(fig, QStringLiteral("mfdd"), tr("Mean fully developed deceleration MFDD"),
-        withU(UF::Mfdd, r.mfddMps2, 1.0, 2, aSuffix), limitOf(QStringLiteral("mfdd")),
-        statusOf(QStringLiteral("mfdd")), gbt + QStringLiteral("7.3"),
+    un.addBudgetRows(addRow(fig, QStringLiteral("v_a0"), tr("Initial braking speed v_a0"),
+                            un.withU(UF::InitialSpeed, r.vA0Mps, vScale, 2, vSuffix), {},
+                            std::nullopt, kGbt + QStringLiteral("7.1")),
+                     UF::InitialSpeed, vScale, vSuffix);
+    un.addBudgetRows(addRow(fig, QStringLiteral("braking_distance"), tr("Braking distance S"),
+                            un.withU(UF::BrakingDistance, r.brakingDistanceM, 1.0, 2, kMetres),
+                            {}, std::nullopt, kGbt + QStringLiteral("7.2")),
+                     UF::BrakingDistance, 1.0, kMetres);
+    QTreeWidgetItem *mfddRow = addRow(fig, QStringLiteral("mfdd"),
+        tr("Mean fully developed deceleration MFDD"),
+        un.withU(UF::Mfdd, r.mfddMps2, 1.0, 2, kMps2), verdictLimitOf(r, QStringLiteral("mfdd"), u),
+        verdictStatusOf(r, QStringLiteral("mfdd")), kGbt + QStringLiteral("7.3"),
         tr("v_b = %1, v_e = %2, S_b = %3, S_e = %4")
             .arg(u.formatSpeed(r.vBMps), u.formatSpeed(r.vEMps), u.formatDistance(r.sBM),
                  u.formatDistance(r.sEM)));
-    budgetRows(mfddRow, UF::Mfdd, 1.0, aSuffix);
-    QTreeWidgetItem *trRow = row(fig, QStringLiteral("coordination_time"), tr("Brake coordination time t_r"),
-        withU(UF::CoordinationTime, r.coordinationTimeS, 1.0, 3, QStringLiteral(" s")),
-        limitOf(QStringLiteral("coordination_time")),
-        statusOf(QStringLiteral("coordination_time")), gbt + QStringLiteral("7.4"),
+    un.addBudgetRows(mfddRow, UF::Mfdd, 1.0, kMps2);
+    QTreeWidgetItem *trRow = addRow(fig, QStringLiteral("coordination_time"),
+        tr("Brake coordination time t_r"),
+        un.withU(UF::CoordinationTime, r.coordinationTimeS, 1.0, 3, QStringLiteral(" s")),
+        verdictLimitOf(r, QStringLiteral("coordination_time"), u),
+        verdictStatusOf(r, QStringLiteral("coordination_time")), kGbt + QStringLiteral("7.4"),
         tr("threshold %1 (%2)")
             .arg(u.formatDecel(r.coordinationThresholdMps2),
                  Labels::coordinationReference(r.coordinationReference)));
-    budgetRows(trRow, UF::CoordinationTime, 1.0, QStringLiteral(" s"));
+    un.addBudgetRows(trRow, UF::CoordinationTime, 1.0, QStringLiteral(" s"));
+}
+
+/// S_norm and ΔS (GB/T 44415-2024 7.5).
+void ResultsView::addCorrectedDistance(QTreeWidgetItem *fig)
+{
+    using UF = core::UncertainFigure;
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
+    const FigureUncertainties un(r.uncertainty, u);
     // v_a0 too far from v'_0: S_norm and ΔS are not evaluable, and the row says why (R14).
     QString nominalWhy;
     for (const core::Note &n : r.noteCodes)
         if (n.code == core::NoteCode::NominalSpeedOutOfRange)
             nominalWhy = Labels::note(n, u, m_absoluteTime);
-    budgetRows(row(fig, QStringLiteral("corrected_distance"),
-                   tr("Corrected braking distance S_norm (at %1)").arg(u.formatSpeed(r.nominalSpeedMps)),
-                   nominalWhy.isEmpty()
-                       ? withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2, mSuffix)
-                       : tr("not evaluable"),
-                   limitOf(QStringLiteral("distance")),
-                   statusOf(QStringLiteral("distance")), gbt + QStringLiteral("7.5"), nominalWhy),
-               UF::CorrectedDistance, 1.0, mSuffix);
+    un.addBudgetRows(addRow(fig, QStringLiteral("corrected_distance"),
+                            tr("Corrected braking distance S_norm (at %1)")
+                                .arg(u.formatSpeed(r.nominalSpeedMps)),
+                            nominalWhy.isEmpty()
+                                ? un.withU(UF::CorrectedDistance, r.correctedDistanceM, 1.0, 2,
+                                           kMetres)
+                                : tr("not evaluable"),
+                            verdictLimitOf(r, QStringLiteral("distance"), u),
+                            verdictStatusOf(r, QStringLiteral("distance")),
+                            kGbt + QStringLiteral("7.5"), nominalWhy),
+                     UF::CorrectedDistance, 1.0, kMetres);
     // Short enough for one line of the item column at 1366 × 768 (docs/gui.md).
-    row(fig, QStringLiteral("distance_correction"), tr("Correction ΔS = S_norm − S"),
-        nominalWhy.isEmpty() ? u.formatDistance(r.distanceCorrectionM) : tr("not evaluable"), {},
-        std::nullopt, gbt + QStringLiteral("7.5 (8)"),
-        nominalWhy.isEmpty()
-            ? tr("Distance correction from v_a0 = %1 to v'0 = %2")
-                  .arg(u.formatSpeed(r.vA0Mps), u.formatSpeed(r.nominalSpeedMps))
-            : nominalWhy);
-    budgetRows(row(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"),
-                   withU(UF::Yaw, r.yawDeg, 1.0, 2, QStringLiteral("°")), {}, std::nullopt,
-                   gbt + QStringLiteral("7.6"),
-                   tr("ψ_a0 = %1, ψ_d = %2").arg(u.formatAngle(r.headingA0Deg),
-                                                u.formatAngle(r.headingStopDeg))),
-               UF::Yaw, 1.0, QStringLiteral("°"));
-    budgetRows(row(fig, QStringLiteral("stop_offset"), tr("Stop offset from the baseline d"),
-                   withU(UF::StopOffset, r.stopOffsetM, 1.0, 3, mSuffix), {}, std::nullopt,
-                   gbt + QStringLiteral("7.7.1"),
-                   tr("signed (+ left of travel): %1").arg(u.formatDistance(r.stopOffsetSignedM, 3))),
-               UF::StopOffset, 1.0, mSuffix);
-    budgetRows(row(fig, QStringLiteral("lateral_deviation"), tr("Lateral path deviation"),
-                   withU(UF::LateralDeviation, r.lateralDeviationM, 1.0, 3, mSuffix), {},
-                   std::nullopt, QStringLiteral("GB/T 44415 A.1")),
-               UF::LateralDeviation, 1.0, mSuffix);
-    QString laneValue = withU(UF::LaneDeparture, r.laneDepartureM, 1.0, Labels::laneDecimals(), mSuffix);
+    addRow(fig, QStringLiteral("distance_correction"), tr("Correction ΔS = S_norm − S"),
+           nominalWhy.isEmpty() ? u.formatDistance(r.distanceCorrectionM) : tr("not evaluable"),
+           {}, std::nullopt, kGbt + QStringLiteral("7.5 (8)"),
+           nominalWhy.isEmpty()
+               ? tr("Distance correction from v_a0 = %1 to v'0 = %2")
+                     .arg(u.formatSpeed(r.vA0Mps), u.formatSpeed(r.nominalSpeedMps))
+               : nominalWhy);
+}
+
+/// Δψ, d, the lateral path deviation and Δd (GB/T 44415-2024 7.6, 7.7, A.1).
+void ResultsView::addPathFigures(QTreeWidgetItem *fig)
+{
+    using UF = core::UncertainFigure;
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
+    const FigureUncertainties un(r.uncertainty, u);
+    un.addBudgetRows(addRow(fig, QStringLiteral("yaw"), tr("Yaw angle Δψ"),
+                            un.withU(UF::Yaw, r.yawDeg, 1.0, 2, QStringLiteral("°")), {},
+                            std::nullopt, kGbt + QStringLiteral("7.6"),
+                            tr("ψ_a0 = %1, ψ_d = %2").arg(u.formatAngle(r.headingA0Deg),
+                                                         u.formatAngle(r.headingStopDeg))),
+                     UF::Yaw, 1.0, QStringLiteral("°"));
+    un.addBudgetRows(addRow(fig, QStringLiteral("stop_offset"),
+                            tr("Stop offset from the baseline d"),
+                            un.withU(UF::StopOffset, r.stopOffsetM, 1.0, 3, kMetres), {},
+                            std::nullopt, kGbt + QStringLiteral("7.7.1"),
+                            tr("signed (+ left of travel): %1")
+                                .arg(u.formatDistance(r.stopOffsetSignedM, 3))),
+                     UF::StopOffset, 1.0, kMetres);
+    un.addBudgetRows(addRow(fig, QStringLiteral("lateral_deviation"), tr("Lateral path deviation"),
+                            un.withU(UF::LateralDeviation, r.lateralDeviationM, 1.0, 3, kMetres),
+                            {}, std::nullopt, QStringLiteral("GB/T 44415 A.1")),
+                     UF::LateralDeviation, 1.0, kMetres);
+    QString laneValue = un.withU(UF::LaneDeparture, r.laneDepartureM, 1.0,
+                                 Labels::laneDecimals(), kMetres);
     if (std::isfinite(r.laneDepartureM))
         laneValue += r.laneDepartureM > 0 ? tr(" (leaves the lane)") : tr(" (inside)");
-    budgetRows(row(fig, QStringLiteral("lane_departure"), tr("Lane departure Δd"), laneValue,
-        limitOf(QStringLiteral("lane")), statusOf(QStringLiteral("lane")),
-        gbt + QStringLiteral("7.7.2"),
-        tr("W_x = %1, L = %2, W = %3")
-            .arg(u.formatDistance(r.laneWidthM), u.formatDistance(r.vehicleLengthM),
-                 u.formatDistance(r.vehicleWidthM))),
-               UF::LaneDeparture, 1.0, mSuffix);
+    un.addBudgetRows(addRow(fig, QStringLiteral("lane_departure"), tr("Lane departure Δd"),
+                            laneValue, verdictLimitOf(r, QStringLiteral("lane"), u),
+                            verdictStatusOf(r, QStringLiteral("lane")),
+                            kGbt + QStringLiteral("7.7.2"),
+                            tr("W_x = %1, L = %2, W = %3")
+                                .arg(u.formatDistance(r.laneWidthM),
+                                     u.formatDistance(r.vehicleLengthM),
+                                     u.formatDistance(r.vehicleWidthM))),
+                     UF::LaneDeparture, 1.0, kMetres);
+}
 
-    // ---- GB 7258 verdict ---------------------------------------------------------------------
-    QTreeWidgetItem *ver = section(m_preset ? tr("Verdict, GB 7258-2017: %1").arg(m_presetName)
-                                            : tr("Verdict, GB 7258-2017: no preset chosen"));
+// ---- GB 7258 verdict -----------------------------------------------------------------------
+
+void ResultsView::addVerdicts()
+{
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
+    QTreeWidgetItem *ver = addSection(m_tree,
+        m_preset ? tr("Verdict, GB 7258-2017: %1").arg(m_presetName)
+                 : tr("Verdict, GB 7258-2017: no preset chosen"));
     for (const core::VerdictResult &v : r.verdicts) {
         if (v.id == QLatin1String("distance") || v.id == QLatin1String("mfdd"))
             continue; // shown with their figures above; "braking" combines them
@@ -466,8 +623,9 @@ void ResultsView::rebuild()
                                                   : u.formatWithUnit(v.measured, v.unit);
             limit = Labels::verdictLimit(v, u);
         }
-        QTreeWidgetItem *vr = row(ver, QStringLiteral("verdict:") + v.id, Labels::verdictName(v.id),
-                                  value, limit, v.status, gb, Labels::note(v.reason, u, m_absoluteTime));
+        QTreeWidgetItem *vr = addRow(ver, QStringLiteral("verdict:") + v.id,
+                                     Labels::verdictName(v.id), value, limit, v.status, kGb7258,
+                                     Labels::note(v.reason, u, m_absoluteTime));
         if (std::isfinite(v.conformanceProbability) && r.valid) { // an invalid run: not judged
             auto *p = new QTreeWidgetItem(vr, {tr("Probability that the vehicle conforms"),
                                                u.formatNumber(100.0 * v.conformanceProbability, 1)
@@ -477,151 +635,163 @@ void ResultsView::rebuild()
             vr->setExpanded(true);
         }
     }
-    row(ver, QStringLiteral("overall"), tr("Overall"), Labels::runStatus(r), {},
-        r.valid ? std::optional<core::CheckStatus>(r.overall)
-                : std::optional<core::CheckStatus>(core::CheckStatus::NotEvaluable));
+    addJudgementRows(ver);
+}
+
+/// The overall verdict, the decision rule (ILAC-G8:09/2019) and the uncertainty's method.
+void ResultsView::addJudgementRows(QTreeWidgetItem *ver)
+{
+    const core::BrakeRunResult &r = m_run;
+    const core::RunUncertainty &un = r.uncertainty;
+    addRow(ver, QStringLiteral("overall"), tr("Overall"), Labels::runStatus(r), {},
+           r.valid ? std::optional<core::CheckStatus>(r.overall)
+                   : std::optional<core::CheckStatus>(core::CheckStatus::NotEvaluable));
     if (!r.verdicts.empty())
-        row(ver, QStringLiteral("decision_rule"), tr("Decision rule"),
-            Labels::decisionRule(r.verdicts.front().rule), {}, std::nullopt,
-            QStringLiteral("ILAC-G8:09/2019"),
-            tr("Simple acceptance compares the measured value with the limit. With the guard "
-               "band a verdict is pass or fail only when the whole interval ± U lies on one side "
-               "of the limit; otherwise it is a conditional pass or conditional fail."));
-    {
-        QString method = Labels::uncertaintyMethod(un.method);
-        if (un.method == core::UncertaintyMethod::MonteCarlo)
-            method += tr(", %n trials", nullptr, int(std::min<qint64>(un.trials, INT_MAX)));
-        row(ver, QStringLiteral("uncertainty_method"), tr("Measurement uncertainty"), method, {},
-            std::nullopt, un.method == core::UncertaintyMethod::MonteCarlo
-                              ? QStringLiteral("JJF 1059.2-2012")
-                              : QStringLiteral("JJF 1059.1-2012"),
-            tr("U = k·u with k = 2 (about 95 %). Open a figure's row for its budget."));
-    }
+        addRow(ver, QStringLiteral("decision_rule"), tr("Decision rule"),
+               Labels::decisionRule(r.verdicts.front().rule), {}, std::nullopt,
+               QStringLiteral("ILAC-G8:09/2019"),
+               tr("Simple acceptance compares the measured value with the limit. With the guard "
+                  "band a verdict is pass or fail only when the whole interval ± U lies on one side "
+                  "of the limit; otherwise it is a conditional pass or conditional fail."));
+    QString method = Labels::uncertaintyMethod(un.method);
+    if (un.method == core::UncertaintyMethod::MonteCarlo)
+        method += tr(", %n trials", nullptr, int(std::min<qint64>(un.trials, INT_MAX)));
+    addRow(ver, QStringLiteral("uncertainty_method"), tr("Measurement uncertainty"), method, {},
+           std::nullopt, un.method == core::UncertaintyMethod::MonteCarlo
+                             ? QStringLiteral("JJF 1059.2-2012")
+                             : QStringLiteral("JJF 1059.1-2012"),
+           tr("U = k·u with k = 2 (about 95 %). Open a figure's row for its budget."));
+}
 
-    // An invalid run is not judged: its verdicts (with their figures and in this section) say so
-    // instead of a pass or fail that no measurement under the test conditions made.
-    if (!r.valid)
-        for (QTreeWidgetItemIterator it(m_tree); *it; ++it) {
-            const QString key = (*it)->data(ColItem, KeyRole).toString();
-            QString id = key.startsWith(QLatin1String("verdict:")) ? key.mid(8)
-                : key == QLatin1String("corrected_distance")      ? QStringLiteral("distance")
-                : key == QLatin1String("lane_departure")          ? QStringLiteral("lane")
-                : key == QLatin1String("mfdd") || key == QLatin1String("coordination_time")
-                ? key
-                : QString();
-            if (key == QLatin1String("overall") && !r.verdicts.empty()) {
-                (*it)->setText(ColVerdict, Labels::verdictStatus(r, r.verdicts.front()));
-                continue;
-            }
-            const core::VerdictResult *v = id.isEmpty() ? nullptr : verdict(r, id);
-            if (!v)
-                continue;
-            (*it)->setText(ColVerdict, Labels::verdictStatus(r, *v));
-            (*it)->setForeground(ColVerdict, statusColor(Labels::shownVerdictStatus(r, *v)));
+// An invalid run is not judged: its verdicts (with their figures and in the verdict section) say
+// so instead of a pass or fail that no measurement under the test conditions made.
+void ResultsView::markUnjudgedVerdicts()
+{
+    const core::BrakeRunResult &r = m_run;
+    if (r.valid)
+        return;
+    for (QTreeWidgetItemIterator it(m_tree); *it; ++it) {
+        const QString key = (*it)->data(ColItem, KeyRole).toString();
+        QString id = key.startsWith(QLatin1String("verdict:")) ? key.mid(8)
+            : key == QLatin1String("corrected_distance")      ? QStringLiteral("distance")
+            : key == QLatin1String("lane_departure")          ? QStringLiteral("lane")
+            : key == QLatin1String("mfdd") || key == QLatin1String("coordination_time")
+            ? key
+            : QString();
+        if (key == QLatin1String("overall") && !r.verdicts.empty()) {
+            (*it)->setText(ColVerdict, Labels::verdictStatus(r, r.verdicts.front()));
+            continue;
         }
+        const core::VerdictResult *v = id.isEmpty() ? nullptr : verdict(r, id);
+        if (!v)
+            continue;
+        (*it)->setText(ColVerdict, Labels::verdictStatus(r, *v));
+        (*it)->setForeground(ColVerdict, statusColor(Labels::shownVerdictStatus(r, *v)));
+    }
+}
 
-    // ---- Validity checks ---------------------------------------------------------------------
-    QTreeWidgetItem *chk = section(
+// ---- Validity checks -----------------------------------------------------------------------
+
+void ResultsView::addValidityChecks()
+{
+    const core::BrakeRunResult &r = m_run;
+    int notPassed = 0, notRecorded = 0;
+    for (const core::CheckResult &c : r.checks)
+        if (c.status == core::CheckStatus::NotRecorded)
+            ++notRecorded; // a deviation, not why the run is invalid
+        else if (c.status != core::CheckStatus::Pass)
+            ++notPassed;
+    QTreeWidgetItem *chk = addSection(m_tree,
         notPassed > 0     ? tr("Validity checks: %1 not passed").arg(notPassed)
         : notRecorded > 0 ? tr("Validity checks: all recorded ones passed, %1 not recorded")
                                 .arg(notRecorded)
                           : tr("Validity checks: all passed"));
-    auto slopeText = [&](double ratio) {
-        return std::isfinite(ratio) ? u.formatNumber(ratio * 100.0, 2) + QStringLiteral(" %")
-                                    : Units::missing();
-    };
-    auto checkRows = [&](QTreeWidgetItem *parent, const std::vector<core::CheckResult> &list,
-                         const QString &keyPrefix) {
-        for (const core::CheckResult &c : list)
-            row(parent, keyPrefix + c.id, Labels::checkName(c.id),
-                Labels::checkValue(c, u, m_absoluteTime), Labels::checkLimit(c, u), c.status,
-                c.clause, Labels::note(c.reason, u, m_absoluteTime));
-    };
-    checkRows(chk, r.checks, QStringLiteral("check:"));
-    // ---- Test conditions of the form (GB/T 44415-2024 5.1, 5.2.2): one out of range makes the
-    // run invalid (docs/clause7-readings.md R13); one not given is a deviation.
-    if (!r.environment.empty()) {
-        const auto failed = std::count_if(r.environment.begin(), r.environment.end(),
-                                          [](const core::CheckResult &c) {
-                                              return c.status == core::CheckStatus::Fail;
-                                          });
-        QTreeWidgetItem *env = section(failed == 0
-                                           ? tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): "
-                                                "none out of range")
-                                           : tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): "
-                                                "%1 out of range").arg(failed));
-        checkRows(env, r.environment, QStringLiteral("environment:"));
-    }
+    addCheckRows(chk, r.checks, QStringLiteral("check:"), m_units, m_absoluteTime);
+}
 
-    // ---- Processing --------------------------------------------------------------------------
-    QTreeWidgetItem *proc = section(tr("Processing"));
-    row(proc, QStringLiteral("filter"), tr("Filtering"), Labels::filterMode(r.filter), {},
-        std::nullopt, QStringLiteral("ISO 15037-2 4.3.5"));
-    row(proc, QStringLiteral("heading_source"), tr("Heading source"),
-        Labels::headingSource(r.headingSource));
-    row(proc, QStringLiteral("antenna"), tr("Main antenna from the vehicle centre"),
-        tr("%1 ahead, %2 left").arg(u.formatDistance(r.antennaForwardM),
-                                    u.formatDistance(r.antennaLeftM)),
-        {}, std::nullopt, gbt + QStringLiteral("6.2.3"));
-    {
-        QString grade = slopeText(r.roadSlopeSigned);
-        if (std::isfinite(r.roadSlopeSigned) && r.roadSlopeSigned != 0.0)
-            grade += r.roadSlopeSigned > 0 ? tr(" uphill") : tr(" downhill");
-        row(proc, QStringLiteral("road_slope"), tr("Steepest longitudinal grade (50 m)"), grade,
-            QStringLiteral("≤ 1.00 %"), std::nullopt, gbt + QStringLiteral("5.2.2"),
-            tr("over %1 of track").arg(u.formatDistance(r.roadSlopeTrackM, 1)));
-    }
-    row(proc, QStringLiteral("tr_reference"), tr("t_r threshold"),
-        Labels::coordinationReference(r.coordinationReference) + QStringLiteral(": ")
-            + u.formatDecel(r.coordinationThresholdMps2),
-        {}, std::nullopt, gbt + QStringLiteral("7.4"));
-    row(proc, QStringLiteral("decoder"), tr("Log format"), m_format);
-    {
-        // What the log says of its receiver (the names as the receiver gives them).
-        QString rx = QStringList{m_receiver.vendor, m_receiver.model}.join(QLatin1Char(' ')).trimmed();
-        QStringList more;
-        if (!m_receiver.serial.isEmpty())
-            more << tr("serial number %1").arg(m_receiver.serial);
-        if (!m_receiver.firmware.isEmpty())
-            more << tr("firmware %1").arg(m_receiver.firmware);
-        if (!more.isEmpty())
-            rx = rx.isEmpty() ? more.join(tr(", ")) : rx + tr(", ") + more.join(tr(", "));
-        row(proc, QStringLiteral("receiver"), tr("Receiver"),
-            rx.isEmpty() ? tr("Not stated in the log") : rx, {}, std::nullopt,
-            QStringLiteral("GB/T 44415 5.4.1.1"));
-        QStringList used;
-        if (!m_receiver.constellations.isEmpty())
-            used << m_receiver.constellations.join(QStringLiteral(", "));
-        if (!m_receiver.frequencies.isEmpty())
-            used << m_receiver.frequencies.join(QStringLiteral(", "));
-        row(proc, QStringLiteral("receiver_signals"), tr("Constellations and frequencies used"),
-            used.isEmpty() ? tr("Not stated in the log") : used.join(QStringLiteral("; ")));
-    }
-    QString origin;
-    switch (m_originSource) {
-    case core::OriginSource::FirstEpoch:
-        origin = tr("First epoch");
-        break;
-    case core::OriginSource::BaseStationMessage:
-        origin = tr("Base station message");
-        break;
-    case core::OriginSource::UserSetting:
-        origin = tr("Base station from the settings");
-        break;
-    case core::OriginSource::File:
-        origin = tr("From the file");
-        break;
-    case core::OriginSource::Unknown:
-        origin = tr("Unknown");
-        break;
-    }
-    row(proc, QStringLiteral("origin"), tr("ENU origin"), origin, {}, std::nullopt,
-        QStringLiteral("GB/T 44415 5.4.1.5"));
-    row(proc, QStringLiteral("rejected"), tr("Rejected messages"), QString::number(m_rejected));
+// ---- Test conditions of the form (GB/T 44415-2024 5.1, 5.2.2): one out of range makes the run
+// invalid (docs/clause7-readings.md R13); one not given is a deviation.
+void ResultsView::addTestConditions()
+{
+    const std::vector<core::CheckResult> &environment = m_run.environment;
+    if (environment.empty())
+        return;
+    const auto failed = std::count_if(environment.begin(), environment.end(),
+                                      [](const core::CheckResult &c) {
+                                          return c.status == core::CheckStatus::Fail;
+                                      });
+    QTreeWidgetItem *env = addSection(m_tree,
+        failed == 0 ? tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): none out of range")
+                    : tr("Test conditions (GB/T 44415-2024 5.1, 5.2.2): %1 out of range")
+                          .arg(failed));
+    addCheckRows(env, environment, QStringLiteral("environment:"), m_units, m_absoluteTime);
+}
 
-    // ---- Notes -------------------------------------------------------------------------------
-    // Why each check did not pass (also the check's tooltip), then the core's notes; a reason
-    // that is also a note (the pedal event outside the data) is listed once.
+// ---- Processing ----------------------------------------------------------------------------
+
+void ResultsView::addProcessing()
+{
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
+    QTreeWidgetItem *proc = addSection(m_tree, tr("Processing"));
+    addRow(proc, QStringLiteral("filter"), tr("Filtering"), Labels::filterMode(r.filter), {},
+           std::nullopt, QStringLiteral("ISO 15037-2 4.3.5"));
+    addRow(proc, QStringLiteral("heading_source"), tr("Heading source"),
+           Labels::headingSource(r.headingSource));
+    addRow(proc, QStringLiteral("antenna"), tr("Main antenna from the vehicle centre"),
+           tr("%1 ahead, %2 left").arg(u.formatDistance(r.antennaForwardM),
+                                       u.formatDistance(r.antennaLeftM)),
+           {}, std::nullopt, kGbt + QStringLiteral("6.2.3"));
+    QString grade = std::isfinite(r.roadSlopeSigned)
+        ? u.formatNumber(r.roadSlopeSigned * 100.0, 2) + QStringLiteral(" %")
+        : Units::missing();
+    if (std::isfinite(r.roadSlopeSigned) && r.roadSlopeSigned != 0.0)
+        grade += r.roadSlopeSigned > 0 ? tr(" uphill") : tr(" downhill");
+    addRow(proc, QStringLiteral("road_slope"), tr("Steepest longitudinal grade (50 m)"), grade,
+           QStringLiteral("≤ 1.00 %"), std::nullopt, kGbt + QStringLiteral("5.2.2"),
+           tr("over %1 of track").arg(u.formatDistance(r.roadSlopeTrackM, 1)));
+    addRow(proc, QStringLiteral("tr_reference"), tr("t_r threshold"),
+           Labels::coordinationReference(r.coordinationReference) + QStringLiteral(": ")
+               + u.formatDecel(r.coordinationThresholdMps2),
+           {}, std::nullopt, kGbt + QStringLiteral("7.4"));
+    addRow(proc, QStringLiteral("decoder"), tr("Log format"), m_format);
+    addReceiverRows(proc);
+    addRow(proc, QStringLiteral("origin"), tr("ENU origin"), originText(m_originSource), {},
+           std::nullopt, QStringLiteral("GB/T 44415 5.4.1.5"));
+    addRow(proc, QStringLiteral("rejected"), tr("Rejected messages"), QString::number(m_rejected));
+}
+
+/// What the log says of its receiver, with the names as the receiver gives them (GB/T 44415
+/// 5.4.1.1), and the constellations and frequencies it used.
+void ResultsView::addReceiverRows(QTreeWidgetItem *proc)
+{
+    QString rx = QStringList{m_receiver.vendor, m_receiver.model}.join(QLatin1Char(' ')).trimmed();
+    QStringList more;
+    if (!m_receiver.serial.isEmpty())
+        more << tr("serial number %1").arg(m_receiver.serial);
+    if (!m_receiver.firmware.isEmpty())
+        more << tr("firmware %1").arg(m_receiver.firmware);
+    if (!more.isEmpty())
+        rx = rx.isEmpty() ? more.join(tr(", ")) : rx + tr(", ") + more.join(tr(", "));
+    addRow(proc, QStringLiteral("receiver"), tr("Receiver"),
+           rx.isEmpty() ? tr("Not stated in the log") : rx, {}, std::nullopt,
+           QStringLiteral("GB/T 44415 5.4.1.1"));
+    QStringList used;
+    if (!m_receiver.constellations.isEmpty())
+        used << m_receiver.constellations.join(QStringLiteral(", "));
+    if (!m_receiver.frequencies.isEmpty())
+        used << m_receiver.frequencies.join(QStringLiteral(", "));
+    addRow(proc, QStringLiteral("receiver_signals"), tr("Constellations and frequencies used"),
+           used.isEmpty() ? tr("Not stated in the log") : used.join(QStringLiteral("; ")));
+}
+
+// ---- Notes ---------------------------------------------------------------------------------
+// Why each check did not pass (also the check's tooltip), then the core's notes; a reason that is
+// also a note (the pedal event outside the data) is listed once.
+void ResultsView::addNotes()
+{
+    const core::BrakeRunResult &r = m_run;
+    const Units &u = m_units;
     QStringList lines;
     for (const core::CheckResult &c : r.checks) {
         if (c.status == core::CheckStatus::Pass || c.reason.isEmpty())
@@ -636,43 +806,43 @@ void ResultsView::rebuild()
     }
     for (const core::Note &n : r.noteCodes)
         lines << Labels::note(n, u, m_absoluteTime);
-    if (!lines.isEmpty()) {
-        QTreeWidgetItem *notes = section(tr("Notes from the evaluation"));
-        for (int i = 0; i < lines.size(); ++i) {
-            auto *it = new QTreeWidgetItem(notes, {lines.at(i)});
-            it->setData(ColItem, KeyRole, QStringLiteral("note:%1").arg(i));
-            it->setFirstColumnSpanned(true);
-        }
-    }
-    // ---- Deviations from the standard (ISO 15037-2 5.1) -------------------------------------
-    if (!r.deviations.empty()) {
-        QTreeWidgetItem *dev = section(tr("Deviations from the standard (ISO 15037-2 5.1): %1")
-                                           .arg(r.deviations.size()));
-        for (std::size_t i = 0; i < r.deviations.size(); ++i) {
-            auto *it = new QTreeWidgetItem(
-                dev, {Labels::deviation(r.deviations[i], u, m_absoluteTime)});
-            it->setData(ColItem, KeyRole, QStringLiteral("deviation:%1").arg(i));
-            it->setFirstColumnSpanned(true);
-        }
-    }
-    // ---- What reading the log found (rejected messages, gaps, the time base) -----------------
-    if (!m_warnings.empty()) {
-        QTreeWidgetItem *dec = section(tr("Messages from reading the log: %1").arg(m_warnings.size()));
-        dec->setData(ColItem, KeyRole, QStringLiteral("decoding"));
-        constexpr std::size_t kShown = 100; // the decoder stores at most 200 and counts the rest
-        for (std::size_t i = 0; i < std::min(m_warnings.size(), kShown); ++i) {
-            auto *it = new QTreeWidgetItem(dec, {Labels::warningDetail(m_warnings[i])});
-            it->setData(ColItem, KeyRole, QStringLiteral("decoding:%1").arg(i));
-            it->setFirstColumnSpanned(true);
-        }
-        if (m_warnings.size() > kShown) {
-            auto *it = new QTreeWidgetItem(
-                dec, {tr("… and %1 more (brakelab-cli analyze lists them all)")
-                          .arg(m_warnings.size() - kShown)});
-            it->setFirstColumnSpanned(true);
-        }
-        dec->setExpanded(m_warnings.size() <= 5);
-    }
+    if (lines.isEmpty())
+        return;
+    QTreeWidgetItem *notes = addSection(m_tree, tr("Notes from the evaluation"));
+    for (int i = 0; i < lines.size(); ++i)
+        addLine(notes, lines.at(i), QStringLiteral("note:%1").arg(i));
+}
+
+// ---- Deviations from the standard (ISO 15037-2 5.1) ----------------------------------------
+
+void ResultsView::addDeviations()
+{
+    const std::vector<core::Deviation> &deviations = m_run.deviations;
+    if (deviations.empty())
+        return;
+    QTreeWidgetItem *dev = addSection(m_tree,
+        tr("Deviations from the standard (ISO 15037-2 5.1): %1").arg(deviations.size()));
+    for (std::size_t i = 0; i < deviations.size(); ++i)
+        addLine(dev, Labels::deviation(deviations[i], m_units, m_absoluteTime),
+                QStringLiteral("deviation:%1").arg(i));
+}
+
+// ---- What reading the log found (rejected messages, gaps, the time base) -------------------
+
+void ResultsView::addDecodingMessages()
+{
+    if (m_warnings.empty())
+        return;
+    QTreeWidgetItem *dec = addSection(m_tree,
+        tr("Messages from reading the log: %1").arg(m_warnings.size()));
+    dec->setData(ColItem, KeyRole, QStringLiteral("decoding"));
+    constexpr std::size_t kShown = 100; // the decoder stores at most 200 and counts the rest
+    for (std::size_t i = 0; i < std::min(m_warnings.size(), kShown); ++i)
+        addLine(dec, Labels::warningDetail(m_warnings[i]), QStringLiteral("decoding:%1").arg(i));
+    if (m_warnings.size() > kShown)
+        addLine(dec, tr("… and %1 more (brakelab-cli analyze lists them all)")
+                         .arg(m_warnings.size() - kShown));
+    dec->setExpanded(m_warnings.size() <= 5);
 }
 
 QTreeWidgetItem *ResultsView::find(const QString &key) const

@@ -54,7 +54,23 @@ protected:
     void changeEvent(QEvent *event) override;
 
 private:
+    /// The banner, then the tree's sections top to bottom: each function adds one section.
     void rebuild();
+    void showBanner();
+    void addFigures();
+    void addBrakingFigures(QTreeWidgetItem *section);
+    void addCorrectedDistance(QTreeWidgetItem *section);
+    void addPathFigures(QTreeWidgetItem *section);
+    void addVerdicts();
+    void addJudgementRows(QTreeWidgetItem *section);
+    void markUnjudgedVerdicts();
+    void addValidityChecks();
+    void addTestConditions();
+    void addProcessing();
+    void addReceiverRows(QTreeWidgetItem *section);
+    void addNotes();
+    void addDeviations();
+    void addDecodingMessages();
     QTreeWidgetItem *find(const QString &key) const;
 
     QLabel *m_banner;
