@@ -103,6 +103,13 @@ struct RecordPainter::Ctx {
         box(x, y, width, height, fill);
         text(x + 1.5, y, width - 3.0, height, s, f, align, color);
     }
+    /// A paragraph of `s` wrapped to the content's width at `y`; returns the y below it.
+    double paragraph(double y, const QString &s, const QFont &f) const
+    {
+        const double height = textHeight(w, s, f) + 1.2;
+        text(0, y, w, height, s, f, Qt::AlignLeft | Qt::AlignTop);
+        return y + height;
+    }
     /// Section title with a rule under it; returns the y below it.
     double section(double y, const QString &title) const
     {
@@ -258,6 +265,11 @@ namespace {
         return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
     }
 
+    QString orDash(const QString &s)
+    {
+        return s.isEmpty() ? dash() : s;
+    }
+
     QString withUnit(const QString &value, const QString &unit)
     {
         return value.isEmpty() ? dash() : value + u' ' + unit;
@@ -297,6 +309,27 @@ namespace {
         if (unit == QLatin1String("s"))
             return core::canonicalNumber(v, 2) + QStringLiteral(" s");
         return Units().formatWithUnit(v, unit);
+    }
+
+    /// A verdict's measured value with the U of its figure: "16.34 ± 0.05 m", the value and U at
+    /// the record's two decimals, then the unit.
+    QString measuredWithU(const core::VerdictResult &v, const core::RunUncertainty &un)
+    {
+        core::UncertainFigure uf = core::UncertainFigure::CorrectedDistance;
+        if (v.id == QLatin1String("mfdd"))
+            uf = core::UncertainFigure::Mfdd;
+        else if (v.id == QLatin1String("lane"))
+            uf = core::UncertainFigure::LaneDeparture;
+        else if (v.id == QLatin1String("coordination_time"))
+            uf = core::UncertainFigure::CoordinationTime;
+        QString measured = verdictValue(v.measured, v.unit);
+        const double U = un.figures[std::size_t(uf)].U;
+        if (std::isfinite(U) && std::isfinite(v.measured)) {
+            const QString unit = measured.section(u' ', 1);
+            measured = core::canonicalNumber(v.measured, 2) + QStringLiteral(" ± ")
+                + core::canonicalUncertainty(U, 2) + (unit.isEmpty() ? QString() : u' ' + unit);
+        }
+        return measured;
     }
 
     QColor statusColor(core::CheckStatus s)
@@ -429,13 +462,72 @@ void RecordPainter::paintVoidStamp(Ctx &c) const
 // ---- Page 1 of a run: Table A.1, GB 7258 verdicts, signatures
 // -------------------------------------
 
+/// Table A.1's grid: label | value | label | value, as the standard lays it out; `y` is the top of
+/// the next row.
+struct RecordPainter::TableA1 {
+    Ctx &c;
+    double y;
+    const double u; ///< column widths are designed for 180 mm
+    const double cw[4];
+    const double x1, x2, x3;
+    const double rowH = 9.0;
+    const QFont label, value;
+
+    TableA1(Ctx &ctx, double top, bool zh)
+        : c(ctx)
+        , y(top)
+        , u(ctx.w / 180.0)
+        , cw{ 50.0 * u, 40.0 * u, 50.0 * u, 40.0 * u }
+        , x1(cw[0])
+        , x2(cw[0] + cw[1])
+        , x3(x2 + cw[2])
+        , label(ctx.font(zh ? 9.5 : 8.5))
+        , value(ctx.font(9.5))
+    {
+    }
+    /// A shaded row naming a group of rows.
+    void header(const QString &t)
+    {
+        c.cell(0, y, c.w, 7.5, t, c.font(10, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        y += 7.5;
+    }
+    /// A label with its value across the three other columns.
+    void wide(const QString &l, const QString &v)
+    {
+        c.cell(0, y, cw[0], rowH, l, label);
+        c.cell(x1, y, c.w - x1, rowH, v, value);
+        y += rowH;
+    }
+    void pair(const QString &l1, const QString &v1, const QString &l2, const QString &v2)
+    {
+        c.cell(0, y, cw[0], rowH, l1, label);
+        c.cell(x1, y, cw[1], rowH, v1, value);
+        c.cell(x2, y, cw[2], rowH, l2, label);
+        c.cell(x3, y, cw[3], rowH, v2, value);
+        y += rowH;
+    }
+};
+
 void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
 {
-    const core::InspectionForm &f = m_record.form;
-    const int n = int(m_record.runs.size());
     paintFrame(c, c.page,
         m_zh ? QStringLiteral("表 A.1 检验记录") : QStringLiteral("Table A.1 Inspection record"));
-    double y = 16.0;
+    double y = paintRunLine(c, run, 16.0);
+    y = paintAmendmentNotice(c, y);
+    TableA1 table(c, y, m_zh);
+    paintVehicleRows(table);
+    paintConditionRows(table, run);
+    paintResultRows(table, run);
+    c.box(0, y, c.w, table.y - y, QColor(), 0.5); // outer frame
+    y = paintTableNotes(c, run, table.y + 1.5);
+    y = paintVerdicts(c, run, y);
+    paintConclusion(c, run, y);
+    paintSignatures(c, y);
+}
+
+double RecordPainter::paintRunLine(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const int n = int(m_record.runs.size());
     const core::RecordSource &src = m_record.sources[std::size_t(run.ref.source)];
     const QString pedal = gpsTime(run.pedalTimeS, run.absoluteTime);
     // A run started by a trigger instead of the pedal switch (5.4.2.4) says so on its page.
@@ -467,154 +559,158 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
         // over the title).
         const double h = std::max(5.0, c.textHeight(c.w, runLine, c.font(8)) + 0.5);
         c.text(0, y, c.w, h, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
-        y += h + 2.0;
-    } else {
-        c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
-        y += 7.0;
+        return y + h + 2.0;
     }
-    // The record of an amended test says on its first page which record it replaces and why
-    // (ISO/IEC 17025 7.8.8).
-    if (m_record.amendment && c.page == 1) {
-        const core::RecordAmendment &a = *m_record.amendment;
-        const QString date = a.replacesIssued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
-            + QStringLiteral(" UTC");
-        const QString line = m_zh
-            ? QStringLiteral("更正：本记录替代 %2 出具的记录 %1，更正原因：%3").arg(a.replacesNumber, date, a.reason)
-            : QStringLiteral("Amended: replaces record %1 of %2, reason: %3").arg(a.replacesNumber, date, a.reason);
-        const QFont af = c.font(8.5, true);
-        const double ah = std::max(6.0, c.textHeight(c.w - 4.0, line, af) + 1.5);
-        c.box(0, y - 1.0, c.w, ah, QColor(0xfd, 0xf1, 0xd8), 0.3);
-        c.text(2.0, y - 1.0, c.w - 4.0, ah, line, af, Qt::AlignLeft | Qt::AlignVCenter,
-            QColor(0x7a, 0x4a, 0x00));
-        y += ah + 1.0;
-    }
-    const double tableTop = y;
+    c.text(0, y, c.w, 5, runLine, c.font(8), Qt::AlignHCenter | Qt::AlignVCenter);
+    return y + 7.0;
+}
 
-    // Table A.1: label | value | label | value, as the standard lays it out.
-    const double u = c.w / 180.0; // column widths are designed for 180 mm
-    const double cw[4] = { 50.0 * u, 40.0 * u, 50.0 * u, 40.0 * u };
-    const double x1 = cw[0], x2 = cw[0] + cw[1], x3 = x2 + cw[2];
-    const double rowH = 9.0;
-    const QFont label = c.font(m_zh ? 9.5 : 8.5);
-    const QFont value = c.font(9.5);
-    auto header = [&](const QString &t) {
-        c.cell(0, y, c.w, 7.5, t, c.font(10, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += 7.5;
-    };
-    auto wide = [&](const QString &l, const QString &v) {
-        c.cell(0, y, cw[0], rowH, l, label);
-        c.cell(x1, y, c.w - x1, rowH, v, value);
-        y += rowH;
-    };
-    auto pair = [&](const QString &l1, const QString &v1, const QString &l2, const QString &v2) {
-        c.cell(0, y, cw[0], rowH, l1, label);
-        c.cell(x1, y, cw[1], rowH, v1, value);
-        c.cell(x2, y, cw[2], rowH, l2, label);
-        c.cell(x3, y, cw[3], rowH, v2, value);
-        y += rowH;
-    };
-    auto orDash = [](const QString &s) { return s.isEmpty() ? dash() : s; };
+// The record of an amended test says on its first page which record it replaces and why
+// (ISO/IEC 17025 7.8.8).
+double RecordPainter::paintAmendmentNotice(Ctx &c, double y) const
+{
+    if (!m_record.amendment || c.page != 1)
+        return y;
+    const core::RecordAmendment &a = *m_record.amendment;
+    const QString date = a.replacesIssued.toUTC().toString(QStringLiteral("yyyy-MM-dd HH:mm"))
+        + QStringLiteral(" UTC");
+    const QString line = m_zh
+        ? QStringLiteral("更正：本记录替代 %2 出具的记录 %1，更正原因：%3").arg(a.replacesNumber, date, a.reason)
+        : QStringLiteral("Amended: replaces record %1 of %2, reason: %3").arg(a.replacesNumber, date, a.reason);
+    const QFont af = c.font(8.5, true);
+    const double ah = std::max(6.0, c.textHeight(c.w - 4.0, line, af) + 1.5);
+    c.box(0, y - 1.0, c.w, ah, QColor(0xfd, 0xf1, 0xd8), 0.3);
+    c.text(2.0, y - 1.0, c.w - 4.0, ah, line, af, Qt::AlignLeft | Qt::AlignVCenter,
+        QColor(0x7a, 0x4a, 0x00));
+    return y + ah + 1.0;
+}
 
-    header(tx("Vehicle information", "车辆信息"));
+void RecordPainter::paintVehicleRows(TableA1 &t) const
+{
+    const core::InspectionForm &f = m_record.form;
+    t.header(tx("Vehicle information", "车辆信息"));
     QStringList ids;
     if (!f.plate.isEmpty())
         ids << f.plate;
     if (!f.vin.isEmpty())
         ids << f.vin;
-    wide(tx("Plate number / vehicle identification number (VIN)", "号牌号码/车辆识别代号 (VIN)"),
+    t.wide(tx("Plate number / vehicle identification number (VIN)", "号牌号码/车辆识别代号 (VIN)"),
         ids.isEmpty() ? dash() : ids.join(QStringLiteral(" / ")));
-    pair(tx("Make and model", "厂牌型号"), orDash(f.makeModel), tx("Transmission", "变速器类型"),
+    t.pair(tx("Make and model", "厂牌型号"), orDash(f.makeModel), tx("Transmission", "变速器类型"),
         f.transmission.isEmpty() ? dash() : Labels::transmission(f.transmission));
     const auto mm = [](double m) {
         return std::isfinite(m)
             ? core::canonicalNumber(m * 1000.0, core::RecordConditionPrecision::kVehicleSizeMm)
             : QStringLiteral("—");
     };
-    wide(tx("Vehicle dimensions", "车辆尺寸"),
+    t.wide(tx("Vehicle dimensions", "车辆尺寸"),
         m_zh ? QStringLiteral("长: %1 mm    宽: %2 mm")
                    .arg(mm(f.vehicleLengthM), mm(f.vehicleWidthM))
              : QStringLiteral("Length: %1 mm    Width: %2 mm")
                    .arg(mm(f.vehicleLengthM), mm(f.vehicleWidthM)));
+}
 
-    header(tx("Test conditions", "测试条件"));
-    wide(tx("Test site", "试验地点"), orDash(f.testSite));
-    QString date = dash();
-    if (f.testTime.isValid()) {
-        const QDateTime t = f.testTime;
-        date = m_zh ? QStringLiteral("%1年%2月%3日%4时%5分")
-                          .arg(t.date().year())
-                          .arg(t.date().month(), 2, 10, QLatin1Char('0'))
-                          .arg(t.date().day(), 2, 10, QLatin1Char('0'))
-                          .arg(t.time().hour(), 2, 10, QLatin1Char('0'))
-                          .arg(t.time().minute(), 2, 10, QLatin1Char('0'))
-                    : t.toString(QStringLiteral("yyyy-MM-dd HH:mm"));
-    }
-    wide(tx("Date and time", "日期"), date);
+QString RecordPainter::testDateText() const
+{
+    const QDateTime t = m_record.form.testTime;
+    if (!t.isValid())
+        return dash();
+    return m_zh ? QStringLiteral("%1年%2月%3日%4时%5分")
+                      .arg(t.date().year())
+                      .arg(t.date().month(), 2, 10, QLatin1Char('0'))
+                      .arg(t.date().day(), 2, 10, QLatin1Char('0'))
+                      .arg(t.time().hour(), 2, 10, QLatin1Char('0'))
+                      .arg(t.time().minute(), 2, 10, QLatin1Char('0'))
+                : t.toString(QStringLiteral("yyyy-MM-dd HH:mm"));
+}
+
+void RecordPainter::paintConditionRows(TableA1 &t, const core::RecordRun &run) const
+{
+    const core::InspectionForm &f = m_record.form;
+    Ctx &c = t.c;
+    t.header(tx("Test conditions", "测试条件"));
+    t.wide(tx("Test site", "试验地点"), orDash(f.testSite));
+    t.wide(tx("Date and time", "日期"), testDateText());
     if (m_record.layout >= 2 && !m_record.legacyLayout) {
         // The instrument as the raw log names it (GB/T 44415 5.4.1.1; the record's layout 2).
         const QString rx = run.log ? core::receiverSummary(run.log->receiver, m_zh) : QString();
         const QString v = rx.isEmpty() ? tx("not stated in the raw log", "原始数据中未注明") : rx;
-        const double h = std::max(rowH, c.textHeight(c.w - x1 - 3.0, v, value) + 1.5);
-        c.cell(0, y, cw[0], h, tx("Test instrument (GNSS receiver)", "检测仪器（GNSS 接收机）"), label);
-        c.cell(x1, y, c.w - x1, h, v, value);
-        y += h;
+        const double h = std::max(t.rowH, c.textHeight(c.w - t.x1 - 3.0, v, t.value) + 1.5);
+        c.cell(0, t.y, t.cw[0], h, tx("Test instrument (GNSS receiver)", "检测仪器（GNSS 接收机）"),
+            t.label);
+        c.cell(t.x1, t.y, c.w - t.x1, h, v, t.value);
+        t.y += h;
     }
     using P = core::RecordConditionPrecision;
-    pair(tx("Ambient temperature", "环境温度"),
+    t.pair(tx("Ambient temperature", "环境温度"),
         withUnit(core::canonicalNumber(f.ambientTempC, P::kTemperatureC), QStringLiteral("°C")),
         tx("Wind speed", "风速"),
         withUnit(core::canonicalNumber(f.windSpeedMps, P::kWindMps), QStringLiteral("m/s")));
-    pair(tx("Nominal initial braking speed", "名义制动初速度"),
+    t.pair(tx("Nominal initial braking speed", "名义制动初速度"),
         withUnit(core::canonicalNumber(run.nominalSpeedKmh, P::kSpeedKmh), QStringLiteral("km/h")),
         tx("Prescribed lane width", "车道规定宽度"),
         withUnit(core::canonicalNumber(run.laneWidthM, P::kLaneWidthM), QStringLiteral("m")));
+    // A run started by a trigger instead of the pedal switch (5.4.2.4) says what started it.
+    const core::RunTrigger trigger = run.result ? run.result->trigger : core::RunTrigger{};
     if (!trigger.isPedalEvent()) {
         const QString threshold = QString::number(trigger.threshold, 'g', 6);
         const QString what = trigger.source == core::TriggerSource::Channel
             ? tx("channel %1 rising above %2", "通道 %1 上升超过 %2").arg(trigger.channel, threshold)
             : tx("deceleration rising above %1 m/s²", "减速度上升超过 %1 m/s²").arg(threshold);
-        wide(tx("Start of braking t_a0", "制动起始时刻 t_a0"),
+        t.wide(tx("Start of braking t_a0", "制动起始时刻 t_a0"),
             what
                 + tx(" — not the brake pedal switch (GB/T 44415-2024 5.4.2.4): a deviation",
                     " — 非制动踏板开关触发 (GB/T 44415-2024 5.4.2.4)，属偏离"));
     }
+}
 
-    header(tx("Test results", "检验结果"));
-    pair(tx("Initial braking speed", "制动初速度"), figureText(run, RecordFigure::InitialSpeed),
+void RecordPainter::paintResultRows(TableA1 &t, const core::RecordRun &run) const
+{
+    t.header(tx("Test results", "检验结果"));
+    t.pair(tx("Initial braking speed", "制动初速度"), figureText(run, RecordFigure::InitialSpeed),
         tx("Braking distance", "制动距离"), figureText(run, RecordFigure::BrakingDistance));
-    pair(tx("Brake coordination time", "制动协调时间"),
+    t.pair(tx("Brake coordination time", "制动协调时间"),
         figureText(run, RecordFigure::CoordinationTime),
         tx("Mean fully developed deceleration", "充分发出的平均减速度"),
         figureText(run, RecordFigure::Mfdd));
-    pair(tx("Yaw angle", "横摆角"), figureText(run, RecordFigure::Yaw),
+    t.pair(tx("Yaw angle", "横摆角"), figureText(run, RecordFigure::Yaw),
         tx("Lateral path deviation", "侧向路径偏离"),
         figureText(run, RecordFigure::LateralDeviation));
-    // 车身出线量 with the 出线 box, ticked when Δd > 0 (7.7.2, note).
-    {
-        c.cell(0, y, cw[0], rowH, tx("Body lane departure", "车身出线量"), label);
-        c.box(x1, y, cw[1], rowH);
-        // The value with its U ("-0.15 ± 0.04 m") takes the room before the box.
-        const QString lane = figureText(run, RecordFigure::LaneDeparture);
-        const double vw = run.printedU[std::size_t(RecordFigure::LaneDeparture)].isEmpty() ? 18.0 : 24.0;
-        c.text(x1 + 1.5, y, vw, rowH, lane, vw > 18.0 ? c.font(8.5) : value);
-        const double bx = x1 + vw + 1.5, by = y + (rowH - 3.6) / 2, bs = 3.6;
-        c.box(bx, by, bs, bs, QColor(), 0.3);
-        if (run.laneDeparted) {
-            c.p->setPen(QPen(Qt::black, 0.45 * c.k, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
-            const QPointF pts[3] = { QPointF((bx + 0.7) * c.k, (by + 1.9) * c.k),
-                QPointF((bx + 1.5) * c.k, (by + 2.9) * c.k),
-                QPointF((bx + 3.0) * c.k, (by + 0.6) * c.k) };
-            c.p->drawPolyline(pts, 3);
-        }
-        c.text(bx + bs + 1.0, y, cw[1] - (bx - x1) - bs - 1.2, rowH, tx("Out of lane", "出线"),
-            c.font(m_zh ? 9.5 : 7.0));
-        c.cell(x2, y, cw[2], rowH, tx("Nominal braking distance", "名义制动距离"), label);
-        c.cell(x3, y, cw[3], rowH, figureText(run, RecordFigure::CorrectedDistance), value);
-        y += rowH;
+    paintLaneDepartureRow(t, run);
+}
+
+// 车身出线量 with the 出线 box, ticked when Δd > 0 (7.7.2, note), beside the nominal braking
+// distance.
+void RecordPainter::paintLaneDepartureRow(TableA1 &t, const core::RecordRun &run) const
+{
+    Ctx &c = t.c;
+    const double y = t.y, x1 = t.x1, rowH = t.rowH;
+    c.cell(0, y, t.cw[0], rowH, tx("Body lane departure", "车身出线量"), t.label);
+    c.box(x1, y, t.cw[1], rowH);
+    // The value with its U ("-0.15 ± 0.04 m") takes the room before the box.
+    const QString lane = figureText(run, RecordFigure::LaneDeparture);
+    const double vw = run.printedU[std::size_t(RecordFigure::LaneDeparture)].isEmpty() ? 18.0 : 24.0;
+    c.text(x1 + 1.5, y, vw, rowH, lane, vw > 18.0 ? c.font(8.5) : t.value);
+    const double bx = x1 + vw + 1.5, by = y + (rowH - 3.6) / 2, bs = 3.6;
+    c.box(bx, by, bs, bs, QColor(), 0.3);
+    if (run.laneDeparted) {
+        c.p->setPen(QPen(Qt::black, 0.45 * c.k, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
+        const QPointF pts[3] = { QPointF((bx + 0.7) * c.k, (by + 1.9) * c.k),
+            QPointF((bx + 1.5) * c.k, (by + 2.9) * c.k),
+            QPointF((bx + 3.0) * c.k, (by + 0.6) * c.k) };
+        c.p->drawPolyline(pts, 3);
     }
-    c.box(0, tableTop, c.w, y - tableTop, QColor(), 0.5); // outer frame
-    y += 1.5;
-    // Why the nominal braking distance is empty when v_a0 lay too far from v'_0 (7.5, R14).
+    c.text(bx + bs + 1.0, y, t.cw[1] - (bx - x1) - bs - 1.2, rowH, tx("Out of lane", "出线"),
+        c.font(m_zh ? 9.5 : 7.0));
+    c.cell(t.x2, y, t.cw[2], rowH, tx("Nominal braking distance", "名义制动距离"), t.label);
+    c.cell(t.x3, y, t.cw[3], rowH, figureText(run, RecordFigure::CorrectedDistance), t.value);
+    t.y += rowH;
+}
+
+/// Under the table: why the nominal braking distance is empty when v_a0 lay too far from v'_0
+/// (7.5, R14), then what the table's figures are.
+double RecordPainter::paintTableNotes(Ctx &c, const core::RecordRun &run, double y) const
+{
     if (run.result)
         for (const core::Note &n : run.result->noteCodes)
             if (n.code == core::NoteCode::NominalSpeedOutOfRange) {
@@ -633,84 +729,97 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
             "车辆轨迹相对制动行驶基线的最大距离 (7.7.1)；车身出线量 Δd 按公式 (10) 计算，Δd 大于 0 "
             "表示车身偏出虚拟车道。"),
         c.font(7), Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
-    y += 10.0;
+    return y + 10.0;
+}
 
-    // GB 7258-2017 limits and verdicts.
+// GB 7258-2017 limits and verdicts: the preset, then a row per verdict and the decision rule.
+double RecordPainter::paintVerdicts(Ctx &c, const core::RecordRun &run, double y) const
+{
     y = c.section(y, tx("GB 7258-2017 limits and verdicts", "GB 7258-2017 限值与判定"));
     if (!m_record.preset) {
         c.text(0, y, c.w, 6, tx("No limit preset chosen: not judged.", "未选择限值：不作判定。"),
             c.font(9));
-        y += 8;
-    } else {
-        const core::LimitPreset &p = *m_record.preset;
-        c.text(0, y, c.w, 5.5,
-            tx("Preset: ", "限值：") + Labels::preset(p) + QStringLiteral(" · ")
-                + Labels::brakeSystem(p.brakeSystem),
-            c.font(9));
-        y += 6.5;
-        const double vw[4] = { 70.0 * u, 40.0 * u, 40.0 * u, 30.0 * u };
-        const double vx[4] = { 0, vw[0], vw[0] + vw[1], vw[0] + vw[1] + vw[2] };
-        const QFont hf = c.font(8.5, true), bf = c.font(9);
-        const QString hdr[4] = { tx("Item", "项目"), tx("Limit", "限值"), tx("Measured", "实测值"),
-            tx("Verdict", "判定") };
-        for (int i = 0; i < 4; ++i)
-            c.cell(vx[i], y, vw[i], 6, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += 6;
-        for (const core::VerdictResult &v : run.result->verdicts) {
-            QString limit, measured;
-            if (v.id == QLatin1String("braking")) {
-                limit = QStringLiteral("S ≤ %1 m %2 MFDD ≥ %3 m/s²")
-                            .arg(core::canonicalNumber(p.maxDistanceM, 1), tx("or", "或"),
-                                core::canonicalNumber(p.minMfddMps2, 1));
-                measured = QString();
-            } else if (v.id == QLatin1String("mfdd")) {
-                limit = QStringLiteral("≥ ") + verdictValue(v.limit, v.unit);
-                measured = verdictValue(v.measured, v.unit);
-            } else if (v.id == QLatin1String("lane")) {
-                limit = QStringLiteral("Δd ≤ 0 m");
-                measured = verdictValue(v.measured, v.unit);
-            } else if (v.id == QLatin1String("distance") && std::isfinite(p.initialSpeedMps)
-                       && !m_record.legacyLayout) {
-                // The limit holds at the preset's initial speed; S_norm at another nominal speed
-                // is not judged (the deviation on the run's second page says both).
-                const QString at = core::canonicalNumber(p.initialSpeedMps * 3.6, 0);
-                limit = QStringLiteral("≤ ") + verdictValue(v.limit, v.unit)
-                    + tx(" at %1 km/h", "（%1 km/h 时）").arg(at);
-                measured = verdictValue(v.measured, v.unit);
-            } else {
-                limit = QStringLiteral("≤ ") + verdictValue(v.limit, v.unit);
-                measured = verdictValue(v.measured, v.unit);
-            }
-            c.cell(vx[0], y, vw[0], 6, Labels::verdictName(v.id), bf);
-            c.cell(vx[1], y, vw[1], 6, limit, c.font(limit.size() > 22 ? 7 : 9));
-            c.cell(vx[2], y, vw[2], 6, measured, bf);
-            c.cell(vx[3], y, vw[3], 6, Labels::verdictStatus(*run.result, v), c.font(9, true),
-                Qt::AlignLeft | Qt::AlignVCenter, QColor(),
-                statusColor(Labels::shownVerdictStatus(*run.result, v)));
-            y += 6;
-        }
-        if (!run.result->verdicts.empty()) {
-            // ILAC-G8:09/2019: which rule made the verdicts, and how likely the vehicle conforms.
-            QStringList probs;
-            for (const core::VerdictResult &v : run.result->verdicts)
-                if (run.result->valid && std::isfinite(v.conformanceProbability) // not judged: none
-                    && v.id != QLatin1String("distance")
-                    && v.id != QLatin1String("mfdd"))
-                    probs << QStringLiteral("%1 %2 %").arg(Labels::verdictName(v.id),
-                                                         core::canonicalNumber(100.0 * v.conformanceProbability, 1));
-            QString ruleLine = tx("Decision rule: ", "判定规则：")
-                + Labels::decisionRule(run.result->verdicts.front().rule);
-            if (!probs.isEmpty())
-                ruleLine += tx(" · probability of conformance: ", " · 符合概率：")
-                    + probs.join(tx(", ", "，"));
-            const QFont rf = c.font(7.5);
-            const double rh = c.textHeight(c.w, ruleLine, rf) + 1.0;
-            c.text(0, y + 0.5, c.w, rh, ruleLine, rf, Qt::AlignLeft | Qt::AlignTop,
-                QColor(0x33, 0x33, 0x33));
-            y += rh;
-        }
-        y += 2;
+        return y + 8;
     }
+    const core::LimitPreset &p = *m_record.preset;
+    c.text(0, y, c.w, 5.5,
+        tx("Preset: ", "限值：") + Labels::preset(p) + QStringLiteral(" · ")
+            + Labels::brakeSystem(p.brakeSystem),
+        c.font(9));
+    y += 6.5;
+    const double u = c.w / 180.0; // column widths are designed for 180 mm
+    const double vw[4] = { 70.0 * u, 40.0 * u, 40.0 * u, 30.0 * u };
+    const double vx[4] = { 0, vw[0], vw[0] + vw[1], vw[0] + vw[1] + vw[2] };
+    const QFont hf = c.font(8.5, true), bf = c.font(9);
+    const QString hdr[4] = { tx("Item", "项目"), tx("Limit", "限值"), tx("Measured", "实测值"),
+        tx("Verdict", "判定") };
+    for (int i = 0; i < 4; ++i)
+        c.cell(vx[i], y, vw[i], 6, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+    y += 6;
+    for (const core::VerdictResult &v : run.result->verdicts) {
+        const auto [limit, measured] = verdictLimitAndMeasured(v, p);
+        c.cell(vx[0], y, vw[0], 6, Labels::verdictName(v.id), bf);
+        c.cell(vx[1], y, vw[1], 6, limit, c.font(limit.size() > 22 ? 7 : 9));
+        c.cell(vx[2], y, vw[2], 6, measured, bf);
+        c.cell(vx[3], y, vw[3], 6, Labels::verdictStatus(*run.result, v), c.font(9, true),
+            Qt::AlignLeft | Qt::AlignVCenter, QColor(),
+            statusColor(Labels::shownVerdictStatus(*run.result, v)));
+        y += 6;
+    }
+    if (!run.result->verdicts.empty())
+        y = paintDecisionRuleLine(c, run, y);
+    return y + 2;
+}
+
+std::pair<QString, QString> RecordPainter::verdictLimitAndMeasured(
+    const core::VerdictResult &v, const core::LimitPreset &p) const
+{
+    if (v.id == QLatin1String("braking"))
+        return { QStringLiteral("S ≤ %1 m %2 MFDD ≥ %3 m/s²")
+                     .arg(core::canonicalNumber(p.maxDistanceM, 1), tx("or", "或"),
+                         core::canonicalNumber(p.minMfddMps2, 1)),
+            QString() };
+    const QString measured = verdictValue(v.measured, v.unit);
+    if (v.id == QLatin1String("mfdd"))
+        return { QStringLiteral("≥ ") + verdictValue(v.limit, v.unit), measured };
+    if (v.id == QLatin1String("lane"))
+        return { QStringLiteral("Δd ≤ 0 m"), measured };
+    if (v.id == QLatin1String("distance") && std::isfinite(p.initialSpeedMps)
+        && !m_record.legacyLayout) {
+        // The limit holds at the preset's initial speed; S_norm at another nominal speed is not
+        // judged (the deviation on the run's second page says both).
+        const QString at = core::canonicalNumber(p.initialSpeedMps * 3.6, 0);
+        return { QStringLiteral("≤ ") + verdictValue(v.limit, v.unit)
+                     + tx(" at %1 km/h", "（%1 km/h 时）").arg(at),
+            measured };
+    }
+    return { QStringLiteral("≤ ") + verdictValue(v.limit, v.unit), measured };
+}
+
+// ILAC-G8:09/2019: which rule made the verdicts, and how likely the vehicle conforms.
+double RecordPainter::paintDecisionRuleLine(Ctx &c, const core::RecordRun &run, double y) const
+{
+    QStringList probs;
+    for (const core::VerdictResult &v : run.result->verdicts)
+        if (run.result->valid && std::isfinite(v.conformanceProbability) // not judged: none
+            && v.id != QLatin1String("distance")
+            && v.id != QLatin1String("mfdd"))
+            probs << QStringLiteral("%1 %2 %").arg(Labels::verdictName(v.id),
+                                                 core::canonicalNumber(100.0 * v.conformanceProbability, 1));
+    QString ruleLine = tx("Decision rule: ", "判定规则：")
+        + Labels::decisionRule(run.result->verdicts.front().rule);
+    if (!probs.isEmpty())
+        ruleLine += tx(" · probability of conformance: ", " · 符合概率：")
+            + probs.join(tx(", ", "，"));
+    const QFont rf = c.font(7.5);
+    const double rh = c.textHeight(c.w, ruleLine, rf) + 1.0;
+    c.text(0, y + 0.5, c.w, rh, ruleLine, rf, Qt::AlignLeft | Qt::AlignTop,
+        QColor(0x33, 0x33, 0x33));
+    return y + rh;
+}
+
+void RecordPainter::paintConclusion(Ctx &c, const core::RecordRun &run, double y) const
+{
     const core::CheckStatus overall
         = run.result->valid ? run.result->overall : core::CheckStatus::Fail;
     c.box(0, y, c.w, 10, kShade, 0.4);
@@ -721,6 +830,11 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
                                      "  (不满足试验条件，见第 %1 页)")
                                        .arg(c.page + 1)),
         c.font(11, true), Qt::AlignLeft | Qt::AlignVCenter, statusColor(overall));
+}
+
+// The signatures under the conclusion (its box 10 mm high at `y`), and a sealed record's seal.
+void RecordPainter::paintSignatures(Ctx &c, double y) const
+{
     // A sealed record prints the seal under the signatures: the rows close up to make room.
     const bool sealed = m_record.seal.has_value();
     // The gaps close up when the page is shorter (a void test's notice) or fuller (the
@@ -739,7 +853,6 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
     }
     y += g1;
 
-    // Signatures.
     const QFont sf = c.font(9.5);
     auto sign = [&](double x, const QString &role, const QString &name) {
         c.text(x, y, 25, 7, role, sf);
@@ -769,39 +882,53 @@ void RecordPainter::paintRunTable(Ctx &c, const core::RecordRun &run) const
 // interval, the receiver's certificate values and noise the evaluation used, and each verdict
 // with its rule and probability of conformance (docs/uncertainty.md).
 
+/// The budget table's columns (the figures) and its grid.
+struct RecordPainter::BudgetTable {
+    struct Column {
+        core::UncertainFigure f;
+        QString name;
+        QString unit;
+        int dec; ///< decimals of a contribution, u and the interval
+    };
+    std::vector<Column> cols;
+    double first; ///< width of the inputs' column
+    double cwid;  ///< width of a figure's column
+    double rh = 5.2;
+};
+
 void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) const
 {
-    const core::BrakeRunResult &r = *run.result;
-    const core::RunUncertainty &un = r.uncertainty;
     paintFrame(c, c.page,
         tx("Run %1: measurement uncertainty and decision rule", "第 %1 次试验：测量不确定度与判定规则")
             .arg(run.number));
-    double y = 16.0;
-    const QFont df = c.font(8.5);
-    auto para = [&](const QString &s, const QFont &f) {
-        const double h = c.textHeight(c.w, s, f) + 1.2;
-        c.text(0, y, c.w, h, s, f, Qt::AlignLeft | Qt::AlignTop);
-        y += h;
-    };
+    double y = paintUncertaintyMethod(c, run, 16.0);
+    y = paintUncertaintyBudget(c, run, y);
+    paintUncertainDecisionRule(c, run, y);
+}
 
+/// The method, the certificates' maximum permissible errors and the receiver noise.
+double RecordPainter::paintUncertaintyMethod(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const core::RunUncertainty &un = run.result->uncertainty;
+    const QFont df = c.font(8.5);
     y = c.section(y, tx("Method", "评定方法"));
     QString method = Labels::uncertaintyMethod(un.method);
     if (un.method == core::UncertaintyMethod::MonteCarlo)
         method += tx(", %1 trials", "，%1 次抽样").arg(un.trials)
             + (un.converged ? QString() : tx(" (the adaptive procedure did not reach its tolerance)",
                                              "（自适应程序未达到数值容差）"));
-    para(tx("Method of evaluation: ", "评定方法：") + method
+    y = c.paragraph(y, tx("Method of evaluation: ", "评定方法：") + method
             + tx("; expanded uncertainty U = k·u with k = 2 (coverage probability about 95 %).",
                  "；扩展不确定度 U = k·u，k = 2（包含概率约 95 %）。"),
         df);
     const core::UncertaintyBudget &b = run.budget;
     if (!run.budgetCertificates.isEmpty())
-        para(tx("Maximum permissible errors from the calibration certificates ",
+        y = c.paragraph(y, tx("Maximum permissible errors from the calibration certificates ",
                 "最大允许误差取自校准证书 ")
                 + run.budgetCertificates.join(tx(", ", "、"))
                 + tx(" (in place of the defaults of Table 1).", "（代替表 1 的默认值）。"),
             df);
-    para(tx("Receiver certificate (maximum permissible errors, GB/T 44415-2024 Table 1): speed ±%1 km/h, "
+    y = c.paragraph(y, tx("Receiver certificate (maximum permissible errors, GB/T 44415-2024 Table 1): speed ±%1 km/h, "
             "position ±%2 mm, heading ±%3°, time ±%4 µs; pedal switch delay %5 to %6 ms (5.4.2.3).",
             "接收机校准证书（最大允许误差，GB/T 44415-2024 表 1）：速度 ±%1 km/h，位置 ±%2 mm，"
             "航向 ±%3°，时间 ±%4 µs；制动踏板开关延迟 %5～%6 ms（5.4.2.3）。")
@@ -809,29 +936,37 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
                   core::canonicalNumber(b.headingMpeDeg, 2), core::canonicalNumber(b.timeMpeS * 1e6, 2),
                   core::canonicalNumber(b.pedalDelayMinS * 1000, 1), core::canonicalNumber(b.pedalDelayMaxS * 1000, 1)),
         df);
-    const core::NoiseModel &n = un.noise;
+    y = c.paragraph(y, noiseText(un.noise), df);
+    return y + 2;
+}
+
+QString RecordPainter::noiseText(const core::NoiseModel &n) const
+{
     QString noise = tx("Receiver noise (1σ per epoch) %1: position %2 mm, height %3 mm, speed %4 km/h, heading %5°",
                        "接收机噪声（每历元 1σ）%1：位置 %2 mm，高程 %3 mm，速度 %4 km/h，航向 %5°")
                         .arg(n.fromData ? tx("estimated from this run's data", "由本次试验数据估计")
                                         : tx("as given", "按给定值"),
                              core::canonicalNumber(n.positionM * 1000, 1), core::canonicalNumber(n.upM * 1000, 1),
                              core::canonicalNumber(n.speedMps * 3.6, 3), core::canonicalNumber(n.headingDeg, 3));
-    if (n.fromData)
-        noise += n.standstillUsed
-            ? tx("; drift over seconds from the standstill after the stop: position %1 mm/√s.",
-                 "；由停车后静止段估计的秒级漂移：位置 %1 mm/√s。")
-                  .arg(core::canonicalNumber(std::sqrt(std::max(0.0, n.positionDriftM2PerS)) * 1000, 1))
-            : tx("; no standstill recorded after the stop: the drift could not be estimated.",
-                 "；停车后未记录静止段，无法估计漂移。");
-    else
-        noise += tx(".", "。");
-    para(noise, df);
-    y += 2;
+    if (!n.fromData)
+        return noise + tx(".", "。");
+    return noise
+        + (n.standstillUsed
+                ? tx("; drift over seconds from the standstill after the stop: position %1 mm/√s.",
+                     "；由停车后静止段估计的秒级漂移：位置 %1 mm/√s。")
+                      .arg(core::canonicalNumber(std::sqrt(std::max(0.0, n.positionDriftM2PerS)) * 1000, 1))
+                : tx("; no standstill recorded after the stop: the drift could not be estimated.",
+                     "；停车后未记录静止段，无法估计漂移。"));
+}
 
-    // The budget: inputs as rows, figures as columns, each cell the input's contribution to u.
+// The budget: inputs as rows, figures as columns, each cell the input's contribution to u; then
+// u, U and the interval of each figure.
+double RecordPainter::paintUncertaintyBudget(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const core::RunUncertainty &un = run.result->uncertainty;
     y = c.section(y, tx("Uncertainty budget (contribution of each input to u)", "不确定度分量（各输入量对 u 的贡献）"));
-    struct Col { core::UncertainFigure f; QString name; QString unit; int dec; };
-    const Col cols[] = {
+    BudgetTable t;
+    t.cols = {
         { core::UncertainFigure::InitialSpeed, QStringLiteral("v_a0"), QStringLiteral("km/h"), 2 },
         { core::UncertainFigure::BrakingDistance, QStringLiteral("S"), QStringLiteral("m"), 3 },
         { core::UncertainFigure::Mfdd, QStringLiteral("MFDD"), QStringLiteral("m/s²"), 3 },
@@ -842,16 +977,34 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
         { core::UncertainFigure::LateralDeviation, tx("lat. dev.", "侧向偏离"), QStringLiteral("m"), 3 },
         { core::UncertainFigure::LaneDeparture, QStringLiteral("Δd"), QStringLiteral("m"), 3 },
     };
-    const int nc = int(std::size(cols));
-    const double first = 46.0 * c.w / 180.0;
-    const double cwid = (c.w - first) / nc;
-    const double rh = 5.2;
-    const QFont hf = c.font(7.5, true), bf = c.font(7.5), nf = c.font(m_zh ? 7.5 : 7);
-    c.cell(0, y, first, 2 * rh, tx("Input", "输入量"), hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-    for (int i = 0; i < nc; ++i)
-        c.cell(first + i * cwid, y, cwid, 2 * rh, cols[i].name + u'\n' + cols[i].unit, hf,
-            Qt::AlignCenter, kShade);
-    y += 2 * rh;
+    t.first = 46.0 * c.w / 180.0;
+    t.cwid = (c.w - t.first) / int(t.cols.size());
+    const QFont hf = c.font(7.5, true);
+    c.cell(0, y, t.first, 2 * t.rh, tx("Input", "输入量"), hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
+    for (int i = 0; i < int(t.cols.size()); ++i)
+        c.cell(t.first + i * t.cwid, y, t.cwid, 2 * t.rh, t.cols[i].name + u'\n' + t.cols[i].unit,
+            hf, Qt::AlignCenter, kShade);
+    y += 2 * t.rh;
+    y = paintBudgetInputRows(c, t, un, y);
+    y = paintBudgetSummaryRows(c, t, un, y);
+    y += 1.5;
+    y = c.paragraph(y, tx("Contributions and u in the figure's unit. Noise: the receiver's random errors; MPE: the "
+            "certificate's maximum permissible errors taken as rectangular; processing: the ISO "
+            "15037-2 filter's own effect on a noise-free run; discretisation: the epochs at which the "
+            "formulas read the data. The interval is the Monte Carlo one where the figure is not "
+            "linear in its inputs (near d = 0 and Δd = 0).",
+            "各分量与 u 的单位同该测量值。噪声：接收机随机误差；MPE：校准证书的最大允许误差，按矩形分布；"
+            "数据处理：ISO 15037-2 滤波在无噪声数据上的影响；离散化：公式读取数据的历元位置。"
+            "测量值与输入量关系非线性时（d 与 Δd 接近 0），包含区间由蒙特卡洛法求得。"),
+        c.font(7));
+    return y + 3;
+}
+
+/// A row per input that contributes to any figure (JJF 1059.1), in the core's order.
+double RecordPainter::paintBudgetInputRows(
+    Ctx &c, const BudgetTable &t, const core::RunUncertainty &un, double y) const
+{
+    const QFont bf = c.font(7.5), nf = c.font(m_zh ? 7.5 : 7);
     auto contribution = [&](const core::FigureUncertainty &fu, const QString &input) {
         for (const core::BudgetContribution &bc : fu.budget)
             if (bc.input == input)
@@ -860,29 +1013,38 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
     };
     for (const QString &input : core::uncertaintyInputNames()) {
         bool any = false;
-        for (const Col &col : cols)
+        for (const BudgetTable::Column &col : t.cols)
             any = any || contribution(un.figures[std::size_t(col.f)], input) > 0;
         if (!any)
             continue;
-        c.cell(0, y, first, rh, Labels::uncertaintyInput(input), nf);
-        for (int i = 0; i < nc; ++i) {
-            const core::FigureUncertainty &fu = un.figures[std::size_t(cols[i].f)];
-            const double s = core::uncertainFigureScale(cols[i].f);
+        c.cell(0, y, t.first, t.rh, Labels::uncertaintyInput(input), nf);
+        for (int i = 0; i < int(t.cols.size()); ++i) {
+            const core::FigureUncertainty &fu = un.figures[std::size_t(t.cols[i].f)];
+            const double s = core::uncertainFigureScale(t.cols[i].f);
             const double v = contribution(fu, input) * s;
-            c.cell(first + i * cwid, y, cwid, rh, std::isfinite(fu.u) && v > 0 ? core::canonicalNumber(v, cols[i].dec) : dash(),
+            c.cell(t.first + i * t.cwid, y, t.cwid, t.rh,
+                std::isfinite(fu.u) && v > 0 ? core::canonicalNumber(v, t.cols[i].dec) : dash(),
                 bf, Qt::AlignRight | Qt::AlignVCenter);
         }
-        y += rh;
+        y += t.rh;
     }
+    return y;
+}
+
+/// The combined standard uncertainty u, U (k = 2) and the coverage interval's ends, shaded.
+double RecordPainter::paintBudgetSummaryRows(
+    Ctx &c, const BudgetTable &t, const core::RunUncertainty &un, double y) const
+{
     auto summaryRow = [&](const QString &label, auto value) {
-        c.cell(0, y, first, rh, label, c.font(m_zh ? 7.5 : 7, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        for (int i = 0; i < nc; ++i) {
-            const core::FigureUncertainty &fu = un.figures[std::size_t(cols[i].f)];
-            const double s = core::uncertainFigureScale(cols[i].f);
-            c.cell(first + i * cwid, y, cwid, rh, std::isfinite(fu.u) ? value(fu, s, cols[i].dec) : dash(),
-                c.font(7.5, true), Qt::AlignRight | Qt::AlignVCenter, kShade);
+        c.cell(0, y, t.first, t.rh, label, c.font(m_zh ? 7.5 : 7, true), Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        for (int i = 0; i < int(t.cols.size()); ++i) {
+            const core::FigureUncertainty &fu = un.figures[std::size_t(t.cols[i].f)];
+            const double s = core::uncertainFigureScale(t.cols[i].f);
+            c.cell(t.first + i * t.cwid, y, t.cwid, t.rh,
+                std::isfinite(fu.u) ? value(fu, s, t.cols[i].dec) : dash(), c.font(7.5, true),
+                Qt::AlignRight | Qt::AlignVCenter, kShade);
         }
-        y += rh;
+        y += t.rh;
     };
     summaryRow(tx("Combined standard uncertainty u", "合成标准不确定度 u"),
         [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.u * s, d); });
@@ -892,29 +1054,24 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
         [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.low * s, d); });
     summaryRow(tx("Interval, high end", "包含区间上限"),
         [](const core::FigureUncertainty &fu, double s, int d) { return core::canonicalNumber(fu.high * s, d); });
-    y += 1.5;
-    para(tx("Contributions and u in the figure's unit. Noise: the receiver's random errors; MPE: the "
-            "certificate's maximum permissible errors taken as rectangular; processing: the ISO "
-            "15037-2 filter's own effect on a noise-free run; discretisation: the epochs at which the "
-            "formulas read the data. The interval is the Monte Carlo one where the figure is not "
-            "linear in its inputs (near d = 0 and Δd = 0).",
-            "各分量与 u 的单位同该测量值。噪声：接收机随机误差；MPE：校准证书的最大允许误差，按矩形分布；"
-            "数据处理：ISO 15037-2 滤波在无噪声数据上的影响；离散化：公式读取数据的历元位置。"
-            "测量值与输入量关系非线性时（d 与 Δd 接近 0），包含区间由蒙特卡洛法求得。"),
-        c.font(7));
-    y += 3;
+    return y;
+}
 
-    // Decision rule and probability of conformance per verdict.
+// Decision rule and probability of conformance per verdict (ILAC-G8:09/2019, CNAS-GL015).
+void RecordPainter::paintUncertainDecisionRule(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const core::BrakeRunResult &r = *run.result;
+    const QFont df = c.font(8.5);
     y = c.section(y, tx("Decision rule (ILAC-G8:09/2019, CNAS-GL015)", "判定规则（ILAC-G8:09/2019，CNAS-GL015）"));
     if (r.verdicts.empty()) {
-        para(tx("No limit preset chosen: not judged.", "未选择限值：不作判定。"), df);
+        c.paragraph(y, tx("No limit preset chosen: not judged.", "未选择限值：不作判定。"), df);
         return;
     }
     const core::DecisionRule rule = r.verdicts.front().rule;
     QString ruleName = Labels::decisionRule(rule);
     if (!ruleName.isEmpty())
         ruleName[0] = ruleName[0].toUpper();
-    para(ruleName + tx(". ", "。")
+    y = c.paragraph(y, ruleName + tx(". ", "。")
             + (rule == core::DecisionRule::Guarded
                    ? tx("A verdict is pass or fail only when the whole interval ± U lies on one side of "
                         "the limit; otherwise it is a conditional pass or conditional fail.",
@@ -923,7 +1080,13 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
                         "decision is shared and shown as the probability of conformance.",
                         "以测量值与限值比较；误判风险由双方分担，以符合概率表示。")),
         df);
-    y += 1;
+    paintConformanceRows(c, r, y + 1);
+}
+
+/// Each verdict with its limit, its measured value ± U, its probability of conformance and its
+/// status.
+void RecordPainter::paintConformanceRows(Ctx &c, const core::BrakeRunResult &r, double y) const
+{
     const double vw[5] = { 50.0 * c.w / 180.0, 40.0 * c.w / 180.0, 36.0 * c.w / 180.0,
                            24.0 * c.w / 180.0, 30.0 * c.w / 180.0 };
     double vx[5] = { 0 };
@@ -936,27 +1099,10 @@ void RecordPainter::paintRunUncertainty(Ctx &c, const core::RecordRun &run) cons
     y += 9;
     for (const core::VerdictResult &v : r.verdicts) {
         QString limit, measured;
-        core::UncertainFigure uf = core::UncertainFigure::CorrectedDistance;
-        bool hasFigure = true;
-        if (v.id == QLatin1String("braking"))
-            hasFigure = false;
-        else if (v.id == QLatin1String("mfdd"))
-            uf = core::UncertainFigure::Mfdd;
-        else if (v.id == QLatin1String("lane"))
-            uf = core::UncertainFigure::LaneDeparture;
-        else if (v.id == QLatin1String("coordination_time"))
-            uf = core::UncertainFigure::CoordinationTime;
-        if (hasFigure) {
+        if (v.id != QLatin1String("braking")) {
             const bool lower = v.id == QLatin1String("mfdd");
             limit = (lower ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + verdictValue(v.limit, v.unit);
-            measured = verdictValue(v.measured, v.unit);
-            const double U = un.figures[std::size_t(uf)].U;
-            if (std::isfinite(U) && std::isfinite(v.measured)) {
-                // "16.34 ± 0.05 m": the value and U at the record's two decimals, then the unit.
-                const QString unit = measured.section(u' ', 1);
-                measured = core::canonicalNumber(v.measured, 2) + QStringLiteral(" ± ")
-                    + core::canonicalUncertainty(U, 2) + (unit.isEmpty() ? QString() : u' ' + unit);
-            }
+            measured = measuredWithU(v, r.uncertainty);
         }
         c.cell(vx[0], y, vw[0], 6, Labels::verdictName(v.id), c.font(8));
         c.cell(vx[1], y, vw[1], 6, limit, c.font(8));

@@ -12,6 +12,7 @@
 #include <QString>
 #include <QStringList>
 
+#include <utility>
 #include <vector>
 
 class QFont;
@@ -67,9 +68,43 @@ private:
     };
     std::vector<PageSpec> pages() const;
     void paintRunCharts(Ctx &c, const core::RecordRun &run) const;
-    void paintRunTable(Ctx &c, const core::RecordRun &run) const;
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
+
+    /// A run's first page, top to bottom: the run's line, an amended test's notice, Table A.1
+    /// (vehicle, test conditions, results), the notes under it, the GB 7258 verdicts, the
+    /// conclusion and the signatures. Each part paints from `y` and returns the y below it.
+    struct TableA1;
+    void paintRunTable(Ctx &c, const core::RecordRun &run) const;
+    double paintRunLine(Ctx &c, const core::RecordRun &run, double y) const;
+    double paintAmendmentNotice(Ctx &c, double y) const;
+    void paintVehicleRows(TableA1 &t) const;
+    void paintConditionRows(TableA1 &t, const core::RecordRun &run) const;
+    void paintResultRows(TableA1 &t, const core::RecordRun &run) const;
+    void paintLaneDepartureRow(TableA1 &t, const core::RecordRun &run) const;
+    double paintTableNotes(Ctx &c, const core::RecordRun &run, double y) const;
+    double paintVerdicts(Ctx &c, const core::RecordRun &run, double y) const;
+    /// The limit and measured value of a verdict's row, as the record prints them.
+    std::pair<QString, QString> verdictLimitAndMeasured(const core::VerdictResult &v,
+                                                        const core::LimitPreset &p) const;
+    double paintDecisionRuleLine(Ctx &c, const core::RecordRun &run, double y) const;
+    void paintConclusion(Ctx &c, const core::RecordRun &run, double y) const;
+    void paintSignatures(Ctx &c, double y) const;
+    /// The date and time of the test as the form gives it, in the record's language.
+    QString testDateText() const;
+
+    /// A run's uncertainty page: the method, the budget, the decision rule.
+    struct BudgetTable;
     void paintRunUncertainty(Ctx &c, const core::RecordRun &run) const;
+    double paintUncertaintyMethod(Ctx &c, const core::RecordRun &run, double y) const;
+    QString noiseText(const core::NoiseModel &n) const;
+    double paintUncertaintyBudget(Ctx &c, const core::RecordRun &run, double y) const;
+    double paintBudgetInputRows(Ctx &c, const BudgetTable &t, const core::RunUncertainty &un,
+                                double y) const;
+    double paintBudgetSummaryRows(Ctx &c, const BudgetTable &t, const core::RunUncertainty &un,
+                                  double y) const;
+    void paintUncertainDecisionRule(Ctx &c, const core::RecordRun &run, double y) const;
+    void paintConformanceRows(Ctx &c, const core::BrakeRunResult &r, double y) const;
+
     void paintSummary(Ctx &c) const;
     /// Layout 3: the instruments with their certificates, the checks of the instruments and the
     /// preparation, and the preparation answers (ISO/IEC 17025 6.4, 7.5).
