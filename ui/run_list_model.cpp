@@ -2,47 +2,15 @@
 #include "ui/run_list_model.h"
 
 #include "ui/labels.h"
+#include "ui/verdict_style.h"
 
 #include <QColor>
 #include <QDir>
 #include <QFileInfo>
-#include <QPainter>
-#include <QPixmap>
 
 #include <algorithm>
 
 namespace brakelab::ui {
-
-namespace {
-
-QColor statusColor(const QString &key)
-{
-    if (key == QLatin1String("pass"))
-        return QColor(0x2e, 0x9d, 0x4a);
-    if (key == QLatin1String("fail"))
-        return QColor(0xd6, 0x27, 0x28);
-    if (key == QLatin1String("invalid"))
-        return QColor(0xe6, 0x9b, 0x00);
-    if (key == QLatin1String("conditional_pass"))
-        return QColor(0x8a, 0x6d, 0x00);
-    if (key == QLatin1String("conditional_fail"))
-        return QColor(0xb3, 0x4d, 0x00);
-    return QColor(0x88, 0x88, 0x88);
-}
-
-QPixmap badge(const QColor &c)
-{
-    QPixmap pm(14, 14);
-    pm.fill(Qt::transparent);
-    QPainter p(&pm);
-    p.setRenderHint(QPainter::Antialiasing);
-    p.setBrush(c);
-    p.setPen(c.darker(130));
-    p.drawEllipse(QRectF(1.5, 1.5, 11, 11));
-    return pm;
-}
-
-} // namespace
 
 RunListModel::RunListModel(QObject *parent) : QAbstractTableModel(parent) {}
 
@@ -131,17 +99,7 @@ int RunListModel::columnCount(const QModelIndex &parent) const
 
 QString RunListModel::statusKey(const core::BrakeRunResult &r)
 {
-    if (!r.valid)
-        return QStringLiteral("invalid");
-    if (r.overall == core::CheckStatus::Pass)
-        return QStringLiteral("pass");
-    if (r.overall == core::CheckStatus::Fail)
-        return QStringLiteral("fail");
-    if (r.overall == core::CheckStatus::ConditionalPass)
-        return QStringLiteral("conditional_pass");
-    if (r.overall == core::CheckStatus::ConditionalFail)
-        return QStringLiteral("conditional_fail");
-    return QStringLiteral("not_judged");
+    return VerdictStyle::key(r);
 }
 
 QVariant RunListModel::data(const QModelIndex &index, int role) const
@@ -155,7 +113,7 @@ QVariant RunListModel::data(const QModelIndex &index, int role) const
     if (role == StatusKeyRole)
         return statusKey(*r);
     if (role == Qt::DecorationRole && index.column() == ColStatus)
-        return badge(statusColor(statusKey(*r)));
+        return VerdictStyle::badge(statusKey(*r));
     if (role == Qt::TextAlignmentRole)
         return index.column() >= ColSpeed && index.column() <= ColLane
             ? QVariant(int(Qt::AlignRight | Qt::AlignVCenter)) : QVariant();

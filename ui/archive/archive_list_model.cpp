@@ -1,40 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/archive/archive_list_model.h"
 
+#include "ui/labels.h"
+#include "ui/verdict_style.h"
+
 #include <QColor>
 #include <QFont>
-#include <QPainter>
-#include <QPixmap>
 
 namespace brakelab::ui {
-
-namespace {
-
-    // The run list's colours (ui/run_list_model.cpp): one meaning everywhere.
-    QColor verdictColor(const QString &key)
-    {
-        if (key == QLatin1String("pass"))
-            return QColor(0x2e, 0x9d, 0x4a);
-        if (key == QLatin1String("fail"))
-            return QColor(0xd6, 0x27, 0x28);
-        if (key == QLatin1String("invalid"))
-            return QColor(0xe6, 0x9b, 0x00);
-        return QColor(0x88, 0x88, 0x88);
-    }
-
-    QPixmap badge(const QColor &c)
-    {
-        QPixmap pm(14, 14);
-        pm.fill(Qt::transparent);
-        QPainter p(&pm);
-        p.setRenderHint(QPainter::Antialiasing);
-        p.setBrush(c);
-        p.setPen(c.darker(130));
-        p.drawEllipse(QRectF(1.5, 1.5, 11, 11));
-        return pm;
-    }
-
-} // namespace
 
 ArchiveListModel::ArchiveListModel(QObject *parent)
     : QAbstractTableModel(parent)
@@ -69,6 +42,10 @@ QString ArchiveListModel::verdictText(const QString &key)
         return tr("Fail");
     if (key == QLatin1String("invalid"))
         return tr("Invalid");
+    if (key == QLatin1String("conditional_pass"))
+        return Labels::status(core::CheckStatus::ConditionalPass);
+    if (key == QLatin1String("conditional_fail"))
+        return Labels::status(core::CheckStatus::ConditionalFail);
     return tr("Not judged");
 }
 
@@ -90,7 +67,8 @@ QVariant ArchiveListModel::data(const QModelIndex &index, int role) const
     if (role == IdRole)
         return t->id;
     if (role == Qt::DecorationRole && index.column() == ColVerdict)
-        return badge(t->voided ? QColor(0xbb, 0xbb, 0xbb) : verdictColor(t->verdict));
+        return t->voided ? VerdictStyle::badge(VerdictStyle::voidColor())
+                         : VerdictStyle::badge(t->verdict);
     if (role == Qt::FontRole && t->voided) {
         QFont f;
         f.setStrikeOut(index.column() != ColStatus);

@@ -28,7 +28,8 @@ public:
     const archive::TestSummary *testAt(int row) const;
     int rowOfId(qint64 id) const;
 
-    /// "Pass", "Fail", "Invalid", "Not judged" (translated) for a verdict key.
+    /// "Pass", "Fail", "Invalid", "Conditional pass", "Conditional fail", "Not judged"
+    /// (translated) for a verdict key.
     static QString verdictText(const QString &key);
 
     int rowCount(const QModelIndex &parent = {}) const override;
