@@ -15,6 +15,7 @@
 #include "ui/language.h"
 #include "ui/main_window.h"
 #include "ui/run_list_model.h"
+#include "tests/ui/main_window_support.h"
 
 #include <QCryptographicHash>
 #include <QDoubleSpinBox>
@@ -31,21 +32,13 @@
 
 using namespace brakelab;
 using namespace brakelab::core;
+using brakelab::test::coreAnalysis;
+using brakelab::test::writeFile;
 using brakelab::ui::MainWindow;
 
 namespace {
 
 constexpr int kRuns = 120;
-
-/// The core's analysis of a file, read and evaluated without the window.
-LogAnalysis coreAnalysis(const QString &path, const TestConditions &conditions)
-{
-    Result<RecordedRun> log = formats::readLogFile(path);
-    if (!log)
-        return {};
-    Result<LogAnalysis> a = analyzeLog(*log, conditions);
-    return a ? *a : LogAnalysis();
-}
 
 QByteArray sha256Of(const QString &path)
 {
@@ -73,22 +66,15 @@ class TstBackgroundEvaluation : public QObject
 private slots:
     void initTestCase()
     {
-        QStandardPaths::setTestModeEnabled(true);
-        QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_background_evaluation"));
-        QSettings().clear();
+        test::useOwnSettings("tst_background_evaluation");
         sim::SimConfig cfg;
         cfg.rateHz = 100;
         cfg.runs = kRuns;
         cfg.coastS = 2.0;
         cfg.standstillS = 1.2;
         cfg.seed = 11;
-        m_long = m_dir.filePath(QStringLiteral("long.nmea"));
-        {
-            QFile f(m_long);
-            const QByteArray bytes = sim::writeNmea(sim::simulate(cfg).run);
-            QVERIFY(f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size());
-        }
+        m_long = writeFile(m_dir, QStringLiteral("long.nmea"), sim::writeNmea(sim::simulate(cfg).run));
+        QVERIFY(!m_long.isEmpty());
         // Above the 16 MB a session embeds: the window maps it rather than reading it.
         QVERIFY2(QFileInfo(m_long).size() > 16 * 1024 * 1024,
                  qPrintable(QString::number(QFileInfo(m_long).size())));
@@ -96,10 +82,9 @@ private slots:
         small.rateHz = 50;
         small.runs = 3;
         small.seed = 5;
-        m_short = m_dir.filePath(QStringLiteral("short.csv"));
-        QFile f(m_short);
-        const QByteArray bytes = formats::writeRunCsv(sim::simulate(small).run, true);
-        QVERIFY(f.open(QIODevice::WriteOnly) && f.write(bytes) == bytes.size());
+        m_short = writeFile(m_dir, QStringLiteral("short.csv"),
+                            formats::writeRunCsv(sim::simulate(small).run, true));
+        QVERIFY(!m_short.isEmpty());
     }
 
     void cleanupTestCase() { QSettings().clear(); }

@@ -28,6 +28,7 @@
 #include "ui/run_list_model.h"
 #include "ui/units.h"
 #include "tests/test_support.h"
+#include "tests/ui/main_window_support.h"
 
 #include <QDoubleSpinBox>
 #include <QComboBox>
@@ -60,6 +61,8 @@
 
 using namespace brakelab;
 using namespace brakelab::core;
+using brakelab::test::openAndWait;
+using brakelab::test::writeFile;
 using brakelab::ui::MainWindow;
 
 namespace {
@@ -71,23 +74,6 @@ sim::SimConfig simConfig(int runs = 2)
     cfg.runs = runs;
     cfg.seed = 7;
     return cfg;
-}
-
-QString writeFile(const QTemporaryDir &dir, const QString &name, const QByteArray &bytes)
-{
-    const QString path = dir.filePath(name);
-    QFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size())
-        return {};
-    return path;
-}
-
-/// Opens files and waits for the load to finish.
-bool openAndWait(MainWindow &w, const QStringList &paths)
-{
-    QSignalSpy spy(&w, &MainWindow::loadingFinished);
-    w.openFiles(paths);
-    return spy.count() > 0 || spy.wait(30000);
 }
 
 QXYSeries *seriesWithLabel(QChart *chart, const QString &label)
@@ -102,11 +88,7 @@ QXYSeries *seriesWithLabel(QChart *chart, const QString &label)
 /// The core's analysis of a file with the conditions of a session form.
 LogAnalysis coreAnalysis(const QString &path, const Session &session)
 {
-    Result<RecordedRun> log = formats::readLogFile(path);
-    if (!log)
-        return {};
-    Result<LogAnalysis> a = analyzeLog(*log, session.conditions());
-    return a ? *a : LogAnalysis();
+    return test::coreAnalysis(path, session.conditions());
 }
 
 QAction *actionWithShortcut(QWidget &w, QKeySequence::StandardKey key)
@@ -201,11 +183,8 @@ private slots:
 
     void initTestCase()
     {
-        QStandardPaths::setTestModeEnabled(true);
+        test::useOwnSettings("tst_main_window");
         ui::Fonts::install(); // as the application does at start
-        QCoreApplication::setOrganizationName(QStringLiteral("BrakeLabTest"));
-        QCoreApplication::setApplicationName(QStringLiteral("tst_main_window"));
-        QSettings().clear();
         ui::Language::set(QStringLiteral("en"));
         QVERIFY(m_dir.isValid());
         m_sim = sim::simulate(simConfig());
