@@ -9,6 +9,7 @@
 
 #include "core/analysis/channels.h"
 #include "core/analysis/clause7.h"
+#include "core/analysis/clause7_formulas.h"
 #include "core/analysis/run_checks.h"
 #include "core/analysis/station_checks.h"
 #include "core/parallel.h"
@@ -389,14 +390,14 @@ double interpolateAt(double t0, double t1, double y0, double y1, double t)
 
 double mfddFormula(double vBMps, double vEMps, double sBM, double sEM)
 {
-    return (vBMps * vBMps - vEMps * vEMps) / (2.0 * (sEM - sBM));
+    return clause7::mfddWithPartials(vBMps, vEMps, sBM, sEM);
 }
 
 double distanceCorrection(double coordinationTimeS, double nominalSpeedMps, double vA0Mps,
                           double mfddMps2)
 {
-    return coordinationTimeS * (nominalSpeedMps - vA0Mps)
-        + (nominalSpeedMps * nominalSpeedMps - vA0Mps * vA0Mps) / (2.0 * mfddMps2);
+    return clause7::distanceCorrectionWithPartials(coordinationTimeS, nominalSpeedMps, vA0Mps,
+                                                   mfddMps2);
 }
 
 double yawFormula(double headingA0Deg, double headingStopDeg)
@@ -412,9 +413,8 @@ double yawFormula(double headingA0Deg, double headingStopDeg)
 double laneDepartureFormula(double stopOffsetM, double yawDeg, double vehicleWidthM,
                             double vehicleLengthM, double laneWidthM)
 {
-    const double yaw = std::abs(yawDeg) * M_PI / 180.0;
-    return stopOffsetM + vehicleWidthM / 2.0 * std::cos(yaw) + vehicleLengthM / 2.0 * std::sin(yaw)
-        - laneWidthM / 2.0;
+    return clause7::laneDepartureWithPartials(stopOffsetM, yawDeg, vehicleWidthM, vehicleLengthM,
+                                              laneWidthM);
 }
 
 namespace {

@@ -3,6 +3,7 @@
 // ambiguous clauses are written down in docs/clause7-readings.md.
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/clause7.h"
+#include "core/analysis/clause7_formulas.h"
 
 #include "core/analysis/zero_phase_filter.h"
 
@@ -28,7 +29,21 @@ double dist3(const Channels &c, std::size_t i, std::size_t j)
     return std::sqrt(de * de + dn * dn + du * du);
 }
 
+/// The interpolation weight of t_a0 between epochs a-1 and a (formulas (1)-(4)).
+double pedalWeight(const Channels &c, std::size_t a, double tA0)
+{
+    return (tA0 - c.t[a - 1]) / (c.t[a] - c.t[a - 1]);
+}
+
 } // namespace
+
+void SampleGradient::add(const SampleGradient &o, double w)
+{
+    for (auto [a, b] : {std::pair{&e, &o.e}, {&n, &o.n}, {&u, &o.u}, {&v, &o.v}, {&fv, &o.fv},
+                        {&psi, &o.psi}, {&rawV, &o.rawV}, {&rawPsi, &o.rawPsi}})
+        for (std::size_t k = 0; k < a->size(); ++k)
+            (*a)[k] += w * (*b)[k];
+}
 
 double wrap360(double deg)
 {
@@ -58,6 +73,22 @@ double lineAt(std::span<const double> t, std::span<const double> y, std::size_t 
         sxx += dt * dt;
     }
     return sxx > 0.0 ? ym - (sxy / sxx) * tm : ym;
+}
+
+void lineAtWeights(std::span<const double> t, std::size_t from, std::size_t to, double tq,
+                   double scale, std::vector<double> &g)
+{
+    // The same line: y(tq) = sum_k (1/n + (t_k - mean t)(tq - mean t) / sxx) y_k.
+    const double n = double(to - from);
+    double tm = 0.0;
+    for (std::size_t k = from; k < to; ++k)
+        tm += t[k];
+    tm /= n;
+    double sxx = 0.0;
+    for (std::size_t k = from; k < to; ++k)
+        sxx += (t[k] - tm) * (t[k] - tm);
+    for (std::size_t k = from; k < to; ++k)
+        g[k] += scale * (1.0 / n + (t[k] - tm) * (tq - tm) / sxx);
 }
 
 PedalWindow locatePedal(const Channels &c, RunSpan span, double tA0)
@@ -132,6 +163,38 @@ void pathLength(const Channels &c, std::size_t a, std::size_t last, const Initia
     }
 }
 
+void pathLengthGradient(const Channels &c, std::size_t a, double tA0, std::size_t to,
+                        double weight, SampleGradient &g)
+{
+    const double w = weight;
+    const double lambda = pedalWeight(c, a, tA0);
+    const double de = c.e[a] - c.e[a - 1], dn = c.n[a] - c.n[a - 1];
+    const double len = std::hypot(de, dn);
+    if (len > 0.0) {
+        // to = a-1: minus the distance a-1 -> a0 = -lambda |p_a - p_(a-1)|; otherwise the first
+        // term (1 - lambda) |p_a - p_(a-1)|.
+        const double factor = to + 1 == a ? -lambda : (1.0 - lambda);
+        const double ue = de / len, un = dn / len;
+        g.e[a] += w * factor * ue;
+        g.n[a] += w * factor * un;
+        g.e[a - 1] -= w * factor * ue;
+        g.n[a - 1] -= w * factor * un;
+    }
+    // The 3-D segments a+1 .. to.
+    for (std::size_t k = a + 1; k <= to; ++k) {
+        const double ex = c.e[k] - c.e[k - 1], nx = c.n[k] - c.n[k - 1], ux = c.u[k] - c.u[k - 1];
+        const double l = std::sqrt(ex * ex + nx * nx + ux * ux);
+        if (l <= 0.0)
+            continue; // standing still: no first-order sensitivity (the Monte Carlo sees more)
+        g.e[k] += w * ex / l;
+        g.n[k] += w * nx / l;
+        g.u[k] += w * ux / l;
+        g.e[k - 1] -= w * ex / l;
+        g.n[k - 1] -= w * nx / l;
+        g.u[k - 1] -= w * ux / l;
+    }
+}
+
 MfddStep mfdd(const Channels &c, std::size_t a, std::size_t last, const PathLength &path,
               double vA0Mps)
 {
@@ -151,9 +214,23 @@ MfddStep mfdd(const Channels &c, std::size_t a, std::size_t last, const PathLeng
         m.vEMps = c.v[std::size_t(e)];
         m.sBM = path.to(std::size_t(b));
         m.sEM = path.to(std::size_t(e));
-        m.mfddMps2 = mfddFormula(m.vBMps, m.vEMps, m.sBM, m.sEM); // formula (6)
+        m.mfddMps2 = mfddWithPartials(m.vBMps, m.vEMps, m.sBM, m.sEM); // formula (6)
     }
     return m;
+}
+
+void mfddGradient(const Channels &c, const MfddStep &m, std::size_t a, double tA0,
+                  SampleGradient &g)
+{
+    if (m.b < 0 || !std::isfinite(m.mfddMps2))
+        return;
+    // Formula (6) through v_b, v_e and through S_b, S_e (formula (5) to b and e).
+    MfddPartials d;
+    mfddWithPartials(m.vBMps, m.vEMps, m.sBM, m.sEM, &d);
+    g.v[std::size_t(m.b)] += d.vB;
+    g.v[std::size_t(m.e)] += d.vE;
+    pathLengthGradient(c, a, tA0, std::size_t(m.e), d.sE, g);
+    pathLengthGradient(c, a, tA0, std::size_t(m.b), d.sB, g);
 }
 
 CoordinationStep coordinationTime(const Channels &c, std::size_t a, std::size_t last, double tA0,
@@ -305,6 +382,46 @@ OffsetStep offsets(const Channels &c, const Baseline &line, std::size_t a, std::
     }
     o.lateralDeviationM = dev;
     return o;
+}
+
+void offsetGradient(const Channels &c, const Baseline &line, const PedalWindow &win,
+                    const std::vector<std::pair<std::size_t, double>> &point, double weight,
+                    SampleGradient &g)
+{
+    const double w = weight;
+    const double pe = -line.dirNorth, pn = line.dirEast; // dir-perp: + left of travel
+    double px = 0.0, py = 0.0;
+    for (auto [k, wk] : point) {
+        g.e[k] += w * wk * pe;
+        g.n[k] += w * wk * pn;
+        px += wk * c.e[k];
+        py += wk * c.n[k];
+    }
+    const std::size_t w0 = win.w0, a = win.a;
+    const double n = double(a - w0);
+    double ss = 0.0, cc = 0.0;
+    for (std::size_t k = w0; k < a; ++k) {
+        const double s = line.dirEast * (c.e[k] - line.eastM) + line.dirNorth * (c.n[k] - line.northM);
+        const double x = pe * (c.e[k] - line.eastM) + pn * (c.n[k] - line.northM);
+        ss += s * s;
+        cc += x * x;
+    }
+    const double along = line.dirEast * (px - line.eastM) + line.dirNorth * (py - line.northM);
+    const double den = ss - cc;
+    for (std::size_t k = w0; k < a; ++k) {
+        // The centroid moves the line sideways; the direction turns it by
+        // dtheta = sum (s_k perp + c_k dir) . dp_k / (sum s^2 - sum c^2), and the point's offset
+        // changes by -along(point) dtheta.
+        g.e[k] -= w * pe / n;
+        g.n[k] -= w * pn / n;
+        if (den > 0.0) {
+            const double s = line.dirEast * (c.e[k] - line.eastM) + line.dirNorth * (c.n[k] - line.northM);
+            const double x = pe * (c.e[k] - line.eastM) + pn * (c.n[k] - line.northM);
+            const double te = s * pe + x * line.dirEast, tn = s * pn + x * line.dirNorth;
+            g.e[k] -= w * along * te / den;
+            g.n[k] -= w * along * tn / den;
+        }
+    }
 }
 
 SlopeStep roadSlope(const Channels &c, RunSpan span, std::size_t a, std::size_t last)

@@ -31,6 +31,21 @@ struct RunSpan {
     std::size_t end = 0;
 };
 
+/// The derivative of one figure with respect to every processed sample the formulas read, per
+/// channel of Channels, over its indices: what the GUM's law of propagation carries back to the
+/// recorded samples (docs/uncertainty.md U4). A step below that the uncertainty differentiates
+/// has its derivative beside it (`...Gradient`), adding `weight` times the derivative of its
+/// value to a SampleGradient: a change to a formula changes both in one place.
+struct SampleGradient {
+    std::vector<double> e, n, u, v, fv, psi, rawV, rawPsi;
+    explicit SampleGradient(std::size_t m = 0)
+        : e(m), n(m), u(m), v(m), fv(m), psi(m), rawV(m), rawPsi(m) // zeros
+    {
+    }
+    /// this += w o.
+    void add(const SampleGradient &o, double w);
+};
+
 /// 7.1 (epoch a) and 6.3.4 (the steady window before the pedal).
 struct PedalWindow {
     std::size_t a = 0;        ///< first epoch with t >= t_a0 (R1)
@@ -65,6 +80,10 @@ struct PathLength {
 };
 void pathLength(const Channels &c, std::size_t a, std::size_t last, const InitialState &s,
                 PathLength &out);
+/// The derivative of formula (5)'s path length from the pedal point (t_a0, between a-1 and a) to
+/// epoch `to` (>= a-1), times `weight`, added to g.
+void pathLengthGradient(const Channels &c, std::size_t a, double tA0, std::size_t to,
+                        double weight, SampleGradient &g);
 
 /// 7.3, formula (6): b and e are the last epochs before the speed first falls below 0.8 v_a0 and
 /// 0.1 v_a0 (R4).
@@ -75,6 +94,10 @@ struct MfddStep {
 };
 MfddStep mfdd(const Channels &c, std::size_t a, std::size_t last, const PathLength &path,
               double vA0Mps);
+/// The derivative of formula (6)'s MFDD of step m (b and e held: they are step functions of the
+/// samples) added to g; nothing when m has no MFDD.
+void mfddGradient(const Channels &c, const MfddStep &m, std::size_t a, double tA0,
+                  SampleGradient &g);
 
 /// 7.4: t_r from t_a0 to the first time the filtered deceleration reaches 75 % of the prescribed
 /// MFDD, or of the measured one (R5).
@@ -118,6 +141,12 @@ struct OffsetStep {
 };
 OffsetStep offsets(const Channels &c, const Baseline &line, std::size_t a, std::size_t e0,
                    const InitialState &s);
+/// The derivative of the signed offset (Baseline::offset) of the point sum_k w_k p_k (`point`:
+/// epochs and weights) from the baseline of window w, through the point and through the total
+/// least-squares line (7.7.1), times `weight`, added to g.
+void offsetGradient(const Channels &c, const Baseline &line, const PedalWindow &w,
+                    const std::vector<std::pair<std::size_t, double>> &point, double weight,
+                    SampleGradient &g);
 
 /// 5.2.2: steepest longitudinal grade over any 50 m of the track of the run (docs R10).
 struct SlopeStep {
@@ -176,6 +205,9 @@ RunFigures evaluateFigures(const Channels &c, RunSpan span, double tA0,
 /// Least-squares line through (t, y)[from, to) evaluated at tq.
 double lineAt(std::span<const double> t, std::span<const double> y, std::size_t from,
               std::size_t to, double tq);
+/// lineAt's value as sum_k w_k y_k: scale w_k added to g[k] for k in [from, to).
+void lineAtWeights(std::span<const double> t, std::size_t from, std::size_t to, double tq,
+                   double scale, std::vector<double> &g);
 
 double wrap360(double deg);
 

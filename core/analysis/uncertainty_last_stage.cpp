@@ -6,6 +6,10 @@
 // quadrature of one smooth integral).
 #include "core/analysis/uncertainty_last_stage.h"
 
+#include "core/analysis/brake_analysis.h"
+#include "core/analysis/uncertainty_internal.h"
+#include "core/analysis/uncertainty_rng.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -288,5 +292,290 @@ DistributionStats lateralDeviationStats(const OffsetModel &m)
     out.u = std::sqrt(std::max(0.0, m2 - m1 * m1));
     return out;
 }
+
+
+// ---- The last stage of a run's GUM evaluation ----------------------------------------------
+
+namespace uncertainty_internal {
+
+namespace {
+
+using namespace clause7;
+
+/// Samples of the last stage's inputs (yaw, X, Lat: the only quantities the non-linear final
+/// figures read, docs U8) from the linear model with the inputs' own distributions: one normal
+/// vector (the normal parts together, their marginal) plus every rectangular input that moves
+/// one of them. The linear figures keep their normal distribution. Only the rows the figures
+/// being sampled read are drawn (`rows`, D of the three); the others keep the estimate.
+struct StageDraws {
+    std::vector<double> yaw, x, lat; ///< empty where that row is not drawn
+};
+
+/// The linear model of the rows being sampled: the expectation (the estimate moved by the
+/// rectangular inputs' centres), the normal part's covariance and the rectangular inputs kept as
+/// such, as columns of their change at the half-width. One that carries less than a tenth of the
+/// variance of each row joins the normal part with its variance (as the linear figures' coverage
+/// keeps only the dominant rectangular one, U7): the shape of a small part does not show in the
+/// sum.
+template<int D>
+struct StageModel {
+    using Vec = Eigen::Matrix<double, D, 1>;
+    using Mat = Eigen::Matrix<double, D, D>;
+    Vec shifted;
+    Mat cov;
+    std::vector<Vec> rect;
+};
+
+template<int D>
+StageModel<D> stageModel(const QVector &q, const std::vector<Component> &comps,
+                         const std::array<int, D> &rows)
+{
+    using Vec = typename StageModel<D>::Vec;
+    StageModel<D> out;
+    typename StageModel<D>::Mat &cov = out.cov;
+    Vec &shifted = out.shifted;
+    cov.setZero();
+    Vec finite;
+    for (int a = 0; a < D; ++a) {
+        finite[a] = std::isfinite(q[rows[std::size_t(a)]]) ? 1.0 : 0.0;
+        shifted[a] = q[rows[std::size_t(a)]];
+    }
+    auto part = [&](const QVector &v) {
+        Vec r;
+        for (int a = 0; a < D; ++a)
+            r[a] = v[rows[std::size_t(a)]];
+        return Vec(finite.cwiseProduct(r));
+    };
+    for (const Component &c : comps)
+        if (!c.rect)
+            for (int a = 0; a < D; ++a)
+                for (int b = 0; b < D; ++b)
+                    cov(a, b) += c.cov(rows[std::size_t(a)], rows[std::size_t(b)]);
+    cov = finite.asDiagonal() * cov * finite.asDiagonal();
+    std::vector<Vec> columns;
+    Vec total = cov.diagonal();
+    for (const Component &c : comps)
+        if (c.rect) {
+            const Vec s = part(c.sens);
+            shifted += s * c.centre;
+            if (s.cwiseAbs().maxCoeff() * c.halfWidth > 0.0) {
+                columns.push_back(s * c.halfWidth);
+                total += columns.back().cwiseAbs2() / 3.0;
+            }
+        }
+    for (const Vec &col : columns) {
+        bool dominant = false;
+        for (int a = 0; a < D; ++a)
+            dominant = dominant || col[a] * col[a] / 3.0 >= 0.1 * total[a];
+        if (dominant)
+            out.rect.push_back(col);
+        else
+            cov += col * col.transpose() / 3.0;
+    }
+    return out;
+}
+
+template<int D>
+StageDraws stageSamples(const QVector &q, const std::vector<Component> &comps,
+                        const std::array<int, D> &rows, int count, std::uint64_t seed)
+{
+    using Vec = Eigen::Matrix<double, D, 1>;
+    using Mat = Eigen::Matrix<double, D, D>;
+    const StageModel<D> model = stageModel<D>(q, comps, rows);
+    const Vec &shifted = model.shifted;
+    const Mat &cov = model.cov;
+    const std::vector<Vec> &rect = model.rect;
+    // A square root of the (positive semi-definite) covariance by its eigen-decomposition.
+    const Eigen::SelfAdjointEigenSolver<Mat> eig(cov);
+    const Mat root = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    Rng rng(seed);
+    StageDraws out;
+    std::array<double *, D> dst;
+    for (int a = 0; a < D; ++a) {
+        std::vector<double> &v = rows[std::size_t(a)] == QYaw ? out.yaw
+            : rows[std::size_t(a)] == QX                       ? out.x
+                                                               : out.lat;
+        v.resize(static_cast<std::size_t>(count));
+        dst[std::size_t(a)] = v.data();
+    }
+    for (int k = 0; k < count; ++k) {
+        Vec z;
+        for (int a = 0; a < D; ++a)
+            z[a] = rng.normal();
+        Vec s = shifted + root * z;
+        for (const Vec &r : rect)
+            s.noalias() += r * (2.0 * rng.uniform() - 1.0);
+        for (int a = 0; a < D; ++a)
+            dst[std::size_t(a)][k] = s[a];
+    }
+    return out;
+}
+
+/// d and the lateral deviation (figures 6 and 7) of the last stage from the distributions of
+/// X and Lat in closed form (core/analysis/uncertainty_last_stage.h), where the stage's model
+/// keeps at most one rectangular input; false (nothing set) otherwise. Lat is not read where it
+/// is X (`latIsX`).
+bool offsetsInClosedForm(const QVector &q, const std::vector<Component> &comps, bool latIsX,
+                         const std::array<double, kUncertainFigureCount> &y, RunUncertainty &out)
+{
+    OffsetModel om;
+    if (latIsX) {
+        const StageModel<1> sm = stageModel<1>(q, comps, {QX});
+        if (sm.rect.size() > 1)
+            return false;
+        om.meanX = sm.shifted[0];
+        om.varX = sm.cov(0, 0);
+        om.rectX = sm.rect.empty() ? 0.0 : sm.rect[0][0];
+    } else {
+        const StageModel<2> sm = stageModel<2>(q, comps, {QX, QLat});
+        if (sm.rect.size() > 1)
+            return false;
+        om.meanX = sm.shifted[0];
+        om.meanLat = sm.shifted[1];
+        om.varX = sm.cov(0, 0);
+        om.covXLat = sm.cov(0, 1);
+        om.varLat = sm.cov(1, 1);
+        om.rectX = sm.rect.empty() ? 0.0 : sm.rect[0][0];
+        om.rectLat = sm.rect.empty() ? 0.0 : sm.rect[0][1];
+    }
+    auto set = [&](int fi, const DistributionStats &st) {
+        FigureUncertainty &fu = out.figures[std::size_t(fi)];
+        fu.u = st.u;
+        fu.low = st.low;
+        fu.high = st.high;
+        fu.U = std::max(y[std::size_t(fi)] - st.low, st.high - y[std::size_t(fi)]);
+        fu.monteCarlo = true; // the last stage's own interval, not the linear one (U8)
+    };
+    if (!std::isfinite(om.meanX) || (!latIsX && !std::isfinite(om.meanLat)))
+        return false;
+    const DistributionStats d = stopOffsetStats(om);
+    if (std::isfinite(y[6]))
+        set(6, d);
+    if (std::isfinite(y[7]))
+        set(7, latIsX ? d : lateralDeviationStats(om));
+    return true;
+}
+
+} // namespace
+
+bool lastStageNonLinear(const RunContext &r, const std::vector<Component> &comps)
+{
+    const QVector &q = r.q;
+    // The last stage by sampling the linear model with the inputs' own distributions where it
+    // is not linear: |X| near 0, the largest |offset| and formula (10)'s |yaw| near 0.
+    // Near zero: the distribution of the linear combination w . q reaches zero, i.e. its
+    // expectation lies within the rectangular inputs' summed half-widths plus four standard
+    // deviations of its normal part (beyond, the probability of a change of sign is below 3e-5
+    // and |.| or max(.) of it is linear). With no rectangular part this is 4 u.
+    auto reachesZero = [&](const QVector &w) {
+        double mean = w.dot(q), reach = 0.0, normalVar = 0.0;
+        if (!std::isfinite(mean))
+            return false;
+        for (const Component &cp : comps)
+            if (cp.rect) {
+                mean += w.dot(cp.sens) * cp.centre;
+                reach += std::abs(w.dot(cp.sens)) * cp.halfWidth;
+            } else {
+                normalVar += std::max(0.0, double(w.transpose() * cp.cov * w));
+            }
+        return std::abs(mean) < reach + 4.0 * std::sqrt(normalVar);
+    };
+    auto nearZero = [&](Q i) { return std::isfinite(q[i]) && reachesZero(unitQuantity(i)); };
+    // The lateral deviation max(|Lat|, |X|) is not linear either where |Lat| - |X| may change
+    // sign (Lat at an epoch before the stop, hardly farther out than X).
+    QVector latOverX = QVector::Zero();
+    if (std::isfinite(q[QLat]) && std::isfinite(q[QX]) && q[QLat] != q[QX]) {
+        latOverX[QLat] = q[QLat] >= 0 ? 1.0 : -1.0;
+        latOverX[QX] = q[QX] >= 0 ? -1.0 : 1.0;
+    }
+    const bool laneInputs = std::isfinite(r.fg.vehicleWidthM) && std::isfinite(r.fg.vehicleLengthM);
+    return nearZero(QX) || nearZero(QLat) || (laneInputs && nearZero(QYaw))
+        || (latOverX.any() && reachesZero(latOverX));
+}
+
+namespace {
+
+/// Where Lat is X in value and in every input's effect (the largest offset is the stop's own,
+/// and no secant moved it elsewhere): the lateral deviation is |X| itself and Lat is not drawn.
+bool latIsXEverywhere(const QVector &q, const std::vector<Component> &comps)
+{
+    bool latIsX = q[QLat] == q[QX];
+    for (const Component &cp : comps) {
+        if (!latIsX)
+            break;
+        if (cp.rect)
+            latIsX = cp.sens[QLat] == cp.sens[QX];
+        else
+            latIsX = cp.cov(QLat, QLat) == cp.cov(QX, QX) && cp.cov(QLat, QX) == cp.cov(QX, QX)
+                && cp.cov(QLat, QYaw) == cp.cov(QX, QYaw);
+    }
+    return latIsX;
+}
+
+/// The last stage sampled: |X|, max(|Lat|, |X|) and formula (10) of the sampled yaw, X and Lat
+/// (the yaw only for formula (10)). The budgets stay the linear ones (the same inputs).
+void sampledLastStage(const RunContext &r, const std::vector<Component> &comps, bool latIsX,
+                      bool lane, const std::array<double, kUncertainFigureCount> &y,
+                      RunUncertainty &out, double &pLane)
+{
+    const QVector &q = r.q;
+    const RunFigures &fg = r.fg;
+    const std::uint64_t seed = mixSeed(r.opt.seed, quint64(r.runIndex), 0x5747, 0);
+    StageDraws ss = lane
+        ? (latIsX ? stageSamples<2>(q, comps, {QYaw, QX}, kStageSamples, seed)
+                  : stageSamples<3>(q, comps, {QYaw, QX, QLat}, kStageSamples, seed))
+        : (latIsX ? stageSamples<1>(q, comps, {QX}, kStageSamples, seed)
+                  : stageSamples<2>(q, comps, {QX, QLat}, kStageSamples, seed));
+    std::vector<double> d = std::move(ss.x);
+    for (double &x : d)
+        x = std::abs(x);
+    if (!latIsX) {
+        std::vector<double> lat = std::move(ss.lat);
+        for (std::size_t k = 0; k < lat.size(); ++k)
+            lat[k] = std::max(std::abs(lat[k]), d[k]);
+        fromSamples(out.figures[7], std::move(lat), y[7]);
+    }
+    if (lane) {
+        std::vector<double> dd = std::move(ss.yaw);
+        std::size_t in = 0;
+        for (std::size_t k = 0; k < dd.size(); ++k) {
+            dd[k] = laneDepartureFormula(d[k], dd[k], fg.vehicleWidthM, fg.vehicleLengthM,
+                                         fg.laneWidthM);
+            in += dd[k] <= 0.0;
+        }
+        pLane = double(in) / double(dd.size());
+        fromSamples(out.figures[8], std::move(dd), y[8]);
+    }
+    fromSamples(out.figures[6], std::move(d), y[6]);
+    if (latIsX && std::isfinite(y[7])) {
+        // The budget stays the linear one of the lateral deviation (the same inputs).
+        FigureUncertainty &fl = out.figures[7];
+        const FigureUncertainty &fd = out.figures[6];
+        fl.u = fd.u;
+        fl.U = fd.U;
+        fl.low = fd.low;
+        fl.high = fd.high;
+        fl.monteCarlo = fd.monteCarlo;
+    }
+}
+
+} // namespace
+
+void evaluateLastStage(const RunContext &r, const std::vector<Component> &comps,
+                       const std::array<double, kUncertainFigureCount> &y, RunUncertainty &out,
+                       double &pLane)
+{
+    const bool lane = std::isfinite(y[8]);
+    const bool latIsX = latIsXEverywhere(r.q, comps);
+    // Without lane inputs and with at most one rectangular input kept as such (the position MPE
+    // across, as a rule), d and the lateral deviation from their distributions in closed form
+    // instead of samples. Otherwise (and always with the lane inputs: formula (10) reads the
+    // yaw) by sampling the same model. Model 3: records and sessions of models 1 and 2 evaluate
+    // again to the sampled figures they were issued with.
+    if (lane || r.opt.model < 3 || !offsetsInClosedForm(r.q, comps, latIsX, y, out))
+        sampledLastStage(r, comps, latIsX, lane, y, out, pLane);
+}
+
+} // namespace uncertainty_internal
 
 } // namespace brakelab::core
