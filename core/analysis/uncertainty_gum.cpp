@@ -163,37 +163,17 @@ Support supportOf(const std::vector<double> &v)
     return nonZeroSpan(v, 0, v.size());
 }
 
-std::array<RawGradient, kQ> toRaw(std::array<SampleGradient, kQ> &&gs, const Channels &c,
-                                  const TestConditions &cond, double nominalDtS)
-{
-    const std::size_t m = c.size();
-    std::array<RawGradient, kQ> rs;
-    for (int q = 0; q < kQ; ++q) {
-        SampleGradient &g = gs[std::size_t(q)];
-        RawGradient &r = rs[std::size_t(q)];
-        r.e = std::move(g.e);
-        r.n = std::move(g.n);
-        r.u = std::move(g.u);
-        r.v = std::move(g.v);
-        r.psi = std::move(g.psi);
-        if (c.leverArmApplied) {
-            const double x = cond.antennaForwardM, y = cond.antennaLeftM;
-            for (std::size_t k = 0; k < m; ++k) {
-                if (!std::isfinite(c.psi[k]) || (r.e[k] == 0.0 && r.n[k] == 0.0))
-                    continue;
-                const double p = c.psi[k] * kDeg, s = std::sin(p), co = std::cos(p);
-                r.psi[k] += (r.e[k] * (-x * co - y * s) + r.n[k] * (x * s - y * co)) * kDeg;
-            }
-        }
-    }
-    const ZeroPhaseFilter filter(1.0 / nominalDtS);
-    const ZeroPhaseFilter vertical(1.0 / nominalDtS, 1.0);
-    const bool iso = cond.filter == FilterMode::Iso15037;
-    std::array<std::vector<double>, kQ> fv;
-    for (int q = 0; q < kQ; ++q)
-        fv[std::size_t(q)] = std::move(gs[std::size_t(q)].fv);
-    // The channels a filter runs over: 0 fv, 1 e, 2 n, 3 u, 4 psi.
-    auto channel = [&](int ch, int q) -> std::vector<double> & {
+/// The transpose of the processing's filters on the gradients of every quantity (docs U4), per
+/// channel a filter runs over: 0 fv, 1 e, 2 n, 3 u, 4 psi.
+struct FilterTranspose {
+    std::array<RawGradient, kQ> &rs;
+    std::array<std::vector<double>, kQ> &fv;
+    double nominalDtS;
+    std::vector<double> buf;
+    std::vector<std::pair<int, int>> cols;
+
+    std::vector<double> &channel(int ch, int q)
+    {
         RawGradient &r = rs[std::size_t(q)];
         switch (ch) {
         case 0: return fv[std::size_t(q)];
@@ -202,13 +182,13 @@ std::array<RawGradient, kQ> toRaw(std::array<SampleGradient, kQ> &&gs, const Cha
         case 3: return r.u;
         default: return r.psi;
         }
-    };
-    // The transpose of one filter over [lo, hi) for every channel and quantity whose gradient is
-    // not zero there, as columns of one pass.
-    std::vector<double> buf;
-    std::vector<std::pair<int, int>> cols;
-    auto transpose = [&](const ZeroPhaseFilter &f, std::size_t lo, std::size_t hi,
-                         std::initializer_list<int> channels) {
+    }
+
+    /// The transpose of filter f over [lo, hi) for every channel and quantity whose gradient is
+    /// not zero there, as columns of one pass.
+    void apply(const ZeroPhaseFilter &f, std::size_t lo, std::size_t hi,
+               std::initializer_list<int> channels)
+    {
         cols.clear();
         std::size_t first = hi, last = lo;
         for (int ch : channels)
@@ -255,33 +235,81 @@ std::array<RawGradient, kQ> toRaw(std::array<SampleGradient, kQ> &&gs, const Cha
             for (std::size_t k = 0; k < n; ++k)
                 v[lo + k] = buf[k * nc + j];
         }
-    };
-    std::size_t b0 = 0;
-    while (b0 < m) {
-        std::size_t b1 = b0;
-        while (b1 < m && c.block[b1] == c.block[b0])
-            ++b1;
-        if (iso) {
-            // The horizontal position and the speed from it share the filter: one pass.
-            transpose(filter, b0, b1, {0, 1, 2});
-            transpose(vertical, b0, b1, {3});
-            // The heading is filtered per finite stretch.
-            std::size_t i = b0;
-            while (i < b1) {
-                while (i < b1 && !std::isfinite(c.rawPsi[i]))
-                    ++i;
-                std::size_t j = i;
-                while (j < b1 && std::isfinite(c.rawPsi[j]))
-                    ++j;
-                if (j > i)
-                    transpose(filter, i, j, {4});
-                i = j;
-            }
-        } else {
-            transpose(filter, b0, b1, {0});
-        }
-        b0 = b1;
     }
+
+    /// Every filter of the processing, per gap-free block (docs/processing.md): with ISO
+    /// processing the horizontal position and the speed from it, the height, the heading per
+    /// finite stretch; otherwise the speed's only.
+    void applyProcessing(const Channels &c, FilterMode mode)
+    {
+        const std::size_t m = c.size();
+        const ZeroPhaseFilter filter(1.0 / nominalDtS);
+        const ZeroPhaseFilter vertical(1.0 / nominalDtS, 1.0);
+        const bool iso = mode == FilterMode::Iso15037;
+        std::size_t b0 = 0;
+        while (b0 < m) {
+            std::size_t b1 = b0;
+            while (b1 < m && c.block[b1] == c.block[b0])
+                ++b1;
+            if (iso) {
+                // The horizontal position and the speed from it share the filter: one pass.
+                apply(filter, b0, b1, {0, 1, 2});
+                apply(vertical, b0, b1, {3});
+                // The heading is filtered per finite stretch.
+                std::size_t i = b0;
+                while (i < b1) {
+                    while (i < b1 && !std::isfinite(c.rawPsi[i]))
+                        ++i;
+                    std::size_t j = i;
+                    while (j < b1 && std::isfinite(c.rawPsi[j]))
+                        ++j;
+                    if (j > i)
+                        apply(filter, i, j, {4});
+                    i = j;
+                }
+            } else {
+                apply(filter, b0, b1, {0});
+            }
+            b0 = b1;
+        }
+    }
+};
+
+/// The lever arm (6.2.3): the centre's position depends on the heading, so a position's
+/// sensitivity is also one to the heading.
+void addLeverArm(RawGradient &r, const Channels &c, const TestConditions &cond)
+{
+    const std::size_t m = c.size();
+    const double x = cond.antennaForwardM, y = cond.antennaLeftM;
+    for (std::size_t k = 0; k < m; ++k) {
+        if (!std::isfinite(c.psi[k]) || (r.e[k] == 0.0 && r.n[k] == 0.0))
+            continue;
+        const double p = c.psi[k] * kDeg, s = std::sin(p), co = std::cos(p);
+        r.psi[k] += (r.e[k] * (-x * co - y * s) + r.n[k] * (x * s - y * co)) * kDeg;
+    }
+}
+
+std::array<RawGradient, kQ> toRaw(std::array<SampleGradient, kQ> &&gs, const Channels &c,
+                                  const TestConditions &cond, double nominalDtS)
+{
+    const std::size_t m = c.size();
+    std::array<RawGradient, kQ> rs;
+    for (int q = 0; q < kQ; ++q) {
+        SampleGradient &g = gs[std::size_t(q)];
+        RawGradient &r = rs[std::size_t(q)];
+        r.e = std::move(g.e);
+        r.n = std::move(g.n);
+        r.u = std::move(g.u);
+        r.v = std::move(g.v);
+        r.psi = std::move(g.psi);
+        if (c.leverArmApplied)
+            addLeverArm(r, c, cond);
+    }
+    std::array<std::vector<double>, kQ> fv;
+    for (int q = 0; q < kQ; ++q)
+        fv[std::size_t(q)] = std::move(gs[std::size_t(q)].fv);
+    FilterTranspose{rs, fv, nominalDtS, {}, {}}.applyProcessing(c, cond.filter);
+    // The speed: the filtered one's and the recorded one's (the P3 fit); the heading's recorded.
     for (int q = 0; q < kQ; ++q) {
         RawGradient &r = rs[std::size_t(q)];
         const SampleGradient &g = gs[std::size_t(q)];
@@ -294,14 +322,6 @@ std::array<RawGradient, kQ> toRaw(std::array<SampleGradient, kQ> &&gs, const Cha
 }
 
 
-/// The white noise's and the random walk's Gram matrices of the raw gradients, per channel (e,
-/// n, u, v, psi): white[c](i, j) = sum_k g_i[k] g_j[k], and walk[c] (only where `drift[c]`,
-/// else zero) the covariances of the linear functionals sum_k a_k W(t_k) of a random walk W
-/// with unit variance growth per second. With A_k = sum_(i>=k) a_i, cov(sum a_i W_i,
-/// sum b_j W_j) = sum_k A_k B_k (t_k - t_(k-1)) for functionals blind to a constant (their
-/// constant part is the systematic offset of the type B input; a functional that is not has
-/// its mean over all samples removed): the Gram matrix of w_k = A_k sqrt(t_k - t_(k-1)). A
-/// dot product per pair over the overlap of their supports.
 /// sum_k a[k] b[k] over [lo, hi), in order.
 double dotRange(const double *a, const double *b, std::size_t lo, std::size_t hi)
 {
@@ -311,6 +331,14 @@ double dotRange(const double *a, const double *b, std::size_t lo, std::size_t hi
     return s;
 }
 
+/// The white noise's and the random walk's Gram matrices of the raw gradients, per channel (e,
+/// n, u, v, psi): white[c](i, j) = sum_k g_i[k] g_j[k], and walk[c] (only where `drift[c]`,
+/// else zero) the covariances of the linear functionals sum_k a_k W(t_k) of a random walk W
+/// with unit variance growth per second. With A_k = sum_(i>=k) a_i, cov(sum a_i W_i,
+/// sum b_j W_j) = sum_k A_k B_k (t_k - t_(k-1)) for functionals blind to a constant (their
+/// constant part is the systematic offset of the type B input; a functional that is not has
+/// its mean over all samples removed): the Gram matrix of w_k = A_k sqrt(t_k - t_(k-1)). A
+/// dot product per pair over the overlap of their supports.
 void gradientGrams(const std::array<RawGradient, kQ> &r, std::span<const double> t,
                    const bool drift[5], std::array<QMatrix, 5> &white,
                    std::array<QMatrix, 5> &walk)
