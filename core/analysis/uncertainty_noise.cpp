@@ -5,7 +5,6 @@
 #include "core/analysis/uncertainty_internal.h"
 
 #include "core/analysis/brake_analysis.h"
-#include "core/analysis/sample_stats.h"
 #include "core/parallel.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
-// The random number generator of the Monte Carlo method (JJF 1059.2-2012 / GUM-S1 C.3) and of the
+// The random number generator of the Monte Carlo method (JJF 1059.2-2012 / GUM-S1) and of the
 // GUM's sampled last stage (docs/uncertainty.md U7, U8): xoshiro256** (Blackman and Vigna) seeded
 // by splitmix64, uniform deviates from its 53 high bits and normal ones by the ziggurat.
 // Deterministic for a given seed.
