@@ -118,6 +118,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
     out.method = opt.method;
     if (opt.method == UncertaintyMethod::None)
         return out;
+    // The run on the whole log, and the receiver's noise (U3).
     RunContext r{raw, c, cond, opt, run.index, run.pedalTimeS, nominalDtS, {}, {}, {}, {}, {}};
     r.fg = clause7::evaluateFigures(c, {spanStart, spanEnd}, r.tA0, cond);
     if (!r.fg.window.inside || r.fg.window.count < 2)
@@ -125,6 +126,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
     out.noise = opt.budget.noiseFromData && opt.logNoise
         ? *opt.logNoise
         : estimateNoise(raw, c, r.fg, spanEnd, opt.budget);
+    // The channels around the run as the evaluation processed them, and the run's quantities.
     r.range = copyRange(c, r.fg, spanStart, spanEnd);
     copyFromLog(raw, c, r.range, r.base);
     r.fb = clause7::evaluateFigures(r.base.ch, r.base.span, r.tA0, cond);
@@ -132,6 +134,8 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         return out;
     r.q = quantities(r.fg, c);
 
+    // The linear model (U4-U6) and every figure's u, budget and interval from it; then the GUM's
+    // probabilities and last stage (U8, U9) or the Monte Carlo's intervals (U7).
     const LinearModel model = linearModel(r, out.noise);
     const LinearFigures lin = linearFigures(r, model.comps, out);
     const Limits limits = limitsOf(run);
