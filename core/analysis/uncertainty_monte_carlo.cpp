@@ -50,6 +50,23 @@ struct McContext {
     double tA0 = kNaN, tStop = kNaN;
 };
 
+/// One trial's systematic inputs, rectangular over the budget's bounds (U5), in this order.
+SystematicDraw drawSystematic(Rng &rng, const UncertaintyBudget &bu)
+{
+    SystematicDraw s;
+    s.pedalS = rng.uniform(bu.pedalDelayMinS, bu.pedalDelayMaxS);
+    s.timeS = rng.uniform(-bu.timeMpeS, bu.timeMpeS);
+    s.speedMps = rng.uniform(-bu.speedMpeMps, bu.speedMpeMps);
+    s.alongM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
+    s.crossM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
+    s.upM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
+    s.headingDeg = rng.uniform(-bu.headingMpeDeg, bu.headingMpeDeg);
+    return s;
+}
+
+/// `count` trials from the stream `seed`: the receiver noise (white and random walk) and the
+/// systematic inputs drawn onto the raw epochs, processed and evaluated as the run was, plus the
+/// processing's and the discretisation's rows.
 void runTrials(const McContext &ctx, std::uint64_t seed, int count,
                std::vector<Trial> &out)
 {
@@ -66,14 +83,7 @@ void runTrials(const McContext &ctx, std::uint64_t seed, int count,
     const double walkH = std::sqrt(nz.positionDriftM2PerS), walkU = std::sqrt(nz.upDriftM2PerS),
                  walkP = std::sqrt(nz.headingDriftDeg2PerS);
     for (int i = 0; i < count; ++i) {
-        SystematicDraw s;
-        s.pedalS = rng.uniform(bu.pedalDelayMinS, bu.pedalDelayMaxS);
-        s.timeS = rng.uniform(-bu.timeMpeS, bu.timeMpeS);
-        s.speedMps = rng.uniform(-bu.speedMpeMps, bu.speedMpeMps);
-        s.alongM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
-        s.crossM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
-        s.upM = rng.uniform(-bu.positionMpeM, bu.positionMpeM);
-        s.headingDeg = rng.uniform(-bu.headingMpeDeg, bu.headingMpeDeg);
+        const SystematicDraw s = drawSystematic(rng, bu);
         double we = 0, wn = 0, wu = 0, wp = 0;
         for (std::size_t k = 0; k < m; ++k) {
             const double sdt = k ? std::sqrt(b.t[k] - b.t[k - 1]) : 0.0;
@@ -184,7 +194,7 @@ void addBlockStats(const std::vector<Trial> &blockValues, BlockStats &blockStats
 /// GUM-S1 7.9.4: stable when twice the standard deviation of each block average is within the
 /// numerical tolerance delta = 1/2 10^l of u written with one significant digit (ndig = 1,
 /// 7.9.2: U is printed with one significant digit at the record's resolution, docs U7).
-bool stable(const std::vector<Trial> &all, const BlockStats &blockStats)
+bool blocksStable(const std::vector<Trial> &all, const BlockStats &blockStats)
 {
     bool stable = true;
     for (int fi = 0; fi < kUncertainFigureCount && stable; ++fi) {
@@ -254,6 +264,31 @@ struct BlockRunner {
     }
 };
 
+/// What every trial reads: the base copy, the estimate, the inputs' distributions.
+McContext trialContext(const RunContext &r, const LinearModel &model, const NoiseModel &noise,
+                       const McBase &mcBase)
+{
+    const RunFigures &fmc = mcBase.figures;
+    McContext ctx;
+    ctx.base = &mcBase.copy;
+    ctx.baseFigures = &fmc;
+    ctx.qBase = quantities(fmc, mcBase.copy.ch);
+    ctx.qEstimate = r.q;
+    ctx.estimate = &r.fg;
+    ctx.cond = &r.cond;
+    ctx.po = processOptions(r.cond, r.nominalDtS);
+    ctx.noise = noise;
+    ctx.budget = r.opt.budget;
+    ctx.processing = model.processing;
+    ctx.trProcessingShift = model.trProcessingShift;
+    ctx.trProcessingHalfWidth = model.trProcessingHalfWidth;
+    ctx.discretisation = model.discretisation;
+    ctx.tA0 = r.tA0;
+    const Channels &ch = mcBase.copy.ch;
+    ctx.tStop = fmc.stopped ? ch.t[fmc.e0] : ch.t[ch.size() - 1];
+    return ctx;
+}
+
 } // namespace
 
 void fromSamples(FigureUncertainty &fu, std::vector<double> &&v, double value)
@@ -275,26 +310,9 @@ void monteCarlo(const RunContext &r, const LinearModel &model, const NoiseModel 
     const UncertaintyOptions &opt = r.opt;
     McBase mcBase;
     prepareBase(r, processOptions(r.cond, r.nominalDtS), mcBase);
-    const RunFigures &fmc = mcBase.figures;
-    if (!fmc.window.inside)
+    if (!mcBase.figures.window.inside)
         return;
-    McContext ctx;
-    ctx.base = &mcBase.copy;
-    ctx.baseFigures = &fmc;
-    ctx.qBase = quantities(fmc, mcBase.copy.ch);
-    ctx.qEstimate = r.q;
-    ctx.estimate = &r.fg;
-    ctx.cond = &r.cond;
-    ctx.po = processOptions(r.cond, r.nominalDtS);
-    ctx.noise = noise;
-    ctx.budget = opt.budget;
-    ctx.processing = model.processing;
-    ctx.trProcessingShift = model.trProcessingShift;
-    ctx.trProcessingHalfWidth = model.trProcessingHalfWidth;
-    ctx.discretisation = model.discretisation;
-    ctx.tA0 = r.tA0;
-    const Channels &ch = mcBase.copy.ch;
-    ctx.tStop = fmc.stopped ? ch.t[fmc.e0] : ch.t[ch.size() - 1];
+    const McContext ctx = trialContext(r, model, noise, mcBase);
     // Blocks of kMcBlock trials until the figures are stable (GUM-S1 7.9), or the fixed number.
     std::vector<Trial> all;
     BlockStats blockStats(kUncertainFigureCount);
@@ -313,7 +331,7 @@ void monteCarlo(const RunContext &r, const LinearModel &model, const NoiseModel 
             break;
         if (block < 2)
             continue;
-        if (stable(all, blockStats))
+        if (blocksStable(all, blockStats))
             break;
         if (block >= kMcMaxBlocks) {
             out.converged = false;
