@@ -2,6 +2,7 @@
 #include "core/archive/archive.h"
 
 #include "core/archive/db.h"
+#include "core/archive/file_store.h"
 #include "core/archive/sql_dialect.h"
 #include "core/report/text_limits.h"
 
@@ -53,16 +54,6 @@ namespace {
         if (t.isValid())
             return t.toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
         return parseUtc(createdUtc).toLocalTime().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
-    }
-
-    bool isHex64(const QByteArray &s)
-    {
-        if (s.size() != 64)
-            return false;
-        for (char c : s)
-            if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
-                return false;
-        return true;
     }
 
     /// Binds `values` to a fragment: one value to every placeholder, or one per placeholder.
@@ -179,11 +170,12 @@ namespace {
 
 // ---- Opening ---------------------------------------------------------------------------------
 
-Archive::Archive(QString folder, Access access, std::unique_ptr<Db> db)
+Archive::Archive(QString folder, Access access, std::unique_ptr<Db> db,
+                 std::unique_ptr<FileStore> files)
     : m_folder(std::move(folder))
     , m_access(access)
     , m_db(std::move(db))
-    , m_store(m_folder + QStringLiteral("/store"))
+    , m_files(std::move(files))
 {
 }
 
@@ -197,6 +189,13 @@ QString Archive::databasePath() const
 bool Archive::isServer() const
 {
     return m_db->dialect().server;
+}
+
+const ContentStore &Archive::store() const
+{
+    static const ContentStore none { QString() };
+    const auto *folder = dynamic_cast<const FolderFileStore *>(m_files.get());
+    return folder ? folder->contentStore() : none;
 }
 
 QString systemLogin()
@@ -226,7 +225,9 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &locat
         postgresDialect());
     if (!db)
         return db.error();
-    std::unique_ptr<Archive> a(new Archive(address->toString(), access, std::move(*db)));
+    auto files = std::make_unique<TableFileStore>(**db, address->toString());
+    std::unique_ptr<Archive> a(
+        new Archive(address->toString(), access, std::move(*db), std::move(files)));
     ArchiveResult<QVariant> login = a->m_db->value(Stmt::SessionUser);
     if (!login)
         return login.error();
@@ -234,7 +235,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &locat
     if (auto e = a->prepareSchema(init))
         return *e;
     if (init)
-        for (const QString &sql : postgresDialect().serverRoles)
+        for (const QString &sql : a->m_db->dialect().serverRoles)
             if (auto e = a->m_db->execText(sql))
                 return *e;
     return a;
@@ -258,22 +259,21 @@ QStringList Archive::serverRoles()
 
 std::optional<ArchiveError> Archive::grant(const QString &login, const QString &role)
 {
-    if (!isServer())
+    // A backend without roles (a folder archive: whoever may write the folder saves).
+    if (m_db->dialect().text(Stmt::GrantRole).isEmpty())
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNoRolesInFolder);
     if (!serverRoles().contains(role))
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveUnknownRole, { role });
-    ArchiveResult<std::vector<Row>> exists = m_db->rows(
-        QStringLiteral("SELECT rolcanlogin FROM pg_roles WHERE rolname = CAST(? AS name)"), { login });
+    ArchiveResult<std::vector<Row>> exists = m_db->rows(Stmt::LoginKnown, { login });
     if (!exists)
         return exists.error();
     if (exists->empty())
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoLogin, { m_folder, login });
-    // The names are quoted by the server (format %I); no text of the caller enters SQL.
+    // Into the role asked for, out of the other two; the server writes each statement.
     for (const QString &r : serverRoles()) {
-        const QString sql = r == role ? QStringLiteral("SELECT format('GRANT %I TO %I', CAST(? AS text), CAST(? AS text))")
-                                      : QStringLiteral("SELECT format('REVOKE %I FROM %I', CAST(? AS text), CAST(? AS text))");
         ArchiveResult<std::vector<Row>> text
-            = m_db->rows(sql, { QStringLiteral("brakelab_") + r, login });
+            = m_db->rows(r == role ? Stmt::GrantRole : Stmt::RevokeRole,
+                         { QStringLiteral("brakelab_") + r, login });
         if (!text)
             return text.error();
         if (auto e = m_db->execText(text->front().front().toString()))
@@ -284,8 +284,8 @@ std::optional<ArchiveError> Archive::grant(const QString &login, const QString &
 
 ArchiveResult<QStringList> Archive::rolesOf(const QString &login)
 {
-    if (!isServer())
-        return QStringList {};
+    if (m_db->dialect().text(Stmt::LoginRoles).isEmpty())
+        return QStringList {}; // a backend without roles
     ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::LoginRoles, { login });
     if (!rows)
         return rows.error();
@@ -341,7 +341,9 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
         sqliteDialect());
     if (!db)
         return db.error();
-    std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db)));
+    std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db),
+                                           std::make_unique<FolderFileStore>(
+                                               folder + QStringLiteral("/store"))));
     a->m_login = systemLogin();
     if (a->m_login.isEmpty())
         a->m_login = QStringLiteral("unknown");
@@ -484,7 +486,7 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\')
             || f.name.contains(QChar(u'\0')))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNotFileName, { f.name });
-        if (!isHex64(f.sha256Hex))
+        if (!isSha256Hex(f.sha256Hex))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileNoSha, { f.name });
     }
     if (logs == 0)
@@ -492,47 +494,6 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
     if (test.analysis.size() != logs)
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveLogsResults,
             { QString::number(logs), QString::number(test.analysis.size()) });
-    return std::nullopt;
-}
-
-std::optional<ArchiveError> Archive::storeFilesOnServer(const NewTest &test)
-{
-    // In the save's transaction: the files and the test are committed together.
-    for (const NewFile &f : test.files) {
-        QByteArray bytes = f.bytes;
-        if (bytes.isEmpty() && !f.path.isEmpty()) {
-            QFile in(f.path);
-            if (!in.open(QIODevice::ReadOnly))
-                return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead,
-                    { QDir::toNativeSeparators(f.path), in.errorString() });
-            bytes = in.readAll();
-        }
-        if (bytes.size() != f.sizeBytes)
-            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                { f.name, QString::number(bytes.size()), QString::number(f.sizeBytes) });
-        if (sha256Hex(bytes) != f.sha256Hex)
-            return err(
-                ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileChanged, { f.name });
-        if (auto e = m_db->exec(Stmt::StorePut,
-                                { QString::fromLatin1(f.sha256Hex), f.sizeBytes, bytes }))
-            return e;
-    }
-    return std::nullopt;
-}
-
-std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
-{
-    for (const NewFile &f : test.files) {
-        if (!f.bytes.isEmpty() || f.path.isEmpty()) {
-            if (f.bytes.size() != f.sizeBytes)
-                return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                    { f.name, QString::number(f.bytes.size()), QString::number(f.sizeBytes) });
-            if (auto e = m_store.put(f.bytes, f.sha256Hex))
-                return e;
-        } else if (auto e = m_store.putFile(f.path, f.sha256Hex)) {
-            return e;
-        }
-    }
     return std::nullopt;
 }
 
@@ -839,11 +800,9 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         return *e;
     if (auto e = checkTexts(test.meta, reason, operatorName))
         return *e;
-    // The files first: a process killed after this and before the commit leaves files that no
-    // test references (harmless; the next save of the same bytes finds them there). On a server
-    // they go into the save's transaction.
-    if (!isServer())
-        if (auto e = storeFiles(test))
+    // The files first, or in the save's transaction, as the backend's store keeps them.
+    if (m_files->keepsFiles() == FileStore::When::BeforeTransaction)
+        if (auto e = m_files->keep(test))
             return *e;
 
     const QString created = nowUtc();
@@ -878,8 +837,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
                                           .arg(*dup),
                                       *dup };
         }
-        if (isServer())
-            if (auto e2 = storeFilesOnServer(test))
+        if (m_files->keepsFiles() == FileStore::When::InTransaction)
+            if (auto e2 = m_files->keep(test))
                 return e2;
         ArchiveResult<QVariant> next = m_db->value(Stmt::NextVersionId, {}, 1);
         if (!next)
@@ -1288,20 +1247,7 @@ ArchiveResult<std::vector<ArchivedVersion>> Archive::history(qint64 testId)
 
 ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
 {
-    if (!isServer())
-        return m_store.get(file.sha256Hex);
-    ArchiveResult<std::vector<Row>> rows
-        = m_db->rows(Stmt::StoreGet, { QString::fromLatin1(file.sha256Hex) });
-    if (!rows)
-        return rows.error();
-    if (rows->empty())
-        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveMissingFile,
-            { m_folder, file.name, QString::fromLatin1(file.sha256Hex) });
-    const QByteArray bytes = rows->front().front().toByteArray();
-    if (sha256Hex(bytes) != file.sha256Hex)
-        return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileMismatch,
-            { file.name, m_folder });
-    return bytes;
+    return m_files->bytes(file);
 }
 
 ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, const QString &folder) const

@@ -15,6 +15,10 @@
 // and verify over Qt Sql, the files in the database, the rights held by the server (docs/
 // archive.md, "The archive on the station's server").
 //
+// Each backend is its SQL (core/archive/sql_dialect.h) and the place of its files (core/archive/
+// file_store.h), both chosen when the archive opens; the archive itself writes no SQL and knows
+// no place of a file (docs/archive.md, "How to add a backend").
+//
 // An Archive object and its database connection belong to the thread that opened it; another
 // thread opens its own (the desktop application's workers do).
 
@@ -39,6 +43,7 @@ namespace brakelab::archive {
 QString systemLogin();
 
 class Db;
+class FileStore;
 using Row = QVariantList;
 
 class Archive
@@ -105,7 +110,9 @@ public:
     int schemaVersion() const { return m_schemaVersion; }
     /// What the database held when opened (an upgrade from an older BrakeLab shows here).
     int openedSchemaVersion() const { return m_openedSchemaVersion; }
-    const ContentStore &store() const { return m_store; }
+    /// A folder archive's content-addressed store (`store/` beside the database); an empty one
+    /// (holding nothing) on a server, whose files are in the database.
+    const ContentStore &store() const;
 
     /// Saves a new test: its files into the store, then one transaction with the version, its
     /// file list and its chain entry. The same logs with the same form and settings as a test
@@ -201,14 +208,16 @@ public:
     static QByteArray wholeContent(const QByteArray &stored, const QVariant &parts);
 
 private:
-    Archive(QString folder, Access access, std::unique_ptr<Db> db);
+    /// One run of uploadTo (archive_sync.cpp).
+    class Upload;
+
+    Archive(QString folder, Access access, std::unique_ptr<Db> db,
+            std::unique_ptr<FileStore> files);
     static ArchiveResult<std::unique_ptr<Archive>> openServer(const QString &address,
                                                               Access access,
                                                               const QString &password, bool init);
     std::optional<ArchiveError> prepareSchema(bool create);
     std::optional<ArchiveError> checkFiles(const NewTest &test);
-    std::optional<ArchiveError> storeFiles(const NewTest &test);
-    std::optional<ArchiveError> storeFilesOnServer(const NewTest &test);
     /// A refusal of the server, in words of the action refused.
     ArchiveError refused(const ArchiveError &e, const QString &action, const QString &role) const;
     ArchiveResult<SavedVersion> save(const NewTest &test, std::optional<qint64> replaces,
@@ -240,7 +249,7 @@ private:
     QString m_folder;
     Access m_access;
     std::unique_ptr<Db> m_db;
-    ContentStore m_store;
+    std::unique_ptr<FileStore> m_files; ///< the backend's files (uses m_db: declared after it)
     int m_schemaVersion = 0;
     int m_openedSchemaVersion = 0;
     QString m_login;

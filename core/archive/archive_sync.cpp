@@ -9,6 +9,7 @@
 #include "core/report/text_limits.h"
 
 #include "core/archive/db.h"
+#include "core/archive/file_store.h"
 #include "core/archive/sql_dialect.h"
 
 #include <QDateTime>
@@ -22,6 +23,8 @@ namespace brakelab::archive {
 namespace {
 
     constexpr int kPage = 200;
+    const QString kKindVersion = QStringLiteral("version");
+    const QString kKindVoid = QStringLiteral("void");
 
     using core::MessageCode;
 
@@ -39,279 +42,405 @@ namespace {
         return QStringLiteral("postgresql://%1:%2/%3").arg(a->host).arg(a->port).arg(a->database);
     }
 
-    /// Refusals of the server that concern one item (the others stop the sync).
+    /// Refusals of the server that concern one item: it is listed and the sync goes on. Any
+    /// other error, and a server out of reach, stops the sync.
     bool concernsTheItem(const ArchiveError &e)
     {
-        return e.code == ArchiveErrorCode::PermissionDenied || e.code == ArchiveErrorCode::Conflict
-            || e.code == ArchiveErrorCode::InvalidInput || e.code == ArchiveErrorCode::Io;
+        const bool itemCode = e.code == ArchiveErrorCode::PermissionDenied
+            || e.code == ArchiveErrorCode::Conflict || e.code == ArchiveErrorCode::InvalidInput
+            || e.code == ArchiveErrorCode::Io;
+        return itemCode && !e.detail.contains(QLatin1String("cannot reach"));
+    }
+
+    /// The first text of `columns` (position in `row`, name) that holds a NUL, as the error of a
+    /// save of it: PostgreSQL's text cannot hold one (and Qt's driver would cut the statement
+    /// there), so the server is not asked (docs/archive.md, "Limits"). An earlier BrakeLab may
+    /// have saved one in a folder archive.
+    std::optional<ArchiveError> nulIn(const Row &row,
+                                      std::initializer_list<std::pair<int, const char *>> columns)
+    {
+        for (const auto &[column, name] : columns) {
+            std::optional<core::Error> nul
+                = core::checkText(QLatin1String(name), row.at(column).toString(), 0);
+            if (nul)
+                return ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
+        }
+        return std::nullopt;
     }
 
 } // namespace
 
+/// One run of `archive sync`: the laptop's folder archive, the server, the marks of what went up
+/// to this server before, and the report so far.
+class Archive::Upload
+{
+public:
+    Upload(Archive &local, Archive &server, const std::function<void(const SyncStep &)> &step)
+        : m_local(local)
+        , m_server(server)
+        , m_step(step)
+        , m_key(serverKey(server.folder()))
+    {
+    }
+
+    /// The uuids marked here as uploaded to this server by an earlier run.
+    std::optional<ArchiveError> readMarks();
+    /// Every version, oldest first: a version's predecessor always goes up before it.
+    std::optional<ArchiveError> uploadVersions()
+    {
+        return eachUnsynced(Stmt::SyncVersionPage, &Upload::uploadVersion);
+    }
+    /// Every void mark, after the versions it voids.
+    std::optional<ArchiveError> uploadVoids()
+    {
+        return eachUnsynced(Stmt::SyncVoidPage, &Upload::uploadVoid);
+    }
+
+    SyncReport report;
+
+private:
+    using Item = std::optional<ArchiveError> (Upload::*)(const Row &, qint64, const QString &);
+
+    /// A version of the laptop on its way up: its row of Stmt::SyncVersionPage, its whole content
+    /// and its files with their bytes.
+    struct Version {
+        const Row &row;
+        qint64 localId = 0;
+        QString uuid;
+        QString testUuid;
+        int number = 0;
+        QString content;
+        QString sha;
+        QString previousUuid;
+        std::vector<Row> files; ///< Stmt::VersionFiles: position, role, name, sha256, size_bytes
+        std::vector<QByteArray> bytes;
+    };
+    /// Where an item is on the server after its transaction.
+    struct Placed {
+        qint64 serverId = 0;
+        bool uploaded = false; ///< false: it was there already
+    };
+
+    std::optional<ArchiveError> eachUnsynced(Stmt pageStatement, Item item);
+
+    std::optional<ArchiveError> uploadVersion(const Row &r, qint64 localId, const QString &uuid);
+    std::optional<ArchiveError> readVersion(Version &v) const;
+    std::optional<ArchiveError> placeVersion(const Version &v, Placed &placed);
+    std::optional<ArchiveError> insertVersion(const Version &v, qint64 id);
+    void refuseVersion(const Version &v, const ArchiveError &shown);
+    void refuseAfterEarlier(const Version &v);
+
+    std::optional<ArchiveError> uploadVoid(const Row &r, qint64 localId, const QString &uuid);
+    std::optional<ArchiveError> placeVoid(const Row &r, const QString &uuid, Placed &placed);
+    void refuseVoid(qint64 localId, const ArchiveError &shown);
+
+    std::optional<ArchiveError> copySignature(const QString &kind, const QVariant &localId,
+                                              const QVariant &serverId);
+    std::optional<ArchiveError> synced(const QString &kind, const QString &uuid, qint64 localId,
+                                       const Placed &placed, int &uploads);
+
+    Archive &m_local;
+    Archive &m_server;
+    const std::function<void(const SyncStep &)> &m_step;
+    const QString m_key;      ///< the server, as the marks name it
+    QSet<QString> m_marked;   ///< uuids marked as synced to this server before this run
+    QSet<QString> m_refusedTests; ///< tests one of whose versions was refused in this run
+};
+
 ArchiveResult<SyncReport> Archive::uploadTo(Archive &server,
                                             const std::function<void(const SyncStep &)> &step)
 {
+    // From a laptop's folder archive to the station's server, never the other way.
     if (isServer() || !server.isServer())
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveSyncDirection);
     if (m_access == Access::ReadOnly)
         return err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveSyncReadOnly,
             { QDir::toNativeSeparators(m_folder) });
-    const QString key = serverKey(server.folder());
-    SyncReport report;
-    QSet<QString> marked;
-    {
-        ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::SyncedMarks, { key });
-        if (!rows)
-            return rows.error();
-        for (const Row &r : *rows)
-            marked.insert(r.at(0).toString());
+    Upload upload(*this, server, step);
+    if (auto e = upload.readMarks())
+        return *e;
+    if (auto e = upload.uploadVersions())
+        return *e;
+    if (auto e = upload.uploadVoids())
+        return *e;
+    return upload.report;
+}
+
+// ---- The marks of what went up ---------------------------------------------------------------
+
+std::optional<ArchiveError> Archive::Upload::readMarks()
+{
+    ArchiveResult<std::vector<Row>> rows = m_local.m_db->rows(Stmt::SyncedMarks, { m_key });
+    if (!rows)
+        return rows.error();
+    for (const Row &r : *rows)
+        m_marked.insert(r.at(0).toString());
+    return std::nullopt;
+}
+
+/// Every row of a sync page statement in the order of its local id, but those marked as synced
+/// before: `item(row, localId, uuid)` returns the error that stops the sync.
+std::optional<ArchiveError> Archive::Upload::eachUnsynced(Stmt pageStatement, Item item)
+{
+    for (qint64 after = 0;;) {
+        ArchiveResult<std::vector<Row>> page = m_local.m_db->rows(pageStatement, { after, kPage });
+        if (!page)
+            return page.error();
+        if (page->empty())
+            return std::nullopt;
+        for (const Row &r : *page) {
+            const qint64 localId = r.at(0).toLongLong();
+            after = localId;
+            const QString uuid = r.at(1).toString();
+            if (m_marked.contains(uuid)) {
+                ++report.alreadyMarked;
+                continue;
+            }
+            if (auto e = (this->*item)(r, localId, uuid))
+                return e;
+        }
     }
-    auto mark = [&](const QString &uuid, const QString &kind, qint64 serverId) {
-        return m_db->write([&]() -> std::optional<ArchiveError> {
-            return m_db->exec(Stmt::InsertSynced, { uuid, kind, key, serverId, nowUtc() });
-        });
-    };
-    // The laptop's seal goes with what it signs (the content is unchanged, so it stays valid).
-    auto copySignature = [&](const QString &kind, const QVariant &localId,
-                             const QVariant &serverId) -> std::optional<ArchiveError> {
-        ArchiveResult<std::vector<Row>> sig = m_db->rows(Stmt::SignatureOf, { kind, localId });
-        if (!sig)
-            return sig.error();
-        if (sig->empty())
-            return std::nullopt;
-        return server.m_db->exec(Stmt::InsertSignature, { kind, serverId, sig->front().at(0),
-                                                          sig->front().at(1), sig->front().at(2) });
-    };
-    // A test whose version was refused: its later versions are not sent either.
-    QSet<QString> refusedTests;
+}
 
-    // Every row of a sync page statement in the order of its local id, but those marked as synced
-    // before: item(row, localId, uuid) returns the error that stops the sync.
-    auto eachUnsynced = [&](Stmt pageStatement, const auto &item) -> std::optional<ArchiveError> {
-        for (qint64 after = 0;;) {
-            ArchiveResult<std::vector<Row>> page = m_db->rows(pageStatement, { after, kPage });
-            if (!page)
-                return page.error();
-            if (page->empty())
-                return std::nullopt;
-            for (const Row &r : *page) {
-                const qint64 localId = r.at(0).toLongLong();
-                after = localId;
-                const QString uuid = r.at(1).toString();
-                if (marked.contains(uuid)) {
-                    ++report.alreadyMarked;
-                    continue;
-                }
-                if (auto e = item(r, localId, uuid))
-                    return e;
-            }
-        }
-    };
-    // An item the server now holds (uploaded, or found there): marked as synced, counted, shown.
-    auto synced = [&](const QString &kind, const QString &uuid, qint64 localId, qint64 serverId,
-                      bool uploaded, int &uploads) -> std::optional<ArchiveError> {
-        if (auto e = mark(uuid, kind, serverId))
-            return e;
-        uploaded ? ++uploads : ++report.alreadyThere;
-        if (step)
-            step({ kind, localId, serverId, uploaded });
+/// An item the server now holds (uploaded, or found there): marked here as synced, counted and
+/// shown to `step`.
+std::optional<ArchiveError> Archive::Upload::synced(const QString &kind, const QString &uuid,
+                                                    qint64 localId, const Placed &placed,
+                                                    int &uploads)
+{
+    Db &db = *m_local.m_db;
+    if (auto e = db.write([&]() -> std::optional<ArchiveError> {
+            return db.exec(Stmt::InsertSynced, { uuid, kind, m_key, placed.serverId, nowUtc() });
+        }))
+        return e;
+    placed.uploaded ? ++uploads : ++report.alreadyThere;
+    if (m_step)
+        m_step({ kind, localId, placed.serverId, placed.uploaded });
+    return std::nullopt;
+}
+
+/// The laptop's seal goes with what it signs (the content is unchanged, so it stays valid).
+std::optional<ArchiveError> Archive::Upload::copySignature(const QString &kind,
+                                                           const QVariant &localId,
+                                                           const QVariant &serverId)
+{
+    ArchiveResult<std::vector<Row>> sig = m_local.m_db->rows(Stmt::SignatureOf, { kind, localId });
+    if (!sig)
+        return sig.error();
+    if (sig->empty())
         return std::nullopt;
-    };
+    return m_server.m_db->exec(Stmt::InsertSignature, { kind, serverId, sig->front().at(0),
+                                                        sig->front().at(1), sig->front().at(2) });
+}
 
-    // A version the server did not take: listed, and the test's later versions are not sent.
-    auto refuse = [&](qint64 localId, int version, const QString &testUuid,
-                      const ArchiveError &shown) {
-        report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
-                              .arg(localId)
-                              .arg(version)
-                              .arg(shown.detail);
-        report.refusals.push_back({ localId, version, false, shown });
-        refusedTests.insert(testUuid);
-    };
+// ---- Versions --------------------------------------------------------------------------------
 
-    // ---- Versions, oldest first (a version's predecessor always goes up before it) ----------
-    const auto uploadVersion = [&](const Row &r, qint64 localId,
-                                   const QString &uuid) -> std::optional<ArchiveError> {
-        const QString testUuid = r.at(2).toString();
-        const int version = r.at(3).toInt();
-        if (refusedTests.contains(testUuid)) {
-            report.refused << QStringLiteral("test %1 (version %2) was not uploaded: an earlier "
-                                             "version of it was not")
-                                  .arg(localId)
-                                  .arg(version);
-            report.refusals.push_back({ localId, version, true, {} });
-            return std::nullopt;
-        }
-        // A NUL in a row an earlier BrakeLab saved: PostgreSQL's text cannot hold it (and Qt's
-        // driver would cut the statement there), so the server is not asked (docs/archive.md,
-        // "Limits").
-        static const char *const kColumns[] = { "plate", "vin", "make_model", "operator",
-                                                "test_site", "station" };
-        for (int c = 6; c <= 11; ++c) {
-            std::optional<core::Error> nul = core::checkText(
-                QLatin1String(kColumns[c - 6]), r.at(c).toString(), 0);
-            if (!nul)
-                continue;
-            const ArchiveError shown
-                = ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
-            refuse(localId, version, testUuid, shown);
-            return std::nullopt;
-        }
-        const QString content
-            = QString::fromUtf8(wholeContent(r.at(14).toString().toUtf8(), r.value(16)));
-        const QString sha = r.at(15).toString();
-        const QJsonObject json = QJsonDocument::fromJson(content.toUtf8()).object();
-        const QString previousUuid = json.value(QLatin1String("previous")).toObject()
-                                         .value(QLatin1String("uuid")).toString();
-        ArchiveResult<std::vector<Row>> files = m_db->rows(Stmt::VersionFiles, { localId });
-        if (!files)
-            return files.error();
-        std::vector<QByteArray> bytes;
-        for (const Row &f : *files) {
-            ArchiveResult<QByteArray> b = m_store.get(f.at(3).toString().toLatin1());
-            if (!b)
-                return b.error();
-            bytes.push_back(std::move(*b));
-        }
-        qint64 serverId = 0;
-        bool uploaded = false;
-        auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
-            uploaded = false;
-            ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VersionByUuid, { uuid });
-            if (!there)
-                return there.error();
-            if (!there->empty()) {
-                serverId = there->front().at(0).toLongLong();
-                if (there->front().at(2).toString() != sha)
-                    return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveServerOtherContent,
-                        { QString::number(serverId) });
-                return std::nullopt;
-            }
-            for (std::size_t i = 0; i < files->size(); ++i) {
-                const Row &f = (*files)[i];
-                if (auto e2 = server.m_db->exec(Stmt::StorePut,
-                                                { f.at(3).toString(), f.at(4).toLongLong(), bytes[i] }))
-                    return e2;
-            }
-            ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVersionId, {}, 1);
-            if (!next)
-                return next.error();
-            const qint64 id = next->toLongLong();
-            qint64 testId = id;
-            QVariant previousId(QMetaType::fromType<qint64>());
-            if (version > 1) {
-                ArchiveResult<std::vector<Row>> first = server.m_db->rows(Stmt::VersionByUuid, { testUuid });
-                ArchiveResult<std::vector<Row>> prev = server.m_db->rows(Stmt::VersionByUuid, { previousUuid });
-                if (!first)
-                    return first.error();
-                if (!prev)
-                    return prev.error();
-                if (first->empty() || prev->empty())
-                    return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoPrevious);
-                testId = first->front().at(1).toLongLong();
-                previousId = prev->front().at(0).toLongLong();
-            }
-            QVariantList values { id, uuid, testId, testUuid, version, previousId };
-            for (int c = 4; c <= 13; ++c)
-                values << r.at(c);
-            values << content << sha;
-            if (auto e2 = server.insertVersion(values))
-                return e2;
-            for (const Row &f : *files)
-                if (auto e2 = server.m_db->exec(Stmt::InsertVersionFile,
-                                                { id, f.at(0), f.at(1), f.at(2), f.at(3), f.at(4) }))
-                    return e2;
-            if (auto e2 = server.appendChain(QStringLiteral("version"), id, sha.toLatin1()))
-                return e2;
-            if (auto e2 = copySignature(QStringLiteral("version"), localId, id))
-                return e2;
-            serverId = id;
-            uploaded = true;
-            return std::nullopt;
-        });
-        if (e) {
-            const ArchiveError shown = version > 1
-                ? server.refused(*e, QStringLiteral("upload amended tests"), QStringLiteral("brakelab_supervisor"))
-                : server.refused(*e, QStringLiteral("save tests"),
-                                 QStringLiteral("brakelab_operator or brakelab_supervisor"));
-            if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
-                return shown;
-            refuse(localId, version, testUuid, shown);
-            return std::nullopt;
-        }
-        return synced(QStringLiteral("version"), uuid, localId, serverId, uploaded,
-                      report.versionsUploaded);
-    };
-    if (auto e = eachUnsynced(Stmt::SyncVersionPage, uploadVersion))
-        return *e;
+std::optional<ArchiveError> Archive::Upload::uploadVersion(const Row &r, qint64 localId,
+                                                           const QString &uuid)
+{
+    Version v { r, localId, uuid, r.at(2).toString(), r.at(3).toInt(), {}, {}, {}, {}, {} };
+    if (m_refusedTests.contains(v.testUuid)) {
+        refuseAfterEarlier(v);
+        return std::nullopt;
+    }
+    if (std::optional<ArchiveError> nul = nulIn(r, { { 6, "plate" }, { 7, "vin" },
+                                                     { 8, "make_model" }, { 9, "operator" },
+                                                     { 10, "test_site" }, { 11, "station" } })) {
+        refuseVersion(v, *nul);
+        return std::nullopt;
+    }
+    if (auto e = readVersion(v))
+        return e;
+    Placed placed;
+    if (auto e = m_server.m_db->write([&] { return placeVersion(v, placed); })) {
+        const ArchiveError shown = v.number > 1
+            ? m_server.refused(*e, QStringLiteral("upload amended tests"),
+                               QStringLiteral("brakelab_supervisor"))
+            : m_server.refused(*e, QStringLiteral("save tests"),
+                               QStringLiteral("brakelab_operator or brakelab_supervisor"));
+        if (!concernsTheItem(*e))
+            return shown;
+        refuseVersion(v, shown);
+        return std::nullopt;
+    }
+    return synced(kKindVersion, uuid, localId, placed, report.versionsUploaded);
+}
 
-    // ---- Void marks -------------------------------------------------------------------------
-    const auto uploadVoid = [&](const Row &r, qint64 localId,
-                                const QString &uuid) -> std::optional<ArchiveError> {
-        const QString sha = r.at(6).toString();
-        const QString versionUuid = r.at(7).toString();
-        for (const auto &[column, name] : { std::pair { 3, "operator" }, std::pair { 4, "reason" } }) {
-            std::optional<core::Error> nul
-                = core::checkText(QLatin1String(name), r.at(column).toString(), 0);
-            if (!nul)
-                continue;
-            const ArchiveError shown
-                = ArchiveError::coded(ArchiveErrorCode::InvalidInput, nul->message, nul->args);
-            report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
-                                  .arg(localId)
-                                  .arg(shown.detail);
-            report.refusals.push_back({ localId, 0, false, shown });
-            return std::nullopt;
-        }
-        qint64 serverId = 0;
-        bool uploaded = false;
-        auto e = server.m_db->write([&]() -> std::optional<ArchiveError> {
-            uploaded = false;
-            ArchiveResult<std::vector<Row>> there = server.m_db->rows(Stmt::VoidByUuid, { uuid });
-            if (!there)
-                return there.error();
-            if (!there->empty()) {
-                serverId = there->front().at(0).toLongLong();
-                return std::nullopt;
-            }
-            ArchiveResult<std::vector<Row>> target = server.m_db->rows(Stmt::VersionByUuid, { versionUuid });
-            if (!target)
-                return target.error();
-            if (target->empty())
-                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoVoided);
-            ArchiveResult<QVariant> next = server.m_db->value(Stmt::NextVoidId, {}, 1);
-            if (!next)
-                return next.error();
-            const qint64 id = next->toLongLong();
-            if (auto e2 = server.m_db->exec(Stmt::InsertVoid,
-                                            { id, uuid, target->front().at(0), r.at(2), r.at(3),
-                                              r.at(4), r.at(5), sha }))
-                return e2;
-            if (auto e2 = server.appendChain(QStringLiteral("void"), id, sha.toLatin1()))
-                return e2;
-            if (auto e2 = copySignature(QStringLiteral("void"), localId, id))
-                return e2;
-            serverId = id;
-            uploaded = true;
-            return std::nullopt;
-        });
-        if (e) {
-            const ArchiveError shown
-                = server.refused(*e, QStringLiteral("void tests"), QStringLiteral("brakelab_supervisor"));
-            if (!concernsTheItem(*e) || e->detail.contains(QLatin1String("cannot reach")))
-                return shown;
-            report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
-                                  .arg(localId)
-                                  .arg(shown.detail);
-            report.refusals.push_back({ localId, 0, false, shown });
-            return std::nullopt;
-        }
-        return synced(QStringLiteral("void"), uuid, localId, serverId, uploaded,
-                      report.voidsUploaded);
-    };
-    if (auto e = eachUnsynced(Stmt::SyncVoidPage, uploadVoid))
-        return *e;
-    return report;
+/// The version's whole content (its parts put back) and its files' bytes from the laptop.
+std::optional<ArchiveError> Archive::Upload::readVersion(Version &v) const
+{
+    v.content = QString::fromUtf8(wholeContent(v.row.at(14).toString().toUtf8(), v.row.value(16)));
+    v.sha = v.row.at(15).toString();
+    const QJsonObject json = QJsonDocument::fromJson(v.content.toUtf8()).object();
+    v.previousUuid = json.value(QLatin1String("previous")).toObject()
+                         .value(QLatin1String("uuid")).toString();
+    ArchiveResult<std::vector<Row>> files = m_local.m_db->rows(Stmt::VersionFiles, { v.localId });
+    if (!files)
+        return files.error();
+    v.files = std::move(*files);
+    for (const Row &f : v.files) {
+        StoredFile stored;
+        stored.name = f.at(2).toString();
+        stored.sha256Hex = f.at(3).toString().toLatin1();
+        ArchiveResult<QByteArray> b = m_local.m_files->bytes(stored);
+        if (!b)
+            return b.error();
+        v.bytes.push_back(std::move(*b));
+    }
+    return std::nullopt;
+}
+
+/// In the server's transaction: the version found there by its uuid (Conflict when its content
+/// differs), or its files, its row and its chain entry put there.
+std::optional<ArchiveError> Archive::Upload::placeVersion(const Version &v, Placed &placed)
+{
+    placed.uploaded = false;
+    Db &db = *m_server.m_db;
+    ArchiveResult<std::vector<Row>> there = db.rows(Stmt::VersionByUuid, { v.uuid });
+    if (!there)
+        return there.error();
+    if (!there->empty()) {
+        placed.serverId = there->front().at(0).toLongLong();
+        if (there->front().at(2).toString() != v.sha)
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveServerOtherContent,
+                { QString::number(placed.serverId) });
+        return std::nullopt;
+    }
+    for (std::size_t i = 0; i < v.files.size(); ++i) {
+        const Row &f = v.files[i];
+        if (auto e = m_server.m_files->keepBytes(f.at(3).toString().toLatin1(),
+                                                 f.at(4).toLongLong(), v.bytes[i]))
+            return e;
+    }
+    ArchiveResult<QVariant> next = db.value(Stmt::NextVersionId, {}, 1);
+    if (!next)
+        return next.error();
+    const qint64 id = next->toLongLong();
+    if (auto e = insertVersion(v, id))
+        return e;
+    placed = { id, true };
+    return std::nullopt;
+}
+
+/// The version's row as `id` on the server, linked to its test and its predecessor there (both
+/// uploaded before it), its file rows, its chain entry and its signature.
+std::optional<ArchiveError> Archive::Upload::insertVersion(const Version &v, qint64 id)
+{
+    Db &db = *m_server.m_db;
+    qint64 testId = id;
+    QVariant previousId(QMetaType::fromType<qint64>());
+    if (v.number > 1) {
+        ArchiveResult<std::vector<Row>> first = db.rows(Stmt::VersionByUuid, { v.testUuid });
+        ArchiveResult<std::vector<Row>> prev = db.rows(Stmt::VersionByUuid, { v.previousUuid });
+        if (!first)
+            return first.error();
+        if (!prev)
+            return prev.error();
+        if (first->empty() || prev->empty())
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoPrevious);
+        testId = first->front().at(1).toLongLong();
+        previousId = prev->front().at(0).toLongLong();
+    }
+    // The laptop's columns as they are: the original save time, operator, index columns.
+    QVariantList values { id, v.uuid, testId, v.testUuid, v.number, previousId };
+    for (int c = 4; c <= 13; ++c)
+        values << v.row.at(c);
+    values << v.content << v.sha;
+    if (auto e = m_server.insertVersion(values))
+        return e;
+    for (const Row &f : v.files)
+        if (auto e = db.exec(Stmt::InsertVersionFile,
+                             { id, f.at(0), f.at(1), f.at(2), f.at(3), f.at(4) }))
+            return e;
+    if (auto e = m_server.appendChain(kKindVersion, id, v.sha.toLatin1()))
+        return e;
+    return copySignature(kKindVersion, v.localId, id);
+}
+
+/// A version the server did not take: listed, and the test's later versions are not sent.
+void Archive::Upload::refuseVersion(const Version &v, const ArchiveError &shown)
+{
+    report.refused << QStringLiteral("test %1 (version %2) was not uploaded: %3")
+                          .arg(v.localId)
+                          .arg(v.number)
+                          .arg(shown.detail);
+    report.refusals.push_back({ v.localId, v.number, false, shown });
+    m_refusedTests.insert(v.testUuid);
+}
+
+/// A later version of a test whose earlier version was not taken: listed, not sent.
+void Archive::Upload::refuseAfterEarlier(const Version &v)
+{
+    report.refused << QStringLiteral("test %1 (version %2) was not uploaded: an earlier "
+                                     "version of it was not")
+                          .arg(v.localId)
+                          .arg(v.number);
+    report.refusals.push_back({ v.localId, v.number, true, {} });
+}
+
+// ---- Void marks ------------------------------------------------------------------------------
+
+std::optional<ArchiveError> Archive::Upload::uploadVoid(const Row &r, qint64 localId,
+                                                        const QString &uuid)
+{
+    if (std::optional<ArchiveError> nul = nulIn(r, { { 3, "operator" }, { 4, "reason" } })) {
+        refuseVoid(localId, *nul);
+        return std::nullopt;
+    }
+    Placed placed;
+    if (auto e = m_server.m_db->write([&] { return placeVoid(r, uuid, placed); })) {
+        const ArchiveError shown = m_server.refused(*e, QStringLiteral("void tests"),
+                                                    QStringLiteral("brakelab_supervisor"));
+        if (!concernsTheItem(*e))
+            return shown;
+        refuseVoid(localId, shown);
+        return std::nullopt;
+    }
+    return synced(kKindVoid, uuid, localId, placed, report.voidsUploaded);
+}
+
+/// In the server's transaction: the void mark found there by its uuid, or put there on the
+/// version it voids (by that version's uuid) with its chain entry and its signature.
+std::optional<ArchiveError> Archive::Upload::placeVoid(const Row &r, const QString &uuid,
+                                                       Placed &placed)
+{
+    placed.uploaded = false;
+    Db &db = *m_server.m_db;
+    const QString sha = r.at(6).toString();
+    ArchiveResult<std::vector<Row>> there = db.rows(Stmt::VoidByUuid, { uuid });
+    if (!there)
+        return there.error();
+    if (!there->empty()) {
+        placed.serverId = there->front().at(0).toLongLong();
+        return std::nullopt;
+    }
+    ArchiveResult<std::vector<Row>> target = db.rows(Stmt::VersionByUuid, { r.at(7).toString() });
+    if (!target)
+        return target.error();
+    if (target->empty())
+        return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveSyncNoVoided);
+    ArchiveResult<QVariant> next = db.value(Stmt::NextVoidId, {}, 1);
+    if (!next)
+        return next.error();
+    const qint64 id = next->toLongLong();
+    if (auto e = db.exec(Stmt::InsertVoid, { id, uuid, target->front().at(0), r.at(2), r.at(3),
+                                             r.at(4), r.at(5), sha }))
+        return e;
+    if (auto e = m_server.appendChain(kKindVoid, id, sha.toLatin1()))
+        return e;
+    if (auto e = copySignature(kKindVoid, r.at(0).toLongLong(), id))
+        return e;
+    placed = { id, true };
+    return std::nullopt;
+}
+
+/// A void mark the server did not take: listed.
+void Archive::Upload::refuseVoid(qint64 localId, const ArchiveError &shown)
+{
+    report.refused << QStringLiteral("void mark %1 was not uploaded: %2")
+                          .arg(localId)
+                          .arg(shown.detail);
+    report.refusals.push_back({ localId, 0, false, shown });
 }
 
 } // namespace brakelab::archive

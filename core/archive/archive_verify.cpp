@@ -6,6 +6,7 @@
 #include "core/archive/archive.h"
 
 #include "core/archive/db.h"
+#include "core/archive/file_store.h"
 #include "core/archive/sql_dialect.h"
 #include "core/archive/station_key.h"
 
@@ -118,26 +119,15 @@ VerifyReport Archive::verify(const std::function<bool(qint64, qint64)> &progress
         const qint64 maxSize = r.at(1).toLongLong(), minSize = r.at(2).toLongLong();
         const qint64 version = r.at(3).toLongLong();
         const QString name = r.at(4).toString();
-        const QString where = isServer()
-            ? QStringLiteral("stored file %1 (%2 of test %3)").arg(QString::fromLatin1(sha), name).arg(version)
-            : QStringLiteral("store file %1 (%2 of test %3)")
-                  .arg(QDir::toNativeSeparators(m_store.pathOf(sha)), name)
-                  .arg(version);
+        const QString where
+            = QStringLiteral("%1 (%2 of test %3)").arg(m_files->shownAs(sha), name).arg(version);
         ++report.files;
         if (maxSize != minSize)
             problem(report, "row", QStringLiteral("%1 is listed with two sizes (%2 and %3 bytes)")
                                        .arg(where)
                                        .arg(minSize)
                                        .arg(maxSize));
-        // On a server the bytes are in the database; the server hashes them.
-        ContentStore::State state = ContentStore::State::Ok;
-        if (!isServer())
-            state = m_store.check(sha, maxSize);
-        else if (r.value(5).isNull())
-            state = ContentStore::State::Missing;
-        else if (r.value(5).toLongLong() != maxSize || r.value(6).toString().toLatin1() != sha)
-            state = ContentStore::State::Changed;
-        switch (state) {
+        switch (m_files->check(sha, maxSize, r)) {
         case ContentStore::State::Ok:
             break;
         case ContentStore::State::Missing:

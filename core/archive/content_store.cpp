@@ -22,16 +22,6 @@ namespace {
 
     constexpr qint64 kChunk = 1 << 20;
 
-    bool isSha256Hex(const QByteArray &s)
-    {
-        if (s.size() != 64)
-            return false;
-        for (char c : s)
-            if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
-                return false;
-        return true;
-    }
-
 #ifdef Q_OS_UNIX
     /// `what` failed on `path` (a message whose args are the path and the system's words).
     ArchiveError fromErrno(int err, core::MessageCode what, const QString &path)
@@ -103,6 +93,16 @@ namespace {
 #endif
 
 } // namespace
+
+bool isSha256Hex(QByteArrayView s)
+{
+    if (s.size() != 64)
+        return false;
+    for (char c : s)
+        if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
+            return false;
+    return true;
+}
 
 ContentStore::ContentStore(QString folder)
     : m_folder(std::move(folder))

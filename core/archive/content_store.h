@@ -16,6 +16,10 @@
 
 namespace brakelab::archive {
 
+/// True when `s` is a SHA-256 as the archive writes it: 64 lowercase hex digits (the name of a
+/// stored file, the hash of a row).
+bool isSha256Hex(QByteArrayView s);
+
 class ContentStore
 {
 public:

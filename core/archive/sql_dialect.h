@@ -105,6 +105,12 @@ enum class Stmt {
     StorePut,          ///< sha256, size_bytes, bytes (a file already there is left as it is)
     StoreGet,          ///< sha256 -> bytes
     LoginRoles,        ///< login -> the archive's group roles it is in (one per row)
+    LoginKnown,        ///< login -> one row when the server has a login or role of that name
+    /// group role, login -> the text of the statement that puts the login into the role (the
+    /// names quoted by the server: no text of the caller enters SQL). Empty: a dialect without
+    /// roles (`archive grant` answers that a folder archive has none).
+    GrantRole,
+    RevokeRole,        ///< group role, login -> the text that takes the login out of the role
     ForbiddenGrants,   ///< grantee, table, privilege of every UPDATE, DELETE or TRUNCATE right
     Count_
 };
@@ -133,8 +139,9 @@ struct ListSql {
 /// One backend's SQL.
 struct Dialect {
     QString driver;            ///< Qt Sql driver name ("QSQLITE", "QPSQL")
-    /// A database server (PostgreSQL): the files are kept in the database (store_files), the
-    /// schema is created by `archive init` only, and the server enforces the roles.
+    /// A database server (PostgreSQL): the schema is created by `archive init` only, the server
+    /// enforces the roles and names the login that saves, and its errors are its own words. (Where
+    /// the files are kept is the archive's FileStore, core/archive/file_store.h.)
     bool server = false;
     /// A new version's large parts are kept compressed in version_parts (a folder archive; the
     /// server compresses large values itself).

@@ -463,6 +463,11 @@ namespace {
             "SELECT r.rolname FROM pg_roles r WHERE r.rolname IN ('brakelab_operator', "
             "'brakelab_supervisor', 'brakelab_auditor') AND pg_has_role(CAST(? AS name), r.oid, "
             "'MEMBER') ORDER BY r.rolname");
+        set(Stmt::LoginKnown, "SELECT rolcanlogin FROM pg_roles WHERE rolname = CAST(? AS name)");
+        set(Stmt::GrantRole,
+            "SELECT format('GRANT %I TO %I', CAST(? AS text), CAST(? AS text))");
+        set(Stmt::RevokeRole,
+            "SELECT format('REVOKE %I FROM %I', CAST(? AS text), CAST(? AS text))");
         set(Stmt::ForbiddenGrants,
             "SELECT grantee, table_name, privilege_type FROM information_schema.role_table_grants "
             "WHERE table_schema = current_schema() AND table_name IN ('archive_meta', 'versions', "
