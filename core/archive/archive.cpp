@@ -166,6 +166,93 @@ namespace {
         return true;
     }
 
+    /// The file list of a version's content: name, role, format, SHA-256 and size of each file.
+    QJsonArray fileList(const NewTest &test)
+    {
+        QJsonArray files;
+        for (const NewFile &f : test.files) {
+            QJsonObject o;
+            o[QLatin1String("name")] = f.name;
+            o[QLatin1String("role")] = f.role;
+            o[QLatin1String("format")] = f.format;
+            o[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
+            o[QLatin1String("size_bytes")] = double(f.sizeBytes);
+            files.append(o);
+        }
+        return files;
+    }
+
+    /// Where a new version stands in its test (ISO/IEC 17025 7.5.2: an amendment is a new
+    /// version that names the one it replaces).
+    struct Lineage {
+        qint64 testId = 0;
+        QString testUuid;
+        int version = 1;
+        QVariant previousId { QMetaType::fromType<qint64>() }; ///< NULL: the test's first version
+        QJsonValue previous { QJsonValue::Null }; ///< the replaced version's uuid and sha256
+    };
+
+    /// In the save's transaction: the lineage of the version after `replaces`, which must be
+    /// the current version of its test and not void (NotFound, Conflict).
+    ArchiveResult<Lineage> lineageAfter(Db &db, qint64 replaces)
+    {
+        ArchiveResult<std::vector<Row>> prev = db.rows(Stmt::VersionById, { replaces });
+        if (!prev)
+            return prev.error();
+        if (prev->empty())
+            return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
+                { QString::number(replaces) });
+        const Row &p = prev->front();
+        ArchiveResult<QVariant> successor = db.value(Stmt::VersionSuccessor, { replaces });
+        if (!successor)
+            return successor.error();
+        if (successor->isValid() && !successor->isNull())
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
+                { QString::number(replaces), QString::number(successor->toLongLong()) });
+        ArchiveResult<std::vector<Row>> voided = db.rows(Stmt::VoidOfVersion, { replaces });
+        if (!voided)
+            return voided.error();
+        if (!voided->empty())
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
+                { QString::number(replaces) });
+        Lineage l;
+        l.testId = p.at(2).toLongLong();
+        l.testUuid = p.at(3).toString();
+        l.version = p.at(4).toInt() + 1;
+        l.previousId = replaces;
+        QJsonObject prevRef;
+        prevRef[QLatin1String("uuid")] = p.at(1).toString();
+        prevRef[QLatin1String("sha256")] = p.at(8).toString();
+        l.previous = prevRef;
+        return l;
+    }
+
+    /// A new version's content (docs/archive.md, "What a test holds"): the test as saved, where
+    /// it stands in its test, its files, its summary and its amendment (NULL: none).
+    QJsonObject versionContent(const NewTest &test, const QString &uuid, const QString &created,
+                               const Lineage &lineage, const QJsonArray &files,
+                               const QJsonObject &summary, const QJsonValue &amendment)
+    {
+        QJsonObject c;
+        c[QLatin1String("format")] = kVersionFormat;
+        c[QLatin1String("format_version")] = kContentFormatVersion;
+        c[QLatin1String("uuid")] = uuid;
+        c[QLatin1String("test_uuid")] = lineage.testUuid;
+        c[QLatin1String("version")] = lineage.version;
+        c[QLatin1String("previous")] = lineage.previous;
+        c[QLatin1String("created_utc")] = created;
+        c[QLatin1String("software")] = test.software;
+        c[QLatin1String("record_language")] = nullable(test.recordLanguage);
+        c[QLatin1String("record_number")] = nullable(test.recordNumber);
+        c[QLatin1String("meta")] = test.meta;
+        c[QLatin1String("settings")] = test.settings;
+        c[QLatin1String("analysis")] = test.analysis;
+        c[QLatin1String("files")] = files;
+        c[QLatin1String("summary")] = summary;
+        c[QLatin1String("amendment")] = amendment;
+        return c;
+    }
+
 } // namespace
 
 // ---- Opening ---------------------------------------------------------------------------------
@@ -807,19 +894,21 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
 
     const QString created = nowUtc();
     const QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
-    QJsonArray files;
-    for (const NewFile &f : test.files) {
-        QJsonObject o;
-        o[QLatin1String("name")] = f.name;
-        o[QLatin1String("role")] = f.role;
-        o[QLatin1String("format")] = f.format;
-        o[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
-        o[QLatin1String("size_bytes")] = double(f.sizeBytes);
-        files.append(o);
-    }
+    const QJsonArray files = fileList(test);
     const QString verdict = testVerdict(test.analysis);
     const int runs = int(flattenRuns(test.analysis).size());
     const QString date = testDate(test.meta, created);
+    QJsonObject summary;
+    summary[QLatin1String("verdict")] = verdict;
+    summary[QLatin1String("runs")] = runs;
+    summary[QLatin1String("test_date")] = date;
+    QJsonValue amendment(QJsonValue::Null);
+    if (replaces) {
+        QJsonObject a;
+        a[QLatin1String("reason")] = reason;
+        a[QLatin1String("operator")] = operatorName;
+        amendment = a;
+    }
 
     SavedVersion saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
@@ -844,74 +933,24 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         if (!next)
             return next.error();
         const qint64 id = next->toLongLong();
-        qint64 testId = id;
-        int version = 1;
-        QString testUuid = uuid;
-        QJsonValue previous(QJsonValue::Null);
-        QVariant previousId(QMetaType::fromType<qint64>());
+        Lineage lineage; // a new test: its first version
+        lineage.testId = id;
+        lineage.testUuid = uuid;
         if (replaces) {
-            ArchiveResult<std::vector<Row>> prev = m_db->rows(Stmt::VersionById, { *replaces });
-            if (!prev)
-                return prev.error();
-            if (prev->empty())
-                return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
-                    { QString::number(*replaces) });
-            const Row &p = prev->front();
-            ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { *replaces });
-            if (!successor)
-                return successor.error();
-            if (successor->isValid() && !successor->isNull())
-                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
-                    { QString::number(*replaces), QString::number(successor->toLongLong()) });
-            ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { *replaces });
-            if (!voided)
-                return voided.error();
-            if (!voided->empty())
-                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
-                    { QString::number(*replaces) });
-            testId = p.at(2).toLongLong();
-            testUuid = p.at(3).toString();
-            version = p.at(4).toInt() + 1;
-            previousId = *replaces;
-            QJsonObject prevRef;
-            prevRef[QLatin1String("uuid")] = p.at(1).toString();
-            prevRef[QLatin1String("sha256")] = p.at(8).toString();
-            previous = prevRef;
+            ArchiveResult<Lineage> after = lineageAfter(*m_db, *replaces);
+            if (!after)
+                return after.error();
+            lineage = std::move(*after);
         }
-        QJsonObject summary;
-        summary[QLatin1String("verdict")] = verdict;
-        summary[QLatin1String("runs")] = runs;
-        summary[QLatin1String("test_date")] = date;
-        QJsonObject c;
-        c[QLatin1String("format")] = kVersionFormat;
-        c[QLatin1String("format_version")] = kContentFormatVersion;
-        c[QLatin1String("uuid")] = uuid;
-        c[QLatin1String("test_uuid")] = testUuid;
-        c[QLatin1String("version")] = version;
-        c[QLatin1String("previous")] = previous;
-        c[QLatin1String("created_utc")] = created;
-        c[QLatin1String("software")] = test.software;
-        c[QLatin1String("record_language")] = nullable(test.recordLanguage);
-        c[QLatin1String("record_number")] = nullable(test.recordNumber);
-        c[QLatin1String("meta")] = test.meta;
-        c[QLatin1String("settings")] = test.settings;
-        c[QLatin1String("files")] = files;
-        c[QLatin1String("analysis")] = test.analysis;
-        c[QLatin1String("summary")] = summary;
-        if (replaces) {
-            QJsonObject amendment;
-            amendment[QLatin1String("reason")] = reason;
-            amendment[QLatin1String("operator")] = operatorName;
-            c[QLatin1String("amendment")] = amendment;
-        } else {
-            c[QLatin1String("amendment")] = QJsonValue(QJsonValue::Null);
-        }
+        const QJsonObject c
+            = versionContent(test, uuid, created, lineage, files, summary, amendment);
         // Canonical: compact, keys sorted (QJsonObject keeps them sorted); these bytes are kept
         // as they are and hashed as they are.
         const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
         const QByteArray sha = sha256Hex(content);
         const QJsonObject &m = test.meta;
-        if (auto e2 = insertVersion({ id, uuid, testId, testUuid, version, previousId, created,
+        if (auto e2 = insertVersion({ id, uuid, lineage.testId, lineage.testUuid, lineage.version,
+                                      lineage.previousId, created,
                                       date, str(m, "plate"), str(m, "vin"), str(m, "make_model"),
                                       str(m, "operator"), str(m, "test_site"), str(m, "station"),
                                       verdict, runs, QString::fromUtf8(content),
@@ -929,8 +968,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         if (auto e2 = signEntry(kKindVersion, id, content, created))
             return e2;
         saved.id = id;
-        saved.testId = testId;
-        saved.version = version;
+        saved.testId = lineage.testId;
+        saved.version = lineage.version;
         saved.sha256Hex = sha;
         return std::nullopt;
     });
