@@ -2,6 +2,7 @@
 #include "core/archive/archive.h"
 
 #include "core/archive/db.h"
+#include "core/archive/file_store.h"
 #include "core/archive/sql_dialect.h"
 #include "core/report/text_limits.h"
 
@@ -53,16 +54,6 @@ namespace {
         if (t.isValid())
             return t.toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
         return parseUtc(createdUtc).toLocalTime().toString(QStringLiteral("yyyy-MM-ddTHH:mm:ss"));
-    }
-
-    bool isHex64(const QByteArray &s)
-    {
-        if (s.size() != 64)
-            return false;
-        for (char c : s)
-            if (!((c >= '0' && c <= '9') || (c >= 'a' && c <= 'f')))
-                return false;
-        return true;
     }
 
     /// Binds `values` to a fragment: one value to every placeholder, or one per placeholder.
@@ -175,15 +166,103 @@ namespace {
         return true;
     }
 
+    /// The file list of a version's content: name, role, format, SHA-256 and size of each file.
+    QJsonArray fileList(const NewTest &test)
+    {
+        QJsonArray files;
+        for (const NewFile &f : test.files) {
+            QJsonObject o;
+            o[QLatin1String("name")] = f.name;
+            o[QLatin1String("role")] = f.role;
+            o[QLatin1String("format")] = f.format;
+            o[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
+            o[QLatin1String("size_bytes")] = double(f.sizeBytes);
+            files.append(o);
+        }
+        return files;
+    }
+
+    /// Where a new version stands in its test (ISO/IEC 17025 7.5.2: an amendment is a new
+    /// version that names the one it replaces).
+    struct Lineage {
+        qint64 testId = 0;
+        QString testUuid;
+        int version = 1;
+        QVariant previousId { QMetaType::fromType<qint64>() }; ///< NULL: the test's first version
+        QJsonValue previous { QJsonValue::Null }; ///< the replaced version's uuid and sha256
+    };
+
+    /// In the save's transaction: the lineage of the version after `replaces`, which must be
+    /// the current version of its test and not void (NotFound, Conflict).
+    ArchiveResult<Lineage> lineageAfter(Db &db, qint64 replaces)
+    {
+        ArchiveResult<std::vector<Row>> prev = db.rows(Stmt::VersionById, { replaces });
+        if (!prev)
+            return prev.error();
+        if (prev->empty())
+            return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
+                { QString::number(replaces) });
+        const Row &p = prev->front();
+        ArchiveResult<QVariant> successor = db.value(Stmt::VersionSuccessor, { replaces });
+        if (!successor)
+            return successor.error();
+        if (successor->isValid() && !successor->isNull())
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
+                { QString::number(replaces), QString::number(successor->toLongLong()) });
+        ArchiveResult<std::vector<Row>> voided = db.rows(Stmt::VoidOfVersion, { replaces });
+        if (!voided)
+            return voided.error();
+        if (!voided->empty())
+            return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
+                { QString::number(replaces) });
+        Lineage l;
+        l.testId = p.at(2).toLongLong();
+        l.testUuid = p.at(3).toString();
+        l.version = p.at(4).toInt() + 1;
+        l.previousId = replaces;
+        QJsonObject prevRef;
+        prevRef[QLatin1String("uuid")] = p.at(1).toString();
+        prevRef[QLatin1String("sha256")] = p.at(8).toString();
+        l.previous = prevRef;
+        return l;
+    }
+
+    /// A new version's content (docs/archive.md, "What a test holds"): the test as saved, where
+    /// it stands in its test, its files, its summary and its amendment (NULL: none).
+    QJsonObject versionContent(const NewTest &test, const QString &uuid, const QString &created,
+                               const Lineage &lineage, const QJsonArray &files,
+                               const QJsonObject &summary, const QJsonValue &amendment)
+    {
+        QJsonObject c;
+        c[QLatin1String("format")] = kVersionFormat;
+        c[QLatin1String("format_version")] = kContentFormatVersion;
+        c[QLatin1String("uuid")] = uuid;
+        c[QLatin1String("test_uuid")] = lineage.testUuid;
+        c[QLatin1String("version")] = lineage.version;
+        c[QLatin1String("previous")] = lineage.previous;
+        c[QLatin1String("created_utc")] = created;
+        c[QLatin1String("software")] = test.software;
+        c[QLatin1String("record_language")] = nullable(test.recordLanguage);
+        c[QLatin1String("record_number")] = nullable(test.recordNumber);
+        c[QLatin1String("meta")] = test.meta;
+        c[QLatin1String("settings")] = test.settings;
+        c[QLatin1String("analysis")] = test.analysis;
+        c[QLatin1String("files")] = files;
+        c[QLatin1String("summary")] = summary;
+        c[QLatin1String("amendment")] = amendment;
+        return c;
+    }
+
 } // namespace
 
 // ---- Opening ---------------------------------------------------------------------------------
 
-Archive::Archive(QString folder, Access access, std::unique_ptr<Db> db)
+Archive::Archive(QString folder, Access access, std::unique_ptr<Db> db,
+                 std::unique_ptr<FileStore> files)
     : m_folder(std::move(folder))
     , m_access(access)
     , m_db(std::move(db))
-    , m_store(m_folder + QStringLiteral("/store"))
+    , m_files(std::move(files))
 {
 }
 
@@ -197,6 +276,13 @@ QString Archive::databasePath() const
 bool Archive::isServer() const
 {
     return m_db->dialect().server;
+}
+
+const ContentStore &Archive::store() const
+{
+    static const ContentStore none { QString() };
+    const auto *folder = dynamic_cast<const FolderFileStore *>(m_files.get());
+    return folder ? folder->contentStore() : none;
 }
 
 QString systemLogin()
@@ -226,7 +312,9 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &locat
         postgresDialect());
     if (!db)
         return db.error();
-    std::unique_ptr<Archive> a(new Archive(address->toString(), access, std::move(*db)));
+    auto files = std::make_unique<TableFileStore>(**db, address->toString());
+    std::unique_ptr<Archive> a(
+        new Archive(address->toString(), access, std::move(*db), std::move(files)));
     ArchiveResult<QVariant> login = a->m_db->value(Stmt::SessionUser);
     if (!login)
         return login.error();
@@ -234,7 +322,7 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openServer(const QString &locat
     if (auto e = a->prepareSchema(init))
         return *e;
     if (init)
-        for (const QString &sql : postgresDialect().serverRoles)
+        for (const QString &sql : a->m_db->dialect().serverRoles)
             if (auto e = a->m_db->execText(sql))
                 return *e;
     return a;
@@ -258,22 +346,21 @@ QStringList Archive::serverRoles()
 
 std::optional<ArchiveError> Archive::grant(const QString &login, const QString &role)
 {
-    if (!isServer())
+    // A backend without roles (a folder archive: whoever may write the folder saves).
+    if (m_db->dialect().text(Stmt::GrantRole).isEmpty())
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNoRolesInFolder);
     if (!serverRoles().contains(role))
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveUnknownRole, { role });
-    ArchiveResult<std::vector<Row>> exists = m_db->rows(
-        QStringLiteral("SELECT rolcanlogin FROM pg_roles WHERE rolname = CAST(? AS name)"), { login });
+    ArchiveResult<std::vector<Row>> exists = m_db->rows(Stmt::LoginKnown, { login });
     if (!exists)
         return exists.error();
     if (exists->empty())
         return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoLogin, { m_folder, login });
-    // The names are quoted by the server (format %I); no text of the caller enters SQL.
+    // Into the role asked for, out of the other two; the server writes each statement.
     for (const QString &r : serverRoles()) {
-        const QString sql = r == role ? QStringLiteral("SELECT format('GRANT %I TO %I', CAST(? AS text), CAST(? AS text))")
-                                      : QStringLiteral("SELECT format('REVOKE %I FROM %I', CAST(? AS text), CAST(? AS text))");
         ArchiveResult<std::vector<Row>> text
-            = m_db->rows(sql, { QStringLiteral("brakelab_") + r, login });
+            = m_db->rows(r == role ? Stmt::GrantRole : Stmt::RevokeRole,
+                         { QStringLiteral("brakelab_") + r, login });
         if (!text)
             return text.error();
         if (auto e = m_db->execText(text->front().front().toString()))
@@ -284,8 +371,8 @@ std::optional<ArchiveError> Archive::grant(const QString &login, const QString &
 
 ArchiveResult<QStringList> Archive::rolesOf(const QString &login)
 {
-    if (!isServer())
-        return QStringList {};
+    if (m_db->dialect().text(Stmt::LoginRoles).isEmpty())
+        return QStringList {}; // a backend without roles
     ArchiveResult<std::vector<Row>> rows = m_db->rows(Stmt::LoginRoles, { login });
     if (!rows)
         return rows.error();
@@ -341,7 +428,9 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::open(const QString &path, Acces
         sqliteDialect());
     if (!db)
         return db.error();
-    std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db)));
+    std::unique_ptr<Archive> a(new Archive(folder, access, std::move(*db),
+                                           std::make_unique<FolderFileStore>(
+                                               folder + QStringLiteral("/store"))));
     a->m_login = systemLogin();
     if (a->m_login.isEmpty())
         a->m_login = QStringLiteral("unknown");
@@ -484,7 +573,7 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
         if (f.name.isEmpty() || f.name.contains(u'/') || f.name.contains(u'\\')
             || f.name.contains(QChar(u'\0')))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveNotFileName, { f.name });
-        if (!isHex64(f.sha256Hex))
+        if (!isSha256Hex(f.sha256Hex))
             return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileNoSha, { f.name });
     }
     if (logs == 0)
@@ -492,47 +581,6 @@ std::optional<ArchiveError> Archive::checkFiles(const NewTest &test)
     if (test.analysis.size() != logs)
         return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveLogsResults,
             { QString::number(logs), QString::number(test.analysis.size()) });
-    return std::nullopt;
-}
-
-std::optional<ArchiveError> Archive::storeFilesOnServer(const NewTest &test)
-{
-    // In the save's transaction: the files and the test are committed together.
-    for (const NewFile &f : test.files) {
-        QByteArray bytes = f.bytes;
-        if (bytes.isEmpty() && !f.path.isEmpty()) {
-            QFile in(f.path);
-            if (!in.open(QIODevice::ReadOnly))
-                return err(ArchiveErrorCode::Io, MessageCode::ArchiveFileNotRead,
-                    { QDir::toNativeSeparators(f.path), in.errorString() });
-            bytes = in.readAll();
-        }
-        if (bytes.size() != f.sizeBytes)
-            return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                { f.name, QString::number(bytes.size()), QString::number(f.sizeBytes) });
-        if (sha256Hex(bytes) != f.sha256Hex)
-            return err(
-                ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileChanged, { f.name });
-        if (auto e = m_db->exec(Stmt::StorePut,
-                                { QString::fromLatin1(f.sha256Hex), f.sizeBytes, bytes }))
-            return e;
-    }
-    return std::nullopt;
-}
-
-std::optional<ArchiveError> Archive::storeFiles(const NewTest &test)
-{
-    for (const NewFile &f : test.files) {
-        if (!f.bytes.isEmpty() || f.path.isEmpty()) {
-            if (f.bytes.size() != f.sizeBytes)
-                return err(ArchiveErrorCode::InvalidInput, MessageCode::ArchiveFileSize,
-                    { f.name, QString::number(f.bytes.size()), QString::number(f.sizeBytes) });
-            if (auto e = m_store.put(f.bytes, f.sha256Hex))
-                return e;
-        } else if (auto e = m_store.putFile(f.path, f.sha256Hex)) {
-            return e;
-        }
-    }
     return std::nullopt;
 }
 
@@ -839,28 +887,28 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         return *e;
     if (auto e = checkTexts(test.meta, reason, operatorName))
         return *e;
-    // The files first: a process killed after this and before the commit leaves files that no
-    // test references (harmless; the next save of the same bytes finds them there). On a server
-    // they go into the save's transaction.
-    if (!isServer())
-        if (auto e = storeFiles(test))
+    // The files first, or in the save's transaction, as the backend's store keeps them.
+    if (m_files->keepsFiles() == FileStore::When::BeforeTransaction)
+        if (auto e = m_files->keep(test))
             return *e;
 
     const QString created = nowUtc();
     const QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
-    QJsonArray files;
-    for (const NewFile &f : test.files) {
-        QJsonObject o;
-        o[QLatin1String("name")] = f.name;
-        o[QLatin1String("role")] = f.role;
-        o[QLatin1String("format")] = f.format;
-        o[QLatin1String("sha256")] = QString::fromLatin1(f.sha256Hex);
-        o[QLatin1String("size_bytes")] = double(f.sizeBytes);
-        files.append(o);
-    }
+    const QJsonArray files = fileList(test);
     const QString verdict = testVerdict(test.analysis);
     const int runs = int(flattenRuns(test.analysis).size());
     const QString date = testDate(test.meta, created);
+    QJsonObject summary;
+    summary[QLatin1String("verdict")] = verdict;
+    summary[QLatin1String("runs")] = runs;
+    summary[QLatin1String("test_date")] = date;
+    QJsonValue amendment(QJsonValue::Null);
+    if (replaces) {
+        QJsonObject a;
+        a[QLatin1String("reason")] = reason;
+        a[QLatin1String("operator")] = operatorName;
+        amendment = a;
+    }
 
     SavedVersion saved;
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
@@ -878,81 +926,31 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
                                           .arg(*dup),
                                       *dup };
         }
-        if (isServer())
-            if (auto e2 = storeFilesOnServer(test))
+        if (m_files->keepsFiles() == FileStore::When::InTransaction)
+            if (auto e2 = m_files->keep(test))
                 return e2;
         ArchiveResult<QVariant> next = m_db->value(Stmt::NextVersionId, {}, 1);
         if (!next)
             return next.error();
         const qint64 id = next->toLongLong();
-        qint64 testId = id;
-        int version = 1;
-        QString testUuid = uuid;
-        QJsonValue previous(QJsonValue::Null);
-        QVariant previousId(QMetaType::fromType<qint64>());
+        Lineage lineage; // a new test: its first version
+        lineage.testId = id;
+        lineage.testUuid = uuid;
         if (replaces) {
-            ArchiveResult<std::vector<Row>> prev = m_db->rows(Stmt::VersionById, { *replaces });
-            if (!prev)
-                return prev.error();
-            if (prev->empty())
-                return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveNoTest,
-                    { QString::number(*replaces) });
-            const Row &p = prev->front();
-            ArchiveResult<QVariant> successor = m_db->value(Stmt::VersionSuccessor, { *replaces });
-            if (!successor)
-                return successor.error();
-            if (successor->isValid() && !successor->isNull())
-                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveReplacedAmend,
-                    { QString::number(*replaces), QString::number(successor->toLongLong()) });
-            ArchiveResult<std::vector<Row>> voided = m_db->rows(Stmt::VoidOfVersion, { *replaces });
-            if (!voided)
-                return voided.error();
-            if (!voided->empty())
-                return err(ArchiveErrorCode::Conflict, MessageCode::ArchiveVoidNotAmended,
-                    { QString::number(*replaces) });
-            testId = p.at(2).toLongLong();
-            testUuid = p.at(3).toString();
-            version = p.at(4).toInt() + 1;
-            previousId = *replaces;
-            QJsonObject prevRef;
-            prevRef[QLatin1String("uuid")] = p.at(1).toString();
-            prevRef[QLatin1String("sha256")] = p.at(8).toString();
-            previous = prevRef;
+            ArchiveResult<Lineage> after = lineageAfter(*m_db, *replaces);
+            if (!after)
+                return after.error();
+            lineage = std::move(*after);
         }
-        QJsonObject summary;
-        summary[QLatin1String("verdict")] = verdict;
-        summary[QLatin1String("runs")] = runs;
-        summary[QLatin1String("test_date")] = date;
-        QJsonObject c;
-        c[QLatin1String("format")] = kVersionFormat;
-        c[QLatin1String("format_version")] = kContentFormatVersion;
-        c[QLatin1String("uuid")] = uuid;
-        c[QLatin1String("test_uuid")] = testUuid;
-        c[QLatin1String("version")] = version;
-        c[QLatin1String("previous")] = previous;
-        c[QLatin1String("created_utc")] = created;
-        c[QLatin1String("software")] = test.software;
-        c[QLatin1String("record_language")] = nullable(test.recordLanguage);
-        c[QLatin1String("record_number")] = nullable(test.recordNumber);
-        c[QLatin1String("meta")] = test.meta;
-        c[QLatin1String("settings")] = test.settings;
-        c[QLatin1String("files")] = files;
-        c[QLatin1String("analysis")] = test.analysis;
-        c[QLatin1String("summary")] = summary;
-        if (replaces) {
-            QJsonObject amendment;
-            amendment[QLatin1String("reason")] = reason;
-            amendment[QLatin1String("operator")] = operatorName;
-            c[QLatin1String("amendment")] = amendment;
-        } else {
-            c[QLatin1String("amendment")] = QJsonValue(QJsonValue::Null);
-        }
+        const QJsonObject c
+            = versionContent(test, uuid, created, lineage, files, summary, amendment);
         // Canonical: compact, keys sorted (QJsonObject keeps them sorted); these bytes are kept
         // as they are and hashed as they are.
         const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
         const QByteArray sha = sha256Hex(content);
         const QJsonObject &m = test.meta;
-        if (auto e2 = insertVersion({ id, uuid, testId, testUuid, version, previousId, created,
+        if (auto e2 = insertVersion({ id, uuid, lineage.testId, lineage.testUuid, lineage.version,
+                                      lineage.previousId, created,
                                       date, str(m, "plate"), str(m, "vin"), str(m, "make_model"),
                                       str(m, "operator"), str(m, "test_site"), str(m, "station"),
                                       verdict, runs, QString::fromUtf8(content),
@@ -970,8 +968,8 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         if (auto e2 = signEntry(kKindVersion, id, content, created))
             return e2;
         saved.id = id;
-        saved.testId = testId;
-        saved.version = version;
+        saved.testId = lineage.testId;
+        saved.version = lineage.version;
         saved.sha256Hex = sha;
         return std::nullopt;
     });
@@ -1288,20 +1286,7 @@ ArchiveResult<std::vector<ArchivedVersion>> Archive::history(qint64 testId)
 
 ArchiveResult<QByteArray> Archive::fileBytes(const StoredFile &file) const
 {
-    if (!isServer())
-        return m_store.get(file.sha256Hex);
-    ArchiveResult<std::vector<Row>> rows
-        = m_db->rows(Stmt::StoreGet, { QString::fromLatin1(file.sha256Hex) });
-    if (!rows)
-        return rows.error();
-    if (rows->empty())
-        return err(ArchiveErrorCode::NotFound, MessageCode::ArchiveMissingFile,
-            { m_folder, file.name, QString::fromLatin1(file.sha256Hex) });
-    const QByteArray bytes = rows->front().front().toByteArray();
-    if (sha256Hex(bytes) != file.sha256Hex)
-        return err(ArchiveErrorCode::StoreMismatch, MessageCode::ArchiveFileMismatch,
-            { file.name, m_folder });
-    return bytes;
+    return m_files->bytes(file);
 }
 
 ArchiveResult<QStringList> Archive::exportVersion(const ArchivedVersion &v, const QString &folder) const
