@@ -59,14 +59,11 @@ const char *kUsage =
     "Exit status: 0 success, 2 bad arguments, 3 unreadable or invalid input (verify: 1 when\n"
     "the record does not match its raw logs).\n";
 
-/// Reads the input log per --format/--base. Returns false (with the exit code set) on failure.
-bool readInput(const QCommandLineParser &p, const QString &path, RecordedRun &run, int &exitCode)
+/// Reads the input log as `ro` says (--format, --base, --receiver-profile). Returns false (with
+/// the exit code set) on failure.
+bool readInput(const formats::ReadOptions &ro, const QString &path, RecordedRun &run,
+               int &exitCode)
 {
-    formats::ReadOptions ro;
-    if (!readReadOptions(p, ro)) {
-        exitCode = kExitUsage;
-        return false;
-    }
     Result<RecordedRun> r = formats::readLogFile(path, ro);
     if (!r) {
         err(QStringLiteral("brakelab-cli: %1: %2").arg(path, r.error().toString()));
@@ -86,9 +83,7 @@ int analyze(const QStringList &args)
     p.addHelpOption();
     p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Log file."));
     p.addOption({QStringLiteral("json"), QStringLiteral("Print one JSON object {\"runs\": [...]}.")});
-    addConditionOptions(p);
-    addInstrumentOptions(p);
-    addReadOptions(p);
+    addEvaluationOptions(p);
     addMetaOption(p);
     int code = kExitOk;
     if (!parseOrFail(p, args, code))
@@ -101,18 +96,13 @@ int analyze(const QStringList &args)
     // the test conditions of 5.1 and 5.2.2); the options of analyze take precedence.
     Session session;
     RecordMetadata meta;
-    if (!readMeta(p, session.form, meta, code))
+    formats::LogFormat format = formats::LogFormat::Auto;
+    if (!readEvaluationOptions(p, session, meta, format, code))
         return code;
-    TestConditions cond;
-    if (p.isSet(QStringLiteral("meta"))) {
-        session.updatePreset();
-        cond = session.conditions(); // its preset points into session
-    }
-    if (!readConditions(p, cond) || !readInstrumentOptions(p, cond.station))
-        return kExitUsage;
     RecordedRun run;
-    if (!readInput(p, p.positionalArguments().first(), run, code))
+    if (!readInput(session.readOptions(format), p.positionalArguments().first(), run, code))
         return code;
+    const TestConditions cond = session.conditions(); // its preset points into session
     const Result<LogAnalysis> res = analyzeLog(run, cond);
     if (!res) {
         err(QStringLiteral("brakelab-cli: %1: %2")
@@ -191,18 +181,8 @@ int simulateCommand(const QStringList &args)
             return kExitUsage;
         }
     }
-    if (p.isSet(QStringLiteral("antenna-position"))) {
-        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
-        bool okX = false, okY = false;
-        if (xy.size() == 2) {
-            cfg.antennaForwardM = xy[0].trimmed().toDouble(&okX);
-            cfg.antennaLeftM = xy[1].trimmed().toDouble(&okY);
-        }
-        if (!okX || !okY) {
-            err(QStringLiteral("brakelab-cli simulate: --antenna-position must be X,Y in metres"));
-            return kExitUsage;
-        }
-    }
+    if (!readAntenna(p, cfg.antennaForwardM, cfg.antennaLeftM))
+        return kExitUsage;
     double runs = 1, seed = 1, mfddSpec = kNaN, len = 4.6, wid = 1.8, lane = 2.5;
     if (!numberOption(p, QStringLiteral("rate"), cfg.rateHz)
         || !numberOption(p, QStringLiteral("runs"), runs)
@@ -307,8 +287,11 @@ int convert(const QStringList &args)
         err(QStringLiteral("brakelab-cli convert: FILE and -o OUT.csv expected"));
         return kExitUsage;
     }
+    formats::ReadOptions ro;
+    if (!readReadOptions(p, ro))
+        return kExitUsage;
     RecordedRun run;
-    if (!readInput(p, p.positionalArguments().first(), run, code))
+    if (!readInput(ro, p.positionalArguments().first(), run, code))
         return code;
     QSaveFile f(p.value(QStringLiteral("output")));
     const QByteArray bytes = formats::writeRunCsv(run, true);

@@ -29,6 +29,7 @@
 #include <QTemporaryDir>
 
 #include <cmath>
+#include <functional>
 
 #ifdef Q_OS_UNIX
 #include <pwd.h>
@@ -147,90 +148,6 @@ namespace {
         return true;
     }
 
-    /// The options of `analyze` that set the evaluation, as `report` has them.
-    void addEvaluationOptions(QCommandLineParser &p)
-    {
-        addConditionOptions(p);
-        addInstrumentOptions(p);
-        addReadOptions(p);
-    }
-
-    /// Applies META.json and the options of `analyze` (which take precedence) to the session.
-    bool applyEvaluationOptions(const QCommandLineParser &p, Session &session, RecordMetadata &meta,
-                                formats::LogFormat &format, int &code)
-    {
-        if (p.isSet(QStringLiteral("meta"))) {
-            const std::optional<QByteArray> bytes
-                = readMetaFile(p.value(QStringLiteral("meta")));
-            if (!bytes) {
-                code = kExitInput;
-                return false;
-            }
-            auto m = parseRecordMeta(*bytes);
-            if (!m) {
-                err(QStringLiteral("brakelab-cli: %1: %2")
-                        .arg(p.value(QStringLiteral("meta")), m.error().toString()));
-                code = kExitInput;
-                return false;
-            }
-            session.form = m->first;
-            meta = m->second;
-        }
-        code = kExitUsage;
-        double nominalKmh = kNaN;
-        if (!numberOption(p, QStringLiteral("nominal-speed"), nominalKmh)
-            || !numberOption(p, QStringLiteral("lane-width"), session.form.laneWidthM)
-            || !numberOption(p, QStringLiteral("vehicle-length"), session.form.vehicleLengthM)
-            || !numberOption(p, QStringLiteral("vehicle-width"), session.form.vehicleWidthM)
-            || !numberOption(p, QStringLiteral("mfdd-spec"), session.settings.mfddSpecMps2))
-            return false;
-        if (std::isfinite(nominalKmh))
-            session.form.nominalSpeedMps = nominalKmh / 3.6;
-        if (p.isSet(QStringLiteral("preset"))) {
-            const QString id = p.value(QStringLiteral("preset"));
-            if (!LimitTable::builtin().find(id)) {
-                err(QStringLiteral("brakelab-cli: unknown --preset '%1' (see 'brakelab-cli "
-                                   "presets')")
-                        .arg(id));
-                return false;
-            }
-            session.form.presetId = id;
-        }
-        const QString filter = p.value(QStringLiteral("filter"));
-        if (filter == QLatin1String("none"))
-            session.settings.filter = FilterMode::None;
-        else if (filter != QLatin1String("iso15037")) {
-            err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
-                    .arg(filter));
-            return false;
-        }
-        // Every other option of analyze, as analyze reads it (the antenna's lever arm, …).
-        TestConditions cond;
-        if (!readConditions(p, cond))
-            return false;
-        if (p.isSet(QStringLiteral("trigger")))
-            session.form.trigger = cond.trigger;
-        if (p.isSet(QStringLiteral("antenna-position"))) {
-            session.form.antennaForwardM = cond.antennaForwardM;
-            session.form.antennaLeftM = cond.antennaLeftM;
-        }
-        session.settings.setUncertainty(cond.uncertainty);
-        if (!readInstrumentOptions(p, cond.station))
-            return false;
-        session.instruments = cond.station.instruments;
-        session.receiverSerial = cond.station.receiverSerial;
-        session.pedalSerial = cond.station.pedalSerial;
-        formats::ReadOptions ro;
-        if (!readReadOptions(p, ro))
-            return false;
-        format = ro.format;
-        if (ro.base)
-            session.settings.base = ro.base;
-        session.receiverProfile = ro.receiverProfile;
-        code = kExitOk;
-        return true;
-    }
-
     /// Decodes raw bytes into a session source that keeps them (the archive stores them).
     bool addSource(Session &session, const QString &path, const QByteArray &bytes,
                    formats::LogFormat format)
@@ -338,6 +255,29 @@ namespace {
         return o;
     }
 
+    /// The tail of `add` and `amend`: the record of the evaluated session printed (an amended
+    /// one says which record it replaces), the test made of the session, the record and the
+    /// logs, kept by `keep` (Archive::add or Archive::amend), and the new version's ID printed
+    /// ({"id", "version", "sha256"} with --json). Returns the exit code.
+    int keepTest(const QCommandLineParser &p, const Archive &a, const Session &session,
+                 const RecordMetadata &meta, const QString &lang,
+                 const std::optional<RecordAmendment> &amendment,
+                 const std::function<archive::ArchiveResult<archive::SavedVersion>(
+                     const archive::NewTest &)> &keep)
+    {
+        QByteArray pdf;
+        if (!recordPdf(session, meta, lang, a.signingKey(), pdf, amendment))
+            return kExitInput;
+        auto saved = keep(archive::newTestFromSession(session, meta, pdf, lang));
+        if (!saved)
+            return archiveFailure(saved.error());
+        if (p.isSet(QStringLiteral("json")))
+            cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
+        else
+            outLine(QString::number(saved->id));
+        return kExitOk;
+    }
+
     // ---- add -------------------------------------------------------------------------------
 
     int addCommand(const QStringList &args)
@@ -378,7 +318,7 @@ namespace {
         Session session;
         RecordMetadata meta;
         formats::LogFormat format = formats::LogFormat::Auto;
-        if (!applyEvaluationOptions(p, session, meta, format, code))
+        if (!readEvaluationOptions(p, session, meta, format, code))
             return code;
         // The archive is opened first: a read-only or full archive is reported before the work.
         std::unique_ptr<Archive> a = openForSigning(p, code);
@@ -399,18 +339,9 @@ namespace {
         }
         if (!evaluate(session))
             return kExitInput;
-        QByteArray pdf;
-        if (!recordPdf(session, meta, lang, a->signingKey(), pdf))
-            return kExitInput;
-        const archive::NewTest test = archive::newTestFromSession(session, meta, pdf, lang);
-        auto saved = a->add(test, p.isSet(QStringLiteral("duplicate")));
-        if (!saved)
-            return archiveFailure(saved.error());
-        if (p.isSet(QStringLiteral("json")))
-            cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
-        else
-            outLine(QString::number(saved->id));
-        return kExitOk;
+        const bool duplicate = p.isSet(QStringLiteral("duplicate"));
+        return keepTest(p, *a, session, meta, lang, std::nullopt,
+                        [&](const archive::NewTest &test) { return a->add(test, duplicate); });
     }
 
     // ---- list ------------------------------------------------------------------------------
@@ -769,20 +700,13 @@ namespace {
             amendment = Archive::amendmentOf(*issued, p.value(QStringLiteral("reason")));
         else if (issued.error().code != ArchiveErrorCode::NotFound)
             return archiveFailure(issued.error());
-        QByteArray pdf;
-        if (!recordPdf(session, form->second, lang, a->signingKey(), pdf, amendment))
-            return kExitInput;
-        const archive::NewTest test = archive::newTestFromSession(session, form->second, pdf, lang);
         const QString who = p.isSet(QStringLiteral("operator")) ? p.value(QStringLiteral("operator"))
                                                                 : a->login();
-        auto saved = a->amend(id, test, p.value(QStringLiteral("reason")), who);
-        if (!saved)
-            return archiveFailure(saved.error());
-        if (p.isSet(QStringLiteral("json")))
-            cli::out(QJsonDocument(savedJson(*saved)).toJson(QJsonDocument::Compact) + '\n');
-        else
-            outLine(QString::number(saved->id));
-        return kExitOk;
+        const QString reason = p.value(QStringLiteral("reason"));
+        return keepTest(p, *a, session, form->second, lang, amendment,
+                        [&](const archive::NewTest &test) {
+                            return a->amend(id, test, reason, who);
+                        });
     }
 
     // ---- reprint ---------------------------------------------------------------------------

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "cli_common.h"
 
+#include "core/analysis/evaluation_options.h"
 #include "core/archive/archive_location.h"
 #include "core/formats/format_table.h"
 #include "core/formats/receiver_profile.h"
@@ -86,80 +87,85 @@ void addUncertaintyOptions(QCommandLineParser &p)
                  QStringLiteral("RULE"), QStringLiteral("simple")});
 }
 
-bool readAntenna(const QCommandLineParser &p, core::TestConditions &cond)
+bool readAntenna(const QCommandLineParser &p, double &forwardM, double &leftM)
 {
-    if (p.isSet(QStringLiteral("antenna-position"))) {
-        const QStringList xy = p.value(QStringLiteral("antenna-position")).split(u',');
-        bool okX = false, okY = false;
-        const double x = xy.size() == 2 ? xy[0].trimmed().toDouble(&okX) : 0.0;
-        const double y = xy.size() == 2 ? xy[1].trimmed().toDouble(&okY) : 0.0;
-        if (!okX || !okY || !std::isfinite(x) || !std::isfinite(y) || std::abs(x) > 50.0
-            || std::abs(y) > 10.0) {
-            err(QStringLiteral("brakelab-cli: --antenna-position must be X,Y in metres from the "
-                               "vehicle centre (X forward within 50 m, Y left within 10 m), not "
-                               "'%1'")
-                    .arg(p.value(QStringLiteral("antenna-position"))));
-            return false;
-        }
-        cond.antennaForwardM = x;
-        cond.antennaLeftM = y;
+    if (!p.isSet(QStringLiteral("antenna-position")))
+        return true;
+    const QString text = p.value(QStringLiteral("antenna-position"));
+    const std::optional<core::AntennaPosition> a = core::parseAntennaPosition(text);
+    if (!a) {
+        err(QStringLiteral("brakelab-cli: --antenna-position must be X,Y in metres from the "
+                           "vehicle centre (X forward within 50 m, Y left within 10 m), not '%1'")
+                .arg(text));
+        return false;
     }
+    forwardM = a->forwardM;
+    leftM = a->leftM;
     return true;
 }
 
+namespace {
+
+    /// --trials N into options.trials when given.
+    bool readTrials(const QCommandLineParser &p, core::UncertaintyOptions &u)
+    {
+        if (!p.isSet(QStringLiteral("trials")))
+            return true;
+        bool ok = false;
+        const qint64 n = p.value(QStringLiteral("trials")).toLongLong(&ok);
+        if (!ok || n < 100 || n > 100'000'000) {
+            err(QStringLiteral("brakelab-cli: --trials must be a whole number from 100 to "
+                               "100000000"));
+            return false;
+        }
+        u.trials = n;
+        return true;
+    }
+
+    /// --budget BUDGET.json into options.budget when given: a budget given replaces the
+    /// certificates' maximum errors (docs/uncertainty.md).
+    bool readBudget(const QCommandLineParser &p, core::UncertaintyOptions &u)
+    {
+        if (!p.isSet(QStringLiteral("budget")))
+            return true;
+        const QString path = p.value(QStringLiteral("budget"));
+        QFile f(path);
+        if (!f.open(QIODevice::ReadOnly)) {
+            err(QStringLiteral("brakelab-cli: %1: %2").arg(path, f.errorString()));
+            return false;
+        }
+        const core::Result<core::UncertaintyBudget> b
+            = core::UncertaintyBudget::fromJson(f.readAll());
+        if (!b) {
+            err(QStringLiteral("brakelab-cli: %1: %2").arg(path, b.error().toString()));
+            return false;
+        }
+        u.budget = *b;
+        u.budgetGiven = true;
+        return true;
+    }
+
+} // namespace
+
 bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &u)
 {
-    {
-        const QString method = p.value(QStringLiteral("uncertainty"));
-        if (method == QLatin1String("gum"))
-            u.method = core::UncertaintyMethod::Gum;
-        else if (method == QLatin1String("mc"))
-            u.method = core::UncertaintyMethod::MonteCarlo;
-        else if (method == QLatin1String("none"))
-            u.method = core::UncertaintyMethod::None;
-        else {
-            err(QStringLiteral("brakelab-cli: --uncertainty must be gum, mc or none, not '%1'")
-                    .arg(method));
-            return false;
-        }
-        const QString rule = p.value(QStringLiteral("decision"));
-        if (rule == QLatin1String("simple"))
-            u.rule = core::DecisionRule::Simple;
-        else if (rule == QLatin1String("guarded"))
-            u.rule = core::DecisionRule::Guarded;
-        else {
-            err(QStringLiteral("brakelab-cli: --decision must be simple or guarded, not '%1'")
-                    .arg(rule));
-            return false;
-        }
-        if (p.isSet(QStringLiteral("trials"))) {
-            bool ok = false;
-            const qint64 n = p.value(QStringLiteral("trials")).toLongLong(&ok);
-            if (!ok || n < 100 || n > 100'000'000) {
-                err(QStringLiteral("brakelab-cli: --trials must be a whole number from 100 to "
-                                   "100000000"));
-                return false;
-            }
-            u.trials = n;
-        }
-        if (p.isSet(QStringLiteral("budget"))) {
-            const QString path = p.value(QStringLiteral("budget"));
-            QFile f(path);
-            if (!f.open(QIODevice::ReadOnly)) {
-                err(QStringLiteral("brakelab-cli: %1: %2").arg(path, f.errorString()));
-                return false;
-            }
-            const core::Result<core::UncertaintyBudget> b = core::UncertaintyBudget::fromJson(f.readAll());
-            if (!b) {
-                err(QStringLiteral("brakelab-cli: %1: %2").arg(path, b.error().toString()));
-                return false;
-            }
-            u.budget = *b;
-            // A budget given replaces the certificates' maximum errors (docs/uncertainty.md).
-            u.budgetGiven = true;
-        }
+    const QString method = p.value(QStringLiteral("uncertainty"));
+    const std::optional<core::UncertaintyMethod> m = core::parseUncertaintyMethod(method);
+    if (!m) {
+        err(QStringLiteral("brakelab-cli: --uncertainty must be gum, mc or none, not '%1'")
+                .arg(method));
+        return false;
     }
-    return true;
+    u.method = *m;
+    const QString rule = p.value(QStringLiteral("decision"));
+    const std::optional<core::DecisionRule> r = core::parseDecisionRule(rule);
+    if (!r) {
+        err(QStringLiteral("brakelab-cli: --decision must be simple or guarded, not '%1'")
+                .arg(rule));
+        return false;
+    }
+    u.rule = *r;
+    return readTrials(p, u) && readBudget(p, u);
 }
 
 void addTriggerOption(QCommandLineParser &p)
@@ -212,36 +218,85 @@ void addConditionOptions(QCommandLineParser &p)
                  QStringLiteral("MODE"), QStringLiteral("iso15037")});
 }
 
-bool readConditions(const QCommandLineParser &p, core::TestConditions &cond)
-{
-    double nominalKmh = core::kNaN;
-    if (!numberOption(p, QStringLiteral("nominal-speed"), nominalKmh)
-        || !numberOption(p, QStringLiteral("lane-width"), cond.laneWidthM)
-        || !numberOption(p, QStringLiteral("vehicle-length"), cond.vehicleLengthM)
-        || !numberOption(p, QStringLiteral("vehicle-width"), cond.vehicleWidthM)
-        || !numberOption(p, QStringLiteral("mfdd-spec"), cond.mfddSpecMps2))
-        return false;
-    if (std::isfinite(nominalKmh))
-        cond.nominalSpeedMps = nominalKmh / 3.6;
-    if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty)
-        || !readTrigger(p, cond.trigger))
-        return false;
-    const QString filter = p.value(QStringLiteral("filter"));
-    if (filter == QLatin1String("iso15037")) {
-        cond.filter = core::FilterMode::Iso15037;
-    } else if (filter == QLatin1String("none")) {
-        cond.filter = core::FilterMode::None;
-    } else {
-        err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'").arg(filter));
-        return false;
+namespace {
+
+    /// --nominal-speed (km/h), --lane-width, --vehicle-length, --vehicle-width into the form,
+    /// --mfdd-spec into the settings, SI.
+    bool readVehicleAndLane(const QCommandLineParser &p, core::Session &session)
+    {
+        core::InspectionForm &form = session.form;
+        double nominalKmh = core::kNaN;
+        if (!numberOption(p, QStringLiteral("nominal-speed"), nominalKmh)
+            || !numberOption(p, QStringLiteral("lane-width"), form.laneWidthM)
+            || !numberOption(p, QStringLiteral("vehicle-length"), form.vehicleLengthM)
+            || !numberOption(p, QStringLiteral("vehicle-width"), form.vehicleWidthM)
+            || !numberOption(p, QStringLiteral("mfdd-spec"), session.settings.mfddSpecMps2))
+            return false;
+        if (std::isfinite(nominalKmh))
+            form.nominalSpeedMps = nominalKmh / 3.6;
+        return true;
     }
-    if (p.isSet(QStringLiteral("preset"))) {
-        cond.preset = core::LimitTable::builtin().find(p.value(QStringLiteral("preset")));
-        if (!cond.preset) {
-            err(QStringLiteral("brakelab-cli: unknown --preset '%1' (see 'brakelab-cli presets')")
-                    .arg(p.value(QStringLiteral("preset"))));
+
+    /// --filter MODE (it has a default: always read).
+    bool readFilter(const QCommandLineParser &p, core::FilterMode &mode)
+    {
+        const QString filter = p.value(QStringLiteral("filter"));
+        const std::optional<core::FilterMode> m = core::parseFilterMode(filter);
+        if (!m) {
+            err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
+                    .arg(filter));
             return false;
         }
+        mode = *m;
+        return true;
+    }
+
+    /// --preset ID, a preset of the GB 7258-2017 table, into the form.
+    bool readPreset(const QCommandLineParser &p, QString &presetId)
+    {
+        if (!p.isSet(QStringLiteral("preset")))
+            return true;
+        const QString id = p.value(QStringLiteral("preset"));
+        if (!core::LimitTable::builtin().find(id)) {
+            err(QStringLiteral("brakelab-cli: unknown --preset '%1' (see 'brakelab-cli presets')")
+                    .arg(id));
+            return false;
+        }
+        presetId = id;
+        return true;
+    }
+
+} // namespace
+
+bool readConditions(const QCommandLineParser &p, core::Session &session)
+{
+    core::InspectionForm &form = session.form;
+    if (!readVehicleAndLane(p, session)
+        || !readAntenna(p, form.antennaForwardM, form.antennaLeftM)
+        || !readUncertainty(p, session.settings.uncertainty) || !readTrigger(p, form.trigger)
+        || !readFilter(p, session.settings.filter) || !readPreset(p, form.presetId))
+        return false;
+    session.updatePreset();
+    return true;
+}
+
+void addEvaluationOptions(QCommandLineParser &p)
+{
+    addConditionOptions(p);
+    addInstrumentOptions(p);
+    addReadOptions(p);
+}
+
+bool readEvaluationOptions(const QCommandLineParser &p, core::Session &session,
+                           core::RecordMetadata &meta, core::formats::LogFormat &format,
+                           int &exitCode)
+{
+    if (!readMeta(p, session.form, meta, exitCode))
+        return false;
+    if (!readConditions(p, session) || !readInstrumentOptions(p, session)
+        || !readReadOptions(p, session, format)) {
+        exitCode = kExitUsage;
+        return false;
     }
     return true;
 }
@@ -263,7 +318,7 @@ void addInstrumentOptions(QCommandLineParser &p)
                  QStringLiteral("SERIAL")});
 }
 
-bool readInstrumentOptions(const QCommandLineParser &p, core::StationSetup &setup)
+bool readInstrumentOptions(const QCommandLineParser &p, core::Session &session)
 {
     if (p.isSet(QStringLiteral("instruments"))) {
         const QString path = p.value(QStringLiteral("instruments"));
@@ -278,12 +333,12 @@ bool readInstrumentOptions(const QCommandLineParser &p, core::StationSetup &setu
             err(QStringLiteral("brakelab-cli: %1: %2").arg(path, reg.error().toString()));
             return false;
         }
-        setup.instruments = std::move(reg).value();
+        session.instruments = std::move(reg).value();
     }
     if (p.isSet(QStringLiteral("receiver-serial")))
-        setup.receiverSerial = p.value(QStringLiteral("receiver-serial")).trimmed();
+        session.receiverSerial = p.value(QStringLiteral("receiver-serial")).trimmed();
     if (p.isSet(QStringLiteral("pedal-serial")))
-        setup.pedalSerial = p.value(QStringLiteral("pedal-serial")).trimmed();
+        session.pedalSerial = p.value(QStringLiteral("pedal-serial")).trimmed();
     return true;
 }
 
@@ -383,6 +438,19 @@ bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &ro
             return false;
         }
     }
+    return true;
+}
+
+bool readReadOptions(const QCommandLineParser &p, core::Session &session,
+                     core::formats::LogFormat &format)
+{
+    core::formats::ReadOptions ro;
+    if (!readReadOptions(p, ro))
+        return false;
+    format = ro.format;
+    if (ro.base)
+        session.settings.base = ro.base;
+    session.receiverProfile = ro.receiverProfile;
     return true;
 }
 

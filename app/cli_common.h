@@ -9,6 +9,7 @@
 #include "core/archive/station_key.h"
 #include "core/formats/log_reader.h"
 #include "core/report/inspection_record.h"
+#include "core/report/session.h"
 
 #include <QByteArray>
 #include <QCommandLineParser>
@@ -37,18 +38,36 @@ bool numberOption(const QCommandLineParser &p, const QString &name, double &valu
                   bool allowZero = false);
 
 /// --nominal-speed, --lane-width, --vehicle-length, --vehicle-width, --mfdd-spec, --preset,
-/// --filter, as `analyze` has them.
+/// --antenna-position, --uncertainty, --budget, --trials, --decision, --trigger and --filter, as
+/// `analyze` has them.
 void addConditionOptions(QCommandLineParser &p);
-/// Reads those options into conditions (SI); false with the message printed.
-bool readConditions(const QCommandLineParser &p, core::TestConditions &conditions);
+/// Reads those options into the session (SI): the form's vehicle size, nominal speed, lane width,
+/// preset, antenna position and trigger, the settings' MFDD, filter and uncertainty; an option
+/// not given leaves its value (META.json's, the default). The preset is taken at once
+/// (Session::updatePreset), so that conditions() follows. False with the message printed.
+bool readConditions(const QCommandLineParser &p, core::Session &session);
 
-/// --antenna-position X,Y (GB/T 44415 6.2.3) and its reading into the conditions.
+/// The options of `analyze` that set the evaluation: addConditionOptions, addInstrumentOptions
+/// and addReadOptions (--meta apart: each command describes what its META.json is for).
+void addEvaluationOptions(QCommandLineParser &p);
+/// The reader of the evaluation options of every command that evaluates logs (`analyze`,
+/// `report`, `archive add`): META.json (--meta) into the form and meta, then the options of
+/// addEvaluationOptions, which take precedence, into the session; the log format asked for into
+/// format. The session's conditions() are then what the logs are evaluated with. False, the
+/// message printed and exitCode set (3: META.json cannot be read; 2: an option).
+bool readEvaluationOptions(const QCommandLineParser &p, core::Session &session,
+                           core::RecordMetadata &meta, core::formats::LogFormat &format,
+                           int &exitCode);
+
+/// --antenna-position X,Y (GB/T 44415 6.2.3).
 void addAntennaOption(QCommandLineParser &p);
+/// Reads --antenna-position into forwardM and leftM when given (core::parseAntennaPosition:
+/// within 50 m forward, 10 m to the side); false (message printed) when it does not parse.
+bool readAntenna(const QCommandLineParser &p, double &forwardM, double &leftM);
 /// `--trigger pedal|CHANNEL>VALUE|decel>VALUE` (core/analysis/run_trigger.h).
 void addTriggerOption(QCommandLineParser &p);
 /// Reads --trigger into `trigger` when given; false (message printed) when it does not parse.
 bool readTrigger(const QCommandLineParser &p, core::RunTrigger &trigger);
-bool readAntenna(const QCommandLineParser &p, core::TestConditions &conditions);
 /// --uncertainty, --budget, --trials, --decision (docs/uncertainty.md) and their reading.
 void addUncertaintyOptions(QCommandLineParser &p);
 bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &options);
@@ -57,9 +76,9 @@ bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &opti
 /// preparation"), --receiver-serial SERIAL and --pedal-serial SERIAL: `analyze`, `report` and
 /// `archive add`.
 void addInstrumentOptions(QCommandLineParser &p);
-/// Reads them into `setup` (register, serials; unchanged when absent); false, with the message
-/// naming the file and the key printed, when the register cannot be read.
-bool readInstrumentOptions(const QCommandLineParser &p, core::StationSetup &setup);
+/// Reads them into the session (register, serials; unchanged when absent); false, with the
+/// message naming the file and the key printed, when the register cannot be read.
+bool readInstrumentOptions(const QCommandLineParser &p, core::Session &session);
 
 /// --meta META.json: the form fields and station data of the record (docs/report.md).
 void addMetaOption(QCommandLineParser &p);
@@ -80,6 +99,10 @@ bool readReceiverProfileOption(const QCommandLineParser &p,
                                std::shared_ptr<const core::formats::ReceiverProfile> &profile);
 /// Reads them; false with the message printed.
 bool readReadOptions(const QCommandLineParser &p, core::formats::ReadOptions &options);
+/// Reads them into the session (base station, receiver profile) and the log format asked for
+/// into format; false with the message printed.
+bool readReadOptions(const QCommandLineParser &p, core::Session &session,
+                     core::formats::LogFormat &format);
 
 /// --key KEYFILE: the station key that seals records and archived tests.
 void addStationKeyOption(QCommandLineParser &p);

@@ -45,30 +45,24 @@ namespace {
         g_stopRequested = true;
     }
 
-    /// The evaluation and input options of `analyze` (cli_common.h); a live stream cannot be
-    /// a run CSV.
-    void addConditionAndInputOptions(QCommandLineParser &p)
+    /// The evaluation and input options of `analyze` (cli_common.h) into `options` (whose
+    /// conditions() the runs are evaluated with: it outlives the recording) and the live
+    /// configuration; a live stream cannot be a run CSV. False with the message printed.
+    bool readLiveEvaluation(const QCommandLineParser &p, Session &options, LiveConfig &live)
     {
-        addConditionOptions(p);
-        addReadOptions(p);
-    }
-
-    bool readConditions(const QCommandLineParser &p, TestConditions &cond,
-        formats::LogFormat &format, std::optional<GeodeticOrigin> &base,
-        std::shared_ptr<const formats::ReceiverProfile> &profile)
-    {
-        formats::ReadOptions ro;
-        if (!cli::readConditions(p, cond) || !readReadOptions(p, ro))
+        formats::LogFormat format = formats::LogFormat::Auto;
+        if (!readConditions(p, options) || !readReadOptions(p, options, format))
             return false;
-        if (ro.format == formats::LogFormat::Csv) {
+        if (format == formats::LogFormat::Csv) {
             err(QStringLiteral("brakelab-cli: --format csv is a file format, not a receiver "
                                "stream (%1)")
                     .arg(formats::logFormatNameList(true)));
             return false;
         }
-        format = ro.format;
-        base = ro.base;
-        profile = ro.receiverProfile;
+        live.conditions = options.conditions();
+        live.format = format;
+        live.decoderOptions.base = options.settings.base;
+        live.decoderOptions.receiverProfile = options.receiverProfile;
         return true;
     }
 
@@ -142,8 +136,7 @@ namespace {
         return kExitOk;
     }
 
-    int recoverJournal(const QCommandLineParser &p, const QString &dir, const TestConditions &cond,
-        formats::LogFormat format, const std::optional<GeodeticOrigin> &base)
+    int recoverJournal(const QCommandLineParser &p, const QString &dir, const LiveConfig &live)
     {
         const QString raw = QDir(dir).filePath(Journal::rawName());
         if (!QFileInfo::exists(raw)) {
@@ -160,10 +153,9 @@ namespace {
             return kExitInput;
         }
         formats::ReadOptions ro;
-        ro.format = format;
-        ro.base = base;
-        if (!readReceiverProfileOption(p, ro.receiverProfile))
-            return kExitUsage;
+        ro.format = live.format;
+        ro.base = live.decoderOptions.base;
+        ro.receiverProfile = live.decoderOptions.receiverProfile;
         Result<RecordedRun> run = formats::readLogFile(raw, ro);
         if (!run) {
             err(QStringLiteral("brakelab-cli: %1: %2").arg(raw, run.error().toString()));
@@ -171,7 +163,7 @@ namespace {
         }
         // The journal's cuts of the receiver link end the runs they cut, as they did live.
         readJournalCuts(*run, raw);
-        const Result<LogAnalysis> res = analyzeLog(*run, cond);
+        const Result<LogAnalysis> res = analyzeLog(*run, live.conditions);
         if (!res) {
             err(QStringLiteral("brakelab-cli: %1: %2").arg(raw, res.error().toString()));
             return kExitInput;
@@ -211,232 +203,288 @@ namespace {
         return kExitOk;
     }
 
+    /// The options of `record`: the port, the folder, when to stop, what to print, and the
+    /// evaluation and input options of `analyze`.
+    void addRecordOptions(QCommandLineParser &p)
+    {
+        p.setApplicationDescription(QStringLiteral(
+            "Record a receiver on a serial port: every byte into DIR/journal.raw as it arrives, "
+            "each braking run (pedal event ... standstill) evaluated as soon as the vehicle "
+            "stands, into DIR/run-NNN.csv/.json, and printed."));
+        p.addHelpOption();
+        p.addOption({ QStringLiteral("port"), QStringLiteral("Serial device (e.g. /dev/ttyUSB0)."),
+            QStringLiteral("DEV") });
+        p.addOption({ QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."),
+            QStringLiteral("N"), QStringLiteral("115200") });
+        p.addOption({ QStringLiteral("serial-number"),
+            QStringLiteral("The receiver's USB serial number (see --list-ports): the port that "
+                           "has it is recorded, whatever its name after a re-plug."),
+            QStringLiteral("SN") });
+        p.addOption({ QStringLiteral("wait"),
+            QStringLiteral("Wait up to S seconds for a port that does not exist yet (default 10)."),
+            QStringLiteral("S"), QStringLiteral("10") });
+        p.addOption({ QStringLiteral("no-data"),
+            QStringLiteral("Say so when the port is open but nothing arrives for S seconds "
+                           "(default 5)."),
+            QStringLiteral("S"), QStringLiteral("5") });
+        p.addOption({ QStringLiteral("out"),
+            QStringLiteral("Recording folder (must not hold one)."), QStringLiteral("DIR") });
+        p.addOption({ QStringLiteral("runs"), QStringLiteral("Stop after N completed runs."),
+            QStringLiteral("N") });
+        p.addOption({ QStringLiteral("seconds"), QStringLiteral("Stop after S seconds."),
+            QStringLiteral("S") });
+        p.addOption({ QStringLiteral("json"),
+            QStringLiteral("One line per completed run: the run object of 'analyze --json'.") });
+        p.addOption({ QStringLiteral("hold"),
+            QStringLiteral("Standstill time that ends a run, s (default 1.5)."),
+            QStringLiteral("S") });
+        p.addOption({ QStringLiteral("recover"),
+            QStringLiteral("Re-evaluate the journal in DIR (after a crash) and mark it "
+                           "recovered; no recording."),
+            QStringLiteral("DIR") });
+        p.addOption(
+            { QStringLiteral("list-ports"), QStringLiteral("List the serial ports and exit.") });
+        p.addOption(
+            { QStringLiteral("quiet"), QStringLiteral("No status lines on standard error.") });
+        addConditionOptions(p);
+        addReadOptions(p);
+    }
+
+    /// When `record` stops by itself: after `runs` completed runs, after `seconds` (0: never).
+    struct RecordLimits {
+        double runs = 0;
+        double seconds = 0;
+    };
+
+    /// The port (--port or --serial-number), --out, --wait, --no-data, --baud, --runs,
+    /// --seconds and --hold into the recorder's settings and the limits; false (message printed)
+    /// when one is missing or malformed.
+    bool readRecorderSettings(const QCommandLineParser &p, RecorderSettings &settings,
+        RecordLimits &limits)
+    {
+        if ((!p.isSet(QStringLiteral("port")) && !p.isSet(QStringLiteral("serial-number")))
+            || !p.isSet(QStringLiteral("out"))) {
+            err(QStringLiteral("brakelab-cli record: --port DEV (or --serial-number SN) and --out "
+                               "DIR expected"));
+            return false;
+        }
+        double baud = 115200, hold = settings.live.standstillHoldS, wait = 10, noData = 5;
+        if (!numberOption(p, QStringLiteral("wait"), wait, true)
+            || !numberOption(p, QStringLiteral("no-data"), noData)
+            || !numberOption(p, QStringLiteral("baud"), baud)
+            || !numberOption(p, QStringLiteral("runs"), limits.runs)
+            || !numberOption(p, QStringLiteral("seconds"), limits.seconds)
+            || !numberOption(p, QStringLiteral("hold"), hold))
+            return false;
+        if (baud != std::floor(baud) || limits.runs != std::floor(limits.runs)) {
+            err(QStringLiteral("brakelab-cli record: --baud and --runs must be whole numbers"));
+            return false;
+        }
+        settings.live.standstillHoldS = hold;
+        settings.serial.portName = p.value(QStringLiteral("port"));
+        settings.serial.serialNumber = p.value(QStringLiteral("serial-number"));
+        settings.serial.baudRate = qint32(baud);
+        // A missing device is waited for --wait seconds (then the reason is printed and the exit
+        // code is 3); permission and busy end at once (docs/live-recording.md).
+        settings.firstOpenTimeoutMs = int(std::max(1.0, std::min(wait * 1000.0, 2.0e9)));
+        settings.noDataMs = int(std::min(noData * 1000.0, 2.0e9));
+        settings.outDir = p.value(QStringLiteral("out"));
+        return true;
+    }
+
+    /// The recording folder holds no recording yet: kExitOk, else the exit code with the reason
+    /// printed (a journal not closed cleanly is offered for recovery).
+    int checkRecordingFolder(const QString &dir)
+    {
+        if (const auto open = findUnclosedJournal(dir)) {
+            err(QStringLiteral("brakelab-cli record: %1 holds a journal that was not closed "
+                               "cleanly (%2 bytes, written by process %3%4). Recover it with "
+                               "'brakelab-cli record --recover %1', or record into another "
+                               "folder.")
+                    .arg(dir)
+                    .arg(open->rawBytes)
+                    .arg(open->pid)
+                    .arg(open->processAlive ? QStringLiteral(", still running") : QString()));
+            return kExitInput;
+        }
+        if (QFileInfo::exists(QDir(dir).filePath(Journal::rawName()))) {
+            err(QStringLiteral("brakelab-cli record: %1 already holds a recording; use another "
+                               "--out")
+                    .arg(dir));
+            return kExitUsage;
+        }
+        return kExitOk;
+    }
+
+    /// What the terminal has been told of the recording so far, and how it ends.
+    struct RecordingState {
+        bool json = false;
+        bool quiet = false;
+        RecordLimits limits;
+        int completed = 0;
+        bool everConnected = false;
+        int exitCode = kExitOk;
+        ConnectionState lastState = ConnectionState::Closed;
+        QString lastWarnings, lastDetail;
+        PortProblem lastProblem = PortProblem::None;
+        QString lastProblemText;
+    };
+
+    /// Each completed run on standard output (text or JSON line), its timing on standard error;
+    /// the recording stops after --runs.
+    void printCompletedRuns(LiveSession &session, RecordingState &st)
+    {
+        QObject::connect(&session, &LiveSession::runCompleted, [&](const LiveRun &run) {
+            out(st.json ? jsonLine(run.result) : runLine(run.result));
+            if (!st.quiet)
+                err(QStringLiteral("run %1 evaluated %2 ms after its ending epoch arrived (files "
+                                   "written and synced at %3 ms): %4")
+                        .arg(run.index + 1)
+                        .arg(run.evaluationMs, 0, 'f', 1)
+                        .arg(run.writtenMs, 0, 'f', 1)
+                        .arg(run.csvPath));
+            ++st.completed;
+            if (st.limits.runs > 0 && st.completed >= int(st.limits.runs))
+                session.stop();
+        });
+        QObject::connect(&session, &LiveSession::noticeRaised,
+            [](const LiveNotice &n) { err(QStringLiteral("notice: ") + n.detail); });
+    }
+
+    /// The port's problem whenever it changes (even with --quiet: it is why nothing is recorded),
+    /// and, unless --quiet, the connection and the warnings when their words change.
+    void printStatus(LiveSession &session, RecordingState &st)
+    {
+        QObject::connect(&session, &LiveSession::statusChanged, [&](const LiveStatus &s) {
+            st.everConnected = st.everConnected || s.connection == ConnectionState::Connected;
+            if (s.port.problem != st.lastProblem) {
+                st.lastProblem = s.port.problem;
+                st.lastProblemText = describePortProblem(s.port);
+                if (!st.lastProblemText.isEmpty() && s.connection != ConnectionState::Failed)
+                    err(QStringLiteral("brakelab-cli record: ") + st.lastProblemText);
+            }
+            if (st.quiet)
+                return;
+            const QString w = warningText(s.warnings);
+            // Counts inside the detail change all the time: a new line only when its words change.
+            QString words = s.detail;
+            words.remove(QRegularExpression(QStringLiteral("[0-9.]+")));
+            if (s.connection != st.lastState || words != st.lastDetail) {
+                err(QStringLiteral("status: %1 %2%3")
+                        .arg(connectionName(s.connection), s.portName,
+                            s.detail.isEmpty() ? QString() : QStringLiteral(": ") + s.detail));
+                st.lastState = s.connection;
+                st.lastDetail = words;
+            }
+            if (w != st.lastWarnings) {
+                err(QStringLiteral("warnings: %1").arg(w.isEmpty() ? QStringLiteral("none") : w));
+                st.lastWarnings = w;
+            }
+        });
+    }
+
+    /// When the recording stops: why, if it failed or nothing was received (exit code 3), the
+    /// summary unless --quiet, and the event loop left.
+    void finishWhenStopped(LiveSession &session, RecordingState &st, const QString &dir)
+    {
+        QObject::connect(&session, &LiveSession::stopped, [&, dir](const QString &error) {
+            if (!error.isEmpty()) {
+                err(QStringLiteral("brakelab-cli record: ") + error);
+                st.exitCode = kExitInput;
+            }
+            const LiveStatus &s = session.status();
+            if (error.isEmpty() && st.everConnected && s.bytesReceived == 0) {
+                // The port opened, but no receiver ever sent anything: nothing was recorded.
+                PortDiagnosis d;
+                d.problem = PortProblem::NoData;
+                d.device = s.portName;
+                err(QStringLiteral("brakelab-cli record: nothing was received: ")
+                    + describePortProblem(d));
+                st.exitCode = kExitInput;
+            }
+            if (!st.quiet)
+                err(QStringLiteral("recorded %1 bytes into %2, %3 epochs, %4 runs")
+                        .arg(s.bytesReceived)
+                        .arg(QDir(dir).filePath(Journal::rawName()))
+                        .arg(s.epochsDecoded)
+                        .arg(s.runsCompleted));
+            QCoreApplication::exit(st.exitCode);
+        });
+    }
+
+    /// Records until Ctrl-C (SIGINT, SIGTERM), --runs or --seconds stops the session; a port
+    /// never opened within --seconds is an error (exit code 3). Returns the exit code.
+    int recordUntilStopped(LiveSession &session, const RecorderSettings &settings,
+        RecordingState &st)
+    {
+        g_stopRequested = false;
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        QTimer poll;
+        QObject::connect(&poll, &QTimer::timeout, [&] {
+            if (g_stopRequested.exchange(false))
+                session.stop();
+        });
+        poll.start(100);
+        QTimer limit;
+        limit.setSingleShot(true);
+        if (st.limits.seconds > 0) {
+            QObject::connect(&limit, &QTimer::timeout, [&] {
+                if (!st.everConnected) {
+                    err(QStringLiteral("brakelab-cli record: %1 could not be opened%2")
+                            .arg(settings.serial.portName,
+                                st.lastProblemText.isEmpty()
+                                    ? QString()
+                                    : QStringLiteral(": ") + st.lastProblemText));
+                    st.exitCode = kExitInput;
+                }
+                session.stop();
+            });
+            limit.start(int(std::min(st.limits.seconds * 1000.0, 2.0e9)));
+        }
+        session.start(settings);
+        const int rc = QCoreApplication::exec();
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        return rc;
+    }
+
 } // namespace
 
 int recordCommand(const QStringList &args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral(
-        "Record a receiver on a serial port: every byte into DIR/journal.raw as it arrives, each "
-        "braking run (pedal event ... standstill) evaluated as soon as the vehicle stands, into "
-        "DIR/run-NNN.csv/.json, and printed."));
-    p.addHelpOption();
-    p.addOption({ QStringLiteral("port"), QStringLiteral("Serial device (e.g. /dev/ttyUSB0)."),
-        QStringLiteral("DEV") });
-    p.addOption({ QStringLiteral("baud"), QStringLiteral("Baud rate (default 115200)."),
-        QStringLiteral("N"), QStringLiteral("115200") });
-    p.addOption({ QStringLiteral("serial-number"),
-        QStringLiteral("The receiver's USB serial number (see --list-ports): the port that has it "
-                       "is recorded, whatever its name after a re-plug."),
-        QStringLiteral("SN") });
-    p.addOption({ QStringLiteral("wait"),
-        QStringLiteral("Wait up to S seconds for a port that does not exist yet (default 10)."),
-        QStringLiteral("S"), QStringLiteral("10") });
-    p.addOption({ QStringLiteral("no-data"),
-        QStringLiteral("Say so when the port is open but nothing arrives for S seconds (default "
-                       "5)."),
-        QStringLiteral("S"), QStringLiteral("5") });
-    p.addOption({ QStringLiteral("out"), QStringLiteral("Recording folder (must not hold one)."),
-        QStringLiteral("DIR") });
-    p.addOption({ QStringLiteral("runs"), QStringLiteral("Stop after N completed runs."),
-        QStringLiteral("N") });
-    p.addOption({ QStringLiteral("seconds"), QStringLiteral("Stop after S seconds."),
-        QStringLiteral("S") });
-    p.addOption({ QStringLiteral("json"),
-        QStringLiteral("One line per completed run: the run object of 'analyze --json'.") });
-    p.addOption({ QStringLiteral("hold"),
-        QStringLiteral("Standstill time that ends a run, s (default 1.5)."), QStringLiteral("S") });
-    p.addOption({ QStringLiteral("recover"),
-        QStringLiteral("Re-evaluate the journal in DIR (after a crash) and mark it "
-                       "recovered; no recording."),
-        QStringLiteral("DIR") });
-    p.addOption(
-        { QStringLiteral("list-ports"), QStringLiteral("List the serial ports and exit.") });
-    p.addOption({ QStringLiteral("quiet"), QStringLiteral("No status lines on standard error.") });
-    addConditionAndInputOptions(p);
-    if (!p.parse(args)) {
-        err(QStringLiteral("brakelab-cli: ") + p.errorText());
-        return kExitUsage;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        out(p.helpText().toUtf8());
-        return kExitOk;
-    }
+    addRecordOptions(p);
+    int code = kExitOk;
+    if (!parseOrFail(p, args, code))
+        return code;
     if (p.isSet(QStringLiteral("list-ports")))
         return listPorts();
-    LiveConfig live;
-    std::optional<GeodeticOrigin> base;
-    std::shared_ptr<const formats::ReceiverProfile> profile;
-    if (!readConditions(p, live.conditions, live.format, base, profile))
+    Session options; // the evaluation options: live.conditions point into it
+    RecorderSettings settings;
+    if (!readLiveEvaluation(p, options, settings.live))
         return kExitUsage;
-    live.decoderOptions.base = base;
-    live.decoderOptions.receiverProfile = profile;
     if (p.isSet(QStringLiteral("recover")))
-        return recoverJournal(
-            p, p.value(QStringLiteral("recover")), live.conditions, live.format, base);
-    if (!live.conditions.trigger.isPedalEvent()) {
+        return recoverJournal(p, p.value(QStringLiteral("recover")), settings.live);
+    if (!settings.live.conditions.trigger.isPedalEvent()) {
         // Live, a run starts at the pedal event (the receiver's event input); a trigger evaluates
         // the recording afterwards (docs/cli.md).
         err(QStringLiteral("brakelab-cli record: --trigger applies to --recover DIR (the "
                            "recording's journal); live runs start at the pedal event"));
         return kExitUsage;
     }
-
-    if ((!p.isSet(QStringLiteral("port")) && !p.isSet(QStringLiteral("serial-number")))
-        || !p.isSet(QStringLiteral("out"))) {
-        err(QStringLiteral("brakelab-cli record: --port DEV (or --serial-number SN) and --out DIR "
-                           "expected"));
+    RecordingState st;
+    if (!readRecorderSettings(p, settings, st.limits))
         return kExitUsage;
-    }
-    double baud = 115200, runs = 0, seconds = 0, hold = live.standstillHoldS, wait = 10,
-           noData = 5;
-    if (!numberOption(p, QStringLiteral("wait"), wait, true)
-        || !numberOption(p, QStringLiteral("no-data"), noData)
-        || !numberOption(p, QStringLiteral("baud"), baud)
-        || !numberOption(p, QStringLiteral("runs"), runs)
-        || !numberOption(p, QStringLiteral("seconds"), seconds)
-        || !numberOption(p, QStringLiteral("hold"), hold))
-        return kExitUsage;
-    if (baud != std::floor(baud) || runs != std::floor(runs)) {
-        err(QStringLiteral("brakelab-cli record: --baud and --runs must be whole numbers"));
-        return kExitUsage;
-    }
-    live.standstillHoldS = hold;
-    const QString dir = p.value(QStringLiteral("out"));
-    if (const auto open = findUnclosedJournal(dir)) {
-        // The recovery offer of a new start.
-        err(QStringLiteral("brakelab-cli record: %1 holds a journal that was not closed cleanly "
-                           "(%2 bytes, written by process %3%4). Recover it with "
-                           "'brakelab-cli record --recover %1', or record into another folder.")
-                .arg(dir)
-                .arg(open->rawBytes)
-                .arg(open->pid)
-                .arg(open->processAlive ? QStringLiteral(", still running") : QString()));
-        return kExitInput;
-    }
-    if (QFileInfo::exists(QDir(dir).filePath(Journal::rawName()))) {
-        err(QStringLiteral("brakelab-cli record: %1 already holds a recording; use another --out")
-                .arg(dir));
-        return kExitUsage;
-    }
-
-    RecorderSettings settings;
-    settings.serial.portName = p.value(QStringLiteral("port"));
-    settings.serial.serialNumber = p.value(QStringLiteral("serial-number"));
-    settings.serial.baudRate = qint32(baud);
-    // A missing device is waited for --wait seconds (then the reason is printed and the exit
-    // code is 3); permission and busy end at once (docs/live-recording.md).
-    settings.firstOpenTimeoutMs = int(std::max(1.0, std::min(wait * 1000.0, 2.0e9)));
-    settings.noDataMs = int(std::min(noData * 1000.0, 2.0e9));
-    settings.outDir = dir;
-    settings.live = live;
-
-    const bool json = p.isSet(QStringLiteral("json"));
-    const bool quiet = p.isSet(QStringLiteral("quiet"));
-    int exitCode = kExitOk;
-    int completed = 0;
-    bool everConnected = false;
+    if ((code = checkRecordingFolder(settings.outDir)) != kExitOk)
+        return code;
+    st.json = p.isSet(QStringLiteral("json"));
+    st.quiet = p.isSet(QStringLiteral("quiet"));
     LiveSession session;
-    QObject::connect(&session, &LiveSession::runCompleted, [&](const LiveRun &run) {
-        out(json ? jsonLine(run.result) : runLine(run.result));
-        if (!quiet)
-            err(QStringLiteral("run %1 evaluated %2 ms after its ending epoch arrived (files "
-                               "written and synced at %3 ms): %4")
-                    .arg(run.index + 1)
-                    .arg(run.evaluationMs, 0, 'f', 1)
-                    .arg(run.writtenMs, 0, 'f', 1)
-                    .arg(run.csvPath));
-        ++completed;
-        if (runs > 0 && completed >= int(runs))
-            session.stop();
-    });
-    QObject::connect(&session, &LiveSession::noticeRaised,
-        [&](const LiveNotice &n) { err(QStringLiteral("notice: ") + n.detail); });
-    ConnectionState lastState = ConnectionState::Closed;
-    QString lastWarnings, lastDetail;
-    PortProblem lastProblem = PortProblem::None;
-    QString lastProblemText;
-    QObject::connect(&session, &LiveSession::statusChanged, [&](const LiveStatus &s) {
-        everConnected = everConnected || s.connection == ConnectionState::Connected;
-        // The port's problem, once each time it changes, even with --quiet: it is why nothing is
-        // recorded (permission, busy, unplugged, no receiver, ...).
-        if (s.port.problem != lastProblem) {
-            lastProblem = s.port.problem;
-            lastProblemText = describePortProblem(s.port);
-            if (!lastProblemText.isEmpty() && s.connection != ConnectionState::Failed)
-                err(QStringLiteral("brakelab-cli record: ") + lastProblemText);
-        }
-        if (quiet)
-            return;
-        const QString w = warningText(s.warnings);
-        // Counts inside the detail change all the time: a new line only when its words change.
-        QString words = s.detail;
-        words.remove(QRegularExpression(QStringLiteral("[0-9.]+")));
-        if (s.connection != lastState || words != lastDetail) {
-            err(QStringLiteral("status: %1 %2%3")
-                    .arg(connectionName(s.connection), s.portName,
-                        s.detail.isEmpty() ? QString() : QStringLiteral(": ") + s.detail));
-            lastState = s.connection;
-            lastDetail = words;
-        }
-        if (w != lastWarnings) {
-            err(QStringLiteral("warnings: %1").arg(w.isEmpty() ? QStringLiteral("none") : w));
-            lastWarnings = w;
-        }
-    });
-    QObject::connect(&session, &LiveSession::stopped, [&](const QString &error) {
-        if (!error.isEmpty()) {
-            err(QStringLiteral("brakelab-cli record: ") + error);
-            exitCode = kExitInput;
-        }
-        const LiveStatus &s = session.status();
-        if (error.isEmpty() && everConnected && s.bytesReceived == 0) {
-            // The port opened, but no receiver ever sent anything: nothing was recorded.
-            PortDiagnosis d;
-            d.problem = PortProblem::NoData;
-            d.device = s.portName;
-            err(QStringLiteral("brakelab-cli record: nothing was received: ")
-                + describePortProblem(d));
-            exitCode = kExitInput;
-        }
-        if (!quiet)
-            err(QStringLiteral("recorded %1 bytes into %2, %3 epochs, %4 runs")
-                    .arg(s.bytesReceived)
-                    .arg(QDir(dir).filePath(Journal::rawName()))
-                    .arg(s.epochsDecoded)
-                    .arg(s.runsCompleted));
-        QCoreApplication::exit(exitCode);
-    });
-
-    g_stopRequested = false;
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
-    QTimer poll;
-    QObject::connect(&poll, &QTimer::timeout, [&] {
-        if (g_stopRequested.exchange(false))
-            session.stop();
-    });
-    poll.start(100);
-    QTimer limit;
-    limit.setSingleShot(true);
-    if (seconds > 0) {
-        QObject::connect(&limit, &QTimer::timeout, [&] {
-            if (!everConnected) {
-                err(QStringLiteral("brakelab-cli record: %1 could not be opened%2")
-                        .arg(settings.serial.portName,
-                            lastProblemText.isEmpty() ? QString()
-                                                      : QStringLiteral(": ") + lastProblemText));
-                exitCode = kExitInput;
-            }
-            session.stop();
-        });
-        limit.start(int(std::min(seconds * 1000.0, 2.0e9)));
-    }
-    session.start(settings);
-    const int rc = QCoreApplication::exec();
-    std::signal(SIGINT, SIG_DFL);
-    std::signal(SIGTERM, SIG_DFL);
-    return rc;
+    printCompletedRuns(session, st);
+    printStatus(session, st);
+    finishWhenStopped(session, st, settings.outDir);
+    return recordUntilStopped(session, settings, st);
 }
 
 void addSerialStreamOptions(QCommandLineParser &p)

@@ -130,206 +130,167 @@ int runWithGuiApplication(int argc, char *argv[])
     return runCli(args);
 }
 
+namespace {
+
+    /// The options of `report`: the logs, the PDF and its language, META.json, the results
+    /// files, the creation time, the station key and the evaluation options of `analyze`.
+    void addReportOptions(QCommandLineParser &p)
+    {
+        p.setApplicationDescription(QStringLiteral(
+            "Write the inspection record (GB/T 44415-2024 Annex A Table A.1) of every braking run "
+            "of the logs as a PDF: one record per run, a summary and the traceability data."));
+        p.addHelpOption();
+        p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Raw logs (one vehicle)."),
+            QStringLiteral("FILE…"));
+        p.addOption({ { QStringLiteral("o"), QStringLiteral("output") },
+            QStringLiteral("Output PDF."), QStringLiteral("OUT.pdf") });
+        p.addOption({ QStringLiteral("lang"),
+            QStringLiteral("Language of the record: zh_CN or en (default zh_CN)."),
+            QStringLiteral("CODE"), QStringLiteral("zh_CN") });
+        p.addOption({ QStringLiteral("meta"),
+            QStringLiteral("Form fields and station data as JSON (docs/report.md)."),
+            QStringLiteral("META.json") });
+        p.addOption({ QStringLiteral("csv"), QStringLiteral("Also write the results as CSV."),
+            QStringLiteral("OUT.csv") });
+        p.addOption({ QStringLiteral("json"), QStringLiteral("Also write the results as JSON."),
+            QStringLiteral("OUT.json") });
+        p.addOption({ QStringLiteral("created"),
+            QStringLiteral("Creation time printed (ISO 8601; default now). For reproducible "
+                           "records."),
+            QStringLiteral("TIME") });
+        // The options of `analyze` (they override META.json).
+        addEvaluationOptions(p);
+        addStationKeyOption(p);
+    }
+
+    /// FILE… and -o OUT.pdf given, --lang zh_CN or en into lang; false (message printed) when
+    /// not.
+    bool readReportTarget(const QCommandLineParser &p, QString &lang)
+    {
+        if (p.positionalArguments().isEmpty() || !p.isSet(QStringLiteral("output"))) {
+            err(QStringLiteral("brakelab-cli report: FILE… and -o OUT.pdf expected"));
+            return false;
+        }
+        lang = p.value(QStringLiteral("lang"));
+        if (lang != QLatin1String("zh_CN") && lang != QLatin1String("en")) {
+            err(QStringLiteral("brakelab-cli report: --lang must be zh_CN or en, not '%1'")
+                    .arg(lang));
+            return false;
+        }
+        return true;
+    }
+
+    /// --created TIME into created (unchanged when absent); false (message printed) when it is
+    /// no ISO 8601 date-time.
+    bool readCreated(const QCommandLineParser &p, QDateTime &created)
+    {
+        if (!p.isSet(QStringLiteral("created")))
+            return true;
+        created = QDateTime::fromString(p.value(QStringLiteral("created")), Qt::ISODate);
+        if (!created.isValid()) {
+            err(QStringLiteral("brakelab-cli: --created needs an ISO 8601 date-time"));
+            return false;
+        }
+        return true;
+    }
+
+    /// The logs read into the session and evaluated with its conditions; the test date defaults
+    /// to the first epoch of the first log, in the station's local time. kExitOk, else the exit
+    /// code with the reason printed (a log unreadable or without a braking run).
+    int evaluateLogs(Session &session, const QStringList &files, formats::LogFormat format)
+    {
+        for (const QString &file : files)
+            if (!addSource(session, file, format))
+                return kExitInput;
+        if (!session.form.testTime.isValid() && !session.sources().empty()) {
+            const QDateTime t = firstEpochUtc(session.sources().front().log);
+            if (t.isValid())
+                session.form.testTime = t.toLocalTime();
+        }
+        session.evaluate();
+        for (const SessionSource &s : session.sources())
+            if (!s.analysisError.isEmpty()) {
+                err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
+                return kExitInput;
+            }
+        if (session.runs().empty()) {
+            err(QStringLiteral("brakelab-cli report: no braking run in the logs"));
+            return kExitInput;
+        }
+        return kExitOk;
+    }
+
+    /// The record of the evaluated session, sealed with the station key when there is one.
+    InspectionRecord issueRecord(const Session &session, const RecordMetadata &meta,
+        const QString &lang, const QDateTime &created,
+        const std::optional<archive::StationKey> &key)
+    {
+        ui::Language::set(lang);
+        InspectionRecord record = buildInspectionRecord(session, meta, lang, created);
+        if (key)
+            archive::sealRecord(record, *key);
+        if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
+            err(QStringLiteral("brakelab-cli: warning: no CJK font installed (install "
+                               "fonts-wqy-microhei or fonts-noto-cjk); Chinese text will not "
+                               "render"));
+        return record;
+    }
+
+    /// The record's PDF (-o), its results as CSV and JSON when asked, and the summary line.
+    int writeRecord(const QCommandLineParser &p, const InspectionRecord &record,
+        const Session &session)
+    {
+        const ui::RecordPainter painter(record);
+        QString why;
+        if (!painter.writePdf(p.value(QStringLiteral("output")), &why)) {
+            err(QStringLiteral("brakelab-cli: ") + why);
+            return kExitInput;
+        }
+        if (p.isSet(QStringLiteral("csv"))
+            && !writeFile(p.value(QStringLiteral("csv")), recordResultsCsv(record)))
+            return kExitInput;
+        if (p.isSet(QStringLiteral("json"))
+            && !writeFile(p.value(QStringLiteral("json")),
+                QJsonDocument(recordResultsJson(record, session)).toJson()))
+            return kExitInput;
+        out(QStringLiteral("%1: record %6, %2 runs, %3 pages, results SHA-256 %4%5")
+                .arg(p.value(QStringLiteral("output")))
+                .arg(record.runs.size())
+                .arg(painter.pageCount())
+                .arg(QString::fromLatin1(record.resultsSha256),
+                    record.seal ? QStringLiteral(", sealed by ") + record.seal->fingerprint()
+                                : QString(),
+                    record.recordId()));
+        return kExitOk;
+    }
+
+} // namespace
+
 int reportCommand(const QStringList &args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(QStringLiteral(
-        "Write the inspection record (GB/T 44415-2024 Annex A Table A.1) of every braking run of "
-        "the logs as a PDF: one record per run, a summary and the traceability data."));
-    p.addHelpOption();
-    p.addPositionalArgument(
-        QStringLiteral("FILE"), QStringLiteral("Raw logs (one vehicle)."), QStringLiteral("FILE…"));
-    p.addOption({ { QStringLiteral("o"), QStringLiteral("output") }, QStringLiteral("Output PDF."),
-        QStringLiteral("OUT.pdf") });
-    p.addOption({ QStringLiteral("lang"),
-        QStringLiteral("Language of the record: zh_CN or en "
-                       "(default zh_CN)."),
-        QStringLiteral("CODE"), QStringLiteral("zh_CN") });
-    p.addOption({ QStringLiteral("meta"),
-        QStringLiteral("Form fields and station data as JSON (docs/report.md)."),
-        QStringLiteral("META.json") });
-    p.addOption({ QStringLiteral("csv"), QStringLiteral("Also write the results as CSV."),
-        QStringLiteral("OUT.csv") });
-    p.addOption({ QStringLiteral("json"), QStringLiteral("Also write the results as JSON."),
-        QStringLiteral("OUT.json") });
-    p.addOption({ QStringLiteral("created"),
-        QStringLiteral("Creation time printed (ISO 8601; default now). For reproducible "
-                       "records."),
-        QStringLiteral("TIME") });
-    // The options of `analyze` (they override META.json).
-    p.addOption({ QStringLiteral("nominal-speed"),
-        QStringLiteral("Nominal braking speed v'0, km/h."), QStringLiteral("KMH") });
-    p.addOption({ QStringLiteral("lane-width"), QStringLiteral("Virtual lane width Wx, m."),
-        QStringLiteral("M") });
-    p.addOption({ QStringLiteral("vehicle-length"), QStringLiteral("Vehicle length L, m."),
-        QStringLiteral("M") });
-    p.addOption({ QStringLiteral("vehicle-width"), QStringLiteral("Vehicle width W, m."),
-        QStringLiteral("M") });
-    p.addOption({ QStringLiteral("mfdd-spec"),
-        QStringLiteral("Prescribed MFDD for the coordination time (7.4), m/s^2."),
-        QStringLiteral("MS2") });
-    p.addOption({ QStringLiteral("preset"), QStringLiteral("GB 7258-2017 limit preset."),
-        QStringLiteral("ID") });
-    p.addOption({ QStringLiteral("filter"), QStringLiteral("iso15037 (default) or none."),
-        QStringLiteral("MODE"), QStringLiteral("iso15037") });
-    p.addOption({ QStringLiteral("format"),
-        QStringLiteral("Input format: %1 (default auto).").arg(formats::logFormatNameList()),
-        QStringLiteral("NAME"), QStringLiteral("auto") });
-    p.addOption({ QStringLiteral("base"), QStringLiteral("ENU origin (base station)."),
-        QStringLiteral("LAT,LON,HEIGHT") });
-    addReceiverProfileOption(p);
-    addAntennaOption(p);
-    addUncertaintyOptions(p);
-    addTriggerOption(p);
-    addInstrumentOptions(p);
-    addStationKeyOption(p);
+    addReportOptions(p);
     int code = kExitOk;
     if (!parse(p, args, code))
         return code;
     std::optional<archive::StationKey> key;
     if (!readStationKey(p, key, code))
         return code;
-    const QStringList files = p.positionalArguments();
-    if (files.isEmpty() || !p.isSet(QStringLiteral("output"))) {
-        err(QStringLiteral("brakelab-cli report: FILE… and -o OUT.pdf expected"));
+    QString lang;
+    if (!readReportTarget(p, lang))
         return kExitUsage;
-    }
-    const QString lang = p.value(QStringLiteral("lang"));
-    if (lang != QLatin1String("zh_CN") && lang != QLatin1String("en")) {
-        err(QStringLiteral("brakelab-cli report: --lang must be zh_CN or en, not '%1'").arg(lang));
-        return kExitUsage;
-    }
-
     Session session;
     RecordMetadata meta;
-    if (p.isSet(QStringLiteral("meta"))) {
-        const std::optional<QByteArray> bytes = readMetaFile(p.value(QStringLiteral("meta")));
-        if (!bytes)
-            return kExitInput;
-        auto m = parseRecordMeta(*bytes);
-        if (!m) {
-            err(QStringLiteral("brakelab-cli: %1: %2")
-                    .arg(p.value(QStringLiteral("meta")), m.error().toString()));
-            return kExitInput;
-        }
-        session.form = m->first;
-        meta = m->second;
-    }
-    double nominalKmh = kNaN;
-    if (!numberOption(p, QStringLiteral("nominal-speed"), nominalKmh)
-        || !numberOption(p, QStringLiteral("lane-width"), session.form.laneWidthM)
-        || !numberOption(p, QStringLiteral("vehicle-length"), session.form.vehicleLengthM)
-        || !numberOption(p, QStringLiteral("vehicle-width"), session.form.vehicleWidthM)
-        || !numberOption(p, QStringLiteral("mfdd-spec"), session.settings.mfddSpecMps2))
-        return kExitUsage;
-    if (std::isfinite(nominalKmh))
-        session.form.nominalSpeedMps = nominalKmh / 3.6;
-    if (p.isSet(QStringLiteral("preset"))) {
-        const QString id = p.value(QStringLiteral("preset"));
-        if (!LimitTable::builtin().find(id)) {
-            err(QStringLiteral("brakelab-cli: unknown --preset '%1' (see 'brakelab-cli presets')")
-                    .arg(id));
-            return kExitUsage;
-        }
-        session.form.presetId = id;
-    }
-    const QString filter = p.value(QStringLiteral("filter"));
-    if (filter == QLatin1String("none"))
-        session.settings.filter = FilterMode::None;
-    else if (filter != QLatin1String("iso15037")) {
-        err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
-                .arg(filter));
-        return kExitUsage;
-    }
-    {
-        TestConditions cond;
-        if (!readAntenna(p, cond) || !readUncertainty(p, cond.uncertainty)
-            || !readTrigger(p, session.form.trigger))
-            return kExitUsage;
-        if (p.isSet(QStringLiteral("antenna-position"))) {
-            session.form.antennaForwardM = cond.antennaForwardM;
-            session.form.antennaLeftM = cond.antennaLeftM;
-        }
-        session.settings.setUncertainty(cond.uncertainty);
-        // The instruments (ISO/IEC 17025 6.4): the register and the serials choosing from it.
-        if (!readInstrumentOptions(p, cond.station))
-            return kExitUsage;
-        session.instruments = cond.station.instruments;
-        session.receiverSerial = cond.station.receiverSerial;
-        session.pedalSerial = cond.station.pedalSerial;
-    }
-    const auto format = formats::parseLogFormat(p.value(QStringLiteral("format")));
-    if (!format) {
-        err(QStringLiteral("brakelab-cli: unknown --format '%1'")
-                .arg(p.value(QStringLiteral("format"))));
-        return kExitUsage;
-    }
-    if (p.isSet(QStringLiteral("base"))) {
-        session.settings.base = formats::parseGeodeticOrigin(p.value(QStringLiteral("base")));
-        if (!session.settings.base) {
-            err(QStringLiteral("brakelab-cli: --base needs LAT,LON,HEIGHT"));
-            return kExitUsage;
-        }
-    }
+    formats::LogFormat format = formats::LogFormat::Auto;
+    if (!readEvaluationOptions(p, session, meta, format, code))
+        return code;
     QDateTime created = QDateTime::currentDateTimeUtc();
-    if (p.isSet(QStringLiteral("created"))) {
-        created = QDateTime::fromString(p.value(QStringLiteral("created")), Qt::ISODate);
-        if (!created.isValid()) {
-            err(QStringLiteral("brakelab-cli: --created needs an ISO 8601 date-time"));
-            return kExitUsage;
-        }
-    }
-    if (!readReceiverProfileOption(p, session.receiverProfile))
+    if (!readCreated(p, created))
         return kExitUsage;
-    for (const QString &file : files)
-        if (!addSource(session, file, *format))
-            return kExitInput;
-    // The test date defaults to the first epoch of the first log, in the station's local time.
-    if (!session.form.testTime.isValid() && !session.sources().empty()) {
-        const QDateTime t = firstEpochUtc(session.sources().front().log);
-        if (t.isValid())
-            session.form.testTime = t.toLocalTime();
-    }
-    session.evaluate();
-    for (const SessionSource &s : session.sources())
-        if (!s.analysisError.isEmpty()) {
-            err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
-            return kExitInput;
-        }
-    if (session.runs().empty()) {
-        err(QStringLiteral("brakelab-cli report: no braking run in the logs"));
-        return kExitInput;
-    }
-
-    ui::Language::set(lang);
-    InspectionRecord record = buildInspectionRecord(session, meta, lang, created);
-    if (key)
-        archive::sealRecord(record, *key);
-    if (ui::RecordPainter::cjkFamilies().isEmpty() && lang == QLatin1String("zh_CN"))
-        err(QStringLiteral("brakelab-cli: warning: no CJK font installed (install "
-                           "fonts-wqy-microhei or fonts-noto-cjk); Chinese text will not render"));
-    const ui::RecordPainter painter(record);
-    QString why;
-    if (!painter.writePdf(p.value(QStringLiteral("output")), &why)) {
-        err(QStringLiteral("brakelab-cli: ") + why);
-        return kExitInput;
-    }
-    if (p.isSet(QStringLiteral("csv"))
-        && !writeFile(p.value(QStringLiteral("csv")), recordResultsCsv(record)))
-        return kExitInput;
-    if (p.isSet(QStringLiteral("json"))
-        && !writeFile(p.value(QStringLiteral("json")),
-            QJsonDocument(recordResultsJson(record, session)).toJson()))
-        return kExitInput;
-    out(QStringLiteral("%1: record %6, %2 runs, %3 pages, results SHA-256 %4%5")
-            .arg(p.value(QStringLiteral("output")))
-            .arg(record.runs.size())
-            .arg(painter.pageCount())
-            .arg(QString::fromLatin1(record.resultsSha256),
-                 record.seal ? QStringLiteral(", sealed by ") + record.seal->fingerprint()
-                             : QString(),
-                 record.recordId()));
-    return kExitOk;
+    if ((code = evaluateLogs(session, p.positionalArguments(), format)) != kExitOk)
+        return code;
+    const InspectionRecord record = issueRecord(session, meta, lang, created, key);
+    return writeRecord(p, record, session);
 }
 
 int verifyCommand(const QStringList &args)

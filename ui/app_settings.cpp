@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/app_settings.h"
 
+#include "core/analysis/evaluation_options.h"
 #include "core/formats/log_reader.h"
 #include "core/formats/receiver_profile.h"
 
@@ -35,24 +36,21 @@ AppSettings AppSettings::load()
     AppSettings a;
     a.language = s.value(kLanguage, a.language).toString();
     a.defaultPreset = s.value(kPreset, a.defaultPreset).toString();
-    a.filter = s.value(kFilter).toString() == QLatin1String("none") ? core::FilterMode::None
-                                                                     : core::FilterMode::Iso15037;
+    // A value the program cannot read (edited by hand) falls back to the default.
+    a.filter = core::parseFilterMode(s.value(kFilter).toString()).value_or(a.filter);
     a.speedUnit = s.value(kSpeedUnit).toString() == QLatin1String("m/s") ? SpeedUnit::Mps
                                                                          : SpeedUnit::Kmh;
     a.base = core::formats::parseGeodeticOrigin(s.value(kBase).toString());
     a.embedLimitMb = std::clamp(s.value(kEmbed, a.embedLimitMb).toInt(), 0, 4096);
     a.recentFiles = s.value(kRecent).toStringList();
     a.archiveLocation = s.value(kArchive).toString();
-    const QString method = s.value(kUMethod).toString();
-    a.uncertaintyMethod = method == QLatin1String("mc")     ? core::UncertaintyMethod::MonteCarlo
-                        : method == QLatin1String("none") ? core::UncertaintyMethod::None
-                                                          : core::UncertaintyMethod::Gum;
-    a.decisionRule = s.value(kURule).toString() == QLatin1String("guarded") ? core::DecisionRule::Guarded
-                                                                            : core::DecisionRule::Simple;
-    a.monteCarloTrials = std::clamp<qint64>(s.value(kUTrials, 0).toLongLong(), 0, 100000000);
+    core::UncertaintyOptions &u = a.uncertainty;
+    u.method = core::parseUncertaintyMethod(s.value(kUMethod).toString()).value_or(u.method);
+    u.rule = core::parseDecisionRule(s.value(kURule).toString()).value_or(u.rule);
+    u.trials = std::clamp<qint64>(s.value(kUTrials, 0).toLongLong(), 0, 100000000);
     // A budget the program cannot read (edited by hand) falls back to Table 1.
     if (auto b = core::UncertaintyBudget::fromJson(s.value(kUBudget).toByteArray()); b)
-        a.budget = *b;
+        u.budget = *b;
     a.archiveServer = s.value(kArchiveServer).toString();
     a.archiveKey = s.value(kArchiveKey).toString();
     a.receiverProfiles = s.value(kReceiverProfiles).toStringList();
@@ -66,8 +64,7 @@ void AppSettings::save() const
     QSettings s;
     s.setValue(kLanguage, language);
     s.setValue(kPreset, defaultPreset);
-    s.setValue(kFilter, filter == core::FilterMode::None ? QStringLiteral("none")
-                                                         : QStringLiteral("iso15037"));
+    s.setValue(kFilter, core::filterModeKey(filter));
     s.setValue(kSpeedUnit, speedUnit == SpeedUnit::Mps ? QStringLiteral("m/s")
                                                        : QStringLiteral("km/h"));
     s.setValue(kBase, base ? QStringLiteral("%1,%2,%3")
@@ -78,10 +75,10 @@ void AppSettings::save() const
     s.setValue(kEmbed, embedLimitMb);
     s.setValue(kRecent, recentFiles);
     s.setValue(kArchive, archiveLocation);
-    s.setValue(kUMethod, core::uncertaintyMethodKey(uncertaintyMethod));
-    s.setValue(kURule, core::decisionRuleKey(decisionRule));
-    s.setValue(kUTrials, monteCarloTrials);
-    s.setValue(kUBudget, QJsonDocument(budget.toJson()).toJson(QJsonDocument::Compact));
+    s.setValue(kUMethod, core::uncertaintyMethodKey(uncertainty.method));
+    s.setValue(kURule, core::decisionRuleKey(uncertainty.rule));
+    s.setValue(kUTrials, uncertainty.trials);
+    s.setValue(kUBudget, QJsonDocument(uncertainty.budget.toJson()).toJson(QJsonDocument::Compact));
     s.setValue(kArchiveServer, archiveServer);
     s.setValue(kArchiveKey, archiveKey);
     s.setValue(kReceiverProfiles, receiverProfiles);

@@ -38,11 +38,11 @@ struct AppSettings {
     QString archiveKey;
     QStringList recentFiles;
     /// Measurement uncertainty for new sessions (docs/uncertainty.md): the method, the decision
-    /// rule, the Monte Carlo trials (0 = adaptive) and the receiver's calibration certificate.
-    core::UncertaintyMethod uncertaintyMethod = core::UncertaintyMethod::Gum;
-    core::DecisionRule decisionRule = core::DecisionRule::Simple;
-    qint64 monteCarloTrials = 0;
-    core::UncertaintyBudget budget;
+    /// rule, the Monte Carlo trials (0 = adaptive) and the receiver's calibration certificate
+    /// (the budget) are kept (uncertainty/method, decision_rule, trials, budget); the model is
+    /// today's (core::kUncertaintyModel) and the budget counts as given when it differs from
+    /// Table 1 (core::Session::conditions()).
+    core::UncertaintyOptions uncertainty;
     /// The receiver profiles the station imported (Preferences > Receivers), each as the JSON
     /// text of its file (docs/receiver-profile.md): used when logs are opened and live.
     QStringList receiverProfiles;

@@ -1432,10 +1432,10 @@ void MainWindow::applyPreferences(const AppSettings &chosen)
     wanted.filter = m_settings.filter;
     applyUncertaintySettings(wanted);
     const bool filterChanged = wanted.filter != m_session.settings.filter;
-    const bool uncertaintyChanged = wanted.uncertaintyMethod != m_session.settings.uncertaintyMethod
-        || wanted.decisionRule != m_session.settings.decisionRule
-        || wanted.monteCarloTrials != m_session.settings.monteCarloTrials
-        || !(wanted.budget == m_session.settings.budget);
+    const core::UncertaintyOptions &now = m_session.settings.uncertainty;
+    const bool uncertaintyChanged = wanted.uncertainty.method != now.method
+        || wanted.uncertainty.rule != now.rule || wanted.uncertainty.trials != now.trials
+        || !(wanted.uncertainty.budget == now.budget);
     if (filterChanged || uncertaintyChanged) {
         const auto answer = QMessageBox::question(
             this, tr("Preferences"),
@@ -1506,11 +1506,12 @@ void MainWindow::adoptRegister(const QByteArray &json)
 
 void MainWindow::applyUncertaintySettings(core::EvaluationSettings &s) const
 {
-    s.uncertaintyMethod = m_settings.uncertaintyMethod;
-    s.decisionRule = m_settings.decisionRule;
-    s.monteCarloTrials = m_settings.monteCarloTrials;
-    s.budget = m_settings.budget;
-    s.uncertaintyModel = core::kUncertaintyModel; // an evaluation asked for now: today's model
+    // The Preferences' method, rule, trials and budget, of today's model (an evaluation asked
+    // for now); a budget the session was given (`--budget`) stays given.
+    const bool budgetGiven = s.uncertainty.budgetGiven;
+    s.uncertainty = m_settings.uncertainty;
+    s.uncertainty.model = core::kUncertaintyModel;
+    s.uncertainty.budgetGiven = budgetGiven;
 }
 
 void MainWindow::actionAbout()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/settings_dialog.h"
 
+#include "core/analysis/evaluation_options.h"
 #include "core/analysis/limits.h"
 #include "core/archive/archive_location.h"
 #include "core/archive/server_address.h"
@@ -116,8 +117,8 @@ SettingsDialog::SettingsDialog(const AppSettings &s, QWidget *parent)
     form->addRow(tr("Default GB 7258 preset"), m_preset);
 
     m_filter = new QComboBox(this);
-    m_filter->addItem(Labels::filterMode(core::FilterMode::Iso15037), QStringLiteral("iso15037"));
-    m_filter->addItem(Labels::filterMode(core::FilterMode::None), QStringLiteral("none"));
+    for (core::FilterMode m : {core::FilterMode::Iso15037, core::FilterMode::None})
+        m_filter->addItem(Labels::filterMode(m), core::filterModeKey(m));
     m_filter->setCurrentIndex(s.filter == core::FilterMode::None ? 1 : 0);
     form->addRow(tr("Filtering"), m_filter);
 
@@ -192,21 +193,28 @@ void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
     auto *top = new QFormLayout;
     v->addLayout(top);
     m_method = new QComboBox(page);
-    m_method->addItem(tr("Law of propagation (GUM, JJF 1059.1)"), QStringLiteral("gum"));
-    m_method->addItem(tr("Monte Carlo (JJF 1059.2)"), QStringLiteral("mc"));
-    m_method->addItem(tr("Not evaluated"), QStringLiteral("none"));
-    m_method->setCurrentIndex(std::max(0, m_method->findData(core::uncertaintyMethodKey(s.uncertaintyMethod))));
+    const core::UncertaintyOptions &u = s.uncertainty;
+    m_method->addItem(tr("Law of propagation (GUM, JJF 1059.1)"),
+                      core::uncertaintyMethodKey(core::UncertaintyMethod::Gum));
+    m_method->addItem(tr("Monte Carlo (JJF 1059.2)"),
+                      core::uncertaintyMethodKey(core::UncertaintyMethod::MonteCarlo));
+    m_method->addItem(tr("Not evaluated"),
+                      core::uncertaintyMethodKey(core::UncertaintyMethod::None));
+    m_method->setCurrentIndex(
+        std::max(0, m_method->findData(core::uncertaintyMethodKey(u.method))));
     top->addRow(tr("Method"), m_method);
     m_trials = new QSpinBox(page);
     m_trials->setRange(0, 10000000);
     m_trials->setSingleStep(10000);
     m_trials->setSpecialValueText(tr("adaptive (GUM-S1 7.9)"));
-    m_trials->setValue(int(std::min<qint64>(s.monteCarloTrials, 10000000)));
+    m_trials->setValue(int(std::min<qint64>(u.trials, 10000000)));
     top->addRow(tr("Monte Carlo trials"), m_trials);
     m_rule = new QComboBox(page);
-    m_rule->addItem(tr("Simple acceptance (shared risk)"), QStringLiteral("simple"));
-    m_rule->addItem(tr("Guard band w = U (conditional pass / fail)"), QStringLiteral("guarded"));
-    m_rule->setCurrentIndex(s.decisionRule == core::DecisionRule::Guarded ? 1 : 0);
+    m_rule->addItem(tr("Simple acceptance (shared risk)"),
+                    core::decisionRuleKey(core::DecisionRule::Simple));
+    m_rule->addItem(tr("Guard band w = U (conditional pass / fail)"),
+                    core::decisionRuleKey(core::DecisionRule::Guarded));
+    m_rule->setCurrentIndex(u.rule == core::DecisionRule::Guarded ? 1 : 0);
     m_rule->setToolTip(tr("ILAC-G8:09/2019: with simple acceptance the measured value is compared "
                           "with the limit; with the guard band a verdict is pass or fail only "
                           "when the whole interval ± U is on one side of the limit."));
@@ -258,7 +266,7 @@ void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
     v->addStretch();
     m_tabs->addTab(page, tr("Measurement uncertainty"));
 
-    setBudget(s.budget);
+    setBudget(u.budget);
     connect(defaults, &QPushButton::clicked, this, [this] { setBudget(core::UncertaintyBudget()); });
     connect(m_noiseFromData, &QCheckBox::toggled, this, [this](bool fromData) {
         for (QWidget *w : { static_cast<QWidget *>(m_noisePosition), static_cast<QWidget *>(m_noiseUp),
@@ -266,13 +274,19 @@ void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
             w->setEnabled(!fromData);
     });
     connect(m_method, &QComboBox::currentIndexChanged, this, [this] {
-        m_trials->setEnabled(m_method->currentData().toString() == QLatin1String("mc"));
+        m_trials->setEnabled(method() == core::UncertaintyMethod::MonteCarlo);
     });
-    m_trials->setEnabled(s.uncertaintyMethod == core::UncertaintyMethod::MonteCarlo);
-    m_noisePosition->setEnabled(!s.budget.noiseFromData);
-    m_noiseUp->setEnabled(!s.budget.noiseFromData);
-    m_noiseSpeed->setEnabled(!s.budget.noiseFromData);
-    m_noiseHeading->setEnabled(!s.budget.noiseFromData);
+    m_trials->setEnabled(u.method == core::UncertaintyMethod::MonteCarlo);
+    m_noisePosition->setEnabled(!u.budget.noiseFromData);
+    m_noiseUp->setEnabled(!u.budget.noiseFromData);
+    m_noiseSpeed->setEnabled(!u.budget.noiseFromData);
+    m_noiseHeading->setEnabled(!u.budget.noiseFromData);
+}
+
+core::UncertaintyMethod SettingsDialog::method() const
+{
+    return core::parseUncertaintyMethod(m_method->currentData().toString())
+        .value_or(core::UncertaintyMethod::Gum);
 }
 
 void SettingsDialog::setBudget(const core::UncertaintyBudget &b)
@@ -640,21 +654,18 @@ AppSettings SettingsDialog::settings() const
     AppSettings s = m_settings;
     s.language = m_language->currentData().toString();
     s.defaultPreset = m_preset->currentData().toString();
-    s.filter = m_filter->currentData().toString() == QLatin1String("none")
-        ? core::FilterMode::None : core::FilterMode::Iso15037;
+    s.filter = core::parseFilterMode(m_filter->currentData().toString())
+                   .value_or(core::FilterMode::Iso15037);
     s.speedUnit = m_speedUnit->currentData().toString() == QLatin1String("m/s") ? SpeedUnit::Mps
                                                                                 : SpeedUnit::Kmh;
     s.base = core::formats::parseGeodeticOrigin(m_base->text().trimmed());
     s.embedLimitMb = m_embed->value();
     s.archiveLocation = withTls(m_archive->text().trimmed(), tlsFiles());
-    const QString method = m_method->currentData().toString();
-    s.uncertaintyMethod = method == QLatin1String("mc")     ? core::UncertaintyMethod::MonteCarlo
-                        : method == QLatin1String("none") ? core::UncertaintyMethod::None
-                                                          : core::UncertaintyMethod::Gum;
-    s.decisionRule = m_rule->currentData().toString() == QLatin1String("guarded")
-        ? core::DecisionRule::Guarded : core::DecisionRule::Simple;
-    s.monteCarloTrials = m_trials->value();
-    s.budget = budget();
+    s.uncertainty.method = method();
+    s.uncertainty.rule = core::parseDecisionRule(m_rule->currentData().toString())
+                             .value_or(core::DecisionRule::Simple);
+    s.uncertainty.trials = m_trials->value();
+    s.uncertainty.budget = budget();
     s.archiveServer = withTls(m_server->text().trimmed(), tlsFiles());
     s.archiveKey = m_key->text().trimmed();
     s.receiverProfiles = m_profiles;

@@ -65,6 +65,8 @@ private:
     void refreshReceivers();
     void setBudget(const core::UncertaintyBudget &b);
     core::UncertaintyBudget budget() const;
+    /// The method chosen on the uncertainty page.
+    core::UncertaintyMethod method() const;
 
     AppSettings m_settings;
     QComboBox *m_language, *m_preset, *m_filter, *m_speedUnit;

@@ -41,11 +41,6 @@ QString checkStatusKey(CheckStatus s)
     return QStringLiteral("not_evaluable");
 }
 
-QString filterModeKey(FilterMode m)
-{
-    return m == FilterMode::Iso15037 ? QStringLiteral("iso15037") : QStringLiteral("none");
-}
-
 QString headingSourceKey(HeadingSource s)
 {
     switch (s) {

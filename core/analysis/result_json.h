@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 
+#include "core/analysis/evaluation_options.h" // filterModeKey
 #include "core/analysis/run_result.h"
 #include "core/model/recorded_run.h"
 
@@ -40,7 +41,6 @@ QJsonObject receiverToJson(const ReceiverIdentity &receiver);
 QJsonArray instrumentsToJson(const RunInstruments &instruments);
 
 QString checkStatusKey(CheckStatus s);  ///< "pass", "fail", "not_evaluable", "conditional_pass", ...
-QString filterModeKey(FilterMode m);    ///< "iso15037", "none"
 QString headingSourceKey(HeadingSource s); ///< "dual_antenna", "course_over_ground", "none"
 
 } // namespace brakelab::core

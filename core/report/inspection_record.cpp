@@ -208,7 +208,7 @@ InspectionRecord buildInspectionRecord(const Session &session, const RecordMetad
         rr.laneDeparted = std::isfinite(r->laneDepartureM) && r->laneDepartureM > 0;
         rr.nominalSpeedKmh = r->nominalSpeedMps * kKmhPerMps;
         rr.laneWidthM = r->laneWidthM;
-        rr.budget = session.settings.budget;
+        rr.budget = session.settings.uncertainty.budget;
         const LogAnalysis &la = session.sources()[std::size_t(ref.source)].analysis;
         if (la.budgetFromCertificate) {
             budgetFromCertificate(la.instruments, rr.budget);

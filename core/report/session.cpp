@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "core/report/session.h"
 
+#include "core/analysis/evaluation_options.h"
 #include "core/analysis/result_json.h"
 #include "core/formats/gnss_time.h"
 
@@ -169,12 +170,9 @@ TestConditions Session::conditions() const
     c.station.pedalSerial = pedalSerial;
     c.station.testDate = form.testTime.isValid() ? form.testTime.date() : QDate();
     c.station.preparation = form.preparation;
-    c.uncertainty.method = settings.uncertaintyMethod;
-    c.uncertainty.budget = settings.budget;
-    c.uncertainty.budgetGiven = settings.budgetGiven || !(settings.budget == UncertaintyBudget{});
-    c.uncertainty.rule = settings.decisionRule;
-    c.uncertainty.trials = settings.monteCarloTrials;
-    c.uncertainty.model = settings.uncertaintyModel;
+    c.uncertainty = settings.uncertainty;
+    c.uncertainty.budgetGiven = settings.uncertainty.budgetGiven
+        || !(settings.uncertainty.budget == UncertaintyBudget{});
     // A form with no environment field filled in is "not recorded" (one deviation, as analyze
     // without a form says), not four values "not given".
     std::vector<CheckResult> env = environmentChecks(form);
@@ -384,13 +382,14 @@ QJsonObject settingsToJson(const EvaluationSettings &s)
     }
     o[QLatin1String("mfdd_spec_ms2")] = num(s.mfddSpecMps2);
     QJsonObject u;
-    u[QLatin1String("method")] = uncertaintyMethodKey(s.uncertaintyMethod);
-    u[QLatin1String("decision_rule")] = decisionRuleKey(s.decisionRule);
-    u[QLatin1String("trials")] = double(s.monteCarloTrials);
-    if (s.uncertaintyModel >= 2) // model 1 wrote no key
-        u[QLatin1String("model")] = s.uncertaintyModel;
-    u[QLatin1String("budget")] = s.budget.toJson();
-    if (s.budgetGiven)
+    const UncertaintyOptions &un = s.uncertainty;
+    u[QLatin1String("method")] = uncertaintyMethodKey(un.method);
+    u[QLatin1String("decision_rule")] = decisionRuleKey(un.rule);
+    u[QLatin1String("trials")] = double(un.trials);
+    if (un.model >= 2) // model 1 wrote no key
+        u[QLatin1String("model")] = un.model;
+    u[QLatin1String("budget")] = un.budget.toJson();
+    if (un.budgetGiven)
         u[QLatin1String("budget_given")] = true;
     o[QLatin1String("uncertainty")] = u;
     return o;
@@ -400,11 +399,9 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
 {
     EvaluationSettings s;
     const QString filter = str(o, "filter");
-    if (filter == QLatin1String("none"))
-        s.filter = FilterMode::None;
-    else if (filter.isEmpty() || filter == QLatin1String("iso15037"))
-        s.filter = FilterMode::Iso15037;
-    else
+    if (const std::optional<FilterMode> mode = parseFilterMode(filter))
+        s.filter = *mode;
+    else if (!filter.isEmpty()) // empty or absent: the default
         return formatError(MessageCode::KeyNotOneOf,
             { QStringLiteral("settings.filter"), QStringLiteral("iso15037"),
                 QStringLiteral("none") });
@@ -426,27 +423,22 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
             MessageCode::KeyNotNumberOrNull, { QStringLiteral("settings.mfdd_spec_ms2") });
     // Measurement uncertainty (absent in session files written before it: the defaults, of the
     // model of then).
-    s.uncertaintyModel = 1;
+    UncertaintyOptions &un = s.uncertainty;
+    un.model = 1;
     const QJsonValue uv = o.value(QLatin1String("uncertainty"));
     if (uv.isObject()) {
         const QJsonObject u = uv.toObject();
         const QString method = str(u, "method");
-        if (method == QLatin1String("none"))
-            s.uncertaintyMethod = UncertaintyMethod::None;
-        else if (method == QLatin1String("mc"))
-            s.uncertaintyMethod = UncertaintyMethod::MonteCarlo;
-        else if (method.isEmpty() || method == QLatin1String("gum"))
-            s.uncertaintyMethod = UncertaintyMethod::Gum;
-        else
+        if (const std::optional<UncertaintyMethod> m = parseUncertaintyMethod(method))
+            un.method = *m;
+        else if (!method.isEmpty()) // empty or absent: the default
             return formatError(MessageCode::KeyNotOneOf,
                 { QStringLiteral("settings.uncertainty.method"), QStringLiteral("gum"),
                     QStringLiteral("mc"), QStringLiteral("none") });
         const QString rule = str(u, "decision_rule");
-        if (rule == QLatin1String("guarded"))
-            s.decisionRule = DecisionRule::Guarded;
-        else if (rule.isEmpty() || rule == QLatin1String("simple"))
-            s.decisionRule = DecisionRule::Simple;
-        else
+        if (const std::optional<DecisionRule> r = parseDecisionRule(rule))
+            un.rule = *r;
+        else if (!rule.isEmpty()) // empty or absent: the default
             return formatError(MessageCode::KeyNotOneOf,
                 { QStringLiteral("settings.uncertainty.decision_rule"), QStringLiteral("simple"),
                     QStringLiteral("guarded") });
@@ -454,7 +446,7 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
         if (!(trials >= 0) || trials > 1e9 || trials != std::floor(trials))
             return formatError(
                 MessageCode::KeyNotWholeNumber, { QStringLiteral("settings.uncertainty.trials") });
-        s.monteCarloTrials = qint64(trials);
+        un.trials = qint64(trials);
         const QJsonValue model = u.value(QLatin1String("model"));
         if (!model.isUndefined()) {
             const double m = model.toDouble(-1);
@@ -462,20 +454,20 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
                 return formatError(MessageCode::KeyNotOneOf,
                     { QStringLiteral("settings.uncertainty.model"), QStringLiteral("1"),
                         QStringLiteral("2") });
-            s.uncertaintyModel = int(m);
+            un.model = int(m);
         }
         const QJsonValue given = u.value(QLatin1String("budget_given"));
         if (!given.isUndefined() && !given.isBool())
             return formatError(
                 MessageCode::KeyNotBool, { QStringLiteral("settings.uncertainty.budget_given") });
-        s.budgetGiven = given.toBool(false);
+        un.budgetGiven = given.toBool(false);
         const QJsonValue b = u.value(QLatin1String("budget"));
         if (b.isObject()) {
             Result<UncertaintyBudget> budget = UncertaintyBudget::fromJsonObject(b.toObject());
             if (!budget)
                 return formatError(MessageCode::KeyBadBudget,
                     { QStringLiteral("settings.uncertainty.budget"), budget.error().detail });
-            s.budget = *budget;
+            un.budget = *budget;
         } else if (!b.isNull() && !b.isUndefined()) {
             return formatError(
                 MessageCode::KeyNotObject, { QStringLiteral("settings.uncertainty.budget") });

@@ -68,31 +68,16 @@ struct EvaluationSettings {
     FilterMode filter = FilterMode::Iso15037;
     std::optional<GeodeticOrigin> base; ///< user ENU origin (base station), as `--base`
     double mfddSpecMps2 = kNaN;         ///< prescribed MFDD for t_r (7.4); NaN = the preset's
-    /// Measurement uncertainty and decision rule (docs/uncertainty.md): the method, the
-    /// receiver's certificate values (the budget), the rule and the Monte Carlo trials (0 =
-    /// adaptive). The progress callback of the options is not part of the settings.
-    UncertaintyMethod uncertaintyMethod = UncertaintyMethod::Gum;
-    UncertaintyBudget budget;
-    DecisionRule decisionRule = DecisionRule::Simple;
-    qint64 monteCarloTrials = 0;
-    int uncertaintyModel = kUncertaintyModel; ///< settings.uncertainty.model (absent: 1)
-    /// The budget was given (`--budget FILE`): it replaces the certificates' maximum errors even
-    /// where it equals Table 1 (settings.uncertainty.budget_given, written when true). A budget
+    /// Measurement uncertainty and decision rule (docs/uncertainty.md), saved as
+    /// settings.uncertainty: the method, the model (absent in the file: 1), the receiver's
+    /// certificate values (the budget), whether the budget was given, the rule and the Monte Carlo
+    /// trials (0 = adaptive). The seed, the progress callback and the log's noise are not part of
+    /// the settings. `budgetGiven`: the budget was given (`--budget FILE`) and replaces the
+    /// certificates' maximum errors even where it equals Table 1 (written when true); a budget
     /// that differs from Table 1 counts as given without it (the desktop application's
     /// Preferences, sessions written before the key).
-    bool budgetGiven = false;
-    /// Takes the method, budget, rule and trials of options (as `analyze` reads them).
-    void setUncertainty(const UncertaintyOptions &options)
-    {
-        uncertaintyMethod = options.method;
-        uncertaintyModel = options.model;
-        budget = options.budget;
-        budgetGiven = options.budgetGiven;
-        decisionRule = options.rule;
-        monteCarloTrials = options.trials;
-    }
+    UncertaintyOptions uncertainty;
 };
-
 /// The environmental conditions of GB/T 44415-2024 5.1 and the site's transverse slope (5.2.2) as
 /// checks of the form values: ids "ambient_temperature" (0-40 °C, 5.1.1), "wind_speed"
 /// (<= 3 m/s, 5.1.2), "humidity" (<= 95 %, 5.1.3) and "transverse_slope" (<= 2.0 %, ratio). A value not given is NotEvaluable. For ambient_temperature, `limit` is the

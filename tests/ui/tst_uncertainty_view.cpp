@@ -13,6 +13,8 @@
 #include "ui/settings_dialog.h"
 
 #include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QSettings>
 #include <QStandardPaths>
 #include <QTreeWidget>
@@ -202,33 +204,54 @@ private slots:
         ui::Language::set(lang);
         QSettings().clear();
         ui::AppSettings s = ui::AppSettings::load();
-        QCOMPARE(s.uncertaintyMethod, UncertaintyMethod::Gum); // the default
-        s.uncertaintyMethod = UncertaintyMethod::MonteCarlo;
-        s.decisionRule = DecisionRule::Guarded;
-        s.monteCarloTrials = 50000;
-        s.budget.speedMpeMps = 0.1 / 3.6;
-        s.budget.positionMpeM = 0.02;
-        s.budget.pedalDelayMaxS = 0.003;
-        s.budget.noiseFromData = false;
-        s.budget.noisePositionM = 0.012;
+        QCOMPARE(s.uncertainty.method, UncertaintyMethod::Gum); // the default
+        s.uncertainty.method = UncertaintyMethod::MonteCarlo;
+        s.uncertainty.rule = DecisionRule::Guarded;
+        s.uncertainty.trials = 50000;
+        s.uncertainty.budget.speedMpeMps = 0.1 / 3.6;
+        s.uncertainty.budget.positionMpeM = 0.02;
+        s.uncertainty.budget.pedalDelayMaxS = 0.003;
+        s.uncertainty.budget.noiseFromData = false;
+        s.uncertainty.budget.noisePositionM = 0.012;
         // Through the dialog unchanged, then saved and loaded.
         ui::SettingsDialog dlg(s);
         dlg.showUncertaintyPage();
         const ui::AppSettings back = dlg.settings();
-        QCOMPARE(back.uncertaintyMethod, UncertaintyMethod::MonteCarlo);
-        QCOMPARE(back.decisionRule, DecisionRule::Guarded);
-        QCOMPARE(back.monteCarloTrials, qint64(50000));
-        QCOMPARE(back.budget.speedMpeMps, 0.1 / 3.6);
-        QCOMPARE(back.budget.positionMpeM, 0.02);
-        QCOMPARE(back.budget.pedalDelayMaxS, 0.003);
-        QVERIFY(!back.budget.noiseFromData);
-        QCOMPARE(back.budget.noisePositionM, 0.012);
+        QCOMPARE(back.uncertainty.method, UncertaintyMethod::MonteCarlo);
+        QCOMPARE(back.uncertainty.rule, DecisionRule::Guarded);
+        QCOMPARE(back.uncertainty.trials, qint64(50000));
+        QCOMPARE(back.uncertainty.budget.speedMpeMps, 0.1 / 3.6);
+        QCOMPARE(back.uncertainty.budget.positionMpeM, 0.02);
+        QCOMPARE(back.uncertainty.budget.pedalDelayMaxS, 0.003);
+        QVERIFY(!back.uncertainty.budget.noiseFromData);
+        QCOMPARE(back.uncertainty.budget.noisePositionM, 0.012);
         back.save();
+        // The settings file keeps its keys and their text (written by earlier versions too).
+        {
+            QSettings raw;
+            QCOMPARE(raw.value(QStringLiteral("uncertainty/method")).toString(),
+                     QStringLiteral("mc"));
+            QCOMPARE(raw.value(QStringLiteral("uncertainty/decision_rule")).toString(),
+                     QStringLiteral("guarded"));
+            QCOMPARE(raw.value(QStringLiteral("uncertainty/trials")).toLongLong(), qint64(50000));
+            QCOMPARE(raw.value(QStringLiteral("evaluation/filter")).toString(),
+                     QStringLiteral("iso15037"));
+            const QJsonObject budget = QJsonDocument::fromJson(
+                raw.value(QStringLiteral("uncertainty/budget")).toByteArray()).object();
+            QCOMPARE(budget.value(QStringLiteral("position_mpe_m")).toDouble(), 0.02);
+        }
         const ui::AppSettings loaded = ui::AppSettings::load();
-        QCOMPARE(loaded.uncertaintyMethod, UncertaintyMethod::MonteCarlo);
-        QCOMPARE(loaded.decisionRule, DecisionRule::Guarded);
-        QCOMPARE(loaded.budget.positionMpeM, 0.02);
-        QCOMPARE(loaded.budget.noisePositionM, 0.012);
+        QCOMPARE(loaded.uncertainty.method, UncertaintyMethod::MonteCarlo);
+        QCOMPARE(loaded.uncertainty.rule, DecisionRule::Guarded);
+        QCOMPARE(loaded.uncertainty.trials, qint64(50000));
+        QCOMPARE(loaded.uncertainty.budget.positionMpeM, 0.02);
+        QCOMPARE(loaded.uncertainty.budget.noisePositionM, 0.012);
+        // A value edited by hand that no longer reads falls back to the default.
+        QSettings().setValue(QStringLiteral("uncertainty/method"), QStringLiteral("MC"));
+        QSettings().setValue(QStringLiteral("evaluation/filter"), QStringLiteral("butterworth"));
+        const ui::AppSettings edited = ui::AppSettings::load();
+        QCOMPARE(edited.uncertainty.method, UncertaintyMethod::Gum);
+        QCOMPARE(edited.filter, FilterMode::Iso15037);
         QSettings().clear();
     }
 };

@@ -1612,8 +1612,9 @@ void RecordPainter::paintSummary(Ctx &c) const
         c.font(8.5));
     kv(tx("Processing:", "数据处理："), Labels::filterMode(m_record.settings.filter), c.font(8.5));
     kv(tx("Uncertainty:", "不确定度："),
-        Labels::uncertaintyMethod(m_record.settings.uncertaintyMethod)
-            + tx(" · decision rule: ", " · 判定规则：") + Labels::decisionRule(m_record.settings.decisionRule),
+        Labels::uncertaintyMethod(m_record.settings.uncertainty.method)
+            + tx(" · decision rule: ", " · 判定规则：")
+            + Labels::decisionRule(m_record.settings.uncertainty.rule),
         c.font(8.5));
     y += 2;
     const QString how = tx(
