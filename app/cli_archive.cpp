@@ -168,27 +168,6 @@ namespace {
         return true;
     }
 
-    /// Evaluates the session; false (exit 3) when a log gives no result.
-    bool evaluate(Session &session)
-    {
-        if (!session.form.testTime.isValid() && !session.sources().empty()) {
-            const QDateTime t = firstEpochUtc(session.sources().front().log);
-            if (t.isValid())
-                session.form.testTime = t.toLocalTime();
-        }
-        session.evaluate();
-        for (const SessionSource &s : session.sources())
-            if (!s.analysisError.isEmpty()) {
-                err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
-                return false;
-            }
-        if (session.runs().empty()) {
-            err(QStringLiteral("brakelab-cli archive: no braking run in the logs"));
-            return false;
-        }
-        return true;
-    }
-
     /// The record PDF of the session, as `report` prints it; empty (with a warning) when this
     /// brakelab-cli was built without the desktop application's painter.
     bool recordPdf(const Session &session, const RecordMetadata &meta, const QString &lang,
@@ -337,7 +316,7 @@ namespace {
             if (!addSource(session, QFileInfo(file).absoluteFilePath(), f.readAll(), format))
                 return kExitInput;
         }
-        if (!evaluate(session))
+        if (!evaluateSession(session, "archive"))
             return kExitInput;
         const bool duplicate = p.isSet(QStringLiteral("duplicate"));
         return keepTest(p, *a, session, meta, lang, std::nullopt,
@@ -604,10 +583,24 @@ namespace {
             if (!addSource(session, f.name, *bytes, fmt ? *fmt : formats::LogFormat::Auto))
                 return kExitInput;
         }
-        return evaluate(session) ? kExitOk : kExitInput;
+        return evaluateSession(session, "archive") ? kExitOk : kExitInput;
     }
 
     // ---- amend -----------------------------------------------------------------------------
+
+    /// The archived META.json with the keys of `changes` in place of its own (the others are
+    /// kept); either nominal speed key replaces both of the archived ones.
+    QJsonObject amendedMeta(QJsonObject archived, const QJsonObject &changes)
+    {
+        for (auto it = changes.begin(); it != changes.end(); ++it) {
+            if (it.key().startsWith(QLatin1String("nominal_speed_"))) {
+                archived.remove(QStringLiteral("nominal_speed_ms"));
+                archived.remove(QStringLiteral("nominal_speed_kmh"));
+            }
+            archived[it.key()] = it.value();
+        }
+        return archived;
+    }
 
     int amendCommand(const QStringList &args)
     {
@@ -666,16 +659,8 @@ namespace {
         if (v->voided)
             return archiveFailure({ ArchiveErrorCode::Conflict,
                                     QStringLiteral("test %1 is void and cannot be amended").arg(id) });
-        QJsonObject merged = v->meta();
-        const QJsonObject changes = QJsonDocument::fromJson(metaBytes).object();
-        for (auto it = changes.begin(); it != changes.end(); ++it) {
-            // Either speed key replaces the archived one.
-            if (it.key().startsWith(QLatin1String("nominal_speed_"))) {
-                merged.remove(QStringLiteral("nominal_speed_ms"));
-                merged.remove(QStringLiteral("nominal_speed_kmh"));
-            }
-            merged[it.key()] = it.value();
-        }
+        const QJsonObject merged
+            = amendedMeta(v->meta(), QJsonDocument::fromJson(metaBytes).object());
         auto form = archive::metaToForm(merged);
         auto settings = archive::settingsFromJson(v->settings());
         if (!form || !settings) {

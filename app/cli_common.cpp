@@ -301,6 +301,27 @@ bool readEvaluationOptions(const QCommandLineParser &p, core::Session &session,
     return true;
 }
 
+bool evaluateSession(core::Session &session, const char *command)
+{
+    if (!session.form.testTime.isValid() && !session.sources().empty()) {
+        const QDateTime t = core::firstEpochUtc(session.sources().front().log);
+        if (t.isValid())
+            session.form.testTime = t.toLocalTime();
+    }
+    session.evaluate();
+    for (const core::SessionSource &s : session.sources())
+        if (!s.analysisError.isEmpty()) {
+            err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
+            return false;
+        }
+    if (session.runs().empty()) {
+        err(QStringLiteral("brakelab-cli %1: no braking run in the logs")
+                .arg(QLatin1String(command)));
+        return false;
+    }
+    return true;
+}
+
 void addInstrumentOptions(QCommandLineParser &p)
 {
     p.addOption({QStringLiteral("instruments"),

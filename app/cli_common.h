@@ -59,6 +59,12 @@ bool readEvaluationOptions(const QCommandLineParser &p, core::Session &session,
                            core::RecordMetadata &meta, core::formats::LogFormat &format,
                            int &exitCode);
 
+/// Evaluates the session's logs with its conditions (`report`, `archive add`); the test date
+/// defaults to the first epoch of the first log, in the station's local time. False (exit code
+/// 3), the reason printed, when a log gives no result or the logs no braking run (`command`
+/// names the command in that message).
+bool evaluateSession(core::Session &session, const char *command);
+
 /// --antenna-position X,Y (GB/T 44415 6.2.3).
 void addAntennaOption(QCommandLineParser &p);
 /// Reads --antenna-position into forwardM and leftM when given (core::parseAntennaPosition:

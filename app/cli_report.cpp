@@ -194,30 +194,14 @@ namespace {
         return true;
     }
 
-    /// The logs read into the session and evaluated with its conditions; the test date defaults
-    /// to the first epoch of the first log, in the station's local time. kExitOk, else the exit
+    /// The logs read into the session and evaluated (evaluateSession). kExitOk, else the exit
     /// code with the reason printed (a log unreadable or without a braking run).
     int evaluateLogs(Session &session, const QStringList &files, formats::LogFormat format)
     {
         for (const QString &file : files)
             if (!addSource(session, file, format))
                 return kExitInput;
-        if (!session.form.testTime.isValid() && !session.sources().empty()) {
-            const QDateTime t = firstEpochUtc(session.sources().front().log);
-            if (t.isValid())
-                session.form.testTime = t.toLocalTime();
-        }
-        session.evaluate();
-        for (const SessionSource &s : session.sources())
-            if (!s.analysisError.isEmpty()) {
-                err(QStringLiteral("brakelab-cli: %1: %2").arg(s.path, s.analysisError));
-                return kExitInput;
-            }
-        if (session.runs().empty()) {
-            err(QStringLiteral("brakelab-cli report: no braking run in the logs"));
-            return kExitInput;
-        }
-        return kExitOk;
+        return evaluateSession(session, "report") ? kExitOk : kExitInput;
     }
 
     /// The record of the evaluated session, sealed with the station key when there is one.

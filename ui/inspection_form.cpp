@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/inspection_form.h"
+#include "core/analysis/evaluation_options.h"
 #include "core/report/text_limits.h"
 
 #include "ui/heavy_vehicle_form.h"
@@ -99,10 +100,11 @@ InspectionFormWidget::InspectionFormWidget(QWidget *parent) : QWidget(parent)
         m_transmission->addItem(QString(), QString::fromLatin1(k));
     m_length = spin(this, 0, 30000, 0, 10);
     m_width = spin(this, 0, 5000, 0, 10);
-    // The antenna position is a plain number (0 = at the centre, as 6.2.3 asks), no "not given".
-    m_antennaForward = spin(this, -50, 50, 2, 0.1);
+    // The antenna position is a plain number (0 = at the centre, as 6.2.3 asks), no "not given",
+    // within the bounds of `--antenna-position`.
+    m_antennaForward = spin(this, -core::kMaxAntennaForwardM, core::kMaxAntennaForwardM, 2, 0.1);
     m_antennaForward->setValue(0.0);
-    m_antennaLeft = spin(this, -10, 10, 2, 0.1);
+    m_antennaLeft = spin(this, -core::kMaxAntennaLeftM, core::kMaxAntennaLeftM, 2, 0.1);
     m_antennaLeft->setValue(0.0);
     for (QWidget *w : {static_cast<QWidget *>(m_plate), static_cast<QWidget *>(m_vin),
                        static_cast<QWidget *>(m_makeModel), static_cast<QWidget *>(m_transmission),
