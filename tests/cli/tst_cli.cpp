@@ -3,6 +3,8 @@
 // line. Runs the real executable on files made in a temporary folder.
 #include "tests/test_support.h"
 
+#include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QRegularExpression>
@@ -351,6 +353,77 @@ private slots:
         const Run r = cli(args);
         QCOMPARE(r.code, 2);
         QVERIFY(!r.err.isEmpty());
+    }
+
+    /// The evaluation options have one reader: every command that evaluates logs refuses a bad
+    /// value with the exit code and the message of `analyze`.
+    void everyCommandReadsTheOptionsAlike_data()
+    {
+        QTest::addColumn<QStringList>("option");
+        QTest::newRow("antenna") << QStringList{QStringLiteral("--antenna-position"),
+                                                QStringLiteral("60,0")};
+        QTest::newRow("filter") << QStringList{QStringLiteral("--filter"), QStringLiteral("fir")};
+        QTest::newRow("method") << QStringList{QStringLiteral("--uncertainty"), QStringLiteral("MC")};
+        QTest::newRow("rule") << QStringList{QStringLiteral("--decision"), QStringLiteral("guard")};
+        QTest::newRow("preset") << QStringList{QStringLiteral("--preset"), QStringLiteral("tank")};
+        QTest::newRow("speed") << QStringList{QStringLiteral("--nominal-speed"), QStringLiteral("0")};
+        QTest::newRow("base") << QStringList{QStringLiteral("--base"), QStringLiteral("1,2")};
+        QTest::newRow("format") << QStringList{QStringLiteral("--format"), QStringLiteral("gpx")};
+        QTest::newRow("trigger") << QStringList{QStringLiteral("--trigger"),
+                                                QStringLiteral("decel>hard")};
+    }
+    void everyCommandReadsTheOptionsAlike()
+    {
+        QFETCH(QStringList, option);
+        const auto lastLine = [](const QByteArray &err) {
+            const QList<QByteArray> lines = err.trimmed().split('\n');
+            return lines.isEmpty() ? QByteArray() : lines.last();
+        };
+        const Run analyze = cli(QStringList{QStringLiteral("analyze"), path("two.csv")} + option);
+        QCOMPARE(analyze.code, 2);
+        QVERIFY(lastLine(analyze.err).startsWith("brakelab-cli: "));
+        QList<QStringList> commands{
+            {QStringLiteral("archive"), QStringLiteral("add"), path("two.csv"),
+             QStringLiteral("--db"), path("options-archive")},
+            {QStringLiteral("record"), QStringLiteral("--port"), QStringLiteral("/dev/null"),
+             QStringLiteral("--out"), path("options-recording")},
+        };
+#ifdef BRAKELAB_CLI_PRINTS_RECORD
+        commands.append({QStringLiteral("report"), path("two.csv"), QStringLiteral("-o"),
+                         path("options.pdf")});
+#endif
+        for (const QStringList &command : commands) {
+            const Run r = cli(command + option);
+            QVERIFY2(r.code == 2, qPrintable(command.first()));
+            QCOMPARE(lastLine(r.err), lastLine(analyze.err));
+        }
+        // Refused before the archive is opened: nothing was created.
+        QVERIFY(!QFileInfo::exists(path("options-archive")));
+    }
+
+    void simulateTakesTheAntennaPositionAsAnalyze()
+    {
+        // Within the bounds of analyze: recorded at that lever arm, analyzed with it.
+        const Run ok = cli({QStringLiteral("simulate"), QStringLiteral("--rate"), QStringLiteral("20"),
+                            QStringLiteral("-o"), path("lever.csv"),
+                            QStringLiteral("--antenna-position"), QStringLiteral("50,-10")});
+        QCOMPARE(ok.code, 0);
+        const Run a = cli({QStringLiteral("analyze"), path("lever.csv"), QStringLiteral("--json"),
+                           QStringLiteral("--antenna-position"), QStringLiteral("50,-10")});
+        QCOMPARE(a.code, 0);
+        const QJsonObject run = QJsonDocument::fromJson(a.out).object()[QLatin1String("runs")][0]
+                                    .toObject()[QLatin1String("detail")].toObject();
+        QCOMPARE(run.value(QLatin1String("antenna_forward_m")).toDouble(), 50.0);
+        QCOMPARE(run.value(QLatin1String("antenna_left_m")).toDouble(), -10.0);
+        // Beyond them, or not two numbers: refused as analyze refuses them.
+        for (const char *bad : {"60,0", "0,10.5", "inf,0", "front"}) {
+            const QStringList option{QStringLiteral("--antenna-position"), QString::fromLatin1(bad)};
+            const Run s = cli(QStringList{QStringLiteral("simulate"), QStringLiteral("-o"),
+                                          path("lever-bad.csv")} + option);
+            const Run r = cli(QStringList{QStringLiteral("analyze"), path("two.csv")} + option);
+            QVERIFY2(s.code == 2, bad);
+            QCOMPARE(s.err, r.err);
+        }
     }
 
     void badInputExit3WithTheLine()
