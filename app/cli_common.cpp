@@ -73,7 +73,8 @@ void addUncertaintyOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("uncertainty"),
                  QStringLiteral("Measurement uncertainty: gum (law of propagation, default), mc "
                                 "(Monte Carlo) or none."),
-                 QStringLiteral("METHOD"), QStringLiteral("gum")});
+                 QStringLiteral("METHOD"),
+                 core::uncertaintyMethodKey(core::UncertaintyMethod::Gum)});
     p.addOption({QStringLiteral("budget"),
                  QStringLiteral("The receiver's certificate values and the noise (BUDGET.json, "
                                 "docs/uncertainty.md); default GB/T 44415 Table 1."),
@@ -84,7 +85,7 @@ void addUncertaintyOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("decision"),
                  QStringLiteral("Decision rule: simple (default, shared risk) or guarded (guard "
                                 "band w = U; ILAC-G8)."),
-                 QStringLiteral("RULE"), QStringLiteral("simple")});
+                 QStringLiteral("RULE"), core::decisionRuleKey(core::DecisionRule::Simple)});
 }
 
 bool readAntenna(const QCommandLineParser &p, double &forwardM, double &leftM)
@@ -215,7 +216,7 @@ void addConditionOptions(QCommandLineParser &p)
     p.addOption({QStringLiteral("filter"),
                  QStringLiteral("iso15037 (zero-phase low-pass, default) or none (recorded values "
                                 "as printed)."),
-                 QStringLiteral("MODE"), QStringLiteral("iso15037")});
+                 QStringLiteral("MODE"), core::filterModeKey(core::FilterMode::Iso15037)});
 }
 
 namespace {

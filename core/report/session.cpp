@@ -403,8 +403,8 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
         s.filter = *mode;
     else if (!filter.isEmpty()) // empty or absent: the default
         return formatError(MessageCode::KeyNotOneOf,
-            { QStringLiteral("settings.filter"), QStringLiteral("iso15037"),
-                QStringLiteral("none") });
+            { QStringLiteral("settings.filter"), filterModeKey(FilterMode::Iso15037),
+                filterModeKey(FilterMode::None) });
     const QJsonValue base = o.value(QLatin1String("base"));
     if (base.isObject()) {
         GeodeticOrigin g;
@@ -433,15 +433,18 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
             un.method = *m;
         else if (!method.isEmpty()) // empty or absent: the default
             return formatError(MessageCode::KeyNotOneOf,
-                { QStringLiteral("settings.uncertainty.method"), QStringLiteral("gum"),
-                    QStringLiteral("mc"), QStringLiteral("none") });
+                { QStringLiteral("settings.uncertainty.method"),
+                    uncertaintyMethodKey(UncertaintyMethod::Gum),
+                    uncertaintyMethodKey(UncertaintyMethod::MonteCarlo),
+                    uncertaintyMethodKey(UncertaintyMethod::None) });
         const QString rule = str(u, "decision_rule");
         if (const std::optional<DecisionRule> r = parseDecisionRule(rule))
             un.rule = *r;
         else if (!rule.isEmpty()) // empty or absent: the default
             return formatError(MessageCode::KeyNotOneOf,
-                { QStringLiteral("settings.uncertainty.decision_rule"), QStringLiteral("simple"),
-                    QStringLiteral("guarded") });
+                { QStringLiteral("settings.uncertainty.decision_rule"),
+                    decisionRuleKey(DecisionRule::Simple),
+                    decisionRuleKey(DecisionRule::Guarded) });
         const double trials = u.value(QLatin1String("trials")).toDouble(0.0);
         if (!(trials >= 0) || trials > 1e9 || trials != std::floor(trials))
             return formatError(
