@@ -18,6 +18,16 @@ std::optional<FilterMode> parseFilterMode(QStringView key)
     return std::nullopt;
 }
 
+QString uncertaintyMethodKey(UncertaintyMethod m)
+{
+    switch (m) {
+    case UncertaintyMethod::Gum: return QStringLiteral("gum");
+    case UncertaintyMethod::MonteCarlo: return QStringLiteral("mc");
+    case UncertaintyMethod::None: break;
+    }
+    return QStringLiteral("none");
+}
+
 std::optional<UncertaintyMethod> parseUncertaintyMethod(QStringView key)
 {
     for (UncertaintyMethod m :
@@ -25,6 +35,11 @@ std::optional<UncertaintyMethod> parseUncertaintyMethod(QStringView key)
         if (key == uncertaintyMethodKey(m))
             return m;
     return std::nullopt;
+}
+
+QString decisionRuleKey(DecisionRule r)
+{
+    return r == DecisionRule::Guarded ? QStringLiteral("guarded") : QStringLiteral("simple");
 }
 
 std::optional<DecisionRule> parseDecisionRule(QStringView key)

@@ -89,21 +89,6 @@ double uncertainFigureValue(const BrakeRunResult &r, UncertainFigure f)
     return kNaN;
 }
 
-QString uncertaintyMethodKey(UncertaintyMethod m)
-{
-    switch (m) {
-    case UncertaintyMethod::Gum: return QStringLiteral("gum");
-    case UncertaintyMethod::MonteCarlo: return QStringLiteral("mc");
-    case UncertaintyMethod::None: break;
-    }
-    return QStringLiteral("none");
-}
-
-QString decisionRuleKey(DecisionRule r)
-{
-    return r == DecisionRule::Guarded ? QStringLiteral("guarded") : QStringLiteral("simple");
-}
-
 double normalCdf(double x)
 {
     return 0.5 * std::erfc(-x / std::numbers::sqrt2);

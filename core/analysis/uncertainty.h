@@ -176,9 +176,6 @@ NoiseModel estimateLogNoise(const RawChannels &raw, const Channels &c,
 /// conditional pass / conditional fail (ILAC-G8 4.2.2). The overall status follows.
 void applyDecisionRule(BrakeRunResult &run, DecisionRule rule);
 
-QString uncertaintyMethodKey(UncertaintyMethod m); ///< "gum", "mc", "none"
-QString decisionRuleKey(DecisionRule r);           ///< "simple", "guarded"
-
 /// Standard normal distribution function.
 double normalCdf(double x);
 
