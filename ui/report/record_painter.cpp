@@ -38,6 +38,9 @@ namespace {
     /// Chart pixels per inch: the charts lay out as on a 96 dpi screen and are scaled to the page.
     constexpr double kChartDpi = 120.0;
 
+    /// Height of a row of the tables of checks, instruments and preparation, mm.
+    constexpr double kCheckRowMm = 5.2;
+
 } // namespace
 
 /// The painter state of one page: device units per millimetre and the content size in mm.
@@ -263,6 +266,12 @@ namespace {
             || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
                 && ch.measured < ch.limit);
         return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
+    }
+
+    /// A check's clause without the standard's year: "GB/T 44415 5.4.2.4".
+    QString shortClause(QString clause)
+    {
+        return clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
     }
 
     QString orDash(const QString &s)
@@ -1120,67 +1129,139 @@ void RecordPainter::paintConformanceRows(Ctx &c, const core::BrakeRunResult &r, 
 // ---- Page 2 of a run: checks, processing, notes, charts
 // --------------------------------------------
 
+/// The columns of a bordered table: widths in mm as designed for a 180 mm wide page, scaled to
+/// the page's content width, and their left edges.
+struct RecordPainter::Columns {
+    std::vector<double> w; ///< widths, mm
+    std::vector<double> x; ///< left edges, mm
+
+    Columns(const Ctx &c, std::initializer_list<double> designMm)
+    {
+        const double u = c.w / 180.0;
+        for (double d : designMm) {
+            x.push_back(x.empty() ? 0.0 : x.back() + w.back());
+            w.push_back(d * u);
+        }
+    }
+    /// The shaded row of the column titles, `h` mm high; returns the y below it.
+    double header(const Ctx &c, double y, double h, const QStringList &titles,
+        const QFont &f) const
+    {
+        for (int i = 0; i < int(titles.size()); ++i)
+            c.cell(x[std::size_t(i)], y, w[std::size_t(i)], h, titles[i], f,
+                Qt::AlignLeft | Qt::AlignVCenter, kShade);
+        return y + h;
+    }
+};
+
+/// A run's second page, top to bottom: the validity checks, the processing, the core's notes and
+/// the deviations from the standard. Each part paints from `y` and returns the y below it.
 void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
 {
-    const core::BrakeRunResult &r = *run.result;
     paintFrame(c, c.page,
         m_zh ? QStringLiteral("第 %1 次试验：有效性检查、数据处理与偏离").arg(run.number)
              : QStringLiteral("Run %1: validity checks, processing and deviations").arg(run.number));
-    double y = 17.0;
+    double y = paintRunChecks(c, run, 17.0);
+    y = paintProcessing(c, run, y);
+    y = paintRunNotes(c, run, y);
+    paintRunDeviations(c, run, y);
+}
+
+/// The validity checks of clauses 5 and 6 and of the environment: a row each with its clause,
+/// measured value, limit and result.
+double RecordPainter::paintRunChecks(Ctx &c, const core::RecordRun &run, double y) const
+{
     y = c.section(y,
         tx("Validity checks (GB/T 44415-2024 clauses 5 and 6)",
             "有效性检查 (GB/T 44415-2024 第 5 章、第 6 章)"));
-    const double u = c.w / 180.0;
-    const double cw[5] = { 62.0 * u, 36.0 * u, 28.0 * u, 28.0 * u, 26.0 * u };
-    double cx[5];
-    cx[0] = 0;
-    for (int i = 1; i < 5; ++i)
-        cx[i] = cx[i - 1] + cw[i - 1];
-    const double rowH = 5.2;
-    const QFont hf = c.font(8, true), bf = c.font(8);
-    const QString hdr[5] = { tx("Check", "检查项目"), tx("Requirement", "依据"),
-        tx("Measured", "实测值"), tx("Limit", "限值"), tx("Result", "结果") };
-    for (int i = 0; i < 5; ++i)
-        c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-    y += rowH;
-    std::vector<core::CheckResult> checks;
-    // Layout 3: the instrument and preparation checks are the test's, printed once on the page
-    // "Instruments and preparation".
-    // A record of an earlier layout was printed before these checks existed: without them.
-    const bool stationPage = m_record.layout >= 3 && !m_record.legacyLayout;
-    for (const core::CheckResult &ch : r.checks)
-        if (!core::stationCheckIds().contains(ch.id))
-            checks.push_back(ch);
-    checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
-    const Units units;
-    for (const core::CheckResult &ch : checks) {
-        QString clause = ch.clause;
-        clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
-        c.cell(cx[0], y, cw[0], rowH, Labels::checkName(ch.id), bf);
-        c.cell(cx[1], y, cw[1], rowH, clause, c.font(7));
-        // The pedal check's "measured" is the pedal time: its UTC time of day (page 1 prints the
-        // date); wind is m/s as in Table A.1, not the display speed unit.
-        auto shown = [&](double v) {
-            if (ch.id == QLatin1String("pedal_event"))
-                return !m_record.legacyLayout && std::isfinite(v)
-                    ? core::formatUtcTimeOfDay(v, run.absoluteTime)
-                    : QString();
-            if (ch.id == QLatin1String("wind_speed"))
-                return std::isfinite(v) ? core::canonicalNumber(v, 1) + QStringLiteral(" m/s")
-                                        : dash();
-            return units.formatWithUnit(v, ch.unit);
-        };
-        c.cell(cx[2], y, cw[2], rowH, shown(ch.measured), bf);
-        c.cell(cx[3], y, cw[3], rowH,
-            m_record.legacyLayout ? shown(ch.limit) : limitWithComparison(ch, shown(ch.limit)), bf);
-        c.cell(cx[4], y, cw[4], rowH, Labels::status(ch.status), c.font(8, true),
+    const Columns cols(c, { 62.0, 36.0, 28.0, 28.0, 26.0 });
+    const double rowH = kCheckRowMm;
+    const QFont bf = c.font(8);
+    y = cols.header(c, y, rowH,
+        { tx("Check", "检查项目"), tx("Requirement", "依据"), tx("Measured", "实测值"),
+            tx("Limit", "限值"), tx("Result", "结果") },
+        c.font(8, true));
+    for (const core::CheckResult &ch : runPageChecks(run)) {
+        const QString limit = checkValueText(run, ch, ch.limit);
+        c.cell(cols.x[0], y, cols.w[0], rowH, Labels::checkName(ch.id), bf);
+        c.cell(cols.x[1], y, cols.w[1], rowH, shortClause(ch.clause), c.font(7));
+        c.cell(cols.x[2], y, cols.w[2], rowH, checkValueText(run, ch, ch.measured), bf);
+        c.cell(cols.x[3], y, cols.w[3], rowH,
+            m_record.legacyLayout ? limit : limitWithComparison(ch, limit), bf);
+        c.cell(cols.x[4], y, cols.w[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
         y += rowH;
     }
-    y += 3;
+    return y + 3;
+}
 
+/// The checks a run's page lists: the run's own and the environment's. Layout 3: the instrument
+/// and preparation checks are the test's, printed once on the page "Instruments and
+/// preparation". A record of an earlier layout was printed before these checks existed: without
+/// them.
+std::vector<core::CheckResult> RecordPainter::runPageChecks(const core::RecordRun &run) const
+{
+    std::vector<core::CheckResult> checks;
+    for (const core::CheckResult &ch : run.result->checks)
+        if (!core::stationCheckIds().contains(ch.id))
+            checks.push_back(ch);
+    checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
+    return checks;
+}
+
+/// A check's measured value or limit as the run's page prints it. The pedal check's is the pedal
+/// time: its UTC time of day (page 1 prints the date); wind is m/s as in Table A.1, not the
+/// display speed unit.
+QString RecordPainter::checkValueText(
+    const core::RecordRun &run, const core::CheckResult &ch, double v) const
+{
+    if (ch.id == QLatin1String("pedal_event"))
+        return !m_record.legacyLayout && std::isfinite(v)
+            ? core::formatUtcTimeOfDay(v, run.absoluteTime)
+            : QString();
+    if (ch.id == QLatin1String("wind_speed"))
+        return std::isfinite(v) ? core::canonicalNumber(v, 1) + QStringLiteral(" m/s") : dash();
+    return Units().formatWithUnit(v, ch.unit);
+}
+
+/// The processing: a paragraph per line of processingLines().
+double RecordPainter::paintProcessing(Ctx &c, const core::RecordRun &run, double y) const
+{
     y = c.section(y, tx("Processing", "数据处理"));
-    const QString filterText = r.filter == core::FilterMode::Iso15037
+    const QFont pf = c.font(8);
+    for (const QString &line : processingLines(run)) {
+        const double h = c.textHeight(c.w, line, pf);
+        c.text(0, y, c.w, h, line, pf, Qt::AlignLeft | Qt::AlignTop);
+        y += h + 0.8;
+    }
+    return y;
+}
+
+/// The filter; the antenna, the road's grade and the distance correction; the heading and t_r's
+/// threshold; the raw log and the ENU origin; (layout 2) the signals the receiver used.
+QStringList RecordPainter::processingLines(const core::RecordRun &run) const
+{
+    const core::BrakeRunResult &r = *run.result;
+    QStringList proc { tx("Filter: ", "滤波：") + filterText(r.filter), antennaAndRoadText(r),
+        tx("Heading: ", "方位角来源：") + Labels::headingSource(r.headingSource)
+            + tx(" · t_r threshold: ", " · t_r 阈值：")
+            + Labels::coordinationReference(r.coordinationReference) + QStringLiteral(" = ")
+            + verdictValue(r.coordinationThresholdMps2, QStringLiteral("m/s^2")),
+        rawLogText(run) };
+    if (m_record.layout >= 2 && !m_record.legacyLayout && run.log) {
+        const QString used = core::receiverSignalsSummary(run.log->receiver);
+        if (!used.isEmpty())
+            proc.append(tx("Constellations and frequencies used (from the raw log): ",
+                           "使用的卫星系统与频点（取自原始数据）：")
+                        + used);
+    }
+    return proc;
+}
+
+/// The filter of the run's evaluation (ISO 15037-2 4.3.5, or none).
+QString RecordPainter::filterText(core::FilterMode filter) const
+{
+    return filter == core::FilterMode::Iso15037
         ? tx("ISO 15037-2 4.3.5 zero-phase low-pass (Butterworth order 4, 5 Hz, forward and "
              "backward; vertical 1 Hz); v_a0 and ψ_a0 from the line through the recorded 1.5 s "
              "before the pedal",
@@ -1189,70 +1270,74 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         : tx("None: formulas (1) to (10) applied to the values as recorded (the deceleration for "
              "t_r is filtered)",
             "无滤波：公式 (1)～(10) 直接采用接收机记录值 (t_r 所用减速度经滤波)");
-    auto grade = [&](double ratio) {
-        return std::isfinite(ratio) ? core::canonicalNumber(ratio * 100.0, 2) + QStringLiteral(" %")
-                                    : dash();
-    };
-    QStringList proc { tx("Filter: ", "滤波：") + filterText,
-        tx("Main antenna from the vehicle centre (6.2.3): ", "主天线相对车辆中心位置 (6.2.3)：")
-            + (m_zh ? QStringLiteral("前 %1 m，左 %2 m") : QStringLiteral("%1 m ahead, %2 m left"))
-                  .arg(core::canonicalNumber(r.antennaForwardM, 2),
-                      core::canonicalNumber(r.antennaLeftM, 2))
-            + tx(" · steepest longitudinal grade over 50 m (5.2.2): ",
-                " · 任意 50 m 最大纵向坡度 (5.2.2)：")
-            + grade(r.roadSlope)
-            + (m_zh ? QStringLiteral("（评定轨迹 %1 m）") : QStringLiteral(" (over %1 m of track)"))
-                  .arg(core::canonicalNumber(r.roadSlopeTrackM, 1))
-            + tx(" · distance correction ΔS (7.5): ", " · 制动距离修正量 ΔS (7.5)：")
-            + verdictValue(r.distanceCorrectionM, QStringLiteral("m")),
-        tx("Heading: ", "方位角来源：") + Labels::headingSource(r.headingSource)
-            + tx(" · t_r threshold: ", " · t_r 阈值：")
-            + Labels::coordinationReference(r.coordinationReference) + QStringLiteral(" = ")
-            + verdictValue(r.coordinationThresholdMps2, QStringLiteral("m/s^2")),
-        tx("Raw log: ", "原始数据：") + m_record.sources[std::size_t(run.ref.source)].name
-            + QStringLiteral(" (") + logFormatText(run) + QStringLiteral(") · ")
-            + (m_record.settings.base ? tx("ENU origin: user base ", "坐标原点：用户基站 ")
-                        + QStringLiteral("%1, %2, %3 m")
-                              .arg(m_record.settings.base->latDeg, 0, 'f', 8)
-                              .arg(m_record.settings.base->lonDeg, 0, 'f', 8)
-                              .arg(m_record.settings.base->heightM, 0, 'f', 3)
-                                      : tx("ENU origin from the log", "坐标原点取自原始数据")) };
-    if (m_record.layout >= 2 && !m_record.legacyLayout && run.log) {
-        const QString used = core::receiverSignalsSummary(run.log->receiver);
-        if (!used.isEmpty())
-            proc.append(tx("Constellations and frequencies used (from the raw log): ",
-                           "使用的卫星系统与频点（取自原始数据）：")
-                        + used);
-    }
-    const QFont pf = c.font(8);
-    for (const QString &line : proc) {
-        const double h = c.textHeight(c.w, line, pf);
-        c.text(0, y, c.w, h, line, pf, Qt::AlignLeft | Qt::AlignTop);
-        y += h + 0.8;
-    }
-    // In the record's language (paint() installs it): the core's notes from their codes (why a
-    // check failed is in the deviations below).
+}
+
+/// The main antenna from the vehicle centre (6.2.3), the steepest grade over 50 m (5.2.2) and
+/// the distance correction ΔS (7.5).
+QString RecordPainter::antennaAndRoadText(const core::BrakeRunResult &r) const
+{
+    const QString grade = std::isfinite(r.roadSlope)
+        ? core::canonicalNumber(r.roadSlope * 100.0, 2) + QStringLiteral(" %")
+        : dash();
+    return tx("Main antenna from the vehicle centre (6.2.3): ", "主天线相对车辆中心位置 (6.2.3)：")
+        + (m_zh ? QStringLiteral("前 %1 m，左 %2 m") : QStringLiteral("%1 m ahead, %2 m left"))
+              .arg(core::canonicalNumber(r.antennaForwardM, 2),
+                  core::canonicalNumber(r.antennaLeftM, 2))
+        + tx(" · steepest longitudinal grade over 50 m (5.2.2): ",
+            " · 任意 50 m 最大纵向坡度 (5.2.2)：")
+        + grade
+        + (m_zh ? QStringLiteral("（评定轨迹 %1 m）") : QStringLiteral(" (over %1 m of track)"))
+              .arg(core::canonicalNumber(r.roadSlopeTrackM, 1))
+        + tx(" · distance correction ΔS (7.5): ", " · 制动距离修正量 ΔS (7.5)：")
+        + verdictValue(r.distanceCorrectionM, QStringLiteral("m"));
+}
+
+/// The raw log with its decoder, and the origin of the ENU frame (the user's base or the log).
+QString RecordPainter::rawLogText(const core::RecordRun &run) const
+{
+    return tx("Raw log: ", "原始数据：") + m_record.sources[std::size_t(run.ref.source)].name
+        + QStringLiteral(" (") + logFormatText(run) + QStringLiteral(") · ")
+        + (m_record.settings.base ? tx("ENU origin: user base ", "坐标原点：用户基站 ")
+                    + QStringLiteral("%1, %2, %3 m")
+                          .arg(m_record.settings.base->latDeg, 0, 'f', 8)
+                          .arg(m_record.settings.base->lonDeg, 0, 'f', 8)
+                          .arg(m_record.settings.base->heightM, 0, 'f', 3)
+                                  : tx("ENU origin from the log", "坐标原点取自原始数据"));
+}
+
+/// The core's notes in the record's language (paint() installs it), five at most; why a check
+/// failed is in the deviations below.
+double RecordPainter::paintRunNotes(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const Units units;
     QStringList notes;
-    for (const core::Note &n : r.noteCodes)
+    for (const core::Note &n : run.result->noteCodes)
         notes << Labels::note(n, units, run.absoluteTime);
-    if (!notes.isEmpty()) {
-        y += 1;
-        const QFont nf = c.font(7.5);
-        const int shown = std::min<int>(int(notes.size()), 5);
-        for (int i = 0; i < shown; ++i) {
-            QString line = QStringLiteral("• ") + notes.at(i);
-            if (i == shown - 1 && notes.size() > shown)
-                line += tx(" (and %1 more notes)", " (另有 %1 条说明)").arg(notes.size() - shown);
-            const double h = c.textHeight(c.w, line, nf);
-            c.text(0, y, c.w, h, line, nf, Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
-            y += h + 0.5;
-        }
+    if (notes.isEmpty())
+        return y;
+    y += 1;
+    const QFont nf = c.font(7.5);
+    const int shown = std::min<int>(int(notes.size()), 5);
+    for (int i = 0; i < shown; ++i) {
+        QString line = QStringLiteral("• ") + notes.at(i);
+        if (i == shown - 1 && notes.size() > shown)
+            line += tx(" (and %1 more notes)", " (另有 %1 条说明)").arg(notes.size() - shown);
+        const double h = c.textHeight(c.w, line, nf);
+        c.text(0, y, c.w, h, line, nf, Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
+        y += h + 0.5;
     }
-    // ISO 15037-2 5.1: "any deviation from this standard shall be listed in the test report".
-    // Those of the instruments and the preparation are listed on their own page (layout 3).
+    return y;
+}
+
+/// ISO 15037-2 5.1: "any deviation from this standard shall be listed in the test report". Those
+/// of the instruments and the preparation are listed on their own page (layout 3): here only
+/// their count.
+void RecordPainter::paintRunDeviations(Ctx &c, const core::RecordRun &run, double y) const
+{
+    const bool stationPage = m_record.layout >= 3 && !m_record.legacyLayout;
     std::vector<core::Deviation> deviations;
     int stationDeviations = 0;
-    for (const core::Deviation &d : r.deviations) {
+    for (const core::Deviation &d : run.result->deviations) {
         if (core::stationCheckIds().contains(d.checkId))
             stationDeviations += stationPage ? 1 : 0;
         else
@@ -1264,32 +1349,39 @@ void RecordPainter::paintRunDetails(Ctx &c, const core::RecordRun &run) const
         m_zh ? QStringLiteral("与标准的偏离 (ISO 15037-2 5.1)：%1 项").arg(deviationCount)
              : QStringLiteral("Deviations from the standard (ISO 15037-2 5.1): %1")
                    .arg(deviationCount));
-    {
-        const QFont df = c.font(7.5);
-        if (deviationCount == 0) {
-            c.text(0, y, c.w, 4.5, tx("None.", "无。"), df);
-            y += 5.0;
-        }
-        if (stationDeviations > 0) {
-            const QString line = m_zh
-                ? QStringLiteral("检验仪器与准备：%1 项，列于“检验仪器与准备”页。").arg(stationDeviations)
-                : QStringLiteral("Instruments and preparation: %1, listed on the page "
-                                 "\u201cInstruments and preparation\u201d.")
-                      .arg(stationDeviations);
-            const double h = c.textHeight(c.w, line, df);
-            c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
-            y += h + 0.5;
-        }
-        const int shown = std::min<int>(int(deviations.size()), 8);
-        for (int i = 0; i < shown; ++i) {
-            QString line = QStringLiteral("%1. ").arg(i + 1)
-                + Labels::deviation(deviations[std::size_t(i)], units, run.absoluteTime);
-            if (i == shown - 1 && int(deviations.size()) > shown)
-                line += tx(" (and %1 more)", " (另有 %1 项)").arg(int(deviations.size()) - shown);
-            const double h = c.textHeight(c.w, line, df);
-            c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
-            y += h + 0.5;
-        }
+    const QFont df = c.font(7.5);
+    if (deviationCount == 0) {
+        c.text(0, y, c.w, 4.5, tx("None.", "无。"), df);
+        y += 5.0;
+    }
+    if (stationDeviations > 0) {
+        const QString line = m_zh
+            ? QStringLiteral("检验仪器与准备：%1 项，列于“检验仪器与准备”页。").arg(stationDeviations)
+            : QStringLiteral("Instruments and preparation: %1, listed on the page "
+                             "\u201cInstruments and preparation\u201d.")
+                  .arg(stationDeviations);
+        const double h = c.textHeight(c.w, line, df);
+        c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
+        y += h + 0.5;
+    }
+    paintDeviationList(c, run, deviations, y);
+}
+
+/// The run's own deviations, numbered, eight at most.
+void RecordPainter::paintDeviationList(Ctx &c, const core::RecordRun &run,
+    const std::vector<core::Deviation> &deviations, double y) const
+{
+    const Units units;
+    const QFont df = c.font(7.5);
+    const int shown = std::min<int>(int(deviations.size()), 8);
+    for (int i = 0; i < shown; ++i) {
+        QString line = QStringLiteral("%1. ").arg(i + 1)
+            + Labels::deviation(deviations[std::size_t(i)], units, run.absoluteTime);
+        if (i == shown - 1 && int(deviations.size()) > shown)
+            line += tx(" (and %1 more)", " (另有 %1 项)").arg(int(deviations.size()) - shown);
+        const double h = c.textHeight(c.w, line, df);
+        c.text(0, y, c.w, h, line, df, Qt::AlignLeft | Qt::AlignTop);
+        y += h + 0.5;
     }
 }
 
@@ -1440,18 +1532,25 @@ void RecordPainter::paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) con
     }
 }
 
-// ---- Last page: summary of the runs, traceability
-// ---------------------------------------------------
+// ---- Instruments and preparation (layout 3)
+// ----------------------------------------------------------------------------
 
+/// Layout 3, top to bottom: the instruments of the register with their certificates, the checks
+/// of the instruments and the preparation, and the preparation answers. Each part paints from
+/// `y` and returns the y below it.
 void RecordPainter::paintInstruments(Ctx &c) const
 {
     // ISO/IEC 17025 6.4 and 7.5: which instruments, which certificates, which preparation.
     paintFrame(c, c.page, tx("Instruments and preparation", "检验仪器与准备"));
-    double y = 17.0;
-    const QFont hf = c.font(7.5, true), bf = c.font(7.5), sf = c.font(7);
-    const double rowH = 5.2;
-    const Units units;
-    const QDate testDate = m_record.instrumentsDate;
+    double y = paintInstrumentRegister(c, 17.0);
+    y = paintStationChecks(c, y);
+    paintPreparation(c, y);
+}
+
+/// The instruments of the test (ISO/IEC 17025 6.4; GB/T 44415-2024 5.4), or why none are listed.
+double RecordPainter::paintInstrumentRegister(Ctx &c, double y) const
+{
+    const QFont bf = c.font(7.5);
     y = c.section(y, m_zh ? QStringLiteral("检验仪器 (ISO/IEC 17025 6.4；GB/T 44415-2024 5.4)")
                           : QStringLiteral("Instruments (ISO/IEC 17025 6.4; GB/T 44415-2024 5.4)"));
     if (!m_record.instruments) {
@@ -1461,194 +1560,266 @@ void RecordPainter::paintInstruments(Ctx &c) const
                                 "未提供仪器登记：检验仪器、校准及最大允许误差未记录（下列检查为“未记录”）。");
         const double h = c.textHeight(c.w, line, bf);
         c.text(0, y, c.w, h, line, bf, Qt::AlignLeft | Qt::AlignTop);
-        y += h + 2.0;
-    } else if (m_record.instruments->empty()) {
+        return y + h + 2.0;
+    }
+    if (m_record.instruments->empty()) {
         const QString line = tx("The register names no instrument of this test.",
                                 "仪器登记中没有本次检验所用的仪器。");
         c.text(0, y, c.w, 5, line, bf);
-        y += 7.0;
-    } else {
-        const double u = c.w / 180.0;
-        const double cw[7] = { 24 * u, 34 * u, 24 * u, 28 * u, 28 * u, 20 * u, 22 * u };
-        double cx[7] = { 0 };
-        for (int i = 1; i < 7; ++i)
-            cx[i] = cx[i - 1] + cw[i - 1];
-        const QString hdr[7] = { tx("Instrument", "仪器"), tx("Make and model", "厂牌型号"),
+        return y + 7.0;
+    }
+    y = paintInstrumentRows(c, y);
+    y = paintInstrumentSelection(c, y + 1.0);
+    return y + 1.5;
+}
+
+/// A row per instrument: what it is, make and model, serial number, certificate, laboratory,
+/// validity and its status on the test date.
+double RecordPainter::paintInstrumentRows(Ctx &c, double y) const
+{
+    const QFont bf = c.font(7.5);
+    const double rowH = kCheckRowMm;
+    const Columns cols(c, { 24.0, 34.0, 24.0, 28.0, 28.0, 20.0, 22.0 });
+    y = cols.header(c, y, rowH + 1.5,
+        { tx("Instrument", "仪器"), tx("Make and model", "厂牌型号"),
             tx("Serial number", "出厂编号"), tx("Certificate", "校准证书编号"),
             tx("Laboratory", "校准机构"), tx("Valid until", "有效期至"),
-            tx("On the test date", "检验日状态") };
+            tx("On the test date", "检验日状态") },
+        c.font(7.5, true));
+    for (const core::Instrument &ins : *m_record.instruments) {
+        const QString model = QStringList{ ins.vendor, ins.model }.join(u' ').trimmed();
+        const auto [status, colour] = calibrationStatusText(ins);
+        const QString cells[7] = { instrumentRoleText(ins.role), model.isEmpty() ? dash() : model,
+            ins.serial, ins.certificate.isEmpty() ? dash() : ins.certificate,
+            ins.laboratory.isEmpty() ? dash() : ins.laboratory,
+            ins.validUntil.isValid() ? ins.validUntil.toString(Qt::ISODate) : dash(), status };
+        double h = rowH;
         for (int i = 0; i < 7; ++i)
-            c.cell(cx[i], y, cw[i], rowH + 1.5, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += rowH + 1.5;
-        for (const core::Instrument &ins : *m_record.instruments) {
-            QString role;
-            switch (ins.role) {
-            case core::InstrumentRole::Receiver: role = tx("RTK receiver", "RTK 接收机"); break;
-            case core::InstrumentRole::PedalSwitch: role = tx("Pedal switch", "踏板触发开关"); break;
-            case core::InstrumentRole::ForceMeter: role = tx("Pedal force meter", "踏板作用力计"); break;
-            case core::InstrumentRole::BaseStation: role = tx("Base station", "基准站"); break;
-            }
-            const QString model = QStringList{ ins.vendor, ins.model }.join(u' ').trimmed();
-            const core::CalibrationStatus st = core::calibrationStatus(ins, testDate);
-            QString status;
-            QColor colour = kPass;
-            switch (st) {
-            case core::CalibrationStatus::Valid: status = tx("valid", "有效"); break;
-            case core::CalibrationStatus::ExpiresSoon:
-                status = tx("valid, expires soon", "有效，即将到期");
-                colour = QColor(0x8a, 0x6d, 0x00);
-                break;
-            case core::CalibrationStatus::Expired:
-                status = tx("expired", "已过期");
-                colour = kFail;
-                break;
-            case core::CalibrationStatus::NoCertificate:
-                status = tx("no certificate", "无校准证书");
-                colour = kFail;
-                break;
-            }
-            if (!testDate.isValid())
-                status = tx("test date unknown", "检验日期未知"), colour = QColor(0x55, 0x55, 0x55);
-            const QString cells[7] = { role, model.isEmpty() ? dash() : model, ins.serial,
-                ins.certificate.isEmpty() ? dash() : ins.certificate,
-                ins.laboratory.isEmpty() ? dash() : ins.laboratory,
-                ins.validUntil.isValid() ? ins.validUntil.toString(Qt::ISODate) : dash(), status };
-            double h = rowH;
-            for (int i = 0; i < 7; ++i)
-                h = std::max(h, c.textHeight(cw[i] - 3.0, cells[i], bf) + 1.2);
-            for (int i = 0; i < 6; ++i)
-                c.cell(cx[i], y, cw[i], h, cells[i], bf);
-            c.cell(cx[6], y, cw[6], h, cells[6], c.font(7.5, true), Qt::AlignLeft | Qt::AlignVCenter,
-                QColor(), colour);
-            y += h;
-        }
-        y += 1.0;
-        QStringList selection;
-        if (testDate.isValid())
-            selection << tx("Certificates judged on ", "证书有效性判定日期：") + testDate.toString(Qt::ISODate);
-        if (!m_record.receiverSerial.isEmpty())
-            selection << tx("receiver chosen by serial ", "指定接收机编号 ") + m_record.receiverSerial;
-        if (!m_record.pedalSerial.isEmpty())
-            selection << tx("pedal device chosen by serial ", "指定踏板装置编号 ") + m_record.pedalSerial;
-        if (!selection.isEmpty()) {
-            c.text(0, y, c.w, 4.5, selection.join(tx(" · ", "；")), sf);
-            y += 5.0;
-        }
-        y += 1.5;
+            h = std::max(h, c.textHeight(cols.w[std::size_t(i)] - 3.0, cells[i], bf) + 1.2);
+        for (int i = 0; i < 6; ++i)
+            c.cell(cols.x[std::size_t(i)], y, cols.w[std::size_t(i)], h, cells[i], bf);
+        c.cell(cols.x[6], y, cols.w[6], h, cells[6], c.font(7.5, true),
+            Qt::AlignLeft | Qt::AlignVCenter, QColor(), colour);
+        y += h;
     }
+    return y;
+}
 
-    // The checks of the instruments and the preparation, of every raw log's first run (they are
-    // the test's, the same for each of its runs).
+QString RecordPainter::instrumentRoleText(core::InstrumentRole role) const
+{
+    switch (role) {
+    case core::InstrumentRole::Receiver: return tx("RTK receiver", "RTK 接收机");
+    case core::InstrumentRole::PedalSwitch: return tx("Pedal switch", "踏板触发开关");
+    case core::InstrumentRole::ForceMeter: return tx("Pedal force meter", "踏板作用力计");
+    case core::InstrumentRole::BaseStation: return tx("Base station", "基准站");
+    }
+    return QString();
+}
+
+/// The instrument's calibration on the test date (ISO/IEC 17025 6.4.13) and its colour.
+std::pair<QString, QColor> RecordPainter::calibrationStatusText(const core::Instrument &ins) const
+{
+    const QDate testDate = m_record.instrumentsDate;
+    if (!testDate.isValid())
+        return { tx("test date unknown", "检验日期未知"), QColor(0x55, 0x55, 0x55) };
+    switch (core::calibrationStatus(ins, testDate)) {
+    case core::CalibrationStatus::Valid: return { tx("valid", "有效"), kPass };
+    case core::CalibrationStatus::ExpiresSoon:
+        return { tx("valid, expires soon", "有效，即将到期"), QColor(0x8a, 0x6d, 0x00) };
+    case core::CalibrationStatus::Expired: return { tx("expired", "已过期"), kFail };
+    case core::CalibrationStatus::NoCertificate: return { tx("no certificate", "无校准证书"), kFail };
+    }
+    return { QString(), kPass };
+}
+
+/// The date the certificates were judged on and the instruments chosen by serial number.
+double RecordPainter::paintInstrumentSelection(Ctx &c, double y) const
+{
+    const QDate testDate = m_record.instrumentsDate;
+    QStringList selection;
+    if (testDate.isValid())
+        selection << tx("Certificates judged on ", "证书有效性判定日期：") + testDate.toString(Qt::ISODate);
+    if (!m_record.receiverSerial.isEmpty())
+        selection << tx("receiver chosen by serial ", "指定接收机编号 ") + m_record.receiverSerial;
+    if (!m_record.pedalSerial.isEmpty())
+        selection << tx("pedal device chosen by serial ", "指定踏板装置编号 ") + m_record.pedalSerial;
+    if (selection.isEmpty())
+        return y;
+    c.text(0, y, c.w, 4.5, selection.join(tx(" · ", "；")), c.font(7));
+    return y + 5.0;
+}
+
+/// The checks of the instruments and the preparation, of every raw log's first run (they are the
+/// test's, the same for each of its runs), then why those that did not pass did not.
+double RecordPainter::paintStationChecks(Ctx &c, double y) const
+{
     y = c.section(y, tx("Checks of the instruments and the preparation",
                         "检验仪器与准备的检查"));
-    {
-        const double u = c.w / 180.0;
-        const double cw[5] = { 58.0 * u, 34.0 * u, 28.0 * u, 28.0 * u, 32.0 * u };
-        double cx[5] = { 0 };
-        for (int i = 1; i < 5; ++i)
-            cx[i] = cx[i - 1] + cw[i - 1];
-        const QString hdr[5] = { tx("Check", "检查项目"), tx("Requirement", "依据"),
-            tx("Measured", "实测值"), tx("Limit", "限值"), tx("Result", "结果") };
-        for (int i = 0; i < 5; ++i)
-            c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += rowH;
-        std::vector<int> firstRunOfSource;
-        for (std::size_t i = 0; i < m_record.runs.size(); ++i) {
-            const int src = m_record.runs[i].ref.source;
-            bool seen = false;
-            for (int k : firstRunOfSource)
-                seen = seen || m_record.runs[std::size_t(k)].ref.source == src;
-            if (!seen)
-                firstRunOfSource.push_back(int(i));
+    const Columns cols(c, { 58.0, 34.0, 28.0, 28.0, 32.0 });
+    y = cols.header(c, y, kCheckRowMm,
+        { tx("Check", "检查项目"), tx("Requirement", "依据"), tx("Measured", "实测值"),
+            tx("Limit", "限值"), tx("Result", "结果") },
+        c.font(7.5, true));
+    const Units units;
+    const std::vector<int> firstRuns = firstRunOfEachSource();
+    QStringList reasons;
+    for (int k : firstRuns) {
+        const core::RecordRun &run = m_record.runs[std::size_t(k)];
+        for (const core::CheckResult &ch : run.result->checks) {
+            if (!core::stationCheckIds().contains(ch.id))
+                continue;
+            y = paintStationCheckRow(c, cols, run, ch, firstRuns.size() > 1, y);
+            if (!ch.reason.isEmpty())
+                reasons << Labels::checkName(ch.id) + tx(": ", "：")
+                        + Labels::note(ch.reason, units, run.absoluteTime);
         }
-        QStringList reasons;
-        for (int k : firstRunOfSource) {
-            const core::RecordRun &run = m_record.runs[std::size_t(k)];
-            for (const core::CheckResult &ch : run.result->checks) {
-                if (!core::stationCheckIds().contains(ch.id))
-                    continue;
-                QString name = Labels::checkName(ch.id);
-                if (firstRunOfSource.size() > 1)
-                    name = (m_zh ? QStringLiteral("原始数据 %1：") : QStringLiteral("Log %1: "))
-                               .arg(run.ref.source + 1) + name;
-                QString clause = ch.clause;
-                clause.replace(QStringLiteral("GB/T 44415-2024 "), QStringLiteral("GB/T 44415 "));
-                const double h = std::max(rowH, c.textHeight(cw[1] - 3.0, clause, c.font(7)) + 1.2);
-                c.cell(cx[0], y, cw[0], h, name, bf);
-                c.cell(cx[1], y, cw[1], h, clause, c.font(7));
-                c.cell(cx[2], y, cw[2], h, units.formatWithUnit(ch.measured, ch.unit), bf);
-                c.cell(cx[3], y, cw[3], h,
-                    limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit)), bf);
-                c.cell(cx[4], y, cw[4], h, Labels::status(ch.status), c.font(7.5, true),
-                    Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
-                y += h;
-                if (!ch.reason.isEmpty())
-                    reasons << Labels::checkName(ch.id) + tx(": ", "：")
-                            + Labels::note(ch.reason, units, run.absoluteTime);
-            }
-        }
-        y += 1.0;
-        for (const QString &line : reasons) {
-            const QString text = QStringLiteral("• ") + line;
-            const double h = c.textHeight(c.w, text, sf);
-            c.text(0, y, c.w, h, text, sf, Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
-            y += h + 0.4;
-        }
-        y += 2.0;
     }
+    y += 1.0;
+    const QFont sf = c.font(7);
+    for (const QString &line : reasons) {
+        const QString text = QStringLiteral("• ") + line;
+        const double h = c.textHeight(c.w, text, sf);
+        c.text(0, y, c.w, h, text, sf, Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
+        y += h + 0.4;
+    }
+    return y + 2.0;
+}
 
-    // The preparation of clause 6 and the site of 5.2.1 / 5.2.3, as answered.
+/// The index of each raw log's first run, in the order of the runs.
+std::vector<int> RecordPainter::firstRunOfEachSource() const
+{
+    std::vector<int> firstRuns;
+    for (std::size_t i = 0; i < m_record.runs.size(); ++i) {
+        const int src = m_record.runs[i].ref.source;
+        bool seen = false;
+        for (int k : firstRuns)
+            seen = seen || m_record.runs[std::size_t(k)].ref.source == src;
+        if (!seen)
+            firstRuns.push_back(int(i));
+    }
+    return firstRuns;
+}
+
+/// A check of the instruments or the preparation; `nameLog`: prefixed by its raw log when the
+/// record has several.
+double RecordPainter::paintStationCheckRow(Ctx &c, const Columns &cols, const core::RecordRun &run,
+    const core::CheckResult &ch, bool nameLog, double y) const
+{
+    const Units units;
+    const QFont bf = c.font(7.5);
+    QString name = Labels::checkName(ch.id);
+    if (nameLog)
+        name = (m_zh ? QStringLiteral("原始数据 %1：") : QStringLiteral("Log %1: "))
+                   .arg(run.ref.source + 1) + name;
+    const QString clause = shortClause(ch.clause);
+    const double h
+        = std::max(kCheckRowMm, c.textHeight(cols.w[1] - 3.0, clause, c.font(7)) + 1.2);
+    c.cell(cols.x[0], y, cols.w[0], h, name, bf);
+    c.cell(cols.x[1], y, cols.w[1], h, clause, c.font(7));
+    c.cell(cols.x[2], y, cols.w[2], h, units.formatWithUnit(ch.measured, ch.unit), bf);
+    c.cell(cols.x[3], y, cols.w[3], h,
+        limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit)), bf);
+    c.cell(cols.x[4], y, cols.w[4], h, Labels::status(ch.status), c.font(7.5, true),
+        Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
+    return y + h;
+}
+
+/// The preparation of clause 6 and the site of 5.2.1 / 5.2.3, as answered: a row per item with
+/// its clause, answer and note.
+void RecordPainter::paintPreparation(Ctx &c, double y) const
+{
     y = c.section(y, tx("Preparation (GB/T 44415-2024 5.2.1, 5.2.3, clause 6)",
                         "检验准备 (GB/T 44415-2024 5.2.1、5.2.3、第 6 章)"));
-    {
-        const double u = c.w / 180.0;
-        const double cw[4] = { 20.0 * u, 104.0 * u, 20.0 * u, 36.0 * u };
-        double cx[4] = { 0 };
-        for (int i = 1; i < 4; ++i)
-            cx[i] = cx[i - 1] + cw[i - 1];
-        const QString hdr[4] = { tx("Clause", "条款"), tx("Item", "项目"), tx("Answer", "结果"),
-            tx("Note", "备注") };
-        for (int i = 0; i < 4; ++i)
-            c.cell(cx[i], y, cw[i], rowH, hdr[i], hf, Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += rowH;
-        const core::PreparationRecord &prep = m_record.form.preparation;
-        for (const core::PreparationItem &item : core::preparationItems()) {
-            const QString id = QString::fromLatin1(item.id);
-            const core::PreparationAnswer a = prep.answer(id);
-            QString answer;
-            QColor colour = Qt::black;
-            switch (a) {
-            case core::PreparationAnswer::Yes: answer = tx("yes", "是"); colour = kPass; break;
-            case core::PreparationAnswer::No: answer = tx("no", "否"); colour = kFail; break;
-            case core::PreparationAnswer::NotApplicable: answer = tx("not applicable", "不适用"); break;
-            case core::PreparationAnswer::Unanswered:
-                answer = tx("not recorded", "未记录");
-                colour = QColor(0x1f, 0x5f, 0x9e);
-                break;
-            }
-            const auto n = prep.notes.find(id);
-            const QString note = n == prep.notes.end() ? QString() : n->second;
-            const QString text = m_zh ? QString::fromUtf8(item.zh) : QString::fromUtf8(item.en);
-            const double h = std::max({ rowH, c.textHeight(cw[1] - 3.0, text, sf) + 1.2,
-                c.textHeight(cw[3] - 3.0, note, sf) + 1.2 });
-            c.cell(cx[0], y, cw[0], h, QString::fromLatin1(item.clause), sf);
-            c.cell(cx[1], y, cw[1], h, text, sf);
-            c.cell(cx[2], y, cw[2], h, answer, c.font(7.5, true), Qt::AlignLeft | Qt::AlignVCenter,
-                QColor(), colour);
-            c.cell(cx[3], y, cw[3], h, note, sf);
-            y += h;
-        }
+    const Columns cols(c, { 20.0, 104.0, 20.0, 36.0 });
+    const double rowH = kCheckRowMm;
+    y = cols.header(c, y, rowH,
+        { tx("Clause", "条款"), tx("Item", "项目"), tx("Answer", "结果"), tx("Note", "备注") },
+        c.font(7.5, true));
+    const QFont sf = c.font(7);
+    const core::PreparationRecord &prep = m_record.form.preparation;
+    for (const core::PreparationItem &item : core::preparationItems()) {
+        const QString id = QString::fromLatin1(item.id);
+        const auto [answer, colour] = preparationAnswerText(prep.answer(id));
+        const auto n = prep.notes.find(id);
+        const QString note = n == prep.notes.end() ? QString() : n->second;
+        const QString text = m_zh ? QString::fromUtf8(item.zh) : QString::fromUtf8(item.en);
+        const double h = std::max({ rowH, c.textHeight(cols.w[1] - 3.0, text, sf) + 1.2,
+            c.textHeight(cols.w[3] - 3.0, note, sf) + 1.2 });
+        c.cell(cols.x[0], y, cols.w[0], h, QString::fromLatin1(item.clause), sf);
+        c.cell(cols.x[1], y, cols.w[1], h, text, sf);
+        c.cell(cols.x[2], y, cols.w[2], h, answer, c.font(7.5, true),
+            Qt::AlignLeft | Qt::AlignVCenter, QColor(), colour);
+        c.cell(cols.x[3], y, cols.w[3], h, note, sf);
+        y += h;
     }
 }
 
+/// A preparation item's answer and its colour.
+std::pair<QString, QColor> RecordPainter::preparationAnswerText(core::PreparationAnswer a) const
+{
+    switch (a) {
+    case core::PreparationAnswer::Yes: return { tx("yes", "是"), kPass };
+    case core::PreparationAnswer::No: return { tx("no", "否"), kFail };
+    case core::PreparationAnswer::NotApplicable: return { tx("not applicable", "不适用"), Qt::black };
+    case core::PreparationAnswer::Unanswered:
+        return { tx("not recorded", "未记录"), QColor(0x1f, 0x5f, 0x9e) };
+    }
+    return { QString(), Qt::black };
+}
+
+
+// ---- Last page: summary of the runs, traceability
+// ---------------------------------------------------
+
+/// The summary table's grid: the run's number, a column per figure of Table A.1, the result.
+struct RecordPainter::SummaryGrid {
+    double first = 14.0, last = 22.0; ///< widths of the number's and the result's columns, mm
+    double fw;                        ///< width of a figure's column, mm
+    double headH = 14.0, rowH = 5.5;
+
+    explicit SummaryGrid(const Ctx &c)
+        : fw((c.w - first - last) / core::kRecordFigureCount)
+    {
+    }
+};
+
+/// The last page, top to bottom: the summary of the runs, the raw logs by SHA-256, the record's
+/// identity and the software, and how to verify the record. Each part paints from `y` and
+/// returns the y below it.
 void RecordPainter::paintSummary(Ctx &c) const
 {
     paintFrame(c, c.page, tx("Summary and traceability", "汇总与可追溯性"));
-    double y = 17.0;
+    double y = paintRunSummary(c, 17.0);
+    // Traceability: the raw logs and the results by SHA-256, the software that made them.
+    y = paintSourceHashes(c, y);
+    y = paintRecordIdentity(c, y);
+    paintVerifyHint(c, y);
+}
+
+/// The figures of every run with its result, then their mean, standard deviation and count.
+double RecordPainter::paintRunSummary(Ctx &c, double y) const
+{
     const int n = int(m_record.runs.size());
     y = c.section(y,
         m_zh ? QStringLiteral("试验汇总 (%1 次试验)").arg(n)
              : QStringLiteral("Summary of the runs (%1)").arg(n));
+    const SummaryGrid g(c);
+    y = paintSummaryHeader(c, g, y);
+    y = paintSummaryRunRows(c, g, y);
+    y = paintSummaryStatistics(c, g, y);
+    y += 1.5;
+    c.text(0, y, c.w, 8,
+        tx("Mean and sample standard deviation (n − 1) over the valid runs, from the unrounded "
+           "figures. *: Δd > 0, the body left the virtual lane.",
+            "平均值与样本标准差 (n − 1) 按有效试验的未修约值计算。*：Δd 大于 "
+            "0，车身偏出虚拟车道。"),
+        c.font(7), Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
+    return y + 11;
+}
+
+/// The column titles: each figure with its unit.
+double RecordPainter::paintSummaryHeader(Ctx &c, const SummaryGrid &g, double y) const
+{
     const char *names[core::kRecordFigureCount][2] = {
         { "Initial braking speed", "制动初速度" },
         { "Braking distance", "制动距离" },
@@ -1659,45 +1830,55 @@ void RecordPainter::paintSummary(Ctx &c) const
         { "Body lane departure", "车身出线量" },
         { "Nominal braking distance", "名义制动距离" },
     };
-    const double first = 14.0, last = 22.0;
-    const double fw = (c.w - first - last) / core::kRecordFigureCount;
-    const double headH = 14.0, rowH = 5.5;
-    const QFont hf = c.font(7, true), bf = c.font(8);
-    c.cell(0, y, first, headH, tx("Run", "序号"), hf, Qt::AlignCenter, kShade);
+    const QFont hf = c.font(7, true);
+    c.cell(0, y, g.first, g.headH, tx("Run", "序号"), hf, Qt::AlignCenter, kShade);
     for (int i = 0; i < core::kRecordFigureCount; ++i) {
         const auto &spec = core::recordFigureSpecs()[std::size_t(i)];
-        c.cell(first + i * fw, y, fw, headH,
+        c.cell(g.first + i * g.fw, y, g.fw, g.headH,
             tx(names[i][0], names[i][1]) + QStringLiteral("\n") + unitSymbol(spec.unit), hf,
             Qt::AlignCenter, kShade);
     }
-    c.cell(c.w - last, y, last, headH, tx("Result", "结论"), hf, Qt::AlignCenter, kShade);
-    y += headH;
+    c.cell(c.w - g.last, y, g.last, g.headH, tx("Result", "结论"), hf, Qt::AlignCenter, kShade);
+    return y + g.headH;
+}
+
+/// A row per run: its figures as printed, "*" by a lane departure, and its result.
+double RecordPainter::paintSummaryRunRows(Ctx &c, const SummaryGrid &g, double y) const
+{
+    const QFont bf = c.font(8);
     for (const core::RecordRun &run : m_record.runs) {
-        c.cell(0, y, first, rowH, QString::number(run.number), bf, Qt::AlignCenter);
+        c.cell(0, y, g.first, g.rowH, QString::number(run.number), bf, Qt::AlignCenter);
         for (int i = 0; i < core::kRecordFigureCount; ++i) {
             QString v = run.printed[std::size_t(i)];
             if (i == int(RecordFigure::LaneDeparture) && run.laneDeparted)
                 v += QStringLiteral(" *");
-            c.cell(first + i * fw, y, fw, rowH, v.isEmpty() ? dash() : v, bf,
+            c.cell(g.first + i * g.fw, y, g.fw, g.rowH, v.isEmpty() ? dash() : v, bf,
                 Qt::AlignRight | Qt::AlignVCenter);
         }
         const core::CheckStatus st
             = run.result->valid ? run.result->overall : core::CheckStatus::Fail;
-        c.cell(c.w - last, y, last, rowH, Labels::runStatus(*run.result), c.font(8, true),
+        c.cell(c.w - g.last, y, g.last, g.rowH, Labels::runStatus(*run.result), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(st));
-        y += rowH;
+        y += g.rowH;
     }
+    return y;
+}
+
+/// The statistics over the valid runs, shaded: mean, standard deviation, number of valid runs.
+double RecordPainter::paintSummaryStatistics(Ctx &c, const SummaryGrid &g, double y) const
+{
+    const QFont bf = c.font(8);
     auto statRow = [&](const QString &label, auto value) {
-        c.cell(0, y, first, rowH, QString(), bf, Qt::AlignCenter, kShade);
+        c.cell(0, y, g.first, g.rowH, QString(), bf, Qt::AlignCenter, kShade);
         for (int i = 0; i < core::kRecordFigureCount; ++i) {
             const auto &spec = core::recordFigureSpecs()[std::size_t(i)];
             const QString v = value(m_record.summary[std::size_t(i)], spec.decimals);
-            c.cell(first + i * fw, y, fw, rowH, v.isEmpty() ? dash() : v, bf,
+            c.cell(g.first + i * g.fw, y, g.fw, g.rowH, v.isEmpty() ? dash() : v, bf,
                 Qt::AlignRight | Qt::AlignVCenter, kShade);
         }
-        c.cell(c.w - last, y, last, rowH, label, c.font(7.5, true),
+        c.cell(c.w - g.last, y, g.last, g.rowH, label, c.font(7.5, true),
             Qt::AlignLeft | Qt::AlignVCenter, kShade);
-        y += rowH;
+        y += g.rowH;
     };
     statRow(tx("Mean", "平均值"),
         [](const core::RecordStatistic &s, int d) { return core::canonicalNumber(s.mean, d); });
@@ -1705,18 +1886,14 @@ void RecordPainter::paintSummary(Ctx &c) const
         [](const core::RecordStatistic &s, int d) { return core::canonicalNumber(s.stddev, d); });
     statRow(tx("Valid runs", "有效次数"),
         [](const core::RecordStatistic &s, int) { return QString::number(s.count); });
-    y += 1.5;
-    c.text(0, y, c.w, 8,
-        tx("Mean and sample standard deviation (n − 1) over the valid runs, from the unrounded "
-           "figures. *: Δd > 0, the body left the virtual lane.",
-            "平均值与样本标准差 (n − 1) 按有效试验的未修约值计算。*：Δd 大于 "
-            "0，车身偏出虚拟车道。"),
-        c.font(7), Qt::AlignLeft | Qt::AlignTop, QColor(0x44, 0x44, 0x44));
-    y += 11;
+    return y;
+}
 
-    // Traceability: the raw logs and the results by SHA-256, the software that made them.
+/// The traceability's table of the raw logs: number, name, size and SHA-256 of each.
+double RecordPainter::paintSourceHashes(Ctx &c, double y) const
+{
     y = c.section(y, tx("Traceability", "可追溯性"));
-    const QFont mono = c.font(7.5, false, true);
+    const QFont bf = c.font(8), mono = c.font(7.5, false, true);
     const double nw = 10.0, namew = c.w - 10.0 - 18.0 - 114.0, sizew = 18.0;
     const double hashw = c.w - nw - namew - sizew;
     const QString th[4] = { tx("No.", "序号"), tx("Raw log", "原始数据文件"), tx("Bytes", "字节数"),
@@ -1738,7 +1915,14 @@ void RecordPainter::paintSummary(Ctx &c) const
         c.cell(nw + namew + sizew, y, hashw, h, QString::fromLatin1(s.sha256Hex), mono);
         y += h;
     }
-    y += 3;
+    return y + 3;
+}
+
+/// The record's number, the results' SHA-256, the software, the creation time, the processing
+/// and the uncertainty method with the decision rule.
+double RecordPainter::paintRecordIdentity(Ctx &c, double y) const
+{
+    const QFont mono = c.font(7.5, false, true);
     const double lw = 42.0;
     auto kv = [&](const QString &k, const QString &v, const QFont &vf) {
         // A value longer than a line wraps and the row grows with it (a fixed row clipped it).
@@ -1762,7 +1946,12 @@ void RecordPainter::paintSummary(Ctx &c) const
             + tx(" · decision rule: ", " · 判定规则：")
             + Labels::decisionRule(m_record.settings.uncertainty.rule),
         c.font(8.5));
-    y += 2;
+    return y + 2;
+}
+
+/// What the PDF embeds and the command that confirms the record against the raw logs.
+void RecordPainter::paintVerifyHint(Ctx &c, double y) const
+{
     const QString how = tx(
         "This PDF embeds the canonical record (the figures as printed, the SHA-256 of each raw log "
         "and of the results, the form and the settings) in its XMP metadata. To confirm that the "

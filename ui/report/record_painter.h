@@ -8,6 +8,7 @@
 
 #include "core/report/inspection_record.h"
 
+#include <QColor>
 #include <QRectF>
 #include <QString>
 #include <QStringList>
@@ -68,7 +69,25 @@ private:
     };
     std::vector<PageSpec> pages() const;
     void paintRunCharts(Ctx &c, const core::RecordRun &run) const;
+    /// The columns of a bordered table, scaled to the page, with their shaded title row.
+    struct Columns;
+
+    /// A run's second page, top to bottom: the validity checks, the processing, the core's notes
+    /// and the deviations from the standard. Each part paints from `y` and returns the y below.
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
+    double paintRunChecks(Ctx &c, const core::RecordRun &run, double y) const;
+    std::vector<core::CheckResult> runPageChecks(const core::RecordRun &run) const;
+    QString checkValueText(
+        const core::RecordRun &run, const core::CheckResult &ch, double v) const;
+    double paintProcessing(Ctx &c, const core::RecordRun &run, double y) const;
+    QStringList processingLines(const core::RecordRun &run) const;
+    QString filterText(core::FilterMode filter) const;
+    QString antennaAndRoadText(const core::BrakeRunResult &r) const;
+    QString rawLogText(const core::RecordRun &run) const;
+    double paintRunNotes(Ctx &c, const core::RecordRun &run, double y) const;
+    void paintRunDeviations(Ctx &c, const core::RecordRun &run, double y) const;
+    void paintDeviationList(Ctx &c, const core::RecordRun &run,
+        const std::vector<core::Deviation> &deviations, double y) const;
 
     /// A run's first page, top to bottom: the run's line, an amended test's notice, Table A.1
     /// (vehicle, test conditions, results), the notes under it, the GB 7258 verdicts, the
@@ -105,10 +124,33 @@ private:
     void paintUncertainDecisionRule(Ctx &c, const core::RecordRun &run, double y) const;
     void paintConformanceRows(Ctx &c, const core::BrakeRunResult &r, double y) const;
 
+    /// The last page, top to bottom: the summary of the runs, the raw logs by SHA-256, the
+    /// record's identity and the software, and how to verify the record.
+    struct SummaryGrid;
     void paintSummary(Ctx &c) const;
+    double paintRunSummary(Ctx &c, double y) const;
+    double paintSummaryHeader(Ctx &c, const SummaryGrid &g, double y) const;
+    double paintSummaryRunRows(Ctx &c, const SummaryGrid &g, double y) const;
+    double paintSummaryStatistics(Ctx &c, const SummaryGrid &g, double y) const;
+    double paintSourceHashes(Ctx &c, double y) const;
+    double paintRecordIdentity(Ctx &c, double y) const;
+    void paintVerifyHint(Ctx &c, double y) const;
+
     /// Layout 3: the instruments with their certificates, the checks of the instruments and the
     /// preparation, and the preparation answers (ISO/IEC 17025 6.4, 7.5).
     void paintInstruments(Ctx &c) const;
+    double paintInstrumentRegister(Ctx &c, double y) const;
+    double paintInstrumentRows(Ctx &c, double y) const;
+    /// "RTK receiver", "Pedal switch", … in the record's language.
+    QString instrumentRoleText(core::InstrumentRole role) const;
+    std::pair<QString, QColor> calibrationStatusText(const core::Instrument &ins) const;
+    double paintInstrumentSelection(Ctx &c, double y) const;
+    double paintStationChecks(Ctx &c, double y) const;
+    std::vector<int> firstRunOfEachSource() const;
+    double paintStationCheckRow(Ctx &c, const Columns &cols, const core::RecordRun &run,
+        const core::CheckResult &ch, bool nameLog, double y) const;
+    void paintPreparation(Ctx &c, double y) const;
+    std::pair<QString, QColor> preparationAnswerText(core::PreparationAnswer a) const;
     void paintAnnex(Ctx &c, bool testConditions, int pageOfAnnex) const;
     /// Pages of ISO 15037-2 Annex A (general data) or B (test conditions): 0 when not filled.
     int annexPages(bool testConditions) const;
