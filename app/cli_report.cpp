@@ -237,10 +237,13 @@ namespace {
             && !writeFile(p.value(QStringLiteral("json")),
                 QJsonDocument(recordResultsJson(record, session)).toJson()))
             return kExitInput;
-        out(QStringLiteral("%1: record %6, %2 runs, %3 pages, results SHA-256 %4%5")
+        const auto count = [](qsizetype n, const char *one, const char *many) {
+            return QString::number(n) + u' ' + QLatin1String(n == 1 ? one : many);
+        };
+        out(QStringLiteral("%1: record %6, %2, %3, results SHA-256 %4%5")
                 .arg(p.value(QStringLiteral("output")))
-                .arg(record.runs.size())
-                .arg(painter.pageCount())
+                .arg(count(record.runs.size(), "run", "runs"))
+                .arg(count(painter.pageCount(), "page", "pages"))
                 .arg(QString::fromLatin1(record.resultsSha256),
                     record.seal ? QStringLiteral(", sealed by ") + record.seal->fingerprint()
                                 : QString(),
