@@ -458,36 +458,117 @@ ArchiveResult<std::unique_ptr<Archive>> Archive::openExisting(const QString &pat
     return a;
 }
 
-std::optional<ArchiveError> Archive::prepareSchema(bool create)
-{
-    const Dialect &d = m_db->dialect();
-    const int current = d.schemaVersion();
-    auto readVersion = [this]() -> ArchiveResult<int> {
-        ArchiveResult<QVariant> has = m_db->value(Stmt::HasMetaTable);
+namespace {
+
+    /// The schema version this database was written with: 0 for a database without the meta
+    /// table (a new one, or not an archive), NotAnArchive when its version is unreadable.
+    ArchiveResult<int> storedSchemaVersion(Db &db, const QString &shownDatabase)
+    {
+        ArchiveResult<QVariant> has = db.value(Stmt::HasMetaTable);
         if (!has)
             return has.error();
         if (has->toInt() == 0)
             return 0;
-        ArchiveResult<QVariant> v
-            = m_db->value(Stmt::MetaGet, { QStringLiteral("schema_version") });
+        ArchiveResult<QVariant> v = db.value(Stmt::MetaGet, { QStringLiteral("schema_version") });
         if (!v)
             return v.error();
         bool ok = false;
         const int n = v->toString().toInt(&ok);
         if (!ok || n < 1)
             return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveNoSchemaVersion,
-                { QDir::toNativeSeparators(databasePath()) });
+                { shownDatabase });
         return n;
-    };
-    // Before any other query: the version this database was written with.
-    ArchiveResult<int> found = readVersion();
-    if (!found) {
-        ArchiveError e = found.error();
+    }
+
+    /// The error of a database whose version could not be read, in words of the file opened.
+    ArchiveError unreadableSchema(ArchiveError e, const QString &shownDatabase)
+    {
         if (e.code == ArchiveErrorCode::NotAnArchive || e.code == ArchiveErrorCode::Corrupt)
-            e = err(e.code, MessageCode::ArchiveNotArchiveOrDamaged,
-                { QDir::toNativeSeparators(databasePath()), e.detail });
+            e = err(e.code, MessageCode::ArchiveNotArchiveOrDamaged, { shownDatabase, e.detail });
         return e;
     }
+
+    /// A server archive is created by `archive init` only: the refusal to open one that is not
+    /// created, or is of an older schema.
+    ArchiveError serverNotReady(const QString &address, int found, int current)
+    {
+        return found == 0
+            ? err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNotCreated, { address })
+            : err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerOldSchema,
+                { address, QString::number(found), QString::number(current) });
+    }
+
+    /// The refusal to create or upgrade a folder archive opened read-only.
+    ArchiveError readOnlyNotReady(const QString &shownFolder, int found, int current)
+    {
+        return found == 0
+            ? err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveFolderHoldsNone, { shownFolder })
+            : err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveNeedsUpgrade,
+                { shownFolder, QString::number(found), QString::number(current) });
+    }
+
+    /// A new, empty database gets the dialect's settings of a new archive; one that holds other
+    /// tables is not ours.
+    std::optional<ArchiveError> prepareEmpty(Db &db, const QString &shownDatabase)
+    {
+        ArchiveResult<QVariant> objects = db.value(Stmt::CountObjects, {}, 0);
+        if (!objects)
+            return objects.error();
+        if (objects->toInt() > 0)
+            return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveForeignDatabase,
+                { shownDatabase });
+        for (const QString &sql : db.dialect().onCreate)
+            if (auto e = db.execText(sql))
+                return e;
+        return std::nullopt;
+    }
+
+    /// A new archive's meta rows: its schema version, uuid, creation time and software.
+    std::optional<ArchiveError> writeNewMeta(Db &db, int current)
+    {
+        const std::pair<QString, QString> meta[] = {
+            { QStringLiteral("schema_version"), QString::number(current) },
+            { QStringLiteral("archive_uuid"), QUuid::createUuid().toString(QUuid::WithoutBraces) },
+            { QStringLiteral("created_utc"), nowUtc() },
+            { QStringLiteral("created_by"), QStringLiteral("BrakeLab " BRAKELAB_VERSION) },
+        };
+        for (const auto &[key, value] : meta)
+            if (auto e = db.exec(Stmt::MetaPut, { key, value }))
+                return e;
+        return std::nullopt;
+    }
+
+    /// Creates or upgrades the schema to `current` in one transaction; another process may be
+    /// doing the same: the version is read again under the write lock.
+    std::optional<ArchiveError> migrate(Db &db, int current, const QString &shownDatabase)
+    {
+        return db.write([&]() -> std::optional<ArchiveError> {
+            ArchiveResult<int> v = storedSchemaVersion(db, shownDatabase);
+            if (!v)
+                return v.error();
+            for (int i = *v; i < current; ++i)
+                for (const QString &sql : db.dialect().migrations[std::size_t(i)])
+                    if (auto e = db.execText(sql))
+                        return e;
+            if (*v == 0)
+                return writeNewMeta(db, current);
+            if (*v < current)
+                return db.exec(Stmt::MetaSetVersion, { QString::number(current) });
+            return std::nullopt;
+        });
+    }
+
+} // namespace
+
+std::optional<ArchiveError> Archive::prepareSchema(bool create)
+{
+    const Dialect &d = m_db->dialect();
+    const int current = d.schemaVersion();
+    const QString shownDatabase = QDir::toNativeSeparators(databasePath());
+    // Before any other query: the version this database was written with.
+    ArchiveResult<int> found = storedSchemaVersion(*m_db, shownDatabase);
+    if (!found)
+        return unreadableSchema(found.error(), shownDatabase);
     m_openedSchemaVersion = *found;
     if (*found > current)
         return err(ArchiveErrorCode::NewerSchema, MessageCode::ArchiveNewerSchema,
@@ -502,57 +583,13 @@ std::optional<ArchiveError> Archive::prepareSchema(bool create)
         return std::nullopt;
     }
     if (!create)
-        return *found == 0
-            ? err(
-                ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNotCreated, { m_folder })
-            : err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerOldSchema,
-                { m_folder, QString::number(*found), QString::number(current) });
+        return serverNotReady(m_folder, *found, current);
     if (m_access == Access::ReadOnly)
-        return *found == 0 ? err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveFolderHoldsNone,
-                   { QDir::toNativeSeparators(m_folder) })
-                           : err(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveNeedsUpgrade,
-                               { QDir::toNativeSeparators(m_folder), QString::number(*found),
-                                   QString::number(current) });
-    if (*found == 0) {
-        // A new, empty database; one that holds other tables is not ours.
-        ArchiveResult<QVariant> objects = m_db->value(Stmt::CountObjects, {}, 0);
-        if (!objects)
-            return objects.error();
-        if (objects->toInt() > 0)
-            return err(ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveForeignDatabase,
-                { QDir::toNativeSeparators(databasePath()) });
-        for (const QString &sql : d.onCreate)
-            if (auto e = m_db->execText(sql))
-                return e;
-    }
-    // Create or upgrade in one transaction; another process may be doing the same: the version
-    // is read again under the write lock.
-    auto e = m_db->write([&]() -> std::optional<ArchiveError> {
-        ArchiveResult<int> v = readVersion();
-        if (!v)
-            return v.error();
-        for (int i = *v; i < current; ++i)
-            for (const QString &sql : d.migrations[std::size_t(i)])
-                if (auto e2 = m_db->execText(sql))
-                    return e2;
-        if (*v == 0) {
-            if (auto e2 = m_db->exec(Stmt::MetaPut, { QStringLiteral("schema_version"),
-                                                      QString::number(current) }))
-                return e2;
-            if (auto e2 = m_db->exec(Stmt::MetaPut,
-                                     { QStringLiteral("archive_uuid"),
-                                       QUuid::createUuid().toString(QUuid::WithoutBraces) }))
-                return e2;
-            if (auto e2 = m_db->exec(Stmt::MetaPut, { QStringLiteral("created_utc"), nowUtc() }))
-                return e2;
-            return m_db->exec(Stmt::MetaPut, { QStringLiteral("created_by"),
-                                               QStringLiteral("BrakeLab " BRAKELAB_VERSION) });
-        }
-        if (*v < current)
-            return m_db->exec(Stmt::MetaSetVersion, { QString::number(current) });
-        return std::nullopt;
-    });
-    if (e)
+        return readOnlyNotReady(QDir::toNativeSeparators(m_folder), *found, current);
+    if (*found == 0)
+        if (auto e = prepareEmpty(*m_db, shownDatabase))
+            return e;
+    if (auto e = migrate(*m_db, current, shownDatabase))
         return e;
     m_schemaVersion = current;
     return std::nullopt;
@@ -877,6 +914,97 @@ std::optional<ArchiveError> Archive::writeRefusal() const
     return m_savesRefused;
 }
 
+namespace {
+
+    /// What a save knows before its transaction: the new version's uuid and time, its file
+    /// list, the summary the archive sorts and filters by, and its amendment (NULL: none).
+    struct Saving {
+        QString created = nowUtc();
+        QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
+        QJsonArray files;
+        QString verdict;
+        int runs = 0;
+        QString date;
+        QJsonObject summary;
+        QJsonValue amendment { QJsonValue::Null };
+    };
+
+    /// The save of `test`; an amendment (`amends`) says why and by whom (ISO/IEC 17025 7.5.2).
+    Saving savingOf(const NewTest &test, bool amends, const QString &reason,
+                    const QString &operatorName)
+    {
+        Saving s;
+        s.files = fileList(test);
+        s.verdict = testVerdict(test.analysis);
+        s.runs = int(flattenRuns(test.analysis).size());
+        s.date = testDate(test.meta, s.created);
+        s.summary[QLatin1String("verdict")] = s.verdict;
+        s.summary[QLatin1String("runs")] = s.runs;
+        s.summary[QLatin1String("test_date")] = s.date;
+        if (amends) {
+            QJsonObject a;
+            a[QLatin1String("reason")] = reason;
+            a[QLatin1String("operator")] = operatorName;
+            s.amendment = a;
+        }
+        return s;
+    }
+
+    /// Saving the same test twice makes one test: the refusal when `dup` names a test that
+    /// holds these logs with this form.
+    std::optional<ArchiveError> duplicateRefusal(const ArchiveResult<qint64> &dup)
+    {
+        if (!dup)
+            return dup.error();
+        if (*dup <= 0)
+            return std::nullopt;
+        return ArchiveError { ArchiveErrorCode::Duplicate,
+                              QStringLiteral("these logs with this form are already archived as "
+                                             "test %1 (amend it, or add --duplicate to keep a "
+                                             "second test)")
+                                  .arg(*dup),
+                              *dup };
+    }
+
+    /// In the save's transaction: the new version's lineage, its id `id` the test's id when it
+    /// starts a new test, else the version after `replaces`.
+    ArchiveResult<Lineage> lineageOf(Db &db, qint64 id, const QString &uuid,
+                                     std::optional<qint64> replaces)
+    {
+        if (replaces)
+            return lineageAfter(db, *replaces);
+        Lineage lineage; // a new test: its first version
+        lineage.testId = id;
+        lineage.testUuid = uuid;
+        return lineage;
+    }
+
+    /// The values of Stmt::InsertVersion: the index columns of the version and its whole
+    /// content with its SHA-256.
+    QVariantList versionRow(qint64 id, const Saving &s, const Lineage &lineage,
+                            const QJsonObject &m, const QByteArray &content, const QByteArray &sha)
+    {
+        return { id, s.uuid, lineage.testId, lineage.testUuid, lineage.version, lineage.previousId,
+                 s.created, s.date, str(m, "plate"), str(m, "vin"), str(m, "make_model"),
+                 str(m, "operator"), str(m, "test_site"), str(m, "station"), s.verdict, s.runs,
+                 QString::fromUtf8(content), QString::fromLatin1(sha) };
+    }
+
+    /// The version's file rows, in the order of its content's list.
+    std::optional<ArchiveError> insertFileRows(Db &db, qint64 id, const std::vector<NewFile> &files)
+    {
+        for (int i = 0; i < int(files.size()); ++i) {
+            const NewFile &f = files[std::size_t(i)];
+            if (auto e = db.exec(Stmt::InsertVersionFile,
+                                 { id, i, f.role, f.name, QString::fromLatin1(f.sha256Hex),
+                                   f.sizeBytes }))
+                return e;
+        }
+        return std::nullopt;
+    }
+
+} // namespace
+
 ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qint64> replaces,
                                           const QString &reason, const QString &operatorName,
                                           bool allowDuplicate)
@@ -891,41 +1019,15 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
     if (m_files->keepsFiles() == FileStore::When::BeforeTransaction)
         if (auto e = m_files->keep(test))
             return *e;
-
-    const QString created = nowUtc();
-    const QString uuid = QUuid::createUuid().toString(QUuid::WithoutBraces);
-    const QJsonArray files = fileList(test);
-    const QString verdict = testVerdict(test.analysis);
-    const int runs = int(flattenRuns(test.analysis).size());
-    const QString date = testDate(test.meta, created);
-    QJsonObject summary;
-    summary[QLatin1String("verdict")] = verdict;
-    summary[QLatin1String("runs")] = runs;
-    summary[QLatin1String("test_date")] = date;
-    QJsonValue amendment(QJsonValue::Null);
-    if (replaces) {
-        QJsonObject a;
-        a[QLatin1String("reason")] = reason;
-        a[QLatin1String("operator")] = operatorName;
-        amendment = a;
-    }
-
+    const Saving s = savingOf(test, replaces.has_value(), reason, operatorName);
     SavedVersion saved;
+    // One transaction: the version, its files, its chain entry and its signature (ISO/IEC 17025
+    // 7.5, 7.11.2: records are retained, an amendment is a new version beside the old).
     auto e = m_db->write([&]() -> std::optional<ArchiveError> {
-        // Saving the same test twice makes one test (the check in the save's transaction: two
-        // stations saving at once cannot both pass it).
-        if (!replaces && !allowDuplicate) {
-            ArchiveResult<qint64> dup = duplicateOf(test);
-            if (!dup)
-                return dup.error();
-            if (*dup > 0)
-                return ArchiveError { ArchiveErrorCode::Duplicate,
-                                      QStringLiteral("these logs with this form are already "
-                                                     "archived as test %1 (amend it, or add "
-                                                     "--duplicate to keep a second test)")
-                                          .arg(*dup),
-                                      *dup };
-        }
+        // The check in the save's transaction: two stations saving at once cannot both pass it.
+        if (!replaces && !allowDuplicate)
+            if (auto e2 = duplicateRefusal(duplicateOf(test)))
+                return e2;
         if (m_files->keepsFiles() == FileStore::When::InTransaction)
             if (auto e2 = m_files->keep(test))
                 return e2;
@@ -933,44 +1035,23 @@ ArchiveResult<SavedVersion> Archive::save(const NewTest &test, std::optional<qin
         if (!next)
             return next.error();
         const qint64 id = next->toLongLong();
-        Lineage lineage; // a new test: its first version
-        lineage.testId = id;
-        lineage.testUuid = uuid;
-        if (replaces) {
-            ArchiveResult<Lineage> after = lineageAfter(*m_db, *replaces);
-            if (!after)
-                return after.error();
-            lineage = std::move(*after);
-        }
-        const QJsonObject c
-            = versionContent(test, uuid, created, lineage, files, summary, amendment);
+        ArchiveResult<Lineage> lineage = lineageOf(*m_db, id, s.uuid, replaces);
+        if (!lineage)
+            return lineage.error();
         // Canonical: compact, keys sorted (QJsonObject keeps them sorted); these bytes are kept
         // as they are and hashed as they are.
-        const QByteArray content = QJsonDocument(c).toJson(QJsonDocument::Compact);
+        const QByteArray content = QJsonDocument(versionContent(test, s.uuid, s.created, *lineage,
+            s.files, s.summary, s.amendment)).toJson(QJsonDocument::Compact);
         const QByteArray sha = sha256Hex(content);
-        const QJsonObject &m = test.meta;
-        if (auto e2 = insertVersion({ id, uuid, lineage.testId, lineage.testUuid, lineage.version,
-                                      lineage.previousId, created,
-                                      date, str(m, "plate"), str(m, "vin"), str(m, "make_model"),
-                                      str(m, "operator"), str(m, "test_site"), str(m, "station"),
-                                      verdict, runs, QString::fromUtf8(content),
-                                      QString::fromLatin1(sha) }))
+        if (auto e2 = insertVersion(versionRow(id, s, *lineage, test.meta, content, sha)))
             return e2;
-        for (int i = 0; i < int(test.files.size()); ++i) {
-            const NewFile &f = test.files[std::size_t(i)];
-            if (auto e2 = m_db->exec(Stmt::InsertVersionFile,
-                                     { id, i, f.role, f.name, QString::fromLatin1(f.sha256Hex),
-                                       f.sizeBytes }))
-                return e2;
-        }
+        if (auto e2 = insertFileRows(*m_db, id, test.files))
+            return e2;
         if (auto e2 = appendChain(kKindVersion, id, sha))
             return e2;
-        if (auto e2 = signEntry(kKindVersion, id, content, created))
+        if (auto e2 = signEntry(kKindVersion, id, content, s.created))
             return e2;
-        saved.id = id;
-        saved.testId = lineage.testId;
-        saved.version = lineage.version;
-        saved.sha256Hex = sha;
+        saved = { id, lineage->testId, lineage->version, sha };
         return std::nullopt;
     });
     if (e)
@@ -1051,129 +1132,207 @@ ArchiveResult<VoidMark> Archive::voidTest(qint64 id, const QString &reason,
 
 // ---- Reading ---------------------------------------------------------------------------------
 
-ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
-{
-    const ListSql &l = m_db->dialect().list;
-    QStringList where { l.current };
-    QVariantList values;
-    bindFragment(l.current, {}, values);
-    auto add = [&](const QString &fragment, const QVariantList &v) {
-        where << fragment;
-        bindFragment(fragment, v, values);
-    };
-    // Every text is a bound value (no user text enters the SQL), and matched as it is: instr()
-    // and strpos() take no wildcards, and the search index is given one quoted phrase. A NUL,
-    // which no saved text holds (docs/archive.md, "Limits"), matches nothing.
-    for (const QString *t : { &q.plate, &q.vin, &q.text, &q.samePlate, &q.sameVin })
-        if (t->contains(QChar(u'\0')))
-            return std::vector<TestSummary> {};
-    // The search index needs three characters (trigrams, counted in code points: an emoji is
-    // one); shorter text is matched by instr().
-    auto characters = [](const QString &t) {
+namespace {
+
+    /// True when a searched text holds a NUL, which no saved text holds (docs/archive.md,
+    /// "Limits"): such a query matches nothing.
+    bool holdsNul(const ListQuery &q)
+    {
+        for (const QString *t : { &q.plate, &q.vin, &q.text, &q.samePlate, &q.sameVin })
+            if (t->contains(QChar(u'\0')))
+                return true;
+        return false;
+    }
+
+    /// The length of `t` in code points (an emoji is one), as the trigram index counts it.
+    qsizetype characters(const QString &t)
+    {
         qsizetype n = 0;
         for (QChar c : t)
             n += c.isLowSurrogate() ? 0 : 1;
         return n;
-    };
-    auto phrase = [](QString t) { return u'"' + t.replace(u'"', QStringLiteral("\"\"")) + u'"'; };
-    if (!q.plate.trimmed().isEmpty()) {
-        const QString low = plateKey(q.plate);
-        add(l.platePrefix, { low, low + QString::fromUcs4(U"\U0010FFFF") });
     }
-    // A substring of 3 characters or more that few tests hold is found through the trigram index
-    // at once; a frequent one (or a shorter one) by the newest-first scan, which stops at the
-    // limit. Counting the matches up to kIndexedSearchCap decides (docs/archive.md, "Search").
-    auto rare = [this](const QString &query) {
-        ArchiveResult<QVariant> n = m_db->value(Stmt::SearchCount, { query, kIndexedSearchCap + 1 }, 0);
-        return n && n->toInt() <= kIndexedSearchCap;
-    };
-    auto upperAscii = [](const QString &t) {
+
+    /// `t` as one quoted phrase of the search index.
+    QString phrase(QString t)
+    {
+        return u'"' + t.replace(u'"', QStringLiteral("\"\"")) + u'"';
+    }
+
+    /// `t` with its ASCII letters in upper case (the case of search_key).
+    QString upperAscii(const QString &t)
+    {
         QString u = t;
         for (QChar &c : u)
             if (c.unicode() < 128)
                 c = c.toUpper();
         return u;
-    };
-    const QString vin = vinKey(q.vin);
-    const QString vinQuery = QStringLiteral("vin : ") + phrase(vin);
-    if (characters(vin) >= 3 && rare(vinQuery))
-        add(l.vinSearch, { vinQuery });
-    else if (!vin.isEmpty())
-        add(l.vinSubstring, { vin });
-    const QString text = q.text.trimmed();
-    // As written, or as a plate without dots and spaces ("粤B 12345" finds 粤B·12345).
-    const QString key = plateKey(text);
-    const QString textQuery = characters(key) >= 3 && key != text
-        ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
-        : phrase(text);
-    // One or two characters (the trigram index needs three): the table of every test's
-    // characters and character pairs (schema 6) when few tests hold them, so that a text held by
-    // no test or by few is answered without reading every test; a frequent one by the scan.
-    // Both give the tests whose search_key holds the text, or its plate key, as a substring.
-    const bool one = key.isEmpty() || key == upperAscii(text);
-    auto rareGram = [&]() {
-        const QString second = one ? upperAscii(text) : key;
-        ArchiveResult<QVariant> n = m_db->value(
-            Stmt::GramCount, { upperAscii(text), second, kIndexedSearchCap + 1 }, 0);
-        return n && n->toInt() <= kIndexedSearchCap;
-    };
-    const bool shortText = !text.isEmpty() && characters(text) <= 2
-        && !l.gramOne.isEmpty();
-    if (characters(text) >= 3 && rare(textQuery))
-        add(l.textSearch, { textQuery });
-    else if (shortText && one && rareGram())
-        add(l.gramOne, { upperAscii(text) });
-    else if (shortText && rareGram())
-        add(l.gramTwo, { upperAscii(text), key });
-    else if (!text.isEmpty() && one)
-        add(l.textLikeOne, { upperAscii(text) });
-    else if (!text.isEmpty())
-        add(l.textLike, { upperAscii(text), key });
-    if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {
-        const QString p = plateKey(q.samePlate);
-        const QString v = vinKey(q.sameVin);
-        add(l.sameVehicle, { p, p, v, v, q.excludeTestId });
     }
-    if (q.from.isValid())
-        add(l.dateFrom, { q.from.toString(Qt::ISODate) });
-    if (q.to.isValid())
-        add(l.dateTo, { q.to.addDays(1).toString(Qt::ISODate) });
-    if (!q.verdict.isEmpty())
-        add(l.verdict, { q.verdict });
-    const QString sql = l.select + QStringLiteral(" WHERE ") + where.join(QStringLiteral(" AND "))
-        + u' ' + l.order;
-    values.append(std::max(1, q.limit));
-    std::vector<TestSummary> out;
-    auto e = m_db->read([&]() -> std::optional<ArchiveError> {
-        out.clear();
-        ArchiveResult<std::vector<Row>> rows = m_db->rows(sql, values);
-        if (!rows)
-            return rows.error();
-        out.reserve(rows->size());
-        for (const Row &r : *rows) {
-            TestSummary s;
-            s.id = r.at(0).toLongLong();
-            s.testId = r.at(1).toLongLong();
-            s.version = r.at(2).toInt();
-            s.plate = r.at(3).toString();
-            s.vin = r.at(4).toString();
-            s.makeModel = r.at(5).toString();
-            s.operatorName = r.at(6).toString();
-            s.site = r.at(7).toString();
-            s.date = r.at(8).toString();
-            s.verdict = r.at(9).toString();
-            s.runs = r.at(10).toInt();
-            s.created = parseUtc(r.at(11).toString());
-            s.voided = r.at(12).toBool();
-            s.savedBy = r.value(13).toString();
-            s.synced = r.value(14).toBool();
-            out.push_back(std::move(s));
+
+    /// True when the search index finds at most kIndexedSearchCap tests for `query`.
+    bool rare(Db &db, const QString &query)
+    {
+        ArchiveResult<QVariant> n
+            = db.value(Stmt::SearchCount, { query, kIndexedSearchCap + 1 }, 0);
+        return n && n->toInt() <= kIndexedSearchCap;
+    }
+
+    /// The WHERE clause of a list query: the dialect's fixed fragments joined by AND, with their
+    /// values bound in order. Every text is a bound value (no user text enters the SQL), and
+    /// matched as it is: instr() and strpos() take no wildcards, and the search index is given
+    /// one quoted phrase.
+    struct ListWhere {
+        explicit ListWhere(const ListSql &sql)
+            : l(sql)
+        {
+            add(l.current, {});
         }
-        return std::nullopt;
-    });
-    if (e)
-        return *e;
-    return out;
+        void add(const QString &fragment, const QVariantList &v)
+        {
+            where << fragment;
+            bindFragment(fragment, v, values);
+        }
+        /// The whole statement, its values ending with the row limit.
+        QString sql() const
+        {
+            return l.select + QStringLiteral(" WHERE ") + where.join(QStringLiteral(" AND "))
+                + u' ' + l.order;
+        }
+
+        const ListSql &l;
+        QStringList where;
+        QVariantList values;
+    };
+
+    /// The plate as a prefix of the plate key.
+    void wherePlate(ListWhere &w, const ListQuery &q)
+    {
+        if (q.plate.trimmed().isEmpty())
+            return;
+        const QString low = plateKey(q.plate);
+        w.add(w.l.platePrefix, { low, low + QString::fromUcs4(U"\U0010FFFF") });
+    }
+
+    /// The VIN as a substring: a substring of 3 characters or more that few tests hold is found
+    /// through the trigram index at once; a frequent one (or a shorter one) by the newest-first
+    /// scan, which stops at the limit. Counting the matches up to kIndexedSearchCap decides
+    /// (docs/archive.md, "Search").
+    void whereVin(Db &db, ListWhere &w, const ListQuery &q)
+    {
+        const QString vin = vinKey(q.vin);
+        const QString vinQuery = QStringLiteral("vin : ") + phrase(vin);
+        if (characters(vin) >= 3 && rare(db, vinQuery))
+            w.add(w.l.vinSearch, { vinQuery });
+        else if (!vin.isEmpty())
+            w.add(w.l.vinSubstring, { vin });
+    }
+
+    /// The free text, as written or as a plate without dots and spaces ("粤B 12345" finds
+    /// 粤B·12345): three characters or more through the trigram index when few tests hold it.
+    /// One or two characters (the trigram index needs three): the table of every test's
+    /// characters and character pairs (schema 6) when few tests hold them, so that a text held
+    /// by no test or by few is answered without reading every test; a frequent one by the scan.
+    /// All give the tests whose search_key holds the text, or its plate key, as a substring.
+    void whereText(Db &db, ListWhere &w, const ListQuery &q)
+    {
+        const ListSql &l = w.l;
+        const QString text = q.text.trimmed();
+        const QString key = plateKey(text);
+        const QString textQuery = characters(key) >= 3 && key != text
+            ? phrase(text) + QStringLiteral(" OR plate_key : ") + phrase(key)
+            : phrase(text);
+        const bool one = key.isEmpty() || key == upperAscii(text);
+        auto rareGram = [&]() {
+            const QString second = one ? upperAscii(text) : key;
+            ArchiveResult<QVariant> n = db.value(
+                Stmt::GramCount, { upperAscii(text), second, kIndexedSearchCap + 1 }, 0);
+            return n && n->toInt() <= kIndexedSearchCap;
+        };
+        const bool shortText = !text.isEmpty() && characters(text) <= 2 && !l.gramOne.isEmpty();
+        if (characters(text) >= 3 && rare(db, textQuery))
+            w.add(l.textSearch, { textQuery });
+        else if (shortText && one && rareGram())
+            w.add(l.gramOne, { upperAscii(text) });
+        else if (shortText && rareGram())
+            w.add(l.gramTwo, { upperAscii(text), key });
+        else if (!text.isEmpty() && one)
+            w.add(l.textLikeOne, { upperAscii(text) });
+        else if (!text.isEmpty())
+            w.add(l.textLike, { upperAscii(text), key });
+    }
+
+    /// The other tests of the same vehicle (its plate or its VIN), the test dates and the
+    /// verdict.
+    void whereVehicleDateVerdict(ListWhere &w, const ListQuery &q)
+    {
+        if (!q.samePlate.isEmpty() || !q.sameVin.isEmpty()) {
+            const QString p = plateKey(q.samePlate);
+            const QString v = vinKey(q.sameVin);
+            w.add(w.l.sameVehicle, { p, p, v, v, q.excludeTestId });
+        }
+        if (q.from.isValid())
+            w.add(w.l.dateFrom, { q.from.toString(Qt::ISODate) });
+        if (q.to.isValid())
+            w.add(w.l.dateTo, { q.to.addDays(1).toString(Qt::ISODate) });
+        if (!q.verdict.isEmpty())
+            w.add(w.l.verdict, { q.verdict });
+    }
+
+    /// One row of ListSql::select.
+    TestSummary summaryOf(const Row &r)
+    {
+        TestSummary s;
+        s.id = r.at(0).toLongLong();
+        s.testId = r.at(1).toLongLong();
+        s.version = r.at(2).toInt();
+        s.plate = r.at(3).toString();
+        s.vin = r.at(4).toString();
+        s.makeModel = r.at(5).toString();
+        s.operatorName = r.at(6).toString();
+        s.site = r.at(7).toString();
+        s.date = r.at(8).toString();
+        s.verdict = r.at(9).toString();
+        s.runs = r.at(10).toInt();
+        s.created = parseUtc(r.at(11).toString());
+        s.voided = r.at(12).toBool();
+        s.savedBy = r.value(13).toString();
+        s.synced = r.value(14).toBool();
+        return s;
+    }
+
+    /// The tests `w` selects, in one snapshot.
+    ArchiveResult<std::vector<TestSummary>> readSummaries(Db &db, const ListWhere &w)
+    {
+        const QString sql = w.sql();
+        std::vector<TestSummary> out;
+        auto e = db.read([&]() -> std::optional<ArchiveError> {
+            out.clear();
+            ArchiveResult<std::vector<Row>> rows = db.rows(sql, w.values);
+            if (!rows)
+                return rows.error();
+            out.reserve(rows->size());
+            for (const Row &r : *rows)
+                out.push_back(summaryOf(r));
+            return std::nullopt;
+        });
+        if (e)
+            return *e;
+        return out;
+    }
+
+} // namespace
+
+ArchiveResult<std::vector<TestSummary>> Archive::list(const ListQuery &q)
+{
+    if (holdsNul(q))
+        return std::vector<TestSummary> {};
+    ListWhere where(m_db->dialect().list);
+    wherePlate(where, q);
+    whereVin(*m_db, where, q);
+    whereText(*m_db, where, q);
+    whereVehicleDateVerdict(where, q);
+    where.values.append(std::max(1, q.limit));
+    return readSummaries(*m_db, where);
 }
 
 ArchiveResult<ArchivedVersion> Archive::readVersion(qint64 id)

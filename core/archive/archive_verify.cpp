@@ -231,125 +231,216 @@ bool Archive::verifyChain(VerifyReport &report, const std::function<bool(qint64,
     return true;
 }
 
-void Archive::verifyVersions(VerifyReport &report)
-{
-    // Every column is a copy of the content: a difference is an edit of the row.
-    static const char *const columns[] = { "uuid", "test_uuid", "version", "created_utc",
-        "test_date", "plate", "vin", "make_model", "operator", "site", "station", "verdict", "runs" };
-    constexpr int n = int(sizeof(columns) / sizeof(columns[0]));
-    enum { Id, Content, Sha, Columns, TestId = Columns + n, PreviousId, Parts, PrevRow, PrevVersion,
-           PrevTestId, PrevTestUuid, PrevUuid, PrevSha, FileRows, StoredParts };
-    using Page = std::vector<Row>;
-    using Found = std::vector<std::vector<VerifyProblem>>;
-    // A page is checked on a thread of its own while the next one is read (the database on this
-    // thread; Qt's SHA-256 of the contents, the slowest part, on the other core).
-    auto check = [](const Page &page) {
-        Found found(page.size());
-        for (std::size_t i = 0; i < page.size(); ++i) {
-            const Row &r = page[i];
-            std::vector<VerifyProblem> &out = found[i];
-            const qint64 id = r.at(Id).toLongLong();
-            auto add = [&out](const char *kind, const QString &detail) {
-                out.push_back({ QString::fromLatin1(kind), detail });
-            };
-            // The whole content: the stored one with its compressed parts put back (schema 6).
-            if (sha256Hex(wholeContent(r.at(Content).toByteArray(), r.value(StoredParts)))
-                != r.at(Sha).toString().toLatin1()) {
-                // The content itself is not to be trusted: nothing more to compare with it.
-                add("content", QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(id));
-                continue;
-            }
-            const QJsonArray parts = QJsonDocument::fromJson(r.at(Parts).toString().toUtf8()).array();
-            const QJsonObject meta = parts.at(4).toObject(), summary = parts.at(5).toObject();
-            auto s = [](const QJsonObject &o, const char *k) { return o.value(QLatin1String(k)).toString(); };
-            const QString want[n] = {
-                parts.at(0).toString(), parts.at(1).toString(),
-                QString::number(qint64(parts.at(2).toDouble())), parts.at(3).toString(),
-                s(summary, "test_date"), s(meta, "plate"), s(meta, "vin"), s(meta, "make_model"),
-                s(meta, "operator"), s(meta, "test_site"), s(meta, "station"),
-                s(summary, "verdict"), QString::number(qint64(summary.value(QLatin1String("runs")).toDouble())),
-            };
-            for (int c = 0; c < n; ++c) {
-                const QString have = r.at(Columns + c).toString();
-                if (have != want[c])
-                    add("row", QStringLiteral("test %1: %2 '%3' in the table differs from '%4' in "
-                                              "its content (edited)")
-                                   .arg(id)
-                                   .arg(QLatin1String(columns[c]), have, want[c]));
-            }
-            // The link to the version it replaces.
-            const int version = r.at(Columns + 2).toInt();
-            const QJsonValue previous = parts.at(7);
-            if (version == 1) {
-                if (!r.at(PreviousId).isNull() || r.at(TestId).toLongLong() != id
-                    || r.at(Columns + 1).toString() != r.at(Columns).toString() || !previous.isNull())
-                    add("row", QStringLiteral("test %1: a first version with a predecessor (edited)").arg(id));
-            } else if (r.at(PrevRow).isNull()) {
-                add("missing_row", QStringLiteral("test %1 replaces %2, which is missing (deleted)")
-                                       .arg(id)
-                                       .arg(text(r.at(PreviousId))));
-            } else if (r.at(PrevVersion).toInt() != version - 1
-                       || r.at(PrevTestId).toLongLong() != r.at(TestId).toLongLong()
-                       || r.at(PrevTestUuid).toString() != r.at(Columns + 1).toString()
-                       || r.at(PrevUuid).toString() != s(previous.toObject(), "uuid")
-                       || r.at(PrevSha).toString() != s(previous.toObject(), "sha256")) {
-                add("row", QStringLiteral("test %1 (version %2) is not linked to the version it "
-                                          "replaces, %3 (edited)")
-                               .arg(id)
-                               .arg(version)
-                               .arg(text(r.at(PreviousId))));
-            }
-            // The file rows against the content's list, in order.
-            const QJsonArray files = parts.at(6).toArray();
-            QStringList rows = r.at(FileRows).toString().split(QChar(0x1e), Qt::SkipEmptyParts);
-            std::sort(rows.begin(), rows.end(), [](const QString &a, const QString &b) {
-                return a.section(QChar(0x1f), 0, 0).toInt() < b.section(QChar(0x1f), 0, 0).toInt();
-            });
-            bool same = rows.size() == files.size();
-            for (qsizetype k = 0; same && k < files.size(); ++k) {
-                const QJsonObject w = files.at(k).toObject();
-                same = rows.at(k)
-                    == QStringList { QString::number(k), s(w, "role"), s(w, "name"), s(w, "sha256"),
-                                     QString::number(qint64(w.value(QLatin1String("size_bytes")).toDouble())) }
-                           .join(QChar(0x1f));
-            }
-            if (!same)
-                add("row", QStringLiteral("test %1: its list of files differs from its content "
-                                          "(edited or deleted)")
-                               .arg(id));
-        }
-        return found;
+namespace {
+
+    /// The index columns of a version row, each a copy of its content: a difference is an edit
+    /// of the row.
+    const char *const kVersionColumns[] = { "uuid", "test_uuid", "version", "created_utc",
+        "test_date", "plate", "vin", "make_model", "operator", "site", "station", "verdict",
+        "runs" };
+    constexpr int kColumnCount = int(sizeof(kVersionColumns) / sizeof(kVersionColumns[0]));
+
+    /// The columns of Stmt::VersionVerifyPage.
+    enum VersionColumn {
+        Id, Content, Sha, Columns, TestId = Columns + kColumnCount, PreviousId, Parts, PrevRow,
+        PrevVersion, PrevTestId, PrevTestUuid, PrevUuid, PrevSha, FileRows, StoredParts
     };
-    auto merge = [&report](const Found &found) {
+
+    using VersionPage = std::vector<Row>;
+    /// The problems of each row of a page, in its order.
+    using PageProblems = std::vector<std::vector<VerifyProblem>>;
+
+    /// The findings of one version row.
+    struct VersionCheck {
+        explicit VersionCheck(const Row &row)
+            : r(row)
+            , id(row.at(Id).toLongLong())
+        {
+        }
+
+        const Row &r;
+        qint64 id;
+        QJsonArray parts; ///< Parts: uuid, test_uuid, version, created, meta, summary, files, previous
+        std::vector<VerifyProblem> out;
+
+        void add(const char *kind, const QString &detail)
+        {
+            out.push_back({ QString::fromLatin1(kind), detail });
+        }
+    };
+
+    QString field(const QJsonObject &o, const char *k)
+    {
+        return o.value(QLatin1String(k)).toString();
+    }
+
+    /// The whole content (the stored one with its compressed parts put back, schema 6) against
+    /// its SHA-256 (ISO/IEC 17025 7.11.2). False: the content itself is not to be trusted, and
+    /// there is nothing more to compare with it.
+    bool checkContentHash(VersionCheck &v)
+    {
+        const Row &r = v.r;
+        if (sha256Hex(Archive::wholeContent(r.at(Content).toByteArray(), r.value(StoredParts)))
+            == r.at(Sha).toString().toLatin1())
+            return true;
+        v.add("content",
+              QStringLiteral("test %1: its content does not match its SHA-256 (edited)").arg(v.id));
+        return false;
+    }
+
+    /// Every index column against the value in the content.
+    void checkColumns(VersionCheck &v)
+    {
+        const QJsonArray &parts = v.parts;
+        const QJsonObject meta = parts.at(4).toObject(), summary = parts.at(5).toObject();
+        const QString want[kColumnCount] = {
+            parts.at(0).toString(), parts.at(1).toString(),
+            QString::number(qint64(parts.at(2).toDouble())), parts.at(3).toString(),
+            field(summary, "test_date"), field(meta, "plate"), field(meta, "vin"),
+            field(meta, "make_model"), field(meta, "operator"), field(meta, "test_site"),
+            field(meta, "station"), field(summary, "verdict"),
+            QString::number(qint64(summary.value(QLatin1String("runs")).toDouble())),
+        };
+        for (int c = 0; c < kColumnCount; ++c) {
+            const QString have = v.r.at(Columns + c).toString();
+            if (have != want[c])
+                v.add("row", QStringLiteral("test %1: %2 '%3' in the table differs from '%4' in "
+                                            "its content (edited)")
+                                 .arg(v.id)
+                                 .arg(QLatin1String(kVersionColumns[c]), have, want[c]));
+        }
+    }
+
+    /// The link to the version it replaces (ISO/IEC 17025 7.5.2: an amendment names the
+    /// version it replaces, which is kept).
+    void checkLink(VersionCheck &v)
+    {
+        const Row &r = v.r;
+        const int version = r.at(Columns + 2).toInt();
+        const QJsonValue previous = v.parts.at(7);
+        if (version == 1) {
+            if (!r.at(PreviousId).isNull() || r.at(TestId).toLongLong() != v.id
+                || r.at(Columns + 1).toString() != r.at(Columns).toString() || !previous.isNull())
+                v.add("row",
+                      QStringLiteral("test %1: a first version with a predecessor (edited)")
+                          .arg(v.id));
+        } else if (r.at(PrevRow).isNull()) {
+            v.add("missing_row", QStringLiteral("test %1 replaces %2, which is missing (deleted)")
+                                     .arg(v.id)
+                                     .arg(text(r.at(PreviousId))));
+        } else if (r.at(PrevVersion).toInt() != version - 1
+                   || r.at(PrevTestId).toLongLong() != r.at(TestId).toLongLong()
+                   || r.at(PrevTestUuid).toString() != r.at(Columns + 1).toString()
+                   || r.at(PrevUuid).toString() != field(previous.toObject(), "uuid")
+                   || r.at(PrevSha).toString() != field(previous.toObject(), "sha256")) {
+            v.add("row", QStringLiteral("test %1 (version %2) is not linked to the version it "
+                                        "replaces, %3 (edited)")
+                             .arg(v.id)
+                             .arg(version)
+                             .arg(text(r.at(PreviousId))));
+        }
+    }
+
+    /// The file rows against the content's list, in order.
+    void checkFileRows(VersionCheck &v)
+    {
+        const QJsonArray files = v.parts.at(6).toArray();
+        QStringList rows = v.r.at(FileRows).toString().split(QChar(0x1e), Qt::SkipEmptyParts);
+        std::sort(rows.begin(), rows.end(), [](const QString &a, const QString &b) {
+            return a.section(QChar(0x1f), 0, 0).toInt() < b.section(QChar(0x1f), 0, 0).toInt();
+        });
+        bool same = rows.size() == files.size();
+        for (qsizetype k = 0; same && k < files.size(); ++k) {
+            const QJsonObject w = files.at(k).toObject();
+            same = rows.at(k)
+                == QStringList { QString::number(k), field(w, "role"), field(w, "name"),
+                                 field(w, "sha256"),
+                                 QString::number(
+                                     qint64(w.value(QLatin1String("size_bytes")).toDouble())) }
+                       .join(QChar(0x1f));
+        }
+        if (!same)
+            v.add("row", QStringLiteral("test %1: its list of files differs from its content "
+                                        "(edited or deleted)")
+                             .arg(v.id));
+    }
+
+    /// The problems of one row of Stmt::VersionVerifyPage.
+    std::vector<VerifyProblem> checkVersion(const Row &r)
+    {
+        VersionCheck v(r);
+        if (!checkContentHash(v))
+            return std::move(v.out);
+        v.parts = QJsonDocument::fromJson(r.at(Parts).toString().toUtf8()).array();
+        checkColumns(v);
+        checkLink(v);
+        checkFileRows(v);
+        return std::move(v.out);
+    }
+
+    PageProblems checkVersionPage(const VersionPage &page)
+    {
+        PageProblems found;
+        found.reserve(page.size());
+        for (const Row &r : page)
+            found.push_back(checkVersion(r));
+        return found;
+    }
+
+    void mergeVersionProblems(VerifyReport &report, const PageProblems &found)
+    {
         for (const std::vector<VerifyProblem> &f : found) {
             ++report.versions;
             report.problems.insert(report.problems.end(), f.begin(), f.end());
         }
-    };
-    std::shared_ptr<Page> inFlight;
-    std::future<Found> checking;
-    qint64 after = 0;
-    for (;;) {
-        ArchiveResult<std::vector<Row>> page = m_db->rows(Stmt::VersionVerifyPage, { after, kPage });
-        if (checking.valid())
-            merge(checking.get());
-        if (!page) {
-            problem(report, "integrity",
-                    QStringLiteral("the tests could not be read: %1").arg(page.error().detail));
-            return;
-        }
-        if (page->empty())
-            break;
-        after = page->back().at(0).toLongLong();
-        inFlight = std::make_shared<Page>(std::move(*page));
-        checking = std::async(std::launch::async, [check, inFlight] { return check(*inFlight); });
     }
-    ArchiveResult<std::vector<Row>> orphans = m_db->rows(Stmt::OrphanFileRows);
-    if (orphans)
+
+    /// Every version, page by page: a page is checked on a thread of its own while the next one
+    /// is read (the database on this thread; Qt's SHA-256 of the contents, the slowest part, on
+    /// the other core). False when a page could not be read.
+    bool verifyVersionPages(Db &db, VerifyReport &report)
+    {
+        std::shared_ptr<VersionPage> inFlight;
+        std::future<PageProblems> checking;
+        qint64 after = 0;
+        for (;;) {
+            ArchiveResult<std::vector<Row>> page
+                = db.rows(Stmt::VersionVerifyPage, { after, kPage });
+            if (checking.valid())
+                mergeVersionProblems(report, checking.get());
+            if (!page) {
+                problem(report, "integrity",
+                        QStringLiteral("the tests could not be read: %1").arg(page.error().detail));
+                return false;
+            }
+            if (page->empty())
+                break;
+            after = page->back().at(0).toLongLong();
+            inFlight = std::make_shared<VersionPage>(std::move(*page));
+            checking = std::async(std::launch::async,
+                                  [inFlight] { return checkVersionPage(*inFlight); });
+        }
+        return true;
+    }
+
+    /// File rows of a test that does not exist.
+    void verifyOrphanFileRows(Db &db, VerifyReport &report)
+    {
+        ArchiveResult<std::vector<Row>> orphans = db.rows(Stmt::OrphanFileRows);
+        if (!orphans)
+            return;
         for (const Row &r : *orphans)
             problem(report, "row", QStringLiteral("files are listed for test %1, which does not "
                                                   "exist (deleted or added by hand)")
                                        .arg(r.at(0).toLongLong()));
+    }
+
+} // namespace
+
+void Archive::verifyVersions(VerifyReport &report)
+{
+    if (verifyVersionPages(*m_db, report))
+        verifyOrphanFileRows(*m_db, report);
 }
 
 void Archive::verifySignatures(VerifyReport &report)
