@@ -260,7 +260,8 @@ namespace {
 
         const Row &r;
         qint64 id;
-        QJsonArray parts; ///< Parts: uuid, test_uuid, version, created, meta, summary, files, previous
+        /// The content's uuid, test_uuid, version, created_utc, meta, summary, files, previous.
+        QJsonArray parts;
         std::vector<VerifyProblem> out;
 
         void add(const char *kind, const QString &detail)
