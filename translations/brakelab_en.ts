@@ -71,6 +71,10 @@
         <source>Test %1 (version %2) was not uploaded: %3</source>
         <translation>Test %1 (version %2) was not uploaded: %3</translation>
     </message>
+    <message>
+        <source>The station server&apos;s database holds no BrakeLab archive, or the server has no database of that name. Check the address in Preferences, or ask the station&apos;s administrator to create the archive there.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>

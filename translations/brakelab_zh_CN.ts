@@ -71,6 +71,10 @@
         <source>Test %1 (version %2) was not uploaded: %3</source>
         <translation>检验 %1（版本 %2）未上传：%3</translation>
     </message>
+    <message>
+        <source>The station server&apos;s database holds no BrakeLab archive, or the server has no database of that name. Check the address in Preferences, or ask the station&apos;s administrator to create the archive there.</source>
+        <translation>站服务器的数据库中没有 BrakeLab 档案，或服务器上没有该名称的数据库。请在首选项中检查地址，或请站点管理员在该处创建档案。</translation>
+    </message>
 </context>
 <context>
     <name>ReportActions</name>

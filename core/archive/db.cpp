@@ -7,6 +7,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QRandomGenerator>
+#include <QRegularExpression>
 #include <QSqlError>
 #include <QSqlRecord>
 #include <QStorageInfo>
@@ -213,7 +214,13 @@ ArchiveError Db::classify(const QString &code, const QString &driverText,
             return error(ArchiveErrorCode::ReadOnly, MessageCode::ArchiveServerReadOnly, technical);
         if (m_dialect.corruptCodes.contains(code))
             return error(ArchiveErrorCode::Corrupt, MessageCode::ArchiveServerDamaged, technical);
-        if (m_dialect.notADatabaseCodes.contains(code))
+        const auto absentDatabase = [this, &text] {
+            for (const QString &p : m_dialect.notADatabaseTexts)
+                if (text.contains(QRegularExpression(p)))
+                    return true;
+            return false;
+        };
+        if (m_dialect.notADatabaseCodes.contains(code) || absentDatabase())
             return error(
                 ArchiveErrorCode::NotAnArchive, MessageCode::ArchiveServerNoArchive, technical);
         if (code.isEmpty() || code.startsWith(QLatin1String("08"))

@@ -175,6 +175,10 @@ struct Dialect {
     /// Native error codes (QSqlError::nativeErrorCode) by meaning.
     QStringList busyCodes, fullCodes, readOnlyCodes, corruptCodes, notADatabaseCodes,
         cantOpenCodes, ioCodes, permissionCodes, passwordCodes;
+    /// What the driver says, without a code, when a connection is refused because the database
+    /// named by the address does not exist on the server (libpq's connection errors carry no
+    /// SQLSTATE): regular expressions on the message in one line.
+    QStringList notADatabaseTexts;
 
     int schemaVersion() const { return int(migrations.size()); }
     const QString &text(Stmt s) const { return sql[std::size_t(s)]; }

@@ -374,6 +374,7 @@ namespace {
         d.readOnlyCodes = { QStringLiteral("25006") };
         d.corruptCodes = { QStringLiteral("XX001"), QStringLiteral("XX002") };
         d.notADatabaseCodes = { QStringLiteral("3D000"), QStringLiteral("42P01") };
+        d.notADatabaseTexts = { QStringLiteral(R"(database ".*" does not exist)") };
         d.permissionCodes = { QStringLiteral("42501") };
         d.passwordCodes = { QStringLiteral("28P01"), QStringLiteral("28000") };
         d.ioCodes = { QStringLiteral("08000"), QStringLiteral("08003"), QStringLiteral("08006"),

@@ -139,6 +139,19 @@ private slots:
         QCOMPARE(i.error().code, ArchiveErrorCode::PermissionDenied);
     }
 
+    void anAbsentDatabaseIsNotAnUnreachableServer()
+    {
+        // The server answers, but the address names a database it does not have: the operator
+        // is told the address holds no archive, not to check the network.
+        auto a = Archive::open(m_pg->url(QStringLiteral("op"), QStringLiteral("no_such_archive")));
+        QVERIFY(!a);
+        QCOMPARE(a.error().code, ArchiveErrorCode::NotAnArchive);
+        QCOMPARE(a.error().message, core::MessageCode::ArchiveServerNoArchive);
+        QVERIFY2(a.error().detail.contains(QLatin1String("no_such_archive")), qPrintable(a.error().detail));
+        QVERIFY2(a.error().detail.contains(QLatin1String("holds no BrakeLab archive")),
+                 qPrintable(a.error().detail));
+    }
+
     void passwordsComeFromLibpqOrTheCaller()
     {
         const QString db = freshArchive();

@@ -282,6 +282,31 @@ private slots:
     /// An amendment an operator's login may not upload: the window says which test and why, in
     /// Chinese without the server's English; with BRAKELAB_SHOT_DIR set, grabbed to PNG. Last:
     /// it leaves a test on the server.
+    void anAbsentDatabaseIsWordedAsNoArchive()
+    {
+        // An address whose server answers but has no such database: the window says so, in
+        // both languages, and does not send the operator to the network or to a folder.
+        for (const QString &lang : { QStringLiteral("en"), QStringLiteral("zh_CN") }) {
+            ui::Language::set(lang);
+            ArchiveWindow w;
+            w.setFolder(m_pg->url(QStringLiteral("op"), QStringLiteral("no_such_archive")));
+            w.show();
+            QTRY_VERIFY_WITH_TIMEOUT(!w.statusLabel()->toolTip().isEmpty(), 15000);
+            const QString text = w.statusLabel()->toolTip();
+            if (lang == QLatin1String("en")) {
+                QVERIFY2(text.startsWith(QLatin1String("The station server's database holds no "
+                                                       "BrakeLab archive")),
+                         qPrintable(text));
+                QVERIFY2(text.contains(QLatin1String("no_such_archive")), qPrintable(text));
+                QVERIFY2(!text.contains(QLatin1String("network")), qPrintable(text));
+            } else {
+                QVERIFY2(text.contains(QStringLiteral("站服务器")), qPrintable(text));
+                QVERIFY2(!text.contains(QStringLiteral("网络")), qPrintable(text));
+                QVERIFY2(!text.contains(QStringLiteral("文件夹")), qPrintable(text));
+            }
+        }
+    }
+
     void aRefusedUploadIsWorded()
     {
         const QString laptop = m_tmp.filePath(QStringLiteral("laptop-amended"));

@@ -61,8 +61,12 @@ QString ArchiveMessages::errorText(const archive::ArchiveError &e)
                   "and restore it from a backup.");
         break;
     case ArchiveErrorCode::NotAnArchive:
-        text = tr("The archive folder holds a file that is not a BrakeLab archive. Choose "
-                  "another archive folder in Preferences.");
+        text = e.message == MessageCode::ArchiveServerNoArchive
+            ? tr("The station server's database holds no BrakeLab archive, or the server has no "
+                 "database of that name. Check the address in Preferences, or ask the station's "
+                 "administrator to create the archive there.")
+            : tr("The archive folder holds a file that is not a BrakeLab archive. Choose "
+                 "another archive folder in Preferences.");
         break;
     case ArchiveErrorCode::NewerSchema:
         text = tr("The archive was made by a newer version of BrakeLab. Update BrakeLab to use "
