@@ -269,7 +269,9 @@ private slots:
                                                      QStringLiteral("ubx")};
         QTest::newRow("bad-meta") << QStringList{QStringLiteral("analyze"), log, QStringLiteral("--meta"),
                                                  QStringLiteral("absent.json")};
+#ifdef BRAKELAB_CLI_PRINTS_RECORD // without the desktop application there is no report command
         QTest::newRow("report-no-output") << QStringList{QStringLiteral("report"), log};
+#endif
         QTest::newRow("unknown-command") << QStringList{QStringLiteral("evaluate"), log};
     }
     void errors()
