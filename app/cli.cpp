@@ -84,7 +84,6 @@ int analyze(const QStringList &args)
     p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Log file."));
     p.addOption({QStringLiteral("json"), QStringLiteral("Print one JSON object {\"runs\": [...]}.")});
     addEvaluationOptions(p);
-    addMetaOption(p);
     int code = kExitOk;
     if (!parseOrFail(p, args, code))
         return code;

@@ -269,9 +269,6 @@ namespace {
         p.addHelpOption();
         p.addPositionalArgument(QStringLiteral("FILE"), QStringLiteral("Raw logs (one vehicle)."),
                                 QStringLiteral("FILE…"));
-        p.addOption({ QStringLiteral("meta"),
-            QStringLiteral("Form fields and station data as JSON (docs/report.md)."),
-            QStringLiteral("META.json") });
         p.addOption({ QStringLiteral("lang"),
             QStringLiteral("Language of the printed record: zh_CN or en (default zh_CN)."),
             QStringLiteral("CODE"), QStringLiteral("zh_CN") });

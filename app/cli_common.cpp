@@ -283,6 +283,7 @@ bool readConditions(const QCommandLineParser &p, core::Session &session)
 
 void addEvaluationOptions(QCommandLineParser &p)
 {
+    addMetaOption(p); // readEvaluationOptions reads it first: the options below override it
     addConditionOptions(p);
     addInstrumentOptions(p);
     addReadOptions(p);

@@ -47,8 +47,8 @@ void addConditionOptions(QCommandLineParser &p);
 /// (Session::updatePreset), so that conditions() follows. False with the message printed.
 bool readConditions(const QCommandLineParser &p, core::Session &session);
 
-/// The options of `analyze` that set the evaluation: addConditionOptions, addInstrumentOptions
-/// and addReadOptions (--meta apart: each command describes what its META.json is for).
+/// The options of `analyze` that set the evaluation: --meta (addMetaOption), addConditionOptions,
+/// addInstrumentOptions and addReadOptions, all that readEvaluationOptions reads.
 void addEvaluationOptions(QCommandLineParser &p);
 /// The reader of the evaluation options of every command that evaluates logs (`analyze`,
 /// `report`, `archive add`): META.json (--meta) into the form and meta, then the options of

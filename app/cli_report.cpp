@@ -147,9 +147,6 @@ namespace {
         p.addOption({ QStringLiteral("lang"),
             QStringLiteral("Language of the record: zh_CN or en (default zh_CN)."),
             QStringLiteral("CODE"), QStringLiteral("zh_CN") });
-        p.addOption({ QStringLiteral("meta"),
-            QStringLiteral("Form fields and station data as JSON (docs/report.md)."),
-            QStringLiteral("META.json") });
         p.addOption({ QStringLiteral("csv"), QStringLiteral("Also write the results as CSV."),
             QStringLiteral("OUT.csv") });
         p.addOption({ QStringLiteral("json"), QStringLiteral("Also write the results as JSON."),
