@@ -43,6 +43,20 @@ install_missing() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
+# A full test run (the build tree, the sanitizer tree and ccache's objects) takes about 3 GB.
+# Say so before a link fails half way with "No space left on device".
+check_space() {
+    local need_gb=$1 dir
+    dir=$(dirname "$build")
+    local avail_kb
+    avail_kb=$(df -Pk "$dir" 2>/dev/null | awk 'NR == 2 { print $4 }')
+    [ -n "$avail_kb" ] || return 0
+    if [ "$avail_kb" -lt $((need_gb * 1024 * 1024)) ]; then
+        echo "Warning: $((avail_kb / 1024)) MB free on the disk of $dir; this build needs about" \
+             "$need_gb GB. Free some space if it stops with \"No space left on device\"." >&2
+    fi
+}
+
 configure() {
     if [ ! -f "$build/build.ninja" ]; then
         cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
@@ -52,6 +66,7 @@ configure() {
 case "$mode" in
 demo)
     install_missing "${packages[@]}" "${font_packages[@]}"
+    check_space 1
     configure
     cmake --build "$build" --parallel "$jobs" --target brakelab-cli brakelab
     sample="$here/resources/samples/demo_session.csv"
@@ -72,6 +87,7 @@ demo)
 test)
     install_missing "${packages[@]}" "${test_packages[@]}" "${font_packages[@]}" \
         "${package_packages[@]}"
+    check_space 3
     configure
     # One build tree for everything: the ctest run includes packaging_deb, which packages this
     # tree (no second build) and runs the installed programs.
