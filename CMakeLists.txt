@@ -38,28 +38,22 @@ find_package(GeographicLib REQUIRED)
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra -Wshadow)
-# The debug information stays beside each object (.dwo) instead of being linked into every
-# program, and what the programs keep of it (line tables, the index of names) is compressed: the
-# test tree links the core libraries into some seventy test programs, and with the debug
-# information copied into each one the build tree took 6 GB; now about 1.5 GB. gdb and the
-# sanitizers' reports read the .dwo files from the build tree. Clang's llvm-symbolizer 14 (the
-# sanitizer tree) reads zlib-compressed sections, not zstd.
-option(BRAKELAB_SPLIT_DWARF "Keep debug information in .dwo files beside the objects" ON)
-if(BRAKELAB_SPLIT_DWARF)
+# What the programs keep of the debug information is compressed (zlib: gdb, valgrind 3.19 and
+# clang's llvm-symbolizer 14 all read it; valgrind 3.19 reads neither zstd nor split DWARF): the
+# test tree links the core libraries into some seventy test programs, each of which carried
+# 120 MB of debug information, and the build tree took 6.2 GB. The sanitizer tree (nobody runs
+# valgrind on it) also keeps the debug information in .dwo files beside the objects instead of
+# linking it into every program.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-Wl,--compress-debug-sections=zlib" BRAKELAB_LINKER_COMPRESSES_DEBUG)
+if(BRAKELAB_LINKER_COMPRESSES_DEBUG)
+    add_link_options("$<$<CONFIG:Debug,RelWithDebInfo>:-Wl,--compress-debug-sections=zlib>")
+endif()
+if(BRAKELAB_SANITIZE)
     add_compile_options("$<$<CONFIG:Debug,RelWithDebInfo>:-gsplit-dwarf>")
     if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
         add_compile_options("$<$<CONFIG:Debug,RelWithDebInfo>:-gno-gnu-pubnames>")
     endif()
-endif()
-include(CheckLinkerFlag)
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    set(_brakelab_compress_debug "-Wl,--compress-debug-sections=zstd")
-else()
-    set(_brakelab_compress_debug "-Wl,--compress-debug-sections=zlib")
-endif()
-check_linker_flag(CXX "${_brakelab_compress_debug}" BRAKELAB_LINKER_COMPRESSES_DEBUG)
-if(BRAKELAB_LINKER_COMPRESSES_DEBUG)
-    add_link_options("$<$<CONFIG:Debug,RelWithDebInfo>:${_brakelab_compress_debug}>")
 endif()
 add_compile_definitions(QT_DISABLE_DEPRECATED_BEFORE=0x060400 QT_NO_CAST_FROM_ASCII
                         QT_NO_CAST_TO_ASCII QT_NO_URL_CAST_FROM_STRING QT_NO_FOREACH)

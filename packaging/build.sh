@@ -43,7 +43,7 @@ install_missing() {
     DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
 }
 
-# A full test run (the build tree, the sanitizer tree and ccache's objects) takes about 3 GB.
+# A full test run (the build tree, the sanitizer tree and ccache's objects) takes about 5 GB.
 # Say so before a link fails half way with "No space left on device".
 check_space() {
     local need_gb=$1 dir
@@ -87,7 +87,7 @@ demo)
 test)
     install_missing "${packages[@]}" "${test_packages[@]}" "${font_packages[@]}" \
         "${package_packages[@]}"
-    check_space 3
+    check_space 5
     configure
     # One build tree for everything: the ctest run includes packaging_deb, which packages this
     # tree (no second build) and runs the installed programs.
