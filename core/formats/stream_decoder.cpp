@@ -364,8 +364,11 @@ Result<RecordedRun> StreamDecoder::decodeBuffer(const Factory &make, QByteArrayV
     std::atomic<qint64> done{0};
     std::atomic<bool> cancel{false};
     // Feeds [b, e) in slices; the calling thread (piece 0) reports progress for all.
+    // Piece 0 reserves for the whole buffer: the others' epochs are appended to its list
+    // (absorb), which then grows into pages never touched instead of being copied to a new one
+    // (a one-hour log's 42 MB of epochs; untouched capacity costs address space only).
     auto run = [&](StreamDecoder &d, qint64 b, qint64 e, bool reporter) {
-        d.m_ctx.assembler.reserve(std::size_t((e - b) / 48));
+        d.m_ctx.assembler.reserve(std::size_t((reporter ? size - b : e - b) / 48));
         for (qint64 at = b; at < e && !cancel.load(std::memory_order_relaxed); at += kFeedSliceBytes) {
             const qint64 n = std::min(kFeedSliceBytes, e - at);
             d.feed(data.sliced(at, n));
