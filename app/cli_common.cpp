@@ -114,9 +114,10 @@ namespace {
             return true;
         bool ok = false;
         const qint64 n = p.value(QStringLiteral("trials")).toLongLong(&ok);
-        if (!ok || n < 100 || n > 100'000'000) {
-            err(QStringLiteral("brakelab-cli: --trials must be a whole number from 100 to "
-                               "100000000"));
+        if (!ok || n < core::kMinMonteCarloTrials || n > core::kMaxMonteCarloTrials) {
+            err(QStringLiteral("brakelab-cli: --trials must be a whole number from %1 to %2")
+                    .arg(core::kMinMonteCarloTrials)
+                    .arg(core::kMaxMonteCarloTrials));
             return false;
         }
         u.trials = n;

@@ -157,6 +157,9 @@ QString messageText(MessageCode code, const QStringList &a)
         return QStringLiteral("%1 must be a number").arg(arg(a, 0));
     case MessageCode::KeyNotWholeNumber:
         return QStringLiteral("%1 must be a whole number >= 0").arg(arg(a, 0));
+    case MessageCode::KeyNotTrials:
+        return QStringLiteral("%1 must be 0 (adaptive) or a whole number from %2 to %3")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::KeyNotBool:
         return QStringLiteral("%1 must be true or false").arg(arg(a, 0));
     case MessageCode::KeyNotText:

@@ -62,6 +62,7 @@ enum class MessageCode {
     KeyNotNumberOrNull, ///< [0] key
     KeyNotNumber, ///< [0] key
     KeyNotWholeNumber, ///< [0] key: not a whole number >= 0
+    KeyNotTrials, ///< [0] key, [1] least, [2] most: not 0 (adaptive) or a number of trials within
     KeyNotBool, ///< [0] key
     KeyNotText, ///< [0] key
     KeyNotObject, ///< [0] key

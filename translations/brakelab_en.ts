@@ -2987,6 +2987,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Reviewer</source>
         <translation type="unfinished">Reviewer</translation>
     </message>
+    <message>
+        <source>%1 must be 0 (the adaptive number of trials) or a whole number from %2 to %3.</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

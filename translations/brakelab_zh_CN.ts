@@ -2978,6 +2978,10 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>Reviewer</source>
         <translation>审核人</translation>
     </message>
+    <message>
+        <source>%1 must be 0 (the adaptive number of trials) or a whole number from %2 to %3.</source>
+        <translation>%1 必须为 0（自适应试验次数）或 %2 至 %3 之间的整数。</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

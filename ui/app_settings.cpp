@@ -47,7 +47,10 @@ AppSettings AppSettings::load()
     core::UncertaintyOptions &u = a.uncertainty;
     u.method = core::parseUncertaintyMethod(s.value(kUMethod).toString()).value_or(u.method);
     u.rule = core::parseDecisionRule(s.value(kURule).toString()).value_or(u.rule);
-    u.trials = std::clamp<qint64>(s.value(kUTrials, 0).toLongLong(), 0, 100000000);
+    // A stored number outside the bounds (an edited settings file) is the adaptive procedure.
+    u.trials = s.value(kUTrials, 0).toLongLong();
+    if (!core::validMonteCarloTrials(u.trials))
+        u.trials = 0;
     // A budget the program cannot read (edited by hand) falls back to Table 1.
     if (auto b = core::UncertaintyBudget::fromJson(s.value(kUBudget).toByteArray()); b)
         u.budget = *b;

@@ -572,6 +572,9 @@ QString Labels::message(core::MessageCode code, const QStringList &a)
         return tr("%1 must be a number.").arg(arg(a, 0));
     case MessageCode::KeyNotWholeNumber:
         return tr("%1 must be a whole number, 0 or more.").arg(arg(a, 0));
+    case MessageCode::KeyNotTrials:
+        return tr("%1 must be 0 (the adaptive number of trials) or a whole number from %2 to %3.")
+            .arg(arg(a, 0), arg(a, 1), arg(a, 2));
     case MessageCode::KeyNotBool:
         return tr("%1 must be yes or no (true or false).").arg(arg(a, 0));
     case MessageCode::KeyNotText:

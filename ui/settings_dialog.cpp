@@ -204,10 +204,17 @@ void SettingsDialog::buildUncertaintyPage(const AppSettings &s)
         std::max(0, m_method->findData(core::uncertaintyMethodKey(u.method))));
     top->addRow(tr("Method"), m_method);
     m_trials = new QSpinBox(page);
-    m_trials->setRange(0, 10000000);
+    m_trials->setObjectName(QStringLiteral("trials"));
+    // 0 is the adaptive procedure; 1 to 99 are raised to the least fixed number when the field
+    // is left (core/analysis/evaluation_options.h).
+    m_trials->setRange(0, int(core::kMaxMonteCarloTrials));
     m_trials->setSingleStep(10000);
     m_trials->setSpecialValueText(tr("adaptive (GUM-S1 7.9)"));
-    m_trials->setValue(int(std::min<qint64>(u.trials, 10000000)));
+    m_trials->setValue(int(core::validMonteCarloTrials(u.trials) ? u.trials : 0));
+    connect(m_trials, &QSpinBox::editingFinished, this, [this] {
+        if (m_trials->value() > 0 && m_trials->value() < core::kMinMonteCarloTrials)
+            m_trials->setValue(int(core::kMinMonteCarloTrials));
+    });
     top->addRow(tr("Monte Carlo trials"), m_trials);
     m_rule = new QComboBox(page);
     m_rule->addItem(tr("Simple acceptance (shared risk)"),
@@ -665,6 +672,8 @@ AppSettings SettingsDialog::settings() const
     s.uncertainty.rule = core::parseDecisionRule(m_rule->currentData().toString())
                              .value_or(core::DecisionRule::Simple);
     s.uncertainty.trials = m_trials->value();
+    if (!core::validMonteCarloTrials(s.uncertainty.trials))
+        s.uncertainty.trials = core::kMinMonteCarloTrials; // 1 to 99, typed and not left
     s.uncertainty.budget = budget();
     s.archiveServer = withTls(m_server->text().trimmed(), tlsFiles());
     s.archiveKey = m_key->text().trimmed();

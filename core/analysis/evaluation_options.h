@@ -46,4 +46,16 @@ inline constexpr double kMaxAntennaLeftM = 10.0;
 /// when it is not two finite numbers within those bounds.
 std::optional<AntennaPosition> parseAntennaPosition(QStringView text);
 
+/// Monte Carlo trials (JJF 1059.2 / GUM-S1) an operator may ask for: 0 is the adaptive procedure
+/// (GUM-S1 7.9), else a fixed number from 100 (fewer give no 95 % coverage interval: its ends
+/// are the 2.5 % and 97.5 % order statistics) to 100 000 000 (some minutes a run). The command
+/// line, the Preferences, the stored preferences and the session file all take these bounds.
+inline constexpr qint64 kMinMonteCarloTrials = 100;
+inline constexpr qint64 kMaxMonteCarloTrials = 100'000'000;
+/// 0, or a number within [kMinMonteCarloTrials, kMaxMonteCarloTrials].
+constexpr bool validMonteCarloTrials(qint64 n)
+{
+    return n == 0 || (n >= kMinMonteCarloTrials && n <= kMaxMonteCarloTrials);
+}
+
 } // namespace brakelab::core

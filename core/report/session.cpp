@@ -446,17 +446,21 @@ Result<EvaluationSettings> settingsFromJson(const QJsonObject &o)
                     decisionRuleKey(DecisionRule::Simple),
                     decisionRuleKey(DecisionRule::Guarded) });
         const double trials = u.value(QLatin1String("trials")).toDouble(0.0);
-        if (!(trials >= 0) || trials > 1e9 || trials != std::floor(trials))
-            return formatError(
-                MessageCode::KeyNotWholeNumber, { QStringLiteral("settings.uncertainty.trials") });
+        if (!(trials >= 0) || trials > double(kMaxMonteCarloTrials) || trials != std::floor(trials)
+            || !validMonteCarloTrials(qint64(trials)))
+            return formatError(MessageCode::KeyNotTrials,
+                { QStringLiteral("settings.uncertainty.trials"),
+                    QString::number(kMinMonteCarloTrials), QString::number(kMaxMonteCarloTrials) });
         un.trials = qint64(trials);
         const QJsonValue model = u.value(QLatin1String("model"));
         if (!model.isUndefined()) {
             const double m = model.toDouble(-1);
-            if (!model.isDouble() || m != std::floor(m) || m < 1 || m > kUncertaintyModel)
-                return formatError(MessageCode::KeyNotOneOf,
-                    { QStringLiteral("settings.uncertainty.model"), QStringLiteral("1"),
-                        QStringLiteral("2") });
+            if (!model.isDouble() || m != std::floor(m) || m < 1 || m > kUncertaintyModel) {
+                QStringList args{QStringLiteral("settings.uncertainty.model")};
+                for (int k = 1; k <= kUncertaintyModel; ++k)
+                    args.append(QString::number(k));
+                return formatError(MessageCode::KeyNotOneOf, args);
+            }
             un.model = int(m);
         }
         const QJsonValue given = u.value(QLatin1String("budget_given"));

@@ -110,6 +110,20 @@ private slots:
             QStringLiteral("settings.filter")));
         QVERIFY(!parse(R"({"uncertainty":{"method":"MC"}})"));
         QVERIFY(!parse(R"({"uncertainty":{"decision_rule":"guard"}})"));
+        // Monte Carlo trials: 0 (adaptive) or 100 to 100 000 000, as on the command line.
+        QVERIFY(parse(R"({"uncertainty":{"trials":0}})"));
+        QVERIFY(!parse(R"({"uncertainty":{"trials":99}})"));
+        QCOMPARE(parse(R"({"uncertainty":{"trials":99}})").error().message,
+                 MessageCode::KeyNotTrials);
+        QCOMPARE(parse(R"({"uncertainty":{"trials":100}})")->settings.uncertainty.trials,
+                 qint64(100));
+        QCOMPARE(parse(R"({"uncertainty":{"trials":100000000}})")->settings.uncertainty.trials,
+                 qint64(100'000'000));
+        QVERIFY(!parse(R"({"uncertainty":{"trials":100000001}})"));
+        // The model's error names every model this version knows.
+        const QString model = parse(R"({"uncertainty":{"model":9}})").error().toString();
+        for (int k = 1; k <= kUncertaintyModel; ++k)
+            QVERIFY2(model.contains(QString::number(k)), qPrintable(model));
         const Result<SessionFileContent> defaults = parse(R"({"uncertainty":{}})");
         QVERIFY(defaults);
         QCOMPARE(defaults->settings.filter, FilterMode::Iso15037);

@@ -407,8 +407,17 @@ private slots:
             setIn(r, { QStringLiteral("settings"), QStringLiteral("uncertainty") },
                 QJsonObject { { QStringLiteral("trials"), 2.5 } });
         }) << "settings.uncertainty.trials"
-                                << "must be a whole number, 0 or more."
-                                << "settings.uncertainty.trials 必须是不小于 0 的整数。";
+                                << "settings.uncertainty.trials must be 0 (the adaptive number of "
+                                   "trials) or a whole number from 100 to 100000000."
+                                << "settings.uncertainty.trials 必须为 0（自适应试验次数）或 100 至 "
+                                   "100000000 之间的整数。";
+        // Too few trials for a 95 % interval: the same bounds as the command line's --trials.
+        QTest::newRow("ten trials") << sessionJson([](QJsonObject &r) {
+            setIn(r, { QStringLiteral("settings"), QStringLiteral("uncertainty") },
+                QJsonObject { { QStringLiteral("trials"), 10 } });
+        }) << "settings.uncertainty.trials"
+                                    << "or a whole number from 100 to 100000000."
+                                    << "100 至 100000000 之间的整数";
         QTest::newRow("second log without SHA-256") << sessionJson([](QJsonObject &r) {
             QJsonArray sources = r.value(QStringLiteral("sources")).toArray();
             QJsonObject second = sources.at(1).toObject();

@@ -14,6 +14,7 @@
 
 #include <QCoreApplication>
 #include <QJsonDocument>
+#include <QSpinBox>
 #include <QJsonObject>
 #include <QSettings>
 #include <QStandardPaths>
@@ -249,9 +250,27 @@ private slots:
         // A value edited by hand that no longer reads falls back to the default.
         QSettings().setValue(QStringLiteral("uncertainty/method"), QStringLiteral("MC"));
         QSettings().setValue(QStringLiteral("evaluation/filter"), QStringLiteral("butterworth"));
+        QSettings().setValue(QStringLiteral("uncertainty/trials"), 10);
         const ui::AppSettings edited = ui::AppSettings::load();
         QCOMPARE(edited.uncertainty.method, UncertaintyMethod::Gum);
         QCOMPARE(edited.filter, FilterMode::Iso15037);
+        QCOMPARE(edited.uncertainty.trials, qint64(0)); // too few: the adaptive procedure
+        // Typed in the Preferences, too few trials become the least fixed number.
+        {
+            ui::AppSettings mc = ui::AppSettings::load();
+            mc.uncertainty.method = UncertaintyMethod::MonteCarlo;
+            ui::SettingsDialog few(mc);
+            few.showUncertaintyPage();
+            auto *trials = few.findChild<QSpinBox *>(QStringLiteral("trials"));
+            QVERIFY(trials);
+            QCOMPARE(trials->maximum(), 100'000'000);
+            trials->setValue(10);
+            QCOMPARE(few.settings().uncertainty.trials, qint64(100));
+            trials->setValue(0);
+            QCOMPARE(few.settings().uncertainty.trials, qint64(0));
+            trials->setValue(20'000'000); // above the old limit of 10 000 000
+            QCOMPARE(few.settings().uncertainty.trials, qint64(20'000'000));
+        }
         QSettings().clear();
     }
 };
