@@ -107,6 +107,22 @@ bool readAntenna(const QCommandLineParser &p, double &forwardM, double &leftM)
 
 namespace {
 
+    /// An option whose value is one of core/analysis/evaluation_options.h's keys (it has a
+    /// default: always read) into `out`; `allowed` lists the keys for the message.
+    template <typename T>
+    bool readKeyOption(const QCommandLineParser &p, const QString &name,
+                       std::optional<T> (*parseKey)(QStringView), const QString &allowed, T &out)
+    {
+        const QString text = p.value(name);
+        const std::optional<T> v = parseKey(text);
+        if (!v) {
+            err(QStringLiteral("brakelab-cli: --%1 must be %2, not '%3'").arg(name, allowed, text));
+            return false;
+        }
+        out = *v;
+        return true;
+    }
+
     /// --trials N into options.trials when given.
     bool readTrials(const QCommandLineParser &p, core::UncertaintyOptions &u)
     {
@@ -151,23 +167,11 @@ namespace {
 
 bool readUncertainty(const QCommandLineParser &p, core::UncertaintyOptions &u)
 {
-    const QString method = p.value(QStringLiteral("uncertainty"));
-    const std::optional<core::UncertaintyMethod> m = core::parseUncertaintyMethod(method);
-    if (!m) {
-        err(QStringLiteral("brakelab-cli: --uncertainty must be gum, mc or none, not '%1'")
-                .arg(method));
-        return false;
-    }
-    u.method = *m;
-    const QString rule = p.value(QStringLiteral("decision"));
-    const std::optional<core::DecisionRule> r = core::parseDecisionRule(rule);
-    if (!r) {
-        err(QStringLiteral("brakelab-cli: --decision must be simple or guarded, not '%1'")
-                .arg(rule));
-        return false;
-    }
-    u.rule = *r;
-    return readTrials(p, u) && readBudget(p, u);
+    return readKeyOption(p, QStringLiteral("uncertainty"), core::parseUncertaintyMethod,
+                         QStringLiteral("gum, mc or none"), u.method)
+        && readKeyOption(p, QStringLiteral("decision"), core::parseDecisionRule,
+                         QStringLiteral("simple or guarded"), u.rule)
+        && readTrials(p, u) && readBudget(p, u);
 }
 
 void addTriggerOption(QCommandLineParser &p)
@@ -242,15 +246,8 @@ namespace {
     /// --filter MODE (it has a default: always read).
     bool readFilter(const QCommandLineParser &p, core::FilterMode &mode)
     {
-        const QString filter = p.value(QStringLiteral("filter"));
-        const std::optional<core::FilterMode> m = core::parseFilterMode(filter);
-        if (!m) {
-            err(QStringLiteral("brakelab-cli: --filter must be iso15037 or none, not '%1'")
-                    .arg(filter));
-            return false;
-        }
-        mode = *m;
-        return true;
+        return readKeyOption(p, QStringLiteral("filter"), core::parseFilterMode,
+                             QStringLiteral("iso15037 or none"), mode);
     }
 
     /// --preset ID, a preset of the GB 7258-2017 table, into the form.

@@ -2,8 +2,23 @@
 #include "core/analysis/evaluation_options.h"
 
 #include <cmath>
+#include <initializer_list>
 
 namespace brakelab::core {
+
+namespace {
+
+/// The value among `all` whose key is `key`.
+template <typename T>
+std::optional<T> parseByKey(QStringView key, std::initializer_list<T> all, QString (*keyOf)(T))
+{
+    for (T v : all)
+        if (key == keyOf(v))
+            return v;
+    return std::nullopt;
+}
+
+} // namespace
 
 QString filterModeKey(FilterMode m)
 {
@@ -12,10 +27,7 @@ QString filterModeKey(FilterMode m)
 
 std::optional<FilterMode> parseFilterMode(QStringView key)
 {
-    for (FilterMode m : {FilterMode::Iso15037, FilterMode::None})
-        if (key == filterModeKey(m))
-            return m;
-    return std::nullopt;
+    return parseByKey(key, {FilterMode::Iso15037, FilterMode::None}, filterModeKey);
 }
 
 QString uncertaintyMethodKey(UncertaintyMethod m)
@@ -30,11 +42,10 @@ QString uncertaintyMethodKey(UncertaintyMethod m)
 
 std::optional<UncertaintyMethod> parseUncertaintyMethod(QStringView key)
 {
-    for (UncertaintyMethod m :
-         {UncertaintyMethod::Gum, UncertaintyMethod::MonteCarlo, UncertaintyMethod::None})
-        if (key == uncertaintyMethodKey(m))
-            return m;
-    return std::nullopt;
+    return parseByKey(key,
+                      {UncertaintyMethod::Gum, UncertaintyMethod::MonteCarlo,
+                       UncertaintyMethod::None},
+                      uncertaintyMethodKey);
 }
 
 QString decisionRuleKey(DecisionRule r)
@@ -44,10 +55,7 @@ QString decisionRuleKey(DecisionRule r)
 
 std::optional<DecisionRule> parseDecisionRule(QStringView key)
 {
-    for (DecisionRule r : {DecisionRule::Simple, DecisionRule::Guarded})
-        if (key == decisionRuleKey(r))
-            return r;
-    return std::nullopt;
+    return parseByKey(key, {DecisionRule::Simple, DecisionRule::Guarded}, decisionRuleKey);
 }
 
 std::optional<AntennaPosition> parseAntennaPosition(QStringView text)
