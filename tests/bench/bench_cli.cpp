@@ -4,8 +4,12 @@
 // the same with `--uncertainty none`, and `gpsdecode -j < FILE`, each output to /dev/null, as
 // child processes interleaved pass by pass; medians of wall time and of the child's CPU time
 // (user + system, from wait4: robust against the rest of the machine), and their ratios.
+// Each pass: gpsdecode, one untimed `--uncertainty none` (the first process after a pause of
+// some seconds pays for memory the virtual machine's host took back: 0.3-0.4 s of system time
+// on the VM of docs/benchmarks.md, in either mode), then the two modes in alternating order, so
+// that neither is always the one after gpsdecode. The first run's own time is printed apart.
 // Then the process' fixed cost: `brakelab-cli --version` and analyze --json of a one-run log.
-//   build/bench/bench_cli [PAIRS] [FILE]   (default 7 passes, /tmp/brakelab-1h.nmea; FILE is
+//   build/bench/bench_cli [PASSES] [FILE]  (default 7 passes, /tmp/brakelab-1h.nmea; FILE is
 //                                           made if missing, as bench_decode makes it)
 #include "core/sim/braking_simulator.h"
 #include "core/sim/sim_writers.h"
@@ -111,28 +115,40 @@ int main(int argc, char *argv[])
         std::printf("%s analyze failed\n", cli.c_str());
         return 1;
     }
-    std::vector<double> wall[3], cpu[3];
-    std::vector<double> pairGum, pairNone; // gpsdecode / brakelab-cli of the same pass
+    const std::vector<std::string> gum{cli, "analyze", "--json", file},
+        none{cli, "analyze", "--json", "--uncertainty", "none", file};
+    std::vector<double> wall[3], cpu[3], firstWall, firstCpu;
+    std::vector<double> pairGum, pairNone, pairRatio; // per pass: gpsdecode / each, GUM / none
     for (int pass = 0; pass < passes; ++pass) {
-        Timing g, n, d;
-        if (!run({cli, "analyze", "--json", file}, nullptr, g)
-            || !run({cli, "analyze", "--json", "--uncertainty", "none", file}, nullptr, n))
-            return 1;
-        wall[0].push_back(g.wall);
-        cpu[0].push_back(g.cpu);
-        wall[1].push_back(n.wall);
-        cpu[1].push_back(n.cpu);
+        Timing g, n, d, first;
         if (!peer.isEmpty()) {
             if (!run({peer.toStdString(), "-j"}, file.c_str(), d))
                 return 1;
             wall[2].push_back(d.wall);
             cpu[2].push_back(d.cpu);
+        }
+        // The first after the pause, untimed in the ratios; then GUM first on even passes.
+        if (!run(none, nullptr, first))
+            return 1;
+        firstWall.push_back(first.wall);
+        firstCpu.push_back(first.cpu);
+        const bool gumFirst = pass % 2 == 0;
+        if (!run(gumFirst ? gum : none, nullptr, gumFirst ? g : n)
+            || !run(gumFirst ? none : gum, nullptr, gumFirst ? n : g))
+            return 1;
+        wall[0].push_back(g.wall);
+        cpu[0].push_back(g.cpu);
+        wall[1].push_back(n.wall);
+        cpu[1].push_back(n.cpu);
+        pairRatio.push_back(g.wall / n.wall);
+        if (!peer.isEmpty()) {
             pairGum.push_back(d.wall / g.wall);
             pairNone.push_back(d.wall / n.wall);
         }
-        std::printf("pass %d: analyze --json %.3f s (CPU %.3f s), --uncertainty none %.3f s (CPU "
-                    "%.3f s)",
-                    pass + 1, g.wall, g.cpu, n.wall, n.cpu);
+        std::printf("pass %d: first after the pause %.3f s (CPU %.3f s); analyze --json %.3f s "
+                    "(CPU %.3f s), --uncertainty none %.3f s (CPU %.3f s)%s",
+                    pass + 1, first.wall, first.cpu, g.wall, g.cpu, n.wall, n.cpu,
+                    gumFirst ? "" : " (none first)");
         if (!peer.isEmpty())
             std::printf(", gpsdecode -j %.3f s (CPU %.3f s): %.1fx", d.wall, d.cpu,
                         d.wall / g.wall);
@@ -140,9 +156,13 @@ int main(int argc, char *argv[])
     }
     const double mg = median(wall[0]), mn = median(wall[1]);
     std::printf("medians of %d passes: analyze --json %.3f s wall / %.3f s CPU; --uncertainty "
-                "none %.3f s / %.3f s; GUM / none %.2fx wall, %.2fx CPU\n",
+                "none %.3f s / %.3f s; GUM / none %.2fx wall, %.2fx CPU (median of the passes' "
+                "own ratios %.2fx)\n",
                 passes, mg, median(cpu[0]), mn, median(cpu[1]), mg / mn,
-                median(cpu[0]) / median(cpu[1]));
+                median(cpu[0]) / median(cpu[1]), median(pairRatio));
+    std::printf("the first run after the pause (--uncertainty none): %.3f s wall / %.3f s CPU, "
+                "%.2fx the same command's median after it\n",
+                median(firstWall), median(firstCpu), median(firstWall) / mn);
     if (!peer.isEmpty()) {
         const double md = median(wall[2]);
         std::printf("gpsdecode -j %.3f s wall / %.3f s CPU: analyze --json %.1fx faster by the "
