@@ -102,24 +102,33 @@ int analyze(const QStringList &args)
     if (!readInput(session.readOptions(format), p.positionalArguments().first(), run, code))
         return code;
     const TestConditions cond = session.conditions(); // its preset points into session
+    if (p.isSet(QStringLiteral("json"))) {
+        // Written as it is made, in 64 kB pieces: the text of logAnalysisToJson() without its
+        // tree (a one-hour log's document is some 14 MB), each run as soon as its uncertainty is
+        // evaluated (the other runs' meanwhile on the other threads).
+        JsonTextWriter w([](std::string_view text) {
+            std::fwrite(text.data(), 1, text.size(), stdout);
+        });
+        const Result<LogAnalysis> res
+            = analyzeLog(run, cond, [&](const LogAnalysis &a, const RunReady &ready) {
+                  writeLogAnalysisJson(w, a, run, ready);
+                  w.flush();
+                  std::fflush(stdout);
+              });
+        if (!res) {
+            err(QStringLiteral("brakelab-cli: %1: %2")
+                    .arg(p.positionalArguments().first(), res.error().toString()));
+            return kExitInput;
+        }
+        return kExitOk;
+    }
     const Result<LogAnalysis> res = analyzeLog(run, cond);
     if (!res) {
         err(QStringLiteral("brakelab-cli: %1: %2")
                 .arg(p.positionalArguments().first(), res.error().toString()));
         return kExitInput;
     }
-    if (p.isSet(QStringLiteral("json"))) {
-        // Written as it is made, in 64 kB pieces: the text of logAnalysisToJson() without its
-        // tree (a one-hour log's document is some 14 MB).
-        JsonTextWriter w([](std::string_view text) {
-            std::fwrite(text.data(), 1, text.size(), stdout);
-        });
-        writeLogAnalysisJson(w, *res, run);
-        w.flush();
-        std::fflush(stdout);
-    } else {
-        out(analysisToText(run, *res, cond).toUtf8());
-    }
+    out(analysisToText(run, *res, cond).toUtf8());
     return kExitOk;
 }
 

@@ -15,10 +15,12 @@
 #include "core/parallel.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <numeric>
 #include <span>
+#include <thread>
 
 namespace brakelab::core {
 
@@ -168,10 +170,11 @@ bool runValid(BrakeRunResult &r, const TestConditions &cond)
         && std::none_of(r.environment.begin(), r.environment.end(), fail);
 }
 
-/// Evaluates the run of one pedal event on channels [span.start, span.end). `instruments` and
+/// Evaluates the run of one pedal event on channels [span.start, span.end), whose figures
+/// (evaluateFigures of the same span, pedal and conditions) are `f`. `instruments` and
 /// `receiver` are the log's, for the checks of the instruments (run_checks.h).
-BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int index,
-                           const TestConditions &cond, double nominalDt,
+BrakeRunResult evaluateRun(const Channels &c, RunSpan span, const RunFigures &f, double tA0,
+                           int index, const TestConditions &cond, double nominalDt,
                            const RunInstruments &instruments, const ReceiverIdentity &receiver)
 {
     BrakeRunResult r;
@@ -184,7 +187,6 @@ BrakeRunResult evaluateRun(const Channels &c, RunSpan span, double tA0, int inde
     const std::size_t start = span.start, n = span.end;
     const QString gbt = QStringLiteral("GB/T 44415-2024 ");
 
-    const RunFigures f = evaluateFigures(c, span, tA0, cond);
     const PedalWindow &win = f.window;
     r.firstEpoch = c.epoch[start];
     r.lastEpoch = c.epoch[n - 1];
@@ -547,6 +549,8 @@ struct LogEvaluation::State {
     Channels c; ///< views of `raw`: State is never moved (held by pointer)
     double nominalDt = kNaN;
     std::vector<RunSpan> spans; ///< the channels each run was evaluated on
+    /// Each run's figures on them: the uncertainty and the log's noise start from these.
+    std::vector<clause7::RunFigures> figures;
     UncertaintyOptions uo;      ///< with the log's noise and the certificate's budget
     DecisionRule rule = DecisionRule::Simple;
     LogAnalysis out;
@@ -640,8 +644,9 @@ Result<LogEvaluation> LogEvaluation::prepare(const RecordedRun &log,
         }
         const std::size_t n = c.t.size();
         std::size_t runEnd = n;
-        BrakeRunResult r = evaluateRun(c, {start, n}, ev.timeS, runNumber, cond,
-                                       nominalDt, out.instruments, log.receiver);
+        RunFigures f = evaluateFigures(c, {start, n}, ev.timeS, cond);
+        BrakeRunResult r = evaluateRun(c, {start, n}, f, ev.timeS, runNumber, cond, nominalDt,
+                                       out.instruments, log.receiver);
         const auto nextEvent = std::upper_bound(events.begin(), events.end(), ev.timeS,
                                                 [](double t, const EventMark &m) { return t < m.timeS; });
         // A trigger's next crossing before this run's stop, after the vehicle sped up again
@@ -674,8 +679,9 @@ Result<LogEvaluation> LogEvaluation::prepare(const RecordedRun &log,
                 const std::size_t end = std::size_t(
                     std::lower_bound(c.t.begin(), c.t.end(), next->timeS) - c.t.begin());
                 if (end > start + 1) {
-                    r = evaluateRun(c, {start, end}, ev.timeS, runNumber, cond,
-                                    nominalDt, out.instruments, log.receiver);
+                    f = evaluateFigures(c, {start, end}, ev.timeS, cond);
+                    r = evaluateRun(c, {start, end}, f, ev.timeS, runNumber, cond, nominalDt,
+                                    out.instruments, log.receiver);
                     runEnd = end;
                 }
             }
@@ -706,6 +712,7 @@ Result<LogEvaluation> LogEvaluation::prepare(const RecordedRun &log,
         }
         ++runNumber;
         spans.push_back({start, runEnd});
+        st.figures.push_back(std::move(f));
         if (r.epochE0 >= 0) {
             // The next run starts after this run's stop (channel index of e0).
             const auto it = std::lower_bound(c.epoch.begin(), c.epoch.end(), r.epochE0);
@@ -734,13 +741,13 @@ Result<LogEvaluation> LogEvaluation::prepare(const RecordedRun &log,
         out.budgetFromCertificate = budgetFromCertificate(out.instruments, uo.budget);
     if (uo.method != UncertaintyMethod::None && uo.budget.noiseFromData && !uo.logNoise) {
         std::vector<std::pair<std::size_t, std::size_t>> sp;
-        std::vector<double> pedals;
+        std::vector<const clause7::RunFigures *> figures;
         for (std::size_t i = 0; i < out.runs.size(); ++i)
             if (out.runs[i].epochA >= 0) {
                 sp.push_back({spans[i].start, spans[i].end});
-                pedals.push_back(out.runs[i].pedalTimeS);
+                figures.push_back(&st.figures[i]);
             }
-        uo.logNoise = estimateLogNoise(raw, c, sp, pedals, cond);
+        uo.logNoise = estimateLogNoise(raw, c, sp, figures);
     }
     st.rule = uo.method == UncertaintyMethod::None ? DecisionRule::Simple : uo.rule;
     return LogEvaluation(std::move(state));
@@ -755,11 +762,12 @@ bool LogEvaluation::finishRun(std::size_t i, const std::function<bool(double)> &
             UncertaintyOptions opt = st.uo;
             opt.progress = progress;
             r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
-                                                   st.spans[i].end, r, st.cond, st.nominalDt, opt);
+                                                   st.spans[i].end, st.figures[i], r, st.cond,
+                                                   st.nominalDt, opt);
         } else {
             r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
-                                                   st.spans[i].end, r, st.cond, st.nominalDt,
-                                                   st.uo);
+                                                   st.spans[i].end, st.figures[i], r, st.cond,
+                                                   st.nominalDt, st.uo);
         }
         if (r.uncertainty.cancelled)
             return false;
@@ -768,20 +776,61 @@ bool LogEvaluation::finishRun(std::size_t i, const std::function<bool(double)> &
     return true;
 }
 
+namespace {
+
+/// Every run of `ev` finished by the GUM on all cores, handed out one by one (runs are
+/// independent and cheap); `consume` reads the analysis meanwhile, run i after ready(i).
+void finishGum(LogEvaluation &ev,
+               const std::function<void(const LogAnalysis &, const RunReady &)> &consume)
+{
+    const std::size_t count = ev.runCount();
+    if (!consume) {
+        parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
+        return;
+    }
+    std::vector<std::atomic<bool>> done(count);
+    std::thread workers([&] {
+        parallelItems(count, [&](std::size_t i) {
+            ev.finishRun(i);
+            done[i].store(true, std::memory_order_release);
+            done[i].notify_all();
+        });
+    });
+    struct Join {
+        std::thread &t;
+        ~Join() { t.join(); }
+    } join{workers};
+    consume(ev.analysis(), [&done](std::size_t i) {
+        while (!done[i].load(std::memory_order_acquire))
+            done[i].wait(false, std::memory_order_acquire);
+    });
+}
+
+} // namespace
+
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond)
+{
+    return analyzeLog(log, cond, {});
+}
+
+Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond,
+                               const std::function<void(const LogAnalysis &, const RunReady &)> &consume)
 {
     Result<LogEvaluation> prepared = LogEvaluation::prepare(log, cond);
     if (!prepared)
         return prepared.error();
     LogEvaluation &ev = *prepared;
     const std::size_t count = ev.runCount();
-    // GUM runs are independent and cheap: all cores over the runs, handed out one by one; Monte
-    // Carlo uses all cores within each run, with the progress over all of them.
+    // GUM runs are independent and cheap: all cores over the runs, the caller reading the
+    // finished ones meanwhile; Monte Carlo uses all cores within each run, with the progress
+    // over all of them.
+    if (cond.uncertainty.method == UncertaintyMethod::Gum) {
+        finishGum(ev, consume);
+        return std::move(ev.analysis());
+    }
     if (cond.uncertainty.method == UncertaintyMethod::None) {
         for (std::size_t i = 0; i < count; ++i)
             ev.finishRun(i); // the decision rule only
-    } else if (cond.uncertainty.method == UncertaintyMethod::Gum) {
-        parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
     } else {
         const std::function<bool(double)> &progress = cond.uncertainty.progress;
         for (std::size_t i = 0; i < count; ++i) {
@@ -795,6 +844,8 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
                              QStringLiteral("the uncertainty evaluation was cancelled")};
         }
     }
+    if (consume)
+        consume(ev.analysis(), [](std::size_t) {});
     return std::move(ev.analysis());
 }
 

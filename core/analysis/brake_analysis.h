@@ -8,6 +8,8 @@
 #include "core/model/recorded_run.h"
 #include "core/result.h"
 
+#include <functional>
+
 namespace brakelab::core {
 
 /// Evaluates every braking run of a log (GB/T 44415-2024 clause 7). Fails only when there is
@@ -15,6 +17,17 @@ namespace brakelab::core {
 /// —, a trigger channel the log does not have, a trigger that never crosses); run-level problems
 /// are reported as checks and NaN figures with notes.
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &conditions);
+
+/// Waits until run i of an analysis being finished is finished (its uncertainty and the decision
+/// rule of its verdicts).
+using RunReady = std::function<void(std::size_t i)>;
+/// analyzeLog for a caller that writes the runs out in order (brakelab-cli analyze --json):
+/// `consume` gets the analysis as soon as every run's clause 7 figures are known, while the GUM
+/// uncertainty of the runs is still being evaluated on the other threads, and reads run i only
+/// after `ready(i)`; nothing else of the analysis changes meanwhile. With no uncertainty or the
+/// Monte Carlo method every run is finished first. The result is analyzeLog's, after consume.
+Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &conditions,
+                               const std::function<void(const LogAnalysis &, const RunReady &ready)> &consume);
 
 // ---- The clause 7 formulas, exposed for tests and tools. Speeds in m/s, distances in m. ----
 

@@ -332,7 +332,8 @@ void writeReceiver(JsonTextWriter &w, const ReceiverIdentity &receiver)
 
 /// analysisToJson's object, with the log's "format", "receiver", "rejected_messages" and
 /// "source" when `log` is given (logAnalysisToJson).
-void writeAnalysis(JsonTextWriter &w, const LogAnalysis &a, const RecordedRun *log)
+void writeAnalysis(JsonTextWriter &w, const LogAnalysis &a, const RecordedRun *log,
+                   const std::function<void(std::size_t)> &beforeRun = {})
 {
     w.beginObject();
     // The uncertainty budgets' maximum errors came from the certificates (docs/uncertainty.md).
@@ -362,8 +363,11 @@ void writeAnalysis(JsonTextWriter &w, const LogAnalysis &a, const RecordedRun *l
     w.beginArray();
     // The instruments the run was measured with (ISO/IEC 17025 7.5): only with a register.
     const RunInstruments *instruments = a.instruments.registerGiven ? &a.instruments : nullptr;
-    for (const BrakeRunResult &r : a.runs)
-        writeRun(w, r, instruments);
+    for (std::size_t i = 0; i < a.runs.size(); ++i) {
+        if (beforeRun)
+            beforeRun(i);
+        writeRun(w, a.runs[i], instruments);
+    }
     w.endArray();
     if (log)
         writeText(w, "source", log->sourcePath);
@@ -390,9 +394,10 @@ QJsonDocument readBack(Write write)
 
 } // namespace
 
-void writeLogAnalysisJson(JsonTextWriter &w, const LogAnalysis &a, const RecordedRun &log)
+void writeLogAnalysisJson(JsonTextWriter &w, const LogAnalysis &a, const RecordedRun &log,
+                          const std::function<void(std::size_t)> &beforeRun)
 {
-    writeAnalysis(w, a, &log);
+    writeAnalysis(w, a, &log, beforeRun);
 }
 
 QJsonObject runToJson(const BrakeRunResult &r)

@@ -8,6 +8,8 @@
 #include <QJsonArray>
 #include <QJsonObject>
 
+#include <functional>
+
 namespace brakelab::core {
 
 /// The JSON object of one run, as `brakelab-cli analyze --json` prints it inside {"runs": [...]}
@@ -31,7 +33,10 @@ class JsonTextWriter;
 /// for byte QJsonDocument(logAnalysisToJson(analysis, log)).toJson(QJsonDocument::Indented)
 /// (tests/core/tst_json_text.cpp). Every function here is this writer's text: the QJsonObject
 /// forms read it back, so that a key is defined once.
-void writeLogAnalysisJson(JsonTextWriter &out, const LogAnalysis &analysis, const RecordedRun &log);
+/// `beforeRun(i)`, when given, is called before run i is written: a caller whose runs are still
+/// being finished waits there (analyzeLog's `ready`).
+void writeLogAnalysisJson(JsonTextWriter &out, const LogAnalysis &analysis, const RecordedRun &log,
+                          const std::function<void(std::size_t)> &beforeRun = {});
 
 /// {"vendor", "model", "serial", "firmware", "constellations": [...], "frequencies": [...]}:
 /// what the log says of its receiver (RecordedRun::receiver); a key is absent when unknown.

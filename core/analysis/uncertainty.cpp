@@ -96,6 +96,7 @@ double normalCdf(double x)
 
 RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
                                       std::size_t spanStart, std::size_t spanEnd,
+                                      const clause7::RunFigures &figures,
                                       const BrakeRunResult &run, const TestConditions &cond,
                                       double nominalDtS, const UncertaintyOptions &opt)
 {
@@ -105,7 +106,7 @@ RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
         return out;
     // The run on the whole log, and the receiver's noise (U3).
     RunContext r{raw, c, cond, opt, run.index, run.pedalTimeS, nominalDtS, {}, {}, {}, {}, {}};
-    r.fg = clause7::evaluateFigures(c, {spanStart, spanEnd}, r.tA0, cond);
+    r.fg = figures;
     if (!r.fg.window.inside || r.fg.window.count < 2)
         return out;
     out.noise = opt.budget.noiseFromData && opt.logNoise

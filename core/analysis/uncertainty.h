@@ -18,6 +18,10 @@
 
 namespace brakelab::core {
 
+namespace clause7 {
+struct RunFigures;
+}
+
 struct BrakeRunResult;
 struct TestConditions;
 struct RawChannels;
@@ -156,19 +160,21 @@ struct RunUncertainty {
 const std::vector<QString> &uncertaintyInputNames();
 
 /// Evaluates the uncertainty of one run (its figures already computed on `c`, the processed
-/// channels of the whole log, from `raw`). Thread-safe: no shared state.
+/// channels of the whole log, from `raw`: `figures` is evaluateFigures of the span, the run's
+/// pedal time and `cond`). Thread-safe: no shared state.
 RunUncertainty evaluateRunUncertainty(const RawChannels &raw, const Channels &c,
                                       std::size_t spanStart, std::size_t spanEnd,
+                                      const clause7::RunFigures &figures,
                                       const BrakeRunResult &run, const TestConditions &cond,
                                       double nominalDtS, const UncertaintyOptions &options);
 
 /// The receiver noise from every run of a log (docs/uncertainty.md U3): the steady windows'
 /// residuals and the standstills' variograms pooled over the runs (one receiver, one session),
 /// so that the slowly varying part is estimated from all the standstills, not from one. `spans`
-/// and `pedalTimesS` are those the runs were evaluated with.
+/// are the channels the runs were evaluated on and `figures` their figures there.
 NoiseModel estimateLogNoise(const RawChannels &raw, const Channels &c,
                             const std::vector<std::pair<std::size_t, std::size_t>> &spans,
-                            const std::vector<double> &pedalTimesS, const TestConditions &cond);
+                            const std::vector<const clause7::RunFigures *> &figures);
 
 /// Judges the verdicts of a run again with the decision rule and the run's uncertainty: every
 /// verdict gets its rule and its probability of conformance; with the guard band a verdict is

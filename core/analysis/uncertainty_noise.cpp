@@ -202,13 +202,13 @@ using namespace uncertainty_internal;
 
 NoiseModel estimateLogNoise(const RawChannels &raw, const Channels &c,
                             const std::vector<std::pair<std::size_t, std::size_t>> &spans,
-                            const std::vector<double> &pedalTimesS, const TestConditions &cond)
+                            const std::vector<const RunFigures *> &figures)
 {
     // Each run's statistics on all cores, added in the runs' order.
-    const std::size_t count = std::min(spans.size(), pedalTimesS.size());
+    const std::size_t count = std::min(spans.size(), figures.size());
     std::vector<NoiseStats> each(count);
     parallelItems(count, [&](std::size_t i) {
-        const RunFigures f = evaluateFigures(c, {spans[i].first, spans[i].second}, pedalTimesS[i], cond);
+        const RunFigures &f = *figures[i];
         if (f.window.inside && f.window.count >= 2)
             addNoiseStats(each[i], raw, c, f, spans[i].second);
     });
