@@ -6,9 +6,10 @@
 // sessions with the GUM, without uncertainty and with Monte Carlo, with a trigger, a register of
 // instruments and the form's test conditions, and of results edited to hold what a log rarely
 // does (NaN and absent values, notes and details in Chinese, control characters, warnings,
-// interrupted runs). Qt must give back the same bytes: the writer keeps QJsonObject's key order
-// and Qt's number and string forms, so that the document read back (logAnalysisToJson, what a
-// session stores) and the document printed are one.
+// interrupted runs); and the document written run by run while the runs' uncertainty is still
+// being evaluated (analyzeLog with a consumer, as `analyze --json`). Qt must give back the same
+// bytes: the writer keeps QJsonObject's key order and Qt's number and string forms, so that the
+// document read back (logAnalysisToJson, what a session stores) and the document printed are one.
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/json_text.h"
 #include "core/analysis/result_json.h"
@@ -279,6 +280,27 @@ private slots:
             QVERIFY(tree.contains("\"valid_until\": null"));
         if (method != int(UncertaintyMethod::None))
             QVERIFY(tree.contains("\"budget\": ["));
+        // As `analyze --json` writes it: each run while the others' uncertainty is still being
+        // evaluated (a run read before it is finished would lack its budget or its verdicts).
+        QByteArray overlapped;
+        std::size_t waited = 0;
+        const Result<LogAnalysis> b
+            = analyzeLog(log, cond, [&](const LogAnalysis &x, const RunReady &ready) {
+                  JsonTextWriter w([&](std::string_view s) {
+                      overlapped.append(s.data(), qsizetype(s.size()));
+                  });
+                  writeLogAnalysisJson(w, x, log, [&](std::size_t i) {
+                      QCOMPARE(i, waited); // in order, every run
+                      ++waited;
+                      ready(i);
+                  });
+                  w.flush();
+                  overlapped += w.take();
+              });
+        QVERIFY(b);
+        QCOMPARE(waited, a->runs.size());
+        QVERIFY2(overlapped == tree, firstDifference(tree, overlapped).constData());
+        QCOMPARE(streamed(*b, log), tree); // and the analysis returned after it
     }
 
     void documentOfEditedResults()
