@@ -784,8 +784,10 @@ void finishGum(LogEvaluation &ev,
                const std::function<void(const LogAnalysis &, const RunReady &)> &consume)
 {
     const std::size_t count = ev.runCount();
-    if (!consume) {
+    if (!consume || workerThreads() <= 1) { // one thread (BRAKELAB_THREADS=1): one after the other
         parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
+        if (consume)
+            consume(ev.analysis(), [](std::size_t) {});
         return;
     }
     std::vector<std::atomic<bool>> done(count);
