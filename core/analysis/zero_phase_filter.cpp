@@ -42,17 +42,21 @@ double ZeroPhaseFilter::designGain(double fHz) const
     return std::norm(h); // |H|^2: forward and backward pass
 }
 
-void ZeroPhaseFilter::runForward(std::span<double> x) const
+void ZeroPhaseFilter::runForward(std::span<double> samples, bool reversed) const
 {
     // Transposed direct form II per section, started in the steady state of the section's first
     // input sample so that a constant signal passes unchanged from the very first sample. The
     // sections run as a cascade sample by sample (the same arithmetic as one section after the
-    // other, with one pass over the memory).
-    const std::size_t n = x.size(), ns = m_sections.size();
+    // other, with one pass over the memory). Sample k is x[k]: samples[k], or reversed
+    // samples[n - 1 - k].
+    const std::size_t n = samples.size(), ns = m_sections.size();
     if (n == 0)
         return;
+    double *const x = reversed ? samples.data() + (n - 1) : samples.data();
+    const std::ptrdiff_t step = reversed ? -1 : 1;
+    auto at = [x, step](std::size_t k) -> double & { return x[std::ptrdiff_t(k) * step]; };
     std::array<double, 8> z1{}, z2{};
-    double in = x[0];
+    double in = at(0);
     for (std::size_t i = 0; i < ns; ++i) {
         const Biquad &s = m_sections[i];
         const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
@@ -64,25 +68,25 @@ void ZeroPhaseFilter::runForward(std::span<double> x) const
         z2[i] = s.b2 * in - s.a2 * out;
         in = out;
     }
-    x[0] = in;
+    at(0) = in;
     if (ns == 2) {
         // Order 4, the evaluation's filter: the states in registers.
         const Biquad &s0 = m_sections[0], &s1 = m_sections[1];
         double p1 = z1[0], p2 = z2[0], q1 = z1[1], q2 = z2[1];
         for (std::size_t k = 1; k < n; ++k) {
-            const double a = x[k];
+            const double a = at(k);
             const double b = s0.b0 * a + p1;
             p1 = s0.b1 * a - s0.a1 * b + p2;
             p2 = s0.b2 * a - s0.a2 * b;
             const double c = s1.b0 * b + q1;
             q1 = s1.b1 * b - s1.a1 * c + q2;
             q2 = s1.b2 * b - s1.a2 * c;
-            x[k] = c;
+            at(k) = c;
         }
         return;
     }
     for (std::size_t k = 1; k < n; ++k) {
-        in = x[k];
+        in = at(k);
         for (std::size_t i = 0; i < ns; ++i) {
             const Biquad &s = m_sections[i];
             const double out = s.b0 * in + z1[i];
@@ -90,7 +94,7 @@ void ZeroPhaseFilter::runForward(std::span<double> x) const
             z2[i] = s.b2 * in - s.a2 * out;
             in = out;
         }
-        x[k] = in;
+        at(k) = in;
     }
 }
 
@@ -107,9 +111,11 @@ namespace {
 #define BRAKELAB_VECTOR_CLONES
 #endif
 template<std::size_t C>
-BRAKELAB_VECTOR_CLONES void sectionTranspose(double *y, std::size_t n, double b0, double b1, double b2, double a1,
-                      double a2)
+BRAKELAB_VECTOR_CLONES void sectionTranspose(double *y, std::ptrdiff_t step, std::size_t n,
+                                             double b0, double b1, double b2, double a1, double a2)
 {
+    // Row k is y + k step: step C in time order, -C over the rows in reverse order (y then points
+    // at the last row).
     // <h, y>: the zero-input response from the initial state of x[0] = 1.
     const double gain = (b0 + b1 + b2) / (1.0 + a1 + a2);
     double h2 = b2 - a2 * gain;
@@ -124,13 +130,13 @@ BRAKELAB_VECTOR_CLONES void sectionTranspose(double *y, std::size_t n, double b0
         h2 = -a2 * out;
         if (std::abs(out) < tiny && std::abs(h1) < tiny)
             break;
-        const double *row = y + k * C;
+        const double *row = y + std::ptrdiff_t(k) * step;
         for (std::size_t c = 0; c < C; ++c)
             dot[c] += out * row[c];
     }
     // reverse(H reverse(y)): the zero-state filter run backwards in time.
     for (std::size_t k = n; k-- > 0;) {
-        double *row = y + k * C;
+        double *row = y + std::ptrdiff_t(k) * step;
         for (std::size_t c = 0; c < C; ++c) {
             const double in = row[c];
             const double out = b0 * in + z1[c];
@@ -144,35 +150,42 @@ BRAKELAB_VECTOR_CLONES void sectionTranspose(double *y, std::size_t n, double b0
 }
 
 template<std::size_t... I>
-void sectionTransposeDispatch(std::size_t cols, double *y, std::size_t n, double b0, double b1,
-                              double b2, double a1, double a2, std::index_sequence<I...>)
+void sectionTransposeDispatch(std::size_t cols, double *y, std::ptrdiff_t step, std::size_t n,
+                              double b0, double b1, double b2, double a1, double a2,
+                              std::index_sequence<I...>)
 {
-    ((cols == I + 1 ? sectionTranspose<I + 1>(y, n, b0, b1, b2, a1, a2) : void()), ...);
+    ((cols == I + 1 ? sectionTranspose<I + 1>(y, step, n, b0, b1, b2, a1, a2) : void()), ...);
 }
 
 } // namespace
 
-void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols) const
+void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols, bool reversed) const
 {
     // runForward is S_K o ... o S_1; its transpose applies S_1^T last. One section maps x to
     // H x + x[0] h, with H the zero-state response (lower triangular Toeplitz) and h the response
     // of the steady initial state for x[0] = 1 to zero input; its transpose is
     // reverse(H reverse(y)) + e_0 <h, y>. Columns are independent (row-major storage).
     const std::size_t n = y.size() / cols;
+    if (n == 0)
+        return;
+    // Row k of the sequence the sections run over: in time order, or reversed.
+    auto rowOf = [&](std::size_t k) { return reversed ? n - 1 - k : k; };
+    double *const first = y.data() + rowOf(0) * cols;
+    const std::ptrdiff_t step = reversed ? -std::ptrdiff_t(cols) : std::ptrdiff_t(cols);
     for (auto it = m_sections.rbegin(); it != m_sections.rend(); ++it) {
         const Biquad &s = *it;
         if (cols <= 16) {
-            sectionTransposeDispatch(cols, y.data(), n, s.b0, s.b1, s.b2, s.a1, s.a2,
+            sectionTransposeDispatch(cols, first, step, n, s.b0, s.b1, s.b2, s.a1, s.a2,
                                      std::make_index_sequence<16>{});
             continue;
         }
         for (std::size_t c0 = 0; c0 < cols; ++c0) { // more columns than unrolled: one by one
             std::vector<double> col(n);
             for (std::size_t k = 0; k < n; ++k)
-                col[k] = y[k * cols + c0];
-            sectionTranspose<1>(col.data(), n, s.b0, s.b1, s.b2, s.a1, s.a2);
+                col[k] = y[rowOf(k) * cols + c0];
+            sectionTranspose<1>(col.data(), 1, n, s.b0, s.b1, s.b2, s.a1, s.a2);
             for (std::size_t k = 0; k < n; ++k)
-                y[k * cols + c0] = col[k];
+                y[rowOf(k) * cols + c0] = col[k];
         }
     }
 }
@@ -199,15 +212,8 @@ void ZeroPhaseFilter::applyTransposeColumns(std::span<double> y, std::size_t col
     const std::size_t rows = n + pad + padEnd;
     std::vector<double> buf(rows * cols, 0.0);
     std::copy(y.begin(), y.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad * cols));
-    auto reverseRows = [&] {
-        for (std::size_t i = 0, j = rows - 1; i < j; ++i, --j)
-            std::swap_ranges(buf.begin() + std::ptrdiff_t(i * cols),
-                             buf.begin() + std::ptrdiff_t((i + 1) * cols),
-                             buf.begin() + std::ptrdiff_t(j * cols));
-    };
-    reverseRows();
-    runForwardTranspose(buf, cols);
-    reverseRows();
+    // (reverse F reverse)^T then F^T: the first over the rows in reverse order in place.
+    runForwardTranspose(buf, cols, true);
     runForwardTranspose(buf, cols);
     // pad^T: buf[i] = 2 x[0] - x[pad - i], buf[pad + n + i] = 2 x[n-1] - x[n-2-i].
     std::copy(buf.begin() + std::ptrdiff_t(pad * cols), buf.begin() + std::ptrdiff_t((pad + n) * cols),
@@ -249,9 +255,8 @@ void ZeroPhaseFilter::apply(std::span<double> x, Ends ends) const
         buf[pad + n + i] = 2.0 * last - x[n - 2 - i];
     std::copy(x.begin(), x.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad));
     runForward(buf);
-    std::reverse(buf.begin(), buf.end());
-    runForward(buf);
-    std::reverse(buf.begin(), buf.end());
+    runForward(buf, true); // backwards in time: reverse, run, reverse
+
     std::copy(buf.begin() + static_cast<std::ptrdiff_t>(pad),
               buf.begin() + static_cast<std::ptrdiff_t>(pad + n), x.begin());
 }

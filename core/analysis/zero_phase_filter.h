@@ -63,8 +63,11 @@ private:
     struct Biquad {
         double b0, b1, b2, a1, a2; // a0 normalised to 1
     };
-    void runForward(std::span<double> x) const;
-    void runForwardTranspose(std::span<double> y, std::size_t columns) const;
+    /// The cascade in time order, or with `reversed` over the samples in reverse order in place
+    /// (reverse, run, reverse without the two copies: the same arithmetic).
+    void runForward(std::span<double> x, bool reversed = false) const;
+    /// runForward's transpose over `columns` interleaved columns; `reversed` as runForward's.
+    void runForwardTranspose(std::span<double> y, std::size_t columns, bool reversed = false) const;
 
     double m_fs;
     double m_fc;

@@ -449,6 +449,17 @@ private slots:
                     QVERIFY(std::abs(cols[3 * i + 1] - 2.0 * fty[i]) <= 1e-12 * (1 + std::abs(fty[i])));
                     QVERIFY(std::abs(cols[3 * i + 2] - ftx[i]) <= 1e-12 * (1 + std::abs(ftx[i])));
                 }
+                // More columns than the kernels unroll (16): column by column, the same.
+                constexpr std::size_t kWide = 17;
+                std::vector<double> wide(kWide * len);
+                for (std::size_t i = 0; i < len; ++i)
+                    for (std::size_t c = 0; c < kWide; ++c)
+                        wide[kWide * i + c] = double(c + 1) * y[i];
+                f.applyTransposeColumns(wide, kWide);
+                for (std::size_t i = 0; i < len; ++i)
+                    for (std::size_t c = 0; c < kWide; ++c)
+                        QVERIFY(std::abs(wide[kWide * i + c] - double(c + 1) * fty[i])
+                                <= 1e-12 * double(c + 1) * (1 + std::abs(fty[i])));
             }
     }
 
