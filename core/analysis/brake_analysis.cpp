@@ -778,21 +778,13 @@ bool LogEvaluation::finishRun(std::size_t i, const std::function<bool(double)> &
 
 namespace {
 
-/// Every run of `ev` finished by the GUM on all cores, handed out one by one (runs are
-/// independent and cheap); `consume` reads the analysis meanwhile, run i after ready(i).
-void finishGum(LogEvaluation &ev,
-               const std::function<void(const LogAnalysis &, const RunReady &)> &consume)
+/// Every run of `ev` finished by the GUM on worker threads, handed out one by one, while
+/// `consume` reads the analysis on this one, run i after ready(i).
+void finishGumWhileConsuming(LogEvaluation &ev, const AnalysisConsumer &consume)
 {
-    const std::size_t count = ev.runCount();
-    if (!consume || workerThreads() <= 1) { // one thread (BRAKELAB_THREADS=1): one after the other
-        parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
-        if (consume)
-            consume(ev.analysis(), [](std::size_t) {});
-        return;
-    }
-    std::vector<std::atomic<bool>> done(count);
+    std::vector<std::atomic<bool>> done(ev.runCount());
     std::thread workers([&] {
-        parallelItems(count, [&](std::size_t i) {
+        parallelItems(done.size(), [&](std::size_t i) {
             ev.finishRun(i);
             done[i].store(true, std::memory_order_release);
             done[i].notify_all();
@@ -816,23 +808,26 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
 }
 
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &cond,
-                               const std::function<void(const LogAnalysis &, const RunReady &)> &consume)
+                               const AnalysisConsumer &consume)
 {
     Result<LogEvaluation> prepared = LogEvaluation::prepare(log, cond);
     if (!prepared)
         return prepared.error();
     LogEvaluation &ev = *prepared;
     const std::size_t count = ev.runCount();
-    // GUM runs are independent and cheap: all cores over the runs, the caller reading the
-    // finished ones meanwhile; Monte Carlo uses all cores within each run, with the progress
-    // over all of them.
-    if (cond.uncertainty.method == UncertaintyMethod::Gum) {
-        finishGum(ev, consume);
+    // GUM runs are independent and cheap: all cores over the runs, handed out one by one, a
+    // consumer reading the finished ones meanwhile (with one thread: one after the other, then
+    // the consumer); Monte Carlo uses all cores within each run, with the progress over all of
+    // them.
+    if (cond.uncertainty.method == UncertaintyMethod::Gum && consume && workerThreads() > 1) {
+        finishGumWhileConsuming(ev, consume);
         return std::move(ev.analysis());
     }
     if (cond.uncertainty.method == UncertaintyMethod::None) {
         for (std::size_t i = 0; i < count; ++i)
             ev.finishRun(i); // the decision rule only
+    } else if (cond.uncertainty.method == UncertaintyMethod::Gum) {
+        parallelItems(count, [&](std::size_t i) { ev.finishRun(i); });
     } else {
         const std::function<bool(double)> &progress = cond.uncertainty.progress;
         for (std::size_t i = 0; i < count; ++i) {

@@ -21,13 +21,15 @@ Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &con
 /// Waits until run i of an analysis being finished is finished (its uncertainty and the decision
 /// rule of its verdicts).
 using RunReady = std::function<void(std::size_t i)>;
+/// Reads an analysis whose runs are being finished: run i only after ready(i).
+using AnalysisConsumer = std::function<void(const LogAnalysis &, const RunReady &ready)>;
 /// analyzeLog for a caller that writes the runs out in order (brakelab-cli analyze --json):
 /// `consume` gets the analysis as soon as every run's clause 7 figures are known, while the GUM
 /// uncertainty of the runs is still being evaluated on the other threads, and reads run i only
 /// after `ready(i)`; nothing else of the analysis changes meanwhile. With no uncertainty or the
 /// Monte Carlo method every run is finished first. The result is analyzeLog's, after consume.
 Result<LogAnalysis> analyzeLog(const RecordedRun &log, const TestConditions &conditions,
-                               const std::function<void(const LogAnalysis &, const RunReady &ready)> &consume);
+                               const AnalysisConsumer &consume);
 
 // ---- The clause 7 formulas, exposed for tests and tools. Speeds in m/s, distances in m. ----
 

@@ -159,7 +159,8 @@ void sectionTransposeDispatch(std::size_t cols, double *y, std::ptrdiff_t step, 
 
 } // namespace
 
-void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols, bool reversed) const
+void ZeroPhaseFilter::runForwardTranspose(std::span<double> y, std::size_t cols,
+                                          bool reversed) const
 {
     // runForward is S_K o ... o S_1; its transpose applies S_1^T last. One section maps x to
     // H x + x[0] h, with H the zero-state response (lower triangular Toeplitz) and h the response
