@@ -2991,6 +2991,26 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 must be 0 (the adaptive number of trials) or a whole number from %2 to %3.</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>every certificate valid on the test date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>maximum errors within Table 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>BDS on at least 2 frequency bands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within 5.4.2.1-5.4.2.3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>every item met or not applicable</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

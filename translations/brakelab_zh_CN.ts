@@ -2982,6 +2982,26 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <source>%1 must be 0 (the adaptive number of trials) or a whole number from %2 to %3.</source>
         <translation>%1 必须为 0（自适应试验次数）或 %2 至 %3 之间的整数。</translation>
     </message>
+    <message>
+        <source>valid on the test date</source>
+        <translation>试验日在有效期内</translation>
+    </message>
+    <message>
+        <source>within Table 1</source>
+        <translation>不超过表 1</translation>
+    </message>
+    <message>
+        <source>BDS, ≥ 2 frequency bands</source>
+        <translation>北斗，≥ 2 个频点</translation>
+    </message>
+    <message>
+        <source>within 5.4.2.1-5.4.2.3</source>
+        <translation>符合 5.4.2.1～5.4.2.3</translation>
+    </message>
+    <message>
+        <source>each item met or not applicable</source>
+        <translation>各项符合或不适用</translation>
+    </message>
 </context>
 <context>
     <name>brakelab::ui::LivePanel</name>

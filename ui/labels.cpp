@@ -4,6 +4,7 @@
 #include "ui/language.h"
 
 #include "core/analysis/clause7.h"
+#include "core/analysis/run_checks.h"
 #include "core/report/inspection_record.h"
 #include "core/report/text_report.h"
 #include "core/formats/gnss_time.h"
@@ -183,19 +184,31 @@ QString Labels::checkValue(const core::CheckResult &c, const Units &u, bool abso
 
 QString Labels::checkLimit(const core::CheckResult &c, const Units &u)
 {
+    const QString required = stationCheckRequirement(c.id);
+    if (!required.isEmpty())
+        return required;
     if (!std::isfinite(c.limit))
         return QString();
     if (c.id == QLatin1String("ambient_temperature"))
         return QStringLiteral("%1 … %2").arg(u.formatNumber(0.0, 1), u.formatNumber(40.0, 1))
             + QStringLiteral(" °C");
-    if (c.id == QLatin1String("rtk_fixed"))
-        return shownValue(c, c.limit, u); // all of them, not "at least"
-    const bool atLeast = c.id == QLatin1String("data_rate")
-        || c.id == QLatin1String("pre_pedal_duration") || c.id == QLatin1String("gnss_signals")
-        || c.id == QLatin1String("instrument_calibration");
-    const bool below = c.id == QLatin1String("stopped");
-    return (atLeast ? QStringLiteral("≥ ") : below ? QStringLiteral("< ") : QStringLiteral("≤ "))
-        + shownValue(c, c.limit, u);
+    return core::limitComparisonSign(c) + shownValue(c, c.limit, u);
+}
+
+QString Labels::stationCheckRequirement(const QString &id)
+{
+    // The words of core::stationCheckRequirement, translated.
+    if (id == QLatin1String("instrument_calibration"))
+        return tr("valid on the test date");
+    if (id == QLatin1String("instrument_accuracy"))
+        return tr("within Table 1");
+    if (id == QLatin1String("gnss_signals"))
+        return tr("BDS, ≥ 2 frequency bands");
+    if (id == QLatin1String("pedal_device"))
+        return tr("within 5.4.2.1-5.4.2.3");
+    if (id == QLatin1String("preparation"))
+        return tr("each item met or not applicable");
+    return QString();
 }
 
 QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool absoluteTime)

@@ -27,6 +27,9 @@ public:
     /// view lists them; the banner quotes the same texts.
     static QString checkValue(const core::CheckResult &c, const Units &units, bool absoluteTime);
     static QString checkLimit(const core::CheckResult &c, const Units &units);
+    /// The requirement of an instrument or preparation check in words, in the language shown
+    /// (core::stationCheckRequirement translated); empty for any other check.
+    static QString stationCheckRequirement(const QString &id);
     /// What went wrong, for a check that did not pass: "RTK fixed solution 0.0 % (required
     /// 100.0 %)", "Did not stop (lowest speed 46.70 km/h)", "Wind speed 6.5 m/s (limit ≤ 3.0 m/s)".
     static QString checkFailure(const core::CheckResult &c, const Units &units, bool absoluteTime);

@@ -342,4 +342,49 @@ std::vector<CheckResult> judgeRunChecks(const CheckInputs &in)
     return out;
 }
 
+LimitComparison limitComparison(const CheckResult &check)
+{
+    const QString &id = check.id;
+    if (id == QLatin1String("rtk_fixed"))
+        return LimitComparison::Exactly;
+    if (id == QLatin1String("stopped"))
+        return LimitComparison::Below;
+    if (id == QLatin1String("data_rate") || id == QLatin1String("pre_pedal_duration")
+        || id == QLatin1String("gnss_signals") || id == QLatin1String("instrument_calibration"))
+        return LimitComparison::AtLeast;
+    // Below the range (5.1.1), the limit the check holds is the range's lower end (a value
+    // inside the range holds the upper end, report/session.cpp).
+    if (id == QLatin1String("ambient_temperature") && check.status == CheckStatus::Fail
+        && check.measured < check.limit)
+        return LimitComparison::AtLeast;
+    return LimitComparison::AtMost;
+}
+
+QString limitComparisonSign(const CheckResult &check)
+{
+    switch (limitComparison(check)) {
+    case LimitComparison::AtMost: return QStringLiteral("≤ ");
+    case LimitComparison::AtLeast: return QStringLiteral("≥ ");
+    case LimitComparison::Below: return QStringLiteral("< ");
+    case LimitComparison::Exactly: break;
+    }
+    return QString();
+}
+
+QString stationCheckRequirement(const QString &id)
+{
+    // ISO/IEC 17025 6.4; GB/T 44415-2024 5.4.1.5 Table 1, 5.4.1.1, 5.4.2.1-5.4.2.3, clause 6.
+    if (id == QLatin1String("instrument_calibration"))
+        return QStringLiteral("valid on the test date");
+    if (id == QLatin1String("instrument_accuracy"))
+        return QStringLiteral("within Table 1");
+    if (id == QLatin1String("gnss_signals"))
+        return QStringLiteral("BDS, ≥ 2 frequency bands");
+    if (id == QLatin1String("pedal_device"))
+        return QStringLiteral("within 5.4.2.1-5.4.2.3");
+    if (id == QLatin1String("preparation"))
+        return QStringLiteral("each item met or not applicable");
+    return QString();
+}
+
 } // namespace brakelab::core

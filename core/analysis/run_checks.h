@@ -51,4 +51,20 @@ const CheckSpec *runCheckSpec(const QString &id);
 /// data, else those that do not need the window.
 std::vector<CheckResult> judgeRunChecks(const CheckInputs &in);
 
+/// How a check's measured value meets its limit, as the reports print the limit: most limits are
+/// maxima ("≤ 0.30 m/s²"); the data rate, the time before the pedal, the frequency bands and the
+/// days of validity left are minima ("≥"); the speed at the stop lies below its limit ("<",
+/// 7.2.2); the RTK share is all epochs (no sign: 100 % cannot be exceeded). The temperature's
+/// limit is the end of its range it is judged against (5.1.1): its lower end is a minimum.
+enum class LimitComparison { AtMost, AtLeast, Below, Exactly };
+LimitComparison limitComparison(const CheckResult &check);
+/// The sign of limitComparison(): "≤ ", "≥ ", "< " or nothing.
+QString limitComparisonSign(const CheckResult &check);
+
+/// The requirement of a check of the instruments and the preparation in words (English), as the
+/// limit column prints it: their stored limits are codes (days left ≥ 0, the largest ratio of a
+/// certificate's maximum error to Table 1's ≤ 1, items answered "no" = 0) that mean nothing to a
+/// reader on their own. Empty for every other check (its limit is a number).
+QString stationCheckRequirement(const QString &id);
+
 } // namespace brakelab::core

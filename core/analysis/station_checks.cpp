@@ -251,7 +251,8 @@ CheckResult preparationItemsCheck(const PreparationRecord &prep)
         return result(id, clause, CheckStatus::Fail, double(no.size()), 0.0, unit,
                       note(NoteCode::PreparationAnsweredNo, kNaN, no));
     if (!unanswered.isEmpty())
-        return result(id, clause, CheckStatus::NotRecorded, 0.0, 0.0, unit,
+        // Not answered is not known: no count of items met or failed is shown for it.
+        return result(id, clause, CheckStatus::NotRecorded, kNaN, 0.0, unit,
                       note(NoteCode::PreparationUnanswered, kNaN, unanswered));
     return result(id, clause, CheckStatus::Pass, 0.0, 0.0, unit);
 }

@@ -3,6 +3,7 @@
 
 #include "core/analysis/clause7.h"
 #include "core/analysis/result_json.h"
+#include "core/analysis/run_checks.h"
 #include "core/formats/gnss_time.h"
 
 #include <cmath>
@@ -256,6 +257,8 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
         else if (r.coordinationReference == CoordinationReference::Measured)
             trRef = QStringLiteral("7.4, 75 % of measured MFDD: %1 m/s²")
                         .arg(fmt(r.coordinationThresholdMps2, 2));
+        else
+            trRef = QStringLiteral("7.4"); // no threshold: the MFDD is not evaluable
         t += line(QStringLiteral("Brake coordination time t_r"), fmtU(r, UncertainFigure::CoordinationTime, 3),
                   QStringLiteral("s"), trRef);
         // v_a0 too far from v'_0: no S_norm, and the line says why (docs/clause7-readings.md R14).
@@ -295,13 +298,20 @@ QString analysisToText(const RecordedRun &log, const LogAnalysis &analysis,
                 return;
             t += title;
             for (const CheckResult &c : list) {
+                // The instruments' and the preparation's limits are codes: their requirement
+                // in words instead (run_checks.h).
+                const QString required = stationCheckRequirement(c.id);
+                const QString limit = !required.isEmpty()
+                    ? QStringLiteral("(required: %1)").arg(required)
+                    : std::isfinite(c.limit)
+                    ? QStringLiteral("(limit %1%2)").arg(limitComparisonSign(c), checkValue(c, c.limit))
+                    : QString();
                 t += QStringLiteral("    %1  %2 %3 %4  %5%6\n")
-                         .arg(statusWord(c.status)).arg(c.id, -20)
+                         .arg(statusWord(c.status), -12).arg(c.id, -22)
                          .arg(c.id == QLatin1String("pedal_event")
                                   ? formatUtcTimeOfDay(c.measured, log.absoluteTime)
-                                  : checkValue(c, c.measured), 12)
-                         .arg(std::isfinite(c.limit) ? QStringLiteral("(limit %1)").arg(checkValue(c, c.limit))
-                                                     : QString())
+                                  : checkValue(c, c.measured), 16)
+                         .arg(limit)
                          .arg(c.clause)
                          .arg(c.detail.isEmpty() ? QString() : QStringLiteral(" — ") + c.detail);
             }

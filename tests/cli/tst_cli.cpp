@@ -159,10 +159,10 @@ private slots:
                               path("windy.json")});
         QCOMPARE(text.code, 0);
         const QString out = QString::fromUtf8(text.out);
-        QVERIFY2(QRegularExpression(QStringLiteral("FAIL  wind_speed +6\\.5 m/s \\(limit 3\\.0 m/s\\)"))
+        QVERIFY2(QRegularExpression(QStringLiteral("FAIL +wind_speed +6\\.5 m/s \\(limit ≤ 3\\.0 m/s\\)"))
                      .match(out).hasMatch(),
                  qPrintable(out));
-        QVERIFY2(out.contains(QLatin1String("18.0 degC (limit 40.0 degC)")), qPrintable(out));
+        QVERIFY2(out.contains(QStringLiteral("18.0 degC (limit ≤ 40.0 degC)")), qPrintable(out));
         QVERIFY2(out.contains(QLatin1String("not judged: the run is invalid")), qPrintable(out));
         QVERIFY2(!out.contains(QLatin1String("probability of conformance")), qPrintable(out));
         // An option of analyze still takes precedence over META.json.

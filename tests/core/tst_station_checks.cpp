@@ -6,6 +6,7 @@
 // in the comments).
 #include "core/analysis/brake_analysis.h"
 #include "core/analysis/result_json.h"
+#include "core/analysis/run_checks.h"
 #include "core/analysis/station_checks.h"
 #include "core/sim/braking_simulator.h"
 
@@ -443,12 +444,45 @@ private slots:
         const LogAnalysis open = analyze(s.run, c);
         prep = findCheck(open.runs[0], "preparation");
         QCOMPARE(prep->status, CheckStatus::NotRecorded);
+        // Not answered is not known: no count of items shown (it was 0, read as "0 items").
+        QVERIFY(std::isnan(prep->measured));
         QCOMPARE(prep->reason.names, QStringList{QStringLiteral("coast_gear")});
         QVERIFY(open.runs[0].valid);
         QCOMPARE(open.runs[0].overall, done.runs[0].overall);
         const Deviation *d = findDeviation(open.runs[0], "not_recorded", "preparation");
         QVERIFY(d);
         QVERIFY(d->detail.contains(QLatin1String("coast_gear")));
+    }
+
+    void limitsAreReadWithTheirComparison()
+    {
+        // The station checks' limits are codes: the reports print their requirement in words.
+        for (const QString &id : stationCheckIds())
+            QVERIFY2(!stationCheckRequirement(id).isEmpty(), qPrintable(id));
+        QVERIFY(stationCheckRequirement(QStringLiteral("data_rate")).isEmpty());
+        CheckResult c;
+        c.id = QStringLiteral("data_rate"); // 5.4.1.3: at least 20 Hz
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("≥ "));
+        c.id = QStringLiteral("stopped"); // 7.2.2: below 0.5 km/h
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("< "));
+        c.id = QStringLiteral("rtk_fixed"); // every epoch
+        QCOMPARE(limitComparisonSign(c), QString());
+        c.id = QStringLiteral("no_gap");
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("≤ "));
+        // 5.1.1, 0-40 °C: inside the range the check holds the upper end; failed below it, the
+        // lower end, a minimum.
+        c.id = QStringLiteral("ambient_temperature");
+        c.status = CheckStatus::Pass;
+        c.measured = 18.0;
+        c.limit = 40.0;
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("≤ "));
+        c.status = CheckStatus::Fail;
+        c.measured = -5.0;
+        c.limit = 0.0;
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("≥ "));
+        c.measured = 45.0;
+        c.limit = 40.0;
+        QCOMPARE(limitComparisonSign(c), QStringLiteral("≤ "));
     }
 
     void withoutARegisterTheChecksAreNotRecordedDeviations()

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "ui/report/record_painter.h"
 
+#include "core/analysis/run_checks.h"
 #include "core/analysis/station_checks.h"
 #include "core/report/text_report.h"
 #include "ui/fonts.h"
@@ -250,22 +251,16 @@ namespace {
         return Units::missing();
     }
 
-    /// A limit of a validity check with its comparison ("≥ 20 Hz", "≤ 0.50 m/s²"): most limits
-    /// are maxima; the data rate and the recorded time before the pedal are minima, the
-    /// temperature is either end of its range.
+    /// A limit of a validity check with its comparison ("≥ 20 Hz", "≤ 0.50 m/s²",
+    /// core::limitComparison); an instrument or preparation check's is its requirement in words.
     QString limitWithComparison(const core::CheckResult &ch, const QString &limit)
     {
+        const QString required = Labels::stationCheckRequirement(ch.id);
+        if (!required.isEmpty())
+            return required;
         if (limit.isEmpty() || limit == dash())
             return limit;
-        const bool atLeast = ch.id == QLatin1String("data_rate")
-            || ch.id == QLatin1String("pre_pedal_duration")
-            || ch.id == QLatin1String("rtk_fixed")
-            || ch.id == QLatin1String("instrument_calibration") // days of validity left
-            || ch.id == QLatin1String("gnss_signals")           // frequency bands
-            // Below the range, the limit is its lower end.
-            || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
-                && ch.measured < ch.limit);
-        return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
+        return core::limitComparisonSign(ch) + limit;
     }
 
     /// A check's clause without the standard's year: "GB/T 44415 5.4.2.4".
@@ -1655,7 +1650,7 @@ double RecordPainter::paintStationChecks(Ctx &c, double y) const
 {
     y = c.section(y, tx("Checks of the instruments and the preparation",
                         "检验仪器与准备的检查"));
-    const Columns cols(c, { 58.0, 34.0, 28.0, 28.0, 32.0 });
+    const Columns cols(c, { 54.0, 34.0, 18.0, 42.0, 32.0 });
     y = cols.header(c, y, kCheckRowMm,
         { tx("Check", "检查项目"), tx("Requirement", "依据"), tx("Measured", "实测值"),
             tx("Limit", "限值"), tx("Result", "结果") },
@@ -1712,13 +1707,13 @@ double RecordPainter::paintStationCheckRow(Ctx &c, const Columns &cols, const co
         name = (m_zh ? QStringLiteral("原始数据 %1：") : QStringLiteral("Log %1: "))
                    .arg(run.ref.source + 1) + name;
     const QString clause = shortClause(ch.clause);
-    const double h
-        = std::max(kCheckRowMm, c.textHeight(cols.w[1] - 3.0, clause, c.font(7)) + 1.2);
+    const QString limit = limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit));
+    const double h = std::max({kCheckRowMm, c.textHeight(cols.w[1] - 3.0, clause, c.font(7)) + 1.2,
+        c.textHeight(cols.w[3] - 3.0, limit, bf) + 1.2});
     c.cell(cols.x[0], y, cols.w[0], h, name, bf);
     c.cell(cols.x[1], y, cols.w[1], h, clause, c.font(7));
     c.cell(cols.x[2], y, cols.w[2], h, units.formatWithUnit(ch.measured, ch.unit), bf);
-    c.cell(cols.x[3], y, cols.w[3], h,
-        limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit)), bf);
+    c.cell(cols.x[3], y, cols.w[3], h, limit, bf);
     c.cell(cols.x[4], y, cols.w[4], h, Labels::status(ch.status), c.font(7.5, true),
         Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
     return y + h;
