@@ -1282,10 +1282,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>No gap in the recording</translation>
     </message>
     <message>
-        <source>Straight steady driving before the pedal</source>
-        <translation>Straight steady driving before the pedal</translation>
-    </message>
-    <message>
         <source>Longitudinal acceleration before the pedal</source>
         <translation>Longitudinal acceleration before the pedal</translation>
     </message>
@@ -1732,10 +1728,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>Gap of %1 in the recording (limit %2)</source>
         <translation>Gap of %1 in the recording (limit %2)</translation>
-    </message>
-    <message>
-        <source>Only %1 of steady driving before the pedal (required %2)</source>
-        <translation>Only %1 of steady driving before the pedal (required %2)</translation>
     </message>
     <message>
         <source>Speed before the pedal varies by %1 (limit %2)</source>
@@ -2992,23 +2984,35 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>every certificate valid on the test date</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>maximum errors within Table 1</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
-        <source>BDS on at least 2 frequency bands</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>within 5.4.2.1-5.4.2.3</source>
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>every item met or not applicable</source>
+        <source>Gap-free recording before the pedal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>valid on the test date</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>within Table 1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>BDS, ≥ 2 frequency bands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>each item met or not applicable</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Only %1 recorded before the pedal (required %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Judged over the %1 recorded before the pedal instead of %2 (6.3.4).</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -1279,10 +1279,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
         <translation>记录无中断</translation>
     </message>
     <message>
-        <source>Straight steady driving before the pedal</source>
-        <translation>踏板促动前直线稳定行驶时间</translation>
-    </message>
-    <message>
         <source>Longitudinal acceleration before the pedal</source>
         <translation>踏板促动前纵向加速度</translation>
     </message>
@@ -1729,10 +1725,6 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>Gap of %1 in the recording (limit %2)</source>
         <translation>记录中断 %1（限值 %2）</translation>
-    </message>
-    <message>
-        <source>Only %1 of steady driving before the pedal (required %2)</source>
-        <translation>踏板促动前稳定行驶仅 %1（要求 %2）</translation>
     </message>
     <message>
         <source>Speed before the pedal varies by %1 (limit %2)</source>
@@ -3001,6 +2993,18 @@ Its record is printed anew with VOID across every page, with the reason, the dat
     <message>
         <source>each item met or not applicable</source>
         <translation>各项符合或不适用</translation>
+    </message>
+    <message>
+        <source>Gap-free recording before the pedal</source>
+        <translation>踏板促动前连续记录时长</translation>
+    </message>
+    <message>
+        <source>Only %1 recorded before the pedal (required %2)</source>
+        <translation>踏板促动前仅记录 %1（要求 %2）</translation>
+    </message>
+    <message>
+        <source>Judged over the %1 recorded before the pedal instead of %2 (6.3.4).</source>
+        <translation>仅按踏板促动前记录的 %1 判定，而非 %2（6.3.4）。</translation>
     </message>
 </context>
 <context>

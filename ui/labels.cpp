@@ -26,7 +26,7 @@ QString Labels::checkName(const QString &id)
     if (id == QLatin1String("no_gap"))
         return tr("No gap in the recording");
     if (id == QLatin1String("pre_pedal_duration"))
-        return tr("Straight steady driving before the pedal");
+        return tr("Gap-free recording before the pedal");
     if (id == QLatin1String("longitudinal_accel"))
         return tr("Longitudinal acceleration before the pedal");
     if (id == QLatin1String("yaw_rate"))
@@ -235,7 +235,7 @@ QString Labels::checkFailure(const core::CheckResult &c, const Units &u, bool ab
     if (c.id == QLatin1String("no_gap"))
         return tr("Gap of %1 in the recording (limit %2)").arg(value, limit);
     if (c.id == QLatin1String("pre_pedal_duration"))
-        return tr("Only %1 of steady driving before the pedal (required %2)").arg(value, limit);
+        return tr("Only %1 recorded before the pedal (required %2)").arg(value, limit);
     if (c.id == QLatin1String("speed_steadiness"))
         return tr("Speed before the pedal varies by %1 (limit %2)").arg(value, limit);
     if (c.id == QLatin1String("speed_halves"))
@@ -1302,6 +1302,9 @@ QString Labels::note(const core::Note &n, const Units &u, bool absoluteTime)
         return tr("Only %1 of track recorded: the grade is judged over that length instead of "
                   "%2.")
             .arg(u.formatDistance(a, 1), u.formatDistance(b, 0));
+    case NoteCode::SteadyWindowShort:
+        return tr("Judged over the %1 recorded before the pedal instead of %2 (6.3.4).")
+            .arg(u.formatTime(a, 2), u.formatTime(b, 1));
     case NoteCode::RoadSlopeNotEvaluable:
         return tr("The vehicle hardly moved: there is no track to judge the grade on.");
     case NoteCode::YawRateNotSteady:

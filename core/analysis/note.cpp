@@ -107,6 +107,10 @@ QString noteText(const Note &note)
         return QStringLiteral("only %1 m of track recorded: the grade is judged over that length, "
                               "not over %2 m")
             .arg(fixed(a, 1), plain(b));
+    case NoteCode::SteadyWindowShort:
+        return QStringLiteral("judged over the %1 s recorded before the pedal, not over %2 s "
+                              "(6.3.4)")
+            .arg(fixed(a, 2), plain(b));
     case NoteCode::RoadSlopeNotEvaluable:
         return QStringLiteral("the vehicle hardly moved: no track to judge the grade on");
     case NoteCode::YawRateNotSteady:

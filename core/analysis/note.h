@@ -53,6 +53,7 @@ enum class NoteCode {
     RoadSlopeNotEvaluable,  ///< the vehicle hardly moved: no track to judge
     YawRateNotSteady,       ///< [0] limit deg/s (standard deviation, ISO 15037-2 6.2.2)
     SpeedHalvesDiffer,      ///< [0] limit ratio (ISO 15037-2 6.2.2)
+    SteadyWindowShort,      ///< a steadiness check passed on [0] s before the pedal, not [1] s (6.3.4)
     // Deviations from the standard (ISO 15037-2 5.1), beside failed checks.
     DeviationFilterNone,        ///< evaluated without the ISO 15037-2 filter
     DeviationHeadingCog,        ///< heading from course over ground, not a dual antenna

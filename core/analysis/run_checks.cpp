@@ -158,6 +158,18 @@ CheckResult prePedalDuration(const CheckSpec &s, const CheckInputs &in)
 
 // ---- 6.3.2, ISO 15037-2 6.2.2: straight and steady before the pedal (docs R7, R11) -------------
 
+/// A steadiness check that passed on less than the window 6.3.4 asks (a run whose recording
+/// starts or resumes less than 1.5 s before the pedal): judged over what there is, and said so,
+/// as the grade over a short track (pre_pedal_duration fails such a run).
+CheckResult judgedOver(CheckResult chk, const PedalWindow &win)
+{
+    if (chk.status == CheckStatus::Pass && win.coveredS < kPrePedalWindowS - kTimeSlackS) {
+        chk.reason = note(NoteCode::SteadyWindowShort, win.coveredS, kPrePedalWindowS);
+        chk.detail = noteText(chk.reason);
+    }
+    return chk;
+}
+
 CheckResult longitudinalAccel(const CheckSpec &s, const CheckInputs &in)
 {
     const PedalWindow &win = in.f.window;
@@ -165,8 +177,10 @@ CheckResult longitudinalAccel(const CheckSpec &s, const CheckInputs &in)
         return notEvaluable(s, str(kSteadyClause), QString(), note(NoteCode::NoDataBeforePedal));
     const std::vector<double> tt = window(in.c.t, win), vv = window(in.c.v, win);
     const double accel = lsSlope(tt.data(), vv.data(), win.count);
-    return check(s, std::abs(accel) <= kMaxLongAccelMps2, std::abs(accel), kMaxLongAccelMps2,
-                 note(NoteCode::AccelerationBeforePedal, kMaxLongAccelMps2));
+    return judgedOver(check(s, std::abs(accel) <= kMaxLongAccelMps2, std::abs(accel),
+                            kMaxLongAccelMps2,
+                            note(NoteCode::AccelerationBeforePedal, kMaxLongAccelMps2)),
+                      win);
 }
 
 CheckResult yawRate(const CheckSpec &s, const CheckInputs &in)
@@ -179,8 +193,9 @@ CheckResult yawRate(const CheckSpec &s, const CheckInputs &in)
         return notEvaluable(s, str(s.clause), str(s.unit), note(NoteCode::NoHeadingBeforePedal),
                             kMaxYawRateDegS);
     const double rate = lsSlope(tt.data(), pp.data(), win.count);
-    return check(s, std::abs(rate) <= kMaxYawRateDegS, std::abs(rate), kMaxYawRateDegS,
-                 note(NoteCode::YawRateBeforePedal, kMaxYawRateDegS));
+    return judgedOver(check(s, std::abs(rate) <= kMaxYawRateDegS, std::abs(rate), kMaxYawRateDegS,
+                            note(NoteCode::YawRateBeforePedal, kMaxYawRateDegS)),
+                      win);
 }
 
 CheckResult speedSteadiness(const CheckSpec &s, const CheckInputs &in)
@@ -194,8 +209,9 @@ CheckResult speedSteadiness(const CheckSpec &s, const CheckInputs &in)
     for (double x : vv)
         maxDev = std::max(maxDev, std::abs(x - meanV));
     const double rel = meanV > 0 ? maxDev / meanV : kNaN;
-    return check(s, rel <= kSpeedSteadiness, rel, kSpeedSteadiness,
-                 note(NoteCode::SpeedNotSteady, kSpeedSteadiness));
+    return judgedOver(check(s, rel <= kSpeedSteadiness, rel, kSpeedSteadiness,
+                            note(NoteCode::SpeedNotSteady, kSpeedSteadiness)),
+                      win);
 }
 
 CheckResult stopped(const CheckSpec &s, const CheckInputs &in)
@@ -295,7 +311,7 @@ const std::vector<CheckSpec> &runCheckTable()
          rtkFixed},
         {"no_gap", "GB/T 44415-2024 6.3.5", "s", kNaN, "No gap in the recording", true, noGap},
         {"pre_pedal_duration", "GB/T 44415-2024 6.3.4", "s", kPrePedalWindowS,
-         "Straight steady driving before the pedal", true, prePedalDuration},
+         "Gap-free recording before the pedal", true, prePedalDuration},
         {"longitudinal_accel", "GB/T 44415-2024 6.3.2", "m/s^2", kMaxLongAccelMps2,
          "Longitudinal acceleration before the pedal", true, longitudinalAccel},
         {"yaw_rate", "GB/T 44415-2024 6.3.2", "deg/s", kMaxYawRateDegS,

@@ -26,8 +26,10 @@ namespace brakelab::core {
 /// The current record layout (InspectionRecord::layout): 2 prints the receiver the raw log
 /// names (vendor, model, serial number, firmware) in Table A.1's test conditions; 3 adds the
 /// page "Instruments and preparation" (ISO/IEC 17025 6.4, 7.5; GB/T 44415-2024 5.4, clause 6)
-/// and the checks of core/analysis/station_checks.h to the results.
-inline constexpr int kRecordLayout = 3;
+/// and the checks of core/analysis/station_checks.h to the results; 4 prints the instruments' and
+/// the preparation's limits as their requirement in words, one comparison per check
+/// (core::limitComparison) and names pre_pedal_duration "Gap-free recording before the pedal".
+inline constexpr int kRecordLayout = 4;
 
 /// The Table A.1 results (检验结果) of one run, in the order the record prints them.
 enum class RecordFigure {

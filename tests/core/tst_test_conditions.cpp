@@ -65,6 +65,7 @@ private slots:
     void roadSlopePassAndFail_data();
     void roadSlopePassAndFail();
     void roadSlopeShortTrack();
+    void steadinessOverAShortWindowSaysSo();
     void yawRateStdDev();
     void speedHalves();
     void antennaAtCentreChangesNothing();
@@ -153,6 +154,41 @@ void TestTestConditions::roadSlopeShortTrack()
     QCOMPARE(steep->status, CheckStatus::Fail);
     QCOMPARE(steep->reason.code, NoteCode::RoadSlopeTooSteep);
     QCOMPARE(steep->reason.values[1], b.runs.front().roadSlopeTrackM);
+}
+
+void TestTestConditions::steadinessOverAShortWindowSaysSo()
+{
+    // The log starts 0.8 s before the pedal (6.3.4 asks for 1.5 s of straight, steady driving):
+    // pre_pedal_duration fails, and a steadiness check that passes on those 0.8 s says that it
+    // was judged over them, not over the window.
+    sim::SimConfig c = quietConfig(50.0, 1);
+    c.coastS = 0.8;
+    const LogAnalysis a = analyze(sim::simulate(c).run);
+    const BrakeRunResult &r = a.runs.front();
+    const CheckResult *pre = findCheck(r, QStringLiteral("pre_pedal_duration"));
+    QVERIFY(pre);
+    QCOMPARE(pre->status, CheckStatus::Fail);
+    QVERIFY2(pre->measured > 0.5 && pre->measured < 1.0, qPrintable(QString::number(pre->measured)));
+    QVERIFY(!r.valid);
+    for (const char *id : {"longitudinal_accel", "yaw_rate", "speed_steadiness"}) {
+        const CheckResult *chk = findCheck(r, QLatin1String(id));
+        QVERIFY2(chk, id);
+        QCOMPARE(chk->status, CheckStatus::Pass);
+        QCOMPARE(chk->reason.code, NoteCode::SteadyWindowShort);
+        QCOMPARE(chk->reason.values[0], pre->measured);
+        QCOMPARE(chk->reason.values[1], 1.5);
+        QVERIFY2(chk->detail.contains(QLatin1String("not over 1.5 s")), qPrintable(chk->detail));
+    }
+
+    // With the whole window recorded, no such note.
+    c.coastS = 3.0;
+    const LogAnalysis full = analyze(sim::simulate(c).run);
+    for (const char *id : {"longitudinal_accel", "yaw_rate", "speed_steadiness"}) {
+        const CheckResult *chk = findCheck(full.runs.front(), QLatin1String(id));
+        QVERIFY2(chk, id);
+        QCOMPARE(chk->status, CheckStatus::Pass);
+        QVERIFY2(chk->reason.isEmpty(), id);
+    }
 }
 
 void TestTestConditions::yawRateStdDev()

@@ -172,6 +172,7 @@ private slots:
     void amendmentAndVoidPrinted();
     void chineseRecordWithoutEnglish();
     void trajectoryChartHasLegend();
+    void verifyConfirmsARecordOfLayout3();
     void verifyConfirmsARecordMadeBeforeRecordNumbers();
     void realStopAtAnotherNominalSpeed_data();
     void realStopAtAnotherNominalSpeed();
@@ -1153,6 +1154,34 @@ void TestRecordPdf::trajectoryChartHasLegend()
         QVERIFY2(charts.contains(QLatin1String(name)), name);
 }
 
+void TestRecordPdf::verifyConfirmsARecordOfLayout3()
+{
+    REQUIRE_POPPLER();
+    // Printed by the BrakeLab of layout 3 (tests/data/README.md), in both languages: the
+    // station checks' limits as codes ("≥0天", "≤0项", an unanswered preparation as "0 items"),
+    // every limit a minimum or a maximum ("≥ 100.0 %", "≤ 0.50 km/h") and pre_pedal_duration
+    // named "Straight steady driving before the pedal". Painted again with its layout, its
+    // visible text still compares.
+    const QString dir = QStringLiteral(BRAKELAB_TEST_DATA_DIR "/record-layout-3");
+    for (const char *lang : { "zh_CN", "en" }) {
+        const QString pdf = dir + QStringLiteral("/record-%1.pdf").arg(QLatin1String(lang));
+        QFile f(pdf);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QJsonObject root = QJsonDocument::fromJson(extractRecordJson(f.readAll())).object();
+        QCOMPARE(root.value(QLatin1String("layout")).toInt(), 3);
+        const QString text = squeezed(pdfText(pdf));
+        QVERIFY(text.contains(lang == QByteArray("en")
+                ? QStringLiteral("Straightsteadydrivingbeforethepedal")
+                : QStringLiteral("踏板促动前直线稳定行驶时间")));
+        QString out;
+        QVERIFY2(cli({ QStringLiteral("verify"), pdf, dir + QStringLiteral("/lane1-1030.csv") },
+                     &out) == 0,
+                 qPrintable(out));
+        QVERIFY2(out.contains(QLatin1String("confirmed")), qPrintable(out));
+        QVERIFY2(!out.contains(QLatin1String("not compared")), qPrintable(out));
+    }
+}
+
 void TestRecordPdf::verifyConfirmsARecordMadeBeforeRecordNumbers()
 {
     REQUIRE_POPPLER();
@@ -1333,7 +1362,7 @@ void TestRecordPdf::instrumentsAndPreparationPrinted()
     QVERIFY(ri.receiver && ri.pedalDevice);
     QCOMPARE(ri.receiver->certificate, QStringLiteral("JZ-2025-0815"));
     const InspectionRecord rec = buildInspectionRecord(s, {}, lang, QDateTime::currentDateTimeUtc());
-    QCOMPARE(rec.layout, 3);
+    QCOMPARE(rec.layout, core::kRecordLayout);
     QVERIFY(rec.instruments);
     QCOMPARE(int(rec.instruments->size()), 2); // the spare receiver is not this test's
     const QString pdf = m_dir.filePath(QStringLiteral("instruments-%1.pdf").arg(lang));
@@ -1352,6 +1381,12 @@ void TestRecordPdf::instrumentsAndPreparationPrinted()
     QVERIFY2(page.contains(zh ? QStringLiteral("有效，即将到期") : QStringLiteral("valid,expiressoon")),
              qPrintable(page));
     QVERIFY2(page.contains(zh ? QStringLiteral("14天") : QStringLiteral("14days")), qPrintable(page));
+    // Layout 4: the limits are the requirements in words, not codes such as "≥0天".
+    QVERIFY2(page.contains(zh ? QStringLiteral("试验日在有效期内") : QStringLiteral("validonthetestdate")),
+             qPrintable(page));
+    QVERIFY2(page.contains(zh ? QStringLiteral("不超过表1") : QStringLiteral("withinTable1")),
+             qPrintable(page));
+    QVERIFY2(!page.contains(zh ? QStringLiteral("≥0天") : QStringLiteral("≥0days")), qPrintable(page));
     QVERIFY2(page.contains(zh ? QStringLiteral("230kPa") : QStringLiteral("230kPa")), qPrintable(page));
     QVERIFY2(page.contains(zh ? QStringLiteral("不适用") : QStringLiteral("notapplicable")), qPrintable(page));
     // The budget page names the certificates whose maximum errors it used (0.1 km/h, not

@@ -278,7 +278,7 @@ private slots:
                     return o;
                 },
                 [&out](Outcome o) { out = o; });
-            QTest::qWaitFor([&out] { return out.done; }, 20000);
+            (void)QTest::qWaitFor([&out] { return out.done; }, 20000); // done checked below
             return out;
         };
         const Outcome locked = run(QStringLiteral("C-2"));

@@ -252,15 +252,28 @@ namespace {
     }
 
     /// A limit of a validity check with its comparison ("≥ 20 Hz", "≤ 0.50 m/s²",
-    /// core::limitComparison); an instrument or preparation check's is its requirement in words.
-    QString limitWithComparison(const core::CheckResult &ch, const QString &limit)
+    /// core::limitComparison); an instrument or preparation check's is its requirement in words
+    /// (layout 4). A record of layout 3 or before is painted as it was printed: every limit a
+    /// minimum or a maximum, the station checks' as their stored codes.
+    QString limitWithComparison(const core::CheckResult &ch, const QString &limit, int layout)
     {
-        const QString required = Labels::stationCheckRequirement(ch.id);
-        if (!required.isEmpty())
-            return required;
+        if (layout >= 4) {
+            const QString required = Labels::stationCheckRequirement(ch.id);
+            if (!required.isEmpty())
+                return required;
+        }
         if (limit.isEmpty() || limit == dash())
             return limit;
-        return core::limitComparisonSign(ch) + limit;
+        if (layout >= 4)
+            return core::limitComparisonSign(ch) + limit;
+        const bool atLeast = ch.id == QLatin1String("data_rate")
+            || ch.id == QLatin1String("pre_pedal_duration")
+            || ch.id == QLatin1String("rtk_fixed")
+            || ch.id == QLatin1String("instrument_calibration")
+            || ch.id == QLatin1String("gnss_signals")
+            || (ch.id == QLatin1String("ambient_temperature") && ch.status == core::CheckStatus::Fail
+                && ch.measured < ch.limit);
+        return (atLeast ? QStringLiteral("≥ ") : QStringLiteral("≤ ")) + limit;
     }
 
     /// A check's clause without the standard's year: "GB/T 44415 5.4.2.4".
@@ -1178,11 +1191,11 @@ double RecordPainter::paintRunChecks(Ctx &c, const core::RecordRun &run, double 
         c.font(8, true));
     for (const core::CheckResult &ch : runPageChecks(run)) {
         const QString limit = checkValueText(run, ch, ch.limit);
-        c.cell(cols.x[0], y, cols.w[0], rowH, Labels::checkName(ch.id), bf);
+        c.cell(cols.x[0], y, cols.w[0], rowH, checkName(ch.id), bf);
         c.cell(cols.x[1], y, cols.w[1], rowH, shortClause(ch.clause), c.font(7));
         c.cell(cols.x[2], y, cols.w[2], rowH, checkValueText(run, ch, ch.measured), bf);
         c.cell(cols.x[3], y, cols.w[3], rowH,
-            m_record.legacyLayout ? limit : limitWithComparison(ch, limit), bf);
+            m_record.legacyLayout ? limit : limitWithComparison(ch, limit, m_record.layout), bf);
         c.cell(cols.x[4], y, cols.w[4], rowH, Labels::status(ch.status), c.font(8, true),
             Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));
         y += rowH;
@@ -1202,6 +1215,15 @@ std::vector<core::CheckResult> RecordPainter::runPageChecks(const core::RecordRu
             checks.push_back(ch);
     checks.insert(checks.end(), m_record.environment.begin(), m_record.environment.end());
     return checks;
+}
+
+/// A check's name as the record's layout prints it: before layout 4, pre_pedal_duration was
+/// named for the driving 6.3.4 asks, not for the recording it measures.
+QString RecordPainter::checkName(const QString &id) const
+{
+    if (m_record.layout < 4 && id == QLatin1String("pre_pedal_duration"))
+        return tx("Straight steady driving before the pedal", "踏板促动前直线稳定行驶时间");
+    return Labels::checkName(id);
 }
 
 /// A check's measured value or limit as the run's page prints it. The pedal check's is the pedal
@@ -1650,7 +1672,9 @@ double RecordPainter::paintStationChecks(Ctx &c, double y) const
 {
     y = c.section(y, tx("Checks of the instruments and the preparation",
                         "检验仪器与准备的检查"));
-    const Columns cols(c, { 54.0, 34.0, 18.0, 42.0, 32.0 });
+    // Layout 4: the limit column holds the requirements in words.
+    const Columns cols = m_record.layout >= 4 ? Columns(c, { 54.0, 34.0, 18.0, 42.0, 32.0 })
+                                              : Columns(c, { 58.0, 34.0, 28.0, 28.0, 32.0 });
     y = cols.header(c, y, kCheckRowMm,
         { tx("Check", "检查项目"), tx("Requirement", "依据"), tx("Measured", "实测值"),
             tx("Limit", "限值"), tx("Result", "结果") },
@@ -1665,7 +1689,7 @@ double RecordPainter::paintStationChecks(Ctx &c, double y) const
                 continue;
             y = paintStationCheckRow(c, cols, run, ch, firstRuns.size() > 1, y);
             if (!ch.reason.isEmpty())
-                reasons << Labels::checkName(ch.id) + tx(": ", "：")
+                reasons << checkName(ch.id) + tx(": ", "：")
                         + Labels::note(ch.reason, units, run.absoluteTime);
         }
     }
@@ -1702,17 +1726,25 @@ double RecordPainter::paintStationCheckRow(Ctx &c, const Columns &cols, const co
 {
     const Units units;
     const QFont bf = c.font(7.5);
-    QString name = Labels::checkName(ch.id);
+    QString name = checkName(ch.id);
     if (nameLog)
         name = (m_zh ? QStringLiteral("原始数据 %1：") : QStringLiteral("Log %1: "))
                    .arg(run.ref.source + 1) + name;
     const QString clause = shortClause(ch.clause);
-    const QString limit = limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit));
-    const double h = std::max({kCheckRowMm, c.textHeight(cols.w[1] - 3.0, clause, c.font(7)) + 1.2,
-        c.textHeight(cols.w[3] - 3.0, limit, bf) + 1.2});
+    const QString limit
+        = limitWithComparison(ch, units.formatWithUnit(ch.limit, ch.unit), m_record.layout);
+    const double clauseH = c.textHeight(cols.w[1] - 3.0, clause, c.font(7)) + 1.2;
+    const double h = m_record.layout >= 4
+        ? std::max({ kCheckRowMm, clauseH, c.textHeight(cols.w[3] - 3.0, limit, bf) + 1.2 })
+        : std::max(kCheckRowMm, clauseH);
+    // Layout 3 printed an unanswered preparation as "0 items": the count answered no.
+    const double measured = m_record.layout < 4 && ch.id == QLatin1String("preparation")
+            && ch.status == core::CheckStatus::NotRecorded
+        ? 0.0
+        : ch.measured;
     c.cell(cols.x[0], y, cols.w[0], h, name, bf);
     c.cell(cols.x[1], y, cols.w[1], h, clause, c.font(7));
-    c.cell(cols.x[2], y, cols.w[2], h, units.formatWithUnit(ch.measured, ch.unit), bf);
+    c.cell(cols.x[2], y, cols.w[2], h, units.formatWithUnit(measured, ch.unit), bf);
     c.cell(cols.x[3], y, cols.w[3], h, limit, bf);
     c.cell(cols.x[4], y, cols.w[4], h, Labels::status(ch.status), c.font(7.5, true),
         Qt::AlignLeft | Qt::AlignVCenter, QColor(), statusColor(ch.status));

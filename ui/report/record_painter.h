@@ -77,6 +77,7 @@ private:
     void paintRunDetails(Ctx &c, const core::RecordRun &run) const;
     double paintRunChecks(Ctx &c, const core::RecordRun &run, double y) const;
     std::vector<core::CheckResult> runPageChecks(const core::RecordRun &run) const;
+    QString checkName(const QString &id) const;
     QString checkValueText(
         const core::RecordRun &run, const core::CheckResult &ch, double v) const;
     double paintProcessing(Ctx &c, const core::RecordRun &run, double y) const;
