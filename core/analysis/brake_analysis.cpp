@@ -19,6 +19,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <thread>
 
@@ -758,17 +759,15 @@ bool LogEvaluation::finishRun(std::size_t i, const std::function<bool(double)> &
     State &st = *m_state;
     BrakeRunResult &r = st.out.runs[i];
     if (st.uo.method != UncertaintyMethod::None && r.epochA >= 0) {
+        // The log's options, copied only to carry a progress callback (the threads share them).
+        std::optional<UncertaintyOptions> withProgress;
         if (progress) {
-            UncertaintyOptions opt = st.uo;
-            opt.progress = progress;
-            r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
-                                                   st.spans[i].end, st.figures[i], r, st.cond,
-                                                   st.nominalDt, opt);
-        } else {
-            r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start,
-                                                   st.spans[i].end, st.figures[i], r, st.cond,
-                                                   st.nominalDt, st.uo);
+            withProgress = st.uo;
+            withProgress->progress = progress;
         }
+        r.uncertainty = evaluateRunUncertainty(st.raw, st.c, st.spans[i].start, st.spans[i].end,
+                                               st.figures[i], r, st.cond, st.nominalDt,
+                                               withProgress ? *withProgress : st.uo);
         if (r.uncertainty.cancelled)
             return false;
     }
