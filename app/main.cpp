@@ -75,8 +75,10 @@ int main(int argc, char *argv[])
     }
     Language::set(lang);
 
-    MainWindow window;
     const QStringList files = parser.positionalArguments();
+    // The first log starts decoding while the window is built, unless the files are not opened
+    // (the Archive window's screenshot).
+    MainWindow window(parser.isSet(shotOpt) && parser.isSet(archiveOpt) ? QStringList() : files);
     if (!parser.isSet(shotOpt)) {
         window.showOnScreen(); // within the screen (a saved geometry only where it fits)
         if (!files.isEmpty())

@@ -9,6 +9,9 @@
 #include <QFileInfo>
 #include <QThread>
 
+#include <cstring>
+#include <utility>
+
 #if defined(Q_OS_LINUX)
 #include <sys/resource.h>
 #endif
@@ -99,19 +102,42 @@ LoadWorker::LoadWorker(QObject *parent) : QObject(parent)
     qRegisterMetaType<std::shared_ptr<brakelab::ui::LoadOutcome>>();
 }
 
-void LoadWorker::load(const LoadRequest &req)
+bool LoadRequest::sameReading(const LoadRequest &o) const
+{
+    const auto sameBase = [](const std::optional<core::GeodeticOrigin> &a,
+                             const std::optional<core::GeodeticOrigin> &b) {
+        if (!a || !b)
+            return a.has_value() == b.has_value();
+        // Bit for bit: both come from the same settings, or the log is decoded again.
+        return std::memcmp(&*a, &*b, sizeof(core::GeodeticOrigin)) == 0;
+    };
+    return path == o.path && data == o.data && expectedSha256 == o.expectedSha256
+        && format == o.format && keepRawUpToBytes == o.keepRawUpToBytes
+        && options.format == o.options.format
+        && options.acceptNmeaWithoutChecksum == o.options.acceptNmeaWithoutChecksum
+        && options.receiverProfile == o.options.receiverProfile && sameBase(options.base, o.options.base);
+}
+
+void LoadWorker::decodeAhead(const LoadRequest &req)
 {
     m_cancel.store(false);
-    auto out = std::make_shared<LoadOutcome>();
-    out->ticket = req.ticket;
+    m_ahead.reset(); // its memory first
+    Decoded d = decode(req);
+    m_ahead = Ahead{req, std::move(d)};
+}
+
+LoadWorker::Decoded LoadWorker::decode(const LoadRequest &req)
+{
+    ++m_decodes;
+    Decoded d;
     auto fail = [&](Error e) {
-        out->status = LoadOutcome::Status::Failed;
-        out->error = std::move(e);
-        emit finished(out);
+        d.status = LoadOutcome::Status::Failed;
+        d.error = std::move(e);
+        return std::move(d);
     };
     auto cancelled = [&] {
-        out->status = LoadOutcome::Status::Cancelled;
-        emit finished(out);
+        d.status = LoadOutcome::Status::Cancelled;
+        return std::move(d);
     };
 
     // ---- Reading (0-30 %) ---------------------------------------------------------------
@@ -151,22 +177,21 @@ void LoadWorker::load(const LoadRequest &req)
             bytes->size = bytes->data.size();
         }
     }
+    d.bytes = bytes;
     // The SHA-256 is computed beside: at once for a session's log, which must be checked first;
-    // otherwise once the first run is evaluated, so that it takes no core from the decode and
-    // the evaluation the operator waits for.
-    std::shared_ptr<LogHash> hash;
+    // otherwise once the first run is evaluated (load()), so that it takes no core from the
+    // decode and the evaluation the operator waits for.
     if (!req.expectedSha256.isEmpty()) {
-        hash = std::make_shared<LogHash>(bytes);
+        d.hash = std::make_shared<LogHash>(bytes);
         // A session's log must be the one it was saved with before anything of it is shown.
-        const QByteArray sha = hash->wait();
+        const QByteArray sha = d.hash->wait();
         if (sha != req.expectedSha256) {
-            out->status = LoadOutcome::Status::HashMismatch;
-            out->error = {ErrorCode::Io, -1, -1,
-                          QStringLiteral("%1: SHA-256 %2 differs from the session's %3")
-                              .arg(req.path, QString::fromLatin1(sha),
-                                   QString::fromLatin1(req.expectedSha256))};
-            emit finished(out);
-            return;
+            d.status = LoadOutcome::Status::HashMismatch;
+            d.error = {ErrorCode::Io, -1, -1,
+                       QStringLiteral("%1: SHA-256 %2 differs from the session's %3")
+                           .arg(req.path, QString::fromLatin1(sha),
+                                QString::fromLatin1(req.expectedSha256))};
+            return d;
         }
     }
 
@@ -189,6 +214,53 @@ void LoadWorker::load(const LoadRequest &req)
     // A live journal (a recording folder's journal.raw): its cuts of the receiver link end the
     // runs they cut, as they did live.
     live::readJournalCuts(*run, req.path);
+    d.run = std::move(run).value();
+    d.status = LoadOutcome::Status::Ok;
+    return d;
+}
+
+void LoadWorker::load(const LoadRequest &req)
+{
+    auto out = std::make_shared<LoadOutcome>();
+    out->ticket = req.ticket;
+    auto fail = [&](Error e) {
+        out->status = LoadOutcome::Status::Failed;
+        out->error = std::move(e);
+        emit finished(out);
+    };
+    auto cancelled = [&] {
+        out->status = LoadOutcome::Status::Cancelled;
+        emit finished(out);
+    };
+
+    // ---- Read and decode (0-85 %): done ahead, or now ----------------------------------------
+    std::optional<Ahead> ahead = std::exchange(m_ahead, std::nullopt);
+    const bool taken = ahead && ahead->request.ticket == req.ticket && ahead->request.sameReading(req);
+    Decoded d;
+    if (taken) {
+        // A Cancel pressed while it decoded ahead has cancelled it: that stays.
+        d = std::move(ahead->decoded);
+    } else {
+        ahead.reset(); // another log, or another reading of it: its memory first
+        m_cancel.store(false);
+        d = decode(req);
+    }
+    ahead.reset();
+    switch (d.status) {
+    case LoadOutcome::Status::Ok: break;
+    case LoadOutcome::Status::Cancelled: return cancelled();
+    case LoadOutcome::Status::Failed: return fail(std::move(d.error));
+    case LoadOutcome::Status::HashMismatch:
+        out->status = LoadOutcome::Status::HashMismatch;
+        out->error = std::move(d.error);
+        emit finished(out);
+        return;
+    }
+    if (m_cancel.load())
+        return cancelled();
+    std::shared_ptr<LogBytes> bytes = std::move(d.bytes);
+    std::shared_ptr<LogHash> hash = std::move(d.hash);
+    std::optional<RecordedRun> run = std::move(d.run);
 
     // ---- Evaluating the first run (85-100 %) ---------------------------------------------
     emit progress(req.ticket, 90, 2);

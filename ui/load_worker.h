@@ -31,6 +31,11 @@ struct LoadRequest {
     core::TestConditions conditions;          ///< preset pointer is replaced by `preset`
     std::optional<core::LimitPreset> preset;  ///< copied: the worker must not share the GUI's
     qint64 keepRawUpToBytes = 0;              ///< raw bytes kept in the source up to this size
+
+    /// The same bytes read the same way (file, embedded bytes and their hash, format, reading
+    /// options, what is kept): a log decoded for one serves the other. The conditions may
+    /// differ: they are applied after the decode.
+    bool sameReading(const LoadRequest &other) const;
 };
 
 /// The bytes of a log being loaded: read (a file up to the size a session embeds, or bytes a
@@ -127,13 +132,24 @@ public:
     /// Thread-safe: the running load stops at its next chunk and reports Cancelled.
     void cancel() { m_cancel.store(true); }
 
+    /// Logs read and decoded so far, ahead or not (tests: a log decoded ahead is not decoded
+    /// again). Thread-safe.
+    int decodes() const { return m_decodes.load(); }
+
     /// Chunk size for reading (progress granularity; decoding reports every
     /// formats::kProgressChunkBytes).
     static constexpr qint64 kChunkBytes = 1 << 20;
 
 public slots:
-    /// Runs the whole load synchronously in the worker's thread.
+    /// Runs the whole load synchronously in the worker's thread. A log decoded ahead for the
+    /// same ticket and reading (decodeAhead()) is taken over, not read again.
     void load(const brakelab::ui::LoadRequest &request);
+    /// Reads and decodes a log now, before its load() is asked for, and keeps it for that load
+    /// (the one with the same ticket and LoadRequest::sameReading(); any other load drops it).
+    /// The window starts the log named on the command line so before it builds its widgets,
+    /// which takes one core 60-80 ms that the decode uses (docs/gui.md, "Opening a large log").
+    /// Progress is reported under the request's ticket, as by load().
+    void decodeAhead(const brakelab::ui::LoadRequest &request);
 
 signals:
     /// percent 0..100 of the current file; stage: 0 reading (0-30), 1 decoding (30-85),
@@ -142,7 +158,24 @@ signals:
     void finished(std::shared_ptr<brakelab::ui::LoadOutcome> outcome);
 
 private:
+    /// The first half of a load: the bytes read or mapped, checked against a session's hash,
+    /// decoded.
+    struct Decoded {
+        LoadOutcome::Status status = LoadOutcome::Status::Failed; ///< Ok: `run` holds the log
+        core::Error error;                   ///< Failed, HashMismatch
+        std::shared_ptr<LogBytes> bytes;
+        std::shared_ptr<LogHash> hash;       ///< started: a session's log (checked)
+        std::optional<core::RecordedRun> run;
+    };
+    Decoded decode(const LoadRequest &request);
+
+    struct Ahead {
+        LoadRequest request;
+        Decoded decoded;
+    };
+    std::optional<Ahead> m_ahead;
     std::atomic_bool m_cancel{false};
+    std::atomic_int m_decodes{0};
 };
 
 /// Evaluates the runs of a log after its first one, and finishes its hash, in a thread of low

@@ -82,9 +82,12 @@ QLabel *panelTitle(QWidget *parent)
 
 } // namespace
 
-MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
+MainWindow::MainWindow(QWidget *parent) : MainWindow(QStringList(), parent) {}
+
+MainWindow::MainWindow(const QStringList &decodeAhead, QWidget *parent) : QMainWindow(parent)
 {
     m_settings = AppSettings::load();
+    m_receiverProfile = m_settings.receiverProfile();
     m_units.speedUnit = m_settings.speedUnit;
     setAcceptDrops(true);
     setWindowIcon(AppIcon::icon());
@@ -93,11 +96,24 @@ MainWindow::MainWindow(QWidget *parent) : QMainWindow(parent)
     m_worker->moveToThread(&m_thread);
     connect(&m_thread, &QThread::finished, m_worker, &QObject::deleteLater);
     connect(this, &MainWindow::loadRequested, m_worker, &LoadWorker::load, Qt::QueuedConnection);
+    connect(this, &MainWindow::decodeAheadRequested, m_worker, &LoadWorker::decodeAhead,
+            Qt::QueuedConnection);
     connect(m_worker, &LoadWorker::progress, this, &MainWindow::onProgress, Qt::QueuedConnection);
     connect(m_worker, &LoadWorker::finished, this, &MainWindow::onLoadFinished,
             Qt::QueuedConnection);
     m_thread.setObjectName(QStringLiteral("brakelab-load"));
     m_thread.start();
+    if (!decodeAhead.isEmpty() && !isSessionFile(decodeAhead.front())) {
+        // The log starts decoding now, read as newSession() will set the session to read it,
+        // while this thread builds the widgets (docs/gui.md, "Opening a large log"). A reading
+        // that differs when it is opened (LoadRequest::sameReading) decodes it again.
+        m_session.settings.base = m_settings.base;
+        m_session.receiverProfile = m_receiverProfile;
+        LoadRequest ahead = makeRequest(decodeAhead.front());
+        ahead.ticket = m_aheadTicket = m_nextTicket++;
+        m_aheadPath = ahead.path;
+        emit decodeAheadRequested(ahead);
+    }
 
     m_evaluator = new EvaluationWorker;
     m_evaluator->moveToThread(&m_evalThread);
@@ -567,7 +583,7 @@ void MainWindow::newSession()
     m_session.form = f;
     m_session.settings.filter = m_settings.filter;
     m_session.settings.base = m_settings.base;
-    m_session.receiverProfile = m_settings.receiverProfile();
+    m_session.receiverProfile = m_receiverProfile;
     m_session.instruments = m_settings.instruments();
     m_session.receiverSerial.clear();
     m_session.pedalSerial.clear();
@@ -597,6 +613,8 @@ void MainWindow::openFiles(const QStringList &paths)
         }
         Pending pending;
         pending.request = makeRequest(p);
+        if (m_aheadTicket != 0 && p == m_aheadPath) // its load takes over the decode
+            pending.request.ticket = std::exchange(m_aheadTicket, 0);
         pending.displayName = QFileInfo(p).fileName();
         enqueue(std::move(pending));
         m_settings.recentFiles = AppSettings::addRecent(QFileInfo(p).absoluteFilePath());
@@ -756,7 +774,8 @@ QString MainWindow::statusText() const
 
 void MainWindow::enqueue(Pending pending)
 {
-    pending.request.ticket = m_nextTicket++;
+    if (pending.request.ticket == 0) // else the ticket of a log decoded ahead
+        pending.request.ticket = m_nextTicket++;
     if (!isLoading()) {
         m_batchTotal = 0;
         m_batchDone = 0;
@@ -1297,7 +1316,8 @@ void MainWindow::showRun(core::RunRef ref)
 void MainWindow::applySettings()
 {
     // Logs opened from now on (and the live recording) read the station's receiver profiles.
-    m_session.receiverProfile = m_settings.receiverProfile();
+    m_receiverProfile = m_settings.receiverProfile();
+    m_session.receiverProfile = m_receiverProfile;
     // Every evaluation from now on names the station's instruments (ISO/IEC 17025 6.4).
     m_session.instruments = m_settings.instruments();
     m_form->preparationForm()->setInstruments(m_session.instruments);

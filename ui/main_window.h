@@ -61,6 +61,10 @@ public:
     using UnsavedAsker = std::function<UnsavedAnswer(const QString &, const QString &, bool)>;
 
     explicit MainWindow(QWidget *parent = nullptr);
+    /// `decodeAhead`: the logs about to be opened (the command line's): the first, unless it is
+    /// a session, starts decoding before the widgets are built, for the openFiles() that follows
+    /// (LoadWorker::decodeAhead).
+    explicit MainWindow(const QStringList &decodeAhead, QWidget *parent = nullptr);
     ~MainWindow() override;
 
     /// Adds logs to the session (several files = several runs of one vehicle); `.brakelab`
@@ -180,6 +184,8 @@ signals:
     void loadingFinished();
     /// The request to the worker thread (queued connection).
     void loadRequested(const brakelab::ui::LoadRequest &request);
+    /// A log to decode before its load is asked for (queued connection).
+    void decodeAheadRequested(const brakelab::ui::LoadRequest &request);
     /// The results of the current form are in the views (after isReevaluating()).
     void evaluationFinished();
     /// The request to the evaluation thread (queued connection).
@@ -274,6 +280,12 @@ private:
     std::deque<Pending> m_queue;
     std::optional<Pending> m_running;
     int m_nextTicket = 1;
+    /// The log decoding ahead (the command line's first), whose ticket openFiles() gives it.
+    QString m_aheadPath;
+    int m_aheadTicket = 0;
+    /// The station's receiver profiles (Preferences), parsed once: every request reads with the
+    /// same one, so that LoadRequest::sameReading() holds for a log decoded ahead.
+    std::shared_ptr<const core::formats::ReceiverProfile> m_receiverProfile;
     int m_batchTotal = 0, m_batchDone = 0;
     quint64 m_conditionsGeneration = 0;
     quint64 m_runningGeneration = 0;

@@ -210,10 +210,10 @@ void handlePvt(const Frame &frame, const LeReader &r, DecodeContext &ctx, qint64
         // SignalInfo @80: bit i set = signal type i used in this solution.
         if (const quint32 used = r.u4(80); used != 0xFFFFFFFFu)
             for (int sig = 0; sig < 32; ++sig) {
-                Gnss g;
+                Gnss gnss;
                 Band band;
-                if ((used >> sig & 1u) && sbfSignal(sig, g, band))
-                    ctx.signalsUsed.add(g, band);
+                if ((used >> sig & 1u) && sbfSignal(sig, gnss, band))
+                    ctx.signalsUsed.add(gnss, band);
             }
         if (const quint16 age = r.u2(78);
             age != 65535 && part.fixQuality >= fix::kDifferential && part.fixQuality <= fix::kRtkFloat)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <thread>
 #include <cmath>
 
@@ -363,24 +364,16 @@ Result<RecordedRun> StreamDecoder::decodeBuffer(const Factory &make, QByteArrayV
     const qint64 size = data.size();
     std::atomic<qint64> done{0};
     std::atomic<bool> cancel{false};
-    // Feeds [b, e) in slices; the calling thread (piece 0) reports progress for all.
-    // Piece 0 reserves for the whole buffer: the others' epochs are appended to its list
-    // (absorb), which then grows into pages never touched instead of being copied to a new one
-    // (a one-hour log's 42 MB of epochs; untouched capacity costs address space only).
-    auto run = [&](StreamDecoder &d, qint64 b, qint64 e, bool reporter) {
-        d.m_ctx.assembler.reserve(std::size_t((reporter ? size - b : e - b) / 48));
-        for (qint64 at = b; at < e && !cancel.load(std::memory_order_relaxed); at += kFeedSliceBytes) {
-            const qint64 n = std::min(kFeedSliceBytes, e - at);
-            d.feed(data.sliced(at, n));
-            const qint64 sum = done.fetch_add(n, std::memory_order_relaxed) + n;
-            if (reporter && progress && !progress(sum, size))
-                cancel.store(true);
-        }
-    };
     auto onePass = [&]() -> Result<RecordedRun> {
         done.store(0);
         std::unique_ptr<StreamDecoder> d = make();
-        run(*d, 0, size, true);
+        d->m_ctx.assembler.reserve(std::size_t(size / 48));
+        for (qint64 at = 0; at < size && !cancel.load(std::memory_order_relaxed); at += kFeedSliceBytes) {
+            const qint64 n = std::min(kFeedSliceBytes, size - at);
+            d->feed(data.sliced(at, n));
+            if (progress && !progress(done.fetch_add(n, std::memory_order_relaxed) + n, size))
+                cancel.store(true);
+        }
         if (cancel.load())
             return Error{ErrorCode::Cancelled, -1, -1, QStringLiteral("cancelled")};
         return d->finish();
@@ -397,43 +390,135 @@ Result<RecordedRun> StreamDecoder::decodeBuffer(const Factory &make, QByteArrayV
             cuts.push_back(c);
     }
     cuts.push_back(size);
-    const std::size_t pieces = cuts.size() - 1;
-    if (pieces < 2)
+    if (cuts.size() < 3)
         return onePass();
-    st.pieces = int(pieces);
 
-    std::vector<std::unique_ptr<StreamDecoder>> dec(pieces);
-    for (auto &d : dec)
-        d = make();
-    std::vector<char> clean(pieces, 1);
+    // One piece per thread to start with. A thread done with its piece takes the back half of
+    // the piece with the most bytes still to feed, cut at an NMEA epoch start as the first cuts
+    // are: the cores finish together although one of them is shared (the window being built
+    // while a log decodes ahead, a virtual machine's host taking time) or a piece is denser.
+    struct Piece {
+        qint64 begin = 0;
+        qint64 end = 0;   ///< shrinks when its back is taken (under `lock`)
+        qint64 fedTo = 0; ///< the end of the slice being fed (under `lock`)
+        bool done = false;
+        char clean = 1;
+        std::unique_ptr<StreamDecoder> dec;
+    };
+    std::mutex lock;
+    std::vector<std::unique_ptr<Piece>> pieces; // stable addresses; in order of creation
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        auto p = std::make_unique<Piece>();
+        p->begin = p->fedTo = cuts[k];
+        p->end = cuts[k + 1];
+        p->dec = make();
+        pieces.push_back(std::move(p));
+    }
+    const qint64 minSteal = std::max<qint64>(options.minPieceBytes, 2 * options.cutSearchBytes);
+    // The back half of the piece with the most left to feed, as a new piece; nullptr when no
+    // piece has enough left (or it is cancelled).
+    auto steal = [&]() -> Piece * {
+        for (int attempt = 0; attempt < 4 && !cancel.load(std::memory_order_relaxed); ++attempt) {
+            Piece *victim = nullptr;
+            qint64 from = 0, to = 0;
+            {
+                const std::lock_guard<std::mutex> g(lock);
+                for (const auto &p : pieces)
+                    if (!p->done && p->end - p->fedTo > to - from) {
+                        victim = p.get();
+                        from = p->fedTo;
+                        to = p->end;
+                    }
+            }
+            if (!victim || to - from < minSteal)
+                return nullptr;
+            const qint64 mid = from + (to - from) / 2;
+            const qint64 c = findNmeaEpochStart(data, mid, std::min(to, mid + options.cutSearchBytes));
+            auto p = std::make_unique<Piece>();
+            p->begin = p->fedTo = c;
+            p->end = to;
+            p->dec = make();
+            Piece *taken = p.get();
+            {
+                const std::lock_guard<std::mutex> g(lock);
+                // Taken only if the victim has not fed up to it meanwhile nor been cut elsewhere.
+                if (c <= 0 || victim->done || victim->end != to || c <= victim->fedTo || c >= to)
+                    continue;
+                victim->end = c;
+                pieces.push_back(std::move(p));
+            }
+            if (options.afterSteal)
+                options.afterSteal();
+            return taken;
+        }
+        return nullptr;
+    };
+    // Decodes `p`, then what it steals, until nothing is left worth taking.
+    auto work = [&](Piece *p, bool reporter) {
+        for (; p; p = steal()) {
+            StreamDecoder &d = *p->dec;
+            if (p->begin > 0)
+                d.m_framer.setStart(p->begin, 1);
+            // The first piece's list takes every later piece's epochs (absorb), reserved for
+            // the whole buffer: it then grows into pages never touched instead of being copied
+            // to a new one (a one-hour log's 42 MB of epochs; untouched capacity costs address
+            // space only).
+            d.m_ctx.assembler.reserve(std::size_t((p->begin == 0 ? size : p->end - p->begin) / 48));
+            bool last = false;
+            for (qint64 at = p->begin; !cancel.load(std::memory_order_relaxed);) {
+                qint64 n = 0;
+                {
+                    const std::lock_guard<std::mutex> g(lock);
+                    if (at >= p->end) {
+                        p->done = true;
+                        last = p->end == size;
+                        break;
+                    }
+                    n = std::min(kFeedSliceBytes, p->end - at);
+                    p->fedTo = at + n;
+                }
+                d.feed(data.sliced(at, n));
+                at += n;
+                const qint64 sum = done.fetch_add(n, std::memory_order_relaxed) + n;
+                // The calling thread reports progress for all.
+                if (reporter && progress && !progress(sum, size))
+                    cancel.store(true);
+            }
+            if (cancel.load())
+                return;
+            p->clean = d.finishPiece(last) ? 1 : 0;
+        }
+    };
     {
         std::vector<std::thread> workers;
-        for (std::size_t k = 1; k < pieces; ++k)
-            workers.emplace_back([&, k] {
-                StreamDecoder &d = *dec[k];
-                d.m_framer.setStart(cuts[k], 1);
-                run(d, cuts[k], cuts[k + 1], false);
-                clean[k] = d.finishPiece(k + 1 == pieces);
-            });
-        run(*dec[0], 0, cuts[1], true);
-        clean[0] = dec[0]->finishPiece(false);
+        const std::size_t first = pieces.size();
+        for (std::size_t k = 1; k < first; ++k)
+            workers.emplace_back([&, p = pieces[k].get()] { work(p, false); });
+        if (options.beforeFirstPiece)
+            options.beforeFirstPiece();
+        work(pieces[0].get(), true);
         for (std::thread &t : workers)
             t.join();
     }
+    std::sort(pieces.begin(), pieces.end(),
+              [](const auto &x, const auto &y) { return x->begin < y->begin; });
+    st.pieces = int(pieces.size());
+    st.stolen = int(pieces.size() - (cuts.size() - 1));
     if (cancel.load())
         return Error{ErrorCode::Cancelled, -1, -1, QStringLiteral("cancelled")};
 
-    bool joined = std::all_of(clean.begin(), clean.end(), [](char c) { return c != 0; });
+    bool joined = std::all_of(pieces.begin(), pieces.end(), [](const auto &p) { return p->clean != 0; });
     qint64 lineBase = 0;
-    for (std::size_t k = 1; joined && k < pieces; ++k) {
-        lineBase += dec[k - 1]->m_framer.line() - 1;
-        joined = dec[0]->absorb(*dec[k], lineBase);
+    StreamDecoder &whole = *pieces[0]->dec;
+    for (std::size_t k = 1; joined && k < pieces.size(); ++k) {
+        lineBase += pieces[k - 1]->dec->m_framer.line() - 1;
+        joined = whole.absorb(*pieces[k]->dec, lineBase);
     }
     if (!joined)
         return onePass();
     st.joined = true;
-    dec[0]->m_bytesTotal = size;
-    return dec[0]->buildRun();
+    whole.m_bytesTotal = size;
+    return whole.buildRun();
 }
 
 } // namespace brakelab::core::formats

@@ -26,10 +26,15 @@ struct BufferDecodeOptions {
     int threads = 0;                           ///< 0: workerThreads()
     qint64 minPieceBytes = qint64(8) << 20;    ///< smaller pieces are not worth a thread
     qint64 cutSearchBytes = qint64(256) << 10; ///< how far past an even split to look for a cut
+    /// Tests: called on the calling thread before it feeds the first piece, and after each back
+    /// half a thread took (on that thread), so that a test can make one thread late.
+    std::function<void()> beforeFirstPiece;
+    std::function<void()> afterSteal;
 };
 /// What StreamDecoder::decodeBuffer did (for tests and benchmarks).
 struct BufferDecodeStats {
     int pieces = 1;      ///< pieces decoded in parallel (1: one pass only)
+    int stolen = 0;      ///< of them, the back halves a thread done early took from another
     bool joined = false; ///< the joined pieces were taken (false: decoded again in one pass)
 };
 
@@ -55,7 +60,9 @@ public:
     using Factory = std::function<std::unique_ptr<StreamDecoder>()>;
     /// Decode a whole log held in memory, the same run finish() gives after one feed(data), on
     /// up to workerThreads() threads. The data are cut into pieces at NMEA epoch starts
-    /// (findNmeaEpochStart), one decoder from `make` per piece; the pieces' epochs, events,
+    /// (findNmeaEpochStart), one per thread, and a thread done early takes the back half of the
+    /// piece with the most left to feed (cut the same way, if at least minPieceBytes are left);
+    /// one decoder from `make` per piece; the pieces' epochs, events,
     /// warnings and counts are joined in stream order with lines and offsets of the whole file.
     /// The joined run is taken only when a single pass provably gives the same: each cut falls on
     /// a frame boundary, no handler kept state a cut would change (DecodeContext::cutSensitive),

@@ -12,6 +12,10 @@
 
 #include <QtTest>
 
+#include <atomic>
+#include <chrono>
+#include <future>
+
 #include <cstring>
 
 using namespace brakelab::core;
@@ -128,8 +132,12 @@ QString checkPieces(const QByteArray &data, int threads, bool expectJoined)
 {
     BufferDecodeStats stats;
     const Result<RecordedRun> par = inPieces(data, threads, 16 * 1024, 8 * 1024, &stats);
-    if (stats.pieces != threads)
-        return QStringLiteral("%1 pieces, not %2").arg(stats.pieces).arg(threads);
+    // Besides the back halves a thread done early took (when a thread starts late).
+    if (stats.pieces - stats.stolen != threads)
+        return QStringLiteral("%1 pieces (%2 taken by a thread done early), not %3")
+            .arg(stats.pieces)
+            .arg(stats.stolen)
+            .arg(threads);
     if (stats.joined != expectJoined)
         return expectJoined ? QStringLiteral("join refused") : QStringLiteral("joined");
     return difference(onePass(data), par);
@@ -149,6 +157,7 @@ private slots:
     void undatedSecondHalfIsRedone();
     void dateJumpIsRedone();
     void cancel();
+    void lateThreadLosesHalfItsPiece();
     void everySharedCapture();
     void longLogSameOnAllCores();
 };
@@ -305,6 +314,40 @@ void TstParallelDecode::cancel()
     QVERIFY(!r);
     QCOMPARE(r.error().code, ErrorCode::Cancelled);
     QVERIFY(calls >= 1);
+}
+
+void TstParallelDecode::lateThreadLosesHalfItsPiece()
+{
+    // The calling thread is held before its first piece until the other thread, done with its
+    // own, has taken the back half of it: three pieces (or more, when the first thread takes a
+    // part back), joined, the same run as one pass.
+    const QByteArray nmea = simulatedNmea(4);
+    QVERIFY(nmea.size() > 400'000);
+    const Result<RecordedRun> ref = onePass(nmea);
+    QVERIFY(ref);
+    std::promise<void> stolen;
+    std::future<void> took = stolen.get_future();
+    std::atomic<int> steals{0};
+    BufferDecodeOptions o;
+    o.threads = 2;
+    o.minPieceBytes = 16 * 1024;
+    o.cutSearchBytes = 8 * 1024;
+    // At most 20 s: a thread that did not steal fails the test below, it does not hang it.
+    o.beforeFirstPiece = [&] { (void)took.wait_for(std::chrono::seconds(20)); };
+    o.afterSteal = [&] {
+        if (steals++ == 0)
+            stolen.set_value();
+    };
+    BufferDecodeStats stats;
+    const Result<RecordedRun> par = StreamDecoder::decodeBuffer(
+        [] { return std::make_unique<MixedStreamDecoder>(); }, nmea, {}, o, &stats);
+    QVERIFY(steals.load() >= 1);
+    QCOMPARE(stats.stolen, steals.load());
+    QCOMPARE(stats.pieces, 2 + stats.stolen);
+    QVERIFY(stats.joined);
+    QString d = difference(ref, par);
+    QVERIFY2(d.isEmpty(), qPrintable(d));
+    QCOMPARE(par->pedalEvents.size(), std::size_t(4));
 }
 
 void TstParallelDecode::everySharedCapture()

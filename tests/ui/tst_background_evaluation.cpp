@@ -172,6 +172,49 @@ private slots:
         ui::Language::set(QStringLiteral("en"));
     }
 
+    /// The log named on the command line decodes while the window is built (docs/gui.md,
+    /// "Opening a large log"): opened, it is not read again, and its runs and hash are what the
+    /// core gives. A window told of one log and asked for another drops the first and reads
+    /// the second; a session named first is not decoded ahead.
+    void decodedAheadOnce()
+    {
+        {
+            MainWindow w(QStringList{m_long});
+            w.show();
+            QStringList errors;
+            w.setErrorReporter([&](const QString &, const QString &text) { errors << text; });
+            QVERIFY(test::openAndWait(w, {m_long}));
+            QVERIFY2(errors.isEmpty(), qPrintable(errors.join(u'\n')));
+            QCOMPARE(w.loadWorker()->decodes(), 1);
+            const LogAnalysis truth = coreAnalysis(m_long, w.session().conditions());
+            QCOMPARE(int(truth.runs.size()), kRuns);
+            QCOMPARE(w.session().sources().size(), std::size_t(1));
+            const SessionSource &src = w.session().sources().front();
+            QCOMPARE(json(src.analysis), json(truth));
+            QCOMPARE(src.sha256Hex, sha256Of(m_long));
+            QCOMPARE(src.path, QFileInfo(m_long).absoluteFilePath());
+        }
+        {
+            MainWindow w(QStringList{m_short});
+            w.show();
+            QVERIFY(test::openAndWait(w, {m_long}));
+            QCOMPARE(w.loadWorker()->decodes(), 2); // the short one ahead, then the long one
+            QCOMPARE(w.session().sources().size(), std::size_t(1));
+            const SessionSource &src = w.session().sources().front();
+            QCOMPARE(src.path, QFileInfo(m_long).absoluteFilePath());
+            QCOMPARE(json(src.analysis), json(coreAnalysis(m_long, w.session().conditions())));
+            // Opened after all, the short one is read again (the ahead was dropped).
+            QVERIFY(test::openAndWait(w, {m_short}));
+            QCOMPARE(w.loadWorker()->decodes(), 3);
+            QCOMPARE(w.session().sources().size(), std::size_t(2));
+        }
+        {
+            MainWindow w(QStringList{QStringLiteral("/nonexistent/test.brakelab")});
+            QTest::qWait(50);
+            QCOMPARE(w.loadWorker()->decodes(), 0);
+        }
+    }
+
     /// Closing the window while the runs are evaluated: the background stops and is joined, at
     /// once; nothing is delivered to the window that went.
     void quitMidEvaluation()
