@@ -4,8 +4,10 @@
 #include "ui/labels.h"
 
 #include <QEvent>
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QLabel>
+#include <QStyle>
 #include <QStyledItemDelegate>
 #include <QTreeWidget>
 #include <QTreeWidgetItemIterator>
@@ -65,7 +67,7 @@ public:
         // Columns sized to their contents are measured unwrapped (else they would never grow).
         const bool spanned = m_tree->isFirstColumnSpanned(index.row(), index.parent());
         if (!spanned
-            && m_tree->header()->sectionResizeMode(index.column()) != QHeaderView::Stretch)
+            && m_tree->header()->sectionResizeMode(index.column()) == QHeaderView::ResizeToContents)
             return QStyledItemDelegate::sizeHint(option, index);
         QStyleOptionViewItem opt = option;
         int depth = 0;
@@ -355,8 +357,56 @@ ResultsView::ResultsView(QWidget *parent) : QWidget(parent)
     m_tree->setItemDelegate(new WrappingDelegate(m_tree));
     connect(m_tree->header(), &QHeaderView::sectionResized, m_tree,
             [this] { m_tree->doItemsLayout(); });
+    m_tree->viewport()->installEventFilter(this);
     layout->addWidget(m_tree);
     rebuild();
+}
+
+bool ResultsView::eventFilter(QObject *watched, QEvent *event)
+{
+    if (watched == m_tree->viewport() && event->type() == QEvent::Resize)
+        fitNarrowColumns();
+    return QWidget::eventFilter(watched, event);
+}
+
+void ResultsView::fitNarrowColumns()
+{
+    // A narrow view (a window snapped to half a screen): the limits' and clauses' columns as
+    // wide as their texts (a verdict's "S_norm ≤ 19.00 m or MFDD ≥ 6.20 m/s²") would leave the
+    // items and the values a few pixels, cutting their words. They then share at most half of
+    // what the verdicts leave, in proportion to their texts, and wrap as the items do
+    // (docs/gui.md, "Small screens").
+    if (m_fitting)
+        return;
+    m_fitting = true;
+    QHeaderView *h = m_tree->header();
+    // The texts' own widths (a column's size hint would be the wrapped one once it wraps).
+    const int pad = 2 * m_tree->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, m_tree) + 8;
+    int natural[2] = {h->sectionSizeHint(ColLimit), h->sectionSizeHint(ColClause)};
+    for (QTreeWidgetItemIterator it(m_tree); *it; ++it)
+        for (int k = 0; k < 2; ++k) {
+            const int col = k == 0 ? ColLimit : ColClause;
+            if (const QString t = (*it)->text(col); !t.isEmpty())
+                natural[k] = std::max(natural[k],
+                                      QFontMetrics((*it)->font(col)).horizontalAdvance(t) + pad);
+        }
+    const int share = (m_tree->viewport()->width() - h->sectionSize(ColVerdict)) / 2;
+    const bool wrap = natural[0] + natural[1] > share && share > 0;
+    for (int k = 0; k < 2; ++k) {
+        const int col = k == 0 ? ColLimit : ColClause;
+        if (!wrap) {
+            if (h->sectionResizeMode(col) != QHeaderView::ResizeToContents)
+                h->setSectionResizeMode(col, QHeaderView::ResizeToContents);
+            continue;
+        }
+        const int width = std::max(h->sectionSizeHint(col),
+                                   int(qint64(share) * natural[k] / (natural[0] + natural[1])));
+        if (h->sectionResizeMode(col) != QHeaderView::Interactive)
+            h->setSectionResizeMode(col, QHeaderView::Interactive);
+        if (std::abs(h->sectionSize(col) - width) > 2)
+            h->resizeSection(col, width);
+    }
+    m_fitting = false;
 }
 
 void ResultsView::setUnits(const Units &units)
@@ -419,6 +469,7 @@ void ResultsView::rebuild()
     addNotes();
     addDeviations();
     addDecodingMessages();
+    fitNarrowColumns();
 }
 
 // ---- Banner: valid? passes? what went wrong? -----------------------------------------------

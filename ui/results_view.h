@@ -52,10 +52,14 @@ public:
 
 protected:
     void changeEvent(QEvent *event) override;
+    bool eventFilter(QObject *watched, QEvent *event) override;
 
 private:
     /// The banner, then the tree's sections top to bottom: each function adds one section.
     void rebuild();
+    /// The limits' and clauses' columns as wide as their texts, or together at most half of a
+    /// narrow view's width beside the verdicts, their texts wrapped.
+    void fitNarrowColumns();
     void showBanner();
     void addFigures();
     void addBrakingFigures(QTreeWidgetItem *section);
@@ -77,6 +81,7 @@ private:
     QTreeWidget *m_tree;
     Units m_units;
     bool m_hasRun = false;
+    bool m_fitting = false; ///< fitNarrowColumns() running (its resize comes back to it)
     core::BrakeRunResult m_run;
     int m_number = 0; ///< banner number, 1-based
     QString m_format;

@@ -248,6 +248,48 @@ private slots:
         }
     }
 
+    void resultsFitHalfAScreen_data()
+    {
+        QTest::addColumn<QString>("lang");
+        QTest::newRow("en") << QStringLiteral("en");
+        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+    }
+
+    /// A window snapped to half of a 1920-pixel screen: the results view's texts are all whole
+    /// (the limits and clauses wrap instead of leaving the items a few pixels, where words were
+    /// cut).
+    void resultsFitHalfAScreen()
+    {
+        QFETCH(QString, lang);
+        QSettings().remove(QStringLiteral("window"));
+        ui::Language::set(lang);
+        MainWindow w;
+        w.resize(960, std::min(720, g_screenPixels.height() - 60));
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+        w.openFiles({demoSession()});
+        QVERIFY(loaded.wait(20000));
+        w.selectRun(0);
+        settle(w);
+        QTreeWidget *tree = w.resultsView()->tree();
+        tree->expandAll();
+        settle(w);
+        test::LayoutAudit audit;
+        audit.audit(w.resultsView());
+        QVERIFY2(audit.failures().isEmpty(),
+                 qPrintable(report(QStringLiteral("results %1, window %2 px wide").arg(lang).arg(w.width()),
+                                   audit)));
+        QVERIFY(audit.textsChecked() > 50);
+        // The items keep a readable width: a fifth of the view at least (some 20 px before).
+        QVERIFY2(tree->header()->sectionSize(0) >= tree->viewport()->width() / 5,
+                 qPrintable(QStringLiteral("item column %1 px of %2")
+                                .arg(tree->header()->sectionSize(0))
+                                .arg(tree->viewport()->width())));
+        QCOMPARE(tree->header()->sectionResizeMode(2), QHeaderView::Interactive); // wraps
+        ui::Language::set(QStringLiteral("en"));
+    }
+
     void distanceCorrectionRowOnOneLine_data()
     {
         QTest::addColumn<QString>("lang");
