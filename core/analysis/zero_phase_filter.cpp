@@ -42,38 +42,36 @@ double ZeroPhaseFilter::designGain(double fHz) const
     return std::norm(h); // |H|^2: forward and backward pass
 }
 
-void ZeroPhaseFilter::runForward(std::span<double> samples, bool reversed) const
+double ZeroPhaseFilter::start(Cascade &st, double in) const
 {
     // Transposed direct form II per section, started in the steady state of the section's first
-    // input sample so that a constant signal passes unchanged from the very first sample. The
-    // sections run as a cascade sample by sample (the same arithmetic as one section after the
-    // other, with one pass over the memory). Sample k is x[k]: samples[k], or reversed
-    // samples[n - 1 - k].
-    const std::size_t n = samples.size(), ns = m_sections.size();
-    if (n == 0)
-        return;
-    double *const x = reversed ? samples.data() + (n - 1) : samples.data();
-    const std::ptrdiff_t step = reversed ? -1 : 1;
-    auto at = [x, step](std::size_t k) -> double & { return x[std::ptrdiff_t(k) * step]; };
-    std::array<double, 8> z1{}, z2{};
-    double in = at(0);
+    // input sample so that a constant signal passes unchanged from the very first sample.
+    const std::size_t ns = m_sections.size();
     for (std::size_t i = 0; i < ns; ++i) {
         const Biquad &s = m_sections[i];
         const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
         const double y0 = gain * in;
-        z2[i] = s.b2 * in - s.a2 * y0;
-        z1[i] = s.b1 * in - s.a1 * y0 + z2[i];
-        const double out = s.b0 * in + z1[i];
-        z1[i] = s.b1 * in - s.a1 * out + z2[i];
-        z2[i] = s.b2 * in - s.a2 * out;
+        st.z2[i] = s.b2 * in - s.a2 * y0;
+        st.z1[i] = s.b1 * in - s.a1 * y0 + st.z2[i];
+        const double out = s.b0 * in + st.z1[i];
+        st.z1[i] = s.b1 * in - s.a1 * out + st.z2[i];
+        st.z2[i] = s.b2 * in - s.a2 * out;
         in = out;
     }
-    at(0) = in;
+    return in;
+}
+
+void ZeroPhaseFilter::run(Cascade &st, double *x, std::ptrdiff_t step, std::size_t count) const
+{
+    // The sections run as a cascade sample by sample (the same arithmetic as one section after
+    // the other, with one pass over the memory).
+    const std::size_t ns = m_sections.size();
+    auto at = [x, step](std::size_t k) -> double & { return x[std::ptrdiff_t(k) * step]; };
     if (ns == 2) {
         // Order 4, the evaluation's filter: the states in registers.
         const Biquad &s0 = m_sections[0], &s1 = m_sections[1];
-        double p1 = z1[0], p2 = z2[0], q1 = z1[1], q2 = z2[1];
-        for (std::size_t k = 1; k < n; ++k) {
+        double p1 = st.z1[0], p2 = st.z2[0], q1 = st.z1[1], q2 = st.z2[1];
+        for (std::size_t k = 0; k < count; ++k) {
             const double a = at(k);
             const double b = s0.b0 * a + p1;
             p1 = s0.b1 * a - s0.a1 * b + p2;
@@ -83,19 +81,36 @@ void ZeroPhaseFilter::runForward(std::span<double> samples, bool reversed) const
             q2 = s1.b2 * b - s1.a2 * c;
             at(k) = c;
         }
+        st.z1[0] = p1;
+        st.z2[0] = p2;
+        st.z1[1] = q1;
+        st.z2[1] = q2;
         return;
     }
-    for (std::size_t k = 1; k < n; ++k) {
-        in = at(k);
+    for (std::size_t k = 0; k < count; ++k) {
+        double in = at(k);
         for (std::size_t i = 0; i < ns; ++i) {
             const Biquad &s = m_sections[i];
-            const double out = s.b0 * in + z1[i];
-            z1[i] = s.b1 * in - s.a1 * out + z2[i];
-            z2[i] = s.b2 * in - s.a2 * out;
+            const double out = s.b0 * in + st.z1[i];
+            st.z1[i] = s.b1 * in - s.a1 * out + st.z2[i];
+            st.z2[i] = s.b2 * in - s.a2 * out;
             in = out;
         }
         at(k) = in;
     }
+}
+
+void ZeroPhaseFilter::runForward(std::span<double> samples, bool reversed) const
+{
+    // Sample k is x[k]: samples[k], or reversed samples[n - 1 - k].
+    const std::size_t n = samples.size();
+    if (n == 0)
+        return;
+    double *const x = reversed ? samples.data() + (n - 1) : samples.data();
+    const std::ptrdiff_t step = reversed ? -1 : 1;
+    Cascade st;
+    x[0] = start(st, x[0]);
+    run(st, x + step, step, n - 1);
 }
 
 namespace {
@@ -247,19 +262,48 @@ void ZeroPhaseFilter::apply(std::span<double> x, Ends ends) const
     const std::size_t padLength = std::min<std::size_t>(
         n - 1, std::max<std::size_t>(3 * m_order, static_cast<std::size_t>(std::lround(m_fs))));
     const std::size_t pad = ends.start ? padLength : 0, padEnd = ends.end ? padLength : 0;
-    std::vector<double> buf(n + pad + padEnd);
+    // One run forward over [head pad, x, tail pad] and one backward over it, then cropped to x:
+    // the samples filtered in place, the pads apart (a second or so each), so that a one-hour
+    // channel is neither copied nor given a second buffer (fresh pages are dear on a virtual
+    // machine, core/memory_advice.h). The arithmetic is that of one buffer, sample for sample;
+    // the backward run's outputs over the head pad are cropped, so they are not computed.
+    // The pads on the stack up to 5 s at 100 Hz (the uncertainty re-filters short copies of a
+    // run many times: no allocation there).
+    constexpr std::size_t kOnStack = 512;
+    std::array<double, kOnStack> headStack, tailStack;
+    std::vector<double> headHeap, tailHeap;
+    if (pad > kOnStack)
+        headHeap.resize(pad);
+    if (padEnd > kOnStack)
+        tailHeap.resize(padEnd);
+    double *const head = pad > kOnStack ? headHeap.data() : headStack.data();
+    double *const tail = padEnd > kOnStack ? tailHeap.data() : tailStack.data();
     const double first = x[0];
     const double last = x[n - 1];
     for (std::size_t i = 0; i < pad; ++i)
-        buf[i] = 2.0 * first - x[pad - i];
+        head[i] = 2.0 * first - x[pad - i];
     for (std::size_t i = 0; i < padEnd; ++i)
-        buf[pad + n + i] = 2.0 * last - x[n - 2 - i];
-    std::copy(x.begin(), x.end(), buf.begin() + static_cast<std::ptrdiff_t>(pad));
-    runForward(buf);
-    runForward(buf, true); // backwards in time: reverse, run, reverse
-
-    std::copy(buf.begin() + static_cast<std::ptrdiff_t>(pad),
-              buf.begin() + static_cast<std::ptrdiff_t>(pad + n), x.begin());
+        tail[i] = 2.0 * last - x[n - 2 - i];
+    Cascade fwd;
+    if (pad > 0) {
+        head[0] = start(fwd, head[0]);
+        run(fwd, head + 1, 1, pad - 1);
+        run(fwd, x.data(), 1, n);
+    } else {
+        x[0] = start(fwd, x[0]);
+        run(fwd, x.data() + 1, 1, n - 1);
+    }
+    run(fwd, tail, 1, padEnd);
+    Cascade bwd; // backwards in time
+    if (padEnd > 0) {
+        tail[padEnd - 1] = start(bwd, tail[padEnd - 1]);
+        if (padEnd > 1)
+            run(bwd, tail + (padEnd - 2), -1, padEnd - 1);
+        run(bwd, x.data() + (n - 1), -1, n);
+    } else {
+        x[n - 1] = start(bwd, x[n - 1]);
+        run(bwd, x.data() + (n - 1) - 1, -1, n - 1);
+    }
 }
 
 } // namespace brakelab::core

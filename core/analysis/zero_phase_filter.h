@@ -66,6 +66,15 @@ private:
     /// The cascade in time order, or with `reversed` over the samples in reverse order in place
     /// (reverse, run, reverse without the two copies: the same arithmetic).
     void runForward(std::span<double> x, bool reversed = false) const;
+    /// The cascade's states, so that one run goes on over several stretches of memory (apply():
+    /// a pad, the samples in place, the other pad) with the arithmetic of one.
+    struct Cascade {
+        std::array<double, 8> z1{}, z2{};
+    };
+    /// Starts the cascade in the steady state of its first input `x0`; its output.
+    double start(Cascade &s, double x0) const;
+    /// Goes on over `count` samples at x, x + step, ..., in place.
+    void run(Cascade &s, double *x, std::ptrdiff_t step, std::size_t count) const;
     /// runForward's transpose over `columns` interleaved columns; `reversed` as runForward's.
     void runForwardTranspose(std::span<double> y, std::size_t columns, bool reversed = false) const;
 
