@@ -78,6 +78,30 @@ QString report(const QString &what, const test::LayoutAudit &audit)
         .arg(audit.textsChecked());
 }
 
+/// The rows "en" and "zh_CN" of a test's column `lang`.
+void languageRows()
+{
+    QTest::addColumn<QString>("lang");
+    QTest::newRow("en") << QStringLiteral("en");
+    QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
+}
+
+void settle(QWidget &w);
+
+/// The demo session opened in the shown window `w`, its first run selected, the layouts settled.
+bool openDemo(MainWindow &w)
+{
+    if (!QTest::qWaitForWindowExposed(&w))
+        return false;
+    QSignalSpy loaded(&w, &MainWindow::loadingFinished);
+    w.openFiles({demoSession()});
+    if (!loaded.wait(20000))
+        return false;
+    w.selectRun(0);
+    settle(w);
+    return true;
+}
+
 void settle(QWidget &w)
 {
     // Layouts, the charts' deferred layout and the item views' delayed layout.
@@ -248,12 +272,7 @@ private slots:
         }
     }
 
-    void resultsFitHalfAScreen_data()
-    {
-        QTest::addColumn<QString>("lang");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-    }
+    void resultsFitHalfAScreen_data() { languageRows(); }
 
     /// A window snapped to half of a 1920-pixel screen: the results view's texts are all whole
     /// (the limits and clauses wrap instead of leaving the items a few pixels, where words were
@@ -266,12 +285,7 @@ private slots:
         MainWindow w;
         w.resize(960, std::min(720, g_screenPixels.height() - 60));
         w.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
-        w.openFiles({demoSession()});
-        QVERIFY(loaded.wait(20000));
-        w.selectRun(0);
-        settle(w);
+        QVERIFY(openDemo(w));
         QTreeWidget *tree = w.resultsView()->tree();
         tree->expandAll();
         settle(w);
@@ -290,12 +304,7 @@ private slots:
         ui::Language::set(QStringLiteral("en"));
     }
 
-    void distanceCorrectionRowOnOneLine_data()
-    {
-        QTest::addColumn<QString>("lang");
-        QTest::newRow("en") << QStringLiteral("en");
-        QTest::newRow("zh_CN") << QStringLiteral("zh_CN");
-    }
+    void distanceCorrectionRowOnOneLine_data() { languageRows(); }
 
     /// The ΔS row of the results view is one line high on the laptop screen, like v_a0's.
     void distanceCorrectionRowOnOneLine()
@@ -305,12 +314,7 @@ private slots:
         ui::Language::set(lang);
         MainWindow w;
         w.showOnScreen();
-        QVERIFY(QTest::qWaitForWindowExposed(&w));
-        QSignalSpy loaded(&w, &MainWindow::loadingFinished);
-        w.openFiles({demoSession()});
-        QVERIFY(loaded.wait(20000));
-        w.selectRun(0);
-        settle(w);
+        QVERIFY(openDemo(w));
         QTreeWidget *tree = w.resultsView()->tree();
         QTreeWidgetItem *va0 = nullptr, *dS = nullptr;
         for (QTreeWidgetItemIterator it(tree); *it; ++it) {
