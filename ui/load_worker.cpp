@@ -236,16 +236,14 @@ void LoadWorker::load(const LoadRequest &req)
     // ---- Read and decode (0-85 %): done ahead, or now ----------------------------------------
     std::optional<Ahead> ahead = std::exchange(m_ahead, std::nullopt);
     const bool taken = ahead && ahead->request.ticket == req.ticket && ahead->request.sameReading(req);
-    Decoded d;
-    if (taken) {
-        // A Cancel pressed while it decoded ahead has cancelled it: that stays.
-        d = std::move(ahead->decoded);
-    } else {
-        ahead.reset(); // another log, or another reading of it: its memory first
+    // A Cancel pressed while it decoded ahead has cancelled it: that stays. An ahead for another
+    // log, or another reading of it, is dropped before this one is read (its memory first).
+    Decoded d = taken ? std::move(ahead->decoded) : Decoded{};
+    ahead.reset();
+    if (!taken) {
         m_cancel.store(false);
         d = decode(req);
     }
-    ahead.reset();
     switch (d.status) {
     case LoadOutcome::Status::Ok: break;
     case LoadOutcome::Status::Cancelled: return cancelled();

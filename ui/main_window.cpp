@@ -107,8 +107,7 @@ MainWindow::MainWindow(const QStringList &decodeAhead, QWidget *parent) : QMainW
         // The log starts decoding now, read as newSession() will set the session to read it,
         // while this thread builds the widgets (docs/gui.md, "Opening a large log"). A reading
         // that differs when it is opened (LoadRequest::sameReading) decodes it again.
-        m_session.settings.base = m_settings.base;
-        m_session.receiverProfile = m_receiverProfile;
+        readAsPreferencesSay();
         LoadRequest ahead = makeRequest(decodeAhead.front());
         ahead.ticket = m_aheadTicket = m_nextTicket++;
         m_aheadPath = ahead.path;
@@ -582,8 +581,7 @@ void MainWindow::newSession()
     f.presetId = m_settings.defaultPreset;
     m_session.form = f;
     m_session.settings.filter = m_settings.filter;
-    m_session.settings.base = m_settings.base;
-    m_session.receiverProfile = m_receiverProfile;
+    readAsPreferencesSay();
     m_session.instruments = m_settings.instruments();
     m_session.receiverSerial.clear();
     m_session.pedalSerial.clear();
@@ -602,6 +600,12 @@ void MainWindow::newSession()
     setModified(false);
     refreshViews();
     showSessionStatus();
+}
+
+void MainWindow::readAsPreferencesSay()
+{
+    m_session.settings.base = m_settings.base;
+    m_session.receiverProfile = m_receiverProfile;
 }
 
 void MainWindow::openFiles(const QStringList &paths)

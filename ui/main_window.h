@@ -217,6 +217,9 @@ private:
 
     /// Loads a parsed session (file or archive) in place of the current one.
     void loadSessionContent(const core::SessionFileContent &content, const QString &dir);
+    /// The session reads logs with the station's base and receiver profiles (Preferences): a
+    /// new session, and the log decoded before the window exists.
+    void readAsPreferencesSay();
     void enqueue(Pending pending);
     void startNext();
     void onProgress(int ticket, int percent, int stage);
